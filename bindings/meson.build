@@ -1,0 +1,19 @@
+# The Python package: pure Python over ctypes, installed into the
+# interpreter's site-packages with a record of where the library went.
+py_inst = import('python').find_installation('python3', required: false)
+pt_python_sources = files(
+  'python/powertrain/__init__.py',
+  'python/powertrain/_arrays.py',
+  'python/powertrain/_errors.py',
+  'python/powertrain/_native.py',
+  'python/powertrain/core.py',
+)
+if py_inst.found()
+  pt_install_conf = configuration_data()
+  pt_install_conf.set('LIBRARY', get_option('prefix') / get_option('libdir') / 'libpowertrain.so.' + pt_soversion)
+  pt_install_py = configure_file(
+    input: 'python/_install.py.in',
+    output: '_install.py',
+    configuration: pt_install_conf)
+  py_inst.install_sources(pt_python_sources, pt_install_py, subdir: 'powertrain')
+endif

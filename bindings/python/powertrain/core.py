@@ -1,0 +1,141 @@
+"""Tables, built-in data and document checks."""
+import ctypes
+
+from ._arrays import to_result
+from ._native import call_text, check as _check, doubles, lib
+
+_POLICIES = {"clamp": 0, "linear": 1, "refuse": 2}
+
+
+class _Handle:
+    """Owns one C handle; close() or a with-block releases it."""
+
+    _free = None
+
+    def __init__(self, ptr):
+        self._ptr = ptr
+
+    def close(self):
+        if self._ptr:
+            type(self)._free(self._ptr)
+            self._ptr = None
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def __del__(self):
+        try:
+            self.close()
+        except Exception:
+            pass
+
+    @property
+    def _h(self):
+        if not self._ptr:
+            raise ValueError("%s is closed" % type(self).__name__)
+        return self._ptr
+
+
+class Table1D(_Handle):
+    """Piecewise-linear y(x). `extrapolation` is "clamp", "linear" or "refuse"."""
+
+    _free = staticmethod(lib.pt_table1d_free)
+
+    def __init__(self, x, y, extrapolation="clamp"):
+        out = ctypes.c_void_p()
+        x, y = doubles(x), doubles(y)
+        if len(x) != len(y):
+            raise ValueError("x and y differ in length")
+        _check(lib.pt_table1d_new(ctypes.byref(out), x, y, len(x), _POLICIES[extrapolation]))
+        super().__init__(out)
+
+    @classmethod
+    def from_json(cls, text):
+        out = ctypes.c_void_p()
+        data = text.encode()
+        _check(lib.pt_table1d_new_from_json(ctypes.byref(out), data, len(data)))
+        obj = cls.__new__(cls)
+        _Handle.__init__(obj, out)
+        return obj
+
+    def __call__(self, x):
+        """y at a number, or at each point of a sequence (list or numpy array)."""
+        if isinstance(x, (int, float)):
+            y = ctypes.c_double()
+            _check(lib.pt_table1d_eval(ctypes.byref(y), self._h, float(x)))
+            return y.value
+        xs = doubles(x)
+        ys = (ctypes.c_double * len(xs))()
+        _check(lib.pt_table1d_eval_array(ys, self._h, xs, len(xs)))
+        return to_result(ys)
+
+
+class Table2D(_Handle):
+    """Bilinear z(x, y); z is a list of rows, z[i][j] at (x[i], y[j])."""
+
+    _free = staticmethod(lib.pt_table2d_free)
+
+    def __init__(self, x, y, z, extrapolation="clamp"):
+        out = ctypes.c_void_p()
+        xs, ys = doubles(x), doubles(y)
+        flat = [float(v) for row in z for v in row]
+        if len(flat) != len(xs) * len(ys):
+            raise ValueError("z must have len(x) rows of len(y) values")
+        _check(lib.pt_table2d_new(ctypes.byref(out), xs, len(xs), ys, len(ys), doubles(flat),
+                                  _POLICIES[extrapolation]))
+        super().__init__(out)
+
+    @classmethod
+    def from_json(cls, text):
+        out = ctypes.c_void_p()
+        data = text.encode()
+        _check(lib.pt_table2d_new_from_json(ctypes.byref(out), data, len(data)))
+        obj = cls.__new__(cls)
+        _Handle.__init__(obj, out)
+        return obj
+
+    def __call__(self, x, y):
+        if isinstance(x, (int, float)) and isinstance(y, (int, float)):
+            z = ctypes.c_double()
+            _check(lib.pt_table2d_eval(ctypes.byref(z), self._h, float(x), float(y)))
+            return z.value
+        xs, ys = doubles(x), doubles(y)
+        if len(xs) != len(ys):
+            raise ValueError("x and y differ in length")
+        zs = (ctypes.c_double * len(xs))()
+        _check(lib.pt_table2d_eval_array(zs, self._h, xs, ys, len(xs)))
+        return to_result(zs)
+
+
+def builtins():
+    """The built-in entries as a list of dicts with kind, name and summary."""
+    out = []
+    for i in range(lib.pt_builtin_count()):
+        kind, name, summary = ctypes.c_char_p(), ctypes.c_char_p(), ctypes.c_char_p()
+        _check(lib.pt_builtin_info(ctypes.byref(kind), ctypes.byref(name), ctypes.byref(summary), i))
+        out.append({"kind": kind.value.decode(), "name": name.value.decode(), "summary": summary.value.decode()})
+    return out
+
+
+def builtin_text(name, kind=None):
+    """The JSON (or CSV) text of a built-in entry."""
+    return call_text(lib.pt_builtin_text, kind.encode() if kind else None, name.encode())
+
+
+def check(text):
+    """Validate a JSON document the library reads; return its one-line description."""
+    data = text.encode() if isinstance(text, str) else bytes(text)
+    return call_text(lib.pt_check_json, data, len(data))
+
+
+def check_file(path):
+    """Validate a JSON file; return its one-line description."""
+    return call_text(lib.pt_check_file, str(path).encode())
+
+
+def document_types():
+    """The "type" values check() understands."""
+    return [t.strip().strip('"') for t in lib.pt_check_types().decode().split(",") if t.strip()]

@@ -1,0 +1,106 @@
+/* powertrain --version, list, check, and the default study. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <powertrain.h>
+
+#include "commands.h"
+#include "out.h"
+
+int cmd_version(const cli_opts *o)
+{
+    if (o->json) {
+        cli_json j;
+        cli_json_begin(&j, stdout);
+        cli_json_str(&j, "version", pt_version_string());
+        cli_json_int(&j, "version_number", pt_version_number());
+        cli_json_end(&j);
+    } else {
+        printf("powertrain %s\n", pt_version_string());
+    }
+    return 0;
+}
+
+int cmd_list(const cli_opts *o)
+{
+    size_t n = pt_builtin_count();
+    cli_json j;
+    if (o->json) {
+        cli_json_begin(&j, stdout);
+        cli_json_open(&j, "builtins", '[');
+    } else {
+        printf("%-10s %-34s %s\n", "kind", "name", "summary");
+    }
+    for (size_t i = 0; i < n; ++i) {
+        const char *kind, *name, *summary;
+        if (pt_builtin_info(&kind, &name, &summary, i) != PT_OK) continue;
+        if (o->json) {
+            cli_json_open(&j, NULL, '{');
+            cli_json_str(&j, "kind", kind);
+            cli_json_str(&j, "name", name);
+            cli_json_str(&j, "summary", summary);
+            cli_json_close(&j, '}');
+        } else {
+            printf("%-10s %-34s %.80s\n", kind, name, summary);
+        }
+    }
+    if (o->json) {
+        cli_json_close(&j, ']');
+        cli_json_str(&j, "document_types", pt_check_types());
+        cli_json_end(&j);
+    } else {
+        printf("\n%zu built-in entries. Document types: %s\n", n, pt_check_types());
+    }
+    return 0;
+}
+
+int cmd_check(const cli_opts *o, int argc, char **argv)
+{
+    if (argc < 1) {
+        fputs("usage: powertrain check FILE...\n", stderr);
+        return 2;
+    }
+    int rc = 0;
+    cli_json j;
+    if (o->json) {
+        cli_json_begin(&j, stdout);
+        cli_json_open(&j, "files", '[');
+    }
+    for (int i = 0; i < argc; ++i) {
+        char line[1024];
+        size_t needed;
+        pt_status s = pt_check_file(line, sizeof line, &needed, argv[i]);
+        if (o->json) {
+            cli_json_open(&j, NULL, '{');
+            cli_json_str(&j, "file", argv[i]);
+            cli_json_bool(&j, "ok", s == PT_OK);
+            if (s == PT_OK) cli_json_str(&j, "description", line);
+            else {
+                cli_json_str(&j, "status", pt_status_name(s));
+                cli_json_str(&j, "error", pt_last_error());
+            }
+            cli_json_close(&j, '}');
+        } else if (s == PT_OK) {
+            printf("%s: ok: %s\n", argv[i], line);
+        }
+        if (s != PT_OK) {
+            fprintf(stderr, "powertrain: %s\n", pt_last_error());
+            rc = 1;
+        }
+    }
+    if (o->json) {
+        cli_json_close(&j, ']');
+        cli_json_bool(&j, "ok", rc == 0);
+        cli_json_end(&j);
+    }
+    return rc;
+}
+
+int cmd_demo(const cli_opts *o)
+{
+    /* Until the analyses land, the demo shows the version and what is built in. */
+    if (!o->json) printf("libpowertrain %s: vehicle powertrain simulation and hybrid energy management\n\n",
+                         pt_version_string());
+    return cmd_list(o);
+}

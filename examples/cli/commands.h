@@ -1,0 +1,20 @@
+/* Subcommands of the powertrain tool. Each returns the process exit code:
+ * 0 success, 1 the input was refused (bad file, infeasible request), 2 usage. */
+#ifndef PT_CLI_COMMANDS_H
+#define PT_CLI_COMMANDS_H
+
+#include <stdbool.h>
+
+typedef struct cli_opts {
+    bool json; /* --json: one JSON object on stdout */
+} cli_opts;
+
+int cmd_version(const cli_opts *o);
+int cmd_list(const cli_opts *o);
+int cmd_check(const cli_opts *o, int argc, char **argv);
+int cmd_demo(const cli_opts *o);
+
+/* Print the library's error for a failed call (stderr, or JSON on stdout). */
+int cli_fail(const cli_opts *o, int status, const char *context);
+
+#endif

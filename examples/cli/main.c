@@ -1,0 +1,70 @@
+/* powertrain: the command-line tool over libpowertrain's public API.
+ *
+ *   powertrain                 the built-in default study (the README demo)
+ *   powertrain --version       library version
+ *   powertrain list            built-in components and cycles
+ *   powertrain check FILE...   validate JSON files and say what each is
+ *
+ * Every subcommand takes --json to print its result as one JSON object. */
+#include <stdio.h>
+#include <string.h>
+
+#include <powertrain.h>
+
+#include "commands.h"
+#include "out.h"
+
+static void usage(FILE *f)
+{
+    fputs("usage: powertrain [--json] [COMMAND [ARGS]]\n"
+          "\n"
+          "commands:\n"
+          "  (none)           run the built-in default study\n"
+          "  --version        print the library version\n"
+          "  list             list built-in components and drive cycles\n"
+          "  check FILE...    validate JSON files and describe them\n"
+          "  help             this text\n"
+          "\n"
+          "options:\n"
+          "  --json           print the result as one JSON object on stdout\n",
+          f);
+}
+
+int cli_fail(const cli_opts *o, int status, const char *context)
+{
+    if (o->json) {
+        cli_json j;
+        cli_json_begin(&j, stdout);
+        cli_json_bool(&j, "ok", false);
+        cli_json_str(&j, "status", pt_status_name((pt_status)status));
+        cli_json_str(&j, "error", pt_last_error());
+        if (context) cli_json_str(&j, "context", context);
+        cli_json_end(&j);
+    }
+    if (context) fprintf(stderr, "powertrain: %s: %s\n", context, pt_last_error());
+    else fprintf(stderr, "powertrain: %s\n", pt_last_error());
+    return 1;
+}
+
+int main(int argc, char **argv)
+{
+    cli_opts o = {false};
+    char *args[256];
+    int n = 0;
+    for (int i = 1; i < argc; ++i) {
+        if (strcmp(argv[i], "--json") == 0) o.json = true;
+        else if (n < 256) args[n++] = argv[i];
+    }
+    if (n == 0) return cmd_demo(&o);
+    const char *cmd = args[0];
+    if (strcmp(cmd, "--version") == 0 || strcmp(cmd, "version") == 0) return cmd_version(&o);
+    if (strcmp(cmd, "list") == 0) return cmd_list(&o);
+    if (strcmp(cmd, "check") == 0) return cmd_check(&o, n - 1, args + 1);
+    if (strcmp(cmd, "help") == 0 || strcmp(cmd, "--help") == 0 || strcmp(cmd, "-h") == 0) {
+        usage(stdout);
+        return 0;
+    }
+    fprintf(stderr, "powertrain: unknown command '%s'\n", cmd);
+    usage(stderr);
+    return 2;
+}

@@ -1,0 +1,4 @@
+powertrain_cli = executable('powertrain',
+  'cli/main.c', 'cli/out.c', 'cli/cmd_info.c',
+  dependencies: [libpowertrain_dep],
+  install: true)

@@ -1,0 +1,41 @@
+/**
+ * @file powertrain/check.h
+ * @brief Validate any JSON document the library reads and say what it is.
+ *
+ * The document's "type" key selects the model ("vehicle", "engine", ...);
+ * the document is built exactly as its constructor would build it and then
+ * released, so a document that passes here is accepted by that constructor.
+ */
+#ifndef POWERTRAIN_CHECK_H
+#define POWERTRAIN_CHECK_H
+
+#include <stddef.h>
+#include <powertrain/export.h>
+#include <powertrain/status.h>
+
+PT_BEGIN_DECLS
+
+/**
+ * Validate a JSON document and describe it in one line, e.g.
+ * "engine (map) \"FC_SI41_emis\": 41.0 kW, 0.0-5700 rpm".
+ * @param[out] buf,cap,needed  caller buffer for the description
+ * @param[in]  json,len        the document (UTF-8, need not be NUL-terminated)
+ * @return PT_OK; PT_E_PARSE, PT_E_SCHEMA, PT_E_RANGE, ... as the constructor
+ *         of its type would; PT_E_SCHEMA for a missing or unknown "type";
+ *         PT_E_BUFFER_TOO_SMALL with *needed set (the document was valid).
+ * @since 0.1
+ */
+PT_API pt_status pt_check_json(char *buf, size_t cap, size_t *needed, const char *json, size_t len);
+
+/** As pt_check_json() for a file (UTF-8, at most 64 MiB); PT_E_IO if unreadable. @since 0.1 */
+PT_API pt_status pt_check_file(char *buf, size_t cap, size_t *needed, const char *path);
+
+/**
+ * The document types pt_check_json() knows, as a comma-separated list.
+ * @return a static string. @since 0.1
+ */
+PT_API const char *pt_check_types(void);
+
+PT_END_DECLS
+
+#endif /* POWERTRAIN_CHECK_H */

@@ -1,0 +1,77 @@
+/* Validate any JSON document by its "type" and describe it (top layer: it
+ * knows every constructor). Each model provides a describe function
+ * `pt_status f(char *line, size_t cap, const cJSON *doc)` that builds the
+ * model from the parsed document, writes one line and frees the model. */
+#include <powertrain/check.h>
+
+#include <pthread.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "check_registry.h"
+#include "core/error.h"
+#include "core/json.h"
+
+#define PT_CHECK_LINE 512
+
+pt_status pt_check_json(char *buf, size_t cap, size_t *needed, const char *json, size_t len)
+{
+    if (needed) *needed = 0;
+    cJSON *doc;
+    pt_status s = pt_json_parse(&doc, json, len);
+    if (s != PT_OK) return s;
+    const cJSON *type = cJSON_GetObjectItemCaseSensitive(doc, "type");
+    if (!cJSON_IsObject(doc)) {
+        s = pt_error(PT_E_SCHEMA, "(root): expected an object, got %s", pt_json_kind(doc));
+    } else if (!type) {
+        s = pt_error(PT_E_SCHEMA, "/type: required key is missing (expected one of %s)", pt_check_types());
+    } else if (!cJSON_IsString(type)) {
+        s = pt_error(PT_E_SCHEMA, "/type: expected one of %s, got %s", pt_check_types(), pt_json_kind(type));
+    } else {
+        const pt_check_entry *e = NULL;
+        for (size_t i = 0; i < pt_check_entry_count; ++i)
+            if (strcmp(pt_check_entries[i].type, type->valuestring) == 0) e = &pt_check_entries[i];
+        if (!e) {
+            s = pt_error(PT_E_SCHEMA, "/type: expected one of %s, got \"%.40s\"", pt_check_types(),
+                         type->valuestring);
+        } else {
+            char line[PT_CHECK_LINE];
+            s = e->describe(line, sizeof line, doc);
+            if (s == PT_OK) s = pt_copy_out(line, buf, cap, needed);
+        }
+    }
+    cJSON_Delete(doc);
+    return s;
+}
+
+pt_status pt_check_file(char *buf, size_t cap, size_t *needed, const char *path)
+{
+    if (needed) *needed = 0;
+    char *text;
+    size_t len;
+    pt_status s = pt_file_read(&text, &len, path, PT_JSON_FILE_MAX);
+    if (s != PT_OK) return s;
+    s = pt_check_json(buf, cap, needed, text, len);
+    free(text);
+    if (s != PT_OK && s != PT_E_BUFFER_TOO_SMALL) return pt_error_prefix(s, path);
+    return s;
+}
+
+/* The list is built once from the registry and only read afterwards. */
+static char type_list[512];
+static pthread_once_t type_list_once = PTHREAD_ONCE_INIT;
+
+static void build_type_list(void)
+{
+    size_t used = 0;
+    for (size_t i = 0; i < pt_check_entry_count && used + 40 < sizeof type_list; ++i)
+        used += (size_t)snprintf(type_list + used, sizeof type_list - used, "%s\"%s\"", i ? ", " : "",
+                                 pt_check_entries[i].type);
+}
+
+const char *pt_check_types(void)
+{
+    pthread_once(&type_list_once, build_type_list);
+    return type_list;
+}

@@ -1,0 +1,13 @@
+/* Internal: tables from parsed JSON documents. */
+#ifndef PT_CORE_TABLE_JSON_H
+#define PT_CORE_TABLE_JSON_H
+
+#include "core/json.h"
+#include "core/table.h"
+
+pt_status pt_tab1_from_doc(pt_tab1 *t, const cJSON *doc);
+pt_status pt_tab2_from_doc(pt_tab2 *t, const cJSON *doc);
+/* describe function for pt_check_json ("table1d" and "table2d") */
+pt_status pt_table_describe(char *line, size_t cap, const cJSON *doc);
+
+#endif

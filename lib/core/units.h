@@ -1,0 +1,15 @@
+/* Internal: physical constants and unit conversions (SI inside the library). */
+#ifndef PT_CORE_UNITS_H
+#define PT_CORE_UNITS_H
+
+#define PT_PI 3.14159265358979323846
+#define PT_G0 9.80665 /* standard gravity, m/s^2 (ISO 80000-3) */
+#define PT_KMH_PER_MS 3.6
+#define PT_RAD_S_PER_RPM (PT_PI / 30.0)
+
+static inline double pt_kmh_to_ms(double v) { return v / PT_KMH_PER_MS; }
+static inline double pt_ms_to_kmh(double v) { return v * PT_KMH_PER_MS; }
+static inline double pt_rpm_to_rad_s(double n) { return n * PT_RAD_S_PER_RPM; }
+static inline double pt_rad_s_to_rpm(double w) { return w / PT_RAD_S_PER_RPM; }
+
+#endif

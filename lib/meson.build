@@ -1,0 +1,54 @@
+pt_sources = files(
+  'core/error.c',
+  'core/json.c',
+  'core/status.c',
+  'core/table.c',
+  'core/table_json.c',
+  'core/version.c',
+  'check.c',
+  'check_registry.c',
+)
+subdir('components')
+
+pt_map = files('libpowertrain.map')
+pt_map_path = meson.current_source_dir() / 'libpowertrain.map'
+
+pt_lib_args = ['-DPT_BUILDING_LIBRARY']
+pt_internal_inc = include_directories('.')
+
+# Every object is compiled once, with hidden visibility, into a static archive;
+# the shared library takes it whole and the version script decides what is
+# exported. Unit tests link the archive to reach internal functions.
+libpowertrain_internal = static_library('powertrain_internal',
+  pt_sources, pt_builtin_data_c,
+  c_args: pt_lib_args,
+  include_directories: [pt_inc, pt_internal_inc],
+  dependencies: [cjson_dep, m_dep, threads_dep],
+  gnu_symbol_visibility: 'hidden',
+  pic: true,
+  install: false)
+
+libpowertrain = library('powertrain',
+  version: pt_version,
+  soversion: pt_soversion,
+  link_whole: libpowertrain_internal,
+  dependencies: [cjson_dep, m_dep, threads_dep],
+  link_args: ['-Wl,--version-script=' + pt_map_path, '-Wl,--no-undefined'],
+  link_depends: pt_map,
+  install: true)
+
+libpowertrain_dep = declare_dependency(
+  link_with: libpowertrain,
+  include_directories: pt_inc)
+
+libpowertrain_internal_dep = declare_dependency(
+  link_with: libpowertrain_internal,
+  include_directories: [pt_inc, pt_internal_inc],
+  dependencies: [cjson_dep, m_dep, threads_dep])
+
+pkg = import('pkgconfig')
+pkg.generate(libpowertrain,
+  name: 'libpowertrain',
+  filebase: 'libpowertrain',
+  description: 'Vehicle powertrain simulation and hybrid energy management',
+  requires_private: ['libcjson'])

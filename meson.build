@@ -1,0 +1,42 @@
+project('libpowertrain', 'c',
+  version: '0.1.0',
+  license: 'MIT',
+  meson_version: '>= 1.0.0',
+  default_options: [
+    'c_std=c11',
+    'warning_level=3',
+    'werror=true',
+    'buildtype=debugoptimized',
+    'b_ndebug=if-release',
+  ])
+
+# The soname is the major version from 1.0 on; in the 0.x series every minor
+# release may break the ABI, so the soname carries "0" and the version script
+# gets one node per minor release (PT_0.1, PT_0.2, ...).
+pt_version = meson.project_version()
+pt_version_parts = pt_version.split('.')
+pt_soversion = '0'
+
+cc = meson.get_compiler('c')
+add_project_arguments(
+  cc.get_supported_arguments(
+    '-Wshadow', '-Wstrict-prototypes', '-Wmissing-prototypes',
+    '-Wdouble-promotion', '-Wformat=2', '-Wvla', '-Wcast-qual',
+    '-ffp-contract=off',   # keep IEEE results identical across compilers (dp-notes)
+    '-Wno-format-truncation', # messages are truncated on purpose at their buffer size
+  ),
+  '-D_POSIX_C_SOURCE=200809L',
+  language: 'c')
+
+cjson_dep = dependency('libcjson')
+m_dep = cc.find_library('m', required: false)
+threads_dep = dependency('threads')
+python3 = find_program('python3')
+fs = import('fs')
+
+subdir('include')
+subdir('lib')
+subdir('examples')
+subdir('bindings')
+subdir('tests')
+subdir('docs')

@@ -1,0 +1,24 @@
+pt_abi_args = [
+  '--include', meson.project_source_root() / 'include',
+  '--map', pt_map_path,
+  '--lib', libpowertrain.full_path(),
+]
+test('abi_symbols', python3,
+  args: [files('check_abi.py')] + pt_abi_args +
+        ['--python', meson.project_source_root() / 'bindings/python/powertrain/_native.py'],
+  depends: libpowertrain, suite: 'abi', timeout: 60)
+test('abi_checker_self_test', python3,
+  args: [files('check_abi.py'), '--self-test'] + pt_abi_args,
+  depends: libpowertrain, suite: 'abi', timeout: 60)
+
+cxx_prog = find_program('c++', 'g++', 'clang++')
+pt_header_names = ['powertrain.h']
+foreach h : pt_public_headers
+  pt_header_names += 'powertrain/' + fs.name(h)
+endforeach
+pt_header_names += 'powertrain/version.h'
+test('headers_standalone', python3,
+  args: [files('check_headers.py'), '--cc', cc.cmd_array()[0], '--cxx', cxx_prog.full_path(),
+         '-I', meson.project_source_root() / 'include',
+         '-I', meson.project_build_root() / 'include'] + pt_header_names,
+  suite: 'abi', timeout: 120)

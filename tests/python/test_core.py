@@ -1,0 +1,88 @@
+"""The Python binding: loading, version guard, errors, tables, checks."""
+import math
+import os
+import subprocess
+import sys
+import unittest
+
+import powertrain
+from powertrain import _native
+
+
+class TestLoading(unittest.TestCase):
+    def test_version(self):
+        self.assertRegex(powertrain.__version__, r"^\d+\.\d+\.\d+$")
+        self.assertEqual(powertrain.version_number // 10000, _native.EXPECTED_MAJOR)
+
+    def test_every_function_declared(self):
+        for name, (restype, argtypes) in _native.FUNCTIONS.items():
+            fn = getattr(_native.lib, name)
+            self.assertEqual(fn.argtypes, argtypes, name)
+
+    def test_refuses_other_major(self):
+        code = ("import powertrain._native as n\n"
+                "n.EXPECTED_MAJOR = 7\n")
+        # Re-import in a fresh interpreter with the guard changed before loading.
+        script = ("import sys, importlib, types\n"
+                  "import powertrain._errors\n"
+                  "src = open(%r).read().replace('EXPECTED_MAJOR = 0', 'EXPECTED_MAJOR = 7')\n"
+                  "mod = types.ModuleType('powertrain._native'); mod.__package__ = 'powertrain'\n"
+                  "try:\n"
+                  "    exec(compile(src, 'native', 'exec'), mod.__dict__)\n"
+                  "except ImportError as e:\n"
+                  "    print('refused:', e)\n" % _native.__file__)
+        del code
+        out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, env=os.environ)
+        self.assertIn("refused:", out.stdout, out.stderr)
+        self.assertIn("needs major version 7", out.stdout)
+
+
+class TestErrors(unittest.TestCase):
+    def test_exception_carries_message(self):
+        with self.assertRaises(powertrain.RangeError) as cm:
+            powertrain.Table1D([0, 2, 2], [1, 2, 3])
+        self.assertEqual(cm.exception.status, "PT_E_RANGE")
+        self.assertEqual(cm.exception.message, "table/2: expected a number > 2 (axis must be strictly increasing), got 2")
+        self.assertIsInstance(cm.exception, ValueError)
+
+    def test_schema_error(self):
+        with self.assertRaises(powertrain.SchemaError) as cm:
+            powertrain.check('{"type": "table1d", "x": [0, 1], "y": [1, 2], "extra": 1}')
+        self.assertEqual(cm.exception.message, "/extra: unknown key (expected one of: type, x, y, extrapolation)")
+
+    def test_parse_error(self):
+        with self.assertRaises(powertrain.ParseError):
+            powertrain.check('{"type": ')
+
+
+class TestTables(unittest.TestCase):
+    def test_1d(self):
+        with powertrain.Table1D([0, 1, 3], [10, 20, 0], "linear") as t:
+            self.assertAlmostEqual(t(0.5), 15.0, places=14)
+            self.assertAlmostEqual(t(5.0), -20.0, places=13)
+            ys = t([0, 1, 2])
+            self.assertEqual([float(v) for v in ys], [10.0, 20.0, 10.0])
+
+    def test_2d(self):
+        x, y = [0, 1, 2], [0, 10]
+        z = [[2 * a + 3 * b + a * b for b in y] for a in x]
+        t = powertrain.Table2D(x, y, z, "refuse")
+        self.assertAlmostEqual(t(1.5, 5.0), 2 * 1.5 + 15 + 7.5, places=12)
+        with self.assertRaises(powertrain.RangeError):
+            t(3.0, 0.0)
+        t.close()
+        with self.assertRaises(ValueError):
+            t(1.0, 1.0)
+
+    def test_from_json(self):
+        t = powertrain.Table1D.from_json('{"x": [0, 1], "y": [0, 2]}')
+        self.assertTrue(math.isclose(t(0.25), 0.5))
+
+    def test_check_describes(self):
+        self.assertEqual(powertrain.check('{"type": "table1d", "x": [0, 1], "y": [0, 2]}'),
+                         "table1d: 2 points, x in [0, 1], clamp outside")
+        self.assertIn("table1d", powertrain.document_types())
+
+
+if __name__ == "__main__":
+    unittest.main()
