@@ -16,3 +16,10 @@ subdir('abi')
 subdir('examples')
 subdir('python')
 subdir('benchmarks')
+
+test_bad_inputs = executable('test_bad_inputs', 'unit/test_bad_inputs.c',
+  dependencies: [libpowertrain_dep],
+  include_directories: include_directories('unit'))
+test('bad_inputs', test_bad_inputs,
+  args: [meson.current_source_dir() / 'bad_inputs'],
+  suite: 'unit', timeout: 120)
