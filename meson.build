@@ -28,6 +28,12 @@ add_project_arguments(
   '-D_POSIX_C_SOURCE=200809L',
   language: 'c')
 
+if get_option('fuzzers')
+  # coverage instrumentation for the library objects; the harnesses add
+  # -fsanitize=fuzzer themselves (tests/fuzz/meson.build)
+  add_project_arguments('-fsanitize=fuzzer-no-link', language: 'c')
+endif
+
 cjson_dep = dependency('libcjson')
 m_dep = cc.find_library('m', required: false)
 threads_dep = dependency('threads')

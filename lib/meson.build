@@ -28,12 +28,19 @@ libpowertrain_internal = static_library('powertrain_internal',
   pic: true,
   install: false)
 
+pt_link_args = ['-Wl,--version-script=' + pt_map_path]
+if get_option('b_sanitize') == 'none'
+  # every symbol resolved at link time (sanitizer runtimes are not linked
+  # into shared libraries by clang, so the check is left to normal builds)
+  pt_link_args += '-Wl,--no-undefined'
+endif
+
 libpowertrain = library('powertrain',
   version: pt_version,
   soversion: pt_soversion,
   link_whole: libpowertrain_internal,
   dependencies: [cjson_dep, m_dep, threads_dep],
-  link_args: ['-Wl,--version-script=' + pt_map_path, '-Wl,--no-undefined'],
+  link_args: pt_link_args,
   link_depends: pt_map,
   install: true)
 

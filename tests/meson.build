@@ -1,5 +1,7 @@
 # Test suites: unit, abi, python, examples (and fuzz when -Dfuzzers=true).
 # Every test has a timeout; speed lives in benchmarks/, never in a test.
+# -Wdouble-promotion is for the library; tests use NAN and INFINITY (floats) freely.
+pt_test_c_args = cc.get_supported_arguments('-Wno-double-promotion')
 pt_unit_tests = {
   'table': ['unit/test_table.c'],
   'json': ['unit/test_json.c'],
@@ -8,6 +10,7 @@ pt_unit_tests = {
 foreach name, srcs : pt_unit_tests
   exe = executable('test_' + name, srcs,
     dependencies: [libpowertrain_internal_dep],
+    c_args: pt_test_c_args,
     include_directories: include_directories('unit'))
   test(name, exe, suite: 'unit', timeout: 60)
 endforeach
@@ -16,9 +19,11 @@ subdir('abi')
 subdir('examples')
 subdir('python')
 subdir('benchmarks')
+subdir('fuzz')
 
 test_bad_inputs = executable('test_bad_inputs', 'unit/test_bad_inputs.c',
   dependencies: [libpowertrain_dep],
+  c_args: pt_test_c_args,
   include_directories: include_directories('unit'))
 test('bad_inputs', test_bad_inputs,
   args: [meson.current_source_dir() / 'bad_inputs'],

@@ -1,0 +1,19 @@
+# libFuzzer harnesses (clang, -Dfuzzers=true). `meson test --suite fuzz` runs
+# each for PT_FUZZ_SECONDS (default 20) over seed corpora made of every JSON
+# document in the repository; run by hand for hours with a larger value.
+if get_option('fuzzers')
+  pt_fuzz_seconds = '20'
+  pt_fuzz_seeds = [
+    meson.project_source_root() / 'tests/bad_inputs',
+    meson.project_source_root() / 'lib/components/data',
+    meson.project_source_root() / 'tests/fuzz/seeds',
+  ]
+  fuzz_check_json = executable('fuzz_check_json', 'fuzz_check_json.c',
+    dependencies: [libpowertrain_internal_dep],
+    c_args: ['-fsanitize=fuzzer'],
+    link_args: ['-fsanitize=fuzzer'])
+  test('fuzz_check_json', find_program('run_fuzzer.sh'),
+    args: [fuzz_check_json.full_path(), pt_fuzz_seconds] + pt_fuzz_seeds,
+    depends: fuzz_check_json,
+    suite: 'fuzz', timeout: 300, is_parallel: false)
+endif

@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Run one libFuzzer harness for a bounded time over its seed corpus.
+# Usage: run_fuzzer.sh FUZZER SECONDS SEED_DIR...  (PT_FUZZ_SECONDS overrides SECONDS;
+# new inputs go to a temporary corpus)
+# Crashes are written to tests/fuzz/artifacts/; turn each into a regression
+# file under tests/bad_inputs/ (with its manifest line) once fixed.
+set -euo pipefail
+fuzzer=$1; seconds=${PT_FUZZ_SECONDS:-$2}; shift 2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+art=${PT_FUZZ_ARTIFACTS:-$(dirname "$0")/artifacts}
+mkdir -p "$art"
+"$fuzzer" -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
+  -artifact_prefix="$art/" -print_final_stats=1 "$work" "$@" 2>&1 | tail -n 25
