@@ -1,6 +1,11 @@
 # Test suites: unit, abi, python, examples (and fuzz when -Dfuzzers=true).
+# `meson test --setup valgrind --suite unit` runs the C tests under memcheck.
 # Every test has a timeout; speed lives in benchmarks/, never in a test.
 # -Wdouble-promotion is for the library; tests use NAN and INFINITY (floats) freely.
+add_test_setup('valgrind',
+  exe_wrapper: ['valgrind', '--error-exitcode=1', '--leak-check=full', '--show-leak-kinds=definite,indirect,possible',
+                '--errors-for-leak-kinds=definite,indirect,possible', '--quiet'],
+  timeout_multiplier: 10)
 pt_test_c_args = cc.get_supported_arguments('-Wno-double-promotion')
 pt_unit_tests = {
   'table': ['unit/test_table.c'],
