@@ -286,15 +286,18 @@ pt_status pt_table2d_eval_array(double *out_z, const pt_table2d *table, const do
 
 #include "core/table_json.h"
 
-pt_status pt_table1d_new_from_json(pt_table1d **out, const char *json, size_t len)
+/* Parse a document and fill the table embedded in a new handle of `size`
+ * bytes with `fill`; the pt_tab1/pt_tab2 is the handle's first member. */
+static pt_status new_from_json(void **out, size_t size, pt_status (*fill)(void *tab, const cJSON *doc),
+                               const char *json, size_t len, const char *fn)
 {
-    if (!out) return pt_error(PT_E_INVALID_ARG, "pt_table1d_new_from_json: out is NULL");
+    if (!out) return pt_error(PT_E_INVALID_ARG, "%s: out is NULL", fn);
     *out = NULL;
     cJSON *doc;
     pt_status s = pt_json_parse(&doc, json, len);
     if (s != PT_OK) return s;
-    pt_table1d *h = calloc(1, sizeof *h);
-    s = h ? pt_tab1_from_doc(&h->t, doc) : pt_error(PT_E_NOMEM, "out of memory");
+    void *h = calloc(1, size);
+    s = h ? fill(h, doc) : pt_error(PT_E_NOMEM, "out of memory");
     cJSON_Delete(doc);
     if (s != PT_OK) {
         free(h);
@@ -304,20 +307,21 @@ pt_status pt_table1d_new_from_json(pt_table1d **out, const char *json, size_t le
     return PT_OK;
 }
 
+static pt_status fill1(void *tab, const cJSON *doc) { return pt_tab1_from_doc(tab, doc); }
+static pt_status fill2(void *tab, const cJSON *doc) { return pt_tab2_from_doc(tab, doc); }
+
+pt_status pt_table1d_new_from_json(pt_table1d **out, const char *json, size_t len)
+{
+    void *h = NULL;
+    pt_status s = new_from_json(&h, sizeof(pt_table1d), fill1, json, len, "pt_table1d_new_from_json");
+    if (out) *out = h;
+    return s;
+}
+
 pt_status pt_table2d_new_from_json(pt_table2d **out, const char *json, size_t len)
 {
-    if (!out) return pt_error(PT_E_INVALID_ARG, "pt_table2d_new_from_json: out is NULL");
-    *out = NULL;
-    cJSON *doc;
-    pt_status s = pt_json_parse(&doc, json, len);
-    if (s != PT_OK) return s;
-    pt_table2d *h = calloc(1, sizeof *h);
-    s = h ? pt_tab2_from_doc(&h->t, doc) : pt_error(PT_E_NOMEM, "out of memory");
-    cJSON_Delete(doc);
-    if (s != PT_OK) {
-        free(h);
-        return s;
-    }
-    *out = h;
-    return PT_OK;
+    void *h = NULL;
+    pt_status s = new_from_json(&h, sizeof(pt_table2d), fill2, json, len, "pt_table2d_new_from_json");
+    if (out) *out = h;
+    return s;
 }

@@ -32,6 +32,20 @@ class _Handle:
         except Exception:
             pass
 
+    @classmethod
+    def _from_constructor(cls, constructor, *args):
+        """Wrap the handle made by a C constructor `(void **out, *args)`."""
+        out = ctypes.c_void_p()
+        _check(constructor(ctypes.byref(out), *args))
+        obj = cls.__new__(cls)
+        _Handle.__init__(obj, out)
+        return obj
+
+    @classmethod
+    def _from_json_text(cls, constructor, text):
+        data = text.encode() if isinstance(text, str) else bytes(text)
+        return cls._from_constructor(constructor, data, len(data))
+
     @property
     def _h(self):
         if not self._ptr:
@@ -54,12 +68,8 @@ class Table1D(_Handle):
 
     @classmethod
     def from_json(cls, text):
-        out = ctypes.c_void_p()
-        data = text.encode()
-        _check(lib.pt_table1d_new_from_json(ctypes.byref(out), data, len(data)))
-        obj = cls.__new__(cls)
-        _Handle.__init__(obj, out)
-        return obj
+        """A table from a {"type": "table1d", "x": [...], "y": [...]} document."""
+        return cls._from_json_text(lib.pt_table1d_new_from_json, text)
 
     def __call__(self, x):
         """y at a number, or at each point of a sequence (list or numpy array)."""
@@ -90,12 +100,8 @@ class Table2D(_Handle):
 
     @classmethod
     def from_json(cls, text):
-        out = ctypes.c_void_p()
-        data = text.encode()
-        _check(lib.pt_table2d_new_from_json(ctypes.byref(out), data, len(data)))
-        obj = cls.__new__(cls)
-        _Handle.__init__(obj, out)
-        return obj
+        """A table from a {"type": "table2d", "x", "y", "z"} document."""
+        return cls._from_json_text(lib.pt_table2d_new_from_json, text)
 
     def __call__(self, x, y):
         if isinstance(x, (int, float)) and isinstance(y, (int, float)):
