@@ -5,6 +5,8 @@ pt_sources = files(
   'core/table.c',
   'core/table_json.c',
   'core/version.c',
+  'analysis/dp.c',
+  'analysis/dp_pool.c',
   'check.c',
   'check_registry.c',
 )

@@ -1,0 +1,6 @@
+# Speed is shown by these programs (meson benchmark), never asserted by a test.
+# Run: meson test -C build --benchmark --verbose   (or ninja -C build benchmark)
+bench_dp = executable('bench_dp', 'bench_dp.c',
+  dependencies: [libpowertrain_dep, m_dep],
+  c_args: pt_test_c_args)
+benchmark('dp_callback', bench_dp, timeout: 300)

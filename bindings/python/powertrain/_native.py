@@ -20,6 +20,13 @@ status = ctypes.c_int32
 handle = ctypes.c_void_p
 handle_p = ctypes.POINTER(ctypes.c_void_p)
 
+c_int32_p = ctypes.POINTER(ctypes.c_int32)
+# int32 model(double *x_next, double *cost, int32 *infeasible, int32 stage,
+#             const double *x, const double *u, size_t n, void *user_data)
+DP_MODEL_FN = ctypes.CFUNCTYPE(ctypes.c_int32, c_double_p, c_double_p, c_int32_p, ctypes.c_int32,
+                               c_double_p, c_double_p, ctypes.c_size_t, ctypes.c_void_p)
+PROGRESS_FN = ctypes.CFUNCTYPE(ctypes.c_int32, ctypes.c_int32, ctypes.c_int32, ctypes.c_void_p)
+
 # name: (restype, [argtypes]). Every exported function is listed; the abi
 # test suite fails if one is missing.
 FUNCTIONS = {
@@ -48,6 +55,22 @@ FUNCTIONS = {
     "pt_builtin_count": (ctypes.c_size_t, []),
     "pt_builtin_info": (status, [c_char_pp, c_char_pp, c_char_pp, ctypes.c_size_t]),
     "pt_builtin_text": (status, [ctypes.c_char_p, ctypes.c_size_t, c_size_t_p, ctypes.c_char_p, ctypes.c_char_p]),
+    # dp.h
+    "pt_dp_new": (status, [handle_p, ctypes.c_int32, ctypes.c_int32, ctypes.c_int32]),
+    "pt_dp_free": (None, [handle]),
+    "pt_dp_set_param": (status, [handle, ctypes.c_int32, ctypes.c_double]),
+    "pt_dp_get_param": (status, [c_double_p, handle, ctypes.c_int32]),
+    "pt_dp_param_bounds": (status, [c_double_p, c_double_p, ctypes.c_int32]),
+    "pt_dp_set_controls": (status, [handle, c_double_p, ctypes.c_size_t]),
+    "pt_dp_set_model": (status, [handle, DP_MODEL_FN, ctypes.c_void_p]),
+    "pt_dp_set_progress": (status, [handle, PROGRESS_FN, ctypes.c_void_p]),
+    "pt_dp_solve": (status, [handle]),
+    "pt_dp_optimal_cost": (status, [c_double_p, c_double_p, handle]),
+    "pt_dp_trajectory": (status, [c_double_p, c_int32_p, c_double_p, ctypes.c_size_t, c_size_t_p, handle]),
+    "pt_dp_cost_to_go": (status, [c_double_p, handle, ctypes.c_int32, ctypes.c_double]),
+    "pt_dp_boundary": (status, [c_double_p, c_double_p, ctypes.c_size_t, c_size_t_p, handle]),
+    "pt_dp_infeasibility": (status, [c_int32_p, c_int32_p, handle]),
+    "pt_dp_memory_bytes": (status, [c_size_t_p, handle]),
     # check.h
     "pt_check_json": (status, [ctypes.c_char_p, ctypes.c_size_t, c_size_t_p, ctypes.c_char_p, ctypes.c_size_t]),
     "pt_check_file": (status, [ctypes.c_char_p, ctypes.c_size_t, c_size_t_p, ctypes.c_char_p]),

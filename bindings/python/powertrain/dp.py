@@ -1,0 +1,116 @@
+"""Dynamic programming (pt_dp) with a model written in Python.
+
+The model is called once per stage with arrays of (state, control) pairs, as
+in DPM; it is slower than a C model but gives the same optimum:
+
+    def model(stage, x, u):          # x: list of n states, u: list of control vectors
+        x_next = [...]; cost = [...]; infeasible = [...]   # n each; 0 = feasible
+        return x_next, cost, infeasible
+
+    dp = powertrain.DP(stages=100, controls=[[-1.0], [0.0], [1.0]])
+    dp.set(state_points=61, state_min=0.4, state_max=0.8, state_initial=0.6,
+           final_min=0.6, final_max=0.6)
+    result = dp.solve(model)
+"""
+import ctypes
+
+from ._arrays import to_result
+from ._native import DP_MODEL_FN, PROGRESS_FN, check as _check, lib
+from .core import _Handle
+
+PARAMS = {
+    "state_points": 1, "state_min": 2, "state_max": 3, "state_initial": 4,
+    "final_min": 5, "final_max": 6, "final_tolerance": 7, "infeasible_handling": 8,
+    "penalty_cost": 9, "threads": 10, "model_thread_safe": 11,
+}
+HANDLING = {"boundary_line": 0, "infinity": 1, "penalty": 2}
+
+
+class DP(_Handle):
+    """A DP solver over `stages` stages; `controls` is a list of control
+    vectors (each a list of the same length)."""
+
+    _free = staticmethod(lib.pt_dp_free)
+
+    def __init__(self, stages, controls):
+        controls = [list(map(float, c)) for c in controls]
+        dims = len(controls[0]) if controls else 0
+        if any(len(c) != dims for c in controls):
+            raise ValueError("every control vector must have the same length")
+        out = ctypes.c_void_p()
+        _check(lib.pt_dp_new(ctypes.byref(out), int(stages), len(controls), dims))
+        super().__init__(out)
+        self.stages, self.n_controls, self.dims = int(stages), len(controls), dims
+        flat = [controls[j][c] for c in range(dims) for j in range(len(controls))]
+        _check(lib.pt_dp_set_controls(self._h, (ctypes.c_double * len(flat))(*flat), len(flat)))
+        self._keep = None
+
+    def set(self, **params):
+        """Set parameters by name: state_points, state_min, state_max,
+        state_initial, final_min, final_max, final_tolerance,
+        infeasible_handling ("boundary_line", "infinity", "penalty"),
+        penalty_cost, threads, model_thread_safe."""
+        for name, value in params.items():
+            if name == "infeasible_handling" and isinstance(value, str):
+                value = HANDLING[value]
+            _check(lib.pt_dp_set_param(self._h, PARAMS[name], float(value)))
+        return self
+
+    def get(self, name):
+        v = ctypes.c_double()
+        _check(lib.pt_dp_get_param(ctypes.byref(v), self._h, PARAMS[name]))
+        return v.value
+
+    def solve(self, model, progress=None):
+        """Solve with `model(stage, x, u) -> (x_next, cost, infeasible)`; an
+        exception in the model cancels the solve and is re-raised."""
+        dims = self.dims
+        errors = []
+
+        def c_model(x_next, cost, infeasible, stage, x, u, n, _ud):
+            try:
+                xs = x[:n]
+                us = [[u[c * n + i] for c in range(dims)] for i in range(n)]
+                xn, cs, inf = model(stage, xs, us)
+                for i in range(n):
+                    x_next[i] = xn[i]
+                    cost[i] = cs[i]
+                    infeasible[i] = int(inf[i])
+                return 0
+            except BaseException as e:  # cancel the solve, re-raise below
+                errors.append(e)
+                return 1
+
+        cb = DP_MODEL_FN(c_model)
+        pcb = PROGRESS_FN(lambda done, total, _ud: int(bool(progress(done, total)))) if progress else PROGRESS_FN()
+        self._keep = (cb, pcb)
+        _check(lib.pt_dp_set_model(self._h, cb, None))
+        _check(lib.pt_dp_set_progress(self._h, pcb, None))
+        try:
+            _check(lib.pt_dp_solve(self._h))
+        except Exception:
+            if errors:
+                raise errors[0]
+            raise
+        return self.result()
+
+    def result(self):
+        """dict: cost, backward_cost, state (stages+1), control (indices), stage_cost."""
+        cost, back = ctypes.c_double(), ctypes.c_double()
+        _check(lib.pt_dp_optimal_cost(ctypes.byref(cost), ctypes.byref(back), self._h))
+        n = self.stages + 1
+        xs, cs = (ctypes.c_double * n)(), (ctypes.c_double * n)()
+        us = (ctypes.c_int32 * n)()
+        needed = ctypes.c_size_t()
+        _check(lib.pt_dp_trajectory(xs, us, cs, n, ctypes.byref(needed), self._h))
+        mem = ctypes.c_size_t()
+        _check(lib.pt_dp_memory_bytes(ctypes.byref(mem), self._h))
+        return {"cost": cost.value, "backward_cost": back.value, "state": to_result(xs),
+                "control": list(us)[:self.stages], "stage_cost": to_result(cs)[:self.stages],
+                "memory_bytes": mem.value}
+
+    def infeasibility(self):
+        """(stage, reason) of the last infeasible solve."""
+        st, r = ctypes.c_int32(), ctypes.c_int32()
+        _check(lib.pt_dp_infeasibility(ctypes.byref(st), ctypes.byref(r), self._h))
+        return st.value, r.value

@@ -1,0 +1,193 @@
+/**
+ * @file powertrain/dp.h
+ * @brief Dynamic programming over a one-dimensional continuous state with a
+ *        final-state constraint (the optimal energy management of paper 002,
+ *        eq. 14-17), for any model given as a vectorised callback.
+ *
+ * The problem: minimise J = sum_k g_k(x_k, u_k) over stages k = 0..N-1 with
+ * x_{k+1} = f_k(x_k, u_k), x_0 given, x_N in [final_min, final_max], and
+ * x_k in [state_min, state_max]. The state is discretised on a uniform grid
+ * of `state_points` nodes; the controls are a fixed set of `controls`
+ * vectors of `control_dims` components (a torque-split grid, a gear, ...).
+ * The cost-to-go is interpolated linearly between nodes. Infeasible states
+ * next to the constraint are handled by the boundary-line method
+ * (Sundström, Ambühl, Guzzella 2010), so no infeasibility penalty leaks into
+ * feasible costs on coarse grids; the plain methods are available for
+ * comparison (::PT_DP_INFEASIBLE_HANDLING).
+ *
+ * The forward pass starts at x_0 and at each stage re-minimises over all
+ * controls with the stored cost-to-go of the next stage (a one-step
+ * look-ahead with the real model), so the trajectory is the model's own, and
+ * the difference between its cost and the backward value at x_0 is reported.
+ *
+ * Use: pt_dp_new(), set parameters and controls, pt_dp_set_model(),
+ * pt_dp_solve(), then read results. A pt_dp is used by one thread at a time.
+ */
+#ifndef POWERTRAIN_DP_H
+#define POWERTRAIN_DP_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include <powertrain/export.h>
+#include <powertrain/status.h>
+
+PT_BEGIN_DECLS
+
+/** Opaque solver. @since 0.1 */
+typedef struct pt_dp pt_dp;
+
+/**
+ * The model, vectorised as in DPM: evaluate n (state, control) pairs of stage
+ * `stage` and fill the next state, the stage cost and an infeasibility code.
+ * @param[out] x_next      n next states
+ * @param[out] cost        n stage costs (finite where feasible)
+ * @param[out] infeasible  n codes: 0 feasible, > 0 a reason of the model's
+ *                         own numbering (reported by pt_dp_infeasibility())
+ * @param[in]  stage       0..stages-1
+ * @param[in]  x           n states
+ * @param[in]  u           control components, component-major: component c
+ *                         of pair i is u[c*n + i]
+ * @param[in]  n           number of pairs
+ * @return 0 to go on, non-zero to cancel the solve (PT_E_CANCELLED).
+ * Outputs the callback leaves NaN or infinite count as infeasible.
+ * @since 0.1
+ */
+typedef int32_t (*pt_dp_model_fn)(double *x_next, double *cost, int32_t *infeasible, int32_t stage,
+                                  const double *x, const double *u, size_t n, void *user_data);
+
+/**
+ * Progress: called after each stage of the backward pass with the number of
+ * stages done and the total; non-zero cancels (PT_E_CANCELLED).
+ * @since 0.1
+ */
+typedef int32_t (*pt_progress_fn)(int32_t done, int32_t total, void *user_data);
+
+/** How infeasible states enter the cost-to-go interpolation. @since 0.1 */
+typedef enum pt_dp_infeasible_handling {
+    PT_DP_BOUNDARY_LINE = 0, /**< boundary lines of the reachable set (default, converged on coarse grids) */
+    PT_DP_INFINITY = 1,      /**< +inf nodes with plain linear interpolation (feasible set shrinks) */
+    PT_DP_PENALTY = 2        /**< a finite penalty interpolated like a cost (DPM's plain mode; leaks) */
+} pt_dp_infeasible_handling;
+
+/** Solver parameters, set one at a time with pt_dp_set_param(). @since 0.1 */
+typedef enum pt_dp_param {
+    PT_DP_STATE_POINTS = 1,       /**< grid nodes, integer in [2, 100000]; default 61 */
+    PT_DP_STATE_MIN = 2,          /**< lower state bound; default 0 */
+    PT_DP_STATE_MAX = 3,          /**< upper state bound; default 1 */
+    PT_DP_STATE_INITIAL = 4,      /**< x_0, within the bounds; default 0.5 */
+    PT_DP_FINAL_MIN = 5,          /**< final window, lower; default = state min */
+    PT_DP_FINAL_MAX = 6,          /**< final window, upper; default = state max */
+    PT_DP_FINAL_TOLERANCE = 7,    /**< half-width added to an equality window (min == max); default: half a grid step; >= 0 */
+    PT_DP_INFEASIBLE_HANDLING = 8,/**< a ::pt_dp_infeasible_handling; default PT_DP_BOUNDARY_LINE */
+    PT_DP_PENALTY_COST = 9,       /**< cost of an infeasible node under PT_DP_PENALTY; default 1e6 */
+    PT_DP_THREADS = 10,           /**< worker threads over the state grid, [1, 64]; default 1; results are bit-identical */
+    PT_DP_MODEL_THREAD_SAFE = 11  /**< 1 if the model may be called from several threads at once; default 0 */
+} pt_dp_param;
+
+/**
+ * New solver for `stages` stages and `controls` control vectors of
+ * `control_dims` components (all zero until pt_dp_set_controls()).
+ * @return PT_OK; PT_E_INVALID_ARG for NULL; PT_E_RANGE for stages < 1,
+ *         controls < 1 or control_dims not in [1, 8]; PT_E_NOMEM.
+ * @since 0.1
+ */
+PT_API pt_status pt_dp_new(pt_dp **out, int32_t stages, int32_t controls, int32_t control_dims);
+
+/** Free a solver and its results; NULL is accepted. @since 0.1 */
+PT_API void pt_dp_free(pt_dp *dp);
+
+/**
+ * Set a parameter. Integer parameters take an integral value.
+ * @return PT_OK; PT_E_INVALID_ARG for NULL or an unknown parameter;
+ *         PT_E_RANGE for a value outside pt_dp_param_bounds() (the message
+ *         names the parameter and its bounds).
+ * @since 0.1
+ */
+PT_API pt_status pt_dp_set_param(pt_dp *dp, pt_dp_param param, double value);
+
+/** Current value of a parameter. @return PT_OK; PT_E_INVALID_ARG. @since 0.1 */
+PT_API pt_status pt_dp_get_param(double *out_value, const pt_dp *dp, pt_dp_param param);
+
+/** Bounds of a parameter (state and window values: -inf..inf). @return PT_OK; PT_E_INVALID_ARG. @since 0.1 */
+PT_API pt_status pt_dp_param_bounds(double *out_min, double *out_max, pt_dp_param param);
+
+/**
+ * The control set: u[c*controls + j] is component c of control j (copied).
+ * @param[in] n  controls*control_dims
+ * @return PT_OK; PT_E_INVALID_ARG for NULL or a wrong n; PT_E_RANGE for a
+ *         non-finite value.
+ * @since 0.1
+ */
+PT_API pt_status pt_dp_set_controls(pt_dp *dp, const double *u, size_t n);
+
+/** The model callback and its user data. @return PT_OK; PT_E_INVALID_ARG for NULL. @since 0.1 */
+PT_API pt_status pt_dp_set_model(pt_dp *dp, pt_dp_model_fn model, void *user_data);
+
+/** A progress callback (NULL removes it). @return PT_OK; PT_E_INVALID_ARG. @since 0.1 */
+PT_API pt_status pt_dp_set_progress(pt_dp *dp, pt_progress_fn progress, void *user_data);
+
+/**
+ * Solve: boundary lines, backward pass, forward pass.
+ * @return PT_OK; PT_E_STATE without a model; PT_E_RANGE for inconsistent
+ *         parameters (initial state or final window outside the bounds,
+ *         final_min > final_max); PT_E_INFEASIBLE when no control sequence
+ *         from x_0 meets the constraints (pt_dp_infeasibility() names the
+ *         stage and reason; the message too); PT_E_CANCELLED; PT_E_NOMEM.
+ * @since 0.1
+ */
+PT_API pt_status pt_dp_solve(pt_dp *dp);
+
+/**
+ * Results of the last successful solve.
+ * @param[out] out_cost         total cost of the forward trajectory
+ * @param[out] out_backward_cost the backward cost-to-go at x_0
+ * Either may be NULL.
+ * @return PT_OK; PT_E_STATE before a successful solve.
+ * @since 0.1
+ */
+PT_API pt_status pt_dp_optimal_cost(double *out_cost, double *out_backward_cost, const pt_dp *dp);
+
+/**
+ * Trajectories into caller arrays: states (stages+1 values), control
+ * indices (stages values, 0..controls-1) and stage costs (stages values).
+ * Any out pointer may be NULL. `cap` is the capacity of each array.
+ * @return PT_OK; PT_E_STATE before a solve; PT_E_BUFFER_TOO_SMALL with
+ *         *needed = stages+1 when cap is too small.
+ * @since 0.1
+ */
+PT_API pt_status pt_dp_trajectory(double *out_state, int32_t *out_control, double *out_stage_cost, size_t cap,
+                                  size_t *needed, const pt_dp *dp);
+
+/**
+ * Cost-to-go at stage k (0..stages) and state x, with the solver's
+ * interpolation (inf where infeasible).
+ * @return PT_OK; PT_E_STATE before a solve; PT_E_RANGE for k out of range.
+ * @since 0.1
+ */
+PT_API pt_status pt_dp_cost_to_go(double *out_value, const pt_dp *dp, int32_t stage, double x);
+
+/**
+ * The boundary lines: lowest and highest state at each stage (stages+1
+ * values each) from which the final window can still be reached (the state
+ * bounds where the line is not active). NULL outputs are skipped.
+ * @return as pt_dp_trajectory().
+ * @since 0.1
+ */
+PT_API pt_status pt_dp_boundary(double *out_low, double *out_high, size_t cap, size_t *needed, const pt_dp *dp);
+
+/**
+ * Where feasibility was lost in the last failed solve: the last stage
+ * (counting from 0) from which the final window cannot be reached, and the
+ * model's most frequent infeasibility code at that stage (0 if the states
+ * were reachable but x_0 lies outside the boundary lines).
+ * @return PT_OK; PT_E_STATE if the last solve did not fail as infeasible.
+ * @since 0.1
+ */
+PT_API pt_status pt_dp_infeasibility(int32_t *out_stage, int32_t *out_reason, const pt_dp *dp);
+
+/** Bytes held by the solver (grids, cost-to-go of every stage, buffers, results). @since 0.1 */
+PT_API pt_status pt_dp_memory_bytes(size_t *out_bytes, const pt_dp *dp);
+
+PT_END_DECLS
+
+#endif /* POWERTRAIN_DP_H */

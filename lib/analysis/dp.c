@@ -1,0 +1,813 @@
+/* Dynamic programming over a 1-D state with a final-state window
+ * (paper 002 eq. 14-17), boundary-line method of Sundström, Ambühl and
+ * Guzzella (2010) for the infeasible region; see include/powertrain/dp.h.
+ *
+ * Layout: the cost-to-go of every stage is stored row by row, J[s*n_x + i]
+ * at node x_i = x_min + i*dx. A stage's model evaluations are made in one
+ * vectorised call over (control j, node i) pairs, control-major, into
+ * buffers allocated once. */
+#include <powertrain/dp.h>
+
+#include <math.h>
+#include <stdbool.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "analysis/dp_pool.h"
+#include "core/error.h"
+
+#define DP_MAX_DIMS 8
+#define DP_STATES_PER_THREAD 200
+
+struct pt_dp {
+    int32_t stages, n_u, n_c;
+    double *u; /* n_c * n_u, component-major */
+    /* parameters */
+    int32_t n_x;
+    double x_min, x_max, x0, f_min, f_max, f_tol; /* f_tol NAN: half a grid step */
+    int32_t handling;
+    double penalty;
+    int32_t threads, thread_safe;
+    pt_dp_model_fn model;
+    void *model_ud;
+    pt_progress_fn progress;
+    void *progress_ud;
+    /* per-solve storage */
+    double dx, inv_dx;
+    double *J;                          /* (stages+1) * n_x */
+    double *b_lo, *b_hi, *J_lo, *J_hi;  /* stages+1 each: boundary lines and their costs */
+    int32_t *i_lo, *i_hi;               /* first/last node inside the lines, per stage */
+    double *n_max, *n_min;              /* per node of the current stage: extreme feasible next states */
+    /* model buffers: pairs of one stage (n_x * n_u), then one row of n_u
+     * for single-state evaluations (boundary lines, forward pass) */
+    double *bx, *bu, *bxn, *bc;
+    int32_t *binf;
+    size_t buf_pairs;
+    /* results */
+    double *traj_x, *traj_c;
+    int32_t *traj_u;
+    bool solved, infeasible_known, cancelled;
+    int32_t inf_stage, inf_reason;
+    double cost, backward_cost;
+    size_t bytes;
+};
+
+/* ---- parameters ---------------------------------------------------------- */
+
+typedef struct param_info {
+    pt_dp_param id;
+    const char *name;
+    double lo, hi;
+    bool integer;
+} param_info;
+
+static const param_info params[] = {
+    {PT_DP_STATE_POINTS, "PT_DP_STATE_POINTS", 2, 100000, true},
+    {PT_DP_STATE_MIN, "PT_DP_STATE_MIN", -HUGE_VAL, HUGE_VAL, false},
+    {PT_DP_STATE_MAX, "PT_DP_STATE_MAX", -HUGE_VAL, HUGE_VAL, false},
+    {PT_DP_STATE_INITIAL, "PT_DP_STATE_INITIAL", -HUGE_VAL, HUGE_VAL, false},
+    {PT_DP_FINAL_MIN, "PT_DP_FINAL_MIN", -HUGE_VAL, HUGE_VAL, false},
+    {PT_DP_FINAL_MAX, "PT_DP_FINAL_MAX", -HUGE_VAL, HUGE_VAL, false},
+    {PT_DP_FINAL_TOLERANCE, "PT_DP_FINAL_TOLERANCE", 0, HUGE_VAL, false},
+    {PT_DP_INFEASIBLE_HANDLING, "PT_DP_INFEASIBLE_HANDLING", 0, 2, true},
+    {PT_DP_PENALTY_COST, "PT_DP_PENALTY_COST", 0, HUGE_VAL, false},
+    {PT_DP_THREADS, "PT_DP_THREADS", 1, 64, true},
+    {PT_DP_MODEL_THREAD_SAFE, "PT_DP_MODEL_THREAD_SAFE", 0, 1, true},
+};
+
+static const param_info *find_param(pt_dp_param p)
+{
+    for (size_t i = 0; i < sizeof params / sizeof *params; ++i)
+        if (params[i].id == p) return &params[i];
+    return NULL;
+}
+
+static double *param_slot_d(pt_dp *dp, pt_dp_param p)
+{
+    switch (p) {
+    case PT_DP_STATE_MIN: return &dp->x_min;
+    case PT_DP_STATE_MAX: return &dp->x_max;
+    case PT_DP_STATE_INITIAL: return &dp->x0;
+    case PT_DP_FINAL_MIN: return &dp->f_min;
+    case PT_DP_FINAL_MAX: return &dp->f_max;
+    case PT_DP_FINAL_TOLERANCE: return &dp->f_tol;
+    case PT_DP_PENALTY_COST: return &dp->penalty;
+    default: return NULL;
+    }
+}
+
+static int32_t *param_slot_i(pt_dp *dp, pt_dp_param p)
+{
+    switch (p) {
+    case PT_DP_STATE_POINTS: return &dp->n_x;
+    case PT_DP_INFEASIBLE_HANDLING: return &dp->handling;
+    case PT_DP_THREADS: return &dp->threads;
+    case PT_DP_MODEL_THREAD_SAFE: return &dp->thread_safe;
+    default: return NULL;
+    }
+}
+
+pt_status pt_dp_param_bounds(double *out_min, double *out_max, pt_dp_param param)
+{
+    const param_info *pi = find_param(param);
+    if (!pi) return pt_error(PT_E_INVALID_ARG, "pt_dp_param_bounds: unknown parameter %d", (int)param);
+    if (out_min) *out_min = pi->lo;
+    if (out_max) *out_max = pi->hi;
+    return PT_OK;
+}
+
+pt_status pt_dp_set_param(pt_dp *dp, pt_dp_param param, double value)
+{
+    if (!dp) return pt_error(PT_E_INVALID_ARG, "pt_dp_set_param: dp is NULL");
+    const param_info *pi = find_param(param);
+    if (!pi) return pt_error(PT_E_INVALID_ARG, "pt_dp_set_param: unknown parameter %d", (int)param);
+    char a[32], b[32], v[32];
+    if (!isfinite(value) || value < pi->lo || value > pi->hi || (pi->integer && value != floor(value)))
+        return pt_error(PT_E_RANGE, "%s: expected %s in [%s, %s], got %s", pi->name,
+                        pi->integer ? "an integer" : "a finite number", pt_fmt_double(a, pi->lo),
+                        pt_fmt_double(b, pi->hi), pt_fmt_double(v, value));
+    int32_t *si = param_slot_i(dp, param);
+    if (si) *si = (int32_t)value;
+    else *param_slot_d(dp, param) = value;
+    dp->solved = false;
+    return PT_OK;
+}
+
+pt_status pt_dp_get_param(double *out_value, const pt_dp *dp, pt_dp_param param)
+{
+    if (!out_value || !dp) return pt_error(PT_E_INVALID_ARG, "pt_dp_get_param: NULL argument");
+    if (!find_param(param)) return pt_error(PT_E_INVALID_ARG, "pt_dp_get_param: unknown parameter %d", (int)param);
+    pt_dp *m = (pt_dp *)(uintptr_t)dp; /* the slot getters only read here */
+    int32_t *si = param_slot_i(m, param);
+    *out_value = si ? (double)*si : *param_slot_d(m, param);
+    if (param == PT_DP_FINAL_TOLERANCE && isnan(*out_value))
+        *out_value = 0.5 * (dp->x_max - dp->x_min) / (dp->n_x - 1);
+    return PT_OK;
+}
+
+/* ---- lifetime ------------------------------------------------------------ */
+
+static void free_solution(pt_dp *dp)
+{
+    free(dp->J);
+    free(dp->b_lo);
+    free(dp->b_hi);
+    free(dp->J_lo);
+    free(dp->J_hi);
+    free(dp->i_lo);
+    free(dp->i_hi);
+    free(dp->n_max);
+    free(dp->n_min);
+    free(dp->bx);
+    free(dp->bu);
+    free(dp->bxn);
+    free(dp->bc);
+    free(dp->binf);
+    free(dp->traj_x);
+    free(dp->traj_c);
+    free(dp->traj_u);
+    dp->J = dp->b_lo = dp->b_hi = dp->J_lo = dp->J_hi = NULL;
+    dp->i_lo = dp->i_hi = NULL;
+    dp->n_max = dp->n_min = NULL;
+    dp->bx = dp->bu = dp->bxn = dp->bc = NULL;
+    dp->binf = NULL;
+    dp->traj_x = dp->traj_c = NULL;
+    dp->traj_u = NULL;
+    dp->bytes = 0;
+}
+
+pt_status pt_dp_new(pt_dp **out, int32_t stages, int32_t controls, int32_t control_dims)
+{
+    if (!out) return pt_error(PT_E_INVALID_ARG, "pt_dp_new: out is NULL");
+    *out = NULL;
+    if (stages < 1) return pt_error(PT_E_RANGE, "pt_dp_new: stages: expected an integer >= 1, got %d", stages);
+    if (controls < 1) return pt_error(PT_E_RANGE, "pt_dp_new: controls: expected an integer >= 1, got %d", controls);
+    if (control_dims < 1 || control_dims > DP_MAX_DIMS)
+        return pt_error(PT_E_RANGE, "pt_dp_new: control_dims: expected an integer in [1, %d], got %d", DP_MAX_DIMS,
+                        control_dims);
+    pt_dp *dp = calloc(1, sizeof *dp);
+    if (!dp) return pt_error(PT_E_NOMEM, "pt_dp_new: out of memory");
+    dp->u = calloc((size_t)controls * (size_t)control_dims, sizeof *dp->u);
+    if (!dp->u) {
+        free(dp);
+        return pt_error(PT_E_NOMEM, "pt_dp_new: out of memory");
+    }
+    dp->stages = stages;
+    dp->n_u = controls;
+    dp->n_c = control_dims;
+    dp->n_x = 61;
+    dp->x_min = 0.0;
+    dp->x_max = 1.0;
+    dp->x0 = 0.5;
+    dp->f_min = NAN; /* NAN: the state bound */
+    dp->f_max = NAN;
+    dp->f_tol = NAN;
+    dp->handling = PT_DP_BOUNDARY_LINE;
+    dp->penalty = 1e6;
+    dp->threads = 1;
+    *out = dp;
+    return PT_OK;
+}
+
+void pt_dp_free(pt_dp *dp)
+{
+    if (!dp) return;
+    free_solution(dp);
+    free(dp->u);
+    free(dp);
+}
+
+pt_status pt_dp_set_controls(pt_dp *dp, const double *u, size_t n)
+{
+    if (!dp || !u) return pt_error(PT_E_INVALID_ARG, "pt_dp_set_controls: NULL argument");
+    size_t want = (size_t)dp->n_u * (size_t)dp->n_c;
+    if (n != want)
+        return pt_error(PT_E_INVALID_ARG, "pt_dp_set_controls: expected %zu values (controls x control_dims), got %zu",
+                        want, n);
+    char b[32];
+    for (size_t i = 0; i < n; ++i)
+        if (!isfinite(u[i]))
+            return pt_error(PT_E_RANGE, "pt_dp_set_controls: value %zu is not finite (%s)", i, pt_fmt_double(b, u[i]));
+    memcpy(dp->u, u, n * sizeof *u);
+    dp->solved = false;
+    return PT_OK;
+}
+
+pt_status pt_dp_set_model(pt_dp *dp, pt_dp_model_fn model, void *user_data)
+{
+    if (!dp || !model) return pt_error(PT_E_INVALID_ARG, "pt_dp_set_model: NULL argument");
+    dp->model = model;
+    dp->model_ud = user_data;
+    dp->solved = false;
+    return PT_OK;
+}
+
+pt_status pt_dp_set_progress(pt_dp *dp, pt_progress_fn progress, void *user_data)
+{
+    if (!dp) return pt_error(PT_E_INVALID_ARG, "pt_dp_set_progress: dp is NULL");
+    dp->progress = progress;
+    dp->progress_ud = user_data;
+    return PT_OK;
+}
+
+/* ---- cost-to-go interpolation -------------------------------------------- */
+
+/* Cost-to-go of stage s at x. Boundary-line mode: inside the lines
+ * [b_lo, b_hi] interpolate between grid nodes, and between a line and the
+ * first node inside it using the line's own cost (Sundström et al. 2010);
+ * outside: inf. Other modes: plain linear interpolation of the nodes, inf or
+ * the penalty outside the state bounds. */
+static inline double cost_to_go(const pt_dp *dp, int32_t s, double x)
+{
+    const double *J = dp->J + (size_t)s * (size_t)dp->n_x;
+    const double x_min = dp->x_min, dx = dp->dx;
+    if (dp->handling == PT_DP_BOUNDARY_LINE) {
+        const int32_t il = dp->i_lo[s], ih = dp->i_hi[s];
+        double p = (x - x_min) * dp->inv_dx;
+        /* fast path: between two nodes inside the lines */
+        if (p >= il && p < ih) {
+            int32_t i = (int32_t)p;
+            double t = p - i;
+            double a = J[i], b = J[i + 1];
+            if (a < HUGE_VAL && b < HUGE_VAL) return a + t * (b - a);
+            return (t == 0 && a < HUGE_VAL) ? a : HUGE_VAL;
+        }
+        const double eps = 1e-9 * dx;
+        double lo = dp->b_lo[s], hi = dp->b_hi[s];
+        if (!(x >= lo - eps && x <= hi + eps)) return HUGE_VAL;
+        if (il > ih) { /* no node between the lines */
+            if (!(hi > lo)) return dp->J_lo[s];
+            double t = (x - lo) / (hi - lo);
+            t = t < 0 ? 0 : (t > 1 ? 1 : t);
+            return dp->J_lo[s] + t * (dp->J_hi[s] - dp->J_lo[s]);
+        }
+        double xl = x_min + il * dx, xh = x_min + ih * dx;
+        if (x < xl) { /* between the low line and the first node inside it */
+            if (!(xl > lo)) return J[il];
+            double t = (x - lo) / (xl - lo);
+            t = t < 0 ? 0 : t;
+            return dp->J_lo[s] + t * (J[il] - dp->J_lo[s]);
+        }
+        if (x > xh) { /* between the last node and the high line */
+            if (!(hi > xh)) return J[ih];
+            double t = (x - xh) / (hi - xh);
+            t = t > 1 ? 1 : t;
+            return J[ih] + t * (dp->J_hi[s] - J[ih]);
+        }
+        /* on a node inside the lines that rounding kept off the fast path */
+        if (il == ih) return J[il];
+        int32_t i = p < il ? il : ih - 1;
+        double t = p - i;
+        t = t < 0 ? 0 : (t > 1 ? 1 : t);
+        double a = J[i], b = J[i + 1];
+        if (a < HUGE_VAL && b < HUGE_VAL) return a + t * (b - a);
+        return (t == 0 && a < HUGE_VAL) ? a : ((t == 1 && b < HUGE_VAL) ? b : HUGE_VAL);
+    }
+    const double eps = 1e-9 * dx;
+    double outside = dp->handling == PT_DP_PENALTY ? dp->penalty : HUGE_VAL;
+    if (!(x >= x_min - eps && x <= dp->x_max + eps)) return outside;
+    double p = (x - x_min) * dp->inv_dx;
+    int32_t i = (int32_t)p;
+    if (i < 0) i = 0;
+    if (i > dp->n_x - 2) i = dp->n_x - 2;
+    double t = p - i;
+    double a = J[i], b = J[i + 1];
+    if (a == HUGE_VAL || b == HUGE_VAL) return HUGE_VAL;
+    return a + t * (b - a);
+}
+
+/* ---- model evaluation ---------------------------------------------------- */
+
+/* Fill the model inputs at `off` for states xs[0..nx) and every control
+ * (pairs control-major: pair j*nx + i; controls component-major, stride n). */
+static void fill_inputs(pt_dp *dp, const double *xs, int32_t nx, size_t off)
+{
+    size_t n = (size_t)nx * (size_t)dp->n_u;
+    double *bx = dp->bx + off;
+    double *bu = dp->bu + off * (size_t)dp->n_c;
+    for (int32_t j = 0; j < dp->n_u; ++j) {
+        memcpy(bx + (size_t)j * nx, xs, (size_t)nx * sizeof *xs);
+        for (int32_t c = 0; c < dp->n_c; ++c) {
+            double v = dp->u[(size_t)c * dp->n_u + j];
+            double *dst = bu + (size_t)c * n + (size_t)j * nx;
+            for (int32_t i = 0; i < nx; ++i) dst[i] = v;
+        }
+    }
+}
+
+/* Run the model on the inputs at `off` (filled by fill_inputs) for stage k.
+ * Returns false if the model cancels. */
+static bool run_model(pt_dp *dp, int32_t k, int32_t nx, size_t off)
+{
+    size_t n = (size_t)nx * (size_t)dp->n_u;
+    double *bx = dp->bx + off, *bxn = dp->bxn + off, *bc = dp->bc + off;
+    double *bu = dp->bu + off * (size_t)dp->n_c;
+    int32_t *binf = dp->binf + off;
+    memset(binf, 0, n * sizeof *binf);
+    if (dp->model(bxn, bc, binf, k, bx, bu, n, dp->model_ud) != 0) return false;
+    for (size_t p = 0; p < n; ++p)
+        if (!isfinite(bxn[p]) || !isfinite(bc[p])) {
+            if (binf[p] == 0) binf[p] = -1; /* NaN/inf from the model */
+        }
+    return true;
+}
+
+static bool eval_pairs(pt_dp *dp, int32_t k, const double *xs, int32_t nx, size_t off)
+{
+    fill_inputs(dp, xs, nx, off);
+    return run_model(dp, k, nx, off);
+}
+
+/* ---- boundary lines ------------------------------------------------------ */
+
+/* Extreme next state over the feasible controls from x: the largest if
+ * want_max, else the smallest; -inf/+inf if no control is feasible. The
+ * control reaching it goes to *j_best. */
+static size_t spare_row(const pt_dp *dp) { return (size_t)dp->n_x * (size_t)dp->n_u; }
+
+static bool extreme_next(pt_dp *dp, int32_t k, double x, bool want_max, double *out, int32_t *j_best)
+{
+    size_t off = spare_row(dp);
+    if (!eval_pairs(dp, k, &x, 1, off)) return false;
+    double best = want_max ? -HUGE_VAL : HUGE_VAL;
+    *j_best = -1;
+    for (int32_t j = 0; j < dp->n_u; ++j) {
+        if (dp->binf[off + j] != 0) continue;
+        double v = dp->bxn[off + j];
+        if (want_max ? v > best : v < best) {
+            best = v;
+            *j_best = j;
+        }
+    }
+    *out = best;
+    return true;
+}
+
+/* One boundary line at stage k: the lowest (low) or highest state whose
+ * extreme feasible next state equals the line at k+1. The node extremes of
+ * the stage give the bracket (the first node that reaches, and its
+ * neighbour that does not); regula falsi (Illinois) refines it, with
+ * bisection where the model is infeasible inside the bracket. */
+static bool boundary_line(pt_dp *dp, int32_t k, bool low, double *x_line, double *J_line, bool *reachable)
+{
+    const double target = low ? dp->b_lo[k + 1] : dp->b_hi[k + 1];
+    const double eps = 1e-9 * dp->dx;
+    const int32_t n = dp->n_x;
+    int32_t edge = -1; /* first node (low) / last node (high) that reaches */
+    if (low) {
+        for (int32_t i = 0; i < n && edge < 0; ++i)
+            if (dp->n_max[i] >= target - eps && dp->n_min[i] <= dp->b_hi[k + 1] + eps) edge = i;
+    } else {
+        for (int32_t i = n - 1; i >= 0 && edge < 0; --i)
+            if (dp->n_min[i] <= target + eps && dp->n_max[i] >= dp->b_lo[k + 1] - eps) edge = i;
+    }
+    *reachable = edge >= 0;
+    if (!*reachable) return true;
+    double x;
+    if ((low && edge == 0) || (!low && edge == n - 1)) {
+        x = low ? dp->x_min : dp->x_max; /* line inactive at the state bound */
+    } else {
+        /* h(x) = extreme(x) - target; reached where h >= 0 (low) / h <= 0 (high) */
+        int32_t out_node = low ? edge - 1 : edge + 1;
+        double a = dp->x_min + (low ? out_node : edge) * dp->dx;
+        double b = dp->x_min + (low ? edge : out_node) * dp->dx;
+        double ha = (low ? dp->n_max[out_node] : dp->n_min[edge]) - target;
+        double hb = (low ? dp->n_max[edge] : dp->n_min[out_node]) - target;
+        int side = 0;
+        const double tol = 1e-10 * dp->dx;
+        for (int it = 0; it < 100 && b - a > tol; ++it) {
+            double m = 0.5 * (a + b), v;
+            int32_t j;
+            if (isfinite(ha) && isfinite(hb) && hb != ha) {
+                double r = a - ha * (b - a) / (hb - ha);
+                if (r > a && r < b) m = r;
+            }
+            if (!extreme_next(dp, k, m, low, &v, &j)) return false;
+            double hm = v - target;
+            bool reached = low ? hm >= 0 : hm <= 0;
+            if (reached == low) { /* the root is left of m */
+                b = m;
+                hb = hm;
+                if (side == 1) ha *= 0.5;
+                side = 1;
+            } else {
+                a = m;
+                ha = hm;
+                if (side == -1) hb *= 0.5;
+                side = -1;
+            }
+        }
+        x = low ? b : a; /* the side from which the line at k+1 is reached */
+    }
+    double v;
+    int32_t j;
+    if (!extreme_next(dp, k, x, low, &v, &j)) return false;
+    if (j < 0) {
+        *reachable = false;
+        return true;
+    }
+    size_t off = spare_row(dp);
+    *x_line = x;
+    *J_line = dp->bc[off + j] + cost_to_go(dp, k + 1, dp->bxn[off + j]);
+    if (!(*J_line < HUGE_VAL)) *reachable = false;
+    return true;
+}
+
+static void set_node_range(pt_dp *dp, int32_t s)
+{
+    double lo = (dp->b_lo[s] - dp->x_min) / dp->dx, hi = (dp->b_hi[s] - dp->x_min) / dp->dx;
+    double il = ceil(lo - 1e-9), ih = floor(hi + 1e-9);
+    dp->i_lo[s] = il < 0 ? 0 : (int32_t)il;
+    dp->i_hi[s] = ih > dp->n_x - 1 ? dp->n_x - 1 : (int32_t)ih;
+}
+
+/* ---- backward pass ------------------------------------------------------- */
+
+typedef struct stage_job {
+    pt_dp *dp;
+    int32_t k, i0, i1; /* nodes [i0, i1) of stage k are evaluated */
+    double *nodes;     /* scratch: node states */
+    bool fill;         /* fill the model inputs first (the first stage of a solve) */
+    bool cancelled;
+} stage_job;
+
+static void stage_block(void *ctx, int w, int workers)
+{
+    stage_job *job = ctx;
+    pt_dp *dp = job->dp;
+    int b0, b1;
+    pt_pool_share(w, workers, job->i1 - job->i0, &b0, &b1);
+    int32_t i0 = job->i0 + b0, nb = b1 - b0;
+    if (nb <= 0) return;
+    size_t off = (size_t)i0 * (size_t)dp->n_u;
+    if (job->fill) {
+        double *xs = job->nodes + i0;
+        for (int32_t i = 0; i < nb; ++i) xs[i] = dp->x_min + (i0 + i) * dp->dx;
+        fill_inputs(dp, xs, nb, off);
+    }
+    if (!run_model(dp, job->k, nb, off)) {
+        job->cancelled = true;
+        return;
+    }
+    const double *bxn = dp->bxn + off, *bc = dp->bc + off;
+    const int32_t *binf = dp->binf + off;
+    double *Jk = dp->J + (size_t)job->k * (size_t)dp->n_x;
+    const bool penalty = dp->handling == PT_DP_PENALTY;
+    for (int32_t i = 0; i < nb; ++i) {
+        double best = HUGE_VAL, hi = -HUGE_VAL, lo = HUGE_VAL;
+        for (int32_t j = 0; j < dp->n_u; ++j) {
+            size_t p = (size_t)j * (size_t)nb + (size_t)i;
+            if (binf[p]) {
+                if (penalty && dp->penalty < best) best = dp->penalty;
+                continue;
+            }
+            double xn = bxn[p];
+            hi = xn > hi ? xn : hi;
+            lo = xn < lo ? xn : lo;
+            double c = bc[p] + cost_to_go(dp, job->k + 1, xn);
+            if (c < best) best = c;
+        }
+        if (penalty && best > dp->penalty) best = dp->penalty;
+        Jk[i0 + i] = best;
+        dp->n_max[i0 + i] = hi;
+        dp->n_min[i0 + i] = lo;
+    }
+}
+
+/* The most frequent positive infeasibility code of stage k over the grid. */
+static int32_t dominant_reason(pt_dp *dp, int32_t k, double *nodes)
+{
+    for (int32_t i = 0; i < dp->n_x; ++i) nodes[i] = dp->x_min + i * dp->dx;
+    if (!eval_pairs(dp, k, nodes, dp->n_x, 0)) return 0;
+    size_t n = (size_t)dp->n_x * (size_t)dp->n_u;
+    int32_t best = 0;
+    size_t best_count = 0;
+    for (size_t p = 0; p < n; ++p) {
+        int32_t r = dp->binf[p];
+        if (r <= 0 || r == best) continue;
+        size_t count = 0;
+        for (size_t q = 0; q < n; ++q) count += dp->binf[q] == r;
+        if (count > best_count) {
+            best_count = count;
+            best = r;
+        }
+    }
+    return best;
+}
+
+static pt_status fail_infeasible(pt_dp *dp, int32_t stage, double *nodes, const char *why)
+{
+    dp->infeasible_known = true;
+    dp->inf_stage = stage;
+    dp->inf_reason = stage >= 0 && stage < dp->stages ? dominant_reason(dp, stage, nodes) : 0;
+    return pt_error(PT_E_INFEASIBLE, "dp: infeasible at stage %d: %s (most frequent model infeasibility code there: %d)",
+                    stage, why, dp->inf_reason);
+}
+
+static pt_status allocate(pt_dp *dp)
+{
+    free_solution(dp);
+    size_t S = (size_t)dp->stages + 1, nx = (size_t)dp->n_x, nu = (size_t)dp->n_u;
+    if (nx > ((size_t)1 << 40) / S || nx * nu > ((size_t)1 << 34))
+        return pt_error(PT_E_LIMIT, "dp: %zu stages x %zu states x %zu controls is too large", S, nx, nu);
+    dp->buf_pairs = (nx + 1) * nu;
+    dp->J = malloc(S * nx * sizeof *dp->J);
+    dp->b_lo = malloc(S * sizeof(double));
+    dp->b_hi = malloc(S * sizeof(double));
+    dp->J_lo = malloc(S * sizeof(double));
+    dp->J_hi = malloc(S * sizeof(double));
+    dp->i_lo = malloc(S * sizeof(int32_t));
+    dp->i_hi = malloc(S * sizeof(int32_t));
+    dp->n_max = malloc(nx * sizeof(double));
+    dp->n_min = malloc(nx * sizeof(double));
+    dp->bx = malloc(dp->buf_pairs * sizeof(double));
+    dp->bu = malloc(dp->buf_pairs * (size_t)dp->n_c * sizeof(double));
+    dp->bxn = malloc(dp->buf_pairs * sizeof(double));
+    dp->bc = malloc(dp->buf_pairs * sizeof(double));
+    dp->binf = malloc(dp->buf_pairs * sizeof(int32_t));
+    dp->traj_x = malloc(S * sizeof(double));
+    dp->traj_c = malloc(S * sizeof(double));
+    dp->traj_u = malloc(S * sizeof(int32_t));
+    if (!dp->J || !dp->b_lo || !dp->b_hi || !dp->J_lo || !dp->J_hi || !dp->i_lo || !dp->i_hi || !dp->n_max || !dp->n_min || !dp->bx || !dp->bu ||
+        !dp->bxn || !dp->bc || !dp->binf || !dp->traj_x || !dp->traj_c || !dp->traj_u) {
+        free_solution(dp);
+        return pt_error(PT_E_NOMEM, "dp: out of memory for %zu stages x %zu states", S, nx);
+    }
+    dp->bytes = sizeof *dp + nu * (size_t)dp->n_c * sizeof(double) + S * nx * sizeof(double) +
+                S * (4 * sizeof(double) + 2 * sizeof(int32_t)) + 2 * nx * sizeof(double) +
+                dp->buf_pairs * ((3 + (size_t)dp->n_c) * sizeof(double) + sizeof(int32_t)) +
+                S * (2 * sizeof(double) + sizeof(int32_t));
+    return PT_OK;
+}
+
+static pt_status check_setup(pt_dp *dp, double *f_lo, double *f_hi)
+{
+    char a[32], b[32], c[32];
+    if (!dp->model) return pt_error(PT_E_STATE, "dp: no model set (pt_dp_set_model)");
+    if (!(dp->x_max > dp->x_min))
+        return pt_error(PT_E_RANGE, "dp: PT_DP_STATE_MAX (%s) must exceed PT_DP_STATE_MIN (%s)",
+                        pt_fmt_double(a, dp->x_max), pt_fmt_double(b, dp->x_min));
+    if (!(dp->x0 >= dp->x_min && dp->x0 <= dp->x_max))
+        return pt_error(PT_E_RANGE, "dp: PT_DP_STATE_INITIAL = %s is outside the state bounds [%s, %s]",
+                        pt_fmt_double(a, dp->x0), pt_fmt_double(b, dp->x_min), pt_fmt_double(c, dp->x_max));
+    dp->dx = (dp->x_max - dp->x_min) / (dp->n_x - 1);
+    dp->inv_dx = 1.0 / dp->dx;
+    double lo = isnan(dp->f_min) ? dp->x_min : dp->f_min, hi = isnan(dp->f_max) ? dp->x_max : dp->f_max;
+    if (lo > hi)
+        return pt_error(PT_E_RANGE, "dp: PT_DP_FINAL_MIN (%s) exceeds PT_DP_FINAL_MAX (%s)", pt_fmt_double(a, lo),
+                        pt_fmt_double(b, hi));
+    if (lo == hi) {
+        double tol = isnan(dp->f_tol) ? 0.5 * dp->dx : dp->f_tol;
+        lo -= tol;
+        hi += tol;
+    }
+    if (lo < dp->x_min) lo = dp->x_min;
+    if (hi > dp->x_max) hi = dp->x_max;
+    if (!(lo <= hi))
+        return pt_error(PT_E_RANGE, "dp: the final window does not intersect the state bounds [%s, %s]",
+                        pt_fmt_double(a, dp->x_min), pt_fmt_double(b, dp->x_max));
+    *f_lo = lo;
+    *f_hi = hi;
+    return PT_OK;
+}
+
+static void final_stage(pt_dp *dp, double f_lo, double f_hi)
+{
+    int32_t N = dp->stages;
+    double *JN = dp->J + (size_t)N * (size_t)dp->n_x;
+    double outside = dp->handling == PT_DP_PENALTY ? dp->penalty : HUGE_VAL;
+    const double eps = 1e-9 * dp->dx;
+    for (int32_t i = 0; i < dp->n_x; ++i) {
+        double x = dp->x_min + i * dp->dx;
+        JN[i] = (x >= f_lo - eps && x <= f_hi + eps) ? 0.0 : outside;
+    }
+    dp->b_lo[N] = f_lo;
+    dp->b_hi[N] = f_hi;
+    dp->J_lo[N] = dp->J_hi[N] = 0.0;
+    set_node_range(dp, N);
+}
+
+static pt_status backward(pt_dp *dp, pt_pool *pool, double *nodes)
+{
+    const bool lines = dp->handling == PT_DP_BOUNDARY_LINE;
+    for (int32_t k = dp->stages - 1; k >= 0; --k) {
+        /* every node: model, cost-to-go, extreme next states (outside the
+         * boundary lines no next state is inside them, so J is inf there) */
+        /* the grid inputs are the same at every stage: filled once */
+        stage_job job = {dp, k, 0, dp->n_x, nodes, k == dp->stages - 1, false};
+        pt_pool_run(pool, stage_block, &job);
+        if (job.cancelled) return pt_error(PT_E_CANCELLED, "dp: cancelled by the model at stage %d", k);
+        if (lines) {
+            bool reach_lo = false, reach_hi = false;
+            double xl = 0, xh = 0, jl = 0, jh = 0;
+            if (!boundary_line(dp, k, true, &xl, &jl, &reach_lo) || !boundary_line(dp, k, false, &xh, &jh, &reach_hi))
+                return pt_error(PT_E_CANCELLED, "dp: cancelled by the model at stage %d", k);
+            if (!reach_lo || !reach_hi || xl > xh)
+                return fail_infeasible(dp, k, nodes, "no state can reach the states from which the final window is reachable");
+            dp->b_lo[k] = xl;
+            dp->b_hi[k] = xh;
+            dp->J_lo[k] = jl;
+            dp->J_hi[k] = jh;
+            set_node_range(dp, k);
+        }
+        if (dp->progress && dp->progress(dp->stages - k, dp->stages, dp->progress_ud) != 0)
+            return pt_error(PT_E_CANCELLED, "dp: cancelled by the progress callback at stage %d", k);
+    }
+    return PT_OK;
+}
+
+/* ---- forward pass -------------------------------------------------------- */
+
+static pt_status forward(pt_dp *dp)
+{
+    double x = dp->x0, total = 0.0;
+    for (int32_t k = 0; k < dp->stages; ++k) {
+        dp->traj_x[k] = x;
+        const size_t off = spare_row(dp);
+        if (!eval_pairs(dp, k, &x, 1, off)) return pt_error(PT_E_CANCELLED, "dp: cancelled by the model at stage %d", k);
+        const double *bxn = dp->bxn + off, *bc = dp->bc + off;
+        const int32_t *binf = dp->binf + off;
+        double best = HUGE_VAL;
+        int32_t jb = -1;
+        for (int32_t j = 0; j < dp->n_u; ++j) {
+            if (binf[j]) continue;
+            double c = bc[j] + cost_to_go(dp, k + 1, bxn[j]);
+            if (c < best) {
+                best = c;
+                jb = j;
+            }
+        }
+        if (jb < 0 || best == HUGE_VAL)
+            return pt_error(PT_E_INTERNAL, "dp: forward pass found no feasible control at stage %d, x = %.17g", k, x);
+        dp->traj_u[k] = jb;
+        dp->traj_c[k] = bc[jb];
+        total += bc[jb];
+        x = bxn[jb];
+    }
+    dp->traj_x[dp->stages] = x;
+    dp->traj_u[dp->stages] = -1;
+    dp->traj_c[dp->stages] = 0.0;
+    dp->cost = total;
+    return PT_OK;
+}
+
+pt_status pt_dp_solve(pt_dp *dp)
+{
+    if (!dp) return pt_error(PT_E_INVALID_ARG, "pt_dp_solve: dp is NULL");
+    dp->solved = false;
+    dp->infeasible_known = false;
+    double f_lo = 0.0, f_hi = 0.0;
+    pt_status s = check_setup(dp, &f_lo, &f_hi);
+    if (s == PT_OK) s = allocate(dp);
+    if (s != PT_OK) return s;
+    /* a worker needs a few hundred states per stage to pay for waking it */
+    int workers = dp->thread_safe ? dp->threads : 1;
+    if (workers > dp->n_x / DP_STATES_PER_THREAD) workers = dp->n_x / DP_STATES_PER_THREAD;
+    if (workers < 1) workers = 1;
+    pt_pool *pool = NULL;
+    double *nodes = malloc((size_t)dp->n_x * sizeof *nodes);
+    s = nodes ? pt_pool_new(&pool, workers) : pt_error(PT_E_NOMEM, "dp: out of memory");
+    if (s == PT_OK) {
+        final_stage(dp, f_lo, f_hi);
+        s = backward(dp, pool, nodes);
+    }
+    if (s == PT_OK) {
+        dp->backward_cost = cost_to_go(dp, 0, dp->x0);
+        bool infeasible = dp->handling == PT_DP_PENALTY ? !(dp->backward_cost < dp->penalty)
+                                                        : dp->backward_cost == HUGE_VAL;
+        if (infeasible) {
+            bool lines = dp->handling == PT_DP_BOUNDARY_LINE;
+            s = fail_infeasible(dp, 0, nodes, "");
+            s = pt_error(PT_E_INFEASIBLE,
+                         "dp: infeasible: from x_0 = %.6g the final window cannot be reached (reachable initial states: [%.6g, %.6g])",
+                         dp->x0, lines ? dp->b_lo[0] : dp->x_min, lines ? dp->b_hi[0] : dp->x_max);
+            dp->inf_reason = 0;
+        }
+    }
+    if (s == PT_OK) s = forward(dp);
+    pt_pool_free(pool);
+    free(nodes);
+    dp->bytes += (size_t)dp->n_x * sizeof(double);
+    if (s == PT_OK) dp->solved = true;
+    return s;
+}
+
+/* ---- results ------------------------------------------------------------- */
+
+static pt_status need_solved(const pt_dp *dp, const char *fn)
+{
+    if (!dp) return pt_error(PT_E_INVALID_ARG, "%s: dp is NULL", fn);
+    if (!dp->solved) return pt_error(PT_E_STATE, "%s: no successful solve yet", fn);
+    return PT_OK;
+}
+
+pt_status pt_dp_optimal_cost(double *out_cost, double *out_backward_cost, const pt_dp *dp)
+{
+    pt_status s = need_solved(dp, "pt_dp_optimal_cost");
+    if (s != PT_OK) return s;
+    if (out_cost) *out_cost = dp->cost;
+    if (out_backward_cost) *out_backward_cost = dp->backward_cost;
+    return PT_OK;
+}
+
+static pt_status check_cap(size_t cap, size_t *needed, const pt_dp *dp)
+{
+    size_t n = (size_t)dp->stages + 1;
+    if (needed) *needed = n;
+    if (cap < n) return pt_error(PT_E_BUFFER_TOO_SMALL, "dp: arrays of %zu values needed, capacity %zu", n, cap);
+    return PT_OK;
+}
+
+pt_status pt_dp_trajectory(double *out_state, int32_t *out_control, double *out_stage_cost, size_t cap,
+                           size_t *needed, const pt_dp *dp)
+{
+    pt_status s = need_solved(dp, "pt_dp_trajectory");
+    if (s == PT_OK) s = check_cap(cap, needed, dp);
+    if (s != PT_OK) return s;
+    size_t S = (size_t)dp->stages;
+    if (out_state) memcpy(out_state, dp->traj_x, (S + 1) * sizeof(double));
+    if (out_control) memcpy(out_control, dp->traj_u, S * sizeof(int32_t));
+    if (out_stage_cost) memcpy(out_stage_cost, dp->traj_c, S * sizeof(double));
+    return PT_OK;
+}
+
+pt_status pt_dp_cost_to_go(double *out_value, const pt_dp *dp, int32_t stage, double x)
+{
+    pt_status s = need_solved(dp, "pt_dp_cost_to_go");
+    if (s != PT_OK) return s;
+    if (!out_value) return pt_error(PT_E_INVALID_ARG, "pt_dp_cost_to_go: out_value is NULL");
+    if (stage < 0 || stage > dp->stages)
+        return pt_error(PT_E_RANGE, "pt_dp_cost_to_go: stage %d outside [0, %d]", stage, dp->stages);
+    if (!isfinite(x)) return pt_error(PT_E_RANGE, "pt_dp_cost_to_go: x is not finite");
+    *out_value = cost_to_go(dp, stage, x);
+    return PT_OK;
+}
+
+pt_status pt_dp_boundary(double *out_low, double *out_high, size_t cap, size_t *needed, const pt_dp *dp)
+{
+    pt_status s = need_solved(dp, "pt_dp_boundary");
+    if (s == PT_OK) s = check_cap(cap, needed, dp);
+    if (s != PT_OK) return s;
+    for (int32_t k = 0; k <= dp->stages; ++k) {
+        bool lines = dp->handling == PT_DP_BOUNDARY_LINE;
+        if (out_low) out_low[k] = lines ? dp->b_lo[k] : dp->x_min;
+        if (out_high) out_high[k] = lines ? dp->b_hi[k] : dp->x_max;
+    }
+    return PT_OK;
+}
+
+pt_status pt_dp_infeasibility(int32_t *out_stage, int32_t *out_reason, const pt_dp *dp)
+{
+    if (!dp) return pt_error(PT_E_INVALID_ARG, "pt_dp_infeasibility: dp is NULL");
+    if (!dp->infeasible_known) return pt_error(PT_E_STATE, "pt_dp_infeasibility: the last solve did not fail as infeasible");
+    if (out_stage) *out_stage = dp->inf_stage;
+    if (out_reason) *out_reason = dp->inf_reason;
+    return PT_OK;
+}
+
+pt_status pt_dp_memory_bytes(size_t *out_bytes, const pt_dp *dp)
+{
+    if (!out_bytes || !dp) return pt_error(PT_E_INVALID_ARG, "pt_dp_memory_bytes: NULL argument");
+    *out_bytes = dp->bytes ? dp->bytes : sizeof *dp + (size_t)dp->n_u * (size_t)dp->n_c * sizeof(double);
+    return PT_OK;
+}

@@ -1,0 +1,388 @@
+/* The DP solver against problems with known optima: brute force over every
+ * control sequence, a linear-quadratic problem solved by the Riccati
+ * recursion, and a terminal-constrained quadratic problem solved in closed
+ * form (Lagrange), where the boundary-line method must be accurate on a
+ * coarse grid. Also: infeasibility diagnostics, cancellation, threads. */
+#include <stdint.h>
+#include <stdlib.h>
+
+#include "pt_test.h"
+
+/* ---- a grid-aligned problem for brute force ------------------------------ */
+
+/* x' = x + u, cost = (1 + k) u^2 + 0.3 (x - 0.4)^2 + 0.05 cos(7 x u). With
+ * u a multiple of the grid step every next state is a node, so DP is exact. */
+static int32_t bf_model(double *xn, double *c, int32_t *inf, int32_t k, const double *x, const double *u, size_t n,
+                        void *ud)
+{
+    (void)ud;
+    for (size_t i = 0; i < n; ++i) {
+        xn[i] = x[i] + u[i];
+        c[i] = (1.0 + k) * u[i] * u[i] + 0.3 * (x[i] - 0.4) * (x[i] - 0.4) + 0.05 * cos(7.0 * x[i] * u[i]);
+        inf[i] = 0;
+    }
+    return 0;
+}
+
+static double bf_best;
+static void brute(int k, int N, double x, double cost, const double *ctl, int nu, double lo, double hi, double flo,
+                  double fhi)
+{
+    if (k == N) {
+        if (x >= flo - 1e-12 && x <= fhi + 1e-12 && cost < bf_best) bf_best = cost;
+        return;
+    }
+    for (int j = 0; j < nu; ++j) {
+        double xn, c;
+        int32_t inf;
+        bf_model(&xn, &c, &inf, k, &x, &ctl[j], 1, NULL);
+        if (xn < lo - 1e-12 || xn > hi + 1e-12) continue;
+        brute(k + 1, N, xn, cost + c, ctl, nu, lo, hi, flo, fhi);
+    }
+}
+
+static void test_brute_force(void)
+{
+    enum { N = 7, NU = 5 };
+    const double dx = 0.05;
+    const double ctl[NU] = {-2 * dx, -dx, 0, dx, 2 * dx};
+    for (int handling = 0; handling <= 1; ++handling) {
+        pt_dp *dp;
+        CHECK_OK(pt_dp_new(&dp, N, NU, 1));
+        CHECK_OK(pt_dp_set_controls(dp, ctl, NU));
+        CHECK_OK(pt_dp_set_model(dp, bf_model, NULL));
+        CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_POINTS, 21)); /* [0, 1] step 0.05 */
+        CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.2));
+        CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.6));
+        CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MAX, 0.7));
+        CHECK_OK(pt_dp_set_param(dp, PT_DP_INFEASIBLE_HANDLING, handling));
+        CHECK_OK(pt_dp_solve(dp));
+        double cost, back;
+        CHECK_OK(pt_dp_optimal_cost(&cost, &back, dp));
+        bf_best = HUGE_VAL;
+        brute(0, N, 0.2, 0.0, ctl, NU, 0.0, 1.0, 0.6, 0.7);
+        CHECK_NEAR(cost, bf_best, 1e-12);
+        CHECK_NEAR(back, bf_best, 1e-12);
+        double xs[N + 1];
+        size_t needed;
+        CHECK_OK(pt_dp_trajectory(xs, NULL, NULL, N + 1, &needed, dp));
+        CHECK(needed == N + 1);
+        CHECK(xs[0] == 0.2 && xs[N] >= 0.6 - 1e-12 && xs[N] <= 0.7 + 1e-12);
+        pt_dp_free(dp);
+    }
+}
+
+/* ---- linear-quadratic: Riccati ------------------------------------------- */
+
+/* x' = x + u, cost = x^2 + u^2, free final state. */
+static int32_t lq_model(double *xn, double *c, int32_t *inf, int32_t k, const double *x, const double *u, size_t n,
+                        void *ud)
+{
+    (void)k;
+    (void)ud;
+    for (size_t i = 0; i < n; ++i) {
+        xn[i] = x[i] + u[i];
+        c[i] = x[i] * x[i] + u[i] * u[i];
+        inf[i] = 0;
+    }
+    return 0;
+}
+
+static double lq_error(int nx, int nu)
+{
+    enum { N = 10 };
+    double P = 0.0; /* Riccati: P_k = 1 + P - P^2 / (1 + P) */
+    for (int k = 0; k < N; ++k) P = 1.0 + P - P * P / (1.0 + P);
+    double exact = P * 1.0 * 1.0;
+    double *ctl = malloc((size_t)nu * sizeof *ctl);
+    for (int j = 0; j < nu; ++j) ctl[j] = -1.0 + 1.2 * j / (nu - 1);
+    pt_dp *dp;
+    pt_dp_new(&dp, N, nu, 1);
+    pt_dp_set_controls(dp, ctl, (size_t)nu);
+    pt_dp_set_model(dp, lq_model, NULL);
+    pt_dp_set_param(dp, PT_DP_STATE_POINTS, nx);
+    pt_dp_set_param(dp, PT_DP_STATE_MIN, -0.5);
+    pt_dp_set_param(dp, PT_DP_STATE_MAX, 1.5);
+    pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 1.0);
+    double cost = HUGE_VAL;
+    if (pt_dp_solve(dp) == PT_OK) pt_dp_optimal_cost(&cost, NULL, dp);
+    pt_dp_free(dp);
+    free(ctl);
+    return fabs(cost - exact) / exact;
+}
+
+static void test_linear_quadratic(void)
+{
+    double e1 = lq_error(41, 61), e2 = lq_error(201, 301), e3 = lq_error(801, 1201);
+    CHECK(e1 < 2e-2);
+    CHECK(e2 < 2e-3);
+    CHECK(e3 < 2e-4);
+    CHECK(e3 < e2 && e2 < e1); /* converges as both grids are refined */
+}
+
+/* ---- terminal-constrained quadratic: closed form ------------------------- */
+
+/* x' = x - u * 0.01 (a battery: u is the power drawn), cost = (u - d_k)^2
+ * (fuel grows away from the demand), x_N = x_0 within the default tolerance
+ * (half a grid step). Lagrange: u_k = d_k + mu with mu = (100 (x_0 - x_N) -
+ * sum d) / N, cost = N mu^2, minimised over the final window. The demand is
+ * chosen so that the state stays within its bounds. */
+enum { TQ_N = 120 };
+static double tq_demand[TQ_N];
+static int32_t tq_model(double *xn, double *c, int32_t *inf, int32_t k, const double *x, const double *u, size_t n,
+                        void *ud)
+{
+    (void)ud;
+    for (size_t i = 0; i < n; ++i) {
+        xn[i] = x[i] - 0.01 * u[i];
+        c[i] = (u[i] - tq_demand[k]) * (u[i] - tq_demand[k]);
+        inf[i] = 0;
+    }
+    return 0;
+}
+
+static double tq_solve(int handling, int nx, int nu, double *final_x)
+{
+    double *ctl = malloc((size_t)nu * sizeof *ctl);
+    for (int j = 0; j < nu; ++j) ctl[j] = -3.0 + 6.0 * j / (nu - 1);
+    pt_dp *dp;
+    pt_dp_new(&dp, TQ_N, nu, 1);
+    pt_dp_set_controls(dp, ctl, (size_t)nu);
+    pt_dp_set_model(dp, tq_model, NULL);
+    pt_dp_set_param(dp, PT_DP_STATE_POINTS, nx);
+    pt_dp_set_param(dp, PT_DP_STATE_MIN, 0.4);
+    pt_dp_set_param(dp, PT_DP_STATE_MAX, 0.8);
+    pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.6);
+    pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.6);
+    pt_dp_set_param(dp, PT_DP_FINAL_MAX, 0.6);
+    pt_dp_set_param(dp, PT_DP_INFEASIBLE_HANDLING, handling);
+    pt_dp_set_param(dp, PT_DP_PENALTY_COST, 1e3);
+    double cost = HUGE_VAL;
+    if (pt_dp_solve(dp) == PT_OK) {
+        pt_dp_optimal_cost(&cost, NULL, dp);
+        double xs[TQ_N + 1];
+        size_t needed;
+        pt_dp_trajectory(xs, NULL, NULL, TQ_N + 1, &needed, dp);
+        *final_x = xs[TQ_N];
+    }
+    pt_dp_free(dp);
+    free(ctl);
+    return cost;
+}
+
+static void test_terminal_constraint(void)
+{
+    double sum = 0.0;
+    for (int k = 0; k < TQ_N; ++k) {
+        tq_demand[k] = 0.8 * sin(0.15 * k) + 0.3;
+        sum += tq_demand[k];
+    }
+    /* the optimum over final states in [0.6 - tol, 0.6 + tol]: sum d > 0, so
+     * the cost falls as x_N falls: the lower edge */
+    double tol61 = 0.5 * 0.4 / 60, tol401 = 0.5 * 0.4 / 400;
+    double mu61 = (100.0 * tol61 - sum) / TQ_N, mu401 = (100.0 * tol401 - sum) / TQ_N;
+    double exact = TQ_N * mu61 * mu61, exact401 = TQ_N * mu401 * mu401;
+    double xf;
+    /* boundary lines, 61 nodes: within 0.5 %, on the window's edge */
+    double c61 = tq_solve(PT_DP_BOUNDARY_LINE, 61, 601, &xf);
+    CHECK(fabs(c61 - exact) / exact < 5e-3);
+    CHECK_NEAR(xf, 0.6 - tol61, 1e-4); /* the control grid moves x by steps of 1e-4 */
+    double c401 = tq_solve(PT_DP_BOUNDARY_LINE, 401, 601, &xf);
+    CHECK(fabs(c401 - exact401) / exact401 < 1e-3);
+    CHECK_NEAR(xf, 0.6 - tol401, 1e-4);
+    /* the plain penalty interpolated like a cost leaks into feasible costs:
+     * its answer is worse than the boundary line's at the same grid */
+    double xp = 0.0;
+    double cp = tq_solve(PT_DP_PENALTY, 61, 601, &xp);
+    CHECK(!(fabs(cp - exact) < fabs(c61 - exact)) || fabs(xp - 0.6) > 1e-6);
+    printf("terminal-constrained quadratic: exact %.6f, boundary line 61 nodes %.6f (%.3f %%), 401 nodes %.6f (%.4f %%),"
+           " penalty 61 nodes %.6f with final state %.6f\n",
+           exact, c61, 100 * (c61 - exact) / exact, c401, 100 * (c401 - exact401) / exact401, cp, xp);
+}
+
+/* ---- infeasible, cancel, threads, parameters ----------------------------- */
+
+/* x' = x + u with |u| <= 0.01: a final window far from x_0 is unreachable.
+ * States above 0.9 are infeasible with reason 3. */
+static int32_t slow_model(double *xn, double *c, int32_t *inf, int32_t k, const double *x, const double *u, size_t n,
+                          void *ud)
+{
+    (void)k;
+    (void)ud;
+    for (size_t i = 0; i < n; ++i) {
+        xn[i] = x[i] + u[i];
+        c[i] = fabs(u[i]);
+        inf[i] = x[i] > 0.9 ? 3 : 0;
+    }
+    return 0;
+}
+
+static int32_t cancel_at_3(int32_t done, int32_t total, void *ud)
+{
+    (void)total;
+    ++*(int *)ud;
+    return done >= 3;
+}
+
+static void test_infeasible_and_cancel(void)
+{
+    const double ctl[3] = {-0.01, 0.0, 0.01};
+    pt_dp *dp;
+    CHECK_OK(pt_dp_new(&dp, 10, 3, 1));
+    CHECK_OK(pt_dp_set_controls(dp, ctl, 3));
+    CHECK_ERR(pt_dp_solve(dp), PT_E_STATE, "dp: no model set (pt_dp_set_model)");
+    CHECK_OK(pt_dp_set_model(dp, slow_model, NULL));
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.1));
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.5));
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MAX, 0.6));
+    CHECK_ERR(pt_dp_solve(dp), PT_E_INFEASIBLE,
+              "dp: infeasible: from x_0 = 0.1 the final window cannot be reached (reachable initial states: [0.4, 0.7])");
+    int32_t stage = -1, reason = -1;
+    CHECK_OK(pt_dp_infeasibility(&stage, &reason, dp));
+    CHECK(stage == 0 && reason == 0);
+    double v;
+    CHECK_ERR(pt_dp_optimal_cost(&v, NULL, dp), PT_E_STATE, "pt_dp_optimal_cost: no successful solve yet");
+    /* a window inside the infeasible region: lost at the last stage, reason 3 */
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.95));
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.96));
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MAX, 1.0));
+    CHECK(pt_dp_solve(dp) == PT_E_INFEASIBLE);
+    CHECK_OK(pt_dp_infeasibility(&stage, &reason, dp));
+    CHECK(stage == 9 && reason == 3);
+    /* cancellation */
+    int calls = 0;
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.5));
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.45));
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MAX, 0.55));
+    CHECK_OK(pt_dp_set_progress(dp, cancel_at_3, &calls));
+    CHECK_ERR(pt_dp_solve(dp), PT_E_CANCELLED, "dp: cancelled by the progress callback at stage 7");
+    CHECK(calls == 3);
+    CHECK_OK(pt_dp_set_progress(dp, NULL, NULL));
+    CHECK_OK(pt_dp_solve(dp));
+    /* parameters */
+    CHECK_ERR(pt_dp_set_param(dp, PT_DP_STATE_POINTS, 1.5), PT_E_RANGE,
+              "PT_DP_STATE_POINTS: expected an integer in [2, 100000], got 1.5");
+    CHECK_ERR(pt_dp_set_param(dp, PT_DP_THREADS, 0), PT_E_RANGE, "PT_DP_THREADS: expected an integer in [1, 64], got 0");
+    CHECK_ERR(pt_dp_set_param(dp, (pt_dp_param)99, 1), PT_E_INVALID_ARG, "pt_dp_set_param: unknown parameter 99");
+    CHECK_ERR(pt_dp_set_controls(dp, ctl, 2), PT_E_INVALID_ARG,
+              "pt_dp_set_controls: expected 3 values (controls x control_dims), got 2");
+    double lo, hi;
+    CHECK_OK(pt_dp_param_bounds(&lo, &hi, PT_DP_STATE_POINTS));
+    CHECK(lo == 2 && hi == 100000);
+    pt_dp_free(dp);
+    pt_dp_free(NULL);
+    pt_dp *bad = (pt_dp *)1;
+    CHECK_ERR(pt_dp_new(&bad, 0, 3, 1), PT_E_RANGE, "pt_dp_new: stages: expected an integer >= 1, got 0");
+    CHECK(bad == NULL);
+}
+
+static void test_threads_bit_identical(void)
+{
+    double ref_x[TQ_N + 1], x2[TQ_N + 1], ref_c, c2;
+    int32_t ref_u[TQ_N + 1], u2[TQ_N + 1];
+    for (int threads = 1; threads <= 2; ++threads) {
+        double ctl[201];
+        for (int j = 0; j < 201; ++j) ctl[j] = -3.0 + 6.0 * j / 200;
+        pt_dp *dp;
+        pt_dp_new(&dp, TQ_N, 201, 1);
+        pt_dp_set_controls(dp, ctl, 201);
+        pt_dp_set_model(dp, tq_model, NULL);
+        pt_dp_set_param(dp, PT_DP_STATE_POINTS, 301);
+        pt_dp_set_param(dp, PT_DP_STATE_MIN, 0.4);
+        pt_dp_set_param(dp, PT_DP_STATE_MAX, 0.8);
+        pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.6);
+        pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.59);
+        pt_dp_set_param(dp, PT_DP_FINAL_MAX, 0.61);
+        pt_dp_set_param(dp, PT_DP_THREADS, threads);
+        pt_dp_set_param(dp, PT_DP_MODEL_THREAD_SAFE, 1);
+        CHECK_OK(pt_dp_solve(dp));
+        size_t needed;
+        pt_dp_trajectory(threads == 1 ? ref_x : x2, threads == 1 ? ref_u : u2, NULL, TQ_N + 1, &needed, dp);
+        pt_dp_optimal_cost(threads == 1 ? &ref_c : &c2, NULL, dp);
+        pt_dp_free(dp);
+    }
+    CHECK(ref_c == c2);
+    CHECK(memcmp(ref_x, x2, sizeof ref_x) == 0);
+    CHECK(memcmp(ref_u, u2, TQ_N * sizeof(int32_t)) == 0);
+}
+
+/* ---- a hybrid-like model: convergence under grid refinement ------------- */
+
+enum { HV_N = 300 };
+static double hv_demand[HV_N];
+
+/* Rint battery (paper 002 eq. 11-13) and a convex fuel curve; the battery
+ * share of the demand is the control. */
+static int32_t hv_model(double *xn, double *c, int32_t *inf, int32_t k, const double *x, const double *u, size_t n,
+                        void *ud)
+{
+    (void)ud;
+    for (size_t i = 0; i < n; ++i) {
+        double voc = 200.0 + 40.0 * x[i], p_b = u[i] * hv_demand[k], p_e = hv_demand[k] - p_b;
+        double disc = voc * voc - 4.0 * 0.3 * p_b;
+        double cur = disc >= 0 ? (voc - sqrt(disc)) / 0.6 : 0.0;
+        inf[i] = disc < 0 ? 1 : (fabs(cur) > 200.0 ? 2 : (p_e > 60e3 ? 4 : 0));
+        xn[i] = x[i] - (cur < 0 ? 0.95 : 1.0) * cur / (6.5 * 3600.0);
+        c[i] = p_e > 0 ? 0.1 + 6.5e-5 * p_e + 2e-10 * p_e * p_e : 0.0;
+    }
+    return 0;
+}
+
+static double hv_solve(int nx, double *gap)
+{
+    double ctl[21];
+    for (int j = 0; j < 21; ++j) ctl[j] = -1.0 + 0.1 * j;
+    pt_dp *dp;
+    pt_dp_new(&dp, HV_N, 21, 1);
+    pt_dp_set_controls(dp, ctl, 21);
+    pt_dp_set_model(dp, hv_model, NULL);
+    pt_dp_set_param(dp, PT_DP_STATE_POINTS, nx);
+    pt_dp_set_param(dp, PT_DP_STATE_MIN, 0.4);
+    pt_dp_set_param(dp, PT_DP_STATE_MAX, 0.8);
+    pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.6);
+    pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.6);
+    pt_dp_set_param(dp, PT_DP_FINAL_MAX, 0.6);
+    pt_dp_set_param(dp, PT_DP_FINAL_TOLERANCE, 0.004); /* the same window on every grid */
+    double cost = HUGE_VAL, back = HUGE_VAL;
+    CHECK_OK(pt_dp_solve(dp));
+    pt_dp_optimal_cost(&cost, &back, dp);
+    /* linear interpolation overestimates a convex cost-to-go, so the backward
+     * value lies above the cost of the trajectory the forward pass finds */
+    CHECK(back >= cost - 1e-9);
+    pt_dp_free(dp);
+    *gap = (back - cost) / cost;
+    return cost;
+}
+
+static void test_hybrid_convergence(void)
+{
+    for (int k = 0; k < HV_N; ++k) {
+        double v = 12.0 * fabs(sin(k * 0.021)) + 2.0 * sin(k * 0.13);
+        double a = 12.0 * 0.021 * cos(k * 0.021) * (sin(k * 0.021) >= 0 ? 1 : -1);
+        hv_demand[k] = v * (1500.0 * a + 150.0 + 0.4 * v * v);
+    }
+    /* The SOC moves by at most 0.002 a stage, less than a 61-node cell
+     * (0.0067): the interpolation error of each stage accumulates (about
+     * N J'' dx^2 / 8) and the coarse grids are a few per cent high. Measured:
+     * 61 nodes +3.1 %, 201 +1.2 %, 801 -0.07 % against 3201 nodes. */
+    double g61, g201, g801, g3201;
+    double c61 = hv_solve(61, &g61), c201 = hv_solve(201, &g201), c801 = hv_solve(801, &g801),
+           c3201 = hv_solve(3201, &g3201);
+    printf("hybrid-like model: 61 nodes %.4f (backward +%.2f %%), 201 %.4f (+%.2f %%), 801 %.4f (+%.2f %%),"
+           " 3201 %.4f (+%.2f %%)\n", c61, 100 * g61, c201, 100 * g201, c801, 100 * g801, c3201, 100 * g3201);
+    CHECK(fabs(c61 - c3201) / c3201 < 5e-2);
+    CHECK(fabs(c201 - c3201) / c3201 < 2e-2);
+    CHECK(fabs(c801 - c3201) / c3201 < 3e-3);
+    CHECK(g3201 < g801 && g801 < g201 && g201 < g61); /* the backward value converges from above */
+}
+
+int main(void)
+{
+    test_brute_force();
+    test_linear_quadratic();
+    test_terminal_constraint();
+    test_infeasible_and_cancel();
+    test_threads_bit_identical();
+    test_hybrid_convergence();
+    return pt_test_done("test_dp");
+}
