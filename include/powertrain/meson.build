@@ -17,6 +17,7 @@ pt_public_headers = files(
   'export.h',
   'status.h',
   'table.h',
+  'vehicle.h',
 )
 
 install_headers(pt_public_headers, pt_version_h, subdir: 'powertrain')

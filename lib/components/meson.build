@@ -2,6 +2,8 @@
 pt_sources += files(
   'builtin.c',
   'component.c',
+  'vehicle.c',
+  'vehicle_tracked.c',
 )
 
 # Built-in component data (lib/components/data/*.json, with provenance in

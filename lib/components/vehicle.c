@@ -1,0 +1,534 @@
+/* The vehicle body: construction from JSON, road load, inertial force,
+ * adhesion limit and dynamic factor. The tracked-vehicle turning model
+ * (paper 002 eq. 2-3) is in vehicle_tracked.c. Equations: docs/models.md. */
+#include "components/vehicle.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "components/component.h"
+#include "components/vehicle_tracked.h"
+#include "core/error.h"
+#include "core/units.h"
+
+static const char *const body_names[] = {"wheeled", "tracked"};
+static const char *const axle_names[] = {"all", "front", "rear"};
+
+/* Cd/A/f keys, refused together with "coast_down". */
+static const char *const cdaf_keys[] = {"drag_coefficient", "frontal_area_m2", "air_density_kg_m3",
+                                        "rolling_resistance_coefficient", "rolling_resistance_f1_s_m",
+                                        "rolling_resistance_f2_s2_m2"};
+
+#define PT_AIR_DENSITY_DEFAULT 1.2041 /* kg/m^3, dry air at 20 C and 101.325 kPa */
+#define PT_ADHESION_DEFAULT 0.8       /* dry asphalt, peak (Wong, Table 1.4 range 0.8-0.9) */
+
+static void vehicle_destroy(void *obj) { free(obj); }
+
+static pt_status read_inertia(pt_vehicle *v, pt_jobj *o)
+{
+    char path[PT_JSON_PATH_MAX];
+    v->has_delta = pt_jobj_peek(o, "rotating_mass_factor") != NULL;
+    if (v->has_delta) {
+        const char *other = pt_jobj_peek(o, "wheel_inertia_kg_m2")       ? "wheel_inertia_kg_m2"
+                            : pt_jobj_peek(o, "driveline_inertia_kg_m2") ? "driveline_inertia_kg_m2"
+                                                                          : NULL;
+        if (other)
+            return pt_error(PT_E_SCHEMA,
+                            "%s: give either rotating_mass_factor or wheel/driveline inertias, not both "
+                            "(found \"%s\")",
+                            pt_json_path(path, o->path, "rotating_mass_factor"), other);
+        pt_status s = pt_jnum(o, "rotating_mass_factor", PT_IN(1.0, 3.0), &v->delta);
+        if (s != PT_OK) return s;
+        v->m_eq = v->delta * v->mass; /* delta m, paper 000 P3 and D */
+        return PT_OK;
+    }
+    pt_status s = pt_jnum_opt(o, "wheel_inertia_kg_m2", PT_GE(0.0), 0.0, &v->j_wheel);
+    if (s == PT_OK) s = pt_jnum_opt(o, "driveline_inertia_kg_m2", PT_GE(0.0), 0.0, &v->j_driveline);
+    if (s != PT_OK) return s;
+    v->delta = 1.0;
+    /* m + (4 J_w + J_d N_d^2)/R_t^2 of paper 001 eq. 1-2 with the inertias
+     * given already summed and reflected to the wheel axle */
+    v->m_eq = v->mass + (v->j_wheel + v->j_driveline) / (v->radius * v->radius);
+    return PT_OK;
+}
+
+static pt_status read_road_load_wheeled(pt_vehicle *v, pt_jobj *o)
+{
+    char path[PT_JSON_PATH_MAX];
+    pt_status s;
+    if (pt_jobj_peek(o, "coast_down")) {
+        for (size_t i = 0; i < sizeof cdaf_keys / sizeof cdaf_keys[0]; ++i)
+            if (pt_jobj_peek(o, cdaf_keys[i]))
+                return pt_error(PT_E_SCHEMA,
+                                "%s: give either coast_down or drag_coefficient, frontal_area_m2 and "
+                                "rolling_resistance_coefficient, not both (found \"%s\")",
+                                pt_json_path(path, o->path, "coast_down"), cdaf_keys[i]);
+        pt_jobj c;
+        s = pt_jobj_child(&c, o, "coast_down", true, NULL);
+        if (s == PT_OK) s = pt_jnum(&c, "a_n", PT_GE(0.0), &v->cd_a);
+        if (s == PT_OK) s = pt_jnum_opt(&c, "b_n_s_m", PT_GE(0.0), 0.0, &v->cd_b);
+        if (s == PT_OK) s = pt_jnum(&c, "c_n_s2_m2", PT_GE(0.0), &v->cd_c);
+        if (s == PT_OK) s = pt_jobj_finish(&c);
+        if (s != PT_OK) return s;
+        v->coast_down = true;
+        /* F = A + B v + C v^2; A + B v is rolling (scaled by cos alpha on a
+         * grade), C v^2 aerodynamic */
+        v->roll_a = v->cd_a;
+        v->roll_b = v->cd_b;
+        v->roll_c = 0.0;
+        v->aero_k = v->cd_c;
+        return PT_OK;
+    }
+    s = pt_jnum(o, "drag_coefficient", PT_IN(0.0, 3.0), &v->cd);
+    if (s == PT_OK) s = pt_jnum(o, "frontal_area_m2", PT_IN_OC(0.0, 50.0), &v->area);
+    if (s == PT_OK) s = pt_jnum_opt(o, "air_density_kg_m3", PT_IN_OC(0.0, 2.0), PT_AIR_DENSITY_DEFAULT, &v->rho);
+    if (s == PT_OK) s = pt_jnum(o, "rolling_resistance_coefficient", PT_IN(0.0, 1.0), &v->f0);
+    if (s == PT_OK) s = pt_jnum_opt(o, "rolling_resistance_f1_s_m", PT_GE(0.0), 0.0, &v->f1);
+    if (s == PT_OK) s = pt_jnum_opt(o, "rolling_resistance_f2_s2_m2", PT_GE(0.0), 0.0, &v->f2);
+    if (s != PT_OK) return s;
+    /* F_f = m g f (paper 000), f = f0 + f1 v + f2 v^2 */
+    v->roll_a = v->weight * v->f0;
+    v->roll_b = v->weight * v->f1;
+    v->roll_c = v->weight * v->f2;
+    /* F_w = 0.5 rho Cd A v^2 (paper 000's C_D A u^2/21.15 with u in km/h
+     * is this with rho = 1.2258 kg/m^3) */
+    v->aero_k = 0.5 * v->rho * v->cd * v->area;
+    return PT_OK;
+}
+
+static pt_status read_axle(pt_vehicle *v, pt_jobj *o)
+{
+    char path[PT_JSON_PATH_MAX], a[32], b[32];
+    int axle;
+    pt_status s = pt_jenum_opt(o, "driven_axle", axle_names, 3, PT_AXLE_ALL, &axle);
+    if (s != PT_OK) return s;
+    v->axle = (pt_driven_axle)axle;
+    if (v->axle == PT_AXLE_ALL) {
+        if (pt_jobj_peek(o, "driven_axle_load_fraction"))
+            return pt_error(PT_E_SCHEMA,
+                            "%s: only with \"driven_axle\": \"front\" or \"rear\" (with all wheels driven "
+                            "the whole weight is on driven wheels)",
+                            pt_json_path(path, o->path, "driven_axle_load_fraction"));
+        v->axle_share = 1.0;
+    } else {
+        s = pt_jnum(o, "driven_axle_load_fraction", PT_IN_OO(0.0, 1.0), &v->axle_share);
+        if (s != PT_OK) return s;
+    }
+    bool has_h = pt_jobj_peek(o, "cg_height_m") != NULL, has_l = pt_jobj_peek(o, "wheelbase_m") != NULL;
+    if (has_h != has_l)
+        return pt_error(PT_E_SCHEMA, "%s: required key is missing (cg_height_m and wheelbase_m come together)",
+                        pt_json_path(path, o->path, has_h ? "wheelbase_m" : "cg_height_m"));
+    if (!has_h) return PT_OK;
+    s = pt_jnum(o, "cg_height_m", PT_IN_OC(0.0, 10.0), &v->cg_height);
+    if (s == PT_OK) s = pt_jnum(o, "wheelbase_m", PT_IN_OC(0.0, 20.0), &v->wheelbase);
+    if (s != PT_OK) return s;
+    v->load_transfer = true;
+    if (v->axle == PT_AXLE_REAR && !(v->phi * v->cg_height / v->wheelbase < 1.0))
+        return pt_error(PT_E_RANGE,
+                        "%s: adhesion_coefficient * cg_height_m / wheelbase_m must be < 1 for rear-wheel "
+                        "drive, got %s",
+                        pt_json_path(path, o->path, "cg_height_m"),
+                        pt_fmt_double(a, v->phi * v->cg_height / v->wheelbase));
+    (void)b;
+    return PT_OK;
+}
+
+static pt_status vehicle_build(void **out, pt_jobj *o)
+{
+    pt_vehicle *v = calloc(1, sizeof *v);
+    if (!v) return pt_error(PT_E_NOMEM, "vehicle: out of memory");
+    *out = v;
+    int body;
+    pt_status s = pt_jtype(o, "vehicle");
+    if (s == PT_OK) s = pt_jenum_opt(o, "body", body_names, 2, PT_VEHICLE_WHEELED, &body);
+    if (s != PT_OK) return s;
+    v->body = (pt_vehicle_body)body;
+    v->g = PT_G0;
+    s = pt_jnum(o, "mass_kg", PT_IN_OC(0.0, 1e6), &v->mass);
+    if (s != PT_OK) return s;
+    v->weight = v->mass * v->g;
+    s = pt_jnum(o, v->body == PT_VEHICLE_TRACKED ? "sprocket_radius_m" : "wheel_radius_m", PT_IN_OC(0.0, 5.0),
+                &v->radius);
+    if (s == PT_OK) s = read_inertia(v, o);
+    if (s == PT_OK) s = pt_jnum_opt(o, "grade", PT_IN(-1.0, 1.0), 0.0, &v->grade);
+    if (s == PT_OK) s = pt_jnum_opt(o, "adhesion_coefficient", PT_IN_OC(0.0, 2.0), PT_ADHESION_DEFAULT, &v->phi);
+    if (s != PT_OK) return s;
+    if (v->body == PT_VEHICLE_TRACKED) return pt_vehicle_read_tracked(v, o);
+    s = read_road_load_wheeled(v, o);
+    if (s == PT_OK) s = read_axle(v, o);
+    return s;
+}
+
+static const pt_component_kind vehicle_kind = {"vehicle", vehicle_build, vehicle_destroy};
+
+pt_status pt_vehicle_new_from_json(pt_vehicle **out, const char *json, size_t len)
+{
+    return pt_component_from_json((void **)out, &vehicle_kind, json, len);
+}
+
+pt_status pt_vehicle_new_from_file(pt_vehicle **out, const char *path)
+{
+    return pt_component_from_file((void **)out, &vehicle_kind, path);
+}
+
+void pt_vehicle_free(pt_vehicle *vehicle) { vehicle_destroy(vehicle); }
+
+pt_status pt_vehicle_build_item(pt_vehicle **out, const cJSON *item, const char *path)
+{
+    return pt_component_from_item((void **)out, &vehicle_kind, item, path);
+}
+
+/* ---- writing ------------------------------------------------------------ */
+
+pt_status pt_vehicle_to_json(char *buf, size_t cap, size_t *needed, const pt_vehicle *v)
+{
+    if (needed) *needed = 0;
+    if (!v) return pt_error(PT_E_INVALID_ARG, "vehicle: vehicle is NULL");
+    cJSON *r = cJSON_CreateObject();
+    bool ok = r != NULL;
+    bool tracked = v->body == PT_VEHICLE_TRACKED;
+    ok = ok && pt_jw_str(r, "type", "vehicle");
+    ok = ok && pt_jw_str(r, "body", body_names[v->body]);
+    ok = ok && pt_jw_num(r, "mass_kg", v->mass);
+    ok = ok && pt_jw_num(r, tracked ? "sprocket_radius_m" : "wheel_radius_m", v->radius);
+    if (v->has_delta) {
+        ok = ok && pt_jw_num(r, "rotating_mass_factor", v->delta);
+    } else {
+        ok = ok && pt_jw_num(r, "wheel_inertia_kg_m2", v->j_wheel);
+        ok = ok && pt_jw_num(r, "driveline_inertia_kg_m2", v->j_driveline);
+    }
+    ok = ok && pt_jw_num(r, "grade", v->grade);
+    ok = ok && pt_jw_num(r, "adhesion_coefficient", v->phi);
+    if (v->coast_down) {
+        cJSON *c = cJSON_CreateObject();
+        ok = ok && c && cJSON_AddItemToObject(r, "coast_down", c);
+        if (!ok) cJSON_Delete(c);
+        ok = ok && pt_jw_num(c, "a_n", v->cd_a);
+        ok = ok && pt_jw_num(c, "b_n_s_m", v->cd_b);
+        ok = ok && pt_jw_num(c, "c_n_s2_m2", v->cd_c);
+    } else {
+        ok = ok && pt_jw_num(r, "drag_coefficient", v->cd);
+        ok = ok && pt_jw_num(r, "frontal_area_m2", v->area);
+        ok = ok && pt_jw_num(r, "air_density_kg_m3", v->rho);
+        ok = ok && pt_jw_num(r, "rolling_resistance_coefficient", v->f0);
+        if (!tracked) {
+            ok = ok && pt_jw_num(r, "rolling_resistance_f1_s_m", v->f1);
+            ok = ok && pt_jw_num(r, "rolling_resistance_f2_s2_m2", v->f2);
+        }
+    }
+    if (tracked) {
+        ok = ok && pt_vehicle_write_tracked(r, v);
+    } else {
+        ok = ok && pt_jw_str(r, "driven_axle", axle_names[v->axle]);
+        if (v->axle != PT_AXLE_ALL) ok = ok && pt_jw_num(r, "driven_axle_load_fraction", v->axle_share);
+        if (v->load_transfer) {
+            ok = ok && pt_jw_num(r, "cg_height_m", v->cg_height);
+            ok = ok && pt_jw_num(r, "wheelbase_m", v->wheelbase);
+        }
+    }
+    return pt_json_emit(r, ok, buf, cap, needed);
+}
+
+/* ---- parameters --------------------------------------------------------- */
+
+pt_status pt_vehicle_get_body(pt_vehicle_body *out, const pt_vehicle *v)
+{
+    if (!out || !v) return pt_error(PT_E_INVALID_ARG, "vehicle: %s is NULL", out ? "vehicle" : "out");
+    *out = v->body;
+    return PT_OK;
+}
+
+pt_status pt_vehicle_param(double *out, const pt_vehicle *v, const char *name)
+{
+    if (!out || !v || !name)
+        return pt_error(PT_E_INVALID_ARG, "vehicle: %s is NULL", !out ? "out" : !v ? "vehicle" : "name");
+    double flat_const = v->body == PT_VEHICLE_TRACKED ? pt_vehicle_terrain_const(v, &v->terrain[0]) : 0.0;
+    double roll_a = v->body == PT_VEHICLE_TRACKED ? v->weight * v->terrain[0].f_r : v->roll_a;
+    const struct {
+        const char *name;
+        double value;
+    } table[] = {
+        {"mass_kg", v->mass},
+        {"equivalent_mass_kg", v->m_eq},
+        {"drive_radius_m", v->radius},
+        {"grade", v->grade},
+        {"adhesion_coefficient", v->phi},
+        {"aero_n_s2_m2", v->aero_k},
+        {"roll_a_n", roll_a + flat_const},
+        {"roll_b_n_s_m", v->roll_b},
+        {"roll_c_n_s2_m2", v->roll_c},
+        {"terrain_count", (double)v->nterrain},
+    };
+    size_t n = sizeof table / sizeof table[0];
+    for (size_t i = 0; i < n; ++i)
+        if (strcmp(name, table[i].name) == 0) {
+            *out = table[i].value;
+            return PT_OK;
+        }
+    *out = 0.0;
+    char list[400];
+    size_t used = 0;
+    for (size_t i = 0; i < n; ++i)
+        used += (size_t)snprintf(list + used, sizeof list - used, "%s\"%s\"", i ? ", " : "", table[i].name);
+    return pt_error(PT_E_NOT_FOUND, "vehicle: no parameter named \"%.40s\" (available: %s)", name, list);
+}
+
+pt_status pt_vehicle_equivalent_mass(double *out_kg, const pt_vehicle *v, double extra)
+{
+    char a[32];
+    if (!out_kg || !v) return pt_error(PT_E_INVALID_ARG, "vehicle: %s is NULL", out_kg ? "vehicle" : "out_kg");
+    *out_kg = v->m_eq;
+    if (!(extra >= 0.0) || !isfinite(extra))
+        return pt_error(PT_E_RANGE, "vehicle: extra inertia = %s kg m^2 (expected a finite number >= 0)",
+                        pt_fmt_double(a, extra));
+    if (extra > 0.0 && v->has_delta)
+        return pt_error(PT_E_UNSUPPORTED,
+                        "vehicle: rotating_mass_factor already includes every rotating mass; give "
+                        "wheel_inertia_kg_m2 and driveline_inertia_kg_m2 instead to add reflected inertia");
+    *out_kg = v->m_eq + extra / (v->radius * v->radius);
+    return PT_OK;
+}
+
+/* ---- queries ------------------------------------------------------------ */
+
+/* Validate one point; idx is "" or "[k]". */
+pt_status pt_vehicle_check_point(const char *idx, double speed, double accel, double grade)
+{
+    char a[32];
+    if (!(speed >= 0.0) || !isfinite(speed))
+        return pt_error(PT_E_RANGE, "vehicle: speed%s = %s m/s (expected a finite number >= 0)", idx,
+                        pt_fmt_double(a, speed));
+    if (!isfinite(accel))
+        return pt_error(PT_E_RANGE, "vehicle: acceleration%s = %s m/s^2 (expected a finite number)", idx,
+                        pt_fmt_double(a, accel));
+    if (!isfinite(grade))
+        return pt_error(PT_E_RANGE, "vehicle: grade%s = %s (expected a finite number)", idx, pt_fmt_double(a, grade));
+    return PT_OK;
+}
+
+static void set(double *p, double x)
+{
+    if (p) *p = x;
+}
+
+/* The four forces at a validated point. For a tracked vehicle: straight
+ * running on terrain 0, F_roll = f_r G cos(alpha) + 2 (R_c + R_b). */
+static void forces_at(double out[4], const pt_vehicle *v, double speed, double accel, double grade)
+{
+    double s, c;
+    pt_vehicle_trig(grade, &s, &c);
+    if (v->body == PT_VEHICLE_TRACKED)
+        out[0] = v->weight * v->terrain[0].f_r * c + pt_vehicle_terrain_const(v, &v->terrain[0]);
+    else
+        out[0] = pt_vehicle_roll_(v, speed, c);
+    out[1] = pt_vehicle_aero_(v, speed);
+    out[2] = v->weight * s;   /* m g sin(alpha), paper 000 P2 */
+    out[3] = v->m_eq * accel; /* delta m du/dt, paper 000 P3 */
+}
+
+pt_status pt_vehicle_forces(double *roll, double *aero, double *grd, double *inertia, const pt_vehicle *v,
+                            double speed, double accel, double grade)
+{
+    double f[4] = {0, 0, 0, 0};
+    pt_status s = v ? pt_vehicle_check_point("", speed, accel, grade)
+                    : pt_error(PT_E_INVALID_ARG, "vehicle: vehicle is NULL");
+    if (s == PT_OK) forces_at(f, v, speed, accel, grade);
+    set(roll, f[0]);
+    set(aero, f[1]);
+    set(grd, f[2]);
+    set(inertia, f[3]);
+    return s;
+}
+
+static const char *index_text(char buf[32], size_t k)
+{
+    snprintf(buf, 32, "[%zu]", k);
+    return buf;
+}
+
+pt_status pt_vehicle_forces_array(double *roll, double *aero, double *grd, double *inertia, const pt_vehicle *v,
+                                  const double *speed, const double *accel, const double *grade, size_t n)
+{
+    if (!v || (n && !speed))
+        return pt_error(PT_E_INVALID_ARG, "vehicle: %s is NULL", v ? "speed" : "vehicle");
+    pt_status first = PT_OK;
+    char idx[32];
+    for (size_t k = 0; k < n; ++k) {
+        double a = accel ? accel[k] : 0.0, g = grade ? grade[k] : v->grade, f[4] = {0, 0, 0, 0};
+        if (speed[k] >= 0.0 && speed[k] < HUGE_VAL && isfinite(a) && isfinite(g)) {
+            forces_at(f, v, speed[k], a, g);
+        } else if (first == PT_OK) {
+            first = pt_vehicle_check_point(index_text(idx, k), speed[k], a, g);
+        }
+        if (roll) roll[k] = f[0];
+        if (aero) aero[k] = f[1];
+        if (grd) grd[k] = f[2];
+        if (inertia) inertia[k] = f[3];
+    }
+    return first;
+}
+
+static double total_at(const pt_vehicle *v, double speed, double accel, double grade)
+{
+    if (v->body == PT_VEHICLE_WHEELED) return pt_vehicle_force_(v, speed, accel, grade);
+    double f[4];
+    forces_at(f, v, speed, accel, grade);
+    return f[0] + f[1] + f[2] + f[3];
+}
+
+pt_status pt_vehicle_tractive_force(double *force, double *power, const pt_vehicle *v, double speed, double accel,
+                                    double grade)
+{
+    double f = 0.0;
+    pt_status s = v ? pt_vehicle_check_point("", speed, accel, grade)
+                    : pt_error(PT_E_INVALID_ARG, "vehicle: vehicle is NULL");
+    if (s == PT_OK) f = total_at(v, speed, accel, grade);
+    set(force, f);
+    set(power, s == PT_OK ? f * speed : 0.0);
+    return s;
+}
+
+pt_status pt_vehicle_tractive_force_array(double *force, double *power, const pt_vehicle *v, const double *speed,
+                                          const double *accel, const double *grade, size_t n)
+{
+    if (!v || (n && !speed))
+        return pt_error(PT_E_INVALID_ARG, "vehicle: %s is NULL", v ? "speed" : "vehicle");
+    pt_status first = PT_OK;
+    char idx[32];
+    for (size_t k = 0; k < n; ++k) {
+        double a = accel ? accel[k] : 0.0, g = grade ? grade[k] : v->grade, sp = speed[k], f = 0.0;
+        if (sp >= 0.0 && sp < HUGE_VAL && isfinite(a) && isfinite(g)) {
+            f = total_at(v, sp, a, g);
+        } else {
+            if (first == PT_OK) first = pt_vehicle_check_point(index_text(idx, k), sp, a, g);
+            sp = 0.0;
+        }
+        if (force) force[k] = f;
+        if (power) power[k] = f * sp;
+    }
+    return first;
+}
+
+/* Adhesion limit. No load transfer: phi x m g cos(alpha) (paper 000's
+ * phi m g b/L). With load transfer (Wong, Theory of Ground Vehicles, ch. 3,
+ * aerodynamic drag acting at the CG height):
+ *   front drive: phi W cos(alpha) (x + f h/L) / (1 + phi h/L)
+ *   rear drive:  phi W cos(alpha) (x - f h/L) / (1 - phi h/L)
+ * with f = F_roll / (W cos(alpha)) at the given speed. Tracked: phi G cos. */
+double pt_vehicle_max_force_(const pt_vehicle *v, double speed, double grade)
+{
+    double s, c;
+    pt_vehicle_trig(grade, &s, &c);
+    double n = v->weight * c;
+    if (v->body == PT_VEHICLE_TRACKED || v->axle == PT_AXLE_ALL) return v->phi * n;
+    if (!v->load_transfer) return v->phi * v->axle_share * n;
+    double f = pt_vehicle_roll_(v, speed, 1.0) / v->weight, hl = v->cg_height / v->wheelbase, out;
+    if (v->axle == PT_AXLE_FRONT)
+        out = v->phi * n * (v->axle_share + f * hl) / (1.0 + v->phi * hl);
+    else
+        out = v->phi * n * (v->axle_share - f * hl) / (1.0 - v->phi * hl);
+    return out > 0.0 ? out : 0.0;
+}
+
+pt_status pt_vehicle_max_tractive_force(double *force, const pt_vehicle *v, double speed, double grade)
+{
+    pt_status s = v ? pt_vehicle_check_point("", speed, 0.0, grade)
+                    : pt_error(PT_E_INVALID_ARG, "vehicle: vehicle is NULL");
+    set(force, s == PT_OK ? pt_vehicle_max_force_(v, speed, grade) : 0.0);
+    return s;
+}
+
+pt_status pt_vehicle_max_tractive_force_array(double *force, const pt_vehicle *v, const double *speed,
+                                              const double *grade, size_t n)
+{
+    if (!v || (n && (!speed || !force)))
+        return pt_error(PT_E_INVALID_ARG, "vehicle: %s is NULL", !v ? "vehicle" : !speed ? "speed" : "out_force_n");
+    pt_status first = PT_OK;
+    char idx[32];
+    for (size_t k = 0; k < n; ++k) {
+        double g = grade ? grade[k] : v->grade;
+        if (speed[k] >= 0.0 && speed[k] < HUGE_VAL && isfinite(g)) {
+            force[k] = pt_vehicle_max_force_(v, speed[k], g);
+        } else {
+            force[k] = 0.0;
+            if (first == PT_OK) first = pt_vehicle_check_point(index_text(idx, k), speed[k], 0.0, g);
+        }
+    }
+    return first;
+}
+
+static pt_status check_force(const char *idx, double speed, double force)
+{
+    char a[32];
+    pt_status s = pt_vehicle_check_point(idx, speed, 0.0, 0.0);
+    if (s == PT_OK && !isfinite(force))
+        s = pt_error(PT_E_RANGE, "vehicle: tractive force%s = %s N (expected a finite number)", idx,
+                     pt_fmt_double(a, force));
+    return s;
+}
+
+/* D = (F_t - F_w) / (m g), paper 000 */
+pt_status pt_vehicle_dynamic_factor(double *out, const pt_vehicle *v, double speed, double force)
+{
+    if (!out || !v) return pt_error(PT_E_INVALID_ARG, "vehicle: %s is NULL", out ? "vehicle" : "out_d");
+    *out = 0.0;
+    pt_status s = check_force("", speed, force);
+    if (s == PT_OK) *out = (force - pt_vehicle_aero_(v, speed)) / v->weight;
+    return s;
+}
+
+pt_status pt_vehicle_dynamic_factor_array(double *out, const pt_vehicle *v, const double *speed, const double *force,
+                                          size_t n)
+{
+    if (!v || (n && (!out || !speed || !force)))
+        return pt_error(PT_E_INVALID_ARG, "vehicle: %s is NULL",
+                        !v ? "vehicle" : !out ? "out_d" : !speed ? "speed" : "tractive_force");
+    pt_status first = PT_OK;
+    char idx[32];
+    for (size_t k = 0; k < n; ++k) {
+        if (speed[k] >= 0.0 && speed[k] < HUGE_VAL && isfinite(force[k])) {
+            out[k] = (force[k] - pt_vehicle_aero_(v, speed[k])) / v->weight;
+        } else {
+            out[k] = 0.0;
+            if (first == PT_OK) first = check_force(index_text(idx, k), speed[k], force[k]);
+        }
+    }
+    return first;
+}
+
+/* ---- pt_check_json ------------------------------------------------------ */
+
+pt_status pt_vehicle_describe(char *line, size_t cap, const cJSON *doc)
+{
+    pt_vehicle *v;
+    pt_status s = pt_vehicle_build_item(&v, doc, "");
+    if (s != PT_OK) return s;
+    char m[32], me[32], r[32], k[32], ph[32];
+    pt_fmt_double(m, v->mass);
+    pt_fmt_double(me, v->m_eq);
+    pt_fmt_double(r, v->radius);
+    pt_fmt_double(k, v->aero_k);
+    pt_fmt_double(ph, v->phi);
+    if (v->body == PT_VEHICLE_TRACKED) {
+        char b[32], l[32], names[200] = "";
+        size_t used = 0;
+        for (int32_t i = 0; i < v->nterrain && used < sizeof names - 40; ++i)
+            used += (size_t)snprintf(names + used, sizeof names - used, "%s%s", i ? ", " : "", v->terrain[i].name);
+        snprintf(line, cap,
+                 "vehicle: tracked, %s kg (equivalent %s kg), tread %s m, track length %s m, sprocket radius %s m, "
+                 "drag %s N/(m/s)^2, %d terrain%s (%s)",
+                 m, me, pt_fmt_double(b, v->tread), pt_fmt_double(l, v->track_length), r, k, (int)v->nterrain,
+                 v->nterrain == 1 ? "" : "s", names);
+    } else {
+        char a[32], f[32];
+        snprintf(line, cap,
+                 "vehicle: wheeled, %s kg (equivalent %s kg), wheel radius %s m, road load %s + %s v^2 N%s, "
+                 "adhesion %s on %s",
+                 m, me, r, pt_fmt_double(a, v->roll_a), k, v->coast_down ? " (coast-down)" : "", ph,
+                 v->axle == PT_AXLE_ALL ? "all wheels" : v->axle == PT_AXLE_FRONT ? "the front axle" : "the rear axle");
+        (void)f;
+    }
+    pt_vehicle_free(v);
+    return PT_OK;
+}
