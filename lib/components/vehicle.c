@@ -28,7 +28,7 @@ static void vehicle_destroy(void *obj) { free(obj); }
 static pt_status read_inertia(pt_vehicle *v, pt_jobj *o)
 {
     char path[PT_JSON_PATH_MAX];
-    v->has_delta = pt_jobj_peek(o, "rotating_mass_factor") != NULL;
+    v->has_delta = pt_jobj_take(o, "rotating_mass_factor") != NULL;
     if (v->has_delta) {
         const char *other = pt_jobj_peek(o, "wheel_inertia_kg_m2")       ? "wheel_inertia_kg_m2"
                             : pt_jobj_peek(o, "driveline_inertia_kg_m2") ? "driveline_inertia_kg_m2"
@@ -57,7 +57,7 @@ static pt_status read_road_load_wheeled(pt_vehicle *v, pt_jobj *o)
 {
     char path[PT_JSON_PATH_MAX];
     pt_status s;
-    if (pt_jobj_peek(o, "coast_down")) {
+    if (pt_jobj_take(o, "coast_down")) {
         for (size_t i = 0; i < sizeof cdaf_keys / sizeof cdaf_keys[0]; ++i)
             if (pt_jobj_peek(o, cdaf_keys[i]))
                 return pt_error(PT_E_SCHEMA,
@@ -105,7 +105,7 @@ static pt_status read_axle(pt_vehicle *v, pt_jobj *o)
     if (s != PT_OK) return s;
     v->axle = (pt_driven_axle)axle;
     if (v->axle == PT_AXLE_ALL) {
-        if (pt_jobj_peek(o, "driven_axle_load_fraction"))
+        if (pt_jobj_take(o, "driven_axle_load_fraction"))
             return pt_error(PT_E_SCHEMA,
                             "%s: only with \"driven_axle\": \"front\" or \"rear\" (with all wheels driven "
                             "the whole weight is on driven wheels)",
@@ -115,7 +115,7 @@ static pt_status read_axle(pt_vehicle *v, pt_jobj *o)
         s = pt_jnum(o, "driven_axle_load_fraction", PT_IN_OO(0.0, 1.0), &v->axle_share);
         if (s != PT_OK) return s;
     }
-    bool has_h = pt_jobj_peek(o, "cg_height_m") != NULL, has_l = pt_jobj_peek(o, "wheelbase_m") != NULL;
+    bool has_h = pt_jobj_take(o, "cg_height_m") != NULL, has_l = pt_jobj_take(o, "wheelbase_m") != NULL;
     if (has_h != has_l)
         return pt_error(PT_E_SCHEMA, "%s: required key is missing (cg_height_m and wheelbase_m come together)",
                         pt_json_path(path, o->path, has_h ? "wheelbase_m" : "cg_height_m"));
@@ -499,17 +499,24 @@ pt_status pt_vehicle_dynamic_factor_array(double *out, const pt_vehicle *v, cons
 
 /* ---- pt_check_json ------------------------------------------------------ */
 
+/* x to 6 significant digits, in the C locale's notation */
+static const char *fmt6(char buf[32], double x)
+{
+    snprintf(buf, 32, "%.6g", x);
+    return pt_fmt_double(buf, strtod(buf, NULL));
+}
+
 pt_status pt_vehicle_describe(char *line, size_t cap, const cJSON *doc)
 {
     pt_vehicle *v;
     pt_status s = pt_vehicle_build_item(&v, doc, "");
     if (s != PT_OK) return s;
     char m[32], me[32], r[32], k[32], ph[32];
-    pt_fmt_double(m, v->mass);
-    pt_fmt_double(me, v->m_eq);
-    pt_fmt_double(r, v->radius);
-    pt_fmt_double(k, v->aero_k);
-    pt_fmt_double(ph, v->phi);
+    fmt6(m, v->mass);
+    fmt6(me, v->m_eq);
+    fmt6(r, v->radius);
+    fmt6(k, v->aero_k);
+    fmt6(ph, v->phi);
     if (v->body == PT_VEHICLE_TRACKED) {
         char b[32], l[32], names[200] = "";
         size_t used = 0;
@@ -518,14 +525,14 @@ pt_status pt_vehicle_describe(char *line, size_t cap, const cJSON *doc)
         snprintf(line, cap,
                  "vehicle: tracked, %s kg (equivalent %s kg), tread %s m, track length %s m, sprocket radius %s m, "
                  "drag %s N/(m/s)^2, %d terrain%s (%s)",
-                 m, me, pt_fmt_double(b, v->tread), pt_fmt_double(l, v->track_length), r, k, (int)v->nterrain,
+                 m, me, fmt6(b, v->tread), fmt6(l, v->track_length), r, k, (int)v->nterrain,
                  v->nterrain == 1 ? "" : "s", names);
     } else {
         char a[32], f[32];
         snprintf(line, cap,
                  "vehicle: wheeled, %s kg (equivalent %s kg), wheel radius %s m, road load %s + %s v^2 N%s, "
                  "adhesion %s on %s",
-                 m, me, r, pt_fmt_double(a, v->roll_a), k, v->coast_down ? " (coast-down)" : "", ph,
+                 m, me, r, fmt6(a, v->roll_a), k, v->coast_down ? " (coast-down)" : "", ph,
                  v->axle == PT_AXLE_ALL ? "all wheels" : v->axle == PT_AXLE_FRONT ? "the front axle" : "the rear axle");
         (void)f;
     }
