@@ -130,8 +130,10 @@ PT_API pt_status pt_vehicle_forces(double *out_roll_n, double *out_aero_n, doubl
 /**
  * pt_vehicle_forces() at n points. Any output may be NULL; acceleration NULL
  * means 0 everywhere; grade NULL means the vehicle's default grade.
- * @return as pt_vehicle_forces(); on PT_E_RANGE the message names the first
- *         bad index and the outputs at bad points are 0.
+ * @return as pt_vehicle_forces(), and PT_E_INVALID_ARG for a NULL speed
+ *         array with n > 0 (or, for the functions with one output, a NULL
+ *         output); on PT_E_RANGE the message names the first bad index and
+ *         the outputs at bad points are 0 (the other points are computed).
  * @since 0.1
  */
 PT_API pt_status pt_vehicle_forces_array(double *out_roll_n, double *out_aero_n, double *out_grade_n,

@@ -604,6 +604,11 @@ static void test_bad_inputs(void)
     CHECK_ERR(pt_vehicle_terrain_id(&id, v, "hard"), PT_E_UNSUPPORTED, "vehicle: terrains need \"body\": \"tracked\"");
     pt_vehicle_free(v);
     pt_vehicle_free(NULL);
+    v = (pt_vehicle *)&v;
+    CHECK_ERR(pt_vehicle_new_from_file(&v, "/nonexistent/car.json"), PT_E_IO,
+              "/nonexistent/car.json: cannot open: No such file or directory");
+    CHECK(v == NULL);
+    CHECK_ERR(pt_vehicle_new_from_json(NULL, "{}", 2), PT_E_INVALID_ARG, "vehicle: out is NULL");
 }
 
 int main(void)
