@@ -99,7 +99,7 @@ static pt_status read_road_load_wheeled(pt_vehicle *v, pt_jobj *o)
 
 static pt_status read_axle(pt_vehicle *v, pt_jobj *o)
 {
-    char path[PT_JSON_PATH_MAX], a[32], b[32];
+    char path[PT_JSON_PATH_MAX], a[32];
     int axle;
     pt_status s = pt_jenum_opt(o, "driven_axle", axle_names, 3, PT_AXLE_ALL, &axle);
     if (s != PT_OK) return s;
@@ -130,7 +130,6 @@ static pt_status read_axle(pt_vehicle *v, pt_jobj *o)
                         "drive, got %s",
                         pt_json_path(path, o->path, "cg_height_m"),
                         pt_fmt_double(a, v->phi * v->cg_height / v->wheelbase));
-    (void)b;
     return PT_OK;
 }
 
@@ -243,8 +242,6 @@ pt_status pt_vehicle_param(double *out, const pt_vehicle *v, const char *name)
 {
     if (!out || !v || !name)
         return pt_error(PT_E_INVALID_ARG, "vehicle: %s is NULL", !out ? "out" : !v ? "vehicle" : "name");
-    double flat_const = v->body == PT_VEHICLE_TRACKED ? pt_vehicle_terrain_const(v, &v->terrain[0]) : 0.0;
-    double roll_a = v->body == PT_VEHICLE_TRACKED ? v->weight * v->terrain[0].f_r : v->roll_a;
     const struct {
         const char *name;
         double value;
@@ -255,7 +252,7 @@ pt_status pt_vehicle_param(double *out, const pt_vehicle *v, const char *name)
         {"grade", v->grade},
         {"adhesion_coefficient", v->phi},
         {"aero_n_s2_m2", v->aero_k},
-        {"roll_a_n", roll_a + flat_const},
+        {"roll_a_n", v->roll_a + v->roll_const},
         {"roll_b_n_s_m", v->roll_b},
         {"roll_c_n_s2_m2", v->roll_c},
         {"terrain_count", (double)v->nterrain},
@@ -318,10 +315,7 @@ static void forces_at(double out[4], const pt_vehicle *v, double speed, double a
 {
     double s, c;
     pt_vehicle_trig(grade, &s, &c);
-    if (v->body == PT_VEHICLE_TRACKED)
-        out[0] = v->weight * v->terrain[0].f_r * c + pt_vehicle_terrain_const(v, &v->terrain[0]);
-    else
-        out[0] = pt_vehicle_roll_(v, speed, c);
+    out[0] = pt_vehicle_roll_(v, speed, c);
     out[1] = pt_vehicle_aero_(v, speed);
     out[2] = v->weight * s;   /* m g sin(alpha), paper 000 P2 */
     out[3] = v->m_eq * accel; /* delta m du/dt, paper 000 P3 */
@@ -371,10 +365,7 @@ pt_status pt_vehicle_forces_array(double *roll, double *aero, double *grd, doubl
 
 static double total_at(const pt_vehicle *v, double speed, double accel, double grade)
 {
-    if (v->body == PT_VEHICLE_WHEELED) return pt_vehicle_force_(v, speed, accel, grade);
-    double f[4];
-    forces_at(f, v, speed, accel, grade);
-    return f[0] + f[1] + f[2] + f[3];
+    return pt_vehicle_force_(v, speed, accel, grade);
 }
 
 pt_status pt_vehicle_tractive_force(double *force, double *power, const pt_vehicle *v, double speed, double accel,
@@ -423,7 +414,7 @@ double pt_vehicle_max_force_(const pt_vehicle *v, double speed, double grade)
     double n = v->weight * c;
     if (v->body == PT_VEHICLE_TRACKED || v->axle == PT_AXLE_ALL) return v->phi * n;
     if (!v->load_transfer) return v->phi * v->axle_share * n;
-    double f = pt_vehicle_roll_(v, speed, 1.0) / v->weight, hl = v->cg_height / v->wheelbase, out;
+    double f = (pt_vehicle_roll_(v, speed, 1.0) - v->roll_const) / v->weight, hl = v->cg_height / v->wheelbase, out;
     if (v->axle == PT_AXLE_FRONT)
         out = v->phi * n * (v->axle_share + f * hl) / (1.0 + v->phi * hl);
     else
@@ -528,13 +519,12 @@ pt_status pt_vehicle_describe(char *line, size_t cap, const cJSON *doc)
                  m, me, fmt6(b, v->tread), fmt6(l, v->track_length), r, k, (int)v->nterrain,
                  v->nterrain == 1 ? "" : "s", names);
     } else {
-        char a[32], f[32];
+        char a[32];
         snprintf(line, cap,
                  "vehicle: wheeled, %s kg (equivalent %s kg), wheel radius %s m, road load %s + %s v^2 N%s, "
                  "adhesion %s on %s",
                  m, me, r, fmt6(a, v->roll_a), k, v->coast_down ? " (coast-down)" : "", ph,
                  v->axle == PT_AXLE_ALL ? "all wheels" : v->axle == PT_AXLE_FRONT ? "the front axle" : "the rear axle");
-        (void)f;
     }
     pt_vehicle_free(v);
     return PT_OK;

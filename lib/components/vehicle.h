@@ -2,11 +2,13 @@
  * powertrain and DP layers. Everything is precomputed at construction so an
  * evaluation is a handful of multiplications:
  *
- *   F_roll    = (roll_a + roll_b v + roll_c v^2) cos(alpha)
+ *   F_roll    = (roll_a + roll_b v + roll_c v^2) cos(alpha) + roll_const
  *   F_aero    = aero_k v^2
  *   F_grade   = weight sin(alpha)                (weight = m g)
  *   F_inertia = m_eq a
  *
+ * (roll_const = 2 (R_c + R_b) of terrain 0 for a tracked vehicle, else 0;
+ * these straight-running forms hold for both bodies, terrain 0.)
  * Inputs are NOT validated here (the public functions do that): speed >= 0
  * and finite, grade finite. m_eq excludes the engine/motor/gear inertias,
  * which the powertrain adds as J_extra / r^2 (see pt_vehicle_equivalent_mass)
@@ -48,7 +50,7 @@ struct pt_vehicle {
     double cd, area, rho, f0, f1, f2; /* Cd/A/f form */
     double cd_a, cd_b, cd_c;          /* coast-down form */
     /* road load, precomputed (terrain 0 for tracked) */
-    double roll_a, roll_b, roll_c, aero_k;
+    double roll_a, roll_b, roll_c, roll_const, aero_k;
     double grade; /* default road grade, tan(alpha) */
     /* adhesion */
     double phi;
@@ -72,12 +74,13 @@ static inline void pt_vehicle_trig(double grade, double *s, double *c)
 
 static inline double pt_vehicle_roll_(const pt_vehicle *v, double speed, double cos_a)
 {
-    return (v->roll_a + (v->roll_b + v->roll_c * speed) * speed) * cos_a;
+    return (v->roll_a + (v->roll_b + v->roll_c * speed) * speed) * cos_a + v->roll_const;
 }
 
 static inline double pt_vehicle_aero_(const pt_vehicle *v, double speed) { return v->aero_k * speed * speed; }
 
-/* Total tractive force demand at the wheels (straight running, terrain 0). */
+/* Total tractive force demand at the wheels (straight running, terrain 0):
+ * the fast path for the powertrain and DP layers. */
 static inline double pt_vehicle_force_(const pt_vehicle *v, double speed, double accel, double grade)
 {
     double s, c;

@@ -85,6 +85,7 @@ pt_status pt_vehicle_read_tracked(pt_vehicle *v, pt_jobj *o)
     /* terrain 0's values for the straight-running queries */
     v->roll_a = v->weight * v->terrain[0].f_r;
     v->roll_b = v->roll_c = 0.0;
+    v->roll_const = pt_vehicle_terrain_const(v, &v->terrain[0]);
     v->aero_k = 0.5 * v->rho * v->cd * v->area; /* both tracks: 2 x Cd rho A V^2 / 4 */
     return PT_OK;
 }

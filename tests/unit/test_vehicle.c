@@ -414,6 +414,32 @@ static void test_tracked_symmetry_and_limits(void)
     pt_vehicle_free(v);
 }
 
+static void test_tracked_straight_matches_inline(void)
+{
+    /* the inline straight-running evaluator (powertrain/DP fast path) on a
+     * vehicle whose terrain 0 has compaction and bulldozing resistance */
+    pt_vehicle *v = make("{\"type\": \"vehicle\", \"body\": \"tracked\", \"mass_kg\": 13850,"
+                         " \"sprocket_radius_m\": 0.26, \"drag_coefficient\": 1.1, \"frontal_area_m2\": 5.5,"
+                         " \"rolling_resistance_coefficient\": 0.07, \"tread_m\": 2.5,"
+                         " \"track_contact_length_m\": 3.3, \"cg_height_m\": 1, \"wheel_inertia_kg_m2\": 40,"
+                         " \"terrains\": [{\"name\": \"soft\", \"compaction_resistance_n\": 1500,"
+                         " \"bulldozing_resistance_n\": 500, \"lateral_resistance_max\": 0.7}]}");
+    if (!v) return;
+    for (int k = 0; k < 5; ++k) {
+        double sp = 2.0 * k, acc = 0.2 * k - 0.4, gr = 0.03 * k - 0.06, sum, f, roll;
+        CHECK_OK(pt_vehicle_track_forces(NULL, NULL, &sum, NULL, v, sp, acc, gr, 0.0, 0));
+        CHECK_OK(pt_vehicle_tractive_force(&f, NULL, v, sp, acc, gr));
+        CHECK_REL(f, sum, 1e-13);
+        CHECK_REL(pt_vehicle_force_(v, sp, acc, gr), sum, 1e-13);
+        CHECK_OK(pt_vehicle_forces(&roll, NULL, NULL, NULL, v, sp, acc, gr));
+        CHECK_REL(roll, 0.07 * 13850 * G0 / sqrt(1.0 + gr * gr) + 4000.0, 1e-14);
+    }
+    double meq;
+    CHECK_OK(pt_vehicle_param(&meq, v, "equivalent_mass_kg"));
+    CHECK_REL(meq, 13850 + 40 / (0.26 * 0.26), 1e-15);
+    pt_vehicle_free(v);
+}
+
 static void test_tracked_feasibility(void)
 {
     pt_vehicle *v = make(hetv);
@@ -622,6 +648,7 @@ int main(void)
     test_arrays_match_points();
     test_tracked_hand_calculation();
     test_tracked_symmetry_and_limits();
+    test_tracked_straight_matches_inline();
     test_tracked_feasibility();
     test_round_trip();
     test_bad_inputs();
