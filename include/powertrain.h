@@ -39,5 +39,6 @@
 #include <powertrain/builtin.h>
 #include <powertrain/check.h>
 #include <powertrain/dp.h>
+#include <powertrain/vehicle.h>
 
 #endif /* POWERTRAIN_H */

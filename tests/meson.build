@@ -12,6 +12,7 @@ pt_unit_tests = {
   'json': ['unit/test_json.c'],
   'status': ['unit/test_status.c'],
   'dp': ['unit/test_dp.c'],
+  'vehicle': ['unit/test_vehicle.c'],
 }
 foreach name, srcs : pt_unit_tests
   exe = executable('test_' + name, srcs,

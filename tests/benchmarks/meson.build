@@ -4,3 +4,5 @@ bench_dp = executable('bench_dp', 'bench_dp.c',
   dependencies: [libpowertrain_dep, m_dep],
   c_args: pt_test_c_args)
 benchmark('dp_callback', bench_dp, timeout: 300)
+bench_vehicle = executable('bench_vehicle', 'bench_vehicle.c', dependencies: [libpowertrain_dep])
+benchmark('vehicle', bench_vehicle, timeout: 120)

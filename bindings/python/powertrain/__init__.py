@@ -11,10 +11,22 @@ from ._errors import PowertrainError
 from ._native import lib as _lib
 from .core import Table1D, Table2D, builtin_text, builtins, check, check_file, document_types
 from .dp import DP
+from .vehicle import Vehicle
 
 __version__ = _lib.pt_version_string().decode()
 version_number = _lib.pt_version_number()
 library_path = _lib.path
 
-__all__ = ["DP", "PowertrainError", "Table1D", "Table2D", "builtins", "builtin_text", "check", "check_file",
-           "document_types", "__version__"]
+__all__ = [
+    "DP",
+    "PowertrainError",
+    "Table1D",
+    "Table2D",
+    "Vehicle",
+    "builtin_text",
+    "builtins",
+    "check",
+    "check_file",
+    "document_types",
+    "__version__",
+]
