@@ -38,5 +38,9 @@
 #include <powertrain/table.h>
 #include <powertrain/builtin.h>
 #include <powertrain/check.h>
+#include <powertrain/gearbox.h>
+#include <powertrain/clutch.h>
+#include <powertrain/coupler.h>
+#include <powertrain/planetary.h>
 
 #endif /* POWERTRAIN_H */

@@ -1,10 +1,18 @@
 /* The document types pt_check_json() knows. Add one line per model. */
 #include "check_registry.h"
 
+#include "components/clutch.h"
+#include "components/coupler.h"
+#include "components/gearbox.h"
+#include "components/planetary.h"
 #include "core/table_json.h"
 
 const pt_check_entry pt_check_entries[] = {
     {"table1d", pt_table_describe},
     {"table2d", pt_table_describe},
+    {"gearbox", pt_gearbox_describe},
+    {"clutch", pt_clutch_describe},
+    {"torque_coupler", pt_coupler_describe},
+    {"planetary", pt_planetary_describe},
 };
 const size_t pt_check_entry_count = sizeof pt_check_entries / sizeof pt_check_entries[0];

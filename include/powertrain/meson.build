@@ -14,7 +14,11 @@ pt_version_h = configure_file(
 pt_public_headers = files(
   'builtin.h',
   'check.h',
+  'clutch.h',
+  'coupler.h',
   'export.h',
+  'gearbox.h',
+  'planetary.h',
   'status.h',
   'table.h',
 )

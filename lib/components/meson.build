@@ -1,7 +1,11 @@
 # Component models, one file per model.
 pt_sources += files(
   'builtin.c',
+  'clutch.c',
   'component.c',
+  'coupler.c',
+  'gearbox.c',
+  'planetary.c',
 )
 
 # Built-in component data (lib/components/data/*.json, with provenance in

@@ -19,6 +19,7 @@ c_char_pp = ctypes.POINTER(ctypes.c_char_p)
 status = ctypes.c_int32
 handle = ctypes.c_void_p
 handle_p = ctypes.POINTER(ctypes.c_void_p)
+c_int32_p = ctypes.POINTER(ctypes.c_int32)
 
 # name: (restype, [argtypes]). Every exported function is listed; the abi
 # test suite fails if one is missing.
@@ -52,6 +53,62 @@ FUNCTIONS = {
     "pt_check_json": (status, [ctypes.c_char_p, ctypes.c_size_t, c_size_t_p, ctypes.c_char_p, ctypes.c_size_t]),
     "pt_check_file": (status, [ctypes.c_char_p, ctypes.c_size_t, c_size_t_p, ctypes.c_char_p]),
     "pt_check_types": (ctypes.c_char_p, []),
+    # gearbox.h
+    "pt_gearbox_new_from_json": (status, [handle_p, ctypes.c_char_p, ctypes.c_size_t]),
+    "pt_gearbox_new_from_file": (status, [handle_p, ctypes.c_char_p]),
+    "pt_gearbox_new_builtin": (status, [handle_p, ctypes.c_char_p]),
+    "pt_gearbox_free": (None, [handle]),
+    "pt_gearbox_to_json": (status, [ctypes.c_char_p, ctypes.c_size_t, c_size_t_p, handle]),
+    "pt_gearbox_gear_count": (ctypes.c_int32, [handle]),
+    "pt_gearbox_ratio": (status, [c_double_p, handle, ctypes.c_int32]),
+    "pt_gearbox_efficiency": (status, [c_double_p, c_double_p, handle, ctypes.c_int32]),
+    "pt_gearbox_inertia": (status, [c_double_p, handle, ctypes.c_int32]),
+    "pt_gearbox_input": (status, [c_double_p, c_double_p, handle, ctypes.c_int32, ctypes.c_double, ctypes.c_double]),
+    "pt_gearbox_output": (status, [c_double_p, c_double_p, handle, ctypes.c_int32, ctypes.c_double, ctypes.c_double]),
+    "pt_gearbox_input_array": (status, [c_double_p, c_double_p, handle, c_int32_p, c_double_p, c_double_p,
+                                        ctypes.c_size_t]),
+    "pt_gearbox_output_array": (status, [c_double_p, c_double_p, handle, c_int32_p, c_double_p, c_double_p,
+                                         ctypes.c_size_t]),
+    "pt_gearbox_shift": (status, [c_int32_p, handle, ctypes.c_int32, ctypes.c_double, ctypes.c_double]),
+    # clutch.h
+    "pt_clutch_new_from_json": (status, [handle_p, ctypes.c_char_p, ctypes.c_size_t]),
+    "pt_clutch_new_from_file": (status, [handle_p, ctypes.c_char_p]),
+    "pt_clutch_new_builtin": (status, [handle_p, ctypes.c_char_p]),
+    "pt_clutch_free": (None, [handle]),
+    "pt_clutch_to_json": (status, [ctypes.c_char_p, ctypes.c_size_t, c_size_t_p, handle]),
+    "pt_clutch_capacity": (status, [c_double_p, c_double_p, handle]),
+    "pt_clutch_torque": (status, [c_double_p, c_double_p, c_int32_p, handle, ctypes.c_int32, ctypes.c_double,
+                                  ctypes.c_double, ctypes.c_double, ctypes.c_double]),
+    "pt_clutch_slip_loss": (status, [c_double_p, handle, ctypes.c_double, ctypes.c_double]),
+    # coupler.h
+    "pt_coupler_new_from_json": (status, [handle_p, ctypes.c_char_p, ctypes.c_size_t]),
+    "pt_coupler_new_from_file": (status, [handle_p, ctypes.c_char_p]),
+    "pt_coupler_new_builtin": (status, [handle_p, ctypes.c_char_p]),
+    "pt_coupler_free": (None, [handle]),
+    "pt_coupler_to_json": (status, [ctypes.c_char_p, ctypes.c_size_t, c_size_t_p, handle]),
+    "pt_coupler_output": (status, [c_double_p, c_double_p, handle, ctypes.c_double, ctypes.c_double,
+                                   ctypes.c_double, ctypes.c_double]),
+    "pt_coupler_input_speeds": (status, [c_double_p, c_double_p, handle, ctypes.c_double]),
+    "pt_coupler_split": (status, [c_double_p, c_double_p, handle, ctypes.c_double, ctypes.c_double,
+                                  ctypes.c_double]),
+    "pt_coupler_split_t2": (status, [c_double_p, handle, ctypes.c_double, ctypes.c_double, ctypes.c_double]),
+    "pt_coupler_split_array": (status, [c_double_p, c_double_p, handle, ctypes.c_double, ctypes.c_double,
+                                        c_double_p, ctypes.c_size_t]),
+    # planetary.h
+    "pt_planetary_new_from_json": (status, [handle_p, ctypes.c_char_p, ctypes.c_size_t]),
+    "pt_planetary_new_from_file": (status, [handle_p, ctypes.c_char_p]),
+    "pt_planetary_new_builtin": (status, [handle_p, ctypes.c_char_p]),
+    "pt_planetary_free": (None, [handle]),
+    "pt_planetary_to_json": (status, [ctypes.c_char_p, ctypes.c_size_t, c_size_t_p, handle]),
+    "pt_planetary_roles": (status, [c_int32_p, c_int32_p, c_int32_p, handle]),
+    "pt_planetary_speed": (status, [c_double_p, handle, ctypes.c_int32, ctypes.c_double, ctypes.c_double,
+                                    ctypes.c_double]),
+    "pt_planetary_torques": (status, [c_double_p, c_double_p, c_double_p, handle, ctypes.c_int32, ctypes.c_double]),
+    "pt_planetary_check_speeds": (status, [handle, ctypes.c_double, ctypes.c_double, ctypes.c_double]),
+    "pt_planetary_engine_point": (status, [c_double_p, c_double_p, c_double_p, handle, ctypes.c_double,
+                                           ctypes.c_double, ctypes.c_double]),
+    "pt_planetary_engine_points": (status, [c_double_p, c_double_p, c_double_p, c_int32_p, handle,
+                                            ctypes.c_double, ctypes.c_double, c_double_p, ctypes.c_size_t]),
 }
 
 

@@ -1,0 +1,361 @@
+/* Stepped gearbox with final drive (powertrain/gearbox.h).
+ *
+ * Kinematics: w_in = i * w_out with i = ratio[g] * final_drive (paper 002
+ * eq. 20, w_e = w_c * i_gb; paper 000 Table 1: i_1, i_2 and i_0).
+ * Torque: T_in = T_out / (i * eta) when the input drives, T_out * eta_rev / i
+ * when the output drives (paper 001 eq. 1: eta_t N_t T_t and eta_d N_d T_d in
+ * the driving direction; the reverse direction applies the efficiency so that
+ * the loss stays positive, as in Guzzella & Sciarretta, Vehicle Propulsion
+ * Systems, 3rd ed., sec. 3.3.2). */
+#include "components/gearbox.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/error.h"
+#include "core/json.h"
+
+static const char *const shift_speed_names[] = {"input", "output"};
+
+static void gearbox_destroy(void *p)
+{
+    pt_gearbox *g = p;
+    if (!g) return;
+    pt_axis_free(&g->load);
+    free(g->up_given);
+    free(g->down_given);
+    free(g->up_out);
+    free(g->down_out);
+    free(g);
+}
+
+/* o[key] as one number in r for every gear, or an array of n numbers in r.
+ * Missing: every gear gets dflt. */
+static pt_status per_gear(pt_jobj *o, const char *key, int32_t n, pt_range r, double dflt, bool *present,
+                          double *out)
+{
+    char path[PT_JSON_PATH_MAX], want[64];
+    const cJSON *item = pt_jobj_take(o, key);
+    pt_json_path(path, o->path, key);
+    if (present) *present = item != NULL;
+    if (!item) {
+        for (int32_t k = 0; k < n; ++k) out[k] = dflt;
+        return PT_OK;
+    }
+    if (cJSON_IsNumber(item)) {
+        double x;
+        pt_status s = pt_jitem_num(item, path, r, &x);
+        if (s != PT_OK) return s;
+        for (int32_t k = 0; k < n; ++k) out[k] = x;
+        return PT_OK;
+    }
+    if (!cJSON_IsArray(item))
+        return pt_error(PT_E_SCHEMA, "%s: expected %s or an array of %d (one per gear), got %s", path,
+                        pt_range_text(want, r), (int)n, pt_json_kind(item));
+    if (cJSON_GetArraySize(item) != n)
+        return pt_error(PT_E_SCHEMA, "%s: expected %d numbers (one per gear), got %d", path, (int)n,
+                        cJSON_GetArraySize(item));
+    double *v;
+    size_t got;
+    pt_status s = pt_jarr_item(item, path, r, (size_t)n, (size_t)n, &v, &got);
+    if (s != PT_OK) return s;
+    memcpy(out, v, (size_t)n * sizeof *v);
+    free(v);
+    return PT_OK;
+}
+
+static pt_status read_shift_map(pt_gearbox *g, pt_jobj *o)
+{
+    pt_jobj m;
+    bool present;
+    char a[32], b[32], c[32], path[PT_JSON_PATH_MAX];
+    pt_status s = pt_jobj_child(&m, o, "shift_map", false, &present);
+    if (s != PT_OK || !present) return s;
+    if (g->n < 2) return pt_error(PT_E_SCHEMA, "%s: a gearbox with 1 gear has no shifts", m.path);
+    int speed = PT_SHIFT_INPUT_SPEED;
+    double *load = NULL;
+    size_t nl = 0, rows = (size_t)g->n - 1;
+    s = pt_jenum(&m, "speed", shift_speed_names, 2, &speed);
+    if (s == PT_OK) s = pt_jaxis(&m, "load", PT_IN(0.0, 1.0), &load, &nl);
+    if (s == PT_OK) s = pt_jmatrix(&m, "upshift_rad_s", rows, "gear change", nl, "load", PT_GE(0.0), &g->up_given);
+    if (s == PT_OK)
+        s = pt_jmatrix(&m, "downshift_rad_s", rows, "gear change", nl, "load", PT_GE(0.0), &g->down_given);
+    if (s == PT_OK) s = pt_jobj_finish(&m);
+    if (s == PT_OK) s = pt_axis_init(&g->load, load, nl, m.path);
+    free(load);
+    if (s != PT_OK) return s;
+    g->shift_speed = speed;
+    g->up_out = malloc(rows * nl * sizeof *g->up_out);
+    g->down_out = malloc(rows * nl * sizeof *g->down_out);
+    if (!g->up_out || !g->down_out) return pt_error(PT_E_NOMEM, "%s: out of memory", m.path);
+    for (size_t r = 0; r < rows; ++r)
+        for (size_t j = 0; j < nl; ++j) {
+            size_t k = r * nl + j;
+            double u = g->up_given[k], d = g->down_given[k];
+            /* lines drawn in input speed: the upshift line of gear r+1 is
+             * read in gear r+1, the downshift line of gear r+2 in gear r+2 */
+            g->up_out[k] = speed == PT_SHIFT_OUTPUT_SPEED ? u : u / g->total[r];
+            g->down_out[k] = speed == PT_SHIFT_OUTPUT_SPEED ? d : d / g->total[r + 1];
+            /* hysteresis: no hunting at constant speed and load */
+            if (!(g->down_out[k] < g->up_out[k])) {
+                double lim = speed == PT_SHIFT_OUTPUT_SPEED ? u : u * g->total[r + 1] / g->total[r];
+                snprintf(path, sizeof path, "%s/downshift_rad_s/%zu/%zu", m.path, r, j);
+                return pt_error(PT_E_RANGE,
+                                "%s: expected a number < %s (the downshift %zu->%zu must lie below the upshift "
+                                "%zu->%zu at load %s), got %s",
+                                path, pt_fmt_double(a, lim), r + 2, r + 1, r + 1, r + 2,
+                                pt_fmt_double(b, g->load.v[j]), pt_fmt_double(c, d));
+            }
+        }
+    g->has_shift = true;
+    return PT_OK;
+}
+
+static pt_status gearbox_build(void **out, pt_jobj *o)
+{
+    pt_gearbox *g = calloc(1, sizeof *g);
+    if (!g) return pt_error(PT_E_NOMEM, "gearbox: out of memory");
+    *out = g;
+    char path[PT_JSON_PATH_MAX], ipath[PT_JSON_PATH_MAX], a[32], b[32];
+    double *ratios = NULL;
+    size_t n = 0;
+    pt_status s = pt_jtype(o, "gearbox");
+    if (s == PT_OK) s = pt_jarr(o, "ratios", PT_GT(0.0), 1, PT_GEARBOX_MAX_GEARS, &ratios, &n);
+    if (s != PT_OK) return s;
+    g->n = (int32_t)n;
+    memcpy(g->ratio, ratios, n * sizeof *ratios);
+    free(ratios);
+    for (size_t k = 1; k < n; ++k)
+        if (!(g->ratio[k] < g->ratio[k - 1])) {
+            pt_json_path_index(ipath, pt_json_path(path, o->path, "ratios"), k);
+            return pt_error(PT_E_RANGE, "%s: expected a number < %s (ratios from 1st gear must be strictly "
+                            "decreasing), got %s", ipath, pt_fmt_double(a, g->ratio[k - 1]),
+                            pt_fmt_double(b, g->ratio[k]));
+        }
+    bool rev_present;
+    s = pt_jnum_opt(o, "final_drive_ratio", PT_GT(0.0), 1.0, &g->final_drive);
+    if (s == PT_OK) s = pt_jnum_opt(o, "final_drive_efficiency", PT_IN_OC(0.0, 1.0), 1.0, &g->final_eff);
+    if (s == PT_OK) s = per_gear(o, "efficiency", g->n, PT_IN_OC(0.0, 1.0), 1.0, NULL, g->eff);
+    if (s == PT_OK) s = per_gear(o, "efficiency_reverse", g->n, PT_IN_OC(0.0, 1.0), 1.0, &rev_present, g->eff_rev);
+    if (s == PT_OK) s = per_gear(o, "inertia_kg_m2", g->n, PT_GE(0.0), 0.0, NULL, g->inertia);
+    if (s != PT_OK) return s;
+    for (int32_t k = 0; k < g->n; ++k) {
+        if (!rev_present) g->eff_rev[k] = g->eff[k];
+        g->total[k] = g->ratio[k] * g->final_drive;
+        g->eta_fwd[k] = g->eff[k] * g->final_eff;
+        g->eta_rev[k] = g->eff_rev[k] * g->final_eff;
+    }
+    return read_shift_map(g, o);
+}
+
+const pt_component_kind pt_gearbox_kind = {"gearbox", gearbox_build, gearbox_destroy};
+
+pt_status pt_gearbox_new_from_json(pt_gearbox **out, const char *json, size_t len)
+{
+    return pt_component_from_json((void **)out, &pt_gearbox_kind, json, len);
+}
+
+pt_status pt_gearbox_new_from_file(pt_gearbox **out, const char *path)
+{
+    return pt_component_from_file((void **)out, &pt_gearbox_kind, path);
+}
+
+pt_status pt_gearbox_new_builtin(pt_gearbox **out, const char *name)
+{
+    return pt_component_builtin((void **)out, &pt_gearbox_kind, name);
+}
+
+void pt_gearbox_free(pt_gearbox *gearbox) { gearbox_destroy(gearbox); }
+
+static bool all_equal(const double *v, int32_t n)
+{
+    for (int32_t k = 1; k < n; ++k)
+        if (v[k] != v[0]) return false;
+    return true;
+}
+
+static bool write_per_gear(cJSON *obj, const char *key, const double *v, int32_t n)
+{
+    return all_equal(v, n) ? pt_jw_num(obj, key, v[0]) : pt_jw_arr(obj, key, v, (size_t)n);
+}
+
+pt_status pt_gearbox_to_json(char *buf, size_t cap, size_t *needed, const pt_gearbox *g)
+{
+    if (needed) *needed = 0;
+    if (!g) return pt_error(PT_E_INVALID_ARG, "gearbox: gearbox is NULL");
+    cJSON *root = cJSON_CreateObject();
+    bool ok = root != NULL;
+    ok = ok && pt_jw_str(root, "type", "gearbox");
+    ok = ok && pt_jw_arr(root, "ratios", g->ratio, (size_t)g->n);
+    ok = ok && pt_jw_num(root, "final_drive_ratio", g->final_drive);
+    ok = ok && pt_jw_num(root, "final_drive_efficiency", g->final_eff);
+    ok = ok && write_per_gear(root, "efficiency", g->eff, g->n);
+    if (memcmp(g->eff, g->eff_rev, (size_t)g->n * sizeof g->eff[0]) != 0)
+        ok = ok && write_per_gear(root, "efficiency_reverse", g->eff_rev, g->n);
+    ok = ok && write_per_gear(root, "inertia_kg_m2", g->inertia, g->n);
+    if (ok && g->has_shift) {
+        cJSON *m = cJSON_AddObjectToObject(root, "shift_map");
+        size_t rows = (size_t)g->n - 1, nl = g->load.n;
+        ok = m != NULL;
+        ok = ok && pt_jw_str(m, "speed", shift_speed_names[g->shift_speed]);
+        ok = ok && pt_jw_arr(m, "load", g->load.v, nl);
+        ok = ok && pt_jw_matrix(m, "upshift_rad_s", g->up_given, rows, nl);
+        ok = ok && pt_jw_matrix(m, "downshift_rad_s", g->down_given, rows, nl);
+    }
+    return pt_json_emit(root, ok, buf, cap, needed);
+}
+
+int32_t pt_gearbox_gear_count(const pt_gearbox *g) { return g ? g->n : 0; }
+
+static pt_status check_gear(const pt_gearbox *g, int32_t gear)
+{
+    if (gear < 1 || gear > g->n)
+        return pt_error(PT_E_RANGE, "gearbox: gear %d does not exist (gears 1 to %d)", (int)gear, (int)g->n);
+    return PT_OK;
+}
+
+pt_status pt_gearbox_ratio(double *out_ratio, const pt_gearbox *g, int32_t gear)
+{
+    if (!out_ratio || !g) return pt_error(PT_E_INVALID_ARG, "pt_gearbox_ratio: NULL argument");
+    *out_ratio = 0.0;
+    pt_status s = check_gear(g, gear);
+    if (s == PT_OK) *out_ratio = g->total[gear - 1];
+    return s;
+}
+
+pt_status pt_gearbox_efficiency(double *out_forward, double *out_reverse, const pt_gearbox *g, int32_t gear)
+{
+    if (!out_forward || !out_reverse || !g)
+        return pt_error(PT_E_INVALID_ARG, "pt_gearbox_efficiency: NULL argument");
+    *out_forward = *out_reverse = 0.0;
+    pt_status s = check_gear(g, gear);
+    if (s != PT_OK) return s;
+    *out_forward = g->eta_fwd[gear - 1];
+    *out_reverse = g->eta_rev[gear - 1];
+    return PT_OK;
+}
+
+pt_status pt_gearbox_inertia(double *out_inertia, const pt_gearbox *g, int32_t gear)
+{
+    if (!out_inertia || !g) return pt_error(PT_E_INVALID_ARG, "pt_gearbox_inertia: NULL argument");
+    *out_inertia = 0.0;
+    pt_status s = check_gear(g, gear);
+    if (s == PT_OK) *out_inertia = g->inertia[gear - 1];
+    return s;
+}
+
+/* One point of the input/output queries: validates, then evaluates. */
+static pt_status convert(double *o1, double *o2, const pt_gearbox *g, int32_t gear, double w, double t, bool to_input,
+                         const char *wname, const char *tname, const char *where)
+{
+    char a[32];
+    *o1 = *o2 = 0.0;
+    if (gear < 1 || gear > g->n)
+        return pt_error(PT_E_RANGE, "gearbox: %sgear %d does not exist (gears 1 to %d)", where, (int)gear, (int)g->n);
+    if (!isfinite(w)) return pt_error(PT_E_RANGE, "gearbox: %s%s = %s is not finite", where, wname, pt_fmt_double(a, w));
+    if (!isfinite(t)) return pt_error(PT_E_RANGE, "gearbox: %s%s = %s is not finite", where, tname, pt_fmt_double(a, t));
+    if (to_input) pt_gb_input(g, gear - 1, w, t, o1, o2);
+    else pt_gb_output(g, gear - 1, w, t, o1, o2);
+    return PT_OK;
+}
+
+pt_status pt_gearbox_input(double *out_w_in, double *out_t_in, const pt_gearbox *g, int32_t gear, double w_out,
+                           double t_out)
+{
+    if (!out_w_in || !out_t_in || !g) return pt_error(PT_E_INVALID_ARG, "pt_gearbox_input: NULL argument");
+    return convert(out_w_in, out_t_in, g, gear, w_out, t_out, true, "w_out", "t_out", "");
+}
+
+pt_status pt_gearbox_output(double *out_w_out, double *out_t_out, const pt_gearbox *g, int32_t gear, double w_in,
+                            double t_in)
+{
+    if (!out_w_out || !out_t_out || !g) return pt_error(PT_E_INVALID_ARG, "pt_gearbox_output: NULL argument");
+    return convert(out_w_out, out_t_out, g, gear, w_in, t_in, false, "w_in", "t_in", "");
+}
+
+static pt_status convert_array(double *o1, double *o2, const pt_gearbox *g, const int32_t *gears, const double *w,
+                               const double *t, size_t n, bool to_input, const char *fn)
+{
+    if (!g || (n > 0 && (!o1 || !o2 || !gears || !w || !t)))
+        return pt_error(PT_E_INVALID_ARG, "%s: NULL argument", fn);
+    size_t bad = n;
+    for (size_t k = 0; k < n; ++k) {
+        int32_t gear = gears[k];
+        if (gear >= 1 && gear <= g->n && isfinite(w[k]) && isfinite(t[k])) {
+            if (to_input) pt_gb_input(g, gear - 1, w[k], t[k], &o1[k], &o2[k]);
+            else pt_gb_output(g, gear - 1, w[k], t[k], &o1[k], &o2[k]);
+        } else {
+            o1[k] = o2[k] = 0.0;
+            if (bad == n) bad = k;
+        }
+    }
+    if (bad == n) return PT_OK;
+    char where[48];
+    double d1, d2;
+    snprintf(where, sizeof where, "point %zu: ", bad);
+    return convert(&d1, &d2, g, gears[bad], w[bad], t[bad], to_input, to_input ? "w_out" : "w_in",
+                   to_input ? "t_out" : "t_in", where);
+}
+
+pt_status pt_gearbox_input_array(double *out_w_in, double *out_t_in, const pt_gearbox *g, const int32_t *gears,
+                                 const double *w_out, const double *t_out, size_t n)
+{
+    return convert_array(out_w_in, out_t_in, g, gears, w_out, t_out, n, true, "pt_gearbox_input_array");
+}
+
+pt_status pt_gearbox_output_array(double *out_w_out, double *out_t_out, const pt_gearbox *g, const int32_t *gears,
+                                  const double *w_in, const double *t_in, size_t n)
+{
+    return convert_array(out_w_out, out_t_out, g, gears, w_in, t_in, n, false, "pt_gearbox_output_array");
+}
+
+/* Shift lines at one load, interpolated linearly along the load axis. */
+static inline double line_at(const double *lines, size_t row, size_t nl, size_t j, double f)
+{
+    const double *r = lines + row * nl + j;
+    return r[0] + f * (r[1] - r[0]);
+}
+
+int pt_gb_shift(const pt_gearbox *g, int idx, double w_out, double load)
+{
+    size_t nl = g->load.n;
+    double f, w = fabs(w_out);
+    load = pt_clamp(load, pt_axis_lo(&g->load), pt_axis_hi(&g->load));
+    size_t j = pt_axis_locate(&g->load, load, &f);
+    int k = idx;
+    /* upshift while above the upshift line of the gear we are in */
+    while (k < g->n - 1 && w > line_at(g->up_out, (size_t)k, nl, j, f)) ++k;
+    if (k != idx) return k;
+    /* otherwise downshift while below the downshift line into the gear below */
+    while (k > 0 && w < line_at(g->down_out, (size_t)k - 1, nl, j, f)) --k;
+    return k;
+}
+
+pt_status pt_gearbox_shift(int32_t *out_gear, const pt_gearbox *g, int32_t current_gear, double w_out, double load)
+{
+    char a[32];
+    if (!out_gear || !g) return pt_error(PT_E_INVALID_ARG, "pt_gearbox_shift: NULL argument");
+    *out_gear = current_gear < 1 ? 1 : (current_gear > g->n ? g->n : current_gear);
+    if (!g->has_shift) return pt_error(PT_E_UNSUPPORTED, "gearbox: no shift_map was given");
+    pt_status s = check_gear(g, current_gear);
+    if (s != PT_OK) return s;
+    if (!isfinite(w_out)) return pt_error(PT_E_RANGE, "gearbox: w_out = %s is not finite", pt_fmt_double(a, w_out));
+    if (!isfinite(load)) return pt_error(PT_E_RANGE, "gearbox: load = %s is not finite", pt_fmt_double(a, load));
+    *out_gear = (int32_t)pt_gb_shift(g, current_gear - 1, w_out, load) + 1;
+    return PT_OK;
+}
+
+pt_status pt_gearbox_describe(char *line, size_t cap, const cJSON *doc)
+{
+    pt_gearbox *g;
+    pt_status s = pt_component_from_item((void **)&g, &pt_gearbox_kind, doc, "");
+    if (s != PT_OK) return s;
+    char a[32], b[32], c[32], d[32];
+    snprintf(line, cap, "gearbox: %d gear%s, ratios %s to %s, final drive %s, efficiency %s%s%s", (int)g->n,
+             g->n == 1 ? "" : "s", pt_fmt_double(a, g->ratio[0]), pt_fmt_double(b, g->ratio[g->n - 1]),
+             pt_fmt_double(c, g->final_drive), pt_fmt_double(d, g->eta_fwd[0]),
+             all_equal(g->eta_fwd, g->n) ? "" : " (1st gear)", g->has_shift ? ", shift map" : "");
+    gearbox_destroy(g);
+    return PT_OK;
+}

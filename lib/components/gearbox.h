@@ -1,0 +1,76 @@
+/* Internal: the gearbox struct and its inline evaluators, for the powertrain
+ * and DP layers. Gears are 0-based indices here (idx = gear - 1); callers
+ * guarantee 0 <= idx < n and finite inputs. */
+#ifndef PT_COMPONENTS_GEARBOX_H
+#define PT_COMPONENTS_GEARBOX_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include <powertrain/gearbox.h>
+
+#include "components/component.h"
+#include "core/table.h"
+
+#define PT_GEARBOX_MAX_GEARS 32
+
+enum { PT_SHIFT_INPUT_SPEED = 0, PT_SHIFT_OUTPUT_SPEED = 1 };
+
+struct pt_gearbox {
+    int32_t n;                              /* number of gears, 1..PT_GEARBOX_MAX_GEARS */
+    double final_drive;                     /* final drive ratio */
+    double final_eff;                       /* final drive efficiency */
+    double ratio[PT_GEARBOX_MAX_GEARS];     /* gear ratios as given, strictly decreasing */
+    double eff[PT_GEARBOX_MAX_GEARS];       /* gear efficiency, input driving (as given) */
+    double eff_rev[PT_GEARBOX_MAX_GEARS];   /* gear efficiency, output driving (as given) */
+    double inertia[PT_GEARBOX_MAX_GEARS];   /* kg m^2 at the input */
+    /* derived, used by the evaluators */
+    double total[PT_GEARBOX_MAX_GEARS];     /* ratio * final_drive */
+    double eta_fwd[PT_GEARBOX_MAX_GEARS];   /* eff * final_eff */
+    double eta_rev[PT_GEARBOX_MAX_GEARS];   /* eff_rev * final_eff */
+    /* shift map (has_shift): lines over the load axis, n-1 rows of nload */
+    bool has_shift;
+    int shift_speed;        /* PT_SHIFT_INPUT_SPEED or PT_SHIFT_OUTPUT_SPEED (as given) */
+    pt_axis load;           /* load axis (owned) */
+    double *up_given;       /* upshift lines as given, row g: gear g+1 -> g+2 */
+    double *down_given;     /* downshift lines as given, row g: gear g+2 -> g+1 */
+    double *up_out;         /* the same lines as output speed, rad/s */
+    double *down_out;
+};
+
+extern const pt_component_kind pt_gearbox_kind;
+
+/* Does power flow from the shaft with torque t and speed w into the gearbox
+ * (the shaft drives)? Zero power counts as driving when t >= 0. */
+static inline bool pt_gb_driving(double t, double w)
+{
+    double p = t * w;
+    return p > 0.0 || (p == 0.0 && t >= 0.0);
+}
+
+/* Input side from output side (backward), see powertrain/gearbox.h. */
+static inline void pt_gb_input(const pt_gearbox *g, int idx, double w_out, double t_out, double *w_in,
+                               double *t_in)
+{
+    double i = g->total[idx];
+    *w_in = w_out * i;
+    *t_in = pt_gb_driving(t_out, w_out) ? t_out / (i * g->eta_fwd[idx]) : t_out * g->eta_rev[idx] / i;
+}
+
+/* Output side from input side (forward). */
+static inline void pt_gb_output(const pt_gearbox *g, int idx, double w_in, double t_in, double *w_out,
+                                double *t_out)
+{
+    double i = g->total[idx];
+    *w_out = w_in / i;
+    *t_out = pt_gb_driving(t_in, w_in) ? t_in * i * g->eta_fwd[idx] : t_in * i / g->eta_rev[idx];
+}
+
+/* Shift map decision (requires has_shift), 0-based gear index; |w_out| and
+ * a load already checked finite. */
+int pt_gb_shift(const pt_gearbox *g, int idx, double w_out, double load);
+
+/* describe function for pt_check_json ("gearbox") */
+pt_status pt_gearbox_describe(char *line, size_t cap, const cJSON *doc);
+
+#endif
