@@ -4,6 +4,10 @@ pt_unit_tests = {
   'table': ['unit/test_table.c'],
   'json': ['unit/test_json.c'],
   'status': ['unit/test_status.c'],
+  'gearbox': ['unit/test_gearbox.c'],
+  'clutch': ['unit/test_clutch.c'],
+  'coupler': ['unit/test_coupler.c'],
+  'planetary': ['unit/test_planetary.c'],
 }
 foreach name, srcs : pt_unit_tests
   exe = executable('test_' + name, srcs,

@@ -11,6 +11,9 @@ pt_sources += files(
 # Built-in component data (lib/components/data/*.json, with provenance in
 # data/README.md) embedded as C strings. Add new files to this list.
 pt_builtin_json = files(
+  'data/gearbox_2speed_paper000.json',
+  'data/gearbox_5speed_paper002.json',
+  'data/planetary_paper002.json',
 )
 pt_builtin_data_c = custom_target('builtin_data',
   input: ['data/embed.py'] + pt_builtin_json,
