@@ -9,6 +9,7 @@ results are numpy arrays when numpy is importable, lists otherwise).
 from ._errors import *  # noqa: F401,F403  (the exception classes)
 from ._errors import PowertrainError
 from ._native import lib as _lib
+from .driveline import Clutch, Coupler, Gearbox, Planetary
 from .core import Table1D, Table2D, builtin_text, builtins, check, check_file, document_types
 
 __version__ = _lib.pt_version_string().decode()
@@ -17,3 +18,4 @@ library_path = _lib.path
 
 __all__ = ["PowertrainError", "Table1D", "Table2D", "builtins", "builtin_text", "check", "check_file",
            "document_types", "__version__"]
+__all__ += ["Clutch", "Coupler", "Gearbox", "Planetary"]
