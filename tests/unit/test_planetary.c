@@ -4,6 +4,7 @@
  * trip and bad inputs. */
 #include <stdlib.h>
 
+#include "components/gearbox.h"
 #include "components/planetary.h"
 #include "pt_test.h"
 
@@ -115,6 +116,29 @@ static void test_engine_point(void)
         CHECK(bad == 0);
         pt_planetary_free(p);
     }
+}
+
+/* Paper 002's chain, eq. 18-20: ring (sprocket side) demand, motor speed on
+ * the sun, carrier to the crankshaft through the 5-speed gearbox at 0.95.
+ * Energy: eta_gb * P_crank + P_motor = P_ring when driving. */
+static void test_paper002_chain(void)
+{
+    pt_planetary *p = NULL;
+    pt_gearbox *g = NULL;
+    CHECK_OK(pt_planetary_new_builtin(&p, "planetary_paper002"));
+    CHECK_OK(pt_gearbox_new_builtin(&g, "gearbox_5speed_paper002"));
+    if (!p || !g) return;
+    const double k = 2.546, w_ring = 40.0, t_ring = 3000.0, w_sun = 150.0;
+    double wc, tc, tm;
+    CHECK_OK(pt_planetary_engine_point(&wc, &tc, &tm, p, w_ring, t_ring, w_sun));
+    CHECK_NEAR(wc, (150.0 + k * 40.0) / (1.0 + k), 1e-12); /* eq. 18 solved for the carrier */
+    double we, te;
+    CHECK_OK(pt_gearbox_input(&we, &te, g, 2, wc, tc)); /* eq. 20 */
+    CHECK_NEAR(we, wc * 2.087, 1e-12);
+    CHECK_REL(te, tc / (2.087 * 0.95), 1e-15);
+    CHECK_REL(0.95 * te * we + tm * w_sun, t_ring * w_ring, 1e-12);
+    pt_planetary_free(p);
+    pt_gearbox_free(g);
 }
 
 static void test_limits_and_arrays(void)
@@ -250,6 +274,7 @@ int main(void)
     test_willis();
     test_torques_and_power();
     test_engine_point();
+    test_paper002_chain();
     test_limits_and_arrays();
     test_round_trip_check_builtin();
     test_bad_inputs();
