@@ -9,6 +9,7 @@ pt_python_sources = files(
   'python/powertrain/core.py',
   'python/powertrain/dp.py',
   'python/powertrain/vehicle.py',
+  'python/powertrain/driveline.py',
 )
 if py_inst.found()
   pt_install_conf = configuration_data()

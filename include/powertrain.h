@@ -40,5 +40,9 @@
 #include <powertrain/check.h>
 #include <powertrain/dp.h>
 #include <powertrain/vehicle.h>
+#include <powertrain/gearbox.h>
+#include <powertrain/clutch.h>
+#include <powertrain/coupler.h>
+#include <powertrain/planetary.h>
 
 #endif /* POWERTRAIN_H */

@@ -13,6 +13,10 @@ pt_unit_tests = {
   'status': ['unit/test_status.c'],
   'dp': ['unit/test_dp.c'],
   'vehicle': ['unit/test_vehicle.c'],
+  'gearbox': ['unit/test_gearbox.c'],
+  'clutch': ['unit/test_clutch.c'],
+  'coupler': ['unit/test_coupler.c'],
+  'planetary': ['unit/test_planetary.c'],
 }
 foreach name, srcs : pt_unit_tests
   exe = executable('test_' + name, srcs,

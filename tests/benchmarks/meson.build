@@ -6,3 +6,5 @@ bench_dp = executable('bench_dp', 'bench_dp.c',
 benchmark('dp_callback', bench_dp, timeout: 300)
 bench_vehicle = executable('bench_vehicle', 'bench_vehicle.c', dependencies: [libpowertrain_dep])
 benchmark('vehicle', bench_vehicle, timeout: 120)
+bench_driveline = executable('bench_driveline', 'bench_driveline.c', dependencies: [libpowertrain_dep])
+benchmark('driveline', bench_driveline, timeout: 120)

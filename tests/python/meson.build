@@ -13,6 +13,7 @@ pt_python_tests = [
   'test_core',
   'test_dp',
   'test_vehicle',
+  'test_driveline',
 ]
 if get_option('python_tests')
   foreach pyname, py : pt_pythons

@@ -9,6 +9,7 @@ results are numpy arrays when numpy is importable, lists otherwise).
 from ._errors import *  # noqa: F401,F403  (the exception classes)
 from ._errors import PowertrainError
 from ._native import lib as _lib
+from .driveline import Clutch, Coupler, Gearbox, Planetary
 from .core import Table1D, Table2D, builtin_text, builtins, check, check_file, document_types
 from .dp import DP
 from .vehicle import Vehicle
@@ -18,7 +19,11 @@ version_number = _lib.pt_version_number()
 library_path = _lib.path
 
 __all__ = [
+    "Clutch",
+    "Coupler",
     "DP",
+    "Gearbox",
+    "Planetary",
     "PowertrainError",
     "Table1D",
     "Table2D",
