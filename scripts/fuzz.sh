@@ -7,9 +7,6 @@ cd "$(dirname "$0")/.."
 bash scripts/deps.sh clang libclang-rt-14-dev
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
-if [ ! -f build-fuzz/build.ninja ]; then
-  CC=clang meson setup build-fuzz -Dfuzzers=true -Db_sanitize=address,undefined -Db_lundef=false \
-    -Dpython_tests=false >/dev/null
-fi
-ninja -C build-fuzz >/dev/null
+CC=clang bash scripts/build.sh build-fuzz -Dfuzzers=true -Db_sanitize=address,undefined -Db_lundef=false \
+  -Dpython_tests=false
 meson test -C build-fuzz --suite fuzz --print-errorlogs "$@"

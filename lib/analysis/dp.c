@@ -199,9 +199,9 @@ pt_status pt_dp_new(pt_dp **out, int32_t stages, int32_t controls, int32_t contr
     dp->x_min = 0.0;
     dp->x_max = 1.0;
     dp->x0 = 0.5;
-    dp->f_min = NAN; /* NAN: the state bound */
-    dp->f_max = NAN;
-    dp->f_tol = NAN;
+    dp->f_min = (double)NAN; /* NaN: the state bound */
+    dp->f_max = (double)NAN;
+    dp->f_tol = (double)NAN;
     dp->handling = PT_DP_BOUNDARY_LINE;
     dp->penalty = 1e6;
     dp->threads = 1;

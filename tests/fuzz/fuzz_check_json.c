@@ -2,6 +2,7 @@
  * which dispatches on "type" to every component constructor. The seed corpus
  * is every valid and malformed document in the repository. Any crash, leak,
  * sanitizer report or NaN in a description is a bug. */
+#include <ctype.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -12,13 +13,27 @@
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
+/* "nan" or "inf" standing alone (a printed non-finite number), not inside a
+ * word such as a terrain called "harnand". */
+static int has_nonfinite_number(const char *s)
+{
+    static const char *const words[] = {"nan", "inf"};
+    for (int w = 0; w < 2; ++w)
+        for (const char *p = strstr(s, words[w]); p; p = strstr(p + 1, words[w])) {
+            int before = p > s && isalpha((unsigned char)p[-1]);
+            int after = isalpha((unsigned char)p[3]);
+            if (!before && !after) return 1;
+        }
+    return 0;
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     char line[1024];
     size_t needed = 0;
     pt_status s = pt_check_json(line, sizeof line, &needed, (const char *)data, size);
     if (s == PT_OK) {
-        if (strstr(line, "nan") || strstr(line, "inf")) abort(); /* descriptions never show NaN/Inf */
+        if (has_nonfinite_number(line)) abort(); /* descriptions never show NaN/Inf */
     } else if (pt_last_error()[0] == '\0') {
         abort(); /* every failure carries a message */
     }
