@@ -11,6 +11,7 @@ pt_unit_tests = {
   'table': ['unit/test_table.c'],
   'json': ['unit/test_json.c'],
   'status': ['unit/test_status.c'],
+  'cycle': ['unit/test_cycle.c'],
 }
 foreach name, srcs : pt_unit_tests
   exe = executable('test_' + name, srcs,

@@ -2,11 +2,20 @@
 pt_sources += files(
   'builtin.c',
   'component.c',
+  'cycle.c',
 )
 
 # Built-in component data (lib/components/data/*.json, with provenance in
 # data/README.md) embedded as C strings. Add new files to this list.
 pt_builtin_json = files(
+  'data/cycles/CLTC_P.csv',
+  'data/cycles/FTP75.csv',
+  'data/cycles/HWFET.csv',
+  'data/cycles/JC08.csv',
+  'data/cycles/NEDC.csv',
+  'data/cycles/UDDS.csv',
+  'data/cycles/US06.csv',
+  'data/cycles/WLTC_3b.csv',
 )
 pt_builtin_data_c = custom_target('builtin_data',
   input: ['data/embed.py'] + pt_builtin_json,

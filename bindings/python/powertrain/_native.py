@@ -52,6 +52,28 @@ FUNCTIONS = {
     "pt_check_json": (status, [ctypes.c_char_p, ctypes.c_size_t, c_size_t_p, ctypes.c_char_p, ctypes.c_size_t]),
     "pt_check_file": (status, [ctypes.c_char_p, ctypes.c_size_t, c_size_t_p, ctypes.c_char_p]),
     "pt_check_types": (ctypes.c_char_p, []),
+    # cycle.h
+    "pt_cycle_new_builtin": (status, [handle_p, ctypes.c_char_p]),
+    "pt_cycle_new_from_json": (status, [handle_p, ctypes.c_char_p, ctypes.c_size_t]),
+    "pt_cycle_new_from_file": (status, [handle_p, ctypes.c_char_p]),
+    "pt_cycle_new_from_csv": (status, [handle_p, ctypes.c_char_p, ctypes.c_size_t, ctypes.c_char_p, ctypes.c_double]),
+    "pt_cycle_new_from_csv_file": (status, [handle_p, ctypes.c_char_p, ctypes.c_double]),
+    "pt_cycle_new_from_arrays": (status, [handle_p, c_double_p, c_double_p, c_double_p, ctypes.c_size_t,
+                                          ctypes.c_double]),
+    "pt_cycle_new_constant": (status, [handle_p, ctypes.c_double, ctypes.c_double, ctypes.c_double]),
+    "pt_cycle_new_concat": (status, [handle_p, handle_p, ctypes.c_size_t, ctypes.POINTER(ctypes.c_int32)]),
+    "pt_cycle_new_repeat": (status, [handle_p, handle, ctypes.c_int32]),
+    "pt_cycle_free": (None, [handle]),
+    "pt_cycle_to_json": (status, [ctypes.c_char_p, ctypes.c_size_t, c_size_t_p, handle]),
+    "pt_cycle_to_csv": (status, [ctypes.c_char_p, ctypes.c_size_t, c_size_t_p, handle]),
+    "pt_cycle_describe": (status, [ctypes.c_char_p, ctypes.c_size_t, c_size_t_p, handle]),
+    "pt_cycle_name": (ctypes.c_char_p, [handle]),
+    "pt_cycle_sample_count": (ctypes.c_size_t, [handle]),
+    "pt_cycle_figure": (status, [c_double_p, handle, ctypes.c_int32]),
+    "pt_cycle_column": (status, [c_double_p, ctypes.c_size_t, c_size_t_p, handle, ctypes.c_int32]),
+    "pt_cycle_sample": (status, [c_double_p, c_double_p, c_double_p, handle, ctypes.c_size_t]),
+    "pt_cycle_step": (status, [c_double_p, c_double_p, c_double_p, handle, ctypes.c_size_t]),
+    "pt_cycle_speed_at": (status, [c_double_p, handle, ctypes.c_double]),
 }
 
 
