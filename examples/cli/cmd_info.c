@@ -70,7 +70,17 @@ int cmd_check(const cli_opts *o, int argc, char **argv)
     for (int i = 0; i < argc; ++i) {
         char line[1024];
         size_t needed;
-        pt_status s = pt_check_file(line, sizeof line, &needed, argv[i]);
+        size_t len = strlen(argv[i]);
+        pt_status s;
+        if (len > 4 && strcmp(argv[i] + len - 4, ".csv") == 0) {
+            /* a CSV file is a drive cycle (JSON documents say their type) */
+            pt_cycle *cycle;
+            s = pt_cycle_new_from_csv_file(&cycle, argv[i], 0);
+            if (s == PT_OK) s = pt_cycle_describe(line, sizeof line, &needed, cycle);
+            pt_cycle_free(cycle);
+        } else {
+            s = pt_check_file(line, sizeof line, &needed, argv[i]);
+        }
         if (o->json) {
             cli_json_open(&j, NULL, '{');
             cli_json_str(&j, "file", argv[i]);

@@ -68,6 +68,22 @@ class TestCli(unittest.TestCase):
         finally:
             os.unlink(f.name)
 
+    def test_check_cycle_csv(self):
+        with tempfile.TemporaryDirectory() as d:
+            good = os.path.join(d, "ramp.csv")
+            bad = os.path.join(d, "bad.csv")
+            with open(good, "w") as f:
+                f.write("time_s,speed_kmh\n0,0\n10,36\n20,0\n")
+            with open(bad, "w") as f:
+                f.write("time_s,speed_kmh\n0,0\n10,-36\n")
+            r = run("check", good)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertEqual(r.stdout, good + ': ok: cycle "ramp": 21 samples at 1 s, 20 s, 0.1 km, max 36 km/h, '
+                             'mean 18 km/h, idle 9.5 %\n')
+            r = run("check", bad)
+            self.assertEqual(r.returncode, 1)
+            self.assertEqual(r.stderr, "powertrain: %s:3: speed_kmh: expected a finite number >= 0, got -36\n" % bad)
+
     def test_usage(self):
         r = run("frobnicate")
         self.assertEqual(r.returncode, 2)

@@ -16,4 +16,15 @@ if get_option('fuzzers')
     args: [fuzz_check_json.full_path(), pt_fuzz_seconds] + pt_fuzz_seeds,
     depends: fuzz_check_json,
     suite: 'fuzz', timeout: 300, is_parallel: false)
+  # drive cycle CSV (seeds: the built-in cycles and the malformed CSV files)
+  fuzz_cycle_csv = executable('fuzz_cycle_csv', 'fuzz_cycle_csv.c',
+    dependencies: [libpowertrain_internal_dep],
+    c_args: ['-fsanitize=fuzzer'],
+    link_args: ['-fsanitize=fuzzer'])
+  test('fuzz_cycle_csv', find_program('run_fuzzer.sh'),
+    args: [fuzz_cycle_csv.full_path(), pt_fuzz_seconds,
+           meson.project_source_root() / 'lib/components/data/cycles',
+           meson.project_source_root() / 'tests/bad_inputs'],
+    depends: fuzz_cycle_csv,
+    suite: 'fuzz', timeout: 300, is_parallel: false)
 endif

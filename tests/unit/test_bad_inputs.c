@@ -49,8 +49,16 @@ int main(int argc, char **argv)
         char path[4096], expected[4096], desc[512];
         snprintf(path, sizeof path, "%s/%s", argv[1], name);
         expand(expected, sizeof expected, msg, path);
-        size_t needed;
-        pt_status s = pt_check_file(desc, sizeof desc, &needed, path);
+        size_t needed, len = strlen(name);
+        pt_status s;
+        if (len > 4 && strcmp(name + len - 4, ".csv") == 0) { /* cycles: CSV is not JSON */
+            pt_cycle *cycle = (pt_cycle *)&needed;
+            s = pt_cycle_new_from_csv_file(&cycle, path, 0);
+            if (cycle) ++pt_test_failed, fprintf(stderr, "%s: handle not NULL on failure\n", name);
+            pt_cycle_free(s == PT_OK ? cycle : NULL);
+        } else {
+            s = pt_check_file(desc, sizeof desc, &needed, path);
+        }
         ++entries;
         ++pt_test_checks;
         if (strcmp(pt_status_name(s), status) != 0 || strcmp(pt_last_error(), expected) != 0) {
