@@ -1284,8 +1284,10 @@ static pt_status describe_cycle(char *line, size_t cap, const pt_cycle *c)
     pt_cycle_figure(&vmean, c, PT_CYCLE_MEAN_SPEED_M_S);
     pt_cycle_figure(&idle, c, PT_CYCLE_IDLE_SHARE);
     char a[32], b[32], d[32], e[32], f[32], g[32];
-    snprintf(line, cap, "cycle \"%s\": %zu samples at %s s, %s s, %s km, max %s km/h, mean %s km/h, idle %s %%%s%s%s%s",
-             c->name, c->n, pt_fmt_double(a, c->dt_s), rounded(b, dur, 3), rounded(d, dist / 1000.0, 4),
+    char name[PT_CYCLE_NAME_MAX + 3] = "";
+    if (c->name[0]) snprintf(name, sizeof name, " \"%s\"", c->name);
+    snprintf(line, cap, "cycle%s: %zu samples at %s s, %s s, %s km, max %s km/h, mean %s km/h, idle %s %%%s%s%s%s",
+             name, c->n, pt_fmt_double(a, c->dt_s), rounded(b, dur, 3), rounded(d, dist / 1000.0, 4),
              rounded(e, vmax * 3.6, 2), rounded(f, vmean * 3.6, 2), rounded(g, idle * 100.0, 1),
              c->has_grade ? ", grade" : "", c->gear ? ", gear" : "", c->turn_radius_m ? ", turn radius" : "",
              c->terrain ? ", terrain" : "");

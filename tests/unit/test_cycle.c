@@ -345,6 +345,10 @@ static void test_arrays_and_constant(void)
         CHECK(fig(c, PT_CYCLE_MEAN_MOVING_SPEED_M_S) == 20.0);
         CHECK(fig(c, PT_CYCLE_IDLE_SHARE) == 0.0 && fig(c, PT_CYCLE_STOPS) == 0.0);
         CHECK(fig(c, PT_CYCLE_MAX_ACCEL_M_S2) == 0.0 && fig(c, PT_CYCLE_PKE_M_S2) == 0.0);
+        char line[256];
+        size_t needed;
+        CHECK_OK(pt_cycle_describe(line, sizeof line, &needed, c));
+        CHECK(strcmp(line, "cycle: 201 samples at 0.5 s, 100 s, 2 km, max 72 km/h, mean 72 km/h, idle 0 %") == 0);
         pt_cycle_free(c);
     }
     /* standing still: mean moving speed 0 and PKE 0 (no division by zero) */
