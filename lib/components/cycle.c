@@ -104,9 +104,13 @@ static void cycle_finish(pt_cycle *c)
     }
 }
 
+/* Names are one line (control characters become '_'), so that the CSV
+ * header comment that carries them stays one line. */
 static void set_name(pt_cycle *c, const char *name)
 {
     snprintf(c->name, sizeof c->name, "%s", name ? name : "");
+    for (char *p = c->name; *p; ++p)
+        if ((unsigned char)*p < 0x20 || *p == 0x7f) *p = '_';
 }
 
 /* Number of grid points t0 + k*dt in [t0, t0 + span]. */
@@ -579,7 +583,7 @@ static pt_status builtin(pt_cycle **out, const char *name, const char *path)
                         path[0] ? path : "(root)", name, used ? list : "none");
     }
     pt_status s = from_csv(out, e->text, e->len, e->name, e->name, DEFAULT_DT_S);
-    return s == PT_OK ? s : pt_error_prefix(PT_E_INTERNAL, "built-in cycle");
+    return s == PT_OK || s == PT_E_NOMEM ? s : pt_error_prefix(PT_E_INTERNAL, "built-in cycle");
 }
 
 pt_status pt_cycle_new_builtin(pt_cycle **out, const char *name)
@@ -1237,9 +1241,11 @@ pt_status pt_cycle_step(double *out_mean_speed_m_s, double *out_accel_m_s2, doub
 {
     if (!c) return pt_error(PT_E_INVALID_ARG, "cycle: cycle is NULL");
     if (k + 1 >= c->n) return pt_error(PT_E_RANGE, "cycle: step %zu out of range (there are %zu)", k, c->n - 1);
-    if (out_mean_speed_m_s) *out_mean_speed_m_s = c->v_mean_m_s[k];
-    if (out_accel_m_s2) *out_accel_m_s2 = c->accel_m_s2[k];
-    if (out_grade) *out_grade = c->grade_mean[k];
+    double v, a, g;
+    pt_cycle_step_values(c, k, &v, &a, &g);
+    if (out_mean_speed_m_s) *out_mean_speed_m_s = v;
+    if (out_accel_m_s2) *out_accel_m_s2 = a;
+    if (out_grade) *out_grade = g;
     return PT_OK;
 }
 

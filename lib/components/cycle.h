@@ -49,6 +49,24 @@ struct pt_cycle {
 
 static inline size_t pt_cycle_steps(const pt_cycle *c) { return c->n - 1; }
 
+/* Step k (k < n-1, unchecked) as a backward simulation evaluates it. */
+static inline void pt_cycle_step_values(const pt_cycle *c, size_t k, double *v_mean_m_s, double *accel_m_s2,
+                                        double *grade)
+{
+    *v_mean_m_s = c->v_mean_m_s[k];
+    *accel_m_s2 = c->accel_m_s2[k];
+    *grade = c->grade_mean[k];
+}
+
+/* Labels held over step k (sample k's values); defaults when absent:
+ * gear -1 (free choice), straight ahead (0), terrain 0. */
+static inline int32_t pt_cycle_gear_at(const pt_cycle *c, size_t k) { return c->gear ? c->gear[k] : -1; }
+static inline double pt_cycle_turn_radius_at(const pt_cycle *c, size_t k)
+{
+    return c->turn_radius_m ? c->turn_radius_m[k] : 0.0;
+}
+static inline int32_t pt_cycle_terrain_at(const pt_cycle *c, size_t k) { return c->terrain ? c->terrain[k] : 0; }
+
 /* Distance from t0 to sample k, trapezoidal (O(k); callers that need many
  * should accumulate v_mean*dt themselves). */
 double pt_cycle_distance_to(const pt_cycle *c, size_t k);

@@ -105,6 +105,7 @@ static void test_builtin_figures(void)
     /* phases of GB/T 38146.1 (README): 2.4516 / 5.9054 / 6.1227 km */
     CHECK_NEAR(pt_cycle_distance_to(c, 674) / 1000.0, 2.4516, 0.5e-4);
     CHECK_NEAR((pt_cycle_distance_to(c, 1367) - pt_cycle_distance_to(c, 674)) / 1000.0, 5.9054, 0.5e-4);
+    CHECK_NEAR((fig(c, PT_CYCLE_DISTANCE_M) - pt_cycle_distance_to(c, 1367)) / 1000.0, 6.1227, 0.5e-4);
     pt_cycle_free(c);
 
     /* WLTC_3b phases (README): 3.0945 / 4.7559 / 7.1617 / 8.2541 km */
@@ -133,6 +134,8 @@ static void test_builtin_figures(void)
               "\"NEDC\", \"UDDS\", \"US06\", \"WLTC_3b\")");
     CHECK(c == NULL);
 }
+
+static void round_trip(const pt_cycle *c);
 
 static pt_cycle *csv(const char *text, double dt)
 {
@@ -397,6 +400,8 @@ static void test_concat_and_repeat(void)
         CHECK(fig(r, PT_CYCLE_DURATION_S) == 151.0);
         CHECK(r->terrain[100] == 0 && r->terrain[101] == 1);
         CHECK(r->accel_m_s2[100] == -5.0);
+        CHECK(pt_cycle_terrain_at(r, 100) == 0 && pt_cycle_terrain_at(r, 101) == 1);
+        CHECK(pt_cycle_gear_at(r, 5) == -1 && pt_cycle_turn_radius_at(r, 5) == 0.0);
         /* 10*100 + (10 + 5)/2 * 1 + 5*50 */
         CHECK(fig(r, PT_CYCLE_DISTANCE_M) == 1257.5);
         pt_cycle_free(r);
@@ -485,6 +490,12 @@ static void test_json(void)
         CHECK_NEAR(c->speed_m_s[1], 5.0, 1e-14);
         CHECK_NEAR(c->grade[2], 0.05, 1e-17);
         CHECK(c->terrain && c->terrain[4] == 3);
+        pt_cycle_free(c);
+    }
+    c = json("{\"name\": \"two\\nlines\", \"constant_speed_m_s\": 1, \"duration_s\": 2}");
+    if (c) {
+        CHECK(strcmp(c->name, "two_lines") == 0); /* names are one line */
+        round_trip(c);
         pt_cycle_free(c);
     }
     c = json("\"HWFET\"");
