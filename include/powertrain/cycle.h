@@ -85,6 +85,8 @@ PT_API pt_status pt_cycle_new_from_json(pt_cycle **out, const char *json, size_t
 /**
  * A cycle from a file: read as CSV (pt_cycle_new_from_csv_file() with the
  * default 1 s step) when its name ends in ".csv" (any case), else as JSON.
+ * @param[out] out   the new cycle, or NULL on failure
+ * @param[in]  path  file path (UTF-8 text, at most 64 MiB)
  * @return as pt_cycle_new_from_json() or pt_cycle_new_from_csv(), the message
  *         prefixed with the path; PT_E_IO if the file cannot be read.
  * @since 0.1
@@ -115,6 +117,9 @@ PT_API pt_status pt_cycle_new_from_csv(pt_cycle **out, const char *text, size_t 
 
 /**
  * A cycle from a CSV file; messages name the path as given.
+ * @param[out] out   the new cycle, or NULL on failure
+ * @param[in]  path  file path; its stem becomes the cycle's name
+ * @param[in]  dt_s  resampling step in s, > 0; 0 means 1 s
  * @return as pt_cycle_new_from_csv(); PT_E_IO if the file cannot be read.
  * @since 0.1
  */
@@ -167,6 +172,8 @@ PT_API pt_status pt_cycle_new_concat(pt_cycle **out, const pt_cycle *const *part
 /**
  * A cycle repeated `count` times (as pt_cycle_new_concat() of count copies),
  * e.g. WLTC for a charge-depleting test.
+ * @param[out] out   the new cycle (named as `cycle`), or NULL on failure
+ * @param[in] cycle  the cycle to repeat
  * @param[in] count  1 to 1000
  * @return as pt_cycle_new_concat(); PT_E_RANGE for count out of range.
  * @since 0.1
@@ -179,6 +186,8 @@ PT_API void pt_cycle_free(pt_cycle *cycle);
 /**
  * The cycle as a JSON document (arrays form, speed in m/s) that
  * pt_cycle_new_from_json() reads back into an identical cycle.
+ * @param[out] buf,cap,needed  caller buffer for the text (needed counts the NUL)
+ * @param[in]  cycle           the cycle
  * @return PT_OK; PT_E_INVALID_ARG for NULL; PT_E_BUFFER_TOO_SMALL with
  *         *needed set; PT_E_NOMEM.
  * @since 0.1
@@ -189,6 +198,8 @@ PT_API pt_status pt_cycle_to_json(char *buf, size_t cap, size_t *needed, const p
  * The cycle as CSV text (header time_s,speed_m_s and the optional columns it
  * has) that pt_cycle_new_from_csv() reads back into an identical cycle
  * (with the same dt_s).
+ * @param[out] buf,cap,needed  caller buffer for the text (needed counts the NUL)
+ * @param[in]  cycle           the cycle
  * @return as pt_cycle_to_json().
  * @since 0.1
  */
@@ -198,6 +209,8 @@ PT_API pt_status pt_cycle_to_csv(char *buf, size_t cap, size_t *needed, const pt
  * One line describing the cycle, as `powertrain check` prints it, e.g.
  * "cycle \"UDDS\": 1370 samples at 1 s, 1369 s, 11.9902 km, max 91.25 km/h,
  * mean 31.53 km/h, idle 18.9 %" (figures rounded; C locale).
+ * @param[out] buf,cap,needed  caller buffer for the line
+ * @param[in]  cycle           the cycle
  * @return PT_OK; PT_E_INVALID_ARG for NULL; PT_E_BUFFER_TOO_SMALL with *needed set.
  * @since 0.1
  */
@@ -215,7 +228,9 @@ PT_API size_t pt_cycle_sample_count(const pt_cycle *cycle);
 
 /**
  * One key figure (definitions at ::pt_cycle_figure_id and in docs/models.md).
- * @param[out] out  the value (stops as a whole number)
+ * @param[out] out    the value (stops as a whole number)
+ * @param[in]  cycle  the cycle
+ * @param[in]  which  the figure
  * @return PT_OK; PT_E_INVALID_ARG for NULL or an unknown id.
  * @since 0.1
  */
@@ -226,6 +241,8 @@ PT_API pt_status pt_cycle_figure(double *out, const pt_cycle *cycle, pt_cycle_fi
  * per-sample column, n - 1 for a per-step column (gear and terrain ids as
  * whole numbers).
  * @param[out] buf,cap,needed  caller buffer (cap in doubles); *needed = length
+ * @param[in]  cycle           the cycle
+ * @param[in]  which           the column
  * @return PT_OK; PT_E_INVALID_ARG for NULL or an unknown id; PT_E_NOT_FOUND
  *         for an optional column the cycle does not have (*needed = 0);
  *         PT_E_BUFFER_TOO_SMALL with *needed set.
@@ -236,6 +253,8 @@ PT_API pt_status pt_cycle_column(double *buf, size_t cap, size_t *needed, const 
 
 /**
  * Sample k (0 <= k < n). Any output pointer may be NULL.
+ * @param[out] out_time_s,out_speed_m_s,out_grade  time (s), speed (m/s), grade (fraction)
+ * @param[in]  cycle, k                              the cycle and the sample index
  * @return PT_OK; PT_E_INVALID_ARG for a NULL cycle; PT_E_RANGE for k >= n.
  * @since 0.1
  */
@@ -245,6 +264,8 @@ PT_API pt_status pt_cycle_sample(double *out_time_s, double *out_speed_m_s, doub
 /**
  * Step k = [t_k, t_k+1] (0 <= k < n-1) as a backward simulation uses it:
  * mean speed, acceleration, mean grade. Any output pointer may be NULL.
+ * @param[out] out_mean_speed_m_s,out_accel_m_s2,out_grade  (v_k + v_k+1)/2, (v_k+1 - v_k)/dt, mean grade
+ * @param[in]  cycle, k                                       the cycle and the step index
  * @return PT_OK; PT_E_INVALID_ARG for a NULL cycle; PT_E_RANGE for k >= n-1.
  * @since 0.1
  */
@@ -254,6 +275,8 @@ PT_API pt_status pt_cycle_step(double *out_mean_speed_m_s, double *out_accel_m_s
 /**
  * Speed at any time, linear between samples (for a forward driver model).
  * @param[out] out_speed_m_s  the speed; outside [t0, t_last] the edge speed
+ * @param[in]  cycle          the cycle
+ * @param[in]  time_s         the time, s
  * @return PT_OK; PT_E_INVALID_ARG for NULL; PT_E_RANGE for a time that is
  *         not finite (*out is then 0) or outside the cycle (*out clamped).
  * @since 0.1
