@@ -10,6 +10,7 @@ pt_python_sources = files(
   'python/powertrain/dp.py',
   'python/powertrain/vehicle.py',
   'python/powertrain/driveline.py',
+  'python/powertrain/cycle.py',
 )
 if py_inst.found()
   pt_install_conf = configuration_data()

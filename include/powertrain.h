@@ -44,5 +44,6 @@
 #include <powertrain/clutch.h>
 #include <powertrain/coupler.h>
 #include <powertrain/planetary.h>
+#include <powertrain/cycle.h>
 
 #endif /* POWERTRAIN_H */

@@ -6,6 +6,7 @@
 #include "components/coupler.h"
 #include "components/gearbox.h"
 #include "components/planetary.h"
+#include "components/cycle.h"
 #include "core/table_json.h"
 
 const pt_check_entry pt_check_entries[] = {
@@ -16,5 +17,6 @@ const pt_check_entry pt_check_entries[] = {
     {"clutch", pt_clutch_describe},
     {"torque_coupler", pt_coupler_describe},
     {"planetary", pt_planetary_describe},
+    {"cycle", pt_cycle_check_describe},
 };
 const size_t pt_check_entry_count = sizeof pt_check_entries / sizeof pt_check_entries[0];

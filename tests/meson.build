@@ -17,6 +17,7 @@ pt_unit_tests = {
   'clutch': ['unit/test_clutch.c'],
   'coupler': ['unit/test_coupler.c'],
   'planetary': ['unit/test_planetary.c'],
+  'cycle': ['unit/test_cycle.c'],
 }
 foreach name, srcs : pt_unit_tests
   exe = executable('test_' + name, srcs,

@@ -17,6 +17,7 @@ pt_public_headers = files(
   'dp.h',
   'clutch.h',
   'coupler.h',
+  'cycle.h',
   'export.h',
   'gearbox.h',
   'planetary.h',

@@ -8,6 +8,7 @@ pt_sources += files(
   'coupler.c',
   'gearbox.c',
   'planetary.c',
+  'cycle.c',
 )
 
 # Built-in component data (lib/components/data/*.json, with provenance in
@@ -16,6 +17,14 @@ pt_builtin_json = files(
   'data/gearbox_2speed_paper000.json',
   'data/gearbox_5speed_paper002.json',
   'data/planetary_paper002.json',
+  'data/cycles/CLTC_P.csv',
+  'data/cycles/FTP75.csv',
+  'data/cycles/HWFET.csv',
+  'data/cycles/JC08.csv',
+  'data/cycles/NEDC.csv',
+  'data/cycles/UDDS.csv',
+  'data/cycles/US06.csv',
+  'data/cycles/WLTC_3b.csv',
 )
 pt_builtin_data_c = custom_target('builtin_data',
   input: ['data/embed.py'] + pt_builtin_json,

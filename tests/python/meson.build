@@ -14,6 +14,7 @@ pt_python_tests = [
   'test_dp',
   'test_vehicle',
   'test_driveline',
+  'test_cycle',
 ]
 if get_option('python_tests')
   foreach pyname, py : pt_pythons

@@ -13,6 +13,7 @@ from .driveline import Clutch, Coupler, Gearbox, Planetary
 from .core import Table1D, Table2D, builtin_text, builtins, check, check_file, document_types
 from .dp import DP
 from .vehicle import Vehicle
+from .cycle import Cycle
 
 __version__ = _lib.pt_version_string().decode()
 version_number = _lib.pt_version_number()
@@ -21,6 +22,7 @@ library_path = _lib.path
 __all__ = [
     "Clutch",
     "Coupler",
+    "Cycle",
     "DP",
     "Gearbox",
     "Planetary",
