@@ -38,5 +38,7 @@
 #include <powertrain/table.h>
 #include <powertrain/builtin.h>
 #include <powertrain/check.h>
+#include <powertrain/motor.h>
+#include <powertrain/battery.h>
 
 #endif /* POWERTRAIN_H */

@@ -15,6 +15,8 @@ pt_public_headers = files(
   'builtin.h',
   'check.h',
   'export.h',
+  'motor.h',
+  'battery.h',
   'status.h',
   'table.h',
 )

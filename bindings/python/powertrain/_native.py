@@ -15,6 +15,7 @@ EXPECTED_MAJOR = 0
 
 c_double_p = ctypes.POINTER(ctypes.c_double)
 c_size_t_p = ctypes.POINTER(ctypes.c_size_t)
+c_int32_p = ctypes.POINTER(ctypes.c_int32)
 c_char_pp = ctypes.POINTER(ctypes.c_char_p)
 status = ctypes.c_int32
 handle = ctypes.c_void_p
@@ -52,6 +53,46 @@ FUNCTIONS = {
     "pt_check_json": (status, [ctypes.c_char_p, ctypes.c_size_t, c_size_t_p, ctypes.c_char_p, ctypes.c_size_t]),
     "pt_check_file": (status, [ctypes.c_char_p, ctypes.c_size_t, c_size_t_p, ctypes.c_char_p]),
     "pt_check_types": (ctypes.c_char_p, []),
+    # motor.h
+    "pt_motor_new_from_json": (status, [handle_p, ctypes.c_char_p, ctypes.c_size_t]),
+    "pt_motor_new_from_file": (status, [handle_p, ctypes.c_char_p]),
+    "pt_motor_new_builtin": (status, [handle_p, ctypes.c_char_p]),
+    "pt_motor_to_json": (status, [ctypes.c_char_p, ctypes.c_size_t, c_size_t_p, handle]),
+    "pt_motor_free": (None, [handle]),
+    "pt_motor_scale": (status, [handle_p, handle, ctypes.c_double, ctypes.c_double]),
+    "pt_motor_param": (status, [c_double_p, handle, ctypes.c_int32]),
+    "pt_motor_max_torque": (status, [c_double_p, handle, ctypes.c_double, ctypes.c_int32]),
+    "pt_motor_min_torque": (status, [c_double_p, handle, ctypes.c_double, ctypes.c_int32]),
+    "pt_motor_torque_limits_array": (status, [c_double_p, c_double_p, handle, c_double_p, ctypes.c_size_t,
+                                              ctypes.c_int32]),
+    "pt_motor_efficiency": (status, [c_double_p, handle, ctypes.c_double, ctypes.c_double]),
+    "pt_motor_efficiency_array": (status, [c_double_p, handle, c_double_p, c_double_p, ctypes.c_size_t]),
+    "pt_motor_electric_power": (status, [c_double_p, handle, ctypes.c_double, ctypes.c_double, ctypes.c_int32]),
+    "pt_motor_electric_power_array": (status, [c_double_p, c_int32_p, handle, c_double_p, c_double_p,
+                                               ctypes.c_size_t, ctypes.c_int32]),
+    "pt_motor_torque_from_power": (status, [c_double_p, handle, ctypes.c_double, ctypes.c_double, ctypes.c_int32]),
+    "pt_motor_torque_from_power_array": (status, [c_double_p, c_int32_p, handle, c_double_p, c_double_p,
+                                                  ctypes.c_size_t, ctypes.c_int32]),
+    "pt_motor_inertia_torque": (status, [c_double_p, handle, ctypes.c_double]),
+    "pt_motor_torque_response": (status, [c_double_p, handle, ctypes.c_double, ctypes.c_double, ctypes.c_double]),
+    # battery.h
+    "pt_battery_new_from_json": (status, [handle_p, ctypes.c_char_p, ctypes.c_size_t]),
+    "pt_battery_new_from_file": (status, [handle_p, ctypes.c_char_p]),
+    "pt_battery_new_builtin": (status, [handle_p, ctypes.c_char_p]),
+    "pt_battery_to_json": (status, [ctypes.c_char_p, ctypes.c_size_t, c_size_t_p, handle]),
+    "pt_battery_free": (None, [handle]),
+    "pt_battery_scale_capacity": (status, [handle_p, handle, ctypes.c_double]),
+    "pt_battery_scale_series": (status, [handle_p, handle, ctypes.c_int32]),
+    "pt_battery_param": (status, [c_double_p, handle, ctypes.c_int32]),
+    "pt_battery_open_circuit": (status, [c_double_p, c_double_p, c_double_p, handle, ctypes.c_double]),
+    "pt_battery_current": (status, [c_double_p, handle, ctypes.c_double, ctypes.c_double]),
+    "pt_battery_current_array": (status, [c_double_p, c_int32_p, handle, c_double_p, c_double_p, ctypes.c_size_t]),
+    "pt_battery_terminal_voltage": (status, [c_double_p, handle, ctypes.c_double, ctypes.c_double]),
+    "pt_battery_soc_step": (status, [c_double_p, handle, ctypes.c_double, ctypes.c_double]),
+    "pt_battery_soc_step_array": (status, [c_double_p, handle, c_double_p, ctypes.c_size_t, ctypes.c_double]),
+    "pt_battery_power_limits": (status, [c_double_p, c_double_p, handle, ctypes.c_double]),
+    "pt_battery_power_limits_array": (status, [c_double_p, c_double_p, handle, c_double_p, ctypes.c_size_t]),
+    "pt_battery_energy": (status, [c_double_p, handle, ctypes.c_double, ctypes.c_double]),
 }
 
 
