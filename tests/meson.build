@@ -4,6 +4,8 @@ pt_unit_tests = {
   'table': ['unit/test_table.c'],
   'json': ['unit/test_json.c'],
   'status': ['unit/test_status.c'],
+  'motor': ['unit/test_motor.c'],
+  'battery': ['unit/test_battery.c'],
 }
 foreach name, srcs : pt_unit_tests
   exe = executable('test_' + name, srcs,
