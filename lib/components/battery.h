@@ -16,6 +16,7 @@
 #include <powertrain/battery.h>
 
 #include "components/component.h"
+#include "components/locate.h"
 #include "core/table.h"
 
 typedef struct pt_battery_spec {
@@ -49,8 +50,7 @@ extern const pt_component_kind pt_battery_kind;
 static inline void pt_battery_state(const pt_battery *b, double soc, double *voc, double *rdis, double *rchg)
 {
     double f;
-    soc = pt_clamp(soc, 0.0, 1.0);
-    size_t i = pt_axis_locate(&b->soc, soc, &f);
+    size_t i = pt_locate_clamped(&b->soc, soc, &f); /* clamped to [0, 1] */
     *voc = b->voc[i] + f * (b->voc[i + 1] - b->voc[i]);
     *rdis = b->rdis[i] + f * (b->rdis[i + 1] - b->rdis[i]);
     *rchg = b->rchg[i] + f * (b->rchg[i + 1] - b->rchg[i]);

@@ -175,6 +175,8 @@ static pt_status derive_losses(pt_motor *m, const char *path)
     free(l2);
     if (s != PT_OK) return s;
     m->has_map = true;
+    m->shared_speed_axis = p->env_kind == PT_MOTOR_ENV_TABLE && p->n_curve == ns &&
+                           memcmp(p->curve_speed, ws, ns * sizeof *ws) == 0;
     /* the map must cover the envelope */
     const double tol = 1e-12;
     if (ws[ns - 1] < m->max_speed * (1.0 - tol))
@@ -576,8 +578,8 @@ pt_status pt_motor_electric_power_array(double *out_power, int32_t *out_flags, c
     int32_t bad_f = 0;
     for (size_t k = 0; k < n; ++k) {
         double w = speed_rad_s[k], t = torque_nm[k];
-        int32_t f = pt_motor_flags(motor, w, t, envelope);
-        out_power[k] = f & PT_MOTOR_FLAG_INPUT ? 0.0 : pt_motor_pel(motor, w, t);
+        int32_t f;
+        out_power[k] = pt_motor_pel_flags(motor, w, t, envelope, &f);
         if (out_flags) out_flags[k] = f;
         if (f && bad == n) {
             bad = k;

@@ -21,6 +21,7 @@
 #include <powertrain/motor.h>
 
 #include "components/component.h"
+#include "components/locate.h"
 #include "core/table.h"
 
 enum { PT_MOTOR_ENV_POWER = 0, PT_MOTOR_ENV_TABLE = 1 };
@@ -50,9 +51,29 @@ struct pt_motor {
     pt_tab2 loss;  /* loss power W over (|w|, signed torque), clamped */
     double eta;    /* constant efficiency when !has_map */
     double peak_torque[2], peak_power[2];
+    bool shared_speed_axis; /* table envelope and loss map on the same speed nodes */
 };
 
 extern const pt_component_kind pt_motor_kind;
+
+static inline double pt_motor_tab1(const pt_tab1 *t, double x)
+{
+    double f;
+    size_t i = pt_locate_clamped(&t->x, x, &f);
+    return t->y[i] + f * (t->y[i + 1] - t->y[i]);
+}
+
+static inline double pt_motor_tab2(const pt_tab2 *t, double x, double y)
+{
+    double fx, fy;
+    size_t i = pt_locate_clamped(&t->x, x, &fx);
+    size_t j = pt_locate_clamped(&t->y, y, &fy);
+    const double *r0 = t->z + i * t->y.n + j;
+    const double *r1 = r0 + t->y.n;
+    double a = r0[0] + fy * (r0[1] - r0[0]);
+    double b = r1[0] + fy * (r1[1] - r1[0]);
+    return a + fx * (b - a);
+}
 
 /* Motoring / generating torque magnitude limits at wa in [0, max_speed]. */
 static inline double pt_motor_tmot(const pt_motor *m, double wa, int env)
@@ -61,13 +82,13 @@ static inline double pt_motor_tmot(const pt_motor *m, double wa, int env)
         double t = m->t_base[env];
         return wa * t > m->p_lim[env] ? m->p_lim[env] / wa : t;
     }
-    return m->factor[env] * pt_tab1_eval(&m->mot, wa);
+    return m->factor[env] * pt_motor_tab1(&m->mot, wa);
 }
 
 static inline double pt_motor_tgen(const pt_motor *m, double wa, int env)
 {
     if (m->spec.env_kind == PT_MOTOR_ENV_POWER) return pt_motor_tmot(m, wa, env);
-    return m->factor[env] * pt_tab1_eval(&m->gen, wa);
+    return m->factor[env] * pt_motor_tab1(&m->gen, wa);
 }
 
 /* Electrical power at signed (w, T), finite for finite inputs; no checks
@@ -77,7 +98,18 @@ static inline double pt_motor_pel(const pt_motor *m, double w, double t)
     double pm = t * w;
     if (!m->has_map) return pm > 0.0 ? pm / m->eta : pm * m->eta;
     double wa = fabs(w), ts = w < 0.0 ? -t : t;
-    return pm + pt_tab2_eval(&m->loss, wa, ts);
+    return pm + pt_motor_tab2(&m->loss, wa, ts);
+}
+
+/* Torque limit at wa in the direction of tq (motoring for tq >= 0):
+ * one axis lookup for both curves, a select rather than a branch. */
+static inline double pt_motor_limit(const pt_motor *m, double wa, double tq, int env)
+{
+    if (m->spec.env_kind == PT_MOTOR_ENV_POWER) return pt_motor_tmot(m, wa, env);
+    double f;
+    size_t i = pt_locate_clamped(&m->mot.x, wa, &f);
+    const double *y = tq >= 0.0 ? m->mot.y : m->gen.y;
+    return m->factor[env] * (y[i] + f * (y[i + 1] - y[i]));
 }
 
 /* PT_MOTOR_FLAG_* bits of (w, T) against the envelope. */
@@ -87,8 +119,35 @@ static inline int32_t pt_motor_flags(const pt_motor *m, double w, double t, int 
     double wa = fabs(w);
     if (wa > m->max_speed) return PT_MOTOR_FLAG_SPEED;
     double tq = w < 0.0 ? -t : t;
-    double lim = tq >= 0.0 ? pt_motor_tmot(m, wa, env) : pt_motor_tgen(m, wa, env);
-    return fabs(tq) > lim ? PT_MOTOR_FLAG_TORQUE : 0;
+    return fabs(tq) > pt_motor_limit(m, wa, tq, env) ? PT_MOTOR_FLAG_TORQUE : 0;
+}
+
+/* Electrical power and flags in one pass (the array fast path): when the
+ * envelope curve and the loss map share their speed nodes the speed is
+ * located once. Same results as pt_motor_pel() / pt_motor_flags(). */
+static inline double pt_motor_pel_flags(const pt_motor *m, double w, double t, int env, int32_t *flags)
+{
+    if (!isfinite(w) || !isfinite(t)) {
+        *flags = PT_MOTOR_FLAG_INPUT;
+        return 0.0;
+    }
+    double wa = fabs(w), tq = w < 0.0 ? -t : t;
+    if (!m->shared_speed_axis) {
+        *flags = wa > m->max_speed ? PT_MOTOR_FLAG_SPEED
+                                   : (fabs(tq) > pt_motor_limit(m, wa, tq, env) ? PT_MOTOR_FLAG_TORQUE : 0);
+        return pt_motor_pel(m, w, t);
+    }
+    double fx, fy;
+    size_t i = pt_locate_clamped(&m->loss.x, wa, &fx);
+    const double *y = tq >= 0.0 ? m->mot.y : m->gen.y;
+    double lim = m->factor[env] * (y[i] + fx * (y[i + 1] - y[i]));
+    *flags = wa > m->max_speed ? PT_MOTOR_FLAG_SPEED : (fabs(tq) > lim ? PT_MOTOR_FLAG_TORQUE : 0);
+    size_t j = pt_locate_clamped(&m->loss.y, tq, &fy);
+    const double *r0 = m->loss.z + i * m->loss.y.n + j;
+    const double *r1 = r0 + m->loss.y.n;
+    double a = r0[0] + fy * (r0[1] - r0[0]);
+    double b = r1[0] + fy * (r1[1] - r1[0]);
+    return t * w + (a + fx * (b - a));
 }
 
 /* Torque for an electrical power at speed w (finite inputs, |w| <= max);
