@@ -7,6 +7,8 @@ pt_python_sources = files(
   'python/powertrain/_errors.py',
   'python/powertrain/_native.py',
   'python/powertrain/core.py',
+  'python/powertrain/motor.py',
+  'python/powertrain/battery.py',
 )
 if py_inst.found()
   pt_install_conf = configuration_data()

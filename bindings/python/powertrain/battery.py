@@ -1,0 +1,126 @@
+"""Battery pack (powertrain.Battery) over pt_battery_* (include/powertrain/battery.h)."""
+import ctypes
+
+from ._arrays import to_result
+from ._native import call_text, check as _check, doubles, lib
+from .core import _Handle
+
+_PARAMS = {"capacity_ah": 0, "coulombic_efficiency": 1, "soc_min": 2, "soc_max": 3, "min_voltage_v": 4,
+           "max_voltage_v": 5, "max_discharge_current_a": 6, "max_charge_current_a": 7,
+           "max_discharge_power_w": 8, "max_charge_power_w": 9, "modules_in_series": 10,
+           "strings_in_parallel": 11, "mass_kg": 12, "energy_j": 13}
+FLAG_POWER, FLAG_LIMIT, FLAG_SOC, FLAG_INPUT = 1, 2, 4, 8
+
+
+def _scalar(x):
+    return isinstance(x, (int, float))
+
+
+class Battery(_Handle):
+    """An Rint battery pack (paper 002 eq. 11-13). SOC is a fraction; current
+    and power are positive when discharging."""
+
+    _free = staticmethod(lib.pt_battery_free)
+
+    @classmethod
+    def _wrap(cls, ptr):
+        obj = cls.__new__(cls)
+        _Handle.__init__(obj, ptr)
+        return obj
+
+    @classmethod
+    def from_json(cls, text):
+        out = ctypes.c_void_p()
+        data = text.encode()
+        _check(lib.pt_battery_new_from_json(ctypes.byref(out), data, len(data)))
+        return cls._wrap(out)
+
+    @classmethod
+    def from_file(cls, path):
+        out = ctypes.c_void_p()
+        _check(lib.pt_battery_new_from_file(ctypes.byref(out), str(path).encode()))
+        return cls._wrap(out)
+
+    @classmethod
+    def builtin(cls, name):
+        out = ctypes.c_void_p()
+        _check(lib.pt_battery_new_builtin(ctypes.byref(out), name.encode()))
+        return cls._wrap(out)
+
+    def to_json(self):
+        return call_text(lib.pt_battery_to_json, self._h)
+
+    def scaled_capacity(self, factor):
+        """A new Battery: capacity × factor, Voc kept, resistance ÷ factor (paper 002)."""
+        out = ctypes.c_void_p()
+        _check(lib.pt_battery_scale_capacity(ctypes.byref(out), self._h, float(factor)))
+        return Battery._wrap(out)
+
+    def with_series(self, modules_in_series):
+        """A new Battery with another number of modules in series."""
+        out = ctypes.c_void_p()
+        _check(lib.pt_battery_scale_series(ctypes.byref(out), self._h, int(modules_in_series)))
+        return Battery._wrap(out)
+
+    def param(self, name):
+        v = ctypes.c_double()
+        _check(lib.pt_battery_param(ctypes.byref(v), self._h, _PARAMS[name]))
+        return v.value
+
+    def open_circuit(self, soc):
+        """(Voc, R_dis, R_chg) of the pack at an SOC."""
+        v, rd, rc = ctypes.c_double(), ctypes.c_double(), ctypes.c_double()
+        _check(lib.pt_battery_open_circuit(ctypes.byref(v), ctypes.byref(rd), ctypes.byref(rc), self._h, float(soc)))
+        return v.value, rd.value, rc.value
+
+    def current(self, soc, power, strict=True):
+        """Current (A) for a terminal power (W) at an SOC (eq. 11). With
+        strict=False the sequence form returns (currents, flags)."""
+        if _scalar(soc) and _scalar(power):
+            v = ctypes.c_double()
+            _check(lib.pt_battery_current(ctypes.byref(v), self._h, float(soc), float(power)))
+            return v.value
+        ss, ps = doubles(soc), doubles(power)
+        if len(ss) != len(ps):
+            raise ValueError("soc and power differ in length")
+        out, flags = (ctypes.c_double * len(ss))(), (ctypes.c_int32 * len(ss))()
+        code = lib.pt_battery_current_array(out, flags, self._h, ss, ps, len(ss))
+        if strict:
+            _check(code)
+            return to_result(out)
+        if code not in (0, -5, -9):
+            _check(code)
+        return to_result(out), list(flags)
+
+    def terminal_voltage(self, soc, current):
+        v = ctypes.c_double()
+        _check(lib.pt_battery_terminal_voltage(ctypes.byref(v), self._h, float(soc), float(current)))
+        return v.value
+
+    def soc_step(self, current, dt):
+        """SOC change for a current over dt seconds (eq. 12-13)."""
+        if _scalar(current):
+            v = ctypes.c_double()
+            _check(lib.pt_battery_soc_step(ctypes.byref(v), self._h, float(current), float(dt)))
+            return v.value
+        cs = doubles(current)
+        out = (ctypes.c_double * len(cs))()
+        _check(lib.pt_battery_soc_step_array(out, self._h, cs, len(cs), float(dt)))
+        return to_result(out)
+
+    def power_limits(self, soc):
+        """(largest discharge power >= 0, largest charge power <= 0) at an SOC or SOCs."""
+        if _scalar(soc):
+            hi, lo = ctypes.c_double(), ctypes.c_double()
+            _check(lib.pt_battery_power_limits(ctypes.byref(hi), ctypes.byref(lo), self._h, float(soc)))
+            return hi.value, lo.value
+        ss = doubles(soc)
+        hi, lo = (ctypes.c_double * len(ss))(), (ctypes.c_double * len(ss))()
+        _check(lib.pt_battery_power_limits_array(hi, lo, self._h, ss, len(ss)))
+        return to_result(hi), to_result(lo)
+
+    def energy(self, soc_from, soc_to):
+        """Open-circuit energy (J) between two SOCs."""
+        v = ctypes.c_double()
+        _check(lib.pt_battery_energy(ctypes.byref(v), self._h, float(soc_from), float(soc_to)))
+        return v.value
