@@ -327,7 +327,6 @@ static void test_scaling(void)
     pt_motor_param(&b, s2, PT_MOTOR_PEAK_POWER_W);
     CHECK_REL(b, 2 * a, 1e-15);
     /* the JSON keys give the same motor */
-    char t1[8192], t2[8192];
     pt_motor *j2 = NULL;
     const char *patched = "{\"type\": \"motor\", \"rated_power_w\": 70000, \"peak_power_w\": 120000,"
                           " \"base_speed_rad_s\": 300, \"max_speed_rad_s\": 800, \"efficiency\": 0.9,"
@@ -342,11 +341,11 @@ static void test_scaling(void)
         CHECK_OK(pt_motor_scale(&pk, p0, 1.5, 1.0));
         CHECK_OK(pt_motor_param(&a, pk, PT_MOTOR_INERTIA_KG_M2));
         CHECK_REL(a, 0.075, 1e-15);
+        pt_motor_free(pk);
+        pk = NULL;
     }
     CHECK_ERR(pt_motor_scale(&pk, m, 0.0, 1.0), PT_E_RANGE, "pt_motor_scale: torque_factor: expected a number > 0, got 0");
     CHECK(pk == NULL);
-    (void)t1;
-    (void)t2;
     pt_motor_free(p0);
     pt_motor_free(j2);
     pt_motor_free(k2);
