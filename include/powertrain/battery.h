@@ -161,6 +161,16 @@ PT_API pt_status pt_battery_current_array(double *out_current_a, int32_t *out_fl
 PT_API pt_status pt_battery_terminal_voltage(double *out_v, const pt_battery *battery, double soc, double current_a);
 
 /**
+ * pt_battery_terminal_voltage() at n points.
+ * @param[out] out_v  n voltages (always finite; a non-finite current gives 0)
+ * @return PT_OK; PT_E_INVALID_ARG for NULL; PT_E_RANGE naming the first bad
+ *         point (every output is written).
+ * @since 0.1
+ */
+PT_API pt_status pt_battery_terminal_voltage_array(double *out_v, const pt_battery *battery, const double *soc,
+                                                   const double *current_a, size_t n);
+
+/**
  * SOC change over dt at a constant current (paper 002 eq. 12-13):
  * dSOC = -eta(I) I dt / (3600 Q), eta = 1 when discharging (I >= 0), the
  * coulombic efficiency when charging.

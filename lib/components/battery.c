@@ -501,6 +501,25 @@ pt_status pt_battery_terminal_voltage(double *out_v, const pt_battery *b, double
     return soc_ok(soc) ? PT_OK : soc_error(soc, -1);
 }
 
+pt_status pt_battery_terminal_voltage_array(double *out_v, const pt_battery *b, const double *soc,
+                                            const double *current_a, size_t n)
+{
+    NEED(b && (n == 0 || (out_v && soc && current_a)), "pt_battery_terminal_voltage_array");
+    size_t bad = n;
+    for (size_t k = 0; k < n; ++k) {
+        double s = soc[k], i = current_a[k], voc, rd, rc;
+        bool ok = soc_ok(s) && isfinite(i);
+        pt_battery_state(b, s, &voc, &rd, &rc);
+        out_v[k] = isfinite(i) ? voc - (i >= 0.0 ? rd : rc) * i : 0.0;
+        if (!ok && bad == n) bad = k;
+    }
+    if (bad == n) return PT_OK;
+    char a[32];
+    if (!isfinite(current_a[bad]))
+        return pt_error(PT_E_RANGE, "battery: current[%zu] = %s A is not finite", bad, pt_fmt_double(a, current_a[bad]));
+    return soc_error(soc[bad], (long)bad);
+}
+
 static pt_status step_error(double i, double dt, long index)
 {
     char a[32], c[32], at[40] = "";

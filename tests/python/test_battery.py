@@ -17,6 +17,7 @@ class TestBattery(unittest.TestCase):
             i = b.current(0.5, 10000.0)
             self.assertAlmostEqual(i, (120.0 - math.sqrt(12400.0)) / 0.1, delta=1e-10)
             self.assertAlmostEqual(b.terminal_voltage(0.5, i) * i, 10000.0, delta=1e-9)
+            self.assertEqual(list(b.terminal_voltage([0.5, 0.5], [i, -40.0])), [b.terminal_voltage(0.5, i), 124.0])
             self.assertAlmostEqual(b.soc_step(10.0, 36.0), -0.01, delta=1e-16)
             self.assertAlmostEqual(b.soc_step(-10.0, 36.0), 0.009, delta=1e-16)
             self.assertEqual(b.power_limits(0.5), (22000.0, -13000.0))

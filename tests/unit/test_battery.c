@@ -71,6 +71,14 @@ static void test_current_eq11(void)
     CHECK_REL(120.0 * i - 0.05 * i * i, 10000.0, 1e-14); /* P = Voc I - R I^2 */
     CHECK_OK(pt_battery_terminal_voltage(&v, b, 0.5, i));
     CHECK_REL(v * i, 10000.0, 1e-14);
+    {
+        const double s3[3] = {0.5, 0.5, 1.2}, i3[3] = {i, -40.0, 1.0};
+        double v3[3];
+        CHECK_ERR(pt_battery_terminal_voltage_array(v3, b, s3, i3, 3), PT_E_RANGE, "battery: SOC[2] = 1.2 is outside [0, 1]");
+        CHECK(v3[0] == v);
+        CHECK_REL(v3[1], 120.0 + 0.1 * 40.0, 1e-15); /* charging raises the voltage by R_chg |I| */
+        CHECK_REL(v3[2], 130.0 - 0.05 * 1.0, 1e-15);   /* evaluated at SOC 1 */
+    }
     /* charging 5 kW uses R_chg = 0.1: I = -10^4 / (120 + sqrt(14400 + 2000)) */
     CHECK_OK(pt_battery_current(&i, b, 0.5, -5000.0));
     CHECK_REL(i, -10000.0 / (120.0 + sqrt(16400.0)), 1e-14);

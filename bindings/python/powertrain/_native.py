@@ -88,6 +88,7 @@ FUNCTIONS = {
     "pt_battery_current": (status, [c_double_p, handle, ctypes.c_double, ctypes.c_double]),
     "pt_battery_current_array": (status, [c_double_p, c_int32_p, handle, c_double_p, c_double_p, ctypes.c_size_t]),
     "pt_battery_terminal_voltage": (status, [c_double_p, handle, ctypes.c_double, ctypes.c_double]),
+    "pt_battery_terminal_voltage_array": (status, [c_double_p, handle, c_double_p, c_double_p, ctypes.c_size_t]),
     "pt_battery_soc_step": (status, [c_double_p, handle, ctypes.c_double, ctypes.c_double]),
     "pt_battery_soc_step_array": (status, [c_double_p, handle, c_double_p, ctypes.c_size_t, ctypes.c_double]),
     "pt_battery_power_limits": (status, [c_double_p, c_double_p, handle, ctypes.c_double]),

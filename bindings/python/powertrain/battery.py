@@ -93,9 +93,17 @@ class Battery(_Handle):
         return to_result(out), list(flags)
 
     def terminal_voltage(self, soc, current):
-        v = ctypes.c_double()
-        _check(lib.pt_battery_terminal_voltage(ctypes.byref(v), self._h, float(soc), float(current)))
-        return v.value
+        """V = Voc - R I at an SOC (or SOCs) and current(s)."""
+        if _scalar(soc) and _scalar(current):
+            v = ctypes.c_double()
+            _check(lib.pt_battery_terminal_voltage(ctypes.byref(v), self._h, float(soc), float(current)))
+            return v.value
+        ss, cs = doubles(soc), doubles(current)
+        if len(ss) != len(cs):
+            raise ValueError("soc and current differ in length")
+        out = (ctypes.c_double * len(ss))()
+        _check(lib.pt_battery_terminal_voltage_array(out, self._h, ss, cs, len(ss)))
+        return to_result(out)
 
     def soc_step(self, current, dt):
         """SOC change for a current over dt seconds (eq. 12-13)."""
