@@ -106,7 +106,7 @@ static double at_temperature(const double *v, size_t n, size_t i, double f)
 static pt_status battery_derive(pt_battery *b, const char *path)
 {
     const pt_battery_spec *p = &b->spec;
-    char kp[PT_JSON_PATH_MAX], a[32], c[32], kp2[32];
+    char kp[PT_JSON_PATH_MAX], a[32], c[32], got[32];
     size_t n = p->n_soc, it = 0;
     double ft = 0.0;
     if (p->temp_axis) {
@@ -117,7 +117,7 @@ static pt_status battery_derive(pt_battery *b, const char *path)
         if (!(p->temperature_c >= t[0] && p->temperature_c <= t[p->n_temp - 1]))
             return pt_error(PT_E_RANGE, "%s: expected a number in [%s, %s] (temperature_axis_c), got %s",
                             pt_json_path(kp, path, "temperature_c"), pt_fmt_double(a, t[0]),
-                            pt_fmt_double(c, t[p->n_temp - 1]), pt_fmt_double(kp2, p->temperature_c));
+                            pt_fmt_double(c, t[p->n_temp - 1]), pt_fmt_double(got, p->temperature_c));
         while (it + 2 < p->n_temp && p->temperature_c >= t[it + 1]) ++it;
         ft = (p->temperature_c - t[it]) / (t[it + 1] - t[it]);
     }
