@@ -96,11 +96,13 @@ static void battery_destroy(void *obj)
     free(b);
 }
 
+/* linear interpolation that gives the end values exactly */
+static double lerp(double a, double b, double f) { return f == 0.0 ? a : (f == 1.0 ? b : a + f * (b - a)); }
+
 /* value of a per-temperature quantity at the selected temperature */
 static double at_temperature(const double *v, size_t n, size_t i, double f)
 {
-    if (n == 1) return v[0];
-    return f == 0.0 ? v[i] : v[i] + f * (v[i + 1] - v[i]);
+    return n == 1 ? v[0] : lerp(v[i], v[i + 1], f);
 }
 
 static pt_status battery_derive(pt_battery *b, const char *path)
@@ -141,9 +143,9 @@ static pt_status battery_derive(pt_battery *b, const char *path)
             col_c[k] = p->r_chg[r * n + j];
         }
         double w = nt == 1 ? 0.0 : ft;
-        b->voc[j] = ns * (w == 0.0 ? col_v[0] : col_v[0] + w * (col_v[1] - col_v[0]));
-        b->rdis[j] = ns / np * (w == 0.0 ? col_d[0] : col_d[0] + w * (col_d[1] - col_d[0]));
-        b->rchg[j] = ns / np * (w == 0.0 ? col_c[0] : col_c[0] + w * (col_c[1] - col_c[0]));
+        b->voc[j] = ns * lerp(col_v[0], col_v[1], w);
+        b->rdis[j] = ns / np * lerp(col_d[0], col_d[1], w);
+        b->rchg[j] = ns / np * lerp(col_c[0], col_c[1], w);
     }
     /* open-circuit energy, exact for piecewise-linear Voc (trapezoids) */
     b->ecum[0] = 0.0;

@@ -316,6 +316,15 @@ static void test_builtins(void)
         CHECK_REL(x, (0.968 + 0.99) / 2, 1e-15);
     }
     pt_battery_free(h);
+    /* the last row is used exactly at the top of the axis */
+    h = battery_from("{\"builtin\": \"battery_li7_saft\", \"temperature_c\": 41, \"modules_in_series\": 1}");
+    if (h) {
+        CHECK_OK(pt_battery_open_circuit(&v, &rd, &rc, h, 0.2));
+        CHECK(v == 10.32 && rd == 0.0246 && rc == 0.0216);
+        CHECK_OK(pt_battery_param(&x, h, PT_BATTERY_CAPACITY_AH));
+        CHECK(x == 7.405);
+    }
+    pt_battery_free(h);
     pt_battery *bad = (pt_battery *)1;
     const char *cold = "{\"builtin\": \"battery_li7_saft\", \"temperature_c\": 50}";
     CHECK_ERR(pt_battery_new_from_json(&bad, cold, strlen(cold)), PT_E_RANGE,
