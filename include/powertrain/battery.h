@@ -55,8 +55,8 @@ typedef enum pt_battery_param_id {
  * @param[in]  json,len  the document
  * @return PT_OK; PT_E_INVALID_ARG for NULL; PT_E_PARSE; PT_E_SCHEMA; PT_E_RANGE
  *         (e.g. an SOC axis not spanning [0, 1], a temperature outside the
- *         axis); PT_E_NOT_FOUND (unknown built-in); PT_E_NOMEM. The message
- *         names the JSON pointer.
+ *         axis); PT_E_NOT_FOUND (unknown built-in); PT_E_LIMIT (size limits);
+ *         PT_E_NOMEM. The message names the JSON pointer.
  * @since 0.1
  */
 PT_API pt_status pt_battery_new_from_json(pt_battery **out, const char *json, size_t len);

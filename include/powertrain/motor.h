@@ -61,7 +61,8 @@ typedef enum pt_motor_param_id {
  * @return PT_OK; PT_E_INVALID_ARG for NULL; PT_E_PARSE; PT_E_SCHEMA (missing,
  *         unknown or mistyped key); PT_E_RANGE (value out of range, curve not
  *         starting at zero speed, map not covering the envelope); PT_E_NOT_FOUND
- *         (unknown built-in name); PT_E_NOMEM. The message names the JSON pointer.
+ *         (unknown built-in name); PT_E_LIMIT (document or array beyond the
+ *         library's size limits); PT_E_NOMEM. The message names the JSON pointer.
  * @since 0.1
  */
 PT_API pt_status pt_motor_new_from_json(pt_motor **out, const char *json, size_t len);
