@@ -6,12 +6,20 @@
 
 #include "core/table.h"
 
+/* The fast paths must not pay a call per lookup (GCC otherwise keeps one
+ * out-of-line copy of the locate function). */
+#if defined(__GNUC__)
+#define PT_HOT_INLINE static inline __attribute__((always_inline))
+#else
+#define PT_HOT_INLINE static inline
+#endif
+
 /* Segment of a clamped x on axis a and the fraction along it. The same
  * segment as pt_axis_locate(); on a uniform axis the fraction is a
  * multiplication by 1/step instead of a division (a node still gives
  * exactly 0). The hot path of the motor and battery
  * queries. */
-static inline size_t pt_locate_clamped(const pt_axis *a, double x, double *f)
+PT_HOT_INLINE size_t pt_locate_clamped(const pt_axis *a, double x, double *f)
 {
     const double *v = a->v;
     size_t n = a->n;

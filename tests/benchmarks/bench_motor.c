@@ -2,7 +2,7 @@
  *   pt_motor_electric_power_array on the ADVISOR PM25 map (bilinear loss
  *   lookup + envelope check per point), and pt_battery_current_array on the
  *   NiMH Insight pack (SOC lookup + eq. 11 per point), 10^6 points each,
- *   best of 5 runs. Points are pseudo-random inside the envelope so the
+ *   best of 15 runs. Points are pseudo-random inside the envelope so the
  *   branch predictor sees a realistic mix. */
 #include <stdint.h>
 #include <stdio.h>
@@ -12,7 +12,7 @@
 #include <powertrain.h>
 
 #define N 1000000
-#define RUNS 5
+#define RUNS 15
 
 static double now(void)
 {
