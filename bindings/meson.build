@@ -11,6 +11,8 @@ pt_python_sources = files(
   'python/powertrain/vehicle.py',
   'python/powertrain/driveline.py',
   'python/powertrain/cycle.py',
+  'python/powertrain/motor.py',
+  'python/powertrain/battery.py',
 )
 if py_inst.found()
   pt_install_conf = configuration_data()

@@ -45,5 +45,7 @@
 #include <powertrain/coupler.h>
 #include <powertrain/planetary.h>
 #include <powertrain/cycle.h>
+#include <powertrain/motor.h>
+#include <powertrain/battery.h>
 
 #endif /* POWERTRAIN_H */

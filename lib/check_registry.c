@@ -7,6 +7,8 @@
 #include "components/gearbox.h"
 #include "components/planetary.h"
 #include "components/cycle.h"
+#include "components/battery.h"
+#include "components/motor.h"
 #include "core/table_json.h"
 
 const pt_check_entry pt_check_entries[] = {
@@ -18,5 +20,7 @@ const pt_check_entry pt_check_entries[] = {
     {"torque_coupler", pt_coupler_describe},
     {"planetary", pt_planetary_describe},
     {"cycle", pt_cycle_check_describe},
+    {"motor", pt_motor_describe},
+    {"battery", pt_battery_describe},
 };
 const size_t pt_check_entry_count = sizeof pt_check_entries / sizeof pt_check_entries[0];

@@ -18,6 +18,8 @@ pt_unit_tests = {
   'coupler': ['unit/test_coupler.c'],
   'planetary': ['unit/test_planetary.c'],
   'cycle': ['unit/test_cycle.c'],
+  'motor': ['unit/test_motor.c'],
+  'battery': ['unit/test_battery.c'],
 }
 foreach name, srcs : pt_unit_tests
   exe = executable('test_' + name, srcs,

@@ -21,6 +21,8 @@ pt_public_headers = files(
   'export.h',
   'gearbox.h',
   'planetary.h',
+  'motor.h',
+  'battery.h',
   'status.h',
   'table.h',
   'vehicle.h',

@@ -9,6 +9,8 @@ pt_sources += files(
   'gearbox.c',
   'planetary.c',
   'cycle.c',
+  'motor.c',
+  'battery.c',
 )
 
 # Built-in component data (lib/components/data/*.json, with provenance in
@@ -25,6 +27,9 @@ pt_builtin_json = files(
   'data/cycles/UDDS.csv',
   'data/cycles/US06.csv',
   'data/cycles/WLTC_3b.csv',
+  'data/battery_li7_saft.json',
+  'data/battery_nimh6_insight.json',
+  'data/motor_pm25_mannesmann_sachs.json',
 )
 pt_builtin_data_c = custom_target('builtin_data',
   input: ['data/embed.py'] + pt_builtin_json,

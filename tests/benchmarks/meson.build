@@ -8,3 +8,7 @@ bench_vehicle = executable('bench_vehicle', 'bench_vehicle.c', dependencies: [li
 benchmark('vehicle', bench_vehicle, timeout: 120)
 bench_driveline = executable('bench_driveline', 'bench_driveline.c', dependencies: [libpowertrain_dep])
 benchmark('driveline', bench_driveline, timeout: 120)
+# Array fast paths of the motor and battery (ns per point).
+bench_motor = executable('bench_motor', 'bench_motor.c',
+  dependencies: [libpowertrain_dep])
+benchmark('motor_battery_arrays', bench_motor, timeout: 300)

@@ -15,6 +15,8 @@ pt_python_tests = [
   'test_vehicle',
   'test_driveline',
   'test_cycle',
+  'test_motor',
+  'test_battery',
 ]
 if get_option('python_tests')
   foreach pyname, py : pt_pythons

@@ -14,17 +14,21 @@ from .core import Table1D, Table2D, builtin_text, builtins, check, check_file, d
 from .dp import DP
 from .vehicle import Vehicle
 from .cycle import Cycle
+from .motor import Motor
+from .battery import Battery
 
 __version__ = _lib.pt_version_string().decode()
 version_number = _lib.pt_version_number()
 library_path = _lib.path
 
 __all__ = [
+    "Battery",
     "Clutch",
     "Coupler",
     "Cycle",
     "DP",
     "Gearbox",
+    "Motor",
     "Planetary",
     "PowertrainError",
     "Table1D",
