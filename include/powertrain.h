@@ -38,5 +38,6 @@
 #include <powertrain/table.h>
 #include <powertrain/builtin.h>
 #include <powertrain/check.h>
+#include <powertrain/engine.h>
 
 #endif /* POWERTRAIN_H */

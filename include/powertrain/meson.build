@@ -14,6 +14,7 @@ pt_version_h = configure_file(
 pt_public_headers = files(
   'builtin.h',
   'check.h',
+  'engine.h',
   'export.h',
   'status.h',
   'table.h',

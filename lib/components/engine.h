@@ -1,0 +1,171 @@
+/* Internal: the engine component (map and Willans models) for the
+ * powertrain and DP layers. Not API; the public surface is
+ * include/powertrain/engine.h.
+ *
+ * Both models share one speed axis `w` (rad/s) carrying the full-load torque
+ * tmax[i]; the map model adds the closed-throttle (drag) torque drag[i] on the
+ * same axis and the fuel-rate grid fuel[i*nt + j] (g/s) at (w[i], t[j]).
+ * The Willans model computes drag and fuel from paper 002 eq. 6-8.
+ *
+ * The raw evaluators below do no limit checks (the callers check
+ * pt_engine_check_point first, or accept the documented clamping):
+ *   speed  is clamped to [w[0], w[n-1]] for table look-ups;
+ *   torque below the map's lowest torque row holds that row; above the top
+ *          row the last segment is extended linearly (only reachable where
+ *          the full-load curve exceeds the grid, as in the CI60 map);
+ *   fuel   is never negative. */
+#ifndef PT_COMPONENTS_ENGINE_H
+#define PT_COMPONENTS_ENGINE_H
+
+#include <math.h>
+#include <stdint.h>
+
+#include <powertrain/engine.h>
+
+#include "core/json.h"
+#include "core/table.h"
+
+#define PT_ENGINE_LINE_N 257      /* powers on the optimal operating line, 0..rated */
+#define PT_ENGINE_TMAX_RTOL 1e-9  /* torque up to tmax*(1+rtol) counts as feasible */
+
+typedef struct pt_engine_willans {
+    double e00, e01, e02, e10, e11; /* eq. 8: e0 = e00 + e01 cm + e02 cm^2 (-, s/m, s^2/m^2);
+                                       e1 = e10 + e11 cm (1/Pa, s/(m Pa)) */
+    double pml0, pml2;              /* p_mloss = pml0 + pml2 cm^2 (Pa, Pa s^2/m^2) */
+    double stroke_m;
+    int32_t cylinders;
+    double k_cm; /* c_m = k_cm * w, k_cm = S/pi (eq. 7) */
+    double k_p;  /* p = k_p * T, k_p = 4 pi / V_d (eq. 6) */
+} pt_engine_willans;
+
+struct pt_engine {
+    pt_engine_model model;
+    char *name;       /* "" if none */
+    char *fuel_name;  /* "" if none */
+    pt_axis w;        /* speed axis, rad/s */
+    double *tmax;     /* full-load torque at w[i], N*m */
+    double *drag;     /* map: closed-throttle torque at w[i] (<= 0); Willans: NULL */
+    /* map model */
+    pt_axis t;        /* torque axis, N*m (>= 0) */
+    double *fuel;     /* fuel rate g/s, fuel[i*t.n + j] */
+    double *bsfc;     /* the map as given in g/kWh (NULL if given as fuel rate) */
+    /* Willans model */
+    pt_engine_willans wl;
+    /* common */
+    double displacement_m3; /* 0 = not given (map only) */
+    double lhv_j_g, density_g_l, inertia_kg_m2, tau_s;
+    double stall_w, min_run_w, idle_w, max_w;
+    int32_t motoring_cut; /* 1: fuel cut below zero torque; 0: continue */
+    /* derived at construction */
+    double rated_power_w, rated_speed_w;
+    double line_p[PT_ENGINE_LINE_N], line_w[PT_ENGINE_LINE_N], line_t[PT_ENGINE_LINE_N],
+        line_f[PT_ENGINE_LINE_N];
+};
+
+/* Full-load torque at w (clamped to the axis). */
+static inline double pt_engine_tmax_at(const pt_engine *e, double w)
+{
+    w = pt_clamp(w, pt_axis_lo(&e->w), pt_axis_hi(&e->w));
+    double f;
+    size_t i = pt_axis_locate(&e->w, w, &f);
+    return e->tmax[i] + f * (e->tmax[i + 1] - e->tmax[i]);
+}
+
+/* Willans friction mean pressure p_mloss(c_m), paper 002 eq. 8. */
+static inline double pt_willans_pmloss(const pt_engine_willans *p, double cm)
+{
+    return p->pml0 + p->pml2 * cm * cm;
+}
+
+/* Closed-throttle (drag) torque at w: the map's curve (clamped), or for
+ * Willans T = -p_mloss V_d / (4 pi) (eq. 6 and 8 with p_ma = 0). */
+static inline double pt_engine_drag_at(const pt_engine *e, double w)
+{
+    if (e->model == PT_ENGINE_WILLANS) return -pt_willans_pmloss(&e->wl, e->wl.k_cm * w) / e->wl.k_p;
+    w = pt_clamp(w, pt_axis_lo(&e->w), pt_axis_hi(&e->w));
+    double f;
+    size_t i = pt_axis_locate(&e->w, w, &f);
+    return e->drag[i] + f * (e->drag[i + 1] - e->drag[i]);
+}
+
+/* Willans mean fuel pressure p_ma for mean effective pressure pme at c_m:
+ * the root of e1 p_ma^2 - e0 p_ma + (p_me + p_mloss) = 0 (eq. 8) that tends
+ * to the Willans line p_ma = (p_me + p_mloss)/e0 as e1 -> 0, written as
+ * 2c/(e0 + sqrt(e0^2 - 4 e1 c)) (no cancellation, e1 = 0 allowed).
+ * *ok = 0 if the discriminant is negative (torque above the model's
+ * maximum; the value at the maximum is returned). p_ma = 0 for c <= 0. */
+static inline double pt_willans_pma(const pt_engine_willans *p, double cm, double pme, int *ok)
+{
+    double e0 = p->e00 + cm * (p->e01 + cm * p->e02);
+    double e1 = p->e10 + p->e11 * cm;
+    double c = pme + pt_willans_pmloss(p, cm);
+    *ok = 1;
+    if (!(c > 0.0)) return 0.0;
+    double disc = e0 * e0 - 4.0 * e1 * c;
+    if (disc < 0.0) {
+        *ok = 0;
+        disc = 0.0;
+        c = e0 * e0 / (4.0 * e1);
+    }
+    return 2.0 * c / (e0 + sqrt(disc));
+}
+
+/* Fuel rate (g/s) at (w, T), no limit checks (see the file comment). */
+static inline double pt_engine_fuel_raw(const pt_engine *e, double w, double T)
+{
+    if (T < 0.0) {
+        if (e->motoring_cut) return 0.0; /* deceleration fuel cut-off */
+        if (e->model == PT_ENGINE_MAP) T = 0.0; /* ADVISOR: zero-load fuel */
+    }
+    if (e->model == PT_ENGINE_WILLANS) {
+        int ok;
+        double pma = pt_willans_pma(&e->wl, e->wl.k_cm * w, e->wl.k_p * T, &ok);
+        return pma * w / (e->wl.k_p * e->lhv_j_g); /* eq. 6 solved for mdot */
+    }
+    double scale = 1.0;
+    double w0 = pt_axis_lo(&e->w);
+    if (w < w0) {
+        scale = w / w0; /* below the map: constant BSFC (fuel per revolution) */
+        w = w0;
+    } else if (w > pt_axis_hi(&e->w)) {
+        w = pt_axis_hi(&e->w);
+    }
+    if (T < e->t.v[0]) T = e->t.v[0];
+    double fx, fy;
+    size_t i = pt_axis_locate(&e->w, w, &fx);
+    size_t j = pt_axis_locate(&e->t, T, &fy);
+    const double *r0 = e->fuel + i * e->t.n + j;
+    const double *r1 = r0 + e->t.n;
+    double a = r0[0] + fy * (r0[1] - r0[0]);
+    double b = r1[0] + fy * (r1[1] - r1[0]);
+    double f = (a + fx * (b - a)) * scale;
+    return f > 0.0 ? f : 0.0;
+}
+
+/* 0 if (w, T) is inside the operating envelope, else the status a query
+ * returns: PT_E_RANGE (speed not finite, below the stall speed or above the
+ * maximum speed; torque not finite) or PT_E_INFEASIBLE (torque above full
+ * load or below the drag torque). *limit gets the violated limit. */
+pt_status pt_engine_check_point(const pt_engine *e, double w, double T, double *limit, int *which);
+
+/* Rated power over [min_running, max] speed, exact for the piecewise-linear
+ * full-load curve. */
+void pt_engine_rated(const pt_engine *e, double *out_p, double *out_w);
+/* Fill the optimal operating line (engine_line.c). */
+void pt_engine_fill_line(pt_engine *e);
+/* Finish construction: validate physics shared by both models, rated power
+ * and optimal line. Returns a status with message on failure. */
+pt_status pt_engine_finish(pt_engine *e);
+/* Willans validity over [stall, max speed]: e0 > 0, p_mloss >= 0, full load
+ * within eq. 8's real roots. Messages use JSON pointers under opath. */
+pt_status pt_engine_check_willans(const pt_engine *e, const char *opath);
+/* Deep copy (for scaled handles); NULL on allocation failure. */
+pt_engine *pt_engine_clone(const pt_engine *e);
+void pt_engine_destroy(void *obj);
+/* An engine from a JSON value (object, built-in name or merge patch) at
+ * JSON pointer `path`: for the powertrain layer's "engine" keys. */
+pt_status pt_engine_from_item(pt_engine **out, const cJSON *item, const char *path);
+/* describe function for pt_check_json ("engine") */
+pt_status pt_engine_describe(char *line, size_t cap, const cJSON *doc);
+
+#endif

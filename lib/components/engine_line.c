@@ -1,0 +1,194 @@
+/* Engine: rated power and the optimal operating line (for each brake power
+ * the minimum-fuel, i.e. best-efficiency, speed and torque; paper 001
+ * Fig. 10), computed once at construction. */
+#include <stdio.h>
+#include <string.h>
+
+#include "components/engine.h"
+#include "core/error.h"
+
+#define LINE_GRID 1024 /* speed intervals searched per power */
+#define LINE_REFINE 4  /* best local minima refined by golden section */
+
+void pt_engine_rated(const pt_engine *e, double *out_p, double *out_w)
+{
+    /* P = T_max(w) w (eq. 3); on a segment T_max = a + s w, so P has its
+     * vertex at w = -a / (2 s) when s < 0. Candidates: the range ends, the
+     * nodes and the vertices inside the range. */
+    double lo = e->min_run_w, hi = e->max_w;
+    double best_p = -1.0, best_w = lo;
+    const double *w = e->w.v, *t = e->tmax;
+    for (size_t i = 0; i < e->w.n + 2; ++i) {
+        double c;
+        if (i == e->w.n) c = lo;
+        else if (i == e->w.n + 1) c = hi;
+        else c = w[i];
+        if (c >= lo && c <= hi) {
+            double p = pt_engine_tmax_at(e, c) * c;
+            if (p > best_p) best_p = p, best_w = c;
+        }
+        if (i + 1 < e->w.n) {
+            double s = (t[i + 1] - t[i]) / (w[i + 1] - w[i]);
+            if (s < 0.0) {
+                double a = t[i] - s * w[i], v = -a / (2.0 * s);
+                if (v > w[i] && v < w[i + 1] && v >= lo && v <= hi) {
+                    double p = pt_engine_tmax_at(e, v) * v;
+                    if (p > best_p) best_p = p, best_w = v;
+                }
+            }
+        }
+    }
+    *out_p = best_p;
+    *out_w = best_w;
+}
+
+/* Fuel at power P and speed w, +inf where the torque P/w is not available. */
+static double fuel_at(const pt_engine *e, double P, double w)
+{
+    double T = P / w;
+    if (T > pt_engine_tmax_at(e, w) * (1.0 + PT_ENGINE_TMAX_RTOL)) return HUGE_VAL;
+    return pt_engine_fuel_raw(e, w, T);
+}
+
+/* Golden-section search for the minimum of fuel_at on [a, b]. */
+static double golden(const pt_engine *e, double P, double a, double b, double *fbest)
+{
+    const double g = 0.61803398874989484820;
+    double c = b - g * (b - a), d = a + g * (b - a);
+    double fc = fuel_at(e, P, c), fd = fuel_at(e, P, d);
+    for (int it = 0; it < 80 && b - a > 1e-10 * b; ++it) {
+        if (fc <= fd) {
+            b = d, d = c, fd = fc;
+            c = b - g * (b - a);
+            fc = fuel_at(e, P, c);
+        } else {
+            a = c, c = d, fc = fd;
+            d = a + g * (b - a);
+            fd = fuel_at(e, P, d);
+        }
+    }
+    if (fc <= fd) {
+        *fbest = fc;
+        return c;
+    }
+    *fbest = fd;
+    return d;
+}
+
+void pt_engine_fill_line(pt_engine *e)
+{
+    /* measured speeds only: below the first speed_rad_s point the data are
+     * extrapolated (constant BSFC, full load held), which would flatter it */
+    double lo = e->min_run_w > e->w.v[0] ? e->min_run_w : e->w.v[0];
+    double hi = e->max_w, h = (hi - lo) / LINE_GRID;
+    double f[LINE_GRID + 1];
+    for (int k = 0; k < PT_ENGINE_LINE_N; ++k) {
+        double P = k == PT_ENGINE_LINE_N - 1 ? e->rated_power_w : e->rated_power_w * k / (PT_ENGINE_LINE_N - 1);
+        for (int m = 0; m <= LINE_GRID; ++m) {
+            double w = m == LINE_GRID ? hi : lo + h * m;
+            f[m] = k == 0 ? pt_engine_fuel_raw(e, w, 0.0) : fuel_at(e, P, w);
+        }
+        /* the rated speed is the only feasible speed at the rated power */
+        double bw = e->rated_speed_w, bf = k == 0 ? pt_engine_fuel_raw(e, bw, 0.0) : fuel_at(e, P, bw);
+        if (k == PT_ENGINE_LINE_N - 1) bf = pt_engine_fuel_raw(e, bw, pt_engine_tmax_at(e, bw));
+        /* refine the best few local minima of the grid */
+        int cand[LINE_REFINE], nc = 0;
+        for (int m = 0; m <= LINE_GRID; ++m) {
+            if (!(f[m] < HUGE_VAL)) continue;
+            if ((m > 0 && f[m - 1] < f[m]) || (m < LINE_GRID && f[m + 1] < f[m])) continue;
+            int pos = nc < LINE_REFINE ? nc++ : LINE_REFINE;
+            if (pos == LINE_REFINE) {
+                if (!(f[m] < f[cand[LINE_REFINE - 1]])) continue;
+                pos = LINE_REFINE - 1;
+            }
+            while (pos > 0 && f[cand[pos - 1]] > f[m]) {
+                cand[pos] = cand[pos - 1];
+                --pos;
+            }
+            cand[pos] = m;
+        }
+        for (int c = 0; c < nc; ++c) {
+            int m = cand[c];
+            double w = m == LINE_GRID ? hi : lo + h * m;
+            if (f[m] < bf) bf = f[m], bw = w;
+            if (k == 0) continue; /* zero load: the grid is enough (only the idle fuel) */
+            double a = m > 0 ? lo + h * (m - 1) : lo, b = m < LINE_GRID ? lo + h * (m + 1) : hi;
+            double fg, wg = golden(e, P, a, b, &fg);
+            if (fg < bf) bf = fg, bw = wg;
+        }
+        double T = k == 0 ? 0.0 : P / bw;
+        double tm = pt_engine_tmax_at(e, bw);
+        if (T > tm) T = tm; /* rounding at the rated point */
+        e->line_p[k] = P;
+        e->line_w[k] = bw;
+        e->line_t[k] = T;
+        e->line_f[k] = pt_engine_fuel_raw(e, bw, T);
+    }
+}
+
+pt_status pt_engine_finish(pt_engine *e)
+{
+    pt_engine_rated(e, &e->rated_power_w, &e->rated_speed_w);
+    pt_engine_fill_line(e);
+    return PT_OK;
+}
+
+pt_status pt_engine_optimal_point(double *out_w, double *out_t, double *out_f, const pt_engine *e, double P)
+{
+    if (out_w) *out_w = 0.0;
+    if (out_t) *out_t = 0.0;
+    if (out_f) *out_f = 0.0;
+    if (!e) return pt_error(PT_E_INVALID_ARG, "pt_engine_optimal_point: engine is NULL");
+    char b1[32], b2[32];
+    pt_status s = PT_OK;
+    if (!(P >= 0.0) || !isfinite(P)) {
+        s = pt_error(PT_E_RANGE, "engine: power %s W: expected a finite number >= 0", pt_fmt_double(b1, P));
+        P = 0.0;
+    } else if (P > e->rated_power_w) {
+        s = pt_error(PT_E_INFEASIBLE, "engine: power %s W is above the rated power %s W", pt_fmt_double(b1, P),
+                     pt_fmt_double(b2, e->rated_power_w));
+        P = e->rated_power_w;
+    }
+    double w, T;
+    double x = P / e->rated_power_w * (PT_ENGINE_LINE_N - 1);
+    int k = (int)x;
+    if (k >= PT_ENGINE_LINE_N - 1) {
+        w = e->line_w[PT_ENGINE_LINE_N - 1];
+        T = e->line_t[PT_ENGINE_LINE_N - 1];
+    } else if (P == 0.0) {
+        w = e->line_w[0];
+        T = 0.0;
+    } else {
+        double fr = (P - e->line_p[k]) / (e->line_p[k + 1] - e->line_p[k]);
+        w = e->line_w[k] + fr * (e->line_w[k + 1] - e->line_w[k]);
+        T = P / w;
+        if (T > pt_engine_tmax_at(e, w) * (1.0 + PT_ENGINE_TMAX_RTOL)) {
+            /* the higher-power neighbour's speed can always deliver P */
+            w = e->line_w[k + 1];
+            T = P / w;
+        }
+        double tm = pt_engine_tmax_at(e, w);
+        if (T > tm) T = tm;
+    }
+    if (out_w) *out_w = w;
+    if (out_t) *out_t = T;
+    if (out_f) *out_f = pt_engine_fuel_raw(e, w, T);
+    return s;
+}
+
+pt_status pt_engine_optimal_line(double *out_p, double *out_w, double *out_t, double *out_f, size_t cap,
+                                 size_t *needed, const pt_engine *e)
+{
+    if (needed) *needed = 0;
+    if (!e) return pt_error(PT_E_INVALID_ARG, "pt_engine_optimal_line: engine is NULL");
+    if (needed) *needed = PT_ENGINE_LINE_N;
+    if (cap < PT_ENGINE_LINE_N)
+        return pt_error(PT_E_BUFFER_TOO_SMALL, "pt_engine_optimal_line: capacity %zu is too small: %d points",
+                        cap, PT_ENGINE_LINE_N);
+    size_t sz = sizeof e->line_p;
+    if (out_p) memcpy(out_p, e->line_p, sz);
+    if (out_w) memcpy(out_w, e->line_w, sz);
+    if (out_t) memcpy(out_t, e->line_t, sz);
+    if (out_f) memcpy(out_f, e->line_f, sz);
+    return PT_OK;
+}
