@@ -4,6 +4,7 @@ pt_unit_tests = {
   'table': ['unit/test_table.c'],
   'json': ['unit/test_json.c'],
   'status': ['unit/test_status.c'],
+  'engine': ['unit/test_engine.c'],
 }
 foreach name, srcs : pt_unit_tests
   exe = executable('test_' + name, srcs,

@@ -15,7 +15,6 @@
 static const char *const model_names[] = {"map", "willans"};
 static const char *const motoring_names[] = {"cut", "continue"};
 
-#define PT_ENGINE_MAX_EXTRAP 1.1 /* full load may exceed the torque grid by 10 % */
 
 /* ---- lifetime ----------------------------------------------------------- */
 
@@ -137,7 +136,7 @@ static pt_status read_map(pt_engine *e, pt_jobj *o)
     s = pt_jvec(o, "closed_throttle_torque_nm", nw, "speed_rad_s", PT_LE(0.0), &e->drag);
     if (s != PT_OK) return s;
     /* The full-load curve may exceed the grid's top torque a little (CI60). */
-    double top = pt_axis_hi(&e->t) * PT_ENGINE_MAX_EXTRAP;
+    double top = pt_axis_hi(&e->t) + pt_axis_hi(&e->t) / 10.0;
     for (size_t i = 0; i < nw; ++i)
         if (e->tmax[i] > top)
             return pt_error(PT_E_RANGE, "%s/%zu: expected a number <= %s (10 %% above the top of torque_nm), got %s",
