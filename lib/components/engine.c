@@ -210,24 +210,28 @@ pt_status pt_engine_check_willans(const pt_engine *e, const char *opath)
                             pt_json_path(path, opath, "p_mloss2_pa_s2_per_m2"), pt_fmt_double(b1, pm),
                             pt_fmt_double(b2, cs[k] / p->k_cm));
     }
-    /* full load: nodes and 8 points inside every segment, within [stall, max] */
+    /* full load: first the nodes, then 8 points inside every segment, within
+     * [stall, max speed] */
     const int sub = 8;
-    for (size_t i = 0; i < e->w.n; ++i) {
-        for (int k = 0; k < (i + 1 < e->w.n ? sub : 1); ++k) {
-            double w = e->w.v[i] + (i + 1 < e->w.n ? (e->w.v[i + 1] - e->w.v[i]) * k / sub : 0.0);
-            if (w < e->stall_w || w > e->max_w) continue;
-            double T = pt_engine_tmax_at(e, w);
-            int ok;
-            (void)pt_willans_pma(p, p->k_cm * w, p->k_p * T, &ok);
-            if (!ok) {
+    for (int pass = 0; pass < 2; ++pass)
+        for (size_t i = 0; i < e->w.n; ++i) {
+            if (pass == 1 && i + 1 == e->w.n) break;
+            for (int k = pass; k < (pass ? sub : 1); ++k) {
+                double w = e->w.v[i] + (pass ? (e->w.v[i + 1] - e->w.v[i]) * k / sub : 0.0);
+                if (w < e->stall_w || w > e->max_w) continue;
+                double T = pt_engine_tmax_at(e, w);
+                int ok;
+                (void)pt_willans_pma(p, p->k_cm * w, p->k_p * T, &ok);
+                if (ok) continue;
                 double cm = p->k_cm * w, e0 = p->e00 + cm * (p->e01 + cm * p->e02), e1 = p->e10 + p->e11 * cm;
                 double tw = (e0 * e0 / (4.0 * e1) - pt_willans_pmloss(p, cm)) / p->k_p;
-                return pt_error(PT_E_RANGE, "%s/%zu: full-load torque %s N*m at %s rad/s is above the Willans maximum %s N*m (eq. 8 has no real root)",
+                char where[64] = "";
+                if (pass) snprintf(where, sizeof where, " (between points %zu and %zu)", i, i + 1);
+                return pt_error(PT_E_RANGE, "%s/%zu: full-load torque %s N*m at %s rad/s%s is above the Willans maximum %s N*m (eq. 8 has no real root)",
                                 pt_json_path(path, opath, "max_torque_nm"), i, pt_fmt_double(b1, T),
-                                pt_fmt_double(b2, w), pt_fmt_double((char[32]){0}, tw));
+                                pt_fmt_double(b2, w), where, pt_fmt_double((char[32]){0}, tw));
             }
         }
-    }
     return PT_OK;
 }
 
