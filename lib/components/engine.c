@@ -28,6 +28,10 @@ void pt_engine_destroy(void *obj)
     pt_axis_free(&e->t);
     free(e->tmax);
     free(e->drag);
+    free(e->wlut.inv);
+    free(e->wlut.idx);
+    free(e->tlut.inv);
+    free(e->tlut.idx);
     free(e->fuel);
     free(e->bsfc);
     free(e);
@@ -68,6 +72,8 @@ pt_engine *pt_engine_clone(const pt_engine *e)
     c->name = c->fuel_name = NULL;
     c->w.v = c->t.v = NULL;
     c->tmax = c->drag = c->fuel = c->bsfc = NULL;
+    c->wlut.inv = c->tlut.inv = NULL;
+    c->wlut.idx = c->tlut.idx = NULL;
     int ok = (c->name = dup_str(e->name)) != NULL;
     ok = ok && (c->fuel_name = dup_str(e->fuel_name)) != NULL;
     ok = ok && copy_axis(&c->w, &e->w) && copy_axis(&c->t, &e->t);
@@ -75,6 +81,8 @@ pt_engine *pt_engine_clone(const pt_engine *e)
     if (ok && e->drag) ok = (c->drag = dup_arr(e->drag, e->w.n)) != NULL;
     if (ok && e->fuel) ok = (c->fuel = dup_arr(e->fuel, e->w.n * e->t.n)) != NULL;
     if (ok && e->bsfc) ok = (c->bsfc = dup_arr(e->bsfc, e->w.n * e->t.n)) != NULL;
+    /* look-up aids are rebuilt by pt_engine_prepare (axes may be rescaled) */
+    c->wlut.nb = c->tlut.nb = 0;
     if (!ok) {
         pt_engine_destroy(c);
         return NULL;
@@ -298,7 +306,8 @@ static pt_status build(void **out, pt_jobj *o)
     if (e->model == PT_ENGINE_WILLANS) {
         e->wl.k_cm = e->wl.stroke_m / PT_PI;      /* eq. 7 */
         e->wl.k_p = 4.0 * PT_PI / e->displacement_m3; /* eq. 6, four-stroke */
-        s = pt_engine_check_willans(e, o->path);
+        s = pt_engine_prepare(e);
+        if (s == PT_OK) s = pt_engine_check_willans(e, o->path);
         if (s != PT_OK) return s;
     }
     return pt_engine_finish(e);
@@ -583,27 +592,11 @@ static inline int map_point(const pt_engine *e, double w, double T, double *f)
 {
     if (!(w >= e->stall_w && w <= e->max_w)) return 1;
     double w0 = e->w.v[0], wc = w < w0 ? w0 : w, fx;
-    size_t i = pt_axis_locate(&e->w, wc, &fx);
+    size_t i = pt_engine_locate(&e->w, &e->wlut, wc, &fx);
     double tm = e->tmax[i] + fx * (e->tmax[i + 1] - e->tmax[i]);
     double dr = e->drag[i] + fx * (e->drag[i + 1] - e->drag[i]);
     if (!(T <= tm * (1.0 + PT_ENGINE_TMAX_RTOL) && T >= dr)) return 1;
-    if (T < 0.0) {
-        if (e->motoring_cut) {
-            *f = 0.0;
-            return 0;
-        }
-        T = 0.0;
-    }
-    if (T < e->t.v[0]) T = e->t.v[0];
-    double fy;
-    size_t j = pt_axis_locate(&e->t, T, &fy);
-    const double *r0 = e->fuel + i * e->t.n + j;
-    const double *r1 = r0 + e->t.n;
-    double a = r0[0] + fy * (r0[1] - r0[0]);
-    double b = r1[0] + fy * (r1[1] - r1[0]);
-    double v = a + fx * (b - a);
-    if (w < w0) v *= w / w0;
-    *f = v > 0.0 ? v : 0.0;
+    *f = pt_engine_map_fuel_at(e, i, fx, w, T);
     return 0;
 }
 

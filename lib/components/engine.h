@@ -38,6 +38,18 @@ typedef struct pt_engine_willans {
     double k_p;  /* p = k_p * T, k_p = 4 pi / V_d (eq. 6) */
 } pt_engine_willans;
 
+/* Look-up aids of an axis: segment reciprocals inv[i] = 1/(v[i+1] - v[i])
+ * and, when the axis allows, a uniform bucket index: bucket k of width
+ * 1/ib (narrower than the shortest segment) maps to idx[k], the last
+ * segment starting before it, so a look-up is one multiplication, one load
+ * and at most one step. nb = 0: binary search instead. */
+typedef struct pt_engine_lut {
+    double *inv;
+    uint32_t *idx;
+    size_t nb;
+    double ib;
+} pt_engine_lut;
+
 struct pt_engine {
     pt_engine_model model;
     char *name;       /* "" if none */
@@ -45,10 +57,12 @@ struct pt_engine {
     pt_axis w;        /* speed axis, rad/s */
     double *tmax;     /* full-load torque at w[i], N*m */
     double *drag;     /* map: closed-throttle torque at w[i] (<= 0); Willans: NULL */
+    pt_engine_lut wlut; /* look-up aids for w (set by pt_engine_prepare) */
     /* map model */
     pt_axis t;        /* torque axis, N*m (>= 0) */
     double *fuel;     /* fuel rate g/s, fuel[i*t.n + j] */
     double *bsfc;     /* the map as given in g/kWh (NULL if given as fuel rate) */
+    pt_engine_lut tlut; /* look-up aids for t */
     /* Willans model */
     pt_engine_willans wl;
     /* common */
@@ -62,12 +76,39 @@ struct pt_engine {
         line_f[PT_ENGINE_LINE_N];
 };
 
+/* Segment i of axis a holding x (x within the axis) and the fraction along
+ * it: bucket index plus one branch-free step, or a branch-free binary
+ * search (no mispredicted branches on random queries). A node gives
+ * fraction 0, so nodes are reproduced exactly. */
+static inline size_t pt_engine_locate(const pt_axis *a, const pt_engine_lut *l, double x, double *f)
+{
+    const double *v = a->v;
+    size_t i, n = a->n;
+    if (l->nb) {
+        double p = (x - v[0]) * l->ib;
+        size_t k = p > 0.0 ? (size_t)p : 0;
+        k = k < l->nb ? k : l->nb - 1;
+        i = l->idx[k];
+        i += (size_t)((i + 2 < n) & (x >= v[i + 1]));
+    } else {
+        size_t len = n - 1;
+        i = 0;
+        while (len > 1) {
+            size_t half = len / 2;
+            i = v[i + half] <= x ? i + half : i;
+            len -= half;
+        }
+    }
+    *f = (x - v[i]) * l->inv[i];
+    return i;
+}
+
 /* Full-load torque at w (clamped to the axis). */
 static inline double pt_engine_tmax_at(const pt_engine *e, double w)
 {
     w = pt_clamp(w, pt_axis_lo(&e->w), pt_axis_hi(&e->w));
     double f;
-    size_t i = pt_axis_locate(&e->w, w, &f);
+    size_t i = pt_engine_locate(&e->w, &e->wlut, w, &f);
     return e->tmax[i] + f * (e->tmax[i + 1] - e->tmax[i]);
 }
 
@@ -84,7 +125,7 @@ static inline double pt_engine_drag_at(const pt_engine *e, double w)
     if (e->model == PT_ENGINE_WILLANS) return -pt_willans_pmloss(&e->wl, e->wl.k_cm * w) / e->wl.k_p;
     w = pt_clamp(w, pt_axis_lo(&e->w), pt_axis_hi(&e->w));
     double f;
-    size_t i = pt_axis_locate(&e->w, w, &f);
+    size_t i = pt_engine_locate(&e->w, &e->wlut, w, &f);
     return e->drag[i] + f * (e->drag[i + 1] - e->drag[i]);
 }
 
@@ -110,36 +151,45 @@ static inline double pt_willans_pma(const pt_engine_willans *p, double cm, doubl
     return 2.0 * c / (e0 + sqrt(disc));
 }
 
+/* Map fuel rate given the speed segment (i, fx) of w clamped to the axis:
+ * torque held at the lowest row below it (so T < 0 with "continue" gives the
+ * zero-load fuel), the last segment extended above the top row, constant
+ * BSFC below the first speed, fuel cut for T < 0 with "cut", never < 0.
+ * Written with selects rather than branches (random queries). */
+static inline double pt_engine_map_fuel_at(const pt_engine *e, size_t i, double fx, double w, double T)
+{
+    const double *tv = e->t.v;
+    size_t nt = e->t.n, j;
+    double tq = T > tv[0] ? T : tv[0], fy;
+    if (tq <= tv[nt - 1]) {
+        j = pt_engine_locate(&e->t, &e->tlut, tq, &fy);
+    } else {
+        j = nt - 2;
+        fy = (tq - tv[nt - 2]) * e->tlut.inv[nt - 2];
+    }
+    const double *r0 = e->fuel + i * nt + j;
+    const double *r1 = r0 + nt;
+    double a = r0[0] + fy * (r0[1] - r0[0]);
+    double b = r1[0] + fy * (r1[1] - r1[0]);
+    double v = a + fx * (b - a);
+    double w0 = e->w.v[0];
+    v = w < w0 ? v * (w / w0) : v; /* below the map: constant BSFC (fuel per revolution) */
+    v = v > 0.0 ? v : 0.0;
+    return T < 0.0 && e->motoring_cut ? 0.0 : v; /* deceleration fuel cut-off */
+}
+
 /* Fuel rate (g/s) at (w, T), no limit checks (see the file comment). */
 static inline double pt_engine_fuel_raw(const pt_engine *e, double w, double T)
 {
-    if (T < 0.0) {
-        if (e->motoring_cut) return 0.0; /* deceleration fuel cut-off */
-        if (e->model == PT_ENGINE_MAP) T = 0.0; /* ADVISOR: zero-load fuel */
-    }
     if (e->model == PT_ENGINE_WILLANS) {
+        if (T < 0.0 && e->motoring_cut) return 0.0;
         int ok;
         double pma = pt_willans_pma(&e->wl, e->wl.k_cm * w, e->wl.k_p * T, &ok);
         return pma * w / (e->wl.k_p * e->lhv_j_g); /* eq. 6 solved for mdot */
     }
-    double scale = 1.0;
-    double w0 = pt_axis_lo(&e->w);
-    if (w < w0) {
-        scale = w / w0; /* below the map: constant BSFC (fuel per revolution) */
-        w = w0;
-    } else if (w > pt_axis_hi(&e->w)) {
-        w = pt_axis_hi(&e->w);
-    }
-    if (T < e->t.v[0]) T = e->t.v[0];
-    double fx, fy;
-    size_t i = pt_axis_locate(&e->w, w, &fx);
-    size_t j = pt_axis_locate(&e->t, T, &fy);
-    const double *r0 = e->fuel + i * e->t.n + j;
-    const double *r1 = r0 + e->t.n;
-    double a = r0[0] + fy * (r0[1] - r0[0]);
-    double b = r1[0] + fy * (r1[1] - r1[0]);
-    double f = (a + fx * (b - a)) * scale;
-    return f > 0.0 ? f : 0.0;
+    double wc = pt_clamp(w, pt_axis_lo(&e->w), pt_axis_hi(&e->w)), fx;
+    size_t i = pt_engine_locate(&e->w, &e->wlut, wc, &fx);
+    return pt_engine_map_fuel_at(e, i, fx, w, T);
 }
 
 /* 0 if (w, T) is inside the operating envelope, else the status a query
@@ -153,6 +203,8 @@ pt_status pt_engine_check_point(const pt_engine *e, double w, double T, double *
 void pt_engine_rated(const pt_engine *e, double *out_p, double *out_w);
 /* Fill the optimal operating line (engine_line.c). */
 void pt_engine_fill_line(pt_engine *e);
+/* Segment reciprocals of the axes (before any evaluator is used). */
+pt_status pt_engine_prepare(pt_engine *e);
 /* Finish construction: validate physics shared by both models, rated power
  * and optimal line. Returns a status with message on failure. */
 pt_status pt_engine_finish(pt_engine *e);

@@ -80,6 +80,7 @@ static pt_engine *willans_from_map(const pt_engine *m, const double *p, double v
     e->tmax = malloc(m->w.n * sizeof(double));
     e->t = (pt_axis){0};
     e->drag = e->fuel = e->bsfc = NULL;
+    e->wlut = e->tlut = (pt_engine_lut){0};
     if (!e->name || !e->fuel_name || !e->w.v || !e->tmax) {
         pt_engine_destroy(e);
         return NULL;
@@ -170,7 +171,8 @@ pt_status pt_engine_fit_willans(pt_engine **out, double *out_rms, double *out_re
             if (e->tmax[i] > tw && tw > 0.0) e->tmax[i] = tw;
         }
     }
-    pt_status s = pt_engine_check_willans(e, "");
+    pt_status s = pt_engine_prepare(e);
+    if (s == PT_OK) s = pt_engine_check_willans(e, "");
     if (s != PT_OK) {
         free(A);
         pt_engine_destroy(e);

@@ -2,6 +2,7 @@
  * the minimum-fuel, i.e. best-efficiency, speed and torque; paper 001
  * Fig. 10), computed once at construction. */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "components/engine.h"
@@ -126,8 +127,51 @@ void pt_engine_fill_line(pt_engine *e)
     }
 }
 
+#define LUT_MAX_BUCKETS 4096
+
+static pt_status fill_lut(pt_engine_lut *l, const pt_axis *a)
+{
+    if (!a->v) return PT_OK;
+    size_t n = a->n;
+    free(l->inv);
+    free(l->idx);
+    *l = (pt_engine_lut){0};
+    l->inv = malloc((n - 1) * sizeof *l->inv);
+    if (!l->inv) return pt_error(PT_E_NOMEM, "engine: out of memory");
+    double minseg = HUGE_VAL, span = a->v[n - 1] - a->v[0];
+    for (size_t i = 0; i + 1 < n; ++i) {
+        double d = a->v[i + 1] - a->v[i];
+        l->inv[i] = 1.0 / d;
+        if (d < minseg) minseg = d;
+    }
+    /* buckets 4x narrower than the shortest segment: at most one node each */
+    double want = ceil(4.0 * span / minseg);
+    if (!(want <= LUT_MAX_BUCKETS)) return PT_OK; /* binary search */
+    size_t nb = (size_t)want;
+    l->idx = malloc(nb * sizeof *l->idx);
+    if (!l->idx) return pt_error(PT_E_NOMEM, "engine: out of memory");
+    double bw = span / (double)nb;
+    size_t i = 0;
+    for (size_t k = 0; k < nb; ++k) {
+        double start = a->v[0] + bw * (double)k;
+        while (i + 2 < n && a->v[i + 1] < start) ++i; /* last segment starting before the bucket */
+        l->idx[k] = (uint32_t)i;
+    }
+    l->nb = nb;
+    l->ib = 1.0 / bw;
+    return PT_OK;
+}
+
+pt_status pt_engine_prepare(pt_engine *e)
+{
+    pt_status s = fill_lut(&e->wlut, &e->w);
+    return s == PT_OK ? fill_lut(&e->tlut, &e->t) : s;
+}
+
 pt_status pt_engine_finish(pt_engine *e)
 {
+    pt_status s = pt_engine_prepare(e);
+    if (s != PT_OK) return s;
     pt_engine_rated(e, &e->rated_power_w, &e->rated_speed_w);
     pt_engine_fill_line(e);
     return PT_OK;
