@@ -7,6 +7,7 @@ pt_python_sources = files(
   'python/powertrain/_errors.py',
   'python/powertrain/_native.py',
   'python/powertrain/core.py',
+  'python/powertrain/engine.py',
 )
 if py_inst.found()
   pt_install_conf = configuration_data()

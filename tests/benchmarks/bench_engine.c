@@ -1,6 +1,6 @@
 /* Engine fuel-rate array form: ns per point over 10^6 feasible points
  * (random speed in [minimum running, max speed], torque in [drag, full
- * load]), best of 7 runs, for the two built-in maps and a Willans engine. */
+ * load]), best of 7 runs (thread CPU time), for the two built-in maps and a Willans engine. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>

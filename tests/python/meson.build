@@ -9,7 +9,7 @@ system_python = find_program('/usr/bin/python3', required: false)
 if system_python.found() and system_python.full_path() != python3.full_path()
   pt_pythons += {'system': system_python}
 endif
-pt_python_tests = ['test_core']
+pt_python_tests = ['test_core', 'test_engine']
 if get_option('python_tests')
   foreach pyname, py : pt_pythons
     foreach t : pt_python_tests
