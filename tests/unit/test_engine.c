@@ -647,16 +647,17 @@ static void test_geometry(void)
 static void test_describe(void)
 {
     char line[256];
-    const char doc[] = "\"engine_si41_geo_1l\"";
-    size_t needed, len;
-    CHECK_OK(pt_builtin_text(NULL, 0, &needed, "engine", "engine_si41_geo_1l") == PT_E_BUFFER_TOO_SMALL ? PT_OK : PT_E_INTERNAL);
+    size_t needed = 0;
+    CHECK(pt_builtin_text(NULL, 0, &needed, "engine", "engine_si41_geo_1l") == PT_E_BUFFER_TOO_SMALL);
     char *text = malloc(needed);
     CHECK_OK(pt_builtin_text(text, needed, NULL, "engine", "engine_si41_geo_1l"));
-    len = strlen(text);
-    CHECK_OK(pt_check_json(line, sizeof line, NULL, text, len));
+    CHECK_OK(pt_check_json(line, sizeof line, NULL, text, strlen(text)));
     CHECK(strcmp(line, "engine (map) \"FC_SI41_emis\": 41.0 kW at 5700 rpm, 104.5-596.9 rad/s") == 0);
     free(text);
-    (void)doc;
+    char *js = willans_json(WP, "");
+    CHECK_OK(pt_check_json(line, sizeof line, NULL, js, strlen(js)));
+    CHECK(strncmp(line, "engine (willans) \"w\": ", 22) == 0 && strstr(line, ", 2 L, 4 cylinders, bore/stroke 0.934"));
+    free(js);
 }
 
 static void bad(const char *tail, pt_status st, const char *msg)
