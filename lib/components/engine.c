@@ -586,32 +586,20 @@ pt_status pt_engine_efficiency(double *out, const pt_engine *e, double w, double
 
 /* ---- array queries (the fast path) -------------------------------------- */
 
-/* Map engine at one point, inline: one speed look-up shared by the full-load
- * and drag curves and the fuel grid. Returns 0 inside the envelope. */
-static inline int map_point(const pt_engine *e, double w, double T, double *f)
-{
-    if (!(w >= e->stall_w && w <= e->max_w)) return 1;
-    double w0 = e->w.v[0], wc = w < w0 ? w0 : w, fx;
-    size_t i = pt_engine_locate(&e->w, &e->wlut, wc, &fx);
-    double tm = e->tmax[i] + fx * (e->tmax[i + 1] - e->tmax[i]);
-    double dr = e->drag[i] + fx * (e->drag[i + 1] - e->drag[i]);
-    if (!(T <= tm * (1.0 + PT_ENGINE_TMAX_RTOL) && T >= dr)) return 1;
-    *f = pt_engine_map_fuel_at(e, i, fx, w, T);
-    return 0;
-}
-
-static pt_status query_array(double *out, const pt_engine *e, const double *W, const double *T, size_t n, int q,
-                             const char *fn)
+/* out is restrict: its stores cannot change the engine, so the compiler keeps
+ * the engine's fields in registers across the loop. */
+static pt_status query_array(double *restrict out, const pt_engine *e, const double *W, const double *T, size_t n,
+                             int q, const char *fn)
 {
     if (!e) return pt_error(PT_E_INVALID_ARG, "%s: engine is NULL", fn);
     if (n == 0) return PT_OK;
     if (!out || !W || (!T && q != Q_TMAX && q != Q_DRAG))
         return pt_error(PT_E_INVALID_ARG, "%s: NULL array", fn);
     size_t bad = 0, first = 0;
-    if (e->model == PT_ENGINE_MAP && q == Q_FUEL) {
+    if (q == Q_FUEL) {
         for (size_t k = 0; k < n; ++k) {
             double f;
-            if (map_point(e, W[k], T[k], &f)) {
+            if (pt_engine_fuel_point(e, W[k], T[k], &f)) {
                 if (!bad++) first = k;
                 double x = W[k], y = T[k];
                 nearest(e, &x, &y);

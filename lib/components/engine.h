@@ -63,6 +63,7 @@ struct pt_engine {
     double *fuel;     /* fuel rate g/s, fuel[i*t.n + j] */
     double *bsfc;     /* the map as given in g/kWh (NULL if given as fuel rate) */
     pt_engine_lut tlut; /* look-up aids for t */
+    double inv_w0;      /* 1 / w[0] */
     /* Willans model */
     pt_engine_willans wl;
     /* common */
@@ -86,7 +87,7 @@ static inline size_t pt_engine_locate(const pt_axis *a, const pt_engine_lut *l, 
     size_t i, n = a->n;
     if (l->nb) {
         double p = (x - v[0]) * l->ib;
-        size_t k = p > 0.0 ? (size_t)p : 0;
+        size_t k = p > 0.0 ? (size_t)(int64_t)p : 0; /* via int64: one cvttsd2si on x86-64 */
         k = k < l->nb ? k : l->nb - 1;
         i = l->idx[k];
         i += (size_t)((i + 2 < n) & (x >= v[i + 1]));
@@ -172,8 +173,7 @@ static inline double pt_engine_map_fuel_at(const pt_engine *e, size_t i, double 
     double a = r0[0] + fy * (r0[1] - r0[0]);
     double b = r1[0] + fy * (r1[1] - r1[0]);
     double v = a + fx * (b - a);
-    double w0 = e->w.v[0];
-    v = w < w0 ? v * (w / w0) : v; /* below the map: constant BSFC (fuel per revolution) */
+    v = w < e->w.v[0] ? v * (w * e->inv_w0) : v; /* below the map: constant BSFC (fuel per revolution) */
     v = v > 0.0 ? v : 0.0;
     return T < 0.0 && e->motoring_cut ? 0.0 : v; /* deceleration fuel cut-off */
 }
@@ -190,6 +190,27 @@ static inline double pt_engine_fuel_raw(const pt_engine *e, double w, double T)
     double wc = pt_clamp(w, pt_axis_lo(&e->w), pt_axis_hi(&e->w)), fx;
     size_t i = pt_engine_locate(&e->w, &e->wlut, wc, &fx);
     return pt_engine_map_fuel_at(e, i, fx, w, T);
+}
+
+/* The fast path of the array queries and of DP: fuel rate at (w, T) into *f
+ * and 0 if the point is inside the operating envelope (stall <= w <= max
+ * speed, drag <= T <= full load * (1 + 1e-9)); nonzero (and *f untouched)
+ * otherwise. One speed look-up serves the full-load, drag and fuel tables. */
+static inline int pt_engine_fuel_point(const pt_engine *e, double w, double T, double *f)
+{
+    if (!(w >= e->stall_w && w <= e->max_w)) return 1;
+    double w0 = e->w.v[0], wc = w < w0 ? w0 : w, fx;
+    size_t i = pt_engine_locate(&e->w, &e->wlut, wc, &fx);
+    double tm = e->tmax[i] + fx * (e->tmax[i + 1] - e->tmax[i]);
+    if (e->model == PT_ENGINE_WILLANS) {
+        if (!(T <= tm * (1.0 + PT_ENGINE_TMAX_RTOL) && T >= pt_engine_drag_at(e, w))) return 1;
+        *f = pt_engine_fuel_raw(e, w, T);
+        return 0;
+    }
+    double dr = e->drag[i] + fx * (e->drag[i + 1] - e->drag[i]);
+    if (!(T <= tm * (1.0 + PT_ENGINE_TMAX_RTOL) && T >= dr)) return 1;
+    *f = pt_engine_map_fuel_at(e, i, fx, w, T);
+    return 0;
 }
 
 /* 0 if (w, T) is inside the operating envelope, else the status a query

@@ -164,6 +164,7 @@ static pt_status fill_lut(pt_engine_lut *l, const pt_axis *a)
 
 pt_status pt_engine_prepare(pt_engine *e)
 {
+    e->inv_w0 = 1.0 / e->w.v[0];
     pt_status s = fill_lut(&e->wlut, &e->w);
     return s == PT_OK ? fill_lut(&e->tlut, &e->t) : s;
 }

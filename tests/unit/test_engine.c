@@ -199,6 +199,19 @@ static void test_willans_hand(void)
     CHECK_REL(d, -(WP[5] + WP[6] * cm * cm) * W_VD / (4.0 * PI), 1e-12);
     CHECK_OK(pt_engine_fuel_rate(&f, e, 400.0, -1.0));
     CHECK(f == 0.0); /* motoring_fuel "cut" */
+    {
+        /* the array form agrees exactly with the point form */
+        double Wa[50], Ta[50], fa[50], fp;
+        for (int k = 0; k < 50; ++k) {
+            Wa[k] = 105.0 + 9.7 * k;
+            Ta[k] = -20.0 + 3.3 * k;
+        }
+        CHECK_OK(pt_engine_fuel_rate_array(fa, e, Wa, Ta, 50));
+        for (int k = 0; k < 50; ++k) {
+            CHECK_OK(pt_engine_fuel_rate(&fp, e, Wa[k], Ta[k]));
+            CHECK(fp == fa[k]);
+        }
+    }
     pt_engine_free(e);
 
     /* "continue": eq. 8 down to zero fuel at the drag torque */
