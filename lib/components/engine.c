@@ -113,7 +113,7 @@ static pt_status read_map(pt_engine *e, pt_jobj *o)
     size_t n = 0, nw = e->w.n;
     int which;
     pt_status s = pt_jaxis(o, "torque_nm", PT_GE(0.0), &v, &n);
-    if (s == PT_OK) s = pt_axis_init(&e->t, v, n, "/torque_nm");
+    if (s == PT_OK) s = pt_axis_init(&e->t, v, n, pt_json_path(path, o->path, "torque_nm"));
     free(v);
     if (s != PT_OK) return s;
     size_t nt = e->t.n;
@@ -274,7 +274,7 @@ static pt_status build(void **out, pt_jobj *o)
         s = pt_jnum(o, "displacement_m3", PT_IN_OC(0.0, 100.0), &e->displacement_m3);
     }
     if (s == PT_OK) s = pt_jaxis(o, "speed_rad_s", PT_GT(0.0), &v, &n);
-    if (s == PT_OK) s = pt_axis_init(&e->w, v, n, "/speed_rad_s");
+    if (s == PT_OK) s = pt_axis_init(&e->w, v, n, pt_json_path(path, o->path, "speed_rad_s"));
     free(v);
     if (s == PT_OK) s = pt_jvec(o, "max_torque_nm", e->w.n, "speed_rad_s", PT_GT(0.0), &e->tmax);
     if (s == PT_OK) s = model == PT_ENGINE_MAP ? read_map(e, o) : read_willans(e, o);

@@ -725,6 +725,13 @@ static void test_bad_inputs(void)
     CHECK_ERR(pt_engine_new_from_json(&e, js, strlen(js)), PT_E_RANGE,
               "/e00: e0(c_m) = e00 + e01 c_m + e02 c_m^2 must be > 0 over the speed range; it is -0.4394366926962348 at 600 rad/s");
     free(js);
+    /* nested in a larger document (the powertrain layer): pointers carry the parent */
+    const char nest[] = "{\"engine\":{\"builtin\":\"engine_si41_geo_1l\",\"max_speed_rad_s\":700}}";
+    cJSON *doc = NULL;
+    CHECK_OK(pt_json_parse(&doc, nest, strlen(nest)));
+    CHECK_ERR(pt_engine_from_item(&e, cJSON_GetObjectItemCaseSensitive(doc, "engine"), "/engine"), PT_E_RANGE,
+              "/engine/max_speed_rad_s: expected a number <= 596.9 (the last speed_rad_s point), got 700");
+    cJSON_Delete(doc);
     CHECK_ERR(pt_engine_new_builtin(&e, "engine_nope"), PT_E_NOT_FOUND,
               "(root): no built-in engine named \"engine_nope\" (available: \"engine_ci60_mercedes_1p7l\", \"engine_si41_geo_1l\")");
 }
