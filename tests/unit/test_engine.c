@@ -302,8 +302,9 @@ static void test_fit(void)
     double rms2, rel2;
     CHECK_OK(pt_engine_fit_willans(&w, &rms, &rel, m, 0.0, 0.084, 4));
     printf("Willans fit to CI60: rms %.4f g/s, relative %.4f\n", rms, rel);
-    CHECK(rms > 0.0 && rms < 0.06);
-    CHECK(rel < 0.03);
+    /* stated: RMS 0.0448 g/s, 2.29 % of the RMS fuel rate (hot steady-state map) */
+    CHECK(rms > 0.043 && rms < 0.047);
+    CHECK(rel > 0.021 && rel < 0.024);
     pt_engine *w2;
     CHECK_OK(pt_engine_fit_willans(&w2, &rms2, &rel2, m, 0.0, 0.07, 4));
     CHECK_REL(rms2, rms, 1e-6);
@@ -313,6 +314,18 @@ static void test_fit(void)
     CHECK(mod == PT_ENGINE_WILLANS);
     CHECK_ERR(pt_engine_fit_willans(&w2, NULL, NULL, w, 0.0, 0.084, 4), PT_E_UNSUPPORTED,
               "pt_engine_fit_willans: engine \"FC_CI60_emis (Willans fit)\" is not a map engine");
+    pt_engine_free(w);
+    pt_engine_free(m);
+
+    /* the SI41 map (transient data; 3 cylinders, stroke 77 mm assumed): a
+     * physical model, stated residual 8.0 % (RMS 0.128 g/s) */
+    CHECK_OK(pt_engine_new_builtin(&m, "engine_si41_geo_1l"));
+    CHECK_OK(pt_engine_fit_willans(&w, &rms, &rel, m, 0.0, 0.077, 3));
+    printf("Willans fit to SI41: rms %.4f g/s, relative %.4f\n", rms, rel);
+    CHECK(rel > 0.075 && rel < 0.085);
+    CHECK_OK(pt_engine_willans_parameters(p, NULL, NULL, NULL, w));
+    CHECK(p[0] > 0.25 && p[0] < 0.45); /* e00: indicated efficiency of a gasoline engine */
+    CHECK(p[5] > 0.5e5 && p[5] < 3e5);  /* p_mloss0: friction mean pressure of 0.5-3 bar */
     pt_engine_free(w);
     pt_engine_free(m);
 }
