@@ -70,6 +70,27 @@ int main(void)
         }
         pt_engine_free(e);
     }
+    /* reference on the same machine and load: the core bilinear table (no
+     * envelope checks) on the SI41 axes, at the same speeds */
+    {
+        static const double sx[] = {104.5, 149.2, 220.9, 292.5, 364.1, 435.7, 507.4, 552.2, 596.9};
+        static const double sy[] = {6.8, 13.6, 20.4, 27.2, 33.8, 40.6, 47.4, 54.2, 61, 67.8, 74.6, 81.4};
+        double z[9 * 12];
+        for (int i = 0; i < 9 * 12; ++i) z[i] = 0.1 + 0.01 * i;
+        pt_table2d *tb;
+        if (pt_table2d_new(&tb, sx, 9, sy, 12, z, PT_EXTRAP_CLAMP) != PT_OK) return 1;
+        for (size_t k = 0; k < N; ++k) t[k] = 6.8 + 74.6 * (double)((k * 2654435761u) % 1000) / 1000.0;
+        double best = 1e30;
+        for (int r = 0; r < RUNS; ++r) {
+            double t0 = now();
+            pt_table2d_eval_array(f, tb, w, t, N);
+            double dt = now() - t0;
+            if (dt < best) best = dt;
+        }
+        printf("%-28s %6.2f ns/point (reference: core pt_table2d_eval_array, 9 x 12 non-uniform)\n", "table2d",
+               best * 1e9 / N);
+        pt_table2d_free(tb);
+    }
     free(w);
     free(t);
     free(f);
