@@ -7,6 +7,11 @@
  * same axis and the fuel-rate grid fuel[i*nt + j] (g/s) at (w[i], t[j]).
  * The Willans model computes drag and fuel from paper 002 eq. 6-8.
  *
+ * For DP and simulation loops: pt_engine_fuel_point() (envelope check and
+ * fuel in one inline call, no messages), pt_engine_tmax_at(),
+ * pt_engine_drag_at(), the optimal line arrays line_p/w/t/f, and the limits
+ * stall_w, min_run_w, max_w. Handles are immutable after construction.
+ *
  * The raw evaluators below do no limit checks (the callers check
  * pt_engine_check_point first, or accept the documented clamping):
  *   speed  is clamped to [w[0], w[n-1]] for table look-ups;
