@@ -13,6 +13,7 @@ pt_python_sources = files(
   'python/powertrain/cycle.py',
   'python/powertrain/motor.py',
   'python/powertrain/battery.py',
+  'python/powertrain/engine.py',
 )
 if py_inst.found()
   pt_install_conf = configuration_data()

@@ -47,5 +47,6 @@
 #include <powertrain/cycle.h>
 #include <powertrain/motor.h>
 #include <powertrain/battery.h>
+#include <powertrain/engine.h>
 
 #endif /* POWERTRAIN_H */

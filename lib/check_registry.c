@@ -9,6 +9,7 @@
 #include "components/cycle.h"
 #include "components/battery.h"
 #include "components/motor.h"
+#include "components/engine.h"
 #include "core/table_json.h"
 
 const pt_check_entry pt_check_entries[] = {
@@ -22,5 +23,6 @@ const pt_check_entry pt_check_entries[] = {
     {"cycle", pt_cycle_check_describe},
     {"motor", pt_motor_describe},
     {"battery", pt_battery_describe},
+    {"engine", pt_engine_describe},
 };
 const size_t pt_check_entry_count = sizeof pt_check_entries / sizeof pt_check_entries[0];

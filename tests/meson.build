@@ -20,6 +20,7 @@ pt_unit_tests = {
   'cycle': ['unit/test_cycle.c'],
   'motor': ['unit/test_motor.c'],
   'battery': ['unit/test_battery.c'],
+  'engine': ['unit/test_engine.c'],
 }
 foreach name, srcs : pt_unit_tests
   exe = executable('test_' + name, srcs,

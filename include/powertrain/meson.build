@@ -18,6 +18,7 @@ pt_public_headers = files(
   'clutch.h',
   'coupler.h',
   'cycle.h',
+  'engine.h',
   'export.h',
   'gearbox.h',
   'planetary.h',

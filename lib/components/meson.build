@@ -11,6 +11,10 @@ pt_sources += files(
   'cycle.c',
   'motor.c',
   'battery.c',
+  'engine.c',
+  'engine_fit.c',
+  'engine_line.c',
+  'engine_scale.c',
 )
 
 # Built-in component data (lib/components/data/*.json, with provenance in
@@ -30,6 +34,8 @@ pt_builtin_json = files(
   'data/battery_li7_saft.json',
   'data/battery_nimh6_insight.json',
   'data/motor_pm25_mannesmann_sachs.json',
+  'data/engine_ci60_mercedes_1p7l.json',
+  'data/engine_si41_geo_1l.json',
 )
 pt_builtin_data_c = custom_target('builtin_data',
   input: ['data/embed.py'] + pt_builtin_json,

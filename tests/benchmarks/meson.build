@@ -12,3 +12,6 @@ benchmark('driveline', bench_driveline, timeout: 120)
 bench_motor = executable('bench_motor', 'bench_motor.c',
   dependencies: [libpowertrain_dep])
 benchmark('motor_battery_arrays', bench_motor, timeout: 300)
+bench_engine = executable('bench_engine', 'bench_engine.c',
+  dependencies: [libpowertrain_dep])
+benchmark('engine', bench_engine, timeout: 300)

@@ -17,6 +17,7 @@ pt_python_tests = [
   'test_cycle',
   'test_motor',
   'test_battery',
+  'test_engine',
 ]
 if get_option('python_tests')
   foreach pyname, py : pt_pythons

@@ -16,6 +16,7 @@ from .vehicle import Vehicle
 from .cycle import Cycle
 from .motor import Motor
 from .battery import Battery
+from .engine import Engine
 
 __version__ = _lib.pt_version_string().decode()
 version_number = _lib.pt_version_number()
@@ -27,6 +28,7 @@ __all__ = [
     "Coupler",
     "Cycle",
     "DP",
+    "Engine",
     "Gearbox",
     "Motor",
     "Planetary",
