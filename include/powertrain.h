@@ -49,4 +49,6 @@
 #include <powertrain/battery.h>
 #include <powertrain/engine.h>
 
+#include <powertrain/powertrain.h>
+
 #endif /* POWERTRAIN_H */

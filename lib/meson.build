@@ -8,6 +8,8 @@ pt_sources = files(
   'analysis/dp.c',
   'analysis/dp_pool.c',
   'check.c',
+  'powertrain/operating_point.c',
+  'powertrain/powertrain.c',
   'check_registry.c',
 )
 subdir('components')
@@ -28,6 +30,8 @@ libpowertrain_internal = static_library('powertrain_internal',
   dependencies: [cjson_dep, m_dep, threads_dep],
   gnu_symbol_visibility: 'hidden',
   pic: true,
+  # public headers first: lib/powertrain/ must not shadow include/powertrain/
+  implicit_include_directories: false,
   install: false)
 
 pt_link_args = ['-Wl,--version-script=' + pt_map_path]

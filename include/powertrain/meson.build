@@ -22,6 +22,7 @@ pt_public_headers = files(
   'export.h',
   'gearbox.h',
   'planetary.h',
+  'powertrain.h',
   'motor.h',
   'battery.h',
   'status.h',

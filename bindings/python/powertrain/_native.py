@@ -254,6 +254,17 @@ FUNCTIONS = {
     "pt_engine_scale_bore_to_stroke": (status, [handle_p, handle, ctypes.c_double]),
     "pt_engine_fit_willans": (status, [handle_p, c_double_p, c_double_p, handle, ctypes.c_double,
                                        ctypes.c_double, ctypes.c_int32]),
+    # powertrain.h
+    "pt_powertrain_new_from_json": (status, [handle_p, ctypes.c_char_p, ctypes.c_size_t]),
+    "pt_powertrain_new_from_file": (status, [handle_p, ctypes.c_char_p]),
+    "pt_powertrain_free": (None, [handle]),
+    "pt_powertrain_to_json": (status, [ctypes.c_char_p, ctypes.c_size_t, c_size_t_p, handle]),
+    "pt_powertrain_info": (status, [c_int32_p, c_int32_p, handle]),
+    "pt_powertrain_has_mode": (status, [c_int32_p, handle, ctypes.c_int32]),
+    "pt_powertrain_operating_point": (status, [c_double_p, ctypes.c_size_t, handle, ctypes.c_double, ctypes.c_double,
+                                               ctypes.c_double, ctypes.c_int32, ctypes.c_double]),
+    "pt_powertrain_max_tractive_force": (status, [c_double_p, c_int32_p, handle, ctypes.c_int32, ctypes.c_int32,
+                                                  ctypes.c_double]),
 }
 
 

@@ -1,0 +1,170 @@
+/**
+ * @file powertrain/powertrain.h
+ * @brief A whole powertrain: the vehicle, its components and how they
+ *        connect, built from one JSON vehicle file; and its quasi-static
+ *        operating point, the model shared by the performance analyses, the
+ *        cycle simulation and the DP.
+ *
+ * Architectures (the JSON key "architecture"):
+ * - "bev": motor -> gearbox -> wheels; battery.
+ * - "conventional": engine -> (clutch) -> gearbox -> wheels.
+ * - "torque_coupled": engine and motor into a torque coupler
+ *   (T3 = S1 T1 + S2 T2, paper 000) -> gearbox -> wheels; battery.
+ * - "p2": engine -> engine clutch -> motor on the gearbox input shaft ->
+ *   gearbox -> wheels (the TMED of paper 001); battery.
+ * - "series": engine -> generator -> battery bus -> motor -> gearbox -> wheels.
+ * Each needs the components it names; a missing one is refused with a
+ * message naming it ("/engine: required for architecture \"p2\"").
+ */
+#ifndef POWERTRAIN_POWERTRAIN_H
+#define POWERTRAIN_POWERTRAIN_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include <powertrain/export.h>
+#include <powertrain/status.h>
+
+PT_BEGIN_DECLS
+
+/** Opaque powertrain; immutable after construction. @since 0.1 */
+typedef struct pt_powertrain pt_powertrain;
+
+/** @since 0.1 */
+typedef enum pt_architecture {
+    PT_ARCH_BEV = 0,
+    PT_ARCH_CONVENTIONAL = 1,
+    PT_ARCH_TORQUE_COUPLED = 2,
+    PT_ARCH_P2 = 3,
+    PT_ARCH_SERIES = 4
+} pt_architecture;
+
+/** Operating modes of a powertrain for the performance analyses. @since 0.1 */
+typedef enum pt_drive_mode {
+    PT_DRIVE_ELECTRIC = 0, /**< motor only */
+    PT_DRIVE_ENGINE = 1,   /**< engine only */
+    PT_DRIVE_HYBRID = 2    /**< both at full load */
+} pt_drive_mode;
+
+/**
+ * Channels of an operating point (pt_powertrain_operating_point()); the
+ * values are SI. Mode is one of ::pt_op_mode, infeasible one of
+ * ::pt_op_reason (0 feasible).
+ * @since 0.1
+ */
+typedef enum pt_op_channel {
+    PT_OP_WHEEL_SPEED = 0,      /**< rad/s */
+    PT_OP_WHEEL_TORQUE = 1,     /**< N m, demand at the wheels */
+    PT_OP_ENGINE_SPEED = 2,     /**< rad/s (0 when off) */
+    PT_OP_ENGINE_TORQUE = 3,    /**< N m */
+    PT_OP_FUEL_RATE = 4,        /**< g/s */
+    PT_OP_MOTOR_SPEED = 5,      /**< rad/s */
+    PT_OP_MOTOR_TORQUE = 6,     /**< N m */
+    PT_OP_MOTOR_POWER = 7,      /**< W electrical, + consumed */
+    PT_OP_GENERATOR_POWER = 8,  /**< W electrical, - delivered (series) */
+    PT_OP_BATTERY_POWER = 9,    /**< W at the terminals, + discharge, accessories included */
+    PT_OP_BRAKE_TORQUE = 10,    /**< N m of friction braking at the wheels (>= 0) */
+    PT_OP_CLUTCH_LOSS = 11,     /**< W dissipated by a slipping clutch */
+    PT_OP_ENGINE_ON = 12,       /**< 0 or 1 */
+    PT_OP_MODE = 13,            /**< a ::pt_op_mode */
+    PT_OP_INFEASIBLE = 14,      /**< a ::pt_op_reason */
+    PT_OP_CHANNEL_COUNT = 15
+} pt_op_channel;
+
+/** Paper 002's five operating modes, and standstill. @since 0.1 */
+typedef enum pt_op_mode {
+    PT_MODE_STANDSTILL = 0,
+    PT_MODE_ENGINE_ONLY = 1,
+    PT_MODE_MOTOR_ONLY = 2,
+    PT_MODE_HYBRID = 3,
+    PT_MODE_CHARGING = 4,
+    PT_MODE_REGEN = 5,
+    PT_MODE_BRAKING = 6 /**< friction brakes only */
+} pt_op_mode;
+
+/** Why an operating point is infeasible. @since 0.1 */
+typedef enum pt_op_reason {
+    PT_OP_FEASIBLE = 0,
+    PT_OP_ENGINE_TORQUE_LIMIT = 1,
+    PT_OP_ENGINE_SPEED_LIMIT = 2,
+    PT_OP_MOTOR_TORQUE_LIMIT = 3,
+    PT_OP_MOTOR_SPEED_LIMIT = 4,
+    PT_OP_GENERATOR_LIMIT = 5,
+    PT_OP_CONTROL_RANGE = 6,  /**< the control value means nothing here */
+    PT_OP_BATTERY_LIMIT = 7   /**< used by the layers that know the SOC */
+} pt_op_reason;
+
+/**
+ * Build a powertrain from a JSON vehicle file (see docs/json.md
+ * "powertrain"): the vehicle, its components by value or by built-in name,
+ * and the architecture.
+ * @return PT_OK; PT_E_PARSE, PT_E_SCHEMA, PT_E_RANGE, PT_E_NOT_FOUND with
+ *         the JSON pointer of the bad value; PT_E_UNSUPPORTED for a
+ *         combination the architecture cannot use; PT_E_INVALID_ARG; PT_E_NOMEM.
+ * @since 0.1
+ */
+PT_API pt_status pt_powertrain_new_from_json(pt_powertrain **out, const char *json, size_t len);
+
+/** As pt_powertrain_new_from_json() from a file; PT_E_IO if unreadable. @since 0.1 */
+PT_API pt_status pt_powertrain_new_from_file(pt_powertrain **out, const char *path);
+
+/** Free; NULL is accepted. @since 0.1 */
+PT_API void pt_powertrain_free(pt_powertrain *powertrain);
+
+/**
+ * The powertrain as JSON (every component written out in full): building
+ * from it gives the same model.
+ * @return PT_OK; PT_E_BUFFER_TOO_SMALL with *needed set; PT_E_NOMEM.
+ * @since 0.1
+ */
+PT_API pt_status pt_powertrain_to_json(char *buf, size_t cap, size_t *needed, const pt_powertrain *powertrain);
+
+/** Architecture and number of gears. Either output may be NULL. @since 0.1 */
+PT_API pt_status pt_powertrain_info(pt_architecture *out_architecture, int32_t *out_gears,
+                                    const pt_powertrain *powertrain);
+
+/**
+ * Whether the powertrain can run in a drive mode (electric needs a motor,
+ * engine an engine, hybrid both driving the wheels in parallel).
+ * @return PT_OK with *out_available 0 or 1.
+ * @since 0.1
+ */
+PT_API pt_status pt_powertrain_has_mode(int32_t *out_available, const pt_powertrain *powertrain, pt_drive_mode mode);
+
+/**
+ * The quasi-static operating point at a vehicle speed, acceleration and
+ * grade in a gear (1-based) with a control value:
+ * - torque_coupled and p2: the share of the gearbox input torque taken by
+ *   the motor (1 electric, 0 engine only, < 0 the engine also charges);
+ *   when braking, the share of the braking torque regenerated (the rest
+ *   is friction braking);
+ * - series: the engine power as a fraction of its rated power (on its
+ *   optimal operating line; 0 engine off); when braking, the regenerated share;
+ * - bev and conventional: the regenerated share when braking (bev), unused otherwise.
+ * Fills out_values[c] for every ::pt_op_channel c < cap.
+ * @return PT_OK (an infeasible point is a result: see PT_OP_INFEASIBLE);
+ *         PT_E_RANGE for a gear out of range or a non-finite input;
+ *         PT_E_INVALID_ARG for NULL.
+ * @since 0.1
+ */
+PT_API pt_status pt_powertrain_operating_point(double *out_values, size_t cap, const pt_powertrain *powertrain,
+                                               double speed_m_s, double accel_m_s2, double grade, int32_t gear,
+                                               double control);
+
+/**
+ * Largest tractive force at the wheels in a drive mode and gear at a speed
+ * (full load of the power sources that mode uses, through the gearbox and
+ * coupler efficiencies); 0 beyond a speed limit.
+ * @param[out] out_force_n  the force
+ * @param[out] out_limit    a ::pt_op_reason naming what bounds it (0: torque
+ *                          at full load; a speed limit beyond the top speed)
+ * @return PT_OK; PT_E_UNSUPPORTED for a mode the powertrain lacks;
+ *         PT_E_RANGE for a bad gear or speed.
+ * @since 0.1
+ */
+PT_API pt_status pt_powertrain_max_tractive_force(double *out_force_n, int32_t *out_limit,
+                                                  const pt_powertrain *powertrain, pt_drive_mode mode, int32_t gear,
+                                                  double speed_m_s);
+
+PT_END_DECLS
+
+#endif /* POWERTRAIN_POWERTRAIN_H */

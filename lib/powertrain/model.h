@@ -1,0 +1,74 @@
+/* Internal: the powertrain struct and the quasi-static operating point, the
+ * model shared by the performance analyses, the cycle simulation and the DP.
+ * Not API; see include/powertrain/powertrain.h. */
+#ifndef PT_POWERTRAIN_MODEL_H
+#define PT_POWERTRAIN_MODEL_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include <powertrain/battery.h>
+#include <powertrain/clutch.h>
+#include <powertrain/coupler.h>
+#include <powertrain/engine.h>
+#include <powertrain/gearbox.h>
+#include <powertrain/motor.h>
+#include <powertrain/powertrain.h>
+#include <powertrain/vehicle.h>
+
+#include "core/json.h"
+
+#define PT_POWERTRAIN_NAME_MAX 64
+
+struct pt_powertrain {
+    pt_architecture arch;
+    char name[PT_POWERTRAIN_NAME_MAX];
+    /* components (owned; NULL where the architecture has none) */
+    pt_vehicle *vehicle;
+    pt_engine *engine;
+    pt_motor *motor;
+    pt_motor *generator;   /* series */
+    pt_battery *battery;
+    pt_gearbox *gearbox;
+    pt_clutch *clutch;     /* p2 engine clutch (optional elsewhere) */
+    pt_coupler *coupler;   /* torque_coupled */
+    double generator_ratio;/* series: generator speed / engine speed */
+    /* loads */
+    double acc_mech_w;     /* mechanical accessory load on the running engine */
+    double acc_elec_w;     /* electrical accessory load on the battery */
+    bool stop_start;       /* engine off at standstill (else it idles) */
+    double start_fuel_g;   /* fuel of one engine start */
+    /* derived */
+    double radius;         /* wheel radius, m */
+    bool add_inertias;     /* component inertias enter the operating point (no rotating-mass factor) */
+    /* documents for the upper layers (control strategy, targets), owned or NULL */
+    cJSON *control;
+    cJSON *targets;
+};
+
+/* One operating point (channels of pt_op_channel, as doubles). */
+typedef struct pt_op {
+    double v[PT_OP_CHANNEL_COUNT];
+} pt_op;
+
+/* The operating point for a wheel speed w (rad/s), wheel torque t (N m,
+ * demand including the vehicle's own inertia), wheel acceleration dw (rad/s^2,
+ * for the component inertias) in gear index g (0-based, valid) with control
+ * u. Inputs are not validated here. */
+void pt_powertrain_eval(const pt_powertrain *p, double w, double t, double dw, int g, double u, pt_op *op);
+
+/* Wheel speed, torque and acceleration for a vehicle speed, acceleration
+ * and grade (straight running on terrain 0). */
+void pt_powertrain_wheel(const pt_powertrain *p, double speed, double accel, double grade, double *w, double *t,
+                         double *dw);
+
+/* Full-load tractive force (see pt_powertrain_max_tractive_force). */
+double pt_powertrain_max_force(const pt_powertrain *p, pt_drive_mode mode, int g, double speed, int32_t *limit);
+
+/* describe function for pt_check_json ("powertrain") */
+pt_status pt_powertrain_describe(char *line, size_t cap, const cJSON *doc);
+
+/* Number of gears. */
+int pt_powertrain_gears(const pt_powertrain *p);
+
+#endif

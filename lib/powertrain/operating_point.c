@@ -1,0 +1,322 @@
+/* The quasi-static operating point of every architecture (backward: from the
+ * wheel demand to the power sources) and the full-load tractive force.
+ *
+ * Torque balance at each shaft, paper 001 eq. 1 with the inertia terms
+ * J w' where the vehicle has no rotating-mass factor; gearbox and coupler
+ * efficiencies by power-flow direction; the motor's electrical power by
+ * paper 002 eq. 10; engine fuel from its map or Willans model. */
+#include "powertrain/model.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "components/battery.h"
+#include "components/clutch.h"
+#include "components/coupler.h"
+#include "components/engine.h"
+#include "components/gearbox.h"
+#include "components/motor.h"
+#include "components/vehicle.h"
+
+enum { ENV_PEAK = 0 };
+
+static double clamp01(double u) { return u < 0.0 ? 0.0 : (u > 1.0 ? 1.0 : u); }
+
+int pt_powertrain_gears(const pt_powertrain *p) { return p->gearbox->n; }
+
+void pt_powertrain_wheel(const pt_powertrain *p, double speed, double accel, double grade, double *w, double *t,
+                         double *dw)
+{
+    *w = speed / p->radius;
+    *dw = accel / p->radius;
+    *t = pt_vehicle_force_(p->vehicle, speed, accel, grade) * p->radius;
+}
+
+/* ---- the power sources ------------------------------------------------------ */
+
+/* Engine at (w, T): fuel and feasibility; the mechanical accessories are
+ * added to T. Returns the reason (0 feasible). */
+static int engine_point(const pt_powertrain *p, double w, double *T, double *fuel)
+{
+    const pt_engine *e = p->engine;
+    if (w > 0.0) *T += p->acc_mech_w / w;
+    if (!(w <= e->max_w)) return PT_OP_ENGINE_SPEED_LIMIT;
+    if (!(w >= e->stall_w)) return PT_OP_ENGINE_SPEED_LIMIT;
+    if (pt_engine_fuel_point(e, w, *T, fuel) != 0) {
+        *fuel = pt_engine_fuel_raw(e, w, *T);
+        return PT_OP_ENGINE_TORQUE_LIMIT;
+    }
+    return PT_OP_FEASIBLE;
+}
+
+/* Idling engine (standstill, or decoupled while braking/creeping). */
+static void engine_idle(const pt_powertrain *p, pt_op *op)
+{
+    double T = 0.0, fuel = 0.0;
+    int r = engine_point(p, p->engine->idle_w, &T, &fuel);
+    op->v[PT_OP_ENGINE_SPEED] = p->engine->idle_w;
+    op->v[PT_OP_ENGINE_TORQUE] = T;
+    op->v[PT_OP_FUEL_RATE] = fuel;
+    op->v[PT_OP_ENGINE_ON] = 1;
+    if (r) op->v[PT_OP_INFEASIBLE] = r;
+}
+
+/* Motor delivering T at w: limits and electrical power. */
+static int motor_point(const pt_motor *m, double w, double T, double *p_el)
+{
+    double wa = fabs(w);
+    *p_el = pt_motor_pel(m, w, T);
+    if (!(wa <= m->max_speed)) return PT_OP_MOTOR_SPEED_LIMIT;
+    if (T > pt_motor_tmot(m, wa, ENV_PEAK) * (1.0 + 1e-12)) return PT_OP_MOTOR_TORQUE_LIMIT;
+    if (T < -pt_motor_tgen(m, wa, ENV_PEAK) * (1.0 + 1e-12)) return PT_OP_MOTOR_TORQUE_LIMIT;
+    return PT_OP_FEASIBLE;
+}
+
+/* Regenerating share u of a braking torque T (< 0) at w within the
+ * generating limit; returns the torque regenerated. */
+static double regen_torque(const pt_motor *m, double w, double T, double u)
+{
+    double t = clamp01(u) * T, lim = -pt_motor_tgen(m, fabs(w), ENV_PEAK);
+    return t < lim ? lim : t;
+}
+
+/* Friction braking at the wheels: what the demand t_w asks beyond the
+ * wheel torque the driveline delivers (both negative when braking). */
+static double brake_at_wheels(const pt_powertrain *p, int g, double w_in, double t_in_delivered, double t_w)
+{
+    double w_out, t_out;
+    pt_gb_output(p->gearbox, g, w_in, t_in_delivered, &w_out, &t_out);
+    double b = t_out - t_w;
+    return b > 0.0 ? b : 0.0;
+}
+
+/* ---- architectures ------------------------------------------------------- */
+
+static void eval_bev(const pt_powertrain *p, double t_w, int g, double u, double w_in, double t_in, double dw_in,
+                     pt_op *op)
+{
+    const pt_motor *m = p->motor;
+    double T = t_in + (p->add_inertias ? (p->gearbox->inertia[g] + m->spec.inertia_kg_m2) * dw_in : 0.0);
+    if (T < 0.0) {
+        double tr = regen_torque(m, w_in, T, u);
+        op->v[PT_OP_BRAKE_TORQUE] = brake_at_wheels(p, g, w_in, tr - (T - t_in), t_w);
+        T = tr;
+    }
+    double pel;
+    op->v[PT_OP_INFEASIBLE] = motor_point(m, w_in, T, &pel);
+    op->v[PT_OP_MOTOR_SPEED] = w_in;
+    op->v[PT_OP_MOTOR_TORQUE] = T;
+    op->v[PT_OP_MOTOR_POWER] = pel;
+}
+
+/* Engine driving the gearbox input at w_in with torque T_in (inertia of the
+ * engine included here), through a clutch that slips below the engine's
+ * minimum running speed (launch). */
+static void engine_drive(const pt_powertrain *p, double w_in, double T_in, double dw_in, pt_op *op)
+{
+    const pt_engine *e = p->engine;
+    double launch = e->min_run_w > e->idle_w ? e->min_run_w : e->idle_w;
+    double we = w_in, T = T_in;
+    if (we < launch) { /* slipping clutch: the engine holds its launch speed */
+        op->v[PT_OP_CLUTCH_LOSS] = T_in * (launch - w_in);
+        we = launch;
+    } else if (p->add_inertias) {
+        T += e->inertia_kg_m2 * dw_in;
+    }
+    if (p->clutch && p->clutch->eta < 1.0) T /= p->clutch->eta;
+    double fuel = 0.0;
+    int r = engine_point(p, we, &T, &fuel);
+    op->v[PT_OP_ENGINE_SPEED] = we;
+    op->v[PT_OP_ENGINE_TORQUE] = T;
+    op->v[PT_OP_FUEL_RATE] = fuel;
+    op->v[PT_OP_ENGINE_ON] = 1;
+    if (r && !op->v[PT_OP_INFEASIBLE]) op->v[PT_OP_INFEASIBLE] = r;
+}
+
+static void eval_conventional(const pt_powertrain *p, double t_w, int g, double w_in, double t_in, double dw_in,
+                              pt_op *op)
+{
+    const pt_engine *e = p->engine;
+    double T = t_in + (p->add_inertias ? p->gearbox->inertia[g] * dw_in : 0.0);
+    if (T >= 0.0) {
+        engine_drive(p, w_in, T, dw_in, op);
+        return;
+    }
+    /* braking: fuel cut-off and engine drag while coupled, friction for the rest */
+    if (w_in >= e->idle_w) {
+        double t_acc = w_in > 0.0 ? p->acc_mech_w / w_in : 0.0;
+        double t_total = T - (p->add_inertias ? e->inertia_kg_m2 * dw_in : 0.0) + t_acc;
+        double drag = pt_engine_drag_at(e, w_in);
+        if (t_total < drag) t_total = drag; /* the engine absorbs down to its drag torque */
+        double t_shaft = t_total - t_acc + (p->add_inertias ? e->inertia_kg_m2 * dw_in : 0.0);
+        op->v[PT_OP_ENGINE_SPEED] = w_in;
+        op->v[PT_OP_ENGINE_TORQUE] = t_total;
+        op->v[PT_OP_FUEL_RATE] = pt_engine_fuel_raw(e, w_in, t_total); /* 0 under fuel cut-off */
+        op->v[PT_OP_ENGINE_ON] = 1;
+        op->v[PT_OP_BRAKE_TORQUE] = brake_at_wheels(p, g, w_in, t_shaft - (T - t_in), t_w);
+    } else { /* below idle the clutch opens: the engine idles, the brakes stop the car */
+        engine_idle(p, op);
+        op->v[PT_OP_BRAKE_TORQUE] = t_w < 0.0 ? -t_w : 0.0;
+    }
+}
+
+/* Parallel hybrids: the share u of the gearbox input torque through the
+ * motor; coupler ratios s1 (engine), s2 (motor) and path efficiencies. */
+static void eval_parallel(const pt_powertrain *p, double t_w, int g, double u, double w_in, double t_in,
+                          double dw_in, pt_op *op)
+{
+    const pt_motor *m = p->motor;
+    const pt_coupler *c = p->coupler;
+    double s1 = c ? c->s1 : 1.0, s2 = c ? c->s2 : 1.0, eta1 = c ? c->eta1 : 1.0, eta2 = c ? c->eta2 : 1.0;
+    double wm = s2 * w_in, dwm = s2 * dw_in;
+    double T3 = t_in + (p->add_inertias ? p->gearbox->inertia[g] * dw_in : 0.0);
+    double jm = p->add_inertias ? m->spec.inertia_kg_m2 * dwm : 0.0;
+    op->v[PT_OP_MOTOR_SPEED] = wm;
+    if (T3 < 0.0) { /* braking: engine off, regenerate the share u */
+        double t2 = pt_cp_path_in(s2, eta2, T3, w_in) + jm;
+        double tr = regen_torque(m, wm, t2, u);
+        double delivered = pt_cp_path_out(s2, eta2, tr - jm, wm) - (T3 - t_in);
+        op->v[PT_OP_BRAKE_TORQUE] = brake_at_wheels(p, g, w_in, delivered, t_w);
+        double pel;
+        op->v[PT_OP_INFEASIBLE] = motor_point(m, wm, tr, &pel);
+        op->v[PT_OP_MOTOR_TORQUE] = tr;
+        op->v[PT_OP_MOTOR_POWER] = pel;
+        return;
+    }
+    double t1, t2;
+    if (u > 1.0) {
+        op->v[PT_OP_INFEASIBLE] = PT_OP_CONTROL_RANGE;
+        u = 1.0;
+    }
+    if (u == 1.0) { /* electric: engine off and decoupled */
+        t1 = 0.0;
+        t2 = pt_cp_path_in(s2, eta2, T3, w_in);
+    } else {
+        double t32 = u * T3;
+        t1 = pt_cp_path_in(s1, eta1, T3 - t32, w_in);
+        t2 = pt_cp_path_in(s2, eta2, t32, w_in);
+        engine_drive(p, s1 * w_in, t1, s1 * dw_in, op);
+    }
+    double pel;
+    int r = motor_point(m, wm, t2 + jm, &pel);
+    if (r && !op->v[PT_OP_INFEASIBLE]) op->v[PT_OP_INFEASIBLE] = r;
+    op->v[PT_OP_MOTOR_TORQUE] = t2 + jm;
+    op->v[PT_OP_MOTOR_POWER] = pel;
+}
+
+/* Engine-generator set of a series hybrid at a fraction u of the rated
+ * power, on the engine's optimal operating line. */
+static void genset(const pt_powertrain *p, double u, pt_op *op)
+{
+    const pt_engine *e = p->engine;
+    if (!(u > 0.0)) return;
+    if (u > 1.0) {
+        op->v[PT_OP_INFEASIBLE] = PT_OP_CONTROL_RANGE;
+        u = 1.0;
+    }
+    double pe = u * e->rated_power_w;
+    /* the line is tabulated at PT_ENGINE_LINE_N powers from 0 to rated */
+    double x = pe / e->rated_power_w * (PT_ENGINE_LINE_N - 1);
+    int i = (int)x;
+    if (i > PT_ENGINE_LINE_N - 2) i = PT_ENGINE_LINE_N - 2;
+    double f = x - i;
+    double we = e->line_w[i] + f * (e->line_w[i + 1] - e->line_w[i]);
+    double T = pe / we;
+    double fuel = 0.0;
+    double te = T;
+    int r = engine_point(p, we, &te, &fuel);
+    double wg = p->generator_ratio * we, tg = -T / p->generator_ratio, pg;
+    int rg = motor_point(p->generator, wg, tg, &pg);
+    op->v[PT_OP_ENGINE_SPEED] = we;
+    op->v[PT_OP_ENGINE_TORQUE] = te;
+    op->v[PT_OP_FUEL_RATE] = fuel;
+    op->v[PT_OP_ENGINE_ON] = 1;
+    op->v[PT_OP_GENERATOR_POWER] = pg;
+    if (!op->v[PT_OP_INFEASIBLE]) op->v[PT_OP_INFEASIBLE] = r ? r : (rg ? PT_OP_GENERATOR_LIMIT : 0);
+}
+
+/* ---- the operating point --------------------------------------------------- */
+
+static void classify(const pt_powertrain *p, double w, double t_w, pt_op *op)
+{
+    bool engine = op->v[PT_OP_ENGINE_ON] > 0.5;
+    double pm = op->v[PT_OP_MOTOR_POWER], pb = op->v[PT_OP_BATTERY_POWER];
+    int mode;
+    if (w == 0.0 && t_w <= 0.0) mode = engine && pb < -1e-9 ? PT_MODE_CHARGING : PT_MODE_STANDSTILL;
+    else if (t_w < 0.0) mode = op->v[PT_OP_MOTOR_TORQUE] < 0.0 ? PT_MODE_REGEN : PT_MODE_BRAKING;
+    else if (!engine) mode = PT_MODE_MOTOR_ONLY;
+    else if (pb < -1e-9 && p->battery) mode = PT_MODE_CHARGING;
+    else if (pm > 1e-9) mode = PT_MODE_HYBRID;
+    else mode = PT_MODE_ENGINE_ONLY;
+    op->v[PT_OP_MODE] = mode;
+}
+
+void pt_powertrain_eval(const pt_powertrain *p, double w, double t, double dw, int g, double u, pt_op *op)
+{
+    memset(op, 0, sizeof *op);
+    op->v[PT_OP_WHEEL_SPEED] = w;
+    bool standstill = w == 0.0 && dw <= 0.0;
+    if (standstill) t = 0.0; /* the brakes hold the vehicle */
+    op->v[PT_OP_WHEEL_TORQUE] = t;
+    double w_in, t_in, dw_in = dw * p->gearbox->total[g];
+    pt_gb_input(p->gearbox, g, w, t, &w_in, &t_in);
+    switch (p->arch) {
+    case PT_ARCH_BEV:
+        if (!standstill) eval_bev(p, t, g, u, w_in, t_in, dw_in, op);
+        break;
+    case PT_ARCH_CONVENTIONAL:
+        if (standstill) {
+            if (!p->stop_start) engine_idle(p, op);
+        } else {
+            eval_conventional(p, t, g, w_in, t_in, dw_in, op);
+        }
+        break;
+    case PT_ARCH_TORQUE_COUPLED:
+    case PT_ARCH_P2:
+        if (!standstill) eval_parallel(p, t, g, u, w_in, t_in, dw_in, op);
+        else if (!p->stop_start) engine_idle(p, op);
+        break;
+    case PT_ARCH_SERIES:
+        if (!standstill) eval_bev(p, t, g, t < 0.0 ? u : 1.0, w_in, t_in, dw_in, op);
+        genset(p, t < 0.0 ? 0.0 : u, op);
+        break;
+    }
+    op->v[PT_OP_BATTERY_POWER] = p->battery ? op->v[PT_OP_MOTOR_POWER] + op->v[PT_OP_GENERATOR_POWER] + p->acc_elec_w
+                                            : 0.0;
+    classify(p, w, t, op);
+}
+
+/* ---- full-load tractive force ---------------------------------------------- */
+
+double pt_powertrain_max_force(const pt_powertrain *p, pt_drive_mode mode, int g, double speed, int32_t *limit)
+{
+    double w = speed / p->radius, w_in = w * p->gearbox->total[g], T = 0.0;
+    *limit = PT_OP_FEASIBLE;
+    const pt_coupler *c = p->coupler;
+    double s1 = c ? c->s1 : 1.0, s2 = c ? c->s2 : 1.0, eta1 = c ? c->eta1 : 1.0, eta2 = c ? c->eta2 : 1.0;
+    if (mode == PT_DRIVE_ELECTRIC || mode == PT_DRIVE_HYBRID) {
+        const pt_motor *m = p->motor;
+        double wm = s2 * w_in;
+        if (wm > m->max_speed) {
+            *limit = PT_OP_MOTOR_SPEED_LIMIT;
+            return 0.0;
+        }
+        T += pt_cp_path_out(s2, eta2, pt_motor_tmot(m, wm, ENV_PEAK), wm);
+    }
+    if (mode == PT_DRIVE_ENGINE || mode == PT_DRIVE_HYBRID) {
+        const pt_engine *e = p->engine;
+        double we = s1 * w_in;
+        if (we > e->max_w) {
+            *limit = PT_OP_ENGINE_SPEED_LIMIT;
+            return 0.0;
+        }
+        double launch = e->min_run_w > e->idle_w ? e->min_run_w : e->idle_w;
+        double wr = we < launch ? launch : we; /* below it the clutch slips at the launch speed */
+        double te = pt_engine_tmax_at(e, wr) - p->acc_mech_w / wr;
+        if (p->clutch) te *= p->clutch->eta;
+        T += pt_cp_path_out(s1, eta1, te > 0.0 ? te : 0.0, we);
+    }
+    double w_out, t_out;
+    pt_gb_output(p->gearbox, g, w_in, T, &w_out, &t_out);
+    return t_out / p->radius;
+}

@@ -1,0 +1,302 @@
+/* The powertrain built from one JSON vehicle file: architecture, components
+ * (by value, by built-in name, or a merge-patched built-in), loads. */
+#include "powertrain/model.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "components/battery.h"
+#include "components/clutch.h"
+#include "components/component.h"
+#include "components/coupler.h"
+#include "components/engine.h"
+#include "components/gearbox.h"
+#include "components/motor.h"
+#include "components/vehicle.h"
+#include "core/error.h"
+
+static const char *const arch_names[] = {"bev", "conventional", "torque_coupled", "p2", "series"};
+enum { N_ARCH = 5 };
+
+/* Which components each architecture needs (R), may have (O) or cannot use (-). */
+enum { NO = 0, OPT = 1, REQ = 2 };
+typedef struct arch_needs {
+    unsigned char engine, motor, generator, battery, clutch, coupler;
+} arch_needs;
+static const arch_needs needs[N_ARCH] = {
+    /* bev */ {NO, REQ, NO, REQ, NO, NO},
+    /* conventional */ {REQ, NO, NO, NO, OPT, NO},
+    /* torque_coupled */ {REQ, REQ, NO, REQ, OPT, REQ},
+    /* p2 */ {REQ, REQ, NO, REQ, OPT, NO},
+    /* series */ {REQ, REQ, REQ, REQ, NO, NO},
+};
+
+static void destroy(void *obj)
+{
+    pt_powertrain *p = obj;
+    if (!p) return;
+    pt_vehicle_free(p->vehicle);
+    pt_engine_free(p->engine);
+    pt_motor_free(p->motor);
+    pt_motor_free(p->generator);
+    pt_battery_free(p->battery);
+    pt_gearbox_free(p->gearbox);
+    pt_clutch_free(p->clutch);
+    pt_coupler_free(p->coupler);
+    cJSON_Delete(p->control);
+    cJSON_Delete(p->targets);
+    free(p);
+}
+
+void pt_powertrain_free(pt_powertrain *powertrain) { destroy(powertrain); }
+
+/* Check o[key] against what the architecture allows; *present says whether to build it. */
+static pt_status allowed(pt_jobj *o, const char *key, unsigned char need, int arch, bool *present)
+{
+    char path[PT_JSON_PATH_MAX];
+    *present = pt_jobj_peek(o, key) != NULL;
+    pt_json_path(path, o->path, key);
+    if (need == REQ && !*present)
+        return pt_error(PT_E_SCHEMA, "%s: required for architecture \"%s\"", path, arch_names[arch]);
+    if (need == NO && *present) {
+        pt_jobj_take(o, key);
+        return pt_error(PT_E_UNSUPPORTED, "%s: not used by architecture \"%s\" (remove it or choose another)", path,
+                        arch_names[arch]);
+    }
+    return PT_OK;
+}
+
+static pt_status component(void **out, const pt_component_kind *k, pt_jobj *o, const char *key, unsigned char need,
+                           int arch)
+{
+    bool present;
+    *out = NULL;
+    pt_status s = allowed(o, key, need, arch, &present);
+    if (s != PT_OK || !present) return s;
+    return pt_component_from_key(out, k, o, key);
+}
+
+static pt_status keep_object(cJSON **out, pt_jobj *o, const char *key)
+{
+    char path[PT_JSON_PATH_MAX];
+    const cJSON *item = pt_jobj_take(o, key);
+    *out = NULL;
+    if (!item) return PT_OK;
+    if (!cJSON_IsObject(item))
+        return pt_error(PT_E_SCHEMA, "%s: expected an object, got %s", pt_json_path(path, o->path, key),
+                        pt_json_kind(item));
+    *out = cJSON_Duplicate(item, true);
+    return *out ? PT_OK : pt_error(PT_E_NOMEM, "out of memory");
+}
+
+static pt_status read_loads(pt_powertrain *p, pt_jobj *o)
+{
+    pt_jobj acc;
+    bool present;
+    pt_status s = pt_jobj_child(&acc, o, "accessories", false, &present);
+    if (s == PT_OK && present) {
+        s = pt_jnum_opt(&acc, "mechanical_w", PT_GE(0), 0.0, &p->acc_mech_w);
+        if (s == PT_OK) s = pt_jnum_opt(&acc, "electrical_w", PT_GE(0), 0.0, &p->acc_elec_w);
+        if (s == PT_OK) s = pt_jobj_finish(&acc);
+    }
+    bool hybrid = p->arch != PT_ARCH_CONVENTIONAL;
+    if (s == PT_OK) s = pt_jbool_opt(o, "stop_start", hybrid, &p->stop_start);
+    if (s == PT_OK) s = pt_jnum_opt(o, "engine_start_fuel_g", PT_GE(0), 0.0, &p->start_fuel_g);
+    if (s == PT_OK) s = pt_jnum_opt(o, "generator_ratio", PT_GT(0), 1.0, &p->generator_ratio);
+    return s;
+}
+
+static pt_status build(void **out, pt_jobj *o)
+{
+    pt_powertrain *p = calloc(1, sizeof *p);
+    if (!p) return pt_error(PT_E_NOMEM, "powertrain: out of memory");
+    *out = p;
+    int arch = 0;
+    const char *name = "";
+    pt_status s = pt_jtype(o, "powertrain");
+    if (s == PT_OK) s = pt_jstr_opt(o, "name", "", &name);
+    if (s == PT_OK) snprintf(p->name, sizeof p->name, "%s", name);
+    if (s == PT_OK) s = pt_jenum(o, "architecture", arch_names, N_ARCH, &arch);
+    if (s != PT_OK) return s;
+    p->arch = (pt_architecture)arch;
+    const arch_needs *n = &needs[arch];
+    char path[PT_JSON_PATH_MAX];
+    const cJSON *veh = pt_jobj_take(o, "vehicle");
+    if (!veh) return pt_error(PT_E_SCHEMA, "%s: required key is missing (expected a vehicle object)",
+                              pt_json_path(path, o->path, "vehicle"));
+    s = pt_vehicle_build_item(&p->vehicle, veh, pt_json_path(path, o->path, "vehicle"));
+    bool present = false;
+    if (s == PT_OK) s = allowed(o, "engine", n->engine, arch, &present);
+    if (s == PT_OK && present)
+        s = pt_engine_from_item(&p->engine, pt_jobj_take(o, "engine"), pt_json_path(path, o->path, "engine"));
+    if (s == PT_OK) s = component((void **)&p->motor, &pt_motor_kind, o, "motor", n->motor, arch);
+    if (s == PT_OK) s = component((void **)&p->generator, &pt_motor_kind, o, "generator", n->generator, arch);
+    if (s == PT_OK) s = component((void **)&p->battery, &pt_battery_kind, o, "battery", n->battery, arch);
+    if (s == PT_OK) s = component((void **)&p->gearbox, &pt_gearbox_kind, o, "gearbox", REQ, arch);
+    if (s == PT_OK) s = component((void **)&p->clutch, &pt_clutch_kind, o, "clutch", n->clutch, arch);
+    if (s == PT_OK) s = component((void **)&p->coupler, &pt_coupler_kind, o, "coupler", n->coupler, arch);
+    if (s == PT_OK) s = read_loads(p, o);
+    if (s == PT_OK) s = keep_object(&p->control, o, "control");
+    if (s == PT_OK) s = keep_object(&p->targets, o, "targets");
+    if (s != PT_OK) return s;
+    if (p->vehicle->body != PT_VEHICLE_WHEELED && p->vehicle->body != PT_VEHICLE_TRACKED)
+        return pt_error(PT_E_INTERNAL, "powertrain: unknown vehicle body");
+    p->radius = p->vehicle->radius;
+    p->add_inertias = !p->vehicle->has_delta;
+    return PT_OK;
+}
+
+static const pt_component_kind powertrain_kind = {"powertrain", build, destroy};
+
+pt_status pt_powertrain_new_from_json(pt_powertrain **out, const char *json, size_t len)
+{
+    void *obj = NULL;
+    pt_status s = pt_component_from_json(&obj, &powertrain_kind, json, len);
+    if (out) *out = obj;
+    return s;
+}
+
+pt_status pt_powertrain_new_from_file(pt_powertrain **out, const char *path)
+{
+    void *obj = NULL;
+    pt_status s = pt_component_from_file(&obj, &powertrain_kind, path);
+    if (out) *out = obj;
+    return s;
+}
+
+/* ---- writing ------------------------------------------------------------- */
+
+typedef pt_status (*to_json_fn)(char *, size_t, size_t *, const void *);
+
+/* A component's own JSON, parsed back into a node (its "type" removed). */
+static bool add_component(cJSON *root, const char *key, const void *obj, to_json_fn fn)
+{
+    if (!obj) return true;
+    size_t needed = 0;
+    fn(NULL, 0, &needed, obj);
+    char *text = needed ? malloc(needed) : NULL;
+    bool ok = text && fn(text, needed, &needed, obj) == PT_OK;
+    cJSON *node = ok ? cJSON_Parse(text) : NULL;
+    free(text);
+    if (!node) return false;
+    cJSON_DeleteItemFromObjectCaseSensitive(node, "type");
+    return cJSON_AddItemToObject(root, key, node) != 0;
+}
+
+pt_status pt_powertrain_to_json(char *buf, size_t cap, size_t *needed, const pt_powertrain *p)
+{
+    if (needed) *needed = 0;
+    if (!p) return pt_error(PT_E_INVALID_ARG, "pt_powertrain_to_json: powertrain is NULL");
+    cJSON *r = cJSON_CreateObject();
+    bool ok = r && pt_jw_str(r, "type", "powertrain") && pt_jw_str(r, "architecture", arch_names[p->arch]);
+    if (ok && p->name[0]) ok = pt_jw_str(r, "name", p->name);
+    ok = ok && add_component(r, "vehicle", p->vehicle, (to_json_fn)pt_vehicle_to_json);
+    ok = ok && add_component(r, "engine", p->engine, (to_json_fn)pt_engine_to_json);
+    ok = ok && add_component(r, "motor", p->motor, (to_json_fn)pt_motor_to_json);
+    ok = ok && add_component(r, "generator", p->generator, (to_json_fn)pt_motor_to_json);
+    ok = ok && add_component(r, "battery", p->battery, (to_json_fn)pt_battery_to_json);
+    ok = ok && add_component(r, "gearbox", p->gearbox, (to_json_fn)pt_gearbox_to_json);
+    ok = ok && add_component(r, "clutch", p->clutch, (to_json_fn)pt_clutch_to_json);
+    ok = ok && add_component(r, "coupler", p->coupler, (to_json_fn)pt_coupler_to_json);
+    if (ok && (p->acc_mech_w > 0 || p->acc_elec_w > 0)) {
+        cJSON *acc = cJSON_AddObjectToObject(r, "accessories");
+        ok = acc && pt_jw_num(acc, "mechanical_w", p->acc_mech_w) && pt_jw_num(acc, "electrical_w", p->acc_elec_w);
+    }
+    ok = ok && pt_jw_bool(r, "stop_start", p->stop_start);
+    if (ok && p->start_fuel_g > 0) ok = pt_jw_num(r, "engine_start_fuel_g", p->start_fuel_g);
+    if (ok && p->generator) ok = pt_jw_num(r, "generator_ratio", p->generator_ratio);
+    if (ok && p->control) ok = cJSON_AddItemToObject(r, "control", cJSON_Duplicate(p->control, true)) != 0;
+    if (ok && p->targets) ok = cJSON_AddItemToObject(r, "targets", cJSON_Duplicate(p->targets, true)) != 0;
+    return pt_json_emit(r, ok, buf, cap, needed);
+}
+
+/* ---- queries ------------------------------------------------------------- */
+
+pt_status pt_powertrain_info(pt_architecture *out_architecture, int32_t *out_gears, const pt_powertrain *p)
+{
+    if (!p) return pt_error(PT_E_INVALID_ARG, "pt_powertrain_info: powertrain is NULL");
+    if (out_architecture) *out_architecture = p->arch;
+    if (out_gears) *out_gears = pt_powertrain_gears(p);
+    return PT_OK;
+}
+
+static bool mode_available(const pt_powertrain *p, pt_drive_mode mode)
+{
+    bool parallel = p->arch == PT_ARCH_TORQUE_COUPLED || p->arch == PT_ARCH_P2;
+    switch (mode) {
+    case PT_DRIVE_ELECTRIC: return p->motor != NULL;
+    case PT_DRIVE_ENGINE: return p->arch == PT_ARCH_CONVENTIONAL || parallel;
+    case PT_DRIVE_HYBRID: return parallel;
+    }
+    return false;
+}
+
+pt_status pt_powertrain_has_mode(int32_t *out_available, const pt_powertrain *p, pt_drive_mode mode)
+{
+    if (!out_available || !p) return pt_error(PT_E_INVALID_ARG, "pt_powertrain_has_mode: NULL argument");
+    if (mode != PT_DRIVE_ELECTRIC && mode != PT_DRIVE_ENGINE && mode != PT_DRIVE_HYBRID)
+        return pt_error(PT_E_INVALID_ARG, "pt_powertrain_has_mode: unknown mode %d", (int)mode);
+    *out_available = mode_available(p, mode);
+    return PT_OK;
+}
+
+static pt_status check_gear(const pt_powertrain *p, int32_t gear, const char *fn)
+{
+    if (gear < 1 || gear > pt_powertrain_gears(p))
+        return pt_error(PT_E_RANGE, "%s: gear %d outside [1, %d]", fn, gear, pt_powertrain_gears(p));
+    return PT_OK;
+}
+
+pt_status pt_powertrain_operating_point(double *out_values, size_t cap, const pt_powertrain *p, double speed_m_s,
+                                        double accel_m_s2, double grade, int32_t gear, double control)
+{
+    if (!out_values || !p) return pt_error(PT_E_INVALID_ARG, "pt_powertrain_operating_point: NULL argument");
+    pt_status s = check_gear(p, gear, "pt_powertrain_operating_point");
+    if (s != PT_OK) return s;
+    if (!(speed_m_s >= 0 && isfinite(speed_m_s)) || !isfinite(accel_m_s2) || !isfinite(grade) || !isfinite(control))
+        return pt_error(PT_E_RANGE, "pt_powertrain_operating_point: speed must be finite and >= 0, and acceleration, "
+                                    "grade and control finite");
+    double w, t, dw;
+    pt_powertrain_wheel(p, speed_m_s, accel_m_s2, grade, &w, &t, &dw);
+    pt_op op;
+    pt_powertrain_eval(p, w, t, dw, gear - 1, control, &op);
+    memcpy(out_values, op.v, (cap < PT_OP_CHANNEL_COUNT ? cap : PT_OP_CHANNEL_COUNT) * sizeof(double));
+    return PT_OK;
+}
+
+pt_status pt_powertrain_max_tractive_force(double *out_force_n, int32_t *out_limit, const pt_powertrain *p,
+                                           pt_drive_mode mode, int32_t gear, double speed_m_s)
+{
+    if (!out_force_n || !p) return pt_error(PT_E_INVALID_ARG, "pt_powertrain_max_tractive_force: NULL argument");
+    int32_t avail = 0;
+    pt_status s = pt_powertrain_has_mode(&avail, p, mode);
+    if (s != PT_OK) return s;
+    if (!avail)
+        return pt_error(PT_E_UNSUPPORTED, "pt_powertrain_max_tractive_force: architecture \"%s\" has no %s mode",
+                        arch_names[p->arch], mode == PT_DRIVE_ELECTRIC ? "electric" : (mode == PT_DRIVE_ENGINE ? "engine" : "hybrid"));
+    s = check_gear(p, gear, "pt_powertrain_max_tractive_force");
+    if (s != PT_OK) return s;
+    if (!(speed_m_s >= 0 && isfinite(speed_m_s)))
+        return pt_error(PT_E_RANGE, "pt_powertrain_max_tractive_force: speed must be finite and >= 0");
+    int32_t limit;
+    *out_force_n = pt_powertrain_max_force(p, mode, gear - 1, speed_m_s, &limit);
+    if (out_limit) *out_limit = limit;
+    return PT_OK;
+}
+
+/* describe function for pt_check_json ("powertrain") */
+pt_status pt_powertrain_describe(char *line, size_t cap, const cJSON *doc)
+{
+    void *obj = NULL;
+    pt_status s = pt_component_from_item(&obj, &powertrain_kind, doc, "");
+    if (s != PT_OK) return s;
+    const pt_powertrain *p = obj;
+    snprintf(line, cap, "powertrain%s%s%s: %s, %.0f kg, %d gear%s%s%s%s", p->name[0] ? " \"" : "", p->name,
+             p->name[0] ? "\"" : "", arch_names[p->arch], p->vehicle->mass, pt_powertrain_gears(p),
+             pt_powertrain_gears(p) == 1 ? "" : "s", p->engine ? ", engine" : "", p->motor ? ", motor" : "",
+             p->battery ? ", battery" : "");
+    destroy(obj);
+    return PT_OK;
+}
