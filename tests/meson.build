@@ -36,6 +36,14 @@ subdir('python')
 subdir('benchmarks')
 subdir('fuzz')
 
+test_powertrain = executable('test_powertrain', 'unit/test_powertrain.c',
+  dependencies: [libpowertrain_dep],
+  c_args: pt_test_c_args,
+  include_directories: include_directories('unit'))
+test('powertrain', test_powertrain,
+  args: [meson.current_source_dir() / 'data/powertrains'],
+  suite: 'unit', timeout: 60)
+
 test_bad_inputs = executable('test_bad_inputs', 'unit/test_bad_inputs.c',
   dependencies: [libpowertrain_dep],
   c_args: pt_test_c_args,
