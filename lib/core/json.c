@@ -78,6 +78,34 @@ const char *pt_json_kind(const cJSON *item)
 
 static pthread_mutex_t parse_lock = PTHREAD_MUTEX_INITIALIZER;
 
+/* Offset of the first byte that is not part of well-formed UTF-8 (RFC 3629:
+ * no overlong forms, no surrogates, at most U+10FFFF), or len if none. */
+static size_t utf8_invalid_at(const unsigned char *t, size_t len)
+{
+    size_t i = 0;
+    while (i < len) {
+        unsigned char c = t[i];
+        size_t n;
+        unsigned lo = 0x80, hi = 0xBF;
+        if (c < 0x80) { ++i; continue; }
+        if (c >= 0xC2 && c <= 0xDF) n = 1;
+        else if (c == 0xE0) { n = 2; lo = 0xA0; }
+        else if (c >= 0xE1 && c <= 0xEC) n = 2;
+        else if (c == 0xED) { n = 2; hi = 0x9F; }
+        else if (c >= 0xEE && c <= 0xEF) n = 2;
+        else if (c == 0xF0) { n = 3; lo = 0x90; }
+        else if (c >= 0xF1 && c <= 0xF3) n = 3;
+        else if (c == 0xF4) { n = 3; hi = 0x8F; }
+        else return i;
+        if (i + n >= len) return i; /* truncated sequence */
+        if (t[i + 1] < lo || t[i + 1] > hi) return i;
+        for (size_t k = 2; k <= n; ++k)
+            if (t[i + k] < 0x80 || t[i + k] > 0xBF) return i;
+        i += n + 1;
+    }
+    return len;
+}
+
 /* true if text ends inside a string or with an unclosed array/object: cJSON
  * reports such errors at the last byte, where "unexpected end" says more. */
 static bool is_truncated(const char *text, size_t len)
@@ -108,6 +136,8 @@ pt_status pt_json_parse(cJSON **out, const char *text, size_t len)
     if (memchr(text, '\0', len))
         return pt_error(PT_E_PARSE, "JSON: document contains a NUL byte at offset %zu",
                         (size_t)((const char *)memchr(text, '\0', len) - text));
+    size_t bad = utf8_invalid_at((const unsigned char *)text, len);
+    if (bad < len) return pt_error(PT_E_PARSE, "JSON: invalid UTF-8 at byte offset %zu", bad);
     /* Skip a UTF-8 byte-order mark. */
     if (len >= 3 && (unsigned char)text[0] == 0xEF && (unsigned char)text[1] == 0xBB &&
         (unsigned char)text[2] == 0xBF) {
@@ -134,6 +164,9 @@ pt_status pt_json_parse(cJSON **out, const char *text, size_t len)
         const char *at = end;
         if (!at || at < text || at > text + len) at = text + len;
         if (at == text + len - 1 && is_truncated(text, len)) at = text + len;
+        const char *rest = at;
+        while (rest < text + len && (*rest == ' ' || *rest == '\t' || *rest == '\n' || *rest == '\r')) ++rest;
+        if (rest == text + len) at = rest; /* nothing but white space left: the input ended */
         size_t line = 1, col = 1;
         for (const char *p = text; p < at; ++p) {
             if (*p == '\n') { ++line; col = 1; }

@@ -151,8 +151,31 @@ static void test_writer_round_trip_and_locale(void)
     if (loc) setlocale(LC_ALL, "C");
 }
 
+/* An array longer than the library's limit is refused, not allocated. */
+static void test_enormous_array(void)
+{
+    size_t n = PT_JSON_ARRAY_MAX + 1, len = 16 + 2 * n;
+    char *text = malloc(len);
+    size_t k = (size_t)snprintf(text, len, "{\"a\": [");
+    for (size_t i = 0; i < n; ++i) {
+        text[k++] = '0';
+        text[k++] = i + 1 < n ? ',' : ']';
+    }
+    text[k++] = '}';
+    cJSON *doc = parse(text == NULL ? "{}" : (text[k] = '\0', text));
+    pt_jobj o;
+    double *v;
+    size_t got;
+    CHECK_OK(pt_jobj_open(&o, doc, ""));
+    CHECK_ERR(pt_jarr(&o, "a", PT_ANY, 0, 0, &v, &got), PT_E_LIMIT, "/a: expected at most 4194304 numbers, got more");
+    CHECK(v == NULL);
+    cJSON_Delete(doc);
+    free(text);
+}
+
 int main(void)
 {
+    test_enormous_array();
     test_syntax_errors();
     test_getters();
     test_matrix_shapes();
