@@ -44,6 +44,14 @@ test('powertrain', test_powertrain,
   args: [meson.current_source_dir() / 'data/powertrains'],
   suite: 'unit', timeout: 60)
 
+test_threads = executable('test_threads', 'unit/test_threads.c',
+  dependencies: [libpowertrain_dep, threads_dep, m_dep],
+  c_args: pt_test_c_args,
+  include_directories: include_directories('unit'))
+test('threads', test_threads,
+  args: [meson.current_source_dir() / 'data/powertrains'],
+  suite: 'unit', timeout: 120)
+
 test_bad_inputs = executable('test_bad_inputs', 'unit/test_bad_inputs.c',
   dependencies: [libpowertrain_dep],
   c_args: pt_test_c_args,
