@@ -241,6 +241,56 @@ static void test_documents(void)
     }
 }
 
+/* No NaN or Inf in any channel, for any architecture, over a wide grid of
+ * speeds, accelerations, grades, gears and controls, feasible or not. */
+static void test_all_channels_finite(void)
+{
+    const char *files[] = {"bev_simple.json", "conventional_simple.json", "p2_simple.json", "coupled_simple.json",
+                           "series_simple.json"};
+    const double speeds[] = {0.0, 1e-9, 0.3, 5.0, 20.0, 45.0, 80.0, 300.0};
+    const double accels[] = {-12.0, -1.0, 0.0, 1e-12, 0.5, 4.0, 20.0};
+    const double grades[] = {-1.0, -0.1, 0.0, 0.3, 1.0};
+    const double controls[] = {-3.0, -1.0, 0.0, 0.5, 1.0, 1.0000001, 5.0};
+    long points = 0, bad = 0;
+    for (size_t f = 0; f < 5; ++f) {
+        pt_powertrain *p = load(files[f]);
+        int32_t gears = 0;
+        pt_powertrain_info(NULL, &gears, p);
+        for (int g = 1; g <= gears; ++g)
+            for (size_t a = 0; a < sizeof speeds / sizeof *speeds; ++a)
+                for (size_t b = 0; b < sizeof accels / sizeof *accels; ++b)
+                    for (size_t c = 0; c < sizeof grades / sizeof *grades; ++c)
+                        for (size_t d = 0; d < sizeof controls / sizeof *controls; ++d) {
+                            double v[PT_OP_CHANNEL_COUNT];
+                            if (pt_powertrain_operating_point(v, PT_OP_CHANNEL_COUNT, p, speeds[a], accels[b],
+                                                              grades[c], g, controls[d]) != PT_OK) {
+                                ++bad;
+                                continue;
+                            }
+                            ++points;
+                            for (int k = 0; k < PT_OP_CHANNEL_COUNT; ++k)
+                                if (!isfinite(v[k])) {
+                                    if (bad < 5)
+                                        fprintf(stderr, "%s gear %d v %g a %g grade %g u %g: channel %d = %g\n",
+                                                files[f], g, speeds[a], accels[b], grades[c], controls[d], k, v[k]);
+                                    ++bad;
+                                }
+                        }
+        double force;
+        int32_t limit;
+        for (int mode = 0; mode < 3; ++mode)
+            for (int g = 1; g <= gears; ++g)
+                for (size_t a = 0; a < sizeof speeds / sizeof *speeds; ++a)
+                    if (pt_powertrain_max_tractive_force(&force, &limit, p, (pt_drive_mode)mode, g, speeds[a]) == PT_OK) {
+                        ++points;
+                        if (!isfinite(force) || force < 0) ++bad;
+                    }
+        pt_powertrain_free(p);
+    }
+    CHECK(bad == 0);
+    CHECK(points > 10000);
+}
+
 int main(int argc, char **argv)
 {
     data_dir = argc > 1 ? argv[1] : "tests/data/powertrains";
@@ -250,5 +300,6 @@ int main(int argc, char **argv)
     test_torque_coupled();
     test_series();
     test_documents();
+    test_all_channels_finite();
     return pt_test_done("test_powertrain");
 }
