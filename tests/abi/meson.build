@@ -22,3 +22,7 @@ test('headers_standalone', python3,
          '-I', meson.project_source_root() / 'include',
          '-I', meson.project_build_root() / 'include'] + pt_header_names,
   suite: 'abi', timeout: 120)
+test('api_docs_current', python3,
+  args: [meson.project_source_root() / 'scripts/gen_api_docs.py', meson.project_source_root() / 'include',
+         meson.project_source_root() / 'docs/api.md', '--check'],
+  suite: 'abi', timeout: 60)
