@@ -1,4 +1,4 @@
 powertrain_cli = executable('powertrain',
-  'cli/main.c', 'cli/out.c', 'cli/cmd_info.c',
-  dependencies: [libpowertrain_dep],
+  'cli/main.c', 'cli/out.c', 'cli/svg.c', 'cli/cmd_info.c',
+  dependencies: [libpowertrain_dep, m_dep],
   install: true)
