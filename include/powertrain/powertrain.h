@@ -13,6 +13,9 @@
  * - "p2": engine -> engine clutch -> motor on the gearbox input shaft ->
  *   gearbox -> wheels (the TMED of paper 001); battery.
  * - "series": engine -> generator -> battery bus -> motor -> gearbox -> wheels.
+ * - "planetary": speed coupling (paper 002): engine -> gearbox -> the carrier
+ *   of a planetary set per side, a motor on each sun, the rings drive the
+ *   sprockets (or wheels); "sides" sets 1 or 2 identical sets.
  * Each needs the components it names; a missing one is refused with a
  * message naming it ("/engine: required for architecture \"p2\"").
  */
@@ -35,7 +38,8 @@ typedef enum pt_architecture {
     PT_ARCH_CONVENTIONAL = 1,
     PT_ARCH_TORQUE_COUPLED = 2,
     PT_ARCH_P2 = 3,
-    PT_ARCH_SERIES = 4
+    PT_ARCH_SERIES = 4,
+    PT_ARCH_PLANETARY = 5
 } pt_architecture;
 
 /** Operating modes of a powertrain for the performance analyses. @since 0.1 */
@@ -139,6 +143,9 @@ PT_API pt_status pt_powertrain_has_mode(int32_t *out_available, const pt_powertr
  *   is friction braking);
  * - series: the engine power as a fraction of its rated power (on its
  *   optimal operating line; 0 engine off); when braking, the regenerated share;
+ * - planetary: the motor speed as a fraction of its maximum speed, in
+ *   [-1, 1] (paper 002's control; the engine speed follows from eq. 18);
+ *   a value <= -2 stops the engine and locks the carrier (motor only);
  * - bev and conventional: the regenerated share when braking (bev), unused otherwise.
  * Fills out_values[c] for every ::pt_op_channel c < cap.
  * @return PT_OK (an infeasible point is a result: see PT_OP_INFEASIBLE);

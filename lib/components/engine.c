@@ -340,10 +340,9 @@ pt_status pt_engine_describe(char *line, size_t cap, const cJSON *doc)
     pt_engine *e;
     pt_status s = pt_engine_from_item(&e, doc, "");
     if (s != PT_OK) return s;
-    char b1[32], b2[32];
-    int used = snprintf(line, cap, "engine (%s) \"%s\": %.1f kW at %.0f rpm, %s-%s rad/s", model_names[e->model],
-                        e->name, e->rated_power_w / 1000.0, pt_rad_s_to_rpm(e->rated_speed_w),
-                        pt_fmt_double(b1, pt_axis_lo(&e->w)), pt_fmt_double(b2, pt_axis_hi(&e->w)));
+    int used = snprintf(line, cap, "engine (%s) \"%s\": %.1f kW at %.0f rpm, %.4g-%.4g rad/s", model_names[e->model],
+                        e->name, e->rated_power_w / 1000.0, pt_rad_s_to_rpm(e->rated_speed_w), pt_axis_lo(&e->w),
+                        pt_axis_hi(&e->w));
     if (e->model == PT_ENGINE_WILLANS && used > 0 && (size_t)used < cap) {
         double r = sqrt(4.0 * e->displacement_m3 / ((double)e->wl.cylinders * PT_PI * e->wl.stroke_m)) / e->wl.stroke_m;
         snprintf(line + used, cap - (size_t)used, ", %.3g L, %d cylinders, bore/stroke %.3g",

@@ -13,6 +13,7 @@
 #include <powertrain/engine.h>
 #include <powertrain/gearbox.h>
 #include <powertrain/motor.h>
+#include <powertrain/planetary.h>
 #include <powertrain/powertrain.h>
 #include <powertrain/vehicle.h>
 
@@ -32,6 +33,9 @@ struct pt_powertrain {
     pt_gearbox *gearbox;
     pt_clutch *clutch;     /* p2 engine clutch (optional elsewhere) */
     pt_coupler *coupler;   /* torque_coupled */
+    pt_planetary *planetary; /* planetary: one set per side */
+    int32_t sides;         /* planetary: identical sets (and motors), 1 or 2 */
+    double motor_ratio;    /* planetary: motor speed / sun speed (a reduction between them) */
     double generator_ratio;/* series: generator speed / engine speed */
     /* loads */
     double acc_mech_w;     /* mechanical accessory load on the running engine */
@@ -61,6 +65,13 @@ void pt_powertrain_eval(const pt_powertrain *p, double w, double t, double dw, i
  * and grade (straight running on terrain 0). */
 void pt_powertrain_wheel(const pt_powertrain *p, double speed, double accel, double grade, double *w, double *t,
                          double *dw);
+
+/* As pt_powertrain_wheel for a tracked vehicle in a turn of radius R (0:
+ * straight) on terrain `terrain`: the sprocket torque carries both tracks'
+ * forces (paper 002 eq. 2). Returns PT_OK or PT_E_INFEASIBLE (skid or
+ * rollover; outputs still finite). Wheeled vehicles ignore R and terrain. */
+pt_status pt_powertrain_wheel_turn(const pt_powertrain *p, double speed, double accel, double grade, double radius,
+                                   int32_t terrain, double *w, double *t, double *dw);
 
 /* Full-load tractive force (see pt_powertrain_max_tractive_force). */
 double pt_powertrain_max_force(const pt_powertrain *p, pt_drive_mode mode, int g, double speed, int32_t *limit);

@@ -16,6 +16,7 @@
 #include "components/engine.h"
 #include "components/gearbox.h"
 #include "components/motor.h"
+#include "components/planetary.h"
 #include "components/vehicle.h"
 
 enum { ENV_PEAK = 0 };
@@ -30,6 +31,24 @@ void pt_powertrain_wheel(const pt_powertrain *p, double speed, double accel, dou
     *w = speed / p->radius;
     *dw = accel / p->radius;
     *t = pt_vehicle_force_(p->vehicle, speed, accel, grade) * p->radius;
+}
+
+pt_status pt_powertrain_wheel_turn(const pt_powertrain *p, double speed, double accel, double grade, double radius,
+                                   int32_t terrain, double *w, double *t, double *dw)
+{
+    const pt_vehicle *v = p->vehicle;
+    if (v->body != PT_VEHICLE_TRACKED || (radius == 0.0 && terrain == 0)) {
+        pt_powertrain_wheel(p, speed, accel, grade, w, t, dw);
+        return PT_OK;
+    }
+    if (terrain < 0 || terrain >= v->nterrain) terrain = 0;
+    double fo, fi, power;
+    const char *why;
+    pt_status s = pt_vehicle_track_(&fo, &fi, &power, v, speed, accel, grade, radius, &v->terrain[terrain], &why);
+    *w = speed / p->radius;
+    *dw = accel / p->radius;
+    *t = (fo + fi) * p->radius; /* symmetric sides: the turn's extra resistance shared (see docs/models.md) */
+    return s;
 }
 
 /* ---- the power sources ------------------------------------------------------ */
@@ -235,6 +254,76 @@ static void genset(const pt_powertrain *p, double u, pt_op *op)
     if (!op->v[PT_OP_INFEASIBLE]) op->v[PT_OP_INFEASIBLE] = r ? r : (rg ? PT_OP_GENERATOR_LIMIT : 0);
 }
 
+/* Speed-coupled parallel hybrid (paper 002): per side the ring carries the
+ * sprocket torque t/sides at speed w; the motor speed (the control, eq. 18)
+ * sets the carrier speed; eq. 19 gives the carrier and sun torques; the
+ * engine drives the carriers through the gearbox (eq. 20). u <= -2: engine
+ * off with the carrier locked, the motor alone drives (w_sun = -k w_ring). */
+static void eval_planetary(const pt_powertrain *p, double w, double t, double dw, int g, double u, pt_op *op)
+{
+    const pt_planetary *pg = p->planetary;
+    const pt_motor *m = p->motor;
+    const pt_engine *e = p->engine;
+    const double n = (double)p->sides, k = pg->k, rm = p->motor_ratio;
+    double t_side = t / n;
+    double wm, ws, wc, tc, ts;
+    bool engine_on = u > -2.0;
+    (void)dw; /* paper 002's model has no component inertias beyond its mass factor */
+    if (engine_on && (u < -1.0 || u > 1.0)) {
+        op->v[PT_OP_INFEASIBLE] = PT_OP_CONTROL_RANGE;
+        u = u < -1.0 ? -1.0 : 1.0;
+    }
+    /* motor speed: the control, or with the carrier locked the sun follows the ring */
+    wm = engine_on ? u * m->max_speed : -k * w * rm;
+    ws = wm / rm;
+    if (engine_on) {
+        if (t_side < 0.0) { /* braking with the engine coupled: its drag holds the carrier */
+            pt_pg_engine_point(pg, w, t_side, ws, &wc, &tc, &ts);
+            double we, te;
+            pt_gb_input(p->gearbox, g, wc, n * tc, &we, &te);
+            double drag = we > 0.0 ? pt_engine_drag_at(e, we) : 0.0;
+            if (te < drag) t_side *= drag / te; /* the friction brakes take the rest */
+        }
+        pt_pg_engine_point(pg, w, t_side, ws, &wc, &tc, &ts);
+        double we, te, fuel = 0.0;
+        pt_gb_input(p->gearbox, g, wc, n * tc, &we, &te);
+        int r = PT_OP_FEASIBLE;
+        if (!(we <= e->max_w)) {
+            r = PT_OP_ENGINE_SPEED_LIMIT;
+        } else if (t_side < 0.0) {
+            te += we > 0.0 ? p->acc_mech_w / we : 0.0;
+            if (!(we >= e->stall_w)) r = PT_OP_ENGINE_SPEED_LIMIT;
+            else fuel = pt_engine_fuel_raw(e, we, te); /* fuel cut-off below zero torque */
+        } else if (!(we >= e->min_run_w)) {
+            r = PT_OP_ENGINE_SPEED_LIMIT;
+        } else {
+            r = engine_point(p, we, &te, &fuel);
+        }
+        op->v[PT_OP_ENGINE_SPEED] = we;
+        op->v[PT_OP_ENGINE_TORQUE] = te;
+        op->v[PT_OP_FUEL_RATE] = fuel;
+        op->v[PT_OP_ENGINE_ON] = 1;
+        if (r) op->v[PT_OP_INFEASIBLE] = r;
+    } else {
+        /* carrier locked: the sun torque balances the ring (eq. 19) */
+        ts = -t_side / k;
+        if (t_side < 0.0) { /* regeneration within the generating envelope, friction for the rest */
+            double lim = pt_motor_tgen(m, fabs(wm), ENV_PEAK) * rm;
+            if (fabs(ts) > lim) {
+                ts = ts > 0.0 ? lim : -lim;
+                t_side = -ts * k;
+            }
+        }
+    }
+    double tm = ts / rm, pel;
+    int rmot = motor_point(m, wm, tm, &pel);
+    if (rmot && !op->v[PT_OP_INFEASIBLE]) op->v[PT_OP_INFEASIBLE] = rmot;
+    if (t < 0.0 && t_side * n > t) op->v[PT_OP_BRAKE_TORQUE] = t_side * n - t;
+    op->v[PT_OP_MOTOR_SPEED] = wm;
+    op->v[PT_OP_MOTOR_TORQUE] = tm;
+    op->v[PT_OP_MOTOR_POWER] = n * pel;
+}
+
 /* ---- the operating point --------------------------------------------------- */
 
 static void classify(const pt_powertrain *p, double w, double t_w, pt_op *op)
@@ -275,6 +364,9 @@ void pt_powertrain_eval(const pt_powertrain *p, double w, double t, double dw, i
     case PT_ARCH_P2:
         if (!standstill) eval_parallel(p, t, g, u, w_in, t_in, dw_in, op);
         else if (!p->stop_start) engine_idle(p, op);
+        break;
+    case PT_ARCH_PLANETARY:
+        if (!standstill) eval_planetary(p, w, t, dw, g, u, op);
         break;
     case PT_ARCH_SERIES:
         if (!standstill) eval_bev(p, t, g, t < 0.0 ? u : 1.0, w_in, t_in, dw_in, op);

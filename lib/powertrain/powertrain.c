@@ -14,23 +14,25 @@
 #include "components/engine.h"
 #include "components/gearbox.h"
 #include "components/motor.h"
+#include "components/planetary.h"
 #include "components/vehicle.h"
 #include "core/error.h"
 
-static const char *const arch_names[] = {"bev", "conventional", "torque_coupled", "p2", "series"};
-enum { N_ARCH = 5 };
+static const char *const arch_names[] = {"bev", "conventional", "torque_coupled", "p2", "series", "planetary"};
+enum { N_ARCH = 6 };
 
 /* Which components each architecture needs (R), may have (O) or cannot use (-). */
 enum { NO = 0, OPT = 1, REQ = 2 };
 typedef struct arch_needs {
-    unsigned char engine, motor, generator, battery, clutch, coupler;
+    unsigned char engine, motor, generator, battery, clutch, coupler, planetary;
 } arch_needs;
 static const arch_needs needs[N_ARCH] = {
-    /* bev */ {NO, REQ, NO, REQ, NO, NO},
-    /* conventional */ {REQ, NO, NO, NO, OPT, NO},
-    /* torque_coupled */ {REQ, REQ, NO, REQ, OPT, REQ},
-    /* p2 */ {REQ, REQ, NO, REQ, OPT, NO},
-    /* series */ {REQ, REQ, REQ, REQ, NO, NO},
+    /* bev */ {NO, REQ, NO, REQ, NO, NO, NO},
+    /* conventional */ {REQ, NO, NO, NO, OPT, NO, NO},
+    /* torque_coupled */ {REQ, REQ, NO, REQ, OPT, REQ, NO},
+    /* p2 */ {REQ, REQ, NO, REQ, OPT, NO, NO},
+    /* series */ {REQ, REQ, REQ, REQ, NO, NO, NO},
+    /* planetary */ {REQ, REQ, NO, REQ, NO, NO, REQ},
 };
 
 static void destroy(void *obj)
@@ -45,6 +47,7 @@ static void destroy(void *obj)
     pt_gearbox_free(p->gearbox);
     pt_clutch_free(p->clutch);
     pt_coupler_free(p->coupler);
+    pt_planetary_free(p->planetary);
     cJSON_Delete(p->control);
     cJSON_Delete(p->targets);
     free(p);
@@ -137,6 +140,16 @@ static pt_status build(void **out, pt_jobj *o)
     if (s == PT_OK) s = component((void **)&p->gearbox, &pt_gearbox_kind, o, "gearbox", REQ, arch);
     if (s == PT_OK) s = component((void **)&p->clutch, &pt_clutch_kind, o, "clutch", n->clutch, arch);
     if (s == PT_OK) s = component((void **)&p->coupler, &pt_coupler_kind, o, "coupler", n->coupler, arch);
+    if (s == PT_OK) s = component((void **)&p->planetary, &pt_planetary_kind, o, "planetary", n->planetary, arch);
+    if (s == PT_OK && p->planetary) {
+        int32_t dflt = p->vehicle->body == PT_VEHICLE_TRACKED ? 2 : 1;
+        s = pt_jint_opt(o, "sides", 1, 2, dflt, &p->sides);
+        if (s == PT_OK) s = pt_jnum_opt(o, "motor_ratio", PT_GT(0), 1.0, &p->motor_ratio);
+        if (s == PT_OK && (p->planetary->engine != 1 || p->planetary->motor != 0 || p->planetary->output != 2))
+            s = pt_error(PT_E_UNSUPPORTED, "%s: the planetary architecture needs the engine on the carrier, the motor on "
+                                           "the sun and the output on the ring (paper 002)",
+                         pt_json_path(path, o->path, "planetary"));
+    }
     if (s == PT_OK) s = read_loads(p, o);
     if (s == PT_OK) s = keep_object(&p->control, o, "control");
     if (s == PT_OK) s = keep_object(&p->targets, o, "targets");
@@ -200,6 +213,8 @@ pt_status pt_powertrain_to_json(char *buf, size_t cap, size_t *needed, const pt_
     ok = ok && add_component(r, "gearbox", p->gearbox, (to_json_fn)pt_gearbox_to_json);
     ok = ok && add_component(r, "clutch", p->clutch, (to_json_fn)pt_clutch_to_json);
     ok = ok && add_component(r, "coupler", p->coupler, (to_json_fn)pt_coupler_to_json);
+    ok = ok && add_component(r, "planetary", p->planetary, (to_json_fn)pt_planetary_to_json);
+    if (ok && p->planetary) ok = pt_jw_int(r, "sides", p->sides) && pt_jw_num(r, "motor_ratio", p->motor_ratio);
     if (ok && (p->acc_mech_w > 0 || p->acc_elec_w > 0)) {
         cJSON *acc = cJSON_AddObjectToObject(r, "accessories");
         ok = acc && pt_jw_num(acc, "mechanical_w", p->acc_mech_w) && pt_jw_num(acc, "electrical_w", p->acc_elec_w);
@@ -226,7 +241,7 @@ static bool mode_available(const pt_powertrain *p, pt_drive_mode mode)
 {
     bool parallel = p->arch == PT_ARCH_TORQUE_COUPLED || p->arch == PT_ARCH_P2;
     switch (mode) {
-    case PT_DRIVE_ELECTRIC: return p->motor != NULL;
+    case PT_DRIVE_ELECTRIC: return p->motor != NULL && p->arch != PT_ARCH_PLANETARY; /* not modelled at full load yet */
     case PT_DRIVE_ENGINE: return p->arch == PT_ARCH_CONVENTIONAL || parallel;
     case PT_DRIVE_HYBRID: return parallel;
     }

@@ -199,6 +199,49 @@ static void test_series(void)
     pt_powertrain_free(p);
 }
 
+/* Speed coupling (paper 002): Willis (eq. 18), torques (eq. 19), the engine
+ * through the gearbox (eq. 20), and the power balance. */
+static void test_planetary(void)
+{
+    char path[1024];
+    snprintf(path, sizeof path, "%s/../../../examples/vehicles/paper002_hetv.json", data_dir);
+    pt_powertrain *p = NULL;
+    CHECK_OK(pt_powertrain_new_from_file(&p, path));
+    pt_motor *m;
+    CHECK_OK(pt_motor_new_builtin(&m, "motor_pm25_mannesmann_sachs"));
+    double wmax;
+    CHECK_OK(pt_motor_param(&wmax, m, PT_MOTOR_MAX_SPEED_RAD_S));
+    const double k = 2.546, r = 0.26, i1 = 4.428, eta = 0.95, rm = 8.0; /* motor_ratio of the file */
+    double v[PT_OP_CHANNEL_COUNT];
+    /* at 6 m/s a motor speed of -0.2 w_max turns the carrier backwards */
+    op(v, p, 6.0, 0.0, 0.0, 2, -0.2);
+    CHECK(v[PT_OP_INFEASIBLE] == PT_OP_ENGINE_SPEED_LIMIT);
+    op(v, p, 10.0, 0.0, 0.0, 1, -0.02);
+    double wr = 10.0 / r, ws = -0.02 * wmax / rm, wc = (ws + k * wr) / (1.0 + k);
+    CHECK(v[PT_OP_INFEASIBLE] == PT_OP_FEASIBLE);
+    CHECK_NEAR(v[PT_OP_MOTOR_SPEED], ws * rm, 1e-9);
+    CHECK_NEAR(v[PT_OP_ENGINE_SPEED], wc * i1, 1e-9);
+    double tr = v[PT_OP_WHEEL_TORQUE] / 2.0; /* two sides share the sprocket torque */
+    CHECK_NEAR(v[PT_OP_MOTOR_TORQUE], -tr / k / rm, 1e-9);
+    CHECK_NEAR(v[PT_OP_ENGINE_TORQUE], 2.0 * tr * (1.0 + k) / k / (i1 * eta), 1e-9);
+    /* power: engine through the gearbox plus both motors = the sprockets' power */
+    double pe = v[PT_OP_ENGINE_TORQUE] * v[PT_OP_ENGINE_SPEED], pm = 2.0 * v[PT_OP_MOTOR_TORQUE] * v[PT_OP_MOTOR_SPEED];
+    CHECK_NEAR(pe * eta + pm, v[PT_OP_WHEEL_TORQUE] * v[PT_OP_WHEEL_SPEED], 1e-6 * pe);
+    CHECK(v[PT_OP_MODE] == PT_MODE_HYBRID); /* motor spinning backwards against its torque: motoring */
+    /* motor only: carrier locked, w_sun = -k w_ring, the motors carry all the power */
+    wr = 6.0 / r;
+    op(v, p, 6.0, 0.0, 0.0, 2, -2.0);
+    CHECK(v[PT_OP_ENGINE_ON] == 0.0 && v[PT_OP_FUEL_RATE] == 0.0);
+    CHECK_NEAR(v[PT_OP_MOTOR_SPEED], -k * wr * rm, 1e-9);
+    CHECK_NEAR(2.0 * v[PT_OP_MOTOR_TORQUE] * v[PT_OP_MOTOR_SPEED], v[PT_OP_WHEEL_TORQUE] * wr, 1e-6);
+    CHECK(v[PT_OP_MODE] == PT_MODE_MOTOR_ONLY);
+    /* charging: the motor turns forwards against its reaction torque */
+    op(v, p, 6.0, 0.0, 0.0, 1, 0.3);
+    CHECK(v[PT_OP_MOTOR_POWER] < 0.0 && v[PT_OP_MODE] == PT_MODE_CHARGING);
+    pt_motor_free(m);
+    pt_powertrain_free(p);
+}
+
 static void test_documents(void)
 {
     pt_powertrain *p = (pt_powertrain *)1;
@@ -215,7 +258,7 @@ static void test_documents(void)
               "/vehicle: required key is missing (expected a vehicle object)");
     const char *arch = "{\"architecture\": \"steam\"}";
     CHECK_ERR(pt_powertrain_new_from_json(&p, arch, strlen(arch)), PT_E_RANGE,
-              "/architecture: expected one of \"bev\", \"conventional\", \"torque_coupled\", \"p2\", \"series\", got \"steam\"");
+              "/architecture: expected one of \"bev\", \"conventional\", \"torque_coupled\", \"p2\", \"series\", \"planetary\", got \"steam\"");
     /* round trip: the written document rebuilds the same model */
     const char *files[] = {"bev_simple.json", "conventional_simple.json", "p2_simple.json", "coupled_simple.json",
                            "series_simple.json"};
@@ -300,6 +343,7 @@ int main(int argc, char **argv)
     test_torque_coupled();
     test_series();
     test_documents();
+    test_planetary();
     test_all_channels_finite();
     return pt_test_done("test_powertrain");
 }
