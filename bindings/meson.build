@@ -8,6 +8,7 @@ pt_python_sources = files(
   'python/powertrain/_native.py',
   'python/powertrain/core.py',
   'python/powertrain/dp.py',
+  'python/powertrain/sweep.py',
   'python/powertrain/vehicle.py',
   'python/powertrain/driveline.py',
   'python/powertrain/cycle.py',
