@@ -245,20 +245,8 @@ static pt_status battery_build(void **out, pt_jobj *o)
 
 const pt_component_kind pt_battery_kind = {"battery", battery_build, battery_destroy};
 
-pt_status pt_battery_new_from_json(pt_battery **out, const char *json, size_t len)
-{
-    return pt_component_from_json((void **)out, &pt_battery_kind, json, len);
-}
-
-pt_status pt_battery_new_from_file(pt_battery **out, const char *path)
-{
-    return pt_component_from_file((void **)out, &pt_battery_kind, path);
-}
-
-pt_status pt_battery_new_builtin(pt_battery **out, const char *name)
-{
-    return pt_component_builtin((void **)out, &pt_battery_kind, name);
-}
+PT_COMPONENT_JSON_CONSTRUCTORS(battery, pt_battery_kind)
+PT_COMPONENT_BUILTIN_CONSTRUCTOR(battery, pt_battery_kind)
 
 void pt_battery_free(pt_battery *battery) { battery_destroy(battery); }
 

@@ -26,20 +26,8 @@ static pt_status clutch_build(void **out, pt_jobj *o)
 
 const pt_component_kind pt_clutch_kind = {"clutch", clutch_build, clutch_destroy};
 
-pt_status pt_clutch_new_from_json(pt_clutch **out, const char *json, size_t len)
-{
-    return pt_component_from_json((void **)out, &pt_clutch_kind, json, len);
-}
-
-pt_status pt_clutch_new_from_file(pt_clutch **out, const char *path)
-{
-    return pt_component_from_file((void **)out, &pt_clutch_kind, path);
-}
-
-pt_status pt_clutch_new_builtin(pt_clutch **out, const char *name)
-{
-    return pt_component_builtin((void **)out, &pt_clutch_kind, name);
-}
+PT_COMPONENT_JSON_CONSTRUCTORS(clutch, pt_clutch_kind)
+PT_COMPONENT_BUILTIN_CONSTRUCTOR(clutch, pt_clutch_kind)
 
 void pt_clutch_free(pt_clutch *clutch) { clutch_destroy(clutch); }
 

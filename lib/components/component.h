@@ -12,6 +12,7 @@
 #ifndef PT_COMPONENTS_COMPONENT_H
 #define PT_COMPONENTS_COMPONENT_H
 
+#include "core/error.h"
 #include "core/json.h"
 
 typedef struct pt_component_kind {
@@ -30,5 +31,36 @@ pt_status pt_component_from_item(void **out, const pt_component_kind *k, const c
 pt_status pt_component_from_key(void **out, const pt_component_kind *k, pt_jobj *o, const char *key);
 /* Built-in entry `name` of kind k. */
 pt_status pt_component_builtin(void **out, const pt_component_kind *k, const char *name);
+
+/* The typed public constructors of a component: pt_T_new_from_json and
+ * pt_T_new_from_file (PT_COMPONENT_JSON_CONSTRUCTORS), and pt_T_new_builtin
+ * (PT_COMPONENT_BUILTIN_CONSTRUCTOR), all over the helpers above. */
+#define PT_COMPONENT_JSON_CONSTRUCTORS(T, K)                                   \
+    pt_status pt_##T##_new_from_json(pt_##T **out, const char *json, size_t len)  \
+    {                                                                             \
+        void *obj = NULL;                                                         \
+        if (!out) return pt_error(PT_E_INVALID_ARG, "%s: out is NULL", (K).kind); \
+        pt_status s_ = pt_component_from_json(&obj, &(K), json, len);          \
+        *out = obj;                                                               \
+        return s_;                                                                \
+    }                                                                             \
+    pt_status pt_##T##_new_from_file(pt_##T **out, const char *path)              \
+    {                                                                             \
+        void *obj = NULL;                                                         \
+        if (!out) return pt_error(PT_E_INVALID_ARG, "%s: out is NULL", (K).kind); \
+        pt_status s_ = pt_component_from_file(&obj, &(K), path);               \
+        *out = obj;                                                               \
+        return s_;                                                                \
+    }
+
+#define PT_COMPONENT_BUILTIN_CONSTRUCTOR(T, K)                                 \
+    pt_status pt_##T##_new_builtin(pt_##T **out, const char *name)                \
+    {                                                                             \
+        void *obj = NULL;                                                         \
+        if (!out) return pt_error(PT_E_INVALID_ARG, "%s: out is NULL", (K).kind); \
+        pt_status s_ = pt_component_builtin(&obj, &(K), name);                 \
+        *out = obj;                                                               \
+        return s_;                                                                \
+    }
 
 #endif

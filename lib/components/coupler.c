@@ -27,20 +27,8 @@ static pt_status coupler_build(void **out, pt_jobj *o)
 
 const pt_component_kind pt_coupler_kind = {"torque_coupler", coupler_build, coupler_destroy};
 
-pt_status pt_coupler_new_from_json(pt_coupler **out, const char *json, size_t len)
-{
-    return pt_component_from_json((void **)out, &pt_coupler_kind, json, len);
-}
-
-pt_status pt_coupler_new_from_file(pt_coupler **out, const char *path)
-{
-    return pt_component_from_file((void **)out, &pt_coupler_kind, path);
-}
-
-pt_status pt_coupler_new_builtin(pt_coupler **out, const char *name)
-{
-    return pt_component_builtin((void **)out, &pt_coupler_kind, name);
-}
+PT_COMPONENT_JSON_CONSTRUCTORS(coupler, pt_coupler_kind)
+PT_COMPONENT_BUILTIN_CONSTRUCTOR(coupler, pt_coupler_kind)
 
 void pt_coupler_free(pt_coupler *coupler) { coupler_destroy(coupler); }
 

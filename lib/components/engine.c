@@ -315,20 +315,8 @@ static pt_status build(void **out, pt_jobj *o)
 
 static const pt_component_kind engine_kind = {"engine", build, pt_engine_destroy};
 
-pt_status pt_engine_new_from_json(pt_engine **out, const char *json, size_t len)
-{
-    return pt_component_from_json((void **)out, &engine_kind, json, len);
-}
-
-pt_status pt_engine_new_from_file(pt_engine **out, const char *path)
-{
-    return pt_component_from_file((void **)out, &engine_kind, path);
-}
-
-pt_status pt_engine_new_builtin(pt_engine **out, const char *name)
-{
-    return pt_component_builtin((void **)out, &engine_kind, name);
-}
+PT_COMPONENT_JSON_CONSTRUCTORS(engine, engine_kind)
+PT_COMPONENT_BUILTIN_CONSTRUCTOR(engine, engine_kind)
 
 pt_status pt_engine_from_item(pt_engine **out, const cJSON *item, const char *path)
 {

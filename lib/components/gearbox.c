@@ -151,20 +151,8 @@ static pt_status gearbox_build(void **out, pt_jobj *o)
 
 const pt_component_kind pt_gearbox_kind = {"gearbox", gearbox_build, gearbox_destroy};
 
-pt_status pt_gearbox_new_from_json(pt_gearbox **out, const char *json, size_t len)
-{
-    return pt_component_from_json((void **)out, &pt_gearbox_kind, json, len);
-}
-
-pt_status pt_gearbox_new_from_file(pt_gearbox **out, const char *path)
-{
-    return pt_component_from_file((void **)out, &pt_gearbox_kind, path);
-}
-
-pt_status pt_gearbox_new_builtin(pt_gearbox **out, const char *name)
-{
-    return pt_component_builtin((void **)out, &pt_gearbox_kind, name);
-}
+PT_COMPONENT_JSON_CONSTRUCTORS(gearbox, pt_gearbox_kind)
+PT_COMPONENT_BUILTIN_CONSTRUCTOR(gearbox, pt_gearbox_kind)
 
 void pt_gearbox_free(pt_gearbox *gearbox) { gearbox_destroy(gearbox); }
 

@@ -343,20 +343,8 @@ static pt_status motor_build(void **out, pt_jobj *o)
 
 const pt_component_kind pt_motor_kind = {"motor", motor_build, motor_destroy};
 
-pt_status pt_motor_new_from_json(pt_motor **out, const char *json, size_t len)
-{
-    return pt_component_from_json((void **)out, &pt_motor_kind, json, len);
-}
-
-pt_status pt_motor_new_from_file(pt_motor **out, const char *path)
-{
-    return pt_component_from_file((void **)out, &pt_motor_kind, path);
-}
-
-pt_status pt_motor_new_builtin(pt_motor **out, const char *name)
-{
-    return pt_component_builtin((void **)out, &pt_motor_kind, name);
-}
+PT_COMPONENT_JSON_CONSTRUCTORS(motor, pt_motor_kind)
+PT_COMPONENT_BUILTIN_CONSTRUCTOR(motor, pt_motor_kind)
 
 void pt_motor_free(pt_motor *motor) { motor_destroy(motor); }
 

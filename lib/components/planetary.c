@@ -65,20 +65,8 @@ static pt_status planetary_build(void **out, pt_jobj *o)
 
 const pt_component_kind pt_planetary_kind = {"planetary", planetary_build, planetary_destroy};
 
-pt_status pt_planetary_new_from_json(pt_planetary **out, const char *json, size_t len)
-{
-    return pt_component_from_json((void **)out, &pt_planetary_kind, json, len);
-}
-
-pt_status pt_planetary_new_from_file(pt_planetary **out, const char *path)
-{
-    return pt_component_from_file((void **)out, &pt_planetary_kind, path);
-}
-
-pt_status pt_planetary_new_builtin(pt_planetary **out, const char *name)
-{
-    return pt_component_builtin((void **)out, &pt_planetary_kind, name);
-}
+PT_COMPONENT_JSON_CONSTRUCTORS(planetary, pt_planetary_kind)
+PT_COMPONENT_BUILTIN_CONSTRUCTOR(planetary, pt_planetary_kind)
 
 void pt_planetary_free(pt_planetary *planetary) { planetary_destroy(planetary); }
 

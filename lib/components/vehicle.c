@@ -161,15 +161,7 @@ static pt_status vehicle_build(void **out, pt_jobj *o)
 
 static const pt_component_kind vehicle_kind = {"vehicle", vehicle_build, vehicle_destroy};
 
-pt_status pt_vehicle_new_from_json(pt_vehicle **out, const char *json, size_t len)
-{
-    return pt_component_from_json((void **)out, &vehicle_kind, json, len);
-}
-
-pt_status pt_vehicle_new_from_file(pt_vehicle **out, const char *path)
-{
-    return pt_component_from_file((void **)out, &vehicle_kind, path);
-}
+PT_COMPONENT_JSON_CONSTRUCTORS(vehicle, vehicle_kind)
 
 void pt_vehicle_free(pt_vehicle *vehicle) { vehicle_destroy(vehicle); }
 

@@ -163,21 +163,7 @@ static pt_status build(void **out, pt_jobj *o)
 
 static const pt_component_kind powertrain_kind = {"powertrain", build, destroy};
 
-pt_status pt_powertrain_new_from_json(pt_powertrain **out, const char *json, size_t len)
-{
-    void *obj = NULL;
-    pt_status s = pt_component_from_json(&obj, &powertrain_kind, json, len);
-    if (out) *out = obj;
-    return s;
-}
-
-pt_status pt_powertrain_new_from_file(pt_powertrain **out, const char *path)
-{
-    void *obj = NULL;
-    pt_status s = pt_component_from_file(&obj, &powertrain_kind, path);
-    if (out) *out = obj;
-    return s;
-}
+PT_COMPONENT_JSON_CONSTRUCTORS(powertrain, powertrain_kind)
 
 /* ---- writing ------------------------------------------------------------- */
 

@@ -3,7 +3,7 @@ import ctypes
 
 from ._arrays import to_result
 from ._native import call_text, check as _check, doubles, lib
-from .core import _Handle
+from .core import Component
 
 _PARAMS = {"capacity_ah": 0, "coulombic_efficiency": 1, "soc_min": 2, "soc_max": 3, "min_voltage_v": 4,
            "max_voltage_v": 5, "max_discharge_current_a": 6, "max_charge_current_a": 7,
@@ -16,39 +16,12 @@ def _scalar(x):
     return isinstance(x, (int, float))
 
 
-class Battery(_Handle):
+class Battery(Component):
     """An Rint battery pack (paper 002 eq. 11-13). SOC is a fraction; current
     and power are positive when discharging."""
 
+    _prefix = "pt_battery"
     _free = staticmethod(lib.pt_battery_free)
-
-    @classmethod
-    def _wrap(cls, ptr):
-        obj = cls.__new__(cls)
-        _Handle.__init__(obj, ptr)
-        return obj
-
-    @classmethod
-    def from_json(cls, text):
-        out = ctypes.c_void_p()
-        data = text.encode()
-        _check(lib.pt_battery_new_from_json(ctypes.byref(out), data, len(data)))
-        return cls._wrap(out)
-
-    @classmethod
-    def from_file(cls, path):
-        out = ctypes.c_void_p()
-        _check(lib.pt_battery_new_from_file(ctypes.byref(out), str(path).encode()))
-        return cls._wrap(out)
-
-    @classmethod
-    def builtin(cls, name):
-        out = ctypes.c_void_p()
-        _check(lib.pt_battery_new_builtin(ctypes.byref(out), name.encode()))
-        return cls._wrap(out)
-
-    def to_json(self):
-        return call_text(lib.pt_battery_to_json, self._h)
 
     def scaled_capacity(self, factor):
         """A new Battery: capacity × factor, Voc kept, resistance ÷ factor (paper 002)."""

@@ -1,5 +1,6 @@
 """Tables, built-in data and document checks."""
 import ctypes
+import json as _json
 
 from ._arrays import to_result
 from ._native import call_text, check as _check, doubles, lib
@@ -51,6 +52,41 @@ class _Handle:
         if not self._ptr:
             raise ValueError("%s is closed" % type(self).__name__)
         return self._ptr
+
+
+class Component(_Handle):
+    """Shared constructors of the component classes: from_json (str, bytes
+    or a dict), from_file, builtin and to_json, over the C functions named
+    ``<_prefix>_new_from_json`` etc."""
+
+    _prefix = None
+
+    @classmethod
+    def _wrap(cls, out):
+        obj = cls.__new__(cls)
+        _Handle.__init__(obj, out)
+        return obj
+
+    @classmethod
+    def from_json(cls, text):
+        """Build from JSON text (str, bytes or a dict)."""
+        if isinstance(text, dict):
+            text = _json.dumps(text)
+        return cls._from_json_text(getattr(lib, cls._prefix + "_new_from_json"), text)
+
+    @classmethod
+    def from_file(cls, path):
+        """Build from a JSON file."""
+        return cls._from_constructor(getattr(lib, cls._prefix + "_new_from_file"), str(path).encode())
+
+    @classmethod
+    def builtin(cls, name):
+        """A built-in entry by name (see powertrain.builtins())."""
+        return cls._from_constructor(getattr(lib, cls._prefix + "_new_builtin"), name.encode())
+
+    def to_json(self):
+        """The JSON text that rebuilds this object."""
+        return call_text(getattr(lib, self._prefix + "_to_json"), self._h)
 
 
 class Table1D(_Handle):

@@ -11,7 +11,7 @@ import math
 
 from ._arrays import to_result
 from ._native import call_text, check as _check, doubles, lib
-from .core import _Handle
+from .core import Component
 
 _CLUTCH_STATES = {"open": 0, "slipping": 1, "locked": 2}
 _CLUTCH_NAMES = {v: k for k, v in _CLUTCH_STATES.items()}
@@ -43,46 +43,7 @@ def _iarr(v, n):
     return (ctypes.c_int32 * n)(*vals)
 
 
-class _Component(_Handle):
-    """Shared constructors: from_json / from_file / builtin, and to_json."""
-
-    _prefix = None
-
-    @classmethod
-    def _wrap(cls, out):
-        obj = cls.__new__(cls)
-        _Handle.__init__(obj, out)
-        return obj
-
-    @classmethod
-    def from_json(cls, text):
-        """Build from JSON text (str, bytes or a dict)."""
-        if isinstance(text, dict):
-            text = _json.dumps(text)
-        data = text.encode() if isinstance(text, str) else bytes(text)
-        out = ctypes.c_void_p()
-        _check(getattr(lib, cls._prefix + "_new_from_json")(ctypes.byref(out), data, len(data)))
-        return cls._wrap(out)
-
-    @classmethod
-    def from_file(cls, path):
-        out = ctypes.c_void_p()
-        _check(getattr(lib, cls._prefix + "_new_from_file")(ctypes.byref(out), str(path).encode()))
-        return cls._wrap(out)
-
-    @classmethod
-    def builtin(cls, name):
-        """A built-in entry by name, e.g. Gearbox.builtin("gearbox_5speed_paper002")."""
-        out = ctypes.c_void_p()
-        _check(getattr(lib, cls._prefix + "_new_builtin")(ctypes.byref(out), name.encode()))
-        return cls._wrap(out)
-
-    def to_json(self):
-        """The JSON text that rebuilds this component."""
-        return call_text(getattr(lib, self._prefix + "_to_json"), self._h)
-
-
-class Gearbox(_Component):
+class Gearbox(Component):
     """Stepped gearbox with final drive ("type": "gearbox")."""
 
     _prefix = "pt_gearbox"
@@ -135,7 +96,7 @@ class Gearbox(_Component):
         return g.value
 
 
-class Clutch(_Component):
+class Clutch(Component):
     """Dry friction clutch, Coulomb model ("type": "clutch"). States are
     "open", "slipping" and "locked"."""
 
@@ -172,7 +133,7 @@ class Clutch(_Component):
         return p.value
 
 
-class Coupler(_Component):
+class Coupler(Component):
     """Torque coupler of paper 000 ("type": "torque_coupler"):
     T3 = S1 T1 + S2 T2, w3 = w1/S1 = w2/S2."""
 
@@ -213,7 +174,7 @@ class Coupler(_Component):
         return t1.value
 
 
-class Planetary(_Component):
+class Planetary(Component):
     """Planetary gear set of paper 002 ("type": "planetary"). Members are
     "sun", "carrier", "ring"; torques are external (applied to the member)."""
 

@@ -14,7 +14,7 @@ import ctypes
 
 from ._arrays import to_result
 from ._native import call_text, check as _check, doubles, lib
-from .core import _Handle
+from .core import Component
 
 _MODELS = {0: "map", 1: "willans"}
 
@@ -23,41 +23,11 @@ def _is_number(x):
     return isinstance(x, (int, float))
 
 
-class Engine(_Handle):
+class Engine(Component):
     """An engine handle (pt_engine). Build with from_json, from_file or builtin."""
 
+    _prefix = "pt_engine"
     _free = staticmethod(lib.pt_engine_free)
-
-    @classmethod
-    def _wrap(cls, ptr):
-        obj = cls.__new__(cls)
-        _Handle.__init__(obj, ptr)
-        return obj
-
-    @classmethod
-    def from_json(cls, text):
-        """From a JSON document (str or bytes)."""
-        data = text.encode() if isinstance(text, str) else bytes(text)
-        out = ctypes.c_void_p()
-        _check(lib.pt_engine_new_from_json(ctypes.byref(out), data, len(data)))
-        return cls._wrap(out)
-
-    @classmethod
-    def from_file(cls, path):
-        out = ctypes.c_void_p()
-        _check(lib.pt_engine_new_from_file(ctypes.byref(out), str(path).encode()))
-        return cls._wrap(out)
-
-    @classmethod
-    def builtin(cls, name):
-        """A built-in engine, e.g. "engine_si41_geo_1l"."""
-        out = ctypes.c_void_p()
-        _check(lib.pt_engine_new_builtin(ctypes.byref(out), name.encode()))
-        return cls._wrap(out)
-
-    def to_json(self):
-        """JSON text that rebuilds an identical engine."""
-        return call_text(lib.pt_engine_to_json, self._h)
 
     # ---- properties -------------------------------------------------------
 

@@ -3,7 +3,7 @@ import ctypes
 
 from ._arrays import to_result
 from ._native import call_text, check as _check, doubles, lib
-from .core import _Handle
+from .core import Component
 
 _ENVELOPES = {"peak": 0, "continuous": 1}
 _PARAMS = {"max_speed_rad_s": 0, "peak_torque_nm": 1, "continuous_torque_nm": 2, "peak_power_w": 3,
@@ -22,7 +22,7 @@ def _scalar(x):
     return isinstance(x, (int, float))
 
 
-class Motor(_Handle):
+class Motor(Component):
     """A motor/generator: torque envelope, losses, electrical power.
 
     Speeds in rad/s, torques in N·m, powers in W (positive drawn from the
@@ -30,35 +30,8 @@ class Motor(_Handle):
     sequence forms use the C array functions. `envelope` is "peak" or
     "continuous"."""
 
+    _prefix = "pt_motor"
     _free = staticmethod(lib.pt_motor_free)
-
-    @classmethod
-    def _wrap(cls, ptr):
-        obj = cls.__new__(cls)
-        _Handle.__init__(obj, ptr)
-        return obj
-
-    @classmethod
-    def from_json(cls, text):
-        out = ctypes.c_void_p()
-        data = text.encode()
-        _check(lib.pt_motor_new_from_json(ctypes.byref(out), data, len(data)))
-        return cls._wrap(out)
-
-    @classmethod
-    def from_file(cls, path):
-        out = ctypes.c_void_p()
-        _check(lib.pt_motor_new_from_file(ctypes.byref(out), str(path).encode()))
-        return cls._wrap(out)
-
-    @classmethod
-    def builtin(cls, name):
-        out = ctypes.c_void_p()
-        _check(lib.pt_motor_new_builtin(ctypes.byref(out), name.encode()))
-        return cls._wrap(out)
-
-    def to_json(self):
-        return call_text(lib.pt_motor_to_json, self._h)
 
     def scaled(self, torque_factor=1.0, speed_factor=1.0):
         """A new Motor: torques × torque_factor, speeds × speed_factor (paper 002)."""

@@ -11,7 +11,7 @@ import math
 
 from ._arrays import to_result
 from ._native import call_text, check as _check, doubles, lib
-from .core import _Handle
+from .core import Component
 
 _BODIES = {0: "wheeled", 1: "tracked"}
 
@@ -39,37 +39,11 @@ def _arr(v, n):
     return doubles(v)
 
 
-class Vehicle(_Handle):
+class Vehicle(Component):
     """An immutable vehicle body built from a JSON document ("type": "vehicle")."""
 
+    _prefix = "pt_vehicle"
     _free = staticmethod(lib.pt_vehicle_free)
-
-    @classmethod
-    def _wrap(cls, out):
-        obj = cls.__new__(cls)
-        _Handle.__init__(obj, out)
-        return obj
-
-    @classmethod
-    def from_json(cls, text):
-        """Build from JSON text (a str, bytes or a dict)."""
-        if isinstance(text, dict):
-            import json
-            text = json.dumps(text)
-        data = text.encode() if isinstance(text, str) else bytes(text)
-        out = ctypes.c_void_p()
-        _check(lib.pt_vehicle_new_from_json(ctypes.byref(out), data, len(data)))
-        return cls._wrap(out)
-
-    @classmethod
-    def from_file(cls, path):
-        out = ctypes.c_void_p()
-        _check(lib.pt_vehicle_new_from_file(ctypes.byref(out), str(path).encode()))
-        return cls._wrap(out)
-
-    def to_json(self):
-        """The JSON text that rebuilds this vehicle."""
-        return call_text(lib.pt_vehicle_to_json, self._h)
 
     @property
     def body(self):
