@@ -9,6 +9,7 @@ pt_python_sources = files(
   'python/powertrain/core.py',
   'python/powertrain/dp.py',
   'python/powertrain/sweep.py',
+  'python/powertrain/plot.py',
   'python/powertrain/vehicle.py',
   'python/powertrain/driveline.py',
   'python/powertrain/cycle.py',

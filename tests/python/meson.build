@@ -19,6 +19,7 @@ pt_python_tests = [
   'test_battery',
   'test_engine',
   'test_sweep',
+  'test_plot',
 ]
 if get_option('python_tests')
   foreach pyname, py : pt_pythons
