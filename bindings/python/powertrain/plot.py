@@ -107,7 +107,10 @@ def operating_points(engine, speeds, torques, ax=None, title="Engine operating p
                 row.append(float("nan"))
         grid.append(row)
     rpm = [w * 30 / 3.141592653589793 for w in ws]
-    cs = ax.contour(rpm, ts, grid, levels=12, cmap="viridis")
+    finite = [b for row in grid for b in row if b == b and b > 0]
+    bmin = min(finite) if finite else 200.0
+    levels = [bmin * f for f in (1.02, 1.05, 1.1, 1.15, 1.2, 1.3, 1.45, 1.65, 2.0, 2.5, 3.0)]
+    cs = ax.contour(rpm, ts, grid, levels=levels, cmap="viridis")
     ax.clabel(cs, fontsize=7, fmt="%.0f")
     ax.plot(rpm, tmax, "k", lw=1.5, label="full load")
     ax.plot([w * 30 / 3.141592653589793 for w in speeds], torques, ".", color="tab:red", ms=3, alpha=0.5,
