@@ -7,6 +7,8 @@ pt_sources = files(
   'core/version.c',
   'analysis/dp.c',
   'analysis/dp_pool.c',
+  'analysis/perf.c',
+  'analysis/perf_match.c',
   'check.c',
   'powertrain/operating_point.c',
   'powertrain/powertrain.c',

@@ -265,6 +265,23 @@ FUNCTIONS = {
                                                ctypes.c_double, ctypes.c_int32, ctypes.c_double]),
     "pt_powertrain_max_tractive_force": (status, [c_double_p, c_int32_p, handle, ctypes.c_int32, ctypes.c_int32,
                                                   ctypes.c_double]),
+    # perf.h
+    "pt_perf_top_speed": (status, [c_double_p, c_int32_p, c_int32_p, handle, ctypes.c_int32]),
+    "pt_perf_grade_at": (status, [c_double_p, c_double_p, c_int32_p, c_int32_p, handle, ctypes.c_int32,
+                                  ctypes.c_double, ctypes.c_int32, ctypes.c_int32]),
+    "pt_perf_max_grade": (status, [c_double_p, c_double_p, c_double_p, c_int32_p, c_int32_p, handle,
+                                   ctypes.c_int32, ctypes.c_int32]),
+    "pt_perf_accel_time": (status, [c_double_p, c_double_p, c_double_p, ctypes.c_size_t, c_size_t_p, handle,
+                                    ctypes.c_int32, ctypes.c_double, ctypes.c_double, ctypes.c_double,
+                                    ctypes.c_int32]),
+    "pt_perf_equivalent_mass": (status, [c_double_p, handle, ctypes.c_int32, ctypes.c_int32]),
+    "pt_perf_curve": (status, [c_double_p, c_double_p, ctypes.c_size_t, c_size_t_p, handle, ctypes.c_int32,
+                               ctypes.c_int32, ctypes.c_int32, ctypes.c_int32, ctypes.c_int32]),
+    "pt_perf_match": (status, [c_double_p, ctypes.c_size_t, handle]),
+    "pt_perf_report_json": (status, [ctypes.c_char_p, ctypes.c_size_t, c_size_t_p, c_int32_p, handle,
+                                     ctypes.c_int32, ctypes.c_int32]),
+    "pt_perf_check_text": (status, [ctypes.c_char_p, ctypes.c_size_t, c_size_t_p, c_int32_p, handle, ctypes.c_int32]),
+    "pt_perf_limit_name": (ctypes.c_char_p, [ctypes.c_int32]),
 }
 
 

@@ -1,0 +1,60 @@
+/* Internal: shared state of the performance analyses (perf.c, perf_match.c).
+ * Not API; see include/powertrain/perf.h. */
+#ifndef PT_ANALYSIS_PERF_INTERNAL_H
+#define PT_ANALYSIS_PERF_INTERNAL_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include <powertrain/perf.h>
+
+#include "components/gearbox.h"
+#include "core/units.h"
+#include "powertrain/model.h"
+
+typedef struct pt_perf_ctx {
+    const pt_powertrain *p;
+    const pt_vehicle *v;
+    pt_drive_mode mode;
+    int ng;
+    bool adhesion;                           /* bound the usable force by adhesion */
+    double vlim[PT_GEARBOX_MAX_GEARS];       /* speed limit of each gear, m/s (inf: none) */
+    int32_t vlim_limit[PT_GEARBOX_MAX_GEARS];/* which source binds it (pt_perf_limit) */
+    double meq[PT_GEARBOX_MAX_GEARS];        /* equivalent mass per gear, kg */
+} pt_perf_ctx;
+
+/* Checks the powertrain and mode (messages start with fn). */
+pt_status pt_perf_ctx_init(pt_perf_ctx *c, const pt_powertrain *p, pt_drive_mode mode, int32_t flags,
+                           const char *fn);
+const char *pt_perf_mode_name(pt_drive_mode m);
+/* Level-road resistance, full-load force in gear g (0-based), acceleration. */
+double pt_perf_road(const pt_perf_ctx *c, double v);
+double pt_perf_force(const pt_perf_ctx *c, int g, double v);
+double pt_perf_accel(const pt_perf_ctx *c, int g, double v);
+/* Highest steady speed in gear g, -1 if none. */
+double pt_perf_gear_top(const pt_perf_ctx *c, int g, int32_t *limit);
+/* Steepest grade angle with force ft at v; in gear g (< 0: best). */
+double pt_perf_grade_force(const pt_perf_ctx *c, double v, double ft, int32_t *limit);
+double pt_perf_grade_angle(const pt_perf_ctx *c, double v, int g, int *gear_used, int32_t *limit);
+double pt_perf_max_grade_ctx(const pt_perf_ctx *c, double *speed, int *gear, int32_t *limit);
+pt_status pt_perf_accel_ctx(const pt_perf_ctx *c, double from, double to, double shift_time, double *time,
+                            double *dist, double *shifts, size_t cap, size_t *nshift);
+double pt_perf_vmax_all(const pt_perf_ctx *c);
+
+/* The "targets" object of a powertrain file (docs/json.md), validated. */
+typedef struct pt_perf_targets {
+    bool present;
+    bool has_top, has_grade, has_grade_speed, has_accel;
+    double top_speed_kmh, max_grade_pct, grade_speed_kmh, accel_s;
+    double accel_from_kmh, accel_to_kmh, shift_time_s;
+} pt_perf_targets;
+
+pt_status pt_perf_read_targets(pt_perf_targets *t, const pt_powertrain *p);
+/* The same from the "targets" object itself (NULL: none), for pt_check_json. */
+pt_status pt_perf_parse_targets(pt_perf_targets *t, const cJSON *node);
+/* describe function for pt_check_json ("powertrain"): pt_powertrain_describe
+ * and the validation of its "targets". */
+pt_status pt_perf_powertrain_describe(char *line, size_t cap, const cJSON *doc);
+
+#endif
