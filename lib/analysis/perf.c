@@ -454,8 +454,12 @@ pt_status pt_perf_accel_ctx(const pt_perf_ctx *c, double from, double to, double
         if (n < 2) n = 2;
         if (end > v && !integrate(c, g, v, end, n, &t, &x)) {
             /* find where the acceleration ends, for the message */
-            double u = v;
-            while (u < end && pt_perf_accel(c, g, u) > 0.0) u += (end - v) / 1024.0;
+            double u = v, hi = end;
+            for (int it = 0; it < 200 && hi - u > 1e-12 * hi; ++it) { /* last speed with acc > 0 */
+                double m = 0.5 * (u + hi);
+                if (pt_perf_accel(c, g, m) > 0.0) u = m;
+                else hi = m;
+            }
             char a[32], b[32];
             return pt_error(PT_E_INFEASIBLE,
                             "pt_perf_accel_time: no acceleration beyond %s km/h in %s mode (cannot reach %s km/h)",
