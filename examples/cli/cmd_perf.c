@@ -1,4 +1,4 @@
-/* powertrain perf FILE [--mode electric|engine|hybrid]: top speed,
+/* powertrain perf FILE [--mode electric|engine|hybrid] [--ignore-adhesion]: top speed,
  * gradeability and acceleration per drive mode (paper 000), the component
  * matching and the check against the file's targets. */
 #include <math.h>
@@ -13,13 +13,15 @@
 
 static const char *const mode_names[] = {"electric", "engine", "hybrid"};
 
+static int32_t flags = 0;
+
 static int print_mode(const pt_powertrain *p, pt_drive_mode m)
 {
     double v, grade, angle, gv, t, dist, meq, shifts[64];
     int32_t gear, lim, ggear, glim;
     size_t ns = 0;
     if (pt_perf_top_speed(&v, &gear, &lim, p, m) != PT_OK) return 1;
-    if (pt_perf_max_grade(&grade, &angle, &gv, &ggear, &glim, p, m, 0) != PT_OK) return 1;
+    if (pt_perf_max_grade(&grade, &angle, &gv, &ggear, &glim, p, m, flags) != PT_OK) return 1;
     printf("%s mode\n", mode_names[m]);
     printf("  %-22s %9.2f km/h   gear %d, limit %s\n", "top speed", v * 3.6, gear, pt_perf_limit_name(lim));
     if (glim == PT_PERF_LIMIT_NONE)
@@ -27,7 +29,7 @@ static int print_mode(const pt_powertrain *p, pt_drive_mode m)
     else
         printf("  %-22s %9.2f %%      %.2f deg at %.1f km/h, gear %d, limit %s\n", "maximum grade", 100.0 * grade,
                angle * 180.0 / 3.14159265358979323846, gv * 3.6, ggear, pt_perf_limit_name(glim));
-    pt_status s = pt_perf_accel_time(&t, &dist, shifts, 64, &ns, p, m, 0.0, 100.0 / 3.6, 0.0, 0);
+    pt_status s = pt_perf_accel_time(&t, &dist, shifts, 64, &ns, p, m, 0.0, 100.0 / 3.6, 0.0, flags);
     if (s == PT_OK) {
         printf("  %-22s %9.2f s      %.1f m", "0-100 km/h", t, dist);
         for (size_t k = 0; k < ns && k < 64; ++k) printf("%s%.1f", k ? ", " : ", shifts at ", shifts[k] * 3.6);
@@ -49,9 +51,11 @@ int cmd_perf(const cli_opts *o, int argc, char **argv)
     const char *file = NULL;
     int32_t mode = -1;
     for (int i = 0; i < argc; ++i) {
-        if (strcmp(argv[i], "--mode") == 0) {
+        if (strcmp(argv[i], "--ignore-adhesion") == 0) {
+            flags |= PT_PERF_IGNORE_ADHESION;
+        } else if (strcmp(argv[i], "--mode") == 0) {
             if (i + 1 >= argc) {
-                fputs("usage: powertrain perf VEHICLE.json [--json] [--mode electric|engine|hybrid]\n", stderr);
+                fputs("usage: powertrain perf VEHICLE.json [--json] [--mode electric|engine|hybrid] [--ignore-adhesion]\n", stderr);
                 return 2;
             }
             ++i;
@@ -65,12 +69,12 @@ int cmd_perf(const cli_opts *o, int argc, char **argv)
         } else if (!file) {
             file = argv[i];
         } else {
-            fputs("usage: powertrain perf VEHICLE.json [--json] [--mode electric|engine|hybrid]\n", stderr);
+            fputs("usage: powertrain perf VEHICLE.json [--json] [--mode electric|engine|hybrid] [--ignore-adhesion]\n", stderr);
             return 2;
         }
     }
     if (!file) {
-        fputs("usage: powertrain perf VEHICLE.json [--json] [--mode electric|engine|hybrid]\n", stderr);
+        fputs("usage: powertrain perf VEHICLE.json [--json] [--mode electric|engine|hybrid] [--ignore-adhesion]\n", stderr);
         return 2;
     }
     pt_powertrain *p;
@@ -87,14 +91,14 @@ int cmd_perf(const cli_opts *o, int argc, char **argv)
     }
     size_t needed = 0;
     int32_t failures = 0;
-    s = pt_perf_report_json(NULL, 0, &needed, &failures, p, mode, 0);
+    s = pt_perf_report_json(NULL, 0, &needed, &failures, p, mode, flags);
     if (s != PT_OK && s != PT_E_BUFFER_TOO_SMALL) {
         pt_powertrain_free(p);
         return cli_fail(o, s, file);
     }
     if (o->json) {
         char *buf = malloc(needed);
-        s = buf ? pt_perf_report_json(buf, needed, &needed, &failures, p, mode, 0) : PT_E_NOMEM;
+        s = buf ? pt_perf_report_json(buf, needed, &needed, &failures, p, mode, flags) : PT_E_NOMEM;
         if (s == PT_OK) printf("%s\n", buf);
         free(buf);
         pt_powertrain_free(p);
@@ -123,10 +127,10 @@ int cmd_perf(const cli_opts *o, int argc, char **argv)
                m[PT_MATCH_I1_MIN], m[PT_MATCH_I1_MAX], m[PT_MATCH_I2], m[PT_MATCH_I2_MIN], m[PT_MATCH_I2_MAX],
                m[PT_MATCH_SPEED_RATIO]);
     }
-    s = pt_perf_check_text(NULL, 0, &needed, &failures, p, 0);
+    s = pt_perf_check_text(NULL, 0, &needed, &failures, p, flags);
     if (s == PT_E_BUFFER_TOO_SMALL && needed > 1) {
         char *buf = malloc(needed);
-        if (buf && pt_perf_check_text(buf, needed, &needed, &failures, p, 0) == PT_OK) {
+        if (buf && pt_perf_check_text(buf, needed, &needed, &failures, p, flags) == PT_OK) {
             printf("checks against the targets (%d failed)\n", (int)failures);
             fputs(buf, stdout);
         }

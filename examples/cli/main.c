@@ -24,7 +24,7 @@ static void usage(FILE *f)
           "  --version        print the library version\n"
           "  list             list built-in components and drive cycles\n"
           "  check FILE...    validate JSON files and describe them\n"
-          "  perf FILE [--mode electric|engine|hybrid]\n"
+          "  perf FILE [--mode electric|engine|hybrid] [--ignore-adhesion]\n"
           "                   top speed, gradeability, 0-100 km/h per drive mode,\n"
           "                   component matching and the check against \"targets\"\n"
           "  help             this text\n"

@@ -9,3 +9,15 @@ test('cli', python3,
   env: pt_cli_env,
   depends: powertrain_cli,
   suite: 'examples', timeout: 120)
+
+# paper 000's Table 2 workflow: exit status and its key lines
+pt_perf_env = environment()
+pt_perf_env.set('PT_PERF_PAPER000', perf_paper000.full_path())
+pt_perf_env.set('PT_VEHICLES', meson.project_source_root() / 'examples' / 'vehicles')
+pt_perf_env.set('PYTHONDONTWRITEBYTECODE', '1')
+test('perf_paper000', python3,
+  args: ['-m', 'unittest', '-v', 'test_perf_paper000'],
+  workdir: meson.current_source_dir(),
+  env: pt_perf_env,
+  depends: perf_paper000,
+  suite: 'examples', timeout: 60)
