@@ -222,25 +222,34 @@ double pt_perf_grade_force(const pt_perf_ctx *c, double v, double ft, int32_t *l
         *limit = any ? PT_PERF_LIMIT_NONE : PT_PERF_LIMIT_POWER;
         return a_force;
     }
-    if (!any && pt_vehicle_max_force_(veh, v, tan(a_force)) >= ft) {
+    /* The adhesion limit is K cos(a) for every body and axle of
+     * lib/components/vehicle.c (the normal load W cos a times a factor of
+     * the speed alone), so the adhesion-bound balance
+     *   K cos a = W f cos a + W sin a + F_w + F_c
+     * is c cos a - sin a = E with c = K/W - f, E = (F_w + F_c)/W, i.e.
+     * sqrt(1 + c^2) sin(atan(c) - a) = E:  a = atan(c) - asin(E / sqrt(1 + c^2)). */
+    double K = pt_vehicle_max_force_(veh, v, 0.0);
+    if (!any && K * cos(a_force) >= ft) {
         *limit = PT_PERF_LIMIT_POWER;
         return a_force;
     }
-    /* adhesion-bound: F_adh(a) - F_w - F_f(a) - W sin a = 0 on [-pi/2, a_force]
-     * (decreasing in a); the residual at a_force is < 0 */
-    double lo = -0.5 * PT_PI, hi = a_force;
-    if (grade_residual(c, v, pt_vehicle_max_force_(veh, v, tan(lo + 1e-9)), lo + 1e-9) < 0.0) {
-        *limit = PT_PERF_LIMIT_ADHESION;
-        return lo;
-    }
-    for (int it = 0; it < 100 && hi - lo > 1e-15; ++it) {
-        double m = 0.5 * (lo + hi);
-        double fa = pt_vehicle_max_force_(veh, v, tan(m));
-        if (grade_residual(c, v, fa, m) >= 0.0) lo = m;
-        else hi = m;
+    double cc = K / W - f, E = (pt_vehicle_aero_(veh, v) + veh->roll_const) / W, hc = sqrt(1.0 + cc * cc);
+    double a_adh = E >= hc ? -0.5 * PT_PI : atan(cc) - asin(E <= -hc ? -1.0 : E / hc);
+    if (a_adh > a_force) a_adh = a_force; /* rounding at the switch point */
+    if (a_adh < -0.5 * PT_PI) a_adh = -0.5 * PT_PI;
+    /* the closed form holds only for K cos a: verify, else bisect */
+    double res = grade_residual(c, v, pt_vehicle_max_force_(veh, v, tan(a_adh)), a_adh);
+    if (fabs(res) > 1e-12 * W && a_adh > -0.5 * PT_PI) {
+        double lo = -0.5 * PT_PI + 1e-9, hi = a_force;
+        for (int it = 0; it < 100 && hi - lo > 1e-15; ++it) {
+            double m = 0.5 * (lo + hi);
+            if (grade_residual(c, v, pt_vehicle_max_force_(veh, v, tan(m)), m) >= 0.0) lo = m;
+            else hi = m;
+        }
+        a_adh = lo;
     }
     *limit = PT_PERF_LIMIT_ADHESION;
-    return lo;
+    return a_adh;
 }
 
 /* Best-gear (g < 0) or one-gear grade angle at v. */

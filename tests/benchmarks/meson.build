@@ -15,3 +15,6 @@ benchmark('motor_battery_arrays', bench_motor, timeout: 300)
 bench_engine = executable('bench_engine', 'bench_engine.c',
   dependencies: [libpowertrain_dep])
 benchmark('engine', bench_engine, timeout: 300)
+# A full performance evaluation (top speed, grade, 0-100, curves) of one vehicle.
+bench_perf = executable('bench_perf', 'bench_perf.c', dependencies: [libpowertrain_dep])
+benchmark('perf', bench_perf, args: [meson.project_source_root() / 'examples' / 'vehicles'], timeout: 120)

@@ -160,6 +160,14 @@ static void test_grade_adhesion(void)
     CHECK(lim == PT_PERF_LIMIT_NONE);
     CHECK(gr == 0.0);
     CHECK_NEAR(ang, PI / 2.0, 1e-15);
+    /* adhesion-bound at speed, with drag: phi W cos a = W f cos a + W sin a + k v^2 */
+    double W = g_weight(), k = 0.36, vs = 30.0;
+    CHECK_OK(pt_perf_grade_at(&gr, &ang, &gear, &lim, p, PT_DRIVE_ELECTRIC, vs, 0, 0));
+    CHECK(lim == PT_PERF_LIMIT_ADHESION);
+    CHECK_NEAR(0.8 * W * cos(ang), W * 0.015 * cos(ang) + W * sin(ang) + k * vs * vs, 1e-9 * W);
+    double ang0;
+    CHECK_OK(pt_perf_grade_at(&gr, &ang0, &gear, &lim, p, PT_DRIVE_ELECTRIC, 0.0, 0, 0));
+    CHECK(ang < ang0);
     /* the acceleration is bounded by adhesion too: (phi W - W f)/m at v = 0 */
     double sp[3], a[3];
     CHECK_OK(pt_perf_curve(sp, a, 3, NULL, p, PT_DRIVE_ELECTRIC, PT_PERF_CURVE_ACCELERATION, 1, 3, 0));
