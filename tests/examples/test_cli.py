@@ -90,5 +90,71 @@ class TestCli(unittest.TestCase):
         self.assertIn("unknown command", r.stderr)
 
 
+VEHICLES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "examples", "vehicles")
+
+
+class TestCliPerf(unittest.TestCase):
+    """powertrain perf: tables per mode, --json, --mode, exit codes."""
+
+    def test_table(self):
+        r = run("perf", os.path.join(VEHICLES, "paper000_hev.json"))
+        self.assertEqual(r.returncode, 0, r.stderr)
+        for mode in ("electric mode", "engine mode", "hybrid mode"):
+            self.assertIn(mode, r.stdout)
+        self.assertRegex(r.stdout, r"top speed\s+130\.77 km/h\s+gear 2, limit motor_speed")
+        self.assertIn("FAIL i1 <= adhesion bound: 3.5 <= 1.5682 -, margin -1.9318 -", r.stdout)
+
+    def test_json_per_mode(self):
+        r = run("perf", "--json", os.path.join(VEHICLES, "paper000_ice.json"))
+        self.assertEqual(r.returncode, 0, r.stderr)
+        j = json.loads(r.stdout)
+        self.assertEqual([m["mode"] for m in j["modes"]], ["engine"])
+        m = j["modes"][0]
+        for key in ("top_speed_kmh", "max_grade_pct", "accel_0_100_s", "top_speed_limit", "max_grade_limit"):
+            self.assertIn(key, m)
+        self.assertEqual(m["top_speed_gear"], 5)
+        self.assertEqual(m["top_speed_limit"], "power")
+        self.assertEqual(len(m["accel_shift_speeds_kmh"]), 2)
+        self.assertEqual(j["failures"], sum(1 for c in j["checks"] if not c["ok"]))
+
+    def test_mode_option(self):
+        r = run("perf", "--json", os.path.join(VEHICLES, "paper000_hev.json"), "--mode", "hybrid")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual([m["mode"] for m in json.loads(r.stdout)["modes"]], ["hybrid"])
+        r = run("perf", os.path.join(VEHICLES, "paper000_ev.json"), "--mode", "engine")
+        self.assertEqual(r.returncode, 1)
+        self.assertIn("this powertrain has no engine mode", r.stderr)
+        r = run("perf", os.path.join(VEHICLES, "paper000_ev.json"), "--mode", "steam")
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("unknown mode 'steam'", r.stderr)
+
+    def test_ignore_adhesion(self):
+        r = run("perf", "--json", "--ignore-adhesion", os.path.join(VEHICLES, "paper000_ev.json"))
+        m = json.loads(r.stdout)["modes"][0]
+        self.assertIsNone(m["max_grade_pct"])  # D > sqrt(1 + f^2) in 1st gear: any grade
+        self.assertEqual(m["max_grade_limit"], "none")
+        self.assertEqual(m["max_grade_deg"], 90)
+
+    def test_bad_files(self):
+        r = run("perf")
+        self.assertEqual(r.returncode, 2)
+        with tempfile.TemporaryDirectory() as d:
+            with open(os.path.join(VEHICLES, "paper000_ev.json")) as f:
+                doc = json.load(f)
+            doc["targets"] = {"top_speed_kmh": 150, "max_grade": 30}
+            bad = os.path.join(d, "bad.json")
+            with open(bad, "w") as f:
+                json.dump(doc, f)
+            r = run("perf", bad)
+            self.assertEqual(r.returncode, 1)
+            self.assertEqual(r.stderr, "powertrain: %s: /targets/max_grade: unknown key (expected one of: "
+                             "top_speed_kmh, max_grade_pct, grade_speed_kmh, accel_0_100_s, accel_from_kmh, "
+                             "accel_to_kmh, shift_time_s)\n" % bad)
+            r = run("perf", "--json", bad)
+            self.assertEqual(json.loads(r.stdout)["status"], "PT_E_SCHEMA")
+            r = run("perf", os.path.join(d, "missing.json"))
+            self.assertEqual(r.returncode, 1)
+
+
 if __name__ == "__main__":
     unittest.main()
