@@ -381,6 +381,15 @@ static void test_bad_targets(void)
     bad_targets("{\"shift_time_s\": 11}", PT_E_RANGE, "/targets/shift_time_s: expected a number in [0, 10], got 11");
     bad_targets("{\"top_speed_kmh\": 150, \"max_grade_pct\": 30, \"grade_speed_kmh\": 20}", PT_E_SCHEMA,
                 "/targets/accel_0_100_s: required for component matching (paper 000)");
+    /* a bad vehicle file is refused by the powertrain constructor, with its pointer */
+    pt_powertrain *bad = NULL;
+    const char *nov = "{\"type\": \"powertrain\", \"architecture\": \"bev\", \"vehicle\": {\"mass_kg\": 1500,"
+                      " \"drag_coefficient\": 0.3, \"frontal_area_m2\": 2.2, \"rolling_resistance_coefficient\": 0.015},"
+                      " \"motor\": {\"rated_power_w\": 1, \"peak_power_w\": 1, \"base_speed_rad_s\": 1, \"max_speed_rad_s\": 2},"
+                      " \"battery\": \"battery_li7_saft\", \"gearbox\": \"gearbox_2speed_paper000\"}";
+    CHECK_ERR(pt_powertrain_new_from_json(&bad, nov, strlen(nov)), PT_E_SCHEMA,
+              "/vehicle/wheel_radius_m: required key is missing (expected a number in (0, 5])");
+    CHECK(bad == NULL);
     pt_powertrain *p = paper("");
     double m[PT_MATCH_COUNT];
     CHECK_ERR(pt_perf_match(m, PT_MATCH_COUNT, p), PT_E_SCHEMA, "/targets: required for component matching (paper 000)");
