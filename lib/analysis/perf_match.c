@@ -305,7 +305,6 @@ static pt_status mode_report(cJSON *o, report *r, const pt_powertrain *p, pt_dri
         }
     }
     r->ok = r->ok && ok;
-    pt_clear_error();
     return PT_OK;
 }
 
@@ -377,6 +376,10 @@ static pt_status build_report(cJSON **out, bool *out_ok, int32_t *out_failures, 
            pt_jw_int(root, "gears", pt_powertrain_gears(p));
     cJSON *modes = cJSON_AddArrayToObject(root, "modes");
     r.ok = r.ok && modes;
+    /* an unreachable speed is a result here: keep the caller's message as it was */
+    char saved[1024];
+    pt_status saved_status = pt_last_status();
+    snprintf(saved, sizeof saved, "%s", pt_last_error());
     for (int k = 0; k < 3 && s == PT_OK; ++k) {
         if (!avail[k] || (mode >= 0 && mode != k)) continue;
         cJSON *o = cJSON_CreateObject();
@@ -392,6 +395,8 @@ static pt_status build_report(cJSON **out, bool *out_ok, int32_t *out_failures, 
         cJSON_Delete(r.checks);
         return s;
     }
+    if (saved_status != PT_OK) pt_error(saved_status, "%s", saved);
+    else pt_clear_error();
     if (t.present) {
         cJSON *to = cJSON_AddObjectToObject(root, "targets");
         r.ok = r.ok && to && pt_jw_str(to, "mode", mode_keys[target_mode]);

@@ -349,6 +349,24 @@ static void test_matching(void)
     pt_powertrain_free(p);
 }
 
+static void test_unreachable_in_report(void)
+{
+    /* the motor's 400 rad/s hold the car to 400/5 x 0.3 = 24 m/s (86.4 km/h) */
+    pt_powertrain *p = bev(0.3, 0.015, 0.95, 80000.0, 50.0, 400.0, 0.8);
+    char buf[8192];
+    size_t needed;
+    double v;
+    CHECK_ERR(pt_perf_top_speed(&v, NULL, NULL, p, PT_DRIVE_ENGINE), PT_E_UNSUPPORTED,
+              "pt_perf_top_speed: this powertrain has no engine mode");
+    CHECK_OK(pt_perf_report_json(buf, sizeof buf, &needed, NULL, p, -1, 0));
+    CHECK(strstr(buf, "\"accel_0_100_s\":\tnull") != NULL);
+    CHECK(strstr(buf, "no acceleration beyond 86.4 km/h in electric mode (cannot reach 100 km/h)") != NULL);
+    /* a successful call leaves the earlier message as it was */
+    CHECK(strcmp(pt_last_error(), "pt_perf_top_speed: this powertrain has no engine mode") == 0);
+    CHECK(pt_last_status() == PT_E_UNSUPPORTED);
+    pt_powertrain_free(p);
+}
+
 static void bad_targets(const char *targets, pt_status st, const char *msg)
 {
     char extra[512];
@@ -418,6 +436,7 @@ int main(void)
     test_monotone_curves();
     test_gear_choice_and_inertia();
     test_matching();
+    test_unreachable_in_report();
     test_bad_targets();
     return pt_test_done("perf");
 }
