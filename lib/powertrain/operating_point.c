@@ -303,6 +303,12 @@ double pt_powertrain_max_force(const pt_powertrain *p, pt_drive_mode mode, int g
         }
         T += pt_cp_path_out(s2, eta2, pt_motor_tmot(m, wm, ENV_PEAK), wm);
     }
+    if (mode == PT_DRIVE_ENGINE && p->motor && s2 * w_in > p->motor->max_speed) {
+        /* a parallel hybrid's motor turns with the gearbox input in engine
+         * mode too (pt_powertrain_eval checks its speed there) */
+        *limit = PT_OP_MOTOR_SPEED_LIMIT;
+        return 0.0;
+    }
     if (mode == PT_DRIVE_ENGINE || mode == PT_DRIVE_HYBRID) {
         const pt_engine *e = p->engine;
         double we = s1 * w_in;

@@ -367,6 +367,37 @@ static void test_unreachable_in_report(void)
     pt_powertrain_free(p);
 }
 
+static void test_engine_mode_motor_speed(void)
+{
+    /* torque coupler: the motor turns at S2 x the gearbox input speed in
+     * engine mode too; beyond its maximum speed the operating point is
+     * infeasible, and the full-load force must agree (model fix) */
+    const char *json =
+        "{\"type\": \"powertrain\", \"architecture\": \"torque_coupled\","
+        " \"vehicle\": {\"mass_kg\": 1500, \"wheel_radius_m\": 0.32, \"rotating_mass_factor\": 1.1,"
+        "  \"drag_coefficient\": 0.3, \"frontal_area_m2\": 2.2, \"rolling_resistance_coefficient\": 0.015},"
+        " \"engine\": {\"builtin\": \"engine_si41_geo_1l\"},"
+        " \"motor\": {\"rated_power_w\": 70000, \"peak_power_w\": 120000, \"base_speed_rad_s\": 314.159,"
+        "  \"max_speed_rad_s\": 837.758, \"efficiency\": 0.9},"
+        " \"battery\": {\"builtin\": \"battery_li7_saft\", \"modules_in_series\": 30},"
+        " \"coupler\": {\"ratio_1\": 0.7, \"ratio_2\": 1.0, \"efficiency_1\": 0.97, \"efficiency_2\": 0.98},"
+        " \"gearbox\": {\"builtin\": \"gearbox_2speed_paper000\", \"efficiency\": 0.92}}";
+    pt_powertrain *p = build(json);
+    double vm = 837.758 / (4.1 * 1.8) * 0.32, F, op[PT_OP_CHANNEL_COUNT];
+    int32_t lim;
+    /* just above the motor's limit (the engine, at 0.7 x, is still below its own) */
+    CHECK_OK(pt_powertrain_operating_point(op, PT_OP_CHANNEL_COUNT, p, vm * 1.001, 0.0, 0.0, 2, 0.0));
+    CHECK(op[PT_OP_INFEASIBLE] == PT_OP_MOTOR_SPEED_LIMIT);
+    CHECK_OK(pt_powertrain_max_tractive_force(&F, &lim, p, PT_DRIVE_ENGINE, 2, vm * 1.001));
+    CHECK(F == 0.0 && lim == PT_OP_MOTOR_SPEED_LIMIT);
+    CHECK_OK(pt_powertrain_max_tractive_force(&F, &lim, p, PT_DRIVE_ENGINE, 2, vm * 0.999));
+    CHECK(F > 0.0 && lim == PT_OP_FEASIBLE);
+    double v;
+    CHECK_OK(pt_perf_top_speed(&v, NULL, &lim, p, PT_DRIVE_ENGINE));
+    CHECK(v <= vm * (1.0 + 1e-12));
+    pt_powertrain_free(p);
+}
+
 static void bad_targets(const char *targets, pt_status st, const char *msg)
 {
     char extra[512];
@@ -437,6 +468,7 @@ int main(void)
     test_gear_choice_and_inertia();
     test_matching();
     test_unreachable_in_report();
+    test_engine_mode_motor_speed();
     test_bad_targets();
     return pt_test_done("perf");
 }
