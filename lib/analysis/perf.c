@@ -62,7 +62,8 @@ pt_status pt_perf_ctx_init(pt_perf_ctx *c, const pt_powertrain *p, pt_drive_mode
     c->adhesion = !(flags & PT_PERF_IGNORE_ADHESION);
     const pt_coupler *cp = p->coupler;
     double s1 = cp ? cp->s1 : 1.0, s2 = cp ? cp->s2 : 1.0;
-    bool motor = (mode == PT_DRIVE_ELECTRIC || mode == PT_DRIVE_HYBRID) && p->motor;
+    /* the motor of a parallel hybrid turns (and bounds the speed) in engine mode too */
+    bool motor = p->motor != NULL;
     bool engine = (mode == PT_DRIVE_ENGINE || mode == PT_DRIVE_HYBRID) && p->engine;
     /* Inertia at the gearbox input of what turns with the wheels in this
      * mode (the motor of a parallel hybrid turns in engine mode too; the
