@@ -398,6 +398,24 @@ static void test_engine_mode_motor_speed(void)
     pt_powertrain_free(p);
 }
 
+static void test_cannot_move(void)
+{
+    /* 10 N m x 5 / 0.3 = 167 N at most, under the 221 N of rolling resistance */
+    pt_powertrain *p = bev(0.3, 0.015, 1.0, 10.0, 1.0, 1100.0, 0.8);
+    double v = -1, gr, ang, t;
+    int32_t gear, lim;
+    CHECK_OK(pt_perf_top_speed(&v, &gear, &lim, p, PT_DRIVE_ELECTRIC));
+    CHECK(v == 0.0 && gear == 1 && lim == PT_PERF_LIMIT_POWER);
+    /* the steepest "grade" is a downhill one: D - f < 0, exact form */
+    CHECK_OK(pt_perf_max_grade(&gr, &ang, &v, &gear, &lim, p, PT_DRIVE_ELECTRIC, 0));
+    double D = 50.0 / 0.3 / g_weight();
+    CHECK_NEAR(ang, asin(D / sqrt(1.0 + 0.015 * 0.015)) - atan(0.015), 1e-12);
+    CHECK(gr < 0.0 && isfinite(gr));
+    CHECK_ERR(pt_perf_accel_time(&t, NULL, NULL, 0, NULL, p, PT_DRIVE_ELECTRIC, 0.0, 10.0, 0.0, 0), PT_E_INFEASIBLE,
+              "pt_perf_accel_time: no acceleration beyond 0 km/h in electric mode (cannot reach 36 km/h)");
+    pt_powertrain_free(p);
+}
+
 static void bad_targets(const char *targets, pt_status st, const char *msg)
 {
     char extra[512];
@@ -469,6 +487,7 @@ int main(void)
     test_matching();
     test_unreachable_in_report();
     test_engine_mode_motor_speed();
+    test_cannot_move();
     test_bad_targets();
     return pt_test_done("perf");
 }
