@@ -20,6 +20,7 @@ pt_python_tests = [
   'test_engine',
   'test_sweep',
   'test_plot',
+  'test_perf',
 ]
 if get_option('python_tests')
   foreach pyname, py : pt_pythons

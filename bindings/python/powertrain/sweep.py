@@ -24,23 +24,15 @@ def evaluate(task):
       the fuel rate and battery power of each operating point;
     - ``{"kind": "check", "document": JSON_TEXT}``: the document's description.
     """
-    import ctypes
     import powertrain
-    from powertrain._native import check as _check, lib
     kind = task.get("kind")
     if kind == "operating_points":
-        text = task["powertrain"].encode()
-        handle = ctypes.c_void_p()
-        _check(lib.pt_powertrain_new_from_json(ctypes.byref(handle), text, len(text)))
-        try:
+        with powertrain.Powertrain.from_json(task["powertrain"]) as p:
             out = []
-            values = (ctypes.c_double * 15)()
             for v, a, grade, gear, u in task["points"]:
-                _check(lib.pt_powertrain_operating_point(values, 15, handle, v, a, grade, int(gear), u))
-                out.append((values[4], values[9], int(values[14])))  # fuel g/s, battery W, reason
+                op = p.operating_point(v, a, grade, int(gear), u)
+                out.append((op["fuel_rate"], op["battery_power"], op["infeasible"]))
             return out
-        finally:
-            lib.pt_powertrain_free(handle)
     if kind == "check":
         return powertrain.check(task["document"])
     raise ValueError("unknown task kind %r" % (kind,))
