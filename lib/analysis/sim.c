@@ -1,0 +1,547 @@
+/* The forward simulation's public surface: the FMI-like state machine,
+ * parameters, inputs and outputs by id and by name, snapshots, and whole
+ * cycles. The model itself is in sim_step.c. */
+#include "analysis/sim.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "components/battery.h"
+#include "components/coupler.h"
+#include "components/cycle.h"
+#include "components/engine.h"
+#include "components/gearbox.h"
+#include "components/motor.h"
+#include "components/vehicle.h"
+#include "core/error.h"
+#include "powertrain/model.h"
+
+/* ---- names ------------------------------------------------------------------ */
+
+static const char *const param_names[PT_SIM_P_COUNT] = {
+    "dt_s",   "fuel_tank_g", "initial_soc", "initial_speed_m_s", "driver_kp",      "driver_ki",
+    "driver_kff", "ev_power_w", "soc_low", "soc_high",       "charge_power_w", "brake_max_decel_m_s2",
+};
+static const char *const input_names[PT_SIM_IN_COUNT] = {
+    "accel_pedal", "brake_pedal", "grade", "target_speed_m_s", "target_accel_m_s2", "clutch",
+};
+static const char *const output_names[PT_SIM_OUT_COUNT] = {
+    "time_s",          "speed_m_s",         "accel_m_s2",      "distance_m",       "engine_speed_rad_s",
+    "engine_torque_nm", "fuel_rate_g_s",    "engine_on",       "motor_speed_rad_s", "motor_torque_nm",
+    "soc",             "battery_current_a", "battery_power_w", "clutch_state",     "gear",
+    "fuel_used_g",     "mode",              "brake_force_n",   "accel_pedal",      "brake_pedal",
+    "target_speed_m_s", "fuel_empty",       "stalled",
+};
+static const char *const phase_names[] = {"CREATED", "SETUP", "INITIALISED", "STEPPING", "TERMINATED"};
+
+static pt_status lookup(int32_t *out, const char *name, const char *const *names, int n, const char *what)
+{
+    if (!out || !name) return pt_error(PT_E_INVALID_ARG, "pt_sim_%s_id: NULL argument", what);
+    for (int k = 0; k < n; ++k)
+        if (strcmp(names[k], name) == 0) {
+            *out = k;
+            return PT_OK;
+        }
+    char list[1024];
+    size_t len = 0;
+    list[0] = 0;
+    for (int k = 0; k < n && len + 40 < sizeof list; ++k)
+        len += (size_t)snprintf(list + len, sizeof list - len, "%s\"%s\"", k ? ", " : "", names[k]);
+    return pt_error(PT_E_NOT_FOUND, "simulation: no %s named \"%s\"; the %ss are %s", what, name, what, list);
+}
+
+pt_status pt_sim_param_id(int32_t *out, const char *name) { return lookup(out, name, param_names, PT_SIM_P_COUNT, "param"); }
+pt_status pt_sim_input_id(int32_t *out, const char *name) { return lookup(out, name, input_names, PT_SIM_IN_COUNT, "input"); }
+pt_status pt_sim_output_id(int32_t *out, const char *name)
+{
+    return lookup(out, name, output_names, PT_SIM_OUT_COUNT, "output");
+}
+const char *pt_sim_param_name(int32_t id) { return id >= 0 && id < PT_SIM_P_COUNT ? param_names[id] : NULL; }
+const char *pt_sim_input_name(int32_t id) { return id >= 0 && id < PT_SIM_IN_COUNT ? input_names[id] : NULL; }
+const char *pt_sim_output_name(int32_t id) { return id >= 0 && id < PT_SIM_OUT_COUNT ? output_names[id] : NULL; }
+
+/* ---- state machine helpers -------------------------------------------------- */
+
+#define NEED(cond, fn)                                                            \
+    do {                                                                          \
+        if (!(cond)) return pt_error(PT_E_INVALID_ARG, "%s: NULL argument", fn); \
+    } while (0)
+
+static pt_status bad_state(const pt_sim *sim, const char *fn, const char *allowed)
+{
+    return pt_error(PT_E_STATE, "%s: not allowed in state %s (allowed in %s)", fn, phase_names[sim->s.phase], allowed);
+}
+
+#define IN_PHASE(sim, mask) ((1u << (unsigned)(sim)->s.phase) & (mask))
+#define M_CREATED (1u << PT_SIM_CREATED)
+#define M_SETUP (1u << PT_SIM_SETUP)
+#define M_INIT (1u << PT_SIM_INITIALISED)
+#define M_STEP (1u << PT_SIM_STEPPING)
+#define M_TERM (1u << PT_SIM_TERMINATED)
+
+static void defaults(pt_sim *sim)
+{
+    const pt_powertrain *p = sim->p;
+    pt_sim_state *s = &sim->s;
+    memset(s, 0, sizeof *s);
+    s->phase = PT_SIM_CREATED;
+    s->param[PT_SIM_P_DT] = 0.01;
+    s->param[PT_SIM_P_FUEL_TANK_G] = 35000.0;
+    s->param[PT_SIM_P_INITIAL_SOC] = 0.6;
+    s->param[PT_SIM_P_INITIAL_SPEED] = 0.0;
+    s->param[PT_SIM_P_DRIVER_KP] = 4.0;
+    s->param[PT_SIM_P_DRIVER_KI] = 1.0;
+    s->param[PT_SIM_P_DRIVER_KFF] = 1.0;
+    s->param[PT_SIM_P_EV_POWER_W] = p->motor ? 0.6 * p->motor->peak_power[0] : 0.0;
+    s->param[PT_SIM_P_SOC_LOW] = 0.3;
+    s->param[PT_SIM_P_SOC_HIGH] = 0.35;
+    s->param[PT_SIM_P_CHARGE_POWER_W] = 5000.0;
+    s->param[PT_SIM_P_BRAKE_MAX_DECEL] = 8.0;
+    s->input[PT_SIM_IN_TARGET_SPEED] = -1.0;
+    s->input[PT_SIM_IN_CLUTCH] = -1.0;
+}
+
+/* FNV-1a of the powertrain's JSON: snapshots name the powertrain they belong to. */
+static uint64_t fnv1a(const char *t, size_t n)
+{
+    uint64_t h = 1469598103934665603ull;
+    for (size_t k = 0; k < n; ++k) {
+        h ^= (unsigned char)t[k];
+        h *= 1099511628211ull;
+    }
+    return h;
+}
+
+pt_status pt_sim_new(pt_sim **out, const pt_powertrain *p)
+{
+    NEED(out, "pt_sim_new");
+    *out = NULL;
+    NEED(p, "pt_sim_new");
+    if (p->arch == PT_ARCH_SERIES)
+        return pt_error(PT_E_UNSUPPORTED, "simulation: the series architecture is not supported by the forward "
+                                          "simulation (bev, conventional, p2, torque_coupled are)");
+    size_t need = 0;
+    pt_status st = pt_powertrain_to_json(NULL, 0, &need, p);
+    if (st != PT_OK && st != PT_E_BUFFER_TOO_SMALL) return st;
+    char *text = malloc(need + 1);
+    if (!text) return pt_error(PT_E_NOMEM, "simulation: out of memory");
+    st = pt_powertrain_to_json(text, need + 1, &need, p);
+    if (st != PT_OK) {
+        free(text);
+        return st;
+    }
+    pt_sim *sim = calloc(1, sizeof *sim);
+    if (!sim) {
+        free(text);
+        return pt_error(PT_E_NOMEM, "simulation: out of memory");
+    }
+    sim->fp = fnv1a(text, strlen(text));
+    free(text);
+    sim->p = p;
+    if (p->clutch) {
+        sim->clutch = *p->clutch;
+    } else { /* no clutch given: an ideal one of ample capacity (twice the engine's peak torque) */
+        double tpk = 0.0;
+        if (p->engine)
+            for (size_t k = 0; k < p->engine->w.n; ++k)
+                if (p->engine->tmax[k] > tpk) tpk = p->engine->tmax[k];
+        sim->clutch.capacity = 2.0 * tpk + 1.0;
+        sim->clutch.eta = 1.0;
+        sim->clutch.inertia = 0.0;
+        sim->clutch.lock_slip = 0.0;
+    }
+    if (p->engine) sim->launch_w = p->engine->min_run_w > p->engine->idle_w ? p->engine->min_run_w : p->engine->idle_w;
+    defaults(sim);
+    *out = sim;
+    return PT_OK;
+}
+
+void pt_sim_free(pt_sim *sim) { free(sim); }
+
+pt_status pt_sim_phase_of(int32_t *out, const pt_sim *sim)
+{
+    NEED(out && sim, "pt_sim_phase_of");
+    *out = sim->s.phase;
+    return PT_OK;
+}
+
+pt_status pt_sim_setup(pt_sim *sim)
+{
+    NEED(sim, "pt_sim_setup");
+    if (!IN_PHASE(sim, M_CREATED)) return bad_state(sim, "pt_sim_setup", "CREATED");
+    sim->s.phase = PT_SIM_SETUP;
+    return PT_OK;
+}
+
+static pt_status check_param(int id, double v)
+{
+    char b[32];
+    const char *n = param_names[id];
+    bool ok = isfinite(v);
+    const char *want = "";
+    switch (id) {
+    case PT_SIM_P_DT: ok = ok && v > 0.0 && v <= 1.0; want = "in (0, 1]"; break;
+    case PT_SIM_P_INITIAL_SOC:
+    case PT_SIM_P_SOC_LOW:
+    case PT_SIM_P_SOC_HIGH: ok = ok && v >= 0.0 && v <= 1.0; want = "in [0, 1]"; break;
+    case PT_SIM_P_DRIVER_KFF: ok = ok && v >= 0.0 && v <= 2.0; want = "in [0, 2]"; break;
+    case PT_SIM_P_BRAKE_MAX_DECEL: ok = ok && v > 0.0 && v <= 100.0; want = "in (0, 100]"; break;
+    case PT_SIM_P_INITIAL_SPEED: ok = ok && v >= 0.0 && v <= 200.0; want = "in [0, 200]"; break;
+    default: ok = ok && v >= 0.0; want = ">= 0"; break;
+    }
+    if (!ok) return pt_error(PT_E_RANGE, "simulation: parameter %s: expected a number %s, got %s", n, want, pt_fmt_double(b, v));
+    return PT_OK;
+}
+
+pt_status pt_sim_set_param(pt_sim *sim, pt_sim_param id, double value)
+{
+    NEED(sim, "pt_sim_set_param");
+    if (!IN_PHASE(sim, M_SETUP)) return bad_state(sim, "pt_sim_set_param", "SETUP");
+    if ((int)id < 0 || (int)id >= PT_SIM_P_COUNT)
+        return pt_error(PT_E_NOT_FOUND, "pt_sim_set_param: no parameter id %d (0..%d)", (int)id, PT_SIM_P_COUNT - 1);
+    pt_status s = check_param((int)id, value);
+    if (s != PT_OK) return s;
+    sim->s.param[id] = value;
+    return PT_OK;
+}
+
+pt_status pt_sim_get_param(double *out, const pt_sim *sim, pt_sim_param id)
+{
+    NEED(out && sim, "pt_sim_get_param");
+    if ((int)id < 0 || (int)id >= PT_SIM_P_COUNT)
+        return pt_error(PT_E_NOT_FOUND, "pt_sim_get_param: no parameter id %d (0..%d)", (int)id, PT_SIM_P_COUNT - 1);
+    *out = sim->s.param[id];
+    return PT_OK;
+}
+
+/* The initial gear for a speed: the lowest gear in which the engine (motor)
+ * stays within its maximum speed and, if possible, above its launch speed. */
+static int initial_gear(const pt_sim *sim, double v, bool *ok)
+{
+    const pt_powertrain *p = sim->p;
+    const pt_gearbox *gb = p->gearbox;
+    double ww = v / p->radius;
+    *ok = true;
+    if (v <= 0.0) return 0;
+    double s1 = p->coupler ? p->coupler->s1 : 1.0, s2 = p->coupler ? p->coupler->s2 : 1.0;
+    int best = -1;
+    for (int g = 0; g < gb->n; ++g) {
+        double wi = ww * gb->total[g];
+        bool fits = true;
+        if (p->engine && s1 * wi > 0.9 * p->engine->max_w) fits = false;
+        if (p->motor && s2 * wi > p->motor->max_speed) fits = false;
+        if (!fits) continue;
+        if (best < 0) best = g;
+        if (p->engine && s1 * wi >= 1.3 * sim->launch_w) best = g;
+        if (!p->engine) break;
+    }
+    if (best < 0) {
+        *ok = false;
+        return gb->n - 1;
+    }
+    return best;
+}
+
+pt_status pt_sim_initialise(pt_sim *sim)
+{
+    NEED(sim, "pt_sim_initialise");
+    if (!IN_PHASE(sim, M_SETUP)) return bad_state(sim, "pt_sim_initialise", "SETUP");
+    pt_sim_state *s = &sim->s;
+    const pt_powertrain *p = sim->p;
+    char a[32], b[32];
+    if (s->param[PT_SIM_P_SOC_HIGH] < s->param[PT_SIM_P_SOC_LOW])
+        return pt_error(PT_E_RANGE, "simulation: parameter soc_high (%s) is below soc_low (%s)",
+                        pt_fmt_double(a, s->param[PT_SIM_P_SOC_HIGH]), pt_fmt_double(b, s->param[PT_SIM_P_SOC_LOW]));
+    double v = s->param[PT_SIM_P_INITIAL_SPEED];
+    bool ok;
+    int g = initial_gear(sim, v, &ok);
+    if (!ok)
+        return pt_error(PT_E_RANGE, "simulation: initial speed %s m/s is beyond the speed limits in every gear",
+                        pt_fmt_double(a, v));
+    pt_sim_state n = *s;
+    n.gear = g;
+    n.v = v;
+    n.t = n.x = n.a = 0.0;
+    n.soc = p->battery ? n.param[PT_SIM_P_INITIAL_SOC] : 0.0;
+    n.fuel_g = 0.0;
+    n.t_e = n.t_m = n.w_e = 0.0;
+    n.clutch = PT_CLUTCH_OPEN;
+    n.engine_on = 0;
+    n.hev = 0;
+    n.charging = 0;
+    n.shift_timer = 1e9;
+    if (p->engine && p->arch == PT_ARCH_CONVENTIONAL && !(p->stop_start && v <= 0.0)) {
+        double we = v / p->radius * p->gearbox->total[g];
+        n.engine_on = 1;
+        if (we >= sim->launch_w) {
+            n.w_e = we;
+            n.clutch = PT_CLUTCH_LOCKED;
+        } else {
+            n.w_e = p->engine->idle_w;
+        }
+    }
+    n.phase = PT_SIM_INITIALISED;
+    double *o = n.out;
+    memset(o, 0, sizeof n.out);
+    o[PT_SIM_OUT_SPEED] = v;
+    o[PT_SIM_OUT_ENGINE_SPEED] = n.w_e;
+    o[PT_SIM_OUT_ENGINE_ON] = n.engine_on;
+    double s2 = p->coupler ? p->coupler->s2 : 1.0;
+    o[PT_SIM_OUT_MOTOR_SPEED] = p->motor ? s2 * v / p->radius * p->gearbox->total[g] : 0.0;
+    o[PT_SIM_OUT_SOC] = n.soc;
+    o[PT_SIM_OUT_CLUTCH_STATE] = n.clutch;
+    o[PT_SIM_OUT_GEAR] = g + 1;
+    o[PT_SIM_OUT_MODE] = v > 0.0 ? PT_MODE_MOTOR_ONLY : PT_MODE_STANDSTILL;
+    o[PT_SIM_OUT_TARGET_SPEED] = n.input[PT_SIM_IN_TARGET_SPEED];
+    *s = n;
+    return PT_OK;
+}
+
+pt_status pt_sim_set_input(pt_sim *sim, pt_sim_input id, double value)
+{
+    NEED(sim, "pt_sim_set_input");
+    if (!IN_PHASE(sim, M_INIT | M_STEP)) return bad_state(sim, "pt_sim_set_input", "INITIALISED, STEPPING");
+    if ((int)id < 0 || (int)id >= PT_SIM_IN_COUNT)
+        return pt_error(PT_E_NOT_FOUND, "pt_sim_set_input: no input id %d (0..%d)", (int)id, PT_SIM_IN_COUNT - 1);
+    char b[32];
+    bool ok = isfinite(value);
+    const char *want = "finite";
+    switch (id) {
+    case PT_SIM_IN_ACCEL_PEDAL:
+    case PT_SIM_IN_BRAKE_PEDAL: ok = ok && value >= 0.0 && value <= 1.0; want = "in [0, 1]"; break;
+    case PT_SIM_IN_GRADE: ok = ok && value >= -1.0 && value <= 1.0; want = "in [-1, 1]"; break;
+    case PT_SIM_IN_CLUTCH: ok = ok && value <= 1.0; want = "<= 1 (< 0: automatic)"; break;
+    case PT_SIM_IN_TARGET_SPEED: ok = ok && value <= 200.0; want = "<= 200 (< 0: driver off)"; break;
+    default: break;
+    }
+    if (!ok)
+        return pt_error(PT_E_RANGE, "simulation: input %s: expected a number %s, got %s", input_names[id], want,
+                        pt_fmt_double(b, value));
+    sim->s.input[id] = value;
+    if (id == PT_SIM_IN_TARGET_SPEED) sim->s.out[PT_SIM_OUT_TARGET_SPEED] = value;
+    return PT_OK;
+}
+
+pt_status pt_sim_get_input(double *out, const pt_sim *sim, pt_sim_input id)
+{
+    NEED(out && sim, "pt_sim_get_input");
+    if (!IN_PHASE(sim, M_INIT | M_STEP | M_TERM))
+        return bad_state(sim, "pt_sim_get_input", "INITIALISED, STEPPING, TERMINATED");
+    if ((int)id < 0 || (int)id >= PT_SIM_IN_COUNT)
+        return pt_error(PT_E_NOT_FOUND, "pt_sim_get_input: no input id %d (0..%d)", (int)id, PT_SIM_IN_COUNT - 1);
+    *out = sim->s.input[id];
+    return PT_OK;
+}
+
+pt_status pt_sim_step(pt_sim *sim)
+{
+    NEED(sim, "pt_sim_step");
+    if (!IN_PHASE(sim, M_INIT | M_STEP)) return bad_state(sim, "pt_sim_step", "INITIALISED, STEPPING");
+    pt_status s = pt_sim_step_(sim);
+    if (s == PT_OK) sim->s.phase = PT_SIM_STEPPING;
+    return s;
+}
+
+pt_status pt_sim_get_output(double *out, const pt_sim *sim, pt_sim_output id)
+{
+    NEED(out && sim, "pt_sim_get_output");
+    if (!IN_PHASE(sim, M_INIT | M_STEP | M_TERM))
+        return bad_state(sim, "pt_sim_get_output", "INITIALISED, STEPPING, TERMINATED");
+    if ((int)id < 0 || (int)id >= PT_SIM_OUT_COUNT)
+        return pt_error(PT_E_NOT_FOUND, "pt_sim_get_output: no output id %d (0..%d)", (int)id, PT_SIM_OUT_COUNT - 1);
+    *out = sim->s.out[id];
+    return PT_OK;
+}
+
+pt_status pt_sim_get_outputs(double *out, size_t cap, const pt_sim *sim)
+{
+    NEED(out && sim, "pt_sim_get_outputs");
+    if (!IN_PHASE(sim, M_INIT | M_STEP | M_TERM))
+        return bad_state(sim, "pt_sim_get_outputs", "INITIALISED, STEPPING, TERMINATED");
+    size_t n = cap < PT_SIM_OUT_COUNT ? cap : PT_SIM_OUT_COUNT;
+    memcpy(out, sim->s.out, n * sizeof *out);
+    return PT_OK;
+}
+
+pt_status pt_sim_terminate(pt_sim *sim)
+{
+    NEED(sim, "pt_sim_terminate");
+    if (!IN_PHASE(sim, M_INIT | M_STEP)) return bad_state(sim, "pt_sim_terminate", "INITIALISED, STEPPING");
+    sim->s.phase = PT_SIM_TERMINATED;
+    return PT_OK;
+}
+
+pt_status pt_sim_reset(pt_sim *sim)
+{
+    NEED(sim, "pt_sim_reset");
+    defaults(sim);
+    return PT_OK;
+}
+
+/* ---- snapshots ------------------------------------------------------------------ */
+
+/* Record: magic u32, version u32, total size u64, powertrain fingerprint
+ * u64, sizeof(pt_sim_state) u64, then the state (native byte order). */
+#define SNAP_HEADER 32u
+#define SNAP_SIZE (SNAP_HEADER + sizeof(pt_sim_state))
+
+pt_status pt_sim_snapshot(char *buf, size_t cap, size_t *needed, const pt_sim *sim)
+{
+    NEED(sim, "pt_sim_snapshot");
+    if (needed) *needed = SNAP_SIZE;
+    if (!IN_PHASE(sim, M_INIT | M_STEP | M_TERM))
+        return bad_state(sim, "pt_sim_snapshot", "INITIALISED, STEPPING, TERMINATED");
+    if (!buf || cap < SNAP_SIZE)
+        return pt_error(PT_E_BUFFER_TOO_SMALL, "pt_sim_snapshot: needs %zu bytes, got %zu", (size_t)SNAP_SIZE, cap);
+    uint32_t magic = PT_SIM_SNAPSHOT_MAGIC, version = PT_SIM_SNAPSHOT_VERSION;
+    uint64_t size = SNAP_SIZE, fp = sim->fp, ss = sizeof(pt_sim_state);
+    memcpy(buf, &magic, 4);
+    memcpy(buf + 4, &version, 4);
+    memcpy(buf + 8, &size, 8);
+    memcpy(buf + 16, &fp, 8);
+    memcpy(buf + 24, &ss, 8);
+    memcpy(buf + SNAP_HEADER, &sim->s, sizeof sim->s);
+    return PT_OK;
+}
+
+static bool state_valid(const pt_sim *sim, const pt_sim_state *s)
+{
+    if (s->phase < PT_SIM_INITIALISED || s->phase > PT_SIM_TERMINATED) return false;
+    if (s->gear < 0 || s->gear >= sim->p->gearbox->n) return false;
+    if (s->clutch < PT_CLUTCH_OPEN || s->clutch > PT_CLUTCH_LOCKED) return false;
+    if ((s->engine_on | s->hev | s->charging | s->fuel_empty | s->stalled) & ~1) return false;
+    const double *d = s->param;
+    size_t nd = (size_t)((const double *)(s + 1) - d);
+    for (size_t k = 0; k < nd; ++k)
+        if (!isfinite(d[k])) return false;
+    for (int k = 0; k < PT_SIM_P_COUNT; ++k)
+        if (check_param(k, s->param[k]) != PT_OK) return false;
+    return s->v >= 0.0 && s->soc >= 0.0 && s->soc <= 1.0;
+}
+
+pt_status pt_sim_restore(pt_sim *sim, const char *buf, size_t len)
+{
+    NEED(sim && buf, "pt_sim_restore");
+    if (!IN_PHASE(sim, M_INIT | M_STEP | M_TERM))
+        return bad_state(sim, "pt_sim_restore", "INITIALISED, STEPPING, TERMINATED");
+    uint32_t magic, version;
+    uint64_t size, fp, ss;
+    if (len < SNAP_HEADER) return pt_error(PT_E_INVALID_ARG, "pt_sim_restore: %zu bytes is not a snapshot", len);
+    memcpy(&magic, buf, 4);
+    memcpy(&version, buf + 4, 4);
+    memcpy(&size, buf + 8, 8);
+    memcpy(&fp, buf + 16, 8);
+    memcpy(&ss, buf + 24, 8);
+    if (magic != PT_SIM_SNAPSHOT_MAGIC) return pt_error(PT_E_INVALID_ARG, "pt_sim_restore: not a simulation snapshot");
+    if (version != PT_SIM_SNAPSHOT_VERSION)
+        return pt_error(PT_E_INVALID_ARG, "pt_sim_restore: snapshot version %u, this library reads version %u",
+                        (unsigned)version, PT_SIM_SNAPSHOT_VERSION);
+    if (size != SNAP_SIZE || ss != sizeof(pt_sim_state) || len != SNAP_SIZE)
+        return pt_error(PT_E_INVALID_ARG, "pt_sim_restore: snapshot of %zu bytes, expected %zu", len, (size_t)SNAP_SIZE);
+    if (fp != sim->fp) return pt_error(PT_E_INVALID_ARG, "pt_sim_restore: the snapshot is of another powertrain");
+    pt_sim_state s;
+    memcpy(&s, buf + SNAP_HEADER, sizeof s);
+    if (!state_valid(sim, &s)) return pt_error(PT_E_RANGE, "pt_sim_restore: the snapshot is corrupted");
+    sim->s = s;
+    return PT_OK;
+}
+
+/* ---- whole cycles --------------------------------------------------------------- */
+
+/* Cycle speed, grade and acceleration at time t (linear between samples;
+ * after the end, the last sample and 0). */
+static void cycle_at(const pt_cycle *c, double t, double *v, double *a, double *grade)
+{
+    double x = (t - c->t0_s) / c->dt_s;
+    if (x <= 0.0) x = 0.0;
+    size_t k = (size_t)x;
+    if (k >= c->n - 1) {
+        *v = c->speed_m_s[c->n - 1];
+        *grade = c->grade[c->n - 1];
+        *a = 0.0;
+        return;
+    }
+    double f = x - (double)k;
+    *v = c->speed_m_s[k] + f * (c->speed_m_s[k + 1] - c->speed_m_s[k]);
+    *grade = c->grade[k] + f * (c->grade[k + 1] - c->grade[k]);
+    *a = c->accel_m_s2[k];
+}
+
+pt_status pt_sim_run_cycle(double *out_summary, size_t summary_cap, double *out_series, size_t series_cap,
+                           size_t *out_rows, pt_sim *sim, const pt_cycle *c, int32_t decimation)
+{
+    NEED(sim && c, "pt_sim_run_cycle");
+    if (out_rows) *out_rows = 0;
+    if (!IN_PHASE(sim, M_INIT)) return bad_state(sim, "pt_sim_run_cycle", "INITIALISED");
+    if (decimation < 1) return pt_error(PT_E_RANGE, "pt_sim_run_cycle: decimation %d: expected >= 1", (int)decimation);
+    double dt = sim->s.param[PT_SIM_P_DT];
+    double duration = c->dt_s * (double)(c->n - 1);
+    size_t steps = (size_t)ceil(duration / dt - 1e-9);
+    size_t rows = steps / (size_t)decimation + 1;
+    if (out_series && series_cap < rows * PT_SIM_OUT_COUNT) {
+        if (out_rows) *out_rows = rows;
+        return pt_error(PT_E_BUFFER_TOO_SMALL, "pt_sim_run_cycle: the series needs %zu rows of %d values", rows,
+                        PT_SIM_OUT_COUNT);
+    }
+    pt_sim_state start = sim->s;
+    size_t row = 0;
+    double v, a, grade;
+    cycle_at(c, c->t0_s, &v, &a, &grade);
+    sim->s.input[PT_SIM_IN_GRADE] = grade;
+    sim->s.input[PT_SIM_IN_TARGET_SPEED] = v;
+    sim->s.out[PT_SIM_OUT_TARGET_SPEED] = v;
+    if (out_series) memcpy(out_series + (row++) * PT_SIM_OUT_COUNT, sim->s.out, sizeof sim->s.out);
+    double se = 0.0, emax = 0.0;
+    size_t ns = 0, next_sample = 1;
+    {
+        double e0 = (c->speed_m_s[0] - sim->s.v) * 3.6;
+        se += e0 * e0;
+        emax = fabs(e0);
+        ns = 1;
+    }
+    size_t done = 0;
+    pt_status st = PT_OK;
+    for (size_t k = 0; k < steps; ++k) {
+        double t1 = c->t0_s + (double)(k + 1) * dt; /* the driver aims at the speed at the end of the step */
+        cycle_at(c, t1, &v, &a, &grade);
+        double g0;
+        cycle_at(c, c->t0_s + (double)k * dt, &(double){0}, &(double){0}, &g0);
+        sim->s.input[PT_SIM_IN_TARGET_SPEED] = v;
+        sim->s.input[PT_SIM_IN_TARGET_ACCEL] = a;
+        sim->s.input[PT_SIM_IN_GRADE] = g0;
+        if (sim->p->engine && sim->s.fuel_empty) break;
+        st = pt_sim_step_(sim);
+        if (st != PT_OK) break;
+        sim->s.phase = PT_SIM_STEPPING;
+        ++done;
+        /* error at the cycle samples passed by this step (nearest step end) */
+        double tn = sim->s.t + c->t0_s;
+        while (next_sample < c->n && c->t0_s + (double)next_sample * c->dt_s <= tn + 0.5 * dt) {
+            double err = (c->speed_m_s[next_sample] - sim->s.v) * 3.6;
+            se += err * err;
+            if (fabs(err) > emax) emax = fabs(err);
+            ++ns;
+            ++next_sample;
+        }
+        if (out_series && (k + 1) % (size_t)decimation == 0)
+            memcpy(out_series + (row++) * PT_SIM_OUT_COUNT, sim->s.out, sizeof sim->s.out);
+    }
+    if (st != PT_OK) {
+        sim->s = start;
+        return st;
+    }
+    if (out_rows) *out_rows = row;
+    double sum[PT_SIM_SUM_COUNT];
+    sum[PT_SIM_SUM_FUEL_KG] = sim->s.fuel_g / 1000.0;
+    sum[PT_SIM_SUM_RMS_ERROR_KMH] = sqrt(se / (double)ns);
+    sum[PT_SIM_SUM_MAX_ERROR_KMH] = emax;
+    sum[PT_SIM_SUM_DISTANCE_M] = sim->s.x;
+    sum[PT_SIM_SUM_FINAL_SOC] = sim->s.soc;
+    sum[PT_SIM_SUM_FUEL_EMPTY] = sim->s.fuel_empty;
+    sum[PT_SIM_SUM_DURATION_S] = sim->s.t;
+    sum[PT_SIM_SUM_STEPS] = (double)done;
+    if (out_summary) memcpy(out_summary, sum, (summary_cap < PT_SIM_SUM_COUNT ? summary_cap : PT_SIM_SUM_COUNT) * sizeof(double));
+    return PT_OK;
+}

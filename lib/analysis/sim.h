@@ -1,0 +1,50 @@
+/* Internal: the forward simulation's state (a plain record, copied whole by
+ * snapshots) and the handle. Not API; see include/powertrain/sim.h. */
+#ifndef PT_ANALYSIS_SIM_H
+#define PT_ANALYSIS_SIM_H
+
+#include <stdint.h>
+
+#include <powertrain/sim.h>
+
+#include "components/clutch.h"
+
+/* Everything that determines the future of a run: the snapshot record. */
+typedef struct pt_sim_state {
+    int32_t phase;       /* pt_sim_phase */
+    int32_t gear;        /* 0-based */
+    int32_t clutch;      /* pt_clutch_state */
+    int32_t engine_on;   /* 0/1 */
+    int32_t hev;         /* HCU: 1 HEV mode (engine on and coupled), 0 EV */
+    int32_t charging;    /* HCU: charge-sustaining latch (SOC went below soc_low) */
+    int32_t fuel_empty;  /* the tank ran dry */
+    int32_t stalled;     /* the engine stalled at least once */
+    int32_t mode;        /* pt_op_mode of the last step */
+    int32_t reserved;
+    double param[PT_SIM_P_COUNT];
+    double input[PT_SIM_IN_COUNT];
+    double t, v, x, a; /* time, speed, distance, acceleration of the last step */
+    double w_e;        /* engine speed (its own state while the clutch is not locked) */
+    double t_e, t_m;   /* lagged engine (brake, accessories included) and motor torques */
+    double soc, fuel_g;
+    double drv_int;    /* driver's integral of the speed error, m */
+    double shift_timer;/* time since the last gear change, s */
+    double steps;      /* steps done (exact as a double up to 2^53) */
+    double out[PT_SIM_OUT_COUNT];
+} pt_sim_state;
+
+struct pt_sim {
+    const pt_powertrain *p; /* borrowed */
+    pt_clutch clutch;       /* the powertrain's clutch, or a virtual one (no clutch given) */
+    double launch_w;        /* engine launch speed: max(minimum running, idle) */
+    uint64_t fp;
+    pt_sim_state s;
+};
+
+#define PT_SIM_SNAPSHOT_MAGIC 0x4d495350u /* "PSIM" little-endian */
+#define PT_SIM_SNAPSHOT_VERSION 1u
+
+/* One step (state INITIALISED or STEPPING checked by the caller). */
+pt_status pt_sim_step_(pt_sim *sim);
+
+#endif

@@ -1,0 +1,525 @@
+/* The forward (dynamic) model: one fixed step of the driver, the hybrid
+ * control unit, the engine, clutch and motor, the battery and the vehicle.
+ * docs/models.md "Forward simulation" gives the equations; in short:
+ *
+ * - vehicle (paper 001 eq. 1 collapsed with eq. 2 onto the wheel speed):
+ *     (m_eq + J_in i^2 eta / r^2) dv/dt = T_in i eta / r - F_brake - F_road(v)
+ *   with T_in the source torque at the gearbox input, J_in the inertias
+ *   turning with it (gearbox, motor, clutch, and the engine when the clutch
+ *   is locked), eta = eta_fwd when T_in drives and 1/eta_rev when it brakes;
+ *   integrated by Heun's method (RK2) with the torques held over the step;
+ * - engine speed while the clutch slips or is open (paper 001 eq. 1, first
+ *   line): J_e dw_e/dt = T_e - T_acc - T_clutch, explicit Euler;
+ * - torque lags of engine and motor, exact for a held command:
+ *     T += (1 - exp(-dt/tau)) (T_cmd - T)
+ *   (pt_engine_torque_response, pt_motor_torque_response);
+ * - battery: Rint current (paper 002 eq. 11) and coulomb counting (eq. 12-13).
+ * Nothing here allocates. */
+#include "analysis/sim.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "components/battery.h"
+#include "components/coupler.h"
+#include "components/engine.h"
+#include "components/gearbox.h"
+#include "components/motor.h"
+#include "components/vehicle.h"
+#include "core/error.h"
+#include "powertrain/model.h"
+
+enum { ENV_PEAK = 0 };
+
+#define GOV_GAIN 10.0      /* engine speed governor, 1/s */
+#define SHIFT_DWELL_S 1.0  /* least time between two gear changes (but for forced downshifts) */
+#define J_E_MIN 0.02       /* kg m^2: engine inertia used for its own speed state when none is given */
+
+static double clamp(double x, double lo, double hi) { return x < lo ? lo : (x > hi ? hi : x); }
+
+/* coupler ratios and path efficiencies (1 without a coupler) */
+typedef struct paths {
+    double s1, s2, eta1, eta2;
+} paths;
+
+static paths paths_of(const pt_powertrain *p)
+{
+    paths q = {1.0, 1.0, 1.0, 1.0};
+    if (p->coupler) {
+        q.s1 = p->coupler->s1;
+        q.s2 = p->coupler->s2;
+        q.eta1 = p->coupler->eta1;
+        q.eta2 = p->coupler->eta2;
+    }
+    return q;
+}
+
+/* Engine full-load and drag torque at w (0 beyond the maximum speed: the
+ * rev limiter cuts the fuel). */
+static double eng_tmax(const pt_engine *e, double w) { return w > e->max_w ? 0.0 : pt_engine_tmax_at(e, w); }
+
+static double acc_torque(const pt_powertrain *p, double w) { return w > 1.0 ? p->acc_mech_w / w : p->acc_mech_w; }
+
+/* Largest source torque at the gearbox input at input speed w_in: motor
+ * peak plus engine full load at max(its speed, the launch speed), net of
+ * the accessories, through clutch and coupler. The accelerator pedal is a
+ * share of it. */
+static double input_torque_max(const pt_sim *sim, double w_in, bool with_engine)
+{
+    const pt_powertrain *p = sim->p;
+    paths q = paths_of(p);
+    double t = 0.0;
+    if (p->motor) {
+        double wm = fabs(q.s2 * w_in);
+        if (wm <= p->motor->max_speed) t += pt_cp_path_out(q.s2, q.eta2, pt_motor_tmot(p->motor, wm, ENV_PEAK), 1.0);
+    }
+    if (p->engine && with_engine) {
+        double we = q.s1 * w_in;
+        if (we < sim->launch_w) we = sim->launch_w;
+        double te = eng_tmax(p->engine, we) - acc_torque(p, we);
+        if (te > 0.0) t += pt_cp_path_out(q.s1, q.eta1, te * sim->clutch.eta, 1.0);
+    }
+    return t;
+}
+
+/* Inertia turning with the gearbox input (reflected to it). */
+static double input_inertia(const pt_sim *sim, int g, bool engine_coupled)
+{
+    const pt_powertrain *p = sim->p;
+    if (!p->add_inertias) return 0.0; /* the vehicle's rotating-mass factor covers them */
+    paths q = paths_of(p);
+    double j = p->gearbox->inertia[g];
+    if (p->motor) j += p->motor->spec.inertia_kg_m2 * q.s2 * q.s2;
+    if (p->engine) {
+        j += sim->clutch.inertia * q.s1 * q.s1;
+        if (engine_coupled) j += p->engine->inertia_kg_m2 * q.s1 * q.s1;
+    }
+    return j;
+}
+
+/* Gear for the next step: the gearbox's shift map if it has one, else a
+ * speed rule on the engine (motor for a BEV) speed; forced downshifts when
+ * the engine would fall below its launch speed. */
+static int choose_gear(const pt_sim *sim, const pt_sim_state *s, int g, double v, double pedal)
+{
+    const pt_powertrain *p = sim->p;
+    const pt_gearbox *gb = p->gearbox;
+    int n = gb->n;
+    if (n == 1) return 0;
+    double ww = v / p->radius;
+    if (v <= 0.0) return 0;
+    if (gb->has_shift) return pt_gb_shift(gb, g, ww, clamp(pedal, 0.0, 1.0));
+    paths q = paths_of(p);
+    bool dwell = s->shift_timer >= SHIFT_DWELL_S;
+    if (p->engine) {
+        const pt_engine *e = p->engine;
+        double lw = sim->launch_w;
+        double w_up = (0.45 + 0.4 * clamp(pedal, 0.0, 1.0)) * e->rated_speed_w;
+        if (w_up < 1.5 * lw) w_up = 1.5 * lw;
+        double w_down = 1.15 * lw;
+        double w = q.s1 * ww * gb->total[g];
+        if (g > 0 && w < lw) { /* forced: below the launch speed */
+            while (g > 0 && q.s1 * ww * gb->total[g] < w_down) --g;
+            return g;
+        }
+        if (!dwell) return g;
+        if (g + 1 < n && w > w_up && q.s1 * ww * gb->total[g + 1] > 1.2 * lw) return g + 1;
+        if (g > 0 && w < w_down) return g - 1;
+        if (g > 0 && pedal > 0.9 && q.s1 * ww * gb->total[g - 1] < 0.8 * e->rated_speed_w) return g - 1; /* kick-down */
+        return g;
+    }
+    const pt_motor *m = p->motor;
+    double w = q.s2 * ww * gb->total[g];
+    if (w > 0.95 * m->max_speed && g + 1 < n) return g + 1;
+    if (!dwell) return g;
+    if (g + 1 < n && w > 0.6 * m->max_speed) return g + 1;
+    if (g > 0 && q.s2 * ww * gb->total[g - 1] < 0.45 * m->max_speed) return g - 1;
+    return g;
+}
+
+/* Road load at v (no inertia): rolling, aerodynamic, grade. */
+static double road(const pt_powertrain *p, double v, double grade) { return pt_vehicle_force_(p->vehicle, v, 0.0, grade); }
+
+/* The built-in driver (docs/models.md): a force demand from the
+ * feed-forward m_eff a* + F_road(v) plus a PI on the speed error (gains per
+ * unit mass), turned into pedals: accelerator = F / F_trac_max, brake =
+ * -F / F_brake_max. Conditional integration (anti-windup). */
+static void driver(const pt_sim *sim, pt_sim_state *s, double m_eff, double f_trac_max, double f_brake_max,
+                   double *acc, double *brk)
+{
+    double vt = s->input[PT_SIM_IN_TARGET_SPEED], at = s->input[PT_SIM_IN_TARGET_ACCEL];
+    double grade = s->input[PT_SIM_IN_GRADE], dt = s->param[PT_SIM_P_DT];
+    double kp = s->param[PT_SIM_P_DRIVER_KP], ki = s->param[PT_SIM_P_DRIVER_KI], kff = s->param[PT_SIM_P_DRIVER_KFF];
+    if (vt <= 1e-3 && s->v <= 0.05 && at <= 0.0) { /* stopped: hold the brake */
+        s->drv_int = 0.0;
+        *acc = 0.0;
+        *brk = 0.3;
+        return;
+    }
+    double err = vt - s->v;
+    double ff = kff * (m_eff * at + road(sim->p, s->v, grade));
+    double f = ff + m_eff * (kp * err + ki * s->drv_int);
+    double a = 0.0, b = 0.0;
+    if (f >= 0.0) a = f_trac_max > 0.0 ? f / f_trac_max : 1.0;
+    else b = -f / f_brake_max;
+    bool sat = (a >= 1.0 && err > 0.0) || (b >= 1.0 && err < 0.0);
+    if (!sat) s->drv_int += err * dt;
+    *acc = clamp(a, 0.0, 1.0);
+    *brk = clamp(b, 0.0, 1.0);
+}
+
+static void engine_stop(pt_sim_state *s)
+{
+    s->engine_on = 0;
+    s->w_e = 0.0;
+    s->t_e = 0.0;
+    s->clutch = PT_CLUTCH_OPEN;
+}
+
+static bool all_finite(const pt_sim_state *s)
+{
+    double v = s->t + s->v + s->x + s->a + s->w_e + s->t_e + s->t_m + s->soc + s->fuel_g + s->drv_int;
+    for (int k = 0; k < PT_SIM_OUT_COUNT; ++k) v += s->out[k];
+    return isfinite(v);
+}
+
+pt_status pt_sim_step_(pt_sim *sim)
+{
+    const pt_powertrain *p = sim->p;
+    const pt_engine *e = p->engine;
+    const pt_motor *m = p->motor;
+    const pt_battery *bat = p->battery;
+    const pt_gearbox *gb = p->gearbox;
+    const pt_clutch *cl = &sim->clutch;
+    pt_sim_state s = sim->s; /* work on a copy: a refused step changes nothing */
+    double dt = s.param[PT_SIM_P_DT], r = p->radius;
+    double grade = s.input[PT_SIM_IN_GRADE];
+    double clutch_in = s.input[PT_SIM_IN_CLUTCH];
+    bool manual_clutch = clutch_in >= 0.0;
+    bool parallel = p->arch == PT_ARCH_P2 || p->arch == PT_ARCH_TORQUE_COUPLED;
+    paths q = paths_of(p);
+    int g = s.gear;
+    double i = gb->total[g];
+    double w_w = s.v / r, w_in = w_w * i, w_ec = q.s1 * w_in, w_m = q.s2 * w_in;
+    double lw = sim->launch_w;
+
+    if (s.fuel_empty && e)
+        return pt_error(PT_E_INFEASIBLE, "simulation: the fuel tank is empty (%s g used at t = %s s): the run is over",
+                        pt_fmt_double((char[32]){0}, s.fuel_g), pt_fmt_double((char[32]){0}, s.t));
+
+    /* ---- pedals: the bench's, or the built-in driver's -------------------- */
+    double m_eq = p->vehicle->m_eq;
+    double f_brake_max = p->vehicle->mass * s.param[PT_SIM_P_BRAKE_MAX_DECEL];
+    double t_in_max = input_torque_max(sim, w_in, e != NULL);
+    double eta_f = gb->eta_fwd[g], eta_r = gb->eta_rev[g];
+    double acc = s.input[PT_SIM_IN_ACCEL_PEDAL], brk = s.input[PT_SIM_IN_BRAKE_PEDAL];
+    bool coupled_now = s.engine_on && s.clutch == PT_CLUTCH_LOCKED;
+    if (s.input[PT_SIM_IN_TARGET_SPEED] >= 0.0) {
+        double m_eff = m_eq + input_inertia(sim, g, coupled_now) * i * i * eta_f / (r * r);
+        driver(sim, &s, m_eff, t_in_max * i * eta_f / r, f_brake_max, &acc, &brk);
+    }
+    double t_dem = acc * t_in_max;     /* source torque demand at the gearbox input */
+    double f_brake = brk * f_brake_max; /* braking force demand at the wheels */
+    if (acc > 0.0 && brk > 0.0 && !(s.input[PT_SIM_IN_TARGET_SPEED] >= 0.0)) t_dem = 0.0; /* brake overrides */
+
+    /* ---- hybrid control unit (paper 001): EV / HEV and the torque split ---- */
+    double soc = s.soc;
+    if (bat) {
+        if (soc < s.param[PT_SIM_P_SOC_LOW]) s.charging = 1;
+        else if (soc > s.param[PT_SIM_P_SOC_HIGH]) s.charging = 0;
+    }
+    double tm_max_in = 0.0;
+    if (m && fabs(w_m) <= m->max_speed) tm_max_in = pt_cp_path_out(q.s2, q.eta2, pt_motor_tmot(m, fabs(w_m), ENV_PEAK), 1.0);
+    bool want_engine = false; /* engine on */
+    if (e && !s.fuel_empty) {
+        if (parallel) {
+            double p_dem = t_dem * w_in, p_ev = s.param[PT_SIM_P_EV_POWER_W];
+            bool driving = t_dem > 0.0;
+            bool hev = driving && (s.charging || p_dem > p_ev || t_dem > 0.98 * tm_max_in);
+            if (s.hev && driving && p_dem > 0.8 * p_ev) hev = true; /* hysteresis */
+            s.hev = hev;
+            want_engine = hev;
+        } else { /* conventional: always running, but stop-start at standstill */
+            want_engine = !(p->stop_start && s.v <= 0.0 && t_dem <= 0.0);
+            s.hev = 1;
+        }
+        if (manual_clutch && s.stalled && !s.engine_on) want_engine = false; /* a stalled engine under the bench's clutch stays off */
+    } else {
+        s.hev = 0;
+    }
+
+    /* engine start / stop: a start brings the engine to the clutch's output
+     * speed in one step (cranked by the starter or the P2 motor), at least to
+     * its idle speed, and burns start_fuel_g */
+    double fuel_step = 0.0;
+    if (want_engine && !s.engine_on) {
+        s.engine_on = 1;
+        fuel_step += p->start_fuel_g;
+        if (w_ec >= lw && !manual_clutch) {
+            s.w_e = w_ec;
+            s.clutch = PT_CLUTCH_LOCKED;
+        } else {
+            s.w_e = e->idle_w;
+            s.clutch = PT_CLUTCH_OPEN;
+        }
+        s.t_e = 0.0;
+    } else if (!want_engine && s.engine_on && parallel) {
+        engine_stop(&s);
+    }
+
+    /* ---- torque commands ------------------------------------------------- */
+    double te_in = 0.0, tm_in = 0.0; /* shares of the input demand */
+    if (t_dem > 0.0) {
+        if (s.engine_on && e) {
+            double we = s.clutch == PT_CLUTCH_LOCKED ? w_ec : (s.w_e > lw ? s.w_e : lw);
+            double te_max_in = pt_cp_path_out(q.s1, q.eta1, (eng_tmax(e, we) - acc_torque(p, we)) * cl->eta, 1.0);
+            if (te_max_in < 0.0) te_max_in = 0.0;
+            double chg = (s.charging && w_in > 1.0 && m) ? s.param[PT_SIM_P_CHARGE_POWER_W] / w_in : 0.0;
+            te_in = parallel ? t_dem + chg : t_dem;
+            if (te_in > te_max_in) te_in = te_max_in;
+            tm_in = parallel ? t_dem - te_in : 0.0;
+            if (!parallel) tm_in = 0.0;
+        } else {
+            tm_in = t_dem;
+        }
+    }
+    if (tm_in > tm_max_in) tm_in = tm_max_in;
+    /* regenerative braking: the motor takes the brake demand (at the input,
+     * power flowing backwards through the gearbox) up to its generating
+     * limit; the friction brakes take the rest (below) */
+    if (f_brake > 0.0 && m && s.v > 0.0 && fabs(w_m) <= m->max_speed) {
+        double t_req = -f_brake * r * eta_r / i; /* input torque for the wheel braking torque */
+        double lim = -pt_cp_path_out(q.s2, q.eta2, pt_motor_tgen(m, fabs(w_m), ENV_PEAK), 1.0);
+        tm_in = t_req < lim ? lim : t_req;
+    }
+    double tm_cmd = 0.0;
+    if (m) tm_cmd = pt_cp_path_in(q.s2, q.eta2, tm_in, 1.0);
+    /* battery power limits and SOC window */
+    double voc = 0.0, rdis = 0.0, rchg = 0.0;
+    if (bat && m) {
+        double pmax, pmin;
+        pt_battery_state(bat, soc, &voc, &rdis, &rchg);
+        pt_battery_limits_at(bat, voc, rdis, rchg, &pmax, &pmin);
+        if (soc <= bat->spec.soc_min) pmax = 0.0;
+        if (soc >= bat->spec.soc_max) pmin = 0.0;
+        double pel = pt_motor_pel(m, w_m, tm_cmd) + p->acc_elec_w;
+        if (pel > pmax && tm_cmd > 0.0) {
+            double pm = pt_motor_pel(m, w_m, tm_cmd), room = pmax - p->acc_elec_w;
+            tm_cmd = room > 0.0 && pm > 0.0 ? tm_cmd * room / pm : 0.0;
+        } else if (pel < pmin && tm_cmd < 0.0) {
+            double pm = pt_motor_pel(m, w_m, tm_cmd), room = pmin - p->acc_elec_w;
+            tm_cmd = room < 0.0 && pm < 0.0 ? tm_cmd * room / pm : 0.0;
+        }
+    }
+
+    /* ---- clutch and engine -------------------------------------------------- */
+    double t_acc = 0.0, tc_out = 0.0, t_fric = 0.0, te_cmd = 0.0;
+    double engagement = 0.0;
+    if (s.engine_on && e) {
+        t_acc = acc_torque(p, s.w_e);
+        double te_clutch = te_in > 0.0 ? pt_cp_path_in(q.s1, q.eta1, te_in, 1.0) / cl->eta : 0.0; /* at the clutch input */
+        bool braking = t_dem <= 0.0;
+        if (manual_clutch) {
+            engagement = clutch_in;
+            if (engagement <= 0.0) s.clutch = PT_CLUTCH_OPEN;
+            else if (s.clutch == PT_CLUTCH_OPEN) s.clutch = PT_CLUTCH_SLIPPING;
+        } else {
+            /* automatic: locked above the launch speed while driving (and for
+             * engine braking in a conventional car); slipping at launch;
+             * open when not driving below the launch speed */
+            if (s.clutch == PT_CLUTCH_LOCKED && w_ec < 0.95 * lw)
+                s.clutch = braking ? PT_CLUTCH_OPEN : PT_CLUTCH_SLIPPING;
+            if (s.clutch == PT_CLUTCH_OPEN && !braking) {
+                if (w_ec >= lw) {
+                    s.w_e = w_ec;
+                    s.clutch = PT_CLUTCH_LOCKED;
+                } else {
+                    s.clutch = PT_CLUTCH_SLIPPING;
+                }
+            }
+            if (s.clutch == PT_CLUTCH_SLIPPING && braking) s.clutch = PT_CLUTCH_OPEN;
+            if (parallel && braking) s.clutch = PT_CLUTCH_OPEN;
+            engagement = s.clutch == PT_CLUTCH_OPEN ? 0.0 : 1.0;
+            if (s.clutch == PT_CLUTCH_SLIPPING) {
+                /* launch: the clutch passes the driver's engine torque, less
+                 * near the stall speed, while the governor holds the engine
+                 * at its launch speed */
+                double avail = eng_tmax(e, s.w_e) - t_acc;
+                double want = te_clutch < avail ? te_clutch : avail;
+                double guard = clamp((s.w_e - 1.2 * e->stall_w) / (lw - 1.2 * e->stall_w), 0.0, 1.0);
+                want *= guard;
+                engagement = want > 0.0 ? clamp(want / cl->capacity, 0.0, 1.0) : 0.0;
+            }
+        }
+        if (s.clutch == PT_CLUTCH_LOCKED) {
+            s.w_e = w_ec;
+            te_cmd = braking && !parallel ? pt_engine_drag_at(e, s.w_e) : te_clutch + t_acc;
+            if (!manual_clutch && braking && parallel) te_cmd = t_acc;
+        } else {
+            /* free or slipping engine: governor on its target speed */
+            double target = s.clutch == PT_CLUTCH_SLIPPING && !manual_clutch ? lw : e->idle_w;
+            double t_f = s.clutch == PT_CLUTCH_SLIPPING ? engagement * cl->capacity * (s.w_e >= w_ec ? 1.0 : -1.0) : 0.0;
+            te_cmd = t_f + t_acc + (e->inertia_kg_m2 > J_E_MIN ? e->inertia_kg_m2 : J_E_MIN) * GOV_GAIN * (target - s.w_e);
+            if (manual_clutch) /* the bench's clutch: the driver's torque, the governor only below idle */
+                te_cmd = te_clutch + t_acc +
+                         (e->inertia_kg_m2 > J_E_MIN ? e->inertia_kg_m2 : J_E_MIN) * GOV_GAIN *
+                             (target > s.w_e ? target - s.w_e : 0.0);
+        }
+        double we = s.w_e;
+        double lo = pt_engine_drag_at(e, we), hi = eng_tmax(e, we);
+        te_cmd = clamp(te_cmd, lo, hi);
+        double te_new;
+        if (pt_engine_torque_response(&te_new, e, s.t_e, te_cmd, dt) != PT_OK) return pt_last_status();
+        s.t_e = clamp(te_new, lo, hi);
+        /* the clutch: what reaches its output */
+        double t_shaft = s.t_e - t_acc;
+        if (s.clutch != PT_CLUTCH_OPEN) {
+            double t_in_cl = t_shaft;
+            if (s.clutch == PT_CLUTCH_LOCKED && p->add_inertias) t_in_cl -= e->inertia_kg_m2 * q.s1 * i * s.a / r;
+            pt_clutch_state next = pt_clutch_eval(cl, (pt_clutch_state)s.clutch, engagement, t_in_cl, s.w_e, w_ec,
+                                                  &t_fric, &tc_out);
+            if (s.clutch == PT_CLUTCH_LOCKED) {
+                tc_out = t_shaft >= 0.0 ? t_shaft * cl->eta : t_shaft / cl->eta; /* inertia handled in the vehicle equation */
+                if (next == PT_CLUTCH_SLIPPING) {
+                    tc_out = t_fric * cl->eta;
+                    s.clutch = PT_CLUTCH_SLIPPING;
+                }
+            } else {
+                s.clutch = next == PT_CLUTCH_LOCKED ? PT_CLUTCH_SLIPPING : next; /* locking is decided below */
+            }
+        }
+    }
+
+    /* ---- motor torque lag ------------------------------------------------ */
+    if (m) {
+        double tm_new;
+        if (pt_motor_torque_response(&tm_new, m, s.t_m, tm_cmd, dt) != PT_OK) return pt_last_status();
+        double wa = fabs(w_m);
+        double hi = wa <= m->max_speed ? pt_motor_tmot(m, wa, ENV_PEAK) : 0.0;
+        double lo = wa <= m->max_speed ? -pt_motor_tgen(m, wa, ENV_PEAK) : 0.0;
+        s.t_m = clamp(tm_new, lo, hi);
+    }
+
+    /* ---- vehicle (paper 001 eq. 1-2) ---------------------------------------- */
+    bool locked = s.engine_on && s.clutch == PT_CLUTCH_LOCKED;
+    double t_src = 0.0; /* source torque at the gearbox input */
+    if (m) t_src += pt_cp_path_out(q.s2, q.eta2, s.t_m, w_m >= 0.0 ? 1.0 : -1.0);
+    if (s.engine_on && s.clutch != PT_CLUTCH_OPEN) t_src += pt_cp_path_out(q.s1, q.eta1, tc_out, 1.0);
+    double eta_dir = t_src >= 0.0 ? eta_f : 1.0 / eta_r;
+    double t_w = t_src * i * eta_dir;
+    double m_eff = m_eq + input_inertia(sim, g, locked) * i * i * eta_dir / (r * r);
+    double f_trac = t_w / r;
+    double f_fric = f_brake - (f_trac < 0.0 ? -f_trac : 0.0);
+    if (f_fric < 0.0) f_fric = 0.0;
+    if (!(s.v > 0.0) && brk > 0.0 && f_fric < f_brake) f_fric = f_brake;
+    double a1 = (f_trac - f_fric - road(p, s.v, grade)) / m_eff;
+    if (s.v <= 0.0 && a1 < 0.0) a1 = 0.0; /* held: the car does not roll backwards */
+    double v1 = s.v + a1 * dt;
+    if (v1 < 0.0) v1 = 0.0;
+    double a2 = (f_trac - f_fric - road(p, v1, grade)) / m_eff;
+    double v_new = s.v + 0.5 * (a1 + a2) * dt; /* Heun (RK2) */
+    if (v_new < 0.0 || (s.v <= 0.0 && a1 <= 0.0)) v_new = 0.0;
+    s.a = (v_new - s.v) / dt;
+    s.x += 0.5 * (s.v + v_new) * dt;
+    double w_ec_new = q.s1 * v_new / r * i;
+
+    /* ---- engine speed, clutch lock and the stall rule ------------------------- */
+    if (s.engine_on && e) {
+        if (locked) {
+            s.w_e = w_ec_new;
+        } else {
+            double je = e->inertia_kg_m2 > J_E_MIN ? e->inertia_kg_m2 : J_E_MIN;
+            double slip0 = s.w_e - w_ec;
+            double we_new = s.w_e + dt * (s.t_e - t_acc - t_fric) / je; /* J_e dw_e/dt = T_e - T_acc - T_c */
+            double slip1 = we_new - w_ec_new;
+            if (s.clutch == PT_CLUTCH_SLIPPING && engagement > 0.0 &&
+                ((slip0 > 0.0) != (slip1 > 0.0) || fabs(slip1) <= (cl->lock_slip > 0.5 ? cl->lock_slip : 0.5))) {
+                s.clutch = PT_CLUTCH_LOCKED; /* synchronised: it sticks */
+                we_new = w_ec_new;
+            }
+            s.w_e = we_new;
+        }
+        if (s.w_e < e->stall_w) { /* paper 001: below 500 rpm the engine stops */
+            engine_stop(&s);
+            s.stalled = 1;
+        }
+    }
+    double fuel_rate = 0.0;
+    if (s.engine_on && e) {
+        fuel_rate = pt_engine_fuel_raw(e, s.w_e, s.t_e); /* fuel cut-off below zero torque per the map */
+        fuel_step += fuel_rate * dt;
+    }
+    s.fuel_g += fuel_step;
+    if (e && s.fuel_g >= s.param[PT_SIM_P_FUEL_TANK_G]) { /* paper 001: the run stops when the tank is empty */
+        s.fuel_g = s.param[PT_SIM_P_FUEL_TANK_G];
+        s.fuel_empty = 1;
+        engine_stop(&s);
+    }
+
+    /* ---- battery: Rint current and coulomb counting (paper 002 eq. 11-13) --- */
+    double p_bat = 0.0, i_bat = 0.0;
+    if (bat) {
+        double pm = m ? pt_motor_pel(m, w_m, s.t_m) : 0.0;
+        p_bat = pm + p->acc_elec_w;
+        if (!m) pt_battery_state(bat, soc, &voc, &rdis, &rchg);
+        else if (voc == 0.0) pt_battery_state(bat, soc, &voc, &rdis, &rchg);
+        i_bat = pt_battery_current_rint(voc, p_bat >= 0.0 ? rdis : rchg, p_bat);
+        s.soc = clamp(soc + pt_battery_dsoc(bat, i_bat, dt), 0.0, 1.0);
+    }
+
+    /* ---- gear for the next step -------------------------------------------------- */
+    s.v = v_new;
+    s.t += dt;
+    s.steps += 1.0;
+    s.shift_timer += dt;
+    int g_next = choose_gear(sim, &s, g, v_new, acc);
+    if (g_next != g) {
+        s.gear = g_next;
+        s.shift_timer = 0.0;
+        if (s.engine_on && s.clutch == PT_CLUTCH_LOCKED) {
+            double wn = q.s1 * v_new / r * gb->total[g_next];
+            if (wn < lw && !manual_clutch) s.clutch = PT_CLUTCH_SLIPPING;
+            else s.w_e = wn;
+        }
+    }
+
+    /* ---- mode and outputs ---------------------------------------------------------- */
+    int mode;
+    bool eng_drive = s.engine_on && s.clutch != PT_CLUTCH_OPEN && tc_out > 0.0;
+    if (v_new <= 0.0 && t_src <= 0.0) mode = PT_MODE_STANDSTILL;
+    else if (f_brake > 0.0 || t_src < 0.0) mode = (m && s.t_m < 0.0) ? PT_MODE_REGEN : PT_MODE_BRAKING;
+    else if (eng_drive && m && s.t_m < 0.0) mode = PT_MODE_CHARGING;
+    else if (eng_drive && m && s.t_m > 0.0) mode = PT_MODE_HYBRID;
+    else if (eng_drive) mode = PT_MODE_ENGINE_ONLY;
+    else mode = PT_MODE_MOTOR_ONLY;
+    s.mode = mode;
+    double *o = s.out;
+    o[PT_SIM_OUT_TIME] = s.t;
+    o[PT_SIM_OUT_SPEED] = s.v;
+    o[PT_SIM_OUT_ACCEL] = s.a;
+    o[PT_SIM_OUT_DISTANCE] = s.x;
+    o[PT_SIM_OUT_ENGINE_SPEED] = s.engine_on ? s.w_e : 0.0;
+    o[PT_SIM_OUT_ENGINE_TORQUE] = s.engine_on ? s.t_e : 0.0;
+    o[PT_SIM_OUT_FUEL_RATE] = fuel_rate;
+    o[PT_SIM_OUT_ENGINE_ON] = s.engine_on;
+    o[PT_SIM_OUT_MOTOR_SPEED] = m ? q.s2 * v_new / r * gb->total[s.gear] : 0.0;
+    o[PT_SIM_OUT_MOTOR_TORQUE] = s.t_m;
+    o[PT_SIM_OUT_SOC] = s.soc;
+    o[PT_SIM_OUT_BATTERY_CURRENT] = i_bat;
+    o[PT_SIM_OUT_BATTERY_POWER] = p_bat;
+    o[PT_SIM_OUT_CLUTCH_STATE] = s.clutch;
+    o[PT_SIM_OUT_GEAR] = s.gear + 1;
+    o[PT_SIM_OUT_FUEL_USED] = s.fuel_g;
+    o[PT_SIM_OUT_MODE] = mode;
+    o[PT_SIM_OUT_BRAKE_FORCE] = f_fric;
+    o[PT_SIM_OUT_ACCEL_PEDAL] = acc;
+    o[PT_SIM_OUT_BRAKE_PEDAL] = brk;
+    o[PT_SIM_OUT_TARGET_SPEED] = s.input[PT_SIM_IN_TARGET_SPEED];
+    o[PT_SIM_OUT_FUEL_EMPTY] = s.fuel_empty;
+    o[PT_SIM_OUT_STALLED] = s.stalled;
+    if (!all_finite(&s))
+        return pt_error(PT_E_RANGE, "simulation: the step at t = %s s gave a non-finite state (refused)",
+                        pt_fmt_double((char[32]){0}, sim->s.t));
+    sim->s = s;
+    return PT_OK;
+}
