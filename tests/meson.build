@@ -30,6 +30,12 @@ foreach name, srcs : pt_unit_tests
   test(name, exe, suite: 'unit', timeout: 60)
 endforeach
 
+test_sim = executable('test_sim', 'unit/test_sim.c',
+  dependencies: [libpowertrain_internal_dep],
+  c_args: pt_test_c_args,
+  include_directories: include_directories('unit'))
+test('sim', test_sim, args: [meson.current_source_dir() / 'data'], suite: 'unit', timeout: 120)
+
 subdir('abi')
 subdir('examples')
 subdir('python')
