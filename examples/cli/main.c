@@ -4,6 +4,7 @@
  *   powertrain --version       library version
  *   powertrain list            built-in components and cycles
  *   powertrain check FILE...   validate JSON files and say what each is
+ *   powertrain sim VEHICLE.json --cycle NAME|FILE [--dt S]   forward simulation of a cycle
  *
  * Every subcommand takes --json to print its result as one JSON object. */
 #include <stdio.h>
@@ -23,6 +24,8 @@ static void usage(FILE *f)
           "  --version        print the library version\n"
           "  list             list built-in components and drive cycles\n"
           "  check FILE...    validate JSON files and describe them\n"
+          "  sim VEHICLE.json --cycle NAME|FILE [--dt S]\n"
+          "                   forward (dynamic) simulation of a drive cycle\n"
           "  help             this text\n"
           "\n"
           "options:\n"
@@ -60,6 +63,7 @@ int main(int argc, char **argv)
     if (strcmp(cmd, "--version") == 0 || strcmp(cmd, "version") == 0) return cmd_version(&o);
     if (strcmp(cmd, "list") == 0) return cmd_list(&o);
     if (strcmp(cmd, "check") == 0) return cmd_check(&o, n - 1, args + 1);
+    if (strcmp(cmd, "sim") == 0) return cmd_sim(&o, n - 1, args + 1);
     if (strcmp(cmd, "help") == 0 || strcmp(cmd, "--help") == 0 || strcmp(cmd, "-h") == 0) {
         usage(stdout);
         return 0;

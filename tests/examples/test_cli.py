@@ -90,5 +90,52 @@ class TestCli(unittest.TestCase):
         self.assertIn("unknown command", r.stderr)
 
 
+class TestCliSim(unittest.TestCase):
+    """powertrain sim: forward simulation of a whole cycle."""
+
+    DATA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "powertrains")
+
+    def test_sim_json(self):
+        r = run("sim", os.path.join(self.DATA, "p2_simple.json"), "--cycle", "UDDS", "--json")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        d = json.loads(r.stdout)
+        self.assertTrue(d["ok"])
+        self.assertEqual(d["cycle"], "UDDS")
+        self.assertLess(d["speed_rms_error_kmh"], 1.0)
+        self.assertGreater(d["fuel_kg"], 0.0)
+        self.assertAlmostEqual(d["distance_m"], 11990, delta=60)   # the cycle's 11.99 km within 0.5 %
+        self.assertFalse(d["fuel_tank_empty"])
+
+    def test_sim_table_and_dt(self):
+        r = run("sim", os.path.join(self.DATA, "bev_simple.json"), "--cycle", "JC08", "--dt", "0.02")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("speed error (RMS)", r.stdout)
+        self.assertIn("(dt 0.02 s)", r.stdout)
+
+    def test_sim_csv_cycle(self):
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "ramp.csv")
+            with open(path, "w") as f:
+                f.write("time_s,speed_kmh\n0,0\n10,36\n20,36\n30,0\n")
+            r = run("sim", os.path.join(self.DATA, "bev_simple.json"), "--cycle", path, "--json")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            d = json.loads(r.stdout)
+            self.assertAlmostEqual(d["distance_m"], 200.0, delta=2.0)  # 50 + 100 + 50 m
+
+    def test_sim_refused(self):
+        r = run("sim", os.path.join(self.DATA, "series_simple.json"), "--cycle", "UDDS")
+        self.assertEqual(r.returncode, 1)
+        self.assertIn("series architecture is not supported", r.stderr)
+        r = run("sim", os.path.join(self.DATA, "p2_simple.json"), "--cycle", "UDDS", "--dt", "0")
+        self.assertEqual(r.returncode, 1)
+        self.assertIn("parameter dt_s: expected a number in (0, 1], got 0", r.stderr)
+        r = run("sim", os.path.join(self.DATA, "p2_simple.json"), "--cycle", "NOPE")
+        self.assertEqual(r.returncode, 1)
+
+    def test_sim_usage(self):
+        self.assertEqual(run("sim", os.path.join(self.DATA, "p2_simple.json")).returncode, 2)
+        self.assertEqual(run("sim").returncode, 2)
+
+
 if __name__ == "__main__":
     unittest.main()
