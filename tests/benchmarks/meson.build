@@ -15,3 +15,6 @@ benchmark('motor_battery_arrays', bench_motor, timeout: 300)
 bench_engine = executable('bench_engine', 'bench_engine.c',
   dependencies: [libpowertrain_dep])
 benchmark('engine', bench_engine, timeout: 300)
+# Forward simulation of a WLTC at 10 ms steps (ms per run; aim <= 50 ms).
+bench_sim = executable('bench_sim', 'bench_sim.c', dependencies: [libpowertrain_dep])
+benchmark('sim', bench_sim, args: [meson.project_source_root() / 'tests/data'], timeout: 300)

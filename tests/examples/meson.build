@@ -9,3 +9,5 @@ test('cli', python3,
   env: pt_cli_env,
   depends: powertrain_cli,
   suite: 'examples', timeout: 120)
+# The test bench example over the pt_sim API (exit 0: trace followed, replay identical).
+test('testbench', testbench, suite: 'examples', timeout: 60)
