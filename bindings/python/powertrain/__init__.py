@@ -17,6 +17,7 @@ from .cycle import Cycle
 from .motor import Motor
 from .battery import Battery
 from .engine import Engine
+from .sim import Sim
 
 __version__ = _lib.pt_version_string().decode()
 version_number = _lib.pt_version_number()
@@ -33,6 +34,7 @@ __all__ = [
     "Motor",
     "Planetary",
     "PowertrainError",
+    "Sim",
     "Table1D",
     "Table2D",
     "Vehicle",
