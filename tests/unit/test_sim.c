@@ -9,6 +9,8 @@
 #include <stdlib.h>
 
 #include "analysis/sim.h"
+#include "components/coupler.h"
+#include "components/cycle.h"
 #include "components/engine.h"
 #include "components/gearbox.h"
 #include "components/motor.h"
@@ -516,6 +518,17 @@ static void test_fuel_tank(void)
 
 /* ---- cycles -------------------------------------------------------------------------- */
 
+/* The motor's share of the gearbox-input torque T3 = S1 eta1 T1 + S2 eta2 T2
+ * (paper 000; 1 and 1 for a P2), the control value of pt_powertrain_eval. */
+static double motor_share(const pt_powertrain *p, double te_shaft, double tm)
+{
+    double s1 = p->coupler ? p->coupler->s1 : 1.0, s2 = p->coupler ? p->coupler->s2 : 1.0;
+    double e1 = p->coupler ? p->coupler->eta1 : 1.0, e2 = p->coupler ? p->coupler->eta2 : 1.0;
+    double te = te_shaft * (p->clutch ? p->clutch->eta : 1.0);
+    double t1 = te >= 0.0 ? s1 * e1 * te : s1 * te / e1, t2 = p->motor ? (tm >= 0.0 ? s2 * e2 * tm : s2 * tm / e2) : 0.0;
+    return t1 + t2 != 0.0 ? t2 / (t1 + t2) : 0.0;
+}
+
 /* Quasi-static fuel along the simulation's own trajectory: at every step
  * pt_powertrain_eval at the step's mean speed and its acceleration, in the
  * simulation's gear, with the motor's share of the gearbox-input torque the
@@ -532,9 +545,7 @@ static double quasi_static_fuel(const pt_powertrain *p, const double *ser, size_
         double u = 1.0;
         if (o[PT_SIM_OUT_ENGINE_ON] > 0.5 && o[PT_SIM_OUT_CLUTCH_STATE] != PT_CLUTCH_OPEN) {
             double we = o[PT_SIM_OUT_ENGINE_SPEED];
-            double te = (o[PT_SIM_OUT_ENGINE_TORQUE] - p->acc_mech_w / we) * (p->clutch ? p->clutch->eta : 1.0);
-            double tm = p->motor ? o[PT_SIM_OUT_MOTOR_TORQUE] : 0.0;
-            u = te + tm != 0.0 ? tm / (te + tm) : 0.0;
+            u = motor_share(p, o[PT_SIM_OUT_ENGINE_TORQUE] - p->acc_mech_w / we, o[PT_SIM_OUT_MOTOR_TORQUE]);
         }
         pt_op op;
         pt_powertrain_eval(p, w, t, dw, g, u, &op);
@@ -544,11 +555,42 @@ static double quasi_static_fuel(const pt_powertrain *p, const double *ser, size_
     return fuel;
 }
 
+/* The same estimate on the cycle's own steps (its mean speed and
+ * acceleration over each sample interval, as a backward simulation takes
+ * them), with the gear and torque split the simulation had in the middle
+ * of the interval: this also holds the driver's small speed errors and
+ * the HCU's switching within an interval against the simulation. */
+static double cycle_step_fuel(const pt_powertrain *p, const pt_cycle *c, const double *ser, size_t rows, double dt)
+{
+    double fuel = 0.0;
+    size_t per = (size_t)(c->dt_s / dt + 0.5);
+    for (size_t k = 0; k + 1 < c->n; ++k) {
+        size_t r = k * per + per / 2;
+        if (r >= rows) break;
+        const double *o = ser + r * PT_SIM_OUT_COUNT;
+        double w, t, dw;
+        pt_powertrain_wheel(p, c->v_mean_m_s[k], c->accel_m_s2[k], c->grade_mean[k], &w, &t, &dw);
+        double u = 1.0;
+        if (o[PT_SIM_OUT_ENGINE_ON] > 0.5 && o[PT_SIM_OUT_CLUTCH_STATE] != PT_CLUTCH_OPEN) {
+            double we = o[PT_SIM_OUT_ENGINE_SPEED];
+            u = motor_share(p, o[PT_SIM_OUT_ENGINE_TORQUE] - p->acc_mech_w / we, o[PT_SIM_OUT_MOTOR_TORQUE]);
+        }
+        pt_op op;
+        pt_powertrain_eval(p, w, t, dw, (int)o[PT_SIM_OUT_GEAR] - 1, u, &op);
+        fuel += op.v[PT_OP_FUEL_RATE] * c->dt_s;
+    }
+    for (size_t r = 1; r < rows; ++r) /* the starts */
+        if (ser[r * PT_SIM_OUT_COUNT + PT_SIM_OUT_ENGINE_ON] > ser[(r - 1) * PT_SIM_OUT_COUNT + PT_SIM_OUT_ENGINE_ON])
+            fuel += p->start_fuel_g;
+    return fuel;
+}
+
 static void test_cycles(void)
 {
-    pt_powertrain *pts[2] = {load("p2_simple.json", NULL, NULL), load("bev_simple.json", BEV_BIG_PACK)};
-    const char *names[2] = {"p2_simple", "bev_simple (10 strings)"};
-    for (int k = 0; k < 2; ++k) {
+    pt_powertrain *pts[4] = {load("p2_simple.json", NULL, NULL), load("bev_simple.json", BEV_BIG_PACK),
+                             load("conventional_simple.json", NULL, NULL), load("coupled_simple.json", NULL, NULL)};
+    const char *names[4] = {"p2_simple", "bev_simple (10 strings)", "conventional_simple", "coupled_simple"};
+    for (int k = 0; k < 4; ++k) {
         if (!pts[k]) continue;
         for (int j = 0; j < 8; ++j) {
             pt_cycle *c = NULL;
@@ -562,20 +604,31 @@ static void test_cycles(void)
             double dist = 0.0;
             pt_cycle_figure(&dist, c, PT_CYCLE_DISTANCE_M);
             double qs = quasi_static_fuel(pts[k], ser, rows, 0.01);
+            double qc = cycle_step_fuel(pts[k], c, ser, rows, 0.01);
             double fuel = sum[PT_SIM_SUM_FUEL_KG] * 1000.0;
             printf("%-24s %-8s rms %.3f km/h, max %.2f km/h, distance %.0f m (cycle %.0f), fuel %.1f g "
-                   "(quasi-static %.1f g, %+.2f %%), final SOC %.3f\n",
+                   "(quasi-static %.1f g, %+.2f %%; on the cycle's steps %.1f g, %+.2f %%), final SOC %.3f\n",
                    names[k], cycles[j], sum[PT_SIM_SUM_RMS_ERROR_KMH], sum[PT_SIM_SUM_MAX_ERROR_KMH],
                    sum[PT_SIM_SUM_DISTANCE_M], dist, fuel, qs, fuel > 0 ? 100.0 * (fuel - qs) / qs : 0.0,
-                   sum[PT_SIM_SUM_FINAL_SOC]);
-            CHECK(sum[PT_SIM_SUM_RMS_ERROR_KMH] < 1.0);
-            CHECK_REL(sum[PT_SIM_SUM_DISTANCE_M], dist, 0.005);
+                   qc, fuel > 0 ? 100.0 * (fuel - qc) / qc : 0.0, sum[PT_SIM_SUM_FINAL_SOC]);
+            /* the brief's aim, under 1 km/h, for the P2 and the BEV; the
+             * conventional car (1 l, 41 kW) and the torque-coupled hybrid
+             * lack the power for parts of US06 (and the 1 l car for WLTC) */
+            CHECK(sum[PT_SIM_SUM_RMS_ERROR_KMH] < (k < 2 ? 1.0 : 3.0));
+            CHECK_REL(sum[PT_SIM_SUM_DISTANCE_M], dist, k < 2 ? 0.005 : 0.02);
+            /* on the cycle's steps, for the P2, within 2 % (measured:
+             * within 1.2 %; the conventional car differs by up to 3 %: at
+             * launch a 1 s step's mean point slips its clutch differently) */
+            if (k == 0) CHECK_REL(fuel, qc, 0.02);
             /* fuel: the same operating points give the same fuel within
-             * 1.5 % (measured: within 1 %). What differs: the quasi-static
-             * point takes the step's mean speed and a constant acceleration,
-             * the simulation integrates within the step; at launch the
-             * engine runs at its actual (governed) speed here, at exactly
-             * the launch speed there; the inertia term's efficiency. */
+             * 1.5 % (measured: within 1 % for the P2, 0.05 % for the
+             * conventional and torque-coupled cars). What differs: the
+             * quasi-static point takes the step's mean speed and a constant
+             * acceleration, the simulation integrates within the step; at
+             * launch the engine runs at its actual (governed) speed here, at
+             * exactly the launch speed there; where the engine's inertia
+             * torque is counted (engine torque there, the reflected inertia
+             * of the vehicle equation here). */
             if (pts[k]->engine) CHECK_REL(fuel, qs, 0.015);
             else CHECK(fuel == 0.0);
             free(ser);
