@@ -76,7 +76,7 @@ typedef enum pt_sim_input {
     PT_SIM_IN_BRAKE_PEDAL = 1,  /**< "brake_pedal": [0, 1], share of mass x brake_max_decel */
     PT_SIM_IN_GRADE = 2,        /**< "grade": rise over run, [-1, 1] */
     PT_SIM_IN_TARGET_SPEED = 3, /**< "target_speed_m_s": >= 0 for the built-in driver (then the pedals are its output); < 0 driver off (default -1) */
-    PT_SIM_IN_TARGET_ACCEL = 4, /**< "target_accel_m_s2": the driver's feed-forward acceleration, finite, default 0 */
+    PT_SIM_IN_TARGET_ACCEL = 4, /**< "target_accel_m_s2": the driver's feed-forward acceleration, m/s^2, [-100, 100], default 0 */
     PT_SIM_IN_CLUTCH = 5,       /**< "clutch": < 0 automatic (default); 0..1 engagement forced by the bench */
     PT_SIM_IN_COUNT = 6
 } pt_sim_input;
@@ -275,7 +275,8 @@ PT_API pt_status pt_sim_reset(pt_sim *sim);
  * @return PT_OK (an empty tank is a result: see PT_SIM_SUM_FUEL_EMPTY);
  *         PT_E_STATE outside INITIALISED; PT_E_BUFFER_TOO_SMALL with *out_rows
  *         the rows needed (nothing run); PT_E_RANGE for decimation < 1 or
- *         a non-finite state; PT_E_INVALID_ARG for NULL.
+ *         a step giving a non-finite state (the simulation is then back in
+ *         its initial state); PT_E_INVALID_ARG for NULL.
  * @since 0.1
  */
 PT_API pt_status pt_sim_run_cycle(double *out_summary, size_t summary_cap, double *out_series, size_t series_cap,

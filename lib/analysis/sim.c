@@ -307,13 +307,14 @@ pt_status pt_sim_set_input(pt_sim *sim, pt_sim_input id, double value)
         return pt_error(PT_E_NOT_FOUND, "pt_sim_set_input: no input id %d (0..%d)", (int)id, PT_SIM_IN_COUNT - 1);
     char b[32];
     bool ok = isfinite(value);
-    const char *want = "finite";
+    const char *want = "";
     switch (id) {
     case PT_SIM_IN_ACCEL_PEDAL:
     case PT_SIM_IN_BRAKE_PEDAL: ok = ok && value >= 0.0 && value <= 1.0; want = "in [0, 1]"; break;
     case PT_SIM_IN_GRADE: ok = ok && value >= -1.0 && value <= 1.0; want = "in [-1, 1]"; break;
     case PT_SIM_IN_CLUTCH: ok = ok && value <= 1.0; want = "<= 1 (< 0: automatic)"; break;
     case PT_SIM_IN_TARGET_SPEED: ok = ok && value <= 200.0; want = "<= 200 (< 0: driver off)"; break;
+    case PT_SIM_IN_TARGET_ACCEL: ok = ok && value >= -100.0 && value <= 100.0; want = "in [-100, 100]"; break;
     default: break;
     }
     if (!ok)
