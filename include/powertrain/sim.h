@@ -12,8 +12,8 @@
  * engine's 1000 rpm minimum running speed and 500 rpm stall speed (paper
  * 001); paper 001's hybrid control unit (EV / HEV with a torque split);
  * regenerative braking blended with friction brakes; a fuel tank.
- * Architectures: bev, conventional, p2 and torque_coupled; a series hybrid
- * is refused (PT_E_UNSUPPORTED).
+ * Architectures: bev, conventional, p2, torque_coupled and series (an
+ * engine-generator set on the engine's optimal line following the load).
  *
  * State machine (docs/testbench.md has the table of allowed calls):
  *
@@ -62,7 +62,7 @@ typedef enum pt_sim_param {
     PT_SIM_P_DRIVER_KP = 4,       /**< "driver_kp": 1/s, >= 0, default 4 */
     PT_SIM_P_DRIVER_KI = 5,       /**< "driver_ki": 1/s^2, >= 0, default 1 */
     PT_SIM_P_DRIVER_KFF = 6,      /**< "driver_kff": feed-forward weight, [0, 2], default 1 */
-    PT_SIM_P_EV_POWER_W = 7,      /**< "ev_power_w": HCU: EV below this gearbox-input power, W, >= 0; default 0.6 x motor peak power */
+    PT_SIM_P_EV_POWER_W = 7,      /**< "ev_power_w": HCU: EV below this gearbox-input power (series: genset on above it), W, >= 0; default 0.6 x motor peak power */
     PT_SIM_P_SOC_LOW = 8,         /**< "soc_low": HCU: HEV and charging below this SOC, [0, 1], default 0.3 */
     PT_SIM_P_SOC_HIGH = 9,        /**< "soc_high": HCU: charging stops above this SOC, [soc_low, 1], default 0.35 */
     PT_SIM_P_CHARGE_POWER_W = 10, /**< "charge_power_w": HCU: charging power while below soc_high, W, >= 0, default 5000 */
@@ -126,8 +126,7 @@ typedef enum pt_sim_summary {
  * A simulation of a powertrain, in state CREATED with default parameters.
  * @param[out] out  the simulation, or NULL on failure
  * @param[in]  powertrain  borrowed: must outlive the simulation
- * @return PT_OK; PT_E_INVALID_ARG for NULL; PT_E_UNSUPPORTED for a series
- *         hybrid; PT_E_NOMEM.
+ * @return PT_OK; PT_E_INVALID_ARG for NULL; PT_E_NOMEM.
  * @since 0.1
  */
 PT_API pt_status pt_sim_new(pt_sim **out, const pt_powertrain *powertrain);

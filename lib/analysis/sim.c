@@ -119,9 +119,6 @@ pt_status pt_sim_new(pt_sim **out, const pt_powertrain *p)
     NEED(out, "pt_sim_new");
     *out = NULL;
     NEED(p, "pt_sim_new");
-    if (p->arch == PT_ARCH_SERIES)
-        return pt_error(PT_E_UNSUPPORTED, "simulation: the series architecture is not supported by the forward "
-                                          "simulation (bev, conventional, p2, torque_coupled are)");
     size_t need = 0;
     pt_status st = pt_powertrain_to_json(NULL, 0, &need, p);
     if (st != PT_OK && st != PT_E_BUFFER_TOO_SMALL) return st;
@@ -230,12 +227,13 @@ static int initial_gear(const pt_sim *sim, double v, bool *ok)
     for (int g = 0; g < gb->n; ++g) {
         double wi = ww * gb->total[g];
         bool fits = true;
-        if (p->engine && s1 * wi > 0.9 * p->engine->max_w) fits = false;
+        bool drive_engine = p->engine && p->arch != PT_ARCH_SERIES;
+        if (drive_engine && s1 * wi > 0.9 * p->engine->max_w) fits = false;
         if (p->motor && s2 * wi > p->motor->max_speed) fits = false;
         if (!fits) continue;
         if (best < 0) best = g;
-        if (p->engine && s1 * wi >= 1.3 * sim->launch_w) best = g;
-        if (!p->engine) break;
+        if (drive_engine && s1 * wi >= 1.3 * sim->launch_w) best = g;
+        if (!drive_engine) break;
     }
     if (best < 0) {
         *ok = false;

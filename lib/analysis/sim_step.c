@@ -73,7 +73,7 @@ static double input_torque_max(const pt_sim *sim, double w_in, bool with_engine)
         double wm = fabs(q.s2 * w_in);
         if (wm <= p->motor->max_speed) t += pt_cp_path_out(q.s2, q.eta2, pt_motor_tmot(p->motor, wm, ENV_PEAK), 1.0);
     }
-    if (p->engine && with_engine) {
+    if (p->engine && with_engine && p->arch != PT_ARCH_SERIES) {
         double we = q.s1 * w_in;
         if (we < sim->launch_w) we = sim->launch_w;
         double te = eng_tmax(p->engine, we) - acc_torque(p, we);
@@ -90,7 +90,7 @@ static double input_inertia(const pt_sim *sim, int g, bool engine_coupled)
     paths q = paths_of(p);
     double j = p->gearbox->inertia[g];
     if (p->motor) j += p->motor->spec.inertia_kg_m2 * q.s2 * q.s2;
-    if (p->engine) {
+    if (p->engine && p->arch != PT_ARCH_SERIES) {
         j += sim->clutch.inertia * q.s1 * q.s1;
         if (engine_coupled) j += p->engine->inertia_kg_m2 * q.s1 * q.s1;
     }
@@ -111,7 +111,7 @@ static int choose_gear(const pt_sim *sim, const pt_sim_state *s, int g, double v
     if (gb->has_shift) return pt_gb_shift(gb, g, ww, clamp(pedal, 0.0, 1.0));
     paths q = paths_of(p);
     bool dwell = s->shift_timer >= SHIFT_DWELL_S;
-    if (p->engine) {
+    if (p->engine && p->arch != PT_ARCH_SERIES) {
         const pt_engine *e = p->engine;
         double lw = sim->launch_w;
         double w_up = (0.45 + 0.4 * clamp(pedal, 0.0, 1.0)) * e->rated_speed_w;
@@ -183,6 +183,25 @@ static bool all_finite(const pt_sim_state *s)
     return isfinite(v);
 }
 
+/* Series hybrid: the electrical power the traction motor and the
+ * accessories draw (the genset's load to follow), W. */
+static double charge_need(const pt_powertrain *p, const pt_motor *m, double w_m, double tm_cmd)
+{
+    return (m ? pt_motor_pel(m, w_m, tm_cmd) : 0.0) + p->acc_elec_w;
+}
+
+/* Series hybrid: the engine-generator set's speed on the engine's optimal
+ * operating line for a brake power (the line tabulated at
+ * PT_ENGINE_LINE_N powers, interpolated). */
+static double genset_speed(const pt_engine *e, double pe)
+{
+    double x = clamp(pe / e->rated_power_w, 0.0, 1.0) * (PT_ENGINE_LINE_N - 1);
+    int k = (int)x;
+    if (k > PT_ENGINE_LINE_N - 2) k = PT_ENGINE_LINE_N - 2;
+    double f = x - k, w = e->line_w[k] + f * (e->line_w[k + 1] - e->line_w[k]);
+    return w < e->stall_w ? e->idle_w : w;
+}
+
 pt_status pt_sim_step_(pt_sim *sim)
 {
     const pt_powertrain *p = sim->p;
@@ -197,6 +216,7 @@ pt_status pt_sim_step_(pt_sim *sim)
     double clutch_in = s.input[PT_SIM_IN_CLUTCH];
     bool manual_clutch = clutch_in >= 0.0;
     bool parallel = p->arch == PT_ARCH_P2 || p->arch == PT_ARCH_TORQUE_COUPLED;
+    bool series = p->arch == PT_ARCH_SERIES;
     paths q = paths_of(p);
     int g = s.gear;
     double i = gb->total[g];
@@ -232,7 +252,17 @@ pt_status pt_sim_step_(pt_sim *sim)
     if (m && fabs(w_m) <= m->max_speed) tm_max_in = pt_cp_path_out(q.s2, q.eta2, pt_motor_tmot(m, fabs(w_m), ENV_PEAK), 1.0);
     bool want_engine = false; /* engine on */
     if (e && !s.fuel_empty) {
-        if (parallel) {
+        if (series) {
+            /* thermostat with load following, while driving: on while the
+             * SOC latch is set, or when the traction power exceeds
+             * ev_power_w (off when coasting, braking or at rest, as in the
+             * quasi-static model) */
+            double p_dem = t_dem * w_in;
+            bool on = t_dem > 0.0 && (s.charging || p_dem > s.param[PT_SIM_P_EV_POWER_W]);
+            if (s.hev && t_dem > 0.0 && p_dem > 0.8 * s.param[PT_SIM_P_EV_POWER_W]) on = true;
+            s.hev = on;
+            want_engine = on;
+        } else if (parallel) {
             double p_dem = t_dem * w_in, p_ev = s.param[PT_SIM_P_EV_POWER_W];
             bool driving = t_dem > 0.0;
             bool hev = driving && (s.charging || p_dem > p_ev || t_dem > 0.98 * tm_max_in);
@@ -255,7 +285,9 @@ pt_status pt_sim_step_(pt_sim *sim)
     if (want_engine && !s.engine_on) {
         s.engine_on = 1;
         fuel_step += p->start_fuel_g;
-        if (w_ec >= lw && !manual_clutch) {
+        if (series) {
+            s.w_e = genset_speed(e, 0.0);
+        } else if (w_ec >= lw && !manual_clutch) {
             s.w_e = w_ec;
             s.clutch = PT_CLUTCH_LOCKED;
         } else {
@@ -263,14 +295,14 @@ pt_status pt_sim_step_(pt_sim *sim)
             s.clutch = PT_CLUTCH_OPEN;
         }
         s.t_e = 0.0;
-    } else if (!want_engine && s.engine_on && parallel) {
+    } else if (!want_engine && s.engine_on && (parallel || series)) {
         engine_stop(&s);
     }
 
     /* ---- torque commands ------------------------------------------------- */
     double te_in = 0.0, tm_in = 0.0; /* shares of the input demand */
     if (t_dem > 0.0) {
-        if (s.engine_on && e) {
+        if (s.engine_on && e && !series) {
             double we = s.clutch == PT_CLUTCH_LOCKED ? w_ec : (s.w_e > lw ? s.w_e : lw);
             double te_max_in = pt_cp_path_out(q.s1, q.eta1, (eng_tmax(e, we) - acc_torque(p, we)) * cl->eta, 1.0);
             if (te_max_in < 0.0) te_max_in = 0.0;
@@ -301,6 +333,7 @@ pt_status pt_sim_step_(pt_sim *sim)
         pt_battery_state(bat, soc, &voc, &rdis, &rchg);
         pt_battery_limits_at(bat, voc, rdis, rchg, &pmax, &pmin);
         if (soc <= bat->spec.soc_min) pmax = 0.0;
+        if (series && s.engine_on) pmax += 0.9 * e->rated_power_w; /* the genset supplies the motor too */
         if (soc >= bat->spec.soc_max) pmin = 0.0;
         double pel = pt_motor_pel(m, w_m, tm_cmd) + p->acc_elec_w;
         if (pel > pmax && tm_cmd > 0.0) {
@@ -315,7 +348,27 @@ pt_status pt_sim_step_(pt_sim *sim)
     /* ---- clutch and engine -------------------------------------------------- */
     double t_acc = 0.0, tc_out = 0.0, t_fric = 0.0, te_cmd = 0.0;
     double engagement = 0.0;
-    if (s.engine_on && e) {
+    double p_gen = 0.0; /* series: generator electrical power (< 0 delivered) */
+    if (series && s.engine_on && e) {
+        /* genset: the load plus the charging power, on the optimal line; the
+         * generator holds the speed on the line (its torque balances the
+         * engine's: quasi-static genset speed) */
+        double p_need = charge_need(p, m, w_m, tm_cmd) + (s.charging ? s.param[PT_SIM_P_CHARGE_POWER_W] : 0.0);
+        double pe = clamp(p_need, 0.0, e->rated_power_w);
+        s.w_e = genset_speed(e, pe);
+        t_acc = acc_torque(p, s.w_e);
+        te_cmd = clamp(pe / s.w_e + t_acc, pt_engine_drag_at(e, s.w_e), eng_tmax(e, s.w_e));
+        double te_new;
+        if (pt_engine_torque_response(&te_new, e, s.t_e, te_cmd, dt) != PT_OK) return pt_last_status();
+        s.t_e = clamp(te_new, pt_engine_drag_at(e, s.w_e), eng_tmax(e, s.w_e));
+        double wg = p->generator_ratio * s.w_e, tg = -(s.t_e - t_acc) / p->generator_ratio;
+        double lim = pt_motor_tgen(p->generator, fabs(wg), ENV_PEAK);
+        if (tg < -lim) { /* the generator limits the engine */
+            tg = -lim;
+            s.t_e = -tg * p->generator_ratio + t_acc;
+        }
+        p_gen = pt_motor_pel(p->generator, wg, tg);
+    } else if (s.engine_on && e) {
         t_acc = acc_torque(p, s.w_e);
         double te_clutch = te_in > 0.0 ? pt_cp_path_in(q.s1, q.eta1, te_in, 1.0) / cl->eta : 0.0; /* at the clutch input */
         bool braking = t_dem <= 0.0;
@@ -401,10 +454,10 @@ pt_status pt_sim_step_(pt_sim *sim)
     }
 
     /* ---- vehicle (paper 001 eq. 1-2) ---------------------------------------- */
-    bool locked = s.engine_on && s.clutch == PT_CLUTCH_LOCKED;
+    bool locked = s.engine_on && s.clutch == PT_CLUTCH_LOCKED && !series;
     double t_src = 0.0; /* source torque at the gearbox input */
     if (m) t_src += pt_cp_path_out(q.s2, q.eta2, s.t_m, w_m >= 0.0 ? 1.0 : -1.0);
-    if (s.engine_on && s.clutch != PT_CLUTCH_OPEN) t_src += pt_cp_path_out(q.s1, q.eta1, tc_out, 1.0);
+    if (s.engine_on && s.clutch != PT_CLUTCH_OPEN && !series) t_src += pt_cp_path_out(q.s1, q.eta1, tc_out, 1.0);
     double eta_dir = t_src >= 0.0 ? eta_f : 1.0 / eta_r;
     double t_w = t_src * i * eta_dir;
     double m_eff = m_eq + input_inertia(sim, g, locked) * i * i * eta_dir / (r * r);
@@ -424,7 +477,7 @@ pt_status pt_sim_step_(pt_sim *sim)
     double w_ec_new = q.s1 * v_new / r * i;
 
     /* ---- engine speed, clutch lock and the stall rule ------------------------- */
-    if (s.engine_on && e) {
+    if (s.engine_on && e && !series) {
         if (locked) {
             s.w_e = w_ec_new;
         } else {
@@ -460,7 +513,7 @@ pt_status pt_sim_step_(pt_sim *sim)
     double p_bat = 0.0, i_bat = 0.0;
     if (bat) {
         double pm = m ? pt_motor_pel(m, w_m, s.t_m) : 0.0;
-        p_bat = pm + p->acc_elec_w;
+        p_bat = pm + p_gen + p->acc_elec_w;
         if (!m) pt_battery_state(bat, soc, &voc, &rdis, &rchg);
         else if (voc == 0.0) pt_battery_state(bat, soc, &voc, &rdis, &rchg);
         i_bat = pt_battery_current_rint(voc, p_bat >= 0.0 ? rdis : rchg, p_bat);
@@ -485,12 +538,14 @@ pt_status pt_sim_step_(pt_sim *sim)
 
     /* ---- mode and outputs ---------------------------------------------------------- */
     int mode;
-    bool eng_drive = s.engine_on && s.clutch != PT_CLUTCH_OPEN && tc_out > 0.0;
+    bool eng_drive = s.engine_on && s.clutch != PT_CLUTCH_OPEN && tc_out > 0.0 && !series;
     if (v_new <= 0.0 && t_src <= 0.0) mode = PT_MODE_STANDSTILL;
     else if (f_brake > 0.0 || t_src < 0.0) mode = (m && s.t_m < 0.0) ? PT_MODE_REGEN : PT_MODE_BRAKING;
     else if (eng_drive && m && s.t_m < 0.0) mode = PT_MODE_CHARGING;
     else if (eng_drive && m && s.t_m > 0.0) mode = PT_MODE_HYBRID;
     else if (eng_drive) mode = PT_MODE_ENGINE_ONLY;
+    else if (series && s.engine_on && p_bat < 0.0) mode = PT_MODE_CHARGING;
+    else if (series && s.engine_on) mode = PT_MODE_HYBRID;
     else mode = PT_MODE_MOTOR_ONLY;
     s.mode = mode;
     double *o = s.out;

@@ -123,9 +123,11 @@ class TestCliSim(unittest.TestCase):
             self.assertAlmostEqual(d["distance_m"], 200.0, delta=2.0)  # 50 + 100 + 50 m
 
     def test_sim_refused(self):
-        r = run("sim", os.path.join(self.DATA, "series_simple.json"), "--cycle", "UDDS")
+        r = run("sim", os.path.join(self.DATA, "series_simple.json"), "--cycle", "UDDS", "--json")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertLess(json.loads(r.stdout)["speed_rms_error_kmh"], 1.0)
+        r = run("sim", "/nonexistent/v.json", "--cycle", "UDDS")
         self.assertEqual(r.returncode, 1)
-        self.assertIn("series architecture is not supported", r.stderr)
         r = run("sim", os.path.join(self.DATA, "p2_simple.json"), "--cycle", "UDDS", "--dt", "0")
         self.assertEqual(r.returncode, 1)
         self.assertIn("parameter dt_s: expected a number in (0, 1], got 0", r.stderr)

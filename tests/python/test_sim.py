@@ -50,8 +50,8 @@ class TestSim(unittest.TestCase):
         with self.assertRaises(powertrain.RangeError):
             sim.set("brake_pedal", math.nan)
         sim.close()
-        with self.assertRaises(powertrain.UnsupportedError):
-            powertrain.Sim.from_file(os.path.join(DATA, "series_simple.json"))
+        with self.assertRaises(powertrain.PtIOError):
+            powertrain.Sim.from_file(os.path.join(DATA, "missing.json"))
 
     def test_snapshot_replay(self):
         sim = powertrain.Sim.from_file(P2).setup(initial_soc=0.32).initialise()

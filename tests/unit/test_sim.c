@@ -543,7 +543,12 @@ static double quasi_static_fuel(const pt_powertrain *p, const double *ser, size_
         double w, t, dw;
         pt_powertrain_wheel(p, v, a, 0.0, &w, &t, &dw);
         double u = 1.0;
-        if (o[PT_SIM_OUT_ENGINE_ON] > 0.5 && o[PT_SIM_OUT_CLUTCH_STATE] != PT_CLUTCH_OPEN) {
+        if (p->arch == PT_ARCH_SERIES) { /* the genset's brake power over its rated power */
+            double we = o[PT_SIM_OUT_ENGINE_SPEED];
+            u = o[PT_SIM_OUT_ENGINE_ON] > 0.5 ? (o[PT_SIM_OUT_ENGINE_TORQUE] - p->acc_mech_w / we) * we /
+                                                    p->engine->rated_power_w
+                                              : 0.0;
+        } else if (o[PT_SIM_OUT_ENGINE_ON] > 0.5 && o[PT_SIM_OUT_CLUTCH_STATE] != PT_CLUTCH_OPEN) {
             double we = o[PT_SIM_OUT_ENGINE_SPEED];
             u = motor_share(p, o[PT_SIM_OUT_ENGINE_TORQUE] - p->acc_mech_w / we, o[PT_SIM_OUT_MOTOR_TORQUE]);
         }
@@ -571,7 +576,12 @@ static double cycle_step_fuel(const pt_powertrain *p, const pt_cycle *c, const d
         double w, t, dw;
         pt_powertrain_wheel(p, c->v_mean_m_s[k], c->accel_m_s2[k], c->grade_mean[k], &w, &t, &dw);
         double u = 1.0;
-        if (o[PT_SIM_OUT_ENGINE_ON] > 0.5 && o[PT_SIM_OUT_CLUTCH_STATE] != PT_CLUTCH_OPEN) {
+        if (p->arch == PT_ARCH_SERIES) { /* the genset's brake power over its rated power */
+            double we = o[PT_SIM_OUT_ENGINE_SPEED];
+            u = o[PT_SIM_OUT_ENGINE_ON] > 0.5 ? (o[PT_SIM_OUT_ENGINE_TORQUE] - p->acc_mech_w / we) * we /
+                                                    p->engine->rated_power_w
+                                              : 0.0;
+        } else if (o[PT_SIM_OUT_ENGINE_ON] > 0.5 && o[PT_SIM_OUT_CLUTCH_STATE] != PT_CLUTCH_OPEN) {
             double we = o[PT_SIM_OUT_ENGINE_SPEED];
             u = motor_share(p, o[PT_SIM_OUT_ENGINE_TORQUE] - p->acc_mech_w / we, o[PT_SIM_OUT_MOTOR_TORQUE]);
         }
@@ -587,10 +597,12 @@ static double cycle_step_fuel(const pt_powertrain *p, const pt_cycle *c, const d
 
 static void test_cycles(void)
 {
-    pt_powertrain *pts[4] = {load("p2_simple.json", NULL, NULL), load("bev_simple.json", BEV_BIG_PACK),
-                             load("conventional_simple.json", NULL, NULL), load("coupled_simple.json", NULL, NULL)};
-    const char *names[4] = {"p2_simple", "bev_simple (10 strings)", "conventional_simple", "coupled_simple"};
-    for (int k = 0; k < 4; ++k) {
+    pt_powertrain *pts[5] = {load("p2_simple.json", NULL, NULL), load("bev_simple.json", BEV_BIG_PACK),
+                             load("conventional_simple.json", NULL, NULL), load("coupled_simple.json", NULL, NULL),
+                             load("series_simple.json", NULL, NULL)};
+    const char *names[5] = {"p2_simple", "bev_simple (10 strings)", "conventional_simple", "coupled_simple",
+                            "series_simple"};
+    for (int k = 0; k < 5; ++k) {
         if (!pts[k]) continue;
         for (int j = 0; j < 8; ++j) {
             pt_cycle *c = NULL;
@@ -612,8 +624,9 @@ static void test_cycles(void)
                    sum[PT_SIM_SUM_DISTANCE_M], dist, fuel, qs, fuel > 0 ? 100.0 * (fuel - qs) / qs : 0.0,
                    qc, fuel > 0 ? 100.0 * (fuel - qc) / qc : 0.0, sum[PT_SIM_SUM_FINAL_SOC]);
             /* the brief's aim, under 1 km/h, for the P2 and the BEV; the
-             * conventional car (1 l, 41 kW) and the torque-coupled hybrid
-             * lack the power for parts of US06 (and the 1 l car for WLTC) */
+             * conventional car (1 l, 41 kW), the torque-coupled and the
+             * series hybrids lack the power for parts of US06 (and the 1 l
+             * car for WLTC) */
             CHECK(sum[PT_SIM_SUM_RMS_ERROR_KMH] < (k < 2 ? 1.0 : 3.0));
             CHECK_REL(sum[PT_SIM_SUM_DISTANCE_M], dist, k < 2 ? 0.005 : 0.02);
             /* on the cycle's steps, for the P2, within 2 % (measured:
