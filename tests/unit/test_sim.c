@@ -487,6 +487,114 @@ static void test_lags(void)
     pt_powertrain_free(p);
 }
 
+/* Paper 001's HCU on the P2: a light cruise is electric; below soc_low the
+ * engine runs and charges (motor torque < 0, battery power < 0); full pedal
+ * is hybrid (both driving). */
+static void test_hcu(void)
+{
+    pt_powertrain *p = load("p2_simple.json", NULL, NULL);
+    if (!p) return;
+    double socs[2] = {0.6, 0.25};
+    for (int k = 0; k < 2; ++k) {
+        pt_sim *s = ready(p);
+        CHECK_OK(pt_sim_set_param(s, PT_SIM_P_INITIAL_SPEED, 50.0 / 3.6));
+        CHECK_OK(pt_sim_set_param(s, PT_SIM_P_INITIAL_SOC, socs[k]));
+        CHECK_OK(pt_sim_initialise(s));
+        CHECK_OK(pt_sim_set_input(s, PT_SIM_IN_TARGET_SPEED, 50.0 / 3.6));
+        for (int n = 0; n < 500; ++n) CHECK_OK(pt_sim_step(s));
+        double o[PT_SIM_OUT_COUNT];
+        CHECK_OK(pt_sim_get_outputs(o, PT_SIM_OUT_COUNT, s));
+        printf("HCU at 50 km/h, SOC %.2f: mode %g, engine %g, motor %.1f N m, battery %.0f W\n", socs[k],
+               o[PT_SIM_OUT_MODE], o[PT_SIM_OUT_ENGINE_ON], o[PT_SIM_OUT_MOTOR_TORQUE], o[PT_SIM_OUT_BATTERY_POWER]);
+        CHECK_NEAR(o[PT_SIM_OUT_SPEED], 50.0 / 3.6, 0.01);
+        if (k == 0) {
+            CHECK(o[PT_SIM_OUT_MODE] == PT_MODE_MOTOR_ONLY && o[PT_SIM_OUT_ENGINE_ON] == 0.0);
+            CHECK(o[PT_SIM_OUT_CLUTCH_STATE] == PT_CLUTCH_OPEN && o[PT_SIM_OUT_BATTERY_POWER] > 0.0);
+        } else {
+            CHECK(o[PT_SIM_OUT_MODE] == PT_MODE_CHARGING && o[PT_SIM_OUT_ENGINE_ON] == 1.0);
+            CHECK(o[PT_SIM_OUT_MOTOR_TORQUE] < 0.0 && o[PT_SIM_OUT_BATTERY_POWER] < 0.0);
+            CHECK(o[PT_SIM_OUT_CLUTCH_STATE] == PT_CLUTCH_LOCKED);
+        }
+        /* full pedal: both drive */
+        CHECK_OK(pt_sim_set_input(s, PT_SIM_IN_TARGET_SPEED, -1.0));
+        CHECK_OK(pt_sim_set_input(s, PT_SIM_IN_ACCEL_PEDAL, 1.0));
+        CHECK_OK(pt_sim_step(s));
+        CHECK_OK(pt_sim_get_outputs(o, PT_SIM_OUT_COUNT, s));
+        CHECK(o[PT_SIM_OUT_MODE] == PT_MODE_HYBRID && o[PT_SIM_OUT_MOTOR_TORQUE] > 0.0);
+        pt_sim_free(s);
+    }
+    pt_powertrain_free(p);
+}
+
+/* Regenerative braking: a light brake is all regenerative (no friction),
+ * a full brake puts the motor at its generating limit and the friction
+ * brakes make up the rest of mass x brake_max_decel. */
+static void test_regen(void)
+{
+    pt_powertrain *p = load("bev_simple.json", BEV_BIG_PACK);
+    if (!p) return;
+    pt_sim *s = ready(p);
+    double v0 = 20.0;
+    CHECK_OK(pt_sim_set_param(s, PT_SIM_P_INITIAL_SPEED, v0));
+    CHECK_OK(pt_sim_initialise(s));
+    CHECK_OK(pt_sim_set_input(s, PT_SIM_IN_BRAKE_PEDAL, 0.05));
+    CHECK_OK(pt_sim_step(s));
+    double o[PT_SIM_OUT_COUNT];
+    CHECK_OK(pt_sim_get_outputs(o, PT_SIM_OUT_COUNT, s));
+    CHECK(o[PT_SIM_OUT_MODE] == PT_MODE_REGEN && o[PT_SIM_OUT_BATTERY_POWER] < 0.0);
+    CHECK_NEAR(o[PT_SIM_OUT_BRAKE_FORCE], 0.0, 1e-9); /* rounding of demand - regenerated force */
+    /* the wheel braking force of the motor equals the demand 0.05 x 1500 x 8 */
+    const pt_gearbox *gb = p->gearbox;
+    double f_motor = -o[PT_SIM_OUT_MOTOR_TORQUE] * gb->total[0] / gb->eta_rev[0] / p->radius;
+    CHECK_REL(f_motor, 0.05 * 1500.0 * 8.0, 1e-9);
+    CHECK_OK(pt_sim_set_input(s, PT_SIM_IN_BRAKE_PEDAL, 1.0));
+    CHECK_OK(pt_sim_step(s));
+    CHECK_OK(pt_sim_get_outputs(o, PT_SIM_OUT_COUNT, s));
+    double v = o[PT_SIM_OUT_SPEED], vprev = v - o[PT_SIM_OUT_ACCEL] * 0.01;
+    double wm0 = vprev / p->radius * gb->total[0];
+    double tgen = pt_motor_tgen(p->motor, wm0, 0);
+    CHECK_REL(-o[PT_SIM_OUT_MOTOR_TORQUE], tgen, 1e-9);
+    f_motor = tgen * gb->total[0] / gb->eta_rev[0] / p->radius;
+    CHECK_REL(o[PT_SIM_OUT_BRAKE_FORCE], 1.0 * 1500.0 * 8.0 - f_motor, 1e-9);
+    pt_sim_free(s);
+    pt_powertrain_free(p);
+}
+
+/* Energy: with lossless motor and gearbox, no road load and no accessories,
+ * the electrical energy drawn at the motor equals the kinetic energy gained,
+ * 1/2 m v^2, to 0.2 % (the torque is held over each step while the speed
+ * moves: an O(dt) difference, a dt / (2 t) relative error). */
+static void test_energy(void)
+{
+    pt_powertrain *p = from_text(
+        "{\"type\": \"powertrain\", \"architecture\": \"bev\","
+        " \"vehicle\": {\"mass_kg\": 1500, \"wheel_radius_m\": 0.32, \"rotating_mass_factor\": 1.0,"
+        "  \"drag_coefficient\": 0.3, \"frontal_area_m2\": 2.2, \"air_density_kg_m3\": 1e-9,"
+        "  \"rolling_resistance_coefficient\": 0},"
+        " \"motor\": {\"rated_power_w\": 50000, \"peak_power_w\": 100000, \"base_speed_rad_s\": 300,"
+        "  \"max_speed_rad_s\": 1200, \"efficiency\": 1},"
+        " \"battery\": {\"builtin\": \"battery_li7_saft\", \"modules_in_series\": 40},"
+        " \"gearbox\": {\"ratios\": [1.0], \"final_drive_ratio\": 8.0, \"efficiency\": 1}}");
+    if (!p) return;
+    pt_sim *s = ready(p);
+    CHECK_OK(pt_sim_initialise(s));
+    CHECK_OK(pt_sim_set_input(s, PT_SIM_IN_ACCEL_PEDAL, 0.4));
+    double e_el = 0.0;
+    for (int n = 0; n < 1000; ++n) {
+        CHECK_OK(pt_sim_step(s));
+        double pb;
+        pt_sim_get_output(&pb, s, PT_SIM_OUT_BATTERY_POWER);
+        e_el += pb * 0.01;
+    }
+    double v;
+    pt_sim_get_output(&v, s, PT_SIM_OUT_SPEED);
+    double ke = 0.5 * 1500.0 * v * v;
+    printf("energy: %.1f kJ drawn, %.1f kJ kinetic at %.2f m/s\n", e_el / 1e3, ke / 1e3, v);
+    CHECK_REL(e_el, ke, 2e-3);
+    pt_sim_free(s);
+    pt_powertrain_free(p);
+}
+
 /* Paper 001: the run stops when the fuel used reaches the tank's content. */
 static void test_fuel_tank(void)
 {
@@ -662,6 +770,9 @@ int main(int argc, char **argv)
     test_stall();
     test_lags();
     test_fuel_tank();
+    test_hcu();
+    test_regen();
+    test_energy();
     test_cycles();
     return pt_test_done("sim");
 }
