@@ -522,8 +522,8 @@ pt_status pt_sim_step_(pt_sim *sim)
 
     /* ---- gear for the next step -------------------------------------------------- */
     s.v = v_new;
-    s.t += dt;
     s.steps += 1.0;
+    s.t = s.steps * dt; /* no accumulated rounding: dt is fixed from SETUP on */
     s.shift_timer += dt;
     int g_next = choose_gear(sim, &s, g, v_new, acc);
     if (g_next != g) {
