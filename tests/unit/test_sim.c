@@ -760,6 +760,51 @@ static void test_cycles(void)
     }
 }
 
+/* Trace following with the lags of paper 001 switched on (engine 0.3 s,
+ * motor 0.05 s): the driver still follows UDDS and WLTC within 1 km/h RMS. */
+static void test_cycles_with_lags(void)
+{
+    pt_powertrain *p = load("p2_simple.json", "{\"builtin\": \"engine_ci60_mercedes_1p7l\"}",
+                            "{\"builtin\": \"engine_ci60_mercedes_1p7l\", \"torque_time_constant_s\": 0.3}");
+    if (!p) return;
+    pt_powertrain *q = NULL;
+    {
+        /* and the motor's: patch the written-out document */
+        size_t need = 0;
+        pt_powertrain_to_json(NULL, 0, &need, p);
+        char *b = malloc(need + 64);
+        CHECK_OK(pt_powertrain_to_json(b, need + 1, &need, p));
+        char *m = strstr(b, "\"motor\"");
+        char *at = m ? strstr(m, "\"time_constant_s\":") : NULL;
+        CHECK(at != NULL);
+        if (at) {
+            char *num = at + strlen("\"time_constant_s\":");
+            while (*num == ' ' || *num == '\t') ++num;
+            CHECK(*num == '0' && num[1] != '.');
+            memmove(num + 4, num + 1, strlen(num + 1) + 1);
+            memcpy(num, "0.05", 4);
+            q = from_text(b);
+        }
+        free(b);
+    }
+    const char *names[2] = {"UDDS", "WLTC_3b"};
+    for (int j = 0; j < 2 && q; ++j) {
+        pt_cycle *c = NULL;
+        CHECK_OK(pt_cycle_new_builtin(&c, names[j]));
+        pt_sim *s = ready(q);
+        CHECK_OK(pt_sim_initialise(s));
+        double sum[PT_SIM_SUM_COUNT];
+        CHECK_OK(pt_sim_run_cycle(sum, PT_SIM_SUM_COUNT, NULL, 0, NULL, s, c, 1));
+        printf("p2_simple with lags (engine 0.3 s, motor 0.05 s) %-8s rms %.3f km/h, max %.2f km/h, fuel %.1f g\n",
+               names[j], sum[PT_SIM_SUM_RMS_ERROR_KMH], sum[PT_SIM_SUM_MAX_ERROR_KMH], sum[PT_SIM_SUM_FUEL_KG] * 1e3);
+        CHECK(sum[PT_SIM_SUM_RMS_ERROR_KMH] < 1.0);
+        pt_sim_free(s);
+        pt_cycle_free(c);
+    }
+    pt_powertrain_free(q);
+    pt_powertrain_free(p);
+}
+
 int main(int argc, char **argv)
 {
     if (argc > 1) data_dir = argv[1];
@@ -774,5 +819,6 @@ int main(int argc, char **argv)
     test_regen();
     test_energy();
     test_cycles();
+    test_cycles_with_lags();
     return pt_test_done("sim");
 }
