@@ -1,9 +1,11 @@
+# The command-line tool: one source file per subcommand.
 powertrain_cli = executable('powertrain',
   'cli/main.c',
   'cli/out.c',
   'cli/svg.c',
   'cli/cmd_info.c',
   'cli/cmd_perf.c',
+  'cli/cmd_sim.c',
   dependencies: [libpowertrain_dep, m_dep],
   install: true)
 
@@ -11,3 +13,7 @@ powertrain_cli = executable('powertrain',
 perf_paper000 = executable('perf_paper000', 'perf_paper000.c',
   dependencies: [libpowertrain_dep],
   install: false)
+
+# A test bench over the pt_sim API (examples/testbench.c), also a test.
+testbench = executable('testbench', 'testbench.c',
+  dependencies: [libpowertrain_dep, m_dep])

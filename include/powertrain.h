@@ -51,5 +51,6 @@
 
 #include <powertrain/powertrain.h>
 #include <powertrain/perf.h>
+#include <powertrain/sim.h>
 
 #endif /* POWERTRAIN_H */

@@ -9,6 +9,8 @@ pt_sources = files(
   'analysis/dp_pool.c',
   'analysis/perf.c',
   'analysis/perf_match.c',
+  'analysis/sim.c',
+  'analysis/sim_step.c',
   'check.c',
   'powertrain/operating_point.c',
   'powertrain/powertrain.c',

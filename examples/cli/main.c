@@ -5,6 +5,7 @@
  *   powertrain list            built-in components and cycles
  *   powertrain check FILE...   validate JSON files and say what each is
  *   powertrain perf FILE       top speed, gradeability, 0-100 km/h per drive mode
+ *   powertrain sim VEHICLE.json --cycle NAME|FILE [--dt S]   forward simulation of a cycle
  *
  * Every subcommand takes --json to print its result as one JSON object. */
 #include <stdio.h>
@@ -27,6 +28,8 @@ static void usage(FILE *f)
           "  perf FILE [--mode electric|engine|hybrid] [--ignore-adhesion]\n"
           "                   top speed, gradeability, 0-100 km/h per drive mode,\n"
           "                   component matching and the check against \"targets\"\n"
+          "  sim VEHICLE.json --cycle NAME|FILE [--dt S]\n"
+          "                   forward (dynamic) simulation of a drive cycle\n"
           "  help             this text\n"
           "\n"
           "options:\n"
@@ -65,6 +68,7 @@ int main(int argc, char **argv)
     if (strcmp(cmd, "list") == 0) return cmd_list(&o);
     if (strcmp(cmd, "check") == 0) return cmd_check(&o, n - 1, args + 1);
     if (strcmp(cmd, "perf") == 0) return cmd_perf(&o, n - 1, args + 1);
+    if (strcmp(cmd, "sim") == 0) return cmd_sim(&o, n - 1, args + 1);
     if (strcmp(cmd, "help") == 0 || strcmp(cmd, "--help") == 0 || strcmp(cmd, "-h") == 0) {
         usage(stdout);
         return 0;

@@ -29,6 +29,7 @@ pt_public_headers = files(
   'table.h',
   'vehicle.h',
   'perf.h',
+  'sim.h',
 )
 
 install_headers(pt_public_headers, pt_version_h, subdir: 'powertrain')

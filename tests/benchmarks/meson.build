@@ -18,3 +18,6 @@ benchmark('engine', bench_engine, timeout: 300)
 # A full performance evaluation (top speed, grade, 0-100, curves) of one vehicle.
 bench_perf = executable('bench_perf', 'bench_perf.c', dependencies: [libpowertrain_dep])
 benchmark('perf', bench_perf, args: [meson.project_source_root() / 'examples' / 'vehicles'], timeout: 120)
+# Forward simulation of a WLTC at 10 ms steps (ms per run; aim <= 50 ms).
+bench_sim = executable('bench_sim', 'bench_sim.c', dependencies: [libpowertrain_dep])
+benchmark('sim', bench_sim, args: [meson.project_source_root() / 'tests/data'], timeout: 300)

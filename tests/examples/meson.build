@@ -21,3 +21,5 @@ test('perf_paper000', python3,
   env: pt_perf_env,
   depends: perf_paper000,
   suite: 'examples', timeout: 60)
+# The test bench example over the pt_sim API (exit 0: trace followed, replay identical).
+test('testbench', testbench, suite: 'examples', timeout: 60)

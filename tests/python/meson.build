@@ -21,6 +21,7 @@ pt_python_tests = [
   'test_sweep',
   'test_plot',
   'test_perf',
+  'test_sim',
 ]
 if get_option('python_tests')
   foreach pyname, py : pt_pythons

@@ -18,6 +18,7 @@ from .motor import Motor
 from .battery import Battery
 from .engine import Engine
 from .powertrain_ import Powertrain
+from .sim import Sim
 
 __version__ = _lib.pt_version_string().decode()
 version_number = _lib.pt_version_number()
@@ -35,6 +36,7 @@ __all__ = [
     "Planetary",
     "Powertrain",
     "PowertrainError",
+    "Sim",
     "Table1D",
     "Table2D",
     "Vehicle",
