@@ -83,7 +83,7 @@ static pt_sim *ready(const pt_powertrain *p)
 /* The BEV of bev_simple.json with 10 strings of its 40-module pack: its own
  * 1.9 kWh pack (40 x 7.2 V x 6.5 A h) runs empty within a few kilometres,
  * so the longer cycles cannot be driven with it. */
-#define BEV_BIG_PACK "\"modules_in_series\": 40}", "\"modules_in_series\": 40, \"strings_in_parallel\": 10}"
+#define BEV_BIG_PACK NULL, NULL /* bev_simple.json has a 19 kWh pack (10 strings) */
 
 /* ---- state machine -------------------------------------------------------------- */
 
