@@ -21,6 +21,7 @@ pt_unit_tests = {
   'motor': ['unit/test_motor.c'],
   'battery': ['unit/test_battery.c'],
   'engine': ['unit/test_engine.c'],
+  'powertrain_op': ['unit/test_powertrain_op.c'],
 }
 foreach name, srcs : pt_unit_tests
   exe = executable('test_' + name, srcs,

@@ -76,6 +76,7 @@ static int motor_point(const pt_motor *m, double w, double T, double *p_el)
  * generating limit; returns the torque regenerated. */
 static double regen_torque(const pt_motor *m, double w, double T, double u)
 {
+    if (T >= 0.0) return T; /* the motor's own inertia needs more than the braking gives: nothing to regenerate */
     double t = clamp01(u) * T, lim = -pt_motor_tgen(m, fabs(w), ENV_PEAK);
     return t < lim ? lim : t;
 }
@@ -144,19 +145,22 @@ static void eval_conventional(const pt_powertrain *p, double t_w, int g, double 
     }
     /* braking: fuel cut-off and engine drag while coupled, friction for the rest */
     if (w_in >= e->idle_w) {
+        /* engine torque = shaft torque + J_e w' + accessories (paper 001 eq. 1, first line) */
         double t_acc = w_in > 0.0 ? p->acc_mech_w / w_in : 0.0;
-        double t_total = T - (p->add_inertias ? e->inertia_kg_m2 * dw_in : 0.0) + t_acc;
+        double t_je = p->add_inertias ? e->inertia_kg_m2 * dw_in : 0.0;
+        double t_total = T + t_je + t_acc;
         double drag = pt_engine_drag_at(e, w_in);
         if (t_total < drag) t_total = drag; /* the engine absorbs down to its drag torque */
-        double t_shaft = t_total - t_acc + (p->add_inertias ? e->inertia_kg_m2 * dw_in : 0.0);
+        double t_shaft = t_total - t_acc - t_je;
         op->v[PT_OP_ENGINE_SPEED] = w_in;
         op->v[PT_OP_ENGINE_TORQUE] = t_total;
         op->v[PT_OP_FUEL_RATE] = pt_engine_fuel_raw(e, w_in, t_total); /* 0 under fuel cut-off */
         op->v[PT_OP_ENGINE_ON] = 1;
         op->v[PT_OP_BRAKE_TORQUE] = brake_at_wheels(p, g, w_in, t_shaft - (T - t_in), t_w);
-    } else { /* below idle the clutch opens: the engine idles, the brakes stop the car */
+    } else { /* below idle the clutch opens: the engine idles, the brakes stop the car and
+              * absorb what the gearbox input inertia releases */
         engine_idle(p, op);
-        op->v[PT_OP_BRAKE_TORQUE] = t_w < 0.0 ? -t_w : 0.0;
+        op->v[PT_OP_BRAKE_TORQUE] = brake_at_wheels(p, g, w_in, -(T - t_in), t_w);
     }
 }
 
