@@ -7,6 +7,8 @@ pt_sources = files(
   'core/version.c',
   'analysis/dp.c',
   'analysis/dp_pool.c',
+  'analysis/backward.c',
+  'analysis/ems_rules.c',
   'check.c',
   'powertrain/operating_point.c',
   'powertrain/powertrain.c',

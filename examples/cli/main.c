@@ -4,6 +4,7 @@
  *   powertrain --version       library version
  *   powertrain list            built-in components and cycles
  *   powertrain check FILE...   validate JSON files and say what each is
+ *   powertrain cycle VEHICLE.json --cycle NAME|FILE   backward drive-cycle simulation
  *
  * Every subcommand takes --json to print its result as one JSON object. */
 #include <stdio.h>
@@ -23,6 +24,8 @@ static void usage(FILE *f)
           "  --version        print the library version\n"
           "  list             list built-in components and drive cycles\n"
           "  check FILE...    validate JSON files and describe them\n"
+          "  cycle VEHICLE.json --cycle NAME|FILE [--csv SERIES.csv] [--charge-sustaining] [--soc0 X]\n"
+          "                   backward drive-cycle simulation: fuel, electric energy, SOC, energy audit\n"
           "  help             this text\n"
           "\n"
           "options:\n"
@@ -60,6 +63,7 @@ int main(int argc, char **argv)
     if (strcmp(cmd, "--version") == 0 || strcmp(cmd, "version") == 0) return cmd_version(&o);
     if (strcmp(cmd, "list") == 0) return cmd_list(&o);
     if (strcmp(cmd, "check") == 0) return cmd_check(&o, n - 1, args + 1);
+    if (strcmp(cmd, "cycle") == 0) return cmd_cycle(&o, n - 1, args + 1);
     if (strcmp(cmd, "help") == 0 || strcmp(cmd, "--help") == 0 || strcmp(cmd, "-h") == 0) {
         usage(stdout);
         return 0;

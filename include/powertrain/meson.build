@@ -28,6 +28,7 @@ pt_public_headers = files(
   'status.h',
   'table.h',
   'vehicle.h',
+  'backward.h',
 )
 
 install_headers(pt_public_headers, pt_version_h, subdir: 'powertrain')

@@ -265,6 +265,16 @@ FUNCTIONS = {
                                                ctypes.c_double, ctypes.c_int32, ctypes.c_double]),
     "pt_powertrain_max_tractive_force": (status, [c_double_p, c_int32_p, handle, ctypes.c_int32, ctypes.c_int32,
                                                   ctypes.c_double]),
+    # backward.h
+    "pt_backward_new": (status, [handle_p, handle]),
+    "pt_backward_free": (None, [handle]),
+    "pt_backward_run": (status, [handle, handle, ctypes.c_double, ctypes.c_int32]),
+    "pt_backward_channel": (status, [c_double_p, ctypes.c_size_t, c_size_t_p, handle, ctypes.c_int32]),
+    "pt_backward_channel_name": (ctypes.c_char_p, [ctypes.c_int32]),
+    "pt_backward_figure": (status, [c_double_p, handle, ctypes.c_int32]),
+    "pt_backward_figure_name": (ctypes.c_char_p, [ctypes.c_int32]),
+    "pt_backward_summary_json": (status, [ctypes.c_char_p, ctypes.c_size_t, c_size_t_p, handle]),
+    "pt_backward_to_csv": (status, [ctypes.c_char_p, ctypes.c_size_t, c_size_t_p, handle]),
 }
 
 

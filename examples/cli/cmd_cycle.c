@@ -1,0 +1,148 @@
+/* powertrain cycle VEHICLE.json --cycle NAME|FILE [--csv SERIES.csv]
+ *                  [--charge-sustaining] [--soc0 X]
+ * Backward drive-cycle simulation (powertrain/backward.h). */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <powertrain.h>
+
+#include "commands.h"
+#include "out.h"
+
+static int usage_cycle(void)
+{
+    fputs("usage: powertrain cycle VEHICLE.json --cycle NAME|FILE [--json] [--csv SERIES.csv] "
+          "[--charge-sustaining] [--soc0 X]\n",
+          stderr);
+    return 2;
+}
+
+static pt_status load_cycle(pt_cycle **out, const char *arg)
+{
+    size_t len = strlen(arg);
+    if (len > 4 && (strcmp(arg + len - 4, ".csv") == 0 || strcmp(arg + len - 4, ".CSV") == 0))
+        return pt_cycle_new_from_csv_file(out, arg, 0);
+    if (len > 5 && strcmp(arg + len - 5, ".json") == 0) return pt_cycle_new_from_file(out, arg);
+    return pt_cycle_new_builtin(out, arg);
+}
+
+static double fig(const pt_backward *sim, pt_backward_figure_id f)
+{
+    double v = 0.0;
+    pt_backward_figure(&v, sim, f);
+    return v;
+}
+
+/* A text from a (buf, cap, needed) function of the simulator, malloc'd. */
+static char *text_of(pt_status (*fn)(char *, size_t, size_t *, const pt_backward *), const pt_backward *sim)
+{
+    size_t needed = 0;
+    fn(NULL, 0, &needed, sim);
+    char *t = needed ? malloc(needed) : NULL;
+    if (t && fn(t, needed, &needed, sim) != PT_OK) {
+        free(t);
+        t = NULL;
+    }
+    return t;
+}
+
+int cmd_cycle(const cli_opts *o, int argc, char **argv)
+{
+    const char *vehicle = NULL, *cycle_arg = NULL, *csv = NULL;
+    double soc0 = -1.0;
+    int32_t flags = PT_BACKWARD_DEFAULT;
+    for (int i = 0; i < argc; ++i) {
+        if (strcmp(argv[i], "--cycle") == 0 && i + 1 < argc) cycle_arg = argv[++i];
+        else if (strcmp(argv[i], "--csv") == 0 && i + 1 < argc) csv = argv[++i];
+        else if (strcmp(argv[i], "--charge-sustaining") == 0) flags |= PT_BACKWARD_CHARGE_SUSTAINING;
+        else if (strcmp(argv[i], "--soc0") == 0 && i + 1 < argc) {
+            char *end;
+            soc0 = strtod(argv[++i], &end);
+            if (*end || end == argv[i] || !(soc0 >= 0.0 && soc0 <= 1.0)) {
+                fprintf(stderr, "powertrain: --soc0 %s: expected a number in [0, 1]\n", argv[i]);
+                return 2;
+            }
+        } else if (argv[i][0] == '-' || vehicle) return usage_cycle();
+        else vehicle = argv[i];
+    }
+    if (!vehicle || !cycle_arg) return usage_cycle();
+    pt_powertrain *p = NULL;
+    pt_cycle *cy = NULL;
+    pt_backward *sim = NULL;
+    int rc = 0;
+    pt_status s = pt_powertrain_new_from_file(&p, vehicle);
+    if (s != PT_OK) return cli_fail(o, s, vehicle);
+    s = load_cycle(&cy, cycle_arg);
+    if (s != PT_OK) {
+        rc = cli_fail(o, s, cycle_arg);
+        goto done;
+    }
+    s = pt_backward_new(&sim, p);
+    if (s != PT_OK) {
+        rc = cli_fail(o, s, vehicle);
+        goto done;
+    }
+    s = pt_backward_run(sim, cy, soc0, flags);
+    if (s != PT_OK) {
+        rc = cli_fail(o, s, vehicle);
+        goto done;
+    }
+    if (csv) {
+        char *t = text_of(pt_backward_to_csv, sim);
+        FILE *f = t ? fopen(csv, "w") : NULL;
+        if (!f || fputs(t, f) < 0) {
+            fprintf(stderr, "powertrain: %s: cannot write the time series\n", csv);
+            if (f) fclose(f);
+            free(t);
+            rc = 1;
+            goto done;
+        }
+        fclose(f);
+        free(t);
+    }
+    if (o->json) {
+        char *t = text_of(pt_backward_summary_json, sim);
+        if (!t) {
+            rc = cli_fail(o, pt_last_status(), vehicle);
+            goto done;
+        }
+        /* the summary object with the inputs in front */
+        fputs("{\"ok\": true, \"vehicle\": ", stdout);
+        cli_print_json_string(stdout, vehicle);
+        fputs(", \"cycle\": ", stdout);
+        cli_print_json_string(stdout, pt_cycle_name(cy));
+        fputs(",", stdout);
+        fputs(t + 1, stdout);
+        fputs("\n", stdout);
+        free(t);
+    } else {
+        printf("cycle %s: %.3f km in %.0f s\n", pt_cycle_name(cy), fig(sim, PT_BWF_DISTANCE_M) / 1000.0,
+               fig(sim, PT_BWF_DURATION_S));
+        printf("  %-28s %12.4f kg  (%.3f L/100 km, corrected %.3f L/100 km)\n", "fuel", fig(sim, PT_BWF_FUEL_KG),
+               fig(sim, PT_BWF_FUEL_L_PER_100KM), fig(sim, PT_BWF_FUEL_CORRECTED_L_PER_100KM));
+        printf("  %-28s %12.2f g/km\n", "CO2", fig(sim, PT_BWF_CO2_G_PER_KM));
+        printf("  %-28s %12.3f kWh/100 km\n", "electric energy (battery)", fig(sim, PT_BWF_ELECTRIC_KWH_PER_100KM));
+        printf("  %-28s %12.4f -> %.4f\n", "SOC", fig(sim, PT_BWF_SOC_INITIAL), fig(sim, PT_BWF_SOC_FINAL));
+        printf("  %-28s %12.0f\n", "engine starts", fig(sim, PT_BWF_ENGINE_STARTS));
+        printf("  %-28s %12.3f km\n", "electric range", fig(sim, PT_BWF_ELECTRIC_RANGE_M) / 1000.0);
+        if (flags & PT_BACKWARD_CHARGE_SUSTAINING)
+            printf("  %-28s %12.0f\n", "charge-sustaining runs", fig(sim, PT_BWF_CS_ITERATIONS));
+        printf("  %-28s %12.0f (largest shortfall %.1f N)\n", "missed steps", fig(sim, PT_BWF_MISSES),
+               fig(sim, PT_BWF_MAX_SHORTFALL_N));
+        static const char *const modes[] = {"standstill", "engine only", "motor only", "hybrid",
+                                            "charging",   "regen",       "braking"};
+        printf("  mode shares:");
+        for (int m = 0; m < 7; ++m) printf(" %s %.1f %%%s", modes[m], 100.0 * fig(sim, PT_BWF_SHARE_STANDSTILL + m),
+                                           m < 6 ? "," : "\n");
+        printf("  energy audit (kJ):\n");
+        for (int f = PT_BWF_WHEEL_TRACTION_J; f <= PT_BWF_AUDIT_RESIDUAL_J; ++f)
+            printf("    %-26s %14.3f\n", pt_backward_figure_name(f), fig(sim, f) / 1000.0);
+        printf("    %-26s %14.3g\n", "audit_rel_error", fig(sim, PT_BWF_AUDIT_REL_ERROR));
+    }
+done:
+    pt_backward_free(sim);
+    pt_cycle_free(cy);
+    pt_powertrain_free(p);
+    return rc;
+}

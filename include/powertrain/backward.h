@@ -1,0 +1,215 @@
+/**
+ * @file powertrain/backward.h
+ * @brief Backward (quasi-static) drive-cycle simulation of any powertrain:
+ *        wheel demand of each step, gear choice, rule-based energy
+ *        management, operating point, battery SOC; time series, fuel and
+ *        electric energy, and an energy audit that closes.
+ *
+ * Each step k of a cycle is evaluated at its mean speed, acceleration and
+ * grade (see powertrain/cycle.h). The gear is the cycle's gear column when it
+ * has one, else the gearbox shift map when the gearbox has one, else the
+ * feasible gear of least cost (fuel power + equivalence factor x battery
+ * chemical power; battery power for a BEV). The control value of
+ * pt_powertrain_operating_point() comes from the rule-based strategy of the
+ * powertrain's "control" object (docs/json.md "control"). A step the
+ * powertrain cannot meet in any gear and control is a miss: it is counted,
+ * its force shortfall and the speed the full-load force would reach are
+ * recorded, and the simulation goes on along the trace.
+ *
+ * Use: pt_backward_new() (reads and checks the control object), then
+ * pt_backward_run() for each cycle, then read channels and figures. A
+ * pt_backward keeps the results of its last run; it is used by one thread at
+ * a time and borrows the powertrain, which must outlive it.
+ */
+#ifndef POWERTRAIN_BACKWARD_H
+#define POWERTRAIN_BACKWARD_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include <powertrain/cycle.h>
+#include <powertrain/export.h>
+#include <powertrain/powertrain.h>
+#include <powertrain/status.h>
+
+PT_BEGIN_DECLS
+
+/** Opaque simulator with the results of its last run. @since 0.1 */
+typedef struct pt_backward pt_backward;
+
+/** Flags of pt_backward_run(). @since 0.1 */
+typedef enum pt_backward_flag {
+    PT_BACKWARD_DEFAULT = 0,
+    /** iterate the initial SOC until the run ends where it started
+     *  (|dSOC * E_battery| < 0.5 % of the fuel energy); hybrids only */
+    PT_BACKWARD_CHARGE_SUSTAINING = 1
+} pt_backward_flag;
+
+/**
+ * Time series, one value per cycle step (pt_cycle_sample_count() - 1
+ * values), SI units. Engine and motor values are 0 when they are off.
+ * @since 0.1
+ */
+typedef enum pt_backward_channel_id {
+    PT_BW_TIME = 0,             /**< s, start of the step */
+    PT_BW_SPEED = 1,            /**< m/s, mean speed of the step (the trace) */
+    PT_BW_ACCEL = 2,            /**< m/s^2 */
+    PT_BW_DEMAND_FORCE = 3,     /**< N, tractive force demand at the wheels */
+    PT_BW_DEMAND_POWER = 4,     /**< W, demand force x speed */
+    PT_BW_GEAR = 5,             /**< 1-based gear */
+    PT_BW_CONTROL = 6,          /**< the control value u of the operating point */
+    PT_BW_ENGINE_SPEED = 7,     /**< rad/s */
+    PT_BW_ENGINE_TORQUE = 8,    /**< N m */
+    PT_BW_FUEL_RATE = 9,        /**< g/s (engine starts not included) */
+    PT_BW_ENGINE_ON = 10,       /**< 0 or 1 */
+    PT_BW_MOTOR_SPEED = 11,     /**< rad/s */
+    PT_BW_MOTOR_TORQUE = 12,    /**< N m */
+    PT_BW_MOTOR_EFFICIENCY = 13,/**< mechanical/electrical (motoring) or electrical/mechanical (generating); 0 idle */
+    PT_BW_MOTOR_POWER = 14,     /**< W electrical, + consumed */
+    PT_BW_GENERATOR_POWER = 15, /**< W electrical, - delivered (series) */
+    PT_BW_BATTERY_CURRENT = 16, /**< A, + discharge */
+    PT_BW_BATTERY_POWER = 17,   /**< W at the terminals, + discharge */
+    PT_BW_SOC = 18,             /**< SOC at the start of the step */
+    PT_BW_MODE = 19,            /**< a ::pt_op_mode (paper 002's five and standstill, braking) */
+    PT_BW_BRAKE_FORCE = 20,     /**< N, friction braking at the wheels (>= 0) */
+    PT_BW_CLUTCH_LOSS = 21,     /**< W, slipping clutch */
+    PT_BW_SHORTFALL_FORCE = 22, /**< N, demand minus full-load force on a missed step (0 when met) */
+    PT_BW_ACHIEVED_SPEED = 23,  /**< m/s at the end of the step: the trace, or on a miss what the full-load force reaches */
+    PT_BW_INFEASIBLE = 24,      /**< a ::pt_op_reason, 0 when the step was met */
+    PT_BW_DISTANCE = 25,        /**< m, at the end of the step */
+    PT_BW_CHANNEL_COUNT = 26
+} pt_backward_channel_id;
+
+/**
+ * Figures of the last run (pt_backward_figure()). Energies in J over the
+ * run. The audit (docs/models.md): fuel energy + battery chemical energy
+ * released = wheel energy (traction + braking, braking negative) + the losses
+ * + accessories + driveline inertia energy; the residual and its relative
+ * size are AUDIT_RESIDUAL_J and AUDIT_REL_ERROR.
+ * @since 0.1
+ */
+typedef enum pt_backward_figure_id {
+    PT_BWF_DISTANCE_M = 0,
+    PT_BWF_DURATION_S = 1,
+    PT_BWF_FUEL_G = 2,               /**< including engine starts */
+    PT_BWF_FUEL_KG = 3,
+    PT_BWF_FUEL_L_PER_100KM = 4,     /**< by the engine's fuel density */
+    PT_BWF_CO2_G_PER_KM = 5,         /**< fuel x CO2 factor (0 without an engine) */
+    PT_BWF_CO2_FACTOR = 6,           /**< g CO2 per g fuel used (0 if the fuel is unknown and not given) */
+    PT_BWF_ELECTRIC_KWH_PER_100KM = 7, /**< net battery terminal energy per distance (negative: net charged) */
+    PT_BWF_SOC_INITIAL = 8,
+    PT_BWF_SOC_FINAL = 9,
+    PT_BWF_FUEL_CORRECTED_G = 10,    /**< SOC-corrected fuel (docs/models.md) */
+    PT_BWF_FUEL_CORRECTED_L_PER_100KM = 11,
+    PT_BWF_ENGINE_STARTS = 12,
+    PT_BWF_MISSES = 13,              /**< steps not met */
+    PT_BWF_MAX_SHORTFALL_N = 14,
+    PT_BWF_CS_ITERATIONS = 15,       /**< runs made by PT_BACKWARD_CHARGE_SUSTAINING (1 otherwise) */
+    PT_BWF_ELECTRIC_RANGE_M = 16,    /**< distance before the first engine start (the whole run if none) */
+    PT_BWF_CD_DISTANCE_M = 17,       /**< distance in charge-depleting mode ("cd_cs" strategy; 0 otherwise) */
+    PT_BWF_SHARE_STANDSTILL = 18,    /**< time shares of the modes, PT_BWF_SHARE_STANDSTILL + ::pt_op_mode */
+    PT_BWF_SHARE_ENGINE_ONLY = 19,
+    PT_BWF_SHARE_MOTOR_ONLY = 20,
+    PT_BWF_SHARE_HYBRID = 21,
+    PT_BWF_SHARE_CHARGING = 22,
+    PT_BWF_SHARE_REGEN = 23,
+    PT_BWF_SHARE_BRAKING = 24,
+    PT_BWF_WHEEL_TRACTION_J = 25,    /**< sum of positive wheel energy */
+    PT_BWF_WHEEL_BRAKING_J = 26,     /**< sum of negative wheel energy (<= 0) */
+    PT_BWF_LOSS_GEARBOX_J = 27,
+    PT_BWF_LOSS_COUPLER_J = 28,
+    PT_BWF_LOSS_MOTOR_J = 29,
+    PT_BWF_LOSS_GENERATOR_J = 30,
+    PT_BWF_LOSS_BATTERY_J = 31,      /**< Rint losses R I^2 */
+    PT_BWF_LOSS_CLUTCH_J = 32,       /**< slip and clutch efficiency */
+    PT_BWF_LOSS_BRAKES_J = 33,       /**< friction brakes */
+    PT_BWF_LOSS_ENGINE_J = 34,       /**< fuel energy minus engine shaft work (starts included) */
+    PT_BWF_ACCESSORIES_J = 35,       /**< mechanical and electrical accessory energy */
+    PT_BWF_INERTIA_J = 36,           /**< kinetic energy taken up by component inertias */
+    PT_BWF_FUEL_ENERGY_J = 37,       /**< fuel x lower heating value, starts included */
+    PT_BWF_ENGINE_START_J = 38,      /**< of which engine starts */
+    PT_BWF_BATTERY_CHEMICAL_J = 39,  /**< sum of Voc I dt: chemical energy released (+) */
+    PT_BWF_BATTERY_STORED_CHANGE_J = 40, /**< -sum Voc eta I dt: change of stored energy */
+    PT_BWF_LOSS_COULOMBIC_J = 41,    /**< charge not stored (1 - eta_c), informative: chemical = -(stored + coulombic) */
+    PT_BWF_AUDIT_RESIDUAL_J = 42,    /**< sources minus sinks */
+    PT_BWF_AUDIT_REL_ERROR = 43,     /**< |residual| / (fuel energy + traction energy + sum |Voc I dt|) */
+    PT_BWF_FIGURE_COUNT = 44
+} pt_backward_figure_id;
+
+/**
+ * A simulator for a powertrain: reads and checks its "control" object
+ * (keys of the strategy; unknown keys are refused).
+ * @param[out] out  the simulator, NULL on failure
+ * @return PT_OK; PT_E_INVALID_ARG for NULL; PT_E_SCHEMA or PT_E_RANGE for a
+ *         bad control object, the message naming the JSON pointer
+ *         ("/control/soc_low: expected a number in [0, 1], got 1.5");
+ *         PT_E_UNSUPPORTED for a strategy the architecture cannot use; PT_E_NOMEM.
+ * @since 0.1
+ */
+PT_API pt_status pt_backward_new(pt_backward **out, const pt_powertrain *powertrain);
+
+/** Free; NULL is accepted. @since 0.1 */
+PT_API void pt_backward_free(pt_backward *sim);
+
+/**
+ * Simulate a cycle.
+ * @param soc0   initial SOC in [0, 1]; a negative value takes the control's
+ *               "soc_initial" (default: soc_max of the battery for "cd_cs", else
+ *               the strategy's target); ignored without a battery
+ * @param flags  ::pt_backward_flag bits
+ * @return PT_OK (misses are results, see PT_BWF_MISSES); PT_E_INVALID_ARG for
+ *         NULL or unknown flags; PT_E_RANGE for soc0 > 1 or not finite;
+ *         PT_E_UNSUPPORTED for PT_BACKWARD_CHARGE_SUSTAINING without both an
+ *         engine and a battery; PT_E_INFEASIBLE when the charge-sustaining
+ *         iteration does not converge in 60 runs (the results are those of the
+ *         last run); PT_E_NOMEM. On failure other than PT_E_INFEASIBLE the
+ *         simulator holds no results.
+ * @since 0.1
+ */
+PT_API pt_status pt_backward_run(pt_backward *sim, const pt_cycle *cycle, double soc0, int32_t flags);
+
+/**
+ * One channel of the last run into buf (cap values).
+ * @return PT_OK; PT_E_BUFFER_TOO_SMALL with *needed = steps when cap is too
+ *         small (buf may be NULL with cap 0); PT_E_STATE before a run;
+ *         PT_E_NOT_FOUND for an unknown channel; PT_E_INVALID_ARG.
+ * @since 0.1
+ */
+PT_API pt_status pt_backward_channel(double *buf, size_t cap, size_t *needed, const pt_backward *sim,
+                                     pt_backward_channel_id channel);
+
+/** Name of a channel ("speed_m_s", ...), NULL for an unknown id. @since 0.1 */
+PT_API const char *pt_backward_channel_name(pt_backward_channel_id channel);
+
+/**
+ * A figure of the last run.
+ * @return PT_OK; PT_E_STATE before a run; PT_E_NOT_FOUND for an unknown id;
+ *         PT_E_INVALID_ARG.
+ * @since 0.1
+ */
+PT_API pt_status pt_backward_figure(double *out_value, const pt_backward *sim, pt_backward_figure_id figure);
+
+/** Name of a figure ("fuel_kg", ...), NULL for an unknown id. @since 0.1 */
+PT_API const char *pt_backward_figure_name(pt_backward_figure_id figure);
+
+/**
+ * The summary of the last run as one JSON object: every figure by name,
+ * "mode_shares", "energy_audit" (every term, "residual_j", "rel_error"),
+ * "misses" (count, the first 100 missed steps, largest shortfall), the
+ * strategy and its parameters as used.
+ * @return PT_OK; PT_E_BUFFER_TOO_SMALL with *needed; PT_E_STATE before a
+ *         run; PT_E_NOMEM; PT_E_INVALID_ARG.
+ * @since 0.1
+ */
+PT_API pt_status pt_backward_summary_json(char *buf, size_t cap, size_t *needed, const pt_backward *sim);
+
+/**
+ * The time series of the last run as CSV text: a header of channel names and
+ * one row per step.
+ * @return as pt_backward_summary_json().
+ * @since 0.1
+ */
+PT_API pt_status pt_backward_to_csv(char *buf, size_t cap, size_t *needed, const pt_backward *sim);
+
+PT_END_DECLS
+
+#endif /* POWERTRAIN_BACKWARD_H */

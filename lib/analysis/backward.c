@@ -1,0 +1,781 @@
+/* Backward (quasi-static) drive-cycle simulation (docs/models.md "Backward
+ * simulation"): per step the wheel demand (pt_powertrain_wheel), the gear,
+ * the control value of the rule-based strategy (ems_rules.c), the operating
+ * point (pt_powertrain_eval), the battery current (Rint, paper 002 eq. 11)
+ * and SOC (eq. 12-13); time series, figures and an energy audit. */
+#include <powertrain/backward.h>
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "analysis/ems.h"
+#include "components/battery.h"
+#include "components/clutch.h"
+#include "components/coupler.h"
+#include "components/cycle.h"
+#include "components/engine.h"
+#include "components/gearbox.h"
+#include "components/motor.h"
+#include "components/vehicle.h"
+#include "core/error.h"
+#include "core/json.h"
+#include "powertrain/model.h"
+
+#define MISS_LIST_MAX 100
+#define CS_MAX_RUNS 60
+#define CS_TOLERANCE 0.005 /* |dSOC * E_battery| below this share of the fuel energy */
+
+/* Energy audit accumulators (J). */
+typedef struct audit {
+    double traction, braking, gearbox, coupler, motor, generator, battery, clutch, brakes, shaft, accessories,
+        inertia, fuel, start, chem, stored, coulombic;
+} audit;
+
+struct pt_backward {
+    const pt_powertrain *p;
+    pt_ems ems;
+    size_t steps, cap;
+    double *ch; /* channel c of step k at ch[c*cap + k] */
+    double fig[PT_BWF_FIGURE_COUNT];
+    size_t miss_step[MISS_LIST_MAX];
+    size_t n_miss_list;
+    bool has_results;
+    double e_batt_j; /* open-circuit energy SOC 0..1 */
+    double soc_lo, soc_hi;
+};
+
+static const char *const channel_names[PT_BW_CHANNEL_COUNT] = {
+    "time_s", "speed_m_s", "accel_m_s2", "demand_force_n", "demand_power_w", "gear", "control",
+    "engine_speed_rad_s", "engine_torque_nm", "fuel_rate_g_s", "engine_on", "motor_speed_rad_s",
+    "motor_torque_nm", "motor_efficiency", "motor_power_w", "generator_power_w", "battery_current_a",
+    "battery_power_w", "soc", "mode", "brake_force_n", "clutch_loss_w", "shortfall_force_n",
+    "achieved_speed_m_s", "infeasible", "distance_m"};
+
+static const char *const figure_names[PT_BWF_FIGURE_COUNT] = {
+    "distance_m", "duration_s", "fuel_g", "fuel_kg", "fuel_l_per_100km", "co2_g_per_km", "co2_g_per_g_fuel",
+    "electric_kwh_per_100km", "soc_initial", "soc_final", "fuel_corrected_g", "fuel_corrected_l_per_100km",
+    "engine_starts", "misses", "max_shortfall_n", "cs_iterations", "electric_range_m", "cd_distance_m",
+    "share_standstill", "share_engine_only", "share_motor_only", "share_hybrid", "share_charging", "share_regen",
+    "share_braking", "wheel_traction_j", "wheel_braking_j", "loss_gearbox_j", "loss_coupler_j", "loss_motor_j",
+    "loss_generator_j", "loss_battery_j", "loss_clutch_j", "loss_brakes_j", "loss_engine_j", "accessories_j",
+    "inertia_j", "fuel_energy_j", "engine_start_j", "battery_chemical_j", "battery_stored_change_j",
+    "loss_coulombic_j", "audit_residual_j", "audit_rel_error"};
+
+const char *pt_backward_channel_name(pt_backward_channel_id c)
+{
+    return (unsigned)c < PT_BW_CHANNEL_COUNT ? channel_names[c] : NULL;
+}
+
+const char *pt_backward_figure_name(pt_backward_figure_id f)
+{
+    return (unsigned)f < PT_BWF_FIGURE_COUNT ? figure_names[f] : NULL;
+}
+
+static bool is_parallel(const pt_powertrain *p) { return p->arch == PT_ARCH_TORQUE_COUPLED || p->arch == PT_ARCH_P2; }
+
+/* CO2 per gram of fuel, complete combustion: carbon mass fraction x 44.0095/12.011
+ * (gasoline 0.866, diesel 0.862 by mass). */
+static double co2_factor(const pt_ems *e, const pt_engine *eng)
+{
+    if (e->co2_factor > 0.0) return e->co2_factor;
+    if (!eng || !eng->fuel_name) return 0.0;
+    const double k = 44.0095 / 12.011;
+    char f[32];
+    size_t i = 0;
+    for (; eng->fuel_name[i] && i < sizeof f - 1; ++i) {
+        char ch = eng->fuel_name[i];
+        f[i] = (char)(ch >= 'A' && ch <= 'Z' ? ch - 'A' + 'a' : ch);
+    }
+    f[i] = 0;
+    if (strstr(f, "diesel")) return 0.862 * k;
+    if (strstr(f, "gasoline") || strstr(f, "petrol")) return 0.866 * k;
+    return 0.0;
+}
+
+pt_status pt_backward_new(pt_backward **out, const pt_powertrain *p)
+{
+    if (out) *out = NULL;
+    if (!out || !p) return pt_error(PT_E_INVALID_ARG, "pt_backward_new: NULL argument");
+    pt_backward *s = calloc(1, sizeof *s);
+    if (!s) return pt_error(PT_E_NOMEM, "pt_backward_new: out of memory");
+    s->p = p;
+    pt_status st = pt_ems_parse(&s->ems, p);
+    if (st != PT_OK) {
+        free(s);
+        return st;
+    }
+    if (p->battery) {
+        s->e_batt_j = p->battery->ecum[p->battery->soc.n - 1];
+        s->soc_lo = p->battery->spec.soc_min;
+        s->soc_hi = p->battery->spec.soc_max;
+    }
+    *out = s;
+    return PT_OK;
+}
+
+void pt_backward_free(pt_backward *s)
+{
+    if (!s) return;
+    free(s->ch);
+    free(s);
+}
+
+/* ---- one step --------------------------------------------------------------- */
+
+typedef struct step_ctx {
+    double v, w, t, dw, p_wheel, soc, voc, rdis, rchg, pmax, pmin;
+    bool standstill, electric;
+} step_ctx;
+
+typedef struct cand {
+    pt_op op;
+    int g;
+    double u, pb, i, r, cost;
+    int reason; /* 0 feasible */
+} cand;
+
+static void eval_u(const pt_backward *s, const step_ctx *x, int g, double u, cand *c)
+{
+    const pt_powertrain *p = s->p;
+    pt_powertrain_eval(p, x->w, x->t, x->dw, g, u, &c->op);
+    c->g = g;
+    c->u = u;
+    c->pb = c->op.v[PT_OP_BATTERY_POWER];
+    c->reason = (int)c->op.v[PT_OP_INFEASIBLE];
+    double fuel = c->op.v[PT_OP_FUEL_RATE] * (p->engine ? p->engine->lhv_j_g : 0.0);
+    if (p->battery) {
+        c->r = c->pb >= 0.0 ? x->rdis : x->rchg;
+        c->i = pt_battery_current_rint(x->voc, c->r, c->pb);
+        if (!c->reason && (c->pb > x->pmax || c->pb < x->pmin || (c->pb > 0.0 && x->soc <= 0.0)))
+            c->reason = PT_OP_BATTERY_LIMIT; /* beyond its power limits, or empty */
+        c->cost = p->engine ? fuel + s->ems.equivalence_factor * x->voc * c->i : c->pb;
+    } else {
+        c->r = c->i = 0.0;
+        c->cost = fuel;
+    }
+}
+
+/* The largest u in [lo, hi] (P decreasing in u: regeneration) or smallest
+ * (increasing) for which the battery power stays within [pmin, pmax]: the
+ * Illinois variant of false position on the limit that c (at u = from)
+ * violates, towards `to` (assumed within the limit). */
+static void solve_battery(const pt_backward *s, const step_ctx *x, int g, double from, double to, cand *c)
+{
+    double limit = c->pb > x->pmax ? x->pmax : x->pmin;
+    double ua = from, fa = c->pb - limit;
+    cand b;
+    eval_u(s, x, g, to, &b);
+    double ub = to, fb = b.pb - limit;
+    if (fa * fb > 0.0 || b.reason) { /* `to` violates too: nothing better */
+        if (!b.reason) *c = b;
+        return;
+    }
+    cand keep = b; /* the feasible end */
+    int side = 0;
+    for (int it = 0; it < 40 && fabs(fb) > 1e-9 * (fabs(limit) + 1.0); ++it) {
+        double um = ub - fb * (ub - ua) / (fb - fa);
+        cand m;
+        eval_u(s, x, g, um, &m);
+        double fm = m.pb - limit;
+        if (fm * fb > 0.0 || fm == 0.0) { /* same side as the feasible end */
+            ub = um;
+            fb = fm;
+            if (!m.reason || m.reason == PT_OP_BATTERY_LIMIT) keep = m;
+            if (side == 1) fa *= 0.5;
+            side = 1;
+        } else {
+            ua = um;
+            fa = fm;
+            if (side == -1) fb *= 0.5;
+            side = -1;
+        }
+        if (fabs(ub - ua) < 1e-12) break;
+    }
+    eval_u(s, x, g, keep.u, c); /* the feasible end, re-evaluated so every channel belongs to it */
+}
+
+/* Largest gearbox-input torque of the engine path (through clutch and coupler). */
+static double engine_path_max(const pt_powertrain *p, double w_in, double dw_in)
+{
+    const pt_engine *e = p->engine;
+    const pt_coupler *cp = p->coupler;
+    double s1 = cp ? cp->s1 : 1.0, eta1 = cp ? cp->eta1 : 1.0;
+    double w1 = s1 * w_in;
+    if (w1 > e->max_w) return 0.0;
+    double launch = e->min_run_w > e->idle_w ? e->min_run_w : e->idle_w;
+    double we = w1 < launch ? launch : w1;
+    double te = pt_engine_tmax_at(e, we) - p->acc_mech_w / we;
+    if (p->clutch && p->clutch->eta < 1.0) te *= p->clutch->eta;
+    if (w1 >= launch && p->add_inertias) te -= e->inertia_kg_m2 * s1 * dw_in;
+    if (!(te > 0.0)) return 0.0;
+    return pt_cp_path_out(s1, eta1, te, w1) * (1.0 - 1e-9); /* a hair inside full load */
+}
+
+/* The strategy's candidate in gear g (feasible if c->reason == 0). */
+static void gear_candidate(const pt_backward *s, step_ctx *x, pt_ems_state *st, int g, cand *c)
+{
+    const pt_powertrain *p = s->p;
+    const pt_gearbox *gb = p->gearbox;
+    const pt_ems *e = &s->ems;
+    double w_in, t_in, dw_in = x->dw * gb->total[g];
+    pt_gb_input(gb, g, x->w, x->t, &w_in, &t_in);
+    double jgb = p->add_inertias ? gb->inertia[g] * dw_in : 0.0;
+    switch (p->arch) {
+    case PT_ARCH_CONVENTIONAL: eval_u(s, x, g, 0.0, c); return;
+    case PT_ARCH_BEV: {
+        double T = t_in + (p->add_inertias ? (gb->inertia[g] + p->motor->spec.inertia_kg_m2) * dw_in : 0.0);
+        bool brake = !x->standstill && T < 0.0;
+        eval_u(s, x, g, brake ? e->regen_share : 1.0, c);
+        if (brake && c->pb < x->pmin && c->u > 0.0) solve_battery(s, x, g, c->u, 0.0, c);
+        return;
+    }
+    case PT_ARCH_SERIES: {
+        if (!x->standstill && x->t < 0.0) { /* braking: genset off, regenerate */
+            eval_u(s, x, g, e->regen_share, c);
+            if (c->pb < x->pmin && c->u > 0.0) solve_battery(s, x, g, c->u, 0.0, c);
+            return;
+        }
+        cand off;
+        eval_u(s, x, g, 0.0, &off);
+        double u = pt_ems_series_u(e, st, p, x->p_wheel, off.pb, x->soc, x->standstill);
+        if (u == 0.0) *c = off;
+        else eval_u(s, x, g, u, c);
+        if (c->pb > x->pmax && c->u < 1.0) solve_battery(s, x, g, c->u, 1.0, c);
+        else if (c->pb < x->pmin && c->u > 0.0) solve_battery(s, x, g, c->u, 0.0, c);
+        return;
+    }
+    case PT_ARCH_TORQUE_COUPLED:
+    case PT_ARCH_P2: break;
+    }
+    /* parallel hybrids */
+    if (x->standstill) {
+        eval_u(s, x, g, 1.0, c);
+        return;
+    }
+    const pt_coupler *cp = p->coupler;
+    double T3 = t_in + jgb;
+    if (T3 < 0.0) { /* braking: regenerate the share, within the charge limit */
+        eval_u(s, x, g, e->regen_share, c);
+        if (c->pb < x->pmin && c->u > 0.0) solve_battery(s, x, g, c->u, 0.0, c);
+        return;
+    }
+    if (x->electric) {
+        eval_u(s, x, g, 1.0, c);
+        if (!c->reason) return;
+    }
+    double t31max = engine_path_max(p, w_in, dw_in);
+    double assist = t31max > 0.0 && T3 > 0.0 ? 1.0 - t31max / T3 : 1.0;
+    if (assist > 1.0) assist = 1.0;
+    double u = pt_ems_parallel_hybrid_u(e, st, w_in, T3, t31max, x->soc);
+    eval_u(s, x, g, u, c);
+    if (c->reason == PT_OP_BATTERY_LIMIT) {
+        if (c->pb > x->pmax && u > assist) solve_battery(s, x, g, u, assist > 0.0 ? assist : 0.0, c);
+        else if (c->pb < x->pmin && u < 0.0) solve_battery(s, x, g, u, 0.0, c);
+    }
+    if (!c->reason) return;
+    /* fallbacks: engine alone (or at full load with assist), then electric */
+    const double alt[3] = {assist > 0.0 ? assist : 0.0, 0.0, 1.0};
+    for (int k = 0; k < 3; ++k) {
+        if (alt[k] == u) continue;
+        cand a;
+        eval_u(s, x, g, alt[k], &a);
+        if (!a.reason) {
+            *c = a;
+            return;
+        }
+    }
+    (void)cp;
+}
+
+/* Drive mode whose full-load force bounds the powertrain. */
+static pt_drive_mode strongest_mode(const pt_powertrain *p)
+{
+    if (is_parallel(p)) return PT_DRIVE_HYBRID;
+    return p->arch == PT_ARCH_CONVENTIONAL ? PT_DRIVE_ENGINE : PT_DRIVE_ELECTRIC;
+}
+
+/* ---- energy audit -------------------------------------------------------------- */
+
+/* Engine coupled to the gearbox input (speed w1 = s1 w_in) through the
+ * clutch: reconstruct the flows of the model's engine_drive from the
+ * operating point; returns the torque delivered to the coupler input. */
+static double audit_engine_drive(audit *A, const pt_powertrain *p, const pt_op *op, double w1, double dw1,
+                                 double dt)
+{
+    const pt_engine *e = p->engine;
+    double te = op->v[PT_OP_ENGINE_TORQUE], we = op->v[PT_OP_ENGINE_SPEED];
+    double tc = te - (we > 0.0 ? p->acc_mech_w / we : 0.0); /* into the clutch */
+    double ta = tc;
+    if (p->clutch && p->clutch->eta < 1.0) {
+        ta = tc * p->clutch->eta;
+        A->clutch += (tc - ta) * we * dt;
+    }
+    double launch = e->min_run_w > e->idle_w ? e->min_run_w : e->idle_w;
+    if (w1 < launch) { /* slipping clutch */
+        A->clutch += ta * (we - w1) * dt;
+        return ta;
+    }
+    double je = p->add_inertias ? e->inertia_kg_m2 * dw1 : 0.0;
+    A->inertia += je * w1 * dt;
+    return ta - je;
+}
+
+static void audit_step(audit *A, const pt_powertrain *p, const cand *c, double w, double dw, double voc,
+                       double eta_c, double dt)
+{
+    const pt_op *op = &c->op;
+    const pt_gearbox *gb = p->gearbox;
+    int g = c->g;
+    double t = op->v[PT_OP_WHEEL_TORQUE], b = op->v[PT_OP_BRAKE_TORQUE];
+    double pw = t * w;
+    if (pw > 0.0) A->traction += pw * dt;
+    else A->braking += pw * dt;
+    A->brakes += b * w * dt;
+    double t_go = t + b, w_in, t_gi;
+    pt_gb_input(gb, g, w, t_go, &w_in, &t_gi);
+    A->gearbox += (t_gi * w_in - t_go * w) * dt;
+    double dw_in = dw * gb->total[g];
+    double jgb = p->add_inertias ? gb->inertia[g] * dw_in : 0.0;
+    A->inertia += jgb * w_in * dt;
+    /* the model's branch: its gearbox input torque from the demand */
+    double w_m, t_m;
+    pt_gb_input(gb, g, w, t, &w_m, &t_m);
+    double T_model = t_m + jgb;
+    bool standstill = w == 0.0 && dw <= 0.0;
+    bool on = op->v[PT_OP_ENGINE_ON] > 0.5;
+    double we = op->v[PT_OP_ENGINE_SPEED], te = op->v[PT_OP_ENGINE_TORQUE];
+    if (on) {
+        A->shaft += te * we * dt;
+        if (we > 0.0) A->accessories += p->acc_mech_w * dt;
+        A->fuel += op->v[PT_OP_FUEL_RATE] * p->engine->lhv_j_g * dt;
+    }
+    if (p->motor) {
+        double tm = op->v[PT_OP_MOTOR_TORQUE], wm = op->v[PT_OP_MOTOR_SPEED];
+        A->motor += (op->v[PT_OP_MOTOR_POWER] - tm * wm) * dt;
+        const pt_coupler *cp = p->coupler;
+        double s2 = cp ? cp->s2 : 1.0, eta2 = cp ? cp->eta2 : 1.0;
+        double jm = p->add_inertias ? p->motor->spec.inertia_kg_m2 * s2 * dw_in : 0.0;
+        A->inertia += jm * wm * dt;
+        if (cp) {
+            double t2 = tm - jm;
+            A->coupler += (t2 * wm - pt_cp_path_out(s2, eta2, t2, wm) * w_in) * dt;
+        }
+    }
+    switch (p->arch) {
+    case PT_ARCH_SERIES:
+        if (on) A->generator += (te * we - (we > 0.0 ? p->acc_mech_w : 0.0) + op->v[PT_OP_GENERATOR_POWER]) * dt;
+        break;
+    case PT_ARCH_CONVENTIONAL:
+        if (!on || standstill) break;
+        if (T_model >= 0.0) {
+            audit_engine_drive(A, p, op, w_in, dw_in, dt);
+        } else if (w_in >= p->engine->idle_w) { /* coupled under fuel cut-off: engine inertia */
+            A->inertia += (p->add_inertias ? p->engine->inertia_kg_m2 * dw_in : 0.0) * w_in * dt;
+        }
+        break;
+    case PT_ARCH_TORQUE_COUPLED:
+    case PT_ARCH_P2:
+        if (on && !standstill && T_model >= 0.0) {
+            const pt_coupler *cp = p->coupler;
+            double s1 = cp ? cp->s1 : 1.0, eta1 = cp ? cp->eta1 : 1.0;
+            double w1 = s1 * w_in;
+            double t1 = audit_engine_drive(A, p, op, w1, s1 * dw_in, dt);
+            if (cp) A->coupler += (t1 * w1 - pt_cp_path_out(s1, eta1, t1, w1) * w_in) * dt;
+        }
+        break;
+    case PT_ARCH_BEV: break;
+    }
+    if (p->battery) {
+        double i = c->i;
+        A->accessories += p->acc_elec_w * dt;
+        A->battery += (voc * i - c->pb) * dt; /* = R I^2 within the battery's maximum power */
+        A->chem += voc * i * dt;
+        double eta = i >= 0.0 ? 1.0 : eta_c;
+        A->stored -= voc * eta * i * dt;
+        A->coulombic += i < 0.0 ? -voc * i * (1.0 - eta) * dt : 0.0;
+    }
+}
+
+/* ---- the run ------------------------------------------------------------------ */
+
+static pt_status reserve(pt_backward *s, size_t steps)
+{
+    if (steps > s->cap) {
+        double *ch = malloc(sizeof(double) * PT_BW_CHANNEL_COUNT * steps);
+        if (!ch) return pt_error(PT_E_NOMEM, "pt_backward_run: out of memory for %zu steps", steps);
+        free(s->ch);
+        s->ch = ch;
+        s->cap = steps;
+    }
+    s->steps = steps;
+    return PT_OK;
+}
+
+static pt_status run_once(pt_backward *s, const pt_cycle *cy, double soc0)
+{
+    const pt_powertrain *p = s->p;
+    const pt_gearbox *gb = p->gearbox;
+    const pt_battery *bat = p->battery;
+    size_t n = pt_cycle_steps(cy);
+    pt_status st = reserve(s, n);
+    if (st != PT_OK) return st;
+    memset(s->fig, 0, sizeof s->fig);
+    s->n_miss_list = 0;
+    audit A;
+    memset(&A, 0, sizeof A);
+    pt_ems_state es = {false, false};
+    double dt = cy->dt_s, soc = soc0, dist = 0.0, shares[7] = {0};
+    double ev_range = -1.0, cd_dist = 0.0, max_short = 0.0;
+    int prev_g = 0, ngears = gb->n;
+    bool prev_on = false;
+    size_t misses = 0, starts = 0;
+    pt_drive_mode strong = strongest_mode(p);
+    double *ch = s->ch;
+    size_t cap = s->cap;
+    for (size_t k = 0; k < n; ++k) {
+        step_ctx x;
+        double a, grade;
+        pt_cycle_step_values(cy, k, &x.v, &a, &grade);
+        pt_powertrain_wheel(p, x.v, a, grade, &x.w, &x.t, &x.dw);
+        x.standstill = x.w == 0.0 && x.dw <= 0.0;
+        x.p_wheel = x.t * x.w;
+        x.soc = soc;
+        if (bat) {
+            pt_battery_state(bat, soc, &x.voc, &x.rdis, &x.rchg);
+            pt_battery_limits_at(bat, x.voc, x.rdis, x.rchg, &x.pmax, &x.pmin);
+        } else {
+            x.voc = x.rdis = x.rchg = 0.0;
+            x.pmax = HUGE_VAL;
+            x.pmin = -HUGE_VAL;
+        }
+        x.electric = is_parallel(p) && !x.standstill && pt_ems_parallel_electric(&s->ems, &es, x.v, x.p_wheel, soc);
+        if (s->ems.kind == PT_EMS_CD_CS && !es.cs_phase && soc <= s->ems.soc_target) es.cs_phase = true;
+        /* gear */
+        int fixed = -1;
+        int32_t cg = pt_cycle_gear_at(cy, k);
+        if (cg >= 1) fixed = cg - 1;
+        else if (x.standstill) fixed = prev_g;
+        cand best, c;
+        bool found = false;
+        if (fixed < 0 && gb->has_shift) {
+            int32_t lim;
+            double fmax = pt_powertrain_max_force(p, strong, prev_g, x.v, &lim);
+            double load = fmax > 0.0 ? x.t / p->radius / fmax : 1.0;
+            int gs = pt_gb_shift(gb, prev_g, x.w, load < 0.0 ? 0.0 : (load > 1.0 ? 1.0 : load));
+            gear_candidate(s, &x, &es, gs, &best);
+            found = best.reason == 0;
+        }
+        if (fixed >= 0) {
+            gear_candidate(s, &x, &es, fixed, &best);
+            found = best.reason == 0;
+        } else if (!found) {
+            for (int j = 0; j < ngears; ++j) { /* the current gear first: it keeps a tie */
+                int g = j == 0 ? prev_g : (j <= prev_g ? j - 1 : j);
+                gear_candidate(s, &x, &es, g, &c);
+                if (c.reason) continue;
+                if (!found || c.cost < best.cost - 1e-9 * fabs(best.cost)) best = c;
+                found = true;
+            }
+        }
+        double short_f = 0.0, achieved = cy->speed_m_s[k + 1];
+        int reason = 0;
+        if (!found) { /* a miss: the gear of the largest full-load force, the strategy's point there */
+            int gmax = fixed >= 0 ? fixed : 0;
+            double fbest = -1.0;
+            for (int g = 0; g < ngears; ++g) {
+                if (fixed >= 0 && g != fixed) continue;
+                int32_t lim;
+                double f = pt_powertrain_max_force(p, strong, g, x.v, &lim);
+                if (f > fbest) {
+                    fbest = f;
+                    gmax = g;
+                }
+            }
+            gear_candidate(s, &x, &es, gmax, &best);
+            reason = best.reason ? best.reason : PT_OP_CONTROL_RANGE;
+            double fd = x.t / p->radius;
+            short_f = fd > fbest ? fd - fbest : 0.0;
+            const pt_vehicle *veh = p->vehicle;
+            double amax = (fbest - pt_vehicle_force_(veh, x.v, 0.0, grade)) / veh->m_eq;
+            double reach = cy->speed_m_s[k] + amax * dt;
+            if (reach < achieved) achieved = reach > 0.0 ? reach : 0.0;
+            if (short_f > max_short) max_short = short_f;
+            if (s->n_miss_list < MISS_LIST_MAX) s->miss_step[s->n_miss_list++] = k;
+            ++misses;
+        }
+        const pt_op *op = &best.op;
+        bool on = op->v[PT_OP_ENGINE_ON] > 0.5;
+        if (on && !prev_on) {
+            ++starts;
+            if (ev_range < 0.0) ev_range = dist;
+        }
+        prev_on = on;
+        prev_g = best.g;
+        audit_step(&A, p, &best, x.w, x.dw, x.voc, bat ? bat->eta_c : 1.0, dt);
+        double step_dist = x.v * dt;
+        if (s->ems.kind == PT_EMS_CD_CS && !es.cs_phase) cd_dist += step_dist;
+        dist += step_dist;
+        int mode = (int)op->v[PT_OP_MODE];
+        if (mode >= 0 && mode < 7) shares[mode] += dt;
+        /* channels */
+        double tm = op->v[PT_OP_MOTOR_TORQUE], wm = op->v[PT_OP_MOTOR_SPEED], pel = op->v[PT_OP_MOTOR_POWER];
+        double pm = tm * wm, eff = 0.0;
+        if (pm > 0.0 && pel > 0.0) eff = pm / pel;
+        else if (pm < 0.0 && pel < 0.0) eff = pel / pm;
+        double *col = ch + k;
+        col[PT_BW_TIME * cap] = cy->time_s[k];
+        col[PT_BW_SPEED * cap] = x.v;
+        col[PT_BW_ACCEL * cap] = a;
+        col[PT_BW_DEMAND_FORCE * cap] = x.t / p->radius;
+        col[PT_BW_DEMAND_POWER * cap] = x.p_wheel;
+        col[PT_BW_GEAR * cap] = best.g + 1;
+        col[PT_BW_CONTROL * cap] = best.u;
+        col[PT_BW_ENGINE_SPEED * cap] = op->v[PT_OP_ENGINE_SPEED];
+        col[PT_BW_ENGINE_TORQUE * cap] = op->v[PT_OP_ENGINE_TORQUE];
+        col[PT_BW_FUEL_RATE * cap] = op->v[PT_OP_FUEL_RATE];
+        col[PT_BW_ENGINE_ON * cap] = on;
+        col[PT_BW_MOTOR_SPEED * cap] = wm;
+        col[PT_BW_MOTOR_TORQUE * cap] = tm;
+        col[PT_BW_MOTOR_EFFICIENCY * cap] = eff;
+        col[PT_BW_MOTOR_POWER * cap] = pel;
+        col[PT_BW_GENERATOR_POWER * cap] = op->v[PT_OP_GENERATOR_POWER];
+        col[PT_BW_BATTERY_CURRENT * cap] = best.i;
+        col[PT_BW_BATTERY_POWER * cap] = best.pb;
+        col[PT_BW_SOC * cap] = soc;
+        col[PT_BW_MODE * cap] = mode;
+        col[PT_BW_BRAKE_FORCE * cap] = op->v[PT_OP_BRAKE_TORQUE] / p->radius;
+        col[PT_BW_CLUTCH_LOSS * cap] = op->v[PT_OP_CLUTCH_LOSS];
+        col[PT_BW_SHORTFALL_FORCE * cap] = short_f;
+        col[PT_BW_ACHIEVED_SPEED * cap] = achieved;
+        col[PT_BW_INFEASIBLE * cap] = reason;
+        col[PT_BW_DISTANCE * cap] = dist;
+        if (bat) soc += pt_battery_dsoc(bat, best.i, dt); /* paper 002 eq. 12-13 */
+    }
+    /* figures */
+    double *F = s->fig;
+    const pt_engine *eng = p->engine;
+    A.start = (double)starts * p->start_fuel_g * (eng ? eng->lhv_j_g : 0.0);
+    A.fuel += A.start;
+    double fuel_g = eng ? A.fuel / eng->lhv_j_g : 0.0;
+    double km = dist / 1000.0;
+    F[PT_BWF_DISTANCE_M] = dist;
+    F[PT_BWF_DURATION_S] = (double)n * dt;
+    F[PT_BWF_FUEL_G] = fuel_g;
+    F[PT_BWF_FUEL_KG] = fuel_g / 1000.0;
+    F[PT_BWF_FUEL_L_PER_100KM] = eng && km > 0.0 ? fuel_g / eng->density_g_l / km * 100.0 : 0.0;
+    F[PT_BWF_CO2_FACTOR] = eng ? co2_factor(&s->ems, eng) : 0.0;
+    F[PT_BWF_CO2_G_PER_KM] = km > 0.0 ? fuel_g * F[PT_BWF_CO2_FACTOR] / km : 0.0;
+    double e_term = A.chem - A.battery; /* net terminal energy */
+    F[PT_BWF_ELECTRIC_KWH_PER_100KM] = bat && km > 0.0 ? e_term / 3.6e6 / km * 100.0 : 0.0;
+    F[PT_BWF_SOC_INITIAL] = bat ? soc0 : 0.0;
+    F[PT_BWF_SOC_FINAL] = bat ? soc : 0.0;
+    /* SOC correction: the net chemical energy released, as fuel at the
+     * reference efficiency (the run's mean engine efficiency unless given) */
+    double eta_ref = s->ems.soc_correction_eff;
+    if (!(eta_ref > 0.0)) eta_ref = A.fuel > 0.0 && A.shaft > 0.0 ? A.shaft / A.fuel : 0.3;
+    double corr = eng && bat ? A.chem / (eta_ref * eng->lhv_j_g) : 0.0;
+    F[PT_BWF_FUEL_CORRECTED_G] = fuel_g + corr;
+    F[PT_BWF_FUEL_CORRECTED_L_PER_100KM] = eng && km > 0.0 ? (fuel_g + corr) / eng->density_g_l / km * 100.0 : 0.0;
+    F[PT_BWF_ENGINE_STARTS] = (double)starts;
+    F[PT_BWF_MISSES] = (double)misses;
+    F[PT_BWF_MAX_SHORTFALL_N] = max_short;
+    F[PT_BWF_CS_ITERATIONS] = 1;
+    F[PT_BWF_ELECTRIC_RANGE_M] = ev_range < 0.0 ? dist : ev_range;
+    F[PT_BWF_CD_DISTANCE_M] = cd_dist;
+    double dur = (double)n * dt;
+    for (int m = 0; m < 7; ++m) F[PT_BWF_SHARE_STANDSTILL + m] = dur > 0.0 ? shares[m] / dur : 0.0;
+    F[PT_BWF_WHEEL_TRACTION_J] = A.traction;
+    F[PT_BWF_WHEEL_BRAKING_J] = A.braking;
+    F[PT_BWF_LOSS_GEARBOX_J] = A.gearbox;
+    F[PT_BWF_LOSS_COUPLER_J] = A.coupler;
+    F[PT_BWF_LOSS_MOTOR_J] = A.motor;
+    F[PT_BWF_LOSS_GENERATOR_J] = A.generator;
+    F[PT_BWF_LOSS_BATTERY_J] = A.battery;
+    F[PT_BWF_LOSS_CLUTCH_J] = A.clutch;
+    F[PT_BWF_LOSS_BRAKES_J] = A.brakes;
+    F[PT_BWF_LOSS_ENGINE_J] = A.fuel - A.shaft;
+    F[PT_BWF_ACCESSORIES_J] = A.accessories;
+    F[PT_BWF_INERTIA_J] = A.inertia;
+    F[PT_BWF_FUEL_ENERGY_J] = A.fuel;
+    F[PT_BWF_ENGINE_START_J] = A.start;
+    F[PT_BWF_BATTERY_CHEMICAL_J] = A.chem;
+    F[PT_BWF_BATTERY_STORED_CHANGE_J] = A.stored;
+    F[PT_BWF_LOSS_COULOMBIC_J] = A.coulombic;
+    double sinks = A.traction + A.braking + A.gearbox + A.coupler + A.motor + A.generator + A.battery + A.clutch +
+                   A.brakes + (A.fuel - A.shaft) + A.accessories + A.inertia;
+    double residual = A.fuel + A.chem - sinks;
+    double scale = A.fuel + A.traction + fabs(A.chem) + A.battery;
+    F[PT_BWF_AUDIT_RESIDUAL_J] = residual;
+    F[PT_BWF_AUDIT_REL_ERROR] = scale > 0.0 ? fabs(residual) / scale : fabs(residual);
+    s->has_results = true;
+    return PT_OK;
+}
+
+pt_status pt_backward_run(pt_backward *s, const pt_cycle *cy, double soc0, int32_t flags)
+{
+    char a[32];
+    if (!s || !cy) return pt_error(PT_E_INVALID_ARG, "pt_backward_run: NULL argument");
+    if (flags & ~(int32_t)PT_BACKWARD_CHARGE_SUSTAINING)
+        return pt_error(PT_E_INVALID_ARG, "pt_backward_run: unknown flags %d", (int)flags);
+    if (!(soc0 <= 1.0) || !isfinite(soc0))
+        return pt_error(PT_E_RANGE, "pt_backward_run: soc0 = %s: expected a number in [0, 1] (or < 0 for the default)",
+                        pt_fmt_double(a, soc0));
+    const pt_powertrain *p = s->p;
+    bool cs = flags & PT_BACKWARD_CHARGE_SUSTAINING;
+    if (cs && !(p->engine && p->battery))
+        return pt_error(PT_E_UNSUPPORTED, "pt_backward_run: charge-sustaining needs a hybrid (an engine and a battery)");
+    for (size_t k = 0; cy->gear && k + 1 < cy->n; ++k)
+        if (cy->gear[k] > p->gearbox->n)
+            return pt_error(PT_E_RANGE, "pt_backward_run: the cycle's gear %d at sample %zu is outside [0, %d]",
+                            (int)cy->gear[k], k, (int)p->gearbox->n);
+    s->has_results = false;
+    if (soc0 < 0.0) soc0 = p->battery ? pt_ems_default_soc0(&s->ems, s->soc_lo, s->soc_hi) : 0.0;
+    if (!cs) return run_once(s, cy, soc0);
+    /* charge sustaining: fixed point soc0 <- soc_final until bracketed, then false position */
+    double x = soc0, lo = -1.0, hi = -1.0, flo = 0.0, fhi = 0.0;
+    for (int it = 1; it <= CS_MAX_RUNS; ++it) {
+        pt_status st = run_once(s, cy, x);
+        if (st != PT_OK) return st;
+        s->fig[PT_BWF_CS_ITERATIONS] = it;
+        double f = s->fig[PT_BWF_SOC_FINAL] - x;
+        if (fabs(f * s->e_batt_j) < CS_TOLERANCE * s->fig[PT_BWF_FUEL_ENERGY_J]) return PT_OK;
+        if (f > 0.0) {
+            lo = x;
+            flo = f;
+        } else {
+            hi = x;
+            fhi = f;
+        }
+        double nx;
+        if (lo >= 0.0 && hi >= 0.0) {
+            nx = lo - flo * (hi - lo) / (fhi - flo);
+            if (!(nx > fmin(lo, hi) && nx < fmax(lo, hi)) || it % 3 == 0) nx = 0.5 * (lo + hi);
+        } else {
+            nx = s->fig[PT_BWF_SOC_FINAL];
+        }
+        if (nx < 0.0) nx = 0.0;
+        if (nx > 1.0) nx = 1.0;
+        if (nx == x) break;
+        x = nx;
+    }
+    return pt_error(PT_E_INFEASIBLE,
+                    "pt_backward_run: charge-sustaining iteration did not converge in %d runs (last SOC %s -> %s)",
+                    (int)s->fig[PT_BWF_CS_ITERATIONS], pt_fmt_double(a, x),
+                    pt_fmt_double((char[32]){0}, s->fig[PT_BWF_SOC_FINAL]));
+}
+
+/* ---- results ------------------------------------------------------------------ */
+
+pt_status pt_backward_channel(double *buf, size_t cap, size_t *needed, const pt_backward *s,
+                              pt_backward_channel_id c)
+{
+    if (needed) *needed = 0;
+    if (!s || (cap && !buf)) return pt_error(PT_E_INVALID_ARG, "pt_backward_channel: NULL argument");
+    if ((unsigned)c >= PT_BW_CHANNEL_COUNT)
+        return pt_error(PT_E_NOT_FOUND, "pt_backward_channel: unknown channel %d", (int)c);
+    if (!s->has_results) return pt_error(PT_E_STATE, "pt_backward_channel: no results (run a cycle first)");
+    if (needed) *needed = s->steps;
+    if (cap < s->steps)
+        return pt_error(PT_E_BUFFER_TOO_SMALL, "pt_backward_channel: %zu values needed, buffer holds %zu", s->steps,
+                        cap);
+    memcpy(buf, s->ch + (size_t)c * s->cap, s->steps * sizeof(double));
+    return PT_OK;
+}
+
+pt_status pt_backward_figure(double *out, const pt_backward *s, pt_backward_figure_id f)
+{
+    if (!out || !s) return pt_error(PT_E_INVALID_ARG, "pt_backward_figure: NULL argument");
+    *out = 0.0;
+    if ((unsigned)f >= PT_BWF_FIGURE_COUNT)
+        return pt_error(PT_E_NOT_FOUND, "pt_backward_figure: unknown figure %d", (int)f);
+    if (!s->has_results) return pt_error(PT_E_STATE, "pt_backward_figure: no results (run a cycle first)");
+    *out = s->fig[f];
+    return PT_OK;
+}
+
+pt_status pt_backward_summary_json(char *buf, size_t cap, size_t *needed, const pt_backward *s)
+{
+    if (needed) *needed = 0;
+    if (!s) return pt_error(PT_E_INVALID_ARG, "pt_backward_summary_json: NULL argument");
+    if (!s->has_results) return pt_error(PT_E_STATE, "pt_backward_summary_json: no results (run a cycle first)");
+    static const char *const modes[7] = {"standstill", "engine_only", "motor_only", "hybrid",
+                                         "charging",   "regen",       "braking"};
+    static const char *const arch[] = {"bev", "conventional", "torque_coupled", "p2", "series"};
+    const double *F = s->fig;
+    cJSON *r = cJSON_CreateObject();
+    bool ok = r && pt_jw_str(r, "architecture", arch[s->p->arch]);
+    for (int f = 0; ok && f < PT_BWF_FIGURE_COUNT; ++f) {
+        if (f >= PT_BWF_SHARE_STANDSTILL && f <= PT_BWF_SHARE_BRAKING) continue;
+        if (f >= PT_BWF_WHEEL_TRACTION_J && f <= PT_BWF_AUDIT_REL_ERROR) continue;
+        ok = pt_jw_num(r, figure_names[f], F[f]);
+    }
+    ok = ok && pt_jw_num(r, "energy_audit_rel_error", F[PT_BWF_AUDIT_REL_ERROR]);
+    cJSON *m = ok ? cJSON_AddObjectToObject(r, "mode_shares") : NULL;
+    ok = ok && m;
+    for (int k = 0; ok && k < 7; ++k) ok = pt_jw_num(m, modes[k], F[PT_BWF_SHARE_STANDSTILL + k]);
+    cJSON *au = ok ? cJSON_AddObjectToObject(r, "energy_audit") : NULL;
+    ok = ok && au;
+    for (int f = PT_BWF_WHEEL_TRACTION_J; ok && f <= PT_BWF_LOSS_COULOMBIC_J; ++f) ok = pt_jw_num(au, figure_names[f], F[f]);
+    ok = ok && pt_jw_num(au, "residual_j", F[PT_BWF_AUDIT_RESIDUAL_J]) &&
+         pt_jw_num(au, "rel_error", F[PT_BWF_AUDIT_REL_ERROR]);
+    cJSON *mi = ok ? cJSON_AddObjectToObject(r, "misses") : NULL;
+    ok = ok && mi && pt_jw_int(mi, "count", (int64_t)F[PT_BWF_MISSES]) &&
+         pt_jw_num(mi, "max_shortfall_n", F[PT_BWF_MAX_SHORTFALL_N]);
+    cJSON *steps = ok ? cJSON_AddArrayToObject(mi, "steps") : NULL;
+    ok = ok && steps;
+    for (size_t k = 0; ok && k < s->n_miss_list; ++k) {
+        size_t st = s->miss_step[k];
+        cJSON *e = cJSON_CreateObject();
+        ok = e && cJSON_AddItemToArray(steps, e) && pt_jw_int(e, "step", (int64_t)st) &&
+             pt_jw_num(e, "time_s", s->ch[PT_BW_TIME * s->cap + st]) &&
+             pt_jw_num(e, "shortfall_n", s->ch[PT_BW_SHORTFALL_FORCE * s->cap + st]) &&
+             pt_jw_num(e, "achieved_speed_m_s", s->ch[PT_BW_ACHIEVED_SPEED * s->cap + st]) &&
+             pt_jw_int(e, "reason", (int64_t)s->ch[PT_BW_INFEASIBLE * s->cap + st]);
+    }
+    cJSON *c = ok ? cJSON_AddObjectToObject(r, "control") : NULL;
+    ok = ok && c && pt_ems_write(c, &s->ems);
+    return pt_json_emit(r, ok, buf, cap, needed);
+}
+
+pt_status pt_backward_to_csv(char *buf, size_t cap, size_t *needed, const pt_backward *s)
+{
+    if (needed) *needed = 0;
+    if (!s) return pt_error(PT_E_INVALID_ARG, "pt_backward_to_csv: NULL argument");
+    if (!s->has_results) return pt_error(PT_E_STATE, "pt_backward_to_csv: no results (run a cycle first)");
+    size_t len = 0;
+    char num[32];
+    /* two passes: count, then write */
+    for (int pass = 0; pass < 2; ++pass) {
+        size_t pos = 0;
+#define PUT(str)                                                                                                   \
+    do {                                                                                                           \
+        size_t l_ = strlen(str);                                                                                   \
+        if (pass == 1) memcpy(buf + pos, str, l_);                                                                 \
+        pos += l_;                                                                                                 \
+    } while (0)
+        for (int c = 0; c < PT_BW_CHANNEL_COUNT; ++c) {
+            PUT(channel_names[c]);
+            PUT(c + 1 < PT_BW_CHANNEL_COUNT ? "," : "\n");
+        }
+        for (size_t k = 0; k < s->steps; ++k) {
+            for (int c = 0; c < PT_BW_CHANNEL_COUNT; ++c) {
+                pt_fmt_double(num, s->ch[(size_t)c * s->cap + k]);
+                PUT(num);
+                PUT(c + 1 < PT_BW_CHANNEL_COUNT ? "," : "\n");
+            }
+        }
+#undef PUT
+        if (pass == 0) {
+            len = pos + 1;
+            if (needed) *needed = len;
+            if (cap < len || !buf)
+                return pt_error(PT_E_BUFFER_TOO_SMALL, "pt_backward_to_csv: %zu bytes needed, buffer holds %zu", len,
+                                cap);
+        } else {
+            buf[pos] = 0;
+        }
+    }
+    return PT_OK;
+}

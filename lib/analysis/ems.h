@@ -1,0 +1,65 @@
+/* Internal: the rule-based energy management strategies of the backward
+ * simulation (ems_rules.c) and the parameters read from a powertrain's
+ * "control" object. Not API; the keys are documented in docs/json.md. */
+#ifndef PT_ANALYSIS_EMS_H
+#define PT_ANALYSIS_EMS_H
+
+#include <stdbool.h>
+
+#include "core/json.h"
+#include "powertrain/model.h"
+
+typedef enum pt_ems_kind {
+    PT_EMS_NONE = 0,          /* bev, conventional: only the regenerative share */
+    PT_EMS_RULE_BASED = 1,    /* parallel, charge-sustaining */
+    PT_EMS_CD_CS = 2,         /* parallel plug-in: charge-depleting then charge-sustaining (paper 001's HCU) */
+    PT_EMS_THERMOSTAT = 3,    /* series */
+    PT_EMS_LOAD_FOLLOWING = 4 /* series */
+} pt_ems_kind;
+
+typedef struct pt_ems {
+    pt_ems_kind kind;
+    /* every architecture */
+    double regen_share;        /* share of the braking torque regenerated, [0, 1] */
+    double equivalence_factor; /* J of fuel per J of battery chemical energy in the gear choice */
+    double soc_initial;        /* < 0: the strategy's default */
+    double soc_correction_eff; /* <= 0: the run's mean engine efficiency */
+    double co2_factor;         /* g CO2 / g fuel; <= 0: from the engine's fuel name */
+    /* hybrids */
+    double ev_speed_max;       /* m/s: electric launch below it (rule_based) */
+    double engine_on_power;    /* W at the wheels: engine on above it */
+    double soc_low, soc_high, soc_target;
+    double charge_power;       /* W of charging at soc_low, tapering to 0 at soc_target */
+    double hev_motor_share;    /* cd_cs: power distribution ratio (motor share) in HEV mode while depleting */
+    double engine_power_fraction; /* series thermostat: genset power / rated power when on */
+} pt_ems;
+
+/* Per-run state of a strategy. */
+typedef struct pt_ems_state {
+    bool genset_on;   /* series thermostat latch */
+    bool cs_phase;    /* cd_cs: charge sustaining reached (latched) */
+} pt_ems_state;
+
+/* Read the powertrain's control object strictly (NULL: defaults) with
+ * messages under /control. */
+pt_status pt_ems_parse(pt_ems *e, const pt_powertrain *p);
+/* The strategy's name ("none", "rule_based", "cd_cs", "thermostat", "load_following"). */
+const char *pt_ems_name(pt_ems_kind k);
+/* The parameters as used, into a JSON object. false on allocation failure. */
+bool pt_ems_write(cJSON *obj, const pt_ems *e);
+/* The default initial SOC of the strategy for a battery window [lo, hi]. */
+double pt_ems_default_soc0(const pt_ems *e, double soc_lo, double soc_hi);
+
+/* Parallel hybrids: is the step electric? (speed, wheel power, SOC) */
+bool pt_ems_parallel_electric(const pt_ems *e, pt_ems_state *st, double v, double p_wheel, double soc);
+/* Parallel hybrids in HEV mode: the motor share u of the gearbox input torque
+ * t3 > 0 at w_in given the engine path's largest torque at that node t31max
+ * (assist beyond it) and the SOC (load following with charging). */
+double pt_ems_parallel_hybrid_u(const pt_ems *e, const pt_ems_state *st, double w_in, double t3, double t31max,
+                                double soc);
+/* Series hybrids: the genset power fraction; p_bus_w is the electrical
+ * demand of the motor and accessories with the genset off. */
+double pt_ems_series_u(const pt_ems *e, pt_ems_state *st, const pt_powertrain *p, double p_wheel, double p_bus_w,
+                       double soc, bool standstill);
+
+#endif

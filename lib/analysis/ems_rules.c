@@ -1,0 +1,226 @@
+/* Rule-based energy management of the backward simulation, and the strict
+ * reading of a powertrain's "control" object (docs/json.md "control").
+ *
+ * Parallel hybrids (torque_coupled, p2), control u = motor share of the
+ * gearbox input torque:
+ *   rule_based  electric (u = 1) while the speed is below ev_speed_max, the
+ *               wheel power at most engine_on_power and the SOC above
+ *               soc_low; otherwise the engine follows the load (u = 0) and
+ *               charges with charge_power * (soc_target - soc) /
+ *               (soc_target - soc_low) (clamped to [0, 1]) below
+ *               soc_target (u < 0); the motor assists beyond the engine's
+ *               full load.
+ *   cd_cs       paper 001's hybrid control unit: EV mode while the SOC is
+ *               above soc_target and the motor (and battery) can meet the
+ *               demand; otherwise HEV mode with the power distribution
+ *               ratio u = hev_motor_share (assisted beyond full load). Once
+ *               the SOC reaches soc_target the strategy latches into
+ *               rule_based charge sustaining around soc_target.
+ * Series hybrids, control u = genset power / engine rated power:
+ *   thermostat      genset on below soc_low until above soc_high, at
+ *                   engine_power_fraction (on its optimal operating line).
+ *   load_following  genset on above engine_on_power or below soc_low, at the
+ *                   electrical demand plus the charging power (as above).
+ * Braking: the regenerated share regen_share (the simulation lowers it when
+ * the battery's charge power limit would be exceeded). */
+#include "analysis/ems.h"
+
+#include <string.h>
+
+#include "components/engine.h"
+#include "core/error.h"
+
+static const char *const names[] = {"none", "rule_based", "cd_cs", "thermostat", "load_following"};
+enum { N_NAMES = 5 };
+
+const char *pt_ems_name(pt_ems_kind k) { return (unsigned)k < N_NAMES ? names[k] : "?"; }
+
+static bool parallel(const pt_powertrain *p) { return p->arch == PT_ARCH_TORQUE_COUPLED || p->arch == PT_ARCH_P2; }
+
+/* The fraction of rated power where the engine's optimal line is most efficient. */
+static double best_fraction(const pt_engine *e)
+{
+    double best = 0.0, frac = 0.5;
+    for (int i = 1; i < PT_ENGINE_LINE_N; ++i) {
+        if (!(e->line_f[i] > 0.0)) continue;
+        double eta = e->line_p[i] / (e->line_f[i] * e->lhv_j_g);
+        if (eta > best) {
+            best = eta;
+            frac = e->line_p[i] / e->rated_power_w;
+        }
+    }
+    return frac;
+}
+
+static pt_status read_strategy(pt_ems *e, pt_jobj *o, const pt_powertrain *p)
+{
+    static const char *const arch[] = {"bev", "conventional", "torque_coupled", "p2", "series"};
+    int dflt = parallel(p) ? PT_EMS_RULE_BASED : (p->arch == PT_ARCH_SERIES ? PT_EMS_THERMOSTAT : PT_EMS_NONE);
+    int k = dflt;
+    pt_status s = pt_jenum_opt(o, "strategy", names, N_NAMES, dflt, &k);
+    if (s != PT_OK) return s;
+    bool ok = parallel(p) ? (k == PT_EMS_RULE_BASED || k == PT_EMS_CD_CS)
+                          : (p->arch == PT_ARCH_SERIES ? (k == PT_EMS_THERMOSTAT || k == PT_EMS_LOAD_FOLLOWING)
+                                                       : k == PT_EMS_NONE);
+    if (!ok) {
+        const char *allowed = parallel(p) ? "\"rule_based\" or \"cd_cs\""
+                                          : (p->arch == PT_ARCH_SERIES ? "\"thermostat\" or \"load_following\""
+                                                                       : "\"none\"");
+        return pt_error(PT_E_UNSUPPORTED, "%s/strategy: \"%s\" is not available for architecture \"%s\" (expected %s)",
+                        o->path, names[k], arch[p->arch], allowed);
+    }
+    e->kind = (pt_ems_kind)k;
+    return PT_OK;
+}
+
+static pt_status order(const pt_jobj *o, const char *lo_key, double lo, const char *hi_key, double hi)
+{
+    char a[32], b[32];
+    if (lo < hi) return PT_OK;
+    return pt_error(PT_E_RANGE, "%s/%s: expected a number > %s (%s), got %s", o->path, hi_key, lo_key,
+                    pt_fmt_double(a, lo), pt_fmt_double(b, hi));
+}
+
+pt_status pt_ems_parse(pt_ems *e, const pt_powertrain *p)
+{
+    memset(e, 0, sizeof *e);
+    e->regen_share = 1.0;
+    e->equivalence_factor = 2.5;
+    e->soc_initial = -1.0;
+    static const cJSON empty = {0};
+    cJSON blank = empty;
+    blank.type = cJSON_Object;
+    pt_jobj o;
+    pt_status s = pt_jobj_open(&o, p->control ? p->control : &blank, "/control");
+    if (s == PT_OK) s = read_strategy(e, &o, p);
+    if (s != PT_OK) return s;
+    bool hybrid = p->engine && p->battery;
+    if (p->battery) {
+        s = pt_jnum_opt(&o, "regen_share", PT_IN(0, 1), 1.0, &e->regen_share);
+        if (s == PT_OK) s = pt_jnum_opt(&o, "soc_initial", PT_IN(0, 1), -1.0, &e->soc_initial);
+    }
+    if (s == PT_OK && hybrid) s = pt_jnum_opt(&o, "equivalence_factor", PT_GT(0), 2.5, &e->equivalence_factor);
+    if (s == PT_OK && hybrid) s = pt_jnum_opt(&o, "soc_correction_efficiency", PT_IN_OC(0, 1), 0.0, &e->soc_correction_eff);
+    if (s == PT_OK && p->engine) s = pt_jnum_opt(&o, "co2_g_per_g_fuel", PT_GT(0), 0.0, &e->co2_factor);
+    if (s != PT_OK) return s;
+    switch (e->kind) {
+    case PT_EMS_NONE: break;
+    case PT_EMS_RULE_BASED:
+    case PT_EMS_CD_CS: {
+        bool cd = e->kind == PT_EMS_CD_CS;
+        s = pt_jnum_opt(&o, "ev_speed_max_m_s", PT_GE(0), 25.0 / 3.6, &e->ev_speed_max);
+        if (s == PT_OK) s = pt_jnum_opt(&o, "engine_on_power_w", PT_GE(0), 8000.0, &e->engine_on_power);
+        if (s == PT_OK) s = pt_jnum_opt(&o, "soc_low", PT_IN(0, 1), cd ? 0.25 : 0.4, &e->soc_low);
+        if (s == PT_OK) s = pt_jnum_opt(&o, "soc_target", PT_IN(0, 1), cd ? 0.3 : 0.6, &e->soc_target);
+        if (s == PT_OK) s = pt_jnum_opt(&o, "charge_power_w", PT_GE(0), 5000.0, &e->charge_power);
+        if (s == PT_OK && cd) s = pt_jnum_opt(&o, "hev_motor_share", PT_IN(0, 1), 0.0, &e->hev_motor_share);
+        if (s == PT_OK) s = pt_jobj_finish(&o);
+        if (s == PT_OK) s = order(&o, "soc_low", e->soc_low, "soc_target", e->soc_target);
+        return s;
+    }
+    case PT_EMS_THERMOSTAT:
+        s = pt_jnum_opt(&o, "soc_low", PT_IN(0, 1), 0.5, &e->soc_low);
+        if (s == PT_OK) s = pt_jnum_opt(&o, "soc_high", PT_IN(0, 1), 0.7, &e->soc_high);
+        if (s == PT_OK)
+            s = pt_jnum_opt(&o, "engine_power_fraction", PT_IN_OC(0, 1), best_fraction(p->engine),
+                            &e->engine_power_fraction);
+        if (s == PT_OK) s = pt_jobj_finish(&o);
+        if (s == PT_OK) s = order(&o, "soc_low", e->soc_low, "soc_high", e->soc_high);
+        return s;
+    case PT_EMS_LOAD_FOLLOWING:
+        s = pt_jnum_opt(&o, "engine_on_power_w", PT_GE(0), 8000.0, &e->engine_on_power);
+        if (s == PT_OK) s = pt_jnum_opt(&o, "soc_low", PT_IN(0, 1), 0.4, &e->soc_low);
+        if (s == PT_OK) s = pt_jnum_opt(&o, "soc_target", PT_IN(0, 1), 0.6, &e->soc_target);
+        if (s == PT_OK) s = pt_jnum_opt(&o, "charge_power_w", PT_GE(0), 5000.0, &e->charge_power);
+        if (s == PT_OK) s = pt_jobj_finish(&o);
+        if (s == PT_OK) s = order(&o, "soc_low", e->soc_low, "soc_target", e->soc_target);
+        return s;
+    }
+    return pt_jobj_finish(&o);
+}
+
+bool pt_ems_write(cJSON *obj, const pt_ems *e)
+{
+    bool ok = pt_jw_str(obj, "strategy", pt_ems_name(e->kind)) && pt_jw_num(obj, "regen_share", e->regen_share) &&
+              pt_jw_num(obj, "equivalence_factor", e->equivalence_factor);
+    switch (e->kind) {
+    case PT_EMS_NONE: break;
+    case PT_EMS_CD_CS: ok = ok && pt_jw_num(obj, "hev_motor_share", e->hev_motor_share); /* fall through */
+    case PT_EMS_RULE_BASED:
+        ok = ok && pt_jw_num(obj, "ev_speed_max_m_s", e->ev_speed_max) &&
+             pt_jw_num(obj, "engine_on_power_w", e->engine_on_power) && pt_jw_num(obj, "soc_low", e->soc_low) &&
+             pt_jw_num(obj, "soc_target", e->soc_target) && pt_jw_num(obj, "charge_power_w", e->charge_power);
+        break;
+    case PT_EMS_THERMOSTAT:
+        ok = ok && pt_jw_num(obj, "soc_low", e->soc_low) && pt_jw_num(obj, "soc_high", e->soc_high) &&
+             pt_jw_num(obj, "engine_power_fraction", e->engine_power_fraction);
+        break;
+    case PT_EMS_LOAD_FOLLOWING:
+        ok = ok && pt_jw_num(obj, "engine_on_power_w", e->engine_on_power) && pt_jw_num(obj, "soc_low", e->soc_low) &&
+             pt_jw_num(obj, "soc_target", e->soc_target) && pt_jw_num(obj, "charge_power_w", e->charge_power);
+        break;
+    }
+    return ok;
+}
+
+double pt_ems_default_soc0(const pt_ems *e, double soc_lo, double soc_hi)
+{
+    if (e->soc_initial >= 0.0) return e->soc_initial;
+    switch (e->kind) {
+    case PT_EMS_CD_CS: return soc_hi;
+    case PT_EMS_RULE_BASED:
+    case PT_EMS_LOAD_FOLLOWING: return e->soc_target;
+    case PT_EMS_THERMOSTAT: return 0.5 * (e->soc_low + e->soc_high);
+    case PT_EMS_NONE: break;
+    }
+    (void)soc_lo;
+    return soc_hi;
+}
+
+/* Charging power of load following: charge_power at soc_low, 0 at soc_target. */
+static double charge_power(const pt_ems *e, double target, double low, double soc)
+{
+    if (!(soc < target)) return 0.0;
+    double f = (target - soc) / (target - low);
+    return e->charge_power * (f > 1.0 ? 1.0 : f);
+}
+
+bool pt_ems_parallel_electric(const pt_ems *e, pt_ems_state *st, double v, double p_wheel, double soc)
+{
+    if (e->kind == PT_EMS_CD_CS && !st->cs_phase) {
+        if (soc > e->soc_target) return true; /* EV mode until the SOC limit */
+        st->cs_phase = true;
+    }
+    return v < e->ev_speed_max && p_wheel <= e->engine_on_power && soc > e->soc_low;
+}
+
+double pt_ems_parallel_hybrid_u(const pt_ems *e, const pt_ems_state *st, double w_in, double t3, double t31max,
+                                double soc)
+{
+    double u;
+    if (e->kind == PT_EMS_CD_CS && !st->cs_phase) {
+        u = e->hev_motor_share; /* the power distribution ratio of HEV mode */
+    } else {
+        double pc = charge_power(e, e->soc_target, e->soc_low, soc);
+        u = w_in > 0.0 && t3 > 0.0 ? -(pc / w_in) / t3 : 0.0; /* engine torque (1 - u) t3 = t3 + P_charge / w */
+    }
+    double assist = t31max > 0.0 ? 1.0 - t31max / t3 : 1.0; /* the motor covers what the engine cannot */
+    if (u < assist) u = assist;
+    return u > 1.0 ? 1.0 : u;
+}
+
+double pt_ems_series_u(const pt_ems *e, pt_ems_state *st, const pt_powertrain *p, double p_wheel, double p_bus_w,
+                       double soc, bool standstill)
+{
+    if (e->kind == PT_EMS_THERMOSTAT) {
+        if (soc < e->soc_low) st->genset_on = true;
+        else if (soc > e->soc_high) st->genset_on = false;
+        if (!st->genset_on || (standstill && p->stop_start)) return 0.0;
+        return e->engine_power_fraction;
+    }
+    bool on = (p_wheel > e->engine_on_power || soc < e->soc_low) && !(standstill && p->stop_start);
+    if (!on) return 0.0;
+    double pe = p_bus_w + charge_power(e, e->soc_target, e->soc_low, soc);
+    double u = pe / p->engine->rated_power_w;
+    return u < 0.0 ? 0.0 : (u > 1.0 ? 1.0 : u);
+}
