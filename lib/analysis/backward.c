@@ -134,6 +134,7 @@ typedef struct cand {
     int g;
     double u, pb, i, r, cost;
     int reason; /* 0 feasible */
+    int tier;   /* 0: the strategy's point; 1: a fallback (used only when no gear has a tier-0 point) */
 } cand;
 
 static void eval_u(const pt_backward *s, const step_ctx *x, int g, double u, cand *c)
@@ -142,6 +143,7 @@ static void eval_u(const pt_backward *s, const step_ctx *x, int g, double u, can
     pt_powertrain_eval(p, x->w, x->t, x->dw, g, u, &c->op);
     c->g = g;
     c->u = u;
+    c->tier = 0;
     c->pb = c->op.v[PT_OP_BATTERY_POWER];
     c->reason = (int)c->op.v[PT_OP_INFEASIBLE];
     double fuel = c->op.v[PT_OP_FUEL_RATE] * (p->engine ? p->engine->lhv_j_g : 0.0);
@@ -283,10 +285,43 @@ static void gear_candidate(const pt_backward *s, step_ctx *x, pt_ems_state *st, 
         eval_u(s, x, g, alt[k], &a);
         if (!a.reason) {
             *c = a;
+            c->tier = 1;
             return;
         }
     }
     (void)cp;
+}
+
+/* Gears not worth evaluating (bit g set), decided from speeds alone: a
+ * motor that is always coupled (bev, series, p2, torque_coupled) beyond its
+ * maximum speed, an engine that must run beyond its maximum speed; and,
+ * where some gear lets a running engine turn at or above its launch speed,
+ * the gears that would slip the clutch (they waste the slip power). Never
+ * all gears: the caller's miss logic handles what remains infeasible. */
+static unsigned gear_prescreen(const pt_powertrain *p, const step_ctx *x)
+{
+    const pt_gearbox *gb = p->gearbox;
+    const pt_coupler *cp = p->coupler;
+    double s1 = cp ? cp->s1 : 1.0, s2 = cp ? cp->s2 : 1.0;
+    bool engine_runs = p->arch == PT_ARCH_CONVENTIONAL || (is_parallel(p) && !x->electric && x->t > 0.0);
+    unsigned skip = 0, slip = 0;
+    bool some_above = false;
+    for (int g = 0; g < gb->n && g < 32; ++g) {
+        double w_in = x->w * gb->total[g];
+        bool bad = false;
+        if (p->motor && p->arch != PT_ARCH_CONVENTIONAL && s2 * w_in > p->motor->max_speed) bad = true;
+        if (p->engine && engine_runs) {
+            const pt_engine *e = p->engine;
+            double w1 = s1 * w_in, launch = e->min_run_w > e->idle_w ? e->min_run_w : e->idle_w;
+            if (w1 > e->max_w) bad = true;
+            else if (w1 < launch) slip |= 1u << g;
+            else if (!bad) some_above = true;
+        }
+        if (bad) skip |= 1u << g;
+    }
+    if (some_above) skip |= slip;
+    unsigned all = gb->n >= 32 ? ~0u : (1u << gb->n) - 1u;
+    return (skip & all) == all ? 0u : skip;
 }
 
 /* Drive mode whose full-load force bounds the powertrain. */
@@ -425,7 +460,8 @@ static pt_status run_once(pt_backward *s, const pt_cycle *cy, double soc0)
     s->n_miss_list = 0;
     audit A;
     memset(&A, 0, sizeof A);
-    pt_ems_state es = {false, false};
+    pt_ems_state es;
+    pt_ems_start(&s->ems, &es, soc0);
     double dt = cy->dt_s, soc = soc0, dist = 0.0, shares[7] = {0};
     double ev_range = -1.0, cd_dist = 0.0, max_short = 0.0;
     int prev_g = 0, ngears = gb->n;
@@ -471,11 +507,15 @@ static pt_status run_once(pt_backward *s, const pt_cycle *cy, double soc0)
             gear_candidate(s, &x, &es, fixed, &best);
             found = best.reason == 0;
         } else if (!found) {
+            unsigned skip = gear_prescreen(p, &x);
             for (int j = 0; j < ngears; ++j) { /* the current gear first: it keeps a tie */
                 int g = j == 0 ? prev_g : (j <= prev_g ? j - 1 : j);
+                if (skip >> g & 1u) continue;
                 gear_candidate(s, &x, &es, g, &c);
                 if (c.reason) continue;
-                if (!found || c.cost < best.cost - 1e-9 * fabs(best.cost)) best = c;
+                if (!found || c.tier < best.tier ||
+                    (c.tier == best.tier && c.cost < best.cost - 1e-9 * fabs(best.cost)))
+                    best = c;
                 found = true;
             }
         }

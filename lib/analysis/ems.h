@@ -31,6 +31,7 @@ typedef struct pt_ems {
     double soc_low, soc_high, soc_target;
     double charge_power;       /* W of charging at soc_low, tapering to 0 at soc_target */
     double hev_motor_share;    /* cd_cs: power distribution ratio (motor share) in HEV mode while depleting */
+    double cd_hysteresis;      /* cd_cs: a run starts depleting only above soc_target + this */
     double engine_power_fraction; /* series thermostat: genset power / rated power when on */
 } pt_ems;
 
@@ -50,6 +51,8 @@ bool pt_ems_write(cJSON *obj, const pt_ems *e);
 /* The default initial SOC of the strategy for a battery window [lo, hi]. */
 double pt_ems_default_soc0(const pt_ems *e, double soc_lo, double soc_hi);
 
+/* The state at the start of a run from SOC soc0. */
+void pt_ems_start(const pt_ems *e, pt_ems_state *st, double soc0);
 /* Parallel hybrids: is the step electric? (speed, wheel power, SOC) */
 bool pt_ems_parallel_electric(const pt_ems *e, pt_ems_state *st, double v, double p_wheel, double soc);
 /* Parallel hybrids in HEV mode: the motor share u of the gearbox input torque

@@ -5,17 +5,18 @@
  * gearbox input torque:
  *   rule_based  electric (u = 1) while the speed is below ev_speed_max, the
  *               wheel power at most engine_on_power and the SOC above
- *               soc_low; otherwise the engine follows the load (u = 0) and
- *               charges with charge_power * (soc_target - soc) /
- *               (soc_target - soc_low) (clamped to [0, 1]) below
- *               soc_target (u < 0); the motor assists beyond the engine's
- *               full load.
+ *               soc_low; otherwise the engine follows the load (u = 0) plus
+ *               a charging power charge_power * (soc_target - soc) /
+ *               (soc_target - soc_low), clamped to +-charge_power (u < 0
+ *               charges below soc_target, u > 0 lets the motor take a share
+ *               above it); the motor assists beyond the engine's full load.
  *   cd_cs       paper 001's hybrid control unit: EV mode while the SOC is
  *               above soc_target and the motor (and battery) can meet the
  *               demand; otherwise HEV mode with the power distribution
  *               ratio u = hev_motor_share (assisted beyond full load). Once
  *               the SOC reaches soc_target the strategy latches into
- *               rule_based charge sustaining around soc_target.
+ *               rule_based charge sustaining around soc_target; a run that
+ *               starts at or below soc_target + cd_hysteresis starts there.
  * Series hybrids, control u = genset power / engine rated power:
  *   thermostat      genset on below soc_low until above soc_high, at
  *                   engine_power_fraction (on its optimal operating line).
@@ -114,6 +115,7 @@ pt_status pt_ems_parse(pt_ems *e, const pt_powertrain *p)
         if (s == PT_OK) s = pt_jnum_opt(&o, "soc_target", PT_IN(0, 1), cd ? 0.3 : 0.6, &e->soc_target);
         if (s == PT_OK) s = pt_jnum_opt(&o, "charge_power_w", PT_GE(0), 5000.0, &e->charge_power);
         if (s == PT_OK && cd) s = pt_jnum_opt(&o, "hev_motor_share", PT_IN(0, 1), 0.0, &e->hev_motor_share);
+        if (s == PT_OK && cd) s = pt_jnum_opt(&o, "cd_hysteresis", PT_IN(0, 1), 0.02, &e->cd_hysteresis);
         if (s == PT_OK) s = pt_jobj_finish(&o);
         if (s == PT_OK) s = order(&o, "soc_low", e->soc_low, "soc_target", e->soc_target);
         return s;
@@ -145,7 +147,10 @@ bool pt_ems_write(cJSON *obj, const pt_ems *e)
               pt_jw_num(obj, "equivalence_factor", e->equivalence_factor);
     switch (e->kind) {
     case PT_EMS_NONE: break;
-    case PT_EMS_CD_CS: ok = ok && pt_jw_num(obj, "hev_motor_share", e->hev_motor_share); /* fall through */
+    case PT_EMS_CD_CS:
+        ok = ok && pt_jw_num(obj, "hev_motor_share", e->hev_motor_share) &&
+             pt_jw_num(obj, "cd_hysteresis", e->cd_hysteresis);
+        /* fall through */
     case PT_EMS_RULE_BASED:
         ok = ok && pt_jw_num(obj, "ev_speed_max_m_s", e->ev_speed_max) &&
              pt_jw_num(obj, "engine_on_power_w", e->engine_on_power) && pt_jw_num(obj, "soc_low", e->soc_low) &&
@@ -177,12 +182,20 @@ double pt_ems_default_soc0(const pt_ems *e, double soc_lo, double soc_hi)
     return soc_hi;
 }
 
-/* Charging power of load following: charge_power at soc_low, 0 at soc_target. */
+/* Charging power of load following, proportional to the SOC error:
+ * charge_power at soc_low, 0 at soc_target, and as much discharging (< 0:
+ * the motor assists) as far above the target, bounded to +-charge_power. */
 static double charge_power(const pt_ems *e, double target, double low, double soc)
 {
-    if (!(soc < target)) return 0.0;
     double f = (target - soc) / (target - low);
-    return e->charge_power * (f > 1.0 ? 1.0 : f);
+    return e->charge_power * (f > 1.0 ? 1.0 : (f < -1.0 ? -1.0 : f));
+}
+
+void pt_ems_start(const pt_ems *e, pt_ems_state *st, double soc0)
+{
+    st->genset_on = e->kind == PT_EMS_THERMOSTAT && soc0 < e->soc_low;
+    /* a plug-in starts depleting only when charged above its sustaining band */
+    st->cs_phase = e->kind == PT_EMS_CD_CS && !(soc0 > e->soc_target + e->cd_hysteresis);
 }
 
 bool pt_ems_parallel_electric(const pt_ems *e, pt_ems_state *st, double v, double p_wheel, double soc)
@@ -220,7 +233,8 @@ double pt_ems_series_u(const pt_ems *e, pt_ems_state *st, const pt_powertrain *p
     }
     bool on = (p_wheel > e->engine_on_power || soc < e->soc_low) && !(standstill && p->stop_start);
     if (!on) return 0.0;
-    double pe = p_bus_w + charge_power(e, e->soc_target, e->soc_low, soc);
+    double pc = charge_power(e, e->soc_target, e->soc_low, soc);
+    double pe = p_bus_w + (pc > 0.0 ? pc : 0.0);
     double u = pe / p->engine->rated_power_w;
     return u < 0.0 ? 0.0 : (u > 1.0 ? 1.0 : u);
 }

@@ -15,3 +15,6 @@ benchmark('motor_battery_arrays', bench_motor, timeout: 300)
 bench_engine = executable('bench_engine', 'bench_engine.c',
   dependencies: [libpowertrain_dep])
 benchmark('engine', bench_engine, timeout: 300)
+# Backward cycle simulation: us per UDDS run of a parallel (p2) hybrid (aim <= 100 us).
+bench_backward = executable('bench_backward', 'bench_backward.c', dependencies: [libpowertrain_dep])
+benchmark('backward', bench_backward, args: [meson.project_source_root() / 'tests/data/powertrains'], timeout: 300)

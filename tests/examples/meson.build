@@ -9,3 +9,6 @@ test('cli', python3,
   env: pt_cli_env,
   depends: powertrain_cli,
   suite: 'examples', timeout: 120)
+test('phev_wltc', phev_wltc,
+  args: [meson.project_source_root() / 'examples/vehicles/paper001_tmed_phev.json'],
+  suite: 'examples', timeout: 120)
