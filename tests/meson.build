@@ -7,6 +7,8 @@ add_test_setup('valgrind',
                 '--errors-for-leak-kinds=definite,indirect,possible', '--quiet'],
   timeout_multiplier: 10)
 pt_test_c_args = cc.get_supported_arguments('-Wno-double-promotion')
+# tests that read files of the source tree (tests/data, examples/vehicles)
+pt_test_c_args += '-DPT_SOURCE_ROOT="' + meson.project_source_root() + '"'
 pt_unit_tests = {
   'table': ['unit/test_table.c'],
   'json': ['unit/test_json.c'],
@@ -22,6 +24,7 @@ pt_unit_tests = {
   'battery': ['unit/test_battery.c'],
   'engine': ['unit/test_engine.c'],
   'powertrain_op': ['unit/test_powertrain_op.c'],
+  'backward': ['unit/test_backward.c'],
 }
 foreach name, srcs : pt_unit_tests
   exe = executable('test_' + name, srcs,

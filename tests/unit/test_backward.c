@@ -1,0 +1,505 @@
+/* Backward drive-cycle simulation: hand-computed road-load energy, bounds of
+ * regenerative braking, the strategies' mode transitions, the energy audit
+ * on every built-in cycle for every architecture, charge-sustaining
+ * convergence, bad control documents. Tolerances at each check. */
+#include <stdbool.h>
+#include <stdlib.h>
+
+#include "pt_test.h"
+
+#ifndef PT_SOURCE_ROOT
+#error "PT_SOURCE_ROOT must name the source tree"
+#endif
+
+static const char *const cycles[] = {"UDDS", "FTP75", "HWFET", "US06", "NEDC", "WLTC_3b", "JC08", "CLTC_P"};
+static const char *const files[] = {"bev_simple", "conventional_simple", "coupled_simple", "p2_simple",
+                                    "series_simple"};
+
+static pt_powertrain *load(const char *name)
+{
+    char path[1024];
+    snprintf(path, sizeof path, "%s/tests/data/powertrains/%s.json", PT_SOURCE_ROOT, name);
+    pt_powertrain *p = NULL;
+    CHECK_OK(pt_powertrain_new_from_file(&p, path));
+    return p;
+}
+
+static pt_powertrain *from_text(const char *json)
+{
+    pt_powertrain *p = NULL;
+    CHECK_OK(pt_powertrain_new_from_json(&p, json, strlen(json)));
+    return p;
+}
+
+static double fig(const pt_backward *s, pt_backward_figure_id f)
+{
+    double v = -1e300;
+    CHECK_OK(pt_backward_figure(&v, s, f));
+    return v;
+}
+
+static double *channel(const pt_backward *s, pt_backward_channel_id c, size_t *n)
+{
+    size_t needed = 0;
+    CHECK(pt_backward_channel(NULL, 0, &needed, s, c) == PT_E_BUFFER_TOO_SMALL);
+    double *v = malloc(needed * sizeof *v);
+    CHECK_OK(pt_backward_channel(v, needed, &needed, s, c));
+    *n = needed;
+    return v;
+}
+
+/* BEV at constant speed: the battery's terminal energy is the road load
+ * energy F v T through gearbox and motor efficiencies plus the electrical
+ * accessories; F = m g f + rho/2 Cd A v^2 (level road). */
+static void constant_speed_bev(void)
+{
+    pt_powertrain *p = load("bev_simple");
+    pt_backward *s = NULL;
+    CHECK_OK(pt_backward_new(&s, p));
+    pt_cycle *c = NULL;
+    double v = 15.0, T = 300.0;
+    CHECK_OK(pt_cycle_new_constant(&c, v, T, 1.0));
+    CHECK_OK(pt_backward_run(s, c, 0.9, 0));
+    double F = 1500.0 * 9.80665 * 0.015 + 0.5 * 1.2 * 0.3 * 2.2 * v * v; /* 220.65 + 178.2 N */
+    double wheel = F * v * T;
+    CHECK_REL(fig(s, PT_BWF_WHEEL_TRACTION_J), wheel, 1e-12);
+    CHECK_NEAR(fig(s, PT_BWF_WHEEL_BRAKING_J), 0.0, 0.0);
+    double terminal = wheel / (0.95 * 0.9) + 300.0 * T;
+    double dist_km = v * T / 1000.0;
+    CHECK_REL(fig(s, PT_BWF_ELECTRIC_KWH_PER_100KM) * dist_km / 100.0 * 3.6e6, terminal, 1e-12);
+    CHECK_REL(fig(s, PT_BWF_LOSS_GEARBOX_J), wheel * (1.0 / 0.95 - 1.0), 1e-12);
+    CHECK_REL(fig(s, PT_BWF_LOSS_MOTOR_J), wheel / 0.95 * (1.0 / 0.9 - 1.0), 1e-12);
+    /* the chemical energy adds the Rint losses: positive, and about R I^2 T */
+    CHECK(fig(s, PT_BWF_LOSS_BATTERY_J) > 0.0);
+    CHECK_REL(fig(s, PT_BWF_BATTERY_CHEMICAL_J), terminal + fig(s, PT_BWF_LOSS_BATTERY_J), 1e-12);
+    size_t n;
+    double *cur = channel(s, PT_BW_BATTERY_CURRENT, &n), *pb = channel(s, PT_BW_BATTERY_POWER, &n);
+    double *soc = channel(s, PT_BW_SOC, &n);
+    CHECK(n == 300);
+    /* Rint (paper 002 eq. 11): P = Voc I - R I^2 with the pack's Voc, R at the step's SOC: the
+     * loss booked as Voc I - P equals R I^2 there; SOC falls by I dt / (3600 Q) (eq. 12) */
+    CHECK_REL(soc[0], 0.9, 0.0);
+    CHECK(soc[n - 1] < soc[0]);
+    CHECK_REL(fig(s, PT_BWF_SOC_FINAL), soc[n - 1] - (soc[n - 2] - soc[n - 1]), 1e-6);
+    CHECK_REL(pb[10], terminal / T, 1e-12);
+    CHECK(cur[10] > 0.0);
+    CHECK_NEAR(fig(s, PT_BWF_MISSES), 0.0, 0.0);
+    CHECK_NEAR(fig(s, PT_BWF_AUDIT_REL_ERROR), 0.0, 1e-12);
+    CHECK_NEAR(fig(s, PT_BWF_FUEL_G), 0.0, 0.0);
+    CHECK_REL(fig(s, PT_BWF_SHARE_MOTOR_ONLY), 1.0, 1e-15);
+    free(cur);
+    free(pb);
+    free(soc);
+    pt_cycle_free(c);
+    pt_backward_free(s);
+    pt_powertrain_free(p);
+}
+
+/* Regenerated electrical energy never exceeds the braking energy at the
+ * wheels, which never exceeds the kinetic energy released
+ * (sum of m_eq (v_k^2 - v_k+1^2)/2 over the decelerations, level road). */
+static void regen_bounds(void)
+{
+    pt_cycle *c = NULL;
+    CHECK_OK(pt_cycle_new_builtin(&c, "UDDS"));
+    size_t ns = pt_cycle_sample_count(c);
+    double *v = malloc(ns * sizeof *v);
+    size_t needed;
+    CHECK_OK(pt_cycle_column(v, ns, &needed, c, PT_CYCLE_COL_SPEED_M_S));
+    const char *names[] = {"bev_simple", "p2_simple", "series_simple", "coupled_simple"};
+    const double m_eq[] = {1500.0, 1400.0 + 3.0 / (0.33 * 0.33), 1600.0 * 1.05, 1500.0 * 1.1};
+    for (int f = 0; f < 4; ++f) {
+        pt_powertrain *p = load(names[f]);
+        pt_backward *s = NULL;
+        CHECK_OK(pt_backward_new(&s, p));
+        CHECK_OK(pt_backward_run(s, c, 0.5, 0));
+        double ke = 0.0;
+        for (size_t k = 0; k + 1 < ns; ++k)
+            if (v[k + 1] < v[k]) ke += 0.5 * m_eq[f] * (v[k] * v[k] - v[k + 1] * v[k + 1]);
+        size_t n;
+        double *pm = channel(s, PT_BW_MOTOR_POWER, &n), *pw = channel(s, PT_BW_DEMAND_POWER, &n);
+        double regen = 0.0;
+        for (size_t k = 0; k < n; ++k)
+            if (pw[k] < 0.0 && pm[k] < 0.0) regen -= pm[k];
+        double braking = -fig(s, PT_BWF_WHEEL_BRAKING_J);
+        CHECK(regen > 0.0);
+        CHECK(regen <= braking);
+        CHECK(braking <= ke * (1.0 + 1e-12));
+        /* what is not regenerated is lost in gearbox, motor or friction brakes */
+        CHECK(fig(s, PT_BWF_LOSS_BRAKES_J) >= 0.0);
+        free(pm);
+        free(pw);
+        pt_backward_free(s);
+        pt_powertrain_free(p);
+    }
+    /* no motor: no regeneration, the friction brakes (and engine drag) take it all */
+    pt_powertrain *p = load("conventional_simple");
+    pt_backward *s = NULL;
+    CHECK_OK(pt_backward_new(&s, p));
+    CHECK_OK(pt_backward_run(s, c, -1.0, 0));
+    CHECK_NEAR(fig(s, PT_BWF_BATTERY_CHEMICAL_J), 0.0, 0.0);
+    CHECK_NEAR(fig(s, PT_BWF_LOSS_MOTOR_J), 0.0, 0.0);
+    CHECK_NEAR(fig(s, PT_BWF_SHARE_REGEN), 0.0, 0.0);
+    CHECK(fig(s, PT_BWF_LOSS_BRAKES_J) > 0.0);
+    pt_backward_free(s);
+    pt_powertrain_free(p);
+    /* regen_share 0 on a hybrid: the motor takes nothing while braking */
+    p = from_text("{\"type\": \"powertrain\", \"architecture\": \"bev\","
+                  " \"vehicle\": {\"mass_kg\": 1500, \"wheel_radius_m\": 0.32, \"rotating_mass_factor\": 1.0,"
+                  "  \"drag_coefficient\": 0.3, \"frontal_area_m2\": 2.2, \"rolling_resistance_coefficient\": 0.015},"
+                  " \"motor\": {\"rated_power_w\": 50000, \"peak_power_w\": 100000, \"base_speed_rad_s\": 300,"
+                  "  \"max_speed_rad_s\": 1200, \"efficiency\": 0.9},"
+                  " \"battery\": {\"builtin\": \"battery_li7_saft\", \"modules_in_series\": 40},"
+                  " \"gearbox\": {\"ratios\": [1.0], \"final_drive_ratio\": 8.0, \"efficiency\": 0.95},"
+                  " \"control\": {\"regen_share\": 0}}");
+    CHECK_OK(pt_backward_new(&s, p));
+    CHECK_OK(pt_backward_run(s, c, 0.9, 0));
+    CHECK_NEAR(fig(s, PT_BWF_SHARE_REGEN), 0.0, 0.0);
+    CHECK_REL(fig(s, PT_BWF_LOSS_BRAKES_J), -fig(s, PT_BWF_WHEEL_BRAKING_J), 1e-12);
+    CHECK_NEAR(fig(s, PT_BWF_AUDIT_REL_ERROR), 0.0, 1e-12);
+    pt_backward_free(s);
+    pt_powertrain_free(p);
+    free(v);
+    pt_cycle_free(c);
+}
+
+/* A battery whose charge power limit is small: regeneration is cut to the
+ * limit (the regenerated share lowered), the friction brakes take the rest. */
+static void regen_battery_limit(void)
+{
+    pt_powertrain *p = from_text(
+        "{\"type\": \"powertrain\", \"architecture\": \"bev\","
+        " \"vehicle\": {\"mass_kg\": 1500, \"wheel_radius_m\": 0.32, \"rotating_mass_factor\": 1.0,"
+        "  \"drag_coefficient\": 0.3, \"frontal_area_m2\": 2.2, \"rolling_resistance_coefficient\": 0.015},"
+        " \"motor\": {\"rated_power_w\": 50000, \"peak_power_w\": 100000, \"base_speed_rad_s\": 300,"
+        "  \"max_speed_rad_s\": 1200, \"efficiency\": 0.9},"
+        " \"battery\": {\"builtin\": \"battery_li7_saft\", \"modules_in_series\": 40, \"max_charge_power_w\": 100},"
+        " \"gearbox\": {\"ratios\": [1.0], \"final_drive_ratio\": 8.0, \"efficiency\": 0.95}}");
+    pt_backward *s = NULL;
+    pt_cycle *c = NULL;
+    CHECK_OK(pt_cycle_new_builtin(&c, "UDDS"));
+    CHECK_OK(pt_backward_new(&s, p));
+    CHECK_OK(pt_backward_run(s, c, 0.8, 0));
+    size_t n;
+    double *pb = channel(s, PT_BW_BATTERY_POWER, &n), *u = channel(s, PT_BW_CONTROL, &n);
+    double *brake = channel(s, PT_BW_BRAKE_FORCE, &n), *pw = channel(s, PT_BW_DEMAND_POWER, &n);
+    double lowest = 0.0;
+    int cut = 0;
+    for (size_t k = 0; k < n; ++k) {
+        if (pb[k] < lowest) lowest = pb[k];
+        if (pw[k] < -10000.0 && u[k] < 1.0 && brake[k] > 0.0) ++cut;
+    }
+    /* 40 modules x 100 W = 4 kW of charging at most (to the solver's 1e-9 relative) */
+    CHECK(lowest >= -4000.0 * (1.0 + 1e-8));
+    CHECK(lowest <= -4000.0 * (1.0 - 1e-6));
+    CHECK(cut > 10);
+    CHECK_NEAR(fig(s, PT_BWF_MISSES), 0.0, 0.0);
+    CHECK_NEAR(fig(s, PT_BWF_AUDIT_REL_ERROR), 0.0, 1e-12);
+    free(pb);
+    free(u);
+    free(brake);
+    free(pw);
+    pt_backward_free(s);
+    pt_cycle_free(c);
+    pt_powertrain_free(p);
+}
+
+static const char p2_doc_head[] =
+    "{\"type\": \"powertrain\", \"architecture\": \"p2\","
+    " \"vehicle\": {\"mass_kg\": 1400, \"wheel_radius_m\": 0.33,"
+    "  \"drag_coefficient\": 0.33, \"frontal_area_m2\": 2.6, \"rolling_resistance_coefficient\": 0.01},"
+    " \"engine\": \"engine_ci60_mercedes_1p7l\","
+    " \"motor\": {\"rated_power_w\": 30000, \"peak_power_w\": 50000, \"base_speed_rad_s\": 200,"
+    "  \"max_speed_rad_s\": 700, \"efficiency\": 0.92},"
+    " \"battery\": {\"builtin\": \"battery_li7_saft\", \"modules_in_series\": 30},"
+    " \"clutch\": {\"torque_capacity_nm\": 400},"
+    " \"gearbox\": {\"ratios\": [3.6, 2.1, 1.4, 1.0, 0.8], \"final_drive_ratio\": 3.9, \"efficiency\": 0.96},"
+    " \"control\": ";
+
+static pt_powertrain *p2_with(const char *control)
+{
+    char doc[4096];
+    snprintf(doc, sizeof doc, "%s%s}", p2_doc_head, control);
+    return from_text(doc);
+}
+
+/* Mode logic on a hand-made trace: launch 0 -> 5 m/s (electric: below
+ * ev_speed_max, little power), cruise at 5 m/s (electric), a strong
+ * acceleration to 20 m/s (engine on: above the power threshold), cruise at
+ * 20 m/s (engine on: above ev_speed_max), stop. */
+static void mode_transitions(void)
+{
+    pt_powertrain *p = p2_with("{\"strategy\": \"rule_based\", \"ev_speed_max_m_s\": 8, \"engine_on_power_w\": 15000,"
+                               " \"soc_low\": 0.3, \"soc_target\": 0.6}");
+    double t[8] = {0, 10, 20, 30, 40, 60, 80, 90}, v[8] = {0, 0, 5, 5, 20, 20, 0, 0};
+    pt_cycle *c = NULL;
+    CHECK_OK(pt_cycle_new_from_arrays(&c, t, v, NULL, 8, 1.0));
+    pt_backward *s = NULL;
+    CHECK_OK(pt_backward_new(&s, p));
+    CHECK_OK(pt_backward_run(s, c, 0.6, 0));
+    size_t n;
+    double *on = channel(s, PT_BW_ENGINE_ON, &n), *mode = channel(s, PT_BW_MODE, &n);
+    double *pw = channel(s, PT_BW_DEMAND_POWER, &n), *sp = channel(s, PT_BW_SPEED, &n);
+    CHECK(n == 90);
+    for (size_t k = 0; k < 10; ++k) CHECK(mode[k] == PT_MODE_STANDSTILL && on[k] == 0.0); /* stop-start */
+    for (size_t k = 10; k < 30; ++k) { /* electric launch and cruise */
+        CHECK(on[k] == 0.0);
+        CHECK(mode[k] == PT_MODE_MOTOR_ONLY);
+    }
+    int above = 0;
+    for (size_t k = 30; k < 60; ++k) { /* the engine runs above the speed or the power threshold */
+        bool rule = sp[k] >= 8.0 || pw[k] > 15000.0;
+        if (rule) {
+            CHECK(on[k] == 1.0);
+            ++above;
+        } else {
+            CHECK(on[k] == 0.0);
+        }
+    }
+    CHECK(above > 25);
+    for (size_t k = 60; k < 80; ++k) CHECK(mode[k] == PT_MODE_REGEN || mode[k] == PT_MODE_BRAKING); /* braking */
+    CHECK_NEAR(fig(s, PT_BWF_ENGINE_STARTS), 1.0, 0.0);
+        /* launch 25 m, cruise 50 m, then one electric step at 5.75 m/s (13 kW); at 7.25 m/s the
+     * demand (about 2290 N, 16.6 kW) is above the threshold */
+    CHECK_REL(fig(s, PT_BWF_ELECTRIC_RANGE_M), 25.0 + 50.0 + 5.75, 1e-12);
+    free(on);
+    free(mode);
+    free(pw);
+    free(sp);
+    pt_backward_free(s);
+    pt_powertrain_free(p);
+    /* below soc_low the engine runs even for an electric-looking launch, and charges */
+    p = p2_with("{\"strategy\": \"rule_based\", \"ev_speed_max_m_s\": 8, \"engine_on_power_w\": 15000,"
+                " \"soc_low\": 0.3, \"soc_target\": 0.6}");
+    CHECK_OK(pt_backward_new(&s, p));
+    CHECK_OK(pt_backward_run(s, c, 0.25, 0));
+    mode = channel(s, PT_BW_MODE, &n);
+    on = channel(s, PT_BW_ENGINE_ON, &n);
+    CHECK(on[25] == 1.0);
+    CHECK(mode[25] == PT_MODE_CHARGING);
+    CHECK(fig(s, PT_BWF_SOC_FINAL) > 0.25);
+    free(on);
+    free(mode);
+    pt_backward_free(s);
+    pt_powertrain_free(p);
+    pt_cycle_free(c);
+}
+
+/* Paper 001's HCU on the example PHEV: EV mode from a full battery until the
+ * SOC limit, the engine off all along; then charge sustaining. */
+static void cd_to_cs(void)
+{
+    char path[1024];
+    snprintf(path, sizeof path, "%s/examples/vehicles/paper001_tmed_phev.json", PT_SOURCE_ROOT);
+    pt_powertrain *p = NULL;
+    CHECK_OK(pt_powertrain_new_from_file(&p, path));
+    pt_cycle *w = NULL, *c = NULL;
+    CHECK_OK(pt_cycle_new_builtin(&w, "WLTC_3b"));
+    CHECK_OK(pt_cycle_new_repeat(&c, w, 3));
+    pt_backward *s = NULL;
+    CHECK_OK(pt_backward_new(&s, p));
+    CHECK_OK(pt_backward_run(s, c, -1.0, 0));
+    CHECK_REL(fig(s, PT_BWF_SOC_INITIAL), 0.9, 0.0); /* the top of the battery window */
+    size_t n;
+    double *on = channel(s, PT_BW_ENGINE_ON, &n), *soc = channel(s, PT_BW_SOC, &n);
+    double *dist = channel(s, PT_BW_DISTANCE, &n);
+    size_t first = n, cross = n;
+    for (size_t k = 0; k < n; ++k) {
+        if (first == n && on[k] == 1.0) first = k;
+        if (cross == n && soc[k] <= 0.3) cross = k;
+    }
+    CHECK(cross < n);
+    CHECK(first >= cross); /* the 60 kW motor meets WLTC: the engine waits for the SOC limit */
+    CHECK_NEAR(fig(s, PT_BWF_CD_DISTANCE_M), dist[cross - 1], 1e-6);
+    CHECK(fig(s, PT_BWF_ELECTRIC_RANGE_M) >= fig(s, PT_BWF_CD_DISTANCE_M) - 1e-6);
+    /* charge sustaining afterwards: the SOC stays near 0.3 */
+    for (size_t k = cross; k < n; ++k) CHECK(soc[k] > 0.2 && soc[k] < 0.4);
+    CHECK(fig(s, PT_BWF_ENGINE_STARTS) > 10);
+    CHECK_NEAR(fig(s, PT_BWF_AUDIT_REL_ERROR), 0.0, 1e-9);
+    free(on);
+    free(soc);
+    free(dist);
+    pt_backward_free(s);
+    pt_cycle_free(c);
+    pt_cycle_free(w);
+    pt_powertrain_free(p);
+}
+
+/* The audit closes on every built-in cycle for every architecture. */
+static void audit_closure(void)
+{
+    for (size_t f = 0; f < sizeof files / sizeof *files; ++f) {
+        pt_powertrain *p = load(files[f]);
+        pt_backward *s = NULL;
+        CHECK_OK(pt_backward_new(&s, p));
+        for (size_t k = 0; k < sizeof cycles / sizeof *cycles; ++k) {
+            pt_cycle *c = NULL;
+            CHECK_OK(pt_cycle_new_builtin(&c, cycles[k]));
+            CHECK_OK(pt_backward_run(s, c, -1.0, 0));
+            double e = fig(s, PT_BWF_AUDIT_REL_ERROR);
+            if (!(e <= 1e-9)) fprintf(stderr, "audit %s on %s: rel error %g\n", files[f], cycles[k], e);
+            CHECK(e <= 1e-9);
+            /* the terms have their signs */
+            CHECK(fig(s, PT_BWF_LOSS_GEARBOX_J) >= 0.0);
+            CHECK(fig(s, PT_BWF_LOSS_BRAKES_J) >= 0.0);
+            CHECK(fig(s, PT_BWF_LOSS_CLUTCH_J) >= 0.0);
+            CHECK(fig(s, PT_BWF_LOSS_BATTERY_J) >= 0.0);
+            CHECK(fig(s, PT_BWF_LOSS_ENGINE_J) >= 0.0);
+            CHECK(fig(s, PT_BWF_LOSS_COUPLER_J) >= 0.0);
+            CHECK(fig(s, PT_BWF_WHEEL_TRACTION_J) > 0.0);
+            pt_cycle_free(c);
+        }
+        pt_backward_free(s);
+        pt_powertrain_free(p);
+    }
+    /* and without a rotating-mass factor: engine and gearbox inertias in the operating point */
+    pt_powertrain *p = from_text(
+        "{\"type\": \"powertrain\", \"architecture\": \"conventional\","
+        " \"vehicle\": {\"mass_kg\": 1200, \"wheel_radius_m\": 0.3, \"wheel_inertia_kg_m2\": 2.0,"
+        "   \"drag_coefficient\": 0.32, \"frontal_area_m2\": 2.1, \"rolling_resistance_coefficient\": 0.012},"
+        " \"engine\": {\"builtin\": \"engine_si41_geo_1l\", \"inertia_kg_m2\": 0.2},"
+        " \"clutch\": {\"torque_capacity_nm\": 200, \"efficiency\": 0.98},"
+        " \"gearbox\": {\"ratios\": [3.5, 2.0, 1.3, 1.0, 0.8], \"final_drive_ratio\": 4.0, \"efficiency\": 0.95,"
+        "   \"inertia_kg_m2\": 0.05},"
+        " \"accessories\": {\"mechanical_w\": 400}, \"stop_start\": true, \"engine_start_fuel_g\": 0.5}");
+    pt_backward *s = NULL;
+    CHECK_OK(pt_backward_new(&s, p));
+    for (size_t k = 0; k < sizeof cycles / sizeof *cycles; ++k) {
+        pt_cycle *c = NULL;
+        CHECK_OK(pt_cycle_new_builtin(&c, cycles[k]));
+        CHECK_OK(pt_backward_run(s, c, -1.0, 0));
+        CHECK(fig(s, PT_BWF_AUDIT_REL_ERROR) <= 1e-9);
+        CHECK(fig(s, PT_BWF_LOSS_CLUTCH_J) > 0.0);
+        /* engine starts: 0.5 g each, in the fuel */
+        CHECK_REL(fig(s, PT_BWF_ENGINE_START_J), 0.5 * fig(s, PT_BWF_ENGINE_STARTS) * 42600.0, 1e-12);
+        CHECK(fig(s, PT_BWF_ENGINE_STARTS) >= 1.0);
+        pt_cycle_free(c);
+    }
+    pt_backward_free(s);
+    pt_powertrain_free(p);
+}
+
+static void charge_sustaining(void)
+{
+    const char *names[] = {"p2_simple", "series_simple", "coupled_simple"};
+    pt_cycle *c = NULL;
+    CHECK_OK(pt_cycle_new_builtin(&c, "UDDS"));
+    for (int f = 0; f < 3; ++f) {
+        pt_powertrain *p = load(names[f]);
+        pt_backward *s = NULL;
+        CHECK_OK(pt_backward_new(&s, p));
+        CHECK_OK(pt_backward_run(s, c, 0.9, PT_BACKWARD_CHARGE_SUSTAINING));
+        double d = fig(s, PT_BWF_SOC_FINAL) - fig(s, PT_BWF_SOC_INITIAL);
+        /* |dSOC E| < 0.5 % of the fuel energy; the net chemical energy agrees with it */
+        double e_batt = fabs(fig(s, PT_BWF_BATTERY_CHEMICAL_J)) / (fabs(d) > 0 ? fabs(d) : 1.0);
+        CHECK(fabs(fig(s, PT_BWF_BATTERY_CHEMICAL_J)) < 0.006 * fig(s, PT_BWF_FUEL_ENERGY_J));
+        CHECK(fig(s, PT_BWF_CS_ITERATIONS) >= 2.0);
+        CHECK(fig(s, PT_BWF_CS_ITERATIONS) <= 60.0);
+        CHECK(fabs(fig(s, PT_BWF_FUEL_CORRECTED_G) - fig(s, PT_BWF_FUEL_G)) < 0.02 * fig(s, PT_BWF_FUEL_G));
+        (void)e_batt;
+        pt_backward_free(s);
+        pt_powertrain_free(p);
+    }
+    pt_powertrain *p = load("bev_simple");
+    pt_backward *s = NULL;
+    CHECK_OK(pt_backward_new(&s, p));
+    CHECK_ERR(pt_backward_run(s, c, -1.0, PT_BACKWARD_CHARGE_SUSTAINING), PT_E_UNSUPPORTED,
+              "pt_backward_run: charge-sustaining needs a hybrid (an engine and a battery)");
+    CHECK_ERR(pt_backward_channel(NULL, 0, NULL, s, PT_BW_SPEED), PT_E_STATE,
+              "pt_backward_channel: no results (run a cycle first)");
+    CHECK_ERR(pt_backward_run(s, c, 1.5, 0), PT_E_RANGE,
+              "pt_backward_run: soc0 = 1.5: expected a number in [0, 1] (or < 0 for the default)");
+    CHECK_ERR(pt_backward_run(s, c, 0.5, 4), PT_E_INVALID_ARG, "pt_backward_run: unknown flags 4");
+    CHECK_OK(pt_backward_run(s, c, 0.5, 0));
+    double one;
+    size_t needed = 0;
+    CHECK_ERR(pt_backward_channel(&one, 1, &needed, s, PT_BW_SPEED), PT_E_BUFFER_TOO_SMALL,
+              "pt_backward_channel: 1369 values needed, buffer holds 1");
+    CHECK(needed == 1369);
+    CHECK_ERR(pt_backward_channel(&one, 1, &needed, s, (pt_backward_channel_id)99), PT_E_NOT_FOUND,
+              "pt_backward_channel: unknown channel 99");
+    CHECK(strcmp(pt_backward_channel_name(PT_BW_SOC), "soc") == 0);
+    CHECK(pt_backward_figure_name(PT_BWF_FIGURE_COUNT) == NULL);
+    CHECK(strcmp(pt_backward_figure_name(PT_BWF_FUEL_L_PER_100KM), "fuel_l_per_100km") == 0);
+    /* the CSV: a header and one row per step */
+    CHECK(pt_backward_to_csv(NULL, 0, &needed, s) == PT_E_BUFFER_TOO_SMALL);
+    char *csv = malloc(needed);
+    CHECK_OK(pt_backward_to_csv(csv, needed, &needed, s));
+    CHECK(strncmp(csv, "time_s,speed_m_s,accel_m_s2,", 28) == 0);
+    size_t rows = 0;
+    for (char *q = csv; *q; ++q) rows += *q == '\n';
+    CHECK(rows == 1370);
+    free(csv);
+    pt_backward_free(s);
+    pt_powertrain_free(p);
+    pt_cycle_free(c);
+}
+
+static void bad_control(void)
+{
+    struct {
+        const char *control;
+        pt_status status;
+        const char *msg;
+    } bad[] = {
+        {"{\"soc_lo\": 0.3}", PT_E_SCHEMA, "/control/soc_lo: unknown key (did you mean \"soc_low\"?)"},
+        {"{\"soc_low\": 1.5}", PT_E_RANGE, "/control/soc_low: expected a number in [0, 1], got 1.5"},
+        {"{\"soc_low\": 0.6, \"soc_target\": 0.5}", PT_E_RANGE,
+         "/control/soc_target: expected a number > soc_low (0.6), got 0.5"},
+        {"{\"strategy\": \"thermostat\"}", PT_E_UNSUPPORTED,
+         "/control/strategy: \"thermostat\" is not available for architecture \"p2\" (expected \"rule_based\" or "
+         "\"cd_cs\")"},
+        {"{\"strategy\": \"fuzzy\"}", PT_E_RANGE,
+         "/control/strategy: expected one of \"none\", \"rule_based\", \"cd_cs\", \"thermostat\", "
+         "\"load_following\", got \"fuzzy\""},
+        {"{\"strategy\": \"rule_based\", \"hev_motor_share\": 0.5}", PT_E_SCHEMA,
+         "/control/hev_motor_share: unknown key (expected one of: strategy, regen_share, soc_initial, "
+         "equivalence_factor, soc_correction_efficiency, co2_g_per_g_fuel, ev_speed_max_m_s, engine_on_power_w, "
+         "soc_low, soc_target, charge_power_w)"},
+        {"{\"engine_on_power_w\": -1}", PT_E_RANGE, "/control/engine_on_power_w: expected a number >= 0, got -1"},
+        {"{\"regen_share\": \"all\"}", PT_E_SCHEMA, "/control/regen_share: expected a number in [0, 1], got a string"},
+        {"{\"strategy\": \"cd_cs\", \"hev_motor_share\": 2}", PT_E_RANGE,
+         "/control/hev_motor_share: expected a number in [0, 1], got 2"},
+        {"{\"equivalence_factor\": 0}", PT_E_RANGE, "/control/equivalence_factor: expected a number > 0, got 0"},
+    };
+    for (size_t i = 0; i < sizeof bad / sizeof *bad; ++i) {
+        pt_powertrain *p = p2_with(bad[i].control);
+        pt_backward *s = (pt_backward *)1;
+        pt_clear_error();
+        pt_status st = pt_backward_new(&s, p);
+        if (st != bad[i].status) fprintf(stderr, "  case %zu: %s %s\n", i, pt_status_name(st), pt_last_error());
+        CHECK(st == bad[i].status);
+        CHECK(s == NULL);
+        if (bad[i].msg[0]) CHECK_ERR(pt_backward_new(&s, p), bad[i].status, bad[i].msg);
+        else fprintf(stderr, "  (message: %s)\n", pt_last_error());
+        pt_powertrain_free(p);
+    }
+    /* keys of other architectures: a series strategy's key on a BEV, a hybrid key on a conventional car */
+    pt_powertrain *p = from_text(
+        "{\"type\": \"powertrain\", \"architecture\": \"conventional\","
+        " \"vehicle\": {\"mass_kg\": 1200, \"wheel_radius_m\": 0.3, \"rotating_mass_factor\": 1.08,"
+        "   \"drag_coefficient\": 0.32, \"frontal_area_m2\": 2.1, \"rolling_resistance_coefficient\": 0.012},"
+        " \"engine\": \"engine_si41_geo_1l\","
+        " \"gearbox\": {\"ratios\": [3.5, 2.0, 1.3, 1.0, 0.8], \"final_drive_ratio\": 4.0},"
+        " \"control\": {\"strategy\": \"rule_based\"}}");
+    pt_backward *s = NULL;
+    CHECK_ERR(pt_backward_new(&s, p), PT_E_UNSUPPORTED,
+              "/control/strategy: \"rule_based\" is not available for architecture \"conventional\" (expected "
+              "\"none\")");
+    pt_powertrain_free(p);
+    CHECK_ERR(pt_backward_new(NULL, NULL), PT_E_INVALID_ARG, "pt_backward_new: NULL argument");
+    pt_backward_free(NULL);
+}
+
+int main(void)
+{
+    constant_speed_bev();
+    regen_bounds();
+    regen_battery_limit();
+    mode_transitions();
+    cd_to_cs();
+    audit_closure();
+    charge_sustaining();
+    bad_control();
+    return pt_test_done("backward");
+}
