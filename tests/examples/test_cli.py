@@ -90,5 +90,82 @@ class TestCli(unittest.TestCase):
         self.assertIn("unknown command", r.stderr)
 
 
+ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
+P2 = os.path.join(ROOT, "tests", "data", "powertrains", "p2_simple.json")
+BEV = os.path.join(ROOT, "tests", "data", "powertrains", "bev_simple.json")
+
+
+class TestCycleCommand(unittest.TestCase):
+    def test_json(self):
+        r = run("cycle", P2, "--cycle", "UDDS", "--json")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        j = json.loads(r.stdout)
+        self.assertTrue(j["ok"])
+        self.assertEqual(j["cycle"], "UDDS")
+        for key in ("fuel_kg", "fuel_l_per_100km", "electric_kwh_per_100km", "soc_final", "energy_audit_rel_error"):
+            self.assertIsInstance(j[key], (int, float))
+        self.assertLess(j["energy_audit_rel_error"], 1e-9)
+        self.assertEqual(j["misses"]["count"], 0)
+
+    def test_table_csv_and_soc0(self):
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "series.csv")
+            r = run("cycle", P2, "--cycle", "HWFET", "--csv", out, "--soc0", "0.55")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertTrue(r.stdout.startswith("cycle HWFET: 16.5"))
+            self.assertIn("0.5500 ->", r.stdout)
+            self.assertIn("audit_rel_error", r.stdout)
+            with open(out) as f:
+                lines = f.read().splitlines()
+            self.assertEqual(len(lines), 766)
+            self.assertTrue(lines[0].startswith("time_s,speed_m_s,accel_m_s2,demand_force_n,"))
+
+    def test_cycle_file(self):
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "ramp.csv")
+            with open(path, "w") as f:
+                f.write("time_s,speed_kmh\n0,0\n10,36\n30,36\n40,0\n")
+            j = json.loads(run("cycle", BEV, "--cycle", path, "--json").stdout)
+            self.assertEqual(j["cycle"], "ramp")
+            self.assertAlmostEqual(j["distance_m"], 300.0, delta=1e-9)
+            self.assertEqual(j["fuel_kg"], 0)
+
+    def test_charge_sustaining(self):
+        j = json.loads(run("cycle", P2, "--cycle", "UDDS", "--charge-sustaining", "--json").stdout)
+        self.assertGreaterEqual(j["cs_iterations"], 1)
+        a = j["energy_audit"]
+        self.assertLess(abs(a["battery_chemical_j"]), 0.006 * a["fuel_energy_j"])
+        r = run("cycle", BEV, "--cycle", "UDDS", "--charge-sustaining")
+        self.assertEqual(r.returncode, 1)
+        self.assertEqual(r.stderr, "powertrain: %s: pt_backward_run: charge-sustaining needs a hybrid "
+                         "(an engine and a battery)\n" % BEV)
+
+    def test_refused(self):
+        r = run("cycle", P2, "--cycle", "WLTC")
+        self.assertEqual(r.returncode, 1)
+        self.assertIn('no built-in cycle named "WLTC"', r.stderr)
+        with tempfile.TemporaryDirectory() as d:
+            with open(P2) as f:
+                doc = json.load(f)
+            doc["control"] = {"strategy": "thermostat"}
+            bad = os.path.join(d, "bad.json")
+            with open(bad, "w") as f:
+                json.dump(doc, f)
+            r = run("cycle", bad, "--cycle", "UDDS", "--json")
+            self.assertEqual(r.returncode, 1)
+            j = json.loads(r.stdout)
+            self.assertFalse(j["ok"])
+            self.assertEqual(j["status"], "PT_E_UNSUPPORTED")
+            self.assertEqual(j["error"], '/control/strategy: "thermostat" is not available for architecture "p2" '
+                             '(expected "rule_based" or "cd_cs")')
+
+    def test_usage(self):
+        self.assertEqual(run("cycle", P2).returncode, 2)
+        self.assertEqual(run("cycle", "--cycle", "UDDS").returncode, 2)
+        r = run("cycle", P2, "--cycle", "UDDS", "--soc0", "2")
+        self.assertEqual(r.returncode, 2)
+        self.assertEqual(r.stderr, "powertrain: --soc0 2: expected a number in [0, 1]\n")
+
+
 if __name__ == "__main__":
     unittest.main()

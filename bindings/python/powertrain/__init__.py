@@ -17,12 +17,14 @@ from .cycle import Cycle
 from .motor import Motor
 from .battery import Battery
 from .engine import Engine
+from .backward import BackwardSimulation
 
 __version__ = _lib.pt_version_string().decode()
 version_number = _lib.pt_version_number()
 library_path = _lib.path
 
 __all__ = [
+    "BackwardSimulation",
     "Battery",
     "Clutch",
     "Coupler",

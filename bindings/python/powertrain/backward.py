@@ -1,0 +1,101 @@
+"""Backward (quasi-static) drive-cycle simulation (include/powertrain/backward.h).
+
+    sim = powertrain.BackwardSimulation.from_file("examples/vehicles/paper001_tmed_phev.json")
+    summary = sim.run(powertrain.Cycle.builtin("WLTC_3b"))        # a dict
+    print(summary["fuel_l_per_100km"], summary["energy_audit"]["rel_error"])
+    soc = sim.channel("soc")                                       # numpy array (or list)
+    cs = sim.run("UDDS", charge_sustaining=True)                  # a built-in cycle by name
+
+The simulator reads the powertrain's "control" object (docs/json.md). A
+missed step (the powertrain cannot follow the trace) is a result:
+summary["misses"].
+"""
+import ctypes
+import json
+
+from ._arrays import to_result
+from ._native import check as _check, lib
+from .core import _Handle
+from .cycle import Cycle
+
+CHARGE_SUSTAINING = 1
+
+CHANNELS = [lib.pt_backward_channel_name(i).decode() for i in range(64) if lib.pt_backward_channel_name(i)]
+FIGURES = [lib.pt_backward_figure_name(i).decode() for i in range(128) if lib.pt_backward_figure_name(i)]
+
+
+class _Powertrain(_Handle):
+    _free = staticmethod(lib.pt_powertrain_free)
+
+
+def _text(fn, h):
+    needed = ctypes.c_size_t(0)
+    fn(None, 0, ctypes.byref(needed), h)
+    buf = ctypes.create_string_buffer(needed.value or 1)
+    _check(fn(buf, needed.value, ctypes.byref(needed), h))
+    return buf.value.decode("utf-8")
+
+
+class BackwardSimulation(_Handle):
+    """A backward simulator for one powertrain; keeps the results of its last run."""
+
+    _free = staticmethod(lib.pt_backward_free)
+
+    def __init__(self, powertrain):
+        """From a powertrain object with a C handle (`_h`), e.g. another binding's Powertrain."""
+        self._ptr = None
+        out = ctypes.c_void_p()
+        _check(lib.pt_backward_new(ctypes.byref(out), powertrain._h))
+        _Handle.__init__(self, out)
+        self._powertrain = powertrain  # the C simulator borrows it
+        self._cycle = None
+
+    @classmethod
+    def from_json(cls, text):
+        """From a powertrain JSON document (a vehicle file's text)."""
+        return cls(_Powertrain._from_json_text(lib.pt_powertrain_new_from_json, text))
+
+    @classmethod
+    def from_file(cls, path):
+        return cls(_Powertrain._from_constructor(lib.pt_powertrain_new_from_file, str(path).encode()))
+
+    def close(self):
+        _Handle.close(self)
+        p = getattr(self, "_powertrain", None)
+        if isinstance(p, _Powertrain):
+            p.close()
+
+    def run(self, cycle, soc0=None, charge_sustaining=False):
+        """Simulate a Cycle (or a built-in cycle's name); returns summary()."""
+        if isinstance(cycle, str):
+            cycle = Cycle.builtin(cycle)
+        self._cycle = cycle  # channels refer to its steps
+        flags = CHARGE_SUSTAINING if charge_sustaining else 0
+        _check(lib.pt_backward_run(self._h, cycle._h, -1.0 if soc0 is None else float(soc0), flags))
+        return self.summary()
+
+    def summary(self):
+        """Figures, mode shares, energy audit, misses and the strategy used, as a dict."""
+        return json.loads(_text(lib.pt_backward_summary_json, self._h))
+
+    def figure(self, name):
+        out = ctypes.c_double()
+        _check(lib.pt_backward_figure(ctypes.byref(out), self._h, FIGURES.index(name)))
+        return out.value
+
+    def channel(self, name):
+        """One time series of the last run (one value per cycle step), SI units."""
+        if name not in CHANNELS:
+            raise KeyError("unknown channel %r (one of %s)" % (name, ", ".join(CHANNELS)))
+        needed = ctypes.c_size_t(0)
+        lib.pt_backward_channel(None, 0, ctypes.byref(needed), self._h, CHANNELS.index(name))
+        buf = (ctypes.c_double * needed.value)()
+        _check(lib.pt_backward_channel(buf, needed.value, ctypes.byref(needed), self._h, CHANNELS.index(name)))
+        return to_result(buf)
+
+    def channels(self):
+        """Every channel: a dict name -> array."""
+        return {name: self.channel(name) for name in CHANNELS}
+
+    def to_csv(self):
+        return _text(lib.pt_backward_to_csv, self._h)
