@@ -44,6 +44,7 @@ struct pt_backward {
     bool has_results;
     double e_batt_j; /* open-circuit energy SOC 0..1 */
     double soc_lo, soc_hi;
+    bool full_search; /* every gear each step (else descent from the current gear) */
 };
 
 static const char *const channel_names[PT_BW_CHANNEL_COUNT] = {
@@ -106,6 +107,7 @@ pt_status pt_backward_new(pt_backward **out, const pt_powertrain *p)
         free(s);
         return st;
     }
+    s->full_search = !s->ems.gear_descent;
     if (p->battery) {
         s->e_batt_j = p->battery->ecum[p->battery->soc.n - 1];
         s->soc_lo = p->battery->spec.soc_min;
@@ -125,7 +127,7 @@ void pt_backward_free(pt_backward *s)
 /* ---- one step --------------------------------------------------------------- */
 
 typedef struct step_ctx {
-    double v, w, t, dw, p_wheel, soc, voc, rdis, rchg, pmax, pmin;
+    double v, w, t, dw, p_wheel, soc, voc, inv_voc, rdis, rchg, pmax, pmin;
     bool standstill, electric;
 } step_ctx;
 
@@ -148,14 +150,26 @@ static void eval_u(const pt_backward *s, const step_ctx *x, int g, double u, can
     c->reason = (int)c->op.v[PT_OP_INFEASIBLE];
     double fuel = c->op.v[PT_OP_FUEL_RATE] * (p->engine ? p->engine->lhv_j_g : 0.0);
     if (p->battery) {
-        c->r = c->pb >= 0.0 ? x->rdis : x->rchg;
-        c->i = pt_battery_current_rint(x->voc, c->r, c->pb);
         if (!c->reason && (c->pb > x->pmax || c->pb < x->pmin || (c->pb > 0.0 && x->soc <= 0.0)))
             c->reason = PT_OP_BATTERY_LIMIT; /* beyond its power limits, or empty */
-        c->cost = p->engine ? fuel + s->ems.equivalence_factor * x->voc * c->i : c->pb;
+        /* the chemical power V_oc I = P + R I^2, I ~ P / V_oc: within 1e-3 relative at the
+         * power limits and exact at P = 0; the current itself is solved for the chosen point */
+        double r = c->pb >= 0.0 ? x->rdis : x->rchg, ia = c->pb * x->inv_voc;
+        double chem = c->pb + r * ia * ia;
+        c->cost = p->engine ? fuel + s->ems.equivalence_factor * chem : chem;
+    } else {
+        c->cost = fuel;
+    }
+}
+
+/* The battery current of the chosen point (paper 002 eq. 11). */
+static void battery_current(const pt_backward *s, const step_ctx *x, cand *c)
+{
+    if (s->p->battery) {
+        c->r = c->pb >= 0.0 ? x->rdis : x->rchg;
+        c->i = pt_battery_current_rint(x->voc, c->r, c->pb);
     } else {
         c->r = c->i = 0.0;
-        c->cost = fuel;
     }
 }
 
@@ -324,6 +338,35 @@ static unsigned gear_prescreen(const pt_powertrain *p, const step_ctx *x)
     return (skip & all) == all ? 0u : skip;
 }
 
+static bool better(const cand *c, const cand *best)
+{
+    return c->tier < best->tier || (c->tier == best->tier && c->cost < best->cost - 1e-9 * fabs(best->cost));
+}
+
+/* Descent over the gears from the current one: try each neighbour, walk on
+ * in a direction while the cost falls (the cost over the gears is
+ * unimodal in practice: engine and motor efficiency against speed). false
+ * if the current gear's point is not feasible (the caller searches all). */
+static bool local_search(const pt_backward *s, step_ctx *x, pt_ems_state *st, int g0, unsigned skip, cand *best)
+{
+    int n = s->p->gearbox->n;
+    while (g0 < n && (skip >> g0 & 1u)) ++g0;
+    if (g0 >= n) return false;
+    gear_candidate(s, x, st, g0, best);
+    if (best->reason || best->tier) return false;
+    for (int dir = -1; dir <= 1; dir += 2) {
+        for (int g = g0 + dir; g >= 0 && g < n; g += dir) {
+            if (skip >> g & 1u) continue;
+            cand c;
+            gear_candidate(s, x, st, g, &c);
+            if (c.reason || !better(&c, best)) break;
+            *best = c;
+        }
+        if (best->g != g0) break; /* improved downwards: no need to look up */
+    }
+    return true;
+}
+
 /* Drive mode whose full-load force bounds the powertrain. */
 static pt_drive_mode strongest_mode(const pt_powertrain *p)
 {
@@ -481,8 +524,9 @@ static pt_status run_once(pt_backward *s, const pt_cycle *cy, double soc0)
         if (bat) {
             pt_battery_state(bat, soc, &x.voc, &x.rdis, &x.rchg);
             pt_battery_limits_at(bat, x.voc, x.rdis, x.rchg, &x.pmax, &x.pmin);
+            x.inv_voc = 1.0 / x.voc;
         } else {
-            x.voc = x.rdis = x.rchg = 0.0;
+            x.voc = x.inv_voc = x.rdis = x.rchg = 0.0;
             x.pmax = HUGE_VAL;
             x.pmin = -HUGE_VAL;
         }
@@ -508,15 +552,16 @@ static pt_status run_once(pt_backward *s, const pt_cycle *cy, double soc0)
             found = best.reason == 0;
         } else if (!found) {
             unsigned skip = gear_prescreen(p, &x);
-            for (int j = 0; j < ngears; ++j) { /* the current gear first: it keeps a tie */
-                int g = j == 0 ? prev_g : (j <= prev_g ? j - 1 : j);
-                if (skip >> g & 1u) continue;
-                gear_candidate(s, &x, &es, g, &c);
-                if (c.reason) continue;
-                if (!found || c.tier < best.tier ||
-                    (c.tier == best.tier && c.cost < best.cost - 1e-9 * fabs(best.cost)))
-                    best = c;
-                found = true;
+            found = s->full_search ? false : local_search(s, &x, &es, prev_g, skip, &best);
+            if (!found) {
+                for (int j = 0; j < ngears; ++j) { /* the current gear first: it keeps a tie */
+                    int g = j == 0 ? prev_g : (j <= prev_g ? j - 1 : j);
+                    if (skip >> g & 1u) continue;
+                    gear_candidate(s, &x, &es, g, &c);
+                    if (c.reason) continue;
+                    if (!found || better(&c, &best)) best = c;
+                    found = true;
+                }
             }
         }
         double short_f = 0.0, achieved = cy->speed_m_s[k + 1];
@@ -545,6 +590,7 @@ static pt_status run_once(pt_backward *s, const pt_cycle *cy, double soc0)
             if (s->n_miss_list < MISS_LIST_MAX) s->miss_step[s->n_miss_list++] = k;
             ++misses;
         }
+        battery_current(s, &x, &best);
         const pt_op *op = &best.op;
         bool on = op->v[PT_OP_ENGINE_ON] > 0.5;
         if (on && !prev_on) {

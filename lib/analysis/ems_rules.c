@@ -103,6 +103,10 @@ pt_status pt_ems_parse(pt_ems *e, const pt_powertrain *p)
     if (s == PT_OK && hybrid) s = pt_jnum_opt(&o, "equivalence_factor", PT_GT(0), 2.5, &e->equivalence_factor);
     if (s == PT_OK && hybrid) s = pt_jnum_opt(&o, "soc_correction_efficiency", PT_IN_OC(0, 1), 0.0, &e->soc_correction_eff);
     if (s == PT_OK && p->engine) s = pt_jnum_opt(&o, "co2_g_per_g_fuel", PT_GT(0), 0.0, &e->co2_factor);
+    static const char *const searches[] = {"all", "descent"};
+    int gs = 0;
+    if (s == PT_OK) s = pt_jenum_opt(&o, "gear_search", searches, 2, 0, &gs);
+    e->gear_descent = gs == 1;
     if (s != PT_OK) return s;
     switch (e->kind) {
     case PT_EMS_NONE: break;
@@ -144,7 +148,8 @@ pt_status pt_ems_parse(pt_ems *e, const pt_powertrain *p)
 bool pt_ems_write(cJSON *obj, const pt_ems *e)
 {
     bool ok = pt_jw_str(obj, "strategy", pt_ems_name(e->kind)) && pt_jw_num(obj, "regen_share", e->regen_share) &&
-              pt_jw_num(obj, "equivalence_factor", e->equivalence_factor);
+              pt_jw_num(obj, "equivalence_factor", e->equivalence_factor) &&
+              pt_jw_str(obj, "gear_search", e->gear_descent ? "descent" : "all");
     switch (e->kind) {
     case PT_EMS_NONE: break;
     case PT_EMS_CD_CS:

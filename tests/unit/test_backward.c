@@ -435,6 +435,36 @@ static void charge_sustaining(void)
     pt_cycle_free(c);
 }
 
+/* The descent gear search finds nearly the full search's gears (where the
+ * cost over the gears is unimodal it finds the same); the fuel stays close. */
+static void gear_descent(void)
+{
+    pt_powertrain *a = p2_with("{}"), *b = p2_with("{\"gear_search\": \"descent\"}");
+    pt_backward *sa = NULL, *sb = NULL;
+    pt_cycle *c = NULL;
+    CHECK_OK(pt_cycle_new_builtin(&c, "UDDS"));
+    CHECK_OK(pt_backward_new(&sa, a));
+    CHECK_OK(pt_backward_new(&sb, b));
+    CHECK_OK(pt_backward_run(sa, c, 0.6, 0));
+    CHECK_OK(pt_backward_run(sb, c, 0.6, 0));
+    size_t n;
+    double *ga = channel(sa, PT_BW_GEAR, &n), *gb = channel(sb, PT_BW_GEAR, &n);
+    size_t same = 0;
+    for (size_t k = 0; k < n; ++k) same += ga[k] == gb[k];
+    fprintf(stderr, "  descent: %zu of %zu gears as the full search, fuel %.3f g against %.3f g\n", same, n,
+            fig(sb, PT_BWF_FUEL_G), fig(sa, PT_BWF_FUEL_G));
+    CHECK(same >= n * 95 / 100);
+    CHECK_REL(fig(sb, PT_BWF_FUEL_G), fig(sa, PT_BWF_FUEL_G), 0.01);
+    CHECK(fig(sb, PT_BWF_AUDIT_REL_ERROR) <= 1e-9);
+    free(ga);
+    free(gb);
+    pt_backward_free(sa);
+    pt_backward_free(sb);
+    pt_powertrain_free(a);
+    pt_powertrain_free(b);
+    pt_cycle_free(c);
+}
+
 static void bad_control(void)
 {
     struct {
@@ -454,7 +484,8 @@ static void bad_control(void)
          "\"load_following\", got \"fuzzy\""},
         {"{\"strategy\": \"rule_based\", \"hev_motor_share\": 0.5}", PT_E_SCHEMA,
          "/control/hev_motor_share: unknown key (expected one of: strategy, regen_share, soc_initial, "
-         "equivalence_factor, soc_correction_efficiency, co2_g_per_g_fuel, ev_speed_max_m_s, engine_on_power_w, "
+         "equivalence_factor, soc_correction_efficiency, co2_g_per_g_fuel, gear_search, ev_speed_max_m_s, "
+         "engine_on_power_w, "
          "soc_low, soc_target, charge_power_w)"},
         {"{\"engine_on_power_w\": -1}", PT_E_RANGE, "/control/engine_on_power_w: expected a number >= 0, got -1"},
         {"{\"regen_share\": \"all\"}", PT_E_SCHEMA, "/control/regen_share: expected a number in [0, 1], got a string"},
@@ -500,6 +531,7 @@ int main(void)
     cd_to_cs();
     audit_closure();
     charge_sustaining();
+    gear_descent();
     bad_control();
     return pt_test_done("backward");
 }
