@@ -37,7 +37,7 @@ struct pt_backward {
     const pt_powertrain *p;
     pt_ems ems;
     size_t steps, cap;
-    double *ch; /* channel c of step k at ch[c*cap + k] */
+    double *ch; /* channel c of step k at ch[k*PT_BW_CHANNEL_COUNT + c] (a step's values together) */
     double fig[PT_BWF_FIGURE_COUNT];
     size_t miss_step[MISS_LIST_MAX];
     size_t n_miss_list;
@@ -290,6 +290,7 @@ static void gear_candidate(const pt_backward *s, step_ctx *x, pt_ems_state *st, 
         if (c->pb > x->pmax && u > assist) solve_battery(s, x, g, u, assist > 0.0 ? assist : 0.0, c);
         else if (c->pb < x->pmin && u < 0.0) solve_battery(s, x, g, u, 0.0, c);
     }
+    if (x->electric) c->tier = 1; /* the strategy asked for EV: another gear that can do it wins */
     if (!c->reason) return;
     /* fallbacks: engine alone (or at full load with assist), then electric */
     const double alt[3] = {assist > 0.0 ? assist : 0.0, 0.0, 1.0};
@@ -299,7 +300,7 @@ static void gear_candidate(const pt_backward *s, step_ctx *x, pt_ems_state *st, 
         eval_u(s, x, g, alt[k], &a);
         if (!a.reason) {
             *c = a;
-            c->tier = 1;
+            c->tier = x->electric && alt[k] == 1.0 ? 0 : 1;
             return;
         }
     }
@@ -512,7 +513,6 @@ static pt_status run_once(pt_backward *s, const pt_cycle *cy, double soc0)
     size_t misses = 0, starts = 0;
     pt_drive_mode strong = strongest_mode(p);
     double *ch = s->ch;
-    size_t cap = s->cap;
     for (size_t k = 0; k < n; ++k) {
         step_ctx x;
         double a, grade;
@@ -610,33 +610,33 @@ static pt_status run_once(pt_backward *s, const pt_cycle *cy, double soc0)
         double pm = tm * wm, eff = 0.0;
         if (pm > 0.0 && pel > 0.0) eff = pm / pel;
         else if (pm < 0.0 && pel < 0.0) eff = pel / pm;
-        double *col = ch + k;
-        col[PT_BW_TIME * cap] = cy->time_s[k];
-        col[PT_BW_SPEED * cap] = x.v;
-        col[PT_BW_ACCEL * cap] = a;
-        col[PT_BW_DEMAND_FORCE * cap] = x.t / p->radius;
-        col[PT_BW_DEMAND_POWER * cap] = x.p_wheel;
-        col[PT_BW_GEAR * cap] = best.g + 1;
-        col[PT_BW_CONTROL * cap] = best.u;
-        col[PT_BW_ENGINE_SPEED * cap] = op->v[PT_OP_ENGINE_SPEED];
-        col[PT_BW_ENGINE_TORQUE * cap] = op->v[PT_OP_ENGINE_TORQUE];
-        col[PT_BW_FUEL_RATE * cap] = op->v[PT_OP_FUEL_RATE];
-        col[PT_BW_ENGINE_ON * cap] = on;
-        col[PT_BW_MOTOR_SPEED * cap] = wm;
-        col[PT_BW_MOTOR_TORQUE * cap] = tm;
-        col[PT_BW_MOTOR_EFFICIENCY * cap] = eff;
-        col[PT_BW_MOTOR_POWER * cap] = pel;
-        col[PT_BW_GENERATOR_POWER * cap] = op->v[PT_OP_GENERATOR_POWER];
-        col[PT_BW_BATTERY_CURRENT * cap] = best.i;
-        col[PT_BW_BATTERY_POWER * cap] = best.pb;
-        col[PT_BW_SOC * cap] = soc;
-        col[PT_BW_MODE * cap] = mode;
-        col[PT_BW_BRAKE_FORCE * cap] = op->v[PT_OP_BRAKE_TORQUE] / p->radius;
-        col[PT_BW_CLUTCH_LOSS * cap] = op->v[PT_OP_CLUTCH_LOSS];
-        col[PT_BW_SHORTFALL_FORCE * cap] = short_f;
-        col[PT_BW_ACHIEVED_SPEED * cap] = achieved;
-        col[PT_BW_INFEASIBLE * cap] = reason;
-        col[PT_BW_DISTANCE * cap] = dist;
+        double *col = ch + k * PT_BW_CHANNEL_COUNT;
+        col[PT_BW_TIME] = cy->time_s[k];
+        col[PT_BW_SPEED] = x.v;
+        col[PT_BW_ACCEL] = a;
+        col[PT_BW_DEMAND_FORCE] = x.t / p->radius;
+        col[PT_BW_DEMAND_POWER] = x.p_wheel;
+        col[PT_BW_GEAR] = best.g + 1;
+        col[PT_BW_CONTROL] = best.u;
+        col[PT_BW_ENGINE_SPEED] = op->v[PT_OP_ENGINE_SPEED];
+        col[PT_BW_ENGINE_TORQUE] = op->v[PT_OP_ENGINE_TORQUE];
+        col[PT_BW_FUEL_RATE] = op->v[PT_OP_FUEL_RATE];
+        col[PT_BW_ENGINE_ON] = on;
+        col[PT_BW_MOTOR_SPEED] = wm;
+        col[PT_BW_MOTOR_TORQUE] = tm;
+        col[PT_BW_MOTOR_EFFICIENCY] = eff;
+        col[PT_BW_MOTOR_POWER] = pel;
+        col[PT_BW_GENERATOR_POWER] = op->v[PT_OP_GENERATOR_POWER];
+        col[PT_BW_BATTERY_CURRENT] = best.i;
+        col[PT_BW_BATTERY_POWER] = best.pb;
+        col[PT_BW_SOC] = soc;
+        col[PT_BW_MODE] = mode;
+        col[PT_BW_BRAKE_FORCE] = op->v[PT_OP_BRAKE_TORQUE] / p->radius;
+        col[PT_BW_CLUTCH_LOSS] = op->v[PT_OP_CLUTCH_LOSS];
+        col[PT_BW_SHORTFALL_FORCE] = short_f;
+        col[PT_BW_ACHIEVED_SPEED] = achieved;
+        col[PT_BW_INFEASIBLE] = reason;
+        col[PT_BW_DISTANCE] = dist;
         if (bat) soc += pt_battery_dsoc(bat, best.i, dt); /* paper 002 eq. 12-13 */
     }
     /* figures */
@@ -766,7 +766,7 @@ pt_status pt_backward_channel(double *buf, size_t cap, size_t *needed, const pt_
     if (cap < s->steps)
         return pt_error(PT_E_BUFFER_TOO_SMALL, "pt_backward_channel: %zu values needed, buffer holds %zu", s->steps,
                         cap);
-    memcpy(buf, s->ch + (size_t)c * s->cap, s->steps * sizeof(double));
+    for (size_t k = 0; k < s->steps; ++k) buf[k] = s->ch[k * PT_BW_CHANNEL_COUNT + (size_t)c];
     return PT_OK;
 }
 
@@ -815,10 +815,10 @@ pt_status pt_backward_summary_json(char *buf, size_t cap, size_t *needed, const 
         size_t st = s->miss_step[k];
         cJSON *e = cJSON_CreateObject();
         ok = e && cJSON_AddItemToArray(steps, e) && pt_jw_int(e, "step", (int64_t)st) &&
-             pt_jw_num(e, "time_s", s->ch[PT_BW_TIME * s->cap + st]) &&
-             pt_jw_num(e, "shortfall_n", s->ch[PT_BW_SHORTFALL_FORCE * s->cap + st]) &&
-             pt_jw_num(e, "achieved_speed_m_s", s->ch[PT_BW_ACHIEVED_SPEED * s->cap + st]) &&
-             pt_jw_int(e, "reason", (int64_t)s->ch[PT_BW_INFEASIBLE * s->cap + st]);
+             pt_jw_num(e, "time_s", s->ch[st * PT_BW_CHANNEL_COUNT + PT_BW_TIME]) &&
+             pt_jw_num(e, "shortfall_n", s->ch[st * PT_BW_CHANNEL_COUNT + PT_BW_SHORTFALL_FORCE]) &&
+             pt_jw_num(e, "achieved_speed_m_s", s->ch[st * PT_BW_CHANNEL_COUNT + PT_BW_ACHIEVED_SPEED]) &&
+             pt_jw_int(e, "reason", (int64_t)s->ch[st * PT_BW_CHANNEL_COUNT + PT_BW_INFEASIBLE]);
     }
     cJSON *c = ok ? cJSON_AddObjectToObject(r, "control") : NULL;
     ok = ok && c && pt_ems_write(c, &s->ems);
@@ -847,7 +847,7 @@ pt_status pt_backward_to_csv(char *buf, size_t cap, size_t *needed, const pt_bac
         }
         for (size_t k = 0; k < s->steps; ++k) {
             for (int c = 0; c < PT_BW_CHANNEL_COUNT; ++c) {
-                pt_fmt_double(num, s->ch[(size_t)c * s->cap + k]);
+                pt_fmt_double(num, s->ch[k * PT_BW_CHANNEL_COUNT + (size_t)c]);
                 PUT(num);
                 PUT(c + 1 < PT_BW_CHANNEL_COUNT ? "," : "\n");
             }
