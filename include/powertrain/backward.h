@@ -9,7 +9,9 @@
  * grade (see powertrain/cycle.h). The gear is the cycle's gear column when it
  * has one, else the gearbox shift map when the gearbox has one, else the
  * feasible gear of least cost (fuel power + equivalence factor x battery
- * chemical power; battery power for a BEV). The control value of
+ * chemical power; the chemical power alone for a BEV, the fuel power for a
+ * conventional car), over every gear or by descent from the current gear
+ * (the control's "gear_search"). The control value of
  * pt_powertrain_operating_point() comes from the rule-based strategy of the
  * powertrain's "control" object (docs/json.md "control"). A step the
  * powertrain cannot meet in any gear and control is a miss: it is counted,
