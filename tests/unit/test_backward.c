@@ -465,6 +465,151 @@ static void gear_descent(void)
     pt_cycle_free(c);
 }
 
+/* Misses: the 41 kW engine of conventional_simple cannot follow US06's
+ * hardest accelerations. Each miss reports demand minus the full-load force
+ * of the strongest gear (pt_powertrain_max_tractive_force) and the speed that
+ * force reaches over the step: v_k + (F_max - F_road(v_mean, a = 0)) / m_eq dt. */
+static void misses(void)
+{
+    pt_powertrain *p = load("conventional_simple");
+    pt_backward *s = NULL;
+    pt_cycle *c = NULL;
+    CHECK_OK(pt_cycle_new_builtin(&c, "US06"));
+    CHECK_OK(pt_backward_new(&s, p));
+    CHECK_OK(pt_backward_run(s, c, -1.0, 0));
+    double nmiss = fig(s, PT_BWF_MISSES);
+    CHECK(nmiss > 5);
+    size_t n;
+    double *sf = channel(s, PT_BW_SHORTFALL_FORCE, &n), *fd = channel(s, PT_BW_DEMAND_FORCE, &n);
+    double *vm = channel(s, PT_BW_SPEED, &n), *ach = channel(s, PT_BW_ACHIEVED_SPEED, &n);
+    double *why = channel(s, PT_BW_INFEASIBLE, &n);
+    size_t ns = pt_cycle_sample_count(c), needed;
+    double *v = malloc(ns * sizeof *v);
+    CHECK_OK(pt_cycle_column(v, ns, &needed, c, PT_CYCLE_COL_SPEED_M_S));
+    size_t counted = 0, checked = 0;
+    double largest = 0.0;
+    for (size_t k = 0; k < n; ++k) {
+        if (why[k] == 0.0) {
+            CHECK(sf[k] == 0.0);
+            CHECK(ach[k] == v[k + 1]);
+            continue;
+        }
+        ++counted;
+        if (sf[k] > largest) largest = sf[k];
+        double fmax = 0.0;
+        for (int32_t g = 1; g <= 5; ++g) {
+            double f;
+            int32_t lim;
+            CHECK_OK(pt_powertrain_max_tractive_force(&f, &lim, p, PT_DRIVE_ENGINE, g, vm[k]));
+            if (f > fmax) fmax = f;
+        }
+        if (sf[k] > 0.0) {
+            CHECK_REL(sf[k], fd[k] - fmax, 1e-12);
+            /* road load at v_mean without acceleration: rolling 1200 g 0.012 + aero (1.2041 / 2) 0.32 2.1 v^2 */
+            double road = 1200.0 * 9.80665 * 0.012 + 0.5 * 1.2041 * 0.32 * 2.1 * vm[k] * vm[k];
+            double reach = v[k] + (fmax - road) / (1200.0 * 1.08) * 1.0;
+            CHECK_REL(ach[k], reach, 1e-9);
+            CHECK(ach[k] < v[k + 1]);
+            ++checked;
+        }
+    }
+    CHECK(counted == (size_t)nmiss);
+    CHECK(checked > 0);
+    CHECK_REL(fig(s, PT_BWF_MAX_SHORTFALL_N), largest, 0.0);
+    /* the summary lists them */
+    size_t len = 0;
+    pt_backward_summary_json(NULL, 0, &len, s);
+    char *js = malloc(len);
+    CHECK_OK(pt_backward_summary_json(js, len, &len, s));
+    CHECK(strstr(js, "\"misses\"") != NULL && strstr(js, "\"shortfall_n\"") != NULL);
+    free(js);
+    free(sf);
+    free(fd);
+    free(vm);
+    free(ach);
+    free(why);
+    free(v);
+    pt_backward_free(s);
+    pt_cycle_free(c);
+    pt_powertrain_free(p);
+}
+
+/* Gears from the cycle's gear column, and from a shift map. */
+static void gear_sources(void)
+{
+    pt_powertrain *p = from_text(
+        "{\"type\": \"powertrain\", \"architecture\": \"conventional\","
+        " \"vehicle\": {\"mass_kg\": 1200, \"wheel_radius_m\": 0.3, \"rotating_mass_factor\": 1.08,"
+        "   \"drag_coefficient\": 0.32, \"frontal_area_m2\": 2.1, \"rolling_resistance_coefficient\": 0.012},"
+        " \"engine\": \"engine_si41_geo_1l\","
+        " \"gearbox\": {\"ratios\": [3.5, 2.0, 1.3, 1.0, 0.8], \"final_drive_ratio\": 4.0, \"efficiency\": 0.95,"
+        "   \"shift_map\": {\"speed\": \"input\", \"load\": [0, 1],"
+        "     \"upshift_rad_s\": [[220, 400], [220, 400], [220, 400], [220, 400]],"
+        "     \"downshift_rad_s\": [[110, 200], [110, 200], [110, 200], [110, 200]]}}}");
+    const char csv[] = "time_s,speed_kmh,gear\n0,0,0\n5,20,1\n10,40,2\n20,60,3\n40,60,4\n50,0,1\n";
+    pt_cycle *c = NULL;
+    CHECK_OK(pt_cycle_new_from_csv(&c, csv, sizeof csv - 1, "gears", 1.0));
+    pt_backward *s = NULL;
+    CHECK_OK(pt_backward_new(&s, p));
+    CHECK_OK(pt_backward_run(s, c, -1.0, 0));
+    size_t n;
+    double *g = channel(s, PT_BW_GEAR, &n);
+    CHECK(n == 50);
+    /* the gear of sample k holds over step k (the column's value, linear speed between rows) */
+    CHECK(g[5] == 1.0 && g[9] == 1.0 && g[10] == 2.0 && g[19] == 2.0 && g[20] == 3.0 && g[45] == 4.0);
+    free(g);
+    /* UDDS with the shift map: upshift above 220 rad/s at no load, downshift below 110 rad/s */
+    pt_cycle *u = NULL;
+    CHECK_OK(pt_cycle_new_builtin(&u, "UDDS"));
+    CHECK_OK(pt_backward_run(s, u, -1.0, 0));
+    g = channel(s, PT_BW_GEAR, &n);
+    double *w = channel(s, PT_BW_ENGINE_SPEED, &n), *pw = channel(s, PT_BW_DEMAND_POWER, &n);
+    size_t up = 0;
+    for (size_t k = 1; k < n; ++k)
+        if (g[k] > g[k - 1]) ++up;
+    CHECK(up > 20);
+    for (size_t k = 0; k < n; ++k) CHECK(w[k] <= 400.0 * 1.35 || pw[k] <= 0.0); /* never far above the up lines */
+    /* the 41 kW engine misses UDDS's hardest step (t = 193 s) at full load in every gear */
+    CHECK_NEAR(fig(s, PT_BWF_MISSES), 1.0, 0.0);
+    double *why = channel(s, PT_BW_INFEASIBLE, &n);
+    CHECK(why[193] == PT_OP_ENGINE_TORQUE_LIMIT);
+    free(why);
+    CHECK(fig(s, PT_BWF_AUDIT_REL_ERROR) <= 1e-9);
+    free(g);
+    free(w);
+    free(pw);
+    pt_backward_free(s);
+    pt_cycle_free(u);
+    pt_cycle_free(c);
+    pt_powertrain_free(p);
+}
+
+/* Downhill: the potential energy adds to what regeneration may recover, and
+ * the audit closes with a grade. */
+static void grade(void)
+{
+    pt_powertrain *p = load("bev_simple");
+    double t[3] = {0, 100, 200}, v[3] = {15, 15, 15}, gr[3] = {-0.04, -0.04, -0.04};
+    pt_cycle *c = NULL;
+    CHECK_OK(pt_cycle_new_from_arrays(&c, t, v, gr, 3, 1.0));
+    pt_backward *s = NULL;
+    CHECK_OK(pt_backward_new(&s, p));
+    CHECK_OK(pt_backward_run(s, c, 0.5, 0));
+    /* F = m g (f cos a - sin a) + aero: 1500 9.80665 (0.015 - 0.04) / sqrt(1.0016) + 178.2 N < 0 */
+    double h = sqrt(1.0 + 0.04 * 0.04);
+    double F = 1500.0 * 9.80665 * (0.015 - 0.04) / h + 0.5 * 1.2 * 0.3 * 2.2 * 15.0 * 15.0;
+    CHECK(F < 0.0);
+    CHECK_REL(fig(s, PT_BWF_WHEEL_BRAKING_J), F * 15.0 * 200.0, 1e-12);
+    /* regenerated (at the battery terminals, accessories aside) = |F| v T eta_gb eta_m */
+    double terminal = F * 15.0 * 200.0 * 0.95 * 0.9 + 300.0 * 200.0;
+    CHECK_REL(fig(s, PT_BWF_ELECTRIC_KWH_PER_100KM) * 3.0 / 100.0 * 3.6e6, terminal, 1e-12);
+    CHECK(fig(s, PT_BWF_SOC_FINAL) > 0.5);
+    CHECK(fig(s, PT_BWF_AUDIT_REL_ERROR) <= 1e-12);
+    pt_backward_free(s);
+    pt_cycle_free(c);
+    pt_powertrain_free(p);
+}
+
 static void bad_control(void)
 {
     struct {
@@ -532,6 +677,9 @@ int main(void)
     audit_closure();
     charge_sustaining();
     gear_descent();
+    misses();
+    gear_sources();
+    grade();
     bad_control();
     return pt_test_done("backward");
 }
