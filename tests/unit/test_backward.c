@@ -600,6 +600,8 @@ static void grade(void)
     double F = 1500.0 * 9.80665 * (0.015 - 0.04) / h + 0.5 * 1.2 * 0.3 * 2.2 * 15.0 * 15.0;
     CHECK(F < 0.0);
     CHECK_REL(fig(s, PT_BWF_WHEEL_BRAKING_J), F * 15.0 * 200.0, 1e-12);
+    /* never more than the potential energy released, m g sin(a) x distance (no kinetic change) */
+    CHECK(-fig(s, PT_BWF_WHEEL_BRAKING_J) <= 1500.0 * 9.80665 * 0.04 / h * 3000.0);
     /* regenerated (at the battery terminals, accessories aside) = |F| v T eta_gb eta_m */
     double terminal = F * 15.0 * 200.0 * 0.95 * 0.9 + 300.0 * 200.0;
     CHECK_REL(fig(s, PT_BWF_ELECTRIC_KWH_PER_100KM) * 3.0 / 100.0 * 3.6e6, terminal, 1e-12);
