@@ -194,10 +194,11 @@ PT_API pt_status pt_backward_figure(double *out_value, const pt_backward *sim, p
 PT_API const char *pt_backward_figure_name(pt_backward_figure_id figure);
 
 /**
- * The summary of the last run as one JSON object: every figure by name,
- * "mode_shares", "energy_audit" (every term, "residual_j", "rel_error"),
- * "misses" (count, the first 100 missed steps, largest shortfall), the
- * strategy and its parameters as used.
+ * The summary of the last run as one JSON object: every figure by name
+ * (the shares, audit terms and misses grouped below) and
+ * "energy_audit_rel_error", "mode_shares", "energy_audit" (every term,
+ * "residual_j", "rel_error"), "misses" (count, the first 100 missed steps,
+ * largest shortfall), "control" (the strategy and its parameters as used).
  * @return PT_OK; PT_E_BUFFER_TOO_SMALL with *needed; PT_E_STATE before a
  *         run; PT_E_NOMEM; PT_E_INVALID_ARG.
  * @since 0.1

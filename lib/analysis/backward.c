@@ -795,6 +795,7 @@ pt_status pt_backward_summary_json(char *buf, size_t cap, size_t *needed, const 
     for (int f = 0; ok && f < PT_BWF_FIGURE_COUNT; ++f) {
         if (f >= PT_BWF_SHARE_STANDSTILL && f <= PT_BWF_SHARE_BRAKING) continue;
         if (f >= PT_BWF_WHEEL_TRACTION_J && f <= PT_BWF_AUDIT_REL_ERROR) continue;
+        if (f == PT_BWF_MISSES || f == PT_BWF_MAX_SHORTFALL_N) continue; /* in "misses" */
         ok = pt_jw_num(r, figure_names[f], F[f]);
     }
     ok = ok && pt_jw_num(r, "energy_audit_rel_error", F[PT_BWF_AUDIT_REL_ERROR]);

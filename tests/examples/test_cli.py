@@ -106,6 +106,8 @@ class TestCycleCommand(unittest.TestCase):
             self.assertIsInstance(j[key], (int, float))
         self.assertLess(j["energy_audit_rel_error"], 1e-9)
         self.assertEqual(j["misses"]["count"], 0)
+        # one key each (the tool's own parser refuses duplicates)
+        json.loads(r.stdout, object_pairs_hook=lambda pairs: self.assertEqual(len(pairs), len(dict(pairs))) or dict(pairs))
 
     def test_table_csv_and_soc0(self):
         with tempfile.TemporaryDirectory() as d:
