@@ -12,6 +12,7 @@
 #include "components/engine.h"
 #include "core/table_json.h"
 #include "powertrain/model.h"
+#include "analysis/ems.h"
 
 const pt_check_entry pt_check_entries[] = {
     {"table1d", pt_table_describe},
@@ -25,6 +26,6 @@ const pt_check_entry pt_check_entries[] = {
     {"motor", pt_motor_describe},
     {"battery", pt_battery_describe},
     {"engine", pt_engine_describe},
-    {"powertrain", pt_powertrain_describe},
+    {"powertrain", pt_backward_describe}, /* the powertrain with its control object (lib/analysis) */
 };
 const size_t pt_check_entry_count = sizeof pt_check_entries / sizeof pt_check_entries[0];

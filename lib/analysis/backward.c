@@ -752,6 +752,25 @@ pt_status pt_backward_run(pt_backward *s, const pt_cycle *cy, double soc0, int32
                     pt_fmt_double((char[32]){0}, s->fig[PT_BWF_SOC_FINAL]));
 }
 
+pt_status pt_backward_describe(char *line, size_t cap, const cJSON *doc)
+{
+    pt_status s = pt_powertrain_describe(line, cap, doc);
+    if (s != PT_OK) return s;
+    char *text = cJSON_PrintUnformatted(doc);
+    if (!text) return pt_error(PT_E_NOMEM, "powertrain: out of memory");
+    pt_powertrain *p = NULL;
+    s = pt_powertrain_new_from_json(&p, text, strlen(text));
+    cJSON_free(text);
+    pt_ems e;
+    if (s == PT_OK) s = pt_ems_parse(&e, p);
+    if (s == PT_OK && e.kind != PT_EMS_NONE) {
+        size_t len = strlen(line);
+        if (len < cap) snprintf(line + len, cap - len, ", strategy %s", pt_ems_name(e.kind));
+    }
+    pt_powertrain_free(p);
+    return s;
+}
+
 /* ---- results ------------------------------------------------------------------ */
 
 pt_status pt_backward_channel(double *buf, size_t cap, size_t *needed, const pt_backward *s,

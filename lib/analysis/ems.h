@@ -66,4 +66,9 @@ double pt_ems_parallel_hybrid_u(const pt_ems *e, const pt_ems_state *st, double 
 double pt_ems_series_u(const pt_ems *e, pt_ems_state *st, const pt_powertrain *p, double p_wheel, double p_bus_w,
                        double soc, bool standstill);
 
+/* describe function for pt_check_json ("powertrain"): the powertrain's
+ * description (pt_powertrain_describe) with its control object checked as
+ * pt_backward_new() reads it, and the strategy named. */
+pt_status pt_backward_describe(char *line, size_t cap, const cJSON *doc);
+
 #endif
