@@ -524,6 +524,10 @@ static pt_status run_once(pt_backward *s, const pt_cycle *cy, double soc0)
         if (bat) {
             pt_battery_state(bat, soc, &x.voc, &x.rdis, &x.rchg);
             pt_battery_limits_at(bat, x.voc, x.rdis, x.rchg, &x.pmax, &x.pmin);
+            /* the operating window: at its bottom the battery feeds only the electrical
+             * accessories, at its top it takes no charge */
+            if (soc <= bat->spec.soc_min && x.pmax > p->acc_elec_w) x.pmax = p->acc_elec_w;
+            if (soc >= bat->spec.soc_max) x.pmin = 0.0;
             x.inv_voc = 1.0 / x.voc;
         } else {
             x.voc = x.inv_voc = x.rdis = x.rchg = 0.0;
