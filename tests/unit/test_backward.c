@@ -608,6 +608,34 @@ static void grade(void)
     CHECK(fig(s, PT_BWF_SOC_FINAL) > 0.5);
     CHECK(fig(s, PT_BWF_AUDIT_REL_ERROR) <= 1e-12);
     pt_backward_free(s);
+    pt_powertrain_free(p);
+    /* the battery's window: full at soc_max, the same descent regenerates nothing (the
+     * accessories are fed, the SOC stays); empty at soc_min, a level cruise is missed */
+    p = from_text("{\"type\": \"powertrain\", \"architecture\": \"bev\","
+                  " \"vehicle\": {\"mass_kg\": 1500, \"wheel_radius_m\": 0.32, \"rotating_mass_factor\": 1.0,"
+                  "  \"drag_coefficient\": 0.3, \"frontal_area_m2\": 2.2, \"rolling_resistance_coefficient\": 0.015},"
+                  " \"motor\": {\"rated_power_w\": 50000, \"peak_power_w\": 100000, \"base_speed_rad_s\": 300,"
+                  "  \"max_speed_rad_s\": 1200, \"efficiency\": 0.9},"
+                  " \"battery\": {\"builtin\": \"battery_li7_saft\", \"modules_in_series\": 40,"
+                  "  \"soc_min\": 0.3, \"soc_max\": 0.8},"
+                  " \"gearbox\": {\"ratios\": [1.0], \"final_drive_ratio\": 8.0, \"efficiency\": 0.95},"
+                  " \"accessories\": {\"electrical_w\": 300}}");
+    CHECK_OK(pt_backward_new(&s, p));
+    CHECK_OK(pt_backward_run(s, c, 0.8, 0));
+    CHECK(fig(s, PT_BWF_SOC_FINAL) <= 0.8);
+    CHECK(fig(s, PT_BWF_SOC_FINAL) > 0.8 - 1e-3);
+    CHECK(fig(s, PT_BWF_LOSS_BRAKES_J) > 0.0);
+    CHECK_NEAR(fig(s, PT_BWF_MISSES), 0.0, 0.0);
+    pt_cycle *level = NULL;
+    CHECK_OK(pt_cycle_new_constant(&level, 15.0, 100.0, 1.0));
+    CHECK_OK(pt_backward_run(s, level, 0.3, 0));
+    CHECK_NEAR(fig(s, PT_BWF_MISSES), 100.0, 0.0);
+    size_t n;
+    double *why = channel(s, PT_BW_INFEASIBLE, &n);
+    CHECK(why[0] == PT_OP_BATTERY_LIMIT && why[99] == PT_OP_BATTERY_LIMIT);
+    free(why);
+    pt_cycle_free(level);
+    pt_backward_free(s);
     pt_cycle_free(c);
     pt_powertrain_free(p);
 }
