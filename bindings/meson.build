@@ -18,6 +18,7 @@ pt_python_sources = files(
   'python/powertrain/engine.py',
   'python/powertrain/powertrain_.py',
   'python/powertrain/sim.py',
+  'python/powertrain/backward.py',
 )
 if py_inst.found()
   pt_install_conf = configuration_data()

@@ -6,6 +6,7 @@ powertrain_cli = executable('powertrain',
   'cli/cmd_info.c',
   'cli/cmd_perf.c',
   'cli/cmd_sim.c',
+  'cli/cmd_cycle.c',
   dependencies: [libpowertrain_dep, m_dep],
   install: true)
 
@@ -17,3 +18,6 @@ perf_paper000 = executable('perf_paper000', 'perf_paper000.c',
 # A test bench over the pt_sim API (examples/testbench.c), also a test.
 testbench = executable('testbench', 'testbench.c',
   dependencies: [libpowertrain_dep, m_dep])
+
+# paper 001's PHEV on WLTC until charge sustaining; also a test (suite examples)
+phev_wltc = executable('phev_wltc', 'phev_wltc.c', dependencies: [libpowertrain_dep, m_dep])

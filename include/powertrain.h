@@ -52,5 +52,6 @@
 #include <powertrain/powertrain.h>
 #include <powertrain/perf.h>
 #include <powertrain/sim.h>
+#include <powertrain/backward.h>
 
 #endif /* POWERTRAIN_H */

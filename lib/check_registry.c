@@ -12,7 +12,18 @@
 #include "components/engine.h"
 #include "core/table_json.h"
 #include "powertrain/model.h"
+#include "analysis/ems.h"
 #include "analysis/perf_internal.h"
+
+/* A powertrain document: the powertrain with its "control" object, as the
+ * cycle simulation reads them, and its "targets", as the performance check. */
+static pt_status describe_powertrain(char *line, size_t cap, const cJSON *doc)
+{
+    pt_status s = pt_backward_describe(line, cap, doc);
+    if (s != PT_OK) return s;
+    pt_perf_targets t;
+    return pt_perf_parse_targets(&t, cJSON_GetObjectItemCaseSensitive(doc, "targets"));
+}
 
 const pt_check_entry pt_check_entries[] = {
     {"table1d", pt_table_describe},
@@ -26,6 +37,6 @@ const pt_check_entry pt_check_entries[] = {
     {"motor", pt_motor_describe},
     {"battery", pt_battery_describe},
     {"engine", pt_engine_describe},
-    {"powertrain", pt_perf_powertrain_describe}, /* the powertrain, then its "targets" */
+    {"powertrain", describe_powertrain},
 };
 const size_t pt_check_entry_count = sizeof pt_check_entries / sizeof pt_check_entries[0];

@@ -11,6 +11,8 @@ pt_sources = files(
   'analysis/perf_match.c',
   'analysis/sim.c',
   'analysis/sim_step.c',
+  'analysis/backward.c',
+  'analysis/ems_rules.c',
   'check.c',
   'powertrain/operating_point.c',
   'powertrain/powertrain.c',

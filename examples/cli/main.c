@@ -6,6 +6,7 @@
  *   powertrain check FILE...   validate JSON files and say what each is
  *   powertrain perf FILE       top speed, gradeability, 0-100 km/h per drive mode
  *   powertrain sim VEHICLE.json --cycle NAME|FILE [--dt S]   forward simulation of a cycle
+ *   powertrain cycle VEHICLE.json --cycle NAME|FILE   backward drive-cycle simulation
  *
  * Every subcommand takes --json to print its result as one JSON object. */
 #include <stdio.h>
@@ -30,6 +31,8 @@ static void usage(FILE *f)
           "                   component matching and the check against \"targets\"\n"
           "  sim VEHICLE.json --cycle NAME|FILE [--dt S]\n"
           "                   forward (dynamic) simulation of a drive cycle\n"
+          "  cycle VEHICLE.json --cycle NAME|FILE [--csv SERIES.csv] [--charge-sustaining] [--soc0 X]\n"
+          "                   backward drive-cycle simulation: fuel, electric energy, SOC, energy audit\n"
           "  help             this text\n"
           "\n"
           "options:\n"
@@ -69,6 +72,7 @@ int main(int argc, char **argv)
     if (strcmp(cmd, "check") == 0) return cmd_check(&o, n - 1, args + 1);
     if (strcmp(cmd, "perf") == 0) return cmd_perf(&o, n - 1, args + 1);
     if (strcmp(cmd, "sim") == 0) return cmd_sim(&o, n - 1, args + 1);
+    if (strcmp(cmd, "cycle") == 0) return cmd_cycle(&o, n - 1, args + 1);
     if (strcmp(cmd, "help") == 0 || strcmp(cmd, "--help") == 0 || strcmp(cmd, "-h") == 0) {
         usage(stdout);
         return 0;

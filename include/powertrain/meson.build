@@ -30,6 +30,7 @@ pt_public_headers = files(
   'vehicle.h',
   'perf.h',
   'sim.h',
+  'backward.h',
 )
 
 install_headers(pt_public_headers, pt_version_h, subdir: 'powertrain')

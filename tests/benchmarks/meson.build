@@ -21,3 +21,6 @@ benchmark('perf', bench_perf, args: [meson.project_source_root() / 'examples' / 
 # Forward simulation of a WLTC at 10 ms steps (ms per run; aim <= 50 ms).
 bench_sim = executable('bench_sim', 'bench_sim.c', dependencies: [libpowertrain_dep])
 benchmark('sim', bench_sim, args: [meson.project_source_root() / 'tests/data'], timeout: 300)
+# Backward cycle simulation: us per UDDS run of a parallel (p2) hybrid (aim <= 100 us).
+bench_backward = executable('bench_backward', 'bench_backward.c', dependencies: [libpowertrain_dep])
+benchmark('backward', bench_backward, args: [meson.project_source_root() / 'tests/data/powertrains'], timeout: 300)

@@ -23,3 +23,6 @@ test('perf_paper000', python3,
   suite: 'examples', timeout: 60)
 # The test bench example over the pt_sim API (exit 0: trace followed, replay identical).
 test('testbench', testbench, suite: 'examples', timeout: 60)
+test('phev_wltc', phev_wltc,
+  args: [meson.project_source_root() / 'examples/vehicles/paper001_tmed_phev.json'],
+  suite: 'examples', timeout: 120)

@@ -22,6 +22,7 @@ pt_python_tests = [
   'test_plot',
   'test_perf',
   'test_sim',
+  'test_backward',
 ]
 if get_option('python_tests')
   foreach pyname, py : pt_pythons

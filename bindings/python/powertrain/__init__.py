@@ -19,12 +19,14 @@ from .battery import Battery
 from .engine import Engine
 from .powertrain_ import Powertrain
 from .sim import Sim
+from .backward import BackwardSimulation
 
 __version__ = _lib.pt_version_string().decode()
 version_number = _lib.pt_version_number()
 library_path = _lib.path
 
 __all__ = [
+    "BackwardSimulation",
     "Battery",
     "Clutch",
     "Coupler",
