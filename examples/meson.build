@@ -7,6 +7,8 @@ powertrain_cli = executable('powertrain',
   'cli/cmd_perf.c',
   'cli/cmd_sim.c',
   'cli/cmd_cycle.c',
+  'cli/load.c',
+  'cli/cmd_demo.c',
   dependencies: [libpowertrain_dep, m_dep],
   install: true)
 

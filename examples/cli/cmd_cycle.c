@@ -8,6 +8,7 @@
 #include <powertrain.h>
 
 #include "commands.h"
+#include "load.h"
 #include "out.h"
 
 static int usage_cycle(void)
@@ -71,7 +72,7 @@ int cmd_cycle(const cli_opts *o, int argc, char **argv)
     pt_cycle *cy = NULL;
     pt_backward *sim = NULL;
     int rc = 0;
-    pt_status s = pt_powertrain_new_from_file(&p, vehicle);
+    pt_status s = cli_load_powertrain(&p, vehicle);
     if (s != PT_OK) return cli_fail(o, s, vehicle);
     s = load_cycle(&cy, cycle_arg);
     if (s != PT_OK) {

@@ -106,11 +106,3 @@ int cmd_check(const cli_opts *o, int argc, char **argv)
     }
     return rc;
 }
-
-int cmd_demo(const cli_opts *o)
-{
-    /* Until the analyses land, the demo shows the version and what is built in. */
-    if (!o->json) printf("libpowertrain %s: vehicle powertrain simulation and hybrid energy management\n\n",
-                         pt_version_string());
-    return cmd_list(o);
-}

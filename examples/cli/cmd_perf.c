@@ -9,6 +9,7 @@
 #include <powertrain.h>
 
 #include "commands.h"
+#include "load.h"
 #include "out.h"
 
 static const char *const mode_names[] = {"electric", "engine", "hybrid"};
@@ -78,7 +79,7 @@ int cmd_perf(const cli_opts *o, int argc, char **argv)
         return 2;
     }
     pt_powertrain *p;
-    pt_status s = pt_powertrain_new_from_file(&p, file);
+    pt_status s = cli_load_powertrain(&p, file);
     if (s != PT_OK) return cli_fail(o, s, file);
     if (mode >= 0) {
         int32_t avail = 0;

@@ -7,6 +7,7 @@
 #include <powertrain.h>
 
 #include "commands.h"
+#include "load.h"
 #include "out.h"
 
 static int usage_sim(void)
@@ -49,7 +50,7 @@ int cmd_sim(const cli_opts *o, int argc, char **argv)
     pt_cycle *c = NULL;
     pt_sim *s = NULL;
     int rc = 0;
-    pt_status st = pt_powertrain_new_from_file(&p, vehicle);
+    pt_status st = cli_load_powertrain(&p, vehicle);
     if (st != PT_OK) return cli_fail(o, st, vehicle);
     st = load_cycle(&c, cycle_arg);
     if (st != PT_OK) {

@@ -111,6 +111,14 @@ PT_API pt_status pt_powertrain_new_from_json(pt_powertrain **out, const char *js
 /** As pt_powertrain_new_from_json() from a file; PT_E_IO if unreadable. @since 0.1 */
 PT_API pt_status pt_powertrain_new_from_file(pt_powertrain **out, const char *path);
 
+/**
+ * A built-in example vehicle by name (`powertrain list`: kind "powertrain"),
+ * e.g. "paper001_tmed_phev".
+ * @return PT_OK; PT_E_NOT_FOUND (the message lists the names); PT_E_INVALID_ARG.
+ * @since 0.1
+ */
+PT_API pt_status pt_powertrain_new_builtin(pt_powertrain **out, const char *name);
+
 /** Free; NULL is accepted. @since 0.1 */
 PT_API void pt_powertrain_free(pt_powertrain *powertrain);
 

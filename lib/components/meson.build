@@ -20,6 +20,11 @@ pt_sources += files(
 # Built-in component data (lib/components/data/*.json, with provenance in
 # data/README.md) embedded as C strings. Add new files to this list.
 pt_builtin_json = files(
+  '../../examples/vehicles/paper000_ev.json',
+  '../../examples/vehicles/paper000_hev.json',
+  '../../examples/vehicles/paper000_ice.json',
+  '../../examples/vehicles/paper001_tmed_phev.json',
+  '../../examples/vehicles/paper002_hetv.json',
   'data/gearbox_2speed_paper000.json',
   'data/gearbox_5speed_paper002.json',
   'data/planetary_paper002.json',

@@ -164,6 +164,7 @@ static pt_status build(void **out, pt_jobj *o)
 static const pt_component_kind powertrain_kind = {"powertrain", build, destroy};
 
 PT_COMPONENT_JSON_CONSTRUCTORS(powertrain, powertrain_kind)
+PT_COMPONENT_BUILTIN_CONSTRUCTOR(powertrain, powertrain_kind)
 
 /* ---- writing ------------------------------------------------------------- */
 

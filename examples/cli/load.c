@@ -1,0 +1,12 @@
+/* Opening documents by file or built-in name (see load.h). */
+#include "load.h"
+
+#include <unistd.h>
+
+pt_status cli_load_powertrain(pt_powertrain **out, const char *file_or_name)
+{
+    if (access(file_or_name, F_OK) == 0) return pt_powertrain_new_from_file(out, file_or_name);
+    pt_status s = pt_powertrain_new_builtin(out, file_or_name);
+    if (s == PT_E_NOT_FOUND) return pt_powertrain_new_from_file(out, file_or_name); /* "cannot open" names the file */
+    return s;
+}
