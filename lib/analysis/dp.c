@@ -13,11 +13,14 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "analysis/dp_internal.h"
 #include "analysis/dp_pool.h"
 #include "core/error.h"
 
 #define DP_MAX_DIMS 8
 #define DP_STATES_PER_THREAD 200
+/* built-in models: a worker pays off from about this many (state, control) pairs a stage */
+#define DP_PAIRS_PER_THREAD_FAST 4000
 
 struct pt_dp {
     int32_t stages, n_u, n_c;
@@ -30,6 +33,8 @@ struct pt_dp {
     int32_t threads, thread_safe;
     pt_dp_model_fn model;
     void *model_ud;
+    pt_dp_fast_model fast; /* the built-in model route (dp_internal.h) */
+    bool has_fast;
     pt_progress_fn progress;
     void *progress_ud;
     /* per-solve storage */
@@ -238,6 +243,7 @@ pt_status pt_dp_set_model(pt_dp *dp, pt_dp_model_fn model, void *user_data)
     if (!dp || !model) return pt_error(PT_E_INVALID_ARG, "pt_dp_set_model: NULL argument");
     dp->model = model;
     dp->model_ud = user_data;
+    dp->has_fast = false;
     dp->solved = false;
     return PT_OK;
 }
@@ -257,7 +263,26 @@ pt_status pt_dp_set_progress(pt_dp *dp, pt_progress_fn progress, void *user_data
  * first node inside it using the line's own cost (Sundström et al. 2010);
  * outside: inf. Other modes: plain linear interpolation of the nodes, inf or
  * the penalty outside the state bounds. */
+static double cost_to_go_slow(const pt_dp *dp, int32_t s, double x);
+
+/* The common case inline: between two finite nodes inside the lines. */
 static inline double cost_to_go(const pt_dp *dp, int32_t s, double x)
+{
+    if (dp->handling == PT_DP_BOUNDARY_LINE) {
+        const int32_t il = dp->i_lo[s], ih = dp->i_hi[s];
+        double p = (x - dp->x_min) * dp->inv_dx;
+        if (p >= il && p < ih) {
+            const double *J = dp->J + (size_t)s * (size_t)dp->n_x;
+            int32_t i = (int32_t)p;
+            double t = p - i;
+            double a = J[i], b = J[i + 1];
+            if (a < HUGE_VAL && b < HUGE_VAL) return a + t * (b - a);
+        }
+    }
+    return cost_to_go_slow(dp, s, x);
+}
+
+static double cost_to_go_slow(const pt_dp *dp, int32_t s, double x)
 {
     const double *J = dp->J + (size_t)s * (size_t)dp->n_x;
     const double x_min = dp->x_min, dx = dp->dx;
@@ -365,18 +390,39 @@ static bool eval_pairs(pt_dp *dp, int32_t k, const double *xs, int32_t nx, size_
  * control reaching it goes to *j_best. */
 static size_t spare_row(const pt_dp *dp) { return (size_t)dp->n_x * (size_t)dp->n_u; }
 
-static bool extreme_next(pt_dp *dp, int32_t k, double x, bool want_max, double *out, int32_t *j_best)
+/* Evaluate every control (or, with a built-in model, the active ones) at
+ * one state into the spare row; *m gets the number of outputs and *idx the
+ * control index of each (NULL: output a is control a). */
+static bool eval_row(pt_dp *dp, int32_t k, double x, int32_t *m, const int32_t **idx)
 {
     size_t off = spare_row(dp);
-    if (!eval_pairs(dp, k, &x, 1, off)) return false;
+    if (dp->has_fast) {
+        *m = dp->fast.active(idx, k, dp->fast.ud);
+        dp->fast.eval(dp->bxn + off, dp->bc + off, dp->binf + off, k, &x, 1, -1, false, dp->fast.ud);
+        return true;
+    }
+    *m = dp->n_u;
+    *idx = NULL;
+    return eval_pairs(dp, k, &x, 1, off);
+}
+
+/* *pos: the position of that control's outputs in the spare row. */
+static bool extreme_next(pt_dp *dp, int32_t k, double x, bool want_max, double *out, int32_t *j_best, int32_t *pos)
+{
+    size_t off = spare_row(dp);
+    int32_t m;
+    const int32_t *idx;
+    if (!eval_row(dp, k, x, &m, &idx)) return false;
     double best = want_max ? -HUGE_VAL : HUGE_VAL;
     *j_best = -1;
-    for (int32_t j = 0; j < dp->n_u; ++j) {
-        if (dp->binf[off + j] != 0) continue;
-        double v = dp->bxn[off + j];
+    *pos = -1;
+    for (int32_t a = 0; a < m; ++a) {
+        if (dp->binf[off + a] != 0) continue;
+        double v = dp->bxn[off + a];
         if (want_max ? v > best : v < best) {
             best = v;
-            *j_best = j;
+            *pos = a;
+            *j_best = idx ? idx[a] : a;
         }
     }
     *out = best;
@@ -417,12 +463,12 @@ static bool boundary_line(pt_dp *dp, int32_t k, bool low, double *x_line, double
         const double tol = 1e-10 * dp->dx;
         for (int it = 0; it < 100 && b - a > tol; ++it) {
             double m = 0.5 * (a + b), v;
-            int32_t j;
+            int32_t j, pos;
             if (isfinite(ha) && isfinite(hb) && hb != ha) {
                 double r = a - ha * (b - a) / (hb - ha);
                 if (r > a && r < b) m = r;
             }
-            if (!extreme_next(dp, k, m, low, &v, &j)) return false;
+            if (!extreme_next(dp, k, m, low, &v, &j, &pos)) return false;
             double hm = v - target;
             bool reached = low ? hm >= 0 : hm <= 0;
             if (reached == low) { /* the root is left of m */
@@ -440,15 +486,15 @@ static bool boundary_line(pt_dp *dp, int32_t k, bool low, double *x_line, double
         x = low ? b : a; /* the side from which the line at k+1 is reached */
     }
     double v;
-    int32_t j;
-    if (!extreme_next(dp, k, x, low, &v, &j)) return false;
+    int32_t j, pos;
+    if (!extreme_next(dp, k, x, low, &v, &j, &pos)) return false;
     if (j < 0) {
         *reachable = false;
         return true;
     }
     size_t off = spare_row(dp);
     *x_line = x;
-    *J_line = dp->bc[off + j] + cost_to_go(dp, k + 1, dp->bxn[off + j]);
+    *J_line = dp->bc[off + pos] + cost_to_go(dp, k + 1, dp->bxn[off + pos]);
     if (!(*J_line < HUGE_VAL)) *reachable = false;
     return true;
 }
@@ -471,6 +517,53 @@ typedef struct stage_job {
     bool cancelled;
 } stage_job;
 
+/* The built-in model route of stage_block: one state at a time over the
+ * active controls, outputs in this block's part of the buffers (L1-sized).
+ * The same minimisation, in the same control order, as the callback route. */
+static void stage_block_fast(pt_dp *dp, int32_t k, int32_t i0, int32_t nb)
+{
+    const int32_t *idx;
+    const int32_t m = dp->fast.active(&idx, k, dp->fast.ud);
+    size_t off = (size_t)i0 * (size_t)dp->n_u;
+    double *bxn = dp->bxn + off, *bc = dp->bc + off;
+    int32_t *binf = dp->binf + off;
+    double *Jk = dp->J + (size_t)k * (size_t)dp->n_x;
+    const bool penalty = dp->handling == PT_DP_PENALTY;
+    /* cost_to_go()'s inline case with the stage's values held in registers
+     * (the same arithmetic, so the same values) */
+    const double *J1 = dp->J + (size_t)(k + 1) * (size_t)dp->n_x;
+    const bool lines = dp->handling == PT_DP_BOUNDARY_LINE;
+    const double p_lo = lines ? dp->i_lo[k + 1] : 1.0, p_hi = lines ? dp->i_hi[k + 1] : 0.0;
+    const double x_min = dp->x_min, inv_dx = dp->inv_dx;
+    for (int32_t i = i0; i < i0 + nb; ++i) {
+        double x = dp->x_min + i * dp->dx;
+        dp->fast.eval(bxn, bc, binf, k, &x, 1, i, false, dp->fast.ud);
+        double best = HUGE_VAL, hi = -HUGE_VAL, lo = HUGE_VAL;
+        for (int32_t a = 0; a < m; ++a) {
+            if (binf[a]) continue;
+            double xn = bxn[a];
+            hi = xn > hi ? xn : hi;
+            lo = xn < lo ? xn : lo;
+            double p = (xn - x_min) * inv_dx, ctg;
+            if (p >= p_lo && p < p_hi) {
+                int32_t q = (int32_t)p;
+                double t = p - q, ja = J1[q], jb = J1[q + 1];
+                ctg = ja < HUGE_VAL && jb < HUGE_VAL ? ja + t * (jb - ja) : cost_to_go_slow(dp, k + 1, xn);
+            } else {
+                ctg = cost_to_go_slow(dp, k + 1, xn);
+            }
+            double c = bc[a] + ctg;
+            if (c < best) best = c;
+        }
+        /* skipped controls are infeasible: under PT_DP_PENALTY they would
+         * offer the penalty, which the cap below gives as well */
+        if (penalty && best > dp->penalty) best = dp->penalty;
+        Jk[i] = best;
+        dp->n_max[i] = hi;
+        dp->n_min[i] = lo;
+    }
+}
+
 static void stage_block(void *ctx, int w, int workers)
 {
     stage_job *job = ctx;
@@ -479,6 +572,10 @@ static void stage_block(void *ctx, int w, int workers)
     pt_pool_share(w, workers, job->i1 - job->i0, &b0, &b1);
     int32_t i0 = job->i0 + b0, nb = b1 - b0;
     if (nb <= 0) return;
+    if (dp->has_fast) {
+        stage_block_fast(dp, job->k, i0, nb);
+        return;
+    }
     size_t off = (size_t)i0 * (size_t)dp->n_u;
     if (job->fill) {
         double *xs = job->nodes + i0;
@@ -518,7 +615,8 @@ static void stage_block(void *ctx, int w, int workers)
 static int32_t dominant_reason(pt_dp *dp, int32_t k, double *nodes)
 {
     for (int32_t i = 0; i < dp->n_x; ++i) nodes[i] = dp->x_min + i * dp->dx;
-    if (!eval_pairs(dp, k, nodes, dp->n_x, 0)) return 0;
+    if (dp->has_fast) dp->fast.eval(dp->bxn, dp->bc, dp->binf, k, nodes, dp->n_x, 0, true, dp->fast.ud);
+    else if (!eval_pairs(dp, k, nodes, dp->n_x, 0)) return 0;
     size_t n = (size_t)dp->n_x * (size_t)dp->n_u;
     int32_t best = 0;
     size_t best_count = 0;
@@ -583,7 +681,7 @@ static pt_status allocate(pt_dp *dp)
 static pt_status check_setup(pt_dp *dp, double *f_lo, double *f_hi)
 {
     char a[32], b[32], c[32];
-    if (!dp->model) return pt_error(PT_E_STATE, "dp: no model set (pt_dp_set_model)");
+    if (!dp->model && !dp->has_fast) return pt_error(PT_E_STATE, "dp: no model set (pt_dp_set_model)");
     if (!(dp->x_max > dp->x_min))
         return pt_error(PT_E_RANGE, "dp: PT_DP_STATE_MAX (%s) must exceed PT_DP_STATE_MIN (%s)",
                         pt_fmt_double(a, dp->x_max), pt_fmt_double(b, dp->x_min));
@@ -664,31 +762,58 @@ static pt_status forward(pt_dp *dp)
     for (int32_t k = 0; k < dp->stages; ++k) {
         dp->traj_x[k] = x;
         const size_t off = spare_row(dp);
-        if (!eval_pairs(dp, k, &x, 1, off)) return pt_error(PT_E_CANCELLED, "dp: cancelled by the model at stage %d", k);
+        int32_t m;
+        const int32_t *idx;
+        if (!eval_row(dp, k, x, &m, &idx)) return pt_error(PT_E_CANCELLED, "dp: cancelled by the model at stage %d", k);
         const double *bxn = dp->bxn + off, *bc = dp->bc + off;
         const int32_t *binf = dp->binf + off;
         double best = HUGE_VAL;
-        int32_t jb = -1;
-        for (int32_t j = 0; j < dp->n_u; ++j) {
-            if (binf[j]) continue;
-            double c = bc[j] + cost_to_go(dp, k + 1, bxn[j]);
+        int32_t ab = -1;
+        for (int32_t a = 0; a < m; ++a) {
+            if (binf[a]) continue;
+            double c = bc[a] + cost_to_go(dp, k + 1, bxn[a]);
             if (c < best) {
                 best = c;
-                jb = j;
+                ab = a;
             }
         }
-        if (jb < 0 || best == HUGE_VAL)
+        if (ab < 0 || best == HUGE_VAL)
             return pt_error(PT_E_INTERNAL, "dp: forward pass found no feasible control at stage %d, x = %.17g", k, x);
-        dp->traj_u[k] = jb;
-        dp->traj_c[k] = bc[jb];
-        total += bc[jb];
-        x = bxn[jb];
+        dp->traj_u[k] = idx ? idx[ab] : ab;
+        dp->traj_c[k] = bc[ab];
+        total += bc[ab];
+        x = bxn[ab];
     }
     dp->traj_x[dp->stages] = x;
     dp->traj_u[dp->stages] = -1;
     dp->traj_c[dp->stages] = 0.0;
     dp->cost = total;
     return PT_OK;
+}
+
+int pt_dp_workers_(const pt_dp *dp)
+{
+    /* a worker needs a few hundred states per stage to pay for waking it
+     * (a built-in model: a few thousand state-control pairs) */
+    int workers = (dp->has_fast ? dp->fast.thread_safe : dp->thread_safe) ? dp->threads : 1;
+    int most = dp->has_fast ? (int)((size_t)dp->n_x * (size_t)dp->n_u / DP_PAIRS_PER_THREAD_FAST)
+                            : dp->n_x / DP_STATES_PER_THREAD;
+    if (most > dp->n_x) most = dp->n_x;
+    if (workers > most) workers = most;
+    return workers < 1 ? 1 : workers;
+}
+
+void pt_dp_set_fast_model_(pt_dp *dp, const pt_dp_fast_model *m)
+{
+    dp->has_fast = m != NULL;
+    if (m) dp->fast = *m;
+    dp->solved = false;
+}
+
+double pt_dp_node_(const pt_dp *dp, int32_t i)
+{
+    double dx = (dp->x_max - dp->x_min) / (dp->n_x - 1);
+    return dp->x_min + i * dx;
 }
 
 pt_status pt_dp_solve(pt_dp *dp)
@@ -700,10 +825,7 @@ pt_status pt_dp_solve(pt_dp *dp)
     pt_status s = check_setup(dp, &f_lo, &f_hi);
     if (s == PT_OK) s = allocate(dp);
     if (s != PT_OK) return s;
-    /* a worker needs a few hundred states per stage to pay for waking it */
-    int workers = dp->thread_safe ? dp->threads : 1;
-    if (workers > dp->n_x / DP_STATES_PER_THREAD) workers = dp->n_x / DP_STATES_PER_THREAD;
-    if (workers < 1) workers = 1;
+    int workers = pt_dp_workers_(dp);
     pt_pool *pool = NULL;
     double *nodes = malloc((size_t)dp->n_x * sizeof *nodes);
     s = nodes ? pt_pool_new(&pool, workers) : pt_error(PT_E_NOMEM, "dp: out of memory");

@@ -1,0 +1,42 @@
+/* Internal: the built-in model route of the DP solver. A built-in model
+ * (lib/analysis/dp_powertrain.c) evaluates a stage directly from the state
+ * array, without the per-pair (x, u) input arrays of the public callback,
+ * and names the controls of a stage that are worth evaluating. Not API. */
+#ifndef PT_ANALYSIS_DP_INTERNAL_H
+#define PT_ANALYSIS_DP_INTERNAL_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include <powertrain/dp.h>
+
+typedef struct pt_dp_fast_model {
+    /* The controls of stage k that can be feasible somewhere: returns their
+     * number m and sets *idx to their indices, ascending (model-owned, valid
+     * during the solve). Every other control must be infeasible at every
+     * state of that stage, so skipping it changes no result. */
+    int32_t (*active)(const int32_t **idx, int32_t stage, void *ud);
+    /* Next states, stage costs and infeasibility codes of stage k at the
+     * states xs[0..nx) for the active controls a = 0..m-1 (all n_u
+     * controls in order when `all`): pair a*nx + i. node0 >= 0 tells that
+     * xs[i] is exactly grid node node0 + i (per-node constants may be
+     * used), -1 an arbitrary state. Outputs of pairs coded infeasible are
+     * not read; every other output must be finite. */
+    void (*eval)(double *x_next, double *cost, int32_t *infeasible, int32_t stage, const double *xs, int32_t nx,
+                 int32_t node0, bool all, void *ud);
+    void *ud;
+    bool thread_safe; /* eval may run on several threads at once */
+} pt_dp_fast_model;
+
+/* Solve with the built-in model `m` (copied; NULL returns to the public
+ * callback of pt_dp_set_model()). The results are those the same model
+ * gives through the public callback, bit for bit. */
+void pt_dp_set_fast_model_(pt_dp *dp, const pt_dp_fast_model *m);
+
+/* Grid node i for the current parameters, exactly as the solver computes it. */
+double pt_dp_node_(const pt_dp *dp, int32_t i);
+
+/* The number of worker threads a solve would use (for reports). */
+int pt_dp_workers_(const pt_dp *dp);
+
+#endif
