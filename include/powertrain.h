@@ -50,5 +50,6 @@
 #include <powertrain/engine.h>
 
 #include <powertrain/powertrain.h>
+#include <powertrain/dpmodel.h>
 
 #endif /* POWERTRAIN_H */

@@ -7,6 +7,7 @@ pt_sources = files(
   'core/version.c',
   'analysis/dp.c',
   'analysis/dp_pool.c',
+  'analysis/dp_powertrain.c',
   'check.c',
   'powertrain/operating_point.c',
   'powertrain/powertrain.c',

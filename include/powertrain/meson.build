@@ -15,6 +15,7 @@ pt_public_headers = files(
   'builtin.h',
   'check.h',
   'dp.h',
+  'dpmodel.h',
   'clutch.h',
   'coupler.h',
   'cycle.h',

@@ -15,3 +15,8 @@ benchmark('motor_battery_arrays', bench_motor, timeout: 300)
 bench_engine = executable('bench_engine', 'bench_engine.c',
   dependencies: [libpowertrain_dep])
 benchmark('engine', bench_engine, timeout: 300)
+# The built-in DP model (pt_dpmodel) against the issue's targets; ECMS vs DP.
+bench_dpmodel = executable('bench_dpmodel', 'bench_dpmodel.c',
+  dependencies: [libpowertrain_dep, m_dep],
+  c_args: pt_test_c_args)
+benchmark('dpmodel', bench_dpmodel, args: [meson.project_source_root() / 'tests/data/powertrains'], timeout: 600)

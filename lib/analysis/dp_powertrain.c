@@ -1,0 +1,1009 @@
+/* The optimal energy management of a hybrid powertrain on a drive cycle:
+ * the DP of paper 002 eq. 14-17 (state SOC, controls (split, gear), stage
+ * cost fuel, terminal window eq. 16) with the library's own model, and ECMS
+ * on the same model. See include/powertrain/dpmodel.h.
+ *
+ * Precomputation: for a parallel or series hybrid the whole mechanical path
+ * (wheel demand, gear, split, engine fuel, motor electrical power, the
+ * feasibility of the engine, motor and split) depends only on (stage,
+ * control). It is evaluated once with pt_powertrain_eval into per-stage
+ * tables [control] of (fuel g, battery terminal power P_b, reason), and
+ * the controls feasible there are copied, compacted, into (fuel, P_b)
+ * arrays in ascending control order. Per state only the Rint battery step
+ * remains: Voc and R at the SOC (per-node constants on the grid), the
+ * power limits (PT_OP_BATTERY_LIMIT beyond them), the current (eq. 11) and
+ * the SOC step (eq. 12-13). */
+#include <powertrain/dpmodel.h>
+
+#include <math.h>
+#include <stdbool.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && !defined(PT_NO_AVX2)
+#define DPM_AVX2 1
+#include <immintrin.h>
+#else
+#define DPM_AVX2 0
+#endif
+
+#include "analysis/dp_internal.h"
+#include "analysis/dp_pool.h"
+#include "components/battery.h"
+#include "components/cycle.h"
+#include "components/engine.h"
+#include "core/error.h"
+#include "powertrain/model.h"
+
+#define DPM_MAX_SPLITS 10001
+#define ECMS_MAX_RUNS 80
+
+/* Battery constants at one SOC: Voc, resistances, power limits, and the
+ * per-state factors of the step (Voc^2, 4R, 1/(2R) for discharge/charge). */
+typedef struct node_c {
+    double voc, rd, rc, pmax, pmin;
+    double voc2, r4d, r4c, h2d, h2c;
+} node_c;
+
+struct pt_dpmodel {
+    const pt_powertrain *p;
+    const pt_cycle *c;
+    const pt_battery *b;
+    int32_t N;
+    double dt, lhv, distance;
+    double k_dis, k_chg; /* SOC step per ampere (eq. 12-13) */
+    /* parameters (NaN: default) */
+    int32_t n_x, n_s, gear_mode, threads, route, handling;
+    double soc_min, soc_max, soc0, f_min, f_max, f_tol;
+    double u_min, u_max, s_gear, ecms_tol, ecms_smax;
+    pt_progress_fn progress;
+    void *progress_ud;
+    /* controls and stage tables */
+    bool tables_ok;
+    int32_t n_u;
+    double *ctl_u;                 /* n_u */
+    int32_t *ctl_g;                /* n_u: gear (1-based), 0 = chosen per stage */
+    double *fuel, *pb;             /* N * n_u */
+    int32_t *code, *gear;          /* N * n_u */
+    int32_t *act, *n_act;          /* N * n_u active indices, N counts */
+    double *afuel, *apb;           /* N * n_u compacted */
+    size_t table_bytes;
+    double precompute_s;
+    /* grid */
+    node_c *nodes;
+    double *node_x;
+    int32_t nodes_n;
+    double lo, inv_dx; /* resolved grid for node detection in the callback */
+    /* solver of the last DP run */
+    pt_dp *dp;
+    /* last run */
+    bool have_run, inf_known;
+    int32_t inf_stage, inf_reason;
+    double fig[PT_DPM_FIGURE_COUNT];
+    double *r_soc;  /* N+1 */
+    int32_t *r_ctl; /* N */
+    double *r_op;   /* N * PT_OP_CHANNEL_COUNT */
+    double *r_cur, *r_fuel;
+};
+
+static const char *const reason_names[] = {"feasible",          "engine torque limit", "engine speed limit",
+                                           "motor torque limit", "motor speed limit",   "generator limit",
+                                           "control out of range", "battery limit"};
+
+static const char *reason_name(int32_t r)
+{
+    return r >= 0 && r < (int32_t)(sizeof reason_names / sizeof *reason_names) ? reason_names[r] : "model";
+}
+
+static double now_s(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+/* ---- the battery step (per state) ------------------------------------------ */
+
+static inline void node_at(const pt_battery *b, double soc, node_c *n)
+{
+    pt_battery_state(b, soc, &n->voc, &n->rd, &n->rc);
+    pt_battery_limits_at(b, n->voc, n->rd, n->rc, &n->pmax, &n->pmin);
+    n->voc2 = n->voc * n->voc;
+    n->r4d = 4.0 * n->rd;
+    n->r4c = 4.0 * n->rc;
+    n->h2d = 0.5 / n->rd;
+    n->h2c = 0.5 / n->rc;
+}
+
+/* Next SOC from x with terminal power pb: the Rint current (paper 002
+ * eq. 11) I = (Voc - sqrt(Voc^2 - 4 R P)) / (2R), R the discharge or charge
+ * resistance by the sign of P; the SOC step (eq. 12-13) I k with k =
+ * -dt / (3600 Q) for I >= 0 and -eta_c dt / (3600 Q) when charging.
+ * PT_OP_BATTERY_LIMIT beyond the power limits (and where rounding puts the
+ * maximum power point beyond Voc^2/(4R)). The current is written without
+ * division: next to P = 0 it carries an absolute error of about
+ * ulp(Voc)/(2R) (1e-13 A), far below anything physical; the constants are
+ * per node, so a state costs one square root. */
+static inline int32_t battery_step(const pt_dpmodel *m, const node_c *n, double x, double pb, double *xn)
+{
+    bool dis = pb >= 0.0;
+    double d = n->voc2 - (dis ? n->r4d : n->r4c) * pb;
+    if (pb > n->pmax || pb < n->pmin || d < 0.0) {
+        *xn = x;
+        return PT_OP_BATTERY_LIMIT;
+    }
+    double i = (n->voc - sqrt(d)) * (dis ? n->h2d : n->h2c);
+    *xn = x + i * (i >= 0.0 ? m->k_dis : m->k_chg);
+    return 0;
+}
+
+#if DPM_AVX2
+/* battery_row four at a time (AVX2, chosen at run time); the same
+ * operations as battery_step, so the same bits. */
+__attribute__((target("avx2"))) static int32_t battery_row_avx2(const pt_dpmodel *m, const node_c *n, double x,
+                                                                 const double *pb, int32_t na, double *xn,
+                                                                 int32_t *inf)
+{
+    int32_t a = 0;
+    const __m256d vx = _mm256_set1_pd(x), vpmax = _mm256_set1_pd(n->pmax), vpmin = _mm256_set1_pd(n->pmin);
+    const __m256d r4d = _mm256_set1_pd(n->r4d), r4c = _mm256_set1_pd(n->r4c), h2d = _mm256_set1_pd(n->h2d);
+    const __m256d h2c = _mm256_set1_pd(n->h2c), vvoc = _mm256_set1_pd(n->voc), vvoc2 = _mm256_set1_pd(n->voc2);
+    const __m256d zero = _mm256_setzero_pd(), kd = _mm256_set1_pd(m->k_dis), kc = _mm256_set1_pd(m->k_chg);
+    for (; a + 4 <= na; a += 4) {
+        __m256d p = _mm256_loadu_pd(pb + a);
+        __m256d dis = _mm256_cmp_pd(p, zero, _CMP_GE_OQ);
+        __m256d r4 = _mm256_blendv_pd(r4c, r4d, dis);
+        __m256d h2 = _mm256_blendv_pd(h2c, h2d, dis);
+        __m256d d = _mm256_sub_pd(vvoc2, _mm256_mul_pd(r4, p));
+        __m256d bad = _mm256_or_pd(_mm256_or_pd(_mm256_cmp_pd(p, vpmax, _CMP_GT_OQ), _mm256_cmp_pd(p, vpmin, _CMP_LT_OQ)),
+                                   _mm256_cmp_pd(d, zero, _CMP_LT_OQ));
+        __m256d i = _mm256_mul_pd(_mm256_sub_pd(vvoc, _mm256_sqrt_pd(_mm256_max_pd(d, zero))), h2);
+        __m256d k = _mm256_blendv_pd(kc, kd, _mm256_cmp_pd(i, zero, _CMP_GE_OQ));
+        __m256d y = _mm256_add_pd(vx, _mm256_mul_pd(i, k));
+        _mm256_storeu_pd(xn + a, _mm256_blendv_pd(y, vx, bad));
+        int mask = _mm256_movemask_pd(bad);
+        inf[a] = (mask & 1) ? PT_OP_BATTERY_LIMIT : 0;
+        inf[a + 1] = (mask & 2) ? PT_OP_BATTERY_LIMIT : 0;
+        inf[a + 2] = (mask & 4) ? PT_OP_BATTERY_LIMIT : 0;
+        inf[a + 3] = (mask & 8) ? PT_OP_BATTERY_LIMIT : 0;
+    }
+    return a;
+}
+
+static int dpm_have_avx2 = -1; /* -1 unknown; set once (a benign race: every thread writes the same value) */
+#endif
+
+/* battery_step for na terminal powers at one state: four at a time with
+ * AVX2 where the processor has it, else two at a time with SSE2 where
+ * available. The same IEEE operations in the same order (no contraction),
+ * so the results are those of battery_step bit for bit. */
+static void battery_row(const pt_dpmodel *m, const node_c *n, double x, const double *pb, int32_t na, double *xn,
+                        int32_t *inf)
+{
+    int32_t a = 0;
+#if DPM_AVX2
+    if (dpm_have_avx2 < 0) dpm_have_avx2 = __builtin_cpu_supports("avx2") ? 1 : 0;
+    if (dpm_have_avx2) a = battery_row_avx2(m, n, x, pb, na, xn, inf);
+#endif
+#if defined(__SSE2__)
+    const __m128d vx = _mm_set1_pd(x), vpmax = _mm_set1_pd(n->pmax), vpmin = _mm_set1_pd(n->pmin);
+    const __m128d r4d = _mm_set1_pd(n->r4d), r4c = _mm_set1_pd(n->r4c), h2d = _mm_set1_pd(n->h2d);
+    const __m128d h2c = _mm_set1_pd(n->h2c), vvoc = _mm_set1_pd(n->voc), vvoc2 = _mm_set1_pd(n->voc2);
+    const __m128d zero = _mm_setzero_pd(), kd = _mm_set1_pd(m->k_dis), kc = _mm_set1_pd(m->k_chg);
+    for (; a + 2 <= na; a += 2) {
+        __m128d p = _mm_loadu_pd(pb + a);
+        __m128d dis = _mm_cmpge_pd(p, zero);
+        __m128d r4 = _mm_or_pd(_mm_and_pd(dis, r4d), _mm_andnot_pd(dis, r4c));
+        __m128d h2 = _mm_or_pd(_mm_and_pd(dis, h2d), _mm_andnot_pd(dis, h2c));
+        __m128d d = _mm_sub_pd(vvoc2, _mm_mul_pd(r4, p));
+        __m128d bad = _mm_or_pd(_mm_or_pd(_mm_cmpgt_pd(p, vpmax), _mm_cmplt_pd(p, vpmin)), _mm_cmplt_pd(d, zero));
+        __m128d i = _mm_mul_pd(_mm_sub_pd(vvoc, _mm_sqrt_pd(_mm_max_pd(d, zero))), h2);
+        __m128d ipos = _mm_cmpge_pd(i, zero);
+        __m128d k = _mm_or_pd(_mm_and_pd(ipos, kd), _mm_andnot_pd(ipos, kc));
+        __m128d y = _mm_add_pd(vx, _mm_mul_pd(i, k));
+        _mm_storeu_pd(xn + a, _mm_or_pd(_mm_and_pd(bad, vx), _mm_andnot_pd(bad, y)));
+        int mask = _mm_movemask_pd(bad);
+        inf[a] = (mask & 1) ? PT_OP_BATTERY_LIMIT : 0;
+        inf[a + 1] = (mask & 2) ? PT_OP_BATTERY_LIMIT : 0;
+    }
+#endif
+    for (; a < na; ++a) inf[a] = battery_step(m, n, x, pb[a], &xn[a]);
+}
+
+/* ---- the built-in model route ---------------------------------------------- */
+
+static int32_t fast_active(const int32_t **idx, int32_t k, void *ud)
+{
+    const pt_dpmodel *m = ud;
+    *idx = m->act + (size_t)k * (size_t)m->n_u;
+    return m->n_act[k];
+}
+
+static void fast_eval(double *xn, double *cost, int32_t *inf, int32_t k, const double *xs, int32_t nx, int32_t node0,
+                      bool all, void *ud)
+{
+    const pt_dpmodel *m = ud;
+    const pt_battery *b = m->b;
+    const size_t base = (size_t)k * (size_t)m->n_u;
+    for (int32_t i = 0; i < nx; ++i) {
+        node_c nc;
+        const node_c *n = &nc;
+        if (node0 >= 0) n = &m->nodes[node0 + i];
+        else node_at(b, xs[i], &nc);
+        const double x = xs[i];
+        if (all) {
+            for (int32_t j = 0; j < m->n_u; ++j) {
+                size_t p = (size_t)j * (size_t)nx + (size_t)i;
+                int32_t code = m->code[base + j];
+                cost[p] = m->fuel[base + j];
+                if (code) {
+                    inf[p] = code;
+                    xn[p] = x;
+                } else {
+                    inf[p] = battery_step(m, n, x, m->pb[base + j], &xn[p]);
+                }
+            }
+            continue;
+        }
+        const int32_t na = m->n_act[k];
+        const double *apb = m->apb + base, *af = m->afuel + base;
+        if (nx == 1) { /* the solver's usual call: contiguous outputs */
+            battery_row(m, n, x, apb, na, xn, inf);
+            memcpy(cost, af, (size_t)na * sizeof *cost);
+        } else {
+            for (int32_t a = 0; a < na; ++a) {
+                size_t p = (size_t)a * (size_t)nx + (size_t)i;
+                inf[p] = battery_step(m, n, x, apb[a], &xn[p]);
+                cost[p] = af[a];
+            }
+        }
+    }
+}
+
+/* ---- the public callback route ------------------------------------------- */
+
+int32_t pt_dpmodel_callback(double *x_next, double *cost, int32_t *infeasible, int32_t stage, const double *x,
+                            const double *u, size_t n, void *user_data)
+{
+    const pt_dpmodel *m = user_data;
+    if (!m || !m->tables_ok || stage < 0 || stage >= m->N) return 1;
+    const size_t base = (size_t)stage * (size_t)m->n_u;
+    const double *uidx = u + 2 * n;
+    for (size_t i = 0; i < n; ++i) {
+        double xi = x[i];
+        double dj = uidx[i];
+        int32_t j = dj >= 0 && dj < m->n_u ? (int32_t)dj : -1;
+        if (j < 0 || !isfinite(xi)) {
+            infeasible[i] = PT_OP_CONTROL_RANGE;
+            x_next[i] = 0.0;
+            cost[i] = 0.0;
+            continue;
+        }
+        cost[i] = m->fuel[base + j];
+        if (m->code[base + j]) {
+            infeasible[i] = m->code[base + j];
+            x_next[i] = xi;
+            continue;
+        }
+        /* a grid node uses its cached constants: the same values as below */
+        node_c nc;
+        const node_c *nd = &nc;
+        double pn = (xi - m->lo) * m->inv_dx + 0.5;
+        int32_t in = pn >= 0 && pn < m->nodes_n ? (int32_t)pn : -1;
+        if (in >= 0 && m->node_x[in] == xi) nd = &m->nodes[in];
+        else node_at(m->b, xi, &nc);
+        infeasible[i] = battery_step(m, nd, xi, m->pb[base + j], &x_next[i]);
+    }
+    return 0;
+}
+
+/* ---- lifetime and parameters ----------------------------------------------- */
+
+static void free_tables(pt_dpmodel *m)
+{
+    free(m->ctl_u);
+    free(m->ctl_g);
+    free(m->fuel);
+    free(m->pb);
+    free(m->code);
+    free(m->gear);
+    free(m->act);
+    free(m->n_act);
+    free(m->afuel);
+    free(m->apb);
+    m->ctl_u = m->fuel = m->pb = m->afuel = m->apb = NULL;
+    m->ctl_g = m->code = m->gear = m->act = m->n_act = NULL;
+    m->tables_ok = false;
+    m->table_bytes = 0;
+}
+
+static void free_run(pt_dpmodel *m)
+{
+    free(m->r_soc);
+    free(m->r_ctl);
+    free(m->r_op);
+    free(m->r_cur);
+    free(m->r_fuel);
+    m->r_soc = m->r_op = m->r_cur = m->r_fuel = NULL;
+    m->r_ctl = NULL;
+    m->have_run = false;
+}
+
+pt_status pt_dpmodel_new(pt_dpmodel **out, const pt_powertrain *p, const pt_cycle *c)
+{
+    if (!out) return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_new: out is NULL");
+    *out = NULL;
+    if (!p || !c) return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_new: NULL argument");
+    if (!p->battery)
+        return pt_error(PT_E_UNSUPPORTED, "pt_dpmodel_new: the powertrain has no battery: its SOC is the DP state");
+    if (!(c->dt_s > 0.0) || c->n < 2)
+        return pt_error(PT_E_UNSUPPORTED, "pt_dpmodel_new: the cycle needs at least one step of positive length");
+    pt_dpmodel *m = calloc(1, sizeof *m);
+    if (!m) return pt_error(PT_E_NOMEM, "pt_dpmodel_new: out of memory");
+    m->p = p;
+    m->c = c;
+    m->b = p->battery;
+    m->N = (int32_t)pt_cycle_steps(c);
+    m->dt = c->dt_s;
+    m->k_dis = -m->dt / (3600.0 * m->b->q_ah);
+    m->k_chg = -m->b->eta_c * m->dt / (3600.0 * m->b->q_ah);
+    m->lhv = p->engine ? p->engine->lhv_j_g : 43000.0;
+    for (size_t k = 0; k + 1 < c->n; ++k) m->distance += c->v_mean_m_s[k] * c->dt_s;
+    m->n_x = 61;
+    m->n_s = 21;
+    m->threads = 1;
+    m->handling = PT_DP_BOUNDARY_LINE;
+    m->soc_min = m->soc_max = m->soc0 = m->f_min = m->f_max = m->f_tol = (double)NAN;
+    m->u_min = m->u_max = (double)NAN;
+    m->s_gear = 2.5;
+    m->ecms_tol = 0.002;
+    m->ecms_smax = 20.0;
+    *out = m;
+    return PT_OK;
+}
+
+void pt_dpmodel_free(pt_dpmodel *m)
+{
+    if (!m) return;
+    free_tables(m);
+    free_run(m);
+    free(m->nodes);
+    free(m->node_x);
+    pt_dp_free(m->dp);
+    free(m);
+}
+
+typedef struct dpm_param_info {
+    pt_dpmodel_param id;
+    const char *name;
+    double lo, hi;
+    bool integer, nan_ok;
+} dpm_param_info;
+
+static const dpm_param_info dpm_params[] = {
+    {PT_DPM_SOC_POINTS, "PT_DPM_SOC_POINTS", 2, 100000, true, false},
+    {PT_DPM_SOC_MIN, "PT_DPM_SOC_MIN", 0, 1, false, true},
+    {PT_DPM_SOC_MAX, "PT_DPM_SOC_MAX", 0, 1, false, true},
+    {PT_DPM_SOC_INITIAL, "PT_DPM_SOC_INITIAL", 0, 1, false, true},
+    {PT_DPM_FINAL_MIN, "PT_DPM_FINAL_MIN", 0, 1, false, true},
+    {PT_DPM_FINAL_MAX, "PT_DPM_FINAL_MAX", 0, 1, false, true},
+    {PT_DPM_FINAL_TOLERANCE, "PT_DPM_FINAL_TOLERANCE", 0, 1, false, true},
+    {PT_DPM_SPLIT_POINTS, "PT_DPM_SPLIT_POINTS", 1, DPM_MAX_SPLITS, true, false},
+    {PT_DPM_SPLIT_MIN, "PT_DPM_SPLIT_MIN", -1e6, 1e6, false, true},
+    {PT_DPM_SPLIT_MAX, "PT_DPM_SPLIT_MAX", -1e6, 1e6, false, true},
+    {PT_DPM_GEAR, "PT_DPM_GEAR", -1, 30, true, false},
+    {PT_DPM_GEAR_EQUIVALENCE, "PT_DPM_GEAR_EQUIVALENCE", 0, 1e6, false, false},
+    {PT_DPM_THREADS, "PT_DPM_THREADS", 1, 64, true, false},
+    {PT_DPM_ROUTE, "PT_DPM_ROUTE", 0, 1, true, false},
+    {PT_DPM_INFEASIBLE_HANDLING, "PT_DPM_INFEASIBLE_HANDLING", 0, 2, true, false},
+    {PT_DPM_ECMS_TOLERANCE, "PT_DPM_ECMS_TOLERANCE", 1e-12, 1, false, false},
+    {PT_DPM_ECMS_S_MAX, "PT_DPM_ECMS_S_MAX", 1e-9, 1e6, false, false},
+};
+
+static const dpm_param_info *dpm_find(pt_dpmodel_param p)
+{
+    for (size_t i = 0; i < sizeof dpm_params / sizeof *dpm_params; ++i)
+        if (dpm_params[i].id == p) return &dpm_params[i];
+    return NULL;
+}
+
+pt_status pt_dpmodel_set_param(pt_dpmodel *m, pt_dpmodel_param param, double value)
+{
+    if (!m) return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_set_param: model is NULL");
+    const dpm_param_info *pi = dpm_find(param);
+    if (!pi) return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_set_param: unknown parameter %d", (int)param);
+    char a[32], b[32], v[32];
+    bool ok = isnan(value) ? pi->nan_ok
+                           : (isfinite(value) && value >= pi->lo && value <= pi->hi &&
+                              (!pi->integer || value == floor(value)));
+    if (!ok)
+        return pt_error(PT_E_RANGE, "%s: expected %s in [%s, %s]%s, got %s", pi->name,
+                        pi->integer ? "an integer" : "a number", pt_fmt_double(a, pi->lo), pt_fmt_double(b, pi->hi),
+                        pi->nan_ok ? " or NaN (default)" : "", pt_fmt_double(v, value));
+    switch (param) {
+    case PT_DPM_SOC_POINTS: m->n_x = (int32_t)value; break;
+    case PT_DPM_SOC_MIN: m->soc_min = value; break;
+    case PT_DPM_SOC_MAX: m->soc_max = value; break;
+    case PT_DPM_SOC_INITIAL: m->soc0 = value; break;
+    case PT_DPM_FINAL_MIN: m->f_min = value; break;
+    case PT_DPM_FINAL_MAX: m->f_max = value; break;
+    case PT_DPM_FINAL_TOLERANCE: m->f_tol = value; break;
+    case PT_DPM_SPLIT_POINTS: m->n_s = (int32_t)value; m->tables_ok = false; break;
+    case PT_DPM_SPLIT_MIN: m->u_min = value; m->tables_ok = false; break;
+    case PT_DPM_SPLIT_MAX: m->u_max = value; m->tables_ok = false; break;
+    case PT_DPM_GEAR: m->gear_mode = (int32_t)value; m->tables_ok = false; break;
+    case PT_DPM_GEAR_EQUIVALENCE: m->s_gear = value; m->tables_ok = false; break;
+    case PT_DPM_THREADS: m->threads = (int32_t)value; break;
+    case PT_DPM_ROUTE: m->route = (int32_t)value; break;
+    case PT_DPM_INFEASIBLE_HANDLING: m->handling = (int32_t)value; break;
+    case PT_DPM_ECMS_TOLERANCE: m->ecms_tol = value; break;
+    case PT_DPM_ECMS_S_MAX: m->ecms_smax = value; break;
+    }
+    return PT_OK;
+}
+
+/* Resolved values. */
+static double r_soc_min(const pt_dpmodel *m) { return isnan(m->soc_min) ? m->b->spec.soc_min : m->soc_min; }
+static double r_soc_max(const pt_dpmodel *m) { return isnan(m->soc_max) ? m->b->spec.soc_max : m->soc_max; }
+static double r_soc0(const pt_dpmodel *m)
+{
+    return isnan(m->soc0) ? 0.5 * (r_soc_min(m) + r_soc_max(m)) : m->soc0;
+}
+static bool is_series(const pt_dpmodel *m) { return m->p->arch == PT_ARCH_SERIES; }
+static double r_u_min(const pt_dpmodel *m) { return isnan(m->u_min) ? (is_series(m) ? 0.0 : -1.0) : m->u_min; }
+static double r_u_max(const pt_dpmodel *m) { return isnan(m->u_max) ? 1.0 : m->u_max; }
+
+pt_status pt_dpmodel_get_param(double *out, const pt_dpmodel *m, pt_dpmodel_param param)
+{
+    if (!out || !m) return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_get_param: NULL argument");
+    switch (param) {
+    case PT_DPM_SOC_POINTS: *out = m->n_x; break;
+    case PT_DPM_SOC_MIN: *out = r_soc_min(m); break;
+    case PT_DPM_SOC_MAX: *out = r_soc_max(m); break;
+    case PT_DPM_SOC_INITIAL: *out = r_soc0(m); break;
+    case PT_DPM_FINAL_MIN: *out = isnan(m->f_min) ? r_soc0(m) : m->f_min; break;
+    case PT_DPM_FINAL_MAX: *out = isnan(m->f_max) ? r_soc0(m) : m->f_max; break;
+    case PT_DPM_FINAL_TOLERANCE:
+        *out = isnan(m->f_tol) ? 0.5 * (r_soc_max(m) - r_soc_min(m)) / (m->n_x - 1) : m->f_tol;
+        break;
+    case PT_DPM_SPLIT_POINTS: *out = m->n_s; break;
+    case PT_DPM_SPLIT_MIN: *out = r_u_min(m); break;
+    case PT_DPM_SPLIT_MAX: *out = r_u_max(m); break;
+    case PT_DPM_GEAR: *out = m->gear_mode; break;
+    case PT_DPM_GEAR_EQUIVALENCE: *out = m->s_gear; break;
+    case PT_DPM_THREADS: *out = m->threads; break;
+    case PT_DPM_ROUTE: *out = m->route; break;
+    case PT_DPM_INFEASIBLE_HANDLING: *out = m->handling; break;
+    case PT_DPM_ECMS_TOLERANCE: *out = m->ecms_tol; break;
+    case PT_DPM_ECMS_S_MAX: *out = m->ecms_smax; break;
+    default: return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_get_param: unknown parameter %d", (int)param);
+    }
+    return PT_OK;
+}
+
+pt_status pt_dpmodel_set_progress(pt_dpmodel *m, pt_progress_fn progress, void *user_data)
+{
+    if (!m) return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_set_progress: model is NULL");
+    m->progress = progress;
+    m->progress_ud = user_data;
+    return PT_OK;
+}
+
+/* ---- precomputation ---------------------------------------------------------- */
+
+static void eval_control(const pt_dpmodel *m, double w, double t, double dw, int g, double u, double *fuel,
+                         double *pb, int32_t *code)
+{
+    pt_op op;
+    pt_powertrain_eval(m->p, w, t, dw, g, u, &op);
+    *fuel = op.v[PT_OP_FUEL_RATE] * m->dt;
+    *pb = op.v[PT_OP_BATTERY_POWER];
+    *code = (int32_t)op.v[PT_OP_INFEASIBLE];
+    if (*code == 0 && (!isfinite(*fuel) || !isfinite(*pb))) *code = PT_OP_CONTROL_RANGE;
+    if (!isfinite(*fuel)) *fuel = 0.0;
+    if (!isfinite(*pb)) *pb = 0.0;
+}
+
+static void precompute_stage(pt_dpmodel *m, int32_t k)
+{
+    double v, a, gr, w, t, dw;
+    pt_cycle_step_values(m->c, (size_t)k, &v, &a, &gr);
+    pt_powertrain_wheel(m->p, v, a, gr, &w, &t, &dw);
+    const size_t base = (size_t)k * (size_t)m->n_u;
+    const int32_t n_g = pt_powertrain_gears(m->p);
+    for (int32_t j = 0; j < m->n_u; ++j) {
+        size_t q = base + (size_t)j;
+        if (m->gear_mode >= 0) { /* the gear of the control */
+            int32_t g = m->ctl_g[j];
+            eval_control(m, w, t, dw, g - 1, m->ctl_u[j], &m->fuel[q], &m->pb[q], &m->code[q]);
+            m->gear[q] = g;
+            continue;
+        }
+        /* preselection: the feasible gear of least equivalent fuel
+         * fuel + s_gear P_b dt / LHV (ties: the lower gear); none feasible:
+         * gear 1 with its reason */
+        double best = HUGE_VAL;
+        for (int32_t g = 1; g <= n_g; ++g) {
+            double f, pb;
+            int32_t code;
+            eval_control(m, w, t, dw, g - 1, m->ctl_u[j], &f, &pb, &code);
+            double h = f + m->s_gear * pb * m->dt / m->lhv;
+            if ((code == 0 && h < best) || g == 1) {
+                if (code == 0 && h < best) best = h;
+                m->fuel[q] = f;
+                m->pb[q] = pb;
+                m->code[q] = code;
+                m->gear[q] = g;
+            }
+        }
+    }
+    int32_t na = 0;
+    for (int32_t j = 0; j < m->n_u; ++j) {
+        size_t q = base + (size_t)j;
+        if (m->code[q]) continue;
+        m->act[base + (size_t)na] = j;
+        m->afuel[base + (size_t)na] = m->fuel[q];
+        m->apb[base + (size_t)na] = m->pb[q];
+        ++na;
+    }
+    m->n_act[k] = na;
+}
+
+typedef struct pre_job {
+    pt_dpmodel *m;
+} pre_job;
+
+static void precompute_task(void *ctx, int w, int workers)
+{
+    pt_dpmodel *m = ((pre_job *)ctx)->m;
+    int k0, k1;
+    pt_pool_share(w, workers, m->N, &k0, &k1);
+    for (int k = k0; k < k1; ++k) precompute_stage(m, k);
+}
+
+static pt_status build_tables(pt_dpmodel *m)
+{
+    if (m->tables_ok) return PT_OK;
+    double t0 = now_s();
+    free_tables(m);
+    char a[32], b[32];
+    const int32_t n_g = pt_powertrain_gears(m->p);
+    if (m->gear_mode > n_g)
+        return pt_error(PT_E_RANGE, "PT_DPM_GEAR: gear %d requested, the gearbox has %d", m->gear_mode, n_g);
+    double u0 = r_u_min(m), u1 = r_u_max(m);
+    if (u0 > u1 || (m->n_s > 1 && u0 == u1))
+        return pt_error(PT_E_RANGE, "PT_DPM_SPLIT_MIN (%s) must be below PT_DPM_SPLIT_MAX (%s)", pt_fmt_double(a, u0),
+                        pt_fmt_double(b, u1));
+    int32_t gears_as_controls = m->gear_mode == 0 ? n_g : 1;
+    m->n_u = m->n_s * gears_as_controls;
+    size_t nu = (size_t)m->n_u, cells = (size_t)m->N * nu;
+    m->ctl_u = malloc(nu * sizeof(double));
+    m->ctl_g = malloc(nu * sizeof(int32_t));
+    m->fuel = malloc(cells * sizeof(double));
+    m->pb = malloc(cells * sizeof(double));
+    m->code = malloc(cells * sizeof(int32_t));
+    m->gear = malloc(cells * sizeof(int32_t));
+    m->act = malloc(cells * sizeof(int32_t));
+    m->n_act = malloc((size_t)m->N * sizeof(int32_t));
+    m->afuel = malloc(cells * sizeof(double));
+    m->apb = malloc(cells * sizeof(double));
+    if (!m->ctl_u || !m->ctl_g || !m->fuel || !m->pb || !m->code || !m->gear || !m->act || !m->n_act || !m->afuel ||
+        !m->apb) {
+        free_tables(m);
+        return pt_error(PT_E_NOMEM, "dpmodel: out of memory for %d stages x %d controls", m->N, m->n_u);
+    }
+    m->table_bytes = nu * (sizeof(double) + sizeof(int32_t)) + cells * (4 * sizeof(double) + 3 * sizeof(int32_t)) +
+                     (size_t)m->N * sizeof(int32_t);
+    /* the split grid: u_min + (u_max - u_min) s / (n - 1), the ends exact
+     * (u = 1 is the electric mode, u = 0 engine only) */
+    for (int32_t g = 0; g < gears_as_controls; ++g)
+        for (int32_t s = 0; s < m->n_s; ++s) {
+            double u = m->n_s == 1 ? u0 : (s == m->n_s - 1 ? u1 : u0 + (u1 - u0) * s / (m->n_s - 1));
+            int32_t j = g * m->n_s + s;
+            m->ctl_u[j] = u;
+            m->ctl_g[j] = m->gear_mode == 0 ? g + 1 : (m->gear_mode > 0 ? m->gear_mode : 0);
+        }
+    int workers = m->threads;
+    if (workers > m->N) workers = m->N;
+    pt_pool *pool = NULL;
+    pt_status s = pt_pool_new(&pool, workers < 1 ? 1 : workers);
+    if (s != PT_OK) {
+        free_tables(m);
+        return s;
+    }
+    pre_job job = {m};
+    pt_pool_run(pool, precompute_task, &job);
+    pt_pool_free(pool);
+    m->tables_ok = true;
+    m->precompute_s = now_s() - t0;
+    return PT_OK;
+}
+
+pt_status pt_dpmodel_precompute(double *buf, size_t cap, size_t *needed, pt_dpmodel *m)
+{
+    if (!m) return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_precompute: model is NULL");
+    pt_status s = build_tables(m);
+    if (s != PT_OK) return s;
+    size_t n = 3 * (size_t)m->n_u;
+    if (needed) *needed = n;
+    if (!buf && cap == 0) return PT_OK;
+    if (!buf || cap < n)
+        return pt_error(PT_E_BUFFER_TOO_SMALL, "pt_dpmodel_precompute: %zu values needed, capacity %zu", n, cap);
+    for (int32_t j = 0; j < m->n_u; ++j) {
+        buf[j] = m->ctl_u[j];
+        buf[(size_t)m->n_u + (size_t)j] = m->ctl_g[j];
+        buf[2 * (size_t)m->n_u + (size_t)j] = j;
+    }
+    return PT_OK;
+}
+
+/* ---- results --------------------------------------------------------------- */
+
+static pt_status alloc_run(pt_dpmodel *m)
+{
+    free_run(m);
+    size_t N = (size_t)m->N;
+    m->r_soc = malloc((N + 1) * sizeof(double));
+    m->r_ctl = malloc(N * sizeof(int32_t));
+    m->r_op = malloc(N * PT_OP_CHANNEL_COUNT * sizeof(double));
+    m->r_cur = malloc(N * sizeof(double));
+    m->r_fuel = malloc(N * sizeof(double));
+    if (!m->r_soc || !m->r_ctl || !m->r_op || !m->r_cur || !m->r_fuel) {
+        free_run(m);
+        return pt_error(PT_E_NOMEM, "dpmodel: out of memory for the results");
+    }
+    return PT_OK;
+}
+
+static size_t run_bytes(const pt_dpmodel *m)
+{
+    return (size_t)m->N * ((3 + PT_OP_CHANNEL_COUNT) * sizeof(double) + sizeof(int32_t)) + sizeof(double);
+}
+
+/* The channels of the trajectory in r_soc/r_ctl: the operating point of
+ * each step re-evaluated with the powertrain model, the battery current at
+ * the step's SOC, the fuel of the step. */
+static void fill_series(pt_dpmodel *m)
+{
+    double total = 0.0;
+    for (int32_t k = 0; k < m->N; ++k) {
+        size_t q = (size_t)k * (size_t)m->n_u + (size_t)m->r_ctl[k];
+        double v, a, gr, w, t, dw;
+        pt_cycle_step_values(m->c, (size_t)k, &v, &a, &gr);
+        pt_powertrain_wheel(m->p, v, a, gr, &w, &t, &dw);
+        pt_op op;
+        pt_powertrain_eval(m->p, w, t, dw, m->gear[q] - 1, m->ctl_u[m->r_ctl[k]], &op);
+        memcpy(m->r_op + (size_t)k * PT_OP_CHANNEL_COUNT, op.v, sizeof op.v);
+        node_c n;
+        node_at(m->b, m->r_soc[k], &n);
+        double pb = m->pb[q];
+        m->r_cur[k] = pt_battery_current_rint(n.voc, pb >= 0.0 ? n.rd : n.rc, pb);
+        m->r_fuel[k] = m->fuel[q];
+        total += m->fuel[q];
+    }
+    double act = 0.0;
+    for (int32_t k = 0; k < m->N; ++k) act += m->n_act[k];
+    m->fig[PT_DPM_FUEL_G] = total;
+    m->fig[PT_DPM_FUEL_KG] = total * 1e-3;
+    m->fig[PT_DPM_SOC_FINAL] = m->r_soc[m->N];
+    m->fig[PT_DPM_SOC_INITIAL_USED] = m->r_soc[0];
+    m->fig[PT_DPM_STAGES] = m->N;
+    m->fig[PT_DPM_CONTROLS] = m->n_u;
+    m->fig[PT_DPM_ACTIVE_CONTROLS] = act / m->N;
+    m->fig[PT_DPM_DISTANCE_M] = m->distance;
+}
+
+/* The most frequent reason of the stage table at k (0: none). */
+static int32_t table_reason(const pt_dpmodel *m, int32_t k)
+{
+    int32_t count[16] = {0}, best = 0;
+    for (int32_t j = 0; j < m->n_u; ++j) {
+        int32_t r = m->code[(size_t)k * (size_t)m->n_u + (size_t)j];
+        if (r > 0 && r < 16) ++count[r];
+    }
+    for (int32_t r = 1; r < 16; ++r)
+        if (count[r] > count[best]) best = r;
+    return best;
+}
+
+static pt_status check_soc(const pt_dpmodel *m)
+{
+    char a[32], b[32], c[32];
+    double lo = r_soc_min(m), hi = r_soc_max(m), x0 = r_soc0(m);
+    if (!(hi > lo))
+        return pt_error(PT_E_RANGE, "dpmodel: the SOC bounds [%s, %s] are empty", pt_fmt_double(a, lo),
+                        pt_fmt_double(b, hi));
+    if (!(x0 >= lo && x0 <= hi))
+        return pt_error(PT_E_RANGE, "dpmodel: SOC_0 = %s is outside the SOC bounds [%s, %s]", pt_fmt_double(a, x0),
+                        pt_fmt_double(b, lo), pt_fmt_double(c, hi));
+    return PT_OK;
+}
+
+/* ---- DP -------------------------------------------------------------------- */
+
+static pt_status setup_dp(pt_dpmodel *m)
+{
+    pt_dp_free(m->dp);
+    m->dp = NULL;
+    pt_dp *dp = NULL;
+    pt_status s = pt_dp_new(&dp, m->N, m->n_u, 3);
+    if (s != PT_OK) return s;
+    m->dp = dp;
+    double *ctl = malloc(3 * (size_t)m->n_u * sizeof(double));
+    if (!ctl) return pt_error(PT_E_NOMEM, "dpmodel: out of memory");
+    size_t needed;
+    s = pt_dpmodel_precompute(ctl, 3 * (size_t)m->n_u, &needed, m);
+    if (s == PT_OK) s = pt_dp_set_controls(dp, ctl, 3 * (size_t)m->n_u);
+    free(ctl);
+    double x0 = r_soc0(m);
+    if (s == PT_OK) s = pt_dp_set_param(dp, PT_DP_STATE_POINTS, m->n_x);
+    if (s == PT_OK) s = pt_dp_set_param(dp, PT_DP_STATE_MIN, r_soc_min(m));
+    if (s == PT_OK) s = pt_dp_set_param(dp, PT_DP_STATE_MAX, r_soc_max(m));
+    if (s == PT_OK) s = pt_dp_set_param(dp, PT_DP_STATE_INITIAL, x0);
+    if (s == PT_OK) s = pt_dp_set_param(dp, PT_DP_FINAL_MIN, isnan(m->f_min) ? x0 : m->f_min);
+    if (s == PT_OK) s = pt_dp_set_param(dp, PT_DP_FINAL_MAX, isnan(m->f_max) ? x0 : m->f_max);
+    if (s == PT_OK && !isnan(m->f_tol)) s = pt_dp_set_param(dp, PT_DP_FINAL_TOLERANCE, m->f_tol);
+    if (s == PT_OK) s = pt_dp_set_param(dp, PT_DP_INFEASIBLE_HANDLING, m->handling);
+    if (s == PT_OK) s = pt_dp_set_param(dp, PT_DP_THREADS, m->threads);
+    if (s == PT_OK) s = pt_dp_set_param(dp, PT_DP_MODEL_THREAD_SAFE, 1);
+    if (s == PT_OK && m->progress) s = pt_dp_set_progress(dp, m->progress, m->progress_ud);
+    if (s != PT_OK) return s;
+    if (m->route == 0) {
+        pt_dp_fast_model fm = {fast_active, fast_eval, m, true};
+        pt_dp_set_fast_model_(dp, &fm);
+    } else {
+        s = pt_dp_set_model(dp, pt_dpmodel_callback, m);
+        if (s != PT_OK) return s;
+    }
+    /* per-node battery constants of the grid */
+    free(m->nodes);
+    free(m->node_x);
+    m->nodes = malloc((size_t)m->n_x * sizeof *m->nodes);
+    m->node_x = malloc((size_t)m->n_x * sizeof *m->node_x);
+    if (!m->nodes || !m->node_x) return pt_error(PT_E_NOMEM, "dpmodel: out of memory");
+    m->nodes_n = m->n_x;
+    m->lo = r_soc_min(m);
+    m->inv_dx = (m->n_x - 1) / (r_soc_max(m) - m->lo);
+    for (int32_t i = 0; i < m->n_x; ++i) {
+        m->node_x[i] = pt_dp_node_(dp, i);
+        node_at(m->b, m->node_x[i], &m->nodes[i]);
+    }
+    return PT_OK;
+}
+
+pt_status pt_dpmodel_solve(pt_dpmodel *m)
+{
+    if (!m) return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_solve: model is NULL");
+    free_run(m);
+    m->inf_known = false;
+    bool fresh = !m->tables_ok;
+    pt_status s = check_soc(m);
+    if (s == PT_OK) s = build_tables(m);
+    if (s == PT_OK) s = setup_dp(m);
+    if (s != PT_OK) return s;
+    double pre = fresh ? m->precompute_s : 0.0;
+    double t0 = now_s();
+    s = pt_dp_solve(m->dp);
+    double t1 = now_s();
+    if (s == PT_E_INFEASIBLE) {
+        char msg[512];
+        snprintf(msg, sizeof msg, "%s", pt_last_error());
+        int32_t stage = 0, reason = 0;
+        pt_dp_infeasibility(&stage, &reason, m->dp);
+        m->inf_known = true;
+        m->inf_stage = stage;
+        m->inf_reason = reason;
+        return pt_error(PT_E_INFEASIBLE, "dpmodel: %s; stage %d (t = %.6g s), reason %d (%s)", msg, stage,
+                        m->c->t0_s + stage * m->dt, reason, reason_name(reason));
+    }
+    if (s != PT_OK) return s;
+    s = alloc_run(m);
+    if (s != PT_OK) return s;
+    size_t needed;
+    s = pt_dp_trajectory(m->r_soc, m->r_ctl, NULL, (size_t)m->N + 1, &needed, m->dp);
+    if (s != PT_OK) return s;
+    fill_series(m);
+    m->fig[PT_DPM_PRECOMPUTE_TIME_S] = pre;
+    double back = 0.0;
+    pt_dp_optimal_cost(NULL, &back, m->dp);
+    size_t dp_bytes = 0;
+    pt_dp_memory_bytes(&dp_bytes, m->dp);
+    m->fig[PT_DPM_SOLVE_TIME_S] = t1 - t0;
+    m->fig[PT_DPM_BACKWARD_COST] = back;
+    m->fig[PT_DPM_EQUIVALENCE_FACTOR] = (double)NAN;
+    m->fig[PT_DPM_ECMS_ITERATIONS] = 0;
+    m->fig[PT_DPM_THREADS_USED] = pt_dp_workers_(m->dp);
+    m->fig[PT_DPM_MEMORY_BYTES] = (double)(sizeof *m + m->table_bytes + dp_bytes + run_bytes(m) +
+                                           (size_t)m->n_x * (sizeof(node_c) + sizeof(double)));
+    m->have_run = true;
+    return PT_OK;
+}
+
+/* ---- ECMS ------------------------------------------------------------------ */
+
+/* One ECMS run with equivalence factor s from SOC_0: at each step the
+ * control of least fuel + s P_b dt / LHV among those feasible at the SOC
+ * (battery limits, next SOC within the bounds; ties: the lower index).
+ * Writes the SOC and control index trajectories when soc/ctl are given.
+ * Returns false with *bad_stage, *bad_reason where no control is feasible. */
+static bool ecms_run(const pt_dpmodel *m, double s, double *soc_final, double *soc, int32_t *ctl,
+                     int32_t *bad_stage, int32_t *bad_reason)
+{
+    const double lo = r_soc_min(m), hi = r_soc_max(m), w = s * m->dt / m->lhv;
+    double x = r_soc0(m);
+    for (int32_t k = 0; k < m->N; ++k) {
+        if (soc) soc[k] = x;
+        const size_t base = (size_t)k * (size_t)m->n_u;
+        const int32_t na = m->n_act[k];
+        node_c n;
+        node_at(m->b, x, &n);
+        double best = HUGE_VAL, xb = x;
+        int32_t ab = -1;
+        for (int32_t a = 0; a < na; ++a) {
+            double xn;
+            if (battery_step(m, &n, x, m->apb[base + a], &xn)) continue;
+            if (xn < lo || xn > hi) continue;
+            double h = m->afuel[base + a] + w * m->apb[base + a];
+            if (h < best) {
+                best = h;
+                ab = a;
+                xb = xn;
+            }
+        }
+        if (ab < 0) {
+            *bad_stage = k;
+            *bad_reason = na == 0 ? table_reason(m, k) : PT_OP_BATTERY_LIMIT;
+            *soc_final = x;
+            return false;
+        }
+        if (ctl) ctl[k] = m->act[base + ab];
+        x = xb;
+    }
+    if (soc) soc[m->N] = x;
+    *soc_final = x;
+    return true;
+}
+
+pt_status pt_dpmodel_ecms(double *out_s, pt_dpmodel *m, double s_fixed)
+{
+    if (!m) return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_ecms: model is NULL");
+    char a[32], b[32], c[32], d[32];
+    if (!isnan(s_fixed) && !(isfinite(s_fixed) && s_fixed >= 0))
+        return pt_error(PT_E_RANGE, "pt_dpmodel_ecms: s: expected a finite number >= 0 or NaN (search), got %s",
+                        pt_fmt_double(a, s_fixed));
+    free_run(m);
+    m->inf_known = false;
+    bool fresh = !m->tables_ok;
+    pt_status st = check_soc(m);
+    if (st == PT_OK) st = build_tables(m);
+    if (st != PT_OK) return st;
+    double pre = fresh ? m->precompute_s : 0.0;
+    double x0 = r_soc0(m);
+    double f_lo = isnan(m->f_min) ? x0 : m->f_min, f_hi = isnan(m->f_max) ? x0 : m->f_max;
+    double target = 0.5 * (f_lo + f_hi), tol = m->ecms_tol;
+    double t0 = now_s();
+    int32_t runs = 0, bad_stage = 0, bad_reason = 0;
+    double s = s_fixed, xf = 0.0;
+    if (isnan(s_fixed)) {
+        /* bisection on s: the final SOC rises with s (the battery gets dearer);
+         * a run that fails low (at soc_min) counts as too low, at soc_max as too high */
+        double sl = 0.0, sh = m->ecms_smax, best_s = 0.0, best_e = HUGE_VAL, best_x = x0;
+        bool found = false;
+        for (int it = 0; it < ECMS_MAX_RUNS && !found; ++it) {
+            double sm = it == 0 ? sl : (it == 1 ? sh : 0.5 * (sl + sh));
+            bool ok = ecms_run(m, sm, &xf, NULL, NULL, &bad_stage, &bad_reason);
+            ++runs;
+            if (m->progress && m->progress(it + 1, ECMS_MAX_RUNS, m->progress_ud) != 0)
+                return pt_error(PT_E_CANCELLED, "ecms: cancelled by the progress callback after %d runs", runs);
+            double e = ok ? xf - target : (xf - r_soc_min(m) < r_soc_max(m) - xf ? -HUGE_VAL : HUGE_VAL);
+            if (ok && fabs(e) < best_e) {
+                best_e = fabs(e);
+                best_s = sm;
+                best_x = xf;
+            }
+            if (ok && fabs(e) <= tol) {
+                found = true;
+                s = sm;
+                break;
+            }
+            if (it == 0 && e > 0) break; /* even a free battery ends high */
+            if (it == 1 && e < 0) break; /* even the dearest ends low */
+            if (it >= 2) {
+                if (e < 0) sl = sm;
+                else sh = sm;
+                if (sh - sl <= 1e-12 * m->ecms_smax) break;
+            }
+        }
+        if (!found) {
+            m->inf_known = true;
+            m->inf_stage = m->N - 1;
+            m->inf_reason = 0;
+            return pt_error(PT_E_INFEASIBLE,
+                            "ecms: no equivalence factor in [0, %s] sustains the charge: the closest final SOC is %s "
+                            "(s = %s), target %s +- %s",
+                            pt_fmt_double(a, m->ecms_smax), best_e < HUGE_VAL ? pt_fmt_double(b, best_x) : "none",
+                            pt_fmt_double(c, best_s), pt_fmt_double(d, target), pt_fmt_double(a, tol));
+        }
+    }
+    st = alloc_run(m);
+    if (st != PT_OK) return st;
+    bool ok = ecms_run(m, s, &xf, m->r_soc, m->r_ctl, &bad_stage, &bad_reason);
+    ++runs;
+    double t1 = now_s();
+    if (!ok) {
+        free_run(m);
+        m->inf_known = true;
+        m->inf_stage = bad_stage;
+        m->inf_reason = bad_reason;
+        return pt_error(PT_E_INFEASIBLE, "ecms: no feasible control at stage %d (t = %.6g s, SOC %s) with s = %s: "
+                                         "reason %d (%s)",
+                        bad_stage, m->c->t0_s + bad_stage * m->dt, pt_fmt_double(a, xf), pt_fmt_double(b, s),
+                        bad_reason, reason_name(bad_reason));
+    }
+    fill_series(m);
+    m->fig[PT_DPM_PRECOMPUTE_TIME_S] = pre;
+    m->fig[PT_DPM_SOLVE_TIME_S] = t1 - t0;
+    m->fig[PT_DPM_BACKWARD_COST] = (double)NAN;
+    m->fig[PT_DPM_EQUIVALENCE_FACTOR] = s;
+    m->fig[PT_DPM_ECMS_ITERATIONS] = runs;
+    m->fig[PT_DPM_THREADS_USED] = 1;
+    m->fig[PT_DPM_MEMORY_BYTES] = (double)(sizeof *m + m->table_bytes + run_bytes(m));
+    m->have_run = true;
+    if (out_s) *out_s = s;
+    return PT_OK;
+}
+
+/* ---- queries --------------------------------------------------------------- */
+
+pt_status pt_dpmodel_figure(double *out, const pt_dpmodel *m, pt_dpmodel_figure_id which)
+{
+    if (!out || !m) return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_figure: NULL argument");
+    if ((int)which < 0 || which >= PT_DPM_FIGURE_COUNT)
+        return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_figure: unknown figure %d", (int)which);
+    if (!m->have_run) return pt_error(PT_E_STATE, "pt_dpmodel_figure: no successful run yet");
+    *out = m->fig[which];
+    return PT_OK;
+}
+
+pt_status pt_dpmodel_series(double *buf, size_t cap, size_t *needed, const pt_dpmodel *m, int32_t which)
+{
+    if (!m) return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_series: model is NULL");
+    bool op = which >= PT_DPM_SERIES_OP && which < PT_DPM_SERIES_OP + PT_OP_CHANNEL_COUNT;
+    if (!op && (which < 0 || which > PT_DPM_SERIES_CONTROL_INDEX))
+        return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_series: unknown series %d", which);
+    if (!m->have_run) return pt_error(PT_E_STATE, "pt_dpmodel_series: no successful run yet");
+    size_t N = (size_t)m->N, n = which == PT_DPM_SERIES_SOC ? N + 1 : N;
+    if (needed) *needed = n;
+    if (!buf || cap < n)
+        return pt_error(PT_E_BUFFER_TOO_SMALL, "pt_dpmodel_series: %zu values needed, capacity %zu", n, cap);
+    for (size_t k = 0; k < n; ++k) {
+        size_t q = k < N ? k * (size_t)m->n_u + (size_t)m->r_ctl[k] : 0;
+        double v = 0.0;
+        if (op) v = m->r_op[k * PT_OP_CHANNEL_COUNT + (size_t)(which - PT_DPM_SERIES_OP)];
+        else switch (which) {
+            case PT_DPM_SERIES_SOC: v = m->r_soc[k]; break;
+            case PT_DPM_SERIES_SPLIT: v = m->ctl_u[m->r_ctl[k]]; break;
+            case PT_DPM_SERIES_GEAR: v = m->gear[q]; break;
+            case PT_DPM_SERIES_FUEL_G: v = m->r_fuel[k]; break;
+            case PT_DPM_SERIES_BATTERY_CURRENT: v = m->r_cur[k]; break;
+            default: v = m->r_ctl[k]; break;
+            }
+        buf[k] = v;
+    }
+    return PT_OK;
+}
+
+pt_status pt_dpmodel_infeasibility(int32_t *out_stage, int32_t *out_reason, const pt_dpmodel *m)
+{
+    if (!m) return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_infeasibility: model is NULL");
+    if (!m->inf_known)
+        return pt_error(PT_E_STATE, "pt_dpmodel_infeasibility: the last run did not fail as infeasible");
+    if (out_stage) *out_stage = m->inf_stage;
+    if (out_reason) *out_reason = m->inf_reason;
+    return PT_OK;
+}
