@@ -30,6 +30,13 @@ foreach name, srcs : pt_unit_tests
   test(name, exe, suite: 'unit', timeout: 60)
 endforeach
 
+# the built-in DP model reads the example powertrains of the source tree
+test_dpmodel = executable('test_dpmodel', 'unit/test_dpmodel.c',
+  dependencies: [libpowertrain_internal_dep],
+  c_args: pt_test_c_args + ['-DPT_SOURCE_DIR="' + meson.project_source_root() + '"'],
+  include_directories: include_directories('unit'))
+test('dpmodel', test_dpmodel, suite: 'unit', timeout: 120)
+
 subdir('abi')
 subdir('examples')
 subdir('python')

@@ -63,7 +63,9 @@ typedef enum pt_dpmodel_param {
                                      through the public callback (pt_dp_set_model), for comparison */
     PT_DPM_INFEASIBLE_HANDLING = 15, /**< a ::pt_dp_infeasible_handling; default PT_DP_BOUNDARY_LINE */
     PT_DPM_ECMS_TOLERANCE = 16, /**< ECMS: |SOC_N - target| accepted as charge-sustaining, > 0; default 0.002 */
-    PT_DPM_ECMS_S_MAX = 17      /**< ECMS: the largest equivalence factor searched, > 0; default 20 */
+    PT_DPM_ECMS_S_MAX = 17,     /**< ECMS: the largest equivalence factor searched, > 0; default 20 */
+    PT_DPM_ECMS_FEEDBACK = 18   /**< ECMS: SOC feedback kp >= 0, s_k = s + kp (target - SOC_k) (adaptive
+                                     ECMS; smooths SOC_N(s) on cycles with long cruises); default 0 */
 } pt_dpmodel_param;
 
 /** Scalar results of the last run (DP or ECMS), pt_dpmodel_figure(). @since 0.1 */

@@ -60,7 +60,7 @@ struct pt_dpmodel {
     /* parameters (NaN: default) */
     int32_t n_x, n_s, gear_mode, threads, route, handling;
     double soc_min, soc_max, soc0, f_min, f_max, f_tol;
-    double u_min, u_max, s_gear, ecms_tol, ecms_smax;
+    double u_min, u_max, s_gear, ecms_tol, ecms_smax, ecms_kp;
     pt_progress_fn progress;
     void *progress_ud;
     /* controls and stage tables */
@@ -403,6 +403,7 @@ static const dpm_param_info dpm_params[] = {
     {PT_DPM_INFEASIBLE_HANDLING, "PT_DPM_INFEASIBLE_HANDLING", 0, 2, true, false},
     {PT_DPM_ECMS_TOLERANCE, "PT_DPM_ECMS_TOLERANCE", 1e-12, 1, false, false},
     {PT_DPM_ECMS_S_MAX, "PT_DPM_ECMS_S_MAX", 1e-9, 1e6, false, false},
+    {PT_DPM_ECMS_FEEDBACK, "PT_DPM_ECMS_FEEDBACK", 0, 1e6, false, false},
 };
 
 static const dpm_param_info *dpm_find(pt_dpmodel_param p)
@@ -443,6 +444,7 @@ pt_status pt_dpmodel_set_param(pt_dpmodel *m, pt_dpmodel_param param, double val
     case PT_DPM_INFEASIBLE_HANDLING: m->handling = (int32_t)value; break;
     case PT_DPM_ECMS_TOLERANCE: m->ecms_tol = value; break;
     case PT_DPM_ECMS_S_MAX: m->ecms_smax = value; break;
+    case PT_DPM_ECMS_FEEDBACK: m->ecms_kp = value; break;
     }
     return PT_OK;
 }
@@ -481,6 +483,7 @@ pt_status pt_dpmodel_get_param(double *out, const pt_dpmodel *m, pt_dpmodel_para
     case PT_DPM_INFEASIBLE_HANDLING: *out = m->handling; break;
     case PT_DPM_ECMS_TOLERANCE: *out = m->ecms_tol; break;
     case PT_DPM_ECMS_S_MAX: *out = m->ecms_smax; break;
+    case PT_DPM_ECMS_FEEDBACK: *out = m->ecms_kp; break;
     default: return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_get_param: unknown parameter %d", (int)param);
     }
     return PT_OK;
@@ -834,10 +837,14 @@ pt_status pt_dpmodel_solve(pt_dpmodel *m)
 static bool ecms_run(const pt_dpmodel *m, double s, double *soc_final, double *soc, int32_t *ctl,
                      int32_t *bad_stage, int32_t *bad_reason)
 {
-    const double lo = r_soc_min(m), hi = r_soc_max(m), w = s * m->dt / m->lhv;
-    double x = r_soc0(m);
+    const double lo = r_soc_min(m), hi = r_soc_max(m);
+    const double x0 = r_soc0(m), target = 0.5 * ((isnan(m->f_min) ? x0 : m->f_min) + (isnan(m->f_max) ? x0 : m->f_max));
+    double x = x0;
     for (int32_t k = 0; k < m->N; ++k) {
         if (soc) soc[k] = x;
+        /* adaptive ECMS (optional): s_k = s + kp (target - SOC_k) */
+        double sk = s + m->ecms_kp * (target - x);
+        const double w = (sk > 0.0 ? sk : 0.0) * m->dt / m->lhv;
         const size_t base = (size_t)k * (size_t)m->n_u;
         const int32_t na = m->n_act[k];
         node_c n;
@@ -872,7 +879,7 @@ static bool ecms_run(const pt_dpmodel *m, double s, double *soc_final, double *s
 pt_status pt_dpmodel_ecms(double *out_s, pt_dpmodel *m, double s_fixed)
 {
     if (!m) return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_ecms: model is NULL");
-    char a[32], b[32], c[32], d[32];
+    char a[32], b[32], c[32], d[32], t[32];
     if (!isnan(s_fixed) && !(isfinite(s_fixed) && s_fixed >= 0))
         return pt_error(PT_E_RANGE, "pt_dpmodel_ecms: s: expected a finite number >= 0 or NaN (search), got %s",
                         pt_fmt_double(a, s_fixed));
@@ -927,7 +934,7 @@ pt_status pt_dpmodel_ecms(double *out_s, pt_dpmodel *m, double s_fixed)
                             "ecms: no equivalence factor in [0, %s] sustains the charge: the closest final SOC is %s "
                             "(s = %s), target %s +- %s",
                             pt_fmt_double(a, m->ecms_smax), best_e < HUGE_VAL ? pt_fmt_double(b, best_x) : "none",
-                            pt_fmt_double(c, best_s), pt_fmt_double(d, target), pt_fmt_double(a, tol));
+                            pt_fmt_double(c, best_s), pt_fmt_double(d, target), pt_fmt_double(t, tol));
         }
     }
     st = alloc_run(m);

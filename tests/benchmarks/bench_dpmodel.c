@@ -134,7 +134,7 @@ done:
     pt_dpmodel_free(m);
 }
 
-static void ecms_compare(pt_powertrain *p, const char *cycle)
+static void ecms_compare(pt_powertrain *p, const char *cycle, double kp)
 {
     pt_cycle *c;
     pt_cycle_new_builtin(&c, cycle);
@@ -148,6 +148,7 @@ static void ecms_compare(pt_powertrain *p, const char *cycle)
     pt_dpmodel_set_param(m, PT_DPM_FINAL_TOLERANCE, 0.002);
     pt_dpmodel_set_param(m, PT_DPM_ECMS_TOLERANCE, 0.002);
     pt_dpmodel_set_param(m, PT_DPM_THREADS, 2);
+    pt_dpmodel_set_param(m, PT_DPM_ECMS_FEEDBACK, kp);
     double fd = NAN, fe = NAN, sd = NAN, se = NAN, s = NAN, td = NAN, te = NAN;
     if (pt_dpmodel_solve(m) == PT_OK) {
         pt_dpmodel_figure(&fd, m, PT_DPM_FUEL_G);
@@ -163,8 +164,8 @@ static void ecms_compare(pt_powertrain *p, const char *cycle)
     } else {
         printf("  %s ECMS: %s\n", cycle, pt_last_error());
     }
-    printf("  %-8s DP %9.2f g (SOC_N %.4f, %6.1f ms)  ECMS %9.2f g (s = %.4f, SOC_N %.4f, %5.1f ms)  gap %+6.2f %%\n",
-           cycle, fd, sd, td * 1e3, fe, s, se, te * 1e3, 100 * (fe - fd) / fd);
+    printf("  %-8s DP %9.2f g (SOC_N %.4f, %6.1f ms)  ECMS%s %9.2f g (s = %.4f, SOC_N %.4f, %5.1f ms)  gap %+6.2f %%\n",
+           cycle, fd, sd, td * 1e3, kp > 0 ? " kp=10" : "      ", fe, s, se, te * 1e3, 100 * (fe - fd) / fd);
     pt_dpmodel_free(m);
     pt_cycle_free(c);
 }
@@ -183,7 +184,9 @@ int main(int argc, char **argv)
              0, 3);
     printf("ECMS vs DP (p2_simple, 201 SOC x 41 splits x every gear, SOC 0.6 -> 0.6 +- 0.002)\n");
     const char *cycles[] = {"UDDS", "HWFET", "NEDC", "WLTC_3b", "FTP75", "US06", "JC08"};
-    for (size_t i = 0; i < sizeof cycles / sizeof *cycles; ++i) ecms_compare(p2, cycles[i]);
+    for (size_t i = 0; i < sizeof cycles / sizeof *cycles; ++i) ecms_compare(p2, cycles[i], 0.0);
+    printf("adaptive ECMS (SOC feedback kp = 10: s_k = s + 10 (0.6 - SOC_k))\n");
+    for (size_t i = 0; i < sizeof cycles / sizeof *cycles; ++i) ecms_compare(p2, cycles[i], 10.0);
     pt_cycle_free(u661);
     pt_cycle_free(wltc);
     pt_powertrain_free(p2);
