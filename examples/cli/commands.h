@@ -13,6 +13,7 @@ int cmd_version(const cli_opts *o);
 int cmd_list(const cli_opts *o);
 int cmd_check(const cli_opts *o, int argc, char **argv);
 int cmd_demo(const cli_opts *o);
+int cmd_dp(const cli_opts *o, int argc, char **argv);
 
 /* Print the library's error for a failed call (stderr, or JSON on stdout). */
 int cli_fail(const cli_opts *o, int status, const char *context);

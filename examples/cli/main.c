@@ -4,6 +4,7 @@
  *   powertrain --version       library version
  *   powertrain list            built-in components and cycles
  *   powertrain check FILE...   validate JSON files and say what each is
+ *   powertrain dp VEHICLE.json --cycle NAME|FILE   optimal energy management (DP or ECMS)
  *
  * Every subcommand takes --json to print its result as one JSON object. */
 #include <stdio.h>
@@ -23,6 +24,8 @@ static void usage(FILE *f)
           "  --version        print the library version\n"
           "  list             list built-in components and drive cycles\n"
           "  check FILE...    validate JSON files and describe them\n"
+          "  dp VEHICLE.json --cycle NAME|FILE [--soc-points N] [--split-points N] [--soc0 X] [--threads N] [--ecms]\n"
+          "                   optimal energy management by dynamic programming (or ECMS)\n"
           "  help             this text\n"
           "\n"
           "options:\n"
@@ -60,6 +63,7 @@ int main(int argc, char **argv)
     if (strcmp(cmd, "--version") == 0 || strcmp(cmd, "version") == 0) return cmd_version(&o);
     if (strcmp(cmd, "list") == 0) return cmd_list(&o);
     if (strcmp(cmd, "check") == 0) return cmd_check(&o, n - 1, args + 1);
+    if (strcmp(cmd, "dp") == 0) return cmd_dp(&o, n - 1, args + 1);
     if (strcmp(cmd, "help") == 0 || strcmp(cmd, "--help") == 0 || strcmp(cmd, "-h") == 0) {
         usage(stdout);
         return 0;

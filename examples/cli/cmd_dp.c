@@ -1,0 +1,225 @@
+/* powertrain dp VEHICLE.json --cycle NAME|FILE [options]: the optimal
+ * energy management by dynamic programming (pt_dpmodel), or ECMS with
+ * --ecms. Progress goes to stderr when it is a terminal. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include <powertrain.h>
+
+#include "commands.h"
+#include "out.h"
+
+static void dp_usage(void)
+{
+    fputs("usage: powertrain dp VEHICLE.json --cycle NAME|FILE [--json] [--soc-points N] [--split-points N]\n"
+          "                     [--soc0 X] [--soc-min X] [--soc-max X] [--final-min X] [--final-max X]\n"
+          "                     [--gear G] [--threads N] [--ecms] [--trajectory]\n"
+          "  --cycle        a built-in cycle name (powertrain list) or a cycle file (.csv or JSON)\n"
+          "  --soc-points   SOC grid nodes (default 61); --split-points: control grid nodes (default 21)\n"
+          "  --soc0         initial SOC (default: the middle of the SOC bounds); the final window\n"
+          "                 defaults to SOC_N = SOC_0 within half a grid step\n"
+          "  --gear         0 every gear is a control (default), k gear k only, -1 preselected per split\n"
+          "  --threads      threads for the precomputation and the solve (default 1)\n"
+          "  --ecms         ECMS with the equivalence factor found for charge-sustaining operation\n"
+          "  --trajectory   with --json: the SOC, split, gear, fuel and mode of every step\n",
+          stderr);
+}
+
+static int progress_tty(int32_t done, int32_t total, void *ud)
+{
+    int *last = ud;
+    int pct = (int)(100.0 * done / total);
+    if (pct != *last) {
+        *last = pct;
+        fprintf(stderr, "\rdp: backward pass %3d %%", pct);
+        if (done == total) fputc('\n', stderr);
+        fflush(stderr);
+    }
+    return 0;
+}
+
+static int parse_num(const char *opt, const char *text, double *out)
+{
+    char *end = NULL;
+    double v = text ? strtod(text, &end) : (double)NAN;
+    if (!text || end == text || *end != '\0' || !isfinite(v)) {
+        fprintf(stderr, "powertrain dp: %s: expected a number, got '%s'\n", opt, text ? text : "");
+        return 0;
+    }
+    *out = v;
+    return 1;
+}
+
+static pt_status load_cycle(pt_cycle **out, const char *spec)
+{
+    FILE *f = fopen(spec, "rb");
+    if (!f) return pt_cycle_new_builtin(out, spec);
+    fclose(f);
+    size_t len = strlen(spec);
+    if (len > 4 && strcmp(spec + len - 4, ".csv") == 0) return pt_cycle_new_from_csv_file(out, spec, 0);
+    return pt_cycle_new_from_file(out, spec);
+}
+
+static void json_series(cli_json *j, const pt_dpmodel *m, const char *key, int32_t which, size_t n)
+{
+    double *v = malloc(n * sizeof *v);
+    size_t needed;
+    if (!v || pt_dpmodel_series(v, n, &needed, m, which) != PT_OK) {
+        free(v);
+        return;
+    }
+    cli_json_open(j, key, '[');
+    for (size_t k = 0; k < needed; ++k) {
+        char buf[32];
+        for (int p = 15; p <= 17; ++p) {
+            snprintf(buf, sizeof buf, "%.*g", p, v[k]);
+            if (strtod(buf, NULL) == v[k]) break;
+        }
+        cli_json_raw_value(j, buf);
+    }
+    cli_json_close(j, ']');
+    free(v);
+}
+
+int cmd_dp(const cli_opts *o, int argc, char **argv)
+{
+    const char *vehicle = NULL, *cycle_spec = NULL;
+    bool ecms = false, trajectory = false;
+    struct {
+        const char *opt;
+        pt_dpmodel_param param;
+        double value;
+        bool set;
+    } nums[] = {
+        {"--soc-points", PT_DPM_SOC_POINTS, 0, false}, {"--split-points", PT_DPM_SPLIT_POINTS, 0, false},
+        {"--soc0", PT_DPM_SOC_INITIAL, 0, false},       {"--soc-min", PT_DPM_SOC_MIN, 0, false},
+        {"--soc-max", PT_DPM_SOC_MAX, 0, false},        {"--final-min", PT_DPM_FINAL_MIN, 0, false},
+        {"--final-max", PT_DPM_FINAL_MAX, 0, false},    {"--gear", PT_DPM_GEAR, 0, false},
+        {"--threads", PT_DPM_THREADS, 0, false},
+    };
+    const size_t n_nums = sizeof nums / sizeof *nums;
+    for (int i = 0; i < argc; ++i) {
+        const char *a = argv[i];
+        bool matched = false;
+        for (size_t q = 0; q < n_nums && !matched; ++q)
+            if (strcmp(a, nums[q].opt) == 0) {
+                matched = true;
+                if (!parse_num(a, i + 1 < argc ? argv[i + 1] : NULL, &nums[q].value)) {
+                    dp_usage();
+                    return 2;
+                }
+                nums[q].set = true;
+                ++i;
+            }
+        if (matched) continue;
+        if (strcmp(a, "--cycle") == 0) {
+            if (i + 1 >= argc) {
+                dp_usage();
+                return 2;
+            }
+            cycle_spec = argv[++i];
+        } else if (strcmp(a, "--ecms") == 0) {
+            ecms = true;
+        } else if (strcmp(a, "--trajectory") == 0) {
+            trajectory = true;
+        } else if (a[0] == '-' && a[1] == '-') {
+            fprintf(stderr, "powertrain dp: unknown option '%s'\n", a);
+            dp_usage();
+            return 2;
+        } else if (!vehicle) {
+            vehicle = a;
+        } else {
+            fprintf(stderr, "powertrain dp: unexpected argument '%s'\n", a);
+            dp_usage();
+            return 2;
+        }
+    }
+    if (!vehicle || !cycle_spec) {
+        dp_usage();
+        return 2;
+    }
+    pt_powertrain *p = NULL;
+    pt_cycle *c = NULL;
+    pt_dpmodel *m = NULL;
+    pt_status s = pt_powertrain_new_from_file(&p, vehicle);
+    if (s != PT_OK) return cli_fail(o, s, NULL);
+    s = load_cycle(&c, cycle_spec);
+    if (s != PT_OK) {
+        pt_powertrain_free(p);
+        return cli_fail(o, s, NULL);
+    }
+    s = pt_dpmodel_new(&m, p, c);
+    for (size_t q = 0; q < n_nums && s == PT_OK; ++q)
+        if (nums[q].set) s = pt_dpmodel_set_param(m, nums[q].param, nums[q].value);
+    int last = -1;
+    if (s == PT_OK && !ecms && isatty(fileno(stderr))) pt_dpmodel_set_progress(m, progress_tty, &last);
+    double eq = NAN;
+    if (s == PT_OK) s = ecms ? pt_dpmodel_ecms(&eq, m, NAN) : pt_dpmodel_solve(m);
+    if (s != PT_OK) {
+        int rc = cli_fail(o, s, NULL);
+        pt_dpmodel_free(m);
+        pt_cycle_free(c);
+        pt_powertrain_free(p);
+        return rc;
+    }
+    double f[PT_DPM_FIGURE_COUNT];
+    for (int i = 0; i < PT_DPM_FIGURE_COUNT; ++i) pt_dpmodel_figure(&f[i], m, (pt_dpmodel_figure_id)i);
+    double nx, ns, gear;
+    pt_dpmodel_get_param(&nx, m, PT_DPM_SOC_POINTS);
+    pt_dpmodel_get_param(&ns, m, PT_DPM_SPLIT_POINTS);
+    pt_dpmodel_get_param(&gear, m, PT_DPM_GEAR);
+    if (o->json) {
+        cli_json j;
+        cli_json_begin(&j, stdout);
+        cli_json_bool(&j, "ok", true);
+        cli_json_str(&j, "method", ecms ? "ecms" : "dp");
+        cli_json_str(&j, "vehicle", vehicle);
+        cli_json_str(&j, "cycle", pt_cycle_name(c));
+        cli_json_int(&j, "stages", (long long)f[PT_DPM_STAGES]);
+        cli_json_int(&j, "soc_points", (long long)nx);
+        cli_json_int(&j, "split_points", (long long)ns);
+        cli_json_int(&j, "gear_mode", (long long)gear);
+        cli_json_int(&j, "controls", (long long)f[PT_DPM_CONTROLS]);
+        cli_json_num(&j, "active_controls", f[PT_DPM_ACTIVE_CONTROLS]);
+        cli_json_num(&j, "fuel_g", f[PT_DPM_FUEL_G]);
+        cli_json_num(&j, "fuel_kg", f[PT_DPM_FUEL_KG]);
+        cli_json_num(&j, "distance_m", f[PT_DPM_DISTANCE_M]);
+        cli_json_num(&j, "soc_initial", f[PT_DPM_SOC_INITIAL_USED]);
+        cli_json_num(&j, "soc_final", f[PT_DPM_SOC_FINAL]);
+        cli_json_num(&j, "backward_cost_g", f[PT_DPM_BACKWARD_COST]);
+        cli_json_num(&j, "equivalence_factor", f[PT_DPM_EQUIVALENCE_FACTOR]);
+        cli_json_int(&j, "ecms_runs", (long long)f[PT_DPM_ECMS_ITERATIONS]);
+        cli_json_num(&j, "solve_time_s", f[PT_DPM_SOLVE_TIME_S]);
+        cli_json_num(&j, "precompute_time_s", f[PT_DPM_PRECOMPUTE_TIME_S]);
+        cli_json_int(&j, "threads_used", (long long)f[PT_DPM_THREADS_USED]);
+        cli_json_int(&j, "memory_bytes", (long long)f[PT_DPM_MEMORY_BYTES]);
+        if (trajectory) {
+            size_t n = (size_t)f[PT_DPM_STAGES] + 1;
+            json_series(&j, m, "soc", PT_DPM_SERIES_SOC, n);
+            json_series(&j, m, "split", PT_DPM_SERIES_SPLIT, n);
+            json_series(&j, m, "gear", PT_DPM_SERIES_GEAR, n);
+            json_series(&j, m, "step_fuel_g", PT_DPM_SERIES_FUEL_G, n);
+            json_series(&j, m, "battery_power_w", PT_DPM_SERIES_OP + PT_OP_BATTERY_POWER, n);
+            json_series(&j, m, "mode", PT_DPM_SERIES_OP + PT_OP_MODE, n);
+        }
+        cli_json_end(&j);
+    } else {
+        printf("%s on %s (%s): %.0f stages, %.0f SOC points x %.0f controls (%.1f feasible per stage)\n",
+               ecms ? "ECMS" : "DP", pt_cycle_name(c), vehicle, f[PT_DPM_STAGES], nx, f[PT_DPM_CONTROLS],
+               f[PT_DPM_ACTIVE_CONTROLS]);
+        printf("  %-20s %.6g g (%.3f km)\n", "fuel", f[PT_DPM_FUEL_G], f[PT_DPM_DISTANCE_M] / 1000);
+        printf("  %-20s %.6f -> %.6f\n", "SOC", f[PT_DPM_SOC_INITIAL_USED], f[PT_DPM_SOC_FINAL]);
+        if (ecms) printf("  %-20s %.6g (%.0f runs)\n", "equivalence factor", eq, f[PT_DPM_ECMS_ITERATIONS]);
+        else printf("  %-20s %.6g g\n", "backward cost", f[PT_DPM_BACKWARD_COST]);
+        printf("  %-20s %.3f ms (precompute %.3f ms, %.0f thread%s)\n", "solve time", 1e3 * f[PT_DPM_SOLVE_TIME_S],
+               1e3 * f[PT_DPM_PRECOMPUTE_TIME_S], f[PT_DPM_THREADS_USED], f[PT_DPM_THREADS_USED] > 1 ? "s" : "");
+        printf("  %-20s %.2f MB\n", "memory", f[PT_DPM_MEMORY_BYTES] / 1e6);
+    }
+    pt_dpmodel_free(m);
+    pt_cycle_free(c);
+    pt_powertrain_free(p);
+    return 0;
+}
