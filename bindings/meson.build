@@ -14,6 +14,7 @@ pt_python_sources = files(
   'python/powertrain/motor.py',
   'python/powertrain/battery.py',
   'python/powertrain/engine.py',
+  'python/powertrain/dpmodel.py',
 )
 if py_inst.found()
   pt_install_conf = configuration_data()

@@ -18,6 +18,7 @@ pt_python_tests = [
   'test_motor',
   'test_battery',
   'test_engine',
+  'test_dpmodel',
 ]
 if get_option('python_tests')
   foreach pyname, py : pt_pythons

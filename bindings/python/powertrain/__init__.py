@@ -17,6 +17,7 @@ from .cycle import Cycle
 from .motor import Motor
 from .battery import Battery
 from .engine import Engine
+from .dpmodel import PowertrainDP, ecms, optimal_dp
 
 __version__ = _lib.pt_version_string().decode()
 version_number = _lib.pt_version_number()
@@ -32,6 +33,7 @@ __all__ = [
     "Gearbox",
     "Motor",
     "Planetary",
+    "PowertrainDP",
     "PowertrainError",
     "Table1D",
     "Table2D",
@@ -41,5 +43,7 @@ __all__ = [
     "check",
     "check_file",
     "document_types",
+    "ecms",
+    "optimal_dp",
     "__version__",
 ]

@@ -1,0 +1,171 @@
+"""Optimal energy management of a hybrid powertrain on a drive cycle by
+dynamic programming with the library's own model (pt_dpmodel), and ECMS.
+
+    import powertrain
+    r = powertrain.optimal_dp("tests/data/powertrains/p2_simple.json", "UDDS",
+                              soc_points=201, soc_min=0.4, soc_max=0.8)
+    print(r["fuel_kg"], r["soc_final"], r["solve_time_s"])
+    e = powertrain.ecms("tests/data/powertrains/p2_simple.json", "UDDS", soc_min=0.4, soc_max=0.8)
+
+    with powertrain.PowertrainDP("p2.json", powertrain.Cycle.builtin("WLTC_3b"),
+                                 soc_points=201, split_points=41, threads=2) as m:
+        dp = m.solve(progress=lambda done, total: False)    # True cancels
+        ec = m.ecms()                                       # the same stage tables
+        print(100 * (ec["fuel_g"] - dp["fuel_g"]) / dp["fuel_g"], "% above DP")
+
+Results are dicts: the figures (fuel_g, fuel_kg, soc_final, solve_time_s,
+precompute_time_s, memory_bytes, ...) and the trajectory as arrays (soc with
+stages+1 values; split, gear, step_fuel_g, battery_current_a, control_index
+and the operating-point channels under "channels", one value per step).
+"""
+import ctypes
+import math
+import os
+
+from ._arrays import to_result
+from ._native import PROGRESS_FN, check as _check, lib
+from .core import _Handle
+from .cycle import Cycle
+
+PARAMS = {
+    "soc_points": 1, "soc_min": 2, "soc_max": 3, "soc_initial": 4, "soc0": 4, "final_min": 5, "final_max": 6,
+    "final_tolerance": 7, "split_points": 8, "split_min": 9, "split_max": 10, "gear": 11,
+    "gear_equivalence": 12, "threads": 13, "route": 14, "infeasible_handling": 15, "ecms_tolerance": 16,
+    "ecms_s_max": 17, "ecms_feedback": 18,
+}
+HANDLING = {"boundary_line": 0, "infinity": 1, "penalty": 2}
+ROUTES = {"builtin": 0, "callback": 1}
+FIGURES = [
+    "fuel_g", "fuel_kg", "soc_final", "solve_time_s", "precompute_time_s", "memory_bytes", "backward_cost_g",
+    "stages", "controls", "active_controls", "equivalence_factor", "ecms_runs", "soc_initial", "distance_m",
+    "threads_used",
+]
+_INT_FIGURES = {"memory_bytes", "stages", "controls", "ecms_runs", "threads_used"}
+SERIES = {"soc": 0, "split": 1, "gear": 2, "step_fuel_g": 3, "battery_current_a": 4, "control_index": 5}
+SERIES_OP = 16
+CHANNELS = [
+    "wheel_speed_rad_s", "wheel_torque_nm", "engine_speed_rad_s", "engine_torque_nm", "fuel_rate_g_s",
+    "motor_speed_rad_s", "motor_torque_nm", "motor_power_w", "generator_power_w", "battery_power_w",
+    "brake_torque_nm", "clutch_loss_w", "engine_on", "mode", "infeasible",
+]
+MODES = ["standstill", "engine_only", "motor_only", "hybrid", "charging", "regen", "braking"]
+REASONS = ["feasible", "engine_torque_limit", "engine_speed_limit", "motor_torque_limit", "motor_speed_limit",
+           "generator_limit", "control_range", "battery_limit"]
+
+
+class _Powertrain(_Handle):
+    _free = staticmethod(lib.pt_powertrain_free)
+
+
+def _powertrain(vehicle):
+    """A powertrain handle owner from an object with a handle, a path or JSON text."""
+    if hasattr(vehicle, "_h"):
+        return vehicle
+    text = str(vehicle)
+    if text.lstrip().startswith("{"):
+        return _Powertrain._from_json_text(lib.pt_powertrain_new_from_json, text)
+    return _Powertrain._from_constructor(lib.pt_powertrain_new_from_file, os.fsencode(text))
+
+
+def _cycle(cycle):
+    if hasattr(cycle, "_h"):
+        return cycle
+    text = str(cycle)
+    if os.path.exists(text):
+        return Cycle.from_file(text)
+    return Cycle.builtin(text)
+
+
+class PowertrainDP(_Handle):
+    """The DP problem of a powertrain (a path, JSON text or an object with a
+    handle) on a cycle (a Cycle, a built-in name or a file); keyword
+    arguments set parameters (see set())."""
+
+    _free = staticmethod(lib.pt_dpmodel_free)
+
+    def __init__(self, vehicle, cycle, **params):
+        self._powertrain = _powertrain(vehicle)  # borrowed by the C object: kept alive here
+        self._cycle = _cycle(cycle)
+        out = ctypes.c_void_p()
+        _check(lib.pt_dpmodel_new(ctypes.byref(out), self._powertrain._h, self._cycle._h))
+        super().__init__(out)
+        self._keep = None
+        self.set(**params)
+
+    def set(self, **params):
+        """Parameters by name: soc_points, soc_min, soc_max, soc_initial (soc0),
+        final_min, final_max, final_tolerance, split_points, split_min,
+        split_max, gear (0 all gears, k fixed, -1 preselected), gear_equivalence,
+        threads, route ("builtin" or "callback"), infeasible_handling,
+        ecms_tolerance, ecms_s_max, ecms_feedback. None restores a default."""
+        for name, value in params.items():
+            if name not in PARAMS:
+                raise KeyError("unknown parameter %r (known: %s)" % (name, ", ".join(sorted(PARAMS))))
+            if name == "infeasible_handling" and isinstance(value, str):
+                value = HANDLING[value]
+            if name == "route" and isinstance(value, str):
+                value = ROUTES[value]
+            _check(lib.pt_dpmodel_set_param(self._h, PARAMS[name], math.nan if value is None else float(value)))
+        return self
+
+    def get(self, name):
+        v = ctypes.c_double()
+        _check(lib.pt_dpmodel_get_param(ctypes.byref(v), self._h, PARAMS[name]))
+        return v.value
+
+    def _progress(self, progress):
+        pcb = PROGRESS_FN(lambda done, total, _ud: int(bool(progress(done, total)))) if progress else PROGRESS_FN()
+        self._keep = pcb
+        _check(lib.pt_dpmodel_set_progress(self._h, pcb, None))
+
+    def solve(self, progress=None):
+        """Dynamic programming; `progress(done, total)` returning True cancels."""
+        self._progress(progress)
+        _check(lib.pt_dpmodel_solve(self._h))
+        return self.result("dp")
+
+    def ecms(self, s=None, progress=None):
+        """ECMS: s found for charge-sustaining operation (None), or given."""
+        self._progress(progress)
+        out = ctypes.c_double()
+        _check(lib.pt_dpmodel_ecms(ctypes.byref(out), self._h, math.nan if s is None else float(s)))
+        return self.result("ecms")
+
+    def _series(self, which, n):
+        buf = (ctypes.c_double * n)()
+        needed = ctypes.c_size_t()
+        _check(lib.pt_dpmodel_series(buf, n, ctypes.byref(needed), self._h, which))
+        return to_result(buf)[:needed.value]
+
+    def result(self, method=None):
+        """The last run as a dict (see the module documentation)."""
+        r = {} if method is None else {"method": method}
+        v = ctypes.c_double()
+        for i, name in enumerate(FIGURES):
+            _check(lib.pt_dpmodel_figure(ctypes.byref(v), self._h, i))
+            r[name] = int(v.value) if name in _INT_FIGURES else v.value
+        n = r["stages"] + 1
+        for name, which in SERIES.items():
+            r[name] = self._series(which, n)
+        r["channels"] = {name: self._series(SERIES_OP + c, n) for c, name in enumerate(CHANNELS)}
+        r["modes"] = [MODES[int(m)] for m in r["channels"]["mode"]]
+        return r
+
+    def infeasibility(self):
+        """(stage, reason name) of the last infeasible run."""
+        st, rs = ctypes.c_int32(), ctypes.c_int32()
+        _check(lib.pt_dpmodel_infeasibility(ctypes.byref(st), ctypes.byref(rs), self._h))
+        reason = REASONS[rs.value] if 0 <= rs.value < len(REASONS) else str(rs.value)
+        return st.value, reason
+
+
+def optimal_dp(vehicle, cycle, progress=None, **params):
+    """DP of `vehicle` on `cycle` (see PowertrainDP); returns the result dict."""
+    with PowertrainDP(vehicle, cycle, **params) as m:
+        return m.solve(progress)
+
+
+def ecms(vehicle, cycle, s=None, **params):
+    """ECMS of `vehicle` on `cycle` (s found by shooting when None)."""
+    with PowertrainDP(vehicle, cycle, **params) as m:
+        return m.ecms(s)
