@@ -538,23 +538,37 @@ static void stage_block_fast(pt_dp *dp, int32_t k, int32_t i0, int32_t nb)
     for (int32_t i = i0; i < i0 + nb; ++i) {
         double x = dp->x_min + i * dp->dx;
         dp->fast.eval(bxn, bc, binf, k, &x, 1, i, false, dp->fast.ud);
-        double best = HUGE_VAL, hi = -HUGE_VAL, lo = HUGE_VAL;
-        for (int32_t a = 0; a < m; ++a) {
-            if (binf[a]) continue;
-            double xn = bxn[a];
-            hi = xn > hi ? xn : hi;
-            lo = xn < lo ? xn : lo;
-            double p = (xn - x_min) * inv_dx, ctg;
-            if (p >= p_lo && p < p_hi) {
-                int32_t q = (int32_t)p;
-                double t = p - q, ja = J1[q], jb = J1[q + 1];
-                ctg = ja < HUGE_VAL && jb < HUGE_VAL ? ja + t * (jb - ja) : cost_to_go_slow(dp, k + 1, xn);
-            } else {
-                ctg = cost_to_go_slow(dp, k + 1, xn);
-            }
-            double c = bc[a] + ctg;
-            if (c < best) best = c;
+        /* two independent accumulators (even and odd controls) break the
+         * dependency chain of the minimum; a minimum, a maximum are exact
+         * whatever the order, so the values are those of one loop */
+        double best0 = HUGE_VAL, hi0 = -HUGE_VAL, lo0 = HUGE_VAL;
+        double best1 = HUGE_VAL, hi1 = -HUGE_VAL, lo1 = HUGE_VAL;
+#define DP_FAST_PAIR(A, BEST, HI, LO)                                                                        \
+    do {                                                                                                     \
+        if (binf[A]) break;                                                                                  \
+        double xn = bxn[A];                                                                                  \
+        HI = xn > HI ? xn : HI;                                                                              \
+        LO = xn < LO ? xn : LO;                                                                              \
+        double p = (xn - x_min) * inv_dx, ctg;                                                               \
+        if (p >= p_lo && p < p_hi) {                                                                         \
+            int32_t q = (int32_t)p;                                                                          \
+            double t = p - q, ja = J1[q], jb = J1[q + 1];                                                    \
+            ctg = ja < HUGE_VAL && jb < HUGE_VAL ? ja + t * (jb - ja) : cost_to_go_slow(dp, k + 1, xn);      \
+        } else {                                                                                             \
+            ctg = cost_to_go_slow(dp, k + 1, xn);                                                            \
+        }                                                                                                    \
+        double c = bc[A] + ctg;                                                                              \
+        BEST = c < BEST ? c : BEST;                                                                          \
+    } while (0)
+        int32_t a = 0;
+        for (; a + 2 <= m; a += 2) {
+            DP_FAST_PAIR(a, best0, hi0, lo0);
+            DP_FAST_PAIR(a + 1, best1, hi1, lo1);
         }
+        if (a < m) DP_FAST_PAIR(a, best0, hi0, lo0);
+#undef DP_FAST_PAIR
+        double best = best1 < best0 ? best1 : best0;
+        double hi = hi1 > hi0 ? hi1 : hi0, lo = lo1 < lo0 ? lo1 : lo0;
         /* skipped controls are infeasible: under PT_DP_PENALTY they would
          * offer the penalty, which the cap below gives as well */
         if (penalty && best > dp->penalty) best = dp->penalty;
