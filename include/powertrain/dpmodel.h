@@ -195,7 +195,8 @@ PT_API int32_t pt_dpmodel_callback(double *x_next, double *cost, int32_t *infeas
 /**
  * Build the stage tables now (pt_dpmodel_solve() does it when needed) and
  * give the control set of the callback route: 3 * controls values (u, gear
- * (0 when preselected per stage), index), component-major, into buf.
+ * (0 when preselected per stage), index), component-major, into buf
+ * (buf NULL with cap 0: only build the tables and set *needed).
  * @return PT_OK; PT_E_BUFFER_TOO_SMALL with *needed; as pt_dpmodel_solve()
  *         for parameters; PT_E_NOMEM.
  * @since 0.1

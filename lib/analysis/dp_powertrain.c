@@ -57,6 +57,7 @@ struct pt_dpmodel {
     int32_t N;
     double dt, lhv, distance;
     double k_dis, k_chg; /* SOC step per ampere (eq. 12-13) */
+    bool avx2;           /* the processor has AVX2 (battery_row) */
     /* parameters (NaN: default) */
     int32_t n_x, n_s, gear_mode, threads, route, handling;
     double soc_min, soc_max, soc0, f_min, f_max, f_tol;
@@ -175,7 +176,6 @@ __attribute__((target("avx2"))) static int32_t battery_row_avx2(const pt_dpmodel
     return a;
 }
 
-static int dpm_have_avx2 = -1; /* -1 unknown; set once (a benign race: every thread writes the same value) */
 #endif
 
 /* battery_step for na terminal powers at one state: four at a time with
@@ -187,8 +187,7 @@ static void battery_row(const pt_dpmodel *m, const node_c *n, double x, const do
 {
     int32_t a = 0;
 #if DPM_AVX2
-    if (dpm_have_avx2 < 0) dpm_have_avx2 = __builtin_cpu_supports("avx2") ? 1 : 0;
-    if (dpm_have_avx2) a = battery_row_avx2(m, n, x, pb, na, xn, inf);
+    if (m->avx2) a = battery_row_avx2(m, n, x, pb, na, xn, inf);
 #endif
 #if defined(__SSE2__)
     const __m128d vx = _mm_set1_pd(x), vpmax = _mm_set1_pd(n->pmax), vpmin = _mm_set1_pd(n->pmin);
@@ -350,6 +349,9 @@ pt_status pt_dpmodel_new(pt_dpmodel **out, const pt_powertrain *p, const pt_cycl
     m->b = p->battery;
     m->N = (int32_t)pt_cycle_steps(c);
     m->dt = c->dt_s;
+#if DPM_AVX2
+    m->avx2 = __builtin_cpu_supports("avx2") != 0;
+#endif
     m->k_dis = -m->dt / (3600.0 * m->b->q_ah);
     m->k_chg = -m->b->eta_c * m->dt / (3600.0 * m->b->q_ah);
     m->lhv = p->engine ? p->engine->lhv_j_g : 43000.0;

@@ -182,6 +182,24 @@ int main(int argc, char **argv)
     case_run("p2_simple, UDDS first 661 s, gear 4 fixed", p2, u661, 61, 21, 4, 5, 20, 15);
     case_run("p2_simple, WLTC 3b, 201 SOC x 41 splits x every gear (PT_DPM_GEAR = 0)", p2, wltc, 201, 41, 0, 1000,
              0, 3);
+    /* the 6-gear case: p2_simple with a 6-speed gearbox */
+    const char *six = "{\"type\": \"powertrain\", \"architecture\": \"p2\","
+                      "\"vehicle\": {\"mass_kg\": 1400, \"wheel_radius_m\": 0.33, \"wheel_inertia_kg_m2\": 3.0,"
+                      "\"drag_coefficient\": 0.33, \"frontal_area_m2\": 2.6, \"rolling_resistance_coefficient\": 0.01},"
+                      "\"engine\": {\"builtin\": \"engine_ci60_mercedes_1p7l\"},"
+                      "\"motor\": {\"rated_power_w\": 30000, \"peak_power_w\": 50000, \"base_speed_rad_s\": 200,"
+                      "\"max_speed_rad_s\": 700, \"efficiency\": 0.92, \"inertia_kg_m2\": 0.05},"
+                      "\"battery\": {\"builtin\": \"battery_li7_saft\", \"modules_in_series\": 30},"
+                      "\"clutch\": {\"torque_capacity_nm\": 400},"
+                      "\"gearbox\": {\"ratios\": [3.6, 2.2, 1.5, 1.15, 0.9, 0.75], \"final_drive_ratio\": 3.9,"
+                      "\"efficiency\": 0.96}, \"accessories\": {\"mechanical_w\": 500, \"electrical_w\": 200}}";
+    pt_powertrain *p6 = NULL;
+    if (pt_powertrain_new_from_json(&p6, six, strlen(six)) != PT_OK) {
+        fprintf(stderr, "bench_dpmodel: %s\n", pt_last_error());
+        return 1;
+    }
+    case_run("p2_simple with 6 gears, WLTC 3b, 201 SOC x 41 splits x 6 gears", p6, wltc, 201, 41, 0, 1000, 0, 3);
+    pt_powertrain_free(p6);
     printf("ECMS vs DP (p2_simple, 201 SOC x 41 splits x every gear, SOC 0.6 -> 0.6 +- 0.002)\n");
     const char *cycles[] = {"UDDS", "HWFET", "NEDC", "WLTC_3b", "FTP75", "US06", "JC08"};
     for (size_t i = 0; i < sizeof cycles / sizeof *cycles; ++i) ecms_compare(p2, cycles[i], 0.0);
