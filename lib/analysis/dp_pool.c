@@ -1,12 +1,21 @@
-/* A fixed pool of threads woken per task through a generation counter under
- * one mutex (see dp_pool.h). */
+/* A fixed pool of threads woken per task through a generation counter (see
+ * dp_pool.h). The DP runs one short task per stage, thousands per solve, so
+ * a worker first spins a little on the counter (and the caller on the
+ * pending count) before sleeping on the condition variable: a futex wake-up
+ * costs tens of microseconds on a virtual machine, a stage often less. The
+ * counter and the count are also written under the mutex, so a sleeper is
+ * never missed. */
 #include "analysis/dp_pool.h"
 
 #include <pthread.h>
+#include <stdatomic.h>
 #include <stdbool.h>
 #include <stdlib.h>
 
 #include "core/error.h"
+
+/* spin iterations before sleeping (each a pause: about 10-40 us in all) */
+#define POOL_SPIN 20000
 
 typedef struct worker_arg {
     struct pt_pool *pool;
@@ -19,38 +28,56 @@ struct pt_pool {
     worker_arg *args;
     pthread_mutex_t lock;
     pthread_cond_t go, done;
-    unsigned long generation;
-    int pending;
+    atomic_ulong generation;
+    atomic_int pending;
     pt_pool_task task;
     void *ctx;
-    bool quit;
+    atomic_bool quit;
 };
+
+static inline void cpu_relax(void)
+{
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
+}
 
 static void *worker_main(void *arg)
 {
     worker_arg *a = arg;
     struct pt_pool *p = a->pool;
     unsigned long seen = 0;
-    pthread_mutex_lock(&p->lock);
     for (;;) {
-        while (p->generation == seen && !p->quit) pthread_cond_wait(&p->go, &p->lock);
-        if (p->quit) break;
-        seen = p->generation;
+        for (int s = 0; s < POOL_SPIN; ++s) {
+            if (atomic_load_explicit(&p->generation, memory_order_acquire) != seen ||
+                atomic_load_explicit(&p->quit, memory_order_acquire))
+                break;
+            cpu_relax();
+        }
+        pthread_mutex_lock(&p->lock);
+        while (atomic_load(&p->generation) == seen && !atomic_load(&p->quit)) pthread_cond_wait(&p->go, &p->lock);
+        if (atomic_load(&p->quit)) {
+            pthread_mutex_unlock(&p->lock);
+            break;
+        }
+        seen = atomic_load(&p->generation);
         pt_pool_task task = p->task;
         void *ctx = p->ctx;
         pthread_mutex_unlock(&p->lock);
         task(ctx, a->index, p->workers);
-        pthread_mutex_lock(&p->lock);
-        if (--p->pending == 0) pthread_cond_signal(&p->done);
+        if (atomic_fetch_sub_explicit(&p->pending, 1, memory_order_acq_rel) == 1) {
+            pthread_mutex_lock(&p->lock);
+            pthread_cond_signal(&p->done);
+            pthread_mutex_unlock(&p->lock);
+        }
     }
-    pthread_mutex_unlock(&p->lock);
     return NULL;
 }
 
 static void stop_threads(struct pt_pool *p, int started)
 {
     pthread_mutex_lock(&p->lock);
-    p->quit = true;
+    atomic_store(&p->quit, true);
     pthread_cond_broadcast(&p->go);
     pthread_mutex_unlock(&p->lock);
     for (int w = 1; w < started; ++w) pthread_join(p->threads[w], NULL);
@@ -73,6 +100,9 @@ pt_status pt_pool_new(pt_pool **out, int workers)
         return pt_error(PT_E_NOMEM, "thread pool: out of memory");
     }
     p->workers = workers;
+    atomic_init(&p->generation, 0);
+    atomic_init(&p->pending, 0);
+    atomic_init(&p->quit, false);
     pthread_mutex_init(&p->lock, NULL);
     pthread_cond_init(&p->go, NULL);
     pthread_cond_init(&p->done, NULL);
@@ -97,15 +127,17 @@ void pt_pool_run(pt_pool *p, pt_pool_task task, void *ctx)
         pthread_mutex_lock(&p->lock);
         p->task = task;
         p->ctx = ctx;
-        p->pending = p->workers - 1;
-        ++p->generation;
+        atomic_store(&p->pending, p->workers - 1);
+        atomic_fetch_add_explicit(&p->generation, 1, memory_order_release);
         pthread_cond_broadcast(&p->go);
         pthread_mutex_unlock(&p->lock);
     }
     task(ctx, 0, p->workers);
     if (p->workers > 1) {
+        for (int s = 0; s < POOL_SPIN && atomic_load_explicit(&p->pending, memory_order_acquire) > 0; ++s)
+            cpu_relax();
         pthread_mutex_lock(&p->lock);
-        while (p->pending > 0) pthread_cond_wait(&p->done, &p->lock);
+        while (atomic_load(&p->pending) > 0) pthread_cond_wait(&p->done, &p->lock);
         pthread_mutex_unlock(&p->lock);
     }
 }
