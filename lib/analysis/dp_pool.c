@@ -14,8 +14,8 @@
 
 #include "core/error.h"
 
-/* spin iterations before sleeping (each a pause: about 10-40 us in all) */
-#define POOL_SPIN 20000
+/* spin iterations before sleeping (each a pause, 10-150 cycles: tens of microseconds at most) */
+#define POOL_SPIN 5000
 
 typedef struct worker_arg {
     struct pt_pool *pool;
