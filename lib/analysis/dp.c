@@ -278,6 +278,9 @@ static inline double cost_to_go(const pt_dp *dp, int32_t s, double x)
             double a = J[i], b = J[i + 1];
             if (a < HUGE_VAL && b < HUGE_VAL) return a + t * (b - a);
         }
+        /* outside the lines: infeasible (the slow path's first test) */
+        const double eps = 1e-9 * dp->dx;
+        if (!(x >= dp->b_lo[s] - eps && x <= dp->b_hi[s] + eps)) return HUGE_VAL;
     }
     return cost_to_go_slow(dp, s, x);
 }
@@ -534,6 +537,9 @@ static void stage_block_fast(pt_dp *dp, int32_t k, int32_t i0, int32_t nb)
     const double *J1 = dp->J + (size_t)(k + 1) * (size_t)dp->n_x;
     const bool lines = dp->handling == PT_DP_BOUNDARY_LINE;
     const double p_lo = lines ? dp->i_lo[k + 1] : 1.0, p_hi = lines ? dp->i_hi[k + 1] : 0.0;
+    /* the slow path's first test: outside the lines (with its tolerance) */
+    const double eps = 1e-9 * dp->dx;
+    const double x_lo = lines ? dp->b_lo[k + 1] - eps : -HUGE_VAL, x_hi = lines ? dp->b_hi[k + 1] + eps : HUGE_VAL;
     const double x_min = dp->x_min, inv_dx = dp->inv_dx;
     for (int32_t i = i0; i < i0 + nb; ++i) {
         double x = dp->x_min + i * dp->dx;
@@ -554,6 +560,8 @@ static void stage_block_fast(pt_dp *dp, int32_t k, int32_t i0, int32_t nb)
             int32_t q = (int32_t)p;                                                                          \
             double t = p - q, ja = J1[q], jb = J1[q + 1];                                                    \
             ctg = ja < HUGE_VAL && jb < HUGE_VAL ? ja + t * (jb - ja) : cost_to_go_slow(dp, k + 1, xn);      \
+        } else if (!(xn >= x_lo && xn <= x_hi)) {                                                            \
+            break; /* infeasible: +inf cannot lower the minimum */                                           \
         } else {                                                                                             \
             ctg = cost_to_go_slow(dp, k + 1, xn);                                                            \
         }                                                                                                    \
