@@ -541,9 +541,12 @@ static void stage_block_fast(pt_dp *dp, int32_t k, int32_t i0, int32_t nb)
     const double eps = 1e-9 * dp->dx;
     const double x_lo = lines ? dp->b_lo[k + 1] - eps : -HUGE_VAL, x_hi = lines ? dp->b_hi[k + 1] + eps : HUGE_VAL;
     const double x_min = dp->x_min, inv_dx = dp->inv_dx;
+    /* state-independent costs straight from the model, else its outputs */
+    const double *cc = dp->fast.costs ? dp->fast.costs(k, dp->fast.ud) : bc;
+    double *cost_out = dp->fast.costs ? NULL : bc;
     for (int32_t i = i0; i < i0 + nb; ++i) {
         double x = dp->x_min + i * dp->dx;
-        dp->fast.eval(bxn, bc, binf, k, &x, 1, i, false, dp->fast.ud);
+        dp->fast.eval(bxn, cost_out, binf, k, &x, 1, i, false, dp->fast.ud);
         /* two independent accumulators (even and odd controls) break the
          * dependency chain of the minimum; a minimum, a maximum are exact
          * whatever the order, so the values are those of one loop */
@@ -565,7 +568,7 @@ static void stage_block_fast(pt_dp *dp, int32_t k, int32_t i0, int32_t nb)
         } else {                                                                                             \
             ctg = cost_to_go_slow(dp, k + 1, xn);                                                            \
         }                                                                                                    \
-        double c = bc[A] + ctg;                                                                              \
+        double c = cc[A] + ctg;                                                                              \
         BEST = c < BEST ? c : BEST;                                                                          \
     } while (0)
         int32_t a = 0;

@@ -21,9 +21,13 @@ typedef struct pt_dp_fast_model {
      * controls in order when `all`): pair a*nx + i. node0 >= 0 tells that
      * xs[i] is exactly grid node node0 + i (per-node constants may be
      * used), -1 an arbitrary state. Outputs of pairs coded infeasible are
-     * not read; every other output must be finite. */
+     * not read; every other output must be finite. `cost` NULL: the costs
+     * are not written (the solver reads costs()). */
     void (*eval)(double *x_next, double *cost, int32_t *infeasible, int32_t stage, const double *xs, int32_t nx,
                  int32_t node0, bool all, void *ud);
+    /* The stage costs of the active controls of stage k when they do not
+     * depend on the state (a NULL member: they do; eval writes them). */
+    const double *(*costs)(int32_t stage, void *ud);
     void *ud;
     bool thread_safe; /* eval may run on several threads at once */
 } pt_dp_fast_model;

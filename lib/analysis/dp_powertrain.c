@@ -223,6 +223,12 @@ static int32_t fast_active(const int32_t **idx, int32_t k, void *ud)
     return m->n_act[k];
 }
 
+static const double *fast_costs(int32_t k, void *ud)
+{
+    const pt_dpmodel *m = ud;
+    return m->afuel + (size_t)k * (size_t)m->n_u;
+}
+
 static void fast_eval(double *xn, double *cost, int32_t *inf, int32_t k, const double *xs, int32_t nx, int32_t node0,
                       bool all, void *ud)
 {
@@ -239,7 +245,7 @@ static void fast_eval(double *xn, double *cost, int32_t *inf, int32_t k, const d
             for (int32_t j = 0; j < m->n_u; ++j) {
                 size_t p = (size_t)j * (size_t)nx + (size_t)i;
                 int32_t code = m->code[base + j];
-                cost[p] = m->fuel[base + j];
+                if (cost) cost[p] = m->fuel[base + j];
                 if (code) {
                     inf[p] = code;
                     xn[p] = x;
@@ -253,12 +259,12 @@ static void fast_eval(double *xn, double *cost, int32_t *inf, int32_t k, const d
         const double *apb = m->apb + base, *af = m->afuel + base;
         if (nx == 1) { /* the solver's usual call: contiguous outputs */
             battery_row(m, n, x, apb, na, xn, inf);
-            memcpy(cost, af, (size_t)na * sizeof *cost);
+            if (cost) memcpy(cost, af, (size_t)na * sizeof *cost);
         } else {
             for (int32_t a = 0; a < na; ++a) {
                 size_t p = (size_t)a * (size_t)nx + (size_t)i;
                 inf[p] = battery_step(m, n, x, apb[a], &xn[p]);
-                cost[p] = af[a];
+                if (cost) cost[p] = af[a];
             }
         }
     }
@@ -759,7 +765,7 @@ static pt_status setup_dp(pt_dpmodel *m)
     if (s == PT_OK && m->progress) s = pt_dp_set_progress(dp, m->progress, m->progress_ud);
     if (s != PT_OK) return s;
     if (m->route == 0) {
-        pt_dp_fast_model fm = {fast_active, fast_eval, m, true};
+        pt_dp_fast_model fm = {fast_active, fast_eval, fast_costs, m, true};
         pt_dp_set_fast_model_(dp, &fm);
     } else {
         s = pt_dp_set_model(dp, pt_dpmodel_callback, m);
