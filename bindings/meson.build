@@ -19,6 +19,7 @@ pt_python_sources = files(
   'python/powertrain/powertrain_.py',
   'python/powertrain/sim.py',
   'python/powertrain/backward.py',
+  'python/powertrain/dpmodel.py',
 )
 if py_inst.found()
   pt_install_conf = configuration_data()

@@ -9,6 +9,7 @@ powertrain_cli = executable('powertrain',
   'cli/cmd_cycle.c',
   'cli/load.c',
   'cli/cmd_demo.c',
+  'cli/cmd_dp.c',
   dependencies: [libpowertrain_dep, m_dep],
   install: true)
 

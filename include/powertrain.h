@@ -53,5 +53,6 @@
 #include <powertrain/perf.h>
 #include <powertrain/sim.h>
 #include <powertrain/backward.h>
+#include <powertrain/dpmodel.h>
 
 #endif /* POWERTRAIN_H */

@@ -13,6 +13,7 @@ pt_sources = files(
   'analysis/sim_step.c',
   'analysis/backward.c',
   'analysis/ems_rules.c',
+  'analysis/dp_powertrain.c',
   'check.c',
   'powertrain/operating_point.c',
   'powertrain/powertrain.c',

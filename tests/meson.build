@@ -40,6 +40,12 @@ test_sim = executable('test_sim', 'unit/test_sim.c',
   c_args: pt_test_c_args,
   include_directories: include_directories('unit'))
 test('sim', test_sim, args: [meson.current_source_dir() / 'data'], suite: 'unit', timeout: 120)
+# the built-in DP model reads the example powertrains of the source tree
+test_dpmodel = executable('test_dpmodel', 'unit/test_dpmodel.c',
+  dependencies: [libpowertrain_internal_dep],
+  c_args: pt_test_c_args + ['-DPT_SOURCE_DIR="' + meson.project_source_root() + '"'],
+  include_directories: include_directories('unit'))
+test('dpmodel', test_dpmodel, suite: 'unit', timeout: 120)
 
 subdir('abi')
 subdir('examples')

@@ -7,6 +7,7 @@
  *   powertrain perf FILE       top speed, gradeability, 0-100 km/h per drive mode
  *   powertrain sim VEHICLE.json --cycle NAME|FILE [--dt S]   forward simulation of a cycle
  *   powertrain cycle VEHICLE.json --cycle NAME|FILE   backward drive-cycle simulation
+ *   powertrain dp VEHICLE.json --cycle NAME|FILE   optimal energy management (DP or ECMS)
  *
  * Every subcommand takes --json to print its result as one JSON object. */
 #include <stdio.h>
@@ -33,6 +34,8 @@ static void usage(FILE *f)
           "                   forward (dynamic) simulation of a drive cycle\n"
           "  cycle VEHICLE.json --cycle NAME|FILE [--csv SERIES.csv] [--charge-sustaining] [--soc0 X]\n"
           "                   backward drive-cycle simulation: fuel, electric energy, SOC, energy audit\n"
+          "  dp VEHICLE.json --cycle NAME|FILE [--soc-points N] [--split-points N] [--soc0 X] [--threads N] [--ecms]\n"
+          "                   optimal energy management by dynamic programming (or ECMS)\n"
           "  help             this text\n"
           "\n"
           "options:\n"
@@ -73,6 +76,7 @@ int main(int argc, char **argv)
     if (strcmp(cmd, "perf") == 0) return cmd_perf(&o, n - 1, args + 1);
     if (strcmp(cmd, "sim") == 0) return cmd_sim(&o, n - 1, args + 1);
     if (strcmp(cmd, "cycle") == 0) return cmd_cycle(&o, n - 1, args + 1);
+    if (strcmp(cmd, "dp") == 0) return cmd_dp(&o, n - 1, args + 1);
     if (strcmp(cmd, "help") == 0 || strcmp(cmd, "--help") == 0 || strcmp(cmd, "-h") == 0) {
         usage(stdout);
         return 0;

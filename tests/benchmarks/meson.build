@@ -24,3 +24,8 @@ benchmark('sim', bench_sim, args: [meson.project_source_root() / 'tests/data'], 
 # Backward cycle simulation: us per UDDS run of a parallel (p2) hybrid (aim <= 100 us).
 bench_backward = executable('bench_backward', 'bench_backward.c', dependencies: [libpowertrain_dep])
 benchmark('backward', bench_backward, args: [meson.project_source_root() / 'tests/data/powertrains'], timeout: 300)
+# The built-in DP model (pt_dpmodel) against the issue's targets; ECMS vs DP.
+bench_dpmodel = executable('bench_dpmodel', 'bench_dpmodel.c',
+  dependencies: [libpowertrain_dep, m_dep],
+  c_args: pt_test_c_args)
+benchmark('dpmodel', bench_dpmodel, args: [meson.project_source_root() / 'tests/data/powertrains'], timeout: 600)

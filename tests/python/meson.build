@@ -23,6 +23,7 @@ pt_python_tests = [
   'test_perf',
   'test_sim',
   'test_backward',
+  'test_dpmodel',
 ]
 if get_option('python_tests')
   foreach pyname, py : pt_pythons

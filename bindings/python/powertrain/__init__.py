@@ -20,6 +20,7 @@ from .engine import Engine
 from .powertrain_ import Powertrain
 from .sim import Sim
 from .backward import BackwardSimulation
+from .dpmodel import PowertrainDP, ecms, optimal_dp
 
 __version__ = _lib.pt_version_string().decode()
 version_number = _lib.pt_version_number()
@@ -37,6 +38,7 @@ __all__ = [
     "Motor",
     "Planetary",
     "Powertrain",
+    "PowertrainDP",
     "PowertrainError",
     "Sim",
     "Table1D",
@@ -47,5 +49,7 @@ __all__ = [
     "check",
     "check_file",
     "document_types",
+    "ecms",
+    "optimal_dp",
     "__version__",
 ]
