@@ -7,6 +7,7 @@
 
 #include <powertrain.h>
 
+#include "charts.h"
 #include "commands.h"
 #include "load.h"
 #include "out.h"
@@ -14,18 +15,9 @@
 static int usage_cycle(void)
 {
     fputs("usage: powertrain cycle VEHICLE.json --cycle NAME|FILE [--json] [--csv SERIES.csv] "
-          "[--charge-sustaining] [--soc0 X]\n",
+          "[--charge-sustaining] [--soc0 X] [--svg FILE]\n",
           stderr);
     return 2;
-}
-
-static pt_status load_cycle(pt_cycle **out, const char *arg)
-{
-    size_t len = strlen(arg);
-    if (len > 4 && (strcmp(arg + len - 4, ".csv") == 0 || strcmp(arg + len - 4, ".CSV") == 0))
-        return pt_cycle_new_from_csv_file(out, arg, 0);
-    if (len > 5 && strcmp(arg + len - 5, ".json") == 0) return pt_cycle_new_from_file(out, arg);
-    return pt_cycle_new_builtin(out, arg);
 }
 
 static double fig(const pt_backward *sim, pt_backward_figure_id f)
@@ -48,14 +40,35 @@ static char *text_of(pt_status (*fn)(char *, size_t, size_t *, const pt_backward
     return t;
 }
 
+/* Speed, SOC and operating modes over the cycle. */
+static int write_chart(const char *path, const pt_backward *sim, const char *vehicle, const char *cycle)
+{
+    size_t n = 0;
+    pt_backward_channel(NULL, 0, &n, sim, PT_BW_TIME);
+    double *ch[4] = {malloc(n * sizeof(double)), malloc(n * sizeof(double)), malloc(n * sizeof(double)),
+                     malloc(n * sizeof(double))};
+    const pt_backward_channel_id ids[4] = {PT_BW_TIME, PT_BW_SPEED, PT_BW_SOC, PT_BW_MODE};
+    int rc = n > 0 ? 0 : -1;
+    for (int k = 0; k < 4 && rc == 0; ++k)
+        if (!ch[k] || pt_backward_channel(ch[k], n, &n, sim, ids[k]) != PT_OK) rc = -1;
+    if (rc == 0) {
+        char title[200];
+        snprintf(title, sizeof title, "%s on %s (backward simulation)", vehicle, cycle);
+        rc = chart_cycle(path, title, ch[0], ch[1], ch[2], ch[3], n);
+    }
+    for (int k = 0; k < 4; ++k) free(ch[k]);
+    return rc;
+}
+
 int cmd_cycle(const cli_opts *o, int argc, char **argv)
 {
-    const char *vehicle = NULL, *cycle_arg = NULL, *csv = NULL;
+    const char *vehicle = NULL, *cycle_arg = NULL, *csv = NULL, *svg = NULL;
     double soc0 = -1.0;
     int32_t flags = PT_BACKWARD_DEFAULT;
     for (int i = 0; i < argc; ++i) {
         if (strcmp(argv[i], "--cycle") == 0 && i + 1 < argc) cycle_arg = argv[++i];
         else if (strcmp(argv[i], "--csv") == 0 && i + 1 < argc) csv = argv[++i];
+        else if (strcmp(argv[i], "--svg") == 0 && i + 1 < argc) svg = argv[++i];
         else if (strcmp(argv[i], "--charge-sustaining") == 0) flags |= PT_BACKWARD_CHARGE_SUSTAINING;
         else if (strcmp(argv[i], "--soc0") == 0 && i + 1 < argc) {
             char *end;
@@ -74,7 +87,7 @@ int cmd_cycle(const cli_opts *o, int argc, char **argv)
     int rc = 0;
     pt_status s = cli_load_powertrain(&p, vehicle);
     if (s != PT_OK) return cli_fail(o, s, vehicle);
-    s = load_cycle(&cy, cycle_arg);
+    s = cli_load_cycle(&cy, cycle_arg);
     if (s != PT_OK) {
         rc = cli_fail(o, s, cycle_arg);
         goto done;
@@ -101,6 +114,11 @@ int cmd_cycle(const cli_opts *o, int argc, char **argv)
         }
         fclose(f);
         free(t);
+    }
+    if (svg && write_chart(svg, sim, vehicle, pt_cycle_name(cy)) != 0) {
+        fprintf(stderr, "powertrain: %s: cannot write the chart\n", svg);
+        rc = 1;
+        goto done;
     }
     if (o->json) {
         char *t = text_of(pt_backward_summary_json, sim);

@@ -9,7 +9,9 @@
 
 #include <powertrain.h>
 
+#include "charts.h"
 #include "commands.h"
+#include "load.h"
 #include "out.h"
 
 static void dp_usage(void)
@@ -24,7 +26,8 @@ static void dp_usage(void)
           "  --gear         0 every gear is a control (default), k gear k only, -1 preselected per split\n"
           "  --threads      threads for the precomputation and the solve (default 1)\n"
           "  --ecms         ECMS with the equivalence factor found for charge-sustaining operation\n"
-          "  --trajectory   with --json: the SOC, split, gear, fuel and mode of every step\n",
+          "  --trajectory   with --json: the SOC, split, gear, fuel and mode of every step\n"
+          "  --svg FILE     chart of the optimal trajectory: speed, SOC and operating modes\n",
           stderr);
 }
 
@@ -53,16 +56,6 @@ static int parse_num(const char *opt, const char *text, double *out)
     return 1;
 }
 
-static pt_status load_cycle(pt_cycle **out, const char *spec)
-{
-    FILE *f = fopen(spec, "rb");
-    if (!f) return pt_cycle_new_builtin(out, spec);
-    fclose(f);
-    size_t len = strlen(spec);
-    if (len > 4 && strcmp(spec + len - 4, ".csv") == 0) return pt_cycle_new_from_csv_file(out, spec, 0);
-    return pt_cycle_new_from_file(out, spec);
-}
-
 static void json_series(cli_json *j, const pt_dpmodel *m, const char *key, int32_t which, size_t n)
 {
     double *v = malloc(n * sizeof *v);
@@ -84,10 +77,36 @@ static void json_series(cli_json *j, const pt_dpmodel *m, const char *key, int32
     free(v);
 }
 
+/* The optimal trajectory: speed of the cycle, SOC and modes (paper 002 Fig. 9-10). */
+static int write_chart(const char *path, const pt_dpmodel *m, const pt_cycle *c, const char *vehicle, bool ecms)
+{
+    size_t n = pt_cycle_sample_count(c), needed;
+    if (n < 2) return -1;
+    double *t = malloc(n * sizeof *t), *v = malloc(n * sizeof *v), *soc = malloc(n * sizeof *soc),
+           *mode = malloc(n * sizeof *mode);
+    int rc = (t && v && soc && mode) ? 0 : -1;
+    if (rc == 0 && (pt_cycle_column(t, n, &needed, c, PT_CYCLE_COL_TIME_S) != PT_OK ||
+                    pt_cycle_column(v, n, &needed, c, PT_CYCLE_COL_MEAN_SPEED_M_S) != PT_OK ||
+                    pt_dpmodel_series(soc, n, &needed, m, PT_DPM_SERIES_SOC) != PT_OK ||
+                    pt_dpmodel_series(mode, n, &needed, m, PT_DPM_SERIES_OP + PT_OP_MODE) != PT_OK))
+        rc = -1;
+    if (rc == 0) {
+        char title[200];
+        snprintf(title, sizeof title, "%s on %s (%s)", vehicle, pt_cycle_name(c), ecms ? "ECMS" : "DP");
+        rc = chart_cycle(path, title, t, v, soc, mode, n - 1); /* one value per step */
+    }
+    free(t);
+    free(v);
+    free(soc);
+    free(mode);
+    return rc;
+}
+
 int cmd_dp(const cli_opts *o, int argc, char **argv)
 {
     const char *vehicle = NULL, *cycle_spec = NULL;
     bool ecms = false, trajectory = false;
+    const char *svg = NULL;
     struct {
         const char *opt;
         pt_dpmodel_param param;
@@ -125,6 +144,8 @@ int cmd_dp(const cli_opts *o, int argc, char **argv)
             ecms = true;
         } else if (strcmp(a, "--trajectory") == 0) {
             trajectory = true;
+        } else if (strcmp(a, "--svg") == 0 && i + 1 < argc) {
+            svg = argv[++i];
         } else if (a[0] == '-' && a[1] == '-') {
             fprintf(stderr, "powertrain dp: unknown option '%s'\n", a);
             dp_usage();
@@ -144,9 +165,9 @@ int cmd_dp(const cli_opts *o, int argc, char **argv)
     pt_powertrain *p = NULL;
     pt_cycle *c = NULL;
     pt_dpmodel *m = NULL;
-    pt_status s = pt_powertrain_new_from_file(&p, vehicle);
+    pt_status s = cli_load_powertrain(&p, vehicle);
     if (s != PT_OK) return cli_fail(o, s, NULL);
-    s = load_cycle(&c, cycle_spec);
+    s = cli_load_cycle(&c, cycle_spec);
     if (s != PT_OK) {
         pt_powertrain_free(p);
         return cli_fail(o, s, NULL);
@@ -218,8 +239,13 @@ int cmd_dp(const cli_opts *o, int argc, char **argv)
                1e3 * f[PT_DPM_PRECOMPUTE_TIME_S], f[PT_DPM_THREADS_USED], f[PT_DPM_THREADS_USED] > 1 ? "s" : "");
         printf("  %-20s %.2f MB\n", "memory", f[PT_DPM_MEMORY_BYTES] / 1e6);
     }
+    int rc = 0;
+    if (svg && write_chart(svg, m, c, vehicle, ecms) != 0) {
+        fprintf(stderr, "powertrain: %s: cannot write the chart\n", svg);
+        rc = 1;
+    }
     pt_dpmodel_free(m);
     pt_cycle_free(c);
     pt_powertrain_free(p);
-    return 0;
+    return rc;
 }

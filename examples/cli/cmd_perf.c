@@ -8,6 +8,7 @@
 
 #include <powertrain.h>
 
+#include "charts.h"
 #include "commands.h"
 #include "load.h"
 #include "out.h"
@@ -49,14 +50,16 @@ static int print_mode(const pt_powertrain *p, pt_drive_mode m)
 
 int cmd_perf(const cli_opts *o, int argc, char **argv)
 {
-    const char *file = NULL;
+    const char *file = NULL, *svg = NULL;
     int32_t mode = -1;
     for (int i = 0; i < argc; ++i) {
-        if (strcmp(argv[i], "--ignore-adhesion") == 0) {
+        if (strcmp(argv[i], "--svg") == 0 && i + 1 < argc) {
+            svg = argv[++i];
+        } else if (strcmp(argv[i], "--ignore-adhesion") == 0) {
             flags |= PT_PERF_IGNORE_ADHESION;
         } else if (strcmp(argv[i], "--mode") == 0) {
             if (i + 1 >= argc) {
-                fputs("usage: powertrain perf VEHICLE.json [--json] [--mode electric|engine|hybrid] [--ignore-adhesion]\n", stderr);
+                fputs("usage: powertrain perf VEHICLE.json [--json] [--mode electric|engine|hybrid] [--ignore-adhesion] [--svg FILE]\n", stderr);
                 return 2;
             }
             ++i;
@@ -70,12 +73,12 @@ int cmd_perf(const cli_opts *o, int argc, char **argv)
         } else if (!file) {
             file = argv[i];
         } else {
-            fputs("usage: powertrain perf VEHICLE.json [--json] [--mode electric|engine|hybrid] [--ignore-adhesion]\n", stderr);
+            fputs("usage: powertrain perf VEHICLE.json [--json] [--mode electric|engine|hybrid] [--ignore-adhesion] [--svg FILE]\n", stderr);
             return 2;
         }
     }
     if (!file) {
-        fputs("usage: powertrain perf VEHICLE.json [--json] [--mode electric|engine|hybrid] [--ignore-adhesion]\n", stderr);
+        fputs("usage: powertrain perf VEHICLE.json [--json] [--mode electric|engine|hybrid] [--ignore-adhesion] [--svg FILE]\n", stderr);
         return 2;
     }
     pt_powertrain *p;
@@ -88,6 +91,18 @@ int cmd_perf(const cli_opts *o, int argc, char **argv)
             pt_perf_top_speed(&(double){0}, NULL, NULL, p, (pt_drive_mode)mode); /* sets the message */
             pt_powertrain_free(p);
             return cli_fail(o, PT_E_UNSUPPORTED, file);
+        }
+    }
+    if (svg) { /* the traction chart of the chosen mode, else the richest one the powertrain has */
+        int32_t chart_mode = mode, avail = 0;
+        for (int k = 2; chart_mode < 0 && k >= 0; --k)
+            if (pt_powertrain_has_mode(&avail, p, (pt_drive_mode)k) == PT_OK && avail) chart_mode = k;
+        char title[160];
+        snprintf(title, sizeof title, "%s: driving force and resistance, %s mode", file, mode_names[chart_mode]);
+        if (chart_mode < 0 || chart_traction(svg, p, (pt_drive_mode)chart_mode, title) != 0) {
+            fprintf(stderr, "powertrain: %s: cannot write the chart\n", svg);
+            pt_powertrain_free(p);
+            return 1;
         }
     }
     size_t needed = 0;

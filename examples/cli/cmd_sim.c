@@ -16,14 +16,6 @@ static int usage_sim(void)
     return 2;
 }
 
-static pt_status load_cycle(pt_cycle **out, const char *arg)
-{
-    size_t n = strlen(arg);
-    if (n > 4 && strcmp(arg + n - 4, ".csv") == 0) return pt_cycle_new_from_csv_file(out, arg, 0.0);
-    if (n > 5 && strcmp(arg + n - 5, ".json") == 0) return pt_cycle_new_from_file(out, arg);
-    return pt_cycle_new_builtin(out, arg);
-}
-
 int cmd_sim(const cli_opts *o, int argc, char **argv)
 {
     const char *vehicle = NULL, *cycle_arg = NULL;
@@ -52,7 +44,7 @@ int cmd_sim(const cli_opts *o, int argc, char **argv)
     int rc = 0;
     pt_status st = cli_load_powertrain(&p, vehicle);
     if (st != PT_OK) return cli_fail(o, st, vehicle);
-    st = load_cycle(&c, cycle_arg);
+    st = cli_load_cycle(&c, cycle_arg);
     if (st != PT_OK) {
         rc = cli_fail(o, st, cycle_arg);
         goto done;

@@ -6,5 +6,6 @@
 #include <powertrain.h>
 
 pt_status cli_load_powertrain(pt_powertrain **out, const char *file_or_name);
+pt_status cli_load_cycle(pt_cycle **out, const char *file_or_name);
 
 #endif

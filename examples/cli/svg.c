@@ -12,9 +12,13 @@
 #define MT 50
 #define MB 60
 
-static const char *const palette[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",
+static const char *const palette[] = {"#222222", "#7b3294", "#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",
                                       "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
 #define NPAL (sizeof palette / sizeof *palette)
+/* bands: paper 002 Fig. 9's colours (engine only red, motor only green,
+ * hybrid magenta, charging yellow, regeneration blue), then grey */
+static const char *const band_palette[] = {"#e41a1c", "#4daf4a", "#e7298a", "#ffd92f", "#377eb8", "#999999"};
+#define NBAND (sizeof band_palette / sizeof *band_palette)
 
 static void esc(FILE *f, const char *s)
 {
@@ -97,7 +101,7 @@ int svg_write_chart(const char *path, const svg_chart *c)
         double a = ML + (c->bands[b].x0 - x0) / (x1 - x0) * (W - ML - MR);
         double e = ML + (c->bands[b].x1 - x0) / (x1 - x0) * (W - ML - MR);
         fprintf(f, "<rect x=\"%.2f\" y=\"%d\" width=\"%.2f\" height=\"%d\" fill=\"%s\" fill-opacity=\"0.25\"/>\n", a, MT,
-                e - a, H - MT - MB, palette[(size_t)c->bands[b].color % NPAL]);
+                e - a, H - MT - MB, band_palette[(size_t)c->bands[b].color % NBAND]);
     }
     axes(f, x0, x1, y0, y1, c->xlabel, c->ylabel);
     for (size_t s = 0; s < c->nseries; ++s) {
@@ -132,7 +136,7 @@ int svg_write_chart(const char *path, const svg_chart *c)
     }
     for (size_t b = 0; b < c->nband_labels; ++b, ly += 16) {
         fprintf(f, "<rect x=\"%d\" y=\"%d\" width=\"14\" height=\"10\" fill=\"%s\" fill-opacity=\"0.25\"/>", W - MR - 190,
-                ly - 9, palette[b % NPAL]);
+                ly - 9, band_palette[b % NBAND]);
         fprintf(f, "<text x=\"%d\" y=\"%d\">", W - MR - 170, ly);
         esc(f, c->band_labels[b]);
         fprintf(f, "</text>\n");

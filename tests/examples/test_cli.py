@@ -348,3 +348,33 @@ class TestCliDp(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class TestSvgCharts(unittest.TestCase):
+    """--svg writes a chart a browser can show (no Python involved)."""
+
+    def check_svg(self, args, must_contain):
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "chart.svg")
+            r = run(*(args + ["--svg", path]))
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with open(path) as f:
+                text = f.read()
+            self.assertTrue(text.startswith("<svg "))
+            self.assertTrue(text.rstrip().endswith("</svg>"))
+            for s in must_contain:
+                self.assertIn(s, text)
+
+    def test_perf_traction(self):
+        self.check_svg(["perf", "paper000_hev"], ["gear 1", "gear 2", "road load", "polyline"])
+
+    def test_cycle_modes(self):
+        self.check_svg(["cycle", "paper001_tmed_phev", "--cycle", "UDDS"], ["motor only", "regenerative braking", "SOC"])
+
+    def test_dp_modes(self):
+        self.check_svg(["dp", "paper001_tmed_phev", "--cycle", "UDDS"], ["motor only", "SOC"])
+
+    def test_unwritable(self):
+        r = run("perf", "paper000_hev", "--svg", "/nonexistent/dir/x.svg")
+        self.assertEqual(r.returncode, 1)
+        self.assertIn("cannot write the chart", r.stderr)
