@@ -57,9 +57,12 @@ libpowertrain = library('powertrain',
   link_depends: pt_map,
   install: true)
 
+# programs of this project that link the library also get libm (tests and
+# examples use <math.h>; a debug build does not inline sqrt)
 libpowertrain_dep = declare_dependency(
   link_with: libpowertrain,
-  include_directories: pt_inc)
+  include_directories: pt_inc,
+  dependencies: [m_dep])
 
 libpowertrain_internal_dep = declare_dependency(
   link_with: libpowertrain_internal,
