@@ -17,15 +17,13 @@ from ._arrays import to_result
 from ._native import check as _check, lib
 from .core import _Handle
 from .cycle import Cycle
+from .powertrain_ import Powertrain
 
 CHARGE_SUSTAINING = 1
 
 CHANNELS = [lib.pt_backward_channel_name(i).decode() for i in range(64) if lib.pt_backward_channel_name(i)]
 FIGURES = [lib.pt_backward_figure_name(i).decode() for i in range(128) if lib.pt_backward_figure_name(i)]
 
-
-class _Powertrain(_Handle):
-    _free = staticmethod(lib.pt_powertrain_free)
 
 
 def _text(fn, h):
@@ -53,16 +51,16 @@ class BackwardSimulation(_Handle):
     @classmethod
     def from_json(cls, text):
         """From a powertrain JSON document (a vehicle file's text)."""
-        return cls(_Powertrain._from_json_text(lib.pt_powertrain_new_from_json, text))
+        return cls(Powertrain.from_json(text))
 
     @classmethod
     def from_file(cls, path):
-        return cls(_Powertrain._from_constructor(lib.pt_powertrain_new_from_file, str(path).encode()))
+        return cls(Powertrain.from_file(path))
 
     def close(self):
         _Handle.close(self)
         p = getattr(self, "_powertrain", None)
-        if isinstance(p, _Powertrain):
+        if isinstance(p, Powertrain):
             p.close()
 
     def run(self, cycle, soc0=None, charge_sustaining=False):

@@ -26,6 +26,7 @@ from ._arrays import to_result
 from ._native import PROGRESS_FN, check as _check, lib
 from .core import _Handle
 from .cycle import Cycle
+from .powertrain_ import Powertrain
 
 PARAMS = {
     "soc_points": 1, "soc_min": 2, "soc_max": 3, "soc_initial": 4, "soc0": 4, "final_min": 5, "final_max": 6,
@@ -53,18 +54,14 @@ REASONS = ["feasible", "engine_torque_limit", "engine_speed_limit", "motor_torqu
            "generator_limit", "control_range", "battery_limit"]
 
 
-class _Powertrain(_Handle):
-    _free = staticmethod(lib.pt_powertrain_free)
-
-
 def _powertrain(vehicle):
     """A powertrain handle owner from an object with a handle, a path or JSON text."""
     if hasattr(vehicle, "_h"):
         return vehicle
     text = str(vehicle)
     if text.lstrip().startswith("{"):
-        return _Powertrain._from_json_text(lib.pt_powertrain_new_from_json, text)
-    return _Powertrain._from_constructor(lib.pt_powertrain_new_from_file, os.fsencode(text))
+        return Powertrain.from_json(text)
+    return Powertrain.from_file(os.fsdecode(text))
 
 
 def _cycle(cycle):

@@ -20,6 +20,7 @@ from ._arrays import to_result
 from ._native import check as _check, lib
 from .core import _Handle
 from .cycle import Cycle
+from .powertrain_ import Powertrain
 
 PHASES = ["created", "setup", "initialised", "stepping", "terminated"]
 _SUMMARY = ["fuel_kg", "speed_rms_error_kmh", "speed_max_error_kmh", "distance_m", "final_soc",
@@ -44,9 +45,6 @@ def _id(fn, name):
     return out.value
 
 
-class _Powertrain(_Handle):
-    _free = staticmethod(lib.pt_powertrain_free)
-
 
 class Sim(_Handle):
     """A forward simulation of a powertrain. Build with from_file() or
@@ -63,13 +61,13 @@ class Sim(_Handle):
 
     @classmethod
     def from_file(cls, path):
-        return cls(_Powertrain._from_constructor(lib.pt_powertrain_new_from_file, str(path).encode()))
+        return cls(Powertrain.from_file(path))
 
     @classmethod
     def from_json(cls, text):
         if isinstance(text, dict):
             text = _json.dumps(text)
-        return cls(_Powertrain._from_json_text(lib.pt_powertrain_new_from_json, text))
+        return cls(Powertrain.from_json(text))
 
     def close(self):
         super().close()
