@@ -22,6 +22,7 @@ pt_python_tests = [
   'test_plot',
   'test_perf',
   'test_sim',
+  'test_forward_backward',
   'test_backward',
   'test_dpmodel',
 ]
