@@ -1,7 +1,8 @@
 /* Thread safety: several threads share read-only components (a powertrain
  * and a cycle) and each runs its own work — operating points over a grid,
  * document checks, a DP solve (itself on two worker threads) whose model
- * reads the shared powertrain — and every result must be bit-identical to
+ * reads the shared powertrain, a forward simulation, a backward run of a
+ * shared cycle — and every result must be bit-identical to
  * the single-threaded reference. Run under ThreadSanitizer by
  * scripts/tsan.sh. */
 #include <pthread.h>
@@ -15,7 +16,10 @@ static pt_powertrain *shared_pt;
 static double step_v[STAGES], step_a[STAGES];
 static char doc_text[1 << 16];
 
+static pt_cycle *shared_cycle; /* the first 200 s of UDDS */
+
 typedef struct result {
+    double sim_fuel, sim_rms, backward_fuel, backward_soc;
     double op_sum;
     double dp_cost;
     double soc_end;
@@ -76,6 +80,27 @@ static void work(result *r)
         r->soc_end = xs[STAGES];
     }
     pt_dp_free(dp);
+    /* a forward simulation and a backward run of the shared cycle */
+    pt_sim *sim;
+    double sum[8] = {0};
+    r->sim_fuel = r->sim_rms = -1.0;
+    if (pt_sim_new(&sim, shared_pt) == PT_OK) {
+        if (pt_sim_setup(sim) == PT_OK && pt_sim_initialise(sim) == PT_OK &&
+            pt_sim_run_cycle(sum, 8, NULL, 0, NULL, sim, shared_cycle, 1) == PT_OK) {
+            r->sim_fuel = sum[PT_SIM_SUM_FUEL_KG];
+            r->sim_rms = sum[PT_SIM_SUM_RMS_ERROR_KMH];
+        }
+        pt_sim_free(sim);
+    }
+    pt_backward *b;
+    r->backward_fuel = r->backward_soc = -1.0;
+    if (pt_backward_new(&b, shared_pt) == PT_OK) {
+        if (pt_backward_run(b, shared_cycle, 0.6, 0) == PT_OK) {
+            pt_backward_figure(&r->backward_fuel, b, PT_BWF_FUEL_G);
+            pt_backward_figure(&r->backward_soc, b, PT_BWF_SOC_FINAL);
+        }
+        pt_backward_free(b);
+    }
 }
 
 static void *thread_main(void *arg)
@@ -104,22 +129,39 @@ int main(int argc, char **argv)
         step_v[k] = vm[k];
         step_a[k] = ac[k];
     }
+    double t[STAGES + 1], v[STAGES + 1];
+    size_t n_all = pt_cycle_sample_count(udds);
+    double *tt = malloc(n_all * sizeof *tt), *vv = malloc(n_all * sizeof *vv);
+    CHECK_OK(pt_cycle_column(tt, n_all, &needed, udds, PT_CYCLE_COL_TIME_S));
+    CHECK_OK(pt_cycle_column(vv, n_all, &needed, udds, PT_CYCLE_COL_SPEED_M_S));
+    for (int k = 0; k <= STAGES; ++k) {
+        t[k] = tt[k];
+        v[k] = vv[k];
+    }
+    free(tt);
+    free(vv);
+    CHECK_OK(pt_cycle_new_from_arrays(&shared_cycle, t, v, NULL, STAGES + 1, 1.0));
     pt_cycle_free(udds);
 
     result ref, res[THREADS];
     work(&ref);
     CHECK(isfinite(ref.dp_cost) && ref.check_len > 0);
-    pthread_t t[THREADS];
-    for (int i = 0; i < THREADS; ++i) pthread_create(&t[i], NULL, thread_main, &res[i]);
-    for (int i = 0; i < THREADS; ++i) pthread_join(t[i], NULL);
+    pthread_t th[THREADS];
+    for (int i = 0; i < THREADS; ++i) pthread_create(&th[i], NULL, thread_main, &res[i]);
+    for (int i = 0; i < THREADS; ++i) pthread_join(th[i], NULL);
     for (int i = 0; i < THREADS; ++i) {
         CHECK(res[i].op_sum == ref.op_sum);
         CHECK(res[i].dp_cost == ref.dp_cost);
         CHECK(res[i].soc_end == ref.soc_end);
         CHECK(res[i].check_len == ref.check_len);
+        CHECK(res[i].sim_fuel == ref.sim_fuel && res[i].sim_rms == ref.sim_rms);
+        CHECK(res[i].backward_fuel == ref.backward_fuel && res[i].backward_soc == ref.backward_soc);
     }
-    printf("threads: %d threads x (250 operating points, a check, a 2-thread DP of %d stages): identical; DP fuel %.6f g\n",
-           THREADS, STAGES, ref.dp_cost);
+    CHECK(ref.sim_fuel > 0.0 && ref.sim_rms < 1.0 && ref.backward_fuel > 0.0);
+    printf("threads: %d threads x (250 operating points, a check, a 2-thread DP, a forward and a backward run of %d s): "
+           "identical; DP fuel %.6f g, forward %.3f g, backward %.3f g\n",
+           THREADS, STAGES, ref.dp_cost, 1e3 * ref.sim_fuel, ref.backward_fuel);
+    pt_cycle_free(shared_cycle);
     pt_powertrain_free(shared_pt);
     return pt_test_done("test_threads");
 }
