@@ -30,7 +30,8 @@ int chart_traction(const char *path, const pt_powertrain *p, pt_drive_mode mode,
         PT_OK)
         return -1;
     for (size_t i = 0; i < needed; ++i) v[ns][i] *= 3.6;
-    s[ns++] = (svg_series){"road load (level)", v[ns - 1], f[ns - 1], needed, 1, 0};
+    s[ns] = (svg_series){"road load (level)", v[ns], f[ns], needed, 1, 0};
+    ++ns;
     svg_chart c = {title, "speed (km/h)", "force at the wheels (N)", s, ns, NULL, 0, NULL, 0};
     return svg_write_chart(path, &c);
 }

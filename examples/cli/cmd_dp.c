@@ -177,8 +177,8 @@ int cmd_dp(const cli_opts *o, int argc, char **argv)
         if (nums[q].set) s = pt_dpmodel_set_param(m, nums[q].param, nums[q].value);
     int last = -1;
     if (s == PT_OK && !ecms && isatty(fileno(stderr))) pt_dpmodel_set_progress(m, progress_tty, &last);
-    double eq = NAN;
-    if (s == PT_OK) s = ecms ? pt_dpmodel_ecms(&eq, m, NAN) : pt_dpmodel_solve(m);
+    double eq = (double)NAN;
+    if (s == PT_OK) s = ecms ? pt_dpmodel_ecms(&eq, m, (double)NAN) : pt_dpmodel_solve(m);
     if (s != PT_OK) {
         int rc = cli_fail(o, s, NULL);
         pt_dpmodel_free(m);
