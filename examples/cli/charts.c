@@ -36,6 +36,44 @@ int chart_traction(const char *path, const pt_powertrain *p, pt_drive_mode mode,
     return svg_write_chart(path, &c);
 }
 
+int chart_engine(const char *path, const char *title, const pt_powertrain *p, const double *speed, const double *torque,
+                 const double *on, size_t n)
+{
+    const pt_engine *e = NULL;
+    if (pt_powertrain_components(NULL, &e, NULL, NULL, NULL, p) != PT_OK || !e) return -1;
+    double stall, min_run, idle, wmax;
+    if (pt_engine_speed_limits(&stall, &min_run, &idle, &wmax, e) != PT_OK) return -1;
+    enum { NF = 120 };
+    double w[NF], rpm[NF], tf[NF];
+    for (int i = 0; i < NF; ++i) w[i] = min_run + (wmax - min_run) * i / (NF - 1) * (1 - 1e-9);
+    if (pt_engine_max_torque_array(tf, e, w, NF) != PT_OK) return -1;
+    for (int i = 0; i < NF; ++i) rpm[i] = w[i] * 30.0 / 3.14159265358979323846;
+    size_t nl = 0;
+    pt_engine_optimal_line(NULL, NULL, NULL, NULL, 0, &nl, e);
+    double *lw = malloc((nl + 1) * sizeof *lw), *lt = malloc((nl + 1) * sizeof *lt);
+    double *px = malloc((n + 1) * sizeof *px), *py = malloc((n + 1) * sizeof *py);
+    int rc = (lw && lt && px && py && pt_engine_optimal_line(NULL, lw, lt, NULL, nl, &nl, e) == PT_OK) ? 0 : -1;
+    size_t np = 0;
+    if (rc == 0) {
+        for (size_t i = 0; i < nl; ++i) lw[i] *= 30.0 / 3.14159265358979323846;
+        for (size_t i = 0; i < n; ++i)
+            if (on[i] != 0.0 && speed[i] > 0.0) {
+                px[np] = speed[i] * 30.0 / 3.14159265358979323846;
+                py[np++] = torque[i];
+            }
+        svg_series s[3] = {{"full load", rpm, tf, NF, 0, 0},
+                           {"best-efficiency line", lw, lt, nl, 1, 0},
+                           {"operating points", px, py, np, 0, 1}};
+        svg_chart c = {title, "engine speed (rpm)", "engine torque (N m)", s, 3, NULL, 0, NULL, 0};
+        rc = svg_write_chart(path, &c);
+    }
+    free(lw);
+    free(lt);
+    free(px);
+    free(py);
+    return rc;
+}
+
 static const char *const mode_labels[] = {"standstill", "engine only", "motor only", "hybrid", "charging",
                                           "regenerative braking", "friction braking"};
 

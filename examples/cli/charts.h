@@ -16,4 +16,10 @@ int chart_traction(const char *path, const pt_powertrain *p, pt_drive_mode mode,
 int chart_cycle(const char *path, const char *title, const double *time_s, const double *speed_m_s,
                 const double *soc, const double *mode, size_t n);
 
+/* Engine operating points over its full-load curve and optimal operating
+ * line (paper 002 Fig. 8): speeds rad/s and torques N m of the points where
+ * the engine runs (on[i] != 0). 0 on success; -1 without an engine. */
+int chart_engine(const char *path, const char *title, const pt_powertrain *p, const double *speed, const double *torque,
+                 const double *on, size_t n);
+
 #endif

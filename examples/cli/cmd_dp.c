@@ -27,7 +27,8 @@ static void dp_usage(void)
           "  --threads      threads for the precomputation and the solve (default 1)\n"
           "  --ecms         ECMS with the equivalence factor found for charge-sustaining operation\n"
           "  --trajectory   with --json: the SOC, split, gear, fuel and mode of every step\n"
-          "  --svg FILE     chart of the optimal trajectory: speed, SOC and operating modes\n",
+          "  --svg FILE     chart of the optimal trajectory: speed, SOC and operating modes\n"
+          "  --svg-engine FILE  the engine's operating points over its full-load curve and best line\n",
           stderr);
 }
 
@@ -102,11 +103,32 @@ static int write_chart(const char *path, const pt_dpmodel *m, const pt_cycle *c,
     return rc;
 }
 
+static int write_engine_chart(const char *path, const pt_dpmodel *m, const pt_powertrain *p, const pt_cycle *c,
+                              const char *vehicle)
+{
+    size_t n = pt_cycle_sample_count(c), needed;
+    double *w = malloc(n * sizeof *w), *t = malloc(n * sizeof *t), *on = malloc(n * sizeof *on);
+    int rc = (w && t && on && pt_dpmodel_series(w, n, &needed, m, PT_DPM_SERIES_OP + PT_OP_ENGINE_SPEED) == PT_OK &&
+              pt_dpmodel_series(t, n, &needed, m, PT_DPM_SERIES_OP + PT_OP_ENGINE_TORQUE) == PT_OK &&
+              pt_dpmodel_series(on, n, &needed, m, PT_DPM_SERIES_OP + PT_OP_ENGINE_ON) == PT_OK)
+                 ? 0
+                 : -1;
+    if (rc == 0) {
+        char title[200];
+        snprintf(title, sizeof title, "%s on %s: engine operating points (DP)", vehicle, pt_cycle_name(c));
+        rc = chart_engine(path, title, p, w, t, on, n - 1);
+    }
+    free(w);
+    free(t);
+    free(on);
+    return rc;
+}
+
 int cmd_dp(const cli_opts *o, int argc, char **argv)
 {
     const char *vehicle = NULL, *cycle_spec = NULL;
     bool ecms = false, trajectory = false;
-    const char *svg = NULL;
+    const char *svg = NULL, *svg_engine = NULL;
     struct {
         const char *opt;
         pt_dpmodel_param param;
@@ -146,6 +168,8 @@ int cmd_dp(const cli_opts *o, int argc, char **argv)
             trajectory = true;
         } else if (strcmp(a, "--svg") == 0 && i + 1 < argc) {
             svg = argv[++i];
+        } else if (strcmp(a, "--svg-engine") == 0 && i + 1 < argc) {
+            svg_engine = argv[++i];
         } else if (a[0] == '-' && a[1] == '-') {
             fprintf(stderr, "powertrain dp: unknown option '%s'\n", a);
             dp_usage();
@@ -242,6 +266,10 @@ int cmd_dp(const cli_opts *o, int argc, char **argv)
     int rc = 0;
     if (svg && write_chart(svg, m, c, vehicle, ecms) != 0) {
         fprintf(stderr, "powertrain: %s: cannot write the chart\n", svg);
+        rc = 1;
+    }
+    if (svg_engine && write_engine_chart(svg_engine, m, p, c, vehicle) != 0) {
+        fprintf(stderr, "powertrain: %s: cannot write the chart (does the powertrain have an engine?)\n", svg_engine);
         rc = 1;
     }
     pt_dpmodel_free(m);

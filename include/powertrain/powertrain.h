@@ -26,6 +26,11 @@
 #include <stdint.h>
 #include <powertrain/export.h>
 #include <powertrain/status.h>
+#include <powertrain/battery.h>
+#include <powertrain/engine.h>
+#include <powertrain/gearbox.h>
+#include <powertrain/motor.h>
+#include <powertrain/vehicle.h>
 
 PT_BEGIN_DECLS
 
@@ -129,6 +134,18 @@ PT_API void pt_powertrain_free(pt_powertrain *powertrain);
  * @since 0.1
  */
 PT_API pt_status pt_powertrain_to_json(char *buf, size_t cap, size_t *needed, const pt_powertrain *powertrain);
+
+/**
+ * The components of a powertrain, borrowed: valid while the powertrain
+ * lives, never freed by the caller, immutable (safe to query from any
+ * thread). NULL outputs are skipped; a component the architecture lacks
+ * comes back NULL.
+ * @return PT_OK; PT_E_INVALID_ARG for a NULL powertrain.
+ * @since 0.1
+ */
+PT_API pt_status pt_powertrain_components(const pt_vehicle **out_vehicle, const pt_engine **out_engine,
+                                          const pt_motor **out_motor, const pt_battery **out_battery,
+                                          const pt_gearbox **out_gearbox, const pt_powertrain *powertrain);
 
 /** Architecture and number of gears. Either output may be NULL. @since 0.1 */
 PT_API pt_status pt_powertrain_info(pt_architecture *out_architecture, int32_t *out_gears,

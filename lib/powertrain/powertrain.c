@@ -216,6 +216,19 @@ pt_status pt_powertrain_to_json(char *buf, size_t cap, size_t *needed, const pt_
 
 /* ---- queries ------------------------------------------------------------- */
 
+pt_status pt_powertrain_components(const pt_vehicle **out_vehicle, const pt_engine **out_engine,
+                                   const pt_motor **out_motor, const pt_battery **out_battery,
+                                   const pt_gearbox **out_gearbox, const pt_powertrain *p)
+{
+    if (!p) return pt_error(PT_E_INVALID_ARG, "pt_powertrain_components: powertrain is NULL");
+    if (out_vehicle) *out_vehicle = p->vehicle;
+    if (out_engine) *out_engine = p->engine;
+    if (out_motor) *out_motor = p->motor;
+    if (out_battery) *out_battery = p->battery;
+    if (out_gearbox) *out_gearbox = p->gearbox;
+    return PT_OK;
+}
+
 pt_status pt_powertrain_info(pt_architecture *out_architecture, int32_t *out_gears, const pt_powertrain *p)
 {
     if (!p) return pt_error(PT_E_INVALID_ARG, "pt_powertrain_info: powertrain is NULL");

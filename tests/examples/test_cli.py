@@ -374,6 +374,18 @@ class TestSvgCharts(unittest.TestCase):
     def test_dp_modes(self):
         self.check_svg(["dp", "paper001_tmed_phev", "--cycle", "UDDS"], ["motor only", "SOC"])
 
+    def test_dp_engine_points(self):
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "engine.svg")
+            r = run("dp", "paper001_tmed_phev", "--cycle", "UDDS", "--svg-engine", path)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with open(path) as f:
+                text = f.read()
+            self.assertIn("best-efficiency line", text)
+            self.assertIn("<circle", text)
+        r = run("dp", "paper000_ev", "--cycle", "UDDS", "--svg-engine", "/tmp/pt-no-engine.svg")
+        self.assertNotEqual(r.returncode, 0)
+
     def test_unwritable(self):
         r = run("perf", "paper000_hev", "--svg", "/nonexistent/dir/x.svg")
         self.assertEqual(r.returncode, 1)

@@ -104,3 +104,15 @@ class TestPowertrain(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class TestComponents(unittest.TestCase):
+    def test_borrowed_components(self):
+        p = powertrain.Powertrain.builtin("paper001_tmed_phev")
+        c = p.components()
+        self.assertGreater(c["engine"].rated_power()[0], 60e3)
+        self.assertEqual(c["gearbox"].gear_count, 6)
+        c["engine"].close()  # a view: closing it does not free the powertrain's engine
+        self.assertGreater(p.components()["engine"].rated_power()[0], 60e3)
+        bev = powertrain.Powertrain.builtin("paper000_ev")
+        self.assertIsNone(bev.components()["engine"])

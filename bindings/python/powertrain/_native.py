@@ -273,6 +273,7 @@ FUNCTIONS = {
     "pt_powertrain_new_from_file": (status, [handle_p, ctypes.c_char_p]),
     "pt_powertrain_new_builtin": (status, [handle_p, ctypes.c_char_p]),
     "pt_powertrain_free": (None, [handle]),
+    "pt_powertrain_components": (status, [handle_p, handle_p, handle_p, handle_p, handle_p, handle]),
     "pt_powertrain_to_json": (status, [ctypes.c_char_p, ctypes.c_size_t, c_size_t_p, handle]),
     "pt_powertrain_info": (status, [c_int32_p, c_int32_p, handle]),
     "pt_powertrain_has_mode": (status, [c_int32_p, handle, ctypes.c_int32]),

@@ -18,7 +18,8 @@ class _Handle:
 
     def close(self):
         if self._ptr:
-            type(self)._free(self._ptr)
+            if getattr(self, "_owner", None) is None:  # borrowed handles belong to their owner
+                type(self)._free(self._ptr)
             self._ptr = None
 
     def __enter__(self):
@@ -65,6 +66,13 @@ class Component(_Handle):
     def _wrap(cls, out):
         obj = cls.__new__(cls)
         _Handle.__init__(obj, out)
+        return obj
+
+    @classmethod
+    def _borrow(cls, ptr, owner):
+        """A view of a handle owned by `owner` (kept alive; never freed here)."""
+        obj = cls._wrap(ptr)
+        obj._owner = owner
         return obj
 
     @classmethod

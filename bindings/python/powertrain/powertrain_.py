@@ -46,6 +46,21 @@ class Powertrain(Component):
     _prefix = "pt_powertrain"
     _free = staticmethod(lib.pt_powertrain_free)
 
+    def components(self):
+        """{"vehicle", "engine", "motor", "battery", "gearbox"}: the components
+        as objects borrowed from this powertrain (None where it has none)."""
+        from .battery import Battery
+        from .driveline import Gearbox
+        from .engine import Engine
+        from .motor import Motor
+        from .vehicle import Vehicle
+        ptrs = [ctypes.c_void_p() for _ in range(5)]
+        _check(lib.pt_powertrain_components(*[ctypes.byref(x) for x in ptrs], self._h))
+        kinds = (("vehicle", Vehicle), ("engine", Engine), ("motor", Motor), ("battery", Battery),
+                 ("gearbox", Gearbox))
+        return {name: (cls._borrow(ctypes.c_void_p(x.value), self) if x.value else None)
+                for (name, cls), x in zip(kinds, ptrs)}
+
     def info(self):
         """{"architecture": ..., "gears": n, "modes": [the drive modes it can run]}."""
         arch, gears = ctypes.c_int32(), ctypes.c_int32()
