@@ -26,3 +26,19 @@ test('testbench', testbench, suite: 'examples', timeout: 60)
 test('phev_wltc', phev_wltc,
   args: [meson.project_source_root() / 'examples/vehicles/paper001_tmed_phev.json'],
   suite: 'examples', timeout: 120)
+
+# The Dask sweep example (examples/python/sweep_dask.py): local processes
+# when the interpreter has no Dask, a LocalCluster when it has.
+pt_example_python = find_program('/usr/bin/python3', required: false)
+if not pt_example_python.found()
+  pt_example_python = python3
+endif
+pt_sweep_env = environment()
+pt_sweep_env.set('PT_LIBRARY', libpowertrain.full_path())
+pt_sweep_env.set('PYTHONPATH', meson.project_source_root() / 'bindings/python')
+pt_sweep_env.set('PYTHONDONTWRITEBYTECODE', '1')
+test('sweep_dask_example', pt_example_python,
+  args: [meson.project_source_root() / 'examples/python/sweep_dask.py',
+         '--vehicle', meson.project_source_root() / 'examples/vehicles/paper001_tmed_phev.json'],
+  env: pt_sweep_env, depends: libpowertrain,
+  suite: 'examples', timeout: 300, is_parallel: false)
