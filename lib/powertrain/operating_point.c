@@ -335,6 +335,21 @@ static void classify(const pt_powertrain *p, double w, double t_w, pt_op *op)
     bool engine = op->v[PT_OP_ENGINE_ON] > 0.5;
     double pm = op->v[PT_OP_MOTOR_POWER], pb = op->v[PT_OP_BATTERY_POWER];
     int mode;
+    if (p->arch == PT_ARCH_PLANETARY) {
+        /* the sun torque's sign follows the Willis convention (the motor
+         * generates at positive torque when its speed is negative): classify
+         * by the motor's mechanical power T w; at zero motor speed the
+         * engine alone drives (the motor only holds the reaction torque) */
+        double pmech = op->v[PT_OP_MOTOR_TORQUE] * op->v[PT_OP_MOTOR_SPEED];
+        if (w == 0.0 && t_w <= 0.0) mode = PT_MODE_STANDSTILL;
+        else if (t_w < 0.0) mode = pmech < 0.0 ? (engine ? PT_MODE_CHARGING : PT_MODE_REGEN) : PT_MODE_BRAKING;
+        else if (!engine) mode = PT_MODE_MOTOR_ONLY;
+        else if (pmech < 0.0) mode = PT_MODE_CHARGING;
+        else if (pmech > 0.0) mode = PT_MODE_HYBRID;
+        else mode = PT_MODE_ENGINE_ONLY;
+        op->v[PT_OP_MODE] = mode;
+        return;
+    }
     if (w == 0.0 && t_w <= 0.0) mode = engine && pb < -1e-9 ? PT_MODE_CHARGING : PT_MODE_STANDSTILL;
     else if (t_w < 0.0) mode = op->v[PT_OP_MOTOR_TORQUE] < 0.0 ? PT_MODE_REGEN : PT_MODE_BRAKING;
     else if (!engine) mode = PT_MODE_MOTOR_ONLY;
