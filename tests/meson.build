@@ -46,6 +46,12 @@ test_dpmodel = executable('test_dpmodel', 'unit/test_dpmodel.c',
   c_args: pt_test_c_args + ['-DPT_SOURCE_DIR="' + meson.project_source_root() + '"'],
   include_directories: include_directories('unit'))
 test('dpmodel', test_dpmodel, suite: 'unit', timeout: 120)
+# the built-in DP on paper 002's tracked hybrid (planetary), example files
+test_dp_planetary = executable('test_dp_planetary', 'unit/test_dp_planetary.c',
+  dependencies: [libpowertrain_internal_dep],
+  c_args: pt_test_c_args + ['-DPT_SOURCE_DIR="' + meson.project_source_root() + '"'],
+  include_directories: include_directories('unit'))
+test('dp_planetary', test_dp_planetary, suite: 'unit', timeout: 120)
 
 subdir('abi')
 subdir('examples')

@@ -9,7 +9,10 @@
  * the battery's operating window); controls (u, gear): u on a uniform grid
  * (pt_powertrain_operating_point()'s control: the motor's share of the
  * gearbox input torque for torque_coupled and p2, the engine power fraction
- * for series) times the gears; stage cost the fuel of the step (g); the
+ * for series, the motor speed as a fraction of its maximum in [-1, 1] for
+ * planetary - paper 002's control) times the gears; planetary adds one
+ * engine-off control u = -2 (carrier locked, motor only; listed once, in
+ * gear 1, as the gear plays no part), the last control index; stage cost the fuel of the step (g); the
  * terminal window SOC_N in [final_min, final_max] (default SOC_N = SOC_0
  * within a tolerance: charge-sustaining, eq. 16). The engine start fuel is
  * not counted (it needs an engine-state dimension).
@@ -18,7 +21,15 @@
  * fuel rate, battery terminal power, feasibility) is computed once per
  * stage and control; a solve then only steps the Rint battery (eq. 11-13)
  * per state. The architectures with a battery are accepted: torque_coupled,
- * p2, series and bev (bev has no fuel: its DP only checks feasibility).
+ * p2, series, planetary and bev (bev has no fuel: its DP only checks
+ * feasibility).
+ *
+ * Stage demand: the step's mean speed, acceleration and grade; for a
+ * tracked vehicle also the turn radius and terrain of the step's sample
+ * (paper 002 eq. 2, pt_powertrain_wheel_turn); straight running on terrain 0
+ * (and every wheeled vehicle) gives the straight demand. A step whose turn
+ * cannot be driven (skid or rollover) makes every control infeasible with
+ * reason 8 ("turn not drivable") in pt_dpmodel_infeasibility().
  *
  * Use: pt_dpmodel_new(), pt_dpmodel_set_param(), pt_dpmodel_solve() (or
  * pt_dpmodel_ecms()), then pt_dpmodel_figure() and pt_dpmodel_series().

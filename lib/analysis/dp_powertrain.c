@@ -41,6 +41,10 @@
 #include "powertrain/model.h"
 
 #define DPM_MAX_SPLITS 10001
+/* planetary: the engine-off control (carrier locked, motor only) */
+#define DPM_ENGINE_OFF (-2.0)
+/* a stage whose turn cannot be driven (pt_dpmodel_infeasibility's reason) */
+#define DPM_REASON_TURN 8
 #define ECMS_MAX_RUNS 80
 
 /* Battery constants at one SOC: Voc, resistances, power limits, and the
@@ -94,7 +98,8 @@ struct pt_dpmodel {
 
 static const char *const reason_names[] = {"feasible",          "engine torque limit", "engine speed limit",
                                            "motor torque limit", "motor speed limit",   "generator limit",
-                                           "control out of range", "battery limit"};
+                                           "control out of range", "battery limit",
+                                           "turn not drivable (skid or rollover)"};
 
 static const char *reason_name(int32_t r)
 {
@@ -465,6 +470,7 @@ static double r_soc0(const pt_dpmodel *m)
     return isnan(m->soc0) ? 0.5 * (r_soc_min(m) + r_soc_max(m)) : m->soc0;
 }
 static bool is_series(const pt_dpmodel *m) { return m->p->arch == PT_ARCH_SERIES; }
+static bool is_planetary(const pt_dpmodel *m) { return m->p->arch == PT_ARCH_PLANETARY; }
 static double r_u_min(const pt_dpmodel *m) { return isnan(m->u_min) ? (is_series(m) ? 0.0 : -1.0) : m->u_min; }
 static double r_u_max(const pt_dpmodel *m) { return isnan(m->u_max) ? 1.0 : m->u_max; }
 
@@ -507,6 +513,20 @@ pt_status pt_dpmodel_set_progress(pt_dpmodel *m, pt_progress_fn progress, void *
 
 /* ---- precomputation ---------------------------------------------------------- */
 
+/* The wheel demand of stage k: speed, acceleration and grade of the step,
+ * and for a tracked vehicle the turn radius and terrain of the step's
+ * sample (paper 002 eq. 2; straight running on terrain 0 reduces to
+ * pt_powertrain_wheel, and wheeled vehicles ignore both). Returns
+ * DPM_REASON_TURN where the turn cannot be driven (skid or rollover). */
+static int32_t stage_demand(const pt_dpmodel *m, int32_t k, double *w, double *t, double *dw)
+{
+    double v, a, gr;
+    pt_cycle_step_values(m->c, (size_t)k, &v, &a, &gr);
+    pt_status s = pt_powertrain_wheel_turn(m->p, v, a, gr, pt_cycle_turn_radius_at(m->c, (size_t)k),
+                                           pt_cycle_terrain_at(m->c, (size_t)k), w, t, dw);
+    return s == PT_OK ? 0 : DPM_REASON_TURN;
+}
+
 static void eval_control(const pt_dpmodel *m, double w, double t, double dw, int g, double u, double *fuel,
                          double *pb, int32_t *code)
 {
@@ -522,13 +542,19 @@ static void eval_control(const pt_dpmodel *m, double w, double t, double dw, int
 
 static void precompute_stage(pt_dpmodel *m, int32_t k)
 {
-    double v, a, gr, w, t, dw;
-    pt_cycle_step_values(m->c, (size_t)k, &v, &a, &gr);
-    pt_powertrain_wheel(m->p, v, a, gr, &w, &t, &dw);
+    double w, t, dw;
+    const int32_t turn = stage_demand(m, k, &w, &t, &dw);
     const size_t base = (size_t)k * (size_t)m->n_u;
     const int32_t n_g = pt_powertrain_gears(m->p);
     for (int32_t j = 0; j < m->n_u; ++j) {
         size_t q = base + (size_t)j;
+        if (turn) { /* no control drives this step */
+            m->fuel[q] = 0.0;
+            m->pb[q] = 0.0;
+            m->code[q] = turn;
+            m->gear[q] = m->ctl_g[j] > 0 ? m->ctl_g[j] : 1;
+            continue;
+        }
         if (m->gear_mode >= 0) { /* the gear of the control */
             int32_t g = m->ctl_g[j];
             eval_control(m, w, t, dw, g - 1, m->ctl_u[j], &m->fuel[q], &m->pb[q], &m->code[q]);
@@ -591,7 +617,10 @@ static pt_status build_tables(pt_dpmodel *m)
         return pt_error(PT_E_RANGE, "PT_DPM_SPLIT_MIN (%s) must be below PT_DPM_SPLIT_MAX (%s)", pt_fmt_double(a, u0),
                         pt_fmt_double(b, u1));
     int32_t gears_as_controls = m->gear_mode == 0 ? n_g : 1;
-    m->n_u = m->n_s * gears_as_controls;
+    /* planetary: the motor-speed grid in every gear, plus one engine-off
+     * control (u = -2: carrier locked, the gear plays no part; listed in gear 1) */
+    const int32_t extra = is_planetary(m) ? 1 : 0;
+    m->n_u = m->n_s * gears_as_controls + extra;
     size_t nu = (size_t)m->n_u, cells = (size_t)m->N * nu;
     m->ctl_u = malloc(nu * sizeof(double));
     m->ctl_g = malloc(nu * sizeof(int32_t));
@@ -619,6 +648,10 @@ static pt_status build_tables(pt_dpmodel *m)
             m->ctl_u[j] = u;
             m->ctl_g[j] = m->gear_mode == 0 ? g + 1 : (m->gear_mode > 0 ? m->gear_mode : 0);
         }
+    if (extra) {
+        m->ctl_u[m->n_u - 1] = DPM_ENGINE_OFF;
+        m->ctl_g[m->n_u - 1] = m->gear_mode > 0 ? m->gear_mode : (m->gear_mode == 0 ? 1 : 0);
+    }
     int workers = m->threads;
     if (workers > m->N) workers = m->N;
     pt_pool *pool = NULL;
@@ -684,9 +717,8 @@ static void fill_series(pt_dpmodel *m)
     double total = 0.0;
     for (int32_t k = 0; k < m->N; ++k) {
         size_t q = (size_t)k * (size_t)m->n_u + (size_t)m->r_ctl[k];
-        double v, a, gr, w, t, dw;
-        pt_cycle_step_values(m->c, (size_t)k, &v, &a, &gr);
-        pt_powertrain_wheel(m->p, v, a, gr, &w, &t, &dw);
+        double w, t, dw;
+        (void)stage_demand(m, k, &w, &t, &dw);
         pt_op op;
         pt_powertrain_eval(m->p, w, t, dw, m->gear[q] - 1, m->ctl_u[m->r_ctl[k]], &op);
         memcpy(m->r_op + (size_t)k * PT_OP_CHANNEL_COUNT, op.v, sizeof op.v);
