@@ -36,6 +36,7 @@ struct pt_powertrain {
     pt_planetary *planetary; /* planetary: one set per side */
     int32_t sides;         /* planetary: identical sets (and motors), 1 or 2 */
     double motor_ratio;    /* planetary: motor speed / sun speed (a reduction between them) */
+    double output_ratio;   /* planetary: ring speed / sprocket (wheel) speed (a final drive after the ring), 1 default */
     double generator_ratio;/* series: generator speed / engine speed */
     /* loads */
     double acc_mech_w;     /* mechanical accessory load on the running engine */

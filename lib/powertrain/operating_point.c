@@ -268,7 +268,10 @@ static void eval_planetary(const pt_powertrain *p, double w, double t, double dw
     const pt_planetary *pg = p->planetary;
     const pt_motor *m = p->motor;
     const pt_engine *e = p->engine;
-    const double n = (double)p->sides, k = pg->k, rm = p->motor_ratio;
+    const double n = (double)p->sides, k = pg->k, rm = p->motor_ratio, ro = p->output_ratio;
+    /* a final drive of ratio ro (lossless) between each ring and the sprocket */
+    w *= ro;
+    t /= ro;
     double t_side = t / n;
     double wm, ws, wc, tc, ts;
     bool engine_on = u > -2.0;
@@ -322,7 +325,7 @@ static void eval_planetary(const pt_powertrain *p, double w, double t, double dw
     double tm = ts / rm, pel;
     int rmot = motor_point(m, wm, tm, &pel);
     if (rmot && !op->v[PT_OP_INFEASIBLE]) op->v[PT_OP_INFEASIBLE] = rmot;
-    if (t < 0.0 && t_side * n > t) op->v[PT_OP_BRAKE_TORQUE] = t_side * n - t;
+    if (t < 0.0 && t_side * n > t) op->v[PT_OP_BRAKE_TORQUE] = (t_side * n - t) * ro; /* at the sprocket */
     op->v[PT_OP_MOTOR_SPEED] = wm;
     op->v[PT_OP_MOTOR_TORQUE] = tm;
     op->v[PT_OP_MOTOR_POWER] = n * pel;

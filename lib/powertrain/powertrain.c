@@ -145,6 +145,7 @@ static pt_status build(void **out, pt_jobj *o)
         int32_t dflt = p->vehicle->body == PT_VEHICLE_TRACKED ? 2 : 1;
         s = pt_jint_opt(o, "sides", 1, 2, dflt, &p->sides);
         if (s == PT_OK) s = pt_jnum_opt(o, "motor_ratio", PT_GT(0), 1.0, &p->motor_ratio);
+        if (s == PT_OK) s = pt_jnum_opt(o, "output_ratio", PT_GT(0), 1.0, &p->output_ratio);
         if (s == PT_OK && (p->planetary->engine != 1 || p->planetary->motor != 0 || p->planetary->output != 2))
             s = pt_error(PT_E_UNSUPPORTED, "%s: the planetary architecture needs the engine on the carrier, the motor on "
                                            "the sun and the output on the ring (paper 002)",
@@ -201,7 +202,8 @@ pt_status pt_powertrain_to_json(char *buf, size_t cap, size_t *needed, const pt_
     ok = ok && add_component(r, "clutch", p->clutch, (to_json_fn)pt_clutch_to_json);
     ok = ok && add_component(r, "coupler", p->coupler, (to_json_fn)pt_coupler_to_json);
     ok = ok && add_component(r, "planetary", p->planetary, (to_json_fn)pt_planetary_to_json);
-    if (ok && p->planetary) ok = pt_jw_int(r, "sides", p->sides) && pt_jw_num(r, "motor_ratio", p->motor_ratio);
+    if (ok && p->planetary) ok = pt_jw_int(r, "sides", p->sides) && pt_jw_num(r, "motor_ratio", p->motor_ratio) &&
+                                 (p->output_ratio == 1.0 || pt_jw_num(r, "output_ratio", p->output_ratio));
     if (ok && (p->acc_mech_w > 0 || p->acc_elec_w > 0)) {
         cJSON *acc = cJSON_AddObjectToObject(r, "accessories");
         ok = acc && pt_jw_num(acc, "mechanical_w", p->acc_mech_w) && pt_jw_num(acc, "electrical_w", p->acc_elec_w);
