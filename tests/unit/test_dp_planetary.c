@@ -15,12 +15,22 @@
 
 #include "components/battery.h"
 #include "components/cycle.h"
+#include "components/gearbox.h"
+#include "components/planetary.h"
 #include "powertrain/model.h"
 
 static pt_powertrain *hetv(void)
 {
     pt_powertrain *p = NULL;
     CHECK_OK(pt_powertrain_new_from_file(&p, PT_SOURCE_DIR "/examples/vehicles/paper002_hetv.json"));
+    return p;
+}
+
+/* The same with the 4:1 final drive after the rings (the sizing study's base). */
+static pt_powertrain *hetv_fd4(void)
+{
+    pt_powertrain *p = NULL;
+    CHECK_OK(pt_powertrain_new_from_file(&p, PT_SOURCE_DIR "/examples/vehicles/paper002_hetv_fd4.json"));
     return p;
 }
 
@@ -95,10 +105,8 @@ static void test_base_infeasible(void)
     pt_powertrain_free(p);
 }
 
-static void test_cycle_modes(void)
+static void test_cycle_modes(pt_powertrain *p, const char *what)
 {
-    pt_powertrain *p = hetv();
-    scale_electric(p, 3.14);
     pt_cycle *c = hetv_cycle();
     pt_dpmodel *m = NULL;
     CHECK_OK(pt_dpmodel_new(&m, p, c));
@@ -133,10 +141,10 @@ static void test_cycle_modes(void)
     CHECK(smin >= 0.5 - 1e-12 && smax <= 0.8 + 1e-12);
     /* paper 002's five modes all occur */
     for (int md = PT_MODE_ENGINE_ONLY; md <= PT_MODE_REGEN; ++md) CHECK(count[md] > 0);
-    printf("paper002 cycle, DP 61 x (21 x 5 + 1): fuel %.1f g over %.2f km, SOC %.4f -> %.4f (range %.3f-%.3f); "
+    printf("%s on the paper002 cycle, DP 61 x (21 x 5 + 1): fuel %.1f g over %.2f km, SOC %.4f -> %.4f (range %.3f-%.3f); "
            "modes: engine only %d, motor only %d, hybrid %d, charging %d, regen %d, braking %d, standstill %d; "
            "precompute %.3f s, solve %.3f s\n",
-           fig(m, PT_DPM_FUEL_G), fig(m, PT_DPM_DISTANCE_M) / 1e3, soc[0], soc[N], smin, smax,
+           what, fig(m, PT_DPM_FUEL_G), fig(m, PT_DPM_DISTANCE_M) / 1e3, soc[0], soc[N], smin, smax,
            count[PT_MODE_ENGINE_ONLY], count[PT_MODE_MOTOR_ONLY], count[PT_MODE_HYBRID], count[PT_MODE_CHARGING],
            count[PT_MODE_REGEN], count[PT_MODE_BRAKING], count[PT_MODE_STANDSTILL],
            fig(m, PT_DPM_PRECOMPUTE_TIME_S), fig(m, PT_DPM_SOLVE_TIME_S));
@@ -277,11 +285,36 @@ static void test_same_as_public_callback(void)
     pt_powertrain_free(p);
 }
 
+/* The final drive after the rings (output_ratio r): with the motor at rest
+ * (u = 0, w_s = 0) eq. 18 gives w_c = k/(1 + k) w_ring, w_ring = r v / R, and
+ * w_e = i_1 w_c; eq. 19-20 give T_e = T_ring (1 + k)/k / (i_1 eta_gb) with
+ * the sprocket torque T = F R shared by the sides and divided by r. */
+static void test_output_ratio(void)
+{
+    pt_powertrain *p = NULL;
+    CHECK_OK(pt_powertrain_new_from_file(&p, PT_SOURCE_DIR "/examples/vehicles/paper002_hetv_fd4.json"));
+    CHECK(p->output_ratio == 4.0);
+    const double v = 5.0, k = p->planetary->k, R = p->radius, i1 = p->gearbox->ratio[0];
+    double op[PT_OP_CHANNEL_COUNT];
+    CHECK_OK(pt_powertrain_operating_point(op, PT_OP_CHANNEL_COUNT, p, v, 0.0, 0.0, 1, 0.0));
+    CHECK_REL(op[PT_OP_ENGINE_SPEED], i1 * k / (1.0 + k) * 4.0 * v / R, 1e-12);
+    double F = 0;
+    CHECK_OK(pt_vehicle_tractive_force(&F, NULL, p->vehicle, v, 0.0, 0.0));
+    double te = F * R / 4.0 * (1.0 + k) / k / (i1 * p->gearbox->eta_fwd[0]);
+    CHECK_REL(op[PT_OP_ENGINE_TORQUE], te, 1e-9);
+    CHECK(op[PT_OP_MODE] == PT_MODE_ENGINE_ONLY);
+    pt_powertrain_free(p);
+}
+
 int main(void)
 {
+    test_output_ratio();
     test_controls();
     test_base_infeasible();
-    test_cycle_modes();
+    pt_powertrain *p = hetv();
+    scale_electric(p, 3.14);
+    test_cycle_modes(p, "motors and battery x 3.14, no final drive");
+    test_cycle_modes(hetv_fd4(), "paper002_hetv_fd4");
     test_same_as_public_callback();
     return pt_test_done("dp_planetary");
 }
