@@ -54,5 +54,6 @@
 #include <powertrain/sim.h>
 #include <powertrain/backward.h>
 #include <powertrain/dpmodel.h>
+#include <powertrain/sizing.h>
 
 #endif /* POWERTRAIN_H */

@@ -14,6 +14,7 @@
 #include "powertrain/model.h"
 #include "analysis/ems.h"
 #include "analysis/perf_internal.h"
+#include "analysis/sizing_internal.h"
 
 /* A powertrain document: the powertrain with its "control" object, as the
  * cycle simulation reads them, and its "targets", as the performance check. */
@@ -38,5 +39,6 @@ const pt_check_entry pt_check_entries[] = {
     {"battery", pt_battery_describe},
     {"engine", pt_engine_describe},
     {"powertrain", describe_powertrain},
+    {"study", pt_sizing_describe},
 };
 const size_t pt_check_entry_count = sizeof pt_check_entries / sizeof pt_check_entries[0];

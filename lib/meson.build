@@ -14,6 +14,7 @@ pt_sources = files(
   'analysis/backward.c',
   'analysis/ems_rules.c',
   'analysis/dp_powertrain.c',
+  'analysis/sizing.c',
   'check.c',
   'powertrain/operating_point.c',
   'powertrain/powertrain.c',

@@ -16,6 +16,7 @@ pt_public_headers = files(
   'check.h',
   'dp.h',
   'dpmodel.h',
+  'sizing.h',
   'clutch.h',
   'coupler.h',
   'cycle.h',

@@ -1,0 +1,983 @@
+/* Component sizing by the hybridization factor (paper 002 Sec. 2.3, 3):
+ * scaled configurations of a base powertrain solved by the built-in DP, the
+ * sweep over engine displacement at constant total power, per terrain
+ * segment, and the parameter sensitivity. See include/powertrain/sizing.h.
+ *
+ * A configuration is a shallow copy of the base powertrain struct with its
+ * engine, motor and battery replaced by scaled copies (owned by the
+ * configuration; the other components are the base's, borrowed): no JSON
+ * round trip, and the DP reads it as any powertrain. */
+#include <powertrain/sizing.h>
+
+#include <math.h>
+#include <pthread.h>
+#include <stdbool.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include <powertrain/dpmodel.h>
+#include <powertrain/perf.h>
+
+#include "analysis/sizing_internal.h"
+#include "components/battery.h"
+#include "components/cycle.h"
+#include "components/engine.h"
+#include "components/motor.h"
+#include "core/error.h"
+#include "core/json.h"
+#include "powertrain/model.h"
+
+#define SZ_MAX_POINTS 1000
+#define SZ_PERF_RTOL 1e-6
+
+static const char *const param_names[] = {"battery_capacity", "bore_to_stroke", "displacement", "motor_torque"};
+enum { N_PARAMS = 4 };
+
+struct pt_sizing {
+    const pt_powertrain *base;
+    const pt_cycle *cycle;
+    pt_powertrain *own_base;
+    pt_cycle *own_cycle;
+    int32_t motors;
+    double pe0, pem0, vd0, bs0, q0;
+    /* parameters */
+    double total; /* NaN: base total */
+    int32_t n_x, n_s, threads;
+    double soc0;
+    /* the base's performance (no targets document) */
+    double base_top, base_grade;
+    bool perf_ok; /* the performance analysis covers the architecture */
+    /* last sweep */
+    double *pts;
+    size_t npts;
+    /* study document */
+    bool study;
+    double *factors;
+    size_t nfactors;
+    bool segments;
+    int32_t sens[N_PARAMS];
+    size_t nsens;
+    double *changes;
+    size_t nchanges;
+    char *report;
+};
+
+static double now_s(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static double r_total(const pt_sizing *s) { return isnan(s->total) ? s->pe0 + s->pem0 : s->total; }
+
+/* ---- configurations -------------------------------------------------------- */
+
+typedef struct config {
+    pt_powertrain p; /* shallow copy of the base with e, m, b */
+    pt_engine *e;
+    pt_motor *m;
+    pt_battery *b;
+} config;
+
+static void config_free(config *c)
+{
+    pt_engine_free(c->e);
+    pt_motor_free(c->m);
+    pt_battery_free(c->b);
+    c->e = NULL;
+    c->m = NULL;
+    c->b = NULL;
+}
+
+/* A configuration: engine at displacement d V_d0 (then bore/stroke x bs),
+ * motors at torque factor mf (NaN: the constant total power), battery
+ * capacity x bf relative to the base (NaN: = mf). Fills fields 0-6. */
+static pt_status config_build(config *c, const pt_sizing *s, double d, double mf, double bf, double bs, double *f)
+{
+    char a[32], b[32], e[32];
+    memset(c, 0, sizeof *c);
+    if (!(d > 0.0 && d <= 10.0))
+        return pt_error(PT_E_RANGE, "sizing: displacement factor: expected a number in (0, 10], got %s",
+                        pt_fmt_double(a, d));
+    pt_status st = pt_engine_scale_displacement(&c->e, s->base->engine, d * s->vd0);
+    if (st == PT_OK && bs != 1.0) {
+        pt_engine *e2 = NULL;
+        st = pt_engine_scale_bore_to_stroke(&e2, c->e, s->bs0 * bs);
+        pt_engine_free(c->e);
+        c->e = e2;
+    }
+    if (st != PT_OK) {
+        config_free(c);
+        return st;
+    }
+    const double pe = c->e->rated_power_w;
+    if (isnan(mf)) {
+        mf = (r_total(s) - pe) / s->pem0;
+        if (!(mf > 0.0)) {
+            config_free(c);
+            return pt_error(PT_E_RANGE,
+                            "sizing: the total power %s W leaves no motor power beside the engine's %s W "
+                            "(displacement factor %s)",
+                            pt_fmt_double(a, r_total(s)), pt_fmt_double(b, round(pe * 10.0) / 10.0),
+                            pt_fmt_double(e, d));
+        }
+    }
+    if (!(mf > 0.0 && mf <= 100.0)) {
+        config_free(c);
+        return pt_error(PT_E_RANGE, "sizing: motor torque factor: expected a number in (0, 100], got %s",
+                        pt_fmt_double(a, mf));
+    }
+    if (isnan(bf)) bf = mf;
+    st = pt_motor_scale(&c->m, s->base->motor, mf, 1.0);
+    if (st == PT_OK) st = pt_battery_scale_capacity(&c->b, s->base->battery, bf);
+    if (st != PT_OK) {
+        config_free(c);
+        return st;
+    }
+    c->p = *s->base;
+    c->p.engine = c->e;
+    c->p.motor = c->m;
+    c->p.battery = c->b;
+    double pem = 0.0;
+    pt_motor_param(&pem, c->m, PT_MOTOR_PEAK_POWER_W);
+    pem *= s->motors;
+    for (int i = 0; i < PT_SZF_COUNT; ++i) f[i] = 0.0;
+    f[PT_SZF_DISPLACEMENT_FACTOR] = d;
+    f[PT_SZF_HF] = pem / (pem + pe); /* eq. 1 */
+    f[PT_SZF_ENGINE_POWER_W] = pe;
+    f[PT_SZF_MOTOR_POWER_W] = pem;
+    f[PT_SZF_MOTOR_TORQUE_FACTOR] = mf;
+    f[PT_SZF_BATTERY_CAPACITY_AH] = c->b->q_ah;
+    f[PT_SZF_DISPLACEMENT_M3] = c->e->displacement_m3;
+    f[PT_SZF_INFEASIBLE_STAGE] = -1;
+    f[PT_SZF_INFEASIBLE_REASON] = -1;
+    return PT_OK;
+}
+
+/* Hybrid-mode top speed and maximum gradeability (0 where not defined);
+ * false where the performance analysis does not cover the architecture. */
+static bool perf_of(const pt_powertrain *p, double *top, double *grade)
+{
+    *top = 0.0;
+    *grade = 0.0;
+    if (pt_perf_top_speed(top, NULL, NULL, p, PT_DRIVE_HYBRID) != PT_OK) {
+        pt_clear_error();
+        return false;
+    }
+    if (pt_perf_max_grade(grade, NULL, NULL, NULL, NULL, p, PT_DRIVE_HYBRID, 0) != PT_OK) *grade = 0.0;
+    if (!isfinite(*top)) *top = 0.0;
+    if (!isfinite(*grade)) *grade = 0.0;
+    return true;
+}
+
+/* Performance flags: the targets document, else the base's figures. */
+static int32_t perf_flags(const pt_sizing *s, const pt_powertrain *p, double *f)
+{
+    if (!perf_of(p, &f[PT_SZF_TOP_SPEED_M_S], &f[PT_SZF_MAX_GRADE]) && !s->base->targets) return 0;
+    if (s->base->targets) {
+        int32_t fails = 0;
+        size_t needed = 0;
+        char small[8];
+        pt_status st = pt_perf_check_text(small, sizeof small, &needed, &fails, p, 0);
+        if (st == PT_E_BUFFER_TOO_SMALL) {
+            char *buf = malloc(needed);
+            st = buf ? pt_perf_check_text(buf, needed, &needed, &fails, p, 0) : PT_E_NOMEM;
+            free(buf);
+        }
+        return st != PT_OK || fails > 0 ? PT_SZ_FLAG_TARGETS : 0;
+    }
+    int32_t fl = 0;
+    if (f[PT_SZF_TOP_SPEED_M_S] < s->base_top * (1.0 - SZ_PERF_RTOL)) fl |= PT_SZ_FLAG_TOP_SPEED;
+    if (f[PT_SZF_MAX_GRADE] < s->base_grade * (1.0 - SZ_PERF_RTOL)) fl |= PT_SZ_FLAG_GRADE;
+    return fl;
+}
+
+/* The DP of a configuration on a cycle (single-threaded: the sweep runs
+ * configurations in parallel). Fills fields 7-10 and 13-24. */
+static void config_dp(const pt_sizing *s, const config *c, const pt_cycle *cyc, double *f)
+{
+    double t0 = now_s();
+    pt_dpmodel *m = NULL;
+    pt_status st = pt_dpmodel_new(&m, &c->p, cyc);
+    if (st == PT_OK) st = pt_dpmodel_set_param(m, PT_DPM_SOC_POINTS, s->n_x);
+    if (st == PT_OK) st = pt_dpmodel_set_param(m, PT_DPM_SPLIT_POINTS, s->n_s);
+    if (st == PT_OK && !isnan(s->soc0)) st = pt_dpmodel_set_param(m, PT_DPM_SOC_INITIAL, s->soc0);
+    if (st == PT_OK) st = pt_dpmodel_solve(m);
+    f[PT_SZF_DP_STATUS] = st;
+    f[PT_SZF_DISTANCE_M] = 0.0;
+    for (size_t k = 0; k + 1 < cyc->n; ++k) f[PT_SZF_DISTANCE_M] += cyc->v_mean_m_s[k] * cyc->dt_s;
+    if (st == PT_OK) {
+        double fuel = 0.0, soc = 0.0;
+        pt_dpmodel_figure(&fuel, m, PT_DPM_FUEL_G);
+        pt_dpmodel_figure(&soc, m, PT_DPM_SOC_FINAL);
+        f[PT_SZF_FUEL_G] = fuel;
+        double litres = fuel / c->e->density_g_l;
+        double km = f[PT_SZF_DISTANCE_M] * 1e-3;
+        f[PT_SZF_FUEL_L_100KM] = km > 0.0 ? 100.0 * litres / km : 0.0;
+        f[PT_SZF_SOC_FINAL] = soc;
+        size_t n = pt_cycle_steps(cyc), needed = 0;
+        double *mode = malloc(n * sizeof *mode);
+        if (mode && pt_dpmodel_series(mode, n, &needed, m, PT_DPM_SERIES_OP + PT_OP_MODE) == PT_OK)
+            for (size_t k = 0; k < n; ++k) {
+                int md = (int)mode[k];
+                if (md >= 0 && md < 7) f[PT_SZF_MODE_STEPS + md] += 1.0;
+            }
+        free(mode);
+    } else {
+        f[PT_SZF_FLAGS] = (double)((int32_t)f[PT_SZF_FLAGS] | PT_SZ_FLAG_INFEASIBLE);
+        int32_t stage = -1, reason = -1;
+        if (m && pt_dpmodel_infeasibility(&stage, &reason, m) == PT_OK) {
+            f[PT_SZF_INFEASIBLE_STAGE] = stage;
+            f[PT_SZF_INFEASIBLE_REASON] = reason;
+        }
+    }
+    pt_dpmodel_free(m);
+    f[PT_SZF_DP_TIME_S] = now_s() - t0;
+}
+
+/* ---- jobs (one configuration each), in parallel ----------------------------- */
+
+typedef struct job {
+    double d, mf, bf, bs;
+    const pt_cycle *cyc;
+    double f[PT_SZF_COUNT];
+} job;
+
+typedef struct runner {
+    const pt_sizing *s;
+    job *jobs;
+    size_t n, stride, first;
+} runner;
+
+static void run_job(const pt_sizing *s, job *j)
+{
+    config c;
+    pt_status st = config_build(&c, s, j->d, j->mf, j->bf, j->bs, j->f);
+    if (st != PT_OK) { /* cannot be built (no motor power left): flagged */
+        for (int i = 0; i < PT_SZF_COUNT; ++i) j->f[i] = 0.0;
+        j->f[PT_SZF_DISPLACEMENT_FACTOR] = j->d;
+        j->f[PT_SZF_FLAGS] = PT_SZ_FLAG_INFEASIBLE;
+        j->f[PT_SZF_DP_STATUS] = st;
+        j->f[PT_SZF_INFEASIBLE_STAGE] = -1;
+        j->f[PT_SZF_INFEASIBLE_REASON] = -1;
+        return;
+    }
+    j->f[PT_SZF_FLAGS] = perf_flags(s, &c.p, j->f);
+    config_dp(s, &c, j->cyc, j->f);
+    config_free(&c);
+}
+
+static void *runner_main(void *arg)
+{
+    runner *r = arg;
+    for (size_t i = r->first; i < r->n; i += r->stride) run_job(r->s, &r->jobs[i]);
+    return NULL;
+}
+
+/* Every job, at most s->threads at a time (job i on worker i mod T): each
+ * job's result depends on its inputs only, so on no thread count. */
+static pt_status run_jobs(const pt_sizing *s, job *jobs, size_t n)
+{
+    size_t t = (size_t)s->threads < n ? (size_t)s->threads : n;
+    if (t <= 1) {
+        for (size_t i = 0; i < n; ++i) run_job(s, &jobs[i]);
+        return PT_OK;
+    }
+    pthread_t th[64];
+    runner r[64];
+    size_t started = 0;
+    for (size_t w = 0; w < t; ++w) {
+        r[w] = (runner){s, jobs, n, t, w};
+        if (w == 0) continue;
+        if (pthread_create(&th[w], NULL, runner_main, &r[w]) != 0) break;
+        started = w;
+    }
+    /* workers that could not start: their jobs run here */
+    for (size_t w = started + 1; w < t; ++w) runner_main(&r[w]);
+    runner_main(&r[0]);
+    for (size_t w = 1; w <= started; ++w) pthread_join(th[w], NULL);
+    return PT_OK;
+}
+
+/* ---- segments ---------------------------------------------------------------- */
+
+/* The steps of c whose sample carries terrain id `terrain`, joined into one
+ * cycle (per-step values and labels copied; sample speeds those of the
+ * steps' first samples, the last one the end of the last step). */
+static pt_status segment_cycle(pt_cycle **out, const pt_cycle *c, int32_t terrain)
+{
+    *out = NULL;
+    size_t steps = 0, N = pt_cycle_steps(c);
+    for (size_t k = 0; k < N; ++k) steps += pt_cycle_terrain_at(c, k) == terrain;
+    if (steps == 0)
+        return pt_error(PT_E_RANGE, "sizing: no step of cycle \"%s\" is on terrain %d",
+                        c->name[0] ? c->name : "(unnamed)", terrain);
+    pt_cycle *s = calloc(1, sizeof *s);
+    if (!s) return pt_error(PT_E_NOMEM, "sizing: out of memory");
+    size_t n = steps + 1;
+    s->n = n;
+    s->t0_s = 0.0;
+    s->dt_s = c->dt_s;
+    s->time_s = calloc(n, sizeof(double));
+    s->speed_m_s = calloc(n, sizeof(double));
+    s->grade = calloc(n, sizeof(double));
+    s->v_mean_m_s = calloc(n - 1, sizeof(double));
+    s->accel_m_s2 = calloc(n - 1, sizeof(double));
+    s->grade_mean = calloc(n - 1, sizeof(double));
+    s->turn_radius_m = calloc(n, sizeof(double));
+    s->terrain = calloc(n, sizeof(int32_t));
+    if (!s->time_s || !s->speed_m_s || !s->grade || !s->v_mean_m_s || !s->accel_m_s2 || !s->grade_mean ||
+        !s->turn_radius_m || !s->terrain) {
+        pt_cycle_free(s);
+        return pt_error(PT_E_NOMEM, "sizing: out of memory for %zu samples", n);
+    }
+    size_t j = 0;
+    for (size_t k = 0; k < N; ++k) {
+        if (pt_cycle_terrain_at(c, k) != terrain) continue;
+        s->time_s[j] = (double)j * c->dt_s;
+        s->speed_m_s[j] = c->speed_m_s[k];
+        s->grade[j] = c->grade[k];
+        s->v_mean_m_s[j] = c->v_mean_m_s[k];
+        s->accel_m_s2[j] = c->accel_m_s2[k];
+        s->grade_mean[j] = c->grade_mean[k];
+        s->turn_radius_m[j] = pt_cycle_turn_radius_at(c, k);
+        s->terrain[j] = terrain;
+        s->speed_m_s[j + 1] = c->speed_m_s[k + 1];
+        s->grade[j + 1] = c->grade[k + 1];
+        ++j;
+    }
+    s->time_s[steps] = (double)steps * c->dt_s;
+    s->terrain[steps] = terrain;
+    s->has_grade = c->has_grade;
+    snprintf(s->name, sizeof s->name, "%.40s/terrain%d", c->name, terrain);
+    *out = s;
+    return PT_OK;
+}
+
+/* ---- lifetime -------------------------------------------------------------- */
+
+static pt_status sizing_init(pt_sizing **out, const pt_powertrain *p, const pt_cycle *c)
+{
+    *out = NULL;
+    if (!p->engine || !p->motor || !p->battery)
+        return pt_error(PT_E_UNSUPPORTED, "sizing: the base powertrain needs an engine, a motor and a battery");
+    if (p->engine->model != PT_ENGINE_WILLANS)
+        return pt_error(PT_E_UNSUPPORTED,
+                        "sizing: the base engine is a map engine: the displacement scaling needs a Willans engine");
+    if (!(c->dt_s > 0.0) || c->n < 2)
+        return pt_error(PT_E_UNSUPPORTED, "sizing: the cycle needs at least one step of positive length");
+    pt_sizing *s = calloc(1, sizeof *s);
+    if (!s) return pt_error(PT_E_NOMEM, "sizing: out of memory");
+    s->base = p;
+    s->cycle = c;
+    s->motors = p->arch == PT_ARCH_PLANETARY ? p->sides : 1;
+    s->pe0 = p->engine->rated_power_w;
+    pt_motor_param(&s->pem0, p->motor, PT_MOTOR_PEAK_POWER_W);
+    s->pem0 *= s->motors;
+    s->vd0 = p->engine->displacement_m3;
+    double params[7];
+    int32_t cyl = 0;
+    double stroke = 0.0;
+    pt_engine_willans_parameters(params, &stroke, &s->bs0, &cyl, p->engine);
+    s->q0 = p->battery->q_ah;
+    s->total = (double)NAN;
+    s->n_x = 61;
+    s->n_s = 41;
+    s->threads = 1;
+    s->soc0 = (double)NAN;
+    s->perf_ok = perf_of(p, &s->base_top, &s->base_grade);
+    *out = s;
+    return PT_OK;
+}
+
+pt_status pt_sizing_new(pt_sizing **out, const pt_powertrain *base, const pt_cycle *cycle)
+{
+    if (!out) return pt_error(PT_E_INVALID_ARG, "pt_sizing_new: out is NULL");
+    *out = NULL;
+    if (!base || !cycle) return pt_error(PT_E_INVALID_ARG, "pt_sizing_new: NULL argument");
+    return sizing_init(out, base, cycle);
+}
+
+void pt_sizing_free(pt_sizing *s)
+{
+    if (!s) return;
+    free(s->pts);
+    free(s->factors);
+    free(s->changes);
+    free(s->report);
+    pt_powertrain_free(s->own_base);
+    pt_cycle_free(s->own_cycle);
+    free(s);
+}
+
+typedef struct sz_param_info {
+    pt_sizing_param id;
+    const char *name;
+    double lo, hi;
+    bool integer, nan_ok;
+} sz_param_info;
+
+static const sz_param_info sz_params[] = {
+    {PT_SZ_TOTAL_POWER_W, "PT_SZ_TOTAL_POWER_W", 1, 1e9, false, true},
+    {PT_SZ_SOC_POINTS, "PT_SZ_SOC_POINTS", 2, 100000, true, false},
+    {PT_SZ_SPLIT_POINTS, "PT_SZ_SPLIT_POINTS", 1, 10001, true, false},
+    {PT_SZ_SOC_INITIAL, "PT_SZ_SOC_INITIAL", 0, 1, false, true},
+    {PT_SZ_THREADS, "PT_SZ_THREADS", 1, 64, true, false},
+};
+
+pt_status pt_sizing_set_param(pt_sizing *s, pt_sizing_param param, double value)
+{
+    if (!s) return pt_error(PT_E_INVALID_ARG, "pt_sizing_set_param: sizing is NULL");
+    const sz_param_info *pi = NULL;
+    for (size_t i = 0; i < sizeof sz_params / sizeof *sz_params; ++i)
+        if (sz_params[i].id == param) pi = &sz_params[i];
+    if (!pi) return pt_error(PT_E_INVALID_ARG, "pt_sizing_set_param: unknown parameter %d", (int)param);
+    char a[32], b[32], v[32];
+    bool ok = isnan(value) ? pi->nan_ok
+                           : (isfinite(value) && value >= pi->lo && value <= pi->hi &&
+                              (!pi->integer || value == floor(value)));
+    if (!ok)
+        return pt_error(PT_E_RANGE, "%s: expected %s in [%s, %s]%s, got %s", pi->name,
+                        pi->integer ? "an integer" : "a number", pt_fmt_double(a, pi->lo), pt_fmt_double(b, pi->hi),
+                        pi->nan_ok ? " or NaN (default)" : "", pt_fmt_double(v, value));
+    switch (param) {
+    case PT_SZ_TOTAL_POWER_W: s->total = value; break;
+    case PT_SZ_SOC_POINTS: s->n_x = (int32_t)value; break;
+    case PT_SZ_SPLIT_POINTS: s->n_s = (int32_t)value; break;
+    case PT_SZ_SOC_INITIAL: s->soc0 = value; break;
+    case PT_SZ_THREADS: s->threads = (int32_t)value; break;
+    }
+    free(s->report); /* a study report is for the parameters it ran with */
+    s->report = NULL;
+    return PT_OK;
+}
+
+pt_status pt_sizing_get_param(double *out, const pt_sizing *s, pt_sizing_param param)
+{
+    if (!out || !s) return pt_error(PT_E_INVALID_ARG, "pt_sizing_get_param: NULL argument");
+    switch (param) {
+    case PT_SZ_TOTAL_POWER_W: *out = r_total(s); break;
+    case PT_SZ_SOC_POINTS: *out = s->n_x; break;
+    case PT_SZ_SPLIT_POINTS: *out = s->n_s; break;
+    case PT_SZ_SOC_INITIAL:
+        *out = isnan(s->soc0) ? 0.5 * (s->base->battery->spec.soc_min + s->base->battery->spec.soc_max) : s->soc0;
+        break;
+    case PT_SZ_THREADS: *out = s->threads; break;
+    default: return pt_error(PT_E_INVALID_ARG, "pt_sizing_get_param: unknown parameter %d", (int)param);
+    }
+    return PT_OK;
+}
+
+/* ---- queries --------------------------------------------------------------- */
+
+pt_status pt_sizing_configuration(double *out, size_t cap, const pt_sizing *s, double d, double mf)
+{
+    if (!out || !s) return pt_error(PT_E_INVALID_ARG, "pt_sizing_configuration: NULL argument");
+    if (cap < PT_SZF_COUNT)
+        return pt_error(PT_E_INVALID_ARG, "pt_sizing_configuration: %d values needed, capacity %zu", PT_SZF_COUNT,
+                        cap);
+    config c;
+    pt_status st = config_build(&c, s, d, mf, (double)NAN, 1.0, out);
+    if (st != PT_OK) return st;
+    out[PT_SZF_FLAGS] = perf_flags(s, &c.p, out);
+    config_free(&c);
+    return PT_OK;
+}
+
+pt_status pt_sizing_sweep(pt_sizing *s, const double *factors, size_t n, int32_t terrain)
+{
+    if (!s || !factors) return pt_error(PT_E_INVALID_ARG, "pt_sizing_sweep: NULL argument");
+    if (n == 0 || n > SZ_MAX_POINTS)
+        return pt_error(PT_E_INVALID_ARG, "pt_sizing_sweep: expected 1 to %d factors, got %zu", SZ_MAX_POINTS, n);
+    char a[32];
+    for (size_t i = 0; i < n; ++i)
+        if (!(factors[i] > 0.0 && factors[i] <= 10.0))
+            return pt_error(PT_E_RANGE, "pt_sizing_sweep: factors[%zu]: expected a number in (0, 10], got %s", i,
+                            pt_fmt_double(a, factors[i]));
+    pt_cycle *seg = NULL;
+    const pt_cycle *cyc = s->cycle;
+    if (terrain >= 0) {
+        pt_status st = segment_cycle(&seg, s->cycle, terrain);
+        if (st != PT_OK) return st;
+        cyc = seg;
+    } else if (terrain != -1) {
+        return pt_error(PT_E_RANGE, "pt_sizing_sweep: terrain: expected -1 (whole cycle) or an id >= 0, got %d",
+                        terrain);
+    }
+    job *jobs = calloc(n, sizeof *jobs);
+    if (!jobs) {
+        pt_cycle_free(seg);
+        return pt_error(PT_E_NOMEM, "sizing: out of memory");
+    }
+    for (size_t i = 0; i < n; ++i) jobs[i] = (job){factors[i], (double)NAN, (double)NAN, 1.0, cyc, {0}};
+    run_jobs(s, jobs, n);
+    double *pts = malloc(n * PT_SZF_COUNT * sizeof *pts);
+    if (!pts) {
+        free(jobs);
+        pt_cycle_free(seg);
+        return pt_error(PT_E_NOMEM, "sizing: out of memory");
+    }
+    for (size_t i = 0; i < n; ++i) memcpy(pts + i * PT_SZF_COUNT, jobs[i].f, sizeof jobs[i].f);
+    free(jobs);
+    pt_cycle_free(seg);
+    free(s->pts);
+    s->pts = pts;
+    s->npts = n;
+    return PT_OK;
+}
+
+size_t pt_sizing_point_count(const pt_sizing *s) { return s ? s->npts : 0; }
+
+pt_status pt_sizing_point(double *out, size_t cap, const pt_sizing *s, size_t i)
+{
+    if (!out || !s) return pt_error(PT_E_INVALID_ARG, "pt_sizing_point: NULL argument");
+    if (cap < PT_SZF_COUNT)
+        return pt_error(PT_E_INVALID_ARG, "pt_sizing_point: %d values needed, capacity %zu", PT_SZF_COUNT, cap);
+    if (i >= s->npts)
+        return pt_error(PT_E_RANGE, "pt_sizing_point: index %zu out of range (%zu points)", i, s->npts);
+    memcpy(out, s->pts + i * PT_SZF_COUNT, PT_SZF_COUNT * sizeof *out);
+    return PT_OK;
+}
+
+pt_status pt_sizing_optimum(size_t *out, const pt_sizing *s)
+{
+    if (!out || !s) return pt_error(PT_E_INVALID_ARG, "pt_sizing_optimum: NULL argument");
+    if (!s->npts) return pt_error(PT_E_STATE, "pt_sizing_optimum: no sweep yet");
+    size_t best = s->npts;
+    for (size_t i = 0; i < s->npts; ++i) {
+        const double *f = s->pts + i * PT_SZF_COUNT;
+        if ((int32_t)f[PT_SZF_FLAGS] != 0) continue;
+        if (best == s->npts || f[PT_SZF_FUEL_G] < s->pts[best * PT_SZF_COUNT + PT_SZF_FUEL_G]) best = i;
+    }
+    if (best == s->npts)
+        return pt_error(PT_E_INFEASIBLE, "pt_sizing_optimum: every one of the %zu configurations is flagged",
+                        s->npts);
+    *out = best;
+    return PT_OK;
+}
+
+pt_status pt_sizing_sensitivity(double *out_change, int32_t *out_ok, double *out_avg, pt_sizing *s,
+                                pt_sizing_parameter which, const double *changes, size_t n, double d)
+{
+    if (!out_change || !out_avg || !s || !changes)
+        return pt_error(PT_E_INVALID_ARG, "pt_sizing_sensitivity: NULL argument");
+    if ((int)which < 0 || (int)which >= N_PARAMS)
+        return pt_error(PT_E_INVALID_ARG, "pt_sizing_sensitivity: unknown parameter %d", (int)which);
+    if (n == 0 || n > SZ_MAX_POINTS)
+        return pt_error(PT_E_INVALID_ARG, "pt_sizing_sensitivity: expected 1 to %d changes, got %zu", SZ_MAX_POINTS,
+                        n);
+    char a[32];
+    for (size_t i = 0; i < n; ++i)
+        if (!(changes[i] > -1.0 && changes[i] <= 10.0))
+            return pt_error(PT_E_RANGE, "pt_sizing_sensitivity: changes[%zu]: expected a number in (-1, 10], got %s",
+                            i, pt_fmt_double(a, changes[i]));
+    /* the reference configuration (constant total power at d) */
+    double ref[PT_SZF_COUNT];
+    config c;
+    pt_status st = config_build(&c, s, d, (double)NAN, (double)NAN, 1.0, ref);
+    if (st != PT_OK) return st;
+    config_free(&c);
+    const double mf0 = ref[PT_SZF_MOTOR_TORQUE_FACTOR];
+    job *jobs = calloc(n + 1, sizeof *jobs);
+    if (!jobs) return pt_error(PT_E_NOMEM, "sizing: out of memory");
+    jobs[0] = (job){d, mf0, mf0, 1.0, s->cycle, {0}};
+    for (size_t i = 0; i < n; ++i) {
+        double k = 1.0 + changes[i];
+        job j = {d, mf0, mf0, 1.0, s->cycle, {0}};
+        switch (which) {
+        case PT_SZP_BATTERY_CAPACITY: j.bf = mf0 * k; break;
+        case PT_SZP_BORE_TO_STROKE: j.bs = k; break;
+        case PT_SZP_DISPLACEMENT: j.d = d * k; break;
+        case PT_SZP_MOTOR_TORQUE: j.mf = mf0 * k; break;
+        }
+        jobs[i + 1] = j;
+    }
+    run_jobs(s, jobs, n + 1);
+    if ((int32_t)jobs[0].f[PT_SZF_FLAGS] & PT_SZ_FLAG_INFEASIBLE) {
+        free(jobs);
+        return pt_error(PT_E_INFEASIBLE,
+                        "pt_sizing_sensitivity: the reference configuration (displacement factor %s) is infeasible",
+                        pt_fmt_double(a, d));
+    }
+    const double f0 = jobs[0].f[PT_SZF_FUEL_G];
+    double sum = 0.0;
+    int cnt = 0;
+    for (size_t i = 0; i < n; ++i) {
+        const double *f = jobs[i + 1].f;
+        bool ok = !((int32_t)f[PT_SZF_FLAGS] & PT_SZ_FLAG_INFEASIBLE) && f0 > 0.0;
+        out_change[i] = ok ? (f[PT_SZF_FUEL_G] - f0) / f0 : 0.0;
+        if (out_ok) out_ok[i] = ok;
+        if (ok && changes[i] != 0.0) {
+            sum += 100.0 * out_change[i] / (changes[i] / 0.1);
+            ++cnt;
+        }
+    }
+    *out_avg = cnt ? sum / cnt : 0.0;
+    free(jobs);
+    return PT_OK;
+}
+
+/* ---- the study document ------------------------------------------------------ */
+
+/* "dir/name" for a relative name and a directory ("" for the cwd). */
+static void resolve(char *buf, size_t cap, const char *dir, const char *name)
+{
+    if (!dir[0] || name[0] == '/') snprintf(buf, cap, "%s", name);
+    else snprintf(buf, cap, "%s/%s", dir, name);
+}
+
+static bool ends_with(const char *s, const char *suffix)
+{
+    size_t n = strlen(s), m = strlen(suffix);
+    return n >= m && strcmp(s + n - m, suffix) == 0;
+}
+
+static pt_status load_vehicle(pt_powertrain **out, const cJSON *item, const char *path, const char *dir)
+{
+    if (cJSON_IsObject(item)) {
+        char *text = cJSON_PrintUnformatted(item);
+        if (!text) return pt_error(PT_E_NOMEM, "sizing: out of memory");
+        pt_status st = pt_powertrain_new_from_json(out, text, strlen(text));
+        free(text);
+        return st;
+    }
+    if (!cJSON_IsString(item))
+        return pt_error(PT_E_SCHEMA, "%s: expected a file name, a built-in name or a powertrain object, got %s", path,
+                        pt_json_kind(item));
+    const char *name = item->valuestring;
+    if (ends_with(name, ".json")) {
+        char file[1024];
+        resolve(file, sizeof file, dir, name);
+        return pt_powertrain_new_from_file(out, file);
+    }
+    return pt_powertrain_new_builtin(out, name);
+}
+
+static pt_status load_cycle(pt_cycle **out, const cJSON *item, const char *path, const char *dir)
+{
+    if (cJSON_IsString(item) && (ends_with(item->valuestring, ".csv") || ends_with(item->valuestring, ".json"))) {
+        char file[1024];
+        resolve(file, sizeof file, dir, item->valuestring);
+        return ends_with(file, ".csv") ? pt_cycle_new_from_csv_file(out, file, 0.0) : pt_cycle_new_from_file(out, file);
+    }
+    return pt_cycle_from_item(out, item, path);
+}
+
+/* Parse a study document into s (vehicle and cycle loaded, owned). */
+static pt_status study_parse(pt_sizing **out, const cJSON *doc, const char *dir)
+{
+    *out = NULL;
+    pt_jobj o;
+    pt_status st = pt_jobj_open(&o, doc, "");
+    if (st != PT_OK) return st;
+    const char *type = NULL;
+    st = pt_jstr(&o, "type", &type);
+    if (st != PT_OK) return st;
+    if (strcmp(type, "study") != 0)
+        return pt_error(PT_E_SCHEMA, "/type: expected \"study\", got \"%s\"", type);
+    const cJSON *vi = pt_jobj_take(&o, "vehicle");
+    if (!vi) return pt_error(PT_E_SCHEMA, "/vehicle: required key missing");
+    const cJSON *ci = pt_jobj_take(&o, "cycle");
+    if (!ci) return pt_error(PT_E_SCHEMA, "/cycle: required key missing");
+    pt_powertrain *p = NULL;
+    pt_cycle *c = NULL;
+    pt_sizing *s = NULL;
+    double *factors = NULL, *changes = NULL;
+    size_t nf = 0, nc = 0;
+    st = load_vehicle(&p, vi, "/vehicle", dir);
+    if (st == PT_OK) st = load_cycle(&c, ci, "/cycle", dir);
+    if (st == PT_OK) st = sizing_init(&s, p, c);
+    if (st != PT_OK) goto fail;
+    s->own_base = p;
+    s->own_cycle = c;
+    p = NULL;
+    c = NULL;
+    s->study = true;
+    /* sweep */
+    pt_jobj sw;
+    bool present = false;
+    st = pt_jobj_child(&sw, &o, "sweep", false, &present);
+    if (st == PT_OK && present) {
+        st = pt_jarr(&sw, "displacement_factors", PT_IN_OC(0.0, 10.0), 1, SZ_MAX_POINTS, &factors, &nf);
+        if (st == PT_OK) st = pt_jobj_finish(&sw);
+    } else if (st == PT_OK) {
+        nf = 11; /* paper 002: 100 % down to 50 % in 5 % steps */
+        factors = malloc(nf * sizeof *factors);
+        if (!factors) st = pt_error(PT_E_NOMEM, "sizing: out of memory");
+        for (size_t i = 0; factors && i < nf; ++i) factors[i] = 1.0 - 0.05 * (double)i;
+    }
+    if (st != PT_OK) goto fail;
+    st = pt_jbool_opt(&o, "segments", false, &s->segments);
+    if (st != PT_OK) goto fail;
+    pt_jobj se;
+    st = pt_jobj_child(&se, &o, "sensitivity", false, &present);
+    if (st == PT_OK && present) {
+        const cJSON *pa = pt_jobj_take(&se, "parameters");
+        if (!pa) st = pt_error(PT_E_SCHEMA, "/sensitivity/parameters: required key missing");
+        else if (!cJSON_IsArray(pa) || cJSON_GetArraySize(pa) < 1 || cJSON_GetArraySize(pa) > N_PARAMS)
+            st = pt_error(PT_E_SCHEMA, "/sensitivity/parameters: expected an array of 1 to %d names, got %s",
+                          N_PARAMS, cJSON_IsArray(pa) ? "an array of another size" : pt_json_kind(pa));
+        for (int i = 0; st == PT_OK && i < cJSON_GetArraySize(pa); ++i) {
+            const cJSON *it = cJSON_GetArrayItem(pa, i);
+            int k = -1;
+            for (int q = 0; cJSON_IsString(it) && q < N_PARAMS; ++q)
+                if (strcmp(it->valuestring, param_names[q]) == 0) k = q;
+            for (size_t q = 0; k >= 0 && q < s->nsens; ++q)
+                if (s->sens[q] == k) k = -2;
+            if (k == -2) st = pt_error(PT_E_SCHEMA, "/sensitivity/parameters/%d: \"%s\" is listed twice", i,
+                                       it->valuestring);
+            else if (k < 0)
+                st = pt_error(PT_E_SCHEMA,
+                              "/sensitivity/parameters/%d: expected one of \"battery_capacity\", \"bore_to_stroke\", "
+                              "\"displacement\", \"motor_torque\", got %s",
+                              i, cJSON_IsString(it) ? it->valuestring : pt_json_kind(it));
+            else s->sens[s->nsens++] = k;
+        }
+        if (st == PT_OK) st = pt_jarr(&se, "changes", PT_IN_OO(-1.0, 10.0), 1, SZ_MAX_POINTS, &changes, &nc);
+        if (st == PT_OK) st = pt_jobj_finish(&se);
+    }
+    if (st != PT_OK) goto fail;
+    pt_jobj dp;
+    st = pt_jobj_child(&dp, &o, "dp", false, &present);
+    if (st == PT_OK && present) {
+        int32_t nx = 61, ns = 41, th = 1;
+        double x0 = (double)NAN;
+        st = pt_jint_opt(&dp, "soc_points", 2, 100000, 61, &nx);
+        if (st == PT_OK) st = pt_jint_opt(&dp, "split_points", 1, 10001, 41, &ns);
+        if (st == PT_OK) st = pt_jint_opt(&dp, "threads", 1, 64, 1, &th);
+        if (st == PT_OK && pt_jobj_peek(&dp, "soc_initial")) st = pt_jnum(&dp, "soc_initial", PT_IN(0.0, 1.0), &x0);
+        if (st == PT_OK) st = pt_jobj_finish(&dp);
+        s->n_x = nx;
+        s->n_s = ns;
+        s->threads = th;
+        s->soc0 = x0;
+    }
+    if (st == PT_OK && pt_jobj_peek(&o, "total_power_w")) st = pt_jnum(&o, "total_power_w", PT_GT(0.0), &s->total);
+    const char *dummy = NULL;
+    if (st == PT_OK) st = pt_jstr_opt(&o, "description", "", &dummy);
+    if (st == PT_OK) st = pt_jobj_finish(&o);
+    if (st != PT_OK) goto fail;
+    s->factors = factors;
+    s->nfactors = nf;
+    s->changes = changes;
+    s->nchanges = nc;
+    *out = s;
+    return PT_OK;
+fail:
+    free(factors);
+    free(changes);
+    pt_sizing_free(s);
+    pt_powertrain_free(p);
+    pt_cycle_free(c);
+    return st;
+}
+
+pt_status pt_sizing_new_from_json(pt_sizing **out, const char *json, size_t len)
+{
+    if (!out) return pt_error(PT_E_INVALID_ARG, "pt_sizing_new_from_json: out is NULL");
+    *out = NULL;
+    if (!json) return pt_error(PT_E_INVALID_ARG, "pt_sizing_new_from_json: json is NULL");
+    cJSON *doc = NULL;
+    pt_status st = pt_json_parse(&doc, json, len);
+    if (st != PT_OK) return st;
+    st = study_parse(out, doc, "");
+    cJSON_Delete(doc);
+    return st;
+}
+
+pt_status pt_sizing_new_from_file(pt_sizing **out, const char *path)
+{
+    if (!out) return pt_error(PT_E_INVALID_ARG, "pt_sizing_new_from_file: out is NULL");
+    *out = NULL;
+    if (!path) return pt_error(PT_E_INVALID_ARG, "pt_sizing_new_from_file: path is NULL");
+    cJSON *doc = NULL;
+    pt_status st = pt_json_parse_file(&doc, path);
+    if (st != PT_OK) return st;
+    char dir[1024];
+    snprintf(dir, sizeof dir, "%s", path);
+    char *slash = strrchr(dir, '/');
+    if (slash) *slash = '\0';
+    else dir[0] = '\0';
+    st = study_parse(out, doc, dir);
+    cJSON_Delete(doc);
+    return st;
+}
+
+pt_status pt_sizing_describe(char *line, size_t cap, const cJSON *doc)
+{
+    pt_sizing *s = NULL;
+    pt_status st = study_parse(&s, doc, "");
+    if (st != PT_OK) return st;
+    snprintf(line, cap, "study: %s on %s, %zu displacement factors%s, %zu sensitivity parameters, DP %d x %d",
+             s->base->name, s->cycle->name, s->nfactors, s->segments ? " (whole cycle and terrain segments)" : "",
+             s->nsens, s->n_x, s->n_s);
+    pt_sizing_free(s);
+    return PT_OK;
+}
+
+/* ---- the study report --------------------------------------------------------- */
+
+static const char *const field_keys[PT_SZF_MODE_STEPS] = {
+    "displacement_factor", "hf", "engine_power_w", "motor_power_w", "motor_torque_factor", "battery_capacity_ah",
+    "displacement_m3", "fuel_g", "fuel_l_100km", "soc_final", "flags", "top_speed_m_s", "max_grade", "dp_status",
+    "infeasible_stage", "infeasible_reason", "distance_m", "dp_time_s"};
+static const char *const mode_keys[7] = {"standstill", "engine_only", "motor_only", "hybrid",
+                                         "charging", "regen", "braking"};
+
+static cJSON *point_json(const double *f)
+{
+    cJSON *o = cJSON_CreateObject();
+    if (!o) return NULL;
+    bool infeasible = (int32_t)f[PT_SZF_FLAGS] & PT_SZ_FLAG_INFEASIBLE;
+    bool ok = true;
+    for (int i = 0; i < PT_SZF_MODE_STEPS && ok; ++i) {
+        bool dp_value = i == PT_SZF_FUEL_G || i == PT_SZF_FUEL_L_100KM || i == PT_SZF_SOC_FINAL;
+        if (dp_value && infeasible) ok = cJSON_AddNullToObject(o, field_keys[i]) != NULL;
+        else if (i == PT_SZF_FLAGS || i == PT_SZF_DP_STATUS || i == PT_SZF_INFEASIBLE_STAGE ||
+                 i == PT_SZF_INFEASIBLE_REASON)
+            ok = pt_jw_int(o, field_keys[i], (int64_t)f[i]);
+        else ok = pt_jw_num(o, field_keys[i], f[i]);
+    }
+    int32_t fl = (int32_t)f[PT_SZF_FLAGS];
+    cJSON *names = cJSON_AddArrayToObject(o, "flag_names");
+    ok = ok && names;
+    if (ok && (fl & PT_SZ_FLAG_INFEASIBLE)) cJSON_AddItemToArray(names, cJSON_CreateString("dp_infeasible"));
+    if (ok && (fl & PT_SZ_FLAG_TOP_SPEED)) cJSON_AddItemToArray(names, cJSON_CreateString("top_speed"));
+    if (ok && (fl & PT_SZ_FLAG_GRADE)) cJSON_AddItemToArray(names, cJSON_CreateString("gradeability"));
+    if (ok && (fl & PT_SZ_FLAG_TARGETS)) cJSON_AddItemToArray(names, cJSON_CreateString("targets"));
+    cJSON *modes = cJSON_AddObjectToObject(o, "mode_steps");
+    ok = ok && modes;
+    for (int m = 0; ok && m < 7; ++m) ok = pt_jw_int(modes, mode_keys[m], (int64_t)f[PT_SZF_MODE_STEPS + m]);
+    if (!ok) {
+        cJSON_Delete(o);
+        return NULL;
+    }
+    return o;
+}
+
+/* The last sweep as {"cycle", "terrain", "points": [...], "optimum": index or null}. */
+static cJSON *sweep_json(const pt_sizing *s, const char *cycle_name, int32_t terrain)
+{
+    cJSON *o = cJSON_CreateObject();
+    if (!o) return NULL;
+    bool ok = pt_jw_str(o, "cycle", cycle_name) && pt_jw_int(o, "terrain", terrain);
+    cJSON *pts = ok ? cJSON_AddArrayToObject(o, "points") : NULL;
+    ok = ok && pts;
+    for (size_t i = 0; ok && i < s->npts; ++i) {
+        cJSON *pj = point_json(s->pts + i * PT_SZF_COUNT);
+        ok = pj != NULL;
+        if (ok) cJSON_AddItemToArray(pts, pj);
+    }
+    size_t best = 0;
+    if (ok && pt_sizing_optimum(&best, s) == PT_OK) {
+        ok = pt_jw_int(o, "optimum", (int64_t)best) && pt_jw_num(o, "optimum_hf", s->pts[best * PT_SZF_COUNT + PT_SZF_HF]);
+    } else if (ok) {
+        ok = cJSON_AddNullToObject(o, "optimum") && cJSON_AddNullToObject(o, "optimum_hf");
+    }
+    pt_clear_error();
+    if (!ok) {
+        cJSON_Delete(o);
+        return NULL;
+    }
+    return o;
+}
+
+static pt_status study_run(pt_sizing *s)
+{
+    cJSON *root = cJSON_CreateObject();
+    if (!root) return pt_error(PT_E_NOMEM, "sizing: out of memory");
+    double t0 = now_s();
+    bool ok = pt_jw_str(root, "type", "study_report") && pt_jw_str(root, "vehicle", s->base->name) &&
+              pt_jw_str(root, "cycle", s->cycle->name) && pt_jw_num(root, "total_power_w", r_total(s)) &&
+              pt_jw_int(root, "soc_points", s->n_x) && pt_jw_int(root, "split_points", s->n_s) &&
+              pt_jw_int(root, "threads", s->threads) && pt_jw_bool(root, "performance_checked", s->perf_ok) &&
+              pt_jw_num(root, "base_top_speed_m_s", s->base_top) && pt_jw_num(root, "base_max_grade", s->base_grade) &&
+              pt_jw_bool(root, "targets", s->base->targets != NULL);
+    cJSON *sweeps = ok ? cJSON_AddArrayToObject(root, "sweeps") : NULL;
+    ok = ok && sweeps;
+    pt_status st = ok ? PT_OK : pt_error(PT_E_NOMEM, "sizing: out of memory");
+    double best_d = (double)NAN;
+    if (st == PT_OK) st = pt_sizing_sweep(s, s->factors, s->nfactors, -1);
+    if (st == PT_OK) {
+        cJSON *w = sweep_json(s, s->cycle->name, -1);
+        size_t b = 0;
+        if (pt_sizing_optimum(&b, s) == PT_OK) best_d = s->pts[b * PT_SZF_COUNT + PT_SZF_DISPLACEMENT_FACTOR];
+        pt_clear_error();
+        if (w) cJSON_AddItemToArray(sweeps, w);
+        else st = pt_error(PT_E_NOMEM, "sizing: out of memory");
+    }
+    if (st == PT_OK && s->segments) {
+        /* the terrain ids present, in ascending order */
+        bool seen[PT_CYCLE_TERRAIN_MAX + 1] = {false};
+        for (size_t k = 0; k + 1 < s->cycle->n; ++k) {
+            int32_t t = pt_cycle_terrain_at(s->cycle, k);
+            if (t >= 0 && t <= PT_CYCLE_TERRAIN_MAX) seen[t] = true;
+        }
+        for (int32_t t = 0; st == PT_OK && t <= PT_CYCLE_TERRAIN_MAX; ++t) {
+            if (!seen[t]) continue;
+            st = pt_sizing_sweep(s, s->factors, s->nfactors, t);
+            if (st != PT_OK) break;
+            char name[96];
+            snprintf(name, sizeof name, "%.40s/terrain%d", s->cycle->name, t);
+            cJSON *w = sweep_json(s, name, t);
+            if (w) cJSON_AddItemToArray(sweeps, w);
+            else st = pt_error(PT_E_NOMEM, "sizing: out of memory");
+        }
+        /* the whole-cycle sweep stays the last one queried */
+        if (st == PT_OK) st = pt_sizing_sweep(s, s->factors, s->nfactors, -1);
+    }
+    if (st == PT_OK && s->nsens) {
+        cJSON *sens = cJSON_AddObjectToObject(root, "sensitivity");
+        if (!sens) st = pt_error(PT_E_NOMEM, "sizing: out of memory");
+        if (st == PT_OK && isnan(best_d)) {
+            ok = cJSON_AddNullToObject(sens, "displacement_factor") &&
+                 pt_jw_str(sens, "note", "no feasible optimum on the whole cycle: no reference configuration");
+            if (!ok) st = pt_error(PT_E_NOMEM, "sizing: out of memory");
+        } else if (st == PT_OK) {
+            ok = pt_jw_num(sens, "displacement_factor", best_d) && pt_jw_arr(sens, "changes", s->changes, s->nchanges);
+            cJSON *params = ok ? cJSON_AddObjectToObject(sens, "parameters") : NULL;
+            double *chg = malloc(s->nchanges * sizeof *chg);
+            int32_t *fe = malloc(s->nchanges * sizeof *fe);
+            if (!params || !chg || !fe) st = pt_error(PT_E_NOMEM, "sizing: out of memory");
+            for (size_t q = 0; st == PT_OK && q < s->nsens; ++q) {
+                double avg = 0.0;
+                st = pt_sizing_sensitivity(chg, fe, &avg, s, (pt_sizing_parameter)s->sens[q], s->changes, s->nchanges,
+                                           best_d);
+                if (st != PT_OK) break;
+                cJSON *pj = cJSON_AddObjectToObject(params, param_names[s->sens[q]]);
+                cJSON *fc = pj ? cJSON_AddArrayToObject(pj, "fuel_change") : NULL;
+                ok = fc && pt_jw_num(pj, "average_percent_per_10_percent", avg);
+                for (size_t i = 0; ok && i < s->nchanges; ++i)
+                    cJSON_AddItemToArray(fc, fe[i] ? cJSON_CreateNumber(chg[i]) : cJSON_CreateNull());
+                if (!ok) st = pt_error(PT_E_NOMEM, "sizing: out of memory");
+            }
+            free(chg);
+            free(fe);
+        }
+    }
+    if (st == PT_OK && !pt_jw_num(root, "wall_time_s", now_s() - t0)) st = pt_error(PT_E_NOMEM, "sizing: out of memory");
+    if (st != PT_OK) {
+        cJSON_Delete(root);
+        return st;
+    }
+    char *text = cJSON_PrintUnformatted(root);
+    cJSON_Delete(root);
+    if (!text) return pt_error(PT_E_NOMEM, "sizing: out of memory");
+    free(s->report);
+    s->report = text;
+    return PT_OK;
+}
+
+pt_status pt_sizing_study_json(char *buf, size_t cap, size_t *needed, pt_sizing *s)
+{
+    if (!s) return pt_error(PT_E_INVALID_ARG, "pt_sizing_study_json: sizing is NULL");
+    if (!s->study) return pt_error(PT_E_STATE, "pt_sizing_study_json: the study was not made from a study document");
+    if (!s->report) {
+        pt_status st = study_run(s);
+        if (st != PT_OK) return st;
+    }
+    return pt_copy_out(s->report, buf, cap, needed);
+}
