@@ -10,6 +10,7 @@ powertrain_cli = executable('powertrain',
   'cli/load.c',
   'cli/cmd_demo.c',
   'cli/cmd_dp.c',
+  'cli/cmd_sweep.c',
   dependencies: [libpowertrain_dep, m_dep],
   install: true)
 

@@ -8,6 +8,7 @@
  *   powertrain sim VEHICLE.json --cycle NAME|FILE [--dt S]   forward simulation of a cycle
  *   powertrain cycle VEHICLE.json --cycle NAME|FILE   backward drive-cycle simulation
  *   powertrain dp VEHICLE.json --cycle NAME|FILE   optimal energy management (DP or ECMS)
+ *   powertrain sweep STUDY.json                    sizing study (HF sweep with DP)
  *
  * Every subcommand takes --json to print its result as one JSON object. */
 #include <stdio.h>
@@ -36,6 +37,8 @@ static void usage(FILE *f)
           "                   backward drive-cycle simulation: fuel, electric energy, SOC, energy audit\n"
           "  dp VEHICLE.json --cycle NAME|FILE [--soc-points N] [--split-points N] [--soc0 X] [--threads N] [--ecms]\n"
           "                   optimal energy management by dynamic programming (or ECMS)\n"
+          "  sweep STUDY.json [--threads N]\n"
+          "                   sizing study: hybridization-factor sweep with DP, segments, sensitivity\n"
           "  help             this text\n"
           "\n"
           "options:\n"
@@ -77,6 +80,7 @@ int main(int argc, char **argv)
     if (strcmp(cmd, "sim") == 0) return cmd_sim(&o, n - 1, args + 1);
     if (strcmp(cmd, "cycle") == 0) return cmd_cycle(&o, n - 1, args + 1);
     if (strcmp(cmd, "dp") == 0) return cmd_dp(&o, n - 1, args + 1);
+    if (strcmp(cmd, "sweep") == 0) return cmd_sweep(&o, n - 1, args + 1);
     if (strcmp(cmd, "help") == 0 || strcmp(cmd, "--help") == 0 || strcmp(cmd, "-h") == 0) {
         usage(stdout);
         return 0;

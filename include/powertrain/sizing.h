@@ -192,8 +192,8 @@ PT_API pt_status pt_sizing_optimum(size_t *out_index, const pt_sizing *sizing);
  * Sensitivity of the DP fuel on the whole cycle to one parameter around the
  * configuration at displacement factor d (paper 002 Fig. 11-14): the fuel
  * at each relative change c (the parameter times 1 + c), and the average
- * fuel change per 10 % change, mean over the feasible c != 0 of
- * 100 (F(c) - F(0)) / F(0) / (c / 0.1), in %.
+ * fuel change per 10 % change (magnitude, as paper 002 Fig. 14), mean over
+ * the feasible c != 0 of 100 |F(c) - F(0)| / F(0) / (|c| / 0.1), in %.
  * @param[out] out_fuel_change  n values: (F(c) - F(0)) / F(0) (0 where infeasible)
  * @param[out] out_feasible     n values 1 or 0 (may be NULL)
  * @param[out] out_avg_per_10   the average, % per 10 % (0 if none feasible)
@@ -219,6 +219,37 @@ PT_API pt_status pt_sizing_sensitivity(double *out_fuel_change, int32_t *out_fea
  * @since 0.1
  */
 PT_API pt_status pt_sizing_study_json(char *buf, size_t cap, size_t *needed, pt_sizing *sizing);
+
+/**
+ * The points of every sweep of the study (pt_sizing_study_json() runs it if
+ * needed): one row of 1 + PT_SZF_COUNT values per point, the terrain id of
+ * the sweep (-1 the whole cycle) then the ::pt_sizing_field values; the
+ * whole-cycle sweep first, then the segments by ascending terrain id.
+ * @param[out] needed  values needed; may be NULL
+ * @return PT_OK; PT_E_BUFFER_TOO_SMALL with *needed; as pt_sizing_study_json().
+ * @since 0.1
+ */
+PT_API pt_status pt_sizing_study_points(double *buf, size_t cap, size_t *needed, pt_sizing *sizing);
+
+/**
+ * The sensitivity results of the study: one row of 2 + 2 C values per
+ * parameter (C the number of changes, pt_sizing_study_changes()): the
+ * ::pt_sizing_parameter, the average fuel change in % per 10 %, the
+ * relative fuel change at each change (0 where infeasible), then 1 or 0 per
+ * change (feasible or not). No rows
+ * (needed 0, PT_OK) when the study has no sensitivity part or no feasible
+ * whole-cycle optimum.
+ * @return PT_OK; PT_E_BUFFER_TOO_SMALL with *needed; as pt_sizing_study_json().
+ * @since 0.1
+ */
+PT_API pt_status pt_sizing_study_sensitivity(double *buf, size_t cap, size_t *needed, pt_sizing *sizing);
+
+/**
+ * The relative changes of the study's sensitivity part (none: needed 0, PT_OK).
+ * @return PT_OK; PT_E_INVALID_ARG for NULL; PT_E_BUFFER_TOO_SMALL with *needed.
+ * @since 0.1
+ */
+PT_API pt_status pt_sizing_study_changes(double *buf, size_t cap, size_t *needed, const pt_sizing *sizing);
 
 PT_END_DECLS
 

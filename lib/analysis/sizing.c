@@ -62,6 +62,13 @@ struct pt_sizing {
     double *changes;
     size_t nchanges;
     char *report;
+    /* the study's results: rows of 1 + PT_SZF_COUNT (terrain, fields) per
+     * point of every sweep; rows of 2 + nchanges (parameter, average,
+     * fuel changes, feasible flags) per sensitivity parameter */
+    double *rows;
+    size_t nrows;
+    double *srows;
+    size_t nsrows;
 };
 
 static double now_s(void)
@@ -408,6 +415,8 @@ void pt_sizing_free(pt_sizing *s)
     free(s->factors);
     free(s->changes);
     free(s->report);
+    free(s->rows);
+    free(s->srows);
     pt_powertrain_free(s->own_base);
     pt_cycle_free(s->own_cycle);
     free(s);
@@ -611,7 +620,7 @@ pt_status pt_sizing_sensitivity(double *out_change, int32_t *out_ok, double *out
         out_change[i] = ok ? (f[PT_SZF_FUEL_G] - f0) / f0 : 0.0;
         if (out_ok) out_ok[i] = ok;
         if (ok && changes[i] != 0.0) {
-            sum += 100.0 * out_change[i] / (changes[i] / 0.1);
+            sum += 100.0 * fabs(out_change[i]) / (fabs(changes[i]) / 0.1);
             ++cnt;
         }
     }
@@ -885,8 +894,28 @@ static cJSON *sweep_json(const pt_sizing *s, const char *cycle_name, int32_t ter
     return o;
 }
 
+/* Append the last sweep's points to the study rows. */
+static pt_status keep_rows(pt_sizing *s, int32_t terrain)
+{
+    const size_t w = 1 + PT_SZF_COUNT;
+    double *r = realloc(s->rows, (s->nrows + s->npts) * w * sizeof *r);
+    if (!r) return pt_error(PT_E_NOMEM, "sizing: out of memory");
+    s->rows = r;
+    for (size_t i = 0; i < s->npts; ++i) {
+        double *row = r + (s->nrows + i) * w;
+        row[0] = terrain;
+        memcpy(row + 1, s->pts + i * PT_SZF_COUNT, PT_SZF_COUNT * sizeof *row);
+    }
+    s->nrows += s->npts;
+    return PT_OK;
+}
+
 static pt_status study_run(pt_sizing *s)
 {
+    free(s->rows);
+    free(s->srows);
+    s->rows = s->srows = NULL;
+    s->nrows = s->nsrows = 0;
     cJSON *root = cJSON_CreateObject();
     if (!root) return pt_error(PT_E_NOMEM, "sizing: out of memory");
     double t0 = now_s();
@@ -901,6 +930,7 @@ static pt_status study_run(pt_sizing *s)
     pt_status st = ok ? PT_OK : pt_error(PT_E_NOMEM, "sizing: out of memory");
     double best_d = (double)NAN;
     if (st == PT_OK) st = pt_sizing_sweep(s, s->factors, s->nfactors, -1);
+    if (st == PT_OK) st = keep_rows(s, -1);
     if (st == PT_OK) {
         cJSON *w = sweep_json(s, s->cycle->name, -1);
         size_t b = 0;
@@ -919,6 +949,7 @@ static pt_status study_run(pt_sizing *s)
         for (int32_t t = 0; st == PT_OK && t <= PT_CYCLE_TERRAIN_MAX; ++t) {
             if (!seen[t]) continue;
             st = pt_sizing_sweep(s, s->factors, s->nfactors, t);
+            if (st == PT_OK) st = keep_rows(s, t);
             if (st != PT_OK) break;
             char name[96];
             snprintf(name, sizeof name, "%.40s/terrain%d", s->cycle->name, t);
@@ -947,6 +978,20 @@ static pt_status study_run(pt_sizing *s)
                 st = pt_sizing_sensitivity(chg, fe, &avg, s, (pt_sizing_parameter)s->sens[q], s->changes, s->nchanges,
                                            best_d);
                 if (st != PT_OK) break;
+                const size_t w = 2 + 2 * s->nchanges;
+                double *sr = realloc(s->srows, (s->nsrows + 1) * w * sizeof *sr);
+                if (!sr) {
+                    st = pt_error(PT_E_NOMEM, "sizing: out of memory");
+                    break;
+                }
+                s->srows = sr;
+                sr += s->nsrows++ * w;
+                sr[0] = s->sens[q];
+                sr[1] = avg;
+                for (size_t i = 0; i < s->nchanges; ++i) {
+                    sr[2 + i] = fe[i] ? chg[i] : 0.0;
+                    sr[2 + s->nchanges + i] = fe[i];
+                }
                 cJSON *pj = cJSON_AddObjectToObject(params, param_names[s->sens[q]]);
                 cJSON *fc = pj ? cJSON_AddArrayToObject(pj, "fuel_change") : NULL;
                 ok = fc && pt_jw_num(pj, "average_percent_per_10_percent", avg);
@@ -971,13 +1016,57 @@ static pt_status study_run(pt_sizing *s)
     return PT_OK;
 }
 
+static pt_status study_ready(pt_sizing *s, const char *fn);
+
 pt_status pt_sizing_study_json(char *buf, size_t cap, size_t *needed, pt_sizing *s)
 {
-    if (!s) return pt_error(PT_E_INVALID_ARG, "pt_sizing_study_json: sizing is NULL");
-    if (!s->study) return pt_error(PT_E_STATE, "pt_sizing_study_json: the study was not made from a study document");
-    if (!s->report) {
-        pt_status st = study_run(s);
-        if (st != PT_OK) return st;
-    }
+    pt_status st = study_ready(s, "pt_sizing_study_json");
+    if (st != PT_OK) return st;
     return pt_copy_out(s->report, buf, cap, needed);
+}
+
+static pt_status study_ready(pt_sizing *s, const char *fn)
+{
+    if (!s) return pt_error(PT_E_INVALID_ARG, "%s: sizing is NULL", fn);
+    if (!s->study) return pt_error(PT_E_STATE, "%s: the study was not made from a study document", fn);
+    return s->report ? PT_OK : study_run(s);
+}
+
+pt_status pt_sizing_study_points(double *buf, size_t cap, size_t *needed, pt_sizing *s)
+{
+    pt_status st = study_ready(s, "pt_sizing_study_points");
+    if (st != PT_OK) return st;
+    size_t n = s->nrows * (1 + PT_SZF_COUNT);
+    if (needed) *needed = n;
+    if (!buf || cap < n)
+        return pt_error(PT_E_BUFFER_TOO_SMALL, "pt_sizing_study_points: %zu values needed, capacity %zu", n, cap);
+    memcpy(buf, s->rows, n * sizeof *buf);
+    return PT_OK;
+}
+
+pt_status pt_sizing_study_sensitivity(double *buf, size_t cap, size_t *needed, pt_sizing *s)
+{
+    pt_status st = study_ready(s, "pt_sizing_study_sensitivity");
+    if (st != PT_OK) return st;
+    size_t n = s->nsrows * (2 + 2 * s->nchanges);
+    if (needed) *needed = n;
+    if (!buf || cap < n) {
+        if (n == 0 && needed) return PT_OK;
+        return pt_error(PT_E_BUFFER_TOO_SMALL, "pt_sizing_study_sensitivity: %zu values needed, capacity %zu", n,
+                        cap);
+    }
+    memcpy(buf, s->srows, n * sizeof *buf);
+    return PT_OK;
+}
+
+pt_status pt_sizing_study_changes(double *buf, size_t cap, size_t *needed, const pt_sizing *s)
+{
+    if (!s) return pt_error(PT_E_INVALID_ARG, "pt_sizing_study_changes: sizing is NULL");
+    if (needed) *needed = s->nchanges;
+    if (s->nchanges == 0 && needed) return PT_OK;
+    if (!buf || cap < s->nchanges)
+        return pt_error(PT_E_BUFFER_TOO_SMALL, "pt_sizing_study_changes: %zu values needed, capacity %zu", s->nchanges,
+                        cap);
+    memcpy(buf, s->changes, s->nchanges * sizeof *buf);
+    return PT_OK;
 }

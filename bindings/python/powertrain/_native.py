@@ -102,6 +102,9 @@ FUNCTIONS = {
     "pt_sizing_sensitivity": (status, [c_double_p, c_int32_p, c_double_p, handle, ctypes.c_int32, c_double_p,
                                        ctypes.c_size_t, ctypes.c_double]),
     "pt_sizing_study_json": (status, [ctypes.c_char_p, ctypes.c_size_t, c_size_t_p, handle]),
+    "pt_sizing_study_points": (status, [c_double_p, ctypes.c_size_t, c_size_t_p, handle]),
+    "pt_sizing_study_sensitivity": (status, [c_double_p, ctypes.c_size_t, c_size_t_p, handle]),
+    "pt_sizing_study_changes": (status, [c_double_p, ctypes.c_size_t, c_size_t_p, handle]),
     # check.h
     "pt_check_json": (status, [ctypes.c_char_p, ctypes.c_size_t, c_size_t_p, ctypes.c_char_p, ctypes.c_size_t]),
     "pt_check_file": (status, [ctypes.c_char_p, ctypes.c_size_t, c_size_t_p, ctypes.c_char_p]),
