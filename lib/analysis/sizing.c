@@ -675,7 +675,8 @@ static pt_status load_cycle(pt_cycle **out, const cJSON *item, const char *path,
     return pt_cycle_from_item(out, item, path);
 }
 
-/* Parse a study document into s (vehicle and cycle loaded, owned). */
+/* Parse a study document into s (vehicle and cycle loaded, owned): every
+ * key is checked first, the files are read last. */
 static pt_status study_parse(pt_sizing **out, const cJSON *doc, const char *dir)
 {
     *out = NULL;
@@ -689,22 +690,20 @@ static pt_status study_parse(pt_sizing **out, const cJSON *doc, const char *dir)
         return pt_error(PT_E_SCHEMA, "/type: expected \"study\", got \"%s\"", type);
     const cJSON *vi = pt_jobj_take(&o, "vehicle");
     if (!vi) return pt_error(PT_E_SCHEMA, "/vehicle: required key missing");
+    if (!cJSON_IsObject(vi) && !cJSON_IsString(vi))
+        return pt_error(PT_E_SCHEMA, "/vehicle: expected a file name, a built-in name or a powertrain object, got %s",
+                        pt_json_kind(vi));
     const cJSON *ci = pt_jobj_take(&o, "cycle");
     if (!ci) return pt_error(PT_E_SCHEMA, "/cycle: required key missing");
     pt_powertrain *p = NULL;
     pt_cycle *c = NULL;
     pt_sizing *s = NULL;
     double *factors = NULL, *changes = NULL;
-    size_t nf = 0, nc = 0;
-    st = load_vehicle(&p, vi, "/vehicle", dir);
-    if (st == PT_OK) st = load_cycle(&c, ci, "/cycle", dir);
-    if (st == PT_OK) st = sizing_init(&s, p, c);
-    if (st != PT_OK) goto fail;
-    s->own_base = p;
-    s->own_cycle = c;
-    p = NULL;
-    c = NULL;
-    s->study = true;
+    size_t nf = 0, nc = 0, nsens = 0;
+    int32_t sens[N_PARAMS] = {0};
+    bool segments = false;
+    int32_t nx = 61, ns = 41, th = 1;
+    double x0 = (double)NAN, total = (double)NAN;
     /* sweep */
     pt_jobj sw;
     bool present = false;
@@ -718,11 +717,9 @@ static pt_status study_parse(pt_sizing **out, const cJSON *doc, const char *dir)
         if (!factors) st = pt_error(PT_E_NOMEM, "sizing: out of memory");
         for (size_t i = 0; factors && i < nf; ++i) factors[i] = 1.0 - 0.05 * (double)i;
     }
-    if (st != PT_OK) goto fail;
-    st = pt_jbool_opt(&o, "segments", false, &s->segments);
-    if (st != PT_OK) goto fail;
+    if (st == PT_OK) st = pt_jbool_opt(&o, "segments", false, &segments);
     pt_jobj se;
-    st = pt_jobj_child(&se, &o, "sensitivity", false, &present);
+    if (st == PT_OK) st = pt_jobj_child(&se, &o, "sensitivity", false, &present);
     if (st == PT_OK && present) {
         const cJSON *pa = pt_jobj_take(&se, "parameters");
         if (!pa) st = pt_error(PT_E_SCHEMA, "/sensitivity/parameters: required key missing");
@@ -734,54 +731,63 @@ static pt_status study_parse(pt_sizing **out, const cJSON *doc, const char *dir)
             int k = -1;
             for (int q = 0; cJSON_IsString(it) && q < N_PARAMS; ++q)
                 if (strcmp(it->valuestring, param_names[q]) == 0) k = q;
-            for (size_t q = 0; k >= 0 && q < s->nsens; ++q)
-                if (s->sens[q] == k) k = -2;
-            if (k == -2) st = pt_error(PT_E_SCHEMA, "/sensitivity/parameters/%d: \"%s\" is listed twice", i,
-                                       it->valuestring);
+            for (size_t q = 0; k >= 0 && q < nsens; ++q)
+                if (sens[q] == k) k = -2;
+            if (k == -2)
+                st = pt_error(PT_E_SCHEMA, "/sensitivity/parameters/%d: \"%s\" is listed twice", i, it->valuestring);
             else if (k < 0)
                 st = pt_error(PT_E_SCHEMA,
                               "/sensitivity/parameters/%d: expected one of \"battery_capacity\", \"bore_to_stroke\", "
-                              "\"displacement\", \"motor_torque\", got %s",
-                              i, cJSON_IsString(it) ? it->valuestring : pt_json_kind(it));
-            else s->sens[s->nsens++] = k;
+                              "\"displacement\", \"motor_torque\", got %s%s%s",
+                              i, cJSON_IsString(it) ? "\"" : "", cJSON_IsString(it) ? it->valuestring : pt_json_kind(it),
+                              cJSON_IsString(it) ? "\"" : "");
+            else sens[nsens++] = k;
         }
-        if (st == PT_OK) st = pt_jarr(&se, "changes", PT_IN_OO(-1.0, 10.0), 1, SZ_MAX_POINTS, &changes, &nc);
+        if (st == PT_OK) st = pt_jarr(&se, "changes", PT_IN_OC(-1.0, 10.0), 1, SZ_MAX_POINTS, &changes, &nc);
         if (st == PT_OK) st = pt_jobj_finish(&se);
     }
-    if (st != PT_OK) goto fail;
     pt_jobj dp;
-    st = pt_jobj_child(&dp, &o, "dp", false, &present);
+    if (st == PT_OK) st = pt_jobj_child(&dp, &o, "dp", false, &present);
     if (st == PT_OK && present) {
-        int32_t nx = 61, ns = 41, th = 1;
-        double x0 = (double)NAN;
         st = pt_jint_opt(&dp, "soc_points", 2, 100000, 61, &nx);
         if (st == PT_OK) st = pt_jint_opt(&dp, "split_points", 1, 10001, 41, &ns);
         if (st == PT_OK) st = pt_jint_opt(&dp, "threads", 1, 64, 1, &th);
         if (st == PT_OK && pt_jobj_peek(&dp, "soc_initial")) st = pt_jnum(&dp, "soc_initial", PT_IN(0.0, 1.0), &x0);
         if (st == PT_OK) st = pt_jobj_finish(&dp);
-        s->n_x = nx;
-        s->n_s = ns;
-        s->threads = th;
-        s->soc0 = x0;
     }
-    if (st == PT_OK && pt_jobj_peek(&o, "total_power_w")) st = pt_jnum(&o, "total_power_w", PT_GT(0.0), &s->total);
+    if (st == PT_OK && pt_jobj_peek(&o, "total_power_w"))
+        st = pt_jnum(&o, "total_power_w", PT_IN(1.0, 1e9), &total);
     const char *dummy = NULL;
     if (st == PT_OK) st = pt_jstr_opt(&o, "description", "", &dummy);
     if (st == PT_OK) st = pt_jobj_finish(&o);
-    if (st != PT_OK) goto fail;
+    /* the files */
+    if (st == PT_OK) st = load_vehicle(&p, vi, "/vehicle", dir);
+    if (st == PT_OK) st = load_cycle(&c, ci, "/cycle", dir);
+    if (st == PT_OK) st = sizing_init(&s, p, c);
+    if (st != PT_OK) {
+        free(factors);
+        free(changes);
+        pt_powertrain_free(p);
+        pt_cycle_free(c);
+        return st;
+    }
+    s->own_base = p;
+    s->own_cycle = c;
+    s->study = true;
     s->factors = factors;
     s->nfactors = nf;
     s->changes = changes;
     s->nchanges = nc;
+    s->segments = segments;
+    memcpy(s->sens, sens, sizeof sens);
+    s->nsens = nsens;
+    s->n_x = nx;
+    s->n_s = ns;
+    s->threads = th;
+    s->soc0 = x0;
+    s->total = total;
     *out = s;
     return PT_OK;
-fail:
-    free(factors);
-    free(changes);
-    pt_sizing_free(s);
-    pt_powertrain_free(p);
-    pt_cycle_free(c);
-    return st;
 }
 
 pt_status pt_sizing_new_from_json(pt_sizing **out, const char *json, size_t len)
