@@ -20,6 +20,7 @@ pt_python_sources = files(
   'python/powertrain/sim.py',
   'python/powertrain/backward.py',
   'python/powertrain/dpmodel.py',
+  'python/powertrain/sizing.py',
 )
 if py_inst.found()
   pt_install_conf = configuration_data()

@@ -24,6 +24,7 @@ pt_python_tests = [
   'test_sim',
   'test_backward',
   'test_dpmodel',
+  'test_sizing',
 ]
 if get_option('python_tests')
   foreach pyname, py : pt_pythons

@@ -21,6 +21,7 @@ from .powertrain_ import Powertrain
 from .sim import Sim
 from .backward import BackwardSimulation
 from .dpmodel import PowertrainDP, ecms, optimal_dp
+from . import sizing
 
 __version__ = _lib.pt_version_string().decode()
 version_number = _lib.pt_version_number()

@@ -22,7 +22,10 @@ def evaluate(task):
 
     - ``{"kind": "operating_points", "powertrain": JSON_TEXT, "points": [[v, a, grade, gear, u], ...]}``:
       the fuel rate and battery power of each operating point;
-    - ``{"kind": "check", "document": JSON_TEXT}``: the document's description.
+    - ``{"kind": "check", "document": JSON_TEXT}``: the document's description;
+    - ``{"kind": "dp", "vehicle": JSON_TEXT or PATH, "cycle": NAME or PATH, "displacement_factor": d,
+      "terrain": -1, "params": {...}}``: one sizing configuration's DP (the point dict of
+      :mod:`powertrain.sizing`; make them with ``powertrain.sizing.dp_task``).
     """
     import powertrain
     kind = task.get("kind")
@@ -35,6 +38,9 @@ def evaluate(task):
             return out
     if kind == "check":
         return powertrain.check(task["document"])
+    if kind == "dp":
+        from . import sizing
+        return sizing.run_task(task)
     raise ValueError("unknown task kind %r" % (kind,))
 
 

@@ -1,0 +1,161 @@
+"""Component sizing by the hybridization factor (paper 002; pt_sizing):
+scaled configurations of a base powertrain at constant total power, each
+solved by the built-in DP, on the whole cycle or on a terrain segment, and
+the parameter sensitivity. Every function returns plain dicts.
+
+    import powertrain.sizing as sizing
+    r = sizing.study("examples/studies/paper002_hf.json", threads=2)   # the whole study document
+    print(r["sweeps"][0]["optimum_hf"])
+    s = sizing.sweep("examples/vehicles/paper002_hetv_fd4.json", "examples/cycles/paper002_hetv.csv",
+                     [1.0, 0.75, 0.5], soc_initial=0.65)
+    c = sizing.configuration("examples/vehicles/paper002_hetv_fd4.json", "UDDS", 0.8)   # no DP
+    print(c["hf"], c["engine_power_w"] + c["motor_power_w"])
+
+A point dict has the keys of FIELDS (flags as an int, plus "flag_names"
+and "mode_steps"); fuel_g, fuel_l_100km and soc_final are None where the
+DP is infeasible. The sweep also runs on any executor through
+powertrain.sweep.run with tasks {"kind": "dp", ...} (see dp_task()).
+"""
+import ctypes
+import json
+import math
+
+from ._native import call_text, check as _check, doubles, lib
+from .core import _Handle
+from .dpmodel import _cycle, _powertrain
+
+PARAMS = {"total_power_w": 0, "soc_points": 1, "split_points": 2, "soc_initial": 3, "threads": 4}
+FIELDS = [
+    "displacement_factor", "hf", "engine_power_w", "motor_power_w", "motor_torque_factor", "battery_capacity_ah",
+    "displacement_m3", "fuel_g", "fuel_l_100km", "soc_final", "flags", "top_speed_m_s", "max_grade", "dp_status",
+    "infeasible_stage", "infeasible_reason", "distance_m", "dp_time_s",
+]
+MODES = ["standstill", "engine_only", "motor_only", "hybrid", "charging", "regen", "braking"]
+COUNT = 25
+FLAGS = {1: "dp_infeasible", 2: "top_speed", 4: "gradeability", 8: "targets"}
+PARAMETERS = {"battery_capacity": 0, "bore_to_stroke": 1, "displacement": 2, "motor_torque": 3}
+_INTS = {"flags", "dp_status", "infeasible_stage", "infeasible_reason"}
+
+
+class Sizing(_Handle):
+    """A sizing study of a base powertrain (path, JSON text or an object with
+    a handle) on a cycle (Cycle, built-in name or file); keyword arguments
+    are parameters (total_power_w, soc_points, split_points, soc_initial, threads)."""
+
+    _free = staticmethod(lib.pt_sizing_free)
+
+    def __init__(self, vehicle, cycle, **params):
+        self._powertrain = _powertrain(vehicle)  # borrowed by the C object
+        self._cycle = _cycle(cycle)
+        out = ctypes.c_void_p()
+        _check(lib.pt_sizing_new(ctypes.byref(out), self._powertrain._h, self._cycle._h))
+        super().__init__(out)
+        self.set(**params)
+
+    def set(self, **params):
+        for name, value in params.items():
+            if name not in PARAMS:
+                raise KeyError("unknown parameter %r (known: %s)" % (name, ", ".join(sorted(PARAMS))))
+            _check(lib.pt_sizing_set_param(self._h, PARAMS[name], math.nan if value is None else float(value)))
+        return self
+
+    def get(self, name):
+        v = ctypes.c_double()
+        _check(lib.pt_sizing_get_param(ctypes.byref(v), self._h, PARAMS[name]))
+        return v.value
+
+    def configuration(self, displacement_factor, motor_torque_factor=None):
+        buf = (ctypes.c_double * COUNT)()
+        mf = math.nan if motor_torque_factor is None else float(motor_torque_factor)
+        _check(lib.pt_sizing_configuration(buf, COUNT, self._h, float(displacement_factor), mf))
+        return _point(list(buf), dp=False)
+
+    def sweep(self, factors, terrain=-1):
+        xs = doubles(factors)
+        _check(lib.pt_sizing_sweep(self._h, xs, len(xs), int(terrain)))
+        pts = []
+        for i in range(lib.pt_sizing_point_count(self._h)):
+            buf = (ctypes.c_double * COUNT)()
+            _check(lib.pt_sizing_point(buf, COUNT, self._h, i))
+            pts.append(_point(list(buf)))
+        best = ctypes.c_size_t()
+        code = lib.pt_sizing_optimum(ctypes.byref(best), self._h)
+        opt = best.value if code == 0 else None
+        return {"terrain": int(terrain), "points": pts, "optimum": opt,
+                "optimum_hf": pts[opt]["hf"] if opt is not None else None}
+
+    def sensitivity(self, parameter, changes, displacement_factor):
+        cs = doubles(changes)
+        n = len(cs)
+        out = (ctypes.c_double * n)()
+        ok = (ctypes.c_int32 * n)()
+        avg = ctypes.c_double()
+        which = PARAMETERS[parameter] if isinstance(parameter, str) else int(parameter)
+        _check(lib.pt_sizing_sensitivity(out, ok, ctypes.byref(avg), self._h, which, cs, n,
+                                         float(displacement_factor)))
+        return {"parameter": parameter, "displacement_factor": float(displacement_factor), "changes": list(changes),
+                "fuel_change": [out[i] if ok[i] else None for i in range(n)],
+                "average_percent_per_10_percent": avg.value}
+
+
+def _point(v, dp=True):
+    d = {}
+    for i, k in enumerate(FIELDS):
+        d[k] = int(v[i]) if k in _INTS else v[i]
+    if d["flags"] & 1 or not dp:  # no DP result: no fuel
+        for k in ("fuel_g", "fuel_l_100km", "soc_final"):
+            d[k] = None
+    d["flag_names"] = [name for bit, name in sorted(FLAGS.items()) if d["flags"] & bit]
+    d["mode_steps"] = {m: int(v[18 + i]) for i, m in enumerate(MODES)}
+    return d
+
+
+def configuration(vehicle, cycle, displacement_factor, motor_torque_factor=None, **params):
+    """The scaled configuration at a displacement factor (no DP): HF, powers, capacity, ..."""
+    with Sizing(vehicle, cycle, **params) as s:
+        return s.configuration(displacement_factor, motor_torque_factor)
+
+
+def sweep(vehicle, cycle, factors, terrain=-1, **params):
+    """The DP of each configuration (displacement factors), the optimum index and HF."""
+    with Sizing(vehicle, cycle, **params) as s:
+        return s.sweep(factors, terrain)
+
+
+def sensitivity(vehicle, cycle, parameter, changes, displacement_factor, **params):
+    """Relative fuel change for each relative change of a parameter, and the average per 10 %."""
+    with Sizing(vehicle, cycle, **params) as s:
+        return s.sensitivity(parameter, changes, displacement_factor)
+
+
+class _Study(_Handle):
+    _free = staticmethod(lib.pt_sizing_free)
+
+
+def study(document, threads=None):
+    """Run a study document (a path, or JSON text starting with '{') and return its report as a dict."""
+    out = ctypes.c_void_p()
+    text = str(document)
+    if text.lstrip().startswith("{"):
+        raw = text.encode()
+        _check(lib.pt_sizing_new_from_json(ctypes.byref(out), raw, len(raw)))
+    else:
+        _check(lib.pt_sizing_new_from_file(ctypes.byref(out), text.encode()))
+    with _Study(out) as s:
+        if threads is not None:
+            _check(lib.pt_sizing_set_param(s._h, PARAMS["threads"], float(threads)))
+        return json.loads(call_text(lib.pt_sizing_study_json, s._h))
+
+
+def dp_task(vehicle, cycle, displacement_factor, terrain=-1, **params):
+    """A task for powertrain.sweep.run: one configuration's DP (vehicle as JSON
+    text or a path the workers can read, cycle a built-in name or a path)."""
+    return {"kind": "dp", "vehicle": str(vehicle), "cycle": str(cycle), "displacement_factor": float(displacement_factor),
+            "terrain": int(terrain), "params": dict(params)}
+
+
+def run_task(task):
+    """Run a {"kind": "dp"} task in this process: the point dict."""
+    r = sweep(task["vehicle"], task["cycle"], [task["displacement_factor"]], task.get("terrain", -1),
+              **task.get("params", {}))
+    return r["points"][0]
