@@ -29,3 +29,6 @@ bench_dpmodel = executable('bench_dpmodel', 'bench_dpmodel.c',
   dependencies: [libpowertrain_dep, m_dep],
   c_args: pt_test_c_args)
 benchmark('dpmodel', bench_dpmodel, args: [meson.project_source_root() / 'tests/data/powertrains'], timeout: 600)
+# The sizing study of paper 002: one sweep point (DP, 61 x 41 x 5) and the 11-point sweep on 1 and 2 threads.
+bench_sizing = executable('bench_sizing', 'bench_sizing.c', dependencies: [libpowertrain_dep])
+benchmark('sizing', bench_sizing, args: [meson.project_source_root()], timeout: 300)
