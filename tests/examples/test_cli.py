@@ -346,5 +346,56 @@ class TestCliDp(unittest.TestCase):
         self.assertEqual(r.stderr, "powertrain: PT_DPM_SOC_POINTS: expected an integer in [2, 100000], got 1\n")
 
 
+
+class TestSweep(unittest.TestCase):
+    """powertrain sweep STUDY.json: the sizing study (paper 002)."""
+
+    def study(self, d, **extra):
+        doc = {"type": "study", "vehicle": os.path.join(ROOT, "examples", "vehicles", "paper002_hetv_fd4.json"),
+               "cycle": os.path.join(ROOT, "examples", "cycles", "paper002_hetv.csv"),
+               "sweep": {"displacement_factors": [1.0, 0.8, 0.3]},
+               "dp": {"soc_points": 21, "split_points": 5, "soc_initial": 0.65}}
+        doc.update(extra)
+        path = os.path.join(d, "study.json")
+        with open(path, "w") as f:
+            json.dump(doc, f)
+        return path
+
+    def test_table_and_json(self):
+        with tempfile.TemporaryDirectory() as d:
+            path = self.study(d, segments=True,
+                              sensitivity={"parameters": ["battery_capacity"], "changes": [-0.1, 0.1]})
+            r = run("sweep", path, "--threads", "2")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertRegex(r.stdout, r"^whole cycle:\n +HF +displ\. +engine kW +motor kW +fuel kg +L/100 km +flags\n")
+            self.assertIn("terrain 0 segment:", r.stdout)
+            self.assertIn("terrain 1 segment:", r.stdout)
+            self.assertRegex(r.stdout, r"dp-infeasible \(stage \d+, reason \d+\)")  # 30 %: flagged, not dropped
+            self.assertRegex(r.stdout, r"  optimum: HF 0\.\d{3} \(displacement \d+ %\), \d+\.\d{3} kg")
+            self.assertIn("battery capacity", r.stdout)
+            j = json.loads(run("sweep", path, "--json").stdout)
+            self.assertTrue(j["ok"])
+            self.assertEqual([s["terrain"] for s in j["sweeps"]], [-1, 0, 1])
+            pts = j["sweeps"][0]["points"]
+            self.assertEqual(len(pts), 3)
+            self.assertEqual(pts[2]["flag_names"], ["dp_infeasible"])
+            self.assertIsNone(pts[2]["fuel_g"])
+            ok = [p["fuel_g"] for p in pts if not p["flags"]]
+            self.assertEqual(pts[j["sweeps"][0]["optimum"]]["fuel_g"], min(ok))
+
+    def test_refused_and_usage(self):
+        with tempfile.TemporaryDirectory() as d:
+            path = self.study(d, segment=True)
+            r = run("sweep", path)
+            self.assertEqual(r.returncode, 1)
+            self.assertEqual(r.stderr, "powertrain: %s: /segment: unknown key (did you mean \"segments\"?)\n" % path)
+            j = json.loads(run("sweep", path, "--json").stdout)
+            self.assertEqual(j["status"], "PT_E_SCHEMA")
+        self.assertEqual(run("sweep").returncode, 2)
+        self.assertEqual(run("sweep", "a.json", "--threads", "x").returncode, 2)
+        self.assertEqual(run("sweep", "a.json", "--frobnicate").returncode, 2)
+        self.assertEqual(run("sweep", "/nonexistent/study.json").returncode, 1)
+
+
 if __name__ == "__main__":
     unittest.main()
