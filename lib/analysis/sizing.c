@@ -677,9 +677,17 @@ static pt_status load_cycle(pt_cycle **out, const cJSON *item, const char *path,
 
 /* Parse a study document into s (vehicle and cycle loaded, owned): every
  * key is checked first, the files are read last. */
-static pt_status study_parse(pt_sizing **out, const cJSON *doc, const char *dir)
+typedef struct study_info {
+    size_t nfactors, nsens;
+    bool segments;
+    int32_t nx, ns;
+} study_info;
+
+/* With out NULL only the document is checked (the files are not read) and
+ * *info describes it. */
+static pt_status study_parse(pt_sizing **out, const cJSON *doc, const char *dir, study_info *info)
 {
-    *out = NULL;
+    if (out) *out = NULL;
     pt_jobj o;
     pt_status st = pt_jobj_open(&o, doc, "");
     if (st != PT_OK) return st;
@@ -760,6 +768,12 @@ static pt_status study_parse(pt_sizing **out, const cJSON *doc, const char *dir)
     const char *dummy = NULL;
     if (st == PT_OK) st = pt_jstr_opt(&o, "description", "", &dummy);
     if (st == PT_OK) st = pt_jobj_finish(&o);
+    if (st == PT_OK && !out) {
+        *info = (study_info){nf, nsens, segments, nx, ns};
+        free(factors);
+        free(changes);
+        return PT_OK;
+    }
     /* the files */
     if (st == PT_OK) st = load_vehicle(&p, vi, "/vehicle", dir);
     if (st == PT_OK) st = load_cycle(&c, ci, "/cycle", dir);
@@ -798,7 +812,7 @@ pt_status pt_sizing_new_from_json(pt_sizing **out, const char *json, size_t len)
     cJSON *doc = NULL;
     pt_status st = pt_json_parse(&doc, json, len);
     if (st != PT_OK) return st;
-    st = study_parse(out, doc, "");
+    st = study_parse(out, doc, "", NULL);
     cJSON_Delete(doc);
     return st;
 }
@@ -816,20 +830,25 @@ pt_status pt_sizing_new_from_file(pt_sizing **out, const char *path)
     char *slash = strrchr(dir, '/');
     if (slash) *slash = '\0';
     else dir[0] = '\0';
-    st = study_parse(out, doc, dir);
+    st = study_parse(out, doc, dir, NULL);
     cJSON_Delete(doc);
     return st;
 }
 
+/* pt_check_json: the document is checked, its files are not read (they are
+ * relative to the study file, which pt_check_json does not know). */
 pt_status pt_sizing_describe(char *line, size_t cap, const cJSON *doc)
 {
-    pt_sizing *s = NULL;
-    pt_status st = study_parse(&s, doc, "");
+    study_info in;
+    pt_status st = study_parse(NULL, doc, "", &in);
     if (st != PT_OK) return st;
-    snprintf(line, cap, "study: %s on %s, %zu displacement factors%s, %zu sensitivity parameters, DP %d x %d",
-             s->base->name, s->cycle->name, s->nfactors, s->segments ? " (whole cycle and terrain segments)" : "",
-             s->nsens, s->n_x, s->n_s);
-    pt_sizing_free(s);
+    const cJSON *v = cJSON_GetObjectItemCaseSensitive(doc, "vehicle");
+    const cJSON *c = cJSON_GetObjectItemCaseSensitive(doc, "cycle");
+    snprintf(line, cap,
+             "study: vehicle %s, cycle %s, %zu displacement factors%s, %zu sensitivity parameters, DP %d x %d "
+             "(the files are read by powertrain sweep)",
+             cJSON_IsString(v) ? v->valuestring : "(inline)", cJSON_IsString(c) ? c->valuestring : "(inline)",
+             in.nfactors, in.segments ? " (whole cycle and terrain segments)" : "", in.nsens, in.nx, in.ns);
     return PT_OK;
 }
 
