@@ -37,6 +37,9 @@ class TestSizing(unittest.TestCase):
         # the same points through powertrain.sweep.run (sequential executor here; any executor in use)
         tasks = [sizing.dp_task(FD4, CSV, d, terrain=1, **FAST) for d in (1.0, 0.8)]
         pts = sweep.run(tasks, executor=sweep.sequential())
+        pool = sweep.run(tasks, max_workers=2)  # worker processes, as a Dask cluster would run them
+        for a, b in zip(pool, pts):
+            self.assertEqual(a["fuel_g"], b["fuel_g"])
         for a, b in zip(pts, r["points"]):
             a, b = dict(a), dict(b)
             a.pop("dp_time_s")
