@@ -146,7 +146,18 @@ static void test_sweep_threads(void)
     CHECK((int)pts[0][2][PT_SZF_FLAGS] & PT_SZ_FLAG_INFEASIBLE);
     CHECK(pts[0][2][PT_SZF_FUEL_G] == 0.0 && pts[0][2][PT_SZF_INFEASIBLE_STAGE] >= 0);
     CHECK(pts[0][2][PT_SZF_DISPLACEMENT_FACTOR] == 0.3 && pts[0][2][PT_SZF_HF] > 0.6);
-    /* the fuel of a point is that of a DP of the same configuration */
+    /* the fuel of a point is that of a DP of the same configuration: at d = 1
+     * the configuration is the base itself (to rounding of the scale factors) */
+    pt_dpmodel *dm = NULL;
+    CHECK_OK(pt_dpmodel_new(&dm, p, c));
+    CHECK_OK(pt_dpmodel_set_param(dm, PT_DPM_SOC_POINTS, 41));
+    CHECK_OK(pt_dpmodel_set_param(dm, PT_DPM_SPLIT_POINTS, 11));
+    CHECK_OK(pt_dpmodel_set_param(dm, PT_DPM_SOC_INITIAL, 0.65));
+    CHECK_OK(pt_dpmodel_solve(dm));
+    double direct = 0;
+    CHECK_OK(pt_dpmodel_figure(&direct, dm, PT_DPM_FUEL_G));
+    CHECK_REL(pts[0][0][PT_SZF_FUEL_G], direct, 1e-9);
+    pt_dpmodel_free(dm);
     double sum = 0;
     for (int m = 0; m < 7; ++m) sum += pts[0][0][PT_SZF_MODE_STEPS + m];
     CHECK(sum == 300);
