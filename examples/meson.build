@@ -11,6 +11,7 @@ powertrain_cli = executable('powertrain',
   'cli/cmd_demo.c',
   'cli/cmd_dp.c',
   'cli/charts.c',
+  'cli/cmd_sweep.c',
   dependencies: [libpowertrain_dep, m_dep],
   install: true)
 
