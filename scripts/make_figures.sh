@@ -10,4 +10,6 @@ $pt perf paper000_hev --svg docs/images/traction_paper000_hev.svg >/dev/null
 $pt cycle paper001_tmed_phev --cycle WLTC_3b --soc0 0.4 --svg docs/images/wltc_phev_rules.svg >/dev/null
 $pt dp paper001_tmed_phev --cycle WLTC_3b --soc0 0.5 --svg docs/images/wltc_phev_dp.svg \
   --svg-engine docs/images/wltc_phev_dp_engine.svg >/dev/null
+$pt sweep examples/studies/paper002_hf.json --svg-hf docs/images/paper002_hf.svg \
+  --svg-sensitivity docs/images/paper002_sensitivity.svg >/dev/null
 echo "figures: $(ls docs/images/*.svg | wc -l) SVG files in docs/images"

@@ -10,13 +10,16 @@
 #include <powertrain.h>
 
 #include "commands.h"
+#include "svg.h"
 #include "out.h"
 
 static void sweep_usage(void)
 {
-    fputs("usage: powertrain sweep STUDY.json [--json] [--threads N]\n"
+    fputs("usage: powertrain sweep STUDY.json [--json] [--threads N] [--svg-hf FILE] [--svg-sensitivity FILE]\n"
           "  STUDY.json  a study document (docs/json.md \"study\")\n"
-          "  --threads   configurations solved at a time (default: the document's dp.threads, else 1)\n",
+          "  --threads   configurations solved at a time (default: the document's dp.threads, else 1)\n"
+          "  --svg-hf F  fuel against the hybridization factor, each sweep relative to its best (Fig. 7)\n"
+          "  --svg-sensitivity F  bars of the fuel change per 10 % of each parameter (Fig. 14)\n",
           stderr);
 }
 
@@ -37,12 +40,49 @@ static void flag_text(char *buf, size_t cap, int flags)
     if (n && buf[n - 1] == ' ') buf[n - 1] = '\0';
 }
 
+/* Fuel against HF per sweep, relative to each sweep's best feasible point
+ * (paper 002 Fig. 7); flagged points are left out. */
+static int write_hf_chart(const char *path, const double *rows, size_t n, size_t w, const char *study)
+{
+    static const char *const names[] = {"whole cycle", "terrain 0", "terrain 1", "terrain 2", "terrain 3"};
+    double x[5][64], y[5][64];
+    svg_series s[5];
+    size_t ns = 0;
+    for (size_t i = 0; i < n && ns < 5;) {
+        size_t j = i, k = 0;
+        int terrain = (int)rows[i * w];
+        double best = HUGE_VAL;
+        while (j < n && (int)rows[j * w] == terrain) {
+            const double *f = rows + j * w + 1;
+            if (!(int)f[PT_SZF_FLAGS] && f[PT_SZF_FUEL_G] < best) best = f[PT_SZF_FUEL_G];
+            ++j;
+        }
+        for (size_t q = i; q < j && k < 64; ++q) {
+            const double *f = rows + q * w + 1;
+            if ((int)f[PT_SZF_FLAGS] || !(best < HUGE_VAL)) continue;
+            x[ns][k] = f[PT_SZF_HF];
+            y[ns][k++] = 100.0 * (f[PT_SZF_FUEL_G] / best - 1.0);
+        }
+        s[ns] = (svg_series){names[terrain + 1 >= 0 && terrain + 1 < 5 ? terrain + 1 : 0], x[ns], y[ns], k, 0, 0};
+        ++ns;
+        i = j;
+    }
+    char title[200];
+    snprintf(title, sizeof title, "%s: fuel against hybridization factor (paper 002 Fig. 7)", study);
+    svg_chart c = {title, "hybridization factor", "fuel above the sweep's best (%)", s, ns, NULL, 0, NULL, 0};
+    return svg_write_chart(path, &c);
+}
+
 int cmd_sweep(const cli_opts *o, int argc, char **argv)
 {
-    const char *file = NULL;
+    const char *file = NULL, *svg_hf = NULL, *svg_sens = NULL;
     double threads = 0;
     for (int i = 0; i < argc; ++i) {
-        if (strcmp(argv[i], "--threads") == 0) {
+        if (strcmp(argv[i], "--svg-hf") == 0 && i + 1 < argc) {
+            svg_hf = argv[++i];
+        } else if (strcmp(argv[i], "--svg-sensitivity") == 0 && i + 1 < argc) {
+            svg_sens = argv[++i];
+        } else if (strcmp(argv[i], "--threads") == 0) {
             char *end = NULL;
             threads = i + 1 < argc ? strtod(argv[i + 1], &end) : (double)NAN;
             if (i + 1 >= argc || end == argv[i + 1] || *end != '\0' || !(threads >= 1)) {
@@ -92,6 +132,7 @@ int cmd_sweep(const cli_opts *o, int argc, char **argv)
         pt_sizing_free(s);
         return st == PT_OK ? 0 : cli_fail(o, st, file);
     }
+    int rc = 0;
     const size_t w = 1 + PT_SZF_COUNT;
     size_t nv = 0;
     pt_sizing_study_points(NULL, 0, &nv, s);
@@ -138,6 +179,10 @@ int cmd_sweep(const cli_opts *o, int argc, char **argv)
         else printf("  optimum: none (every configuration is flagged)\n");
         i = j;
     }
+    if (svg_hf && write_hf_chart(svg_hf, rows, n, w, file) != 0) {
+        fprintf(stderr, "powertrain: %s: cannot write the chart\n", svg_hf);
+        rc = 1;
+    }
     free(rows);
     size_t nc = 0, ns = 0;
     pt_sizing_study_changes(NULL, 0, &nc, s);
@@ -160,10 +205,25 @@ int cmd_sweep(const cli_opts *o, int argc, char **argv)
                 }
                 printf("   %+.2f\n", row[1]);
             }
+            if (svg_sens) {
+                const char *labels[8];
+                double vals[8];
+                size_t nb = 0;
+                for (size_t r = 0; r < ns / sw && nb < 8; ++r, ++nb) {
+                    int p = (int)sr[r * sw];
+                    labels[nb] = p >= 0 && p < 4 ? param_names[p] : "?";
+                    vals[nb] = sr[r * sw + 1];
+                }
+                if (svg_write_bars(svg_sens, "Average fuel change per 10 % parameter change (paper 002 Fig. 14)",
+                                   "fuel change (%)", labels, vals, nb) != 0) {
+                    fprintf(stderr, "powertrain: %s: cannot write the chart\n", svg_sens);
+                    rc = 1;
+                }
+            }
         }
         free(ch);
         free(sr);
     }
     pt_sizing_free(s);
-    return 0;
+    return rc;
 }

@@ -383,6 +383,19 @@ class TestSweep(unittest.TestCase):
             ok = [p["fuel_g"] for p in pts if not p["flags"]]
             self.assertEqual(pts[j["sweeps"][0]["optimum"]]["fuel_g"], min(ok))
 
+    def test_svg_charts(self):
+        with tempfile.TemporaryDirectory() as d:
+            path = self.study(d, sensitivity={"parameters": ["battery_capacity", "displacement"], "changes": [-0.1, 0.1]})
+            hf, sens = os.path.join(d, "hf.svg"), os.path.join(d, "sens.svg")
+            r = run("sweep", path, "--svg-hf", hf, "--svg-sensitivity", sens)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with open(hf) as f:
+                text = f.read()
+            self.assertTrue(text.startswith("<svg ") and "hybridization factor" in text and "whole cycle" in text)
+            with open(sens) as f:
+                text = f.read()
+            self.assertTrue("battery capacity" in text and "displacement" in text and "<rect" in text)
+
     def test_refused_and_usage(self):
         with tempfile.TemporaryDirectory() as d:
             path = self.study(d, segment=True)
