@@ -37,8 +37,11 @@ pt_sweep_env = environment()
 pt_sweep_env.set('PT_LIBRARY', libpowertrain.full_path())
 pt_sweep_env.set('PYTHONPATH', meson.project_source_root() / 'bindings/python')
 pt_sweep_env.set('PYTHONDONTWRITEBYTECODE', '1')
+# (left out with the Python tests: an ASan library cannot load into Python)
+if get_option('python_tests')
 test('sweep_dask_example', pt_example_python,
   args: [meson.project_source_root() / 'examples/python/sweep_dask.py',
          '--vehicle', meson.project_source_root() / 'examples/vehicles/paper001_tmed_phev.json'],
   env: pt_sweep_env, depends: libpowertrain,
   suite: 'examples', timeout: 300, is_parallel: false)
+endif
