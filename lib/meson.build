@@ -1,6 +1,7 @@
 pt_sources = files(
   'core/error.c',
   'core/json.c',
+  'core/param.c',
   'core/status.c',
   'core/table.c',
   'core/table_json.c',

@@ -16,6 +16,7 @@
 #include "analysis/dp_internal.h"
 #include "analysis/dp_pool.h"
 #include "core/error.h"
+#include "core/param.h"
 
 #define DP_MAX_DIMS 8
 #define DP_STATES_PER_THREAD 200
@@ -59,32 +60,23 @@ struct pt_dp {
 
 /* ---- parameters ---------------------------------------------------------- */
 
-typedef struct param_info {
-    pt_dp_param id;
-    const char *name;
-    double lo, hi;
-    bool integer;
-} param_info;
-
-static const param_info params[] = {
-    {PT_DP_STATE_POINTS, "PT_DP_STATE_POINTS", 2, 100000, true},
-    {PT_DP_STATE_MIN, "PT_DP_STATE_MIN", -HUGE_VAL, HUGE_VAL, false},
-    {PT_DP_STATE_MAX, "PT_DP_STATE_MAX", -HUGE_VAL, HUGE_VAL, false},
-    {PT_DP_STATE_INITIAL, "PT_DP_STATE_INITIAL", -HUGE_VAL, HUGE_VAL, false},
-    {PT_DP_FINAL_MIN, "PT_DP_FINAL_MIN", -HUGE_VAL, HUGE_VAL, false},
-    {PT_DP_FINAL_MAX, "PT_DP_FINAL_MAX", -HUGE_VAL, HUGE_VAL, false},
-    {PT_DP_FINAL_TOLERANCE, "PT_DP_FINAL_TOLERANCE", 0, HUGE_VAL, false},
-    {PT_DP_INFEASIBLE_HANDLING, "PT_DP_INFEASIBLE_HANDLING", 0, 2, true},
-    {PT_DP_PENALTY_COST, "PT_DP_PENALTY_COST", 0, HUGE_VAL, false},
-    {PT_DP_THREADS, "PT_DP_THREADS", 1, 64, true},
-    {PT_DP_MODEL_THREAD_SAFE, "PT_DP_MODEL_THREAD_SAFE", 0, 1, true},
+static const pt_param_info params[] = {
+    {PT_DP_STATE_POINTS, "PT_DP_STATE_POINTS", 2, 100000, true, false},
+    {PT_DP_STATE_MIN, "PT_DP_STATE_MIN", -HUGE_VAL, HUGE_VAL, false, false},
+    {PT_DP_STATE_MAX, "PT_DP_STATE_MAX", -HUGE_VAL, HUGE_VAL, false, false},
+    {PT_DP_STATE_INITIAL, "PT_DP_STATE_INITIAL", -HUGE_VAL, HUGE_VAL, false, false},
+    {PT_DP_FINAL_MIN, "PT_DP_FINAL_MIN", -HUGE_VAL, HUGE_VAL, false, false},
+    {PT_DP_FINAL_MAX, "PT_DP_FINAL_MAX", -HUGE_VAL, HUGE_VAL, false, false},
+    {PT_DP_FINAL_TOLERANCE, "PT_DP_FINAL_TOLERANCE", 0, HUGE_VAL, false, false},
+    {PT_DP_INFEASIBLE_HANDLING, "PT_DP_INFEASIBLE_HANDLING", 0, 2, true, false},
+    {PT_DP_PENALTY_COST, "PT_DP_PENALTY_COST", 0, HUGE_VAL, false, false},
+    {PT_DP_THREADS, "PT_DP_THREADS", 1, 64, true, false},
+    {PT_DP_MODEL_THREAD_SAFE, "PT_DP_MODEL_THREAD_SAFE", 0, 1, true, false},
 };
 
-static const param_info *find_param(pt_dp_param p)
+static const pt_param_info *find_param(pt_dp_param p)
 {
-    for (size_t i = 0; i < sizeof params / sizeof *params; ++i)
-        if (params[i].id == p) return &params[i];
-    return NULL;
+    return pt_param_find(params, sizeof params / sizeof *params, p);
 }
 
 static double *param_slot_d(pt_dp *dp, pt_dp_param p)
@@ -114,7 +106,7 @@ static int32_t *param_slot_i(pt_dp *dp, pt_dp_param p)
 
 pt_status pt_dp_param_bounds(double *out_min, double *out_max, pt_dp_param param)
 {
-    const param_info *pi = find_param(param);
+    const pt_param_info *pi = find_param(param);
     if (!pi) return pt_error(PT_E_INVALID_ARG, "pt_dp_param_bounds: unknown parameter %d", (int)param);
     if (out_min) *out_min = pi->lo;
     if (out_max) *out_max = pi->hi;
@@ -124,13 +116,10 @@ pt_status pt_dp_param_bounds(double *out_min, double *out_max, pt_dp_param param
 pt_status pt_dp_set_param(pt_dp *dp, pt_dp_param param, double value)
 {
     if (!dp) return pt_error(PT_E_INVALID_ARG, "pt_dp_set_param: dp is NULL");
-    const param_info *pi = find_param(param);
+    const pt_param_info *pi = find_param(param);
     if (!pi) return pt_error(PT_E_INVALID_ARG, "pt_dp_set_param: unknown parameter %d", (int)param);
-    char a[32], b[32], v[32];
-    if (!isfinite(value) || value < pi->lo || value > pi->hi || (pi->integer && value != floor(value)))
-        return pt_error(PT_E_RANGE, "%s: expected %s in [%s, %s], got %s", pi->name,
-                        pi->integer ? "an integer" : "a finite number", pt_fmt_double(a, pi->lo),
-                        pt_fmt_double(b, pi->hi), pt_fmt_double(v, value));
+    pt_status st = pt_param_check(pi, value);
+    if (st != PT_OK) return st;
     int32_t *si = param_slot_i(dp, param);
     if (si) *si = (int32_t)value;
     else *param_slot_d(dp, param) = value;

@@ -38,6 +38,7 @@
 #include "components/cycle.h"
 #include "components/engine.h"
 #include "core/error.h"
+#include "core/param.h"
 #include "powertrain/model.h"
 
 #define DPM_MAX_SPLITS 10001
@@ -391,14 +392,7 @@ void pt_dpmodel_free(pt_dpmodel *m)
     free(m);
 }
 
-typedef struct dpm_param_info {
-    pt_dpmodel_param id;
-    const char *name;
-    double lo, hi;
-    bool integer, nan_ok;
-} dpm_param_info;
-
-static const dpm_param_info dpm_params[] = {
+static const pt_param_info dpm_params[] = {
     {PT_DPM_SOC_POINTS, "PT_DPM_SOC_POINTS", 2, 100000, true, false},
     {PT_DPM_SOC_MIN, "PT_DPM_SOC_MIN", 0, 1, false, true},
     {PT_DPM_SOC_MAX, "PT_DPM_SOC_MAX", 0, 1, false, true},
@@ -419,26 +413,18 @@ static const dpm_param_info dpm_params[] = {
     {PT_DPM_ECMS_FEEDBACK, "PT_DPM_ECMS_FEEDBACK", 0, 1e6, false, false},
 };
 
-static const dpm_param_info *dpm_find(pt_dpmodel_param p)
+static const pt_param_info *dpm_find(pt_dpmodel_param p)
 {
-    for (size_t i = 0; i < sizeof dpm_params / sizeof *dpm_params; ++i)
-        if (dpm_params[i].id == p) return &dpm_params[i];
-    return NULL;
+    return pt_param_find(dpm_params, sizeof dpm_params / sizeof *dpm_params, p);
 }
 
 pt_status pt_dpmodel_set_param(pt_dpmodel *m, pt_dpmodel_param param, double value)
 {
     if (!m) return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_set_param: model is NULL");
-    const dpm_param_info *pi = dpm_find(param);
+    const pt_param_info *pi = dpm_find(param);
     if (!pi) return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_set_param: unknown parameter %d", (int)param);
-    char a[32], b[32], v[32];
-    bool ok = isnan(value) ? pi->nan_ok
-                           : (isfinite(value) && value >= pi->lo && value <= pi->hi &&
-                              (!pi->integer || value == floor(value)));
-    if (!ok)
-        return pt_error(PT_E_RANGE, "%s: expected %s in [%s, %s]%s, got %s", pi->name,
-                        pi->integer ? "an integer" : "a number", pt_fmt_double(a, pi->lo), pt_fmt_double(b, pi->hi),
-                        pi->nan_ok ? " or NaN (default)" : "", pt_fmt_double(v, value));
+    pt_status st = pt_param_check(pi, value);
+    if (st != PT_OK) return st;
     switch (param) {
     case PT_DPM_SOC_POINTS: m->n_x = (int32_t)value; break;
     case PT_DPM_SOC_MIN: m->soc_min = value; break;

@@ -26,6 +26,7 @@
 #include "components/engine.h"
 #include "components/motor.h"
 #include "core/error.h"
+#include "core/param.h"
 #include "core/json.h"
 #include "powertrain/model.h"
 
@@ -422,14 +423,7 @@ void pt_sizing_free(pt_sizing *s)
     free(s);
 }
 
-typedef struct sz_param_info {
-    pt_sizing_param id;
-    const char *name;
-    double lo, hi;
-    bool integer, nan_ok;
-} sz_param_info;
-
-static const sz_param_info sz_params[] = {
+static const pt_param_info sz_params[] = {
     {PT_SZ_TOTAL_POWER_W, "PT_SZ_TOTAL_POWER_W", 1, 1e9, false, true},
     {PT_SZ_SOC_POINTS, "PT_SZ_SOC_POINTS", 2, 100000, true, false},
     {PT_SZ_SPLIT_POINTS, "PT_SZ_SPLIT_POINTS", 1, 10001, true, false},
@@ -440,18 +434,10 @@ static const sz_param_info sz_params[] = {
 pt_status pt_sizing_set_param(pt_sizing *s, pt_sizing_param param, double value)
 {
     if (!s) return pt_error(PT_E_INVALID_ARG, "pt_sizing_set_param: sizing is NULL");
-    const sz_param_info *pi = NULL;
-    for (size_t i = 0; i < sizeof sz_params / sizeof *sz_params; ++i)
-        if (sz_params[i].id == param) pi = &sz_params[i];
+    const pt_param_info *pi = pt_param_find(sz_params, sizeof sz_params / sizeof *sz_params, param);
     if (!pi) return pt_error(PT_E_INVALID_ARG, "pt_sizing_set_param: unknown parameter %d", (int)param);
-    char a[32], b[32], v[32];
-    bool ok = isnan(value) ? pi->nan_ok
-                           : (isfinite(value) && value >= pi->lo && value <= pi->hi &&
-                              (!pi->integer || value == floor(value)));
-    if (!ok)
-        return pt_error(PT_E_RANGE, "%s: expected %s in [%s, %s]%s, got %s", pi->name,
-                        pi->integer ? "an integer" : "a number", pt_fmt_double(a, pi->lo), pt_fmt_double(b, pi->hi),
-                        pi->nan_ok ? " or NaN (default)" : "", pt_fmt_double(v, value));
+    pt_status st = pt_param_check(pi, value);
+    if (st != PT_OK) return st;
     switch (param) {
     case PT_SZ_TOTAL_POWER_W: s->total = value; break;
     case PT_SZ_SOC_POINTS: s->n_x = (int32_t)value; break;
