@@ -11,6 +11,7 @@
 #include <stdint.h>
 #include <stdlib.h>
 
+#include "indep_model.h"
 #include "pt_test.h"
 
 #include "components/battery.h"
@@ -176,41 +177,6 @@ static void test_cycle_modes(pt_powertrain *p, const char *what)
 
 /* ---- the same model through the public callback, written from the docs --- */
 
-typedef struct indep {
-    const pt_powertrain *p;
-    const pt_cycle *c;
-    const pt_battery *b;
-} indep;
-
-static int32_t indep_step(const indep *d, int32_t k, double x, double u, int gear, double *xn, double *cost)
-{
-    double v, a, g;
-    pt_cycle_step(&v, &a, &g, d->c, (size_t)k);
-    double op[PT_OP_CHANNEL_COUNT];
-    pt_powertrain_operating_point(op, PT_OP_CHANNEL_COUNT, d->p, v, a, g, gear, u);
-    double dt = d->c->dt_s;
-    *cost = op[PT_OP_FUEL_RATE] * dt;
-    *xn = x;
-    if (op[PT_OP_INFEASIBLE] != 0) return (int32_t)op[PT_OP_INFEASIBLE];
-    double pb = op[PT_OP_BATTERY_POWER], voc, rd, rc, pmax, pmin;
-    pt_battery_state(d->b, x, &voc, &rd, &rc);
-    pt_battery_limits_at(d->b, voc, rd, rc, &pmax, &pmin);
-    double rr = pb >= 0 ? rd : rc;
-    double disc = voc * voc - (4.0 * rr) * pb;
-    if (pb > pmax || pb < pmin || disc < 0) return PT_OP_BATTERY_LIMIT;
-    double i = (voc - sqrt(disc)) * (0.5 / rr); /* eq. 11 */
-    double kf = i >= 0 ? -dt / (3600.0 * d->b->q_ah) : -d->b->eta_c * dt / (3600.0 * d->b->q_ah); /* eq. 12-13 */
-    *xn = x + i * kf;
-    return 0;
-}
-
-static int32_t indep_model(double *xn, double *c, int32_t *inf, int32_t k, const double *x, const double *u, size_t n,
-                           void *ud)
-{
-    const indep *d = ud;
-    for (size_t i = 0; i < n; ++i) inf[i] = indep_step(d, k, x[i], u[i], (int)u[n + i], &xn[i], &c[i]);
-    return 0;
-}
 
 static void test_same_as_public_callback(void)
 {
@@ -234,7 +200,7 @@ static void test_same_as_public_callback(void)
         }
     ctl[nu - 1] = -2.0; /* engine off */
     ctl[2 * nu - 1] = 1;
-    indep d = {p, c, p->battery};
+    indep_base d = {p, c, p->battery};
     pt_dp *dp;
     CHECK_OK(pt_dp_new(&dp, STEPS, nu, 2));
     CHECK_OK(pt_dp_set_controls(dp, ctl, 2 * (size_t)nu));

@@ -11,6 +11,7 @@
 #include <stdint.h>
 #include <stdlib.h>
 
+#include "indep_model.h"
 #include "pt_test.h"
 
 #include "components/battery.h"
@@ -54,9 +55,7 @@ static double fig(const pt_dpmodel *m, pt_dpmodel_figure_id id)
 /* ---- the same model through the public callback, written from the docs --- */
 
 typedef struct indep {
-    const pt_powertrain *p;
-    const pt_cycle *c;
-    const pt_battery *b;
+    indep_base m; /* the model (indep_model.h) */
     int n_s, n_g;
     double u0, u1;
 } indep;
@@ -67,38 +66,6 @@ static double indep_u(const indep *d, int s)
     return s == d->n_s - 1 ? d->u1 : d->u0 + (d->u1 - d->u0) * s / (d->n_s - 1);
 }
 
-/* One (state, control) of the model in dpmodel.h: fuel and battery power
- * from the public operating point, the Rint step of docs/models.md. */
-static int32_t indep_step(const indep *d, int32_t k, double x, double u, int gear, double *xn, double *cost)
-{
-    double v, a, g;
-    pt_cycle_step(&v, &a, &g, d->c, (size_t)k);
-    double op[PT_OP_CHANNEL_COUNT];
-    pt_powertrain_operating_point(op, PT_OP_CHANNEL_COUNT, d->p, v, a, g, gear, u);
-    double dt = d->c->dt_s;
-    *cost = op[PT_OP_FUEL_RATE] * dt;
-    *xn = x;
-    if (op[PT_OP_INFEASIBLE] != 0) return (int32_t)op[PT_OP_INFEASIBLE];
-    double pb = op[PT_OP_BATTERY_POWER], voc, rd, rc, pmax, pmin;
-    pt_battery_state(d->b, x, &voc, &rd, &rc);
-    pt_battery_limits_at(d->b, voc, rd, rc, &pmax, &pmin);
-    double r = pb >= 0 ? rd : rc;
-    double disc = voc * voc - (4.0 * r) * pb;
-    if (pb > pmax || pb < pmin || disc < 0) return PT_OP_BATTERY_LIMIT;
-    double i = (voc - sqrt(disc)) * (0.5 / r); /* eq. 11 */
-    double kf = i >= 0 ? -dt / (3600.0 * d->b->q_ah) : -d->b->eta_c * dt / (3600.0 * d->b->q_ah); /* eq. 12-13 */
-    *xn = x + i * kf;
-    return 0;
-}
-
-static int32_t indep_model(double *xn, double *c, int32_t *inf, int32_t k, const double *x, const double *u, size_t n,
-                           void *ud)
-{
-    const indep *d = ud;
-    for (size_t i = 0; i < n; ++i) inf[i] = indep_step(d, k, x[i], u[i], (int)u[n + i], &xn[i], &c[i]);
-    return 0;
-}
-
 static void test_same_as_public_callback(void)
 {
     pt_powertrain *p = load("p2_simple.json");
@@ -106,7 +73,7 @@ static void test_same_as_public_callback(void)
     const int NS = 11, NX = 41;
     int32_t ng = 0;
     pt_powertrain_info(NULL, &ng, p);
-    indep d = {p, c, p->battery, NS, ng, -1.0, 1.0};
+    indep d = {{p, c, p->battery}, NS, ng, -1.0, 1.0};
     int nu = NS * ng;
     double *ctl = malloc(2 * (size_t)nu * sizeof *ctl);
     for (int g = 0; g < ng; ++g)
@@ -117,7 +84,7 @@ static void test_same_as_public_callback(void)
     pt_dp *dp;
     CHECK_OK(pt_dp_new(&dp, 300, nu, 2));
     CHECK_OK(pt_dp_set_controls(dp, ctl, 2 * (size_t)nu));
-    CHECK_OK(pt_dp_set_model(dp, indep_model, &d));
+    CHECK_OK(pt_dp_set_model(dp, indep_model, &d.m));
     pt_dp_set_param(dp, PT_DP_STATE_POINTS, NX);
     pt_dp_set_param(dp, PT_DP_STATE_MIN, 0.4);
     pt_dp_set_param(dp, PT_DP_STATE_MAX, 0.8);
@@ -174,12 +141,12 @@ static double thermostat(const indep *d, double x0, double *xf)
 {
     double x = x0, fuel = 0;
     int engine_on = 0;
-    size_t steps = pt_cycle_sample_count(d->c) - 1;
+    size_t steps = pt_cycle_sample_count(d->m.c) - 1;
     for (size_t k = 0; k < steps; ++k) {
         double v, a, g;
-        pt_cycle_step(&v, &a, &g, d->c, k);
+        pt_cycle_step(&v, &a, &g, d->m.c, k);
         double op[PT_OP_CHANNEL_COUNT];
-        pt_powertrain_operating_point(op, PT_OP_CHANNEL_COUNT, d->p, v, a, g, 1, 0.0);
+        pt_powertrain_operating_point(op, PT_OP_CHANNEL_COUNT, d->m.p, v, a, g, 1, 0.0);
         if (x > 0.62) engine_on = 0;
         if (x < 0.58) engine_on = 1;
         int braking = op[PT_OP_WHEEL_TORQUE] < 0;
@@ -190,7 +157,7 @@ static double thermostat(const indep *d, double x0, double *xf)
         for (int s = s_want; best_c == HUGE_VAL && s >= 0 && s < d->n_s; s += step) {
             for (int gear = 1; gear <= d->n_g; ++gear) {
                 double xn, c;
-                if (indep_step(d, (int32_t)k, x, indep_u(d, s), gear, &xn, &c) != 0) continue;
+                if (indep_step(&d->m, (int32_t)k, x, indep_u(d, s), gear, &xn, &c) != 0) continue;
                 if (xn < 0.4 || xn > 0.8) continue;
                 if (c < best_c) {
                     best_c = c;
@@ -214,7 +181,7 @@ static void test_dp_beats_rules_and_ecms(void)
     CHECK_OK(pt_cycle_new_builtin(&c, "UDDS"));
     int32_t ng = 0;
     pt_powertrain_info(NULL, &ng, p);
-    indep d = {p, c, p->battery, 11, ng, -1.0, 1.0};
+    indep d = {{p, c, p->battery}, 11, ng, -1.0, 1.0};
     double xf = 0, rule = thermostat(&d, 0.6, &xf);
     CHECK(rule < HUGE_VAL);
     pt_dpmodel *m;
