@@ -14,6 +14,7 @@ pt_unit_tests = {
   'json': ['unit/test_json.c'],
   'status': ['unit/test_status.c'],
   'dp': ['unit/test_dp.c'],
+  'dp_modes': ['unit/test_dp_modes.c'],
   'vehicle': ['unit/test_vehicle.c'],
   'gearbox': ['unit/test_gearbox.c'],
   'clutch': ['unit/test_clutch.c'],

@@ -15,6 +15,16 @@
  * feasible costs on coarse grids; the plain methods are available for
  * comparison (::PT_DP_INFEASIBLE_HANDLING).
  *
+ * Optionally a discrete state d (a "mode": engine off/on to price engine
+ * starts, the engaged gear to price shifts) rides along: each control leads
+ * to a mode (per stage, pt_dp_set_modes()), moving from mode d to mode e
+ * adds a finite cost T(d, e), and the cost-to-go is kept per mode:
+ * J_k(d, x) = min_u g_k(x, u) + T(d, e(u)) + J_{k+1}(e(u), f_k(x, u)).
+ * The model itself does not see the mode. As every move has a finite cost,
+ * the set of states from which the final window is reachable does not
+ * depend on the mode, so one pair of boundary lines per stage serves all
+ * modes (each mode has its own cost on the lines).
+ *
  * The forward pass starts at x_0 and at each stage re-minimises over all
  * controls with the stored cost-to-go of the next stage (a one-step
  * look-ahead with the real model), so the trajectory is the model's own, and
@@ -81,7 +91,9 @@ typedef enum pt_dp_param {
     PT_DP_INFEASIBLE_HANDLING = 8,/**< a ::pt_dp_infeasible_handling; default PT_DP_BOUNDARY_LINE */
     PT_DP_PENALTY_COST = 9,       /**< cost of an infeasible node under PT_DP_PENALTY; default 1e6 */
     PT_DP_THREADS = 10,           /**< worker threads over the state grid, [1, 64]; default 1; results are bit-identical */
-    PT_DP_MODEL_THREAD_SAFE = 11  /**< 1 if the model may be called from several threads at once; default 0 */
+    PT_DP_MODEL_THREAD_SAFE = 11, /**< 1 if the model may be called from several threads at once; default 0 */
+    PT_DP_MODE_INITIAL = 12       /**< mode at stage 0, integer in [-1, 63] below the mode count; -1: free (the
+                                       cheapest); default 0 */
 } pt_dp_param;
 
 /**
@@ -120,6 +132,24 @@ PT_API pt_status pt_dp_param_bounds(double *out_min, double *out_max, pt_dp_para
  */
 PT_API pt_status pt_dp_set_controls(pt_dp *dp, const double *u, size_t n);
 
+/**
+ * The discrete state (see the file comment): `modes` modes; control j of
+ * stage k leads to mode control_mode[k*controls + j], or control_mode[j] at
+ * every stage when n_control_mode == controls; moving from mode d to mode e
+ * costs transition_cost[d*modes + e] (finite, >= 0; 0 on the diagonal for
+ * "no cost to stay"). modes == 1 removes the discrete state (the arrays may
+ * then be NULL). Arrays are copied.
+ * @param[in] n_control_mode     controls, or stages*controls
+ * @param[in] n_transition_cost  modes*modes
+ * @return PT_OK; PT_E_INVALID_ARG for NULL or a wrong array length;
+ *         PT_E_RANGE for modes outside [1, 64], a control mode outside
+ *         [0, modes) or a negative or non-finite cost (the message names
+ *         the index); PT_E_NOMEM.
+ * @since 0.1
+ */
+PT_API pt_status pt_dp_set_modes(pt_dp *dp, int32_t modes, const int32_t *control_mode, size_t n_control_mode,
+                                 const double *transition_cost, size_t n_transition_cost);
+
 /** The model callback and its user data. @return PT_OK; PT_E_INVALID_ARG for NULL. @since 0.1 */
 PT_API pt_status pt_dp_set_model(pt_dp *dp, pt_dp_model_fn model, void *user_data);
 
@@ -139,7 +169,8 @@ PT_API pt_status pt_dp_solve(pt_dp *dp);
 
 /**
  * Results of the last successful solve.
- * @param[out] out_cost         total cost of the forward trajectory
+ * @param[out] out_cost         total cost of the forward trajectory (stage
+ *                              costs and mode transition costs)
  * @param[out] out_backward_cost the backward cost-to-go at x_0
  * Either may be NULL.
  * @return PT_OK; PT_E_STATE before a successful solve.
@@ -149,7 +180,8 @@ PT_API pt_status pt_dp_optimal_cost(double *out_cost, double *out_backward_cost,
 
 /**
  * Trajectories into caller arrays: states (stages+1 values), control
- * indices (stages values, 0..controls-1) and stage costs (stages values).
+ * indices (stages values, 0..controls-1) and stage costs (stages values,
+ * each with the cost of the mode transition the control makes).
  * Any out pointer may be NULL. `cap` is the capacity of each array.
  * @return PT_OK; PT_E_STATE before a solve; PT_E_BUFFER_TOO_SMALL with
  *         *needed = stages+1 when cap is too small.
@@ -160,11 +192,29 @@ PT_API pt_status pt_dp_trajectory(double *out_state, int32_t *out_control, doubl
 
 /**
  * Cost-to-go at stage k (0..stages) and state x, with the solver's
- * interpolation (inf where infeasible).
+ * interpolation (inf where infeasible); with a discrete state the least
+ * over the modes (pt_dp_cost_to_go_mode() gives one).
  * @return PT_OK; PT_E_STATE before a solve; PT_E_RANGE for k out of range.
  * @since 0.1
  */
 PT_API pt_status pt_dp_cost_to_go(double *out_value, const pt_dp *dp, int32_t stage, double x);
+
+/**
+ * Cost-to-go at stage k (0..stages), mode `mode` and state x.
+ * @return PT_OK; PT_E_STATE before a solve; PT_E_RANGE for k or mode out of
+ *         range or x not finite; PT_E_INVALID_ARG for NULL.
+ * @since 0.1
+ */
+PT_API pt_status pt_dp_cost_to_go_mode(double *out_value, const pt_dp *dp, int32_t stage, int32_t mode, double x);
+
+/**
+ * The mode of the optimal trajectory at each stage (stages+1 values: the
+ * initial mode, then the mode after each step's control; all 0 without a
+ * discrete state).
+ * @return as pt_dp_trajectory(); PT_E_INVALID_ARG for a NULL out_mode.
+ * @since 0.1
+ */
+PT_API pt_status pt_dp_mode_trajectory(int32_t *out_mode, size_t cap, size_t *needed, const pt_dp *dp);
 
 /**
  * The boundary lines: lowest and highest state at each stage (stages+1

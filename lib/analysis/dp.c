@@ -19,6 +19,7 @@
 #include "core/param.h"
 
 #define DP_MAX_DIMS 8
+#define DP_MAX_MODES 64
 #define DP_STATES_PER_THREAD 200
 /* built-in models: a worker pays off from about this many (state, control) pairs a stage */
 #define DP_PAIRS_PER_THREAD_FAST 4000
@@ -38,10 +39,17 @@ struct pt_dp {
     bool has_fast;
     pt_progress_fn progress;
     void *progress_ud;
+    /* the discrete state: control j of stage k leads to mode
+     * cmode[k*cmode_stride + j] (stride 0: the same at every stage); the
+     * move from mode d to e costs tcost[d*n_d + e] */
+    int32_t n_d, cmode_stride, d0; /* d0: PT_DP_MODE_INITIAL, -1 free */
+    int32_t *cmode;
+    double *tcost;
     /* per-solve storage */
     double dx, inv_dx;
-    double *J;                          /* (stages+1) * n_x */
-    double *b_lo, *b_hi, *J_lo, *J_hi;  /* stages+1 each: boundary lines and their costs */
+    double *J;                          /* (stages+1) * n_d * n_x: row (s, d) at (s*n_d + d)*n_x */
+    double *b_lo, *b_hi;                /* stages+1 each: boundary lines (the same for every mode) */
+    double *J_lo, *J_hi;                /* (stages+1) * n_d: the lines' costs per mode */
     int32_t *i_lo, *i_hi;               /* first/last node inside the lines, per stage */
     double *n_max, *n_min;              /* per node of the current stage: extreme feasible next states */
     /* model buffers: pairs of one stage (n_x * n_u), then one row of n_u
@@ -51,7 +59,7 @@ struct pt_dp {
     size_t buf_pairs;
     /* results */
     double *traj_x, *traj_c;
-    int32_t *traj_u;
+    int32_t *traj_u, *traj_d;
     bool solved, infeasible_known, cancelled;
     int32_t inf_stage, inf_reason;
     double cost, backward_cost;
@@ -72,6 +80,7 @@ static const pt_param_info params[] = {
     {PT_DP_PENALTY_COST, "PT_DP_PENALTY_COST", 0, HUGE_VAL, false, false},
     {PT_DP_THREADS, "PT_DP_THREADS", 1, 64, true, false},
     {PT_DP_MODEL_THREAD_SAFE, "PT_DP_MODEL_THREAD_SAFE", 0, 1, true, false},
+    {PT_DP_MODE_INITIAL, "PT_DP_MODE_INITIAL", -1, DP_MAX_MODES - 1, true, false},
 };
 
 static const pt_param_info *find_param(pt_dp_param p)
@@ -100,6 +109,7 @@ static int32_t *param_slot_i(pt_dp *dp, pt_dp_param p)
     case PT_DP_INFEASIBLE_HANDLING: return &dp->handling;
     case PT_DP_THREADS: return &dp->threads;
     case PT_DP_MODEL_THREAD_SAFE: return &dp->thread_safe;
+    case PT_DP_MODE_INITIAL: return &dp->d0;
     default: return NULL;
     }
 }
@@ -160,13 +170,14 @@ static void free_solution(pt_dp *dp)
     free(dp->traj_x);
     free(dp->traj_c);
     free(dp->traj_u);
+    free(dp->traj_d);
     dp->J = dp->b_lo = dp->b_hi = dp->J_lo = dp->J_hi = NULL;
     dp->i_lo = dp->i_hi = NULL;
     dp->n_max = dp->n_min = NULL;
     dp->bx = dp->bu = dp->bxn = dp->bc = NULL;
     dp->binf = NULL;
     dp->traj_x = dp->traj_c = NULL;
-    dp->traj_u = NULL;
+    dp->traj_u = dp->traj_d = NULL;
     dp->bytes = 0;
 }
 
@@ -199,6 +210,7 @@ pt_status pt_dp_new(pt_dp **out, int32_t stages, int32_t controls, int32_t contr
     dp->handling = PT_DP_BOUNDARY_LINE;
     dp->penalty = 1e6;
     dp->threads = 1;
+    dp->n_d = 1;
     *out = dp;
     return PT_OK;
 }
@@ -207,6 +219,8 @@ void pt_dp_free(pt_dp *dp)
 {
     if (!dp) return;
     free_solution(dp);
+    free(dp->cmode);
+    free(dp->tcost);
     free(dp->u);
     free(dp);
 }
@@ -245,6 +259,99 @@ pt_status pt_dp_set_progress(pt_dp *dp, pt_progress_fn progress, void *user_data
     return PT_OK;
 }
 
+pt_status pt_dp_set_modes(pt_dp *dp, int32_t modes, const int32_t *control_mode, size_t n_control_mode,
+                          const double *transition_cost, size_t n_transition_cost)
+{
+    if (!dp) return pt_error(PT_E_INVALID_ARG, "pt_dp_set_modes: dp is NULL");
+    if (modes < 1 || modes > DP_MAX_MODES)
+        return pt_error(PT_E_RANGE, "pt_dp_set_modes: modes: expected an integer in [1, %d], got %d", DP_MAX_MODES,
+                        modes);
+    dp->solved = false;
+    if (modes == 1) { /* no discrete state */
+        free(dp->cmode);
+        free(dp->tcost);
+        dp->cmode = NULL;
+        dp->tcost = NULL;
+        dp->n_d = 1;
+        return PT_OK;
+    }
+    size_t nu = (size_t)dp->n_u, all = nu * (size_t)dp->stages, nt = (size_t)modes * (size_t)modes;
+    if (!control_mode || !transition_cost) return pt_error(PT_E_INVALID_ARG, "pt_dp_set_modes: NULL argument");
+    if (n_control_mode != nu && n_control_mode != all)
+        return pt_error(PT_E_INVALID_ARG,
+                        "pt_dp_set_modes: control_mode: expected %zu values (controls) or %zu (stages x controls), "
+                        "got %zu", nu, all, n_control_mode);
+    if (n_transition_cost != nt)
+        return pt_error(PT_E_INVALID_ARG, "pt_dp_set_modes: transition_cost: expected %zu values (modes x modes), got %zu",
+                        nt, n_transition_cost);
+    for (size_t i = 0; i < n_control_mode; ++i)
+        if (control_mode[i] < 0 || control_mode[i] >= modes)
+            return pt_error(PT_E_RANGE, "pt_dp_set_modes: control_mode[%zu]: expected a mode in [0, %d], got %d", i,
+                            modes - 1, control_mode[i]);
+    char b[32];
+    for (size_t i = 0; i < nt; ++i)
+        if (!(transition_cost[i] >= 0.0 && transition_cost[i] < HUGE_VAL))
+            return pt_error(PT_E_RANGE, "pt_dp_set_modes: transition_cost[%zu]: expected a finite value >= 0, got %s", i,
+                            pt_fmt_double(b, transition_cost[i]));
+    int32_t *cm = malloc(n_control_mode * sizeof *cm);
+    double *tc = malloc(nt * sizeof *tc);
+    if (!cm || !tc) {
+        free(cm);
+        free(tc);
+        return pt_error(PT_E_NOMEM, "pt_dp_set_modes: out of memory");
+    }
+    memcpy(cm, control_mode, n_control_mode * sizeof *cm);
+    memcpy(tc, transition_cost, nt * sizeof *tc);
+    free(dp->cmode);
+    free(dp->tcost);
+    dp->cmode = cm;
+    dp->tcost = tc;
+    dp->cmode_stride = n_control_mode == nu ? 0 : dp->n_u;
+    dp->n_d = modes;
+    return PT_OK;
+}
+
+/* ---- the discrete state -------------------------------------------------- */
+
+/* The mode control j leads to at stage k. */
+static inline int32_t mode_of(const pt_dp *dp, int32_t k, int32_t j)
+{
+    return dp->n_d == 1 ? 0 : dp->cmode[(size_t)k * (size_t)dp->cmode_stride + (size_t)j];
+}
+
+/* Cost of moving from mode d to mode e. */
+static inline double move_cost(const pt_dp *dp, int32_t d, int32_t e)
+{
+    return dp->n_d == 1 ? 0.0 : dp->tcost[(size_t)d * (size_t)dp->n_d + (size_t)e];
+}
+
+/* Cost-to-go row of stage s in mode d, and its boundary-line costs. */
+static inline double *J_row(const pt_dp *dp, int32_t s, int32_t d)
+{
+    return dp->J + ((size_t)s * (size_t)dp->n_d + (size_t)d) * (size_t)dp->n_x;
+}
+
+static inline size_t line_at(const pt_dp *dp, int32_t s, int32_t d) { return (size_t)s * (size_t)dp->n_d + (size_t)d; }
+
+/* The cost-to-go in every mode d (out[d*stride]) from the best cost per next mode e
+ * (stage cost + cost-to-go in e): J_k(d, x) = min_e best_e + T(d, e),
+ * capped by the penalty under PT_DP_PENALTY (Bellman over the discrete
+ * state; the transition cost depends on the modes only). */
+static void combine_modes(const pt_dp *dp, const double *best_e, double *out, size_t stride)
+{
+    const int32_t nd = dp->n_d;
+    const bool penalty = dp->handling == PT_DP_PENALTY;
+    for (int32_t d = 0; d < nd; ++d) {
+        double best = HUGE_VAL;
+        for (int32_t e = 0; e < nd; ++e) {
+            double c = best_e[e] + move_cost(dp, d, e);
+            best = c < best ? c : best;
+        }
+        if (penalty && best > dp->penalty) best = dp->penalty;
+        out[(size_t)d * stride] = best;
+    }
+}
+
 /* ---- cost-to-go interpolation -------------------------------------------- */
 
 /* Cost-to-go of stage s at x. Boundary-line mode: inside the lines
@@ -252,16 +359,17 @@ pt_status pt_dp_set_progress(pt_dp *dp, pt_progress_fn progress, void *user_data
  * first node inside it using the line's own cost (Sundström et al. 2010);
  * outside: inf. Other modes: plain linear interpolation of the nodes, inf or
  * the penalty outside the state bounds. */
-static double cost_to_go_slow(const pt_dp *dp, int32_t s, double x);
+static double ctg_slow(const pt_dp *dp, int32_t s, int32_t d, double x);
 
-/* The common case inline: between two finite nodes inside the lines. */
-static inline double cost_to_go(const pt_dp *dp, int32_t s, double x)
+/* The common case inline: between two finite nodes inside the lines
+ * (mode d's row of stage s). */
+static inline double ctg(const pt_dp *dp, int32_t s, int32_t d, double x)
 {
     if (dp->handling == PT_DP_BOUNDARY_LINE) {
         const int32_t il = dp->i_lo[s], ih = dp->i_hi[s];
         double p = (x - dp->x_min) * dp->inv_dx;
         if (p >= il && p < ih) {
-            const double *J = dp->J + (size_t)s * (size_t)dp->n_x;
+            const double *J = J_row(dp, s, d);
             int32_t i = (int32_t)p;
             double t = p - i;
             double a = J[i], b = J[i + 1];
@@ -271,12 +379,13 @@ static inline double cost_to_go(const pt_dp *dp, int32_t s, double x)
         const double eps = 1e-9 * dp->dx;
         if (!(x >= dp->b_lo[s] - eps && x <= dp->b_hi[s] + eps)) return HUGE_VAL;
     }
-    return cost_to_go_slow(dp, s, x);
+    return ctg_slow(dp, s, d, x);
 }
 
-static double cost_to_go_slow(const pt_dp *dp, int32_t s, double x)
+static double ctg_slow(const pt_dp *dp, int32_t s, int32_t d, double x)
 {
-    const double *J = dp->J + (size_t)s * (size_t)dp->n_x;
+    const double *J = J_row(dp, s, d);
+    const size_t L = line_at(dp, s, d);
     const double x_min = dp->x_min, dx = dp->dx;
     if (dp->handling == PT_DP_BOUNDARY_LINE) {
         const int32_t il = dp->i_lo[s], ih = dp->i_hi[s];
@@ -293,23 +402,23 @@ static double cost_to_go_slow(const pt_dp *dp, int32_t s, double x)
         double lo = dp->b_lo[s], hi = dp->b_hi[s];
         if (!(x >= lo - eps && x <= hi + eps)) return HUGE_VAL;
         if (il > ih) { /* no node between the lines */
-            if (!(hi > lo)) return dp->J_lo[s];
+            if (!(hi > lo)) return dp->J_lo[L];
             double t = (x - lo) / (hi - lo);
             t = t < 0 ? 0 : (t > 1 ? 1 : t);
-            return dp->J_lo[s] + t * (dp->J_hi[s] - dp->J_lo[s]);
+            return dp->J_lo[L] + t * (dp->J_hi[L] - dp->J_lo[L]);
         }
         double xl = x_min + il * dx, xh = x_min + ih * dx;
         if (x < xl) { /* between the low line and the first node inside it */
             if (!(xl > lo)) return J[il];
             double t = (x - lo) / (xl - lo);
             t = t < 0 ? 0 : t;
-            return dp->J_lo[s] + t * (J[il] - dp->J_lo[s]);
+            return dp->J_lo[L] + t * (J[il] - dp->J_lo[L]);
         }
         if (x > xh) { /* between the last node and the high line */
             if (!(hi > xh)) return J[ih];
             double t = (x - xh) / (hi - xh);
             t = t > 1 ? 1 : t;
-            return J[ih] + t * (dp->J_hi[s] - J[ih]);
+            return J[ih] + t * (dp->J_hi[L] - J[ih]);
         }
         /* on a node inside the lines that rounding kept off the fast path */
         if (il == ih) return J[il];
@@ -332,6 +441,10 @@ static double cost_to_go_slow(const pt_dp *dp, int32_t s, double x)
     if (a == HUGE_VAL || b == HUGE_VAL) return HUGE_VAL;
     return a + t * (b - a);
 }
+
+/* Without a discrete state (mode 0): the built-in route's fast path. */
+static inline double cost_to_go(const pt_dp *dp, int32_t s, double x) { return ctg(dp, s, 0, x); }
+static double cost_to_go_slow(const pt_dp *dp, int32_t s, double x) { return ctg_slow(dp, s, 0, x); }
 
 /* ---- model evaluation ---------------------------------------------------- */
 
@@ -399,12 +512,15 @@ static bool eval_row(pt_dp *dp, int32_t k, double x, int32_t *m, const int32_t *
 }
 
 /* *pos: the position of that control's outputs in the spare row. */
-static bool extreme_next(pt_dp *dp, int32_t k, double x, bool want_max, double *out, int32_t *j_best, int32_t *pos)
+static bool extreme_next(pt_dp *dp, int32_t k, double x, bool want_max, double *out, int32_t *j_best, int32_t *pos,
+                         int32_t *m_out, const int32_t **idx_out)
 {
     size_t off = spare_row(dp);
     int32_t m;
     const int32_t *idx;
     if (!eval_row(dp, k, x, &m, &idx)) return false;
+    if (m_out) *m_out = m;
+    if (idx_out) *idx_out = idx;
     double best = want_max ? -HUGE_VAL : HUGE_VAL;
     *j_best = -1;
     *pos = -1;
@@ -427,6 +543,7 @@ static bool extreme_next(pt_dp *dp, int32_t k, double x, bool want_max, double *
  * neighbour that does not); regula falsi (Illinois) refines it, with
  * bisection where the model is infeasible inside the bracket. */
 static bool boundary_line(pt_dp *dp, int32_t k, bool low, double *x_line, double *J_line, bool *reachable)
+/* J_line: one cost per mode (the extreme control's move cost from each) */
 {
     const double target = low ? dp->b_lo[k + 1] : dp->b_hi[k + 1];
     const double eps = 1e-9 * dp->dx;
@@ -460,7 +577,7 @@ static bool boundary_line(pt_dp *dp, int32_t k, bool low, double *x_line, double
                 double r = a - ha * (b - a) / (hb - ha);
                 if (r > a && r < b) m = r;
             }
-            if (!extreme_next(dp, k, m, low, &v, &j, &pos)) return false;
+            if (!extreme_next(dp, k, m, low, &v, &j, &pos, NULL, NULL)) return false;
             double hm = v - target;
             bool reached = low ? hm >= 0 : hm <= 0;
             if (reached == low) { /* the root is left of m */
@@ -478,16 +595,28 @@ static bool boundary_line(pt_dp *dp, int32_t k, bool low, double *x_line, double
         x = low ? b : a; /* the side from which the line at k+1 is reached */
     }
     double v;
-    int32_t j, pos;
-    if (!extreme_next(dp, k, x, low, &v, &j, &pos)) return false;
+    int32_t j, pos, m;
+    const int32_t *idx;
+    if (!extreme_next(dp, k, x, low, &v, &j, &pos, &m, &idx)) return false;
     if (j < 0) {
         *reachable = false;
         return true;
     }
+    /* the line's cost in each mode: Bellman's minimum at x over every
+     * control whose next state the next stage can still use (several may
+     * tie with the extreme one, e.g. at zero demand) */
     size_t off = spare_row(dp);
+    double best_e[DP_MAX_MODES];
+    for (int32_t e = 0; e < dp->n_d; ++e) best_e[e] = HUGE_VAL;
+    for (int32_t a = 0; a < m; ++a) {
+        if (dp->binf[off + a]) continue;
+        int32_t e = mode_of(dp, k, idx ? idx[a] : a);
+        double c = dp->bc[off + a] + ctg(dp, k + 1, e, dp->bxn[off + a]);
+        best_e[e] = c < best_e[e] ? c : best_e[e];
+    }
     *x_line = x;
-    *J_line = dp->bc[off + pos] + cost_to_go(dp, k + 1, dp->bxn[off + pos]);
-    if (!(*J_line < HUGE_VAL)) *reachable = false;
+    combine_modes(dp, best_e, J_line, 1);
+    if (!(J_line[0] < HUGE_VAL)) *reachable = false;
     return true;
 }
 
@@ -578,6 +707,57 @@ static void stage_block_fast(pt_dp *dp, int32_t k, int32_t i0, int32_t nb)
     }
 }
 
+/* With a discrete state: per node the best cost per next mode over the
+ * feasible pairs, then every mode's cost-to-go (combine_modes). Pairs of
+ * node i are at a*stride + i (a the output's position, idx[a] its control,
+ * NULL: a itself); costs at cc[a*cstride + i]. */
+static void reduce_node_modes(pt_dp *dp, int32_t k, int32_t i_node, const double *bxn, const double *cc,
+                              size_t cstride, const int32_t *binf, size_t stride, int32_t m, const int32_t *idx)
+{
+    double best_e[DP_MAX_MODES];
+    double hi = -HUGE_VAL, lo = HUGE_VAL;
+    const int32_t *cm = dp->cmode + (size_t)k * (size_t)dp->cmode_stride;
+    for (int32_t e = 0; e < dp->n_d; ++e) best_e[e] = HUGE_VAL;
+    for (int32_t a = 0; a < m; ++a) {
+        size_t p = (size_t)a * stride;
+        if (binf[p]) continue;
+        double xn = bxn[p];
+        hi = xn > hi ? xn : hi;
+        lo = xn < lo ? xn : lo;
+        int32_t e = cm[idx ? idx[a] : a];
+        double c = cc[(size_t)a * cstride] + ctg(dp, k + 1, e, xn);
+        best_e[e] = c < best_e[e] ? c : best_e[e];
+    }
+    combine_modes(dp, best_e, J_row(dp, k, 0) + i_node, (size_t)dp->n_x);
+    dp->n_max[i_node] = hi;
+    dp->n_min[i_node] = lo;
+}
+
+/* The callback route's block with a discrete state (pairs j*nb + i). */
+static void stage_block_modes(pt_dp *dp, int32_t k, int32_t i0, int32_t nb, const double *bxn, const double *bc,
+                              const int32_t *binf)
+{
+    for (int32_t i = 0; i < nb; ++i)
+        reduce_node_modes(dp, k, i0 + i, bxn + i, bc + i, (size_t)nb, binf + i, (size_t)nb, dp->n_u, NULL);
+}
+
+/* The built-in route's block with a discrete state: one node at a time. */
+static void stage_block_fast_modes(pt_dp *dp, int32_t k, int32_t i0, int32_t nb)
+{
+    const int32_t *idx;
+    const int32_t m = dp->fast.active(&idx, k, dp->fast.ud);
+    size_t off = (size_t)i0 * (size_t)dp->n_u;
+    double *bxn = dp->bxn + off, *bc = dp->bc + off;
+    int32_t *binf = dp->binf + off;
+    const double *cc = dp->fast.costs ? dp->fast.costs(k, dp->fast.ud) : bc;
+    double *cost_out = dp->fast.costs ? NULL : bc;
+    for (int32_t i = i0; i < i0 + nb; ++i) {
+        double x = dp->x_min + i * dp->dx;
+        dp->fast.eval(bxn, cost_out, binf, k, &x, 1, i, false, dp->fast.ud);
+        reduce_node_modes(dp, k, i, bxn, cc, 1, binf, 1, m, idx);
+    }
+}
+
 static void stage_block(void *ctx, int w, int workers)
 {
     stage_job *job = ctx;
@@ -587,7 +767,8 @@ static void stage_block(void *ctx, int w, int workers)
     int32_t i0 = job->i0 + b0, nb = b1 - b0;
     if (nb <= 0) return;
     if (dp->has_fast) {
-        stage_block_fast(dp, job->k, i0, nb);
+        if (dp->n_d > 1) stage_block_fast_modes(dp, job->k, i0, nb);
+        else stage_block_fast(dp, job->k, i0, nb);
         return;
     }
     size_t off = (size_t)i0 * (size_t)dp->n_u;
@@ -602,6 +783,10 @@ static void stage_block(void *ctx, int w, int workers)
     }
     const double *bxn = dp->bxn + off, *bc = dp->bc + off;
     const int32_t *binf = dp->binf + off;
+    if (dp->n_d > 1) {
+        stage_block_modes(dp, job->k, i0, nb, bxn, bc, binf);
+        return;
+    }
     double *Jk = dp->J + (size_t)job->k * (size_t)dp->n_x;
     const bool penalty = dp->handling == PT_DP_PENALTY;
     for (int32_t i = 0; i < nb; ++i) {
@@ -659,15 +844,15 @@ static pt_status fail_infeasible(pt_dp *dp, int32_t stage, double *nodes, const 
 static pt_status allocate(pt_dp *dp)
 {
     free_solution(dp);
-    size_t S = (size_t)dp->stages + 1, nx = (size_t)dp->n_x, nu = (size_t)dp->n_u;
-    if (nx > ((size_t)1 << 40) / S || nx * nu > ((size_t)1 << 34))
+    size_t S = (size_t)dp->stages + 1, nx = (size_t)dp->n_x, nu = (size_t)dp->n_u, nd = (size_t)dp->n_d;
+    if (nx * nd > ((size_t)1 << 40) / S || nx * nu > ((size_t)1 << 34))
         return pt_error(PT_E_LIMIT, "dp: %zu stages x %zu states x %zu controls is too large", S, nx, nu);
     dp->buf_pairs = (nx + 1) * nu;
-    dp->J = malloc(S * nx * sizeof *dp->J);
+    dp->J = malloc(S * nd * nx * sizeof *dp->J);
     dp->b_lo = malloc(S * sizeof(double));
     dp->b_hi = malloc(S * sizeof(double));
-    dp->J_lo = malloc(S * sizeof(double));
-    dp->J_hi = malloc(S * sizeof(double));
+    dp->J_lo = malloc(S * nd * sizeof(double));
+    dp->J_hi = malloc(S * nd * sizeof(double));
     dp->i_lo = malloc(S * sizeof(int32_t));
     dp->i_hi = malloc(S * sizeof(int32_t));
     dp->n_max = malloc(nx * sizeof(double));
@@ -680,15 +865,17 @@ static pt_status allocate(pt_dp *dp)
     dp->traj_x = malloc(S * sizeof(double));
     dp->traj_c = malloc(S * sizeof(double));
     dp->traj_u = malloc(S * sizeof(int32_t));
+    dp->traj_d = malloc(S * sizeof(int32_t));
     if (!dp->J || !dp->b_lo || !dp->b_hi || !dp->J_lo || !dp->J_hi || !dp->i_lo || !dp->i_hi || !dp->n_max || !dp->n_min || !dp->bx || !dp->bu ||
-        !dp->bxn || !dp->bc || !dp->binf || !dp->traj_x || !dp->traj_c || !dp->traj_u) {
+        !dp->bxn || !dp->bc || !dp->binf || !dp->traj_x || !dp->traj_c || !dp->traj_u || !dp->traj_d) {
         free_solution(dp);
         return pt_error(PT_E_NOMEM, "dp: out of memory for %zu stages x %zu states", S, nx);
     }
-    dp->bytes = sizeof *dp + nu * (size_t)dp->n_c * sizeof(double) + S * nx * sizeof(double) +
-                S * (4 * sizeof(double) + 2 * sizeof(int32_t)) + 2 * nx * sizeof(double) +
+    size_t modes = nd > 1 ? nd * nd * sizeof(double) + (dp->cmode_stride ? S - 1 : 1) * nu * sizeof(int32_t) : 0;
+    dp->bytes = sizeof *dp + nu * (size_t)dp->n_c * sizeof(double) + S * nd * nx * sizeof(double) +
+                S * (2 * sizeof(double) + 2 * nd * sizeof(double) + 2 * sizeof(int32_t)) + 2 * nx * sizeof(double) +
                 dp->buf_pairs * ((3 + (size_t)dp->n_c) * sizeof(double) + sizeof(int32_t)) +
-                S * (2 * sizeof(double) + sizeof(int32_t));
+                S * (2 * sizeof(double) + 2 * sizeof(int32_t)) + modes;
     return PT_OK;
 }
 
@@ -702,6 +889,9 @@ static pt_status check_setup(pt_dp *dp, double *f_lo, double *f_hi)
     if (!(dp->x0 >= dp->x_min && dp->x0 <= dp->x_max))
         return pt_error(PT_E_RANGE, "dp: PT_DP_STATE_INITIAL = %s is outside the state bounds [%s, %s]",
                         pt_fmt_double(a, dp->x0), pt_fmt_double(b, dp->x_min), pt_fmt_double(c, dp->x_max));
+    if (dp->d0 >= dp->n_d)
+        return pt_error(PT_E_RANGE, "dp: PT_DP_MODE_INITIAL = %d is not a mode (modes 0..%d, or -1: free)", dp->d0,
+                        dp->n_d - 1);
     dp->dx = (dp->x_max - dp->x_min) / (dp->n_x - 1);
     dp->inv_dx = 1.0 / dp->dx;
     double lo = isnan(dp->f_min) ? dp->x_min : dp->f_min, hi = isnan(dp->f_max) ? dp->x_max : dp->f_max;
@@ -726,16 +916,18 @@ static pt_status check_setup(pt_dp *dp, double *f_lo, double *f_hi)
 static void final_stage(pt_dp *dp, double f_lo, double f_hi)
 {
     int32_t N = dp->stages;
-    double *JN = dp->J + (size_t)N * (size_t)dp->n_x;
     double outside = dp->handling == PT_DP_PENALTY ? dp->penalty : HUGE_VAL;
     const double eps = 1e-9 * dp->dx;
-    for (int32_t i = 0; i < dp->n_x; ++i) {
-        double x = dp->x_min + i * dp->dx;
-        JN[i] = (x >= f_lo - eps && x <= f_hi + eps) ? 0.0 : outside;
+    for (int32_t d = 0; d < dp->n_d; ++d) { /* no terminal cost on the mode */
+        double *JN = J_row(dp, N, d);
+        for (int32_t i = 0; i < dp->n_x; ++i) {
+            double x = dp->x_min + i * dp->dx;
+            JN[i] = (x >= f_lo - eps && x <= f_hi + eps) ? 0.0 : outside;
+        }
+        dp->J_lo[line_at(dp, N, d)] = dp->J_hi[line_at(dp, N, d)] = 0.0;
     }
     dp->b_lo[N] = f_lo;
     dp->b_hi[N] = f_hi;
-    dp->J_lo[N] = dp->J_hi[N] = 0.0;
     set_node_range(dp, N);
 }
 
@@ -751,15 +943,14 @@ static pt_status backward(pt_dp *dp, pt_pool *pool, double *nodes)
         if (job.cancelled) return pt_error(PT_E_CANCELLED, "dp: cancelled by the model at stage %d", k);
         if (lines) {
             bool reach_lo = false, reach_hi = false;
-            double xl = 0, xh = 0, jl = 0, jh = 0;
-            if (!boundary_line(dp, k, true, &xl, &jl, &reach_lo) || !boundary_line(dp, k, false, &xh, &jh, &reach_hi))
+            double xl = 0, xh = 0;
+            double *jl = dp->J_lo + line_at(dp, k, 0), *jh = dp->J_hi + line_at(dp, k, 0);
+            if (!boundary_line(dp, k, true, &xl, jl, &reach_lo) || !boundary_line(dp, k, false, &xh, jh, &reach_hi))
                 return pt_error(PT_E_CANCELLED, "dp: cancelled by the model at stage %d", k);
             if (!reach_lo || !reach_hi || xl > xh)
                 return fail_infeasible(dp, k, nodes, "no state can reach the states from which the final window is reachable");
             dp->b_lo[k] = xl;
             dp->b_hi[k] = xh;
-            dp->J_lo[k] = jl;
-            dp->J_hi[k] = jh;
             set_node_range(dp, k);
         }
         if (dp->progress && dp->progress(dp->stages - k, dp->stages, dp->progress_ud) != 0)
@@ -770,35 +961,41 @@ static pt_status backward(pt_dp *dp, pt_pool *pool, double *nodes)
 
 /* ---- forward pass -------------------------------------------------------- */
 
-static pt_status forward(pt_dp *dp)
+static pt_status forward(pt_dp *dp, int32_t d)
 {
     double x = dp->x0, total = 0.0;
     for (int32_t k = 0; k < dp->stages; ++k) {
         dp->traj_x[k] = x;
+        dp->traj_d[k] = d;
         const size_t off = spare_row(dp);
         int32_t m;
         const int32_t *idx;
         if (!eval_row(dp, k, x, &m, &idx)) return pt_error(PT_E_CANCELLED, "dp: cancelled by the model at stage %d", k);
         const double *bxn = dp->bxn + off, *bc = dp->bc + off;
         const int32_t *binf = dp->binf + off;
-        double best = HUGE_VAL;
-        int32_t ab = -1;
+        double best = HUGE_VAL, move = 0.0;
+        int32_t ab = -1, e_best = 0;
         for (int32_t a = 0; a < m; ++a) {
             if (binf[a]) continue;
-            double c = bc[a] + cost_to_go(dp, k + 1, bxn[a]);
+            int32_t j = idx ? idx[a] : a, e = mode_of(dp, k, j);
+            double t = move_cost(dp, d, e), c = bc[a] + t + ctg(dp, k + 1, e, bxn[a]);
             if (c < best) {
                 best = c;
                 ab = a;
+                e_best = e;
+                move = t;
             }
         }
         if (ab < 0 || best == HUGE_VAL)
             return pt_error(PT_E_INTERNAL, "dp: forward pass found no feasible control at stage %d, x = %.17g", k, x);
         dp->traj_u[k] = idx ? idx[ab] : ab;
-        dp->traj_c[k] = bc[ab];
-        total += bc[ab];
+        dp->traj_c[k] = bc[ab] + move;
+        total += dp->traj_c[k];
         x = bxn[ab];
+        d = e_best;
     }
     dp->traj_x[dp->stages] = x;
+    dp->traj_d[dp->stages] = d;
     dp->traj_u[dp->stages] = -1;
     dp->traj_c[dp->stages] = 0.0;
     dp->cost = total;
@@ -847,8 +1044,12 @@ pt_status pt_dp_solve(pt_dp *dp)
         final_stage(dp, f_lo, f_hi);
         s = backward(dp, pool, nodes);
     }
+    int32_t d0 = dp->d0 < 0 ? 0 : dp->d0;
     if (s == PT_OK) {
-        dp->backward_cost = cost_to_go(dp, 0, dp->x0);
+        if (dp->d0 < 0) /* a free initial mode: the cheapest */
+            for (int32_t d = 1; d < dp->n_d; ++d)
+                if (ctg(dp, 0, d, dp->x0) < ctg(dp, 0, d0, dp->x0)) d0 = d;
+        dp->backward_cost = ctg(dp, 0, d0, dp->x0);
         bool infeasible = dp->handling == PT_DP_PENALTY ? !(dp->backward_cost < dp->penalty)
                                                         : dp->backward_cost == HUGE_VAL;
         if (infeasible) {
@@ -860,7 +1061,7 @@ pt_status pt_dp_solve(pt_dp *dp)
             dp->inf_reason = 0;
         }
     }
-    if (s == PT_OK) s = forward(dp);
+    if (s == PT_OK) s = forward(dp, d0);
     pt_pool_free(pool);
     free(nodes);
     dp->bytes += (size_t)dp->n_x * sizeof(double);
@@ -915,7 +1116,36 @@ pt_status pt_dp_cost_to_go(double *out_value, const pt_dp *dp, int32_t stage, do
     if (stage < 0 || stage > dp->stages)
         return pt_error(PT_E_RANGE, "pt_dp_cost_to_go: stage %d outside [0, %d]", stage, dp->stages);
     if (!isfinite(x)) return pt_error(PT_E_RANGE, "pt_dp_cost_to_go: x is not finite");
-    *out_value = cost_to_go(dp, stage, x);
+    double best = HUGE_VAL;
+    for (int32_t d = 0; d < dp->n_d; ++d) {
+        double v = ctg(dp, stage, d, x);
+        best = v < best ? v : best;
+    }
+    *out_value = best;
+    return PT_OK;
+}
+
+pt_status pt_dp_cost_to_go_mode(double *out_value, const pt_dp *dp, int32_t stage, int32_t mode, double x)
+{
+    pt_status s = need_solved(dp, "pt_dp_cost_to_go_mode");
+    if (s != PT_OK) return s;
+    if (!out_value) return pt_error(PT_E_INVALID_ARG, "pt_dp_cost_to_go_mode: out_value is NULL");
+    if (stage < 0 || stage > dp->stages)
+        return pt_error(PT_E_RANGE, "pt_dp_cost_to_go_mode: stage %d outside [0, %d]", stage, dp->stages);
+    if (mode < 0 || mode >= dp->n_d)
+        return pt_error(PT_E_RANGE, "pt_dp_cost_to_go_mode: mode %d outside [0, %d]", mode, dp->n_d - 1);
+    if (!isfinite(x)) return pt_error(PT_E_RANGE, "pt_dp_cost_to_go_mode: x is not finite");
+    *out_value = ctg(dp, stage, mode, x);
+    return PT_OK;
+}
+
+pt_status pt_dp_mode_trajectory(int32_t *out_mode, size_t cap, size_t *needed, const pt_dp *dp)
+{
+    pt_status s = need_solved(dp, "pt_dp_mode_trajectory");
+    if (s == PT_OK) s = check_cap(cap, needed, dp);
+    if (s != PT_OK) return s;
+    if (!out_mode) return pt_error(PT_E_INVALID_ARG, "pt_dp_mode_trajectory: out_mode is NULL");
+    memcpy(out_mode, dp->traj_d, ((size_t)dp->stages + 1) * sizeof(int32_t));
     return PT_OK;
 }
 
