@@ -47,6 +47,12 @@ test_dpmodel = executable('test_dpmodel', 'unit/test_dpmodel.c',
   c_args: pt_test_c_args + ['-DPT_SOURCE_DIR="' + meson.project_source_root() + '"'],
   include_directories: include_directories('unit'))
 test('dpmodel', test_dpmodel, suite: 'unit', timeout: 120)
+# the built-in DP's engine and gear modes on the example vehicles
+test_dpmodel_modes = executable('test_dpmodel_modes', 'unit/test_dpmodel_modes.c',
+  dependencies: [libpowertrain_internal_dep],
+  c_args: pt_test_c_args + ['-DPT_SOURCE_DIR="' + meson.project_source_root() + '"'],
+  include_directories: include_directories('unit'))
+test('dpmodel_modes', test_dpmodel_modes, suite: 'unit', timeout: 120)
 # the built-in DP on paper 002's tracked hybrid (planetary), example files
 test_dp_planetary = executable('test_dp_planetary', 'unit/test_dp_planetary.c',
   dependencies: [libpowertrain_internal_dep],

@@ -18,12 +18,15 @@ static void dp_usage(void)
 {
     fputs("usage: powertrain dp VEHICLE.json --cycle NAME|FILE [--json] [--soc-points N] [--split-points N]\n"
           "                     [--soc0 X] [--soc-min X] [--soc-max X] [--final-min X] [--final-max X]\n"
-          "                     [--gear G] [--threads N] [--ecms] [--trajectory]\n"
+          "                     [--gear G] [--start-fuel G] [--shift-cost G] [--threads N] [--ecms] [--trajectory]\n"
           "  --cycle        a built-in cycle name (powertrain list) or a cycle file (.csv or JSON)\n"
           "  --soc-points   SOC grid nodes (default 61); --split-points: control grid nodes (default 21)\n"
           "  --soc0         initial SOC (default: the middle of the SOC bounds); the final window\n"
           "                 defaults to SOC_N = SOC_0 within half a grid step\n"
           "  --gear         0 every gear is a control (default), k gear k only, -1 preselected per split\n"
+          "  --start-fuel   fuel of one engine start, g: the DP prices starts (default: the vehicle's\n"
+          "                 engine_start_fuel_g; 0 turns it off)\n"
+          "  --shift-cost   equivalent fuel of one gear change, g: the DP prices shifts (default 0)\n"
           "  --threads      threads for the precomputation and the solve (default 1)\n"
           "  --ecms         ECMS with the equivalence factor found for charge-sustaining operation\n"
           "  --trajectory   with --json: the SOC, split, gear, fuel and mode of every step\n"
@@ -139,7 +142,8 @@ int cmd_dp(const cli_opts *o, int argc, char **argv)
         {"--soc0", PT_DPM_SOC_INITIAL, 0, false},       {"--soc-min", PT_DPM_SOC_MIN, 0, false},
         {"--soc-max", PT_DPM_SOC_MAX, 0, false},        {"--final-min", PT_DPM_FINAL_MIN, 0, false},
         {"--final-max", PT_DPM_FINAL_MAX, 0, false},    {"--gear", PT_DPM_GEAR, 0, false},
-        {"--threads", PT_DPM_THREADS, 0, false},
+        {"--threads", PT_DPM_THREADS, 0, false},        {"--start-fuel", PT_DPM_START_FUEL_G, 0, false},
+        {"--shift-cost", PT_DPM_SHIFT_COST_G, 0, false},
     };
     const size_t n_nums = sizeof nums / sizeof *nums;
     for (int i = 0; i < argc; ++i) {
@@ -235,6 +239,10 @@ int cmd_dp(const cli_opts *o, int argc, char **argv)
         cli_json_num(&j, "soc_initial", f[PT_DPM_SOC_INITIAL_USED]);
         cli_json_num(&j, "soc_final", f[PT_DPM_SOC_FINAL]);
         cli_json_num(&j, "backward_cost_g", f[PT_DPM_BACKWARD_COST]);
+        cli_json_int(&j, "engine_starts", (long long)f[PT_DPM_ENGINE_STARTS]);
+        cli_json_num(&j, "start_fuel_g", f[PT_DPM_START_FUEL_USED_G]);
+        cli_json_int(&j, "gear_shifts", (long long)f[PT_DPM_GEAR_SHIFTS]);
+        cli_json_int(&j, "dp_modes", (long long)f[PT_DPM_MODES]);
         cli_json_num(&j, "equivalence_factor", f[PT_DPM_EQUIVALENCE_FACTOR]);
         cli_json_int(&j, "ecms_runs", (long long)f[PT_DPM_ECMS_ITERATIONS]);
         cli_json_num(&j, "solve_time_s", f[PT_DPM_SOLVE_TIME_S]);
@@ -256,6 +264,9 @@ int cmd_dp(const cli_opts *o, int argc, char **argv)
                ecms ? "ECMS" : "DP", pt_cycle_name(c), vehicle, f[PT_DPM_STAGES], nx, f[PT_DPM_CONTROLS],
                f[PT_DPM_ACTIVE_CONTROLS]);
         printf("  %-20s %.6g g (%.3f km)\n", "fuel", f[PT_DPM_FUEL_G], f[PT_DPM_DISTANCE_M] / 1000);
+        printf("  %-20s %.0f (%.3g g each%s), %.0f gear changes\n", "engine starts", f[PT_DPM_ENGINE_STARTS],
+               f[PT_DPM_START_FUEL_USED_G], f[PT_DPM_MODES] > 1 && !ecms ? ", priced by the DP" : "",
+               f[PT_DPM_GEAR_SHIFTS]);
         printf("  %-20s %.6f -> %.6f\n", "SOC", f[PT_DPM_SOC_INITIAL_USED], f[PT_DPM_SOC_FINAL]);
         if (ecms) printf("  %-20s %.6g (%.0f runs)\n", "equivalence factor", eq, f[PT_DPM_ECMS_ITERATIONS]);
         else printf("  %-20s %.6g g\n", "backward cost", f[PT_DPM_BACKWARD_COST]);

@@ -14,8 +14,16 @@
  * engine-off control u = -2 (carrier locked, motor only; listed once, in
  * gear 1, as the gear plays no part), the last control index; stage cost the fuel of the step (g); the
  * terminal window SOC_N in [final_min, final_max] (default SOC_N = SOC_0
- * within a tolerance: charge-sustaining, eq. 16). The engine start fuel is
- * not counted (it needs an engine-state dimension).
+ * within a tolerance: charge-sustaining, eq. 16).
+ *
+ * Engine starts and gear shifts: with a start fuel (PT_DPM_START_FUEL_G,
+ * by default the powertrain's engine_start_fuel_g) the DP carries the
+ * engine state (off/on) as a discrete state and each off -> on move costs
+ * that fuel; with a shift cost (PT_DPM_SHIFT_COST_G, g of equivalent fuel)
+ * it carries the gear and each change of gear costs it (pt_dp_set_modes():
+ * the cost-to-go is kept per engine state and gear). The fuel figures of
+ * DP and ECMS count the starts of their trajectories either way, so they
+ * are comparable with the cycle simulation's.
  *
  * Everything that does not depend on the SOC (the whole mechanical path:
  * fuel rate, battery terminal power, feasibility) is computed once per
@@ -75,19 +83,28 @@ typedef enum pt_dpmodel_param {
     PT_DPM_INFEASIBLE_HANDLING = 15, /**< a ::pt_dp_infeasible_handling; default PT_DP_BOUNDARY_LINE */
     PT_DPM_ECMS_TOLERANCE = 16, /**< ECMS: |SOC_N - target| accepted as charge-sustaining, > 0; default 0.002 */
     PT_DPM_ECMS_S_MAX = 17,     /**< ECMS: the largest equivalence factor searched, > 0; default 20 */
-    PT_DPM_ECMS_FEEDBACK = 18   /**< ECMS: SOC feedback kp >= 0, s_k = s + kp (target - SOC_k) (adaptive
+    PT_DPM_ECMS_FEEDBACK = 18,  /**< ECMS: SOC feedback kp >= 0, s_k = s + kp (target - SOC_k) (adaptive
                                      ECMS; smooths SOC_N(s) on cycles with long cruises); default 0 */
+    PT_DPM_START_FUEL_G = 19,   /**< fuel of one engine start, g, >= 0; > 0 prices starts in the DP (engine
+                                     state as a discrete state); default (NaN) the powertrain's
+                                     engine_start_fuel_g */
+    PT_DPM_SHIFT_COST_G = 20,   /**< equivalent fuel of one gear change, g, >= 0; > 0 prices shifts in the DP
+                                     (the gear as a discrete state; with PT_DPM_GEAR 0 or -1; not for the
+                                     planetary architecture: PT_E_UNSUPPORTED); default 0 */
+    PT_DPM_ENGINE_INITIAL = 21  /**< engine state before the first step, 0 off (the first start counts) or 1
+                                     on; default 0. The initial gear is 1 (PT_DPM_GEAR when fixed) */
 } pt_dpmodel_param;
 
 /** Scalar results of the last run (DP or ECMS), pt_dpmodel_figure(). @since 0.1 */
 typedef enum pt_dpmodel_figure_id {
-    PT_DPM_FUEL_G = 0,            /**< fuel of the trajectory, g */
+    PT_DPM_FUEL_G = 0,            /**< fuel of the trajectory, g, with its engine starts' fuel */
     PT_DPM_FUEL_KG = 1,           /**< the same in kg */
     PT_DPM_SOC_FINAL = 2,         /**< SOC_N of the trajectory */
     PT_DPM_SOLVE_TIME_S = 3,      /**< wall time of the run (precomputation excluded), s */
     PT_DPM_PRECOMPUTE_TIME_S = 4, /**< wall time of the stage tables, s (0 if they were reused) */
     PT_DPM_MEMORY_BYTES = 5,      /**< bytes held: stage tables, node constants, solver, results */
-    PT_DPM_BACKWARD_COST = 6,     /**< DP: the backward cost-to-go at SOC_0, g (NaN for ECMS) */
+    PT_DPM_BACKWARD_COST = 6,     /**< DP: the backward cost-to-go at SOC_0, g: fuel, priced starts and
+                                       shifts (NaN for ECMS) */
     PT_DPM_STAGES = 7,            /**< stages (cycle steps) */
     PT_DPM_CONTROLS = 8,          /**< controls per stage (splits x gears) */
     PT_DPM_ACTIVE_CONTROLS = 9,   /**< mean number per stage of controls feasible somewhere */
@@ -96,7 +113,11 @@ typedef enum pt_dpmodel_figure_id {
     PT_DPM_SOC_INITIAL_USED = 12, /**< SOC_0 of the run */
     PT_DPM_DISTANCE_M = 13,       /**< cycle distance, m */
     PT_DPM_THREADS_USED = 14,     /**< worker threads the solve used */
-    PT_DPM_FIGURE_COUNT = 15
+    PT_DPM_ENGINE_STARTS = 15,    /**< engine starts (off -> on) of the trajectory */
+    PT_DPM_GEAR_SHIFTS = 16,      /**< gear changes of the trajectory */
+    PT_DPM_START_FUEL_USED_G = 17,/**< fuel of one start counted in PT_DPM_FUEL_G, g */
+    PT_DPM_MODES = 18,            /**< discrete states of the DP: 1 none, 2 engine state, gears, or both */
+    PT_DPM_FIGURE_COUNT = 19
 } pt_dpmodel_figure_id;
 
 /**
@@ -110,7 +131,7 @@ typedef enum pt_dpmodel_series_id {
     PT_DPM_SERIES_SOC = 0,             /**< SOC at the start of each step, and SOC_N */
     PT_DPM_SERIES_SPLIT = 1,           /**< control u of each step */
     PT_DPM_SERIES_GEAR = 2,            /**< gear of each step (1-based) */
-    PT_DPM_SERIES_FUEL_G = 3,          /**< fuel of each step, g */
+    PT_DPM_SERIES_FUEL_G = 3,          /**< fuel of each step, g (with a start's fuel in its step) */
     PT_DPM_SERIES_BATTERY_CURRENT = 4, /**< A, + discharge (eq. 11 at the step's SOC) */
     PT_DPM_SERIES_CONTROL_INDEX = 5,   /**< index of the control (split + splits*gear_index) */
     PT_DPM_SERIES_OP = 16              /**< + a ::pt_op_channel (PT_OP_CHANNEL_COUNT of them) */

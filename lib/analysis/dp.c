@@ -548,13 +548,17 @@ static bool boundary_line(pt_dp *dp, int32_t k, bool low, double *x_line, double
     const double target = low ? dp->b_lo[k + 1] : dp->b_hi[k + 1];
     const double eps = 1e-9 * dp->dx;
     const int32_t n = dp->n_x;
-    int32_t edge = -1; /* first node (low) / last node (high) that reaches */
+    /* first node (low) / last node (high) whose extreme next state reaches
+     * the line at k+1; the line lies between it and its outer neighbour.
+     * The node itself may overshoot the other line: when the reachable set
+     * is narrower than a grid step, both lines fall in the same cell. */
+    int32_t edge = -1;
     if (low) {
         for (int32_t i = 0; i < n && edge < 0; ++i)
-            if (dp->n_max[i] >= target - eps && dp->n_min[i] <= dp->b_hi[k + 1] + eps) edge = i;
+            if (dp->n_max[i] >= target - eps) edge = i;
     } else {
         for (int32_t i = n - 1; i >= 0 && edge < 0; --i)
-            if (dp->n_min[i] <= target + eps && dp->n_max[i] >= dp->b_lo[k + 1] - eps) edge = i;
+            if (dp->n_min[i] <= target + eps) edge = i;
     }
     *reachable = edge >= 0;
     if (!*reachable) return true;

@@ -67,6 +67,8 @@ struct pt_dpmodel {
     int32_t n_x, n_s, gear_mode, threads, route, handling;
     double soc_min, soc_max, soc0, f_min, f_max, f_tol;
     double u_min, u_max, s_gear, ecms_tol, ecms_smax, ecms_kp;
+    double start_fuel, shift_cost; /* g a start (NaN: the powertrain's), g a shift */
+    int32_t engine0;               /* engine state before the first step */
     pt_progress_fn progress;
     void *progress_ud;
     /* controls and stage tables */
@@ -76,6 +78,7 @@ struct pt_dpmodel {
     int32_t *ctl_g;                /* n_u: gear (1-based), 0 = chosen per stage */
     double *fuel, *pb;             /* N * n_u */
     int32_t *code, *gear;          /* N * n_u */
+    unsigned char *eng;            /* N * n_u: the engine runs (PT_OP_ENGINE_ON) */
     int32_t *act, *n_act;          /* N * n_u active indices, N counts */
     double *afuel, *apb;           /* N * n_u compacted */
     size_t table_bytes;
@@ -327,6 +330,8 @@ static void free_tables(pt_dpmodel *m)
     free(m->n_act);
     free(m->afuel);
     free(m->apb);
+    free(m->eng);
+    m->eng = NULL;
     m->ctl_u = m->fuel = m->pb = m->afuel = m->apb = NULL;
     m->ctl_g = m->code = m->gear = m->act = m->n_act = NULL;
     m->tables_ok = false;
@@ -377,6 +382,7 @@ pt_status pt_dpmodel_new(pt_dpmodel **out, const pt_powertrain *p, const pt_cycl
     m->s_gear = 2.5;
     m->ecms_tol = 0.002;
     m->ecms_smax = 20.0;
+    m->start_fuel = (double)NAN;
     *out = m;
     return PT_OK;
 }
@@ -411,6 +417,9 @@ static const pt_param_info dpm_params[] = {
     {PT_DPM_ECMS_TOLERANCE, "PT_DPM_ECMS_TOLERANCE", 1e-12, 1, false, false},
     {PT_DPM_ECMS_S_MAX, "PT_DPM_ECMS_S_MAX", 1e-9, 1e6, false, false},
     {PT_DPM_ECMS_FEEDBACK, "PT_DPM_ECMS_FEEDBACK", 0, 1e6, false, false},
+    {PT_DPM_START_FUEL_G, "PT_DPM_START_FUEL_G", 0, 1e6, false, true},
+    {PT_DPM_SHIFT_COST_G, "PT_DPM_SHIFT_COST_G", 0, 1e6, false, false},
+    {PT_DPM_ENGINE_INITIAL, "PT_DPM_ENGINE_INITIAL", 0, 1, true, false},
 };
 
 static const pt_param_info *dpm_find(pt_dpmodel_param p)
@@ -444,6 +453,9 @@ pt_status pt_dpmodel_set_param(pt_dpmodel *m, pt_dpmodel_param param, double val
     case PT_DPM_ECMS_TOLERANCE: m->ecms_tol = value; break;
     case PT_DPM_ECMS_S_MAX: m->ecms_smax = value; break;
     case PT_DPM_ECMS_FEEDBACK: m->ecms_kp = value; break;
+    case PT_DPM_START_FUEL_G: m->start_fuel = value; break;
+    case PT_DPM_SHIFT_COST_G: m->shift_cost = value; break;
+    case PT_DPM_ENGINE_INITIAL: m->engine0 = (int32_t)value; break;
     }
     return PT_OK;
 }
@@ -459,6 +471,7 @@ static bool is_series(const pt_dpmodel *m) { return m->p->arch == PT_ARCH_SERIES
 static bool is_planetary(const pt_dpmodel *m) { return m->p->arch == PT_ARCH_PLANETARY; }
 static double r_u_min(const pt_dpmodel *m) { return isnan(m->u_min) ? (is_series(m) ? 0.0 : -1.0) : m->u_min; }
 static double r_u_max(const pt_dpmodel *m) { return isnan(m->u_max) ? 1.0 : m->u_max; }
+static double r_start_fuel(const pt_dpmodel *m) { return isnan(m->start_fuel) ? m->p->start_fuel_g : m->start_fuel; }
 
 pt_status pt_dpmodel_get_param(double *out, const pt_dpmodel *m, pt_dpmodel_param param)
 {
@@ -484,6 +497,9 @@ pt_status pt_dpmodel_get_param(double *out, const pt_dpmodel *m, pt_dpmodel_para
     case PT_DPM_ECMS_TOLERANCE: *out = m->ecms_tol; break;
     case PT_DPM_ECMS_S_MAX: *out = m->ecms_smax; break;
     case PT_DPM_ECMS_FEEDBACK: *out = m->ecms_kp; break;
+    case PT_DPM_START_FUEL_G: *out = r_start_fuel(m); break;
+    case PT_DPM_SHIFT_COST_G: *out = m->shift_cost; break;
+    case PT_DPM_ENGINE_INITIAL: *out = m->engine0; break;
     default: return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_get_param: unknown parameter %d", (int)param);
     }
     return PT_OK;
@@ -514,10 +530,11 @@ static int32_t stage_demand(const pt_dpmodel *m, int32_t k, double *w, double *t
 }
 
 static void eval_control(const pt_dpmodel *m, double w, double t, double dw, int g, double u, double *fuel,
-                         double *pb, int32_t *code)
+                         double *pb, int32_t *code, unsigned char *eng)
 {
     pt_op op;
     pt_powertrain_eval(m->p, w, t, dw, g, u, &op);
+    *eng = op.v[PT_OP_ENGINE_ON] > 0.5;
     *fuel = op.v[PT_OP_FUEL_RATE] * m->dt;
     *pb = op.v[PT_OP_BATTERY_POWER];
     *code = (int32_t)op.v[PT_OP_INFEASIBLE];
@@ -539,11 +556,12 @@ static void precompute_stage(pt_dpmodel *m, int32_t k)
             m->pb[q] = 0.0;
             m->code[q] = turn;
             m->gear[q] = m->ctl_g[j] > 0 ? m->ctl_g[j] : 1;
+            m->eng[q] = 0;
             continue;
         }
         if (m->gear_mode >= 0) { /* the gear of the control */
             int32_t g = m->ctl_g[j];
-            eval_control(m, w, t, dw, g - 1, m->ctl_u[j], &m->fuel[q], &m->pb[q], &m->code[q]);
+            eval_control(m, w, t, dw, g - 1, m->ctl_u[j], &m->fuel[q], &m->pb[q], &m->code[q], &m->eng[q]);
             m->gear[q] = g;
             continue;
         }
@@ -554,7 +572,8 @@ static void precompute_stage(pt_dpmodel *m, int32_t k)
         for (int32_t g = 1; g <= n_g; ++g) {
             double f, pb;
             int32_t code;
-            eval_control(m, w, t, dw, g - 1, m->ctl_u[j], &f, &pb, &code);
+            unsigned char eng;
+            eval_control(m, w, t, dw, g - 1, m->ctl_u[j], &f, &pb, &code, &eng);
             double h = f + m->s_gear * pb * m->dt / m->lhv;
             if ((code == 0 && h < best) || g == 1) {
                 if (code == 0 && h < best) best = h;
@@ -562,6 +581,7 @@ static void precompute_stage(pt_dpmodel *m, int32_t k)
                 m->pb[q] = pb;
                 m->code[q] = code;
                 m->gear[q] = g;
+                m->eng[q] = eng;
             }
         }
     }
@@ -618,12 +638,13 @@ static pt_status build_tables(pt_dpmodel *m)
     m->n_act = malloc((size_t)m->N * sizeof(int32_t));
     m->afuel = malloc(cells * sizeof(double));
     m->apb = malloc(cells * sizeof(double));
-    if (!m->ctl_u || !m->ctl_g || !m->fuel || !m->pb || !m->code || !m->gear || !m->act || !m->n_act || !m->afuel ||
+    m->eng = malloc(cells);
+    if (!m->eng || !m->ctl_u || !m->ctl_g || !m->fuel || !m->pb || !m->code || !m->gear || !m->act || !m->n_act || !m->afuel ||
         !m->apb) {
         free_tables(m);
         return pt_error(PT_E_NOMEM, "dpmodel: out of memory for %d stages x %d controls", m->N, m->n_u);
     }
-    m->table_bytes = nu * (sizeof(double) + sizeof(int32_t)) + cells * (4 * sizeof(double) + 3 * sizeof(int32_t)) +
+    m->table_bytes = nu * (sizeof(double) + sizeof(int32_t)) + cells * (4 * sizeof(double) + 3 * sizeof(int32_t) + 1) +
                      (size_t)m->N * sizeof(int32_t);
     /* the split grid: u_min + (u_max - u_min) s / (n - 1), the ends exact
      * (u = 1 is the electric mode, u = 0 engine only) */
@@ -695,6 +716,8 @@ static size_t run_bytes(const pt_dpmodel *m)
     return (size_t)m->N * ((3 + PT_OP_CHANNEL_COUNT) * sizeof(double) + sizeof(int32_t)) + sizeof(double);
 }
 
+static void count_modes(pt_dpmodel *m);
+
 /* The channels of the trajectory in r_soc/r_ctl: the operating point of
  * each step re-evaluated with the powertrain model, the battery current at
  * the step's SOC, the fuel of the step. */
@@ -725,6 +748,7 @@ static void fill_series(pt_dpmodel *m)
     m->fig[PT_DPM_CONTROLS] = m->n_u;
     m->fig[PT_DPM_ACTIVE_CONTROLS] = act / m->N;
     m->fig[PT_DPM_DISTANCE_M] = m->distance;
+    count_modes(m);
 }
 
 /* The most frequent reason of the stage table at k (0: none). */
@@ -751,6 +775,78 @@ static pt_status check_soc(const pt_dpmodel *m)
         return pt_error(PT_E_RANGE, "dpmodel: SOC_0 = %s is outside the SOC bounds [%s, %s]", pt_fmt_double(a, x0),
                         pt_fmt_double(b, lo), pt_fmt_double(c, hi));
     return PT_OK;
+}
+
+/* ---- engine starts and gear shifts: the DP's discrete state ---------------- */
+
+/* The modes of pt_dp_set_modes(): the engine state (0 off, 1 on) when
+ * starts are priced, times the gear when shifts are:
+ * mode = (gear - 1) * engine_modes + engine_on. Every control leads to the
+ * engine state and gear its operating point has (SOC-independent, from the
+ * stage tables), so the modes are set per stage and control. */
+static int32_t engine_modes(const pt_dpmodel *m) { return r_start_fuel(m) > 0.0 ? 2 : 1; }
+static int32_t gear_modes(const pt_dpmodel *m)
+{
+    return m->shift_cost > 0.0 && m->gear_mode <= 0 ? pt_powertrain_gears(m->p) : 1;
+}
+static int32_t mode_index(const pt_dpmodel *m, int32_t engine_on, int32_t gear)
+{
+    const int32_t ne = engine_modes(m);
+    return (gear_modes(m) > 1 ? gear - 1 : 0) * ne + (ne > 1 ? engine_on : 0);
+}
+static int32_t initial_gear(const pt_dpmodel *m) { return m->gear_mode > 0 ? m->gear_mode : 1; }
+
+static pt_status set_modes(pt_dpmodel *m, pt_dp *dp)
+{
+    const int32_t ne = engine_modes(m), ng = gear_modes(m), nd = ne * ng;
+    if (nd == 1) return pt_dp_set_modes(dp, 1, NULL, 0, NULL, 0);
+    if (ng > 1 && is_planetary(m))
+        return pt_error(PT_E_UNSUPPORTED, "PT_DPM_SHIFT_COST_G: shifts cannot be priced on the planetary architecture "
+                                          "(its engine-off control has no gear of its own)");
+    const size_t cells = (size_t)m->N * (size_t)m->n_u, nt = (size_t)nd * (size_t)nd;
+    int32_t *cm = malloc(cells * sizeof *cm);
+    double *tc = malloc(nt * sizeof *tc);
+    pt_status s = cm && tc ? PT_OK : pt_error(PT_E_NOMEM, "dpmodel: out of memory for the engine and gear modes");
+    if (s == PT_OK) {
+        for (size_t q = 0; q < cells; ++q) cm[q] = mode_index(m, m->eng[q], m->gear[q]);
+        /* a start costs its fuel (off -> on), a change of gear the shift cost */
+        const double sf = r_start_fuel(m);
+        for (int32_t d = 0; d < nd; ++d)
+            for (int32_t e = 0; e < nd; ++e) {
+                bool start = ne > 1 && d % ne == 0 && e % ne == 1, shift = d / ne != e / ne;
+                tc[(size_t)d * (size_t)nd + (size_t)e] = (start ? sf : 0.0) + (shift ? m->shift_cost : 0.0);
+            }
+        s = pt_dp_set_modes(dp, nd, cm, cells, tc, nt);
+    }
+    if (s == PT_OK) s = pt_dp_set_param(dp, PT_DP_MODE_INITIAL, mode_index(m, m->engine0, initial_gear(m)));
+    free(cm);
+    free(tc);
+    return s;
+}
+
+/* Starts and shifts of the trajectory in r_ctl (from the engine state
+ * PT_DPM_ENGINE_INITIAL and the initial gear); each start's fuel goes to
+ * the step it happens in. */
+static void count_modes(pt_dpmodel *m)
+{
+    const double sf = r_start_fuel(m);
+    int32_t on = m->engine0, gear = initial_gear(m), starts = 0, shifts = 0;
+    for (int32_t k = 0; k < m->N; ++k) {
+        size_t q = (size_t)k * (size_t)m->n_u + (size_t)m->r_ctl[k];
+        if (m->eng[q] && !on) {
+            ++starts;
+            m->r_fuel[k] += sf;
+        }
+        shifts += m->gear[q] != gear;
+        on = m->eng[q];
+        gear = m->gear[q];
+    }
+    m->fig[PT_DPM_ENGINE_STARTS] = starts;
+    m->fig[PT_DPM_GEAR_SHIFTS] = shifts;
+    m->fig[PT_DPM_START_FUEL_USED_G] = sf;
+    m->fig[PT_DPM_FUEL_G] += starts * sf;
+    m->fig[PT_DPM_FUEL_KG] = m->fig[PT_DPM_FUEL_G] * 1e-3;
+    m->fig[PT_DPM_MODES] = engine_modes(m) * gear_modes(m);
 }
 
 /* ---- DP -------------------------------------------------------------------- */
@@ -781,6 +877,7 @@ static pt_status setup_dp(pt_dpmodel *m)
     if (s == PT_OK) s = pt_dp_set_param(dp, PT_DP_THREADS, m->threads);
     if (s == PT_OK) s = pt_dp_set_param(dp, PT_DP_MODEL_THREAD_SAFE, 1);
     if (s == PT_OK && m->progress) s = pt_dp_set_progress(dp, m->progress, m->progress_ud);
+    if (s == PT_OK) s = set_modes(m, dp);
     if (s != PT_OK) return s;
     if (m->route == 0) {
         pt_dp_fast_model fm = {fast_active, fast_eval, fast_costs, m, true};

@@ -322,6 +322,22 @@ class TestCliDp(unittest.TestCase):
         d = json.loads(run("dp", P2, "--cycle", "UDDS", "--json", "--soc-min", "0.4", "--soc-max", "0.8").stdout)
         self.assertLessEqual(d["fuel_g"], j["fuel_g"])
 
+    def test_start_and_shift_prices(self):
+        args = ("dp", "paper001_tmed_phev", "--cycle", "UDDS", "--json", "--soc-points", "61", "--split-points", "11")
+        priced = json.loads(run(*args).stdout)
+        free = json.loads(run(*args, "--start-fuel", "0").stdout)
+        self.assertEqual(priced["start_fuel_g"], 0.3)
+        self.assertEqual((priced["dp_modes"], free["dp_modes"]), (2, 1))
+        self.assertLess(priced["engine_starts"], free["engine_starts"])
+        shifted = json.loads(run(*args, "--start-fuel", "0", "--shift-cost", "0.5").stdout)
+        self.assertEqual(shifted["dp_modes"], 6)
+        self.assertLess(shifted["gear_shifts"], free["gear_shifts"])
+        r = run(*args[:4], "--shift-cost", "-1")
+        self.assertEqual(r.returncode, 1)
+        self.assertIn("PT_DPM_SHIFT_COST_G: expected a number in [0, 1000000], got -1", r.stderr)
+        t = run(*args[:4])
+        self.assertRegex(t.stdout, r"engine starts +\d+ \(0\.3 g each, priced by the DP\), \d+ gear changes")
+
     def test_infeasible_and_usage(self):
         with tempfile.TemporaryDirectory() as d:
             cyc = os.path.join(d, "short.csv")

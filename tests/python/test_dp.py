@@ -39,6 +39,33 @@ class TestDP(unittest.TestCase):
             self.assertGreater(r["memory_bytes"], 0)
             self.assertEqual(dp.get("state_points"), 21)
 
+    def test_brute_force_with_modes(self):
+        # three modes: control j leads to mode j % 3; moving up costs 0.02 a mode
+        n, modes = 4, 3
+        mode = [j % modes for j in range(len(CONTROLS))]
+        move = [[0.02 * (e - d) if e > d else 0.0 for e in range(modes)] for d in range(modes)]
+        best = math.inf
+        for seq in itertools.product(range(len(CONTROLS)), repeat=n):
+            x, d, cost, ok = 0.2, 0, 0.0, True
+            for k, j in enumerate(seq):
+                x, c = step(k, x, CONTROLS[j][0])
+                cost += c + move[d][mode[j]]
+                d = mode[j]
+                ok = ok and -1e-12 <= x <= 1 + 1e-12
+            if ok and 0.6 - 1e-12 <= x <= 0.7 + 1e-12:
+                best = min(best, cost)
+        with powertrain.DP(n, CONTROLS) as dp:
+            dp.set(state_points=21, state_initial=0.2, final_min=0.6, final_max=0.7, mode_initial=0)
+            dp.set_modes(mode, move)
+            r = dp.solve(model)
+            self.assertAlmostEqual(r["cost"], best, places=12)
+            self.assertEqual(r["mode"][0], 0)
+            self.assertEqual(r["mode"][1:], [mode[j] for j in r["control"]])
+            self.assertEqual(dp.cost_to_go(0, 0.2, mode=0), r["backward_cost"])
+            self.assertLessEqual(dp.cost_to_go(0, 0.2), r["backward_cost"])
+            with self.assertRaises(powertrain.RangeError):
+                dp.set_modes(mode, [[0.0, -1.0, 0.0]] * 3)
+
     def test_infeasible(self):
         dp = powertrain.DP(3, CONTROLS)
         dp.set(state_initial=0.0, final_min=0.9, final_max=1.0)

@@ -52,6 +52,28 @@ class TestDpModel(unittest.TestCase):
             fixed = m.ecms(s=e["equivalence_factor"])
             self.assertEqual(fixed["fuel_g"], e["fuel_g"])
 
+    def test_engine_starts_and_shifts(self):
+        # paper 001's plug-in hybrid counts 0.3 g a start; the DP prices them
+        phev = os.path.join(HERE, "..", "..", "examples", "vehicles", "paper001_tmed_phev.json")
+        with powertrain.PowertrainDP(phev, "UDDS", soc_points=61, split_points=11, soc0=0.5) as m:
+            self.assertEqual(m.get("start_fuel_g"), 0.3)
+            priced = m.solve()
+            m.set(start_fuel_g=0.0)
+            free = m.solve()
+            self.assertEqual(priced["dp_modes"], 2)
+            self.assertEqual(free["dp_modes"], 1)
+            self.assertLess(priced["engine_starts"], free["engine_starts"])
+            # optimality: the unpriced optimum with its starts paid is no cheaper (0.5 % grid allowance)
+            self.assertLessEqual(priced["fuel_g"], (free["fuel_g"] + 0.3 * free["engine_starts"]) * 1.005)
+            self.assertAlmostEqual(sum(priced["step_fuel_g"]), priced["fuel_g"], places=9)
+            on = priced["channels"]["engine_on"]
+            starts = sum(1 for k, x in enumerate(on) if x > 0.5 and (k == 0 or on[k - 1] < 0.5))
+            self.assertEqual(starts, priced["engine_starts"])
+            m.set(shift_cost_g=0.5)
+            shifted = m.solve()
+            self.assertEqual(shifted["dp_modes"], 6)
+            self.assertLess(shifted["gear_shifts"], free["gear_shifts"] / 2)
+
     def test_progress_cancel_and_infeasible(self):
         calls = []
         with powertrain.PowertrainDP(P2, "UDDS", **COMMON) as m:

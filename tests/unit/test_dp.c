@@ -376,6 +376,51 @@ static void test_hybrid_convergence(void)
     CHECK(g3201 < g801 && g801 < g201 && g201 < g61); /* the backward value converges from above */
 }
 
+/* ---- a final window narrower than a grid step ----------------------------- */
+
+/* x' = x + u, except that the last stage cannot move the state (a stop):
+ * the window [0.515, 0.525] holds no node of the 0.1 grid, so the states
+ * that reach it at the last stage lie strictly inside one cell; both
+ * boundary lines fall there and the optimum (stay: cost 0) is found. */
+static int32_t stop_model(double *xn, double *c, int32_t *inf, int32_t k, const double *x, const double *u, size_t n,
+                          void *ud)
+{
+    (void)ud;
+    for (size_t i = 0; i < n; ++i) {
+        xn[i] = k == 4 ? x[i] : x[i] + u[i];
+        c[i] = fabs(u[i]) + (k == 4 ? 0.0 : 0.1 * x[i]);
+        inf[i] = 0;
+    }
+    return 0;
+}
+
+static void test_narrow_window(void)
+{
+    const double ctl[3] = {-0.004, 0.0, 0.004};
+    pt_dp *dp;
+    CHECK_OK(pt_dp_new(&dp, 5, 3, 1));
+    CHECK_OK(pt_dp_set_controls(dp, ctl, 3));
+    CHECK_OK(pt_dp_set_model(dp, stop_model, NULL));
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_POINTS, 11));
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.524));
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.515));
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MAX, 0.525));
+    CHECK_OK(pt_dp_solve(dp));
+    double cost, xs[6], lo[6], hi[6];
+    size_t needed;
+    CHECK_OK(pt_dp_optimal_cost(&cost, NULL, dp));
+    CHECK_OK(pt_dp_trajectory(xs, NULL, NULL, 6, &needed, dp));
+    CHECK_OK(pt_dp_boundary(lo, hi, 6, &needed, dp));
+    CHECK(xs[5] >= 0.515 - 1e-12 && xs[5] <= 0.525 + 1e-12);
+    CHECK_NEAR(lo[4], 0.515, 1e-9); /* the stop keeps the state: the lines at stage 4 are the window */
+    CHECK_NEAR(hi[4], 0.525, 1e-9);
+    /* a move costs 0.004 and saves at most 3 x 0.0004 of state cost: the
+     * optimum stays at 0.524 (inside the window), cost 0.1 x 4 x 0.524 */
+    CHECK_NEAR(cost, 0.1 * 4 * 0.524, 1e-12);
+    CHECK_NEAR(xs[5], 0.524, 1e-15);
+    pt_dp_free(dp);
+}
+
 int main(void)
 {
     test_brute_force();
@@ -384,5 +429,6 @@ int main(void)
     test_infeasible_and_cancel();
     test_threads_bit_identical();
     test_hybrid_convergence();
+    test_narrow_window();
     return pt_test_done("test_dp");
 }

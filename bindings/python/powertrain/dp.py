@@ -11,6 +11,12 @@ in DPM; it is slower than a C model but gives the same optimum:
     dp.set(state_points=61, state_min=0.4, state_max=0.8, state_initial=0.6,
            final_min=0.6, final_max=0.6)
     result = dp.solve(model)
+
+A discrete state (engine off/on, a gear) rides along with set_modes(): each
+control leads to a mode and a move between modes costs transition[d][e]:
+
+    dp.set_modes([0, 1, 1], [[0.0, 0.4], [0.0, 0.0]])   # a start costs 0.4
+    dp.set(mode_initial=0)
 """
 import ctypes
 
@@ -21,7 +27,7 @@ from .core import _Handle
 PARAMS = {
     "state_points": 1, "state_min": 2, "state_max": 3, "state_initial": 4,
     "final_min": 5, "final_max": 6, "final_tolerance": 7, "infeasible_handling": 8,
-    "penalty_cost": 9, "threads": 10, "model_thread_safe": 11,
+    "penalty_cost": 9, "threads": 10, "model_thread_safe": 11, "mode_initial": 12,
 }
 HANDLING = {"boundary_line": 0, "infinity": 1, "penalty": 2}
 
@@ -49,11 +55,29 @@ class DP(_Handle):
         """Set parameters by name: state_points, state_min, state_max,
         state_initial, final_min, final_max, final_tolerance,
         infeasible_handling ("boundary_line", "infinity", "penalty"),
-        penalty_cost, threads, model_thread_safe."""
+        penalty_cost, threads, model_thread_safe, mode_initial (-1: free)."""
         for name, value in params.items():
             if name == "infeasible_handling" and isinstance(value, str):
                 value = HANDLING[value]
             _check(lib.pt_dp_set_param(self._h, PARAMS[name], float(value)))
+        return self
+
+    def set_modes(self, control_mode, transition):
+        """The discrete state: control_mode is one mode per control (or a list
+        per stage of such lists); transition[d][e] the cost of moving from
+        mode d to mode e (finite, >= 0). set_modes(None, None) removes it."""
+        if control_mode is None:
+            _check(lib.pt_dp_set_modes(self._h, 1, None, 0, None, 0))
+            self.modes = 1
+            return self
+        flat = [int(m) for row in control_mode for m in (row if isinstance(row, (list, tuple)) else [row])]
+        modes = len(transition)
+        if any(len(row) != modes for row in transition):
+            raise ValueError("transition must be a square list of lists")
+        t = [float(v) for row in transition for v in row]
+        _check(lib.pt_dp_set_modes(self._h, modes, (ctypes.c_int32 * len(flat))(*flat), len(flat),
+                                   (ctypes.c_double * len(t))(*t), len(t)))
+        self.modes = modes
         return self
 
     def get(self, name):
@@ -95,7 +119,8 @@ class DP(_Handle):
         return self.result()
 
     def result(self):
-        """dict: cost, backward_cost, state (stages+1), control (indices), stage_cost."""
+        """dict: cost, backward_cost, state (stages+1), control (indices),
+        stage_cost (with the mode moves), mode (stages+1), memory_bytes."""
         cost, back = ctypes.c_double(), ctypes.c_double()
         _check(lib.pt_dp_optimal_cost(ctypes.byref(cost), ctypes.byref(back), self._h))
         n = self.stages + 1
@@ -103,11 +128,22 @@ class DP(_Handle):
         us = (ctypes.c_int32 * n)()
         needed = ctypes.c_size_t()
         _check(lib.pt_dp_trajectory(xs, us, cs, n, ctypes.byref(needed), self._h))
+        ds = (ctypes.c_int32 * n)()
+        _check(lib.pt_dp_mode_trajectory(ds, n, ctypes.byref(needed), self._h))
         mem = ctypes.c_size_t()
         _check(lib.pt_dp_memory_bytes(ctypes.byref(mem), self._h))
         return {"cost": cost.value, "backward_cost": back.value, "state": to_result(xs),
                 "control": list(us)[:self.stages], "stage_cost": to_result(cs)[:self.stages],
-                "memory_bytes": mem.value}
+                "mode": list(ds), "memory_bytes": mem.value}
+
+    def cost_to_go(self, stage, x, mode=None):
+        """Cost-to-go at a stage and state (of one mode, or the least over the modes)."""
+        v = ctypes.c_double()
+        if mode is None:
+            _check(lib.pt_dp_cost_to_go(ctypes.byref(v), self._h, int(stage), float(x)))
+        else:
+            _check(lib.pt_dp_cost_to_go_mode(ctypes.byref(v), self._h, int(stage), int(mode), float(x)))
+        return v.value
 
     def infeasibility(self):
         """(stage, reason) of the last infeasible solve."""

@@ -32,16 +32,17 @@ PARAMS = {
     "soc_points": 1, "soc_min": 2, "soc_max": 3, "soc_initial": 4, "soc0": 4, "final_min": 5, "final_max": 6,
     "final_tolerance": 7, "split_points": 8, "split_min": 9, "split_max": 10, "gear": 11,
     "gear_equivalence": 12, "threads": 13, "route": 14, "infeasible_handling": 15, "ecms_tolerance": 16,
-    "ecms_s_max": 17, "ecms_feedback": 18,
+    "ecms_s_max": 17, "ecms_feedback": 18, "start_fuel_g": 19, "shift_cost_g": 20, "engine_initial": 21,
 }
 HANDLING = {"boundary_line": 0, "infinity": 1, "penalty": 2}
 ROUTES = {"builtin": 0, "callback": 1}
 FIGURES = [
     "fuel_g", "fuel_kg", "soc_final", "solve_time_s", "precompute_time_s", "memory_bytes", "backward_cost_g",
     "stages", "controls", "active_controls", "equivalence_factor", "ecms_runs", "soc_initial", "distance_m",
-    "threads_used",
+    "threads_used", "engine_starts", "gear_shifts", "start_fuel_g", "dp_modes",
 ]
-_INT_FIGURES = {"memory_bytes", "stages", "controls", "ecms_runs", "threads_used"}
+_INT_FIGURES = {"memory_bytes", "stages", "controls", "ecms_runs", "threads_used", "engine_starts", "gear_shifts",
+                "dp_modes"}
 SERIES = {"soc": 0, "split": 1, "gear": 2, "step_fuel_g": 3, "battery_current_a": 4, "control_index": 5}
 SERIES_OP = 16
 CHANNELS = [
