@@ -31,7 +31,8 @@ def optimal_fuel(task):
             r = powertrain.ecms(task["vehicle"], task["cycle"], **params)
         except powertrain.InfeasibleError:  # no constant s sustains the charge: SOC feedback (docs/models.md)
             r = powertrain.ecms(task["vehicle"], task["cycle"], ecms_feedback=10.0, **params)
-    return {"cycle": task["cycle"], "method": task["method"], "fuel_g": r["fuel_g"], "soc_final": r["soc_final"]}
+    return {"cycle": task["cycle"], "method": task["method"], "fuel_g": r["fuel_g"], "soc_final": r["soc_final"],
+            "engine_starts": r["engine_starts"]}
 
 
 def tasks(vehicle):
@@ -58,10 +59,13 @@ def main(argv):
                     Client(cluster) as client:
                 results = sweep.run(tasks(a.vehicle), function=optimal_fuel, executor=client)
     by = {(r["cycle"], r["method"]): r for r in results}
-    print("%-8s %12s %12s %8s" % ("cycle", "DP fuel g", "ECMS fuel g", "gap"))
+    # fuel with the engine starts (the vehicle's start fuel); DP prices them, ECMS does not
+    print("%-8s %12s %7s %12s %7s %8s" % ("cycle", "DP fuel g", "starts", "ECMS fuel g", "starts", "gap"))
     for c in CYCLES:
         dp, ec = by[(c, "dp")], by[(c, "ecms")]
-        print("%-8s %12.1f %12.1f %7.2f %%" % (c, dp["fuel_g"], ec["fuel_g"], 100 * (ec["fuel_g"] - dp["fuel_g"]) / dp["fuel_g"]))
+        print("%-8s %12.1f %7d %12.1f %7d %7.2f %%" % (c, dp["fuel_g"], dp["engine_starts"], ec["fuel_g"],
+                                                      ec["engine_starts"],
+                                                      100 * (ec["fuel_g"] - dp["fuel_g"]) / dp["fuel_g"]))
     return 0
 
 

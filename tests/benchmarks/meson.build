@@ -32,3 +32,6 @@ benchmark('dpmodel', bench_dpmodel, args: [meson.project_source_root() / 'tests/
 # The sizing study of paper 002: one sweep point (DP, 61 x 41 x 5) and the 11-point sweep on 1 and 2 threads.
 bench_sizing = executable('bench_sizing', 'bench_sizing.c', dependencies: [libpowertrain_dep])
 benchmark('sizing', bench_sizing, args: [meson.project_source_root()], timeout: 300)
+# The DP with a discrete state (engine starts, gear shifts priced) on paper 001's plug-in hybrid.
+bench_dp_modes = executable('bench_dp_modes', 'bench_dp_modes.c', dependencies: [libpowertrain_dep])
+benchmark('dp_modes', bench_dp_modes, args: [meson.project_source_root()], timeout: 300)
