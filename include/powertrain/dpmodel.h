@@ -12,7 +12,8 @@
  * for series, the motor speed as a fraction of its maximum in [-1, 1] for
  * planetary - paper 002's control) times the gears; planetary adds one
  * engine-off control u = -2 (carrier locked, motor only; listed once, in
- * gear 1, as the gear plays no part), the last control index; stage cost the fuel of the step (g); the
+ * gear 1, as the gear plays no part; once per gear when shifts are priced
+ * with every gear a control), the last control indices; stage cost the fuel of the step (g); the
  * terminal window SOC_N in [final_min, final_max] (default SOC_N = SOC_0
  * within a tolerance: charge-sustaining, eq. 16).
  *
@@ -89,8 +90,8 @@ typedef enum pt_dpmodel_param {
                                      state as a discrete state); default (NaN) the powertrain's
                                      engine_start_fuel_g */
     PT_DPM_SHIFT_COST_G = 20,   /**< equivalent fuel of one gear change, g, >= 0; > 0 prices shifts in the DP
-                                     (the gear as a discrete state; with PT_DPM_GEAR 0 or -1; not for the
-                                     planetary architecture: PT_E_UNSUPPORTED); default 0 */
+                                     (the gear as a discrete state; with PT_DPM_GEAR 0 or -1, on the
+                                     planetary architecture 0 only, else PT_E_UNSUPPORTED); default 0 */
     PT_DPM_ENGINE_INITIAL = 21  /**< engine state before the first step, 0 off (the first start counts) or 1
                                      on; default 0. The initial gear is 1 (PT_DPM_GEAR when fixed) */
 } pt_dpmodel_param;

@@ -454,7 +454,11 @@ pt_status pt_dpmodel_set_param(pt_dpmodel *m, pt_dpmodel_param param, double val
     case PT_DPM_ECMS_S_MAX: m->ecms_smax = value; break;
     case PT_DPM_ECMS_FEEDBACK: m->ecms_kp = value; break;
     case PT_DPM_START_FUEL_G: m->start_fuel = value; break;
-    case PT_DPM_SHIFT_COST_G: m->shift_cost = value; break;
+    case PT_DPM_SHIFT_COST_G:
+        /* the planetary's engine-off controls: one, or one per gear */
+        if ((value > 0.0) != (m->shift_cost > 0.0) && m->p->arch == PT_ARCH_PLANETARY) m->tables_ok = false;
+        m->shift_cost = value;
+        break;
     case PT_DPM_ENGINE_INITIAL: m->engine0 = (int32_t)value; break;
     }
     return PT_OK;
@@ -624,8 +628,11 @@ static pt_status build_tables(pt_dpmodel *m)
                         pt_fmt_double(b, u1));
     int32_t gears_as_controls = m->gear_mode == 0 ? n_g : 1;
     /* planetary: the motor-speed grid in every gear, plus one engine-off
-     * control (u = -2: carrier locked, the gear plays no part; listed in gear 1) */
-    const int32_t extra = is_planetary(m) ? 1 : 0;
+     * control (u = -2: carrier locked, the gear plays no part; listed in
+     * gear 1), or one per gear when shifts are priced, so that the engine
+     * can stop and restart without a change of the selected gear */
+    const bool off_per_gear = m->gear_mode == 0 && m->shift_cost > 0.0;
+    const int32_t extra = is_planetary(m) ? (off_per_gear ? n_g : 1) : 0;
     m->n_u = m->n_s * gears_as_controls + extra;
     size_t nu = (size_t)m->n_u, cells = (size_t)m->N * nu;
     m->ctl_u = malloc(nu * sizeof(double));
@@ -655,9 +662,10 @@ static pt_status build_tables(pt_dpmodel *m)
             m->ctl_u[j] = u;
             m->ctl_g[j] = m->gear_mode == 0 ? g + 1 : (m->gear_mode > 0 ? m->gear_mode : 0);
         }
-    if (extra) {
-        m->ctl_u[m->n_u - 1] = DPM_ENGINE_OFF;
-        m->ctl_g[m->n_u - 1] = m->gear_mode > 0 ? m->gear_mode : (m->gear_mode == 0 ? 1 : 0);
+    for (int32_t e = 0; e < extra; ++e) {
+        int32_t j = m->n_s * gears_as_controls + e;
+        m->ctl_u[j] = DPM_ENGINE_OFF;
+        m->ctl_g[j] = off_per_gear ? e + 1 : (m->gear_mode > 0 ? m->gear_mode : (m->gear_mode == 0 ? 1 : 0));
     }
     int workers = m->threads;
     if (workers > m->N) workers = m->N;
@@ -800,9 +808,9 @@ static pt_status set_modes(pt_dpmodel *m, pt_dp *dp)
 {
     const int32_t ne = engine_modes(m), ng = gear_modes(m), nd = ne * ng;
     if (nd == 1) return pt_dp_set_modes(dp, 1, NULL, 0, NULL, 0);
-    if (ng > 1 && is_planetary(m))
-        return pt_error(PT_E_UNSUPPORTED, "PT_DPM_SHIFT_COST_G: shifts cannot be priced on the planetary architecture "
-                                          "(its engine-off control has no gear of its own)");
+    if (ng > 1 && is_planetary(m) && m->gear_mode != 0)
+        return pt_error(PT_E_UNSUPPORTED, "PT_DPM_SHIFT_COST_G: on the planetary architecture shifts are priced with "
+                                          "every gear a control (PT_DPM_GEAR = 0), not with preselected gears");
     const size_t cells = (size_t)m->N * (size_t)m->n_u, nt = (size_t)nd * (size_t)nd;
     int32_t *cm = malloc(cells * sizeof *cm);
     double *tc = malloc(nt * sizeof *tc);

@@ -235,7 +235,7 @@ static void test_beats_rules_with_starts(void)
     pt_powertrain_free(p);
 }
 
-/* Paper 002's tracked hybrid: starts priced (its engine-off control), shifts refused. */
+/* Paper 002's tracked hybrid: starts priced (its engine-off control), and shifts. */
 static void test_planetary(void)
 {
     pt_powertrain *p = load_example("paper002_hetv_fd4.json"); /* feasible on the cycle (test_dp_planetary) */
@@ -260,10 +260,28 @@ static void test_planetary(void)
     printf("paper 002 HETV: start price 0: %.0f starts, %.1f g; 2 g: %.0f starts, %.1f g\n", s0, f0, s1, f1);
     CHECK(s1 <= s0);
     CHECK(f1 <= (f0 + 2.0 * s0) * 1.005);
+    /* shifts priced: the engine-off control is listed once per gear, so the
+     * engine can stop without a change of the selected gear */
+    const double controls0 = fig(m, PT_DPM_CONTROLS), shifts0 = fig(m, PT_DPM_GEAR_SHIFTS);
+    CHECK(count_shifts(m, 1) == (int)shifts0);
     CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_SHIFT_COST_G, 1.0));
+    CHECK_OK(pt_dpmodel_solve(m));
+    CHECK(fig(m, PT_DPM_CONTROLS) == controls0 + 4); /* 5 gears */
+    CHECK(fig(m, PT_DPM_MODES) == 10);
+    const double shifts1 = fig(m, PT_DPM_GEAR_SHIFTS), f2 = fig(m, PT_DPM_FUEL_G);
+    CHECK(count_shifts(m, 1) == (int)shifts1);
+    printf("paper 002 HETV: shift price 0: %.0f changes; 1 g: %.0f changes, %.1f g fuel\n", shifts0, shifts1, f2);
+    CHECK(shifts1 < shifts0);
+    CHECK(f2 + 1.0 * shifts1 <= (f1 + 1.0 * shifts0) * 1.005);
+    CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_GEAR, -1));
     CHECK_ERR(pt_dpmodel_solve(m), PT_E_UNSUPPORTED,
-              "PT_DPM_SHIFT_COST_G: shifts cannot be priced on the planetary architecture (its engine-off control "
-              "has no gear of its own)");
+              "PT_DPM_SHIFT_COST_G: on the planetary architecture shifts are priced with every gear a control "
+              "(PT_DPM_GEAR = 0), not with preselected gears");
+    /* back to no shift price: one engine-off control again */
+    CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_GEAR, 0));
+    CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_SHIFT_COST_G, 0.0));
+    CHECK_OK(pt_dpmodel_solve(m));
+    CHECK(fig(m, PT_DPM_CONTROLS) == controls0 && fig(m, PT_DPM_FUEL_G) == f1);
     pt_dpmodel_free(m);
     pt_cycle_free(c);
     pt_powertrain_free(p);
