@@ -7,23 +7,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "dp_test_models.h"
 #include "pt_test.h"
 
-/* ---- brute force ---------------------------------------------------------- */
-
-/* x' = x + u, cost = (1 + k) u^2 + 0.3 (x - 0.4)^2 + 0.05 cos(7 x u); u a
- * multiple of the grid step, so every next state is a node and DP is exact. */
-static int32_t bf_model(double *xn, double *c, int32_t *inf, int32_t k, const double *x, const double *u, size_t n,
-                        void *ud)
-{
-    (void)ud;
-    for (size_t i = 0; i < n; ++i) {
-        xn[i] = x[i] + u[i];
-        c[i] = (1.0 + k) * u[i] * u[i] + 0.3 * (x[i] - 0.4) * (x[i] - 0.4) + 0.05 * cos(7.0 * x[i] * u[i]);
-        inf[i] = 0;
-    }
-    return 0;
-}
+/* ---- brute force (bf_model: dp_test_models.h) ------------------------------ */
 
 enum { BF_N = 6, BF_NU = 5, BF_MODES = 3 };
 static const double bf_dx = 0.05;
@@ -129,13 +116,10 @@ static int32_t hv_model(double *xn, double *c, int32_t *inf, int32_t k, const do
     (void)ud;
     for (size_t i = 0; i < n; ++i) {
         double share = u[i] > 1.5 ? 1.0 : u[i];
-        double voc = 200.0 + 40.0 * x[i], p_b = share * hv_demand[k], p_e = hv_demand[k] - p_b;
-        double disc = voc * voc - 4.0 * 0.3 * p_b;
-        double cur = disc >= 0 ? (voc - sqrt(disc)) / 0.6 : 0.0;
-        inf[i] = disc < 0 ? 1 : (fabs(cur) > 200.0 ? 2 : (p_e > 60e3 ? 4 : 0));
-        xn[i] = x[i] - (cur < 0 ? 0.95 : 1.0) * cur / (6.5 * 3600.0);
-        /* engine on: idle fuel 0.1 g plus a convex curve of its power */
-        c[i] = u[i] > 1.5 ? 0.0 : 0.1 + 6.5e-5 * fmax(p_e, 0.0) + 2e-10 * p_e * p_e;
+        double p_b = share * hv_demand[k], p_e = hv_demand[k] - p_b;
+        inf[i] = hv_battery_step(x[i], p_b, p_e, &xn[i]);
+        /* engine on: idle fuel 0.1 g even at no load; off: none */
+        c[i] = u[i] > 1.5 ? 0.0 : (p_e > 0 ? hv_fuel(p_e) : 0.1 + 2e-10 * p_e * p_e);
     }
     return 0;
 }

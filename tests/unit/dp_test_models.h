@@ -1,0 +1,40 @@
+/* Small DP models shared by the solver tests (test_dp.c, test_dp_modes.c). */
+#ifndef PT_TEST_DP_TEST_MODELS_H
+#define PT_TEST_DP_TEST_MODELS_H
+
+#include <math.h>
+#include <stddef.h>
+#include <stdint.h>
+
+/* x' = x + u, cost = (1 + k) u^2 + 0.3 (x - 0.4)^2 + 0.05 cos(7 x u). With
+ * u a multiple of the grid step every next state is a node, so DP is exact. */
+static inline int32_t bf_model(double *xn, double *c, int32_t *inf, int32_t k, const double *x, const double *u,
+                               size_t n, void *ud)
+{
+    (void)ud;
+    for (size_t i = 0; i < n; ++i) {
+        xn[i] = x[i] + u[i];
+        c[i] = (1.0 + k) * u[i] * u[i] + 0.3 * (x[i] - 0.4) * (x[i] - 0.4) + 0.05 * cos(7.0 * x[i] * u[i]);
+        inf[i] = 0;
+    }
+    return 0;
+}
+
+/* A hybrid-like step: the battery delivers p_b of the demand, the engine
+ * p_e = demand - p_b. Rint battery (paper 002 eq. 11-13): Voc = 200 + 40 x V,
+ * R = 0.3 ohm, 6.5 Ah, charge efficiency 0.95. Returns the infeasibility
+ * code: 1 power beyond Voc^2/4R, 2 current beyond 200 A, 4 engine beyond
+ * 60 kW. */
+static inline int32_t hv_battery_step(double x, double p_b, double p_e, double *xn)
+{
+    double voc = 200.0 + 40.0 * x;
+    double disc = voc * voc - 4.0 * 0.3 * p_b;
+    double cur = disc >= 0 ? (voc - sqrt(disc)) / 0.6 : 0.0;
+    *xn = x - (cur < 0 ? 0.95 : 1.0) * cur / (6.5 * 3600.0);
+    return disc < 0 ? 1 : (fabs(cur) > 200.0 ? 2 : (p_e > 60e3 ? 4 : 0));
+}
+
+/* Fuel of the engine at p_e (g a step): idle 0.1 g plus a convex curve. */
+static inline double hv_fuel(double p_e) { return p_e > 0 ? 0.1 + 6.5e-5 * p_e + 2e-10 * p_e * p_e : 0.0; }
+
+#endif
