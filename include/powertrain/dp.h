@@ -92,8 +92,13 @@ typedef enum pt_dp_param {
     PT_DP_PENALTY_COST = 9,       /**< cost of an infeasible node under PT_DP_PENALTY; default 1e6 */
     PT_DP_THREADS = 10,           /**< worker threads over the state grid, [1, 64]; default 1; results are bit-identical */
     PT_DP_MODEL_THREAD_SAFE = 11, /**< 1 if the model may be called from several threads at once; default 0 */
-    PT_DP_MODE_INITIAL = 12       /**< mode at stage 0, integer in [-1, 63] below the mode count; -1: free (the
+    PT_DP_MODE_INITIAL = 12,      /**< mode at stage 0, integer in [-1, 63] below the mode count; -1: free (the
                                        cheapest); default 0 */
+    PT_DP_MEMORY_LIMIT = 13       /**< bytes the solver may hold (pt_dp_memory_bytes()), integer >= 0, 0: no
+                                       limit; default 2^30 (1 GiB). Beyond it the cost-to-go is kept only at
+                                       checkpoints every ceil(sqrt(stages)) stages and the forward pass
+                                       recomputes the rows between them (the same results, one more backward
+                                       pass of time); a problem that does not fit even so is refused */
 } pt_dp_param;
 
 /**
@@ -160,7 +165,9 @@ PT_API pt_status pt_dp_set_progress(pt_dp *dp, pt_progress_fn progress, void *us
  * Solve: boundary lines, backward pass, forward pass.
  * @return PT_OK; PT_E_STATE without a model; PT_E_RANGE for inconsistent
  *         parameters (initial state or final window outside the bounds,
- *         final_min > final_max); PT_E_INFEASIBLE when no control sequence
+ *         final_min > final_max); PT_E_LIMIT when the problem does not fit
+ *         in PT_DP_MEMORY_LIMIT even with checkpoints (the message gives
+ *         the bytes needed); PT_E_INFEASIBLE when no control sequence
  *         from x_0 meets the constraints (pt_dp_infeasibility() names the
  *         stage and reason; the message too); PT_E_CANCELLED; PT_E_NOMEM.
  * @since 0.1
@@ -194,7 +201,10 @@ PT_API pt_status pt_dp_trajectory(double *out_state, int32_t *out_control, doubl
  * Cost-to-go at stage k (0..stages) and state x, with the solver's
  * interpolation (inf where infeasible); with a discrete state the least
  * over the modes (pt_dp_cost_to_go_mode() gives one).
- * @return PT_OK; PT_E_STATE before a solve; PT_E_RANGE for k out of range.
+ * @return PT_OK; PT_E_STATE before a solve; PT_E_RANGE for k out of range;
+ *         PT_E_LIMIT for a stage whose row was not kept (checkpoints under
+ *         PT_DP_MEMORY_LIMIT: stage 0, every checkpoint and the last
+ *         segment the forward pass recomputed are kept).
  * @since 0.1
  */
 PT_API pt_status pt_dp_cost_to_go(double *out_value, const pt_dp *dp, int32_t stage, double x);
@@ -202,7 +212,8 @@ PT_API pt_status pt_dp_cost_to_go(double *out_value, const pt_dp *dp, int32_t st
 /**
  * Cost-to-go at stage k (0..stages), mode `mode` and state x.
  * @return PT_OK; PT_E_STATE before a solve; PT_E_RANGE for k or mode out of
- *         range or x not finite; PT_E_INVALID_ARG for NULL.
+ *         range or x not finite; PT_E_INVALID_ARG for NULL; PT_E_LIMIT as
+ *         pt_dp_cost_to_go().
  * @since 0.1
  */
 PT_API pt_status pt_dp_cost_to_go_mode(double *out_value, const pt_dp *dp, int32_t stage, int32_t mode, double x);

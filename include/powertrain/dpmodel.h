@@ -92,8 +92,12 @@ typedef enum pt_dpmodel_param {
     PT_DPM_SHIFT_COST_G = 20,   /**< equivalent fuel of one gear change, g, >= 0; > 0 prices shifts in the DP
                                      (the gear as a discrete state; with PT_DPM_GEAR 0 or -1, on the
                                      planetary architecture 0 only, else PT_E_UNSUPPORTED); default 0 */
-    PT_DPM_ENGINE_INITIAL = 21  /**< engine state before the first step, 0 off (the first start counts) or 1
+    PT_DPM_ENGINE_INITIAL = 21, /**< engine state before the first step, 0 off (the first start counts) or 1
                                      on; default 0. The initial gear is 1 (PT_DPM_GEAR when fixed) */
+    PT_DPM_MEMORY_LIMIT = 22    /**< bytes the problem may hold (PT_DPM_MEMORY_BYTES), integer >= 0, 0: no
+                                     limit; default 2^30 (1 GiB): stage tables beyond it are refused
+                                     (PT_E_LIMIT), the solver keeps its cost-to-go at checkpoints within
+                                     what remains (PT_DP_MEMORY_LIMIT: the same results) */
 } pt_dpmodel_param;
 
 /** Scalar results of the last run (DP or ECMS), pt_dpmodel_figure(). @since 0.1 */

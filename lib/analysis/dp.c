@@ -20,6 +20,7 @@
 
 #define DP_MAX_DIMS 8
 #define DP_MAX_MODES 64
+#define DP_DEFAULT_MEMORY_LIMIT 1073741824.0 /* 1 GiB */
 #define DP_STATES_PER_THREAD 200
 /* built-in models: a worker pays off from about this many (state, control) pairs a stage */
 #define DP_PAIRS_PER_THREAD_FAST 4000
@@ -47,7 +48,10 @@ struct pt_dp {
     double *tcost;
     /* per-solve storage */
     double dx, inv_dx;
-    double *J;                          /* (stages+1) * n_d * n_x: row (s, d) at (s*n_d + d)*n_x */
+    double *J, *seg;                    /* cost-to-go rows (n_d * n_x each): allocate() */
+    double **Jrow;                      /* stages+1: row of stage s (mode d at + d*n_x) */
+    int32_t ck, seg_valid;              /* checkpoint spacing (0: every row kept), segment in seg */
+    double mem_limit;                   /* PT_DP_MEMORY_LIMIT, bytes (0: none) */
     double *b_lo, *b_hi;                /* stages+1 each: boundary lines (the same for every mode) */
     double *J_lo, *J_hi;                /* (stages+1) * n_d: the lines' costs per mode */
     int32_t *i_lo, *i_hi;               /* first/last node inside the lines, per stage */
@@ -81,6 +85,7 @@ static const pt_param_info params[] = {
     {PT_DP_THREADS, "PT_DP_THREADS", 1, 64, true, false},
     {PT_DP_MODEL_THREAD_SAFE, "PT_DP_MODEL_THREAD_SAFE", 0, 1, true, false},
     {PT_DP_MODE_INITIAL, "PT_DP_MODE_INITIAL", -1, DP_MAX_MODES - 1, true, false},
+    {PT_DP_MEMORY_LIMIT, "PT_DP_MEMORY_LIMIT", 0, 1e15, true, false},
 };
 
 static const pt_param_info *find_param(pt_dp_param p)
@@ -98,6 +103,7 @@ static double *param_slot_d(pt_dp *dp, pt_dp_param p)
     case PT_DP_FINAL_MAX: return &dp->f_max;
     case PT_DP_FINAL_TOLERANCE: return &dp->f_tol;
     case PT_DP_PENALTY_COST: return &dp->penalty;
+    case PT_DP_MEMORY_LIMIT: return &dp->mem_limit;
     default: return NULL;
     }
 }
@@ -154,6 +160,8 @@ pt_status pt_dp_get_param(double *out_value, const pt_dp *dp, pt_dp_param param)
 static void free_solution(pt_dp *dp)
 {
     free(dp->J);
+    free(dp->seg);
+    free(dp->Jrow);
     free(dp->b_lo);
     free(dp->b_hi);
     free(dp->J_lo);
@@ -171,7 +179,8 @@ static void free_solution(pt_dp *dp)
     free(dp->traj_c);
     free(dp->traj_u);
     free(dp->traj_d);
-    dp->J = dp->b_lo = dp->b_hi = dp->J_lo = dp->J_hi = NULL;
+    dp->J = dp->seg = dp->b_lo = dp->b_hi = dp->J_lo = dp->J_hi = NULL;
+    dp->Jrow = NULL;
     dp->i_lo = dp->i_hi = NULL;
     dp->n_max = dp->n_min = NULL;
     dp->bx = dp->bu = dp->bxn = dp->bc = NULL;
@@ -211,6 +220,7 @@ pt_status pt_dp_new(pt_dp **out, int32_t stages, int32_t controls, int32_t contr
     dp->penalty = 1e6;
     dp->threads = 1;
     dp->n_d = 1;
+    dp->mem_limit = DP_DEFAULT_MEMORY_LIMIT;
     *out = dp;
     return PT_OK;
 }
@@ -328,7 +338,7 @@ static inline double move_cost(const pt_dp *dp, int32_t d, int32_t e)
 /* Cost-to-go row of stage s in mode d, and its boundary-line costs. */
 static inline double *J_row(const pt_dp *dp, int32_t s, int32_t d)
 {
-    return dp->J + ((size_t)s * (size_t)dp->n_d + (size_t)d) * (size_t)dp->n_x;
+    return dp->Jrow[s] + (size_t)d * (size_t)dp->n_x;
 }
 
 static inline size_t line_at(const pt_dp *dp, int32_t s, int32_t d) { return (size_t)s * (size_t)dp->n_d + (size_t)d; }
@@ -652,11 +662,11 @@ static void stage_block_fast(pt_dp *dp, int32_t k, int32_t i0, int32_t nb)
     size_t off = (size_t)i0 * (size_t)dp->n_u;
     double *bxn = dp->bxn + off, *bc = dp->bc + off;
     int32_t *binf = dp->binf + off;
-    double *Jk = dp->J + (size_t)k * (size_t)dp->n_x;
+    double *Jk = J_row(dp, k, 0);
     const bool penalty = dp->handling == PT_DP_PENALTY;
     /* cost_to_go()'s inline case with the stage's values held in registers
      * (the same arithmetic, so the same values) */
-    const double *J1 = dp->J + (size_t)(k + 1) * (size_t)dp->n_x;
+    const double *J1 = J_row(dp, k + 1, 0);
     const bool lines = dp->handling == PT_DP_BOUNDARY_LINE;
     const double p_lo = lines ? dp->i_lo[k + 1] : 1.0, p_hi = lines ? dp->i_hi[k + 1] : 0.0;
     /* the slow path's first test: outside the lines (with its tolerance) */
@@ -791,7 +801,7 @@ static void stage_block(void *ctx, int w, int workers)
         stage_block_modes(dp, job->k, i0, nb, bxn, bc, binf);
         return;
     }
-    double *Jk = dp->J + (size_t)job->k * (size_t)dp->n_x;
+    double *Jk = J_row(dp, job->k, 0);
     const bool penalty = dp->handling == PT_DP_PENALTY;
     for (int32_t i = 0; i < nb; ++i) {
         double best = HUGE_VAL, hi = -HUGE_VAL, lo = HUGE_VAL;
@@ -845,6 +855,24 @@ static pt_status fail_infeasible(pt_dp *dp, int32_t stage, double *nodes, const 
                     stage, why, dp->inf_reason);
 }
 
+/* Cost-to-go storage. Every row (one stage: n_d * n_x doubles) is kept
+ * when the whole fits in PT_DP_MEMORY_LIMIT with the rest of the solver;
+ * else rows are kept at checkpoints (every ck stages, and stage N) and the
+ * rows between two checkpoints live in one segment buffer: the backward
+ * pass fills it segment by segment, and the forward pass recomputes a
+ * segment from the checkpoint that ends it (the same arithmetic, so the
+ * same values) before it enters it. Memory O((N/ck + ck) rows), time one
+ * more backward pass; ck = ceil(sqrt(N)) minimises the rows. */
+static bool is_checkpoint(const pt_dp *dp, int32_t s)
+{
+    return dp->ck == 0 || s % dp->ck == 0 || s == dp->stages;
+}
+
+static bool row_resident(const pt_dp *dp, int32_t s)
+{
+    return is_checkpoint(dp, s) || s / dp->ck == dp->seg_valid;
+}
+
 static pt_status allocate(pt_dp *dp)
 {
     free_solution(dp);
@@ -852,9 +880,34 @@ static pt_status allocate(pt_dp *dp)
     if (nx * nd > ((size_t)1 << 40) / S || nx * nu > ((size_t)1 << 34))
         return pt_error(PT_E_LIMIT, "dp: %zu stages x %zu states x %zu controls is too large", S, nx, nu);
     dp->buf_pairs = (nx + 1) * nu;
-    dp->J = malloc(S * nd * nx * sizeof *dp->J);
-    dp->b_lo = malloc(S * sizeof(double));
-    dp->b_hi = malloc(S * sizeof(double));
+    const size_t row = nd * nx * sizeof(double);
+    size_t modes = nd > 1 ? nd * nd * sizeof(double) + (dp->cmode_stride ? S - 1 : 1) * nu * sizeof(int32_t) : 0;
+    size_t fixed = sizeof *dp + nu * (size_t)dp->n_c * sizeof(double) + modes + S * sizeof(double *) +
+                   S * (2 * sizeof(double) + 2 * nd * sizeof(double) + 2 * sizeof(int32_t)) +
+                   3 * nx * sizeof(double) + dp->buf_pairs * ((3 + (size_t)dp->n_c) * sizeof(double) + sizeof(int32_t)) +
+                   S * (2 * sizeof(double) + 2 * sizeof(int32_t));
+    size_t rows = S, seg_rows = 0;
+    dp->ck = 0;
+    dp->seg_valid = -1;
+    const double limit = dp->mem_limit;
+    if (limit > 0 && (double)(fixed + S * row) > limit && dp->stages > 2) {
+        int32_t ck = (int32_t)ceil(sqrt((double)dp->stages));
+        dp->ck = ck;
+        rows = (size_t)(dp->stages / ck) + 1 + (dp->stages % ck != 0);
+        seg_rows = (size_t)ck;
+    }
+    if (limit > 0 && (double)(fixed + (rows + seg_rows) * row) > limit) {
+        char a[32];
+        dp->ck = 0;
+        return pt_error(PT_E_LIMIT,
+                        "dp: %zu stages x %zu modes x %zu states need %zu bytes even with checkpoints, above "
+                        "PT_DP_MEMORY_LIMIT = %s",
+                        S - 1, nd, nx, fixed + (rows + seg_rows) * row, pt_fmt_double(a, limit));
+    }
+    dp->J = malloc(rows * row);
+    dp->seg = seg_rows ? malloc(seg_rows * row) : NULL;
+    dp->Jrow = malloc(S * sizeof *dp->Jrow);
+    dp->b_lo = malloc(S * sizeof(double));    dp->b_hi = malloc(S * sizeof(double));
     dp->J_lo = malloc(S * nd * sizeof(double));
     dp->J_hi = malloc(S * nd * sizeof(double));
     dp->i_lo = malloc(S * sizeof(int32_t));
@@ -870,16 +923,15 @@ static pt_status allocate(pt_dp *dp)
     dp->traj_c = malloc(S * sizeof(double));
     dp->traj_u = malloc(S * sizeof(int32_t));
     dp->traj_d = malloc(S * sizeof(int32_t));
-    if (!dp->J || !dp->b_lo || !dp->b_hi || !dp->J_lo || !dp->J_hi || !dp->i_lo || !dp->i_hi || !dp->n_max || !dp->n_min || !dp->bx || !dp->bu ||
+    if (!dp->J || (seg_rows && !dp->seg) || !dp->Jrow || !dp->b_lo || !dp->b_hi || !dp->J_lo || !dp->J_hi || !dp->i_lo || !dp->i_hi || !dp->n_max || !dp->n_min || !dp->bx || !dp->bu ||
         !dp->bxn || !dp->bc || !dp->binf || !dp->traj_x || !dp->traj_c || !dp->traj_u || !dp->traj_d) {
         free_solution(dp);
         return pt_error(PT_E_NOMEM, "dp: out of memory for %zu stages x %zu states", S, nx);
     }
-    size_t modes = nd > 1 ? nd * nd * sizeof(double) + (dp->cmode_stride ? S - 1 : 1) * nu * sizeof(int32_t) : 0;
-    dp->bytes = sizeof *dp + nu * (size_t)dp->n_c * sizeof(double) + S * nd * nx * sizeof(double) +
-                S * (2 * sizeof(double) + 2 * nd * sizeof(double) + 2 * sizeof(int32_t)) + 2 * nx * sizeof(double) +
-                dp->buf_pairs * ((3 + (size_t)dp->n_c) * sizeof(double) + sizeof(int32_t)) +
-                S * (2 * sizeof(double) + 2 * sizeof(int32_t)) + modes;
+    for (size_t k = 0, c = 0; k < S; ++k) /* checkpoint rows in order, the others in the segment buffer */
+        dp->Jrow[k] = is_checkpoint(dp, (int32_t)k) ? dp->J + (c++) * nd * nx
+                                                     : dp->seg + (k % (size_t)dp->ck) * nd * nx;
+    dp->bytes = fixed + (rows + seg_rows) * row;
     return PT_OK;
 }
 
@@ -965,10 +1017,29 @@ static pt_status backward(pt_dp *dp, pt_pool *pool, double *nodes)
 
 /* ---- forward pass -------------------------------------------------------- */
 
-static pt_status forward(pt_dp *dp, int32_t d)
+/* Checkpoint mode: recompute the rows of segment q (stages q*ck+1 ..
+ * min((q+1)*ck, N)-1) from the checkpoint that ends it, as the backward
+ * pass computed them (the boundary lines are kept for every stage). */
+static pt_status recompute_segment(pt_dp *dp, pt_pool *pool, double *nodes, int32_t q)
+{
+    int32_t a = q * dp->ck, b = a + dp->ck < dp->stages ? a + dp->ck : dp->stages;
+    for (int32_t k = b - 1; k > a; --k) {
+        stage_job job = {dp, k, 0, dp->n_x, nodes, false, false};
+        pt_pool_run(pool, stage_block, &job);
+        if (job.cancelled) return pt_error(PT_E_CANCELLED, "dp: cancelled by the model at stage %d", k);
+    }
+    dp->seg_valid = q;
+    return PT_OK;
+}
+
+static pt_status forward(pt_dp *dp, int32_t d, pt_pool *pool, double *nodes)
 {
     double x = dp->x0, total = 0.0;
     for (int32_t k = 0; k < dp->stages; ++k) {
+        if (!row_resident(dp, k + 1)) {
+            pt_status s = recompute_segment(dp, pool, nodes, (k + 1) / dp->ck);
+            if (s != PT_OK) return s;
+        }
         dp->traj_x[k] = x;
         dp->traj_d[k] = d;
         const size_t off = spare_row(dp);
@@ -1047,6 +1118,7 @@ pt_status pt_dp_solve(pt_dp *dp)
     if (s == PT_OK) {
         final_stage(dp, f_lo, f_hi);
         s = backward(dp, pool, nodes);
+        dp->seg_valid = 0; /* the backward pass ends in the first segment */
     }
     int32_t d0 = dp->d0 < 0 ? 0 : dp->d0;
     if (s == PT_OK) {
@@ -1065,7 +1137,7 @@ pt_status pt_dp_solve(pt_dp *dp)
             dp->inf_reason = 0;
         }
     }
-    if (s == PT_OK) s = forward(dp, d0);
+    if (s == PT_OK) s = forward(dp, d0, pool, nodes);
     pt_pool_free(pool);
     free(nodes);
     dp->bytes += (size_t)dp->n_x * sizeof(double);
@@ -1112,6 +1184,15 @@ pt_status pt_dp_trajectory(double *out_state, int32_t *out_control, double *out_
     return PT_OK;
 }
 
+static pt_status not_kept(const pt_dp *dp, const char *fn, int32_t stage)
+{
+    int32_t a = dp->seg_valid * dp->ck, b = a + dp->ck < dp->stages ? a + dp->ck : dp->stages;
+    return pt_error(PT_E_LIMIT,
+                    "%s: the cost-to-go of stage %d was not kept (PT_DP_MEMORY_LIMIT: rows kept every %d stages, "
+                    "and those of stages %d..%d)",
+                    fn, stage, dp->ck, a + 1, b - 1);
+}
+
 pt_status pt_dp_cost_to_go(double *out_value, const pt_dp *dp, int32_t stage, double x)
 {
     pt_status s = need_solved(dp, "pt_dp_cost_to_go");
@@ -1120,6 +1201,7 @@ pt_status pt_dp_cost_to_go(double *out_value, const pt_dp *dp, int32_t stage, do
     if (stage < 0 || stage > dp->stages)
         return pt_error(PT_E_RANGE, "pt_dp_cost_to_go: stage %d outside [0, %d]", stage, dp->stages);
     if (!isfinite(x)) return pt_error(PT_E_RANGE, "pt_dp_cost_to_go: x is not finite");
+    if (!row_resident(dp, stage)) return not_kept(dp, "pt_dp_cost_to_go", stage);
     double best = HUGE_VAL;
     for (int32_t d = 0; d < dp->n_d; ++d) {
         double v = ctg(dp, stage, d, x);
@@ -1139,6 +1221,7 @@ pt_status pt_dp_cost_to_go_mode(double *out_value, const pt_dp *dp, int32_t stag
     if (mode < 0 || mode >= dp->n_d)
         return pt_error(PT_E_RANGE, "pt_dp_cost_to_go_mode: mode %d outside [0, %d]", mode, dp->n_d - 1);
     if (!isfinite(x)) return pt_error(PT_E_RANGE, "pt_dp_cost_to_go_mode: x is not finite");
+    if (!row_resident(dp, stage)) return not_kept(dp, "pt_dp_cost_to_go_mode", stage);
     *out_value = ctg(dp, stage, mode, x);
     return PT_OK;
 }

@@ -69,6 +69,7 @@ struct pt_dpmodel {
     double u_min, u_max, s_gear, ecms_tol, ecms_smax, ecms_kp;
     double start_fuel, shift_cost; /* g a start (NaN: the powertrain's), g a shift */
     int32_t engine0;               /* engine state before the first step */
+    double mem_limit;              /* PT_DPM_MEMORY_LIMIT, bytes (0: none) */
     pt_progress_fn progress;
     void *progress_ud;
     /* controls and stage tables */
@@ -383,6 +384,7 @@ pt_status pt_dpmodel_new(pt_dpmodel **out, const pt_powertrain *p, const pt_cycl
     m->ecms_tol = 0.002;
     m->ecms_smax = 20.0;
     m->start_fuel = (double)NAN;
+    m->mem_limit = 1073741824.0; /* 1 GiB */
     *out = m;
     return PT_OK;
 }
@@ -420,6 +422,7 @@ static const pt_param_info dpm_params[] = {
     {PT_DPM_START_FUEL_G, "PT_DPM_START_FUEL_G", 0, 1e6, false, true},
     {PT_DPM_SHIFT_COST_G, "PT_DPM_SHIFT_COST_G", 0, 1e6, false, false},
     {PT_DPM_ENGINE_INITIAL, "PT_DPM_ENGINE_INITIAL", 0, 1, true, false},
+    {PT_DPM_MEMORY_LIMIT, "PT_DPM_MEMORY_LIMIT", 0, 1e15, true, false},
 };
 
 static const pt_param_info *dpm_find(pt_dpmodel_param p)
@@ -460,6 +463,7 @@ pt_status pt_dpmodel_set_param(pt_dpmodel *m, pt_dpmodel_param param, double val
         m->shift_cost = value;
         break;
     case PT_DPM_ENGINE_INITIAL: m->engine0 = (int32_t)value; break;
+    case PT_DPM_MEMORY_LIMIT: m->mem_limit = value; break;
     }
     return PT_OK;
 }
@@ -504,6 +508,7 @@ pt_status pt_dpmodel_get_param(double *out, const pt_dpmodel *m, pt_dpmodel_para
     case PT_DPM_START_FUEL_G: *out = r_start_fuel(m); break;
     case PT_DPM_SHIFT_COST_G: *out = m->shift_cost; break;
     case PT_DPM_ENGINE_INITIAL: *out = m->engine0; break;
+    case PT_DPM_MEMORY_LIMIT: *out = m->mem_limit; break;
     default: return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_get_param: unknown parameter %d", (int)param);
     }
     return PT_OK;
@@ -613,9 +618,20 @@ static void precompute_task(void *ctx, int w, int workers)
     for (int k = k0; k < k1; ++k) precompute_stage(m, k);
 }
 
+/* PT_DPM_MEMORY_LIMIT against the stage tables (refused before they are built) */
+static pt_status tables_fit(const pt_dpmodel *m, size_t table_bytes)
+{
+    char a[32];
+    if (m->mem_limit > 0 && (double)table_bytes > m->mem_limit)
+        return pt_error(PT_E_LIMIT, "dpmodel: the stage tables of %d stages x %d controls need %zu bytes, above "
+                                    "PT_DPM_MEMORY_LIMIT = %s", m->N, m->n_u, table_bytes,
+                        pt_fmt_double(a, m->mem_limit));
+    return PT_OK;
+}
+
 static pt_status build_tables(pt_dpmodel *m)
 {
-    if (m->tables_ok) return PT_OK;
+    if (m->tables_ok) return tables_fit(m, m->table_bytes);
     double t0 = now_s();
     free_tables(m);
     char a[32], b[32];
@@ -635,6 +651,10 @@ static pt_status build_tables(pt_dpmodel *m)
     const int32_t extra = is_planetary(m) ? (off_per_gear ? n_g : 1) : 0;
     m->n_u = m->n_s * gears_as_controls + extra;
     size_t nu = (size_t)m->n_u, cells = (size_t)m->N * nu;
+    const size_t table_bytes = nu * (sizeof(double) + sizeof(int32_t)) +
+                               cells * (4 * sizeof(double) + 3 * sizeof(int32_t) + 1) + (size_t)m->N * sizeof(int32_t);
+    pt_status fit = tables_fit(m, table_bytes);
+    if (fit != PT_OK) return fit;
     m->ctl_u = malloc(nu * sizeof(double));
     m->ctl_g = malloc(nu * sizeof(int32_t));
     m->fuel = malloc(cells * sizeof(double));
@@ -651,8 +671,7 @@ static pt_status build_tables(pt_dpmodel *m)
         free_tables(m);
         return pt_error(PT_E_NOMEM, "dpmodel: out of memory for %d stages x %d controls", m->N, m->n_u);
     }
-    m->table_bytes = nu * (sizeof(double) + sizeof(int32_t)) + cells * (4 * sizeof(double) + 3 * sizeof(int32_t) + 1) +
-                     (size_t)m->N * sizeof(int32_t);
+    m->table_bytes = table_bytes;
     /* the split grid: u_min + (u_max - u_min) s / (n - 1), the ends exact
      * (u = 1 is the electric mode, u = 0 engine only) */
     for (int32_t g = 0; g < gears_as_controls; ++g)
@@ -884,6 +903,12 @@ static pt_status setup_dp(pt_dpmodel *m)
     if (s == PT_OK) s = pt_dp_set_param(dp, PT_DP_INFEASIBLE_HANDLING, m->handling);
     if (s == PT_OK) s = pt_dp_set_param(dp, PT_DP_THREADS, m->threads);
     if (s == PT_OK) s = pt_dp_set_param(dp, PT_DP_MODEL_THREAD_SAFE, 1);
+    if (s == PT_OK) { /* the solver gets what the tables, node constants and results leave */
+        double own = (double)(sizeof *m + m->table_bytes + run_bytes(m) +
+                              (size_t)m->n_x * (sizeof(node_c) + sizeof(double)));
+        double rest = m->mem_limit > 0 ? floor(m->mem_limit - own) : 0.0;
+        s = pt_dp_set_param(dp, PT_DP_MEMORY_LIMIT, m->mem_limit > 0 ? (rest >= 1.0 ? rest : 1.0) : 0.0);
+    }
     if (s == PT_OK && m->progress) s = pt_dp_set_progress(dp, m->progress, m->progress_ud);
     if (s == PT_OK) s = set_modes(m, dp);
     if (s != PT_OK) return s;

@@ -5,6 +5,7 @@
  * coarse grid. Also: infeasibility diagnostics, cancellation, threads. */
 #include <stdint.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "dp_test_models.h"
 #include "pt_test.h"
@@ -360,6 +361,75 @@ static void test_hybrid_convergence(void)
     CHECK(g3201 < g801 && g801 < g201 && g201 < g61); /* the backward value converges from above */
 }
 
+/* ---- memory bounded by checkpoints --------------------------------------- */
+
+typedef struct hv_run {
+    double cost, back, x[HV_N + 1];
+    int32_t u[HV_N + 1];
+    size_t bytes;
+} hv_run;
+
+static pt_status hv_limited(double limit, int threads, hv_run *r, pt_dp **keep)
+{
+    double ctl[21];
+    for (int j = 0; j < 21; ++j) ctl[j] = -1.0 + 0.1 * j;
+    pt_dp *dp;
+    pt_dp_new(&dp, HV_N, 21, 1);
+    pt_dp_set_controls(dp, ctl, 21);
+    pt_dp_set_model(dp, hv_model, NULL);
+    pt_dp_set_param(dp, PT_DP_STATE_POINTS, 201);
+    pt_dp_set_param(dp, PT_DP_STATE_MIN, 0.4);
+    pt_dp_set_param(dp, PT_DP_STATE_MAX, 0.8);
+    pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.6);
+    pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.6);
+    pt_dp_set_param(dp, PT_DP_FINAL_MAX, 0.6);
+    pt_dp_set_param(dp, PT_DP_THREADS, threads);
+    pt_dp_set_param(dp, PT_DP_MODEL_THREAD_SAFE, 1);
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_MEMORY_LIMIT, limit));
+    pt_status s = pt_dp_solve(dp);
+    if (s == PT_OK) {
+        size_t needed;
+        pt_dp_optimal_cost(&r->cost, &r->back, dp);
+        pt_dp_trajectory(r->x, r->u, NULL, HV_N + 1, &needed, dp);
+        pt_dp_memory_bytes(&r->bytes, dp);
+    }
+    if (keep) *keep = dp;
+    else pt_dp_free(dp);
+    return s;
+}
+
+static void test_memory_limit(void)
+{
+    static hv_run full, part, part2;
+    CHECK_OK(hv_limited(0, 1, &full, NULL)); /* no limit: every row kept */
+    CHECK(full.bytes > (size_t)(HV_N + 1) * 201 * sizeof(double));
+    /* half the memory: rows at checkpoints every ceil(sqrt(300)) = 18 stages */
+    pt_dp *dp = NULL;
+    CHECK_OK(hv_limited((double)(full.bytes / 2), 1, &part, &dp));
+    CHECK(part.bytes <= full.bytes / 2);
+    CHECK(part.cost == full.cost && part.back == full.back);
+    CHECK(memcmp(part.x, full.x, sizeof full.x) == 0 && memcmp(part.u, full.u, HV_N * sizeof(int32_t)) == 0);
+    printf("memory limit: every row %zu bytes, checkpoints %zu bytes, the same trajectory\n", full.bytes, part.bytes);
+    double v0, v18;
+    CHECK_OK(pt_dp_cost_to_go(&v0, dp, 0, 0.6));
+    CHECK(v0 == full.back);
+    CHECK_OK(pt_dp_cost_to_go(&v18, dp, 18, full.x[18])); /* a checkpoint */
+    CHECK_ERR(pt_dp_cost_to_go(&v18, dp, 17, 0.6), PT_E_LIMIT,
+              "pt_dp_cost_to_go: the cost-to-go of stage 17 was not kept (PT_DP_MEMORY_LIMIT: rows kept every 18 "
+              "stages, and those of stages 289..299)");
+    pt_dp_free(dp);
+    CHECK_OK(hv_limited((double)(full.bytes / 2), 2, &part2, NULL)); /* two threads */
+    CHECK(part2.cost == full.cost && memcmp(part2.u, full.u, HV_N * sizeof(int32_t)) == 0);
+    /* too small even with checkpoints: refused before anything is allocated */
+    CHECK(hv_limited(20000, 1, &part, NULL) == PT_E_LIMIT);
+    CHECK(strstr(pt_last_error(), "even with checkpoints, above PT_DP_MEMORY_LIMIT = 20000") != NULL);
+    double lim = 0;
+    pt_dp_new(&dp, 3, 1, 1);
+    CHECK_OK(pt_dp_get_param(&lim, dp, PT_DP_MEMORY_LIMIT));
+    CHECK(lim == 1073741824.0); /* 1 GiB by default */
+    pt_dp_free(dp);
+}
+
 /* ---- a final window narrower than a grid step ----------------------------- */
 
 /* x' = x + u, except that the last stage cannot move the state (a stop):
@@ -414,5 +484,6 @@ int main(void)
     test_threads_bit_identical();
     test_hybrid_convergence();
     test_narrow_window();
+    test_memory_limit();
     return pt_test_done("test_dp");
 }

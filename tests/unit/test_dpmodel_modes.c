@@ -196,6 +196,45 @@ static void test_routes_and_threads(void)
     pt_powertrain_free(p);
 }
 
+/* A memory limit below what every cost-to-go row needs: the solver keeps
+ * checkpoints and recomputes, with the same trajectory bit for bit; a limit
+ * below the stage tables is refused. */
+static void test_memory_limit(void)
+{
+    pt_powertrain *p = load_example("paper001_tmed_phev.json");
+    pt_cycle *c;
+    CHECK_OK(pt_cycle_new_builtin(&c, "WLTC_3b"));
+    pt_dpmodel *m = problem(p, c);
+    CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_SOC_POINTS, 201));
+    CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_SHIFT_COST_G, 0.5)); /* 12 modes: 1801 x 12 x 201 rows, 35 MB */
+    CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_MEMORY_LIMIT, 0));
+    CHECK_OK(pt_dpmodel_solve(m));
+    const size_t n = (size_t)fig(m, PT_DPM_STAGES);
+    double *ctl0 = malloc(n * sizeof *ctl0), *ctl1 = malloc(n * sizeof *ctl1);
+    size_t needed;
+    CHECK_OK(pt_dpmodel_series(ctl0, n, &needed, m, PT_DPM_SERIES_CONTROL_INDEX));
+    const double fuel0 = fig(m, PT_DPM_FUEL_G), back0 = fig(m, PT_DPM_BACKWARD_COST), mem0 = fig(m, PT_DPM_MEMORY_BYTES);
+    CHECK(mem0 > 1801.0 * 12 * 201 * 8);
+    const double limit = floor(0.5 * mem0);
+    CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_MEMORY_LIMIT, limit));
+    CHECK_OK(pt_dpmodel_solve(m));
+    CHECK_OK(pt_dpmodel_series(ctl1, n, &needed, m, PT_DPM_SERIES_CONTROL_INDEX));
+    const double mem1 = fig(m, PT_DPM_MEMORY_BYTES);
+    printf("PHEV on WLTC, 201 SOC points, 12 modes: %.1f MB with every row, %.1f MB with checkpoints, "
+           "solve %.0f ms\n", mem0 / 1e6, mem1 / 1e6, 1e3 * fig(m, PT_DPM_SOLVE_TIME_S));
+    CHECK(mem1 <= limit);
+    CHECK(fig(m, PT_DPM_FUEL_G) == fuel0 && fig(m, PT_DPM_BACKWARD_COST) == back0);
+    CHECK(memcmp(ctl0, ctl1, n * sizeof *ctl0) == 0);
+    CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_MEMORY_LIMIT, 1e6));
+    CHECK(pt_dpmodel_solve(m) == PT_E_LIMIT);
+    CHECK(strstr(pt_last_error(), "above PT_DPM_MEMORY_LIMIT = 1000000") != NULL);
+    free(ctl0);
+    free(ctl1);
+    pt_dpmodel_free(m);
+    pt_cycle_free(c);
+    pt_powertrain_free(p);
+}
+
 /* DP with starts priced against the cycle simulation's own rule (paper
  * 001's HCU, which pays the same start fuel) and against ECMS, on the same
  * final SOC. */
@@ -292,6 +331,7 @@ int main(void)
     test_start_pricing();
     test_shift_pricing();
     test_routes_and_threads();
+    test_memory_limit();
     test_beats_rules_with_starts();
     test_planetary();
     return pt_test_done("test_dpmodel_modes");

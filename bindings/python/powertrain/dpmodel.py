@@ -33,6 +33,7 @@ PARAMS = {
     "final_tolerance": 7, "split_points": 8, "split_min": 9, "split_max": 10, "gear": 11,
     "gear_equivalence": 12, "threads": 13, "route": 14, "infeasible_handling": 15, "ecms_tolerance": 16,
     "ecms_s_max": 17, "ecms_feedback": 18, "start_fuel_g": 19, "shift_cost_g": 20, "engine_initial": 21,
+    "memory_limit": 22,
 }
 HANDLING = {"boundary_line": 0, "infinity": 1, "penalty": 2}
 ROUTES = {"builtin": 0, "callback": 1}
