@@ -52,6 +52,12 @@ test_dp_planetary = executable('test_dp_planetary', 'unit/test_dp_planetary.c',
   c_args: pt_test_c_args + ['-DPT_SOURCE_DIR="' + meson.project_source_root() + '"'],
   include_directories: include_directories('unit'))
 test('dp_planetary', test_dp_planetary, suite: 'unit', timeout: 120)
+# full-load performance of the planetary (paper 002's tracked hybrid), example files
+test_perf_planetary = executable('test_perf_planetary', 'unit/test_perf_planetary.c',
+  dependencies: [libpowertrain_internal_dep],
+  c_args: pt_test_c_args + ['-DPT_SOURCE_DIR="' + meson.project_source_root() + '"'],
+  include_directories: include_directories('unit'))
+test('perf_planetary', test_perf_planetary, suite: 'unit', timeout: 120)
 # the sizing study on paper 002's tracked hybrid (example files)
 test_sizing = executable('test_sizing', 'unit/test_sizing.c',
   dependencies: [libpowertrain_internal_dep],

@@ -170,7 +170,9 @@ PT_API pt_status pt_perf_curve(double *out_speed_m_s, double *out_value, size_t 
  * accel_0_100_s required here), for its motor (else its engine).
  * Fills out_values[i] for every ::pt_perf_match_item i < cap.
  * @return PT_OK; PT_E_SCHEMA or PT_E_RANGE for missing or bad targets (the
- *         message names the JSON pointer); PT_E_INVALID_ARG.
+ *         message names the JSON pointer); PT_E_INVALID_ARG;
+ *         PT_E_UNSUPPORTED for the planetary architecture (the method sizes
+ *         one source driving through the gearbox).
  * @since 0.1
  */
 PT_API pt_status pt_perf_match(double *out_values, size_t cap, const pt_powertrain *powertrain);
@@ -178,7 +180,8 @@ PT_API pt_status pt_perf_match(double *out_values, size_t cap, const pt_powertra
 /**
  * Everything as one JSON object: per mode (all the powertrain has, or the
  * one given) top speed, gradeability, acceleration time with their gears
- * and limits; the matching and the checks against the targets when the
+ * and limits; the matching (not for the planetary architecture, see
+ * pt_perf_match()) and the checks against the targets when the
  * file has them (which condition fails and by how much). See docs/json.md
  * "Performance report".
  * @param[in] mode     a ::pt_drive_mode, or -1 for every mode the powertrain has

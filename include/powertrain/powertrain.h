@@ -153,7 +153,11 @@ PT_API pt_status pt_powertrain_info(pt_architecture *out_architecture, int32_t *
 
 /**
  * Whether the powertrain can run in a drive mode (electric needs a motor,
- * engine an engine, hybrid both driving the wheels in parallel).
+ * engine an engine, hybrid both driving the wheels in parallel). The
+ * planetary has electric (engine off, carrier locked) and hybrid (engine
+ * driving, the motor holding the reaction torque and setting the speeds),
+ * no engine mode: without the motor's reaction torque the ring carries none
+ * (paper 002 eq. 19).
  * @return PT_OK with *out_available 0 or 1.
  * @since 0.1
  */
@@ -185,7 +189,11 @@ PT_API pt_status pt_powertrain_operating_point(double *out_values, size_t cap, c
 /**
  * Largest tractive force at the wheels in a drive mode and gear at a speed
  * (full load of the power sources that mode uses, through the gearbox and
- * coupler efficiencies); 0 beyond a speed limit.
+ * coupler efficiencies); 0 beyond a speed limit. Planetary: the sprocket
+ * force at the best motor speed (hybrid: the largest, over the motor speeds
+ * that keep the engine within its speed range, of the ring torque both the
+ * engine's full load and the motor's peak reaction torque allow; see
+ * docs/models.md), 0 where the gear cannot keep the engine in that range.
  * @param[out] out_force_n  the force
  * @param[out] out_limit    a ::pt_op_reason naming what bounds it (0: torque
  *                          at full load; a speed limit beyond the top speed)

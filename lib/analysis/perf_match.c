@@ -121,6 +121,12 @@ static pt_status match(double *m, const pt_powertrain *p, const pt_perf_targets 
     if (s == PT_OK) s = need_target(t->has_grade_speed, "grade_speed_kmh");
     if (s == PT_OK) s = need_target(t->has_accel, "accel_0_100_s");
     if (s != PT_OK) return s;
+    /* paper 000's matching sizes one source driving the wheels through the
+     * gearbox; in the planetary the gearbox is the engine's alone and the
+     * motor sets speeds, not torques (eq. 18-20) */
+    if (p->arch == PT_ARCH_PLANETARY)
+        return pt_error(PT_E_UNSUPPORTED, "pt_perf_match: component matching (paper 000) does not apply to the "
+                                          "planetary architecture");
     source q;
     get_source(&q, p);
     pt_perf_ctx c;
@@ -353,7 +359,8 @@ static pt_status build_report(cJSON **out, bool *out_ok, int32_t *out_failures, 
     pt_status s = pt_perf_read_targets(&t, p);
     if (s != PT_OK) return s;
     double m[PT_MATCH_COUNT];
-    bool matching = t.present && t.has_top && t.has_grade && t.has_grade_speed && t.has_accel;
+    bool matching = t.present && t.has_top && t.has_grade && t.has_grade_speed && t.has_accel &&
+                    p->arch != PT_ARCH_PLANETARY; /* see match() */
     if (matching) {
         s = match(m, p, &t);
         if (s != PT_OK) return s;
@@ -371,7 +378,7 @@ static pt_status build_report(cJSON **out, bool *out_ok, int32_t *out_failures, 
         cJSON_Delete(r.checks);
         return pt_error(PT_E_NOMEM, "%s: out of memory", fn);
     }
-    static const char *const arch[] = {"bev", "conventional", "torque_coupled", "p2", "series"};
+    static const char *const arch[] = {"bev", "conventional", "torque_coupled", "p2", "series", "planetary"};
     r.ok = pt_jw_str(root, "name", p->name) && pt_jw_str(root, "architecture", arch[p->arch]) &&
            pt_jw_int(root, "gears", pt_powertrain_gears(p));
     cJSON *modes = cJSON_AddArrayToObject(root, "modes");

@@ -77,6 +77,20 @@ pt_status pt_powertrain_wheel_turn(const pt_powertrain *p, double speed, double 
 /* Full-load tractive force (see pt_powertrain_max_tractive_force). */
 double pt_powertrain_max_force(const pt_powertrain *p, pt_drive_mode mode, int g, double speed, int32_t *limit);
 
+/* The same and, for the planetary, the control of pt_powertrain_eval that
+ * reaches it (the motor-speed fraction in [-1, 1]; -2 in the electric
+ * mode); 0 for the other architectures (full load is not one control). */
+double pt_powertrain_max_force_u(const pt_powertrain *p, pt_drive_mode mode, int g, double speed, int32_t *limit,
+                                 double *control);
+
+/* Planetary only: the vehicle speeds [vmin, vmax] (m/s) gear g covers in a
+ * drive mode (electric: the motor's maximum speed with the carrier locked,
+ * every gear alike; hybrid: some motor speed within its range puts the
+ * engine within [min running, max], eq. 18 and 20); *limit the pt_op_reason
+ * that ends the range (motor or engine speed). */
+void pt_powertrain_speed_range(const pt_powertrain *p, pt_drive_mode mode, int g, double *vmin, double *vmax,
+                               int32_t *limit);
+
 /* describe function for pt_check_json ("powertrain") */
 pt_status pt_powertrain_describe(char *line, size_t cap, const cJSON *doc);
 

@@ -80,14 +80,23 @@ static void engine_idle(const pt_powertrain *p, pt_op *op)
     if (r) op->v[PT_OP_INFEASIBLE] = r;
 }
 
+/* Peak torque magnitude of a motor at signed speed w for a torque of sign
+ * s (+1 or -1): the motoring envelope where the torque drives the rotor in
+ * its direction of rotation (T w > 0, or T >= 0 at rest), else the
+ * generating one. Speeds are negative only on the planetary's sun. */
+static double motor_cap(const pt_motor *m, double w, double s)
+{
+    double wa = fabs(w);
+    return (w < 0.0 ? -s : s) >= 0.0 ? pt_motor_tmot(m, wa, ENV_PEAK) : pt_motor_tgen(m, wa, ENV_PEAK);
+}
+
 /* Motor delivering T at w: limits and electrical power. */
 static int motor_point(const pt_motor *m, double w, double T, double *p_el)
 {
     double wa = fabs(w);
     *p_el = pt_motor_pel(m, w, T);
     if (!(wa <= m->max_speed)) return PT_OP_MOTOR_SPEED_LIMIT;
-    if (T > pt_motor_tmot(m, wa, ENV_PEAK) * (1.0 + 1e-12)) return PT_OP_MOTOR_TORQUE_LIMIT;
-    if (T < -pt_motor_tgen(m, wa, ENV_PEAK) * (1.0 + 1e-12)) return PT_OP_MOTOR_TORQUE_LIMIT;
+    if (fabs(T) > motor_cap(m, w, T >= 0.0 ? 1.0 : -1.0) * (1.0 + 1e-12)) return PT_OP_MOTOR_TORQUE_LIMIT;
     return PT_OP_FEASIBLE;
 }
 
@@ -400,12 +409,202 @@ void pt_powertrain_eval(const pt_powertrain *p, double w, double t, double dw, i
     classify(p, w, t, op);
 }
 
+/* ---- full-load tractive force of the planetary ------------------------------ *
+ *
+ * Per side the ring turns at w_r = output_ratio * w (w the sprocket speed)
+ * and carries T_r = t / (sides * output_ratio) (t the sprocket torque), the
+ * conventions of eval_planetary, whose feasibility conditions these are
+ * solved for T_r at full load.
+ *
+ * Electric (u <= -2): engine off, carrier locked. Eq. 18 with w_c = 0 gives
+ * w_s = -k w_r, the motor turns at w_m = motor_ratio * w_s; eq. 19 with the
+ * carrier held gives T_s = -T_r / k (the gear set lossless in this branch,
+ * as in eval_planetary), the motor torque T_s / motor_ratio. So
+ * T_r <= k * motor_ratio * T_peak(|w_m|), for |w_m| <= w_m,max.
+ *
+ * Hybrid (engine on): the motor speed w_m (the control, u = w_m / w_m,max in
+ * [-1, 1]) and w_r fix the engine member's speed by eq. 18,
+ * w_c = we_m w_s + we_o w_r (pt_pg_engine_point), and the engine speed by
+ * eq. 20, w_e = i_g w_c, which must lie in [min running, max]. The torques
+ * follow the ring torque (eq. 19 with the lumped efficiency, driving):
+ * T_c = te T_r / eta, T_s = tm T_r / eta; the engine gives
+ * T_e = sides T_c / (i_g eta_g) (eq. 20 through the gearbox efficiency) plus
+ * its accessories, T_e + P_acc / w_e <= T_max(w_e), and the motor holds
+ * |T_s| / motor_ratio within its peak envelope (the reaction torque: without
+ * it the ring carries nothing, so there is no engine-only mode). At one w_m
+ * the ring torque is the smaller of the two bounds; the full-load force is
+ * its maximum over the admissible w_m: a grid, then golden-section
+ * refinement around the best node. */
+
+#define PG_GRID 128 /* motor speeds of the grid over the admissible window */
+
+/* Admissible motor speeds [lo, hi] (engine on) at ring speed w_r in gear g:
+ * eq. 18 and 20 solved for w_m with w_e in [min running, max], within
+ * |w_m| <= w_m,max; narrowed by 1e-12 w_m,max so that eval_planetary, which
+ * recomputes the speeds from u, agrees at the ends. false if empty. */
+static bool pg_motor_window(const pt_powertrain *p, int g, double w_r, double *lo, double *hi)
+{
+    const pt_planetary *pg = p->planetary;
+    const pt_engine *e = p->engine;
+    double i = p->gearbox->total[g], rm = p->motor_ratio, wmax = p->motor->max_speed;
+    /* w_e = i (we_m w_m / rm + we_o w_r) */
+    double a = rm * (e->min_run_w / i - pg->we_o * w_r) / pg->we_m;
+    double b = rm * (e->max_w / i - pg->we_o * w_r) / pg->we_m;
+    if (a > b) {
+        double t = a;
+        a = b;
+        b = t;
+    }
+    double eps = 1e-12 * wmax;
+    *lo = fmax(a, -wmax) + eps;
+    *hi = fmin(b, wmax) - eps;
+    return *lo <= *hi;
+}
+
+/* Ring torque per side at full load with the engine on and the motor at
+ * w_m (inside the window): the smaller of the engine and motor bounds. */
+static double pg_ring_torque(const pt_powertrain *p, int g, double w_r, double w_m)
+{
+    const pt_planetary *pg = p->planetary;
+    const pt_engine *e = p->engine;
+    const pt_gearbox *gb = p->gearbox;
+    double n = (double)p->sides, rm = p->motor_ratio;
+    double w_c = pg->we_m * (w_m / rm) + pg->we_o * w_r; /* eq. 18 */
+    double w_e = w_c * gb->total[g];                      /* eq. 20 */
+    if (!(w_e >= e->min_run_w && w_e <= e->max_w)) return 0.0;
+    double t_e = pt_engine_tmax_at(e, w_e) - p->acc_mech_w / w_e;
+    /* T_e = sides te T_r / (eta i_g eta_g) (eq. 19-20) at full load */
+    double by_engine = t_e > 0.0 ? t_e * gb->total[g] * gb->eta_fwd[g] * pg->eta / (n * pg->te) : 0.0;
+    /* |T_m| = |tm| T_r / (eta rm) (eq. 19) within the envelope; T_m has the sign of tm */
+    double by_motor = motor_cap(p->motor, w_m, pg->tm >= 0.0 ? 1.0 : -1.0) * rm * pg->eta / fabs(pg->tm);
+    return by_engine < by_motor ? by_engine : by_motor;
+}
+
+/* Largest ring torque per side in the hybrid mode and the motor speed
+ * reaching it; 0 (and *limit) where the gear cannot run the engine. */
+static double pg_hybrid(const pt_powertrain *p, int g, double w_r, double *w_best, int32_t *limit)
+{
+    double lo, hi;
+    *w_best = 0.0;
+    if (!pg_motor_window(p, g, w_r, &lo, &hi)) {
+        *limit = PT_OP_ENGINE_SPEED_LIMIT; /* the engine is outside its speed range at any motor speed */
+        return 0.0;
+    }
+    double h = (hi - lo) / PG_GRID, best = -1.0;
+    int jb = 0;
+    for (int j = 0; j <= PG_GRID; ++j) {
+        double x = j == PG_GRID ? hi : lo + h * j;
+        double t = pg_ring_torque(p, g, w_r, x);
+        if (t > best) {
+            best = t;
+            jb = j;
+        }
+    }
+    *w_best = jb == PG_GRID ? hi : lo + h * jb;
+    if (h > 0.0) {
+        /* golden section on the two cells around the best node (the bound is
+         * piecewise smooth; the grid is finer than the engine and motor
+         * tables, so one extremum lies there); the grid value is kept if
+         * the refinement finds less */
+        double a = jb > 0 ? lo + h * (jb - 1) : lo, b = jb < PG_GRID ? lo + h * (jb + 1) : hi;
+        if (b > hi) b = hi;
+        const double r = 0.5 * (sqrt(5.0) - 1.0);
+        double x1 = b - r * (b - a), x2 = a + r * (b - a);
+        double f1 = pg_ring_torque(p, g, w_r, x1), f2 = pg_ring_torque(p, g, w_r, x2);
+        for (int it = 0; it < 100 && b - a > 1e-12 * p->motor->max_speed; ++it) {
+            if (f1 >= f2) {
+                b = x2; x2 = x1; f2 = f1;
+                x1 = b - r * (b - a);
+                f1 = pg_ring_torque(p, g, w_r, x1);
+            } else {
+                a = x1; x1 = x2; f1 = f2;
+                x2 = a + r * (b - a);
+                f2 = pg_ring_torque(p, g, w_r, x2);
+            }
+        }
+        double xm = f1 >= f2 ? x1 : x2, fm = f1 >= f2 ? f1 : f2;
+        if (fm > best) {
+            best = fm;
+            *w_best = xm;
+        }
+    }
+    return best;
+}
+
+/* Full-load force of the planetary and its control (u of eval_planetary). */
+static double pg_max_force(const pt_powertrain *p, pt_drive_mode mode, int g, double speed, int32_t *limit,
+                           double *control)
+{
+    const pt_motor *m = p->motor;
+    double n = (double)p->sides, ro = p->output_ratio, k = p->planetary->k, rm = p->motor_ratio;
+    double w_r = speed / p->radius * ro, t_r;
+    if (mode == PT_DRIVE_ELECTRIC) {
+        *control = -2.0;
+        double w_m = -k * w_r * rm; /* eq. 18, carrier locked */
+        if (!(fabs(w_m) <= m->max_speed)) {
+            *limit = PT_OP_MOTOR_SPEED_LIMIT;
+            return 0.0;
+        }
+        t_r = k * rm * motor_cap(m, w_m, -1.0); /* eq. 19, T_s = -T_r / k */
+    } else if (mode == PT_DRIVE_HYBRID) {
+        double w_m;
+        t_r = pg_hybrid(p, g, w_r, &w_m, limit);
+        *control = w_m / m->max_speed;
+    } else {
+        *control = 0.0;
+        *limit = PT_OP_MOTOR_TORQUE_LIMIT; /* no engine-only mode: nothing holds the reaction */
+        return 0.0;
+    }
+    return n * ro * t_r / p->radius; /* sprocket torque sides * ro * T_r */
+}
+
+void pt_powertrain_speed_range(const pt_powertrain *p, pt_drive_mode mode, int g, double *vmin, double *vmax,
+                               int32_t *limit)
+{
+    double k = p->planetary->k, rm = p->motor_ratio, ro = p->output_ratio, wmax = p->motor->max_speed;
+    *vmin = 0.0;
+    *limit = PT_OP_MOTOR_SPEED_LIMIT;
+    if (mode == PT_DRIVE_ELECTRIC) { /* |w_m| = k rm w_r <= w_m,max */
+        *vmax = wmax / (k * rm) / ro * p->radius;
+        return;
+    }
+    /* w_e over |w_m| <= w_m,max spans i (we_o w_r -+ |we_m| w_m,max / rm);
+     * it meets [min running, max] where
+     * min_run / i - A <= we_o w_r <= max / i + A, A = |we_m| w_m,max / rm */
+    const pt_planetary *pg = p->planetary;
+    const pt_engine *e = p->engine;
+    double i = p->gearbox->total[g], A = fabs(pg->we_m) * wmax / rm;
+    double a = (e->min_run_w / i - A) / pg->we_o, b = (e->max_w / i + A) / pg->we_o;
+    if (a > b) {
+        double t = a;
+        a = b;
+        b = t;
+    }
+    double scale = p->radius / ro;
+    *vmin = a > 0.0 ? a * scale : 0.0;
+    *vmax = b > 0.0 ? b * scale : 0.0;
+    *limit = PT_OP_ENGINE_SPEED_LIMIT;
+}
+
 /* ---- full-load tractive force ---------------------------------------------- */
+
+double pt_powertrain_max_force_u(const pt_powertrain *p, pt_drive_mode mode, int g, double speed, int32_t *limit,
+                                 double *control)
+{
+    *limit = PT_OP_FEASIBLE;
+    *control = 0.0;
+    if (p->arch == PT_ARCH_PLANETARY) return pg_max_force(p, mode, g, speed, limit, control);
+    return pt_powertrain_max_force(p, mode, g, speed, limit);
+}
 
 double pt_powertrain_max_force(const pt_powertrain *p, pt_drive_mode mode, int g, double speed, int32_t *limit)
 {
     double w = speed / p->radius, w_in = w * p->gearbox->total[g], T = 0.0;
     *limit = PT_OP_FEASIBLE;
+    if (p->arch == PT_ARCH_PLANETARY) {
+        double u;
+        return pg_max_force(p, mode, g, speed, limit, &u);
+    }
     const pt_coupler *c = p->coupler;
     double s1 = c ? c->s1 : 1.0, s2 = c ? c->s2 : 1.0, eta1 = c ? c->eta1 : 1.0, eta2 = c ? c->eta2 : 1.0;
     if (mode == PT_DRIVE_ELECTRIC || mode == PT_DRIVE_HYBRID) {

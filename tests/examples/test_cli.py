@@ -1,4 +1,5 @@
 """The powertrain command-line tool: exit codes, messages, --json output."""
+import math
 import json
 import os
 import subprocess
@@ -127,6 +128,36 @@ class TestCliPerf(unittest.TestCase):
         r = run("perf", os.path.join(VEHICLES, "paper000_ev.json"), "--mode", "steam")
         self.assertEqual(r.returncode, 2)
         self.assertIn("unknown mode 'steam'", r.stderr)
+
+    def test_planetary(self):
+        # paper 002's tracked hybrid: electric (carrier locked) and hybrid, no engine-only mode
+        path = os.path.join(VEHICLES, "paper002_hetv_fd4.json")
+        r = run("perf", path)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("electric mode", r.stdout)
+        self.assertIn("hybrid mode", r.stdout)
+        self.assertNotIn("engine mode", r.stdout)
+        self.assertNotIn("matching", r.stdout)
+        j = json.loads(run("perf", "--json", path).stdout)
+        self.assertEqual(j["architecture"], "planetary")
+        self.assertEqual([m["mode"] for m in j["modes"]], ["electric", "hybrid"])
+        e, h = j["modes"]
+        # electric: every gear ends at the motor's 6000 rpm, w_sun = -k w_ring (eq. 18):
+        # v = w_max r / (k motor_ratio output_ratio)
+        v = 6000 * math.pi / 30 * 0.26 / (2.546 * 8 * 4) * 3.6
+        for x in e["gear_speed_limit_kmh"]:
+            self.assertAlmostEqual(x, v, places=9)
+        self.assertEqual(e["top_speed_limit"], "motor_speed")
+        self.assertAlmostEqual(e["top_speed_kmh"], v, places=9)
+        # hybrid: the gears cover higher speeds in turn (eq. 20), top speed by power
+        lim = h["gear_speed_limit_kmh"]
+        self.assertEqual(lim, sorted(lim))
+        self.assertEqual(h["top_speed_limit"], "power")
+        self.assertLess(h["top_speed_kmh"], lim[-1])
+        self.assertGreater(h["max_grade_pct"], 0)
+        r = run("perf", path, "--mode", "engine")
+        self.assertEqual(r.returncode, 1)
+        self.assertIn("this powertrain has no engine mode", r.stderr)
 
     def test_ignore_adhesion(self):
         r = run("perf", "--json", "--ignore-adhesion", os.path.join(VEHICLES, "paper000_ev.json"))
@@ -370,7 +401,7 @@ class TestSweep(unittest.TestCase):
             self.assertRegex(r.stdout, r"^whole cycle:\n +HF +displ\. +engine kW +motor kW +fuel kg +L/100 km +flags\n")
             self.assertIn("terrain 0 segment:", r.stdout)
             self.assertIn("terrain 1 segment:", r.stdout)
-            self.assertRegex(r.stdout, r"dp-infeasible \(stage \d+, reason \d+\)")  # 30 %: flagged, not dropped
+            self.assertRegex(r.stdout, r"dp-infeasible[a-z -]* \(stage \d+, reason \d+\)")  # 30 %: flagged, not dropped
             self.assertRegex(r.stdout, r"  optimum: HF 0\.\d{3} \(displacement \d+ %\), \d+\.\d{3} kg")
             self.assertIn("battery capacity", r.stdout)
             j = json.loads(run("sweep", path, "--json").stdout)
@@ -378,7 +409,15 @@ class TestSweep(unittest.TestCase):
             self.assertEqual([s["terrain"] for s in j["sweeps"]], [-1, 0, 1])
             pts = j["sweeps"][0]["points"]
             self.assertEqual(len(pts), 3)
-            self.assertEqual(pts[2]["flag_names"], ["dp_infeasible"])
+            self.assertEqual(pts[2]["flag_names"][0], "dp_infeasible")
+            # the performance of the planetary (hybrid mode) per configuration: the
+            # smaller engines lose gradeability at the same total power (eq. 19-20)
+            self.assertTrue(j["performance_checked"])
+            self.assertGreater(j["base_top_speed_m_s"], 0)
+            self.assertGreater(j["base_max_grade"], 0)
+            self.assertEqual(pts[0]["top_speed_m_s"], j["base_top_speed_m_s"])
+            self.assertLess(pts[1]["max_grade"], pts[0]["max_grade"])
+            self.assertIn("gradeability", pts[1]["flag_names"])
             self.assertIsNone(pts[2]["fuel_g"])
             ok = [p["fuel_g"] for p in pts if not p["flags"]]
             self.assertEqual(pts[j["sweeps"][0]["optimum"]]["fuel_g"], min(ok))

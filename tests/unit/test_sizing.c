@@ -142,7 +142,20 @@ static void test_sweep_threads(void)
     CHECK(opt[0] == opt[1]);
     /* 1.0 and 0.75 run the short cycle; at 0.3 the 84 kW engine cannot carry the
      * sprocket torque of the launch: flagged, kept, with its stage and reason */
-    CHECK((int)pts[0][0][PT_SZF_FLAGS] == 0 && (int)pts[0][1][PT_SZF_FLAGS] == 0);
+    CHECK((int)pts[0][0][PT_SZF_FLAGS] == 0 && !((int)pts[0][1][PT_SZF_FLAGS] & PT_SZ_FLAG_INFEASIBLE));
+    /* the performance of each configuration (hybrid mode): the base's is that of
+     * pt_perf_*; at 0.75 the smaller engine loses gradeability although the total
+     * power is the same: in the speed coupling the ring torque is k/(1+k) of the
+     * engine's carrier torque (paper 002 eq. 19-20), the motors add speed, not
+     * torque; flagged against the base (no targets document) */
+    double top = 0, grade = 0;
+    CHECK_OK(pt_perf_top_speed(&top, NULL, NULL, p, PT_DRIVE_HYBRID));
+    CHECK_OK(pt_perf_max_grade(&grade, NULL, NULL, NULL, NULL, p, PT_DRIVE_HYBRID, 0));
+    CHECK_REL(pts[0][0][PT_SZF_TOP_SPEED_M_S], top, 1e-9);
+    CHECK_REL(pts[0][0][PT_SZF_MAX_GRADE], grade, 1e-9);
+    CHECK(top > 0.0 && grade > 0.0);
+    CHECK(pts[0][1][PT_SZF_MAX_GRADE] < grade * 0.95 && pts[0][2][PT_SZF_MAX_GRADE] < pts[0][1][PT_SZF_MAX_GRADE]);
+    CHECK((int)pts[0][1][PT_SZF_FLAGS] & PT_SZ_FLAG_GRADE);
     CHECK((int)pts[0][2][PT_SZF_FLAGS] & PT_SZ_FLAG_INFEASIBLE);
     CHECK(pts[0][2][PT_SZF_FUEL_G] == 0.0 && pts[0][2][PT_SZF_INFEASIBLE_STAGE] >= 0);
     CHECK(pts[0][2][PT_SZF_DISPLACEMENT_FACTOR] == 0.3 && pts[0][2][PT_SZF_HF] > 0.6);
