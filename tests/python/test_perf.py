@@ -106,6 +106,43 @@ if __name__ == "__main__":
     unittest.main()
 
 
+class TestPlanetary(unittest.TestCase):
+    """Paper 002's tracked hybrid (speed coupling): electric and hybrid modes."""
+
+    def setUp(self):
+        self.p = powertrain.Powertrain.from_file(os.path.join(VEHICLES, "paper002_hetv_fd4.json"))
+
+    def tearDown(self):
+        self.p.close()
+
+    def test_modes_and_electric_force(self):
+        self.assertEqual(self.p.info(), {"architecture": "planetary", "gears": 5,
+                                         "modes": ["electric", "hybrid"]})  # no engine-only mode
+        motor = self.p.components()["motor"]
+        # carrier locked: w_m = -k rm ro w (eq. 18), ring torque k rm T_m per side (eq. 19)
+        k, rm, ro, r, v = 2.546, 8.0, 4.0, 0.26, 1.0
+        wm = k * rm * ro * v / r
+        f, lim = self.p.max_tractive_force("electric", 1, v)
+        self.assertEqual(lim, 0)
+        self.assertAlmostEqual(f, 2 * ro * k * rm * motor.max_torque(wm) / r, delta=1e-9 * f)
+        # the operating point at that force is feasible with the carrier locked (u = -2),
+        # 3 % more is not: the demand set through the acceleration, F = F_road + m_eq a
+        road = self.p.operating_point(v, 0.0, 0.0, 1, -2.0)["wheel_torque"] / r
+        meq = self.p.equivalent_mass("electric", 1)
+        ok = self.p.operating_point(v, (f * (1 - 1e-9) - road) / meq, 0.0, 1, -2.0)
+        self.assertEqual(ok["infeasible"], 0)
+        self.assertAlmostEqual(ok["wheel_torque"], f * r, delta=1e-6 * f)
+        more = self.p.operating_point(v, (1.03 * f - road) / meq, 0.0, 1, -2.0)
+        self.assertNotEqual(more["infeasible"], 0)
+
+    def test_hybrid_performance(self):
+        top = self.p.top_speed("hybrid")
+        self.assertEqual(top["limit"], "power")
+        self.assertGreater(top["speed_kmh"], 50)
+        with self.assertRaises(powertrain.UnsupportedError):
+            self.p.top_speed("engine")
+
+
 class TestComponents(unittest.TestCase):
     def test_borrowed_components(self):
         p = powertrain.Powertrain.builtin("paper001_tmed_phev")

@@ -12,7 +12,7 @@ from ._arrays import to_result
 from ._native import call_text, check as _check, lib
 from .core import Component
 
-ARCHITECTURES = {0: "bev", 1: "conventional", 2: "torque_coupled", 3: "p2", 4: "series"}
+ARCHITECTURES = {0: "bev", 1: "conventional", 2: "torque_coupled", 3: "p2", 4: "series", 5: "planetary"}
 MODES = {"electric": 0, "engine": 1, "hybrid": 2}
 CHANNELS = ["wheel_speed", "wheel_torque", "engine_speed", "engine_torque", "fuel_rate", "motor_speed",
             "motor_torque", "motor_power", "generator_power", "battery_power", "brake_torque", "clutch_loss",
