@@ -35,7 +35,7 @@ static const double K = 2.5, ETA_PG = 0.98, RM = 4.0, RO = 3.0, R = 0.3, ETA_GB 
 static const double WB = 300.0, WMAX = 1000.0, WE_MIN = 60.0, WE_MAX = 250.0, MASS = 10000.0;
 static const double RATIOS[3] = {3.0, 1.5, 0.5};
 
-static pt_powertrain *test_vehicle_t(double pm, double f, int sides, const char *targets)
+static pt_powertrain *test_vehicle_m(const char *motor, double f, int sides, const char *targets)
 {
     char json[4096];
     snprintf(json, sizeof json,
@@ -47,21 +47,35 @@ static pt_powertrain *test_vehicle_t(double pm, double f, int sides, const char 
              "  \"e00\": 0.42, \"p_mloss0_pa\": 1.2e5, \"cylinders\": 6, \"stroke_m\": 0.12,"
              "  \"displacement_m3\": 0.01, \"fuel_lhv_j_g\": 42800, \"fuel_density_g_l\": 835,"
              "  \"inertia_kg_m2\": 1.0, \"stall_speed_rad_s\": 30, \"min_running_speed_rad_s\": 60},"
-             " \"motor\": {\"rated_power_w\": %.17g, \"peak_power_w\": %.17g, \"base_speed_rad_s\": 300,"
-             "  \"max_speed_rad_s\": 1000, \"efficiency\": 0.9},"
+             " \"motor\": %s,"
              " \"battery\": {\"builtin\": \"battery_nimh6_insight\", \"modules_in_series\": 40},"
              " \"gearbox\": {\"ratios\": [3, 1.5, 0.5], \"efficiency\": 0.95},"
              " \"planetary\": {\"ring_to_sun_ratio\": 2.5, \"engine\": \"carrier\", \"motor\": \"sun\","
              "  \"output\": \"ring\", \"efficiency\": 0.98},"
              " \"sides\": %d, \"motor_ratio\": 4, \"output_ratio\": 3%s}",
-             f, pm, pm, sides, targets);
+             f, motor, sides, targets);
     pt_powertrain *p = NULL;
     pt_status s = pt_powertrain_new_from_json(&p, json, strlen(json));
     if (s != PT_OK) fprintf(stderr, "test_vehicle: %s\n", pt_last_error());
     return p;
 }
 
+static pt_powertrain *test_vehicle_t(double pm, double f, int sides, const char *targets)
+{
+    char motor[256];
+    snprintf(motor, sizeof motor,
+             "{\"rated_power_w\": %.17g, \"peak_power_w\": %.17g, \"base_speed_rad_s\": 300,"
+             " \"max_speed_rad_s\": 1000, \"efficiency\": 0.9}",
+             pm, pm);
+    return test_vehicle_m(motor, f, sides, targets);
+}
+
 static pt_powertrain *test_vehicle(double pm, double f, int sides) { return test_vehicle_t(pm, f, sides, ""); }
+
+/* A motor whose generating curve is 0.4 x its motoring curve: 200 N m
+ * motoring, 80 N m generating up to 300 rad/s. */
+static const char ASYM_MOTOR[] = "{\"speed_rad_s\": [0, 300, 1000], \"max_torque_nm\": [200, 200, 60],"
+                                 " \"max_gen_torque_nm\": [-80, -80, -24], \"efficiency\": 0.9}";
 
 static pt_powertrain *example(const char *name)
 {
@@ -289,6 +303,31 @@ static void test_feasibility(void)
     p = test_vehicle(6e3, 0.03, 1);
     check_feasibility(p, "test vehicle, weak motor, one side");
     pt_powertrain_free(p);
+    p = test_vehicle_m(ASYM_MOTOR, 0.03, 2, "");
+    check_feasibility(p, "test vehicle, asymmetric motor");
+    pt_powertrain_free(p);
+}
+
+/* The motor's quadrant: with the carrier locked the sun turns backwards
+ * (w_m < 0) under a negative torque, i.e. motoring: the motoring curve
+ * (200 N m) bounds, not the generating one (80 N m). In the hybrid mode at
+ * 5 m/s in gear 1 the best motor speeds include backward ones (motoring, the
+ * weak motor's full 200 N m: n ro k rm eta 200 / r) rather than forward ones
+ * (generating, 80 N m). */
+static void test_motor_quadrant(void)
+{
+    pt_powertrain *p = test_vehicle_m(ASYM_MOTOR, 0.03, 2, "");
+    int32_t lim;
+    CHECK_REL(force(p, PT_DRIVE_ELECTRIC, 1, 1.0, &lim), 2.0 * RO * K * RM * 200.0 / R, 1e-12);
+    double fe = TMAX * RATIOS[0] * ETA_GB * ETA_PG * K / (1.0 + K) * RO / R; /* 19.95 kN */
+    double fm = 2.0 * RO * K * RM * ETA_PG * 200.0 / R;                          /* 39.2 kN */
+    double u = 0.0;
+    double f = pt_powertrain_max_force_u(p, PT_DRIVE_HYBRID, 0, 5.0, &lim, &u);
+    CHECK_REL(f, fe < fm ? fe : fm, 1e-12);
+    /* with 80 N m generating the forward motor speeds would give only
+     * 2 ro k rm eta 80 / r = 15.7 kN < fe: the optimum turns the motor backwards */
+    CHECK(u < 0.0);
+    pt_powertrain_free(p);
 }
 
 /* Independent full-load force at v: the largest sprocket force pt_powertrain_eval
@@ -381,6 +420,7 @@ int main(void)
     test_electric_hand();
     test_hybrid_hand();
     test_feasibility();
+    test_motor_quadrant();
     test_top_speed_independent();
     return pt_test_done("perf_planetary");
 }
