@@ -242,16 +242,16 @@ pt_status pt_powertrain_info(pt_architecture *out_architecture, int32_t *out_gea
 static bool mode_available(const pt_powertrain *p, pt_drive_mode mode)
 {
     bool parallel = p->arch == PT_ARCH_TORQUE_COUPLED || p->arch == PT_ARCH_P2;
-    /* planetary (paper 002): electric with the engine off and the carrier
-     * locked; hybrid with the engine driving and the motor holding the
-     * reaction torque (eq. 19) where the ring torque loads the engine
-     * (te > 0); no engine-only mode, as without the motor's reaction torque
-     * the ring carries none (docs/models.md) */
-    bool planetary = p->arch == PT_ARCH_PLANETARY;
+    /* planetary (paper 002's layout, which the powertrain requires: engine
+     * on the carrier, motor on the sun, load on the ring): electric with
+     * the engine off and the carrier locked; hybrid with the engine driving
+     * and the motor holding the reaction torque (eq. 19); no engine-only
+     * mode, as without the motor's reaction torque the ring carries none
+     * (docs/models.md) */
     switch (mode) {
     case PT_DRIVE_ELECTRIC: return p->motor != NULL;
     case PT_DRIVE_ENGINE: return p->arch == PT_ARCH_CONVENTIONAL || parallel;
-    case PT_DRIVE_HYBRID: return parallel || (planetary && p->planetary->te > 0.0);
+    case PT_DRIVE_HYBRID: return parallel || p->arch == PT_ARCH_PLANETARY;
     }
     return false;
 }
