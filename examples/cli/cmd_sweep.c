@@ -40,8 +40,8 @@ static void flag_text(char *buf, size_t cap, int flags)
     if (n && buf[n - 1] == ' ') buf[n - 1] = '\0';
 }
 
-/* Fuel against HF per sweep, relative to each sweep's best feasible point
- * (paper 002 Fig. 7); flagged points are left out. */
+/* Fuel against HF per sweep, relative to each sweep's best candidate
+ * (paper 002 Fig. 7); the points that are not candidates are left out. */
 static int write_hf_chart(const char *path, const double *rows, size_t n, size_t w, const char *study)
 {
     static const char *const names[] = {"whole cycle", "terrain 0", "terrain 1", "terrain 2", "terrain 3"};
@@ -54,12 +54,12 @@ static int write_hf_chart(const char *path, const double *rows, size_t n, size_t
         double best = HUGE_VAL;
         while (j < n && (int)rows[j * w] == terrain) {
             const double *f = rows + j * w + 1;
-            if (!(int)f[PT_SZF_FLAGS] && f[PT_SZF_FUEL_G] < best) best = f[PT_SZF_FUEL_G];
+            if (f[PT_SZF_CANDIDATE] == 1.0 && f[PT_SZF_FUEL_G] < best) best = f[PT_SZF_FUEL_G];
             ++j;
         }
         for (size_t q = i; q < j && k < 64; ++q) {
             const double *f = rows + q * w + 1;
-            if ((int)f[PT_SZF_FLAGS] || !(best < HUGE_VAL)) continue;
+            if (f[PT_SZF_CANDIDATE] != 1.0 || !(best < HUGE_VAL)) continue;
             x[ns][k] = f[PT_SZF_HF];
             y[ns][k++] = 100.0 * (f[PT_SZF_FUEL_G] / best - 1.0);
         }
@@ -154,8 +154,8 @@ int cmd_sweep(const cli_opts *o, int argc, char **argv)
         size_t best = j;
         for (size_t q = i; q < j; ++q) {
             const double *f = rows + q * w + 1;
-            int fl = (int)f[PT_SZF_FLAGS];
-            if (!fl && (best == j || f[PT_SZF_FUEL_G] < rows[best * w + 1 + PT_SZF_FUEL_G])) best = q;
+            if (f[PT_SZF_CANDIDATE] == 1.0 && (best == j || f[PT_SZF_FUEL_G] < rows[best * w + 1 + PT_SZF_FUEL_G]))
+                best = q;
         }
         for (size_t q = i; q < j; ++q) {
             const double *f = rows + q * w + 1;
@@ -176,7 +176,7 @@ int cmd_sweep(const cli_opts *o, int argc, char **argv)
         if (best < j)
             printf("  optimum: HF %.3f (displacement %.0f %%), %.3f kg\n", rows[best * w + 1 + PT_SZF_HF],
                    100 * rows[best * w + 1 + PT_SZF_DISPLACEMENT_FACTOR], rows[best * w + 1 + PT_SZF_FUEL_G] / 1e3);
-        else printf("  optimum: none (every configuration is flagged)\n");
+        else printf("  optimum: none (no configuration is a candidate)\n");
         i = j;
     }
     if (svg_hf && write_hf_chart(svg_hf, rows, n, w, file) != 0) {

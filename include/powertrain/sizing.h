@@ -60,7 +60,11 @@ typedef enum pt_sizing_param {
     PT_SZ_SOC_POINTS = 1,    /**< DP SOC nodes, integer in [2, 100000]; default 61 */
     PT_SZ_SPLIT_POINTS = 2,  /**< DP control nodes (planetary: motor-speed fractions), [1, 10001]; default 41 */
     PT_SZ_SOC_INITIAL = 3,   /**< SOC_0 = SOC_N (charge-sustaining), in [0, 1]; NaN (default): the middle of the battery window */
-    PT_SZ_THREADS = 4        /**< configurations at a time, integer in [1, 64]; default 1 */
+    PT_SZ_THREADS = 4,       /**< configurations at a time, integer in [1, 64]; default 1 */
+    PT_SZ_PERFORMANCE_EXCLUDES = 5 /**< 1 (default): a configuration flagged for performance (top speed,
+                                        gradeability, targets) does not compete for the optimum; 0: the flags
+                                        are reported only and the optimum is the least fuel among the
+                                        DP-feasible configurations (the setting of the sweep's time counts) */
 } pt_sizing_param;
 
 /** Flags of a configuration (bits). @since 0.1 */
@@ -92,7 +96,9 @@ typedef enum pt_sizing_field {
     PT_SZF_DISTANCE_M = 16,         /**< cycle (segment) distance */
     PT_SZF_DP_TIME_S = 17,          /**< wall time of the DP (precomputation and solve) */
     PT_SZF_MODE_STEPS = 18,         /**< + a ::pt_op_mode (7 of them): steps of the optimal trajectory in that mode */
-    PT_SZF_COUNT = 25
+    PT_SZF_CANDIDATE = 25,          /**< 1 if the configuration competes for the optimum (DP-feasible and, under
+                                         PT_SZ_PERFORMANCE_EXCLUDES = 1, not flagged), else 0 */
+    PT_SZF_COUNT = 26
 } pt_sizing_field;
 
 /** Parameters of the sensitivity study, pt_sizing_sensitivity(). @since 0.1 */
@@ -180,10 +186,10 @@ PT_API size_t pt_sizing_point_count(const pt_sizing *sizing);
 PT_API pt_status pt_sizing_point(double *out, size_t cap, const pt_sizing *sizing, size_t i);
 
 /**
- * The optimum of the last sweep: the unflagged configuration of least fuel
- * (ties: the first).
+ * The optimum of the last sweep: the configuration of least fuel among the
+ * candidates (PT_SZF_CANDIDATE; ties: the first).
  * @return PT_OK; PT_E_INVALID_ARG for NULL; PT_E_STATE before a sweep;
- *         PT_E_INFEASIBLE when every configuration is flagged.
+ *         PT_E_INFEASIBLE when no configuration is a candidate.
  * @since 0.1
  */
 PT_API pt_status pt_sizing_optimum(size_t *out_index, const pt_sizing *sizing);

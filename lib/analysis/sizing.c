@@ -45,7 +45,7 @@ struct pt_sizing {
     double pe0, pem0, vd0, bs0, q0;
     /* parameters */
     double total; /* NaN: base total */
-    int32_t n_x, n_s, threads;
+    int32_t n_x, n_s, threads, perf_excludes;
     double soc0;
     /* the base's performance (no targets document) */
     double base_top, base_grade;
@@ -260,6 +260,13 @@ typedef struct runner {
     size_t n, stride, first;
 } runner;
 
+/* Whether a configuration competes for the optimum (PT_SZF_CANDIDATE). */
+static void set_candidate(const pt_sizing *s, double *f)
+{
+    int32_t fl = (int32_t)f[PT_SZF_FLAGS];
+    f[PT_SZF_CANDIDATE] = !(fl & PT_SZ_FLAG_INFEASIBLE) && (!s->perf_excludes || fl == 0);
+}
+
 static void run_job(const pt_sizing *s, job *j)
 {
     config c;
@@ -276,6 +283,7 @@ static void run_job(const pt_sizing *s, job *j)
     j->f[PT_SZF_FLAGS] = perf_flags(s, &c.p, j->f);
     config_dp(s, &c, j->cyc, j->f);
     config_free(&c);
+    set_candidate(s, j->f);
 }
 
 static void *runner_main(void *arg)
@@ -395,6 +403,7 @@ static pt_status sizing_init(pt_sizing **out, const pt_powertrain *p, const pt_c
     s->n_x = 61;
     s->n_s = 41;
     s->threads = 1;
+    s->perf_excludes = 1;
     s->soc0 = (double)NAN;
     s->perf_ok = perf_of(p, &s->base_top, &s->base_grade);
     *out = s;
@@ -429,6 +438,7 @@ static const pt_param_info sz_params[] = {
     {PT_SZ_SPLIT_POINTS, "PT_SZ_SPLIT_POINTS", 1, 10001, true, false},
     {PT_SZ_SOC_INITIAL, "PT_SZ_SOC_INITIAL", 0, 1, false, true},
     {PT_SZ_THREADS, "PT_SZ_THREADS", 1, 64, true, false},
+    {PT_SZ_PERFORMANCE_EXCLUDES, "PT_SZ_PERFORMANCE_EXCLUDES", 0, 1, true, false},
 };
 
 pt_status pt_sizing_set_param(pt_sizing *s, pt_sizing_param param, double value)
@@ -444,6 +454,7 @@ pt_status pt_sizing_set_param(pt_sizing *s, pt_sizing_param param, double value)
     case PT_SZ_SPLIT_POINTS: s->n_s = (int32_t)value; break;
     case PT_SZ_SOC_INITIAL: s->soc0 = value; break;
     case PT_SZ_THREADS: s->threads = (int32_t)value; break;
+    case PT_SZ_PERFORMANCE_EXCLUDES: s->perf_excludes = (int32_t)value; break;
     }
     free(s->report); /* a study report is for the parameters it ran with */
     s->report = NULL;
@@ -461,6 +472,7 @@ pt_status pt_sizing_get_param(double *out, const pt_sizing *s, pt_sizing_param p
         *out = isnan(s->soc0) ? 0.5 * (s->base->battery->spec.soc_min + s->base->battery->spec.soc_max) : s->soc0;
         break;
     case PT_SZ_THREADS: *out = s->threads; break;
+    case PT_SZ_PERFORMANCE_EXCLUDES: *out = s->perf_excludes; break;
     default: return pt_error(PT_E_INVALID_ARG, "pt_sizing_get_param: unknown parameter %d", (int)param);
     }
     return PT_OK;
@@ -478,6 +490,7 @@ pt_status pt_sizing_configuration(double *out, size_t cap, const pt_sizing *s, d
     pt_status st = config_build(&c, s, d, mf, (double)NAN, 1.0, out);
     if (st != PT_OK) return st;
     out[PT_SZF_FLAGS] = perf_flags(s, &c.p, out);
+    set_candidate(s, out); /* no DP here: by its performance alone */
     config_free(&c);
     return PT_OK;
 }
@@ -544,12 +557,13 @@ pt_status pt_sizing_optimum(size_t *out, const pt_sizing *s)
     size_t best = s->npts;
     for (size_t i = 0; i < s->npts; ++i) {
         const double *f = s->pts + i * PT_SZF_COUNT;
-        if ((int32_t)f[PT_SZF_FLAGS] != 0) continue;
+        if (f[PT_SZF_CANDIDATE] != 1.0) continue;
         if (best == s->npts || f[PT_SZF_FUEL_G] < s->pts[best * PT_SZF_COUNT + PT_SZF_FUEL_G]) best = i;
     }
     if (best == s->npts)
-        return pt_error(PT_E_INFEASIBLE, "pt_sizing_optimum: every one of the %zu configurations is flagged",
-                        s->npts);
+        return pt_error(PT_E_INFEASIBLE, "pt_sizing_optimum: none of the %zu configurations is a candidate (%s)",
+                        s->npts, s->perf_excludes ? "each is DP-infeasible or flagged for performance"
+                                                  : "each is DP-infeasible");
     *out = best;
     return PT_OK;
 }
@@ -749,6 +763,10 @@ static pt_status study_parse(pt_sizing **out, const cJSON *doc, const char *dir,
         if (st == PT_OK && pt_jobj_peek(&dp, "soc_initial")) st = pt_jnum(&dp, "soc_initial", PT_IN(0.0, 1.0), &x0);
         if (st == PT_OK) st = pt_jobj_finish(&dp);
     }
+    const char *perf = NULL;
+    if (st == PT_OK) st = pt_jstr_opt(&o, "performance", "exclude", &perf);
+    if (st == PT_OK && strcmp(perf, "exclude") != 0 && strcmp(perf, "report") != 0)
+        st = pt_error(PT_E_SCHEMA, "/performance: expected \"exclude\" or \"report\", got \"%s\"", perf);
     if (st == PT_OK && pt_jobj_peek(&o, "total_power_w"))
         st = pt_jnum(&o, "total_power_w", PT_IN(1.0, 1e9), &total);
     const char *dummy = NULL;
@@ -784,6 +802,7 @@ static pt_status study_parse(pt_sizing **out, const cJSON *doc, const char *dir,
     s->n_x = nx;
     s->n_s = ns;
     s->threads = th;
+    s->perf_excludes = strcmp(perf, "exclude") == 0;
     s->soc0 = x0;
     s->total = total;
     *out = s;
@@ -844,6 +863,7 @@ static const char *const field_keys[PT_SZF_MODE_STEPS] = {
     "displacement_factor", "hf", "engine_power_w", "motor_power_w", "motor_torque_factor", "battery_capacity_ah",
     "displacement_m3", "fuel_g", "fuel_l_100km", "soc_final", "flags", "top_speed_m_s", "max_grade", "dp_status",
     "infeasible_stage", "infeasible_reason", "distance_m", "dp_time_s"};
+/* PT_SZF_CANDIDATE: "candidate" */
 static const char *const mode_keys[7] = {"standstill", "engine_only", "motor_only", "hybrid",
                                          "charging", "regen", "braking"};
 
@@ -871,6 +891,7 @@ static cJSON *point_json(const double *f)
     cJSON *modes = cJSON_AddObjectToObject(o, "mode_steps");
     ok = ok && modes;
     for (int m = 0; ok && m < 7; ++m) ok = pt_jw_int(modes, mode_keys[m], (int64_t)f[PT_SZF_MODE_STEPS + m]);
+    ok = ok && pt_jw_bool(o, "candidate", f[PT_SZF_CANDIDATE] == 1.0);
     if (!ok) {
         cJSON_Delete(o);
         return NULL;
@@ -934,6 +955,7 @@ static pt_status study_run(pt_sizing *s)
               pt_jw_str(root, "cycle", s->cycle->name) && pt_jw_num(root, "total_power_w", r_total(s)) &&
               pt_jw_int(root, "soc_points", s->n_x) && pt_jw_int(root, "split_points", s->n_s) &&
               pt_jw_int(root, "threads", s->threads) && pt_jw_bool(root, "performance_checked", s->perf_ok) &&
+              pt_jw_str(root, "performance", s->perf_excludes ? "exclude" : "report") &&
               pt_jw_num(root, "base_top_speed_m_s", s->base_top) && pt_jw_num(root, "base_max_grade", s->base_grade) &&
               pt_jw_bool(root, "targets", s->base->targets != NULL);
     cJSON *sweeps = ok ? cJSON_AddArrayToObject(root, "sweeps") : NULL;

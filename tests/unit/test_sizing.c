@@ -93,7 +93,7 @@ static void test_hf_and_scaling(void)
     CHECK_ERR(pt_sizing_configuration(f, PT_SZF_COUNT, s, 0.0, NAN), PT_E_RANGE,
               "sizing: displacement factor: expected a number in (0, 10], got 0");
     CHECK_ERR(pt_sizing_configuration(f, 3, s, 1.0, NAN), PT_E_INVALID_ARG,
-              "pt_sizing_configuration: 25 values needed, capacity 3");
+              "pt_sizing_configuration: 26 values needed, capacity 3");
     CHECK_ERR(pt_sizing_set_param(s, PT_SZ_THREADS, 0), PT_E_RANGE,
               "PT_SZ_THREADS: expected an integer in [1, 64], got 0");
     CHECK_ERR(pt_sizing_set_param(s, PT_SZ_TOTAL_POWER_W, -1), PT_E_RANGE,
@@ -174,6 +174,32 @@ static void test_sweep_threads(void)
     double sum = 0;
     for (int m = 0; m < 7; ++m) sum += pts[0][0][PT_SZF_MODE_STEPS + m];
     CHECK(sum == 300);
+    /* candidates: with the performance flags excluding (the default) only the
+     * base competes; with them reported only, the DP-feasible points do, and
+     * the optimum is the 0.75 point of least fuel */
+    CHECK(opt[0] == 0);
+    CHECK(pts[0][0][PT_SZF_CANDIDATE] == 1.0 && pts[0][1][PT_SZF_CANDIDATE] == 0.0 &&
+          pts[0][2][PT_SZF_CANDIDATE] == 0.0);
+    {
+        pt_sizing *s = NULL;
+        CHECK_OK(pt_sizing_new(&s, p, c));
+        CHECK_OK(pt_sizing_set_param(s, PT_SZ_SOC_POINTS, 41));
+        CHECK_OK(pt_sizing_set_param(s, PT_SZ_SPLIT_POINTS, 11));
+        CHECK_OK(pt_sizing_set_param(s, PT_SZ_SOC_INITIAL, 0.65));
+        CHECK_OK(pt_sizing_set_param(s, PT_SZ_PERFORMANCE_EXCLUDES, 0));
+        CHECK_OK(pt_sizing_sweep(s, factors, 3, -1));
+        double q[3][PT_SZF_COUNT];
+        for (size_t i = 0; i < 3; ++i) CHECK_OK(pt_sizing_point(q[i], PT_SZF_COUNT, s, i));
+        CHECK(q[0][PT_SZF_CANDIDATE] == 1.0 && q[1][PT_SZF_CANDIDATE] == 1.0 && q[2][PT_SZF_CANDIDATE] == 0.0);
+        CHECK((int)q[1][PT_SZF_FLAGS] == (int)pts[0][1][PT_SZF_FLAGS]); /* still flagged, only reported */
+        size_t o = 9;
+        CHECK_OK(pt_sizing_optimum(&o, s));
+        CHECK(o == (q[1][PT_SZF_FUEL_G] < q[0][PT_SZF_FUEL_G] ? 1u : 0u));
+        CHECK(o == 1); /* the 0.75 point uses less fuel (printed below) */
+        CHECK_ERR(pt_sizing_set_param(s, PT_SZ_PERFORMANCE_EXCLUDES, 2), PT_E_RANGE,
+                  "PT_SZ_PERFORMANCE_EXCLUDES: expected an integer in [0, 1], got 2");
+        pt_sizing_free(s);
+    }
     printf("short sweep: fuel %.2f / %.2f g at HF %.3f / %.3f, HF %.3f flagged (stage %d, reason %d)\n",
            pts[0][0][PT_SZF_FUEL_G], pts[0][1][PT_SZF_FUEL_G], pts[0][0][PT_SZF_HF], pts[0][1][PT_SZF_HF],
            pts[0][2][PT_SZF_HF], (int)pts[0][2][PT_SZF_INFEASIBLE_STAGE], (int)pts[0][2][PT_SZF_INFEASIBLE_REASON]);

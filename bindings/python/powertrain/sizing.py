@@ -24,14 +24,15 @@ from ._native import call_text, check as _check, doubles, lib
 from .core import _Handle
 from .dpmodel import _cycle, _powertrain
 
-PARAMS = {"total_power_w": 0, "soc_points": 1, "split_points": 2, "soc_initial": 3, "threads": 4}
+PARAMS = {"total_power_w": 0, "soc_points": 1, "split_points": 2, "soc_initial": 3, "threads": 4,
+          "performance_excludes": 5}
 FIELDS = [
     "displacement_factor", "hf", "engine_power_w", "motor_power_w", "motor_torque_factor", "battery_capacity_ah",
     "displacement_m3", "fuel_g", "fuel_l_100km", "soc_final", "flags", "top_speed_m_s", "max_grade", "dp_status",
     "infeasible_stage", "infeasible_reason", "distance_m", "dp_time_s",
 ]
 MODES = ["standstill", "engine_only", "motor_only", "hybrid", "charging", "regen", "braking"]
-COUNT = 25
+COUNT = 26
 FLAGS = {1: "dp_infeasible", 2: "top_speed", 4: "gradeability", 8: "targets"}
 PARAMETERS = {"battery_capacity": 0, "bore_to_stroke": 1, "displacement": 2, "motor_torque": 3}
 _INTS = {"flags", "dp_status", "infeasible_stage", "infeasible_reason"}
@@ -107,6 +108,7 @@ def _point(v, dp=True):
             d[k] = None
     d["flag_names"] = [name for bit, name in sorted(FLAGS.items()) if d["flags"] & bit]
     d["mode_steps"] = {m: int(v[18 + i]) for i, m in enumerate(MODES)}
+    d["candidate"] = v[25] == 1.0
     return d
 
 
