@@ -73,6 +73,9 @@ class TestDpModel(unittest.TestCase):
             shifted = m.solve()
             self.assertEqual(shifted["dp_modes"], 6)
             self.assertLess(shifted["gear_shifts"], free["gear_shifts"] / 2)
+        # a built-in name, as the command-line tool takes it
+        by_name = powertrain.optimal_dp("paper001_tmed_phev", "UDDS", soc_points=61, split_points=11, soc0=0.5)
+        self.assertEqual(by_name["fuel_g"], priced["fuel_g"])
 
     def test_progress_cancel_and_infeasible(self):
         calls = []

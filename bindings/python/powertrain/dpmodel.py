@@ -57,13 +57,17 @@ REASONS = ["feasible", "engine_torque_limit", "engine_speed_limit", "motor_torqu
 
 
 def _powertrain(vehicle):
-    """A powertrain handle owner from an object with a handle, a path or JSON text."""
+    """A powertrain handle owner from an object with a handle, a path, JSON
+    text or a built-in name (as the command-line tool takes them)."""
     if hasattr(vehicle, "_h"):
         return vehicle
     text = str(vehicle)
     if text.lstrip().startswith("{"):
         return Powertrain.from_json(text)
-    return Powertrain.from_file(os.fsdecode(text))
+    path = os.fsdecode(text)
+    if not os.path.exists(path) and os.sep not in path and not path.endswith(".json"):
+        return Powertrain.builtin(path)
+    return Powertrain.from_file(path)
 
 
 def _cycle(cycle):
