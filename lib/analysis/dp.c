@@ -509,72 +509,153 @@ typedef struct stage_job {
     bool cancelled;
 } stage_job;
 
-/* The built-in model route of stage_block: one state at a time over the
- * active controls, outputs in this block's part of the buffers (L1-sized).
- * The same minimisation, in the same control order, as the callback route. */
+/* ---- the built-in model route of the backward pass ------------------------- */
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && !defined(PT_NO_AVX2)
+#define DP_AVX2 1
+#include <immintrin.h>
+#else
+#define DP_AVX2 0
+#endif
+
+/* Nodes of a sub-block: its next states (every active control) take about
+ * this many bytes, so that they stay in L1 between the model and the minimum. */
+#define DP_FAST_BLOCK_BYTES 16384
+
+/* cost_to_go()'s inline case at one stage, its values held in registers:
+ * nodes i_lo..i_hi (p_lo, p_hi; empty outside boundary-line mode) and the
+ * slow path's first test, the lines with their tolerance (x_lo, x_hi). */
+typedef struct dp_ctg {
+    const double *J;
+    double x_min, inv_dx, p_lo, p_hi, x_lo, x_hi;
+} dp_ctg;
+
+/* At node i of a sub-block of n nodes, with the next states X[a*n + i] of
+ * the m active controls (NaN: infeasible) and their costs cc[a]: the
+ * minimum of cost + cost-to-go of stage k+1 over the controls, and the
+ * extreme feasible next states. A pair between two finite nodes inside
+ * the lines takes cost_to_go()'s inline case (the same arithmetic), one
+ * outside the lines none (+inf cannot lower the minimum), any other
+ * cost_to_go_slow(). The scalar twin of stage_nodes_avx2. */
+static void stage_node(const pt_dp *dp, int32_t k, const dp_ctg *g, const double *X, int32_t n, int32_t i,
+                       const double *cc, int32_t m, double *best, double *hi, double *lo)
+{
+    double b = HUGE_VAL, h = -HUGE_VAL, l = HUGE_VAL;
+    for (int32_t a = 0; a < m; ++a) {
+        const double xn = X[(size_t)a * (size_t)n + (size_t)i], p = (xn - g->x_min) * g->inv_dx;
+        h = xn > h ? xn : h; /* NaN (infeasible) compares false */
+        l = xn < l ? xn : l;
+        if (p >= g->p_lo && p < g->p_hi) {
+            const int32_t q = (int32_t)p;
+            const double t = p - q, ja = g->J[q], jb = g->J[q + 1];
+            if (ja < HUGE_VAL && jb < HUGE_VAL) {
+                const double c = cc[a] + (ja + t * (jb - ja));
+                b = c < b ? c : b;
+                continue;
+            }
+        } else if (!(xn >= g->x_lo && xn <= g->x_hi)) {
+            continue;
+        }
+        const double c = cc[a] + cost_to_go_slow(dp, k + 1, xn);
+        b = c < b ? c : b;
+    }
+    best[i] = b;
+    hi[i] = h;
+    lo[i] = l;
+}
+
+#if DP_AVX2
+/* stage_node for four nodes at a time (AVX2): per control one vector of
+ * next states, the interpolation nodes gathered; lanes that need
+ * cost_to_go_slow() (rare: next to a boundary line, or an infinite node)
+ * take it one by one. The same operations in the same order per node, so
+ * the same bits. Returns the number of nodes done (a multiple of 4). */
+__attribute__((target("avx2"))) static int32_t stage_nodes_avx2(const pt_dp *dp, int32_t k, const dp_ctg *g,
+                                                                 const double *X, int32_t n, const double *cc,
+                                                                 int32_t m, double *best, double *hi, double *lo)
+{
+    const __m256d x_min = _mm256_set1_pd(g->x_min), inv_dx = _mm256_set1_pd(g->inv_dx);
+    const __m256d p_lo = _mm256_set1_pd(g->p_lo), p_hi = _mm256_set1_pd(g->p_hi);
+    const __m256d x_lo = _mm256_set1_pd(g->x_lo), x_hi = _mm256_set1_pd(g->x_hi);
+    const __m256d inf = _mm256_set1_pd(HUGE_VAL), ninf = _mm256_set1_pd(-HUGE_VAL);
+    int32_t i = 0;
+    for (; i + 4 <= n; i += 4) {
+        __m256d vb = inf, vh = ninf, vl = inf;
+        for (int32_t a = 0; a < m; ++a) {
+            const double *xa = X + (size_t)a * (size_t)n + (size_t)i;
+            const __m256d xn = _mm256_loadu_pd(xa);
+            vh = _mm256_max_pd(xn, vh); /* xn > vh ? xn : vh: NaN keeps vh */
+            vl = _mm256_min_pd(xn, vl);
+            const __m256d p = _mm256_mul_pd(_mm256_sub_pd(xn, x_min), inv_dx);
+            const __m256d in = _mm256_and_pd(_mm256_cmp_pd(p, p_lo, _CMP_GE_OQ), _mm256_cmp_pd(p, p_hi, _CMP_LT_OQ));
+            /* node index (truncation, as the cast); 0 in lanes outside */
+            const __m128i q = _mm256_cvttpd_epi32(_mm256_and_pd(p, in));
+            const __m256d t = _mm256_sub_pd(p, _mm256_cvtepi32_pd(q));
+            const __m256d ja = _mm256_i32gather_pd(g->J, q, 8), jb = _mm256_i32gather_pd(g->J + 1, q, 8);
+            const __m256d ok =
+                _mm256_and_pd(in, _mm256_and_pd(_mm256_cmp_pd(ja, inf, _CMP_LT_OQ), _mm256_cmp_pd(jb, inf, _CMP_LT_OQ)));
+            const __m256d c = _mm256_add_pd(_mm256_set1_pd(cc[a]),
+                                            _mm256_add_pd(ja, _mm256_mul_pd(t, _mm256_sub_pd(jb, ja))));
+            vb = _mm256_min_pd(_mm256_blendv_pd(inf, c, ok), vb); /* c < vb ? c : vb */
+            const __m256d inside = _mm256_and_pd(_mm256_cmp_pd(xn, x_lo, _CMP_GE_OQ), _mm256_cmp_pd(xn, x_hi, _CMP_LE_OQ));
+            const int slow = _mm256_movemask_pd(_mm256_andnot_pd(ok, _mm256_or_pd(in, inside)));
+            if (slow) {
+                double v[4];
+                _mm256_storeu_pd(v, vb);
+                for (int r = 0; r < 4; ++r)
+                    if (slow >> r & 1) {
+                        const double cs = cc[a] + cost_to_go_slow(dp, k + 1, xa[r]);
+                        v[r] = cs < v[r] ? cs : v[r];
+                    }
+                vb = _mm256_loadu_pd(v);
+            }
+        }
+        _mm256_storeu_pd(best + i, vb);
+        _mm256_storeu_pd(hi + i, vh);
+        _mm256_storeu_pd(lo + i, vl);
+    }
+    return i;
+}
+#endif
+
+/* The built-in model route of stage_block, nodes [i0, i0+nb): per
+ * sub-block the model's next states of every active control
+ * (control-major, in this block's part of the buffers), then per node the
+ * minimum over the controls in their order: the values of the callback
+ * route. */
 static void stage_block_fast(pt_dp *dp, int32_t k, int32_t i0, int32_t nb)
 {
     const int32_t *idx;
     const int32_t m = dp->fast.active(&idx, k, dp->fast.ud);
-    size_t off = (size_t)i0 * (size_t)dp->n_u;
-    double *bxn = dp->bxn + off, *bc = dp->bc + off;
-    int32_t *binf = dp->binf + off;
+    const double *cc = dp->fast.costs(k, dp->fast.ud);
+    double *X = dp->bxn + (size_t)i0 * (size_t)dp->n_u; /* room for nb * n_u pairs */
     double *Jk = dp->J + (size_t)k * (size_t)dp->n_x;
-    const bool penalty = dp->handling == PT_DP_PENALTY;
-    /* cost_to_go()'s inline case with the stage's values held in registers
-     * (the same arithmetic, so the same values) */
-    const double *J1 = dp->J + (size_t)(k + 1) * (size_t)dp->n_x;
-    const bool lines = dp->handling == PT_DP_BOUNDARY_LINE;
-    const double p_lo = lines ? dp->i_lo[k + 1] : 1.0, p_hi = lines ? dp->i_hi[k + 1] : 0.0;
-    /* the slow path's first test: outside the lines (with its tolerance) */
+    const bool lines = dp->handling == PT_DP_BOUNDARY_LINE, penalty = dp->handling == PT_DP_PENALTY;
     const double eps = 1e-9 * dp->dx;
-    const double x_lo = lines ? dp->b_lo[k + 1] - eps : -HUGE_VAL, x_hi = lines ? dp->b_hi[k + 1] + eps : HUGE_VAL;
-    const double x_min = dp->x_min, inv_dx = dp->inv_dx;
-    /* state-independent costs straight from the model, else its outputs */
-    const double *cc = dp->fast.costs ? dp->fast.costs(k, dp->fast.ud) : bc;
-    double *cost_out = dp->fast.costs ? NULL : bc;
-    for (int32_t i = i0; i < i0 + nb; ++i) {
-        double x = dp->x_min + i * dp->dx;
-        dp->fast.eval(bxn, cost_out, binf, k, &x, 1, i, false, dp->fast.ud);
-        /* two independent accumulators (even and odd controls) break the
-         * dependency chain of the minimum; a minimum, a maximum are exact
-         * whatever the order, so the values are those of one loop */
-        double best0 = HUGE_VAL, hi0 = -HUGE_VAL, lo0 = HUGE_VAL;
-        double best1 = HUGE_VAL, hi1 = -HUGE_VAL, lo1 = HUGE_VAL;
-#define DP_FAST_PAIR(A, BEST, HI, LO)                                                                        \
-    do {                                                                                                     \
-        if (binf[A]) break;                                                                                  \
-        double xn = bxn[A];                                                                                  \
-        HI = xn > HI ? xn : HI;                                                                              \
-        LO = xn < LO ? xn : LO;                                                                              \
-        double p = (xn - x_min) * inv_dx, ctg;                                                               \
-        if (p >= p_lo && p < p_hi) {                                                                         \
-            int32_t q = (int32_t)p;                                                                          \
-            double t = p - q, ja = J1[q], jb = J1[q + 1];                                                    \
-            ctg = ja < HUGE_VAL && jb < HUGE_VAL ? ja + t * (jb - ja) : cost_to_go_slow(dp, k + 1, xn);      \
-        } else if (!(xn >= x_lo && xn <= x_hi)) {                                                            \
-            break; /* infeasible: +inf cannot lower the minimum */                                           \
-        } else {                                                                                             \
-            ctg = cost_to_go_slow(dp, k + 1, xn);                                                            \
-        }                                                                                                    \
-        double c = cc[A] + ctg;                                                                              \
-        BEST = c < BEST ? c : BEST;                                                                          \
-    } while (0)
-        int32_t a = 0;
-        for (; a + 2 <= m; a += 2) {
-            DP_FAST_PAIR(a, best0, hi0, lo0);
-            DP_FAST_PAIR(a + 1, best1, hi1, lo1);
-        }
-        if (a < m) DP_FAST_PAIR(a, best0, hi0, lo0);
-#undef DP_FAST_PAIR
-        double best = best1 < best0 ? best1 : best0;
-        double hi = hi1 > hi0 ? hi1 : hi0, lo = lo1 < lo0 ? lo1 : lo0;
+    const dp_ctg g = {dp->J + (size_t)(k + 1) * (size_t)dp->n_x,
+                      dp->x_min,
+                      dp->inv_dx,
+                      lines ? dp->i_lo[k + 1] : 1.0,
+                      lines ? dp->i_hi[k + 1] : 0.0,
+                      lines ? dp->b_lo[k + 1] - eps : -HUGE_VAL,
+                      lines ? dp->b_hi[k + 1] + eps : HUGE_VAL};
+    int32_t bs = m > 0 ? (int32_t)(DP_FAST_BLOCK_BYTES / sizeof(double)) / m : nb;
+    bs = bs < 4 ? 4 : bs & ~3;
+#if DP_AVX2
+    const bool avx2 = __builtin_cpu_supports("avx2");
+#endif
+    for (int32_t b0 = i0; b0 < i0 + nb; b0 += bs) {
+        const int32_t n = b0 + bs <= i0 + nb ? bs : i0 + nb - b0;
+        if (m > 0) dp->fast.next_nodes(X, k, b0, n, dp->fast.ud);
+        int32_t i = 0;
+#if DP_AVX2
+        if (avx2) i = stage_nodes_avx2(dp, k, &g, X, n, cc, m, Jk + b0, dp->n_max + b0, dp->n_min + b0);
+#endif
+        for (; i < n; ++i) stage_node(dp, k, &g, X, n, i, cc, m, Jk + b0, dp->n_max + b0, dp->n_min + b0);
         /* skipped controls are infeasible: under PT_DP_PENALTY they would
-         * offer the penalty, which the cap below gives as well */
-        if (penalty && best > dp->penalty) best = dp->penalty;
-        Jk[i] = best;
-        dp->n_max[i] = hi;
-        dp->n_min[i] = lo;
+         * offer the penalty, which the cap gives as well */
+        if (penalty)
+            for (i = b0; i < b0 + n; ++i) Jk[i] = Jk[i] > dp->penalty ? dp->penalty : Jk[i];
     }
 }
 

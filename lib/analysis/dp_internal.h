@@ -25,8 +25,13 @@ typedef struct pt_dp_fast_model {
      * are not written (the solver reads costs()). */
     void (*eval)(double *x_next, double *cost, int32_t *infeasible, int32_t stage, const double *xs, int32_t nx,
                  int32_t node0, bool all, void *ud);
-    /* The stage costs of the active controls of stage k when they do not
-     * depend on the state (a NULL member: they do; eval writes them). */
+    /* The backward pass: the next states of stage k at the grid nodes
+     * node0 .. node0+nx-1 for the active controls a = 0..m-1, pair
+     * a*nx + i; NaN where the pair is infeasible, else the value eval
+     * gives, bit for bit. */
+    void (*next_nodes)(double *x_next, int32_t stage, int32_t node0, int32_t nx, void *ud);
+    /* The stage costs of the active controls of stage k: they do not
+     * depend on the state. */
     const double *(*costs)(int32_t stage, void *ud);
     void *ud;
     bool thread_safe; /* eval may run on several threads at once */

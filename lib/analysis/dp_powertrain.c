@@ -55,6 +55,12 @@ typedef struct node_c {
     double voc2, r4d, r4c, h2d, h2c;
 } node_c;
 
+/* The same per-node values as arrays over the grid (node_v, NV_COUNT rows
+ * of n_x), for the next states of many nodes at once (next_nodes); row
+ * NV_R4 + 1 and NV_H2 + 1 are the discharge values, NV_R4 and NV_H2 the
+ * charge values. */
+enum { NV_X, NV_VOC, NV_VOC2, NV_PMAX, NV_PMIN, NV_R4, NV_R4D, NV_H2, NV_H2D, NV_COUNT };
+
 struct pt_dpmodel {
     const pt_powertrain *p;
     const pt_cycle *c;
@@ -82,7 +88,7 @@ struct pt_dpmodel {
     double precompute_s;
     /* grid */
     node_c *nodes;
-    double *node_x;
+    double *node_v; /* NV_COUNT rows of nodes_n; row NV_X: the node states */
     int32_t nodes_n;
     double lo, inv_dx; /* resolved grid for node detection in the callback */
     /* solver of the last DP run */
@@ -276,6 +282,63 @@ static void fast_eval(double *xn, double *cost, int32_t *inf, int32_t k, const d
     }
 }
 
+#if DPM_AVX2
+/* next_nodes four nodes at a time (AVX2): battery_step's operations with
+ * the node constants loaded per node and the control's power broadcast,
+ * so the same bits. Returns the number of nodes done (a multiple of 4). */
+__attribute__((target("avx2"))) static int32_t next_nodes_avx2(const pt_dpmodel *m, const double *apb, int32_t na,
+                                                                int32_t node0, int32_t nx, double *xn)
+{
+    const int32_t n4 = nx & ~3;
+    const size_t ld = (size_t)m->nodes_n;
+    const double *v = m->node_v + node0;
+    const double *vx = v + NV_X * ld, *voc = v + NV_VOC * ld, *voc2 = v + NV_VOC2 * ld;
+    const double *pmax = v + NV_PMAX * ld, *pmin = v + NV_PMIN * ld;
+    const __m256d zero = _mm256_setzero_pd(), kd = _mm256_set1_pd(m->k_dis), kc = _mm256_set1_pd(m->k_chg);
+    const __m256d nan = _mm256_set1_pd((double)NAN);
+    for (int32_t a = 0; a < na; ++a) {
+        const bool dis = apb[a] >= 0.0; /* the resistance by the sign of P */
+        const double *r4 = v + (NV_R4 + dis) * ld, *h2 = v + (NV_H2 + dis) * ld;
+        const __m256d p = _mm256_set1_pd(apb[a]);
+        double *out = xn + (size_t)a * (size_t)nx;
+        for (int32_t i = 0; i < n4; i += 4) {
+            __m256d d = _mm256_sub_pd(_mm256_loadu_pd(voc2 + i), _mm256_mul_pd(_mm256_loadu_pd(r4 + i), p));
+            __m256d bad = _mm256_or_pd(_mm256_or_pd(_mm256_cmp_pd(p, _mm256_loadu_pd(pmax + i), _CMP_GT_OQ),
+                                                    _mm256_cmp_pd(p, _mm256_loadu_pd(pmin + i), _CMP_LT_OQ)),
+                                       _mm256_cmp_pd(d, zero, _CMP_LT_OQ));
+            __m256d cur = _mm256_mul_pd(_mm256_sub_pd(_mm256_loadu_pd(voc + i), _mm256_sqrt_pd(_mm256_max_pd(d, zero))),
+                                        _mm256_loadu_pd(h2 + i));
+            __m256d k = _mm256_blendv_pd(kc, kd, _mm256_cmp_pd(cur, zero, _CMP_GE_OQ));
+            __m256d y = _mm256_add_pd(_mm256_loadu_pd(vx + i), _mm256_mul_pd(cur, k));
+            _mm256_storeu_pd(out + i, _mm256_blendv_pd(y, nan, bad));
+        }
+    }
+    return n4;
+}
+#endif
+
+/* The next states of the active controls of stage k at the grid nodes
+ * node0 .. node0+nx-1, pair a*nx + i, NaN where the battery step is
+ * infeasible (pt_dp_fast_model.next_nodes): battery_step per pair, four
+ * nodes at a time with AVX2 where the processor has it. */
+static void fast_next_nodes(double *xn, int32_t k, int32_t node0, int32_t nx, void *ud)
+{
+    const pt_dpmodel *m = ud;
+    const size_t base = (size_t)k * (size_t)m->n_u;
+    const int32_t na = m->n_act[k];
+    const double *apb = m->apb + base;
+    int32_t i0 = 0;
+#if DPM_AVX2
+    if (m->avx2) i0 = next_nodes_avx2(m, apb, na, node0, nx, xn);
+#endif
+    for (int32_t a = 0; a < na; ++a)
+        for (int32_t i = i0; i < nx; ++i) {
+            double *y = &xn[(size_t)a * (size_t)nx + (size_t)i];
+            const node_c *n = &m->nodes[node0 + i];
+            if (battery_step(m, n, m->node_v[node0 + i], apb[a], y)) *y = (double)NAN;
+        }
+}
+
 /* ---- the public callback route ------------------------------------------- */
 
 int32_t pt_dpmodel_callback(double *x_next, double *cost, int32_t *infeasible, int32_t stage, const double *x,
@@ -306,7 +369,7 @@ int32_t pt_dpmodel_callback(double *x_next, double *cost, int32_t *infeasible, i
         const node_c *nd = &nc;
         double pn = (xi - m->lo) * m->inv_dx + 0.5;
         int32_t in = pn >= 0 && pn < m->nodes_n ? (int32_t)pn : -1;
-        if (in >= 0 && m->node_x[in] == xi) nd = &m->nodes[in];
+        if (in >= 0 && m->node_v[in] == xi) nd = &m->nodes[in];
         else node_at(m->b, xi, &nc);
         infeasible[i] = battery_step(m, nd, xi, m->pb[base + j], &x_next[i]);
     }
@@ -387,7 +450,7 @@ void pt_dpmodel_free(pt_dpmodel *m)
     free_tables(m);
     free_run(m);
     free(m->nodes);
-    free(m->node_x);
+    free(m->node_v);
     pt_dp_free(m->dp);
     free(m);
 }
@@ -783,7 +846,7 @@ static pt_status setup_dp(pt_dpmodel *m)
     if (s == PT_OK && m->progress) s = pt_dp_set_progress(dp, m->progress, m->progress_ud);
     if (s != PT_OK) return s;
     if (m->route == 0) {
-        pt_dp_fast_model fm = {fast_active, fast_eval, fast_costs, m, true};
+        pt_dp_fast_model fm = {fast_active, fast_eval, fast_next_nodes, fast_costs, m, true};
         pt_dp_set_fast_model_(dp, &fm);
     } else {
         s = pt_dp_set_model(dp, pt_dpmodel_callback, m);
@@ -791,16 +854,27 @@ static pt_status setup_dp(pt_dpmodel *m)
     }
     /* per-node battery constants of the grid */
     free(m->nodes);
-    free(m->node_x);
-    m->nodes = malloc((size_t)m->n_x * sizeof *m->nodes);
-    m->node_x = malloc((size_t)m->n_x * sizeof *m->node_x);
-    if (!m->nodes || !m->node_x) return pt_error(PT_E_NOMEM, "dpmodel: out of memory");
+    free(m->node_v);
+    const size_t nx = (size_t)m->n_x;
+    m->nodes = malloc(nx * sizeof *m->nodes);
+    m->node_v = malloc(NV_COUNT * nx * sizeof *m->node_v);
+    if (!m->nodes || !m->node_v) return pt_error(PT_E_NOMEM, "dpmodel: out of memory");
     m->nodes_n = m->n_x;
     m->lo = r_soc_min(m);
     m->inv_dx = (m->n_x - 1) / (r_soc_max(m) - m->lo);
     for (int32_t i = 0; i < m->n_x; ++i) {
-        m->node_x[i] = pt_dp_node_(dp, i);
-        node_at(m->b, m->node_x[i], &m->nodes[i]);
+        const node_c *n = &m->nodes[i];
+        double *v = m->node_v + i;
+        v[NV_X * nx] = pt_dp_node_(dp, i);
+        node_at(m->b, v[NV_X * nx], &m->nodes[i]);
+        v[NV_VOC * nx] = n->voc;
+        v[NV_VOC2 * nx] = n->voc2;
+        v[NV_PMAX * nx] = n->pmax;
+        v[NV_PMIN * nx] = n->pmin;
+        v[NV_R4 * nx] = n->r4c;
+        v[NV_R4D * nx] = n->r4d;
+        v[NV_H2 * nx] = n->h2c;
+        v[NV_H2D * nx] = n->h2d;
     }
     return PT_OK;
 }
@@ -848,7 +922,7 @@ pt_status pt_dpmodel_solve(pt_dpmodel *m)
     m->fig[PT_DPM_ECMS_ITERATIONS] = 0;
     m->fig[PT_DPM_THREADS_USED] = pt_dp_workers_(m->dp);
     m->fig[PT_DPM_MEMORY_BYTES] = (double)(sizeof *m + m->table_bytes + dp_bytes + run_bytes(m) +
-                                           (size_t)m->n_x * (sizeof(node_c) + sizeof(double)));
+                                           (size_t)m->n_x * (sizeof(node_c) + NV_COUNT * sizeof(double)));
     m->have_run = true;
     return PT_OK;
 }

@@ -6,7 +6,11 @@
  * model route and the same model through the public callback) and one and
  * two threads, which must agree bit for bit.
  *
- *   bench_dpmodel [POWERTRAIN_DIR]   (default: tests/data/powertrains of the source tree) */
+ *   bench_dpmodel [POWERTRAIN_DIR]   (default: tests/data/powertrains of the source tree)
+ *
+ * One case, built-in route, one thread, for profiling (callgrind):
+ *   bench_dpmodel POWERTRAIN_DIR --one udds|wltc|wltc6 SOC_POINTS SPLITS GEAR SOLVES
+ * prints the best solve time, the fuel and a checksum of the SOC trajectory. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -46,6 +50,18 @@ static pt_cycle *head(const char *name, size_t steps)
     free(v);
     return h;
 }
+
+/* the 6-gear case: p2_simple with a 6-speed gearbox */
+static const char *const six = "{\"type\": \"powertrain\", \"architecture\": \"p2\","
+                               "\"vehicle\": {\"mass_kg\": 1400, \"wheel_radius_m\": 0.33, \"wheel_inertia_kg_m2\": 3.0,"
+                               "\"drag_coefficient\": 0.33, \"frontal_area_m2\": 2.6, \"rolling_resistance_coefficient\": 0.01},"
+                               "\"engine\": {\"builtin\": \"engine_ci60_mercedes_1p7l\"},"
+                               "\"motor\": {\"rated_power_w\": 30000, \"peak_power_w\": 50000, \"base_speed_rad_s\": 200,"
+                               "\"max_speed_rad_s\": 700, \"efficiency\": 0.92, \"inertia_kg_m2\": 0.05},"
+                               "\"battery\": {\"builtin\": \"battery_li7_saft\", \"modules_in_series\": 30},"
+                               "\"clutch\": {\"torque_capacity_nm\": 400},"
+                               "\"gearbox\": {\"ratios\": [3.6, 2.2, 1.5, 1.15, 0.9, 0.75], \"final_drive_ratio\": 3.9,"
+                               "\"efficiency\": 0.96}, \"accessories\": {\"mechanical_w\": 500, \"electrical_w\": 200}}";
 
 typedef struct result {
     double fuel, best_s, pre_s, mem, evals;
@@ -170,9 +186,61 @@ static void ecms_compare(pt_powertrain *p, const char *cycle, double kp)
     pt_cycle_free(c);
 }
 
+/* --one: a single case on the built-in route, one thread. */
+static int one_case(char **argv)
+{
+    const char *cyc = argv[0];
+    int nx = atoi(argv[1]), ns = atoi(argv[2]), gear = atoi(argv[3]), reps = atoi(argv[4]);
+    pt_powertrain *p = NULL;
+    if (strcmp(cyc, "wltc6") == 0) {
+        if (pt_powertrain_new_from_json(&p, six, strlen(six)) != PT_OK) {
+            fprintf(stderr, "bench_dpmodel: %s\n", pt_last_error());
+            return 1;
+        }
+    } else {
+        p = load("p2_simple.json");
+    }
+    pt_cycle *c = NULL;
+    if (strcmp(cyc, "udds") == 0) c = head("UDDS", 661);
+    else pt_cycle_new_builtin(&c, "WLTC_3b");
+    pt_dpmodel *m;
+    pt_dpmodel_new(&m, p, c);
+    pt_dpmodel_set_param(m, PT_DPM_SOC_POINTS, nx);
+    pt_dpmodel_set_param(m, PT_DPM_SPLIT_POINTS, ns);
+    pt_dpmodel_set_param(m, PT_DPM_GEAR, gear);
+    pt_dpmodel_set_param(m, PT_DPM_SOC_MIN, 0.4);
+    pt_dpmodel_set_param(m, PT_DPM_SOC_MAX, 0.8);
+    pt_dpmodel_set_param(m, PT_DPM_SOC_INITIAL, 0.6);
+    result r = {0};
+    int ok = solve(&r, m, 0, 1, reps);
+    if (ok) {
+        size_t n = pt_cycle_sample_count(c);
+        unsigned long long h = 1469598103934665603ull;
+        for (size_t i = 0; i < n; ++i) {
+            unsigned long long b;
+            memcpy(&b, &r.soc[i], sizeof b);
+            h = (h ^ b) * 1099511628211ull;
+        }
+        printf("%s %d x %d gear %d: %.3f ms  %.2f ns/eval  fuel %.17g g  soc checksum %016llx\n", cyc, nx, ns, gear,
+               r.best_s * 1e3, r.best_s * 1e9 / r.evals, r.fuel, h);
+    }
+    free(r.soc);
+    pt_dpmodel_free(m);
+    pt_cycle_free(c);
+    pt_powertrain_free(p);
+    return ok ? 0 : 1;
+}
+
 int main(int argc, char **argv)
 {
     if (argc > 1) dir = argv[1];
+    if (argc > 2 && strcmp(argv[2], "--one") == 0) {
+        if (argc != 8) {
+            fprintf(stderr, "usage: bench_dpmodel DIR --one udds|wltc|wltc6 SOC_POINTS SPLITS GEAR SOLVES\n");
+            return 2;
+        }
+        return one_case(argv + 3);
+    }
     pt_powertrain *p2 = load("p2_simple.json");
     pt_cycle *u661 = head("UDDS", 661), *wltc;
     pt_cycle_new_builtin(&wltc, "WLTC_3b");
@@ -182,17 +250,6 @@ int main(int argc, char **argv)
     case_run("p2_simple, UDDS first 661 s, gear 4 fixed", p2, u661, 61, 21, 4, 5, 20, 15);
     case_run("p2_simple, WLTC 3b, 201 SOC x 41 splits x every gear (PT_DPM_GEAR = 0)", p2, wltc, 201, 41, 0, 1000,
              0, 3);
-    /* the 6-gear case: p2_simple with a 6-speed gearbox */
-    const char *six = "{\"type\": \"powertrain\", \"architecture\": \"p2\","
-                      "\"vehicle\": {\"mass_kg\": 1400, \"wheel_radius_m\": 0.33, \"wheel_inertia_kg_m2\": 3.0,"
-                      "\"drag_coefficient\": 0.33, \"frontal_area_m2\": 2.6, \"rolling_resistance_coefficient\": 0.01},"
-                      "\"engine\": {\"builtin\": \"engine_ci60_mercedes_1p7l\"},"
-                      "\"motor\": {\"rated_power_w\": 30000, \"peak_power_w\": 50000, \"base_speed_rad_s\": 200,"
-                      "\"max_speed_rad_s\": 700, \"efficiency\": 0.92, \"inertia_kg_m2\": 0.05},"
-                      "\"battery\": {\"builtin\": \"battery_li7_saft\", \"modules_in_series\": 30},"
-                      "\"clutch\": {\"torque_capacity_nm\": 400},"
-                      "\"gearbox\": {\"ratios\": [3.6, 2.2, 1.5, 1.15, 0.9, 0.75], \"final_drive_ratio\": 3.9,"
-                      "\"efficiency\": 0.96}, \"accessories\": {\"mechanical_w\": 500, \"electrical_w\": 200}}";
     pt_powertrain *p6 = NULL;
     if (pt_powertrain_new_from_json(&p6, six, strlen(six)) != PT_OK) {
         fprintf(stderr, "bench_dpmodel: %s\n", pt_last_error());
