@@ -591,11 +591,15 @@ __attribute__((target("avx2"))) static int32_t stage_nodes_avx2(const pt_dp *dp,
             /* node index (truncation, as the cast); 0 in lanes outside */
             const __m128i q = _mm256_cvttpd_epi32(_mm256_and_pd(p, in));
             const __m256d t = _mm256_sub_pd(p, _mm256_cvtepi32_pd(q));
-            /* (J[q], J[q+1]) of each lane in one load: [ja0 jb0 ja2 jb2], [ja1 jb1 ja3 jb3] */
-            const __m256d j02 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(g->J + _mm_cvtsi128_si32(q))),
-                                                     _mm_loadu_pd(g->J + _mm_extract_epi32(q, 2)), 1);
-            const __m256d j13 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(g->J + _mm_extract_epi32(q, 1))),
-                                                     _mm_loadu_pd(g->J + _mm_extract_epi32(q, 3)), 1);
+            /* (J[q], J[q+1]) of each lane in one load: [ja0 jb0 ja2 jb2], [ja1 jb1 ja3 jb3]
+             * (the indices are >= 0: unsigned, no sign extension) */
+            const double *J = g->J;
+            const __m256d j02 = _mm256_insertf128_pd(
+                _mm256_castpd128_pd256(_mm_loadu_pd(J + (uint32_t)_mm_cvtsi128_si32(q))),
+                _mm_loadu_pd(J + (uint32_t)_mm_extract_epi32(q, 2)), 1);
+            const __m256d j13 = _mm256_insertf128_pd(
+                _mm256_castpd128_pd256(_mm_loadu_pd(J + (uint32_t)_mm_extract_epi32(q, 1))),
+                _mm_loadu_pd(J + (uint32_t)_mm_extract_epi32(q, 3)), 1);
             const __m256d ja = _mm256_unpacklo_pd(j02, j13), jb = _mm256_unpackhi_pd(j02, j13);
             const __m256d ok =
                 _mm256_and_pd(in, _mm256_and_pd(_mm256_cmp_pd(ja, inf, _CMP_LT_OQ), _mm256_cmp_pd(jb, inf, _CMP_LT_OQ)));
