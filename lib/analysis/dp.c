@@ -580,12 +580,43 @@ __attribute__((target("avx2"))) static int32_t stage_nodes_avx2(const pt_dp *dp,
     const __m256d inf = _mm256_set1_pd(HUGE_VAL), ninf = _mm256_set1_pd(-HUGE_VAL);
     int32_t i = 0;
     for (; i + 4 <= n; i += 4) {
-        __m256d vb = inf, vh = ninf, vl = inf;
-        for (int32_t a = 0; a < m; ++a) {
-            const double *xa = X + (size_t)a * (size_t)n + (size_t)i;
+        /* the extremes, two controls a step (a maximum, a minimum are exact
+         * in any order) */
+        __m256d vb = inf, vh = ninf, vl = inf, vh1 = ninf, vl1 = inf;
+        const double *xi = X + i;
+        int32_t a = 0;
+        for (; a + 2 <= m; a += 2) {
+            const __m256d x0 = _mm256_loadu_pd(xi + (size_t)a * (size_t)n);
+            const __m256d x1 = _mm256_loadu_pd(xi + (size_t)(a + 1) * (size_t)n);
+            vh = _mm256_max_pd(x0, vh); /* xn > vh ? xn : vh: NaN keeps vh */
+            vl = _mm256_min_pd(x0, vl);
+            vh1 = _mm256_max_pd(x1, vh1);
+            vl1 = _mm256_min_pd(x1, vl1);
+        }
+        if (a < m) {
+            const __m256d x0 = _mm256_loadu_pd(xi + (size_t)a * (size_t)n);
+            vh = _mm256_max_pd(x0, vh);
+            vl = _mm256_min_pd(x0, vl);
+        }
+        vh = _mm256_max_pd(vh1, vh);
+        vl = _mm256_min_pd(vl1, vl);
+        _mm256_storeu_pd(hi + i, vh);
+        _mm256_storeu_pd(lo + i, vl);
+        /* nodes whose feasible next states are all below the low line or
+         * all above the high line, and off the interpolation range (p is
+         * monotone in xn): +inf without the interpolation (often a third
+         * of the grid) */
+        const __m256d ph = _mm256_mul_pd(_mm256_sub_pd(vh, x_min), inv_dx);
+        const __m256d pl = _mm256_mul_pd(_mm256_sub_pd(vl, x_min), inv_dx);
+        const __m256d below = _mm256_and_pd(_mm256_cmp_pd(vh, x_lo, _CMP_LT_OQ), _mm256_cmp_pd(ph, p_lo, _CMP_LT_OQ));
+        const __m256d above = _mm256_and_pd(_mm256_cmp_pd(vl, x_hi, _CMP_GT_OQ), _mm256_cmp_pd(pl, p_hi, _CMP_GE_OQ));
+        if (_mm256_movemask_pd(_mm256_or_pd(below, above)) == 15) {
+            _mm256_storeu_pd(best + i, inf);
+            continue;
+        }
+        for (a = 0; a < m; ++a) {
+            const double *xa = xi + (size_t)a * (size_t)n;
             const __m256d xn = _mm256_loadu_pd(xa);
-            vh = _mm256_max_pd(xn, vh); /* xn > vh ? xn : vh: NaN keeps vh */
-            vl = _mm256_min_pd(xn, vl);
             const __m256d p = _mm256_mul_pd(_mm256_sub_pd(xn, x_min), inv_dx);
             const __m256d in = _mm256_and_pd(_mm256_cmp_pd(p, p_lo, _CMP_GE_OQ), _mm256_cmp_pd(p, p_hi, _CMP_LT_OQ));
             /* node index (truncation, as the cast); 0 in lanes outside */
@@ -620,8 +651,6 @@ __attribute__((target("avx2"))) static int32_t stage_nodes_avx2(const pt_dp *dp,
             }
         }
         _mm256_storeu_pd(best + i, vb);
-        _mm256_storeu_pd(hi + i, vh);
-        _mm256_storeu_pd(lo + i, vl);
     }
     return i;
 }
