@@ -156,8 +156,25 @@ static inline int32_t battery_step(const pt_dpmodel *m, const node_c *n, double 
 }
 
 #if DPM_AVX2
-/* battery_row four at a time (AVX2, chosen at run time); the same
- * operations as battery_step, so the same bits. */
+/* battery_step on four lanes (AVX2): the next states from x with terminal
+ * powers p and the node constants of each lane (r4, h2 those of the sign
+ * of p), *bad the lanes beyond the limits. The same operations as
+ * battery_step, so the same bits. */
+__attribute__((target("avx2"))) static inline __m256d battery_step4(__m256d x, __m256d p, __m256d voc, __m256d voc2,
+                                                                     __m256d r4, __m256d h2, __m256d pmax,
+                                                                     __m256d pmin, __m256d kd, __m256d kc,
+                                                                     __m256d *bad)
+{
+    const __m256d zero = _mm256_setzero_pd();
+    const __m256d d = _mm256_sub_pd(voc2, _mm256_mul_pd(r4, p));
+    *bad = _mm256_or_pd(_mm256_or_pd(_mm256_cmp_pd(p, pmax, _CMP_GT_OQ), _mm256_cmp_pd(p, pmin, _CMP_LT_OQ)),
+                        _mm256_cmp_pd(d, zero, _CMP_LT_OQ));
+    const __m256d i = _mm256_mul_pd(_mm256_sub_pd(voc, _mm256_sqrt_pd(_mm256_max_pd(d, zero))), h2);
+    const __m256d k = _mm256_blendv_pd(kc, kd, _mm256_cmp_pd(i, zero, _CMP_GE_OQ));
+    return _mm256_add_pd(x, _mm256_mul_pd(i, k));
+}
+
+/* battery_row four controls at a time (AVX2, chosen at run time). */
 __attribute__((target("avx2"))) static int32_t battery_row_avx2(const pt_dpmodel *m, const node_c *n, double x,
                                                                  const double *pb, int32_t na, double *xn,
                                                                  int32_t *inf)
@@ -168,16 +185,10 @@ __attribute__((target("avx2"))) static int32_t battery_row_avx2(const pt_dpmodel
     const __m256d h2c = _mm256_set1_pd(n->h2c), vvoc = _mm256_set1_pd(n->voc), vvoc2 = _mm256_set1_pd(n->voc2);
     const __m256d zero = _mm256_setzero_pd(), kd = _mm256_set1_pd(m->k_dis), kc = _mm256_set1_pd(m->k_chg);
     for (; a + 4 <= na; a += 4) {
-        __m256d p = _mm256_loadu_pd(pb + a);
-        __m256d dis = _mm256_cmp_pd(p, zero, _CMP_GE_OQ);
-        __m256d r4 = _mm256_blendv_pd(r4c, r4d, dis);
-        __m256d h2 = _mm256_blendv_pd(h2c, h2d, dis);
-        __m256d d = _mm256_sub_pd(vvoc2, _mm256_mul_pd(r4, p));
-        __m256d bad = _mm256_or_pd(_mm256_or_pd(_mm256_cmp_pd(p, vpmax, _CMP_GT_OQ), _mm256_cmp_pd(p, vpmin, _CMP_LT_OQ)),
-                                   _mm256_cmp_pd(d, zero, _CMP_LT_OQ));
-        __m256d i = _mm256_mul_pd(_mm256_sub_pd(vvoc, _mm256_sqrt_pd(_mm256_max_pd(d, zero))), h2);
-        __m256d k = _mm256_blendv_pd(kc, kd, _mm256_cmp_pd(i, zero, _CMP_GE_OQ));
-        __m256d y = _mm256_add_pd(vx, _mm256_mul_pd(i, k));
+        const __m256d p = _mm256_loadu_pd(pb + a), dis = _mm256_cmp_pd(p, zero, _CMP_GE_OQ);
+        __m256d bad;
+        const __m256d y = battery_step4(vx, p, vvoc, vvoc2, _mm256_blendv_pd(r4c, r4d, dis),
+                                        _mm256_blendv_pd(h2c, h2d, dis), vpmax, vpmin, kd, kc, &bad);
         _mm256_storeu_pd(xn + a, _mm256_blendv_pd(y, vx, bad));
         int mask = _mm256_movemask_pd(bad);
         inf[a] = (mask & 1) ? PT_OP_BATTERY_LIMIT : 0;
@@ -283,9 +294,9 @@ static void fast_eval(double *xn, double *cost, int32_t *inf, int32_t k, const d
 }
 
 #if DPM_AVX2
-/* next_nodes four nodes at a time (AVX2): battery_step's operations with
- * the node constants loaded per node and the control's power broadcast,
- * so the same bits. Returns the number of nodes done (a multiple of 4). */
+/* next_nodes four nodes at a time (AVX2): battery_step4 with the node
+ * constants loaded per node and the control's power broadcast. Returns
+ * the number of nodes done (a multiple of 4). */
 __attribute__((target("avx2"))) static int32_t next_nodes_avx2(const pt_dpmodel *m, const double *apb, int32_t na,
                                                                 int32_t node0, int32_t nx, double *xn)
 {
@@ -294,22 +305,18 @@ __attribute__((target("avx2"))) static int32_t next_nodes_avx2(const pt_dpmodel 
     const double *v = m->node_v + node0;
     const double *vx = v + NV_X * ld, *voc = v + NV_VOC * ld, *voc2 = v + NV_VOC2 * ld;
     const double *pmax = v + NV_PMAX * ld, *pmin = v + NV_PMIN * ld;
-    const __m256d zero = _mm256_setzero_pd(), kd = _mm256_set1_pd(m->k_dis), kc = _mm256_set1_pd(m->k_chg);
-    const __m256d nan = _mm256_set1_pd((double)NAN);
+    const __m256d kd = _mm256_set1_pd(m->k_dis), kc = _mm256_set1_pd(m->k_chg), nan = _mm256_set1_pd((double)NAN);
     for (int32_t a = 0; a < na; ++a) {
         const bool dis = apb[a] >= 0.0; /* the resistance by the sign of P */
         const double *r4 = v + (NV_R4 + dis) * ld, *h2 = v + (NV_H2 + dis) * ld;
         const __m256d p = _mm256_set1_pd(apb[a]);
         double *out = xn + (size_t)a * (size_t)nx;
         for (int32_t i = 0; i < n4; i += 4) {
-            __m256d d = _mm256_sub_pd(_mm256_loadu_pd(voc2 + i), _mm256_mul_pd(_mm256_loadu_pd(r4 + i), p));
-            __m256d bad = _mm256_or_pd(_mm256_or_pd(_mm256_cmp_pd(p, _mm256_loadu_pd(pmax + i), _CMP_GT_OQ),
-                                                    _mm256_cmp_pd(p, _mm256_loadu_pd(pmin + i), _CMP_LT_OQ)),
-                                       _mm256_cmp_pd(d, zero, _CMP_LT_OQ));
-            __m256d cur = _mm256_mul_pd(_mm256_sub_pd(_mm256_loadu_pd(voc + i), _mm256_sqrt_pd(_mm256_max_pd(d, zero))),
-                                        _mm256_loadu_pd(h2 + i));
-            __m256d k = _mm256_blendv_pd(kc, kd, _mm256_cmp_pd(cur, zero, _CMP_GE_OQ));
-            __m256d y = _mm256_add_pd(_mm256_loadu_pd(vx + i), _mm256_mul_pd(cur, k));
+            __m256d bad;
+            const __m256d y = battery_step4(_mm256_loadu_pd(vx + i), p, _mm256_loadu_pd(voc + i),
+                                            _mm256_loadu_pd(voc2 + i), _mm256_loadu_pd(r4 + i),
+                                            _mm256_loadu_pd(h2 + i), _mm256_loadu_pd(pmax + i),
+                                            _mm256_loadu_pd(pmin + i), kd, kc, &bad);
             _mm256_storeu_pd(out + i, _mm256_blendv_pd(y, nan, bad));
         }
     }
