@@ -519,8 +519,10 @@ typedef struct stage_job {
 #endif
 
 /* Nodes of a sub-block: its next states (every active control) take about
- * this many bytes, so that they stay in L1 between the model and the minimum. */
-#define DP_FAST_BLOCK_BYTES 16384
+ * this many bytes, in L1 between the model and the minimum (measured 8 to
+ * 64 KiB: smaller blocks pay loop overhead with many controls, 64 KiB is
+ * no faster). */
+#define DP_FAST_BLOCK_BYTES 32768
 
 /* cost_to_go()'s inline case at one stage, its values held in registers:
  * nodes i_lo..i_hi (p_lo, p_hi; empty outside boundary-line mode) and the
