@@ -568,7 +568,7 @@ static void stage_node(const pt_dp *dp, int32_t k, const dp_ctg *g, const double
 
 #if DP_AVX2
 /* stage_node for four nodes at a time (AVX2): per control one vector of
- * next states, the interpolation nodes gathered; lanes that need
+ * next states, the interpolation nodes loaded by index; lanes that need
  * cost_to_go_slow() (rare: next to a boundary line, or an infinite node)
  * take it one by one. The same operations in the same order per node, so
  * the same bits. Returns the number of nodes done (a multiple of 4). */
