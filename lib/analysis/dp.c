@@ -572,9 +572,9 @@ static void stage_node(const pt_dp *dp, int32_t k, const dp_ctg *g, const double
  * cost_to_go_slow() (rare: next to a boundary line, or an infinite node)
  * take it one by one. The same operations in the same order per node, so
  * the same bits. Returns the number of nodes done (a multiple of 4). */
-__attribute__((target("avx2"))) static int32_t stage_nodes_avx2(const pt_dp *dp, int32_t k, const dp_ctg *g,
-                                                                 const double *X, int32_t n, const double *cc,
-                                                                 int32_t m, double *best, double *hi, double *lo)
+__attribute__((target("avx2"), always_inline)) static inline int32_t
+stage_nodes_avx2_(const pt_dp *dp, int32_t k, const dp_ctg *g, const double *X, int32_t n, const double *cc, int32_t m,
+                  double *best, double *hi, double *lo, const bool finite)
 {
     const __m256d x_min = _mm256_set1_pd(g->x_min), inv_dx = _mm256_set1_pd(g->inv_dx);
     const __m256d p_lo = _mm256_set1_pd(g->p_lo), p_hi = _mm256_set1_pd(g->p_hi);
@@ -634,13 +634,17 @@ __attribute__((target("avx2"))) static int32_t stage_nodes_avx2(const pt_dp *dp,
                 _mm256_castpd128_pd256(_mm_loadu_pd(J + (uint32_t)_mm_extract_epi32(q, 1))),
                 _mm_loadu_pd(J + (uint32_t)_mm_extract_epi32(q, 3)), 1);
             const __m256d ja = _mm256_unpacklo_pd(j02, j13), jb = _mm256_unpackhi_pd(j02, j13);
-            const __m256d ok =
-                _mm256_and_pd(in, _mm256_and_pd(_mm256_cmp_pd(ja, inf, _CMP_LT_OQ), _mm256_cmp_pd(jb, inf, _CMP_LT_OQ)));
-            const __m256d c = _mm256_add_pd(_mm256_set1_pd(cc[a]),
+            /* the inline case: both nodes finite (known for the whole range when `finite`) */
+            const __m256d ok = finite ? in
+                                      : _mm256_and_pd(in, _mm256_and_pd(_mm256_cmp_pd(ja, inf, _CMP_LT_OQ),
+                                                                        _mm256_cmp_pd(jb, inf, _CMP_LT_OQ)));
+            const __m256d c = _mm256_add_pd(_mm256_broadcast_sd(cc + a),
                                             _mm256_add_pd(ja, _mm256_mul_pd(t, _mm256_sub_pd(jb, ja))));
             vb = _mm256_min_pd(_mm256_blendv_pd(inf, c, ok), vb); /* c < vb ? c : vb */
             const __m256d inside = _mm256_and_pd(_mm256_cmp_pd(xn, x_lo, _CMP_GE_OQ), _mm256_cmp_pd(xn, x_hi, _CMP_LE_OQ));
-            const int slow = _mm256_movemask_pd(_mm256_andnot_pd(ok, _mm256_or_pd(in, inside)));
+            /* the slow path: not the inline case, but in range or inside the lines */
+            const int slow = _mm256_movemask_pd(finite ? _mm256_andnot_pd(in, inside)
+                                                       : _mm256_andnot_pd(ok, _mm256_or_pd(in, inside)));
             if (slow) {
                 double v[4];
                 _mm256_storeu_pd(v, vb);
@@ -655,6 +659,18 @@ __attribute__((target("avx2"))) static int32_t stage_nodes_avx2(const pt_dp *dp,
         _mm256_storeu_pd(best + i, vb);
     }
     return i;
+}
+
+/* stage_nodes_avx2_ specialised: `finite` tells that the cost-to-go is
+ * finite at every node i_lo..i_hi of stage k+1 (the usual case), so the
+ * inline case needs no test of the two nodes. */
+__attribute__((target("avx2"))) static int32_t stage_nodes_avx2(const pt_dp *dp, int32_t k, const dp_ctg *g,
+                                                                 const double *X, int32_t n, const double *cc,
+                                                                 int32_t m, double *best, double *hi, double *lo,
+                                                                 bool finite)
+{
+    return finite ? stage_nodes_avx2_(dp, k, g, X, n, cc, m, best, hi, lo, true)
+                  : stage_nodes_avx2_(dp, k, g, X, n, cc, m, best, hi, lo, false);
 }
 #endif
 
@@ -683,13 +699,16 @@ static void stage_block_fast(pt_dp *dp, int32_t k, int32_t i0, int32_t nb)
     bs = bs < 4 ? 4 : bs & ~3;
 #if DP_AVX2
     const bool avx2 = __builtin_cpu_supports("avx2");
+    bool finite = true; /* the cost-to-go at the nodes of the inline case */
+    if (lines)
+        for (int32_t i = dp->i_lo[k + 1]; i <= dp->i_hi[k + 1]; ++i) finite = finite && g.J[i] < HUGE_VAL;
 #endif
     for (int32_t b0 = i0; b0 < i0 + nb; b0 += bs) {
         const int32_t n = b0 + bs <= i0 + nb ? bs : i0 + nb - b0;
         if (m > 0) dp->fast.next_nodes(X, k, b0, n, dp->fast.ud);
         int32_t i = 0;
 #if DP_AVX2
-        if (avx2) i = stage_nodes_avx2(dp, k, &g, X, n, cc, m, Jk + b0, dp->n_max + b0, dp->n_min + b0);
+        if (avx2) i = stage_nodes_avx2(dp, k, &g, X, n, cc, m, Jk + b0, dp->n_max + b0, dp->n_min + b0, finite);
 #endif
         for (; i < n; ++i) stage_node(dp, k, &g, X, n, i, cc, m, Jk + b0, dp->n_max + b0, dp->n_min + b0);
         /* skipped controls are infeasible: under PT_DP_PENALTY they would
