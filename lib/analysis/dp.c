@@ -572,6 +572,60 @@ static void stage_node(const pt_dp *dp, int32_t k, const dp_ctg *g, const double
  * cost_to_go_slow() (rare: next to a boundary line, or an infinite node)
  * take it one by one. The same operations in the same order per node, so
  * the same bits. Returns the number of nodes done (a multiple of 4). */
+/* The stage's values of dp_ctg in vectors. */
+typedef struct dp_ctg4 {
+    __m256d x_min, inv_dx, p_lo, p_hi, x_lo, x_hi;
+} dp_ctg4;
+
+/* One control (next states xa[0..4), cost *ca) into the minima vb of four
+ * nodes: cost_to_go()'s inline case with masks; lanes that need
+ * cost_to_go_slow() take it one by one. */
+__attribute__((target("avx2"), always_inline)) static inline __m256d
+ctg_step_avx2(const pt_dp *dp, int32_t k, const dp_ctg4 *v, const double *J, const double *xa, const double *ca,
+              __m256d vb, const bool finite)
+{
+    const __m256d inf = _mm256_set1_pd(HUGE_VAL);
+    const __m256d x_min = v->x_min, inv_dx = v->inv_dx, p_lo = v->p_lo, p_hi = v->p_hi, x_lo = v->x_lo,
+                  x_hi = v->x_hi;
+    const __m256d xn = _mm256_loadu_pd(xa);
+    const __m256d p = _mm256_mul_pd(_mm256_sub_pd(xn, x_min), inv_dx);
+    const __m256d in = _mm256_and_pd(_mm256_cmp_pd(p, p_lo, _CMP_GE_OQ), _mm256_cmp_pd(p, p_hi, _CMP_LT_OQ));
+    /* node index (truncation, as the cast); 0 in lanes outside */
+    const __m128i q = _mm256_cvttpd_epi32(_mm256_and_pd(p, in));
+    const __m256d t = _mm256_sub_pd(p, _mm256_cvtepi32_pd(q));
+    /* (J[q], J[q+1]) of each lane in one load: [ja0 jb0 ja2 jb2], [ja1 jb1 ja3 jb3]
+     * (the indices are >= 0: unsigned, no sign extension) */
+    const __m256d j02 = _mm256_insertf128_pd(
+        _mm256_castpd128_pd256(_mm_loadu_pd(J + (uint32_t)_mm_cvtsi128_si32(q))),
+        _mm_loadu_pd(J + (uint32_t)_mm_extract_epi32(q, 2)), 1);
+    const __m256d j13 = _mm256_insertf128_pd(
+        _mm256_castpd128_pd256(_mm_loadu_pd(J + (uint32_t)_mm_extract_epi32(q, 1))),
+        _mm_loadu_pd(J + (uint32_t)_mm_extract_epi32(q, 3)), 1);
+    const __m256d ja = _mm256_unpacklo_pd(j02, j13), jb = _mm256_unpackhi_pd(j02, j13);
+    /* the inline case: both nodes finite (known for the whole range when `finite`) */
+    const __m256d ok = finite ? in
+                              : _mm256_and_pd(in, _mm256_and_pd(_mm256_cmp_pd(ja, inf, _CMP_LT_OQ),
+                                                                _mm256_cmp_pd(jb, inf, _CMP_LT_OQ)));
+    const __m256d c = _mm256_add_pd(_mm256_broadcast_sd(ca),
+                                    _mm256_add_pd(ja, _mm256_mul_pd(t, _mm256_sub_pd(jb, ja))));
+    vb = _mm256_min_pd(_mm256_blendv_pd(inf, c, ok), vb); /* c < vb ? c : vb */
+    const __m256d inside = _mm256_and_pd(_mm256_cmp_pd(xn, x_lo, _CMP_GE_OQ), _mm256_cmp_pd(xn, x_hi, _CMP_LE_OQ));
+    /* the slow path: not the inline case, but in range or inside the lines */
+    const int slow = _mm256_movemask_pd(finite ? _mm256_andnot_pd(in, inside)
+                                               : _mm256_andnot_pd(ok, _mm256_or_pd(in, inside)));
+    if (slow) {
+        double b[4];
+        _mm256_storeu_pd(b, vb);
+        for (int r = 0; r < 4; ++r)
+            if (slow >> r & 1) {
+                const double cs = *ca + cost_to_go_slow(dp, k + 1, xa[r]);
+                b[r] = cs < b[r] ? cs : b[r];
+            }
+        vb = _mm256_loadu_pd(b);
+    }
+    return vb;
+}
+
 __attribute__((target("avx2"), always_inline)) static inline int32_t
 stage_nodes_avx2_(const pt_dp *dp, int32_t k, const dp_ctg *g, const double *X, int32_t n, const double *cc, int32_t m,
                   double *best, double *hi, double *lo, const bool finite)
@@ -580,6 +634,7 @@ stage_nodes_avx2_(const pt_dp *dp, int32_t k, const dp_ctg *g, const double *X, 
     const __m256d p_lo = _mm256_set1_pd(g->p_lo), p_hi = _mm256_set1_pd(g->p_hi);
     const __m256d x_lo = _mm256_set1_pd(g->x_lo), x_hi = _mm256_set1_pd(g->x_hi);
     const __m256d inf = _mm256_set1_pd(HUGE_VAL), ninf = _mm256_set1_pd(-HUGE_VAL);
+    const dp_ctg4 v = {x_min, inv_dx, p_lo, p_hi, x_lo, x_hi};
     int32_t i = 0;
     for (; i + 4 <= n; i += 4) {
         /* the extremes, two controls a step (a maximum, a minimum are exact
@@ -616,46 +671,14 @@ stage_nodes_avx2_(const pt_dp *dp, int32_t k, const dp_ctg *g, const double *X, 
             _mm256_storeu_pd(best + i, inf);
             continue;
         }
-        for (a = 0; a < m; ++a) {
-            const double *xa = xi + (size_t)a * (size_t)n;
-            const __m256d xn = _mm256_loadu_pd(xa);
-            const __m256d p = _mm256_mul_pd(_mm256_sub_pd(xn, x_min), inv_dx);
-            const __m256d in = _mm256_and_pd(_mm256_cmp_pd(p, p_lo, _CMP_GE_OQ), _mm256_cmp_pd(p, p_hi, _CMP_LT_OQ));
-            /* node index (truncation, as the cast); 0 in lanes outside */
-            const __m128i q = _mm256_cvttpd_epi32(_mm256_and_pd(p, in));
-            const __m256d t = _mm256_sub_pd(p, _mm256_cvtepi32_pd(q));
-            /* (J[q], J[q+1]) of each lane in one load: [ja0 jb0 ja2 jb2], [ja1 jb1 ja3 jb3]
-             * (the indices are >= 0: unsigned, no sign extension) */
-            const double *J = g->J;
-            const __m256d j02 = _mm256_insertf128_pd(
-                _mm256_castpd128_pd256(_mm_loadu_pd(J + (uint32_t)_mm_cvtsi128_si32(q))),
-                _mm_loadu_pd(J + (uint32_t)_mm_extract_epi32(q, 2)), 1);
-            const __m256d j13 = _mm256_insertf128_pd(
-                _mm256_castpd128_pd256(_mm_loadu_pd(J + (uint32_t)_mm_extract_epi32(q, 1))),
-                _mm_loadu_pd(J + (uint32_t)_mm_extract_epi32(q, 3)), 1);
-            const __m256d ja = _mm256_unpacklo_pd(j02, j13), jb = _mm256_unpackhi_pd(j02, j13);
-            /* the inline case: both nodes finite (known for the whole range when `finite`) */
-            const __m256d ok = finite ? in
-                                      : _mm256_and_pd(in, _mm256_and_pd(_mm256_cmp_pd(ja, inf, _CMP_LT_OQ),
-                                                                        _mm256_cmp_pd(jb, inf, _CMP_LT_OQ)));
-            const __m256d c = _mm256_add_pd(_mm256_broadcast_sd(cc + a),
-                                            _mm256_add_pd(ja, _mm256_mul_pd(t, _mm256_sub_pd(jb, ja))));
-            vb = _mm256_min_pd(_mm256_blendv_pd(inf, c, ok), vb); /* c < vb ? c : vb */
-            const __m256d inside = _mm256_and_pd(_mm256_cmp_pd(xn, x_lo, _CMP_GE_OQ), _mm256_cmp_pd(xn, x_hi, _CMP_LE_OQ));
-            /* the slow path: not the inline case, but in range or inside the lines */
-            const int slow = _mm256_movemask_pd(finite ? _mm256_andnot_pd(in, inside)
-                                                       : _mm256_andnot_pd(ok, _mm256_or_pd(in, inside)));
-            if (slow) {
-                double v[4];
-                _mm256_storeu_pd(v, vb);
-                for (int r = 0; r < 4; ++r)
-                    if (slow >> r & 1) {
-                        const double cs = cc[a] + cost_to_go_slow(dp, k + 1, xa[r]);
-                        v[r] = cs < v[r] ? cs : v[r];
-                    }
-                vb = _mm256_loadu_pd(v);
-            }
+        /* two controls a step, two minima (exact in any order) */
+        __m256d vb1 = inf;
+        for (a = 0; a + 2 <= m; a += 2) {
+            vb = ctg_step_avx2(dp, k, &v, g->J, xi + (size_t)a * (size_t)n, cc + a, vb, finite);
+            vb1 = ctg_step_avx2(dp, k, &v, g->J, xi + (size_t)(a + 1) * (size_t)n, cc + a + 1, vb1, finite);
         }
+        if (a < m) vb = ctg_step_avx2(dp, k, &v, g->J, xi + (size_t)a * (size_t)n, cc + a, vb, finite);
+        vb = _mm256_min_pd(vb1, vb);
         _mm256_storeu_pd(best + i, vb);
     }
     return i;
