@@ -155,6 +155,21 @@ static inline int32_t battery_step(const pt_dpmodel *m, const node_c *n, double 
     return 0;
 }
 
+#if defined(__SSE2__)
+/* battery_step on two lanes (SSE2), as battery_step4. */
+static inline __m128d battery_step2(__m128d x, __m128d p, __m128d voc, __m128d voc2, __m128d r4, __m128d h2,
+                                    __m128d pmax, __m128d pmin, __m128d kd, __m128d kc, __m128d *bad)
+{
+    const __m128d zero = _mm_setzero_pd();
+    const __m128d d = _mm_sub_pd(voc2, _mm_mul_pd(r4, p));
+    *bad = _mm_or_pd(_mm_or_pd(_mm_cmpgt_pd(p, pmax), _mm_cmplt_pd(p, pmin)), _mm_cmplt_pd(d, zero));
+    const __m128d i = _mm_mul_pd(_mm_sub_pd(voc, _mm_sqrt_pd(_mm_max_pd(d, zero))), h2);
+    const __m128d ipos = _mm_cmpge_pd(i, zero);
+    const __m128d k = _mm_or_pd(_mm_and_pd(ipos, kd), _mm_andnot_pd(ipos, kc));
+    return _mm_add_pd(x, _mm_mul_pd(i, k));
+}
+#endif
+
 #if DPM_AVX2
 /* battery_step on four lanes (AVX2): the next states from x with terminal
  * powers p and the node constants of each lane (r4, h2 those of the sign
@@ -218,16 +233,11 @@ static void battery_row(const pt_dpmodel *m, const node_c *n, double x, const do
     const __m128d h2c = _mm_set1_pd(n->h2c), vvoc = _mm_set1_pd(n->voc), vvoc2 = _mm_set1_pd(n->voc2);
     const __m128d zero = _mm_setzero_pd(), kd = _mm_set1_pd(m->k_dis), kc = _mm_set1_pd(m->k_chg);
     for (; a + 2 <= na; a += 2) {
-        __m128d p = _mm_loadu_pd(pb + a);
-        __m128d dis = _mm_cmpge_pd(p, zero);
-        __m128d r4 = _mm_or_pd(_mm_and_pd(dis, r4d), _mm_andnot_pd(dis, r4c));
-        __m128d h2 = _mm_or_pd(_mm_and_pd(dis, h2d), _mm_andnot_pd(dis, h2c));
-        __m128d d = _mm_sub_pd(vvoc2, _mm_mul_pd(r4, p));
-        __m128d bad = _mm_or_pd(_mm_or_pd(_mm_cmpgt_pd(p, vpmax), _mm_cmplt_pd(p, vpmin)), _mm_cmplt_pd(d, zero));
-        __m128d i = _mm_mul_pd(_mm_sub_pd(vvoc, _mm_sqrt_pd(_mm_max_pd(d, zero))), h2);
-        __m128d ipos = _mm_cmpge_pd(i, zero);
-        __m128d k = _mm_or_pd(_mm_and_pd(ipos, kd), _mm_andnot_pd(ipos, kc));
-        __m128d y = _mm_add_pd(vx, _mm_mul_pd(i, k));
+        const __m128d p = _mm_loadu_pd(pb + a), dis = _mm_cmpge_pd(p, zero);
+        __m128d bad;
+        const __m128d y = battery_step2(vx, p, vvoc, vvoc2, _mm_or_pd(_mm_and_pd(dis, r4d), _mm_andnot_pd(dis, r4c)),
+                                        _mm_or_pd(_mm_and_pd(dis, h2d), _mm_andnot_pd(dis, h2c)), vpmax, vpmin, kd,
+                                        kc, &bad);
         _mm_storeu_pd(xn + a, _mm_or_pd(_mm_and_pd(bad, vx), _mm_andnot_pd(bad, y)));
         int mask = _mm_movemask_pd(bad);
         inf[a] = (mask & 1) ? PT_OP_BATTERY_LIMIT : 0;
@@ -327,7 +337,8 @@ __attribute__((target("avx2"))) static int32_t next_nodes_avx2(const pt_dpmodel 
 /* The next states of the active controls of stage k at the grid nodes
  * node0 .. node0+nx-1, pair a*nx + i, NaN where the battery step is
  * infeasible (pt_dp_fast_model.next_nodes): battery_step per pair, four
- * nodes at a time with AVX2 where the processor has it. */
+ * nodes at a time with AVX2 where the processor has it, then two at a
+ * time with SSE2. */
 static void fast_next_nodes(double *xn, int32_t k, int32_t node0, int32_t nx, void *ud)
 {
     const pt_dpmodel *m = ud;
@@ -337,6 +348,29 @@ static void fast_next_nodes(double *xn, int32_t k, int32_t node0, int32_t nx, vo
     int32_t i0 = 0;
 #if DPM_AVX2
     if (m->avx2) i0 = next_nodes_avx2(m, apb, na, node0, nx, xn);
+#endif
+#if defined(__SSE2__)
+    if (i0 + 2 <= nx) { /* two nodes at a time (SSE2), as next_nodes_avx2 */
+        const size_t ld = (size_t)m->nodes_n;
+        const double *v = m->node_v + node0;
+        const __m128d kd = _mm_set1_pd(m->k_dis), kc = _mm_set1_pd(m->k_chg), nan = _mm_set1_pd((double)NAN);
+        const int32_t n2 = nx & ~1;
+        for (int32_t a = 0; a < na; ++a) {
+            const bool dis = apb[a] >= 0.0;
+            const double *r4 = v + (NV_R4 + dis) * ld, *h2 = v + (NV_H2 + dis) * ld;
+            const __m128d p = _mm_set1_pd(apb[a]);
+            double *out = xn + (size_t)a * (size_t)nx;
+            for (int32_t i = i0; i < n2; i += 2) {
+                __m128d bad;
+                const __m128d y = battery_step2(_mm_loadu_pd(v + NV_X * ld + i), p, _mm_loadu_pd(v + NV_VOC * ld + i),
+                                                _mm_loadu_pd(v + NV_VOC2 * ld + i), _mm_loadu_pd(r4 + i),
+                                                _mm_loadu_pd(h2 + i), _mm_loadu_pd(v + NV_PMAX * ld + i),
+                                                _mm_loadu_pd(v + NV_PMIN * ld + i), kd, kc, &bad);
+                _mm_storeu_pd(out + i, _mm_or_pd(_mm_and_pd(bad, nan), _mm_andnot_pd(bad, y)));
+            }
+        }
+        i0 = n2;
+    }
 #endif
     for (int32_t a = 0; a < na; ++a)
         for (int32_t i = i0; i < nx; ++i) {
