@@ -1,10 +1,12 @@
-/* Small DP models shared by the solver tests (test_dp.c, test_dp_modes.c). */
+/* Small DP models and the SOC grid shared by the solver tests. */
 #ifndef PT_TEST_DP_TEST_MODELS_H
 #define PT_TEST_DP_TEST_MODELS_H
 
 #include <math.h>
 #include <stddef.h>
 #include <stdint.h>
+
+#include "powertrain.h"
 
 /* x' = x + u, cost = (1 + k) u^2 + 0.3 (x - 0.4)^2 + 0.05 cos(7 x u). With
  * u a multiple of the grid step every next state is a node, so DP is exact. */
@@ -36,5 +38,17 @@ static inline int32_t hv_battery_step(double x, double p_b, double p_e, double *
 
 /* Fuel of the engine at p_e (g a step): idle 0.1 g plus a convex curve. */
 static inline double hv_fuel(double p_e) { return p_e > 0 ? 0.1 + 6.5e-5 * p_e + 2e-10 * p_e * p_e : 0.0; }
+
+/* The tests' state grid: nx points over [0.4, 0.8], from 0.6, final state
+ * in [f_min, f_max]. */
+static inline void dp_test_grid(pt_dp *dp, int32_t nx, double f_min, double f_max)
+{
+    pt_dp_set_param(dp, PT_DP_STATE_POINTS, nx);
+    pt_dp_set_param(dp, PT_DP_STATE_MIN, 0.4);
+    pt_dp_set_param(dp, PT_DP_STATE_MAX, 0.8);
+    pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.6);
+    pt_dp_set_param(dp, PT_DP_FINAL_MIN, f_min);
+    pt_dp_set_param(dp, PT_DP_FINAL_MAX, f_max);
+}
 
 #endif

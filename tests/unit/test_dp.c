@@ -137,12 +137,7 @@ static double tq_solve(int handling, int nx, int nu, double *final_x)
     pt_dp_new(&dp, TQ_N, nu, 1);
     pt_dp_set_controls(dp, ctl, (size_t)nu);
     pt_dp_set_model(dp, tq_model, NULL);
-    pt_dp_set_param(dp, PT_DP_STATE_POINTS, nx);
-    pt_dp_set_param(dp, PT_DP_STATE_MIN, 0.4);
-    pt_dp_set_param(dp, PT_DP_STATE_MAX, 0.8);
-    pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.6);
-    pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.6);
-    pt_dp_set_param(dp, PT_DP_FINAL_MAX, 0.6);
+    dp_test_grid(dp, nx, 0.6, 0.6);
     pt_dp_set_param(dp, PT_DP_INFEASIBLE_HANDLING, handling);
     pt_dp_set_param(dp, PT_DP_PENALTY_COST, 1e3);
     double cost = HUGE_VAL;
@@ -275,12 +270,7 @@ static void test_threads_bit_identical(void)
         pt_dp_new(&dp, TQ_N, 201, 1);
         pt_dp_set_controls(dp, ctl, 201);
         pt_dp_set_model(dp, tq_model, NULL);
-        pt_dp_set_param(dp, PT_DP_STATE_POINTS, 301);
-        pt_dp_set_param(dp, PT_DP_STATE_MIN, 0.4);
-        pt_dp_set_param(dp, PT_DP_STATE_MAX, 0.8);
-        pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.6);
-        pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.59);
-        pt_dp_set_param(dp, PT_DP_FINAL_MAX, 0.61);
+        dp_test_grid(dp, 301, 0.59, 0.61);
         pt_dp_set_param(dp, PT_DP_THREADS, threads);
         pt_dp_set_param(dp, PT_DP_MODEL_THREAD_SAFE, 1);
         CHECK_OK(pt_dp_solve(dp));
@@ -321,12 +311,7 @@ static double hv_solve(int nx, double *gap)
     pt_dp_new(&dp, HV_N, 21, 1);
     pt_dp_set_controls(dp, ctl, 21);
     pt_dp_set_model(dp, hv_model, NULL);
-    pt_dp_set_param(dp, PT_DP_STATE_POINTS, nx);
-    pt_dp_set_param(dp, PT_DP_STATE_MIN, 0.4);
-    pt_dp_set_param(dp, PT_DP_STATE_MAX, 0.8);
-    pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.6);
-    pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.6);
-    pt_dp_set_param(dp, PT_DP_FINAL_MAX, 0.6);
+    dp_test_grid(dp, nx, 0.6, 0.6);
     pt_dp_set_param(dp, PT_DP_FINAL_TOLERANCE, 0.004); /* the same window on every grid */
     double cost = HUGE_VAL, back = HUGE_VAL;
     CHECK_OK(pt_dp_solve(dp));
@@ -377,12 +362,7 @@ static pt_status hv_limited(double limit, int threads, hv_run *r, pt_dp **keep)
     pt_dp_new(&dp, HV_N, 21, 1);
     pt_dp_set_controls(dp, ctl, 21);
     pt_dp_set_model(dp, hv_model, NULL);
-    pt_dp_set_param(dp, PT_DP_STATE_POINTS, 201);
-    pt_dp_set_param(dp, PT_DP_STATE_MIN, 0.4);
-    pt_dp_set_param(dp, PT_DP_STATE_MAX, 0.8);
-    pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.6);
-    pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.6);
-    pt_dp_set_param(dp, PT_DP_FINAL_MAX, 0.6);
+    dp_test_grid(dp, 201, 0.6, 0.6);
     pt_dp_set_param(dp, PT_DP_THREADS, threads);
     pt_dp_set_param(dp, PT_DP_MODEL_THREAD_SAFE, 1);
     CHECK_OK(pt_dp_set_param(dp, PT_DP_MEMORY_LIMIT, limit));

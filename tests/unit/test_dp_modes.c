@@ -182,12 +182,7 @@ static pt_status hv_solve(int modes, double start_cost, int threads, int32_t d0,
     pt_dp_new(&dp, HV_N, HV_NU, 1);
     pt_dp_set_controls(dp, ctl, HV_NU);
     pt_dp_set_model(dp, hv_model, NULL);
-    pt_dp_set_param(dp, PT_DP_STATE_POINTS, 201);
-    pt_dp_set_param(dp, PT_DP_STATE_MIN, 0.4);
-    pt_dp_set_param(dp, PT_DP_STATE_MAX, 0.8);
-    pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.6);
-    pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.6);
-    pt_dp_set_param(dp, PT_DP_FINAL_MAX, 0.6);
+    dp_test_grid(dp, 201, 0.6, 0.6);
     pt_dp_set_param(dp, PT_DP_THREADS, threads);
     pt_dp_set_param(dp, PT_DP_MODEL_THREAD_SAFE, 1);
     if (modes == 2) {

@@ -12,6 +12,7 @@
 #include <stdlib.h>
 
 #include "indep_model.h"
+#include "dp_test_models.h"
 #include "pt_test.h"
 
 #include "components/battery.h"
@@ -85,12 +86,7 @@ static void test_same_as_public_callback(void)
     CHECK_OK(pt_dp_new(&dp, 300, nu, 2));
     CHECK_OK(pt_dp_set_controls(dp, ctl, 2 * (size_t)nu));
     CHECK_OK(pt_dp_set_model(dp, indep_model, &d.m));
-    pt_dp_set_param(dp, PT_DP_STATE_POINTS, NX);
-    pt_dp_set_param(dp, PT_DP_STATE_MIN, 0.4);
-    pt_dp_set_param(dp, PT_DP_STATE_MAX, 0.8);
-    pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.6);
-    pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.6);
-    pt_dp_set_param(dp, PT_DP_FINAL_MAX, 0.6);
+    dp_test_grid(dp, NX, 0.6, 0.6);
     pt_dp_set_param(dp, PT_DP_FINAL_TOLERANCE, 0.003);
     CHECK_OK(pt_dp_solve(dp));
     double ref = 0, ref_back = 0, ref_x[301];

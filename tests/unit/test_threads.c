@@ -8,6 +8,7 @@
 #include <pthread.h>
 #include <stdlib.h>
 
+#include "dp_test_models.h"
 #include "pt_test.h"
 
 enum { THREADS = 4, STAGES = 200 };
@@ -63,12 +64,7 @@ static void work(result *r)
     pt_dp_new(&dp, STAGES, 11, 1);
     pt_dp_set_controls(dp, ctl, 11);
     pt_dp_set_model(dp, pt_model, NULL);
-    pt_dp_set_param(dp, PT_DP_STATE_POINTS, 401);
-    pt_dp_set_param(dp, PT_DP_STATE_MIN, 0.4);
-    pt_dp_set_param(dp, PT_DP_STATE_MAX, 0.8);
-    pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.6);
-    pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.58);
-    pt_dp_set_param(dp, PT_DP_FINAL_MAX, 0.62);
+    dp_test_grid(dp, 401, 0.58, 0.62);
     pt_dp_set_param(dp, PT_DP_THREADS, 2);
     pt_dp_set_param(dp, PT_DP_MODEL_THREAD_SAFE, 1);
     r->dp_cost = HUGE_VAL;
