@@ -192,7 +192,8 @@ PT_API pt_status pt_dpmodel_solve(pt_dpmodel *model);
  * @return PT_OK; PT_E_RANGE for a bad s or parameters; PT_E_INFEASIBLE
  *         when a step has no feasible control (stage and reason as for DP)
  *         or no s in the range sustains the charge (the message gives the
- *         closest SOC_N); PT_E_CANCELLED (the progress callback, per run);
+ *         closest SOC_N, or the jump of SOC_N(s) across the window and the s
+ *         where it happens); PT_E_CANCELLED (the progress callback, per run);
  *         PT_E_NOMEM.
  * @since 0.1
  */

@@ -1171,6 +1171,7 @@ pt_status pt_dpmodel_ecms(double *out_s, pt_dpmodel *m, double s_fixed)
         /* bisection on s: the final SOC rises with s (the battery gets dearer);
          * a run that fails low (at soc_min) counts as too low, at soc_max as too high */
         double sl = 0.0, sh = m->ecms_smax, best_s = 0.0, best_e = HUGE_VAL, best_x = x0;
+        double x_lo = (double)NAN, x_hi = (double)NAN; /* the final SOC at sl and sh once bracketed */
         bool found = false;
         for (int it = 0; it < ECMS_MAX_RUNS && !found; ++it) {
             double sm = it == 0 ? sl : (it == 1 ? sh : 0.5 * (sl + sh));
@@ -1192,8 +1193,13 @@ pt_status pt_dpmodel_ecms(double *out_s, pt_dpmodel *m, double s_fixed)
             if (it == 0 && e > 0) break; /* even a free battery ends high */
             if (it == 1 && e < 0) break; /* even the dearest ends low */
             if (it >= 2) {
-                if (e < 0) sl = sm;
-                else sh = sm;
+                if (e < 0) {
+                    sl = sm;
+                    x_lo = ok ? xf : (double)NAN;
+                } else {
+                    sh = sm;
+                    x_hi = ok ? xf : (double)NAN;
+                }
                 if (sh - sl <= 1e-12 * m->ecms_smax) break;
             }
         }
@@ -1201,6 +1207,14 @@ pt_status pt_dpmodel_ecms(double *out_s, pt_dpmodel *m, double s_fixed)
             m->inf_known = true;
             m->inf_stage = m->N - 1;
             m->inf_reason = 0;
+            if (sh - sl <= 1e-12 * m->ecms_smax) /* converged on a jump of SOC_N(s) */
+                return pt_error(PT_E_INFEASIBLE,
+                                "ecms: no constant equivalence factor sustains the charge: the final SOC jumps from %s "
+                                "to %s at s = %s, target %s +- %s (many decisions flip at once); widen "
+                                "PT_DPM_ECMS_TOLERANCE or use SOC feedback (PT_DPM_ECMS_FEEDBACK)",
+                                isnan(x_lo) ? "infeasible" : pt_fmt_double(a, x_lo),
+                                isnan(x_hi) ? "infeasible" : pt_fmt_double(b, x_hi), pt_fmt_double(c, sl),
+                                pt_fmt_double(d, target), pt_fmt_double(t, tol));
             return pt_error(PT_E_INFEASIBLE,
                             "ecms: no equivalence factor in [0, %s] sustains the charge: the closest final SOC is %s "
                             "(s = %s), target %s +- %s",

@@ -223,6 +223,39 @@ static void test_dp_beats_rules_and_ecms(void)
     pt_powertrain_free(p);
 }
 
+/* NEDC's repeated ECE segments flip many decisions at one equivalence
+ * factor: SOC_N(s) jumps across the window, and the error says so with
+ * figures a rerun at that s reproduces; SOC feedback then sustains. */
+static void test_ecms_jump(void)
+{
+    pt_powertrain *p = load("p2_simple.json");
+    pt_cycle *c = NULL;
+    CHECK_OK(pt_cycle_new_builtin(&c, "NEDC"));
+    pt_dpmodel *m;
+    CHECK_OK(pt_dpmodel_new(&m, p, c));
+    pt_dpmodel_set_param(m, PT_DPM_SOC_POINTS, 201);
+    pt_dpmodel_set_param(m, PT_DPM_SPLIT_POINTS, 41);
+    pt_dpmodel_set_param(m, PT_DPM_SOC_MIN, 0.4);
+    pt_dpmodel_set_param(m, PT_DPM_SOC_MAX, 0.8);
+    pt_dpmodel_set_param(m, PT_DPM_SOC_INITIAL, 0.6);
+    pt_dpmodel_set_param(m, PT_DPM_FINAL_TOLERANCE, 0.002);
+    pt_dpmodel_set_param(m, PT_DPM_ECMS_TOLERANCE, 0.002);
+    CHECK(pt_dpmodel_ecms(NULL, m, NAN) == PT_E_INFEASIBLE);
+    double x_lo = NAN, x_hi = NAN, s = NAN;
+    const char *msg = strstr(pt_last_error(), "the final SOC jumps from");
+    CHECK(msg && sscanf(msg, "the final SOC jumps from %lf to %lf at s = %lf", &x_lo, &x_hi, &s) == 3);
+    CHECK(x_lo < 0.598 && x_hi > 0.602 && s > 1.0 && s < 5.0);
+    CHECK(strstr(pt_last_error(), "PT_DPM_ECMS_FEEDBACK") != NULL);
+    CHECK_OK(pt_dpmodel_ecms(NULL, m, s)); /* the low side, as reported */
+    CHECK_NEAR(fig(m, PT_DPM_SOC_FINAL), x_lo, 1e-12 + 1e-9 * x_lo);
+    pt_dpmodel_set_param(m, PT_DPM_ECMS_FEEDBACK, 10.0);
+    CHECK_OK(pt_dpmodel_ecms(&s, m, NAN));
+    CHECK(fabs(fig(m, PT_DPM_SOC_FINAL) - 0.6) <= 0.002);
+    pt_dpmodel_free(m);
+    pt_cycle_free(c);
+    pt_powertrain_free(p);
+}
+
 /* ---- convergence under grid refinement ----------------------------------- */
 
 static void test_convergence(void)
@@ -469,6 +502,7 @@ int main(void)
 {
     test_same_as_public_callback();
     test_dp_beats_rules_and_ecms();
+    test_ecms_jump();
     test_convergence();
     test_infeasible();
     test_threads_channels_params();
