@@ -45,6 +45,11 @@ struct pt_backward {
     double e_batt_j; /* open-circuit energy SOC 0..1 */
     double soc_lo, soc_hi;
     bool full_search; /* every gear each step (else descent from the current gear) */
+    /* constants of the step loop */
+    bool parallel;      /* torque_coupled or p2 */
+    double lhv;         /* J/g of the engine's fuel, 0 without an engine */
+    double s1, s2, eta1; /* coupler ratios and engine-path efficiency (1 without a coupler) */
+    double launch;      /* engine launch speed: the larger of minimum running and idle */
 };
 
 static const char *const channel_names[PT_BW_CHANNEL_COUNT] = {
@@ -112,6 +117,12 @@ pt_status pt_backward_new(pt_backward **out, const pt_powertrain *p)
         return st;
     }
     s->full_search = !s->ems.gear_descent;
+    s->parallel = is_parallel(p);
+    s->lhv = p->engine ? p->engine->lhv_j_g : 0.0;
+    s->s1 = p->coupler ? p->coupler->s1 : 1.0;
+    s->s2 = p->coupler ? p->coupler->s2 : 1.0;
+    s->eta1 = p->coupler ? p->coupler->eta1 : 1.0;
+    if (p->engine) s->launch = p->engine->min_run_w > p->engine->idle_w ? p->engine->min_run_w : p->engine->idle_w;
     if (p->battery) {
         s->e_batt_j = p->battery->ecum[p->battery->soc.n - 1];
         s->soc_lo = p->battery->spec.soc_min;
@@ -150,20 +161,22 @@ static void eval_u(const pt_backward *s, const step_ctx *x, int g, double u, can
     c->g = g;
     c->u = u;
     c->tier = 0;
-    c->pb = c->op.v[PT_OP_BATTERY_POWER];
-    c->reason = (int)c->op.v[PT_OP_INFEASIBLE];
-    double fuel = c->op.v[PT_OP_FUEL_RATE] * (p->engine ? p->engine->lhv_j_g : 0.0);
+    double pb = c->op.v[PT_OP_BATTERY_POWER];
+    int reason = (int)c->op.v[PT_OP_INFEASIBLE];
+    double fuel = c->op.v[PT_OP_FUEL_RATE] * s->lhv;
+    c->pb = pb;
     if (p->battery) {
-        if (!c->reason && (c->pb > x->pmax || c->pb < x->pmin || (c->pb > 0.0 && x->soc <= 0.0)))
-            c->reason = PT_OP_BATTERY_LIMIT; /* beyond its power limits, or empty */
+        if (!reason && (pb > x->pmax || pb < x->pmin || (pb > 0.0 && x->soc <= 0.0)))
+            reason = PT_OP_BATTERY_LIMIT; /* beyond its power limits, or empty */
         /* the chemical power V_oc I = P + R I^2, I ~ P / V_oc: within 1e-3 relative at the
          * power limits and exact at P = 0; the current itself is solved for the chosen point */
-        double r = c->pb >= 0.0 ? x->rdis : x->rchg, ia = c->pb * x->inv_voc;
-        double chem = c->pb + r * ia * ia;
+        double r = pb >= 0.0 ? x->rdis : x->rchg, ia = pb * x->inv_voc;
+        double chem = pb + r * ia * ia;
         c->cost = p->engine ? fuel + s->ems.equivalence_factor * chem : chem;
     } else {
         c->cost = fuel;
     }
+    c->reason = reason;
 }
 
 /* The battery current of the chosen point (paper 002 eq. 11). */
@@ -192,17 +205,21 @@ static void solve_battery(const pt_backward *s, const step_ctx *x, int g, double
         if (!b.reason) *c = b;
         return;
     }
-    cand keep = b; /* the feasible end */
+    /* the feasible end in `keep`, the latest trial in `m` (swapped, never copied) */
+    cand buf, *keep = &b, *m = &buf;
     int side = 0;
     for (int it = 0; it < 40 && fabs(fb) > 1e-9 * (fabs(limit) + 1.0); ++it) {
         double um = ub - fb * (ub - ua) / (fb - fa);
-        cand m;
-        eval_u(s, x, g, um, &m);
-        double fm = m.pb - limit;
+        eval_u(s, x, g, um, m);
+        double fm = m->pb - limit;
         if (fm * fb > 0.0 || fm == 0.0) { /* same side as the feasible end */
             ub = um;
             fb = fm;
-            if (!m.reason || m.reason == PT_OP_BATTERY_LIMIT) keep = m;
+            if (!m->reason || m->reason == PT_OP_BATTERY_LIMIT) {
+                cand *t = keep;
+                keep = m;
+                m = t;
+            }
             if (side == 1) fa *= 0.5;
             side = 1;
         } else {
@@ -213,24 +230,23 @@ static void solve_battery(const pt_backward *s, const step_ctx *x, int g, double
         }
         if (fabs(ub - ua) < 1e-12) break;
     }
-    eval_u(s, x, g, keep.u, c); /* the feasible end, re-evaluated so every channel belongs to it */
+    *c = *keep;
 }
 
 /* Largest gearbox-input torque of the engine path (through clutch and coupler). */
-static double engine_path_max(const pt_powertrain *p, double w_in, double dw_in)
+static double engine_path_max(const pt_backward *s, double w_in, double dw_in)
 {
+    const pt_powertrain *p = s->p;
     const pt_engine *e = p->engine;
-    const pt_coupler *cp = p->coupler;
-    double s1 = cp ? cp->s1 : 1.0, eta1 = cp ? cp->eta1 : 1.0;
+    double s1 = s->s1, launch = s->launch;
     double w1 = s1 * w_in;
     if (w1 > e->max_w) return 0.0;
-    double launch = e->min_run_w > e->idle_w ? e->min_run_w : e->idle_w;
     double we = w1 < launch ? launch : w1;
     double te = pt_engine_tmax_at(e, we) - p->acc_mech_w / we;
     if (p->clutch && p->clutch->eta < 1.0) te *= p->clutch->eta;
     if (w1 >= launch && p->add_inertias) te -= e->inertia_kg_m2 * s1 * dw_in;
     if (!(te > 0.0)) return 0.0;
-    return pt_cp_path_out(s1, eta1, te, w1) * (1.0 - 1e-9); /* a hair inside full load */
+    return pt_cp_path_out(s1, s->eta1, te, w1) * (1.0 - 1e-9); /* a hair inside full load */
 }
 
 /* The strategy's candidate in gear g (feasible if c->reason == 0). */
@@ -257,11 +273,9 @@ static void gear_candidate(const pt_backward *s, step_ctx *x, pt_ems_state *st, 
             if (c->pb < x->pmin && c->u > 0.0) solve_battery(s, x, g, c->u, 0.0, c);
             return;
         }
-        cand off;
-        eval_u(s, x, g, 0.0, &off);
-        double u = pt_ems_series_u(e, st, p, x->p_wheel, off.pb, x->soc, x->standstill);
-        if (u == 0.0) *c = off;
-        else eval_u(s, x, g, u, c);
+        eval_u(s, x, g, 0.0, c); /* genset off: the bus demand */
+        double u = pt_ems_series_u(e, st, p, x->p_wheel, c->pb, x->soc, x->standstill);
+        if (u != 0.0) eval_u(s, x, g, u, c);
         if (c->pb > x->pmax && c->u < 1.0) solve_battery(s, x, g, c->u, 1.0, c);
         else if (c->pb < x->pmin && c->u > 0.0) solve_battery(s, x, g, c->u, 0.0, c);
         return;
@@ -275,7 +289,6 @@ static void gear_candidate(const pt_backward *s, step_ctx *x, pt_ems_state *st, 
         eval_u(s, x, g, 1.0, c);
         return;
     }
-    const pt_coupler *cp = p->coupler;
     double T3 = t_in + jgb;
     if (T3 < 0.0) { /* braking: regenerate the share, within the charge limit */
         eval_u(s, x, g, e->regen_share, c);
@@ -286,11 +299,12 @@ static void gear_candidate(const pt_backward *s, step_ctx *x, pt_ems_state *st, 
         eval_u(s, x, g, 1.0, c);
         if (!c->reason) return;
     }
-    double t31max = engine_path_max(p, w_in, dw_in);
+    /* from here on u = 1 is known infeasible when the strategy asked for EV */
+    double t31max = engine_path_max(s, w_in, dw_in);
     double assist = t31max > 0.0 && T3 > 0.0 ? 1.0 - t31max / T3 : 1.0;
     if (assist > 1.0) assist = 1.0;
     double u = pt_ems_parallel_hybrid_u(e, st, w_in, T3, t31max, x->soc);
-    eval_u(s, x, g, u, c);
+    if (!(x->electric && u == 1.0)) eval_u(s, x, g, u, c); /* else c holds that point already */
     if (c->reason == PT_OP_BATTERY_LIMIT) {
         if (c->pb > x->pmax && u > assist) solve_battery(s, x, g, u, assist > 0.0 ? assist : 0.0, c);
         else if (c->pb < x->pmin && u < 0.0) solve_battery(s, x, g, u, 0.0, c);
@@ -300,16 +314,15 @@ static void gear_candidate(const pt_backward *s, step_ctx *x, pt_ems_state *st, 
     /* fallbacks: engine alone (or at full load with assist), then electric */
     const double alt[3] = {assist > 0.0 ? assist : 0.0, 0.0, 1.0};
     for (int k = 0; k < 3; ++k) {
-        if (alt[k] == u) continue;
+        if (alt[k] == u || (alt[k] == 1.0 && x->electric)) continue;
         cand a;
         eval_u(s, x, g, alt[k], &a);
         if (!a.reason) {
             *c = a;
-            c->tier = x->electric && alt[k] == 1.0 ? 0 : 1;
+            c->tier = 1;
             return;
         }
     }
-    (void)cp;
 }
 
 /* Gears not worth evaluating (bit g set), decided from speeds alone: a
@@ -318,12 +331,12 @@ static void gear_candidate(const pt_backward *s, step_ctx *x, pt_ems_state *st, 
  * where some gear lets a running engine turn at or above its launch speed,
  * the gears that would slip the clutch (they waste the slip power). Never
  * all gears: the caller's miss logic handles what remains infeasible. */
-static unsigned gear_prescreen(const pt_powertrain *p, const step_ctx *x)
+static unsigned gear_prescreen(const pt_backward *s, const step_ctx *x)
 {
+    const pt_powertrain *p = s->p;
     const pt_gearbox *gb = p->gearbox;
-    const pt_coupler *cp = p->coupler;
-    double s1 = cp ? cp->s1 : 1.0, s2 = cp ? cp->s2 : 1.0;
-    bool engine_runs = p->arch == PT_ARCH_CONVENTIONAL || (is_parallel(p) && !x->electric && x->t > 0.0);
+    double s1 = s->s1, s2 = s->s2, launch = s->launch;
+    bool engine_runs = p->arch == PT_ARCH_CONVENTIONAL || (s->parallel && !x->electric && x->t > 0.0);
     unsigned skip = 0, slip = 0;
     bool some_above = false;
     for (int g = 0; g < gb->n && g < 32; ++g) {
@@ -331,9 +344,8 @@ static unsigned gear_prescreen(const pt_powertrain *p, const step_ctx *x)
         bool bad = false;
         if (p->motor && p->arch != PT_ARCH_CONVENTIONAL && s2 * w_in > p->motor->max_speed) bad = true;
         if (p->engine && engine_runs) {
-            const pt_engine *e = p->engine;
-            double w1 = s1 * w_in, launch = e->min_run_w > e->idle_w ? e->min_run_w : e->idle_w;
-            if (w1 > e->max_w) bad = true;
+            double w1 = s1 * w_in;
+            if (w1 > p->engine->max_w) bad = true;
             else if (w1 < launch) slip |= 1u << g;
             else if (!bad) some_above = true;
         }
@@ -540,7 +552,7 @@ static pt_status run_once(pt_backward *s, const pt_cycle *cy, double soc0)
             x.pmax = HUGE_VAL;
             x.pmin = -HUGE_VAL;
         }
-        x.electric = is_parallel(p) && !x.standstill && pt_ems_parallel_electric(&s->ems, &es, x.v, x.p_wheel, soc);
+        x.electric = s->parallel && !x.standstill && pt_ems_parallel_electric(&s->ems, &es, x.v, x.p_wheel, soc);
         if (s->ems.kind == PT_EMS_CD_CS && !es.cs_phase && soc <= s->ems.soc_target) es.cs_phase = true;
         /* gear */
         int fixed = -1;
@@ -561,7 +573,7 @@ static pt_status run_once(pt_backward *s, const pt_cycle *cy, double soc0)
             gear_candidate(s, &x, &es, fixed, &best);
             found = best.reason == 0;
         } else if (!found) {
-            unsigned skip = gear_prescreen(p, &x);
+            unsigned skip = gear_prescreen(s, &x);
             found = s->full_search ? false : local_search(s, &x, &es, prev_g, skip, &best);
             if (!found) {
                 for (int j = 0; j < ngears; ++j) { /* the current gear first: it keeps a tie */
