@@ -559,29 +559,33 @@ static pt_status run_once(pt_backward *s, const pt_cycle *cy, double soc0)
         int32_t cg = pt_cycle_gear_at(cy, k);
         if (cg >= 1) fixed = cg - 1;
         else if (x.standstill) fixed = prev_g;
-        cand best, c;
+        cand cb[2], *best = &cb[0], *c = &cb[1]; /* swapped, never copied */
         bool found = false;
         if (fixed < 0 && gb->has_shift) {
             int32_t lim;
             double fmax = pt_powertrain_max_force(p, strong, prev_g, x.v, &lim);
             double load = fmax > 0.0 ? x.t / p->radius / fmax : 1.0;
             int gs = pt_gb_shift(gb, prev_g, x.w, load < 0.0 ? 0.0 : (load > 1.0 ? 1.0 : load));
-            gear_candidate(s, &x, &es, gs, &best);
-            found = best.reason == 0;
+            gear_candidate(s, &x, &es, gs, best);
+            found = best->reason == 0;
         }
         if (fixed >= 0) {
-            gear_candidate(s, &x, &es, fixed, &best);
-            found = best.reason == 0;
+            gear_candidate(s, &x, &es, fixed, best);
+            found = best->reason == 0;
         } else if (!found) {
             unsigned skip = gear_prescreen(s, &x);
-            found = s->full_search ? false : local_search(s, &x, &es, prev_g, skip, &best);
+            found = s->full_search ? false : local_search(s, &x, &es, prev_g, skip, best);
             if (!found) {
                 for (int j = 0; j < ngears; ++j) { /* the current gear first: it keeps a tie */
                     int g = j == 0 ? prev_g : (j <= prev_g ? j - 1 : j);
                     if (skip >> g & 1u) continue;
-                    gear_candidate(s, &x, &es, g, &c);
-                    if (c.reason) continue;
-                    if (!found || better(&c, &best)) best = c;
+                    gear_candidate(s, &x, &es, g, c);
+                    if (c->reason) continue;
+                    if (!found || better(c, best)) {
+                        cand *t = best;
+                        best = c;
+                        c = t;
+                    }
                     found = true;
                 }
             }
@@ -600,8 +604,8 @@ static pt_status run_once(pt_backward *s, const pt_cycle *cy, double soc0)
                     gmax = g;
                 }
             }
-            gear_candidate(s, &x, &es, gmax, &best);
-            reason = best.reason ? best.reason : PT_OP_CONTROL_RANGE;
+            gear_candidate(s, &x, &es, gmax, best);
+            reason = best->reason ? best->reason : PT_OP_CONTROL_RANGE;
             double fd = x.t / p->radius;
             short_f = fd > fbest ? fd - fbest : 0.0;
             const pt_vehicle *veh = p->vehicle;
@@ -612,16 +616,16 @@ static pt_status run_once(pt_backward *s, const pt_cycle *cy, double soc0)
             if (s->n_miss_list < MISS_LIST_MAX) s->miss_step[s->n_miss_list++] = k;
             ++misses;
         }
-        battery_current(s, &x, &best);
-        const pt_op *op = &best.op;
+        battery_current(s, &x, best);
+        const pt_op *op = &best->op;
         bool on = op->v[PT_OP_ENGINE_ON] > 0.5;
         if (on && !prev_on) {
             ++starts;
             if (ev_range < 0.0) ev_range = dist;
         }
         prev_on = on;
-        prev_g = best.g;
-        audit_step(&A, p, &best, x.w, x.dw, x.voc, bat ? bat->eta_c : 1.0, dt);
+        prev_g = best->g;
+        audit_step(&A, p, best, x.w, x.dw, x.voc, bat ? bat->eta_c : 1.0, dt);
         double step_dist = x.v * dt;
         if (s->ems.kind == PT_EMS_CD_CS && !es.cs_phase) cd_dist += step_dist;
         dist += step_dist;
@@ -638,8 +642,8 @@ static pt_status run_once(pt_backward *s, const pt_cycle *cy, double soc0)
         col[PT_BW_ACCEL] = a;
         col[PT_BW_DEMAND_FORCE] = x.t / p->radius;
         col[PT_BW_DEMAND_POWER] = x.p_wheel;
-        col[PT_BW_GEAR] = best.g + 1;
-        col[PT_BW_CONTROL] = best.u;
+        col[PT_BW_GEAR] = best->g + 1;
+        col[PT_BW_CONTROL] = best->u;
         col[PT_BW_ENGINE_SPEED] = op->v[PT_OP_ENGINE_SPEED];
         col[PT_BW_ENGINE_TORQUE] = op->v[PT_OP_ENGINE_TORQUE];
         col[PT_BW_FUEL_RATE] = op->v[PT_OP_FUEL_RATE];
@@ -649,8 +653,8 @@ static pt_status run_once(pt_backward *s, const pt_cycle *cy, double soc0)
         col[PT_BW_MOTOR_EFFICIENCY] = eff;
         col[PT_BW_MOTOR_POWER] = pel;
         col[PT_BW_GENERATOR_POWER] = op->v[PT_OP_GENERATOR_POWER];
-        col[PT_BW_BATTERY_CURRENT] = best.i;
-        col[PT_BW_BATTERY_POWER] = best.pb;
+        col[PT_BW_BATTERY_CURRENT] = best->i;
+        col[PT_BW_BATTERY_POWER] = best->pb;
         col[PT_BW_SOC] = soc;
         col[PT_BW_MODE] = mode;
         col[PT_BW_BRAKE_FORCE] = op->v[PT_OP_BRAKE_TORQUE] / p->radius;
@@ -659,7 +663,7 @@ static pt_status run_once(pt_backward *s, const pt_cycle *cy, double soc0)
         col[PT_BW_ACHIEVED_SPEED] = achieved;
         col[PT_BW_INFEASIBLE] = reason;
         col[PT_BW_DISTANCE] = dist;
-        if (bat) soc += pt_battery_dsoc(bat, best.i, dt); /* paper 002 eq. 12-13 */
+        if (bat) soc += pt_battery_dsoc(bat, best->i, dt); /* paper 002 eq. 12-13 */
     }
     /* figures */
     double *F = s->fig;
