@@ -337,15 +337,19 @@ static unsigned gear_prescreen(const pt_backward *s, const step_ctx *x)
     const pt_gearbox *gb = p->gearbox;
     double s1 = s->s1, s2 = s->s2, launch = s->launch;
     bool engine_runs = p->arch == PT_ARCH_CONVENTIONAL || (s->parallel && !x->electric && x->t > 0.0);
+    /* the limits as locals (the loop reloads nothing); HUGE_VAL: no limit */
+    double motor_max = p->motor && p->arch != PT_ARCH_CONVENTIONAL ? p->motor->max_speed : HUGE_VAL;
+    bool engine = p->engine && engine_runs;
+    double engine_max = engine ? p->engine->max_w : HUGE_VAL;
     unsigned skip = 0, slip = 0;
     bool some_above = false;
-    for (int g = 0; g < gb->n && g < 32; ++g) {
+    int n = gb->n < 32 ? gb->n : 32;
+    for (int g = 0; g < n; ++g) {
         double w_in = x->w * gb->total[g];
-        bool bad = false;
-        if (p->motor && p->arch != PT_ARCH_CONVENTIONAL && s2 * w_in > p->motor->max_speed) bad = true;
-        if (p->engine && engine_runs) {
+        bool bad = s2 * w_in > motor_max;
+        if (engine) {
             double w1 = s1 * w_in;
-            if (w1 > p->engine->max_w) bad = true;
+            if (w1 > engine_max) bad = true;
             else if (w1 < launch) slip |= 1u << g;
             else if (!bad) some_above = true;
         }
