@@ -168,7 +168,11 @@ PT_API pt_status pt_sizing_configuration(double *out, size_t cap, const pt_sizin
  * @param[in] factors  n displacement factors in (0, 10]
  * @return PT_OK (infeasible configurations are flagged, not errors);
  *         PT_E_INVALID_ARG for NULL or n = 0 or n > 1000; PT_E_RANGE for a
- *         bad factor or a terrain id no step has; PT_E_NOMEM.
+ *         bad factor or a terrain id no step has; PT_E_NOMEM; any other
+ *         failure of a configuration's DP (e.g. PT_E_RANGE for an initial
+ *         SOC outside its battery's bounds, PT_E_LIMIT for the memory
+ *         limit), its message naming the configuration; the previous
+ *         results are then kept.
  * @since 0.1
  */
 PT_API pt_status pt_sizing_sweep(pt_sizing *sizing, const double *factors, size_t n, int32_t terrain);
@@ -206,7 +210,8 @@ PT_API pt_status pt_sizing_optimum(size_t *out_index, const pt_sizing *sizing);
  * @param[in]  changes          n relative changes in (-1, 10]
  * @return PT_OK; PT_E_INVALID_ARG for NULL, n = 0 or n > 1000; PT_E_RANGE
  *         for a bad change or d; PT_E_INFEASIBLE when the configuration at
- *         c = 0 is infeasible (no reference); PT_E_NOMEM.
+ *         c = 0 is infeasible (no reference); PT_E_NOMEM; a configuration's
+ *         DP failure other than infeasibility, as for pt_sizing_sweep.
  * @since 0.1
  */
 PT_API pt_status pt_sizing_sensitivity(double *out_fuel_change, int32_t *out_feasible, double *out_avg_per_10,

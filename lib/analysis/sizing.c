@@ -32,6 +32,7 @@
 
 #define SZ_MAX_POINTS 1000
 #define SZ_PERF_RTOL 1e-6
+#define SZ_ERR_LEN 256 /* room for a failed configuration's message */
 
 static const char *const param_names[] = {"battery_capacity", "bore_to_stroke", "displacement", "motor_torque"};
 enum { N_PARAMS = 4 };
@@ -204,8 +205,10 @@ static int32_t perf_flags(const pt_sizing *s, const pt_powertrain *p, double *f)
 }
 
 /* The DP of a configuration on a cycle (single-threaded: the sweep runs
- * configurations in parallel). Fills fields 7-10 and 13-24. */
-static void config_dp(const pt_sizing *s, const config *c, const pt_cycle *cyc, double *f)
+ * configurations in parallel). Fills fields 7-10 and 13-24. An infeasible
+ * DP is a flag; any other failure (bad parameters, memory) is returned
+ * with its message in err[SZ_ERR_LEN]. */
+static pt_status config_dp(const pt_sizing *s, const config *c, const pt_cycle *cyc, double *f, char *err)
 {
     double t0 = now_s();
     pt_dpmodel *m = NULL;
@@ -215,6 +218,7 @@ static void config_dp(const pt_sizing *s, const config *c, const pt_cycle *cyc, 
     if (st == PT_OK && !isnan(s->soc0)) st = pt_dpmodel_set_param(m, PT_DPM_SOC_INITIAL, s->soc0);
     if (st == PT_OK) st = pt_dpmodel_solve(m);
     f[PT_SZF_DP_STATUS] = st;
+    if (st != PT_OK && st != PT_E_INFEASIBLE) snprintf(err, SZ_ERR_LEN, "%s", pt_last_error());
     f[PT_SZF_DISTANCE_M] = 0.0;
     for (size_t k = 0; k + 1 < cyc->n; ++k) f[PT_SZF_DISTANCE_M] += cyc->v_mean_m_s[k] * cyc->dt_s;
     if (st == PT_OK) {
@@ -244,6 +248,7 @@ static void config_dp(const pt_sizing *s, const config *c, const pt_cycle *cyc, 
     }
     pt_dpmodel_free(m);
     f[PT_SZF_DP_TIME_S] = now_s() - t0;
+    return st == PT_E_INFEASIBLE ? PT_OK : st;
 }
 
 /* ---- jobs (one configuration each), in parallel ----------------------------- */
@@ -252,6 +257,8 @@ typedef struct job {
     double d, mf, bf, bs;
     const pt_cycle *cyc;
     double f[PT_SZF_COUNT];
+    pt_status err;         /* a failure other than infeasibility */
+    char err_msg[SZ_ERR_LEN];
 } job;
 
 typedef struct runner {
@@ -281,7 +288,7 @@ static void run_job(const pt_sizing *s, job *j)
         return;
     }
     j->f[PT_SZF_FLAGS] = perf_flags(s, &c.p, j->f);
-    config_dp(s, &c, j->cyc, j->f);
+    j->err = config_dp(s, &c, j->cyc, j->f, j->err_msg);
     config_free(&c);
     set_candidate(s, j->f);
 }
@@ -315,6 +322,18 @@ static pt_status run_jobs(const pt_sizing *s, job *jobs, size_t n)
     for (size_t w = started + 1; w < t; ++w) runner_main(&r[w]);
     runner_main(&r[0]);
     for (size_t w = 1; w <= started; ++w) pthread_join(th[w], NULL);
+    return PT_OK;
+}
+
+/* The first job that failed other than by infeasibility, as the error of
+ * the whole run (PT_OK if none). */
+static pt_status first_error(const job *jobs, size_t n)
+{
+    char a[32];
+    for (size_t i = 0; i < n; ++i)
+        if (jobs[i].err != PT_OK)
+            return pt_error(jobs[i].err, "sizing: configuration %zu (displacement factor %s): %s", i,
+                            pt_fmt_double(a, jobs[i].d), jobs[i].err_msg);
     return PT_OK;
 }
 
@@ -520,8 +539,14 @@ pt_status pt_sizing_sweep(pt_sizing *s, const double *factors, size_t n, int32_t
         pt_cycle_free(seg);
         return pt_error(PT_E_NOMEM, "sizing: out of memory");
     }
-    for (size_t i = 0; i < n; ++i) jobs[i] = (job){factors[i], (double)NAN, (double)NAN, 1.0, cyc, {0}};
+    for (size_t i = 0; i < n; ++i) jobs[i] = (job){factors[i], (double)NAN, (double)NAN, 1.0, cyc, {0}, PT_OK, ""};
     run_jobs(s, jobs, n);
+    pt_status err = first_error(jobs, n);
+    if (err != PT_OK) {
+        free(jobs);
+        pt_cycle_free(seg);
+        return err;
+    }
     double *pts = malloc(n * PT_SZF_COUNT * sizeof *pts);
     if (!pts) {
         free(jobs);
@@ -592,10 +617,10 @@ pt_status pt_sizing_sensitivity(double *out_change, int32_t *out_ok, double *out
     const double mf0 = ref[PT_SZF_MOTOR_TORQUE_FACTOR];
     job *jobs = calloc(n + 1, sizeof *jobs);
     if (!jobs) return pt_error(PT_E_NOMEM, "sizing: out of memory");
-    jobs[0] = (job){d, mf0, mf0, 1.0, s->cycle, {0}};
+    jobs[0] = (job){d, mf0, mf0, 1.0, s->cycle, {0}, PT_OK, ""};
     for (size_t i = 0; i < n; ++i) {
         double k = 1.0 + changes[i];
-        job j = {d, mf0, mf0, 1.0, s->cycle, {0}};
+        job j = {d, mf0, mf0, 1.0, s->cycle, {0}, PT_OK, ""};
         switch (which) {
         case PT_SZP_BATTERY_CAPACITY: j.bf = mf0 * k; break;
         case PT_SZP_BORE_TO_STROKE: j.bs = k; break;
@@ -605,6 +630,11 @@ pt_status pt_sizing_sensitivity(double *out_change, int32_t *out_ok, double *out
         jobs[i + 1] = j;
     }
     run_jobs(s, jobs, n + 1);
+    pt_status err = first_error(jobs, n + 1);
+    if (err != PT_OK) {
+        free(jobs);
+        return err;
+    }
     if ((int32_t)jobs[0].f[PT_SZF_FLAGS] & PT_SZ_FLAG_INFEASIBLE) {
         free(jobs);
         return pt_error(PT_E_INFEASIBLE,

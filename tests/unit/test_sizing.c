@@ -133,6 +133,14 @@ static void test_sweep_threads(void)
                   "pt_sizing_point: index 3 out of range (3 points)");
         CHECK_ERR(pt_sizing_sweep(s, factors, 3, 4), PT_E_RANGE,
                   "sizing: no step of cycle \"(unnamed)\" is on terrain 4");
+        /* a DP failure other than infeasibility is the sweep's error, the
+         * previous results kept */
+        CHECK_OK(pt_sizing_set_param(s, PT_SZ_SOC_INITIAL, 0.95));
+        CHECK(pt_sizing_sweep(s, factors, 3, -1) == PT_E_RANGE);
+        CHECK(strncmp(pt_last_error(), "sizing: configuration 0 (displacement factor 1): ", 49) == 0);
+        printf("%s\n", pt_last_error());
+        CHECK(pt_sizing_point_count(s) == 3);
+        CHECK(pt_sizing_sensitivity(x, NULL, &x[3], s, PT_SZP_DISPLACEMENT, factors, 1, 1.0) == PT_E_RANGE);
         pt_sizing_free(s);
     }
     for (size_t i = 0; i < 3; ++i) {
@@ -245,12 +253,25 @@ static void test_segments_and_sensitivity(void)
     const double ch[] = {-0.1, 0.0, 0.1};
     double fc[3], avg = -1;
     int32_t ok[3];
-    CHECK_OK(pt_sizing_sensitivity(fc, ok, &avg, s, PT_SZP_BATTERY_CAPACITY, ch, 3, 1.0));
-    CHECK(ok[1] == 1 && fc[1] == 0.0);
-    CHECK(isfinite(avg) && fabs(avg) < 20);
-    CHECK_OK(pt_sizing_sensitivity(fc, ok, &avg, s, PT_SZP_DISPLACEMENT, ch, 3, 1.0));
-    printf("sensitivity (31 x 11 grid) to displacement: %+.3f / %+.3f, average %.3f %% per 10 %%\n", fc[0], fc[2],
-           avg);
+    const char *names[4] = {"battery capacity", "bore-to-stroke", "displacement", "motor torque"};
+    for (int w = 0; w < 4; ++w) {
+        CHECK_OK(pt_sizing_sensitivity(fc, ok, &avg, s, (pt_sizing_parameter)w, ch, 3, 1.0));
+        CHECK(ok[1] == 1 && fc[1] == 0.0);
+        CHECK(ok[0] && ok[2] && fc[0] != 0.0 && fc[2] != 0.0); /* each parameter moves the fuel */
+        /* the average: |fuel change| in % per 10 % of change, over the feasible nonzero changes */
+        double sum = 0.0;
+        int cnt = 0;
+        for (int i = 0; i < 3; ++i)
+            if (ok[i] && ch[i] != 0.0) {
+                sum += 100.0 * fabs(fc[i]) / (fabs(ch[i]) / 0.1);
+                ++cnt;
+            }
+        CHECK(cnt == 2);
+        CHECK_REL(avg, sum / cnt, 1e-12);
+        CHECK(isfinite(avg) && avg > 0.0 && avg < 20.0);
+        printf("sensitivity (31 x 11 grid) to %s: %+.4f / %+.4f, average %.3f %% per 10 %%\n", names[w], fc[0],
+               fc[2], avg);
+    }
     CHECK_ERR(pt_sizing_sensitivity(fc, ok, &avg, s, (pt_sizing_parameter)7, ch, 3, 1.0), PT_E_INVALID_ARG,
               "pt_sizing_sensitivity: unknown parameter 7");
     const double bad[] = {-1.0};
