@@ -28,10 +28,10 @@ void pt_engine_destroy(void *obj)
     pt_axis_free(&e->t);
     free(e->tmax);
     free(e->drag);
-    free(e->wlut.inv);
-    free(e->wlut.idx);
-    free(e->tlut.inv);
-    free(e->tlut.idx);
+    pt_engine_lut_free(&e->wlut);
+    pt_engine_lut_free(&e->tlut);
+    free(e->wseg);
+    free(e->cell);
     free(e->fuel);
     free(e->bsfc);
     free(e);
@@ -72,8 +72,9 @@ pt_engine *pt_engine_clone(const pt_engine *e)
     c->name = c->fuel_name = NULL;
     c->w.v = c->t.v = NULL;
     c->tmax = c->drag = c->fuel = c->bsfc = NULL;
-    c->wlut.inv = c->tlut.inv = NULL;
-    c->wlut.idx = c->tlut.idx = NULL;
+    c->wlut = c->tlut = (pt_engine_lut){0}; /* look-up aids are rebuilt by pt_engine_prepare (axes may be rescaled) */
+    c->wseg = NULL;
+    c->cell = NULL;
     int ok = (c->name = dup_str(e->name)) != NULL;
     ok = ok && (c->fuel_name = dup_str(e->fuel_name)) != NULL;
     ok = ok && copy_axis(&c->w, &e->w) && copy_axis(&c->t, &e->t);
@@ -81,8 +82,6 @@ pt_engine *pt_engine_clone(const pt_engine *e)
     if (ok && e->drag) ok = (c->drag = dup_arr(e->drag, e->w.n)) != NULL;
     if (ok && e->fuel) ok = (c->fuel = dup_arr(e->fuel, e->w.n * e->t.n)) != NULL;
     if (ok && e->bsfc) ok = (c->bsfc = dup_arr(e->bsfc, e->w.n * e->t.n)) != NULL;
-    /* look-up aids are rebuilt by pt_engine_prepare (axes may be rescaled) */
-    c->wlut.nb = c->tlut.nb = 0;
     if (!ok) {
         pt_engine_destroy(c);
         return NULL;

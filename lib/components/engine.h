@@ -43,17 +43,34 @@ typedef struct pt_engine_willans {
     double k_p;  /* p = k_p * T, k_p = 4 pi / V_d (eq. 6) */
 } pt_engine_willans;
 
-/* Look-up aids of an axis: segment reciprocals inv[i] = 1/(v[i+1] - v[i])
- * and, when the axis allows, a uniform bucket index: bucket k of width
- * 1/ib (narrower than the shortest segment) maps to idx[k], the last
- * segment starting before it, so a look-up is one multiplication, one load
- * and at most one step. nb = 0: binary search instead. */
+/* Look-up aids of an axis (built by pt_engine_prepare): seg[i] holds the
+ * node v[i] and 1/(v[i+1] - v[i]); bucket k of width 1/ib (narrower than
+ * the shortest segment, so it holds at most one node) starts in segment
+ * b[k].i, and a point at or above b[k].split (that node, or +inf) lies in
+ * the next one, so a look-up is one multiplication, one truncation, one
+ * bucket load and one comparison. nb = 0: binary search instead. */
+typedef struct pt_engine_bucket {
+    double split;
+    size_t i;
+} pt_engine_bucket;
+
+typedef struct pt_engine_seg {
+    double v, inv;
+} pt_engine_seg;
+
 typedef struct pt_engine_lut {
-    double *inv;
-    uint32_t *idx;
+    pt_engine_seg *seg;
+    pt_engine_bucket *b;
     size_t nb;
-    double ib;
+    double ib, kmax; /* kmax = nb - 1 */
 } pt_engine_lut;
+
+/* Curves on speed segment i: the node values and their differences to the
+ * next node (a[i] + f * d[i] is the interpolation of the stored nodes, the
+ * same value as a[i] + f * (a[i+1] - a[i])). */
+typedef struct pt_engine_wseg {
+    double tmax, dtmax, drag, ddrag;
+} pt_engine_wseg;
 
 struct pt_engine {
     pt_engine_model model;
@@ -63,11 +80,14 @@ struct pt_engine {
     double *tmax;     /* full-load torque at w[i], N*m */
     double *drag;     /* map: closed-throttle torque at w[i] (<= 0); Willans: NULL */
     pt_engine_lut wlut; /* look-up aids for w (set by pt_engine_prepare) */
+    pt_engine_wseg *wseg; /* full load and drag per speed segment (set by pt_engine_prepare) */
     /* map model */
     pt_axis t;        /* torque axis, N*m (>= 0) */
     double *fuel;     /* fuel rate g/s, fuel[i*t.n + j] */
     double *bsfc;     /* the map as given in g/kWh (NULL if given as fuel rate) */
     pt_engine_lut tlut; /* look-up aids for t */
+    double *cell;       /* per grid node {fuel[i*t.n + j], fuel[i*t.n + j + 1] - fuel[i*t.n + j]}
+                           (set by pt_engine_prepare; the last column's difference is 0) */
     double inv_w0;      /* 1 / w[0] */
     /* Willans model */
     pt_engine_willans wl;
@@ -82,30 +102,34 @@ struct pt_engine {
         line_f[PT_ENGINE_LINE_N];
 };
 
-/* Segment i of axis a holding x (x within the axis) and the fraction along
- * it: bucket index plus one branch-free step, or a branch-free binary
- * search (no mispredicted branches on random queries). A node gives
- * fraction 0, so nodes are reproduced exactly. */
+/* Segment i of axis a holding x (x within the axis; NaN gives segment 0):
+ * the bucket's segment plus one comparison, or a branch-free binary search
+ * (no mispredicted branches on random queries). */
+static inline size_t pt_engine_segment(const pt_axis *a, const pt_engine_lut *l, double x)
+{
+    if (l->nb) {
+        double p = (x - a->v[0]) * l->ib;
+        p = p > 0.0 ? p : 0.0; /* selects (maxsd, minsd), not branches */
+        p = p < l->kmax ? p : l->kmax;
+        const pt_engine_bucket *b = &l->b[(size_t)(int64_t)p]; /* via int64: one cvttsd2si on x86-64 */
+        return b->i + (size_t)(x >= b->split);
+    }
+    const double *v = a->v;
+    size_t len = a->n - 1, i = 0;
+    while (len > 1) {
+        size_t half = len / 2;
+        i = v[i + half] <= x ? i + half : i;
+        len -= half;
+    }
+    return i;
+}
+
+/* Segment of x and the fraction along it; a node gives fraction 0, so
+ * nodes are reproduced exactly. */
 static inline size_t pt_engine_locate(const pt_axis *a, const pt_engine_lut *l, double x, double *f)
 {
-    const double *v = a->v;
-    size_t i, n = a->n;
-    if (l->nb) {
-        double p = (x - v[0]) * l->ib;
-        size_t k = p > 0.0 ? (size_t)(int64_t)p : 0; /* via int64: one cvttsd2si on x86-64 */
-        k = k < l->nb ? k : l->nb - 1;
-        i = l->idx[k];
-        i += (size_t)((i + 2 < n) & (x >= v[i + 1]));
-    } else {
-        size_t len = n - 1;
-        i = 0;
-        while (len > 1) {
-            size_t half = len / 2;
-            i = v[i + half] <= x ? i + half : i;
-            len -= half;
-        }
-    }
-    *f = (x - v[i]) * l->inv[i];
+    size_t i = pt_engine_segment(a, l, x);
+    *f = (x - l->seg[i].v) * l->seg[i].inv;
     return i;
 }
 
@@ -115,7 +139,7 @@ static inline double pt_engine_tmax_at(const pt_engine *e, double w)
     w = pt_clamp(w, pt_axis_lo(&e->w), pt_axis_hi(&e->w));
     double f;
     size_t i = pt_engine_locate(&e->w, &e->wlut, w, &f);
-    return e->tmax[i] + f * (e->tmax[i + 1] - e->tmax[i]);
+    return e->wseg[i].tmax + f * e->wseg[i].dtmax;
 }
 
 /* Willans friction mean pressure p_mloss(c_m), paper 002 eq. 8. */
@@ -132,7 +156,7 @@ static inline double pt_engine_drag_at(const pt_engine *e, double w)
     w = pt_clamp(w, pt_axis_lo(&e->w), pt_axis_hi(&e->w));
     double f;
     size_t i = pt_engine_locate(&e->w, &e->wlut, w, &f);
-    return e->drag[i] + f * (e->drag[i + 1] - e->drag[i]);
+    return e->wseg[i].drag + f * e->wseg[i].ddrag;
 }
 
 /* Willans mean fuel pressure p_ma for mean effective pressure pme at c_m:
@@ -165,33 +189,35 @@ static inline double pt_willans_pma(const pt_engine_willans *p, double cm, doubl
 static inline double pt_engine_map_fuel_at(const pt_engine *e, size_t i, double fx, double w, double T)
 {
     const double *tv = e->t.v;
-    size_t nt = e->t.n, j;
-    double tq = T > tv[0] ? T : tv[0], fy;
-    if (tq <= tv[nt - 1]) {
-        j = pt_engine_locate(&e->t, &e->tlut, tq, &fy);
-    } else {
-        j = nt - 2;
-        fy = (tq - tv[nt - 2]) * e->tlut.inv[nt - 2];
-    }
-    const double *r0 = e->fuel + i * nt + j;
-    const double *r1 = r0 + nt;
-    double a = r0[0] + fy * (r0[1] - r0[0]);
-    double b = r1[0] + fy * (r1[1] - r1[0]);
+    size_t nt = e->t.n;
+    double tq = T > tv[0] ? T : tv[0], top = tv[nt - 1];
+    /* the segment of tq within the axis; above it the top segment, extended */
+    size_t j = pt_engine_segment(&e->t, &e->tlut, tq < top ? tq : top);
+    double fy = (tq - e->tlut.seg[j].v) * e->tlut.seg[j].inv;
+    const double *c0 = e->cell + 2 * (i * nt + j); /* {z, dz} at (i, j) */
+    const double *c1 = c0 + 2 * nt;                /* and at (i + 1, j) */
+    double a = c0[0] + fy * c0[1];
+    double b = c1[0] + fy * c1[1];
     double v = a + fx * (b - a);
     v = w < e->w.v[0] ? v * (w * e->inv_w0) : v; /* below the map: constant BSFC (fuel per revolution) */
     v = v > 0.0 ? v : 0.0;
-    return T < 0.0 && e->motoring_cut ? 0.0 : v; /* deceleration fuel cut-off */
+    return (T < 0.0) & (e->motoring_cut != 0) ? 0.0 : v; /* deceleration fuel cut-off */
+}
+
+/* Willans fuel rate (g/s) at (w, T): eq. 6 solved for the fuel mass flow,
+ * fuel cut for T < 0 with "cut". */
+static inline double pt_engine_willans_fuel(const pt_engine *e, double w, double T)
+{
+    int ok;
+    double pma = pt_willans_pma(&e->wl, e->wl.k_cm * w, e->wl.k_p * T, &ok);
+    double v = pma * w / (e->wl.k_p * e->lhv_j_g);
+    return (T < 0.0) & (e->motoring_cut != 0) ? 0.0 : v;
 }
 
 /* Fuel rate (g/s) at (w, T), no limit checks (see the file comment). */
 static inline double pt_engine_fuel_raw(const pt_engine *e, double w, double T)
 {
-    if (e->model == PT_ENGINE_WILLANS) {
-        if (T < 0.0 && e->motoring_cut) return 0.0;
-        int ok;
-        double pma = pt_willans_pma(&e->wl, e->wl.k_cm * w, e->wl.k_p * T, &ok);
-        return pma * w / (e->wl.k_p * e->lhv_j_g); /* eq. 6 solved for mdot */
-    }
+    if (e->model == PT_ENGINE_WILLANS) return pt_engine_willans_fuel(e, w, T);
     double wc = pt_clamp(w, pt_axis_lo(&e->w), pt_axis_hi(&e->w)), fx;
     size_t i = pt_engine_locate(&e->w, &e->wlut, wc, &fx);
     return pt_engine_map_fuel_at(e, i, fx, w, T);
@@ -200,22 +226,35 @@ static inline double pt_engine_fuel_raw(const pt_engine *e, double w, double T)
 /* The fast path of the array queries and of DP: fuel rate at (w, T) into *f
  * and 0 if the point is inside the operating envelope (stall <= w <= max
  * speed, drag <= T <= full load * (1 + 1e-9)); nonzero (and *f untouched)
- * otherwise. One speed look-up serves the full-load, drag and fuel tables. */
-static inline int pt_engine_fuel_point(const pt_engine *e, double w, double T, double *f)
+ * otherwise. One speed look-up serves the full-load, drag and fuel tables.
+ * The model-specific forms serve loops over one engine. */
+static inline int pt_engine_map_fuel_point(const pt_engine *e, double w, double T, double *f)
 {
     if (!(w >= e->stall_w && w <= e->max_w)) return 1;
     double w0 = e->w.v[0], wc = w < w0 ? w0 : w, fx;
     size_t i = pt_engine_locate(&e->w, &e->wlut, wc, &fx);
-    double tm = e->tmax[i] + fx * (e->tmax[i + 1] - e->tmax[i]);
-    if (e->model == PT_ENGINE_WILLANS) {
-        if (!(T <= tm * (1.0 + PT_ENGINE_TMAX_RTOL) && T >= pt_engine_drag_at(e, w))) return 1;
-        *f = pt_engine_fuel_raw(e, w, T);
-        return 0;
-    }
-    double dr = e->drag[i] + fx * (e->drag[i + 1] - e->drag[i]);
+    const pt_engine_wseg *s = &e->wseg[i];
+    double tm = s->tmax + fx * s->dtmax, dr = s->drag + fx * s->ddrag;
     if (!(T <= tm * (1.0 + PT_ENGINE_TMAX_RTOL) && T >= dr)) return 1;
     *f = pt_engine_map_fuel_at(e, i, fx, w, T);
     return 0;
+}
+
+static inline int pt_engine_willans_fuel_point(const pt_engine *e, double w, double T, double *f)
+{
+    if (!(w >= e->stall_w && w <= e->max_w)) return 1;
+    double w0 = e->w.v[0], wc = w < w0 ? w0 : w, fx;
+    size_t i = pt_engine_locate(&e->w, &e->wlut, wc, &fx);
+    double tm = e->wseg[i].tmax + fx * e->wseg[i].dtmax;
+    if (!(T <= tm * (1.0 + PT_ENGINE_TMAX_RTOL) && T >= pt_engine_drag_at(e, w))) return 1;
+    *f = pt_engine_willans_fuel(e, w, T);
+    return 0;
+}
+
+static inline int pt_engine_fuel_point(const pt_engine *e, double w, double T, double *f)
+{
+    return e->model == PT_ENGINE_WILLANS ? pt_engine_willans_fuel_point(e, w, T, f)
+                                         : pt_engine_map_fuel_point(e, w, T, f);
 }
 
 /* 0 if (w, T) is inside the operating envelope, else the status a query
@@ -229,8 +268,10 @@ pt_status pt_engine_check_point(const pt_engine *e, double w, double T, double *
 void pt_engine_rated(const pt_engine *e, double *out_p, double *out_w);
 /* Fill the optimal operating line (engine_line.c). */
 void pt_engine_fill_line(pt_engine *e);
-/* Segment reciprocals of the axes (before any evaluator is used). */
+/* Look-up aids and per-segment curves (before any evaluator is used; again
+ * after the axes, curves or grid change). */
 pt_status pt_engine_prepare(pt_engine *e);
+void pt_engine_lut_free(pt_engine_lut *l);
 /* Finish construction: validate physics shared by both models, rated power
  * and optimal line. Returns a status with message on failure. */
 pt_status pt_engine_finish(pt_engine *e);

@@ -81,6 +81,8 @@ static pt_engine *willans_from_map(const pt_engine *m, const double *p, double v
     e->t = (pt_axis){0};
     e->drag = e->fuel = e->bsfc = NULL;
     e->wlut = e->tlut = (pt_engine_lut){0};
+    e->wseg = NULL;
+    e->cell = NULL;
     if (!e->name || !e->fuel_name || !e->w.v || !e->tmax) {
         pt_engine_destroy(e);
         return NULL;

@@ -129,36 +129,72 @@ void pt_engine_fill_line(pt_engine *e)
 
 #define LUT_MAX_BUCKETS 4096
 
+void pt_engine_lut_free(pt_engine_lut *l)
+{
+    free(l->seg);
+    free(l->b);
+    *l = (pt_engine_lut){0};
+}
+
 static pt_status fill_lut(pt_engine_lut *l, const pt_axis *a)
 {
+    pt_engine_lut_free(l);
     if (!a->v) return PT_OK;
     size_t n = a->n;
-    free(l->inv);
-    free(l->idx);
-    *l = (pt_engine_lut){0};
-    l->inv = malloc((n - 1) * sizeof *l->inv);
-    if (!l->inv) return pt_error(PT_E_NOMEM, "engine: out of memory");
+    l->seg = malloc((n - 1) * sizeof *l->seg);
+    if (!l->seg) return pt_error(PT_E_NOMEM, "engine: out of memory");
     double minseg = HUGE_VAL, span = a->v[n - 1] - a->v[0];
     for (size_t i = 0; i + 1 < n; ++i) {
         double d = a->v[i + 1] - a->v[i];
-        l->inv[i] = 1.0 / d;
+        l->seg[i] = (pt_engine_seg){a->v[i], 1.0 / d};
         if (d < minseg) minseg = d;
     }
     /* buckets 4x narrower than the shortest segment: at most one node each */
     double want = ceil(4.0 * span / minseg);
     if (!(want <= LUT_MAX_BUCKETS)) return PT_OK; /* binary search */
     size_t nb = (size_t)want;
-    l->idx = malloc(nb * sizeof *l->idx);
-    if (!l->idx) return pt_error(PT_E_NOMEM, "engine: out of memory");
+    l->b = malloc(nb * sizeof *l->b);
+    if (!l->b) return pt_error(PT_E_NOMEM, "engine: out of memory");
     double bw = span / (double)nb;
     size_t i = 0;
     for (size_t k = 0; k < nb; ++k) {
         double start = a->v[0] + bw * (double)k;
         while (i + 2 < n && a->v[i + 1] < start) ++i; /* last segment starting before the bucket */
-        l->idx[k] = (uint32_t)i;
+        /* a point at or above the next node is in the next segment (none after the last) */
+        l->b[k] = (pt_engine_bucket){i + 2 < n ? a->v[i + 1] : HUGE_VAL, i};
     }
     l->nb = nb;
     l->ib = 1.0 / bw;
+    l->kmax = (double)(nb - 1);
+    return PT_OK;
+}
+
+/* The curves per speed segment and the fuel grid with its torque
+ * differences (see pt_engine_wseg and pt_engine.cell). */
+static pt_status fill_curves(pt_engine *e)
+{
+    size_t nw = e->w.n, nt = e->t.n;
+    free(e->wseg);
+    free(e->cell);
+    e->cell = NULL;
+    e->wseg = malloc((nw - 1) * sizeof *e->wseg);
+    if (!e->wseg) return pt_error(PT_E_NOMEM, "engine: out of memory");
+    for (size_t i = 0; i + 1 < nw; ++i) {
+        pt_engine_wseg *s = &e->wseg[i];
+        s->tmax = e->tmax[i];
+        s->dtmax = e->tmax[i + 1] - e->tmax[i];
+        s->drag = e->drag ? e->drag[i] : 0.0;
+        s->ddrag = e->drag ? e->drag[i + 1] - e->drag[i] : 0.0;
+    }
+    if (!e->fuel) return PT_OK;
+    e->cell = malloc(2 * nw * nt * sizeof *e->cell);
+    if (!e->cell) return pt_error(PT_E_NOMEM, "engine: out of memory");
+    for (size_t i = 0; i < nw; ++i)
+        for (size_t j = 0; j < nt; ++j) {
+            const double *z = e->fuel + i * nt + j;
+            e->cell[2 * (i * nt + j)] = z[0];
+            e->cell[2 * (i * nt + j) + 1] = j + 1 < nt ? z[1] - z[0] : 0.0;
+        }
     return PT_OK;
 }
 
@@ -166,7 +202,8 @@ pt_status pt_engine_prepare(pt_engine *e)
 {
     e->inv_w0 = 1.0 / e->w.v[0];
     pt_status s = fill_lut(&e->wlut, &e->w);
-    return s == PT_OK ? fill_lut(&e->tlut, &e->t) : s;
+    if (s == PT_OK) s = fill_lut(&e->tlut, &e->t);
+    return s == PT_OK ? fill_curves(e) : s;
 }
 
 pt_status pt_engine_finish(pt_engine *e)
