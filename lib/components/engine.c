@@ -583,15 +583,19 @@ static pt_status query_array(double *restrict out, const pt_engine *e, const dou
         return pt_error(PT_E_INVALID_ARG, "%s: NULL array", fn);
     size_t bad = 0, first = 0;
     if (q == Q_FUEL) {
-        for (size_t k = 0; k < n; ++k) {
-            double f;
-            if (pt_engine_fuel_point(e, W[k], T[k], &f)) {
-                if (!bad++) first = k;
-                double x = W[k], y = T[k];
-                nearest(e, &x, &y);
-                f = pt_engine_fuel_raw(e, x, y);
-            }
-            out[k] = f;
+        /* the envelope check and the fuel in one call-free loop per model;
+         * refused points, rare, are evaluated at the nearest envelope point
+         * afterwards (the same envelope test as pt_engine_check_point) */
+        if (e->model == PT_ENGINE_MAP)
+            for (size_t k = 0; k < n; ++k) bad += (size_t)pt_engine_map_fuel_point(e, W[k], T[k], &out[k]);
+        else
+            for (size_t k = 0; k < n; ++k) bad += (size_t)pt_engine_willans_fuel_point(e, W[k], T[k], &out[k]);
+        for (size_t k = 0, left = bad; left > 0 && k < n; ++k) { /* k < n: defensive */
+            double x = W[k], y = T[k];
+            if (pt_engine_check_point(e, x, y, NULL, NULL) == PT_OK) continue;
+            if (left-- == bad) first = k;
+            nearest(e, &x, &y);
+            out[k] = pt_engine_fuel_raw(e, x, y);
         }
     } else {
         for (size_t k = 0; k < n; ++k) {

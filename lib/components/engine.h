@@ -27,6 +27,7 @@
 
 #include <powertrain/engine.h>
 
+#include "components/locate.h"
 #include "core/json.h"
 #include "core/table.h"
 
@@ -186,7 +187,7 @@ static inline double pt_willans_pma(const pt_engine_willans *p, double cm, doubl
  * zero-load fuel), the last segment extended above the top row, constant
  * BSFC below the first speed, fuel cut for T < 0 with "cut", never < 0.
  * Written with selects rather than branches (random queries). */
-static inline double pt_engine_map_fuel_at(const pt_engine *e, size_t i, double fx, double w, double T)
+PT_HOT_INLINE double pt_engine_map_fuel_at(const pt_engine *e, size_t i, double fx, double w, double T)
 {
     const double *tv = e->t.v;
     size_t nt = e->t.n;
@@ -246,7 +247,8 @@ static inline int pt_engine_willans_fuel_point(const pt_engine *e, double w, dou
     double w0 = e->w.v[0], wc = w < w0 ? w0 : w, fx;
     size_t i = pt_engine_locate(&e->w, &e->wlut, wc, &fx);
     double tm = e->wseg[i].tmax + fx * e->wseg[i].dtmax;
-    if (!(T <= tm * (1.0 + PT_ENGINE_TMAX_RTOL) && T >= pt_engine_drag_at(e, w))) return 1;
+    double dr = -pt_willans_pmloss(&e->wl, e->wl.k_cm * w) / e->wl.k_p; /* pt_engine_drag_at, no model test */
+    if (!(T <= tm * (1.0 + PT_ENGINE_TMAX_RTOL) && T >= dr)) return 1;
     *f = pt_engine_willans_fuel(e, w, T);
     return 0;
 }

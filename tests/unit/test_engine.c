@@ -212,6 +212,20 @@ static void test_willans_hand(void)
             CHECK(fp == fa[k]);
         }
     }
+    {
+        /* refused points (evaluated after the loop): the point form's value
+         * at the nearest envelope point, the first one's status and count */
+        const double Wr[] = {300.0, 300.0, 1e4, 300.0, 300.0, 200.0}, Tr[] = {100.0, 1e4, 10.0, -1e4, 50.0, 10.0};
+        double fr[6], fp;
+        CHECK(pt_engine_fuel_rate_array(fr, e, Wr, Tr, 6) == PT_E_INFEASIBLE);
+        CHECK(strstr(pt_last_error(), "point 1: torque") != NULL);
+        CHECK(strstr(pt_last_error(), "(3 of 6 points outside") != NULL);
+        for (int k = 0; k < 6; ++k) {
+            pt_status s = pt_engine_fuel_rate(&fp, e, Wr[k], Tr[k]);
+            CHECK((s == PT_OK) == (k == 0 || k == 4 || k == 5));
+            CHECK(fp == fr[k]);
+        }
+    }
     pt_engine_free(e);
 
     /* "continue": eq. 8 down to zero fuel at the drag torque */
