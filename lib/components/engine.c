@@ -28,10 +28,10 @@ void pt_engine_destroy(void *obj)
     pt_axis_free(&e->t);
     free(e->tmax);
     free(e->drag);
-    free(e->wlut.inv);
-    free(e->wlut.idx);
-    free(e->tlut.inv);
-    free(e->tlut.idx);
+    pt_engine_lut_free(&e->wlut);
+    pt_engine_lut_free(&e->tlut);
+    free(e->wseg);
+    free(e->cell);
     free(e->fuel);
     free(e->bsfc);
     free(e);
@@ -72,8 +72,9 @@ pt_engine *pt_engine_clone(const pt_engine *e)
     c->name = c->fuel_name = NULL;
     c->w.v = c->t.v = NULL;
     c->tmax = c->drag = c->fuel = c->bsfc = NULL;
-    c->wlut.inv = c->tlut.inv = NULL;
-    c->wlut.idx = c->tlut.idx = NULL;
+    c->wlut = c->tlut = (pt_engine_lut){0}; /* look-up aids are rebuilt by pt_engine_prepare (axes may be rescaled) */
+    c->wseg = NULL;
+    c->cell = NULL;
     int ok = (c->name = dup_str(e->name)) != NULL;
     ok = ok && (c->fuel_name = dup_str(e->fuel_name)) != NULL;
     ok = ok && copy_axis(&c->w, &e->w) && copy_axis(&c->t, &e->t);
@@ -81,8 +82,6 @@ pt_engine *pt_engine_clone(const pt_engine *e)
     if (ok && e->drag) ok = (c->drag = dup_arr(e->drag, e->w.n)) != NULL;
     if (ok && e->fuel) ok = (c->fuel = dup_arr(e->fuel, e->w.n * e->t.n)) != NULL;
     if (ok && e->bsfc) ok = (c->bsfc = dup_arr(e->bsfc, e->w.n * e->t.n)) != NULL;
-    /* look-up aids are rebuilt by pt_engine_prepare (axes may be rescaled) */
-    c->wlut.nb = c->tlut.nb = 0;
     if (!ok) {
         pt_engine_destroy(c);
         return NULL;
@@ -584,15 +583,19 @@ static pt_status query_array(double *restrict out, const pt_engine *e, const dou
         return pt_error(PT_E_INVALID_ARG, "%s: NULL array", fn);
     size_t bad = 0, first = 0;
     if (q == Q_FUEL) {
-        for (size_t k = 0; k < n; ++k) {
-            double f;
-            if (pt_engine_fuel_point(e, W[k], T[k], &f)) {
-                if (!bad++) first = k;
-                double x = W[k], y = T[k];
-                nearest(e, &x, &y);
-                f = pt_engine_fuel_raw(e, x, y);
-            }
-            out[k] = f;
+        /* the envelope check and the fuel in one call-free loop per model;
+         * refused points, rare, are evaluated at the nearest envelope point
+         * afterwards (the same envelope test as pt_engine_check_point) */
+        if (e->model == PT_ENGINE_MAP)
+            for (size_t k = 0; k < n; ++k) bad += (size_t)pt_engine_map_fuel_point(e, W[k], T[k], &out[k]);
+        else
+            for (size_t k = 0; k < n; ++k) bad += (size_t)pt_engine_willans_fuel_point(e, W[k], T[k], &out[k]);
+        for (size_t k = 0, left = bad; left > 0 && k < n; ++k) { /* k < n: defensive */
+            double x = W[k], y = T[k];
+            if (pt_engine_check_point(e, x, y, NULL, NULL) == PT_OK) continue;
+            if (left-- == bad) first = k;
+            nearest(e, &x, &y);
+            out[k] = pt_engine_fuel_raw(e, x, y);
         }
     } else {
         for (size_t k = 0; k < n; ++k) {
