@@ -19,6 +19,7 @@ static void dp_usage(void)
     fputs("usage: powertrain dp VEHICLE.json --cycle NAME|FILE [--json] [--soc-points N] [--split-points N]\n"
           "                     [--soc0 X] [--soc-min X] [--soc-max X] [--final-min X] [--final-max X]\n"
           "                     [--gear G] [--start-fuel G] [--shift-cost G] [--threads N] [--ecms] [--trajectory]\n"
+          "                     [--ecms-tolerance X] [--ecms-s-max S] [--ecms-feedback KP]\n"
           "  --cycle        a built-in cycle name (powertrain list) or a cycle file (.csv or JSON)\n"
           "  --soc-points   SOC grid nodes (default 61); --split-points: control grid nodes (default 21)\n"
           "  --soc0         initial SOC (default: the middle of the SOC bounds); the final window\n"
@@ -29,6 +30,10 @@ static void dp_usage(void)
           "  --shift-cost   equivalent fuel of one gear change, g: the DP prices shifts (default 0)\n"
           "  --threads      threads for the precomputation and the solve (default 1)\n"
           "  --ecms         ECMS with the equivalence factor found for charge-sustaining operation\n"
+          "  --ecms-tolerance  with --ecms: |SOC_N - target| accepted as charge-sustaining (default 0.002)\n"
+          "  --ecms-s-max   with --ecms: the largest equivalence factor searched (default 20)\n"
+          "  --ecms-feedback  with --ecms: SOC feedback kp >= 0, s_k = s + kp (target - SOC_k) (default 0);\n"
+          "                 e.g. 10 when the final SOC jumps across the window (long cruises)\n"
           "  --trajectory   with --json: the SOC, split, gear, fuel and mode of every step\n"
           "  --svg FILE     chart of the optimal trajectory: speed, SOC and operating modes\n"
           "  --svg-engine FILE  the engine's operating points over its full-load curve and best line\n",
@@ -144,6 +149,8 @@ int cmd_dp(const cli_opts *o, int argc, char **argv)
         {"--final-max", PT_DPM_FINAL_MAX, 0, false},    {"--gear", PT_DPM_GEAR, 0, false},
         {"--threads", PT_DPM_THREADS, 0, false},        {"--start-fuel", PT_DPM_START_FUEL_G, 0, false},
         {"--shift-cost", PT_DPM_SHIFT_COST_G, 0, false},
+        {"--ecms-tolerance", PT_DPM_ECMS_TOLERANCE, 0, false}, {"--ecms-s-max", PT_DPM_ECMS_S_MAX, 0, false},
+        {"--ecms-feedback", PT_DPM_ECMS_FEEDBACK, 0, false},
     };
     const size_t n_nums = sizeof nums / sizeof *nums;
     for (int i = 0; i < argc; ++i) {
@@ -190,6 +197,13 @@ int cmd_dp(const cli_opts *o, int argc, char **argv)
         dp_usage();
         return 2;
     }
+    for (size_t q = 0; q < n_nums && !ecms; ++q)
+        if (nums[q].set && (nums[q].param == PT_DPM_ECMS_TOLERANCE || nums[q].param == PT_DPM_ECMS_S_MAX ||
+                            nums[q].param == PT_DPM_ECMS_FEEDBACK)) {
+            fprintf(stderr, "powertrain dp: %s: only with --ecms\n", nums[q].opt);
+            dp_usage();
+            return 2;
+        }
     pt_powertrain *p = NULL;
     pt_cycle *c = NULL;
     pt_dpmodel *m = NULL;
@@ -220,6 +234,12 @@ int cmd_dp(const cli_opts *o, int argc, char **argv)
     pt_dpmodel_get_param(&nx, m, PT_DPM_SOC_POINTS);
     pt_dpmodel_get_param(&ns, m, PT_DPM_SPLIT_POINTS);
     pt_dpmodel_get_param(&gear, m, PT_DPM_GEAR);
+    double ecms_tol = (double)NAN, ecms_smax = (double)NAN, ecms_kp = (double)NAN; /* null for DP */
+    if (ecms) {
+        pt_dpmodel_get_param(&ecms_tol, m, PT_DPM_ECMS_TOLERANCE);
+        pt_dpmodel_get_param(&ecms_smax, m, PT_DPM_ECMS_S_MAX);
+        pt_dpmodel_get_param(&ecms_kp, m, PT_DPM_ECMS_FEEDBACK);
+    }
     if (o->json) {
         cli_json j;
         cli_json_begin(&j, stdout);
@@ -245,6 +265,9 @@ int cmd_dp(const cli_opts *o, int argc, char **argv)
         cli_json_int(&j, "dp_modes", (long long)f[PT_DPM_MODES]);
         cli_json_num(&j, "equivalence_factor", f[PT_DPM_EQUIVALENCE_FACTOR]);
         cli_json_int(&j, "ecms_runs", (long long)f[PT_DPM_ECMS_ITERATIONS]);
+        cli_json_num(&j, "ecms_tolerance", ecms_tol);
+        cli_json_num(&j, "ecms_s_max", ecms_smax);
+        cli_json_num(&j, "ecms_feedback", ecms_kp);
         cli_json_num(&j, "solve_time_s", f[PT_DPM_SOLVE_TIME_S]);
         cli_json_num(&j, "precompute_time_s", f[PT_DPM_PRECOMPUTE_TIME_S]);
         cli_json_int(&j, "threads_used", (long long)f[PT_DPM_THREADS_USED]);
@@ -268,8 +291,10 @@ int cmd_dp(const cli_opts *o, int argc, char **argv)
                f[PT_DPM_START_FUEL_USED_G], f[PT_DPM_MODES] > 1 && !ecms ? ", priced by the DP" : "",
                f[PT_DPM_GEAR_SHIFTS]);
         printf("  %-20s %.6f -> %.6f\n", "SOC", f[PT_DPM_SOC_INITIAL_USED], f[PT_DPM_SOC_FINAL]);
-        if (ecms) printf("  %-20s %.6g (%.0f runs)\n", "equivalence factor", eq, f[PT_DPM_ECMS_ITERATIONS]);
-        else printf("  %-20s %.6g g\n", "backward cost", f[PT_DPM_BACKWARD_COST]);
+        if (ecms) {
+            printf("  %-20s %.6g (%.0f runs)\n", "equivalence factor", eq, f[PT_DPM_ECMS_ITERATIONS]);
+            printf("  %-20s kp %.6g (tolerance %.6g, s max %.6g)\n", "SOC feedback", ecms_kp, ecms_tol, ecms_smax);
+        } else printf("  %-20s %.6g g\n", "backward cost", f[PT_DPM_BACKWARD_COST]);
         printf("  %-20s %.3f ms (precompute %.3f ms, %.0f thread%s)\n", "solve time", 1e3 * f[PT_DPM_SOLVE_TIME_S],
                1e3 * f[PT_DPM_PRECOMPUTE_TIME_S], f[PT_DPM_THREADS_USED], f[PT_DPM_THREADS_USED] > 1 ? "s" : "");
         printf("  %-20s %.2f MB\n", "memory", f[PT_DPM_MEMORY_BYTES] / 1e6);

@@ -131,7 +131,7 @@ class TestCliPerf(unittest.TestCase):
 
     def test_planetary(self):
         # paper 002's tracked hybrid: electric (carrier locked) and hybrid, no engine-only mode
-        path = os.path.join(VEHICLES, "paper002_hetv_fd4.json")
+        path = os.path.join(VEHICLES, "paper002_hetv.json")
         r = run("perf", path)
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertIn("electric mode", r.stdout)
@@ -353,6 +353,36 @@ class TestCliDp(unittest.TestCase):
         d = json.loads(run("dp", P2, "--cycle", "UDDS", "--json", "--soc-min", "0.4", "--soc-max", "0.8").stdout)
         self.assertLessEqual(d["fuel_g"], j["fuel_g"])
 
+    def test_ecms_feedback(self):
+        args = ("dp", P2, "--cycle", "NEDC", "--ecms", "--soc-points", "201", "--split-points", "41")
+        r = run(*args, "--json")  # a constant s: SOC_N(s) jumps across the window
+        self.assertEqual(r.returncode, 1)
+        self.assertIn("jumps from", r.stderr)
+        self.assertIn("PT_DPM_ECMS_FEEDBACK", r.stderr)
+        r = run(*args, "--ecms-feedback", "10", "--json")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        j = json.loads(r.stdout)
+        self.assertEqual((j["ecms_feedback"], j["ecms_tolerance"], j["ecms_s_max"]), (10, 0.002, 20))
+        self.assertLessEqual(abs(j["soc_final"] - j["soc_initial"]), 0.002)
+        t = run(*args, "--ecms-feedback", "10", "--ecms-tolerance", "0.003", "--ecms-s-max", "10")
+        self.assertEqual(t.returncode, 0, t.stderr)
+        self.assertIn("SOC feedback         kp 10 (tolerance 0.003, s max 10)\n", t.stdout)
+        d = json.loads(run("dp", P2, "--cycle", "UDDS", "--json", "--soc-points", "21").stdout)
+        self.assertIsNone(d["ecms_feedback"])
+        # bad values: not a number or without --ecms is usage (2), out of range is refused (1)
+        r = run(*args, "--ecms-feedback", "strong")
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("powertrain dp: --ecms-feedback: expected a number, got 'strong'\n", r.stderr)
+        r = run("dp", P2, "--cycle", "NEDC", "--ecms-feedback", "10")
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("powertrain dp: --ecms-feedback: only with --ecms\n", r.stderr)
+        r = run(*args, "--ecms-feedback", "-1")
+        self.assertEqual(r.returncode, 1)
+        self.assertEqual(r.stderr, "powertrain: PT_DPM_ECMS_FEEDBACK: expected a number in [0, 1000000], got -1\n")
+        r = run(*args, "--ecms-tolerance", "0")
+        self.assertEqual(r.returncode, 1)
+        self.assertEqual(r.stderr, "powertrain: PT_DPM_ECMS_TOLERANCE: expected a number in [1e-12, 1], got 0\n")
+
     def test_start_and_shift_prices(self):
         args = ("dp", "paper001_tmed_phev", "--cycle", "UDDS", "--json", "--soc-points", "61", "--split-points", "11")
         priced = json.loads(run(*args).stdout)
@@ -398,7 +428,7 @@ class TestSweep(unittest.TestCase):
     """powertrain sweep STUDY.json: the sizing study (paper 002)."""
 
     def study(self, d, **extra):
-        doc = {"type": "study", "vehicle": os.path.join(ROOT, "examples", "vehicles", "paper002_hetv_fd4.json"),
+        doc = {"type": "study", "vehicle": os.path.join(ROOT, "examples", "vehicles", "paper002_hetv.json"),
                "cycle": os.path.join(ROOT, "examples", "cycles", "paper002_hetv.csv"),
                "sweep": {"displacement_factors": [1.0, 0.8, 0.3]},
                "dp": {"soc_points": 21, "split_points": 5, "soc_initial": 0.65}}
