@@ -140,11 +140,19 @@ def main():
         f.write("\n")
     eng = dict(eng)
     eng.pop("type")
-    with open(os.path.join(ROOT, "examples", "vehicles", "paper002_hetv.json"), "w") as f:
-        json.dump(vehicle(eng), f, indent=1)
+    # without a final drive after the rings: infeasible on the constructed
+    # cycle, kept to show why one is assumed
+    bare = vehicle(eng)
+    bare["name"] = "paper002_hetv_no_final_drive"
+    bare["description"] = bare["description"].replace(
+        "made by scripts/make_paper002.py",
+        "no final drive after the rings (ratio 1: infeasible on the constructed cycle, see paper002_hetv.json); "
+        "made by scripts/make_paper002.py")
+    with open(os.path.join(ROOT, "examples", "vehicles", "paper002_hetv_no_final_drive.json"), "w") as f:
+        json.dump(bare, f, indent=1)
         f.write("\n")
-    # the variant with a final drive after the rings (the sizing study's vehicle)
-    fd = dict(vehicle(eng))
+    # the example: with a final drive after the rings (the sizing study's vehicle)
+    fd = vehicle(eng)
     variant = {}
     for key, value in fd.items():
         variant[key] = value
@@ -152,13 +160,13 @@ def main():
             variant["output_ratio"] = 4.0
             variant["output_ratio_note"] = (
                 "assumed final drive between each ring and its sprocket (paper 002 mentions transmission elements it "
-                "does not give); without one (ratio 1, paper002_hetv.json) the engine carries the whole sprocket torque "
-                "x (1 + k)/k through the gearbox alone and no configuration is feasible on the constructed cycle; "
-                "ratios 2 to 5 all make the 100 % configuration feasible")
-    variant["name"] = "paper002_hetv_fd4"
+                "does not give); without one (ratio 1, paper002_hetv_no_final_drive.json) the engine carries the "
+                "whole sprocket torque x (1 + k)/k through the gearbox alone and no configuration is feasible on the "
+                "constructed cycle; ratios 2 to 5 all make the 100 % configuration feasible")
     variant["description"] = fd["description"].replace(
-        "made by scripts/make_paper002.py", "with a 4:1 final drive after the rings; made by scripts/make_paper002.py")
-    with open(os.path.join(ROOT, "examples", "vehicles", "paper002_hetv_fd4.json"), "w") as f:
+        "made by scripts/make_paper002.py", "with a 4:1 final drive after the rings (assumed: output_ratio_note); "
+        "made by scripts/make_paper002.py")
+    with open(os.path.join(ROOT, "examples", "vehicles", "paper002_hetv.json"), "w") as f:
         json.dump(variant, f, indent=1)
         f.write("\n")
     text, rows = cycle()

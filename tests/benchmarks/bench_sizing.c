@@ -26,7 +26,7 @@ int main(int argc, char **argv)
 {
     const char *root = argc > 1 ? argv[1] : ".";
     char vp[1024], cp[1024];
-    snprintf(vp, sizeof vp, "%s/examples/vehicles/paper002_hetv_fd4.json", root);
+    snprintf(vp, sizeof vp, "%s/examples/vehicles/paper002_hetv.json", root);
     snprintf(cp, sizeof cp, "%s/examples/cycles/paper002_hetv.csv", root);
     pt_powertrain *p = NULL;
     pt_cycle *c = NULL;

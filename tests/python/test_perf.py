@@ -110,7 +110,7 @@ class TestPlanetary(unittest.TestCase):
     """Paper 002's tracked hybrid (speed coupling): electric and hybrid modes."""
 
     def setUp(self):
-        self.p = powertrain.Powertrain.from_file(os.path.join(VEHICLES, "paper002_hetv_fd4.json"))
+        self.p = powertrain.Powertrain.from_file(os.path.join(VEHICLES, "paper002_hetv.json"))
 
     def tearDown(self):
         self.p.close()

@@ -9,25 +9,25 @@ import powertrain.sweep as sweep
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.join(HERE, "..", "..")
-FD4 = os.path.join(ROOT, "examples", "vehicles", "paper002_hetv_fd4.json")
+HETV = os.path.join(ROOT, "examples", "vehicles", "paper002_hetv.json")
 CSV = os.path.join(ROOT, "examples", "cycles", "paper002_hetv.csv")
 FAST = dict(soc_points=21, split_points=5, soc_initial=0.65)
 
 
 class TestSizing(unittest.TestCase):
     def test_configuration(self):
-        base = sizing.configuration(FD4, CSV, 1.0)
-        c = sizing.configuration(FD4, CSV, 0.8)
+        base = sizing.configuration(HETV, CSV, 1.0)
+        c = sizing.configuration(HETV, CSV, 0.8)
         total = base["engine_power_w"] + base["motor_power_w"]
         self.assertAlmostEqual(c["engine_power_w"] + c["motor_power_w"], total, delta=1e-9 * total)
         self.assertAlmostEqual(c["hf"], c["motor_power_w"] / total, places=12)
         self.assertAlmostEqual(c["engine_power_w"] / base["engine_power_w"], 0.8 ** (2 / 3), places=9)
         self.assertIsNone(c["fuel_g"])  # no DP run: nothing reported as fuel
         with self.assertRaises(powertrain.PowertrainError):
-            sizing.configuration(FD4, CSV, 0.0)
+            sizing.configuration(HETV, CSV, 0.0)
 
     def test_sweep_and_tasks(self):
-        r = sizing.sweep(FD4, CSV, [1.0, 0.8], terrain=1, **FAST)
+        r = sizing.sweep(HETV, CSV, [1.0, 0.8], terrain=1, **FAST)
         self.assertEqual(len(r["points"]), 2)
         feasible = [p for p in r["points"] if not p["flags"]]
         self.assertTrue(feasible)
@@ -35,7 +35,7 @@ class TestSizing(unittest.TestCase):
         self.assertEqual(sum(r["points"][0]["mode_steps"].values()), r["points"][1]["mode_steps"]["standstill"]
                          + sum(v for k, v in r["points"][1]["mode_steps"].items() if k != "standstill"))
         # the same points through powertrain.sweep.run (sequential executor here; any executor in use)
-        tasks = [sizing.dp_task(FD4, CSV, d, terrain=1, **FAST) for d in (1.0, 0.8)]
+        tasks = [sizing.dp_task(HETV, CSV, d, terrain=1, **FAST) for d in (1.0, 0.8)]
         pts = sweep.run(tasks, executor=sweep.sequential())
         pool = sweep.run(tasks, max_workers=2)  # worker processes, as a Dask cluster would run them
         for a, b in zip(pool, pts):
@@ -47,7 +47,7 @@ class TestSizing(unittest.TestCase):
             self.assertEqual(a, b)
 
     def test_study_document(self):
-        doc = {"type": "study", "vehicle": FD4, "cycle": CSV, "sweep": {"displacement_factors": [1.0, 0.9]},
+        doc = {"type": "study", "vehicle": HETV, "cycle": CSV, "sweep": {"displacement_factors": [1.0, 0.9]},
                "segments": True, "sensitivity": {"parameters": ["battery_capacity"], "changes": [-0.1, 0.1]},
                "dp": {"soc_points": 21, "split_points": 5, "soc_initial": 0.65}}
         r = sizing.study(json.dumps(doc), threads=2)

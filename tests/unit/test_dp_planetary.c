@@ -20,18 +20,18 @@
 #include "components/planetary.h"
 #include "powertrain/model.h"
 
-static pt_powertrain *hetv(void)
+static pt_powertrain *hetv_no_final_drive(void)
 {
     pt_powertrain *p = NULL;
-    CHECK_OK(pt_powertrain_new_from_file(&p, PT_SOURCE_DIR "/examples/vehicles/paper002_hetv.json"));
+    CHECK_OK(pt_powertrain_new_from_file(&p, PT_SOURCE_DIR "/examples/vehicles/paper002_hetv_no_final_drive.json"));
     return p;
 }
 
 /* The same with the 4:1 final drive after the rings (the sizing study's base). */
-static pt_powertrain *hetv_fd4(void)
+static pt_powertrain *hetv(void)
 {
     pt_powertrain *p = NULL;
-    CHECK_OK(pt_powertrain_new_from_file(&p, PT_SOURCE_DIR "/examples/vehicles/paper002_hetv_fd4.json"));
+    CHECK_OK(pt_powertrain_new_from_file(&p, PT_SOURCE_DIR "/examples/vehicles/paper002_hetv.json"));
     return p;
 }
 
@@ -70,7 +70,7 @@ static double fig(const pt_dpmodel *m, pt_dpmodel_figure_id id)
 
 static void test_controls(void)
 {
-    pt_powertrain *p = hetv();
+    pt_powertrain *p = hetv_no_final_drive();
     pt_cycle *c = hetv_cycle();
     pt_dpmodel *m = NULL;
     CHECK_OK(pt_dpmodel_new(&m, p, c));
@@ -90,7 +90,7 @@ static void test_controls(void)
 
 static void test_base_infeasible(void)
 {
-    pt_powertrain *p = hetv();
+    pt_powertrain *p = hetv_no_final_drive();
     pt_cycle *c = hetv_cycle();
     pt_dpmodel *m = NULL;
     CHECK_OK(pt_dpmodel_new(&m, p, c));
@@ -180,7 +180,7 @@ static void test_cycle_modes(pt_powertrain *p, const char *what)
 
 static void test_same_as_public_callback(void)
 {
-    pt_powertrain *p = hetv();
+    pt_powertrain *p = hetv_no_final_drive();
     scale_electric(p, 3.14);
     pt_cycle *full = hetv_cycle();
     /* the first 180 s: the first hard-terrain leg, straight (no labels) */
@@ -258,7 +258,7 @@ static void test_same_as_public_callback(void)
 static void test_output_ratio(void)
 {
     pt_powertrain *p = NULL;
-    CHECK_OK(pt_powertrain_new_from_file(&p, PT_SOURCE_DIR "/examples/vehicles/paper002_hetv_fd4.json"));
+    CHECK_OK(pt_powertrain_new_from_file(&p, PT_SOURCE_DIR "/examples/vehicles/paper002_hetv.json"));
     CHECK(p->output_ratio == 4.0);
     const double v = 5.0, k = p->planetary->k, R = p->radius, i1 = p->gearbox->ratio[0];
     double op[PT_OP_CHANNEL_COUNT];
@@ -277,10 +277,10 @@ int main(void)
     test_output_ratio();
     test_controls();
     test_base_infeasible();
-    pt_powertrain *p = hetv();
+    pt_powertrain *p = hetv_no_final_drive();
     scale_electric(p, 3.14);
     test_cycle_modes(p, "motors and battery x 3.14, no final drive");
-    test_cycle_modes(hetv_fd4(), "paper002_hetv_fd4");
+    test_cycle_modes(hetv(), "paper002_hetv");
     test_same_as_public_callback();
     return pt_test_done("dp_planetary");
 }

@@ -277,7 +277,7 @@ static void test_beats_rules_with_starts(void)
 /* Paper 002's tracked hybrid: starts priced (its engine-off control), and shifts. */
 static void test_planetary(void)
 {
-    pt_powertrain *p = load_example("paper002_hetv_fd4.json"); /* feasible on the cycle (test_dp_planetary) */
+    pt_powertrain *p = load_example("paper002_hetv.json"); /* feasible on the cycle (test_dp_planetary) */
     char path[512];
     snprintf(path, sizeof path, "%s/examples/cycles/paper002_hetv.csv", PT_SOURCE_DIR);
     pt_cycle *c;

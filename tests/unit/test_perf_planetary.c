@@ -104,7 +104,7 @@ static bool feasible(const pt_powertrain *p, double v, double f, int g, double u
 
 static void test_modes(void)
 {
-    pt_powertrain *p = example("paper002_hetv_fd4.json");
+    pt_powertrain *p = example("paper002_hetv.json");
     int32_t a[3] = {-1, -1, -1};
     for (int m = 0; m < 3; ++m) CHECK_OK(pt_powertrain_has_mode(&a[m], p, (pt_drive_mode)m));
     /* electric (carrier locked) and hybrid; no engine-only mode: the ring
@@ -291,7 +291,7 @@ static void check_feasibility(const pt_powertrain *p, const char *what)
 
 static void test_feasibility(void)
 {
-    const char *files[2] = {"paper002_hetv_fd4.json", "paper002_hetv.json"};
+    const char *files[2] = {"paper002_hetv.json", "paper002_hetv_no_final_drive.json"};
     for (int k = 0; k < 2; ++k) {
         pt_powertrain *p = example(files[k]);
         check_feasibility(p, files[k]);
@@ -352,7 +352,7 @@ static double indep_force(const pt_powertrain *p, double v)
 
 static void test_top_speed_independent(void)
 {
-    pt_powertrain *p = example("paper002_hetv_fd4.json");
+    pt_powertrain *p = example("paper002_hetv.json");
     const pt_vehicle *veh = p->vehicle;
     /* level road load of the tracked body (hard terrain): f m g + rho Cd A v^2 / 2 (paper 002 eq. 2) */
     double w, t, dw, v0 = 15.0;
@@ -377,7 +377,7 @@ static void test_top_speed_independent(void)
     CHECK(lo <= top * (1.0 + 1e-6));
     CHECK_REL(lo, top, 2e-3);
     CHECK(lim == PT_PERF_LIMIT_POWER);
-    printf("paper002_hetv_fd4 hybrid top speed %.4f km/h (gear %d), independent root %.4f km/h\n", top * 3.6,
+    printf("paper002_hetv hybrid top speed %.4f km/h (gear %d), independent root %.4f km/h\n", top * 3.6,
            (int)gear, lo * 3.6);
     pt_powertrain_free(p);
 }

@@ -204,7 +204,7 @@ static void test_series(void)
 static void test_planetary(void)
 {
     char path[1024];
-    snprintf(path, sizeof path, "%s/../../../examples/vehicles/paper002_hetv.json", data_dir);
+    snprintf(path, sizeof path, "%s/../../../examples/vehicles/paper002_hetv_no_final_drive.json", data_dir);
     pt_powertrain *p = NULL;
     CHECK_OK(pt_powertrain_new_from_file(&p, path));
     pt_motor *m;

@@ -18,12 +18,12 @@
 #include "components/engine.h"
 #include "powertrain/model.h"
 
-#define FD4 PT_SOURCE_DIR "/examples/vehicles/paper002_hetv_fd4.json"
+#define HETV PT_SOURCE_DIR "/examples/vehicles/paper002_hetv.json"
 
 static pt_powertrain *hetv(void)
 {
     pt_powertrain *p = NULL;
-    CHECK_OK(pt_powertrain_new_from_file(&p, FD4));
+    CHECK_OK(pt_powertrain_new_from_file(&p, HETV));
     return p;
 }
 
@@ -285,7 +285,7 @@ static void test_segments_and_sensitivity(void)
 static void test_documents(void)
 {
     pt_sizing *s = NULL;
-    const char *ok = "{\"type\": \"study\", \"vehicle\": \"" FD4 "\", \"cycle\": \"" PT_SOURCE_DIR
+    const char *ok = "{\"type\": \"study\", \"vehicle\": \"" HETV "\", \"cycle\": \"" PT_SOURCE_DIR
                      "/examples/cycles/paper002_hetv.csv\", \"sweep\": {\"displacement_factors\": [1.0, 0.9]},"
                      " \"dp\": {\"soc_points\": 21, \"split_points\": 5}}";
     CHECK_OK(pt_sizing_new_from_json(&s, ok, strlen(ok)));

@@ -6,9 +6,9 @@ the parameter sensitivity. Every function returns plain dicts.
     import powertrain.sizing as sizing
     r = sizing.study("examples/studies/paper002_hf.json", threads=2)   # the whole study document
     print(r["sweeps"][0]["optimum_hf"])
-    s = sizing.sweep("examples/vehicles/paper002_hetv_fd4.json", "examples/cycles/paper002_hetv.csv",
+    s = sizing.sweep("examples/vehicles/paper002_hetv.json", "examples/cycles/paper002_hetv.csv",
                      [1.0, 0.75, 0.5], soc_initial=0.65)
-    c = sizing.configuration("examples/vehicles/paper002_hetv_fd4.json", "UDDS", 0.8)   # no DP
+    c = sizing.configuration("examples/vehicles/paper002_hetv.json", "UDDS", 0.8)   # no DP
     print(c["hf"], c["engine_power_w"] + c["motor_power_w"])
 
 A point dict has the keys of FIELDS (flags as an int, plus "flag_names"
