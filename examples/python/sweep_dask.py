@@ -24,15 +24,19 @@ def optimal_fuel(task):
     import powertrain
     params = dict(soc_points=task["soc_points"], split_points=task["split_points"], soc_initial=0.5,
                   final_min=0.49, final_max=0.51)
+    kp = 0.0
     if task["method"] == "dp":
         r = powertrain.optimal_dp(task["vehicle"], task["cycle"], **params)
     else:
         try:
             r = powertrain.ecms(task["vehicle"], task["cycle"], **params)
-        except powertrain.InfeasibleError:  # no constant s sustains the charge: SOC feedback (docs/models.md)
-            r = powertrain.ecms(task["vehicle"], task["cycle"], ecms_feedback=10.0, **params)
+        except powertrain.InfeasibleError as e:
+            if "jumps from" not in str(e):
+                raise  # a step without a feasible control: no feedback helps
+            kp = 10.0  # no constant s sustains the charge: SOC feedback (docs/models.md)
+            r = powertrain.ecms(task["vehicle"], task["cycle"], ecms_feedback=kp, **params)
     return {"cycle": task["cycle"], "method": task["method"], "fuel_g": r["fuel_g"], "soc_final": r["soc_final"],
-            "engine_starts": r["engine_starts"]}
+            "engine_starts": r["engine_starts"], "ecms_feedback": kp}
 
 
 def tasks(vehicle):
@@ -60,12 +64,14 @@ def main(argv):
                 results = sweep.run(tasks(a.vehicle), function=optimal_fuel, executor=client)
     by = {(r["cycle"], r["method"]): r for r in results}
     # fuel with the engine starts (the vehicle's start fuel); DP prices them, ECMS does not
-    print("%-8s %12s %7s %12s %7s %8s" % ("cycle", "DP fuel g", "starts", "ECMS fuel g", "starts", "gap"))
+    print("%-8s %12s %7s %12s %7s %8s  %s" % ("cycle", "DP fuel g", "starts", "ECMS fuel g", "starts", "gap",
+                                             "ECMS feedback kp"))
     for c in CYCLES:
         dp, ec = by[(c, "dp")], by[(c, "ecms")]
-        print("%-8s %12.1f %7d %12.1f %7d %7.2f %%" % (c, dp["fuel_g"], dp["engine_starts"], ec["fuel_g"],
-                                                      ec["engine_starts"],
-                                                      100 * (ec["fuel_g"] - dp["fuel_g"]) / dp["fuel_g"]))
+        print("%-8s %12.1f %7d %12.1f %7d %7.2f %%  %g" % (c, dp["fuel_g"], dp["engine_starts"], ec["fuel_g"],
+                                                          ec["engine_starts"],
+                                                          100 * (ec["fuel_g"] - dp["fuel_g"]) / dp["fuel_g"],
+                                                          ec["ecms_feedback"]))
     return 0
 
 
