@@ -164,7 +164,8 @@ PT_API pt_status pt_dp_set_progress(pt_dp *dp, pt_progress_fn progress, void *us
 /**
  * Solve: boundary lines, backward pass, forward pass.
  * @return PT_OK; PT_E_STATE without a model; PT_E_RANGE for inconsistent
- *         parameters (initial state or final window outside the bounds,
+ *         parameters (initial state outside the bounds, a final window
+ *         that does not meet them (one partly outside is cut to them),
  *         final_min > final_max); PT_E_LIMIT when the problem does not fit
  *         in PT_DP_MEMORY_LIMIT even with checkpoints (the message gives
  *         the bytes needed); PT_E_INFEASIBLE when no control sequence

@@ -64,8 +64,8 @@ typedef struct pt_dpmodel pt_dpmodel;
 /** Parameters, set with pt_dpmodel_set_param(). @since 0.1 */
 typedef enum pt_dpmodel_param {
     PT_DPM_SOC_POINTS = 1,      /**< SOC grid nodes, integer in [2, 100000]; default 61 */
-    PT_DPM_SOC_MIN = 2,         /**< lower SOC bound in [0, 1]; default the battery's soc_min */
-    PT_DPM_SOC_MAX = 3,         /**< upper SOC bound in [0, 1]; default the battery's soc_max */
+    PT_DPM_SOC_MIN = 2,         /**< lower SOC bound in [0, 1], not below the battery's soc_min; default that */
+    PT_DPM_SOC_MAX = 3,         /**< upper SOC bound in [0, 1], not above the battery's soc_max; default that */
     PT_DPM_SOC_INITIAL = 4,     /**< SOC_0; default the middle of the bounds */
     PT_DPM_FINAL_MIN = 5,       /**< final window, lower; default (NaN) SOC_0 */
     PT_DPM_FINAL_MAX = 6,       /**< final window, upper; default (NaN) SOC_0 */
@@ -172,9 +172,10 @@ PT_API pt_status pt_dpmodel_set_progress(pt_dpmodel *model, pt_progress_fn progr
 /**
  * DP: precompute the stage tables (when the control grid changed), solve,
  * re-evaluate the optimal trajectory's operating points.
- * @return PT_OK; PT_E_RANGE for inconsistent parameters (bounds crossed,
- *         SOC_0 or the window outside the bounds, a fixed gear the gearbox
- *         lacks); PT_E_INFEASIBLE when no control sequence meets the
+ * @return PT_OK; PT_E_RANGE for inconsistent parameters (bounds crossed
+ *         or beyond the battery's window, SOC_0 outside the bounds, a final
+ *         window that does not meet them (one partly outside is cut to
+ *         them), a fixed gear the gearbox lacks); PT_E_INFEASIBLE when no control sequence meets the
  *         constraints (pt_dpmodel_infeasibility() and the message name the
  *         stage and the reason, a ::pt_op_reason); PT_E_CANCELLED; PT_E_NOMEM.
  * @since 0.1

@@ -897,7 +897,7 @@ static int32_t table_reason(const pt_dpmodel *m, int32_t k)
 
 static pt_status check_soc(const pt_dpmodel *m)
 {
-    char a[32], b[32], c[32];
+    char a[32], b[32], c[32], d[32];
     double lo = r_soc_min(m), hi = r_soc_max(m), x0 = r_soc0(m);
     if (!(hi > lo))
         return pt_error(PT_E_RANGE, "dpmodel: the SOC bounds [%s, %s] are empty", pt_fmt_double(a, lo),
@@ -905,6 +905,13 @@ static pt_status check_soc(const pt_dpmodel *m)
     if (!(x0 >= lo && x0 <= hi))
         return pt_error(PT_E_RANGE, "dpmodel: SOC_0 = %s is outside the SOC bounds [%s, %s]", pt_fmt_double(a, x0),
                         pt_fmt_double(b, lo), pt_fmt_double(c, hi));
+    /* the battery's own window binds the DP as it binds the cycle simulation */
+    const double b_lo = m->b->spec.soc_min, b_hi = m->b->spec.soc_max;
+    if (lo < b_lo || hi > b_hi)
+        return pt_error(PT_E_RANGE,
+                        "dpmodel: the SOC bounds [%s, %s] go beyond the battery's window [%s, %s] (its soc_min and "
+                        "soc_max: widen those to widen the DP's)",
+                        pt_fmt_double(a, lo), pt_fmt_double(b, hi), pt_fmt_double(c, b_lo), pt_fmt_double(d, b_hi));
     return PT_OK;
 }
 

@@ -427,6 +427,21 @@ static void test_threads_channels_params(void)
     CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_GEAR, 0));
     CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_SOC_INITIAL, 0.9));
     CHECK_ERR(pt_dpmodel_solve(m), PT_E_RANGE, "dpmodel: SOC_0 = 0.9 is outside the SOC bounds [0.4, 0.8]");
+    {   /* bounds beyond the battery's own window (paper 001's PHEV: [0.2, 0.9]) */
+        pt_powertrain *phev = NULL;
+        pt_dpmodel *mp = NULL;
+        CHECK_OK(pt_powertrain_new_from_file(&phev, PT_SOURCE_DIR "/examples/vehicles/paper001_tmed_phev.json"));
+        CHECK_OK(pt_dpmodel_new(&mp, phev, c));
+        CHECK_OK(pt_dpmodel_set_param(mp, PT_DPM_SOC_MIN, 0.0));
+        CHECK_ERR(pt_dpmodel_solve(mp), PT_E_RANGE,
+                  "dpmodel: the SOC bounds [0, 0.9] go beyond the battery's window [0.2, 0.9] (its soc_min and "
+                  "soc_max: widen those to widen the DP's)");
+        CHECK_ERR(pt_dpmodel_ecms(NULL, mp, NAN), PT_E_RANGE,
+                  "dpmodel: the SOC bounds [0, 0.9] go beyond the battery's window [0.2, 0.9] (its soc_min and "
+                  "soc_max: widen those to widen the DP's)");
+        pt_dpmodel_free(mp);
+        pt_powertrain_free(phev);
+    }
     double v;
     CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_SOC_INITIAL, NAN));
     CHECK_OK(pt_dpmodel_get_param(&v, m, PT_DPM_SOC_INITIAL));
