@@ -53,6 +53,12 @@ test_dpmodel_modes = executable('test_dpmodel_modes', 'unit/test_dpmodel_modes.c
   c_args: pt_test_c_args + ['-DPT_SOURCE_DIR="' + meson.project_source_root() + '"'],
   include_directories: include_directories('unit'))
 test('dpmodel_modes', test_dpmodel_modes, suite: 'unit', timeout: 120)
+# DP fuel at most that of every rule-based strategy (example and test vehicles)
+test_dp_rules = executable('test_dp_rules', 'unit/test_dp_rules.c',
+  dependencies: [libpowertrain_internal_dep],
+  c_args: pt_test_c_args + ['-DPT_SOURCE_DIR="' + meson.project_source_root() + '"'],
+  include_directories: include_directories('unit'))
+test('dp_rules', test_dp_rules, suite: 'unit', timeout: 120)
 # the built-in DP on paper 002's tracked hybrid (planetary), example files
 test_dp_planetary = executable('test_dp_planetary', 'unit/test_dp_planetary.c',
   dependencies: [libpowertrain_internal_dep],

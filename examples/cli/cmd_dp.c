@@ -23,7 +23,7 @@ static void dp_usage(void)
           "  --cycle        a built-in cycle name (powertrain list) or a cycle file (.csv or JSON)\n"
           "  --soc-points   SOC grid nodes (default 61); --split-points: control grid nodes (default 21)\n"
           "  --soc0         initial SOC (default: the middle of the SOC bounds); the final window\n"
-          "                 defaults to SOC_N = SOC_0 within half a grid step\n"
+          "                 defaults to SOC_N = SOC_0 within half a grid step (free without an engine)\n"
           "  --gear         0 every gear is a control (default), k gear k only, -1 preselected per split\n"
           "  --start-fuel   fuel of one engine start, g: the DP prices starts (default: the vehicle's\n"
           "                 engine_start_fuel_g; 0 turns it off)\n"

@@ -67,8 +67,8 @@ typedef enum pt_dpmodel_param {
     PT_DPM_SOC_MIN = 2,         /**< lower SOC bound in [0, 1], not below the battery's soc_min; default that */
     PT_DPM_SOC_MAX = 3,         /**< upper SOC bound in [0, 1], not above the battery's soc_max; default that */
     PT_DPM_SOC_INITIAL = 4,     /**< SOC_0; default the middle of the bounds */
-    PT_DPM_FINAL_MIN = 5,       /**< final window, lower; default (NaN) SOC_0 */
-    PT_DPM_FINAL_MAX = 6,       /**< final window, upper; default (NaN) SOC_0 */
+    PT_DPM_FINAL_MIN = 5,       /**< final window, lower; default (NaN) SOC_0, without an engine the SOC min */
+    PT_DPM_FINAL_MAX = 6,       /**< final window, upper; default (NaN) SOC_0, without an engine the SOC max */
     PT_DPM_FINAL_TOLERANCE = 7, /**< half-width added to an equality window; default (NaN) half a grid step */
     PT_DPM_SPLIT_POINTS = 8,    /**< control grid nodes, integer in [1, 10001]; default 21 */
     PT_DPM_SPLIT_MIN = 9,       /**< lowest control; default -1 (parallel: engine charging), 0 (series) */

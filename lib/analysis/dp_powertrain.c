@@ -575,6 +575,17 @@ pt_status pt_dpmodel_set_param(pt_dpmodel *m, pt_dpmodel_param param, double val
 /* Resolved values. */
 static double r_soc_min(const pt_dpmodel *m) { return isnan(m->soc_min) ? m->b->spec.soc_min : m->soc_min; }
 static double r_soc_max(const pt_dpmodel *m) { return isnan(m->soc_max) ? m->b->spec.soc_max : m->soc_max; }
+static double r_soc0(const pt_dpmodel *m);
+/* The final window: default SOC_N = SOC_0 (charge-sustaining), free within
+ * the bounds without an engine (nothing can recharge the battery). */
+static double r_final_min(const pt_dpmodel *m)
+{
+    return !isnan(m->f_min) ? m->f_min : (m->p->engine ? r_soc0(m) : r_soc_min(m));
+}
+static double r_final_max(const pt_dpmodel *m)
+{
+    return !isnan(m->f_max) ? m->f_max : (m->p->engine ? r_soc0(m) : r_soc_max(m));
+}
 static double r_soc0(const pt_dpmodel *m)
 {
     return isnan(m->soc0) ? 0.5 * (r_soc_min(m) + r_soc_max(m)) : m->soc0;
@@ -593,8 +604,8 @@ pt_status pt_dpmodel_get_param(double *out, const pt_dpmodel *m, pt_dpmodel_para
     case PT_DPM_SOC_MIN: *out = r_soc_min(m); break;
     case PT_DPM_SOC_MAX: *out = r_soc_max(m); break;
     case PT_DPM_SOC_INITIAL: *out = r_soc0(m); break;
-    case PT_DPM_FINAL_MIN: *out = isnan(m->f_min) ? r_soc0(m) : m->f_min; break;
-    case PT_DPM_FINAL_MAX: *out = isnan(m->f_max) ? r_soc0(m) : m->f_max; break;
+    case PT_DPM_FINAL_MIN: *out = r_final_min(m); break;
+    case PT_DPM_FINAL_MAX: *out = r_final_max(m); break;
     case PT_DPM_FINAL_TOLERANCE:
         *out = isnan(m->f_tol) ? 0.5 * (r_soc_max(m) - r_soc_min(m)) / (m->n_x - 1) : m->f_tol;
         break;
@@ -1008,8 +1019,8 @@ static pt_status setup_dp(pt_dpmodel *m)
     if (s == PT_OK) s = pt_dp_set_param(dp, PT_DP_STATE_MIN, r_soc_min(m));
     if (s == PT_OK) s = pt_dp_set_param(dp, PT_DP_STATE_MAX, r_soc_max(m));
     if (s == PT_OK) s = pt_dp_set_param(dp, PT_DP_STATE_INITIAL, x0);
-    if (s == PT_OK) s = pt_dp_set_param(dp, PT_DP_FINAL_MIN, isnan(m->f_min) ? x0 : m->f_min);
-    if (s == PT_OK) s = pt_dp_set_param(dp, PT_DP_FINAL_MAX, isnan(m->f_max) ? x0 : m->f_max);
+    if (s == PT_OK) s = pt_dp_set_param(dp, PT_DP_FINAL_MIN, r_final_min(m));
+    if (s == PT_OK) s = pt_dp_set_param(dp, PT_DP_FINAL_MAX, r_final_max(m));
     if (s == PT_OK && !isnan(m->f_tol)) s = pt_dp_set_param(dp, PT_DP_FINAL_TOLERANCE, m->f_tol);
     if (s == PT_OK) s = pt_dp_set_param(dp, PT_DP_INFEASIBLE_HANDLING, m->handling);
     if (s == PT_OK) s = pt_dp_set_param(dp, PT_DP_THREADS, m->threads);
@@ -1080,7 +1091,8 @@ pt_status pt_dpmodel_solve(pt_dpmodel *m)
         m->inf_stage = stage;
         m->inf_reason = reason;
         return pt_error(PT_E_INFEASIBLE, "dpmodel: %s; stage %d (t = %.6g s), reason %d (%s)", msg, stage,
-                        m->c->t0_s + stage * m->dt, reason, reason_name(reason));
+                        m->c->t0_s + stage * m->dt, reason,
+                        reason ? reason_name(reason) : "no model limit there: the final window is out of reach");
     }
     if (s != PT_OK) return s;
     s = alloc_run(m);
@@ -1116,7 +1128,7 @@ static bool ecms_run(const pt_dpmodel *m, double s, double *soc_final, double *s
                      int32_t *bad_stage, int32_t *bad_reason)
 {
     const double lo = r_soc_min(m), hi = r_soc_max(m);
-    const double x0 = r_soc0(m), target = 0.5 * ((isnan(m->f_min) ? x0 : m->f_min) + (isnan(m->f_max) ? x0 : m->f_max));
+    const double x0 = r_soc0(m), target = 0.5 * (r_final_min(m) + r_final_max(m));
     double x = x0;
     for (int32_t k = 0; k < m->N; ++k) {
         if (soc) soc[k] = x;
@@ -1169,7 +1181,7 @@ pt_status pt_dpmodel_ecms(double *out_s, pt_dpmodel *m, double s_fixed)
     if (st != PT_OK) return st;
     double pre = fresh ? m->precompute_s : 0.0;
     double x0 = r_soc0(m);
-    double f_lo = isnan(m->f_min) ? x0 : m->f_min, f_hi = isnan(m->f_max) ? x0 : m->f_max;
+    double f_lo = r_final_min(m), f_hi = r_final_max(m);
     double target = 0.5 * (f_lo + f_hi), tol = m->ecms_tol;
     double t0 = now_s();
     int32_t runs = 0, bad_stage = 0, bad_reason = 0;

@@ -408,7 +408,8 @@ class TestCliDp(unittest.TestCase):
                     "--final-min", "0.79", "--final-max", "0.8")
             self.assertEqual(r.returncode, 1)
             self.assertRegex(r.stderr, r"^powertrain: dpmodel: dp: infeasible: from x_0 = 0.45 the final window "
-                                       r"cannot be reached .*; stage 0 \(t = 0 s\), reason 0 \(feasible\)\n$")
+                                       r"cannot be reached .*; stage 0 \(t = 0 s\), reason 0 \(no model limit there: "
+                                       r"the final window is out of reach\)\n$")
             j = json.loads(run("dp", P2, "--cycle", cyc, "--json", "--soc0", "0.45", "--soc-min", "0.4",
                                "--final-min", "0.79", "--final-max", "0.8").stdout)
             self.assertFalse(j["ok"])

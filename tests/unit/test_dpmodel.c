@@ -310,7 +310,7 @@ static void test_infeasible(void)
     CHECK(pt_dpmodel_solve(m) == PT_E_INFEASIBLE);
     CHECK(strstr(pt_last_error(), "dpmodel: dp: infeasible: from x_0 = 0.45 the final window cannot be reached") ==
           pt_last_error());
-    CHECK(strstr(pt_last_error(), "; stage 0 (t = 0 s), reason 0 (feasible)") != NULL);
+    CHECK(strstr(pt_last_error(), "; stage 0 (t = 0 s), reason 0 (no model limit there: the final window is out of reach)") != NULL);
     int32_t stage = -1, reason = -1;
     CHECK_OK(pt_dpmodel_infeasibility(&stage, &reason, m));
     CHECK(stage == 0 && reason == 0);
@@ -495,8 +495,11 @@ static void test_architectures(void)
             pt_dpmodel_set_param(m, PT_DPM_SOC_MIN, 0.3);
             pt_dpmodel_set_param(m, PT_DPM_SOC_MAX, 0.9);
             pt_dpmodel_set_param(m, PT_DPM_SOC_INITIAL, 0.6);
-            pt_dpmodel_set_param(m, PT_DPM_FINAL_MIN, 0.3);
-            pt_dpmodel_set_param(m, PT_DPM_FINAL_MAX, 0.6);
+            /* without an engine the default final window is the bounds (free) */
+            double w_lo = 0, w_hi = 0;
+            CHECK_OK(pt_dpmodel_get_param(&w_lo, m, PT_DPM_FINAL_MIN));
+            CHECK_OK(pt_dpmodel_get_param(&w_hi, m, PT_DPM_FINAL_MAX));
+            CHECK(w_lo == 0.3 && w_hi == 0.9);
         }
         pt_status s = pt_dpmodel_solve(m);
         CHECK_OK(s);
