@@ -60,6 +60,46 @@ static void test_brute_force(void)
     }
 }
 
+/* Controls off the grid: next states fall between nodes and the cost-to-go
+ * is interpolated. The forward pass applies the policy to the real model,
+ * so its cost is that of a real control sequence: never below the brute
+ * force optimum over all sequences; 21 nodes miss it by about 1 %, 201
+ * and 2001 find the optimal sequence itself. */
+static void test_brute_force_interpolated(void)
+{
+    enum { N = 7, NU = 5 };
+    const double ctl[NU] = {-0.083, -0.037, 0.0, 0.041, 0.09};
+    bf_best = HUGE_VAL;
+    brute(0, N, 0.2, 0.0, ctl, NU, 0.0, 1.0, 0.45, 0.55);
+    CHECK(bf_best < HUGE_VAL);
+    const int grids[3] = {21, 201, 2001};
+    double gap[3];
+    for (int g = 0; g < 3; ++g) {
+        pt_dp *dp;
+        CHECK_OK(pt_dp_new(&dp, N, NU, 1));
+        CHECK_OK(pt_dp_set_controls(dp, ctl, NU));
+        CHECK_OK(pt_dp_set_model(dp, bf_model, NULL));
+        CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_POINTS, grids[g]));
+        CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.2));
+        CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.45));
+        CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MAX, 0.55));
+        CHECK_OK(pt_dp_solve(dp));
+        double cost = HUGE_VAL, xs[N + 1];
+        size_t needed;
+        CHECK_OK(pt_dp_optimal_cost(&cost, NULL, dp));
+        CHECK_OK(pt_dp_trajectory(xs, NULL, NULL, N + 1, &needed, dp));
+        CHECK(xs[N] >= 0.45 - 1e-12 && xs[N] <= 0.55 + 1e-12);
+        gap[g] = (cost - bf_best) / bf_best;
+        CHECK(gap[g] >= -1e-12); /* a real sequence cannot beat the optimum */
+        pt_dp_free(dp);
+    }
+    CHECK(gap[0] > 1e-3);                     /* the coarse grid's interpolation error is real */
+    CHECK(gap[1] < 1e-12 && gap[2] < 1e-12); /* the fine grids find the optimal sequence */
+    printf("brute force with interpolation: optimum %.9f; DP above it by %.3g %% (21 nodes), %.3g %% (201), %.3g %% "
+           "(2001)\n",
+           bf_best, 100 * gap[0], 100 * gap[1], 100 * gap[2]);
+}
+
 /* ---- linear-quadratic: Riccati ------------------------------------------- */
 
 /* x' = x + u, cost = x^2 + u^2, free final state. */
@@ -177,7 +217,8 @@ static void test_terminal_constraint(void)
      * its answer is worse than the boundary line's at the same grid */
     double xp = 0.0;
     double cp = tq_solve(PT_DP_PENALTY, 61, 601, &xp);
-    CHECK(!(fabs(cp - exact) < fabs(c61 - exact)) || fabs(xp - 0.6) > 1e-6);
+    CHECK(cp < HUGE_VAL);                    /* it solves (the penalty caps the cost-to-go) */
+    CHECK(cp - exact > 5.0 * (c61 - exact)); /* 6.2 % above the optimum against 0.26 % */
     printf("terminal-constrained quadratic: exact %.6f, boundary line 61 nodes %.6f (%.3f %%), 401 nodes %.6f (%.4f %%),"
            " penalty 61 nodes %.6f with final state %.6f\n",
            exact, c61, 100 * (c61 - exact) / exact, c401, 100 * (c401 - exact401) / exact401, cp, xp);
@@ -458,6 +499,7 @@ static void test_narrow_window(void)
 int main(void)
 {
     test_brute_force();
+    test_brute_force_interpolated();
     test_linear_quadratic();
     test_terminal_constraint();
     test_infeasible_and_cancel();
