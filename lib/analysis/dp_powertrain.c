@@ -916,6 +916,11 @@ static pt_status check_soc(const pt_dpmodel *m)
     if (!(x0 >= lo && x0 <= hi))
         return pt_error(PT_E_RANGE, "dpmodel: SOC_0 = %s is outside the SOC bounds [%s, %s]", pt_fmt_double(a, x0),
                         pt_fmt_double(b, lo), pt_fmt_double(c, hi));
+    const double f_lo = r_final_min(m), f_hi = r_final_max(m);
+    if (f_lo > f_hi)
+        return pt_error(PT_E_RANGE,
+                        "dpmodel: the final window [%s, %s] is empty (PT_DPM_FINAL_MIN above PT_DPM_FINAL_MAX)",
+                        pt_fmt_double(a, f_lo), pt_fmt_double(b, f_hi));
     /* the battery's own window binds the DP as it binds the cycle simulation */
     const double b_lo = m->b->spec.soc_min, b_hi = m->b->spec.soc_max;
     if (lo < b_lo || hi > b_hi)

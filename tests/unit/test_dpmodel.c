@@ -427,6 +427,11 @@ static void test_threads_channels_params(void)
     CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_GEAR, 0));
     CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_SOC_INITIAL, 0.9));
     CHECK_ERR(pt_dpmodel_solve(m), PT_E_RANGE, "dpmodel: SOC_0 = 0.9 is outside the SOC bounds [0.4, 0.8]");
+    CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_SOC_INITIAL, 0.6));
+    CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_FINAL_MIN, 0.7));
+    CHECK_ERR(pt_dpmodel_solve(m), PT_E_RANGE,
+              "dpmodel: the final window [0.7, 0.6] is empty (PT_DPM_FINAL_MIN above PT_DPM_FINAL_MAX)");
+    CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_FINAL_MIN, NAN));
     {   /* bounds beyond the battery's own window (paper 001's PHEV: [0.2, 0.9]) */
         pt_powertrain *phev = NULL;
         pt_dpmodel *mp = NULL;
