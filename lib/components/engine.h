@@ -202,7 +202,7 @@ PT_HOT_INLINE double pt_engine_map_fuel_at(const pt_engine *e, size_t i, double 
     double v = a + fx * (b - a);
     v = w < e->w.v[0] ? v * (w * e->inv_w0) : v; /* below the map: constant BSFC (fuel per revolution) */
     v = v > 0.0 ? v : 0.0;
-    return (T < 0.0) & (e->motoring_cut != 0) ? 0.0 : v; /* deceleration fuel cut-off */
+    return ((T < 0.0) & (e->motoring_cut != 0)) ? 0.0 : v; /* deceleration fuel cut-off */
 }
 
 /* Willans fuel rate (g/s) at (w, T): eq. 6 solved for the fuel mass flow,
@@ -212,7 +212,7 @@ static inline double pt_engine_willans_fuel(const pt_engine *e, double w, double
     int ok;
     double pma = pt_willans_pma(&e->wl, e->wl.k_cm * w, e->wl.k_p * T, &ok);
     double v = pma * w / (e->wl.k_p * e->lhv_j_g);
-    return (T < 0.0) & (e->motoring_cut != 0) ? 0.0 : v;
+    return ((T < 0.0) & (e->motoring_cut != 0)) ? 0.0 : v;
 }
 
 /* Fuel rate (g/s) at (w, T), no limit checks (see the file comment). */
