@@ -1049,6 +1049,7 @@ static pt_status setup_dp(pt_dpmodel *m)
     /* per-node battery constants of the grid */
     free(m->nodes);
     free(m->node_v);
+    m->nodes_n = 0; /* until both are allocated */
     const size_t nx = (size_t)m->n_x;
     m->nodes = malloc(nx * sizeof *m->nodes);
     m->node_v = malloc(NV_COUNT * nx * sizeof *m->node_v);
@@ -1195,7 +1196,7 @@ pt_status pt_dpmodel_ecms(double *out_s, pt_dpmodel *m, double s_fixed)
         /* bisection on s: the final SOC rises with s (the battery gets dearer);
          * a run that fails low (at soc_min) counts as too low, at soc_max as too high */
         double sl = 0.0, sh = m->ecms_smax, best_s = 0.0, best_e = HUGE_VAL, best_x = x0;
-        double x_lo = (double)NAN, x_hi = (double)NAN; /* the final SOC at sl and sh once bracketed */
+        double x_lo = (double)NAN, x_hi = (double)NAN; /* the final SOC at sl and sh */
         bool found = false;
         for (int it = 0; it < ECMS_MAX_RUNS && !found; ++it) {
             double sm = it == 0 ? sl : (it == 1 ? sh : 0.5 * (sl + sh));
@@ -1214,6 +1215,8 @@ pt_status pt_dpmodel_ecms(double *out_s, pt_dpmodel *m, double s_fixed)
                 s = sm;
                 break;
             }
+            if (it == 0) x_lo = ok ? xf : (double)NAN;
+            if (it == 1) x_hi = ok ? xf : (double)NAN;
             if (it == 0 && e > 0) break; /* even a free battery ends high */
             if (it == 1 && e < 0) break; /* even the dearest ends low */
             if (it >= 2) {
@@ -1235,10 +1238,10 @@ pt_status pt_dpmodel_ecms(double *out_s, pt_dpmodel *m, double s_fixed)
                 return pt_error(PT_E_INFEASIBLE,
                                 "ecms: no constant equivalence factor sustains the charge: the final SOC jumps from %s "
                                 "to %s at s = %s, target %s +- %s (many decisions flip at once); widen "
-                                "PT_DPM_ECMS_TOLERANCE or use SOC feedback (PT_DPM_ECMS_FEEDBACK)",
+                                "PT_DPM_ECMS_TOLERANCE or %s SOC feedback (PT_DPM_ECMS_FEEDBACK)",
                                 isnan(x_lo) ? "infeasible" : pt_fmt_double(a, x_lo),
                                 isnan(x_hi) ? "infeasible" : pt_fmt_double(b, x_hi), pt_fmt_double(c, sl),
-                                pt_fmt_double(d, target), pt_fmt_double(t, tol));
+                                pt_fmt_double(d, target), pt_fmt_double(t, tol), m->ecms_kp > 0.0 ? "raise the" : "use");
             return pt_error(PT_E_INFEASIBLE,
                             "ecms: no equivalence factor in [0, %s] sustains the charge: the closest final SOC is %s "
                             "(s = %s), target %s +- %s",

@@ -326,14 +326,21 @@ static pt_status run_jobs(const pt_sizing *s, job *jobs, size_t n)
 }
 
 /* The first job that failed other than by infeasibility, as the error of
- * the whole run (PT_OK if none). */
-static pt_status first_error(const job *jobs, size_t n)
+ * the whole run (PT_OK if none). A sweep's jobs are its configurations; a
+ * sensitivity's (param >= 0) the reference, then one per change. */
+static pt_status first_error(const job *jobs, size_t n, int param, const double *changes)
 {
     char a[32];
-    for (size_t i = 0; i < n; ++i)
-        if (jobs[i].err != PT_OK)
+    for (size_t i = 0; i < n; ++i) {
+        if (jobs[i].err == PT_OK) continue;
+        if (param < 0)
             return pt_error(jobs[i].err, "sizing: configuration %zu (displacement factor %s): %s", i,
                             pt_fmt_double(a, jobs[i].d), jobs[i].err_msg);
+        if (i == 0)
+            return pt_error(jobs[i].err, "sizing: the reference configuration: %s", jobs[i].err_msg);
+        return pt_error(jobs[i].err, "sizing: change %zu (%s %s): %s", i - 1, param_names[param],
+                        pt_fmt_double(a, changes[i - 1]), jobs[i].err_msg);
+    }
     return PT_OK;
 }
 
@@ -541,7 +548,7 @@ pt_status pt_sizing_sweep(pt_sizing *s, const double *factors, size_t n, int32_t
     }
     for (size_t i = 0; i < n; ++i) jobs[i] = (job){factors[i], (double)NAN, (double)NAN, 1.0, cyc, {0}, PT_OK, ""};
     run_jobs(s, jobs, n);
-    pt_status err = first_error(jobs, n);
+    pt_status err = first_error(jobs, n, -1, NULL);
     if (err != PT_OK) {
         free(jobs);
         pt_cycle_free(seg);
@@ -630,7 +637,7 @@ pt_status pt_sizing_sensitivity(double *out_change, int32_t *out_ok, double *out
         jobs[i + 1] = j;
     }
     run_jobs(s, jobs, n + 1);
-    pt_status err = first_error(jobs, n + 1);
+    pt_status err = first_error(jobs, n + 1, (int)which, changes);
     if (err != PT_OK) {
         free(jobs);
         return err;

@@ -141,6 +141,7 @@ static void test_sweep_threads(void)
         printf("%s\n", pt_last_error());
         CHECK(pt_sizing_point_count(s) == 3);
         CHECK(pt_sizing_sensitivity(x, NULL, &x[3], s, PT_SZP_DISPLACEMENT, factors, 1, 1.0) == PT_E_RANGE);
+        CHECK(strncmp(pt_last_error(), "sizing: the reference configuration: dpmodel: SOC_0 = 0.95", 58) == 0);
         pt_sizing_free(s);
     }
     for (size_t i = 0; i < 3; ++i) {
