@@ -116,10 +116,11 @@ static void same(const result *a, const result *b, size_t n, const char *what)
     printf("  %s: %s\n", what, ok ? "bit-identical" : "DIFFERENT");
 }
 
-static void case_run(const char *title, pt_powertrain *p, pt_cycle *c, int nx, int ns, int gear, double t_fast,
-                     double t_cb, int reps)
+/* The benchmark's DP: nx SOC points in [0.4, 0.8] from 0.6, ns splits,
+ * gear mode `gear`. */
+static pt_dpmodel *new_case(pt_powertrain *p, pt_cycle *c, int nx, int ns, int gear)
 {
-    pt_dpmodel *m;
+    pt_dpmodel *m = NULL;
     pt_dpmodel_new(&m, p, c);
     pt_dpmodel_set_param(m, PT_DPM_SOC_POINTS, nx);
     pt_dpmodel_set_param(m, PT_DPM_SPLIT_POINTS, ns);
@@ -127,6 +128,13 @@ static void case_run(const char *title, pt_powertrain *p, pt_cycle *c, int nx, i
     pt_dpmodel_set_param(m, PT_DPM_SOC_MIN, 0.4);
     pt_dpmodel_set_param(m, PT_DPM_SOC_MAX, 0.8);
     pt_dpmodel_set_param(m, PT_DPM_SOC_INITIAL, 0.6);
+    return m;
+}
+
+static void case_run(const char *title, pt_powertrain *p, pt_cycle *c, int nx, int ns, int gear, double t_fast,
+                     double t_cb, int reps)
+{
+    pt_dpmodel *m = new_case(p, c, nx, ns, gear);
     double nu, act;
     result f1 = {0}, f2 = {0}, c1 = {0};
     printf("%s\n", title);
@@ -203,14 +211,7 @@ static int one_case(char **argv)
     pt_cycle *c = NULL;
     if (strcmp(cyc, "udds") == 0) c = head("UDDS", 661);
     else pt_cycle_new_builtin(&c, "WLTC_3b");
-    pt_dpmodel *m;
-    pt_dpmodel_new(&m, p, c);
-    pt_dpmodel_set_param(m, PT_DPM_SOC_POINTS, nx);
-    pt_dpmodel_set_param(m, PT_DPM_SPLIT_POINTS, ns);
-    pt_dpmodel_set_param(m, PT_DPM_GEAR, gear);
-    pt_dpmodel_set_param(m, PT_DPM_SOC_MIN, 0.4);
-    pt_dpmodel_set_param(m, PT_DPM_SOC_MAX, 0.8);
-    pt_dpmodel_set_param(m, PT_DPM_SOC_INITIAL, 0.6);
+    pt_dpmodel *m = new_case(p, c, nx, ns, gear);
     result r = {0};
     int ok = solve(&r, m, 0, 1, reps);
     if (ok) {

@@ -30,6 +30,14 @@ static pt_powertrain *load(const char *name)
     return p;
 }
 
+/* The tests' SOC bounds [0.4, 0.8], from SOC 0.6. */
+static void soc_window(pt_dpmodel *m)
+{
+    CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_SOC_MIN, 0.4));
+    CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_SOC_MAX, 0.8));
+    CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_SOC_INITIAL, 0.6));
+}
+
 /* The first `steps` steps of a built-in cycle. */
 static pt_cycle *head(const char *name, size_t steps)
 {
@@ -99,9 +107,7 @@ static void test_same_as_public_callback(void)
     CHECK_OK(pt_dpmodel_new(&m, p, c));
     pt_dpmodel_set_param(m, PT_DPM_SOC_POINTS, NX);
     pt_dpmodel_set_param(m, PT_DPM_SPLIT_POINTS, NS);
-    pt_dpmodel_set_param(m, PT_DPM_SOC_MIN, 0.4);
-    pt_dpmodel_set_param(m, PT_DPM_SOC_MAX, 0.8);
-    pt_dpmodel_set_param(m, PT_DPM_SOC_INITIAL, 0.6);
+    soc_window(m);
     pt_dpmodel_set_param(m, PT_DPM_FINAL_TOLERANCE, 0.003);
     for (int route = 0; route <= 1; ++route) {
         CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_ROUTE, route));
@@ -184,9 +190,7 @@ static void test_dp_beats_rules_and_ecms(void)
     CHECK_OK(pt_dpmodel_new(&m, p, c));
     pt_dpmodel_set_param(m, PT_DPM_SOC_POINTS, 201);
     pt_dpmodel_set_param(m, PT_DPM_SPLIT_POINTS, 11);
-    pt_dpmodel_set_param(m, PT_DPM_SOC_MIN, 0.4);
-    pt_dpmodel_set_param(m, PT_DPM_SOC_MAX, 0.8);
-    pt_dpmodel_set_param(m, PT_DPM_SOC_INITIAL, 0.6);
+    soc_window(m);
     /* the rule's own final SOC, +- 0.002 */
     pt_dpmodel_set_param(m, PT_DPM_FINAL_MIN, xf - 0.002);
     pt_dpmodel_set_param(m, PT_DPM_FINAL_MAX, xf + 0.002);
@@ -235,9 +239,7 @@ static void test_ecms_jump(void)
     CHECK_OK(pt_dpmodel_new(&m, p, c));
     pt_dpmodel_set_param(m, PT_DPM_SOC_POINTS, 201);
     pt_dpmodel_set_param(m, PT_DPM_SPLIT_POINTS, 41);
-    pt_dpmodel_set_param(m, PT_DPM_SOC_MIN, 0.4);
-    pt_dpmodel_set_param(m, PT_DPM_SOC_MAX, 0.8);
-    pt_dpmodel_set_param(m, PT_DPM_SOC_INITIAL, 0.6);
+    soc_window(m);
     pt_dpmodel_set_param(m, PT_DPM_FINAL_TOLERANCE, 0.002);
     pt_dpmodel_set_param(m, PT_DPM_ECMS_TOLERANCE, 0.002);
     CHECK(pt_dpmodel_ecms(NULL, m, NAN) == PT_E_INFEASIBLE);
@@ -266,9 +268,7 @@ static void test_convergence(void)
     CHECK_OK(pt_dpmodel_new(&m, p, c));
     pt_dpmodel_set_param(m, PT_DPM_SPLIT_POINTS, 21);
     pt_dpmodel_set_param(m, PT_DPM_GEAR, -1);
-    pt_dpmodel_set_param(m, PT_DPM_SOC_MIN, 0.4);
-    pt_dpmodel_set_param(m, PT_DPM_SOC_MAX, 0.8);
-    pt_dpmodel_set_param(m, PT_DPM_SOC_INITIAL, 0.6);
+    soc_window(m);
     pt_dpmodel_set_param(m, PT_DPM_FINAL_TOLERANCE, 0.003); /* the same window on every grid */
     const int grids[4] = {61, 201, 801, 3201};
     double f[4], back[4];
