@@ -551,9 +551,9 @@ static bool extreme_next(pt_dp *dp, int32_t k, double x, bool want_max, double *
  * extreme feasible next state equals the line at k+1. The node extremes of
  * the stage give the bracket (the first node that reaches, and its
  * neighbour that does not); regula falsi (Illinois) refines it, with
- * bisection where the model is infeasible inside the bracket. */
+ * bisection where the model is infeasible inside the bracket. J_line gets
+ * the line's cost in each mode. */
 static bool boundary_line(pt_dp *dp, int32_t k, bool low, double *x_line, double *J_line, bool *reachable)
-/* J_line: one cost per mode (the extreme control's move cost from each) */
 {
     const double target = low ? dp->b_lo[k + 1] : dp->b_hi[k + 1];
     const double eps = 1e-9 * dp->dx;
@@ -1077,7 +1077,8 @@ static pt_status allocate(pt_dp *dp)
     dp->J = malloc(rows * row);
     dp->seg = seg_rows ? malloc(seg_rows * row) : NULL;
     dp->Jrow = malloc(S * sizeof *dp->Jrow);
-    dp->b_lo = malloc(S * sizeof(double));    dp->b_hi = malloc(S * sizeof(double));
+    dp->b_lo = malloc(S * sizeof(double));
+    dp->b_hi = malloc(S * sizeof(double));
     dp->J_lo = malloc(S * nd * sizeof(double));
     dp->J_hi = malloc(S * nd * sizeof(double));
     dp->i_lo = malloc(S * sizeof(int32_t));
@@ -1093,8 +1094,9 @@ static pt_status allocate(pt_dp *dp)
     dp->traj_c = malloc(S * sizeof(double));
     dp->traj_u = malloc(S * sizeof(int32_t));
     dp->traj_d = malloc(S * sizeof(int32_t));
-    if (!dp->J || (seg_rows && !dp->seg) || !dp->Jrow || !dp->b_lo || !dp->b_hi || !dp->J_lo || !dp->J_hi || !dp->i_lo || !dp->i_hi || !dp->n_max || !dp->n_min || !dp->bx || !dp->bu ||
-        !dp->bxn || !dp->bc || !dp->binf || !dp->traj_x || !dp->traj_c || !dp->traj_u || !dp->traj_d) {
+    if (!dp->J || (seg_rows && !dp->seg) || !dp->Jrow || !dp->b_lo || !dp->b_hi || !dp->J_lo || !dp->J_hi ||
+        !dp->i_lo || !dp->i_hi || !dp->n_max || !dp->n_min || !dp->bx || !dp->bu || !dp->bxn || !dp->bc ||
+        !dp->binf || !dp->traj_x || !dp->traj_c || !dp->traj_u || !dp->traj_d) {
         free_solution(dp);
         return pt_error(PT_E_NOMEM, "dp: out of memory for %zu stages x %zu states", S, nx);
     }
@@ -1363,15 +1365,24 @@ static pt_status not_kept(const pt_dp *dp, const char *fn, int32_t stage)
                     fn, stage, dp->ck, a + 1, b - 1);
 }
 
+/* The checks of a cost-to-go query (function fn): solved, stage in range and
+ * kept, x finite. */
+static pt_status ctg_query(const char *fn, const double *out_value, const pt_dp *dp, int32_t stage, double x)
+{
+    pt_status s = need_solved(dp, fn);
+    if (s != PT_OK) return s;
+    if (!out_value) return pt_error(PT_E_INVALID_ARG, "%s: out_value is NULL", fn);
+    if (stage < 0 || stage > dp->stages)
+        return pt_error(PT_E_RANGE, "%s: stage %d outside [0, %d]", fn, stage, dp->stages);
+    if (!isfinite(x)) return pt_error(PT_E_RANGE, "%s: x is not finite", fn);
+    if (!row_resident(dp, stage)) return not_kept(dp, fn, stage);
+    return PT_OK;
+}
+
 pt_status pt_dp_cost_to_go(double *out_value, const pt_dp *dp, int32_t stage, double x)
 {
-    pt_status s = need_solved(dp, "pt_dp_cost_to_go");
+    pt_status s = ctg_query("pt_dp_cost_to_go", out_value, dp, stage, x);
     if (s != PT_OK) return s;
-    if (!out_value) return pt_error(PT_E_INVALID_ARG, "pt_dp_cost_to_go: out_value is NULL");
-    if (stage < 0 || stage > dp->stages)
-        return pt_error(PT_E_RANGE, "pt_dp_cost_to_go: stage %d outside [0, %d]", stage, dp->stages);
-    if (!isfinite(x)) return pt_error(PT_E_RANGE, "pt_dp_cost_to_go: x is not finite");
-    if (!row_resident(dp, stage)) return not_kept(dp, "pt_dp_cost_to_go", stage);
     double best = HUGE_VAL;
     for (int32_t d = 0; d < dp->n_d; ++d) {
         double v = ctg(dp, stage, d, x);
@@ -1383,15 +1394,10 @@ pt_status pt_dp_cost_to_go(double *out_value, const pt_dp *dp, int32_t stage, do
 
 pt_status pt_dp_cost_to_go_mode(double *out_value, const pt_dp *dp, int32_t stage, int32_t mode, double x)
 {
-    pt_status s = need_solved(dp, "pt_dp_cost_to_go_mode");
+    pt_status s = ctg_query("pt_dp_cost_to_go_mode", out_value, dp, stage, x);
     if (s != PT_OK) return s;
-    if (!out_value) return pt_error(PT_E_INVALID_ARG, "pt_dp_cost_to_go_mode: out_value is NULL");
-    if (stage < 0 || stage > dp->stages)
-        return pt_error(PT_E_RANGE, "pt_dp_cost_to_go_mode: stage %d outside [0, %d]", stage, dp->stages);
     if (mode < 0 || mode >= dp->n_d)
         return pt_error(PT_E_RANGE, "pt_dp_cost_to_go_mode: mode %d outside [0, %d]", mode, dp->n_d - 1);
-    if (!isfinite(x)) return pt_error(PT_E_RANGE, "pt_dp_cost_to_go_mode: x is not finite");
-    if (!row_resident(dp, stage)) return not_kept(dp, "pt_dp_cost_to_go_mode", stage);
     *out_value = ctg(dp, stage, mode, x);
     return PT_OK;
 }
