@@ -584,15 +584,15 @@ static pt_status query_array(double *restrict out, const pt_engine *e, const dou
     size_t bad = 0, first = 0;
     if (q == Q_FUEL) {
         /* the envelope check and the fuel in one call-free loop per model;
-         * refused points, rare, are evaluated at the nearest envelope point
-         * afterwards (the same envelope test as pt_engine_check_point) */
+         * refused points, rare, are found again by the same test and
+         * evaluated at the nearest envelope point afterwards */
         if (e->model == PT_ENGINE_MAP)
             for (size_t k = 0; k < n; ++k) bad += (size_t)pt_engine_map_fuel_point(e, W[k], T[k], &out[k]);
         else
             for (size_t k = 0; k < n; ++k) bad += (size_t)pt_engine_willans_fuel_point(e, W[k], T[k], &out[k]);
-        for (size_t k = 0, left = bad; left > 0 && k < n; ++k) { /* k < n: defensive */
+        for (size_t k = 0, left = bad; left > 0; ++k) {
             double x = W[k], y = T[k];
-            if (pt_engine_check_point(e, x, y, NULL, NULL) == PT_OK) continue;
+            if (!pt_engine_fuel_point(e, x, y, &out[k])) continue;
             if (left-- == bad) first = k;
             nearest(e, &x, &y);
             out[k] = pt_engine_fuel_raw(e, x, y);

@@ -149,11 +149,17 @@ static inline double pt_willans_pmloss(const pt_engine_willans *p, double cm)
     return p->pml0 + p->pml2 * cm * cm;
 }
 
-/* Closed-throttle (drag) torque at w: the map's curve (clamped), or for
- * Willans T = -p_mloss V_d / (4 pi) (eq. 6 and 8 with p_ma = 0). */
+/* Willans drag torque T = -p_mloss V_d / (4 pi) (eq. 6 and 8 with p_ma = 0). */
+static inline double pt_engine_willans_drag(const pt_engine *e, double w)
+{
+    return -pt_willans_pmloss(&e->wl, e->wl.k_cm * w) / e->wl.k_p;
+}
+
+/* Closed-throttle (drag) torque at w: the map's curve (clamped), or the
+ * Willans line's. */
 static inline double pt_engine_drag_at(const pt_engine *e, double w)
 {
-    if (e->model == PT_ENGINE_WILLANS) return -pt_willans_pmloss(&e->wl, e->wl.k_cm * w) / e->wl.k_p;
+    if (e->model == PT_ENGINE_WILLANS) return pt_engine_willans_drag(e, w);
     w = pt_clamp(w, pt_axis_lo(&e->w), pt_axis_hi(&e->w));
     double f;
     size_t i = pt_engine_locate(&e->w, &e->wlut, w, &f);
@@ -247,7 +253,7 @@ static inline int pt_engine_willans_fuel_point(const pt_engine *e, double w, dou
     double w0 = e->w.v[0], wc = w < w0 ? w0 : w, fx;
     size_t i = pt_engine_locate(&e->w, &e->wlut, wc, &fx);
     double tm = e->wseg[i].tmax + fx * e->wseg[i].dtmax;
-    double dr = -pt_willans_pmloss(&e->wl, e->wl.k_cm * w) / e->wl.k_p; /* pt_engine_drag_at, no model test */
+    double dr = pt_engine_willans_drag(e, w);
     if (!(T <= tm * (1.0 + PT_ENGINE_TMAX_RTOL) && T >= dr)) return 1;
     *f = pt_engine_willans_fuel(e, w, T);
     return 0;
