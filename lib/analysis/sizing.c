@@ -800,10 +800,9 @@ static pt_status study_parse(pt_sizing **out, const cJSON *doc, const char *dir,
         if (st == PT_OK && pt_jobj_peek(&dp, "soc_initial")) st = pt_jnum(&dp, "soc_initial", PT_IN(0.0, 1.0), &x0);
         if (st == PT_OK) st = pt_jobj_finish(&dp);
     }
-    const char *perf = NULL;
-    if (st == PT_OK) st = pt_jstr_opt(&o, "performance", "exclude", &perf);
-    if (st == PT_OK && strcmp(perf, "exclude") != 0 && strcmp(perf, "report") != 0)
-        st = pt_error(PT_E_SCHEMA, "/performance: expected \"exclude\" or \"report\", got \"%s\"", perf);
+    static const char *const perf_names[] = {"exclude", "report"};
+    int perf = 0;
+    if (st == PT_OK) st = pt_jenum_opt(&o, "performance", perf_names, 2, 0, &perf);
     if (st == PT_OK && pt_jobj_peek(&o, "total_power_w"))
         st = pt_jnum(&o, "total_power_w", PT_IN(1.0, 1e9), &total);
     const char *dummy = NULL;
@@ -839,7 +838,7 @@ static pt_status study_parse(pt_sizing **out, const cJSON *doc, const char *dir,
     s->n_x = nx;
     s->n_s = ns;
     s->threads = th;
-    s->perf_excludes = strcmp(perf, "exclude") == 0;
+    s->perf_excludes = perf == 0;
     s->soc0 = x0;
     s->total = total;
     *out = s;
