@@ -837,10 +837,9 @@ pt_status pt_backward_summary_json(char *buf, size_t cap, size_t *needed, const 
     if (!s->has_results) return pt_error(PT_E_STATE, "pt_backward_summary_json: no results (run a cycle first)");
     static const char *const modes[7] = {"standstill", "engine_only", "motor_only", "hybrid",
                                          "charging",   "regen",       "braking"};
-    static const char *const arch[] = {"bev", "conventional", "torque_coupled", "p2", "series"};
     const double *F = s->fig;
     cJSON *r = cJSON_CreateObject();
-    bool ok = r && pt_jw_str(r, "architecture", arch[s->p->arch]);
+    bool ok = r && pt_jw_str(r, "architecture", pt_powertrain_arch_name(s->p));
     for (int f = 0; ok && f < PT_BWF_FIGURE_COUNT; ++f) {
         if (f >= PT_BWF_SHARE_STANDSTILL && f <= PT_BWF_SHARE_BRAKING) continue;
         if (f >= PT_BWF_WHEEL_TRACTION_J && f <= PT_BWF_AUDIT_REL_ERROR) continue;

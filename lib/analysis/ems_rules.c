@@ -55,7 +55,6 @@ static double best_fraction(const pt_engine *e)
 
 static pt_status read_strategy(pt_ems *e, pt_jobj *o, const pt_powertrain *p)
 {
-    static const char *const arch[] = {"bev", "conventional", "torque_coupled", "p2", "series"};
     int dflt = parallel(p) ? PT_EMS_RULE_BASED : (p->arch == PT_ARCH_SERIES ? PT_EMS_THERMOSTAT : PT_EMS_NONE);
     int k = dflt;
     pt_status s = pt_jenum_opt(o, "strategy", names, N_NAMES, dflt, &k);
@@ -68,7 +67,7 @@ static pt_status read_strategy(pt_ems *e, pt_jobj *o, const pt_powertrain *p)
                                           : (p->arch == PT_ARCH_SERIES ? "\"thermostat\" or \"load_following\""
                                                                        : "\"none\"");
         return pt_error(PT_E_UNSUPPORTED, "%s/strategy: \"%s\" is not available for architecture \"%s\" (expected %s)",
-                        o->path, names[k], arch[p->arch], allowed);
+                        o->path, names[k], pt_powertrain_arch_name(p), allowed);
     }
     e->kind = (pt_ems_kind)k;
     return PT_OK;

@@ -378,8 +378,7 @@ static pt_status build_report(cJSON **out, bool *out_ok, int32_t *out_failures, 
         cJSON_Delete(r.checks);
         return pt_error(PT_E_NOMEM, "%s: out of memory", fn);
     }
-    static const char *const arch[] = {"bev", "conventional", "torque_coupled", "p2", "series", "planetary"};
-    r.ok = pt_jw_str(root, "name", p->name) && pt_jw_str(root, "architecture", arch[p->arch]) &&
+    r.ok = pt_jw_str(root, "name", p->name) && pt_jw_str(root, "architecture", pt_powertrain_arch_name(p)) &&
            pt_jw_int(root, "gears", pt_powertrain_gears(p));
     cJSON *modes = cJSON_AddArrayToObject(root, "modes");
     r.ok = r.ok && modes;

@@ -97,4 +97,7 @@ pt_status pt_powertrain_describe(char *line, size_t cap, const cJSON *doc);
 /* Number of gears. */
 int pt_powertrain_gears(const pt_powertrain *p);
 
+/* The architecture's name in the JSON documents ("bev", ..., "planetary"). */
+const char *pt_powertrain_arch_name(const pt_powertrain *p);
+
 #endif

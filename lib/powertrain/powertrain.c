@@ -21,6 +21,8 @@
 static const char *const arch_names[] = {"bev", "conventional", "torque_coupled", "p2", "series", "planetary"};
 enum { N_ARCH = 6 };
 
+const char *pt_powertrain_arch_name(const pt_powertrain *p) { return arch_names[p->arch]; }
+
 /* Which components each architecture needs (R), may have (O) or cannot use (-). */
 enum { NO = 0, OPT = 1, REQ = 2 };
 typedef struct arch_needs {
