@@ -60,6 +60,19 @@ pt_status pt_perf_ctx_init(pt_perf_ctx *c, const pt_powertrain *p, pt_drive_mode
     c->mode = mode;
     c->ng = pt_powertrain_gears(p);
     c->adhesion = !(flags & PT_PERF_IGNORE_ADHESION);
+    if (p->arch == PT_ARCH_PLANETARY) {
+        /* the gearbox sits between the engine and the carriers: the speeds
+         * a gear covers follow from the engine and motor speed ranges (eq.
+         * 18, 20); eval_planetary has no component inertias beyond the
+         * vehicle's own (its mass factor, paper 002 eq. 2) */
+        for (int g = 0; g < c->ng; ++g) {
+            int32_t why;
+            pt_powertrain_speed_range(p, mode, g, &c->vlim[g], &why);
+            c->vlim_limit[g] = why == PT_OP_MOTOR_SPEED_LIMIT ? PT_PERF_LIMIT_MOTOR_SPEED : PT_PERF_LIMIT_ENGINE_SPEED;
+            c->meq[g] = p->vehicle->m_eq;
+        }
+        return PT_OK;
+    }
     const pt_coupler *cp = p->coupler;
     double s1 = cp ? cp->s1 : 1.0, s2 = cp ? cp->s2 : 1.0;
     /* the motor of a parallel hybrid turns (and bounds the speed) in engine mode too */
@@ -71,19 +84,6 @@ pt_status pt_perf_ctx_init(pt_perf_ctx *c, const pt_powertrain *p, pt_drive_mode
     double j_in_motor = p->motor ? p->motor->spec.inertia_kg_m2 * s2 * s2 : 0.0;
     double j_in_engine = engine ? p->engine->inertia_kg_m2 * s1 * s1 : 0.0;
     for (int g = 0; g < c->ng; ++g) {
-        if (p->arch == PT_ARCH_PLANETARY) {
-            /* the gearbox sits between the engine and the carriers: the
-             * speeds a gear covers follow from the engine and motor speed
-             * ranges (eq. 18, 20); below vmin the force is 0 */
-            double vmin;
-            int32_t why;
-            pt_powertrain_speed_range(p, mode, g, &vmin, &c->vlim[g], &why);
-            c->vlim_limit[g] = why == PT_OP_MOTOR_SPEED_LIMIT ? PT_PERF_LIMIT_MOTOR_SPEED : PT_PERF_LIMIT_ENGINE_SPEED;
-            /* eval_planetary has no component inertias beyond the vehicle's
-             * own (its mass factor, paper 002 eq. 2) */
-            c->meq[g] = p->vehicle->m_eq;
-            continue;
-        }
         double i = p->gearbox->total[g];
         double w_in_max = HUGE_VAL;
         int32_t lim = PT_PERF_LIMIT_POWER;

@@ -83,13 +83,12 @@ double pt_powertrain_max_force(const pt_powertrain *p, pt_drive_mode mode, int g
 double pt_powertrain_max_force_u(const pt_powertrain *p, pt_drive_mode mode, int g, double speed, int32_t *limit,
                                  double *control);
 
-/* Planetary only: the vehicle speeds [vmin, vmax] (m/s) gear g covers in a
+/* Planetary only: the highest vehicle speed vmax (m/s) gear g covers in a
  * drive mode (electric: the motor's maximum speed with the carrier locked,
  * every gear alike; hybrid: some motor speed within its range puts the
  * engine within [min running, max], eq. 18 and 20); *limit the pt_op_reason
  * that ends the range (motor or engine speed). */
-void pt_powertrain_speed_range(const pt_powertrain *p, pt_drive_mode mode, int g, double *vmin, double *vmax,
-                               int32_t *limit);
+void pt_powertrain_speed_range(const pt_powertrain *p, pt_drive_mode mode, int g, double *vmax, int32_t *limit);
 
 /* describe function for pt_check_json ("powertrain") */
 pt_status pt_powertrain_describe(char *line, size_t cap, const cJSON *doc);

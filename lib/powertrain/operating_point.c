@@ -450,14 +450,9 @@ static bool pg_motor_window(const pt_powertrain *p, int g, double w_r, double *l
     /* w_e = i (we_m w_m / rm + we_o w_r) */
     double a = rm * (e->min_run_w / i - pg->we_o * w_r) / pg->we_m;
     double b = rm * (e->max_w / i - pg->we_o * w_r) / pg->we_m;
-    if (a > b) {
-        double t = a;
-        a = b;
-        b = t;
-    }
     double eps = 1e-12 * wmax;
-    *lo = fmax(a, -wmax) + eps;
-    *hi = fmin(b, wmax) - eps;
+    *lo = fmax(fmin(a, b), -wmax) + eps;
+    *hi = fmin(fmax(a, b), wmax) - eps;
     return *lo <= *hi;
 }
 
@@ -558,11 +553,9 @@ static double pg_max_force(const pt_powertrain *p, pt_drive_mode mode, int g, do
     return n * ro * t_r / p->radius; /* sprocket torque sides * ro * T_r */
 }
 
-void pt_powertrain_speed_range(const pt_powertrain *p, pt_drive_mode mode, int g, double *vmin, double *vmax,
-                               int32_t *limit)
+void pt_powertrain_speed_range(const pt_powertrain *p, pt_drive_mode mode, int g, double *vmax, int32_t *limit)
 {
     double k = p->planetary->k, rm = p->motor_ratio, ro = p->output_ratio, wmax = p->motor->max_speed;
-    *vmin = 0.0;
     *limit = PT_OP_MOTOR_SPEED_LIMIT;
     if (mode == PT_DRIVE_ELECTRIC) { /* |w_m| = k rm w_r <= w_m,max */
         *vmax = wmax / (k * rm) / ro * p->radius;
@@ -575,36 +568,18 @@ void pt_powertrain_speed_range(const pt_powertrain *p, pt_drive_mode mode, int g
     const pt_engine *e = p->engine;
     double i = p->gearbox->total[g], A = fabs(pg->we_m) * wmax / rm;
     double a = (e->min_run_w / i - A) / pg->we_o, b = (e->max_w / i + A) / pg->we_o;
-    if (a > b) {
-        double t = a;
-        a = b;
-        b = t;
-    }
-    double scale = p->radius / ro;
-    *vmin = a > 0.0 ? a * scale : 0.0;
-    *vmax = b > 0.0 ? b * scale : 0.0;
+    double hi = fmax(a, b);
+    *vmax = hi > 0.0 ? hi * p->radius / ro : 0.0;
     *limit = PT_OP_ENGINE_SPEED_LIMIT;
 }
 
 /* ---- full-load tractive force ---------------------------------------------- */
 
-double pt_powertrain_max_force_u(const pt_powertrain *p, pt_drive_mode mode, int g, double speed, int32_t *limit,
-                                 double *control)
-{
-    *limit = PT_OP_FEASIBLE;
-    *control = 0.0;
-    if (p->arch == PT_ARCH_PLANETARY) return pg_max_force(p, mode, g, speed, limit, control);
-    return pt_powertrain_max_force(p, mode, g, speed, limit);
-}
-
-double pt_powertrain_max_force(const pt_powertrain *p, pt_drive_mode mode, int g, double speed, int32_t *limit)
+/* Every architecture but the planetary: the sources' full-load torques
+ * through the coupler and gearbox. */
+static double coupled_max_force(const pt_powertrain *p, pt_drive_mode mode, int g, double speed, int32_t *limit)
 {
     double w = speed / p->radius, w_in = w * p->gearbox->total[g], T = 0.0;
-    *limit = PT_OP_FEASIBLE;
-    if (p->arch == PT_ARCH_PLANETARY) {
-        double u;
-        return pg_max_force(p, mode, g, speed, limit, &u);
-    }
     const pt_coupler *c = p->coupler;
     double s1 = c ? c->s1 : 1.0, s2 = c ? c->s2 : 1.0, eta1 = c ? c->eta1 : 1.0, eta2 = c ? c->eta2 : 1.0;
     if (mode == PT_DRIVE_ELECTRIC || mode == PT_DRIVE_HYBRID) {
@@ -638,4 +613,19 @@ double pt_powertrain_max_force(const pt_powertrain *p, pt_drive_mode mode, int g
     double w_out, t_out;
     pt_gb_output(p->gearbox, g, w_in, T, &w_out, &t_out);
     return t_out / p->radius;
+}
+
+double pt_powertrain_max_force_u(const pt_powertrain *p, pt_drive_mode mode, int g, double speed, int32_t *limit,
+                                 double *control)
+{
+    *limit = PT_OP_FEASIBLE;
+    *control = 0.0;
+    if (p->arch == PT_ARCH_PLANETARY) return pg_max_force(p, mode, g, speed, limit, control);
+    return coupled_max_force(p, mode, g, speed, limit);
+}
+
+double pt_powertrain_max_force(const pt_powertrain *p, pt_drive_mode mode, int g, double speed, int32_t *limit)
+{
+    double u;
+    return pt_powertrain_max_force_u(p, mode, g, speed, limit, &u);
 }

@@ -255,9 +255,9 @@ static void check_feasibility(const pt_powertrain *p, const char *what)
     for (int m = 0; m < 3; m += 2) {
         pt_drive_mode mode = (pt_drive_mode)m;
         for (int g = 0; g < ng; ++g) {
-            double vmin, vmax;
+            double vmax;
             int32_t why;
-            pt_powertrain_speed_range(p, mode, g, &vmin, &vmax, &why);
+            pt_powertrain_speed_range(p, mode, g, &vmax, &why);
             for (int j = 0; j <= 24; ++j) {
                 double v = vmax * 1.1 * j / 24.0, u = 0.0;
                 int32_t lim;
