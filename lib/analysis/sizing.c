@@ -546,7 +546,7 @@ pt_status pt_sizing_sweep(pt_sizing *s, const double *factors, size_t n, int32_t
         pt_cycle_free(seg);
         return pt_error(PT_E_NOMEM, "sizing: out of memory");
     }
-    for (size_t i = 0; i < n; ++i) jobs[i] = (job){factors[i], (double)NAN, (double)NAN, 1.0, cyc, {0}, PT_OK, ""};
+    for (size_t i = 0; i < n; ++i) jobs[i] = (job){.d = factors[i], .mf = (double)NAN, .bf = (double)NAN, .bs = 1.0, .cyc = cyc};
     run_jobs(s, jobs, n);
     pt_status err = first_error(jobs, n, -1, NULL);
     if (err != PT_OK) {
@@ -624,10 +624,10 @@ pt_status pt_sizing_sensitivity(double *out_change, int32_t *out_ok, double *out
     const double mf0 = ref[PT_SZF_MOTOR_TORQUE_FACTOR];
     job *jobs = calloc(n + 1, sizeof *jobs);
     if (!jobs) return pt_error(PT_E_NOMEM, "sizing: out of memory");
-    jobs[0] = (job){d, mf0, mf0, 1.0, s->cycle, {0}, PT_OK, ""};
+    jobs[0] = (job){.d = d, .mf = mf0, .bf = mf0, .bs = 1.0, .cyc = s->cycle};
     for (size_t i = 0; i < n; ++i) {
         double k = 1.0 + changes[i];
-        job j = {d, mf0, mf0, 1.0, s->cycle, {0}, PT_OK, ""};
+        job j = {.d = d, .mf = mf0, .bf = mf0, .bs = 1.0, .cyc = s->cycle};
         switch (which) {
         case PT_SZP_BATTERY_CAPACITY: j.bf = mf0 * k; break;
         case PT_SZP_BORE_TO_STROKE: j.bs = k; break;
