@@ -7,6 +7,7 @@
 #include <stdint.h>
 
 #include "powertrain.h"
+#include "pt_test.h"
 
 /* x' = x + u, cost = (1 + k) u^2 + 0.3 (x - 0.4)^2 + 0.05 cos(7 x u). With
  * u a multiple of the grid step every next state is a node, so DP is exact. */
@@ -20,6 +21,27 @@ static inline int32_t bf_model(double *xn, double *c, int32_t *inf, int32_t k, c
         inf[i] = 0;
     }
     return 0;
+}
+
+/* bf_model's grid-aligned problem: the five controls 0, +-0.05, +-0.1 on
+ * the 21-node grid [0, 1] (step 0.05), from 0.2 into [0.6, 0.7]. */
+#define BF_X0 0.2
+#define BF_FINAL_LO 0.6
+#define BF_FINAL_HI 0.7
+static const double bf_controls[5] = {-0.1, -0.05, 0.0, 0.05, 0.1};
+
+static inline pt_dp *bf_problem(int32_t stages, int handling)
+{
+    pt_dp *dp = NULL;
+    CHECK_OK(pt_dp_new(&dp, stages, 5, 1));
+    CHECK_OK(pt_dp_set_controls(dp, bf_controls, 5));
+    CHECK_OK(pt_dp_set_model(dp, bf_model, NULL));
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_POINTS, 21));
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_INITIAL, BF_X0));
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MIN, BF_FINAL_LO));
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MAX, BF_FINAL_HI));
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_INFEASIBLE_HANDLING, handling));
+    return dp;
 }
 
 /* A hybrid-like step: the battery delivers p_b of the demand, the engine

@@ -32,30 +32,20 @@ static void brute(int k, int N, double x, double cost, const double *ctl, int nu
 static void test_brute_force(void)
 {
     enum { N = 7, NU = 5 };
-    const double dx = 0.05;
-    const double ctl[NU] = {-2 * dx, -dx, 0, dx, 2 * dx};
     for (int handling = 0; handling <= 1; ++handling) {
-        pt_dp *dp;
-        CHECK_OK(pt_dp_new(&dp, N, NU, 1));
-        CHECK_OK(pt_dp_set_controls(dp, ctl, NU));
-        CHECK_OK(pt_dp_set_model(dp, bf_model, NULL));
-        CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_POINTS, 21)); /* [0, 1] step 0.05 */
-        CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.2));
-        CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.6));
-        CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MAX, 0.7));
-        CHECK_OK(pt_dp_set_param(dp, PT_DP_INFEASIBLE_HANDLING, handling));
+        pt_dp *dp = bf_problem(N, handling);
         CHECK_OK(pt_dp_solve(dp));
         double cost, back;
         CHECK_OK(pt_dp_optimal_cost(&cost, &back, dp));
         bf_best = HUGE_VAL;
-        brute(0, N, 0.2, 0.0, ctl, NU, 0.0, 1.0, 0.6, 0.7);
+        brute(0, N, BF_X0, 0.0, bf_controls, NU, 0.0, 1.0, BF_FINAL_LO, BF_FINAL_HI);
         CHECK_NEAR(cost, bf_best, 1e-12);
         CHECK_NEAR(back, bf_best, 1e-12);
         double xs[N + 1];
         size_t needed;
         CHECK_OK(pt_dp_trajectory(xs, NULL, NULL, N + 1, &needed, dp));
         CHECK(needed == N + 1);
-        CHECK(xs[0] == 0.2 && xs[N] >= 0.6 - 1e-12 && xs[N] <= 0.7 + 1e-12);
+        CHECK(xs[0] == BF_X0 && xs[N] >= BF_FINAL_LO - 1e-12 && xs[N] <= BF_FINAL_HI + 1e-12);
         pt_dp_free(dp);
     }
 }

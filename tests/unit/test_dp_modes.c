@@ -13,7 +13,6 @@
 /* ---- brute force (bf_model: dp_test_models.h) ------------------------------ */
 
 enum { BF_N = 6, BF_NU = 5, BF_MODES = 3 };
-static const double bf_dx = 0.05;
 static int32_t bf_mode[BF_N * BF_NU];       /* mode of control j at stage k */
 static double bf_move[BF_MODES * BF_MODES]; /* T(d, e) */
 static double bf_best;
@@ -21,7 +20,7 @@ static double bf_best;
 static void brute(int k, double x, int32_t d, double cost, const double *ctl)
 {
     if (k == BF_N) {
-        if (x >= 0.6 - 1e-12 && x <= 0.7 + 1e-12 && cost < bf_best) bf_best = cost;
+        if (x >= BF_FINAL_LO - 1e-12 && x <= BF_FINAL_HI + 1e-12 && cost < bf_best) bf_best = cost;
         return;
     }
     for (int j = 0; j < BF_NU; ++j) {
@@ -36,16 +35,7 @@ static void brute(int k, double x, int32_t d, double cost, const double *ctl)
 
 static pt_dp *bf_solver(int handling, int32_t d0)
 {
-    const double ctl[BF_NU] = {-2 * bf_dx, -bf_dx, 0, bf_dx, 2 * bf_dx};
-    pt_dp *dp;
-    CHECK_OK(pt_dp_new(&dp, BF_N, BF_NU, 1));
-    CHECK_OK(pt_dp_set_controls(dp, ctl, BF_NU));
-    CHECK_OK(pt_dp_set_model(dp, bf_model, NULL));
-    CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_POINTS, 21)); /* [0, 1] step 0.05 */
-    CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.2));
-    CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.6));
-    CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MAX, 0.7));
-    CHECK_OK(pt_dp_set_param(dp, PT_DP_INFEASIBLE_HANDLING, handling));
+    pt_dp *dp = bf_problem(BF_N, handling);
     CHECK_OK(pt_dp_set_param(dp, PT_DP_MODE_INITIAL, d0));
     CHECK_OK(pt_dp_set_modes(dp, BF_MODES, bf_mode, BF_N * BF_NU, bf_move, BF_MODES * BF_MODES));
     return dp;
@@ -53,7 +43,7 @@ static pt_dp *bf_solver(int handling, int32_t d0)
 
 static void test_brute_force(void)
 {
-    const double ctl[BF_NU] = {-2 * bf_dx, -bf_dx, 0, bf_dx, 2 * bf_dx};
+    const double *ctl = bf_controls;
     for (int k = 0; k < BF_N; ++k)
         for (int j = 0; j < BF_NU; ++j) bf_mode[k * BF_NU + j] = (j + k) % BF_MODES;
     for (int d = 0; d < BF_MODES; ++d)
@@ -67,9 +57,9 @@ static void test_brute_force(void)
             CHECK_OK(pt_dp_optimal_cost(&cost, &back, dp));
             bf_best = HUGE_VAL;
             if (d0 >= 0) {
-                brute(0, 0.2, d0, 0.0, ctl);
+                brute(0, BF_X0, d0, 0.0, ctl);
             } else { /* a free initial mode: the best of all */
-                for (int32_t d = 0; d < BF_MODES; ++d) brute(0, 0.2, d, 0.0, ctl);
+                for (int32_t d = 0; d < BF_MODES; ++d) brute(0, BF_X0, d, 0.0, ctl);
             }
             CHECK_NEAR(cost, bf_best, 1e-12);
             CHECK_NEAR(back, bf_best, 1e-12);
@@ -178,13 +168,13 @@ static pt_status hv_solve(int modes, double start_cost, int threads, int32_t d0,
     int32_t mode[HV_NU];
     for (int j = 0; j < HV_NU; ++j) mode[j] = j < HV_NU - 1; /* 1: engine on */
     const double move[4] = {0.0, start_cost, 0.0, 0.0};    /* off -> on costs a start */
-    pt_dp *dp;
-    pt_dp_new(&dp, HV_N, HV_NU, 1);
-    pt_dp_set_controls(dp, ctl, HV_NU);
-    pt_dp_set_model(dp, hv_model, NULL);
+    pt_dp *dp = NULL;
+    CHECK_OK(pt_dp_new(&dp, HV_N, HV_NU, 1));
+    CHECK_OK(pt_dp_set_controls(dp, ctl, HV_NU));
+    CHECK_OK(pt_dp_set_model(dp, hv_model, NULL));
     dp_test_grid(dp, 201, 0.6, 0.6);
-    pt_dp_set_param(dp, PT_DP_THREADS, threads);
-    pt_dp_set_param(dp, PT_DP_MODEL_THREAD_SAFE, 1);
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_THREADS, threads));
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_MODEL_THREAD_SAFE, 1));
     if (modes == 2) {
         CHECK_OK(pt_dp_set_modes(dp, 2, mode, HV_NU, move, 4));
         CHECK_OK(pt_dp_set_param(dp, PT_DP_MODE_INITIAL, d0));
@@ -192,13 +182,13 @@ static pt_status hv_solve(int modes, double start_cost, int threads, int32_t d0,
     pt_status s = pt_dp_solve(dp);
     if (s == PT_OK) {
         size_t needed;
-        pt_dp_optimal_cost(&r->cost, &r->back, dp);
-        pt_dp_trajectory(r->x, r->u, r->c, HV_N + 1, &needed, dp);
-        pt_dp_mode_trajectory(r->d, HV_N + 1, &needed, dp);
+        CHECK_OK(pt_dp_optimal_cost(&r->cost, &r->back, dp));
+        CHECK_OK(pt_dp_trajectory(r->x, r->u, r->c, HV_N + 1, &needed, dp));
+        CHECK_OK(pt_dp_mode_trajectory(r->d, HV_N + 1, &needed, dp));
         r->starts = 0;
         for (int k = 0; k < HV_N; ++k) r->starts += r->d[k] == 0 && r->d[k + 1] == 1;
         size_t bytes0 = 0;
-        pt_dp_memory_bytes(&bytes0, dp);
+        CHECK_OK(pt_dp_memory_bytes(&bytes0, dp));
         CHECK(bytes0 > (size_t)(HV_N + 1) * 201 * (size_t)(modes == 2 ? 2 : 1) * sizeof(double));
         if (modes == 2) check_lines(dp, ctl, mode, move);
     }
@@ -222,14 +212,13 @@ static void test_zero_cost_and_threads(void)
     CHECK(one.cost == two.cost && one.back == two.back);
     CHECK(memcmp(one.x, two.x, sizeof one.x) == 0 && memcmp(one.u, two.u, HV_N * sizeof(int32_t)) == 0 &&
           memcmp(one.d, two.d, sizeof one.d) == 0);
-    /* pricing starts: fewer starts, and the priced optimum costs at least
-     * the free one plus nothing less than the fuel the free one saves */
+    /* pricing starts: fewer starts; the priced optimum costs at least the
+     * free one, and at most the free trajectory with its starts paid */
     printf("engine on/off: free starts %d (cost %.4f); at 0.5 a start %d (cost %.4f)\n", zero.starts, zero.cost,
            one.starts, one.cost);
     CHECK(zero.starts > 2);
     CHECK(one.starts < zero.starts);
     CHECK(one.cost >= zero.cost - 1e-9);
-    /* and no more than the free trajectory would cost with its starts priced */
     CHECK(one.cost <= zero.cost + 0.5 * zero.starts + 1e-9);
     /* the stage costs of the priced run add up to its cost with its starts */
     double fuel = 0.0;
