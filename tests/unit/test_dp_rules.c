@@ -27,28 +27,12 @@
 #include "pt_test.h"
 
 #include "components/battery.h"
+#include "core/json.h"
 #include "components/engine.h"
 #include "powertrain/model.h"
 
 enum { SOC_POINTS = 201, SPLIT_POINTS = 21, MIN_COMPARISONS = 30 };
 static const double WINDOW = 0.002; /* half-width of the final SOC window */
-
-static char *read_text(const char *rel)
-{
-    char path[512];
-    snprintf(path, sizeof path, "%s/%s", PT_SOURCE_DIR, rel);
-    FILE *f = fopen(path, "rb");
-    CHECK(f != NULL);
-    if (!f) return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *s = malloc((size_t)n + 1);
-    size_t got = fread(s, 1, (size_t)n, f);
-    s[got] = '\0';
-    fclose(f);
-    return s;
-}
 
 /* The powertrain of `doc` with its "control" object replaced by `control`
  * (JSON text; NULL keeps the document's own). */
@@ -116,10 +100,10 @@ static double worst_gap = HUGE_VAL; /* least (rule - DP) / DP */
 
 static void one_vehicle(const vehicle *v)
 {
-    char *text = read_text(v->file);
-    cJSON *doc = text ? cJSON_Parse(text) : NULL;
-    CHECK(doc != NULL);
-    free(text);
+    char path[512];
+    snprintf(path, sizeof path, "%s/%s", PT_SOURCE_DIR, v->file);
+    cJSON *doc = NULL;
+    CHECK_OK(pt_json_parse_file(&doc, path));
     if (!doc) return;
     const char *name = strrchr(v->file, '/') + 1;
     /* the rules: the architecture's strategies, and the vehicle's own control */
