@@ -350,28 +350,27 @@ static double indep_force(const pt_powertrain *p, double v)
     return best;
 }
 
+/* Level road load of paper 002's tracked body on hard terrain:
+ * f m g + rho Cd A v^2 / 2 (paper 002 eq. 2). */
+static double hetv_road(double v) { return 0.07 * 13850 * G0 + 0.5 * 1.2258 * 1.1 * 5.5 * v * v; }
+
 static void test_top_speed_independent(void)
 {
     pt_powertrain *p = example("paper002_hetv.json");
-    const pt_vehicle *veh = p->vehicle;
-    /* level road load of the tracked body (hard terrain): f m g + rho Cd A v^2 / 2 (paper 002 eq. 2) */
     double w, t, dw, v0 = 15.0;
     pt_powertrain_wheel(p, v0, 0.0, 0.0, &w, &t, &dw);
-    CHECK_REL(t / p->radius, 0.07 * 13850 * G0 + 0.5 * 1.2258 * 1.1 * 5.5 * v0 * v0, 1e-12);
-    (void)veh;
+    CHECK_REL(t / p->radius, hetv_road(v0), 1e-12);
     double top = 0;
     int32_t gear = 0, lim = 0;
     CHECK_OK(pt_perf_top_speed(&top, &gear, &lim, p, PT_DRIVE_HYBRID));
     /* the independent root: bracket, then bisection on indep_force - road */
     double lo = 0.9 * top, hi = 1.05 * top;
-#define ROAD(x) (0.07 * 13850 * G0 + 0.5 * 1.2258 * 1.1 * 5.5 * (x) * (x))
-    CHECK(indep_force(p, lo) > ROAD(lo) && indep_force(p, hi) < ROAD(hi));
+    CHECK(indep_force(p, lo) > hetv_road(lo) && indep_force(p, hi) < hetv_road(hi));
     for (int it = 0; it < 24; ++it) {
         double mid = 0.5 * (lo + hi);
-        if (indep_force(p, mid) >= ROAD(mid)) lo = mid;
+        if (indep_force(p, mid) >= hetv_road(mid)) lo = mid;
         else hi = mid;
     }
-#undef ROAD
     /* the grid force cannot exceed the maximum: its root is at most the top
      * speed (to the bisection's 1e-7), and within the grid's resolution below */
     CHECK(lo <= top * (1.0 + 1e-6));
@@ -400,14 +399,23 @@ static void test_targets(void)
     CHECK(doc && !cJSON_GetObjectItemCaseSensitive(doc, "matching"));
     const cJSON *t = cJSON_GetObjectItemCaseSensitive(doc, "targets");
     CHECK(t && strcmp(cJSON_GetObjectItemCaseSensitive(t, "mode")->valuestring, "hybrid") == 0);
-    /* top speed: 78 km/h at most (gear 1's engine speed limit, and the 0.5
-     * gear's power), so 70 km/h is met or not by the report's own figure */
+    /* the report's hybrid top speed is pt_perf_top_speed's, and its check
+     * against 70 km/h follows from it */
     const cJSON *hyb = cJSON_GetArrayItem(cJSON_GetObjectItemCaseSensitive(doc, "modes"), 1);
-    double top = cJSON_GetObjectItemCaseSensitive(hyb, "top_speed_kmh")->valuedouble;
-    const cJSON *c0 = cJSON_GetArrayItem(cJSON_GetObjectItemCaseSensitive(doc, "checks"), 0);
+    double top = cJSON_GetObjectItemCaseSensitive(hyb, "top_speed_kmh")->valuedouble, top_ms = 0;
+    int32_t top_gear = 0, top_lim = 0;
+    CHECK_OK(pt_perf_top_speed(&top_ms, &top_gear, &top_lim, p, PT_DRIVE_HYBRID));
+    CHECK_REL(top, top_ms * 3.6, 1e-9);
+    const cJSON *checks = cJSON_GetObjectItemCaseSensitive(doc, "checks");
+    const cJSON *c0 = cJSON_GetArrayItem(checks, 0);
     CHECK(strcmp(cJSON_GetObjectItemCaseSensitive(c0, "condition")->valuestring, "hybrid: top speed") == 0);
     CHECK(cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(c0, "ok")) == (top >= 70.0));
-    CHECK(cJSON_GetArraySize(cJSON_GetObjectItemCaseSensitive(doc, "checks")) == 3 && fails >= 0 && fails <= 3);
+    /* three checks (top speed, grade, acceleration); fails counts those not met */
+    CHECK(cJSON_GetArraySize(checks) == 3);
+    int32_t not_met = 0;
+    for (const cJSON *c = checks ? checks->child : NULL; c; c = c->next)
+        not_met += !cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(c, "ok"));
+    CHECK(fails == not_met);
     cJSON_Delete(doc);
     free(buf);
     pt_powertrain_free(p);
