@@ -12,6 +12,7 @@
 #include <stdlib.h>
 
 #include "indep_model.h"
+#include "example_docs.h"
 #include "pt_test.h"
 
 #include "components/battery.h"
@@ -20,27 +21,10 @@
 #include "components/planetary.h"
 #include "powertrain/model.h"
 
-static pt_powertrain *hetv_no_final_drive(void)
-{
-    pt_powertrain *p = NULL;
-    CHECK_OK(pt_powertrain_new_from_file(&p, PT_SOURCE_DIR "/examples/vehicles/paper002_hetv_no_final_drive.json"));
-    return p;
-}
-
-/* The same with the 4:1 final drive after the rings (the sizing study's base). */
-static pt_powertrain *hetv(void)
-{
-    pt_powertrain *p = NULL;
-    CHECK_OK(pt_powertrain_new_from_file(&p, PT_SOURCE_DIR "/examples/vehicles/paper002_hetv.json"));
-    return p;
-}
-
-static pt_cycle *hetv_cycle(void)
-{
-    pt_cycle *c = NULL;
-    CHECK_OK(pt_cycle_new_from_csv_file(&c, PT_SOURCE_DIR "/examples/cycles/paper002_hetv.csv", 1.0));
-    return c;
-}
+/* Paper 002's vehicle without a final drive (infeasible on its cycle), and
+ * the example with the 4:1 final drive after the rings. */
+static pt_powertrain *hetv_no_final_drive(void) { return example_powertrain("paper002_hetv_no_final_drive.json"); }
+static pt_powertrain *hetv(void) { return example_powertrain("paper002_hetv.json"); }
 
 /* The example with both motors and the battery scaled by f (torque factor,
  * capacity factor): at f = 3.14 the motors give 2 x 86 kW (HF 0.42 with the
@@ -109,13 +93,7 @@ static void test_base_infeasible(void)
 static void test_cycle_modes(pt_powertrain *p, const char *what)
 {
     pt_cycle *c = hetv_cycle();
-    pt_dpmodel *m = NULL;
-    CHECK_OK(pt_dpmodel_new(&m, p, c));
-    CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_SOC_POINTS, 61));
-    CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_SPLIT_POINTS, 21));
-    CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_SOC_MIN, 0.5));
-    CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_SOC_MAX, 0.8));
-    CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_SOC_INITIAL, 0.65));
+    pt_dpmodel *m = hetv_dpmodel(p, c);
     CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_THREADS, 2));
     CHECK_OK(pt_dpmodel_solve(m));
     const size_t N = pt_cycle_steps(c);
@@ -257,8 +235,7 @@ static void test_same_as_public_callback(void)
  * the sprocket torque T = F R shared by the sides and divided by r. */
 static void test_output_ratio(void)
 {
-    pt_powertrain *p = NULL;
-    CHECK_OK(pt_powertrain_new_from_file(&p, PT_SOURCE_DIR "/examples/vehicles/paper002_hetv.json"));
+    pt_powertrain *p = hetv();
     CHECK(p->output_ratio == 4.0);
     const double v = 5.0, k = p->planetary->k, R = p->radius, i1 = p->gearbox->ratio[0];
     double op[PT_OP_CHANNEL_COUNT];

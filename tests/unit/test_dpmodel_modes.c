@@ -10,16 +10,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "example_docs.h"
 #include "pt_test.h"
-
-static pt_powertrain *load_example(const char *name)
-{
-    char path[512];
-    snprintf(path, sizeof path, "%s/examples/vehicles/%s", PT_SOURCE_DIR, name);
-    pt_powertrain *p = NULL;
-    CHECK_OK(pt_powertrain_new_from_file(&p, path));
-    return p;
-}
 
 static double fig(const pt_dpmodel *m, pt_dpmodel_figure_id f)
 {
@@ -76,7 +68,7 @@ static int count_shifts(const pt_dpmodel *m, int gear0)
 
 static void test_start_pricing(void)
 {
-    pt_powertrain *p = load_example("paper001_tmed_phev.json");
+    pt_powertrain *p = example_powertrain("paper001_tmed_phev.json");
     pt_cycle *c;
     CHECK_OK(pt_cycle_new_builtin(&c, "UDDS"));
     pt_dpmodel *m = problem(p, c);
@@ -125,7 +117,7 @@ static void test_start_pricing(void)
 
 static void test_shift_pricing(void)
 {
-    pt_powertrain *p = load_example("paper001_tmed_phev.json");
+    pt_powertrain *p = example_powertrain("paper001_tmed_phev.json");
     pt_cycle *c;
     CHECK_OK(pt_cycle_new_builtin(&c, "UDDS"));
     pt_dpmodel *m = problem(p, c);
@@ -165,7 +157,7 @@ static void test_shift_pricing(void)
 /* Both model routes and one or two threads: the same trajectory, bit for bit. */
 static void test_routes_and_threads(void)
 {
-    pt_powertrain *p = load_example("paper001_tmed_phev.json");
+    pt_powertrain *p = example_powertrain("paper001_tmed_phev.json");
     pt_cycle *c;
     CHECK_OK(pt_cycle_new_builtin(&c, "UDDS"));
     pt_dpmodel *m = problem(p, c);
@@ -201,7 +193,7 @@ static void test_routes_and_threads(void)
  * below the stage tables is refused. */
 static void test_memory_limit(void)
 {
-    pt_powertrain *p = load_example("paper001_tmed_phev.json");
+    pt_powertrain *p = example_powertrain("paper001_tmed_phev.json");
     pt_cycle *c;
     CHECK_OK(pt_cycle_new_builtin(&c, "WLTC_3b"));
     pt_dpmodel *m = problem(p, c);
@@ -240,7 +232,7 @@ static void test_memory_limit(void)
  * final SOC. */
 static void test_beats_rules_with_starts(void)
 {
-    pt_powertrain *p = load_example("paper001_tmed_phev.json");
+    pt_powertrain *p = example_powertrain("paper001_tmed_phev.json");
     pt_cycle *c;
     CHECK_OK(pt_cycle_new_builtin(&c, "UDDS"));
     pt_backward *bw;
@@ -277,18 +269,9 @@ static void test_beats_rules_with_starts(void)
 /* Paper 002's tracked hybrid: starts priced (its engine-off control), and shifts. */
 static void test_planetary(void)
 {
-    pt_powertrain *p = load_example("paper002_hetv.json"); /* feasible on the cycle (test_dp_planetary) */
-    char path[512];
-    snprintf(path, sizeof path, "%s/examples/cycles/paper002_hetv.csv", PT_SOURCE_DIR);
-    pt_cycle *c;
-    CHECK_OK(pt_cycle_new_from_csv_file(&c, path, 1.0));
-    pt_dpmodel *m;
-    CHECK_OK(pt_dpmodel_new(&m, p, c));
-    CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_SOC_POINTS, 61));
-    CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_SPLIT_POINTS, 21));
-    CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_SOC_MIN, 0.5));
-    CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_SOC_MAX, 0.8));
-    CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_SOC_INITIAL, 0.65));
+    pt_powertrain *p = example_powertrain("paper002_hetv.json"); /* feasible on the cycle (test_dp_planetary) */
+    pt_cycle *c = hetv_cycle();
+    pt_dpmodel *m = hetv_dpmodel(p, c);
     CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_START_FUEL_G, 0.0));
     CHECK_OK(pt_dpmodel_solve(m));
     double s0 = fig(m, PT_DPM_ENGINE_STARTS), f0 = fig(m, PT_DPM_FUEL_G);

@@ -17,6 +17,7 @@
 
 #include <cjson/cJSON.h>
 
+#include "example_docs.h"
 #include "pt_test.h"
 
 #include "components/gearbox.h"
@@ -77,15 +78,6 @@ static pt_powertrain *test_vehicle(double pm, double f, int sides) { return test
 static const char ASYM_MOTOR[] = "{\"speed_rad_s\": [0, 300, 1000], \"max_torque_nm\": [200, 200, 60],"
                                  " \"max_gen_torque_nm\": [-80, -80, -24], \"efficiency\": 0.9}";
 
-static pt_powertrain *example(const char *name)
-{
-    char path[1024];
-    snprintf(path, sizeof path, "%s/examples/vehicles/%s", PT_SOURCE_DIR, name);
-    pt_powertrain *p = NULL;
-    CHECK_OK(pt_powertrain_new_from_file(&p, path));
-    return p;
-}
-
 static double force(const pt_powertrain *p, pt_drive_mode mode, int32_t gear, double v, int32_t *limit)
 {
     double f = -1.0;
@@ -104,7 +96,7 @@ static bool feasible(const pt_powertrain *p, double v, double f, int g, double u
 
 static void test_modes(void)
 {
-    pt_powertrain *p = example("paper002_hetv.json");
+    pt_powertrain *p = example_powertrain("paper002_hetv.json");
     int32_t a[3] = {-1, -1, -1};
     for (int m = 0; m < 3; ++m) CHECK_OK(pt_powertrain_has_mode(&a[m], p, (pt_drive_mode)m));
     /* electric (carrier locked) and hybrid; no engine-only mode: the ring
@@ -293,7 +285,7 @@ static void test_feasibility(void)
 {
     const char *files[2] = {"paper002_hetv.json", "paper002_hetv_no_final_drive.json"};
     for (int k = 0; k < 2; ++k) {
-        pt_powertrain *p = example(files[k]);
+        pt_powertrain *p = example_powertrain(files[k]);
         check_feasibility(p, files[k]);
         pt_powertrain_free(p);
     }
@@ -356,7 +348,7 @@ static double hetv_road(double v) { return 0.07 * 13850 * G0 + 0.5 * 1.2258 * 1.
 
 static void test_top_speed_independent(void)
 {
-    pt_powertrain *p = example("paper002_hetv.json");
+    pt_powertrain *p = example_powertrain("paper002_hetv.json");
     double w, t, dw, v0 = 15.0;
     pt_powertrain_wheel(p, v0, 0.0, 0.0, &w, &t, &dw);
     CHECK_REL(t / p->radius, hetv_road(v0), 1e-12);

@@ -11,6 +11,7 @@
 #include <stdint.h>
 #include <stdlib.h>
 
+#include "example_docs.h"
 #include "pt_test.h"
 
 #include "components/battery.h"
@@ -20,19 +21,7 @@
 
 #define HETV PT_SOURCE_DIR "/examples/vehicles/paper002_hetv.json"
 
-static pt_powertrain *hetv(void)
-{
-    pt_powertrain *p = NULL;
-    CHECK_OK(pt_powertrain_new_from_file(&p, HETV));
-    return p;
-}
-
-static pt_cycle *hetv_cycle(void)
-{
-    pt_cycle *c = NULL;
-    CHECK_OK(pt_cycle_new_from_csv_file(&c, PT_SOURCE_DIR "/examples/cycles/paper002_hetv.csv", 1.0));
-    return c;
-}
+static pt_powertrain *hetv(void) { return example_powertrain("paper002_hetv.json"); }
 
 /* The first `steps` steps of the paper002 cycle, straight on hard terrain. */
 static pt_cycle *short_cycle(size_t steps)
