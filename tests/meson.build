@@ -35,48 +35,22 @@ foreach name, srcs : pt_unit_tests
     include_directories: include_directories('unit'))
   test(name, exe, suite: 'unit', timeout: 60)
 endforeach
+# longer ones, on the example documents (examples/vehicles, examples/cycles):
+# the built-in DP (routes, modes, against the rule strategies, the planetary),
+# the planetary's full-load performance, the sizing study of paper 002
+foreach name : ['dpmodel', 'dpmodel_modes', 'dp_rules', 'dp_planetary', 'perf_planetary', 'sizing']
+  exe = executable('test_' + name, 'unit/test_' + name + '.c',
+    dependencies: [libpowertrain_internal_dep],
+    c_args: pt_test_c_args,
+    include_directories: include_directories('unit'))
+  test(name, exe, suite: 'unit', timeout: 120)
+endforeach
 
 test_sim = executable('test_sim', 'unit/test_sim.c',
   dependencies: [libpowertrain_internal_dep],
   c_args: pt_test_c_args,
   include_directories: include_directories('unit'))
 test('sim', test_sim, args: [meson.current_source_dir() / 'data'], suite: 'unit', timeout: 120)
-# the built-in DP model reads the example powertrains of the source tree
-test_dpmodel = executable('test_dpmodel', 'unit/test_dpmodel.c',
-  dependencies: [libpowertrain_internal_dep],
-  c_args: pt_test_c_args + ['-DPT_SOURCE_DIR="' + meson.project_source_root() + '"'],
-  include_directories: include_directories('unit'))
-test('dpmodel', test_dpmodel, suite: 'unit', timeout: 120)
-# the built-in DP's engine and gear modes on the example vehicles
-test_dpmodel_modes = executable('test_dpmodel_modes', 'unit/test_dpmodel_modes.c',
-  dependencies: [libpowertrain_internal_dep],
-  c_args: pt_test_c_args + ['-DPT_SOURCE_DIR="' + meson.project_source_root() + '"'],
-  include_directories: include_directories('unit'))
-test('dpmodel_modes', test_dpmodel_modes, suite: 'unit', timeout: 120)
-# DP fuel at most that of every rule-based strategy (example and test vehicles)
-test_dp_rules = executable('test_dp_rules', 'unit/test_dp_rules.c',
-  dependencies: [libpowertrain_internal_dep],
-  c_args: pt_test_c_args + ['-DPT_SOURCE_DIR="' + meson.project_source_root() + '"'],
-  include_directories: include_directories('unit'))
-test('dp_rules', test_dp_rules, suite: 'unit', timeout: 120)
-# the built-in DP on paper 002's tracked hybrid (planetary), example files
-test_dp_planetary = executable('test_dp_planetary', 'unit/test_dp_planetary.c',
-  dependencies: [libpowertrain_internal_dep],
-  c_args: pt_test_c_args + ['-DPT_SOURCE_DIR="' + meson.project_source_root() + '"'],
-  include_directories: include_directories('unit'))
-test('dp_planetary', test_dp_planetary, suite: 'unit', timeout: 120)
-# full-load performance of the planetary (paper 002's tracked hybrid), example files
-test_perf_planetary = executable('test_perf_planetary', 'unit/test_perf_planetary.c',
-  dependencies: [libpowertrain_internal_dep],
-  c_args: pt_test_c_args + ['-DPT_SOURCE_DIR="' + meson.project_source_root() + '"'],
-  include_directories: include_directories('unit'))
-test('perf_planetary', test_perf_planetary, suite: 'unit', timeout: 120)
-# the sizing study on paper 002's tracked hybrid (example files)
-test_sizing = executable('test_sizing', 'unit/test_sizing.c',
-  dependencies: [libpowertrain_internal_dep],
-  c_args: pt_test_c_args + ['-DPT_SOURCE_DIR="' + meson.project_source_root() + '"'],
-  include_directories: include_directories('unit'))
-test('sizing', test_sizing, suite: 'unit', timeout: 120)
 
 subdir('abi')
 subdir('examples')

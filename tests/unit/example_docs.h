@@ -11,7 +11,7 @@
 static inline pt_powertrain *example_powertrain(const char *name)
 {
     char path[1024];
-    snprintf(path, sizeof path, "%s/examples/vehicles/%s", PT_SOURCE_DIR, name);
+    snprintf(path, sizeof path, "%s/examples/vehicles/%s", PT_SOURCE_ROOT, name);
     pt_powertrain *p = NULL;
     CHECK_OK(pt_powertrain_new_from_file(&p, path));
     return p;
@@ -21,7 +21,7 @@ static inline pt_powertrain *example_powertrain(const char *name)
 static inline pt_cycle *hetv_cycle(void)
 {
     pt_cycle *c = NULL;
-    CHECK_OK(pt_cycle_new_from_csv_file(&c, PT_SOURCE_DIR "/examples/cycles/paper002_hetv.csv", 1.0));
+    CHECK_OK(pt_cycle_new_from_csv_file(&c, PT_SOURCE_ROOT "/examples/cycles/paper002_hetv.csv", 1.0));
     return c;
 }
 

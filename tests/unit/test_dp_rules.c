@@ -101,7 +101,7 @@ static double worst_gap = HUGE_VAL; /* least (rule - DP) / DP */
 static void one_vehicle(const vehicle *v)
 {
     char path[512];
-    snprintf(path, sizeof path, "%s/%s", PT_SOURCE_DIR, v->file);
+    snprintf(path, sizeof path, "%s/%s", PT_SOURCE_ROOT, v->file);
     cJSON *doc = NULL;
     CHECK_OK(pt_json_parse_file(&doc, path));
     if (!doc) return;

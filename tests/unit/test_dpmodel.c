@@ -24,7 +24,7 @@
 static pt_powertrain *load(const char *name)
 {
     char path[512];
-    snprintf(path, sizeof path, "%s/%s%s", PT_SOURCE_DIR, DATA, name);
+    snprintf(path, sizeof path, "%s/%s%s", PT_SOURCE_ROOT, DATA, name);
     pt_powertrain *p = NULL;
     CHECK_OK(pt_powertrain_new_from_file(&p, path));
     return p;
@@ -435,7 +435,7 @@ static void test_threads_channels_params(void)
     {   /* bounds beyond the battery's own window (paper 001's PHEV: [0.2, 0.9]) */
         pt_powertrain *phev = NULL;
         pt_dpmodel *mp = NULL;
-        CHECK_OK(pt_powertrain_new_from_file(&phev, PT_SOURCE_DIR "/examples/vehicles/paper001_tmed_phev.json"));
+        CHECK_OK(pt_powertrain_new_from_file(&phev, PT_SOURCE_ROOT "/examples/vehicles/paper001_tmed_phev.json"));
         CHECK_OK(pt_dpmodel_new(&mp, phev, c));
         CHECK_OK(pt_dpmodel_set_param(mp, PT_DPM_SOC_MIN, 0.0));
         CHECK_ERR(pt_dpmodel_solve(mp), PT_E_RANGE,

@@ -19,7 +19,7 @@
 #include "components/engine.h"
 #include "powertrain/model.h"
 
-#define HETV PT_SOURCE_DIR "/examples/vehicles/paper002_hetv.json"
+#define HETV PT_SOURCE_ROOT "/examples/vehicles/paper002_hetv.json"
 
 static pt_powertrain *hetv(void) { return example_powertrain("paper002_hetv.json"); }
 
@@ -275,7 +275,7 @@ static void test_segments_and_sensitivity(void)
 static void test_documents(void)
 {
     pt_sizing *s = NULL;
-    const char *ok = "{\"type\": \"study\", \"vehicle\": \"" HETV "\", \"cycle\": \"" PT_SOURCE_DIR
+    const char *ok = "{\"type\": \"study\", \"vehicle\": \"" HETV "\", \"cycle\": \"" PT_SOURCE_ROOT
                      "/examples/cycles/paper002_hetv.csv\", \"sweep\": {\"displacement_factors\": [1.0, 0.9]},"
                      " \"dp\": {\"soc_points\": 21, \"split_points\": 5}}";
     CHECK_OK(pt_sizing_new_from_json(&s, ok, strlen(ok)));
