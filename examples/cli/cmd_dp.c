@@ -140,17 +140,24 @@ int cmd_dp(const cli_opts *o, int argc, char **argv)
     struct {
         const char *opt;
         pt_dpmodel_param param;
+        bool ecms_only; /* meaningful with --ecms only */
         double value;
         bool set;
     } nums[] = {
-        {"--soc-points", PT_DPM_SOC_POINTS, 0, false}, {"--split-points", PT_DPM_SPLIT_POINTS, 0, false},
-        {"--soc0", PT_DPM_SOC_INITIAL, 0, false},       {"--soc-min", PT_DPM_SOC_MIN, 0, false},
-        {"--soc-max", PT_DPM_SOC_MAX, 0, false},        {"--final-min", PT_DPM_FINAL_MIN, 0, false},
-        {"--final-max", PT_DPM_FINAL_MAX, 0, false},    {"--gear", PT_DPM_GEAR, 0, false},
-        {"--threads", PT_DPM_THREADS, 0, false},        {"--start-fuel", PT_DPM_START_FUEL_G, 0, false},
-        {"--shift-cost", PT_DPM_SHIFT_COST_G, 0, false},
-        {"--ecms-tolerance", PT_DPM_ECMS_TOLERANCE, 0, false}, {"--ecms-s-max", PT_DPM_ECMS_S_MAX, 0, false},
-        {"--ecms-feedback", PT_DPM_ECMS_FEEDBACK, 0, false},
+        {"--soc-points", PT_DPM_SOC_POINTS, false, 0, false},
+        {"--split-points", PT_DPM_SPLIT_POINTS, false, 0, false},
+        {"--soc0", PT_DPM_SOC_INITIAL, false, 0, false},
+        {"--soc-min", PT_DPM_SOC_MIN, false, 0, false},
+        {"--soc-max", PT_DPM_SOC_MAX, false, 0, false},
+        {"--final-min", PT_DPM_FINAL_MIN, false, 0, false},
+        {"--final-max", PT_DPM_FINAL_MAX, false, 0, false},
+        {"--gear", PT_DPM_GEAR, false, 0, false},
+        {"--threads", PT_DPM_THREADS, false, 0, false},
+        {"--start-fuel", PT_DPM_START_FUEL_G, false, 0, false},
+        {"--shift-cost", PT_DPM_SHIFT_COST_G, false, 0, false},
+        {"--ecms-tolerance", PT_DPM_ECMS_TOLERANCE, true, 0, false},
+        {"--ecms-s-max", PT_DPM_ECMS_S_MAX, true, 0, false},
+        {"--ecms-feedback", PT_DPM_ECMS_FEEDBACK, true, 0, false},
     };
     const size_t n_nums = sizeof nums / sizeof *nums;
     for (int i = 0; i < argc; ++i) {
@@ -198,8 +205,7 @@ int cmd_dp(const cli_opts *o, int argc, char **argv)
         return 2;
     }
     for (size_t q = 0; q < n_nums && !ecms; ++q)
-        if (nums[q].set && (nums[q].param == PT_DPM_ECMS_TOLERANCE || nums[q].param == PT_DPM_ECMS_S_MAX ||
-                            nums[q].param == PT_DPM_ECMS_FEEDBACK)) {
+        if (nums[q].set && nums[q].ecms_only) {
             fprintf(stderr, "powertrain dp: %s: only with --ecms\n", nums[q].opt);
             dp_usage();
             return 2;
