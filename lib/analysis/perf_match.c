@@ -113,20 +113,22 @@ static pt_status need_target(bool has, const char *key)
     return pt_error(PT_E_SCHEMA, "%s: required for component matching (paper 000)", pt_json_path(path, "/targets", key));
 }
 
+/* Paper 000's matching sizes one source driving the wheels through the
+ * gearbox; in the planetary the gearbox is the engine's alone and the
+ * motor sets speeds, not torques (eq. 18-20). */
+static bool matching_applies(const pt_powertrain *p) { return p->arch != PT_ARCH_PLANETARY; }
+
 static pt_status match(double *m, const pt_powertrain *p, const pt_perf_targets *t)
 {
+    if (!matching_applies(p))
+        return pt_error(PT_E_UNSUPPORTED, "pt_perf_match: component matching (paper 000) does not apply to the "
+                                          "planetary architecture");
     if (!t->present) return pt_error(PT_E_SCHEMA, "/targets: required for component matching (paper 000)");
     pt_status s = need_target(t->has_top, "top_speed_kmh");
     if (s == PT_OK) s = need_target(t->has_grade, "max_grade_pct");
     if (s == PT_OK) s = need_target(t->has_grade_speed, "grade_speed_kmh");
     if (s == PT_OK) s = need_target(t->has_accel, "accel_0_100_s");
     if (s != PT_OK) return s;
-    /* paper 000's matching sizes one source driving the wheels through the
-     * gearbox; in the planetary the gearbox is the engine's alone and the
-     * motor sets speeds, not torques (eq. 18-20) */
-    if (p->arch == PT_ARCH_PLANETARY)
-        return pt_error(PT_E_UNSUPPORTED, "pt_perf_match: component matching (paper 000) does not apply to the "
-                                          "planetary architecture");
     source q;
     get_source(&q, p);
     pt_perf_ctx c;
@@ -359,8 +361,8 @@ static pt_status build_report(cJSON **out, bool *out_ok, int32_t *out_failures, 
     pt_status s = pt_perf_read_targets(&t, p);
     if (s != PT_OK) return s;
     double m[PT_MATCH_COUNT];
-    bool matching = t.present && t.has_top && t.has_grade && t.has_grade_speed && t.has_accel &&
-                    p->arch != PT_ARCH_PLANETARY; /* see match() */
+    bool matching =
+        t.present && t.has_top && t.has_grade && t.has_grade_speed && t.has_accel && matching_applies(p);
     if (matching) {
         s = match(m, p, &t);
         if (s != PT_OK) return s;

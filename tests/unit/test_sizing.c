@@ -126,11 +126,13 @@ static void test_sweep_threads(void)
          * previous results kept */
         CHECK_OK(pt_sizing_set_param(s, PT_SZ_SOC_INITIAL, 0.95));
         CHECK(pt_sizing_sweep(s, factors, 3, -1) == PT_E_RANGE);
-        CHECK(strncmp(pt_last_error(), "sizing: configuration 0 (displacement factor 1): ", 49) == 0);
+        static const char sweep_prefix[] = "sizing: configuration 0 (displacement factor 1): dpmodel: SOC_0 = 0.95";
+        CHECK(strncmp(pt_last_error(), sweep_prefix, sizeof sweep_prefix - 1) == 0);
         printf("%s\n", pt_last_error());
         CHECK(pt_sizing_point_count(s) == 3);
         CHECK(pt_sizing_sensitivity(x, NULL, &x[3], s, PT_SZP_DISPLACEMENT, factors, 1, 1.0) == PT_E_RANGE);
-        CHECK(strncmp(pt_last_error(), "sizing: the reference configuration: dpmodel: SOC_0 = 0.95", 58) == 0);
+        static const char sens_prefix[] = "sizing: the reference configuration: dpmodel: SOC_0 = 0.95";
+        CHECK(strncmp(pt_last_error(), sens_prefix, sizeof sens_prefix - 1) == 0);
         pt_sizing_free(s);
     }
     for (size_t i = 0; i < 3; ++i) {
