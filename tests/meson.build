@@ -55,6 +55,11 @@ test_sim = executable('test_sim', 'unit/test_sim.c',
   c_args: pt_test_c_args,
   include_directories: include_directories('unit'))
 test('sim', test_sim, args: [meson.current_source_dir() / 'data'], suite: 'unit', timeout: 120)
+test_sim_bench = executable('test_sim_bench', 'unit/test_sim_bench.c',
+  dependencies: [libpowertrain_internal_dep],
+  c_args: pt_test_c_args,
+  include_directories: include_directories('unit'))
+test('sim_bench', test_sim_bench, args: [meson.current_source_dir() / 'data'], suite: 'unit', timeout: 60)
 
 subdir('abi')
 subdir('examples')

@@ -23,6 +23,15 @@
  *     INITIALISED -pt_sim_step-> STEPPING -pt_sim_terminate-> TERMINATED
  *     pt_sim_reset: any state -> CREATED (parameters back to their defaults)
  *
+ * Bench modes (docs/fmu.md): the pedals set from outside (target_speed_m_s
+ * < 0, the default), the built-in driver following target_speed_m_s (its
+ * pedals are then outputs), or a dynamometer (wheel_speed_rad_s >= 0: the
+ * wheel speed imposed, the vehicle equation replaced by it, the pedals from
+ * outside, the hub torque reported as wheel_torque_nm). The gear is the
+ * shift strategy's or commanded (gear_command >= 1) in every mode. The
+ * driver and the dynamometer together are refused by pt_sim_step
+ * (PT_E_STATE).
+ *
  * A call not allowed in the current state returns PT_E_STATE and changes
  * nothing. A refused call (bad id, non-finite value, empty fuel tank)
  * changes nothing either. pt_sim_step() never allocates.
@@ -80,7 +89,9 @@ typedef enum pt_sim_input {
     PT_SIM_IN_TARGET_SPEED = 3, /**< "target_speed_m_s": >= 0 for the built-in driver (then the pedals are its output); < 0 driver off (default -1) */
     PT_SIM_IN_TARGET_ACCEL = 4, /**< "target_accel_m_s2": the driver's feed-forward acceleration, m/s^2, [-100, 100], default 0 */
     PT_SIM_IN_CLUTCH = 5,       /**< "clutch": < 0 automatic (default); 0..1 engagement forced by the bench */
-    PT_SIM_IN_COUNT = 6
+    PT_SIM_IN_GEAR = 6,         /**< "gear_command": <= 0 the shift strategy (default 0); 1..n the gear, a whole number (another value: PT_E_RANGE); takes effect at the next step */
+    PT_SIM_IN_WHEEL_SPEED = 7,  /**< "wheel_speed_rad_s": < 0 off (default -1); >= 0 dynamometer mode: the wheel speed imposed (reached at the end of the next step), at most 200 m/s / wheel radius; not with the built-in driver */
+    PT_SIM_IN_COUNT = 8
 } pt_sim_input;
 
 /** Outputs (read in INITIALISED, STEPPING and TERMINATED). SI units. @since 0.1 */
@@ -108,7 +119,10 @@ typedef enum pt_sim_output {
     PT_SIM_OUT_TARGET_SPEED = 20,   /**< "target_speed_m_s" (-1: driver off) */
     PT_SIM_OUT_FUEL_EMPTY = 21,     /**< "fuel_empty": 1 once the tank ran dry */
     PT_SIM_OUT_STALLED = 22,        /**< "stalled": 1 once the engine stalled (below its stall speed) */
-    PT_SIM_OUT_COUNT = 23
+    PT_SIM_OUT_WHEEL_TORQUE = 23,   /**< "wheel_torque_nm": at the wheel hubs (what a dynamometer measures): powertrain less friction brakes less the powertrain's rotating inertia */
+    PT_SIM_OUT_BATTERY_VOLTAGE = 24,/**< "battery_voltage_v": terminal voltage (Rint: open-circuit voltage - current x resistance); 0 without a battery */
+    PT_SIM_OUT_MISS = 25,           /**< "miss": 1 when the built-in driver ended the step more than 2 km/h off its target speed (the WLTP trace tolerance, UN GTR 15, speed only) */
+    PT_SIM_OUT_COUNT = 26
 } pt_sim_output;
 
 /** Entries of the pt_sim_run_cycle() summary. @since 0.1 */
@@ -199,7 +213,9 @@ PT_API pt_status pt_sim_get_input(double *out_value, const pt_sim *sim, pt_sim_i
 
 /**
  * One step of dt_s (INITIALISED or STEPPING -> STEPPING). No allocation.
- * @return PT_OK; PT_E_STATE in another state; PT_E_INFEASIBLE when the fuel
+ * @return PT_OK; PT_E_STATE in another state, or with both the built-in
+ *         driver (target_speed_m_s >= 0) and the dynamometer
+ *         (wheel_speed_rad_s >= 0) on (nothing changes); PT_E_INFEASIBLE when the fuel
  *         tank is empty (the run is over: nothing changes); PT_E_RANGE if
  *         the step would give a non-finite state (nothing changes);
  *         PT_E_INVALID_ARG for NULL.
@@ -279,7 +295,7 @@ PT_API pt_status pt_sim_reset(pt_sim *sim);
  * @param[out] out_rows      rows written, or needed when too small (may be NULL)
  * @param[in]  decimation    >= 1
  * @return PT_OK (an empty tank is a result: see PT_SIM_SUM_FUEL_EMPTY);
- *         PT_E_STATE outside INITIALISED; PT_E_BUFFER_TOO_SMALL with *out_rows
+ *         PT_E_STATE outside INITIALISED or in dynamometer mode; PT_E_BUFFER_TOO_SMALL with *out_rows
  *         the rows needed (nothing run); PT_E_RANGE for decimation < 1 or
  *         a step giving a non-finite state (the simulation is then back in
  *         its initial state, as for a non-finite summary);

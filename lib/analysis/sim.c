@@ -26,14 +26,15 @@ static const char *const param_names[PT_SIM_P_COUNT] = {
     "driver_kff", "ev_power_w", "soc_low", "soc_high",       "charge_power_w", "brake_max_decel_m_s2",
 };
 static const char *const input_names[PT_SIM_IN_COUNT] = {
-    "accel_pedal", "brake_pedal", "grade", "target_speed_m_s", "target_accel_m_s2", "clutch",
+    "accel_pedal", "brake_pedal", "grade", "target_speed_m_s", "target_accel_m_s2", "clutch", "gear_command", "wheel_speed_rad_s",
 };
 static const char *const output_names[PT_SIM_OUT_COUNT] = {
     "time_s",          "speed_m_s",         "accel_m_s2",      "distance_m",       "engine_speed_rad_s",
     "engine_torque_nm", "fuel_rate_g_s",    "engine_on",       "motor_speed_rad_s", "motor_torque_nm",
     "soc",             "battery_current_a", "battery_power_w", "clutch_state",     "gear",
     "fuel_used_g",     "mode",              "brake_force_n",   "accel_pedal",      "brake_pedal",
-    "target_speed_m_s", "fuel_empty",       "stalled",
+    "target_speed_m_s", "fuel_empty",       "stalled",         "wheel_torque_nm",  "battery_voltage_v",
+    "miss",
 };
 static const char *const phase_names[] = {"CREATED", "SETUP", "INITIALISED", "STEPPING", "TERMINATED"};
 
@@ -107,6 +108,8 @@ static void defaults(pt_sim *sim)
     s->param[PT_SIM_P_BRAKE_MAX_DECEL] = 8.0;
     s->input[PT_SIM_IN_TARGET_SPEED] = -1.0;
     s->input[PT_SIM_IN_CLUTCH] = -1.0;
+    s->input[PT_SIM_IN_GEAR] = 0.0;
+    s->input[PT_SIM_IN_WHEEL_SPEED] = -1.0;
 }
 
 /* The powertrain's strategy with the bench's control parameters: ev_power_w
@@ -196,7 +199,7 @@ pt_status pt_sim_setup(pt_sim *sim)
     return PT_OK;
 }
 
-static pt_status check_input(int id, double value);
+static pt_status check_input(const pt_sim *sim, int id, double value);
 
 static pt_status check_param(int id, double v)
 {
@@ -332,6 +335,11 @@ pt_status pt_sim_initialise(pt_sim *sim)
     o[PT_SIM_OUT_GEAR] = g + 1;
     o[PT_SIM_OUT_MODE] = v > 0.0 ? PT_MODE_MOTOR_ONLY : PT_MODE_STANDSTILL;
     o[PT_SIM_OUT_TARGET_SPEED] = n.input[PT_SIM_IN_TARGET_SPEED];
+    if (p->battery) { /* at rest: the open-circuit voltage */
+        double voc, rdis, rchg;
+        pt_battery_state(p->battery, n.soc, &voc, &rdis, &rchg);
+        o[PT_SIM_OUT_BATTERY_VOLTAGE] = voc;
+    }
     *s = n;
     return PT_OK;
 }
@@ -342,18 +350,20 @@ pt_status pt_sim_set_input(pt_sim *sim, pt_sim_input id, double value)
     if (!IN_PHASE(sim, M_INIT | M_STEP)) return bad_state(sim, "pt_sim_set_input", "INITIALISED, STEPPING");
     if ((int)id < 0 || (int)id >= PT_SIM_IN_COUNT)
         return pt_error(PT_E_NOT_FOUND, "pt_sim_set_input: no input id %d (0..%d)", (int)id, PT_SIM_IN_COUNT - 1);
-    pt_status s = check_input((int)id, value);
+    pt_status s = check_input(sim, (int)id, value);
     if (s != PT_OK) return s;
     sim->s.input[id] = value;
     if (id == PT_SIM_IN_TARGET_SPEED) sim->s.out[PT_SIM_OUT_TARGET_SPEED] = value;
     return PT_OK;
 }
 
-static pt_status check_input(int id, double value)
+static pt_status check_input(const pt_sim *sim, int id, double value)
 {
-    char b[32];
+    char b[64];
     bool ok = isfinite(value);
     const char *want = "";
+    int n_gears = sim->p->gearbox->n;
+    double w_max = 200.0 / sim->p->radius; /* the speed limit of the target speed, at the wheel */
     switch (id) {
     case PT_SIM_IN_ACCEL_PEDAL:
     case PT_SIM_IN_BRAKE_PEDAL: ok = ok && value >= 0.0 && value <= 1.0; want = "in [0, 1]"; break;
@@ -361,11 +371,23 @@ static pt_status check_input(int id, double value)
     case PT_SIM_IN_CLUTCH: ok = ok && value <= 1.0; want = "<= 1 (< 0: automatic)"; break;
     case PT_SIM_IN_TARGET_SPEED: ok = ok && value <= 200.0; want = "<= 200 (< 0: driver off)"; break;
     case PT_SIM_IN_TARGET_ACCEL: ok = ok && value >= -100.0 && value <= 100.0; want = "in [-100, 100]"; break;
+    case PT_SIM_IN_GEAR:
+        /* a gear the gearbox has, or <= 0 for the shift strategy */
+        ok = ok && (value <= 0.0 || (value == floor(value) && value <= n_gears));
+        snprintf(b, sizeof b, "<= 0 (the shift strategy) or a whole gear 1..%d", n_gears);
+        want = b;
+        break;
+    case PT_SIM_IN_WHEEL_SPEED:
+        ok = ok && value <= w_max;
+        snprintf(b, sizeof b, "<= %.6g rad/s (200 m/s; < 0: off)", w_max);
+        want = b;
+        break;
     default: break;
     }
+    char v[32];
     if (!ok)
         return pt_error(PT_E_RANGE, "simulation: input %s: expected a number %s, got %s", input_names[id], want,
-                        pt_fmt_double(b, value));
+                        pt_fmt_double(v, value));
     return PT_OK;
 }
 
@@ -512,7 +534,7 @@ static pt_status state_check(const pt_sim *sim, const pt_sim_state *s)
     for (int k = 0; k < PT_SIM_P_COUNT; ++k)
         if (check_param(k, s->param[k]) != PT_OK) return pt_error_prefix(PT_E_RANGE, "pt_sim_restore: the snapshot");
     for (int k = 0; k < PT_SIM_IN_COUNT; ++k)
-        if (check_input(k, s->input[k]) != PT_OK) return pt_error_prefix(PT_E_RANGE, "pt_sim_restore: the snapshot");
+        if (check_input(sim, k, s->input[k]) != PT_OK) return pt_error_prefix(PT_E_RANGE, "pt_sim_restore: the snapshot");
     for (int k = 0; k < PT_SIM_OUT_COUNT; ++k)
         if (!isfinite(s->out[k]))
             return pt_error(PT_E_RANGE, "%s output %s = %s: expected a finite number", fn, output_names[k],
@@ -586,6 +608,9 @@ pt_status pt_sim_run_cycle(double *out_summary, size_t summary_cap, double *out_
     NEED(sim && c, "pt_sim_run_cycle");
     if (out_rows) *out_rows = 0;
     if (!IN_PHASE(sim, M_INIT)) return bad_state(sim, "pt_sim_run_cycle", "INITIALISED");
+    if (sim->s.input[PT_SIM_IN_WHEEL_SPEED] >= 0.0)
+        return pt_error(PT_E_STATE, "pt_sim_run_cycle: the dynamometer is on (input wheel_speed_rad_s >= 0): a cycle "
+                                    "is driven by the built-in driver; set wheel_speed_rad_s < 0 first");
     if (decimation < 1) return pt_error(PT_E_RANGE, "pt_sim_run_cycle: decimation %d: expected >= 1", (int)decimation);
     double dt = sim->s.param[PT_SIM_P_DT];
     double duration = c->dt_s * (double)(c->n - 1);

@@ -45,7 +45,7 @@ struct pt_sim {
 };
 
 #define PT_SIM_SNAPSHOT_MAGIC 0x4d495350u /* "PSIM" little-endian */
-#define PT_SIM_SNAPSHOT_VERSION 2u /* 2: a checksum, every field checked; the control unit's latches */
+#define PT_SIM_SNAPSHOT_VERSION 3u /* 2: a checksum, every field checked; the control unit's latches; 3: gear command, dynamometer, three outputs */
 
 /* One step (state INITIALISED or STEPPING checked by the caller). */
 pt_status pt_sim_step_(pt_sim *sim);

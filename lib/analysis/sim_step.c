@@ -13,7 +13,13 @@
  * - torque lags of engine and motor, exact for a held command:
  *     T += (1 - exp(-dt/tau)) (T_cmd - T)
  *   (pt_engine_torque_response, pt_motor_torque_response);
- * - battery: Rint current (paper 002 eq. 11) and coulomb counting (eq. 12-13).
+ * - battery: Rint current (paper 002 eq. 11) and coulomb counting (eq. 12-13);
+ * - dynamometer mode: the wheel speed imposed (reached at the end of the
+ *   step, a constant acceleration over it) instead of the vehicle equation;
+ *   the hub torque T_hub = T_in i eta - J_in i^2 eta a / r - F_fric r (the
+ *   powertrain's torque less its own rotating inertia and the friction
+ *   brakes: the torque a wheel-hub dynamometer absorbs) is reported in
+ *   every mode.
  * Nothing here allocates. */
 #include "analysis/sim.h"
 
@@ -128,6 +134,21 @@ static void driver(const pt_sim *sim, pt_sim_state *s, double m_eff, double f_tr
     *brk = clamp(b, 0.0, 1.0);
 }
 
+/* A gear change to g at the state's speed: a locked clutch stays locked at
+ * the new engine speed, or slips when that is below the launch speed (the
+ * automatic clutch). */
+static void shift_to(const pt_sim *sim, pt_sim_state *s, int g, bool manual_clutch)
+{
+    const pt_powertrain *p = sim->p;
+    s->gear = g;
+    s->shift_timer = 0.0;
+    if (s->engine_on && s->clutch == PT_CLUTCH_LOCKED) {
+        double wn = paths_of(p).s1 * s->v / p->radius * p->gearbox->total[g];
+        if (wn < sim->launch_w && !manual_clutch) s->clutch = PT_CLUTCH_SLIPPING;
+        else s->w_e = wn;
+    }
+}
+
 static void engine_stop(pt_sim_state *s)
 {
     s->engine_on = 0;
@@ -213,7 +234,15 @@ pt_status pt_sim_step_(pt_sim *sim)
     bool manual_clutch = clutch_in >= 0.0;
     bool parallel = pt_powertrain_parallel(p);
     bool series = p->arch == PT_ARCH_SERIES;
+    bool dyno = s.input[PT_SIM_IN_WHEEL_SPEED] >= 0.0, has_driver = s.input[PT_SIM_IN_TARGET_SPEED] >= 0.0;
+    int g_cmd = (int)s.input[PT_SIM_IN_GEAR] - 1; /* < 0: the shift strategy */
     paths q = paths_of(p);
+    if (dyno && has_driver)
+        return pt_error(PT_E_STATE, "simulation: the built-in driver (input target_speed_m_s = %s) and the "
+                                    "dynamometer (input wheel_speed_rad_s = %s) are both on: set one of them < 0",
+                        pt_fmt_double((char[32]){0}, s.input[PT_SIM_IN_TARGET_SPEED]),
+                        pt_fmt_double((char[32]){0}, s.input[PT_SIM_IN_WHEEL_SPEED]));
+    if (g_cmd >= 0 && g_cmd != s.gear) shift_to(sim, &s, g_cmd, manual_clutch); /* the bench's gear, from now */
     int g = s.gear;
     double i = gb->total[g];
     double w_w = s.v / r, w_in = w_w * i, w_ec = q.s1 * w_in, w_m = q.s2 * w_in;
@@ -230,13 +259,13 @@ pt_status pt_sim_step_(pt_sim *sim)
     double eta_f = gb->eta_fwd[g], eta_r = gb->eta_rev[g];
     double acc = s.input[PT_SIM_IN_ACCEL_PEDAL], brk = s.input[PT_SIM_IN_BRAKE_PEDAL];
     bool coupled_now = s.engine_on && s.clutch == PT_CLUTCH_LOCKED;
-    if (s.input[PT_SIM_IN_TARGET_SPEED] >= 0.0) {
+    if (has_driver) {
         double m_eff = m_eq + input_inertia(sim, g, coupled_now) * i * i * eta_f / (r * r);
         driver(sim, &s, m_eff, t_in_max * i * eta_f / r, f_brake_max, &acc, &brk);
     }
     double t_dem = acc * t_in_max;     /* source torque demand at the gearbox input */
     double f_brake = brk * f_brake_max; /* braking force demand at the wheels */
-    if (acc > 0.0 && brk > 0.0 && !(s.input[PT_SIM_IN_TARGET_SPEED] >= 0.0)) t_dem = 0.0; /* brake overrides */
+    if (acc > 0.0 && brk > 0.0 && !has_driver) t_dem = 0.0; /* brake overrides */
 
     /* ---- the control unit: the powertrain's strategy (lib/powertrain/control.c),
      * the same rules and parameters as the backward simulation ------------ */
@@ -463,14 +492,21 @@ pt_status pt_sim_step_(pt_sim *sim)
     double f_fric = f_brake - (f_trac < 0.0 ? -f_trac : 0.0);
     if (f_fric < 0.0) f_fric = 0.0;
     if (!(s.v > 0.0) && brk > 0.0 && f_fric < f_brake) f_fric = f_brake;
-    double a1 = (f_trac - f_fric - road(p, s.v, grade)) / m_eff;
-    if (s.v <= 0.0 && a1 < 0.0) a1 = 0.0; /* held: the car does not roll backwards */
-    double v1 = s.v + a1 * dt;
-    if (v1 < 0.0) v1 = 0.0;
-    double a2 = (f_trac - f_fric - road(p, v1, grade)) / m_eff;
-    double v_new = s.v + 0.5 * (a1 + a2) * dt; /* Heun (RK2) */
-    if (v_new < 0.0 || (s.v <= 0.0 && a1 <= 0.0)) v_new = 0.0;
+    double v_new;
+    if (dyno) { /* the dynamometer holds the wheels at its speed */
+        v_new = s.input[PT_SIM_IN_WHEEL_SPEED] * r;
+    } else {
+        double a1 = (f_trac - f_fric - road(p, s.v, grade)) / m_eff;
+        if (s.v <= 0.0 && a1 < 0.0) a1 = 0.0; /* held: the car does not roll backwards */
+        double v1 = s.v + a1 * dt;
+        if (v1 < 0.0) v1 = 0.0;
+        double a2 = (f_trac - f_fric - road(p, v1, grade)) / m_eff;
+        v_new = s.v + 0.5 * (a1 + a2) * dt; /* Heun (RK2) */
+        if (v_new < 0.0 || (s.v <= 0.0 && a1 <= 0.0)) v_new = 0.0;
+    }
     s.a = (v_new - s.v) / dt;
+    /* at the hubs: the source torque less the rotating inertia it drives and the friction brakes */
+    double t_hub = t_w - input_inertia(sim, g, locked) * i * i * eta_dir * s.a / r - f_fric * r;
     s.x += 0.5 * (s.v + v_new) * dt;
     double w_ec_new = q.s1 * v_new / r * i;
 
@@ -508,13 +544,15 @@ pt_status pt_sim_step_(pt_sim *sim)
     }
 
     /* ---- battery: Rint current and coulomb counting (paper 002 eq. 11-13) --- */
-    double p_bat = 0.0, i_bat = 0.0;
+    double p_bat = 0.0, i_bat = 0.0, u_bat = 0.0;
     if (bat) {
         double pm = m ? pt_motor_pel(m, w_m, s.t_m) : 0.0;
         p_bat = pm + p_gen + p->acc_elec_w;
         if (!m) pt_battery_state(bat, soc, &voc, &rdis, &rchg);
         else if (voc == 0.0) pt_battery_state(bat, soc, &voc, &rdis, &rchg);
-        i_bat = pt_battery_current_rint(voc, p_bat >= 0.0 ? rdis : rchg, p_bat);
+        double r_bat = p_bat >= 0.0 ? rdis : rchg;
+        i_bat = pt_battery_current_rint(voc, r_bat, p_bat);
+        u_bat = voc - i_bat * r_bat; /* Rint terminal voltage (paper 002 eq. 11) */
         /* paper 002 eq. 12-13; the window limits above keep the SOC inside
          * [soc_min, soc_max] but for the lags' round-off */
         s.soc = clamp(soc + pt_battery_dsoc(bat, i_bat, dt), bat->spec.soc_min, bat->spec.soc_max);
@@ -526,16 +564,8 @@ pt_status pt_sim_step_(pt_sim *sim)
     s.t = s.steps * dt; /* no accumulated rounding: dt is fixed from SETUP on */
     s.shift_timer += dt;
     s.engine_timer = s.engine_on == sim->s.engine_on ? s.engine_timer + dt : 0.0; /* the control's hold */
-    int g_next = choose_gear(sim, &s, g, v_new, acc);
-    if (g_next != g) {
-        s.gear = g_next;
-        s.shift_timer = 0.0;
-        if (s.engine_on && s.clutch == PT_CLUTCH_LOCKED) {
-            double wn = q.s1 * v_new / r * gb->total[g_next];
-            if (wn < lw && !manual_clutch) s.clutch = PT_CLUTCH_SLIPPING;
-            else s.w_e = wn;
-        }
-    }
+    int g_next = g_cmd >= 0 ? g_cmd : choose_gear(sim, &s, g, v_new, acc);
+    if (g_next != g) shift_to(sim, &s, g_next, manual_clutch);
 
     /* ---- mode and outputs ---------------------------------------------------------- */
     int mode;
@@ -573,6 +603,9 @@ pt_status pt_sim_step_(pt_sim *sim)
     o[PT_SIM_OUT_TARGET_SPEED] = s.input[PT_SIM_IN_TARGET_SPEED];
     o[PT_SIM_OUT_FUEL_EMPTY] = s.fuel_empty;
     o[PT_SIM_OUT_STALLED] = s.stalled;
+    o[PT_SIM_OUT_WHEEL_TORQUE] = t_hub;
+    o[PT_SIM_OUT_BATTERY_VOLTAGE] = bat ? u_bat : 0.0;
+    o[PT_SIM_OUT_MISS] = has_driver && fabs(s.input[PT_SIM_IN_TARGET_SPEED] - s.v) > 2.0 / 3.6;
     if (!all_finite(&s))
         return pt_error(PT_E_RANGE, "simulation: the step at t = %s s gave a non-finite state (refused)",
                         pt_fmt_double((char[32]){0}, sim->s.t));

@@ -150,7 +150,7 @@ static void test_snapshot_integrity(void)
     memcpy(bad, snap, n);
     bad[4] = 7;
     CHECK_ERR(pt_sim_restore(s, bad, n), PT_E_INVALID_ARG,
-              "pt_sim_restore: the snapshot is of another version (7), this library reads version 2");
+              "pt_sim_restore: the snapshot is of another version (7), this library reads version 3");
     memcpy(bad, snap, n);
     bad[8] = (char)(bad[8] + 1);
     char msg[200];

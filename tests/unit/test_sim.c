@@ -204,7 +204,8 @@ static void test_state_machine(void)
     CHECK(pt_sim_output_name(PT_SIM_OUT_COUNT) == NULL && pt_sim_input_name(-1) == NULL);
     CHECK_ERR(pt_sim_input_id(&id, "throttle"), PT_E_NOT_FOUND,
               "simulation: no input named \"throttle\"; the inputs are \"accel_pedal\", \"brake_pedal\", \"grade\", "
-              "\"target_speed_m_s\", \"target_accel_m_s2\", \"clutch\"");
+              "\"target_speed_m_s\", \"target_accel_m_s2\", \"clutch\", "
+              "\"gear_command\", \"wheel_speed_rad_s\"");
     pt_sim_free(s);
     pt_cycle_free(cy);
     pt_powertrain_free(p);
@@ -269,11 +270,11 @@ static void test_snapshot(void)
     char msg[128];
     snprintf(msg, sizeof msg, "pt_sim_restore: snapshot of %zu bytes, expected %zu", need - 1, need);
     CHECK_ERR(pt_sim_restore(s, snap, need - 1), PT_E_INVALID_ARG, msg);
-    snap[4] = 2;
     snap[4] = 1;
-    CHECK_ERR(pt_sim_restore(s, snap, need), PT_E_INVALID_ARG,
-              "pt_sim_restore: the snapshot is of another version (1), this library reads version 2");
-    snap[4] = 2;
+    snprintf(msg, sizeof msg, "pt_sim_restore: the snapshot is of another version (1), this library reads version %u",
+             PT_SIM_SNAPSHOT_VERSION);
+    CHECK_ERR(pt_sim_restore(s, snap, need), PT_E_INVALID_ARG, msg);
+    snap[4] = (char)PT_SIM_SNAPSHOT_VERSION;
     double nan = NAN;
     memcpy(snap + 40 + offsetof(pt_sim_state, v), &nan, sizeof nan);
     CHECK_ERR(pt_sim_restore(s, snap, need), PT_E_RANGE, "pt_sim_restore: the snapshot is corrupted (checksum mismatch)");

@@ -25,16 +25,22 @@ from .powertrain_ import Powertrain
 PHASES = ["created", "setup", "initialised", "stepping", "terminated"]
 _SUMMARY = ["fuel_kg", "speed_rms_error_kmh", "speed_max_error_kmh", "distance_m", "final_soc",
             "fuel_tank_empty", "duration_s", "steps"]
-_OUT_COUNT = 23
 
 
-def _names(fn, count):
-    return [fn(i).decode() for i in range(count)]
+def _names(fn):
+    """Every name of a table, by id until the library answers NULL."""
+    names = []
+    while True:
+        n = fn(len(names))
+        if n is None:
+            return names
+        names.append(n.decode())
 
 
-PARAMS = _names(lib.pt_sim_param_name, 12)
-INPUTS = _names(lib.pt_sim_input_name, 6)
-OUTPUTS = _names(lib.pt_sim_output_name, _OUT_COUNT)
+PARAMS = _names(lib.pt_sim_param_name)
+INPUTS = _names(lib.pt_sim_input_name)
+OUTPUTS = _names(lib.pt_sim_output_name)
+_OUT_COUNT = len(OUTPUTS)
 
 
 def _id(fn, name):
