@@ -24,6 +24,11 @@ pt_sources = files(
   'powertrain/targets.c',
   'powertrain/spec_sheet.c',
   'check_registry.c',
+  'fmu/buf.c',
+  'fmu/export.c',
+  'fmu/model_description.c',
+  'fmu/vars.c',
+  'fmu/zip.c',
 )
 subdir('components')
 
@@ -31,6 +36,9 @@ pt_map = files('libpowertrain.map')
 pt_map_path = meson.current_source_dir() / 'libpowertrain.map'
 
 pt_lib_args = ['-DPT_BUILDING_LIBRARY']
+# where pt_fmu_export finds the FMU binaries in this build tree (after
+# $PT_FMU_DIR and the installed place beside the library)
+pt_lib_args += '-DPT_FMU_BUILD_DIR="' + meson.current_build_dir() / 'fmu' + '"'
 pt_internal_inc = include_directories('.')
 
 # Every object is compiled once, with hidden visibility, into a static archive;
@@ -74,6 +82,8 @@ libpowertrain_internal_dep = declare_dependency(
   link_with: libpowertrain_internal,
   include_directories: [pt_inc, pt_internal_inc],
   dependencies: [cjson_dep, m_dep, threads_dep])
+
+subdir('fmu')
 
 pkg = import('pkgconfig')
 pkg.generate(libpowertrain,

@@ -38,6 +38,7 @@ static void usage(FILE *f)
           "                   component matching and the check against \"targets\"\n"
           "  sim VEHICLE.json --cycle NAME|FILE [--dt S] [--soc0 X]\n"
           "                   forward (dynamic) simulation of a drive cycle\n"
+          "  fmu VEHICLE.json -o FILE.fmu [--fmi 3|2] [--step S]   the vehicle as an FMI co-simulation FMU\n"
           "  cycle VEHICLE.json --cycle NAME|FILE [--csv SERIES.csv] [--charge-sustaining] [--range] [--soc0 X]\n"
           "                   backward drive-cycle simulation: fuel, electric energy, SOC, energy audit\n"
           "  dp VEHICLE.json --cycle NAME|FILE [--soc-points N] [--split-points N] [--soc0 X] [--threads N] [--ecms]\n"
@@ -94,6 +95,7 @@ int main(int argc, char **argv)
     if (strcmp(cmd, "show") == 0) return cmd_show(&o, n - 1, args + 1);
     if (strcmp(cmd, "perf") == 0) return cmd_perf(&o, n - 1, args + 1);
     if (strcmp(cmd, "sim") == 0) return cmd_sim(&o, n - 1, args + 1);
+    if (strcmp(cmd, "fmu") == 0) return cmd_fmu(&o, n - 1, args + 1);
     if (strcmp(cmd, "cycle") == 0) return cmd_cycle(&o, n - 1, args + 1);
     if (strcmp(cmd, "dp") == 0) return cmd_dp(&o, n - 1, args + 1);
     if (strcmp(cmd, "sweep") == 0) return cmd_sweep(&o, n - 1, args + 1);

@@ -18,6 +18,11 @@ static const struct {
      "usage: powertrain perf VEHICLE.json [--json] [--mode electric|engine|hybrid] [--ignore-adhesion] [--svg FILE]\n"},
     {"sim",
      "usage: powertrain sim VEHICLE.json --cycle NAME|FILE [--dt S] [--soc0 X] [--json]\n"},
+    {"fmu",
+     "usage: powertrain fmu VEHICLE.json|NAME -o FILE.fmu [--fmi 3|2] [--step S] [--model-description] [--json]\n"
+          "  --fmi      FMI version of the FMU: 3 (default) or 2\n"
+          "  --step S   communication step, s (default 0.01); the internal step is the largest <= 10 ms dividing it\n"
+          "  --model-description  print the modelDescription.xml (with or without -o)\n"},
     {"cycle",
      "usage: powertrain cycle VEHICLE.json --cycle NAME|FILE [--json] [--csv SERIES.csv] "
           "[--charge-sustaining] [--range] [--soc0 X] [--svg FILE]\n"},

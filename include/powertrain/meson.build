@@ -34,6 +34,7 @@ pt_public_headers = files(
   'sim.h',
   'backward.h',
   'spec.h',
+  'fmu.h',
 )
 
 install_headers(pt_public_headers, pt_version_h, subdir: 'powertrain')

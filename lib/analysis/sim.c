@@ -36,6 +36,61 @@ static const char *const output_names[PT_SIM_OUT_COUNT] = {
     "target_speed_m_s", "fuel_empty",       "stalled",         "wheel_torque_nm",  "battery_voltage_v",
     "miss",
 };
+/* Units (SI, FMI unit syntax; "" dimensionless), whether the value is
+ * discrete (a whole number that changes at steps), and a description, by
+ * id: the tables behind the FMU's variables (lib/fmu) and docs/fmu.md. */
+const pt_sim_var_doc pt_sim_param_docs[PT_SIM_P_COUNT] = {
+    {"s", 0, "step size of the simulation"},
+    {"g", 0, "fuel in the tank at the start; the run stops when it is used up"},
+    {"", 0, "battery state of charge at the start (default: the control strategy's)"},
+    {"m/s", 0, "vehicle speed at the start"},
+    {"1/s", 0, "built-in driver: proportional gain on the speed error, per unit mass"},
+    {"1/s2", 0, "built-in driver: integral gain on the speed error, per unit mass"},
+    {"", 0, "built-in driver: weight of its feed-forward force (target acceleration and road load), 0..2"},
+    {"W", 0, "hybrid control: the wheel power above which the engine joins (engine_on_power_w)"},
+    {"", 0, "hybrid control: the SOC below which the engine charges the battery"},
+    {"", 0, "hybrid control: the SOC target (soc_high of the thermostat strategy)"},
+    {"W", 0, "hybrid control: the charging power"},
+    {"m/s2", 0, "brake pedal 1 asks for the vehicle mass times this deceleration"},
+};
+const pt_sim_var_doc pt_sim_input_docs[PT_SIM_IN_COUNT] = {
+    {"", 0, "accelerator pedal 0..1: share of the full-load torque at the gearbox input (the driver's while it drives)"},
+    {"", 0, "brake pedal 0..1: share of mass x brake_max_decel_m_s2"},
+    {"", 0, "road grade, rise over run, -1..1"},
+    {"m/s", 0, ">= 0: the built-in driver follows this speed (its pedals are then outputs); < 0: driver off"},
+    {"m/s2", 0, "the built-in driver's feed-forward acceleration, -100..100"},
+    {"", 0, "< 0: automatic clutch; 0..1: the engagement set by the bench"},
+    {"", 1, "<= 0: the shift strategy chooses the gear; 1..n: the gear, from the next step"},
+    {"rad/s", 0, ">= 0: dynamometer mode, this wheel speed imposed (not with the driver); < 0: off"},
+};
+const pt_sim_var_doc pt_sim_output_docs[PT_SIM_OUT_COUNT] = {
+    {"s", 0, "simulated time"},
+    {"m/s", 0, "vehicle speed"},
+    {"m/s2", 0, "acceleration over the last step"},
+    {"m", 0, "distance driven"},
+    {"rad/s", 0, "engine speed (0 when off)"},
+    {"N.m", 0, "engine brake torque, accessories included"},
+    {"g/s", 0, "engine fuel rate"},
+    {"", 1, "1 while the engine runs"},
+    {"rad/s", 0, "motor speed"},
+    {"N.m", 0, "motor torque (< 0 generating)"},
+    {"", 0, "battery state of charge"},
+    {"A", 0, "battery current (+ discharge)"},
+    {"W", 0, "battery terminal power (+ discharge)"},
+    {"", 1, "clutch: 0 open, 1 slipping, 2 locked"},
+    {"", 1, "gear engaged, 1-based"},
+    {"g", 0, "fuel used"},
+    {"", 1, "operating mode: 0 standstill, 1 engine only, 2 motor only, 3 hybrid, 4 charging, 5 regenerating, 6 friction braking"},
+    {"N", 0, "friction brake force"},
+    {"", 0, "accelerator pedal in use (the driver's when it drives)"},
+    {"", 0, "brake pedal in use"},
+    {"m/s", 0, "target speed of the built-in driver (-1: off)"},
+    {"", 1, "1 once the fuel tank ran dry"},
+    {"", 1, "1 once the engine stalled"},
+    {"N.m", 0, "torque at the wheel hubs (what a dynamometer measures)"},
+    {"V", 0, "battery terminal voltage (0 without a battery)"},
+    {"", 1, "1 when the built-in driver is more than 2 km/h off its target"},
+};
 static const char *const phase_names[] = {"CREATED", "SETUP", "INITIALISED", "STEPPING", "TERMINATED"};
 
 static pt_status lookup(int32_t *out, const char *name, const char *const *names, int n, const char *what)

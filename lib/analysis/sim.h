@@ -47,6 +47,17 @@ struct pt_sim {
 #define PT_SIM_SNAPSHOT_MAGIC 0x4d495350u /* "PSIM" little-endian */
 #define PT_SIM_SNAPSHOT_VERSION 3u /* 2: a checksum, every field checked; the control unit's latches; 3: gear command, dynamometer, three outputs */
 
+/* What a parameter, input or output is: its unit (SI, FMI syntax: "m/s",
+ * "N.m", "1/s2"; "" dimensionless), whether it is discrete, a description. */
+typedef struct pt_sim_var_doc {
+    const char *unit;
+    int discrete;
+    const char *description;
+} pt_sim_var_doc;
+extern const pt_sim_var_doc pt_sim_param_docs[PT_SIM_P_COUNT];
+extern const pt_sim_var_doc pt_sim_input_docs[PT_SIM_IN_COUNT];
+extern const pt_sim_var_doc pt_sim_output_docs[PT_SIM_OUT_COUNT];
+
 /* One step (state INITIALISED or STEPPING checked by the caller). */
 pt_status pt_sim_step_(pt_sim *sim);
 

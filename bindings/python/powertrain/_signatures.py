@@ -375,6 +375,11 @@ FUNCTIONS = {
     "pt_engine_scale_bore_to_stroke": (c_int32, [POINTER(EngineHandle), EngineHandle, c_double]),
     # pt_status pt_engine_fit_willans(pt_engine **out, double *out_rms_g_s, double *out_rel_rms, const pt_engine *map, double displacement_m3, double stroke_m, int32_t cylinders)
     "pt_engine_fit_willans": (c_int32, [POINTER(EngineHandle), POINTER(c_double), POINTER(c_double), EngineHandle, c_double, c_double, c_int32]),
+    # powertrain/fmu.h
+    # pt_status pt_fmu_export(const char *path, const pt_powertrain *powertrain, int32_t fmi_version, double step_s)
+    "pt_fmu_export": (c_int32, [c_char_p, PowertrainHandle, c_int32, c_double]),
+    # pt_status pt_fmu_model_description(char *buf, size_t cap, size_t *needed, const pt_powertrain *powertrain, int32_t fmi_version, double step_s)
+    "pt_fmu_model_description": (c_int32, [c_char_p, c_size_t, POINTER(c_size_t), PowertrainHandle, c_int32, c_double]),
     # powertrain/gearbox.h
     # pt_status pt_gearbox_new_from_json(pt_gearbox **out, const char *json, size_t len)
     "pt_gearbox_new_from_json": (c_int32, [POINTER(GearboxHandle), c_char_p, c_size_t]),
