@@ -90,3 +90,5 @@ test_bad_inputs = executable('test_bad_inputs', 'unit/test_bad_inputs.c',
 test('bad_inputs', test_bad_inputs,
   args: [meson.current_source_dir() / 'bad_inputs'],
   suite: 'unit', timeout: 120)
+
+subdir('fmu')

@@ -1,6 +1,8 @@
 /* Internal: the FMU's variables, generated from the stepping API's tables
  * (the names of pt_sim_param_name/input_name/output_name, the units and
- * descriptions of pt_sim_*_docs). One list for the model description the
+ * descriptions of pt_sim_*_docs; the outputs that repeat an input's name,
+ * the pedals and the target speed in use, get the suffix "_out", since an
+ * FMU's names are unique). One list for the model description the
  * exporter writes and for the value references the FMU binaries serve. */
 #ifndef PT_FMU_VARS_H
 #define PT_FMU_VARS_H
@@ -20,7 +22,7 @@ typedef struct pt_fmu_var {
     uint32_t vr;
     int kind;                  /* PT_FMU_* */
     int id;                    /* the pt_sim_param / _input / _output id */
-    const char *name;
+    char name[64];             /* the stepping API's name; an output named as an input gets "_out" */
     const pt_sim_var_doc *doc; /* NULL for time */
 } pt_fmu_var;
 
