@@ -18,3 +18,13 @@ foreach what : ['schema', 'symbols']
     env: pt_fmu_env, depends: [powertrain_cli, pt_fmu_binaries['3'], pt_fmu_binaries['2']],
     suite: 'fmu', timeout: 120)
 endforeach
+# the Python export and a ctypes bench (python3 on the PATH; standard library only)
+if get_option('python_tests')
+  test('fmu_python', python3, args: ['-m', 'unittest', '-v', 'test_fmu_python'],
+    workdir: meson.current_source_dir(),
+    env: pt_fmu_env + {'PT_LIBRARY': libpowertrain.full_path(),
+                       'PYTHONPATH': meson.project_source_root() / 'bindings/python',
+                       'PYTHONDONTWRITEBYTECODE': '1'},
+    depends: [libpowertrain, pt_fmu_binaries['3'], pt_fmu_binaries['2']],
+    suite: ['fmu', 'python'], timeout: 120)
+endif
