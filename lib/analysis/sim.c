@@ -417,8 +417,6 @@ static pt_status check_input(const pt_sim *sim, int id, double value)
     char b[64];
     bool ok = isfinite(value);
     const char *want = "";
-    int n_gears = sim->p->gearbox->n;
-    double w_max = 200.0 / sim->p->radius; /* the speed limit of the target speed, at the wheel */
     switch (id) {
     case PT_SIM_IN_ACCEL_PEDAL:
     case PT_SIM_IN_BRAKE_PEDAL: ok = ok && value >= 0.0 && value <= 1.0; want = "in [0, 1]"; break;
@@ -426,17 +424,21 @@ static pt_status check_input(const pt_sim *sim, int id, double value)
     case PT_SIM_IN_CLUTCH: ok = ok && value <= 1.0; want = "<= 1 (< 0: automatic)"; break;
     case PT_SIM_IN_TARGET_SPEED: ok = ok && value <= 200.0; want = "<= 200 (< 0: driver off)"; break;
     case PT_SIM_IN_TARGET_ACCEL: ok = ok && value >= -100.0 && value <= 100.0; want = "in [-100, 100]"; break;
-    case PT_SIM_IN_GEAR:
+    case PT_SIM_IN_GEAR: {
         /* a gear the gearbox has, or <= 0 for the shift strategy */
+        int n_gears = sim->p->gearbox->n;
         ok = ok && (value <= 0.0 || (value == floor(value) && value <= n_gears));
-        snprintf(b, sizeof b, "<= 0 (the shift strategy) or a whole gear 1..%d", n_gears);
+        if (!ok) snprintf(b, sizeof b, "<= 0 (the shift strategy) or a whole gear 1..%d", n_gears);
         want = b;
         break;
-    case PT_SIM_IN_WHEEL_SPEED:
+    }
+    case PT_SIM_IN_WHEEL_SPEED: {
+        double w_max = 200.0 / sim->p->radius; /* the speed limit of the target speed, at the wheel */
         ok = ok && value <= w_max;
-        snprintf(b, sizeof b, "<= %.6g rad/s (200 m/s; < 0: off)", w_max);
+        if (!ok) snprintf(b, sizeof b, "<= %.6g rad/s (200 m/s; < 0: off)", w_max);
         want = b;
         break;
+    }
     default: break;
     }
     char v[32];

@@ -163,7 +163,11 @@ double pt_fmu_inst_time(const pt_fmu_inst *fi)
 bool pt_fmu_inst_get(pt_fmu_inst *fi, const uint32_t *vr, size_t n, double *values)
 {
     bool ready = fi->phase >= PT_FI_STEPPING;
-    for (size_t k = 0; k < n; ++k) {
+    const double *out = fi->sim->s.out;
+    size_t k = 0;
+    if (ready) /* the bench's usual call: outputs while stepping */
+        for (uint32_t o; k < n && (o = vr[k] - PT_FMU_VR(PT_FMU_OUTPUT, 0)) < PT_SIM_OUT_COUNT; ++k) values[k] = out[o];
+    for (; k < n; ++k) {
         int kind, id;
         if (!pt_fmu_var_of(vr[k], &kind, &id)) return pt_fmu_inst_fail(fi, "get: no variable with value reference %u", vr[k]);
         switch (kind) {
@@ -183,6 +187,12 @@ bool pt_fmu_inst_get(pt_fmu_inst *fi, const uint32_t *vr, size_t n, double *valu
 bool pt_fmu_inst_set(pt_fmu_inst *fi, const uint32_t *vr, size_t n, const double *values)
 {
     for (size_t k = 0; k < n; ++k) {
+        uint32_t i = vr[k] - PT_FMU_VR(PT_FMU_INPUT, 0);
+        if (i < PT_SIM_IN_COUNT && fi->phase == PT_FI_STEPPING) { /* the bench's usual call */
+            if (pt_sim_set_input(fi->sim, (pt_sim_input)i, values[k]) != PT_OK)
+                return pt_fmu_inst_fail(fi, "%s", pt_last_error());
+            continue;
+        }
         int kind, id;
         if (!pt_fmu_var_of(vr[k], &kind, &id)) return pt_fmu_inst_fail(fi, "set: no variable with value reference %u", vr[k]);
         if (kind == PT_FMU_PARAM) {
@@ -215,11 +225,21 @@ bool pt_fmu_inst_do_step(pt_fmu_inst *fi, double t, double h, bool no_state_befo
     double now = pt_fmu_inst_time(fi), tol = 1e-9 * (fabs(now) > 1.0 ? fabs(now) : 1.0);
     if (!(fabs(t - now) <= tol))
         return pt_fmu_inst_fail(fi, "do step: the communication point %.17g is not the FMU's time %.17g", t, now);
-    double m = round(h / fi->dt);
-    if (!(m >= 1.0 && fabs(m * fi->dt - h) <= 1e-9 * h) || m > 1e9)
-        return pt_fmu_inst_fail(fi, "do step: the communication step %.17g s is not a whole number of internal steps "
-                                    "of %.17g s",
-                                h, fi->dt);
+    double m = fi->last_m; /* internal steps per communication step, kept while h is the same */
+    if (h != fi->last_h) {
+        m = round(h / fi->dt);
+        if (!(m >= 1.0 && fabs(m * fi->dt - h) <= 1e-9 * h) || m > 1e9)
+            return pt_fmu_inst_fail(fi, "do step: the communication step %.17g s is not a whole number of internal "
+                                        "steps of %.17g s",
+                                    h, fi->dt);
+        fi->last_h = h;
+        fi->last_m = m;
+    }
+    if (m == 1.0) { /* one internal step: pt_sim_step leaves the state as it was when it refuses */
+        if (pt_sim_step(fi->sim) != PT_OK) return pt_fmu_inst_fail(fi, "do step at t = %.17g s: %s", now, pt_last_error());
+        if (no_state_before_t) fi->rollback_limit = now;
+        return true;
+    }
     pt_sim_state before = fi->sim->s; /* a refused step leaves the FMU as it was */
     for (long k = 0; k < (long)m; ++k)
         if (pt_sim_step(fi->sim) != PT_OK) {

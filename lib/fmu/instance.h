@@ -24,6 +24,7 @@ typedef struct pt_fmu_inst {
     double dt;                       /* the internal step */
     double start_time;               /* of the experiment */
     double rollback_limit;           /* noSetFMUStatePriorToCurrentPoint: no state from before this time */
+    double last_h, last_m;           /* the last communication step and its internal steps */
     double input[PT_SIM_IN_COUNT];   /* inputs set before initialisation */
     pt_fmu_log_fn log;
     void *log_ctx;

@@ -38,3 +38,9 @@ benchmark('dp_modes', bench_dp_modes, args: [meson.project_source_root()], timeo
 # A car from its spec sheet to its FTP and HWFET results (ms per car; aim <= 2 ms, issue 13).
 bench_spec = executable('bench_spec', 'bench_spec.c', dependencies: [libpowertrain_dep])
 benchmark('spec', bench_spec, args: [meson.project_source_root() / 'examples/vehicles/spec_acura_ilx_2022.json'], timeout: 120)
+# The FMU: a WLTC at 10 ms through fmi3DoStep against pt_sim (aim <= 1.2x), export time (<= 0.5 s), size (<= 2 MB).
+bench_fmu = executable('bench_fmu', 'bench_fmu.c', dependencies: [libpowertrain_dep, cc.find_library('dl', required: false)],
+  c_args: pt_test_c_args, include_directories: include_directories('../unit'))
+benchmark('fmu', bench_fmu, args: [meson.project_source_root() / 'tests/data'], timeout: 300,
+  depends: [pt_fmu_binaries['3'], pt_fmu_binaries['2']],
+  env: {'PT_FMU_DIR': meson.project_build_root() / 'lib' / 'fmu'})

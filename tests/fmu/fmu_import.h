@@ -184,7 +184,7 @@ static void fi_cycle_inputs(const pt_cycle *c, size_t k, double dt, double *v, d
 }
 
 /* The captured log: the last error message an FMU logged. */
-static char fi_last_log[2048];
-static int fi_log_count;
+static char fi_last_log[2048] __attribute__((unused));
+static int fi_log_count __attribute__((unused));
 
 #endif
