@@ -34,7 +34,10 @@ C
 cc "$prefix/app.c" -o "$prefix/app" $(pkg-config --cflags --libs libpowertrain)
 LD_LIBRARY_PATH="$libdir" "$prefix/app"
 LD_LIBRARY_PATH="$libdir" "$prefix/bin/powertrain" --version
+# the FMU binaries installed beside the library, where the installed tool's exporter looks first
+test -f "$libdir/powertrain/fmu/pt_fmi3.so" && test -f "$libdir/powertrain/fmu/pt_fmi2.so"
+LD_LIBRARY_PATH="$libdir" env -u PT_FMU_DIR "$prefix/bin/powertrain" fmu paper000_hev -o "$prefix/car.fmu"
 site=$(dirname "$(find "$prefix" -name _install.py -path '*powertrain*' | head -n 1)")
 env -u PT_LIBRARY PYTHONPATH="$(dirname "$site")" /usr/bin/python3 -c \
   "import powertrain; print('python package', powertrain.__version__, 'from', powertrain.library_path)"
-echo "install: ok (library, headers, pkg-config, tool and Python package under a temporary prefix)"
+echo "install: ok (library, headers, pkg-config, tool, FMU export and Python package under a temporary prefix)"

@@ -20,18 +20,20 @@ if [ "$what" = schema ]; then
   fi
   n=0
   for v in 3 2; do
+    mds=()
     for veh in "${vehicles[@]}"; do
       name=$(basename "$veh" .json)
-      out="$tmp/$name-$v"
-      "$tool" fmu "$veh" -o "$out.fmu" --fmi "$v" >/dev/null
-      python3 -c 'import sys, zipfile
-z = zipfile.ZipFile(sys.argv[1])
-bad = z.testzip()
-if bad: sys.exit("CRC mismatch in " + bad)
-z.extractall(sys.argv[2])' "$out.fmu" "$out"
-      xmllint --noout --schema "$src/tests/data/fmi/fmi$v/fmi${v}ModelDescription.xsd" "$out/modelDescription.xml"
+      "$tool" fmu "$veh" -o "$tmp/$name-$v.fmu" --fmi "$v" >/dev/null
+      mds+=("$tmp/$name-$v/modelDescription.xml")
       n=$((n + 1))
     done
+    python3 -c 'import sys, zipfile
+for f in sys.argv[1:]:
+    z = zipfile.ZipFile(f)
+    bad = z.testzip()
+    if bad: sys.exit(f + ": CRC mismatch in " + bad)
+    z.extractall(f[:-4])' "$tmp"/*-$v.fmu
+    xmllint --noout --schema "$src/tests/data/fmi/fmi$v/fmi${v}ModelDescription.xsd" "${mds[@]}"
   done
   echo "schema: $n model descriptions valid (FMI 3.0.2 and 2.0.5 schemas), archives read by Python's zipfile"
   exit 0

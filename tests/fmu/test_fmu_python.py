@@ -63,6 +63,16 @@ class TestFmu(unittest.TestCase):
         self.assertEqual(table.count("\n"), len(vs) + 2)
         self.assertEqual(len(fmu.variables(P2, fmi=2)), len(vs) - 1)  # FMI 2 has no time variable
 
+    def test_docs_table_current(self):
+        """docs/fmu.md's variable table is the generated one."""
+        doc = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "docs", "fmu.md")
+        with open(doc) as f:
+            text = f.read()
+        begin = text.index("<!-- variables: begin")
+        table = text[text.index("\n", begin) + 1:text.index("<!-- variables: end -->")]
+        self.assertEqual(table.strip(), fmu.variables_markdown("paper001_tmed_phev").strip(),
+                         "regenerate with: python3 -m powertrain.fmu variables paper001_tmed_phev")
+
     def test_refusals(self):
         out = os.path.join(self.tmp.name, "x.fmu")
         with self.assertRaisesRegex(powertrain.RangeError, "fmi_version: expected 2 or 3, got 4"):
