@@ -205,11 +205,7 @@ fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t 
 fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *FMUstate)
 {
     if (!c || !FMUstate) return fmi2Error;
-    void *fresh;
-    if (!pt_fmu_inst_get_state(CORE(c), &fresh)) return fmi2Error;
-    free(*FMUstate); /* a non-NULL state is overwritten */
-    *FMUstate = fresh;
-    return fmi2OK;
+    return RET(pt_fmu_inst_get_state(CORE(c), FMUstate));
 }
 
 fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate FMUstate)
@@ -221,10 +217,7 @@ fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate FMUstate)
 fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *FMUstate)
 {
     (void)c;
-    if (FMUstate) {
-        free(*FMUstate);
-        *FMUstate = NULL;
-    }
+    pt_fmu_state_free(FMUstate);
     return fmi2OK;
 }
 
@@ -238,22 +231,14 @@ fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate FMUstate, si
 fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate FMUstate, fmi2Byte serializedState[], size_t size)
 {
     if (!c || !FMUstate || !serializedState) return fmi2Error;
-    size_t n = pt_fmu_state_size(FMUstate);
-    if (size < n)
-        return RET(pt_fmu_inst_fail(CORE(c), "fmi2SerializeFMUstate: %zu bytes given, the state needs %zu", size, n));
-    memcpy(serializedState, FMUstate, n);
-    return fmi2OK;
+    return RET(pt_fmu_inst_serialize(CORE(c), FMUstate, serializedState, size));
 }
 
 fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte serializedState[], size_t size,
                                    fmi2FMUstate *FMUstate)
 {
     if (!c || !serializedState || !FMUstate) return fmi2Error;
-    void *st;
-    if (!pt_fmu_inst_deserialize(CORE(c), serializedState, size, &st)) return fmi2Error;
-    free(*FMUstate);
-    *FMUstate = st;
-    return fmi2OK;
+    return RET(pt_fmu_inst_deserialize(CORE(c), serializedState, size, FMUstate));
 }
 
 fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference vUnknown_ref[], size_t nUnknown,

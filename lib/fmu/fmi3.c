@@ -244,13 +244,6 @@ fmi3Status fmi3GetVariableDependencies(fmi3Instance instance, fmi3ValueReference
 fmi3Status fmi3GetFMUState(fmi3Instance instance, fmi3FMUState *FMUState)
 {
     if (!instance || !FMUState) return fmi3Error;
-    if (*FMUState) { /* overwrite an existing state */
-        void *fresh;
-        if (!pt_fmu_inst_get_state(CORE(instance), &fresh)) return fmi3Error;
-        free(*FMUState);
-        *FMUState = fresh;
-        return fmi3OK;
-    }
     return RET(pt_fmu_inst_get_state(CORE(instance), FMUState));
 }
 
@@ -263,10 +256,7 @@ fmi3Status fmi3SetFMUState(fmi3Instance instance, fmi3FMUState FMUState)
 fmi3Status fmi3FreeFMUState(fmi3Instance instance, fmi3FMUState *FMUState)
 {
     (void)instance;
-    if (FMUState) {
-        free(*FMUState);
-        *FMUState = NULL;
-    }
+    pt_fmu_state_free(FMUState);
     return fmi3OK;
 }
 
@@ -280,22 +270,14 @@ fmi3Status fmi3SerializedFMUStateSize(fmi3Instance instance, fmi3FMUState FMUSta
 fmi3Status fmi3SerializeFMUState(fmi3Instance instance, fmi3FMUState FMUState, fmi3Byte serializedState[], size_t size)
 {
     if (!instance || !FMUState || !serializedState) return fmi3Error;
-    size_t n = pt_fmu_state_size(FMUState);
-    if (size < n)
-        return RET(pt_fmu_inst_fail(CORE(instance), "fmi3SerializeFMUState: %zu bytes given, the state needs %zu", size, n));
-    memcpy(serializedState, FMUState, n);
-    return fmi3OK;
+    return RET(pt_fmu_inst_serialize(CORE(instance), FMUState, serializedState, size));
 }
 
 fmi3Status fmi3DeserializeFMUState(fmi3Instance instance, const fmi3Byte serializedState[], size_t size,
                                    fmi3FMUState *FMUState)
 {
     if (!instance || !serializedState || !FMUState) return fmi3Error;
-    void *st;
-    if (!pt_fmu_inst_deserialize(CORE(instance), serializedState, size, &st)) return fmi3Error;
-    free(*FMUState);
-    *FMUState = st;
-    return fmi3OK;
+    return RET(pt_fmu_inst_deserialize(CORE(instance), serializedState, size, FMUState));
 }
 
 fmi3Status fmi3GetDirectionalDerivative(fmi3Instance instance, const fmi3ValueReference unknowns[], size_t nUnknowns,

@@ -292,7 +292,7 @@ size_t pt_fmu_state_size(const void *state)
     return sizeof h + (size_t)h.snap_len;
 }
 
-bool pt_fmu_inst_get_state(pt_fmu_inst *fi, void **state)
+bool pt_fmu_inst_get_state(pt_fmu_inst *fi, void **slot)
 {
     if (!in_phase(fi, M(PT_FI_STEPPING) | M(PT_FI_TERMINATED), "get FMU state")) return false;
     size_t n = 0;
@@ -305,7 +305,23 @@ bool pt_fmu_inst_get_state(pt_fmu_inst *fi, void **state)
         free(b);
         return pt_fmu_inst_fail(fi, "get FMU state: %s", pt_last_error());
     }
-    *state = b;
+    free(*slot);
+    *slot = b;
+    return true;
+}
+
+void pt_fmu_state_free(void **slot)
+{
+    if (!slot) return;
+    free(*slot);
+    *slot = NULL;
+}
+
+bool pt_fmu_inst_serialize(pt_fmu_inst *fi, const void *state, void *bytes, size_t size)
+{
+    size_t n = pt_fmu_state_size(state);
+    if (size < n) return pt_fmu_inst_fail(fi, "serialize FMU state: %zu bytes given, the state needs %zu", size, n);
+    memcpy(bytes, state, n);
     return true;
 }
 
@@ -330,7 +346,7 @@ bool pt_fmu_inst_set_state(pt_fmu_inst *fi, const void *state)
     return true;
 }
 
-bool pt_fmu_inst_deserialize(pt_fmu_inst *fi, const void *bytes, size_t n, void **state)
+bool pt_fmu_inst_deserialize(pt_fmu_inst *fi, const void *bytes, size_t n, void **slot)
 {
     state_head h;
     if (n < sizeof h) return pt_fmu_inst_fail(fi, "deserialize FMU state: %zu bytes is not a state", n);
@@ -341,6 +357,7 @@ bool pt_fmu_inst_deserialize(pt_fmu_inst *fi, const void *bytes, size_t n, void 
     void *b = malloc(n);
     if (!b) return pt_fmu_inst_fail(fi, "deserialize FMU state: out of memory");
     memcpy(b, bytes, n); /* the snapshot itself is checked (checksum, vehicle, fields) when set */
-    *state = b;
+    free(*slot);
+    *slot = b;
     return true;
 }

@@ -47,10 +47,13 @@ bool pt_fmu_inst_terminate(pt_fmu_inst *fi);
 bool pt_fmu_inst_reset(pt_fmu_inst *fi);
 double pt_fmu_inst_time(const pt_fmu_inst *fi);
 
-/* States: a flat record (its own serialised form), malloc'd. */
-bool pt_fmu_inst_get_state(pt_fmu_inst *fi, void **state);
+/* States: a flat record (its own serialised form), malloc'd; *slot is the
+ * importer's (a state already there is replaced, as FMI has it). */
+bool pt_fmu_inst_get_state(pt_fmu_inst *fi, void **slot);
 bool pt_fmu_inst_set_state(pt_fmu_inst *fi, const void *state);
+void pt_fmu_state_free(void **slot);
 size_t pt_fmu_state_size(const void *state);
-bool pt_fmu_inst_deserialize(pt_fmu_inst *fi, const void *bytes, size_t n, void **state);
+bool pt_fmu_inst_serialize(pt_fmu_inst *fi, const void *state, void *bytes, size_t size);
+bool pt_fmu_inst_deserialize(pt_fmu_inst *fi, const void *bytes, size_t n, void **slot);
 
 #endif
