@@ -23,6 +23,7 @@ pt_sources = files(
   'powertrain/shift.c',
   'powertrain/targets.c',
   'powertrain/spec_sheet.c',
+  'powertrain/open.c',
   'check_registry.c',
 )
 subdir('components')

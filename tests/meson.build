@@ -30,6 +30,7 @@ pt_unit_tests = {
   'powertrain_op': ['unit/test_powertrain_op.c'],
   'backward': ['unit/test_backward.c'],
   'warnings': ['unit/test_warnings.c'],
+  'open': ['unit/test_open.c'],
 }
 foreach name, srcs : pt_unit_tests
   exe = executable('test_' + name, srcs,

@@ -94,6 +94,18 @@ PT_API pt_status pt_cycle_new_from_json(pt_cycle **out, const char *json, size_t
 PT_API pt_status pt_cycle_new_from_file(pt_cycle **out, const char *path);
 
 /**
+ * The one opener of a cycle by what a user names, with the rules of
+ * pt_powertrain_open(): inline JSON (starts with '{'), else an existing file
+ * (pt_cycle_new_from_file(); relative paths under `base_dir` when it is not
+ * NULL or ""), else a built-in name (pt_cycle_new_builtin()).
+ * @return as those; PT_E_IO when `what` looks like a path (a '/', or ends in
+ *         ".json" or ".csv") and cannot be read; PT_E_NOT_FOUND when it is
+ *         neither a file nor a built-in name; PT_E_INVALID_ARG for NULL.
+ * @since 0.1
+ */
+PT_API pt_status pt_cycle_open(pt_cycle **out, const char *what, const char *base_dir);
+
+/**
  * A cycle from CSV text (format: docs/cycles.md): a header row naming the
  * columns (time_s; one of speed_kmh, speed_m_s, speed_mph; optional grade_pct
  * or grade, gear, turn_radius_m, terrain), comma-separated rows, '#' comment

@@ -124,6 +124,21 @@ PT_API pt_status pt_powertrain_new_from_file(pt_powertrain **out, const char *pa
  */
 PT_API pt_status pt_powertrain_new_builtin(pt_powertrain **out, const char *name);
 
+/**
+ * The one opener of a powertrain by what a user names (the CLI, the Python
+ * bindings and sizing studies use it): `what` is an inline JSON document
+ * when it starts with '{'; else a file if one exists at that path (relative
+ * paths under `base_dir` when it is not NULL or ""); else a built-in name.
+ * A document of "type": "spec_sheet" builds the powertrain of that spec sheet
+ * (pt_powertrain_new_from_spec_json()).
+ * @return as pt_powertrain_new_from_json(), messages prefixed with the file;
+ *         PT_E_IO when `what` looks like a path (a '/', or ends in ".json")
+ *         and cannot be read; PT_E_NOT_FOUND (listing the built-ins) when it
+ *         is neither a file nor a built-in name; PT_E_INVALID_ARG for NULL.
+ * @since 0.1
+ */
+PT_API pt_status pt_powertrain_open(pt_powertrain **out, const char *what, const char *base_dir);
+
 /** Free; NULL is accepted. @since 0.1 */
 PT_API void pt_powertrain_free(pt_powertrain *powertrain);
 

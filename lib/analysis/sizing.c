@@ -30,6 +30,7 @@
 #include "core/json.h"
 #include "core/warning.h"
 #include "powertrain/model.h"
+#include "powertrain/open.h"
 
 #define SZ_MAX_POINTS 1000
 #define SZ_PERF_RTOL 1e-6
@@ -669,48 +670,24 @@ pt_status pt_sizing_sensitivity(double *out_change, int32_t *out_ok, double *out
 
 /* ---- the study document ------------------------------------------------------ */
 
-/* "dir/name" for a relative name and a directory ("" for the cwd). */
-static void resolve(char *buf, size_t cap, const char *dir, const char *name)
-{
-    if (!dir[0] || name[0] == '/') snprintf(buf, cap, "%s", name);
-    else snprintf(buf, cap, "%s/%s", dir, name);
-}
-
-static bool ends_with(const char *s, const char *suffix)
-{
-    size_t n = strlen(s), m = strlen(suffix);
-    return n >= m && strcmp(s + n - m, suffix) == 0;
-}
-
+/* The vehicle and the cycle: an object in place, or a name by the one
+ * opener's rules (pt_powertrain_open) with files relative to the study's
+ * directory. */
 static pt_status load_vehicle(pt_powertrain **out, const cJSON *item, const char *path, const char *dir)
 {
-    if (cJSON_IsObject(item)) {
-        char *text = cJSON_PrintUnformatted(item);
-        if (!text) return pt_error(PT_E_NOMEM, "sizing: out of memory");
-        pt_status st = pt_powertrain_new_from_json(out, text, strlen(text));
-        free(text);
-        return st;
-    }
+    if (cJSON_IsObject(item)) return pt_powertrain_or_spec_from_item(out, item, path);
     if (!cJSON_IsString(item))
         return pt_error(PT_E_SCHEMA, "%s: expected a file name, a built-in name or a powertrain object, got %s", path,
                         pt_json_kind(item));
-    const char *name = item->valuestring;
-    if (ends_with(name, ".json")) {
-        char file[1024];
-        resolve(file, sizeof file, dir, name);
-        return pt_powertrain_new_from_file(out, file);
-    }
-    return pt_powertrain_new_builtin(out, name);
+    pt_status st = pt_powertrain_open(out, item->valuestring, dir);
+    return st == PT_OK ? st : pt_error_prefix(st, path);
 }
 
 static pt_status load_cycle(pt_cycle **out, const cJSON *item, const char *path, const char *dir)
 {
-    if (cJSON_IsString(item) && (ends_with(item->valuestring, ".csv") || ends_with(item->valuestring, ".json"))) {
-        char file[1024];
-        resolve(file, sizeof file, dir, item->valuestring);
-        return ends_with(file, ".csv") ? pt_cycle_new_from_csv_file(out, file, 0.0) : pt_cycle_new_from_file(out, file);
-    }
-    return pt_cycle_from_item(out, item, path);
+    if (!cJSON_IsString(item)) return pt_cycle_from_item(out, item, path);
+    pt_status st = pt_cycle_open(out, item->valuestring, dir);
+    return st == PT_OK ? st : pt_error_prefix(st, path);
 }
 
 /* Parse a study document into s (vehicle and cycle loaded, owned): every

@@ -1,6 +1,7 @@
 /* The powertrain built from one JSON vehicle file: architecture, components
  * (by value, by built-in name, or a merge-patched built-in), loads. */
 #include "powertrain/model.h"
+#include "powertrain/open.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -216,6 +217,14 @@ static const pt_component_kind powertrain_kind = {"powertrain", build, destroy};
 
 PT_COMPONENT_JSON_CONSTRUCTORS(powertrain, powertrain_kind)
 PT_COMPONENT_BUILTIN_CONSTRUCTOR(powertrain, powertrain_kind)
+
+pt_status pt_powertrain_from_item(pt_powertrain **out, const cJSON *item, const char *path)
+{
+    void *obj = NULL;
+    pt_status s = pt_component_from_item(&obj, &powertrain_kind, item, path);
+    *out = obj;
+    return s;
+}
 
 /* ---- writing ------------------------------------------------------------- */
 

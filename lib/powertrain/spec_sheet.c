@@ -16,6 +16,7 @@
 #include <string.h>
 
 #include "components/component.h"
+#include "powertrain/open.h"
 #include "components/engine.h"
 #include "components/vehicle.h"
 #include "core/error.h"
@@ -455,6 +456,17 @@ pt_status pt_spec_describe(char *line, size_t cap, const cJSON *doc)
                  cJSON_GetArraySize(cJSON_GetObjectItemCaseSensitive(s->doc, "defaults_notes")));
     pt_powertrain_free(p);
     cJSON_free(text);
+    spec_destroy(s);
+    return st;
+}
+
+pt_status pt_spec_powertrain_from_item(pt_powertrain **out, const cJSON *item, const char *path)
+{
+    *out = NULL;
+    spec *s;
+    pt_status st = pt_component_from_item((void **)&s, &spec_kind, item, path);
+    if (st != PT_OK) return st;
+    st = pt_powertrain_from_item(out, s->doc, path);
     spec_destroy(s);
     return st;
 }

@@ -40,6 +40,41 @@ class TestLoading(unittest.TestCase):
         self.assertIn("needs major version 7", out.stdout)
 
 
+class TestOpen(unittest.TestCase):
+    """Powertrain.open and Cycle.open: the library's one rule for what a user
+    names (pt_powertrain_open): a file, a built-in name or a document."""
+
+    def test_forms_build_the_same(self):
+        path = os.path.join(EXAMPLES, "paper000_hev.json")
+        ref = powertrain.Powertrain.from_file(path).to_json()
+        self.assertEqual(powertrain.Powertrain.open(path).to_json(), ref)
+        self.assertEqual(powertrain.Powertrain.open("paper000_hev.json", base_dir=EXAMPLES).to_json(), ref)
+        with open(path) as f:
+            text = f.read()
+        self.assertEqual(powertrain.Powertrain.open(text).to_json(), ref)
+        import json
+        self.assertEqual(powertrain.Powertrain.open(json.loads(text)).to_json(), ref)
+        self.assertEqual(powertrain.Powertrain.open("paper001_tmed_phev").to_json(),
+                         powertrain.Powertrain.builtin("paper001_tmed_phev").to_json())
+        spec = powertrain.Powertrain.open(os.path.join(EXAMPLES, "spec_acura_ilx_2022.json"))
+        self.assertEqual(spec.info()["architecture"], "conventional")
+
+    def test_errors_name_what_was_given(self):
+        with self.assertRaises(powertrain.PtIOError) as cm:
+            powertrain.Powertrain.open("nowhere/car.json")
+        self.assertIn("nowhere/car.json: cannot open", cm.exception.message)
+        with self.assertRaises(powertrain.NotFoundError) as cm:
+            powertrain.Powertrain.open("no_such_car")
+        self.assertIn('no built-in powertrain named "no_such_car"', cm.exception.message)
+        with self.assertRaises(powertrain.NotFoundError):
+            powertrain.Cycle.open("NO_SUCH_CYCLE")
+
+    def test_cycle_forms(self):
+        self.assertEqual(len(powertrain.Cycle.open("UDDS")), len(powertrain.Cycle.builtin("UDDS")))
+        c = powertrain.Cycle.open('{"type": "cycle", "time_s": [0, 1, 2], "speed_m_s": [0, 1, 0]}')
+        self.assertEqual(len(c), 3)
+
+
 class TestHandles(unittest.TestCase):
     """Each opaque C type has its own handle class (generated from the headers):
     a wrong handle, a plain pointer or an address is refused before the call."""

@@ -224,6 +224,8 @@ FUNCTIONS = {
     "pt_cycle_new_from_json": (c_int32, [POINTER(CycleHandle), c_char_p, c_size_t]),
     # pt_status pt_cycle_new_from_file(pt_cycle **out, const char *path)
     "pt_cycle_new_from_file": (c_int32, [POINTER(CycleHandle), c_char_p]),
+    # pt_status pt_cycle_open(pt_cycle **out, const char *what, const char *base_dir)
+    "pt_cycle_open": (c_int32, [POINTER(CycleHandle), c_char_p, c_char_p]),
     # pt_status pt_cycle_new_from_csv(pt_cycle **out, const char *text, size_t len, const char *source, double dt_s)
     "pt_cycle_new_from_csv": (c_int32, [POINTER(CycleHandle), c_char_p, c_size_t, c_char_p, c_double]),
     # pt_status pt_cycle_new_from_csv_file(pt_cycle **out, const char *path, double dt_s)
@@ -492,6 +494,8 @@ FUNCTIONS = {
     "pt_powertrain_new_from_file": (c_int32, [POINTER(PowertrainHandle), c_char_p]),
     # pt_status pt_powertrain_new_builtin(pt_powertrain **out, const char *name)
     "pt_powertrain_new_builtin": (c_int32, [POINTER(PowertrainHandle), c_char_p]),
+    # pt_status pt_powertrain_open(pt_powertrain **out, const char *what, const char *base_dir)
+    "pt_powertrain_open": (c_int32, [POINTER(PowertrainHandle), c_char_p, c_char_p]),
     # void pt_powertrain_free(pt_powertrain *powertrain)
     "pt_powertrain_free": (None, [PowertrainHandle]),
     # pt_status pt_powertrain_to_json(char *buf, size_t cap, size_t *needed, const pt_powertrain *powertrain)

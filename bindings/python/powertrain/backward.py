@@ -11,6 +11,7 @@ missed step (the powertrain cannot follow the trace) is a result:
 summary["misses"].
 """
 import ctypes
+import os
 import json
 
 from ._arrays import to_result
@@ -55,12 +56,12 @@ class BackwardSimulation(_Handle):
 
     @classmethod
     def from_file(cls, path):
-        return cls(Powertrain.from_file(path), _owned=True)
+        return cls(Powertrain.open(path), _owned=True)
 
     def _use_cycle(self, cycle):
         """Hold the cycle of a run (its results refer to its steps) until the next one."""
-        if isinstance(cycle, str):
-            cycle = Cycle.builtin(cycle)
+        if isinstance(cycle, (str, os.PathLike)):
+            cycle = Cycle.open(cycle)
         h = cycle._h
         if self._cycle is not None:
             self._let_go(self._cycle)

@@ -6,6 +6,7 @@
     mine = powertrain.Cycle.from_csv("time_s,speed_kmh\\n0,0\\n10,36\\n20,0\\n")
 """
 import ctypes
+import os
 
 from ._arrays import to_result
 from ._native import call_text, check as _check, doubles, lib, CycleHandle
@@ -44,6 +45,18 @@ class Cycle(_Handle):
         obj = cls.__new__(cls)
         _Handle.__init__(obj, out)
         return obj
+
+    @classmethod
+    def open(cls, what, base_dir=None):
+        """What a user names, by the library's one rule (pt_cycle_open): text
+        starting with "{" is a JSON document, else an existing file (CSV or
+        JSON, relative to base_dir when given), else a built-in name."""
+        if isinstance(what, bytes):
+            what = what.decode()
+        out = CycleHandle()
+        _check(lib.pt_cycle_open(ctypes.byref(out), os.fsencode(str(what)),
+                                 None if base_dir is None else os.fsencode(str(base_dir))))
+        return cls._wrap(out)
 
     @classmethod
     def builtin(cls, name):

@@ -21,7 +21,6 @@ and the operating-point channels under "channels", one value per step).
 """
 import ctypes
 import math
-import os
 
 from ._arrays import to_result
 from ._native import PROGRESS_FN, CallbackGuard, check as _check, lib, DpmodelHandle
@@ -59,26 +58,13 @@ REASONS = ["feasible", "engine_torque_limit", "engine_speed_limit", "motor_torqu
 
 
 def _powertrain(vehicle):
-    """A powertrain handle owner from an object with a handle, a path, JSON
-    text or a built-in name (as the command-line tool takes them)."""
-    if hasattr(vehicle, "_h"):
-        return vehicle
-    text = str(vehicle)
-    if text.lstrip().startswith("{"):
-        return Powertrain.from_json(text)
-    path = os.fsdecode(text)
-    if not os.path.exists(path) and os.sep not in path and not path.endswith(".json"):
-        return Powertrain.builtin(path)
-    return Powertrain.from_file(path)
+    """A powertrain handle owner from an object with a handle, or what
+    Powertrain.open takes (a path, JSON text, a dict or a built-in name)."""
+    return vehicle if hasattr(vehicle, "_h") else Powertrain.open(vehicle)
 
 
 def _cycle(cycle):
-    if hasattr(cycle, "_h"):
-        return cycle
-    text = str(cycle)
-    if os.path.exists(text):
-        return Cycle.from_file(text)
-    return Cycle.builtin(text)
+    return cycle if hasattr(cycle, "_h") else Cycle.open(cycle)
 
 
 def _new_on(obj, new, vehicle, cycle):

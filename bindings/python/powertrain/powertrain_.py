@@ -7,6 +7,7 @@ are "electric", "engine" or "hybrid".
 """
 import ctypes
 import json
+import os
 
 from ._arrays import to_result
 from ._native import (call_text, check as _check, lib, BatteryHandle, EngineHandle, GearboxHandle, MotorHandle,
@@ -46,6 +47,19 @@ class Powertrain(Component):
 
     _prefix = "pt_powertrain"
     _free = staticmethod(lib.pt_powertrain_free)
+
+    @classmethod
+    def open(cls, what, base_dir=None):
+        """What a user names, by the library's one rule (pt_powertrain_open):
+        a dict or text starting with "{" is a document, else an existing file
+        (relative to base_dir when given), else a built-in name. A spec sheet
+        ("type": "spec_sheet") builds its powertrain."""
+        if isinstance(what, dict):
+            what = json.dumps(what)
+        if isinstance(what, bytes):
+            what = what.decode()
+        return cls._from_constructor(lib.pt_powertrain_open, os.fsencode(str(what)),
+                                     None if base_dir is None else os.fsencode(str(base_dir)))
 
     def components(self):
         """{"vehicle", "engine", "motor", "battery", "gearbox"}: the components

@@ -14,6 +14,7 @@ docs/testbench.md).
     print(result["fuel_kg"], result["speed_rms_error_kmh"])
 """
 import ctypes
+import os
 import json as _json
 
 from ._arrays import to_result
@@ -62,7 +63,7 @@ class Sim(_Handle):
 
     @classmethod
     def from_file(cls, path):
-        return cls(Powertrain.from_file(path), _owned=True)
+        return cls(Powertrain.open(path), _owned=True)
 
     @classmethod
     def from_json(cls, text):
@@ -143,8 +144,8 @@ class Sim(_Handle):
         From CREATED the simulation is set up (with `params`) and initialised
         first. Returns a dict of the summary; with `decimation` also
         "series": {output name: values every `decimation` steps}."""
-        if isinstance(cycle, str):
-            cycle = Cycle.builtin(cycle)
+        if isinstance(cycle, (str, os.PathLike)):
+            cycle = Cycle.open(cycle)
         if self.phase == "created":
             self.setup(**params)
         elif params:
