@@ -113,12 +113,13 @@ static void test_list_lifetime(void)
     /* a failing call starts a new list too */
     CHECK(pt_vehicle_new_from_json(&v, "{", 1) == PT_E_PARSE);
     CHECK(pt_warning_count() == 0);
-    /* the warnings of a nested public call (a study building its powertrain) belong to the outer call */
+    /* the warnings of a nested public call (a study building its powertrain) belong to the outer call, their
+     * pointers into the study's document (its vehicle at /vehicle, the vehicle's own "vehicle" under it) */
     const char *study = "{\"type\": \"study\", \"cycle\": \"UDDS\", \"vehicle\": {\"builtin\": \"paper002_hetv\", "
                         "\"vehicle\": {\"mass_kg\": 13.85}}}";
     pt_sizing *sz = NULL;
     CHECK_OK(pt_sizing_new_from_json(&sz, study, strlen(study)));
-    check_one_warning("/vehicle/mass_kg", "/vehicle/mass_kg: 13.85 kg: t given as kg?");
+    check_one_warning("/vehicle/vehicle/mass_kg", "/vehicle/vehicle/mass_kg: 13.85 kg: t given as kg?");
     pt_sizing_free(sz);
 }
 
