@@ -135,15 +135,22 @@ int cmd_cycle(const cli_opts *o, int argc, char **argv)
             rc = cli_fail(o, pt_last_status(), vehicle);
             goto done;
         }
-        /* the summary object with the inputs in front */
-        fputs("{\"ok\": true, \"vehicle\": ", stdout);
-        cli_print_json_string(stdout, vehicle);
-        fputs(", \"cycle\": ", stdout);
-        cli_print_json_string(stdout, pt_cycle_name(cy));
-        if (want_range) printf(", \"range_m\": %.17g, \"range_repetitions\": %d", range_m, (int)reps);
-        fputs(",", stdout);
-        fputs(t + 1, stdout);
-        fputs("\n", stdout);
+        cli_json j;
+        cli_envelope_begin(&j, o->command);
+        cli_json_str(&j, "vehicle", vehicle);
+        cli_json_str(&j, "cycle", cycle_arg);
+        if (soc0 >= 0.0) cli_json_num(&j, "soc0", soc0);
+        else cli_json_raw(&j, "soc0", "null");
+        cli_json_bool(&j, "charge_sustaining", flags & PT_BACKWARD_CHARGE_SUSTAINING);
+        cli_json_bool(&j, "range", want_range);
+        cli_envelope_result(&j);
+        cli_json_str(&j, "cycle", pt_cycle_name(cy));
+        if (want_range) {
+            cli_json_num(&j, "range_m", range_m);
+            cli_json_int(&j, "range_repetitions", (long long)reps);
+        }
+        cli_json_members(&j, t);
+        cli_envelope_end(&j);
         free(t);
     } else {
         printf("cycle %s: %.3f km in %.0f s, gears: %s\n", pt_cycle_name(cy), fig(sim, PT_BWF_DISTANCE_M) / 1000.0,

@@ -70,7 +70,8 @@ int cmd_demo(const cli_opts *o)
         rc = cli_fail(o, s, "default study");
     } else if (o->json) {
         cli_json j;
-        cli_json_begin(&j, stdout);
+        cli_envelope_begin(&j, o->command);
+        cli_envelope_result(&j);
         cli_json_str(&j, "version", pt_version_string());
         cli_json_str(&j, "vehicle", DEMO_VEHICLE);
         cli_json_open(&j, "performance", '{');
@@ -97,7 +98,7 @@ int cmd_demo(const cli_opts *o)
             cli_json_close(&j, '}');
         }
         cli_json_close(&j, ']');
-        cli_json_end(&j);
+        cli_envelope_end(&j);
     } else {
         printf("libpowertrain %s: vehicle powertrain simulation and hybrid energy management\n\n", pt_version_string());
         printf("Default study: paper 001's diesel plug-in hybrid (built-in \"%s\"; examples/vehicles/).\n\n", DEMO_VEHICLE);

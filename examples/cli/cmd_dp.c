@@ -230,10 +230,15 @@ int cmd_dp(const cli_opts *o, int argc, char **argv)
     }
     if (o->json) {
         cli_json j;
-        cli_json_begin(&j, stdout);
-        cli_json_bool(&j, "ok", true);
-        cli_json_str(&j, "method", ecms ? "ecms" : "dp");
+        cli_envelope_begin(&j, o->command);
         cli_json_str(&j, "vehicle", vehicle);
+        cli_json_str(&j, "cycle", cycle_spec);
+        cli_json_str(&j, "method", ecms ? "ecms" : "dp");
+        for (size_t q = 0; q < n_nums; ++q) /* the options given, by their names without "--" */
+            if (nums[q].set) cli_json_num(&j, nums[q].opt + 2, nums[q].value);
+        cli_json_bool(&j, "trajectory", trajectory);
+        cli_envelope_result(&j);
+        cli_json_str(&j, "method", ecms ? "ecms" : "dp");
         cli_json_str(&j, "cycle", pt_cycle_name(c));
         cli_json_int(&j, "stages", (long long)f[PT_DPM_STAGES]);
         cli_json_int(&j, "soc_points", (long long)nx);
@@ -249,6 +254,9 @@ int cmd_dp(const cli_opts *o, int argc, char **argv)
         cli_json_num(&j, "battery_stored_change_j", f[PT_DPM_BATTERY_STORED_CHANGE_J]);
         cli_json_num(&j, "soc_correction_efficiency", f[PT_DPM_CORRECTION_EFFICIENCY]);
         cli_json_num(&j, "fuel_kg", f[PT_DPM_FUEL_KG]);
+        cli_json_num(&j, "fuel_l_per_100km", cli_fuel_l_per_100km(p, f[PT_DPM_FUEL_G], f[PT_DPM_DISTANCE_M]));
+        cli_json_num(&j, "fuel_corrected_l_per_100km",
+                     cli_fuel_l_per_100km(p, f[PT_DPM_FUEL_CORRECTED_G], f[PT_DPM_DISTANCE_M]));
         cli_json_num(&j, "distance_m", f[PT_DPM_DISTANCE_M]);
         cli_json_num(&j, "backward_cost_g", f[PT_DPM_BACKWARD_COST]);
         cli_json_int(&j, "engine_starts", (long long)f[PT_DPM_ENGINE_STARTS]);
@@ -273,14 +281,16 @@ int cmd_dp(const cli_opts *o, int argc, char **argv)
             json_series(&j, m, "battery_power_w", PT_DPM_SERIES_OP + PT_OP_BATTERY_POWER, n);
             json_series(&j, m, "mode", PT_DPM_SERIES_OP + PT_OP_MODE, n);
         }
-        cli_json_end(&j);
+        cli_envelope_end(&j);
     } else {
         printf("%s on %s (%s): %.0f stages, %.0f SOC points x %.0f controls (%.1f feasible per stage)\n",
                ecms ? "ECMS" : "DP", pt_cycle_name(c), vehicle, f[PT_DPM_STAGES], nx, f[PT_DPM_CONTROLS],
                f[PT_DPM_ACTIVE_CONTROLS]);
-        printf("  %-20s %.6g g (%.3f km)\n", "fuel", f[PT_DPM_FUEL_G], f[PT_DPM_DISTANCE_M] / 1000);
-        printf("  %-20s %.6g g (stored energy %+.6g kJ at efficiency %.4g)\n", "fuel SOC-corrected",
-               f[PT_DPM_FUEL_CORRECTED_G], f[PT_DPM_BATTERY_STORED_CHANGE_J] / 1e3, f[PT_DPM_CORRECTION_EFFICIENCY]);
+        printf("  %-20s %.6g g (%.3f L/100 km over %.3f km)\n", "fuel", f[PT_DPM_FUEL_G],
+               cli_fuel_l_per_100km(p, f[PT_DPM_FUEL_G], f[PT_DPM_DISTANCE_M]), f[PT_DPM_DISTANCE_M] / 1000);
+        printf("  %-20s %.6g g, %.3f L/100 km (stored energy %+.6g kJ at efficiency %.4g)\n", "fuel SOC-corrected",
+               f[PT_DPM_FUEL_CORRECTED_G], cli_fuel_l_per_100km(p, f[PT_DPM_FUEL_CORRECTED_G], f[PT_DPM_DISTANCE_M]),
+               f[PT_DPM_BATTERY_STORED_CHANGE_J] / 1e3, f[PT_DPM_CORRECTION_EFFICIENCY]);
         printf("  %-20s %.0f (%.3g g each%s), %.0f gear changes\n", "engine starts", f[PT_DPM_ENGINE_STARTS],
                f[PT_DPM_START_FUEL_USED_G], f[PT_DPM_MODES] > 1 && !ecms ? ", priced by the DP" : "",
                f[PT_DPM_GEAR_SHIFTS]);

@@ -116,7 +116,16 @@ int cmd_perf(const cli_opts *o, int argc, char **argv)
     if (o->json) {
         char *buf = malloc(needed);
         s = buf ? pt_perf_report_json(buf, needed, &needed, &failures, p, mode, flags) : PT_E_NOMEM;
-        if (s == PT_OK) printf("%s\n", buf);
+        if (s == PT_OK) {
+            cli_json j;
+            cli_envelope_begin(&j, o->command);
+            cli_json_str(&j, "vehicle", file);
+            if (mode >= 0) cli_json_str(&j, "mode", mode_names[mode]);
+            cli_json_bool(&j, "ignore_adhesion", flags & PT_PERF_IGNORE_ADHESION);
+            cli_envelope_result(&j);
+            cli_json_members(&j, buf);
+            cli_envelope_end(&j);
+        }
         free(buf);
         pt_powertrain_free(p);
         return s == PT_OK ? 0 : cli_fail(o, s, file);

@@ -8,6 +8,7 @@
 
 #include "commands.h"
 #include "load.h"
+#include "out.h"
 
 int cmd_spec(const cli_opts *o, int argc, char **argv)
 {
@@ -31,9 +32,19 @@ int cmd_spec(const cli_opts *o, int argc, char **argv)
     }
     /* the document is one JSON object; without --json the defaults are
      * repeated on stderr for the reader */
+    if (o->json) {
+        cli_json j;
+        cli_envelope_begin(&j, o->command);
+        cli_json_str(&j, "spec_sheet", argv[0]);
+        cli_envelope_result(&j);
+        cli_json_raw(&j, "powertrain", doc);
+        cli_envelope_end(&j);
+        free(doc);
+        return 0;
+    }
     fputs(doc, stdout);
     fputc('\n', stdout);
-    if (!o->json) {
+    {
         const char *p = strstr(doc, "\"defaults_notes\"");
         if (p) fprintf(stderr, "defaults chosen (also in \"defaults_notes\"):%s\n", p + strlen("\"defaults_notes\":"));
     }

@@ -118,8 +118,13 @@ int cmd_sweep(const cli_opts *o, int argc, char **argv)
         char *text = malloc(needed);
         st = text ? pt_sizing_study_json(text, needed, &needed, s) : PT_E_NOMEM;
         if (st == PT_OK) {
-            /* the report with "ok": true in front */
-            printf("{\"ok\":true,%s\n", text + 1);
+            cli_json j;
+            cli_envelope_begin(&j, o->command);
+            cli_json_str(&j, "study", file);
+            if (threads > 0) cli_json_int(&j, "threads", (long long)threads);
+            cli_envelope_result(&j);
+            cli_json_members(&j, text);
+            cli_envelope_end(&j);
         }
         free(text);
         pt_sizing_free(s);

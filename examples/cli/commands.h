@@ -6,11 +6,12 @@
 #include <stdbool.h>
 
 typedef struct cli_opts {
-    bool json; /* --json: one JSON object on stdout */
+    bool json;           /* --json: one JSON object on stdout (the envelope of out.h) */
+    const char *command; /* the subcommand's name ("demo" for none) */
 } cli_opts;
 
 int cmd_version(const cli_opts *o);
-int cmd_list(const cli_opts *o);
+int cmd_list(const cli_opts *o, int argc, char **argv);
 int cmd_check(const cli_opts *o, int argc, char **argv);
 int cmd_show(const cli_opts *o, int argc, char **argv);
 int cmd_demo(const cli_opts *o);

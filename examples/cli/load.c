@@ -1,6 +1,7 @@
 /* Opening documents by file or built-in name: the library's one opener
  * (pt_powertrain_open, pt_cycle_open), and whole files for `spec`. */
 #include "load.h"
+#include "out.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -35,10 +36,14 @@ int cli_read_file(char **out, size_t *len, const char *path)
 
 pt_status cli_load_powertrain(pt_powertrain **out, const char *file_or_name)
 {
-    return pt_powertrain_open(out, file_or_name, NULL);
+    pt_status s = pt_powertrain_open(out, file_or_name, NULL);
+    if (s == PT_OK) cli_warnings_collect(file_or_name);
+    return s;
 }
 
 pt_status cli_load_cycle(pt_cycle **out, const char *file_or_name)
 {
-    return pt_cycle_open(out, file_or_name, NULL);
+    pt_status s = pt_cycle_open(out, file_or_name, NULL);
+    if (s == PT_OK) cli_warnings_collect(file_or_name);
+    return s;
 }

@@ -29,14 +29,14 @@ static void usage(FILE *f)
           "commands:\n"
           "  (none)           run the built-in default study\n"
           "  --version        print the library version\n"
-          "  list             list built-in components and drive cycles\n"
+          "  list [KIND]      list built-in entries (of one kind: engine, motor, cycle, ...)\n"
           "  check FILE|NAME...  validate JSON files or built-ins, describe them by their\n"
           "                   key figures and warn of values likely in the wrong unit\n"
           "  show NAME        print a built-in entry's document (to copy and edit)\n"
           "  perf FILE [--mode electric|engine|hybrid] [--ignore-adhesion]\n"
           "                   top speed, gradeability, 0-100 km/h per drive mode,\n"
           "                   component matching and the check against \"targets\"\n"
-          "  sim VEHICLE.json --cycle NAME|FILE [--dt S] [--soc0 X]\n"
+          "  sim VEHICLE.json --cycle NAME|FILE [--dt S] [--soc0 X] [--csv F] [--svg F]\n"
           "                   forward (dynamic) simulation of a drive cycle\n"
           "  cycle VEHICLE.json --cycle NAME|FILE [--csv SERIES.csv] [--charge-sustaining] [--range] [--soc0 X]\n"
           "                   backward drive-cycle simulation: fuel, electric energy, SOC, energy audit\n"
@@ -56,12 +56,17 @@ static void usage(FILE *f)
 int cli_fail(const cli_opts *o, int status, const char *context)
 {
     if (o->json) {
+        /* the envelope of a failure: "error" in place of "input" and "result" */
         cli_json j;
         cli_json_begin(&j, stdout);
         cli_json_bool(&j, "ok", false);
+        cli_json_str(&j, "command", o->command);
+        cli_json_open(&j, "error", '{');
         cli_json_str(&j, "status", pt_status_name((pt_status)status));
-        cli_json_str(&j, "error", pt_last_error());
+        cli_json_str(&j, "message", pt_last_error());
         if (context) cli_json_str(&j, "context", context);
+        cli_json_close(&j, '}');
+        cli_warnings_json(&j);
         cli_json_end(&j);
     }
     /* the file's name once: the library's file readers already start their
@@ -76,20 +81,22 @@ int cli_fail(const cli_opts *o, int status, const char *context)
 
 int main(int argc, char **argv)
 {
-    cli_opts o = {false};
+    cli_opts o = {false, "demo"};
     char *args[256];
     int n = 0;
     for (int i = 1; i < argc; ++i) {
         if (strcmp(argv[i], "--json") == 0) o.json = true;
         else if (n < 256) args[n++] = argv[i];
     }
+    cli_warnings_quiet(o.json);
     if (n == 0) return cmd_demo(&o);
     const char *cmd = args[0];
+    o.command = strcmp(cmd, "--version") == 0 ? "version" : cmd;
     /* COMMAND --help (or -h) anywhere: that command's usage, exit 0 */
     for (int i = 1; i < n; ++i)
         if ((strcmp(args[i], "--help") == 0 || strcmp(args[i], "-h") == 0) && cli_usage(stdout, cmd)) return 0;
     if (strcmp(cmd, "--version") == 0 || strcmp(cmd, "version") == 0) return cmd_version(&o);
-    if (strcmp(cmd, "list") == 0) return cmd_list(&o);
+    if (strcmp(cmd, "list") == 0) return cmd_list(&o, n - 1, args + 1);
     if (strcmp(cmd, "check") == 0) return cmd_check(&o, n - 1, args + 1);
     if (strcmp(cmd, "show") == 0) return cmd_show(&o, n - 1, args + 1);
     if (strcmp(cmd, "perf") == 0) return cmd_perf(&o, n - 1, args + 1);

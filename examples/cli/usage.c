@@ -8,8 +8,9 @@ static const struct {
     const char *command, *text;
 } texts[] = {
     {"list",
-     "usage: powertrain list [--json]\n"
-          "  the built-in components, vehicles and drive cycles with a summary each\n"},
+     "usage: powertrain list [KIND] [--json]\n"
+          "  the built-in components, vehicles and drive cycles with a summary each;\n"
+          "  KIND (engine, motor, battery, gearbox, cycle, powertrain, ...) lists that kind only\n"},
     {"check",
      "usage: powertrain check FILE|NAME...\n"
           "  validates each document (a file, or a built-in name) and describes it by its key figures;\n"
@@ -17,7 +18,7 @@ static const struct {
     {"perf",
      "usage: powertrain perf VEHICLE.json [--json] [--mode electric|engine|hybrid] [--ignore-adhesion] [--svg FILE]\n"},
     {"sim",
-     "usage: powertrain sim VEHICLE.json --cycle NAME|FILE [--dt S] [--soc0 X] [--json]\n"},
+     "usage: powertrain sim VEHICLE.json --cycle NAME|FILE [--dt S] [--soc0 X] [--csv SERIES.csv] [--svg FILE] [--json]\n"},
     {"cycle",
      "usage: powertrain cycle VEHICLE.json --cycle NAME|FILE [--json] [--csv SERIES.csv] "
           "[--charge-sustaining] [--range] [--soc0 X] [--svg FILE]\n"},

@@ -877,7 +877,7 @@ pt_status pt_sizing_describe(char *line, size_t cap, const cJSON *doc)
 
 static const char *const field_keys[PT_SZF_MODE_STEPS] = {
     "displacement_factor", "hf", "engine_power_w", "motor_power_w", "motor_torque_factor", "battery_capacity_ah",
-    "displacement_m3", "fuel_g", "fuel_l_100km", "soc_final", "flags", "top_speed_m_s", "max_grade", "dp_status",
+    "displacement_m3", "fuel_g", "fuel_l_per_100km", "soc_final", "flags", "top_speed_m_s", "max_grade", "dp_status",
     "infeasible_stage", "infeasible_reason", "distance_m", "dp_time_s"};
 /* PT_SZF_CANDIDATE: "candidate" */
 static const char *const mode_keys[7] = {"standstill", "engine_only", "motor_only", "hybrid",

@@ -13,18 +13,44 @@ def run(*args):
     return subprocess.run([CLI] + list(args), capture_output=True, text=True)
 
 
+def envelope(r):
+    """The --json envelope every command prints (docs/cli.md): "ok",
+    "command", "input", "result", "warnings"; on failure "error" (status,
+    message, context) in place of "input" and "result"."""
+    j = json.loads(r.stdout)
+    if "error" in j:
+        assert set(j) == {"ok", "command", "error", "warnings"}, sorted(j)
+        assert j["ok"] is False and set(j["error"]) <= {"status", "message", "context"}, j
+    else:
+        assert set(j) == {"ok", "command", "input", "result", "warnings"}, sorted(j)
+    assert isinstance(j["command"], str) and isinstance(j["warnings"], list)
+    return j
+
+
+def result(r):
+    """The result of a --json run that succeeded."""
+    j = envelope(r)
+    assert j["ok"] is True, r.stdout
+    return j["result"]
+
+
+def error(r):
+    """The error of a --json run that failed."""
+    return envelope(r)["error"]
+
+
 class TestCli(unittest.TestCase):
     def test_version(self):
         r = run("--version")
         self.assertEqual(r.returncode, 0)
         self.assertRegex(r.stdout, r"^powertrain \d+\.\d+\.\d+\n$")
-        j = json.loads(run("--version", "--json").stdout)
+        j = result(run("--version", "--json"))
         self.assertEqual(j["version_number"] // 10000, 0)
 
     def test_list_json(self):
         r = run("list", "--json")
         self.assertEqual(r.returncode, 0)
-        j = json.loads(r.stdout)
+        j = result(r)
         self.assertIsInstance(j["builtins"], list)
         for e in j["builtins"]:
             self.assertEqual(set(e), {"kind", "name", "summary"})
@@ -51,7 +77,7 @@ class TestCli(unittest.TestCase):
         self.assertIn('UDDS: ok: cycle "UDDS"', r.stdout)
         r = run("show", "gearbox_2speed_paper000")
         self.assertEqual(r.returncode, 0)
-        self.assertEqual(json.loads(r.stdout)["type"], "gearbox")
+        self.assertEqual(json.loads(r.stdout)["type"], "gearbox")  # without --json: the document itself
         r = run("show", "nope")
         self.assertEqual(r.returncode, 1)
         self.assertEqual(r.stderr, 'powertrain show: no built-in entry named "nope" (powertrain list shows them)\n')
@@ -80,8 +106,9 @@ class TestCli(unittest.TestCase):
             r = run("check", bad)
             self.assertEqual(r.returncode, 1)
             self.assertEqual(r.stderr, "powertrain: %s: /extrapoltion: unknown key (did you mean \"extrapolation\"?)\n" % bad)
-            j = json.loads(run("check", "--json", good, bad).stdout)
-            self.assertFalse(j["ok"])
+            e = envelope(run("check", "--json", good, bad))
+            self.assertFalse(e["ok"])  # a file failed: the envelope says so, the result names which
+            j = e["result"]
             self.assertEqual([f["ok"] for f in j["files"]], [True, False])
             self.assertEqual(j["files"][1]["status"], "PT_E_SCHEMA")
 
@@ -99,8 +126,10 @@ class TestCli(unittest.TestCase):
             self.assertTrue(lines[0].startswith(light + ": ok: vehicle: wheeled, 1.7 kg"), lines[0])
             self.assertEqual(lines[1:], ["warning: /mass_kg: 1.7 kg: t given as kg?"])
             self.assertEqual(r.stderr, "")
-            j = json.loads(run("check", "--json", light, good).stdout)
-            self.assertTrue(j["ok"])
+            e = envelope(run("check", "--json", light, good))
+            self.assertTrue(e["ok"])
+            self.assertEqual([(w["source"], w["pointer"]) for w in e["warnings"]], [(light, "/mass_kg")])
+            j = e["result"]
             self.assertEqual(j["warning_count"], 1)
             self.assertEqual([f["warning_count"] for f in j["files"]], [1, 0])
             self.assertEqual(j["files"][0]["warnings"], ["/mass_kg: 1.7 kg: t given as kg?"])
@@ -163,7 +192,7 @@ class TestCliPerf(unittest.TestCase):
     def test_json_per_mode(self):
         r = run("perf", "--json", os.path.join(VEHICLES, "paper000_ice.json"))
         self.assertEqual(r.returncode, 0, r.stderr)
-        j = json.loads(r.stdout)
+        j = result(r)
         self.assertEqual([m["mode"] for m in j["modes"]], ["engine"])
         m = j["modes"][0]
         for key in ("top_speed_kmh", "max_grade_pct", "accel_0_100_s", "top_speed_limit", "max_grade_limit"):
@@ -176,7 +205,7 @@ class TestCliPerf(unittest.TestCase):
     def test_mode_option(self):
         r = run("perf", "--json", os.path.join(VEHICLES, "paper000_hev.json"), "--mode", "hybrid")
         self.assertEqual(r.returncode, 0, r.stderr)
-        self.assertEqual([m["mode"] for m in json.loads(r.stdout)["modes"]], ["hybrid"])
+        self.assertEqual([m["mode"] for m in result(r)["modes"]], ["hybrid"])
         r = run("perf", os.path.join(VEHICLES, "paper000_ev.json"), "--mode", "engine")
         self.assertEqual(r.returncode, 1)
         self.assertIn("this powertrain has no engine mode", r.stderr)
@@ -193,7 +222,7 @@ class TestCliPerf(unittest.TestCase):
         self.assertIn("hybrid mode", r.stdout)
         self.assertNotIn("engine mode", r.stdout)
         self.assertNotIn("matching", r.stdout)
-        j = json.loads(run("perf", "--json", path).stdout)
+        j = result(run("perf", "--json", path))
         self.assertEqual(j["architecture"], "planetary")
         self.assertEqual([m["mode"] for m in j["modes"]], ["electric", "hybrid"])
         e, h = j["modes"]
@@ -216,7 +245,7 @@ class TestCliPerf(unittest.TestCase):
 
     def test_ignore_adhesion(self):
         r = run("perf", "--json", "--ignore-adhesion", os.path.join(VEHICLES, "paper000_ev.json"))
-        m = json.loads(r.stdout)["modes"][0]
+        m = result(r)["modes"][0]
         self.assertIsNone(m["max_grade_pct"])  # D > sqrt(1 + f^2) in 1st gear: any grade
         self.assertEqual(m["max_grade_limit"], "none")
         self.assertEqual(m["max_grade_deg"], 90)
@@ -237,7 +266,7 @@ class TestCliPerf(unittest.TestCase):
                              "top_speed_kmh, max_grade_pct, grade_speed_kmh, accel_0_100_s, accel_from_kmh, "
                              "accel_to_kmh, shift_time_s)\n" % bad)
             r = run("perf", "--json", bad)
-            self.assertEqual(json.loads(r.stdout)["status"], "PT_E_SCHEMA")
+            self.assertEqual(error(r)["status"], "PT_E_SCHEMA")
             r = run("perf", os.path.join(d, "missing.json"))
             self.assertEqual(r.returncode, 1)
 class TestCliSim(unittest.TestCase):
@@ -248,8 +277,7 @@ class TestCliSim(unittest.TestCase):
     def test_sim_json(self):
         r = run("sim", os.path.join(self.DATA, "p2_simple.json"), "--cycle", "UDDS", "--json")
         self.assertEqual(r.returncode, 0, r.stderr)
-        d = json.loads(r.stdout)
-        self.assertTrue(d["ok"])
+        d = result(r)
         self.assertEqual(d["cycle"], "UDDS")
         self.assertLess(d["speed_rms_error_kmh"], 1.0)
         self.assertGreater(d["fuel_kg"], 0.0)
@@ -265,12 +293,12 @@ class TestCliSim(unittest.TestCase):
     def test_sim_soc0_and_default(self):
         # the initial SOC: given, or the strategy's default as `cycle` takes it
         bev = os.path.join(self.DATA, "bev_simple.json")
-        d = json.loads(run("sim", bev, "--cycle", "JC08", "--soc0", "0.7", "--dt", "0.05", "--json").stdout)
-        self.assertLess(d["final_soc"], 0.7)
-        fw = json.loads(run("sim", bev, "--cycle", "JC08", "--dt", "0.05", "--json").stdout)
-        bw = json.loads(run("cycle", bev, "--cycle", "JC08", "--json").stdout)
+        d = result(run("sim", bev, "--cycle", "JC08", "--soc0", "0.7", "--dt", "0.05", "--json"))
+        self.assertLess(d["soc_final"], 0.7)
+        fw = result(run("sim", bev, "--cycle", "JC08", "--dt", "0.05", "--json"))
+        bw = result(run("cycle", bev, "--cycle", "JC08", "--json"))
         self.assertAlmostEqual(bw["soc_initial"], 1.0, delta=1e-12)  # a BEV starts full (this pack's soc_max)
-        self.assertAlmostEqual(fw["final_soc"], bw["soc_final"], delta=0.005)
+        self.assertAlmostEqual(fw["soc_final"], bw["soc_final"], delta=0.005)
         r = run("sim", bev, "--cycle", "JC08", "--soc0", "1.5")
         self.assertEqual(r.returncode, 2)
         self.assertIn("--soc0 1.5: expected a number in [0, 1]", r.stderr)
@@ -282,13 +310,13 @@ class TestCliSim(unittest.TestCase):
                 f.write("time_s,speed_kmh\n0,0\n10,36\n20,36\n30,0\n")
             r = run("sim", os.path.join(self.DATA, "bev_simple.json"), "--cycle", path, "--json")
             self.assertEqual(r.returncode, 0, r.stderr)
-            d = json.loads(r.stdout)
+            d = result(r)
             self.assertAlmostEqual(d["distance_m"], 200.0, delta=2.0)  # 50 + 100 + 50 m
 
     def test_sim_refused(self):
         r = run("sim", os.path.join(self.DATA, "series_simple.json"), "--cycle", "UDDS", "--json")
         self.assertEqual(r.returncode, 0, r.stderr)
-        self.assertLess(json.loads(r.stdout)["speed_rms_error_kmh"], 1.0)
+        self.assertLess(result(r)["speed_rms_error_kmh"], 1.0)
         r = run("sim", "/nonexistent/v.json", "--cycle", "UDDS")
         self.assertEqual(r.returncode, 1)
         r = run("sim", os.path.join(self.DATA, "p2_simple.json"), "--cycle", "UDDS", "--dt", "0")
@@ -309,8 +337,7 @@ class TestCycleCommand(unittest.TestCase):
     def test_json(self):
         r = run("cycle", P2, "--cycle", "UDDS", "--json")
         self.assertEqual(r.returncode, 0, r.stderr)
-        j = json.loads(r.stdout)
-        self.assertTrue(j["ok"])
+        j = result(r)
         self.assertEqual(j["cycle"], "UDDS")
         for key in ("fuel_kg", "fuel_l_per_100km", "electric_kwh_per_100km", "soc_final", "energy_audit_rel_error"):
             self.assertIsInstance(j[key], (int, float))
@@ -337,7 +364,7 @@ class TestCycleCommand(unittest.TestCase):
             path = os.path.join(d, "ramp.csv")
             with open(path, "w") as f:
                 f.write("time_s,speed_kmh\n0,0\n10,36\n30,36\n40,0\n")
-            j = json.loads(run("cycle", BEV, "--cycle", path, "--json").stdout)
+            j = result(run("cycle", BEV, "--cycle", path, "--json"))
             self.assertEqual(j["cycle"], "ramp")
             self.assertAlmostEqual(j["distance_m"], 300.0, delta=1e-9)
             self.assertEqual(j["fuel_kg"], 0)
@@ -352,7 +379,7 @@ class TestCycleCommand(unittest.TestCase):
         self.assertRegex(r.stdout, r"range\s+17\.\d+ km \(2 repetitions of the cycle")
         self.assertRegex(r.stdout, r"battery-limited steps\s+\d+  << the battery could not supply these steps "
                                    r"\(\d+ of them empty, the rest at its power limit\)")
-        j = json.loads(run("cycle", ev, "--cycle", "UDDS", "--range", "--soc0", "1", "--json").stdout)
+        j = result(run("cycle", ev, "--cycle", "UDDS", "--range", "--soc0", "1", "--json"))
         self.assertEqual(j["range_repetitions"], 2)
         self.assertAlmostEqual(j["range_m"] / 1000.0, 17.53, delta=0.05)
         self.assertGreater(j["energy_limited_steps"], 0)
@@ -364,13 +391,13 @@ class TestCycleCommand(unittest.TestCase):
         self.assertIn("pt_backward_range: the range is that of a battery electric vehicle", r.stderr)
 
     def test_gear_strategy_named(self):
-        j = json.loads(run("cycle", "paper000_ice", "--cycle", "UDDS", "--json").stdout)
+        j = result(run("cycle", "paper000_ice", "--cycle", "UDDS", "--json"))
         self.assertEqual(j["gear_strategy"], "engine_speed_rule")
         self.assertTrue(run("cycle", "paper000_ice", "--cycle", "UDDS").stdout.startswith(
             "cycle UDDS: 11.990 km in 1369 s, gears: engine_speed_rule\n"))
 
     def test_charge_sustaining(self):
-        j = json.loads(run("cycle", P2, "--cycle", "UDDS", "--charge-sustaining", "--json").stdout)
+        j = result(run("cycle", P2, "--cycle", "UDDS", "--charge-sustaining", "--json"))
         self.assertGreaterEqual(j["cs_iterations"], 1)
         a = j["energy_audit"]
         self.assertLess(abs(a["battery_chemical_j"]), 0.006 * a["fuel_energy_j"])
@@ -392,11 +419,10 @@ class TestCycleCommand(unittest.TestCase):
                 json.dump(doc, f)
             r = run("cycle", bad, "--cycle", "UDDS", "--json")
             self.assertEqual(r.returncode, 1)
-            j = json.loads(r.stdout)
-            self.assertFalse(j["ok"])
+            j = error(r)
             self.assertEqual(j["status"], "PT_E_UNSUPPORTED")
             # refused when the file is read, as any other bad key (the file named)
-            self.assertEqual(j["error"], bad + ': /control/strategy: "thermostat" is not available for architecture '
+            self.assertEqual(j["message"], bad + ': /control/strategy: "thermostat" is not available for architecture '
                              '"p2" (expected "rule_based" or "cd_cs")')
 
     def test_usage(self):
@@ -415,8 +441,7 @@ class TestCliDp(unittest.TestCase):
         r = run("dp", P2, "--cycle", "UDDS", "--json", "--soc-points", "61", "--split-points", "11",
                 "--soc-min", "0.4", "--soc-max", "0.8", "--soc0", "0.6", "--trajectory")
         self.assertEqual(r.returncode, 0, r.stderr)
-        j = json.loads(r.stdout)
-        self.assertTrue(j["ok"])
+        j = result(r)
         self.assertEqual(j["method"], "dp")
         self.assertEqual(j["stages"], 1369)
         self.assertEqual(j["controls"], 55)
@@ -438,16 +463,16 @@ class TestCliDp(unittest.TestCase):
         self.assertEqual(r.stderr, "")  # no progress when stderr is not a terminal
 
     def test_threads_identical_and_table(self):
-        a = json.loads(run("dp", P2, "--cycle", "HWFET", "--json", "--soc-points", "401", "--threads", "1").stdout)
-        b = json.loads(run("dp", P2, "--cycle", "HWFET", "--json", "--soc-points", "401", "--threads", "2").stdout)
+        a = result(run("dp", P2, "--cycle", "HWFET", "--json", "--soc-points", "401", "--threads", "1"))
+        b = result(run("dp", P2, "--cycle", "HWFET", "--json", "--soc-points", "401", "--threads", "2"))
         self.assertEqual(a["fuel_g"], b["fuel_g"])
         self.assertEqual(a["soc_final"], b["soc_final"])
         r = run("dp", P2, "--cycle", "HWFET")
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertRegex(r.stdout, r"^DP on HWFET .*\n  fuel +\d+\.?\d* g")
-        self.assertRegex(r.stdout, r"\n  fuel SOC-corrected +\d+\.?\d* g \(stored energy [-+]\d")
+        self.assertRegex(r.stdout, r"\n  fuel SOC-corrected +\d+\.?\d* g, \d+\.\d{3} L/100 km \(stored energy [-+]\d")
         # a wider window: the DP ends at its low edge, the correction adds fuel
-        w = json.loads(run("dp", P2, "--cycle", "HWFET", "--json", "--final-tolerance", "0.02").stdout)
+        w = result(run("dp", P2, "--cycle", "HWFET", "--json", "--final-tolerance", "0.02"))
         self.assertEqual(w["final_tolerance"], 0.02)
         self.assertLess(w["soc_final"], w["soc_initial"] - 0.01)
         self.assertGreater(w["fuel_corrected_g"], w["fuel_g"])
@@ -455,11 +480,11 @@ class TestCliDp(unittest.TestCase):
     def test_ecms(self):
         r = run("dp", P2, "--cycle", "UDDS", "--ecms", "--json", "--soc-min", "0.4", "--soc-max", "0.8")
         self.assertEqual(r.returncode, 0, r.stderr)
-        j = json.loads(r.stdout)
+        j = result(r)
         self.assertEqual(j["method"], "ecms")
         self.assertLessEqual(abs(j["soc_final"] - 0.6), 0.002)
         self.assertGreater(j["equivalence_factor"], 1)
-        d = json.loads(run("dp", P2, "--cycle", "UDDS", "--json", "--soc-min", "0.4", "--soc-max", "0.8").stdout)
+        d = result(run("dp", P2, "--cycle", "UDDS", "--json", "--soc-min", "0.4", "--soc-max", "0.8"))
         self.assertLessEqual(d["fuel_g"], j["fuel_g"])
 
     def test_ecms_feedback(self):
@@ -470,13 +495,13 @@ class TestCliDp(unittest.TestCase):
         self.assertIn("PT_DPM_ECMS_FEEDBACK", r.stderr)
         r = run(*args, "--ecms-feedback", "10", "--json")
         self.assertEqual(r.returncode, 0, r.stderr)
-        j = json.loads(r.stdout)
+        j = result(r)
         self.assertEqual((j["ecms_feedback"], j["ecms_tolerance"], j["ecms_s_max"]), (10, 0.002, 20))
         self.assertLessEqual(abs(j["soc_final"] - j["soc_initial"]), 0.002)
         t = run(*args, "--ecms-feedback", "10", "--ecms-tolerance", "0.003", "--ecms-s-max", "10")
         self.assertEqual(t.returncode, 0, t.stderr)
         self.assertIn("SOC feedback         kp 10 (tolerance 0.003, s max 10)\n", t.stdout)
-        d = json.loads(run("dp", P2, "--cycle", "UDDS", "--json", "--soc-points", "21").stdout)
+        d = result(run("dp", P2, "--cycle", "UDDS", "--json", "--soc-points", "21"))
         self.assertIsNone(d["ecms_feedback"])
         # bad values: not a number or without --ecms is usage (2), out of range is refused (1)
         r = run(*args, "--ecms-feedback", "strong")
@@ -499,12 +524,12 @@ class TestCliDp(unittest.TestCase):
 
     def test_start_and_shift_prices(self):
         args = ("dp", "paper001_tmed_phev", "--cycle", "UDDS", "--json", "--soc-points", "61", "--split-points", "11")
-        priced = json.loads(run(*args).stdout)
-        free = json.loads(run(*args, "--start-fuel", "0").stdout)
+        priced = result(run(*args))
+        free = result(run(*args, "--start-fuel", "0"))
         self.assertEqual(priced["start_fuel_g"], 0.3)
         self.assertEqual((priced["dp_modes"], free["dp_modes"]), (2, 1))
         self.assertLess(priced["engine_starts"], free["engine_starts"])
-        shifted = json.loads(run(*args, "--start-fuel", "0", "--shift-cost", "0.5").stdout)
+        shifted = result(run(*args, "--start-fuel", "0", "--shift-cost", "0.5"))
         self.assertEqual(shifted["dp_modes"], 6)
         self.assertLess(shifted["gear_shifts"], free["gear_shifts"])
         r = run(*args[:4], "--shift-cost", "-1")
@@ -524,9 +549,8 @@ class TestCliDp(unittest.TestCase):
             self.assertRegex(r.stderr, r"^powertrain: dpmodel: dp: infeasible: from x_0 = 0.45 the final window "
                                        r"cannot be reached .*; stage 0 \(t = 0 s\), reason 0 \(no model limit there: "
                                        r"the final window is out of reach\)\n$")
-            j = json.loads(run("dp", P2, "--cycle", cyc, "--json", "--soc0", "0.45", "--soc-min", "0.4",
-                               "--final-min", "0.79", "--final-max", "0.8").stdout)
-            self.assertFalse(j["ok"])
+            j = error(run("dp", P2, "--cycle", cyc, "--json", "--soc0", "0.45", "--soc-min", "0.4",
+                          "--final-min", "0.79", "--final-max", "0.8"))
             self.assertEqual(j["status"], "PT_E_INFEASIBLE")
         self.assertEqual(run("dp", P2).returncode, 2)
         self.assertEqual(run("dp", P2, "--cycle", "UDDS", "--soc-points", "many").returncode, 2)
@@ -565,8 +589,7 @@ class TestSweep(unittest.TestCase):
             self.assertRegex(r.stdout, r"dp-infeasible[a-z -]* \(stage \d+, reason \d+\)")  # 30 %: flagged, not dropped
             self.assertRegex(r.stdout, r"  optimum: HF 0\.\d{3} \(displacement \d+ %\), \d+\.\d{3} kg")
             self.assertIn("battery capacity", r.stdout)
-            j = json.loads(run("sweep", path, "--json").stdout)
-            self.assertTrue(j["ok"])
+            j = result(run("sweep", path, "--json"))
             self.assertEqual([s["terrain"] for s in j["sweeps"]], [-1, 0, 1])
             pts = j["sweeps"][0]["points"]
             self.assertEqual(len(pts), 3)
@@ -602,7 +625,7 @@ class TestSweep(unittest.TestCase):
             r = run("sweep", path)
             self.assertEqual(r.returncode, 1)
             self.assertEqual(r.stderr, "powertrain: %s: /segment: unknown key (did you mean \"segments\"?)\n" % path)
-            j = json.loads(run("sweep", path, "--json").stdout)
+            j = error(run("sweep", path, "--json"))
             self.assertEqual(j["status"], "PT_E_SCHEMA")
         self.assertEqual(run("sweep").returncode, 2)
         self.assertEqual(run("sweep", "a.json", "--threads", "x").returncode, 2)
@@ -662,18 +685,18 @@ class TestSpec(unittest.TestCase):
     def test_spec_prints_document_and_defaults(self):
         r = run("spec", self.SPEC)
         self.assertEqual(r.returncode, 0, r.stderr)
-        doc = json.loads(r.stdout)
+        doc = json.loads(r.stdout)  # without --json: the document itself
         self.assertEqual(doc["type"], "powertrain")
         self.assertEqual(doc["engine"]["model"], "generic")
         self.assertIn("defaults chosen", r.stderr)
         self.assertTrue(any(n.startswith("wheel radius") for n in doc["defaults_notes"]))
-        j = json.loads(run("spec", self.SPEC, "--json").stdout)
-        self.assertEqual(j, doc)
+        j = result(run("spec", self.SPEC, "--json"))
+        self.assertEqual(j["powertrain"], doc)
 
     def test_spec_sheet_runs_where_a_vehicle_does(self):
         r = run("cycle", self.SPEC, "--cycle", "HWFET", "--json")
         self.assertEqual(r.returncode, 0, r.stderr)
-        j = json.loads(r.stdout)
+        j = result(r)
         self.assertLess(abs(j["co2_g_per_km"] * 1.609344 / 177.16 - 1), 0.10)
 
     def test_spec_bad(self):
@@ -685,3 +708,148 @@ class TestSpec(unittest.TestCase):
             self.assertEqual(r.returncode, 1)
             self.assertIn("/coast_down: required key is missing", r.stderr)
             self.assertEqual(run("spec").returncode, 2)
+
+
+class TestEnvelope(unittest.TestCase):
+    """Every command's --json has one shape (docs/cli.md) and one vocabulary."""
+    P2 = os.path.join(ROOT, "tests", "data", "powertrains", "p2_simple.json")
+
+    def test_every_command(self):
+        study = os.path.join(ROOT, "examples", "studies", "paper002_hf.json")
+        runs = {
+            "version": ("--version",), "list": ("list", "cycle"), "check": ("check", "UDDS"),
+            "show": ("show", "paper000_ev"), "perf": ("perf", "paper000_ev"),
+            "sim": ("sim", "paper000_ev", "--cycle", "UDDS", "--dt", "0.1"),
+            "cycle": ("cycle", "paper000_ev", "--cycle", "UDDS"),
+            "dp": ("dp", self.P2, "--cycle", "UDDS", "--soc-points", "21", "--split-points", "5"),
+            "spec": ("spec", os.path.join(VEHICLES, "spec_acura_ilx_2022.json")),
+        }
+        for command, args in runs.items():
+            r = run(*args, "--json")
+            self.assertEqual(r.returncode, 0, (command, r.stderr))
+            j = envelope(r)
+            self.assertEqual((j["command"], j["ok"]), (command, True))
+        self.assertEqual(envelope(run("--json"))["command"], "demo")
+        del study
+
+    def test_one_vocabulary(self):
+        """The same figure has the same key and unit in sim, cycle and dp."""
+        common = {"distance_m", "fuel_g", "fuel_kg", "fuel_l_per_100km", "soc_initial", "soc_final"}
+        sim = result(run("sim", self.P2, "--cycle", "UDDS", "--dt", "0.05", "--json"))
+        bw = result(run("cycle", self.P2, "--cycle", "UDDS", "--json"))
+        dp = result(run("dp", self.P2, "--cycle", "UDDS", "--soc-points", "41", "--json"))
+        for r in (sim, bw, dp):
+            self.assertLessEqual(common, set(r))
+            # L/100 km = g / density / (km / 100): the same conversion everywhere
+            self.assertAlmostEqual(r["fuel_l_per_100km"] / (r["fuel_g"] / (r["distance_m"] / 1e5)),
+                                   bw["fuel_l_per_100km"] / (bw["fuel_g"] / (bw["distance_m"] / 1e5)), delta=1e-12)
+        self.assertAlmostEqual(sim["fuel_kg"] * 1000, sim["fuel_g"], delta=1e-9)
+        # forward and backward drive the same car on the same cycle: within 5 % on fuel
+        self.assertLess(abs(sim["fuel_l_per_100km"] / bw["fuel_l_per_100km"] - 1), 0.05)
+
+    def test_input_echoed_and_failure_shape(self):
+        j = envelope(run("cycle", "paper000_ice", "--cycle", "UDDS", "--soc0", "0.5", "--json"))
+        self.assertEqual(j["input"], {"vehicle": "paper000_ice", "cycle": "UDDS", "soc0": 0.5,
+                                      "charge_sustaining": False, "range": False})
+        r = run("cycle", "nowhere.json", "--cycle", "UDDS", "--json")
+        self.assertEqual(r.returncode, 1)
+        e = error(r)
+        self.assertEqual(e["status"], "PT_E_IO")
+        self.assertEqual(e["message"], "nowhere.json: cannot open: No such file or directory")
+
+    def test_warnings_of_loaded_documents(self):
+        with tempfile.TemporaryDirectory() as d:
+            with open(os.path.join(VEHICLES, "paper000_ice.json")) as f:
+                doc = json.load(f)
+            doc["vehicle"]["mass_kg"] = 1.2  # t given as kg: legal, warned
+            path = os.path.join(d, "light.json")
+            with open(path, "w") as f:
+                json.dump(doc, f)
+            r = run("perf", path, "--json")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            w = envelope(r)["warnings"]
+            self.assertEqual([(x["source"], x["pointer"]) for x in w], [(path, "/vehicle/mass_kg")])
+            self.assertEqual(r.stderr, "")  # with --json, in the envelope only
+            r = run("perf", path)
+            self.assertIn("powertrain: warning: %s: /vehicle/mass_kg: 1.2 kg" % path, r.stderr)
+
+
+class TestListAndSimFiles(unittest.TestCase):
+    def test_list_by_kind(self):
+        r = run("list", "engine")
+        self.assertEqual(r.returncode, 0)
+        rows = [l.split()[0] for l in r.stdout.splitlines()[1:] if l and not l.startswith(" ") and "built-in" not in l]
+        self.assertTrue(rows and all(k == "engine" for k in rows), rows)
+        j = result(run("list", "engine", "--json"))
+        self.assertEqual({e["kind"] for e in j["builtins"]}, {"engine"})
+        everything = result(run("list", "--json"))["builtins"]
+        self.assertEqual(len(j["builtins"]), sum(1 for e in everything if e["kind"] == "engine"))
+        self.assertFalse(any(e["summary"].endswith("...") for e in everything))  # summaries in full
+        r = run("list", "steam")
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("no built-in entries of kind 'steam'", r.stderr)
+
+    def test_sim_csv_and_svg(self):
+        with tempfile.TemporaryDirectory() as d:
+            csv, svg = os.path.join(d, "s.csv"), os.path.join(d, "s.svg")
+            r = run("sim", "paper000_hev", "--cycle", "UDDS", "--dt", "0.05", "--csv", csv, "--svg", svg, "--json")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            res = result(r)
+            with open(csv) as f:
+                rows = [l.split(",") for l in f.read().splitlines()]
+            head = rows[0]
+            self.assertEqual(head[:3], ["time_s", "speed_m_s", "accel_m_s2"])
+            t = [float(x[head.index("time_s")]) for x in rows[1:]]
+            self.assertAlmostEqual(t[1] - t[0], 0.1, delta=1e-9)       # a row every 0.1 s
+            self.assertAlmostEqual(t[-1], res["duration_s"], delta=0.1)
+            last = rows[-1]
+            self.assertAlmostEqual(float(last[head.index("distance_m")]), res["distance_m"], delta=1e-6 * res["distance_m"])
+            self.assertAlmostEqual(float(last[head.index("fuel_used_g")]), res["fuel_g"], delta=1e-6 * res["fuel_g"])
+            self.assertAlmostEqual(float(last[head.index("soc")]), res["soc_final"], delta=1e-9)
+            with open(svg) as f:
+                self.assertTrue(f.read().startswith("<svg"))
+
+
+class TestCliDocs(unittest.TestCase):
+    """docs/cli.md documents every command, every option in the usage texts,
+    and every key the commands print (docs/json.md holds the library's
+    reports: the performance report, the study report, the control)."""
+    DOCS = os.path.join(ROOT, "docs")
+
+    def text(self, name):
+        with open(os.path.join(self.DOCS, name), encoding="utf-8") as f:
+            return f.read()
+
+    def keys(self, obj, out):
+        if isinstance(obj, dict):
+            for k, v in obj.items():
+                out.add(k)
+                self.keys(v, out)
+        elif isinstance(obj, list):
+            for v in obj:
+                self.keys(v, out)
+        return out
+
+    def test_every_key_documented(self):
+        documented = self.text("cli.md") + self.text("json.md")
+        P2 = os.path.join(ROOT, "tests", "data", "powertrains", "p2_simple.json")
+        runs = [("list", "cycle"), ("check", "UDDS"), ("perf", "paper000_hev"),
+                ("sim", P2, "--cycle", "UDDS", "--dt", "0.1"), ("cycle", P2, "--cycle", "UDDS"),
+                ("cycle", "paper000_ev", "--cycle", "UDDS", "--range"),
+                ("dp", P2, "--cycle", "UDDS", "--soc-points", "21", "--trajectory"),
+                ("dp", P2, "--cycle", "UDDS", "--soc-points", "21", "--ecms"), ("--version",), ()]
+        missing = set()
+        for args in runs:
+            j = envelope(run(*args, "--json"))
+            for k in self.keys(j, set()):
+                if "`%s`" % k not in documented and not k.startswith("--"):
+                    missing.add((args[0] if args else "demo", k))
+        self.assertEqual(sorted(missing), [])
+
+    def test_every_command_and_option_documented(self):
+        cli = self.text("cli.md")
+        for cmd in ("list", "check", "show", "perf", "sim", "cycle", "dp", "sweep", "spec"):
+            r = run(cmd, "--help")
+            self.assertIn("### `%s" % cmd, cli)
+            for opt in set(__import__("re").findall(r"--[a-z][a-z0-9-]*", r.stdout)) - {"--json", "--help"}:
+                self.assertIn("`%s" % opt, cli, (cmd, opt))

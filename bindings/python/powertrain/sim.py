@@ -24,7 +24,7 @@ from .cycle import Cycle
 from .powertrain_ import Powertrain
 
 PHASES = ["created", "setup", "initialised", "stepping", "terminated"]
-_SUMMARY = ["fuel_kg", "speed_rms_error_kmh", "speed_max_error_kmh", "distance_m", "final_soc",
+_SUMMARY = ["fuel_kg", "speed_rms_error_kmh", "speed_max_error_kmh", "distance_m", "soc_final",
             "fuel_tank_empty", "duration_s", "steps"]
 _OUT_COUNT = 23
 

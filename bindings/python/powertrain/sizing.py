@@ -12,7 +12,7 @@ the parameter sensitivity. Every function returns plain dicts.
     print(c["hf"], c["engine_power_w"] + c["motor_power_w"])
 
 A point dict has the keys of FIELDS (flags as an int, plus "flag_names"
-and "mode_steps"); fuel_g, fuel_l_100km and soc_final are None where the
+and "mode_steps"); fuel_g, fuel_l_per_100km and soc_final are None where the
 DP is infeasible. The sweep also runs on any executor through
 powertrain.sweep.run with tasks {"kind": "dp", ...} (see dp_task()).
 """
@@ -28,7 +28,7 @@ PARAMS = {"total_power_w": 0, "soc_points": 1, "split_points": 2, "soc_initial":
           "performance_excludes": 5}
 FIELDS = [
     "displacement_factor", "hf", "engine_power_w", "motor_power_w", "motor_torque_factor", "battery_capacity_ah",
-    "displacement_m3", "fuel_g", "fuel_l_100km", "soc_final", "flags", "top_speed_m_s", "max_grade", "dp_status",
+    "displacement_m3", "fuel_g", "fuel_l_per_100km", "soc_final", "flags", "top_speed_m_s", "max_grade", "dp_status",
     "infeasible_stage", "infeasible_reason", "distance_m", "dp_time_s",
 ]
 MODES = ["standstill", "engine_only", "motor_only", "hybrid", "charging", "regen", "braking"]
@@ -100,7 +100,7 @@ def _point(v, dp=True):
     for i, k in enumerate(FIELDS):
         d[k] = int(v[i]) if k in _INTS else v[i]
     if d["flags"] & 1 or not dp:  # no DP result: no fuel
-        for k in ("fuel_g", "fuel_l_100km", "soc_final"):
+        for k in ("fuel_g", "fuel_l_per_100km", "soc_final"):
             d[k] = None
     d["flag_names"] = [name for bit, name in sorted(FLAGS.items()) if d["flags"] & bit]
     d["mode_steps"] = {m: int(v[18 + i]) for i, m in enumerate(MODES)}

@@ -47,7 +47,7 @@ def main(argv):
     lines.append("")
     lines.append("const pt_builtin_entry pt_builtin_entries[] = {")
     for i, (kind, name, summary, raw) in enumerate(entries):
-        short = summary if len(summary) <= 200 else summary[:197] + "..."
+        short = summary  # the whole description: `powertrain list` shows it in full
         lines.append("    {%s, %s, %s, text_%d, %d}," % (c_string(kind), c_string(name), c_string(short), i, len(raw)))
     if not entries:
         lines.append("    {0, 0, 0, 0, 0},")
