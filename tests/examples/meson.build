@@ -48,3 +48,21 @@ test('sweep_dask_example', pt_example_python,
   env: pt_sweep_env, depends: libpowertrain,
   suite: 'examples', timeout: 300, is_parallel: false)
 endif
+
+# Every code block of the README and docs/ compiles and runs (tests/docs)
+pt_docs_env = environment()
+pt_docs_env.set('PT_CLI', powertrain_cli.full_path())
+pt_docs_env.set('PT_LIBRARY', libpowertrain.full_path())
+pt_docs_env.set('PT_SOURCE_ROOT', meson.project_source_root())
+pt_docs_env.set('PT_BUILD_INCLUDE', meson.project_build_root() / 'include')
+pt_docs_env.set('PT_CC', ' '.join(meson.get_compiler('c').cmd_array()))
+pt_docs_env.set('PYTHONPATH', meson.project_source_root() / 'bindings/python')
+pt_docs_env.set('PYTHONDONTWRITEBYTECODE', '1')
+if get_option('python_tests')
+test('doc_snippets', python3,
+  args: ['-m', 'unittest', '-v', 'test_snippets'],
+  workdir: meson.project_source_root() / 'tests/docs',
+  env: pt_docs_env,
+  depends: [powertrain_cli, libpowertrain],
+  suite: 'examples', timeout: 600)
+endif
