@@ -66,3 +66,12 @@ test('doc_snippets', python3,
   depends: [powertrain_cli, libpowertrain],
   suite: 'examples', timeout: 600)
 endif
+
+# The Python tutorial (examples/python/tutorial.py) runs as written, its charts
+# into the build folder when matplotlib is there
+if get_option('python_tests')
+test('tutorial', pt_example_python,
+  args: [meson.project_source_root() / 'examples/python/tutorial.py', '--plots', meson.current_build_dir() / 'tutorial'],
+  env: pt_sweep_env, depends: libpowertrain,
+  suite: 'examples', timeout: 300)
+endif

@@ -28,6 +28,7 @@ pt_python_tests = [
   'test_sizing',
   'test_spec',
   'test_ownership',
+  'test_results',
 ]
 if get_option('python_tests')
   foreach pyname, py : pt_pythons

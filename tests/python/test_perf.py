@@ -123,7 +123,7 @@ class TestPlanetary(unittest.TestCase):
         k, rm, ro, r, v = 2.546, 8.0, 4.0, 0.26, 1.0
         wm = k * rm * ro * v / r
         f, lim = self.p.max_tractive_force("electric", 1, v)
-        self.assertEqual(lim, 0)
+        self.assertEqual(lim, "full_load")
         self.assertAlmostEqual(f, 2 * ro * k * rm * motor.max_torque(wm) / r, delta=1e-9 * f)
         # the operating point at that force is feasible with the carrier locked (u = -2),
         # 3 % more is not: the demand set through the acceleration, F = F_road + m_eq a

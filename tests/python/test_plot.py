@@ -24,6 +24,19 @@ class TestPlot(unittest.TestCase):
         self.written(pp.traction(v, [[4000 - 10 * x for x in v], [2000 - 4 * x for x in v]], [200 + 0.3 * x * x for x in v]),
                      "traction.png")
 
+    def test_traction_per_gear_axes(self):
+        """Each gear over its own speed range (issue 19 item 11): gear 1 ends at its own limit."""
+        p = powertrain.Powertrain.builtin("paper000_ev")
+        ax = pp.traction_of(p, "electric", points=41)
+        lines = ax.get_lines()
+        c1 = p.curve("electric", "tractive_force", gear=1, points=41)
+        self.assertAlmostEqual(max(lines[0].get_xdata()), 3.6 * max(c1.speed_m_s), delta=1e-9)
+        self.assertLess(max(lines[0].get_xdata()), max(lines[1].get_xdata()))  # not stretched to gear 2's
+        self.assertEqual(list(lines[0].get_ydata()), list(c1.value))
+        self.written(ax, "traction_of.png")
+        with self.assertRaises(ValueError):
+            pp.traction([[0, 10], [0, 10, 20]], [[1, 2], [1, 2]], [0, 1, 2])
+
     def test_cycle_with_modes(self):
         t = list(range(100))
         speed = [min(50, i) for i in t]

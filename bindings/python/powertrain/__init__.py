@@ -22,7 +22,7 @@ from .powertrain_ import Powertrain
 from .sim import Sim
 from .backward import BackwardSimulation
 from .dpmodel import PowertrainDP, ecms, optimal_dp
-from . import sizing
+from . import results, sizing
 from .spec import powertrain_from_spec, spec_to_powertrain
 
 __version__ = _lib.pt_version_string().decode()

@@ -19,6 +19,7 @@ from ._native import check as _check, lib, BackwardHandle
 from .core import _Handle
 from .cycle import Cycle
 from .powertrain_ import Powertrain
+from .results import Range, Table
 
 CHARGE_SUSTAINING = 1
 
@@ -84,7 +85,7 @@ class BackwardSimulation(_Handle):
         reps = ctypes.c_int32()
         _check(lib.pt_backward_range(ctypes.byref(out), ctypes.byref(reps), self._h, h,
                                      -1.0 if soc0 is None else float(soc0)))
-        return out.value, reps.value
+        return Range(out.value, reps.value)
 
     def gear_strategy(self):
         """The gear choice that ran: "shift_map", "engine_speed_rule", ..., or "least_fuel" (an ideal bound)."""
@@ -110,8 +111,12 @@ class BackwardSimulation(_Handle):
         return to_result(buf)
 
     def channels(self):
-        """Every channel: a dict name -> array."""
-        return {name: self.channel(name) for name in CHANNELS}
+        """Every channel: a Table (a dict name -> array, one value per step, with to_pandas())."""
+        return Table({name: self.channel(name) for name in CHANNELS})
+
+    def to_pandas(self):
+        """The last run's channels as a pandas DataFrame (one row per step)."""
+        return self.channels().to_pandas()
 
     def to_csv(self):
         return _text(lib.pt_backward_to_csv, self._h)

@@ -4,6 +4,7 @@ import ctypes
 from ._arrays import to_result
 from ._native import call_text, check as _check, doubles, lib, BatteryHandle
 from .core import Component
+from .results import Flagged, OpenCircuit, PowerLimits
 
 _PARAMS = {"capacity_ah": 0, "coulombic_efficiency": 1, "soc_min": 2, "soc_max": 3, "min_voltage_v": 4,
            "max_voltage_v": 5, "max_discharge_current_a": 6, "max_charge_current_a": 7,
@@ -41,14 +42,14 @@ class Battery(Component):
         return v.value
 
     def open_circuit(self, soc):
-        """(Voc, R_dis, R_chg) of the pack at an SOC."""
+        """OpenCircuit(voltage_v, resistance_discharge_ohm, resistance_charge_ohm) of the pack at an SOC."""
         v, rd, rc = ctypes.c_double(), ctypes.c_double(), ctypes.c_double()
         _check(lib.pt_battery_open_circuit(ctypes.byref(v), ctypes.byref(rd), ctypes.byref(rc), self._h, float(soc)))
-        return v.value, rd.value, rc.value
+        return OpenCircuit(v.value, rd.value, rc.value)
 
     def current(self, soc, power, strict=True):
         """Current (A) for a terminal power (W) at an SOC (eq. 11). With
-        strict=False the sequence form returns (currents, flags)."""
+        strict=False the sequence form returns Flagged(values, flags)."""
         if _scalar(soc) and _scalar(power):
             v = ctypes.c_double()
             _check(lib.pt_battery_current(ctypes.byref(v), self._h, float(soc), float(power)))
@@ -63,7 +64,7 @@ class Battery(Component):
             return to_result(out)
         if code not in (0, -5, -9):
             _check(code)
-        return to_result(out), list(flags)
+        return Flagged(to_result(out), list(flags))
 
     def terminal_voltage(self, soc, current):
         """V = Voc - R I at an SOC (or SOCs) and current(s)."""
@@ -90,15 +91,15 @@ class Battery(Component):
         return to_result(out)
 
     def power_limits(self, soc):
-        """(largest discharge power >= 0, largest charge power <= 0) at an SOC or SOCs."""
+        """PowerLimits(discharge_w >= 0, charge_w <= 0): the largest powers at an SOC or SOCs."""
         if _scalar(soc):
             hi, lo = ctypes.c_double(), ctypes.c_double()
             _check(lib.pt_battery_power_limits(ctypes.byref(hi), ctypes.byref(lo), self._h, float(soc)))
-            return hi.value, lo.value
+            return PowerLimits(hi.value, lo.value)
         ss = doubles(soc)
         hi, lo = (ctypes.c_double * len(ss))(), (ctypes.c_double * len(ss))()
         _check(lib.pt_battery_power_limits_array(hi, lo, self._h, ss, len(ss)))
-        return to_result(hi), to_result(lo)
+        return PowerLimits(to_result(hi), to_result(lo))
 
     def energy(self, soc_from, soc_to):
         """Open-circuit energy (J) between two SOCs."""

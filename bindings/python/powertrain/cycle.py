@@ -11,6 +11,8 @@ import os
 from ._arrays import to_result
 from ._native import call_text, check as _check, doubles, lib, CycleHandle
 from .core import _Handle
+from .results import CycleSample, CycleStep, Table
+from ._errors import NotFoundError
 
 # pt_cycle_figure_id
 _FIGURES = {
@@ -166,6 +168,21 @@ class Cycle(_Handle):
         _check(lib.pt_cycle_column(buf, n, ctypes.byref(needed), self._h, _COLUMNS[name]))
         return to_result(buf[:needed.value] if needed.value != n else buf)
 
+    def samples(self):
+        """The per-sample columns the cycle has (time_s, speed_m_s, grade, and gear,
+        turn_radius_m, terrain when given) as a Table (to_pandas())."""
+        cols = {}
+        for name in ("time_s", "speed_m_s", "grade", "gear", "turn_radius_m", "terrain"):
+            try:
+                cols[name] = self.column(name)
+            except NotFoundError:
+                pass
+        return Table(cols)
+
+    def to_pandas(self):
+        """samples() as a pandas DataFrame."""
+        return self.samples().to_pandas()
+
     @property
     def time_s(self):
         return self.column("time_s")
@@ -187,16 +204,16 @@ class Cycle(_Handle):
         return self.column("mean_speed_m_s")
 
     def sample(self, k):
-        """(time_s, speed_m_s, grade) of sample k."""
+        """CycleSample(time_s, speed_m_s, grade) of sample k."""
         t, v, g = ctypes.c_double(), ctypes.c_double(), ctypes.c_double()
         _check(lib.pt_cycle_sample(ctypes.byref(t), ctypes.byref(v), ctypes.byref(g), self._h, int(k)))
-        return t.value, v.value, g.value
+        return CycleSample(t.value, v.value, g.value)
 
     def step(self, k):
-        """(mean speed m/s, acceleration m/s^2, mean grade) of step k = [t_k, t_k+1]."""
+        """CycleStep(speed_m_s, accel_m_s2, grade): the means over step k = [t_k, t_k+1]."""
         v, a, g = ctypes.c_double(), ctypes.c_double(), ctypes.c_double()
         _check(lib.pt_cycle_step(ctypes.byref(v), ctypes.byref(a), ctypes.byref(g), self._h, int(k)))
-        return v.value, a.value, g.value
+        return CycleStep(v.value, a.value, g.value)
 
     def speed_at(self, time_s):
         v = ctypes.c_double()

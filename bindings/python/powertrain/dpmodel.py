@@ -27,6 +27,7 @@ from ._native import PROGRESS_FN, CallbackGuard, check as _check, lib, DpmodelHa
 from .core import _Handle
 from .cycle import Cycle
 from .powertrain_ import Powertrain
+from .results import OP_REASONS, Infeasibility, Table
 
 PARAMS = {
     "soc_points": 1, "soc_min": 2, "soc_max": 3, "soc_initial": 4, "soc0": 4, "final_min": 5, "final_max": 6,
@@ -53,8 +54,7 @@ CHANNELS = [
     "brake_torque_nm", "clutch_loss_w", "engine_on", "mode", "infeasible",
 ]
 MODES = ["standstill", "engine_only", "motor_only", "hybrid", "charging", "regen", "braking"]
-REASONS = ["feasible", "engine_torque_limit", "engine_speed_limit", "motor_torque_limit", "motor_speed_limit",
-           "generator_limit", "control_range", "battery_limit"]
+REASONS = OP_REASONS
 
 
 def _powertrain(vehicle):
@@ -156,16 +156,16 @@ class PowertrainDP(_Handle):
         n = r["stages"] + 1
         for name, which in SERIES.items():
             r[name] = self._series(which, n)
-        r["channels"] = {name: self._series(SERIES_OP + c, n) for c, name in enumerate(CHANNELS)}
+        r["channels"] = Table({name: self._series(SERIES_OP + c, n) for c, name in enumerate(CHANNELS)})
         r["modes"] = [MODES[int(m)] for m in r["channels"]["mode"]]
         return r
 
     def infeasibility(self):
-        """(stage, reason name) of the last infeasible run."""
+        """Infeasibility(stage, reason): the stage and the reason's name of the last infeasible run."""
         st, rs = ctypes.c_int32(), ctypes.c_int32()
         _check(lib.pt_dpmodel_infeasibility(ctypes.byref(st), ctypes.byref(rs), self._h))
         reason = REASONS[rs.value] if 0 <= rs.value < len(REASONS) else str(rs.value)
-        return st.value, reason
+        return Infeasibility(st.value, reason)
 
 
 def optimal_dp(vehicle, cycle, progress=None, **params):

@@ -12,6 +12,7 @@ import math
 from ._arrays import to_result
 from ._native import call_text, check as _check, doubles, lib
 from .core import Component
+from .results import ClutchTorque, CouplerOutput, CouplerSpeeds, CouplerSplit, EnginePoint, EnginePoints, GearEfficiency, ShaftPoint
 
 _CLUTCH_STATES = {"open": 0, "slipping": 1, "locked": 2}
 _CLUTCH_NAMES = {v: k for k, v in _CLUTCH_STATES.items()}
@@ -60,10 +61,10 @@ class Gearbox(Component):
         return r.value
 
     def efficiency(self, gear):
-        """(forward, reverse) total efficiency of a gear."""
+        """GearEfficiency(forward, reverse): the total efficiency of a gear."""
         f, r = ctypes.c_double(), ctypes.c_double()
         _check(lib.pt_gearbox_efficiency(ctypes.byref(f), ctypes.byref(r), self._h, gear))
-        return f.value, r.value
+        return GearEfficiency(f.value, r.value)
 
     def inertia(self, gear):
         """Inertia at the input shaft in a gear, kg m^2."""
@@ -75,11 +76,11 @@ class Gearbox(Component):
         if isinstance(gear, int) and _is_num(w) and _is_num(t):
             a, b = ctypes.c_double(), ctypes.c_double()
             _check(scalar_fn(ctypes.byref(a), ctypes.byref(b), self._h, gear, float(w), float(t)))
-            return a.value, b.value
+            return ShaftPoint(a.value, b.value)
         n = _length(gear, w, t) if not isinstance(gear, int) else _length(w, t)
         oa, ob = (ctypes.c_double * n)(), (ctypes.c_double * n)()
         _check(array_fn(oa, ob, self._h, _iarr(gear, n), _darr(w, n), _darr(t, n), n))
-        return to_result(oa), to_result(ob)
+        return ShaftPoint(to_result(oa), to_result(ob))
 
     def input(self, gear, w_out, t_out):
         """(w_in, t_in) for an output speed and torque (backward direction)."""
@@ -117,14 +118,14 @@ class Clutch(Component):
         return j.value
 
     def torque(self, state, engagement, t_in, w_in, w_out):
-        """(t_friction, t_out, new_state) for the state before the call."""
+        """ClutchTorque(friction_torque_nm, output_torque_nm, state): the new state for the state before the call."""
         if state not in _CLUTCH_STATES:
             raise ValueError("state must be one of %s" % ", ".join(_CLUTCH_STATES))
         t, to, st = ctypes.c_double(), ctypes.c_double(), ctypes.c_int32()
         _check(lib.pt_clutch_torque(ctypes.byref(t), ctypes.byref(to), ctypes.byref(st), self._h,
                                     _CLUTCH_STATES[state], float(engagement), float(t_in), float(w_in),
                                     float(w_out)))
-        return t.value, to.value, _CLUTCH_NAMES[st.value]
+        return ClutchTorque(t.value, to.value, _CLUTCH_NAMES[st.value])
 
     def slip_loss(self, t_friction, slip):
         """Friction power T * slip, W."""
@@ -141,31 +142,31 @@ class Coupler(Component):
     _free = staticmethod(lib.pt_coupler_free)
 
     def output(self, t1, w1, t2, w2):
-        """(t3, w3) from the two inputs."""
+        """CouplerOutput(torque_nm, speed_rad_s) from the two inputs."""
         t3, w3 = ctypes.c_double(), ctypes.c_double()
         _check(lib.pt_coupler_output(ctypes.byref(t3), ctypes.byref(w3), self._h, float(t1), float(w1),
                                      float(t2), float(w2)))
-        return t3.value, w3.value
+        return CouplerOutput(t3.value, w3.value)
 
     def input_speeds(self, w3):
-        """(w1, w2) for an output speed."""
+        """CouplerSpeeds(input1_rad_s, input2_rad_s) for an output speed."""
         w1, w2 = ctypes.c_double(), ctypes.c_double()
         _check(lib.pt_coupler_input_speeds(ctypes.byref(w1), ctypes.byref(w2), self._h, float(w3)))
-        return w1.value, w2.value
+        return CouplerSpeeds(w1.value, w2.value)
 
     def split(self, t3, w3, share2):
-        """(t1, t2) delivering t3 at w3 with the share share2 through input 2;
+        """CouplerSplit(input1_torque_nm, input2_torque_nm) delivering t3 at w3 with the share share2 through input 2;
         share2 may be a sequence (returns arrays)."""
         if _is_num(share2):
             t1, t2 = ctypes.c_double(), ctypes.c_double()
             _check(lib.pt_coupler_split(ctypes.byref(t1), ctypes.byref(t2), self._h, float(t3), float(w3),
                                         float(share2)))
-            return t1.value, t2.value
+            return CouplerSplit(t1.value, t2.value)
         s = doubles(share2)
         n = len(s)
         o1, o2 = (ctypes.c_double * n)(), (ctypes.c_double * n)()
         _check(lib.pt_coupler_split_array(o1, o2, self._h, float(t3), float(w3), s, n))
-        return to_result(o1), to_result(o2)
+        return CouplerSplit(to_result(o1), to_result(o2))
 
     def split_t2(self, t3, w3, t2):
         """t1 that, with input 2 giving t2, delivers t3 at w3."""
@@ -207,14 +208,14 @@ class Planetary(Component):
         _check(lib.pt_planetary_check_speeds(self._h, float(sun), float(carrier), float(ring)))
 
     def engine_point(self, w_out, t_out, w_motor):
-        """(w_engine, t_engine, t_motor) for the output demand and a motor
-        speed. A sequence of motor speeds returns arrays plus a list of
-        feasibility flags (4-tuple) and never raises for a speed limit."""
+        """EnginePoint(engine_speed_rad_s, engine_torque_nm, motor_torque_nm) for the
+        output demand and a motor speed. A sequence of motor speeds returns
+        EnginePoints (arrays plus `feasible` flags) and never raises for a speed limit."""
         if _is_num(w_motor):
             we, te, tm = ctypes.c_double(), ctypes.c_double(), ctypes.c_double()
             _check(lib.pt_planetary_engine_point(ctypes.byref(we), ctypes.byref(te), ctypes.byref(tm), self._h,
                                                  float(w_out), float(t_out), float(w_motor)))
-            return we.value, te.value, tm.value
+            return EnginePoint(we.value, te.value, tm.value)
         wm = doubles(w_motor)
         n = len(wm)
         we, te, tm = (ctypes.c_double * n)(), (ctypes.c_double * n)(), (ctypes.c_double * n)()
@@ -223,4 +224,4 @@ class Planetary(Component):
         finite = math.isfinite(w_out) and math.isfinite(t_out) and all(math.isfinite(v) for v in wm)
         if code != 0 and not (code == -5 and finite):
             _check(code)  # raise for anything but a speed-limit report (PT_E_RANGE)
-        return to_result(we), to_result(te), to_result(tm), [bool(v) for v in ok]
+        return EnginePoints(to_result(we), to_result(te), to_result(tm), [bool(v) for v in ok])

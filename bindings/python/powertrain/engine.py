@@ -15,6 +15,7 @@ import ctypes
 from ._arrays import to_result
 from ._native import call_text, check as _check, doubles, lib, EngineHandle
 from .core import Component
+from .results import OptimalPoint, RatedPower, WillansFit
 
 _MODELS = {0: "map", 1: "willans"}
 
@@ -39,10 +40,10 @@ class Engine(Component):
         return _MODELS[m.value]
 
     def rated_power(self):
-        """(rated power W, speed rad/s)."""
+        """RatedPower(power_w, speed_rad_s)."""
         p, w = ctypes.c_double(), ctypes.c_double()
         _check(lib.pt_engine_rated_power(ctypes.byref(p), ctypes.byref(w), self._h))
-        return p.value, w.value
+        return RatedPower(p.value, w.value)
 
     def speed_limits(self):
         """dict of stall, min_running, idle and max speed, rad/s."""
@@ -114,11 +115,11 @@ class Engine(Component):
         return self._point_query(lib.pt_engine_efficiency, lib.pt_engine_efficiency_array, speed, torque)
 
     def optimal_point(self, power):
-        """(speed rad/s, torque N*m, fuel g/s) of the best-efficiency point at a power, W."""
+        """OptimalPoint(speed_rad_s, torque_nm, fuel_rate_g_s) of the best-efficiency point at a power, W."""
         w, t, f = ctypes.c_double(), ctypes.c_double(), ctypes.c_double()
         _check(lib.pt_engine_optimal_point(ctypes.byref(w), ctypes.byref(t), ctypes.byref(f), self._h,
                                            float(power)))
-        return w.value, t.value, f.value
+        return OptimalPoint(w.value, t.value, f.value)
 
     def optimal_line(self):
         """The precomputed optimal operating line: dict of power_w, speed_rad_s,
@@ -170,10 +171,10 @@ class Engine(Component):
         return self._new(lib.pt_engine_scale_bore_to_stroke, float(ratio))
 
     def fit_willans(self, stroke_m, cylinders, displacement_m3=0.0):
-        """Least-squares Willans fit of this map engine: (Engine, rms g/s, relative rms).
+        """Least-squares Willans fit of this map engine: WillansFit(engine, rms_error_g_s, relative_rms_error).
         displacement_m3 <= 0 uses the map's."""
         out = EngineHandle()
         rms, rel = ctypes.c_double(), ctypes.c_double()
         _check(lib.pt_engine_fit_willans(ctypes.byref(out), ctypes.byref(rms), ctypes.byref(rel), self._h,
                                          float(displacement_m3), float(stroke_m), int(cylinders)))
-        return Engine._wrap(out), rms.value, rel.value
+        return WillansFit(Engine._wrap(out), rms.value, rel.value)

@@ -4,6 +4,7 @@ import ctypes
 from ._arrays import to_result
 from ._native import call_text, check as _check, doubles, lib, MotorHandle
 from .core import Component
+from .results import Flagged
 
 _ENVELOPES = {"peak": 0, "continuous": 1}
 _PARAMS = {"max_speed_rad_s": 0, "peak_torque_nm": 1, "continuous_torque_nm": 2, "peak_power_w": 3,
@@ -77,7 +78,7 @@ class Motor(Component):
 
     def electric_power(self, speed, torque, envelope="peak", strict=True):
         """P_el at (speed, torque). With strict=False the sequence form returns
-        (powers, flags) instead of raising for points outside the envelope."""
+        Flagged(values, flags) instead of raising for points outside the envelope."""
         e = _env(envelope)
         if _scalar(speed) and _scalar(torque):
             v = ctypes.c_double()
@@ -91,7 +92,7 @@ class Motor(Component):
             return to_result(out)
         if code not in (0, -5, -9):  # PT_E_RANGE / PT_E_INFEASIBLE are reported in flags
             _check(code)
-        return to_result(out), list(flags)
+        return Flagged(to_result(out), list(flags))
 
     def torque_from_power(self, speed, power, envelope="peak"):
         """The shaft torque that draws `power` W from the bus at `speed`."""

@@ -43,15 +43,51 @@ def save(ax, path, dpi=120):
     _plt.close(fig)
 
 
-def traction(speeds_kmh, forces_by_gear, resistance_n, ax=None, title="Driving force and resistance"):
+def _is_axis_per_gear(speeds, n_gears):
+    """speeds is one axis per gear (as Powertrain.curve gives: each gear up to its own speed limit)."""
+    try:
+        return len(speeds) == n_gears and all(hasattr(a, "__len__") for a in speeds)
+    except TypeError:
+        return False
+
+
+def traction(speeds_kmh, forces_by_gear, resistance_n, ax=None, title="Driving force and resistance",
+             resistance_speeds_kmh=None):
     """Paper 000's driving force-resistance balance chart: one curve per gear
-    (``forces_by_gear[g][i]`` N at ``speeds_kmh[i]``) and the road load."""
+    and the road load. ``speeds_kmh`` is one speed axis for every gear, or one
+    axis per gear (``speeds_kmh[g][i]`` km/h for ``forces_by_gear[g][i]`` N,
+    as ``Powertrain.curve`` returns them); the road load is drawn over
+    ``resistance_speeds_kmh`` (default: the shared axis, or the longest
+    gear's). A curve whose length differs from its axis is refused."""
     ax = _axes(ax, title, "speed (km/h)", "force (N)")
-    for g, forces in enumerate(forces_by_gear):
-        ax.plot(speeds_kmh, forces, label="gear %d" % (g + 1))
-    ax.plot(speeds_kmh, resistance_n, "k--", label="resistance")
+    per_gear = _is_axis_per_gear(speeds_kmh, len(forces_by_gear)) and not all(
+        isinstance(x, (int, float)) for x in speeds_kmh)
+    axes = list(speeds_kmh) if per_gear else [speeds_kmh] * len(forces_by_gear)
+    for g, (x, forces) in enumerate(zip(axes, forces_by_gear)):
+        if len(x) != len(forces):
+            raise ValueError("gear %d: %d forces for %d speeds" % (g + 1, len(forces), len(x)))
+        ax.plot(x, forces, label="gear %d" % (g + 1))
+    if resistance_speeds_kmh is None:
+        resistance_speeds_kmh = max(axes, key=lambda a: max(a)) if per_gear else speeds_kmh
+    if len(resistance_speeds_kmh) != len(resistance_n):
+        raise ValueError("resistance: %d forces for %d speeds" % (len(resistance_n), len(resistance_speeds_kmh)))
+    ax.plot(resistance_speeds_kmh, resistance_n, "k--", label="resistance")
     ax.legend()
     return ax
+
+
+def traction_of(powertrain, mode, points=101, ax=None, title=None):
+    """The traction chart of a Powertrain in a drive mode, straight from its
+    curves: each gear's full-load force over that gear's own speed range and
+    the road load up to the top gear's limit (the library's numbers: the
+    same as ``powertrain perf --svg``)."""
+    gears = powertrain.info()["gears"]
+    curves = [powertrain.curve(mode, "tractive_force", gear=g, points=points) for g in range(1, gears + 1)]
+    road = powertrain.curve(mode, "road_load", gear=gears, points=points)
+    kmh = lambda xs: [3.6 * x for x in xs]
+    return traction([kmh(c.speed_m_s) for c in curves], [list(c.value) for c in curves], list(road.value), ax=ax,
+                    title=title or "Driving force and resistance, %s mode" % mode,
+                    resistance_speeds_kmh=kmh(road.speed_m_s))
 
 
 def curve(x, ys, labels, xlabel, ylabel, title, ax=None):
@@ -66,24 +102,30 @@ def curve(x, ys, labels, xlabel, ylabel, title, ax=None):
 
 def cycle(time_s, speed_kmh, soc=None, modes=None, ax=None, title="Drive cycle"):
     """Speed over a cycle with the operating modes as coloured bands and the
-    SOC on a second axis (paper 002 Fig. 9-10)."""
+    SOC on its own axis (paper 002 Fig. 9-10). The legend, below the plot,
+    names only the modes that occur (a BEV's lists no engine modes)."""
     ax = _axes(ax, title, "time (s)", "speed (km/h)")
+    handles = []
     if modes is not None:
-        start = 0
+        from matplotlib.patches import Patch
+        seen, start = set(), 0
         for i in range(1, len(modes) + 1):
             if i == len(modes) or modes[i] != modes[start]:
                 m = int(modes[start])
                 if 0 < m < len(MODE_COLOURS):
                     ax.axvspan(time_s[start], time_s[min(i, len(time_s) - 1)], color=MODE_COLOURS[m], alpha=0.3, lw=0)
+                    seen.add(m)
                 start = i
-        from matplotlib.patches import Patch
-        handles = [Patch(color=MODE_COLOURS[m], alpha=0.3, label=MODE_NAMES[m]) for m in range(1, len(MODE_NAMES))]
-        ax.legend(handles=handles, loc="upper left", fontsize=8)
-    ax.plot(time_s, speed_kmh, "k", lw=1)
+        handles = [Patch(color=MODE_COLOURS[m], alpha=0.3, label=MODE_NAMES[m]) for m in sorted(seen)]
+    (line,) = ax.plot(time_s, speed_kmh, "k", lw=1, label="speed")
+    handles.insert(0, line)
     if soc is not None:
         ax2 = ax.twinx()
-        ax2.plot(time_s[:len(soc)], soc, "tab:purple", lw=1.2)
+        (s,) = ax2.plot(time_s[:len(soc)], soc, "tab:purple", lw=1.2, label="SOC (right axis)")
         ax2.set_ylabel("SOC")
+        handles.insert(1, s)
+    ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=min(len(handles), 5),
+              fontsize=8, frameon=False)
     return ax
 
 

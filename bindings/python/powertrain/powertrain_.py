@@ -13,6 +13,7 @@ from ._arrays import to_result
 from ._native import (call_text, check as _check, lib, BatteryHandle, EngineHandle, GearboxHandle, MotorHandle,
                       VehicleHandle)
 from .core import Component
+from .results import OP_REASONS, Curve, TargetsCheck, TractiveForce
 
 ARCHITECTURES = {0: "bev", 1: "conventional", 2: "torque_coupled", 3: "p2", 4: "series", 5: "planetary"}
 MODES = {"electric": 0, "engine": 1, "hybrid": 2}
@@ -99,11 +100,13 @@ class Powertrain(Component):
         return d
 
     def max_tractive_force(self, mode, gear, speed):
-        """(force N, limit code) at full load in a drive mode and gear."""
+        """TractiveForce(force_n, limit) at full load in a drive mode and gear; limit names what bounds
+        it: "full_load" (the sources' full-load torque) or the speed limit reached beyond
+        the top speed ("engine_speed_limit", "motor_speed_limit": pt_op_reason)."""
         f, lim = ctypes.c_double(), ctypes.c_int32()
         _check(lib.pt_powertrain_max_tractive_force(ctypes.byref(f), ctypes.byref(lim), self._h, _mode(mode),
                                                     int(gear), float(speed)))
-        return f.value, lim.value
+        return TractiveForce(f.value, "full_load" if lim.value == 0 else OP_REASONS[lim.value])
 
     # ---- performance (perf.h) -------------------------------------------------
 
@@ -153,14 +156,15 @@ class Powertrain(Component):
         return m.value
 
     def curve(self, mode, kind, gear=0, points=101, ignore_adhesion=False):
-        """(speeds, values) arrays of a curve: "tractive_force", "road_load", "dynamic_factor",
-        "acceleration" or "grade_angle" (degrees); gear 0 is the best gear."""
+        """Curve(speed_m_s, value) arrays of a curve: "tractive_force", "road_load",
+        "dynamic_factor", "acceleration" or "grade_angle" (degrees); gear 0 is the best gear.
+        Each gear has its own speed axis (up to that gear's speed limit)."""
         if kind not in CURVES:
             raise ValueError("unknown curve %r (expected one of %s)" % (kind, ", ".join(CURVES)))
         sp, val = (ctypes.c_double * points)(), (ctypes.c_double * points)()
         _check(lib.pt_perf_curve(sp, val, points, None, self._h, _mode(mode), CURVES[kind], int(gear), int(points),
                                  _flags(ignore_adhesion)))
-        return to_result(sp), to_result(val)
+        return Curve(to_result(sp), to_result(val))
 
     def match(self):
         """Paper 000's component matching against the file's targets, as a dict."""
@@ -177,8 +181,8 @@ class Powertrain(Component):
         return json.loads(text)
 
     def check_targets(self, ignore_adhesion=False):
-        """(failures, text): one line per condition of the targets check."""
+        """TargetsCheck(failures, text): one line per condition of the targets check."""
         fail = ctypes.c_int32()
         text = call_text(lambda buf, cap, needed: lib.pt_perf_check_text(
             buf, cap, needed, ctypes.byref(fail), self._h, _flags(ignore_adhesion)))
-        return fail.value, text
+        return TargetsCheck(fail.value, text)

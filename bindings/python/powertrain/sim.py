@@ -22,6 +22,7 @@ from ._native import check as _check, lib, SimHandle
 from .core import _Handle
 from .cycle import Cycle
 from .powertrain_ import Powertrain
+from .results import Table
 
 PHASES = ["created", "setup", "initialised", "stepping", "terminated"]
 _SUMMARY = ["fuel_kg", "speed_rms_error_kmh", "speed_max_error_kmh", "distance_m", "soc_final",
@@ -143,7 +144,7 @@ class Sim(_Handle):
         """Drive a cycle (a Cycle or a built-in name) with the built-in driver.
         From CREATED the simulation is set up (with `params`) and initialised
         first. Returns a dict of the summary; with `decimation` also
-        "series": {output name: values every `decimation` steps}."""
+        "series": a Table {output name: values every `decimation` steps} (to_pandas())."""
         if isinstance(cycle, (str, os.PathLike)):
             cycle = Cycle.open(cycle)
         if self.phase == "created":
@@ -172,5 +173,5 @@ class Sim(_Handle):
         if series is not None:
             n = rows.value
             flat = list(series)[:n * _OUT_COUNT]
-            out["series"] = {name: to_result(flat[k::_OUT_COUNT]) for k, name in enumerate(OUTPUTS)}
+            out["series"] = Table({name: to_result(flat[k::_OUT_COUNT]) for k, name in enumerate(OUTPUTS)})
         return out
