@@ -82,15 +82,16 @@ int cmd_fmu(const cli_opts *o, int argc, char **argv)
             rc = cli_fail(o, st, vehicle);
         } else if (o->json) {
             cli_json j;
-            cli_json_begin(&j, stdout);
-            cli_json_bool(&j, "ok", true);
+            cli_envelope_begin(&j, o->command);
             cli_json_str(&j, "vehicle", vehicle);
-            cli_json_str(&j, "fmu", out);
+            cli_json_str(&j, "output", out);
             cli_json_int(&j, "fmi_version", fmi);
             cli_json_num(&j, "step_s", step);
+            cli_envelope_result(&j);
+            cli_json_str(&j, "fmu", out);
             cli_json_int(&j, "size_bytes", stat(out, &sb) == 0 ? (long long)sb.st_size : -1);
             cli_json_num(&j, "export_s", took);
-            cli_json_end(&j);
+            cli_envelope_end(&j);
         } else {
             printf("%s: FMI %ld.0 co-simulation FMU of %s, communication step %g s, %lld bytes, written in %.3f s\n",
                    out, fmi, vehicle, step, stat(out, &sb) == 0 ? (long long)sb.st_size : -1LL, took);
