@@ -91,7 +91,8 @@ typedef enum pt_sim_input {
     PT_SIM_IN_CLUTCH = 5,       /**< "clutch": < 0 automatic (default); 0..1 engagement forced by the bench */
     PT_SIM_IN_GEAR = 6,         /**< "gear_command": <= 0 the shift strategy (default 0); 1..n the gear, a whole number (another value: PT_E_RANGE); takes effect at the next step */
     PT_SIM_IN_WHEEL_SPEED = 7,  /**< "wheel_speed_rad_s": < 0 off (default -1); >= 0 dynamometer mode: the wheel speed imposed (reached at the end of the next step), at most 200 m/s / wheel radius; not with the built-in driver */
-    PT_SIM_IN_COUNT = 8
+    PT_SIM_IN_MODE = 8,         /**< "mode_request": hybrids only: 0 the control strategy (default); 1 electric (the engine only when the motor and battery cannot meet the demand); 2 engine (running while moving, driving the wheels; the motor assists beyond its full load and charges as the strategy asks) */
+    PT_SIM_IN_COUNT = 9
 } pt_sim_input;
 
 /** Outputs (read in INITIALISED, STEPPING and TERMINATED). SI units. @since 0.1 */

@@ -26,7 +26,7 @@ static const char *const param_names[PT_SIM_P_COUNT] = {
     "driver_kff", "ev_power_w", "soc_low", "soc_high",       "charge_power_w", "brake_max_decel_m_s2",
 };
 static const char *const input_names[PT_SIM_IN_COUNT] = {
-    "accel_pedal", "brake_pedal", "grade", "target_speed_m_s", "target_accel_m_s2", "clutch", "gear_command", "wheel_speed_rad_s",
+    "accel_pedal", "brake_pedal", "grade", "target_speed_m_s", "target_accel_m_s2", "clutch", "gear_command", "wheel_speed_rad_s", "mode_request",
 };
 static const char *const output_names[PT_SIM_OUT_COUNT] = {
     "time_s",          "speed_m_s",         "accel_m_s2",      "distance_m",       "engine_speed_rad_s",
@@ -62,6 +62,7 @@ const pt_sim_var_doc pt_sim_input_docs[PT_SIM_IN_COUNT] = {
     {"", 0, "< 0: automatic clutch; 0..1: the engagement set by the bench"},
     {"", 1, "<= 0: the shift strategy chooses the gear; 1..n: the gear, from the next step"},
     {"rad/s", 0, ">= 0: dynamometer mode, this wheel speed imposed (not with the driver); < 0: off"},
+    {"", 1, "hybrids: 0 the control strategy decides; 1 electric (the engine only when the motor cannot); 2 engine on while moving"},
 };
 const pt_sim_var_doc pt_sim_output_docs[PT_SIM_OUT_COUNT] = {
     {"s", 0, "simulated time"},
@@ -430,6 +431,12 @@ static pt_status check_input(const pt_sim *sim, int id, double value)
         ok = ok && (value <= 0.0 || (value == floor(value) && value <= n_gears));
         if (!ok) snprintf(b, sizeof b, "<= 0 (the shift strategy) or a whole gear 1..%d", n_gears);
         want = b;
+        break;
+    }
+    case PT_SIM_IN_MODE: {
+        bool hybrid = sim->p->engine && sim->p->motor; /* p2, torque_coupled, series */
+        ok = ok && (value == 0.0 || (hybrid && (value == 1.0 || value == 2.0)));
+        want = hybrid ? "0 (the strategy), 1 (electric) or 2 (engine)" : "0 (this powertrain is not a hybrid)";
         break;
     }
     case PT_SIM_IN_WHEEL_SPEED: {

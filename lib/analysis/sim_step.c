@@ -236,6 +236,7 @@ pt_status pt_sim_step_(pt_sim *sim)
     bool series = p->arch == PT_ARCH_SERIES;
     bool dyno = s.input[PT_SIM_IN_WHEEL_SPEED] >= 0.0, has_driver = s.input[PT_SIM_IN_TARGET_SPEED] >= 0.0;
     int g_cmd = (int)s.input[PT_SIM_IN_GEAR] - 1; /* < 0: the shift strategy */
+    int mode_req = (int)s.input[PT_SIM_IN_MODE];   /* 0 the strategy, 1 electric, 2 engine */
     paths q = paths_of(p);
     if (dyno && has_driver)
         return pt_error(PT_E_STATE, "simulation: the built-in driver (input target_speed_m_s = %s) and the "
@@ -290,6 +291,7 @@ pt_status pt_sim_step_(pt_sim *sim)
             double tm_dem = m && driving ? pt_cp_path_in(q.s2, q.eta2, t_dem < tm_max_in ? t_dem : tm_max_in, 1.0) : 0.0;
             u_series = pt_ems_series_u(ctl, &es, p, p_wheel, charge_need(p, m, w_m, tm_dem), soc, standstill);
             want_engine = pt_ems_hold(u_series > 0.0, s.engine_on, s.engine_timer, false);
+            if (mode_req) want_engine = mode_req == 2; /* the bench's request: genset off, or on at the strategy's power */
             if (want_engine && !(u_series > 0.0)) u_series = 0.0; /* held on: idling on the line's low end */
         } else if (parallel) {
             bool ev = !standstill && pt_ems_parallel_electric(ctl, &es, s.v, p_wheel, soc);
@@ -303,6 +305,8 @@ pt_status pt_sim_step_(pt_sim *sim)
              * load) is electric driving too: the engine off, as backward has it */
             if (driving && !ev && !forced) ev = hybrid_share(sim, &es, &s, w_in, w_ec, t_dem, soc) >= 1.0;
             want_engine = pt_ems_hold(driving && (!ev || forced), s.engine_on, s.engine_timer, forced);
+            if (mode_req == 1) want_engine = driving && forced; /* electric unless the motor and battery cannot */
+            if (mode_req == 2) want_engine = driving || (s.engine_on && !standstill); /* on while moving */
         } else { /* conventional: always running, but stop-start at standstill */
             want_engine = !(p->stop_start && s.v <= 0.0 && t_dem <= 0.0);
         }
@@ -340,6 +344,7 @@ pt_status pt_sim_step_(pt_sim *sim)
             double te_max_in = engine_path_max(sim, &s, w_ec);
             if (parallel) { /* the strategy's motor share u of the input torque (u < 0 charges) */
                 double u = m ? hybrid_share(sim, &es, &s, w_in, w_ec, t_dem, soc) : 0.0;
+                if (mode_req == 2 && u > 0.0) u = 0.0; /* engine mode: the engine drives, the motor only beyond it */
                 te_in = (1.0 - u) * t_dem;
                 if (te_in > te_max_in) te_in = te_max_in;
                 tm_in = t_dem - te_in;

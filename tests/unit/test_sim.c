@@ -205,7 +205,7 @@ static void test_state_machine(void)
     CHECK_ERR(pt_sim_input_id(&id, "throttle"), PT_E_NOT_FOUND,
               "simulation: no input named \"throttle\"; the inputs are \"accel_pedal\", \"brake_pedal\", \"grade\", "
               "\"target_speed_m_s\", \"target_accel_m_s2\", \"clutch\", "
-              "\"gear_command\", \"wheel_speed_rad_s\"");
+              "\"gear_command\", \"wheel_speed_rad_s\", \"mode_request\"");
     pt_sim_free(s);
     pt_cycle_free(cy);
     pt_powertrain_free(p);

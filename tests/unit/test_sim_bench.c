@@ -262,6 +262,71 @@ static void test_snapshot_modes(void)
     pt_powertrain_free(p);
 }
 
+/* Mode request on the hybrids: electric keeps the engine off on a light
+ * cruise (no fuel, the battery pays the hub energy and more: losses) but
+ * lets it in when the pedal asks more than the motor has; engine mode runs
+ * the engine while moving and burns fuel; the series genset follows the
+ * request the same way; a request to a non-hybrid, or not 0/1/2, is
+ * refused. */
+static void cruise(const pt_powertrain *p, double mode, int steps, double *fuel, int *engine_steps, double *e_bat,
+                   double *e_hub)
+{
+    pt_sim *s = started(p, 15.0);
+    CHECK_OK(pt_sim_set_input(s, PT_SIM_IN_MODE, mode));
+    CHECK_OK(pt_sim_set_input(s, PT_SIM_IN_TARGET_SPEED, 15.0));
+    *engine_steps = 0;
+    *e_bat = *e_hub = 0.0;
+    for (int k = 0; k < steps; ++k) {
+        CHECK_OK(pt_sim_step(s));
+        *engine_steps += out(s, PT_SIM_OUT_ENGINE_ON) != 0.0;
+        *e_bat += out(s, PT_SIM_OUT_BATTERY_POWER) * 0.01;
+        *e_hub += out(s, PT_SIM_OUT_WHEEL_TORQUE) * out(s, PT_SIM_OUT_SPEED) / p->radius * 0.01;
+    }
+    *fuel = out(s, PT_SIM_OUT_FUEL_USED);
+    pt_sim_free(s);
+}
+
+static void test_mode_request(void)
+{
+    pt_powertrain *p = load("p2_simple.json"), *se = load("series_simple.json"), *bev = load("bev_simple.json");
+    if (!p || !se || !bev) return;
+    double fuel, e_bat, e_hub;
+    int on;
+    cruise(p, 1, 3000, &fuel, &on, &e_bat, &e_hub);
+    printf("p2_simple, 30 s at 15 m/s: electric: engine on %d steps, fuel %.2f g, battery %.0f J for %.0f J at the hubs\n",
+           on, fuel, e_bat, e_hub);
+    CHECK(on == 0 && fuel == 0.0);
+    CHECK(e_hub > 0.0 && e_bat > e_hub);
+    cruise(p, 2, 3000, &fuel, &on, &e_bat, &e_hub);
+    printf("  engine: engine on %d of 3000 steps, fuel %.2f g, battery %.0f J\n", on, fuel, e_bat);
+    CHECK(on >= 2999 && fuel > 1.0);
+    /* electric, but the full pedal asks more than the motor has: the engine joins */
+    pt_sim *s = started(p, 5.0);
+    CHECK_OK(pt_sim_set_input(s, PT_SIM_IN_MODE, 1));
+    CHECK_OK(pt_sim_set_input(s, PT_SIM_IN_ACCEL_PEDAL, 1.0));
+    int joined = 0;
+    for (int k = 0; k < 100; ++k) {
+        CHECK_OK(pt_sim_step(s));
+        joined += out(s, PT_SIM_OUT_ENGINE_ON) != 0.0;
+    }
+    CHECK(joined > 0);
+    CHECK_ERR(pt_sim_set_input(s, PT_SIM_IN_MODE, 1.5), PT_E_RANGE,
+              "simulation: input mode_request: expected a number 0 (the strategy), 1 (electric) or 2 (engine), got 1.5");
+    pt_sim_free(s);
+    cruise(se, 1, 1000, &fuel, &on, &e_bat, &e_hub);
+    CHECK(on == 0 && fuel == 0.0);
+    cruise(se, 2, 1000, &fuel, &on, &e_bat, &e_hub);
+    CHECK(on == 1000 && fuel > 0.0);
+    s = started(bev, 0.0);
+    CHECK_ERR(pt_sim_set_input(s, PT_SIM_IN_MODE, 2), PT_E_RANGE,
+              "simulation: input mode_request: expected a number 0 (this powertrain is not a hybrid), got 2");
+    CHECK_OK(pt_sim_set_input(s, PT_SIM_IN_MODE, 0));
+    pt_sim_free(s);
+    pt_powertrain_free(p);
+    pt_powertrain_free(se);
+    pt_powertrain_free(bev);
+}
+
 int main(int argc, char **argv)
 {
     if (argc > 1) data_dir = argv[1];
@@ -270,5 +335,6 @@ int main(int argc, char **argv)
     test_dyno_road_load();
     test_illegal();
     test_snapshot_modes();
+    test_mode_request();
     return pt_test_done("sim_bench");
 }
