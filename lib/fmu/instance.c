@@ -162,6 +162,7 @@ double pt_fmu_inst_time(const pt_fmu_inst *fi)
 
 bool pt_fmu_inst_get(pt_fmu_inst *fi, const uint32_t *vr, size_t n, double *values)
 {
+    if (n && (!vr || !values)) return pt_fmu_inst_fail(fi, "get: NULL value references or values");
     bool ready = fi->phase >= PT_FI_STEPPING;
     const double *out = fi->sim->s.out;
     size_t k = 0;
@@ -186,6 +187,7 @@ bool pt_fmu_inst_get(pt_fmu_inst *fi, const uint32_t *vr, size_t n, double *valu
 
 bool pt_fmu_inst_set(pt_fmu_inst *fi, const uint32_t *vr, size_t n, const double *values)
 {
+    if (n && (!vr || !values)) return pt_fmu_inst_fail(fi, "set: NULL value references or values");
     for (size_t k = 0; k < n; ++k) {
         uint32_t i = vr[k] - PT_FMU_VR(PT_FMU_INPUT, 0);
         if (i < PT_SIM_IN_COUNT && fi->phase == PT_FI_STEPPING) { /* the bench's usual call */

@@ -327,6 +327,14 @@ static void refusals(void)
     CHECK(f.instantiate("x", "{0000000000000000}", res, false, false, false, false, NULL, 0, NULL, logger, NULL) == NULL);
     CHECK(fi_log_count == 1 && strstr(fi_last_log, "does not match the vehicle") != NULL);
     CHECK(f.instantiate("x", f.xml_token, res, false, false, true, false, NULL, 0, NULL, logger, NULL) == NULL);
+    fi_log_count = 0;
+    CHECK(f.instantiate("x", f.xml_token, "/nonexistent/", false, false, false, false, NULL, 0, NULL, logger, NULL) ==
+          NULL);
+    CHECK(fi_log_count == 1 && strstr(fi_last_log, "cannot read the FMU's settings /nonexistent/") != NULL);
+    /* no resource path: the binary finds resources/ from its own place in the unpacked archive */
+    Inst own = f.instantiate("x", f.xml_token, NULL, false, false, false, false, NULL, 0, NULL, logger, NULL);
+    CHECK(own != NULL);
+    f.free_instance(own);
     Inst in = f.instantiate("x", f.xml_token, res, false, false, false, false, NULL, 0, NULL, logger, NULL);
     CHECK(in != NULL);
     if (!in) return;
@@ -349,6 +357,24 @@ static void refusals(void)
     REFUSED(f.do_step(in, 5.0, 0.01, false, NULL, NULL, NULL, NULL), "is not the FMU's time");
     double pedal = 1.5;
     REFUSED(f.set(in, &f.r.in[PT_SIM_IN_ACCEL_PEDAL], 1, &pedal, 1), "input accel_pedal: expected a number in [0, 1]");
+    REFUSED(f.set(in, &f.r.in[PT_SIM_IN_ACCEL_PEDAL], 1, NULL, 1), "set: NULL value references or values");
+    REFUSED(f.get(in, f.r.out, 2, &out_v, 1), "fmi3GetFloat64: 1 values for 2 scalar references");
+    REFUSED(f.do_step(in, 0.0, NAN, false, NULL, NULL, NULL, NULL), "not a whole number of internal steps");
+    REFUSED(f.do_step(in, 0.0, -0.01, false, NULL, NULL, NULL, NULL), "not a whole number of internal steps");
+    REFUSED(f.do_step(in, NAN, 0.01, false, NULL, NULL, NULL, NULL), "is not the FMU's time");
+    /* a state with one bit flipped: deserialised, then refused when set (the snapshot's checksum) */
+    void *st = NULL, *bad = NULL;
+    size_t n = 0;
+    CHECK(f.get_state(in, &st) == OK && f.state_size(in, st, &n) == OK);
+    uint8_t *bytes = malloc(n);
+    CHECK(f.serialize(in, st, bytes, n) == OK);
+    bytes[n - 9] ^= 1;
+    CHECK(f.deserialize(in, bytes, n, &bad) == OK);
+    REFUSED(f.set_state(in, bad), "set FMU state: pt_sim_restore: the snapshot is corrupted (checksum mismatch)");
+    REFUSED(f.deserialize(in, bytes, 10, &bad), "deserialize FMU state: 10 bytes is not a state");
+    REFUSED(f.serialize(in, st, bytes, n - 1), "bytes given, the state needs");
+    CHECK(f.free_state(in, &bad) == OK && f.free_state(in, &st) == OK && bad == NULL && st == NULL);
+    free(bytes);
     /* the driver and the dynamometer both on: the step is refused, nothing changes */
     double both[2] = {10.0, 20.0}, before[PT_SIM_OUT_COUNT], after[PT_SIM_OUT_COUNT];
     const uint32_t vr2[2] = {f.r.in[PT_SIM_IN_TARGET_SPEED], f.r.in[PT_SIM_IN_WHEEL_SPEED]};
