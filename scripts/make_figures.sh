@@ -13,3 +13,9 @@ $pt dp paper001_tmed_phev --cycle WLTC_3b --soc0 0.5 --svg docs/images/wltc_phev
 $pt sweep examples/studies/paper002_hf.json --svg-hf docs/images/paper002_hf.svg \
   --svg-sensitivity docs/images/paper002_sensitivity.svg >/dev/null
 echo "figures: $(ls docs/images/*.svg | wc -l) SVG files in docs/images"
+# rendered to PNG to look at (Debian's librsvg2-bin), beside the build
+if command -v rsvg-convert >/dev/null; then
+  mkdir -p build/figures
+  for f in docs/images/*.svg; do rsvg-convert -w 800 "$f" -o "build/figures/$(basename "${f%.svg}").png"; done
+  echo "rendered: build/figures/*.png"
+fi

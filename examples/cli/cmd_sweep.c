@@ -56,13 +56,13 @@ static int write_hf_chart(const char *path, const double *rows, size_t n, size_t
             x[ns][k] = f[PT_SZF_HF];
             y[ns][k++] = 100.0 * (f[PT_SZF_FUEL_G] / best - 1.0);
         }
-        s[ns] = (svg_series){names[terrain + 1 >= 0 && terrain + 1 < 5 ? terrain + 1 : 0], x[ns], y[ns], k, 0, 0};
+        s[ns] = (svg_series){names[terrain + 1 >= 0 && terrain + 1 < 5 ? terrain + 1 : 0], x[ns], y[ns], k, 0, 0, 0, 0};
         ++ns;
         i = j;
     }
     char title[200];
     snprintf(title, sizeof title, "%s: fuel against hybridization factor (paper 002 Fig. 7)", study);
-    svg_chart c = {title, "hybridization factor", "fuel above the sweep's best (%)", s, ns, NULL, 0, NULL, 0};
+    svg_chart c = {title, "hybridization factor", "fuel above the sweep's best (%)", s, ns, NULL, 0, NULL, 0, NULL};
     return svg_write_chart(path, &c);
 }
 

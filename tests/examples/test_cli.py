@@ -673,6 +673,47 @@ class TestSvgCharts(unittest.TestCase):
         r = run("dp", "paper000_ev", "--cycle", "UDDS", "--svg-engine", "/tmp/pt-no-engine.svg")
         self.assertNotEqual(r.returncode, 0)
 
+    def legend_and_plot(self, path):
+        """(legend texts, plot frame's bottom y) of a chart: the legend is the text
+        below the x-axis label, the plot frame the one unfilled rectangle."""
+        import xml.etree.ElementTree as ET
+        root = ET.parse(path).getroot()  # well-formed XML
+        ns = "{http://www.w3.org/2000/svg}"
+        frame = [r for r in root.iter(ns + "rect") if r.get("fill") == "none"][0]
+        bottom = float(frame.get("y")) + float(frame.get("height"))
+        legend = [t.text for t in root.iter(ns + "text") if t.get("y") and float(t.get("y")) > bottom + 45]
+        return legend, bottom
+
+    def test_legend_below_the_data_with_the_modes_that_occur(self):
+        """Issue 19 item 14: the legend sits below the plot, a BEV's lists no engine mode,
+        SOC has its own (right-hand) axis."""
+        with tempfile.TemporaryDirectory() as d:
+            bev, phev = os.path.join(d, "bev.svg"), os.path.join(d, "phev.svg")
+            self.assertEqual(run("cycle", "paper000_ev", "--cycle", "UDDS", "--svg", bev).returncode, 0)
+            self.assertEqual(run("cycle", "paper001_tmed_phev", "--cycle", "WLTC_3b", "--soc0", "0.4",
+                                 "--svg", phev).returncode, 0)
+            legend, _ = self.legend_and_plot(bev)
+            self.assertIn("speed (km/h)", legend)
+            self.assertIn("SOC (right axis)", legend)
+            self.assertIn("motor only", legend)
+            for engine_mode in ("engine only", "hybrid", "charging"):
+                self.assertNotIn(engine_mode, legend)
+            legend, _ = self.legend_and_plot(phev)
+            self.assertLessEqual({"engine only", "motor only", "hybrid", "regenerative braking"}, set(legend))
+            with open(bev) as f:
+                self.assertNotIn("0..1 =", f.read())  # SOC no longer scaled onto the speed axis
+
+    def test_engine_chart_efficiency_contours(self):
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "engine.svg")
+            self.assertEqual(run("dp", "paper001_tmed_phev", "--cycle", "UDDS", "--svg-engine", path).returncode, 0)
+            with open(path) as f:
+                text = f.read()
+            labels = __import__("re").findall(r">(\d+) %</text>", text)
+            self.assertGreaterEqual(len(labels), 4, labels)  # iso-efficiency lines, labelled in place
+            self.assertLessEqual(set(labels), {"20", "25", "28", "31", "34", "37"})
+            self.legend_and_plot(path)
+
     def test_unwritable(self):
         r = run("perf", "paper000_hev", "--svg", "/nonexistent/dir/x.svg")
         self.assertEqual(r.returncode, 1)
