@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "check_registry.h"
+#include "components/builtin.h"
 #include "core/error.h"
 #include "core/json.h"
 #include "core/warning.h"
@@ -25,6 +26,11 @@ pt_status pt_check_json(char *buf, size_t cap, size_t *needed, const char *json,
     pt_status s = pt_json_parse(&doc, json, len);
     if (s != PT_OK) return pt_warning_leave(s);
     const cJSON *type = cJSON_GetObjectItemCaseSensitive(doc, "type");
+    /* {"builtin": NAME, ...patch} without "type": the built-in entry's kind */
+    const cJSON *bname = cJSON_IsObject(doc) ? cJSON_GetObjectItemCaseSensitive(doc, "builtin") : NULL;
+    const pt_builtin_entry *be = !type && cJSON_IsString(bname) ? pt_builtin_find(NULL, bname->valuestring) : NULL;
+    cJSON *kind = be ? cJSON_CreateString(be->kind) : NULL;
+    if (kind) type = kind;
     if (!cJSON_IsObject(doc)) {
         s = pt_error(PT_E_SCHEMA, "(root): expected an object, got %s", pt_json_kind(doc));
     } else if (!type) {
@@ -44,6 +50,7 @@ pt_status pt_check_json(char *buf, size_t cap, size_t *needed, const char *json,
             if (s == PT_OK) s = pt_copy_out(line, buf, cap, needed);
         }
     }
+    cJSON_Delete(kind);
     cJSON_Delete(doc);
     return pt_warning_leave(s);
 }

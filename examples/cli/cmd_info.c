@@ -151,6 +151,8 @@ static pt_status check_one(char *line, size_t cap, size_t *warnings, const char 
         return s;
     }
     const char *kind = NULL;
+    if (arg[strspn(arg, " \t\n\r")] == '{') /* an inline document */
+        return pt_check_json_v2(line, cap, &needed, warnings, arg, len);
     char *t = access(arg, F_OK) == 0 ? NULL : builtin_text(arg, &kind); /* a built-in's name */
     if (t && strcmp(kind, "cycle") == 0) {
         pt_cycle *cycle;

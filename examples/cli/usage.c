@@ -12,8 +12,8 @@ static const struct {
           "  the built-in components, vehicles and drive cycles with a summary each;\n"
           "  KIND (engine, motor, battery, gearbox, cycle, powertrain, ...) lists that kind only\n"},
     {"check",
-     "usage: powertrain check FILE|NAME...\n"
-          "  validates each document (a file, or a built-in name) and describes it by its key figures;\n"
+     "usage: powertrain check FILE|NAME|DOCUMENT...\n"
+          "  validates each document (a file, a built-in name or inline JSON) and describes it by its key figures;\n"
           "  warns of values likely in the wrong unit\n"},
     {"perf",
      "usage: powertrain perf VEHICLE.json [--json] [--mode electric|engine|hybrid] [--ignore-adhesion] [--svg FILE]\n"},

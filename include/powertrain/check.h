@@ -23,6 +23,8 @@ PT_BEGIN_DECLS
  * warnings are recorded for pt_warning_count() / pt_warning_text().
  * @param[out] buf,cap,needed  caller buffer for the description
  * @param[in]  json,len        the document (UTF-8, need not be NUL-terminated)
+ * A document without "type" that patches a built-in entry, {"builtin": NAME,
+ * ...keys}, has that entry's type.
  * @return PT_OK; PT_E_PARSE, PT_E_SCHEMA, PT_E_RANGE, ... as the constructor
  *         of its type would; PT_E_SCHEMA for a missing or unknown "type";
  *         PT_E_BUFFER_TOO_SMALL with *needed set (the document was valid).

@@ -815,6 +815,16 @@ class TestEnvelope(unittest.TestCase):
             self.assertIn("powertrain: warning: %s: /vehicle/mass_kg: 1.2 kg" % path, r.stderr)
 
 
+class TestCheckInline(unittest.TestCase):
+    def test_inline_and_builtin_patch(self):
+        r = run("check", '{"builtin": "paper000_hev", "vehicle": {"mass_kg": 1600}}', "UDDS")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("1600 kg", r.stdout)
+        r = run("check", '{"type": "vehicle", "mass_kg": -1}')
+        self.assertEqual(r.returncode, 1)
+        self.assertIn("/mass_kg", r.stderr)
+
+
 class TestListAndSimFiles(unittest.TestCase):
     def test_list_by_kind(self):
         r = run("list", "engine")

@@ -145,8 +145,27 @@ static void cycles(void)
     CHECK(a == NULL);
 }
 
+/* pt_check_json: a {"builtin": NAME, ...} document has its entry's type */
+static void check_builtin_patch(void)
+{
+    char line[4096];
+    size_t needed = 0;
+    const char *doc = "{\"builtin\": \"paper000_hev\", \"vehicle\": {\"mass_kg\": 1600}}";
+    CHECK_OK(pt_check_json(line, sizeof line, &needed, doc, strlen(doc)));
+    CHECK(strncmp(line, "powertrain \"paper 000 HEV\"", 26) == 0);
+    CHECK(strstr(line, "1600 kg") != NULL); /* the patch applied */
+    const char *cyc = "{\"builtin\": \"UDDS\", \"repeat\": 2}";
+    CHECK_OK(pt_check_json(line, sizeof line, &needed, cyc, strlen(cyc)));
+    CHECK(strstr(line, "cycle") == line);
+    CHECK(strstr(line, "2738 s") != NULL); /* two UDDS: 2 x 1369 s */
+    const char *none = "{\"builtin\": \"no_such_entry\"}";
+    CHECK(pt_check_json(line, sizeof line, &needed, none, strlen(none)) == PT_E_SCHEMA);
+    CHECK(strncmp(pt_last_error(), "/type: required key is missing", 30) == 0);
+}
+
 int main(void)
 {
+    check_builtin_patch();
     powertrains();
     cycles();
     return pt_test_done("open");
