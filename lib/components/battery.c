@@ -535,7 +535,7 @@ static pt_status step_error(double i, double dt, long index)
 {
     char a[32], c[32], at[40] = "";
     if (index >= 0) snprintf(at, sizeof at, "[%ld]", index);
-    return pt_error(PT_E_RANGE, "battery: SOC step needs a finite current and dt >= 0, got current%s = %s A, dt = %s s", at,
+    return pt_error(PT_E_RANGE, "battery: SOC step needs a finite current and dt >= 0 with a finite product, got current%s = %s A, dt = %s s", at,
                     pt_fmt_double(a, i), pt_fmt_double(c, dt));
 }
 
@@ -544,7 +544,9 @@ pt_status pt_battery_soc_step(double *out_dsoc, const pt_battery *b, double curr
     NEED(out_dsoc && b, "pt_battery_soc_step");
     *out_dsoc = 0.0;
     if (!isfinite(current_a) || !isfinite(dt_s) || dt_s < 0.0) return step_error(current_a, dt_s, -1);
-    *out_dsoc = pt_battery_dsoc(b, current_a, dt_s);
+    double d = pt_battery_dsoc(b, current_a, dt_s);
+    if (!isfinite(d)) return step_error(current_a, dt_s, -1); /* I dt overflowed (e.g. 1e200 A for 1e200 s) */
+    *out_dsoc = d;
     return PT_OK;
 }
 
@@ -557,9 +559,9 @@ pt_status pt_battery_soc_step_array(double *out_dsoc, const pt_battery *b, const
     }
     size_t bad = n;
     for (size_t k = 0; k < n; ++k) {
-        double i = current_a[k];
-        if (isfinite(i)) {
-            out_dsoc[k] = pt_battery_dsoc(b, i, dt_s);
+        double i = current_a[k], d = isfinite(i) ? pt_battery_dsoc(b, i, dt_s) : (double)NAN;
+        if (isfinite(d)) {
+            out_dsoc[k] = d;
         } else {
             out_dsoc[k] = 0.0;
             if (bad == n) bad = k;

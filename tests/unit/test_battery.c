@@ -191,11 +191,16 @@ static void test_soc_and_energy(void)
     pt_battery_soc_step(&down, b, 50.0, 72.0);
     CHECK_REL(up + down, -0.1 * 0.1, 1e-13);
     CHECK_ERR(pt_battery_soc_step(&d, b, 10.0, -1.0), PT_E_RANGE,
-              "battery: SOC step needs a finite current and dt >= 0, got current = 10 A, dt = -1 s");
+              "battery: SOC step needs a finite current and dt >= 0 with a finite product, got current = 10 A, dt = -1 s");
+    /* finite inputs whose product overflows: refused, not an infinite SOC change */
+    d = 1.0;
+    CHECK_ERR(pt_battery_soc_step(&d, b, 1e200, 1e200), PT_E_RANGE,
+              "battery: SOC step needs a finite current and dt >= 0 with a finite product, got current = 1e+200 A, dt = 1e+200 s");
+    CHECK(d == 0.0);
     const double cur[3] = {10.0, -10.0, NAN};
     double ds[3];
     CHECK_ERR(pt_battery_soc_step_array(ds, b, cur, 3, 36.0), PT_E_RANGE,
-              "battery: SOC step needs a finite current and dt >= 0, got current[2] = nan A, dt = 36 s");
+              "battery: SOC step needs a finite current and dt >= 0 with a finite product, got current[2] = nan A, dt = 36 s");
     CHECK_REL(ds[0], -0.01, 1e-15);
     CHECK_REL(ds[1], 0.009, 1e-15);
     CHECK(ds[2] == 0.0);
