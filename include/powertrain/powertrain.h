@@ -193,7 +193,10 @@ PT_API pt_status pt_powertrain_has_mode(int32_t *out_available, const pt_powertr
  * - bev and conventional: the regenerated share when braking (bev), unused otherwise.
  * Fills out_values[c] for every ::pt_op_channel c < cap.
  * @return PT_OK (an infeasible point is a result: see PT_OP_INFEASIBLE);
- *         PT_E_RANGE for a gear out of range or a non-finite input;
+ *         PT_E_RANGE for a gear out of range, a speed outside [0, 200] m/s,
+ *         an acceleration outside [-100, 100] m/s^2, a grade outside [-1, 1]
+ *         or a non-finite control; PT_E_INTERNAL should a channel come out
+ *         non-finite (never seen: every channel is checked);
  *         PT_E_INVALID_ARG for NULL.
  * @since 0.1
  */

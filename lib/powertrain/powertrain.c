@@ -324,6 +324,9 @@ pt_status pt_powertrain_has_mode(int32_t *out_available, const pt_powertrain *p,
     return PT_OK;
 }
 
+/* the highest vehicle speed the queries take (as a cycle's, PT_CYCLE_SPEED_MAX_M_S) */
+#define PT_POWERTRAIN_SPEED_MAX_M_S 200.0
+
 static pt_status check_gear(const pt_powertrain *p, int32_t gear, const char *fn)
 {
     if (gear < 1 || gear > pt_powertrain_gears(p))
@@ -337,13 +340,21 @@ pt_status pt_powertrain_operating_point(double *out_values, size_t cap, const pt
     if (!out_values || !p) return pt_error(PT_E_INVALID_ARG, "pt_powertrain_operating_point: NULL argument");
     pt_status s = check_gear(p, gear, "pt_powertrain_operating_point");
     if (s != PT_OK) return s;
-    if (!(speed_m_s >= 0 && isfinite(speed_m_s)) || !isfinite(accel_m_s2) || !isfinite(grade) || !isfinite(control))
-        return pt_error(PT_E_RANGE, "pt_powertrain_operating_point: speed must be finite and >= 0, and acceleration, "
-                                    "grade and control finite");
+    /* the physical ranges of a road vehicle's state (those of a drive cycle:
+     * speed up to 200 m/s, grade as rise over run within +-1) */
+    if (!(speed_m_s >= 0 && speed_m_s <= PT_POWERTRAIN_SPEED_MAX_M_S) || !(fabs(accel_m_s2) <= 100.0) ||
+        !(fabs(grade) <= 1.0) || !isfinite(control))
+        return pt_error(PT_E_RANGE, "pt_powertrain_operating_point: expected speed in [0, 200] m/s, acceleration in "
+                                    "[-100, 100] m/s^2, grade in [-1, 1] and a finite control");
     double w, t, dw;
     pt_powertrain_wheel(p, speed_m_s, accel_m_s2, grade, &w, &t, &dw);
     pt_op op;
     pt_powertrain_eval(p, w, t, dw, gear - 1, control, &op);
+    for (int c = 0; c < PT_OP_CHANNEL_COUNT; ++c)
+        if (!isfinite(op.v[c]))
+            return pt_error(PT_E_INTERNAL, "pt_powertrain_operating_point: channel %d not finite at v = %g m/s, "
+                                           "a = %g m/s^2, grade %g, gear %d, control %g", c, speed_m_s, accel_m_s2,
+                            grade, gear, control);
     memcpy(out_values, op.v, (cap < PT_OP_CHANNEL_COUNT ? cap : PT_OP_CHANNEL_COUNT) * sizeof(double));
     return PT_OK;
 }
@@ -360,8 +371,8 @@ pt_status pt_powertrain_max_tractive_force(double *out_force_n, int32_t *out_lim
                         arch_names[p->arch], mode == PT_DRIVE_ELECTRIC ? "electric" : (mode == PT_DRIVE_ENGINE ? "engine" : "hybrid"));
     s = check_gear(p, gear, "pt_powertrain_max_tractive_force");
     if (s != PT_OK) return s;
-    if (!(speed_m_s >= 0 && isfinite(speed_m_s)))
-        return pt_error(PT_E_RANGE, "pt_powertrain_max_tractive_force: speed must be finite and >= 0");
+    if (!(speed_m_s >= 0 && speed_m_s <= PT_POWERTRAIN_SPEED_MAX_M_S))
+        return pt_error(PT_E_RANGE, "pt_powertrain_max_tractive_force: expected a speed in [0, 200] m/s");
     int32_t limit;
     *out_force_n = pt_powertrain_max_force(p, mode, gear - 1, speed_m_s, &limit);
     if (out_limit) *out_limit = limit;

@@ -81,6 +81,13 @@ static void test_bev(void)
               "pt_powertrain_max_tractive_force: architecture \"bev\" has no engine mode");
     CHECK_ERR(pt_powertrain_operating_point(v, PT_OP_CHANNEL_COUNT, p, 10.0, 0.0, 0.0, 2, 1.0), PT_E_RANGE,
               "pt_powertrain_operating_point: gear 2 outside [1, 1]");
+    /* beyond the physical ranges (issue 20: 1e154 m/s gave inf channels with PT_OK) */
+    const double bad_args[][3] = {{1e154, 0, 0}, {200.001, 0, 0}, {10, 1e6, 0}, {10, 0, 1.5}, {-1, 0, 0}};
+    for (int k = 0; k < 5; ++k)
+        CHECK_ERR(pt_powertrain_operating_point(v, PT_OP_CHANNEL_COUNT, p, bad_args[k][0], bad_args[k][1],
+                                                bad_args[k][2], 1, 1.0), PT_E_RANGE,
+                  "pt_powertrain_operating_point: expected speed in [0, 200] m/s, acceleration in [-100, 100] m/s^2, "
+                  "grade in [-1, 1] and a finite control");
     pt_powertrain_free(p);
 }
 
@@ -302,7 +309,7 @@ static void test_all_channels_finite(void)
 {
     const char *files[] = {"bev_simple.json", "conventional_simple.json", "p2_simple.json", "coupled_simple.json",
                            "series_simple.json"};
-    const double speeds[] = {0.0, 1e-9, 0.3, 5.0, 20.0, 45.0, 80.0, 300.0};
+    const double speeds[] = {0.0, 1e-9, 0.3, 5.0, 20.0, 45.0, 80.0, 200.0};
     const double accels[] = {-12.0, -1.0, 0.0, 1e-12, 0.5, 4.0, 20.0};
     const double grades[] = {-1.0, -0.1, 0.0, 0.3, 1.0};
     const double controls[] = {-3.0, -1.0, 0.0, 0.5, 1.0, 1.0000001, 5.0};
