@@ -49,6 +49,17 @@ test('sweep_dask_example', pt_example_python,
   suite: 'examples', timeout: 300, is_parallel: false)
 endif
 
+# memory at the input limits (docs/reliability.md "Limits"); not under
+# sanitizers or valgrind, whose own memory would be measured
+if get_option('python_tests')
+test('cli_limits', python3,
+  args: ['-m', 'unittest', '-v', 'test_cli_limits'],
+  workdir: meson.current_source_dir(),
+  env: pt_cli_env,
+  depends: powertrain_cli,
+  suite: 'examples', timeout: 300, is_parallel: false)
+endif
+
 # Every code block of the README and docs/ compiles and runs (tests/docs)
 pt_docs_env = environment()
 pt_docs_env.set('PT_CLI', powertrain_cli.full_path())
