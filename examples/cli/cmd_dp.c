@@ -19,14 +19,7 @@ static void dp_usage(void) { cli_usage(stderr, "dp"); }
 
 static int progress_tty(int32_t done, int32_t total, void *ud)
 {
-    int *last = ud;
-    int pct = (int)(100.0 * done / total);
-    if (pct != *last) {
-        *last = pct;
-        fprintf(stderr, "\rdp: backward pass %3d %%", pct);
-        if (done == total) fputc('\n', stderr);
-        fflush(stderr);
-    }
+    cli_progress_update(ud, done, total);
     return 0;
 }
 
@@ -204,8 +197,9 @@ int cmd_dp(const cli_opts *o, int argc, char **argv)
     s = pt_dpmodel_new(&m, p, c);
     for (size_t q = 0; q < n_nums && s == PT_OK; ++q)
         if (nums[q].set) s = pt_dpmodel_set_param(m, nums[q].param, nums[q].value);
-    int last = -1;
-    if (s == PT_OK && !ecms && isatty(fileno(stderr))) pt_dpmodel_set_progress(m, progress_tty, &last);
+    cli_progress bar;
+    cli_progress_begin(&bar, "dp: backward pass");
+    if (s == PT_OK && !ecms && cli_progress_wanted(o->json)) pt_dpmodel_set_progress(m, progress_tty, &bar);
     double eq = (double)NAN;
     if (s == PT_OK) s = ecms ? pt_dpmodel_ecms(&eq, m, (double)NAN) : pt_dpmodel_solve(m);
     if (s != PT_OK) {

@@ -5,6 +5,8 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
+#include <unistd.h>
 
 #include <powertrain.h>
 
@@ -244,4 +246,41 @@ double cli_fuel_l_per_100km(const pt_powertrain *p, double fuel_g, double distan
         !(distance_m > 0.0))
         return fuel_g == 0.0 && distance_m > 0.0 ? 0.0 : (double)NAN;
     return fuel_g / density_g_l / (distance_m / 1e5);
+}
+
+/* ---- progress ---------------------------------------------------------------- */
+
+static double now_s(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+bool cli_progress_wanted(bool json) { return !json && isatty(fileno(stderr)); }
+
+void cli_progress_begin(cli_progress *p, const char *what)
+{
+    p->what = what;
+    p->start_s = now_s();
+    p->last_pct = -1;
+}
+
+void cli_progress_update(cli_progress *p, double done, double total)
+{
+    double frac = total > 0 ? done / total : 1.0;
+    frac = frac < 0 ? 0 : frac > 1 ? 1 : frac;
+    int pct = (int)(100.0 * frac);
+    if (pct == p->last_pct) return;
+    p->last_pct = pct;
+    char bar[21];
+    for (int k = 0; k < 20; ++k) bar[k] = k < (int)(20 * frac) ? '#' : ' ';
+    bar[20] = '\0';
+    double elapsed = now_s() - p->start_s;
+    if (frac > 0.02 && frac < 1.0)
+        fprintf(stderr, "\r%s [%s] %3d %% %5.1f s left ", p->what, bar, pct, elapsed * (1.0 - frac) / frac);
+    else
+        fprintf(stderr, "\r%s [%s] %3d %% %5.1f s      ", p->what, bar, pct, elapsed);
+    if (frac >= 1.0) fputc('\n', stderr);
+    fflush(stderr);
 }

@@ -52,6 +52,19 @@ void cli_warnings_json(cli_json *j);
 struct pt_powertrain;
 double cli_fuel_l_per_100km(const struct pt_powertrain *p, double fuel_g, double distance_m);
 
+/* A progress bar on stderr for a long run: "\rWHAT [#####     ]  45 % 2.1 s
+ * left", redrawn when the percentage changes, a newline at the end. Only
+ * when stderr is a terminal and the output is not --json
+ * (cli_progress_wanted). */
+typedef struct cli_progress {
+    const char *what;
+    double start_s;
+    int last_pct;
+} cli_progress;
+bool cli_progress_wanted(bool json);
+void cli_progress_begin(cli_progress *p, const char *what);
+void cli_progress_update(cli_progress *p, double done, double total);
+
 /* Print a string as a JSON string literal. */
 void cli_print_json_string(FILE *f, const char *s);
 

@@ -815,6 +815,25 @@ class TestEnvelope(unittest.TestCase):
             self.assertIn("powertrain: warning: %s: /vehicle/mass_kg: 1.2 kg" % path, r.stderr)
 
 
+class TestProgress(unittest.TestCase):
+    """A long run shows a progress bar with an estimate on a terminal, and
+    nothing when stderr is not one or with --json (issue 19 item 8)."""
+
+    @unittest.skipUnless(__import__("shutil").which("script"), "needs util-linux's script for a terminal")
+    def test_bar_on_a_terminal_only(self):
+        P2 = os.path.join(ROOT, "tests", "data", "powertrains", "p2_simple.json")
+        cmd = "%s dp %s --cycle UDDS --soc-points 101" % (CLI, P2)
+        tty = subprocess.run(["script", "-qec", cmd, "/dev/null"], capture_output=True, text=True)
+        self.assertEqual(tty.returncode, 0, tty.stdout)
+        frames = tty.stdout.replace("\r", "\n")
+        self.assertIn("dp: backward pass [####################] 100 %", frames)
+        self.assertRegex(frames, r"dp: backward pass \[#* *\] +\d+ % +\d+\.\d s left")
+        piped = run("dp", P2, "--cycle", "UDDS", "--soc-points", "101")
+        self.assertNotIn("backward pass", piped.stderr)
+        js = subprocess.run(["script", "-qec", cmd + " --json", "/dev/null"], capture_output=True, text=True)
+        self.assertNotIn("backward pass", js.stdout)
+
+
 class TestCheckInline(unittest.TestCase):
     def test_inline_and_builtin_patch(self):
         r = run("check", '{"builtin": "paper000_hev", "vehicle": {"mass_kg": 1600}}', "UDDS")
