@@ -673,6 +673,47 @@ class TestSvgCharts(unittest.TestCase):
         r = run("dp", "paper000_ev", "--cycle", "UDDS", "--svg-engine", "/tmp/pt-no-engine.svg")
         self.assertNotEqual(r.returncode, 0)
 
+    def legend_and_plot(self, path):
+        """(legend texts, plot frame's bottom y) of a chart: the legend is the text
+        below the x-axis label, the plot frame the one unfilled rectangle."""
+        import xml.etree.ElementTree as ET
+        root = ET.parse(path).getroot()  # well-formed XML
+        ns = "{http://www.w3.org/2000/svg}"
+        frame = [r for r in root.iter(ns + "rect") if r.get("fill") == "none"][0]
+        bottom = float(frame.get("y")) + float(frame.get("height"))
+        legend = [t.text for t in root.iter(ns + "text") if t.get("y") and float(t.get("y")) > bottom + 45]
+        return legend, bottom
+
+    def test_legend_below_the_data_with_the_modes_that_occur(self):
+        """Issue 19 item 14: the legend sits below the plot, a BEV's lists no engine mode,
+        SOC has its own (right-hand) axis."""
+        with tempfile.TemporaryDirectory() as d:
+            bev, phev = os.path.join(d, "bev.svg"), os.path.join(d, "phev.svg")
+            self.assertEqual(run("cycle", "paper000_ev", "--cycle", "UDDS", "--svg", bev).returncode, 0)
+            self.assertEqual(run("cycle", "paper001_tmed_phev", "--cycle", "WLTC_3b", "--soc0", "0.4",
+                                 "--svg", phev).returncode, 0)
+            legend, _ = self.legend_and_plot(bev)
+            self.assertIn("speed (km/h)", legend)
+            self.assertIn("SOC (right axis)", legend)
+            self.assertIn("motor only", legend)
+            for engine_mode in ("engine only", "hybrid", "charging"):
+                self.assertNotIn(engine_mode, legend)
+            legend, _ = self.legend_and_plot(phev)
+            self.assertLessEqual({"engine only", "motor only", "hybrid", "regenerative braking"}, set(legend))
+            with open(bev) as f:
+                self.assertNotIn("0..1 =", f.read())  # SOC no longer scaled onto the speed axis
+
+    def test_engine_chart_efficiency_contours(self):
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "engine.svg")
+            self.assertEqual(run("dp", "paper001_tmed_phev", "--cycle", "UDDS", "--svg-engine", path).returncode, 0)
+            with open(path) as f:
+                text = f.read()
+            labels = __import__("re").findall(r">(\d+) %</text>", text)
+            self.assertGreaterEqual(len(labels), 4, labels)  # iso-efficiency lines, labelled in place
+            self.assertLessEqual(set(labels), {"20", "25", "28", "31", "34", "37"})
+            self.legend_and_plot(path)
+
     def test_unwritable(self):
         r = run("perf", "paper000_hev", "--svg", "/nonexistent/dir/x.svg")
         self.assertEqual(r.returncode, 1)
@@ -772,6 +813,35 @@ class TestEnvelope(unittest.TestCase):
             self.assertEqual(r.stderr, "")  # with --json, in the envelope only
             r = run("perf", path)
             self.assertIn("powertrain: warning: %s: /vehicle/mass_kg: 1.2 kg" % path, r.stderr)
+
+
+class TestProgress(unittest.TestCase):
+    """A long run shows a progress bar with an estimate on a terminal, and
+    nothing when stderr is not one or with --json (issue 19 item 8)."""
+
+    @unittest.skipUnless(__import__("shutil").which("script"), "needs util-linux's script for a terminal")
+    def test_bar_on_a_terminal_only(self):
+        P2 = os.path.join(ROOT, "tests", "data", "powertrains", "p2_simple.json")
+        cmd = "%s dp %s --cycle UDDS --soc-points 101" % (CLI, P2)
+        tty = subprocess.run(["script", "-qec", cmd, "/dev/null"], capture_output=True, text=True)
+        self.assertEqual(tty.returncode, 0, tty.stdout)
+        frames = tty.stdout.replace("\r", "\n")
+        self.assertIn("dp: backward pass [####################] 100 %", frames)
+        self.assertRegex(frames, r"dp: backward pass \[#* *\] +\d+ % +\d+\.\d s left")
+        piped = run("dp", P2, "--cycle", "UDDS", "--soc-points", "101")
+        self.assertNotIn("backward pass", piped.stderr)
+        js = subprocess.run(["script", "-qec", cmd + " --json", "/dev/null"], capture_output=True, text=True)
+        self.assertNotIn("backward pass", js.stdout)
+
+
+class TestCheckInline(unittest.TestCase):
+    def test_inline_and_builtin_patch(self):
+        r = run("check", '{"builtin": "paper000_hev", "vehicle": {"mass_kg": 1600}}', "UDDS")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("1600 kg", r.stdout)
+        r = run("check", '{"type": "vehicle", "mass_kg": -1}')
+        self.assertEqual(r.returncode, 1)
+        self.assertIn("/mass_kg", r.stderr)
 
 
 class TestListAndSimFiles(unittest.TestCase):
