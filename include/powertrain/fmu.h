@@ -11,9 +11,9 @@
  * the licences. The FMU steps the same pt_sim as the C API, so its outputs
  * equal pt_sim's bit for bit.
  *
- * The binaries are found in $PT_FMU_DIR when set, else in powertrain/fmu/
- * beside the shared library (an installed libdir), else in the build tree
- * the library was built in.
+ * The binaries are found in $PT_FMU_DIR when set (only there), else in
+ * powertrain/fmu/ beside the shared library (an installed libdir), else in
+ * the build tree the library was built in.
  */
 #ifndef POWERTRAIN_FMU_H
 #define POWERTRAIN_FMU_H

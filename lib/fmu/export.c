@@ -36,22 +36,25 @@ static pt_status read_file(pt_buf *b, const char *path)
 
 static const char anchor = 0; /* an address inside this library, for dladdr */
 
-/* The FMU binary of FMI `fmi`: $PT_FMU_DIR, else powertrain/fmu/ beside the
- * library (its installed place), else the build tree's lib/fmu. */
+/* The FMU binary of FMI `fmi`: in $PT_FMU_DIR when set (there only: an
+ * override that is not obeyed would mislead), else powertrain/fmu/ beside
+ * the library (its installed place), else the build tree's lib/fmu. */
 static pt_status find_binary(char *out, size_t cap, int fmi)
 {
     char tried[3][1024];
     int n = 0;
     const char *env = getenv("PT_FMU_DIR");
-    if (env && *env) snprintf(tried[n++], sizeof tried[0], "%s/pt_fmi%d.so", env, fmi);
     Dl_info info;
-    if (dladdr(&anchor, &info) && info.dli_fname) {
+    if (env && *env) {
+        snprintf(tried[n++], sizeof tried[0], "%s/pt_fmi%d.so", env, fmi);
+    } else if (dladdr(&anchor, &info) && info.dli_fname) {
         const char *slash = strrchr(info.dli_fname, '/');
         int dir_len = slash ? (int)(slash - info.dli_fname) : 1;
         snprintf(tried[n++], sizeof tried[0], "%.*s/powertrain/fmu/pt_fmi%d.so", dir_len, slash ? info.dli_fname : ".",
                  fmi);
     }
-    if (PT_FMU_BUILD_DIR[0]) snprintf(tried[n++], sizeof tried[0], "%s/pt_fmi%d.so", PT_FMU_BUILD_DIR, fmi);
+    if (!(env && *env) && PT_FMU_BUILD_DIR[0])
+        snprintf(tried[n++], sizeof tried[0], "%s/pt_fmi%d.so", PT_FMU_BUILD_DIR, fmi);
     for (int k = 0; k < n; ++k)
         if (access(tried[k], R_OK) == 0) {
             snprintf(out, cap, "%s", tried[k]);

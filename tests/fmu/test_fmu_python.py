@@ -82,6 +82,18 @@ class TestFmu(unittest.TestCase):
         with self.assertRaises(powertrain.PtIOError):
             fmu.export(P2, os.path.join(self.tmp.name, "no", "such", "dir.fmu"))
         self.assertFalse(os.path.exists(out))
+        # an override naming a folder without the binaries is obeyed: not found, the place named
+        old = os.environ.get("PT_FMU_DIR")
+        os.environ["PT_FMU_DIR"] = "/nonexistent"
+        try:
+            with self.assertRaisesRegex(powertrain.NotFoundError, r"the FMI 3 binary is not found \(tried "
+                                        r"/nonexistent/pt_fmi3.so; set PT_FMU_DIR"):
+                fmu.export(P2, out)
+        finally:
+            if old is None:
+                del os.environ["PT_FMU_DIR"]
+            else:
+                os.environ["PT_FMU_DIR"] = old
 
     def test_bench_through_ctypes(self):
         """fmi3 calls from Python, as FMPy makes them: 300 steps of the
