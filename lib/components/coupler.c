@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "core/json.h"
+#include "core/units.h"
 
 static void coupler_destroy(void *p) { free(p); }
 
@@ -18,8 +19,8 @@ static pt_status coupler_build(void **out, pt_jobj *o)
     if (!c) return pt_error(PT_E_NOMEM, "torque_coupler: out of memory");
     *out = c;
     pt_status s = pt_jtype(o, "torque_coupler");
-    if (s == PT_OK) s = pt_jnum(o, "ratio_1", PT_GT(0.0), &c->s1);
-    if (s == PT_OK) s = pt_jnum(o, "ratio_2", PT_GT(0.0), &c->s2);
+    if (s == PT_OK) s = pt_jnum(o, "ratio_1", PT_IN_OC(0.0, PT_RATIO_MAX), &c->s1);
+    if (s == PT_OK) s = pt_jnum(o, "ratio_2", PT_IN_OC(0.0, PT_RATIO_MAX), &c->s2);
     if (s == PT_OK) s = pt_jnum_opt(o, "efficiency_1", PT_IN_OC(0.0, 1.0), 1.0, &c->eta1);
     if (s == PT_OK) s = pt_jnum_opt(o, "efficiency_2", PT_IN_OC(0.0, 1.0), 1.0, &c->eta2);
     return s;

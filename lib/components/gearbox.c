@@ -17,6 +17,7 @@
 #include "components/summary.h"
 #include "core/error.h"
 #include "core/json.h"
+#include "core/units.h"
 #include "core/warning.h"
 
 static const char *const shift_speed_names[] = {"input", "output"};
@@ -124,7 +125,7 @@ static pt_status gearbox_build(void **out, pt_jobj *o)
     double *ratios = NULL;
     size_t n = 0;
     pt_status s = pt_jtype(o, "gearbox");
-    if (s == PT_OK) s = pt_jarr(o, "ratios", PT_GT(0.0), 1, PT_GEARBOX_MAX_GEARS, &ratios, &n);
+    if (s == PT_OK) s = pt_jarr(o, "ratios", PT_IN_OC(0.0, PT_RATIO_MAX), 1, PT_GEARBOX_MAX_GEARS, &ratios, &n);
     if (s != PT_OK) return s;
     g->n = (int32_t)n;
     memcpy(g->ratio, ratios, n * sizeof *ratios);
@@ -137,7 +138,7 @@ static pt_status gearbox_build(void **out, pt_jobj *o)
                             pt_fmt_double(b, g->ratio[k]));
         }
     bool rev_present;
-    s = pt_jnum_opt(o, "final_drive_ratio", PT_GT(0.0), 1.0, &g->final_drive);
+    s = pt_jnum_opt(o, "final_drive_ratio", PT_IN_OC(0.0, PT_RATIO_MAX), 1.0, &g->final_drive);
     if (s == PT_OK) s = pt_jnum_opt(o, "final_drive_efficiency", PT_IN_OC(0.0, 1.0), 1.0, &g->final_eff);
     if (s == PT_OK) s = per_gear(o, "efficiency", g->n, PT_IN_OC(0.0, 1.0), 1.0, NULL, g->eff);
     if (s == PT_OK) s = per_gear(o, "efficiency_reverse", g->n, PT_IN_OC(0.0, 1.0), 1.0, &rev_present, g->eff_rev);

@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "core/json.h"
+#include "core/units.h"
 
 static const char *const member_names[] = {"sun", "carrier", "ring"};
 static const char *const role_names[] = {"engine", "motor", "output"};
@@ -28,7 +29,7 @@ static pt_status planetary_build(void **out, pt_jobj *o)
     int roles[3] = {0, 0, 0};
     char path[PT_JSON_PATH_MAX];
     pt_status s = pt_jtype(o, "planetary");
-    if (s == PT_OK) s = pt_jnum(o, "ring_to_sun_ratio", PT_GT(1.0), &p->k);
+    if (s == PT_OK) s = pt_jnum(o, "ring_to_sun_ratio", PT_IN_OC(1.0, PT_RATIO_MAX), &p->k);
     for (int r = 0; r < 3 && s == PT_OK; ++r) {
         s = pt_jenum(o, role_names[r], member_names, 3, &roles[r]);
         for (int q = 0; q < r && s == PT_OK; ++q)

@@ -6,6 +6,10 @@
 #define PT_G0 9.80665 /* standard gravity, m/s^2 (ISO 80000-3) */
 #define PT_KMH_PER_MS 3.6
 #define PT_RAD_S_PER_RPM (PT_PI / 30.0)
+/* the largest mechanical ratio a gear, final drive, coupler or planetary set
+ * may have: far beyond any vehicle's (a crawler gear with low range and
+ * final drive is below 200), near enough that speeds and torques stay finite */
+#define PT_RATIO_MAX 1000.0
 
 static inline double pt_kmh_to_ms(double v) { return v / PT_KMH_PER_MS; }
 static inline double pt_ms_to_kmh(double v) { return v * PT_KMH_PER_MS; }

@@ -143,8 +143,8 @@ static void expect_bad(const char *json, pt_status status, const char *msg)
 static void test_bad_inputs(void)
 {
     expect_bad("{\"type\": \"torque_coupler\", \"ratio_2\": 3}", PT_E_SCHEMA,
-               "/ratio_1: required key is missing (expected a number > 0)");
-    expect_bad("{\"ratio_1\": 2, \"ratio_2\": -3}", PT_E_RANGE, "/ratio_2: expected a number > 0, got -3");
+               "/ratio_1: required key is missing (expected a number in (0, 1000])");
+    expect_bad("{\"ratio_1\": 2, \"ratio_2\": -3}", PT_E_RANGE, "/ratio_2: expected a number in (0, 1000], got -3");
     expect_bad("{\"ratio_1\": 2, \"ratio_2\": 3, \"efficiency_1\": 1.5}", PT_E_RANGE,
                "/efficiency_1: expected a number in (0, 1], got 1.5");
     expect_bad("{\"ratio_1\": 2, \"ratio_2\": 3, \"efficiency\": 0.9}", PT_E_SCHEMA,

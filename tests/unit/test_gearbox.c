@@ -324,7 +324,7 @@ static void test_bad_inputs(void)
     expect_bad("{\"type\": \"gearbox\"}", PT_E_SCHEMA, "/ratios: required key is missing (expected an array of numbers)");
     expect_bad("{\"ratios\": [3.5, 4]}", PT_E_RANGE,
                "/ratios/1: expected a number < 3.5 (ratios from 1st gear must be strictly decreasing), got 4");
-    expect_bad("{\"ratios\": [3.5, -1]}", PT_E_RANGE, "/ratios/1: expected a number > 0, got -1");
+    expect_bad("{\"ratios\": [3.5, -1]}", PT_E_RANGE, "/ratios/1: expected a number in (0, 1000], got -1");
     expect_bad("{\"ratios\": []}", PT_E_RANGE, "/ratios: expected at least 1 number, got 0");
     expect_bad("{\"ratios\": [3, 2], \"efficiency\": 1.2}", PT_E_RANGE, "/efficiency: expected a number in (0, 1], got 1.2");
     expect_bad("{\"ratios\": [3, 2], \"efficiency\": [0.9]}", PT_E_SCHEMA,

@@ -241,7 +241,7 @@ static void expect_bad(const char *json, pt_status status, const char *msg)
 static void test_bad_inputs(void)
 {
     expect_bad("{\"ring_to_sun_ratio\": 1, \"engine\": \"carrier\", \"motor\": \"sun\", \"output\": \"ring\"}",
-               PT_E_RANGE, "/ring_to_sun_ratio: expected a number > 1, got 1");
+               PT_E_RANGE, "/ring_to_sun_ratio: expected a number in (1, 1000], got 1");
     expect_bad("{\"ring_to_sun_ratio\": 2.5, \"engine\": \"carrier\", \"motor\": \"carrier\", \"output\": \"ring\"}",
                PT_E_RANGE, "/motor: expected a member other than \"carrier\" (it carries the engine), got \"carrier\"");
     expect_bad("{\"ring_to_sun_ratio\": 2.5, \"engine\": \"planet\", \"motor\": \"sun\", \"output\": \"ring\"}",
