@@ -22,6 +22,8 @@ pt_sources = files(
   'powertrain/powertrain.c',
   'powertrain/shift.c',
   'powertrain/targets.c',
+  'powertrain/candidate.c',
+  'powertrain/audit.c',
   'powertrain/spec_sheet.c',
   'check_registry.c',
 )

@@ -601,7 +601,7 @@ static pt_status dpm_set_param_(pt_dpmodel *m, pt_dpmodel_param param, double va
     case PT_DPM_START_FUEL_G: m->start_fuel = value; break;
     case PT_DPM_SHIFT_COST_G:
         /* the planetary's engine-off controls: one, or one per gear */
-        if ((value > 0.0) != (m->shift_cost > 0.0) && m->p->arch == PT_ARCH_PLANETARY) m->tables_ok = false;
+        if ((value > 0.0) != (m->shift_cost > 0.0) && pt_powertrain_speed_coupled(m->p)) m->tables_ok = false;
         m->shift_cost = value;
         break;
     case PT_DPM_ENGINE_INITIAL: m->engine0 = (int32_t)value; break;
@@ -645,9 +645,9 @@ static double r_final_tol(const pt_dpmodel *m)
     const double half = 0.5 * (r_soc_max(m) - r_soc_min(m)) / (m->n_x - 1);
     return m->handling == PT_DP_BOUNDARY_LINE || half < DPM_FINAL_TOLERANCE ? DPM_FINAL_TOLERANCE : half;
 }
-static bool is_series(const pt_dpmodel *m) { return m->p->arch == PT_ARCH_SERIES; }
-static bool is_planetary(const pt_dpmodel *m) { return m->p->arch == PT_ARCH_PLANETARY; }
-static double r_u_min(const pt_dpmodel *m) { return isnan(m->u_min) ? (is_series(m) ? 0.0 : -1.0) : m->u_min; }
+/* the planetary's engine-off mode: a control of its own */
+static bool is_planetary(const pt_dpmodel *m) { return pt_powertrain_speed_coupled(m->p); }
+static double r_u_min(const pt_dpmodel *m) { return isnan(m->u_min) ? pt_powertrain_control_min(m->p) : m->u_min; }
 static double r_u_max(const pt_dpmodel *m) { return isnan(m->u_max) ? 1.0 : m->u_max; }
 static double r_start_fuel(const pt_dpmodel *m) { return isnan(m->start_fuel) ? m->p->start_fuel_g : m->start_fuel; }
 

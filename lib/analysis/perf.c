@@ -60,7 +60,7 @@ pt_status pt_perf_ctx_init(pt_perf_ctx *c, const pt_powertrain *p, pt_drive_mode
     c->mode = mode;
     c->ng = pt_powertrain_gears(p);
     c->adhesion = !(flags & PT_PERF_IGNORE_ADHESION);
-    if (p->arch == PT_ARCH_PLANETARY) {
+    if (pt_powertrain_speed_coupled(p)) {
         /* the gearbox sits between the engine and the carriers: the speeds
          * a gear covers follow from the engine and motor speed ranges (eq.
          * 18, 20); eval_planetary has no component inertias beyond the

@@ -76,7 +76,7 @@ static pt_status need_target(bool has, const char *key)
 /* Paper 000's matching sizes one source driving the wheels through the
  * gearbox; in the planetary the gearbox is the engine's alone and the
  * motor sets speeds, not torques (eq. 18-20). */
-static bool matching_applies(const pt_powertrain *p) { return p->arch != PT_ARCH_PLANETARY; }
+static bool matching_applies(const pt_powertrain *p) { return !pt_powertrain_speed_coupled(p); }
 
 static pt_status match(double *m, const pt_powertrain *p, const pt_perf_targets *t)
 {

@@ -416,7 +416,7 @@ static pt_status sizing_init(pt_sizing **out, const pt_powertrain *p, const pt_c
     if (!s) return pt_error(PT_E_NOMEM, "sizing: out of memory");
     s->base = p;
     s->cycle = c;
-    s->motors = p->arch == PT_ARCH_PLANETARY ? p->sides : 1;
+    s->motors = pt_powertrain_motor_count(p);
     s->pe0 = p->engine->rated_power_w;
     pt_motor_param(&s->pem0, p->motor, PT_MOTOR_PEAK_POWER_W);
     s->pem0 *= s->motors;

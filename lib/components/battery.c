@@ -688,3 +688,23 @@ void pt_battery_plausibility(const void *obj, const cJSON *node, const char *pat
                 kwh > BATTERY_PACK_KWH_MAX ? "Wh given as Ah, or the pack counted twice?"
                                            : "values per cell with modules_in_series missing?");
 }
+
+void pt_battery_window(const pt_battery *b, double *soc_lo, double *soc_hi)
+{
+    *soc_lo = b->spec.soc_min;
+    *soc_hi = b->spec.soc_max;
+}
+
+double pt_battery_full_energy_j(const pt_battery *b) { return b->ecum[b->soc.n - 1]; }
+
+double pt_battery_next_soc(const pt_battery *b, double soc, double i, double dt)
+{
+    soc += pt_battery_dsoc(b, i, dt);
+    return soc < b->spec.soc_min ? b->spec.soc_min : (soc > b->spec.soc_max ? b->spec.soc_max : soc);
+}
+
+void pt_battery_dsoc_per_amp(const pt_battery *b, double dt, double *k_dis, double *k_chg)
+{
+    *k_dis = -dt / (3600.0 * b->q_ah);
+    *k_chg = -b->eta_c * dt / (3600.0 * b->q_ah);
+}

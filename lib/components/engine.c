@@ -799,3 +799,7 @@ void pt_engine_plausibility(const void *obj, const cJSON *node, const char *path
                     strcmp(key, "displacement_l") == 0 ? "cm^3 given as L" : "L given as m^3");
     }
 }
+
+double pt_engine_lhv_j_g(const pt_engine *e) { return e->lhv_j_g; }
+double pt_engine_density_g_l(const pt_engine *e) { return e->density_g_l; }
+const char *pt_engine_fuel_name(const pt_engine *e) { return e->fuel_name; }

@@ -85,6 +85,23 @@ pt_status pt_powertrain_wheel_turn(const pt_powertrain *p, double speed, double 
  * gearbox input. */
 bool pt_powertrain_parallel(const pt_powertrain *p);
 
+/* The planetary (speed coupling): the gearbox is the engine's alone and the
+ * motor sets speeds, not torques (paper 002 eq. 18-20); its engine-off mode
+ * is a control of its own (u = -2), not a value of the split. */
+bool pt_powertrain_speed_coupled(const pt_powertrain *p);
+
+/* The drive mode whose full-load force bounds the powertrain: hybrid for a
+ * parallel hybrid, engine for a conventional, else electric. */
+pt_drive_mode pt_powertrain_strongest_mode(const pt_powertrain *p);
+
+/* The lowest control value of pt_powertrain_eval in the hybrid modes: 0 for
+ * the series hybrid (the genset power fraction), -1 for the others (the
+ * motor's share of the input torque: charging at -1). */
+double pt_powertrain_control_min(const pt_powertrain *p);
+
+/* The number of traction motors (the planetary's sides, else 1). */
+int pt_powertrain_motor_count(const pt_powertrain *p);
+
 /* Inertia (kg m^2) turning with the gearbox input in gear index g, reflected
  * to it (paper 001 eq. 1): the gearbox's, the motor's x s2^2, the clutch's x
  * s1^2 and, when coupled, the engine's x s1^2 (s1, s2 the coupler ratios, 1

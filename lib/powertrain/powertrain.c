@@ -408,6 +408,18 @@ bool pt_powertrain_parallel(const pt_powertrain *p)
     return p->arch == PT_ARCH_TORQUE_COUPLED || p->arch == PT_ARCH_P2;
 }
 
+bool pt_powertrain_speed_coupled(const pt_powertrain *p) { return p->arch == PT_ARCH_PLANETARY; }
+
+pt_drive_mode pt_powertrain_strongest_mode(const pt_powertrain *p)
+{
+    if (pt_powertrain_parallel(p)) return PT_DRIVE_HYBRID;
+    return p->arch == PT_ARCH_CONVENTIONAL ? PT_DRIVE_ENGINE : PT_DRIVE_ELECTRIC;
+}
+
+double pt_powertrain_control_min(const pt_powertrain *p) { return p->arch == PT_ARCH_SERIES ? 0.0 : -1.0; }
+
+int pt_powertrain_motor_count(const pt_powertrain *p) { return p->arch == PT_ARCH_PLANETARY ? p->sides : 1; }
+
 double pt_powertrain_input_inertia(const pt_powertrain *p, int g, bool engine_coupled)
 {
     double s1 = p->coupler ? p->coupler->s1 : 1.0, s2 = p->coupler ? p->coupler->s2 : 1.0;
