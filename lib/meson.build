@@ -24,6 +24,7 @@ pt_sources = files(
   'powertrain/targets.c',
   'powertrain/candidate.c',
   'powertrain/audit.c',
+  'powertrain/gear_range.c',
   'powertrain/spec_sheet.c',
   'check_registry.c',
 )

@@ -10,10 +10,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "components/battery.h"
+#include "components/battery_query.h"
 #include "components/cycle.h"
-#include "components/engine.h"
-#include "components/vehicle.h"
+#include "components/engine_query.h"
+#include "components/vehicle_query.h"
 #include "core/error.h"
 #include "core/json.h"
 #include "powertrain/audit.h"

@@ -34,9 +34,9 @@
 
 #include "analysis/dp_internal.h"
 #include "analysis/dp_pool.h"
-#include "components/battery.h"
+#include "components/battery_query.h"
 #include "components/cycle.h"
-#include "components/engine.h"
+#include "components/engine_query.h"
 #include "core/busy.h"
 #include "core/error.h"
 #include "core/param.h"
@@ -146,8 +146,7 @@ static double now_s(void)
 
 static inline void node_at(const pt_battery *b, double soc, node_c *n)
 {
-    pt_battery_state(b, soc, &n->voc, &n->rd, &n->rc);
-    pt_battery_limits_at(b, n->voc, n->rd, n->rc, &n->pmax, &n->pmin);
+    pt_battery_at(b, soc, &n->voc, &n->rd, &n->rc, &n->pmax, &n->pmin);
     n->voc2 = n->voc * n->voc;
     n->r4d = 4.0 * n->rd;
     n->r4c = 4.0 * n->rc;
@@ -512,9 +511,8 @@ pt_status pt_dpmodel_new(pt_dpmodel **out, const pt_powertrain *p, const pt_cycl
 #if DPM_AVX2
     m->avx2 = __builtin_cpu_supports("avx2") != 0;
 #endif
-    m->k_dis = -m->dt / (3600.0 * m->b->q_ah);
-    m->k_chg = -m->b->eta_c * m->dt / (3600.0 * m->b->q_ah);
-    m->lhv = p->engine ? p->engine->lhv_j_g : 43000.0;
+    pt_battery_dsoc_per_amp(m->b, m->dt, &m->k_dis, &m->k_chg); /* paper 002 eq. 12-13 */
+    m->lhv = p->engine ? pt_engine_lhv_j_g(p->engine) : 43000.0;
     for (size_t k = 0; k + 1 < c->n; ++k) m->distance += c->v_mean_m_s[k] * c->dt_s;
     m->n_x = 61;
     m->n_s = 21;
@@ -619,8 +617,18 @@ pt_status pt_dpmodel_set_param(pt_dpmodel *m, pt_dpmodel_param param, double val
 }
 
 /* Resolved values. */
-static double r_soc_min(const pt_dpmodel *m) { return isnan(m->soc_min) ? m->b->spec.soc_min : m->soc_min; }
-static double r_soc_max(const pt_dpmodel *m) { return isnan(m->soc_max) ? m->b->spec.soc_max : m->soc_max; }
+static double r_soc_min(const pt_dpmodel *m)
+{
+    double lo, hi;
+    pt_battery_window(m->b, &lo, &hi);
+    return isnan(m->soc_min) ? lo : m->soc_min;
+}
+static double r_soc_max(const pt_dpmodel *m)
+{
+    double lo, hi;
+    pt_battery_window(m->b, &lo, &hi);
+    return isnan(m->soc_max) ? hi : m->soc_max;
+}
 static double r_soc0(const pt_dpmodel *m);
 /* The final window: default SOC_N = SOC_0 (charge-sustaining), free within
  * the bounds without an engine (nothing can recharge the battery). */
@@ -1014,7 +1022,8 @@ static pt_status check_soc(const pt_dpmodel *m)
                         "dpmodel: the final window [%s, %s] is empty (PT_DPM_FINAL_MIN above PT_DPM_FINAL_MAX)",
                         pt_fmt_double(a, f_lo), pt_fmt_double(b, f_hi));
     /* the battery's own window binds the DP as it binds the cycle simulation */
-    const double b_lo = m->b->spec.soc_min, b_hi = m->b->spec.soc_max;
+    double b_lo, b_hi;
+    pt_battery_window(m->b, &b_lo, &b_hi);
     if (lo < b_lo || hi > b_hi)
         return pt_error(PT_E_RANGE,
                         "dpmodel: the SOC bounds [%s, %s] go beyond the battery's window [%s, %s] (its soc_min and "

@@ -11,10 +11,6 @@
 #include <math.h>
 #include <string.h>
 
-#include "components/coupler.h"
-#include "components/engine.h"
-#include "components/gearbox.h"
-#include "components/motor.h"
 #include "components/vehicle.h"
 #include "core/error.h"
 
@@ -60,47 +56,12 @@ pt_status pt_perf_ctx_init(pt_perf_ctx *c, const pt_powertrain *p, pt_drive_mode
     c->mode = mode;
     c->ng = pt_powertrain_gears(p);
     c->adhesion = !(flags & PT_PERF_IGNORE_ADHESION);
-    if (pt_powertrain_speed_coupled(p)) {
-        /* the gearbox sits between the engine and the carriers: the speeds
-         * a gear covers follow from the engine and motor speed ranges (eq.
-         * 18, 20); eval_planetary has no component inertias beyond the
-         * vehicle's own (its mass factor, paper 002 eq. 2) */
-        for (int g = 0; g < c->ng; ++g) {
-            int32_t why;
-            pt_powertrain_speed_range(p, mode, g, &c->vlim[g], &why);
-            c->vlim_limit[g] = why == PT_OP_MOTOR_SPEED_LIMIT ? PT_PERF_LIMIT_MOTOR_SPEED : PT_PERF_LIMIT_ENGINE_SPEED;
-            c->meq[g] = p->vehicle->m_eq;
-        }
-        return PT_OK;
-    }
-    const pt_coupler *cp = p->coupler;
-    double s1 = cp ? cp->s1 : 1.0, s2 = cp ? cp->s2 : 1.0;
-    /* the motor of a parallel hybrid turns (and bounds the speed) in engine mode too */
-    bool motor = p->motor != NULL;
-    bool engine = (mode == PT_DRIVE_ENGINE || mode == PT_DRIVE_HYBRID) && p->engine;
     for (int g = 0; g < c->ng; ++g) {
-        double i = p->gearbox->total[g];
-        double w_in_max = HUGE_VAL;
-        int32_t lim = PT_PERF_LIMIT_POWER;
-        if (motor && p->motor->max_speed / s2 < w_in_max) {
-            w_in_max = p->motor->max_speed / s2;
-            lim = PT_PERF_LIMIT_MOTOR_SPEED;
-        }
-        if (engine && p->engine->max_w / s1 < w_in_max) {
-            w_in_max = p->engine->max_w / s1;
-            lim = PT_PERF_LIMIT_ENGINE_SPEED;
-        }
-        c->vlim[g] = w_in_max / i * p->radius;
-        c->vlim_limit[g] = lim;
-        if (p->vehicle->has_delta) {
-            c->meq[g] = p->vehicle->m_eq; /* delta m covers every rotating part (paper 000) */
-        } else {
-            /* J i^2 / r^2 of what turns with the gearbox input in this mode
-             * (paper 001 eq. 1; the motor of a parallel hybrid turns in
-             * engine mode too, the engine is declutched in electric mode) */
-            double j = pt_powertrain_input_inertia(p, g, engine) * i * i;
-            c->meq[g] = p->vehicle->m_eq + j / (p->radius * p->radius);
-        }
+        int32_t why;
+        pt_powertrain_gear_limits(p, mode, g, &c->vlim[g], &why, &c->meq[g]);
+        c->vlim_limit[g] = why == PT_OP_MOTOR_SPEED_LIMIT    ? PT_PERF_LIMIT_MOTOR_SPEED
+                           : why == PT_OP_ENGINE_SPEED_LIMIT ? PT_PERF_LIMIT_ENGINE_SPEED
+                                                             : PT_PERF_LIMIT_POWER;
     }
     return PT_OK;
 }

@@ -9,7 +9,7 @@
 
 #include <powertrain/perf.h>
 
-#include "components/gearbox.h"
+#include "components/gearbox_query.h"
 #include "core/units.h"
 #include "powertrain/model.h"
 

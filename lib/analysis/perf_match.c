@@ -11,6 +11,7 @@
 
 #include "components/coupler.h"
 #include "components/engine.h"
+#include "components/gearbox.h"
 #include "components/motor.h"
 #include "components/vehicle.h"
 #include "core/error.h"

@@ -21,10 +21,9 @@
 #include <powertrain/perf.h>
 
 #include "analysis/sizing_internal.h"
-#include "components/battery.h"
+#include "components/battery_query.h"
 #include "components/cycle.h"
-#include "components/engine.h"
-#include "components/motor.h"
+#include "components/engine_query.h"
 #include "core/error.h"
 #include "core/param.h"
 #include "core/json.h"
@@ -123,7 +122,7 @@ static pt_status config_build(config *c, const pt_sizing *s, double d, double mf
         config_free(c);
         return st;
     }
-    const double pe = c->e->rated_power_w;
+    const double pe = pt_engine_rated_power_w_(c->e);
     if (isnan(mf)) {
         mf = (r_total(s) - pe) / s->pem0;
         if (!(mf > 0.0)) {
@@ -160,8 +159,8 @@ static pt_status config_build(config *c, const pt_sizing *s, double d, double mf
     f[PT_SZF_ENGINE_POWER_W] = pe;
     f[PT_SZF_MOTOR_POWER_W] = pem;
     f[PT_SZF_MOTOR_TORQUE_FACTOR] = mf;
-    f[PT_SZF_BATTERY_CAPACITY_AH] = c->b->q_ah;
-    f[PT_SZF_DISPLACEMENT_M3] = c->e->displacement_m3;
+    f[PT_SZF_BATTERY_CAPACITY_AH] = pt_battery_capacity_ah(c->b);
+    f[PT_SZF_DISPLACEMENT_M3] = pt_engine_displacement_m3_(c->e);
     f[PT_SZF_INFEASIBLE_STAGE] = -1;
     f[PT_SZF_INFEASIBLE_REASON] = -1;
     return PT_OK;
@@ -227,7 +226,7 @@ static pt_status config_dp(const pt_sizing *s, const config *c, const pt_cycle *
         pt_dpmodel_figure(&fuel, m, PT_DPM_FUEL_G);
         pt_dpmodel_figure(&soc, m, PT_DPM_SOC_FINAL);
         f[PT_SZF_FUEL_G] = fuel;
-        double litres = fuel / c->e->density_g_l;
+        double litres = fuel / pt_engine_density_g_l(c->e);
         double km = f[PT_SZF_DISTANCE_M] * 1e-3;
         f[PT_SZF_FUEL_L_100KM] = km > 0.0 ? 100.0 * litres / km : 0.0;
         f[PT_SZF_SOC_FINAL] = soc;
@@ -407,7 +406,7 @@ static pt_status sizing_init(pt_sizing **out, const pt_powertrain *p, const pt_c
     *out = NULL;
     if (!p->engine || !p->motor || !p->battery)
         return pt_error(PT_E_UNSUPPORTED, "sizing: the base powertrain needs an engine, a motor and a battery");
-    if (p->engine->model != PT_ENGINE_WILLANS)
+    if (!pt_engine_is_willans(p->engine))
         return pt_error(PT_E_UNSUPPORTED,
                         "sizing: the base engine is a map engine: the displacement scaling needs a Willans engine");
     if (!(c->dt_s > 0.0) || c->n < 2)
@@ -417,15 +416,15 @@ static pt_status sizing_init(pt_sizing **out, const pt_powertrain *p, const pt_c
     s->base = p;
     s->cycle = c;
     s->motors = pt_powertrain_motor_count(p);
-    s->pe0 = p->engine->rated_power_w;
+    s->pe0 = pt_engine_rated_power_w_(p->engine);
     pt_motor_param(&s->pem0, p->motor, PT_MOTOR_PEAK_POWER_W);
     s->pem0 *= s->motors;
-    s->vd0 = p->engine->displacement_m3;
+    s->vd0 = pt_engine_displacement_m3_(p->engine);
     double params[7];
     int32_t cyl = 0;
     double stroke = 0.0;
     pt_engine_willans_parameters(params, &stroke, &s->bs0, &cyl, p->engine);
-    s->q0 = p->battery->q_ah;
+    s->q0 = pt_battery_capacity_ah(p->battery);
     s->total = (double)NAN;
     s->n_x = 61;
     s->n_s = 41;
@@ -496,7 +495,13 @@ pt_status pt_sizing_get_param(double *out, const pt_sizing *s, pt_sizing_param p
     case PT_SZ_SOC_POINTS: *out = s->n_x; break;
     case PT_SZ_SPLIT_POINTS: *out = s->n_s; break;
     case PT_SZ_SOC_INITIAL:
-        *out = isnan(s->soc0) ? 0.5 * (s->base->battery->spec.soc_min + s->base->battery->spec.soc_max) : s->soc0;
+        if (isnan(s->soc0)) {
+            double lo, hi;
+            pt_battery_window(s->base->battery, &lo, &hi);
+            *out = 0.5 * (lo + hi);
+        } else {
+            *out = s->soc0;
+        }
         break;
     case PT_SZ_THREADS: *out = s->threads; break;
     case PT_SZ_PERFORMANCE_EXCLUDES: *out = s->perf_excludes; break;

@@ -708,3 +708,12 @@ void pt_battery_dsoc_per_amp(const pt_battery *b, double dt, double *k_dis, doub
     *k_dis = -dt / (3600.0 * b->q_ah);
     *k_chg = -b->eta_c * dt / (3600.0 * b->q_ah);
 }
+
+void pt_battery_at(const pt_battery *b, double soc, double *voc, double *rdis, double *rchg, double *pmax,
+                   double *pmin)
+{
+    pt_battery_state(b, soc, voc, rdis, rchg);
+    pt_battery_limits_at(b, *voc, *rdis, *rchg, pmax, pmin);
+}
+
+double pt_battery_capacity_ah(const pt_battery *b) { return b->q_ah; }

@@ -803,3 +803,6 @@ void pt_engine_plausibility(const void *obj, const cJSON *node, const char *path
 double pt_engine_lhv_j_g(const pt_engine *e) { return e->lhv_j_g; }
 double pt_engine_density_g_l(const pt_engine *e) { return e->density_g_l; }
 const char *pt_engine_fuel_name(const pt_engine *e) { return e->fuel_name; }
+double pt_engine_rated_power_w_(const pt_engine *e) { return e->rated_power_w; }
+double pt_engine_displacement_m3_(const pt_engine *e) { return e->displacement_m3; }
+bool pt_engine_is_willans(const pt_engine *e) { return e->model == PT_ENGINE_WILLANS; }

@@ -28,6 +28,7 @@
 
 #include <powertrain/engine.h>
 
+#include "components/engine_query.h"
 #include "components/locate.h"
 #include "core/json.h"
 #include "core/table.h"
@@ -332,11 +333,6 @@ pt_status pt_engine_generic_rated(double *out_w, double *out_stroke, size_t ti, 
                                   int32_t cylinders, double bore_to_stroke, const char *opath);
 /* Name of generic technology i (0, 1, ...), NULL past the last. */
 const char *pt_engine_generic_technology(size_t i);
-/* The fuel: lower heating value (J/g), density (g/l), name (NULL if not given). */
-double pt_engine_lhv_j_g(const pt_engine *e);
-double pt_engine_density_g_l(const pt_engine *e);
-const char *pt_engine_fuel_name(const pt_engine *e);
-
 /* describe function for pt_check_json ("engine") */
 pt_status pt_engine_describe(char *line, size_t cap, const cJSON *doc);
 

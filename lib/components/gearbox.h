@@ -10,9 +10,9 @@
 #include <powertrain/gearbox.h>
 
 #include "components/component.h"
+#include "components/gearbox_query.h"
 #include "core/table.h"
 
-#define PT_GEARBOX_MAX_GEARS 32
 
 enum { PT_SHIFT_INPUT_SPEED = 0, PT_SHIFT_OUTPUT_SPEED = 1 };
 

@@ -629,3 +629,8 @@ void pt_vehicle_plausibility(const void *obj, const cJSON *node, const char *pat
         pt_warn(pt_json_path(p, path, "rolling_resistance_coefficient"),
                 "%.6g: the adhesion coefficient or a grade given as f?", v->f0);
 }
+
+double pt_vehicle_accel_(const pt_vehicle *v, double force, double speed, double grade)
+{
+    return (force - pt_vehicle_force_(v, speed, 0.0, grade)) / v->m_eq;
+}

@@ -22,6 +22,7 @@
 
 #include <powertrain/vehicle.h>
 
+#include "components/vehicle_query.h"
 #include "core/json.h"
 
 #define PT_VEHICLE_MAX_TERRAINS 16
@@ -87,13 +88,6 @@ static inline double pt_vehicle_force_(const pt_vehicle *v, double speed, double
     double s, c;
     pt_vehicle_trig(grade, &s, &c);
     return pt_vehicle_roll_(v, speed, c) + pt_vehicle_aero_(v, speed) + v->weight * s + v->m_eq * accel;
-}
-
-/* Acceleration (m/s^2) of the vehicle at speed v on a grade under a
- * tractive force (N): (F - F_road(v, 0, grade)) / m_eq (paper 002 eq. 2). */
-static inline double pt_vehicle_accel_(const pt_vehicle *v, double force, double speed, double grade)
-{
-    return (force - pt_vehicle_force_(v, speed, 0.0, grade)) / v->m_eq;
 }
 
 /* Build a vehicle from a nested JSON value (object, built-in name or

@@ -129,6 +129,20 @@ double pt_powertrain_max_force(const pt_powertrain *p, pt_drive_mode mode, int g
 double pt_powertrain_max_force_u(const pt_powertrain *p, pt_drive_mode mode, int g, double speed, int32_t *limit,
                                  double *control);
 
+/* Equivalent mass (kg) the wheels accelerate in gear index g (paper 001
+ * eq. 1): the vehicle's m_eq plus what turns with the gearbox input
+ * (pt_powertrain_input_inertia) reflected through the gear, J i^2 eta / r^2
+ * (eta: the gear's efficiency in the direction of the power flow, 1 for
+ * the ideal reflection); m_eq alone under a rotating-mass factor. */
+double pt_powertrain_equivalent_mass(const pt_powertrain *p, int g, bool engine_coupled, double eta);
+
+/* The highest vehicle speed vmax (m/s) gear index g covers in a drive mode,
+ * *limit the pt_op_reason that ends it (motor or engine speed; 0: none),
+ * and the equivalent mass in that gear and mode (the engine turns in the
+ * engine and hybrid modes). */
+void pt_powertrain_gear_limits(const pt_powertrain *p, pt_drive_mode mode, int g, double *vmax, int32_t *limit,
+                               double *m_eq);
+
 /* Planetary only: the highest vehicle speed vmax (m/s) gear g covers in a
  * drive mode (electric: the motor's maximum speed with the carrier locked,
  * every gear alike; hybrid: some motor speed within its range puts the
