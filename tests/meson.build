@@ -50,38 +50,24 @@ foreach name : ['dpmodel', 'dpmodel_modes', 'dp_rules', 'dp_planetary', 'perf_pl
   test(name, exe, suite: 'unit', timeout: 120)
 endforeach
 
-test_sim = executable('test_sim', 'unit/test_sim.c',
-  dependencies: [libpowertrain_internal_dep],
-  c_args: pt_test_c_args,
-  include_directories: include_directories('unit'))
-test('sim', test_sim, args: [meson.current_source_dir() / 'data'], suite: 'unit', timeout: 120)
-
 subdir('abi')
 subdir('examples')
 subdir('python')
 subdir('benchmarks')
 subdir('fuzz')
 
-test_powertrain = executable('test_powertrain', 'unit/test_powertrain.c',
-  dependencies: [libpowertrain_dep],
-  c_args: pt_test_c_args,
-  include_directories: include_directories('unit'))
-test('powertrain', test_powertrain,
-  args: [meson.current_source_dir() / 'data/powertrains'],
-  suite: 'unit', timeout: 60)
-
-test_threads = executable('test_threads', 'unit/test_threads.c',
-  dependencies: [libpowertrain_dep, threads_dep, m_dep],
-  c_args: pt_test_c_args,
-  include_directories: include_directories('unit'))
-test('threads', test_threads,
-  args: [meson.current_source_dir() / 'data/powertrains'],
-  suite: 'unit', timeout: 120)
-
-test_bad_inputs = executable('test_bad_inputs', 'unit/test_bad_inputs.c',
-  dependencies: [libpowertrain_dep],
-  c_args: pt_test_c_args,
-  include_directories: include_directories('unit'))
-test('bad_inputs', test_bad_inputs,
-  args: [meson.current_source_dir() / 'bad_inputs'],
-  suite: 'unit', timeout: 120)
+# the tests that take a data folder as their argument: sim on the internal
+# archive, the others through the shared library (the public ABI only)
+pt_data_tests = [
+  {'name': 'sim', 'deps': [libpowertrain_internal_dep], 'data': 'data', 'timeout': 120},
+  {'name': 'powertrain', 'deps': [libpowertrain_dep], 'data': 'data/powertrains', 'timeout': 60},
+  {'name': 'threads', 'deps': [libpowertrain_dep, threads_dep, m_dep], 'data': 'data/powertrains', 'timeout': 120},
+  {'name': 'bad_inputs', 'deps': [libpowertrain_dep], 'data': 'bad_inputs', 'timeout': 120},
+]
+foreach t : pt_data_tests
+  exe = executable('test_' + t['name'], 'unit/test_' + t['name'] + '.c',
+    dependencies: t['deps'],
+    c_args: pt_test_c_args,
+    include_directories: include_directories('unit'))
+  test(t['name'], exe, args: [meson.current_source_dir() / t['data']], suite: 'unit', timeout: t['timeout'])
+endforeach
