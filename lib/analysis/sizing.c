@@ -986,6 +986,83 @@ static pt_status keep_rows(pt_sizing *s, int32_t terrain)
     return PT_OK;
 }
 
+/* The sweeps of each terrain present (in ascending order), appended to
+ * sweeps; the whole-cycle sweep is run again last, to stay the one queried. */
+static pt_status terrain_sweeps(pt_sizing *s, cJSON *sweeps)
+{
+    pt_status st = PT_OK;
+    bool seen[PT_CYCLE_TERRAIN_MAX + 1] = {false};
+    for (size_t k = 0; k + 1 < s->cycle->n; ++k) {
+        int32_t t = pt_cycle_terrain_at(s->cycle, k);
+        if (t >= 0 && t <= PT_CYCLE_TERRAIN_MAX) seen[t] = true;
+    }
+    for (int32_t t = 0; st == PT_OK && t <= PT_CYCLE_TERRAIN_MAX; ++t) {
+        if (!seen[t]) continue;
+        st = pt_sizing_sweep(s, s->factors, s->nfactors, t);
+        if (st == PT_OK) st = keep_rows(s, t);
+        if (st != PT_OK) break;
+        char name[96];
+        snprintf(name, sizeof name, "%.40s/terrain%d", s->cycle->name, t);
+        cJSON *w = sweep_json(s, name, t);
+        if (w) cJSON_AddItemToArray(sweeps, w);
+        else st = pt_error(PT_E_NOMEM, "sizing: out of memory");
+    }
+    /* the whole-cycle sweep stays the last one queried */
+    if (st == PT_OK) st = pt_sizing_sweep(s, s->factors, s->nfactors, -1);
+    return st;
+}
+
+/* The sensitivity object of the report: per parameter the fuel change of
+ * each relative change at the whole-cycle optimum best_d (NaN: none), and
+ * its rows. */
+static pt_status sensitivity_report(pt_sizing *s, cJSON *root, double best_d)
+{
+    pt_status st = PT_OK;
+    bool ok;
+    cJSON *sens = cJSON_AddObjectToObject(root, "sensitivity");
+    if (!sens) st = pt_error(PT_E_NOMEM, "sizing: out of memory");
+    if (st == PT_OK && isnan(best_d)) {
+        ok = cJSON_AddNullToObject(sens, "displacement_factor") &&
+             pt_jw_str(sens, "note", "no feasible optimum on the whole cycle: no reference configuration");
+        if (!ok) st = pt_error(PT_E_NOMEM, "sizing: out of memory");
+    } else if (st == PT_OK) {
+        ok = pt_jw_num(sens, "displacement_factor", best_d) && pt_jw_arr(sens, "changes", s->changes, s->nchanges);
+        cJSON *params = ok ? cJSON_AddObjectToObject(sens, "parameters") : NULL;
+        double *chg = malloc(s->nchanges * sizeof *chg);
+        int32_t *fe = malloc(s->nchanges * sizeof *fe);
+        if (!params || !chg || !fe) st = pt_error(PT_E_NOMEM, "sizing: out of memory");
+        for (size_t q = 0; st == PT_OK && q < s->nsens; ++q) {
+            double avg = 0.0;
+            st = pt_sizing_sensitivity(chg, fe, &avg, s, (pt_sizing_parameter)s->sens[q], s->changes, s->nchanges,
+                                       best_d);
+            if (st != PT_OK) break;
+            const size_t w = 2 + 2 * s->nchanges;
+            double *sr = realloc(s->srows, (s->nsrows + 1) * w * sizeof *sr);
+            if (!sr) {
+                st = pt_error(PT_E_NOMEM, "sizing: out of memory");
+                break;
+            }
+            s->srows = sr;
+            sr += s->nsrows++ * w;
+            sr[0] = s->sens[q];
+            sr[1] = avg;
+            for (size_t i = 0; i < s->nchanges; ++i) {
+                sr[2 + i] = fe[i] ? chg[i] : 0.0;
+                sr[2 + s->nchanges + i] = fe[i];
+            }
+            cJSON *pj = cJSON_AddObjectToObject(params, param_names[s->sens[q]]);
+            cJSON *fc = pj ? cJSON_AddArrayToObject(pj, "fuel_change") : NULL;
+            ok = fc && pt_jw_num(pj, "average_percent_per_10_percent", avg);
+            for (size_t i = 0; ok && i < s->nchanges; ++i)
+                cJSON_AddItemToArray(fc, fe[i] ? cJSON_CreateNumber(chg[i]) : cJSON_CreateNull());
+            if (!ok) st = pt_error(PT_E_NOMEM, "sizing: out of memory");
+        }
+        free(chg);
+        free(fe);
+    }
+    return st;
+}
+
 static pt_status study_run(pt_sizing *s)
 {
     free(s->rows);
@@ -1016,70 +1093,8 @@ static pt_status study_run(pt_sizing *s)
         if (w) cJSON_AddItemToArray(sweeps, w);
         else st = pt_error(PT_E_NOMEM, "sizing: out of memory");
     }
-    if (st == PT_OK && s->segments) {
-        /* the terrain ids present, in ascending order */
-        bool seen[PT_CYCLE_TERRAIN_MAX + 1] = {false};
-        for (size_t k = 0; k + 1 < s->cycle->n; ++k) {
-            int32_t t = pt_cycle_terrain_at(s->cycle, k);
-            if (t >= 0 && t <= PT_CYCLE_TERRAIN_MAX) seen[t] = true;
-        }
-        for (int32_t t = 0; st == PT_OK && t <= PT_CYCLE_TERRAIN_MAX; ++t) {
-            if (!seen[t]) continue;
-            st = pt_sizing_sweep(s, s->factors, s->nfactors, t);
-            if (st == PT_OK) st = keep_rows(s, t);
-            if (st != PT_OK) break;
-            char name[96];
-            snprintf(name, sizeof name, "%.40s/terrain%d", s->cycle->name, t);
-            cJSON *w = sweep_json(s, name, t);
-            if (w) cJSON_AddItemToArray(sweeps, w);
-            else st = pt_error(PT_E_NOMEM, "sizing: out of memory");
-        }
-        /* the whole-cycle sweep stays the last one queried */
-        if (st == PT_OK) st = pt_sizing_sweep(s, s->factors, s->nfactors, -1);
-    }
-    if (st == PT_OK && s->nsens) {
-        cJSON *sens = cJSON_AddObjectToObject(root, "sensitivity");
-        if (!sens) st = pt_error(PT_E_NOMEM, "sizing: out of memory");
-        if (st == PT_OK && isnan(best_d)) {
-            ok = cJSON_AddNullToObject(sens, "displacement_factor") &&
-                 pt_jw_str(sens, "note", "no feasible optimum on the whole cycle: no reference configuration");
-            if (!ok) st = pt_error(PT_E_NOMEM, "sizing: out of memory");
-        } else if (st == PT_OK) {
-            ok = pt_jw_num(sens, "displacement_factor", best_d) && pt_jw_arr(sens, "changes", s->changes, s->nchanges);
-            cJSON *params = ok ? cJSON_AddObjectToObject(sens, "parameters") : NULL;
-            double *chg = malloc(s->nchanges * sizeof *chg);
-            int32_t *fe = malloc(s->nchanges * sizeof *fe);
-            if (!params || !chg || !fe) st = pt_error(PT_E_NOMEM, "sizing: out of memory");
-            for (size_t q = 0; st == PT_OK && q < s->nsens; ++q) {
-                double avg = 0.0;
-                st = pt_sizing_sensitivity(chg, fe, &avg, s, (pt_sizing_parameter)s->sens[q], s->changes, s->nchanges,
-                                           best_d);
-                if (st != PT_OK) break;
-                const size_t w = 2 + 2 * s->nchanges;
-                double *sr = realloc(s->srows, (s->nsrows + 1) * w * sizeof *sr);
-                if (!sr) {
-                    st = pt_error(PT_E_NOMEM, "sizing: out of memory");
-                    break;
-                }
-                s->srows = sr;
-                sr += s->nsrows++ * w;
-                sr[0] = s->sens[q];
-                sr[1] = avg;
-                for (size_t i = 0; i < s->nchanges; ++i) {
-                    sr[2 + i] = fe[i] ? chg[i] : 0.0;
-                    sr[2 + s->nchanges + i] = fe[i];
-                }
-                cJSON *pj = cJSON_AddObjectToObject(params, param_names[s->sens[q]]);
-                cJSON *fc = pj ? cJSON_AddArrayToObject(pj, "fuel_change") : NULL;
-                ok = fc && pt_jw_num(pj, "average_percent_per_10_percent", avg);
-                for (size_t i = 0; ok && i < s->nchanges; ++i)
-                    cJSON_AddItemToArray(fc, fe[i] ? cJSON_CreateNumber(chg[i]) : cJSON_CreateNull());
-                if (!ok) st = pt_error(PT_E_NOMEM, "sizing: out of memory");
-            }
-            free(chg);
-            free(fe);
-        }
-    }
+    if (st == PT_OK && s->segments) st = terrain_sweeps(s, sweeps);
+    if (st == PT_OK && s->nsens) st = sensitivity_report(s, root, best_d);
     if (st == PT_OK && !pt_jw_num(root, "wall_time_s", now_s() - t0)) st = pt_error(PT_E_NOMEM, "sizing: out of memory");
     if (st != PT_OK) {
         cJSON_Delete(root);
