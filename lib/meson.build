@@ -25,6 +25,7 @@ pt_sources = files(
   'powertrain/candidate.c',
   'powertrain/audit.c',
   'powertrain/gear_range.c',
+  'powertrain/traction_source.c',
   'powertrain/spec_sheet.c',
   'check_registry.c',
 )

@@ -9,10 +9,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "components/coupler.h"
-#include "components/engine.h"
-#include "components/gearbox.h"
-#include "components/motor.h"
 #include "components/vehicle.h"
 #include "core/error.h"
 #include "core/json.h"
@@ -30,42 +26,6 @@ pt_status pt_perf_read_targets(pt_perf_targets *t, const pt_powertrain *p)
 }
 
 /* ---- matching ---------------------------------------------------------- */
-
-/* The power source the matching is for: the motor, else the engine. */
-typedef struct source {
-    double rated, peak, base, wmax, tmax, t_at_wmax; /* W, W, rad/s, rad/s, N m, N m */
-    double s, eta_c; /* coupler: source speed / gearbox input speed, path efficiency */
-    pt_drive_mode mode;
-} source;
-
-static void get_source(source *q, const pt_powertrain *p)
-{
-    const pt_coupler *c = p->coupler;
-    if (p->motor) {
-        const pt_motor *m = p->motor;
-        q->rated = m->peak_power[PT_MOTOR_CONTINUOUS];
-        q->peak = m->peak_power[PT_MOTOR_PEAK];
-        q->tmax = m->peak_torque[PT_MOTOR_PEAK];
-        q->base = q->peak / q->tmax; /* end of the constant-torque range */
-        q->wmax = m->max_speed;
-        q->t_at_wmax = pt_motor_tmot(m, m->max_speed, PT_MOTOR_PEAK);
-        q->s = c ? c->s2 : 1.0;
-        q->eta_c = c ? c->eta2 : 1.0;
-        q->mode = PT_DRIVE_ELECTRIC;
-    } else {
-        const pt_engine *e = p->engine;
-        q->rated = q->peak = e->rated_power_w;
-        q->base = e->rated_speed_w;
-        q->wmax = e->max_w;
-        q->tmax = 0.0;
-        for (size_t i = 0; i < e->w.n; ++i)
-            if (e->tmax[i] > q->tmax) q->tmax = e->tmax[i];
-        q->t_at_wmax = pt_engine_tmax_at(e, e->max_w);
-        q->s = c ? c->s1 : 1.0;
-        q->eta_c = c ? c->eta1 : 1.0;
-        q->mode = PT_DRIVE_ENGINE;
-    }
-}
 
 static pt_status need_target(bool has, const char *key)
 {
@@ -90,16 +50,17 @@ static pt_status match(double *m, const pt_powertrain *p, const pt_perf_targets 
     if (s == PT_OK) s = need_target(t->has_grade_speed, "grade_speed_kmh");
     if (s == PT_OK) s = need_target(t->has_accel, "accel_0_100_s");
     if (s != PT_OK) return s;
-    source q;
-    get_source(&q, p);
+    pt_traction_source q;
+    pt_powertrain_traction_source(p, &q);
     pt_perf_ctx c;
     s = pt_perf_ctx_init(&c, p, q.mode, 0, "pt_perf_match");
     if (s != PT_OK) return s;
     const pt_vehicle *v = p->vehicle;
     const pt_gearbox *gb = p->gearbox;
-    int top = gb->n - 1;
-    double W = v->weight, r = p->radius, i0 = gb->final_drive, i1 = gb->ratio[0], i2 = gb->ratio[top];
-    double eta1 = gb->eta_fwd[0] * q.eta_c, eta2 = gb->eta_fwd[top] * q.eta_c;
+    int top = pt_powertrain_gears(p) - 1;
+    double W = v->weight, r = p->radius, i0 = pt_gearbox_final_drive_(gb), i1 = pt_gearbox_gear_ratio_(gb, 0);
+    double i2 = pt_gearbox_gear_ratio_(gb, top);
+    double eta1 = pt_gearbox_eta_forward_(gb, 0) * q.eta_c, eta2 = pt_gearbox_eta_forward_(gb, top) * q.eta_c;
     double um = t->top_speed_kmh * KMH, up = t->grade_speed_kmh * KMH, alpha = atan(t->max_grade_pct / 100.0);
     double ua = t->accel_to_kmh * KMH, dudt = (t->accel_to_kmh - t->accel_from_kmh) * KMH / t->accel_s;
     /* level-road resistance at u (paper 000: m g f + C_D A u^2 / 21.15) */
@@ -302,7 +263,7 @@ static void match_report(cJSON *root, report *r, const double *m, const pt_power
     check(r, "i1 <= adhesion bound", "-", m[PT_MATCH_I1], "<=", m[PT_MATCH_I1_MAX]);
     check(r, "i2 >= resistance bound", "-", m[PT_MATCH_I2], ">=", m[PT_MATCH_I2_MIN]);
     check(r, "i2 <= speed bound", "-", m[PT_MATCH_I2], "<=", m[PT_MATCH_I2_MAX]);
-    if (p->gearbox->n > 1 && p->motor) { /* the motor's constant-power range (paper 000) */
+    if (pt_powertrain_gears(p) > 1 && p->motor) { /* the motor's constant-power range (paper 000) */
         check(r, "i2/i1 <= n_emax/n_e (paper 000)", "-", m[PT_MATCH_I2] / m[PT_MATCH_I1], "<=",
               m[PT_MATCH_SPEED_RATIO]);
         check(r, "i1/i2 <= n_emax/n_e (full power after the shift)", "-", m[PT_MATCH_I1] / m[PT_MATCH_I2], "<=",

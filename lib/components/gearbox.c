@@ -374,3 +374,7 @@ void pt_gearbox_plausibility(const void *obj, const cJSON *node, const char *pat
         pt_warn(pt_json_path(p, path, "final_drive_ratio"), "%.6g: the overall ratio given as the final drive's?",
                 g->final_drive);
 }
+
+double pt_gearbox_final_drive_(const pt_gearbox *g) { return g->final_drive; }
+double pt_gearbox_gear_ratio_(const pt_gearbox *g, int idx) { return g->ratio[idx]; }
+double pt_gearbox_eta_forward_(const pt_gearbox *g, int idx) { return g->eta_fwd[idx]; }

@@ -4,6 +4,14 @@
 #ifndef PT_COMPONENTS_GEARBOX_QUERY_H
 #define PT_COMPONENTS_GEARBOX_QUERY_H
 
+#include <powertrain/gearbox.h>
+
 #define PT_GEARBOX_MAX_GEARS 32 /* most gears a gearbox may have */
+
+/* The final drive ratio; gear index idx's ratio as given (without the
+ * final drive); its efficiency input driving, final drive included. */
+double pt_gearbox_final_drive_(const pt_gearbox *g);
+double pt_gearbox_gear_ratio_(const pt_gearbox *g, int idx);
+double pt_gearbox_eta_forward_(const pt_gearbox *g, int idx);
 
 #endif

@@ -99,6 +99,19 @@ pt_drive_mode pt_powertrain_strongest_mode(const pt_powertrain *p);
  * motor's share of the input torque: charging at -1). */
 double pt_powertrain_control_min(const pt_powertrain *p);
 
+/* The source that drives the wheels through the gearbox, as paper 000's
+ * component matching sizes it: the motor where there is one (electric
+ * mode), else the engine; its rated and peak power (W), base speed (end of
+ * the constant-torque range) and maximum speed (rad/s), peak torque and the
+ * torque at the maximum speed (N m), and its coupler path (speed ratio to
+ * the gearbox input, efficiency; 1 without a coupler). */
+typedef struct pt_traction_source {
+    double rated, peak, base, wmax, tmax, t_at_wmax;
+    double s, eta_c;
+    pt_drive_mode mode;
+} pt_traction_source;
+void pt_powertrain_traction_source(const pt_powertrain *p, pt_traction_source *q);
+
 /* The number of traction motors (the planetary's sides, else 1). */
 int pt_powertrain_motor_count(const pt_powertrain *p);
 
