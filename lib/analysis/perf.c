@@ -142,6 +142,23 @@ double pt_perf_gear_top(const pt_perf_ctx *c, int g, int32_t *limit)
     return -1.0;
 }
 
+double pt_perf_top_ctx(const pt_perf_ctx *c, int32_t *gear, int32_t *limit)
+{
+    double best = 0.0;
+    *gear = 1;
+    *limit = PT_PERF_LIMIT_POWER;
+    for (int g = 0; g < c->ng; ++g) {
+        int32_t lim;
+        double v = pt_perf_gear_top(c, g, &lim);
+        if (v > best) {
+            best = v;
+            *gear = g + 1;
+            *limit = lim;
+        }
+    }
+    return best;
+}
+
 pt_status pt_perf_top_speed(double *out_speed_m_s, int32_t *out_gear, int32_t *out_limit, const pt_powertrain *p,
                             pt_drive_mode mode)
 {
@@ -150,18 +167,8 @@ pt_status pt_perf_top_speed(double *out_speed_m_s, int32_t *out_gear, int32_t *o
     pt_perf_ctx c;
     pt_status s = pt_perf_ctx_init(&c, p, mode, 0, "pt_perf_top_speed");
     if (s != PT_OK) return s;
-    double best = 0.0;
-    int32_t bg = 1, bl = PT_PERF_LIMIT_POWER;
-    for (int g = 0; g < c.ng; ++g) {
-        int32_t lim;
-        double v = pt_perf_gear_top(&c, g, &lim);
-        if (v > best) {
-            best = v;
-            bg = g + 1;
-            bl = lim;
-        }
-    }
-    *out_speed_m_s = best;
+    int32_t bg, bl;
+    *out_speed_m_s = pt_perf_top_ctx(&c, &bg, &bl);
     if (out_gear) *out_gear = bg;
     if (out_limit) *out_limit = bl;
     return PT_OK;

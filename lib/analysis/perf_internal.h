@@ -34,6 +34,9 @@ double pt_perf_force(const pt_perf_ctx *c, int g, double v);
 double pt_perf_accel(const pt_perf_ctx *c, int g, double v);
 /* Highest steady speed in gear g, -1 if none. */
 double pt_perf_gear_top(const pt_perf_ctx *c, int g, int32_t *limit);
+/* Top speed over the gears (the highest pt_perf_gear_top, 0 if none),
+ * its 1-based gear and limit. */
+double pt_perf_top_ctx(const pt_perf_ctx *c, int32_t *gear, int32_t *limit);
 /* Steepest grade angle with force ft at v; in gear g (< 0: best). */
 double pt_perf_grade_force(const pt_perf_ctx *c, double v, double ft, int32_t *limit);
 double pt_perf_grade_angle(const pt_perf_ctx *c, double v, int g, int *gear_used, int32_t *limit);

@@ -152,17 +152,8 @@ static pt_status mode_report(cJSON *o, report *r, const pt_powertrain *p, pt_dri
     if (s != PT_OK) return s;
     bool ok = pt_jw_str(o, "mode", mode_keys[mode]);
     /* top speed */
-    double top = 0.0;
-    int32_t tg = 1, tl = PT_PERF_LIMIT_POWER;
-    for (int g = 0; g < c.ng; ++g) {
-        int32_t lim;
-        double vg = pt_perf_gear_top(&c, g, &lim);
-        if (vg > top) {
-            top = vg;
-            tg = g + 1;
-            tl = lim;
-        }
-    }
+    int32_t tg, tl;
+    double top = pt_perf_top_ctx(&c, &tg, &tl);
     ok = ok && pt_jw_num(o, "top_speed_kmh", top * 3.6) && pt_jw_int(o, "top_speed_gear", tg) &&
          pt_jw_str(o, "top_speed_limit", pt_perf_limit_name(tl));
     /* gradeability */
