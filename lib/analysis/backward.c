@@ -331,7 +331,6 @@ static void write_channels(double *col, const pt_backward *s, const pt_cycle *cy
 static double run_step(pt_backward *s, const pt_cycle *cy, size_t k, double soc, pt_ems_state *es,
                        pt_drive_mode strong, run_acc *r)
 {
-    const pt_powertrain *p = s->p;
     double dt = cy->dt_s, v, a, grade;
     pt_cycle_step_values(cy, k, &v, &a, &grade);
     pt_demand x;
@@ -350,7 +349,7 @@ static double run_step(pt_backward *s, const pt_cycle *cy, size_t k, double soc,
     }
     double short_f = 0.0, achieved = cy->speed_m_s[k + 1];
     int reason = found ? 0 : miss_point(s, cy, k, &x, es, fixed, strong, grade, r, best, &short_f, &achieved);
-    pt_cand_battery_current(&s->cc, &x, best);
+    double soc_next = pt_audit_commit(&r->A, &s->cc, &x, best, dt);
     bool on = best->op.v[PT_OP_ENGINE_ON] > 0.5;
     if (on && !r->prev_on) {
         ++r->starts;
@@ -359,15 +358,13 @@ static double run_step(pt_backward *s, const pt_cycle *cy, size_t k, double soc,
     r->prev_on = on;
     r->time_in_gear = best->g == r->prev_g ? r->time_in_gear + dt : dt; /* this step was driven in it */
     r->prev_g = best->g;
-    pt_audit_step(&r->A, p, best, x.w, x.dw, x.voc, dt);
     double step_dist = x.v * dt;
     if (pt_ems_depleting(&s->ems, es)) r->cd_dist += step_dist;
     r->dist += step_dist;
     int mode = (int)best->op.v[PT_OP_MODE];
     if (mode >= 0 && mode < 7) r->shares[mode] += dt;
     write_channels(s->ch + k * PT_BW_CHANNEL_COUNT, s, cy, k, &x, a, best, short_f, achieved, reason, r->dist);
-    /* paper 002 eq. 12-13, within the battery's window */
-    return p->battery ? pt_battery_next_soc(p->battery, soc, best->i, dt) : soc;
+    return soc_next;
 }
 
 /* The figures of a run of n steps from soc0 to soc. */

@@ -697,12 +697,6 @@ void pt_battery_window(const pt_battery *b, double *soc_lo, double *soc_hi)
 
 double pt_battery_full_energy_j(const pt_battery *b) { return b->ecum[b->soc.n - 1]; }
 
-double pt_battery_next_soc(const pt_battery *b, double soc, double i, double dt)
-{
-    soc += pt_battery_dsoc(b, i, dt);
-    return soc < b->spec.soc_min ? b->spec.soc_min : (soc > b->spec.soc_max ? b->spec.soc_max : soc);
-}
-
 void pt_battery_dsoc_per_amp(const pt_battery *b, double dt, double *k_dis, double *k_chg)
 {
     *k_dis = -dt / (3600.0 * b->q_ah);

@@ -68,6 +68,15 @@ static inline double pt_battery_dsoc(const pt_battery *b, double i, double dt)
 
 
 
+/* The SOC after current i (A, > 0 discharging) for dt (paper 002 eq.
+ * 12-13), held to the window (the window limits keep it inside but for
+ * round-off). */
+static inline double pt_battery_next_soc(const pt_battery *b, double soc, double i, double dt)
+{
+    soc += pt_battery_dsoc(b, i, dt);
+    return soc < b->spec.soc_min ? b->spec.soc_min : (soc > b->spec.soc_max ? b->spec.soc_max : soc);
+}
+
 /* describe function for pt_check_json ("battery") */
 pt_status pt_battery_describe(char *line, size_t cap, const cJSON *doc);
 

@@ -37,10 +37,6 @@ void pt_battery_window_limits(const pt_battery *b, double soc, double dt, double
 void pt_battery_window(const pt_battery *b, double *soc_lo, double *soc_hi);
 /* The open-circuit energy from SOC 0 to 1 (J). */
 double pt_battery_full_energy_j(const pt_battery *b);
-/* The SOC after current i (A, > 0 discharging) for dt (paper 002 eq.
- * 12-13), held to the window (the window limits keep it inside but for
- * round-off). */
-double pt_battery_next_soc(const pt_battery *b, double soc, double i, double dt);
 /* The SOC change per ampere of current over dt when discharging (*k_dis)
  * and charging (*k_chg, the charge efficiency counted): dSOC = k I. */
 void pt_battery_dsoc_per_amp(const pt_battery *b, double dt, double *k_dis, double *k_chg);

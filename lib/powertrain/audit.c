@@ -17,8 +17,8 @@
 /* Engine coupled to the gearbox input (speed w1 = s1 w_in) through the
  * clutch: reconstruct the flows of the model's engine_drive from the
  * operating point; returns the torque delivered to the coupler input. */
-static double audit_engine_drive(pt_audit *A, const pt_powertrain *p, const pt_op *op, double w1, double dw1,
-                                 double dt)
+static double audit_engine_drive(pt_audit *A, const pt_powertrain *p, double launch, const pt_op *op, double w1,
+                                 double dw1, double dt)
 {
     const pt_engine *e = p->engine;
     double te = op->v[PT_OP_ENGINE_TORQUE], we = op->v[PT_OP_ENGINE_SPEED];
@@ -28,7 +28,6 @@ static double audit_engine_drive(pt_audit *A, const pt_powertrain *p, const pt_o
         ta = tc * p->clutch->eta;
         A->clutch += (tc - ta) * we * dt;
     }
-    double launch = pt_powertrain_launch_speed(p);
     if (w1 < launch) { /* slipping clutch */
         A->clutch += ta * (we - w1) * dt;
         return ta;
@@ -38,8 +37,11 @@ static double audit_engine_drive(pt_audit *A, const pt_powertrain *p, const pt_o
     return ta - je;
 }
 
-void pt_audit_step(pt_audit *A, const pt_powertrain *p, const pt_cand *c, double w, double dw, double voc, double dt)
+/* One step's flows at wheel speed w, acceleration dw and open-circuit voltage voc. */
+static void audit_step(pt_audit *A, const pt_cand_ctx *cc, const pt_cand *c, double w, double dw, double voc,
+                       double dt)
 {
+    const pt_powertrain *p = cc->p;
     const pt_op *op = &c->op;
     const pt_gearbox *gb = p->gearbox;
     int g = c->g;
@@ -85,7 +87,7 @@ void pt_audit_step(pt_audit *A, const pt_powertrain *p, const pt_cand *c, double
     case PT_ARCH_CONVENTIONAL:
         if (!on || standstill) break;
         if (T_model >= 0.0) {
-            audit_engine_drive(A, p, op, w_in, dw_in, dt);
+            audit_engine_drive(A, p, cc->launch, op, w_in, dw_in, dt);
         } else if (w_in >= p->engine->idle_w) { /* coupled under fuel cut-off: engine inertia */
             A->inertia += (p->add_inertias ? p->engine->inertia_kg_m2 * dw_in : 0.0) * w_in * dt;
         }
@@ -96,7 +98,7 @@ void pt_audit_step(pt_audit *A, const pt_powertrain *p, const pt_cand *c, double
             const pt_coupler *cp = p->coupler;
             double s1 = cp ? cp->s1 : 1.0, eta1 = cp ? cp->eta1 : 1.0;
             double w1 = s1 * w_in;
-            double t1 = audit_engine_drive(A, p, op, w1, s1 * dw_in, dt);
+            double t1 = audit_engine_drive(A, p, cc->launch, op, w1, s1 * dw_in, dt);
             if (cp) A->coupler += (t1 * w1 - pt_cp_path_out(s1, eta1, t1, w1) * w_in) * dt;
         }
         break;
@@ -112,6 +114,14 @@ void pt_audit_step(pt_audit *A, const pt_powertrain *p, const pt_cand *c, double
         A->stored -= voc * eta * i * dt;
         A->coulombic += i < 0.0 ? -voc * i * (1.0 - eta) * dt : 0.0;
     }
+}
+
+double pt_audit_commit(pt_audit *A, const pt_cand_ctx *cc, const pt_demand *x, pt_cand *c, double dt)
+{
+    pt_cand_battery_current(cc, x, c);
+    audit_step(A, cc, c, x->w, x->dw, x->voc, dt);
+    const pt_battery *b = cc->p->battery;
+    return b ? pt_battery_next_soc(b, x->soc, c->i, dt) : x->soc;
 }
 
 void pt_audit_starts(pt_audit *A, const pt_powertrain *p, double starts)

@@ -14,9 +14,11 @@ typedef struct pt_audit {
         inertia, fuel, start, chem, stored, coulombic;
 } pt_audit;
 
-/* Add one step of length dt at wheel speed w, acceleration dw and open-circuit
- * voltage voc, the chosen point c (its current c->i set). */
-void pt_audit_step(pt_audit *A, const pt_powertrain *p, const pt_cand *c, double w, double dw, double voc, double dt);
+/* The point c chosen for a step of length dt with demand x: its battery
+ * current (Rint, paper 002 eq. 11, into c->i and c->r), its flows added to
+ * the audit, and the SOC after the step (paper 002 eq. 12-13, held to the
+ * battery's window; x->soc without a battery). */
+double pt_audit_commit(pt_audit *A, const pt_cand_ctx *cc, const pt_demand *x, pt_cand *c, double dt);
 
 /* Add the fuel energy of `starts` engine starts (p's start_fuel_g each). */
 void pt_audit_starts(pt_audit *A, const pt_powertrain *p, double starts);

@@ -81,16 +81,6 @@ static void eval_u(const pt_cand_ctx *s, const pt_demand *x, int g, double u, pt
     c->reason = reason;
 }
 
-/* The battery current of the chosen point (paper 002 eq. 11). */
-void pt_cand_battery_current(const pt_cand_ctx *s, const pt_demand *x, pt_cand *c)
-{
-    if (s->p->battery) {
-        c->r = c->pb >= 0.0 ? x->rdis : x->rchg;
-        c->i = pt_battery_current_rint(x->voc, c->r, c->pb);
-    } else {
-        c->r = c->i = 0.0;
-    }
-}
 
 /* The largest u in [lo, hi] (P decreasing in u: regeneration) or smallest
  * (increasing) for which the battery power stays within [pmin, pmax]: the

@@ -9,6 +9,7 @@
 
 #include <stdbool.h>
 
+#include "components/battery_query.h"
 #include "powertrain/control.h"
 #include "powertrain/model.h"
 
@@ -67,6 +68,14 @@ bool pt_cand_better(const pt_cand *a, const pt_cand *b);
 double pt_cand_battery_limited(const pt_cand_ctx *c, const pt_demand *x, int g, pt_cand *out);
 
 /* The battery current of the chosen point (paper 002 eq. 11), into out->i, out->r. */
-void pt_cand_battery_current(const pt_cand_ctx *c, const pt_demand *x, pt_cand *out);
+static inline void pt_cand_battery_current(const pt_cand_ctx *c, const pt_demand *x, pt_cand *out)
+{
+    if (c->p->battery) {
+        out->r = out->pb >= 0.0 ? x->rdis : x->rchg;
+        out->i = pt_battery_current_rint(x->voc, out->r, out->pb);
+    } else {
+        out->r = out->i = 0.0;
+    }
+}
 
 #endif

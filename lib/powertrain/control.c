@@ -210,13 +210,6 @@ void pt_ems_start(const pt_ems *e, pt_ems_state *st, double soc0)
     st->cs_phase = e->kind == PT_EMS_CD_CS && !(soc0 > e->soc_target + e->cd_hysteresis);
 }
 
-void pt_ems_update(const pt_ems *e, pt_ems_state *st, double soc)
-{
-    if (e->kind == PT_EMS_CD_CS && !st->cs_phase && soc <= e->soc_target) st->cs_phase = true;
-}
-
-bool pt_ems_depleting(const pt_ems *e, const pt_ems_state *st) { return e->kind == PT_EMS_CD_CS && !st->cs_phase; }
-
 bool pt_ems_parallel_electric(const pt_ems *e, pt_ems_state *st, double v, double p_wheel, double soc)
 {
     if (e->kind == PT_EMS_CD_CS && !st->cs_phase) {

@@ -74,9 +74,15 @@ double pt_ems_default_soc0(const pt_ems *e, double soc_lo, double soc_hi);
 void pt_ems_start(const pt_ems *e, pt_ems_state *st, double soc0);
 /* After a step's decision at SOC soc: a plug-in's charge-depleting phase
  * ends (latched) once the SOC has come down to its target. */
-void pt_ems_update(const pt_ems *e, pt_ems_state *st, double soc);
+static inline void pt_ems_update(const pt_ems *e, pt_ems_state *st, double soc)
+{
+    if (e->kind == PT_EMS_CD_CS && !st->cs_phase && soc <= e->soc_target) st->cs_phase = true;
+}
 /* Is a plug-in (cd_cs) still depleting its charge? */
-bool pt_ems_depleting(const pt_ems *e, const pt_ems_state *st);
+static inline bool pt_ems_depleting(const pt_ems *e, const pt_ems_state *st)
+{
+    return e->kind == PT_EMS_CD_CS && !st->cs_phase;
+}
 /* Parallel hybrids: is the step electric? (speed, wheel power, SOC) */
 bool pt_ems_parallel_electric(const pt_ems *e, pt_ems_state *st, double v, double p_wheel, double soc);
 /* Parallel hybrids in HEV mode: the motor share u of the gearbox input torque
