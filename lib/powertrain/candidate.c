@@ -28,33 +28,6 @@ void pt_cand_init(pt_cand_ctx *c, const pt_powertrain *p, const pt_ems *ems)
     c->launch = pt_powertrain_launch_speed(p);
 }
 
-void pt_cand_demand(const pt_cand_ctx *c, pt_demand *x, pt_ems_state *st, double v, double a, double grade,
-                    double turn_radius, int32_t terrain, double soc, double dt)
-{
-    const pt_powertrain *p = c->p;
-    const pt_battery *bat = p->battery;
-    x->v = v;
-    (void)pt_powertrain_wheel_turn(p, v, a, grade, turn_radius, terrain, &x->w, &x->t, &x->dw);
-    x->standstill = x->w == 0.0 && x->dw <= 0.0;
-    x->p_wheel = x->t * x->w;
-    x->soc = soc;
-    if (bat) {
-        pt_battery_state(bat, soc, &x->voc, &x->rdis, &x->rchg);
-        pt_battery_limits_at(bat, x->voc, x->rdis, x->rchg, &x->pmax, &x->pmin);
-        double pmax_power = x->pmax;
-        pt_battery_window_limits(bat, soc, dt, x->voc, x->rdis, x->rchg, &x->pmax, &x->pmin); /* SOC stays in it */
-        x->window_binds = x->pmax < pmax_power;
-        x->inv_voc = 1.0 / x->voc;
-    } else {
-        x->voc = x->inv_voc = x->rdis = x->rchg = 0.0;
-        x->window_binds = false;
-        x->pmax = HUGE_VAL;
-        x->pmin = -HUGE_VAL;
-    }
-    x->electric = c->parallel && !x->standstill && pt_ems_parallel_electric(c->ems, st, x->v, x->p_wheel, soc);
-    pt_ems_update(c->ems, st, soc);
-}
-
 static void eval_u(const pt_cand_ctx *s, const pt_demand *x, int g, double u, pt_cand *c)
 {
     const pt_powertrain *p = s->p;
