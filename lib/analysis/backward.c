@@ -1,8 +1,9 @@
 /* Backward (quasi-static) drive-cycle simulation (docs/models.md "Backward
- * simulation"): per step the wheel demand (pt_powertrain_wheel), the gear,
- * the control value of the rule-based strategy (ems_rules.c), the operating
- * point (pt_powertrain_eval), the battery current (Rint, paper 002 eq. 11)
- * and SOC (eq. 12-13); time series, figures and an energy audit. */
+ * simulation"): per step the demand and the strategy's point of the
+ * architecture in a gear (lib/powertrain/candidate.c, control.c), the gear
+ * (the shift policy, shift.c, or a least-cost search over the gears), the
+ * misses, the battery current, SOC and energy audit of the chosen point
+ * (audit.c); time series and figures. */
 #include <powertrain/backward.h>
 
 #include <math.h>
