@@ -27,6 +27,7 @@ pt_sources = files(
   'powertrain/gear_range.c',
   'powertrain/traction_source.c',
   'powertrain/spec_sheet.c',
+  'powertrain/open.c',
   'check_registry.c',
 )
 subdir('components')

@@ -11,6 +11,7 @@ missed step (the powertrain cannot follow the trace) is a result:
 summary["misses"].
 """
 import ctypes
+import os
 import json
 
 from ._arrays import to_result
@@ -18,6 +19,7 @@ from ._native import check as _check, lib, BackwardHandle
 from .core import _Handle
 from .cycle import Cycle
 from .powertrain_ import Powertrain
+from .results import Range, Table
 
 CHARGE_SUSTAINING = 1
 
@@ -55,12 +57,12 @@ class BackwardSimulation(_Handle):
 
     @classmethod
     def from_file(cls, path):
-        return cls(Powertrain.from_file(path), _owned=True)
+        return cls(Powertrain.open(path), _owned=True)
 
     def _use_cycle(self, cycle):
         """Hold the cycle of a run (its results refer to its steps) until the next one."""
-        if isinstance(cycle, str):
-            cycle = Cycle.builtin(cycle)
+        if isinstance(cycle, (str, os.PathLike)):
+            cycle = Cycle.open(cycle)
         h = cycle._h
         if self._cycle is not None:
             self._let_go(self._cycle)
@@ -83,7 +85,7 @@ class BackwardSimulation(_Handle):
         reps = ctypes.c_int32()
         _check(lib.pt_backward_range(ctypes.byref(out), ctypes.byref(reps), self._h, h,
                                      -1.0 if soc0 is None else float(soc0)))
-        return out.value, reps.value
+        return Range(out.value, reps.value)
 
     def gear_strategy(self):
         """The gear choice that ran: "shift_map", "engine_speed_rule", ..., or "least_fuel" (an ideal bound)."""
@@ -109,8 +111,12 @@ class BackwardSimulation(_Handle):
         return to_result(buf)
 
     def channels(self):
-        """Every channel: a dict name -> array."""
-        return {name: self.channel(name) for name in CHANNELS}
+        """Every channel: a Table (a dict name -> array, one value per step, with to_pandas())."""
+        return Table({name: self.channel(name) for name in CHANNELS})
+
+    def to_pandas(self):
+        """The last run's channels as a pandas DataFrame (one row per step)."""
+        return self.channels().to_pandas()
 
     def to_csv(self):
         return _text(lib.pt_backward_to_csv, self._h)

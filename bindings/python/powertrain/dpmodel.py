@@ -21,13 +21,13 @@ and the operating-point channels under "channels", one value per step).
 """
 import ctypes
 import math
-import os
 
 from ._arrays import to_result
 from ._native import PROGRESS_FN, CallbackGuard, check as _check, lib, DpmodelHandle
 from .core import _Handle
 from .cycle import Cycle
 from .powertrain_ import Powertrain
+from .results import OP_REASONS, Infeasibility, Table
 
 PARAMS = {
     "soc_points": 1, "soc_min": 2, "soc_max": 3, "soc_initial": 4, "soc0": 4, "final_min": 5, "final_max": 6,
@@ -54,31 +54,17 @@ CHANNELS = [
     "brake_torque_nm", "clutch_loss_w", "engine_on", "mode", "infeasible",
 ]
 MODES = ["standstill", "engine_only", "motor_only", "hybrid", "charging", "regen", "braking"]
-REASONS = ["feasible", "engine_torque_limit", "engine_speed_limit", "motor_torque_limit", "motor_speed_limit",
-           "generator_limit", "control_range", "battery_limit"]
+REASONS = OP_REASONS
 
 
 def _powertrain(vehicle):
-    """A powertrain handle owner from an object with a handle, a path, JSON
-    text or a built-in name (as the command-line tool takes them)."""
-    if hasattr(vehicle, "_h"):
-        return vehicle
-    text = str(vehicle)
-    if text.lstrip().startswith("{"):
-        return Powertrain.from_json(text)
-    path = os.fsdecode(text)
-    if not os.path.exists(path) and os.sep not in path and not path.endswith(".json"):
-        return Powertrain.builtin(path)
-    return Powertrain.from_file(path)
+    """A powertrain handle owner from an object with a handle, or what
+    Powertrain.open takes (a path, JSON text, a dict or a built-in name)."""
+    return vehicle if hasattr(vehicle, "_h") else Powertrain.open(vehicle)
 
 
 def _cycle(cycle):
-    if hasattr(cycle, "_h"):
-        return cycle
-    text = str(cycle)
-    if os.path.exists(text):
-        return Cycle.from_file(text)
-    return Cycle.builtin(text)
+    return cycle if hasattr(cycle, "_h") else Cycle.open(cycle)
 
 
 def _new_on(obj, new, vehicle, cycle):
@@ -170,16 +156,16 @@ class PowertrainDP(_Handle):
         n = r["stages"] + 1
         for name, which in SERIES.items():
             r[name] = self._series(which, n)
-        r["channels"] = {name: self._series(SERIES_OP + c, n) for c, name in enumerate(CHANNELS)}
+        r["channels"] = Table({name: self._series(SERIES_OP + c, n) for c, name in enumerate(CHANNELS)})
         r["modes"] = [MODES[int(m)] for m in r["channels"]["mode"]]
         return r
 
     def infeasibility(self):
-        """(stage, reason name) of the last infeasible run."""
+        """Infeasibility(stage, reason): the stage and the reason's name of the last infeasible run."""
         st, rs = ctypes.c_int32(), ctypes.c_int32()
         _check(lib.pt_dpmodel_infeasibility(ctypes.byref(st), ctypes.byref(rs), self._h))
         reason = REASONS[rs.value] if 0 <= rs.value < len(REASONS) else str(rs.value)
-        return st.value, reason
+        return Infeasibility(st.value, reason)
 
 
 def optimal_dp(vehicle, cycle, progress=None, **params):

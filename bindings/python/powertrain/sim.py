@@ -14,6 +14,7 @@ docs/testbench.md).
     print(result["fuel_kg"], result["speed_rms_error_kmh"])
 """
 import ctypes
+import os
 import json as _json
 
 from ._arrays import to_result
@@ -21,9 +22,10 @@ from ._native import check as _check, lib, SimHandle
 from .core import _Handle
 from .cycle import Cycle
 from .powertrain_ import Powertrain
+from .results import Table
 
 PHASES = ["created", "setup", "initialised", "stepping", "terminated"]
-_SUMMARY = ["fuel_kg", "speed_rms_error_kmh", "speed_max_error_kmh", "distance_m", "final_soc",
+_SUMMARY = ["fuel_kg", "speed_rms_error_kmh", "speed_max_error_kmh", "distance_m", "soc_final",
             "fuel_tank_empty", "duration_s", "steps"]
 _OUT_COUNT = 23
 
@@ -62,7 +64,7 @@ class Sim(_Handle):
 
     @classmethod
     def from_file(cls, path):
-        return cls(Powertrain.from_file(path), _owned=True)
+        return cls(Powertrain.open(path), _owned=True)
 
     @classmethod
     def from_json(cls, text):
@@ -142,9 +144,9 @@ class Sim(_Handle):
         """Drive a cycle (a Cycle or a built-in name) with the built-in driver.
         From CREATED the simulation is set up (with `params`) and initialised
         first. Returns a dict of the summary; with `decimation` also
-        "series": {output name: values every `decimation` steps}."""
-        if isinstance(cycle, str):
-            cycle = Cycle.builtin(cycle)
+        "series": a Table {output name: values every `decimation` steps} (to_pandas())."""
+        if isinstance(cycle, (str, os.PathLike)):
+            cycle = Cycle.open(cycle)
         if self.phase == "created":
             self.setup(**params)
         elif params:
@@ -171,5 +173,5 @@ class Sim(_Handle):
         if series is not None:
             n = rows.value
             flat = list(series)[:n * _OUT_COUNT]
-            out["series"] = {name: to_result(flat[k::_OUT_COUNT]) for k, name in enumerate(OUTPUTS)}
+            out["series"] = Table({name: to_result(flat[k::_OUT_COUNT]) for k, name in enumerate(OUTPUTS)})
         return out
