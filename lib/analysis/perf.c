@@ -11,10 +11,6 @@
 #include <math.h>
 #include <string.h>
 
-#include "components/coupler.h"
-#include "components/engine.h"
-#include "components/gearbox.h"
-#include "components/motor.h"
 #include "components/vehicle.h"
 #include "core/error.h"
 
@@ -60,47 +56,12 @@ pt_status pt_perf_ctx_init(pt_perf_ctx *c, const pt_powertrain *p, pt_drive_mode
     c->mode = mode;
     c->ng = pt_powertrain_gears(p);
     c->adhesion = !(flags & PT_PERF_IGNORE_ADHESION);
-    if (p->arch == PT_ARCH_PLANETARY) {
-        /* the gearbox sits between the engine and the carriers: the speeds
-         * a gear covers follow from the engine and motor speed ranges (eq.
-         * 18, 20); eval_planetary has no component inertias beyond the
-         * vehicle's own (its mass factor, paper 002 eq. 2) */
-        for (int g = 0; g < c->ng; ++g) {
-            int32_t why;
-            pt_powertrain_speed_range(p, mode, g, &c->vlim[g], &why);
-            c->vlim_limit[g] = why == PT_OP_MOTOR_SPEED_LIMIT ? PT_PERF_LIMIT_MOTOR_SPEED : PT_PERF_LIMIT_ENGINE_SPEED;
-            c->meq[g] = p->vehicle->m_eq;
-        }
-        return PT_OK;
-    }
-    const pt_coupler *cp = p->coupler;
-    double s1 = cp ? cp->s1 : 1.0, s2 = cp ? cp->s2 : 1.0;
-    /* the motor of a parallel hybrid turns (and bounds the speed) in engine mode too */
-    bool motor = p->motor != NULL;
-    bool engine = (mode == PT_DRIVE_ENGINE || mode == PT_DRIVE_HYBRID) && p->engine;
     for (int g = 0; g < c->ng; ++g) {
-        double i = p->gearbox->total[g];
-        double w_in_max = HUGE_VAL;
-        int32_t lim = PT_PERF_LIMIT_POWER;
-        if (motor && p->motor->max_speed / s2 < w_in_max) {
-            w_in_max = p->motor->max_speed / s2;
-            lim = PT_PERF_LIMIT_MOTOR_SPEED;
-        }
-        if (engine && p->engine->max_w / s1 < w_in_max) {
-            w_in_max = p->engine->max_w / s1;
-            lim = PT_PERF_LIMIT_ENGINE_SPEED;
-        }
-        c->vlim[g] = w_in_max / i * p->radius;
-        c->vlim_limit[g] = lim;
-        if (p->vehicle->has_delta) {
-            c->meq[g] = p->vehicle->m_eq; /* delta m covers every rotating part (paper 000) */
-        } else {
-            /* J i^2 / r^2 of what turns with the gearbox input in this mode
-             * (paper 001 eq. 1; the motor of a parallel hybrid turns in
-             * engine mode too, the engine is declutched in electric mode) */
-            double j = pt_powertrain_input_inertia(p, g, engine) * i * i;
-            c->meq[g] = p->vehicle->m_eq + j / (p->radius * p->radius);
-        }
+        int32_t why;
+        pt_powertrain_gear_limits(p, mode, g, &c->vlim[g], &why, &c->meq[g]);
+        c->vlim_limit[g] = why == PT_OP_MOTOR_SPEED_LIMIT    ? PT_PERF_LIMIT_MOTOR_SPEED
+                           : why == PT_OP_ENGINE_SPEED_LIMIT ? PT_PERF_LIMIT_ENGINE_SPEED
+                                                             : PT_PERF_LIMIT_POWER;
     }
     return PT_OK;
 }
@@ -181,6 +142,23 @@ double pt_perf_gear_top(const pt_perf_ctx *c, int g, int32_t *limit)
     return -1.0;
 }
 
+double pt_perf_top_ctx(const pt_perf_ctx *c, int32_t *gear, int32_t *limit)
+{
+    double best = 0.0;
+    *gear = 1;
+    *limit = PT_PERF_LIMIT_POWER;
+    for (int g = 0; g < c->ng; ++g) {
+        int32_t lim;
+        double v = pt_perf_gear_top(c, g, &lim);
+        if (v > best) {
+            best = v;
+            *gear = g + 1;
+            *limit = lim;
+        }
+    }
+    return best;
+}
+
 pt_status pt_perf_top_speed(double *out_speed_m_s, int32_t *out_gear, int32_t *out_limit, const pt_powertrain *p,
                             pt_drive_mode mode)
 {
@@ -189,18 +167,8 @@ pt_status pt_perf_top_speed(double *out_speed_m_s, int32_t *out_gear, int32_t *o
     pt_perf_ctx c;
     pt_status s = pt_perf_ctx_init(&c, p, mode, 0, "pt_perf_top_speed");
     if (s != PT_OK) return s;
-    double best = 0.0;
-    int32_t bg = 1, bl = PT_PERF_LIMIT_POWER;
-    for (int g = 0; g < c.ng; ++g) {
-        int32_t lim;
-        double v = pt_perf_gear_top(&c, g, &lim);
-        if (v > best) {
-            best = v;
-            bg = g + 1;
-            bl = lim;
-        }
-    }
-    *out_speed_m_s = best;
+    int32_t bg, bl;
+    *out_speed_m_s = pt_perf_top_ctx(&c, &bg, &bl);
     if (out_gear) *out_gear = bg;
     if (out_limit) *out_limit = bl;
     return PT_OK;

@@ -690,3 +690,26 @@ void pt_battery_plausibility(const void *obj, const cJSON *node, const char *pat
                 kwh > BATTERY_PACK_KWH_MAX ? "Wh given as Ah, or the pack counted twice?"
                                            : "values per cell with modules_in_series missing?");
 }
+
+void pt_battery_window(const pt_battery *b, double *soc_lo, double *soc_hi)
+{
+    *soc_lo = b->spec.soc_min;
+    *soc_hi = b->spec.soc_max;
+}
+
+double pt_battery_full_energy_j(const pt_battery *b) { return b->ecum[b->soc.n - 1]; }
+
+void pt_battery_dsoc_per_amp(const pt_battery *b, double dt, double *k_dis, double *k_chg)
+{
+    *k_dis = -dt / (3600.0 * b->q_ah);
+    *k_chg = -b->eta_c * dt / (3600.0 * b->q_ah);
+}
+
+void pt_battery_at(const pt_battery *b, double soc, double *voc, double *rdis, double *rchg, double *pmax,
+                   double *pmin)
+{
+    pt_battery_state(b, soc, voc, rdis, rchg);
+    pt_battery_limits_at(b, *voc, *rdis, *rchg, pmax, pmin);
+}
+
+double pt_battery_capacity_ah(const pt_battery *b) { return b->q_ah; }
