@@ -40,6 +40,24 @@ threads_dep = dependency('threads')
 python3 = find_program('python3')
 fs = import('fs')
 
+# Installed programs find the installed library through their run path
+# (issue 19 item 1): $ORIGIN/<bindir to libdir>, so the prefix may move and its
+# lib need not be on the loader's path. Prefix /usr needs none: its libdir is
+# on the loader's search path, and Debian policy forbids a run path there.
+pt_libdir = get_option('libdir')
+pt_bindir = get_option('bindir')
+if get_option('prefix') == '/usr'
+  pt_install_rpath = ''
+elif pt_libdir.startswith('/') or pt_bindir.startswith('/')
+  pt_install_rpath = get_option('prefix') / pt_libdir
+else
+  pt_install_rpath = '$ORIGIN'
+  foreach part : pt_bindir.split('/')
+    pt_install_rpath = pt_install_rpath / '..'
+  endforeach
+  pt_install_rpath = pt_install_rpath / pt_libdir
+endif
+
 subdir('include')
 subdir('lib')
 subdir('examples')

@@ -1,6 +1,12 @@
-# The Python package: pure Python over ctypes, installed into the
-# interpreter's site-packages with a record of where the library went.
-py_inst = import('python').find_installation('python3', required: false)
+# The Python package: pure Python over ctypes, installed where the system's
+# python3 looks (issue 19 item 1) with a record of where the library went.
+# Debian's python3 (its sysconfig has the deb_system scheme) searches
+# /usr/lib/python3/dist-packages, for the distribution's packages (prefix /usr),
+# and <prefix>/lib/python3.X/dist-packages for prefix /usr/local (its
+# posix_local scheme); any other prefix gets that layout too and must be added
+# to PYTHONPATH. Elsewhere: the interpreter's own scheme under the prefix.
+py_inst = import('python').find_installation(
+  fs.exists('/usr/bin/python3') ? '/usr/bin/python3' : 'python3', required: false)
 pt_python_sources = files(
   'python/powertrain/__init__.py',
   'python/powertrain/_arrays.py',
@@ -26,11 +32,31 @@ pt_python_sources = files(
   'python/powertrain/spec.py',
 )
 if py_inst.found()
+  pt_python_dir = get_option('python_sitedir')
+  if pt_python_dir == ''
+    debian = run_command(py_inst, '-c',
+      'import sysconfig; print("deb_system" in sysconfig.get_scheme_names())',
+      check: true).stdout().strip() == 'True'
+    if not debian
+      pt_python_dir = py_inst.get_install_dir()
+    elif get_option('prefix') == '/usr'
+      pt_python_dir = 'lib/python3/dist-packages'
+    else
+      pt_python_dir = 'lib' / ('python' + py_inst.language_version()) / 'dist-packages'
+    endif
+  endif
+  pt_python_dir = get_option('prefix') / pt_python_dir
+  # Under /usr the loader finds the library by its soname (so the package is
+  # the same on every architecture); elsewhere by its installed path.
+  pt_library = 'libpowertrain.so.' + pt_soversion
+  if get_option('prefix') != '/usr'
+    pt_library = get_option('prefix') / get_option('libdir') / pt_library
+  endif
   pt_install_conf = configuration_data()
-  pt_install_conf.set('LIBRARY', get_option('prefix') / get_option('libdir') / 'libpowertrain.so.' + pt_soversion)
+  pt_install_conf.set('LIBRARY', pt_library)
   pt_install_py = configure_file(
     input: 'python/_install.py.in',
     output: '_install.py',
     configuration: pt_install_conf)
-  py_inst.install_sources(pt_python_sources, pt_install_py, subdir: 'powertrain')
+  install_data(pt_python_sources, pt_install_py, install_dir: pt_python_dir / 'powertrain')
 endif

@@ -15,7 +15,8 @@ powertrain_cli = executable('powertrain',
   'cli/cmd_sweep.c',
   'cli/usage.c',
   dependencies: [libpowertrain_dep, m_dep],
-  install: true)
+  install: true,
+  install_rpath: pt_install_rpath)
 
 # Paper 000's workflow on its Table 1 vehicle (also a test: tests/examples)
 perf_paper000 = executable('perf_paper000', 'perf_paper000.c',
