@@ -66,7 +66,7 @@ prefix, tool = sys.argv[1], sys.argv[2]
 assert powertrain.__file__.startswith(prefix + "/"), "imported %s, not the installed package" % powertrain.__file__
 assert powertrain.library_path.startswith(prefix + "/"), "loaded %s, not the installed library" % powertrain.library_path
 s = powertrain.BackwardSimulation.from_file("paper000_hev").run("UDDS")
-t = json.load(open(tool))
+t = json.load(open(tool))["result"]
 for key in ("fuel_g", "soc_final", "distance_m"):
     assert s[key] == t[key], "%s: Python %r, tool %r" % (key, s[key], t[key])
 assert s["fuel_g"] > 0, "a hybrid's UDDS run burns fuel"
