@@ -25,6 +25,22 @@ pt_python_sources = files(
   'python/powertrain/_signatures.py',
   'python/powertrain/spec.py',
 )
+# The workbench (python3 -m powertrain.web, docs/workbench.md): its modules, the
+# npm manifest of its chart library, and the page
+pt_python_web_sources = files(
+  'python/powertrain/web/__init__.py',
+  'python/powertrain/web/__main__.py',
+  'python/powertrain/web/api.py',
+  'python/powertrain/web/fields.py',
+  'python/powertrain/web/server.py',
+  'python/powertrain/web/package.json',
+  'python/powertrain/web/package-lock.json',
+)
+pt_python_web_static = files(
+  'python/powertrain/web/static/index.html',
+  'python/powertrain/web/static/app.js',
+  'python/powertrain/web/static/app.css',
+)
 if py_inst.found()
   pt_install_conf = configuration_data()
   pt_install_conf.set('LIBRARY', get_option('prefix') / get_option('libdir') / 'libpowertrain.so.' + pt_soversion)
@@ -33,4 +49,6 @@ if py_inst.found()
     output: '_install.py',
     configuration: pt_install_conf)
   py_inst.install_sources(pt_python_sources, pt_install_py, subdir: 'powertrain')
+  py_inst.install_sources(pt_python_web_sources, subdir: 'powertrain/web')
+  py_inst.install_sources(pt_python_web_static, subdir: 'powertrain/web/static')
 endif

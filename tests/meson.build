@@ -61,6 +61,7 @@ subdir('examples')
 subdir('python')
 subdir('benchmarks')
 subdir('fuzz')
+subdir('browser')
 
 test_powertrain = executable('test_powertrain', 'unit/test_powertrain.c',
   dependencies: [libpowertrain_dep],

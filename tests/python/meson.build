@@ -28,6 +28,8 @@ pt_python_tests = [
   'test_sizing',
   'test_spec',
   'test_ownership',
+  'test_web_server',
+  'test_web_fields',
 ]
 if get_option('python_tests')
   foreach pyname, py : pt_pythons
