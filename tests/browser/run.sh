@@ -2,7 +2,8 @@
 # The workbench's browser test (tests/browser/workbench.test.js): Debian's
 # chromium, headless, driven by playwright-core from
 # bindings/python/powertrain/web/node_modules (`npm ci` there). Exits 77
-# (meson: skipped) when chromium, node or node_modules are missing.
+# (meson: skipped) when chromium, node or node_modules are missing, unless
+# PT_BROWSER_REQUIRED=1.
 # Usage: run.sh OUT_DIR   with PT_CLI, PT_LIBRARY and PYTHONPATH set (meson does).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -10,7 +11,8 @@ root=$(cd "$here/../.." && pwd)
 out=${1:?usage: run.sh OUT_DIR}
 chromium=${CHROMIUM:-/usr/bin/chromium}
 nm=${PT_WEB_NODE_MODULES:-$root/bindings/python/powertrain/web/node_modules}
-skip() { echo "SKIP: $*"; exit 77; }
+# PT_BROWSER_REQUIRED=1 (scripts/browser-tests.sh, CI): a missing piece fails instead
+skip() { echo "SKIP: $*"; [ "${PT_BROWSER_REQUIRED:-}" = 1 ] && exit 1; exit 77; }
 [ -x "$chromium" ] || skip "no chromium at $chromium (apt-get install chromium, or set CHROMIUM)"
 command -v node >/dev/null 2>&1 || skip "no node on PATH"
 [ -d "$nm/playwright-core" ] || skip "no $nm/playwright-core (npm ci in bindings/python/powertrain/web)"

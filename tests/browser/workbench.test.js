@@ -72,8 +72,12 @@ async function download(page, file) {
   const browser = await chromium.launch({ executablePath: CHROMIUM, headless: true, args: ["--no-sandbox"] });
   const page = await browser.newPage({ viewport: { width: 1280, height: 800 }, acceptDownloads: true });
   const errors = [];
-  page.on("pageerror", (e) => errors.push(e.message));
-  const shot = (name) => page.screenshot({ path: path.join(OUT, name + ".png"), fullPage: true });
+  page.on("pageerror", (e) => errors.push(e.stack || e.message));
+  // the whole page, and what a 1280x800 screen shows (docs/images are made from these)
+  const shot = async (name) => {
+    await page.screenshot({ path: path.join(OUT, name + ".png"), fullPage: true });
+    await page.screenshot({ path: path.join(OUT, name + "-view.png") });
+  };
   const base = cliPerf(HEV);
 
   await step("open: the hybrid window with the CLI's figures for the file", async () => {
@@ -112,8 +116,9 @@ async function download(page, file) {
       times.push(await page.evaluate(() => window.__lastUpdate));
     }
     await setField(page, "mass", "1500");
-    const srvMs = times.map((t) => t.server_ms).sort((a, b) => a - b), allMs = times.map((t) => t.total_ms).sort((a, b) => a - b);
-    figures.push(`20 edits: server median ${srvMs[10].toFixed(1)} ms (max ${srvMs[19].toFixed(1)}), edit to redraw median ${allMs[10].toFixed(1)} ms (max ${allMs[19].toFixed(1)})`);
+    const sorted = (k) => times.map((t) => t[k]).sort((a, b) => a - b);
+    const line = ["server_ms", "request_ms", "draw_ms", "total_ms"].map((k) => `${k} median ${sorted(k)[10].toFixed(1)} (max ${sorted(k)[19].toFixed(1)})`);
+    figures.push("20 edits of the mass: " + line.join(", "));
   });
 
   for (const mode of ["electric", "engine", "hybrid"]) {
@@ -214,13 +219,15 @@ async function download(page, file) {
   await step("compare tab: two vehicles' figures, each the CLI's", async () => {
     await page.click("#tab-perf");
     await openBuiltin(page, "paper000_hev");
-    await answered(page, () => page.check("input[name=mode][value=electric]"));
+    await answered(page, () => page.check("input[name=mode][value=hybrid]"));
     await page.click("#tab-compare");
-    await page.selectOption("#cmp-builtin", "paper000_ev");
-    await page.waitForFunction(() => document.querySelector("#cmp-status").textContent.includes("paper000_ev"));
+    await page.selectOption("#cmp-builtin", "paper000_ice");  // no hybrid mode: B shows its engine mode
+    await page.waitForFunction(() => document.querySelector("#cmp-status").textContent.includes("paper000_ice"));
+    const modes = await page.$$eval("#cmp-table tr:nth-child(2) td", (t) => t.map((c) => c.textContent));
+    assert.deepStrictEqual(modes.slice(1), ["hybrid", "engine"]);
     const cells = await page.$$eval("#cmp-table tr:nth-child(3) td", (t) => t.map((c) => Number(c.dataset.value)));
-    assert.strictEqual(cells[1], topSpeed(cliPerf(HEV), "electric"));
-    assert.strictEqual(cells[2], topSpeed(JSON.parse(cli(["perf", "paper000_ev", "--json"])), "electric"));
+    assert.strictEqual(cells[1], topSpeed(cliPerf(HEV), "hybrid"));
+    assert.strictEqual(cells[2], topSpeed(JSON.parse(cli(["perf", "paper000_ice", "--json"])), "engine"));
     assert.strictEqual(await page.locator("#c-cmpforce .uplot").count(), 1);
     await shot("workbench-compare");
   });

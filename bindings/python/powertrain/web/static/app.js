@@ -66,7 +66,7 @@ function chart(id, title, xLabel, yLabel, data, series, opts = {}) {
     return;
   }
   const width = Math.max(300, box.clientWidth - 6);
-  const key = JSON.stringify([title, xLabel, yLabel, series.map((s) => s.label), opts.scatter || [], width]);
+  const key = JSON.stringify([title, xLabel, yLabel, series.map((s) => s.label), opts.scatter || []]);
   if (charts[id] && charts[id].key === key) { charts[id].plot.setData(data); return; }
   if (charts[id]) charts[id].plot.destroy();
   box.innerHTML = "";
@@ -88,6 +88,12 @@ function chart(id, title, xLabel, yLabel, data, series, opts = {}) {
     legend: { live: true },
   }, data, box);
   charts[id] = { key, plot };
+}
+function resizeCharts() {
+  for (const [id, c] of Object.entries(charts)) {
+    const w = $(id).clientWidth - 6;
+    if (w > 0 && Math.abs(w - c.plot.width) > 1) c.plot.setSize({ width: Math.max(300, w), height: c.plot.height });
+  }
 }
 // per-gear curves on one speed axis: [[x...], [y gear1 ...], ...] with nulls where a gear has no point
 function joined(list) { return joinTables(list.map((c) => [c.x, c.y])); }
@@ -155,6 +161,7 @@ async function analyse(editOf) {
   if (editOf) body.edit = editOf;
   const { status, data } = await post("/api/analyse", body);
   if (seq !== state.seq) return;  // a newer edit is on its way
+  const t1 = performance.now();
   const err = $("error");
   if (status !== 200) {
     if (data.document) state.document = data.document;
@@ -178,8 +185,8 @@ async function analyse(editOf) {
   renderResults(data);
   renderCharts(data);
   renderMatching(data.report);
-  const ms = performance.now() - t0;
-  window.__lastUpdate = { server_ms: data.server_ms, total_ms: ms };
+  const t2 = performance.now(), ms = t2 - t0;
+  window.__lastUpdate = { server_ms: data.server_ms, request_ms: t1 - t0, draw_ms: t2 - t1, total_ms: ms };
   $("timing").textContent = `server ${data.server_ms.toFixed(1)} ms · edit to redraw ${ms.toFixed(0)} ms`;
   document.body.dataset.state = "ready";
   document.body.dataset.seq = String(seq);
@@ -290,17 +297,19 @@ function save() {
 function showTab(name) {
   for (const b of document.querySelectorAll("[role=tab]")) b.setAttribute("aria-selected", String(b.dataset.tab === name));
   for (const s of document.querySelectorAll(".tab")) s.hidden = s.id !== name;
-  for (const id of Object.keys(charts)) { charts[id].plot.destroy(); delete charts[id]; }  // redraw at the new widths
-  if (name === "perf" && state.last) renderCharts(state.last);
+  resizeCharts();  // drawn while hidden or at another width
   if (name === "compare") compare();
 }
 
 function seriesOf(x, y, label, extra = {}) { return { x, y, label, ...extra }; }
+let cycleSeq = 0, dpSeq = 0;  // only the answer to the latest run is drawn
 async function runCycle() {
   const st = $("cycle-status");
   st.className = "status"; st.textContent = "running…";
   const body = { document: state.document, cycle: $("cycle-name").value, method: $("cycle-method").value };
+  const seq = ++cycleSeq;
   const { status, data } = await post("/api/cycle", body);
+  if (seq !== cycleSeq) return;
   if (status !== 200) { st.className = "status bad"; st.textContent = (data.status ? data.status + ": " : "") + data.error; return; }
   st.textContent = `${data.method}: ${data.compute_ms.toFixed(0)} ms`;
   const s = data.series, sum = data.summary;
@@ -308,7 +317,7 @@ async function runCycle() {
   t.innerHTML = "";
   const fuel = sum.fuel_g !== undefined ? sum.fuel_g : sum.fuel_kg * 1e3;
   row(t, ["fuel g", num(fuel, 1, "cy-fuel"), "distance km", num(sum.distance_m / 1e3, 2), "final SOC", num(sum.soc_final !== undefined ? sum.soc_final : sum.final_soc, 4)]);
-  if (data.method === "backward") row(t, ["L/100 km", num(sum.fuel_l_per_100km, 2), "SOC-corrected fuel g", num(sum.fuel_corrected_g, 1), "missed steps", num(sum.misses, 0)]);
+  if (data.method === "backward") row(t, ["L/100 km", num(sum.fuel_l_per_100km, 2), "SOC-corrected fuel g", num(sum.fuel_corrected_g, 1), "missed steps", num(sum.misses.count, 0)]);
   else row(t, ["speed error rms km/h", num(sum.speed_rms_error_kmh, 3), "max km/h", num(sum.speed_max_error_kmh, 2), "tank empty", String(sum.fuel_tank_empty)]);
   const sp = [seriesOf(s.time_s, s.speed_kmh, data.method === "forward" ? "achieved" : "cycle")];
   if (s.target_kmh) sp.push(seriesOf(s.time_s, s.target_kmh, "cycle (target)", { dash: [4, 3] }));
@@ -336,7 +345,9 @@ function sortPairs(x, y) {
 async function runDP() {
   const st = $("dp-status");
   st.className = "status"; st.textContent = "solving…";
+  const seq = ++dpSeq;
   const { status, data } = await post("/api/dp", { document: state.document, cycle: $("dp-cycle").value });
+  if (seq !== dpSeq) return;
   const t = $("dp-summary");
   t.innerHTML = "";
   if (status !== 200) { st.className = "status bad"; st.textContent = (data.status ? data.status + ": " : "") + data.error; return; }
@@ -350,25 +361,30 @@ async function runDP() {
   chart("c-dpsoc", "SOC: DP against the rule-based strategy", "time s", "SOC", joinTables([a, b]), [{ label: "rule-based" }, { label: "DP" }], { height: 300 });
 }
 
+let compareSeq = 0;
 async function compare() {
   const st = $("cmp-status");
-  if (!state.compareB) {
+  const seq = ++compareSeq;  // a later call (another B, another mode) supersedes this one
+  let b = state.compareB;
+  if (!b) {
     const name = $("cmp-builtin").value;
     const { data } = await post("/api/open", { name });
-    state.compareB = { name, document: data.document };
+    b = { name, document: data.document };
+    if (seq === compareSeq) state.compareB = b;
   }
   const [ra, rb] = await Promise.all([
     post("/api/analyse", { document: state.document, mode: state.mode }),
-    post("/api/analyse", { document: state.compareB.document, mode: state.mode }),
+    post("/api/analyse", { document: b.document, mode: state.mode }),
   ]);
+  if (seq !== compareSeq) return;
   if (ra.status !== 200 || rb.status !== 200) { st.className = "status bad"; st.textContent = (ra.status !== 200 ? "A: " + ra.data.error : "B: " + rb.data.error); return; }
   st.className = "status";
   const A = ra.data, B = rb.data;
-  st.textContent = `A ${state.name} (${A.mode}) against B ${state.compareB.name} (${B.mode})`;
+  st.textContent = `A ${state.name} (${A.mode}) against B ${b.name} (${B.mode})`;
   const t = $("cmp-table");
   t.innerHTML = "";
   const ma = A.report.modes.find((x) => x.mode === A.mode), mb = B.report.modes.find((x) => x.mode === B.mode);
-  row(t, ["", "A: " + state.name, "B: " + state.compareB.name].map((h) => el("th", { text: h })));
+  row(t, ["", "A: " + state.name, "B: " + b.name].map((h) => el("th", { text: h })));
   row(t, ["mode", A.mode, B.mode]);
   row(t, ["top speed km/h", num(ma.top_speed_kmh, 2), num(mb.top_speed_kmh, 2)]);
   row(t, ["max grade %", num(ma.max_grade_pct, 2), num(mb.max_grade_pct, 2)]);
@@ -404,16 +420,17 @@ async function start() {
     setDocument(d.name, d.document);
   });
   $("cmp-builtin").addEventListener("change", () => { state.compareB = null; compare(); });
-  $("file").addEventListener("change", (e) => readFile(e.target, (n, d) => setDocument(n, d)));
+  $("builtin").prepend(el("option", { value: "", text: "(a file)", disabled: "" }));
+  $("file").addEventListener("change", (e) => readFile(e.target, (n, d) => { $("builtin").value = ""; setDocument(n, d); }));
   $("cmp-file").addEventListener("change", (e) => readFile(e.target, (n, d) => { state.compareB = { name: n, document: d }; compare(); }));
   $("save").addEventListener("click", save);
   $("cycle-run").addEventListener("click", runCycle);
   $("dp-run").addEventListener("click", runDP);
   for (const b of document.querySelectorAll("[role=tab]")) b.addEventListener("click", () => showTab(b.dataset.tab));
   for (const r of document.querySelectorAll("input[name=mode]")) r.addEventListener("change", () => { state.mode = r.value; showModeGroups(); analyse(); if (!$("compare").hidden) compare(); });
-  window.addEventListener("resize", () => { for (const id of Object.keys(charts)) { charts[id].plot.destroy(); delete charts[id]; } if (state.last && !$("perf").hidden) renderCharts(state.last); });
+  window.addEventListener("resize", resizeCharts);
   const init = data.initial;
-  $("builtin").value = init.name;
+  $("builtin").value = data.vehicles.some((v) => v.name === init.name) ? init.name : "";
   if (data.vehicles.some((v) => v.name !== init.name)) $("cmp-builtin").value = data.vehicles.find((v) => v.name !== init.name).name;
   await setDocument(init.name, init.document);
 }
