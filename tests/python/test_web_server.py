@@ -181,6 +181,67 @@ class TestRefusals(ServerCase):
         self.assertEqual(out["document"]["vehicle"]["mass_kg"], 1500)  # unchanged: the edit never applied
         self.assert_alive()
 
+    def test_hostile_documents(self):
+        # 400 random mutations of the document (a value replaced by another type or an extreme number,
+        # a key dropped or added), 1 in 10 also run on a cycle: each is answered 200, 400 or 422 with
+        # a message, never 500
+        import random
+        rng = random.Random(18)
+        junk = [None, True, -1, 0, 1e308, -1e-308, "", "x" * 300, [], [1, "a"], {}, {"builtin": "nope"}, 2 ** 70]
+
+        def paths(node, prefix=()):
+            if isinstance(node, dict):
+                for k, v in node.items():
+                    yield prefix + (k,)
+                    yield from paths(v, prefix + (k,))
+            elif isinstance(node, list):
+                for i, v in enumerate(node[:3]):
+                    yield prefix + (i,)
+                    yield from paths(v, prefix + (i,))
+        where = list(paths(self.doc))
+        seen = set()
+        for _ in range(400):
+            doc = json.loads(json.dumps(self.doc))
+            path = rng.choice(where)
+            parent = doc
+            for p in path[:-1]:
+                parent = parent[p]
+            action = rng.random()
+            if action < 0.7:
+                parent[path[-1]] = rng.choice(junk)
+            elif action < 0.85 and isinstance(parent, dict):
+                del parent[path[-1]]
+            elif isinstance(parent, dict):
+                parent[str(path[-1]) + "_x"] = 1
+            status, out = self.post("/api/analyse", {"document": doc, "mode": rng.choice(["electric", "hybrid", 3])})
+            self.assertIn(status, (200, 400, 422), (path, out))
+            if status != 200:
+                self.assertTrue(out["error"], (path, out))
+            seen.add(status)
+            if rng.random() < 0.1:  # the drive-cycle endpoint on the same document
+                status, out = self.post("/api/cycle", {"document": doc, "cycle": "UDDS",
+                                                       "method": rng.choice(["backward", "forward"])})
+                self.assertIn(status, (200, 400, 422), (path, "cycle", out))
+        self.assertIn(422, seen)
+        self.assert_alive()
+
+    def test_non_finite_results_refused(self):
+        # the library accepts a coupler ratio of 1e308 (json.md: "> 0") and its curves come back
+        # infinite with PT_OK (a library finding); the server answers 422, naming where, and the
+        # page never draws it. Once the library refuses the ratio, the answer is its message.
+        doc = json.loads(json.dumps(self.doc))
+        doc["coupler"]["ratio_2"] = 1e308
+        status, out = self.post("/api/analyse", {"document": doc, "mode": "electric"})
+        self.assertEqual(status, 422, out)
+        self.assertRegex(out["error"], r"non-finite value at /curves/|^/coupler/ratio_2: ")
+
+    def test_warnings_reach_the_page(self):
+        doc = json.loads(json.dumps(self.doc))
+        doc["vehicle"]["mass_kg"] = 1.7  # legal, implausible: t given as kg?
+        status, out = self.post("/api/analyse", {"document": doc})
+        self.assertEqual(status, 200)
+        self.assertTrue(any(w.startswith("/vehicle/mass_kg") for w in out["warnings"]), out["warnings"])
+
     def test_many_at_once(self):
         # concurrent requests (a thread each) with their own handles: the same figures
         results = []

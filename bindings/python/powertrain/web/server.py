@@ -58,7 +58,11 @@ class Handler(http.server.BaseHTTPRequestHandler):
             self.wfile.write(body)
 
     def _json(self, code, obj):
-        self._send(code, json.dumps(obj, allow_nan=False).encode(), "application/json; charset=utf-8")
+        try:
+            body = json.dumps(obj, allow_nan=False).encode()
+        except ValueError as e:  # a non-finite number: a bug upstream, said so rather than sent as invalid JSON
+            code, body = 500, json.dumps({"error": "internal error: %s" % e}).encode()
+        self._send(code, body, "application/json; charset=utf-8")
 
     def _error(self, code, message):
         self._json(code, {"error": message})
