@@ -127,9 +127,10 @@ async function download(page, file) {
       const head = await page.textContent("#results th");
       assert.strictEqual(head, mode + " mode");
       assert.strictEqual(await value(page, "#r-top-speed"), topSpeed(cliPerf(edited), mode));
-      const engineShown = await page.isVisible("#in-engine_power"), motorShown = await page.isVisible("#in-motor_rated");
-      assert.strictEqual(engineShown, mode !== "electric");
-      assert.strictEqual(motorShown, mode !== "engine");
+      const idle = await page.$$eval("fieldset.idle", (l) => l.map((x) => x.dataset.group));
+      const want = { electric: ["Engine"], engine: ["Motor", "Battery"], hybrid: [] };
+      assert.deepStrictEqual(idle, want[mode], "the components that do not drive are marked");
+      assert.ok(await page.isVisible("#in-motor_max"), "and stay editable");
       await shot("workbench-" + mode);
     });
   }
@@ -230,6 +231,25 @@ async function download(page, file) {
     assert.strictEqual(cells[2], topSpeed(JSON.parse(cli(["perf", "paper000_ice", "--json"])), "engine"));
     assert.strictEqual(await page.locator("#c-cmpforce .uplot").count(), 1);
     await shot("workbench-compare");
+  });
+
+  await step("charts: hover shows values, a legend click hides a series, a drag zooms", async () => {
+    await page.click("#tab-perf");
+    const over = page.locator("#c-force .u-over");
+    const box = await over.boundingBox();
+    await page.mouse.move(box.x + box.width * 0.3, box.y + box.height * 0.5);
+    const shown = await page.$$eval("#c-force .u-legend .u-value", (v) => v.map((x) => x.textContent));
+    assert.notStrictEqual(shown[0], "–", "the cursor's speed is shown: " + shown.join(" "));
+    await page.click("#c-force .u-legend .u-series:nth-child(2) .u-label");
+    assert.strictEqual(await page.locator("#c-force .u-legend .u-series:nth-child(2).u-off").count(), 1);
+    await page.click("#c-force .u-legend .u-series:nth-child(2) .u-label");
+    const before = await page.evaluate(() => { const u = window.__charts["c-force"].plot; return [u.scales.x.min, u.scales.x.max]; });
+    await page.mouse.move(box.x + box.width * 0.2, box.y + box.height * 0.5);
+    await page.mouse.down();
+    await page.mouse.move(box.x + box.width * 0.5, box.y + box.height * 0.5, { steps: 5 });
+    await page.mouse.up();
+    const after = await page.evaluate(() => { const u = window.__charts["c-force"].plot; return [u.scales.x.min, u.scales.x.max]; });
+    assert.ok(after[1] - after[0] < 0.5 * (before[1] - before[0]), `zoomed: ${before} -> ${after}`);
   });
 
   await step("keyboard: Tab reaches the inputs, typing and Enter recomputes", async () => {

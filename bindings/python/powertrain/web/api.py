@@ -111,8 +111,8 @@ def resolve(pt):
 
 
 def _curve_set(pt, mode, gears):
-    """One chart's data per curve kind: a shared speed axis (km/h, the union of
-    the gears' points) and one series per gear (None where a gear has no point)."""
+    """Per curve kind, one (gear, speeds km/h, values) per gear (gear 0 for the
+    road load, which no gear changes); the page aligns the gears' speeds."""
     out = {}
     for kind in CURVES:
         per_gear = []
@@ -149,8 +149,9 @@ def analyse(body):
     """The whole window for one document and mode: the fields, the performance
     report of every mode (with the matching and the targets' checks), the
     curves of the chosen mode.
-    With "edit": {"field": id, "value": text} the edit is applied first (and
-    the edited document returned, also when the library refuses it)."""
+    With "edit": {"field": id, "value": text} the edit is applied first; the
+    edited document is returned, also in the 422 when the library refuses it
+    (a value that is not a number returns the document unchanged)."""
     document = _get(body, "document", dict)
     edit = body.get("edit")
     if edit is not None:

@@ -18,7 +18,7 @@ const GROUPS = [
   ["Battery", ["battery_series"]],
   ["Targets", ["target_top_speed", "target_grade", "target_grade_speed", "target_accel"]],
 ];
-const MODE_USES = { electric: ["Engine", "Torque coupler (T3 = S1·T1 + S2·T2)"], engine: ["Motor", "Battery", "Torque coupler (T3 = S1·T1 + S2·T2)"], hybrid: [] };
+const MODE_IDLE = { electric: ["Engine"], engine: ["Motor", "Battery"], hybrid: [] };  // the coupler joins both paths
 const COLORS = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2", "#17becf", "#7f7f7f", "#bcbd22"];
 
 // ---------------------------------------------------------------- server
@@ -58,6 +58,7 @@ function num(x, digits, id) {  // a number cell carrying its full value for test
 
 // ---------------------------------------------------------------- charts
 const charts = {};
+window.__charts = charts;  // for the browser test (tests/browser) and the console
 function chart(id, title, xLabel, yLabel, data, series, opts = {}) {
   const box = $(id);
   if (!haveCharts) {
@@ -134,9 +135,14 @@ function buildInputs(fields) {
   }
   showModeGroups();
 }
+// the components that do not drive in the mode stay editable (a coupled motor's maximum
+// speed still bounds the engine mode's top speed), marked as such
 function showModeGroups() {
-  const hide = MODE_USES[state.mode] || [];
-  for (const fs of $("inputs").querySelectorAll("fieldset")) fs.hidden = hide.includes(fs.dataset.group);
+  const idle = MODE_IDLE[state.mode] || [];
+  for (const fs of $("inputs").querySelectorAll("fieldset")) {
+    fs.classList.toggle("idle", idle.includes(fs.dataset.group));
+    fs.querySelector("legend").dataset.note = idle.includes(fs.dataset.group) ? " — does not drive in this mode" : "";
+  }
 }
 function markInvalid(pointer, message) {
   for (const d of document.querySelectorAll(".field.invalid")) { d.classList.remove("invalid"); d.querySelector(".msg")?.remove(); }
