@@ -272,6 +272,28 @@ class TestFigures(ServerCase):
         self.assertEqual(speeds, [s * 3.6 for s in sp])
         self.assertEqual(out["mode"], "electric")
 
+    def test_curves_are_what_they_are_labelled(self):
+        # by hand from the page's own data, paper 000: D = (F_t - F_w) / (m g), F_w = rho Cd A v^2 / 2;
+        # gradeability 100 tan(alpha) peaks at the report's maximum grade; road load f m g + F_w
+        status, out = self.post("/api/analyse", {"document": self.doc, "mode": "electric"})
+        self.assertEqual(status, 200)
+        veh = self.doc["vehicle"]
+        m, g = veh["mass_kg"], 9.80665
+        half_rho_cda = 0.5 * veh["air_density_kg_m3"] * veh["drag_coefficient"] * veh["frontal_area_m2"]
+        c = out["curves"]
+        for (gear, v_kmh, force), (_, v2, dyn) in zip(c["tractive_force"], c["dynamic_factor"]):
+            self.assertEqual(v_kmh, v2)
+            for v, f, d in zip(v_kmh, force, dyn):
+                self.assertAlmostEqual(d, (f - half_rho_cda * (v / 3.6) ** 2) / (m * g), delta=1e-9)
+        _, v_rl, road = c["road_load"][0]
+        for v, f in zip(v_rl, road):
+            self.assertAlmostEqual(f, veh["rolling_resistance_coefficient"] * m * g + half_rho_cda * (v / 3.6) ** 2,
+                                   delta=1e-6 * f)
+        best = max(max(vals) for _, _, vals in c["grade_angle"])
+        report = next(x for x in out["report"]["modes"] if x["mode"] == "electric")
+        self.assertLessEqual(best, report["max_grade_pct"] * (1 + 1e-9))
+        self.assertGreater(best, report["max_grade_pct"] * 0.995)  # 101 points against the library's search
+
     def test_edit_ratio_changes_top_speed_as_the_library(self):
         status, out = self.post("/api/analyse", {"document": self.doc, "mode": "hybrid",
                                                  "edit": {"field": "ratios", "value": "3.5, 1.6"}})
