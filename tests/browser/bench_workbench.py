@@ -59,9 +59,18 @@ def main(argv):
         rt.append(ms)
         own.append(out["server_ms"])
     size = len(json.dumps(out))
+    cpu = []  # the same edits in-process: this thread's CPU time, which other processes' load barely moves
+    for i in range(n):
+        c0 = time.thread_time()
+        api.analyse({"document": doc, "mode": "hybrid", "edit": {"field": "ratios", "value": "3.5, %g" % (1.6 + 0.01 * (i % 20))}})
+        json.dumps(out)
+        cpu.append((time.thread_time() - c0) * 1e3)
     print("analyse (edit a gear ratio), %d requests, response %d bytes:" % (n, size))
     print("  round trip  median %.1f ms, p90 %.1f ms, max %.1f ms" % (statistics.median(rt), pct(rt, 90), max(rt)))
     print("  server      median %.1f ms, p90 %.1f ms, max %.1f ms" % (statistics.median(own), pct(own, 90), max(own)))
+    print("  CPU time    median %.1f ms, p90 %.1f ms (api.analyse and the JSON encoding, in-process)"
+          % (statistics.median(cpu), pct(cpu, 90)))
+    print("  load average while measuring: %.1f (%d cores)" % (os.getloadavg()[0], os.cpu_count()))
     for path, body in (("/api/cycle", {"document": doc, "cycle": "WLTC_3b", "method": "backward"}),
                        ("/api/cycle", {"document": doc, "cycle": "WLTC_3b", "method": "forward"}),
                        ("/api/dp", {"document": json.loads(api.builtin_text("paper001_tmed_phev", "powertrain")),

@@ -212,7 +212,32 @@ def _engine_map(pt):
     w = [lo + (hi - lo) * i / 60 for i in range(61)]
     line = engine.optimal_line()
     return {"full_load": {"rpm": [x * RPM for x in w], "torque_nm": list(engine.max_torque(w))},
-            "optimal": {"rpm": [x * RPM for x in line["speed_rad_s"]], "torque_nm": list(line["torque_nm"])}}
+            "optimal": {"rpm": [x * RPM for x in line["speed_rad_s"]], "torque_nm": list(line["torque_nm"])},
+            "efficiency_bands": _efficiency_bands(engine, lim["min_running"], hi)}
+
+
+def _efficiency_bands(engine, lo, hi, speeds=36, loads=20, bands=6):
+    """The engine's brake efficiency (pt_engine_efficiency) on a grid under its
+    full-load curve, grouped into `bands` equal bands of whole percent: one
+    scatter series per band, the page's stand-in for a contour map."""
+    w = [lo + (hi - lo) * i / (speeds - 1) for i in range(speeds)]
+    t_max = list(engine.max_torque(w))
+    ws, ts = [], []
+    for wi, tm in zip(w, t_max):
+        for j in range(1, loads + 1):
+            ws.append(wi)
+            ts.append(tm * j / loads)
+    eta = [100.0 * e for e in engine.efficiency(ws, ts)]
+    e_lo, e_hi = math.floor(min(eta)), math.ceil(max(eta))
+    width = max(1, math.ceil((e_hi - e_lo) / bands))
+    out = []
+    for b in range(bands):
+        a = e_lo + b * width
+        pts = [(x, t) for x, t, e in zip(ws, ts, eta) if a <= e < a + width or (b == bands - 1 and e >= a)]
+        if pts:
+            out.append({"label": "η %d–%d %%" % (a, a + width), "rpm": [x * RPM for x, _ in pts],
+                        "torque_nm": [t for _, t in pts]})
+    return out
 
 
 def _cycle(body):

@@ -78,7 +78,7 @@ function chart(id, title, xLabel, yLabel, data, series, opts = {}) {
     ser.push({
       label: s.label, stroke: c, width: s.width || 1.5, dash: s.dash, spanGaps: true,
       value: (u, v) => v == null ? "–" : v.toPrecision(4),
-      ...(scatter ? { paths: () => null, points: { show: true, size: 3, stroke: c, fill: c } } : { points: { show: false } }),
+      ...(scatter ? { paths: () => null, points: { show: true, size: (opts.sizes || [])[i] || 3, stroke: c, fill: c } } : { points: { show: false } }),
     });
   });
   const plot = new uPlot({
@@ -333,9 +333,15 @@ async function runCycle() {
   chart("c-mode", "Operating mode: " + data.mode_names.map((n, i) => `${i} ${n}`).join(", "), "time s", "mode", [s.time_s, s.mode], [{ label: "mode" }], { height: 200 });
   if (data.engine_map) {
     const e = data.engine_map, p = data.engine_points;
-    const list = [seriesOf(e.full_load.rpm, e.full_load.torque_nm, "full load"), seriesOf(e.optimal.rpm, e.optimal.torque_nm, "best efficiency", { dash: [5, 4] }), seriesOf(p.rpm, p.torque_nm, "operating points")];
-    const pts = sortPairs(p.rpm, p.torque_nm);
-    chart("c-map", "Engine operating points on its map", "engine speed rpm", "torque N·m", joinTables([[e.full_load.rpm, e.full_load.torque_nm], [e.optimal.rpm, e.optimal.torque_nm], pts]), list, { scatter: [2], height: 300 });
+    const bands = e.efficiency_bands;
+    const shade = (i) => `hsl(205, 60%, ${88 - 50 * i / Math.max(1, bands.length - 1)}%)`;  // light: low efficiency
+    const list = bands.map((b, i) => seriesOf(b.rpm, b.torque_nm, b.label, { color: shade(i) }))
+      .concat([seriesOf(e.full_load.rpm, e.full_load.torque_nm, "full load", { color: "#000" }),
+        seriesOf(e.optimal.rpm, e.optimal.torque_nm, "best efficiency", { dash: [5, 4], color: "#d62728" }),
+        seriesOf(p.rpm, p.torque_nm, "operating points", { color: "#ff7f0e" })]);
+    const tables = list.map((x, i) => (i < bands.length || i === list.length - 1) ? sortPairs(x.x, x.y) : [x.x, x.y]);
+    const scatter = bands.map((_, i) => i).concat([list.length - 1]);
+    chart("c-map", "Engine operating points on its efficiency map", "engine speed rpm", "torque N·m", joinTables(tables), list, { scatter, height: 340, sizes: bands.map(() => 6) });
   } else { $("c-map").innerHTML = ""; $("c-map").append(el("div", { class: "nochart", text: "no engine in this powertrain" })); }
 }
 // the operating points as one table for uPlot.join, sorted by speed; a table holds one value per x,
