@@ -109,12 +109,17 @@ async function download(page, file) {
     figures.push(`edit to redraw: ${JSON.stringify(await page.evaluate(() => window.__lastUpdate))}`);
   });
 
-  await step("every edit recomputes: 20 edits of the mass, timed in the page", async () => {
-    const times = [];
+  await step("every edit recomputes: 20 edits of the mass, timed in the page (heavier is slower to 100 km/h)", async () => {
+    const times = [], accel = { 1490: new Set(), 1510: new Set() };
     for (let i = 0; i < 20; i++) {
-      await setField(page, "mass", String(1500 + 10 * (i % 2 ? 1 : -1)));
+      const m = i % 2 ? 1510 : 1490;
+      await setField(page, "mass", String(m));
       times.push(await page.evaluate(() => window.__lastUpdate));
+      accel[m].add(await value(page, "#r-accel"));
     }
+    assert.strictEqual(accel[1490].size, 1, "the same input gives the same figure");
+    assert.strictEqual(accel[1510].size, 1);
+    assert.ok([...accel[1510]][0] > [...accel[1490]][0], "0-100 km/h takes longer with 20 kg more");
     await setField(page, "mass", "1500");
     const sorted = (k) => times.map((t) => t[k]).sort((a, b) => a - b);
     const line = ["server_ms", "request_ms", "draw_ms", "total_ms"].map((k) => `${k} median ${sorted(k)[10].toFixed(1)} (max ${sorted(k)[19].toFixed(1)})`);

@@ -70,15 +70,13 @@ def _first_non_finite(x, where=""):
     return None
 
 
-def finite(result, document=None):
-    """`result`, or Refused when the library returned a NaN or an infinity for
-    a document it accepted (an input far outside any physical range, e.g. a
-    coupler ratio of 1e308: a library finding, reported, never drawn)."""
-    where = _first_non_finite(result)
-    if where:
-        raise Refused("the library accepted this document but returned a non-finite value at %s: an input is "
-                      "far outside a physical range" % where, "non-finite result", None, document)
-    return result
+def non_finite(result, document=None):
+    """Refused for a result holding a NaN or an infinity (the server calls it
+    when the JSON encoder refuses one): the library accepted a document far
+    outside any physical range (e.g. a coupler ratio of 1e308) and returned a
+    non-finite figure with PT_OK, a library finding; reported, never drawn."""
+    return Refused("the library accepted this document but returned a non-finite value at %s: an input is "
+                   "far outside a physical range" % _first_non_finite(result), "non-finite result", None, document)
 
 
 def _get(body, key, kind, default=None):
@@ -177,9 +175,9 @@ def analyse(body):
             values = fields.page_values(resolve(pt))
         except PowertrainError as e:
             raise _refused(e, document) from None
-    return finite({"document": document, "mode": mode, "info": info, "fields": values, "warnings": warnings,
-                   "report": report, "curves": curves, "envelopes": envelopes,
-                   "compute_ms": (time.perf_counter() - t0) * 1e3}, document)
+    return {"document": document, "mode": mode, "info": info, "fields": values, "warnings": warnings,
+            "report": report, "curves": curves, "envelopes": envelopes,
+            "compute_ms": (time.perf_counter() - t0) * 1e3}
 
 
 def catalogue(body):
@@ -289,8 +287,8 @@ def cycle_run(body):
             emap = _engine_map(pt)
         except PowertrainError as e:
             raise _refused(e) from None
-    return finite({"method": method, "mode_names": OP_MODES, "summary": summary, "series": series,
-                   "engine_points": points, "engine_map": emap, "compute_ms": (time.perf_counter() - t0) * 1e3})
+    return {"method": method, "mode_names": OP_MODES, "summary": summary, "series": series,
+            "engine_points": points, "engine_map": emap, "compute_ms": (time.perf_counter() - t0) * 1e3}
 
 
 def dp_run(body):
@@ -310,14 +308,14 @@ def dp_run(body):
         except PowertrainError as e:
             raise _refused(e) from None
         n, dt = len(dp["soc"]), cyc.dt_s
-    return finite({"rules": {"fuel_g": rules["fuel_g"], "fuel_corrected_g": rules["fuel_corrected_g"],
+    return {"rules": {"fuel_g": rules["fuel_g"], "fuel_corrected_g": rules["fuel_corrected_g"],
                       "soc_initial": rules["soc_initial"], "soc_final": rules["soc_final"],
                       "time_s": t_rules, "soc": soc_rules},
             "dp": {"fuel_g": dp["fuel_g"], "fuel_corrected_g": dp["fuel_corrected_g"], "soc_final": dp["soc_final"],
                    "solve_time_s": dp["solve_time_s"], "time_s": [i * dt for i in range(n)], "soc": list(dp["soc"]),
                    "modes": dp["modes"]},
             "saved_g": rules["fuel_corrected_g"] - dp["fuel_corrected_g"],
-            "compute_ms": (time.perf_counter() - t0) * 1e3})
+            "compute_ms": (time.perf_counter() - t0) * 1e3}
 
 
 ROUTES = {"/api/catalogue": catalogue, "/api/open": open_builtin, "/api/analyse": analyse,

@@ -57,11 +57,11 @@ class Handler(http.server.BaseHTTPRequestHandler):
         if self.command != "HEAD":
             self.wfile.write(body)
 
-    def _json(self, code, obj):
+    def _json(self, code, obj, document=None):
         try:
             body = json.dumps(obj, allow_nan=False).encode()
-        except ValueError as e:  # a non-finite number: a bug upstream, said so rather than sent as invalid JSON
-            code, body = 500, json.dumps({"error": "internal error: %s" % e}).encode()
+        except ValueError:  # a NaN or infinity from the library: 422 naming where, never invalid JSON
+            code, body = 422, json.dumps(api.non_finite(obj, document).body()).encode()
         self._send(code, body, "application/json; charset=utf-8")
 
     def _error(self, code, message):
@@ -164,7 +164,7 @@ class Handler(http.server.BaseHTTPRequestHandler):
         if route is api.catalogue:
             out["initial"] = self.server.initial
         out["server_ms"] = (time.perf_counter() - t0) * 1e3
-        self._json(200, out)
+        self._json(200, out, out.get("document"))
 
     def _refuse_method(self):
         self.close_connection = True
