@@ -92,7 +92,7 @@ async function download(page, file) {
     assert.strictEqual(await value(page, "#m-p1"), base.matching.p1_w / 1e3);
     assert.strictEqual(Number(await page.getAttribute("#checks", "data-failures")), base.failures);
     assert.strictEqual(await page.locator("#c-force .uplot").count(), 1, "the traction chart is drawn");
-    await shot("workbench-hybrid");
+    await shot("workbench-open");
   });
 
   let edited;
