@@ -332,6 +332,39 @@ class TestFigures(ServerCase):
         self.assertEqual(len(out["series"]["time_s"]), len(out["series"]["soc"]))
 
 
+class TestCommand(unittest.TestCase):
+    """python3 -m powertrain.web: a bad vehicle or port is a clear message and a non-zero exit."""
+
+    def run_web(self, *args):
+        import subprocess
+        import sys
+        return subprocess.run([sys.executable, "-m", "powertrain.web", *args], capture_output=True, text=True,
+                              timeout=60)
+
+    def test_local_only_by_default(self):
+        srv = web.make_server(port=0)
+        try:
+            self.assertEqual(srv.server_address[0], "127.0.0.1")
+        finally:
+            srv.server_close()
+        from powertrain.web.__main__ import main
+        import inspect
+        self.assertIn('default="127.0.0.1"', inspect.getsource(main))
+
+    def test_bad_arguments(self):
+        r = self.run_web("no-such-vehicle.json", "--port", "0")
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("no-such-vehicle.json", r.stderr)
+        self.assertIn("paper000_hev", r.stderr)  # the built-ins it could have named
+        r = self.run_web("--port", "70000")
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("--port: expected 0 to 65535", r.stderr)
+        bad = os.path.join(HERE, "test_web_server.py")  # not JSON
+        r = self.run_web(bad, "--port", "0")
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("not JSON", r.stderr)
+
+
 class TestFields(unittest.TestCase):
     def test_parse(self):
         f = fields.BY_ID["ratios"]
