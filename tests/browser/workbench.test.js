@@ -140,6 +140,18 @@ async function download(page, file) {
     });
   }
 
+  await step("ignore adhesion (an idealisation, named): the CLI's --ignore-adhesion figures", async () => {
+    const real = await value(page, "#r-accel");
+    await answered(page, () => page.check("#ignore-adhesion"));
+    const ideal = await value(page, "#r-accel");
+    const cliIdeal = JSON.parse(cli(["perf", edited, "--ignore-adhesion", "--json"])).modes.find((m) => m.mode === "hybrid");
+    assert.strictEqual(ideal, cliIdeal.accel_0_100_s);
+    assert.ok(ideal < real, `faster without the adhesion limit: ${ideal} < ${real}`);
+    assert.match(await page.textContent("#results"), /adhesion ignored: idealised/);
+    await answered(page, () => page.uncheck("#ignore-adhesion"));
+    assert.strictEqual(await value(page, "#r-accel"), real);
+  });
+
   await step("an invalid value is marked with the library's own message", async () => {
     await setField(page, "mass", "-5");
     const msg = (await page.textContent(".field.invalid .msg")).trim();

@@ -294,6 +294,28 @@ class TestFigures(ServerCase):
         self.assertLessEqual(best, report["max_grade_pct"] * (1 + 1e-9))
         self.assertGreater(best, report["max_grade_pct"] * 0.995)  # 101 points against the library's search
 
+    def test_adhesion(self):
+        # the adhesion limit drawn with the force curves, by hand: phi x driven-axle share x m g on a level road
+        status, out = self.post("/api/analyse", {"document": self.doc, "mode": "hybrid"})
+        self.assertEqual(status, 200)
+        self.assertFalse(out["ignore_adhesion"])
+        veh = self.doc["vehicle"]
+        limit = veh["adhesion_coefficient"] * veh["driven_axle_load_fraction"] * veh["mass_kg"] * 9.80665
+        for f in out["curves"]["adhesion"][0][2]:
+            self.assertAlmostEqual(f, limit, delta=1e-9 * limit)
+        # the idealisation is an option, named in the answer: the report is the library's with the flag
+        status, ideal = self.post("/api/analyse", {"document": self.doc, "mode": "hybrid", "ignore_adhesion": True})
+        self.assertEqual(status, 200)
+        self.assertTrue(ideal["ignore_adhesion"])
+        with powertrain.Powertrain.from_file(HEV) as pt:
+            self.assertEqual(ideal["report"], pt.performance(ignore_adhesion=True))
+        hyb = ideal["report"]["modes"][2]
+        self.assertEqual(hyb["max_grade_limit"], "none")  # 20 kN at the wheels holds any grade of 1500 kg
+        self.assertTrue(all(v is None for v in ideal["curves"]["grade_angle"][0][2][:5]))
+        self.assertLess(hyb["accel_0_100_s"], out["report"]["modes"][2]["accel_0_100_s"])
+        status, bad = self.post("/api/analyse", {"document": self.doc, "ignore_adhesion": "yes"})
+        self.assertEqual(status, 400)
+
     def test_edit_ratio_changes_top_speed_as_the_library(self):
         status, out = self.post("/api/analyse", {"document": self.doc, "mode": "hybrid",
                                                  "edit": {"field": "ratios", "value": "3.5, 1.6"}})

@@ -108,18 +108,22 @@ def resolve(pt):
     return resolved
 
 
-def _curve_set(pt, mode, gears):
+def _curve_set(pt, mode, gears, ignore_adhesion):
     """Per curve kind, one (gear, speeds km/h, values) per gear (gear 0 for the
-    road load, which no gear changes); the page aligns the gears' speeds."""
+    road load, which no gear changes); the page aligns the gears' speeds.
+    "adhesion": the adhesion-limited force on a level road (pt_vehicle_max_tractive_force),
+    which bounds the acceleration and grade curves unless ignore_adhesion."""
     out = {}
     for kind in CURVES:
         per_gear = []
         for g in ([0] if kind == "road_load" else range(1, gears + 1)):
-            sp, val = pt.curve(mode, kind, g, CURVE_POINTS)
-            if kind == "grade_angle":  # gradeability in % = 100 tan(alpha)
-                val = [100.0 * math.tan(math.radians(a)) for a in val]
+            sp, val = pt.curve(mode, kind, g, CURVE_POINTS, ignore_adhesion)
+            if kind == "grade_angle":  # gradeability in % = 100 tan(alpha); 90 degrees: no bound (None)
+                val = [100.0 * math.tan(math.radians(a)) if a < 90.0 else None for a in val]
             per_gear.append((g, [s * 3.6 for s in sp], list(val)))
         out[kind] = per_gear
+    sp = [v / 3.6 for v in out["road_load"][0][1]]
+    out["adhesion"] = [(0, [v * 3.6 for v in sp], list(pt.components()["vehicle"].max_tractive_force(sp, 0.0)))]
     return out
 
 
@@ -168,14 +172,18 @@ def analyse(body):
         mode = body.get("mode")
         if mode not in info["modes"]:
             mode = info["modes"][-1] if info["modes"] else None
+        ignore = body.get("ignore_adhesion", False)
+        if not isinstance(ignore, bool):
+            raise BadRequest("'ignore_adhesion': expected true or false")
         try:
-            report = pt.performance()
-            curves = _curve_set(pt, mode, info["gears"]) if mode else {}
+            report = pt.performance(ignore_adhesion=ignore)  # = powertrain perf [--ignore-adhesion] --json
+            curves = _curve_set(pt, mode, info["gears"], ignore) if mode else {}
             envelopes = _envelopes(pt, mode) if mode else []
             values = fields.page_values(resolve(pt))
         except PowertrainError as e:
             raise _refused(e, document) from None
-    return {"document": document, "mode": mode, "info": info, "fields": values, "warnings": warnings,
+    return {"document": document, "mode": mode, "ignore_adhesion": ignore, "info": info, "fields": values,
+            "warnings": warnings,
             "report": report, "curves": curves, "envelopes": envelopes,
             "compute_ms": (time.perf_counter() - t0) * 1e3}
 

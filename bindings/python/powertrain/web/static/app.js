@@ -163,7 +163,7 @@ function markInvalid(pointer, message) {
 async function analyse(editOf) {
   const seq = ++state.seq;
   const t0 = performance.now();
-  const body = { document: state.document, mode: state.mode };
+  const body = { document: state.document, mode: state.mode, ignore_adhesion: $("ignore-adhesion").checked };
   if (editOf) body.edit = editOf;
   const { status, data } = await post("/api/analyse", body);
   if (seq !== state.seq) return;  // a newer edit is on its way
@@ -212,7 +212,8 @@ function renderResults(data) {
   const m = data.report.modes.find((x) => x.mode === data.mode);
   const t = $("results");
   t.innerHTML = "";
-  row(t, [el("th", { text: data.mode + " mode" }), el("th", { text: "value" }), el("th", { text: "bounded by / at" })]);
+  row(t, [el("th", { text: data.mode + " mode" }), el("th", { text: "value" }),
+    el("th", { text: "bounded by / at" + (data.ignore_adhesion ? " (adhesion ignored: idealised)" : "") })]);
   row(t, ["Top speed (km/h)", num(m.top_speed_kmh, 2, "r-top-speed"), `${LIMITS[m.top_speed_limit] || m.top_speed_limit}, gear ${m.top_speed_gear}`]);
   row(t, ["Maximum grade (%)", num(m.max_grade_pct, 2, "r-max-grade"), `${LIMITS[m.max_grade_limit] || m.max_grade_limit}, at ${fmt(m.max_grade_speed_kmh, 1)} km/h, gear ${m.max_grade_gear}`]);
   if (m.grade_speed_kmh !== undefined) row(t, [`Grade at ${fmt(m.grade_speed_kmh, 0)} km/h (%)`, num(m.grade_at_speed_pct, 2), `${LIMITS[m.grade_at_speed_limit] || m.grade_at_speed_limit}, gear ${m.grade_at_speed_gear}`]);
@@ -229,15 +230,18 @@ function gearSeries(list, fmtLabel) { return list.map((c) => ({ label: fmtLabel(
 function renderCharts(data) {
   const c = data.curves;
   const g = (n) => "gear " + n;
-  const force = gearSeries(c.tractive_force, g).concat(gearSeries(c.road_load, () => "road load (level)"));
-  const fs = force.map((s, i) => ({ label: s.label, dash: i === force.length - 1 ? [6, 4] : undefined, color: i === force.length - 1 ? "#000" : undefined }));
-  chart("c-force", "Tractive force and road load", "speed km/h", "force N", joined(force), fs);
+  const gears = gearSeries(c.tractive_force, g);
+  const force = gears.concat(gearSeries(c.road_load, () => "road load (level)"), gearSeries(c.adhesion, () => "adhesion limit"));
+  const fs = force.map((s, i) => i < gears.length ? { label: s.label }
+    : i === gears.length ? { label: s.label, dash: [6, 4], color: "#000" } : { label: s.label, dash: [2, 3], color: "#8c564b" });
+  chart("c-force", "Full-load tractive force (before the adhesion limit) and road load", "speed km/h", "force N", joined(force), fs);
   const dyn = gearSeries(c.dynamic_factor, g);
   chart("c-dyn", "Dynamic factor D = (F_t − F_w)/G", "speed km/h", "D", joined(dyn), dyn);
   const acc = gearSeries(c.acceleration, g);
-  chart("c-acc", "Acceleration (level road)", "speed km/h", "m/s²", joined(acc), acc);
+  const bound = data.ignore_adhesion ? "adhesion ignored" : "within adhesion";
+  chart("c-acc", `Acceleration (level road, ${bound})`, "speed km/h", "m/s²", joined(acc), acc);
   const gr = gearSeries(c.grade_angle, g);
-  chart("c-grade", "Gradeability", "speed km/h", "grade %", joined(gr), gr);
+  chart("c-grade", `Gradeability (${bound})`, "speed km/h", "grade %", joined(gr), gr);
   const env = data.envelopes.map((e) => ({ label: e.label, x: e.rpm, y: e.torque_nm }));
   chart("c-env", "Full-load torque envelope", "speed rpm", "torque N·m", joined(env), env);
 }
@@ -385,8 +389,8 @@ async function compare() {
     if (seq === compareSeq) state.compareB = b;
   }
   const [ra, rb] = await Promise.all([
-    post("/api/analyse", { document: state.document, mode: state.mode }),
-    post("/api/analyse", { document: b.document, mode: state.mode }),
+    post("/api/analyse", { document: state.document, mode: state.mode, ignore_adhesion: $("ignore-adhesion").checked }),
+    post("/api/analyse", { document: b.document, mode: state.mode, ignore_adhesion: $("ignore-adhesion").checked }),
   ]);
   if (seq !== compareSeq) return;
   if (ra.status !== 200 || rb.status !== 200) { st.className = "status bad"; st.textContent = (ra.status !== 200 ? "A: " + ra.data.error : "B: " + rb.data.error); return; }
@@ -440,6 +444,7 @@ async function start() {
   $("dp-run").addEventListener("click", runDP);
   for (const b of document.querySelectorAll("[role=tab]")) b.addEventListener("click", () => showTab(b.dataset.tab));
   for (const r of document.querySelectorAll("input[name=mode]")) r.addEventListener("change", () => { state.mode = r.value; showModeGroups(); analyse(); if (!$("compare").hidden) compare(); });
+  $("ignore-adhesion").addEventListener("change", () => { analyse(); if (!$("compare").hidden) compare(); });
   window.addEventListener("resize", resizeCharts);
   const init = data.initial;
   $("builtin").value = data.vehicles.some((v) => v.name === init.name) ? init.name : "";
