@@ -234,7 +234,7 @@ function renderCharts(data) {
   const force = gears.concat(gearSeries(c.road_load, () => "road load (level)"), gearSeries(c.adhesion, () => "adhesion limit"));
   const fs = force.map((s, i) => i < gears.length ? { label: s.label }
     : i === gears.length ? { label: s.label, dash: [6, 4], color: "#000" } : { label: s.label, dash: [2, 3], color: "#8c564b" });
-  chart("c-force", "Full-load tractive force (before the adhesion limit) and road load", "speed km/h", "force N", joined(force), fs);
+  chart("c-force", "Full-load tractive force, road load, adhesion limit", "speed km/h", "force N", joined(force), fs);
   const dyn = gearSeries(c.dynamic_factor, g);
   chart("c-dyn", "Dynamic factor D = (F_t − F_w)/G", "speed km/h", "D", joined(dyn), dyn);
   const acc = gearSeries(c.acceleration, g);
