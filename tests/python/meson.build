@@ -28,6 +28,7 @@ pt_python_tests = [
   'test_sizing',
   'test_spec',
   'test_ownership',
+  'test_results',
   'test_web_server',
   'test_web_fields',
 ]
