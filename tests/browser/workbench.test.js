@@ -28,7 +28,9 @@ async function step(name, fn) {
   catch (e) { failures++; console.log("FAIL " + name + "\n     " + (e.stack || e).toString().split("\n").slice(0, 8).join("\n     ")); }
 }
 function cli(args) { return execFileSync(CLI, args, { encoding: "utf8" }); }
-function cliPerf(file) { return JSON.parse(cli(["perf", file, "--json"])); }
+// the tool's --json output: {"ok", "command", "input", "result", "warnings"}
+function cliJson(args) { const out = JSON.parse(cli(args)); assert.strictEqual(out.ok, true, args.join(" ")); return out.result; }
+function cliPerf(file) { return cliJson(["perf", file, "--json"]); }
 function cliFails(args) {  // stderr of a refused command
   try { execFileSync(CLI, args, { encoding: "utf8", stdio: ["ignore", "pipe", "pipe"] }); } catch (e) { return e.stderr; }
   throw new Error("the CLI accepted " + args.join(" "));
@@ -144,7 +146,7 @@ async function download(page, file) {
     const real = await value(page, "#r-accel");
     await answered(page, () => page.check("#ignore-adhesion"));
     const ideal = await value(page, "#r-accel");
-    const cliIdeal = JSON.parse(cli(["perf", edited, "--ignore-adhesion", "--json"])).modes.find((m) => m.mode === "hybrid");
+    const cliIdeal = cliJson(["perf", edited, "--ignore-adhesion", "--json"]).modes.find((m) => m.mode === "hybrid");
     assert.strictEqual(ideal, cliIdeal.accel_0_100_s);
     assert.ok(ideal < real, `faster without the adhesion limit: ${ideal} < ${real}`);
     assert.match(await page.textContent("#results"), /adhesion ignored: idealised/);
@@ -199,9 +201,8 @@ async function download(page, file) {
     await page.selectOption("#cycle-method", "backward");
     await page.click("#cycle-run");
     await page.waitForSelector("#cy-fuel");
-    const cy = JSON.parse(cli(["cycle", path.join(OUT, "saved.json"), "--cycle", "WLTC_3b", "--json"]));
-    const fuel = cy.fuel_g !== undefined ? cy.fuel_g : cy.figures.fuel_g;
-    assert.strictEqual(await value(page, "#cy-fuel"), fuel);
+    const cy = cliJson(["cycle", path.join(OUT, "saved.json"), "--cycle", "WLTC_3b", "--json"]);
+    assert.strictEqual(await value(page, "#cy-fuel"), cy.fuel_g);
     assert.strictEqual(await page.locator("#c-map .uplot").count(), 1);
     await shot("workbench-cycle");
     await page.selectOption("#cycle-method", "forward");
@@ -219,7 +220,7 @@ async function download(page, file) {
     const saved = await value(page, "#dp-saved");
     assert.ok(Number.isFinite(saved) && saved >= 0, "DP uses no more fuel than the rules: saved " + saved);
     const soc0 = await value(page, "#dp-soc0");
-    const dp = JSON.parse(cli(["dp", "paper001_tmed_phev", "--cycle", "WLTC_3b", "--soc0", String(soc0), "--json"]));
+    const dp = cliJson(["dp", "paper001_tmed_phev", "--cycle", "WLTC_3b", "--soc0", String(soc0), "--json"]);
     assert.strictEqual(await value(page, "#dp-fuel"), dp.fuel_g, "the DP's fuel is the CLI's from the same SOC");
     figures.push(`DP on WLTC (paper001_tmed_phev): ${await page.textContent("#dp-status")}, saved ${saved.toFixed(1)} g`);
     await shot("workbench-dp");
@@ -245,7 +246,7 @@ async function download(page, file) {
     assert.deepStrictEqual(modes.slice(1), ["hybrid", "engine"]);
     const cells = await page.$$eval("#cmp-table tr:nth-child(3) td", (t) => t.map((c) => Number(c.dataset.value)));
     assert.strictEqual(cells[1], topSpeed(cliPerf(HEV), "hybrid"));
-    assert.strictEqual(cells[2], topSpeed(JSON.parse(cli(["perf", "paper000_ice", "--json"])), "engine"));
+    assert.strictEqual(cells[2], topSpeed(cliJson(["perf", "paper000_ice", "--json"]), "engine"));
     assert.strictEqual(await page.locator("#c-cmpforce .uplot").count(), 1);
     await shot("workbench-compare");
   });
