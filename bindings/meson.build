@@ -32,6 +32,22 @@ pt_python_sources = files(
   'python/powertrain/spec.py',
   'python/powertrain/results.py',
 )
+# The workbench (python3 -m powertrain.web, docs/workbench.md): its modules, the
+# npm manifest of its chart library, and the page
+pt_python_web_sources = files(
+  'python/powertrain/web/__init__.py',
+  'python/powertrain/web/__main__.py',
+  'python/powertrain/web/api.py',
+  'python/powertrain/web/fields.py',
+  'python/powertrain/web/server.py',
+  'python/powertrain/web/package.json',
+  'python/powertrain/web/package-lock.json',
+)
+pt_python_web_static = files(
+  'python/powertrain/web/static/index.html',
+  'python/powertrain/web/static/app.js',
+  'python/powertrain/web/static/app.css',
+)
 if py_inst.found()
   pt_python_dir = get_option('python_sitedir')
   if pt_python_dir == ''
@@ -60,4 +76,6 @@ if py_inst.found()
     output: '_install.py',
     configuration: pt_install_conf)
   install_data(pt_python_sources, pt_install_py, install_dir: pt_python_dir / 'powertrain')
+  install_data(pt_python_web_sources, install_dir: pt_python_dir / 'powertrain' / 'web')
+  install_data(pt_python_web_static, install_dir: pt_python_dir / 'powertrain' / 'web' / 'static')
 endif

@@ -56,6 +56,7 @@ subdir('examples')
 subdir('python')
 subdir('benchmarks')
 subdir('fuzz')
+subdir('browser')
 
 # the tests that take a data folder as their argument: sim on the internal
 # archive, the others through the shared library (the public ABI only)
