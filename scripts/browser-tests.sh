@@ -9,6 +9,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 dir=${1:-build}
 bash scripts/deps.sh chromium
+# Node.js and npm: the machine's (Node 20 on the project's machines); Debian's
+# packages when there are none (playwright-core 1.66 needs Node >= 20: with
+# Debian 12's Node 18 npm ci says so)
+command -v npm >/dev/null 2>&1 || bash scripts/deps.sh nodejs npm
 if ! command -v npm >/dev/null 2>&1; then
   echo "browser-tests: npm is missing (Node 20 and npm are needed for playwright-core)" >&2
   exit 1
