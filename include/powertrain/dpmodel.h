@@ -99,8 +99,8 @@ typedef enum pt_dpmodel_param {
     PT_DPM_GEAR_EQUIVALENCE = 12, /**< s_gear of PT_DPM_GEAR = -1, >= 0; default 2.5 */
     PT_DPM_THREADS = 13,        /**< threads for the precomputation and the solve, [1, 64]; default 1;
                                      results are bit-identical for every count */
-    PT_DPM_ROUTE = 14,          /**< 0: the solver's built-in model route (default); 1: the same model
-                                     through the public callback (pt_dp_set_model), for comparison */
+    PT_DPM_RESERVED_14 = 14,    /**< reserved (was a test switch between the built-in and the callback
+                                     model route, now internal); refused with PT_E_INVALID_ARG */
     PT_DPM_INFEASIBLE_HANDLING = 15, /**< a ::pt_dp_infeasible_handling; default PT_DP_BOUNDARY_LINE */
     PT_DPM_ECMS_TOLERANCE = 16, /**< ECMS: |SOC_N - target| accepted as charge-sustaining, > 0; default 0.002 */
     PT_DPM_ECMS_S_MAX = 17,     /**< ECMS: the largest equivalence factor searched, > 0; default 20 */
@@ -255,8 +255,8 @@ PT_API pt_status pt_dpmodel_series(double *buf, size_t cap, size_t *needed, cons
 PT_API pt_status pt_dpmodel_infeasibility(int32_t *out_stage, int32_t *out_reason, const pt_dpmodel *model);
 
 /**
- * The problem's model as a public DP callback (the route PT_DPM_ROUTE = 1
- * uses): controls are (u, gear, index) triples, component-major; the
+ * The problem's model as a public DP callback (what the tests' callback
+ * route solves, to compare with the built-in route): controls are (u, gear, index) triples, component-major; the
  * stage tables must exist (after pt_dpmodel_solve() or
  * pt_dpmodel_precompute()). user_data is the pt_dpmodel; it is thread-safe.
  * @since 0.1

@@ -33,6 +33,7 @@
 #endif
 
 #include "analysis/dp_internal.h"
+#include "analysis/dpmodel_route.h"
 #include "analysis/dp_pool.h"
 #include "components/battery_query.h"
 #include "components/cycle.h"
@@ -554,7 +555,6 @@ static const pt_param_info dpm_params[] = {
     {PT_DPM_GEAR, "PT_DPM_GEAR", -1, 30, true, false},
     {PT_DPM_GEAR_EQUIVALENCE, "PT_DPM_GEAR_EQUIVALENCE", 0, 1e6, false, false},
     {PT_DPM_THREADS, "PT_DPM_THREADS", 1, 64, true, false},
-    {PT_DPM_ROUTE, "PT_DPM_ROUTE", 0, 1, true, false},
     {PT_DPM_INFEASIBLE_HANDLING, "PT_DPM_INFEASIBLE_HANDLING", 0, 2, true, false},
     {PT_DPM_ECMS_TOLERANCE, "PT_DPM_ECMS_TOLERANCE", 1e-12, 1, false, false},
     {PT_DPM_ECMS_S_MAX, "PT_DPM_ECMS_S_MAX", 1e-9, 1e6, false, false},
@@ -591,7 +591,7 @@ static pt_status dpm_set_param_(pt_dpmodel *m, pt_dpmodel_param param, double va
     case PT_DPM_GEAR: m->gear_mode = (int32_t)value; m->tables_ok = false; break;
     case PT_DPM_GEAR_EQUIVALENCE: m->s_gear = value; m->tables_ok = false; break;
     case PT_DPM_THREADS: m->threads = (int32_t)value; break;
-    case PT_DPM_ROUTE: m->route = (int32_t)value; break;
+    case PT_DPM_RESERVED_14: break; /* not in the table: refused above */
     case PT_DPM_INFEASIBLE_HANDLING: m->handling = (int32_t)value; break;
     case PT_DPM_ECMS_TOLERANCE: m->ecms_tol = value; break;
     case PT_DPM_ECMS_S_MAX: m->ecms_smax = value; break;
@@ -676,7 +676,7 @@ pt_status pt_dpmodel_get_param(double *out, const pt_dpmodel *m, pt_dpmodel_para
     case PT_DPM_GEAR: *out = m->gear_mode; break;
     case PT_DPM_GEAR_EQUIVALENCE: *out = m->s_gear; break;
     case PT_DPM_THREADS: *out = m->threads; break;
-    case PT_DPM_ROUTE: *out = m->route; break;
+    case PT_DPM_RESERVED_14: break; /* not in the table: refused above */
     case PT_DPM_INFEASIBLE_HANDLING: *out = m->handling; break;
     case PT_DPM_ECMS_TOLERANCE: *out = m->ecms_tol; break;
     case PT_DPM_ECMS_S_MAX: *out = m->ecms_smax; break;
@@ -1437,5 +1437,15 @@ pt_status pt_dpmodel_infeasibility(int32_t *out_stage, int32_t *out_reason, cons
         return pt_error(PT_E_STATE, "pt_dpmodel_infeasibility: the last run did not fail as infeasible");
     if (out_stage) *out_stage = m->inf_stage;
     if (out_reason) *out_reason = m->inf_reason;
+    return PT_OK;
+}
+
+/* The model route (analysis/dpmodel_route.h): a test switch, not API. */
+pt_status pt_dpmodel_set_route(pt_dpmodel *m, int32_t route)
+{
+    if (!m) return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_set_route: model is NULL");
+    if (route != PT_DPM_ROUTE_BUILTIN && route != PT_DPM_ROUTE_CALLBACK)
+        return pt_error(PT_E_RANGE, "pt_dpmodel_set_route: expected 0 (built-in) or 1 (callback), got %d", (int)route);
+    m->route = route;
     return PT_OK;
 }

@@ -18,6 +18,8 @@
 
 #include <powertrain.h>
 
+#include "analysis/dpmodel_route.h"
+
 static const char *dir = "tests/data/powertrains";
 
 static pt_powertrain *load(const char *name)
@@ -71,7 +73,7 @@ typedef struct result {
 
 static int solve(result *r, pt_dpmodel *m, int route, int threads, int reps)
 {
-    pt_dpmodel_set_param(m, PT_DPM_ROUTE, route);
+    pt_dpmodel_set_route(m, route);
     pt_dpmodel_set_param(m, PT_DPM_THREADS, threads);
     r->best_s = HUGE_VAL;
     r->pre_s = 0;

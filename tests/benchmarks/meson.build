@@ -26,7 +26,7 @@ bench_backward = executable('bench_backward', 'bench_backward.c', dependencies: 
 benchmark('backward', bench_backward, args: [meson.project_source_root() / 'tests/data/powertrains'], timeout: 300)
 # The built-in DP model (pt_dpmodel) against the issue's targets; ECMS vs DP.
 bench_dpmodel = executable('bench_dpmodel', 'bench_dpmodel.c',
-  dependencies: [libpowertrain_dep, m_dep],
+  dependencies: [libpowertrain_internal_dep, m_dep],  # the route switch is internal (analysis/dpmodel_route.h)
   c_args: pt_test_c_args)
 benchmark('dpmodel', bench_dpmodel, args: [meson.project_source_root() / 'tests/data/powertrains'], timeout: 600)
 # The sizing study of paper 002: one sweep point (DP, 61 x 41 x 5) and the 11-point sweep on 1 and 2 threads.

@@ -37,15 +37,13 @@ class TestDpModel(unittest.TestCase):
         for f, rate in zip(r["step_fuel_g"], ch["fuel_rate_g_s"]):
             self.assertAlmostEqual(f, rate * 1.0, places=12)
 
-    def test_routes_threads_and_ecms(self):
+    def test_threads_and_ecms(self):
+        # (the callback route against the built-in one is a C test: its switch is internal)
         with powertrain.PowertrainDP(P2, powertrain.Cycle.builtin("HWFET"), soc_points=201, split_points=21,
                                      **COMMON) as m:
             a = m.solve()
-            m.set(route="callback")
-            b = m.solve()
-            m.set(route="builtin", threads=2)
+            m.set(threads=2)
             c = m.solve()
-            self.assertEqual(a["fuel_g"], b["fuel_g"])
             self.assertEqual(a["fuel_g"], c["fuel_g"])
             self.assertEqual(list(a["soc"]), list(c["soc"]))
             m.set(final_tolerance=0.002)

@@ -15,6 +15,8 @@
 #include "example_docs.h"
 #include "pt_test.h"
 
+#include "analysis/dpmodel_route.h"
+
 #include "components/battery.h"
 #include "components/cycle.h"
 #include "components/gearbox.h"
@@ -292,7 +294,7 @@ static void test_same_as_public_callback(void)
     pt_dpmodel_set_param(m, PT_DPM_SOC_INITIAL, 0.65);
     pt_dpmodel_set_param(m, PT_DPM_FINAL_TOLERANCE, 0.004);
     for (int route = 0; route <= 1; ++route) {
-        CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_ROUTE, route));
+        CHECK_OK(pt_dpmodel_set_route(m, route));
         CHECK_OK(pt_dpmodel_solve(m));
         double xs[STEPS + 1], ci[STEPS];
         CHECK_OK(pt_dpmodel_series(xs, STEPS + 1, &needed, m, PT_DPM_SERIES_SOC));

@@ -15,6 +15,8 @@
 #include "dp_test_models.h"
 #include "pt_test.h"
 
+#include "analysis/dpmodel_route.h"
+
 #include "components/battery.h"
 #include "components/cycle.h"
 #include "powertrain/model.h"
@@ -95,8 +97,11 @@ static void test_same_as_public_callback(void)
     pt_dpmodel_set_param(m, PT_DPM_SPLIT_POINTS, NS);
     soc_window(m);
     pt_dpmodel_set_param(m, PT_DPM_FINAL_TOLERANCE, 0.003);
+    /* the route is a test switch, not API: its old parameter slot is refused */
+    CHECK_ERR(pt_dpmodel_set_param(m, PT_DPM_RESERVED_14, 1), PT_E_INVALID_ARG, "pt_dpmodel_set_param: unknown parameter 14");
+    CHECK(pt_dpmodel_set_route(m, 2) == PT_E_RANGE);
     for (int route = 0; route <= 1; ++route) {
-        CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_ROUTE, route));
+        CHECK_OK(pt_dpmodel_set_route(m, route));
         CHECK_OK(pt_dpmodel_solve(m));
         double xs[301], ci[300];
         CHECK_OK(pt_dpmodel_series(xs, 301, &needed, m, PT_DPM_SERIES_SOC));

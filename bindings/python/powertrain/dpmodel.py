@@ -32,12 +32,11 @@ from .results import OP_REASONS, Infeasibility, Table
 PARAMS = {
     "soc_points": 1, "soc_min": 2, "soc_max": 3, "soc_initial": 4, "soc0": 4, "final_min": 5, "final_max": 6,
     "final_tolerance": 7, "split_points": 8, "split_min": 9, "split_max": 10, "gear": 11,
-    "gear_equivalence": 12, "threads": 13, "route": 14, "infeasible_handling": 15, "ecms_tolerance": 16,
+    "gear_equivalence": 12, "threads": 13, "infeasible_handling": 15, "ecms_tolerance": 16,
     "ecms_s_max": 17, "ecms_feedback": 18, "start_fuel_g": 19, "shift_cost_g": 20, "engine_initial": 21,
     "memory_limit": 22, "soc_correction_eff": 23,
 }
 HANDLING = {"boundary_line": 0, "infinity": 1, "penalty": 2}
-ROUTES = {"builtin": 0, "callback": 1}
 FIGURES = [
     "fuel_g", "fuel_kg", "soc_final", "solve_time_s", "precompute_time_s", "memory_bytes", "backward_cost_g",
     "stages", "controls", "active_controls", "equivalence_factor", "ecms_runs", "soc_initial", "distance_m",
@@ -95,7 +94,7 @@ class PowertrainDP(_Handle):
         """Parameters by name: soc_points, soc_min, soc_max, soc_initial (soc0),
         final_min, final_max, final_tolerance, split_points, split_min,
         split_max, gear (0 all gears, k fixed, -1 preselected), gear_equivalence,
-        threads, route ("builtin" or "callback"), infeasible_handling,
+        threads, infeasible_handling,
         ecms_tolerance, ecms_s_max, ecms_feedback, start_fuel_g, shift_cost_g,
         engine_initial, memory_limit, soc_correction_eff (the efficiency of
         fuel_corrected_g; default the run's mean engine efficiency). None
@@ -105,8 +104,6 @@ class PowertrainDP(_Handle):
                 raise KeyError("unknown parameter %r (known: %s)" % (name, ", ".join(sorted(PARAMS))))
             if name == "infeasible_handling" and isinstance(value, str):
                 value = HANDLING[value]
-            if name == "route" and isinstance(value, str):
-                value = ROUTES[value]
             _check(lib.pt_dpmodel_set_param(self._h, PARAMS[name], math.nan if value is None else float(value)))
         return self
 
