@@ -33,10 +33,11 @@
 #endif
 
 #include "analysis/dp_internal.h"
+#include "analysis/dpmodel_route.h"
 #include "analysis/dp_pool.h"
-#include "components/battery.h"
+#include "components/battery_query.h"
 #include "components/cycle.h"
-#include "components/engine.h"
+#include "components/engine_query.h"
 #include "core/busy.h"
 #include "core/error.h"
 #include "core/param.h"
@@ -146,8 +147,7 @@ static double now_s(void)
 
 static inline void node_at(const pt_battery *b, double soc, node_c *n)
 {
-    pt_battery_state(b, soc, &n->voc, &n->rd, &n->rc);
-    pt_battery_limits_at(b, n->voc, n->rd, n->rc, &n->pmax, &n->pmin);
+    pt_battery_at(b, soc, &n->voc, &n->rd, &n->rc, &n->pmax, &n->pmin);
     n->voc2 = n->voc * n->voc;
     n->r4d = 4.0 * n->rd;
     n->r4c = 4.0 * n->rc;
@@ -512,9 +512,8 @@ pt_status pt_dpmodel_new(pt_dpmodel **out, const pt_powertrain *p, const pt_cycl
 #if DPM_AVX2
     m->avx2 = __builtin_cpu_supports("avx2") != 0;
 #endif
-    m->k_dis = -m->dt / (3600.0 * m->b->q_ah);
-    m->k_chg = -m->b->eta_c * m->dt / (3600.0 * m->b->q_ah);
-    m->lhv = p->engine ? p->engine->lhv_j_g : 43000.0;
+    pt_battery_dsoc_per_amp(m->b, m->dt, &m->k_dis, &m->k_chg); /* paper 002 eq. 12-13 */
+    m->lhv = p->engine ? pt_engine_lhv_j_g(p->engine) : 43000.0;
     for (size_t k = 0; k + 1 < c->n; ++k) m->distance += c->v_mean_m_s[k] * c->dt_s;
     m->n_x = 61;
     m->n_s = 21;
@@ -556,7 +555,6 @@ static const pt_param_info dpm_params[] = {
     {PT_DPM_GEAR, "PT_DPM_GEAR", -1, 30, true, false},
     {PT_DPM_GEAR_EQUIVALENCE, "PT_DPM_GEAR_EQUIVALENCE", 0, 1e6, false, false},
     {PT_DPM_THREADS, "PT_DPM_THREADS", 1, 64, true, false},
-    {PT_DPM_ROUTE, "PT_DPM_ROUTE", 0, 1, true, false},
     {PT_DPM_INFEASIBLE_HANDLING, "PT_DPM_INFEASIBLE_HANDLING", 0, 2, true, false},
     {PT_DPM_ECMS_TOLERANCE, "PT_DPM_ECMS_TOLERANCE", 1e-12, 1, false, false},
     {PT_DPM_ECMS_S_MAX, "PT_DPM_ECMS_S_MAX", 1e-9, 1e6, false, false},
@@ -593,7 +591,7 @@ static pt_status dpm_set_param_(pt_dpmodel *m, pt_dpmodel_param param, double va
     case PT_DPM_GEAR: m->gear_mode = (int32_t)value; m->tables_ok = false; break;
     case PT_DPM_GEAR_EQUIVALENCE: m->s_gear = value; m->tables_ok = false; break;
     case PT_DPM_THREADS: m->threads = (int32_t)value; break;
-    case PT_DPM_ROUTE: m->route = (int32_t)value; break;
+    case PT_DPM_RESERVED_14: break; /* not in the table: refused above */
     case PT_DPM_INFEASIBLE_HANDLING: m->handling = (int32_t)value; break;
     case PT_DPM_ECMS_TOLERANCE: m->ecms_tol = value; break;
     case PT_DPM_ECMS_S_MAX: m->ecms_smax = value; break;
@@ -601,7 +599,7 @@ static pt_status dpm_set_param_(pt_dpmodel *m, pt_dpmodel_param param, double va
     case PT_DPM_START_FUEL_G: m->start_fuel = value; break;
     case PT_DPM_SHIFT_COST_G:
         /* the planetary's engine-off controls: one, or one per gear */
-        if ((value > 0.0) != (m->shift_cost > 0.0) && m->p->arch == PT_ARCH_PLANETARY) m->tables_ok = false;
+        if ((value > 0.0) != (m->shift_cost > 0.0) && pt_powertrain_speed_coupled(m->p)) m->tables_ok = false;
         m->shift_cost = value;
         break;
     case PT_DPM_ENGINE_INITIAL: m->engine0 = (int32_t)value; break;
@@ -619,8 +617,18 @@ pt_status pt_dpmodel_set_param(pt_dpmodel *m, pt_dpmodel_param param, double val
 }
 
 /* Resolved values. */
-static double r_soc_min(const pt_dpmodel *m) { return isnan(m->soc_min) ? m->b->spec.soc_min : m->soc_min; }
-static double r_soc_max(const pt_dpmodel *m) { return isnan(m->soc_max) ? m->b->spec.soc_max : m->soc_max; }
+static double r_soc_min(const pt_dpmodel *m)
+{
+    double lo, hi;
+    pt_battery_window(m->b, &lo, &hi);
+    return isnan(m->soc_min) ? lo : m->soc_min;
+}
+static double r_soc_max(const pt_dpmodel *m)
+{
+    double lo, hi;
+    pt_battery_window(m->b, &lo, &hi);
+    return isnan(m->soc_max) ? hi : m->soc_max;
+}
 static double r_soc0(const pt_dpmodel *m);
 /* The final window: default SOC_N = SOC_0 (charge-sustaining), free within
  * the bounds without an engine (nothing can recharge the battery). */
@@ -645,9 +653,9 @@ static double r_final_tol(const pt_dpmodel *m)
     const double half = 0.5 * (r_soc_max(m) - r_soc_min(m)) / (m->n_x - 1);
     return m->handling == PT_DP_BOUNDARY_LINE || half < DPM_FINAL_TOLERANCE ? DPM_FINAL_TOLERANCE : half;
 }
-static bool is_series(const pt_dpmodel *m) { return m->p->arch == PT_ARCH_SERIES; }
-static bool is_planetary(const pt_dpmodel *m) { return m->p->arch == PT_ARCH_PLANETARY; }
-static double r_u_min(const pt_dpmodel *m) { return isnan(m->u_min) ? (is_series(m) ? 0.0 : -1.0) : m->u_min; }
+/* the planetary's engine-off mode: a control of its own */
+static bool is_planetary(const pt_dpmodel *m) { return pt_powertrain_speed_coupled(m->p); }
+static double r_u_min(const pt_dpmodel *m) { return isnan(m->u_min) ? pt_powertrain_control_min(m->p) : m->u_min; }
 static double r_u_max(const pt_dpmodel *m) { return isnan(m->u_max) ? 1.0 : m->u_max; }
 static double r_start_fuel(const pt_dpmodel *m) { return isnan(m->start_fuel) ? m->p->start_fuel_g : m->start_fuel; }
 
@@ -668,7 +676,7 @@ pt_status pt_dpmodel_get_param(double *out, const pt_dpmodel *m, pt_dpmodel_para
     case PT_DPM_GEAR: *out = m->gear_mode; break;
     case PT_DPM_GEAR_EQUIVALENCE: *out = m->s_gear; break;
     case PT_DPM_THREADS: *out = m->threads; break;
-    case PT_DPM_ROUTE: *out = m->route; break;
+    case PT_DPM_RESERVED_14: break; /* not in the table: refused above */
     case PT_DPM_INFEASIBLE_HANDLING: *out = m->handling; break;
     case PT_DPM_ECMS_TOLERANCE: *out = m->ecms_tol; break;
     case PT_DPM_ECMS_S_MAX: *out = m->ecms_smax; break;
@@ -1014,7 +1022,8 @@ static pt_status check_soc(const pt_dpmodel *m)
                         "dpmodel: the final window [%s, %s] is empty (PT_DPM_FINAL_MIN above PT_DPM_FINAL_MAX)",
                         pt_fmt_double(a, f_lo), pt_fmt_double(b, f_hi));
     /* the battery's own window binds the DP as it binds the cycle simulation */
-    const double b_lo = m->b->spec.soc_min, b_hi = m->b->spec.soc_max;
+    double b_lo, b_hi;
+    pt_battery_window(m->b, &b_lo, &b_hi);
     if (lo < b_lo || hi > b_hi)
         return pt_error(PT_E_RANGE,
                         "dpmodel: the SOC bounds [%s, %s] go beyond the battery's window [%s, %s] (its soc_min and "
@@ -1428,5 +1437,15 @@ pt_status pt_dpmodel_infeasibility(int32_t *out_stage, int32_t *out_reason, cons
         return pt_error(PT_E_STATE, "pt_dpmodel_infeasibility: the last run did not fail as infeasible");
     if (out_stage) *out_stage = m->inf_stage;
     if (out_reason) *out_reason = m->inf_reason;
+    return PT_OK;
+}
+
+/* The model route (analysis/dpmodel_route.h): a test switch, not API. */
+pt_status pt_dpmodel_set_route(pt_dpmodel *m, int32_t route)
+{
+    if (!m) return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_set_route: model is NULL");
+    if (route != PT_DPM_ROUTE_BUILTIN && route != PT_DPM_ROUTE_CALLBACK)
+        return pt_error(PT_E_RANGE, "pt_dpmodel_set_route: expected 0 (built-in) or 1 (callback), got %d", (int)route);
+    m->route = route;
     return PT_OK;
 }

@@ -21,10 +21,9 @@
 #include <powertrain/perf.h>
 
 #include "analysis/sizing_internal.h"
-#include "components/battery.h"
+#include "components/battery_query.h"
 #include "components/cycle.h"
-#include "components/engine.h"
-#include "components/motor.h"
+#include "components/engine_query.h"
 #include "core/error.h"
 #include "core/param.h"
 #include "core/json.h"
@@ -124,7 +123,7 @@ static pt_status config_build(config *c, const pt_sizing *s, double d, double mf
         config_free(c);
         return st;
     }
-    const double pe = c->e->rated_power_w;
+    const double pe = pt_engine_rated_power_w_(c->e);
     if (isnan(mf)) {
         mf = (r_total(s) - pe) / s->pem0;
         if (!(mf > 0.0)) {
@@ -161,8 +160,8 @@ static pt_status config_build(config *c, const pt_sizing *s, double d, double mf
     f[PT_SZF_ENGINE_POWER_W] = pe;
     f[PT_SZF_MOTOR_POWER_W] = pem;
     f[PT_SZF_MOTOR_TORQUE_FACTOR] = mf;
-    f[PT_SZF_BATTERY_CAPACITY_AH] = c->b->q_ah;
-    f[PT_SZF_DISPLACEMENT_M3] = c->e->displacement_m3;
+    f[PT_SZF_BATTERY_CAPACITY_AH] = pt_battery_capacity_ah(c->b);
+    f[PT_SZF_DISPLACEMENT_M3] = pt_engine_displacement_m3_(c->e);
     f[PT_SZF_INFEASIBLE_STAGE] = -1;
     f[PT_SZF_INFEASIBLE_REASON] = -1;
     return PT_OK;
@@ -228,7 +227,7 @@ static pt_status config_dp(const pt_sizing *s, const config *c, const pt_cycle *
         pt_dpmodel_figure(&fuel, m, PT_DPM_FUEL_G);
         pt_dpmodel_figure(&soc, m, PT_DPM_SOC_FINAL);
         f[PT_SZF_FUEL_G] = fuel;
-        double litres = fuel / c->e->density_g_l;
+        double litres = fuel / pt_engine_density_g_l(c->e);
         double km = f[PT_SZF_DISTANCE_M] * 1e-3;
         f[PT_SZF_FUEL_L_100KM] = km > 0.0 ? 100.0 * litres / km : 0.0;
         f[PT_SZF_SOC_FINAL] = soc;
@@ -408,7 +407,7 @@ static pt_status sizing_init(pt_sizing **out, const pt_powertrain *p, const pt_c
     *out = NULL;
     if (!p->engine || !p->motor || !p->battery)
         return pt_error(PT_E_UNSUPPORTED, "sizing: the base powertrain needs an engine, a motor and a battery");
-    if (p->engine->model != PT_ENGINE_WILLANS)
+    if (!pt_engine_is_willans(p->engine))
         return pt_error(PT_E_UNSUPPORTED,
                         "sizing: the base engine is a map engine: the displacement scaling needs a Willans engine");
     if (!(c->dt_s > 0.0) || c->n < 2)
@@ -417,16 +416,16 @@ static pt_status sizing_init(pt_sizing **out, const pt_powertrain *p, const pt_c
     if (!s) return pt_error(PT_E_NOMEM, "sizing: out of memory");
     s->base = p;
     s->cycle = c;
-    s->motors = p->arch == PT_ARCH_PLANETARY ? p->sides : 1;
-    s->pe0 = p->engine->rated_power_w;
+    s->motors = pt_powertrain_motor_count(p);
+    s->pe0 = pt_engine_rated_power_w_(p->engine);
     pt_motor_param(&s->pem0, p->motor, PT_MOTOR_PEAK_POWER_W);
     s->pem0 *= s->motors;
-    s->vd0 = p->engine->displacement_m3;
+    s->vd0 = pt_engine_displacement_m3_(p->engine);
     double params[7];
     int32_t cyl = 0;
     double stroke = 0.0;
     pt_engine_willans_parameters(params, &stroke, &s->bs0, &cyl, p->engine);
-    s->q0 = p->battery->q_ah;
+    s->q0 = pt_battery_capacity_ah(p->battery);
     s->total = (double)NAN;
     s->n_x = 61;
     s->n_s = 41;
@@ -497,7 +496,13 @@ pt_status pt_sizing_get_param(double *out, const pt_sizing *s, pt_sizing_param p
     case PT_SZ_SOC_POINTS: *out = s->n_x; break;
     case PT_SZ_SPLIT_POINTS: *out = s->n_s; break;
     case PT_SZ_SOC_INITIAL:
-        *out = isnan(s->soc0) ? 0.5 * (s->base->battery->spec.soc_min + s->base->battery->spec.soc_max) : s->soc0;
+        if (isnan(s->soc0)) {
+            double lo, hi;
+            pt_battery_window(s->base->battery, &lo, &hi);
+            *out = 0.5 * (lo + hi);
+        } else {
+            *out = s->soc0;
+        }
         break;
     case PT_SZ_THREADS: *out = s->threads; break;
     case PT_SZ_PERFORMANCE_EXCLUDES: *out = s->perf_excludes; break;
@@ -958,6 +963,83 @@ static pt_status keep_rows(pt_sizing *s, int32_t terrain)
     return PT_OK;
 }
 
+/* The sweeps of each terrain present (in ascending order), appended to
+ * sweeps; the whole-cycle sweep is run again last, to stay the one queried. */
+static pt_status terrain_sweeps(pt_sizing *s, cJSON *sweeps)
+{
+    pt_status st = PT_OK;
+    bool seen[PT_CYCLE_TERRAIN_MAX + 1] = {false};
+    for (size_t k = 0; k + 1 < s->cycle->n; ++k) {
+        int32_t t = pt_cycle_terrain_at(s->cycle, k);
+        if (t >= 0 && t <= PT_CYCLE_TERRAIN_MAX) seen[t] = true;
+    }
+    for (int32_t t = 0; st == PT_OK && t <= PT_CYCLE_TERRAIN_MAX; ++t) {
+        if (!seen[t]) continue;
+        st = pt_sizing_sweep(s, s->factors, s->nfactors, t);
+        if (st == PT_OK) st = keep_rows(s, t);
+        if (st != PT_OK) break;
+        char name[96];
+        snprintf(name, sizeof name, "%.40s/terrain%d", s->cycle->name, t);
+        cJSON *w = sweep_json(s, name, t);
+        if (w) cJSON_AddItemToArray(sweeps, w);
+        else st = pt_error(PT_E_NOMEM, "sizing: out of memory");
+    }
+    /* the whole-cycle sweep stays the last one queried */
+    if (st == PT_OK) st = pt_sizing_sweep(s, s->factors, s->nfactors, -1);
+    return st;
+}
+
+/* The sensitivity object of the report: per parameter the fuel change of
+ * each relative change at the whole-cycle optimum best_d (NaN: none), and
+ * its rows. */
+static pt_status sensitivity_report(pt_sizing *s, cJSON *root, double best_d)
+{
+    pt_status st = PT_OK;
+    bool ok;
+    cJSON *sens = cJSON_AddObjectToObject(root, "sensitivity");
+    if (!sens) st = pt_error(PT_E_NOMEM, "sizing: out of memory");
+    if (st == PT_OK && isnan(best_d)) {
+        ok = cJSON_AddNullToObject(sens, "displacement_factor") &&
+             pt_jw_str(sens, "note", "no feasible optimum on the whole cycle: no reference configuration");
+        if (!ok) st = pt_error(PT_E_NOMEM, "sizing: out of memory");
+    } else if (st == PT_OK) {
+        ok = pt_jw_num(sens, "displacement_factor", best_d) && pt_jw_arr(sens, "changes", s->changes, s->nchanges);
+        cJSON *params = ok ? cJSON_AddObjectToObject(sens, "parameters") : NULL;
+        double *chg = malloc(s->nchanges * sizeof *chg);
+        int32_t *fe = malloc(s->nchanges * sizeof *fe);
+        if (!params || !chg || !fe) st = pt_error(PT_E_NOMEM, "sizing: out of memory");
+        for (size_t q = 0; st == PT_OK && q < s->nsens; ++q) {
+            double avg = 0.0;
+            st = pt_sizing_sensitivity(chg, fe, &avg, s, (pt_sizing_parameter)s->sens[q], s->changes, s->nchanges,
+                                       best_d);
+            if (st != PT_OK) break;
+            const size_t w = 2 + 2 * s->nchanges;
+            double *sr = realloc(s->srows, (s->nsrows + 1) * w * sizeof *sr);
+            if (!sr) {
+                st = pt_error(PT_E_NOMEM, "sizing: out of memory");
+                break;
+            }
+            s->srows = sr;
+            sr += s->nsrows++ * w;
+            sr[0] = s->sens[q];
+            sr[1] = avg;
+            for (size_t i = 0; i < s->nchanges; ++i) {
+                sr[2 + i] = fe[i] ? chg[i] : 0.0;
+                sr[2 + s->nchanges + i] = fe[i];
+            }
+            cJSON *pj = cJSON_AddObjectToObject(params, param_names[s->sens[q]]);
+            cJSON *fc = pj ? cJSON_AddArrayToObject(pj, "fuel_change") : NULL;
+            ok = fc && pt_jw_num(pj, "average_percent_per_10_percent", avg);
+            for (size_t i = 0; ok && i < s->nchanges; ++i)
+                cJSON_AddItemToArray(fc, fe[i] ? cJSON_CreateNumber(chg[i]) : cJSON_CreateNull());
+            if (!ok) st = pt_error(PT_E_NOMEM, "sizing: out of memory");
+        }
+        free(chg);
+        free(fe);
+    }
+    return st;
+}
+
 static pt_status study_run(pt_sizing *s)
 {
     free(s->rows);
@@ -988,70 +1070,8 @@ static pt_status study_run(pt_sizing *s)
         if (w) cJSON_AddItemToArray(sweeps, w);
         else st = pt_error(PT_E_NOMEM, "sizing: out of memory");
     }
-    if (st == PT_OK && s->segments) {
-        /* the terrain ids present, in ascending order */
-        bool seen[PT_CYCLE_TERRAIN_MAX + 1] = {false};
-        for (size_t k = 0; k + 1 < s->cycle->n; ++k) {
-            int32_t t = pt_cycle_terrain_at(s->cycle, k);
-            if (t >= 0 && t <= PT_CYCLE_TERRAIN_MAX) seen[t] = true;
-        }
-        for (int32_t t = 0; st == PT_OK && t <= PT_CYCLE_TERRAIN_MAX; ++t) {
-            if (!seen[t]) continue;
-            st = pt_sizing_sweep(s, s->factors, s->nfactors, t);
-            if (st == PT_OK) st = keep_rows(s, t);
-            if (st != PT_OK) break;
-            char name[96];
-            snprintf(name, sizeof name, "%.40s/terrain%d", s->cycle->name, t);
-            cJSON *w = sweep_json(s, name, t);
-            if (w) cJSON_AddItemToArray(sweeps, w);
-            else st = pt_error(PT_E_NOMEM, "sizing: out of memory");
-        }
-        /* the whole-cycle sweep stays the last one queried */
-        if (st == PT_OK) st = pt_sizing_sweep(s, s->factors, s->nfactors, -1);
-    }
-    if (st == PT_OK && s->nsens) {
-        cJSON *sens = cJSON_AddObjectToObject(root, "sensitivity");
-        if (!sens) st = pt_error(PT_E_NOMEM, "sizing: out of memory");
-        if (st == PT_OK && isnan(best_d)) {
-            ok = cJSON_AddNullToObject(sens, "displacement_factor") &&
-                 pt_jw_str(sens, "note", "no feasible optimum on the whole cycle: no reference configuration");
-            if (!ok) st = pt_error(PT_E_NOMEM, "sizing: out of memory");
-        } else if (st == PT_OK) {
-            ok = pt_jw_num(sens, "displacement_factor", best_d) && pt_jw_arr(sens, "changes", s->changes, s->nchanges);
-            cJSON *params = ok ? cJSON_AddObjectToObject(sens, "parameters") : NULL;
-            double *chg = malloc(s->nchanges * sizeof *chg);
-            int32_t *fe = malloc(s->nchanges * sizeof *fe);
-            if (!params || !chg || !fe) st = pt_error(PT_E_NOMEM, "sizing: out of memory");
-            for (size_t q = 0; st == PT_OK && q < s->nsens; ++q) {
-                double avg = 0.0;
-                st = pt_sizing_sensitivity(chg, fe, &avg, s, (pt_sizing_parameter)s->sens[q], s->changes, s->nchanges,
-                                           best_d);
-                if (st != PT_OK) break;
-                const size_t w = 2 + 2 * s->nchanges;
-                double *sr = realloc(s->srows, (s->nsrows + 1) * w * sizeof *sr);
-                if (!sr) {
-                    st = pt_error(PT_E_NOMEM, "sizing: out of memory");
-                    break;
-                }
-                s->srows = sr;
-                sr += s->nsrows++ * w;
-                sr[0] = s->sens[q];
-                sr[1] = avg;
-                for (size_t i = 0; i < s->nchanges; ++i) {
-                    sr[2 + i] = fe[i] ? chg[i] : 0.0;
-                    sr[2 + s->nchanges + i] = fe[i];
-                }
-                cJSON *pj = cJSON_AddObjectToObject(params, param_names[s->sens[q]]);
-                cJSON *fc = pj ? cJSON_AddArrayToObject(pj, "fuel_change") : NULL;
-                ok = fc && pt_jw_num(pj, "average_percent_per_10_percent", avg);
-                for (size_t i = 0; ok && i < s->nchanges; ++i)
-                    cJSON_AddItemToArray(fc, fe[i] ? cJSON_CreateNumber(chg[i]) : cJSON_CreateNull());
-                if (!ok) st = pt_error(PT_E_NOMEM, "sizing: out of memory");
-            }
-            free(chg);
-            free(fe);
-        }
-    }
+    if (st == PT_OK && s->segments) st = terrain_sweeps(s, sweeps);
+    if (st == PT_OK && s->nsens) st = sensitivity_report(s, root, best_d);
     if (st == PT_OK && !pt_jw_num(root, "wall_time_s", now_s() - t0)) st = pt_error(PT_E_NOMEM, "sizing: out of memory");
     if (st != PT_OK) {
         cJSON_Delete(root);

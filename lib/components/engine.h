@@ -28,6 +28,7 @@
 
 #include <powertrain/engine.h>
 
+#include "components/engine_query.h"
 #include "components/locate.h"
 #include "core/json.h"
 #include "core/table.h"

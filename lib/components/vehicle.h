@@ -22,6 +22,7 @@
 
 #include <powertrain/vehicle.h>
 
+#include "components/vehicle_query.h"
 #include "core/json.h"
 
 #define PT_VEHICLE_MAX_TERRAINS 16

@@ -85,6 +85,36 @@ pt_status pt_powertrain_wheel_turn(const pt_powertrain *p, double speed, double 
  * gearbox input. */
 bool pt_powertrain_parallel(const pt_powertrain *p);
 
+/* The planetary (speed coupling): the gearbox is the engine's alone and the
+ * motor sets speeds, not torques (paper 002 eq. 18-20); its engine-off mode
+ * is a control of its own (u = -2), not a value of the split. */
+bool pt_powertrain_speed_coupled(const pt_powertrain *p);
+
+/* The drive mode whose full-load force bounds the powertrain: hybrid for a
+ * parallel hybrid, engine for a conventional, else electric. */
+pt_drive_mode pt_powertrain_strongest_mode(const pt_powertrain *p);
+
+/* The lowest control value of pt_powertrain_eval in the hybrid modes: 0 for
+ * the series hybrid (the genset power fraction), -1 for the others (the
+ * motor's share of the input torque: charging at -1). */
+double pt_powertrain_control_min(const pt_powertrain *p);
+
+/* The source that drives the wheels through the gearbox, as paper 000's
+ * component matching sizes it: the motor where there is one (electric
+ * mode), else the engine; its rated and peak power (W), base speed (end of
+ * the constant-torque range) and maximum speed (rad/s), peak torque and the
+ * torque at the maximum speed (N m), and its coupler path (speed ratio to
+ * the gearbox input, efficiency; 1 without a coupler). */
+typedef struct pt_traction_source {
+    double rated, peak, base, wmax, tmax, t_at_wmax;
+    double s, eta_c;
+    pt_drive_mode mode;
+} pt_traction_source;
+void pt_powertrain_traction_source(const pt_powertrain *p, pt_traction_source *q);
+
+/* The number of traction motors (the planetary's sides, else 1). */
+int pt_powertrain_motor_count(const pt_powertrain *p);
+
 /* Inertia (kg m^2) turning with the gearbox input in gear index g, reflected
  * to it (paper 001 eq. 1): the gearbox's, the motor's x s2^2, the clutch's x
  * s1^2 and, when coupled, the engine's x s1^2 (s1, s2 the coupler ratios, 1
@@ -111,6 +141,20 @@ double pt_powertrain_max_force(const pt_powertrain *p, pt_drive_mode mode, int g
  * mode); 0 for the other architectures (full load is not one control). */
 double pt_powertrain_max_force_u(const pt_powertrain *p, pt_drive_mode mode, int g, double speed, int32_t *limit,
                                  double *control);
+
+/* Equivalent mass (kg) the wheels accelerate in gear index g (paper 001
+ * eq. 1): the vehicle's m_eq plus what turns with the gearbox input
+ * (pt_powertrain_input_inertia) reflected through the gear, J i^2 eta / r^2
+ * (eta: the gear's efficiency in the direction of the power flow, 1 for
+ * the ideal reflection); m_eq alone under a rotating-mass factor. */
+double pt_powertrain_equivalent_mass(const pt_powertrain *p, int g, bool engine_coupled, double eta);
+
+/* The highest vehicle speed vmax (m/s) gear index g covers in a drive mode,
+ * *limit the pt_op_reason that ends it (motor or engine speed; 0: none),
+ * and the equivalent mass in that gear and mode (the engine turns in the
+ * engine and hybrid modes). */
+void pt_powertrain_gear_limits(const pt_powertrain *p, pt_drive_mode mode, int g, double *vmax, int32_t *limit,
+                               double *m_eq);
 
 /* Planetary only: the highest vehicle speed vmax (m/s) gear g covers in a
  * drive mode (electric: the motor's maximum speed with the carrier locked,

@@ -29,6 +29,8 @@ pt_python_tests = [
   'test_spec',
   'test_ownership',
   'test_results',
+  'test_web_server',
+  'test_web_fields',
 ]
 if get_option('python_tests')
   foreach pyname, py : pt_pythons
