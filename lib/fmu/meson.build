@@ -3,7 +3,8 @@
 # libpowertrain_internal) so the binary needs only libc, libm and
 # libcjson.so.1, which the exporter carries beside it (found through the
 # $ORIGIN run path). Only the FMI functions are exported (fmiN.map), and
-# the debug information is left out to keep the archive small. The
+# the binary is linked stripped (no debug information, no local symbol
+# table) to keep the archive small; debian/rules leaves it to dh_strip. The
 # exporter (export.c, in the library) copies them into each FMU.
 pt_fmu_binaries = {}
 foreach v : ['3', '2']
@@ -17,7 +18,7 @@ foreach v : ['3', '2']
     dependencies: [cjson_dep, m_dep, threads_dep],
     gnu_symbol_visibility: 'hidden',
     implicit_include_directories: false,
-    link_args: ['-Wl,--version-script=' + map, '-Wl,--strip-debug', '-Wl,--gc-sections'] + (get_option('b_sanitize') == 'none' ? ['-Wl,--no-undefined'] : []),
+    link_args: ['-Wl,--version-script=' + map, '-Wl,--strip-all', '-Wl,--gc-sections'] + (get_option('b_sanitize') == 'none' ? ['-Wl,--no-undefined'] : []),
     link_depends: files('fmi' + v + '.map'),
     build_rpath: '$ORIGIN',
     install_rpath: '$ORIGIN',
