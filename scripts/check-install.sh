@@ -56,6 +56,7 @@ build-install/examples/powertrain cycle paper000_hev --cycle UDDS --json > "$pre
 cmp -s "$prefix/installed.json" "$prefix/build.json" \
   || fail "the installed tool's UDDS run differs from the build tree's"
 # the FMU binaries installed beside the library, where the installed tool's exporter looks
+libdir=$(PKG_CONFIG_PATH="$pc" pkg-config --variable=libdir libpowertrain)
 test -f "$libdir/powertrain/fmu/pt_fmi3.so" && test -f "$libdir/powertrain/fmu/pt_fmi2.so" \
   || fail "the FMU binaries are not installed in $libdir/powertrain/fmu"
 "${clean[@]}" "$prefix/bin/powertrain" fmu paper000_hev -o "$prefix/car.fmu" >/dev/null \
