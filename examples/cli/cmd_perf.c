@@ -157,7 +157,13 @@ int cmd_perf(const cli_opts *o, int argc, char **argv)
     if (s == PT_E_BUFFER_TOO_SMALL && needed > 1) {
         char *buf = malloc(needed);
         if (buf && pt_perf_check_text(buf, needed, &needed, &failures, p, flags) == PT_OK) {
-            printf("checks against the targets (%d failed)\n", (int)failures);
+            int hints = 0; /* the estimates missed: lines starting "hint" */
+            for (const char *l = buf; l; l = strchr(l, '\n') ? strchr(l, '\n') + 1 : NULL) hints += strncmp(l, "hint", 4) == 0;
+            if (hints > 0)
+                printf("checks against the targets (%d failed; %d of paper 000's estimates missed, hints only)\n",
+                       (int)failures, hints);
+            else
+                printf("checks against the targets (%d failed)\n", (int)failures);
             fputs(buf, stdout);
         }
         free(buf);

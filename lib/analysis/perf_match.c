@@ -112,13 +112,22 @@ pt_status pt_perf_match(double *out_values, size_t cap, const pt_powertrain *p)
 
 typedef struct report {
     cJSON *checks;
-    int failures;
+    int failures;          /* of the simulated figures against the targets: the verdict */
+    int estimate_failures; /* of paper 000's matching estimates: hints */
     bool ok;
 } report;
 
+/* What decides a target: the simulated figure (top speed, grade,
+ * acceleration time from the force balance and the acceleration run), or
+ * paper 000's matching estimate of a component's need (P1-P3, speed and
+ * torque needs, ratio bounds), which is a hint: the matching exists only with
+ * all four targets, so each estimate has its simulated verdict beside it. */
+typedef enum check_kind { CHECK_SIMULATED, CHECK_ESTIMATE } check_kind;
+
 /* One condition: value (relation) bound; margin = value - bound for ">=",
  * bound - value for "<=" (>= 0 holds). */
-static void check(report *r, const char *what, const char *unit, double value, const char *rel, double bound)
+static void check(report *r, check_kind kind, const char *what, const char *unit, double value, const char *rel,
+                  double bound)
 {
     cJSON *c = cJSON_CreateObject();
     if (!c) {
@@ -130,9 +139,11 @@ static void check(report *r, const char *what, const char *unit, double value, c
     bool ok = margin >= -1e-12 * fabs(bound);
     r->ok = r->ok && pt_jw_str(c, "condition", what) && pt_jw_str(c, "unit", unit) && pt_jw_num(c, "value", value) &&
             pt_jw_str(c, "relation", rel) && pt_jw_num(c, "bound", bound) && pt_jw_num(c, "margin", margin) &&
-            pt_jw_num(c, "margin_pct", bound != 0.0 ? 100.0 * margin / fabs(bound) : 0.0) && pt_jw_bool(c, "ok", ok);
+            pt_jw_num(c, "margin_pct", bound != 0.0 ? 100.0 * margin / fabs(bound) : 0.0) && pt_jw_bool(c, "ok", ok) &&
+            pt_jw_str(c, "kind", kind == CHECK_SIMULATED ? "simulated" : "estimate");
     cJSON_AddItemToArray(r->checks, c);
-    if (!ok) ++r->failures;
+    if (!ok && kind == CHECK_SIMULATED) ++r->failures;
+    if (!ok && kind == CHECK_ESTIMATE) ++r->estimate_failures;
 }
 
 static bool jw_null(cJSON *o, const char *key) { return cJSON_AddNullToObject(o, key) != NULL; }
@@ -206,7 +217,7 @@ static pt_status mode_report(cJSON *o, report *r, const pt_powertrain *p, pt_dri
         char what[96];
         if (t->has_top) {
             snprintf(what, sizeof what, "%s: top speed", mode_keys[mode]);
-            check(r, what, "km/h", top * 3.6, ">=", t->top_speed_kmh);
+            check(r, CHECK_SIMULATED, what, "km/h", top * 3.6, ">=", t->top_speed_kmh);
         }
         if (t->has_grade) {
             double a = t->has_grade_speed ? gs : ga;
@@ -216,13 +227,13 @@ static pt_status mode_report(cJSON *o, report *r, const pt_powertrain *p, pt_dri
             else
                 snprintf(what, sizeof what, "%s: maximum grade", mode_keys[mode]);
             /* nothing bounds the grade: any target holds */
-            check(r, what, "%", l == PT_PERF_LIMIT_NONE ? t->max_grade_pct : 100.0 * tan(a), ">=", t->max_grade_pct);
+            check(r, CHECK_SIMULATED, what, "%", l == PT_PERF_LIMIT_NONE ? t->max_grade_pct : 100.0 * tan(a), ">=", t->max_grade_pct);
         }
         if (t->has_accel) {
             snprintf(what, sizeof what, "%s: acceleration %g-%g km/h", mode_keys[mode], t->accel_from_kmh,
                      t->accel_to_kmh);
             /* unreachable: reported as 10 times the target */
-            check(r, what, "s", target_ok ? target_time : 10.0 * t->accel_s, "<=", t->accel_s);
+            check(r, CHECK_SIMULATED, what, "s", target_ok ? target_time : 10.0 * t->accel_s, "<=", t->accel_s);
         }
     }
     r->ok = r->ok && ok;
@@ -244,20 +255,20 @@ static void match_report(cJSON *root, report *r, const double *m, const pt_power
     for (int k = 0; k < PT_MATCH_COUNT; ++k) ok = ok && pt_jw_num(o, keys[k], m[k]);
     r->ok = r->ok && ok;
     double pmax = fmax(m[PT_MATCH_P1_W], fmax(m[PT_MATCH_P2_W], m[PT_MATCH_P3_W]));
-    check(r, "rated power >= P1", "W", m[PT_MATCH_RATED_POWER_W], ">=", m[PT_MATCH_P1_W]);
-    check(r, "peak power >= max(P1, P2, P3)", "W", m[PT_MATCH_PEAK_POWER_W], ">=", pmax);
-    check(r, "maximum speed >= speed at the top speed", "rad/s", m[PT_MATCH_MAX_SPEED_RAD_S], ">=",
+    check(r, CHECK_ESTIMATE, "rated power >= P1 (the power at the top speed)", "W", m[PT_MATCH_RATED_POWER_W], ">=", m[PT_MATCH_P1_W]);
+    check(r, CHECK_ESTIMATE, "peak power >= max(P1, P2 for the grade, P3 for the acceleration)", "W", m[PT_MATCH_PEAK_POWER_W], ">=", pmax);
+    check(r, CHECK_ESTIMATE, "maximum speed >= speed at the top speed", "rad/s", m[PT_MATCH_MAX_SPEED_RAD_S], ">=",
           m[PT_MATCH_MAX_SPEED_NEED_RAD_S]);
-    check(r, "peak torque >= torque for the target grade", "N m", m[PT_MATCH_MAX_TORQUE_NM], ">=",
+    check(r, CHECK_ESTIMATE, "peak torque >= torque for the target grade", "N m", m[PT_MATCH_MAX_TORQUE_NM], ">=",
           m[PT_MATCH_MAX_TORQUE_NEED_NM]);
-    check(r, "i1 >= grade bound", "-", m[PT_MATCH_I1], ">=", m[PT_MATCH_I1_MIN]);
-    check(r, "i1 <= adhesion bound", "-", m[PT_MATCH_I1], "<=", m[PT_MATCH_I1_MAX]);
-    check(r, "i2 >= resistance bound", "-", m[PT_MATCH_I2], ">=", m[PT_MATCH_I2_MIN]);
-    check(r, "i2 <= speed bound", "-", m[PT_MATCH_I2], "<=", m[PT_MATCH_I2_MAX]);
+    check(r, CHECK_ESTIMATE, "i1 >= grade bound", "-", m[PT_MATCH_I1], ">=", m[PT_MATCH_I1_MIN]);
+    check(r, CHECK_ESTIMATE, "i1 <= adhesion bound", "-", m[PT_MATCH_I1], "<=", m[PT_MATCH_I1_MAX]);
+    check(r, CHECK_ESTIMATE, "i2 >= resistance bound", "-", m[PT_MATCH_I2], ">=", m[PT_MATCH_I2_MIN]);
+    check(r, CHECK_ESTIMATE, "i2 <= speed bound", "-", m[PT_MATCH_I2], "<=", m[PT_MATCH_I2_MAX]);
     if (pt_powertrain_gears(p) > 1 && p->motor) { /* the motor's constant-power range (paper 000) */
-        check(r, "i2/i1 <= n_emax/n_e (paper 000)", "-", m[PT_MATCH_I2] / m[PT_MATCH_I1], "<=",
+        check(r, CHECK_ESTIMATE, "i2/i1 <= n_emax/n_e (paper 000)", "-", m[PT_MATCH_I2] / m[PT_MATCH_I1], "<=",
               m[PT_MATCH_SPEED_RATIO]);
-        check(r, "i1/i2 <= n_emax/n_e (full power after the shift)", "-", m[PT_MATCH_I1] / m[PT_MATCH_I2], "<=",
+        check(r, CHECK_ESTIMATE, "i1/i2 <= n_emax/n_e (full power after the shift)", "-", m[PT_MATCH_I1] / m[PT_MATCH_I2], "<=",
               m[PT_MATCH_SPEED_RATIO]);
     }
 }
@@ -287,7 +298,7 @@ static pt_status build_report(cJSON **out, bool *out_ok, int32_t *out_failures, 
     if (mode >= 0 && !avail[mode])
         return pt_error(PT_E_UNSUPPORTED, "%s: this powertrain has no %s mode", fn, mode_keys[mode]);
     cJSON *root = cJSON_CreateObject();
-    report r = {cJSON_CreateArray(), 0, true};
+    report r = {cJSON_CreateArray(), 0, 0, true};
     if (!root || !r.checks) {
         cJSON_Delete(root);
         cJSON_Delete(r.checks);
@@ -332,7 +343,7 @@ static pt_status build_report(cJSON **out, bool *out_ok, int32_t *out_failures, 
     if (matching) match_report(root, &r, m, p);
     r.ok = r.ok && cJSON_AddItemToObject(root, "checks", r.checks);
     if (!r.ok) cJSON_Delete(r.checks); /* not attached */
-    r.ok = r.ok && pt_jw_int(root, "failures", r.failures);
+    r.ok = r.ok && pt_jw_int(root, "failures", r.failures) && pt_jw_int(root, "estimate_failures", r.estimate_failures);
     if (out_failures) *out_failures = r.failures;
     *out = root;
     *out_ok = r.ok;
@@ -388,7 +399,9 @@ pt_status pt_perf_check_text(char *buf, size_t cap, size_t *needed, int32_t *out
     {
         const cJSON *ck = cJSON_GetObjectItemCaseSensitive(c, "ok");
         char v[32], b[32], m[32];
-        used = put(buf, cap, used, "%-4s %s: %s %s %s %s, margin %s %s (%.1f %%)\n", cJSON_IsTrue(ck) ? "ok" : "FAIL",
+        bool estimate = strcmp(cJSON_GetStringValue(cJSON_GetObjectItemCaseSensitive(c, "kind")), "estimate") == 0;
+        used = put(buf, cap, used, "%-4s %s%s: %s %s %s %s, margin %s %s (%.1f %%)\n",
+                   cJSON_IsTrue(ck) ? "ok" : estimate ? "hint" : "FAIL", estimate ? "estimate, " : "",
                    cJSON_GetStringValue(cJSON_GetObjectItemCaseSensitive(c, "condition")),
                    pt_fmt_double(v, round(num(c, "value") * 1e4) / 1e4),
                    cJSON_GetStringValue(cJSON_GetObjectItemCaseSensitive(c, "relation")),

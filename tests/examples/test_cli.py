@@ -187,7 +187,8 @@ class TestCliPerf(unittest.TestCase):
         for mode in ("electric mode", "engine mode", "hybrid mode"):
             self.assertIn(mode, r.stdout)
         self.assertRegex(r.stdout, r"top speed\s+130\.77 km/h\s+gear 2, limit motor_speed")
-        self.assertIn("FAIL i1 <= adhesion bound: 3.5 <= 1.5682 -, margin -1.9318 -", r.stdout)
+        self.assertIn("hint estimate, i1 <= adhesion bound: 3.5 <= 1.5682 -, margin -1.9318 -", r.stdout)
+        self.assertIn("checks against the targets (0 failed; 2 of paper 000's estimates missed, hints only)", r.stdout)
 
     def test_json_per_mode(self):
         r = run("perf", "--json", os.path.join(VEHICLES, "paper000_ice.json"))
@@ -200,7 +201,8 @@ class TestCliPerf(unittest.TestCase):
         self.assertEqual(m["top_speed_gear"], 5)
         self.assertEqual(m["top_speed_limit"], "power")
         self.assertEqual(len(m["accel_shift_speeds_kmh"]), 2)
-        self.assertEqual(j["failures"], sum(1 for c in j["checks"] if not c["ok"]))
+        self.assertEqual(j["failures"], sum(1 for c in j["checks"] if not c["ok"] and c["kind"] == "simulated"))
+        self.assertEqual(j["estimate_failures"], sum(1 for c in j["checks"] if not c["ok"] and c["kind"] == "estimate"))
 
     def test_mode_option(self):
         r = run("perf", "--json", os.path.join(VEHICLES, "paper000_hev.json"), "--mode", "hybrid")

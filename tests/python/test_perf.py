@@ -86,7 +86,9 @@ class TestPowertrain(unittest.TestCase):
         self.assertGreater(m["i1"], m["i1_max"])  # Table 1's first gear slips
         n, text = self.ev.check_targets()
         self.assertEqual(n, rep["failures"])
-        self.assertIn("FAIL i1 <= adhesion bound", text)
+        self.assertEqual(n, 0)  # the simulated figures meet the targets: the verdict
+        self.assertIn("hint estimate, i1 <= adhesion bound", text)  # paper 000's estimate, a hint
+        self.assertEqual(rep["estimate_failures"], 2)
 
     def test_errors(self):
         with powertrain.Powertrain.from_file(os.path.join(VEHICLES, "paper000_ice.json")) as ice:

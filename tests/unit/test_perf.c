@@ -348,18 +348,26 @@ static void test_matching(void)
     CHECK_REL(m[PT_MATCH_I1_MAX], 0.32 * 0.8 * 0.6 * W / (eta * T * 4.1), 1e-12);
     CHECK_REL(m[PT_MATCH_I2_MAX], 837.7580409572781 * 0.32 / (um * 4.1), 1e-12);
     CHECK_REL(m[PT_MATCH_SPEED_RATIO], 8.0 / 3.0, 1e-12);
-    /* the check: Table 1's i1 = 3.5 slips (i1 > adhesion bound 1.57) */
+    /* the check: Table 1's i1 = 3.5 slips (i1 > adhesion bound 1.57) and the peak power is below paper
+     * 000's P3 estimate, yet the simulated figures meet every target (top speed 130.8 km/h, 46 % at
+     * 20 km/h, 0-100 km/h in 8.1 s): the simulation is the verdict, the two estimates are hints */
     char buf[8192];
     size_t needed;
     int32_t failures = -1;
     CHECK_OK(pt_perf_check_text(buf, sizeof buf, &needed, &failures, p, 0));
-    CHECK(strstr(buf, "FAIL i1 <= adhesion bound: 3.5 <= 1.5682 -, margin -1.9318 -") != NULL);
+    CHECK(strstr(buf, "hint estimate, i1 <= adhesion bound: 3.5 <= 1.5682 -, margin -1.9318 -") != NULL);
+    CHECK(strstr(buf, "hint estimate, peak power >= max(P1, P2 for the grade, P3 for the acceleration): 120000 >= "
+                      "154471.8586 W") != NULL);
     CHECK(strstr(buf, "ok   electric: top speed: 130.772 >= 130 km/h") != NULL);
-    CHECK(failures == 2);
+    CHECK(strstr(buf, "ok   electric: acceleration 0-100 km/h: 8.1122 <= 10 s") != NULL);
+    CHECK(strstr(buf, "FAIL") == NULL);
+    CHECK(failures == 0);
     CHECK(needed == strlen(buf) + 1);
     CHECK_OK(pt_perf_report_json(buf, sizeof buf, &needed, &failures, p, -1, 0));
     CHECK(strstr(buf, "\"top_speed_limit\":\t\"motor_speed\"") != NULL);
-    CHECK(strstr(buf, "\"failures\":\t2") != NULL);
+    CHECK(strstr(buf, "\"failures\":\t0") != NULL);
+    CHECK(strstr(buf, "\"estimate_failures\":\t2") != NULL);
+    CHECK(strstr(buf, "\"kind\":\t\"estimate\"") != NULL && strstr(buf, "\"kind\":\t\"simulated\"") != NULL);
     pt_powertrain_free(p);
 }
 
