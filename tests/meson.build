@@ -25,6 +25,7 @@ pt_unit_tests = {
   'battery': ['unit/test_battery.c'],
   'engine': ['unit/test_engine.c'],
   'engine_generic': ['unit/test_engine_generic.c'],
+  'engine_line': ['unit/test_engine_line.c'],
   'spec': ['unit/test_spec.c'],
   'perf': ['unit/test_perf.c'],
   'powertrain_op': ['unit/test_powertrain_op.c'],
