@@ -56,5 +56,6 @@
 #include <powertrain/dpmodel.h>
 #include <powertrain/sizing.h>
 #include <powertrain/spec.h>
+#include <powertrain/batch.h>
 
 #endif /* POWERTRAIN_H */

@@ -16,6 +16,7 @@ pt_sources = files(
   'analysis/backward.c',
   'analysis/dp_powertrain.c',
   'analysis/sizing.c',
+  'analysis/batch.c',
   'check.c',
   'powertrain/operating_point.c',
   'powertrain/control.c',

@@ -86,3 +86,9 @@ test_bad_inputs = executable('test_bad_inputs', 'unit/test_bad_inputs.c',
 test('bad_inputs', test_bad_inputs,
   args: [meson.current_source_dir() / 'bad_inputs'],
   suite: 'unit', timeout: 120)
+
+test_batch = executable('test_batch', 'unit/test_batch.c',
+  dependencies: [libpowertrain_dep, threads_dep, m_dep],
+  c_args: pt_test_c_args,
+  include_directories: include_directories('unit'))
+test('batch', test_batch, suite: 'unit', timeout: 120)

@@ -17,6 +17,7 @@ pt_public_headers = files(
   'dp.h',
   'dpmodel.h',
   'sizing.h',
+  'batch.h',
   'clutch.h',
   'coupler.h',
   'cycle.h',

@@ -5,11 +5,15 @@ from ctypes import c_char_p, c_double, c_int32, c_size_t, c_void_p, CFUNCTYPE, P
 
 from ._handle import Handle
 
-__all__ = ["BackwardHandle", "BatteryHandle", "ClutchHandle", "CouplerHandle", "CycleHandle", "DpHandle", "DpmodelHandle", "EngineHandle", "GearboxHandle", "MotorHandle", "PlanetaryHandle", "PowertrainHandle", "SimHandle", "SizingHandle", "Table1dHandle", "Table2dHandle", "VehicleHandle", "DP_MODEL_FN", "PROGRESS_FN", "HANDLES", "FUNCTIONS"]
+__all__ = ["BackwardHandle", "BatchHandle", "BatteryHandle", "ClutchHandle", "CouplerHandle", "CycleHandle", "DpHandle", "DpmodelHandle", "EngineHandle", "GearboxHandle", "MotorHandle", "PlanetaryHandle", "PowertrainHandle", "SimHandle", "SizingHandle", "Table1dHandle", "Table2dHandle", "VehicleHandle", "DP_MODEL_FN", "PROGRESS_FN", "HANDLES", "FUNCTIONS"]
 
 
 class BackwardHandle(Handle):
     _c_type = "pt_backward"
+
+
+class BatchHandle(Handle):
+    _c_type = "pt_batch"
 
 
 class BatteryHandle(Handle):
@@ -78,6 +82,7 @@ class VehicleHandle(Handle):
 
 HANDLES = {
     "pt_backward": BackwardHandle,
+    "pt_batch": BatchHandle,
     "pt_battery": BatteryHandle,
     "pt_clutch": ClutchHandle,
     "pt_coupler": CouplerHandle,
@@ -124,6 +129,29 @@ FUNCTIONS = {
     "pt_backward_summary_json": (c_int32, [c_char_p, c_size_t, POINTER(c_size_t), BackwardHandle]),
     # pt_status pt_backward_to_csv(char *buf, size_t cap, size_t *needed, const pt_backward *sim)
     "pt_backward_to_csv": (c_int32, [c_char_p, c_size_t, POINTER(c_size_t), BackwardHandle]),
+    # powertrain/batch.h
+    # pt_status pt_batch_new(pt_batch **out)
+    "pt_batch_new": (c_int32, [POINTER(BatchHandle)]),
+    # void pt_batch_free(pt_batch *batch)
+    "pt_batch_free": (None, [BatchHandle]),
+    # pt_status pt_batch_add_powertrain(size_t *out_index, pt_batch *batch, const pt_powertrain *powertrain, const char *name)
+    "pt_batch_add_powertrain": (c_int32, [POINTER(c_size_t), BatchHandle, PowertrainHandle, c_char_p]),
+    # pt_status pt_batch_add_cycle(size_t *out_index, pt_batch *batch, const pt_cycle *cycle, const char *name)
+    "pt_batch_add_cycle": (c_int32, [POINTER(c_size_t), BatchHandle, CycleHandle, c_char_p]),
+    # pt_status pt_batch_run(pt_batch *batch, int32_t threads, pt_progress_fn progress, void *user_data)
+    "pt_batch_run": (c_int32, [BatchHandle, c_int32, PROGRESS_FN, c_void_p]),
+    # pt_status pt_batch_run_count(size_t *out_runs, const pt_batch *batch)
+    "pt_batch_run_count": (c_int32, [POINTER(c_size_t), BatchHandle]),
+    # pt_status pt_batch_result(double *out_values, size_t cap, size_t *out_vehicle, size_t *out_cycle, int32_t *out_status, const pt_batch *batch, size_t run)
+    "pt_batch_result": (c_int32, [POINTER(c_double), c_size_t, POINTER(c_size_t), POINTER(c_size_t), POINTER(c_int32), BatchHandle, c_size_t]),
+    # pt_status pt_batch_message(char *buf, size_t cap, size_t *needed, const pt_batch *batch, size_t run)
+    "pt_batch_message": (c_int32, [c_char_p, c_size_t, POINTER(c_size_t), BatchHandle, c_size_t]),
+    # pt_status pt_batch_to_csv(char *buf, size_t cap, size_t *needed, const pt_batch *batch)
+    "pt_batch_to_csv": (c_int32, [c_char_p, c_size_t, POINTER(c_size_t), BatchHandle]),
+    # pt_status pt_batch_to_json(char *buf, size_t cap, size_t *needed, const pt_batch *batch)
+    "pt_batch_to_json": (c_int32, [c_char_p, c_size_t, POINTER(c_size_t), BatchHandle]),
+    # const char *pt_batch_column_name(int32_t column)
+    "pt_batch_column_name": (c_char_p, [c_int32]),
     # powertrain/battery.h
     # pt_status pt_battery_new_from_json(pt_battery **out, const char *json, size_t len)
     "pt_battery_new_from_json": (c_int32, [POINTER(BatteryHandle), c_char_p, c_size_t]),
