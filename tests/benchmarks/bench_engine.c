@@ -1,6 +1,14 @@
 /* Engine fuel-rate array form: ns per point over 10^6 feasible points
  * (random speed in [minimum running, max speed], torque in [drag, full
- * load]), best of 7 runs (thread CPU time), for the two built-in maps and a Willans engine. */
+ * load]), best of 7 runs (thread CPU time), for the two built-in maps and a Willans engine.
+ *
+ * Then the build of an engine (pt_engine_new_builtin: parsing, checks, the
+ * optimal line), best of 50 (thread CPU time), for the two maps and a
+ * generic (Willans) engine. With an argument, the path of another build of
+ * libpowertrain.so (e.g. the previous commit's), its builds are timed too,
+ * interleaved with this one's, and the ratio printed: before and after in
+ * one run on the same machine and load. */
+#include <dlfcn.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -52,7 +60,65 @@ static int bench(const char *label, pt_engine *e, double *w, double *t, double *
     return 0;
 }
 
-int main(void)
+typedef pt_status (*new_builtin_fn)(pt_engine **, const char *);
+typedef void (*free_fn)(pt_engine *);
+
+typedef struct engine_api {
+    new_builtin_fn make;
+    free_fn destroy;
+} engine_api;
+
+/* the symbols of another libpowertrain (a function pointer copied from
+ * dlsym's object pointer, as POSIX allows) */
+static int load_api(engine_api *a, const char *path)
+{
+    void *h = dlopen(path, RTLD_NOW | RTLD_LOCAL);
+    if (!h) {
+        fprintf(stderr, "%s: %s\n", path, dlerror());
+        return 1;
+    }
+    void *m = dlsym(h, "pt_engine_new_builtin"), *f = dlsym(h, "pt_engine_free");
+    if (!m || !f) return 1;
+    memcpy(&a->make, &m, sizeof m);
+    memcpy(&a->destroy, &f, sizeof f);
+    return 0;
+}
+
+static double build_once(const engine_api *a, const char *name)
+{
+    pt_engine *e = NULL;
+    double t0 = now();
+    pt_status s = a->make(&e, name);
+    double dt = now() - t0;
+    a->destroy(e);
+    return s == PT_OK ? dt : 1e30;
+}
+
+static int bench_build(const char *other)
+{
+    engine_api mine = {pt_engine_new_builtin, pt_engine_free}, old = {0};
+    if (other && load_api(&old, other)) return 1;
+    const char *names[] = {"engine_si41_geo_1l", "engine_ci60_mercedes_1p7l", "engine_generic_na_si"};
+    for (int i = 0; i < 3; ++i) {
+        double best = 1e30, best_old = 1e30;
+        for (int r = 0; r < 50; ++r) {
+            double t = build_once(&mine, names[i]);
+            if (t < best) best = t;
+            if (!other) continue;
+            t = build_once(&old, names[i]);
+            if (t < best_old) best_old = t;
+        }
+        if (best >= 1e30) return 1;
+        if (other)
+            printf("build %-26s %7.1f us (the other library: %7.1f us, %.1fx faster; best of 50, interleaved)\n",
+                   names[i], best * 1e6, best_old * 1e6, best_old / best);
+        else
+            printf("build %-26s %7.1f us (best of 50)\n", names[i], best * 1e6);
+    }
+    return 0;
+}
+
+int main(int argc, char **argv)
 {
     double *w = malloc(N * sizeof *w), *t = malloc(N * sizeof *t), *f = malloc(N * sizeof *f);
     if (!w || !t || !f) return 1;
@@ -94,5 +160,6 @@ int main(void)
     free(w);
     free(t);
     free(f);
+    rc |= bench_build(argc > 1 ? argv[1] : NULL);
     return rc;
 }
