@@ -14,6 +14,7 @@ powertrain_cli = executable('powertrain',
   'cli/charts.c',
   'cli/cmd_sweep.c',
   'cli/usage.c',
+  'cli/cmd_batch.c',
   dependencies: [libpowertrain_dep, m_dep],
   install: true)
 

@@ -20,6 +20,7 @@ int cmd_cycle(const cli_opts *o, int argc, char **argv);
 int cmd_dp(const cli_opts *o, int argc, char **argv);
 int cmd_sweep(const cli_opts *o, int argc, char **argv);
 int cmd_spec(const cli_opts *o, int argc, char **argv);
+int cmd_batch(const cli_opts *o, int argc, char **argv);
 
 /* Print the library's error for a failed call (stderr, or JSON on stdout). */
 int cli_fail(const cli_opts *o, int status, const char *context);

@@ -10,6 +10,7 @@
  *   powertrain dp VEHICLE.json --cycle NAME|FILE   optimal energy management (DP or ECMS)
  *   powertrain sweep STUDY.json                    sizing study (HF sweep with DP)
  *   powertrain spec SPEC.json                      the vehicle a spec sheet builds, and its defaults
+ *   powertrain batch VEHICLE... --cycle NAME|FILE  every vehicle on every cycle, on all cores
  *
  * Every subcommand takes --json to print its result as one JSON object. */
 #include <stdbool.h>
@@ -46,6 +47,8 @@ static void usage(FILE *f)
           "                   sizing study: hybridization-factor sweep with DP, segments, sensitivity\n"
           "  spec SPEC.json   the powertrain document a spec sheet builds (and the defaults it chose);\n"
           "                   a spec sheet file is accepted wherever a vehicle is\n"
+          "  batch VEHICLE... --cycle NAME|FILE [--cycle ...] [--threads N] [--csv FILE]\n"
+          "                   every vehicle on every cycle (backward), on all cores: one row per run\n"
           "  help             this text; COMMAND --help: that command's usage\n"
           "\n"
           "options:\n"
@@ -98,6 +101,7 @@ int main(int argc, char **argv)
     if (strcmp(cmd, "dp") == 0) return cmd_dp(&o, n - 1, args + 1);
     if (strcmp(cmd, "sweep") == 0) return cmd_sweep(&o, n - 1, args + 1);
     if (strcmp(cmd, "spec") == 0) return cmd_spec(&o, n - 1, args + 1);
+    if (strcmp(cmd, "batch") == 0) return cmd_batch(&o, n - 1, args + 1);
     if (strcmp(cmd, "help") == 0 || strcmp(cmd, "--help") == 0 || strcmp(cmd, "-h") == 0) {
         usage(stdout);
         return 0;

@@ -57,6 +57,13 @@ static const struct {
     {"show",
      "usage: powertrain show NAME\n"
           "  prints the document of a built-in entry (powertrain list names them): JSON, or CSV for a cycle\n"},
+    {"batch",
+     "usage: powertrain batch VEHICLE... --cycle NAME|FILE [--cycle NAME|FILE ...] [--threads N] [--json | --csv FILE]\n"
+          "  runs every vehicle (a file, spec sheet or built-in name) on every cycle by the backward\n"
+          "  simulation, on worker threads; one row per run: fuel, electric energy, final SOC, misses;\n"
+          "  a run that fails is a row with its status and message, the others go on\n"
+          "  --threads   worker threads (default 0: one per core)\n"
+          "  --csv FILE  the table as CSV into FILE ('-': stdout)\n"},
     {"version",
      "usage: powertrain --version [--json]\n"},
 };
