@@ -24,6 +24,7 @@ pt_python_sources = files(
   'python/powertrain/_handle.py',
   'python/powertrain/_signatures.py',
   'python/powertrain/spec.py',
+  'python/powertrain/batch.py',
 )
 if py_inst.found()
   pt_install_conf = configuration_data()

@@ -4,6 +4,7 @@ pt_python_env = environment()
 pt_python_env.set('PT_LIBRARY', libpowertrain.full_path())
 pt_python_env.set('PYTHONPATH', meson.project_source_root() / 'bindings/python')
 pt_python_env.set('PYTHONDONTWRITEBYTECODE', '1')
+pt_python_env.set('PT_CLI', powertrain_cli.full_path())
 pt_pythons = {'path': python3}
 system_python = find_program('/usr/bin/python3', required: false)
 if system_python.found() and system_python.full_path() != python3.full_path()
@@ -28,6 +29,7 @@ pt_python_tests = [
   'test_sizing',
   'test_spec',
   'test_ownership',
+  'test_batch',
 ]
 if get_option('python_tests')
   foreach pyname, py : pt_pythons
