@@ -41,3 +41,8 @@ benchmark('spec', bench_spec, args: [meson.project_source_root() / 'examples/veh
 # Batch runs: runs/s of 1,000 and 10,000 backward UDDS runs of 100 varied vehicles on 1 and 2 threads (aim: 10,000 in <= 1 s on 2 cores).
 bench_batch = executable('bench_batch', 'bench_batch.c', dependencies: [libpowertrain_dep])
 benchmark('batch', bench_batch, args: [meson.project_source_root() / 'tests/data/powertrains'], timeout: 300)
+# The batch's per-run cost from Python: in-process, on a process pool and on a local Dask cluster (powertrain.sweep.run).
+if get_option('python_tests')
+  benchmark('batch_routes', python3, args: [files('bench_batch_routes.py'), meson.project_source_root() / 'tests/data/powertrains'],
+    env: pt_python_env, timeout: 600)
+endif
