@@ -44,8 +44,9 @@ void pt_engine_rated(const pt_engine *e, double *out_p, double *out_w)
 /* The optimal line, exactly (issue 16). For each brake power P the line
  * point minimises the fuel rate (equivalently the fuel per unit power) along
  * the hyperbola T = P / w, over the speeds [max(min running, first map
- * speed), max speed] where P / w is within the full-load curve (times
- * the rounding of the crossing absorbed by the envelope checks' 1e-9 band).
+ * speed), max speed] where P / w is within the full-load curve (the
+ * rounding of a computed crossing is absorbed by the envelope checks' 1e-9
+ * band).
  *
  * Map engines: the speed range splits at the map's speed nodes, at the
  * speeds P / t_j where the hyperbola crosses a torque row, and where it
@@ -72,7 +73,7 @@ void pt_engine_rated(const pt_engine *e, double *out_p, double *out_w)
 
 #define WILLANS_SAMPLES 16
 
-/* Best candidate so far: the least fuel, the lowest speed on ties. */
+/* Best candidate so far: the least fuel (the first found on ties). */
 typedef struct line_best {
     double f, w;
 } line_best;
@@ -387,7 +388,7 @@ void pt_engine_fill_line(pt_engine *e)
             /* the previous power's speed first: near the optimum, it lets the
              * map search skip the cells that cannot beat it */
             double wp = e->line_w[k > 0 ? k - 1 : 0], Tp = P / wp;
-            if (k > 0 && Tp <= pt_engine_tmax_at(e, wp) * (1.0 + PT_ENGINE_TMAX_RTOL))
+            if (k > 0 && Tp <= pt_engine_tmax_at(e, wp))
                 b = (line_best){pt_engine_fuel_raw(e, wp, Tp), wp};
             if (e->model == PT_ENGINE_WILLANS) willans_line_point(e, P, lo, hi, &b);
             else map_line_point(e, P, lo, hi, &b);
