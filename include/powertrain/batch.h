@@ -63,7 +63,8 @@ PT_API void pt_batch_free(pt_batch *batch);
 
 /**
  * Add a powertrain (borrowed) under a name for the table (copied; NULL or ""
- * gives "vehicle N", N from 0).
+ * gives "vehicle N", N from 0). Adding a powertrain or a cycle clears the
+ * table of the last run.
  * @param[out] out_index its vehicle index (may be NULL)
  * @return PT_OK; PT_E_INVALID_ARG for a NULL batch or powertrain; PT_E_NOMEM.
  * @since 0.1

@@ -22,8 +22,7 @@ typedef struct batch_row {
 } batch_row;
 
 struct pt_batch {
-    const pt_powertrain **veh;
-    const pt_cycle **cyc;
+    const void **veh, **cyc; /* pt_powertrain, pt_cycle (borrowed) */
     char **vname, **cname;
     size_t nveh, ncyc, capveh, capcyc;
     batch_row *rows;
@@ -85,18 +84,29 @@ static pt_status add(const void ***items, char ***names, size_t *n, size_t *cap,
     return PT_OK;
 }
 
+/* The table of the last run, laid out by its vehicle and cycle counts: an
+ * addition clears it. */
+static void clear_table(pt_batch *b)
+{
+    free(b->rows);
+    b->rows = NULL;
+    b->nrows = 0;
+}
+
 pt_status pt_batch_add_powertrain(size_t *out_index, pt_batch *b, const pt_powertrain *p, const char *name)
 {
     if (!b || !p) return pt_error(PT_E_INVALID_ARG, "pt_batch_add_powertrain: %s is NULL", b ? "powertrain" : "batch");
     if (out_index) *out_index = b->nveh;
-    return add((const void ***)&b->veh, &b->vname, &b->nveh, &b->capveh, p, name, "powertrain");
+    clear_table(b);
+    return add(&b->veh, &b->vname, &b->nveh, &b->capveh, p, name, "powertrain");
 }
 
 pt_status pt_batch_add_cycle(size_t *out_index, pt_batch *b, const pt_cycle *c, const char *name)
 {
     if (!b || !c) return pt_error(PT_E_INVALID_ARG, "pt_batch_add_cycle: %s is NULL", b ? "cycle" : "batch");
     if (out_index) *out_index = b->ncyc;
-    return add((const void ***)&b->cyc, &b->cname, &b->ncyc, &b->capcyc, c, name, "cycle");
+    clear_table(b);
+    return add(&b->cyc, &b->cname, &b->ncyc, &b->capcyc, c, name, "cycle");
 }
 
 /* ---- running ------------------------------------------------------------ */
@@ -136,7 +146,7 @@ static void run_one(pt_batch *b, size_t r, batch_sim *w)
         pt_backward_free(w->sim);
         w->sim = NULL;
         w->v = v;
-        w->st = pt_backward_new(&w->sim, b->veh[v]);
+        w->st = pt_backward_new(&w->sim, (const pt_powertrain *)b->veh[v]);
         if (w->st != PT_OK) snprintf(w->msg, sizeof w->msg, "%s", pt_last_error());
     }
     if (w->st != PT_OK) {
@@ -145,7 +155,7 @@ static void run_one(pt_batch *b, size_t r, batch_sim *w)
         snprintf(row->msg, sizeof row->msg, "%s on %s: %s", b->vname[v], b->cname[c], w->msg);
         return;
     }
-    pt_status st = pt_backward_run(w->sim, b->cyc[c], -1.0, 0);
+    pt_status st = pt_backward_run(w->sim, (const pt_cycle *)b->cyc[c], -1.0, 0);
     if (st != PT_OK) {
         fail_row(row, st, b->vname[v], b->cname[c]);
         return;

@@ -154,6 +154,11 @@ int main(void)
     CHECK(strcmp(pt_batch_column_name(PT_BATCH_SOC_FINAL), "soc_final") == 0 && !pt_batch_column_name(6));
     CHECK_ERR(pt_batch_add_powertrain(NULL, b, NULL, "x"), PT_E_INVALID_ARG,
               "pt_batch_add_powertrain: powertrain is NULL");
+    /* an addition clears the table (its layout changes) */
+    CHECK_OK(pt_batch_add_cycle(NULL, b, c[0], "again"));
+    CHECK_OK(pt_batch_run_count(&n, b));
+    CHECK(n == 0);
+    CHECK_ERR(pt_batch_message(NULL, 0, NULL, b, 0), PT_E_STATE, "pt_batch_message: no results (run the batch first)");
     pt_batch_free(b);
     pt_batch *e;
     CHECK_OK(pt_batch_new(&e));
