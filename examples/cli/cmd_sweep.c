@@ -56,13 +56,13 @@ static int write_hf_chart(const char *path, const double *rows, size_t n, size_t
             x[ns][k] = f[PT_SZF_HF];
             y[ns][k++] = 100.0 * (f[PT_SZF_FUEL_G] / best - 1.0);
         }
-        s[ns] = (svg_series){names[terrain + 1 >= 0 && terrain + 1 < 5 ? terrain + 1 : 0], x[ns], y[ns], k, 0, 0};
+        s[ns] = (svg_series){names[terrain + 1 >= 0 && terrain + 1 < 5 ? terrain + 1 : 0], x[ns], y[ns], k, 0, 0, 0, 0};
         ++ns;
         i = j;
     }
     char title[200];
     snprintf(title, sizeof title, "%s: fuel against hybridization factor (paper 002 Fig. 7)", study);
-    svg_chart c = {title, "hybridization factor", "fuel above the sweep's best (%)", s, ns, NULL, 0, NULL, 0};
+    svg_chart c = {title, "hybridization factor", "fuel above the sweep's best (%)", s, ns, NULL, 0, NULL, 0, NULL};
     return svg_write_chart(path, &c);
 }
 
@@ -118,8 +118,13 @@ int cmd_sweep(const cli_opts *o, int argc, char **argv)
         char *text = malloc(needed);
         st = text ? pt_sizing_study_json(text, needed, &needed, s) : PT_E_NOMEM;
         if (st == PT_OK) {
-            /* the report with "ok": true in front */
-            printf("{\"ok\":true,%s\n", text + 1);
+            cli_json j;
+            cli_envelope_begin(&j, o->command);
+            cli_json_str(&j, "study", file);
+            if (threads > 0) cli_json_int(&j, "threads", (long long)threads);
+            cli_envelope_result(&j);
+            cli_json_members(&j, text);
+            cli_envelope_end(&j);
         }
         free(text);
         pt_sizing_free(s);

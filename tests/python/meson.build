@@ -30,6 +30,7 @@ pt_python_tests = [
   'test_spec',
   'test_ownership',
   'test_batch',
+  'test_results',
 ]
 if get_option('python_tests')
   foreach pyname, py : pt_pythons
