@@ -11,6 +11,7 @@
 
 #include "commands.h"
 #include "load.h"
+#include "out.h"
 #include "usage.h"
 
 #define MAX_ITEMS 200
@@ -55,8 +56,19 @@ static int run(const cli_opts *o, pt_batch *b, int threads, const char *csv, con
             return cli_fail(o, text ? st : PT_E_NOMEM, "batch");
         }
     }
-    if (o->json) {
-        printf("{\"ok\":true,%s\n", text + 1); /* the table with "ok": true in front */
+    if (o->json) { /* the envelope (docs/cli.md): the inputs, then the table's "runs" */
+        cli_json j;
+        cli_envelope_begin(&j, o->command);
+        cli_json_open(&j, "vehicles", '[');
+        for (size_t i = 0; i < nveh; ++i) cli_json_str_value(&j, veh[i]);
+        cli_json_close(&j, ']');
+        cli_json_open(&j, "cycles", '[');
+        for (size_t k = 0; k < ncyc; ++k) cli_json_str_value(&j, cyc[k]);
+        cli_json_close(&j, ']');
+        cli_json_int(&j, "threads", threads);
+        cli_envelope_result(&j);
+        cli_json_members(&j, text);
+        cli_envelope_end(&j);
         free(text);
         return 0;
     }

@@ -112,7 +112,9 @@ class TestCli(unittest.TestCase):
         self.assertEqual(float(row["fuel_g"]), fuel)
         j = json.loads(self.run_cli("--json", "batch", VEHICLES[0], "--cycle", "UDDS").stdout)
         self.assertTrue(j["ok"])
-        self.assertEqual(j["runs"][0]["fuel_g"], fuel)
+        self.assertEqual(j["command"], "batch")
+        self.assertEqual(j["input"], {"vehicles": [VEHICLES[0]], "cycles": ["UDDS"], "threads": 0})
+        self.assertEqual(j["result"]["runs"][0]["fuel_g"], fuel)
 
     def test_usage_errors(self):
         self.assertEqual(self.run_cli("batch", VEHICLES[0]).returncode, 2)  # no cycle
