@@ -30,6 +30,7 @@ pt_python_sources = files(
   'python/powertrain/_handle.py',
   'python/powertrain/_signatures.py',
   'python/powertrain/spec.py',
+  'python/powertrain/batch.py',
   'python/powertrain/results.py',
 )
 # The workbench (python3 -m powertrain.web, docs/workbench.md): its modules, the

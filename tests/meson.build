@@ -25,6 +25,7 @@ pt_unit_tests = {
   'battery': ['unit/test_battery.c'],
   'engine': ['unit/test_engine.c'],
   'engine_generic': ['unit/test_engine_generic.c'],
+  'engine_line': ['unit/test_engine_line.c'],
   'spec': ['unit/test_spec.c'],
   'perf': ['unit/test_perf.c'],
   'powertrain_op': ['unit/test_powertrain_op.c'],
@@ -73,3 +74,9 @@ foreach t : pt_data_tests
     include_directories: include_directories('unit'))
   test(t['name'], exe, args: [meson.current_source_dir() / t['data']], suite: 'unit', timeout: t['timeout'])
 endforeach
+
+test_batch = executable('test_batch', 'unit/test_batch.c',
+  dependencies: [libpowertrain_dep, threads_dep, m_dep],
+  c_args: pt_test_c_args,
+  include_directories: include_directories('unit'))
+test('batch', test_batch, suite: 'unit', timeout: 120)
