@@ -67,11 +67,93 @@ typedef struct pt_dp pt_dp;
  *                         of pair i is u[c*n + i]
  * @param[in]  n           number of pairs
  * @return 0 to go on, non-zero to cancel the solve (PT_E_CANCELLED).
- * Outputs the callback leaves NaN or infinite count as infeasible.
+ * Outputs the callback leaves NaN or infinite count as infeasible. The
+ * solver sets `infeasible` to 0 before every call, so the model need only
+ * write the codes of infeasible pairs; x_next and cost of such pairs are not
+ * read.
+ *
+ * Call layout (the same in every version 0.1): the backward pass calls the
+ * model once per stage and worker with n = (nodes of the worker's block) x
+ * controls pairs, control-major: pair j*nb + i is control j at grid node
+ * i0 + i (nb nodes from i0; one worker: all nodes). The boundary-line
+ * search and the forward pass call it with one state and every control
+ * (n = controls, pair j is control j). Only the backward calls run on
+ * several threads at once, and only under PT_DP_MODEL_THREAD_SAFE = 1.
+ * pt_dp_set_callbacks() is the faster interface.
  * @since 0.1
  */
 typedef int32_t (*pt_dp_model_fn)(double *x_next, double *cost, int32_t *infeasible, int32_t stage,
                                   const double *x, const double *u, size_t n, void *user_data);
+
+/**
+ * The fast model interface (pt_dp_set_callbacks()), for models whose
+ * mechanical part depends on (stage, control) only, as a parallel hybrid's.
+ * Three calls, each with indices, none with per-pair input copies:
+ *
+ * 1. stage (optional): once per stage before any other call of that stage
+ *    (backward pass, boundary-line search, forward pass and every
+ *    recomputed stage of the checkpoint mode), on the thread that called
+ *    pt_dp_solve(), never while another callback of this solve runs.
+ *    `feasible[j]` comes in as 1 for every control j; set it to 0 for a
+ *    control that is infeasible at every state of this stage: it is then
+ *    never evaluated at this stage (the same result, less work). If the
+ *    stage cost of every control does not depend on the state, write it to
+ *    `cost[j]` and set `*cost_fixed` to 1 (it comes in as 0): the other
+ *    calls then get cost == NULL and the solver uses cost[j]. Return
+ *    non-zero to cancel.
+ *
+ * 2. run: a run of states for one control `control` (its control_dims
+ *    components at u[0..control_dims)). x[0..n) are the states; node0 >= 0
+ *    tells that x[i] is exactly grid node node0 + i (so per-node constants
+ *    may be used), node0 == -1 arbitrary states. Fill x_next[0..n),
+ *    cost[0..n) (unless NULL) and set infeasible[i] (zeroed before the
+ *    call) to a code > 0 for an infeasible pair; a non-finite x_next or
+ *    cost counts as infeasible too. The backward pass calls run, per stage
+ *    and worker block of nodes, in sub-blocks of at most
+ *    max(4, (4096 / m) rounded down to a multiple of 4) consecutive nodes
+ *    (m: the feasible controls of the stage), and per sub-block once per
+ *    feasible control in ascending order; with PT_DP_MODEL_THREAD_SAFE = 1
+ *    and several workers (pt_dp_workers_used()) run is called from several
+ *    threads at once, on disjoint nodes.
+ *
+ * 3. points (optional): n pairs (x[i], control[i]) with the controls
+ *    ascending (runs of equal control), for the boundary-line search (two
+ *    states, the low and the high line's, times the feasible controls per
+ *    step) and the forward pass (one state times the feasible controls);
+ *    outputs as run. On the solving thread only. Without it the solver
+ *    calls run once per control with node0 == -1.
+ *
+ * Worked example (the parallel hybrid of tests/benchmarks/bench_dp.c): the
+ * stage call sets feasible[j] from the torque limits at that stage's speed
+ * and demand and writes the fuel of split j to cost[j] (cost_fixed = 1);
+ * run computes the Rint battery step of the one battery power P_j over the
+ * nodes: I = (Voc_i - sqrt(Voc_i^2 - 4 R_i P_j)) / (2 R_i),
+ * x_next = x_i - I dt / Q with Voc_i, R_i tabulated per node when
+ * node0 >= 0:
+ *
+ *     int32_t run(double *xn, double *cost, int32_t *inf, int32_t k,
+ *                 int32_t j, const double *u, const double *x,
+ *                 int32_t node0, int32_t n, void *ud) {
+ *         const hev *h = ud; double p = h->p_batt[k][j];
+ *         for (int32_t i = 0; i < n; ++i) {
+ *             cell c = node0 >= 0 ? h->node[node0 + i] : cell_at(x[i]);
+ *             xn[i] = battery_step(&c, x[i], p);  // NaN beyond the limits
+ *         }
+ *         return 0;
+ *     }
+ *
+ * @since 0.1
+ */
+typedef int32_t (*pt_dp_stage_fn)(int32_t *feasible, double *cost, int32_t *cost_fixed, int32_t stage,
+                                  int32_t controls, void *user_data);
+
+/** The fast interface's run call: see ::pt_dp_stage_fn. @since 0.1 */
+typedef int32_t (*pt_dp_run_fn)(double *x_next, double *cost, int32_t *infeasible, int32_t stage, int32_t control,
+                                const double *u, const double *x, int32_t node0, int32_t n, void *user_data);
+
+/** The fast interface's points call: see ::pt_dp_stage_fn. @since 0.1 */
+typedef int32_t (*pt_dp_points_fn)(double *x_next, double *cost, int32_t *infeasible, int32_t stage,
+                                   const int32_t *control, const double *x, int32_t n, void *user_data);
 
 /**
  * Progress: called after each stage of the backward pass with the number of
@@ -167,6 +249,17 @@ PT_API pt_status pt_dp_set_modes(pt_dp *dp, int32_t modes, const int32_t *contro
 /** The model callback and its user data. @return PT_OK; PT_E_INVALID_ARG for NULL. @since 0.1 */
 PT_API pt_status pt_dp_set_model(pt_dp *dp, pt_dp_model_fn model, void *user_data);
 
+/**
+ * The model through the fast interface (see ::pt_dp_stage_fn): `run` is
+ * required, `stage` and `points` may be NULL. Replaces a model set by
+ * pt_dp_set_model() (and the reverse). The results are those of the same
+ * model through pt_dp_set_model(), bit for bit.
+ * @return PT_OK; PT_E_INVALID_ARG for NULL dp or run; PT_E_STATE while solving.
+ * @since 0.1
+ */
+PT_API pt_status pt_dp_set_callbacks(pt_dp *dp, pt_dp_stage_fn stage, pt_dp_run_fn run, pt_dp_points_fn points,
+                                     void *user_data);
+
 /** A progress callback (NULL removes it). @return PT_OK; PT_E_INVALID_ARG. @since 0.1 */
 PT_API pt_status pt_dp_set_progress(pt_dp *dp, pt_progress_fn progress, void *user_data);
 
@@ -258,6 +351,16 @@ PT_API pt_status pt_dp_boundary(double *out_low, double *out_high, size_t cap, s
  * @since 0.1
  */
 PT_API pt_status pt_dp_infeasibility(int32_t *out_stage, int32_t *out_reason, const pt_dp *dp);
+
+/**
+ * Worker threads the last solve used (1 unless PT_DP_THREADS > 1, the model
+ * is thread-safe (PT_DP_MODEL_THREAD_SAFE) and the grid is large enough to
+ * pay for them: from 200 states per worker through pt_dp_set_model(), 4000
+ * (state, control) pairs per worker through pt_dp_set_callbacks()).
+ * @return PT_OK; PT_E_INVALID_ARG for NULL; PT_E_STATE before a solve.
+ * @since 0.1
+ */
+PT_API pt_status pt_dp_workers_used(int32_t *out_workers, const pt_dp *dp);
 
 /** Bytes held by the solver (grids, cost-to-go of every stage, buffers, results). @since 0.1 */
 PT_API pt_status pt_dp_memory_bytes(size_t *out_bytes, const pt_dp *dp);

@@ -25,10 +25,13 @@
 #define DP_STATES_PER_THREAD 200
 /* built-in models: a worker pays off from about this many (state, control) pairs a stage */
 #define DP_PAIRS_PER_THREAD_FAST 4000
+/* the fast public interface: from about this many (bench_dp, docs/performance.md) */
+#define DP_PAIRS_PER_THREAD_CB 4000
 
 struct pt_dp {
     int32_t stages, n_u, n_c;
-    double *u; /* n_c * n_u, component-major */
+    double *u;  /* n_c * n_u, component-major */
+    double *uj; /* n_u * n_c, control-major: control j's components at uj + j*n_c */
     /* parameters */
     int32_t n_x;
     double x_min, x_max, x0, f_min, f_max, f_tol; /* f_tol NAN: half a grid step */
@@ -39,6 +42,21 @@ struct pt_dp {
     void *model_ud;
     pt_dp_fast_model fast; /* the built-in model route (dp_internal.h) */
     bool has_fast;
+    /* the fast public interface (pt_dp_set_callbacks) */
+    pt_dp_stage_fn cb_stage;
+    pt_dp_run_fn cb_run;
+    pt_dp_points_fn cb_points;
+    void *cb_ud;
+    bool has_cb;
+    /* its plan of stage plan_k (-1: none): the m feasible controls plan_idx,
+     * their fixed costs plan_cc when plan_fixed; scratch plan_mask, plan_cost */
+    int32_t plan_k, plan_m, plan_fixed;
+    int32_t *plan_idx, *plan_mask;
+    double *plan_cc, *plan_cost;
+    bool scalar;          /* the scalar kernels only (tests: pt_dp_force_scalar_) */
+    int32_t workers_used; /* by the last solve */
+    size_t allocs;        /* times the per-solve storage was allocated */
+    size_t key[6];        /* the sizes it was allocated for */
     pt_progress_fn progress;
     void *progress_ud;
     /* the discrete state: control j of stage k leads to mode
@@ -209,9 +227,15 @@ pt_status pt_dp_new(pt_dp **out, int32_t stages, int32_t controls, int32_t contr
                         control_dims);
     pt_dp *dp = calloc(1, sizeof *dp);
     if (!dp) return pt_error(PT_E_NOMEM, "pt_dp_new: out of memory");
-    dp->u = calloc((size_t)controls * (size_t)control_dims, sizeof *dp->u);
-    if (!dp->u) {
-        free(dp);
+    size_t nu = (size_t)controls;
+    dp->u = calloc(nu * (size_t)control_dims, sizeof *dp->u);
+    dp->uj = calloc(nu * (size_t)control_dims, sizeof *dp->uj);
+    dp->plan_idx = malloc(nu * sizeof *dp->plan_idx);
+    dp->plan_mask = malloc(nu * sizeof *dp->plan_mask);
+    dp->plan_cc = malloc(nu * sizeof *dp->plan_cc);
+    dp->plan_cost = malloc(nu * sizeof *dp->plan_cost);
+    if (!dp->u || !dp->uj || !dp->plan_idx || !dp->plan_mask || !dp->plan_cc || !dp->plan_cost) {
+        pt_dp_free(dp);
         return pt_error(PT_E_NOMEM, "pt_dp_new: out of memory");
     }
     dp->stages = stages;
@@ -229,6 +253,8 @@ pt_status pt_dp_new(pt_dp **out, int32_t stages, int32_t controls, int32_t contr
     dp->threads = 1;
     dp->n_d = 1;
     dp->mem_limit = DP_DEFAULT_MEMORY_LIMIT;
+    dp->plan_k = -1;
+    dp->workers_used = 0;
     *out = dp;
     return PT_OK;
 }
@@ -240,6 +266,11 @@ void pt_dp_free(pt_dp *dp)
     free(dp->cmode);
     free(dp->tcost);
     free(dp->u);
+    free(dp->uj);
+    free(dp->plan_idx);
+    free(dp->plan_mask);
+    free(dp->plan_cc);
+    free(dp->plan_cost);
     free(dp);
 }
 
@@ -254,6 +285,8 @@ static pt_status dp_set_controls_(pt_dp *dp, const double *u, size_t n)
         if (!isfinite(u[i]))
             return pt_error(PT_E_RANGE, "pt_dp_set_controls: value %zu is not finite (%s)", i, pt_fmt_double(b, u[i]));
     memcpy(dp->u, u, n * sizeof *u);
+    for (int32_t j = 0; j < dp->n_u; ++j)
+        for (int32_t c = 0; c < dp->n_c; ++c) dp->uj[(size_t)j * dp->n_c + c] = u[(size_t)c * dp->n_u + j];
     dp->solved = false;
     return PT_OK;
 }
@@ -270,8 +303,30 @@ static pt_status dp_set_model_(pt_dp *dp, pt_dp_model_fn model, void *user_data)
     dp->model = model;
     dp->model_ud = user_data;
     dp->has_fast = false;
+    dp->has_cb = false;
     dp->solved = false;
     return PT_OK;
+}
+
+static pt_status dp_set_callbacks_(pt_dp *dp, pt_dp_stage_fn stage, pt_dp_run_fn run, pt_dp_points_fn points,
+                                   void *user_data)
+{
+    dp->cb_stage = stage;
+    dp->cb_run = run;
+    dp->cb_points = points;
+    dp->cb_ud = user_data;
+    dp->has_cb = true;
+    dp->has_fast = false;
+    dp->solved = false;
+    return PT_OK;
+}
+
+pt_status pt_dp_set_callbacks(pt_dp *dp, pt_dp_stage_fn stage, pt_dp_run_fn run, pt_dp_points_fn points,
+                              void *user_data)
+{
+    if (!dp || !run) return pt_error(PT_E_INVALID_ARG, "pt_dp_set_callbacks: %s is NULL", dp ? "run" : "dp");
+    if (!pt_busy_take(&dp->busy)) return pt_busy_error("pt_dp_set_callbacks");
+    return pt_busy_give(&dp->busy, dp_set_callbacks_(dp, stage, run, points, user_data));
 }
 
 pt_status pt_dp_set_model(pt_dp *dp, pt_dp_model_fn model, void *user_data)
@@ -486,8 +541,8 @@ static double ctg_slow(const pt_dp *dp, int32_t s, int32_t d, double x)
     return a + t * (b - a);
 }
 
-/* Without a discrete state (mode 0): the built-in route's fast path. */
-static inline double cost_to_go(const pt_dp *dp, int32_t s, double x) { return ctg(dp, s, 0, x); }
+/* Without a discrete state (mode 0): the general case of the minimum
+ * (stage_node), whose common case is ctg()'s inline one. */
 static double cost_to_go_slow(const pt_dp *dp, int32_t s, double x) { return ctg_slow(dp, s, 0, x); }
 
 /* ---- model evaluation ---------------------------------------------------- */
@@ -539,6 +594,9 @@ static bool eval_pairs(pt_dp *dp, int32_t k, const double *xs, int32_t nx, size_
  * control reaching it goes to *j_best. */
 static size_t spare_row(const pt_dp *dp) { return (size_t)dp->n_x * (size_t)dp->n_u; }
 
+static bool plan_stage(pt_dp *dp, int32_t k);
+static bool eval_row_cb(pt_dp *dp, int32_t k, double x, size_t off);
+
 /* Evaluate every control (or, with a built-in model, the active ones) at
  * one state into the spare row; *m gets the number of outputs and *idx the
  * control index of each (NULL: output a is control a). */
@@ -549,6 +607,12 @@ static bool eval_row(pt_dp *dp, int32_t k, double x, int32_t *m, const int32_t *
         *m = dp->fast.active(idx, k, dp->fast.ud);
         dp->fast.eval(dp->bxn + off, dp->bc + off, dp->binf + off, k, &x, 1, -1, false, dp->fast.ud);
         return true;
+    }
+    if (dp->has_cb) {
+        if (!plan_stage(dp, k)) return false;
+        *m = dp->plan_m;
+        *idx = dp->plan_idx;
+        return eval_row_cb(dp, k, x, off);
     }
     *m = dp->n_u;
     *idx = NULL;
@@ -701,7 +765,7 @@ typedef struct stage_job {
  * no faster). */
 #define DP_FAST_BLOCK_BYTES 32768
 
-/* cost_to_go()'s inline case at one stage, its values held in registers:
+/* ctg()'s inline case at one stage, its values held in registers:
  * nodes i_lo..i_hi (p_lo, p_hi; empty outside boundary-line mode) and the
  * slow path's first test, the lines with their tolerance (x_lo, x_hi). */
 typedef struct dp_ctg {
@@ -710,32 +774,35 @@ typedef struct dp_ctg {
 } dp_ctg;
 
 /* At node i of a sub-block of n nodes, with the next states X[a*n + i] of
- * the m active controls (NaN: infeasible) and their costs cc[a]: the
+ * the m active controls (NaN: infeasible) and their costs cc[a] (`pair`:
+ * the cost of each pair, cc[a*n + i]): the
  * minimum of cost + cost-to-go of stage k+1 over the controls, and the
  * extreme feasible next states. A pair between two finite nodes inside
- * the lines takes cost_to_go()'s inline case (the same arithmetic), one
+ * the lines takes ctg()'s inline case (the same arithmetic), one
  * outside the lines none (+inf cannot lower the minimum), any other
  * cost_to_go_slow(). The scalar twin of stage_nodes_avx2. */
 static void stage_node(const pt_dp *dp, int32_t k, const dp_ctg *g, const double *X, int32_t n, int32_t i,
-                       const double *cc, int32_t m, double *best, double *hi, double *lo)
+                       const double *cc, bool pair, int32_t m, double *best, double *hi, double *lo)
 {
     double b = HUGE_VAL, h = -HUGE_VAL, l = HUGE_VAL;
+    const size_t cs = pair ? (size_t)n : 1, c0 = pair ? (size_t)i : 0;
     for (int32_t a = 0; a < m; ++a) {
         const double xn = X[(size_t)a * (size_t)n + (size_t)i], p = (xn - g->x_min) * g->inv_dx;
+        const double ca = cc[(size_t)a * cs + c0];
         h = xn > h ? xn : h; /* NaN (infeasible) compares false */
         l = xn < l ? xn : l;
         if (p >= g->p_lo && p < g->p_hi) {
             const int32_t q = (int32_t)p;
             const double t = p - q, ja = g->J[q], jb = g->J[q + 1];
             if (ja < HUGE_VAL && jb < HUGE_VAL) {
-                const double c = cc[a] + (ja + t * (jb - ja));
+                const double c = ca + (ja + t * (jb - ja));
                 b = c < b ? c : b;
                 continue;
             }
         } else if (!(xn >= g->x_lo && xn <= g->x_hi)) {
             continue;
         }
-        const double c = cc[a] + cost_to_go_slow(dp, k + 1, xn);
+        const double c = ca + cost_to_go_slow(dp, k + 1, xn);
         b = c < b ? c : b;
     }
     best[i] = b;
@@ -754,12 +821,12 @@ typedef struct dp_ctg4 {
     __m256d x_min, inv_dx, p_lo, p_hi, x_lo, x_hi;
 } dp_ctg4;
 
-/* One control (next states xa[0..4), cost *ca) into the minima vb of four
- * nodes: cost_to_go()'s inline case with masks; lanes that need
- * cost_to_go_slow() take it one by one. */
+/* One control (next states xa[0..4), cost *ca, or with `pair` the costs
+ * ca[0..4)) into the minima vb of four nodes: ctg()'s inline case
+ * with masks; lanes that need cost_to_go_slow() take it one by one. */
 __attribute__((target("avx2"), always_inline)) static inline __m256d
 ctg_step_avx2(const pt_dp *dp, int32_t k, const dp_ctg4 *v, const double *J, const double *xa, const double *ca,
-              __m256d vb, const bool finite)
+              __m256d vb, const bool finite, const bool pair)
 {
     const __m256d inf = _mm256_set1_pd(HUGE_VAL);
     const __m256d x_min = v->x_min, inv_dx = v->inv_dx, p_lo = v->p_lo, p_hi = v->p_hi, x_lo = v->x_lo,
@@ -783,7 +850,7 @@ ctg_step_avx2(const pt_dp *dp, int32_t k, const dp_ctg4 *v, const double *J, con
     const __m256d ok = finite ? in
                               : _mm256_and_pd(in, _mm256_and_pd(_mm256_cmp_pd(ja, inf, _CMP_LT_OQ),
                                                                 _mm256_cmp_pd(jb, inf, _CMP_LT_OQ)));
-    const __m256d c = _mm256_add_pd(_mm256_broadcast_sd(ca),
+    const __m256d c = _mm256_add_pd(pair ? _mm256_loadu_pd(ca) : _mm256_broadcast_sd(ca),
                                     _mm256_add_pd(ja, _mm256_mul_pd(t, _mm256_sub_pd(jb, ja))));
     vb = _mm256_min_pd(_mm256_blendv_pd(inf, c, ok), vb); /* c < vb ? c : vb */
     const __m256d inside = _mm256_and_pd(_mm256_cmp_pd(xn, x_lo, _CMP_GE_OQ), _mm256_cmp_pd(xn, x_hi, _CMP_LE_OQ));
@@ -795,7 +862,7 @@ ctg_step_avx2(const pt_dp *dp, int32_t k, const dp_ctg4 *v, const double *J, con
         _mm256_storeu_pd(b, vb);
         for (int r = 0; r < 4; ++r)
             if (slow >> r & 1) {
-                const double cs = *ca + cost_to_go_slow(dp, k + 1, xa[r]);
+                const double cs = ca[pair ? r : 0] + cost_to_go_slow(dp, k + 1, xa[r]);
                 b[r] = cs < b[r] ? cs : b[r];
             }
         vb = _mm256_loadu_pd(b);
@@ -805,7 +872,7 @@ ctg_step_avx2(const pt_dp *dp, int32_t k, const dp_ctg4 *v, const double *J, con
 
 __attribute__((target("avx2"), always_inline)) static inline int32_t
 stage_nodes_avx2_(const pt_dp *dp, int32_t k, const dp_ctg *g, const double *X, int32_t n, const double *cc, int32_t m,
-                  double *best, double *hi, double *lo, const bool finite)
+                  double *best, double *hi, double *lo, const bool finite, const bool pair)
 {
     const __m256d x_min = _mm256_set1_pd(g->x_min), inv_dx = _mm256_set1_pd(g->inv_dx);
     const __m256d p_lo = _mm256_set1_pd(g->p_lo), p_hi = _mm256_set1_pd(g->p_hi);
@@ -850,11 +917,16 @@ stage_nodes_avx2_(const pt_dp *dp, int32_t k, const dp_ctg *g, const double *X, 
         }
         /* two controls a step, two minima (exact in any order) */
         __m256d vb1 = inf;
+        /* the cost of control a: cc[a], or with `pair` cc[a*n + i..] */
+        const double *ci = pair ? cc + i : cc;
+        const size_t cs = pair ? (size_t)n : 1;
         for (a = 0; a + 2 <= m; a += 2) {
-            vb = ctg_step_avx2(dp, k, &v, g->J, xi + (size_t)a * (size_t)n, cc + a, vb, finite);
-            vb1 = ctg_step_avx2(dp, k, &v, g->J, xi + (size_t)(a + 1) * (size_t)n, cc + a + 1, vb1, finite);
+            vb = ctg_step_avx2(dp, k, &v, g->J, xi + (size_t)a * (size_t)n, ci + (size_t)a * cs, vb, finite, pair);
+            vb1 = ctg_step_avx2(dp, k, &v, g->J, xi + (size_t)(a + 1) * (size_t)n, ci + (size_t)(a + 1) * cs, vb1,
+                                finite, pair);
         }
-        if (a < m) vb = ctg_step_avx2(dp, k, &v, g->J, xi + (size_t)a * (size_t)n, cc + a, vb, finite);
+        if (a < m)
+            vb = ctg_step_avx2(dp, k, &v, g->J, xi + (size_t)a * (size_t)n, ci + (size_t)a * cs, vb, finite, pair);
         vb = _mm256_min_pd(vb1, vb);
         _mm256_storeu_pd(best + i, vb);
     }
@@ -863,16 +935,58 @@ stage_nodes_avx2_(const pt_dp *dp, int32_t k, const dp_ctg *g, const double *X, 
 
 /* stage_nodes_avx2_ specialised: `finite` tells that the cost-to-go is
  * finite at every node i_lo..i_hi of stage k+1 (the usual case), so the
- * inline case needs no test of the two nodes. */
+ * inline case needs no test of the two nodes; `pair`: a cost per pair. */
 __attribute__((target("avx2"))) static int32_t stage_nodes_avx2(const pt_dp *dp, int32_t k, const dp_ctg *g,
                                                                  const double *X, int32_t n, const double *cc,
                                                                  int32_t m, double *best, double *hi, double *lo,
-                                                                 bool finite)
+                                                                 bool finite, bool pair)
 {
-    return finite ? stage_nodes_avx2_(dp, k, g, X, n, cc, m, best, hi, lo, true)
-                  : stage_nodes_avx2_(dp, k, g, X, n, cc, m, best, hi, lo, false);
+    if (pair)
+        return finite ? stage_nodes_avx2_(dp, k, g, X, n, cc, m, best, hi, lo, true, true)
+                      : stage_nodes_avx2_(dp, k, g, X, n, cc, m, best, hi, lo, false, true);
+    return finite ? stage_nodes_avx2_(dp, k, g, X, n, cc, m, best, hi, lo, true, false)
+                  : stage_nodes_avx2_(dp, k, g, X, n, cc, m, best, hi, lo, false, false);
 }
 #endif
+
+/* The values of stage k+1's cost-to-go the minimum needs (dp_ctg), and
+ * whether it is finite at every node i_lo..i_hi inside the lines. */
+static dp_ctg stage_ctg(const pt_dp *dp, int32_t k, bool *finite)
+{
+    const bool lines = dp->handling == PT_DP_BOUNDARY_LINE;
+    const double eps = 1e-9 * dp->dx;
+    const dp_ctg g = {J_row(dp, k + 1, 0),
+                      dp->x_min,
+                      dp->inv_dx,
+                      lines ? dp->i_lo[k + 1] : 1.0,
+                      lines ? dp->i_hi[k + 1] : 0.0,
+                      lines ? dp->b_lo[k + 1] - eps : -HUGE_VAL,
+                      lines ? dp->b_hi[k + 1] + eps : HUGE_VAL};
+    *finite = true;
+    if (lines)
+        for (int32_t i = dp->i_lo[k + 1]; i <= dp->i_hi[k + 1]; ++i) *finite = *finite && g.J[i] < HUGE_VAL;
+    return g;
+}
+
+/* The minimum of stage k over m controls at the n nodes of a sub-block
+ * (stage_node's layout), into best/hi/lo[0..n), then the penalty cap:
+ * four nodes at a time with AVX2, the scalar twin for the tail and without
+ * it (the same bits). Skipped or infeasible controls under PT_DP_PENALTY
+ * would offer the penalty, which the cap gives as well. */
+static void stage_min(const pt_dp *dp, int32_t k, const dp_ctg *g, bool finite, const double *X, int32_t n,
+                      const double *cc, bool pair, int32_t m, double *best, double *hi, double *lo)
+{
+    int32_t i = 0;
+#if DP_AVX2
+    if (!dp->scalar && __builtin_cpu_supports("avx2"))
+        i = stage_nodes_avx2(dp, k, g, X, n, cc, m, best, hi, lo, finite, pair);
+#else
+    (void)finite;
+#endif
+    for (; i < n; ++i) stage_node(dp, k, g, X, n, i, cc, pair, m, best, hi, lo);
+    if (dp->handling == PT_DP_PENALTY)
+        for (i = 0; i < n; ++i) best[i] = best[i] > dp->penalty ? dp->penalty : best[i];
+}
 
 /* Nodes per sub-block of the built-in route: the next states of m
  * controls within DP_FAST_BLOCK_BYTES, a multiple of 4. */
@@ -894,34 +1008,13 @@ static void stage_block_fast(pt_dp *dp, int32_t k, int32_t i0, int32_t nb)
     const double *cc = dp->fast.costs(k, dp->fast.ud);
     double *X = dp->bxn + (size_t)i0 * (size_t)dp->n_u; /* room for nb * n_u pairs */
     double *Jk = J_row(dp, k, 0);
-    const bool lines = dp->handling == PT_DP_BOUNDARY_LINE, penalty = dp->handling == PT_DP_PENALTY;
-    const double eps = 1e-9 * dp->dx;
-    const dp_ctg g = {J_row(dp, k + 1, 0),
-                      dp->x_min,
-                      dp->inv_dx,
-                      lines ? dp->i_lo[k + 1] : 1.0,
-                      lines ? dp->i_hi[k + 1] : 0.0,
-                      lines ? dp->b_lo[k + 1] - eps : -HUGE_VAL,
-                      lines ? dp->b_hi[k + 1] + eps : HUGE_VAL};
+    bool finite;
+    const dp_ctg g = stage_ctg(dp, k, &finite);
     const int32_t bs = fast_block_size(m, nb);
-#if DP_AVX2
-    const bool avx2 = __builtin_cpu_supports("avx2");
-    bool finite = true; /* the cost-to-go at the nodes of the inline case */
-    if (lines)
-        for (int32_t i = dp->i_lo[k + 1]; i <= dp->i_hi[k + 1]; ++i) finite = finite && g.J[i] < HUGE_VAL;
-#endif
     for (int32_t b0 = i0; b0 < i0 + nb; b0 += bs) {
         const int32_t n = b0 + bs <= i0 + nb ? bs : i0 + nb - b0;
         if (m > 0) dp->fast.next_nodes(X, k, b0, n, dp->fast.ud);
-        int32_t i = 0;
-#if DP_AVX2
-        if (avx2) i = stage_nodes_avx2(dp, k, &g, X, n, cc, m, Jk + b0, dp->n_max + b0, dp->n_min + b0, finite);
-#endif
-        for (; i < n; ++i) stage_node(dp, k, &g, X, n, i, cc, m, Jk + b0, dp->n_max + b0, dp->n_min + b0);
-        /* skipped controls are infeasible: under PT_DP_PENALTY they would
-         * offer the penalty, which the cap gives as well */
-        if (penalty)
-            for (i = b0; i < b0 + n; ++i) Jk[i] = Jk[i] > dp->penalty ? dp->penalty : Jk[i];
+        stage_min(dp, k, &g, finite, X, n, cc, false, m, Jk + b0, dp->n_max + b0, dp->n_min + b0);
     }
 }
 
@@ -976,6 +1069,143 @@ static void stage_block_fast_modes(pt_dp *dp, int32_t k, int32_t i0, int32_t nb)
     }
 }
 
+/* ---- the fast public interface (pt_dp_set_callbacks) --------------------- */
+
+/* The plan of stage k: the stage call, then its feasible controls and their
+ * fixed costs (a control whose fixed cost is not finite is infeasible).
+ * Once per stage while the plan is current. False if the model cancels. */
+static bool plan_stage(pt_dp *dp, int32_t k)
+{
+    if (!dp->has_cb || dp->plan_k == k) return true;
+    int32_t fixed = 0;
+    for (int32_t j = 0; j < dp->n_u; ++j) dp->plan_mask[j] = 1;
+    if (dp->cb_stage && dp->cb_stage(dp->plan_mask, dp->plan_cost, &fixed, k, dp->n_u, dp->cb_ud) != 0) return false;
+    int32_t m = 0;
+    for (int32_t j = 0; j < dp->n_u; ++j) {
+        if (!dp->plan_mask[j] || (fixed && !isfinite(dp->plan_cost[j]))) continue;
+        dp->plan_idx[m] = j;
+        if (fixed) dp->plan_cc[m] = dp->plan_cost[j];
+        ++m;
+    }
+    dp->plan_m = m;
+    dp->plan_fixed = fixed != 0;
+    dp->plan_k = k;
+    return true;
+}
+
+/* Outputs of n pairs from the model: infeasible (code, non-finite next
+ * state or cost; c NULL: fixed costs, finite) as NaN next state, the code
+ * -1 where the model gave none. */
+static void mark_pairs(double *xn, const double *c, int32_t *inf, size_t n)
+{
+    for (size_t p = 0; p < n; ++p) {
+        if (inf[p] == 0 && !(isfinite(xn[p]) && (!c || isfinite(c[p])))) inf[p] = -1;
+        if (inf[p]) xn[p] = (double)NAN;
+    }
+}
+
+/* mark_pairs' next states only (the backward pass reads no codes); AVX2
+ * four pairs at a time, then the scalar twin. */
+static inline void mark_nan_scalar(double *xn, const double *c, const int32_t *inf, size_t p, size_t n)
+{
+    for (; p < n; ++p)
+        if (inf[p] != 0 || !isfinite(xn[p]) || (c && !isfinite(c[p]))) xn[p] = (double)NAN;
+}
+
+#if DP_AVX2
+__attribute__((target("avx2"))) static size_t mark_nan_avx2(double *xn, const double *c, const int32_t *inf, size_t n)
+{
+    const __m256d zero = _mm256_setzero_pd(), nan = _mm256_set1_pd((double)NAN);
+    size_t p = 0;
+    for (; p + 4 <= n; p += 4) {
+        const __m256d v = _mm256_loadu_pd(xn + p);
+        __m256d ok = _mm256_cmp_pd(_mm256_sub_pd(v, v), zero, _CMP_EQ_OQ); /* v - v == 0: finite */
+        if (c) {
+            const __m256d w = _mm256_loadu_pd(c + p);
+            ok = _mm256_and_pd(ok, _mm256_cmp_pd(_mm256_sub_pd(w, w), zero, _CMP_EQ_OQ));
+        }
+        const __m128i f = _mm_cmpeq_epi32(_mm_loadu_si128((const __m128i *)(const void *)(inf + p)), _mm_setzero_si128());
+        ok = _mm256_and_pd(ok, _mm256_castsi256_pd(_mm256_cvtepi32_epi64(f)));
+        _mm256_storeu_pd(xn + p, _mm256_blendv_pd(nan, v, ok));
+    }
+    return p;
+}
+#endif
+
+static void mark_nan(const pt_dp *dp, double *xn, const double *c, const int32_t *inf, size_t n)
+{
+    size_t p = 0;
+#if DP_AVX2
+    if (!dp->scalar && __builtin_cpu_supports("avx2")) p = mark_nan_avx2(xn, c, inf, n);
+#else
+    (void)dp;
+#endif
+    mark_nan_scalar(xn, c, inf, p, n);
+}
+
+/* One run call: control j at states x[0..n) (grid nodes from node0, or -1). */
+static bool run_cb(pt_dp *dp, int32_t k, int32_t j, const double *x, int32_t node0, int32_t n, double *xn, double *c,
+                   int32_t *inf)
+{
+    memset(inf, 0, (size_t)n * sizeof *inf);
+    return dp->cb_run(xn, dp->plan_fixed ? NULL : c, inf, k, j, dp->uj + (size_t)j * (size_t)dp->n_c, x, node0, n,
+                      dp->cb_ud) == 0;
+}
+
+/* The backward pass's block of nodes [i0, i0+nb) through the run call: per
+ * sub-block (as stage_block_fast) one call per feasible control, then the
+ * minimum of the built-in route (or the modes' reduction). */
+static bool stage_block_cb(pt_dp *dp, int32_t k, int32_t i0, int32_t nb, const double *nodes)
+{
+    const int32_t m = dp->plan_m, *idx = dp->plan_idx;
+    const bool fixed = dp->plan_fixed;
+    const size_t base = (size_t)i0 * (size_t)dp->n_u; /* room for nb * n_u pairs */
+    double *X = dp->bxn + base, *C = dp->bc + base;
+    int32_t *F = dp->binf + base;
+    double *Jk = J_row(dp, k, 0);
+    bool finite;
+    const dp_ctg g = stage_ctg(dp, k, &finite);
+    const int32_t bs = fast_block_size(m, nb);
+    for (int32_t b0 = i0; b0 < i0 + nb; b0 += bs) {
+        const int32_t n = b0 + bs <= i0 + nb ? bs : i0 + nb - b0;
+        for (int32_t a = 0; a < m; ++a) {
+            size_t o = (size_t)a * (size_t)n;
+            if (!run_cb(dp, k, idx[a], nodes + b0, b0, n, X + o, C + o, F + o)) return false;
+        }
+        mark_nan(dp, X, fixed ? NULL : C, F, (size_t)m * (size_t)n);
+        if (dp->n_d > 1) {
+            for (int32_t i = 0; i < n; ++i)
+                reduce_node_modes(dp, k, b0 + i, X + i, fixed ? dp->plan_cc : C + i, fixed ? 1 : (size_t)n, NULL,
+                                  (size_t)n, m, idx);
+            continue;
+        }
+        stage_min(dp, k, &g, finite, X, n, fixed ? dp->plan_cc : C, !fixed, m, Jk + b0, dp->n_max + b0,
+                  dp->n_min + b0);
+    }
+    return true;
+}
+
+/* The feasible controls of stage k at one state x into the spare row (a
+ * points call, or a run call per control). */
+static bool eval_row_cb(pt_dp *dp, int32_t k, double x, size_t off)
+{
+    const int32_t m = dp->plan_m;
+    double *xn = dp->bxn + off, *c = dp->bc + off, *xs = dp->bx + off;
+    int32_t *inf = dp->binf + off;
+    if (dp->cb_points) {
+        for (int32_t a = 0; a < m; ++a) xs[a] = x;
+        memset(inf, 0, (size_t)m * sizeof *inf);
+        if (m > 0 && dp->cb_points(xn, dp->plan_fixed ? NULL : c, inf, k, dp->plan_idx, xs, m, dp->cb_ud) != 0)
+            return false;
+    } else {
+        for (int32_t a = 0; a < m; ++a)
+            if (!run_cb(dp, k, dp->plan_idx[a], &x, -1, 1, xn + a, c + a, inf + a)) return false;
+    }
+    if (dp->plan_fixed) memcpy(c, dp->plan_cc, (size_t)m * sizeof *c);
+    mark_pairs(xn, c, inf, (size_t)m);
+    return true;
+}
+
 static void stage_block(void *ctx, int w, int workers)
 {
     stage_job *job = ctx;
@@ -984,6 +1214,10 @@ static void stage_block(void *ctx, int w, int workers)
     pt_pool_share(w, workers, job->i1 - job->i0, &b0, &b1);
     int32_t i0 = job->i0 + b0, nb = b1 - b0;
     if (nb <= 0) return;
+    if (dp->has_cb) {
+        if (!stage_block_cb(dp, job->k, i0, nb, job->nodes)) job->cancelled = true;
+        return;
+    }
     if (dp->has_fast) {
         if (dp->n_d > 1) stage_block_fast_modes(dp, job->k, i0, nb);
         else stage_block_fast(dp, job->k, i0, nb);
@@ -999,42 +1233,39 @@ static void stage_block(void *ctx, int w, int workers)
         job->cancelled = true;
         return;
     }
-    const double *bxn = dp->bxn + off, *bc = dp->bc + off;
+    double *bxn = dp->bxn + off, *bc = dp->bc + off;
     const int32_t *binf = dp->binf + off;
     if (dp->n_d > 1) {
         stage_block_modes(dp, job->k, i0, nb, bxn, bc, binf);
         return;
     }
-    double *Jk = J_row(dp, job->k, 0);
-    const bool penalty = dp->handling == PT_DP_PENALTY;
-    for (int32_t i = 0; i < nb; ++i) {
-        double best = HUGE_VAL, hi = -HUGE_VAL, lo = HUGE_VAL;
-        for (int32_t j = 0; j < dp->n_u; ++j) {
-            size_t p = (size_t)j * (size_t)nb + (size_t)i;
-            if (binf[p]) {
-                if (penalty && dp->penalty < best) best = dp->penalty;
-                continue;
-            }
-            double xn = bxn[p];
-            hi = xn > hi ? xn : hi;
-            lo = xn < lo ? xn : lo;
-            double c = bc[p] + cost_to_go(dp, job->k + 1, xn);
-            if (c < best) best = c;
-        }
-        if (penalty && best > dp->penalty) best = dp->penalty;
-        Jk[i0 + i] = best;
-        dp->n_max[i0 + i] = hi;
-        dp->n_min[i0 + i] = lo;
-    }
+    /* the built-in route's minimum over every control with a cost per pair */
+    const size_t n = (size_t)nb * (size_t)dp->n_u;
+    for (size_t p = 0; p < n; ++p)
+        if (binf[p]) bxn[p] = (double)NAN;
+    bool finite;
+    const dp_ctg g = stage_ctg(dp, job->k, &finite);
+    stage_min(dp, job->k, &g, finite, bxn, nb, bc, true, dp->n_u, J_row(dp, job->k, 0) + i0, dp->n_max + i0,
+              dp->n_min + i0);
 }
 
 /* The most frequent positive infeasibility code of stage k over the grid. */
 static int32_t dominant_reason(pt_dp *dp, int32_t k, double *nodes)
 {
     for (int32_t i = 0; i < dp->n_x; ++i) nodes[i] = dp->x_min + i * dp->dx;
-    if (dp->has_fast) dp->fast.eval(dp->bxn, dp->bc, dp->binf, k, nodes, dp->n_x, 0, true, dp->fast.ud);
-    else if (!eval_pairs(dp, k, nodes, dp->n_x, 0)) return 0;
     size_t n = (size_t)dp->n_x * (size_t)dp->n_u;
+    if (dp->has_cb) { /* the feasible controls of the stage */
+        if (!plan_stage(dp, k)) return 0;
+        n = (size_t)dp->n_x * (size_t)dp->plan_m;
+        for (int32_t a = 0; a < dp->plan_m; ++a) {
+            size_t o = (size_t)a * (size_t)dp->n_x;
+            if (!run_cb(dp, k, dp->plan_idx[a], nodes, 0, dp->n_x, dp->bxn + o, dp->bc + o, dp->binf + o)) return 0;
+        }
+    } else if (dp->has_fast) {
+        dp->fast.eval(dp->bxn, dp->bc, dp->binf, k, nodes, dp->n_x, 0, true, dp->fast.ud);
+    } else if (!eval_pairs(dp, k, nodes, dp->n_x, 0)) {
+        return 0;
+    }
     int32_t best = 0;
     size_t best_count = 0;
     for (size_t p = 0; p < n; ++p) {
@@ -1144,7 +1375,7 @@ static pt_status allocate(pt_dp *dp)
 static pt_status check_setup(pt_dp *dp, double *f_lo, double *f_hi)
 {
     char a[32], b[32], c[32];
-    if (!dp->model && !dp->has_fast) return pt_error(PT_E_STATE, "dp: no model set (pt_dp_set_model)");
+    if (!dp->model && !dp->has_fast && !dp->has_cb) return pt_error(PT_E_STATE, "dp: no model set (pt_dp_set_model)");
     if (!(dp->x_max > dp->x_min))
         return pt_error(PT_E_RANGE, "dp: PT_DP_STATE_MAX (%s) must exceed PT_DP_STATE_MIN (%s)",
                         pt_fmt_double(a, dp->x_max), pt_fmt_double(b, dp->x_min));
@@ -1201,6 +1432,7 @@ static pt_status backward(pt_dp *dp, pt_pool *pool, double *nodes)
          * boundary lines no next state is inside them, so J is inf there) */
         /* the grid inputs are the same at every stage: filled once */
         stage_job job = {dp, k, 0, dp->n_x, nodes, k == dp->stages - 1, false};
+        if (!plan_stage(dp, k)) return pt_error(PT_E_CANCELLED, "dp: cancelled by the model's stage call at stage %d", k);
         pt_pool_run(pool, stage_block, &job);
         if (job.cancelled) return pt_error(PT_E_CANCELLED, "dp: cancelled by the model at stage %d", k);
         if (lines) {
@@ -1231,6 +1463,7 @@ static pt_status recompute_segment(pt_dp *dp, pt_pool *pool, double *nodes, int3
     int32_t a = q * dp->ck, b = a + dp->ck < dp->stages ? a + dp->ck : dp->stages;
     for (int32_t k = b - 1; k > a; --k) {
         stage_job job = {dp, k, 0, dp->n_x, nodes, false, false};
+        if (!plan_stage(dp, k)) return pt_error(PT_E_CANCELLED, "dp: cancelled by the model's stage call at stage %d", k);
         pt_pool_run(pool, stage_block, &job);
         if (job.cancelled) return pt_error(PT_E_CANCELLED, "dp: cancelled by the model at stage %d", k);
     }
@@ -1289,6 +1522,7 @@ int pt_dp_workers_(const pt_dp *dp)
      * (a built-in model: a few thousand state-control pairs) */
     int workers = (dp->has_fast ? dp->fast.thread_safe : dp->thread_safe) ? dp->threads : 1;
     int most = dp->has_fast ? (int)((size_t)dp->n_x * (size_t)dp->n_u / DP_PAIRS_PER_THREAD_FAST)
+               : dp->has_cb ? (int)((size_t)dp->n_x * (size_t)dp->n_u / DP_PAIRS_PER_THREAD_CB)
                             : dp->n_x / DP_STATES_PER_THREAD;
     if (most > dp->n_x) most = dp->n_x;
     if (workers > most) workers = most;
@@ -1317,9 +1551,13 @@ static pt_status dp_solve_(pt_dp *dp)
     if (s == PT_OK) s = allocate(dp);
     if (s != PT_OK) return s;
     int workers = pt_dp_workers_(dp);
+    dp->workers_used = workers;
+    dp->plan_k = -1;
     pt_pool *pool = NULL;
     double *nodes = malloc((size_t)dp->n_x * sizeof *nodes);
     s = nodes ? pt_pool_new(&pool, workers) : pt_error(PT_E_NOMEM, "dp: out of memory");
+    if (nodes)
+        for (int32_t i = 0; i < dp->n_x; ++i) nodes[i] = dp->x_min + i * dp->dx;
     if (s == PT_OK) {
         final_stage(dp, f_lo, f_hi);
         s = backward(dp, pool, nodes);
@@ -1479,5 +1717,14 @@ pt_status pt_dp_memory_bytes(size_t *out_bytes, const pt_dp *dp)
 {
     if (!out_bytes || !dp) return pt_error(PT_E_INVALID_ARG, "pt_dp_memory_bytes: NULL argument");
     *out_bytes = dp->bytes ? dp->bytes : sizeof *dp + (size_t)dp->n_u * (size_t)dp->n_c * sizeof(double);
+    return PT_OK;
+}
+
+pt_status pt_dp_workers_used(int32_t *out_workers, const pt_dp *dp)
+{
+    if (!out_workers || !dp) return pt_error(PT_E_INVALID_ARG, "pt_dp_workers_used: NULL argument");
+    if (pt_busy_held(&dp->busy)) return pt_busy_error("pt_dp_workers_used");
+    if (dp->workers_used < 1) return pt_error(PT_E_STATE, "pt_dp_workers_used: no solve yet");
+    *out_workers = dp->workers_used;
     return PT_OK;
 }

@@ -1,39 +1,104 @@
-/* DP solver speed through the user-callback route, on a parallel-hybrid-like
- * model written as a DPM user would port it: 661 stages (a synthetic urban
- * trace of the length of the issue's reference problem), state = SOC,
- * control = battery share of the demand. Prints ms per solve and ns per
- * (stage x state x control) evaluation, one and two threads. */
+/* The DP solver through a user's own model against a hand-written C solver
+ * of the same problem (dp_reference.c), on the parallel hybrid of
+ * dp_ref_model.h: 661 stages of UDDS, SOC in [0.4, 0.8] from 0.6 into
+ * [0.59, 0.61], 21 torque splits. Runs interleaved (reference, then each
+ * route, per repetition; the best of each is printed):
+ *
+ *   reference        the hand-written solver (DPM's plain method: a finite
+ *                    penalty of 1e3 g outside, fixed grid)
+ *   fast, pen        pt_dp_set_callbacks() under PT_DP_PENALTY = 1e3: the
+ *                    reference's own method, so its backward cost must be
+ *                    the reference's to the last bit (printed "same")
+ *   fast             pt_dp_set_callbacks(), boundary lines (the default)
+ *   per-pair         pt_dp_set_model(), the DPM-style per-pair model
+ *
+ * and the solver's own share of the fast route: its time less that of the
+ * model's own calls replayed alone (every stage, feasible control and
+ * sub-block of nodes, as the backward pass makes them), per
+ * (stage x state x control). One and two threads; the workers the solver
+ * used are printed.
+ *
+ *   bench_dp [REPS]                       all cases
+ *   bench_dp --one ROUTE NX THREADS REPS  one case (callgrind): ROUTE ref|fast|pair */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
 #include <powertrain.h>
 
-enum { STAGES = 661 };
-static double demand_w[STAGES];
+#include "dp_reference.h"
 
-/* Rint battery (paper 002 eq. 11-13), quadratic engine fuel map. */
-static int32_t hev_model(double *xn, double *c, int32_t *inf, int32_t k, const double *x, const double *u, size_t n,
+static ref_problem P;
+static const double PENALTY = 1e3; /* g, as DPM's default */
+static const double X_MIN = 0.4, X_MAX = 0.8, X0 = 0.6, F_LO = 0.59, F_HI = 0.61;
+
+/* ---- the model as a user writes it for the fast interface ---------------- */
+
+typedef struct hev {
+    ref_cell *node; /* per grid node */
+    int32_t nx;
+} hev;
+
+static int32_t hev_stage(int32_t *feasible, double *cost, int32_t *cost_fixed, int32_t k, int32_t nu, void *ud)
+{
+    (void)ud;
+    for (int32_t j = 0; j < nu; ++j) {
+        double pb = P.p_b[(size_t)k * nu + j];
+        feasible[j] = pb == pb;
+        cost[j] = P.fuel[(size_t)k * nu + j];
+    }
+    *cost_fixed = 1;
+    return 0;
+}
+
+static int32_t hev_run(double *xn, double *cost, int32_t *inf, int32_t k, int32_t j, const double *u,
+                       const double *x, int32_t node0, int32_t n, void *ud)
+{
+    (void)cost;
+    (void)u;
+    (void)inf; /* NaN next states mark the infeasible pairs */
+    const hev *h = ud;
+    const double pb = P.p_b[(size_t)k * P.nu + j];
+    if (node0 >= 0) {
+        const ref_cell *c = h->node + node0;
+        for (int32_t i = 0; i < n; ++i) xn[i] = ref_step(&c[i], x[i], pb, P.dtq, P.i_max);
+    } else {
+        for (int32_t i = 0; i < n; ++i) {
+            ref_cell c = ref_cell_at(x[i]);
+            xn[i] = ref_step(&c, x[i], pb, P.dtq, P.i_max);
+        }
+    }
+    return 0;
+}
+
+static int32_t hev_points(double *xn, double *cost, int32_t *inf, int32_t k, const int32_t *ctl, const double *x,
+                          int32_t n, void *ud)
+{
+    (void)cost;
+    (void)inf;
+    (void)ud;
+    for (int32_t i = 0; i < n; ++i) {
+        ref_cell c = ref_cell_at(x[i]);
+        xn[i] = ref_step(&c, x[i], P.p_b[(size_t)k * P.nu + ctl[i]], P.dtq, P.i_max);
+    }
+    return 0;
+}
+
+/* ---- the same model per pair, as a DPM model function is ported ---------- */
+
+static int32_t hev_pairs(double *xn, double *c, int32_t *inf, int32_t k, const double *x, const double *u, size_t n,
                          void *ud)
 {
     (void)ud;
-    const double q_as = 6.5 * 3600.0, r = 0.3, p_dem = demand_w[k];
     for (size_t i = 0; i < n; ++i) {
-        double soc = x[i];
-        double voc = 200.0 + 40.0 * soc;
-        double p_b = u[i] * p_dem;                   /* battery terminal power */
-        double p_e = p_dem - p_b;                    /* engine power */
-        double disc = voc * voc - 4.0 * r * p_b;
-        int32_t bad = disc < 0 ? 1 : 0;
-        double cur = bad ? 0.0 : (voc - sqrt(disc)) / (2.0 * r);
-        if (fabs(cur) > 200.0) bad = 2;
-        if (p_e < 0 && p_dem > 0) bad = 3;           /* no charging beyond demand from the engine here */
-        if (p_e > 60e3) bad = 4;
-        double eta = cur < 0 ? 0.95 : 1.0;           /* coulombic efficiency on charge */
-        xn[i] = soc - eta * cur / q_as;
-        c[i] = p_e > 0 ? 0.1 + 6.5e-5 * p_e + 2e-10 * p_e * p_e : 0.0;
-        inf[i] = bad;
+        int32_t j = (int32_t)lround((u[i] + 1.0) * 0.5 * (P.nu - 1)); /* the split back to its index */
+        double pb = P.p_b[(size_t)k * P.nu + j];
+        ref_cell cell = ref_cell_at(x[i]);
+        xn[i] = pb == pb ? ref_step(&cell, x[i], pb, P.dtq, P.i_max) : (double)NAN;
+        c[i] = P.fuel[(size_t)k * P.nu + j];
+        inf[i] = xn[i] == xn[i] ? 0 : 1;
     }
     return 0;
 }
@@ -45,57 +110,184 @@ static double now(void)
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
-static void run(int nx, int nu, int threads)
+enum route { REF, FAST_PEN, FAST, PAIR, ROUTES };
+static const char *const route_name[ROUTES] = {"reference", "fast, pen", "fast", "per-pair"};
+
+typedef struct runner {
+    int32_t nx, threads;
+    hev h;
+    pt_dp *dp[ROUTES];
+    double *J;
+    double best[ROUTES], cost[ROUTES], back[ROUTES], final_soc[ROUTES];
+    int32_t workers[ROUTES];
+    int ok[ROUTES];
+} runner;
+
+static pt_dp *make(runner *r, int route)
 {
-    double *ctl = malloc((size_t)nu * sizeof *ctl);
-    for (int j = 0; j < nu; ++j) ctl[j] = -1.0 + 2.0 * j / (nu - 1);
     pt_dp *dp;
-    pt_dp_new(&dp, STAGES, nu, 1);
-    pt_dp_set_controls(dp, ctl, (size_t)nu);
-    pt_dp_set_model(dp, hev_model, NULL);
-    pt_dp_set_param(dp, PT_DP_STATE_POINTS, nx);
-    pt_dp_set_param(dp, PT_DP_STATE_MIN, 0.4);
-    pt_dp_set_param(dp, PT_DP_STATE_MAX, 0.8);
-    pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.6);
-    pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.6);
-    pt_dp_set_param(dp, PT_DP_FINAL_MAX, 0.6);
-    pt_dp_set_param(dp, PT_DP_THREADS, threads);
+    pt_dp_new(&dp, P.N, P.nu, 1);
+    pt_dp_set_controls(dp, P.u, (size_t)P.nu);
+    if (route == PAIR) pt_dp_set_model(dp, hev_pairs, NULL);
+    else pt_dp_set_callbacks(dp, hev_stage, hev_run, hev_points, &r->h);
+    pt_dp_set_param(dp, PT_DP_STATE_POINTS, r->nx);
+    pt_dp_set_param(dp, PT_DP_STATE_MIN, X_MIN);
+    pt_dp_set_param(dp, PT_DP_STATE_MAX, X_MAX);
+    pt_dp_set_param(dp, PT_DP_STATE_INITIAL, X0);
+    pt_dp_set_param(dp, PT_DP_FINAL_MIN, F_LO);
+    pt_dp_set_param(dp, PT_DP_FINAL_MAX, F_HI);
+    pt_dp_set_param(dp, PT_DP_THREADS, r->threads);
     pt_dp_set_param(dp, PT_DP_MODEL_THREAD_SAFE, 1);
-    int reps = nx > 500 ? 5 : 20;
-    double best = HUGE_VAL, cost = 0;
-    pt_status s = PT_OK;
-    for (int r = 0; r < reps && s == PT_OK; ++r) {
-        double t0 = now();
-        s = pt_dp_solve(dp);
-        double t = now() - t0;
-        if (t < best) best = t;
+    if (route == FAST_PEN) {
+        pt_dp_set_param(dp, PT_DP_INFEASIBLE_HANDLING, PT_DP_PENALTY);
+        pt_dp_set_param(dp, PT_DP_PENALTY_COST, PENALTY);
     }
-    if (s != PT_OK) {
-        printf("solve failed: %s\n", pt_last_error());
-    } else {
-        pt_dp_optimal_cost(&cost, NULL, dp);
-        size_t mem;
-        pt_dp_memory_bytes(&mem, dp);
-        double evals = (double)STAGES * nx * nu;
-        printf("dp callback %4d states x %2d controls x %d stages, %d thread%s: %8.3f ms  %5.2f ns/eval  "
-               "(fuel %.2f g, %.1f MB)\n",
-               nx, nu, STAGES, threads, threads > 1 ? "s" : " ", best * 1e3, best * 1e9 / evals, cost, mem / 1e6);
-    }
-    pt_dp_free(dp);
-    free(ctl);
+    return dp;
 }
 
-int main(void)
+static void runner_init(runner *r, int32_t nx, int32_t threads)
 {
-    for (int k = 0; k < STAGES; ++k) {
-        double v = 12.0 * fabs(sin(k * 0.021)) + 2.0 * sin(k * 0.13);
-        double a = 12.0 * 0.021 * cos(k * 0.021) * (sin(k * 0.021) >= 0 ? 1 : -1);
-        demand_w[k] = v * (1500.0 * a + 150.0 + 0.4 * v * v);
+    memset(r, 0, sizeof *r);
+    r->nx = nx;
+    r->threads = threads;
+    r->h.nx = nx;
+    r->h.node = malloc((size_t)nx * sizeof *r->h.node);
+    for (int32_t i = 0; i < nx; ++i) {
+        double dx = (X_MAX - X_MIN) / (nx - 1);
+        r->h.node[i] = ref_cell_at(X_MIN + i * dx); /* the solver's node formula */
     }
-    run(61, 21, 1);
-    run(61, 21, 2);
-    run(1201, 21, 1);
-    run(1201, 21, 2);
-    run(2401, 21, 2);
+    r->J = malloc((size_t)(P.N + 1) * (size_t)nx * sizeof *r->J);
+    for (int q = 0; q < ROUTES; ++q) {
+        r->dp[q] = q == REF ? NULL : make(r, q);
+        r->best[q] = HUGE_VAL;
+        r->ok[q] = 1;
+    }
+}
+
+static void runner_free(runner *r)
+{
+    for (int q = 0; q < ROUTES; ++q) pt_dp_free(r->dp[q]);
+    free(r->h.node);
+    free(r->J);
+}
+
+static void run_once(runner *r, int q)
+{
+    double t0 = now();
+    if (q == REF) {
+        ref_result res;
+        r->ok[q] = ref_solve(&res, &P, r->nx, X_MIN, X_MAX, X0, F_LO, F_HI, PENALTY, r->J) == 0;
+        r->cost[q] = res.cost;
+        r->back[q] = res.backward_cost;
+        r->final_soc[q] = res.soc_final;
+    } else if (pt_dp_solve(r->dp[q]) != PT_OK) {
+        printf("  %s: solve failed: %s\n", route_name[q], pt_last_error());
+        r->ok[q] = 0;
+    }
+    double t = now() - t0;
+    if (t < r->best[q]) r->best[q] = t;
+    if (q != REF && r->ok[q]) {
+        size_t cap = (size_t)P.N + 1, needed;
+        double *xs = malloc(cap * sizeof *xs);
+        pt_dp_optimal_cost(&r->cost[q], &r->back[q], r->dp[q]);
+        pt_dp_trajectory(xs, NULL, NULL, cap, &needed, r->dp[q]);
+        r->final_soc[q] = xs[P.N];
+        pt_dp_workers_used(&r->workers[q], r->dp[q]);
+        free(xs);
+    }
+}
+
+/* The model's own calls of one backward pass of the fast route, alone. */
+static double model_alone(runner *r)
+{
+    int32_t feas[REF_CONTROLS], fixed, m, idx[REF_CONTROLS];
+    double cost[REF_CONTROLS];
+    double *xs = malloc((size_t)r->nx * sizeof *xs), *xn = malloc(4096 * sizeof *xn);
+    int32_t *inf = calloc(4096, sizeof *inf);
+    double dx = (X_MAX - X_MIN) / (r->nx - 1), sink = 0, t0 = now();
+    for (int32_t i = 0; i < r->nx; ++i) xs[i] = X_MIN + i * dx;
+    for (int32_t k = P.N - 1; k >= 0; --k) {
+        hev_stage(feas, cost, &fixed, k, P.nu, NULL);
+        m = 0;
+        for (int32_t j = 0; j < P.nu; ++j)
+            if (feas[j]) idx[m++] = j;
+        int32_t bs = m > 0 ? (4096 / m) & ~3 : r->nx;
+        bs = bs < 4 ? 4 : bs;
+        for (int32_t b0 = 0; b0 < r->nx; b0 += bs) {
+            int32_t n = b0 + bs <= r->nx ? bs : r->nx - b0;
+            for (int32_t a = 0; a < m; ++a) {
+                hev_run(xn, NULL, inf, k, idx[a], NULL, xs + b0, b0, n, &r->h);
+                sink += xn[0];
+            }
+        }
+    }
+    double t = now() - t0;
+    free(xs);
+    free(xn);
+    free(inf);
+    return sink == 12345.678 ? -t : t; /* keep the work */
+}
+
+static void report(runner *r)
+{
+    double evals = (double)P.N * r->nx * P.nu;
+    printf("%4d SOC x %d splits x %d stages, %d thread%s:\n", r->nx, P.nu, P.N, r->threads, r->threads > 1 ? "s" : "");
+    for (int q = 0; q < ROUTES; ++q) {
+        if (!r->ok[q]) {
+            printf("  %-10s infeasible or failed\n", route_name[q]);
+            continue;
+        }
+        printf("  %-10s %8.3f ms  %5.2fx ref  %5.2f ns/eval  fuel %.4f g (backward %.6f)  SOC_N %.5f", route_name[q],
+               r->best[q] * 1e3, r->best[q] / r->best[REF], r->best[q] * 1e9 / evals, r->cost[q], r->back[q],
+               r->final_soc[q]);
+        if (q != REF) printf("  workers %d", r->workers[q]);
+        if (q == FAST_PEN) printf("  backward cost %s the reference's", r->back[q] == r->back[REF] ? "same as" : "DIFFERS from");
+        printf("\n");
+    }
+    if (r->threads == 1 && r->ok[FAST]) {
+        double tm = HUGE_VAL;
+        for (int i = 0; i < 5; ++i) {
+            double t = model_alone(r);
+            tm = t < tm ? t : tm;
+        }
+        printf("  fast route: model's backward calls alone %.3f ms, the solver's own part %.3f ms = %.2f ns per "
+               "(stage x state x control)\n",
+               tm * 1e3, (r->best[FAST] - tm) * 1e3, (r->best[FAST] - tm) * 1e9 / evals);
+    }
+}
+
+static void bench(int32_t nx, int32_t threads, int reps)
+{
+    runner r;
+    runner_init(&r, nx, threads);
+    for (int i = 0; i < reps; ++i)
+        for (int q = 0; q < ROUTES; ++q)
+            if (r.ok[q]) run_once(&r, q);
+    report(&r);
+    runner_free(&r);
+}
+
+int main(int argc, char **argv)
+{
+    if (ref_build(&P) != 0) {
+        fprintf(stderr, "bench_dp: %s\n", pt_last_error());
+        return 1;
+    }
+    if (argc == 6 && strcmp(argv[1], "--one") == 0) {
+        int q = strcmp(argv[2], "ref") == 0 ? REF : strcmp(argv[2], "pair") == 0 ? PAIR : FAST;
+        runner r;
+        runner_init(&r, atoi(argv[3]), atoi(argv[4]));
+        for (int i = 0; i < atoi(argv[5]); ++i) run_once(&r, q);
+        printf("%s %d: best %.3f ms, fuel %.6f g\n", route_name[q], r.nx, r.best[q] * 1e3, r.cost[q]);
+        runner_free(&r);
+        ref_free(&P);
+        return 0;
+    }
+    int reps = argc > 1 ? atoi(argv[1]) : 10;
+    bench(61, 1, reps);
+    bench(61, 2, reps);
+    bench(1201, 1, reps / 2 + 1);
+    bench(1201, 2, reps / 2 + 1);
+    ref_free(&P);
     return 0;
 }

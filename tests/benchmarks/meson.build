@@ -1,6 +1,7 @@
 # Speed is shown by these programs (meson benchmark), never asserted by a test.
 # Run: meson test -C build --benchmark --verbose   (or ninja -C build benchmark)
-bench_dp = executable('bench_dp', 'bench_dp.c',
+# The callback routes against a hand-written solver of the same problem (dp_reference.c).
+bench_dp = executable('bench_dp', 'bench_dp.c', 'dp_reference.c',
   dependencies: [libpowertrain_dep, m_dep],
   c_args: pt_test_c_args)
 benchmark('dp_callback', bench_dp, timeout: 300)
