@@ -5,7 +5,7 @@ from ctypes import c_char_p, c_double, c_int32, c_size_t, c_void_p, CFUNCTYPE, P
 
 from ._handle import Handle
 
-__all__ = ["BackwardHandle", "BatteryHandle", "ClutchHandle", "CouplerHandle", "CycleHandle", "DpHandle", "DpmodelHandle", "EngineHandle", "GearboxHandle", "MotorHandle", "PlanetaryHandle", "PowertrainHandle", "SimHandle", "SizingHandle", "Table1dHandle", "Table2dHandle", "VehicleHandle", "DP_MODEL_FN", "PROGRESS_FN", "HANDLES", "FUNCTIONS"]
+__all__ = ["BackwardHandle", "BatteryHandle", "ClutchHandle", "CouplerHandle", "CycleHandle", "DpHandle", "DpmodelHandle", "EngineHandle", "GearboxHandle", "MotorHandle", "PlanetaryHandle", "PowertrainHandle", "SimHandle", "SizingHandle", "Table1dHandle", "Table2dHandle", "VehicleHandle", "DP_MODEL_FN", "DP_STAGE_FN", "DP_RUN_FN", "DP_POINTS_FN", "PROGRESS_FN", "HANDLES", "FUNCTIONS"]
 
 
 class BackwardHandle(Handle):
@@ -97,6 +97,9 @@ HANDLES = {
 }
 
 DP_MODEL_FN = CFUNCTYPE(c_int32, POINTER(c_double), POINTER(c_double), POINTER(c_int32), c_int32, POINTER(c_double), POINTER(c_double), c_size_t, c_void_p)  # pt_dp_model_fn
+DP_STAGE_FN = CFUNCTYPE(c_int32, POINTER(c_int32), POINTER(c_double), POINTER(c_int32), c_int32, c_int32, c_void_p)  # pt_dp_stage_fn
+DP_RUN_FN = CFUNCTYPE(c_int32, POINTER(c_double), POINTER(c_double), POINTER(c_int32), c_int32, c_int32, POINTER(c_double), POINTER(c_double), c_int32, c_int32, c_void_p)  # pt_dp_run_fn
+DP_POINTS_FN = CFUNCTYPE(c_int32, POINTER(c_double), POINTER(c_double), POINTER(c_int32), c_int32, POINTER(c_int32), POINTER(c_double), c_int32, c_void_p)  # pt_dp_points_fn
 PROGRESS_FN = CFUNCTYPE(c_int32, c_int32, c_int32, c_void_p)  # pt_progress_fn
 
 # name: (restype, [argtypes]), each under its C declaration.
@@ -275,6 +278,8 @@ FUNCTIONS = {
     "pt_dp_set_modes": (c_int32, [DpHandle, c_int32, POINTER(c_int32), c_size_t, POINTER(c_double), c_size_t]),
     # pt_status pt_dp_set_model(pt_dp *dp, pt_dp_model_fn model, void *user_data)
     "pt_dp_set_model": (c_int32, [DpHandle, DP_MODEL_FN, c_void_p]),
+    # pt_status pt_dp_set_callbacks(pt_dp *dp, pt_dp_stage_fn stage, pt_dp_run_fn run, pt_dp_points_fn points, void *user_data)
+    "pt_dp_set_callbacks": (c_int32, [DpHandle, DP_STAGE_FN, DP_RUN_FN, DP_POINTS_FN, c_void_p]),
     # pt_status pt_dp_set_progress(pt_dp *dp, pt_progress_fn progress, void *user_data)
     "pt_dp_set_progress": (c_int32, [DpHandle, PROGRESS_FN, c_void_p]),
     # pt_status pt_dp_solve(pt_dp *dp)
@@ -293,6 +298,8 @@ FUNCTIONS = {
     "pt_dp_boundary": (c_int32, [POINTER(c_double), POINTER(c_double), c_size_t, POINTER(c_size_t), DpHandle]),
     # pt_status pt_dp_infeasibility(int32_t *out_stage, int32_t *out_reason, const pt_dp *dp)
     "pt_dp_infeasibility": (c_int32, [POINTER(c_int32), POINTER(c_int32), DpHandle]),
+    # pt_status pt_dp_workers_used(int32_t *out_workers, const pt_dp *dp)
+    "pt_dp_workers_used": (c_int32, [POINTER(c_int32), DpHandle]),
     # pt_status pt_dp_memory_bytes(size_t *out_bytes, const pt_dp *dp)
     "pt_dp_memory_bytes": (c_int32, [POINTER(c_size_t), DpHandle]),
     # powertrain/dpmodel.h
