@@ -15,6 +15,7 @@ pt_unit_tests = {
   'status': ['unit/test_status.c'],
   'dp': ['unit/test_dp.c'],
   'dp_modes': ['unit/test_dp_modes.c'],
+  'dp_callbacks': ['unit/test_dp_callbacks.c'],
   'vehicle': ['unit/test_vehicle.c'],
   'gearbox': ['unit/test_gearbox.c'],
   'clutch': ['unit/test_clutch.c'],

@@ -90,10 +90,12 @@ typedef int32_t (*pt_dp_model_fn)(double *x_next, double *cost, int32_t *infeasi
  * mechanical part depends on (stage, control) only, as a parallel hybrid's.
  * Three calls, each with indices, none with per-pair input copies:
  *
- * 1. stage (optional): once per stage before any other call of that stage
- *    (backward pass, boundary-line search, forward pass and every
- *    recomputed stage of the checkpoint mode), on the thread that called
- *    pt_dp_solve(), never while another callback of this solve runs.
+ * 1. stage (optional): whenever the solver moves to another stage, before
+ *    any other call there (once per stage of the backward pass, which
+ *    includes its boundary-line search; again per stage of the forward pass
+ *    but for stage 0, which follows the backward pass's stage 0; per
+ *    recomputed stage of the checkpoint mode; per pt_dp_policy() call), on
+ *    the thread that called the solve, never while another callback runs.
  *    `feasible[j]` comes in as 1 for every control j; set it to 0 for a
  *    control that is infeasible at every state of this stage: it is then
  *    never evaluated at this stage (the same result, less work). If the
@@ -341,6 +343,53 @@ PT_API pt_status pt_dp_mode_trajectory(int32_t *out_mode, size_t cap, size_t *ne
  * @since 0.1
  */
 PT_API pt_status pt_dp_boundary(double *out_low, double *out_high, size_t cap, size_t *needed, const pt_dp *dp);
+
+/**
+ * The boundary lines' costs-to-go in mode `mode` (stages+1 values each; 0
+ * at the final stage, +inf where the line is not reachable): the costs the
+ * interpolation uses between a line and the first node inside it. NULL
+ * outputs are skipped.
+ * @return as pt_dp_trajectory(); PT_E_RANGE for a mode out of range;
+ *         PT_E_STATE unless PT_DP_INFEASIBLE_HANDLING is PT_DP_BOUNDARY_LINE.
+ * @since 0.1
+ */
+PT_API pt_status pt_dp_boundary_cost(double *out_low, double *out_high, size_t cap, size_t *needed, const pt_dp *dp,
+                                     int32_t mode);
+
+/**
+ * The optimal policy of the last solve at stage k (0..stages-1), mode
+ * `mode` and any state x: the control minimising stage cost + mode move +
+ * cost-to-go of stage k+1 at the model's next state (the forward pass's
+ * rule), the mode it leads to and that minimum (*out_value, about the
+ * cost-to-go at (k, x)). Calls the model (stage call, then points or run
+ * calls for the one state) on the calling thread. Any output may be NULL.
+ * @return PT_OK; PT_E_INVALID_ARG for NULL dp; PT_E_STATE before a solve or
+ *         while solving; PT_E_RANGE for stage or mode out of range or x not
+ *         finite; PT_E_LIMIT when the row of stage k+1 was not kept
+ *         (checkpoints, as pt_dp_cost_to_go()); PT_E_INFEASIBLE (control
+ *         -1) when no control at x reaches a state of finite cost-to-go;
+ *         PT_E_CANCELLED if the model cancels.
+ * @since 0.1
+ */
+PT_API pt_status pt_dp_policy(int32_t *out_control, int32_t *out_mode, double *out_value, pt_dp *dp, int32_t stage,
+                              int32_t mode, double x);
+
+/**
+ * A forward pass of the last solve's policy from another initial state x0
+ * and mode mode0 at stage 0 (the solve's own trajectory is kept): states
+ * and modes (stages+1 values), controls and stage costs (stages values)
+ * into caller arrays of capacity `cap` (any may be NULL), the total cost
+ * to *out_cost (may be NULL). Calls the model as the solve's forward pass
+ * does; under checkpoints it recomputes the rows it needs.
+ * @return PT_OK; PT_E_STATE before a solve or while solving; PT_E_RANGE
+ *         for a mode out of range or x0 outside the state bounds;
+ *         PT_E_INFEASIBLE when the final window cannot be reached from x0
+ *         (the message gives the reachable states); PT_E_BUFFER_TOO_SMALL
+ *         with *needed = stages+1; PT_E_CANCELLED; PT_E_NOMEM.
+ * @since 0.1
+ */
+PT_API pt_status pt_dp_forward_from(double *out_state, int32_t *out_control, double *out_stage_cost, int32_t *out_mode,
+                                    size_t cap, size_t *needed, double *out_cost, pt_dp *dp, double x0, int32_t mode0);
 
 /**
  * Where feasibility was lost in the last failed solve: the last stage

@@ -1310,7 +1310,6 @@ static bool row_resident(const pt_dp *dp, int32_t s)
 
 static pt_status allocate(pt_dp *dp)
 {
-    free_solution(dp);
     size_t S = (size_t)dp->stages + 1, nx = (size_t)dp->n_x, nu = (size_t)dp->n_u, nd = (size_t)dp->n_d;
     if (nx * nd > ((size_t)1 << 40) / S || nx * nu > ((size_t)1 << 34))
         return pt_error(PT_E_LIMIT, "dp: %zu stages x %zu states x %zu controls is too large", S, nx, nu);
@@ -1331,6 +1330,13 @@ static pt_status allocate(pt_dp *dp)
         rows = (size_t)(dp->stages / ck) + 1 + (dp->stages % ck != 0);
         seg_rows = (size_t)ck;
     }
+    /* the storage of the last solve serves again if the sizes are the same */
+    const size_t key[6] = {S, nx, nd, rows, seg_rows, (size_t)dp->ck};
+    if (dp->J && memcmp(key, dp->key, sizeof key) == 0) {
+        dp->bytes = fixed + (rows + seg_rows) * row;
+        return PT_OK;
+    }
+    free_solution(dp);
     if (limit > 0 && (double)(fixed + (rows + seg_rows) * row) > limit) {
         char a[32];
         dp->ck = 0;
@@ -1369,6 +1375,8 @@ static pt_status allocate(pt_dp *dp)
         dp->Jrow[k] = is_checkpoint(dp, (int32_t)k) ? dp->J + (c++) * nd * nx
                                                      : dp->seg + (k % (size_t)dp->ck) * nd * nx;
     dp->bytes = fixed + (rows + seg_rows) * row;
+    memcpy(dp->key, key, sizeof key);
+    ++dp->allocs;
     return PT_OK;
 }
 
@@ -1471,49 +1479,81 @@ static pt_status recompute_segment(pt_dp *dp, pt_pool *pool, double *nodes, int3
     return PT_OK;
 }
 
-static pt_status forward(pt_dp *dp, int32_t d, pt_pool *pool, double *nodes)
+/* The policy at stage k, mode d, state x: the control minimising stage
+ * cost + move cost + cost-to-go of stage k+1 (Bellman's minimum, with the
+ * real model: a one-step look-ahead). out->j -1 when no control is
+ * feasible; else its value, next state, next mode and stage cost (with the
+ * move). False if the model cancels. */
+typedef struct dp_step {
+    int32_t j, e;
+    double value, x_next, cost;
+} dp_step;
+
+static bool policy_step(pt_dp *dp, int32_t k, int32_t d, double x, dp_step *out)
 {
-    double x = dp->x0, total = 0.0;
+    const size_t off = spare_row(dp);
+    int32_t m;
+    const int32_t *idx;
+    if (!eval_row(dp, k, x, &m, &idx)) return false;
+    const double *bxn = dp->bxn + off, *bc = dp->bc + off;
+    const int32_t *binf = dp->binf + off;
+    double best = HUGE_VAL, move = 0.0;
+    int32_t ab = -1, e_best = 0;
+    for (int32_t a = 0; a < m; ++a) {
+        if (binf[a]) continue;
+        int32_t j = idx ? idx[a] : a, e = mode_of(dp, k, j);
+        double t = move_cost(dp, d, e), c = bc[a] + t + ctg(dp, k + 1, e, bxn[a]);
+        if (c < best) {
+            best = c;
+            ab = a;
+            e_best = e;
+            move = t;
+        }
+    }
+    out->j = ab < 0 || best == HUGE_VAL ? -1 : (idx ? idx[ab] : ab);
+    if (out->j >= 0) {
+        out->e = e_best;
+        out->value = best;
+        out->x_next = bxn[ab];
+        out->cost = bc[ab] + move;
+    }
+    return true;
+}
+
+/* The forward pass from (x, d) at stage 0 into xs, us, cs, ds (stages+1
+ * each; the last control -1, its cost 0), its total cost to *total. */
+static pt_status forward_from(pt_dp *dp, double x, int32_t d, pt_pool *pool, double *nodes, double *xs, int32_t *us,
+                              double *cs, int32_t *ds, double *total)
+{
+    double sum = 0.0;
     for (int32_t k = 0; k < dp->stages; ++k) {
         if (!row_resident(dp, k + 1)) {
             pt_status s = recompute_segment(dp, pool, nodes, (k + 1) / dp->ck);
             if (s != PT_OK) return s;
         }
-        dp->traj_x[k] = x;
-        dp->traj_d[k] = d;
-        const size_t off = spare_row(dp);
-        int32_t m;
-        const int32_t *idx;
-        if (!eval_row(dp, k, x, &m, &idx)) return pt_error(PT_E_CANCELLED, "dp: cancelled by the model at stage %d", k);
-        const double *bxn = dp->bxn + off, *bc = dp->bc + off;
-        const int32_t *binf = dp->binf + off;
-        double best = HUGE_VAL, move = 0.0;
-        int32_t ab = -1, e_best = 0;
-        for (int32_t a = 0; a < m; ++a) {
-            if (binf[a]) continue;
-            int32_t j = idx ? idx[a] : a, e = mode_of(dp, k, j);
-            double t = move_cost(dp, d, e), c = bc[a] + t + ctg(dp, k + 1, e, bxn[a]);
-            if (c < best) {
-                best = c;
-                ab = a;
-                e_best = e;
-                move = t;
-            }
-        }
-        if (ab < 0 || best == HUGE_VAL)
+        xs[k] = x;
+        ds[k] = d;
+        dp_step st;
+        if (!policy_step(dp, k, d, x, &st)) return pt_error(PT_E_CANCELLED, "dp: cancelled by the model at stage %d", k);
+        if (st.j < 0)
             return pt_error(PT_E_INTERNAL, "dp: forward pass found no feasible control at stage %d, x = %.17g", k, x);
-        dp->traj_u[k] = idx ? idx[ab] : ab;
-        dp->traj_c[k] = bc[ab] + move;
-        total += dp->traj_c[k];
-        x = bxn[ab];
-        d = e_best;
+        us[k] = st.j;
+        cs[k] = st.cost;
+        sum += st.cost;
+        x = st.x_next;
+        d = st.e;
     }
-    dp->traj_x[dp->stages] = x;
-    dp->traj_d[dp->stages] = d;
-    dp->traj_u[dp->stages] = -1;
-    dp->traj_c[dp->stages] = 0.0;
-    dp->cost = total;
+    xs[dp->stages] = x;
+    ds[dp->stages] = d;
+    us[dp->stages] = -1;
+    cs[dp->stages] = 0.0;
+    *total = sum;
     return PT_OK;
+}
+
+static pt_status forward(pt_dp *dp, int32_t d, pt_pool *pool, double *nodes)
+{
+    return forward_from(dp, dp->x0, d, pool, nodes, dp->traj_x, dp->traj_u, dp->traj_c, dp->traj_d, &dp->cost);
 }
 
 int pt_dp_workers_(const pt_dp *dp)
@@ -1728,3 +1768,115 @@ pt_status pt_dp_workers_used(int32_t *out_workers, const pt_dp *dp)
     *out_workers = dp->workers_used;
     return PT_OK;
 }
+
+pt_status pt_dp_boundary_cost(double *out_low, double *out_high, size_t cap, size_t *needed, const pt_dp *dp,
+                              int32_t mode)
+{
+    pt_status s = need_solved(dp, "pt_dp_boundary_cost");
+    if (s == PT_OK) s = check_cap(cap, needed, dp);
+    if (s != PT_OK) return s;
+    if (dp->handling != PT_DP_BOUNDARY_LINE)
+        return pt_error(PT_E_STATE, "pt_dp_boundary_cost: the lines are computed under PT_DP_BOUNDARY_LINE only");
+    if (mode < 0 || mode >= dp->n_d)
+        return pt_error(PT_E_RANGE, "pt_dp_boundary_cost: mode %d outside [0, %d]", mode, dp->n_d - 1);
+    for (int32_t k = 0; k <= dp->stages; ++k) {
+        if (out_low) out_low[k] = dp->J_lo[line_at(dp, k, mode)];
+        if (out_high) out_high[k] = dp->J_hi[line_at(dp, k, mode)];
+    }
+    return PT_OK;
+}
+
+/* The checks of pt_dp_policy and pt_dp_forward_from with the handle taken. */
+static pt_status query_model(const pt_dp *dp, const char *fn, int32_t mode, double x)
+{
+    if (!dp->solved) return pt_error(PT_E_STATE, "%s: no successful solve yet", fn);
+    if (mode < 0 || mode >= dp->n_d) return pt_error(PT_E_RANGE, "%s: mode %d outside [0, %d]", fn, mode, dp->n_d - 1);
+    if (!isfinite(x)) return pt_error(PT_E_RANGE, "%s: x is not finite", fn);
+    return PT_OK;
+}
+
+static pt_status dp_policy_(int32_t *out_control, int32_t *out_mode, double *out_value, pt_dp *dp, int32_t stage,
+                            int32_t mode, double x)
+{
+    pt_status s = query_model(dp, "pt_dp_policy", mode, x);
+    if (s != PT_OK) return s;
+    if (stage < 0 || stage >= dp->stages)
+        return pt_error(PT_E_RANGE, "pt_dp_policy: stage %d outside [0, %d]", stage, dp->stages - 1);
+    if (!row_resident(dp, stage + 1)) return not_kept(dp, "pt_dp_policy", stage + 1);
+    dp_step st;
+    dp->plan_k = -1; /* the stage call comes first */
+    if (!policy_step(dp, stage, mode, x, &st))
+        return pt_error(PT_E_CANCELLED, "pt_dp_policy: cancelled by the model at stage %d", stage);
+    if (out_control) *out_control = st.j;
+    if (st.j < 0)
+        return pt_error(PT_E_INFEASIBLE, "pt_dp_policy: no control at stage %d, x = %.17g reaches a feasible state", stage,
+                        x);
+    if (out_mode) *out_mode = st.e;
+    if (out_value) *out_value = st.value;
+    return PT_OK;
+}
+
+pt_status pt_dp_policy(int32_t *out_control, int32_t *out_mode, double *out_value, pt_dp *dp, int32_t stage,
+                       int32_t mode, double x)
+{
+    if (!dp) return pt_error(PT_E_INVALID_ARG, "pt_dp_policy: dp is NULL");
+    if (out_control) *out_control = -1;
+    if (!pt_busy_take(&dp->busy)) return pt_busy_error("pt_dp_policy");
+    return pt_busy_give(&dp->busy, dp_policy_(out_control, out_mode, out_value, dp, stage, mode, x));
+}
+
+static pt_status dp_forward_from_(double *out_state, int32_t *out_control, double *out_stage_cost, int32_t *out_mode,
+                                  size_t cap, size_t *needed, double *out_cost, pt_dp *dp, double x0, int32_t mode0)
+{
+    pt_status s = query_model(dp, "pt_dp_forward_from", mode0, x0);
+    if (s == PT_OK) s = check_cap(cap, needed, dp);
+    if (s != PT_OK) return s;
+    if (!(x0 >= dp->x_min && x0 <= dp->x_max))
+        return pt_error(PT_E_RANGE, "pt_dp_forward_from: x0 = %.6g is outside the state bounds [%.6g, %.6g]", x0,
+                        dp->x_min, dp->x_max);
+    if (!(ctg(dp, 0, mode0, x0) < (dp->handling == PT_DP_PENALTY ? dp->penalty : HUGE_VAL))) {
+        bool lines = dp->handling == PT_DP_BOUNDARY_LINE;
+        return pt_error(PT_E_INFEASIBLE,
+                        "pt_dp_forward_from: from x0 = %.6g the final window cannot be reached (reachable initial "
+                        "states: [%.6g, %.6g])",
+                        x0, lines ? dp->b_lo[0] : dp->x_min, lines ? dp->b_hi[0] : dp->x_max);
+    }
+    size_t S = (size_t)dp->stages + 1;
+    double *xs = malloc(S * sizeof *xs), *cs = malloc(S * sizeof *cs), *nodes = malloc((size_t)dp->n_x * sizeof *nodes);
+    int32_t *us = malloc(S * sizeof *us), *ds = malloc(S * sizeof *ds);
+    pt_pool *pool = NULL;
+    s = xs && cs && nodes && us && ds ? pt_pool_new(&pool, 1) : pt_error(PT_E_NOMEM, "pt_dp_forward_from: out of memory");
+    double total = 0.0;
+    if (s == PT_OK) {
+        for (int32_t i = 0; i < dp->n_x; ++i) nodes[i] = dp->x_min + i * dp->dx;
+        dp->plan_k = -1;
+        s = forward_from(dp, x0, mode0, pool, nodes, xs, us, cs, ds, &total);
+    }
+    if (s == PT_OK) {
+        if (out_state) memcpy(out_state, xs, S * sizeof *xs);
+        if (out_control) memcpy(out_control, us, (S - 1) * sizeof *us);
+        if (out_stage_cost) memcpy(out_stage_cost, cs, (S - 1) * sizeof *cs);
+        if (out_mode) memcpy(out_mode, ds, S * sizeof *ds);
+        if (out_cost) *out_cost = total;
+    }
+    pt_pool_free(pool);
+    free(xs);
+    free(cs);
+    free(nodes);
+    free(us);
+    free(ds);
+    return s;
+}
+
+pt_status pt_dp_forward_from(double *out_state, int32_t *out_control, double *out_stage_cost, int32_t *out_mode,
+                             size_t cap, size_t *needed, double *out_cost, pt_dp *dp, double x0, int32_t mode0)
+{
+    if (!dp) return pt_error(PT_E_INVALID_ARG, "pt_dp_forward_from: dp is NULL");
+    if (!pt_busy_take(&dp->busy)) return pt_busy_error("pt_dp_forward_from");
+    return pt_busy_give(&dp->busy, dp_forward_from_(out_state, out_control, out_stage_cost, out_mode, cap, needed,
+                                                    out_cost, dp, x0, mode0));
+}
+
+void pt_dp_force_scalar_(pt_dp *dp, bool scalar) { dp->scalar = scalar; }
+
+size_t pt_dp_allocations_(const pt_dp *dp) { return dp->allocs; }

@@ -48,4 +48,11 @@ double pt_dp_node_(const pt_dp *dp, int32_t i);
 /* The number of worker threads a solve would use (for reports). */
 int pt_dp_workers_(const pt_dp *dp);
 
+/* Tests: the scalar kernels only (the AVX2 ones' twins, the same bits). */
+void pt_dp_force_scalar_(pt_dp *dp, bool scalar);
+
+/* Tests: how many times the per-solve storage was allocated (solves of the
+ * same sizes reuse it). */
+size_t pt_dp_allocations_(const pt_dp *dp);
+
 #endif

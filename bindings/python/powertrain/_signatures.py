@@ -296,6 +296,12 @@ FUNCTIONS = {
     "pt_dp_mode_trajectory": (c_int32, [POINTER(c_int32), c_size_t, POINTER(c_size_t), DpHandle]),
     # pt_status pt_dp_boundary(double *out_low, double *out_high, size_t cap, size_t *needed, const pt_dp *dp)
     "pt_dp_boundary": (c_int32, [POINTER(c_double), POINTER(c_double), c_size_t, POINTER(c_size_t), DpHandle]),
+    # pt_status pt_dp_boundary_cost(double *out_low, double *out_high, size_t cap, size_t *needed, const pt_dp *dp, int32_t mode)
+    "pt_dp_boundary_cost": (c_int32, [POINTER(c_double), POINTER(c_double), c_size_t, POINTER(c_size_t), DpHandle, c_int32]),
+    # pt_status pt_dp_policy(int32_t *out_control, int32_t *out_mode, double *out_value, pt_dp *dp, int32_t stage, int32_t mode, double x)
+    "pt_dp_policy": (c_int32, [POINTER(c_int32), POINTER(c_int32), POINTER(c_double), DpHandle, c_int32, c_int32, c_double]),
+    # pt_status pt_dp_forward_from(double *out_state, int32_t *out_control, double *out_stage_cost, int32_t *out_mode, size_t cap, size_t *needed, double *out_cost, pt_dp *dp, double x0, int32_t mode0)
+    "pt_dp_forward_from": (c_int32, [POINTER(c_double), POINTER(c_int32), POINTER(c_double), POINTER(c_int32), c_size_t, POINTER(c_size_t), POINTER(c_double), DpHandle, c_double, c_int32]),
     # pt_status pt_dp_infeasibility(int32_t *out_stage, int32_t *out_reason, const pt_dp *dp)
     "pt_dp_infeasibility": (c_int32, [POINTER(c_int32), POINTER(c_int32), DpHandle]),
     # pt_status pt_dp_workers_used(int32_t *out_workers, const pt_dp *dp)
