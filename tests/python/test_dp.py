@@ -4,6 +4,7 @@ import math
 import unittest
 
 import powertrain
+from powertrain._arrays import HAVE_NUMPY
 
 DX = 0.05
 CONTROLS = [[-2 * DX], [-DX], [0.0], [DX], [2 * DX]]
@@ -80,6 +81,79 @@ class TestDP(unittest.TestCase):
         dp = powertrain.DP(3, CONTROLS)
         with self.assertRaises(ZeroDivisionError):
             dp.solve(bad)
+
+    def test_arrays_passed(self):
+        # zero-copy read-only numpy views with numpy, memoryviews without
+        seen = []
+
+        def probe(stage, xs, us):
+            seen.append((type(xs), len(xs), len(us)))
+            if HAVE_NUMPY:
+                import numpy as np
+                self.assertIsInstance(xs, np.ndarray)
+                self.assertIsNotNone(xs.base)  # a view, not a copy
+                self.assertFalse(xs.flags.writeable)
+                self.assertEqual(us.shape, (len(xs), 1))
+                col = us[:, 0]
+            else:
+                self.assertIsInstance(xs, memoryview)
+                self.assertEqual(xs.format, "d")
+                self.assertIsInstance(us, powertrain.dp.ControlView)
+                col = us.column(0)
+                self.assertEqual(us[0], (col[0],))
+            return model(stage, xs, [[v] for v in col])
+        with powertrain.DP(4, CONTROLS) as dp:
+            dp.set(state_points=21, state_initial=0.2, final_min=0.6, final_max=0.7)
+            r = dp.solve(probe)
+            ref = dp.solve(model)
+            self.assertEqual(r["cost"], ref["cost"])
+        # the backward pass's first call: every node and control, then one state at a time
+        self.assertEqual(seen[0][1:], (21 * 5, 21 * 5))
+        self.assertIn(5, [s[1] for s in seen])
+
+    def test_wrong_returns(self):
+        n = 21 * 5  # the first call: stage 3, every node and control
+
+        def short(stage, xs, us):
+            xn, c, inf = model(stage, xs, us)
+            return xn, c[:-1], inf
+        cases = [(short, ValueError, "DP model at stage 3: cost has %d values, expected %d (one per (state, control) "
+                  "pair)" % (n - 1, n)),
+                 (lambda k, x, u: None, TypeError, "DP model at stage 3: expected (x_next, cost, infeasible), each of "
+                  "%d values, got NoneType" % n),
+                 (lambda k, x, u: (model(k, x, u)[0], 7.0, [0] * len(x)), TypeError,
+                  "DP model at stage 3: cost must be a sequence of %d numbers (one per (state, control) pair), got "
+                  "float" % n),
+                 (lambda k, x, u: (["a"] * len(x), [0.0] * len(x), [0] * len(x)), TypeError,
+                  "DP model at stage 3: x_next must hold %d numbers" % n)]
+        for fn, exc, msg in cases:
+            with powertrain.DP(4, CONTROLS) as dp:
+                dp.set(state_points=21, state_initial=0.2, final_min=0.6, final_max=0.7)
+                with self.assertRaises(exc) as cm:
+                    dp.solve(fn)
+                self.assertTrue(str(cm.exception).startswith(msg), str(cm.exception))
+
+    def test_policy_forward_boundary(self):
+        n = 4
+        with powertrain.DP(n, CONTROLS) as dp:
+            dp.set(state_points=21, state_initial=0.2, final_min=0.6, final_max=0.7)
+            r = dp.solve(model)
+            j, e, v = dp.policy(0, 0.2)
+            self.assertEqual(j, r["control"][0])
+            self.assertEqual(e, 0)
+            self.assertAlmostEqual(v, r["backward_cost"], places=12)  # 0.2 is a node
+            f = dp.forward_from(0.3)
+            self.assertEqual(len(f["state"]), n + 1)
+            self.assertTrue(0.6 - 1e-12 <= f["state"][-1] <= 0.7 + 1e-12)
+            self.assertAlmostEqual(f["cost"], dp.cost_to_go(0, 0.3), places=12)  # grid-aligned: exact
+            self.assertEqual(dp.result()["cost"], r["cost"])  # the solve's own trajectory is kept
+            b = dp.boundary()
+            self.assertEqual(b["low_cost"][n], 0.0)
+            self.assertAlmostEqual(b["low"][0], 0.2, places=9)  # 4 steps of at most 0.1 up to 0.6
+            self.assertAlmostEqual(b["low_cost"][0], dp.cost_to_go(0, b["low"][0]), places=12)
+            self.assertEqual(dp.workers_used(), 1)
+            with self.assertRaises(powertrain.InfeasibleError):
+                dp.forward_from(0.1)
 
     def test_bad_param(self):
         dp = powertrain.DP(3, CONTROLS)
