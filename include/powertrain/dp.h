@@ -119,11 +119,10 @@ typedef int32_t (*pt_dp_model_fn)(double *x_next, double *cost, int32_t *infeasi
  *    threads at once, on disjoint nodes.
  *
  * 3. points (optional): n pairs (x[i], control[i]) with the controls
- *    ascending (runs of equal control), for the boundary-line search (two
- *    states, the low and the high line's, times the feasible controls per
- *    step) and the forward pass (one state times the feasible controls);
- *    outputs as run. On the solving thread only. Without it the solver
- *    calls run once per control with node0 == -1.
+ *    ascending, for the boundary-line search (per step of its root search)
+ *    and the forward pass (per stage): one state times the stage's
+ *    feasible controls; outputs as run. On the solving thread only.
+ *    Without it the solver calls run once per control with node0 == -1.
  *
  * Worked example (the parallel hybrid of tests/benchmarks/bench_dp.c): the
  * stage call sets feasible[j] from the torque limits at that stage's speed
