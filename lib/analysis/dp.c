@@ -950,21 +950,25 @@ __attribute__((target("avx2"))) static int32_t stage_nodes_avx2(const pt_dp *dp,
 #endif
 
 /* The values of stage k+1's cost-to-go the minimum needs (dp_ctg), and
- * whether it is finite at every node i_lo..i_hi inside the lines. */
+ * whether it is finite at every node of the inline case's range: i_lo..i_hi
+ * inside the lines; without lines the whole grid, where ctg_slow() gives
+ * the same a + t (b - a) for p in [0, n_x - 1) between finite nodes (its
+ * index clamps change nothing there), and outside the bounds the slow path
+ * keeps the penalty or +inf (x_lo, x_hi infinite: never skipped). */
 static dp_ctg stage_ctg(const pt_dp *dp, int32_t k, bool *finite)
 {
     const bool lines = dp->handling == PT_DP_BOUNDARY_LINE;
     const double eps = 1e-9 * dp->dx;
+    const int32_t i_lo = lines ? dp->i_lo[k + 1] : 0, i_hi = lines ? dp->i_hi[k + 1] : dp->n_x - 1;
     const dp_ctg g = {J_row(dp, k + 1, 0),
                       dp->x_min,
                       dp->inv_dx,
-                      lines ? dp->i_lo[k + 1] : 1.0,
-                      lines ? dp->i_hi[k + 1] : 0.0,
+                      i_lo,
+                      i_hi,
                       lines ? dp->b_lo[k + 1] - eps : -HUGE_VAL,
                       lines ? dp->b_hi[k + 1] + eps : HUGE_VAL};
     *finite = true;
-    if (lines)
-        for (int32_t i = dp->i_lo[k + 1]; i <= dp->i_hi[k + 1]; ++i) *finite = *finite && g.J[i] < HUGE_VAL;
+    for (int32_t i = i_lo; i <= i_hi; ++i) *finite = *finite && g.J[i] < HUGE_VAL;
     return g;
 }
 

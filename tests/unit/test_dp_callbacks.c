@@ -271,7 +271,7 @@ static void test_bit_identity(void)
     outcome *ref = malloc(sizeof *ref), *o = malloc(sizeof *o);
     for (int g = 0; g < 2; ++g)
         for (int state_cost = 0; state_cost <= 1; ++state_cost)
-            for (int modes = 0; modes <= 1; ++modes) {
+            for (int modes = 0; modes <= 2; ++modes) { /* 2: no modes, DPM's penalty */
                 rec r; /* read by the model on every thread, written by none */
                 rec_init(&r, grids[g]);
                 r.state_cost = state_cost;
@@ -280,7 +280,11 @@ static void test_bit_identity(void)
                 for (int route = 0; route <= 2; ++route)
                     for (int threads = 1; threads <= 2; ++threads)
                         for (int scalar = 0; scalar <= 1; ++scalar) {
-                            pt_dp *dp = problem(route, &r, grids[g], threads, modes);
+                            pt_dp *dp = problem(route, &r, grids[g], threads, modes == 1);
+                            if (modes == 2) {
+                                CHECK_OK(pt_dp_set_param(dp, PT_DP_INFEASIBLE_HANDLING, PT_DP_PENALTY));
+                                CHECK_OK(pt_dp_set_param(dp, PT_DP_PENALTY_COST, 50.0));
+                            }
                             pt_dp_force_scalar_(dp, scalar);
                             CHECK_OK(pt_dp_solve(dp));
                             collect(route + threads + scalar == 1 ? ref : o, dp);

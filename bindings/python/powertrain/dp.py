@@ -163,7 +163,12 @@ class DP(_Handle):
         dims = self.dims
         guard = CallbackGuard()
 
-        def c_model(x_next, cost, infeasible, stage, x, u, n, _ud):
+        # The solver calls the model on the same few buffers (one per stage
+        # and worker, one for single states): their views are made once per
+        # (addresses, n) and kept for this solve.
+        views = {}
+
+        def make_views(x_next, cost, infeasible, x, u, n):
             xs = _view(x, n, ctypes.c_double, "d")
             uv = _view(u, dims * n, ctypes.c_double, "d")
             if _np is not None:
@@ -171,13 +176,21 @@ class DP(_Handle):
                 xs.flags.writeable = us.flags.writeable = False
             else:
                 us = ControlView([uv[c * n:(c + 1) * n] for c in range(dims)], n)
-            out = model(stage, xs, us)
+            return (xs, us, _view(x_next, n, ctypes.c_double, "d"), _view(cost, n, ctypes.c_double, "d"),
+                    _view(infeasible, n, ctypes.c_int32, "i"))
+
+        def c_model(x_next, cost, infeasible, stage, x, u, n, _ud):
+            key = (ctypes.addressof(x_next.contents), ctypes.addressof(x.contents), n)
+            v = views.get(key)
+            if v is None:
+                v = views[key] = make_views(x_next, cost, infeasible, x, u, n)
+            out = model(stage, v[0], v[1])
             if not isinstance(out, (tuple, list)) or len(out) != 3:
                 raise TypeError("DP model at stage %d: expected (x_next, cost, infeasible), each of %d values, got %s"
                                 % (stage, n, type(out).__name__))
-            _put(_view(x_next, n, ctypes.c_double, "d"), out[0], stage, "x_next", n, "d")
-            _put(_view(cost, n, ctypes.c_double, "d"), out[1], stage, "cost", n, "d")
-            _put(_view(infeasible, n, ctypes.c_int32, "i"), out[2], stage, "infeasible", n, "i")
+            _put(v[2], out[0], stage, "x_next", n, "d")
+            _put(v[3], out[1], stage, "cost", n, "d")
+            _put(v[4], out[2], stage, "infeasible", n, "i")
             return 0
 
         cb = DP_MODEL_FN(guard.wrap(c_model))
