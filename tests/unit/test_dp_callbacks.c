@@ -18,7 +18,7 @@
  * Sciarretta eq. 4.37) and the rest on an engine of Willans fuel
  * (P_e / 0.35 + 800 W) / 42.7 kJ/g per 1 s step. An engine power above
  * 25 kW, or u < 0 while braking, is infeasible at every state of the stage;
- * a current above 120 A at the state's own pair. */
+ * a current above 60 A at the state's own pair. */
 enum { N = 120, NU = 9 };
 static double demand[N], ctl[NU];
 static int32_t g_stages = N; /* stages of problem(): the first of the N demands */
@@ -34,15 +34,18 @@ static double fuel_of(int32_t k, int32_t j)
     double pe = demand[k] - ctl[j] * demand[k];
     return pe > 0 ? (pe / 0.35 + 800.0) / 42.7e3 : 0.0;
 }
-/* next state of control j from x, 0 or the code (1: current, 2: stage) */
+/* next state of control j from x, 0 or the code (1: current, 2: stage);
+ * an infeasible pair gets a decoy next state x (the solver must not read
+ * it, dp.h) */
 static int32_t step(double *xn, int32_t k, int32_t j, double x)
 {
+    *xn = x;
     if (!stage_ok(k, j)) return 2;
     double voc = 250.0 + 40.0 * x, r = 0.2, p = pb_of(k, j);
     double disc = voc * voc - 4.0 * r * p;
     if (disc < 0) return 1;
     double cur = (voc - sqrt(disc)) / (2.0 * r);
-    if (fabs(cur) > 120.0) return 1;
+    if (fabs(cur) > 60.0) return 1;
     *xn = x - cur / 7200.0;
     return 0;
 }
@@ -302,6 +305,69 @@ static void test_bit_identity(void)
     free(o);
 }
 
+/* An independent check of the solver's own part: a plain DP written here
+ * (DPM's penalty method: the penalty outside the window and the bounds,
+ * every node capped at it, the cost-to-go linear between nodes) on the same
+ * model must give the library's backward cost under PT_DP_PENALTY to the
+ * last bit, through both interfaces, both kernels and at 61 and 1001 nodes. */
+static double plain_interp(const double *J, int32_t nx, double dx, double pen, double x)
+{
+    const double x_min = 0.3, x_max = 0.8, eps = 1e-9 * dx;
+    if (!(x >= x_min - eps && x <= x_max + eps)) return pen;
+    double p = (x - x_min) * (1.0 / dx);
+    int32_t i = (int32_t)p;
+    i = i < 0 ? 0 : (i > nx - 2 ? nx - 2 : i);
+    double t = p - i;
+    return J[i] + t * (J[i + 1] - J[i]);
+}
+
+static void test_against_plain_dp(void)
+{
+    const double pen = 50.0;
+    for (int g = 0; g < 2; ++g) {
+        const int32_t nx = g ? 1001 : 61;
+        const double dx = (0.8 - 0.3) / (nx - 1);
+        double *J = malloc((size_t)nx * sizeof *J), *Jn = malloc((size_t)nx * sizeof *Jn);
+        for (int32_t i = 0; i < nx; ++i) {
+            double x = 0.3 + i * dx;
+            Jn[i] = x >= 0.55 - 1e-9 * dx && x <= 0.56 + 1e-9 * dx ? 0.0 : pen;
+        }
+        for (int32_t k = N - 1; k >= 0; --k) {
+            for (int32_t i = 0; i < nx; ++i) {
+                double best = HUGE_VAL, xn;
+                for (int32_t j = 0; j < NU; ++j) {
+                    if (step(&xn, k, j, 0.3 + i * dx) != 0) continue;
+                    double c = fuel_of(k, j) + plain_interp(Jn, nx, dx, pen, xn);
+                    best = c < best ? c : best;
+                }
+                J[i] = best < pen ? best : pen;
+            }
+            memcpy(Jn, J, (size_t)nx * sizeof *J);
+        }
+        const double want = plain_interp(Jn, nx, dx, pen, 0.55);
+        CHECK(want < pen);
+        for (int route = 0; route <= 2; ++route)
+            for (int scalar = 0; scalar <= 1; ++scalar) {
+                rec r;
+                rec_init(&r, nx);
+                r.record = 0;
+                r.prune = 1;
+                pt_dp *dp = problem(route, &r, nx, 1, 0);
+                CHECK_OK(pt_dp_set_param(dp, PT_DP_INFEASIBLE_HANDLING, PT_DP_PENALTY));
+                CHECK_OK(pt_dp_set_param(dp, PT_DP_PENALTY_COST, pen));
+                pt_dp_force_scalar_(dp, scalar);
+                CHECK_OK(pt_dp_solve(dp));
+                double back;
+                CHECK_OK(pt_dp_optimal_cost(NULL, &back, dp));
+                CHECK(back == want);
+                pt_dp_free(dp);
+                free(r.seen);
+            }
+        free(J);
+        free(Jn);
+    }
+}
+
 /* The policy at the trajectory's states is the trajectory's control; its
  * value at x_0 is the backward cost to the interpolation's accuracy; the
  * forward pass from another state is the trajectory of a solve from that
@@ -463,6 +529,7 @@ int main(void)
     setup();
     test_layout_and_pruning();
     test_bit_identity();
+    test_against_plain_dp();
     test_policy_and_forward();
     test_policy_at_nodes();
     test_boundary_cost();
