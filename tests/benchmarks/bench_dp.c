@@ -19,7 +19,7 @@
  * used are printed.
  *
  *   bench_dp [REPS]                       all cases
- *   bench_dp --one ROUTE NX THREADS REPS  one case (callgrind): ROUTE ref|fast|pair */
+ *   bench_dp --one ROUTE NX THREADS REPS  one case (callgrind): ROUTE ref|fast|pen|pair */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -274,7 +274,10 @@ int main(int argc, char **argv)
         return 1;
     }
     if (argc == 6 && strcmp(argv[1], "--one") == 0) {
-        int q = strcmp(argv[2], "ref") == 0 ? REF : strcmp(argv[2], "pair") == 0 ? PAIR : FAST;
+        int q = strcmp(argv[2], "ref") == 0    ? REF
+                : strcmp(argv[2], "pair") == 0 ? PAIR
+                : strcmp(argv[2], "pen") == 0  ? FAST_PEN
+                                               : FAST;
         runner r;
         runner_init(&r, atoi(argv[3]), atoi(argv[4]));
         for (int i = 0; i < atoi(argv[5]); ++i) run_once(&r, q);
