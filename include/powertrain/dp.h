@@ -30,8 +30,9 @@
  * look-ahead with the real model), so the trajectory is the model's own, and
  * the difference between its cost and the backward value at x_0 is reported.
  *
- * Use: pt_dp_new(), set parameters and controls, pt_dp_set_model(),
- * pt_dp_solve(), then read results. A pt_dp is used by one thread at a time.
+ * Use: pt_dp_new(), set parameters and controls, pt_dp_set_model() (or
+ * the faster pt_dp_set_callbacks(); docs/dp.md), pt_dp_solve(), then read
+ * results (and pt_dp_policy(), pt_dp_forward_from()). A pt_dp is used by one thread at a time.
  *
  * Callbacks (the model, the progress): while pt_dp_solve() runs, every call
  * that would change the handle or read its results (pt_dp_set_*(),

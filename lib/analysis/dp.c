@@ -1312,6 +1312,13 @@ static bool row_resident(const pt_dp *dp, int32_t s)
     return is_checkpoint(dp, s) || s / dp->ck == dp->seg_valid;
 }
 
+/* The handle with its controls (u, uj) and the stage plan's arrays. */
+static size_t handle_bytes(const pt_dp *dp)
+{
+    size_t nu = (size_t)dp->n_u;
+    return sizeof *dp + 2 * nu * (size_t)dp->n_c * sizeof(double) + nu * (2 * sizeof(double) + 2 * sizeof(int32_t));
+}
+
 static pt_status allocate(pt_dp *dp)
 {
     size_t S = (size_t)dp->stages + 1, nx = (size_t)dp->n_x, nu = (size_t)dp->n_u, nd = (size_t)dp->n_d;
@@ -1320,7 +1327,7 @@ static pt_status allocate(pt_dp *dp)
     dp->buf_pairs = (nx + 1) * nu;
     const size_t row = nd * nx * sizeof(double);
     size_t modes = nd > 1 ? nd * nd * sizeof(double) + (dp->cmode_stride ? S - 1 : 1) * nu * sizeof(int32_t) : 0;
-    size_t fixed = sizeof *dp + nu * (size_t)dp->n_c * sizeof(double) + modes + S * sizeof(double *) +
+    size_t fixed = handle_bytes(dp) + modes + S * sizeof(double *) +
                    S * (2 * sizeof(double) + 2 * nd * sizeof(double) + 2 * sizeof(int32_t)) +
                    3 * nx * sizeof(double) + dp->buf_pairs * ((3 + (size_t)dp->n_c) * sizeof(double) + sizeof(int32_t)) +
                    S * (2 * sizeof(double) + 2 * sizeof(int32_t));
@@ -1576,7 +1583,10 @@ int pt_dp_workers_(const pt_dp *dp)
 void pt_dp_set_fast_model_(pt_dp *dp, const pt_dp_fast_model *m)
 {
     dp->has_fast = m != NULL;
-    if (m) dp->fast = *m;
+    if (m) {
+        dp->fast = *m;
+        dp->has_cb = false;
+    }
     dp->solved = false;
 }
 
@@ -1760,7 +1770,7 @@ pt_status pt_dp_infeasibility(int32_t *out_stage, int32_t *out_reason, const pt_
 pt_status pt_dp_memory_bytes(size_t *out_bytes, const pt_dp *dp)
 {
     if (!out_bytes || !dp) return pt_error(PT_E_INVALID_ARG, "pt_dp_memory_bytes: NULL argument");
-    *out_bytes = dp->bytes ? dp->bytes : sizeof *dp + (size_t)dp->n_u * (size_t)dp->n_c * sizeof(double);
+    *out_bytes = dp->bytes ? dp->bytes : handle_bytes(dp);
     return PT_OK;
 }
 
