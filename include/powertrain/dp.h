@@ -117,7 +117,9 @@ typedef int32_t (*pt_dp_model_fn)(double *x_next, double *cost, int32_t *infeasi
  *    (m: the feasible controls of the stage), and per sub-block once per
  *    feasible control in ascending order; with PT_DP_MODEL_THREAD_SAFE = 1
  *    and several workers (pt_dp_workers_used()) run is called from several
- *    threads at once, on disjoint nodes.
+ *    threads at once, on disjoint nodes. When a stage turns out infeasible,
+ *    run is called once more per feasible control over the whole grid
+ *    (node0 = 0, n = states, one thread) to find the most frequent code.
  *
  * 3. points (optional): n pairs (x[i], control[i]) with the controls
  *    ascending, for the boundary-line search (per step of its root search)
