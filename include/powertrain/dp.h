@@ -77,9 +77,13 @@ typedef struct pt_dp pt_dp;
  * model once per stage and worker with n = (nodes of the worker's block) x
  * controls pairs, control-major: pair j*nb + i is control j at grid node
  * i0 + i (nb nodes from i0; one worker: all nodes). The boundary-line
- * search and the forward pass call it with one state and every control
- * (n = controls, pair j is control j). Only the backward calls run on
- * several threads at once, and only under PT_DP_MODEL_THREAD_SAFE = 1.
+ * search steps the low and the high line's root searches together: while
+ * both search, one call per step with their two trial states (the same
+ * layout with nb = 2: pair 2j + s is control j at the low (s = 0) or the
+ * high line's (s = 1) state); then, at each line's end and per stage of
+ * the forward pass, one state and every control (n = controls, pair j is
+ * control j). Only the backward calls run on several threads at once, and
+ * only under PT_DP_MODEL_THREAD_SAFE = 1.
  * pt_dp_set_callbacks() is the faster interface.
  * @since 0.1
  */
@@ -122,10 +126,13 @@ typedef int32_t (*pt_dp_model_fn)(double *x_next, double *cost, int32_t *infeasi
  *    (node0 = 0, n = states, one thread) to find the most frequent code.
  *
  * 3. points (optional): n pairs (x[i], control[i]) with the controls
- *    ascending, for the boundary-line search (per step of its root search)
- *    and the forward pass (per stage): one state times the stage's
- *    feasible controls; outputs as run. On the solving thread only.
- *    Without it the solver calls run once per control with node0 == -1.
+ *    ascending, on the solving thread only; outputs as run. The
+ *    boundary-line search steps both lines' root searches together: while
+ *    both search, one call per step with n = 2m pairs, pair 2a + s the
+ *    a-th feasible control at the low (s = 0) or the high line's (s = 1)
+ *    trial state; then one state times the feasible controls per step, as
+ *    at each line's end and per stage of the forward pass. Without points
+ *    the solver calls run once per control with node0 == -1.
  *
  * Worked example (the parallel hybrid of tests/benchmarks/bench_dp.c): the
  * stage call sets feasible[j] from the torque limits at that stage's speed

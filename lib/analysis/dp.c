@@ -51,7 +51,7 @@ struct pt_dp {
     /* its plan of stage plan_k (-1: none): the m feasible controls plan_idx,
      * their fixed costs plan_cc when plan_fixed; scratch plan_mask, plan_cost */
     int32_t plan_k, plan_m, plan_fixed;
-    int32_t *plan_idx, *plan_mask;
+    int32_t *plan_idx, *plan_mask, *pair_ctl; /* pair_ctl: 2 n_u, the lines' batched points call */
     double *plan_cc, *plan_cost;
     bool scalar;          /* the scalar kernels only (tests: pt_dp_force_scalar_) */
     int32_t workers_used; /* by the last solve */
@@ -234,7 +234,8 @@ pt_status pt_dp_new(pt_dp **out, int32_t stages, int32_t controls, int32_t contr
     dp->plan_mask = malloc(nu * sizeof *dp->plan_mask);
     dp->plan_cc = malloc(nu * sizeof *dp->plan_cc);
     dp->plan_cost = malloc(nu * sizeof *dp->plan_cost);
-    if (!dp->u || !dp->uj || !dp->plan_idx || !dp->plan_mask || !dp->plan_cc || !dp->plan_cost) {
+    dp->pair_ctl = malloc(2 * nu * sizeof *dp->pair_ctl);
+    if (!dp->u || !dp->uj || !dp->plan_idx || !dp->plan_mask || !dp->plan_cc || !dp->plan_cost || !dp->pair_ctl) {
         pt_dp_free(dp);
         return pt_error(PT_E_NOMEM, "pt_dp_new: out of memory");
     }
@@ -271,6 +272,7 @@ void pt_dp_free(pt_dp *dp)
     free(dp->plan_mask);
     free(dp->plan_cc);
     free(dp->plan_cost);
+    free(dp->pair_ctl);
     free(dp);
 }
 
@@ -596,6 +598,7 @@ static size_t spare_row(const pt_dp *dp) { return (size_t)dp->n_x * (size_t)dp->
 
 static bool plan_stage(pt_dp *dp, int32_t k);
 static bool eval_row_cb(pt_dp *dp, int32_t k, double x, size_t off);
+static void mark_pairs(double *xn, const double *c, int32_t *inf, size_t n);
 
 /* Evaluate every control (or, with a built-in model, the active ones) at
  * one state into the spare row; *m gets the number of outputs and *idx the
@@ -650,12 +653,21 @@ static bool extreme_next(pt_dp *dp, int32_t k, double x, bool want_max, double *
  * the stage give the bracket (the first node that reaches, and its
  * neighbour that does not); regula falsi (Illinois) refines it, with
  * bisection where the model is infeasible inside the bracket. J_line gets
- * the line's cost in each mode. */
-static bool boundary_line(pt_dp *dp, int32_t k, bool low, double *x_line, double *J_line, bool *reachable)
+ * the line's cost in each mode. The search is a state (line_search) so
+ * that the two lines can step together (one batched model call a step). */
+typedef struct line_search {
+    bool low, reachable, searching;
+    double target, a, b, ha, hb, x;
+    int side, it;
+} line_search;
+
+static void line_begin(const pt_dp *dp, int32_t k, bool low, line_search *ls)
 {
-    const double target = low ? dp->b_lo[k + 1] : dp->b_hi[k + 1];
     const double eps = 1e-9 * dp->dx;
     const int32_t n = dp->n_x;
+    ls->low = low;
+    ls->target = low ? dp->b_lo[k + 1] : dp->b_hi[k + 1];
+    ls->searching = false;
     /* first node (low) / last node (high) whose extreme next state reaches
      * the line at k+1; the line lies between it and its outer neighbour.
      * The node itself may overshoot the other line: when the reachable set
@@ -663,55 +675,71 @@ static bool boundary_line(pt_dp *dp, int32_t k, bool low, double *x_line, double
     int32_t edge = -1;
     if (low) {
         for (int32_t i = 0; i < n && edge < 0; ++i)
-            if (dp->n_max[i] >= target - eps) edge = i;
+            if (dp->n_max[i] >= ls->target - eps) edge = i;
     } else {
         for (int32_t i = n - 1; i >= 0 && edge < 0; --i)
-            if (dp->n_min[i] <= target + eps) edge = i;
+            if (dp->n_min[i] <= ls->target + eps) edge = i;
     }
-    *reachable = edge >= 0;
-    if (!*reachable) return true;
-    double x;
+    ls->reachable = edge >= 0;
+    if (!ls->reachable) return;
     if ((low && edge == 0) || (!low && edge == n - 1)) {
-        x = low ? dp->x_min : dp->x_max; /* line inactive at the state bound */
-    } else {
-        /* h(x) = extreme(x) - target; reached where h >= 0 (low) / h <= 0 (high) */
-        int32_t out_node = low ? edge - 1 : edge + 1;
-        double a = dp->x_min + (low ? out_node : edge) * dp->dx;
-        double b = dp->x_min + (low ? edge : out_node) * dp->dx;
-        double ha = (low ? dp->n_max[out_node] : dp->n_min[edge]) - target;
-        double hb = (low ? dp->n_max[edge] : dp->n_min[out_node]) - target;
-        int side = 0;
-        const double tol = 1e-10 * dp->dx;
-        for (int it = 0; it < 100 && b - a > tol; ++it) {
-            double m = 0.5 * (a + b), v;
-            int32_t j, pos;
-            if (isfinite(ha) && isfinite(hb) && hb != ha) {
-                double r = a - ha * (b - a) / (hb - ha);
-                if (r > a && r < b) m = r;
-            }
-            if (!extreme_next(dp, k, m, low, &v, &j, &pos, NULL, NULL)) return false;
-            double hm = v - target;
-            bool reached = low ? hm >= 0 : hm <= 0;
-            if (reached == low) { /* the root is left of m */
-                b = m;
-                hb = hm;
-                if (side == 1) ha *= 0.5;
-                side = 1;
-            } else {
-                a = m;
-                ha = hm;
-                if (side == -1) hb *= 0.5;
-                side = -1;
-            }
-        }
-        x = low ? b : a; /* the side from which the line at k+1 is reached */
+        ls->x = low ? dp->x_min : dp->x_max; /* line inactive at the state bound */
+        return;
     }
-    double v;
+    /* h(x) = extreme(x) - target; reached where h >= 0 (low) / h <= 0 (high) */
+    int32_t out_node = low ? edge - 1 : edge + 1;
+    ls->a = dp->x_min + (low ? out_node : edge) * dp->dx;
+    ls->b = dp->x_min + (low ? edge : out_node) * dp->dx;
+    ls->ha = (low ? dp->n_max[out_node] : dp->n_min[edge]) - ls->target;
+    ls->hb = (low ? dp->n_max[edge] : dp->n_min[out_node]) - ls->target;
+    ls->side = 0;
+    ls->it = 0;
+    ls->searching = true;
+    ls->x = low ? ls->b : ls->a;
+}
+
+/* The next state to try, false when the search is done. */
+static bool line_trial(const pt_dp *dp, const line_search *ls, double *m)
+{
+    if (!ls->searching || ls->it >= 100 || !(ls->b - ls->a > 1e-10 * dp->dx)) return false;
+    *m = 0.5 * (ls->a + ls->b);
+    if (isfinite(ls->ha) && isfinite(ls->hb) && ls->hb != ls->ha) {
+        double r = ls->a - ls->ha * (ls->b - ls->a) / (ls->hb - ls->ha);
+        if (r > ls->a && r < ls->b) *m = r;
+    }
+    return true;
+}
+
+/* The extreme next state v at the trial m narrows the bracket. */
+static void line_update(line_search *ls, double m, double v)
+{
+    double hm = v - ls->target;
+    bool reached = ls->low ? hm >= 0 : hm <= 0;
+    if (reached == ls->low) { /* the root is left of m */
+        ls->b = m;
+        ls->hb = hm;
+        if (ls->side == 1) ls->ha *= 0.5;
+        ls->side = 1;
+    } else {
+        ls->a = m;
+        ls->ha = hm;
+        if (ls->side == -1) ls->hb *= 0.5;
+        ls->side = -1;
+    }
+    ls->it++;
+    ls->x = ls->low ? ls->b : ls->a; /* the side from which the line at k+1 is reached */
+}
+
+/* The line at the search's end: its state and its cost in each mode. */
+static bool line_end(pt_dp *dp, int32_t k, line_search *ls, double *x_line, double *J_line)
+{
+    if (!ls->reachable) return true;
+    double v, x = ls->x;
     int32_t j, pos, m;
     const int32_t *idx;
-    if (!extreme_next(dp, k, x, low, &v, &j, &pos, &m, &idx)) return false;
+    if (!extreme_next(dp, k, x, ls->low, &v, &j, &pos, &m, &idx)) return false;
     if (j < 0) {
-        *reachable = false;
+        ls->reachable = false;
         return true;
     }
     /* the line's cost in each mode: Bellman's minimum at x over every
@@ -728,7 +756,79 @@ static bool boundary_line(pt_dp *dp, int32_t k, bool low, double *x_line, double
     }
     *x_line = x;
     combine_modes(dp, best_e, J_line, 1);
-    if (!(J_line[0] < HUGE_VAL)) *reachable = false;
+    if (!(J_line[0] < HUGE_VAL)) ls->reachable = false;
+    return true;
+}
+
+/* The extremes at the two lines' trial states in one model call, into the
+ * spare rows: pairs interleaved by control, pair 2a + s the a-th control
+ * (feasible control of the stage) at state s (0: the low line's, 1: the
+ * high line's), as the backward pass lays out nb = 2 states. */
+static bool extremes2(pt_dp *dp, int32_t k, double x_lo, double x_hi, double *v_lo, double *v_hi)
+{
+    const size_t off = spare_row(dp);
+    const double xs2[2] = {x_lo, x_hi};
+    double *xn = dp->bxn + off, *c = dp->bc + off;
+    int32_t *inf = dp->binf + off, m;
+    if (dp->has_fast) {
+        const int32_t *idx;
+        m = dp->fast.active(&idx, k, dp->fast.ud);
+        dp->fast.eval(xn, c, inf, k, xs2, 2, -1, false, dp->fast.ud);
+    } else if (dp->has_cb) {
+        if (!plan_stage(dp, k)) return false;
+        m = dp->plan_m;
+        double *xs = dp->bx + off;
+        for (int32_t a = 0; a < m; ++a) {
+            xs[2 * a] = x_lo;
+            xs[2 * a + 1] = x_hi;
+            dp->pair_ctl[2 * a] = dp->pair_ctl[2 * a + 1] = dp->plan_idx[a];
+        }
+        memset(inf, 0, 2 * (size_t)m * sizeof *inf);
+        if (m > 0 && dp->cb_points(xn, dp->plan_fixed ? NULL : c, inf, k, dp->pair_ctl, xs, 2 * m, dp->cb_ud) != 0)
+            return false;
+        mark_pairs(xn, dp->plan_fixed ? NULL : c, inf, 2 * (size_t)m);
+    } else {
+        m = dp->n_u;
+        if (!eval_pairs(dp, k, xs2, 2, off)) return false;
+    }
+    double hi = -HUGE_VAL, lo = HUGE_VAL;
+    for (int32_t a = 0; a < m; ++a) {
+        if (!inf[2 * a] && xn[2 * a] > hi) hi = xn[2 * a];
+        if (!inf[2 * a + 1] && xn[2 * a + 1] < lo) lo = xn[2 * a + 1];
+    }
+    *v_lo = hi;
+    *v_hi = lo;
+    return true;
+}
+
+/* Both lines of stage k: the searches step together, both trial states in
+ * one model call while both search (a fast-interface model without a
+ * points call: one evaluation each); the same trial states either way, so
+ * the same lines. */
+static bool boundary_lines(pt_dp *dp, int32_t k, double *xl, double *jl, bool *reach_lo, double *xh, double *jh,
+                           bool *reach_hi)
+{
+    line_search s[2];
+    line_begin(dp, k, true, &s[0]);
+    line_begin(dp, k, false, &s[1]);
+    const bool batch = !dp->has_cb || dp->cb_points;
+    for (;;) {
+        double m[2], v[2];
+        bool t0 = line_trial(dp, &s[0], &m[0]), t1 = line_trial(dp, &s[1], &m[1]);
+        if (!t0 && !t1) break;
+        if (t0 && t1 && batch) {
+            if (!extremes2(dp, k, m[0], m[1], &v[0], &v[1])) return false;
+        } else {
+            int32_t j, pos;
+            for (int q = 0; q < 2; ++q)
+                if ((q ? t1 : t0) && !extreme_next(dp, k, m[q], q == 0, &v[q], &j, &pos, NULL, NULL)) return false;
+        }
+        if (t0) line_update(&s[0], m[0], v[0]);
+        if (t1) line_update(&s[1], m[1], v[1]);
+    }
+    if (!line_end(dp, k, &s[0], xl, jl) || !line_end(dp, k, &s[1], xh, jh)) return false;
+    *reach_lo = s[0].reachable;
+    *reach_hi = s[1].reachable;
     return true;
 }
 
@@ -1316,7 +1416,7 @@ static bool row_resident(const pt_dp *dp, int32_t s)
 static size_t handle_bytes(const pt_dp *dp)
 {
     size_t nu = (size_t)dp->n_u;
-    return sizeof *dp + 2 * nu * (size_t)dp->n_c * sizeof(double) + nu * (2 * sizeof(double) + 2 * sizeof(int32_t));
+    return sizeof *dp + 2 * nu * (size_t)dp->n_c * sizeof(double) + nu * (2 * sizeof(double) + 4 * sizeof(int32_t));
 }
 
 static pt_status allocate(pt_dp *dp)
@@ -1324,7 +1424,7 @@ static pt_status allocate(pt_dp *dp)
     size_t S = (size_t)dp->stages + 1, nx = (size_t)dp->n_x, nu = (size_t)dp->n_u, nd = (size_t)dp->n_d;
     if (nx * nd > ((size_t)1 << 40) / S || nx * nu > ((size_t)1 << 34))
         return pt_error(PT_E_LIMIT, "dp: %zu stages x %zu states x %zu controls is too large", S, nx, nu);
-    dp->buf_pairs = (nx + 1) * nu;
+    dp->buf_pairs = (nx + 2) * nu; /* the stage's pairs, then two states' for the lines */
     const size_t row = nd * nx * sizeof(double);
     size_t modes = nd > 1 ? nd * nd * sizeof(double) + (dp->cmode_stride ? S - 1 : 1) * nu * sizeof(int32_t) : 0;
     size_t fixed = handle_bytes(dp) + modes + S * sizeof(double *) +
@@ -1458,7 +1558,7 @@ static pt_status backward(pt_dp *dp, pt_pool *pool, double *nodes)
             bool reach_lo = false, reach_hi = false;
             double xl = 0, xh = 0;
             double *jl = dp->J_lo + line_at(dp, k, 0), *jh = dp->J_hi + line_at(dp, k, 0);
-            if (!boundary_line(dp, k, true, &xl, jl, &reach_lo) || !boundary_line(dp, k, false, &xh, jh, &reach_hi))
+            if (!boundary_lines(dp, k, &xl, jl, &reach_lo, &xh, jh, &reach_hi))
                 return pt_error(PT_E_CANCELLED, "dp: cancelled by the model at stage %d", k);
             if (!reach_lo || !reach_hi || xl > xh)
                 return fail_infeasible(dp, k, nodes, "no state can reach the states from which the final window is reachable");

@@ -2,8 +2,8 @@
 
 The model is called with arrays of (state, control) pairs, as in DPM (the
 call layout of pt_dp_model_fn in include/powertrain/dp.h: per stage one call
-over every grid node and control, control-major, then single-state calls of
-the boundary-line search and the forward pass); it is slower than a C model
+over every grid node and control, control-major, then the boundary-line
+search's calls of two states, and single states); it is slower than a C model
 but gives the same optimum:
 
     def model(stage, x, u):          # n pairs
