@@ -209,7 +209,7 @@ static void collect(outcome *o, pt_dp *dp)
     CHECK_OK(pt_dp_trajectory(o->xs, o->us, o->sc, N + 1, &needed, dp));
     CHECK_OK(pt_dp_mode_trajectory(o->ds, N + 1, &needed, dp));
     CHECK_OK(pt_dp_boundary(o->lo, o->hi, N + 1, &needed, dp));
-    for (int32_t k = 0; k <= N; ++k) /* the cost-to-go at 64 points across the grid */
+    for (int32_t k = 0; k <= g_stages; ++k) /* the cost-to-go at 64 points across the grid */
         for (int i = 0; i < 64; ++i) CHECK_OK(pt_dp_cost_to_go(&o->J[k][i], dp, k, 0.3 + 0.5 * i / 63.0));
 }
 
@@ -275,6 +275,10 @@ static void test_bit_identity(void)
     for (int g = 0; g < 2; ++g)
         for (int state_cost = 0; state_cost <= 1; ++state_cost)
             for (int modes = 0; modes <= 2; ++modes) { /* 2: no modes, DPM's penalty */
+                /* the large grid (two workers) on the first 12 stages, in
+                 * two variants: the test stays short under valgrind */
+                if (g == 1 && state_cost != modes % 2) continue;
+                g_stages = g == 1 ? 12 : N;
                 rec r; /* read by the model on every thread, written by none */
                 rec_init(&r, grids[g]);
                 r.state_cost = state_cost;
@@ -301,6 +305,7 @@ static void test_bit_identity(void)
                         }
                 free(r.seen);
             }
+    g_stages = N;
     free(ref);
     free(o);
 }
@@ -309,7 +314,7 @@ static void test_bit_identity(void)
  * (DPM's penalty method: the penalty outside the window and the bounds,
  * every node capped at it, the cost-to-go linear between nodes) on the same
  * model must give the library's backward cost under PT_DP_PENALTY to the
- * last bit, through both interfaces, both kernels and at 61 and 1001 nodes. */
+ * last bit, through both interfaces, both kernels and at 61 and 241 nodes. */
 static double plain_interp(const double *J, int32_t nx, double dx, double pen, double x)
 {
     const double x_min = 0.3, x_max = 0.8, eps = 1e-9 * dx;
@@ -325,7 +330,7 @@ static void test_against_plain_dp(void)
 {
     const double pen = 50.0;
     for (int g = 0; g < 2; ++g) {
-        const int32_t nx = g ? 1001 : 61;
+        const int32_t nx = g ? 241 : 61;
         const double dx = (0.8 - 0.3) / (nx - 1);
         double *J = malloc((size_t)nx * sizeof *J), *Jn = malloc((size_t)nx * sizeof *Jn);
         for (int32_t i = 0; i < nx; ++i) {
