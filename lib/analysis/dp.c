@@ -25,10 +25,13 @@
 #define DP_STATES_PER_THREAD 200
 /* built-in models: a worker pays off from about this many (state, control) pairs a stage */
 #define DP_PAIRS_PER_THREAD_FAST 4000
+/* the fast public interface: from about this many (bench_dp, docs/performance.md) */
+#define DP_PAIRS_PER_THREAD_CB 4000
 
 struct pt_dp {
     int32_t stages, n_u, n_c;
-    double *u; /* n_c * n_u, component-major */
+    double *u;  /* n_c * n_u, component-major */
+    double *uj; /* n_u * n_c, control-major: control j's components at uj + j*n_c */
     /* parameters */
     int32_t n_x;
     double x_min, x_max, x0, f_min, f_max, f_tol; /* f_tol NAN: half a grid step */
@@ -39,6 +42,21 @@ struct pt_dp {
     void *model_ud;
     pt_dp_fast_model fast; /* the built-in model route (dp_internal.h) */
     bool has_fast;
+    /* the fast public interface (pt_dp_set_callbacks) */
+    pt_dp_stage_fn cb_stage;
+    pt_dp_run_fn cb_run;
+    pt_dp_points_fn cb_points;
+    void *cb_ud;
+    bool has_cb;
+    /* its plan of stage plan_k (-1: none): the m feasible controls plan_idx,
+     * their fixed costs plan_cc when plan_fixed; scratch plan_mask, plan_cost */
+    int32_t plan_k, plan_m, plan_fixed;
+    int32_t *plan_idx, *plan_mask, *pair_ctl; /* pair_ctl: 2 n_u, the lines' batched points call */
+    double *plan_cc, *plan_cost;
+    bool scalar;          /* the scalar kernels only (tests: pt_dp_force_scalar_) */
+    int32_t workers_used; /* by the last solve */
+    size_t allocs;        /* times the per-solve storage was allocated */
+    size_t key[6];        /* the sizes it was allocated for */
     pt_progress_fn progress;
     void *progress_ud;
     /* the discrete state: control j of stage k leads to mode
@@ -209,9 +227,16 @@ pt_status pt_dp_new(pt_dp **out, int32_t stages, int32_t controls, int32_t contr
                         control_dims);
     pt_dp *dp = calloc(1, sizeof *dp);
     if (!dp) return pt_error(PT_E_NOMEM, "pt_dp_new: out of memory");
-    dp->u = calloc((size_t)controls * (size_t)control_dims, sizeof *dp->u);
-    if (!dp->u) {
-        free(dp);
+    size_t nu = (size_t)controls;
+    dp->u = calloc(nu * (size_t)control_dims, sizeof *dp->u);
+    dp->uj = calloc(nu * (size_t)control_dims, sizeof *dp->uj);
+    dp->plan_idx = malloc(nu * sizeof *dp->plan_idx);
+    dp->plan_mask = malloc(nu * sizeof *dp->plan_mask);
+    dp->plan_cc = malloc(nu * sizeof *dp->plan_cc);
+    dp->plan_cost = malloc(nu * sizeof *dp->plan_cost);
+    dp->pair_ctl = malloc(2 * nu * sizeof *dp->pair_ctl);
+    if (!dp->u || !dp->uj || !dp->plan_idx || !dp->plan_mask || !dp->plan_cc || !dp->plan_cost || !dp->pair_ctl) {
+        pt_dp_free(dp);
         return pt_error(PT_E_NOMEM, "pt_dp_new: out of memory");
     }
     dp->stages = stages;
@@ -229,6 +254,8 @@ pt_status pt_dp_new(pt_dp **out, int32_t stages, int32_t controls, int32_t contr
     dp->threads = 1;
     dp->n_d = 1;
     dp->mem_limit = DP_DEFAULT_MEMORY_LIMIT;
+    dp->plan_k = -1;
+    dp->workers_used = 0;
     *out = dp;
     return PT_OK;
 }
@@ -240,6 +267,12 @@ void pt_dp_free(pt_dp *dp)
     free(dp->cmode);
     free(dp->tcost);
     free(dp->u);
+    free(dp->uj);
+    free(dp->plan_idx);
+    free(dp->plan_mask);
+    free(dp->plan_cc);
+    free(dp->plan_cost);
+    free(dp->pair_ctl);
     free(dp);
 }
 
@@ -254,6 +287,8 @@ static pt_status dp_set_controls_(pt_dp *dp, const double *u, size_t n)
         if (!isfinite(u[i]))
             return pt_error(PT_E_RANGE, "pt_dp_set_controls: value %zu is not finite (%s)", i, pt_fmt_double(b, u[i]));
     memcpy(dp->u, u, n * sizeof *u);
+    for (int32_t j = 0; j < dp->n_u; ++j)
+        for (int32_t c = 0; c < dp->n_c; ++c) dp->uj[(size_t)j * dp->n_c + c] = u[(size_t)c * dp->n_u + j];
     dp->solved = false;
     return PT_OK;
 }
@@ -270,8 +305,30 @@ static pt_status dp_set_model_(pt_dp *dp, pt_dp_model_fn model, void *user_data)
     dp->model = model;
     dp->model_ud = user_data;
     dp->has_fast = false;
+    dp->has_cb = false;
     dp->solved = false;
     return PT_OK;
+}
+
+static pt_status dp_set_callbacks_(pt_dp *dp, pt_dp_stage_fn stage, pt_dp_run_fn run, pt_dp_points_fn points,
+                                   void *user_data)
+{
+    dp->cb_stage = stage;
+    dp->cb_run = run;
+    dp->cb_points = points;
+    dp->cb_ud = user_data;
+    dp->has_cb = true;
+    dp->has_fast = false;
+    dp->solved = false;
+    return PT_OK;
+}
+
+pt_status pt_dp_set_callbacks(pt_dp *dp, pt_dp_stage_fn stage, pt_dp_run_fn run, pt_dp_points_fn points,
+                              void *user_data)
+{
+    if (!dp || !run) return pt_error(PT_E_INVALID_ARG, "pt_dp_set_callbacks: %s is NULL", dp ? "run" : "dp");
+    if (!pt_busy_take(&dp->busy)) return pt_busy_error("pt_dp_set_callbacks");
+    return pt_busy_give(&dp->busy, dp_set_callbacks_(dp, stage, run, points, user_data));
 }
 
 pt_status pt_dp_set_model(pt_dp *dp, pt_dp_model_fn model, void *user_data)
@@ -486,8 +543,8 @@ static double ctg_slow(const pt_dp *dp, int32_t s, int32_t d, double x)
     return a + t * (b - a);
 }
 
-/* Without a discrete state (mode 0): the built-in route's fast path. */
-static inline double cost_to_go(const pt_dp *dp, int32_t s, double x) { return ctg(dp, s, 0, x); }
+/* Without a discrete state (mode 0): the general case of the minimum
+ * (stage_node), whose common case is ctg()'s inline one. */
 static double cost_to_go_slow(const pt_dp *dp, int32_t s, double x) { return ctg_slow(dp, s, 0, x); }
 
 /* ---- model evaluation ---------------------------------------------------- */
@@ -539,6 +596,10 @@ static bool eval_pairs(pt_dp *dp, int32_t k, const double *xs, int32_t nx, size_
  * control reaching it goes to *j_best. */
 static size_t spare_row(const pt_dp *dp) { return (size_t)dp->n_x * (size_t)dp->n_u; }
 
+static bool plan_stage(pt_dp *dp, int32_t k);
+static bool eval_row_cb(pt_dp *dp, int32_t k, double x, size_t off);
+static void mark_pairs(double *xn, const double *c, int32_t *inf, size_t n);
+
 /* Evaluate every control (or, with a built-in model, the active ones) at
  * one state into the spare row; *m gets the number of outputs and *idx the
  * control index of each (NULL: output a is control a). */
@@ -549,6 +610,12 @@ static bool eval_row(pt_dp *dp, int32_t k, double x, int32_t *m, const int32_t *
         *m = dp->fast.active(idx, k, dp->fast.ud);
         dp->fast.eval(dp->bxn + off, dp->bc + off, dp->binf + off, k, &x, 1, -1, false, dp->fast.ud);
         return true;
+    }
+    if (dp->has_cb) {
+        if (!plan_stage(dp, k)) return false;
+        *m = dp->plan_m;
+        *idx = dp->plan_idx;
+        return eval_row_cb(dp, k, x, off);
     }
     *m = dp->n_u;
     *idx = NULL;
@@ -586,12 +653,21 @@ static bool extreme_next(pt_dp *dp, int32_t k, double x, bool want_max, double *
  * the stage give the bracket (the first node that reaches, and its
  * neighbour that does not); regula falsi (Illinois) refines it, with
  * bisection where the model is infeasible inside the bracket. J_line gets
- * the line's cost in each mode. */
-static bool boundary_line(pt_dp *dp, int32_t k, bool low, double *x_line, double *J_line, bool *reachable)
+ * the line's cost in each mode. The search is a state (line_search) so
+ * that the two lines can step together (one batched model call a step). */
+typedef struct line_search {
+    bool low, reachable, searching;
+    double target, a, b, ha, hb, x;
+    int side, it;
+} line_search;
+
+static void line_begin(const pt_dp *dp, int32_t k, bool low, line_search *ls)
 {
-    const double target = low ? dp->b_lo[k + 1] : dp->b_hi[k + 1];
     const double eps = 1e-9 * dp->dx;
     const int32_t n = dp->n_x;
+    ls->low = low;
+    ls->target = low ? dp->b_lo[k + 1] : dp->b_hi[k + 1];
+    ls->searching = false;
     /* first node (low) / last node (high) whose extreme next state reaches
      * the line at k+1; the line lies between it and its outer neighbour.
      * The node itself may overshoot the other line: when the reachable set
@@ -599,55 +675,71 @@ static bool boundary_line(pt_dp *dp, int32_t k, bool low, double *x_line, double
     int32_t edge = -1;
     if (low) {
         for (int32_t i = 0; i < n && edge < 0; ++i)
-            if (dp->n_max[i] >= target - eps) edge = i;
+            if (dp->n_max[i] >= ls->target - eps) edge = i;
     } else {
         for (int32_t i = n - 1; i >= 0 && edge < 0; --i)
-            if (dp->n_min[i] <= target + eps) edge = i;
+            if (dp->n_min[i] <= ls->target + eps) edge = i;
     }
-    *reachable = edge >= 0;
-    if (!*reachable) return true;
-    double x;
+    ls->reachable = edge >= 0;
+    if (!ls->reachable) return;
     if ((low && edge == 0) || (!low && edge == n - 1)) {
-        x = low ? dp->x_min : dp->x_max; /* line inactive at the state bound */
-    } else {
-        /* h(x) = extreme(x) - target; reached where h >= 0 (low) / h <= 0 (high) */
-        int32_t out_node = low ? edge - 1 : edge + 1;
-        double a = dp->x_min + (low ? out_node : edge) * dp->dx;
-        double b = dp->x_min + (low ? edge : out_node) * dp->dx;
-        double ha = (low ? dp->n_max[out_node] : dp->n_min[edge]) - target;
-        double hb = (low ? dp->n_max[edge] : dp->n_min[out_node]) - target;
-        int side = 0;
-        const double tol = 1e-10 * dp->dx;
-        for (int it = 0; it < 100 && b - a > tol; ++it) {
-            double m = 0.5 * (a + b), v;
-            int32_t j, pos;
-            if (isfinite(ha) && isfinite(hb) && hb != ha) {
-                double r = a - ha * (b - a) / (hb - ha);
-                if (r > a && r < b) m = r;
-            }
-            if (!extreme_next(dp, k, m, low, &v, &j, &pos, NULL, NULL)) return false;
-            double hm = v - target;
-            bool reached = low ? hm >= 0 : hm <= 0;
-            if (reached == low) { /* the root is left of m */
-                b = m;
-                hb = hm;
-                if (side == 1) ha *= 0.5;
-                side = 1;
-            } else {
-                a = m;
-                ha = hm;
-                if (side == -1) hb *= 0.5;
-                side = -1;
-            }
-        }
-        x = low ? b : a; /* the side from which the line at k+1 is reached */
+        ls->x = low ? dp->x_min : dp->x_max; /* line inactive at the state bound */
+        return;
     }
-    double v;
+    /* h(x) = extreme(x) - target; reached where h >= 0 (low) / h <= 0 (high) */
+    int32_t out_node = low ? edge - 1 : edge + 1;
+    ls->a = dp->x_min + (low ? out_node : edge) * dp->dx;
+    ls->b = dp->x_min + (low ? edge : out_node) * dp->dx;
+    ls->ha = (low ? dp->n_max[out_node] : dp->n_min[edge]) - ls->target;
+    ls->hb = (low ? dp->n_max[edge] : dp->n_min[out_node]) - ls->target;
+    ls->side = 0;
+    ls->it = 0;
+    ls->searching = true;
+    ls->x = low ? ls->b : ls->a;
+}
+
+/* The next state to try, false when the search is done. */
+static bool line_trial(const pt_dp *dp, const line_search *ls, double *m)
+{
+    if (!ls->searching || ls->it >= 100 || !(ls->b - ls->a > 1e-10 * dp->dx)) return false;
+    *m = 0.5 * (ls->a + ls->b);
+    if (isfinite(ls->ha) && isfinite(ls->hb) && ls->hb != ls->ha) {
+        double r = ls->a - ls->ha * (ls->b - ls->a) / (ls->hb - ls->ha);
+        if (r > ls->a && r < ls->b) *m = r;
+    }
+    return true;
+}
+
+/* The extreme next state v at the trial m narrows the bracket. */
+static void line_update(line_search *ls, double m, double v)
+{
+    double hm = v - ls->target;
+    bool reached = ls->low ? hm >= 0 : hm <= 0;
+    if (reached == ls->low) { /* the root is left of m */
+        ls->b = m;
+        ls->hb = hm;
+        if (ls->side == 1) ls->ha *= 0.5;
+        ls->side = 1;
+    } else {
+        ls->a = m;
+        ls->ha = hm;
+        if (ls->side == -1) ls->hb *= 0.5;
+        ls->side = -1;
+    }
+    ls->it++;
+    ls->x = ls->low ? ls->b : ls->a; /* the side from which the line at k+1 is reached */
+}
+
+/* The line at the search's end: its state and its cost in each mode. */
+static bool line_end(pt_dp *dp, int32_t k, line_search *ls, double *x_line, double *J_line)
+{
+    if (!ls->reachable) return true;
+    double v, x = ls->x;
     int32_t j, pos, m;
     const int32_t *idx;
-    if (!extreme_next(dp, k, x, low, &v, &j, &pos, &m, &idx)) return false;
+    if (!extreme_next(dp, k, x, ls->low, &v, &j, &pos, &m, &idx)) return false;
     if (j < 0) {
-        *reachable = false;
+        ls->reachable = false;
         return true;
     }
     /* the line's cost in each mode: Bellman's minimum at x over every
@@ -664,7 +756,79 @@ static bool boundary_line(pt_dp *dp, int32_t k, bool low, double *x_line, double
     }
     *x_line = x;
     combine_modes(dp, best_e, J_line, 1);
-    if (!(J_line[0] < HUGE_VAL)) *reachable = false;
+    if (!(J_line[0] < HUGE_VAL)) ls->reachable = false;
+    return true;
+}
+
+/* The extremes at the two lines' trial states in one model call, into the
+ * spare rows: pairs interleaved by control, pair 2a + s the a-th control
+ * (feasible control of the stage) at state s (0: the low line's, 1: the
+ * high line's), as the backward pass lays out nb = 2 states. */
+static bool extremes2(pt_dp *dp, int32_t k, double x_lo, double x_hi, double *v_lo, double *v_hi)
+{
+    const size_t off = spare_row(dp);
+    const double xs2[2] = {x_lo, x_hi};
+    double *xn = dp->bxn + off, *c = dp->bc + off;
+    int32_t *inf = dp->binf + off, m;
+    if (dp->has_fast) {
+        const int32_t *idx;
+        m = dp->fast.active(&idx, k, dp->fast.ud);
+        dp->fast.eval(xn, c, inf, k, xs2, 2, -1, false, dp->fast.ud);
+    } else if (dp->has_cb) {
+        if (!plan_stage(dp, k)) return false;
+        m = dp->plan_m;
+        double *xs = dp->bx + off;
+        for (int32_t a = 0; a < m; ++a) {
+            xs[2 * a] = x_lo;
+            xs[2 * a + 1] = x_hi;
+            dp->pair_ctl[2 * a] = dp->pair_ctl[2 * a + 1] = dp->plan_idx[a];
+        }
+        memset(inf, 0, 2 * (size_t)m * sizeof *inf);
+        if (m > 0 && dp->cb_points(xn, dp->plan_fixed ? NULL : c, inf, k, dp->pair_ctl, xs, 2 * m, dp->cb_ud) != 0)
+            return false;
+        mark_pairs(xn, dp->plan_fixed ? NULL : c, inf, 2 * (size_t)m);
+    } else {
+        m = dp->n_u;
+        if (!eval_pairs(dp, k, xs2, 2, off)) return false;
+    }
+    double hi = -HUGE_VAL, lo = HUGE_VAL;
+    for (int32_t a = 0; a < m; ++a) {
+        if (!inf[2 * a] && xn[2 * a] > hi) hi = xn[2 * a];
+        if (!inf[2 * a + 1] && xn[2 * a + 1] < lo) lo = xn[2 * a + 1];
+    }
+    *v_lo = hi;
+    *v_hi = lo;
+    return true;
+}
+
+/* Both lines of stage k: the searches step together, both trial states in
+ * one model call while both search (a fast-interface model without a
+ * points call: one evaluation each); the same trial states either way, so
+ * the same lines. */
+static bool boundary_lines(pt_dp *dp, int32_t k, double *xl, double *jl, bool *reach_lo, double *xh, double *jh,
+                           bool *reach_hi)
+{
+    line_search s[2];
+    line_begin(dp, k, true, &s[0]);
+    line_begin(dp, k, false, &s[1]);
+    const bool batch = !dp->has_cb || dp->cb_points;
+    for (;;) {
+        double m[2], v[2];
+        bool t0 = line_trial(dp, &s[0], &m[0]), t1 = line_trial(dp, &s[1], &m[1]);
+        if (!t0 && !t1) break;
+        if (t0 && t1 && batch) {
+            if (!extremes2(dp, k, m[0], m[1], &v[0], &v[1])) return false;
+        } else {
+            int32_t j, pos;
+            for (int q = 0; q < 2; ++q)
+                if ((q ? t1 : t0) && !extreme_next(dp, k, m[q], q == 0, &v[q], &j, &pos, NULL, NULL)) return false;
+        }
+        if (t0) line_update(&s[0], m[0], v[0]);
+        if (t1) line_update(&s[1], m[1], v[1]);
+    }
+    if (!line_end(dp, k, &s[0], xl, jl) || !line_end(dp, k, &s[1], xh, jh)) return false;
+    *reach_lo = s[0].reachable;
+    *reach_hi = s[1].reachable;
     return true;
 }
 
@@ -701,7 +865,7 @@ typedef struct stage_job {
  * no faster). */
 #define DP_FAST_BLOCK_BYTES 32768
 
-/* cost_to_go()'s inline case at one stage, its values held in registers:
+/* ctg()'s inline case at one stage, its values held in registers:
  * nodes i_lo..i_hi (p_lo, p_hi; empty outside boundary-line mode) and the
  * slow path's first test, the lines with their tolerance (x_lo, x_hi). */
 typedef struct dp_ctg {
@@ -710,32 +874,35 @@ typedef struct dp_ctg {
 } dp_ctg;
 
 /* At node i of a sub-block of n nodes, with the next states X[a*n + i] of
- * the m active controls (NaN: infeasible) and their costs cc[a]: the
+ * the m active controls (NaN: infeasible) and their costs cc[a] (`pair`:
+ * the cost of each pair, cc[a*n + i]): the
  * minimum of cost + cost-to-go of stage k+1 over the controls, and the
  * extreme feasible next states. A pair between two finite nodes inside
- * the lines takes cost_to_go()'s inline case (the same arithmetic), one
+ * the lines takes ctg()'s inline case (the same arithmetic), one
  * outside the lines none (+inf cannot lower the minimum), any other
  * cost_to_go_slow(). The scalar twin of stage_nodes_avx2. */
 static void stage_node(const pt_dp *dp, int32_t k, const dp_ctg *g, const double *X, int32_t n, int32_t i,
-                       const double *cc, int32_t m, double *best, double *hi, double *lo)
+                       const double *cc, bool pair, int32_t m, double *best, double *hi, double *lo)
 {
     double b = HUGE_VAL, h = -HUGE_VAL, l = HUGE_VAL;
+    const size_t cs = pair ? (size_t)n : 1, c0 = pair ? (size_t)i : 0;
     for (int32_t a = 0; a < m; ++a) {
         const double xn = X[(size_t)a * (size_t)n + (size_t)i], p = (xn - g->x_min) * g->inv_dx;
+        const double ca = cc[(size_t)a * cs + c0];
         h = xn > h ? xn : h; /* NaN (infeasible) compares false */
         l = xn < l ? xn : l;
         if (p >= g->p_lo && p < g->p_hi) {
             const int32_t q = (int32_t)p;
             const double t = p - q, ja = g->J[q], jb = g->J[q + 1];
             if (ja < HUGE_VAL && jb < HUGE_VAL) {
-                const double c = cc[a] + (ja + t * (jb - ja));
+                const double c = ca + (ja + t * (jb - ja));
                 b = c < b ? c : b;
                 continue;
             }
         } else if (!(xn >= g->x_lo && xn <= g->x_hi)) {
             continue;
         }
-        const double c = cc[a] + cost_to_go_slow(dp, k + 1, xn);
+        const double c = ca + cost_to_go_slow(dp, k + 1, xn);
         b = c < b ? c : b;
     }
     best[i] = b;
@@ -754,12 +921,12 @@ typedef struct dp_ctg4 {
     __m256d x_min, inv_dx, p_lo, p_hi, x_lo, x_hi;
 } dp_ctg4;
 
-/* One control (next states xa[0..4), cost *ca) into the minima vb of four
- * nodes: cost_to_go()'s inline case with masks; lanes that need
- * cost_to_go_slow() take it one by one. */
+/* One control (next states xa[0..4), cost *ca, or with `pair` the costs
+ * ca[0..4)) into the minima vb of four nodes: ctg()'s inline case
+ * with masks; lanes that need cost_to_go_slow() take it one by one. */
 __attribute__((target("avx2"), always_inline)) static inline __m256d
 ctg_step_avx2(const pt_dp *dp, int32_t k, const dp_ctg4 *v, const double *J, const double *xa, const double *ca,
-              __m256d vb, const bool finite)
+              __m256d vb, const bool finite, const bool pair)
 {
     const __m256d inf = _mm256_set1_pd(HUGE_VAL);
     const __m256d x_min = v->x_min, inv_dx = v->inv_dx, p_lo = v->p_lo, p_hi = v->p_hi, x_lo = v->x_lo,
@@ -783,7 +950,7 @@ ctg_step_avx2(const pt_dp *dp, int32_t k, const dp_ctg4 *v, const double *J, con
     const __m256d ok = finite ? in
                               : _mm256_and_pd(in, _mm256_and_pd(_mm256_cmp_pd(ja, inf, _CMP_LT_OQ),
                                                                 _mm256_cmp_pd(jb, inf, _CMP_LT_OQ)));
-    const __m256d c = _mm256_add_pd(_mm256_broadcast_sd(ca),
+    const __m256d c = _mm256_add_pd(pair ? _mm256_loadu_pd(ca) : _mm256_broadcast_sd(ca),
                                     _mm256_add_pd(ja, _mm256_mul_pd(t, _mm256_sub_pd(jb, ja))));
     vb = _mm256_min_pd(_mm256_blendv_pd(inf, c, ok), vb); /* c < vb ? c : vb */
     const __m256d inside = _mm256_and_pd(_mm256_cmp_pd(xn, x_lo, _CMP_GE_OQ), _mm256_cmp_pd(xn, x_hi, _CMP_LE_OQ));
@@ -795,7 +962,7 @@ ctg_step_avx2(const pt_dp *dp, int32_t k, const dp_ctg4 *v, const double *J, con
         _mm256_storeu_pd(b, vb);
         for (int r = 0; r < 4; ++r)
             if (slow >> r & 1) {
-                const double cs = *ca + cost_to_go_slow(dp, k + 1, xa[r]);
+                const double cs = ca[pair ? r : 0] + cost_to_go_slow(dp, k + 1, xa[r]);
                 b[r] = cs < b[r] ? cs : b[r];
             }
         vb = _mm256_loadu_pd(b);
@@ -805,7 +972,7 @@ ctg_step_avx2(const pt_dp *dp, int32_t k, const dp_ctg4 *v, const double *J, con
 
 __attribute__((target("avx2"), always_inline)) static inline int32_t
 stage_nodes_avx2_(const pt_dp *dp, int32_t k, const dp_ctg *g, const double *X, int32_t n, const double *cc, int32_t m,
-                  double *best, double *hi, double *lo, const bool finite)
+                  double *best, double *hi, double *lo, const bool finite, const bool pair)
 {
     const __m256d x_min = _mm256_set1_pd(g->x_min), inv_dx = _mm256_set1_pd(g->inv_dx);
     const __m256d p_lo = _mm256_set1_pd(g->p_lo), p_hi = _mm256_set1_pd(g->p_hi);
@@ -850,11 +1017,16 @@ stage_nodes_avx2_(const pt_dp *dp, int32_t k, const dp_ctg *g, const double *X, 
         }
         /* two controls a step, two minima (exact in any order) */
         __m256d vb1 = inf;
+        /* the cost of control a: cc[a], or with `pair` cc[a*n + i..] */
+        const double *ci = pair ? cc + i : cc;
+        const size_t cs = pair ? (size_t)n : 1;
         for (a = 0; a + 2 <= m; a += 2) {
-            vb = ctg_step_avx2(dp, k, &v, g->J, xi + (size_t)a * (size_t)n, cc + a, vb, finite);
-            vb1 = ctg_step_avx2(dp, k, &v, g->J, xi + (size_t)(a + 1) * (size_t)n, cc + a + 1, vb1, finite);
+            vb = ctg_step_avx2(dp, k, &v, g->J, xi + (size_t)a * (size_t)n, ci + (size_t)a * cs, vb, finite, pair);
+            vb1 = ctg_step_avx2(dp, k, &v, g->J, xi + (size_t)(a + 1) * (size_t)n, ci + (size_t)(a + 1) * cs, vb1,
+                                finite, pair);
         }
-        if (a < m) vb = ctg_step_avx2(dp, k, &v, g->J, xi + (size_t)a * (size_t)n, cc + a, vb, finite);
+        if (a < m)
+            vb = ctg_step_avx2(dp, k, &v, g->J, xi + (size_t)a * (size_t)n, ci + (size_t)a * cs, vb, finite, pair);
         vb = _mm256_min_pd(vb1, vb);
         _mm256_storeu_pd(best + i, vb);
     }
@@ -863,16 +1035,62 @@ stage_nodes_avx2_(const pt_dp *dp, int32_t k, const dp_ctg *g, const double *X, 
 
 /* stage_nodes_avx2_ specialised: `finite` tells that the cost-to-go is
  * finite at every node i_lo..i_hi of stage k+1 (the usual case), so the
- * inline case needs no test of the two nodes. */
+ * inline case needs no test of the two nodes; `pair`: a cost per pair. */
 __attribute__((target("avx2"))) static int32_t stage_nodes_avx2(const pt_dp *dp, int32_t k, const dp_ctg *g,
                                                                  const double *X, int32_t n, const double *cc,
                                                                  int32_t m, double *best, double *hi, double *lo,
-                                                                 bool finite)
+                                                                 bool finite, bool pair)
 {
-    return finite ? stage_nodes_avx2_(dp, k, g, X, n, cc, m, best, hi, lo, true)
-                  : stage_nodes_avx2_(dp, k, g, X, n, cc, m, best, hi, lo, false);
+    if (pair)
+        return finite ? stage_nodes_avx2_(dp, k, g, X, n, cc, m, best, hi, lo, true, true)
+                      : stage_nodes_avx2_(dp, k, g, X, n, cc, m, best, hi, lo, false, true);
+    return finite ? stage_nodes_avx2_(dp, k, g, X, n, cc, m, best, hi, lo, true, false)
+                  : stage_nodes_avx2_(dp, k, g, X, n, cc, m, best, hi, lo, false, false);
 }
 #endif
+
+/* The values of stage k+1's cost-to-go the minimum needs (dp_ctg), and
+ * whether it is finite at every node of the inline case's range: i_lo..i_hi
+ * inside the lines; without lines the whole grid, where ctg_slow() gives
+ * the same a + t (b - a) for p in [0, n_x - 1) between finite nodes (its
+ * index clamps change nothing there), and outside the bounds the slow path
+ * keeps the penalty or +inf (x_lo, x_hi infinite: never skipped). */
+static dp_ctg stage_ctg(const pt_dp *dp, int32_t k, bool *finite)
+{
+    const bool lines = dp->handling == PT_DP_BOUNDARY_LINE;
+    const double eps = 1e-9 * dp->dx;
+    const int32_t i_lo = lines ? dp->i_lo[k + 1] : 0, i_hi = lines ? dp->i_hi[k + 1] : dp->n_x - 1;
+    const dp_ctg g = {J_row(dp, k + 1, 0),
+                      dp->x_min,
+                      dp->inv_dx,
+                      i_lo,
+                      i_hi,
+                      lines ? dp->b_lo[k + 1] - eps : -HUGE_VAL,
+                      lines ? dp->b_hi[k + 1] + eps : HUGE_VAL};
+    *finite = true;
+    for (int32_t i = i_lo; i <= i_hi; ++i) *finite = *finite && g.J[i] < HUGE_VAL;
+    return g;
+}
+
+/* The minimum of stage k over m controls at the n nodes of a sub-block
+ * (stage_node's layout), into best/hi/lo[0..n), then the penalty cap:
+ * four nodes at a time with AVX2, the scalar twin for the tail and without
+ * it (the same bits). Skipped or infeasible controls under PT_DP_PENALTY
+ * would offer the penalty, which the cap gives as well. */
+static void stage_min(const pt_dp *dp, int32_t k, const dp_ctg *g, bool finite, const double *X, int32_t n,
+                      const double *cc, bool pair, int32_t m, double *best, double *hi, double *lo)
+{
+    int32_t i = 0;
+#if DP_AVX2
+    if (!dp->scalar && __builtin_cpu_supports("avx2"))
+        i = stage_nodes_avx2(dp, k, g, X, n, cc, m, best, hi, lo, finite, pair);
+#else
+    (void)finite;
+#endif
+    for (; i < n; ++i) stage_node(dp, k, g, X, n, i, cc, pair, m, best, hi, lo);
+    if (dp->handling == PT_DP_PENALTY)
+        for (i = 0; i < n; ++i) best[i] = best[i] > dp->penalty ? dp->penalty : best[i];
+}
 
 /* Nodes per sub-block of the built-in route: the next states of m
  * controls within DP_FAST_BLOCK_BYTES, a multiple of 4. */
@@ -894,34 +1112,13 @@ static void stage_block_fast(pt_dp *dp, int32_t k, int32_t i0, int32_t nb)
     const double *cc = dp->fast.costs(k, dp->fast.ud);
     double *X = dp->bxn + (size_t)i0 * (size_t)dp->n_u; /* room for nb * n_u pairs */
     double *Jk = J_row(dp, k, 0);
-    const bool lines = dp->handling == PT_DP_BOUNDARY_LINE, penalty = dp->handling == PT_DP_PENALTY;
-    const double eps = 1e-9 * dp->dx;
-    const dp_ctg g = {J_row(dp, k + 1, 0),
-                      dp->x_min,
-                      dp->inv_dx,
-                      lines ? dp->i_lo[k + 1] : 1.0,
-                      lines ? dp->i_hi[k + 1] : 0.0,
-                      lines ? dp->b_lo[k + 1] - eps : -HUGE_VAL,
-                      lines ? dp->b_hi[k + 1] + eps : HUGE_VAL};
+    bool finite;
+    const dp_ctg g = stage_ctg(dp, k, &finite);
     const int32_t bs = fast_block_size(m, nb);
-#if DP_AVX2
-    const bool avx2 = __builtin_cpu_supports("avx2");
-    bool finite = true; /* the cost-to-go at the nodes of the inline case */
-    if (lines)
-        for (int32_t i = dp->i_lo[k + 1]; i <= dp->i_hi[k + 1]; ++i) finite = finite && g.J[i] < HUGE_VAL;
-#endif
     for (int32_t b0 = i0; b0 < i0 + nb; b0 += bs) {
         const int32_t n = b0 + bs <= i0 + nb ? bs : i0 + nb - b0;
         if (m > 0) dp->fast.next_nodes(X, k, b0, n, dp->fast.ud);
-        int32_t i = 0;
-#if DP_AVX2
-        if (avx2) i = stage_nodes_avx2(dp, k, &g, X, n, cc, m, Jk + b0, dp->n_max + b0, dp->n_min + b0, finite);
-#endif
-        for (; i < n; ++i) stage_node(dp, k, &g, X, n, i, cc, m, Jk + b0, dp->n_max + b0, dp->n_min + b0);
-        /* skipped controls are infeasible: under PT_DP_PENALTY they would
-         * offer the penalty, which the cap gives as well */
-        if (penalty)
-            for (i = b0; i < b0 + n; ++i) Jk[i] = Jk[i] > dp->penalty ? dp->penalty : Jk[i];
+        stage_min(dp, k, &g, finite, X, n, cc, false, m, Jk + b0, dp->n_max + b0, dp->n_min + b0);
     }
 }
 
@@ -976,6 +1173,143 @@ static void stage_block_fast_modes(pt_dp *dp, int32_t k, int32_t i0, int32_t nb)
     }
 }
 
+/* ---- the fast public interface (pt_dp_set_callbacks) --------------------- */
+
+/* The plan of stage k: the stage call, then its feasible controls and their
+ * fixed costs (a control whose fixed cost is not finite is infeasible).
+ * Once per stage while the plan is current. False if the model cancels. */
+static bool plan_stage(pt_dp *dp, int32_t k)
+{
+    if (!dp->has_cb || dp->plan_k == k) return true;
+    int32_t fixed = 0;
+    for (int32_t j = 0; j < dp->n_u; ++j) dp->plan_mask[j] = 1;
+    if (dp->cb_stage && dp->cb_stage(dp->plan_mask, dp->plan_cost, &fixed, k, dp->n_u, dp->cb_ud) != 0) return false;
+    int32_t m = 0;
+    for (int32_t j = 0; j < dp->n_u; ++j) {
+        if (!dp->plan_mask[j] || (fixed && !isfinite(dp->plan_cost[j]))) continue;
+        dp->plan_idx[m] = j;
+        if (fixed) dp->plan_cc[m] = dp->plan_cost[j];
+        ++m;
+    }
+    dp->plan_m = m;
+    dp->plan_fixed = fixed != 0;
+    dp->plan_k = k;
+    return true;
+}
+
+/* Outputs of n pairs from the model: infeasible (code, non-finite next
+ * state or cost; c NULL: fixed costs, finite) as NaN next state, the code
+ * -1 where the model gave none. */
+static void mark_pairs(double *xn, const double *c, int32_t *inf, size_t n)
+{
+    for (size_t p = 0; p < n; ++p) {
+        if (inf[p] == 0 && !(isfinite(xn[p]) && (!c || isfinite(c[p])))) inf[p] = -1;
+        if (inf[p]) xn[p] = (double)NAN;
+    }
+}
+
+/* mark_pairs' next states only (the backward pass reads no codes); AVX2
+ * four pairs at a time, then the scalar twin. */
+static inline void mark_nan_scalar(double *xn, const double *c, const int32_t *inf, size_t p, size_t n)
+{
+    for (; p < n; ++p)
+        if (inf[p] != 0 || !isfinite(xn[p]) || (c && !isfinite(c[p]))) xn[p] = (double)NAN;
+}
+
+#if DP_AVX2
+__attribute__((target("avx2"))) static size_t mark_nan_avx2(double *xn, const double *c, const int32_t *inf, size_t n)
+{
+    const __m256d zero = _mm256_setzero_pd(), nan = _mm256_set1_pd((double)NAN);
+    size_t p = 0;
+    for (; p + 4 <= n; p += 4) {
+        const __m256d v = _mm256_loadu_pd(xn + p);
+        __m256d ok = _mm256_cmp_pd(_mm256_sub_pd(v, v), zero, _CMP_EQ_OQ); /* v - v == 0: finite */
+        if (c) {
+            const __m256d w = _mm256_loadu_pd(c + p);
+            ok = _mm256_and_pd(ok, _mm256_cmp_pd(_mm256_sub_pd(w, w), zero, _CMP_EQ_OQ));
+        }
+        const __m128i f = _mm_cmpeq_epi32(_mm_loadu_si128((const __m128i *)(const void *)(inf + p)), _mm_setzero_si128());
+        ok = _mm256_and_pd(ok, _mm256_castsi256_pd(_mm256_cvtepi32_epi64(f)));
+        _mm256_storeu_pd(xn + p, _mm256_blendv_pd(nan, v, ok));
+    }
+    return p;
+}
+#endif
+
+static void mark_nan(const pt_dp *dp, double *xn, const double *c, const int32_t *inf, size_t n)
+{
+    size_t p = 0;
+#if DP_AVX2
+    if (!dp->scalar && __builtin_cpu_supports("avx2")) p = mark_nan_avx2(xn, c, inf, n);
+#else
+    (void)dp;
+#endif
+    mark_nan_scalar(xn, c, inf, p, n);
+}
+
+/* One run call: control j at states x[0..n) (grid nodes from node0, or -1). */
+static bool run_cb(pt_dp *dp, int32_t k, int32_t j, const double *x, int32_t node0, int32_t n, double *xn, double *c,
+                   int32_t *inf)
+{
+    memset(inf, 0, (size_t)n * sizeof *inf);
+    return dp->cb_run(xn, dp->plan_fixed ? NULL : c, inf, k, j, dp->uj + (size_t)j * (size_t)dp->n_c, x, node0, n,
+                      dp->cb_ud) == 0;
+}
+
+/* The backward pass's block of nodes [i0, i0+nb) through the run call: per
+ * sub-block (as stage_block_fast) one call per feasible control, then the
+ * minimum of the built-in route (or the modes' reduction). */
+static bool stage_block_cb(pt_dp *dp, int32_t k, int32_t i0, int32_t nb, const double *nodes)
+{
+    const int32_t m = dp->plan_m, *idx = dp->plan_idx;
+    const bool fixed = dp->plan_fixed;
+    const size_t base = (size_t)i0 * (size_t)dp->n_u; /* room for nb * n_u pairs */
+    double *X = dp->bxn + base, *C = dp->bc + base;
+    int32_t *F = dp->binf + base;
+    double *Jk = J_row(dp, k, 0);
+    bool finite;
+    const dp_ctg g = stage_ctg(dp, k, &finite);
+    const int32_t bs = fast_block_size(m, nb);
+    for (int32_t b0 = i0; b0 < i0 + nb; b0 += bs) {
+        const int32_t n = b0 + bs <= i0 + nb ? bs : i0 + nb - b0;
+        for (int32_t a = 0; a < m; ++a) {
+            size_t o = (size_t)a * (size_t)n;
+            if (!run_cb(dp, k, idx[a], nodes + b0, b0, n, X + o, C + o, F + o)) return false;
+        }
+        mark_nan(dp, X, fixed ? NULL : C, F, (size_t)m * (size_t)n);
+        if (dp->n_d > 1) {
+            for (int32_t i = 0; i < n; ++i)
+                reduce_node_modes(dp, k, b0 + i, X + i, fixed ? dp->plan_cc : C + i, fixed ? 1 : (size_t)n, NULL,
+                                  (size_t)n, m, idx);
+            continue;
+        }
+        stage_min(dp, k, &g, finite, X, n, fixed ? dp->plan_cc : C, !fixed, m, Jk + b0, dp->n_max + b0,
+                  dp->n_min + b0);
+    }
+    return true;
+}
+
+/* The feasible controls of stage k at one state x into the spare row (a
+ * points call, or a run call per control). */
+static bool eval_row_cb(pt_dp *dp, int32_t k, double x, size_t off)
+{
+    const int32_t m = dp->plan_m;
+    double *xn = dp->bxn + off, *c = dp->bc + off, *xs = dp->bx + off;
+    int32_t *inf = dp->binf + off;
+    if (dp->cb_points) {
+        for (int32_t a = 0; a < m; ++a) xs[a] = x;
+        memset(inf, 0, (size_t)m * sizeof *inf);
+        if (m > 0 && dp->cb_points(xn, dp->plan_fixed ? NULL : c, inf, k, dp->plan_idx, xs, m, dp->cb_ud) != 0)
+            return false;
+    } else {
+        for (int32_t a = 0; a < m; ++a)
+            if (!run_cb(dp, k, dp->plan_idx[a], &x, -1, 1, xn + a, c + a, inf + a)) return false;
+    }
+    if (dp->plan_fixed) memcpy(c, dp->plan_cc, (size_t)m * sizeof *c);
+    mark_pairs(xn, c, inf, (size_t)m);
+    return true;
+}
+
 static void stage_block(void *ctx, int w, int workers)
 {
     stage_job *job = ctx;
@@ -984,6 +1318,10 @@ static void stage_block(void *ctx, int w, int workers)
     pt_pool_share(w, workers, job->i1 - job->i0, &b0, &b1);
     int32_t i0 = job->i0 + b0, nb = b1 - b0;
     if (nb <= 0) return;
+    if (dp->has_cb) {
+        if (!stage_block_cb(dp, job->k, i0, nb, job->nodes)) job->cancelled = true;
+        return;
+    }
     if (dp->has_fast) {
         if (dp->n_d > 1) stage_block_fast_modes(dp, job->k, i0, nb);
         else stage_block_fast(dp, job->k, i0, nb);
@@ -999,42 +1337,39 @@ static void stage_block(void *ctx, int w, int workers)
         job->cancelled = true;
         return;
     }
-    const double *bxn = dp->bxn + off, *bc = dp->bc + off;
+    double *bxn = dp->bxn + off, *bc = dp->bc + off;
     const int32_t *binf = dp->binf + off;
     if (dp->n_d > 1) {
         stage_block_modes(dp, job->k, i0, nb, bxn, bc, binf);
         return;
     }
-    double *Jk = J_row(dp, job->k, 0);
-    const bool penalty = dp->handling == PT_DP_PENALTY;
-    for (int32_t i = 0; i < nb; ++i) {
-        double best = HUGE_VAL, hi = -HUGE_VAL, lo = HUGE_VAL;
-        for (int32_t j = 0; j < dp->n_u; ++j) {
-            size_t p = (size_t)j * (size_t)nb + (size_t)i;
-            if (binf[p]) {
-                if (penalty && dp->penalty < best) best = dp->penalty;
-                continue;
-            }
-            double xn = bxn[p];
-            hi = xn > hi ? xn : hi;
-            lo = xn < lo ? xn : lo;
-            double c = bc[p] + cost_to_go(dp, job->k + 1, xn);
-            if (c < best) best = c;
-        }
-        if (penalty && best > dp->penalty) best = dp->penalty;
-        Jk[i0 + i] = best;
-        dp->n_max[i0 + i] = hi;
-        dp->n_min[i0 + i] = lo;
-    }
+    /* the built-in route's minimum over every control with a cost per pair */
+    const size_t n = (size_t)nb * (size_t)dp->n_u;
+    for (size_t p = 0; p < n; ++p)
+        if (binf[p]) bxn[p] = (double)NAN;
+    bool finite;
+    const dp_ctg g = stage_ctg(dp, job->k, &finite);
+    stage_min(dp, job->k, &g, finite, bxn, nb, bc, true, dp->n_u, J_row(dp, job->k, 0) + i0, dp->n_max + i0,
+              dp->n_min + i0);
 }
 
 /* The most frequent positive infeasibility code of stage k over the grid. */
 static int32_t dominant_reason(pt_dp *dp, int32_t k, double *nodes)
 {
     for (int32_t i = 0; i < dp->n_x; ++i) nodes[i] = dp->x_min + i * dp->dx;
-    if (dp->has_fast) dp->fast.eval(dp->bxn, dp->bc, dp->binf, k, nodes, dp->n_x, 0, true, dp->fast.ud);
-    else if (!eval_pairs(dp, k, nodes, dp->n_x, 0)) return 0;
     size_t n = (size_t)dp->n_x * (size_t)dp->n_u;
+    if (dp->has_cb) { /* the feasible controls of the stage */
+        if (!plan_stage(dp, k)) return 0;
+        n = (size_t)dp->n_x * (size_t)dp->plan_m;
+        for (int32_t a = 0; a < dp->plan_m; ++a) {
+            size_t o = (size_t)a * (size_t)dp->n_x;
+            if (!run_cb(dp, k, dp->plan_idx[a], nodes, 0, dp->n_x, dp->bxn + o, dp->bc + o, dp->binf + o)) return 0;
+        }
+    } else if (dp->has_fast) {
+        dp->fast.eval(dp->bxn, dp->bc, dp->binf, k, nodes, dp->n_x, 0, true, dp->fast.ud);
+    } else if (!eval_pairs(dp, k, nodes, dp->n_x, 0)) {
+        return 0;
+    }
     int32_t best = 0;
     size_t best_count = 0;
     for (size_t p = 0; p < n; ++p) {
@@ -1077,16 +1412,22 @@ static bool row_resident(const pt_dp *dp, int32_t s)
     return is_checkpoint(dp, s) || s / dp->ck == dp->seg_valid;
 }
 
+/* The handle with its controls (u, uj) and the stage plan's arrays. */
+static size_t handle_bytes(const pt_dp *dp)
+{
+    size_t nu = (size_t)dp->n_u;
+    return sizeof *dp + 2 * nu * (size_t)dp->n_c * sizeof(double) + nu * (2 * sizeof(double) + 4 * sizeof(int32_t));
+}
+
 static pt_status allocate(pt_dp *dp)
 {
-    free_solution(dp);
     size_t S = (size_t)dp->stages + 1, nx = (size_t)dp->n_x, nu = (size_t)dp->n_u, nd = (size_t)dp->n_d;
     if (nx * nd > ((size_t)1 << 40) / S || nx * nu > ((size_t)1 << 34))
         return pt_error(PT_E_LIMIT, "dp: %zu stages x %zu states x %zu controls is too large", S, nx, nu);
-    dp->buf_pairs = (nx + 1) * nu;
+    dp->buf_pairs = (nx + 2) * nu; /* the stage's pairs, then two states' for the lines */
     const size_t row = nd * nx * sizeof(double);
     size_t modes = nd > 1 ? nd * nd * sizeof(double) + (dp->cmode_stride ? S - 1 : 1) * nu * sizeof(int32_t) : 0;
-    size_t fixed = sizeof *dp + nu * (size_t)dp->n_c * sizeof(double) + modes + S * sizeof(double *) +
+    size_t fixed = handle_bytes(dp) + modes + S * sizeof(double *) +
                    S * (2 * sizeof(double) + 2 * nd * sizeof(double) + 2 * sizeof(int32_t)) +
                    3 * nx * sizeof(double) + dp->buf_pairs * ((3 + (size_t)dp->n_c) * sizeof(double) + sizeof(int32_t)) +
                    S * (2 * sizeof(double) + 2 * sizeof(int32_t));
@@ -1100,6 +1441,13 @@ static pt_status allocate(pt_dp *dp)
         rows = (size_t)(dp->stages / ck) + 1 + (dp->stages % ck != 0);
         seg_rows = (size_t)ck;
     }
+    /* the storage of the last solve serves again if the sizes are the same */
+    const size_t key[6] = {S, nx, nd, rows, seg_rows, (size_t)dp->ck};
+    if (dp->J && memcmp(key, dp->key, sizeof key) == 0) {
+        dp->bytes = fixed + (rows + seg_rows) * row;
+        return PT_OK;
+    }
+    free_solution(dp);
     if (limit > 0 && (double)(fixed + (rows + seg_rows) * row) > limit) {
         char a[32];
         dp->ck = 0;
@@ -1138,13 +1486,15 @@ static pt_status allocate(pt_dp *dp)
         dp->Jrow[k] = is_checkpoint(dp, (int32_t)k) ? dp->J + (c++) * nd * nx
                                                      : dp->seg + (k % (size_t)dp->ck) * nd * nx;
     dp->bytes = fixed + (rows + seg_rows) * row;
+    memcpy(dp->key, key, sizeof key);
+    ++dp->allocs;
     return PT_OK;
 }
 
 static pt_status check_setup(pt_dp *dp, double *f_lo, double *f_hi)
 {
     char a[32], b[32], c[32];
-    if (!dp->model && !dp->has_fast) return pt_error(PT_E_STATE, "dp: no model set (pt_dp_set_model)");
+    if (!dp->model && !dp->has_fast && !dp->has_cb) return pt_error(PT_E_STATE, "dp: no model set (pt_dp_set_model)");
     if (!(dp->x_max > dp->x_min))
         return pt_error(PT_E_RANGE, "dp: PT_DP_STATE_MAX (%s) must exceed PT_DP_STATE_MIN (%s)",
                         pt_fmt_double(a, dp->x_max), pt_fmt_double(b, dp->x_min));
@@ -1201,13 +1551,14 @@ static pt_status backward(pt_dp *dp, pt_pool *pool, double *nodes)
          * boundary lines no next state is inside them, so J is inf there) */
         /* the grid inputs are the same at every stage: filled once */
         stage_job job = {dp, k, 0, dp->n_x, nodes, k == dp->stages - 1, false};
+        if (!plan_stage(dp, k)) return pt_error(PT_E_CANCELLED, "dp: cancelled by the model's stage call at stage %d", k);
         pt_pool_run(pool, stage_block, &job);
         if (job.cancelled) return pt_error(PT_E_CANCELLED, "dp: cancelled by the model at stage %d", k);
         if (lines) {
             bool reach_lo = false, reach_hi = false;
             double xl = 0, xh = 0;
             double *jl = dp->J_lo + line_at(dp, k, 0), *jh = dp->J_hi + line_at(dp, k, 0);
-            if (!boundary_line(dp, k, true, &xl, jl, &reach_lo) || !boundary_line(dp, k, false, &xh, jh, &reach_hi))
+            if (!boundary_lines(dp, k, &xl, jl, &reach_lo, &xh, jh, &reach_hi))
                 return pt_error(PT_E_CANCELLED, "dp: cancelled by the model at stage %d", k);
             if (!reach_lo || !reach_hi || xl > xh)
                 return fail_infeasible(dp, k, nodes, "no state can reach the states from which the final window is reachable");
@@ -1231,6 +1582,7 @@ static pt_status recompute_segment(pt_dp *dp, pt_pool *pool, double *nodes, int3
     int32_t a = q * dp->ck, b = a + dp->ck < dp->stages ? a + dp->ck : dp->stages;
     for (int32_t k = b - 1; k > a; --k) {
         stage_job job = {dp, k, 0, dp->n_x, nodes, false, false};
+        if (!plan_stage(dp, k)) return pt_error(PT_E_CANCELLED, "dp: cancelled by the model's stage call at stage %d", k);
         pt_pool_run(pool, stage_block, &job);
         if (job.cancelled) return pt_error(PT_E_CANCELLED, "dp: cancelled by the model at stage %d", k);
     }
@@ -1238,49 +1590,81 @@ static pt_status recompute_segment(pt_dp *dp, pt_pool *pool, double *nodes, int3
     return PT_OK;
 }
 
-static pt_status forward(pt_dp *dp, int32_t d, pt_pool *pool, double *nodes)
+/* The policy at stage k, mode d, state x: the control minimising stage
+ * cost + move cost + cost-to-go of stage k+1 (Bellman's minimum, with the
+ * real model: a one-step look-ahead). out->j -1 when no control is
+ * feasible; else its value, next state, next mode and stage cost (with the
+ * move). False if the model cancels. */
+typedef struct dp_step {
+    int32_t j, e;
+    double value, x_next, cost;
+} dp_step;
+
+static bool policy_step(pt_dp *dp, int32_t k, int32_t d, double x, dp_step *out)
 {
-    double x = dp->x0, total = 0.0;
+    const size_t off = spare_row(dp);
+    int32_t m;
+    const int32_t *idx;
+    if (!eval_row(dp, k, x, &m, &idx)) return false;
+    const double *bxn = dp->bxn + off, *bc = dp->bc + off;
+    const int32_t *binf = dp->binf + off;
+    double best = HUGE_VAL, move = 0.0;
+    int32_t ab = -1, e_best = 0;
+    for (int32_t a = 0; a < m; ++a) {
+        if (binf[a]) continue;
+        int32_t j = idx ? idx[a] : a, e = mode_of(dp, k, j);
+        double t = move_cost(dp, d, e), c = bc[a] + t + ctg(dp, k + 1, e, bxn[a]);
+        if (c < best) {
+            best = c;
+            ab = a;
+            e_best = e;
+            move = t;
+        }
+    }
+    out->j = ab < 0 || best == HUGE_VAL ? -1 : (idx ? idx[ab] : ab);
+    if (out->j >= 0) {
+        out->e = e_best;
+        out->value = best;
+        out->x_next = bxn[ab];
+        out->cost = bc[ab] + move;
+    }
+    return true;
+}
+
+/* The forward pass from (x, d) at stage 0 into xs, us, cs, ds (stages+1
+ * each; the last control -1, its cost 0), its total cost to *total. */
+static pt_status forward_from(pt_dp *dp, double x, int32_t d, pt_pool *pool, double *nodes, double *xs, int32_t *us,
+                              double *cs, int32_t *ds, double *total)
+{
+    double sum = 0.0;
     for (int32_t k = 0; k < dp->stages; ++k) {
         if (!row_resident(dp, k + 1)) {
             pt_status s = recompute_segment(dp, pool, nodes, (k + 1) / dp->ck);
             if (s != PT_OK) return s;
         }
-        dp->traj_x[k] = x;
-        dp->traj_d[k] = d;
-        const size_t off = spare_row(dp);
-        int32_t m;
-        const int32_t *idx;
-        if (!eval_row(dp, k, x, &m, &idx)) return pt_error(PT_E_CANCELLED, "dp: cancelled by the model at stage %d", k);
-        const double *bxn = dp->bxn + off, *bc = dp->bc + off;
-        const int32_t *binf = dp->binf + off;
-        double best = HUGE_VAL, move = 0.0;
-        int32_t ab = -1, e_best = 0;
-        for (int32_t a = 0; a < m; ++a) {
-            if (binf[a]) continue;
-            int32_t j = idx ? idx[a] : a, e = mode_of(dp, k, j);
-            double t = move_cost(dp, d, e), c = bc[a] + t + ctg(dp, k + 1, e, bxn[a]);
-            if (c < best) {
-                best = c;
-                ab = a;
-                e_best = e;
-                move = t;
-            }
-        }
-        if (ab < 0 || best == HUGE_VAL)
+        xs[k] = x;
+        ds[k] = d;
+        dp_step st;
+        if (!policy_step(dp, k, d, x, &st)) return pt_error(PT_E_CANCELLED, "dp: cancelled by the model at stage %d", k);
+        if (st.j < 0)
             return pt_error(PT_E_INTERNAL, "dp: forward pass found no feasible control at stage %d, x = %.17g", k, x);
-        dp->traj_u[k] = idx ? idx[ab] : ab;
-        dp->traj_c[k] = bc[ab] + move;
-        total += dp->traj_c[k];
-        x = bxn[ab];
-        d = e_best;
+        us[k] = st.j;
+        cs[k] = st.cost;
+        sum += st.cost;
+        x = st.x_next;
+        d = st.e;
     }
-    dp->traj_x[dp->stages] = x;
-    dp->traj_d[dp->stages] = d;
-    dp->traj_u[dp->stages] = -1;
-    dp->traj_c[dp->stages] = 0.0;
-    dp->cost = total;
+    xs[dp->stages] = x;
+    ds[dp->stages] = d;
+    us[dp->stages] = -1;
+    cs[dp->stages] = 0.0;
+    *total = sum;
     return PT_OK;
+}
+
+static pt_status forward(pt_dp *dp, int32_t d, pt_pool *pool, double *nodes)
+{
+    return forward_from(dp, dp->x0, d, pool, nodes, dp->traj_x, dp->traj_u, dp->traj_c, dp->traj_d, &dp->cost);
 }
 
 int pt_dp_workers_(const pt_dp *dp)
@@ -1289,6 +1673,7 @@ int pt_dp_workers_(const pt_dp *dp)
      * (a built-in model: a few thousand state-control pairs) */
     int workers = (dp->has_fast ? dp->fast.thread_safe : dp->thread_safe) ? dp->threads : 1;
     int most = dp->has_fast ? (int)((size_t)dp->n_x * (size_t)dp->n_u / DP_PAIRS_PER_THREAD_FAST)
+               : dp->has_cb ? (int)((size_t)dp->n_x * (size_t)dp->n_u / DP_PAIRS_PER_THREAD_CB)
                             : dp->n_x / DP_STATES_PER_THREAD;
     if (most > dp->n_x) most = dp->n_x;
     if (workers > most) workers = most;
@@ -1298,7 +1683,10 @@ int pt_dp_workers_(const pt_dp *dp)
 void pt_dp_set_fast_model_(pt_dp *dp, const pt_dp_fast_model *m)
 {
     dp->has_fast = m != NULL;
-    if (m) dp->fast = *m;
+    if (m) {
+        dp->fast = *m;
+        dp->has_cb = false;
+    }
     dp->solved = false;
 }
 
@@ -1317,9 +1705,13 @@ static pt_status dp_solve_(pt_dp *dp)
     if (s == PT_OK) s = allocate(dp);
     if (s != PT_OK) return s;
     int workers = pt_dp_workers_(dp);
+    dp->workers_used = workers;
+    dp->plan_k = -1;
     pt_pool *pool = NULL;
     double *nodes = malloc((size_t)dp->n_x * sizeof *nodes);
     s = nodes ? pt_pool_new(&pool, workers) : pt_error(PT_E_NOMEM, "dp: out of memory");
+    if (nodes)
+        for (int32_t i = 0; i < dp->n_x; ++i) nodes[i] = dp->x_min + i * dp->dx;
     if (s == PT_OK) {
         final_stage(dp, f_lo, f_hi);
         s = backward(dp, pool, nodes);
@@ -1478,6 +1870,127 @@ pt_status pt_dp_infeasibility(int32_t *out_stage, int32_t *out_reason, const pt_
 pt_status pt_dp_memory_bytes(size_t *out_bytes, const pt_dp *dp)
 {
     if (!out_bytes || !dp) return pt_error(PT_E_INVALID_ARG, "pt_dp_memory_bytes: NULL argument");
-    *out_bytes = dp->bytes ? dp->bytes : sizeof *dp + (size_t)dp->n_u * (size_t)dp->n_c * sizeof(double);
+    *out_bytes = dp->bytes ? dp->bytes : handle_bytes(dp);
     return PT_OK;
 }
+
+pt_status pt_dp_workers_used(int32_t *out_workers, const pt_dp *dp)
+{
+    if (!out_workers || !dp) return pt_error(PT_E_INVALID_ARG, "pt_dp_workers_used: NULL argument");
+    if (pt_busy_held(&dp->busy)) return pt_busy_error("pt_dp_workers_used");
+    if (dp->workers_used < 1) return pt_error(PT_E_STATE, "pt_dp_workers_used: no solve yet");
+    *out_workers = dp->workers_used;
+    return PT_OK;
+}
+
+pt_status pt_dp_boundary_cost(double *out_low, double *out_high, size_t cap, size_t *needed, const pt_dp *dp,
+                              int32_t mode)
+{
+    pt_status s = need_solved(dp, "pt_dp_boundary_cost");
+    if (s == PT_OK) s = check_cap(cap, needed, dp);
+    if (s != PT_OK) return s;
+    if (dp->handling != PT_DP_BOUNDARY_LINE)
+        return pt_error(PT_E_STATE, "pt_dp_boundary_cost: the lines are computed under PT_DP_BOUNDARY_LINE only");
+    if (mode < 0 || mode >= dp->n_d)
+        return pt_error(PT_E_RANGE, "pt_dp_boundary_cost: mode %d outside [0, %d]", mode, dp->n_d - 1);
+    for (int32_t k = 0; k <= dp->stages; ++k) {
+        if (out_low) out_low[k] = dp->J_lo[line_at(dp, k, mode)];
+        if (out_high) out_high[k] = dp->J_hi[line_at(dp, k, mode)];
+    }
+    return PT_OK;
+}
+
+/* The checks of pt_dp_policy and pt_dp_forward_from with the handle taken. */
+static pt_status query_model(const pt_dp *dp, const char *fn, int32_t mode, double x)
+{
+    if (!dp->solved) return pt_error(PT_E_STATE, "%s: no successful solve yet", fn);
+    if (mode < 0 || mode >= dp->n_d) return pt_error(PT_E_RANGE, "%s: mode %d outside [0, %d]", fn, mode, dp->n_d - 1);
+    if (!isfinite(x)) return pt_error(PT_E_RANGE, "%s: x is not finite", fn);
+    return PT_OK;
+}
+
+static pt_status dp_policy_(int32_t *out_control, int32_t *out_mode, double *out_value, pt_dp *dp, int32_t stage,
+                            int32_t mode, double x)
+{
+    pt_status s = query_model(dp, "pt_dp_policy", mode, x);
+    if (s != PT_OK) return s;
+    if (stage < 0 || stage >= dp->stages)
+        return pt_error(PT_E_RANGE, "pt_dp_policy: stage %d outside [0, %d]", stage, dp->stages - 1);
+    if (!row_resident(dp, stage + 1)) return not_kept(dp, "pt_dp_policy", stage + 1);
+    dp_step st;
+    dp->plan_k = -1; /* the stage call comes first */
+    if (!policy_step(dp, stage, mode, x, &st))
+        return pt_error(PT_E_CANCELLED, "pt_dp_policy: cancelled by the model at stage %d", stage);
+    if (out_control) *out_control = st.j;
+    if (st.j < 0)
+        return pt_error(PT_E_INFEASIBLE, "pt_dp_policy: no control at stage %d, x = %.17g reaches a feasible state", stage,
+                        x);
+    if (out_mode) *out_mode = st.e;
+    if (out_value) *out_value = st.value;
+    return PT_OK;
+}
+
+pt_status pt_dp_policy(int32_t *out_control, int32_t *out_mode, double *out_value, pt_dp *dp, int32_t stage,
+                       int32_t mode, double x)
+{
+    if (!dp) return pt_error(PT_E_INVALID_ARG, "pt_dp_policy: dp is NULL");
+    if (out_control) *out_control = -1;
+    if (!pt_busy_take(&dp->busy)) return pt_busy_error("pt_dp_policy");
+    return pt_busy_give(&dp->busy, dp_policy_(out_control, out_mode, out_value, dp, stage, mode, x));
+}
+
+static pt_status dp_forward_from_(double *out_state, int32_t *out_control, double *out_stage_cost, int32_t *out_mode,
+                                  size_t cap, size_t *needed, double *out_cost, pt_dp *dp, double x0, int32_t mode0)
+{
+    pt_status s = query_model(dp, "pt_dp_forward_from", mode0, x0);
+    if (s == PT_OK) s = check_cap(cap, needed, dp);
+    if (s != PT_OK) return s;
+    if (!(x0 >= dp->x_min && x0 <= dp->x_max))
+        return pt_error(PT_E_RANGE, "pt_dp_forward_from: x0 = %.6g is outside the state bounds [%.6g, %.6g]", x0,
+                        dp->x_min, dp->x_max);
+    if (!(ctg(dp, 0, mode0, x0) < (dp->handling == PT_DP_PENALTY ? dp->penalty : HUGE_VAL))) {
+        bool lines = dp->handling == PT_DP_BOUNDARY_LINE;
+        return pt_error(PT_E_INFEASIBLE,
+                        "pt_dp_forward_from: from x0 = %.6g the final window cannot be reached (reachable initial "
+                        "states: [%.6g, %.6g])",
+                        x0, lines ? dp->b_lo[0] : dp->x_min, lines ? dp->b_hi[0] : dp->x_max);
+    }
+    size_t S = (size_t)dp->stages + 1;
+    double *xs = malloc(S * sizeof *xs), *cs = malloc(S * sizeof *cs), *nodes = malloc((size_t)dp->n_x * sizeof *nodes);
+    int32_t *us = malloc(S * sizeof *us), *ds = malloc(S * sizeof *ds);
+    pt_pool *pool = NULL;
+    s = xs && cs && nodes && us && ds ? pt_pool_new(&pool, 1) : pt_error(PT_E_NOMEM, "pt_dp_forward_from: out of memory");
+    double total = 0.0;
+    if (s == PT_OK) {
+        for (int32_t i = 0; i < dp->n_x; ++i) nodes[i] = dp->x_min + i * dp->dx;
+        dp->plan_k = -1;
+        s = forward_from(dp, x0, mode0, pool, nodes, xs, us, cs, ds, &total);
+    }
+    if (s == PT_OK) {
+        if (out_state) memcpy(out_state, xs, S * sizeof *xs);
+        if (out_control) memcpy(out_control, us, (S - 1) * sizeof *us);
+        if (out_stage_cost) memcpy(out_stage_cost, cs, (S - 1) * sizeof *cs);
+        if (out_mode) memcpy(out_mode, ds, S * sizeof *ds);
+        if (out_cost) *out_cost = total;
+    }
+    pt_pool_free(pool);
+    free(xs);
+    free(cs);
+    free(nodes);
+    free(us);
+    free(ds);
+    return s;
+}
+
+pt_status pt_dp_forward_from(double *out_state, int32_t *out_control, double *out_stage_cost, int32_t *out_mode,
+                             size_t cap, size_t *needed, double *out_cost, pt_dp *dp, double x0, int32_t mode0)
+{
+    if (!dp) return pt_error(PT_E_INVALID_ARG, "pt_dp_forward_from: dp is NULL");
+    if (!pt_busy_take(&dp->busy)) return pt_busy_error("pt_dp_forward_from");
+    return pt_busy_give(&dp->busy, dp_forward_from_(out_state, out_control, out_stage_cost, out_mode, cap, needed,
+                                                    out_cost, dp, x0, mode0));
+}
+
+void pt_dp_force_scalar_(pt_dp *dp, bool scalar) { dp->scalar = scalar; }
+
+size_t pt_dp_allocations_(const pt_dp *dp) { return dp->allocs; }
