@@ -6,4 +6,4 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
 bash scripts/build.sh build-tsan -Db_sanitize=thread -Db_lundef=false -Dpython_tests=false -Dbuildtype=debugoptimized
-meson test -C build-tsan --print-errorlogs threads status dp callbacks "$@"
+meson test -C build-tsan --print-errorlogs threads status dp dp_callbacks callbacks batch "$@"
