@@ -2,7 +2,9 @@
 from the library (issue 19 item 15):
 
 - ```c blocks are compiled against the build's headers and library (a block
-  without main() is wrapped in one) and run: exit 0;
+  without main() is wrapped in one) and run: exit 0; a ```c fragment block
+  (an excerpt of a program the docs name, e.g. a callback) is not compiled,
+  but every pt_ name in it must be the library's (declared in include/);
 - ```python blocks run with the build's bindings: exit 0;
 - ```json blocks are documents (one per line, or one per block) or fragments
   ("targets": ..., "control": ...): each is parsed, and checked by the
@@ -27,7 +29,7 @@ ROOT = os.environ["PT_SOURCE_ROOT"]
 CLI = os.environ["PT_CLI"]
 DOCS = ["README.md"] + ["docs/" + f for f in sorted(os.listdir(os.path.join(ROOT, "docs")))
                         if f.endswith(".md") and f != "api.md"]
-BLOCK = re.compile(r"^```(\w*)\n(.*?)^```$", re.S | re.M)
+BLOCK = re.compile(r"^```([\w ]*)\n(.*?)^```$", re.S | re.M)
 
 
 def blocks(lang):
@@ -56,6 +58,21 @@ class TestDocSnippets(unittest.TestCase):
             # a fence opens with a language (or none) and closes bare: no "```c" where a close is due
             for k in range(1, len(fences), 2):
                 self.assertEqual(fences[k], "```", "%s: fence %d should close a block" % (doc, k))
+
+    def test_c_fragments_use_the_api(self):
+        headers = ""
+        for root, _, files in os.walk(os.path.join(ROOT, "include")):
+            for f in files:
+                if f.endswith((".h", ".h.in")):
+                    with open(os.path.join(root, f), encoding="utf-8") as fh:
+                        headers += fh.read()
+        declared = set(re.findall(r"\b(pt_\w+|PT_\w+)\b", headers))
+        n = 0
+        for where, code in blocks("c fragment"):
+            n += 1
+            used = set(re.findall(r"\b(pt_\w+|PT_\w+)\b", code)) - {"pt_dp_t"}
+            self.assertEqual(sorted(used - declared), [], "%s uses names the headers do not declare" % where)
+        self.assertGreaterEqual(n, 1)
 
     def test_c(self):
         cc = shlex.split(os.environ.get("PT_CC", "cc"))
