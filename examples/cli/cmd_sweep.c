@@ -66,6 +66,12 @@ static int write_hf_chart(const char *path, const double *rows, size_t n, size_t
     return svg_write_chart(path, &c);
 }
 
+static int32_t sweep_progress(int32_t done, int32_t total, void *ud)
+{
+    cli_progress_update(ud, done, total);
+    return 0;
+}
+
 int cmd_sweep(const cli_opts *o, int argc, char **argv)
 {
     const char *file = NULL, *svg_hf = NULL, *svg_sens = NULL;
@@ -108,6 +114,9 @@ int cmd_sweep(const cli_opts *o, int argc, char **argv)
         pt_sizing_free(s);
         return cli_fail(o, st, "--threads");
     }
+    cli_progress bar;
+    cli_progress_begin(&bar, "sweep: configurations");
+    if (cli_progress_wanted(o->json)) pt_sizing_set_progress(s, sweep_progress, &bar);
     size_t needed = 0;
     st = pt_sizing_study_json(NULL, 0, &needed, s);
     if (st != PT_OK && st != PT_E_BUFFER_TOO_SMALL) {

@@ -45,6 +45,7 @@
 #include <stddef.h>
 #include <stdint.h>
 #include <powertrain/cycle.h>
+#include <powertrain/dp.h>
 #include <powertrain/export.h>
 #include <powertrain/powertrain.h>
 #include <powertrain/status.h>
@@ -142,6 +143,21 @@ PT_API void pt_sizing_free(pt_sizing *sizing);
  * @since 0.1
  */
 PT_API pt_status pt_sizing_set_param(pt_sizing *sizing, pt_sizing_param param, double value);
+
+/**
+ * A progress callback (::pt_progress_fn, dp.h) for the runs: called on the
+ * calling thread as configurations complete, with (done, total) counted
+ * over the whole study in pt_sizing_study_json() and its siblings (the
+ * sweep, each terrain's sweep, the sensitivities), over the call in
+ * pt_sizing_sweep() and pt_sizing_sensitivity(); a last call has
+ * done == total. A non-zero return cancels: the configurations not yet
+ * started are skipped and the run returns PT_E_CANCELLED (the results of an
+ * earlier complete run stay). The callback must not call into this
+ * pt_sizing. NULL removes it.
+ * @return PT_OK; PT_E_INVALID_ARG for a NULL sizing.
+ * @since 0.1
+ */
+PT_API pt_status pt_sizing_set_progress(pt_sizing *sizing, pt_progress_fn progress, void *user_data);
 
 /** The value in force (defaults resolved). @return PT_OK; PT_E_INVALID_ARG. @since 0.1 */
 PT_API pt_status pt_sizing_get_param(double *out_value, const pt_sizing *sizing, pt_sizing_param param);

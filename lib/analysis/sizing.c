@@ -11,6 +11,7 @@
 
 #include <math.h>
 #include <pthread.h>
+#include <stdatomic.h>
 #include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -72,7 +73,29 @@ struct pt_sizing {
     size_t nrows;
     double *srows;
     size_t nsrows;
+    /* progress (pt_sizing_set_progress): counters the workers update */
+    pt_progress_fn progress;
+    void *progress_ud;
+    struct sz_progress *prog;
 };
+
+/* Configurations done of those of the run (the whole study's, or one
+ * call's when study_total is 0), and a cancel request from the callback. */
+typedef struct sz_progress {
+    atomic_int done, cancelled;
+    int32_t study_total, call_total;
+} sz_progress;
+
+/* The callback, on the calling thread: a non-zero return cancels the jobs
+ * not yet started. */
+static void report_progress(const pt_sizing *s)
+{
+    sz_progress *g = s->prog;
+    if (!s->progress || atomic_load(&g->cancelled)) return;
+    int32_t total = g->study_total ? g->study_total : g->call_total;
+    int32_t done = atomic_load(&g->done);
+    if (s->progress(done < total ? done : total, total, s->progress_ud) != 0) atomic_store(&g->cancelled, 1);
+}
 
 static double now_s(void)
 {
@@ -266,6 +289,7 @@ typedef struct runner {
     const pt_sizing *s;
     job *jobs;
     size_t n, stride, first;
+    bool caller; /* runs on the calling thread: reports the progress */
 } runner;
 
 /* Whether a configuration competes for the optimum (PT_SZF_CANDIDATE). */
@@ -277,6 +301,11 @@ static void set_candidate(const pt_sizing *s, double *f)
 
 static void run_job(const pt_sizing *s, job *j)
 {
+    if (atomic_load(&s->prog->cancelled)) {
+        j->err = PT_E_CANCELLED;
+        snprintf(j->err_msg, sizeof j->err_msg, "cancelled by the progress callback");
+        return;
+    }
     config c;
     pt_status st = config_build(&c, s, j->d, j->mf, j->bf, j->bs, j->f);
     if (st != PT_OK) { /* cannot be built (no motor power left): flagged */
@@ -292,12 +321,16 @@ static void run_job(const pt_sizing *s, job *j)
     j->err = config_dp(s, &c, j->cyc, j->f, j->err_msg);
     config_free(&c);
     set_candidate(s, j->f);
+    atomic_fetch_add(&s->prog->done, 1);
 }
 
 static void *runner_main(void *arg)
 {
     runner *r = arg;
-    for (size_t i = r->first; i < r->n; i += r->stride) run_job(r->s, &r->jobs[i]);
+    for (size_t i = r->first; i < r->n; i += r->stride) {
+        run_job(r->s, &r->jobs[i]);
+        if (r->caller) report_progress(r->s);
+    }
     return NULL;
 }
 
@@ -306,23 +339,33 @@ static void *runner_main(void *arg)
 static pt_status run_jobs(const pt_sizing *s, job *jobs, size_t n)
 {
     size_t t = (size_t)s->threads < n ? (size_t)s->threads : n;
+    s->prog->call_total = (int32_t)n;
+    if (!s->prog->study_total) { /* a call of its own: its own count */
+        atomic_store(&s->prog->done, 0);
+        atomic_store(&s->prog->cancelled, 0);
+    }
     if (t <= 1) {
-        for (size_t i = 0; i < n; ++i) run_job(s, &jobs[i]);
+        runner one = {s, jobs, n, 1, 0, true};
+        runner_main(&one);
         return PT_OK;
     }
     pthread_t th[64];
     runner r[64];
     size_t started = 0;
     for (size_t w = 0; w < t; ++w) {
-        r[w] = (runner){s, jobs, n, t, w};
+        r[w] = (runner){s, jobs, n, t, w, w == 0};
         if (w == 0) continue;
         if (pthread_create(&th[w], NULL, runner_main, &r[w]) != 0) break;
         started = w;
     }
     /* workers that could not start: their jobs run here */
-    for (size_t w = started + 1; w < t; ++w) runner_main(&r[w]);
+    for (size_t w = started + 1; w < t; ++w) {
+        r[w].caller = true;
+        runner_main(&r[w]);
+    }
     runner_main(&r[0]);
     for (size_t w = 1; w <= started; ++w) pthread_join(th[w], NULL);
+    report_progress(s); /* the jobs the other workers finished last */
     return PT_OK;
 }
 
@@ -332,6 +375,8 @@ static pt_status run_jobs(const pt_sizing *s, job *jobs, size_t n)
 static pt_status first_error(const job *jobs, size_t n, int param, const double *changes)
 {
     char a[32];
+    for (size_t i = 0; i < n; ++i)
+        if (jobs[i].err == PT_E_CANCELLED) return pt_error(PT_E_CANCELLED, "sizing: cancelled by the progress callback");
     for (size_t i = 0; i < n; ++i) {
         if (jobs[i].err == PT_OK) continue;
         if (param < 0)
@@ -413,7 +458,13 @@ static pt_status sizing_init(pt_sizing **out, const pt_powertrain *p, const pt_c
     if (!(c->dt_s > 0.0) || c->n < 2)
         return pt_error(PT_E_UNSUPPORTED, "sizing: the cycle needs at least one step of positive length");
     pt_sizing *s = calloc(1, sizeof *s);
-    if (!s) return pt_error(PT_E_NOMEM, "sizing: out of memory");
+    sz_progress *g = calloc(1, sizeof *g);
+    if (!s || !g) {
+        free(s);
+        free(g);
+        return pt_error(PT_E_NOMEM, "sizing: out of memory");
+    }
+    s->prog = g;
     s->base = p;
     s->cycle = c;
     s->motors = pt_powertrain_motor_count(p);
@@ -456,7 +507,16 @@ void pt_sizing_free(pt_sizing *s)
     free(s->srows);
     pt_powertrain_free(s->own_base);
     pt_cycle_free(s->own_cycle);
+    free(s->prog);
     free(s);
+}
+
+pt_status pt_sizing_set_progress(pt_sizing *s, pt_progress_fn progress, void *user_data)
+{
+    if (!s) return pt_error(PT_E_INVALID_ARG, "pt_sizing_set_progress: sizing is NULL");
+    s->progress = progress;
+    s->progress_ud = user_data;
+    return PT_OK;
 }
 
 static const pt_param_info sz_params[] = {
@@ -965,14 +1025,25 @@ static pt_status keep_rows(pt_sizing *s, int32_t terrain)
 
 /* The sweeps of each terrain present (in ascending order), appended to
  * sweeps; the whole-cycle sweep is run again last, to stay the one queried. */
+/* The terrain ids the cycle's steps carry (seen[t]); their number. */
+static int terrains_seen(const pt_sizing *s, bool *seen)
+{
+    int n = 0;
+    for (size_t k = 0; k + 1 < s->cycle->n; ++k) {
+        int32_t t = pt_cycle_terrain_at(s->cycle, k);
+        if (t >= 0 && t <= PT_CYCLE_TERRAIN_MAX && !seen[t]) {
+            seen[t] = true;
+            ++n;
+        }
+    }
+    return n;
+}
+
 static pt_status terrain_sweeps(pt_sizing *s, cJSON *sweeps)
 {
     pt_status st = PT_OK;
     bool seen[PT_CYCLE_TERRAIN_MAX + 1] = {false};
-    for (size_t k = 0; k + 1 < s->cycle->n; ++k) {
-        int32_t t = pt_cycle_terrain_at(s->cycle, k);
-        if (t >= 0 && t <= PT_CYCLE_TERRAIN_MAX) seen[t] = true;
-    }
+    terrains_seen(s, seen);
     for (int32_t t = 0; st == PT_OK && t <= PT_CYCLE_TERRAIN_MAX; ++t) {
         if (!seen[t]) continue;
         st = pt_sizing_sweep(s, s->factors, s->nfactors, t);
@@ -1049,6 +1120,14 @@ static pt_status study_run(pt_sizing *s)
     cJSON *root = cJSON_CreateObject();
     if (!root) return pt_error(PT_E_NOMEM, "sizing: out of memory");
     double t0 = now_s();
+    /* the configurations of the whole study, for the progress: the sweep,
+     * per terrain a sweep and the whole cycle's again, the sensitivities */
+    bool seen[PT_CYCLE_TERRAIN_MAX + 1] = {false};
+    int terrains = s->segments ? terrains_seen(s, seen) : 0;
+    s->prog->study_total = (int32_t)(s->nfactors * (size_t)(1 + terrains + (s->segments ? 1 : 0)) +
+                                     s->nsens * (s->nchanges + 1));
+    atomic_store(&s->prog->done, 0);
+    atomic_store(&s->prog->cancelled, 0);
     bool ok = pt_jw_str(root, "type", "study_report") && pt_jw_str(root, "vehicle", s->base->name) &&
               pt_jw_str(root, "cycle", s->cycle->name) && pt_jw_num(root, "total_power_w", r_total(s)) &&
               pt_jw_int(root, "soc_points", s->n_x) && pt_jw_int(root, "split_points", s->n_s) &&
@@ -1073,6 +1152,11 @@ static pt_status study_run(pt_sizing *s)
     if (st == PT_OK && s->segments) st = terrain_sweeps(s, sweeps);
     if (st == PT_OK && s->nsens) st = sensitivity_report(s, root, best_d);
     if (st == PT_OK && !pt_jw_num(root, "wall_time_s", now_s() - t0)) st = pt_error(PT_E_NOMEM, "sizing: out of memory");
+    if (st == PT_OK) { /* done (a sensitivity without an optimum runs nothing) */
+        atomic_store(&s->prog->done, s->prog->study_total);
+        report_progress(s);
+    }
+    s->prog->study_total = 0;
     if (st != PT_OK) {
         cJSON_Delete(root);
         return st;

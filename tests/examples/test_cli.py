@@ -834,6 +834,16 @@ class TestProgress(unittest.TestCase):
         self.assertNotIn("backward pass", piped.stderr)
         js = subprocess.run(["script", "-qec", cmd + " --json", "/dev/null"], capture_output=True, text=True)
         self.assertNotIn("backward pass", js.stdout)
+        with tempfile.TemporaryDirectory() as d:  # the sweep counts its configurations
+            study = os.path.join(d, "s.json")
+            with open(study, "w") as f:
+                json.dump({"type": "study", "vehicle": os.path.join(VEHICLES, "paper002_hetv.json"),
+                           "cycle": os.path.join(ROOT, "examples", "cycles", "paper002_hetv.csv"),
+                           "sweep": {"displacement_factors": [1.0, 0.9]}, "dp": {"soc_points": 21, "split_points": 5}}, f)
+            tty = subprocess.run(["script", "-qec", "%s sweep %s" % (CLI, study), "/dev/null"], capture_output=True,
+                                 text=True)
+            self.assertEqual(tty.returncode, 0, tty.stdout)
+            self.assertIn("sweep: configurations [####################] 100 %", tty.stdout.replace("\r", "\n"))
 
 
 class TestCheckInline(unittest.TestCase):

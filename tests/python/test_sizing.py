@@ -50,10 +50,24 @@ class TestSizing(unittest.TestCase):
         doc = {"type": "study", "vehicle": HETV, "cycle": CSV, "sweep": {"displacement_factors": [1.0, 0.9]},
                "segments": True, "sensitivity": {"parameters": ["battery_capacity"], "changes": [-0.1, 0.1]},
                "dp": {"soc_points": 21, "split_points": 5, "soc_initial": 0.65}}
-        r = sizing.study(json.dumps(doc), threads=2)
+        seen = []
+        r = sizing.study(json.dumps(doc), threads=2, progress=lambda done, total: seen.append((done, total)))
+        # 2 factors x (whole cycle, 2 terrains, the whole cycle again) + 1 parameter x (reference + 2 changes)
+        self.assertEqual(seen[-1], (11, 11))
+        self.assertEqual([d for d, _ in seen], sorted(d for d, _ in seen))
         self.assertEqual(r["type"], "study_report")
         self.assertEqual([s["terrain"] for s in r["sweeps"]], [-1, 0, 1])
         self.assertIn("battery_capacity", r["sensitivity"]["parameters"])
+        with self.assertRaises(powertrain.CancelledError):
+            sizing.study(json.dumps(doc), progress=lambda done, total: done >= 1)
+
+        class Stop(Exception):
+            pass
+
+        def stop(done, total):
+            raise Stop("from the callback")
+        with self.assertRaises(Stop):  # the callback's own exception, not "cancelled"
+            sizing.study(json.dumps(doc), progress=stop)
         with self.assertRaises(powertrain.PowertrainError) as e:
             sizing.study(json.dumps({"type": "study", "cycle": "UDDS"}))
         self.assertIn("/vehicle: required key missing", str(e.exception))

@@ -301,8 +301,51 @@ static void test_documents(void)
     }
 }
 
+/* pt_sizing_set_progress: counts over the study, on the calling thread,
+ * ending at total; a non-zero return cancels with PT_E_CANCELLED */
+typedef struct progress_log {
+    int calls, last_done, last_total, monotone, cancel_at;
+} progress_log;
+
+static int32_t log_progress(int32_t done, int32_t total, void *ud)
+{
+    progress_log *l = ud;
+    if (done < l->last_done || total <= 0 || done > total) l->monotone = 0;
+    l->last_done = done;
+    l->last_total = total;
+    ++l->calls;
+    return l->cancel_at > 0 && done >= l->cancel_at;
+}
+
+static void test_progress(void)
+{
+    const char *doc = "{\"type\": \"study\", \"vehicle\": \"" HETV "\", \"cycle\": \"" PT_SOURCE_ROOT
+                      "/examples/cycles/paper002_hetv.csv\", \"sweep\": {\"displacement_factors\": [1.0, 0.9, 0.8]},"
+                      " \"dp\": {\"soc_points\": 21, \"split_points\": 5, \"threads\": 2}}";
+    for (int cancel = 0; cancel <= 1; ++cancel) {
+        pt_sizing *s = NULL;
+        CHECK_OK(pt_sizing_new_from_json(&s, doc, strlen(doc)));
+        progress_log l = {0, 0, 0, 1, cancel ? 1 : 0};
+        CHECK_OK(pt_sizing_set_progress(s, log_progress, &l));
+        size_t needed = 0;
+        pt_status st = pt_sizing_study_json(NULL, 0, &needed, s);
+        if (!cancel) {
+            CHECK(st == PT_E_BUFFER_TOO_SMALL);
+            CHECK(l.monotone && l.calls >= 3);
+            CHECK(l.last_total == 3 && l.last_done == 3); /* the three configurations of the sweep */
+        } else {
+            CHECK_ERR(pt_sizing_study_json(NULL, 0, &needed, s), PT_E_CANCELLED,
+                      "sizing: cancelled by the progress callback");
+            CHECK(l.last_done < l.last_total);
+        }
+        CHECK(pt_sizing_set_progress(NULL, NULL, NULL) == PT_E_INVALID_ARG);
+        pt_sizing_free(s);
+    }
+}
+
 int main(void)
 {
+    test_progress();
     test_hf_and_scaling();
     test_sweep_threads();
     test_segments_and_sensitivity();

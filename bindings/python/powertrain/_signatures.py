@@ -609,6 +609,8 @@ FUNCTIONS = {
     "pt_sizing_free": (None, [SizingHandle]),
     # pt_status pt_sizing_set_param(pt_sizing *sizing, pt_sizing_param param, double value)
     "pt_sizing_set_param": (c_int32, [SizingHandle, c_int32, c_double]),
+    # pt_status pt_sizing_set_progress(pt_sizing *sizing, pt_progress_fn progress, void *user_data)
+    "pt_sizing_set_progress": (c_int32, [SizingHandle, PROGRESS_FN, c_void_p]),
     # pt_status pt_sizing_get_param(double *out_value, const pt_sizing *sizing, pt_sizing_param param)
     "pt_sizing_get_param": (c_int32, [POINTER(c_double), SizingHandle, c_int32]),
     # pt_status pt_sizing_configuration(double *out, size_t cap, const pt_sizing *sizing, double displacement_factor, double motor_torque_factor)

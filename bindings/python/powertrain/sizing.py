@@ -20,7 +20,7 @@ import ctypes
 import json
 import math
 
-from ._native import call_text, check as _check, doubles, lib, SizingHandle
+from ._native import PROGRESS_FN, CallbackGuard, call_text, check as _check, doubles, lib, SizingHandle
 from .core import _Handle
 from .dpmodel import _new_on
 
@@ -130,8 +130,10 @@ class _Study(_Handle):
     _free = staticmethod(lib.pt_sizing_free)
 
 
-def study(document, threads=None):
-    """Run a study document (a path, or JSON text starting with '{') and return its report as a dict."""
+def study(document, threads=None, progress=None):
+    """Run a study document (a path, or JSON text starting with '{') and return its report as a dict.
+    `progress(done, total)` is called as configurations complete (over the whole study); returning
+    True cancels (CancelledError); an exception raised in it propagates as itself."""
     out = SizingHandle()
     text = str(document)
     if text.lstrip().startswith("{"):
@@ -142,6 +144,12 @@ def study(document, threads=None):
     with _Study(out) as s:
         if threads is not None:
             _check(lib.pt_sizing_set_param(s._h, PARAMS["threads"], float(threads)))
+        guard = CallbackGuard()
+        pcb = PROGRESS_FN(guard.wrap(lambda done, total, _ud: int(bool(progress(done, total))))) if progress else PROGRESS_FN()
+        _check(lib.pt_sizing_set_progress(s._h, pcb, None))
+        needed = ctypes.c_size_t(0)
+        code = lib.pt_sizing_study_json(None, 0, ctypes.byref(needed), s._h)  # runs the study
+        guard.check(0 if code == -7 else code)  # PT_E_BUFFER_TOO_SMALL: it ran, the report is ready
         return json.loads(call_text(lib.pt_sizing_study_json, s._h))
 
 
