@@ -7,6 +7,7 @@
 #include <powertrain.h>
 
 #include "commands.h"
+#include "usage.h"
 #include "out.h"
 
 #define DEMO_VEHICLE "paper001_tmed_phev"
@@ -114,8 +115,10 @@ int cmd_demo(const cli_opts *o)
         for (int k = 0; k < 2; ++k)
             printf("  %-22s %9.3f %9.3f %6.2f L/100km %7.2f kWh/100km %7.1f km\n", names[k], cyc[k].soc0,
                    cyc[k].soc1, cyc[k].fuel_l100, cyc[k].kwh100, cyc[k].ev_km);
-        printf("\nMore: powertrain list | check FILE | perf VEHICLE | cycle VEHICLE --cycle NAME | sim VEHICLE --cycle NAME\n"
-               "      (VEHICLE is a JSON file or a built-in name; every command takes --json)\n");
+        printf("\nMore: powertrain ");
+        cli_print_commands(stdout);
+        printf("\n      (powertrain COMMAND --help for each; VEHICLE is a JSON file or a built-in name;\n"
+               "      every command takes --json; docs/cli.md)\n");
     }
     pt_backward_free(b);
     pt_cycle_free(c);

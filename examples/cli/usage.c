@@ -65,6 +65,10 @@ static const struct {
           "  a run that fails is a row with its status and message, the others go on\n"
           "  --threads   worker threads (default 0: one per core)\n"
           "  --csv FILE  the table as CSV into FILE ('-': stdout)\n"},
+    {"spec",
+     "usage: powertrain spec SPEC.json [--json]\n"
+          "  the powertrain document a spec sheet builds (docs/json.md \"spec_sheet\"), with the defaults it chose;\n"
+          "  a spec sheet is accepted wherever a vehicle is\n"},
     {"version",
      "usage: powertrain --version [--json]\n"},
 };
@@ -77,4 +81,10 @@ bool cli_usage(FILE *f, const char *command)
             return true;
         }
     return false;
+}
+
+void cli_print_commands(FILE *f)
+{
+    for (size_t k = 0; k < sizeof texts / sizeof *texts; ++k)
+        if (strcmp(texts[k].command, "version") != 0) fprintf(f, "%s%s", k ? " | " : "", texts[k].command);
 }

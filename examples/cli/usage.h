@@ -7,5 +7,7 @@
 
 /* Print COMMAND's usage to f; false for a command without one. */
 bool cli_usage(FILE *f, const char *command);
+/* Print every command that has a usage text, "list | check | ...", to f. */
+void cli_print_commands(FILE *f);
 
 #endif

@@ -846,6 +846,18 @@ class TestProgress(unittest.TestCase):
             self.assertIn("sweep: configurations [####################] 100 %", tty.stdout.replace("\r", "\n"))
 
 
+class TestDemoNamesEveryCommand(unittest.TestCase):
+    def test_more_line(self):
+        r = run()
+        self.assertEqual(r.returncode, 0, r.stderr)
+        more = [l for l in r.stdout.splitlines() if l.startswith("More: powertrain ")][0]
+        listed = set(more[len("More: powertrain "):].split(" | "))
+        helped = set(__import__("re").findall(r"^  ([a-z]+) ", run("help").stdout, __import__("re").M)) - {"help"}
+        self.assertEqual(helped - listed, set())  # every command of the help is named
+        for cmd in listed:
+            self.assertEqual(run(cmd, "--help").returncode, 0, cmd)
+
+
 class TestCheckInline(unittest.TestCase):
     def test_inline_and_builtin_patch(self):
         r = run("check", '{"builtin": "paper000_hev", "vehicle": {"mass_kg": 1600}}', "UDDS")
