@@ -30,6 +30,7 @@ pt_python_sources = files(
   'python/powertrain/_handle.py',
   'python/powertrain/_signatures.py',
   'python/powertrain/spec.py',
+  'python/powertrain/batch.py',
   'python/powertrain/results.py',
   'python/powertrain/fmu.py',
 )

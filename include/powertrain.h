@@ -56,6 +56,7 @@
 #include <powertrain/dpmodel.h>
 #include <powertrain/sizing.h>
 #include <powertrain/spec.h>
+#include <powertrain/batch.h>
 #include <powertrain/fmu.h>
 
 #endif /* POWERTRAIN_H */

@@ -63,6 +63,17 @@ static const struct {
     {"show",
      "usage: powertrain show NAME\n"
           "  prints the document of a built-in entry (powertrain list names them): JSON, or CSV for a cycle\n"},
+    {"batch",
+     "usage: powertrain batch VEHICLE... --cycle NAME|FILE [--cycle NAME|FILE ...] [--threads N] [--json | --csv FILE]\n"
+          "  runs every vehicle (a file, spec sheet or built-in name) on every cycle by the backward\n"
+          "  simulation, on worker threads; one row per run: fuel, electric energy, final SOC, misses;\n"
+          "  a run that fails is a row with its status and message, the others go on\n"
+          "  --threads   worker threads (default 0: one per core)\n"
+          "  --csv FILE  the table as CSV into FILE ('-': stdout)\n"},
+    {"spec",
+     "usage: powertrain spec SPEC.json [--json]\n"
+          "  the powertrain document a spec sheet builds (docs/json.md \"spec_sheet\"), with the defaults it chose;\n"
+          "  a spec sheet is accepted wherever a vehicle is\n"},
     {"version",
      "usage: powertrain --version [--json]\n"},
 };
@@ -75,4 +86,10 @@ bool cli_usage(FILE *f, const char *command)
             return true;
         }
     return false;
+}
+
+void cli_print_commands(FILE *f)
+{
+    for (size_t k = 0; k < sizeof texts / sizeof *texts; ++k)
+        if (strcmp(texts[k].command, "version") != 0) fprintf(f, "%s%s", k ? " | " : "", texts[k].command);
 }

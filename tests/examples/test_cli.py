@@ -187,7 +187,8 @@ class TestCliPerf(unittest.TestCase):
         for mode in ("electric mode", "engine mode", "hybrid mode"):
             self.assertIn(mode, r.stdout)
         self.assertRegex(r.stdout, r"top speed\s+130\.77 km/h\s+gear 2, limit motor_speed")
-        self.assertIn("FAIL i1 <= adhesion bound: 3.5 <= 1.5682 -, margin -1.9318 -", r.stdout)
+        self.assertIn("hint estimate, i1 <= adhesion bound: 3.5 <= 1.5682 -, margin -1.9318 -", r.stdout)
+        self.assertIn("checks against the targets (0 failed; 2 of paper 000's estimates missed, hints only)", r.stdout)
 
     def test_json_per_mode(self):
         r = run("perf", "--json", os.path.join(VEHICLES, "paper000_ice.json"))
@@ -200,7 +201,8 @@ class TestCliPerf(unittest.TestCase):
         self.assertEqual(m["top_speed_gear"], 5)
         self.assertEqual(m["top_speed_limit"], "power")
         self.assertEqual(len(m["accel_shift_speeds_kmh"]), 2)
-        self.assertEqual(j["failures"], sum(1 for c in j["checks"] if not c["ok"]))
+        self.assertEqual(j["failures"], sum(1 for c in j["checks"] if not c["ok"] and c["kind"] == "simulated"))
+        self.assertEqual(j["estimate_failures"], sum(1 for c in j["checks"] if not c["ok"] and c["kind"] == "estimate"))
 
     def test_mode_option(self):
         r = run("perf", "--json", os.path.join(VEHICLES, "paper000_hev.json"), "--mode", "hybrid")
@@ -832,6 +834,28 @@ class TestProgress(unittest.TestCase):
         self.assertNotIn("backward pass", piped.stderr)
         js = subprocess.run(["script", "-qec", cmd + " --json", "/dev/null"], capture_output=True, text=True)
         self.assertNotIn("backward pass", js.stdout)
+        with tempfile.TemporaryDirectory() as d:  # the sweep counts its configurations
+            study = os.path.join(d, "s.json")
+            with open(study, "w") as f:
+                json.dump({"type": "study", "vehicle": os.path.join(VEHICLES, "paper002_hetv.json"),
+                           "cycle": os.path.join(ROOT, "examples", "cycles", "paper002_hetv.csv"),
+                           "sweep": {"displacement_factors": [1.0, 0.9]}, "dp": {"soc_points": 21, "split_points": 5}}, f)
+            tty = subprocess.run(["script", "-qec", "%s sweep %s" % (CLI, study), "/dev/null"], capture_output=True,
+                                 text=True)
+            self.assertEqual(tty.returncode, 0, tty.stdout)
+            self.assertIn("sweep: configurations [####################] 100 %", tty.stdout.replace("\r", "\n"))
+
+
+class TestDemoNamesEveryCommand(unittest.TestCase):
+    def test_more_line(self):
+        r = run()
+        self.assertEqual(r.returncode, 0, r.stderr)
+        more = [l for l in r.stdout.splitlines() if l.startswith("More: powertrain ")][0]
+        listed = set(more[len("More: powertrain "):].split(" | "))
+        helped = set(__import__("re").findall(r"^  ([a-z]+) ", run("help").stdout, __import__("re").M)) - {"help"}
+        self.assertEqual(helped - listed, set())  # every command of the help is named
+        for cmd in listed:
+            self.assertEqual(run(cmd, "--help").returncode, 0, cmd)
 
 
 class TestCheckInline(unittest.TestCase):

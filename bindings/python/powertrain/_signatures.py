@@ -5,11 +5,15 @@ from ctypes import c_char_p, c_double, c_int32, c_size_t, c_void_p, CFUNCTYPE, P
 
 from ._handle import Handle
 
-__all__ = ["BackwardHandle", "BatteryHandle", "ClutchHandle", "CouplerHandle", "CycleHandle", "DpHandle", "DpmodelHandle", "EngineHandle", "GearboxHandle", "MotorHandle", "PlanetaryHandle", "PowertrainHandle", "SimHandle", "SizingHandle", "Table1dHandle", "Table2dHandle", "VehicleHandle", "DP_MODEL_FN", "PROGRESS_FN", "HANDLES", "FUNCTIONS"]
+__all__ = ["BackwardHandle", "BatchHandle", "BatteryHandle", "ClutchHandle", "CouplerHandle", "CycleHandle", "DpHandle", "DpmodelHandle", "EngineHandle", "GearboxHandle", "MotorHandle", "PlanetaryHandle", "PowertrainHandle", "SimHandle", "SizingHandle", "Table1dHandle", "Table2dHandle", "VehicleHandle", "DP_MODEL_FN", "DP_STAGE_FN", "DP_RUN_FN", "DP_POINTS_FN", "PROGRESS_FN", "HANDLES", "FUNCTIONS"]
 
 
 class BackwardHandle(Handle):
     _c_type = "pt_backward"
+
+
+class BatchHandle(Handle):
+    _c_type = "pt_batch"
 
 
 class BatteryHandle(Handle):
@@ -78,6 +82,7 @@ class VehicleHandle(Handle):
 
 HANDLES = {
     "pt_backward": BackwardHandle,
+    "pt_batch": BatchHandle,
     "pt_battery": BatteryHandle,
     "pt_clutch": ClutchHandle,
     "pt_coupler": CouplerHandle,
@@ -97,6 +102,9 @@ HANDLES = {
 }
 
 DP_MODEL_FN = CFUNCTYPE(c_int32, POINTER(c_double), POINTER(c_double), POINTER(c_int32), c_int32, POINTER(c_double), POINTER(c_double), c_size_t, c_void_p)  # pt_dp_model_fn
+DP_STAGE_FN = CFUNCTYPE(c_int32, POINTER(c_int32), POINTER(c_double), POINTER(c_int32), c_int32, c_int32, c_void_p)  # pt_dp_stage_fn
+DP_RUN_FN = CFUNCTYPE(c_int32, POINTER(c_double), POINTER(c_double), POINTER(c_int32), c_int32, c_int32, POINTER(c_double), POINTER(c_double), c_int32, c_int32, c_void_p)  # pt_dp_run_fn
+DP_POINTS_FN = CFUNCTYPE(c_int32, POINTER(c_double), POINTER(c_double), POINTER(c_int32), c_int32, POINTER(c_int32), POINTER(c_double), c_int32, c_void_p)  # pt_dp_points_fn
 PROGRESS_FN = CFUNCTYPE(c_int32, c_int32, c_int32, c_void_p)  # pt_progress_fn
 
 # name: (restype, [argtypes]), each under its C declaration.
@@ -124,6 +132,29 @@ FUNCTIONS = {
     "pt_backward_summary_json": (c_int32, [c_char_p, c_size_t, POINTER(c_size_t), BackwardHandle]),
     # pt_status pt_backward_to_csv(char *buf, size_t cap, size_t *needed, const pt_backward *sim)
     "pt_backward_to_csv": (c_int32, [c_char_p, c_size_t, POINTER(c_size_t), BackwardHandle]),
+    # powertrain/batch.h
+    # pt_status pt_batch_new(pt_batch **out)
+    "pt_batch_new": (c_int32, [POINTER(BatchHandle)]),
+    # void pt_batch_free(pt_batch *batch)
+    "pt_batch_free": (None, [BatchHandle]),
+    # pt_status pt_batch_add_powertrain(size_t *out_index, pt_batch *batch, const pt_powertrain *powertrain, const char *name)
+    "pt_batch_add_powertrain": (c_int32, [POINTER(c_size_t), BatchHandle, PowertrainHandle, c_char_p]),
+    # pt_status pt_batch_add_cycle(size_t *out_index, pt_batch *batch, const pt_cycle *cycle, const char *name)
+    "pt_batch_add_cycle": (c_int32, [POINTER(c_size_t), BatchHandle, CycleHandle, c_char_p]),
+    # pt_status pt_batch_run(pt_batch *batch, int32_t threads, pt_progress_fn progress, void *user_data)
+    "pt_batch_run": (c_int32, [BatchHandle, c_int32, PROGRESS_FN, c_void_p]),
+    # pt_status pt_batch_run_count(size_t *out_runs, const pt_batch *batch)
+    "pt_batch_run_count": (c_int32, [POINTER(c_size_t), BatchHandle]),
+    # pt_status pt_batch_result(double *out_values, size_t cap, size_t *out_vehicle, size_t *out_cycle, int32_t *out_status, const pt_batch *batch, size_t run)
+    "pt_batch_result": (c_int32, [POINTER(c_double), c_size_t, POINTER(c_size_t), POINTER(c_size_t), POINTER(c_int32), BatchHandle, c_size_t]),
+    # pt_status pt_batch_message(char *buf, size_t cap, size_t *needed, const pt_batch *batch, size_t run)
+    "pt_batch_message": (c_int32, [c_char_p, c_size_t, POINTER(c_size_t), BatchHandle, c_size_t]),
+    # pt_status pt_batch_to_csv(char *buf, size_t cap, size_t *needed, const pt_batch *batch)
+    "pt_batch_to_csv": (c_int32, [c_char_p, c_size_t, POINTER(c_size_t), BatchHandle]),
+    # pt_status pt_batch_to_json(char *buf, size_t cap, size_t *needed, const pt_batch *batch)
+    "pt_batch_to_json": (c_int32, [c_char_p, c_size_t, POINTER(c_size_t), BatchHandle]),
+    # const char *pt_batch_column_name(int32_t column)
+    "pt_batch_column_name": (c_char_p, [c_int32]),
     # powertrain/battery.h
     # pt_status pt_battery_new_from_json(pt_battery **out, const char *json, size_t len)
     "pt_battery_new_from_json": (c_int32, [POINTER(BatteryHandle), c_char_p, c_size_t]),
@@ -277,6 +308,8 @@ FUNCTIONS = {
     "pt_dp_set_modes": (c_int32, [DpHandle, c_int32, POINTER(c_int32), c_size_t, POINTER(c_double), c_size_t]),
     # pt_status pt_dp_set_model(pt_dp *dp, pt_dp_model_fn model, void *user_data)
     "pt_dp_set_model": (c_int32, [DpHandle, DP_MODEL_FN, c_void_p]),
+    # pt_status pt_dp_set_callbacks(pt_dp *dp, pt_dp_stage_fn stage, pt_dp_run_fn run, pt_dp_points_fn points, void *user_data)
+    "pt_dp_set_callbacks": (c_int32, [DpHandle, DP_STAGE_FN, DP_RUN_FN, DP_POINTS_FN, c_void_p]),
     # pt_status pt_dp_set_progress(pt_dp *dp, pt_progress_fn progress, void *user_data)
     "pt_dp_set_progress": (c_int32, [DpHandle, PROGRESS_FN, c_void_p]),
     # pt_status pt_dp_solve(pt_dp *dp)
@@ -293,8 +326,16 @@ FUNCTIONS = {
     "pt_dp_mode_trajectory": (c_int32, [POINTER(c_int32), c_size_t, POINTER(c_size_t), DpHandle]),
     # pt_status pt_dp_boundary(double *out_low, double *out_high, size_t cap, size_t *needed, const pt_dp *dp)
     "pt_dp_boundary": (c_int32, [POINTER(c_double), POINTER(c_double), c_size_t, POINTER(c_size_t), DpHandle]),
+    # pt_status pt_dp_boundary_cost(double *out_low, double *out_high, size_t cap, size_t *needed, const pt_dp *dp, int32_t mode)
+    "pt_dp_boundary_cost": (c_int32, [POINTER(c_double), POINTER(c_double), c_size_t, POINTER(c_size_t), DpHandle, c_int32]),
+    # pt_status pt_dp_policy(int32_t *out_control, int32_t *out_mode, double *out_value, pt_dp *dp, int32_t stage, int32_t mode, double x)
+    "pt_dp_policy": (c_int32, [POINTER(c_int32), POINTER(c_int32), POINTER(c_double), DpHandle, c_int32, c_int32, c_double]),
+    # pt_status pt_dp_forward_from(double *out_state, int32_t *out_control, double *out_stage_cost, int32_t *out_mode, size_t cap, size_t *needed, double *out_cost, pt_dp *dp, double x0, int32_t mode0)
+    "pt_dp_forward_from": (c_int32, [POINTER(c_double), POINTER(c_int32), POINTER(c_double), POINTER(c_int32), c_size_t, POINTER(c_size_t), POINTER(c_double), DpHandle, c_double, c_int32]),
     # pt_status pt_dp_infeasibility(int32_t *out_stage, int32_t *out_reason, const pt_dp *dp)
     "pt_dp_infeasibility": (c_int32, [POINTER(c_int32), POINTER(c_int32), DpHandle]),
+    # pt_status pt_dp_workers_used(int32_t *out_workers, const pt_dp *dp)
+    "pt_dp_workers_used": (c_int32, [POINTER(c_int32), DpHandle]),
     # pt_status pt_dp_memory_bytes(size_t *out_bytes, const pt_dp *dp)
     "pt_dp_memory_bytes": (c_int32, [POINTER(c_size_t), DpHandle]),
     # powertrain/dpmodel.h
@@ -573,6 +614,8 @@ FUNCTIONS = {
     "pt_sizing_free": (None, [SizingHandle]),
     # pt_status pt_sizing_set_param(pt_sizing *sizing, pt_sizing_param param, double value)
     "pt_sizing_set_param": (c_int32, [SizingHandle, c_int32, c_double]),
+    # pt_status pt_sizing_set_progress(pt_sizing *sizing, pt_progress_fn progress, void *user_data)
+    "pt_sizing_set_progress": (c_int32, [SizingHandle, PROGRESS_FN, c_void_p]),
     # pt_status pt_sizing_get_param(double *out_value, const pt_sizing *sizing, pt_sizing_param param)
     "pt_sizing_get_param": (c_int32, [POINTER(c_double), SizingHandle, c_int32]),
     # pt_status pt_sizing_configuration(double *out, size_t cap, const pt_sizing *sizing, double displacement_factor, double motor_torque_factor)
