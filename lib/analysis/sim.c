@@ -312,7 +312,7 @@ static int initial_gear(const pt_sim *sim, double v, bool *ok)
     for (int g = 0; g < gb->n; ++g) {
         double wi = ww * gb->total[g];
         bool fits = true;
-        bool drive_engine = p->engine && p->arch != PT_ARCH_SERIES;
+        bool drive_engine = pt_powertrain_engine_drives_wheels(p);
         if (drive_engine && s1 * wi > 0.9 * p->engine->max_w) fits = false;
         if (p->motor && s2 * wi > p->motor->max_speed) fits = false;
         if (!fits) continue;
@@ -368,7 +368,7 @@ pt_status pt_sim_initialise(pt_sim *sim)
     n.cs_phase = es.cs_phase;
     n.shift_timer = 1e9;
     n.engine_timer = 1e9; /* no hold at the start */
-    if (p->engine && p->arch == PT_ARCH_CONVENTIONAL && !(p->stop_start && v <= 0.0)) {
+    if (pt_powertrain_engine_only(p) && !(p->stop_start && v <= 0.0)) {
         double we = v / p->radius * p->gearbox->total[g];
         n.engine_on = 1;
         if (we >= sim->launch_w) {

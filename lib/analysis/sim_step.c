@@ -79,7 +79,7 @@ static double input_torque_max(const pt_sim *sim, double w_in, bool with_engine)
         double wm = fabs(q.s2 * w_in);
         if (wm <= p->motor->max_speed) t += pt_cp_path_out(q.s2, q.eta2, pt_motor_tmot(p->motor, wm, ENV_PEAK), 1.0);
     }
-    if (p->engine && with_engine && p->arch != PT_ARCH_SERIES) {
+    if (with_engine && pt_powertrain_engine_drives_wheels(p)) {
         double we = q.s1 * w_in;
         if (we < sim->launch_w) we = sim->launch_w;
         double te = eng_tmax(p->engine, we) - acc_torque(p, we);
@@ -233,7 +233,7 @@ pt_status pt_sim_step_(pt_sim *sim)
     double clutch_in = s.input[PT_SIM_IN_CLUTCH];
     bool manual_clutch = clutch_in >= 0.0;
     bool parallel = pt_powertrain_parallel(p);
-    bool series = p->arch == PT_ARCH_SERIES;
+    bool series = pt_powertrain_genset(p);
     bool dyno = s.input[PT_SIM_IN_WHEEL_SPEED] >= 0.0, has_driver = s.input[PT_SIM_IN_TARGET_SPEED] >= 0.0;
     int g_cmd = (int)s.input[PT_SIM_IN_GEAR] - 1; /* < 0: the shift strategy */
     int mode_req = (int)s.input[PT_SIM_IN_MODE];   /* 0 the strategy, 1 electric, 2 engine */

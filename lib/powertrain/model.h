@@ -90,6 +90,18 @@ bool pt_powertrain_parallel(const pt_powertrain *p);
  * is a control of its own (u = -2), not a value of the split. */
 bool pt_powertrain_speed_coupled(const pt_powertrain *p);
 
+/* The engine turns the wheels through the gearbox (every architecture with
+ * an engine but the series hybrid, whose engine drives a generator only). */
+bool pt_powertrain_engine_drives_wheels(const pt_powertrain *p);
+
+/* The engine is the only source of traction (conventional): it runs whenever
+ * the vehicle does (idles at rest unless stop-start stops it). */
+bool pt_powertrain_engine_only(const pt_powertrain *p);
+
+/* The engine runs a generator on the electric bus (series hybrid): its
+ * power is a control of the energy management, not of the traction. */
+bool pt_powertrain_genset(const pt_powertrain *p);
+
 /* The drive mode whose full-load force bounds the powertrain: hybrid for a
  * parallel hybrid, engine for a conventional, else electric. */
 pt_drive_mode pt_powertrain_strongest_mode(const pt_powertrain *p);

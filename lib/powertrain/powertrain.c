@@ -430,6 +430,12 @@ bool pt_powertrain_parallel(const pt_powertrain *p)
 
 bool pt_powertrain_speed_coupled(const pt_powertrain *p) { return p->arch == PT_ARCH_PLANETARY; }
 
+bool pt_powertrain_engine_drives_wheels(const pt_powertrain *p) { return p->engine && p->arch != PT_ARCH_SERIES; }
+
+bool pt_powertrain_engine_only(const pt_powertrain *p) { return p->engine && p->arch == PT_ARCH_CONVENTIONAL; }
+
+bool pt_powertrain_genset(const pt_powertrain *p) { return p->arch == PT_ARCH_SERIES; }
+
 pt_drive_mode pt_powertrain_strongest_mode(const pt_powertrain *p)
 {
     if (pt_powertrain_parallel(p)) return PT_DRIVE_HYBRID;
