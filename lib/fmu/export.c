@@ -53,8 +53,9 @@ static pt_status find_binary(char *out, size_t cap, int fmi)
         snprintf(tried[n++], sizeof tried[0], "%.*s/powertrain/fmu/pt_fmi%d.so", dir_len, slash ? info.dli_fname : ".",
                  fmi);
     }
-    if (!(env && *env) && PT_FMU_BUILD_DIR[0])
-        snprintf(tried[n++], sizeof tried[0], "%s/pt_fmi%d.so", PT_FMU_BUILD_DIR, fmi);
+    static const char build_dir[] = PT_FMU_BUILD_DIR; /* "" in an installed build */
+    if (!(env && *env) && build_dir[0] != '\0')
+        snprintf(tried[n++], sizeof tried[0], "%s/pt_fmi%d.so", build_dir, fmi);
     for (int k = 0; k < n; ++k)
         if (access(tried[k], R_OK) == 0) {
             snprintf(out, cap, "%s", tried[k]);

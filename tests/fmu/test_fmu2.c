@@ -41,6 +41,9 @@ typedef const char *(*StrFn)(void);
 
 static const char *data_dir = "tests/data";
 
+/* FMI 2's logger: a printf-style message (the attribute lets the compilers check its use) */
+static void logger(void *env, const char *instance, Status status, const char *category, const char *message, ...)
+    __attribute__((format(printf, 5, 6)));
 static void logger(void *env, const char *instance, Status status, const char *category, const char *message, ...)
 {
     (void)env, (void)instance;
