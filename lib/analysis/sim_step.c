@@ -235,7 +235,9 @@ pt_status pt_sim_step_(pt_sim *sim)
     bool parallel = pt_powertrain_parallel(p);
     bool series = pt_powertrain_genset(p);
     bool dyno = s.input[PT_SIM_IN_WHEEL_SPEED] >= 0.0, has_driver = s.input[PT_SIM_IN_TARGET_SPEED] >= 0.0;
-    int g_cmd = (int)s.input[PT_SIM_IN_GEAR] - 1; /* < 0: the shift strategy */
+    /* the bench's gear, 0-based; any input <= 0 (down to -1e300, which no
+     * int holds) is the shift strategy: -1 */
+    int g_cmd = s.input[PT_SIM_IN_GEAR] >= 1.0 ? (int)s.input[PT_SIM_IN_GEAR] - 1 : -1;
     int mode_req = (int)s.input[PT_SIM_IN_MODE];   /* 0 the strategy, 1 electric, 2 engine */
     paths q = paths_of(p);
     if (dyno && has_driver)

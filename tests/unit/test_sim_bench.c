@@ -85,6 +85,13 @@ static void test_gear_command(void)
     CHECK_ERR(pt_sim_set_input(s, PT_SIM_IN_GEAR, 2.5), PT_E_RANGE,
               "simulation: input gear_command: expected a number <= 0 (the shift strategy) or a whole gear 1..5, got 2.5");
     CHECK(pt_sim_set_input(s, PT_SIM_IN_GEAR, NAN) == PT_E_RANGE);
+    /* any value <= 0 is the strategy, however large (fuzz finding: -1e300 was cast to int, UB and a
+     * read far outside the gear table) */
+    CHECK_OK(pt_sim_set_input(s, PT_SIM_IN_GEAR, -1e300));
+    double before = out(s, PT_SIM_OUT_GEAR);
+    CHECK_OK(pt_sim_step(s));
+    CHECK(out(s, PT_SIM_OUT_GEAR) >= 1 && fabs(out(s, PT_SIM_OUT_GEAR) - before) <= 1);
+    CHECK_OK(pt_sim_set_input(s, PT_SIM_IN_GEAR, 0));
     double g;
     CHECK_OK(pt_sim_get_input(&g, s, PT_SIM_IN_GEAR));
     CHECK(g == 0.0); /* refused values changed nothing */
