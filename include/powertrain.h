@@ -34,6 +34,7 @@
 
 #include <powertrain/export.h>
 #include <powertrain/status.h>
+#include <powertrain/param.h>
 #include <powertrain/version.h>
 #include <powertrain/table.h>
 #include <powertrain/builtin.h>

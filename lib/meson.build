@@ -17,6 +17,7 @@ pt_sources = files(
   'analysis/dp_powertrain.c',
   'analysis/sizing.c',
   'analysis/batch.c',
+  'analysis/params.c',
   'check.c',
   'powertrain/operating_point.c',
   'powertrain/control.c',

@@ -9,7 +9,8 @@ import collections
 import os
 import re
 
-BLOCK = re.compile(r"/\*\*(.*?)\*/\s*(.*?)(?=;|\{|/\*\*|#define|$)", re.S)
+BLOCK = re.compile(r"/\*\*(.*?)\*/\s*(#define \w+_LIST\(X\)|.*?(?=;|\{|/\*\*|#define|$))", re.S)
+XLIST = re.compile(r"^#define (PT_\w+_LIST)\(X\)((?:.*\\\n)*.*)$", re.M)
 DECL = re.compile(r"\bPT_API\b([^;{}]*?\b(pt_\w+)\s*\(([^;{}]*?)\))\s*;", re.S)
 HANDLE = re.compile(r"\btypedef\s+struct\s+(pt_\w+)\s+(pt_\w+)\s*;")
 ENUM = re.compile(r"\btypedef\s+enum\s+\w*\s*\{[^}]*\}\s*(pt_\w+)\s*;", re.S)
@@ -47,6 +48,66 @@ def clean_doc(comment):
     text = re.sub(r"@file\s+\S+", "", text)
     text = re.sub(r"@brief\s+", "", text)
     return text.strip()
+
+
+def split_args(text):
+    """The arguments of one X(...) entry: strings joined ("a" "b" -> a b), the rest as written."""
+    args, cur, depth, i = [], "", 0, 0
+    while i < len(text):
+        c = text[i]
+        if c == '"':
+            j = i + 1
+            while text[j] != '"':
+                j += 2 if text[j] == "\\" else 1
+            cur += text[i:j + 1]
+            i = j + 1
+            continue
+        if c == "(":
+            depth += 1
+        elif c == ")":
+            depth -= 1
+        if c == "," and depth == 0:
+            args.append(cur.strip())
+            cur = ""
+        else:
+            cur += c
+        i += 1
+    args.append(cur.strip())
+    out = []
+    for a in args:
+        if a.startswith('"'):
+            a = "".join(re.findall(r'"((?:[^"\\]|\\.)*)"', a)).replace('\\"', '"')
+        out.append(" ".join(a.split()))
+    return out
+
+
+def x_lists(src):
+    """{LIST_NAME: [entry args, ...]} of every `#define PT_..._LIST(X)` X-macro list."""
+    lists = {}
+    for m in XLIST.finditer(src):
+        body = m.group(2).replace("\\\n", " ")
+        entries, i = [], 0
+        while True:
+            i = body.find("X(", i)
+            if i < 0:
+                break
+            depth, j = 0, i + 1
+            while True:
+                if body[j] == '"':
+                    j += 1
+                    while body[j] != '"':
+                        j += 2 if body[j] == "\\" else 1
+                elif body[j] == "(":
+                    depth += 1
+                elif body[j] == ")":
+                    depth -= 1
+                    if depth == 0:
+                        break
+                j += 1
+            entries.append(split_args(body[i + 2:j]))
+            i = j + 1
+        lists[m.group(1)] = entries
+    return lists
 
 
 def doc_blocks(src):

@@ -36,6 +36,7 @@
 #include <stdint.h>
 #include <powertrain/cycle.h>
 #include <powertrain/export.h>
+#include <powertrain/param.h>
 #include <powertrain/powertrain.h>
 #include <powertrain/status.h>
 
@@ -55,35 +56,45 @@ typedef enum pt_backward_flag {
 /**
  * Time series, one value per cycle step (pt_cycle_sample_count() - 1
  * values), SI units. Engine and motor values are 0 when they are off.
+ * X(ENUM, value, "name", "unit", "doc"), see powertrain/param.h.
  * @since 0.1
  */
+#define PT_BACKWARD_CHANNEL_LIST(X)                                                                  \
+    X(PT_BW_TIME, 0, "time_s", "s", "s, start of the step")                                          \
+    X(PT_BW_SPEED, 1, "speed_m_s", "m/s", "m/s, mean speed of the step (the trace)")                 \
+    X(PT_BW_ACCEL, 2, "accel_m_s2", "m/s2", "m/s^2")                                                 \
+    X(PT_BW_DEMAND_FORCE, 3, "demand_force_n", "N", "N, tractive force demand at the wheels")        \
+    X(PT_BW_DEMAND_POWER, 4, "demand_power_w", "W", "W, demand force x speed")                       \
+    X(PT_BW_GEAR, 5, "gear", "", "1-based gear")                                                     \
+    X(PT_BW_CONTROL, 6, "control", "", "the control value u of the operating point")                 \
+    X(PT_BW_ENGINE_SPEED, 7, "engine_speed_rad_s", "rad/s", "rad/s")                                 \
+    X(PT_BW_ENGINE_TORQUE, 8, "engine_torque_nm", "N.m", "N m")                                      \
+    X(PT_BW_FUEL_RATE, 9, "fuel_rate_g_s", "g/s", "g/s (engine starts not included)")                \
+    X(PT_BW_ENGINE_ON, 10, "engine_on", "", "0 or 1")                                                \
+    X(PT_BW_MOTOR_SPEED, 11, "motor_speed_rad_s", "rad/s", "rad/s")                                  \
+    X(PT_BW_MOTOR_TORQUE, 12, "motor_torque_nm", "N.m", "N m")                                       \
+    X(PT_BW_MOTOR_EFFICIENCY, 13, "motor_efficiency", "",                                            \
+      "mechanical/electrical (motoring) or electrical/mechanical (generating); 0 idle")              \
+    X(PT_BW_MOTOR_POWER, 14, "motor_power_w", "W", "W electrical, + consumed")                       \
+    X(PT_BW_GENERATOR_POWER, 15, "generator_power_w", "W", "W electrical, - delivered (series)")     \
+    X(PT_BW_BATTERY_CURRENT, 16, "battery_current_a", "A", "A, + discharge")                         \
+    X(PT_BW_BATTERY_POWER, 17, "battery_power_w", "W", "W at the terminals, + discharge")            \
+    X(PT_BW_SOC, 18, "soc", "", "SOC at the start of the step")                                      \
+    X(PT_BW_MODE, 19, "mode", "", "a ::pt_op_mode (paper 002's five and standstill, braking)")       \
+    X(PT_BW_BRAKE_FORCE, 20, "brake_force_n", "N", "N, friction braking at the wheels (>= 0)")       \
+    X(PT_BW_CLUTCH_LOSS, 21, "clutch_loss_w", "W", "W, slipping clutch")                             \
+    X(PT_BW_SHORTFALL_FORCE, 22, "shortfall_force_n", "N",                                           \
+      "N, demand minus full-load force on a missed step (0 when met)")                               \
+    X(PT_BW_ACHIEVED_SPEED, 23, "achieved_speed_m_s", "m/s",                                         \
+      "m/s at the end of the step: the trace, or on a miss what the full-load force reaches")        \
+    X(PT_BW_INFEASIBLE, 24, "infeasible", "", "a ::pt_op_reason, 0 when the step was met")           \
+    X(PT_BW_DISTANCE, 25, "distance_m", "m", "m, at the end of the step")
+
+/** The enum of PT_BACKWARD_CHANNEL_LIST. @since 0.1 */
 typedef enum pt_backward_channel_id {
-    PT_BW_TIME = 0,             /**< s, start of the step */
-    PT_BW_SPEED = 1,            /**< m/s, mean speed of the step (the trace) */
-    PT_BW_ACCEL = 2,            /**< m/s^2 */
-    PT_BW_DEMAND_FORCE = 3,     /**< N, tractive force demand at the wheels */
-    PT_BW_DEMAND_POWER = 4,     /**< W, demand force x speed */
-    PT_BW_GEAR = 5,             /**< 1-based gear */
-    PT_BW_CONTROL = 6,          /**< the control value u of the operating point */
-    PT_BW_ENGINE_SPEED = 7,     /**< rad/s */
-    PT_BW_ENGINE_TORQUE = 8,    /**< N m */
-    PT_BW_FUEL_RATE = 9,        /**< g/s (engine starts not included) */
-    PT_BW_ENGINE_ON = 10,       /**< 0 or 1 */
-    PT_BW_MOTOR_SPEED = 11,     /**< rad/s */
-    PT_BW_MOTOR_TORQUE = 12,    /**< N m */
-    PT_BW_MOTOR_EFFICIENCY = 13,/**< mechanical/electrical (motoring) or electrical/mechanical (generating); 0 idle */
-    PT_BW_MOTOR_POWER = 14,     /**< W electrical, + consumed */
-    PT_BW_GENERATOR_POWER = 15, /**< W electrical, - delivered (series) */
-    PT_BW_BATTERY_CURRENT = 16, /**< A, + discharge */
-    PT_BW_BATTERY_POWER = 17,   /**< W at the terminals, + discharge */
-    PT_BW_SOC = 18,             /**< SOC at the start of the step */
-    PT_BW_MODE = 19,            /**< a ::pt_op_mode (paper 002's five and standstill, braking) */
-    PT_BW_BRAKE_FORCE = 20,     /**< N, friction braking at the wheels (>= 0) */
-    PT_BW_CLUTCH_LOSS = 21,     /**< W, slipping clutch */
-    PT_BW_SHORTFALL_FORCE = 22, /**< N, demand minus full-load force on a missed step (0 when met) */
-    PT_BW_ACHIEVED_SPEED = 23,  /**< m/s at the end of the step: the trace, or on a miss what the full-load force reaches */
-    PT_BW_INFEASIBLE = 24,      /**< a ::pt_op_reason, 0 when the step was met */
-    PT_BW_DISTANCE = 25,        /**< m, at the end of the step */
+#define PT_BACKWARD_CHANNEL_LIST_ENUM_(e, v, name, unit, doc) e = v,
+    PT_BACKWARD_CHANNEL_LIST(PT_BACKWARD_CHANNEL_LIST_ENUM_)
+#undef PT_BACKWARD_CHANNEL_LIST_ENUM_
     PT_BW_CHANNEL_COUNT = 26
 } pt_backward_channel_id;
 
@@ -93,55 +104,76 @@ typedef enum pt_backward_channel_id {
  * released = wheel energy (traction + braking, braking negative) + the losses
  * + accessories + driveline inertia energy; the residual and its relative
  * size are AUDIT_RESIDUAL_J and AUDIT_REL_ERROR.
+ * X(ENUM, value, "name", "unit", "doc"), see powertrain/param.h.
  * @since 0.1
  */
+#define PT_BACKWARD_FIGURE_LIST(X)                                                                   \
+    X(PT_BWF_DISTANCE_M, 0, "distance_m", "m", "distance driven")                                         \
+    X(PT_BWF_DURATION_S, 1, "duration_s", "s", "cycle duration")                                         \
+    X(PT_BWF_FUEL_G, 2, "fuel_g", "g", "including engine starts")                                    \
+    X(PT_BWF_FUEL_KG, 3, "fuel_kg", "kg", "fuel, engine starts included")                                                 \
+    X(PT_BWF_FUEL_L_PER_100KM, 4, "fuel_l_per_100km", "l/100km", "by the engine's fuel density")            \
+    X(PT_BWF_CO2_G_PER_KM, 5, "co2_g_per_km", "g/km", "fuel x CO2 factor (0 without an engine)")         \
+    X(PT_BWF_CO2_FACTOR, 6, "co2_g_per_g_fuel", "",                                                 \
+      "g CO2 per g fuel used (0 if the fuel is unknown and not given)")                              \
+    X(PT_BWF_ELECTRIC_KWH_PER_100KM, 7, "electric_kwh_per_100km", "kW.h/100km",                                \
+      "net battery terminal energy per distance (negative: net charged)")                            \
+    X(PT_BWF_SOC_INITIAL, 8, "soc_initial", "", "SOC at the start")                                       \
+    X(PT_BWF_SOC_FINAL, 9, "soc_final", "", "SOC at the end")                                             \
+    X(PT_BWF_FUEL_CORRECTED_G, 10, "fuel_corrected_g", "g", "SOC-corrected fuel (docs/models.md)")   \
+    X(PT_BWF_FUEL_CORRECTED_L_PER_100KM, 11, "fuel_corrected_l_per_100km", "l/100km",                       \
+      "fuel_corrected_l_per_100km")                                                                  \
+    X(PT_BWF_ENGINE_STARTS, 12, "engine_starts", "", "engine_starts")                                \
+    X(PT_BWF_MISSES, 13, "misses", "", "steps not met")                                              \
+    X(PT_BWF_MAX_SHORTFALL_N, 14, "max_shortfall_n", "N", "max_shortfall_n")                         \
+    X(PT_BWF_CS_ITERATIONS, 15, "cs_iterations", "",                                                 \
+      "runs made by PT_BACKWARD_CHARGE_SUSTAINING (1 otherwise)")                                    \
+    X(PT_BWF_ELECTRIC_RANGE_M, 16, "electric_range_m", "m",                                          \
+      "distance before the first engine start (the whole run if none)")                              \
+    X(PT_BWF_CD_DISTANCE_M, 17, "cd_distance_m", "m",                                                \
+      "distance in charge-depleting mode (\"cd_cs\" strategy; 0 otherwise)")                           \
+    X(PT_BWF_SHARE_STANDSTILL, 18, "share_standstill", "",                                           \
+      "time shares of the modes, PT_BWF_SHARE_STANDSTILL + ::pt_op_mode")                            \
+    X(PT_BWF_SHARE_ENGINE_ONLY, 19, "share_engine_only", "", "share_engine_only")                    \
+    X(PT_BWF_SHARE_MOTOR_ONLY, 20, "share_motor_only", "", "share_motor_only")                       \
+    X(PT_BWF_SHARE_HYBRID, 21, "share_hybrid", "", "share_hybrid")                                   \
+    X(PT_BWF_SHARE_CHARGING, 22, "share_charging", "", "share_charging")                             \
+    X(PT_BWF_SHARE_REGEN, 23, "share_regen", "", "share_regen")                                      \
+    X(PT_BWF_SHARE_BRAKING, 24, "share_braking", "", "share_braking")                                \
+    X(PT_BWF_WHEEL_TRACTION_J, 25, "wheel_traction_j", "J", "sum of positive wheel energy")          \
+    X(PT_BWF_WHEEL_BRAKING_J, 26, "wheel_braking_j", "J", "sum of negative wheel energy (<= 0)")     \
+    X(PT_BWF_LOSS_GEARBOX_J, 27, "loss_gearbox_j", "J", "loss_gearbox_j")                            \
+    X(PT_BWF_LOSS_COUPLER_J, 28, "loss_coupler_j", "J", "loss_coupler_j")                            \
+    X(PT_BWF_LOSS_MOTOR_J, 29, "loss_motor_j", "J", "loss_motor_j")                                  \
+    X(PT_BWF_LOSS_GENERATOR_J, 30, "loss_generator_j", "J", "loss_generator_j")                      \
+    X(PT_BWF_LOSS_BATTERY_J, 31, "loss_battery_j", "J", "Rint losses R I^2")                         \
+    X(PT_BWF_LOSS_CLUTCH_J, 32, "loss_clutch_j", "J", "slip and clutch efficiency")                  \
+    X(PT_BWF_LOSS_BRAKES_J, 33, "loss_brakes_j", "J", "friction brakes")                             \
+    X(PT_BWF_LOSS_ENGINE_J, 34, "loss_engine_j", "J",                                                \
+      "fuel energy minus engine shaft work (starts included)")                                       \
+    X(PT_BWF_ACCESSORIES_J, 35, "accessories_j", "J", "mechanical and electrical accessory energy")  \
+    X(PT_BWF_INERTIA_J, 36, "inertia_j", "J", "kinetic energy taken up by component inertias")       \
+    X(PT_BWF_FUEL_ENERGY_J, 37, "fuel_energy_j", "J", "fuel x lower heating value, starts included") \
+    X(PT_BWF_ENGINE_START_J, 38, "engine_start_j", "J", "of which engine starts")                    \
+    X(PT_BWF_BATTERY_CHEMICAL_J, 39, "battery_chemical_j", "J",                                      \
+      "sum of Voc I dt: chemical energy released (+)")                                               \
+    X(PT_BWF_BATTERY_STORED_CHANGE_J, 40, "battery_stored_change_j", "J",                            \
+      "-sum Voc eta I dt: change of stored energy")                                                  \
+    X(PT_BWF_LOSS_COULOMBIC_J, 41, "loss_coulombic_j", "J",                                          \
+      "charge not stored (1 - eta_c), informative: chemical = -(stored + coulombic)")                \
+    X(PT_BWF_AUDIT_RESIDUAL_J, 42, "audit_residual_j", "J", "sources minus sinks")                   \
+    X(PT_BWF_AUDIT_REL_ERROR, 43, "audit_rel_error", "",                                             \
+      "|residual| / (fuel energy + traction energy + sum |Voc I dt|)")                               \
+    X(PT_BWF_BATTERY_LIMITED, 44, "battery_limited_steps", "",                                       \
+      "missed steps where the battery (its SOC window or power) was the limit")                      \
+    X(PT_BWF_ENERGY_LIMITED, 45, "energy_limited_steps", "",                                         \
+      "of those, the steps where its SOC window was: the pack is empty")
+
+/** The enum of PT_BACKWARD_FIGURE_LIST. @since 0.1 */
 typedef enum pt_backward_figure_id {
-    PT_BWF_DISTANCE_M = 0,
-    PT_BWF_DURATION_S = 1,
-    PT_BWF_FUEL_G = 2,               /**< including engine starts */
-    PT_BWF_FUEL_KG = 3,
-    PT_BWF_FUEL_L_PER_100KM = 4,     /**< by the engine's fuel density */
-    PT_BWF_CO2_G_PER_KM = 5,         /**< fuel x CO2 factor (0 without an engine) */
-    PT_BWF_CO2_FACTOR = 6,           /**< g CO2 per g fuel used (0 if the fuel is unknown and not given) */
-    PT_BWF_ELECTRIC_KWH_PER_100KM = 7, /**< net battery terminal energy per distance (negative: net charged) */
-    PT_BWF_SOC_INITIAL = 8,
-    PT_BWF_SOC_FINAL = 9,
-    PT_BWF_FUEL_CORRECTED_G = 10,    /**< SOC-corrected fuel (docs/models.md) */
-    PT_BWF_FUEL_CORRECTED_L_PER_100KM = 11,
-    PT_BWF_ENGINE_STARTS = 12,
-    PT_BWF_MISSES = 13,              /**< steps not met */
-    PT_BWF_MAX_SHORTFALL_N = 14,
-    PT_BWF_CS_ITERATIONS = 15,       /**< runs made by PT_BACKWARD_CHARGE_SUSTAINING (1 otherwise) */
-    PT_BWF_ELECTRIC_RANGE_M = 16,    /**< distance before the first engine start (the whole run if none) */
-    PT_BWF_CD_DISTANCE_M = 17,       /**< distance in charge-depleting mode ("cd_cs" strategy; 0 otherwise) */
-    PT_BWF_SHARE_STANDSTILL = 18,    /**< time shares of the modes, PT_BWF_SHARE_STANDSTILL + ::pt_op_mode */
-    PT_BWF_SHARE_ENGINE_ONLY = 19,
-    PT_BWF_SHARE_MOTOR_ONLY = 20,
-    PT_BWF_SHARE_HYBRID = 21,
-    PT_BWF_SHARE_CHARGING = 22,
-    PT_BWF_SHARE_REGEN = 23,
-    PT_BWF_SHARE_BRAKING = 24,
-    PT_BWF_WHEEL_TRACTION_J = 25,    /**< sum of positive wheel energy */
-    PT_BWF_WHEEL_BRAKING_J = 26,     /**< sum of negative wheel energy (<= 0) */
-    PT_BWF_LOSS_GEARBOX_J = 27,
-    PT_BWF_LOSS_COUPLER_J = 28,
-    PT_BWF_LOSS_MOTOR_J = 29,
-    PT_BWF_LOSS_GENERATOR_J = 30,
-    PT_BWF_LOSS_BATTERY_J = 31,      /**< Rint losses R I^2 */
-    PT_BWF_LOSS_CLUTCH_J = 32,       /**< slip and clutch efficiency */
-    PT_BWF_LOSS_BRAKES_J = 33,       /**< friction brakes */
-    PT_BWF_LOSS_ENGINE_J = 34,       /**< fuel energy minus engine shaft work (starts included) */
-    PT_BWF_ACCESSORIES_J = 35,       /**< mechanical and electrical accessory energy */
-    PT_BWF_INERTIA_J = 36,           /**< kinetic energy taken up by component inertias */
-    PT_BWF_FUEL_ENERGY_J = 37,       /**< fuel x lower heating value, starts included */
-    PT_BWF_ENGINE_START_J = 38,      /**< of which engine starts */
-    PT_BWF_BATTERY_CHEMICAL_J = 39,  /**< sum of Voc I dt: chemical energy released (+) */
-    PT_BWF_BATTERY_STORED_CHANGE_J = 40, /**< -sum Voc eta I dt: change of stored energy */
-    PT_BWF_LOSS_COULOMBIC_J = 41,    /**< charge not stored (1 - eta_c), informative: chemical = -(stored + coulombic) */
-    PT_BWF_AUDIT_RESIDUAL_J = 42,    /**< sources minus sinks */
-    PT_BWF_AUDIT_REL_ERROR = 43,     /**< |residual| / (fuel energy + traction energy + sum |Voc I dt|) */
-    PT_BWF_BATTERY_LIMITED = 44,     /**< missed steps where the battery (its SOC window or power) was the limit */
-    PT_BWF_ENERGY_LIMITED = 45,      /**< of those, the steps where its SOC window was: the pack is empty */
+#define PT_BACKWARD_FIGURE_LIST_ENUM_(e, v, name, unit, doc) e = v,
+    PT_BACKWARD_FIGURE_LIST(PT_BACKWARD_FIGURE_LIST_ENUM_)
+#undef PT_BACKWARD_FIGURE_LIST_ENUM_
     PT_BWF_FIGURE_COUNT = 46
 } pt_backward_figure_id;
 

@@ -27,6 +27,7 @@
 #include <powertrain/cycle.h>
 #include <powertrain/dp.h>
 #include <powertrain/export.h>
+#include <powertrain/param.h>
 #include <powertrain/powertrain.h>
 #include <powertrain/status.h>
 
@@ -35,14 +36,23 @@ PT_BEGIN_DECLS
 /** Opaque batch of runs and their table. @since 0.1 */
 typedef struct pt_batch pt_batch;
 
-/** Columns of a row (pt_batch_result()). @since 0.1 */
+/** Columns of a row (pt_batch_result()). X(ENUM, value, "name", "unit", "doc"). @since 0.1 */
+#define PT_BATCH_COLUMN_LIST(X)                                                                      \
+    X(PT_BATCH_FUEL_G, 0, "fuel_g", "g", "fuel, engine starts included (PT_BWF_FUEL_G)")             \
+    X(PT_BATCH_ELECTRIC_KWH, 1, "electric_kwh", "kW.h",                                              \
+      "net battery terminal energy, kWh (+ discharged): PT_BWF_ELECTRIC_KWH_PER_100KM x "            \
+      "distance")                                                                                    \
+    X(PT_BATCH_SOC_FINAL, 2, "soc_final", "", "PT_BWF_SOC_FINAL")                                    \
+    X(PT_BATCH_MISSES, 3, "misses", "", "steps not met (PT_BWF_MISSES)")                             \
+    X(PT_BATCH_DISTANCE_M, 4, "distance_m", "m", "PT_BWF_DISTANCE_M")                                \
+    X(PT_BATCH_FUEL_CORRECTED_G, 5, "fuel_corrected_g", "g",                                         \
+      "SOC-corrected fuel (PT_BWF_FUEL_CORRECTED_G)")
+
+/** The enum of PT_BATCH_COLUMN_LIST. @since 0.1 */
 typedef enum pt_batch_column {
-    PT_BATCH_FUEL_G = 0,          /**< fuel, engine starts included (PT_BWF_FUEL_G) */
-    PT_BATCH_ELECTRIC_KWH = 1,    /**< net battery terminal energy, kWh (+ discharged): PT_BWF_ELECTRIC_KWH_PER_100KM x distance */
-    PT_BATCH_SOC_FINAL = 2,       /**< PT_BWF_SOC_FINAL */
-    PT_BATCH_MISSES = 3,          /**< steps not met (PT_BWF_MISSES) */
-    PT_BATCH_DISTANCE_M = 4,      /**< PT_BWF_DISTANCE_M */
-    PT_BATCH_FUEL_CORRECTED_G = 5,/**< SOC-corrected fuel (PT_BWF_FUEL_CORRECTED_G) */
+#define PT_BATCH_COLUMN_LIST_ENUM_(e, v, name, unit, doc) e = v,
+    PT_BATCH_COLUMN_LIST(PT_BATCH_COLUMN_LIST_ENUM_)
+#undef PT_BATCH_COLUMN_LIST_ENUM_
     PT_BATCH_COLUMN_COUNT = 6
 } pt_batch_column;
 

@@ -29,6 +29,7 @@ pt_public_headers = files(
   'motor.h',
   'battery.h',
   'status.h',
+  'param.h',
   'table.h',
   'vehicle.h',
   'perf.h',

@@ -25,6 +25,7 @@
 #include <stddef.h>
 #include <stdint.h>
 #include <powertrain/export.h>
+#include <powertrain/param.h>
 #include <powertrain/status.h>
 #include <powertrain/battery.h>
 #include <powertrain/engine.h>
@@ -58,24 +59,32 @@ typedef enum pt_drive_mode {
  * Channels of an operating point (pt_powertrain_operating_point()); the
  * values are SI. Mode is one of ::pt_op_mode, infeasible one of
  * ::pt_op_reason (0 feasible).
+ * X(ENUM, value, "name", "unit", "doc"), see powertrain/param.h.
  * @since 0.1
  */
+#define PT_OP_CHANNEL_LIST(X)                                                                           \
+    X(PT_OP_WHEEL_SPEED, 0, "wheel_speed_rad_s", "rad/s", "rad/s")                                      \
+    X(PT_OP_WHEEL_TORQUE, 1, "wheel_torque_nm", "N.m", "N m, demand at the wheels")                     \
+    X(PT_OP_ENGINE_SPEED, 2, "engine_speed_rad_s", "rad/s", "rad/s (0 when off)")                       \
+    X(PT_OP_ENGINE_TORQUE, 3, "engine_torque_nm", "N.m", "N m")                                         \
+    X(PT_OP_FUEL_RATE, 4, "fuel_rate_g_s", "g/s", "g/s")                                                \
+    X(PT_OP_MOTOR_SPEED, 5, "motor_speed_rad_s", "rad/s", "rad/s")                                      \
+    X(PT_OP_MOTOR_TORQUE, 6, "motor_torque_nm", "N.m", "N m")                                           \
+    X(PT_OP_MOTOR_POWER, 7, "motor_power_w", "W", "W electrical, + consumed")                           \
+    X(PT_OP_GENERATOR_POWER, 8, "generator_power_w", "W", "W electrical, - delivered (series)")         \
+    X(PT_OP_BATTERY_POWER, 9, "battery_power_w", "W",                                                   \
+      "W at the terminals, + discharge, accessories included")                                          \
+    X(PT_OP_BRAKE_TORQUE, 10, "brake_torque_nm", "N.m", "N m of friction braking at the wheels (>= 0)") \
+    X(PT_OP_CLUTCH_LOSS, 11, "clutch_loss_w", "W", "W dissipated by a slipping clutch")                 \
+    X(PT_OP_ENGINE_ON, 12, "engine_on", "", "0 or 1")                                                   \
+    X(PT_OP_MODE, 13, "mode", "", "a ::pt_op_mode")                                                     \
+    X(PT_OP_INFEASIBLE, 14, "infeasible", "", "a ::pt_op_reason")
+
+/** The enum of PT_OP_CHANNEL_LIST. @since 0.1 */
 typedef enum pt_op_channel {
-    PT_OP_WHEEL_SPEED = 0,      /**< rad/s */
-    PT_OP_WHEEL_TORQUE = 1,     /**< N m, demand at the wheels */
-    PT_OP_ENGINE_SPEED = 2,     /**< rad/s (0 when off) */
-    PT_OP_ENGINE_TORQUE = 3,    /**< N m */
-    PT_OP_FUEL_RATE = 4,        /**< g/s */
-    PT_OP_MOTOR_SPEED = 5,      /**< rad/s */
-    PT_OP_MOTOR_TORQUE = 6,     /**< N m */
-    PT_OP_MOTOR_POWER = 7,      /**< W electrical, + consumed */
-    PT_OP_GENERATOR_POWER = 8,  /**< W electrical, - delivered (series) */
-    PT_OP_BATTERY_POWER = 9,    /**< W at the terminals, + discharge, accessories included */
-    PT_OP_BRAKE_TORQUE = 10,    /**< N m of friction braking at the wheels (>= 0) */
-    PT_OP_CLUTCH_LOSS = 11,     /**< W dissipated by a slipping clutch */
-    PT_OP_ENGINE_ON = 12,       /**< 0 or 1 */
-    PT_OP_MODE = 13,            /**< a ::pt_op_mode */
-    PT_OP_INFEASIBLE = 14,      /**< a ::pt_op_reason */
+#define PT_OP_CHANNEL_LIST_ENUM_(e, v, name, unit, doc) e = v,
+    PT_OP_CHANNEL_LIST(PT_OP_CHANNEL_LIST_ENUM_)
+#undef PT_OP_CHANNEL_LIST_ENUM_
     PT_OP_CHANNEL_COUNT = 15
 } pt_op_channel;
 

@@ -47,6 +47,7 @@
 #include <stdint.h>
 #include <powertrain/cycle.h>
 #include <powertrain/export.h>
+#include <powertrain/param.h>
 #include <powertrain/powertrain.h>
 #include <powertrain/status.h>
 
@@ -64,78 +65,144 @@ typedef enum pt_sim_phase {
     PT_SIM_TERMINATED = 4   /**< outputs and snapshots may still be read */
 } pt_sim_phase;
 
-/** Parameters (set in SETUP). Names in brackets are those of pt_sim_param_id(). @since 0.1 */
+/**
+ * Parameters (state SETUP), pt_sim_set_param(): X(ENUM, value, "name", "unit", lo, hi, flags, default, "doc"), see powertrain/param.h.
+ * @since 0.1
+ */
+#define PT_SIM_PARAM_LIST(X)                                                                             \
+    X(PT_SIM_P_DT, 0, "dt_s", "s", 0, 1, PT_PARAM_LO_OPEN, 0.01, "step size of the simulation")          \
+    X(PT_SIM_P_FUEL_TANK_G, 1, "fuel_tank_g", "g", 0, PT_PARAM_INF, 0, 35000,                            \
+      "fuel in the tank at the start; the run stops when it is used up")                                 \
+    X(PT_SIM_P_INITIAL_SOC, 2, "initial_soc", "", 0, 1, 0, PT_PARAM_AUTO,                                \
+      "battery state of charge at the start (default: the control strategy's)")                          \
+    X(PT_SIM_P_INITIAL_SPEED, 3, "initial_speed_m_s", "m/s", 0, 200, 0, 0, "vehicle speed at the start") \
+    X(PT_SIM_P_DRIVER_KP, 4, "driver_kp", "1/s", 0, PT_PARAM_INF, 0, 4,                                  \
+      "built-in driver: proportional gain on the speed error, per unit mass")                            \
+    X(PT_SIM_P_DRIVER_KI, 5, "driver_ki", "1/s2", 0, PT_PARAM_INF, 0, 1,                                 \
+      "built-in driver: integral gain on the speed error, per unit mass")                                \
+    X(PT_SIM_P_DRIVER_KFF, 6, "driver_kff", "", 0, 2, 0, 1,                                              \
+      "built-in driver: weight of its feed-forward force (target acceleration and road load), "          \
+      "0..2")                                                                                            \
+    X(PT_SIM_P_EV_POWER_W, 7, "ev_power_w", "W", 0, PT_PARAM_INF, 0, PT_PARAM_AUTO,                      \
+      "hybrid control: the wheel power above which the engine joins (engine_on_power_w)")                \
+    X(PT_SIM_P_SOC_LOW, 8, "soc_low", "", 0, 1, 0, PT_PARAM_AUTO,                                        \
+      "hybrid control: the SOC below which the engine charges the battery")                              \
+    X(PT_SIM_P_SOC_HIGH, 9, "soc_high", "", 0, 1, PT_PARAM_NARROWED, PT_PARAM_AUTO,                      \
+      "hybrid control: the SOC target (soc_high of the thermostat strategy)")                            \
+    X(PT_SIM_P_CHARGE_POWER_W, 10, "charge_power_w", "W", 0, PT_PARAM_INF, 0, PT_PARAM_AUTO,             \
+      "hybrid control: the charging power")                                                              \
+    X(PT_SIM_P_BRAKE_MAX_DECEL, 11, "brake_max_decel_m_s2", "m/s2", 0, 100, PT_PARAM_LO_OPEN, 8,         \
+      "brake pedal 1 asks for the vehicle mass times this deceleration")
+
+/** Parameters (state SETUP) (PT_SIM_PARAM_LIST). @since 0.1 */
 typedef enum pt_sim_param {
-    PT_SIM_P_DT = 0,              /**< "dt_s": step size, s, (0, 1], default 0.01 */
-    PT_SIM_P_FUEL_TANK_G = 1,     /**< "fuel_tank_g": fuel in the tank, g, >= 0, default 35000 */
-    PT_SIM_P_INITIAL_SOC = 2,     /**< "initial_soc": [0, 1]; default the control strategy's, as the backward simulation's (docs/json.md soc_initial) */
-    PT_SIM_P_INITIAL_SPEED = 3,   /**< "initial_speed_m_s": m/s, >= 0, default 0 */
-    PT_SIM_P_DRIVER_KP = 4,       /**< "driver_kp": 1/s, >= 0, default 4 */
-    PT_SIM_P_DRIVER_KI = 5,       /**< "driver_ki": 1/s^2, >= 0, default 1 */
-    PT_SIM_P_DRIVER_KFF = 6,      /**< "driver_kff": feed-forward weight, [0, 2], default 1 */
-    PT_SIM_P_EV_POWER_W = 7,      /**< "ev_power_w": the control's engine_on_power_w (the engine joins above this wheel power), W, >= 0; default: the powertrain's control */
-    PT_SIM_P_SOC_LOW = 8,         /**< "soc_low": the control's soc_low, [0, 1]; default: the powertrain's control */
-    PT_SIM_P_SOC_HIGH = 9,        /**< "soc_high": the control's soc_target (soc_high for the thermostat), (soc_low, 1]; default: the powertrain's control */
-    PT_SIM_P_CHARGE_POWER_W = 10, /**< "charge_power_w": the control's charge_power_w, W, >= 0; default: the powertrain's control */
-    PT_SIM_P_BRAKE_MAX_DECEL = 11,/**< "brake_max_decel_m_s2": brake pedal 1 = mass x this, > 0, default 8 */
+#define PT_SIM_PARAM_LIST_ENUM_(e, v, name, unit, lo, hi, flags, def, doc) e = v,
+    PT_SIM_PARAM_LIST(PT_SIM_PARAM_LIST_ENUM_)
+#undef PT_SIM_PARAM_LIST_ENUM_
     PT_SIM_P_COUNT = 12
 } pt_sim_param;
 
-/** Inputs (set in INITIALISED or STEPPING). @since 0.1 */
+/**
+ * Inputs (states INITIALISED and STEPPING), pt_sim_set_input(): X(ENUM, value, "name", "unit", lo, hi, flags, default, "doc"), see powertrain/param.h.
+ * @since 0.1
+ */
+#define PT_SIM_INPUT_LIST(X)                                                                                      \
+    X(PT_SIM_IN_ACCEL_PEDAL, 0, "accel_pedal", "", 0, 1, 0, 0,                                                    \
+      "accelerator pedal 0..1: share of the full-load torque at the gearbox input (the driver's "                 \
+      "while it drives)")                                                                                         \
+    X(PT_SIM_IN_BRAKE_PEDAL, 1, "brake_pedal", "", 0, 1, 0, 0,                                                    \
+      "brake pedal 0..1: share of mass x brake_max_decel_m_s2")                                                   \
+    X(PT_SIM_IN_GRADE, 2, "grade", "", -1, 1, 0, 0, "road grade, rise over run, -1..1")                           \
+    X(PT_SIM_IN_TARGET_SPEED, 3, "target_speed_m_s", "m/s", -PT_PARAM_INF, 200, 0, -1,                            \
+      ">= 0: the built-in driver follows this speed (its pedals are then outputs); < 0: driver "                  \
+      "off")                                                                                                      \
+    X(PT_SIM_IN_TARGET_ACCEL, 4, "target_accel_m_s2", "m/s2", -100, 100, 0, 0,                                    \
+      "the built-in driver's feed-forward acceleration, -100..100")                                               \
+    X(PT_SIM_IN_CLUTCH, 5, "clutch", "", -PT_PARAM_INF, 1, 0, -1,                                                 \
+      "< 0: automatic clutch; 0..1: the engagement set by the bench")                                             \
+    X(PT_SIM_IN_GEAR, 6, "gear_command", "", -PT_PARAM_INF, 255, PT_PARAM_NARROWED, 0,                            \
+      "<= 0: the shift strategy chooses the gear; 1..n: the gear, from the next step")                            \
+    X(PT_SIM_IN_WHEEL_SPEED, 7, "wheel_speed_rad_s", "rad/s", -PT_PARAM_INF, PT_PARAM_INF, PT_PARAM_NARROWED, -1, \
+      ">= 0: dynamometer mode, this wheel speed imposed (not with the driver); < 0: off")                         \
+    X(PT_SIM_IN_MODE, 8, "mode_request", "", 0, 2, PT_PARAM_INTEGER | PT_PARAM_NARROWED, 0,                       \
+      "hybrids: 0 the control strategy decides; 1 electric (the engine only when the motor "                      \
+      "cannot); 2 engine on while moving")
+
+/** Inputs (states INITIALISED and STEPPING) (PT_SIM_INPUT_LIST). @since 0.1 */
 typedef enum pt_sim_input {
-    PT_SIM_IN_ACCEL_PEDAL = 0,  /**< "accel_pedal": [0, 1], share of the full-load gearbox-input torque */
-    PT_SIM_IN_BRAKE_PEDAL = 1,  /**< "brake_pedal": [0, 1], share of mass x brake_max_decel */
-    PT_SIM_IN_GRADE = 2,        /**< "grade": rise over run, [-1, 1] */
-    PT_SIM_IN_TARGET_SPEED = 3, /**< "target_speed_m_s": >= 0 for the built-in driver (then the pedals are its output); < 0 driver off (default -1) */
-    PT_SIM_IN_TARGET_ACCEL = 4, /**< "target_accel_m_s2": the driver's feed-forward acceleration, m/s^2, [-100, 100], default 0 */
-    PT_SIM_IN_CLUTCH = 5,       /**< "clutch": < 0 automatic (default); 0..1 engagement forced by the bench */
-    PT_SIM_IN_GEAR = 6,         /**< "gear_command": <= 0 the shift strategy (default 0); 1..n the gear, a whole number (another value: PT_E_RANGE); takes effect at the next step */
-    PT_SIM_IN_WHEEL_SPEED = 7,  /**< "wheel_speed_rad_s": < 0 off (default -1); >= 0 dynamometer mode: the wheel speed imposed (reached at the end of the next step), at most 200 m/s / wheel radius; not with the built-in driver */
-    PT_SIM_IN_MODE = 8,         /**< "mode_request": hybrids only: 0 the control strategy (default); 1 electric (the engine only when the motor and battery cannot meet the demand); 2 engine (running while moving, driving the wheels; the motor assists beyond its full load and charges as the strategy asks) */
+#define PT_SIM_INPUT_LIST_ENUM_(e, v, name, unit, lo, hi, flags, def, doc) e = v,
+    PT_SIM_INPUT_LIST(PT_SIM_INPUT_LIST_ENUM_)
+#undef PT_SIM_INPUT_LIST_ENUM_
     PT_SIM_IN_COUNT = 9
 } pt_sim_input;
 
-/** Outputs (read in INITIALISED, STEPPING and TERMINATED). SI units. @since 0.1 */
+/**
+ * Outputs, pt_sim_get_output(): X(ENUM, value, "name", "unit", "doc"), see powertrain/param.h.
+ * @since 0.1
+ */
+#define PT_SIM_OUTPUT_LIST(X)                                                                        \
+    X(PT_SIM_OUT_TIME, 0, "time_s", "s", "simulated time")                                           \
+    X(PT_SIM_OUT_SPEED, 1, "speed_m_s", "m/s", "vehicle speed")                                      \
+    X(PT_SIM_OUT_ACCEL, 2, "accel_m_s2", "m/s2", "acceleration over the last step")                  \
+    X(PT_SIM_OUT_DISTANCE, 3, "distance_m", "m", "distance driven")                                  \
+    X(PT_SIM_OUT_ENGINE_SPEED, 4, "engine_speed_rad_s", "rad/s", "engine speed (0 when off)")        \
+    X(PT_SIM_OUT_ENGINE_TORQUE, 5, "engine_torque_nm", "N.m",                                        \
+      "engine brake torque, accessories included")                                                   \
+    X(PT_SIM_OUT_FUEL_RATE, 6, "fuel_rate_g_s", "g/s", "engine fuel rate")                           \
+    X(PT_SIM_OUT_ENGINE_ON, 7, "engine_on", "", "1 while the engine runs")                           \
+    X(PT_SIM_OUT_MOTOR_SPEED, 8, "motor_speed_rad_s", "rad/s", "motor speed")                        \
+    X(PT_SIM_OUT_MOTOR_TORQUE, 9, "motor_torque_nm", "N.m", "motor torque (< 0 generating)")         \
+    X(PT_SIM_OUT_SOC, 10, "soc", "", "battery state of charge")                                      \
+    X(PT_SIM_OUT_BATTERY_CURRENT, 11, "battery_current_a", "A", "battery current (+ discharge)")     \
+    X(PT_SIM_OUT_BATTERY_POWER, 12, "battery_power_w", "W", "battery terminal power (+ discharge)")  \
+    X(PT_SIM_OUT_CLUTCH_STATE, 13, "clutch_state", "", "clutch: 0 open, 1 slipping, 2 locked")       \
+    X(PT_SIM_OUT_GEAR, 14, "gear", "", "gear engaged, 1-based")                                      \
+    X(PT_SIM_OUT_FUEL_USED, 15, "fuel_used_g", "g", "fuel used")                                     \
+    X(PT_SIM_OUT_MODE, 16, "mode", "",                                                               \
+      "operating mode: 0 standstill, 1 engine only, 2 motor only, 3 hybrid, 4 charging, 5 "          \
+      "regenerating, 6 friction braking")                                                            \
+    X(PT_SIM_OUT_BRAKE_FORCE, 17, "brake_force_n", "N", "friction brake force")                      \
+    X(PT_SIM_OUT_ACCEL_PEDAL, 18, "accel_pedal", "",                                                 \
+      "accelerator pedal in use (the driver's when it drives)")                                      \
+    X(PT_SIM_OUT_BRAKE_PEDAL, 19, "brake_pedal", "", "brake pedal in use")                           \
+    X(PT_SIM_OUT_TARGET_SPEED, 20, "target_speed_m_s", "m/s",                                        \
+      "target speed of the built-in driver (-1: off)")                                               \
+    X(PT_SIM_OUT_FUEL_EMPTY, 21, "fuel_empty", "", "1 once the fuel tank ran dry")                   \
+    X(PT_SIM_OUT_STALLED, 22, "stalled", "", "1 once the engine stalled")                            \
+    X(PT_SIM_OUT_WHEEL_TORQUE, 23, "wheel_torque_nm", "N.m",                                         \
+      "torque at the wheel hubs (what a dynamometer measures)")                                      \
+    X(PT_SIM_OUT_BATTERY_VOLTAGE, 24, "battery_voltage_v", "V",                                      \
+      "battery terminal voltage (0 without a battery)")                                              \
+    X(PT_SIM_OUT_MISS, 25, "miss", "",                                                               \
+      "1 when the built-in driver is more than 2 km/h off its target")
+
+/** Outputs (PT_SIM_OUTPUT_LIST). @since 0.1 */
 typedef enum pt_sim_output {
-    PT_SIM_OUT_TIME = 0,            /**< "time_s" */
-    PT_SIM_OUT_SPEED = 1,           /**< "speed_m_s" */
-    PT_SIM_OUT_ACCEL = 2,           /**< "accel_m_s2" over the last step */
-    PT_SIM_OUT_DISTANCE = 3,        /**< "distance_m" */
-    PT_SIM_OUT_ENGINE_SPEED = 4,    /**< "engine_speed_rad_s" (0 when off) */
-    PT_SIM_OUT_ENGINE_TORQUE = 5,   /**< "engine_torque_nm" brake torque incl. accessories */
-    PT_SIM_OUT_FUEL_RATE = 6,       /**< "fuel_rate_g_s" */
-    PT_SIM_OUT_ENGINE_ON = 7,       /**< "engine_on": 0 or 1 */
-    PT_SIM_OUT_MOTOR_SPEED = 8,     /**< "motor_speed_rad_s" */
-    PT_SIM_OUT_MOTOR_TORQUE = 9,    /**< "motor_torque_nm" */
-    PT_SIM_OUT_SOC = 10,            /**< "soc" */
-    PT_SIM_OUT_BATTERY_CURRENT = 11,/**< "battery_current_a": + discharge */
-    PT_SIM_OUT_BATTERY_POWER = 12,  /**< "battery_power_w": terminal, + discharge */
-    PT_SIM_OUT_CLUTCH_STATE = 13,   /**< "clutch_state": a ::pt_clutch_state */
-    PT_SIM_OUT_GEAR = 14,           /**< "gear": 1-based */
-    PT_SIM_OUT_FUEL_USED = 15,      /**< "fuel_used_g" */
-    PT_SIM_OUT_MODE = 16,           /**< "mode": a ::pt_op_mode */
-    PT_SIM_OUT_BRAKE_FORCE = 17,    /**< "brake_force_n": friction brakes */
-    PT_SIM_OUT_ACCEL_PEDAL = 18,    /**< "accel_pedal" in use (the driver's when it drives) */
-    PT_SIM_OUT_BRAKE_PEDAL = 19,    /**< "brake_pedal" in use */
-    PT_SIM_OUT_TARGET_SPEED = 20,   /**< "target_speed_m_s" (-1: driver off) */
-    PT_SIM_OUT_FUEL_EMPTY = 21,     /**< "fuel_empty": 1 once the tank ran dry */
-    PT_SIM_OUT_STALLED = 22,        /**< "stalled": 1 once the engine stalled (below its stall speed) */
-    PT_SIM_OUT_WHEEL_TORQUE = 23,   /**< "wheel_torque_nm": at the wheel hubs (what a dynamometer measures): powertrain less friction brakes less the powertrain's rotating inertia */
-    PT_SIM_OUT_BATTERY_VOLTAGE = 24,/**< "battery_voltage_v": terminal voltage (Rint: open-circuit voltage - current x resistance); 0 without a battery */
-    PT_SIM_OUT_MISS = 25,           /**< "miss": 1 when the built-in driver ended the step more than 2 km/h off its target speed (the WLTP trace tolerance, UN GTR 15, speed only) */
+#define PT_SIM_OUTPUT_LIST_ENUM_(e, v, name, unit, doc) e = v,
+    PT_SIM_OUTPUT_LIST(PT_SIM_OUTPUT_LIST_ENUM_)
+#undef PT_SIM_OUTPUT_LIST_ENUM_
     PT_SIM_OUT_COUNT = 26
 } pt_sim_output;
 
-/** Entries of the pt_sim_run_cycle() summary. @since 0.1 */
+/**
+ * Entries of the pt_sim_run_cycle() summary: X(ENUM, value, "name", "unit", "doc"), see powertrain/param.h.
+ * @since 0.1
+ */
+#define PT_SIM_SUMMARY_LIST(X)                                                                                        \
+    X(PT_SIM_SUM_FUEL_KG, 0, "fuel_kg", "kg", "fuel used, kg")                                                        \
+    X(PT_SIM_SUM_RMS_ERROR_KMH, 1, "speed_rms_error_kmh", "km/h", "RMS of target - speed at the cycle samples, km/h") \
+    X(PT_SIM_SUM_MAX_ERROR_KMH, 2, "speed_max_error_kmh", "km/h", "largest |target - speed| at the samples, km/h")    \
+    X(PT_SIM_SUM_DISTANCE_M, 3, "distance_m", "m", "distance driven")                                                 \
+    X(PT_SIM_SUM_FINAL_SOC, 4, "soc_final", "", "final SOC")                                                          \
+    X(PT_SIM_SUM_FUEL_EMPTY, 5, "fuel_tank_empty", "", "1 if the run ended with an empty tank")                       \
+    X(PT_SIM_SUM_DURATION_S, 6, "duration_s", "s", "simulated time")                                                  \
+    X(PT_SIM_SUM_STEPS, 7, "steps", "", "steps done")
+
+/** Entries of the pt_sim_run_cycle() summary (PT_SIM_SUMMARY_LIST). @since 0.1 */
 typedef enum pt_sim_summary {
-    PT_SIM_SUM_FUEL_KG = 0,           /**< fuel used, kg */
-    PT_SIM_SUM_RMS_ERROR_KMH = 1,     /**< RMS of target - speed at the cycle samples, km/h */
-    PT_SIM_SUM_MAX_ERROR_KMH = 2,     /**< largest |target - speed| at the samples, km/h */
-    PT_SIM_SUM_DISTANCE_M = 3,        /**< distance driven */
-    PT_SIM_SUM_FINAL_SOC = 4,
-    PT_SIM_SUM_FUEL_EMPTY = 5,        /**< 1 if the run ended with an empty tank */
-    PT_SIM_SUM_DURATION_S = 6,        /**< simulated time */
-    PT_SIM_SUM_STEPS = 7,             /**< steps done */
+#define PT_SIM_SUMMARY_LIST_ENUM_(e, v, name, unit, doc) e = v,
+    PT_SIM_SUMMARY_LIST(PT_SIM_SUMMARY_LIST_ENUM_)
+#undef PT_SIM_SUMMARY_LIST_ENUM_
     PT_SIM_SUM_COUNT = 8
 } pt_sim_summary;
 

@@ -47,6 +47,7 @@
 #include <powertrain/cycle.h>
 #include <powertrain/dp.h>
 #include <powertrain/export.h>
+#include <powertrain/param.h>
 #include <powertrain/powertrain.h>
 #include <powertrain/status.h>
 
@@ -55,17 +56,30 @@ PT_BEGIN_DECLS
 /** Opaque sizing study. @since 0.1 */
 typedef struct pt_sizing pt_sizing;
 
-/** Parameters, pt_sizing_set_param(). @since 0.1 */
+/**
+ * Parameters, pt_sizing_set_param(): X(ENUM, value, "name", "unit", lo, hi,
+ * flags, default, "doc"), see powertrain/param.h.
+ * @since 0.1
+ */
+#define PT_SIZING_PARAM_LIST(X)                                                                              \
+    X(PT_SZ_TOTAL_POWER_W, 0, "total_power_w", "W", 1, 1e9, PT_PARAM_NAN_OK, PT_PARAM_AUTO,                 \
+      "engine + motors; default (NaN) the base's total")                                                    \
+    X(PT_SZ_SOC_POINTS, 1, "soc_points", "", 2, 100000, PT_PARAM_INTEGER, 61, "DP SOC nodes")               \
+    X(PT_SZ_SPLIT_POINTS, 2, "split_points", "", 1, 10001, PT_PARAM_INTEGER, 41,                            \
+      "DP control nodes (planetary: motor-speed fractions)")                                                \
+    X(PT_SZ_SOC_INITIAL, 3, "soc_initial", "", 0, 1, PT_PARAM_NAN_OK, PT_PARAM_AUTO,                        \
+      "SOC_0 = SOC_N (charge-sustaining); default (NaN) the middle of the battery window")                  \
+    X(PT_SZ_THREADS, 4, "threads", "", 1, 64, PT_PARAM_INTEGER, 1, "configurations at a time")              \
+    X(PT_SZ_PERFORMANCE_EXCLUDES, 5, "performance_excludes", "", 0, 1, PT_PARAM_INTEGER, 1,                 \
+      "1: a configuration flagged for performance (top speed, gradeability, targets) does not compete for " \
+      "the optimum; 0: the flags are reported only and the optimum is the least fuel among the DP-feasible " \
+      "configurations (the setting of the sweep's time counts)")
+
+/** Parameters (PT_SIZING_PARAM_LIST). @since 0.1 */
 typedef enum pt_sizing_param {
-    PT_SZ_TOTAL_POWER_W = 0, /**< engine + motors, W, in [1, 1e9]; NaN (default): the base's total */
-    PT_SZ_SOC_POINTS = 1,    /**< DP SOC nodes, integer in [2, 100000]; default 61 */
-    PT_SZ_SPLIT_POINTS = 2,  /**< DP control nodes (planetary: motor-speed fractions), [1, 10001]; default 41 */
-    PT_SZ_SOC_INITIAL = 3,   /**< SOC_0 = SOC_N (charge-sustaining), in [0, 1]; NaN (default): the middle of the battery window */
-    PT_SZ_THREADS = 4,       /**< configurations at a time, integer in [1, 64]; default 1 */
-    PT_SZ_PERFORMANCE_EXCLUDES = 5 /**< 1 (default): a configuration flagged for performance (top speed,
-                                        gradeability, targets) does not compete for the optimum; 0: the flags
-                                        are reported only and the optimum is the least fuel among the
-                                        DP-feasible configurations (the setting of the sweep's time counts) */
+#define PT_SIZING_PARAM_ENUM_(e, v, name, unit, lo, hi, flags, def, doc) e = v,
+    PT_SIZING_PARAM_LIST(PT_SIZING_PARAM_ENUM_)
+#undef PT_SIZING_PARAM_ENUM_
 } pt_sizing_param;
 
 /** Flags of a configuration (bits). @since 0.1 */
@@ -76,39 +90,104 @@ typedef enum pt_sizing_flag {
     PT_SZ_FLAG_TARGETS = 8      /**< the powertrain's targets are not met */
 } pt_sizing_flag;
 
-/** Values of one configuration, pt_sizing_point() / pt_sizing_configuration(). @since 0.1 */
+/**
+ * Values of one configuration, pt_sizing_point() / pt_sizing_configuration():
+ * X(ENUM, value, "name", "unit", "doc"). PT_SZ_FIELD_MODE_STEPS_STANDSTILL
+ * + m is the mode steps of ::pt_op_mode m.
+ * @since 0.1
+ */
+#define PT_SIZING_FIELD_LIST(X)                                                                              \
+    X(PT_SZ_FIELD_DISPLACEMENT_FACTOR, 0, "displacement_factor", "", "d")                                   \
+    X(PT_SZ_FIELD_HF, 1, "hf", "", "hybridization factor (eq. 1)")                                          \
+    X(PT_SZ_FIELD_ENGINE_POWER_W, 2, "engine_power_w", "W", "rated engine power")                           \
+    X(PT_SZ_FIELD_MOTOR_POWER_W, 3, "motor_power_w", "W", "sum of the motors' peak powers")                 \
+    X(PT_SZ_FIELD_MOTOR_TORQUE_FACTOR, 4, "motor_torque_factor", "", "m, relative to the base motor")       \
+    X(PT_SZ_FIELD_BATTERY_CAPACITY_AH, 5, "battery_capacity_ah", "A.h", "battery capacity")                 \
+    X(PT_SZ_FIELD_DISPLACEMENT_M3, 6, "displacement_m3", "m3", "engine displacement")                       \
+    X(PT_SZ_FIELD_FUEL_G, 7, "fuel_g", "g", "DP fuel (0 when infeasible)")                                  \
+    X(PT_SZ_FIELD_FUEL_L_100KM, 8, "fuel_l_per_100km", "l/100km", "the same per distance (0 when infeasible)") \
+    X(PT_SZ_FIELD_SOC_FINAL, 9, "soc_final", "", "SOC_N of the DP trajectory (0 when infeasible)")          \
+    X(PT_SZ_FIELD_FLAGS, 10, "flags", "", "::pt_sizing_flag bits")                                          \
+    X(PT_SZ_FIELD_TOP_SPEED_M_S, 11, "top_speed_m_s", "m/s", "hybrid-mode top speed")                       \
+    X(PT_SZ_FIELD_MAX_GRADE, 12, "max_grade", "", "hybrid-mode maximum gradeability, tan(alpha)")           \
+    X(PT_SZ_FIELD_DP_STATUS, 13, "dp_status", "", "::pt_status of the DP (0 ok)")                           \
+    X(PT_SZ_FIELD_INFEASIBLE_STAGE, 14, "infeasible_stage", "", "stage of an infeasible DP (-1 otherwise)") \
+    X(PT_SZ_FIELD_INFEASIBLE_REASON, 15, "infeasible_reason", "",                                           \
+      "its reason (a ::pt_op_reason, 8: turn not drivable; -1 otherwise)")                                  \
+    X(PT_SZ_FIELD_DISTANCE_M, 16, "distance_m", "m", "cycle (segment) distance")                            \
+    X(PT_SZ_FIELD_DP_TIME_S, 17, "dp_time_s", "s", "wall time of the DP (precomputation and solve)")        \
+    X(PT_SZ_FIELD_MODE_STEPS_STANDSTILL, 18, "mode_steps_standstill", "", "steps of the optimal trajectory " \
+      "in mode standstill")                                                                                 \
+    X(PT_SZ_FIELD_MODE_STEPS_ENGINE_ONLY, 19, "mode_steps_engine_only", "", "... in mode engine only")      \
+    X(PT_SZ_FIELD_MODE_STEPS_MOTOR_ONLY, 20, "mode_steps_motor_only", "", "... in mode motor only")         \
+    X(PT_SZ_FIELD_MODE_STEPS_HYBRID, 21, "mode_steps_hybrid", "", "... in mode hybrid")                     \
+    X(PT_SZ_FIELD_MODE_STEPS_CHARGING, 22, "mode_steps_charging", "", "... in mode charging")               \
+    X(PT_SZ_FIELD_MODE_STEPS_REGEN, 23, "mode_steps_regen", "", "... in mode regen")                        \
+    X(PT_SZ_FIELD_MODE_STEPS_BRAKING, 24, "mode_steps_braking", "", "... in mode braking")                  \
+    X(PT_SZ_FIELD_CANDIDATE, 25, "candidate", "", "1 if the configuration competes for the optimum "        \
+      "(DP-feasible and, under PT_SZ_PERFORMANCE_EXCLUDES = 1, not flagged), else 0")
+
+/** Values of one configuration (PT_SIZING_FIELD_LIST). @since 0.1 */
 typedef enum pt_sizing_field {
-    PT_SZF_DISPLACEMENT_FACTOR = 0, /**< d */
-    PT_SZF_HF = 1,                  /**< hybridization factor (eq. 1) */
-    PT_SZF_ENGINE_POWER_W = 2,      /**< rated engine power */
-    PT_SZF_MOTOR_POWER_W = 3,       /**< sum of the motors' peak powers */
-    PT_SZF_MOTOR_TORQUE_FACTOR = 4, /**< m, relative to the base motor */
-    PT_SZF_BATTERY_CAPACITY_AH = 5, /**< battery capacity */
-    PT_SZF_DISPLACEMENT_M3 = 6,     /**< engine displacement */
-    PT_SZF_FUEL_G = 7,              /**< DP fuel, g (0 when infeasible) */
-    PT_SZF_FUEL_L_100KM = 8,        /**< the same per distance (0 when infeasible) */
-    PT_SZF_SOC_FINAL = 9,           /**< SOC_N of the DP trajectory (0 when infeasible) */
-    PT_SZF_FLAGS = 10,              /**< ::pt_sizing_flag bits */
-    PT_SZF_TOP_SPEED_M_S = 11,      /**< hybrid-mode top speed */
-    PT_SZF_MAX_GRADE = 12,          /**< hybrid-mode maximum gradeability, tan(alpha) */
-    PT_SZF_DP_STATUS = 13,          /**< ::pt_status of the DP (0 ok) */
-    PT_SZF_INFEASIBLE_STAGE = 14,   /**< stage of an infeasible DP (-1 otherwise) */
-    PT_SZF_INFEASIBLE_REASON = 15,  /**< its reason (a ::pt_op_reason, 8: turn not drivable; -1 otherwise) */
-    PT_SZF_DISTANCE_M = 16,         /**< cycle (segment) distance */
-    PT_SZF_DP_TIME_S = 17,          /**< wall time of the DP (precomputation and solve) */
-    PT_SZF_MODE_STEPS = 18,         /**< + a ::pt_op_mode (7 of them): steps of the optimal trajectory in that mode */
-    PT_SZF_CANDIDATE = 25,          /**< 1 if the configuration competes for the optimum (DP-feasible and, under
-                                         PT_SZ_PERFORMANCE_EXCLUDES = 1, not flagged), else 0 */
-    PT_SZF_COUNT = 26
+#define PT_SIZING_FIELD_ENUM_(e, v, name, unit, doc) e = v,
+    PT_SIZING_FIELD_LIST(PT_SIZING_FIELD_ENUM_)
+#undef PT_SIZING_FIELD_ENUM_
+    PT_SZ_FIELD_COUNT = 26
 } pt_sizing_field;
 
-/** Parameters of the sensitivity study, pt_sizing_sensitivity(). @since 0.1 */
+/**
+ * Parameters of the sensitivity study, pt_sizing_sensitivity():
+ * X(ENUM, value, "name", "unit", "doc").
+ * @since 0.1
+ */
+#define PT_SIZING_SENSITIVITY_LIST(X)                                                                        \
+    X(PT_SZ_SENS_BATTERY_CAPACITY, 0, "battery_capacity", "", "capacity x (1 + c) (HF kept)")               \
+    X(PT_SZ_SENS_BORE_TO_STROKE, 1, "bore_to_stroke", "", "bore/stroke x (1 + c) at the same displacement " \
+      "(HF kept)")                                                                                          \
+    X(PT_SZ_SENS_DISPLACEMENT, 2, "displacement", "", "displacement x (1 + c), motors kept (HF not kept)")  \
+    X(PT_SZ_SENS_MOTOR_TORQUE, 3, "motor_torque", "", "motor torque factor x (1 + c), engine and battery "  \
+      "kept (HF not kept)")
+
+/** Parameters of the sensitivity study (PT_SIZING_SENSITIVITY_LIST). @since 0.1 */
 typedef enum pt_sizing_parameter {
-    PT_SZP_BATTERY_CAPACITY = 0,  /**< capacity x (1 + c) (HF kept) */
-    PT_SZP_BORE_TO_STROKE = 1,    /**< bore/stroke x (1 + c) at the same displacement (HF kept) */
-    PT_SZP_DISPLACEMENT = 2,      /**< displacement x (1 + c), motors kept (HF not kept) */
-    PT_SZP_MOTOR_TORQUE = 3       /**< motor torque factor x (1 + c), engine and battery kept (HF not kept) */
+#define PT_SIZING_SENSITIVITY_ENUM_(e, v, name, unit, doc) e = v,
+    PT_SIZING_SENSITIVITY_LIST(PT_SIZING_SENSITIVITY_ENUM_)
+#undef PT_SIZING_SENSITIVITY_ENUM_
 } pt_sizing_parameter;
+
+/** Number of sensitivity parameters. @since 0.1 */
+#define PT_SZ_SENS_COUNT 4
+
+/*
+ * Deprecated since 0.1: the names before the prefixes were made consistent
+ * (PT_SZ_ parameters, PT_SZ_FIELD_ values, PT_SZ_SENS_ sensitivity
+ * parameters, PT_SZ_FLAG_ flags); they stay so existing code compiles.
+ */
+#define PT_SZF_DISPLACEMENT_FACTOR PT_SZ_FIELD_DISPLACEMENT_FACTOR
+#define PT_SZF_HF PT_SZ_FIELD_HF
+#define PT_SZF_ENGINE_POWER_W PT_SZ_FIELD_ENGINE_POWER_W
+#define PT_SZF_MOTOR_POWER_W PT_SZ_FIELD_MOTOR_POWER_W
+#define PT_SZF_MOTOR_TORQUE_FACTOR PT_SZ_FIELD_MOTOR_TORQUE_FACTOR
+#define PT_SZF_BATTERY_CAPACITY_AH PT_SZ_FIELD_BATTERY_CAPACITY_AH
+#define PT_SZF_DISPLACEMENT_M3 PT_SZ_FIELD_DISPLACEMENT_M3
+#define PT_SZF_FUEL_G PT_SZ_FIELD_FUEL_G
+#define PT_SZF_FUEL_L_100KM PT_SZ_FIELD_FUEL_L_100KM
+#define PT_SZF_SOC_FINAL PT_SZ_FIELD_SOC_FINAL
+#define PT_SZF_FLAGS PT_SZ_FIELD_FLAGS
+#define PT_SZF_TOP_SPEED_M_S PT_SZ_FIELD_TOP_SPEED_M_S
+#define PT_SZF_MAX_GRADE PT_SZ_FIELD_MAX_GRADE
+#define PT_SZF_DP_STATUS PT_SZ_FIELD_DP_STATUS
+#define PT_SZF_INFEASIBLE_STAGE PT_SZ_FIELD_INFEASIBLE_STAGE
+#define PT_SZF_INFEASIBLE_REASON PT_SZ_FIELD_INFEASIBLE_REASON
+#define PT_SZF_DISTANCE_M PT_SZ_FIELD_DISTANCE_M
+#define PT_SZF_DP_TIME_S PT_SZ_FIELD_DP_TIME_S
+#define PT_SZF_MODE_STEPS PT_SZ_FIELD_MODE_STEPS_STANDSTILL
+#define PT_SZF_CANDIDATE PT_SZ_FIELD_CANDIDATE
+#define PT_SZF_COUNT PT_SZ_FIELD_COUNT
+#define PT_SZP_BATTERY_CAPACITY PT_SZ_SENS_BATTERY_CAPACITY
+#define PT_SZP_BORE_TO_STROKE PT_SZ_SENS_BORE_TO_STROKE
+#define PT_SZP_DISPLACEMENT PT_SZ_SENS_DISPLACEMENT
+#define PT_SZP_MOTOR_TORQUE PT_SZ_SENS_MOTOR_TORQUE
 
 /**
  * New study of a base powertrain on a cycle (both borrowed, they must

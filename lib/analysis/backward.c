@@ -43,22 +43,15 @@ struct pt_backward {
     double co2;         /* g CO2 / g fuel; < 0: unknown (no fuel name, no co2_g_per_g_fuel) */
 };
 
-static const char *const channel_names[PT_BW_CHANNEL_COUNT] = {
-    "time_s", "speed_m_s", "accel_m_s2", "demand_force_n", "demand_power_w", "gear", "control",
-    "engine_speed_rad_s", "engine_torque_nm", "fuel_rate_g_s", "engine_on", "motor_speed_rad_s",
-    "motor_torque_nm", "motor_efficiency", "motor_power_w", "generator_power_w", "battery_current_a",
-    "battery_power_w", "soc", "mode", "brake_force_n", "clutch_loss_w", "shortfall_force_n",
-    "achieved_speed_m_s", "infeasible", "distance_m"};
+/* the keys of PT_BACKWARD_CHANNEL_LIST, by id */
+#define NAME_BY_ID_(e, v, name, unit, doc) [v] = name,
+static const char *const channel_names[PT_BW_CHANNEL_COUNT] = {PT_BACKWARD_CHANNEL_LIST(NAME_BY_ID_)};
+#undef NAME_BY_ID_
 
-static const char *const figure_names[PT_BWF_FIGURE_COUNT] = {
-    "distance_m", "duration_s", "fuel_g", "fuel_kg", "fuel_l_per_100km", "co2_g_per_km", "co2_g_per_g_fuel",
-    "electric_kwh_per_100km", "soc_initial", "soc_final", "fuel_corrected_g", "fuel_corrected_l_per_100km",
-    "engine_starts", "misses", "max_shortfall_n", "cs_iterations", "electric_range_m", "cd_distance_m",
-    "share_standstill", "share_engine_only", "share_motor_only", "share_hybrid", "share_charging", "share_regen",
-    "share_braking", "wheel_traction_j", "wheel_braking_j", "loss_gearbox_j", "loss_coupler_j", "loss_motor_j",
-    "loss_generator_j", "loss_battery_j", "loss_clutch_j", "loss_brakes_j", "loss_engine_j", "accessories_j",
-    "inertia_j", "fuel_energy_j", "engine_start_j", "battery_chemical_j", "battery_stored_change_j",
-    "loss_coulombic_j", "audit_residual_j", "audit_rel_error", "battery_limited_steps", "energy_limited_steps"};
+/* the keys of PT_BACKWARD_FIGURE_LIST, by id */
+#define NAME_BY_ID_(e, v, name, unit, doc) [v] = name,
+static const char *const figure_names[PT_BWF_FIGURE_COUNT] = {PT_BACKWARD_FIGURE_LIST(NAME_BY_ID_)};
+#undef NAME_BY_ID_
 
 const char *pt_backward_channel_name(pt_backward_channel_id c)
 {

@@ -29,8 +29,10 @@ struct pt_batch {
     size_t nrows; /* 0 before a run */
 };
 
-static const char *const column_names[PT_BATCH_COLUMN_COUNT] = {
-    "fuel_g", "electric_kwh", "soc_final", "misses", "distance_m", "fuel_corrected_g"};
+/* the keys of PT_BATCH_COLUMN_LIST, by id */
+#define NAME_BY_ID_(e, v, name, unit, doc) [v] = name,
+static const char *const column_names[PT_BATCH_COLUMN_COUNT] = {PT_BATCH_COLUMN_LIST(NAME_BY_ID_)};
+#undef NAME_BY_ID_
 
 const char *pt_batch_column_name(int32_t column)
 {

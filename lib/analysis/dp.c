@@ -17,7 +17,7 @@
 #include "analysis/dp_pool.h"
 #include "core/busy.h"
 #include "core/error.h"
-#include "core/param.h"
+#include "analysis/params.h"
 
 #define DP_MAX_DIMS 8
 #define DP_MAX_MODES 64
@@ -92,25 +92,10 @@ struct pt_dp {
 
 /* ---- parameters ---------------------------------------------------------- */
 
-static const pt_param_info params[] = {
-    {PT_DP_STATE_POINTS, "PT_DP_STATE_POINTS", 2, 100000, true, false},
-    {PT_DP_STATE_MIN, "PT_DP_STATE_MIN", -HUGE_VAL, HUGE_VAL, false, false},
-    {PT_DP_STATE_MAX, "PT_DP_STATE_MAX", -HUGE_VAL, HUGE_VAL, false, false},
-    {PT_DP_STATE_INITIAL, "PT_DP_STATE_INITIAL", -HUGE_VAL, HUGE_VAL, false, false},
-    {PT_DP_FINAL_MIN, "PT_DP_FINAL_MIN", -HUGE_VAL, HUGE_VAL, false, false},
-    {PT_DP_FINAL_MAX, "PT_DP_FINAL_MAX", -HUGE_VAL, HUGE_VAL, false, false},
-    {PT_DP_FINAL_TOLERANCE, "PT_DP_FINAL_TOLERANCE", 0, HUGE_VAL, false, false},
-    {PT_DP_INFEASIBLE_HANDLING, "PT_DP_INFEASIBLE_HANDLING", 0, 2, true, false},
-    {PT_DP_PENALTY_COST, "PT_DP_PENALTY_COST", 0, HUGE_VAL, false, false},
-    {PT_DP_THREADS, "PT_DP_THREADS", 1, 64, true, false},
-    {PT_DP_MODEL_THREAD_SAFE, "PT_DP_MODEL_THREAD_SAFE", 0, 1, true, false},
-    {PT_DP_MODE_INITIAL, "PT_DP_MODE_INITIAL", -1, DP_MAX_MODES - 1, true, false},
-    {PT_DP_MEMORY_LIMIT, "PT_DP_MEMORY_LIMIT", 0, 1e15, true, false},
-};
-
+/* the table generated from PT_DP_PARAM_LIST (lib/analysis/params.c) */
 static const pt_param_info *find_param(pt_dp_param p)
 {
-    return pt_param_find(params, sizeof params / sizeof *params, p);
+    return pt_param_find(pt_param_table_of(PT_FAMILY_DP_PARAM), p);
 }
 
 static double *param_slot_d(pt_dp *dp, pt_dp_param p)
@@ -153,7 +138,7 @@ static pt_status dp_set_param_(pt_dp *dp, pt_dp_param param, double value)
 {
     const pt_param_info *pi = find_param(param);
     if (!pi) return pt_error(PT_E_INVALID_ARG, "pt_dp_set_param: unknown parameter %d", (int)param);
-    pt_status st = pt_param_check(pi, value);
+    pt_status st = pt_param_check(pt_param_table_of(PT_FAMILY_DP_PARAM), pi, value);
     if (st != PT_OK) return st;
     int32_t *si = param_slot_i(dp, param);
     if (si) *si = (int32_t)value;

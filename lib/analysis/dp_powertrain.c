@@ -40,7 +40,7 @@
 #include "components/engine_query.h"
 #include "core/busy.h"
 #include "core/error.h"
-#include "core/param.h"
+#include "analysis/params.h"
 #include "powertrain/model.h"
 
 #define DPM_MAX_SPLITS 10001
@@ -541,41 +541,10 @@ void pt_dpmodel_free(pt_dpmodel *m)
     free(m);
 }
 
-static const pt_param_info dpm_params[] = {
-    {PT_DPM_SOC_POINTS, "PT_DPM_SOC_POINTS", 2, 100000, true, false},
-    {PT_DPM_SOC_MIN, "PT_DPM_SOC_MIN", 0, 1, false, true},
-    {PT_DPM_SOC_MAX, "PT_DPM_SOC_MAX", 0, 1, false, true},
-    {PT_DPM_SOC_INITIAL, "PT_DPM_SOC_INITIAL", 0, 1, false, true},
-    {PT_DPM_FINAL_MIN, "PT_DPM_FINAL_MIN", 0, 1, false, true},
-    {PT_DPM_FINAL_MAX, "PT_DPM_FINAL_MAX", 0, 1, false, true},
-    {PT_DPM_FINAL_TOLERANCE, "PT_DPM_FINAL_TOLERANCE", 0, 1, false, true},
-    {PT_DPM_SPLIT_POINTS, "PT_DPM_SPLIT_POINTS", 1, DPM_MAX_SPLITS, true, false},
-    {PT_DPM_SPLIT_MIN, "PT_DPM_SPLIT_MIN", -1e6, 1e6, false, true},
-    {PT_DPM_SPLIT_MAX, "PT_DPM_SPLIT_MAX", -1e6, 1e6, false, true},
-    {PT_DPM_GEAR, "PT_DPM_GEAR", -1, 30, true, false},
-    {PT_DPM_GEAR_EQUIVALENCE, "PT_DPM_GEAR_EQUIVALENCE", 0, 1e6, false, false},
-    {PT_DPM_THREADS, "PT_DPM_THREADS", 1, 64, true, false},
-    {PT_DPM_INFEASIBLE_HANDLING, "PT_DPM_INFEASIBLE_HANDLING", 0, 2, true, false},
-    {PT_DPM_ECMS_TOLERANCE, "PT_DPM_ECMS_TOLERANCE", 1e-12, 1, false, false},
-    {PT_DPM_ECMS_S_MAX, "PT_DPM_ECMS_S_MAX", 1e-9, 1e6, false, false},
-    {PT_DPM_ECMS_FEEDBACK, "PT_DPM_ECMS_FEEDBACK", 0, 1e6, false, false},
-    {PT_DPM_START_FUEL_G, "PT_DPM_START_FUEL_G", 0, 1e6, false, true},
-    {PT_DPM_SHIFT_COST_G, "PT_DPM_SHIFT_COST_G", 0, 1e6, false, false},
-    {PT_DPM_ENGINE_INITIAL, "PT_DPM_ENGINE_INITIAL", 0, 1, true, false},
-    {PT_DPM_MEMORY_LIMIT, "PT_DPM_MEMORY_LIMIT", 0, 1e15, true, false},
-    {PT_DPM_SOC_CORRECTION_EFF, "PT_DPM_SOC_CORRECTION_EFF", 1e-6, 1, false, true},
-};
-
-static const pt_param_info *dpm_find(pt_dpmodel_param p)
-{
-    return pt_param_find(dpm_params, sizeof dpm_params / sizeof *dpm_params, p);
-}
-
 static pt_status dpm_set_param_(pt_dpmodel *m, pt_dpmodel_param param, double value)
 {
-    const pt_param_info *pi = dpm_find(param);
-    if (!pi) return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_set_param: unknown parameter %d", (int)param);
-    pt_status st = pt_param_check(pi, value);
+    /* bounds from PT_DPMODEL_PARAM_LIST; PT_DPM_RESERVED_14 is not in it */
+    pt_status st = pt_param_validate(pt_param_table_of(PT_FAMILY_DPMODEL_PARAM), param, value, "pt_dpmodel_set_param");
     if (st != PT_OK) return st;
     switch (param) {
     case PT_DPM_SOC_POINTS: m->n_x = (int32_t)value; break;
@@ -662,6 +631,8 @@ static double r_start_fuel(const pt_dpmodel *m) { return isnan(m->start_fuel) ? 
 pt_status pt_dpmodel_get_param(double *out, const pt_dpmodel *m, pt_dpmodel_param param)
 {
     if (!out || !m) return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_get_param: NULL argument");
+    if (!pt_param_find(pt_param_table_of(PT_FAMILY_DPMODEL_PARAM), param))
+        return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_get_param: unknown parameter %d", (int)param);
     switch (param) {
     case PT_DPM_SOC_POINTS: *out = m->n_x; break;
     case PT_DPM_SOC_MIN: *out = r_soc_min(m); break;

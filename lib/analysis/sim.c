@@ -16,26 +16,15 @@
 #include "components/gearbox.h"
 #include "components/motor.h"
 #include "components/vehicle.h"
+#include "analysis/params.h"
 #include "core/error.h"
 #include "powertrain/model.h"
 
 /* ---- names ------------------------------------------------------------------ */
 
-static const char *const param_names[PT_SIM_P_COUNT] = {
-    "dt_s",   "fuel_tank_g", "initial_soc", "initial_speed_m_s", "driver_kp",      "driver_ki",
-    "driver_kff", "ev_power_w", "soc_low", "soc_high",       "charge_power_w", "brake_max_decel_m_s2",
-};
-static const char *const input_names[PT_SIM_IN_COUNT] = {
-    "accel_pedal", "brake_pedal", "grade", "target_speed_m_s", "target_accel_m_s2", "clutch", "gear_command", "wheel_speed_rad_s", "mode_request",
-};
-static const char *const output_names[PT_SIM_OUT_COUNT] = {
-    "time_s",          "speed_m_s",         "accel_m_s2",      "distance_m",       "engine_speed_rad_s",
-    "engine_torque_nm", "fuel_rate_g_s",    "engine_on",       "motor_speed_rad_s", "motor_torque_nm",
-    "soc",             "battery_current_a", "battery_power_w", "clutch_state",     "gear",
-    "fuel_used_g",     "mode",              "brake_force_n",   "accel_pedal",      "brake_pedal",
-    "target_speed_m_s", "fuel_empty",       "stalled",         "wheel_torque_nm",  "battery_voltage_v",
-    "miss",
-};
+/* Names, units and bounds: PT_SIM_PARAM_LIST, PT_SIM_INPUT_LIST and
+ * PT_SIM_OUTPUT_LIST (the tables of lib/analysis/params.c). */
+#define SIM_TABLE_(family) pt_param_table_of(family)
 /* Units (SI, FMI unit syntax; "" dimensionless), whether the value is
  * discrete (a whole number that changes at steps), and a description, by
  * id: the tables behind the FMU's variables (lib/fmu) and docs/fmu.md. */
@@ -94,31 +83,21 @@ const pt_sim_var_doc pt_sim_output_docs[PT_SIM_OUT_COUNT] = {
 };
 static const char *const phase_names[] = {"CREATED", "SETUP", "INITIALISED", "STEPPING", "TERMINATED"};
 
-static pt_status lookup(int32_t *out, const char *name, const char *const *names, int n, const char *what)
+static pt_status lookup(int32_t *out, const char *name, pt_param_family family, const char *what)
 {
     if (!out || !name) return pt_error(PT_E_INVALID_ARG, "pt_sim_%s_id: NULL argument", what);
-    for (int k = 0; k < n; ++k)
-        if (strcmp(names[k], name) == 0) {
-            *out = k;
-            return PT_OK;
-        }
-    char list[1024];
-    size_t len = 0;
-    list[0] = 0;
-    for (int k = 0; k < n && len + 40 < sizeof list; ++k)
-        len += (size_t)snprintf(list + len, sizeof list - len, "%s\"%s\"", k ? ", " : "", names[k]);
-    return pt_error(PT_E_NOT_FOUND, "simulation: no %s named \"%s\"; the %ss are %s", what, name, what, list);
+    const pt_param_info *pi = pt_param_find_name(SIM_TABLE_(family), name);
+    if (!pi) return pt_param_not_found(SIM_TABLE_(family), "simulation", what, name);
+    *out = pi->id;
+    return PT_OK;
 }
 
-pt_status pt_sim_param_id(int32_t *out, const char *name) { return lookup(out, name, param_names, PT_SIM_P_COUNT, "param"); }
-pt_status pt_sim_input_id(int32_t *out, const char *name) { return lookup(out, name, input_names, PT_SIM_IN_COUNT, "input"); }
-pt_status pt_sim_output_id(int32_t *out, const char *name)
-{
-    return lookup(out, name, output_names, PT_SIM_OUT_COUNT, "output");
-}
-const char *pt_sim_param_name(int32_t id) { return id >= 0 && id < PT_SIM_P_COUNT ? param_names[id] : NULL; }
-const char *pt_sim_input_name(int32_t id) { return id >= 0 && id < PT_SIM_IN_COUNT ? input_names[id] : NULL; }
-const char *pt_sim_output_name(int32_t id) { return id >= 0 && id < PT_SIM_OUT_COUNT ? output_names[id] : NULL; }
+pt_status pt_sim_param_id(int32_t *out, const char *name) { return lookup(out, name, PT_FAMILY_SIM_PARAM, "param"); }
+pt_status pt_sim_input_id(int32_t *out, const char *name) { return lookup(out, name, PT_FAMILY_SIM_INPUT, "input"); }
+pt_status pt_sim_output_id(int32_t *out, const char *name) { return lookup(out, name, PT_FAMILY_SIM_OUTPUT, "output"); }
+const char *pt_sim_param_name(int32_t id) { return pt_param_key(PT_FAMILY_SIM_PARAM, id); }
+const char *pt_sim_input_name(int32_t id) { return pt_param_key(PT_FAMILY_SIM_INPUT, id); }
+const char *pt_sim_output_name(int32_t id) { return pt_param_key(PT_FAMILY_SIM_OUTPUT, id); }
 
 /* ---- state machine helpers -------------------------------------------------- */
 
@@ -257,33 +236,13 @@ pt_status pt_sim_setup(pt_sim *sim)
 
 static pt_status check_input(const pt_sim *sim, int id, double value);
 
-static pt_status check_param(int id, double v)
-{
-    char b[32];
-    const char *n = param_names[id];
-    bool ok = isfinite(v);
-    const char *want = "";
-    switch (id) {
-    case PT_SIM_P_DT: ok = ok && v > 0.0 && v <= 1.0; want = "in (0, 1]"; break;
-    case PT_SIM_P_INITIAL_SOC:
-    case PT_SIM_P_SOC_LOW:
-    case PT_SIM_P_SOC_HIGH: ok = ok && v >= 0.0 && v <= 1.0; want = "in [0, 1]"; break;
-    case PT_SIM_P_DRIVER_KFF: ok = ok && v >= 0.0 && v <= 2.0; want = "in [0, 2]"; break;
-    case PT_SIM_P_BRAKE_MAX_DECEL: ok = ok && v > 0.0 && v <= 100.0; want = "in (0, 100]"; break;
-    case PT_SIM_P_INITIAL_SPEED: ok = ok && v >= 0.0 && v <= 200.0; want = "in [0, 200]"; break;
-    default: ok = ok && v >= 0.0; want = ">= 0"; break;
-    }
-    if (!ok) return pt_error(PT_E_RANGE, "simulation: parameter %s: expected a number %s, got %s", n, want, pt_fmt_double(b, v));
-    return PT_OK;
-}
-
 pt_status pt_sim_set_param(pt_sim *sim, pt_sim_param id, double value)
 {
     NEED(sim, "pt_sim_set_param");
     if (!IN_PHASE(sim, M_SETUP)) return bad_state(sim, "pt_sim_set_param", "SETUP");
     if ((int)id < 0 || (int)id >= PT_SIM_P_COUNT)
         return pt_error(PT_E_NOT_FOUND, "pt_sim_set_param: no parameter id %d (0..%d)", (int)id, PT_SIM_P_COUNT - 1);
-    pt_status s = check_param((int)id, value);
+    pt_status s = pt_param_validate(SIM_TABLE_(PT_FAMILY_SIM_PARAM), id, value, "pt_sim_set_param");
     if (s != PT_OK) return s;
     sim->s.param[id] = value;
     return PT_OK;
@@ -413,18 +372,15 @@ pt_status pt_sim_set_input(pt_sim *sim, pt_sim_input id, double value)
     return PT_OK;
 }
 
+/* The bounds of PT_SIM_INPUT_LIST, and for the PT_PARAM_NARROWED ones
+ * first what this powertrain allows: the gears it has, whether it is a
+ * hybrid, its wheel radius. */
 static pt_status check_input(const pt_sim *sim, int id, double value)
 {
     char b[64];
     bool ok = isfinite(value);
     const char *want = "";
     switch (id) {
-    case PT_SIM_IN_ACCEL_PEDAL:
-    case PT_SIM_IN_BRAKE_PEDAL: ok = ok && value >= 0.0 && value <= 1.0; want = "in [0, 1]"; break;
-    case PT_SIM_IN_GRADE: ok = ok && value >= -1.0 && value <= 1.0; want = "in [-1, 1]"; break;
-    case PT_SIM_IN_CLUTCH: ok = ok && value <= 1.0; want = "<= 1 (< 0: automatic)"; break;
-    case PT_SIM_IN_TARGET_SPEED: ok = ok && value <= 200.0; want = "<= 200 (< 0: driver off)"; break;
-    case PT_SIM_IN_TARGET_ACCEL: ok = ok && value >= -100.0 && value <= 100.0; want = "in [-100, 100]"; break;
     case PT_SIM_IN_GEAR: {
         /* a gear the gearbox has, or <= 0 for the shift strategy */
         int n_gears = sim->p->gearbox->n;
@@ -446,13 +402,14 @@ static pt_status check_input(const pt_sim *sim, int id, double value)
         want = b;
         break;
     }
-    default: break;
+    default: return pt_param_validate(SIM_TABLE_(PT_FAMILY_SIM_INPUT), id, value, "pt_sim_set_input");
     }
     char v[32];
     if (!ok)
-        return pt_error(PT_E_RANGE, "simulation: input %s: expected a number %s, got %s", input_names[id], want,
-                        pt_fmt_double(v, value));
-    return PT_OK;
+        return pt_error(PT_E_RANGE, "simulation: input %s: expected a number %s, got %s",
+                        pt_param_key(PT_FAMILY_SIM_INPUT, id), want, pt_fmt_double(v, value));
+    /* the narrowed ones within the table's bounds too (the table is what pt_param_describe reports) */
+    return pt_param_validate(SIM_TABLE_(PT_FAMILY_SIM_INPUT), id, value, "pt_sim_set_input");
 }
 
 pt_status pt_sim_get_input(double *out, const pt_sim *sim, pt_sim_input id)
@@ -596,13 +553,13 @@ static pt_status state_check(const pt_sim *sim, const pt_sim_state *s)
     if (s->steps != floor(s->steps))
         return pt_error(PT_E_RANGE, "%s steps = %s: expected a whole number", fn, pt_fmt_double(a, s->steps));
     for (int k = 0; k < PT_SIM_P_COUNT; ++k)
-        if (check_param(k, s->param[k]) != PT_OK) return pt_error_prefix(PT_E_RANGE, "pt_sim_restore: the snapshot");
+        if (pt_param_validate(SIM_TABLE_(PT_FAMILY_SIM_PARAM), k, s->param[k], fn) != PT_OK) return pt_error_prefix(PT_E_RANGE, "pt_sim_restore: the snapshot");
     for (int k = 0; k < PT_SIM_IN_COUNT; ++k)
         if (check_input(sim, k, s->input[k]) != PT_OK) return pt_error_prefix(PT_E_RANGE, "pt_sim_restore: the snapshot");
     for (int k = 0; k < PT_SIM_OUT_COUNT; ++k)
         if (!isfinite(s->out[k]))
-            return pt_error(PT_E_RANGE, "%s output %s = %s: expected a finite number", fn, output_names[k],
-                            pt_fmt_double(a, s->out[k]));
+            return pt_error(PT_E_RANGE, "%s output %s = %s: expected a finite number", fn,
+                            pt_param_key(PT_FAMILY_SIM_OUTPUT, (int32_t)k), pt_fmt_double(a, s->out[k]));
     return PT_OK;
 }
 

@@ -26,7 +26,7 @@
 #include "components/cycle.h"
 #include "components/engine_query.h"
 #include "core/error.h"
-#include "core/param.h"
+#include "analysis/params.h"
 #include "core/json.h"
 #include "core/warning.h"
 #include "powertrain/model.h"
@@ -36,7 +36,10 @@
 #define SZ_PERF_RTOL 1e-6
 #define SZ_ERR_LEN 256 /* room for a failed configuration's message */
 
-static const char *const param_names[] = {"battery_capacity", "bore_to_stroke", "displacement", "motor_torque"};
+/* the keys of PT_SIZING_SENSITIVITY_LIST, by id */
+#define NAME_BY_ID_(e, v, name, unit, doc) [v] = name,
+static const char *const param_names[PT_SZ_SENS_COUNT] = {PT_SIZING_SENSITIVITY_LIST(NAME_BY_ID_)};
+#undef NAME_BY_ID_
 enum { N_PARAMS = 4 };
 
 struct pt_sizing {
@@ -519,21 +522,11 @@ pt_status pt_sizing_set_progress(pt_sizing *s, pt_progress_fn progress, void *us
     return PT_OK;
 }
 
-static const pt_param_info sz_params[] = {
-    {PT_SZ_TOTAL_POWER_W, "PT_SZ_TOTAL_POWER_W", 1, 1e9, false, true},
-    {PT_SZ_SOC_POINTS, "PT_SZ_SOC_POINTS", 2, 100000, true, false},
-    {PT_SZ_SPLIT_POINTS, "PT_SZ_SPLIT_POINTS", 1, 10001, true, false},
-    {PT_SZ_SOC_INITIAL, "PT_SZ_SOC_INITIAL", 0, 1, false, true},
-    {PT_SZ_THREADS, "PT_SZ_THREADS", 1, 64, true, false},
-    {PT_SZ_PERFORMANCE_EXCLUDES, "PT_SZ_PERFORMANCE_EXCLUDES", 0, 1, true, false},
-};
-
 pt_status pt_sizing_set_param(pt_sizing *s, pt_sizing_param param, double value)
 {
     if (!s) return pt_error(PT_E_INVALID_ARG, "pt_sizing_set_param: sizing is NULL");
-    const pt_param_info *pi = pt_param_find(sz_params, sizeof sz_params / sizeof *sz_params, param);
-    if (!pi) return pt_error(PT_E_INVALID_ARG, "pt_sizing_set_param: unknown parameter %d", (int)param);
-    pt_status st = pt_param_check(pi, value);
+    /* bounds from PT_SIZING_PARAM_LIST */
+    pt_status st = pt_param_validate(pt_param_table_of(PT_FAMILY_SIZING_PARAM), param, value, "pt_sizing_set_param");
     if (st != PT_OK) return st;
     switch (param) {
     case PT_SZ_TOTAL_POWER_W: s->total = value; break;
@@ -940,10 +933,10 @@ pt_status pt_sizing_describe(char *line, size_t cap, const cJSON *doc)
 
 /* ---- the study report --------------------------------------------------------- */
 
-static const char *const field_keys[PT_SZF_MODE_STEPS] = {
-    "displacement_factor", "hf", "engine_power_w", "motor_power_w", "motor_torque_factor", "battery_capacity_ah",
-    "displacement_m3", "fuel_g", "fuel_l_per_100km", "soc_final", "flags", "top_speed_m_s", "max_grade", "dp_status",
-    "infeasible_stage", "infeasible_reason", "distance_m", "dp_time_s"};
+/* the keys of PT_SIZING_FIELD_LIST, by id */
+#define NAME_BY_ID_(e, v, name, unit, doc) [v] = name,
+static const char *const field_keys[PT_SZ_FIELD_COUNT] = {PT_SIZING_FIELD_LIST(NAME_BY_ID_)};
+#undef NAME_BY_ID_
 /* PT_SZF_CANDIDATE: "candidate" */
 static const char *const mode_keys[7] = {"standstill", "engine_only", "motor_only", "hybrid",
                                          "charging", "regen", "braking"};

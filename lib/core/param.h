@@ -1,5 +1,6 @@
-/* Internal: tunable parameters set one at a time (zstd-style set_param with
- * bounds), one table per object and one validation for all. Not API. */
+/* Internal: the tables behind powertrain/param.h. Each family's table is
+ * generated from its X-macro list (lib/analysis/params.c); this is the
+ * one validation of a parameter value for every setter. Not API. */
 #ifndef PT_CORE_PARAM_H
 #define PT_CORE_PARAM_H
 
@@ -7,21 +8,43 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include <powertrain/param.h>
 #include <powertrain/status.h>
 
 typedef struct pt_param_info {
-    int32_t id;       /* the object's parameter enum value */
-    const char *name; /* its name in messages, e.g. "PT_DP_THREADS" */
-    double lo, hi;    /* bounds, inclusive */
-    bool integer;     /* integral values only */
-    bool nan_ok;      /* NaN selects the default */
+    int32_t id;         /* the object's enum value */
+    const char *symbol; /* "PT_DP_THREADS" */
+    const char *name;   /* "threads" */
+    const char *unit;   /* FMI unit syntax, "" dimensionless */
+    double lo, hi;      /* bounds (inclusive unless PT_PARAM_LO_OPEN); NaN for an id */
+    int32_t flags;      /* pt_param_flag bits */
+    double def;         /* default; NaN: derived by the object */
+    const char *doc;
 } pt_param_info;
 
-/* The entry of `id` in table[0..n), or NULL. */
-const pt_param_info *pt_param_find(const pt_param_info *table, size_t n, int32_t id);
+typedef struct pt_param_table {
+    const pt_param_info *entries;
+    size_t n;
+    const char *key;    /* "dp_param" */
+    const char *prefix; /* message prefix: "" or e.g. "simulation: parameter " */
+    bool by_name;       /* messages name the key ("dt_s"), else the symbol */
+} pt_param_table;
 
-/* PT_OK if value is allowed; else PT_E_RANGE, e.g.
+/* The entry of `id` in table t, or NULL. */
+const pt_param_info *pt_param_find(const pt_param_table *t, int32_t id);
+
+/* PT_OK if value is allowed for pi (of table t); else PT_E_RANGE, e.g.
  * "PT_DP_THREADS: expected an integer in [1, 64], got 0". */
-pt_status pt_param_check(const pt_param_info *pi, double value);
+pt_status pt_param_check(const pt_param_table *t, const pt_param_info *pi, double value);
+
+/* pt_param_find + pt_param_check: PT_E_INVALID_ARG "<fn>: unknown parameter
+ * <id>" for an id not in t (or not settable). */
+pt_status pt_param_validate(const pt_param_table *t, int32_t id, double value, const char *fn);
+
+/* The entry named `name` (key or symbol), or NULL. */
+const pt_param_info *pt_param_find_name(const pt_param_table *t, const char *name);
+
+/* PT_E_NOT_FOUND "<what>: no <noun> named "x"; the <noun>s are "a", "b", ..." */
+pt_status pt_param_not_found(const pt_param_table *t, const char *what, const char *noun, const char *name);
 
 #endif

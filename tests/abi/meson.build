@@ -38,3 +38,9 @@ test('python_sigs_current', python3,
 test('python_package_listed', python3,
   args: [files('check_package_list.py'), meson.project_source_root() / 'bindings/python/powertrain'] + pt_python_sources,
   suite: 'abi', timeout: 60)
+# Enum constants are ABI: their values are frozen in enum_values.txt
+# (X-macro lists checked as the compiler expands them).
+pt_enum_args = [files('check_enums.py'), '--cc', cc.cmd_array()[0], '--values', files('enum_values.txt'),
+                '-I', meson.project_source_root() / 'include', '-I', meson.project_build_root() / 'include']
+test('enum_values', python3, args: pt_enum_args, suite: 'abi', timeout: 60)
+test('enum_values_self_test', python3, args: pt_enum_args + ['--self-test'], suite: 'abi', timeout: 60)

@@ -489,6 +489,25 @@ FUNCTIONS = {
     "pt_motor_inertia_torque": (c_int32, [POINTER(c_double), MotorHandle, c_double]),
     # pt_status pt_motor_torque_response(double *out, const pt_motor *motor, double torque_nm, double command_nm, double dt_s)
     "pt_motor_torque_response": (c_int32, [POINTER(c_double), MotorHandle, c_double, c_double, c_double]),
+    # powertrain/param.h
+    # size_t pt_param_count(pt_param_family family)
+    "pt_param_count": (c_size_t, [c_int32]),
+    # pt_status pt_param_describe(int32_t *out_id, double *out_lo, double *out_hi, double *out_default, int32_t *out_flags, pt_param_family family, size_t index)
+    "pt_param_describe": (c_int32, [POINTER(c_int32), POINTER(c_double), POINTER(c_double), POINTER(c_double), POINTER(c_int32), c_int32, c_size_t]),
+    # const char *pt_param_name(pt_param_family family, size_t index)
+    "pt_param_name": (c_char_p, [c_int32, c_size_t]),
+    # const char *pt_param_symbol(pt_param_family family, size_t index)
+    "pt_param_symbol": (c_char_p, [c_int32, c_size_t]),
+    # const char *pt_param_unit(pt_param_family family, size_t index)
+    "pt_param_unit": (c_char_p, [c_int32, c_size_t]),
+    # const char *pt_param_doc(pt_param_family family, size_t index)
+    "pt_param_doc": (c_char_p, [c_int32, c_size_t]),
+    # const char *pt_param_family_name(pt_param_family family)
+    "pt_param_family_name": (c_char_p, [c_int32]),
+    # pt_status pt_param_lookup(int32_t *out_id, pt_param_family family, const char *name)
+    "pt_param_lookup": (c_int32, [POINTER(c_int32), c_int32, c_char_p]),
+    # pt_status pt_param_check_value(pt_param_family family, int32_t id, double value)
+    "pt_param_check_value": (c_int32, [c_int32, c_int32, c_double]),
     # powertrain/perf.h
     # pt_status pt_perf_top_speed(double *out_speed_m_s, int32_t *out_gear, int32_t *out_limit, const pt_powertrain *powertrain, pt_drive_mode mode)
     "pt_perf_top_speed": (c_int32, [POINTER(c_double), POINTER(c_int32), POINTER(c_int32), PowertrainHandle, c_int32]),

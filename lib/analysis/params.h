@@ -1,0 +1,14 @@
+/* Internal: the family tables (params.c), for the objects' setters,
+ * getters and name look-ups. */
+#ifndef PT_ANALYSIS_PARAMS_H
+#define PT_ANALYSIS_PARAMS_H
+
+#include "core/param.h"
+
+/* The table of a family, or NULL for a value that is not one. */
+const pt_param_table *pt_param_table_of(pt_param_family family);
+
+/* The key of `id` in a family ("fuel_g"), or NULL. */
+const char *pt_param_key(pt_param_family family, int32_t id);
+
+#endif
