@@ -12,6 +12,7 @@ pt_python_sources = files(
   'python/powertrain/_arrays.py',
   'python/powertrain/_errors.py',
   'python/powertrain/_native.py',
+  'python/powertrain/_params.py',
   'python/powertrain/core.py',
   'python/powertrain/dp.py',
   'python/powertrain/sweep.py',

@@ -207,14 +207,14 @@ typedef enum pt_dpmodel_figure_id {
     X(PT_DPM_SERIES_GEAR, 2, "gear", "", "gear of each step (1-based)")                                     \
     X(PT_DPM_SERIES_FUEL_G, 3, "step_fuel_g", "g", "fuel of each step (with a start's fuel in its step)")   \
     X(PT_DPM_SERIES_BATTERY_CURRENT, 4, "battery_current_a", "A", "+ discharge (eq. 11 at the step's SOC)") \
-    X(PT_DPM_SERIES_CONTROL_INDEX, 5, "control_index", "", "index of the control (split + splits*gear_index)")
+    X(PT_DPM_SERIES_CONTROL_INDEX, 5, "control_index", "", "index of the control (split + splits*gear_index)") \
+    X(PT_DPM_SERIES_OP, 16, "op", "", "+ a ::pt_op_channel (PT_OP_CHANNEL_COUNT of them): that channel")
 
-/** Series of the last run (PT_DPMODEL_SERIES_LIST, then the operating-point channels). @since 0.1 */
+/** Series of the last run (PT_DPMODEL_SERIES_LIST). @since 0.1 */
 typedef enum pt_dpmodel_series_id {
 #define PT_DPMODEL_SERIES_ENUM_(e, v, name, unit, doc) e = v,
     PT_DPMODEL_SERIES_LIST(PT_DPMODEL_SERIES_ENUM_)
 #undef PT_DPMODEL_SERIES_ENUM_
-    PT_DPM_SERIES_OP = 16 /**< + a ::pt_op_channel (PT_OP_CHANNEL_COUNT of them) */
 } pt_dpmodel_series_id;
 
 /**

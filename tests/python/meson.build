@@ -27,6 +27,7 @@ pt_python_tests = [
   'test_backward',
   'test_dpmodel',
   'test_sizing',
+  'test_params',
   'test_spec',
   'test_ownership',
   'test_batch',

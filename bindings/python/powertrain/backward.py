@@ -16,6 +16,7 @@ import json
 
 from ._arrays import to_result
 from ._native import check as _check, lib, BackwardHandle
+from ._params import family
 from .core import _Handle
 from .cycle import Cycle
 from .powertrain_ import Powertrain
@@ -23,8 +24,8 @@ from .results import Range, Table
 
 CHARGE_SUSTAINING = 1
 
-CHANNELS = [lib.pt_backward_channel_name(i).decode() for i in range(64) if lib.pt_backward_channel_name(i)]
-FIGURES = [lib.pt_backward_figure_name(i).decode() for i in range(128) if lib.pt_backward_figure_name(i)]
+CHANNELS = family("backward_channel").names  # by id, from the library's tables
+FIGURES = family("backward_figure").names
 
 
 

@@ -22,11 +22,12 @@ import json
 import os
 
 from ._native import PROGRESS_FN, BatchHandle, CallbackGuard, call_text, check as _check, lib
+from ._params import family
 from .core import _Handle
 from .cycle import Cycle
 from .powertrain_ import Powertrain
 
-COLUMNS = [lib.pt_batch_column_name(i).decode() for i in range(64) if lib.pt_batch_column_name(i)]
+COLUMNS = family("batch_column").names  # by id, from the library's table
 
 
 def _powertrain(v):

@@ -35,14 +35,10 @@ import ctypes
 
 from ._arrays import _np, to_result
 from ._native import DP_MODEL_FN, PROGRESS_FN, CallbackGuard, check as _check, lib, DpHandle
+from ._params import family
 from .core import _Handle
 
-PARAMS = {
-    "state_points": 1, "state_min": 2, "state_max": 3, "state_initial": 4,
-    "final_min": 5, "final_max": 6, "final_tolerance": 7, "infeasible_handling": 8,
-    "penalty_cost": 9, "threads": 10, "model_thread_safe": 11, "mode_initial": 12,
-    "memory_limit": 13,
-}
+PARAMS = family("dp_param").ids  # name -> pt_dp_param, from the library's table
 HANDLING = {"boundary_line": 0, "infinity": 1, "penalty": 2}
 
 

@@ -27,31 +27,18 @@ from ._native import PROGRESS_FN, CallbackGuard, check as _check, lib, DpmodelHa
 from .core import _Handle
 from .cycle import Cycle
 from .powertrain_ import Powertrain
+from ._params import family
 from .results import OP_REASONS, Infeasibility, Table
 
-PARAMS = {
-    "soc_points": 1, "soc_min": 2, "soc_max": 3, "soc_initial": 4, "soc0": 4, "final_min": 5, "final_max": 6,
-    "final_tolerance": 7, "split_points": 8, "split_min": 9, "split_max": 10, "gear": 11,
-    "gear_equivalence": 12, "threads": 13, "infeasible_handling": 15, "ecms_tolerance": 16,
-    "ecms_s_max": 17, "ecms_feedback": 18, "start_fuel_g": 19, "shift_cost_g": 20, "engine_initial": 21,
-    "memory_limit": 22, "soc_correction_eff": 23,
-}
+# name -> id tables and names by id, from the library's tables (powertrain/param.h)
+PARAMS = dict(family("dpmodel_param").ids, soc0=family("dpmodel_param").ids["soc_initial"])  # soc0: an alias
 HANDLING = {"boundary_line": 0, "infinity": 1, "penalty": 2}
-FIGURES = [
-    "fuel_g", "fuel_kg", "soc_final", "solve_time_s", "precompute_time_s", "memory_bytes", "backward_cost_g",
-    "stages", "controls", "active_controls", "equivalence_factor", "ecms_runs", "soc_initial", "distance_m",
-    "threads_used", "engine_starts", "gear_shifts", "start_fuel_g", "dp_modes", "fuel_corrected_g",
-    "battery_stored_change_j", "soc_correction_efficiency",
-]
+FIGURES = family("dpmodel_figure").names
 _INT_FIGURES = {"memory_bytes", "stages", "controls", "ecms_runs", "threads_used", "engine_starts", "gear_shifts",
                 "dp_modes"}
-SERIES = {"soc": 0, "split": 1, "gear": 2, "step_fuel_g": 3, "battery_current_a": 4, "control_index": 5}
-SERIES_OP = 16
-CHANNELS = [
-    "wheel_speed_rad_s", "wheel_torque_nm", "engine_speed_rad_s", "engine_torque_nm", "fuel_rate_g_s",
-    "motor_speed_rad_s", "motor_torque_nm", "motor_power_w", "generator_power_w", "battery_power_w",
-    "brake_torque_nm", "clutch_loss_w", "engine_on", "mode", "infeasible",
-]
+SERIES = {k: v for k, v in family("dpmodel_series").ids.items() if k != "op"}
+SERIES_OP = family("dpmodel_series").ids["op"]  # + an operating-point channel
+CHANNELS = family("op_channel").names
 MODES = ["standstill", "engine_only", "motor_only", "hybrid", "charging", "regen", "braking"]
 REASONS = OP_REASONS
 

@@ -19,29 +19,19 @@ import json as _json
 
 from ._arrays import to_result
 from ._native import check as _check, lib, SimHandle
+from ._params import family
 from .core import _Handle
 from .cycle import Cycle
 from .powertrain_ import Powertrain
 from .results import Table
 
 PHASES = ["created", "setup", "initialised", "stepping", "terminated"]
-_SUMMARY = ["fuel_kg", "speed_rms_error_kmh", "speed_max_error_kmh", "distance_m", "soc_final",
-            "fuel_tank_empty", "duration_s", "steps"]
+_SUMMARY = family("sim_summary").names
 
-
-def _names(fn):
-    """Every name of a table, by id until the library answers NULL."""
-    names = []
-    while True:
-        n = fn(len(names))
-        if n is None:
-            return names
-        names.append(n.decode())
-
-
-PARAMS = _names(lib.pt_sim_param_name)
-INPUTS = _names(lib.pt_sim_input_name)
-OUTPUTS = _names(lib.pt_sim_output_name)
+# names by id, from the library's tables (powertrain/param.h)
+PARAMS = family("sim_param").names
+INPUTS = family("sim_input").names
+OUTPUTS = family("sim_output").names
 _OUT_COUNT = len(OUTPUTS)
 
 

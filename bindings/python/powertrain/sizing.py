@@ -22,19 +22,19 @@ import math
 
 from ._native import PROGRESS_FN, CallbackGuard, call_text, check as _check, doubles, lib, SizingHandle
 from .core import _Handle
+from ._params import family
 from .dpmodel import _new_on
 
-PARAMS = {"total_power_w": 0, "soc_points": 1, "split_points": 2, "soc_initial": 3, "threads": 4,
-          "performance_excludes": 5}
-FIELDS = [
-    "displacement_factor", "hf", "engine_power_w", "motor_power_w", "motor_torque_factor", "battery_capacity_ah",
-    "displacement_m3", "fuel_g", "fuel_l_per_100km", "soc_final", "flags", "top_speed_m_s", "max_grade", "dp_status",
-    "infeasible_stage", "infeasible_reason", "distance_m", "dp_time_s",
-]
-MODES = ["standstill", "engine_only", "motor_only", "hybrid", "charging", "regen", "braking"]
-COUNT = 26
+# from the library's tables (powertrain/param.h): parameters, the values of a
+# point (their count and where the mode steps are) and the sensitivity's parameters
+PARAMS = family("sizing_param").ids
+_FIELDS = family("sizing_field")
+_MODE_PREFIX = "mode_steps_"
+FIELDS = [n for n in _FIELDS.names if not n.startswith(_MODE_PREFIX) and n != "candidate"]
+MODES = [n[len(_MODE_PREFIX):] for n in _FIELDS.names if n.startswith(_MODE_PREFIX)]
+COUNT = _FIELDS.count
 FLAGS = {1: "dp_infeasible", 2: "top_speed", 4: "gradeability", 8: "targets"}
-PARAMETERS = {"battery_capacity": 0, "bore_to_stroke": 1, "displacement": 2, "motor_torque": 3}
+PARAMETERS = family("sizing_sensitivity").ids
 _INTS = {"flags", "dp_status", "infeasible_stage", "infeasible_reason"}
 
 
@@ -97,14 +97,15 @@ class Sizing(_Handle):
 
 def _point(v, dp=True):
     d = {}
-    for i, k in enumerate(FIELDS):
+    for k in FIELDS:
+        i = _FIELDS.ids[k]
         d[k] = int(v[i]) if k in _INTS else v[i]
     if d["flags"] & 1 or not dp:  # no DP result: no fuel
         for k in ("fuel_g", "fuel_l_per_100km", "soc_final"):
             d[k] = None
     d["flag_names"] = [name for bit, name in sorted(FLAGS.items()) if d["flags"] & bit]
-    d["mode_steps"] = {m: int(v[18 + i]) for i, m in enumerate(MODES)}
-    d["candidate"] = v[25] == 1.0
+    d["mode_steps"] = {m: int(v[_FIELDS.ids[_MODE_PREFIX + m]]) for m in MODES}
+    d["candidate"] = v[_FIELDS.ids["candidate"]] == 1.0
     return d
 
 
