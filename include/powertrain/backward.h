@@ -47,10 +47,10 @@ typedef struct pt_backward pt_backward;
 
 /** Flags of pt_backward_run(). @since 0.1 */
 typedef enum pt_backward_flag {
-    PT_BACKWARD_DEFAULT = 0,
+    PT_BW_FLAG_DEFAULT = 0,
     /** iterate the initial SOC until the run ends where it started
      *  (|dSOC * E_battery| < 0.5 % of the fuel energy); hybrids only */
-    PT_BACKWARD_CHARGE_SUSTAINING = 1
+    PT_BW_FLAG_CHARGE_SUSTAINING = 1
 } pt_backward_flag;
 
 /**
@@ -59,43 +59,43 @@ typedef enum pt_backward_flag {
  * X(ENUM, value, "name", "unit", "doc"), see powertrain/param.h.
  * @since 0.1
  */
-#define PT_BACKWARD_CHANNEL_LIST(X)                                                                  \
-    X(PT_BW_TIME, 0, "time_s", "s", "s, start of the step")                                          \
-    X(PT_BW_SPEED, 1, "speed_m_s", "m/s", "m/s, mean speed of the step (the trace)")                 \
-    X(PT_BW_ACCEL, 2, "accel_m_s2", "m/s2", "m/s^2")                                                 \
-    X(PT_BW_DEMAND_FORCE, 3, "demand_force_n", "N", "N, tractive force demand at the wheels")        \
-    X(PT_BW_DEMAND_POWER, 4, "demand_power_w", "W", "W, demand force x speed")                       \
-    X(PT_BW_GEAR, 5, "gear", "", "1-based gear")                                                     \
-    X(PT_BW_CONTROL, 6, "control", "", "the control value u of the operating point")                 \
-    X(PT_BW_ENGINE_SPEED, 7, "engine_speed_rad_s", "rad/s", "rad/s")                                 \
-    X(PT_BW_ENGINE_TORQUE, 8, "engine_torque_nm", "N.m", "N m")                                      \
-    X(PT_BW_FUEL_RATE, 9, "fuel_rate_g_s", "g/s", "g/s (engine starts not included)")                \
-    X(PT_BW_ENGINE_ON, 10, "engine_on", "", "0 or 1")                                                \
-    X(PT_BW_MOTOR_SPEED, 11, "motor_speed_rad_s", "rad/s", "rad/s")                                  \
-    X(PT_BW_MOTOR_TORQUE, 12, "motor_torque_nm", "N.m", "N m")                                       \
-    X(PT_BW_MOTOR_EFFICIENCY, 13, "motor_efficiency", "",                                            \
-      "mechanical/electrical (motoring) or electrical/mechanical (generating); 0 idle")              \
-    X(PT_BW_MOTOR_POWER, 14, "motor_power_w", "W", "W electrical, + consumed")                       \
-    X(PT_BW_GENERATOR_POWER, 15, "generator_power_w", "W", "W electrical, - delivered (series)")     \
-    X(PT_BW_BATTERY_CURRENT, 16, "battery_current_a", "A", "A, + discharge")                         \
-    X(PT_BW_BATTERY_POWER, 17, "battery_power_w", "W", "W at the terminals, + discharge")            \
-    X(PT_BW_SOC, 18, "soc", "", "SOC at the start of the step")                                      \
-    X(PT_BW_MODE, 19, "mode", "", "a ::pt_op_mode (paper 002's five and standstill, braking)")       \
-    X(PT_BW_BRAKE_FORCE, 20, "brake_force_n", "N", "N, friction braking at the wheels (>= 0)")       \
-    X(PT_BW_CLUTCH_LOSS, 21, "clutch_loss_w", "W", "W, slipping clutch")                             \
-    X(PT_BW_SHORTFALL_FORCE, 22, "shortfall_force_n", "N",                                           \
-      "N, demand minus full-load force on a missed step (0 when met)")                               \
-    X(PT_BW_ACHIEVED_SPEED, 23, "achieved_speed_m_s", "m/s",                                         \
-      "m/s at the end of the step: the trace, or on a miss what the full-load force reaches")        \
-    X(PT_BW_INFEASIBLE, 24, "infeasible", "", "a ::pt_op_reason, 0 when the step was met")           \
-    X(PT_BW_DISTANCE, 25, "distance_m", "m", "m, at the end of the step")
+#define PT_BACKWARD_CHANNEL_LIST(X)                                                                 \
+    X(PT_BW_CH_TIME, 0, "time_s", "s", "s, start of the step")                                      \
+    X(PT_BW_CH_SPEED, 1, "speed_m_s", "m/s", "m/s, mean speed of the step (the trace)")             \
+    X(PT_BW_CH_ACCEL, 2, "accel_m_s2", "m/s2", "m/s^2")                                             \
+    X(PT_BW_CH_DEMAND_FORCE, 3, "demand_force_n", "N", "N, tractive force demand at the wheels")    \
+    X(PT_BW_CH_DEMAND_POWER, 4, "demand_power_w", "W", "W, demand force x speed")                   \
+    X(PT_BW_CH_GEAR, 5, "gear", "", "1-based gear")                                                 \
+    X(PT_BW_CH_CONTROL, 6, "control", "", "the control value u of the operating point")             \
+    X(PT_BW_CH_ENGINE_SPEED, 7, "engine_speed_rad_s", "rad/s", "rad/s")                             \
+    X(PT_BW_CH_ENGINE_TORQUE, 8, "engine_torque_nm", "N.m", "N m")                                  \
+    X(PT_BW_CH_FUEL_RATE, 9, "fuel_rate_g_s", "g/s", "g/s (engine starts not included)")            \
+    X(PT_BW_CH_ENGINE_ON, 10, "engine_on", "", "0 or 1")                                            \
+    X(PT_BW_CH_MOTOR_SPEED, 11, "motor_speed_rad_s", "rad/s", "rad/s")                              \
+    X(PT_BW_CH_MOTOR_TORQUE, 12, "motor_torque_nm", "N.m", "N m")                                   \
+    X(PT_BW_CH_MOTOR_EFFICIENCY, 13, "motor_efficiency", "",                                        \
+      "mechanical/electrical (motoring) or electrical/mechanical (generating); 0 idle")             \
+    X(PT_BW_CH_MOTOR_POWER, 14, "motor_power_w", "W", "W electrical, + consumed")                   \
+    X(PT_BW_CH_GENERATOR_POWER, 15, "generator_power_w", "W", "W electrical, - delivered (series)") \
+    X(PT_BW_CH_BATTERY_CURRENT, 16, "battery_current_a", "A", "A, + discharge")                     \
+    X(PT_BW_CH_BATTERY_POWER, 17, "battery_power_w", "W", "W at the terminals, + discharge")        \
+    X(PT_BW_CH_SOC, 18, "soc", "", "SOC at the start of the step")                                  \
+    X(PT_BW_CH_MODE, 19, "mode", "", "a ::pt_op_mode (paper 002's five and standstill, braking)")   \
+    X(PT_BW_CH_BRAKE_FORCE, 20, "brake_force_n", "N", "N, friction braking at the wheels (>= 0)")   \
+    X(PT_BW_CH_CLUTCH_LOSS, 21, "clutch_loss_w", "W", "W, slipping clutch")                         \
+    X(PT_BW_CH_SHORTFALL_FORCE, 22, "shortfall_force_n", "N",                                       \
+      "N, demand minus full-load force on a missed step (0 when met)")                              \
+    X(PT_BW_CH_ACHIEVED_SPEED, 23, "achieved_speed_m_s", "m/s",                                     \
+      "m/s at the end of the step: the trace, or on a miss what the full-load force reaches")       \
+    X(PT_BW_CH_INFEASIBLE, 24, "infeasible", "", "a ::pt_op_reason, 0 when the step was met")       \
+    X(PT_BW_CH_DISTANCE, 25, "distance_m", "m", "m, at the end of the step")
 
 /** The enum of PT_BACKWARD_CHANNEL_LIST. @since 0.1 */
 typedef enum pt_backward_channel_id {
 #define PT_BACKWARD_CHANNEL_LIST_ENUM_(e, v, name, unit, doc) e = v,
     PT_BACKWARD_CHANNEL_LIST(PT_BACKWARD_CHANNEL_LIST_ENUM_)
 #undef PT_BACKWARD_CHANNEL_LIST_ENUM_
-    PT_BW_CHANNEL_COUNT = 26
+    PT_BW_CH_COUNT = 26
 } pt_backward_channel_id;
 
 /**
@@ -103,70 +103,70 @@ typedef enum pt_backward_channel_id {
  * run. The audit (docs/models.md): fuel energy + battery chemical energy
  * released = wheel energy (traction + braking, braking negative) + the losses
  * + accessories + driveline inertia energy; the residual and its relative
- * size are AUDIT_RESIDUAL_J and AUDIT_REL_ERROR.
+ * size are PT_BW_FIG_AUDIT_RESIDUAL_J and PT_BW_FIG_AUDIT_REL_ERROR.
  * X(ENUM, value, "name", "unit", "doc"), see powertrain/param.h.
  * @since 0.1
  */
-#define PT_BACKWARD_FIGURE_LIST(X)                                                                   \
-    X(PT_BWF_DISTANCE_M, 0, "distance_m", "m", "distance driven")                                         \
-    X(PT_BWF_DURATION_S, 1, "duration_s", "s", "cycle duration")                                         \
-    X(PT_BWF_FUEL_G, 2, "fuel_g", "g", "including engine starts")                                    \
-    X(PT_BWF_FUEL_KG, 3, "fuel_kg", "kg", "fuel, engine starts included")                                                 \
-    X(PT_BWF_FUEL_L_PER_100KM, 4, "fuel_l_per_100km", "l/100km", "by the engine's fuel density")            \
-    X(PT_BWF_CO2_G_PER_KM, 5, "co2_g_per_km", "g/km", "fuel x CO2 factor (0 without an engine)")         \
-    X(PT_BWF_CO2_FACTOR, 6, "co2_g_per_g_fuel", "",                                                 \
-      "g CO2 per g fuel used (0 if the fuel is unknown and not given)")                              \
-    X(PT_BWF_ELECTRIC_KWH_PER_100KM, 7, "electric_kwh_per_100km", "kW.h/100km",                                \
-      "net battery terminal energy per distance (negative: net charged)")                            \
-    X(PT_BWF_SOC_INITIAL, 8, "soc_initial", "", "SOC at the start")                                       \
-    X(PT_BWF_SOC_FINAL, 9, "soc_final", "", "SOC at the end")                                             \
-    X(PT_BWF_FUEL_CORRECTED_G, 10, "fuel_corrected_g", "g", "SOC-corrected fuel (docs/models.md)")   \
-    X(PT_BWF_FUEL_CORRECTED_L_PER_100KM, 11, "fuel_corrected_l_per_100km", "l/100km",                       \
-      "fuel_corrected_l_per_100km")                                                                  \
-    X(PT_BWF_ENGINE_STARTS, 12, "engine_starts", "", "engine_starts")                                \
-    X(PT_BWF_MISSES, 13, "misses", "", "steps not met")                                              \
-    X(PT_BWF_MAX_SHORTFALL_N, 14, "max_shortfall_n", "N", "max_shortfall_n")                         \
-    X(PT_BWF_CS_ITERATIONS, 15, "cs_iterations", "",                                                 \
-      "runs made by PT_BACKWARD_CHARGE_SUSTAINING (1 otherwise)")                                    \
-    X(PT_BWF_ELECTRIC_RANGE_M, 16, "electric_range_m", "m",                                          \
-      "distance before the first engine start (the whole run if none)")                              \
-    X(PT_BWF_CD_DISTANCE_M, 17, "cd_distance_m", "m",                                                \
-      "distance in charge-depleting mode (\"cd_cs\" strategy; 0 otherwise)")                           \
-    X(PT_BWF_SHARE_STANDSTILL, 18, "share_standstill", "",                                           \
-      "time shares of the modes, PT_BWF_SHARE_STANDSTILL + ::pt_op_mode")                            \
-    X(PT_BWF_SHARE_ENGINE_ONLY, 19, "share_engine_only", "", "share_engine_only")                    \
-    X(PT_BWF_SHARE_MOTOR_ONLY, 20, "share_motor_only", "", "share_motor_only")                       \
-    X(PT_BWF_SHARE_HYBRID, 21, "share_hybrid", "", "share_hybrid")                                   \
-    X(PT_BWF_SHARE_CHARGING, 22, "share_charging", "", "share_charging")                             \
-    X(PT_BWF_SHARE_REGEN, 23, "share_regen", "", "share_regen")                                      \
-    X(PT_BWF_SHARE_BRAKING, 24, "share_braking", "", "share_braking")                                \
-    X(PT_BWF_WHEEL_TRACTION_J, 25, "wheel_traction_j", "J", "sum of positive wheel energy")          \
-    X(PT_BWF_WHEEL_BRAKING_J, 26, "wheel_braking_j", "J", "sum of negative wheel energy (<= 0)")     \
-    X(PT_BWF_LOSS_GEARBOX_J, 27, "loss_gearbox_j", "J", "loss_gearbox_j")                            \
-    X(PT_BWF_LOSS_COUPLER_J, 28, "loss_coupler_j", "J", "loss_coupler_j")                            \
-    X(PT_BWF_LOSS_MOTOR_J, 29, "loss_motor_j", "J", "loss_motor_j")                                  \
-    X(PT_BWF_LOSS_GENERATOR_J, 30, "loss_generator_j", "J", "loss_generator_j")                      \
-    X(PT_BWF_LOSS_BATTERY_J, 31, "loss_battery_j", "J", "Rint losses R I^2")                         \
-    X(PT_BWF_LOSS_CLUTCH_J, 32, "loss_clutch_j", "J", "slip and clutch efficiency")                  \
-    X(PT_BWF_LOSS_BRAKES_J, 33, "loss_brakes_j", "J", "friction brakes")                             \
-    X(PT_BWF_LOSS_ENGINE_J, 34, "loss_engine_j", "J",                                                \
-      "fuel energy minus engine shaft work (starts included)")                                       \
-    X(PT_BWF_ACCESSORIES_J, 35, "accessories_j", "J", "mechanical and electrical accessory energy")  \
-    X(PT_BWF_INERTIA_J, 36, "inertia_j", "J", "kinetic energy taken up by component inertias")       \
-    X(PT_BWF_FUEL_ENERGY_J, 37, "fuel_energy_j", "J", "fuel x lower heating value, starts included") \
-    X(PT_BWF_ENGINE_START_J, 38, "engine_start_j", "J", "of which engine starts")                    \
-    X(PT_BWF_BATTERY_CHEMICAL_J, 39, "battery_chemical_j", "J",                                      \
-      "sum of Voc I dt: chemical energy released (+)")                                               \
-    X(PT_BWF_BATTERY_STORED_CHANGE_J, 40, "battery_stored_change_j", "J",                            \
-      "-sum Voc eta I dt: change of stored energy")                                                  \
-    X(PT_BWF_LOSS_COULOMBIC_J, 41, "loss_coulombic_j", "J",                                          \
-      "charge not stored (1 - eta_c), informative: chemical = -(stored + coulombic)")                \
-    X(PT_BWF_AUDIT_RESIDUAL_J, 42, "audit_residual_j", "J", "sources minus sinks")                   \
-    X(PT_BWF_AUDIT_REL_ERROR, 43, "audit_rel_error", "",                                             \
-      "|residual| / (fuel energy + traction energy + sum |Voc I dt|)")                               \
-    X(PT_BWF_BATTERY_LIMITED, 44, "battery_limited_steps", "",                                       \
-      "missed steps where the battery (its SOC window or power) was the limit")                      \
-    X(PT_BWF_ENERGY_LIMITED, 45, "energy_limited_steps", "",                                         \
+#define PT_BACKWARD_FIGURE_LIST(X)                                                                      \
+    X(PT_BW_FIG_DISTANCE_M, 0, "distance_m", "m", "distance driven")                                    \
+    X(PT_BW_FIG_DURATION_S, 1, "duration_s", "s", "cycle duration")                                     \
+    X(PT_BW_FIG_FUEL_G, 2, "fuel_g", "g", "including engine starts")                                    \
+    X(PT_BW_FIG_FUEL_KG, 3, "fuel_kg", "kg", "fuel, engine starts included")                            \
+    X(PT_BW_FIG_FUEL_L_PER_100KM, 4, "fuel_l_per_100km", "l/100km", "by the engine's fuel density")     \
+    X(PT_BW_FIG_CO2_G_PER_KM, 5, "co2_g_per_km", "g/km", "fuel x CO2 factor (0 without an engine)")     \
+    X(PT_BW_FIG_CO2_FACTOR, 6, "co2_g_per_g_fuel", "",                                                  \
+      "g CO2 per g fuel used (0 if the fuel is unknown and not given)")                                 \
+    X(PT_BW_FIG_ELECTRIC_KWH_PER_100KM, 7, "electric_kwh_per_100km", "kW.h/100km",                      \
+      "net battery terminal energy per distance (negative: net charged)")                               \
+    X(PT_BW_FIG_SOC_INITIAL, 8, "soc_initial", "", "SOC at the start")                                  \
+    X(PT_BW_FIG_SOC_FINAL, 9, "soc_final", "", "SOC at the end")                                        \
+    X(PT_BW_FIG_FUEL_CORRECTED_G, 10, "fuel_corrected_g", "g", "SOC-corrected fuel (docs/models.md)")   \
+    X(PT_BW_FIG_FUEL_CORRECTED_L_PER_100KM, 11, "fuel_corrected_l_per_100km", "l/100km",                \
+      "fuel_corrected_l_per_100km")                                                                     \
+    X(PT_BW_FIG_ENGINE_STARTS, 12, "engine_starts", "", "engine_starts")                                \
+    X(PT_BW_FIG_MISSES, 13, "misses", "", "steps not met")                                              \
+    X(PT_BW_FIG_MAX_SHORTFALL_N, 14, "max_shortfall_n", "N", "max_shortfall_n")                         \
+    X(PT_BW_FIG_CS_ITERATIONS, 15, "cs_iterations", "",                                                 \
+      "runs made by PT_BW_FLAG_CHARGE_SUSTAINING (1 otherwise)")                                        \
+    X(PT_BW_FIG_ELECTRIC_RANGE_M, 16, "electric_range_m", "m",                                          \
+      "distance before the first engine start (the whole run if none)")                                 \
+    X(PT_BW_FIG_CD_DISTANCE_M, 17, "cd_distance_m", "m",                                                \
+      "distance in charge-depleting mode (\"cd_cs\" strategy; 0 otherwise)")                            \
+    X(PT_BW_FIG_SHARE_STANDSTILL, 18, "share_standstill", "",                                           \
+      "time shares of the modes, PT_BW_FIG_SHARE_STANDSTILL + ::pt_op_mode")                            \
+    X(PT_BW_FIG_SHARE_ENGINE_ONLY, 19, "share_engine_only", "", "share_engine_only")                    \
+    X(PT_BW_FIG_SHARE_MOTOR_ONLY, 20, "share_motor_only", "", "share_motor_only")                       \
+    X(PT_BW_FIG_SHARE_HYBRID, 21, "share_hybrid", "", "share_hybrid")                                   \
+    X(PT_BW_FIG_SHARE_CHARGING, 22, "share_charging", "", "share_charging")                             \
+    X(PT_BW_FIG_SHARE_REGEN, 23, "share_regen", "", "share_regen")                                      \
+    X(PT_BW_FIG_SHARE_BRAKING, 24, "share_braking", "", "share_braking")                                \
+    X(PT_BW_FIG_WHEEL_TRACTION_J, 25, "wheel_traction_j", "J", "sum of positive wheel energy")          \
+    X(PT_BW_FIG_WHEEL_BRAKING_J, 26, "wheel_braking_j", "J", "sum of negative wheel energy (<= 0)")     \
+    X(PT_BW_FIG_LOSS_GEARBOX_J, 27, "loss_gearbox_j", "J", "loss_gearbox_j")                            \
+    X(PT_BW_FIG_LOSS_COUPLER_J, 28, "loss_coupler_j", "J", "loss_coupler_j")                            \
+    X(PT_BW_FIG_LOSS_MOTOR_J, 29, "loss_motor_j", "J", "loss_motor_j")                                  \
+    X(PT_BW_FIG_LOSS_GENERATOR_J, 30, "loss_generator_j", "J", "loss_generator_j")                      \
+    X(PT_BW_FIG_LOSS_BATTERY_J, 31, "loss_battery_j", "J", "Rint losses R I^2")                         \
+    X(PT_BW_FIG_LOSS_CLUTCH_J, 32, "loss_clutch_j", "J", "slip and clutch efficiency")                  \
+    X(PT_BW_FIG_LOSS_BRAKES_J, 33, "loss_brakes_j", "J", "friction brakes")                             \
+    X(PT_BW_FIG_LOSS_ENGINE_J, 34, "loss_engine_j", "J",                                                \
+      "fuel energy minus engine shaft work (starts included)")                                          \
+    X(PT_BW_FIG_ACCESSORIES_J, 35, "accessories_j", "J", "mechanical and electrical accessory energy")  \
+    X(PT_BW_FIG_INERTIA_J, 36, "inertia_j", "J", "kinetic energy taken up by component inertias")       \
+    X(PT_BW_FIG_FUEL_ENERGY_J, 37, "fuel_energy_j", "J", "fuel x lower heating value, starts included") \
+    X(PT_BW_FIG_ENGINE_START_J, 38, "engine_start_j", "J", "of which engine starts")                    \
+    X(PT_BW_FIG_BATTERY_CHEMICAL_J, 39, "battery_chemical_j", "J",                                      \
+      "sum of Voc I dt: chemical energy released (+)")                                                  \
+    X(PT_BW_FIG_BATTERY_STORED_CHANGE_J, 40, "battery_stored_change_j", "J",                            \
+      "-sum Voc eta I dt: change of stored energy")                                                     \
+    X(PT_BW_FIG_LOSS_COULOMBIC_J, 41, "loss_coulombic_j", "J",                                          \
+      "charge not stored (1 - eta_c), informative: chemical = -(stored + coulombic)")                   \
+    X(PT_BW_FIG_AUDIT_RESIDUAL_J, 42, "audit_residual_j", "J", "sources minus sinks")                   \
+    X(PT_BW_FIG_AUDIT_REL_ERROR, 43, "audit_rel_error", "",                                             \
+      "|residual| / (fuel energy + traction energy + sum |Voc I dt|)")                                  \
+    X(PT_BW_FIG_BATTERY_LIMITED, 44, "battery_limited_steps", "",                                       \
+      "missed steps where the battery (its SOC window or power) was the limit")                         \
+    X(PT_BW_FIG_ENERGY_LIMITED, 45, "energy_limited_steps", "",                                         \
       "of those, the steps where its SOC window was: the pack is empty")
 
 /** The enum of PT_BACKWARD_FIGURE_LIST. @since 0.1 */
@@ -174,8 +174,91 @@ typedef enum pt_backward_figure_id {
 #define PT_BACKWARD_FIGURE_LIST_ENUM_(e, v, name, unit, doc) e = v,
     PT_BACKWARD_FIGURE_LIST(PT_BACKWARD_FIGURE_LIST_ENUM_)
 #undef PT_BACKWARD_FIGURE_LIST_ENUM_
-    PT_BWF_FIGURE_COUNT = 46
+    PT_BW_FIG_COUNT = 46
 } pt_backward_figure_id;
+
+/*
+ * Deprecated since 0.1: the names before the prefixes were made consistent
+ * (PT_BW_CH_ channels, PT_BW_FIG_ figures, PT_BW_FLAG_ flags); they stay so
+ * existing code compiles.
+ */
+#define PT_BW_TIME PT_BW_CH_TIME
+#define PT_BW_SPEED PT_BW_CH_SPEED
+#define PT_BW_ACCEL PT_BW_CH_ACCEL
+#define PT_BW_DEMAND_FORCE PT_BW_CH_DEMAND_FORCE
+#define PT_BW_DEMAND_POWER PT_BW_CH_DEMAND_POWER
+#define PT_BW_GEAR PT_BW_CH_GEAR
+#define PT_BW_CONTROL PT_BW_CH_CONTROL
+#define PT_BW_ENGINE_SPEED PT_BW_CH_ENGINE_SPEED
+#define PT_BW_ENGINE_TORQUE PT_BW_CH_ENGINE_TORQUE
+#define PT_BW_FUEL_RATE PT_BW_CH_FUEL_RATE
+#define PT_BW_ENGINE_ON PT_BW_CH_ENGINE_ON
+#define PT_BW_MOTOR_SPEED PT_BW_CH_MOTOR_SPEED
+#define PT_BW_MOTOR_TORQUE PT_BW_CH_MOTOR_TORQUE
+#define PT_BW_MOTOR_EFFICIENCY PT_BW_CH_MOTOR_EFFICIENCY
+#define PT_BW_MOTOR_POWER PT_BW_CH_MOTOR_POWER
+#define PT_BW_GENERATOR_POWER PT_BW_CH_GENERATOR_POWER
+#define PT_BW_BATTERY_CURRENT PT_BW_CH_BATTERY_CURRENT
+#define PT_BW_BATTERY_POWER PT_BW_CH_BATTERY_POWER
+#define PT_BW_SOC PT_BW_CH_SOC
+#define PT_BW_MODE PT_BW_CH_MODE
+#define PT_BW_BRAKE_FORCE PT_BW_CH_BRAKE_FORCE
+#define PT_BW_CLUTCH_LOSS PT_BW_CH_CLUTCH_LOSS
+#define PT_BW_SHORTFALL_FORCE PT_BW_CH_SHORTFALL_FORCE
+#define PT_BW_ACHIEVED_SPEED PT_BW_CH_ACHIEVED_SPEED
+#define PT_BW_INFEASIBLE PT_BW_CH_INFEASIBLE
+#define PT_BW_DISTANCE PT_BW_CH_DISTANCE
+#define PT_BW_CHANNEL_COUNT PT_BW_CH_COUNT
+#define PT_BWF_DISTANCE_M PT_BW_FIG_DISTANCE_M
+#define PT_BWF_DURATION_S PT_BW_FIG_DURATION_S
+#define PT_BWF_FUEL_G PT_BW_FIG_FUEL_G
+#define PT_BWF_FUEL_KG PT_BW_FIG_FUEL_KG
+#define PT_BWF_FUEL_L_PER_100KM PT_BW_FIG_FUEL_L_PER_100KM
+#define PT_BWF_CO2_G_PER_KM PT_BW_FIG_CO2_G_PER_KM
+#define PT_BWF_CO2_FACTOR PT_BW_FIG_CO2_FACTOR
+#define PT_BWF_ELECTRIC_KWH_PER_100KM PT_BW_FIG_ELECTRIC_KWH_PER_100KM
+#define PT_BWF_SOC_INITIAL PT_BW_FIG_SOC_INITIAL
+#define PT_BWF_SOC_FINAL PT_BW_FIG_SOC_FINAL
+#define PT_BWF_FUEL_CORRECTED_G PT_BW_FIG_FUEL_CORRECTED_G
+#define PT_BWF_FUEL_CORRECTED_L_PER_100KM PT_BW_FIG_FUEL_CORRECTED_L_PER_100KM
+#define PT_BWF_ENGINE_STARTS PT_BW_FIG_ENGINE_STARTS
+#define PT_BWF_MISSES PT_BW_FIG_MISSES
+#define PT_BWF_MAX_SHORTFALL_N PT_BW_FIG_MAX_SHORTFALL_N
+#define PT_BWF_CS_ITERATIONS PT_BW_FIG_CS_ITERATIONS
+#define PT_BWF_ELECTRIC_RANGE_M PT_BW_FIG_ELECTRIC_RANGE_M
+#define PT_BWF_CD_DISTANCE_M PT_BW_FIG_CD_DISTANCE_M
+#define PT_BWF_SHARE_STANDSTILL PT_BW_FIG_SHARE_STANDSTILL
+#define PT_BWF_SHARE_ENGINE_ONLY PT_BW_FIG_SHARE_ENGINE_ONLY
+#define PT_BWF_SHARE_MOTOR_ONLY PT_BW_FIG_SHARE_MOTOR_ONLY
+#define PT_BWF_SHARE_HYBRID PT_BW_FIG_SHARE_HYBRID
+#define PT_BWF_SHARE_CHARGING PT_BW_FIG_SHARE_CHARGING
+#define PT_BWF_SHARE_REGEN PT_BW_FIG_SHARE_REGEN
+#define PT_BWF_SHARE_BRAKING PT_BW_FIG_SHARE_BRAKING
+#define PT_BWF_WHEEL_TRACTION_J PT_BW_FIG_WHEEL_TRACTION_J
+#define PT_BWF_WHEEL_BRAKING_J PT_BW_FIG_WHEEL_BRAKING_J
+#define PT_BWF_LOSS_GEARBOX_J PT_BW_FIG_LOSS_GEARBOX_J
+#define PT_BWF_LOSS_COUPLER_J PT_BW_FIG_LOSS_COUPLER_J
+#define PT_BWF_LOSS_MOTOR_J PT_BW_FIG_LOSS_MOTOR_J
+#define PT_BWF_LOSS_GENERATOR_J PT_BW_FIG_LOSS_GENERATOR_J
+#define PT_BWF_LOSS_BATTERY_J PT_BW_FIG_LOSS_BATTERY_J
+#define PT_BWF_LOSS_CLUTCH_J PT_BW_FIG_LOSS_CLUTCH_J
+#define PT_BWF_LOSS_BRAKES_J PT_BW_FIG_LOSS_BRAKES_J
+#define PT_BWF_LOSS_ENGINE_J PT_BW_FIG_LOSS_ENGINE_J
+#define PT_BWF_ACCESSORIES_J PT_BW_FIG_ACCESSORIES_J
+#define PT_BWF_INERTIA_J PT_BW_FIG_INERTIA_J
+#define PT_BWF_FUEL_ENERGY_J PT_BW_FIG_FUEL_ENERGY_J
+#define PT_BWF_ENGINE_START_J PT_BW_FIG_ENGINE_START_J
+#define PT_BWF_BATTERY_CHEMICAL_J PT_BW_FIG_BATTERY_CHEMICAL_J
+#define PT_BWF_BATTERY_STORED_CHANGE_J PT_BW_FIG_BATTERY_STORED_CHANGE_J
+#define PT_BWF_LOSS_COULOMBIC_J PT_BW_FIG_LOSS_COULOMBIC_J
+#define PT_BWF_AUDIT_RESIDUAL_J PT_BW_FIG_AUDIT_RESIDUAL_J
+#define PT_BWF_AUDIT_REL_ERROR PT_BW_FIG_AUDIT_REL_ERROR
+#define PT_BWF_BATTERY_LIMITED PT_BW_FIG_BATTERY_LIMITED
+#define PT_BWF_ENERGY_LIMITED PT_BW_FIG_ENERGY_LIMITED
+#define PT_BWF_FIGURE_COUNT PT_BW_FIG_COUNT
+#define PT_BACKWARD_DEFAULT PT_BW_FLAG_DEFAULT
+#define PT_BACKWARD_CHARGE_SUSTAINING PT_BW_FLAG_CHARGE_SUSTAINING
+
 
 /**
  * A simulator for a powertrain, running its control strategy (read and
@@ -197,9 +280,9 @@ PT_API void pt_backward_free(pt_backward *sim);
  *               "soc_initial" (default: soc_max of the battery for "cd_cs", else
  *               the strategy's target); ignored without a battery
  * @param flags  ::pt_backward_flag bits
- * @return PT_OK (misses are results, see PT_BWF_MISSES); PT_E_INVALID_ARG for
+ * @return PT_OK (misses are results, see PT_BW_FIG_MISSES); PT_E_INVALID_ARG for
  *         NULL or unknown flags; PT_E_RANGE for soc0 > 1 or not finite;
- *         PT_E_UNSUPPORTED for PT_BACKWARD_CHARGE_SUSTAINING without both an
+ *         PT_E_UNSUPPORTED for PT_BW_FLAG_CHARGE_SUSTAINING without both an
  *         engine and a battery; PT_E_INFEASIBLE when the charge-sustaining
  *         iteration does not converge in 60 runs (the results are those of the
  *         last run); PT_E_NOMEM. On failure other than PT_E_INFEASIBLE the
@@ -241,7 +324,7 @@ PT_API const char *pt_backward_figure_name(pt_backward_figure_id figure);
  * SOC soc0 (< 0: the strategy's default, the battery's soc_max or the
  * control's soc_initial), each repetition from the SOC the last one ended
  * at, until the first step the battery cannot supply because its SOC window
- * is reached (an energy-limited miss, PT_BWF_ENERGY_LIMITED: the pack is
+ * is reached (an energy-limited miss, PT_BW_FIG_ENERGY_LIMITED: the pack is
  * empty; steps limited by its power alone, as a small pack on US06's peaks,
  * are misses that the range does not end at); *out_range_m is the distance
  * driven up to that step. The results (channels, figures) are

@@ -37,15 +37,15 @@ PT_BEGIN_DECLS
 typedef struct pt_batch pt_batch;
 
 /** Columns of a row (pt_batch_result()). X(ENUM, value, "name", "unit", "doc"). @since 0.1 */
-#define PT_BATCH_COLUMN_LIST(X)                                                                      \
-    X(PT_BATCH_FUEL_G, 0, "fuel_g", "g", "fuel, engine starts included (PT_BWF_FUEL_G)")             \
-    X(PT_BATCH_ELECTRIC_KWH, 1, "electric_kwh", "kW.h",                                              \
-      "net battery terminal energy, kWh (+ discharged): PT_BWF_ELECTRIC_KWH_PER_100KM x "            \
-      "distance")                                                                                    \
-    X(PT_BATCH_SOC_FINAL, 2, "soc_final", "", "PT_BWF_SOC_FINAL")                                    \
-    X(PT_BATCH_MISSES, 3, "misses", "", "steps not met (PT_BWF_MISSES)")                             \
-    X(PT_BATCH_DISTANCE_M, 4, "distance_m", "m", "PT_BWF_DISTANCE_M")                                \
-    X(PT_BATCH_FUEL_CORRECTED_G, 5, "fuel_corrected_g", "g",                                         \
+#define PT_BATCH_COLUMN_LIST(X)                                                                     \
+    X(PT_BATCH_FUEL_G, 0, "fuel_g", "g", "fuel, engine starts included (PT_BWF_FUEL_G)")            \
+    X(PT_BATCH_ELECTRIC_KWH, 1, "electric_kwh", "kW.h",                                             \
+      "net battery terminal energy, kWh (+ discharged): PT_BWF_ELECTRIC_KWH_PER_100KM x "           \
+      "distance")                                                                                   \
+    X(PT_BATCH_SOC_FINAL, 2, "soc_final", "", "PT_BWF_SOC_FINAL")                                   \
+    X(PT_BATCH_MISSES, 3, "misses", "", "steps not met (PT_BWF_MISSES)")                            \
+    X(PT_BATCH_DISTANCE_M, 4, "distance_m", "m", "PT_BWF_DISTANCE_M")                               \
+    X(PT_BATCH_FUEL_CORRECTED_G, 5, "fuel_corrected_g", "g",                                        \
       "SOC-corrected fuel (PT_BWF_FUEL_CORRECTED_G)")
 
 /** The enum of PT_BATCH_COLUMN_LIST. @since 0.1 */

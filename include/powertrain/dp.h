@@ -188,32 +188,32 @@ typedef enum pt_dp_infeasible_handling {
  * enum and pt_param_describe(PT_FAMILY_DP_PARAM) (powertrain/param.h).
  * @since 0.1
  */
-#define PT_DP_PARAM_LIST(X)                                                                                   \
-    X(PT_DP_STATE_POINTS, 1, "state_points", "", 2, 100000, PT_PARAM_INTEGER, 61, "grid nodes")              \
-    X(PT_DP_STATE_MIN, 2, "state_min", "", -PT_PARAM_INF, PT_PARAM_INF, 0, 0, "lower state bound")           \
-    X(PT_DP_STATE_MAX, 3, "state_max", "", -PT_PARAM_INF, PT_PARAM_INF, 0, 1, "upper state bound")           \
-    X(PT_DP_STATE_INITIAL, 4, "state_initial", "", -PT_PARAM_INF, PT_PARAM_INF, 0, 0.5,                       \
-      "x_0, within the bounds")                                                                               \
-    X(PT_DP_FINAL_MIN, 5, "final_min", "", -PT_PARAM_INF, PT_PARAM_INF, PT_PARAM_NAN_OK, PT_PARAM_AUTO,       \
-      "final window, lower; default (NaN) the state min")                                                           \
-    X(PT_DP_FINAL_MAX, 6, "final_max", "", -PT_PARAM_INF, PT_PARAM_INF, PT_PARAM_NAN_OK, PT_PARAM_AUTO,       \
-      "final window, upper; default (NaN) the state max")                                                           \
-    X(PT_DP_FINAL_TOLERANCE, 7, "final_tolerance", "", 0, PT_PARAM_INF, PT_PARAM_NAN_OK, PT_PARAM_AUTO,      \
-      "half-width added to an equality window (min == max); default (NaN) half a grid step")                  \
-    X(PT_DP_INFEASIBLE_HANDLING, 8, "infeasible_handling", "", 0, 2, PT_PARAM_INTEGER, 0,                     \
-      "a ::pt_dp_infeasible_handling; default PT_DP_BOUNDARY_LINE")                                           \
-    X(PT_DP_PENALTY_COST, 9, "penalty_cost", "", 0, PT_PARAM_INF, 0, 1e6,                                     \
-      "cost of an infeasible node under PT_DP_PENALTY")                                                       \
-    X(PT_DP_THREADS, 10, "threads", "", 1, 64, PT_PARAM_INTEGER, 1,                                           \
-      "worker threads over the state grid; results are bit-identical")                                        \
-    X(PT_DP_MODEL_THREAD_SAFE, 11, "model_thread_safe", "", 0, 1, PT_PARAM_INTEGER, 0,                        \
-      "1 if the model may be called from several threads at once")                                            \
-    X(PT_DP_MODE_INITIAL, 12, "mode_initial", "", -1, 63, PT_PARAM_INTEGER | PT_PARAM_NARROWED, 0,            \
-      "mode at stage 0, below the mode count; -1: free (the cheapest)")                                       \
-    X(PT_DP_MEMORY_LIMIT, 13, "memory_limit", "B", 0, 1e15, PT_PARAM_INTEGER, 1073741824,                     \
-      "bytes the solver may hold (pt_dp_memory_bytes()), 0: no limit; default 2^30 (1 GiB). Beyond it the "   \
+#define PT_DP_PARAM_LIST(X)                                                                                     \
+    X(PT_DP_STATE_POINTS, 1, "state_points", "", 2, 100000, PT_PARAM_INTEGER, 61, "grid nodes")                 \
+    X(PT_DP_STATE_MIN, 2, "state_min", "", -PT_PARAM_INF, PT_PARAM_INF, 0, 0, "lower state bound")              \
+    X(PT_DP_STATE_MAX, 3, "state_max", "", -PT_PARAM_INF, PT_PARAM_INF, 0, 1, "upper state bound")              \
+    X(PT_DP_STATE_INITIAL, 4, "state_initial", "", -PT_PARAM_INF, PT_PARAM_INF, 0, 0.5,                         \
+      "x_0, within the bounds")                                                                                 \
+    X(PT_DP_FINAL_MIN, 5, "final_min", "", -PT_PARAM_INF, PT_PARAM_INF, PT_PARAM_NAN_OK, PT_PARAM_AUTO,         \
+      "final window, lower; default (NaN) the state min")                                                       \
+    X(PT_DP_FINAL_MAX, 6, "final_max", "", -PT_PARAM_INF, PT_PARAM_INF, PT_PARAM_NAN_OK, PT_PARAM_AUTO,         \
+      "final window, upper; default (NaN) the state max")                                                       \
+    X(PT_DP_FINAL_TOLERANCE, 7, "final_tolerance", "", 0, PT_PARAM_INF, PT_PARAM_NAN_OK, PT_PARAM_AUTO,         \
+      "half-width added to an equality window (min == max); default (NaN) half a grid step")                    \
+    X(PT_DP_INFEASIBLE_HANDLING, 8, "infeasible_handling", "", 0, 2, PT_PARAM_INTEGER, 0,                       \
+      "a ::pt_dp_infeasible_handling; default PT_DP_BOUNDARY_LINE")                                             \
+    X(PT_DP_PENALTY_COST, 9, "penalty_cost", "", 0, PT_PARAM_INF, 0, 1e6,                                       \
+      "cost of an infeasible node under PT_DP_PENALTY")                                                         \
+    X(PT_DP_THREADS, 10, "threads", "", 1, 64, PT_PARAM_INTEGER, 1,                                             \
+      "worker threads over the state grid; results are bit-identical")                                          \
+    X(PT_DP_MODEL_THREAD_SAFE, 11, "model_thread_safe", "", 0, 1, PT_PARAM_INTEGER, 0,                          \
+      "1 if the model may be called from several threads at once")                                              \
+    X(PT_DP_MODE_INITIAL, 12, "mode_initial", "", -1, 63, PT_PARAM_INTEGER | PT_PARAM_NARROWED, 0,              \
+      "mode at stage 0, below the mode count; -1: free (the cheapest)")                                         \
+    X(PT_DP_MEMORY_LIMIT, 13, "memory_limit", "B", 0, 1e15, PT_PARAM_INTEGER, 1073741824,                       \
+      "bytes the solver may hold (pt_dp_memory_bytes()), 0: no limit; default 2^30 (1 GiB). Beyond it the "     \
       "cost-to-go is kept only at checkpoints every ceil(sqrt(stages)) stages and the forward pass recomputes " \
-      "the rows between them (the same results, one more backward pass of time); a problem that does not fit " \
+      "the rows between them (the same results, one more backward pass of time); a problem that does not fit "  \
       "even so is refused")
 
 /** Solver parameters (PT_DP_PARAM_LIST). @since 0.1 */

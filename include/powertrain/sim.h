@@ -66,7 +66,8 @@ typedef enum pt_sim_phase {
 } pt_sim_phase;
 
 /**
- * Parameters (state SETUP), pt_sim_set_param(): X(ENUM, value, "name", "unit", lo, hi, flags, default, "doc"), see powertrain/param.h.
+ * Parameters (state SETUP), pt_sim_set_param(): X(ENUM, value, "name",
+ * "unit", lo, hi, flags, default, "doc"), see powertrain/param.h.
  * @since 0.1
  */
 #define PT_SIM_PARAM_LIST(X)                                                                             \
@@ -103,7 +104,10 @@ typedef enum pt_sim_param {
 } pt_sim_param;
 
 /**
- * Inputs (states INITIALISED and STEPPING), pt_sim_set_input(): X(ENUM, value, "name", "unit", lo, hi, flags, default, "doc"), see powertrain/param.h.
+ * Inputs (states INITIALISED and STEPPING), pt_sim_set_input(): X(ENUM,
+ * value, "name", "unit", lo, hi, flags, default, "doc"), see
+ * powertrain/param.h. PT_PARAM_NARROWED: the powertrain narrows the bounds
+ * (its gears, whether it is a hybrid, its wheel radius).
  * @since 0.1
  */
 #define PT_SIM_INPUT_LIST(X)                                                                                      \
@@ -137,43 +141,44 @@ typedef enum pt_sim_input {
 } pt_sim_input;
 
 /**
- * Outputs, pt_sim_get_output(): X(ENUM, value, "name", "unit", "doc"), see powertrain/param.h.
+ * Outputs, pt_sim_get_output(): X(ENUM, value, "name", "unit", "doc"), see
+ * powertrain/param.h.
  * @since 0.1
  */
-#define PT_SIM_OUTPUT_LIST(X)                                                                        \
-    X(PT_SIM_OUT_TIME, 0, "time_s", "s", "simulated time")                                           \
-    X(PT_SIM_OUT_SPEED, 1, "speed_m_s", "m/s", "vehicle speed")                                      \
-    X(PT_SIM_OUT_ACCEL, 2, "accel_m_s2", "m/s2", "acceleration over the last step")                  \
-    X(PT_SIM_OUT_DISTANCE, 3, "distance_m", "m", "distance driven")                                  \
-    X(PT_SIM_OUT_ENGINE_SPEED, 4, "engine_speed_rad_s", "rad/s", "engine speed (0 when off)")        \
-    X(PT_SIM_OUT_ENGINE_TORQUE, 5, "engine_torque_nm", "N.m",                                        \
-      "engine brake torque, accessories included")                                                   \
-    X(PT_SIM_OUT_FUEL_RATE, 6, "fuel_rate_g_s", "g/s", "engine fuel rate")                           \
-    X(PT_SIM_OUT_ENGINE_ON, 7, "engine_on", "", "1 while the engine runs")                           \
-    X(PT_SIM_OUT_MOTOR_SPEED, 8, "motor_speed_rad_s", "rad/s", "motor speed")                        \
-    X(PT_SIM_OUT_MOTOR_TORQUE, 9, "motor_torque_nm", "N.m", "motor torque (< 0 generating)")         \
-    X(PT_SIM_OUT_SOC, 10, "soc", "", "battery state of charge")                                      \
-    X(PT_SIM_OUT_BATTERY_CURRENT, 11, "battery_current_a", "A", "battery current (+ discharge)")     \
-    X(PT_SIM_OUT_BATTERY_POWER, 12, "battery_power_w", "W", "battery terminal power (+ discharge)")  \
-    X(PT_SIM_OUT_CLUTCH_STATE, 13, "clutch_state", "", "clutch: 0 open, 1 slipping, 2 locked")       \
-    X(PT_SIM_OUT_GEAR, 14, "gear", "", "gear engaged, 1-based")                                      \
-    X(PT_SIM_OUT_FUEL_USED, 15, "fuel_used_g", "g", "fuel used")                                     \
-    X(PT_SIM_OUT_MODE, 16, "mode", "",                                                               \
-      "operating mode: 0 standstill, 1 engine only, 2 motor only, 3 hybrid, 4 charging, 5 "          \
-      "regenerating, 6 friction braking")                                                            \
-    X(PT_SIM_OUT_BRAKE_FORCE, 17, "brake_force_n", "N", "friction brake force")                      \
-    X(PT_SIM_OUT_ACCEL_PEDAL, 18, "accel_pedal", "",                                                 \
-      "accelerator pedal in use (the driver's when it drives)")                                      \
-    X(PT_SIM_OUT_BRAKE_PEDAL, 19, "brake_pedal", "", "brake pedal in use")                           \
-    X(PT_SIM_OUT_TARGET_SPEED, 20, "target_speed_m_s", "m/s",                                        \
-      "target speed of the built-in driver (-1: off)")                                               \
-    X(PT_SIM_OUT_FUEL_EMPTY, 21, "fuel_empty", "", "1 once the fuel tank ran dry")                   \
-    X(PT_SIM_OUT_STALLED, 22, "stalled", "", "1 once the engine stalled")                            \
-    X(PT_SIM_OUT_WHEEL_TORQUE, 23, "wheel_torque_nm", "N.m",                                         \
-      "torque at the wheel hubs (what a dynamometer measures)")                                      \
-    X(PT_SIM_OUT_BATTERY_VOLTAGE, 24, "battery_voltage_v", "V",                                      \
-      "battery terminal voltage (0 without a battery)")                                              \
-    X(PT_SIM_OUT_MISS, 25, "miss", "",                                                               \
+#define PT_SIM_OUTPUT_LIST(X)                                                                       \
+    X(PT_SIM_OUT_TIME, 0, "time_s", "s", "simulated time")                                          \
+    X(PT_SIM_OUT_SPEED, 1, "speed_m_s", "m/s", "vehicle speed")                                     \
+    X(PT_SIM_OUT_ACCEL, 2, "accel_m_s2", "m/s2", "acceleration over the last step")                 \
+    X(PT_SIM_OUT_DISTANCE, 3, "distance_m", "m", "distance driven")                                 \
+    X(PT_SIM_OUT_ENGINE_SPEED, 4, "engine_speed_rad_s", "rad/s", "engine speed (0 when off)")       \
+    X(PT_SIM_OUT_ENGINE_TORQUE, 5, "engine_torque_nm", "N.m",                                       \
+      "engine brake torque, accessories included")                                                  \
+    X(PT_SIM_OUT_FUEL_RATE, 6, "fuel_rate_g_s", "g/s", "engine fuel rate")                          \
+    X(PT_SIM_OUT_ENGINE_ON, 7, "engine_on", "", "1 while the engine runs")                          \
+    X(PT_SIM_OUT_MOTOR_SPEED, 8, "motor_speed_rad_s", "rad/s", "motor speed")                       \
+    X(PT_SIM_OUT_MOTOR_TORQUE, 9, "motor_torque_nm", "N.m", "motor torque (< 0 generating)")        \
+    X(PT_SIM_OUT_SOC, 10, "soc", "", "battery state of charge")                                     \
+    X(PT_SIM_OUT_BATTERY_CURRENT, 11, "battery_current_a", "A", "battery current (+ discharge)")    \
+    X(PT_SIM_OUT_BATTERY_POWER, 12, "battery_power_w", "W", "battery terminal power (+ discharge)") \
+    X(PT_SIM_OUT_CLUTCH_STATE, 13, "clutch_state", "", "clutch: 0 open, 1 slipping, 2 locked")      \
+    X(PT_SIM_OUT_GEAR, 14, "gear", "", "gear engaged, 1-based")                                     \
+    X(PT_SIM_OUT_FUEL_USED, 15, "fuel_used_g", "g", "fuel used")                                    \
+    X(PT_SIM_OUT_MODE, 16, "mode", "",                                                              \
+      "operating mode: 0 standstill, 1 engine only, 2 motor only, 3 hybrid, 4 charging, 5 "         \
+      "regenerating, 6 friction braking")                                                           \
+    X(PT_SIM_OUT_BRAKE_FORCE, 17, "brake_force_n", "N", "friction brake force")                     \
+    X(PT_SIM_OUT_ACCEL_PEDAL, 18, "accel_pedal", "",                                                \
+      "accelerator pedal in use (the driver's when it drives)")                                     \
+    X(PT_SIM_OUT_BRAKE_PEDAL, 19, "brake_pedal", "", "brake pedal in use")                          \
+    X(PT_SIM_OUT_TARGET_SPEED, 20, "target_speed_m_s", "m/s",                                       \
+      "target speed of the built-in driver (-1: off)")                                              \
+    X(PT_SIM_OUT_FUEL_EMPTY, 21, "fuel_empty", "", "1 once the fuel tank ran dry")                  \
+    X(PT_SIM_OUT_STALLED, 22, "stalled", "", "1 once the engine stalled")                           \
+    X(PT_SIM_OUT_WHEEL_TORQUE, 23, "wheel_torque_nm", "N.m",                                        \
+      "torque at the wheel hubs (what a dynamometer measures)")                                     \
+    X(PT_SIM_OUT_BATTERY_VOLTAGE, 24, "battery_voltage_v", "V",                                     \
+      "battery terminal voltage (0 without a battery)")                                             \
+    X(PT_SIM_OUT_MISS, 25, "miss", "",                                                              \
       "1 when the built-in driver is more than 2 km/h off its target")
 
 /** Outputs (PT_SIM_OUTPUT_LIST). @since 0.1 */
@@ -185,7 +190,8 @@ typedef enum pt_sim_output {
 } pt_sim_output;
 
 /**
- * Entries of the pt_sim_run_cycle() summary: X(ENUM, value, "name", "unit", "doc"), see powertrain/param.h.
+ * Entries of the pt_sim_run_cycle() summary: X(ENUM, value, "name", "unit",
+ * "doc"), see powertrain/param.h.
  * @since 0.1
  */
 #define PT_SIM_SUMMARY_LIST(X)                                                                                        \

@@ -62,16 +62,16 @@ typedef struct pt_sizing pt_sizing;
  * @since 0.1
  */
 #define PT_SIZING_PARAM_LIST(X)                                                                              \
-    X(PT_SZ_TOTAL_POWER_W, 0, "total_power_w", "W", 1, 1e9, PT_PARAM_NAN_OK, PT_PARAM_AUTO,                 \
-      "engine + motors; default (NaN) the base's total")                                                    \
-    X(PT_SZ_SOC_POINTS, 1, "soc_points", "", 2, 100000, PT_PARAM_INTEGER, 61, "DP SOC nodes")               \
-    X(PT_SZ_SPLIT_POINTS, 2, "split_points", "", 1, 10001, PT_PARAM_INTEGER, 41,                            \
-      "DP control nodes (planetary: motor-speed fractions)")                                                \
-    X(PT_SZ_SOC_INITIAL, 3, "soc_initial", "", 0, 1, PT_PARAM_NAN_OK, PT_PARAM_AUTO,                        \
-      "SOC_0 = SOC_N (charge-sustaining); default (NaN) the middle of the battery window")                  \
-    X(PT_SZ_THREADS, 4, "threads", "", 1, 64, PT_PARAM_INTEGER, 1, "configurations at a time")              \
-    X(PT_SZ_PERFORMANCE_EXCLUDES, 5, "performance_excludes", "", 0, 1, PT_PARAM_INTEGER, 1,                 \
-      "1: a configuration flagged for performance (top speed, gradeability, targets) does not compete for " \
+    X(PT_SZ_TOTAL_POWER_W, 0, "total_power_w", "W", 1, 1e9, PT_PARAM_NAN_OK, PT_PARAM_AUTO,                  \
+      "engine + motors; default (NaN) the base's total")                                                     \
+    X(PT_SZ_SOC_POINTS, 1, "soc_points", "", 2, 100000, PT_PARAM_INTEGER, 61, "DP SOC nodes")                \
+    X(PT_SZ_SPLIT_POINTS, 2, "split_points", "", 1, 10001, PT_PARAM_INTEGER, 41,                             \
+      "DP control nodes (planetary: motor-speed fractions)")                                                 \
+    X(PT_SZ_SOC_INITIAL, 3, "soc_initial", "", 0, 1, PT_PARAM_NAN_OK, PT_PARAM_AUTO,                         \
+      "SOC_0 = SOC_N (charge-sustaining); default (NaN) the middle of the battery window")                   \
+    X(PT_SZ_THREADS, 4, "threads", "", 1, 64, PT_PARAM_INTEGER, 1, "configurations at a time")               \
+    X(PT_SZ_PERFORMANCE_EXCLUDES, 5, "performance_excludes", "", 0, 1, PT_PARAM_INTEGER, 1,                  \
+      "1: a configuration flagged for performance (top speed, gradeability, targets) does not compete for "  \
       "the optimum; 0: the flags are reported only and the optimum is the least fuel among the DP-feasible " \
       "configurations (the setting of the sweep's time counts)")
 
@@ -96,35 +96,35 @@ typedef enum pt_sizing_flag {
  * + m is the mode steps of ::pt_op_mode m.
  * @since 0.1
  */
-#define PT_SIZING_FIELD_LIST(X)                                                                              \
-    X(PT_SZ_FIELD_DISPLACEMENT_FACTOR, 0, "displacement_factor", "", "d")                                   \
-    X(PT_SZ_FIELD_HF, 1, "hf", "", "hybridization factor (eq. 1)")                                          \
-    X(PT_SZ_FIELD_ENGINE_POWER_W, 2, "engine_power_w", "W", "rated engine power")                           \
-    X(PT_SZ_FIELD_MOTOR_POWER_W, 3, "motor_power_w", "W", "sum of the motors' peak powers")                 \
-    X(PT_SZ_FIELD_MOTOR_TORQUE_FACTOR, 4, "motor_torque_factor", "", "m, relative to the base motor")       \
-    X(PT_SZ_FIELD_BATTERY_CAPACITY_AH, 5, "battery_capacity_ah", "A.h", "battery capacity")                 \
-    X(PT_SZ_FIELD_DISPLACEMENT_M3, 6, "displacement_m3", "m3", "engine displacement")                       \
-    X(PT_SZ_FIELD_FUEL_G, 7, "fuel_g", "g", "DP fuel (0 when infeasible)")                                  \
+#define PT_SIZING_FIELD_LIST(X)                                                                                \
+    X(PT_SZ_FIELD_DISPLACEMENT_FACTOR, 0, "displacement_factor", "", "d")                                      \
+    X(PT_SZ_FIELD_HF, 1, "hf", "", "hybridization factor (eq. 1)")                                             \
+    X(PT_SZ_FIELD_ENGINE_POWER_W, 2, "engine_power_w", "W", "rated engine power")                              \
+    X(PT_SZ_FIELD_MOTOR_POWER_W, 3, "motor_power_w", "W", "sum of the motors' peak powers")                    \
+    X(PT_SZ_FIELD_MOTOR_TORQUE_FACTOR, 4, "motor_torque_factor", "", "m, relative to the base motor")          \
+    X(PT_SZ_FIELD_BATTERY_CAPACITY_AH, 5, "battery_capacity_ah", "A.h", "battery capacity")                    \
+    X(PT_SZ_FIELD_DISPLACEMENT_M3, 6, "displacement_m3", "m3", "engine displacement")                          \
+    X(PT_SZ_FIELD_FUEL_G, 7, "fuel_g", "g", "DP fuel (0 when infeasible)")                                     \
     X(PT_SZ_FIELD_FUEL_L_100KM, 8, "fuel_l_per_100km", "l/100km", "the same per distance (0 when infeasible)") \
-    X(PT_SZ_FIELD_SOC_FINAL, 9, "soc_final", "", "SOC_N of the DP trajectory (0 when infeasible)")          \
-    X(PT_SZ_FIELD_FLAGS, 10, "flags", "", "::pt_sizing_flag bits")                                          \
-    X(PT_SZ_FIELD_TOP_SPEED_M_S, 11, "top_speed_m_s", "m/s", "hybrid-mode top speed")                       \
-    X(PT_SZ_FIELD_MAX_GRADE, 12, "max_grade", "", "hybrid-mode maximum gradeability, tan(alpha)")           \
-    X(PT_SZ_FIELD_DP_STATUS, 13, "dp_status", "", "::pt_status of the DP (0 ok)")                           \
-    X(PT_SZ_FIELD_INFEASIBLE_STAGE, 14, "infeasible_stage", "", "stage of an infeasible DP (-1 otherwise)") \
-    X(PT_SZ_FIELD_INFEASIBLE_REASON, 15, "infeasible_reason", "",                                           \
-      "its reason (a ::pt_op_reason, 8: turn not drivable; -1 otherwise)")                                  \
-    X(PT_SZ_FIELD_DISTANCE_M, 16, "distance_m", "m", "cycle (segment) distance")                            \
-    X(PT_SZ_FIELD_DP_TIME_S, 17, "dp_time_s", "s", "wall time of the DP (precomputation and solve)")        \
-    X(PT_SZ_FIELD_MODE_STEPS_STANDSTILL, 18, "mode_steps_standstill", "", "steps of the optimal trajectory " \
-      "in mode standstill")                                                                                 \
-    X(PT_SZ_FIELD_MODE_STEPS_ENGINE_ONLY, 19, "mode_steps_engine_only", "", "... in mode engine only")      \
-    X(PT_SZ_FIELD_MODE_STEPS_MOTOR_ONLY, 20, "mode_steps_motor_only", "", "... in mode motor only")         \
-    X(PT_SZ_FIELD_MODE_STEPS_HYBRID, 21, "mode_steps_hybrid", "", "... in mode hybrid")                     \
-    X(PT_SZ_FIELD_MODE_STEPS_CHARGING, 22, "mode_steps_charging", "", "... in mode charging")               \
-    X(PT_SZ_FIELD_MODE_STEPS_REGEN, 23, "mode_steps_regen", "", "... in mode regen")                        \
-    X(PT_SZ_FIELD_MODE_STEPS_BRAKING, 24, "mode_steps_braking", "", "... in mode braking")                  \
-    X(PT_SZ_FIELD_CANDIDATE, 25, "candidate", "", "1 if the configuration competes for the optimum "        \
+    X(PT_SZ_FIELD_SOC_FINAL, 9, "soc_final", "", "SOC_N of the DP trajectory (0 when infeasible)")             \
+    X(PT_SZ_FIELD_FLAGS, 10, "flags", "", "::pt_sizing_flag bits")                                             \
+    X(PT_SZ_FIELD_TOP_SPEED_M_S, 11, "top_speed_m_s", "m/s", "hybrid-mode top speed")                          \
+    X(PT_SZ_FIELD_MAX_GRADE, 12, "max_grade", "", "hybrid-mode maximum gradeability, tan(alpha)")              \
+    X(PT_SZ_FIELD_DP_STATUS, 13, "dp_status", "", "::pt_status of the DP (0 ok)")                              \
+    X(PT_SZ_FIELD_INFEASIBLE_STAGE, 14, "infeasible_stage", "", "stage of an infeasible DP (-1 otherwise)")    \
+    X(PT_SZ_FIELD_INFEASIBLE_REASON, 15, "infeasible_reason", "",                                              \
+      "its reason (a ::pt_op_reason, 8: turn not drivable; -1 otherwise)")                                     \
+    X(PT_SZ_FIELD_DISTANCE_M, 16, "distance_m", "m", "cycle (segment) distance")                               \
+    X(PT_SZ_FIELD_DP_TIME_S, 17, "dp_time_s", "s", "wall time of the DP (precomputation and solve)")           \
+    X(PT_SZ_FIELD_MODE_STEPS_STANDSTILL, 18, "mode_steps_standstill", "", "steps of the optimal trajectory "   \
+      "in mode standstill")                                                                                    \
+    X(PT_SZ_FIELD_MODE_STEPS_ENGINE_ONLY, 19, "mode_steps_engine_only", "", "... in mode engine only")         \
+    X(PT_SZ_FIELD_MODE_STEPS_MOTOR_ONLY, 20, "mode_steps_motor_only", "", "... in mode motor only")            \
+    X(PT_SZ_FIELD_MODE_STEPS_HYBRID, 21, "mode_steps_hybrid", "", "... in mode hybrid")                        \
+    X(PT_SZ_FIELD_MODE_STEPS_CHARGING, 22, "mode_steps_charging", "", "... in mode charging")                  \
+    X(PT_SZ_FIELD_MODE_STEPS_REGEN, 23, "mode_steps_regen", "", "... in mode regen")                           \
+    X(PT_SZ_FIELD_MODE_STEPS_BRAKING, 24, "mode_steps_braking", "", "... in mode braking")                     \
+    X(PT_SZ_FIELD_CANDIDATE, 25, "candidate", "", "1 if the configuration competes for the optimum "           \
       "(DP-feasible and, under PT_SZ_PERFORMANCE_EXCLUDES = 1, not flagged), else 0")
 
 /** Values of one configuration (PT_SIZING_FIELD_LIST). @since 0.1 */
@@ -140,7 +140,7 @@ typedef enum pt_sizing_field {
  * X(ENUM, value, "name", "unit", "doc").
  * @since 0.1
  */
-#define PT_SIZING_SENSITIVITY_LIST(X)                                                                        \
+#define PT_SIZING_SENSITIVITY_LIST(X)                                                                       \
     X(PT_SZ_SENS_BATTERY_CAPACITY, 0, "battery_capacity", "", "capacity x (1 + c) (HF kept)")               \
     X(PT_SZ_SENS_BORE_TO_STROKE, 1, "bore_to_stroke", "", "bore/stroke x (1 + c) at the same displacement " \
       "(HF kept)")                                                                                          \
