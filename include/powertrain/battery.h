@@ -16,6 +16,7 @@
 #include <stddef.h>
 #include <stdint.h>
 #include <powertrain/export.h>
+#include <powertrain/param.h>
 #include <powertrain/status.h>
 
 PT_BEGIN_DECLS
@@ -31,22 +32,29 @@ typedef enum pt_battery_flag {
     PT_BATTERY_FLAG_INPUT = 8  /**< an input is not finite */
 } pt_battery_flag;
 
-/** Scalar properties for pt_battery_param() (pack values). @since 0.1 */
+/** Scalar properties for pt_battery_param() (pack values). X(ENUM, value, "name", "unit", "doc"). @since 0.1 */
+#define PT_BATTERY_PARAM_LIST(X)                                                                        \
+    X(PT_BATTERY_CAPACITY_AH, 0, "capacity_ah", "A.h", "pack capacity")                                 \
+    X(PT_BATTERY_COULOMBIC_EFFICIENCY, 1, "coulombic_efficiency", "", "charge efficiency (eq. 13)")     \
+    X(PT_BATTERY_SOC_MIN, 2, "soc_min", "", "lower operating SOC")                                      \
+    X(PT_BATTERY_SOC_MAX, 3, "soc_max", "", "upper operating SOC")                                      \
+    X(PT_BATTERY_MIN_VOLTAGE_V, 4, "min_voltage_v", "V", "lowest terminal voltage")                     \
+    X(PT_BATTERY_MAX_VOLTAGE_V, 5, "max_voltage_v", "V", "highest terminal voltage")                    \
+    X(PT_BATTERY_MAX_DISCHARGE_CURRENT_A, 6, "max_discharge_current_a", "A",                            \
+      "PT_E_NOT_FOUND when not set")                                                                    \
+    X(PT_BATTERY_MAX_CHARGE_CURRENT_A, 7, "max_charge_current_a", "A", "PT_E_NOT_FOUND when not set")   \
+    X(PT_BATTERY_MAX_DISCHARGE_POWER_W, 8, "max_discharge_power_w", "W", "PT_E_NOT_FOUND when not set") \
+    X(PT_BATTERY_MAX_CHARGE_POWER_W, 9, "max_charge_power_w", "W", "PT_E_NOT_FOUND when not set")       \
+    X(PT_BATTERY_MODULES_IN_SERIES, 10, "modules_in_series", "", "modules_in_series")                   \
+    X(PT_BATTERY_STRINGS_IN_PARALLEL, 11, "strings_in_parallel", "", "strings_in_parallel")             \
+    X(PT_BATTERY_MASS_KG, 12, "mass_kg", "kg", "module mass × module count")                            \
+    X(PT_BATTERY_ENERGY_J, 13, "energy_j", "J", "open-circuit energy from SOC 0 to 1")
+
+/** The enum of PT_BATTERY_PARAM_LIST. @since 0.1 */
 typedef enum pt_battery_param_id {
-    PT_BATTERY_CAPACITY_AH = 0,          /**< pack capacity */
-    PT_BATTERY_COULOMBIC_EFFICIENCY = 1, /**< charge efficiency (eq. 13) */
-    PT_BATTERY_SOC_MIN = 2,              /**< lower operating SOC */
-    PT_BATTERY_SOC_MAX = 3,              /**< upper operating SOC */
-    PT_BATTERY_MIN_VOLTAGE_V = 4,        /**< lowest terminal voltage */
-    PT_BATTERY_MAX_VOLTAGE_V = 5,        /**< highest terminal voltage */
-    PT_BATTERY_MAX_DISCHARGE_CURRENT_A = 6, /**< PT_E_NOT_FOUND when not set */
-    PT_BATTERY_MAX_CHARGE_CURRENT_A = 7,    /**< PT_E_NOT_FOUND when not set */
-    PT_BATTERY_MAX_DISCHARGE_POWER_W = 8,   /**< PT_E_NOT_FOUND when not set */
-    PT_BATTERY_MAX_CHARGE_POWER_W = 9,      /**< PT_E_NOT_FOUND when not set */
-    PT_BATTERY_MODULES_IN_SERIES = 10,
-    PT_BATTERY_STRINGS_IN_PARALLEL = 11,
-    PT_BATTERY_MASS_KG = 12,             /**< module mass × module count */
-    PT_BATTERY_ENERGY_J = 13             /**< open-circuit energy from SOC 0 to 1 */
+#define PT_BATTERY_PARAM_LIST_ENUM_(e, v, name, unit, doc) e = v,
+    PT_BATTERY_PARAM_LIST(PT_BATTERY_PARAM_LIST_ENUM_)
+#undef PT_BATTERY_PARAM_LIST_ENUM_
 } pt_battery_param_id;
 
 /**

@@ -23,6 +23,7 @@
 #include <stddef.h>
 #include <stdint.h>
 #include <powertrain/export.h>
+#include <powertrain/param.h>
 #include <powertrain/status.h>
 
 PT_BEGIN_DECLS
@@ -30,34 +31,54 @@ PT_BEGIN_DECLS
 /** Opaque drive cycle. @since 0.1 */
 typedef struct pt_cycle pt_cycle;
 
-/** Key figures of a cycle, for pt_cycle_figure(). @since 0.1 */
+/** Key figures of a cycle, for pt_cycle_figure(). X(ENUM, value, "name", "unit", "doc"). @since 0.1 */
+#define PT_CYCLE_FIGURE_LIST(X)                                                                     \
+    X(PT_CYCLE_DURATION_S, 0, "duration_s", "s", "t_last - t0, s")                                  \
+    X(PT_CYCLE_DISTANCE_M, 1, "distance_m", "m", "trapezoidal integral of speed, m")                \
+    X(PT_CYCLE_MAX_SPEED_M_S, 2, "max_speed_m_s", "m/s", "largest sample speed, m/s")               \
+    X(PT_CYCLE_MEAN_SPEED_M_S, 3, "mean_speed_m_s", "m/s", "distance / duration, m/s")              \
+    X(PT_CYCLE_MEAN_MOVING_SPEED_M_S, 4, "mean_moving_speed_m_s", "m/s",                            \
+      "distance / (duration - idle time), m/s (0 if never moving)")                                 \
+    X(PT_CYCLE_IDLE_SHARE, 5, "idle_share", "", "fraction of the samples with speed exactly 0")     \
+    X(PT_CYCLE_IDLE_TIME_S, 6, "idle_time_s", "s", "time in steps with both samples at 0, s")       \
+    X(PT_CYCLE_STOPS, 7, "stops", "",                                                               \
+      "times the speed falls to 0 from motion (the initial standstill is not a stop)")              \
+    X(PT_CYCLE_MAX_ACCEL_M_S2, 8, "max_accel_m_s2", "m/s2",                                         \
+      "largest step acceleration, m/s^2 (0 if none is positive)")                                   \
+    X(PT_CYCLE_MAX_DECEL_M_S2, 9, "max_decel_m_s2", "m/s2",                                         \
+      "largest step deceleration as a positive number, m/s^2 (0 if none)")                          \
+    X(PT_CYCLE_PKE_M_S2, 10, "pke_m_s2", "m/s2",                                                    \
+      "positive kinetic energy per distance, sum of max(0, v_k+1^2 - v_k^2) / distance, m/s^2 "     \
+      "(0 if distance 0)")                                                                          \
+    X(PT_CYCLE_STEP_S, 11, "dt_s", "s", "the uniform time step dt, s")                              \
+    X(PT_CYCLE_START_S, 12, "start_s", "s", "t0, time of the first sample, s")
+
+/** The enum of PT_CYCLE_FIGURE_LIST. @since 0.1 */
 typedef enum pt_cycle_figure_id {
-    PT_CYCLE_DURATION_S = 0,           /**< t_last - t0, s */
-    PT_CYCLE_DISTANCE_M = 1,           /**< trapezoidal integral of speed, m */
-    PT_CYCLE_MAX_SPEED_M_S = 2,        /**< largest sample speed, m/s */
-    PT_CYCLE_MEAN_SPEED_M_S = 3,       /**< distance / duration, m/s */
-    PT_CYCLE_MEAN_MOVING_SPEED_M_S = 4,/**< distance / (duration - idle time), m/s (0 if never moving) */
-    PT_CYCLE_IDLE_SHARE = 5,           /**< fraction of the samples with speed exactly 0 */
-    PT_CYCLE_IDLE_TIME_S = 6,          /**< time in steps with both samples at 0, s */
-    PT_CYCLE_STOPS = 7,                /**< times the speed falls to 0 from motion (the initial standstill is not a stop) */
-    PT_CYCLE_MAX_ACCEL_M_S2 = 8,       /**< largest step acceleration, m/s^2 (0 if none is positive) */
-    PT_CYCLE_MAX_DECEL_M_S2 = 9,       /**< largest step deceleration as a positive number, m/s^2 (0 if none) */
-    PT_CYCLE_PKE_M_S2 = 10,            /**< positive kinetic energy per distance, sum of max(0, v_k+1^2 - v_k^2) / distance, m/s^2 (0 if distance 0) */
-    PT_CYCLE_STEP_S = 11,              /**< the uniform time step dt, s */
-    PT_CYCLE_START_S = 12              /**< t0, time of the first sample, s */
+#define PT_CYCLE_FIGURE_LIST_ENUM_(e, v, name, unit, doc) e = v,
+    PT_CYCLE_FIGURE_LIST(PT_CYCLE_FIGURE_LIST_ENUM_)
+#undef PT_CYCLE_FIGURE_LIST_ENUM_
 } pt_cycle_figure_id;
 
-/** Columns of a cycle, for pt_cycle_column(). @since 0.1 */
+/** Columns of a cycle, for pt_cycle_column(). X(ENUM, value, "name", "unit", "doc"). @since 0.1 */
+#define PT_CYCLE_COLUMN_LIST(X)                                                                            \
+    X(PT_CYCLE_COL_TIME_S, 0, "time_s", "s", "per sample (n values), s")                                   \
+    X(PT_CYCLE_COL_SPEED_M_S, 1, "speed_m_s", "m/s", "per sample, m/s")                                    \
+    X(PT_CYCLE_COL_GRADE, 2, "grade", "", "per sample, rise over run (fraction); zeros if none was given") \
+    X(PT_CYCLE_COL_GEAR, 3, "gear", "", "per sample, gear number (0 = neutral); optional")                 \
+    X(PT_CYCLE_COL_TURN_RADIUS_M, 4, "turn_radius_m", "m",                                                 \
+      "per sample, turning radius, m (0 = straight ahead); optional")                                      \
+    X(PT_CYCLE_COL_TERRAIN, 5, "terrain", "", "per sample, terrain id; optional")                          \
+    X(PT_CYCLE_COL_MEAN_SPEED_M_S, 6, "mean_speed_m_s", "m/s",                                             \
+      "per step (n-1 values): (v_k + v_k+1)/2, m/s")                                                       \
+    X(PT_CYCLE_COL_ACCEL_M_S2, 7, "accel_m_s2", "m/s2", "per step: (v_k+1 - v_k)/dt, m/s^2")               \
+    X(PT_CYCLE_COL_MEAN_GRADE, 8, "mean_grade", "", "per step: (grade_k + grade_k+1)/2")
+
+/** The enum of PT_CYCLE_COLUMN_LIST. @since 0.1 */
 typedef enum pt_cycle_column_id {
-    PT_CYCLE_COL_TIME_S = 0,        /**< per sample (n values), s */
-    PT_CYCLE_COL_SPEED_M_S = 1,     /**< per sample, m/s */
-    PT_CYCLE_COL_GRADE = 2,         /**< per sample, rise over run (fraction); zeros if none was given */
-    PT_CYCLE_COL_GEAR = 3,          /**< per sample, gear number (0 = neutral); optional */
-    PT_CYCLE_COL_TURN_RADIUS_M = 4, /**< per sample, turning radius, m (0 = straight ahead); optional */
-    PT_CYCLE_COL_TERRAIN = 5,       /**< per sample, terrain id; optional */
-    PT_CYCLE_COL_MEAN_SPEED_M_S = 6,/**< per step (n-1 values): (v_k + v_k+1)/2, m/s */
-    PT_CYCLE_COL_ACCEL_M_S2 = 7,    /**< per step: (v_k+1 - v_k)/dt, m/s^2 */
-    PT_CYCLE_COL_MEAN_GRADE = 8     /**< per step: (grade_k + grade_k+1)/2 */
+#define PT_CYCLE_COLUMN_LIST_ENUM_(e, v, name, unit, doc) e = v,
+    PT_CYCLE_COLUMN_LIST(PT_CYCLE_COLUMN_LIST_ENUM_)
+#undef PT_CYCLE_COLUMN_LIST_ENUM_
 } pt_cycle_column_id;
 
 /**

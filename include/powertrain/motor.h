@@ -22,6 +22,7 @@
 #include <stddef.h>
 #include <stdint.h>
 #include <powertrain/export.h>
+#include <powertrain/param.h>
 #include <powertrain/status.h>
 
 PT_BEGIN_DECLS
@@ -42,16 +43,22 @@ typedef enum pt_motor_flag {
     PT_MOTOR_FLAG_INPUT = 4   /**< speed, torque or power not finite */
 } pt_motor_flag;
 
-/** Scalar properties for pt_motor_param(). @since 0.1 */
+/** Scalar properties for pt_motor_param(). X(ENUM, value, "name", "unit", "doc"). @since 0.1 */
+#define PT_MOTOR_PARAM_LIST(X)                                                                            \
+    X(PT_MOTOR_MAX_SPEED_RAD_S, 0, "max_speed_rad_s", "rad/s", "maximum speed")                           \
+    X(PT_MOTOR_PEAK_TORQUE_NM, 1, "peak_torque_nm", "N.m", "largest peak motoring torque (at low speed)") \
+    X(PT_MOTOR_CONT_TORQUE_NM, 2, "continuous_torque_nm", "N.m", "largest continuous motoring torque")    \
+    X(PT_MOTOR_PEAK_POWER_W, 3, "peak_power_w", "W", "largest T·w on the peak envelope")                  \
+    X(PT_MOTOR_CONT_POWER_W, 4, "continuous_power_w", "W", "largest T·w on the continuous envelope")      \
+    X(PT_MOTOR_INERTIA_KG_M2, 5, "inertia_kg_m2", "kg.m2", "rotor inertia J")                             \
+    X(PT_MOTOR_TIME_CONSTANT_S, 6, "time_constant_s", "s", "first-order torque lag time constant")        \
+    X(PT_MOTOR_MASS_KG, 7, "mass_kg", "kg", "mass (motor + inverter)")
+
+/** The enum of PT_MOTOR_PARAM_LIST. @since 0.1 */
 typedef enum pt_motor_param_id {
-    PT_MOTOR_MAX_SPEED_RAD_S = 0,    /**< maximum speed */
-    PT_MOTOR_PEAK_TORQUE_NM = 1,     /**< largest peak motoring torque (at low speed) */
-    PT_MOTOR_CONT_TORQUE_NM = 2,     /**< largest continuous motoring torque */
-    PT_MOTOR_PEAK_POWER_W = 3,       /**< largest T·w on the peak envelope */
-    PT_MOTOR_CONT_POWER_W = 4,       /**< largest T·w on the continuous envelope */
-    PT_MOTOR_INERTIA_KG_M2 = 5,      /**< rotor inertia J */
-    PT_MOTOR_TIME_CONSTANT_S = 6,    /**< first-order torque lag time constant */
-    PT_MOTOR_MASS_KG = 7             /**< mass (motor + inverter) */
+#define PT_MOTOR_PARAM_LIST_ENUM_(e, v, name, unit, doc) e = v,
+    PT_MOTOR_PARAM_LIST(PT_MOTOR_PARAM_LIST_ENUM_)
+#undef PT_MOTOR_PARAM_LIST_ENUM_
 } pt_motor_param_id;
 
 /**

@@ -71,14 +71,18 @@ typedef enum pt_param_flag {
     X(PT_FAMILY_BACKWARD_CHANNEL, 11, "backward_channel", "pt_backward_channel_id: time series", "")      \
     X(PT_FAMILY_BACKWARD_FIGURE, 12, "backward_figure", "pt_backward_figure_id: scalar results", "")      \
     X(PT_FAMILY_BATCH_COLUMN, 13, "batch_column", "pt_batch_column: result columns", "")                  \
-    X(PT_FAMILY_OP_CHANNEL, 14, "op_channel", "pt_op_channel: operating-point channels", "")
+    X(PT_FAMILY_OP_CHANNEL, 14, "op_channel", "pt_op_channel: operating-point channels", "") \
+    X(PT_FAMILY_BATTERY_PARAM, 15, "battery_param", "pt_battery_param_id: pt_battery_param() properties", "") \
+    X(PT_FAMILY_MOTOR_PARAM, 16, "motor_param", "pt_motor_param_id: pt_motor_param() properties", "") \
+    X(PT_FAMILY_CYCLE_FIGURE, 17, "cycle_figure", "pt_cycle_figure_id: key figures of a cycle", "") \
+    X(PT_FAMILY_CYCLE_COLUMN, 18, "cycle_column", "pt_cycle_column_id: columns of a cycle", "")
 
 /** A parameter or id family. @since 0.1 */
 typedef enum pt_param_family {
 #define PT_PARAM_FAMILY_ENUM_(name, value, key, what, setter) name = value,
     PT_PARAM_FAMILY_LIST(PT_PARAM_FAMILY_ENUM_)
 #undef PT_PARAM_FAMILY_ENUM_
-    PT_FAMILY_COUNT = 15
+    PT_FAMILY_COUNT = 19
 } pt_param_family;
 
 /**

@@ -6,8 +6,11 @@
 
 #include <powertrain/backward.h>
 #include <powertrain/batch.h>
+#include <powertrain/battery.h>
+#include <powertrain/cycle.h>
 #include <powertrain/dp.h>
 #include <powertrain/dpmodel.h>
+#include <powertrain/motor.h>
 #include <powertrain/param.h>
 #include <powertrain/powertrain.h>
 #include <powertrain/sim.h>
@@ -35,6 +38,10 @@ static const pt_param_info backward_channel[] = {PT_BACKWARD_CHANNEL_LIST(ID_ENT
 static const pt_param_info backward_figure[] = {PT_BACKWARD_FIGURE_LIST(ID_ENTRY_)};
 static const pt_param_info batch_column[] = {PT_BATCH_COLUMN_LIST(ID_ENTRY_)};
 static const pt_param_info op_channel[] = {PT_OP_CHANNEL_LIST(ID_ENTRY_)};
+static const pt_param_info battery_param[] = {PT_BATTERY_PARAM_LIST(ID_ENTRY_)};
+static const pt_param_info motor_param[] = {PT_MOTOR_PARAM_LIST(ID_ENTRY_)};
+static const pt_param_info cycle_figure[] = {PT_CYCLE_FIGURE_LIST(ID_ENTRY_)};
+static const pt_param_info cycle_column[] = {PT_CYCLE_COLUMN_LIST(ID_ENTRY_)};
 
 #define N_(a) (sizeof a / sizeof *a)
 /* by family value; the message prefix and whether messages use the key */
@@ -54,6 +61,10 @@ static const pt_param_table tables[PT_FAMILY_COUNT] = {
     [PT_FAMILY_BACKWARD_FIGURE] = {backward_figure, N_(backward_figure), "backward_figure", "", true},
     [PT_FAMILY_BATCH_COLUMN] = {batch_column, N_(batch_column), "batch_column", "", true},
     [PT_FAMILY_OP_CHANNEL] = {op_channel, N_(op_channel), "op_channel", "", true},
+    [PT_FAMILY_BATTERY_PARAM] = {battery_param, N_(battery_param), "battery_param", "", true},
+    [PT_FAMILY_MOTOR_PARAM] = {motor_param, N_(motor_param), "motor_param", "", true},
+    [PT_FAMILY_CYCLE_FIGURE] = {cycle_figure, N_(cycle_figure), "cycle_figure", "", true},
+    [PT_FAMILY_CYCLE_COLUMN] = {cycle_column, N_(cycle_column), "cycle_column", "", true},
 };
 
 const pt_param_table *pt_param_table_of(pt_param_family family)

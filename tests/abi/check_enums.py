@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Enum constants are stable ABI: every constant in enum_values.txt keeps
 its value (an alias kept for a renamed one counts: it must still compile to
-the same value). The values are the compiler's, from a program that
+the same value); a *_COUNT may only grow. The values are the compiler's, from a program that
 includes powertrain.h, so X-macro lists are checked as expanded. Constants
 not yet in the file are listed (add them when they are released).
 
@@ -45,9 +45,11 @@ def compiled_values(cc, incs, names):
 
 
 def compare(frozen, got):
-    errors = ["%s: expected %d, got %s" % (n, v, got.get(n, "(missing)")) for n, v in sorted(frozen.items())
-              if got.get(n) != v]
-    return errors
+    """A constant keeps its value; a count (*_COUNT) may grow as entries are appended, never shrink."""
+    def ok(n, v):
+        g = got.get(n)
+        return g == v or (g is not None and n.endswith("_COUNT") and g > v)
+    return ["%s: expected %d, got %s" % (n, v, got.get(n, "(missing)")) for n, v in sorted(frozen.items()) if not ok(n, v)]
 
 
 def main():
@@ -64,12 +66,19 @@ def main():
         print("a frozen constant no longer compiles (removed without an alias?):\n" + err)
         return 1
     if a.self_test:
-        some = sorted(frozen)[len(frozen) // 2]
-        bad = dict(got, **{some: got[some] + 1})
-        if not compare(frozen, bad):
-            print("self-test: a changed value of %s was not caught" % some)
+        plain = [n for n in sorted(frozen) if not n.endswith("_COUNT")]
+        some, count = plain[len(plain) // 2], "PT_BW_FIG_COUNT"
+        cases = [("a changed value of " + some, {some: got[some] + 1}), ("a removed " + some, {some: None}),
+                 ("a shrunk " + count, {count: got[count] - 1})]
+        for what, change in cases:
+            bad = {k: v for k, v in dict(got, **change).items() if v is not None}
+            if not compare(frozen, bad):
+                print("self-test: %s was not caught" % what)
+                return 1
+        if compare(frozen, dict(got, **{count: got[count] + 1})):
+            print("self-test: a grown %s was refused" % count)
             return 1
-        print("self-test ok: a changed value of %s is caught" % some)
+        print("self-test ok: %s caught; a grown count accepted" % "; ".join(w for w, _ in cases))
         return 0
     errors = compare(frozen, got)
     for e in errors:

@@ -3,13 +3,11 @@ import ctypes
 
 from ._arrays import to_result
 from ._native import call_text, check as _check, doubles, lib, BatteryHandle
+from ._params import family
 from .core import Component
 from .results import Flagged, OpenCircuit, PowerLimits
 
-_PARAMS = {"capacity_ah": 0, "coulombic_efficiency": 1, "soc_min": 2, "soc_max": 3, "min_voltage_v": 4,
-           "max_voltage_v": 5, "max_discharge_current_a": 6, "max_charge_current_a": 7,
-           "max_discharge_power_w": 8, "max_charge_power_w": 9, "modules_in_series": 10,
-           "strings_in_parallel": 11, "mass_kg": 12, "energy_j": 13}
+_PARAMS = family("battery_param").ids  # name -> pt_battery_param_id, from the library's table
 FLAG_POWER, FLAG_LIMIT, FLAG_SOC, FLAG_INPUT = 1, 2, 4, 8
 
 

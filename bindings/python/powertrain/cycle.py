@@ -10,21 +10,14 @@ import os
 
 from ._arrays import to_result
 from ._native import call_text, check as _check, doubles, lib, CycleHandle
+from ._params import family
 from .core import _Handle
 from .results import CycleSample, CycleStep, Table
 from ._errors import NotFoundError
 
-# pt_cycle_figure_id
-_FIGURES = {
-    "duration_s": 0, "distance_m": 1, "max_speed_m_s": 2, "mean_speed_m_s": 3,
-    "mean_moving_speed_m_s": 4, "idle_share": 5, "idle_time_s": 6, "stops": 7,
-    "max_accel_m_s2": 8, "max_decel_m_s2": 9, "pke_m_s2": 10, "dt_s": 11, "start_s": 12,
-}
-# pt_cycle_column_id
-_COLUMNS = {
-    "time_s": 0, "speed_m_s": 1, "grade": 2, "gear": 3, "turn_radius_m": 4, "terrain": 5,
-    "mean_speed_m_s": 6, "accel_m_s2": 7, "mean_grade": 8,
-}
+# pt_cycle_figure_id and pt_cycle_column_id by name, from the library's tables
+_FIGURES = family("cycle_figure").ids
+_COLUMNS = family("cycle_column").ids
 
 
 def _figure(name):

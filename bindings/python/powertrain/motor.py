@@ -3,12 +3,12 @@ import ctypes
 
 from ._arrays import to_result
 from ._native import call_text, check as _check, doubles, lib, MotorHandle
+from ._params import family
 from .core import Component
 from .results import Flagged
 
 _ENVELOPES = {"peak": 0, "continuous": 1}
-_PARAMS = {"max_speed_rad_s": 0, "peak_torque_nm": 1, "continuous_torque_nm": 2, "peak_power_w": 3,
-           "continuous_power_w": 4, "inertia_kg_m2": 5, "time_constant_s": 6, "mass_kg": 7}
+_PARAMS = family("motor_param").ids  # name -> pt_motor_param_id, from the library's table
 FLAG_TORQUE, FLAG_SPEED, FLAG_INPUT = 1, 2, 4
 
 
