@@ -52,37 +52,39 @@ typedef enum pt_param_flag {
  * The families: X(name, value, "key", "what", setter). Values are stable ABI.
  * @since 0.1
  */
-#define PT_PARAM_FAMILY_LIST(X)                                                                           \
-    X(PT_FAMILY_DP_PARAM, 0, "dp_param", "pt_dp_param: solver parameters", "pt_dp_set_param")             \
-    X(PT_FAMILY_DPMODEL_PARAM, 1, "dpmodel_param", "pt_dpmodel_param: DP problem parameters",             \
-      "pt_dpmodel_set_param")                                                                             \
-    X(PT_FAMILY_DPMODEL_FIGURE, 2, "dpmodel_figure", "pt_dpmodel_figure_id: scalar results", "")          \
-    X(PT_FAMILY_DPMODEL_SERIES, 3, "dpmodel_series", "pt_dpmodel_series_id: trajectories", "")            \
-    X(PT_FAMILY_SIZING_PARAM, 4, "sizing_param", "pt_sizing_param: study parameters",                     \
-      "pt_sizing_set_param")                                                                              \
-    X(PT_FAMILY_SIZING_FIELD, 5, "sizing_field", "pt_sizing_field: values of a point", "")                \
-    X(PT_FAMILY_SIZING_SENSITIVITY, 6, "sizing_sensitivity",                                              \
-      "pt_sizing_parameter: parameters of the sensitivity", "")                                           \
-    X(PT_FAMILY_SIM_PARAM, 7, "sim_param", "pt_sim_param: forward simulation parameters",                 \
-      "pt_sim_set_param")                                                                                 \
-    X(PT_FAMILY_SIM_INPUT, 8, "sim_input", "pt_sim_input: forward simulation inputs", "pt_sim_set_input") \
-    X(PT_FAMILY_SIM_OUTPUT, 9, "sim_output", "pt_sim_output: forward simulation outputs", "")             \
-    X(PT_FAMILY_SIM_SUMMARY, 10, "sim_summary", "pt_sim_summary: pt_sim_run_cycle() figures", "")         \
-    X(PT_FAMILY_BACKWARD_CHANNEL, 11, "backward_channel", "pt_backward_channel_id: time series", "")      \
-    X(PT_FAMILY_BACKWARD_FIGURE, 12, "backward_figure", "pt_backward_figure_id: scalar results", "")      \
-    X(PT_FAMILY_BATCH_COLUMN, 13, "batch_column", "pt_batch_column: result columns", "")                  \
-    X(PT_FAMILY_OP_CHANNEL, 14, "op_channel", "pt_op_channel: operating-point channels", "") \
+#define PT_PARAM_FAMILY_LIST(X)                                                                               \
+    X(PT_FAMILY_DP_PARAM, 0, "dp_param", "pt_dp_param: solver parameters", "pt_dp_set_param")                 \
+    X(PT_FAMILY_DPMODEL_PARAM, 1, "dpmodel_param", "pt_dpmodel_param: DP problem parameters",                 \
+      "pt_dpmodel_set_param")                                                                                 \
+    X(PT_FAMILY_DPMODEL_FIGURE, 2, "dpmodel_figure", "pt_dpmodel_figure_id: scalar results", "")              \
+    X(PT_FAMILY_DPMODEL_SERIES, 3, "dpmodel_series", "pt_dpmodel_series_id: trajectories", "")                \
+    X(PT_FAMILY_SIZING_PARAM, 4, "sizing_param", "pt_sizing_param: study parameters",                         \
+      "pt_sizing_set_param")                                                                                  \
+    X(PT_FAMILY_SIZING_FIELD, 5, "sizing_field", "pt_sizing_field: values of a point", "")                    \
+    X(PT_FAMILY_SIZING_SENSITIVITY, 6, "sizing_sensitivity",                                                  \
+      "pt_sizing_parameter: parameters of the sensitivity", "")                                               \
+    X(PT_FAMILY_SIM_PARAM, 7, "sim_param", "pt_sim_param: forward simulation parameters",                     \
+      "pt_sim_set_param")                                                                                     \
+    X(PT_FAMILY_SIM_INPUT, 8, "sim_input", "pt_sim_input: forward simulation inputs", "pt_sim_set_input")     \
+    X(PT_FAMILY_SIM_OUTPUT, 9, "sim_output", "pt_sim_output: forward simulation outputs", "")                 \
+    X(PT_FAMILY_SIM_SUMMARY, 10, "sim_summary", "pt_sim_summary: pt_sim_run_cycle() figures", "")             \
+    X(PT_FAMILY_BACKWARD_CHANNEL, 11, "backward_channel", "pt_backward_channel_id: time series", "")          \
+    X(PT_FAMILY_BACKWARD_FIGURE, 12, "backward_figure", "pt_backward_figure_id: scalar results", "")          \
+    X(PT_FAMILY_BATCH_COLUMN, 13, "batch_column", "pt_batch_column: result columns", "")                      \
+    X(PT_FAMILY_OP_CHANNEL, 14, "op_channel", "pt_op_channel: operating-point channels", "")                  \
     X(PT_FAMILY_BATTERY_PARAM, 15, "battery_param", "pt_battery_param_id: pt_battery_param() properties", "") \
-    X(PT_FAMILY_MOTOR_PARAM, 16, "motor_param", "pt_motor_param_id: pt_motor_param() properties", "") \
-    X(PT_FAMILY_CYCLE_FIGURE, 17, "cycle_figure", "pt_cycle_figure_id: key figures of a cycle", "") \
-    X(PT_FAMILY_CYCLE_COLUMN, 18, "cycle_column", "pt_cycle_column_id: columns of a cycle", "")
+    X(PT_FAMILY_MOTOR_PARAM, 16, "motor_param", "pt_motor_param_id: pt_motor_param() properties", "")         \
+    X(PT_FAMILY_CYCLE_FIGURE, 17, "cycle_figure", "pt_cycle_figure_id: key figures of a cycle", "")           \
+    X(PT_FAMILY_CYCLE_COLUMN, 18, "cycle_column", "pt_cycle_column_id: columns of a cycle", "")               \
+    X(PT_FAMILY_OP_MODE, 19, "op_mode", "pt_op_mode: operating modes", "")                                    \
+    X(PT_FAMILY_OP_REASON, 20, "op_reason", "pt_op_reason: why an operating point is infeasible", "")
 
 /** A parameter or id family. @since 0.1 */
 typedef enum pt_param_family {
 #define PT_PARAM_FAMILY_ENUM_(name, value, key, what, setter) name = value,
     PT_PARAM_FAMILY_LIST(PT_PARAM_FAMILY_ENUM_)
 #undef PT_PARAM_FAMILY_ENUM_
-    PT_FAMILY_COUNT = 19
+    PT_FAMILY_COUNT = 21
 } pt_param_family;
 
 /**

@@ -88,27 +88,53 @@ typedef enum pt_op_channel {
     PT_OP_CHANNEL_COUNT = 15
 } pt_op_channel;
 
-/** Paper 002's five operating modes, and standstill. @since 0.1 */
+/**
+ * Paper 002's five operating modes, and standstill, braking:
+ * X(ENUM, value, "name", "unit", "doc").
+ * @since 0.1
+ */
+#define PT_OP_MODE_LIST(X)                                                                          \
+    X(PT_MODE_STANDSTILL, 0, "standstill", "", "standstill")                                        \
+    X(PT_MODE_ENGINE_ONLY, 1, "engine_only", "", "engine only")                                     \
+    X(PT_MODE_MOTOR_ONLY, 2, "motor_only", "", "motor only")                                        \
+    X(PT_MODE_HYBRID, 3, "hybrid", "", "hybrid: engine and motor drive")                            \
+    X(PT_MODE_CHARGING, 4, "charging", "", "the engine drives and charges the battery")             \
+    X(PT_MODE_REGEN, 5, "regen", "", "regenerative braking")                                        \
+    X(PT_MODE_BRAKING, 6, "braking", "", "friction brakes only")
+
+/** The enum of PT_OP_MODE_LIST. @since 0.1 */
 typedef enum pt_op_mode {
-    PT_MODE_STANDSTILL = 0,
-    PT_MODE_ENGINE_ONLY = 1,
-    PT_MODE_MOTOR_ONLY = 2,
-    PT_MODE_HYBRID = 3,
-    PT_MODE_CHARGING = 4,
-    PT_MODE_REGEN = 5,
-    PT_MODE_BRAKING = 6 /**< friction brakes only */
+#define PT_OP_MODE_LIST_ENUM_(e, v, name, unit, doc) e = v,
+    PT_OP_MODE_LIST(PT_OP_MODE_LIST_ENUM_)
+#undef PT_OP_MODE_LIST_ENUM_
 } pt_op_mode;
 
-/** Why an operating point is infeasible. @since 0.1 */
+/**
+ * Why an operating point is infeasible: X(ENUM, value, "name", "unit",
+ * "doc"); the doc is the text messages use.
+ * @since 0.1
+ */
+#define PT_OP_REASON_LIST(X)                                                                        \
+    X(PT_OP_FEASIBLE, 0, "feasible", "", "feasible")                                                \
+    X(PT_OP_ENGINE_TORQUE_LIMIT, 1, "engine_torque_limit", "", "engine torque limit")               \
+    X(PT_OP_ENGINE_SPEED_LIMIT, 2, "engine_speed_limit", "", "engine speed limit")                  \
+    X(PT_OP_MOTOR_TORQUE_LIMIT, 3, "motor_torque_limit", "", "motor torque limit")                  \
+    X(PT_OP_MOTOR_SPEED_LIMIT, 4, "motor_speed_limit", "", "motor speed limit")                     \
+    X(PT_OP_GENERATOR_LIMIT, 5, "generator_limit", "", "generator limit")                           \
+    X(PT_OP_CONTROL_RANGE, 6, "control_range", "", "control out of range")                          \
+    X(PT_OP_BATTERY_LIMIT, 7, "battery_limit", "", "battery limit")                                 \
+    X(PT_OP_TURN_NOT_DRIVABLE, 8, "turn_not_drivable", "", "turn not drivable (skid or rollover)")
+
+/**
+ * The enum of PT_OP_REASON_LIST. PT_OP_CONTROL_RANGE: the control value
+ * means nothing here; PT_OP_BATTERY_LIMIT is set by the layers that know
+ * the SOC; PT_OP_TURN_NOT_DRIVABLE by the DP of a tracked vehicle's turns.
+ * @since 0.1
+ */
 typedef enum pt_op_reason {
-    PT_OP_FEASIBLE = 0,
-    PT_OP_ENGINE_TORQUE_LIMIT = 1,
-    PT_OP_ENGINE_SPEED_LIMIT = 2,
-    PT_OP_MOTOR_TORQUE_LIMIT = 3,
-    PT_OP_MOTOR_SPEED_LIMIT = 4,
-    PT_OP_GENERATOR_LIMIT = 5,
-    PT_OP_CONTROL_RANGE = 6,  /**< the control value means nothing here */
-    PT_OP_BATTERY_LIMIT = 7   /**< used by the layers that know the SOC */
+#define PT_OP_REASON_LIST_ENUM_(e, v, name, unit, doc) e = v,
+    PT_OP_REASON_LIST(PT_OP_REASON_LIST_ENUM_)
+#undef PT_OP_REASON_LIST_ENUM_
 } pt_op_reason;
 
 /**

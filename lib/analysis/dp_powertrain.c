@@ -47,7 +47,7 @@
 /* planetary: the engine-off control (carrier locked, motor only) */
 #define DPM_ENGINE_OFF (-2.0)
 /* a stage whose turn cannot be driven (pt_dpmodel_infeasibility's reason) */
-#define DPM_REASON_TURN 8
+#define DPM_REASON_TURN PT_OP_TURN_NOT_DRIVABLE
 #define ECMS_MAX_RUNS 80
 /* Half-width of the default charge-sustaining window SOC_N = SOC_0 +- tol,
  * in SOC units, whatever the grid: the boundary lines (Sundstroem, Ambuehl,
@@ -126,14 +126,11 @@ struct pt_dpmodel {
     pt_busy busy; /* held by a solve (DP or ECMS) and by every call that changes the model */
 };
 
-static const char *const reason_names[] = {"feasible",          "engine torque limit", "engine speed limit",
-                                           "motor torque limit", "motor speed limit",   "generator limit",
-                                           "control out of range", "battery limit",
-                                           "turn not drivable (skid or rollover)"};
-
+/* the text of a ::pt_op_reason (PT_OP_REASON_LIST), "model" for another value */
 static const char *reason_name(int32_t r)
 {
-    return r >= 0 && r < (int32_t)(sizeof reason_names / sizeof *reason_names) ? reason_names[r] : "model";
+    const pt_param_info *pi = pt_param_find(pt_param_table_of(PT_FAMILY_OP_REASON), r);
+    return pi ? pi->doc : "model";
 }
 
 static double now_s(void)

@@ -42,6 +42,8 @@ static const pt_param_info battery_param[] = {PT_BATTERY_PARAM_LIST(ID_ENTRY_)};
 static const pt_param_info motor_param[] = {PT_MOTOR_PARAM_LIST(ID_ENTRY_)};
 static const pt_param_info cycle_figure[] = {PT_CYCLE_FIGURE_LIST(ID_ENTRY_)};
 static const pt_param_info cycle_column[] = {PT_CYCLE_COLUMN_LIST(ID_ENTRY_)};
+static const pt_param_info op_mode[] = {PT_OP_MODE_LIST(ID_ENTRY_)};
+static const pt_param_info op_reason[] = {PT_OP_REASON_LIST(ID_ENTRY_)};
 
 #define N_(a) (sizeof a / sizeof *a)
 /* by family value; the message prefix and whether messages use the key */
@@ -65,6 +67,8 @@ static const pt_param_table tables[PT_FAMILY_COUNT] = {
     [PT_FAMILY_MOTOR_PARAM] = {motor_param, N_(motor_param), "motor_param", "", true},
     [PT_FAMILY_CYCLE_FIGURE] = {cycle_figure, N_(cycle_figure), "cycle_figure", "", true},
     [PT_FAMILY_CYCLE_COLUMN] = {cycle_column, N_(cycle_column), "cycle_column", "", true},
+    [PT_FAMILY_OP_MODE] = {op_mode, N_(op_mode), "op_mode", "", true},
+    [PT_FAMILY_OP_REASON] = {op_reason, N_(op_reason), "op_reason", "", true},
 };
 
 const pt_param_table *pt_param_table_of(pt_param_family family)

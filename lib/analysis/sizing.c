@@ -937,9 +937,6 @@ pt_status pt_sizing_describe(char *line, size_t cap, const cJSON *doc)
 #define NAME_BY_ID_(e, v, name, unit, doc) [v] = name,
 static const char *const field_keys[PT_SZ_FIELD_COUNT] = {PT_SIZING_FIELD_LIST(NAME_BY_ID_)};
 #undef NAME_BY_ID_
-/* PT_SZF_CANDIDATE: "candidate" */
-static const char *const mode_keys[7] = {"standstill", "engine_only", "motor_only", "hybrid",
-                                         "charging", "regen", "braking"};
 
 static cJSON *point_json(const double *f)
 {
@@ -964,7 +961,8 @@ static cJSON *point_json(const double *f)
     if (ok && (fl & PT_SZ_FLAG_TARGETS)) cJSON_AddItemToArray(names, cJSON_CreateString("targets"));
     cJSON *modes = cJSON_AddObjectToObject(o, "mode_steps");
     ok = ok && modes;
-    for (int m = 0; ok && m < 7; ++m) ok = pt_jw_int(modes, mode_keys[m], (int64_t)f[PT_SZF_MODE_STEPS + m]);
+    for (int m = 0; ok && m < 7; ++m)
+        ok = pt_jw_int(modes, pt_param_key(PT_FAMILY_OP_MODE, m), (int64_t)f[PT_SZF_MODE_STEPS + m]);
     ok = ok && pt_jw_bool(o, "candidate", f[PT_SZF_CANDIDATE] == 1.0);
     if (!ok) {
         cJSON_Delete(o);

@@ -24,7 +24,7 @@ P2 = os.path.join(ROOT, "tests", "data", "powertrains", "p2_simple.json")
 
 class TestParams(unittest.TestCase):
     def test_families(self):
-        self.assertEqual(len(FAMILIES), 19)
+        self.assertEqual(len(FAMILIES), 21)
         for key, fam in FAMILIES.items():
             self.assertGreater(fam.count, 0, key)
             self.assertEqual(len(set(fam.ids)), fam.count, key)           # names unique
@@ -54,6 +54,10 @@ class TestParams(unittest.TestCase):
         for i, n in enumerate(backward.FIGURES):
             self.assertEqual(lib.pt_backward_figure_name(i).decode(), n)
         self.assertEqual(batch.COLUMNS[0], "fuel_g")
+        # reason 8 (a tracked vehicle's turn) is in pt_op_reason now, and so in the binding
+        from powertrain.results import OP_REASONS
+        self.assertEqual(OP_REASONS[8], "turn_not_drivable")
+        self.assertEqual(dpmodel.MODES[6], "braking")
 
     def test_sizing_point_by_the_library_count(self):
         c = sizing.configuration(HETV, "UDDS", 0.8)

@@ -59,6 +59,8 @@ static void tables_match_headers(void)
     FAMILY_(PT_FAMILY_MOTOR_PARAM, PT_MOTOR_PARAM_LIST, ID_I_);
     FAMILY_(PT_FAMILY_CYCLE_FIGURE, PT_CYCLE_FIGURE_LIST, ID_I_);
     FAMILY_(PT_FAMILY_CYCLE_COLUMN, PT_CYCLE_COLUMN_LIST, ID_I_);
+    FAMILY_(PT_FAMILY_OP_MODE, PT_OP_MODE_LIST, ID_I_);
+    FAMILY_(PT_FAMILY_OP_REASON, PT_OP_REASON_LIST, ID_I_);
     CHECK(families == PT_FAMILY_COUNT);
     /* the counts the headers state agree with the lists */
     CHECK(pt_param_count(PT_FAMILY_SIM_PARAM) == PT_SIM_P_COUNT);

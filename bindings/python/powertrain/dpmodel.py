@@ -39,7 +39,7 @@ _INT_FIGURES = {"memory_bytes", "stages", "controls", "ecms_runs", "threads_used
 SERIES = {k: v for k, v in family("dpmodel_series").ids.items() if k != "op"}
 SERIES_OP = family("dpmodel_series").ids["op"]  # + an operating-point channel
 CHANNELS = family("op_channel").names
-MODES = ["standstill", "engine_only", "motor_only", "hybrid", "charging", "regen", "braking"]
+MODES = family("op_mode").names
 REASONS = OP_REASONS
 
 

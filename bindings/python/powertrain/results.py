@@ -4,8 +4,9 @@ and `engine.rated_power().power_w` reads as what it is)."""
 from collections import namedtuple
 
 # the names of pt_op_reason (powertrain.h): why an operating point is infeasible
-OP_REASONS = ["feasible", "engine_torque_limit", "engine_speed_limit", "motor_torque_limit", "motor_speed_limit",
-              "generator_limit", "control_range", "battery_limit", "turn_not_drivable"]
+from ._params import family
+
+OP_REASONS = family("op_reason").names  # pt_op_reason by id, from the library's table
 
 RatedPower = namedtuple("RatedPower", "power_w speed_rad_s")
 OptimalPoint = namedtuple("OptimalPoint", "speed_rad_s torque_nm fuel_rate_g_s")
