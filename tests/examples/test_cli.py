@@ -522,7 +522,7 @@ class TestCliDp(unittest.TestCase):
         self.assertEqual(r.stderr, "powertrain: PT_DPM_ECMS_FEEDBACK: expected a number in [0, 1000000], got -1\n")
         r = run(*args, "--ecms-tolerance", "0")
         self.assertEqual(r.returncode, 1)
-        self.assertEqual(r.stderr, "powertrain: PT_DPM_ECMS_TOLERANCE: expected a number in [1e-12, 1], got 0\n")
+        self.assertEqual(r.stderr, "powertrain: PT_DPM_ECMS_TOLERANCE: expected a number in (0, 1], got 0\n")
 
     def test_start_and_shift_prices(self):
         args = ("dp", "paper001_tmed_phev", "--cycle", "UDDS", "--json", "--soc-points", "61", "--split-points", "11")
