@@ -84,7 +84,9 @@ typedef enum pt_backward_channel_id {
     PT_BW_ACHIEVED_SPEED = 23,  /**< m/s at the end of the step: the trace, or on a miss what the full-load force reaches */
     PT_BW_INFEASIBLE = 24,      /**< a ::pt_op_reason, 0 when the step was met */
     PT_BW_DISTANCE = 25,        /**< m, at the end of the step */
-    PT_BW_CHANNEL_COUNT = 26
+    PT_BW_ENGINE_TEMP = 26,     /**< C, the engine's lumped temperature at the start of the step (its thermostat
+                                     temperature when the run is hot, PT_BWP_ENGINE_THERMAL = 0; 0 without an engine) */
+    PT_BW_CHANNEL_COUNT = 27
 } pt_backward_channel_id;
 
 /**
@@ -142,7 +144,15 @@ typedef enum pt_backward_figure_id {
     PT_BWF_AUDIT_REL_ERROR = 43,     /**< |residual| / (fuel energy + traction energy + sum |Voc I dt|) */
     PT_BWF_BATTERY_LIMITED = 44,     /**< missed steps where the battery (its SOC window or power) was the limit */
     PT_BWF_ENERGY_LIMITED = 45,      /**< of those, the steps where its SOC window was: the pack is empty */
-    PT_BWF_FIGURE_COUNT = 46
+    PT_BWF_ENGINE_TEMP_INITIAL_C = 46, /**< the engine's temperature at the start (0 without an engine) */
+    PT_BWF_ENGINE_TEMP_FINAL_C = 47, /**< and at the end */
+    PT_BWF_ENGINE_WARMUP_S = 48,            /**< time until the thermostat opens (0 for a hot run, < 0: not within the run) */
+    PT_BWF_ENGINE_COLD_FUEL_G = 49,         /**< fuel the cold engine used beyond the warm engine at the same points */
+    PT_BWF_ENGINE_HEAT_IN_J = 50,    /**< heat into the engine: coolant share of the fuel energy + motoring work */
+    PT_BWF_ENGINE_HEAT_STORED_J = 51,  /**< of which stored: C (T_final - T_initial) */
+    PT_BWF_ENGINE_HEAT_AMBIENT_J = 52, /**< lost to the ambient (UA) */
+    PT_BWF_ENGINE_HEAT_RADIATOR_J = 53, /**< rejected by the radiator once the thermostat is open */
+    PT_BWF_FIGURE_COUNT = 54
 } pt_backward_figure_id;
 
 /**
@@ -252,6 +262,103 @@ PT_API pt_status pt_backward_summary_json(char *buf, size_t cap, size_t *needed,
  * @since 0.1
  */
 PT_API pt_status pt_backward_to_csv(char *buf, size_t cap, size_t *needed, const pt_backward *sim);
+
+/**
+ * Parameters of the runs (pt_backward_set_param()): the engine's thermal
+ * state (docs/models.md "Engine thermal state"; its physical parameters are
+ * the control's "engine_thermal", docs/json.md) and the FTP-75's soak.
+ * @since 0.1
+ */
+typedef enum pt_backward_param {
+    /** 0 (default): the engine is fully warm throughout (hot, its
+     *  thermostat temperature: the idealisation of every run before the
+     *  thermal state); 1: the run starts from PT_BWP_ENGINE_TEMP_INITIAL_C
+     *  and the engine warms up, its friction and fuel raised while cold */
+    PT_BWP_ENGINE_THERMAL = 0,
+    /** C, the soak (initial) temperature of a cold start, default 25 (EPA's FTP: 68-86 F), in [-50, 150] */
+    PT_BWP_ENGINE_TEMP_INITIAL_C = 1,
+    /** C, the ambient temperature the engine loses heat to, default 25, in [-50, 60] */
+    PT_BWP_AMBIENT_C = 2,
+    /** s, the FTP-75's hot soak between bags 2 and 3, engine off, default 600 (40 CFR 86.137: 10 min), in [0, 1e6] */
+    PT_BWP_FTP_SOAK_S = 3,
+    PT_BWP_COUNT = 4
+} pt_backward_param;
+
+/**
+ * Set a parameter of the next runs.
+ * @return PT_OK; PT_E_NOT_FOUND for an unknown id; PT_E_RANGE for a value
+ *         outside its range or not finite (PT_BWP_ENGINE_THERMAL: 0 or 1);
+ *         PT_E_INVALID_ARG for NULL.
+ * @since 0.1
+ */
+PT_API pt_status pt_backward_set_param(pt_backward *sim, pt_backward_param param, double value);
+
+/**
+ * A parameter's value.
+ * @return PT_OK; PT_E_NOT_FOUND for an unknown id; PT_E_INVALID_ARG.
+ * @since 0.1
+ */
+PT_API pt_status pt_backward_get_param(double *out_value, const pt_backward *sim, pt_backward_param param);
+
+/** Name of a parameter ("engine_thermal", ...), NULL for an unknown id. @since 0.1 */
+PT_API const char *pt_backward_param_name(pt_backward_param param);
+
+/**
+ * Figures of pt_backward_ftp75(). Bags: 1 = the first 505 s of the UDDS
+ * from the cold start, 2 = the rest of the UDDS (864 s) straight after, 3 =
+ * the first 505 s again after the soak (hot start). Composite per distance
+ * by EPA's weights (40 CFR 600.113): 0.43 (bag 1 + bag 2) / (their
+ * distance) + 0.57 (bag 3 + bag 2) / (their distance). "hot" is the same
+ * weighting with bag 1 run fully warm (= bag 3 of a hot engine).
+ * @since 0.1
+ */
+typedef enum pt_backward_ftp_id {
+    PT_FTP_BAG1_FUEL_G = 0,      /**< starts included */
+    PT_FTP_BAG2_FUEL_G = 1,
+    PT_FTP_BAG3_FUEL_G = 2,
+    PT_FTP_BAG1_DISTANCE_M = 3,
+    PT_FTP_BAG2_DISTANCE_M = 4,
+    PT_FTP_BAG3_DISTANCE_M = 5,
+    PT_FTP_COMPOSITE_FUEL_G_PER_KM = 6,
+    PT_FTP_COMPOSITE_FUEL_L_PER_100KM = 7,
+    PT_FTP_COMPOSITE_CO2_G_PER_KM = 8, /**< PT_E_UNSUPPORTED from pt_backward_ftp_figure() when the fuel is unknown */
+    PT_FTP_HOT_COMPOSITE_FUEL_G_PER_KM = 9, /**< the composite of a fully warm engine */
+    PT_FTP_COLD_START_SHARE = 10,   /**< composite / hot composite - 1 */
+    PT_FTP_BAG1_HOT_FUEL_G = 11,    /**< bag 1 driven fully warm */
+    PT_FTP_TEMP_BAG1_START_C = 12,  /**< the soak temperature */
+    PT_FTP_TEMP_BAG2_END_C = 13,
+    PT_FTP_TEMP_BAG3_START_C = 14,  /**< after the soak */
+    PT_FTP_WARMUP_S = 15,           /**< time from the cold start until the thermostat opens (< 0: not in bags 1-2) */
+    PT_FTP_MISSES = 16,             /**< steps not met over the three bags */
+    PT_FTP_FIGURE_COUNT = 17
+} pt_backward_ftp_id;
+
+/**
+ * The FTP-75 as EPA runs it, on the built-in UDDS: bags 1 and 2 from a cold
+ * start at PT_BWP_ENGINE_TEMP_INITIAL_C, the soak of PT_BWP_FTP_SOAK_S
+ * with the engine off (it cools by the thermal model), bag 3 from the
+ * temperature and SOC the soak leaves; also bags 1-2 fully warm for the
+ * hot composite. Fuel is not SOC-corrected. Afterwards the channels and
+ * figures are those of the cold bags 1 + 2 run, the summary has an
+ * "ftp75" object, and pt_backward_ftp_figure() reads the bags; a later
+ * pt_backward_run() clears them. PT_BWP_ENGINE_THERMAL is not changed.
+ * @param soc0 as pt_backward_run()
+ * @return PT_OK; PT_E_UNSUPPORTED without an engine; as pt_backward_run().
+ * @since 0.1
+ */
+PT_API pt_status pt_backward_ftp75(pt_backward *sim, double soc0);
+
+/**
+ * A figure of the last pt_backward_ftp75().
+ * @return PT_OK; PT_E_STATE without one; PT_E_NOT_FOUND for an unknown id;
+ *         PT_E_UNSUPPORTED for the CO2 composite of an unknown fuel;
+ *         PT_E_INVALID_ARG.
+ * @since 0.1
+ */
+PT_API pt_status pt_backward_ftp_figure(double *out_value, const pt_backward *sim, pt_backward_ftp_id figure);
+
+/** Name of an FTP figure ("composite_co2_g_per_km", ...), NULL for an unknown id. @since 0.1 */
+PT_API const char *pt_backward_ftp_figure_name(pt_backward_ftp_id figure);
 
 PT_END_DECLS
 

@@ -14,6 +14,7 @@
 #include "components/battery_query.h"
 #include "components/cycle.h"
 #include "components/engine_query.h"
+#include "components/engine_thermal.h"
 #include "components/vehicle_query.h"
 #include "core/error.h"
 #include "core/json.h"
@@ -41,14 +42,28 @@ struct pt_backward {
     bool full_search; /* every gear each step (else descent from the current gear) */
     pt_cand_ctx cc;     /* constants of the step loop (candidate.h) */
     double co2;         /* g CO2 / g fuel; < 0: unknown (no fuel name, no co2_g_per_g_fuel) */
+    double param[PT_BWP_COUNT];
+    pt_thermal_model tm; /* the engine's thermal constants (engine_thermal.h) */
+    double ftp[PT_FTP_FIGURE_COUNT];
+    bool has_ftp;
+    double split_fuel_g, split_dist_m; /* the last run's first bag (run_setup.split) */
+    bool ran_thermal;                  /* the last run simulated the engine's temperature */
 };
+
+/* How a run starts and what it splits (the FTP's bags). */
+typedef struct run_setup {
+    size_t steps;   /* steps to run (<= the cycle's) */
+    bool thermal;   /* the engine's thermal state is simulated (else hot) */
+    double temp0_c; /* its initial temperature */
+    size_t split;   /* the step where a bag ends (0: none) */
+} run_setup;
 
 static const char *const channel_names[PT_BW_CHANNEL_COUNT] = {
     "time_s", "speed_m_s", "accel_m_s2", "demand_force_n", "demand_power_w", "gear", "control",
     "engine_speed_rad_s", "engine_torque_nm", "fuel_rate_g_s", "engine_on", "motor_speed_rad_s",
     "motor_torque_nm", "motor_efficiency", "motor_power_w", "generator_power_w", "battery_current_a",
     "battery_power_w", "soc", "mode", "brake_force_n", "clutch_loss_w", "shortfall_force_n",
-    "achieved_speed_m_s", "infeasible", "distance_m"};
+    "achieved_speed_m_s", "infeasible", "distance_m", "engine_temp_c"};
 
 static const char *const figure_names[PT_BWF_FIGURE_COUNT] = {
     "distance_m", "duration_s", "fuel_g", "fuel_kg", "fuel_l_per_100km", "co2_g_per_km", "co2_g_per_g_fuel",
@@ -58,7 +73,21 @@ static const char *const figure_names[PT_BWF_FIGURE_COUNT] = {
     "share_braking", "wheel_traction_j", "wheel_braking_j", "loss_gearbox_j", "loss_coupler_j", "loss_motor_j",
     "loss_generator_j", "loss_battery_j", "loss_clutch_j", "loss_brakes_j", "loss_engine_j", "accessories_j",
     "inertia_j", "fuel_energy_j", "engine_start_j", "battery_chemical_j", "battery_stored_change_j",
-    "loss_coulombic_j", "audit_residual_j", "audit_rel_error", "battery_limited_steps", "energy_limited_steps"};
+    "loss_coulombic_j", "audit_residual_j", "audit_rel_error", "battery_limited_steps", "energy_limited_steps",
+    "engine_temp_initial_c", "engine_temp_final_c", "engine_warmup_s", "engine_cold_fuel_g", "engine_heat_in_j",
+    "engine_heat_stored_j", "engine_heat_ambient_j", "engine_heat_radiator_j"};
+
+static const char *const param_names[PT_BWP_COUNT] = {"engine_thermal", "engine_temp_initial_c", "ambient_c",
+                                                      "ftp_soak_s"};
+
+static const char *const ftp_names[PT_FTP_FIGURE_COUNT] = {
+    "bag1_fuel_g", "bag2_fuel_g", "bag3_fuel_g", "bag1_distance_m", "bag2_distance_m", "bag3_distance_m",
+    "composite_fuel_g_per_km", "composite_fuel_l_per_100km", "composite_co2_g_per_km",
+    "hot_composite_fuel_g_per_km", "cold_start_share", "bag1_hot_fuel_g", "temp_bag1_start_c",
+    "temp_bag2_end_c", "temp_bag3_start_c", "warmup_s", "misses"};
+
+/* FTP-75 (40 CFR 86.115, 600.113): bag 1 is the UDDS's first 505 s. */
+#define FTP_BAG1_S 505.0
 
 const char *pt_backward_channel_name(pt_backward_channel_id c)
 {
@@ -115,6 +144,11 @@ pt_status pt_backward_new(pt_backward **out, const pt_powertrain *p)
     s->full_search = !s->ems.gear_descent;
     pt_cand_init(&s->cc, p, &s->ems);
     s->co2 = p->engine ? co2_factor(&s->ems, p->engine) : 0.0;
+    s->param[PT_BWP_ENGINE_THERMAL] = 0.0;
+    s->param[PT_BWP_ENGINE_TEMP_INITIAL_C] = 25.0;
+    s->param[PT_BWP_AMBIENT_C] = 25.0;
+    s->param[PT_BWP_FTP_SOAK_S] = 600.0;
+    if (p->engine) pt_thermal_prepare(&s->tm, &s->ems.thermal, p->engine);
     if (p->battery) {
         s->e_batt_j = pt_battery_full_energy_j(p->battery);
         pt_battery_window(p->battery, &s->soc_lo, &s->soc_hi);
@@ -211,6 +245,11 @@ typedef struct run_acc {
     size_t misses, starts, battery_limited, energy_limited;
     int prev_g;
     bool prev_on;
+    /* the engine's thermal state */
+    double temp_c, cold_fuel_g, warmup_s;
+    pt_thermal_flows heat;
+    /* at the split step: fuel energy (J, starts not yet), starts, distance */
+    double split_fuel_j, split_starts, split_dist;
 } run_acc;
 
 /* The gear index the cycle prescribes at step k (or, at standstill under
@@ -327,10 +366,28 @@ static void write_channels(double *col, const pt_backward *s, const pt_cycle *cy
     col[PT_BW_DISTANCE] = dist;
 }
 
+/* The engine's thermal state over step k (from the run's start, t0_s) at
+ * the chosen point: the cold engine's added fuel goes into the point's
+ * fuel rate (the audit counts it as engine loss), then the heat balance
+ * advances the temperature (engine_thermal.h). */
+static void thermal_step(const pt_backward *s, double t0_s, double dt, pt_cand *best, run_acc *r)
+{
+    pt_op *op = &best->op;
+    bool on = op->v[PT_OP_ENGINE_ON] > 0.5;
+    double w = op->v[PT_OP_ENGINE_SPEED], te = op->v[PT_OP_ENGINE_TORQUE];
+    double extra = on ? pt_thermal_extra_fuel(&s->tm, s->p->engine, r->temp_c, w, te, op->v[PT_OP_FUEL_RATE]) : 0.0;
+    op->v[PT_OP_FUEL_RATE] += extra;
+    r->cold_fuel_g += extra * dt;
+    double q = pt_thermal_heat_in(&s->tm, on, w, te, op->v[PT_OP_FUEL_RATE]);
+    bool cold = r->temp_c < s->tm.t_open_c;
+    pt_thermal_step(&s->tm, q, s->param[PT_BWP_AMBIENT_C], dt, &r->temp_c, &r->heat);
+    if (cold && r->warmup_s < 0.0 && r->temp_c >= s->tm.t_open_c) r->warmup_s = t0_s + dt;
+}
+
 /* One step k: demand, gear, point, the run's counts and audit, channels;
  * returns the SOC after it. */
 static double run_step(pt_backward *s, const pt_cycle *cy, size_t k, double soc, pt_ems_state *es,
-                       pt_drive_mode strong, run_acc *r)
+                       pt_drive_mode strong, const run_setup *su, run_acc *r)
 {
     double dt = cy->dt_s, v, a, grade;
     pt_cycle_step_values(cy, k, &v, &a, &grade);
@@ -350,6 +407,8 @@ static double run_step(pt_backward *s, const pt_cycle *cy, size_t k, double soc,
     }
     double short_f = 0.0, achieved = cy->speed_m_s[k + 1];
     int reason = found ? 0 : miss_point(s, cy, k, &x, es, fixed, strong, grade, r, best, &short_f, &achieved);
+    double temp_start = s->p->engine ? (su->thermal ? r->temp_c : s->tm.t_open_c) : 0.0;
+    if (su->thermal) thermal_step(s, (double)k * dt, dt, best, r);
     double soc_next = pt_audit_commit(&r->A, &s->cc, &x, best, dt);
     bool on = best->op.v[PT_OP_ENGINE_ON] > 0.5;
     if (on && !r->prev_on) {
@@ -365,7 +424,23 @@ static double run_step(pt_backward *s, const pt_cycle *cy, size_t k, double soc,
     int mode = (int)best->op.v[PT_OP_MODE];
     if (mode >= 0 && mode < 7) r->shares[mode] += dt;
     write_channels(s->ch + k * PT_BW_CHANNEL_COUNT, s, cy, k, &x, a, best, short_f, achieved, reason, r->dist);
+    s->ch[k * PT_BW_CHANNEL_COUNT + PT_BW_ENGINE_TEMP] = temp_start;
     return soc_next;
+}
+
+/* The engine's thermal figures of a run (hot: at the thermostat, no flows). */
+static void thermal_figures(pt_backward *s, const run_setup *su, const run_acc *r)
+{
+    double *F = s->fig;
+    if (!s->p->engine) return;
+    F[PT_BWF_ENGINE_TEMP_INITIAL_C] = su->thermal ? su->temp0_c : s->tm.t_open_c;
+    F[PT_BWF_ENGINE_TEMP_FINAL_C] = su->thermal ? r->temp_c : s->tm.t_open_c;
+    F[PT_BWF_ENGINE_WARMUP_S] = su->thermal ? r->warmup_s : 0.0;
+    F[PT_BWF_ENGINE_COLD_FUEL_G] = r->cold_fuel_g;
+    F[PT_BWF_ENGINE_HEAT_IN_J] = r->heat.in;
+    F[PT_BWF_ENGINE_HEAT_STORED_J] = r->heat.stored;
+    F[PT_BWF_ENGINE_HEAT_AMBIENT_J] = r->heat.ambient;
+    F[PT_BWF_ENGINE_HEAT_RADIATOR_J] = r->heat.radiator;
 }
 
 /* The figures of a run of n steps from soc0 to soc. */
@@ -422,9 +497,9 @@ static void write_figures(pt_backward *s, run_acc *r, size_t n, double dt, doubl
     F[PT_BWF_AUDIT_RESIDUAL_J] = pt_audit_residual(A, &F[PT_BWF_AUDIT_REL_ERROR]);
 }
 
-static pt_status run_once(pt_backward *s, const pt_cycle *cy, double soc0)
+static pt_status run_with(pt_backward *s, const pt_cycle *cy, double soc0, const run_setup *su)
 {
-    size_t n = pt_cycle_steps(cy);
+    size_t n = su->steps;
     pt_status st = reserve(s, n);
     if (st != PT_OK) return st;
     memset(s->fig, 0, sizeof s->fig);
@@ -434,14 +509,41 @@ static pt_status run_once(pt_backward *s, const pt_cycle *cy, double soc0)
     memset(&r, 0, sizeof r);
     r.ev_range = -1.0;
     r.first_limit = -1.0;
+    r.temp_c = su->temp0_c;
+    r.warmup_s = su->thermal && su->temp0_c < s->tm.t_open_c ? -1.0 : 0.0;
     pt_ems_state es;
     pt_ems_start(&s->ems, &es, soc0);
     pt_drive_mode strong = pt_powertrain_strongest_mode(s->p);
     double soc = soc0;
-    for (size_t k = 0; k < n; ++k) soc = run_step(s, cy, k, soc, &es, strong, &r);
+    for (size_t k = 0; k < n; ++k) {
+        if (k == su->split) {
+            r.split_fuel_j = r.A.fuel;
+            r.split_starts = (double)r.starts;
+            r.split_dist = r.dist;
+        }
+        soc = run_step(s, cy, k, soc, &es, strong, su, &r);
+    }
     write_figures(s, &r, n, cy->dt_s, soc0, soc);
+    thermal_figures(s, su, &r);
+    s->ran_thermal = su->thermal;
+    if (su->split) { /* the first bag's fuel (g, its starts included) and distance, for pt_backward_ftp75 */
+        double lhv = pt_engine_lhv_j_g(s->p->engine);
+        pt_audit split = {0};
+        split.fuel = r.split_fuel_j;
+        pt_audit_starts(&split, s->p, r.split_starts);
+        s->split_fuel_g = split.fuel / lhv;
+        s->split_dist_m = r.split_dist;
+    }
     s->has_results = true;
     return PT_OK;
+}
+
+/* A run of the whole cycle as the parameters set it. */
+static pt_status run_once(pt_backward *s, const pt_cycle *cy, double soc0)
+{
+    run_setup su = {pt_cycle_steps(cy), s->p->engine && s->param[PT_BWP_ENGINE_THERMAL] > 0.5,
+                    s->param[PT_BWP_ENGINE_TEMP_INITIAL_C], 0};
+    return run_with(s, cy, soc0, &su);
 }
 
 /* The initial SOC within the battery's window (a run never leaves it, and
@@ -472,6 +574,7 @@ pt_status pt_backward_run(pt_backward *s, const pt_cycle *cy, double soc0, int32
             return pt_error(PT_E_RANGE, "pt_backward_run: the cycle's gear %d at sample %zu is outside [0, %d]",
                             (int)cy->gear[k], k, pt_powertrain_gears(p));
     s->has_results = false;
+    s->has_ftp = false;
     if (soc0 < 0.0) soc0 = p->battery ? pt_ems_default_soc0(&s->ems, s->soc_lo, s->soc_hi) : 0.0;
     pt_status st0 = soc0_in_window(s, "pt_backward_run", soc0);
     if (st0 != PT_OK) return st0;
@@ -527,6 +630,7 @@ pt_status pt_backward_range(double *out_range_m, int32_t *out_cycles, pt_backwar
     pt_status st0 = soc0_in_window(s, "pt_backward_range", soc0);
     if (st0 != PT_OK) return st0;
     s->has_results = false;
+    s->has_ftp = false;
     double before = 0.0, soc = soc0;
     for (int32_t k = 1; k <= PT_BACKWARD_RANGE_MAX_CYCLES; ++k) {
         pt_status st = run_once(s, cy, soc);
@@ -546,6 +650,155 @@ pt_status pt_backward_range(double *out_range_m, int32_t *out_cycles, pt_backwar
     }
     return pt_error(PT_E_LIMIT, "pt_backward_range: the battery was not depleted within %d repetitions of the cycle",
                     PT_BACKWARD_RANGE_MAX_CYCLES);
+}
+
+/* ---- parameters ------------------------------------------------------------------ */
+
+const char *pt_backward_param_name(pt_backward_param prm)
+{
+    return (unsigned)prm < PT_BWP_COUNT ? param_names[prm] : NULL;
+}
+
+pt_status pt_backward_set_param(pt_backward *s, pt_backward_param prm, double value)
+{
+    static const double lo[PT_BWP_COUNT] = {0.0, -50.0, -50.0, 0.0}, hi[PT_BWP_COUNT] = {1.0, 150.0, 60.0, 1e6};
+    char a[32], b[32], c[32];
+    if (!s) return pt_error(PT_E_INVALID_ARG, "pt_backward_set_param: NULL argument");
+    if ((unsigned)prm >= PT_BWP_COUNT)
+        return pt_error(PT_E_NOT_FOUND, "pt_backward_set_param: unknown parameter %d", (int)prm);
+    if (prm == PT_BWP_ENGINE_THERMAL && !(value == 0.0 || value == 1.0))
+        return pt_error(PT_E_RANGE, "pt_backward_set_param: engine_thermal = %s: expected 0 (hot) or 1 (from the "
+                                    "initial temperature)", pt_fmt_double(a, value));
+    if (!(value >= lo[prm] && value <= hi[prm]))
+        return pt_error(PT_E_RANGE, "pt_backward_set_param: %s = %s: expected a number in [%s, %s]", param_names[prm],
+                        pt_fmt_double(a, value), pt_fmt_double(b, lo[prm]), pt_fmt_double(c, hi[prm]));
+    s->param[prm] = value;
+    return PT_OK;
+}
+
+pt_status pt_backward_get_param(double *out, const pt_backward *s, pt_backward_param prm)
+{
+    if (out) *out = 0.0;
+    if (!out || !s) return pt_error(PT_E_INVALID_ARG, "pt_backward_get_param: NULL argument");
+    if ((unsigned)prm >= PT_BWP_COUNT)
+        return pt_error(PT_E_NOT_FOUND, "pt_backward_get_param: unknown parameter %d", (int)prm);
+    *out = s->param[prm];
+    return PT_OK;
+}
+
+/* ---- the FTP-75 ------------------------------------------------------------------ */
+
+/* EPA's composite per distance (40 CFR 600.113): 0.43 of the cold-start
+ * bags 1 + 2, 0.57 of the hot-start bags 3 + 2, each per its distance. */
+static double ftp_weighted(double y1, double y2, double y3, double d1, double d2, double d3)
+{
+    return 0.43 * (y1 + y2) / (d1 + d2) + 0.57 * (y3 + y2) / (d3 + d2);
+}
+
+/* Bags 1 and 2 on the UDDS: a run split at bag 1's end; into *bag1, *bag2
+ * (fuel g, distance m) and the run's end temperature and SOC. */
+static pt_status ftp_bags12(pt_backward *s, const pt_cycle *udds, double soc0, bool thermal, double bag[4])
+{
+    run_setup su = {pt_cycle_steps(udds), thermal, s->param[PT_BWP_ENGINE_TEMP_INITIAL_C],
+                    (size_t)(FTP_BAG1_S / udds->dt_s + 0.5)};
+    pt_status st = run_with(s, udds, soc0, &su);
+    if (st != PT_OK) return st;
+    bag[0] = s->split_fuel_g;
+    bag[1] = s->fig[PT_BWF_FUEL_G] - s->split_fuel_g;
+    bag[2] = s->split_dist_m;
+    bag[3] = s->fig[PT_BWF_DISTANCE_M] - s->split_dist_m;
+    return PT_OK;
+}
+
+pt_status pt_backward_ftp75(pt_backward *s, double soc0)
+{
+    char a[32];
+    if (!s) return pt_error(PT_E_INVALID_ARG, "pt_backward_ftp75: NULL argument");
+    const pt_powertrain *p = s->p;
+    if (!p->engine)
+        return pt_error(PT_E_UNSUPPORTED, "pt_backward_ftp75: the FTP-75's cold start needs an engine (architecture "
+                                          "\"%s\" has none; run the UDDS)", pt_powertrain_arch_name(p));
+    if (!(soc0 <= 1.0) || !isfinite(soc0))
+        return pt_error(PT_E_RANGE, "pt_backward_ftp75: soc0 = %s: expected a number in [0, 1] (or < 0 for the default)",
+                        pt_fmt_double(a, soc0));
+    s->has_results = false;
+    s->has_ftp = false;
+    if (soc0 < 0.0) soc0 = p->battery ? pt_ems_default_soc0(&s->ems, s->soc_lo, s->soc_hi) : 0.0;
+    pt_status st = soc0_in_window(s, "pt_backward_ftp75", soc0);
+    if (st != PT_OK) return st;
+    pt_cycle *udds = NULL;
+    st = pt_cycle_new_builtin(&udds, "UDDS");
+    if (st != PT_OK) return st;
+    double hot[4], cold[4], *F = s->ftp, misses = 0.0;
+    /* the hot reference, then bag 3: the first 505 s after the soak, from the run's end state */
+    st = ftp_bags12(s, udds, soc0, false, hot);
+    if (st == PT_OK) st = ftp_bags12(s, udds, soc0, true, cold);
+    double t_end = s->fig[PT_BWF_ENGINE_TEMP_FINAL_C], t_soak = t_end, soc_end = s->fig[PT_BWF_SOC_FINAL];
+    pt_thermal_step(&s->tm, 0.0, s->param[PT_BWP_AMBIENT_C], s->param[PT_BWP_FTP_SOAK_S], &t_soak, NULL);
+    double bag3_fuel = 0.0, bag3_dist = 0.0;
+    double *ch = s->ch, fig[PT_BWF_FIGURE_COUNT];
+    size_t cap = s->cap, steps = s->steps;
+    if (st == PT_OK) { /* keep the cold run's results (channels and figures) */
+        memcpy(fig, s->fig, sizeof fig);
+        misses = fig[PT_BWF_MISSES];
+        s->ch = NULL;
+        s->cap = 0;
+        run_setup su = {(size_t)(FTP_BAG1_S / udds->dt_s + 0.5), true, t_soak, 0};
+        st = run_with(s, udds, p->battery ? soc_end : soc0, &su);
+        bag3_fuel = s->fig[PT_BWF_FUEL_G];
+        bag3_dist = s->fig[PT_BWF_DISTANCE_M];
+        misses += s->fig[PT_BWF_MISSES];
+        free(s->ch);
+        s->ch = ch;
+        s->cap = cap;
+        s->steps = steps;
+        memcpy(s->fig, fig, sizeof fig);
+    }
+    pt_cycle_free(udds);
+    if (st != PT_OK) {
+        s->has_results = false;
+        return st;
+    }
+    F[PT_FTP_BAG1_FUEL_G] = cold[0];
+    F[PT_FTP_BAG2_FUEL_G] = cold[1];
+    F[PT_FTP_BAG3_FUEL_G] = bag3_fuel;
+    F[PT_FTP_BAG1_DISTANCE_M] = cold[2];
+    F[PT_FTP_BAG2_DISTANCE_M] = cold[3];
+    F[PT_FTP_BAG3_DISTANCE_M] = bag3_dist;
+    double per_m = ftp_weighted(cold[0], cold[1], bag3_fuel, cold[2], cold[3], bag3_dist);
+    double hot_m = ftp_weighted(hot[0], hot[1], hot[0], hot[2], hot[3], hot[2]);
+    F[PT_FTP_COMPOSITE_FUEL_G_PER_KM] = per_m * 1000.0;
+    F[PT_FTP_COMPOSITE_FUEL_L_PER_100KM] = per_m * 1e5 / pt_engine_density_g_l(p->engine);
+    F[PT_FTP_COMPOSITE_CO2_G_PER_KM] = s->co2 > 0.0 ? per_m * 1000.0 * s->co2 : 0.0;
+    F[PT_FTP_HOT_COMPOSITE_FUEL_G_PER_KM] = hot_m * 1000.0;
+    F[PT_FTP_COLD_START_SHARE] = hot_m > 0.0 ? per_m / hot_m - 1.0 : 0.0;
+    F[PT_FTP_BAG1_HOT_FUEL_G] = hot[0];
+    F[PT_FTP_TEMP_BAG1_START_C] = s->param[PT_BWP_ENGINE_TEMP_INITIAL_C];
+    F[PT_FTP_TEMP_BAG2_END_C] = t_end;
+    F[PT_FTP_TEMP_BAG3_START_C] = t_soak;
+    F[PT_FTP_WARMUP_S] = s->fig[PT_BWF_ENGINE_WARMUP_S];
+    F[PT_FTP_MISSES] = misses;
+    s->has_ftp = true;
+    return PT_OK;
+}
+
+const char *pt_backward_ftp_figure_name(pt_backward_ftp_id f)
+{
+    return (unsigned)f < PT_FTP_FIGURE_COUNT ? ftp_names[f] : NULL;
+}
+
+pt_status pt_backward_ftp_figure(double *out, const pt_backward *s, pt_backward_ftp_id f)
+{
+    if (out) *out = 0.0;
+    if (!out || !s) return pt_error(PT_E_INVALID_ARG, "pt_backward_ftp_figure: NULL argument");
+    if ((unsigned)f >= PT_FTP_FIGURE_COUNT)
+        return pt_error(PT_E_NOT_FOUND, "pt_backward_ftp_figure: unknown figure %d", (int)f);
+    if (!s->has_ftp) return pt_error(PT_E_STATE, "pt_backward_ftp_figure: no FTP-75 results (run pt_backward_ftp75)");
+    if (f == PT_FTP_COMPOSITE_CO2_G_PER_KM && !has_co2(s))
+        return pt_error(PT_E_UNSUPPORTED, "pt_backward_ftp_figure: %s: the engine's fuel is not known (give the "
+                                          "engine a \"fuel\" or the control's \"co2_g_per_g_fuel\")", ftp_names[f]);
+    *out = s->ftp[f];
+    return PT_OK;
 }
 
 /* ---- results ------------------------------------------------------------------ */
@@ -603,6 +856,7 @@ pt_status pt_backward_summary_json(char *buf, size_t cap, size_t *needed, const 
         if (f >= PT_BWF_SHARE_STANDSTILL && f <= PT_BWF_SHARE_BRAKING) continue;
         if (f >= PT_BWF_WHEEL_TRACTION_J && f <= PT_BWF_AUDIT_REL_ERROR) continue;
         if (f == PT_BWF_MISSES || f == PT_BWF_MAX_SHORTFALL_N) continue; /* in "misses" */
+        if (f >= PT_BWF_ENGINE_TEMP_INITIAL_C) continue;                 /* in "engine_thermal" */
         if ((f == PT_BWF_CO2_FACTOR || f == PT_BWF_CO2_G_PER_KM) && !has_co2(s)) { /* not backed: null */
             ok = cJSON_AddNullToObject(r, figure_names[f]) != NULL;
             continue;
@@ -634,6 +888,23 @@ pt_status pt_backward_summary_json(char *buf, size_t cap, size_t *needed, const 
     }
     cJSON *c = ok ? cJSON_AddObjectToObject(r, "control") : NULL;
     ok = ok && c && pt_ems_write(c, &s->ems);
+    if (ok && s->p->engine) { /* the thermal state: how the run started, its figures and the parameters used */
+        cJSON *th = cJSON_AddObjectToObject(r, "engine_thermal");
+        ok = th && pt_jw_str(th, "model", s->ran_thermal ? "lumped" : "hot") &&
+             pt_jw_num(th, "ambient_c", s->param[PT_BWP_AMBIENT_C]);
+        for (int f = PT_BWF_ENGINE_TEMP_INITIAL_C; ok && f < PT_BWF_FIGURE_COUNT; ++f)
+            ok = pt_jw_num(th, figure_names[f], F[f]);
+        ok = ok && pt_engine_thermal_write(th, &s->ems.thermal, s->p->engine);
+    }
+    if (ok && s->has_ftp) {
+        cJSON *ftp = cJSON_AddObjectToObject(r, "ftp75");
+        ok = ftp != NULL;
+        for (int f = 0; ok && f < PT_FTP_FIGURE_COUNT; ++f) {
+            if (f == PT_FTP_COMPOSITE_CO2_G_PER_KM && !has_co2(s)) ok = cJSON_AddNullToObject(ftp, ftp_names[f]) != NULL;
+            else ok = pt_jw_num(ftp, ftp_names[f], s->ftp[f]);
+        }
+        ok = ok && pt_jw_num(ftp, "soak_s", s->param[PT_BWP_FTP_SOAK_S]);
+    }
     return pt_json_emit(r, ok, buf, cap, needed);
 }
 

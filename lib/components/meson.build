@@ -17,6 +17,7 @@ pt_sources += files(
   'engine_scale.c',
   'plausibility.c',
   'engine_generic.c',
+  'engine_thermal.c',
 )
 
 # Built-in component data (lib/components/data/*.json, with provenance in

@@ -11,6 +11,7 @@
 #include <powertrain/status.h>
 
 #include "core/json.h"
+#include "components/engine_thermal.h"
 
 struct pt_powertrain;
 
@@ -40,6 +41,7 @@ typedef struct pt_ems {
     double hev_motor_share;    /* cd_cs: power distribution ratio (motor share) in HEV mode while depleting */
     double cd_hysteresis;      /* cd_cs: a run starts depleting only above soc_target + this */
     double engine_power_fraction; /* series thermostat: genset power / rated power when on */
+    pt_engine_thermal thermal; /* "engine_thermal": the engine's warm-up (components/engine_thermal.h) */
 } pt_ems;
 
 /* Per-run state of a strategy. */

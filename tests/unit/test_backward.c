@@ -664,7 +664,8 @@ static void bad_control(void)
          "\"load_following\", got \"fuzzy\""},
         {"{\"strategy\": \"rule_based\", \"hev_motor_share\": 0.5}", PT_E_SCHEMA,
          "/control/hev_motor_share: unknown key (expected one of: strategy, regen_share, soc_initial, "
-         "equivalence_factor, soc_correction_efficiency, co2_g_per_g_fuel, gear_search, gear_strategy, "
+         "equivalence_factor, soc_correction_efficiency, co2_g_per_g_fuel, engine_thermal, gear_search, "
+         "gear_strategy, "
          "ev_speed_max_m_s, "
          "engine_on_power_w, "
          "soc_low, soc_target, charge_power_w)"},

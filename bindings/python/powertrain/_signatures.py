@@ -132,6 +132,18 @@ FUNCTIONS = {
     "pt_backward_summary_json": (c_int32, [c_char_p, c_size_t, POINTER(c_size_t), BackwardHandle]),
     # pt_status pt_backward_to_csv(char *buf, size_t cap, size_t *needed, const pt_backward *sim)
     "pt_backward_to_csv": (c_int32, [c_char_p, c_size_t, POINTER(c_size_t), BackwardHandle]),
+    # pt_status pt_backward_set_param(pt_backward *sim, pt_backward_param param, double value)
+    "pt_backward_set_param": (c_int32, [BackwardHandle, c_int32, c_double]),
+    # pt_status pt_backward_get_param(double *out_value, const pt_backward *sim, pt_backward_param param)
+    "pt_backward_get_param": (c_int32, [POINTER(c_double), BackwardHandle, c_int32]),
+    # const char *pt_backward_param_name(pt_backward_param param)
+    "pt_backward_param_name": (c_char_p, [c_int32]),
+    # pt_status pt_backward_ftp75(pt_backward *sim, double soc0)
+    "pt_backward_ftp75": (c_int32, [BackwardHandle, c_double]),
+    # pt_status pt_backward_ftp_figure(double *out_value, const pt_backward *sim, pt_backward_ftp_id figure)
+    "pt_backward_ftp_figure": (c_int32, [POINTER(c_double), BackwardHandle, c_int32]),
+    # const char *pt_backward_ftp_figure_name(pt_backward_ftp_id figure)
+    "pt_backward_ftp_figure_name": (c_char_p, [c_int32]),
     # powertrain/batch.h
     # pt_status pt_batch_new(pt_batch **out)
     "pt_batch_new": (c_int32, [POINTER(BatchHandle)]),

@@ -5,6 +5,8 @@
     print(summary["fuel_l_per_100km"], summary["energy_audit"]["rel_error"])
     soc = sim.channel("soc")                                       # numpy array (or list)
     cs = sim.run("UDDS", charge_sustaining=True)                  # a built-in cycle by name
+    cold = sim.run("UDDS", engine_temp_c=20.0)                     # a cold start: the engine warms up
+    ftp = sim.ftp75()                                              # EPA's FTP-75: bags and composite, a dict
 
 The simulator reads the powertrain's "control" object (docs/json.md). A
 missed step (the powertrain cannot follow the trace) is a result:
@@ -25,6 +27,8 @@ CHARGE_SUSTAINING = 1
 
 CHANNELS = [lib.pt_backward_channel_name(i).decode() for i in range(64) if lib.pt_backward_channel_name(i)]
 FIGURES = [lib.pt_backward_figure_name(i).decode() for i in range(128) if lib.pt_backward_figure_name(i)]
+PARAMS = [lib.pt_backward_param_name(i).decode() for i in range(64) if lib.pt_backward_param_name(i)]
+FTP_FIGURES = [lib.pt_backward_ftp_figure_name(i).decode() for i in range(64) if lib.pt_backward_ftp_figure_name(i)]
 
 
 
@@ -69,12 +73,50 @@ class BackwardSimulation(_Handle):
         self._cycle = self._hold(cycle)
         return h
 
-    def run(self, cycle, soc0=None, charge_sustaining=False):
-        """Simulate a Cycle (or a built-in cycle's name); returns summary()."""
+    def set_param(self, name, value):
+        """A run parameter by name (PARAMS: "engine_thermal" 0 hot / 1 from the initial temperature,
+        "engine_temp_initial_c", "ambient_c", "ftp_soak_s"); ValueError outside its range."""
+        if name not in PARAMS:
+            raise KeyError("unknown parameter %r (one of %s)" % (name, ", ".join(PARAMS)))
+        _check(lib.pt_backward_set_param(self._h, PARAMS.index(name), float(value)))
+
+    def get_param(self, name):
+        if name not in PARAMS:
+            raise KeyError("unknown parameter %r (one of %s)" % (name, ", ".join(PARAMS)))
+        out = ctypes.c_double()
+        _check(lib.pt_backward_get_param(ctypes.byref(out), self._h, PARAMS.index(name)))
+        return out.value
+
+    def _temperatures(self, engine_temp_c, ambient_c):
+        if ambient_c is not None:
+            self.set_param("ambient_c", ambient_c)
+        if engine_temp_c is not None:
+            self.set_param("engine_temp_initial_c", engine_temp_c)
+            self.set_param("engine_thermal", 1)
+
+    def run(self, cycle, soc0=None, charge_sustaining=False, engine_temp_c=None, ambient_c=None):
+        """Simulate a Cycle (or a built-in cycle's name); returns summary(). engine_temp_c: a cold
+        start from that temperature (sets the parameters "engine_temp_initial_c" and
+        "engine_thermal" = 1, kept for later runs; set_param("engine_thermal", 0) for hot again)."""
+        self._temperatures(engine_temp_c, ambient_c)
         h = self._use_cycle(cycle)
         flags = CHARGE_SUSTAINING if charge_sustaining else 0
         _check(lib.pt_backward_run(self._h, h, -1.0 if soc0 is None else float(soc0), flags))
         return self.summary()
+
+    def ftp75(self, soc0=None, engine_temp_c=None, ambient_c=None, soak_s=None):
+        """EPA's FTP-75 on the built-in UDDS: cold bag 1 from engine_temp_c (default the parameter,
+        25 C), bag 2, the soak (soak_s, default 600 s), hot bag 3, EPA's 0.43/0.57 weighting.
+        Returns the dict of FTP figures (FTP_FIGURES, and "soak_s"); the channels and summary()
+        are then those of the cold bags 1 + 2."""
+        if ambient_c is not None:
+            self.set_param("ambient_c", ambient_c)
+        if engine_temp_c is not None:
+            self.set_param("engine_temp_initial_c", engine_temp_c)
+        if soak_s is not None:
+            self.set_param("ftp_soak_s", soak_s)
+        _check(lib.pt_backward_ftp75(self._h, -1.0 if soc0 is None else float(soc0)))
+        return self.summary()["ftp75"]
 
     def range(self, cycle, soc0=None):
         """Range of a BEV on the cycle repeated until the battery cannot supply a
