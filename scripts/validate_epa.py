@@ -8,15 +8,17 @@ EPA_DIR holds epa_2022_dev.csv (EPA's 2022 test car list, columns in its
 README). Every car is built from its spec-sheet fields only, through
 pt_spec_to_powertrain_json (the same builder as `powertrain spec`), with the
 library's generic defaults held across the whole set, and run backward over
-the built-in UDDS (bags 1+2 of the FTP-75) and HWFET. Standard library only
-(the Python bindings of this tree); writes the report and an SVG scatter
-plot drawn by hand.
+the FTP-75 as EPA runs it (pt_backward_ftp75: cold bag 1 from 25 C, bag 2,
+the 10-minute soak, hot bag 3) and the HWFET. Standard library only (the
+Python bindings of this tree); writes the report and an SVG scatter plot
+drawn by hand.
 
 FTP-75 composite: EPA weights the bags 0.43 x (bag 1 + bag 2) / (their
-miles) for the cold start + 0.57 x (bag 3 + bag 2) / (their miles) hot. The
-library has no engine thermal state yet, so bag 1 runs hot and equals bag
-3: the composite is then exactly the hot UDDS figure (bags 1 + 2 per mile),
-which is what is compared here; the report says what the cold start adds.
+miles) for the cold start + 0.57 x (bag 3 + bag 2) / (their miles) hot
+(40 CFR 600.113), computed by the library (the engine's thermal state,
+docs/models.md "Engine thermal state", one set of physical defaults for
+every car). The report also gives the hot-start composite (bag 1 = bag 3 of
+a fully warm engine), which is what the library could compute before.
 """
 import argparse
 import csv
@@ -78,7 +80,6 @@ def spec_of(row):
     return spec
 
 
-BAG1_END_S = 505  # FTP-75 bag 1: the first 505 s of UDDS (bag 3 repeats them after the hot soak)
 
 
 def ftp_composite(y1c, y2, y3, d1, d2, d3):
@@ -87,7 +88,8 @@ def ftp_composite(y1c, y2, y3, d1, d2, d3):
 
 
 def run_car(pt, spec, cycles, baseline=False):
-    """{"ftp", "hwy" (g CO2 per mile), "bags", "misses"} for one spec sheet."""
+    """{"ftp" (cold-start composite), "ftp_hot", "hwy" (g CO2 per mile), "bags", "misses"} for one
+    spec sheet; with baseline the library before issue 13, hot (its "ftp" is the hot composite)."""
     doc = pt.spec_to_powertrain(spec)
     if baseline:  # the library before issue 13: the built-in 1991 1.0 L map scaled by power, no shift map
         doc["engine"] = {"builtin": "engine_si41_geo_1l", "scale": {"power_w": doc["engine"]["rated_power_w"]}}
@@ -96,20 +98,17 @@ def run_car(pt, spec, cycles, baseline=False):
     car = pt.Powertrain.from_json(json.dumps(doc))
     out = {"misses": 0, "doc": doc}
     with pt.BackwardSimulation(car) as sim:
-        s = sim.run(cycles["UDDS"])
-        k = s["co2_g_per_g_fuel"]
-        out["misses"] += s["misses"]["count"]
-        fuel, v, t = sim.channel("fuel_rate_g_s"), sim.channel("speed_m_s"), sim.channel("time_s")
-        # per step (1 s): fuel and distance (trapezoid) of bag 1 and bag 2
-        y = [0.0, 0.0]
-        d = [0.0, 0.0]
-        for i in range(len(t) - 1):
-            b = 0 if t[i] < BAG1_END_S else 1
-            y[b] += fuel[i] * (t[i + 1] - t[i]) * k
-            d[b] += 0.5 * (v[i] + v[i + 1]) * (t[i + 1] - t[i]) / MILE_M
-        # no engine thermal state yet: bag 1 runs hot, so the cold bag equals bag 3
-        out["bags"] = {"bag1_g": y[0], "bag2_g": y[1], "bag1_mi": d[0], "bag2_mi": d[1]}
-        out["ftp"] = ftp_composite(y[0], y[1], y[0], d[0], d[1], d[0])
+        f = sim.ftp75()  # cold bag 1 from 25 C, bag 2, 600 s soak, bag 3 (the library's defaults)
+        k = sim.summary()["co2_g_per_g_fuel"]
+        out["misses"] += int(f["misses"])
+        out["bags"] = f
+        g_mi = k * MILE_M / 1000.0  # g fuel / km -> g CO2 / mi
+        out["ftp_hot"] = f["hot_composite_fuel_g_per_km"] * g_mi
+        out["ftp"] = out["ftp_hot"] if baseline else f["composite_co2_g_per_km"] * MILE_M / 1000.0
+        # the library's weighting, checked against this script's own (EPA's formula, 40 CFR 600.113)
+        mine = ftp_composite(f["bag1_fuel_g"], f["bag2_fuel_g"], f["bag3_fuel_g"], f["bag1_distance_m"],
+                             f["bag2_distance_m"], f["bag3_distance_m"]) * k * MILE_M
+        assert abs(mine - f["composite_co2_g_per_km"] * MILE_M / 1000.0) <= 1e-9 * mine, (mine, f)
         s = sim.run(cycles["HWFET"])
         out["misses"] += s["misses"]["count"]
         out["hwy"] = s["co2_g_per_km"] * MILE_M / 1000.0
@@ -196,7 +195,7 @@ def svg_scatter(ok, path):
         return x, y
     parts = ['<svg xmlns="http://www.w3.org/2000/svg" width="%d" height="%d" font-family="sans-serif" '
              'font-size="11">' % (2 * W, H), '<rect width="100%" height="100%" fill="white"/>']
-    for panel, (key, meas_key, title) in enumerate((("ftp", "ftp_co2_g_mi", "FTP-75 (hot, composite)"),
+    for panel, (key, meas_key, title) in enumerate((("ftp", "ftp_co2_g_mi", "FTP-75 (composite, cold start)"),
                                                    ("hwy", "hwy_co2_g_mi", "HWFET"))):
         px = panel * W
         x0, y0 = xy(px, lo, lo)
@@ -267,6 +266,7 @@ def main():
     wall = time.perf_counter() - t0
     ok = [r for r in results if "error" not in r]
     ftp = stats([r["ftp_err"] for r in ok])
+    ftp_hot = stats([r["ftp_hot"] / float(r["row"]["ftp_co2_g_mi"]) - 1.0 for r in ok])
     hwy = stats([r["hwy_err"] for r in ok])
     base = None
     if not args.no_baseline:
@@ -281,7 +281,7 @@ def main():
     misses = sum(r["misses"] for r in ok)
     print("cars %d, built and run %d, failed %d, %d missed steps, %.1f ms per car (Python, both cycles)" %
           (len(results), len(ok), len(results) - len(ok), misses, 1000 * wall / max(1, len(results))))
-    for name, st in (("FTP", ftp), ("HWFET", hwy)):
+    for name, st in (("FTP", ftp), ("FTPhot", ftp_hot), ("HWFET", hwy)):
         print("%-6s median |err| %5.1f %%  P90 %5.1f %%  bias %+5.1f %%" %
               (name, 100 * st["median_abs"], 100 * st["p90_abs"], 100 * st["bias"]))
     for r in results:
@@ -298,7 +298,7 @@ def main():
                             "%.1f" % kw_per_l(row), row["ftp_co2_g_mi"], "%.1f" % r["ftp"], "%.4f" % r["ftp_err"],
                             row["hwy_co2_g_mi"], "%.1f" % r["hwy"], "%.4f" % r["hwy_err"], r["misses"]])
     svg_scatter(ok, args.svg)
-    write_report(args, rows, results, ok, ftp, hwy, base, misses, wall)
+    write_report(args, rows, results, ok, ftp, hwy, base, misses, wall, ftp_hot)
     return 0
 
 
@@ -306,7 +306,7 @@ def target_ok(st):
     return st["median_abs"] <= 0.04 and st["p90_abs"] <= 0.10 and abs(st["bias"]) <= 0.02
 
 
-def write_report(args, rows, results, ok, ftp, hwy, base, misses, wall):
+def write_report(args, rows, results, ok, ftp, hwy, base, misses, wall, ftp_hot):
     L = []
     rel_svg = os.path.relpath(args.svg, os.path.dirname(os.path.abspath(args.out)))
     L += ["# Validation against EPA: real cars from their spec sheets",
@@ -317,11 +317,15 @@ def write_report(args, rows, results, ok, ftp, hwy, base, misses, wall):
           "power, displacement, cylinders, transmission type and gears, axle and N/V ratios, drive) by",
           "the library's spec-sheet builder (`pt_spec_to_powertrain_json`, docs/json.md \"spec_sheet\"),",
           "with its generic defaults held across the whole set, and run by the backward simulation",
-          "over UDDS and HWFET. The CO2 is the library's: fuel × 3.173 g/g (gasoline).",
+          "over the FTP-75 as EPA runs it (`pt_backward_ftp75`: bag 1 from a cold start at 25 °C, bag 2,",
+          "the 10-minute soak, hot bag 3, EPA's weighting) and the HWFET (hot). The CO2 is the",
+          "library's: fuel × 3.173 g/g (gasoline).",
           "",
           "## Result",
           ""]
-    L += table([["FTP-75 composite (hot start)", *fmt_stats(ftp), "met" if target_ok(ftp) else "not met"],
+    L += table([["FTP-75 composite (cold start, EPA's bags)", *fmt_stats(ftp), "met" if target_ok(ftp) else "not met"],
+                ["FTP-75 composite, hot start (as before the thermal state)", *fmt_stats(ftp_hot),
+                 "met" if target_ok(ftp_hot) else "not met"],
                 ["HWFET", *fmt_stats(hwy), "met" if target_ok(hwy) else "not met"]],
                ["test", "median abs. error", "90th percentile", "bias (mean error)", "targets ≤ 4 %, ≤ 10 %, ±2 %"])
     L += ["",
@@ -339,12 +343,18 @@ def write_report(args, rows, results, ok, ftp, hwy, base, misses, wall):
               (100 * base[1]["bias"]),
               "was, with least-fuel gears and idle at 1000 rpm.)",
               ""]
-    share = statistics.median(r["bags"]["bag1_g"] / (r["bags"]["bag1_g"] + r["bags"]["bag2_g"]) for r in ok)
-    L += ["What the missing cold start accounts for: bag 1 carries %.0f %% of the hot UDDS fuel (median)," % (100 * share),
-          "and EPA's bag data put the cold start at about 3 % of FTP fuel (issue 13), so a cold bag 1 would",
-          "move the FTP bias from %+.1f %% to about %+.1f %%; the rest of the city gap is what the next" %
-          (100 * ftp["bias"], 100 * ((1 + ftp["bias"]) * 1.03 - 1)),
-          "section lists (converter slip, transients, light-load losses).",
+    med = lambda key: statistics.median(r["bags"][key] for r in ok)
+    bag1_extra = statistics.median(r["bags"]["bag1_fuel_g"] / r["bags"]["bag1_hot_fuel_g"] - 1.0 for r in ok)
+    warm = [r["bags"]["warmup_s"] for r in ok]
+    L += ["The cold start (median over the cars): the composite is %.1f %% above the hot-start one" %
+          (100 * med("cold_start_share")),
+          "(EPA's own bag data put the cold start at about 3 %% of FTP fuel, issue 13); bag 1 uses %.1f %% more" %
+          (100 * bag1_extra),
+          "fuel than it would warm; the thermostat opens after %.0f s (%d of %d cars within bags 1-2); bag 3" %
+          (statistics.median(w if w >= 0 else 1e9 for w in warm), sum(1 for w in warm if w >= 0), len(ok)),
+          "starts at %.1f °C after the soak. The FTP bias moved from %+.1f %% (hot start) to %+.1f %%; the rest" %
+          (med("temp_bag3_start_c"), 100 * ftp_hot["bias"], 100 * ftp["bias"]),
+          "of the city gap is what the last section lists (converter slip, transients, light-load losses).",
           "",
           "![predicted against measured CO2](%s)" % rel_svg,
           "",
@@ -384,32 +394,30 @@ def write_report(args, rows, results, ok, ftp, hwy, base, misses, wall):
 METHOD = """## What is compared, and what the library cannot do yet
 
 **FTP-75 composite.** EPA weights the bags 0.43 × (bag 1 + bag 2)/(their miles), the cold
-start, + 0.57 × (bag 3 + bag 2)/(their miles), hot (40 CFR 600.113). The script computes
-the bags from the UDDS run (bag 1 = its first 505 s, bag 3 the same 505 s after the hot
-soak) and applies the weighting (`ftp_composite`). The library has no engine thermal state,
-so bag 1 runs hot, equals bag 3, and the composite is then the hot UDDS figure: the
-predicted FTP is a **hot-start** FTP while EPA's measurement includes the cold start, about
-3 % of FTP fuel by EPA's own bag data (issue 13). Part of the FTP bias above is this.
+start, + 0.57 × (bag 3 + bag 2)/(their miles), hot (40 CFR 600.113). The library runs them
+(`pt_backward_ftp75`, docs/models.md "Engine thermal state"): bags 1 and 2 are the UDDS from
+a cold start at 25 °C (EPA's 68-86 °F), bag 3 its first 505 s again after the 10-minute
+soak with the engine off, from the temperature the soak leaves; the script checks the
+library's weighting against its own (`ftp_composite`). The engine's thermal state is one
+lumped temperature (block, coolant and oil; heat capacity 40 kJ/K per litre of
+displacement) warmed by 30 % of the fuel's heat, losing heat to the ambient (9 W/K per
+litre), held at 90 °C by an ideal thermostat; while cold, the engine's friction rises with
+its oil's viscosity (SAE 0W-20 by ASTM D341) to the power 0.24 (Shayler et al.), and the
+added friction torque is an added load on the same engine. The same physical defaults for
+every car; nothing was fitted to this set. Not modelled: the enrichment and spark retard
+of catalyst light-off, an oil temperature lagging the coolant.
 
 **Missing in the model, in order of their effect on the city cycle:**
 
-1. *Cold start*: an engine thermal state (a lumped coolant and block temperature warming with
-   the fuel's heat, friction rising as it cools, e.g. the oil viscosity law of Guzzella &
-   Onder §2.3) so that bag 1 starts at the soak temperature. It needs a state carried from
-   step to step in the backward simulation: a hook in `lib/analysis/backward.c` (being
-   redesigned by another engineer, not edited here), e.g. a per-step engine temperature
-   passed to the engine's fuel evaluation (`pt_engine_fuel_point` with a friction
-   multiplier k(T) on p_mloss) and updated after the step from the fuel energy, with the
-   initial temperature a run parameter. Then bag 1 is run cold and the composite above
-   needs no change.
-2. *Torque converter*: slip in the low gears and at launch, the converter's drag at idle in
+1. *Torque converter*: slip in the low gears and at launch, the converter's drag at idle in
    Drive (K-factor and torque-ratio curves, lock-up schedule). Today an automatic is a
    locked gearbox with a slipping launch clutch at the engine's minimum running speed. The
    operating point of a converter belongs to `lib/powertrain/operating_point.c` and the
-   backward simulation (same hook as above for its lock-up state).
-3. *Transients*: acceleration enrichment and the fuel of gear changes; the backward model
+   backward simulation (a state carried from step to step for its lock-up, as the engine's
+   temperature is now).
+2. *Transients*: acceleration enrichment and the fuel of gear changes; the backward model
    is quasi-static.
-4. *Gearbox losses* are a constant efficiency per gear; real ones have a drag torque (spin
+3. *Gearbox losses* are a constant efficiency per gear; real ones have a drag torque (spin
    losses) that weighs more at light load (city) than on the highway.
 
 **Chosen on this development set (global values, the same for every car):** p0, e0 and

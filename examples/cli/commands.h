@@ -18,6 +18,7 @@ int cmd_demo(const cli_opts *o);
 int cmd_perf(const cli_opts *o, int argc, char **argv);
 int cmd_sim(const cli_opts *o, int argc, char **argv);
 int cmd_cycle(const cli_opts *o, int argc, char **argv);
+int cmd_ftp(const cli_opts *o, int argc, char **argv);
 int cmd_dp(const cli_opts *o, int argc, char **argv);
 int cmd_sweep(const cli_opts *o, int argc, char **argv);
 int cmd_spec(const cli_opts *o, int argc, char **argv);

@@ -7,6 +7,7 @@
  *   powertrain perf FILE       top speed, gradeability, 0-100 km/h per drive mode
  *   powertrain sim VEHICLE.json --cycle NAME|FILE [--dt S]   forward simulation of a cycle
  *   powertrain cycle VEHICLE.json --cycle NAME|FILE   backward drive-cycle simulation
+ *   powertrain ftp VEHICLE.json                    EPA's FTP-75 with its cold start, bags and composite
  *   powertrain dp VEHICLE.json --cycle NAME|FILE   optimal energy management (DP or ECMS)
  *   powertrain sweep STUDY.json                    sizing study (HF sweep with DP)
  *   powertrain spec SPEC.json                      the vehicle a spec sheet builds, and its defaults
@@ -42,6 +43,8 @@ static void usage(FILE *f)
           "  fmu VEHICLE.json -o FILE.fmu [--fmi 3|2] [--step S]   the vehicle as an FMI co-simulation FMU\n"
           "  cycle VEHICLE.json --cycle NAME|FILE [--csv SERIES.csv] [--charge-sustaining] [--range] [--soc0 X]\n"
           "                   backward drive-cycle simulation: fuel, electric energy, SOC, energy audit\n"
+          "  ftp VEHICLE.json [--engine-temp C] [--ambient C] [--soak S] [--soc0 X]\n"
+          "                   EPA's FTP-75 with its cold start: bags 1-3 and the 0.43/0.57 composite\n"
           "  dp VEHICLE.json --cycle NAME|FILE [--soc-points N] [--split-points N] [--soc0 X] [--threads N] [--ecms]\n"
           "                   optimal energy management by dynamic programming (or ECMS)\n"
           "  sweep STUDY.json [--threads N]\n"
@@ -107,6 +110,7 @@ int main(int argc, char **argv)
     if (strcmp(cmd, "sim") == 0) return cmd_sim(&o, n - 1, args + 1);
     if (strcmp(cmd, "fmu") == 0) return cmd_fmu(&o, n - 1, args + 1);
     if (strcmp(cmd, "cycle") == 0) return cmd_cycle(&o, n - 1, args + 1);
+    if (strcmp(cmd, "ftp") == 0) return cmd_ftp(&o, n - 1, args + 1);
     if (strcmp(cmd, "dp") == 0) return cmd_dp(&o, n - 1, args + 1);
     if (strcmp(cmd, "sweep") == 0) return cmd_sweep(&o, n - 1, args + 1);
     if (strcmp(cmd, "spec") == 0) return cmd_spec(&o, n - 1, args + 1);

@@ -27,6 +27,14 @@ static const struct {
     {"cycle",
      "usage: powertrain cycle VEHICLE.json --cycle NAME|FILE [--json] [--csv SERIES.csv] "
           "[--charge-sustaining] [--range] [--soc0 X] [--svg FILE]\n"},
+    {"ftp",
+     "usage: powertrain ftp VEHICLE.json [--engine-temp C] [--ambient C] [--soak S] [--soc0 X] [--json]\n"
+          "  EPA's FTP-75 (40 CFR 600.113) on the built-in UDDS: bag 1 from a cold start, bag 2, the soak\n"
+          "  with the engine off, bag 3 (hot start), and the composite 0.43 (bags 1+2) + 0.57 (bags 3+2)\n"
+          "  --engine-temp  the soak temperature of the cold start, C (default 25; EPA: 20-30)\n"
+          "  --ambient      the ambient temperature, C (default 25)\n"
+          "  --soak         the soak before bag 3, s (default 600)\n"
+          "  --soc0         initial SOC of a hybrid (default: the strategy's)\n"},
     {"dp",
      "usage: powertrain dp VEHICLE.json --cycle NAME|FILE [--json] [--soc-points N] [--split-points N]\n"
           "                     [--soc0 X] [--soc-min X] [--soc-max X] [--final-min X] [--final-max X]\n"
