@@ -33,6 +33,7 @@ pt_python_tests = [
   'test_results',
   'test_web_server',
   'test_web_fields',
+  'test_cold_start',
 ]
 if get_option('python_tests')
   foreach pyname, py : pt_pythons
