@@ -337,8 +337,10 @@ typedef enum pt_backward_ftp_id {
  * The FTP-75 as EPA runs it, on the built-in UDDS: bags 1 and 2 from a cold
  * start at PT_BWP_ENGINE_TEMP_INITIAL_C, the soak of PT_BWP_FTP_SOAK_S
  * with the engine off (it cools by the thermal model), bag 3 from the
- * temperature and SOC the soak leaves; also bags 1-2 fully warm for the
- * hot composite. Fuel is not SOC-corrected. Afterwards the channels and
+ * temperature and SOC the soak leaves. The hot composite's bags 1-2 are
+ * those of the cold run less the cold engine's extra fuel (the cold engine
+ * runs the warm engine's operating points). Fuel is not SOC-corrected. The
+ * simulator builds the built-in UDDS at its first call and keeps it. Afterwards the channels and
  * figures are those of the cold bags 1 + 2 run, the summary has an
  * "ftp75" object, and pt_backward_ftp_figure() reads the bags; a later
  * pt_backward_run() clears them. PT_BWP_ENGINE_THERMAL is not changed.

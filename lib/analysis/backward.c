@@ -46,7 +46,8 @@ struct pt_backward {
     pt_thermal_model tm; /* the engine's thermal constants (engine_thermal.h) */
     double ftp[PT_FTP_FIGURE_COUNT];
     bool has_ftp;
-    double split_fuel_g, split_dist_m; /* the last run's first bag (run_setup.split) */
+    double split_fuel_g, split_dist_m, split_cold_g; /* the last run's first bag (run_setup.split) */
+    pt_cycle *udds;                    /* the built-in UDDS of pt_backward_ftp75, once needed */
     bool ran_thermal;                  /* the last run simulated the engine's temperature */
 };
 
@@ -160,6 +161,7 @@ pt_status pt_backward_new(pt_backward **out, const pt_powertrain *p)
 void pt_backward_free(pt_backward *s)
 {
     if (!s) return;
+    pt_cycle_free(s->udds);
     free(s->ch);
     free(s);
 }
@@ -246,10 +248,10 @@ typedef struct run_acc {
     int prev_g;
     bool prev_on;
     /* the engine's thermal state */
-    double temp_c, cold_fuel_g, warmup_s;
+    double temp_c, cold_fuel_g, warmup_s, decay; /* decay: of one step (engine_thermal.h) */
     pt_thermal_flows heat;
     /* at the split step: fuel energy (J, starts not yet), starts, distance */
-    double split_fuel_j, split_starts, split_dist;
+    double split_fuel_j, split_starts, split_dist, split_cold;
 } run_acc;
 
 /* The gear index the cycle prescribes at step k (or, at standstill under
@@ -380,7 +382,7 @@ static void thermal_step(const pt_backward *s, double t0_s, double dt, pt_cand *
     r->cold_fuel_g += extra * dt;
     double q = pt_thermal_heat_in(&s->tm, on, w, te, op->v[PT_OP_FUEL_RATE]);
     bool cold = r->temp_c < s->tm.t_open_c;
-    pt_thermal_step(&s->tm, q, s->param[PT_BWP_AMBIENT_C], dt, &r->temp_c, &r->heat);
+    pt_thermal_step(&s->tm, q, s->param[PT_BWP_AMBIENT_C], dt, r->decay, &r->temp_c, &r->heat);
     if (cold && r->warmup_s < 0.0 && r->temp_c >= s->tm.t_open_c) r->warmup_s = t0_s + dt;
 }
 
@@ -510,6 +512,7 @@ static pt_status run_with(pt_backward *s, const pt_cycle *cy, double soc0, const
     r.ev_range = -1.0;
     r.first_limit = -1.0;
     r.temp_c = su->temp0_c;
+    r.decay = su->thermal ? pt_thermal_decay(&s->tm, cy->dt_s) : 1.0;
     r.warmup_s = su->thermal && su->temp0_c < s->tm.t_open_c ? -1.0 : 0.0;
     pt_ems_state es;
     pt_ems_start(&s->ems, &es, soc0);
@@ -520,6 +523,7 @@ static pt_status run_with(pt_backward *s, const pt_cycle *cy, double soc0, const
             r.split_fuel_j = r.A.fuel;
             r.split_starts = (double)r.starts;
             r.split_dist = r.dist;
+            r.split_cold = r.cold_fuel_g;
         }
         soc = run_step(s, cy, k, soc, &es, strong, su, &r);
     }
@@ -533,6 +537,7 @@ static pt_status run_with(pt_backward *s, const pt_cycle *cy, double soc0, const
         pt_audit_starts(&split, s->p, r.split_starts);
         s->split_fuel_g = split.fuel / lhv;
         s->split_dist_m = r.split_dist;
+        s->split_cold_g = r.split_cold;
     }
     s->has_results = true;
     return PT_OK;
@@ -695,11 +700,14 @@ static double ftp_weighted(double y1, double y2, double y3, double d1, double d2
     return 0.43 * (y1 + y2) / (d1 + d2) + 0.57 * (y3 + y2) / (d3 + d2);
 }
 
-/* Bags 1 and 2 on the UDDS: a run split at bag 1's end; into *bag1, *bag2
- * (fuel g, distance m) and the run's end temperature and SOC. */
-static pt_status ftp_bags12(pt_backward *s, const pt_cycle *udds, double soc0, bool thermal, double bag[4])
+/* Bags 1 and 2 on the UDDS from the cold start: a run split at bag 1's
+ * end; bag[] = {fuel 1, fuel 2, distance 1, distance 2, and the fuel of
+ * bags 1 and 2 driven warm}. The cold engine runs the warm engine's points
+ * (its added friction changes the fuel, not the point: thermal_step), so
+ * the warm fuel is the cold fuel less the cold engine's extra, per bag. */
+static pt_status ftp_bags12(pt_backward *s, const pt_cycle *udds, double soc0, double bag[6])
 {
-    run_setup su = {pt_cycle_steps(udds), thermal, s->param[PT_BWP_ENGINE_TEMP_INITIAL_C],
+    run_setup su = {pt_cycle_steps(udds), true, s->param[PT_BWP_ENGINE_TEMP_INITIAL_C],
                     (size_t)(FTP_BAG1_S / udds->dt_s + 0.5)};
     pt_status st = run_with(s, udds, soc0, &su);
     if (st != PT_OK) return st;
@@ -707,6 +715,8 @@ static pt_status ftp_bags12(pt_backward *s, const pt_cycle *udds, double soc0, b
     bag[1] = s->fig[PT_BWF_FUEL_G] - s->split_fuel_g;
     bag[2] = s->split_dist_m;
     bag[3] = s->fig[PT_BWF_DISTANCE_M] - s->split_dist_m;
+    bag[4] = bag[0] - s->split_cold_g;
+    bag[5] = bag[1] - (s->fig[PT_BWF_ENGINE_COLD_FUEL_G] - s->split_cold_g);
     return PT_OK;
 }
 
@@ -726,15 +736,14 @@ pt_status pt_backward_ftp75(pt_backward *s, double soc0)
     if (soc0 < 0.0) soc0 = p->battery ? pt_ems_default_soc0(&s->ems, s->soc_lo, s->soc_hi) : 0.0;
     pt_status st = soc0_in_window(s, "pt_backward_ftp75", soc0);
     if (st != PT_OK) return st;
-    pt_cycle *udds = NULL;
-    st = pt_cycle_new_builtin(&udds, "UDDS");
-    if (st != PT_OK) return st;
-    double hot[4], cold[4], *F = s->ftp, misses = 0.0;
-    /* the hot reference, then bag 3: the first 505 s after the soak, from the run's end state */
-    st = ftp_bags12(s, udds, soc0, false, hot);
-    if (st == PT_OK) st = ftp_bags12(s, udds, soc0, true, cold);
+    if (!s->udds && (st = pt_cycle_new_builtin(&s->udds, "UDDS")) != PT_OK) return st;
+    const pt_cycle *udds = s->udds;
+    double cold[6], *F = s->ftp, misses = 0.0;
+    /* bags 1 and 2, then bag 3: the first 505 s after the soak, from the run's end state */
+    st = ftp_bags12(s, udds, soc0, cold);
     double t_end = s->fig[PT_BWF_ENGINE_TEMP_FINAL_C], t_soak = t_end, soc_end = s->fig[PT_BWF_SOC_FINAL];
-    pt_thermal_step(&s->tm, 0.0, s->param[PT_BWP_AMBIENT_C], s->param[PT_BWP_FTP_SOAK_S], &t_soak, NULL);
+    double soak = s->param[PT_BWP_FTP_SOAK_S];
+    pt_thermal_step(&s->tm, 0.0, s->param[PT_BWP_AMBIENT_C], soak, pt_thermal_decay(&s->tm, soak), &t_soak, NULL);
     double bag3_fuel = 0.0, bag3_dist = 0.0;
     double *ch = s->ch, fig[PT_BWF_FIGURE_COUNT];
     size_t cap = s->cap, steps = s->steps;
@@ -754,7 +763,6 @@ pt_status pt_backward_ftp75(pt_backward *s, double soc0)
         s->steps = steps;
         memcpy(s->fig, fig, sizeof fig);
     }
-    pt_cycle_free(udds);
     if (st != PT_OK) {
         s->has_results = false;
         return st;
@@ -766,13 +774,13 @@ pt_status pt_backward_ftp75(pt_backward *s, double soc0)
     F[PT_FTP_BAG2_DISTANCE_M] = cold[3];
     F[PT_FTP_BAG3_DISTANCE_M] = bag3_dist;
     double per_m = ftp_weighted(cold[0], cold[1], bag3_fuel, cold[2], cold[3], bag3_dist);
-    double hot_m = ftp_weighted(hot[0], hot[1], hot[0], hot[2], hot[3], hot[2]);
+    double hot_m = ftp_weighted(cold[4], cold[5], cold[4], cold[2], cold[3], cold[2]);
     F[PT_FTP_COMPOSITE_FUEL_G_PER_KM] = per_m * 1000.0;
     F[PT_FTP_COMPOSITE_FUEL_L_PER_100KM] = per_m * 1e5 / pt_engine_density_g_l(p->engine);
     F[PT_FTP_COMPOSITE_CO2_G_PER_KM] = s->co2 > 0.0 ? per_m * 1000.0 * s->co2 : 0.0;
     F[PT_FTP_HOT_COMPOSITE_FUEL_G_PER_KM] = hot_m * 1000.0;
     F[PT_FTP_COLD_START_SHARE] = hot_m > 0.0 ? per_m / hot_m - 1.0 : 0.0;
-    F[PT_FTP_BAG1_HOT_FUEL_G] = hot[0];
+    F[PT_FTP_BAG1_HOT_FUEL_G] = cold[4];
     F[PT_FTP_TEMP_BAG1_START_C] = s->param[PT_BWP_ENGINE_TEMP_INITIAL_C];
     F[PT_FTP_TEMP_BAG2_END_C] = t_end;
     F[PT_FTP_TEMP_BAG3_START_C] = t_soak;

@@ -150,11 +150,16 @@ double pt_thermal_heat_in(const pt_thermal_model *m, bool on, double w, double t
     return m->share * fuel_g_s * m->lhv_j_g + motored;
 }
 
-void pt_thermal_step(const pt_thermal_model *m, double q_w, double t_amb_c, double dt, double *t_c,
+double pt_thermal_decay(const pt_thermal_model *m, double dt)
+{
+    return exp(-dt * m->ua_w_k / m->c_j_k);
+}
+
+void pt_thermal_step(const pt_thermal_model *m, double q_w, double t_amb_c, double dt, double decay, double *t_c,
                      pt_thermal_flows *f)
 {
     double t0 = *t_c, t_eq = t_amb_c + q_w / m->ua_w_k;
-    double t1 = t_eq + (t0 - t_eq) * exp(-dt * m->ua_w_k / m->c_j_k);
+    double t1 = t_eq + (t0 - t_eq) * decay;
     double ambient = q_w * dt - m->c_j_k * (t1 - t0); /* the integral of UA (T - T_amb) along the path */
     double radiator = 0.0;
     if (t1 > m->t_open_c) { /* the thermostat opens: the radiator takes what would heat the engine beyond */

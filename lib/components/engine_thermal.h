@@ -61,12 +61,15 @@ double pt_thermal_extra_fuel(const pt_thermal_model *m, const pt_engine *e, doub
 /* Heat into the engine (W): the coolant share of the fuel power plus the
  * motoring work (-Te w > 0, friction turned into heat) while running. */
 double pt_thermal_heat_in(const pt_thermal_model *m, bool on, double w, double te, double fuel_g_s);
-/* One interval dt with constant heat input q_w at ambient t_amb: *t_c
- * advanced by the exact solution of C dT/dt = q - UA (T - T_amb), held at
- * T_open by the thermostat when it would pass it (the radiator takes the
- * excess); the flows added to *f (may be NULL). An engine at rest soaks
- * with q = 0. */
-void pt_thermal_step(const pt_thermal_model *m, double q_w, double t_amb_c, double dt, double *t_c,
+/* The decay factor exp(-dt UA / C) of an interval dt (state-independent:
+ * a run computes it once for its step). */
+double pt_thermal_decay(const pt_thermal_model *m, double dt);
+/* One interval dt (its decay factor from pt_thermal_decay) with constant
+ * heat input q_w at ambient t_amb: *t_c advanced by the exact solution of
+ * C dT/dt = q - UA (T - T_amb), held at T_open by the thermostat when it
+ * would pass it (the radiator takes the excess); the flows added to *f
+ * (may be NULL). An engine at rest soaks with q = 0. */
+void pt_thermal_step(const pt_thermal_model *m, double q_w, double t_amb_c, double dt, double decay, double *t_c,
                      pt_thermal_flows *f);
 
 #endif

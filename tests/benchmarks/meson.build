@@ -53,3 +53,6 @@ bench_fmu = executable('bench_fmu', 'bench_fmu.c', dependencies: [libpowertrain_
 benchmark('fmu', bench_fmu, args: [meson.project_source_root() / 'tests/data'], timeout: 300,
   depends: [pt_fmu_binaries['3'], pt_fmu_binaries['2']],
   env: {'PT_FMU_DIR': meson.project_build_root() / 'lib' / 'fmu'})
+# EPA's FTP-75 with its cold start against a hot UDDS run; the thermal state's cost per run (ms).
+bench_ftp75 = executable('bench_ftp75', 'bench_ftp75.c', dependencies: [libpowertrain_dep])
+benchmark('ftp75', bench_ftp75, args: [meson.project_source_root() / 'examples/vehicles/spec_acura_ilx_2022.json'], timeout: 120)

@@ -61,8 +61,8 @@ static void ode_by_hand(void)
     double hand = ta + q / 20.0 * (1.0 - exp(-t * 20.0 / 80e3));
     double one = ta, many = ta;
     pt_thermal_flows f1 = {0}, fn = {0};
-    pt_thermal_step(&m, q, ta, t, &one, &f1);
-    for (int k = 0; k < 300; ++k) pt_thermal_step(&m, q, ta, 1.0, &many, &fn);
+    pt_thermal_step(&m, q, ta, t, pt_thermal_decay(&m, t), &one, &f1);
+    for (int k = 0; k < 300; ++k) pt_thermal_step(&m, q, ta, 1.0, pt_thermal_decay(&m, 1.0), &many, &fn);
     CHECK_NEAR(one, hand, 1e-9);
     CHECK_NEAR(many, hand, 1e-9);
     /* energy: in = stored + ambient (no radiator below the thermostat) */
@@ -74,12 +74,12 @@ static void ode_by_hand(void)
     /* linear limit: UA = 1e-6 W/K */
     model_of(&m, e, 80e3, 1e-6, 130.0);
     double lin = 20.0;
-    pt_thermal_step(&m, q, 20.0, 600.0, &lin, NULL);
+    pt_thermal_step(&m, q, 20.0, 600.0, pt_thermal_decay(&m, 600.0), &lin, NULL);
     CHECK_NEAR(lin, 20.0 + q * 600.0 / 80e3, 1e-6);
     /* soak: engine off, T - Ta decays by exp(-t UA / C) */
     model_of(&m, e, 80e3, 20.0, 90.0);
     double soak = 90.0;
-    pt_thermal_step(&m, 0.0, 25.0, 600.0, &soak, NULL);
+    pt_thermal_step(&m, 0.0, 25.0, 600.0, pt_thermal_decay(&m, 600.0), &soak, NULL);
     CHECK_NEAR(soak, 25.0 + 65.0 * exp(-600.0 * 20.0 / 80e3), 1e-9);
     pt_engine_free(e);
 }
@@ -96,7 +96,7 @@ static void thermostat_and_closure(void)
     double opened = -1.0;
     for (int k = 0; k < 3000; ++k) {
         double q = 4000.0 + 2000.0 * sin(0.01 * k); /* a varying heat input above the loss at 90 C (1050 W) */
-        pt_thermal_step(&m, q, 20.0, 1.0, &T, &f);
+        pt_thermal_step(&m, q, 20.0, 1.0, pt_thermal_decay(&m, 1.0), &T, &f);
         if (opened < 0.0 && T >= 90.0) opened = k + 1.0;
         CHECK(T <= 90.0);
     }
@@ -110,7 +110,7 @@ static void thermostat_and_closure(void)
     T = 20.0;
     int k = 0;
     while (T < 90.0 && k < 100000) {
-        pt_thermal_step(&m, q, 20.0, 1.0, &T, NULL);
+        pt_thermal_step(&m, q, 20.0, 1.0, pt_thermal_decay(&m, 1.0), &T, NULL);
         ++k;
     }
     CHECK(fabs(k - t_hand) <= 1.0); /* reached within the 1 s step holding t_hand */
