@@ -293,6 +293,15 @@ static void ftp75(void)
     CHECK(b3 < b1 && b3 >= ftp(s, PT_FTP_BAG1_HOT_FUEL_G));
     CHECK(ftp(s, PT_FTP_COLD_START_SHARE) > 0.0);
     CHECK(ftp(s, PT_FTP_TEMP_BAG1_START_C) == 25.0);
+    /* the warm bags (cold less the cold engine's extra fuel) are a hot run's: its fuel per distance */
+    pt_backward *hs = NULL;
+    pt_cycle *udds = NULL;
+    CHECK_OK(pt_cycle_new_builtin(&udds, "UDDS"));
+    CHECK_OK(pt_backward_new(&hs, p));
+    CHECK_OK(pt_backward_run(hs, udds, -1.0, 0));
+    CHECK_REL(ftp(s, PT_FTP_HOT_COMPOSITE_FUEL_G_PER_KM), fig(hs, PT_BWF_FUEL_G) / fig(hs, PT_BWF_DISTANCE_M) * 1000.0,
+              1e-12);
+    pt_backward_free(hs);
     double t3 = ftp(s, PT_FTP_TEMP_BAG3_START_C), tend = ftp(s, PT_FTP_TEMP_BAG2_END_C);
     CHECK_NEAR(t3, 25.0 + (tend - 25.0) * exp(-600.0 * 9.0 / 40e3), 1e-9); /* the soak, C/UA = 4444 s */
     fprintf(stderr, "  FTP-75: bags %.1f / %.1f / %.1f g (bag 1 hot %.1f g), composite %.2f g/km against %.2f hot "
@@ -329,6 +338,24 @@ static void ftp75(void)
     pt_cycle_free(cy);
     pt_backward_free(s);
     pt_powertrain_free(p);
+    /* a parallel hybrid: the cold engine runs the warm engine's points there too (SOC path and all) */
+    char path[1024];
+    snprintf(path, sizeof path, "%s/tests/data/powertrains/p2_simple.json", PT_SOURCE_ROOT);
+    CHECK_OK(pt_powertrain_new_from_file(&p, path));
+    CHECK_OK(pt_backward_new(&s, p));
+    CHECK_OK(pt_backward_run(s, udds, -1.0, 0));
+    double hot_fuel = fig(s, PT_BWF_FUEL_G), hot_soc = fig(s, PT_BWF_SOC_FINAL);
+    CHECK_OK(pt_backward_ftp75(s, -1.0));
+    CHECK(fig(s, PT_BWF_SOC_FINAL) == hot_soc);
+    CHECK_REL(fig(s, PT_BWF_FUEL_G) - fig(s, PT_BWF_ENGINE_COLD_FUEL_G), hot_fuel, 1e-12);
+    CHECK(fig(s, PT_BWF_ENGINE_COLD_FUEL_G) > 0.0);
+    CHECK(fig(s, PT_BWF_AUDIT_REL_ERROR) < 1e-9);
+    fprintf(stderr, "  p2 hybrid FTP-75: composite %.2f g/km against %.2f hot (+%.2f %%), %.0f engine starts\n",
+            ftp(s, PT_FTP_COMPOSITE_FUEL_G_PER_KM), ftp(s, PT_FTP_HOT_COMPOSITE_FUEL_G_PER_KM),
+            100.0 * ftp(s, PT_FTP_COLD_START_SHARE), fig(s, PT_BWF_ENGINE_STARTS));
+    pt_backward_free(s);
+    pt_powertrain_free(p);
+    pt_cycle_free(udds);
 }
 
 static void bad_inputs(void)
