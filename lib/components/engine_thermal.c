@@ -40,6 +40,7 @@
 
 #include "components/engine.h"
 #include "core/error.h"
+#include "core/warning.h"
 
 #define C_PER_L 40e3   /* J/K per litre of displacement */
 #define UA_PER_L 9.0   /* W/K per litre */
@@ -55,7 +56,39 @@ void pt_engine_thermal_defaults(pt_engine_thermal *t)
     t->oil_kv100_mm2_s = 8.6;
 }
 
-pt_status pt_engine_thermal_read(pt_engine_thermal *t, pt_jobj *o)
+static double litres(const pt_engine *e);
+
+/* Values valid but physically unlikely for engine e (json.md "Plausibility
+ * warnings"): a warning each, naming the key. */
+static void warn_implausible(const pt_engine_thermal *t, const pt_jobj *c, const pt_engine *e)
+{
+    char path[PT_JSON_PATH_MAX];
+    double l = litres(e);
+    double c_per_l = t->heat_capacity_j_k / l, tau = 0.0;
+    if (t->heat_capacity_j_k > 0.0 && (c_per_l < 10e3 || c_per_l > 200e3))
+        pt_warn(pt_json_path(path, c->path, "heat_capacity_j_k"),
+                "%.4g J/K for a %.3g L engine is %.3g kJ/K per litre (typical 25-60): kJ/K given as J/K?",
+                t->heat_capacity_j_k, l, c_per_l / 1e3);
+    if (t->ambient_ua_w_k > 0.0) {
+        double cap = t->heat_capacity_j_k > 0.0 ? t->heat_capacity_j_k : C_PER_L * l;
+        tau = cap / t->ambient_ua_w_k;
+        if (tau < 600.0 || tau > 1e5)
+            pt_warn(pt_json_path(path, c->path, "ambient_ua_w_k"),
+                    "%.4g W/K gives a cooling time constant of %.3g h (an engine at rest: about 1 h)",
+                    t->ambient_ua_w_k, tau / 3600.0);
+    }
+    if (t->coolant_share < 0.10 || t->coolant_share > 0.50)
+        pt_warn(pt_json_path(path, c->path, "coolant_heat_share"),
+                "%.3g of the fuel power heats the engine (Heywood: 0.16-0.35)", t->coolant_share);
+    if (t->thermostat_c < 70.0)
+        pt_warn(pt_json_path(path, c->path, "thermostat_c"),
+                "%.3g C opens below the 75-105 C of production thermostats", t->thermostat_c);
+    if (t->oil_kv40_mm2_s < 10.0 || t->oil_kv40_mm2_s > 500.0)
+        pt_warn(pt_json_path(path, c->path, "oil_kv40_mm2_s"),
+                "%.4g mm^2/s at 40 C (engine oils: 20-150 mm^2/s, i.e. cSt)", t->oil_kv40_mm2_s);
+}
+
+pt_status pt_engine_thermal_read(pt_engine_thermal *t, pt_jobj *o, const pt_engine *e)
 {
     pt_engine_thermal_defaults(t);
     pt_jobj c;
@@ -77,6 +110,7 @@ pt_status pt_engine_thermal_read(pt_engine_thermal *t, pt_jobj *o)
                         pt_fmt_double(b, t->oil_kv100_mm2_s));
     }
     if (s == PT_OK) s = pt_jobj_finish(&c);
+    if (s == PT_OK) warn_implausible(t, &c, e);
     return s;
 }
 

@@ -43,9 +43,10 @@ typedef struct pt_thermal_flows {
 
 /* The defaults (none derived yet). */
 void pt_engine_thermal_defaults(pt_engine_thermal *t);
-/* Read the optional object o["engine_thermal"] into *t (defaults first);
- * messages name its JSON pointer. */
-pt_status pt_engine_thermal_read(pt_engine_thermal *t, pt_jobj *o);
+/* Read the optional object o["engine_thermal"] for engine e into *t
+ * (defaults first); messages and plausibility warnings name its JSON
+ * pointer. */
+pt_status pt_engine_thermal_read(pt_engine_thermal *t, pt_jobj *o, const pt_engine *e);
 /* Write *t as used for engine e (derived values filled) into obj. */
 bool pt_engine_thermal_write(cJSON *obj, const pt_engine_thermal *t, const pt_engine *e);
 /* The constants for engine e. */

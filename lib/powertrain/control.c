@@ -106,7 +106,7 @@ pt_status pt_ems_parse(pt_ems *e, const pt_powertrain *p, const cJSON *control, 
     if (s == PT_OK && hybrid) s = pt_jnum_opt(&o, "soc_correction_efficiency", PT_IN_OC(0, 1), 0.0, &e->soc_correction_eff);
     if (s == PT_OK && p->engine) s = pt_jnum_opt(&o, "co2_g_per_g_fuel", PT_GT(0), 0.0, &e->co2_factor);
     pt_engine_thermal_defaults(&e->thermal);
-    if (s == PT_OK && p->engine) s = pt_engine_thermal_read(&e->thermal, &o);
+    if (s == PT_OK && p->engine) s = pt_engine_thermal_read(&e->thermal, &o, p->engine);
     static const char *const searches[] = {"all", "descent"};
     int gs = 0;
     if (s == PT_OK) s = pt_jenum_opt(&o, "gear_search", searches, 2, 0, &gs);

@@ -169,20 +169,27 @@ static void cold_fuel_by_hand(void)
 
 /* ---- through the backward simulation -------------------------------------- */
 
-static pt_powertrain *conventional(const char *control)
+/* The test conventional car's document with `control` (", \"control\": ...")
+ * added before its last brace, into full (9000 bytes). */
+static const char *conventional_doc(char *full, const char *control)
 {
-    char path[1024];
+    char path[1024], doc[8192];
     snprintf(path, sizeof path, "%s/tests/data/powertrains/conventional_simple.json", PT_SOURCE_ROOT);
     FILE *f = fopen(path, "rb");
     CHECK(f != NULL);
-    char doc[8192];
     size_t n = f ? fread(doc, 1, sizeof doc - 1, f) : 0;
     if (f) fclose(f);
     doc[n] = 0;
     char *end = strrchr(doc, '}');
-    char full[9000];
     if (end) *end = 0;
-    snprintf(full, sizeof full, "%s%s}", doc, control ? control : "");
+    snprintf(full, 9000, "%s%s}", doc, control ? control : "");
+    return full;
+}
+
+static pt_powertrain *conventional(const char *control)
+{
+    char full[9000];
+    conventional_doc(full, control);
     pt_powertrain *p = NULL;
     CHECK_OK(pt_powertrain_new_from_json(&p, full, strlen(full)));
     return p;
@@ -401,16 +408,8 @@ static void bad_inputs(void)
         {", \"control\": {\"engine_thermal\": 3}", "/control/engine_thermal: expected an object, got a number"},
     };
     for (size_t i = 0; i < sizeof bad / sizeof *bad; ++i) {
-        char path[1024];
-        snprintf(path, sizeof path, "%s/tests/data/powertrains/conventional_simple.json", PT_SOURCE_ROOT);
-        FILE *f = fopen(path, "rb");
-        char doc[8192], full[9000];
-        size_t n = f ? fread(doc, 1, sizeof doc - 1, f) : 0;
-        if (f) fclose(f);
-        doc[n] = 0;
-        char *end = strrchr(doc, '}');
-        if (end) *end = 0;
-        snprintf(full, sizeof full, "%s%s}", doc, bad[i].control);
+        char full[9000];
+        conventional_doc(full, bad[i].control);
         pt_powertrain *q = (pt_powertrain *)1;
         pt_clear_error();
         pt_status st = pt_powertrain_new_from_json(&q, full, strlen(full));
@@ -435,6 +434,18 @@ static void bad_inputs(void)
     CHECK(strstr(buf, "\"ambient_ua_w_k\":\t5,") != NULL);
     pt_cycle_free(cy);
     pt_backward_free(s);
+    pt_powertrain_free(p);
+    /* implausible but legal: accepted with a warning naming the key */
+    p = conventional(", \"control\": {\"engine_thermal\": {\"heat_capacity_j_k\": 40}}");
+    CHECK(p != NULL);
+    CHECK(pt_warning_count() == 1);
+    if (pt_warning_count() >= 1)
+        CHECK(strcmp(pt_warning_text(0), "/control/engine_thermal/heat_capacity_j_k: 40 J/K for a 1 L engine is 0.04 "
+                                         "kJ/K per litre (typical 25-60): kJ/K given as J/K?") == 0);
+    if (pt_warning_count() >= 1) fprintf(stderr, "  warning: %s\n", pt_warning_text(0));
+    pt_powertrain_free(p);
+    p = conventional(NULL);
+    CHECK(pt_warning_count() == 0);
     pt_powertrain_free(p);
     /* no engine: no FTP cold start */
     char path[1024];
