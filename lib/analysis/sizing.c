@@ -1161,7 +1161,7 @@ static pt_status study_run(pt_sizing *s)
         cJSON_Delete(root);
         return st;
     }
-    char *text = cJSON_PrintUnformatted(root);
+    char *text = pt_json_print(root, false);
     cJSON_Delete(root);
     if (!text) return pt_error(PT_E_NOMEM, "sizing: out of memory");
     free(s->report);

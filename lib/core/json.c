@@ -778,6 +778,41 @@ pt_status pt_copy_out(const char *s, char *buf, size_t cap, size_t *needed)
     return PT_OK;
 }
 
+/* false when out of memory (the node is then left a number) */
+static bool numbers_to_exact_raw(cJSON *node)
+{
+    for (; node; node = node->next) {
+        if (cJSON_IsNumber(node)) {
+            char text[32];
+            if (!isfinite(node->valuedouble)) strcpy(text, "null"); /* what cJSON prints */
+            else pt_fmt_double(text, node->valuedouble);
+            size_t n = strlen(text) + 1;
+            char *raw = cJSON_malloc(n);
+            if (!raw) return false;
+            memcpy(raw, text, n);
+            node->type = cJSON_Raw;
+            node->valuestring = raw;
+        } else if (node->child && !numbers_to_exact_raw(node->child)) {
+            return false;
+        }
+    }
+    return true;
+}
+
+static char *print_exact_in_place(cJSON *root, bool pretty)
+{
+    if (!root || !numbers_to_exact_raw(root)) return NULL;
+    return pretty ? cJSON_Print(root) : cJSON_PrintUnformatted(root);
+}
+
+char *pt_json_print(const cJSON *root, bool pretty)
+{
+    cJSON *copy = root ? cJSON_Duplicate(root, true) : NULL;
+    char *text = print_exact_in_place(copy, pretty);
+    cJSON_Delete(copy);
+    return text;
+}
+
 pt_status pt_json_emit(cJSON *root, bool ok, char *buf, size_t cap, size_t *needed)
 {
     if (needed) *needed = 0;
@@ -785,7 +820,7 @@ pt_status pt_json_emit(cJSON *root, bool ok, char *buf, size_t cap, size_t *need
         cJSON_Delete(root);
         return pt_error(PT_E_NOMEM, "out of memory while writing JSON");
     }
-    char *text = cJSON_Print(root);
+    char *text = print_exact_in_place(root, true);
     cJSON_Delete(root);
     if (!text) return pt_error(PT_E_NOMEM, "out of memory while writing JSON");
     pt_status s = pt_copy_out(text, buf, cap, needed);

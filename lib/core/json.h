@@ -129,6 +129,11 @@ bool pt_jw_arr(cJSON *obj, const char *key, const double *v, size_t n);
 bool pt_jw_matrix(cJSON *obj, const char *key, const double *z, size_t rows, size_t cols);
 /* A number node (for arrays built by hand). */
 cJSON *pt_jw_number_node(double x);
+/* cJSON_Print/_PrintUnformatted with every number written as the shortest
+ * text that reads back exactly (cJSON 1.7's own printer keeps 15 digits when
+ * they are within an epsilon, so a value could come back 1 ulp off); root
+ * is not changed. NULL when out of memory; cJSON_free the text. */
+char *pt_json_print(const cJSON *root, bool pretty);
 /* Print root (pretty, 2-space indent via cJSON) into buf; frees root.
  * `ok` false (an earlier allocation failed) gives PT_E_NOMEM. */
 pt_status pt_json_emit(cJSON *root, bool ok, char *buf, size_t cap, size_t *needed);

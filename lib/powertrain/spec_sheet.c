@@ -441,7 +441,7 @@ pt_status pt_spec_describe(char *line, size_t cap, const cJSON *doc)
     spec *s;
     pt_status st = pt_component_from_item((void **)&s, &spec_kind, doc, "");
     if (st != PT_OK) return st;
-    char *text = cJSON_PrintUnformatted(s->doc);
+    char *text = pt_json_print(s->doc, false);
     const cJSON *v = cJSON_GetObjectItemCaseSensitive(s->doc, "vehicle"), *e = cJSON_GetObjectItemCaseSensitive(s->doc, "engine"),
                 *g = cJSON_GetObjectItemCaseSensitive(cJSON_GetObjectItemCaseSensitive(s->doc, "gearbox"), "ratios");
     pt_powertrain *p = NULL;
@@ -479,7 +479,7 @@ static pt_status spec_text(char **out, const char *fn, const char *json, size_t 
     spec *s;
     pt_status st = pt_component_from_json((void **)&s, &spec_kind, json, len);
     if (st != PT_OK) return st;
-    *out = pretty ? cJSON_Print(s->doc) : cJSON_PrintUnformatted(s->doc);
+    *out = pt_json_print(s->doc, pretty);
     spec_destroy(s);
     return *out ? PT_OK : pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
 }

@@ -268,12 +268,9 @@ static void two_instances(void)
     if (!p1 || !p2 || !load(&f1, p1, "two_a") || !load(&f2, p2, "two_b")) return;
     CHECK(strcmp(f1.xml_token, f2.xml_token) != 0);
     Inst a = start(&f1), b = start(&f2);
-    /* the built-in's reference is the FMU's own vehicle, resources/vehicle.json: the built-in
-     * object and its JSON text differ in the last bit of the battery's figures (found here) */
-    pt_powertrain *p2_json = NULL;
-    snprintf(path, sizeof path, "%s/resources/vehicle.json", f2.dir);
-    CHECK_OK(pt_powertrain_new_from_file(&p2_json, path));
-    pt_sim *ra = fi_reference(p1, 0.01), *rb = fi_reference(p2_json, 0.01);
+    /* the reference is the built-in object itself: its JSON text (resources/vehicle.json) reads
+     * back to the same bits (numbers are written as the shortest exact text, lib/core/json.c) */
+    pt_sim *ra = fi_reference(p1, 0.01), *rb = fi_reference(p2, 0.01);
     const pt_sim_input pedal_ids[2] = {PT_SIM_IN_ACCEL_PEDAL, PT_SIM_IN_GEAR};
     const pt_sim_input dyno_ids[3] = {PT_SIM_IN_WHEEL_SPEED, PT_SIM_IN_GEAR, PT_SIM_IN_ACCEL_PEDAL};
     const uint32_t va[2] = {f1.r.in[PT_SIM_IN_ACCEL_PEDAL], f1.r.in[PT_SIM_IN_GEAR]};
@@ -300,7 +297,6 @@ static void two_instances(void)
     unload(&f2);
     pt_powertrain_free(p1);
     pt_powertrain_free(p2);
-    pt_powertrain_free(p2_json);
 }
 
 #define REFUSED(call, text)                                                                            \

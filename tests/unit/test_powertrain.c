@@ -5,6 +5,8 @@
 #include <stdlib.h>
 
 #include "pt_test.h"
+#include <stdbool.h>
+#include <powertrain/builtin.h>
 
 static const char *data_dir;
 
@@ -303,6 +305,81 @@ static void test_documents(void)
     }
 }
 
+/* Every built-in powertrain and the document it writes are the same model, to
+ * the bit: each component writes the same JSON again after the round trip and
+ * the operating points agree bit for bit. (The writer once printed numbers
+ * through cJSON's 15-digit shortcut, which keeps 15 digits whenever they are
+ * within an epsilon: a battery capacity scaled by 1.75 came back 1 ulp off.) */
+static char *component_text(const void *obj, pt_status (*fn)(char *, size_t, size_t *, const void *))
+{
+    size_t n = 0;
+    if (!obj) return NULL;
+    fn(NULL, 0, &n, obj);
+    char *t = malloc(n);
+    if (t && fn(t, n, &n, obj) != PT_OK) t[0] = 0;
+    return t;
+}
+
+static bool same_text(char *a, char *b)
+{
+    bool same = (!a && !b) || (a && b && strcmp(a, b) == 0);
+    free(a);
+    free(b);
+    return same;
+}
+
+typedef pt_status (*to_json_fn)(char *, size_t, size_t *, const void *);
+
+static void test_builtin_round_trip(void)
+{
+    int checked = 0;
+    for (size_t i = 0; i < pt_builtin_count(); ++i) {
+        const char *kind = NULL, *name = NULL;
+        CHECK_OK(pt_builtin_info(&kind, &name, NULL, i));
+        if (strcmp(kind, "powertrain") != 0) continue;
+        pt_powertrain *a = NULL, *b = NULL;
+        CHECK_OK(pt_powertrain_new_builtin(&a, name));
+        size_t n = 0;
+        pt_powertrain_to_json(NULL, 0, &n, a);
+        char *t = malloc(n);
+        CHECK_OK(pt_powertrain_to_json(t, n, &n, a));
+        CHECK_OK(pt_powertrain_new_from_json(&b, t, strlen(t)));
+        free(t);
+        if (!a || !b) continue;
+        const pt_vehicle *va, *vb;
+        const pt_engine *ea, *eb;
+        const pt_motor *ma, *mb;
+        const pt_battery *ba, *bb;
+        const pt_gearbox *ga, *gb;
+        CHECK_OK(pt_powertrain_components(&va, &ea, &ma, &ba, &ga, a));
+        CHECK_OK(pt_powertrain_components(&vb, &eb, &mb, &bb, &gb, b));
+        bool same = same_text(component_text(va, (to_json_fn)pt_vehicle_to_json), component_text(vb, (to_json_fn)pt_vehicle_to_json)) &&
+                    same_text(component_text(ea, (to_json_fn)pt_engine_to_json), component_text(eb, (to_json_fn)pt_engine_to_json)) &&
+                    same_text(component_text(ma, (to_json_fn)pt_motor_to_json), component_text(mb, (to_json_fn)pt_motor_to_json)) &&
+                    same_text(component_text(ba, (to_json_fn)pt_battery_to_json), component_text(bb, (to_json_fn)pt_battery_to_json)) &&
+                    same_text(component_text(ga, (to_json_fn)pt_gearbox_to_json), component_text(gb, (to_json_fn)pt_gearbox_to_json));
+        if (!same) printf("built-in %s: a component's JSON differs after the round trip\n", name);
+        CHECK(same);
+        for (double soc = 0.05; soc < 1.0; soc += 0.1) {
+            double x, y;
+            if (ba) {
+                double r1, c1, r2, c2;
+                CHECK_OK(pt_battery_open_circuit(&x, &r1, &c1, ba, soc));
+                CHECK_OK(pt_battery_open_circuit(&y, &r2, &c2, bb, soc));
+                CHECK(x == y && r1 == r2 && c1 == c2);
+                CHECK_OK(pt_battery_param(&x, ba, PT_BATTERY_CAPACITY_AH));
+                CHECK_OK(pt_battery_param(&y, bb, PT_BATTERY_CAPACITY_AH));
+                CHECK(x == y);
+            }
+        }
+        ++checked;
+        pt_powertrain_free(a);
+        pt_powertrain_free(b);
+    }
+    printf("built-in powertrains round-tripped bit for bit: %d\n", checked);
+    CHECK(checked >= 5);
+}
+
 /* No NaN or Inf in any channel, for any architecture, over a wide grid of
  * speeds, accelerations, grades, gears and controls, feasible or not. */
 static void test_all_channels_finite(void)
@@ -364,5 +441,6 @@ int main(int argc, char **argv)
     test_documents();
     test_planetary();
     test_all_channels_finite();
+    test_builtin_round_trip();
     return pt_test_done("test_powertrain");
 }
