@@ -3,7 +3,7 @@
  * report are in perf_match.c.
  *
  * Road load on a level road: F_road(v) = F_f + F_w (paper 000, with the
- * vehicle's own rolling and aerodynamic forms, lib/components/vehicle.h).
+ * vehicle's own rolling and aerodynamic forms, lib/components/vehicle_query.h).
  * Tractive force: pt_powertrain_max_force() (F_t = T i eta / r, paper 000,
  * with the torque coupling T3 = S1 T1 + S2 T2 in the hybrid mode). */
 #include "analysis/perf_internal.h"
@@ -11,7 +11,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "components/vehicle.h"
+#include "components/vehicle_query.h"
 #include "core/error.h"
 
 #define SCAN_TOP 400    /* scan points per gear for the top speed */
@@ -53,6 +53,8 @@ pt_status pt_perf_ctx_init(pt_perf_ctx *c, const pt_powertrain *p, pt_drive_mode
     memset(c, 0, sizeof *c);
     c->p = p;
     c->v = p->vehicle;
+    c->weight = pt_vehicle_weight_n(c->v);
+    c->roll_const = pt_vehicle_rolling_const_n(c->v);
     c->mode = mode;
     c->ng = pt_powertrain_gears(p);
     c->adhesion = !(flags & PT_PERF_IGNORE_ADHESION);
@@ -66,7 +68,7 @@ pt_status pt_perf_ctx_init(pt_perf_ctx *c, const pt_powertrain *p, pt_drive_mode
     return PT_OK;
 }
 
-double pt_perf_road(const pt_perf_ctx *c, double v) { return pt_vehicle_force_(c->v, v, 0.0, 0.0); }
+double pt_perf_road(const pt_perf_ctx *c, double v) { return pt_vehicle_level_road_n(c->v, v); }
 
 double pt_perf_force(const pt_perf_ctx *c, int g, double v)
 {
@@ -180,7 +182,7 @@ pt_status pt_perf_top_speed(double *out_speed_m_s, int32_t *out_gear, int32_t *o
  * F - F_w - F_f(cos a) - W sin a. */
 static double grade_residual(const pt_perf_ctx *c, double v, double f_drive, double a)
 {
-    return f_drive - pt_vehicle_aero_(c->v, v) - pt_vehicle_roll_(c->v, v, cos(a)) - c->v->weight * sin(a);
+    return f_drive - pt_vehicle_aero_n(c->v, v) - pt_vehicle_rolling_n(c->v, v, cos(a)) - c->weight * sin(a);
 }
 
 /* Steepest steady grade at v with tractive force ft: exact angle from
@@ -188,10 +190,10 @@ static double grade_residual(const pt_perf_ctx *c, double v, double f_drive, dou
 double pt_perf_grade_force(const pt_perf_ctx *c, double v, double ft, int32_t *limit)
 {
     const pt_vehicle *veh = c->v;
-    double W = veh->weight;
+    double W = c->weight, rc = c->roll_const, aero = pt_vehicle_aero_n(veh, v);
     /* f(v) multiplies cos a; roll_const (tracked, terrain 0) does not */
-    double f = (pt_vehicle_roll_(veh, v, 1.0) - veh->roll_const) / W;
-    double D = (ft - pt_vehicle_aero_(veh, v) - veh->roll_const) / W;
+    double f = (pt_vehicle_rolling_n(veh, v, 1.0) - rc) / W;
+    double D = (ft - aero - rc) / W;
     double h = sqrt(1.0 + f * f), a_force;
     bool any = D >= h;
     if (any) a_force = 0.5 * PT_PI;
@@ -212,7 +214,7 @@ double pt_perf_grade_force(const pt_perf_ctx *c, double v, double ft, int32_t *l
         *limit = PT_PERF_LIMIT_POWER;
         return a_force;
     }
-    double cc = K / W - f, E = (pt_vehicle_aero_(veh, v) + veh->roll_const) / W, hc = sqrt(1.0 + cc * cc);
+    double cc = K / W - f, E = (aero + rc) / W, hc = sqrt(1.0 + cc * cc);
     double a_adh = E >= hc ? -0.5 * PT_PI : atan(cc) - asin(E <= -hc ? -1.0 : E / hc);
     if (a_adh > a_force) a_adh = a_force; /* rounding at the switch point */
     if (a_adh < -0.5 * PT_PI) a_adh = -0.5 * PT_PI;
@@ -542,7 +544,7 @@ pt_status pt_perf_curve(double *out_speed, double *out_value, size_t cap, size_t
     if (!out_speed || !out_value) return pt_error(PT_E_INVALID_ARG, "%s: output array is NULL", fn);
     int g = gear - 1;
     double vend = g >= 0 && isfinite(c.vlim[g]) ? c.vlim[g] : pt_perf_vmax_all(&c);
-    double W = c.v->weight;
+    double W = c.weight;
     for (int32_t k = 0; k < points; ++k) {
         double v = vend * k / (points - 1), y = 0.0;
         if (k == points - 1) v = vend * (1.0 - 1e-12); /* the speed limit itself is excluded */
@@ -554,7 +556,7 @@ pt_status pt_perf_curve(double *out_speed, double *out_value, size_t cap, size_t
             if (g >= 0) y = pt_perf_force(&c, g, v);
             else
                 for (int q = 0; q < c.ng; ++q) y = fmax(y, pt_perf_force(&c, q, v));
-            if (kind == PT_PERF_CURVE_DYNAMIC_FACTOR) y = (y - pt_vehicle_aero_(c.v, v)) / W; /* paper 000 */
+            if (kind == PT_PERF_CURVE_DYNAMIC_FACTOR) y = (y - pt_vehicle_aero_n(c.v, v)) / W; /* paper 000 */
             break;
         case PT_PERF_CURVE_ROAD_LOAD: y = pt_perf_road(&c, v); break;
         case PT_PERF_CURVE_ACCELERATION:

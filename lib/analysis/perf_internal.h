@@ -22,6 +22,7 @@ typedef struct pt_perf_ctx {
     double vlim[PT_GEARBOX_MAX_GEARS];       /* speed limit of each gear, m/s (inf: none) */
     int32_t vlim_limit[PT_GEARBOX_MAX_GEARS];/* which source binds it (pt_perf_limit) */
     double meq[PT_GEARBOX_MAX_GEARS];        /* equivalent mass per gear, kg */
+    double weight, roll_const;               /* the vehicle's m g and cos-free rolling term, N */
 } pt_perf_ctx;
 
 /* Checks the powertrain and mode (messages start with fn). */

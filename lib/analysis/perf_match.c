@@ -9,7 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "components/vehicle.h"
+#include "components/vehicle_query.h"
 #include "core/error.h"
 #include "core/json.h"
 
@@ -58,18 +58,18 @@ static pt_status match(double *m, const pt_powertrain *p, const pt_perf_targets 
     const pt_vehicle *v = p->vehicle;
     const pt_gearbox *gb = p->gearbox;
     int top = pt_powertrain_gears(p) - 1;
-    double W = v->weight, r = p->radius, i0 = pt_gearbox_final_drive_(gb), i1 = pt_gearbox_gear_ratio_(gb, 0);
+    double W = pt_vehicle_weight_n(v), r = p->radius, i0 = pt_gearbox_final_drive_(gb), i1 = pt_gearbox_gear_ratio_(gb, 0);
     double i2 = pt_gearbox_gear_ratio_(gb, top);
     double eta1 = pt_gearbox_eta_forward_(gb, 0) * q.eta_c, eta2 = pt_gearbox_eta_forward_(gb, top) * q.eta_c;
     double um = t->top_speed_kmh * KMH, up = t->grade_speed_kmh * KMH, alpha = atan(t->max_grade_pct / 100.0);
     double ua = t->accel_to_kmh * KMH, dudt = (t->accel_to_kmh - t->accel_from_kmh) * KMH / t->accel_s;
     /* level-road resistance at u (paper 000: m g f + C_D A u^2 / 21.15) */
-    double road_um = pt_vehicle_force_(v, um, 0.0, 0.0), road_ua = pt_vehicle_force_(v, ua, 0.0, 0.0);
+    double road_um = pt_vehicle_level_road_n(v, um), road_ua = pt_vehicle_level_road_n(v, ua);
     /* grade resistance m g f cos a + m g sin a (+ drag at u_p for P2) */
-    double climb = pt_vehicle_roll_(v, up, cos(alpha)) + W * sin(alpha);
+    double climb = pt_vehicle_rolling_n(v, up, cos(alpha)) + W * sin(alpha);
     for (int k = 0; k < PT_MATCH_COUNT; ++k) m[k] = 0.0;
     m[PT_MATCH_P1_W] = um * road_um / eta2;                                  /* P1, paper 000 */
-    m[PT_MATCH_P2_W] = up * (climb + pt_vehicle_aero_(v, up)) / eta1;        /* P2 */
+    m[PT_MATCH_P2_W] = up * (climb + pt_vehicle_aero_n(v, up)) / eta1;        /* P2 */
     m[PT_MATCH_P3_W] = ua * (road_ua + c.meq[0] * dudt) / eta1;              /* P3, mean du/dt */
     m[PT_MATCH_RATED_POWER_W] = q.rated;
     m[PT_MATCH_PEAK_POWER_W] = q.peak;
@@ -83,7 +83,7 @@ static pt_status match(double *m, const pt_powertrain *p, const pt_perf_targets 
     m[PT_MATCH_MAX_TORQUE_NM] = q.tmax;
     /* i1 between the grade need and the adhesion limit phi m g b/L (paper 000
      * prints the two bounds the other way round) */
-    m[PT_MATCH_I1_MIN] = r * (climb + pt_vehicle_aero_(v, up)) / (eta1 * q.tmax * i0 * q.s);
+    m[PT_MATCH_I1_MIN] = r * (climb + pt_vehicle_aero_n(v, up)) / (eta1 * q.tmax * i0 * q.s);
     m[PT_MATCH_I1_MAX] = r * pt_vehicle_max_force_(v, 0.0, 0.0) / (eta1 * q.tmax * i0 * q.s);
     m[PT_MATCH_I1] = i1;
     /* i2 between the road load at u_max with the torque at the maximum

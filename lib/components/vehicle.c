@@ -634,3 +634,13 @@ double pt_vehicle_accel_(const pt_vehicle *v, double force, double speed, double
 {
     return (force - pt_vehicle_force_(v, speed, 0.0, grade)) / v->m_eq;
 }
+
+double pt_vehicle_weight_n(const pt_vehicle *v) { return v->weight; }
+double pt_vehicle_rolling_n(const pt_vehicle *v, double speed, double cos_a) { return pt_vehicle_roll_(v, speed, cos_a); }
+double pt_vehicle_rolling_const_n(const pt_vehicle *v) { return v->roll_const; }
+double pt_vehicle_aero_n(const pt_vehicle *v, double speed) { return pt_vehicle_aero_(v, speed); }
+double pt_vehicle_road_force_n(const pt_vehicle *v, double speed, double accel, double grade)
+{
+    return pt_vehicle_force_(v, speed, accel, grade);
+}
+double pt_vehicle_level_road_n(const pt_vehicle *v, double speed) { return pt_vehicle_force_(v, speed, 0.0, 0.0); }

@@ -97,8 +97,6 @@ pt_status pt_vehicle_build_item(pt_vehicle **out, const cJSON *item, const char 
 /* describe function for pt_check_json ("vehicle") */
 pt_status pt_vehicle_describe(char *line, size_t cap, const cJSON *doc);
 
-/* Adhesion-limited tractive force (>= 0). */
-double pt_vehicle_max_force_(const pt_vehicle *v, double speed, double grade);
 
 /* Track forces (tracked only, inputs validated except the feasibility):
  * returns PT_OK or PT_E_INFEASIBLE (with no message set: the caller writes
