@@ -24,6 +24,13 @@
  * its force shortfall and the speed the full-load force would reach are
  * recorded, and the simulation goes on along the trace.
  *
+ * The engine is fully warm by default (hot, at its thermostat temperature);
+ * with PT_BWP_ENGINE_THERMAL (pt_backward_set_param) a run starts cold and
+ * the engine's lumped temperature warms with the fuel's heat, its friction
+ * and fuel raised while cold (docs/models.md "Engine thermal state";
+ * parameters: the control's "engine_thermal"). pt_backward_ftp75() runs
+ * EPA's FTP-75 with its cold start and weighting.
+ *
  * Use: pt_backward_new(), then pt_backward_run() (or pt_backward_range())
  * for each cycle, then read channels and figures. A
  * pt_backward keeps the results of its last run; it is used by one thread at
