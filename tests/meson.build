@@ -34,6 +34,7 @@ pt_unit_tests = {
   'warnings': ['unit/test_warnings.c'],
   'open': ['unit/test_open.c'],
   'params': ['unit/test_params.c'],
+  'engine_thermal': ['unit/test_engine_thermal.c'],
 }
 foreach name, srcs : pt_unit_tests
   exe = executable('test_' + name, srcs,

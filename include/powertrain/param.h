@@ -77,14 +77,17 @@ typedef enum pt_param_flag {
     X(PT_FAMILY_CYCLE_FIGURE, 17, "cycle_figure", "pt_cycle_figure_id: key figures of a cycle", "")           \
     X(PT_FAMILY_CYCLE_COLUMN, 18, "cycle_column", "pt_cycle_column_id: columns of a cycle", "")               \
     X(PT_FAMILY_OP_MODE, 19, "op_mode", "pt_op_mode: operating modes", "")                                    \
-    X(PT_FAMILY_OP_REASON, 20, "op_reason", "pt_op_reason: why an operating point is infeasible", "")
+    X(PT_FAMILY_OP_REASON, 20, "op_reason", "pt_op_reason: why an operating point is infeasible", "")         \
+    X(PT_FAMILY_BACKWARD_PARAM, 21, "backward_param", "pt_backward_param: parameters of the runs",            \
+      "pt_backward_set_param")                                                                                \
+    X(PT_FAMILY_BACKWARD_FTP, 22, "backward_ftp", "pt_backward_ftp_id: FTP-75 figures", "")
 
 /** A parameter or id family. @since 0.1 */
 typedef enum pt_param_family {
 #define PT_PARAM_FAMILY_ENUM_(name, value, key, what, setter) name = value,
     PT_PARAM_FAMILY_LIST(PT_PARAM_FAMILY_ENUM_)
 #undef PT_PARAM_FAMILY_ENUM_
-    PT_FAMILY_COUNT = 21
+    PT_FAMILY_COUNT = 23
 } pt_param_family;
 
 /**

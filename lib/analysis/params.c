@@ -44,6 +44,8 @@ static const pt_param_info cycle_figure[] = {PT_CYCLE_FIGURE_LIST(ID_ENTRY_)};
 static const pt_param_info cycle_column[] = {PT_CYCLE_COLUMN_LIST(ID_ENTRY_)};
 static const pt_param_info op_mode[] = {PT_OP_MODE_LIST(ID_ENTRY_)};
 static const pt_param_info op_reason[] = {PT_OP_REASON_LIST(ID_ENTRY_)};
+static const pt_param_info backward_param[] = {PT_BACKWARD_PARAM_LIST(PARAM_ENTRY_)};
+static const pt_param_info backward_ftp[] = {PT_BACKWARD_FTP_LIST(ID_ENTRY_)};
 
 #define N_(a) (sizeof a / sizeof *a)
 /* by family value; the message prefix and whether messages use the key */
@@ -69,6 +71,8 @@ static const pt_param_table tables[PT_FAMILY_COUNT] = {
     [PT_FAMILY_CYCLE_COLUMN] = {cycle_column, N_(cycle_column), "cycle_column", "", true},
     [PT_FAMILY_OP_MODE] = {op_mode, N_(op_mode), "op_mode", "", true},
     [PT_FAMILY_OP_REASON] = {op_reason, N_(op_reason), "op_reason", "", true},
+    [PT_FAMILY_BACKWARD_PARAM] = {backward_param, N_(backward_param), "backward_param", "pt_backward_set_param: ", true},
+    [PT_FAMILY_BACKWARD_FTP] = {backward_ftp, N_(backward_ftp), "backward_ftp", "", true},
 };
 
 const pt_param_table *pt_param_table_of(pt_param_family family)

@@ -61,6 +61,8 @@ static void tables_match_headers(void)
     FAMILY_(PT_FAMILY_CYCLE_COLUMN, PT_CYCLE_COLUMN_LIST, ID_I_);
     FAMILY_(PT_FAMILY_OP_MODE, PT_OP_MODE_LIST, ID_I_);
     FAMILY_(PT_FAMILY_OP_REASON, PT_OP_REASON_LIST, ID_I_);
+    FAMILY_(PT_FAMILY_BACKWARD_PARAM, PT_BACKWARD_PARAM_LIST, ID_P_);
+    FAMILY_(PT_FAMILY_BACKWARD_FTP, PT_BACKWARD_FTP_LIST, ID_I_);
     CHECK(families == PT_FAMILY_COUNT);
     /* the counts the headers state agree with the lists */
     CHECK(pt_param_count(PT_FAMILY_SIM_PARAM) == PT_SIM_P_COUNT);
@@ -168,6 +170,8 @@ static pt_status sim_set(void *o, int32_t id, double v) { return pt_sim_set_para
 static pt_status sim_get(double *out, void *o, int32_t id) { return pt_sim_get_param(out, o, (pt_sim_param)id); }
 static pt_status in_set(void *o, int32_t id, double v) { return pt_sim_set_input(o, (pt_sim_input)id, v); }
 static pt_status in_get(double *out, void *o, int32_t id) { return pt_sim_get_input(out, o, (pt_sim_input)id); }
+static pt_status bw_set(void *o, int32_t id, double v) { return pt_backward_set_param(o, (pt_backward_param)id, v); }
+static pt_status bw_get(double *out, void *o, int32_t id) { return pt_backward_get_param(out, o, (pt_backward_param)id); }
 
 static int refused_naming(pt_status s, const char *label)
 {
@@ -277,6 +281,11 @@ static void setters_enforce_tables(void)
     int n_sz = bounds_enforced(PT_FAMILY_SIZING_PARAM, s, sz_set, sz_get, 0);
     pt_sizing_free(s);
 
+    pt_backward *bw = NULL;
+    CHECK_OK(pt_backward_new(&bw, p2));
+    int n_bw = bounds_enforced(PT_FAMILY_BACKWARD_PARAM, bw, bw_set, bw_get, 1);
+    pt_backward_free(bw);
+
     pt_sim *sim = NULL;
     CHECK_OK(pt_sim_new(&sim, p2));
     CHECK_OK(pt_sim_setup(sim));
@@ -289,8 +298,8 @@ static void setters_enforce_tables(void)
     CHECK_OK(pt_sim_set_input(sim, PT_SIM_IN_MODE, 2));
     pt_sim_free(sim);
 
-    printf("bounds enforced through the setters: dp %d, dpmodel %d, sizing %d, sim %d, sim inputs %d entries\n", n_dp,
-           n_dpm, n_sz, n_sim, n_in);
+    printf("bounds enforced through the setters: dp %d, dpmodel %d, sizing %d, backward %d, sim %d, sim inputs %d "
+           "entries\n", n_dp, n_dpm, n_sz, n_bw, n_sim, n_in);
     CHECK(n_dp == (int)pt_param_count(PT_FAMILY_DP_PARAM) && n_in == PT_SIM_IN_COUNT);
     pt_cycle_free(c);
     pt_powertrain_free(p2);
