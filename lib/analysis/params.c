@@ -49,7 +49,7 @@ static const pt_param_info backward_ftp[] = {PT_BACKWARD_FTP_LIST(ID_ENTRY_)};
 
 #define N_(a) (sizeof a / sizeof *a)
 /* by family value; the message prefix and whether messages use the key */
-static const pt_param_table tables[PT_FAMILY_COUNT] = {
+const pt_param_table pt_param_tables[PT_FAMILY_COUNT] = {
     [PT_FAMILY_DP_PARAM] = {dp_param, N_(dp_param), "dp_param", "", false},
     [PT_FAMILY_DPMODEL_PARAM] = {dpmodel_param, N_(dpmodel_param), "dpmodel_param", "", false},
     [PT_FAMILY_DPMODEL_FIGURE] = {dpmodel_figure, N_(dpmodel_figure), "dpmodel_figure", "", false},
@@ -74,11 +74,6 @@ static const pt_param_table tables[PT_FAMILY_COUNT] = {
     [PT_FAMILY_BACKWARD_PARAM] = {backward_param, N_(backward_param), "backward_param", "pt_backward_set_param: ", true},
     [PT_FAMILY_BACKWARD_FTP] = {backward_ftp, N_(backward_ftp), "backward_ftp", "", true},
 };
-
-const pt_param_table *pt_param_table_of(pt_param_family family)
-{
-    return (unsigned)family < PT_FAMILY_COUNT ? &tables[family] : NULL;
-}
 
 const char *pt_param_key(pt_param_family family, int32_t id)
 {

@@ -7,7 +7,7 @@
 
 #include "core/error.h"
 
-const pt_param_info *pt_param_find(const pt_param_table *t, int32_t id)
+const pt_param_info *pt_param_find_slow(const pt_param_table *t, int32_t id)
 {
     for (size_t i = 0; i < t->n; ++i)
         if (t->entries[i].id == id) return &t->entries[i];
@@ -47,7 +47,7 @@ pt_status pt_param_check(const pt_param_table *t, const pt_param_info *pi, doubl
                     r, (pi->flags & PT_PARAM_NAN_OK) ? " or NaN (default)" : "", pt_fmt_double(v, value));
 }
 
-pt_status pt_param_validate(const pt_param_table *t, int32_t id, double value, const char *fn)
+pt_status pt_param_validate_slow(const pt_param_table *t, int32_t id, double value, const char *fn)
 {
     const pt_param_info *pi = pt_param_find(t, id);
     if (!pi || !(pi->flags & PT_PARAM_SETTABLE)) return pt_error(PT_E_INVALID_ARG, "%s: unknown parameter %d", fn, (int)id);

@@ -4,6 +4,7 @@
 #ifndef PT_CORE_PARAM_H
 #define PT_CORE_PARAM_H
 
+#include <math.h>
 #include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
@@ -30,8 +31,23 @@ typedef struct pt_param_table {
     bool by_name;       /* messages name the key ("dt_s"), else the symbol */
 } pt_param_table;
 
-/* The entry of `id` in table t, or NULL. */
-const pt_param_info *pt_param_find(const pt_param_table *t, int32_t id);
+/* The entry of `id` in table t, or NULL: the slot of a list numbered from
+ * 0 or 1 first (every setter call goes through here, some once per step). */
+const pt_param_info *pt_param_find_slow(const pt_param_table *t, int32_t id);
+static inline const pt_param_info *pt_param_find(const pt_param_table *t, int32_t id)
+{
+    if (id >= 0 && (size_t)id < t->n && t->entries[id].id == id) return &t->entries[id];
+    if (id >= 1 && (size_t)id - 1 < t->n && t->entries[id - 1].id == id) return &t->entries[id - 1];
+    return pt_param_find_slow(t, id);
+}
+
+/* A finite value inside closed bounds without the integer rule: accepted
+ * at once; anything else goes through pt_param_check. */
+static inline bool pt_param_plainly_ok(const pt_param_info *pi, double value)
+{
+    return isfinite(value) && value >= pi->lo && value <= pi->hi &&
+           !(pi->flags & (PT_PARAM_INTEGER | PT_PARAM_LO_OPEN));
+}
 
 /* PT_OK if value is allowed for pi (of table t); else PT_E_RANGE, e.g.
  * "PT_DP_THREADS: expected an integer in [1, 64], got 0". */
@@ -39,7 +55,13 @@ pt_status pt_param_check(const pt_param_table *t, const pt_param_info *pi, doubl
 
 /* pt_param_find + pt_param_check: PT_E_INVALID_ARG "<fn>: unknown parameter
  * <id>" for an id not in t (or not settable). */
-pt_status pt_param_validate(const pt_param_table *t, int32_t id, double value, const char *fn);
+pt_status pt_param_validate_slow(const pt_param_table *t, int32_t id, double value, const char *fn);
+static inline pt_status pt_param_validate(const pt_param_table *t, int32_t id, double value, const char *fn)
+{
+    const pt_param_info *pi = pt_param_find(t, id);
+    if (pi && (pi->flags & PT_PARAM_SETTABLE) && pt_param_plainly_ok(pi, value)) return PT_OK;
+    return pt_param_validate_slow(t, id, value, fn);
+}
 
 /* The entry named `name` (key or symbol), or NULL. */
 const pt_param_info *pt_param_find_name(const pt_param_table *t, const char *name);
