@@ -33,7 +33,7 @@ PT_BEGIN_DECLS
 /** An unbounded side of a parameter's range, in the lists. @since 0.1 */
 #define PT_PARAM_INF HUGE_VAL
 /** A default the object derives (from the powertrain, the grid, ...); the setter takes NaN for it. @since 0.1 */
-#define PT_PARAM_AUTO NAN
+#define PT_PARAM_AUTO ((double)NAN)
 
 /**
  * Flags of a parameter entry (ids of figures and channels have none).

@@ -21,7 +21,7 @@
 
 #define PARAM_ENTRY_(e, v, name, unit, lo, hi, flags, def, doc) \
     {e, #e, name, unit, lo, hi, (flags) | PT_PARAM_SETTABLE, def, doc},
-#define ID_ENTRY_(e, v, name, unit, doc) {e, #e, name, unit, NAN, NAN, 0, NAN, doc},
+#define ID_ENTRY_(e, v, name, unit, doc) {e, #e, name, unit, (double)NAN, (double)NAN, 0, (double)NAN, doc},
 
 static const pt_param_info dp_param[] = {PT_DP_PARAM_LIST(PARAM_ENTRY_)};
 static const pt_param_info dpmodel_param[] = {PT_DPMODEL_PARAM_LIST(PARAM_ENTRY_)};
