@@ -66,37 +66,38 @@ typedef enum pt_backward_flag {
  * X(ENUM, value, "name", "unit", "doc"), see powertrain/param.h.
  * @since 0.1
  */
-#define PT_BACKWARD_CHANNEL_LIST(X)                                                                                     \
-    X(PT_BW_CH_TIME, 0, "time_s", "s", "s, start of the step")                                                          \
-    X(PT_BW_CH_SPEED, 1, "speed_m_s", "m/s", "m/s, mean speed of the step (the trace)")                                 \
-    X(PT_BW_CH_ACCEL, 2, "accel_m_s2", "m/s2", "m/s^2")                                                                 \
-    X(PT_BW_CH_DEMAND_FORCE, 3, "demand_force_n", "N", "N, tractive force demand at the wheels")                        \
-    X(PT_BW_CH_DEMAND_POWER, 4, "demand_power_w", "W", "W, demand force x speed")                                       \
-    X(PT_BW_CH_GEAR, 5, "gear", "", "1-based gear")                                                                     \
-    X(PT_BW_CH_CONTROL, 6, "control", "", "the control value u of the operating point")                                 \
-    X(PT_BW_CH_ENGINE_SPEED, 7, "engine_speed_rad_s", "rad/s", "rad/s")                                                 \
-    X(PT_BW_CH_ENGINE_TORQUE, 8, "engine_torque_nm", "N.m", "N m")                                                      \
-    X(PT_BW_CH_FUEL_RATE, 9, "fuel_rate_g_s", "g/s", "g/s (engine starts not included)")                                \
-    X(PT_BW_CH_ENGINE_ON, 10, "engine_on", "", "0 or 1")                                                                \
-    X(PT_BW_CH_MOTOR_SPEED, 11, "motor_speed_rad_s", "rad/s", "rad/s")                                                  \
-    X(PT_BW_CH_MOTOR_TORQUE, 12, "motor_torque_nm", "N.m", "N m")                                                       \
-    X(PT_BW_CH_MOTOR_EFFICIENCY, 13, "motor_efficiency", "",                                                            \
-      "mechanical/electrical (motoring) or electrical/mechanical (generating); 0 idle")                                 \
-    X(PT_BW_CH_MOTOR_POWER, 14, "motor_power_w", "W", "W electrical, + consumed")                                       \
-    X(PT_BW_CH_GENERATOR_POWER, 15, "generator_power_w", "W", "W electrical, - delivered (series)")                     \
-    X(PT_BW_CH_BATTERY_CURRENT, 16, "battery_current_a", "A", "A, + discharge")                                         \
-    X(PT_BW_CH_BATTERY_POWER, 17, "battery_power_w", "W", "W at the terminals, + discharge")                            \
-    X(PT_BW_CH_SOC, 18, "soc", "", "SOC at the start of the step")                                                      \
-    X(PT_BW_CH_MODE, 19, "mode", "", "a ::pt_op_mode (paper 002's five and standstill, braking)")                       \
-    X(PT_BW_CH_BRAKE_FORCE, 20, "brake_force_n", "N", "N, friction braking at the wheels (>= 0)")                       \
-    X(PT_BW_CH_CLUTCH_LOSS, 21, "clutch_loss_w", "W", "W, slipping clutch")                                             \
-    X(PT_BW_CH_SHORTFALL_FORCE, 22, "shortfall_force_n", "N",                                                           \
-      "N, demand minus full-load force on a missed step (0 when met)")                                                  \
-    X(PT_BW_CH_ACHIEVED_SPEED, 23, "achieved_speed_m_s", "m/s",                                                         \
-      "m/s at the end of the step: the trace, or on a miss what the full-load force reaches")                           \
-    X(PT_BW_CH_INFEASIBLE, 24, "infeasible", "", "a ::pt_op_reason, 0 when the step was met")                           \
-    X(PT_BW_CH_DISTANCE, 25, "distance_m", "m", "m, at the end of the step")                                            \
-    X(PT_BW_CH_ENGINE_TEMP, 26, "engine_temp_c", "degC", "C, the engine's lumped temperature at the start of the step " \
+#define PT_BACKWARD_CHANNEL_LIST(X)                                                                 \
+    X(PT_BW_CH_TIME, 0, "time_s", "s", "s, start of the step")                                      \
+    X(PT_BW_CH_SPEED, 1, "speed_m_s", "m/s", "m/s, mean speed of the step (the trace)")             \
+    X(PT_BW_CH_ACCEL, 2, "accel_m_s2", "m/s2", "m/s^2")                                             \
+    X(PT_BW_CH_DEMAND_FORCE, 3, "demand_force_n", "N", "N, tractive force demand at the wheels")    \
+    X(PT_BW_CH_DEMAND_POWER, 4, "demand_power_w", "W", "W, demand force x speed")                   \
+    X(PT_BW_CH_GEAR, 5, "gear", "", "1-based gear")                                                 \
+    X(PT_BW_CH_CONTROL, 6, "control", "", "the control value u of the operating point")             \
+    X(PT_BW_CH_ENGINE_SPEED, 7, "engine_speed_rad_s", "rad/s", "rad/s")                             \
+    X(PT_BW_CH_ENGINE_TORQUE, 8, "engine_torque_nm", "N.m", "N m")                                  \
+    X(PT_BW_CH_FUEL_RATE, 9, "fuel_rate_g_s", "g/s", "g/s (engine starts not included)")            \
+    X(PT_BW_CH_ENGINE_ON, 10, "engine_on", "", "0 or 1")                                            \
+    X(PT_BW_CH_MOTOR_SPEED, 11, "motor_speed_rad_s", "rad/s", "rad/s")                              \
+    X(PT_BW_CH_MOTOR_TORQUE, 12, "motor_torque_nm", "N.m", "N m")                                   \
+    X(PT_BW_CH_MOTOR_EFFICIENCY, 13, "motor_efficiency", "",                                        \
+      "mechanical/electrical (motoring) or electrical/mechanical (generating); 0 idle")             \
+    X(PT_BW_CH_MOTOR_POWER, 14, "motor_power_w", "W", "W electrical, + consumed")                   \
+    X(PT_BW_CH_GENERATOR_POWER, 15, "generator_power_w", "W", "W electrical, - delivered (series)") \
+    X(PT_BW_CH_BATTERY_CURRENT, 16, "battery_current_a", "A", "A, + discharge")                     \
+    X(PT_BW_CH_BATTERY_POWER, 17, "battery_power_w", "W", "W at the terminals, + discharge")        \
+    X(PT_BW_CH_SOC, 18, "soc", "", "SOC at the start of the step")                                  \
+    X(PT_BW_CH_MODE, 19, "mode", "", "a ::pt_op_mode (paper 002's five and standstill, braking)")   \
+    X(PT_BW_CH_BRAKE_FORCE, 20, "brake_force_n", "N", "N, friction braking at the wheels (>= 0)")   \
+    X(PT_BW_CH_CLUTCH_LOSS, 21, "clutch_loss_w", "W", "W, slipping clutch")                         \
+    X(PT_BW_CH_SHORTFALL_FORCE, 22, "shortfall_force_n", "N",                                       \
+      "N, demand minus full-load force on a missed step (0 when met)")                              \
+    X(PT_BW_CH_ACHIEVED_SPEED, 23, "achieved_speed_m_s", "m/s",                                     \
+      "m/s at the end of the step: the trace, or on a miss what the full-load force reaches")       \
+    X(PT_BW_CH_INFEASIBLE, 24, "infeasible", "", "a ::pt_op_reason, 0 when the step was met")       \
+    X(PT_BW_CH_DISTANCE, 25, "distance_m", "m", "m, at the end of the step")                        \
+    X(PT_BW_CH_ENGINE_TEMP, 26, "engine_temp_c", "degC",                                            \
+      "C, the engine's lumped temperature at the start of the step "                                \
       "(its thermostat temperature when the run is hot, PT_BW_P_ENGINE_THERMAL = 0; 0 without an engine)")
 
 /** The enum of PT_BACKWARD_CHANNEL_LIST. @since 0.1 */

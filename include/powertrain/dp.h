@@ -175,11 +175,20 @@ typedef int32_t (*pt_dp_points_fn)(double *x_next, double *cost, int32_t *infeas
  */
 typedef int32_t (*pt_progress_fn)(int32_t done, int32_t total, void *user_data);
 
-/** How infeasible states enter the cost-to-go interpolation. @since 0.1 */
+/** How infeasible states enter the cost-to-go interpolation. X(ENUM, value, "name", "unit", "doc"). @since 0.1 */
+#define PT_DP_HANDLING_LIST(X)                                                                      \
+    X(PT_DP_BOUNDARY_LINE, 0, "boundary_line", "",                                                  \
+      "boundary lines of the reachable set (default, converged on coarse grids)")                   \
+    X(PT_DP_INFINITY, 1, "infinity", "",                                                            \
+      "+inf nodes with plain linear interpolation (feasible set shrinks)")                          \
+    X(PT_DP_PENALTY, 2, "penalty", "",                                                              \
+      "a finite penalty interpolated like a cost (DPM's plain mode; leaks)")
+
+/** The enum of PT_DP_HANDLING_LIST. @since 0.1 */
 typedef enum pt_dp_infeasible_handling {
-    PT_DP_BOUNDARY_LINE = 0, /**< boundary lines of the reachable set (default, converged on coarse grids) */
-    PT_DP_INFINITY = 1,      /**< +inf nodes with plain linear interpolation (feasible set shrinks) */
-    PT_DP_PENALTY = 2        /**< a finite penalty interpolated like a cost (DPM's plain mode; leaks) */
+#define PT_DP_HANDLING_LIST_ENUM_(e, v, name, unit, doc) e = v,
+    PT_DP_HANDLING_LIST(PT_DP_HANDLING_LIST_ENUM_)
+#undef PT_DP_HANDLING_LIST_ENUM_
 } pt_dp_infeasible_handling;
 
 /**

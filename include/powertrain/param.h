@@ -80,14 +80,19 @@ typedef enum pt_param_flag {
     X(PT_FAMILY_OP_REASON, 20, "op_reason", "pt_op_reason: why an operating point is infeasible", "")         \
     X(PT_FAMILY_BACKWARD_PARAM, 21, "backward_param", "pt_backward_param: parameters of the runs",            \
       "pt_backward_set_param")                                                                                \
-    X(PT_FAMILY_BACKWARD_FTP, 22, "backward_ftp", "pt_backward_ftp_id: FTP-75 figures", "")
+    X(PT_FAMILY_BACKWARD_FTP, 22, "backward_ftp", "pt_backward_ftp_id: FTP-75 figures", "")                   \
+    X(PT_FAMILY_DP_HANDLING, 23, "dp_handling", "pt_dp_infeasible_handling: infeasible nodes in the DP", "")  \
+    X(PT_FAMILY_ARCHITECTURE, 24, "architecture", "pt_architecture: how the components connect", "")          \
+    X(PT_FAMILY_DRIVE_MODE, 25, "drive_mode", "pt_drive_mode: modes of the performance analyses", "")         \
+    X(PT_FAMILY_PERF_CURVE, 26, "perf_curve", "pt_perf_curve_kind: curves of pt_perf_curve()", "")            \
+    X(PT_FAMILY_PERF_MATCH, 27, "perf_match", "pt_perf_match_item: paper 000 component matching", "")
 
 /** A parameter or id family. @since 0.1 */
 typedef enum pt_param_family {
 #define PT_PARAM_FAMILY_ENUM_(name, value, key, what, setter) name = value,
     PT_PARAM_FAMILY_LIST(PT_PARAM_FAMILY_ENUM_)
 #undef PT_PARAM_FAMILY_ENUM_
-    PT_FAMILY_COUNT = 23
+    PT_FAMILY_COUNT = 28
 } pt_param_family;
 
 /**

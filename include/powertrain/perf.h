@@ -19,6 +19,7 @@
 #include <stddef.h>
 #include <stdint.h>
 #include <powertrain/export.h>
+#include <powertrain/param.h>
 #include <powertrain/powertrain.h>
 #include <powertrain/status.h>
 
@@ -38,35 +39,56 @@ typedef enum pt_perf_flag {
     PT_PERF_IGNORE_ADHESION = 1 /**< do not bound the usable force by the adhesion limit */
 } pt_perf_flag;
 
-/** Curves of pt_perf_curve(). @since 0.1 */
+/** Curves of pt_perf_curve(). X(ENUM, value, "name", "unit", "doc"). @since 0.1 */
+#define PT_PERF_CURVE_LIST(X)                                                                       \
+    X(PT_PERF_CURVE_TRACTIVE_FORCE, 0, "tractive_force", "N",                                       \
+      "N, full-load force at the wheels (not bounded by adhesion)")                                 \
+    X(PT_PERF_CURVE_ROAD_LOAD, 1, "road_load", "N",                                                 \
+      "N, rolling + aerodynamic resistance on a level road (gear ignored)")                         \
+    X(PT_PERF_CURVE_DYNAMIC_FACTOR, 2, "dynamic_factor", "", "D = (F_t - F_w)/(m g), paper 000")    \
+    X(PT_PERF_CURVE_ACCELERATION, 3, "acceleration", "m/s2", "m/s^2 on a level road at full load")  \
+    X(PT_PERF_CURVE_GRADE_ANGLE, 4, "grade_angle", "deg",                                           \
+      "degrees of the steepest steady grade (90 where nothing bounds it)")
+
+/** The enum of PT_PERF_CURVE_LIST. @since 0.1 */
 typedef enum pt_perf_curve_kind {
-    PT_PERF_CURVE_TRACTIVE_FORCE = 0, /**< N, full-load force at the wheels (not bounded by adhesion) */
-    PT_PERF_CURVE_ROAD_LOAD = 1,      /**< N, rolling + aerodynamic resistance on a level road (gear ignored) */
-    PT_PERF_CURVE_DYNAMIC_FACTOR = 2, /**< D = (F_t - F_w)/(m g), paper 000 */
-    PT_PERF_CURVE_ACCELERATION = 3,   /**< m/s^2 on a level road at full load */
-    PT_PERF_CURVE_GRADE_ANGLE = 4     /**< degrees of the steepest steady grade (90 where nothing bounds it) */
+#define PT_PERF_CURVE_LIST_ENUM_(e, v, name, unit, doc) e = v,
+    PT_PERF_CURVE_LIST(PT_PERF_CURVE_LIST_ENUM_)
+#undef PT_PERF_CURVE_LIST_ENUM_
 } pt_perf_curve_kind;
 
-/** Items of pt_perf_match() (paper 000's component matching). @since 0.1 */
+/** Items of pt_perf_match() (paper 000's component matching). X(ENUM, value, "name", "unit", "doc"). @since 0.1 */
+#define PT_PERF_MATCH_LIST(X)                                                                           \
+    X(PT_MATCH_P1_W, 0, "p1_w", "W", "power at the top speed on a level road (at the source)")          \
+    X(PT_MATCH_P2_W, 1, "p2_w", "W", "power on the target grade at the grade speed")                    \
+    X(PT_MATCH_P3_W, 2, "p3_w", "W", "power for the mean target acceleration at its end speed")         \
+    X(PT_MATCH_RATED_POWER_W, 3, "rated_power_w", "W", "the source's rated power (motor, else engine)") \
+    X(PT_MATCH_PEAK_POWER_W, 4, "peak_power_w", "W", "the source's peak power")                         \
+    X(PT_MATCH_MAX_SPEED_NEED_RAD_S, 5, "max_speed_need_rad_s", "rad/s",                                \
+      "source speed at the top speed in the top gear")                                                  \
+    X(PT_MATCH_MAX_SPEED_RAD_S, 6, "max_speed_rad_s", "rad/s", "the source's maximum speed")            \
+    X(PT_MATCH_BASE_SPEED_RAD_S, 7, "base_speed_rad_s", "rad/s",                                        \
+      "the source's base (motor) or rated (engine) speed")                                              \
+    X(PT_MATCH_RATED_TORQUE_NM, 8, "rated_torque_nm", "N.m", "T_e = P_e / n_e (paper 000's 9550 P/n)")  \
+    X(PT_MATCH_MAX_TORQUE_NEED_NM, 9, "max_torque_need_nm", "N.m",                                      \
+      "torque for the target grade in 1st gear (paper 000)")                                            \
+    X(PT_MATCH_MAX_TORQUE_NM, 10, "max_torque_nm", "N.m", "the source's peak torque")                   \
+    X(PT_MATCH_I1_MIN, 11, "i1_min", "", "1st gear ratio: least for the target grade")                  \
+    X(PT_MATCH_I1_MAX, 12, "i1_max", "", "1st gear ratio: most without wheel slip at peak torque")      \
+    X(PT_MATCH_I1, 13, "i1", "", "the design's 1st gear ratio")                                         \
+    X(PT_MATCH_I2_MIN, 14, "i2_min", "",                                                                \
+      "top gear ratio: least for the road load at the top speed with the torque at maximum "            \
+      "speed")                                                                                          \
+    X(PT_MATCH_I2_MAX, 15, "i2_max", "",                                                                \
+      "top gear ratio: most for the top speed within the maximum speed")                                \
+    X(PT_MATCH_I2, 16, "i2", "", "the design's top gear ratio")                                         \
+    X(PT_MATCH_SPEED_RATIO, 17, "speed_ratio", "", "n_emax / n_e")
+
+/** The enum of PT_PERF_MATCH_LIST. @since 0.1 */
 typedef enum pt_perf_match_item {
-    PT_MATCH_P1_W = 0,            /**< power at the top speed on a level road (at the source) */
-    PT_MATCH_P2_W = 1,            /**< power on the target grade at the grade speed */
-    PT_MATCH_P3_W = 2,            /**< power for the mean target acceleration at its end speed */
-    PT_MATCH_RATED_POWER_W = 3,   /**< the source's rated power (motor, else engine) */
-    PT_MATCH_PEAK_POWER_W = 4,    /**< the source's peak power */
-    PT_MATCH_MAX_SPEED_NEED_RAD_S = 5, /**< source speed at the top speed in the top gear */
-    PT_MATCH_MAX_SPEED_RAD_S = 6,      /**< the source's maximum speed */
-    PT_MATCH_BASE_SPEED_RAD_S = 7,     /**< the source's base (motor) or rated (engine) speed */
-    PT_MATCH_RATED_TORQUE_NM = 8,      /**< T_e = P_e / n_e (paper 000's 9550 P/n) */
-    PT_MATCH_MAX_TORQUE_NEED_NM = 9,   /**< torque for the target grade in 1st gear (paper 000) */
-    PT_MATCH_MAX_TORQUE_NM = 10,       /**< the source's peak torque */
-    PT_MATCH_I1_MIN = 11,         /**< 1st gear ratio: least for the target grade */
-    PT_MATCH_I1_MAX = 12,         /**< 1st gear ratio: most without wheel slip at peak torque */
-    PT_MATCH_I1 = 13,             /**< the design's 1st gear ratio */
-    PT_MATCH_I2_MIN = 14,         /**< top gear ratio: least for the road load at the top speed with the torque at maximum speed */
-    PT_MATCH_I2_MAX = 15,         /**< top gear ratio: most for the top speed within the maximum speed */
-    PT_MATCH_I2 = 16,             /**< the design's top gear ratio */
-    PT_MATCH_SPEED_RATIO = 17,    /**< n_emax / n_e */
+#define PT_PERF_MATCH_LIST_ENUM_(e, v, name, unit, doc) e = v,
+    PT_PERF_MATCH_LIST(PT_PERF_MATCH_LIST_ENUM_)
+#undef PT_PERF_MATCH_LIST_ENUM_
     PT_MATCH_COUNT = 18
 } pt_perf_match_item;
 

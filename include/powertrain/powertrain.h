@@ -38,21 +38,33 @@ PT_BEGIN_DECLS
 /** Opaque powertrain; immutable after construction. @since 0.1 */
 typedef struct pt_powertrain pt_powertrain;
 
-/** @since 0.1 */
+/** Architectures (the JSON "architecture" keys): X(ENUM, value, "name", "unit", "doc"). @since 0.1 */
+#define PT_ARCHITECTURE_LIST(X)                                                                          \
+    X(PT_ARCH_BEV, 0, "bev", "", "battery electric: motor only")                                         \
+    X(PT_ARCH_CONVENTIONAL, 1, "conventional", "", "engine only")                                        \
+    X(PT_ARCH_TORQUE_COUPLED, 2, "torque_coupled", "", "parallel: engine and motor on a torque coupler") \
+    X(PT_ARCH_P2, 3, "p2", "", "parallel: the motor between clutch and gearbox")                         \
+    X(PT_ARCH_SERIES, 4, "series", "", "series: engine-generator set, the motor drives")                 \
+    X(PT_ARCH_PLANETARY, 5, "planetary", "", "power split through a planetary gear set")
+
+/** The enum of PT_ARCHITECTURE_LIST. @since 0.1 */
 typedef enum pt_architecture {
-    PT_ARCH_BEV = 0,
-    PT_ARCH_CONVENTIONAL = 1,
-    PT_ARCH_TORQUE_COUPLED = 2,
-    PT_ARCH_P2 = 3,
-    PT_ARCH_SERIES = 4,
-    PT_ARCH_PLANETARY = 5
+#define PT_ARCHITECTURE_LIST_ENUM_(e, v, name, unit, doc) e = v,
+    PT_ARCHITECTURE_LIST(PT_ARCHITECTURE_LIST_ENUM_)
+#undef PT_ARCHITECTURE_LIST_ENUM_
 } pt_architecture;
 
-/** Operating modes of a powertrain for the performance analyses. @since 0.1 */
+/** Operating modes of a powertrain for the performance analyses. X(ENUM, value, "name", "unit", "doc"). @since 0.1 */
+#define PT_DRIVE_MODE_LIST(X)                                                                       \
+    X(PT_DRIVE_ELECTRIC, 0, "electric", "", "motor only")                                           \
+    X(PT_DRIVE_ENGINE, 1, "engine", "", "engine only")                                              \
+    X(PT_DRIVE_HYBRID, 2, "hybrid", "", "both at full load")
+
+/** The enum of PT_DRIVE_MODE_LIST. @since 0.1 */
 typedef enum pt_drive_mode {
-    PT_DRIVE_ELECTRIC = 0, /**< motor only */
-    PT_DRIVE_ENGINE = 1,   /**< engine only */
-    PT_DRIVE_HYBRID = 2    /**< both at full load */
+#define PT_DRIVE_MODE_LIST_ENUM_(e, v, name, unit, doc) e = v,
+    PT_DRIVE_MODE_LIST(PT_DRIVE_MODE_LIST_ENUM_)
+#undef PT_DRIVE_MODE_LIST_ENUM_
 } pt_drive_mode;
 
 /**

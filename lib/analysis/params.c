@@ -12,6 +12,7 @@
 #include <powertrain/dpmodel.h>
 #include <powertrain/motor.h>
 #include <powertrain/param.h>
+#include <powertrain/perf.h>
 #include <powertrain/powertrain.h>
 #include <powertrain/sim.h>
 #include <powertrain/sizing.h>
@@ -46,6 +47,11 @@ static const pt_param_info op_mode[] = {PT_OP_MODE_LIST(ID_ENTRY_)};
 static const pt_param_info op_reason[] = {PT_OP_REASON_LIST(ID_ENTRY_)};
 static const pt_param_info backward_param[] = {PT_BACKWARD_PARAM_LIST(PARAM_ENTRY_)};
 static const pt_param_info backward_ftp[] = {PT_BACKWARD_FTP_LIST(ID_ENTRY_)};
+static const pt_param_info dp_handling[] = {PT_DP_HANDLING_LIST(ID_ENTRY_)};
+static const pt_param_info architecture[] = {PT_ARCHITECTURE_LIST(ID_ENTRY_)};
+static const pt_param_info drive_mode[] = {PT_DRIVE_MODE_LIST(ID_ENTRY_)};
+static const pt_param_info perf_curve[] = {PT_PERF_CURVE_LIST(ID_ENTRY_)};
+static const pt_param_info perf_match[] = {PT_PERF_MATCH_LIST(ID_ENTRY_)};
 
 #define N_(a) (sizeof a / sizeof *a)
 /* by family value; the message prefix and whether messages use the key */
@@ -73,6 +79,11 @@ const pt_param_table pt_param_tables[PT_FAMILY_COUNT] = {
     [PT_FAMILY_OP_REASON] = {op_reason, N_(op_reason), "op_reason", "", true},
     [PT_FAMILY_BACKWARD_PARAM] = {backward_param, N_(backward_param), "backward_param", "pt_backward_set_param: ", true},
     [PT_FAMILY_BACKWARD_FTP] = {backward_ftp, N_(backward_ftp), "backward_ftp", "", true},
+    [PT_FAMILY_DP_HANDLING] = {dp_handling, N_(dp_handling), "dp_handling", "", true},
+    [PT_FAMILY_ARCHITECTURE] = {architecture, N_(architecture), "architecture", "", true},
+    [PT_FAMILY_DRIVE_MODE] = {drive_mode, N_(drive_mode), "drive_mode", "", true},
+    [PT_FAMILY_PERF_CURVE] = {perf_curve, N_(perf_curve), "perf_curve", "", true},
+    [PT_FAMILY_PERF_MATCH] = {perf_match, N_(perf_match), "perf_match", "", true},
 };
 
 const char *pt_param_key(pt_param_family family, int32_t id)

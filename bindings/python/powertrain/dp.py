@@ -39,7 +39,7 @@ from ._params import family
 from .core import _Handle
 
 PARAMS = family("dp_param").ids  # name -> pt_dp_param, from the library's table
-HANDLING = {"boundary_line": 0, "infinity": 1, "penalty": 2}
+HANDLING = family("dp_handling").ids
 
 
 class ControlView:

@@ -32,7 +32,7 @@ from .results import OP_REASONS, Infeasibility, Table
 
 # name -> id tables and names by id, from the library's tables (powertrain/param.h)
 PARAMS = dict(family("dpmodel_param").ids, soc0=family("dpmodel_param").ids["soc_initial"])  # soc0: an alias
-HANDLING = {"boundary_line": 0, "infinity": 1, "penalty": 2}
+HANDLING = family("dp_handling").ids
 FIGURES = family("dpmodel_figure").names
 _INT_FIGURES = {"memory_bytes", "stages", "controls", "ecms_runs", "threads_used", "engine_starts", "gear_shifts",
                 "dp_modes"}

@@ -12,18 +12,18 @@ import os
 from ._arrays import to_result
 from ._native import (call_text, check as _check, lib, BatteryHandle, EngineHandle, GearboxHandle, MotorHandle,
                       VehicleHandle)
+from ._params import family
 from .core import Component
 from .results import OP_REASONS, Curve, TargetsCheck, TractiveForce
 
-ARCHITECTURES = {0: "bev", 1: "conventional", 2: "torque_coupled", 3: "p2", 4: "series", 5: "planetary"}
-MODES = {"electric": 0, "engine": 1, "hybrid": 2}
+# from the library's tables (powertrain/param.h)
+ARCHITECTURES = {v: k for k, v in family("architecture").ids.items()}
+MODES = family("drive_mode").ids
 CHANNELS = ["wheel_speed", "wheel_torque", "engine_speed", "engine_torque", "fuel_rate", "motor_speed",
             "motor_torque", "motor_power", "generator_power", "battery_power", "brake_torque", "clutch_loss",
             "engine_on", "mode", "infeasible"]
-CURVES = {"tractive_force": 0, "road_load": 1, "dynamic_factor": 2, "acceleration": 3, "grade_angle": 4}
-MATCH_ITEMS = ["p1_w", "p2_w", "p3_w", "rated_power_w", "peak_power_w", "max_speed_need_rad_s", "max_speed_rad_s",
-               "base_speed_rad_s", "rated_torque_nm", "max_torque_need_nm", "max_torque_nm", "i1_min", "i1_max", "i1",
-               "i2_min", "i2_max", "i2", "speed_ratio"]
+CURVES = family("perf_curve").ids
+MATCH_ITEMS = family("perf_match").names
 IGNORE_ADHESION = 1
 
 
