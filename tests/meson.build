@@ -33,6 +33,7 @@ pt_unit_tests = {
   'backward': ['unit/test_backward.c'],
   'warnings': ['unit/test_warnings.c'],
   'open': ['unit/test_open.c'],
+  'torque_converter': ['unit/test_torque_converter.c'],
 }
 foreach name, srcs : pt_unit_tests
   exe = executable('test_' + name, srcs,

@@ -143,12 +143,16 @@ static pt_status gearbox_build(void **out, pt_jobj *o)
     if (s == PT_OK) s = per_gear(o, "efficiency", g->n, PT_IN_OC(0.0, 1.0), 1.0, NULL, g->eff);
     if (s == PT_OK) s = per_gear(o, "efficiency_reverse", g->n, PT_IN_OC(0.0, 1.0), 1.0, &rev_present, g->eff_rev);
     if (s == PT_OK) s = per_gear(o, "inertia_kg_m2", g->n, PT_GE(0.0), 0.0, NULL, g->inertia);
+    if (s == PT_OK) s = per_gear(o, "drag_torque_nm", g->n, PT_IN(0.0, 1e4), 0.0, NULL, g->drag0);
+    if (s == PT_OK) s = per_gear(o, "drag_torque_nm_per_rad_s", g->n, PT_IN(0.0, 1e3), 0.0, NULL, g->drag1);
+    if (s == PT_OK) s = pt_tc_read(&g->tc, o, g->n, &g->has_tc);
     if (s != PT_OK) return s;
     for (int32_t k = 0; k < g->n; ++k) {
         if (!rev_present) g->eff_rev[k] = g->eff[k];
         g->total[k] = g->ratio[k] * g->final_drive;
         g->eta_fwd[k] = g->eff[k] * g->final_eff;
         g->eta_rev[k] = g->eff_rev[k] * g->final_eff;
+        if (g->drag0[k] != 0.0 || g->drag1[k] != 0.0) g->has_drag = true;
     }
     return read_shift_map(g, o);
 }
@@ -186,6 +190,11 @@ pt_status pt_gearbox_to_json(char *buf, size_t cap, size_t *needed, const pt_gea
     if (memcmp(g->eff, g->eff_rev, (size_t)g->n * sizeof g->eff[0]) != 0)
         ok = ok && write_per_gear(root, "efficiency_reverse", g->eff_rev, g->n);
     ok = ok && write_per_gear(root, "inertia_kg_m2", g->inertia, g->n);
+    if (g->has_drag) {
+        ok = ok && write_per_gear(root, "drag_torque_nm", g->drag0, g->n);
+        ok = ok && write_per_gear(root, "drag_torque_nm_per_rad_s", g->drag1, g->n);
+    }
+    if (g->has_tc) ok = ok && pt_tc_write(root, &g->tc);
     if (ok && g->has_shift) {
         cJSON *m = cJSON_AddObjectToObject(root, "shift_map");
         size_t rows = (size_t)g->n - 1, nl = g->load.n;
@@ -341,10 +350,11 @@ pt_status pt_gearbox_shift(int32_t *out_gear, const pt_gearbox *g, int32_t curre
 void pt_gearbox_summary(char *line, size_t cap, const pt_gearbox *g)
 {
     char a[32], b[32], c[32], d[32], e[32];
-    snprintf(line, cap, "gearbox: %d gear%s, ratios %s to %s, final drive %s (top gear overall %s), efficiency %s%s%s",
+    snprintf(line, cap, "gearbox: %d gear%s, ratios %s to %s, final drive %s (top gear overall %s), efficiency %s%s%s%s%s",
              (int)g->n, g->n == 1 ? "" : "s", pt_fmt_double(a, g->ratio[0]), pt_fmt_double(b, g->ratio[g->n - 1]),
              pt_fmt_double(c, g->final_drive), pt_fmt_double(e, g->total[g->n - 1]), pt_fmt_double(d, g->eta_fwd[0]),
-             all_equal(g->eta_fwd, g->n) ? "" : " (1st gear)", g->has_shift ? ", shift map" : "");
+             all_equal(g->eta_fwd, g->n) ? "" : " (1st gear)", g->has_drag ? ", drag losses" : "",
+             g->has_shift ? ", shift map" : "", g->has_tc ? ", torque converter" : "");
 }
 
 pt_status pt_gearbox_describe(char *line, size_t cap, const cJSON *doc)

@@ -4,6 +4,7 @@
 #ifndef PT_COMPONENTS_GEARBOX_H
 #define PT_COMPONENTS_GEARBOX_H
 
+#include <math.h>
 #include <stdbool.h>
 #include <stdint.h>
 
@@ -11,6 +12,7 @@
 
 #include "components/component.h"
 #include "components/gearbox_query.h"
+#include "components/torque_converter.h"
 #include "core/table.h"
 
 
@@ -36,6 +38,14 @@ struct pt_gearbox {
     double *down_given;     /* downshift lines as given, row g: gear g+2 -> g+1 */
     double *up_out;         /* the same lines as output speed, rad/s */
     double *down_out;
+    /* speed-dependent drag (has_drag): T_drag = drag0 + drag1 |w_in| at the
+     * input, signed with w_in, 0 at rest */
+    bool has_drag;
+    double drag0[PT_GEARBOX_MAX_GEARS];     /* N m */
+    double drag1[PT_GEARBOX_MAX_GEARS];     /* N m per rad/s */
+    /* torque converter between the source and the input (has_tc) */
+    bool has_tc;
+    pt_tconv tc;
 };
 
 extern const pt_component_kind pt_gearbox_kind;
@@ -48,21 +58,34 @@ static inline bool pt_gb_driving(double t, double w)
     return p > 0.0 || (p == 0.0 && t >= 0.0);
 }
 
-/* Input side from output side (backward), see powertrain/gearbox.h. */
+/* Drag torque at the input speed w_in (requires has_drag): no-load losses
+ * (oil churning, seals, bearings, pump), Naunheimer et al., Automotive
+ * Transmissions, 2nd ed., sec. 3.5: T_0 = drag0 + drag1 |w|, opposing the
+ * rotation. */
+static inline double pt_gb_drag(const pt_gearbox *g, int idx, double w_in)
+{
+    double d = g->drag0[idx] + g->drag1[idx] * fabs(w_in);
+    return w_in > 0.0 ? d : (w_in < 0.0 ? -d : 0.0);
+}
+
+/* Input side from output side (backward), see powertrain/gearbox.h: the
+ * load-dependent (mesh) loss by the efficiency, plus the drag torque. */
 static inline void pt_gb_input(const pt_gearbox *g, int idx, double w_out, double t_out, double *w_in,
                                double *t_in)
 {
     double i = g->total[idx];
     *w_in = w_out * i;
     *t_in = pt_gb_driving(t_out, w_out) ? t_out / (i * g->eta_fwd[idx]) : t_out * g->eta_rev[idx] / i;
+    if (g->has_drag) *t_in += pt_gb_drag(g, idx, *w_in);
 }
 
-/* Output side from input side (forward). */
+/* Output side from input side (forward): the exact inverse. */
 static inline void pt_gb_output(const pt_gearbox *g, int idx, double w_in, double t_in, double *w_out,
                                 double *t_out)
 {
     double i = g->total[idx];
     *w_out = w_in / i;
+    if (g->has_drag) t_in -= pt_gb_drag(g, idx, w_in);
     *t_out = pt_gb_driving(t_in, w_in) ? t_in * i * g->eta_fwd[idx] : t_in * i / g->eta_rev[idx];
 }
 

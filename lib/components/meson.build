@@ -7,6 +7,7 @@ pt_sources += files(
   'vehicle_tracked.c',
   'coupler.c',
   'gearbox.c',
+  'torque_converter.c',
   'planetary.c',
   'cycle.c',
   'motor.c',

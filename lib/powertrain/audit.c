@@ -85,6 +85,10 @@ static void audit_step(pt_audit *A, const pt_cand_ctx *cc, const pt_cand *c, dou
         if (on) A->generator += (te * we - (we > 0.0 ? p->acc_mech_w : 0.0) + op->v[PT_OP_GENERATOR_POWER]) * dt;
         break;
     case PT_ARCH_CONVENTIONAL:
+        if (on && pt_powertrain_tc_slips(p, g, standstill ? 0.0 : w, standstill ? 0.0 : w_in, standstill ? 0.0 : T_model)) {
+            A->clutch += op->v[PT_OP_CLUTCH_LOSS] * dt; /* the slipping torque converter (eq. TC3) */
+            break;
+        }
         if (!on || standstill) break;
         if (T_model >= 0.0) {
             audit_engine_drive(A, p, cc->launch, op, w_in, dw_in, dt);

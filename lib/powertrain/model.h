@@ -67,6 +67,12 @@ typedef struct pt_op {
  * for the component inertias) in gear index g (0-based, valid) with control
  * u. Inputs are not validated here. */
 void pt_powertrain_eval(const pt_powertrain *p, double w, double t, double dw, int g, double u, pt_op *op);
+/* Does the torque converter slip at wheel speed w in gear g with the turbine
+ * (gearbox input) at w_in carrying T (inertia included)? false without a
+ * converter, when its lock-up clutch is closed (its schedule, or the coast
+ * rule: T < 0 at w_in >= idle), and for every architecture but the
+ * conventional one. pt_powertrain_eval's branch, for the energy audit. */
+bool pt_powertrain_tc_slips(const pt_powertrain *p, int g, double w, double w_in, double T);
 
 /* Wheel speed, torque and acceleration for a vehicle speed, acceleration
  * and grade (straight running on terrain 0). */

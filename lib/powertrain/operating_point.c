@@ -167,11 +167,73 @@ static void engine_drive(const pt_powertrain *p, double w_in, double T_in, doubl
     if (r && !op->v[PT_OP_INFEASIBLE]) op->v[PT_OP_INFEASIBLE] = r;
 }
 
-static void eval_conventional(const pt_powertrain *p, double t_w, int g, double w_in, double t_in, double dw_in,
-                              pt_op *op)
+/* ---- the torque converter (components/torque_converter.h) ------------------ */
+
+bool pt_powertrain_tc_slips(const pt_powertrain *p, int g, double w, double w_in, double T)
+{
+    const pt_gearbox *gb = p->gearbox;
+    if (!gb->has_tc || p->arch != PT_ARCH_CONVENTIONAL || pt_tc_locked(&gb->tc, g, w)) return false;
+    /* coast rule: with the turbine driving (T < 0) above idle the lock-up
+     * clutch closes, so the engine is dragged under fuel cut-off as with a
+     * locked converter; below idle it opens and the idling engine drives
+     * the converter (creep) */
+    return T >= 0.0 || w_in < p->engine->idle_w;
+}
+
+/* The engine idling at w_idle against the converter at turbine speed w_t
+ * (< w_idle): eq. TC1-TC2 at SR = w_t / w_idle give the pump load and the
+ * creep torque T_t; the brakes take what T_t gives beyond the turbine
+ * demand T (the inertia term T - t_in included, as brake_at_wheels wants). */
+static void converter_idle(const pt_powertrain *p, double t_w, int g, double w_t, double T, double t_in, pt_op *op)
+{
+    const pt_engine *e = p->engine;
+    double tp, tt, fuel = 0.0;
+    pt_tc_torques(&p->gearbox->tc, e->idle_w, w_t, &tp, &tt);
+    double te = p->clutch && p->clutch->eta < 1.0 ? tp / p->clutch->eta : tp;
+    op->v[PT_OP_CLUTCH_LOSS] = te * e->idle_w - tt * w_t; /* eq. TC3 (and the clutch's own loss) */
+    int r = engine_point(p, e->idle_w, &te, &fuel);
+    op->v[PT_OP_ENGINE_SPEED] = e->idle_w;
+    op->v[PT_OP_ENGINE_TORQUE] = te;
+    op->v[PT_OP_FUEL_RATE] = fuel;
+    op->v[PT_OP_ENGINE_ON] = 1;
+    if (r) op->v[PT_OP_INFEASIBLE] = r;
+    if (w_t > 0.0 || T > 0.0) op->v[PT_OP_BRAKE_TORQUE] = brake_at_wheels(p, g, w_t, tt - (T - t_in), t_w);
+}
+
+/* Engine driving the turbine demand T >= 0 at w_t through the slipping
+ * converter: the pump point of the turbine point; where it lies below idle
+ * the idling engine's creep exceeds the demand (converter_idle). The
+ * engine's inertia is not charged while the converter slips (its speed
+ * follows the converter, not the wheels), as for a slipping clutch. */
+static void converter_drive(const pt_powertrain *p, double t_w, int g, double w_t, double T, double t_in, pt_op *op)
+{
+    const pt_engine *e = p->engine;
+    double wp, tp, fuel = 0.0;
+    pt_tc_pump_point(&p->gearbox->tc, w_t, T, &wp, &tp);
+    if (wp < e->idle_w) {
+        converter_idle(p, t_w, g, w_t, T, t_in, op);
+        return;
+    }
+    double te = p->clutch && p->clutch->eta < 1.0 ? tp / p->clutch->eta : tp;
+    op->v[PT_OP_CLUTCH_LOSS] = te * wp - T * w_t; /* eq. TC3 */
+    int r = engine_point(p, wp, &te, &fuel);
+    op->v[PT_OP_ENGINE_SPEED] = wp;
+    op->v[PT_OP_ENGINE_TORQUE] = te;
+    op->v[PT_OP_FUEL_RATE] = fuel;
+    op->v[PT_OP_ENGINE_ON] = 1;
+    if (r) op->v[PT_OP_INFEASIBLE] = r;
+}
+
+static void eval_conventional(const pt_powertrain *p, double t_w, int g, double w, double w_in, double t_in,
+                              double dw_in, pt_op *op)
 {
     const pt_engine *e = p->engine;
     double T = t_in + (p->add_inertias ? p->gearbox->inertia[g] * dw_in : 0.0);
+    if (pt_powertrain_tc_slips(p, g, w, w_in, T)) {
+        if (T >= 0.0) converter_drive(p, t_w, g, w_in, T, t_in, op);
+        else converter_idle(p, t_w, g, w_in, T, t_in, op);
+        return;
+    }
     if (T >= 0.0) {
         engine_drive(p, w_in, T, dw_in, op);
         return;
@@ -386,9 +448,12 @@ void pt_powertrain_eval(const pt_powertrain *p, double w, double t, double dw, i
         break;
     case PT_ARCH_CONVENTIONAL:
         if (standstill) {
-            if (!p->stop_start) engine_idle(p, op);
+            /* in drive at rest the idling engine loads the open converter at stall */
+            if (!p->stop_start && pt_powertrain_tc_slips(p, g, 0.0, 0.0, 0.0))
+                converter_idle(p, 0.0, g, 0.0, 0.0, 0.0, op);
+            else if (!p->stop_start) engine_idle(p, op);
         } else {
-            eval_conventional(p, t, g, w_in, t_in, dw_in, op);
+            eval_conventional(p, t, g, w, w_in, t_in, dw_in, op);
         }
         break;
     case PT_ARCH_TORQUE_COUPLED:

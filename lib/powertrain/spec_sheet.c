@@ -317,7 +317,34 @@ static bool add_shift_map(cJSON *gb, const double *r, int n, double axle, double
     return ok;
 }
 
-static pt_status read_gearbox(spec *s, pt_jobj *o, cJSON *gb, double radius, double w_rated)
+/* The torque converter of an automatic or a CVT (launch device): the
+ * generic characteristic (lib/components/torque_converter.c) scaled by its
+ * stall capacity factor, chosen so that at stall the converter absorbs the
+ * engine's torque at rated power, T_r = P / w_rated, at 40 % of the rated
+ * speed: K(0) = 0.4 w_rated / sqrt(T_r) (eq. TC1; stall speeds of 2000-2800
+ * rpm for engines rated at 5500-7000 rpm, Naunheimer et al. sec. 7.4, the
+ * converter sized to the engine). Lock-up clutch: open in 1st gear and below
+ * PT_SPEC_LOCKUP_KMH (launch), closed from 2nd gear above it (today's
+ * automatics lock up from 2nd gear at low speed); a CVT's lock-up closes
+ * above the same speed in any ratio. */
+#define PT_SPEC_LOCKUP_KMH 20.0
+static bool add_converter(spec *s, cJSON *gb, double power, double w_rated, double radius, int type)
+{
+    double t_r = power / w_rated, k0 = 0.4 * w_rated / sqrt(t_r), w_lock = PT_SPEC_LOCKUP_KMH / 3.6 / radius;
+    int min_gear = type == TR_CVT ? 1 : 2;
+    cJSON *tc = cJSON_CreateObject();
+    if (!tc || !cJSON_AddItemToObject(gb, "torque_converter", tc)) {
+        cJSON_Delete(tc);
+        return false;
+    }
+    return add_num(tc, "stall_capacity_factor_rad_s_per_sqrt_nm", k0) && add_num(tc, "lockup_min_gear", min_gear) &&
+           add_num(tc, "lockup_speed_rad_s", w_lock) &&
+           note(s, "torque converter: generic characteristic, stall capacity factor %.4g rad/s/sqrt(N m) (stall at "
+                "40 %% of rated speed at the rated-power torque), lock-up from gear %d above %g km/h",
+                k0, min_gear, PT_SPEC_LOCKUP_KMH);
+}
+
+static pt_status read_gearbox(spec *s, pt_jobj *o, cJSON *gb, double radius, double w_rated, double power)
 {
     char path[PT_JSON_PATH_MAX], b1[32];
     int type;
@@ -350,6 +377,7 @@ static pt_status read_gearbox(spec *s, pt_jobj *o, cJSON *gb, double radius, dou
     ok = ok && add_num(gb, "final_drive_ratio", axle) && add_num(gb, "efficiency", gear_efficiency(type)) &&
          add_num(gb, "final_drive_efficiency", 0.98);
     if (n > 1) ok = ok && add_shift_map(gb, r, n, axle, w_rated, type);
+    if (type == TR_AUTOMATIC || type == TR_CVT) ok = ok && add_converter(s, gb, power, w_rated, radius, type);
     ok = ok && note(s, "gear ratios: geometric from top gear %.4g, spread %.3g", g_top, spread);
     if (n > 1) ok = ok && note(s, "shift map: economy schedule, up at 1250 rpm in the next gear at light load%s", "");
     ok = ok && note(s, "gear efficiency %.3g, final drive %.3g (constant)", gear_efficiency(type), 0.98);
@@ -403,7 +431,7 @@ static pt_status spec_build(void **out, pt_jobj *o)
                                      cJSON_GetObjectItemCaseSensitive(eng, "displacement_l")->valuedouble / 1000.0,
                                      z ? (int32_t)z->valuedouble : 0, 0.0, "");
     }
-    if (st == PT_OK) st = read_gearbox(s, o, gb, radius, w_rated);
+    if (st == PT_OK) st = read_gearbox(s, o, gb, radius, w_rated, power);
     /* engine-driven accessories on the test: the alternator supplying the
      * engine management, fuel pump, fans and lights (about 350 W electrical
      * at 60 %) and the water and oil pumps' share not in the friction

@@ -1,0 +1,364 @@
+/* Torque converter (eq. TC1-TC3, lib/components/torque_converter.h) and the
+ * gearbox's drag losses: a converter point by hand, stall, the SR -> 1
+ * limit, the energy balance at a point and over a cycle (the audit), a
+ * locked converter bit-identical to direct drive, the idling engine loaded
+ * at rest, the spec sheet's converter, and bad inputs with their exact
+ * messages. Hand values: independent bisection on the pump speed (the
+ * library solves for the speed ratio by Newton's method), see each test. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <powertrain.h>
+
+#include "components/gearbox.h"
+#include "pt_test.h"
+
+/* K [10, 12, 20] and TR [2, 1.5, 1] at SR [0, 0.5, 0.9] */
+#define TC_TABLE                                                                                           \
+    "\"torque_converter\": {\"speed_ratio\": [0, 0.5, 0.9], \"torque_ratio\": [2, 1.5, 1.0],"            \
+    " \"capacity_factor_rad_s_per_sqrt_nm\": [10, 12, 20], \"lockup_min_gear\": 2, \"lockup_speed_rad_s\": 20}"
+
+static pt_gearbox *gearbox(const char *json)
+{
+    pt_gearbox *g = NULL;
+    pt_status s = pt_gearbox_new_from_json(&g, json, strlen(json));
+    if (s != PT_OK) fprintf(stderr, "gearbox: %s: %s\n", pt_status_name(s), pt_last_error());
+    CHECK(s == PT_OK);
+    return g;
+}
+
+/* The turbine at 100 rad/s carrying 150 N m: w_t / sqrt(T_t) = 8.16497 lies
+ * between the turbine capacity factors of the nodes SR 0.5 (12 x 0.5 /
+ * sqrt(1.5) = 4.89898) and 0.9 (18), so SR solves
+ * SR^2 (12 + 20 (SR - 0.5))^2 = (100^2 / 150) (1.5 - 1.25 (SR - 0.5)):
+ * SR = 0.637705, K = 14.75409, TR = 1.327869, T_p = 150 / TR = 112.96293 N m,
+ * w_p = 100 / SR = 156.81242 rad/s (bisection on w_p of T_t(w_p) = 150:
+ * 156.8124191224515). Slip loss T_p w_p - T_t w_t = 2713.99008 W
+ * = T_p w_p (1 - TR SR), efficiency 0.846788. */
+static void hand_point(void)
+{
+    pt_gearbox *g = gearbox("{\"type\": \"gearbox\", \"ratios\": [3, 2, 1], " TC_TABLE "}");
+    if (!g) return;
+    CHECK(g->has_tc);
+    double wp, tp, sr = pt_tc_pump_point(&g->tc, 100.0, 150.0, &wp, &tp);
+    CHECK_REL(wp, 156.8124191224515, 1e-12);
+    CHECK_REL(sr, 100.0 / 156.8124191224515, 1e-12);
+    CHECK_REL(tp, 112.96292845787983, 1e-12);
+    double k, tr;
+    pt_tc_curves(&g->tc, sr, &k, &tr);
+    CHECK_REL(wp / sqrt(tp), k, 1e-12);         /* eq. TC1 */
+    CHECK_REL(150.0 / tp, tr, 1e-12);           /* eq. TC2 */
+    double loss = tp * wp - 150.0 * 100.0;      /* eq. TC3 */
+    CHECK_REL(loss, 2713.9900826365556, 1e-9);
+    CHECK_REL(loss, tp * wp * (1.0 - tr * sr), 1e-9);
+    /* both speeds given: the same torques back */
+    double tp2, tt2;
+    pt_tc_torques(&g->tc, wp, 100.0, &tp2, &tt2);
+    CHECK_REL(tp2, tp, 1e-12);
+    CHECK_REL(tt2, 150.0, 1e-12);
+    /* stall (w_t = 0): SR = 0, T_p = 150 / 2 = 75, w_p = 10 sqrt(75) = 86.60254 */
+    sr = pt_tc_pump_point(&g->tc, 0.0, 150.0, &wp, &tp);
+    CHECK(sr == 0.0);
+    CHECK_REL(tp, 75.0, 1e-15);
+    CHECK_REL(wp, 86.602540378443865, 1e-15);
+    /* at every node the pump point returns the node */
+    for (int i = 0; i < 3; ++i) {
+        double s0[] = {0.0, 0.5, 0.9}, k0[] = {10, 12, 20}, t0[] = {2, 1.5, 1.0};
+        double w_p = 200.0, T_p = (w_p / k0[i]) * (w_p / k0[i]);
+        sr = pt_tc_pump_point(&g->tc, s0[i] * w_p, t0[i] * T_p, &wp, &tp);
+        CHECK_NEAR(sr, s0[i], 1e-13);
+        CHECK_REL(wp, w_p, 1e-12);
+    }
+    pt_gearbox_free(g);
+}
+
+/* Above the last node 1/K^2 falls linearly to 0 at SR = 1 (TR held at 1):
+ * w_t = 100, T_t = 5: 0.1 SR^2 + 5 SR - 5 = 0, SR = 0.980762, w_p = 101.96152
+ * (bisection: 101.9615242270663). As T_t -> 0, w_p -> w_t from above. */
+static void coupling_limit(void)
+{
+    pt_gearbox *g = gearbox("{\"type\": \"gearbox\", \"ratios\": [3, 2, 1], " TC_TABLE "}");
+    if (!g) return;
+    double wp, tp, sr = pt_tc_pump_point(&g->tc, 100.0, 5.0, &wp, &tp);
+    CHECK_REL(wp, 101.9615242270663, 1e-12);
+    CHECK_REL(sr, 0.9807621135331596, 1e-12);
+    double prev = wp;
+    for (double t = 1.0; t > 1e-12; t *= 0.1) {
+        pt_tc_pump_point(&g->tc, 100.0, t, &wp, &tp);
+        CHECK(wp >= 100.0 && wp <= prev);
+        CHECK(tp * wp >= t * 100.0); /* no energy created */
+        prev = wp;
+    }
+    CHECK_NEAR(prev, 100.0, 1e-8);
+    sr = pt_tc_pump_point(&g->tc, 100.0, 0.0, &wp, &tp);
+    CHECK(sr == 1.0 && wp == 100.0 && tp == 0.0);
+    /* continuous across the last node (turbine capacity factor 18) */
+    double wa, wb;
+    pt_tc_pump_point(&g->tc, 18.0 * (1.0 - 1e-9), 1.0, &wa, &tp);
+    pt_tc_pump_point(&g->tc, 18.0 * (1.0 + 1e-9), 1.0, &wb, &tp);
+    CHECK_NEAR(wa, 20.0, 1e-6);
+    CHECK_NEAR(wb, 20.0, 1e-6);
+    pt_gearbox_free(g);
+}
+
+/* Drag: T_in = T_out / (i eta) + 2 + 0.01 w_in. Gear 10:1, eta 0.95, output
+ * 10 rad/s carrying 100 N m: w_in = 100, T_in = 10.526316 + 3 = 13.526316;
+ * braking (-100 N m): T_in = -9.5 + 3 = -6.5; at no load the input gives
+ * 3 N m x 100 rad/s = 300 W. The forward conversion is the inverse. */
+static void drag_losses(void)
+{
+    pt_gearbox *g = gearbox("{\"type\": \"gearbox\", \"ratios\": [10], \"efficiency\": 0.95,"
+                            " \"drag_torque_nm\": 2, \"drag_torque_nm_per_rad_s\": 0.01}");
+    if (!g) return;
+    double w, t, wo, to;
+    CHECK_OK(pt_gearbox_input(&w, &t, g, 1, 10.0, 100.0));
+    CHECK_REL(w, 100.0, 1e-15);
+    CHECK_REL(t, 100.0 / 9.5 + 3.0, 1e-15);
+    CHECK_OK(pt_gearbox_output(&wo, &to, g, 1, w, t));
+    CHECK_REL(to, 100.0, 1e-14);
+    CHECK_OK(pt_gearbox_input(&w, &t, g, 1, 10.0, -100.0));
+    CHECK_REL(t, -6.5, 1e-15);
+    CHECK_OK(pt_gearbox_output(&wo, &to, g, 1, w, t));
+    CHECK_REL(to, -100.0, 1e-14);
+    CHECK_OK(pt_gearbox_input(&w, &t, g, 1, 10.0, 0.0));
+    CHECK_REL(t * w, 300.0, 1e-15);
+    /* the loss is never negative, either direction, any load */
+    for (double tq = -500.0; tq <= 500.0; tq += 12.5) {
+        CHECK_OK(pt_gearbox_input(&w, &t, g, 1, 10.0, tq));
+        CHECK(t * w - tq * 10.0 >= 0.0);
+    }
+    /* at rest no drag */
+    CHECK_OK(pt_gearbox_input(&w, &t, g, 1, 0.0, 100.0));
+    CHECK_REL(t, 100.0 / 9.5, 1e-15);
+    /* JSON round trip keeps the keys */
+    char buf[4096];
+    CHECK_OK(pt_gearbox_to_json(buf, sizeof buf, NULL, g));
+    pt_gearbox *h = gearbox(buf);
+    if (h) {
+        CHECK(h->has_drag && h->drag0[0] == 2.0 && h->drag1[0] == 0.01);
+        CHECK_OK(pt_gearbox_input(&w, &t, h, 1, 10.0, 100.0));
+        CHECK(t == 100.0 / 9.5 + 3.0 || fabs(t - (100.0 / 9.5 + 3.0)) < 1e-14);
+    }
+    pt_gearbox_free(h);
+    pt_gearbox_free(g);
+}
+
+/* paper 000's ICE car with a gearbox given here (and a converter) */
+static pt_powertrain *car(const char *gearbox_extra)
+{
+    char js[2048];
+    snprintf(js, sizeof js,
+             "{\"builtin\": \"paper000_ice\", \"gearbox\": {\"ratios\": [3.5, 2.0, 1.35, 1.0, 0.8],"
+             " \"final_drive_ratio\": 4.1, \"efficiency\": 0.92%s}}", gearbox_extra);
+    pt_powertrain *p = NULL;
+    pt_status s = pt_powertrain_new_from_json(&p, js, strlen(js));
+    if (s != PT_OK) fprintf(stderr, "car: %s: %s\n", pt_status_name(s), pt_last_error());
+    CHECK(s == PT_OK);
+    return p;
+}
+
+static double run(pt_powertrain *p, const char *cycle, pt_backward_figure_id f, double *audit, double *clutch)
+{
+    pt_backward *b = NULL;
+    pt_cycle *c = NULL;
+    double v = NAN;
+    CHECK_OK(pt_backward_new(&b, p));
+    CHECK_OK(pt_cycle_new_builtin(&c, cycle));
+    CHECK_OK(pt_backward_run(b, c, -1.0, 0));
+    CHECK_OK(pt_backward_figure(&v, b, f));
+    if (audit) CHECK_OK(pt_backward_figure(audit, b, PT_BWF_AUDIT_REL_ERROR));
+    if (clutch) CHECK_OK(pt_backward_figure(clutch, b, PT_BWF_LOSS_CLUTCH_J));
+    pt_backward_free(b);
+    pt_cycle_free(c);
+    return v;
+}
+
+/* A converter locked in every gear at every speed is direct drive: the same
+ * fuel, bit for bit; an open one closes the energy audit with its slip loss
+ * and burns more fuel. */
+static void locked_and_energy(void)
+{
+    pt_powertrain *plain = car(""), *locked = car(", \"torque_converter\": {\"stall_capacity_factor_rad_s_per_sqrt_nm\":"
+                                                 " 15, \"lockup_min_gear\": 1, \"lockup_speed_rad_s\": 0}");
+    pt_powertrain *open = car(", \"torque_converter\": {\"stall_capacity_factor_rad_s_per_sqrt_nm\": 15,"
+                              " \"lockup_min_gear\": 6}"); /* never locks in drive */
+    pt_powertrain *sched = car(", \"torque_converter\": {\"stall_capacity_factor_rad_s_per_sqrt_nm\": 15,"
+                               " \"lockup_min_gear\": 2, \"lockup_speed_rad_s\": 20}");
+    if (!plain || !locked || !open || !sched) goto done;
+    const char *cycles[] = {"UDDS", "HWFET", "WLTC_3b"};
+    for (int k = 0; k < 3; ++k) {
+        double a0, a1, a2, c0, c1, c2, c3, a3;
+        double f0 = run(plain, cycles[k], PT_BWF_FUEL_G, &a0, &c0);
+        double f1 = run(locked, cycles[k], PT_BWF_FUEL_G, &a1, &c1);
+        double f2 = run(open, cycles[k], PT_BWF_FUEL_G, &a2, &c2);
+        double f3 = run(sched, cycles[k], PT_BWF_FUEL_G, &a3, &c3);
+        CHECK(f1 == f0); /* bit-identical */
+        CHECK(c1 == c0);
+        CHECK(a2 <= 1e-9 && a3 <= 1e-9); /* energy closes with the slip loss */
+        if (!(a2 <= 1e-9 && a3 <= 1e-9)) fprintf(stderr, "audit %s: %g %g\n", cycles[k], a2, a3);
+        CHECK(c2 > c3 && c3 > c0);       /* slip losses */
+        CHECK(f2 > f3 && f3 > f0);       /* cost fuel */
+        printf("  %s: fuel %.2f g direct, %.2f scheduled lock-up, %.2f never locked; slip %.0f / %.0f kJ\n",
+               cycles[k], f0, f3, f2, c3 / 1e3, c2 / 1e3);
+    }
+done:
+    pt_powertrain_free(plain);
+    pt_powertrain_free(locked);
+    pt_powertrain_free(open);
+    pt_powertrain_free(sched);
+}
+
+/* At rest in drive the idling engine turns the pump against the stalled
+ * turbine: T_p = (w_idle / K(0))^2 (eq. TC1), all of it lost (w_t = 0);
+ * below idle while braking it still pushes (creep) and the brakes take it. */
+static void stall_at_idle(void)
+{
+    pt_powertrain *p = car(", \"torque_converter\": {\"stall_capacity_factor_rad_s_per_sqrt_nm\": 15}");
+    pt_powertrain *q = car("");
+    if (!p || !q) goto done;
+    double op[PT_OP_CHANNEL_COUNT], op0[PT_OP_CHANNEL_COUNT];
+    CHECK_OK(pt_powertrain_operating_point(op, PT_OP_CHANNEL_COUNT, p, 0.0, 0.0, 0.0, 1, 0.0));
+    CHECK_OK(pt_powertrain_operating_point(op0, PT_OP_CHANNEL_COUNT, q, 0.0, 0.0, 0.0, 1, 0.0));
+    double wi = op[PT_OP_ENGINE_SPEED], tp = (wi / 15.0) * (wi / 15.0);
+    CHECK(wi == op0[PT_OP_ENGINE_SPEED]);
+    CHECK_REL(op[PT_OP_ENGINE_TORQUE] - op0[PT_OP_ENGINE_TORQUE], tp, 1e-12); /* accessories in both */
+    CHECK_REL(op[PT_OP_CLUTCH_LOSS], tp * wi, 1e-12);
+    CHECK(op[PT_OP_FUEL_RATE] > op0[PT_OP_FUEL_RATE]);
+    /* rolling at 1 m/s in 1st (turbine 44.8 rad/s, below idle) with the
+     * brakes on: creep T_t = TR(SR) T_p at SR = w_t / w_idle */
+    CHECK_OK(pt_powertrain_operating_point(op, PT_OP_CHANNEL_COUNT, p, 1.0, -1.0, 0.0, 1, 0.0));
+    double wt = 1.0 / 0.32 * 3.5 * 4.1;
+    CHECK(wt < wi);
+    const pt_gearbox *gb = NULL;
+    CHECK_OK(pt_powertrain_components(NULL, NULL, NULL, NULL, &gb, p));
+    double tp2, tt2;
+    pt_tc_torques(&gb->tc, wi, wt, &tp2, &tt2);
+    CHECK_REL(op[PT_OP_CLUTCH_LOSS], tp2 * wi - tt2 * wt, 1e-12);
+    CHECK(op[PT_OP_BRAKE_TORQUE] > 0.0);
+    CHECK(op[PT_OP_ENGINE_SPEED] == wi);
+done:
+    pt_powertrain_free(p);
+    pt_powertrain_free(q);
+}
+
+/* The spec sheet gives automatics and CVTs a converter, K(0) = 0.4 w_rated /
+ * sqrt(P / w_rated), and manuals none. */
+static void spec_sheet(void)
+{
+#define SPEC_BODY                                                                                        \
+    "{\"type\": \"spec_sheet\", \"test_weight_lb\": 3500, \"coast_down\": {\"a_lbf\": 30,"                    \
+    " \"b_lbf_per_mph\": 0.1, \"c_lbf_per_mph2\": 0.02}, \"rated_power_w\": 150000,"                           \
+    " \"displacement_l\": 2.5, \"transmission\": \"%s\", %s \"axle_ratio\": 3.5, \"nv_ratio_rpm_per_mph\": 25}"
+    const char *types[] = {"automatic", "cvt", "manual"}, *gears[] = {"\"gears\": 8,", "", "\"gears\": 6,"};
+    for (int k = 0; k < 3; ++k) {
+        char js[1024];
+        snprintf(js, sizeof js, SPEC_BODY, types[k], gears[k]);
+        pt_powertrain *p = NULL;
+        CHECK_OK(pt_powertrain_new_from_spec_json(&p, js, strlen(js)));
+        if (!p) continue;
+        const pt_gearbox *gb = NULL;
+        const pt_engine *e = NULL;
+        CHECK_OK(pt_powertrain_components(NULL, &e, NULL, NULL, &gb, p));
+        CHECK(gb->has_tc == (k < 2));
+        if (gb->has_tc) {
+            double w_rated = 0.0, prated;
+            CHECK_OK(pt_engine_rated_power(&prated, &w_rated, e));
+            CHECK_REL(gb->tc.k_stall, 0.4 * w_rated / sqrt(150000.0 / w_rated), 1e-6);
+            CHECK(gb->tc.lock_min_gear == (k == 0 ? 2 : 1));
+        }
+        pt_powertrain_free(p);
+    }
+}
+
+static void bad_inputs(void)
+{
+    pt_gearbox *g = NULL;
+#define BAD(tc, status, msg)                                                                                 \
+    do {                                                                                                     \
+        const char *js_ = "{\"type\": \"gearbox\", \"ratios\": [3, 2, 1], \"torque_converter\": " tc "}";  \
+        CHECK_ERR(pt_gearbox_new_from_json(&g, js_, strlen(js_)), status, msg);                              \
+        CHECK(g == NULL);                                                                                    \
+    } while (0)
+    BAD("{\"speed_ratio\": [0, 0.5, 0.9], \"torque_ratio\": [2, 1.5, 1.6], \"capacity_factor_rad_s_per_sqrt_nm\": "
+        "[10, 12, 20]}", PT_E_RANGE,
+        "/torque_converter/torque_ratio/2: expected a number <= 1.5 (non-increasing over speed_ratio), got 1.6");
+    BAD("{\"speed_ratio\": [0, 0.5, 0.9], \"torque_ratio\": [2, 1.5, 1], \"capacity_factor_rad_s_per_sqrt_nm\": "
+        "[10, 9, 20]}", PT_E_RANGE,
+        "/torque_converter/capacity_factor_rad_s_per_sqrt_nm/1: expected a number >= 10 (non-decreasing over "
+        "speed_ratio), got 9");
+    BAD("{\"speed_ratio\": [0.1, 0.5], \"torque_ratio\": [2, 1], \"capacity_factor_rad_s_per_sqrt_nm\": [10, 12]}",
+        PT_E_RANGE, "/torque_converter/speed_ratio/0: expected 0 (the table starts at stall), got 0.1");
+    BAD("{\"speed_ratio\": [0, 0.9], \"torque_ratio\": [3, 1], \"capacity_factor_rad_s_per_sqrt_nm\": [10, 12]}",
+        PT_E_RANGE, "/torque_converter/torque_ratio: the efficiency torque_ratio x speed_ratio reaches 1.0125 between "
+        "speed ratios 0 and 1; expected <= 1 (a converter cannot deliver more power than it takes)");
+    BAD("{\"speed_ratio\": [0, 0.5], \"torque_ratio\": [2, 1.2], \"capacity_factor_rad_s_per_sqrt_nm\": [10, 12]}",
+        PT_E_RANGE, "/torque_converter/torque_ratio/1: expected a number <= 1 (the last node lies in the coupling "
+        "range: the converter's efficiency TR SR stays <= 1 up to SR = 1), got 1.2");
+    BAD("{\"speed_ratio\": [0, 1], \"torque_ratio\": [2, 1], \"capacity_factor_rad_s_per_sqrt_nm\": [10, 12]}",
+        PT_E_RANGE, "/torque_converter/speed_ratio/1: expected a number in [0, 1), got 1");
+    BAD("{\"speed_ratio\": [0, 0.5], \"torque_ratio\": [2, 1], \"capacity_factor_rad_s_per_sqrt_nm\": [10, 12],"
+        " \"stall_capacity_factor_rad_s_per_sqrt_nm\": 12}", PT_E_SCHEMA,
+        "/torque_converter/stall_capacity_factor_rad_s_per_sqrt_nm: give the tables (speed_ratio, torque_ratio, "
+        "capacity_factor_rad_s_per_sqrt_nm) or stall_capacity_factor_rad_s_per_sqrt_nm (the generic "
+        "characteristic), not both");
+    BAD("{}", PT_E_SCHEMA,
+        "/torque_converter/stall_capacity_factor_rad_s_per_sqrt_nm: required key is missing (give "
+        "stall_capacity_factor_rad_s_per_sqrt_nm for the generic characteristic, or the tables speed_ratio, "
+        "torque_ratio and capacity_factor_rad_s_per_sqrt_nm)");
+    BAD("{\"stall_capacity_factor_rad_s_per_sqrt_nm\": 12, \"lockup_min_gear\": 5}", PT_E_RANGE,
+        "/torque_converter/lockup_min_gear: expected an integer in [1, 4], got 5");
+    BAD("{\"stall_capacity_factor_rad_s_per_sqrt_nm\": 12, \"lockup_gear\": 2}", PT_E_SCHEMA,
+        "/torque_converter/lockup_gear: unknown key (expected one of: stall_capacity_factor_rad_s_per_sqrt_nm, "
+        "lockup_min_gear, lockup_speed_rad_s)");
+    BAD("{\"stall_capacity_factor_rad_s_per_sqrt_nm\": -3}", PT_E_RANGE,
+        "/torque_converter/stall_capacity_factor_rad_s_per_sqrt_nm: expected a number in (0, 10000], got -3");
+    const char *js = "{\"type\": \"gearbox\", \"ratios\": [3, 2], \"drag_torque_nm\": -1}";
+    CHECK_ERR(pt_gearbox_new_from_json(&g, js, strlen(js)), PT_E_RANGE,
+              "/drag_torque_nm: expected a number in [0, 10000], got -1");
+    /* inside a powertrain the pointer starts at /gearbox */
+    pt_powertrain *p = NULL;
+    js = "{\"builtin\": \"paper000_ice\", \"gearbox\": {\"torque_converter\": {\"stall_capacity_factor_rad_s_per_sqrt_nm\":"
+         " 12, \"lockup_speed\": 3}}}";
+    CHECK_ERR(pt_powertrain_new_from_json(&p, js, strlen(js)), PT_E_SCHEMA,
+              "/gearbox/torque_converter/lockup_speed: unknown key (expected one of: "
+              "stall_capacity_factor_rad_s_per_sqrt_nm, lockup_min_gear, lockup_speed_rad_s)");
+    CHECK(p == NULL);
+#undef BAD
+}
+
+/* The model's JSON rebuilds the same converter, generic or tabulated. */
+static void round_trip(void)
+{
+    const char *docs[] = {"{\"type\": \"gearbox\", \"ratios\": [3, 2, 1], " TC_TABLE "}",
+                          "{\"type\": \"gearbox\", \"ratios\": [3, 2, 1], \"torque_converter\": "
+                          "{\"stall_capacity_factor_rad_s_per_sqrt_nm\": 13.7}}"};
+    for (int k = 0; k < 2; ++k) {
+        pt_gearbox *g = gearbox(docs[k]), *h = NULL;
+        if (!g) continue;
+        char buf[4096];
+        CHECK_OK(pt_gearbox_to_json(buf, sizeof buf, NULL, g));
+        h = gearbox(buf);
+        if (h) {
+            CHECK(h->tc.n == g->tc.n && h->tc.lock_min_gear == g->tc.lock_min_gear &&
+                  h->tc.lock_speed == g->tc.lock_speed);
+            CHECK(memcmp(h->tc.k, g->tc.k, sizeof g->tc.k) == 0 && memcmp(h->tc.tr, g->tc.tr, sizeof g->tc.tr) == 0);
+        }
+        pt_gearbox_free(h);
+        pt_gearbox_free(g);
+    }
+}
+
+int main(void)
+{
+    hand_point();
+    coupling_limit();
+    drag_losses();
+    locked_and_energy();
+    stall_at_idle();
+    spec_sheet();
+    bad_inputs();
+    round_trip();
+    return pt_test_done("torque_converter");
+}
