@@ -17,6 +17,7 @@
 #include "components/motor.h"
 #include "components/vehicle.h"
 #include "core/error.h"
+#include "core/warning.h"
 #include "powertrain/model.h"
 
 /* ---- names ------------------------------------------------------------------ */
@@ -232,6 +233,16 @@ pt_status pt_sim_new(pt_sim **out, const pt_powertrain *p)
         sim->clutch.lock_slip = 0.0;
     }
     sim->launch_w = pt_powertrain_launch_speed(p);
+    /* what the forward model leaves out (docs/models.md "Torque converter") */
+    pt_warning_enter();
+    if (p->gearbox->has_tc)
+        pt_warn("/gearbox/torque_converter", "the forward simulation treats the torque converter as locked (the "
+                "launch slips in its clutch model, without torque multiplication); the backward simulation models "
+                "its slip");
+    if (p->gearbox->has_drag)
+        pt_warn("/gearbox/drag_torque_nm", "the forward simulation leaves out the gearbox drag torque; the backward "
+                "simulation includes it");
+    pt_warning_leave(PT_OK);
     defaults(sim);
     control_overrides(sim);
     *out = sim;

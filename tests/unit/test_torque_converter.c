@@ -325,6 +325,10 @@ static void bad_inputs(void)
               "/gearbox/torque_converter/lockup_speed: unknown key (expected one of: "
               "stall_capacity_factor_rad_s_per_sqrt_nm, lockup_min_gear, lockup_speed_rad_s)");
     CHECK(p == NULL);
+    js = "{\"builtin\": \"paper000_hev\", \"gearbox\": {\"torque_converter\": {\"stall_capacity_factor_rad_s_per_sqrt_nm\": 12}}}";
+    CHECK_ERR(pt_powertrain_new_from_json(&p, js, strlen(js)), PT_E_UNSUPPORTED,
+              "/gearbox/torque_converter: modelled in the conventional architecture only");
+    CHECK(p == NULL);
 #undef BAD
 }
 
@@ -350,8 +354,31 @@ static void round_trip(void)
     }
 }
 
+/* The forward simulation does not model the converter's slip or the drag:
+ * it says so (a warning naming the key), it does not differ silently. */
+static void forward_warns(void)
+{
+    pt_powertrain *p = car(", \"drag_torque_nm\": 1, \"torque_converter\": {\"stall_capacity_factor_rad_s_per_sqrt_nm\": 15}");
+    pt_powertrain *q = car("");
+    pt_sim *sim = NULL;
+    if (!p || !q) goto done;
+    CHECK_OK(pt_sim_new(&sim, p));
+    CHECK(pt_warning_count() == 2);
+    CHECK(strncmp(pt_warning_text(0), "/gearbox/torque_converter: the forward simulation treats the torque converter as locked", 86) == 0);
+    CHECK(strncmp(pt_warning_text(1), "/gearbox/drag_torque_nm: the forward simulation leaves out", 58) == 0);
+    pt_sim_free(sim);
+    sim = NULL;
+    CHECK_OK(pt_sim_new(&sim, q));
+    CHECK(pt_warning_count() == 0);
+done:
+    pt_sim_free(sim);
+    pt_powertrain_free(p);
+    pt_powertrain_free(q);
+}
+
 int main(void)
 {
+    forward_warns();
     hand_point();
     coupling_limit();
     drag_losses();
