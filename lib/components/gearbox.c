@@ -372,6 +372,7 @@ pt_status pt_gearbox_describe(char *line, size_t cap, const cJSON *doc)
 /* Vehicle gear ratios stay below 30 (a truck's crawler gear: 17; with the
  * final drive a tracked vehicle's overall first gear reaches 60). */
 #define GEAR_RATIO_MAX 30.0
+#define TC_K_STALL_MAX 40.0 /* rad/s/sqrt(N m), see below */
 
 void pt_gearbox_plausibility(const void *obj, const cJSON *node, const char *path)
 {
@@ -381,6 +382,12 @@ void pt_gearbox_plausibility(const void *obj, const cJSON *node, const char *pat
     if (g->ratio[0] > GEAR_RATIO_MAX)
         pt_warn(pt_json_path_index(p, pt_json_path(key, path, "ratios"), 0),
                 "ratio %.6g: the overall ratio (with the final drive) given as the gear's?", g->ratio[0]);
+    /* passenger-car and truck converters: K(0) of 8-25 rad/s/sqrt(N m)
+     * (90-280 rpm/sqrt(lbf ft), the unit of US data sheets) */
+    if (g->has_tc && g->tc.k_stall > TC_K_STALL_MAX)
+        pt_warn(pt_json_path(p, pt_json_path(key, path, "torque_converter"),
+                             g->tc.generic ? "stall_capacity_factor_rad_s_per_sqrt_nm" : "capacity_factor_rad_s_per_sqrt_nm"),
+                "K(0) = %.6g rad/s/sqrt(N m): given in rpm/sqrt(lbf ft)? (x 0.0899 converts)", g->tc.k_stall);
     if (g->final_drive > GEAR_RATIO_MAX)
         pt_warn(pt_json_path(p, path, "final_drive_ratio"), "%.6g: the overall ratio given as the final drive's?",
                 g->final_drive);

@@ -376,8 +376,25 @@ done:
     pt_powertrain_free(q);
 }
 
+/* K(0) in rpm/sqrt(lbf ft) (150) is accepted with a warning naming the key */
+static void plausibility(void)
+{
+    const char *js = "{\"type\": \"gearbox\", \"ratios\": [3, 2, 1], \"torque_converter\": "
+                     "{\"stall_capacity_factor_rad_s_per_sqrt_nm\": 150}}";
+    pt_gearbox *g = gearbox(js);
+    CHECK(pt_warning_count() == 1);
+    CHECK(strcmp(pt_warning_text(0), "/torque_converter/stall_capacity_factor_rad_s_per_sqrt_nm: K(0) = 150 "
+                                     "rad/s/sqrt(N m): given in rpm/sqrt(lbf ft)? (x 0.0899 converts)") == 0);
+    pt_gearbox_free(g);
+    g = gearbox("{\"type\": \"gearbox\", \"ratios\": [3, 2, 1], \"torque_converter\": "
+                "{\"stall_capacity_factor_rad_s_per_sqrt_nm\": 15}}");
+    CHECK(pt_warning_count() == 0);
+    pt_gearbox_free(g);
+}
+
 int main(void)
 {
+    plausibility();
     forward_warns();
     hand_point();
     coupling_limit();
