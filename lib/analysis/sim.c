@@ -239,6 +239,9 @@ pt_status pt_sim_new(pt_sim **out, const pt_powertrain *p)
         pt_warn("/gearbox/torque_converter", "the forward simulation treats the torque converter as locked (the "
                 "launch slips in its clutch model, without torque multiplication); the backward simulation models "
                 "its slip");
+    if (p->gearbox->has_cvt)
+        pt_warn("/gearbox/cvt", "the forward simulation steps the CVT through its ratios as gears; the backward "
+                "simulation sets its ratio continuously");
     if (p->gearbox->has_drag)
         pt_warn("/gearbox/drag_torque_nm", "the forward simulation leaves out the gearbox drag torque; the backward "
                 "simulation includes it");

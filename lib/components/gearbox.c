@@ -34,6 +34,13 @@ static void gearbox_destroy(void *p)
     free(g);
 }
 
+static bool all_equal(const double *v, int32_t n)
+{
+    for (int32_t k = 1; k < n; ++k)
+        if (v[k] != v[0]) return false;
+    return true;
+}
+
 /* o[key] as one number in r for every gear, or an array of n numbers in r.
  * Missing: every gear gets dflt. */
 static pt_status per_gear(pt_jobj *o, const char *key, int32_t n, pt_range r, double dflt, bool *present,
@@ -116,6 +123,33 @@ static pt_status read_shift_map(pt_gearbox *g, pt_jobj *o)
     return PT_OK;
 }
 
+/* "cvt": {"min_input_speed_rad_s"}: the ratios' span is its range, its
+ * losses one set for every ratio. */
+static pt_status read_cvt(pt_gearbox *g, pt_jobj *o)
+{
+    pt_jobj m;
+    bool present;
+    char path[PT_JSON_PATH_MAX];
+    pt_status s = pt_jobj_child(&m, o, "cvt", false, &present);
+    if (s != PT_OK || !present) return s;
+    if (g->n < 2)
+        return pt_error(PT_E_SCHEMA, "%s: a CVT needs at least 2 ratios (its range: the first and the last)", m.path);
+    s = pt_jnum_opt(&m, "min_input_speed_rad_s", PT_IN(0.0, 1e4), 0.0, &g->cvt_min_w);
+    if (s == PT_OK) s = pt_jobj_finish(&m);
+    if (s != PT_OK) return s;
+    static const char *const same[] = {"efficiency", "efficiency_reverse", "inertia_kg_m2", "drag_torque_nm",
+                                       "drag_torque_nm_per_rad_s"};
+    const double *v[] = {g->eff, g->eff_rev, g->inertia, g->drag0, g->drag1};
+    for (size_t k = 0; k < sizeof v / sizeof v[0]; ++k)
+        if (!all_equal(v[k], g->n))
+            return pt_error(PT_E_SCHEMA, "%s: expected one number (a CVT has one set of losses for every ratio)",
+                            pt_json_path(path, o->path, same[k]));
+    g->has_cvt = true;
+    g->cvt_lo = g->total[g->n - 1];
+    g->cvt_hi = g->total[0];
+    return PT_OK;
+}
+
 static pt_status gearbox_build(void **out, pt_jobj *o)
 {
     pt_gearbox *g = calloc(1, sizeof *g);
@@ -154,7 +188,8 @@ static pt_status gearbox_build(void **out, pt_jobj *o)
         g->eta_rev[k] = g->eff_rev[k] * g->final_eff;
         if (g->drag0[k] != 0.0 || g->drag1[k] != 0.0) g->has_drag = true;
     }
-    return read_shift_map(g, o);
+    s = read_cvt(g, o);
+    return s == PT_OK ? read_shift_map(g, o) : s;
 }
 
 const pt_component_kind pt_gearbox_kind = {"gearbox", gearbox_build, gearbox_destroy};
@@ -163,13 +198,6 @@ PT_COMPONENT_JSON_CONSTRUCTORS(gearbox, pt_gearbox_kind)
 PT_COMPONENT_BUILTIN_CONSTRUCTOR(gearbox, pt_gearbox_kind)
 
 void pt_gearbox_free(pt_gearbox *gearbox) { gearbox_destroy(gearbox); }
-
-static bool all_equal(const double *v, int32_t n)
-{
-    for (int32_t k = 1; k < n; ++k)
-        if (v[k] != v[0]) return false;
-    return true;
-}
 
 static bool write_per_gear(cJSON *obj, const char *key, const double *v, int32_t n)
 {
@@ -195,6 +223,10 @@ pt_status pt_gearbox_to_json(char *buf, size_t cap, size_t *needed, const pt_gea
         ok = ok && write_per_gear(root, "drag_torque_nm_per_rad_s", g->drag1, g->n);
     }
     if (g->has_tc) ok = ok && pt_tc_write(root, &g->tc);
+    if (g->has_cvt) {
+        cJSON *m = cJSON_AddObjectToObject(root, "cvt");
+        ok = ok && m && pt_jw_num(m, "min_input_speed_rad_s", g->cvt_min_w);
+    }
     if (ok && g->has_shift) {
         cJSON *m = cJSON_AddObjectToObject(root, "shift_map");
         size_t rows = (size_t)g->n - 1, nl = g->load.n;
@@ -350,11 +382,12 @@ pt_status pt_gearbox_shift(int32_t *out_gear, const pt_gearbox *g, int32_t curre
 void pt_gearbox_summary(char *line, size_t cap, const pt_gearbox *g)
 {
     char a[32], b[32], c[32], d[32], e[32];
-    snprintf(line, cap, "gearbox: %d gear%s, ratios %s to %s, final drive %s (top gear overall %s), efficiency %s%s%s%s%s",
+    snprintf(line, cap, "gearbox: %d gear%s, ratios %s to %s, final drive %s (top gear overall %s), efficiency %s%s%s%s%s%s",
              (int)g->n, g->n == 1 ? "" : "s", pt_fmt_double(a, g->ratio[0]), pt_fmt_double(b, g->ratio[g->n - 1]),
              pt_fmt_double(c, g->final_drive), pt_fmt_double(e, g->total[g->n - 1]), pt_fmt_double(d, g->eta_fwd[0]),
              all_equal(g->eta_fwd, g->n) ? "" : " (1st gear)", g->has_drag ? ", drag losses" : "",
-             g->has_shift ? ", shift map" : "", g->has_tc ? ", torque converter" : "");
+             g->has_shift ? ", shift map" : "", g->has_tc ? ", torque converter" : "",
+             g->has_cvt ? ", continuously variable" : "");
 }
 
 pt_status pt_gearbox_describe(char *line, size_t cap, const cJSON *doc)

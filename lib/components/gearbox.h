@@ -43,6 +43,12 @@ struct pt_gearbox {
     bool has_drag;
     double drag0[PT_GEARBOX_MAX_GEARS];     /* N m */
     double drag1[PT_GEARBOX_MAX_GEARS];     /* N m per rad/s */
+    /* continuously variable (has_cvt): the backward chain sets the total
+     * ratio anywhere in [cvt_lo, cvt_hi] = [total[n-1], total[0]], the
+     * input speed at least cvt_min_w (lib/powertrain/operating_point.c);
+     * the ratios stand for the range where gears are needed */
+    bool has_cvt;
+    double cvt_lo, cvt_hi, cvt_min_w;
     /* torque converter between the source and the input (has_tc) */
     bool has_tc;
     pt_tconv tc;
@@ -68,25 +74,37 @@ static inline double pt_gb_drag(const pt_gearbox *g, int idx, double w_in)
     return w_in > 0.0 ? d : (w_in < 0.0 ? -d : 0.0);
 }
 
-/* Input side from output side (backward), see powertrain/gearbox.h: the
- * load-dependent (mesh) loss by the efficiency, plus the drag torque. */
-static inline void pt_gb_input(const pt_gearbox *g, int idx, double w_out, double t_out, double *w_in,
-                               double *t_in)
+/* Input side from output side (backward) at total ratio i with gear idx's
+ * losses, see powertrain/gearbox.h: the load-dependent (mesh) loss by the
+ * efficiency, plus the drag torque. A CVT passes its ratio of the moment. */
+static inline void pt_gb_input_at(const pt_gearbox *g, int idx, double i, double w_out, double t_out, double *w_in,
+                                  double *t_in)
 {
-    double i = g->total[idx];
     *w_in = w_out * i;
     *t_in = pt_gb_driving(t_out, w_out) ? t_out / (i * g->eta_fwd[idx]) : t_out * g->eta_rev[idx] / i;
     if (g->has_drag) *t_in += pt_gb_drag(g, idx, *w_in);
 }
 
 /* Output side from input side (forward): the exact inverse. */
-static inline void pt_gb_output(const pt_gearbox *g, int idx, double w_in, double t_in, double *w_out,
-                                double *t_out)
+static inline void pt_gb_output_at(const pt_gearbox *g, int idx, double i, double w_in, double t_in, double *w_out,
+                                   double *t_out)
 {
-    double i = g->total[idx];
     *w_out = w_in / i;
     if (g->has_drag) t_in -= pt_gb_drag(g, idx, w_in);
     *t_out = pt_gb_driving(t_in, w_in) ? t_in * i * g->eta_fwd[idx] : t_in * i / g->eta_rev[idx];
+}
+
+/* The same in gear idx (its own ratio). */
+static inline void pt_gb_input(const pt_gearbox *g, int idx, double w_out, double t_out, double *w_in,
+                               double *t_in)
+{
+    pt_gb_input_at(g, idx, g->total[idx], w_out, t_out, w_in, t_in);
+}
+
+static inline void pt_gb_output(const pt_gearbox *g, int idx, double w_in, double t_in, double *w_out,
+                                double *t_out)
+{
+    pt_gb_output_at(g, idx, g->total[idx], w_in, t_in, w_out, t_out);
 }
 
 /* Shift map decision (requires has_shift), 0-based gear index; |w_out| and

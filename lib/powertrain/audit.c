@@ -50,15 +50,15 @@ static void audit_step(pt_audit *A, const pt_cand_ctx *cc, const pt_cand *c, dou
     if (pw > 0.0) A->traction += pw * dt;
     else A->braking += pw * dt;
     A->brakes += b * w * dt;
-    double t_go = t + b, w_in, t_gi;
-    pt_gb_input(gb, g, w, t_go, &w_in, &t_gi);
+    double t_go = t + b, w_in, t_gi, ratio = pt_powertrain_ratio(p, g, w, t); /* a CVT's as the model set it */
+    pt_gb_input_at(gb, g, ratio, w, t_go, &w_in, &t_gi);
     A->gearbox += (t_gi * w_in - t_go * w) * dt;
-    double dw_in = dw * gb->total[g];
+    double dw_in = dw * ratio;
     double jgb = p->add_inertias ? gb->inertia[g] * dw_in : 0.0;
     A->inertia += jgb * w_in * dt;
     /* the model's branch: its gearbox input torque from the demand */
     double w_m, t_m;
-    pt_gb_input(gb, g, w, t, &w_m, &t_m);
+    pt_gb_input_at(gb, g, ratio, w, t, &w_m, &t_m);
     double T_model = t_m + jgb;
     bool standstill = w == 0.0 && dw <= 0.0;
     bool on = op->v[PT_OP_ENGINE_ON] > 0.5;

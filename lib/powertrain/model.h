@@ -67,6 +67,9 @@ typedef struct pt_op {
  * for the component inertias) in gear index g (0-based, valid) with control
  * u. Inputs are not validated here. */
 void pt_powertrain_eval(const pt_powertrain *p, double w, double t, double dw, int g, double u, pt_op *op);
+/* The gearbox's total ratio at wheel speed w and torque t in gear g: the
+ * gear's, or a CVT's by its ratio strategy (conventional architecture). */
+double pt_powertrain_ratio(const pt_powertrain *p, int g, double w, double t);
 /* Does the torque converter slip at wheel speed w in gear g with the turbine
  * (gearbox input) at w_in carrying T (inertia included)? false without a
  * converter, when its lock-up clutch is closed (its schedule, or the coast

@@ -116,10 +116,10 @@ static double regen_torque(const pt_motor *m, double w, double T, double u)
 
 /* Friction braking at the wheels: what the demand t_w asks beyond the
  * wheel torque the driveline delivers (both negative when braking). */
-static double brake_at_wheels(const pt_powertrain *p, int g, double w_in, double t_in_delivered, double t_w)
+static double brake_at_wheels(const pt_powertrain *p, int g, double i, double w_in, double t_in_delivered, double t_w)
 {
     double w_out, t_out;
-    pt_gb_output(p->gearbox, g, w_in, t_in_delivered, &w_out, &t_out);
+    pt_gb_output_at(p->gearbox, g, i, w_in, t_in_delivered, &w_out, &t_out);
     double b = t_out - t_w;
     return b > 0.0 ? b : 0.0;
 }
@@ -133,7 +133,7 @@ static void eval_bev(const pt_powertrain *p, double t_w, int g, double u, double
     double T = t_in + (p->add_inertias ? (p->gearbox->inertia[g] + m->spec.inertia_kg_m2) * dw_in : 0.0);
     if (T < 0.0) {
         double tr = regen_torque(m, w_in, T, u);
-        op->v[PT_OP_BRAKE_TORQUE] = brake_at_wheels(p, g, w_in, tr - (T - t_in), t_w);
+        op->v[PT_OP_BRAKE_TORQUE] = brake_at_wheels(p, g, p->gearbox->total[g], w_in, tr - (T - t_in), t_w);
         T = tr;
     }
     double pel;
@@ -167,6 +167,35 @@ static void engine_drive(const pt_powertrain *p, double w_in, double T_in, doubl
     if (r && !op->v[PT_OP_INFEASIBLE]) op->v[PT_OP_INFEASIBLE] = r;
 }
 
+/* ---- the CVT's ratio strategy ------------------------------------------------ */
+
+#define PT_CVT_RESERVE 0.9 /* share of full-load power the ratio strategy plans for */
+
+double pt_powertrain_ratio(const pt_powertrain *p, int g, double w, double t)
+{
+    const pt_gearbox *gb = p->gearbox;
+    if (!gb->has_cvt) return gb->total[g];
+    /* the engine on its best-efficiency line (pt_engine_line_speed) for the
+     * power the wheels demand through the variator's efficiency, plus the
+     * accessories; at least the CVT's minimum input speed (and the engine's
+     * minimum running speed) while driving or coasting; the ratio bounded
+     * by the range. At rest: the launch ratio (the largest). */
+    const pt_engine *e = p->engine;
+    if (!(w > 0.0)) return gb->cvt_hi;
+    double pw = t * w, pe = pw > 0.0 ? pw / gb->eta_fwd[0] + p->acc_mech_w : 0.0;
+    double w_min = gb->cvt_min_w > e->min_run_w ? gb->cvt_min_w : e->min_run_w;
+    double w_target = pe > 0.0 ? pt_engine_line_speed(e, pe) : 0.0;
+    if (w_target < w_min) w_target = w_min;
+    /* a torque reserve: faster along the speed axis (32 steps at most up to
+     * the maximum speed) until the power is at most PT_CVT_RESERVE of full
+     * load, as a CVT calibration keeps for drivability; the best-efficiency
+     * line of an engine runs close to full load */
+    double h = (e->max_w - w_target) / 32.0;
+    for (int k = 0; k < 32 && pe > PT_CVT_RESERVE * w_target * pt_engine_tmax_at(e, w_target); ++k) w_target += h;
+    double i = w_target / w;
+    return i < gb->cvt_lo ? gb->cvt_lo : (i > gb->cvt_hi ? gb->cvt_hi : i);
+}
+
 /* ---- the torque converter (components/torque_converter.h) ------------------ */
 
 bool pt_powertrain_tc_slips(const pt_powertrain *p, int g, double w, double w_in, double T)
@@ -184,7 +213,8 @@ bool pt_powertrain_tc_slips(const pt_powertrain *p, int g, double w, double w_in
  * (< w_idle): eq. TC1-TC2 at SR = w_t / w_idle give the pump load and the
  * creep torque T_t; the brakes take what T_t gives beyond the turbine
  * demand T (the inertia term T - t_in included, as brake_at_wheels wants). */
-static void converter_idle(const pt_powertrain *p, double t_w, int g, double w_t, double T, double t_in, pt_op *op)
+static void converter_idle(const pt_powertrain *p, double t_w, int g, double i, double w_t, double T, double t_in,
+                           pt_op *op)
 {
     const pt_engine *e = p->engine;
     double tp, tt, fuel = 0.0;
@@ -197,7 +227,7 @@ static void converter_idle(const pt_powertrain *p, double t_w, int g, double w_t
     op->v[PT_OP_FUEL_RATE] = fuel;
     op->v[PT_OP_ENGINE_ON] = 1;
     if (r) op->v[PT_OP_INFEASIBLE] = r;
-    if (w_t > 0.0 || T > 0.0) op->v[PT_OP_BRAKE_TORQUE] = brake_at_wheels(p, g, w_t, tt - (T - t_in), t_w);
+    if (w_t > 0.0 || T > 0.0) op->v[PT_OP_BRAKE_TORQUE] = brake_at_wheels(p, g, i, w_t, tt - (T - t_in), t_w);
 }
 
 /* Engine driving the turbine demand T >= 0 at w_t through the slipping
@@ -205,13 +235,14 @@ static void converter_idle(const pt_powertrain *p, double t_w, int g, double w_t
  * the idling engine's creep exceeds the demand (converter_idle). The
  * engine's inertia is not charged while the converter slips (its speed
  * follows the converter, not the wheels), as for a slipping clutch. */
-static void converter_drive(const pt_powertrain *p, double t_w, int g, double w_t, double T, double t_in, pt_op *op)
+static void converter_drive(const pt_powertrain *p, double t_w, int g, double i, double w_t, double T, double t_in,
+                            pt_op *op)
 {
     const pt_engine *e = p->engine;
     double wp, tp, fuel = 0.0;
     pt_tc_pump_point(&p->gearbox->tc, w_t, T, &wp, &tp);
     if (wp < e->idle_w) {
-        converter_idle(p, t_w, g, w_t, T, t_in, op);
+        converter_idle(p, t_w, g, i, w_t, T, t_in, op);
         return;
     }
     double te = p->clutch && p->clutch->eta < 1.0 ? tp / p->clutch->eta : tp;
@@ -224,14 +255,14 @@ static void converter_drive(const pt_powertrain *p, double t_w, int g, double w_
     if (r) op->v[PT_OP_INFEASIBLE] = r;
 }
 
-static void eval_conventional(const pt_powertrain *p, double t_w, int g, double w, double w_in, double t_in,
-                              double dw_in, pt_op *op)
+static void eval_conventional(const pt_powertrain *p, double t_w, int g, double i, double w, double w_in,
+                              double t_in, double dw_in, pt_op *op)
 {
     const pt_engine *e = p->engine;
     double T = t_in + (p->add_inertias ? p->gearbox->inertia[g] * dw_in : 0.0);
     if (pt_powertrain_tc_slips(p, g, w, w_in, T)) {
-        if (T >= 0.0) converter_drive(p, t_w, g, w_in, T, t_in, op);
-        else converter_idle(p, t_w, g, w_in, T, t_in, op);
+        if (T >= 0.0) converter_drive(p, t_w, g, i, w_in, T, t_in, op);
+        else converter_idle(p, t_w, g, i, w_in, T, t_in, op);
         return;
     }
     if (T >= 0.0) {
@@ -251,11 +282,11 @@ static void eval_conventional(const pt_powertrain *p, double t_w, int g, double 
         op->v[PT_OP_ENGINE_TORQUE] = t_total;
         op->v[PT_OP_FUEL_RATE] = pt_engine_fuel_raw(e, w_in, t_total); /* 0 under fuel cut-off */
         op->v[PT_OP_ENGINE_ON] = 1;
-        op->v[PT_OP_BRAKE_TORQUE] = brake_at_wheels(p, g, w_in, t_shaft - (T - t_in), t_w);
+        op->v[PT_OP_BRAKE_TORQUE] = brake_at_wheels(p, g, i, w_in, t_shaft - (T - t_in), t_w);
     } else { /* below idle the clutch opens: the engine idles, the brakes stop the car and
               * absorb what the gearbox input inertia releases */
         engine_idle(p, op);
-        op->v[PT_OP_BRAKE_TORQUE] = brake_at_wheels(p, g, w_in, -(T - t_in), t_w);
+        op->v[PT_OP_BRAKE_TORQUE] = brake_at_wheels(p, g, i, w_in, -(T - t_in), t_w);
     }
 }
 
@@ -275,7 +306,7 @@ static void eval_parallel(const pt_powertrain *p, double t_w, int g, double u, d
         double t2 = pt_cp_path_in(s2, eta2, T3, w_in) + jm;
         double tr = regen_torque(m, wm, t2, u);
         double delivered = pt_cp_path_out(s2, eta2, tr - jm, wm) - (T3 - t_in);
-        op->v[PT_OP_BRAKE_TORQUE] = brake_at_wheels(p, g, w_in, delivered, t_w);
+        op->v[PT_OP_BRAKE_TORQUE] = brake_at_wheels(p, g, p->gearbox->total[g], w_in, delivered, t_w);
         double pel;
         op->v[PT_OP_INFEASIBLE] = motor_point(m, wm, tr, &pel);
         op->v[PT_OP_MOTOR_TORQUE] = tr;
@@ -440,8 +471,8 @@ void pt_powertrain_eval(const pt_powertrain *p, double w, double t, double dw, i
     bool standstill = w == 0.0 && dw <= 0.0;
     if (standstill) t = 0.0; /* the brakes hold the vehicle */
     op->v[PT_OP_WHEEL_TORQUE] = t;
-    double w_in, t_in, dw_in = dw * p->gearbox->total[g];
-    pt_gb_input(p->gearbox, g, w, t, &w_in, &t_in);
+    double i = pt_powertrain_ratio(p, g, w, t), w_in, t_in, dw_in = dw * i;
+    pt_gb_input_at(p->gearbox, g, i, w, t, &w_in, &t_in);
     switch (p->arch) {
     case PT_ARCH_BEV:
         if (!standstill) eval_bev(p, t, g, u, w_in, t_in, dw_in, op);
@@ -450,10 +481,10 @@ void pt_powertrain_eval(const pt_powertrain *p, double w, double t, double dw, i
         if (standstill) {
             /* in drive at rest the idling engine loads the open converter at stall */
             if (!p->stop_start && pt_powertrain_tc_slips(p, g, 0.0, 0.0, 0.0))
-                converter_idle(p, 0.0, g, 0.0, 0.0, 0.0, op);
+                converter_idle(p, 0.0, g, i, 0.0, 0.0, 0.0, op);
             else if (!p->stop_start) engine_idle(p, op);
         } else {
-            eval_conventional(p, t, g, w, w_in, t_in, dw_in, op);
+            eval_conventional(p, t, g, i, w, w_in, t_in, dw_in, op);
         }
         break;
     case PT_ARCH_TORQUE_COUPLED:

@@ -183,9 +183,9 @@ static pt_status build(void **out, pt_jobj *o)
     if (s == PT_OK) s = component((void **)&p->generator, &pt_motor_kind, o, "generator", n->generator, arch);
     if (s == PT_OK) s = component((void **)&p->battery, &pt_battery_kind, o, "battery", n->battery, arch);
     if (s == PT_OK) s = component((void **)&p->gearbox, &pt_gearbox_kind, o, "gearbox", REQ, arch);
-    if (s == PT_OK && p->gearbox->has_tc && arch != PT_ARCH_CONVENTIONAL) /* operating_point.c models it there only */
-        s = pt_error(PT_E_UNSUPPORTED, "%s/torque_converter: modelled in the conventional architecture only",
-                     pt_json_path(path, o->path, "gearbox"));
+    if (s == PT_OK && (p->gearbox->has_tc || p->gearbox->has_cvt) && arch != PT_ARCH_CONVENTIONAL)
+        s = pt_error(PT_E_UNSUPPORTED, "%s/%s: modelled in the conventional architecture only", /* operating_point.c */
+                     pt_json_path(path, o->path, "gearbox"), p->gearbox->has_tc ? "torque_converter" : "cvt");
     if (s == PT_OK) s = component((void **)&p->clutch, &pt_clutch_kind, o, "clutch", n->clutch, arch);
     if (s == PT_OK) s = component((void **)&p->coupler, &pt_coupler_kind, o, "coupler", n->coupler, arch);
     if (s == PT_OK) s = component((void **)&p->planetary, &pt_planetary_kind, o, "planetary", n->planetary, arch);

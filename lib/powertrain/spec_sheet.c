@@ -30,6 +30,11 @@
 #define PT_SPEC_ACCESSORY_W 600.0 /* W, engine-driven accessories (see spec_build) */
 #define PT_SPEC_CVT_UP_RPM 1100.0    /* light-load upshift line of a CVT (see add_shift_map) */
 #define PT_SPEC_MANUAL_UP_RPM 1500.0 /* and of a manual */
+/* A CVT's lowest input speed while driving: the middle of the 1100-1500 rpm
+ * today's CVTs hold in steady city driving (see add_shift_map); 1100 rpm
+ * gives the development set's CVTs an FTP bias of -10.2 % (HWFET -1.0 %),
+ * 1300 rpm -6.7 % (+0.2 %): docs/models.md */
+#define PT_SPEC_CVT_MIN_RPM 1300.0
 #define TURBO_KW_PER_L 75.0      /* above it "auto" takes turbo_si: see technology_auto() */
 
 enum { TR_AUTOMATIC, TR_MANUAL, TR_DCT, TR_CVT, TR_N };
@@ -378,6 +383,14 @@ static pt_status read_gearbox(spec *s, pt_jobj *o, cJSON *gb, double radius, dou
          add_num(gb, "final_drive_efficiency", 0.98);
     if (n > 1) ok = ok && add_shift_map(gb, r, n, axle, w_rated, type);
     if (type == TR_AUTOMATIC || type == TR_CVT) ok = ok && add_converter(s, gb, power, w_rated, radius, type);
+    if (type == TR_CVT) { /* continuously variable over the 12 ratios' span (they stay for the forward model) */
+        cJSON *c = cJSON_CreateObject();
+        ok = ok && c && cJSON_AddItemToObject(gb, "cvt", c);
+        if (!ok) cJSON_Delete(c);
+        ok = ok && add_num(c, "min_input_speed_rad_s", PT_SPEC_CVT_MIN_RPM * PT_RAD_S_PER_RPM) &&
+             note(s, "CVT: ratio set continuously over %.4g to %.4g (the engine on its best-efficiency line with a "
+                  "10 %% reserve, at least %g rpm)", r[n - 1], r[0], PT_SPEC_CVT_MIN_RPM);
+    }
     ok = ok && note(s, "gear ratios: geometric from top gear %.4g, spread %.3g", g_top, spread);
     if (n > 1) ok = ok && note(s, "shift map: economy schedule, up at 1250 rpm in the next gear at light load%s", "");
     ok = ok && note(s, "gear efficiency %.3g, final drive %.3g (constant)", gear_efficiency(type), 0.98);

@@ -333,7 +333,7 @@ static void test_bad_inputs(void)
                "/efficiency: expected a number in (0, 1] or an array of 2 (one per gear), got a string");
     expect_bad("{\"ratios\": [3, 2], \"final_drive\": 4}", PT_E_SCHEMA,
                "/final_drive: unknown key (expected one of: type, ratios, final_drive_ratio, final_drive_efficiency, "
-               "efficiency, efficiency_reverse, inertia_kg_m2, drag_torque_nm, drag_torque_nm_per_rad_s, torque_converter, shift_map)");
+               "efficiency, efficiency_reverse, inertia_kg_m2, drag_torque_nm, drag_torque_nm_per_rad_s, torque_converter, cvt, shift_map)");
     expect_bad("{\"type\": \"clutch\", \"ratios\": [3, 2]}", PT_E_SCHEMA, "/type: expected \"gearbox\", got \"clutch\"");
     expect_bad("{\"ratios\": [3], \"shift_map\": {}}", PT_E_SCHEMA, "/shift_map: a gearbox with 1 gear has no shifts");
     expect_bad("{\"ratios\": [3, 2], \"shift_map\": {\"speed\": \"wheel\"}}", PT_E_RANGE,

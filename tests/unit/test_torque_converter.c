@@ -392,8 +392,130 @@ static void plausibility(void)
     pt_gearbox_free(g);
 }
 
+/* ---- CVT ------------------------------------------------------------------ */
+
+#define CVT_GB ", \"cvt\": {\"min_input_speed_rad_s\": 130}"
+
+static pt_powertrain *cvt_car(const char *extra)
+{
+    char js[2048];
+    snprintf(js, sizeof js,
+             "{\"builtin\": \"paper000_ice\", \"gearbox\": {\"ratios\": [2.6, 1.0, 0.4], \"final_drive_ratio\": 4.1,"
+             " \"efficiency\": 0.92" CVT_GB "%s}}", extra);
+    pt_powertrain *p = NULL;
+    pt_status s = pt_powertrain_new_from_json(&p, js, strlen(js));
+    if (s != PT_OK) fprintf(stderr, "cvt_car: %s: %s\n", pt_status_name(s), pt_last_error());
+    CHECK(s == PT_OK);
+    return p;
+}
+
+/* The ratio stays in [0.4, 2.6] x 4.1 at every point, the engine at or
+ * above its 130 rad/s minimum (and the engine's 1000 rpm minimum running
+ * speed) where the range allows; where nothing binds, the engine runs at
+ * the speed of least fuel for that power (checked against the fuel at
+ * speeds 3 % and 6 % either side, by the engine's own map), whatever gear
+ * the caller names. */
+static void cvt_ratio(void)
+{
+    pt_powertrain *p = cvt_car("");
+    if (!p) return;
+    const pt_engine *e = NULL;
+    CHECK_OK(pt_powertrain_components(NULL, &e, NULL, NULL, NULL, p));
+    double w_stall, w_min_run, w_idle, w_max;
+    CHECK_OK(pt_engine_speed_limits(&w_stall, &w_min_run, &w_idle, &w_max, e));
+    double lo = 0.4 * 4.1, hi = 2.6 * 4.1, w_floor = w_min_run > 130.0 ? w_min_run : 130.0;
+    int on_line = 0;
+    for (double v = 2.0; v <= 40.0; v += 2.0)
+        for (double a = 0.0; a <= 1.5; a += 0.25) {
+            double op[PT_OP_CHANNEL_COUNT], op3[PT_OP_CHANNEL_COUNT];
+            CHECK_OK(pt_powertrain_operating_point(op, PT_OP_CHANNEL_COUNT, p, v, a, 0.0, 1, 0.0));
+            CHECK_OK(pt_powertrain_operating_point(op3, PT_OP_CHANNEL_COUNT, p, v, a, 0.0, 3, 0.0));
+            CHECK(memcmp(op, op3, sizeof op) == 0); /* the gear named does not matter */
+            double w = op[PT_OP_WHEEL_SPEED], we = op[PT_OP_ENGINE_SPEED], i = we / w;
+            if (op[PT_OP_CLUTCH_LOSS] > 0.0) { /* below the launch speed the clutch slips: the launch ratio */
+                CHECK(we == w_min_run || we == w_idle);
+                continue;
+            }
+            if (we > w_max) continue; /* beyond the top speed in any ratio: a miss */
+            CHECK(i >= lo * (1.0 - 1e-12) && i <= hi * (1.0 + 1e-12));
+            if (i < hi * (1.0 - 1e-9)) CHECK(we >= w_floor * (1.0 - 1e-12));
+            bool free_ratio = i > lo * (1.0 + 1e-9) && i < hi * (1.0 - 1e-9) && we > w_floor * (1.0 + 1e-9);
+            double tmax;
+            CHECK_OK(pt_engine_max_torque(&tmax, e, we));
+            if (!free_ratio || op[PT_OP_ENGINE_TORQUE] > 0.85 * tmax || op[PT_OP_INFEASIBLE] != 0) continue;
+            /* least fuel at this power along the speed axis */
+            double pe = op[PT_OP_ENGINE_TORQUE] * we, f0 = op[PT_OP_FUEL_RATE];
+            for (int k = -2; k <= 2; ++k) {
+                double ws = we * (1.0 + 0.03 * k), f;
+                if (k == 0 || ws > w_max || ws < w_min_run) continue;
+                CHECK_OK(pt_engine_fuel_rate(&f, e, ws, pe / ws));
+                if (!(f0 <= f * 1.01))
+                    fprintf(stderr, "cvt at %g m/s %g m/s2: %g g/s at %g rad/s, %g g/s at %g\n", v, a, f0, we, f, ws);
+                CHECK(f0 <= f * 1.01); /* the line is tabulated at 257 powers: within 1 % */
+            }
+            ++on_line;
+        }
+    CHECK(on_line > 20);
+    printf("  cvt: %d points on the best-efficiency line checked\n", on_line);
+    /* coasting fast: the engine at its floor would need less than the
+     * lowest ratio, so the lowest it is; coasting slowly, the highest */
+    double op[PT_OP_CHANNEL_COUNT];
+    CHECK_OK(pt_powertrain_operating_point(op, PT_OP_CHANNEL_COUNT, p, 50.0, -0.5, 0.0, 1, 0.0));
+    CHECK_REL(op[PT_OP_ENGINE_SPEED] / op[PT_OP_WHEEL_SPEED], lo, 1e-12);
+    CHECK_OK(pt_powertrain_operating_point(op, PT_OP_CHANNEL_COUNT, p, 12.0, -0.5, 0.0, 1, 0.0));
+    CHECK_REL(op[PT_OP_ENGINE_SPEED] / op[PT_OP_WHEEL_SPEED], w_floor / (12.0 / 0.32), 1e-12);
+    pt_powertrain_free(p);
+}
+
+/* The CVT's energy audit closes (with and without a converter); without
+ * the cvt key the same ratios are a stepped gearbox again. */
+static void cvt_energy(void)
+{
+    pt_powertrain *a = cvt_car(""), *b = cvt_car(", \"torque_converter\": {\"stall_capacity_factor_rad_s_per_sqrt_nm\": 15,"
+                                                " \"lockup_min_gear\": 1, \"lockup_speed_rad_s\": 17}");
+    if (!a || !b) goto done;
+    const char *cycles[] = {"UDDS", "HWFET", "WLTC_3b"};
+    for (int k = 0; k < 3; ++k) {
+        double ea, eb, ca, cb;
+        double fa = run(a, cycles[k], PT_BWF_FUEL_G, &ea, &ca), fb = run(b, cycles[k], PT_BWF_FUEL_G, &eb, &cb);
+        CHECK(ea <= 1e-9 && eb <= 1e-9);
+        if (!(ea <= 1e-9 && eb <= 1e-9)) fprintf(stderr, "cvt audit %s: %g %g\n", cycles[k], ea, eb);
+        CHECK(fb > fa && cb > ca);
+        printf("  cvt %s: fuel %.2f g, with a converter %.2f g\n", cycles[k], fa, fb);
+    }
+done:
+    pt_powertrain_free(a);
+    pt_powertrain_free(b);
+}
+
+static void cvt_bad_inputs(void)
+{
+    pt_gearbox *g = NULL;
+    const char *js = "{\"type\": \"gearbox\", \"ratios\": [2.5], \"cvt\": {}}";
+    CHECK_ERR(pt_gearbox_new_from_json(&g, js, strlen(js)), PT_E_SCHEMA,
+              "/cvt: a CVT needs at least 2 ratios (its range: the first and the last)");
+    js = "{\"type\": \"gearbox\", \"ratios\": [2.5, 0.4], \"efficiency\": [0.9, 0.92], \"cvt\": {}}";
+    CHECK_ERR(pt_gearbox_new_from_json(&g, js, strlen(js)), PT_E_SCHEMA,
+              "/efficiency: expected one number (a CVT has one set of losses for every ratio)");
+    js = "{\"type\": \"gearbox\", \"ratios\": [2.5, 0.4], \"cvt\": {\"min_input_speed\": 100}}";
+    CHECK_ERR(pt_gearbox_new_from_json(&g, js, strlen(js)), PT_E_SCHEMA,
+              "/cvt/min_input_speed: unknown key (expected one of: min_input_speed_rad_s)");
+    js = "{\"type\": \"gearbox\", \"ratios\": [2.5, 0.4], \"cvt\": {\"min_input_speed_rad_s\": -1}}";
+    CHECK_ERR(pt_gearbox_new_from_json(&g, js, strlen(js)), PT_E_RANGE,
+              "/cvt/min_input_speed_rad_s: expected a number in [0, 10000], got -1");
+    CHECK(g == NULL);
+    pt_powertrain *p = NULL;
+    js = "{\"builtin\": \"paper000_hev\", \"gearbox\": {\"cvt\": {}}}";
+    CHECK_ERR(pt_powertrain_new_from_json(&p, js, strlen(js)), PT_E_UNSUPPORTED,
+              "/gearbox/cvt: modelled in the conventional architecture only");
+    CHECK(p == NULL);
+}
+
 int main(void)
 {
+    cvt_ratio();
+    cvt_energy();
+    cvt_bad_inputs();
     plausibility();
     forward_warns();
     hand_point();
