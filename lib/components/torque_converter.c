@@ -64,9 +64,11 @@ double pt_tc_pump_point(const pt_tconv *tc, double w_t, double T_t, double *w_p,
     double q = w_t / sqrt(T_t), s;
     if (q >= tc->g[n - 1]) {
         /* tail: g^2 = s^2 (1 - s_l) / (C_l TR_l (1 - s)) = q^2, i.e.
-         * A s^2 + B s - B = 0; its positive root in the stable form */
+         * A s^2 + B s - B = 0; its positive root in the stable form
+         * 2 B / (B + sqrt(B^2 + 4 A B)) = 2 / (1 + sqrt(1 + 4 A / B)),
+         * which also holds for B overflowing (q -> inf: s = 1) */
         double A = 1.0 - tc->sr[n - 1], B = q * q * tc->tr[n - 1] / (tc->k[n - 1] * tc->k[n - 1]);
-        s = 2.0 * B / (B + sqrt(B * B + 4.0 * A * B));
+        s = 2.0 / (1.0 + sqrt(1.0 + 4.0 * A / B));
     } else {
         /* f(s) = s^2 K(s)^2 - q^2 TR(s): strictly increasing, f(a) <= 0 < f(b) */
         size_t i = segment(tc->g, n, q);

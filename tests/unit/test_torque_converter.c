@@ -94,6 +94,12 @@ static void coupling_limit(void)
     CHECK_NEAR(prev, 100.0, 1e-8);
     sr = pt_tc_pump_point(&g->tc, 100.0, 0.0, &wp, &tp);
     CHECK(sr == 1.0 && wp == 100.0 && tp == 0.0);
+    /* extreme but finite inputs stay finite: a torque of 1e-300 N m (w_t /
+     * sqrt(T_t) = 1e152, B overflows) and of 1e12 N m */
+    sr = pt_tc_pump_point(&g->tc, 100.0, 1e-300, &wp, &tp);
+    CHECK(sr == 1.0 && wp == 100.0 && isfinite(tp));
+    sr = pt_tc_pump_point(&g->tc, 1e-3, 1e12, &wp, &tp);
+    CHECK(sr > 0.0 && sr < 1e-6 && isfinite(wp) && isfinite(tp) && wp > 1e6);
     /* continuous across the last node (turbine capacity factor 18) */
     double wa, wb;
     pt_tc_pump_point(&g->tc, 18.0 * (1.0 - 1e-9), 1.0, &wa, &tp);
