@@ -15,7 +15,15 @@
  * efficiency 0.95): when the input drives the output (output power
  * T_out*w_out > 0, or = 0 with T_out >= 0) T_in = T_out / (i * eta_fwd);
  * when the output drives the input (regenerative braking, engine braking)
- * T_in = T_out * eta_rev / i. Losses are therefore never negative.
+ * T_in = T_out * eta_rev / i. Losses are therefore never negative. With
+ * the JSON keys drag_torque_nm / drag_torque_nm_per_rad_s a no-load drag
+ * torque T_0 = c0 + c1 |w_in| (opposing the rotation, 0 at rest) is added
+ * at the input in both directions (the output functions subtract it first).
+ *
+ * A torque converter ("torque_converter") and a continuously variable
+ * ratio ("cvt") are read with the gearbox and used by the powertrain's
+ * operating point (conventional architecture); the per-gear queries below
+ * give the gear's own ratio and losses, without the converter.
  *
  * JSON ("type": "gearbox"): see docs/json.md.
  */
@@ -102,7 +110,8 @@ PT_API pt_status pt_gearbox_inertia(double *out_inertia, const pt_gearbox *gearb
 /**
  * Input shaft speed and torque needed for an output speed and torque
  * (backward direction): w_in = i * w_out; T_in = T_out / (i * eta_fwd) when
- * the input drives, T_out * eta_rev / i when the output drives.
+ * the input drives, T_out * eta_rev / i when the output drives; plus the
+ * drag torque where one is given.
  * @param[out] out_w_in  rad/s
  * @param[out] out_t_in  N m
  * @param[in]  gear      1 .. gear count
