@@ -671,8 +671,39 @@ void pt_powertrain_speed_range(const pt_powertrain *p, pt_drive_mode mode, int g
 
 /* ---- full-load tractive force ---------------------------------------------- */
 
+/* Full-load turbine torque of an engine driving the slipping converter with
+ * the turbine at w_t: the pump speed where the converter absorbs what the
+ * engine gives, (w_p / K(w_t / w_p))^2 = T_max(w_p) - P_acc / w_p (eq. TC1;
+ * the absorbed torque rises with w_p), by bisection over [max(w_t, launch),
+ * max speed] (60 halvings); beyond the maximum speed the engine is held
+ * there. Then T_t = TR T_p (eq. TC2). */
+static double converter_full_load(const pt_powertrain *p, double w_t, double launch)
+{
+    const pt_engine *e = p->engine;
+    const pt_tconv *tc = &p->gearbox->tc;
+    double eta = p->clutch ? p->clutch->eta : 1.0;
+    double lo = w_t > launch ? w_t : launch, hi = e->max_w, tp, tt;
+#define TC_AVAIL(w) ((pt_engine_tmax_at(e, (w)) - p->acc_mech_w / (w)) * eta)
+    pt_tc_torques(tc, hi, w_t, &tp, &tt);
+    if (tp <= TC_AVAIL(hi)) return tt; /* the engine at its maximum speed */
+    pt_tc_torques(tc, lo, w_t, &tp, &tt);
+    if (tp >= TC_AVAIL(lo)) { /* even at the launch speed it absorbs all the engine gives */
+        double a = TC_AVAIL(lo);
+        return a > 0.0 ? tt * a / tp : 0.0;
+    }
+    for (int k = 0; k < 60; ++k) {
+        double m = 0.5 * (lo + hi);
+        pt_tc_torques(tc, m, w_t, &tp, &tt);
+        if (tp < TC_AVAIL(m)) lo = m;
+        else hi = m;
+    }
+    pt_tc_torques(tc, lo, w_t, &tp, &tt);
+#undef TC_AVAIL
+    return tt;
+}
+
 /* Every architecture but the planetary: the sources' full-load torques
- * through the coupler and gearbox. */
+ * through the coupler and gearbox (an unlocked converter: its full load). */
 static double coupled_max_force(const pt_powertrain *p, pt_drive_mode mode, int g, double speed, int32_t *limit)
 {
     double w = speed / p->radius, w_in = w * p->gearbox->total[g], T = 0.0;
@@ -701,10 +732,14 @@ static double coupled_max_force(const pt_powertrain *p, pt_drive_mode mode, int 
             return 0.0;
         }
         double launch = e->min_run_w > e->idle_w ? e->min_run_w : e->idle_w;
-        double wr = we < launch ? launch : we; /* below it the clutch slips at the launch speed */
-        double te = pt_engine_tmax_at(e, wr) - p->acc_mech_w / wr;
-        if (p->clutch) te *= p->clutch->eta;
-        T += pt_cp_path_out(s1, eta1, te > 0.0 ? te : 0.0, we);
+        if (pt_powertrain_tc_slips(p, g, w, w_in, 0.0)) {
+            T += converter_full_load(p, w_in, launch);
+        } else {
+            double wr = we < launch ? launch : we; /* below it the clutch slips at the launch speed */
+            double te = pt_engine_tmax_at(e, wr) - p->acc_mech_w / wr;
+            if (p->clutch) te *= p->clutch->eta;
+            T += pt_cp_path_out(s1, eta1, te > 0.0 ? te : 0.0, we);
+        }
     }
     double w_out, t_out;
     pt_gb_output(p->gearbox, g, w_in, T, &w_out, &t_out);

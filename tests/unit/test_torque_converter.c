@@ -517,8 +517,51 @@ static void cvt_bad_inputs(void)
     CHECK(p == NULL);
 }
 
+/* Full load through the slipping converter: torque multiplication at
+ * launch (more force than the clutch's launch at its launch speed, at most
+ * TR(0) = 2 times the engine's peak torque through the gear), never more
+ * power at the wheels than the engine's peak power; a locked gear gives the
+ * plain gearbox's force exactly. */
+static void full_load(void)
+{
+    pt_powertrain *p = car(", \"torque_converter\": {\"stall_capacity_factor_rad_s_per_sqrt_nm\": 15,"
+                           " \"lockup_min_gear\": 2, \"lockup_speed_rad_s\": 20}");
+    pt_powertrain *q = car("");
+    if (!p || !q) goto done;
+    const pt_engine *e = NULL;
+    CHECK_OK(pt_powertrain_components(NULL, &e, NULL, NULL, NULL, p));
+    double pmax, wr, tpeak = 0.0;
+    CHECK_OK(pt_engine_rated_power(&pmax, &wr, e));
+    for (double w = 60.0; w <= 590.0; w += 1.0) {
+        double t;
+        CHECK_OK(pt_engine_max_torque(&t, e, w));
+        if (t > tpeak) tpeak = t;
+    }
+    double i1 = 3.5 * 4.1, eta = 0.92, r = 0.32;
+    for (double v = 0.5; v <= 8.0; v += 0.5) {
+        double fc, fp;
+        int32_t lc, lp;
+        CHECK_OK(pt_powertrain_max_tractive_force(&fc, &lc, p, PT_DRIVE_ENGINE, 1, v));
+        CHECK_OK(pt_powertrain_max_tractive_force(&fp, &lp, q, PT_DRIVE_ENGINE, 1, v));
+        if (!(fc > fp) && v <= 4.0) fprintf(stderr, "full load at %g m/s: %g N, clutch %g N\n", v, fc, fp);
+        if (v <= 4.0) CHECK(fc > fp); /* near coupling (higher speeds in 1st) the slip costs more than TR gives */
+        CHECK(fc <= 2.0 * tpeak * i1 * eta / r * (1.0 + 1e-12));
+        CHECK(fc * v <= pmax * (1.0 + 1e-9));
+        if (v == 1.0) printf("  full load at 1 m/s in 1st: %.0f N through the converter, %.0f N by the clutch\n", fc, fp);
+    }
+    double fc, fp;
+    int32_t lc, lp;
+    CHECK_OK(pt_powertrain_max_tractive_force(&fc, &lc, p, PT_DRIVE_ENGINE, 2, 15.0)); /* 15 m/s: 46.9 rad/s > 20 */
+    CHECK_OK(pt_powertrain_max_tractive_force(&fp, &lp, q, PT_DRIVE_ENGINE, 2, 15.0));
+    CHECK(fc == fp);
+done:
+    pt_powertrain_free(p);
+    pt_powertrain_free(q);
+}
+
 int main(void)
 {
+    full_load();
     cvt_ratio();
     cvt_energy();
     cvt_bad_inputs();
