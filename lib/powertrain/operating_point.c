@@ -674,9 +674,9 @@ void pt_powertrain_speed_range(const pt_powertrain *p, pt_drive_mode mode, int g
 /* Full-load turbine torque of an engine driving the slipping converter with
  * the turbine at w_t: the pump speed where the converter absorbs what the
  * engine gives, (w_p / K(w_t / w_p))^2 = T_max(w_p) - P_acc / w_p (eq. TC1;
- * the absorbed torque rises with w_p), by bisection over [max(w_t, launch),
- * max speed] (60 halvings); beyond the maximum speed the engine is held
- * there. Then T_t = TR T_p (eq. TC2). */
+ * the absorbed torque rises with w_p), bracketed in [max(w_t, launch),
+ * max speed] and solved by false position (Illinois); beyond the maximum
+ * speed the engine is held there. Then T_t = TR T_p (eq. TC2). */
 static double converter_full_load(const pt_powertrain *p, double w_t, double launch)
 {
     const pt_engine *e = p->engine;
@@ -691,11 +691,27 @@ static double converter_full_load(const pt_powertrain *p, double w_t, double lau
         double a = TC_AVAIL(lo);
         return a > 0.0 ? tt * a / tp : 0.0;
     }
-    for (int k = 0; k < 60; ++k) {
-        double m = 0.5 * (lo + hi);
+    /* f(w) = absorbed - available, f(lo) < 0 <= f(hi): false position with
+     * the Illinois modification (the retained end's value halved), at most
+     * 60 steps, to 1e-10 of the speed */
+    double flo = tp - TC_AVAIL(lo), fhi, m = lo;
+    pt_tc_torques(tc, hi, w_t, &tp, &tt);
+    fhi = tp - TC_AVAIL(hi);
+    int side = 0;
+    for (int k = 0; k < 60 && hi - lo > 1e-10 * hi; ++k) {
+        m = (lo * fhi - hi * flo) / (fhi - flo);
+        if (!(m > lo && m < hi)) m = 0.5 * (lo + hi);
         pt_tc_torques(tc, m, w_t, &tp, &tt);
-        if (tp < TC_AVAIL(m)) lo = m;
-        else hi = m;
+        double fm = tp - TC_AVAIL(m);
+        if (fm < 0.0) {
+            lo = m, flo = fm;
+            if (side == -1) fhi *= 0.5;
+            side = -1;
+        } else {
+            hi = m, fhi = fm;
+            if (side == 1) flo *= 0.5;
+            side = 1;
+        }
     }
     pt_tc_torques(tc, lo, w_t, &tp, &tt);
 #undef TC_AVAIL
