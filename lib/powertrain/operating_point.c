@@ -191,7 +191,8 @@ double pt_powertrain_ratio(const pt_powertrain *p, int g, double w, double t)
      * load, as a CVT calibration keeps for drivability; the best-efficiency
      * line of an engine runs close to full load */
     double h = (e->max_w - w_target) / 32.0;
-    for (int k = 0; k < 32 && pe > PT_CVT_RESERVE * w_target * pt_engine_tmax_at(e, w_target); ++k) w_target += h;
+    for (int k = 0; k < 32 && h > 0.0 && pe > PT_CVT_RESERVE * w_target * pt_engine_tmax_at(e, w_target); ++k)
+        w_target += h;
     double i = w_target / w;
     return i < gb->cvt_lo ? gb->cvt_lo : (i > gb->cvt_hi ? gb->cvt_hi : i);
 }
