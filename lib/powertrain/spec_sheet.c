@@ -32,8 +32,8 @@
 #define PT_SPEC_MANUAL_UP_RPM 1500.0 /* and of a manual */
 /* A CVT's lowest input speed while driving: the middle of the 1100-1500 rpm
  * today's CVTs hold in steady city driving (see add_shift_map); 1100 rpm
- * gives the development set's CVTs an FTP bias of -10.2 % (HWFET -1.0 %),
- * 1300 rpm -6.7 % (+0.2 %): docs/models.md */
+ * gives the development set's CVTs a hot-composite FTP bias of -10.2 %
+ * (HWFET -1.0 %), 1300 rpm -6.7 % (+0.2 %): docs/models.md */
 #define PT_SPEC_CVT_MIN_RPM 1300.0
 #define TURBO_KW_PER_L 75.0      /* above it "auto" takes turbo_si: see technology_auto() */
 
@@ -482,7 +482,7 @@ pt_status pt_spec_describe(char *line, size_t cap, const cJSON *doc)
     spec *s;
     pt_status st = pt_component_from_item((void **)&s, &spec_kind, doc, "");
     if (st != PT_OK) return st;
-    char *text = cJSON_PrintUnformatted(s->doc);
+    char *text = pt_json_print(s->doc, false);
     const cJSON *v = cJSON_GetObjectItemCaseSensitive(s->doc, "vehicle"), *e = cJSON_GetObjectItemCaseSensitive(s->doc, "engine"),
                 *g = cJSON_GetObjectItemCaseSensitive(cJSON_GetObjectItemCaseSensitive(s->doc, "gearbox"), "ratios");
     pt_powertrain *p = NULL;
@@ -520,7 +520,7 @@ static pt_status spec_text(char **out, const char *fn, const char *json, size_t 
     spec *s;
     pt_status st = pt_component_from_json((void **)&s, &spec_kind, json, len);
     if (st != PT_OK) return st;
-    *out = pretty ? cJSON_Print(s->doc) : cJSON_PrintUnformatted(s->doc);
+    *out = pt_json_print(s->doc, pretty);
     spec_destroy(s);
     return *out ? PT_OK : pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
 }
