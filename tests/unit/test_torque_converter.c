@@ -1,9 +1,11 @@
-/* Torque converter (eq. TC1-TC3, lib/components/torque_converter.h) and the
- * gearbox's drag losses: a converter point by hand, stall, the SR -> 1
- * limit, the energy balance at a point and over a cycle (the audit), a
- * locked converter bit-identical to direct drive, the idling engine loaded
- * at rest, the spec sheet's converter, and bad inputs with their exact
- * messages. Hand values: independent bisection on the pump speed (the
+/* Torque converter (eq. TC1-TC3, lib/components/torque_converter.h), the
+ * continuous CVT and the gearbox's drag losses: a converter point by hand,
+ * stall, the SR -> 1 limit, the energy balance at a point and over cycles
+ * (the audit, also with a cold start), a locked converter bit-identical to
+ * direct drive, the idling engine loaded at rest, full load through the
+ * converter, the CVT's ratio within bounds and on the best-efficiency
+ * line, the spec sheet's choices, the forward model's warnings, and bad
+ * inputs with their exact messages. Hand values: independent bisection on the pump speed (the
  * library solves for the speed ratio by Newton's method), see each test. */
 #include <math.h>
 #include <stdio.h>
@@ -559,8 +561,41 @@ done:
     pt_powertrain_free(q);
 }
 
+/* A cold start with the converter: the audit still closes, and the cold
+ * engine's extra fuel is the only difference from the warm run (the same
+ * points: the converter's pump point does not depend on the temperature). */
+static void cold_start(void)
+{
+    pt_powertrain *p = car(", \"torque_converter\": {\"stall_capacity_factor_rad_s_per_sqrt_nm\": 15,"
+                           " \"lockup_min_gear\": 2, \"lockup_speed_rad_s\": 20}");
+    pt_backward *b = NULL;
+    pt_cycle *c = NULL;
+    if (!p) return;
+    CHECK_OK(pt_backward_new(&b, p));
+    CHECK_OK(pt_cycle_new_builtin(&c, "UDDS"));
+    double hot, cold, extra, audit, slip_hot, slip_cold;
+    CHECK_OK(pt_backward_run(b, c, -1.0, 0));
+    CHECK_OK(pt_backward_figure(&hot, b, PT_BWF_FUEL_G));
+    CHECK_OK(pt_backward_figure(&slip_hot, b, PT_BWF_LOSS_CLUTCH_J));
+    CHECK_OK(pt_backward_set_param(b, PT_BWP_ENGINE_THERMAL, 1.0));
+    CHECK_OK(pt_backward_set_param(b, PT_BWP_ENGINE_TEMP_INITIAL_C, 20.0));
+    CHECK_OK(pt_backward_run(b, c, -1.0, 0));
+    CHECK_OK(pt_backward_figure(&cold, b, PT_BWF_FUEL_G));
+    CHECK_OK(pt_backward_figure(&extra, b, PT_BWF_ENGINE_COLD_FUEL_G));
+    CHECK_OK(pt_backward_figure(&audit, b, PT_BWF_AUDIT_REL_ERROR));
+    CHECK_OK(pt_backward_figure(&slip_cold, b, PT_BWF_LOSS_CLUTCH_J));
+    CHECK(extra > 0.0);
+    CHECK_REL(cold - hot, extra, 1e-9);
+    CHECK(audit < 1e-9);
+    CHECK(slip_cold == slip_hot);
+    pt_backward_free(b);
+    pt_cycle_free(c);
+    pt_powertrain_free(p);
+}
+
 int main(void)
 {
+    cold_start();
     full_load();
     cvt_ratio();
     cvt_energy();
