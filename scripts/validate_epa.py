@@ -158,9 +158,9 @@ def explain(r):
     if spec["transmission"] == "manual":
         why.append("manual: the test driver's shift points are not known (light-load upshift at 1500 rpm assumed)")
     if spec["transmission"] == "cvt":
-        why.append("CVT as 12 fixed ratios at a constant efficiency 0.92")
+        why.append("CVT: generic ratio strategy (best-efficiency line, at least 1300 rpm), constant efficiency 0.92")
     if r["ftp_err"] < -0.08:
-        why.append("city run without cold start or converter slip")
+        why.append("city run: no transient enrichment or shift fuel; gear losses without drag")
     if float(row["etw_lb"]) >= 4500:
         why.append("heavy (%.0f lb)" % float(row["etw_lb"]))
     return "; ".join(why) if why else "no single cause identified"
@@ -354,7 +354,7 @@ def write_report(args, rows, results, ok, ftp, hwy, base, misses, wall, ftp_hot)
           (statistics.median(w if w >= 0 else 1e9 for w in warm), sum(1 for w in warm if w >= 0), len(ok)),
           "starts at %.1f °C after the soak. The FTP bias moved from %+.1f %% (hot start) to %+.1f %%; the rest" %
           (med("temp_bag3_start_c"), 100 * ftp_hot["bias"], 100 * ftp["bias"]),
-          "of the city gap is what the last section lists (converter slip, transients, light-load losses).",
+          "of the city gap is what the last section lists (transients, gear drag, light-load losses).",
           "",
           "![predicted against measured CO2](%s)" % rel_svg,
           "",
@@ -409,16 +409,19 @@ of catalyst light-off, an oil temperature lagging the coolant.
 
 **Missing in the model, in order of their effect on the city cycle:**
 
-1. *Torque converter*: slip in the low gears and at launch, the converter's drag at idle in
-   Drive (K-factor and torque-ratio curves, lock-up schedule). Today an automatic is a
-   locked gearbox with a slipping launch clutch at the engine's minimum running speed. The
-   operating point of a converter belongs to `lib/powertrain/operating_point.c` and the
-   backward simulation (a state carried from step to step for its lock-up, as the engine's
-   temperature is now).
-2. *Transients*: acceleration enrichment and the fuel of gear changes; the backward model
+Automatics and CVTs launch through a torque converter (`gearbox.torque_converter`,
+docs/models.md "Torque converter": K and TR curves over the speed ratio, the idling
+engine loaded in Drive at rest, lock-up from 2nd gear above 20 km/h, K(0) from the rated
+torque and speed); a CVT sets its ratio continuously on the engine's best-efficiency line
+for the demanded power (10 % torque reserve, at least 1300 rpm).
+
+1. *Transients*: acceleration enrichment and the fuel of gear changes; the backward model
    is quasi-static.
-3. *Gearbox losses* are a constant efficiency per gear; real ones have a drag torque (spin
-   losses) that weighs more at light load (city) than on the highway.
+2. *Gearbox losses* are a constant efficiency per gear in the spec sheet; the gearbox takes
+   a drag torque (spin losses, `drag_torque_nm`, weighing more at light load) but no
+   published per-type figures back a default yet.
+3. *Cold start*: catalyst light-off (enrichment, spark retard) and an oil temperature that
+   lags the coolant.
 
 **Chosen on this development set (global values, the same for every car):** p0, e0 and
 e1 of the generic `na_si` and `turbo_si` engines, within the physical ranges of
@@ -426,8 +429,9 @@ docs/models.md "Generic engines", on the HWFET results only: the highway test is
 steady with the converter locked, which the library models completely, so the engine is
 calibrated where nothing is missing, and the city gap shows what is. The accessory load
 (600 W, in a 300-700 W range), the gear efficiencies (automatic 0.96, DCT 0.97, manual
-0.975, CVT 0.92, within 0.88-0.98) and the light-load upshift lines of CVTs (1100 rpm) and
-manuals (1500 rpm) were chosen on both tests. Everything else comes from physics or the
+0.975, CVT 0.92, within 0.88-0.98), the light-load upshift line of manuals (1500 rpm) and
+the CVT's lowest engine speed (1300 rpm, the middle of the 1100-1500 rpm that today's CVTs
+run at in light load) were chosen on both tests. Everything else comes from physics or the
 literature (docs/models.md). Nothing depends on the make or the car; acceptance is
 measured on other cars of EPA's list, which the project does not have.
 """
