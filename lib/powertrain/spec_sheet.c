@@ -1,11 +1,14 @@
-/* A conventional vehicle from its spec sheet ("type": "spec_sheet"): the
+/* A vehicle from its spec sheet ("type": "spec_sheet"): the
  * fields a spec sheet or EPA's test car list gives (test weight or curb
  * mass, coast-down A/B/C or Cd A and tyre, rated power, displacement,
  * engine technology, transmission type and gear count, axle and N/V
  * ratios, drive) become a complete "powertrain" document; everything else
  * is a documented generic default (docs/json.md "spec_sheet", docs/models.md
  * "A vehicle from a spec sheet"), and every default taken is listed in the
- * document's "defaults_notes". Nothing here depends on a make or a car. */
+ * document's "defaults_notes". Nothing here depends on a make or a car.
+ * "powertrain": "hybrid" adds a motor and a battery to the same engine and
+ * gearbox in the p2 architecture; "bev" replaces engine and gearbox by a
+ * motor, a battery and a single-speed reduction (see spec_electric). */
 #include <powertrain/spec.h>
 
 #include <ctype.h>
@@ -16,12 +19,15 @@
 #include <string.h>
 
 #include "components/component.h"
+#include "powertrain/battery.h"
+#include "powertrain/motor.h"
 #include "powertrain/open.h"
 #include "components/engine.h"
 #include "components/vehicle.h"
 #include "core/error.h"
 #include "core/json.h"
 #include "core/units.h"
+#include "core/warning.h"
 
 #define LB_KG 0.45359237         /* kg per pound (exact) */
 #define HP_W 745.69987158227022  /* W per mechanical horsepower (550 ft lbf/s, exact) */
@@ -40,6 +46,9 @@
 enum { TR_AUTOMATIC, TR_MANUAL, TR_DCT, TR_CVT, TR_N };
 static const char *const tr_names[] = {"automatic", "manual", "dct", "cvt"};
 static const char *const drive_names[] = {"front", "rear", "all"};
+enum { PT_CONV, PT_HYBRID, PT_BEV, PT_KIND_N };
+static const char *const kind_names[] = {"conventional", "hybrid", "bev"};
+static const char *const kind_arch[] = {"conventional", "p2", "bev"};
 
 /* Spread (first / top gear ratio) of production gearboxes by type and gear
  * count: e.g. 6-speed automatics 6.0 (Aisin TF-60: 4.15/0.69), 8-speed 7.0
@@ -71,14 +80,18 @@ static double gear_efficiency(int type)
 }
 
 typedef struct spec {
-    cJSON *doc;   /* the powertrain document */
-    cJSON *notes; /* "defaults_notes": array of strings */
+    cJSON *doc;          /* the powertrain document */
+    cJSON *notes;        /* "defaults_notes": array of strings */
+    bool notes_attached; /* the notes belong to the document */
+    int kind;            /* PT_CONV, PT_HYBRID, PT_BEV */
+    double motor_peak_w, battery_kwh; /* as requested (hybrid, bev) */
 } spec;
 
 static void spec_destroy(void *obj)
 {
     spec *s = obj;
     if (!s) return;
+    if (!s->notes_attached) cJSON_Delete(s->notes);
     cJSON_Delete(s->doc);
     free(s);
 }
@@ -226,12 +239,16 @@ static pt_status read_road_load(spec *s, pt_jobj *o, cJSON *veh, int drive, doub
  * at 11 bar needs a mean piston speed of 24 m/s with a 90 mm stroke
  * (c_m = 4 S P / (V_d p_me), eq. 6-7), the top of what production engines
  * run; today's NA engines give 50-70 kW/L, turbocharged ones 75-130. */
-static const char *technology_auto(double power_w, double vd_l)
+static const char *technology_auto(double power_w, double vd_l, int kind)
 {
-    return power_w / 1000.0 / vd_l > TURBO_KW_PER_L ? "turbo_si" : "na_si";
+    /* a hybrid's naturally aspirated engine runs the Atkinson cycle (Toyota,
+     * Hyundai, Ford, Honda hybrids: late intake valve closing, expansion
+     * ratio 13-14) */
+    if (power_w / 1000.0 / vd_l > TURBO_KW_PER_L) return "turbo_si";
+    return kind == PT_HYBRID ? "atkinson_si" : "na_si";
 }
 
-static pt_status read_engine(spec *s, pt_jobj *o, cJSON *eng, double *power_out)
+static pt_status read_engine(spec *s, pt_jobj *o, cJSON *eng, double *power_out, int kind)
 {
     static const char *const pk[] = {"rated_power_w", "rated_power_hp"};
     int which;
@@ -248,11 +265,11 @@ static pt_status read_engine(spec *s, pt_jobj *o, cJSON *eng, double *power_out)
     int ti;
     st = pt_jenum_opt(o, "engine_technology", names, nt, 0, &ti);
     if (st != PT_OK) return st;
-    const char *tech = ti ? names[ti] : technology_auto(power, vd);
+    const char *tech = ti ? names[ti] : technology_auto(power, vd, kind);
     if (!ti) {
-        char text[160];
-        snprintf(text, sizeof text, "engine technology %s (auto: specific power %.3g kW/L; turbo_si above %g)", tech,
-                 power / 1000.0 / vd, TURBO_KW_PER_L);
+        char text[200];
+        snprintf(text, sizeof text, "engine technology %s (auto: specific power %.3g kW/L; turbo_si above %g%s)", tech,
+                 power / 1000.0 / vd, TURBO_KW_PER_L, kind == PT_HYBRID ? ", a hybrid's NA engine atkinson_si" : "");
         if (!note_text(s, text)) return pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
     }
     bool ok = pt_jw_str(eng, "type", "engine") && pt_jw_str(eng, "model", "generic") &&
@@ -349,7 +366,7 @@ static bool add_converter(spec *s, cJSON *gb, double power, double w_rated, doub
                 k0, min_gear, PT_SPEC_LOCKUP_KMH);
 }
 
-static pt_status read_gearbox(spec *s, pt_jobj *o, cJSON *gb, double radius, double w_rated, double power)
+static pt_status read_gearbox(spec *s, pt_jobj *o, cJSON *gb, double radius, double w_rated, double power, int kind)
 {
     char path[PT_JSON_PATH_MAX], b1[32];
     int type;
@@ -382,8 +399,15 @@ static pt_status read_gearbox(spec *s, pt_jobj *o, cJSON *gb, double radius, dou
     ok = ok && add_num(gb, "final_drive_ratio", axle) && add_num(gb, "efficiency", gear_efficiency(type)) &&
          add_num(gb, "final_drive_efficiency", 0.98);
     if (n > 1) ok = ok && add_shift_map(gb, r, n, axle, w_rated, type);
-    if (type == TR_AUTOMATIC || type == TR_CVT) ok = ok && add_converter(s, gb, power, w_rated, radius, type);
-    if (type == TR_CVT) { /* continuously variable over the 12 ratios' span (they stay for the forward model) */
+    /* p2: the engine clutch is the launch device (as in Hyundai's TMED or
+     * ZF's 8P hybrid automatics); the torque converter and the continuous
+     * CVT are modelled for the conventional architecture only */
+    if (kind == PT_HYBRID && (type == TR_AUTOMATIC || type == TR_CVT))
+        ok = ok && note(s, "p2 hybrid: the engine clutch replaces the torque converter%s",
+                        type == TR_CVT ? "; the CVT runs as its 12 geometric ratios" : "");
+    if (kind != PT_HYBRID && (type == TR_AUTOMATIC || type == TR_CVT))
+        ok = ok && add_converter(s, gb, power, w_rated, radius, type);
+    if (kind != PT_HYBRID && type == TR_CVT) { /* continuously variable over the 12 ratios' span (they stay for the forward model) */
         cJSON *c = cJSON_CreateObject();
         ok = ok && c && cJSON_AddItemToObject(gb, "cvt", c);
         if (!ok) cJSON_Delete(c);
@@ -397,6 +421,182 @@ static pt_status read_gearbox(spec *s, pt_jobj *o, cJSON *gb, double radius, dou
     return ok ? PT_OK : pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
 }
 
+/* ---- spec_electric: the motor, battery and reduction of a hybrid or a BEV ---- */
+
+#define SPEC_MOTOR "motor_pm25_mannesmann_sachs" /* the library's one map motor (ADVISOR MC_PM25) */
+#define SPEC_CELL "battery_li7_saft"             /* the library's Li-ion module (ADVISOR ESS_LI7) */
+#define SPEC_ELECTRIC_ACCESSORY_W 400.0 /* 12 V loads of ~350 W through a DC/DC of ~90 % (see spec_build) */
+
+/* Generic defaults by kind (index PT_HYBRID, PT_BEV). Nominal pack
+ * voltage: 400-V-class BEV packs (96 NMC cells in series, 355 V) and the
+ * 200-270 V of today's full hybrids (Toyota THS II 201.6 V, Hyundai TMED
+ * 270 V). Usable SOC window: a BEV's battery management keeps a few per
+ * cent at each end; a full hybrid cycles its pack in a narrow band for life
+ * (Prius: about 40-80 %). Pack specific energy on the gross energy: BEV
+ * packs 140-180 Wh/kg (VW MEB 82 kWh, 493 kg: 166), power-oriented hybrid
+ * packs 30-60 Wh/kg; the mass is informational (the spec's test mass
+ * includes the battery, it is not added). */
+static const double kind_volt[] = {0, 250.0, 360.0};
+static const double kind_soc_min[] = {0, 0.30, 0.05};
+static const double kind_soc_max[] = {0, 0.80, 0.95};
+static const double kind_wh_kg[] = {0, 50.0, 150.0};
+
+/* Keys a kind cannot use: refused with the key's pointer, not left to the
+ * unknown-key check (which would not say why). */
+static pt_status refuse_keys(pt_jobj *o, int kind)
+{
+    static const char *const electric[] = {"motor_peak_power_w", "motor_peak_power_kw", "motor_continuous_power_w",
+                                           "motor_continuous_power_kw", "motor_max_speed_rpm", "battery_usable_kwh",
+                                           "battery_voltage_v", "reduction_ratio", "top_speed_kmh", NULL};
+    static const char *const engine[] = {"rated_power_w", "rated_power_hp", "displacement_l", "cylinders",
+                                         "engine_technology", "idle_speed_rpm", "transmission", "gears",
+                                         "axle_ratio", "nv_ratio_rpm_per_mph", "top_gear_overall_ratio",
+                                         "stop_start", NULL};
+    char path[PT_JSON_PATH_MAX];
+    const char *const *list = kind == PT_BEV ? engine : electric;
+    for (int i = kind == PT_HYBRID ? 7 : 0; list[i]; ++i) {
+        if (!pt_jobj_peek(o, list[i])) continue;
+        pt_json_path(path, o->path, list[i]);
+        if (kind == PT_BEV)
+            return pt_error(PT_E_UNSUPPORTED, "%s: not used by \"powertrain\": \"bev\" (no engine, one fixed "
+                                              "reduction; remove it)", path);
+        if (kind == PT_HYBRID)
+            return pt_error(PT_E_UNSUPPORTED, "%s: only for \"powertrain\": \"bev\" (a hybrid keeps its gearbox; "
+                                              "remove it)", path);
+        return pt_error(PT_E_UNSUPPORTED, "%s: needs \"powertrain\": \"hybrid\" or \"bev\" (this spec sheet is "
+                                          "conventional)", path);
+    }
+    return PT_OK;
+}
+
+/* The traction motor: the built-in map motor scaled (motor.c's
+ * torque_factor and speed_factor, paper 002's scaling: P = f_T f_w P_0 at
+ * the map's normalised efficiency) to the requested peak power, with the
+ * map's peak/continuous ratio 1.2 unless a continuous power is given, and
+ * the map's maximum speed (6000 rpm) unless one is given; a p2 motor turns
+ * with the engine, so it reaches at least the engine's maximum speed (1.1 x
+ * rated, engine_generic.c). *w_max: its maximum speed. */
+static pt_status read_motor(spec *s, pt_jobj *o, cJSON *mot, int kind, double w_engine_max, double test_mass,
+                            double *w_max)
+{
+    char path[PT_JSON_PATH_MAX], b1[32], b2[32];
+    static const char *const pk[] = {"motor_peak_power_w", "motor_peak_power_kw"};
+    static const char *const ck[] = {"motor_continuous_power_w", "motor_continuous_power_kw"};
+    int wp, wc;
+    double peak, cont = -1.0, rpm;
+    pt_status st = one_of_n(o, pk, 2, true, &wp);
+    if (st == PT_OK) st = pt_jnum(o, pk[wp], PT_IN_OC(0.0, wp ? 2e3 : 2e6), &peak);
+    if (st == PT_OK) st = one_of_n(o, ck, 2, false, &wc);
+    if (st == PT_OK && wc >= 0) st = pt_jnum(o, ck[wc], PT_IN_OC(0.0, wc ? 2e3 : 2e6), &cont);
+    if (st == PT_OK) st = pt_jnum_opt(o, "motor_max_speed_rpm", PT_IN(500.0, 30000.0), -1.0, &rpm);
+    if (st != PT_OK) return st;
+    if (wp) peak *= 1000.0;
+    if (wc == 1) cont *= 1000.0;
+    s->motor_peak_w = peak;
+    if (wc >= 0 && cont > peak)
+        return pt_error(PT_E_RANGE, "%s: expected at most the peak power (%s W), got %s W",
+                        pt_json_path(path, o->path, ck[wc]), pt_fmt_double(b1, peak), pt_fmt_double(b2, cont));
+    pt_motor *m0;
+    double p0, c0, w0;
+    st = pt_motor_new_builtin(&m0, SPEC_MOTOR);
+    if (st == PT_OK) st = pt_motor_param(&p0, m0, PT_MOTOR_PEAK_POWER_W);
+    if (st == PT_OK) st = pt_motor_param(&c0, m0, PT_MOTOR_CONT_POWER_W);
+    if (st == PT_OK) st = pt_motor_param(&w0, m0, PT_MOTOR_MAX_SPEED_RAD_S);
+    pt_motor_free(m0);
+    if (st != PT_OK) return st;
+    *w_max = rpm > 0.0 ? pt_rpm_to_rad_s(rpm) : (kind == PT_HYBRID && w_engine_max > w0 ? w_engine_max : w0);
+    double sf = *w_max / w0, over = wc >= 0 ? peak / cont : p0 / c0, tf = peak / (over * c0 * sf);
+    bool ok = pt_jw_str(mot, "builtin", SPEC_MOTOR) && add_num(mot, "torque_factor", tf) &&
+              add_num(mot, "speed_factor", sf);
+    if (wc >= 0) ok = ok && add_num(mot, "overtorque_factor", over);
+    ok = ok && note(s, "motor: built-in %s scaled to %.4g kW peak (torque x %.4g, speed x %.4g)", SPEC_MOTOR,
+                    peak / 1000.0, tf, sf);
+    if (wc < 0) ok = ok && note(s, "motor continuous power %.4g kW (the map's peak/continuous %.3g)",
+                                peak / over / 1000.0, over);
+    if (rpm < 0.0) ok = ok && note(s, "motor maximum speed %.5g rpm (%s)", *w_max / PT_RAD_S_PER_RPM,
+                                   sf > 1.0 ? "the engine's maximum speed" : "the map's");
+    if (!ok) return pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
+    /* the most powerful production cars reach 600 W/kg (Rimac Nevera:
+     * 1400 kW, 2300 kg) */
+    if (peak / test_mass > 700.0)
+        pt_warn(pt_json_path(path, o->path, pk[wp]), "%.4g kW for %.4g kg (%.0f W/kg; the most powerful cars reach "
+                "600 W/kg): W or kW mixed up?", peak / 1000.0, test_mass, peak / test_mass);
+    return PT_OK;
+}
+
+/* The battery: modules of the built-in Li-ion module in series for the
+ * nominal voltage (module count = V / module Voc at SOC 0.5, rounded), the
+ * capacity factor (battery.c: capacity x f, R / f, Voc kept) for the usable
+ * energy E = 3600 Q f N ∫ Voc ds over the usable SOC window (paper 002 eq.
+ * 11-13's open-circuit energy). */
+static pt_status read_battery(spec *s, pt_jobj *o, cJSON *bat, int kind, double test_mass)
+{
+    char path[PT_JSON_PATH_MAX];
+    double kwh, volt;
+    pt_status st = pt_jnum(o, "battery_usable_kwh", PT_IN_OC(0.0, 2000.0), &kwh);
+    if (st == PT_OK) st = pt_jnum_opt(o, "battery_voltage_v", PT_IN(12.0, 1500.0), -1.0, &volt);
+    if (st != PT_OK) return st;
+    pt_battery *b0;
+    double n0, voc, e_use, e_all;
+    double lo = kind_soc_min[kind], hi = kind_soc_max[kind];
+    st = pt_battery_new_builtin(&b0, SPEC_CELL);
+    if (st == PT_OK) st = pt_battery_param(&n0, b0, PT_BATTERY_MODULES_IN_SERIES);
+    if (st == PT_OK) st = pt_battery_open_circuit(&voc, NULL, NULL, b0, 0.5);
+    if (st == PT_OK) st = pt_battery_energy(&e_use, b0, lo, hi);
+    if (st == PT_OK) st = pt_battery_energy(&e_all, b0, 0.0, 1.0);
+    pt_battery_free(b0);
+    if (st != PT_OK) return st;
+    s->battery_kwh = kwh;
+    bool given = volt > 0.0;
+    if (!given) volt = kind_volt[kind];
+    long n = lround(volt / (voc / n0));
+    if (n < 1) n = 1;
+    double f = kwh * 3.6e6 / (e_use / n0 * (double)n);
+    double mass = kwh * (e_all / e_use) * 1000.0 / kind_wh_kg[kind];
+    bool ok = pt_jw_str(bat, "builtin", SPEC_CELL) && add_num(bat, "modules_in_series", (double)n) &&
+              add_num(bat, "capacity_factor", f) && add_num(bat, "soc_min", lo) && add_num(bat, "soc_max", hi) &&
+              add_num(bat, "module_mass_kg", mass / ((double)n * f));
+    ok = ok && note(s, "battery: built-in %s, %ld modules in series (%.4g V at SOC 0.5%s), capacity x %.4g for "
+                    "%.4g kWh between SOC %.2g and %.2g", SPEC_CELL, n, voc / n0 * (double)n,
+                    given ? "" : ", the generic nominal voltage", f, kwh, lo, hi);
+    ok = ok && note(s, "battery mass %.4g kg at %g Wh/kg (informational: the test mass includes it)", mass,
+                    kind_wh_kg[kind]);
+    if (!ok) return pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
+    /* packs weigh 20-32 % of the car (Tesla Model 3 LR 25 %, GMC Hummer EV
+     * 32 %) */
+    if (mass > 0.4 * test_mass)
+        pt_warn(pt_json_path(path, o->path, "battery_usable_kwh"), "%.4g kWh weighs about %.4g kg at %g Wh/kg, %.0f "
+                "%% of the test mass (real packs: 20-32 %%): Wh given as kWh, or the mass too low?", kwh, mass,
+                kind_wh_kg[kind], 100.0 * mass / test_mass);
+    return PT_OK;
+}
+
+/* A BEV's single-speed reduction: a given overall ratio, or the one that
+ * puts the motor's maximum speed at the top speed, i = w_max r / v_top.
+ * Efficiency 0.97: two spur stages of 0.985 (Naunheimer et al. ch. 3,
+ * 0.96-0.98 per stage). */
+static pt_status read_reduction(spec *s, pt_jobj *o, cJSON *gb, double radius, double w_max)
+{
+    static const char *const rk[] = {"reduction_ratio", "top_speed_kmh"};
+    int which;
+    double x;
+    pt_status st = one_of_n(o, rk, 2, true, &which);
+    if (st == PT_OK) st = pt_jnum(o, rk[which], which ? PT_IN_OC(0.0, 500.0) : PT_IN_OC(0.0, 50.0), &x);
+    if (st != PT_OK) return st;
+    double i = which ? w_max * radius / (x / 3.6) : x;
+    cJSON *ratios = cJSON_CreateArray();
+    if (!ratios || !cJSON_AddItemToObject(gb, "ratios", ratios)) {
+        cJSON_Delete(ratios);
+        return pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
+    }
+    bool ok = cJSON_AddItemToArray(ratios, cJSON_CreateNumber(i));
+    ok = ok && add_num(gb, "final_drive_ratio", 1.0) && add_num(gb, "efficiency", 0.97) &&
+         add_num(gb, "final_drive_efficiency", 1.0);
+    if (which) ok = ok && note(s, "reduction ratio %.4g: the motor's maximum speed at %g km/h", i, x);
+    ok = ok && note(s, "reduction efficiency 0.97 (two spur stages, constant)");
+    return ok ? PT_OK : pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
+}
+
 static pt_status spec_build(void **out, pt_jobj *o)
 {
     spec *s = calloc(1, sizeof *s);
@@ -404,38 +604,34 @@ static pt_status spec_build(void **out, pt_jobj *o)
     *out = s;
     s->doc = cJSON_CreateObject();
     s->notes = cJSON_CreateArray();
-    cJSON *veh = cJSON_CreateObject(), *eng = cJSON_CreateObject(), *gb = cJSON_CreateObject(),
-          *acc = cJSON_CreateObject();
-    bool ok = s->doc && s->notes && veh && eng && gb && acc;
-    if (!ok) {
-        cJSON_Delete(s->notes), cJSON_Delete(veh), cJSON_Delete(eng), cJSON_Delete(gb), cJSON_Delete(acc);
-        return pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
-    }
+    if (!s->doc || !s->notes) return pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
     const char *name = "";
-    int drive;
-    double radius = 0.0, power = 0.0, acc_w;
-    bool stop_start;
+    int kind = PT_CONV, drive;
     pt_status st = pt_jtype(o, "spec_sheet");
     if (st == PT_OK) st = pt_jstr_opt(o, "name", "", &name);
-    ok = pt_jw_str(s->doc, "type", "powertrain") && pt_jw_str(s->doc, "name", name) &&
-         pt_jw_str(s->doc, "architecture", "conventional");
-    ok = ok && cJSON_AddItemToObject(s->doc, "vehicle", veh);
-    ok = ok && cJSON_AddItemToObject(s->doc, "engine", eng);
-    ok = ok && cJSON_AddItemToObject(s->doc, "gearbox", gb);
-    ok = ok && cJSON_AddItemToObject(s->doc, "accessories", acc);
-    if (!ok) {
-        cJSON_Delete(s->notes);
-        return pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
-    }
-    if (st == PT_OK) st = pt_jenum_opt(o, "drive", drive_names, 3, 0, &drive);
+    if (st == PT_OK) st = pt_jenum_opt(o, "powertrain", kind_names, PT_KIND_N, PT_CONV, &kind);
+    if (st == PT_OK) st = refuse_keys(o, kind);
+    if (st != PT_OK) return st;
+    s->kind = kind;
+    /* the document's keys in their printed order */
+    cJSON *veh = NULL, *eng = NULL, *mot = NULL, *bat = NULL, *gb = NULL, *acc = NULL;
+    bool ok = pt_jw_str(s->doc, "type", "powertrain") && pt_jw_str(s->doc, "name", name) &&
+              pt_jw_str(s->doc, "architecture", kind_arch[kind]) && (veh = cJSON_AddObjectToObject(s->doc, "vehicle"));
+    if (kind != PT_BEV) ok = ok && (eng = cJSON_AddObjectToObject(s->doc, "engine"));
+    if (kind != PT_CONV)
+        ok = ok && (mot = cJSON_AddObjectToObject(s->doc, "motor")) && (bat = cJSON_AddObjectToObject(s->doc, "battery"));
+    ok = ok && (gb = cJSON_AddObjectToObject(s->doc, "gearbox")) && (acc = cJSON_AddObjectToObject(s->doc, "accessories"));
+    if (!ok) return pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
+    double radius = 0.0, power = 0.0, w_rated = 0.0, w_motor = 0.0, acc_w;
+    bool stop_start = false;
+    st = pt_jenum_opt(o, "drive", drive_names, 3, 0, &drive);
     if (st == PT_OK) st = read_mass(s, o, veh);
     if (st == PT_OK) st = read_road_load(s, o, veh, drive, &radius);
-    if (st == PT_OK) st = read_engine(s, o, eng, &power);
+    if (st == PT_OK && eng) st = read_engine(s, o, eng, &power, kind);
     /* the engine's rated speed sets the shift map (a bad power is reported
      * here with the spec's key; the engine itself is built once, by the
      * powertrain) */
-    double w_rated = 0.0;
-    if (st == PT_OK) {
+    if (st == PT_OK && eng) {
         const char *tech = cJSON_GetObjectItemCaseSensitive(eng, "technology")->valuestring;
         size_t ti = 0;
         while (pt_engine_generic_technology(ti) && strcmp(pt_engine_generic_technology(ti), tech) != 0) ++ti;
@@ -444,27 +640,44 @@ static pt_status spec_build(void **out, pt_jobj *o)
                                      cJSON_GetObjectItemCaseSensitive(eng, "displacement_l")->valuedouble / 1000.0,
                                      z ? (int32_t)z->valuedouble : 0, 0.0, "");
     }
-    if (st == PT_OK) st = read_gearbox(s, o, gb, radius, w_rated, power);
+    if (st == PT_OK && eng) st = read_gearbox(s, o, gb, radius, w_rated, power, kind);
+    double mass = st == PT_OK ? cJSON_GetObjectItemCaseSensitive(veh, "mass_kg")->valuedouble : 0.0;
+    /* the engine's maximum speed: 1.1 x rated (engine_generic.c) */
+    if (st == PT_OK && mot) st = read_motor(s, o, mot, kind, 1.1 * w_rated, mass, &w_motor);
+    if (st == PT_OK && bat) st = read_battery(s, o, bat, kind, mass);
+    if (st == PT_OK && kind == PT_BEV) st = read_reduction(s, o, gb, radius, w_motor);
     /* engine-driven accessories on the test: the alternator supplying the
      * engine management, fuel pump, fans and lights (about 350 W electrical
      * at 60 %) and the water and oil pumps' share not in the friction
-     * correlation: 600 W (chosen in a 300-700 W range on the development set) */
+     * correlation: 600 W (chosen in a 300-700 W range on the development
+     * set). A hybrid or a BEV feeds the same 12 V loads from the battery
+     * through a DC/DC converter of about 90 %: 400 W electrical. */
     if (st == PT_OK) st = pt_jnum_opt(o, "accessory_power_w", PT_IN(0.0, 1e5), -1.0, &acc_w);
-    if (st == PT_OK) st = pt_jbool_opt(o, "stop_start", false, &stop_start);
-    if (st != PT_OK) {
-        cJSON_Delete(s->notes);
-        return st;
-    }
+    bool ss_given = pt_jobj_peek(o, "stop_start") != NULL;
+    if (st == PT_OK && kind != PT_BEV) st = pt_jbool_opt(o, "stop_start", kind == PT_HYBRID, &stop_start);
+    if (st != PT_OK) return st;
     if (acc_w < 0.0) {
-        acc_w = PT_SPEC_ACCESSORY_W;
-        ok = note(s, "engine accessories %.4g W mechanical", acc_w);
+        acc_w = kind == PT_CONV ? PT_SPEC_ACCESSORY_W : SPEC_ELECTRIC_ACCESSORY_W;
+        ok = kind == PT_CONV ? note(s, "engine accessories %.4g W mechanical", acc_w)
+                             : note(s, "accessories %.4g W electrical (12 V loads through the DC/DC converter)", acc_w);
     }
-    ok = ok && add_num(acc, "mechanical_w", acc_w) && pt_jw_bool(s->doc, "stop_start", stop_start);
+    ok = ok && add_num(acc, kind == PT_CONV ? "mechanical_w" : "electrical_w", acc_w);
+    if (kind == PT_HYBRID) {
+        /* charge sustaining with the library's rule-based thresholds
+         * (docs/json.md "control"; docs/models.md "Backward simulation") */
+        cJSON *c = cJSON_AddObjectToObject(s->doc, "control");
+        ok = ok && c && pt_jw_str(c, "strategy", "rule_based") &&
+             note(s, "control: rule_based, charge sustaining, the library's default thresholds (EV launch, engine-on "
+                     "power, SOC window soc_low to soc_target)");
+        if (!ss_given) ok = ok && note(s, "stop_start true (the engine stops when it is not needed)");
+    }
+    if (kind != PT_CONV)
+        ok = ok && note(s, "regenerative braking: regen_share 1, within the motor's envelope and the battery's charge "
+                           "limit; friction brakes take the rest");
+    if (kind != PT_BEV) ok = ok && pt_jw_bool(s->doc, "stop_start", stop_start);
     ok = ok && cJSON_AddItemToObject(s->doc, "defaults_notes", s->notes);
-    if (!ok) {
-        if (!cJSON_GetObjectItemCaseSensitive(s->doc, "defaults_notes")) cJSON_Delete(s->notes);
-        return pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
-    }
+    if (!ok) return pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
+    s->notes_attached = true;
     /* the vehicle is checked here, so a message names the spec's key */
     pt_vehicle *v;
     st = pt_vehicle_build_item(&v, veh, "");
@@ -487,14 +700,22 @@ pt_status pt_spec_describe(char *line, size_t cap, const cJSON *doc)
                 *g = cJSON_GetObjectItemCaseSensitive(cJSON_GetObjectItemCaseSensitive(s->doc, "gearbox"), "ratios");
     pt_powertrain *p = NULL;
     st = text ? pt_powertrain_new_from_json(&p, text, strlen(text)) : pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
-    if (st == PT_OK)
-        snprintf(line, cap, "spec_sheet \"%s\": conventional, %.0f kg, %s %.1f kW %.3g L, %d ratios, %d defaults",
-                 cJSON_GetObjectItemCaseSensitive(s->doc, "name")->valuestring,
-                 cJSON_GetObjectItemCaseSensitive(v, "mass_kg")->valuedouble,
-                 cJSON_GetObjectItemCaseSensitive(e, "technology")->valuestring,
+    const char *name = cJSON_GetObjectItemCaseSensitive(s->doc, "name")->valuestring;
+    double mass = cJSON_GetObjectItemCaseSensitive(v, "mass_kg")->valuedouble;
+    int nd = cJSON_GetArraySize(cJSON_GetObjectItemCaseSensitive(s->doc, "defaults_notes"));
+    char engine[96] = "", electric[96] = "";
+    if (e)
+        snprintf(engine, sizeof engine, "%s %.1f kW %.3g L, ", cJSON_GetObjectItemCaseSensitive(e, "technology")->valuestring,
                  cJSON_GetObjectItemCaseSensitive(e, "rated_power_w")->valuedouble / 1000.0,
-                 cJSON_GetObjectItemCaseSensitive(e, "displacement_l")->valuedouble, cJSON_GetArraySize(g),
-                 cJSON_GetArraySize(cJSON_GetObjectItemCaseSensitive(s->doc, "defaults_notes")));
+                 cJSON_GetObjectItemCaseSensitive(e, "displacement_l")->valuedouble);
+    if (s->kind != PT_CONV)
+        snprintf(electric, sizeof electric, "motor %.1f kW, battery %.3g kWh, ", s->motor_peak_w / 1000.0, s->battery_kwh);
+    if (st == PT_OK && s->kind == PT_BEV)
+        snprintf(line, cap, "spec_sheet \"%s\": bev, %.0f kg, %sreduction %.4g, %d defaults", name, mass, electric,
+                 cJSON_GetArrayItem(g, 0)->valuedouble, nd);
+    else if (st == PT_OK)
+        snprintf(line, cap, "spec_sheet \"%s\": %s, %.0f kg, %s%s%d ratios, %d defaults", name,
+                 s->kind == PT_HYBRID ? "hybrid (p2)" : "conventional", mass, engine, electric, cJSON_GetArraySize(g), nd);
     pt_powertrain_free(p);
     cJSON_free(text);
     spec_destroy(s);
