@@ -28,6 +28,7 @@ pt_unit_tests = {
   'engine_generic': ['unit/test_engine_generic.c'],
   'engine_line': ['unit/test_engine_line.c'],
   'spec': ['unit/test_spec.c'],
+  'spec_electric': ['unit/test_spec_electric.c'],
   'perf': ['unit/test_perf.c'],
   'powertrain_op': ['unit/test_powertrain_op.c'],
   'backward': ['unit/test_backward.c'],

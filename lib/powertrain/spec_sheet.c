@@ -425,6 +425,10 @@ static pt_status read_gearbox(spec *s, pt_jobj *o, cJSON *gb, double radius, dou
 
 #define SPEC_MOTOR "motor_pm25_mannesmann_sachs" /* the library's one map motor (ADVISOR MC_PM25) */
 #define SPEC_CELL "battery_li7_saft"             /* the library's Li-ion module (ADVISOR ESS_LI7) */
+/* the map's torque axis ends at 160 N m, 1.25 x the continuous 128 N m:
+ * the peak envelope may not leave it (a peak/continuous ratio of up to
+ * 1.25; real motors reach 2, which this map cannot represent) */
+#define SPEC_MOTOR_OVERTORQUE_MAX 1.25
 #define SPEC_ELECTRIC_ACCESSORY_W 400.0 /* 12 V loads of ~350 W through a DC/DC of ~90 % (see spec_build) */
 
 /* Generic defaults by kind (index PT_HYBRID, PT_BEV). Nominal pack
@@ -496,6 +500,11 @@ static pt_status read_motor(spec *s, pt_jobj *o, cJSON *mot, int kind, double w_
     if (wc >= 0 && cont > peak)
         return pt_error(PT_E_RANGE, "%s: expected at most the peak power (%s W), got %s W",
                         pt_json_path(path, o->path, ck[wc]), pt_fmt_double(b1, peak), pt_fmt_double(b2, cont));
+    if (wc >= 0 && peak > SPEC_MOTOR_OVERTORQUE_MAX * cont)
+        return pt_error(PT_E_RANGE, "%s: the built-in motor's efficiency map reaches %g x its continuous torque; "
+                        "expected at least the peak power / %g (%s W), got %s W",
+                        pt_json_path(path, o->path, ck[wc]), SPEC_MOTOR_OVERTORQUE_MAX, SPEC_MOTOR_OVERTORQUE_MAX,
+                        pt_fmt_double(b1, peak / SPEC_MOTOR_OVERTORQUE_MAX), pt_fmt_double(b2, cont));
     pt_motor *m0;
     double p0, c0, w0;
     st = pt_motor_new_builtin(&m0, SPEC_MOTOR);
@@ -762,9 +771,10 @@ pt_status pt_powertrain_new_from_spec_json(pt_powertrain **out, const char *json
     if (!out) return pt_error(PT_E_INVALID_ARG, "pt_powertrain_new_from_spec_json: out is NULL");
     *out = NULL;
     char *text;
+    pt_warning_enter(); /* the spec's warnings and the powertrain's, together */
     pt_status st = spec_text(&text, "pt_powertrain_new_from_spec_json", json, len, false);
-    if (st != PT_OK) return st;
+    if (st != PT_OK) return pt_warning_leave(st);
     st = pt_powertrain_new_from_json(out, text, strlen(text));
     cJSON_free(text);
-    return st;
+    return pt_warning_leave(st);
 }
