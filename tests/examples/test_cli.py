@@ -752,6 +752,17 @@ class TestSpec(unittest.TestCase):
             self.assertIn("/coast_down: required key is missing", r.stderr)
             self.assertEqual(run("spec").returncode, 2)
 
+    def test_spec_hybrid_and_bev(self):
+        data = os.path.join(ROOT, "tests", "data", "spec")
+        for name, arch in (("spec_generic_bev.json", "bev"), ("spec_generic_hybrid.json", "p2")):
+            path = os.path.join(data, name)
+            r = run("spec", path)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertEqual(json.loads(r.stdout)["architecture"], arch)
+            self.assertIn("battery: built-in", r.stderr)
+            j = result(run("cycle", path, "--cycle", "UDDS", "--json"))
+            self.assertEqual(j["misses"]["count"], 0)
+
 
 class TestEnvelope(unittest.TestCase):
     """Every command's --json has one shape (docs/cli.md) and one vocabulary."""

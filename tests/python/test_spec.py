@@ -37,5 +37,43 @@ class TestSpec(unittest.TestCase):
         self.assertIn("/axle_ratio: required key is missing", str(cm.exception))
 
 
+DATA = os.path.join(HERE, "..", "data", "spec")
+
+
+class TestSpecElectric(unittest.TestCase):
+    """The hybrid and BEV variants (docs/json.md "spec_sheet", "powertrain")."""
+
+    def load(self, name):
+        with open(os.path.join(DATA, name)) as f:
+            return json.load(f)
+
+    def test_bev(self):
+        spec = self.load("spec_generic_bev.json")
+        doc = powertrain.spec_to_powertrain(spec)
+        self.assertEqual(doc["architecture"], "bev")
+        self.assertNotIn("engine", doc)
+        self.assertTrue(any(n.startswith("reduction ratio") for n in doc["defaults_notes"]))
+        with powertrain.powertrain_from_spec(spec) as car:
+            with powertrain.BackwardSimulation(car) as sim:
+                s = sim.run("UDDS")
+                self.assertEqual(s["misses"]["count"], 0)
+                # inside the band by hand of tests/unit/test_spec_electric.c
+                self.assertTrue(10.95 < s["electric_kwh_per_100km"] < 22.95)
+
+    def test_hybrid(self):
+        spec = self.load("spec_generic_hybrid.json")
+        doc = powertrain.spec_to_powertrain(spec)
+        self.assertEqual(doc["architecture"], "p2")
+        self.assertEqual(doc["control"]["strategy"], "rule_based")
+        self.assertNotIn("torque_converter", doc["gearbox"])
+
+    def test_bad(self):
+        spec = self.load("spec_generic_bev.json")
+        del spec["battery_usable_kwh"]
+        with self.assertRaises(powertrain.SchemaError) as cm:
+            powertrain.powertrain_from_spec(spec)
+        self.assertIn("/battery_usable_kwh: required key is missing", str(cm.exception))
+
+
 if __name__ == "__main__":
     unittest.main()
