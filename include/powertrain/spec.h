@@ -1,6 +1,6 @@
 /**
  * @file powertrain/spec.h
- * @brief A conventional vehicle from its spec sheet: test weight or curb
+ * @brief A vehicle from its spec sheet (conventional, hybrid or BEV): test weight or curb
  *        mass, coast-down A/B/C (or Cd, A and tyre), rated power,
  *        displacement, engine technology, transmission type and gears, axle
  *        and N/V ratios, drive.
@@ -11,6 +11,10 @@
  * gear and a typical spread for its type, and documented generic defaults
  * for the rest; the defaults taken are listed in the document's
  * "defaults_notes" (a documentation key, ignored when it is read back).
+ * `"powertrain": "hybrid"` adds a motor (the built-in map motor scaled to
+ * the peak power) and a battery (built-in Li-ion modules for the usable
+ * kWh) in the p2 architecture with rule-based charge sustaining; `"bev"`
+ * builds motor, battery and a single-speed reduction without an engine.
  * Nothing is fitted per car. Bad input is refused with the JSON pointer of
  * the spec's key, as every constructor of the library does.
  */

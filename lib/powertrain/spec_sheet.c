@@ -458,7 +458,8 @@ static pt_status refuse_keys(pt_jobj *o, int kind)
                                          "stop_start", NULL};
     char path[PT_JSON_PATH_MAX];
     const char *const *list = kind == PT_BEV ? engine : electric;
-    for (int i = kind == PT_HYBRID ? 7 : 0; list[i]; ++i) {
+    int first = kind == PT_HYBRID ? 7 : 0; /* a hybrid refuses only the BEV's reduction keys */
+    for (int i = first; list[i]; ++i) {
         if (!pt_jobj_peek(o, list[i])) continue;
         pt_json_path(path, o->path, list[i]);
         if (kind == PT_BEV)

@@ -43,6 +43,9 @@ benchmark('spec', bench_spec, args: [meson.project_source_root() / 'examples/veh
 benchmark('spec_automatic', bench_spec, args: [meson.project_source_root() / 'tests/data/spec/spec_chevrolet_camaro_2022_at8.json'], timeout: 120)
 # and a CVT: the continuous ratio strategy with a converter
 benchmark('spec_cvt', bench_spec, args: [meson.project_source_root() / 'tests/data/spec/spec_chevrolet_malibu_2022_cvt.json'], timeout: 120)
+# the hybrid (p2, rule-based) and BEV variants of the builder
+benchmark('spec_hybrid', bench_spec, args: [meson.project_source_root() / 'tests/data/spec/spec_generic_hybrid.json'], timeout: 120)
+benchmark('spec_bev', bench_spec, args: [meson.project_source_root() / 'tests/data/spec/spec_generic_bev.json'], timeout: 120)
 # Batch runs: runs/s of 1,000 and 10,000 backward UDDS runs of 100 varied vehicles on 1 and 2 threads (aim: 10,000 in <= 1 s on 2 cores).
 bench_batch = executable('bench_batch', 'bench_batch.c', dependencies: [libpowertrain_dep])
 benchmark('batch', bench_batch, args: [meson.project_source_root() / 'tests/data/powertrains'], timeout: 300)

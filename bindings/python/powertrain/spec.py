@@ -1,4 +1,4 @@
-"""A conventional vehicle from its spec sheet (include/powertrain/spec.h).
+"""A vehicle from its spec sheet: conventional, hybrid or BEV (include/powertrain/spec.h).
 
     doc = powertrain.spec_to_powertrain({"type": "spec_sheet", "test_weight_lb": 3375, ...})
     print(doc["defaults_notes"])                 # what the builder chose
