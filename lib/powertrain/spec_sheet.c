@@ -582,7 +582,8 @@ static pt_status read_battery(spec *s, pt_jobj *o, cJSON *bat, int kind, double 
 }
 
 /* A BEV's single-speed reduction: a given overall ratio, or the one that
- * puts the motor's maximum speed at the top speed, i = w_max r / v_top.
+ * puts the motor's maximum speed at the top speed, i = w_max r / v_top
+ * (both 1 to 50).
  * Efficiency 0.97: two spur stages of 0.985 (Naunheimer et al. ch. 3,
  * 0.96-0.98 per stage). */
 static pt_status read_reduction(spec *s, pt_jobj *o, cJSON *gb, double radius, double w_max)
@@ -590,10 +591,16 @@ static pt_status read_reduction(spec *s, pt_jobj *o, cJSON *gb, double radius, d
     static const char *const rk[] = {"reduction_ratio", "top_speed_kmh"};
     int which;
     double x;
+    char path[PT_JSON_PATH_MAX], b1[32];
     pt_status st = one_of_n(o, rk, 2, true, &which);
-    if (st == PT_OK) st = pt_jnum(o, rk[which], which ? PT_IN_OC(0.0, 500.0) : PT_IN_OC(0.0, 50.0), &x);
+    if (st == PT_OK) st = pt_jnum(o, rk[which], which ? PT_IN_OC(0.0, 500.0) : PT_IN(1.0, 50.0), &x);
     if (st != PT_OK) return st;
     double i = which ? w_max * radius / (x / 3.6) : x;
+    /* single reductions: 1 (a direct-drive hub motor) to 50 */
+    if (which && !(i >= 1.0 && i <= 50.0))
+        return pt_error(PT_E_RANGE, "%s: the motor's maximum speed (%.5g rpm) at %g km/h needs a reduction of %s; "
+                        "expected 1 to 50 (check the units, or give reduction_ratio)",
+                        pt_json_path(path, o->path, rk[1]), w_max / PT_RAD_S_PER_RPM, x, pt_fmt_double(b1, i));
     cJSON *ratios = cJSON_CreateArray();
     if (!ratios || !cJSON_AddItemToObject(gb, "ratios", ratios)) {
         cJSON_Delete(ratios);

@@ -328,7 +328,11 @@ static void test_bad_inputs(void)
     bad(BEV ", \"reduction_ratio\": 9, \"motor_continuous_power_kw\": 70", PT_E_RANGE,
         "/motor_continuous_power_kw: the built-in motor's efficiency map reaches 1.25 x its continuous torque; expected "
         "at least the peak power / 1.25 (120000 W), got 70000 W");
-    bad(BEV ", \"reduction_ratio\": -9", PT_E_RANGE, "/reduction_ratio: expected a number in (0, 50], got -9");
+    bad(BEV ", \"reduction_ratio\": -9", PT_E_RANGE, "/reduction_ratio: expected a number in [1, 50], got -9");
+    /* 628.3185 rad/s x 0.3243195 m / (0.01 / 3.6 m/s) = 73359.34 */
+    bad(BEV ", \"top_speed_kmh\": 0.01", PT_E_RANGE,
+        "/top_speed_kmh: the motor's maximum speed (6000 rpm) at 0.01 km/h needs a reduction of 73359.34262034587; "
+        "expected 1 to 50 (check the units, or give reduction_ratio)");
     bad(HEV ", \"top_speed_kmh\": 160", PT_E_UNSUPPORTED,
         "/top_speed_kmh: only for \"powertrain\": \"bev\" (a hybrid keeps its gearbox; remove it)");
     bad(ROAD ", \"test_mass_kg\": 1700, " ENGINE ", \"battery_usable_kwh\": 1.5", PT_E_UNSUPPORTED,
