@@ -28,6 +28,7 @@ pt_sources = files(
   'powertrain/gear_range.c',
   'powertrain/traction_source.c',
   'powertrain/spec_sheet.c',
+  'powertrain/spec_electric.c',
   'powertrain/open.c',
   'check_registry.c',
   'fmu/buf.c',

@@ -8,8 +8,10 @@
  * document's "defaults_notes". Nothing here depends on a make or a car.
  * "powertrain": "hybrid" adds a motor and a battery to the same engine and
  * gearbox in the p2 architecture; "bev" replaces engine and gearbox by a
- * motor, a battery and a single-speed reduction (see spec_electric). */
+ * motor, a battery and a single-speed reduction (spec_electric.c). */
 #include <powertrain/spec.h>
+
+#include "powertrain/spec_sheet.h"
 
 #include <ctype.h>
 #include <math.h>
@@ -19,8 +21,6 @@
 #include <string.h>
 
 #include "components/component.h"
-#include "powertrain/battery.h"
-#include "powertrain/motor.h"
 #include "powertrain/open.h"
 #include "components/engine.h"
 #include "components/vehicle.h"
@@ -46,7 +46,6 @@
 enum { TR_AUTOMATIC, TR_MANUAL, TR_DCT, TR_CVT, TR_N };
 static const char *const tr_names[] = {"automatic", "manual", "dct", "cvt"};
 static const char *const drive_names[] = {"front", "rear", "all"};
-enum { PT_CONV, PT_HYBRID, PT_BEV, PT_KIND_N };
 static const char *const kind_names[] = {"conventional", "hybrid", "bev"};
 static const char *const kind_arch[] = {"conventional", "p2", "bev"};
 
@@ -79,13 +78,6 @@ static double gear_efficiency(int type)
     return eff[type];
 }
 
-typedef struct spec {
-    cJSON *doc;          /* the powertrain document */
-    cJSON *notes;        /* "defaults_notes": array of strings */
-    bool notes_attached; /* the notes belong to the document */
-    int kind;            /* PT_CONV, PT_HYBRID, PT_BEV */
-    double motor_peak_w, battery_kwh; /* as requested (hybrid, bev) */
-} spec;
 
 static void spec_destroy(void *obj)
 {
@@ -105,10 +97,7 @@ static bool note_text(spec *s, const char *text)
 }
 
 /* A note, printf-style (internal: the library's API has no varargs). */
-#if defined(__GNUC__)
-__attribute__((format(printf, 2, 3)))
-#endif
-static bool note(spec *s, const char *fmt, ...)
+bool pt_spec_note(spec *s, const char *fmt, ...)
 {
     char text[256];
     va_list ap;
@@ -120,11 +109,11 @@ static bool note(spec *s, const char *fmt, ...)
 
 /* Numbers as plain cJSON numbers (the document is also read as a cJSON
  * tree here, which pt_jw_num's exact-text nodes are not meant for). */
-static bool add_num(cJSON *obj, const char *key, double x) { return cJSON_AddNumberToObject(obj, key, x) != NULL; }
+bool pt_spec_add_num(cJSON *obj, const char *key, double x) { return cJSON_AddNumberToObject(obj, key, x) != NULL; }
 
 /* Exactly one of the keys in names[0..n) present (or none when !required);
  * *which its index or -1. */
-static pt_status one_of_n(pt_jobj *o, const char *const *names, int n, bool required, int *which)
+pt_status pt_spec_one_of(pt_jobj *o, const char *const *names, int n, bool required, int *which)
 {
     char path[PT_JSON_PATH_MAX], list[160] = "";
     size_t used = 0;
@@ -166,14 +155,14 @@ static pt_status read_mass(spec *s, pt_jobj *o, cJSON *veh)
     static const char *const keys[] = {"test_mass_kg", "test_weight_lb", "curb_mass_kg"};
     int which;
     double m;
-    pt_status st = one_of_n(o, keys, 3, true, &which);
+    pt_status st = pt_spec_one_of(o, keys, 3, true, &which);
     if (st == PT_OK) st = pt_jnum(o, keys[which], PT_IN_OC(0.0, 1e5), &m);
     if (st != PT_OK) return st;
     if (which == 1) m *= LB_KG;
-    if (which == 2 && !note(s, "test mass: curb mass + 300 lb (%.6g kg), EPA's test weight rule", m + CURB_TO_TEST_KG))
+    if (which == 2 && !pt_spec_note(s, "test mass: curb mass + 300 lb (%.6g kg), EPA's test weight rule", m + CURB_TO_TEST_KG))
         return pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
     if (which == 2) m += CURB_TO_TEST_KG;
-    return add_num(veh, "mass_kg", m) ? PT_OK : pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
+    return pt_spec_add_num(veh, "mass_kg", m) ? PT_OK : pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
 }
 
 static pt_status read_road_load(spec *s, pt_jobj *o, cJSON *veh, int drive, double *radius)
@@ -195,15 +184,15 @@ static pt_status read_road_load(spec *s, pt_jobj *o, cJSON *veh, int drive, doub
                        : st;
         /* passenger-car tyres of today's label classes B-C: 0.008-0.010
          * (EU 2020/740); 0.009 */
-        if (f < 0.0 && (f = 0.009, !note(s, "rolling resistance coefficient %.3g (tyre label class B-C)", f)))
+        if (f < 0.0 && (f = 0.009, !pt_spec_note(s, "rolling resistance coefficient %.3g (tyre label class B-C)", f)))
             return pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
-        ok = add_num(veh, "drag_coefficient", cx) && add_num(veh, "frontal_area_m2", area) &&
-             add_num(veh, "rolling_resistance_coefficient", f);
+        ok = pt_spec_add_num(veh, "drag_coefficient", cx) && pt_spec_add_num(veh, "frontal_area_m2", area) &&
+             pt_spec_add_num(veh, "rolling_resistance_coefficient", f);
     }
     /* wheel: a tyre size, a radius, or 0.32 m (a 225/50 R17) */
     int which;
     static const char *const wk[] = {"tyre", "wheel_radius_m"};
-    pt_status st = one_of_n(o, wk, 2, false, &which);
+    pt_status st = pt_spec_one_of(o, wk, 2, false, &which);
     if (st != PT_OK) return st;
     if (which == 0) {
         const char *t;
@@ -218,19 +207,19 @@ static pt_status read_road_load(spec *s, pt_jobj *o, cJSON *veh, int drive, doub
         if (st != PT_OK) return st;
     } else {
         *radius = 0.32;
-        if (!note(s, "wheel radius %.3g m (a 225/50 R17)", *radius))
+        if (!pt_spec_note(s, "wheel radius %.3g m (a 225/50 R17)", *radius))
             return pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
     }
     /* the driven wheels turn on the dynamometer's rolls (the others stand
      * still on a two-wheel-drive dyno): 0.8 kg m^2 per wheel, a 17-18 inch
      * wheel and tyre of about 22 kg */
     int nw = drive == 2 ? 4 : 2;
-    ok = ok && add_num(veh, "wheel_radius_m", *radius) && add_num(veh, "wheel_inertia_kg_m2", 0.8 * nw);
-    ok = ok && note(s, "wheel inertia %.3g kg m^2 (%d driven wheels of 0.8 kg m^2)", 0.8 * nw, nw);
+    ok = ok && pt_spec_add_num(veh, "wheel_radius_m", *radius) && pt_spec_add_num(veh, "wheel_inertia_kg_m2", 0.8 * nw);
+    ok = ok && pt_spec_note(s, "wheel inertia %.3g kg m^2 (%d driven wheels of 0.8 kg m^2)", 0.8 * nw, nw);
     ok = ok && pt_jw_str(veh, "driven_axle", drive_names[drive]);
     /* static weight on the driven axle: front-engined cars, 60 % on the
      * front axle, 50 % on the rear of a rear-drive car */
-    if (drive != 2) ok = ok && add_num(veh, "driven_axle_load_fraction", drive == 0 ? 0.6 : 0.5);
+    if (drive != 2) ok = ok && pt_spec_add_num(veh, "driven_axle_load_fraction", drive == 0 ? 0.6 : 0.5);
     return ok ? PT_OK : pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
 }
 
@@ -253,7 +242,7 @@ static pt_status read_engine(spec *s, pt_jobj *o, cJSON *eng, double *power_out,
     static const char *const pk[] = {"rated_power_w", "rated_power_hp"};
     int which;
     double power, vd;
-    pt_status st = one_of_n(o, pk, 2, true, &which);
+    pt_status st = pt_spec_one_of(o, pk, 2, true, &which);
     if (st == PT_OK) st = pt_jnum(o, pk[which], PT_IN_OC(0.0, which ? 2e6 / HP_W : 2e6), &power);
     if (st == PT_OK) st = pt_jnum(o, "displacement_l", PT_IN_OC(0.0, 30.0), &vd);
     if (st != PT_OK) return st;
@@ -273,16 +262,16 @@ static pt_status read_engine(spec *s, pt_jobj *o, cJSON *eng, double *power_out,
         if (!note_text(s, text)) return pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
     }
     bool ok = pt_jw_str(eng, "type", "engine") && pt_jw_str(eng, "model", "generic") &&
-              pt_jw_str(eng, "technology", tech) && add_num(eng, "rated_power_w", power) &&
-              add_num(eng, "displacement_l", vd);
+              pt_jw_str(eng, "technology", tech) && pt_spec_add_num(eng, "rated_power_w", power) &&
+              pt_spec_add_num(eng, "displacement_l", vd);
     /* optional (0 and -1: absent; the generic engine's defaults apply) */
     int32_t z;
     double n;
     st = pt_jint_opt(o, "cylinders", 1, 32, 0, &z);
     if (st == PT_OK) st = pt_jnum_opt(o, "idle_speed_rpm", PT_IN(300.0, 3000.0), -1.0, &n);
     if (st != PT_OK) return st;
-    if (z > 0) ok = ok && add_num(eng, "cylinders", z);
-    if (n > 0.0) ok = ok && add_num(eng, "idle_speed_rad_s", pt_rpm_to_rad_s(n));
+    if (z > 0) ok = ok && pt_spec_add_num(eng, "cylinders", z);
+    if (n > 0.0) ok = ok && pt_spec_add_num(eng, "idle_speed_rad_s", pt_rpm_to_rad_s(n));
     return ok ? PT_OK : pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
 }
 
@@ -359,9 +348,9 @@ static bool add_converter(spec *s, cJSON *gb, double power, double w_rated, doub
         cJSON_Delete(tc);
         return false;
     }
-    return add_num(tc, "stall_capacity_factor_rad_s_per_sqrt_nm", k0) && add_num(tc, "lockup_min_gear", min_gear) &&
-           add_num(tc, "lockup_speed_rad_s", w_lock) &&
-           note(s, "torque converter: generic characteristic, stall capacity factor %.4g rad/s/sqrt(N m) (stall at "
+    return pt_spec_add_num(tc, "stall_capacity_factor_rad_s_per_sqrt_nm", k0) && pt_spec_add_num(tc, "lockup_min_gear", min_gear) &&
+           pt_spec_add_num(tc, "lockup_speed_rad_s", w_lock) &&
+           pt_spec_note(s, "torque converter: generic characteristic, stall capacity factor %.4g rad/s/sqrt(N m) (stall at "
                 "40 %% of rated speed at the rated-power torque), lock-up from gear %d above %g km/h",
                 k0, min_gear, PT_SPEC_LOCKUP_KMH);
 }
@@ -378,7 +367,7 @@ static pt_status read_gearbox(spec *s, pt_jobj *o, cJSON *gb, double radius, dou
     if (st == PT_OK) st = pt_jnum(o, "axle_ratio", PT_IN_OC(0.0, 20.0), &axle);
     static const char *const tk[] = {"nv_ratio_rpm_per_mph", "top_gear_overall_ratio"};
     int which;
-    if (st == PT_OK) st = one_of_n(o, tk, 2, true, &which);
+    if (st == PT_OK) st = pt_spec_one_of(o, tk, 2, true, &which);
     if (st == PT_OK) st = pt_jnum(o, tk[which], PT_IN_OC(0.0, which ? 50.0 : 500.0), &top);
     if (st != PT_OK) return st;
     /* N/V: engine rpm per mph in the top gear; the overall ratio is engine
@@ -396,14 +385,14 @@ static pt_status read_gearbox(spec *s, pt_jobj *o, cJSON *gb, double radius, dou
     cJSON *ratios = cJSON_CreateArray();
     bool ok = ratios && cJSON_AddItemToObject(gb, "ratios", ratios);
     for (int g = 0; ok && g < n; ++g) ok = cJSON_AddItemToArray(ratios, cJSON_CreateNumber(r[g]));
-    ok = ok && add_num(gb, "final_drive_ratio", axle) && add_num(gb, "efficiency", gear_efficiency(type)) &&
-         add_num(gb, "final_drive_efficiency", 0.98);
+    ok = ok && pt_spec_add_num(gb, "final_drive_ratio", axle) && pt_spec_add_num(gb, "efficiency", gear_efficiency(type)) &&
+         pt_spec_add_num(gb, "final_drive_efficiency", 0.98);
     if (n > 1) ok = ok && add_shift_map(gb, r, n, axle, w_rated, type);
     /* p2: the engine clutch is the launch device (as in Hyundai's TMED or
      * ZF's 8P hybrid automatics); the torque converter and the continuous
      * CVT are modelled for the conventional architecture only */
     if (kind == PT_HYBRID && (type == TR_AUTOMATIC || type == TR_CVT))
-        ok = ok && note(s, "p2 hybrid: the engine clutch replaces the torque converter%s",
+        ok = ok && pt_spec_note(s, "p2 hybrid: the engine clutch replaces the torque converter%s",
                         type == TR_CVT ? "; the CVT runs as its 12 geometric ratios" : "");
     if (kind != PT_HYBRID && (type == TR_AUTOMATIC || type == TR_CVT))
         ok = ok && add_converter(s, gb, power, w_rated, radius, type);
@@ -411,206 +400,13 @@ static pt_status read_gearbox(spec *s, pt_jobj *o, cJSON *gb, double radius, dou
         cJSON *c = cJSON_CreateObject();
         ok = ok && c && cJSON_AddItemToObject(gb, "cvt", c);
         if (!ok) cJSON_Delete(c);
-        ok = ok && add_num(c, "min_input_speed_rad_s", PT_SPEC_CVT_MIN_RPM * PT_RAD_S_PER_RPM) &&
-             note(s, "CVT: ratio set continuously over %.4g to %.4g (the engine on its best-efficiency line with a "
+        ok = ok && pt_spec_add_num(c, "min_input_speed_rad_s", PT_SPEC_CVT_MIN_RPM * PT_RAD_S_PER_RPM) &&
+             pt_spec_note(s, "CVT: ratio set continuously over %.4g to %.4g (the engine on its best-efficiency line with a "
                   "10 %% reserve, at least %g rpm)", r[n - 1], r[0], PT_SPEC_CVT_MIN_RPM);
     }
-    ok = ok && note(s, "gear ratios: geometric from top gear %.4g, spread %.3g", g_top, spread);
-    if (n > 1) ok = ok && note(s, "shift map: economy schedule, up at 1250 rpm in the next gear at light load%s", "");
-    ok = ok && note(s, "gear efficiency %.3g, final drive %.3g (constant)", gear_efficiency(type), 0.98);
-    return ok ? PT_OK : pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
-}
-
-/* ---- spec_electric: the motor, battery and reduction of a hybrid or a BEV ---- */
-
-#define SPEC_MOTOR "motor_pm25_mannesmann_sachs" /* the library's one map motor (ADVISOR MC_PM25) */
-#define SPEC_CELL "battery_li7_saft"             /* the library's Li-ion module (ADVISOR ESS_LI7) */
-/* the map's torque axis ends at 160 N m, 1.25 x the continuous 128 N m:
- * the peak envelope may not leave it (a peak/continuous ratio of up to
- * 1.25; real motors reach 2, which this map cannot represent) */
-#define SPEC_MOTOR_OVERTORQUE_MAX 1.25
-#define SPEC_ELECTRIC_ACCESSORY_W 400.0 /* 12 V loads of ~350 W through a DC/DC of ~90 % (see spec_build) */
-
-/* Generic defaults by kind (index PT_HYBRID, PT_BEV). Nominal pack
- * voltage: 400-V-class BEV packs (96 NMC cells in series, 355 V) and the
- * 200-270 V of today's full hybrids (Toyota THS II 201.6 V, Hyundai TMED
- * 270 V). Usable SOC window: a BEV's battery management keeps a few per
- * cent at each end; a full hybrid cycles its pack in a narrow band for life
- * (Prius: about 40-80 %). Pack specific energy on the gross energy: BEV
- * packs 140-180 Wh/kg (VW MEB 82 kWh, 493 kg: 166), power-oriented hybrid
- * packs 30-60 Wh/kg; the mass is informational (the spec's test mass
- * includes the battery, it is not added). */
-static const double kind_volt[] = {0, 250.0, 360.0};
-static const double kind_soc_min[] = {0, 0.30, 0.05};
-static const double kind_soc_max[] = {0, 0.80, 0.95};
-static const double kind_wh_kg[] = {0, 50.0, 150.0};
-
-/* Keys a kind cannot use: refused with the key's pointer, not left to the
- * unknown-key check (which would not say why). */
-static pt_status refuse_keys(pt_jobj *o, int kind)
-{
-    static const char *const electric[] = {"motor_peak_power_w", "motor_peak_power_kw", "motor_continuous_power_w",
-                                           "motor_continuous_power_kw", "motor_max_speed_rpm", "battery_usable_kwh",
-                                           "battery_voltage_v", "reduction_ratio", "top_speed_kmh", NULL};
-    static const char *const engine[] = {"rated_power_w", "rated_power_hp", "displacement_l", "cylinders",
-                                         "engine_technology", "idle_speed_rpm", "transmission", "gears",
-                                         "axle_ratio", "nv_ratio_rpm_per_mph", "top_gear_overall_ratio",
-                                         "stop_start", NULL};
-    char path[PT_JSON_PATH_MAX];
-    const char *const *list = kind == PT_BEV ? engine : electric;
-    int first = kind == PT_HYBRID ? 7 : 0; /* a hybrid refuses only the BEV's reduction keys */
-    for (int i = first; list[i]; ++i) {
-        if (!pt_jobj_peek(o, list[i])) continue;
-        pt_json_path(path, o->path, list[i]);
-        if (kind == PT_BEV)
-            return pt_error(PT_E_UNSUPPORTED, "%s: not used by \"powertrain\": \"bev\" (no engine, one fixed "
-                                              "reduction; remove it)", path);
-        if (kind == PT_HYBRID)
-            return pt_error(PT_E_UNSUPPORTED, "%s: only for \"powertrain\": \"bev\" (a hybrid keeps its gearbox; "
-                                              "remove it)", path);
-        return pt_error(PT_E_UNSUPPORTED, "%s: needs \"powertrain\": \"hybrid\" or \"bev\" (this spec sheet is "
-                                          "conventional)", path);
-    }
-    return PT_OK;
-}
-
-/* The traction motor: the built-in map motor scaled (motor.c's
- * torque_factor and speed_factor, paper 002's scaling: P = f_T f_w P_0 at
- * the map's normalised efficiency) to the requested peak power, with the
- * map's peak/continuous ratio 1.2 unless a continuous power is given, and
- * the map's maximum speed (6000 rpm) unless one is given; a p2 motor turns
- * with the engine, so it reaches at least the engine's maximum speed (1.1 x
- * rated, engine_generic.c). *w_max: its maximum speed. */
-static pt_status read_motor(spec *s, pt_jobj *o, cJSON *mot, int kind, double w_engine_max, double test_mass,
-                            double *w_max)
-{
-    char path[PT_JSON_PATH_MAX], b1[32], b2[32];
-    static const char *const pk[] = {"motor_peak_power_w", "motor_peak_power_kw"};
-    static const char *const ck[] = {"motor_continuous_power_w", "motor_continuous_power_kw"};
-    int wp, wc;
-    double peak, cont = -1.0, rpm;
-    pt_status st = one_of_n(o, pk, 2, true, &wp);
-    if (st == PT_OK) st = pt_jnum(o, pk[wp], PT_IN_OC(0.0, wp ? 2e3 : 2e6), &peak);
-    if (st == PT_OK) st = one_of_n(o, ck, 2, false, &wc);
-    if (st == PT_OK && wc >= 0) st = pt_jnum(o, ck[wc], PT_IN_OC(0.0, wc ? 2e3 : 2e6), &cont);
-    if (st == PT_OK) st = pt_jnum_opt(o, "motor_max_speed_rpm", PT_IN(500.0, 30000.0), -1.0, &rpm);
-    if (st != PT_OK) return st;
-    if (wp) peak *= 1000.0;
-    if (wc == 1) cont *= 1000.0;
-    s->motor_peak_w = peak;
-    if (wc >= 0 && cont > peak)
-        return pt_error(PT_E_RANGE, "%s: expected at most the peak power (%s W), got %s W",
-                        pt_json_path(path, o->path, ck[wc]), pt_fmt_double(b1, peak), pt_fmt_double(b2, cont));
-    if (wc >= 0 && peak > SPEC_MOTOR_OVERTORQUE_MAX * cont)
-        return pt_error(PT_E_RANGE, "%s: the built-in motor's efficiency map reaches %g x its continuous torque; "
-                        "expected at least the peak power / %g (%s W), got %s W",
-                        pt_json_path(path, o->path, ck[wc]), SPEC_MOTOR_OVERTORQUE_MAX, SPEC_MOTOR_OVERTORQUE_MAX,
-                        pt_fmt_double(b1, peak / SPEC_MOTOR_OVERTORQUE_MAX), pt_fmt_double(b2, cont));
-    pt_motor *m0;
-    double p0, c0, w0;
-    st = pt_motor_new_builtin(&m0, SPEC_MOTOR);
-    if (st == PT_OK) st = pt_motor_param(&p0, m0, PT_MOTOR_PEAK_POWER_W);
-    if (st == PT_OK) st = pt_motor_param(&c0, m0, PT_MOTOR_CONT_POWER_W);
-    if (st == PT_OK) st = pt_motor_param(&w0, m0, PT_MOTOR_MAX_SPEED_RAD_S);
-    pt_motor_free(m0);
-    if (st != PT_OK) return st;
-    *w_max = rpm > 0.0 ? pt_rpm_to_rad_s(rpm) : (kind == PT_HYBRID && w_engine_max > w0 ? w_engine_max : w0);
-    double sf = *w_max / w0, over = wc >= 0 ? peak / cont : p0 / c0, tf = peak / (over * c0 * sf);
-    bool ok = pt_jw_str(mot, "builtin", SPEC_MOTOR) && add_num(mot, "torque_factor", tf) &&
-              add_num(mot, "speed_factor", sf);
-    if (wc >= 0) ok = ok && add_num(mot, "overtorque_factor", over);
-    ok = ok && note(s, "motor: built-in %s scaled to %.4g kW peak (torque x %.4g, speed x %.4g)", SPEC_MOTOR,
-                    peak / 1000.0, tf, sf);
-    if (wc < 0) ok = ok && note(s, "motor continuous power %.4g kW (the map's peak/continuous %.3g)",
-                                peak / over / 1000.0, over);
-    if (rpm < 0.0) ok = ok && note(s, "motor maximum speed %.5g rpm (%s)", *w_max / PT_RAD_S_PER_RPM,
-                                   sf > 1.0 ? "the engine's maximum speed" : "the map's");
-    if (!ok) return pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
-    /* the most powerful production cars reach 600 W/kg (Rimac Nevera:
-     * 1400 kW, 2300 kg) */
-    if (peak / test_mass > 700.0)
-        pt_warn(pt_json_path(path, o->path, pk[wp]), "%.4g kW for %.4g kg (%.0f W/kg; the most powerful cars reach "
-                "600 W/kg): W or kW mixed up?", peak / 1000.0, test_mass, peak / test_mass);
-    return PT_OK;
-}
-
-/* The battery: modules of the built-in Li-ion module in series for the
- * nominal voltage (module count = V / module Voc at SOC 0.5, rounded), the
- * capacity factor (battery.c: capacity x f, R / f, Voc kept) for the usable
- * energy E = 3600 Q f N ∫ Voc ds over the usable SOC window (paper 002 eq.
- * 11-13's open-circuit energy). */
-static pt_status read_battery(spec *s, pt_jobj *o, cJSON *bat, int kind, double test_mass)
-{
-    char path[PT_JSON_PATH_MAX];
-    double kwh, volt;
-    pt_status st = pt_jnum(o, "battery_usable_kwh", PT_IN_OC(0.0, 2000.0), &kwh);
-    if (st == PT_OK) st = pt_jnum_opt(o, "battery_voltage_v", PT_IN(12.0, 1500.0), -1.0, &volt);
-    if (st != PT_OK) return st;
-    pt_battery *b0;
-    double n0, voc, e_use, e_all;
-    double lo = kind_soc_min[kind], hi = kind_soc_max[kind];
-    st = pt_battery_new_builtin(&b0, SPEC_CELL);
-    if (st == PT_OK) st = pt_battery_param(&n0, b0, PT_BATTERY_MODULES_IN_SERIES);
-    if (st == PT_OK) st = pt_battery_open_circuit(&voc, NULL, NULL, b0, 0.5);
-    if (st == PT_OK) st = pt_battery_energy(&e_use, b0, lo, hi);
-    if (st == PT_OK) st = pt_battery_energy(&e_all, b0, 0.0, 1.0);
-    pt_battery_free(b0);
-    if (st != PT_OK) return st;
-    s->battery_kwh = kwh;
-    bool given = volt > 0.0;
-    if (!given) volt = kind_volt[kind];
-    long n = lround(volt / (voc / n0));
-    if (n < 1) n = 1;
-    double f = kwh * 3.6e6 / (e_use / n0 * (double)n);
-    double mass = kwh * (e_all / e_use) * 1000.0 / kind_wh_kg[kind];
-    bool ok = pt_jw_str(bat, "builtin", SPEC_CELL) && add_num(bat, "modules_in_series", (double)n) &&
-              add_num(bat, "capacity_factor", f) && add_num(bat, "soc_min", lo) && add_num(bat, "soc_max", hi) &&
-              add_num(bat, "module_mass_kg", mass / ((double)n * f));
-    ok = ok && note(s, "battery: built-in %s, %ld modules in series (%.4g V at SOC 0.5%s), capacity x %.4g for "
-                    "%.4g kWh between SOC %.2g and %.2g", SPEC_CELL, n, voc / n0 * (double)n,
-                    given ? "" : ", the generic nominal voltage", f, kwh, lo, hi);
-    ok = ok && note(s, "battery mass %.4g kg at %g Wh/kg (informational: the test mass includes it)", mass,
-                    kind_wh_kg[kind]);
-    if (!ok) return pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
-    /* packs weigh 20-32 % of the car (Tesla Model 3 LR 25 %, GMC Hummer EV
-     * 32 %) */
-    if (mass > 0.4 * test_mass)
-        pt_warn(pt_json_path(path, o->path, "battery_usable_kwh"), "%.4g kWh weighs about %.4g kg at %g Wh/kg, %.0f "
-                "%% of the test mass (real packs: 20-32 %%): Wh given as kWh, or the mass too low?", kwh, mass,
-                kind_wh_kg[kind], 100.0 * mass / test_mass);
-    return PT_OK;
-}
-
-/* A BEV's single-speed reduction: a given overall ratio, or the one that
- * puts the motor's maximum speed at the top speed, i = w_max r / v_top
- * (both 1 to 50).
- * Efficiency 0.97: two spur stages of 0.985 (Naunheimer et al. ch. 3,
- * 0.96-0.98 per stage). */
-static pt_status read_reduction(spec *s, pt_jobj *o, cJSON *gb, double radius, double w_max)
-{
-    static const char *const rk[] = {"reduction_ratio", "top_speed_kmh"};
-    int which;
-    double x;
-    char path[PT_JSON_PATH_MAX], b1[32];
-    pt_status st = one_of_n(o, rk, 2, true, &which);
-    if (st == PT_OK) st = pt_jnum(o, rk[which], which ? PT_IN_OC(0.0, 500.0) : PT_IN(1.0, 50.0), &x);
-    if (st != PT_OK) return st;
-    double i = which ? w_max * radius / (x / 3.6) : x;
-    /* single reductions: 1 (a direct-drive hub motor) to 50 */
-    if (which && !(i >= 1.0 && i <= 50.0))
-        return pt_error(PT_E_RANGE, "%s: the motor's maximum speed (%.5g rpm) at %g km/h needs a reduction of %s; "
-                        "expected 1 to 50 (check the units, or give reduction_ratio)",
-                        pt_json_path(path, o->path, rk[1]), w_max / PT_RAD_S_PER_RPM, x, pt_fmt_double(b1, i));
-    cJSON *ratios = cJSON_CreateArray();
-    if (!ratios || !cJSON_AddItemToObject(gb, "ratios", ratios)) {
-        cJSON_Delete(ratios);
-        return pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
-    }
-    bool ok = cJSON_AddItemToArray(ratios, cJSON_CreateNumber(i));
-    ok = ok && add_num(gb, "final_drive_ratio", 1.0) && add_num(gb, "efficiency", 0.97) &&
-         add_num(gb, "final_drive_efficiency", 1.0);
-    if (which) ok = ok && note(s, "reduction ratio %.4g: the motor's maximum speed at %g km/h", i, x);
-    ok = ok && note(s, "reduction efficiency 0.97 (two spur stages, constant)");
+    ok = ok && pt_spec_note(s, "gear ratios: geometric from top gear %.4g, spread %.3g", g_top, spread);
+    if (n > 1) ok = ok && pt_spec_note(s, "shift map: economy schedule, up at 1250 rpm in the next gear at light load%s", "");
+    ok = ok && pt_spec_note(s, "gear efficiency %.3g, final drive %.3g (constant)", gear_efficiency(type), 0.98);
     return ok ? PT_OK : pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
 }
 
@@ -627,7 +423,7 @@ static pt_status spec_build(void **out, pt_jobj *o)
     pt_status st = pt_jtype(o, "spec_sheet");
     if (st == PT_OK) st = pt_jstr_opt(o, "name", "", &name);
     if (st == PT_OK) st = pt_jenum_opt(o, "powertrain", kind_names, PT_KIND_N, PT_CONV, &kind);
-    if (st == PT_OK) st = refuse_keys(o, kind);
+    if (st == PT_OK) st = pt_spec_refuse_keys(o, kind);
     if (st != PT_OK) return st;
     s->kind = kind;
     /* the document's keys in their printed order */
@@ -660,9 +456,9 @@ static pt_status spec_build(void **out, pt_jobj *o)
     if (st == PT_OK && eng) st = read_gearbox(s, o, gb, radius, w_rated, power, kind);
     double mass = st == PT_OK ? cJSON_GetObjectItemCaseSensitive(veh, "mass_kg")->valuedouble : 0.0;
     /* the engine's maximum speed: 1.1 x rated (engine_generic.c) */
-    if (st == PT_OK && mot) st = read_motor(s, o, mot, kind, 1.1 * w_rated, mass, &w_motor);
-    if (st == PT_OK && bat) st = read_battery(s, o, bat, kind, mass);
-    if (st == PT_OK && kind == PT_BEV) st = read_reduction(s, o, gb, radius, w_motor);
+    if (st == PT_OK && mot) st = pt_spec_read_motor(s, o, mot, kind, 1.1 * w_rated, mass, &w_motor);
+    if (st == PT_OK && bat) st = pt_spec_read_battery(s, o, bat, kind, mass);
+    if (st == PT_OK && kind == PT_BEV) st = pt_spec_read_reduction(s, o, gb, radius, w_motor);
     /* engine-driven accessories on the test: the alternator supplying the
      * engine management, fuel pump, fans and lights (about 350 W electrical
      * at 60 %) and the water and oil pumps' share not in the friction
@@ -674,22 +470,22 @@ static pt_status spec_build(void **out, pt_jobj *o)
     if (st == PT_OK && kind != PT_BEV) st = pt_jbool_opt(o, "stop_start", kind == PT_HYBRID, &stop_start);
     if (st != PT_OK) return st;
     if (acc_w < 0.0) {
-        acc_w = kind == PT_CONV ? PT_SPEC_ACCESSORY_W : SPEC_ELECTRIC_ACCESSORY_W;
-        ok = kind == PT_CONV ? note(s, "engine accessories %.4g W mechanical", acc_w)
-                             : note(s, "accessories %.4g W electrical (12 V loads through the DC/DC converter)", acc_w);
+        acc_w = kind == PT_CONV ? PT_SPEC_ACCESSORY_W : PT_SPEC_ELECTRIC_ACCESSORY_W;
+        ok = kind == PT_CONV ? pt_spec_note(s, "engine accessories %.4g W mechanical", acc_w)
+                             : pt_spec_note(s, "accessories %.4g W electrical (12 V loads through the DC/DC converter)", acc_w);
     }
-    ok = ok && add_num(acc, kind == PT_CONV ? "mechanical_w" : "electrical_w", acc_w);
+    ok = ok && pt_spec_add_num(acc, kind == PT_CONV ? "mechanical_w" : "electrical_w", acc_w);
     if (kind == PT_HYBRID) {
         /* charge sustaining with the library's rule-based thresholds
          * (docs/json.md "control"; docs/models.md "Backward simulation") */
         cJSON *c = cJSON_AddObjectToObject(s->doc, "control");
         ok = ok && c && pt_jw_str(c, "strategy", "rule_based") &&
-             note(s, "control: rule_based, charge sustaining, the library's default thresholds (EV launch, engine-on "
+             pt_spec_note(s, "control: rule_based, charge sustaining, the library's default thresholds (EV launch, engine-on "
                      "power, SOC window soc_low to soc_target)");
-        if (!ss_given) ok = ok && note(s, "stop_start true (the engine stops when it is not needed)");
+        if (!ss_given) ok = ok && pt_spec_note(s, "stop_start true (the engine stops when it is not needed)");
     }
     if (kind != PT_CONV)
-        ok = ok && note(s, "regenerative braking: regen_share 1, within the motor's envelope and the battery's charge "
+        ok = ok && pt_spec_note(s, "regenerative braking: regen_share 1, within the motor's envelope and the battery's charge "
                            "limit; friction brakes take the rest");
     if (kind != PT_BEV) ok = ok && pt_jw_bool(s->doc, "stop_start", stop_start);
     ok = ok && cJSON_AddItemToObject(s->doc, "defaults_notes", s->notes);
