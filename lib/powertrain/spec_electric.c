@@ -15,7 +15,6 @@
 #include "core/units.h"
 #include "core/warning.h"
 
-
 #define SPEC_MOTOR "motor_pm25_mannesmann_sachs" /* the library's one map motor (ADVISOR MC_PM25) */
 #define SPEC_CELL "battery_li7_saft"             /* the library's Li-ion module (ADVISOR ESS_LI7) */
 /* the map's torque axis ends at 160 N m, 1.25 x the continuous 128 N m:
