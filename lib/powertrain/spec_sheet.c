@@ -1,12 +1,17 @@
-/* A conventional vehicle from its spec sheet ("type": "spec_sheet"): the
+/* A vehicle from its spec sheet ("type": "spec_sheet"): the
  * fields a spec sheet or EPA's test car list gives (test weight or curb
  * mass, coast-down A/B/C or Cd A and tyre, rated power, displacement,
  * engine technology, transmission type and gear count, axle and N/V
  * ratios, drive) become a complete "powertrain" document; everything else
  * is a documented generic default (docs/json.md "spec_sheet", docs/models.md
  * "A vehicle from a spec sheet"), and every default taken is listed in the
- * document's "defaults_notes". Nothing here depends on a make or a car. */
+ * document's "defaults_notes". Nothing here depends on a make or a car.
+ * "powertrain": "hybrid" adds a motor and a battery to the same engine and
+ * gearbox in the p2 architecture; "bev" replaces engine and gearbox by a
+ * motor, a battery and a single-speed reduction (spec_electric.c). */
 #include <powertrain/spec.h>
+
+#include "powertrain/spec_sheet.h"
 
 #include <ctype.h>
 #include <math.h>
@@ -22,6 +27,7 @@
 #include "core/error.h"
 #include "core/json.h"
 #include "core/units.h"
+#include "core/warning.h"
 
 #define LB_KG 0.45359237         /* kg per pound (exact) */
 #define HP_W 745.69987158227022  /* W per mechanical horsepower (550 ft lbf/s, exact) */
@@ -40,6 +46,8 @@
 enum { TR_AUTOMATIC, TR_MANUAL, TR_DCT, TR_CVT, TR_N };
 static const char *const tr_names[] = {"automatic", "manual", "dct", "cvt"};
 static const char *const drive_names[] = {"front", "rear", "all"};
+static const char *const kind_names[] = {"conventional", "hybrid", "bev"};
+static const char *const kind_arch[] = {"conventional", "p2", "bev"};
 
 /* Spread (first / top gear ratio) of production gearboxes by type and gear
  * count: e.g. 6-speed automatics 6.0 (Aisin TF-60: 4.15/0.69), 8-speed 7.0
@@ -70,15 +78,12 @@ static double gear_efficiency(int type)
     return eff[type];
 }
 
-typedef struct spec {
-    cJSON *doc;   /* the powertrain document */
-    cJSON *notes; /* "defaults_notes": array of strings */
-} spec;
 
 static void spec_destroy(void *obj)
 {
     spec *s = obj;
     if (!s) return;
+    if (!s->notes_attached) cJSON_Delete(s->notes);
     cJSON_Delete(s->doc);
     free(s);
 }
@@ -92,10 +97,7 @@ static bool note_text(spec *s, const char *text)
 }
 
 /* A note, printf-style (internal: the library's API has no varargs). */
-#if defined(__GNUC__)
-__attribute__((format(printf, 2, 3)))
-#endif
-static bool note(spec *s, const char *fmt, ...)
+bool pt_spec_note(spec *s, const char *fmt, ...)
 {
     char text[256];
     va_list ap;
@@ -107,11 +109,11 @@ static bool note(spec *s, const char *fmt, ...)
 
 /* Numbers as plain cJSON numbers (the document is also read as a cJSON
  * tree here, which pt_jw_num's exact-text nodes are not meant for). */
-static bool add_num(cJSON *obj, const char *key, double x) { return cJSON_AddNumberToObject(obj, key, x) != NULL; }
+bool pt_spec_add_num(cJSON *obj, const char *key, double x) { return cJSON_AddNumberToObject(obj, key, x) != NULL; }
 
 /* Exactly one of the keys in names[0..n) present (or none when !required);
  * *which its index or -1. */
-static pt_status one_of_n(pt_jobj *o, const char *const *names, int n, bool required, int *which)
+pt_status pt_spec_one_of(pt_jobj *o, const char *const *names, int n, bool required, int *which)
 {
     char path[PT_JSON_PATH_MAX], list[160] = "";
     size_t used = 0;
@@ -153,14 +155,14 @@ static pt_status read_mass(spec *s, pt_jobj *o, cJSON *veh)
     static const char *const keys[] = {"test_mass_kg", "test_weight_lb", "curb_mass_kg"};
     int which;
     double m;
-    pt_status st = one_of_n(o, keys, 3, true, &which);
+    pt_status st = pt_spec_one_of(o, keys, 3, true, &which);
     if (st == PT_OK) st = pt_jnum(o, keys[which], PT_IN_OC(0.0, 1e5), &m);
     if (st != PT_OK) return st;
     if (which == 1) m *= LB_KG;
-    if (which == 2 && !note(s, "test mass: curb mass + 300 lb (%.6g kg), EPA's test weight rule", m + CURB_TO_TEST_KG))
+    if (which == 2 && !pt_spec_note(s, "test mass: curb mass + 300 lb (%.6g kg), EPA's test weight rule", m + CURB_TO_TEST_KG))
         return pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
     if (which == 2) m += CURB_TO_TEST_KG;
-    return add_num(veh, "mass_kg", m) ? PT_OK : pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
+    return pt_spec_add_num(veh, "mass_kg", m) ? PT_OK : pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
 }
 
 static pt_status read_road_load(spec *s, pt_jobj *o, cJSON *veh, int drive, double *radius)
@@ -182,15 +184,15 @@ static pt_status read_road_load(spec *s, pt_jobj *o, cJSON *veh, int drive, doub
                        : st;
         /* passenger-car tyres of today's label classes B-C: 0.008-0.010
          * (EU 2020/740); 0.009 */
-        if (f < 0.0 && (f = 0.009, !note(s, "rolling resistance coefficient %.3g (tyre label class B-C)", f)))
+        if (f < 0.0 && (f = 0.009, !pt_spec_note(s, "rolling resistance coefficient %.3g (tyre label class B-C)", f)))
             return pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
-        ok = add_num(veh, "drag_coefficient", cx) && add_num(veh, "frontal_area_m2", area) &&
-             add_num(veh, "rolling_resistance_coefficient", f);
+        ok = pt_spec_add_num(veh, "drag_coefficient", cx) && pt_spec_add_num(veh, "frontal_area_m2", area) &&
+             pt_spec_add_num(veh, "rolling_resistance_coefficient", f);
     }
     /* wheel: a tyre size, a radius, or 0.32 m (a 225/50 R17) */
     int which;
     static const char *const wk[] = {"tyre", "wheel_radius_m"};
-    pt_status st = one_of_n(o, wk, 2, false, &which);
+    pt_status st = pt_spec_one_of(o, wk, 2, false, &which);
     if (st != PT_OK) return st;
     if (which == 0) {
         const char *t;
@@ -205,19 +207,19 @@ static pt_status read_road_load(spec *s, pt_jobj *o, cJSON *veh, int drive, doub
         if (st != PT_OK) return st;
     } else {
         *radius = 0.32;
-        if (!note(s, "wheel radius %.3g m (a 225/50 R17)", *radius))
+        if (!pt_spec_note(s, "wheel radius %.3g m (a 225/50 R17)", *radius))
             return pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
     }
     /* the driven wheels turn on the dynamometer's rolls (the others stand
      * still on a two-wheel-drive dyno): 0.8 kg m^2 per wheel, a 17-18 inch
      * wheel and tyre of about 22 kg */
     int nw = drive == 2 ? 4 : 2;
-    ok = ok && add_num(veh, "wheel_radius_m", *radius) && add_num(veh, "wheel_inertia_kg_m2", 0.8 * nw);
-    ok = ok && note(s, "wheel inertia %.3g kg m^2 (%d driven wheels of 0.8 kg m^2)", 0.8 * nw, nw);
+    ok = ok && pt_spec_add_num(veh, "wheel_radius_m", *radius) && pt_spec_add_num(veh, "wheel_inertia_kg_m2", 0.8 * nw);
+    ok = ok && pt_spec_note(s, "wheel inertia %.3g kg m^2 (%d driven wheels of 0.8 kg m^2)", 0.8 * nw, nw);
     ok = ok && pt_jw_str(veh, "driven_axle", drive_names[drive]);
     /* static weight on the driven axle: front-engined cars, 60 % on the
      * front axle, 50 % on the rear of a rear-drive car */
-    if (drive != 2) ok = ok && add_num(veh, "driven_axle_load_fraction", drive == 0 ? 0.6 : 0.5);
+    if (drive != 2) ok = ok && pt_spec_add_num(veh, "driven_axle_load_fraction", drive == 0 ? 0.6 : 0.5);
     return ok ? PT_OK : pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
 }
 
@@ -226,17 +228,21 @@ static pt_status read_road_load(spec *s, pt_jobj *o, cJSON *veh, int drive, doub
  * at 11 bar needs a mean piston speed of 24 m/s with a 90 mm stroke
  * (c_m = 4 S P / (V_d p_me), eq. 6-7), the top of what production engines
  * run; today's NA engines give 50-70 kW/L, turbocharged ones 75-130. */
-static const char *technology_auto(double power_w, double vd_l)
+static const char *technology_auto(double power_w, double vd_l, int kind)
 {
-    return power_w / 1000.0 / vd_l > TURBO_KW_PER_L ? "turbo_si" : "na_si";
+    /* a hybrid's naturally aspirated engine runs the Atkinson cycle (Toyota,
+     * Hyundai, Ford, Honda hybrids: late intake valve closing, expansion
+     * ratio 13-14) */
+    if (power_w / 1000.0 / vd_l > TURBO_KW_PER_L) return "turbo_si";
+    return kind == PT_HYBRID ? "atkinson_si" : "na_si";
 }
 
-static pt_status read_engine(spec *s, pt_jobj *o, cJSON *eng, double *power_out)
+static pt_status read_engine(spec *s, pt_jobj *o, cJSON *eng, double *power_out, int kind)
 {
     static const char *const pk[] = {"rated_power_w", "rated_power_hp"};
     int which;
     double power, vd;
-    pt_status st = one_of_n(o, pk, 2, true, &which);
+    pt_status st = pt_spec_one_of(o, pk, 2, true, &which);
     if (st == PT_OK) st = pt_jnum(o, pk[which], PT_IN_OC(0.0, which ? 2e6 / HP_W : 2e6), &power);
     if (st == PT_OK) st = pt_jnum(o, "displacement_l", PT_IN_OC(0.0, 30.0), &vd);
     if (st != PT_OK) return st;
@@ -248,24 +254,24 @@ static pt_status read_engine(spec *s, pt_jobj *o, cJSON *eng, double *power_out)
     int ti;
     st = pt_jenum_opt(o, "engine_technology", names, nt, 0, &ti);
     if (st != PT_OK) return st;
-    const char *tech = ti ? names[ti] : technology_auto(power, vd);
+    const char *tech = ti ? names[ti] : technology_auto(power, vd, kind);
     if (!ti) {
-        char text[160];
-        snprintf(text, sizeof text, "engine technology %s (auto: specific power %.3g kW/L; turbo_si above %g)", tech,
-                 power / 1000.0 / vd, TURBO_KW_PER_L);
+        char text[200];
+        snprintf(text, sizeof text, "engine technology %s (auto: specific power %.3g kW/L; turbo_si above %g%s)", tech,
+                 power / 1000.0 / vd, TURBO_KW_PER_L, kind == PT_HYBRID ? ", a hybrid's NA engine atkinson_si" : "");
         if (!note_text(s, text)) return pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
     }
     bool ok = pt_jw_str(eng, "type", "engine") && pt_jw_str(eng, "model", "generic") &&
-              pt_jw_str(eng, "technology", tech) && add_num(eng, "rated_power_w", power) &&
-              add_num(eng, "displacement_l", vd);
+              pt_jw_str(eng, "technology", tech) && pt_spec_add_num(eng, "rated_power_w", power) &&
+              pt_spec_add_num(eng, "displacement_l", vd);
     /* optional (0 and -1: absent; the generic engine's defaults apply) */
     int32_t z;
     double n;
     st = pt_jint_opt(o, "cylinders", 1, 32, 0, &z);
     if (st == PT_OK) st = pt_jnum_opt(o, "idle_speed_rpm", PT_IN(300.0, 3000.0), -1.0, &n);
     if (st != PT_OK) return st;
-    if (z > 0) ok = ok && add_num(eng, "cylinders", z);
-    if (n > 0.0) ok = ok && add_num(eng, "idle_speed_rad_s", pt_rpm_to_rad_s(n));
+    if (z > 0) ok = ok && pt_spec_add_num(eng, "cylinders", z);
+    if (n > 0.0) ok = ok && pt_spec_add_num(eng, "idle_speed_rad_s", pt_rpm_to_rad_s(n));
     return ok ? PT_OK : pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
 }
 
@@ -342,14 +348,14 @@ static bool add_converter(spec *s, cJSON *gb, double power, double w_rated, doub
         cJSON_Delete(tc);
         return false;
     }
-    return add_num(tc, "stall_capacity_factor_rad_s_per_sqrt_nm", k0) && add_num(tc, "lockup_min_gear", min_gear) &&
-           add_num(tc, "lockup_speed_rad_s", w_lock) &&
-           note(s, "torque converter: generic characteristic, stall capacity factor %.4g rad/s/sqrt(N m) (stall at "
+    return pt_spec_add_num(tc, "stall_capacity_factor_rad_s_per_sqrt_nm", k0) && pt_spec_add_num(tc, "lockup_min_gear", min_gear) &&
+           pt_spec_add_num(tc, "lockup_speed_rad_s", w_lock) &&
+           pt_spec_note(s, "torque converter: generic characteristic, stall capacity factor %.4g rad/s/sqrt(N m) (stall at "
                 "40 %% of rated speed at the rated-power torque), lock-up from gear %d above %g km/h",
                 k0, min_gear, PT_SPEC_LOCKUP_KMH);
 }
 
-static pt_status read_gearbox(spec *s, pt_jobj *o, cJSON *gb, double radius, double w_rated, double power)
+static pt_status read_gearbox(spec *s, pt_jobj *o, cJSON *gb, double radius, double w_rated, double power, int kind)
 {
     char path[PT_JSON_PATH_MAX], b1[32];
     int type;
@@ -361,7 +367,7 @@ static pt_status read_gearbox(spec *s, pt_jobj *o, cJSON *gb, double radius, dou
     if (st == PT_OK) st = pt_jnum(o, "axle_ratio", PT_IN_OC(0.0, 20.0), &axle);
     static const char *const tk[] = {"nv_ratio_rpm_per_mph", "top_gear_overall_ratio"};
     int which;
-    if (st == PT_OK) st = one_of_n(o, tk, 2, true, &which);
+    if (st == PT_OK) st = pt_spec_one_of(o, tk, 2, true, &which);
     if (st == PT_OK) st = pt_jnum(o, tk[which], PT_IN_OC(0.0, which ? 50.0 : 500.0), &top);
     if (st != PT_OK) return st;
     /* N/V: engine rpm per mph in the top gear; the overall ratio is engine
@@ -379,21 +385,28 @@ static pt_status read_gearbox(spec *s, pt_jobj *o, cJSON *gb, double radius, dou
     cJSON *ratios = cJSON_CreateArray();
     bool ok = ratios && cJSON_AddItemToObject(gb, "ratios", ratios);
     for (int g = 0; ok && g < n; ++g) ok = cJSON_AddItemToArray(ratios, cJSON_CreateNumber(r[g]));
-    ok = ok && add_num(gb, "final_drive_ratio", axle) && add_num(gb, "efficiency", gear_efficiency(type)) &&
-         add_num(gb, "final_drive_efficiency", 0.98);
+    ok = ok && pt_spec_add_num(gb, "final_drive_ratio", axle) && pt_spec_add_num(gb, "efficiency", gear_efficiency(type)) &&
+         pt_spec_add_num(gb, "final_drive_efficiency", 0.98);
     if (n > 1) ok = ok && add_shift_map(gb, r, n, axle, w_rated, type);
-    if (type == TR_AUTOMATIC || type == TR_CVT) ok = ok && add_converter(s, gb, power, w_rated, radius, type);
-    if (type == TR_CVT) { /* continuously variable over the 12 ratios' span (they stay for the forward model) */
+    /* p2: the engine clutch is the launch device (as in Hyundai's TMED or
+     * ZF's 8P hybrid automatics); the torque converter and the continuous
+     * CVT are modelled for the conventional architecture only */
+    if (kind == PT_HYBRID && (type == TR_AUTOMATIC || type == TR_CVT))
+        ok = ok && pt_spec_note(s, "p2 hybrid: the engine clutch replaces the torque converter%s",
+                        type == TR_CVT ? "; the CVT runs as its 12 geometric ratios" : "");
+    if (kind != PT_HYBRID && (type == TR_AUTOMATIC || type == TR_CVT))
+        ok = ok && add_converter(s, gb, power, w_rated, radius, type);
+    if (kind != PT_HYBRID && type == TR_CVT) { /* continuously variable over the 12 ratios' span (they stay for the forward model) */
         cJSON *c = cJSON_CreateObject();
         ok = ok && c && cJSON_AddItemToObject(gb, "cvt", c);
         if (!ok) cJSON_Delete(c);
-        ok = ok && add_num(c, "min_input_speed_rad_s", PT_SPEC_CVT_MIN_RPM * PT_RAD_S_PER_RPM) &&
-             note(s, "CVT: ratio set continuously over %.4g to %.4g (the engine on its best-efficiency line with a "
+        ok = ok && pt_spec_add_num(c, "min_input_speed_rad_s", PT_SPEC_CVT_MIN_RPM * PT_RAD_S_PER_RPM) &&
+             pt_spec_note(s, "CVT: ratio set continuously over %.4g to %.4g (the engine on its best-efficiency line with a "
                   "10 %% reserve, at least %g rpm)", r[n - 1], r[0], PT_SPEC_CVT_MIN_RPM);
     }
-    ok = ok && note(s, "gear ratios: geometric from top gear %.4g, spread %.3g", g_top, spread);
-    if (n > 1) ok = ok && note(s, "shift map: economy schedule, up at 1250 rpm in the next gear at light load%s", "");
-    ok = ok && note(s, "gear efficiency %.3g, final drive %.3g (constant)", gear_efficiency(type), 0.98);
+    ok = ok && pt_spec_note(s, "gear ratios: geometric from top gear %.4g, spread %.3g", g_top, spread);
+    if (n > 1) ok = ok && pt_spec_note(s, "shift map: economy schedule, up at 1250 rpm in the next gear at light load%s", "");
+    ok = ok && pt_spec_note(s, "gear efficiency %.3g, final drive %.3g (constant)", gear_efficiency(type), 0.98);
     return ok ? PT_OK : pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
 }
 
@@ -404,38 +417,34 @@ static pt_status spec_build(void **out, pt_jobj *o)
     *out = s;
     s->doc = cJSON_CreateObject();
     s->notes = cJSON_CreateArray();
-    cJSON *veh = cJSON_CreateObject(), *eng = cJSON_CreateObject(), *gb = cJSON_CreateObject(),
-          *acc = cJSON_CreateObject();
-    bool ok = s->doc && s->notes && veh && eng && gb && acc;
-    if (!ok) {
-        cJSON_Delete(s->notes), cJSON_Delete(veh), cJSON_Delete(eng), cJSON_Delete(gb), cJSON_Delete(acc);
-        return pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
-    }
+    if (!s->doc || !s->notes) return pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
     const char *name = "";
-    int drive;
-    double radius = 0.0, power = 0.0, acc_w;
-    bool stop_start;
+    int kind = PT_CONV, drive;
     pt_status st = pt_jtype(o, "spec_sheet");
     if (st == PT_OK) st = pt_jstr_opt(o, "name", "", &name);
-    ok = pt_jw_str(s->doc, "type", "powertrain") && pt_jw_str(s->doc, "name", name) &&
-         pt_jw_str(s->doc, "architecture", "conventional");
-    ok = ok && cJSON_AddItemToObject(s->doc, "vehicle", veh);
-    ok = ok && cJSON_AddItemToObject(s->doc, "engine", eng);
-    ok = ok && cJSON_AddItemToObject(s->doc, "gearbox", gb);
-    ok = ok && cJSON_AddItemToObject(s->doc, "accessories", acc);
-    if (!ok) {
-        cJSON_Delete(s->notes);
-        return pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
-    }
-    if (st == PT_OK) st = pt_jenum_opt(o, "drive", drive_names, 3, 0, &drive);
+    if (st == PT_OK) st = pt_jenum_opt(o, "powertrain", kind_names, PT_KIND_N, PT_CONV, &kind);
+    if (st == PT_OK) st = pt_spec_refuse_keys(o, kind);
+    if (st != PT_OK) return st;
+    s->kind = kind;
+    /* the document's keys in their printed order */
+    cJSON *veh = NULL, *eng = NULL, *mot = NULL, *bat = NULL, *gb = NULL, *acc = NULL;
+    bool ok = pt_jw_str(s->doc, "type", "powertrain") && pt_jw_str(s->doc, "name", name) &&
+              pt_jw_str(s->doc, "architecture", kind_arch[kind]) && (veh = cJSON_AddObjectToObject(s->doc, "vehicle"));
+    if (kind != PT_BEV) ok = ok && (eng = cJSON_AddObjectToObject(s->doc, "engine"));
+    if (kind != PT_CONV)
+        ok = ok && (mot = cJSON_AddObjectToObject(s->doc, "motor")) && (bat = cJSON_AddObjectToObject(s->doc, "battery"));
+    ok = ok && (gb = cJSON_AddObjectToObject(s->doc, "gearbox")) && (acc = cJSON_AddObjectToObject(s->doc, "accessories"));
+    if (!ok) return pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
+    double radius = 0.0, power = 0.0, w_rated = 0.0, w_motor = 0.0, acc_w;
+    bool stop_start = false;
+    st = pt_jenum_opt(o, "drive", drive_names, 3, 0, &drive);
     if (st == PT_OK) st = read_mass(s, o, veh);
     if (st == PT_OK) st = read_road_load(s, o, veh, drive, &radius);
-    if (st == PT_OK) st = read_engine(s, o, eng, &power);
+    if (st == PT_OK && eng) st = read_engine(s, o, eng, &power, kind);
     /* the engine's rated speed sets the shift map (a bad power is reported
      * here with the spec's key; the engine itself is built once, by the
      * powertrain) */
-    double w_rated = 0.0;
-    if (st == PT_OK) {
+    if (st == PT_OK && eng) {
         const char *tech = cJSON_GetObjectItemCaseSensitive(eng, "technology")->valuestring;
         size_t ti = 0;
         while (pt_engine_generic_technology(ti) && strcmp(pt_engine_generic_technology(ti), tech) != 0) ++ti;
@@ -444,27 +453,44 @@ static pt_status spec_build(void **out, pt_jobj *o)
                                      cJSON_GetObjectItemCaseSensitive(eng, "displacement_l")->valuedouble / 1000.0,
                                      z ? (int32_t)z->valuedouble : 0, 0.0, "");
     }
-    if (st == PT_OK) st = read_gearbox(s, o, gb, radius, w_rated, power);
+    if (st == PT_OK && eng) st = read_gearbox(s, o, gb, radius, w_rated, power, kind);
+    double mass = st == PT_OK ? cJSON_GetObjectItemCaseSensitive(veh, "mass_kg")->valuedouble : 0.0;
+    /* the engine's maximum speed: 1.1 x rated (engine_generic.c) */
+    if (st == PT_OK && mot) st = pt_spec_read_motor(s, o, mot, kind, 1.1 * w_rated, mass, &w_motor);
+    if (st == PT_OK && bat) st = pt_spec_read_battery(s, o, bat, kind, mass);
+    if (st == PT_OK && kind == PT_BEV) st = pt_spec_read_reduction(s, o, gb, radius, w_motor);
     /* engine-driven accessories on the test: the alternator supplying the
      * engine management, fuel pump, fans and lights (about 350 W electrical
      * at 60 %) and the water and oil pumps' share not in the friction
-     * correlation: 600 W (chosen in a 300-700 W range on the development set) */
+     * correlation: 600 W (chosen in a 300-700 W range on the development
+     * set). A hybrid or a BEV feeds the same 12 V loads from the battery
+     * through a DC/DC converter of about 90 %: 400 W electrical. */
     if (st == PT_OK) st = pt_jnum_opt(o, "accessory_power_w", PT_IN(0.0, 1e5), -1.0, &acc_w);
-    if (st == PT_OK) st = pt_jbool_opt(o, "stop_start", false, &stop_start);
-    if (st != PT_OK) {
-        cJSON_Delete(s->notes);
-        return st;
-    }
+    bool ss_given = pt_jobj_peek(o, "stop_start") != NULL;
+    if (st == PT_OK && kind != PT_BEV) st = pt_jbool_opt(o, "stop_start", kind == PT_HYBRID, &stop_start);
+    if (st != PT_OK) return st;
     if (acc_w < 0.0) {
-        acc_w = PT_SPEC_ACCESSORY_W;
-        ok = note(s, "engine accessories %.4g W mechanical", acc_w);
+        acc_w = kind == PT_CONV ? PT_SPEC_ACCESSORY_W : PT_SPEC_ELECTRIC_ACCESSORY_W;
+        ok = kind == PT_CONV ? pt_spec_note(s, "engine accessories %.4g W mechanical", acc_w)
+                             : pt_spec_note(s, "accessories %.4g W electrical (12 V loads through the DC/DC converter)", acc_w);
     }
-    ok = ok && add_num(acc, "mechanical_w", acc_w) && pt_jw_bool(s->doc, "stop_start", stop_start);
+    ok = ok && pt_spec_add_num(acc, kind == PT_CONV ? "mechanical_w" : "electrical_w", acc_w);
+    if (kind == PT_HYBRID) {
+        /* charge sustaining with the library's rule-based thresholds
+         * (docs/json.md "control"; docs/models.md "Backward simulation") */
+        cJSON *c = cJSON_AddObjectToObject(s->doc, "control");
+        ok = ok && c && pt_jw_str(c, "strategy", "rule_based") &&
+             pt_spec_note(s, "control: rule_based, charge sustaining, the library's default thresholds (EV launch, engine-on "
+                     "power, SOC window soc_low to soc_target)");
+        if (!ss_given) ok = ok && pt_spec_note(s, "stop_start true (the engine stops when it is not needed)");
+    }
+    if (kind != PT_CONV)
+        ok = ok && pt_spec_note(s, "regenerative braking: regen_share 1, within the motor's envelope and the battery's charge "
+                           "limit; friction brakes take the rest");
+    if (kind != PT_BEV) ok = ok && pt_jw_bool(s->doc, "stop_start", stop_start);
     ok = ok && cJSON_AddItemToObject(s->doc, "defaults_notes", s->notes);
-    if (!ok) {
-        if (!cJSON_GetObjectItemCaseSensitive(s->doc, "defaults_notes")) cJSON_Delete(s->notes);
-        return pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
-    }
+    if (!ok) return pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
+    s->notes_attached = true;
     /* the vehicle is checked here, so a message names the spec's key */
     pt_vehicle *v;
     st = pt_vehicle_build_item(&v, veh, "");
@@ -487,14 +513,22 @@ pt_status pt_spec_describe(char *line, size_t cap, const cJSON *doc)
                 *g = cJSON_GetObjectItemCaseSensitive(cJSON_GetObjectItemCaseSensitive(s->doc, "gearbox"), "ratios");
     pt_powertrain *p = NULL;
     st = text ? pt_powertrain_new_from_json(&p, text, strlen(text)) : pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
-    if (st == PT_OK)
-        snprintf(line, cap, "spec_sheet \"%s\": conventional, %.0f kg, %s %.1f kW %.3g L, %d ratios, %d defaults",
-                 cJSON_GetObjectItemCaseSensitive(s->doc, "name")->valuestring,
-                 cJSON_GetObjectItemCaseSensitive(v, "mass_kg")->valuedouble,
-                 cJSON_GetObjectItemCaseSensitive(e, "technology")->valuestring,
+    const char *name = cJSON_GetObjectItemCaseSensitive(s->doc, "name")->valuestring;
+    double mass = cJSON_GetObjectItemCaseSensitive(v, "mass_kg")->valuedouble;
+    int nd = cJSON_GetArraySize(cJSON_GetObjectItemCaseSensitive(s->doc, "defaults_notes"));
+    char engine[96] = "", electric[96] = "";
+    if (e)
+        snprintf(engine, sizeof engine, "%s %.1f kW %.3g L, ", cJSON_GetObjectItemCaseSensitive(e, "technology")->valuestring,
                  cJSON_GetObjectItemCaseSensitive(e, "rated_power_w")->valuedouble / 1000.0,
-                 cJSON_GetObjectItemCaseSensitive(e, "displacement_l")->valuedouble, cJSON_GetArraySize(g),
-                 cJSON_GetArraySize(cJSON_GetObjectItemCaseSensitive(s->doc, "defaults_notes")));
+                 cJSON_GetObjectItemCaseSensitive(e, "displacement_l")->valuedouble);
+    if (s->kind != PT_CONV)
+        snprintf(electric, sizeof electric, "motor %.1f kW, battery %.3g kWh, ", s->motor_peak_w / 1000.0, s->battery_kwh);
+    if (st == PT_OK && s->kind == PT_BEV)
+        snprintf(line, cap, "spec_sheet \"%s\": bev, %.0f kg, %sreduction %.4g, %d defaults", name, mass, electric,
+                 cJSON_GetArrayItem(g, 0)->valuedouble, nd);
+    else if (st == PT_OK)
+        snprintf(line, cap, "spec_sheet \"%s\": %s, %.0f kg, %s%s%d ratios, %d defaults", name,
+                 s->kind == PT_HYBRID ? "hybrid (p2)" : "conventional", mass, engine, electric, cJSON_GetArraySize(g), nd);
     pt_powertrain_free(p);
     cJSON_free(text);
     spec_destroy(s);
@@ -541,9 +575,10 @@ pt_status pt_powertrain_new_from_spec_json(pt_powertrain **out, const char *json
     if (!out) return pt_error(PT_E_INVALID_ARG, "pt_powertrain_new_from_spec_json: out is NULL");
     *out = NULL;
     char *text;
+    pt_warning_enter(); /* the spec's warnings and the powertrain's, together */
     pt_status st = spec_text(&text, "pt_powertrain_new_from_spec_json", json, len, false);
-    if (st != PT_OK) return st;
+    if (st != PT_OK) return pt_warning_leave(st);
     st = pt_powertrain_new_from_json(out, text, strlen(text));
     cJSON_free(text);
-    return st;
+    return pt_warning_leave(st);
 }
