@@ -181,6 +181,27 @@ typedef enum pt_dp_infeasible_handling {
     PT_DP_PENALTY = 2        /**< a finite penalty interpolated like a cost (DPM's plain mode; leaks) */
 } pt_dp_infeasible_handling;
 
+/**
+ * Where the state nodes of each stage lie (PT_DP_GRID). @since 0.1
+ *
+ * PT_DP_GRID_LINES is DPM's boundary-line grid (Sundström, Ambühl, Guzzella
+ * 2010, sec. 3: the grid re-spread between the boundary lines at every
+ * stage): the state_points nodes of stage k are spread evenly over
+ * [low line, high line] of that stage, so both lines are nodes and the
+ * nodes grow denser where the reachable set narrows towards the final
+ * window. The lines of stage k are then found before its nodes are
+ * evaluated, by a search that starts at the lines of stage k+1 and widens
+ * by doubling steps until it brackets them (it assumes, as for a state of
+ * charge, that the extreme next state rises with the state); the run call
+ * then always gets node0 = -1, as its states are no fixed nodes. A stage
+ * whose lines are closer than 1e-6 grid steps keeps the fixed grid.
+ * It needs PT_DP_BOUNDARY_LINE.
+ */
+typedef enum pt_dp_grid {
+    PT_DP_GRID_FIXED = 0, /**< the uniform grid over [state_min, state_max] at every stage (default) */
+    PT_DP_GRID_LINES = 1  /**< per stage, spread between that stage's boundary lines */
+} pt_dp_grid;
+
 /** Solver parameters, set one at a time with pt_dp_set_param(). @since 0.1 */
 typedef enum pt_dp_param {
     PT_DP_STATE_POINTS = 1,       /**< grid nodes, integer in [2, 100000]; default 61 */
@@ -196,11 +217,13 @@ typedef enum pt_dp_param {
     PT_DP_MODEL_THREAD_SAFE = 11, /**< 1 if the model may be called from several threads at once; default 0 */
     PT_DP_MODE_INITIAL = 12,      /**< mode at stage 0, integer in [-1, 63] below the mode count; -1: free (the
                                        cheapest); default 0 */
-    PT_DP_MEMORY_LIMIT = 13       /**< bytes the solver may hold (pt_dp_memory_bytes()), integer >= 0, 0: no
+    PT_DP_MEMORY_LIMIT = 13,      /**< bytes the solver may hold (pt_dp_memory_bytes()), integer >= 0, 0: no
                                        limit; default 2^30 (1 GiB). Beyond it the cost-to-go is kept only at
                                        checkpoints every ceil(sqrt(stages)) stages and the forward pass
                                        recomputes the rows between them (the same results, one more backward
                                        pass of time); a problem that does not fit even so is refused */
+    PT_DP_GRID = 14               /**< a ::pt_dp_grid; default PT_DP_GRID_FIXED (per-node tables of the run call
+                                       stay usable; docs/dp.md compares the two) */
 } pt_dp_param;
 
 /**

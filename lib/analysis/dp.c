@@ -35,7 +35,7 @@ struct pt_dp {
     /* parameters */
     int32_t n_x;
     double x_min, x_max, x0, f_min, f_max, f_tol; /* f_tol NAN: half a grid step */
-    int32_t handling;
+    int32_t handling, grid; /* PT_DP_INFEASIBLE_HANDLING, PT_DP_GRID */
     double penalty;
     int32_t threads, thread_safe;
     pt_dp_model_fn model;
@@ -72,6 +72,7 @@ struct pt_dp {
     int32_t ck, seg_valid;              /* checkpoint spacing (0: every row kept), segment in seg */
     double mem_limit;                   /* PT_DP_MEMORY_LIMIT, bytes (0: none) */
     double *b_lo, *b_hi;                /* stages+1 each: boundary lines (the same for every mode) */
+    double *g_lo, *g_dx, *g_inv;        /* stages+1 each: stage s's node i at g_lo[s] + i*g_dx[s] (grid_at) */
     double *J_lo, *J_hi;                /* (stages+1) * n_d: the lines' costs per mode */
     int32_t *i_lo, *i_hi;               /* first/last node inside the lines, per stage */
     double *n_max, *n_min;              /* per node of the current stage: extreme feasible next states */
@@ -106,6 +107,7 @@ static const pt_param_info params[] = {
     {PT_DP_MODEL_THREAD_SAFE, "PT_DP_MODEL_THREAD_SAFE", 0, 1, true, false},
     {PT_DP_MODE_INITIAL, "PT_DP_MODE_INITIAL", -1, DP_MAX_MODES - 1, true, false},
     {PT_DP_MEMORY_LIMIT, "PT_DP_MEMORY_LIMIT", 0, 1e15, true, false},
+    {PT_DP_GRID, "PT_DP_GRID", 0, 1, true, false},
 };
 
 static const pt_param_info *find_param(pt_dp_param p)
@@ -136,6 +138,7 @@ static int32_t *param_slot_i(pt_dp *dp, pt_dp_param p)
     case PT_DP_THREADS: return &dp->threads;
     case PT_DP_MODEL_THREAD_SAFE: return &dp->thread_safe;
     case PT_DP_MODE_INITIAL: return &dp->d0;
+    case PT_DP_GRID: return &dp->grid;
     default: return NULL;
     }
 }
@@ -190,6 +193,9 @@ static void free_solution(pt_dp *dp)
     free(dp->Jrow);
     free(dp->b_lo);
     free(dp->b_hi);
+    free(dp->g_lo);
+    free(dp->g_dx);
+    free(dp->g_inv);
     free(dp->J_lo);
     free(dp->J_hi);
     free(dp->i_lo);
@@ -206,6 +212,7 @@ static void free_solution(pt_dp *dp)
     free(dp->traj_u);
     free(dp->traj_d);
     dp->J = dp->seg = dp->b_lo = dp->b_hi = dp->J_lo = dp->J_hi = NULL;
+    dp->g_lo = dp->g_dx = dp->g_inv = NULL;
     dp->Jrow = NULL;
     dp->i_lo = dp->i_hi = NULL;
     dp->n_max = dp->n_min = NULL;
@@ -468,7 +475,7 @@ static inline double ctg(const pt_dp *dp, int32_t s, int32_t d, double x)
 {
     if (dp->handling == PT_DP_BOUNDARY_LINE) {
         const int32_t il = dp->i_lo[s], ih = dp->i_hi[s];
-        double p = (x - dp->x_min) * dp->inv_dx;
+        double p = (x - dp->g_lo[s]) * dp->g_inv[s];
         if (p >= il && p < ih) {
             const double *J = J_row(dp, s, d);
             int32_t i = (int32_t)p;
@@ -487,10 +494,10 @@ static double ctg_slow(const pt_dp *dp, int32_t s, int32_t d, double x)
 {
     const double *J = J_row(dp, s, d);
     const size_t L = line_at(dp, s, d);
-    const double x_min = dp->x_min, dx = dp->dx;
-    if (dp->handling == PT_DP_BOUNDARY_LINE) {
+    if (dp->handling == PT_DP_BOUNDARY_LINE) { /* on stage s's grid (grid_at) */
+        const double x_min = dp->g_lo[s], dx = dp->g_dx[s];
         const int32_t il = dp->i_lo[s], ih = dp->i_hi[s];
-        double p = (x - x_min) * dp->inv_dx;
+        double p = (x - x_min) * dp->g_inv[s];
         /* fast path: between two nodes inside the lines */
         if (p >= il && p < ih) {
             int32_t i = (int32_t)p;
@@ -499,7 +506,7 @@ static double ctg_slow(const pt_dp *dp, int32_t s, int32_t d, double x)
             if (a < HUGE_VAL && b < HUGE_VAL) return a + t * (b - a);
             return (t == 0 && a < HUGE_VAL) ? a : HUGE_VAL;
         }
-        const double eps = 1e-9 * dx;
+        const double eps = 1e-9 * dp->dx;
         double lo = dp->b_lo[s], hi = dp->b_hi[s];
         if (!(x >= lo - eps && x <= hi + eps)) return HUGE_VAL;
         if (il > ih) { /* no node between the lines */
@@ -530,6 +537,7 @@ static double ctg_slow(const pt_dp *dp, int32_t s, int32_t d, double x)
         if (a < HUGE_VAL && b < HUGE_VAL) return a + t * (b - a);
         return (t == 0 && a < HUGE_VAL) ? a : ((t == 1 && b < HUGE_VAL) ? b : HUGE_VAL);
     }
+    const double x_min = dp->x_min, dx = dp->dx;
     const double eps = 1e-9 * dx;
     double outside = dp->handling == PT_DP_PENALTY ? dp->penalty : HUGE_VAL;
     if (!(x >= x_min - eps && x <= dp->x_max + eps)) return outside;
@@ -659,6 +667,12 @@ typedef struct line_search {
     bool low, reachable, searching;
     double target, a, b, ha, hb, x;
     int side, it;
+    /* PT_DP_GRID_LINES: the bracket is found by widening from the line of
+     * stage k+1 (line_begin_near): `widen` while it is, the last trial
+     * state and its h and whether it reached, the next step and direction */
+    bool widen, first_reached;
+    double last, h_last, step;
+    int dir;
 } line_search;
 
 static void line_begin(const pt_dp *dp, int32_t k, bool low, line_search *ls)
@@ -680,6 +694,7 @@ static void line_begin(const pt_dp *dp, int32_t k, bool low, line_search *ls)
         for (int32_t i = n - 1; i >= 0 && edge < 0; --i)
             if (dp->n_min[i] <= ls->target + eps) edge = i;
     }
+    ls->widen = false;
     ls->reachable = edge >= 0;
     if (!ls->reachable) return;
     if ((low && edge == 0) || (!low && edge == n - 1)) {
@@ -698,9 +713,35 @@ static void line_begin(const pt_dp *dp, int32_t k, bool low, line_search *ls)
     ls->x = low ? ls->b : ls->a;
 }
 
+/* The same search without the nodes' extremes (PT_DP_GRID_LINES, where
+ * the lines of stage k come before its nodes): the first trial is the line
+ * of stage k+1 (lines move little in a stage), then steps of one fixed
+ * grid step, doubling, away from it (outwards while the trial reaches the
+ * line at k+1, inwards while it does not) until the answer changes, which
+ * brackets the line, or a state bound is met: reached there, the line is
+ * inactive at the bound; not reached at the far bound, unreachable. */
+static void line_begin_near(const pt_dp *dp, int32_t k, bool low, line_search *ls)
+{
+    ls->low = low;
+    ls->target = low ? dp->b_lo[k + 1] : dp->b_hi[k + 1];
+    ls->reachable = true;
+    ls->searching = true;
+    ls->widen = true;
+    ls->it = 0;
+    ls->side = 0;
+    ls->step = dp->dx;
+    ls->dir = 0;
+    double g = ls->target < dp->x_min ? dp->x_min : (ls->target > dp->x_max ? dp->x_max : ls->target);
+    ls->x = ls->last = g; /* the first trial */
+}
+
 /* The next state to try, false when the search is done. */
 static bool line_trial(const pt_dp *dp, const line_search *ls, double *m)
 {
+    if (ls->searching && ls->widen) {
+        *m = ls->x;
+        return true;
+    }
     if (!ls->searching || ls->it >= 100 || !(ls->b - ls->a > 1e-10 * dp->dx)) return false;
     *m = 0.5 * (ls->a + ls->b);
     if (isfinite(ls->ha) && isfinite(ls->hb) && ls->hb != ls->ha) {
@@ -708,6 +749,38 @@ static bool line_trial(const pt_dp *dp, const line_search *ls, double *m)
         if (r > ls->a && r < ls->b) *m = r;
     }
     return true;
+}
+
+/* A widening step of line_begin_near's search: the extreme v at trial m. */
+static void line_widen(const pt_dp *dp, line_search *ls, double m, double v)
+{
+    const double eps = 1e-9 * dp->dx, hm = v - ls->target;
+    const bool reached = ls->low ? v >= ls->target - eps : v <= ls->target + eps;
+    if (ls->dir == 0) { /* the first trial sets the direction */
+        ls->first_reached = reached;
+        ls->dir = reached == ls->low ? -1 : 1; /* low: reached, go down; high: reached, go up */
+    } else if (reached != ls->first_reached) { /* bracketed: [a, b] between the last two trials */
+        const bool up = ls->dir > 0;
+        ls->a = up ? ls->last : m;
+        ls->b = up ? m : ls->last;
+        ls->ha = up ? ls->h_last : hm;
+        ls->hb = up ? hm : ls->h_last;
+        ls->widen = false;
+        ls->x = ls->low ? ls->b : ls->a;
+        return;
+    }
+    const double bound = ls->dir > 0 ? dp->x_max : dp->x_min;
+    if (m == bound) { /* the bound met without a change */
+        ls->searching = ls->widen = false;
+        ls->reachable = reached;
+        ls->x = bound;
+        return;
+    }
+    ls->last = m;
+    ls->h_last = hm;
+    double next = m + ls->dir * ls->step;
+    ls->step *= 2.0;
+    ls->x = ls->dir > 0 ? (next > bound ? bound : next) : (next < bound ? bound : next);
 }
 
 /* The extreme next state v at the trial m narrows the bracket. */
@@ -809,8 +882,13 @@ static bool boundary_lines(pt_dp *dp, int32_t k, double *xl, double *jl, bool *r
                            bool *reach_hi)
 {
     line_search s[2];
-    line_begin(dp, k, true, &s[0]);
-    line_begin(dp, k, false, &s[1]);
+    if (dp->grid == PT_DP_GRID_LINES) {
+        line_begin_near(dp, k, true, &s[0]);
+        line_begin_near(dp, k, false, &s[1]);
+    } else {
+        line_begin(dp, k, true, &s[0]);
+        line_begin(dp, k, false, &s[1]);
+    }
     const bool batch = !dp->has_cb || dp->cb_points;
     for (;;) {
         double m[2], v[2];
@@ -823,8 +901,11 @@ static bool boundary_lines(pt_dp *dp, int32_t k, double *xl, double *jl, bool *r
             for (int q = 0; q < 2; ++q)
                 if ((q ? t1 : t0) && !extreme_next(dp, k, m[q], q == 0, &v[q], &j, &pos, NULL, NULL)) return false;
         }
-        if (t0) line_update(&s[0], m[0], v[0]);
-        if (t1) line_update(&s[1], m[1], v[1]);
+        for (int q = 0; q < 2; ++q) {
+            if (!(q ? t1 : t0)) continue;
+            if (s[q].widen) line_widen(dp, &s[q], m[q], v[q]);
+            else line_update(&s[q], m[q], v[q]);
+        }
     }
     if (!line_end(dp, k, &s[0], xl, jl) || !line_end(dp, k, &s[1], xh, jh)) return false;
     *reach_lo = s[0].reachable;
@@ -832,9 +913,28 @@ static bool boundary_lines(pt_dp *dp, int32_t k, double *xl, double *jl, bool *r
     return true;
 }
 
+/* Node i of stage s (the fixed grid's x_min + i*dx, or PT_DP_GRID_LINES'). */
+static inline double grid_at(const pt_dp *dp, int32_t s, int32_t i) { return dp->g_lo[s] + i * dp->g_dx[s]; }
+
+/* The nodes of stage s: PT_DP_GRID_LINES spreads them evenly between the
+ * stage's boundary lines (DPM's boundary-line grid, Sundström et al. 2010),
+ * where they are at least 1e-6 grid steps apart; else the fixed grid. */
+static void set_grid(pt_dp *dp, int32_t s)
+{
+    if (dp->grid == PT_DP_GRID_LINES && dp->b_hi[s] - dp->b_lo[s] > 1e-6 * dp->dx) {
+        dp->g_lo[s] = dp->b_lo[s];
+        dp->g_dx[s] = (dp->b_hi[s] - dp->b_lo[s]) / (dp->n_x - 1);
+        dp->g_inv[s] = 1.0 / dp->g_dx[s];
+    } else {
+        dp->g_lo[s] = dp->x_min;
+        dp->g_dx[s] = dp->dx;
+        dp->g_inv[s] = dp->inv_dx;
+    }
+}
+
 static void set_node_range(pt_dp *dp, int32_t s)
 {
-    double lo = (dp->b_lo[s] - dp->x_min) / dp->dx, hi = (dp->b_hi[s] - dp->x_min) / dp->dx;
+    double lo = (dp->b_lo[s] - dp->g_lo[s]) / dp->g_dx[s], hi = (dp->b_hi[s] - dp->g_lo[s]) / dp->g_dx[s];
     double il = ceil(lo - 1e-9), ih = floor(hi + 1e-9);
     dp->i_lo[s] = il < 0 ? 0 : (int32_t)il;
     dp->i_hi[s] = ih > dp->n_x - 1 ? dp->n_x - 1 : (int32_t)ih;
@@ -1061,8 +1161,8 @@ static dp_ctg stage_ctg(const pt_dp *dp, int32_t k, bool *finite)
     const double eps = 1e-9 * dp->dx;
     const int32_t i_lo = lines ? dp->i_lo[k + 1] : 0, i_hi = lines ? dp->i_hi[k + 1] : dp->n_x - 1;
     const dp_ctg g = {J_row(dp, k + 1, 0),
-                      dp->x_min,
-                      dp->inv_dx,
+                      dp->g_lo[k + 1],
+                      dp->g_inv[k + 1],
                       i_lo,
                       i_hi,
                       lines ? dp->b_lo[k + 1] - eps : -HUGE_VAL,
@@ -1105,19 +1205,39 @@ static int32_t fast_block_size(int32_t m, int32_t nb)
  * (control-major, in this block's part of the buffers), then per node the
  * minimum over the controls in their order: the values of the callback
  * route. */
-static void stage_block_fast(pt_dp *dp, int32_t k, int32_t i0, int32_t nb)
+static void mark_nan(const pt_dp *dp, double *xn, const double *c, const int32_t *inf, size_t n);
+
+/* The built-in model's next states of the m active controls of stage k at
+ * nodes [b0, b0+n) into X (pair a*n + i, NaN where infeasible): the fixed
+ * grid's tables (next_nodes), or on PT_DP_GRID_LINES' grid the model at
+ * those states (eval, its codes into F). */
+static void fast_next(pt_dp *dp, int32_t k, int32_t m, const double *nodes, int32_t b0, int32_t n, double *X,
+                      int32_t *F)
+{
+    if (m <= 0) return;
+    if (dp->grid != PT_DP_GRID_LINES) {
+        dp->fast.next_nodes(X, k, b0, n, dp->fast.ud);
+        return;
+    }
+    memset(F, 0, (size_t)m * (size_t)n * sizeof *F);
+    dp->fast.eval(X, NULL, F, k, nodes + b0, n, -1, false, dp->fast.ud);
+    mark_nan(dp, X, NULL, F, (size_t)m * (size_t)n);
+}
+
+static void stage_block_fast(pt_dp *dp, int32_t k, int32_t i0, int32_t nb, const double *nodes)
 {
     const int32_t *idx;
     const int32_t m = dp->fast.active(&idx, k, dp->fast.ud);
     const double *cc = dp->fast.costs(k, dp->fast.ud);
     double *X = dp->bxn + (size_t)i0 * (size_t)dp->n_u; /* room for nb * n_u pairs */
+    int32_t *F = dp->binf + (size_t)i0 * (size_t)dp->n_u;
     double *Jk = J_row(dp, k, 0);
     bool finite;
     const dp_ctg g = stage_ctg(dp, k, &finite);
     const int32_t bs = fast_block_size(m, nb);
     for (int32_t b0 = i0; b0 < i0 + nb; b0 += bs) {
         const int32_t n = b0 + bs <= i0 + nb ? bs : i0 + nb - b0;
-        if (m > 0) dp->fast.next_nodes(X, k, b0, n, dp->fast.ud);
+        fast_next(dp, k, m, nodes, b0, n, X, F);
         stage_min(dp, k, &g, finite, X, n, cc, false, m, Jk + b0, dp->n_max + b0, dp->n_min + b0);
     }
 }
@@ -1159,16 +1279,17 @@ static void stage_block_modes(pt_dp *dp, int32_t k, int32_t i0, int32_t nb, cons
 
 /* The built-in route's block with a discrete state: next states per
  * sub-block of nodes (as stage_block_fast), then node by node. */
-static void stage_block_fast_modes(pt_dp *dp, int32_t k, int32_t i0, int32_t nb)
+static void stage_block_fast_modes(pt_dp *dp, int32_t k, int32_t i0, int32_t nb, const double *nodes)
 {
     const int32_t *idx;
     const int32_t m = dp->fast.active(&idx, k, dp->fast.ud);
     const double *cc = dp->fast.costs(k, dp->fast.ud);
     double *X = dp->bxn + (size_t)i0 * (size_t)dp->n_u;
+    int32_t *F = dp->binf + (size_t)i0 * (size_t)dp->n_u;
     const int32_t bs = fast_block_size(m, nb);
     for (int32_t b0 = i0; b0 < i0 + nb; b0 += bs) {
         const int32_t n = b0 + bs <= i0 + nb ? bs : i0 + nb - b0;
-        if (m > 0) dp->fast.next_nodes(X, k, b0, n, dp->fast.ud);
+        fast_next(dp, k, m, nodes, b0, n, X, F);
         for (int32_t i = 0; i < n; ++i) reduce_node_modes(dp, k, b0 + i, X + i, cc, 1, NULL, (size_t)n, m, idx);
     }
 }
@@ -1247,6 +1368,10 @@ static void mark_nan(const pt_dp *dp, double *xn, const double *c, const int32_t
     mark_nan_scalar(xn, c, inf, p, n);
 }
 
+/* The run call's node0 for the nodes from i: -1 on PT_DP_GRID_LINES' grid,
+ * whose states are no fixed nodes. */
+static inline int32_t node0(const pt_dp *dp, int32_t i) { return dp->grid == PT_DP_GRID_LINES ? -1 : i; }
+
 /* One run call: control j at states x[0..n) (grid nodes from node0, or -1). */
 static bool run_cb(pt_dp *dp, int32_t k, int32_t j, const double *x, int32_t node0, int32_t n, double *xn, double *c,
                    int32_t *inf)
@@ -1274,7 +1399,7 @@ static bool stage_block_cb(pt_dp *dp, int32_t k, int32_t i0, int32_t nb, const d
         const int32_t n = b0 + bs <= i0 + nb ? bs : i0 + nb - b0;
         for (int32_t a = 0; a < m; ++a) {
             size_t o = (size_t)a * (size_t)n;
-            if (!run_cb(dp, k, idx[a], nodes + b0, b0, n, X + o, C + o, F + o)) return false;
+            if (!run_cb(dp, k, idx[a], nodes + b0, node0(dp, b0), n, X + o, C + o, F + o)) return false;
         }
         mark_nan(dp, X, fixed ? NULL : C, F, (size_t)m * (size_t)n);
         if (dp->n_d > 1) {
@@ -1323,14 +1448,14 @@ static void stage_block(void *ctx, int w, int workers)
         return;
     }
     if (dp->has_fast) {
-        if (dp->n_d > 1) stage_block_fast_modes(dp, job->k, i0, nb);
-        else stage_block_fast(dp, job->k, i0, nb);
+        if (dp->n_d > 1) stage_block_fast_modes(dp, job->k, i0, nb, job->nodes);
+        else stage_block_fast(dp, job->k, i0, nb, job->nodes);
         return;
     }
     size_t off = (size_t)i0 * (size_t)dp->n_u;
     if (job->fill) {
         double *xs = job->nodes + i0;
-        for (int32_t i = 0; i < nb; ++i) xs[i] = dp->x_min + (i0 + i) * dp->dx;
+        for (int32_t i = 0; i < nb; ++i) xs[i] = grid_at(dp, job->k, i0 + i);
         fill_inputs(dp, xs, nb, off);
     }
     if (!run_model(dp, job->k, nb, off)) {
@@ -1428,7 +1553,7 @@ static pt_status allocate(pt_dp *dp)
     const size_t row = nd * nx * sizeof(double);
     size_t modes = nd > 1 ? nd * nd * sizeof(double) + (dp->cmode_stride ? S - 1 : 1) * nu * sizeof(int32_t) : 0;
     size_t fixed = handle_bytes(dp) + modes + S * sizeof(double *) +
-                   S * (2 * sizeof(double) + 2 * nd * sizeof(double) + 2 * sizeof(int32_t)) +
+                   S * (5 * sizeof(double) + 2 * nd * sizeof(double) + 2 * sizeof(int32_t)) +
                    3 * nx * sizeof(double) + dp->buf_pairs * ((3 + (size_t)dp->n_c) * sizeof(double) + sizeof(int32_t)) +
                    S * (2 * sizeof(double) + 2 * sizeof(int32_t));
     size_t rows = S, seg_rows = 0;
@@ -1460,6 +1585,9 @@ static pt_status allocate(pt_dp *dp)
     dp->seg = seg_rows ? malloc(seg_rows * row) : NULL;
     dp->Jrow = malloc(S * sizeof *dp->Jrow);
     dp->b_lo = malloc(S * sizeof(double));
+    dp->g_lo = malloc(S * sizeof(double));
+    dp->g_dx = malloc(S * sizeof(double));
+    dp->g_inv = malloc(S * sizeof(double));
     dp->b_hi = malloc(S * sizeof(double));
     dp->J_lo = malloc(S * nd * sizeof(double));
     dp->J_hi = malloc(S * nd * sizeof(double));
@@ -1476,7 +1604,7 @@ static pt_status allocate(pt_dp *dp)
     dp->traj_c = malloc(S * sizeof(double));
     dp->traj_u = malloc(S * sizeof(int32_t));
     dp->traj_d = malloc(S * sizeof(int32_t));
-    if (!dp->J || (seg_rows && !dp->seg) || !dp->Jrow || !dp->b_lo || !dp->b_hi || !dp->J_lo || !dp->J_hi ||
+    if (!dp->J || (seg_rows && !dp->seg) || !dp->Jrow || !dp->b_lo || !dp->b_hi || !dp->g_lo || !dp->g_dx || !dp->g_inv || !dp->J_lo || !dp->J_hi ||
         !dp->i_lo || !dp->i_hi || !dp->n_max || !dp->n_min || !dp->bx || !dp->bu || !dp->bxn || !dp->bc ||
         !dp->binf || !dp->traj_x || !dp->traj_c || !dp->traj_u || !dp->traj_d) {
         free_solution(dp);
@@ -1520,6 +1648,10 @@ static pt_status check_setup(pt_dp *dp, double *f_lo, double *f_hi)
     if (!(lo <= hi))
         return pt_error(PT_E_RANGE, "dp: the final window does not intersect the state bounds [%s, %s]",
                         pt_fmt_double(a, dp->x_min), pt_fmt_double(b, dp->x_max));
+    if (dp->grid == PT_DP_GRID_LINES && dp->handling != PT_DP_BOUNDARY_LINE)
+        return pt_error(PT_E_RANGE,
+                        "dp: PT_DP_GRID = PT_DP_GRID_LINES follows the boundary lines and needs "
+                        "PT_DP_INFEASIBLE_HANDLING = PT_DP_BOUNDARY_LINE (0), got %d", dp->handling);
     *f_lo = lo;
     *f_hi = hi;
     return PT_OK;
@@ -1530,42 +1662,65 @@ static void final_stage(pt_dp *dp, double f_lo, double f_hi)
     int32_t N = dp->stages;
     double outside = dp->handling == PT_DP_PENALTY ? dp->penalty : HUGE_VAL;
     const double eps = 1e-9 * dp->dx;
+    dp->b_lo[N] = f_lo;
+    dp->b_hi[N] = f_hi;
+    set_grid(dp, N);
     for (int32_t d = 0; d < dp->n_d; ++d) { /* no terminal cost on the mode */
         double *JN = J_row(dp, N, d);
         for (int32_t i = 0; i < dp->n_x; ++i) {
-            double x = dp->x_min + i * dp->dx;
+            double x = grid_at(dp, N, i);
             JN[i] = (x >= f_lo - eps && x <= f_hi + eps) ? 0.0 : outside;
         }
         dp->J_lo[line_at(dp, N, d)] = dp->J_hi[line_at(dp, N, d)] = 0.0;
     }
-    dp->b_lo[N] = f_lo;
-    dp->b_hi[N] = f_hi;
     set_node_range(dp, N);
+}
+
+/* The boundary lines of stage k (and their costs), or the failure. */
+static pt_status stage_lines(pt_dp *dp, int32_t k, double *nodes)
+{
+    bool reach_lo = false, reach_hi = false;
+    double xl = 0, xh = 0;
+    double *jl = dp->J_lo + line_at(dp, k, 0), *jh = dp->J_hi + line_at(dp, k, 0);
+    if (!boundary_lines(dp, k, &xl, jl, &reach_lo, &xh, jh, &reach_hi))
+        return pt_error(PT_E_CANCELLED, "dp: cancelled by the model at stage %d", k);
+    if (!reach_lo || !reach_hi || xl > xh)
+        return fail_infeasible(dp, k, nodes, "no state can reach the states from which the final window is reachable");
+    dp->b_lo[k] = xl;
+    dp->b_hi[k] = xh;
+    return PT_OK;
+}
+
+/* The node states of stage k into nodes[] (PT_DP_GRID_LINES; the fixed
+ * grid's are set once per solve). */
+static void stage_nodes(const pt_dp *dp, int32_t k, double *nodes)
+{
+    if (dp->grid == PT_DP_GRID_LINES)
+        for (int32_t i = 0; i < dp->n_x; ++i) nodes[i] = grid_at(dp, k, i);
 }
 
 static pt_status backward(pt_dp *dp, pt_pool *pool, double *nodes)
 {
-    const bool lines = dp->handling == PT_DP_BOUNDARY_LINE;
+    const bool lines = dp->handling == PT_DP_BOUNDARY_LINE, moving = dp->grid == PT_DP_GRID_LINES;
     for (int32_t k = dp->stages - 1; k >= 0; --k) {
         /* every node: model, cost-to-go, extreme next states (outside the
-         * boundary lines no next state is inside them, so J is inf there) */
-        /* the grid inputs are the same at every stage: filled once */
-        stage_job job = {dp, k, 0, dp->n_x, nodes, k == dp->stages - 1, false};
+         * boundary lines no next state is inside them, so J is inf there).
+         * The fixed grid's inputs are the same at every stage: filled once;
+         * the lines' grid needs the lines of the stage first. */
+        stage_job job = {dp, k, 0, dp->n_x, nodes, k == dp->stages - 1 || moving, false};
         if (!plan_stage(dp, k)) return pt_error(PT_E_CANCELLED, "dp: cancelled by the model's stage call at stage %d", k);
+        pt_status s = PT_OK;
+        if (moving) {
+            s = stage_lines(dp, k, nodes);
+            if (s != PT_OK) return s;
+            set_grid(dp, k);
+            stage_nodes(dp, k, nodes);
+        }
         pt_pool_run(pool, stage_block, &job);
         if (job.cancelled) return pt_error(PT_E_CANCELLED, "dp: cancelled by the model at stage %d", k);
-        if (lines) {
-            bool reach_lo = false, reach_hi = false;
-            double xl = 0, xh = 0;
-            double *jl = dp->J_lo + line_at(dp, k, 0), *jh = dp->J_hi + line_at(dp, k, 0);
-            if (!boundary_lines(dp, k, &xl, jl, &reach_lo, &xh, jh, &reach_hi))
-                return pt_error(PT_E_CANCELLED, "dp: cancelled by the model at stage %d", k);
-            if (!reach_lo || !reach_hi || xl > xh)
-                return fail_infeasible(dp, k, nodes, "no state can reach the states from which the final window is reachable");
-            dp->b_lo[k] = xl;
-            dp->b_hi[k] = xh;
-            set_node_range(dp, k);
-        }
+        if (lines && !moving) s = stage_lines(dp, k, nodes);
+        if (s != PT_OK) return s;
+        if (lines) set_node_range(dp, k);
         if (dp->progress && dp->progress(dp->stages - k, dp->stages, dp->progress_ud) != 0)
             return pt_error(PT_E_CANCELLED, "dp: cancelled by the progress callback at stage %d", k);
     }
@@ -1581,8 +1736,9 @@ static pt_status recompute_segment(pt_dp *dp, pt_pool *pool, double *nodes, int3
 {
     int32_t a = q * dp->ck, b = a + dp->ck < dp->stages ? a + dp->ck : dp->stages;
     for (int32_t k = b - 1; k > a; --k) {
-        stage_job job = {dp, k, 0, dp->n_x, nodes, false, false};
+        stage_job job = {dp, k, 0, dp->n_x, nodes, dp->grid == PT_DP_GRID_LINES, false};
         if (!plan_stage(dp, k)) return pt_error(PT_E_CANCELLED, "dp: cancelled by the model's stage call at stage %d", k);
+        stage_nodes(dp, k, nodes);
         pt_pool_run(pool, stage_block, &job);
         if (job.cancelled) return pt_error(PT_E_CANCELLED, "dp: cancelled by the model at stage %d", k);
     }
@@ -1713,6 +1869,11 @@ static pt_status dp_solve_(pt_dp *dp)
     if (nodes)
         for (int32_t i = 0; i < dp->n_x; ++i) nodes[i] = dp->x_min + i * dp->dx;
     if (s == PT_OK) {
+        for (int32_t k = 0; k <= dp->stages; ++k) { /* the fixed grid; PT_DP_GRID_LINES sets its own per stage */
+            dp->g_lo[k] = dp->x_min;
+            dp->g_dx[k] = dp->dx;
+            dp->g_inv[k] = dp->inv_dx;
+        }
         final_stage(dp, f_lo, f_hi);
         s = backward(dp, pool, nodes);
         dp->seg_valid = 0; /* the backward pass ends in the first segment */
