@@ -486,6 +486,167 @@ static void test_narrow_window(void)
     pt_dp_free(dp);
 }
 
+
+/* ---- PT_DP_GRID_LINES: the grid re-spread between the lines --------------- */
+
+/* hv_solve's problem on either grid, with its trajectory and lines. */
+static double hv_grid_solve(int nx, int grid, double limit, hv_run *r, double *lo, double *hi)
+{
+    double ctl[21];
+    for (int j = 0; j < 21; ++j) ctl[j] = -1.0 + 0.1 * j;
+    pt_dp *dp;
+    CHECK_OK(pt_dp_new(&dp, HV_N, 21, 1));
+    CHECK_OK(pt_dp_set_controls(dp, ctl, 21));
+    CHECK_OK(pt_dp_set_model(dp, hv_model, NULL));
+    dp_test_grid(dp, nx, 0.6, 0.6);
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_TOLERANCE, 0.004));
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_GRID, grid));
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_MEMORY_LIMIT, limit));
+    CHECK_OK(pt_dp_solve(dp));
+    size_t needed;
+    CHECK_OK(pt_dp_optimal_cost(&r->cost, &r->back, dp));
+    CHECK_OK(pt_dp_trajectory(r->x, r->u, NULL, HV_N + 1, &needed, dp));
+    CHECK_OK(pt_dp_memory_bytes(&r->bytes, dp));
+    if (lo) CHECK_OK(pt_dp_boundary(lo, hi, HV_N + 1, &needed, dp));
+    if (lo) { /* the lines' own costs are the cost-to-go at the lines (both are nodes) */
+        double jl[HV_N + 1], jh[HV_N + 1], v;
+        CHECK_OK(pt_dp_boundary_cost(jl, jh, HV_N + 1, &needed, dp, 0));
+        for (int k = 0; k <= HV_N; k += 37) {
+            CHECK_OK(pt_dp_cost_to_go(&v, dp, k, lo[k]));
+            CHECK(fabs(v - jl[k]) <= 1e-12 * (1.0 + fabs(v)));
+            CHECK_OK(pt_dp_cost_to_go(&v, dp, k, hi[k]));
+            CHECK(fabs(v - jh[k]) <= 1e-12 * (1.0 + fabs(v))); /* the last node within ulps of the line */
+        }
+    }
+    pt_dp_free(dp);
+    return r->cost;
+}
+
+/* The hybrid-like model of test_hybrid_convergence, whose coarse fixed grid
+ * is a few per cent high and converges slowly (measured: 61 nodes 37.2182,
+ * 801 36.0801, 3201 36.1043, 12801 36.0778). The lines' grid converges
+ * from above and faster (61 nodes 36.1043, 201 36.0801, 801 36.0790, 3201
+ * 36.0588, 12801 36.0516 with a backward gap of 0.008 %): 61 nodes are
+ * 0.13 % above its 3201 nodes and 0.15 % above 12801, against 3.2 % on the
+ * fixed grid. The terminal window is met, the trajectory stays between the
+ * lines, and checkpoints (PT_DP_MEMORY_LIMIT) give the same bits. */
+static void test_lines_grid(void)
+{
+    static hv_run f61, l61, l201, f3201, l3201, lck;
+    static double lo[HV_N + 1], hi[HV_N + 1];
+    hv_grid_solve(61, PT_DP_GRID_FIXED, 0, &f61, NULL, NULL);
+    hv_grid_solve(61, PT_DP_GRID_LINES, 0, &l61, lo, hi);
+    hv_grid_solve(201, PT_DP_GRID_LINES, 0, &l201, NULL, NULL);
+    hv_grid_solve(3201, PT_DP_GRID_FIXED, 0, &f3201, NULL, NULL);
+    hv_grid_solve(3201, PT_DP_GRID_LINES, 0, &l3201, NULL, NULL);
+    CHECK(l61.back >= l61.cost && l201.back >= l201.cost); /* the interpolation stays an upper bound */
+    const double ref = f3201.cost;
+    printf("lines' grid, hybrid-like model, against its 3201 nodes (%.4f): lines 61 %+.3f %%, 201 %+.3f %%; fixed "
+           "61 %+.3f %%, 3201 %+.3f %%\n",
+           l3201.cost, 100 * (l61.cost / l3201.cost - 1), 100 * (l201.cost / l3201.cost - 1),
+           100 * (f61.cost / l3201.cost - 1), 100 * (ref / l3201.cost - 1));
+    const double conv = l3201.cost;
+    CHECK(l61.cost >= l201.cost && l201.cost >= conv);        /* from above */
+    CHECK(l61.cost / conv - 1 < 2e-3 && f61.cost / conv - 1 > 2e-2); /* 0.13 % against 3.2 % */
+    CHECK(conv < ref && l201.cost < f61.cost);                /* below the fixed grid of as many nodes */
+    CHECK((l3201.back - conv) / conv < 1e-3);                 /* converged: backward value near the trajectory's */
+    CHECK(l61.x[HV_N] >= 0.596 - 1e-9 && l61.x[HV_N] <= 0.604 + 1e-9);
+    int inside = 1, narrowed = 0;
+    for (int k = 0; k <= HV_N; ++k) {
+        inside &= l61.x[k] >= lo[k] - 1e-9 && l61.x[k] <= hi[k] + 1e-9;
+        narrowed += hi[k] - lo[k] < 0.2; /* half the state range: nodes twice as dense there */
+    }
+    CHECK(inside);
+    CHECK(narrowed > HV_N / 10);
+    /* checkpoints: the rows between them recomputed on the same grids */
+    hv_grid_solve(61, PT_DP_GRID_LINES, (double)(l61.bytes / 2), &lck, NULL, NULL);
+    CHECK(lck.bytes <= l61.bytes / 2);
+    CHECK(lck.cost == l61.cost && lck.back == l61.back);
+    CHECK(memcmp(lck.x, l61.x, sizeof lck.x) == 0 && memcmp(lck.u, l61.u, HV_N * sizeof(int32_t)) == 0);
+    /* the forward pass from another state is a new solve from there, bit for bit */
+    {
+        double ctl[21];
+        for (int j = 0; j < 21; ++j) ctl[j] = -1.0 + 0.1 * j;
+        pt_dp *a, *b;
+        static double xa[HV_N + 1], xb[HV_N + 1];
+        int32_t ua[HV_N + 1], ub[HV_N + 1];
+        double ca = 0, cb = 0;
+        size_t needed;
+        for (int q = 0; q < 2; ++q) {
+            pt_dp **h = q ? &b : &a;
+            CHECK_OK(pt_dp_new(h, HV_N, 21, 1));
+            CHECK_OK(pt_dp_set_controls(*h, ctl, 21));
+            CHECK_OK(pt_dp_set_model(*h, hv_model, NULL));
+            dp_test_grid(*h, 61, 0.6, 0.6);
+            CHECK_OK(pt_dp_set_param(*h, PT_DP_FINAL_TOLERANCE, 0.004));
+            CHECK_OK(pt_dp_set_param(*h, PT_DP_GRID, PT_DP_GRID_LINES));
+            if (q) CHECK_OK(pt_dp_set_param(*h, PT_DP_STATE_INITIAL, 0.63));
+            CHECK_OK(pt_dp_solve(*h));
+        }
+        CHECK_OK(pt_dp_forward_from(xa, ua, NULL, NULL, HV_N + 1, &needed, &ca, a, 0.63, 0));
+        CHECK_OK(pt_dp_optimal_cost(&cb, NULL, b));
+        CHECK_OK(pt_dp_trajectory(xb, ub, NULL, HV_N + 1, &needed, b));
+        CHECK(ca == cb && memcmp(xa, xb, sizeof xa) == 0 && memcmp(ua, ub, HV_N * sizeof(int32_t)) == 0);
+        pt_dp_free(a);
+        pt_dp_free(b);
+    }
+    /* it follows lines, so it needs them */
+    pt_dp *dp = bf_problem(4, PT_DP_PENALTY);
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_GRID, PT_DP_GRID_LINES));
+    CHECK_ERR(pt_dp_solve(dp), PT_E_RANGE,
+              "dp: PT_DP_GRID = PT_DP_GRID_LINES follows the boundary lines and needs PT_DP_INFEASIBLE_HANDLING = "
+              "PT_DP_BOUNDARY_LINE (0), got 2");
+    CHECK(pt_dp_set_param(dp, PT_DP_GRID, 2) == PT_E_RANGE);
+    double g = -1;
+    CHECK_OK(pt_dp_get_param(&g, dp, PT_DP_GRID));
+    CHECK(g == PT_DP_GRID_LINES);
+    pt_dp_free(dp);
+    CHECK_OK(pt_dp_new(&dp, 3, 1, 1));
+    CHECK_OK(pt_dp_get_param(&g, dp, PT_DP_GRID));
+    CHECK(g == PT_DP_GRID_FIXED); /* the default */
+    pt_dp_free(dp);
+}
+
+/* Brute force over every control sequence (test_brute_force_interpolated's
+ * problem): the lines' grid's forward cost is that of a real sequence, so
+ * never below the optimum; measured, it finds the optimal sequence from 11
+ * nodes on, where the fixed grid is 4.1 % (11) and 1.2 % (21) above. */
+static void test_lines_grid_brute_force(void)
+{
+    enum { N = 7, NU = 5 };
+    const double ctl[NU] = {-0.083, -0.037, 0.0, 0.041, 0.09};
+    bf_best = HUGE_VAL;
+    brute(0, N, 0.2, 0.0, ctl, NU, 0.0, 1.0, 0.45, 0.55);
+    double gap[2][3];
+    const int grids[3] = {11, 21, 201};
+    for (int grid = 0; grid <= 1; ++grid)
+        for (int g = 0; g < 3; ++g) {
+            pt_dp *dp;
+            CHECK_OK(pt_dp_new(&dp, N, NU, 1));
+            CHECK_OK(pt_dp_set_controls(dp, ctl, NU));
+            CHECK_OK(pt_dp_set_model(dp, bf_model, NULL));
+            CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_POINTS, grids[g]));
+            CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.2));
+            CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.45));
+            CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MAX, 0.55));
+            CHECK_OK(pt_dp_set_param(dp, PT_DP_GRID, grid));
+            CHECK_OK(pt_dp_solve(dp));
+            double cost = HUGE_VAL, xs[N + 1];
+            size_t needed;
+            CHECK_OK(pt_dp_optimal_cost(&cost, NULL, dp));
+            CHECK_OK(pt_dp_trajectory(xs, NULL, NULL, N + 1, &needed, dp));
+            CHECK(xs[N] >= 0.45 - 1e-12 && xs[N] <= 0.55 + 1e-12);
+            gap[grid][g] = (cost - bf_best) / bf_best;
+            CHECK(gap[grid][g] >= -1e-12);
+            pt_dp_free(dp);
+        }
+    printf("brute force, lines' grid: above the optimum by %.3g / %.3g / %.3g %% (11 / 21 / 201 nodes; fixed grid "
+           "%.3g / %.3g / %.3g %%)\n",
+           100 * gap[1][0], 100 * gap[1][1], 100 * gap[1][2], 100 * gap[0][0], 100 * gap[0][1], 100 * gap[0][2]);
+    CHECK(gap[0][0] > 1e-2 && gap[0][1] > 1e-3); /* the fixed grid misses it at 11 and 21 nodes */
+    CHECK(gap[1][0] < 1e-12 && gap[1][1] < 1e-12 && gap[1][2] < 1e-12); /* the lines' grid finds the optimal sequence */
+}
+
 int main(void)
 {
     test_brute_force();
@@ -497,5 +658,7 @@ int main(void)
     test_hybrid_convergence();
     test_narrow_window();
     test_memory_limit();
+    test_lines_grid();
+    test_lines_grid_brute_force();
     return pt_test_done("test_dp");
 }

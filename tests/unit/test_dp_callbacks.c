@@ -274,10 +274,11 @@ static void test_bit_identity(void)
     outcome *ref = malloc(sizeof *ref), *o = malloc(sizeof *o);
     for (int g = 0; g < 2; ++g)
         for (int state_cost = 0; state_cost <= 1; ++state_cost)
-            for (int modes = 0; modes <= 2; ++modes) { /* 2: no modes, DPM's penalty */
+            for (int modes = 0; modes <= 3; ++modes) { /* 2: no modes, DPM's penalty; 3: modes, PT_DP_GRID_LINES */
                 /* the large grid (two workers) on the first 12 stages, in
                  * two variants: the test stays short under valgrind */
                 if (g == 1 && state_cost != modes % 2) continue;
+                if (modes == 3 && state_cost != g) continue; /* the lines' grid in two variants */
                 g_stages = g == 1 ? 12 : N;
                 rec r; /* read by the model on every thread, written by none */
                 rec_init(&r, grids[g]);
@@ -287,7 +288,8 @@ static void test_bit_identity(void)
                 for (int route = 0; route <= 2; ++route)
                     for (int threads = 1; threads <= 2; ++threads)
                         for (int scalar = 0; scalar <= 1; ++scalar) {
-                            pt_dp *dp = problem(route, &r, grids[g], threads, modes == 1);
+                            pt_dp *dp = problem(route, &r, grids[g], threads, modes == 1 || modes == 3);
+                            if (modes == 3) CHECK_OK(pt_dp_set_param(dp, PT_DP_GRID, PT_DP_GRID_LINES));
                             if (modes == 2) {
                                 CHECK_OK(pt_dp_set_param(dp, PT_DP_INFEASIBLE_HANDLING, PT_DP_PENALTY));
                                 CHECK_OK(pt_dp_set_param(dp, PT_DP_PENALTY_COST, 50.0));
