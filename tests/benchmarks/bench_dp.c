@@ -10,16 +10,21 @@
  *                    reference's own method, so its backward cost must be
  *                    the reference's to the last bit (printed "same")
  *   fast             pt_dp_set_callbacks(), boundary lines (the default)
+ *   fast, lines      the same on PT_DP_GRID_LINES (nodes re-spread between
+ *                    each stage's lines, as DPM's boundary-line method; the
+ *                    run call gets node0 = -1, so no per-node tables)
  *   per-pair         pt_dp_set_model(), the DPM-style per-pair model
  *
  * and the solver's own share of the fast route: its time less that of the
  * model's own calls replayed alone (every stage, feasible control and
  * sub-block of nodes, as the backward pass makes them), per
  * (stage x state x control). One and two threads; the workers the solver
- * used are printed.
+ * used are printed. Then the accuracy on both grids: the forward fuel at
+ * 61 .. 2401 SOC points against the 2401-point fixed grid's.
  *
  *   bench_dp [REPS]                       all cases
- *   bench_dp --one ROUTE NX THREADS REPS  one case (callgrind): ROUTE ref|fast|pen|pair */
+ *   bench_dp --one ROUTE NX THREADS REPS  one case (callgrind): ROUTE ref|fast|pen|pair|lines
+ *   bench_dp --accuracy                   the accuracy table only */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -110,8 +115,8 @@ static double now(void)
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
-enum route { REF, FAST_PEN, FAST, PAIR, ROUTES };
-static const char *const route_name[ROUTES] = {"reference", "fast, pen", "fast", "per-pair"};
+enum route { REF, FAST_PEN, FAST, PAIR, FAST_LINES, ROUTES };
+static const char *const route_name[ROUTES] = {"reference", "fast, pen", "fast", "per-pair", "fast, lines"};
 
 typedef struct runner {
     int32_t nx, threads;
@@ -138,6 +143,7 @@ static pt_dp *make(runner *r, int route)
     pt_dp_set_param(dp, PT_DP_FINAL_MAX, F_HI);
     pt_dp_set_param(dp, PT_DP_THREADS, r->threads);
     pt_dp_set_param(dp, PT_DP_MODEL_THREAD_SAFE, 1);
+    if (route == FAST_LINES) pt_dp_set_param(dp, PT_DP_GRID, PT_DP_GRID_LINES);
     if (route == FAST_PEN) {
         pt_dp_set_param(dp, PT_DP_INFEASIBLE_HANDLING, PT_DP_PENALTY);
         pt_dp_set_param(dp, PT_DP_PENALTY_COST, PENALTY);
@@ -234,10 +240,10 @@ static void report(runner *r)
     printf("%4d SOC x %d splits x %d stages, %d thread%s:\n", r->nx, P.nu, P.N, r->threads, r->threads > 1 ? "s" : "");
     for (int q = 0; q < ROUTES; ++q) {
         if (!r->ok[q]) {
-            printf("  %-10s infeasible or failed\n", route_name[q]);
+            printf("  %-11s infeasible or failed\n", route_name[q]);
             continue;
         }
-        printf("  %-10s %8.3f ms  %5.2fx ref  %5.2f ns/eval  fuel %.4f g (backward %.6f)  SOC_N %.5f", route_name[q],
+        printf("  %-11s %8.3f ms  %5.2fx ref  %5.2f ns/eval  fuel %.4f g (backward %.6f)  SOC_N %.5f", route_name[q],
                r->best[q] * 1e3, r->best[q] / r->best[REF], r->best[q] * 1e9 / evals, r->cost[q], r->back[q],
                r->final_soc[q]);
         if (q != REF) printf("  workers %d", r->workers[q]);
@@ -253,6 +259,36 @@ static void report(runner *r)
         printf("  fast route: model's backward calls alone %.3f ms, the solver's own part %.3f ms = %.2f ns per "
                "(stage x state x control)\n",
                tm * 1e3, (r->best[FAST] - tm) * 1e3, (r->best[FAST] - tm) * 1e9 / evals);
+    }
+}
+
+/* The forward fuel of one solve of the fast route on grid `grid`. */
+static double fuel_at(int32_t nx, int grid, double *soc_n)
+{
+    runner r;
+    runner_init(&r, nx, 1);
+    int q = grid == PT_DP_GRID_LINES ? FAST_LINES : FAST;
+    run_once(&r, q);
+    double f = r.ok[q] ? r.cost[q] : (double)NAN;
+    *soc_n = r.final_soc[q];
+    runner_free(&r);
+    return f;
+}
+
+static void accuracy(void)
+{
+    const int32_t grids[] = {61, 121, 201, 401, 1201, 2401};
+    const int ng = (int)(sizeof grids / sizeof *grids);
+    double fuel[2][6], soc[2][6];
+    for (int g = 0; g < ng; ++g)
+        for (int k = 0; k < 2; ++k) fuel[k][g] = fuel_at(grids[g], k, &soc[k][g]);
+    const double ref = fuel[0][ng - 1];
+    printf("accuracy: forward fuel against the 2401-point fixed grid's %.4f g (SOC_N in [0.59, 0.61])\n", ref);
+    for (int k = 0; k < 2; ++k) {
+        printf("  %-6s", k ? "lines" : "fixed");
+        for (int g = 0; g < ng; ++g)
+            printf("  %d: %.4f g %+.3f %% (SOC_N %.5f)", grids[g], fuel[k][g], 100 * (fuel[k][g] / ref - 1), soc[k][g]);
+        printf("\n");
     }
 }
 
@@ -274,10 +310,11 @@ int main(int argc, char **argv)
         return 1;
     }
     if (argc == 6 && strcmp(argv[1], "--one") == 0) {
-        int q = strcmp(argv[2], "ref") == 0    ? REF
-                : strcmp(argv[2], "pair") == 0 ? PAIR
-                : strcmp(argv[2], "pen") == 0  ? FAST_PEN
-                                               : FAST;
+        int q = strcmp(argv[2], "ref") == 0     ? REF
+                : strcmp(argv[2], "pair") == 0  ? PAIR
+                : strcmp(argv[2], "pen") == 0   ? FAST_PEN
+                : strcmp(argv[2], "lines") == 0 ? FAST_LINES
+                                                : FAST;
         runner r;
         runner_init(&r, atoi(argv[3]), atoi(argv[4]));
         for (int i = 0; i < atoi(argv[5]); ++i) run_once(&r, q);
@@ -286,11 +323,17 @@ int main(int argc, char **argv)
         ref_free(&P);
         return 0;
     }
+    if (argc == 2 && strcmp(argv[1], "--accuracy") == 0) {
+        accuracy();
+        ref_free(&P);
+        return 0;
+    }
     int reps = argc > 1 ? atoi(argv[1]) : 10;
     bench(61, 1, reps);
     bench(61, 2, reps);
     bench(1201, 1, reps / 2 + 1);
     bench(1201, 2, reps / 2 + 1);
+    accuracy();
     ref_free(&P);
     return 0;
 }
