@@ -118,9 +118,10 @@ typedef enum pt_dpmodel_param {
                                      limit; default 2^30 (1 GiB): stage tables beyond it are refused
                                      (PT_E_LIMIT), the solver keeps its cost-to-go at checkpoints within
                                      what remains (PT_DP_MEMORY_LIMIT: the same results) */
-    PT_DPM_SOC_CORRECTION_EFF = 23 /**< eta of the SOC correction (PT_DPM_FUEL_CORRECTED_G), in (0, 1];
+    PT_DPM_SOC_CORRECTION_EFF = 23, /**< eta of the SOC correction (PT_DPM_FUEL_CORRECTED_G), in (0, 1];
                                      default (NaN) the run's mean engine efficiency (shaft work / fuel
                                      energy), 0.3 if the engine did no work */
+    PT_DPM_GRID = 24            /**< the DP's SOC grid, a ::pt_dp_grid (PT_DP_GRID); default PT_DP_GRID_FIXED */
 } pt_dpmodel_param;
 
 /** Scalar results of the last run (DP or ECMS), pt_dpmodel_figure(). @since 0.1 */

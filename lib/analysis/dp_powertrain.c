@@ -91,7 +91,7 @@ struct pt_dpmodel {
     double k_dis, k_chg; /* SOC step per ampere (eq. 12-13) */
     bool avx2;           /* the processor has AVX2 (battery_row) */
     /* parameters (NaN: default) */
-    int32_t n_x, n_s, gear_mode, threads, route, handling;
+    int32_t n_x, n_s, gear_mode, threads, route, handling, grid;
     double soc_min, soc_max, soc0, f_min, f_max, f_tol;
     double u_min, u_max, s_gear, ecms_tol, ecms_smax, ecms_kp;
     double corr_eff;               /* PT_DPM_SOC_CORRECTION_EFF (NaN: the run's mean engine efficiency) */
@@ -564,6 +564,7 @@ static const pt_param_info dpm_params[] = {
     {PT_DPM_ENGINE_INITIAL, "PT_DPM_ENGINE_INITIAL", 0, 1, true, false},
     {PT_DPM_MEMORY_LIMIT, "PT_DPM_MEMORY_LIMIT", 0, 1e15, true, false},
     {PT_DPM_SOC_CORRECTION_EFF, "PT_DPM_SOC_CORRECTION_EFF", 1e-6, 1, false, true},
+    {PT_DPM_GRID, "PT_DPM_GRID", 0, 1, true, false},
 };
 
 static const pt_param_info *dpm_find(pt_dpmodel_param p)
@@ -605,6 +606,7 @@ static pt_status dpm_set_param_(pt_dpmodel *m, pt_dpmodel_param param, double va
     case PT_DPM_ENGINE_INITIAL: m->engine0 = (int32_t)value; break;
     case PT_DPM_MEMORY_LIMIT: m->mem_limit = value; break;
     case PT_DPM_SOC_CORRECTION_EFF: m->corr_eff = value; break;
+    case PT_DPM_GRID: m->grid = (int32_t)value; break;
     }
     return PT_OK;
 }
@@ -686,6 +688,7 @@ pt_status pt_dpmodel_get_param(double *out, const pt_dpmodel *m, pt_dpmodel_para
     case PT_DPM_ENGINE_INITIAL: *out = m->engine0; break;
     case PT_DPM_MEMORY_LIMIT: *out = m->mem_limit; break;
     case PT_DPM_SOC_CORRECTION_EFF: *out = m->corr_eff; break; /* NaN: measured per run */
+    case PT_DPM_GRID: *out = m->grid; break;
     default: return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_get_param: unknown parameter %d", (int)param);
     }
     return PT_OK;
@@ -1129,6 +1132,7 @@ static pt_status setup_dp(pt_dpmodel *m)
     if (s == PT_OK) s = pt_dp_set_param(dp, PT_DP_FINAL_MAX, r_final_max(m));
     if (s == PT_OK) s = pt_dp_set_param(dp, PT_DP_FINAL_TOLERANCE, r_final_tol(m));
     if (s == PT_OK) s = pt_dp_set_param(dp, PT_DP_INFEASIBLE_HANDLING, m->handling);
+    if (s == PT_OK) s = pt_dp_set_param(dp, PT_DP_GRID, m->grid);
     if (s == PT_OK) s = pt_dp_set_param(dp, PT_DP_THREADS, m->threads);
     if (s == PT_OK) s = pt_dp_set_param(dp, PT_DP_MODEL_THREAD_SAFE, 1);
     if (s == PT_OK) { /* the solver gets what the tables, node constants and results leave */

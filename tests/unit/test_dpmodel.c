@@ -279,6 +279,60 @@ static void test_convergence(void)
     /* the backward value approaches the trajectory's cost as the grid is refined */
     CHECK(fabs(back[3] - f[3]) < fabs(back[0] - f[0]));
     CHECK(fabs(back[2] - f[2]) / f[2] < 1e-2);
+    /* PT_DP_GRID_LINES (the nodes re-spread between the boundary lines per
+     * stage): 61 nodes within 0.1 % of the 3201-node fixed grid, and the
+     * built-in route (the model's eval at the stage's states) gives the bits
+     * of the public callback route */
+    CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_GRID, PT_DP_GRID_LINES));
+    pt_dpmodel_set_param(m, PT_DPM_SOC_POINTS, 61);
+    double g = -1;
+    CHECK_OK(pt_dpmodel_get_param(&g, m, PT_DPM_GRID));
+    CHECK(g == PT_DP_GRID_LINES);
+    CHECK_OK(pt_dpmodel_solve(m));
+    const double fl = fig(m, PT_DPM_FUEL_G), bl = fig(m, PT_DPM_BACKWARD_COST);
+    CHECK_OK(pt_dpmodel_set_route(m, PT_DPM_ROUTE_CALLBACK));
+    CHECK_OK(pt_dpmodel_solve(m));
+    CHECK(fig(m, PT_DPM_FUEL_G) == fl && fig(m, PT_DPM_BACKWARD_COST) == bl);
+    CHECK_OK(pt_dpmodel_set_route(m, PT_DPM_ROUTE_BUILTIN));
+    CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_THREADS, 2));
+    CHECK_OK(pt_dpmodel_solve(m));
+    CHECK(fig(m, PT_DPM_FUEL_G) == fl && fig(m, PT_DPM_BACKWARD_COST) == bl);
+    printf("lines' grid (UDDS 661 s): 61 nodes %.4f g, %+.3f %% against 3201 fixed nodes (fixed 61: %+.3f %%)\n", fl,
+           100 * (fl / f[3] - 1), 100 * (f[0] / f[3] - 1));
+    CHECK(fabs(fl / f[3] - 1) < 1e-3);
+    CHECK(fabs(fl - f[3]) < fabs(f[0] - f[3]) / 4);
+    pt_dpmodel_free(m);
+    pt_cycle_free(c);
+    pt_powertrain_free(p);
+}
+
+/* A second powertrain (the speed-coupled planetary) on UDDS with a terminal
+ * window, SOC 0.6 into [0.59, 0.61]: 61 nodes on PT_DP_GRID_LINES within
+ * 0.1 % of the 2401-node fixed grid's optimum, the window met. */
+static void test_lines_grid_coupled(void)
+{
+    pt_powertrain *p = load("coupled_simple.json");
+    pt_cycle *c = head("UDDS", 661);
+    pt_dpmodel *m;
+    CHECK_OK(pt_dpmodel_new(&m, p, c));
+    soc_window(m);
+    CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_FINAL_MIN, 0.59));
+    CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_FINAL_MAX, 0.61));
+    double f[3], soc[3];
+    const int nx[3] = {61, 61, 2401}, grid[3] = {PT_DP_GRID_FIXED, PT_DP_GRID_LINES, PT_DP_GRID_FIXED};
+    for (int i = 0; i < 3; ++i) {
+        CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_SOC_POINTS, nx[i]));
+        CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_GRID, grid[i]));
+        CHECK_OK(pt_dpmodel_solve(m));
+        f[i] = fig(m, PT_DPM_FUEL_G);
+        soc[i] = fig(m, PT_DPM_SOC_FINAL);
+        CHECK(soc[i] >= 0.59 - 1e-9 && soc[i] <= 0.61 + 1e-9);
+    }
+    printf("lines' grid, coupled_simple (UDDS): 61 nodes %.4f g (%+.3f %%), fixed 61 %.4f g (%+.3f %%), against "
+           "fixed 2401 %.4f g\n",
+           f[1], 100 * (f[1] / f[2] - 1), f[0], 100 * (f[0] / f[2] - 1), f[2]);
+    CHECK(fabs(f[1] / f[2] - 1) < 1e-3);
+    CHECK(f[0] / f[2] - 1 > 2e-3); /* the fixed grid's 61 nodes are not */
     pt_dpmodel_free(m);
     pt_cycle_free(c);
     pt_powertrain_free(p);
@@ -648,6 +702,7 @@ int main(void)
     test_dp_beats_rules_and_ecms();
     test_ecms_jump();
     test_convergence();
+    test_lines_grid_coupled();
     test_infeasible();
     test_threads_channels_params();
     test_architectures();

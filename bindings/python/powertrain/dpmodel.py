@@ -34,7 +34,7 @@ PARAMS = {
     "final_tolerance": 7, "split_points": 8, "split_min": 9, "split_max": 10, "gear": 11,
     "gear_equivalence": 12, "threads": 13, "infeasible_handling": 15, "ecms_tolerance": 16,
     "ecms_s_max": 17, "ecms_feedback": 18, "start_fuel_g": 19, "shift_cost_g": 20, "engine_initial": 21,
-    "memory_limit": 22, "soc_correction_eff": 23,
+    "memory_limit": 22, "soc_correction_eff": 23, "grid": 24,
 }
 HANDLING = {"boundary_line": 0, "infinity": 1, "penalty": 2}
 FIGURES = [
@@ -97,8 +97,9 @@ class PowertrainDP(_Handle):
         threads, infeasible_handling,
         ecms_tolerance, ecms_s_max, ecms_feedback, start_fuel_g, shift_cost_g,
         engine_initial, memory_limit, soc_correction_eff (the efficiency of
-        fuel_corrected_g; default the run's mean engine efficiency). None
-        restores a default."""
+        fuel_corrected_g; default the run's mean engine efficiency), grid
+        (0 fixed, 1 re-spread between the boundary lines). None restores a
+        default."""
         for name, value in params.items():
             if name not in PARAMS:
                 raise KeyError("unknown parameter %r (known: %s)" % (name, ", ".join(sorted(PARAMS))))
