@@ -40,6 +40,37 @@ class TestDP(unittest.TestCase):
             self.assertGreater(r["memory_bytes"], 0)
             self.assertEqual(dp.get("state_points"), 21)
 
+    def test_lines_grid(self):
+        # controls off the grid: on grid="lines" (nodes re-spread between the
+        # boundary lines per stage) 21 nodes find the brute-force optimum,
+        # the fixed grid's are above it; a real sequence is never below
+        ctl = [-0.083, -0.037, 0.0, 0.041, 0.09]
+        n = 6
+        best = math.inf
+        for seq in itertools.product(ctl, repeat=n):
+            x, cost, ok = 0.2, 0.0, True
+            for k, u in enumerate(seq):
+                x, c = step(k, x, u)
+                cost += c
+                ok = ok and -1e-12 <= x <= 1 + 1e-12
+            if ok and 0.45 - 1e-12 <= x <= 0.55 + 1e-12:
+                best = min(best, cost)
+        got = {}
+        for grid in ("fixed", "lines"):
+            with powertrain.DP(n, [[u] for u in ctl]) as dp:
+                dp.set(state_points=21, state_initial=0.2, final_min=0.45, final_max=0.55, grid=grid)
+                r = dp.solve(model)
+                self.assertGreaterEqual(r["cost"], best - 1e-12)
+                self.assertTrue(0.45 - 1e-12 <= r["state"][-1] <= 0.55 + 1e-12)
+                got[grid] = r["cost"]
+        self.assertAlmostEqual(got["lines"], best, places=12)
+        self.assertGreater(got["fixed"], best + 1e-4)
+        with powertrain.DP(n, [[u] for u in ctl]) as dp:
+            dp.set(grid="lines", infeasible_handling="penalty")
+            with self.assertRaises(powertrain.PowertrainError) as e:
+                dp.solve(model)
+            self.assertIn("PT_DP_GRID_LINES follows the boundary lines", str(e.exception))
+
     def test_brute_force_with_modes(self):
         # three modes: control j leads to mode j % 3; moving up costs 0.02 a mode
         n, modes = 4, 3

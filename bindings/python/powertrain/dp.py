@@ -41,9 +41,10 @@ PARAMS = {
     "state_points": 1, "state_min": 2, "state_max": 3, "state_initial": 4,
     "final_min": 5, "final_max": 6, "final_tolerance": 7, "infeasible_handling": 8,
     "penalty_cost": 9, "threads": 10, "model_thread_safe": 11, "mode_initial": 12,
-    "memory_limit": 13,
+    "memory_limit": 13, "grid": 14,
 }
 HANDLING = {"boundary_line": 0, "infinity": 1, "penalty": 2}
+GRID = {"fixed": 0, "lines": 1}
 
 
 class ControlView:
@@ -127,10 +128,13 @@ class DP(_Handle):
         state_initial, final_min, final_max, final_tolerance,
         infeasible_handling ("boundary_line", "infinity", "penalty"),
         penalty_cost, threads, model_thread_safe, mode_initial (-1: free),
-        memory_limit (bytes; 0 none)."""
+        memory_limit (bytes; 0 none), grid ("fixed", "lines": the nodes
+        re-spread between each stage's boundary lines)."""
         for name, value in params.items():
             if name == "infeasible_handling" and isinstance(value, str):
                 value = HANDLING[value]
+            if name == "grid" and isinstance(value, str):
+                value = GRID[value]
             _check(lib.pt_dp_set_param(self._h, PARAMS[name], float(value)))
         return self
 
