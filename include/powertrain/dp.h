@@ -74,9 +74,11 @@ typedef struct pt_dp pt_dp;
  * read.
  *
  * Call layout (the same in every version 0.1): the backward pass calls the
- * model once per stage and worker with n = (nodes of the worker's block) x
- * controls pairs, control-major: pair j*nb + i is control j at grid node
- * i0 + i (nb nodes from i0; one worker: all nodes). The boundary-line
+ * model once per stage and part of the grid with n = (nodes of the part)
+ * x controls pairs, control-major: pair j*nb + i is control j at grid node
+ * i0 + i (nb nodes from i0). One worker: one part, all nodes; w workers:
+ * min(4 w, states / 32) (at least w) contiguous parts of about equal size,
+ * each taken by whichever worker is free. The boundary-line
  * search steps the low and the high line's root searches together: while
  * both search, one call per step with their two trial states (the same
  * layout with nb = 2: pair 2j + s is control j at the low (s = 0) or the
@@ -116,7 +118,7 @@ typedef int32_t (*pt_dp_model_fn)(double *x_next, double *cost, int32_t *infeasi
  *    cost[0..n) (unless NULL) and set infeasible[i] (zeroed before the
  *    call) to a code > 0 for an infeasible pair; a non-finite x_next or
  *    cost counts as infeasible too. The backward pass calls run, per stage
- *    and worker block of nodes, in sub-blocks of at most
+ *    and part of the grid (as pt_dp_model_fn's), in sub-blocks of at most
  *    max(4, (4096 / m) rounded down to a multiple of 4) consecutive nodes
  *    (m: the feasible controls of the stage), and per sub-block once per
  *    feasible control in ascending order; with PT_DP_MODEL_THREAD_SAFE = 1

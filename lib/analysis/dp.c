@@ -1435,12 +1435,27 @@ static bool eval_row_cb(pt_dp *dp, int32_t k, double x, size_t off)
     return true;
 }
 
-static void stage_block(void *ctx, int w, int workers)
+/* The parts of a stage's grid (stage_block): one alone; with several
+ * workers DP_PARTS_PER_WORKER each, of at least DP_PART_NODES nodes, claimed
+ * by whichever worker is free (dp_pool.h). Any split gives the same bits:
+ * every node's arithmetic is its own. */
+#define DP_PARTS_PER_WORKER 4
+#define DP_PART_NODES 32
+static int stage_parts(const pt_dp *dp, const pt_pool *pool)
+{
+    const int w = pt_pool_workers(pool);
+    if (w <= 1) return 1;
+    int parts = w * DP_PARTS_PER_WORKER, most = dp->n_x / DP_PART_NODES;
+    if (parts > most) parts = most;
+    return parts < w ? w : parts;
+}
+
+static void stage_block(void *ctx, int part, int parts)
 {
     stage_job *job = ctx;
     pt_dp *dp = job->dp;
     int b0, b1;
-    pt_pool_share(w, workers, job->i1 - job->i0, &b0, &b1);
+    pt_pool_share(part, parts, job->i1 - job->i0, &b0, &b1);
     int32_t i0 = job->i0 + b0, nb = b1 - b0;
     if (nb <= 0) return;
     if (dp->has_cb) {
@@ -1716,7 +1731,7 @@ static pt_status backward(pt_dp *dp, pt_pool *pool, double *nodes)
             set_grid(dp, k);
             stage_nodes(dp, k, nodes);
         }
-        pt_pool_run(pool, stage_block, &job);
+        pt_pool_run_parts(pool, stage_block, &job, stage_parts(dp, pool));
         if (job.cancelled) return pt_error(PT_E_CANCELLED, "dp: cancelled by the model at stage %d", k);
         if (lines && !moving) s = stage_lines(dp, k, nodes);
         if (s != PT_OK) return s;
@@ -1736,10 +1751,11 @@ static pt_status recompute_segment(pt_dp *dp, pt_pool *pool, double *nodes, int3
 {
     int32_t a = q * dp->ck, b = a + dp->ck < dp->stages ? a + dp->ck : dp->stages;
     for (int32_t k = b - 1; k > a; --k) {
-        stage_job job = {dp, k, 0, dp->n_x, nodes, dp->grid == PT_DP_GRID_LINES, false};
+        /* the inputs anew: the pool (and so the parts' layout) may differ from the solve's */
+        stage_job job = {dp, k, 0, dp->n_x, nodes, true, false};
         if (!plan_stage(dp, k)) return pt_error(PT_E_CANCELLED, "dp: cancelled by the model's stage call at stage %d", k);
         stage_nodes(dp, k, nodes);
-        pt_pool_run(pool, stage_block, &job);
+        pt_pool_run_parts(pool, stage_block, &job, stage_parts(dp, pool));
         if (job.cancelled) return pt_error(PT_E_CANCELLED, "dp: cancelled by the model at stage %d", k);
     }
     dp->seg_valid = q;

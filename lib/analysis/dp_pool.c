@@ -1,15 +1,25 @@
 /* A fixed pool of threads woken per task through a generation counter (see
  * dp_pool.h). The DP runs one short task per stage, thousands per solve, so
  * a worker first spins a little on the counter (and the caller on the
- * pending count) before sleeping on the condition variable: a futex wake-up
- * costs tens of microseconds on a virtual machine, a stage often less. The
- * counter and the count are also written under the mutex, so a sleeper is
- * never missed. */
+ * count of finished parts) before sleeping on the condition variable: a
+ * futex wake-up costs tens of microseconds on a virtual machine, a stage
+ * often less. The counter and the count are also written under the mutex,
+ * so a sleeper is never missed.
+ *
+ * The parts of a task are claimed from a ticket that holds the generation
+ * (high 32 bits) and the next part (low 32 bits), taken by compare-and-swap:
+ * a worker that wakes late for an older generation finds the generation
+ * changed and claims nothing, and a part is never run twice. With a static
+ * share per worker, a worker the system does not schedule for a while (a
+ * loaded machine: several processes per core) stalls every stage for a
+ * time slice; with parts, the caller takes the parts that worker has not
+ * begun. */
 #include "analysis/dp_pool.h"
 
 #include <pthread.h>
 #include <stdatomic.h>
 #include <stdbool.h>
+#include <stdint.h>
 #include <stdlib.h>
 
 #include "core/error.h"
@@ -29,7 +39,9 @@ struct pt_pool {
     pthread_mutex_t lock;
     pthread_cond_t go, done;
     atomic_ulong generation;
-    atomic_int pending;
+    _Atomic uint64_t ticket; /* generation << 32 | next part */
+    atomic_int finished;     /* parts done in the current generation */
+    int parts;
     pt_pool_task task;
     void *ctx;
     atomic_bool quit;
@@ -40,6 +52,23 @@ static inline void cpu_relax(void)
 #if defined(__x86_64__) || defined(__i386__)
     __builtin_ia32_pause();
 #endif
+}
+
+/* Claim and run parts of generation gen until none is left. */
+static void run_claimed(struct pt_pool *p, uint32_t gen, pt_pool_task task, void *ctx, int parts)
+{
+    for (;;) {
+        uint64_t t = atomic_load_explicit(&p->ticket, memory_order_acquire);
+        if ((uint32_t)(t >> 32) != gen || (int64_t)(t & 0xffffffffu) >= parts) return;
+        if (!atomic_compare_exchange_weak_explicit(&p->ticket, &t, t + 1, memory_order_acq_rel, memory_order_acquire))
+            continue;
+        task(ctx, (int)(t & 0xffffffffu), parts);
+        if (atomic_fetch_add_explicit(&p->finished, 1, memory_order_acq_rel) + 1 == parts) {
+            pthread_mutex_lock(&p->lock);
+            pthread_cond_signal(&p->done);
+            pthread_mutex_unlock(&p->lock);
+        }
+    }
 }
 
 static void *worker_main(void *arg)
@@ -63,13 +92,9 @@ static void *worker_main(void *arg)
         seen = atomic_load(&p->generation);
         pt_pool_task task = p->task;
         void *ctx = p->ctx;
+        int parts = p->parts;
         pthread_mutex_unlock(&p->lock);
-        task(ctx, a->index, p->workers);
-        if (atomic_fetch_sub_explicit(&p->pending, 1, memory_order_acq_rel) == 1) {
-            pthread_mutex_lock(&p->lock);
-            pthread_cond_signal(&p->done);
-            pthread_mutex_unlock(&p->lock);
-        }
+        run_claimed(p, (uint32_t)seen, task, ctx, parts);
     }
     return NULL;
 }
@@ -101,7 +126,8 @@ pt_status pt_pool_new(pt_pool **out, int workers)
     }
     p->workers = workers;
     atomic_init(&p->generation, 0);
-    atomic_init(&p->pending, 0);
+    atomic_init(&p->ticket, 0);
+    atomic_init(&p->finished, 0);
     atomic_init(&p->quit, false);
     pthread_mutex_init(&p->lock, NULL);
     pthread_cond_init(&p->go, NULL);
@@ -121,26 +147,32 @@ pt_status pt_pool_new(pt_pool **out, int workers)
     return PT_OK;
 }
 
-void pt_pool_run(pt_pool *p, pt_pool_task task, void *ctx)
+void pt_pool_run_parts(pt_pool *p, pt_pool_task task, void *ctx, int parts)
 {
-    if (p->workers > 1) {
-        pthread_mutex_lock(&p->lock);
-        p->task = task;
-        p->ctx = ctx;
-        atomic_store(&p->pending, p->workers - 1);
-        atomic_fetch_add_explicit(&p->generation, 1, memory_order_release);
-        pthread_cond_broadcast(&p->go);
-        pthread_mutex_unlock(&p->lock);
+    if (p->workers == 1 || parts <= 1) {
+        for (int w = 0; w < parts; ++w) task(ctx, w, parts);
+        return;
     }
-    task(ctx, 0, p->workers);
-    if (p->workers > 1) {
-        for (int s = 0; s < POOL_SPIN && atomic_load_explicit(&p->pending, memory_order_acquire) > 0; ++s)
-            cpu_relax();
-        pthread_mutex_lock(&p->lock);
-        while (atomic_load(&p->pending) > 0) pthread_cond_wait(&p->done, &p->lock);
-        pthread_mutex_unlock(&p->lock);
-    }
+    pthread_mutex_lock(&p->lock);
+    p->task = task;
+    p->ctx = ctx;
+    p->parts = parts;
+    atomic_store(&p->finished, 0);
+    const unsigned long gen = atomic_load(&p->generation) + 1;
+    atomic_store(&p->ticket, (uint64_t)(uint32_t)gen << 32);
+    atomic_store_explicit(&p->generation, gen, memory_order_release);
+    pthread_cond_broadcast(&p->go);
+    pthread_mutex_unlock(&p->lock);
+    run_claimed(p, (uint32_t)gen, task, ctx, parts);
+    for (int s = 0; s < POOL_SPIN && atomic_load_explicit(&p->finished, memory_order_acquire) < parts; ++s) cpu_relax();
+    pthread_mutex_lock(&p->lock);
+    while (atomic_load(&p->finished) < parts) pthread_cond_wait(&p->done, &p->lock);
+    pthread_mutex_unlock(&p->lock);
 }
+
+void pt_pool_run(pt_pool *p, pt_pool_task task, void *ctx) { pt_pool_run_parts(p, task, ctx, p->workers); }
+
+int pt_pool_workers(const pt_pool *p) { return p->workers; }
 
 void pt_pool_free(pt_pool *p)
 {

@@ -24,7 +24,8 @@
  *
  *   bench_dp [REPS]                       all cases
  *   bench_dp --one ROUTE NX THREADS REPS  one case (callgrind): ROUTE ref|fast|pen|pair|lines
- *   bench_dp --accuracy                   the accuracy table only */
+ *   bench_dp --accuracy                   the accuracy table only
+ *   bench_dp --threads [REPS]             one against two threads only */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -292,6 +293,23 @@ static void accuracy(void)
     }
 }
 
+/* One and two threads of the fast route, interleaved solve by solve (the
+ * machine's load shifts between separate runs), best of reps each. */
+static void threads_speedup(int32_t nx, int reps)
+{
+    runner r1, r2;
+    runner_init(&r1, nx, 1);
+    runner_init(&r2, nx, 2);
+    for (int i = 0; i < reps; ++i) {
+        run_once(&r1, FAST);
+        run_once(&r2, FAST);
+    }
+    printf("  %4d x %d: 1 thread %8.3f ms, 2 threads %8.3f ms (%d workers): %.2fx\n", nx, P.nu, r1.best[FAST] * 1e3,
+           r2.best[FAST] * 1e3, r2.workers[FAST], r1.best[FAST] / r2.best[FAST]);
+    runner_free(&r1);
+    runner_free(&r2);
+}
+
 static void bench(int32_t nx, int32_t threads, int reps)
 {
     runner r;
@@ -323,6 +341,13 @@ int main(int argc, char **argv)
         ref_free(&P);
         return 0;
     }
+    if (argc >= 2 && strcmp(argv[1], "--threads") == 0) {
+        int reps = argc > 2 ? atoi(argv[2]) : 10;
+        printf("threads (fast route, interleaved, best of %d):\n", reps);
+        for (int32_t nx = 401; nx <= 1201; nx += 400) threads_speedup(nx, reps);
+        ref_free(&P);
+        return 0;
+    }
     if (argc == 2 && strcmp(argv[1], "--accuracy") == 0) {
         accuracy();
         ref_free(&P);
@@ -333,6 +358,8 @@ int main(int argc, char **argv)
     bench(61, 2, reps);
     bench(1201, 1, reps / 2 + 1);
     bench(1201, 2, reps / 2 + 1);
+    printf("threads (fast route, interleaved, best of %d):\n", reps);
+    for (int32_t nx = 401; nx <= 1201; nx += 400) threads_speedup(nx, reps);
     accuracy();
     ref_free(&P);
     return 0;
