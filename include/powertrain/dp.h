@@ -197,7 +197,12 @@ typedef enum pt_dp_infeasible_handling {
  * charge, that the extreme next state rises with the state); the run call
  * then always gets node0 = -1, as its states are no fixed nodes. A stage
  * whose lines are closer than 1e-6 grid steps keeps the fixed grid.
- * It needs PT_DP_BOUNDARY_LINE.
+ * It needs PT_DP_BOUNDARY_LINE and a final window of positive width, and
+ * presumes that every state between two lines can reach the window (the
+ * reachable states an interval: true when the controls' steps are finer
+ * than the window, as a continuum of splits on a battery; a lattice of
+ * states with a narrower window breaks it, and the solve then fails as
+ * infeasible with a message that says so).
  */
 typedef enum pt_dp_grid {
     PT_DP_GRID_FIXED = 0, /**< the uniform grid over [state_min, state_max] at every stage (default) */

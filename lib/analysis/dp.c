@@ -1667,6 +1667,13 @@ static pt_status check_setup(pt_dp *dp, double *f_lo, double *f_hi)
         return pt_error(PT_E_RANGE,
                         "dp: PT_DP_GRID = PT_DP_GRID_LINES follows the boundary lines and needs "
                         "PT_DP_INFEASIBLE_HANDLING = PT_DP_BOUNDARY_LINE (0), got %d", dp->handling);
+    /* into a single state, the states that reach it with finitely many
+     * controls are isolated points, not the interval between the lines that
+     * the lines' grid fills with nodes */
+    if (dp->grid == PT_DP_GRID_LINES && !(hi > lo))
+        return pt_error(PT_E_RANGE,
+                        "dp: PT_DP_GRID = PT_DP_GRID_LINES needs a final window of positive width, got the single "
+                        "state %s (PT_DP_FINAL_TOLERANCE > 0 widens an equality window)", pt_fmt_double(a, lo));
     *f_lo = lo;
     *f_hi = hi;
     return PT_OK;
@@ -1699,8 +1706,19 @@ static pt_status stage_lines(pt_dp *dp, int32_t k, double *nodes)
     double *jl = dp->J_lo + line_at(dp, k, 0), *jh = dp->J_hi + line_at(dp, k, 0);
     if (!boundary_lines(dp, k, &xl, jl, &reach_lo, &xh, jh, &reach_hi))
         return pt_error(PT_E_CANCELLED, "dp: cancelled by the model at stage %d", k);
-    if (!reach_lo || !reach_hi || xl > xh)
-        return fail_infeasible(dp, k, nodes, "no state can reach the states from which the final window is reachable");
+    if (!reach_lo || !reach_hi || xl > xh) {
+        /* on the lines' grid, nodes between the lines of stage k+1 that
+         * cannot reach the window break its premise (say so) */
+        bool holes = false;
+        if (dp->grid == PT_DP_GRID_LINES)
+            for (int32_t i = dp->i_lo[k + 1]; i <= dp->i_hi[k + 1]; ++i) holes = holes || !(J_row(dp, k + 1, 0)[i] < HUGE_VAL);
+        return fail_infeasible(dp, k, nodes,
+                               holes ? "no state can reach the states from which the final window is reachable; "
+                                       "PT_DP_GRID_LINES: some nodes between the next stage's lines cannot reach it "
+                                       "(the states that can are no interval, e.g. control steps wider than the "
+                                       "window), so its lines may be lost: PT_DP_GRID_FIXED may solve it"
+                                     : "no state can reach the states from which the final window is reachable");
+    }
     dp->b_lo[k] = xl;
     dp->b_hi[k] = xh;
     return PT_OK;

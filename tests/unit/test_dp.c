@@ -647,6 +647,90 @@ static void test_lines_grid_brute_force(void)
     CHECK(gap[1][0] < 1e-12 && gap[1][1] < 1e-12 && gap[1][2] < 1e-12); /* the lines' grid finds the optimal sequence */
 }
 
+
+/* The lines' grid at the edges: infeasible problems give the fixed grid's
+ * stage, reason and reachable states; a window narrower than a grid step
+ * and an exact final state (tolerance 0: the last stage's lines coincide,
+ * so that stage keeps the fixed grid) give the fixed grid's optimum. */
+static void test_lines_grid_edges(void)
+{
+    for (int grid = 0; grid <= 1; ++grid) {
+        const double ctl[3] = {-0.01, 0.0, 0.01};
+        pt_dp *dp;
+        CHECK_OK(pt_dp_new(&dp, 10, 3, 1));
+        CHECK_OK(pt_dp_set_controls(dp, ctl, 3));
+        CHECK_OK(pt_dp_set_model(dp, slow_model, NULL));
+        CHECK_OK(pt_dp_set_param(dp, PT_DP_GRID, grid));
+        CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.1));
+        CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.5));
+        CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MAX, 0.6));
+        CHECK_ERR(pt_dp_solve(dp), PT_E_INFEASIBLE,
+                  "dp: infeasible: from x_0 = 0.1 the final window cannot be reached (reachable initial states: [0.4, "
+                  "0.7])");
+        int32_t stage = -1, reason = -1;
+        CHECK_OK(pt_dp_infeasibility(&stage, &reason, dp));
+        CHECK(stage == 0 && reason == 0);
+        CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.95));
+        CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.96));
+        CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MAX, 1.0));
+        CHECK(pt_dp_solve(dp) == PT_E_INFEASIBLE);
+        CHECK_OK(pt_dp_infeasibility(&stage, &reason, dp));
+        CHECK(stage == 9 && reason == 3);
+        pt_dp_free(dp);
+
+        const double c3[3] = {-0.004, 0.0, 0.004};
+        CHECK_OK(pt_dp_new(&dp, 5, 3, 1));
+        CHECK_OK(pt_dp_set_controls(dp, c3, 3));
+        CHECK_OK(pt_dp_set_model(dp, stop_model, NULL));
+        CHECK_OK(pt_dp_set_param(dp, PT_DP_GRID, grid));
+        CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_POINTS, 11));
+        CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.524));
+        CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.515));
+        CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MAX, 0.525));
+        CHECK_OK(pt_dp_solve(dp));
+        double cost, xs[8];
+        size_t needed;
+        CHECK_OK(pt_dp_optimal_cost(&cost, NULL, dp));
+        CHECK_OK(pt_dp_trajectory(xs, NULL, NULL, 6, &needed, dp));
+        CHECK_NEAR(cost, 0.1 * 4 * 0.524, 1e-12);
+        CHECK_NEAR(xs[5], 0.524, 1e-15);
+        pt_dp_free(dp);
+
+        /* x_N = 0.5 exactly (bf_model, grid-aligned controls): the states
+         * that reach it are isolated points (0.5 + multiples of 0.05), which
+         * the fixed grid's nodes are and the lines' grid's interior nodes
+         * are not: refused there (a zero width), infeasible with a hint
+         * at a tolerance of 1e-3; at 0.03, wider than a control step, the
+         * states between the lines all reach it and the brute force of
+         * that window is found */
+        dp = bf_problem(7, PT_DP_BOUNDARY_LINE);
+        CHECK_OK(pt_dp_set_param(dp, PT_DP_GRID, grid));
+        CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.5));
+        CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MAX, 0.5));
+        CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_TOLERANCE, 0.0));
+        if (grid) {
+            CHECK_ERR(pt_dp_solve(dp), PT_E_RANGE,
+                      "dp: PT_DP_GRID = PT_DP_GRID_LINES needs a final window of positive width, got the single state "
+                      "0.5 (PT_DP_FINAL_TOLERANCE > 0 widens an equality window)");
+            CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_TOLERANCE, 1e-3));
+            CHECK(pt_dp_solve(dp) == PT_E_INFEASIBLE);
+            CHECK(strstr(pt_last_error(), "PT_DP_GRID_LINES: some nodes between the next stage's lines cannot reach it") !=
+                  NULL);
+            CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_TOLERANCE, 0.03)); /* wider than a control step */
+        }
+        CHECK_OK(pt_dp_solve(dp));
+        CHECK_OK(pt_dp_optimal_cost(&cost, NULL, dp));
+        CHECK_OK(pt_dp_trajectory(xs, NULL, NULL, 8, &needed, dp));
+        bf_best = HUGE_VAL;
+        brute(0, 7, BF_X0, 0.0, bf_controls, 5, 0.0, 1.0, 0.5 - 0.03 * grid, 0.5 + 0.03 * grid);
+        printf("exact final state, %s grid: %.12f, brute force %.12f, x_N %.6f\n", grid ? "lines'" : "fixed", cost,
+               bf_best, xs[7]);
+        CHECK_NEAR(cost, bf_best, 1e-12);
+        CHECK(fabs(xs[7] - 0.5) <= 0.03 * grid + 1e-12);
+        pt_dp_free(dp);
+    }
+}
+
 int main(void)
 {
     test_brute_force();
@@ -660,5 +744,6 @@ int main(void)
     test_memory_limit();
     test_lines_grid();
     test_lines_grid_brute_force();
+    test_lines_grid_edges();
     return pt_test_done("test_dp");
 }
