@@ -742,11 +742,17 @@ static bool line_trial(const pt_dp *dp, const line_search *ls, double *m)
         *m = ls->x;
         return true;
     }
-    if (!ls->searching || ls->it >= 100 || !(ls->b - ls->a > 1e-10 * dp->dx)) return false;
+    const double tol = 1e-10 * dp->dx;
+    if (!ls->searching || ls->it >= 100 || !(ls->b - ls->a > tol)) return false;
     *m = 0.5 * (ls->a + ls->b);
     if (isfinite(ls->ha) && isfinite(ls->hb) && ls->hb != ls->ha) {
         double r = ls->a - ls->ha * (ls->b - ls->a) / (ls->hb - ls->ha);
-        if (r > ls->a && r < ls->b) *m = r;
+        /* at least half the tolerance from either end: a secant that lands
+         * on the root keeps landing on it, and the bracket would then
+         * shrink by halves only (about 33 halvings to the tolerance); a step
+         * just past it closes the bracket at once */
+        const double h = 0.5 * tol;
+        if (r >= ls->a && r <= ls->b) *m = r < ls->a + h ? ls->a + h : (r > ls->b - h ? ls->b - h : r);
     }
     return true;
 }
