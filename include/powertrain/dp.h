@@ -124,8 +124,9 @@ typedef int32_t (*pt_dp_model_fn)(double *x_next, double *cost, int32_t *infeasi
  *    feasible control in ascending order; with PT_DP_MODEL_THREAD_SAFE = 1
  *    and several workers (pt_dp_workers_used()) run is called from several
  *    threads at once, on disjoint nodes. When a stage turns out infeasible,
- *    run is called once more per feasible control over the whole grid
- *    (node0 = 0, n = states, one thread) to find the most frequent code.
+ *    run is called once more per feasible control over the whole fixed
+ *    grid (node0 = 0, or -1 on PT_DP_GRID_LINES; n = states, one thread)
+ *    to find the most frequent code.
  *
  * 3. points (optional): n pairs (x[i], control[i]) with the controls
  *    ascending, on the solving thread only; outputs as run. The

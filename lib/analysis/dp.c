@@ -1509,7 +1509,7 @@ static int32_t dominant_reason(pt_dp *dp, int32_t k, double *nodes)
         n = (size_t)dp->n_x * (size_t)dp->plan_m;
         for (int32_t a = 0; a < dp->plan_m; ++a) {
             size_t o = (size_t)a * (size_t)dp->n_x;
-            if (!run_cb(dp, k, dp->plan_idx[a], nodes, 0, dp->n_x, dp->bxn + o, dp->bc + o, dp->binf + o)) return 0;
+            if (!run_cb(dp, k, dp->plan_idx[a], nodes, node0(dp, 0), dp->n_x, dp->bxn + o, dp->bc + o, dp->binf + o)) return 0;
         }
     } else if (dp->has_fast) {
         dp->fast.eval(dp->bxn, dp->bc, dp->binf, k, nodes, dp->n_x, 0, true, dp->fast.ud);

@@ -69,10 +69,11 @@ static int32_t per_pair(double *xn, double *c, int32_t *inf, int32_t k, const do
 typedef struct rec {
     int state_cost, prune, fail;   /* the model's variant; fail: a contract broken */
     int record, has_stage;         /* record the calls (one thread only); the stage call is set */
+    int lines;                     /* PT_DP_GRID_LINES: no node0, so no per-node visits to check */
     int32_t n_x;
     double x_min, dx;
     int32_t stage_now;             /* the last stage call */
-    long runs, run_pairs, points, pruned_calls, stage_calls;
+    long runs, run_pairs, points, pruned_calls, stage_calls, node_runs; /* node_runs: with node0 >= 0 */
     int32_t last_ctl, last_node0, last_n;
     int32_t *seen;                 /* backward-pass (node, control) visits of the current stage */
     int cancel_at;                 /* cancel at this stage's stage call (-1 never) */
@@ -93,7 +94,7 @@ static int32_t cb_stage(int32_t *feasible, double *cost, int32_t *fixed, int32_t
     r->stage_calls++;
     /* the backward pass of the stage before (k + 1) visited every feasible
      * (node, control) once, the pruned ones never */
-    if (k == r->stage_now - 1)
+    if (k == r->stage_now - 1 && !r->lines)
         for (int32_t i = 0; i < r->n_x; ++i)
             for (int32_t j = 0; j < NU; ++j)
                 if (r->seen[(size_t)i * NU + j] != (!r->prune || stage_ok(r->stage_now, j))) r->fail = 1;
@@ -111,6 +112,7 @@ static int32_t cb_run(double *xn, double *cost, int32_t *inf, int32_t k, int32_t
     if (rec_) {
         r->runs++;
         r->run_pairs += n;
+        r->node_runs += node0 >= 0;
         if ((r->has_stage && k != r->stage_now) || u[0] != ctl[j] || (cost == NULL) != (r->has_stage && !r->state_cost))
             r->fail = 1;
         if (r->prune && !stage_ok(k, j)) r->pruned_calls++;
@@ -264,6 +266,47 @@ static void test_layout_and_pruning(void)
     pt_dp_free(dp2);
     free(r.seen);
     free(r2.seen);
+}
+
+/* On PT_DP_GRID_LINES the run call never gets node0 >= 0 (its states are no
+ * fixed nodes), not even in the infeasible stage's search for the most
+ * frequent code; the fixed grid's backward calls always do. The backward
+ * pass still covers every feasible control of every node once per stage. */
+static void test_lines_grid_node0(void)
+{
+    for (int grid = 0; grid <= 1; ++grid) {
+        rec r;
+        rec_init(&r, 61);
+        r.prune = 1;
+        r.lines = grid;
+        pt_dp *dp = problem(2, &r, 61, 1, 0);
+        CHECK_OK(pt_dp_set_param(dp, PT_DP_GRID, grid));
+        CHECK_OK(pt_dp_solve(dp));
+        CHECK(!r.fail && r.pruned_calls == 0);
+        long want = 0; /* the backward pass's pairs: every feasible control at every node */
+        for (int32_t k = 0; k < N; ++k)
+            for (int32_t j = 0; j < NU; ++j) want += stage_ok(k, j) ? 61 : 0;
+        CHECK(r.run_pairs == want);
+        CHECK(grid ? r.node_runs == 0 : r.node_runs == r.runs);
+        pt_dp_free(dp);
+        /* infeasible: 10 stages move the state by 0.083 at most (60 A) */
+        g_stages = 10;
+        memset(r.seen, 0, (size_t)61 * NU * sizeof *r.seen);
+        r.node_runs = 0;
+        r.stage_now = -1;
+        dp = problem(2, &r, 61, 1, 0);
+        CHECK_OK(pt_dp_set_param(dp, PT_DP_GRID, grid));
+        CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.3));
+        CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MAX, 0.31));
+        CHECK(pt_dp_solve(dp) == PT_E_INFEASIBLE);
+        int32_t stage = -1, reason = -1;
+        CHECK_OK(pt_dp_infeasibility(&stage, &reason, dp));
+        CHECK(stage >= 0 && stage < 10);
+        CHECK(grid ? r.node_runs == 0 : r.node_runs > 0);
+        g_stages = N;
+        pt_dp_free(dp);
+        free(r.seen);
+    }
 }
 
 /* The per-pair callback, the fast interface (costs fixed or per pair), the
@@ -534,6 +577,7 @@ static void test_reuse_and_errors(void)
 int main(void)
 {
     setup();
+    test_lines_grid_node0();
     test_layout_and_pruning();
     test_bit_identity();
     test_against_plain_dp();
