@@ -17,6 +17,7 @@
 #include "analysis/dp_pool.h"
 
 #include <pthread.h>
+#include <sched.h>
 #include <stdatomic.h>
 #include <stdbool.h>
 #include <stdint.h>
@@ -47,8 +48,17 @@ struct pt_pool {
     atomic_bool quit;
 };
 
-static inline void cpu_relax(void)
+/* One spin step s: a pause, and every POOL_YIELD-th step a yield, so that
+ * a spinning thread gives its core to a runnable one (on a loaded machine
+ * the thread it waits for may be that one: a pure spin then halves the
+ * caller's share of a core). */
+#define POOL_YIELD 64
+static inline void spin_step(int s)
 {
+    if (s % POOL_YIELD == POOL_YIELD - 1) {
+        sched_yield();
+        return;
+    }
 #if defined(__x86_64__) || defined(__i386__)
     __builtin_ia32_pause();
 #endif
@@ -81,7 +91,7 @@ static void *worker_main(void *arg)
             if (atomic_load_explicit(&p->generation, memory_order_acquire) != seen ||
                 atomic_load_explicit(&p->quit, memory_order_acquire))
                 break;
-            cpu_relax();
+            spin_step(s);
         }
         pthread_mutex_lock(&p->lock);
         while (atomic_load(&p->generation) == seen && !atomic_load(&p->quit)) pthread_cond_wait(&p->go, &p->lock);
@@ -164,7 +174,7 @@ void pt_pool_run_parts(pt_pool *p, pt_pool_task task, void *ctx, int parts)
     pthread_cond_broadcast(&p->go);
     pthread_mutex_unlock(&p->lock);
     run_claimed(p, (uint32_t)gen, task, ctx, parts);
-    for (int s = 0; s < POOL_SPIN && atomic_load_explicit(&p->finished, memory_order_acquire) < parts; ++s) cpu_relax();
+    for (int s = 0; s < POOL_SPIN && atomic_load_explicit(&p->finished, memory_order_acquire) < parts; ++s) spin_step(s);
     pthread_mutex_lock(&p->lock);
     while (atomic_load(&p->finished) < parts) pthread_cond_wait(&p->done, &p->lock);
     pthread_mutex_unlock(&p->lock);
