@@ -33,6 +33,8 @@ pt_unit_tests = {
   'backward': ['unit/test_backward.c'],
   'warnings': ['unit/test_warnings.c'],
   'open': ['unit/test_open.c'],
+  'torque_converter': ['unit/test_torque_converter.c'],
+  'engine_thermal': ['unit/test_engine_thermal.c'],
 }
 foreach name, srcs : pt_unit_tests
   exe = executable('test_' + name, srcs,

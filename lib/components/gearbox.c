@@ -34,6 +34,13 @@ static void gearbox_destroy(void *p)
     free(g);
 }
 
+static bool all_equal(const double *v, int32_t n)
+{
+    for (int32_t k = 1; k < n; ++k)
+        if (v[k] != v[0]) return false;
+    return true;
+}
+
 /* o[key] as one number in r for every gear, or an array of n numbers in r.
  * Missing: every gear gets dflt. */
 static pt_status per_gear(pt_jobj *o, const char *key, int32_t n, pt_range r, double dflt, bool *present,
@@ -116,6 +123,33 @@ static pt_status read_shift_map(pt_gearbox *g, pt_jobj *o)
     return PT_OK;
 }
 
+/* "cvt": {"min_input_speed_rad_s"}: the ratios' span is its range, its
+ * losses one set for every ratio. */
+static pt_status read_cvt(pt_gearbox *g, pt_jobj *o)
+{
+    pt_jobj m;
+    bool present;
+    char path[PT_JSON_PATH_MAX];
+    pt_status s = pt_jobj_child(&m, o, "cvt", false, &present);
+    if (s != PT_OK || !present) return s;
+    if (g->n < 2)
+        return pt_error(PT_E_SCHEMA, "%s: a CVT needs at least 2 ratios (its range: the first and the last)", m.path);
+    s = pt_jnum_opt(&m, "min_input_speed_rad_s", PT_IN(0.0, 1e4), 0.0, &g->cvt_min_w);
+    if (s == PT_OK) s = pt_jobj_finish(&m);
+    if (s != PT_OK) return s;
+    static const char *const same[] = {"efficiency", "efficiency_reverse", "inertia_kg_m2", "drag_torque_nm",
+                                       "drag_torque_nm_per_rad_s"};
+    const double *v[] = {g->eff, g->eff_rev, g->inertia, g->drag0, g->drag1};
+    for (size_t k = 0; k < sizeof v / sizeof v[0]; ++k)
+        if (!all_equal(v[k], g->n))
+            return pt_error(PT_E_SCHEMA, "%s: expected one number (a CVT has one set of losses for every ratio)",
+                            pt_json_path(path, o->path, same[k]));
+    g->has_cvt = true;
+    g->cvt_lo = g->total[g->n - 1];
+    g->cvt_hi = g->total[0];
+    return PT_OK;
+}
+
 static pt_status gearbox_build(void **out, pt_jobj *o)
 {
     pt_gearbox *g = calloc(1, sizeof *g);
@@ -143,14 +177,19 @@ static pt_status gearbox_build(void **out, pt_jobj *o)
     if (s == PT_OK) s = per_gear(o, "efficiency", g->n, PT_IN_OC(0.0, 1.0), 1.0, NULL, g->eff);
     if (s == PT_OK) s = per_gear(o, "efficiency_reverse", g->n, PT_IN_OC(0.0, 1.0), 1.0, &rev_present, g->eff_rev);
     if (s == PT_OK) s = per_gear(o, "inertia_kg_m2", g->n, PT_GE(0.0), 0.0, NULL, g->inertia);
+    if (s == PT_OK) s = per_gear(o, "drag_torque_nm", g->n, PT_IN(0.0, 1e4), 0.0, NULL, g->drag0);
+    if (s == PT_OK) s = per_gear(o, "drag_torque_nm_per_rad_s", g->n, PT_IN(0.0, 1e3), 0.0, NULL, g->drag1);
+    if (s == PT_OK) s = pt_tc_read(&g->tc, o, g->n, &g->has_tc);
     if (s != PT_OK) return s;
     for (int32_t k = 0; k < g->n; ++k) {
         if (!rev_present) g->eff_rev[k] = g->eff[k];
         g->total[k] = g->ratio[k] * g->final_drive;
         g->eta_fwd[k] = g->eff[k] * g->final_eff;
         g->eta_rev[k] = g->eff_rev[k] * g->final_eff;
+        if (g->drag0[k] != 0.0 || g->drag1[k] != 0.0) g->has_drag = true;
     }
-    return read_shift_map(g, o);
+    s = read_cvt(g, o);
+    return s == PT_OK ? read_shift_map(g, o) : s;
 }
 
 const pt_component_kind pt_gearbox_kind = {"gearbox", gearbox_build, gearbox_destroy};
@@ -159,13 +198,6 @@ PT_COMPONENT_JSON_CONSTRUCTORS(gearbox, pt_gearbox_kind)
 PT_COMPONENT_BUILTIN_CONSTRUCTOR(gearbox, pt_gearbox_kind)
 
 void pt_gearbox_free(pt_gearbox *gearbox) { gearbox_destroy(gearbox); }
-
-static bool all_equal(const double *v, int32_t n)
-{
-    for (int32_t k = 1; k < n; ++k)
-        if (v[k] != v[0]) return false;
-    return true;
-}
 
 static bool write_per_gear(cJSON *obj, const char *key, const double *v, int32_t n)
 {
@@ -186,6 +218,15 @@ pt_status pt_gearbox_to_json(char *buf, size_t cap, size_t *needed, const pt_gea
     if (memcmp(g->eff, g->eff_rev, (size_t)g->n * sizeof g->eff[0]) != 0)
         ok = ok && write_per_gear(root, "efficiency_reverse", g->eff_rev, g->n);
     ok = ok && write_per_gear(root, "inertia_kg_m2", g->inertia, g->n);
+    if (g->has_drag) {
+        ok = ok && write_per_gear(root, "drag_torque_nm", g->drag0, g->n);
+        ok = ok && write_per_gear(root, "drag_torque_nm_per_rad_s", g->drag1, g->n);
+    }
+    if (g->has_tc) ok = ok && pt_tc_write(root, &g->tc);
+    if (g->has_cvt) {
+        cJSON *m = cJSON_AddObjectToObject(root, "cvt");
+        ok = ok && m && pt_jw_num(m, "min_input_speed_rad_s", g->cvt_min_w);
+    }
     if (ok && g->has_shift) {
         cJSON *m = cJSON_AddObjectToObject(root, "shift_map");
         size_t rows = (size_t)g->n - 1, nl = g->load.n;
@@ -341,10 +382,12 @@ pt_status pt_gearbox_shift(int32_t *out_gear, const pt_gearbox *g, int32_t curre
 void pt_gearbox_summary(char *line, size_t cap, const pt_gearbox *g)
 {
     char a[32], b[32], c[32], d[32], e[32];
-    snprintf(line, cap, "gearbox: %d gear%s, ratios %s to %s, final drive %s (top gear overall %s), efficiency %s%s%s",
+    snprintf(line, cap, "gearbox: %d gear%s, ratios %s to %s, final drive %s (top gear overall %s), efficiency %s%s%s%s%s%s",
              (int)g->n, g->n == 1 ? "" : "s", pt_fmt_double(a, g->ratio[0]), pt_fmt_double(b, g->ratio[g->n - 1]),
              pt_fmt_double(c, g->final_drive), pt_fmt_double(e, g->total[g->n - 1]), pt_fmt_double(d, g->eta_fwd[0]),
-             all_equal(g->eta_fwd, g->n) ? "" : " (1st gear)", g->has_shift ? ", shift map" : "");
+             all_equal(g->eta_fwd, g->n) ? "" : " (1st gear)", g->has_drag ? ", drag losses" : "",
+             g->has_shift ? ", shift map" : "", g->has_tc ? ", torque converter" : "",
+             g->has_cvt ? ", continuously variable" : "");
 }
 
 pt_status pt_gearbox_describe(char *line, size_t cap, const cJSON *doc)
@@ -362,6 +405,7 @@ pt_status pt_gearbox_describe(char *line, size_t cap, const cJSON *doc)
 /* Vehicle gear ratios stay below 30 (a truck's crawler gear: 17; with the
  * final drive a tracked vehicle's overall first gear reaches 60). */
 #define GEAR_RATIO_MAX 30.0
+#define TC_K_STALL_MAX 40.0 /* rad/s/sqrt(N m), see below */
 
 void pt_gearbox_plausibility(const void *obj, const cJSON *node, const char *path)
 {
@@ -371,6 +415,12 @@ void pt_gearbox_plausibility(const void *obj, const cJSON *node, const char *pat
     if (g->ratio[0] > GEAR_RATIO_MAX)
         pt_warn(pt_json_path_index(p, pt_json_path(key, path, "ratios"), 0),
                 "ratio %.6g: the overall ratio (with the final drive) given as the gear's?", g->ratio[0]);
+    /* passenger-car and truck converters: K(0) of 8-25 rad/s/sqrt(N m)
+     * (90-280 rpm/sqrt(lbf ft), the unit of US data sheets) */
+    if (g->has_tc && g->tc.k_stall > TC_K_STALL_MAX)
+        pt_warn(pt_json_path(p, pt_json_path(key, path, "torque_converter"),
+                             g->tc.generic ? "stall_capacity_factor_rad_s_per_sqrt_nm" : "capacity_factor_rad_s_per_sqrt_nm"),
+                "K(0) = %.6g rad/s/sqrt(N m): given in rpm/sqrt(lbf ft)? (x 0.0899 converts)", g->tc.k_stall);
     if (g->final_drive > GEAR_RATIO_MAX)
         pt_warn(pt_json_path(p, path, "final_drive_ratio"), "%.6g: the overall ratio given as the final drive's?",
                 g->final_drive);

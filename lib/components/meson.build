@@ -7,6 +7,7 @@ pt_sources += files(
   'vehicle_tracked.c',
   'coupler.c',
   'gearbox.c',
+  'torque_converter.c',
   'planetary.c',
   'cycle.c',
   'motor.c',
@@ -17,6 +18,7 @@ pt_sources += files(
   'engine_scale.c',
   'plausibility.c',
   'engine_generic.c',
+  'engine_thermal.c',
 )
 
 # Built-in component data (lib/components/data/*.json, with provenance in

@@ -116,10 +116,10 @@ static double regen_torque(const pt_motor *m, double w, double T, double u)
 
 /* Friction braking at the wheels: what the demand t_w asks beyond the
  * wheel torque the driveline delivers (both negative when braking). */
-static double brake_at_wheels(const pt_powertrain *p, int g, double w_in, double t_in_delivered, double t_w)
+static double brake_at_wheels(const pt_powertrain *p, int g, double i, double w_in, double t_in_delivered, double t_w)
 {
     double w_out, t_out;
-    pt_gb_output(p->gearbox, g, w_in, t_in_delivered, &w_out, &t_out);
+    pt_gb_output_at(p->gearbox, g, i, w_in, t_in_delivered, &w_out, &t_out);
     double b = t_out - t_w;
     return b > 0.0 ? b : 0.0;
 }
@@ -133,7 +133,7 @@ static void eval_bev(const pt_powertrain *p, double t_w, int g, double u, double
     double T = t_in + (p->add_inertias ? (p->gearbox->inertia[g] + m->spec.inertia_kg_m2) * dw_in : 0.0);
     if (T < 0.0) {
         double tr = regen_torque(m, w_in, T, u);
-        op->v[PT_OP_BRAKE_TORQUE] = brake_at_wheels(p, g, w_in, tr - (T - t_in), t_w);
+        op->v[PT_OP_BRAKE_TORQUE] = brake_at_wheels(p, g, p->gearbox->total[g], w_in, tr - (T - t_in), t_w);
         T = tr;
     }
     double pel;
@@ -167,11 +167,105 @@ static void engine_drive(const pt_powertrain *p, double w_in, double T_in, doubl
     if (r && !op->v[PT_OP_INFEASIBLE]) op->v[PT_OP_INFEASIBLE] = r;
 }
 
-static void eval_conventional(const pt_powertrain *p, double t_w, int g, double w_in, double t_in, double dw_in,
-                              pt_op *op)
+/* ---- the CVT's ratio strategy ------------------------------------------------ */
+
+#define PT_CVT_RESERVE 0.9 /* share of full-load power the ratio strategy plans for */
+
+double pt_powertrain_ratio(const pt_powertrain *p, int g, double w, double t)
+{
+    const pt_gearbox *gb = p->gearbox;
+    if (!gb->has_cvt) return gb->total[g];
+    /* the engine on its best-efficiency line (pt_engine_line_speed) for the
+     * power the wheels demand through the variator's efficiency, plus the
+     * accessories; at least the CVT's minimum input speed (and the engine's
+     * minimum running speed) while driving or coasting; the ratio bounded
+     * by the range. At rest: the launch ratio (the largest). */
+    const pt_engine *e = p->engine;
+    if (!(w > 0.0)) return gb->cvt_hi;
+    double pw = t * w, pe = pw > 0.0 ? pw / gb->eta_fwd[0] + p->acc_mech_w : 0.0;
+    double w_min = gb->cvt_min_w > e->min_run_w ? gb->cvt_min_w : e->min_run_w;
+    double w_target = pe > 0.0 ? pt_engine_line_speed(e, pe) : 0.0;
+    if (w_target < w_min) w_target = w_min;
+    /* a torque reserve: faster along the speed axis (32 steps at most up to
+     * the maximum speed) until the power is at most PT_CVT_RESERVE of full
+     * load, as a CVT calibration keeps for drivability; the best-efficiency
+     * line of an engine runs close to full load */
+    double h = (e->max_w - w_target) / 32.0;
+    for (int k = 0; k < 32 && h > 0.0 && pe > PT_CVT_RESERVE * w_target * pt_engine_tmax_at(e, w_target); ++k)
+        w_target += h;
+    double i = w_target / w;
+    return i < gb->cvt_lo ? gb->cvt_lo : (i > gb->cvt_hi ? gb->cvt_hi : i);
+}
+
+/* ---- the torque converter (components/torque_converter.h) ------------------ */
+
+bool pt_powertrain_tc_slips(const pt_powertrain *p, int g, double w, double w_in, double T)
+{
+    const pt_gearbox *gb = p->gearbox;
+    if (!gb->has_tc || p->arch != PT_ARCH_CONVENTIONAL || pt_tc_locked(&gb->tc, g, w)) return false;
+    /* coast rule: with the turbine driving (T < 0) above idle the lock-up
+     * clutch closes, so the engine is dragged under fuel cut-off as with a
+     * locked converter; below idle it opens and the idling engine drives
+     * the converter (creep) */
+    return T >= 0.0 || w_in < p->engine->idle_w;
+}
+
+/* The engine idling at w_idle against the converter at turbine speed w_t
+ * (< w_idle): eq. TC1-TC2 at SR = w_t / w_idle give the pump load and the
+ * creep torque T_t; the brakes take what T_t gives beyond the turbine
+ * demand T (the inertia term T - t_in included, as brake_at_wheels wants). */
+static void converter_idle(const pt_powertrain *p, double t_w, int g, double i, double w_t, double T, double t_in,
+                           pt_op *op)
+{
+    const pt_engine *e = p->engine;
+    double tp, tt, fuel = 0.0;
+    pt_tc_torques(&p->gearbox->tc, e->idle_w, w_t, &tp, &tt);
+    double te = p->clutch && p->clutch->eta < 1.0 ? tp / p->clutch->eta : tp;
+    op->v[PT_OP_CLUTCH_LOSS] = te * e->idle_w - tt * w_t; /* eq. TC3 (and the clutch's own loss) */
+    int r = engine_point(p, e->idle_w, &te, &fuel);
+    op->v[PT_OP_ENGINE_SPEED] = e->idle_w;
+    op->v[PT_OP_ENGINE_TORQUE] = te;
+    op->v[PT_OP_FUEL_RATE] = fuel;
+    op->v[PT_OP_ENGINE_ON] = 1;
+    if (r) op->v[PT_OP_INFEASIBLE] = r;
+    if (w_t > 0.0 || T > 0.0) op->v[PT_OP_BRAKE_TORQUE] = brake_at_wheels(p, g, i, w_t, tt - (T - t_in), t_w);
+}
+
+/* Engine driving the turbine demand T >= 0 at w_t through the slipping
+ * converter: the pump point of the turbine point; where it lies below idle
+ * the idling engine's creep exceeds the demand (converter_idle). The
+ * engine's inertia is not charged while the converter slips (its speed
+ * follows the converter, not the wheels), as for a slipping clutch. */
+static void converter_drive(const pt_powertrain *p, double t_w, int g, double i, double w_t, double T, double t_in,
+                            pt_op *op)
+{
+    const pt_engine *e = p->engine;
+    double wp, tp, fuel = 0.0;
+    pt_tc_pump_point(&p->gearbox->tc, w_t, T, &wp, &tp);
+    if (wp < e->idle_w) {
+        converter_idle(p, t_w, g, i, w_t, T, t_in, op);
+        return;
+    }
+    double te = p->clutch && p->clutch->eta < 1.0 ? tp / p->clutch->eta : tp;
+    op->v[PT_OP_CLUTCH_LOSS] = te * wp - T * w_t; /* eq. TC3 */
+    int r = engine_point(p, wp, &te, &fuel);
+    op->v[PT_OP_ENGINE_SPEED] = wp;
+    op->v[PT_OP_ENGINE_TORQUE] = te;
+    op->v[PT_OP_FUEL_RATE] = fuel;
+    op->v[PT_OP_ENGINE_ON] = 1;
+    if (r) op->v[PT_OP_INFEASIBLE] = r;
+}
+
+static void eval_conventional(const pt_powertrain *p, double t_w, int g, double i, double w, double w_in,
+                              double t_in, double dw_in, pt_op *op)
 {
     const pt_engine *e = p->engine;
     double T = t_in + (p->add_inertias ? p->gearbox->inertia[g] * dw_in : 0.0);
+    if (pt_powertrain_tc_slips(p, g, w, w_in, T)) {
+        if (T >= 0.0) converter_drive(p, t_w, g, i, w_in, T, t_in, op);
+        else converter_idle(p, t_w, g, i, w_in, T, t_in, op);
+        return;
+    }
     if (T >= 0.0) {
         engine_drive(p, w_in, T, dw_in, op);
         return;
@@ -189,11 +283,11 @@ static void eval_conventional(const pt_powertrain *p, double t_w, int g, double 
         op->v[PT_OP_ENGINE_TORQUE] = t_total;
         op->v[PT_OP_FUEL_RATE] = pt_engine_fuel_raw(e, w_in, t_total); /* 0 under fuel cut-off */
         op->v[PT_OP_ENGINE_ON] = 1;
-        op->v[PT_OP_BRAKE_TORQUE] = brake_at_wheels(p, g, w_in, t_shaft - (T - t_in), t_w);
+        op->v[PT_OP_BRAKE_TORQUE] = brake_at_wheels(p, g, i, w_in, t_shaft - (T - t_in), t_w);
     } else { /* below idle the clutch opens: the engine idles, the brakes stop the car and
               * absorb what the gearbox input inertia releases */
         engine_idle(p, op);
-        op->v[PT_OP_BRAKE_TORQUE] = brake_at_wheels(p, g, w_in, -(T - t_in), t_w);
+        op->v[PT_OP_BRAKE_TORQUE] = brake_at_wheels(p, g, i, w_in, -(T - t_in), t_w);
     }
 }
 
@@ -213,7 +307,7 @@ static void eval_parallel(const pt_powertrain *p, double t_w, int g, double u, d
         double t2 = pt_cp_path_in(s2, eta2, T3, w_in) + jm;
         double tr = regen_torque(m, wm, t2, u);
         double delivered = pt_cp_path_out(s2, eta2, tr - jm, wm) - (T3 - t_in);
-        op->v[PT_OP_BRAKE_TORQUE] = brake_at_wheels(p, g, w_in, delivered, t_w);
+        op->v[PT_OP_BRAKE_TORQUE] = brake_at_wheels(p, g, p->gearbox->total[g], w_in, delivered, t_w);
         double pel;
         op->v[PT_OP_INFEASIBLE] = motor_point(m, wm, tr, &pel);
         op->v[PT_OP_MOTOR_TORQUE] = tr;
@@ -378,17 +472,20 @@ void pt_powertrain_eval(const pt_powertrain *p, double w, double t, double dw, i
     bool standstill = w == 0.0 && dw <= 0.0;
     if (standstill) t = 0.0; /* the brakes hold the vehicle */
     op->v[PT_OP_WHEEL_TORQUE] = t;
-    double w_in, t_in, dw_in = dw * p->gearbox->total[g];
-    pt_gb_input(p->gearbox, g, w, t, &w_in, &t_in);
+    double i = pt_powertrain_ratio(p, g, w, t), w_in, t_in, dw_in = dw * i;
+    pt_gb_input_at(p->gearbox, g, i, w, t, &w_in, &t_in);
     switch (p->arch) {
     case PT_ARCH_BEV:
         if (!standstill) eval_bev(p, t, g, u, w_in, t_in, dw_in, op);
         break;
     case PT_ARCH_CONVENTIONAL:
         if (standstill) {
-            if (!p->stop_start) engine_idle(p, op);
+            /* in drive at rest the idling engine loads the open converter at stall */
+            if (!p->stop_start && pt_powertrain_tc_slips(p, g, 0.0, 0.0, 0.0))
+                converter_idle(p, 0.0, g, i, 0.0, 0.0, 0.0, op);
+            else if (!p->stop_start) engine_idle(p, op);
         } else {
-            eval_conventional(p, t, g, w_in, t_in, dw_in, op);
+            eval_conventional(p, t, g, i, w, w_in, t_in, dw_in, op);
         }
         break;
     case PT_ARCH_TORQUE_COUPLED:
@@ -575,8 +672,55 @@ void pt_powertrain_speed_range(const pt_powertrain *p, pt_drive_mode mode, int g
 
 /* ---- full-load tractive force ---------------------------------------------- */
 
+/* Full-load turbine torque of an engine driving the slipping converter with
+ * the turbine at w_t: the pump speed where the converter absorbs what the
+ * engine gives, (w_p / K(w_t / w_p))^2 = T_max(w_p) - P_acc / w_p (eq. TC1;
+ * the absorbed torque rises with w_p), bracketed in [max(w_t, launch),
+ * max speed] and solved by false position (Illinois); beyond the maximum
+ * speed the engine is held there. Then T_t = TR T_p (eq. TC2). */
+static double converter_full_load(const pt_powertrain *p, double w_t, double launch)
+{
+    const pt_engine *e = p->engine;
+    const pt_tconv *tc = &p->gearbox->tc;
+    double eta = p->clutch ? p->clutch->eta : 1.0;
+    double lo = w_t > launch ? w_t : launch, hi = e->max_w, tp, tt;
+#define TC_AVAIL(w) ((pt_engine_tmax_at(e, (w)) - p->acc_mech_w / (w)) * eta)
+    pt_tc_torques(tc, hi, w_t, &tp, &tt);
+    if (tp <= TC_AVAIL(hi)) return tt; /* the engine at its maximum speed */
+    pt_tc_torques(tc, lo, w_t, &tp, &tt);
+    if (tp >= TC_AVAIL(lo)) { /* even at the launch speed it absorbs all the engine gives */
+        double a = TC_AVAIL(lo);
+        return a > 0.0 ? tt * a / tp : 0.0;
+    }
+    /* f(w) = absorbed - available, f(lo) < 0 <= f(hi): false position with
+     * the Illinois modification (the retained end's value halved), at most
+     * 60 steps, to 1e-10 of the speed */
+    double flo = tp - TC_AVAIL(lo), fhi, m = lo;
+    pt_tc_torques(tc, hi, w_t, &tp, &tt);
+    fhi = tp - TC_AVAIL(hi);
+    int side = 0;
+    for (int k = 0; k < 60 && hi - lo > 1e-10 * hi; ++k) {
+        m = (lo * fhi - hi * flo) / (fhi - flo);
+        if (!(m > lo && m < hi)) m = 0.5 * (lo + hi);
+        pt_tc_torques(tc, m, w_t, &tp, &tt);
+        double fm = tp - TC_AVAIL(m);
+        if (fm < 0.0) {
+            lo = m, flo = fm;
+            if (side == -1) fhi *= 0.5;
+            side = -1;
+        } else {
+            hi = m, fhi = fm;
+            if (side == 1) flo *= 0.5;
+            side = 1;
+        }
+    }
+    pt_tc_torques(tc, lo, w_t, &tp, &tt);
+#undef TC_AVAIL
+    return tt;
+}
+
 /* Every architecture but the planetary: the sources' full-load torques
- * through the coupler and gearbox. */
+ * through the coupler and gearbox (an unlocked converter: its full load). */
 static double coupled_max_force(const pt_powertrain *p, pt_drive_mode mode, int g, double speed, int32_t *limit)
 {
     double w = speed / p->radius, w_in = w * p->gearbox->total[g], T = 0.0;
@@ -605,10 +749,14 @@ static double coupled_max_force(const pt_powertrain *p, pt_drive_mode mode, int 
             return 0.0;
         }
         double launch = e->min_run_w > e->idle_w ? e->min_run_w : e->idle_w;
-        double wr = we < launch ? launch : we; /* below it the clutch slips at the launch speed */
-        double te = pt_engine_tmax_at(e, wr) - p->acc_mech_w / wr;
-        if (p->clutch) te *= p->clutch->eta;
-        T += pt_cp_path_out(s1, eta1, te > 0.0 ? te : 0.0, we);
+        if (pt_powertrain_tc_slips(p, g, w, w_in, 0.0)) {
+            T += converter_full_load(p, w_in, launch);
+        } else {
+            double wr = we < launch ? launch : we; /* below it the clutch slips at the launch speed */
+            double te = pt_engine_tmax_at(e, wr) - p->acc_mech_w / wr;
+            if (p->clutch) te *= p->clutch->eta;
+            T += pt_cp_path_out(s1, eta1, te > 0.0 ? te : 0.0, we);
+        }
     }
     double w_out, t_out;
     pt_gb_output(p->gearbox, g, w_in, T, &w_out, &t_out);
