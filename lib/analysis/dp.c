@@ -1672,7 +1672,8 @@ static pt_status check_setup(pt_dp *dp, double *f_lo, double *f_hi)
     if (dp->grid == PT_DP_GRID_LINES && dp->handling != PT_DP_BOUNDARY_LINE)
         return pt_error(PT_E_RANGE,
                         "dp: PT_DP_GRID = PT_DP_GRID_LINES follows the boundary lines and needs "
-                        "PT_DP_INFEASIBLE_HANDLING = PT_DP_BOUNDARY_LINE (0), got %d", dp->handling);
+                        "PT_DP_INFEASIBLE_HANDLING = PT_DP_BOUNDARY_LINE (0), got %d (pt_dpmodel: PT_DPM_GRID, "
+                        "PT_DPM_INFEASIBLE_HANDLING)", dp->handling);
     /* into a single state, the states that reach it with finitely many
      * controls are isolated points, not the interval between the lines that
      * the lines' grid fills with nodes */

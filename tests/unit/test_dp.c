@@ -595,7 +595,7 @@ static void test_lines_grid(void)
     CHECK_OK(pt_dp_set_param(dp, PT_DP_GRID, PT_DP_GRID_LINES));
     CHECK_ERR(pt_dp_solve(dp), PT_E_RANGE,
               "dp: PT_DP_GRID = PT_DP_GRID_LINES follows the boundary lines and needs PT_DP_INFEASIBLE_HANDLING = "
-              "PT_DP_BOUNDARY_LINE (0), got 2");
+              "PT_DP_BOUNDARY_LINE (0), got 2 (pt_dpmodel: PT_DPM_GRID, PT_DPM_INFEASIBLE_HANDLING)");
     CHECK(pt_dp_set_param(dp, PT_DP_GRID, 2) == PT_E_RANGE);
     double g = -1;
     CHECK_OK(pt_dp_get_param(&g, dp, PT_DP_GRID));
