@@ -188,8 +188,7 @@ typedef enum pt_dp_infeasible_handling {
  * Where the state nodes of each stage lie (PT_DP_GRID). @since 0.1
  *
  * PT_DP_GRID_LINES is DPM's boundary-line grid (Sundström, Ambühl, Guzzella
- * 2010, sec. 3: the grid re-spread between the boundary lines at every
- * stage): the state_points nodes of stage k are spread evenly over
+ * 2010: the grid re-spread between the boundary lines at every stage): the state_points nodes of stage k are spread evenly over
  * [low line, high line] of that stage, so both lines are nodes and the
  * nodes grow denser where the reachable set narrows towards the final
  * window. The lines of stage k are then found before its nodes are
