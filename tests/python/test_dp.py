@@ -19,18 +19,25 @@ def model(stage, xs, us):
     return [o[0] for o in out], [o[1] for o in out], [0] * len(xs)
 
 
+def brute_force(controls, n, lo, hi):
+    """The least cost over every sequence of n controls from 0.2 that stays
+    in [0, 1] and ends in [lo, hi]."""
+    best = math.inf
+    for seq in itertools.product(controls, repeat=n):
+        x, cost, ok = 0.2, 0.0, True
+        for k, u in enumerate(seq):
+            x, c = step(k, x, u)
+            cost += c
+            ok = ok and -1e-12 <= x <= 1 + 1e-12
+        if ok and lo - 1e-12 <= x <= hi + 1e-12:
+            best = min(best, cost)
+    return best
+
+
 class TestDP(unittest.TestCase):
     def test_brute_force(self):
         n = 5
-        best = math.inf
-        for seq in itertools.product([c[0] for c in CONTROLS], repeat=n):
-            x, cost, ok = 0.2, 0.0, True
-            for k, u in enumerate(seq):
-                x, c = step(k, x, u)
-                cost += c
-                ok = ok and -1e-12 <= x <= 1 + 1e-12
-            if ok and 0.6 - 1e-12 <= x <= 0.7 + 1e-12:
-                best = min(best, cost)
+        best = brute_force([c[0] for c in CONTROLS], n, 0.6, 0.7)
         with powertrain.DP(n, CONTROLS) as dp:
             dp.set(state_points=21, state_initial=0.2, final_min=0.6, final_max=0.7)
             r = dp.solve(model)
@@ -46,15 +53,7 @@ class TestDP(unittest.TestCase):
         # the fixed grid's are above it; a real sequence is never below
         ctl = [-0.083, -0.037, 0.0, 0.041, 0.09]
         n = 6
-        best = math.inf
-        for seq in itertools.product(ctl, repeat=n):
-            x, cost, ok = 0.2, 0.0, True
-            for k, u in enumerate(seq):
-                x, c = step(k, x, u)
-                cost += c
-                ok = ok and -1e-12 <= x <= 1 + 1e-12
-            if ok and 0.45 - 1e-12 <= x <= 0.55 + 1e-12:
-                best = min(best, cost)
+        best = brute_force(ctl, n, 0.45, 0.55)
         got = {}
         for grid in ("fixed", "lines"):
             with powertrain.DP(n, [[u] for u in ctl]) as dp:

@@ -55,34 +55,43 @@ static void test_brute_force(void)
  * so its cost is that of a real control sequence: never below the brute
  * force optimum over all sequences; 21 nodes miss it by about 1 %, 201
  * and 2001 find the optimal sequence itself. */
+enum { BFI_N = 7, BFI_NU = 5 };
+static const double bfi_ctl[BFI_NU] = {-0.083, -0.037, 0.0, 0.041, 0.09};
+
+/* The off-grid problem from 0.2 into [0.45, 0.55] on nx nodes of `grid`:
+ * the forward cost above the brute-force optimum bf_best, relative (the
+ * window met, never below the optimum: a real sequence cannot beat it). */
+static double bfi_gap(int nx, int grid)
+{
+    pt_dp *dp;
+    CHECK_OK(pt_dp_new(&dp, BFI_N, BFI_NU, 1));
+    CHECK_OK(pt_dp_set_controls(dp, bfi_ctl, BFI_NU));
+    CHECK_OK(pt_dp_set_model(dp, bf_model, NULL));
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_POINTS, nx));
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.2));
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.45));
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MAX, 0.55));
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_GRID, grid));
+    CHECK_OK(pt_dp_solve(dp));
+    double cost = HUGE_VAL, xs[BFI_N + 1];
+    size_t needed;
+    CHECK_OK(pt_dp_optimal_cost(&cost, NULL, dp));
+    CHECK_OK(pt_dp_trajectory(xs, NULL, NULL, BFI_N + 1, &needed, dp));
+    CHECK(xs[BFI_N] >= 0.45 - 1e-12 && xs[BFI_N] <= 0.55 + 1e-12);
+    pt_dp_free(dp);
+    const double gap = (cost - bf_best) / bf_best;
+    CHECK(gap >= -1e-12);
+    return gap;
+}
+
 static void test_brute_force_interpolated(void)
 {
-    enum { N = 7, NU = 5 };
-    const double ctl[NU] = {-0.083, -0.037, 0.0, 0.041, 0.09};
     bf_best = HUGE_VAL;
-    brute(0, N, 0.2, 0.0, ctl, NU, 0.0, 1.0, 0.45, 0.55);
+    brute(0, BFI_N, 0.2, 0.0, bfi_ctl, BFI_NU, 0.0, 1.0, 0.45, 0.55);
     CHECK(bf_best < HUGE_VAL);
     const int grids[3] = {21, 201, 2001};
     double gap[3];
-    for (int g = 0; g < 3; ++g) {
-        pt_dp *dp;
-        CHECK_OK(pt_dp_new(&dp, N, NU, 1));
-        CHECK_OK(pt_dp_set_controls(dp, ctl, NU));
-        CHECK_OK(pt_dp_set_model(dp, bf_model, NULL));
-        CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_POINTS, grids[g]));
-        CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.2));
-        CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.45));
-        CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MAX, 0.55));
-        CHECK_OK(pt_dp_solve(dp));
-        double cost = HUGE_VAL, xs[N + 1];
-        size_t needed;
-        CHECK_OK(pt_dp_optimal_cost(&cost, NULL, dp));
-        CHECK_OK(pt_dp_trajectory(xs, NULL, NULL, N + 1, &needed, dp));
-        CHECK(xs[N] >= 0.45 - 1e-12 && xs[N] <= 0.55 + 1e-12);
-        gap[g] = (cost - bf_best) / bf_best;
-        CHECK(gap[g] >= -1e-12); /* a real sequence cannot beat the optimum */
-        pt_dp_free(dp);
-    }
+    for (int g = 0; g < 3; ++g) gap[g] = bfi_gap(grids[g], PT_DP_GRID_FIXED);
     CHECK(gap[0] > 1e-3);                     /* the coarse grid's interpolation error is real */
     CHECK(gap[1] < 1e-12 && gap[2] < 1e-12); /* the fine grids find the optimal sequence */
     printf("brute force with interpolation: optimum %.9f; DP above it by %.3g %% (21 nodes), %.3g %% (201), %.3g %% "
@@ -613,33 +622,12 @@ static void test_lines_grid(void)
  * nodes on, where the fixed grid is 4.1 % (11) and 1.2 % (21) above. */
 static void test_lines_grid_brute_force(void)
 {
-    enum { N = 7, NU = 5 };
-    const double ctl[NU] = {-0.083, -0.037, 0.0, 0.041, 0.09};
     bf_best = HUGE_VAL;
-    brute(0, N, 0.2, 0.0, ctl, NU, 0.0, 1.0, 0.45, 0.55);
+    brute(0, BFI_N, 0.2, 0.0, bfi_ctl, BFI_NU, 0.0, 1.0, 0.45, 0.55);
     double gap[2][3];
     const int grids[3] = {11, 21, 201};
     for (int grid = 0; grid <= 1; ++grid)
-        for (int g = 0; g < 3; ++g) {
-            pt_dp *dp;
-            CHECK_OK(pt_dp_new(&dp, N, NU, 1));
-            CHECK_OK(pt_dp_set_controls(dp, ctl, NU));
-            CHECK_OK(pt_dp_set_model(dp, bf_model, NULL));
-            CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_POINTS, grids[g]));
-            CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.2));
-            CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.45));
-            CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MAX, 0.55));
-            CHECK_OK(pt_dp_set_param(dp, PT_DP_GRID, grid));
-            CHECK_OK(pt_dp_solve(dp));
-            double cost = HUGE_VAL, xs[N + 1];
-            size_t needed;
-            CHECK_OK(pt_dp_optimal_cost(&cost, NULL, dp));
-            CHECK_OK(pt_dp_trajectory(xs, NULL, NULL, N + 1, &needed, dp));
-            CHECK(xs[N] >= 0.45 - 1e-12 && xs[N] <= 0.55 + 1e-12);
-            gap[grid][g] = (cost - bf_best) / bf_best;
-            CHECK(gap[grid][g] >= -1e-12);
-            pt_dp_free(dp);
-        }
+        for (int g = 0; g < 3; ++g) gap[grid][g] = bfi_gap(grids[g], grid);
     printf("brute force, lines' grid: above the optimum by %.3g / %.3g / %.3g %% (11 / 21 / 201 nodes; fixed grid "
            "%.3g / %.3g / %.3g %%)\n",
            100 * gap[1][0], 100 * gap[1][1], 100 * gap[1][2], 100 * gap[0][0], 100 * gap[0][1], 100 * gap[0][2]);
