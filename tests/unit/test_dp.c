@@ -247,14 +247,12 @@ static int32_t cancel_at_3(int32_t done, int32_t total, void *ud)
     return done >= 3;
 }
 
-static void test_infeasible_and_cancel(void)
+/* The infeasible cases on `grid` (the lines' grid must give the same
+ * stage, reason and reachable states): x_0 outside the lines, then a window
+ * inside the infeasible region. */
+static void infeasible_cases(pt_dp *dp, int grid)
 {
-    const double ctl[3] = {-0.01, 0.0, 0.01};
-    pt_dp *dp;
-    CHECK_OK(pt_dp_new(&dp, 10, 3, 1));
-    CHECK_OK(pt_dp_set_controls(dp, ctl, 3));
-    CHECK_ERR(pt_dp_solve(dp), PT_E_STATE, "dp: no model set (pt_dp_set_model)");
-    CHECK_OK(pt_dp_set_model(dp, slow_model, NULL));
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_GRID, grid));
     CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.1));
     CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.5));
     CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MAX, 0.6));
@@ -263,8 +261,6 @@ static void test_infeasible_and_cancel(void)
     int32_t stage = -1, reason = -1;
     CHECK_OK(pt_dp_infeasibility(&stage, &reason, dp));
     CHECK(stage == 0 && reason == 0);
-    double v;
-    CHECK_ERR(pt_dp_optimal_cost(&v, NULL, dp), PT_E_STATE, "pt_dp_optimal_cost: no successful solve yet");
     /* a window inside the infeasible region: lost at the last stage, reason 3 */
     CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.95));
     CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.96));
@@ -272,6 +268,21 @@ static void test_infeasible_and_cancel(void)
     CHECK(pt_dp_solve(dp) == PT_E_INFEASIBLE);
     CHECK_OK(pt_dp_infeasibility(&stage, &reason, dp));
     CHECK(stage == 9 && reason == 3);
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_GRID, PT_DP_GRID_FIXED));
+}
+
+static void test_infeasible_and_cancel(void)
+{
+    const double ctl[3] = {-0.01, 0.0, 0.01};
+    pt_dp *dp;
+    CHECK_OK(pt_dp_new(&dp, 10, 3, 1));
+    CHECK_OK(pt_dp_set_controls(dp, ctl, 3));
+    CHECK_ERR(pt_dp_solve(dp), PT_E_STATE, "dp: no model set (pt_dp_set_model)");
+    CHECK_OK(pt_dp_set_model(dp, slow_model, NULL));
+    infeasible_cases(dp, PT_DP_GRID_FIXED);
+    infeasible_cases(dp, PT_DP_GRID_LINES);
+    double v;
+    CHECK_ERR(pt_dp_optimal_cost(&v, NULL, dp), PT_E_STATE, "pt_dp_optimal_cost: no successful solve yet");
     /* cancellation */
     int calls = 0;
     CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.5));
@@ -468,13 +479,14 @@ static int32_t stop_model(double *xn, double *c, int32_t *inf, int32_t k, const 
     return 0;
 }
 
-static void test_narrow_window(void)
+static void narrow_window(int grid)
 {
     const double ctl[3] = {-0.004, 0.0, 0.004};
     pt_dp *dp;
     CHECK_OK(pt_dp_new(&dp, 5, 3, 1));
     CHECK_OK(pt_dp_set_controls(dp, ctl, 3));
     CHECK_OK(pt_dp_set_model(dp, stop_model, NULL));
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_GRID, grid));
     CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_POINTS, 11));
     CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.524));
     CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.515));
@@ -636,54 +648,14 @@ static void test_lines_grid_brute_force(void)
 }
 
 
-/* The lines' grid at the edges: infeasible problems give the fixed grid's
- * stage, reason and reachable states; a window narrower than a grid step
- * and an exact final state (tolerance 0: the last stage's lines coincide,
- * so that stage keeps the fixed grid) give the fixed grid's optimum. */
+/* The lines' grid at an edge: an exact final state (the infeasible cases
+ * and a window narrower than a grid step: infeasible_cases, narrow_window). */
 static void test_lines_grid_edges(void)
 {
     for (int grid = 0; grid <= 1; ++grid) {
-        const double ctl[3] = {-0.01, 0.0, 0.01};
-        pt_dp *dp;
-        CHECK_OK(pt_dp_new(&dp, 10, 3, 1));
-        CHECK_OK(pt_dp_set_controls(dp, ctl, 3));
-        CHECK_OK(pt_dp_set_model(dp, slow_model, NULL));
-        CHECK_OK(pt_dp_set_param(dp, PT_DP_GRID, grid));
-        CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.1));
-        CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.5));
-        CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MAX, 0.6));
-        CHECK_ERR(pt_dp_solve(dp), PT_E_INFEASIBLE,
-                  "dp: infeasible: from x_0 = 0.1 the final window cannot be reached (reachable initial states: [0.4, "
-                  "0.7])");
-        int32_t stage = -1, reason = -1;
-        CHECK_OK(pt_dp_infeasibility(&stage, &reason, dp));
-        CHECK(stage == 0 && reason == 0);
-        CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.95));
-        CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.96));
-        CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MAX, 1.0));
-        CHECK(pt_dp_solve(dp) == PT_E_INFEASIBLE);
-        CHECK_OK(pt_dp_infeasibility(&stage, &reason, dp));
-        CHECK(stage == 9 && reason == 3);
-        pt_dp_free(dp);
-
-        const double c3[3] = {-0.004, 0.0, 0.004};
-        CHECK_OK(pt_dp_new(&dp, 5, 3, 1));
-        CHECK_OK(pt_dp_set_controls(dp, c3, 3));
-        CHECK_OK(pt_dp_set_model(dp, stop_model, NULL));
-        CHECK_OK(pt_dp_set_param(dp, PT_DP_GRID, grid));
-        CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_POINTS, 11));
-        CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.524));
-        CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.515));
-        CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MAX, 0.525));
-        CHECK_OK(pt_dp_solve(dp));
         double cost, xs[8];
         size_t needed;
-        CHECK_OK(pt_dp_optimal_cost(&cost, NULL, dp));
-        CHECK_OK(pt_dp_trajectory(xs, NULL, NULL, 6, &needed, dp));
-        CHECK_NEAR(cost, 0.1 * 4 * 0.524, 1e-12);
-        CHECK_NEAR(xs[5], 0.524, 1e-15);
-        pt_dp_free(dp);
-
+        pt_dp *dp;
         /* x_N = 0.5 exactly (bf_model, grid-aligned controls): the states
          * that reach it are isolated points (0.5 + multiples of 0.05), which
          * the fixed grid's nodes are and the lines' grid's interior nodes
@@ -728,7 +700,8 @@ int main(void)
     test_infeasible_and_cancel();
     test_threads_bit_identical();
     test_hybrid_convergence();
-    test_narrow_window();
+    narrow_window(PT_DP_GRID_FIXED);
+    narrow_window(PT_DP_GRID_LINES); /* the same lines and optimum on the lines' grid */
     test_memory_limit();
     test_lines_grid();
     test_lines_grid_brute_force();
