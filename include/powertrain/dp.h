@@ -75,9 +75,11 @@ typedef struct pt_dp pt_dp;
  * read.
  *
  * Call layout (the same in every version 0.1): the backward pass calls the
- * model once per stage and worker with n = (nodes of the worker's block) x
- * controls pairs, control-major: pair j*nb + i is control j at grid node
- * i0 + i (nb nodes from i0; one worker: all nodes). The boundary-line
+ * model once per stage and part of the grid with n = (nodes of the part)
+ * x controls pairs, control-major: pair j*nb + i is control j at grid node
+ * i0 + i (nb nodes from i0). One worker: one part, all nodes; w workers:
+ * min(4 w, states / 32) (at least w) contiguous parts of about equal size,
+ * each taken by whichever worker is free. The boundary-line
  * search steps the low and the high line's root searches together: while
  * both search, one call per step with their two trial states (the same
  * layout with nb = 2: pair 2j + s is control j at the low (s = 0) or the
@@ -117,14 +119,15 @@ typedef int32_t (*pt_dp_model_fn)(double *x_next, double *cost, int32_t *infeasi
  *    cost[0..n) (unless NULL) and set infeasible[i] (zeroed before the
  *    call) to a code > 0 for an infeasible pair; a non-finite x_next or
  *    cost counts as infeasible too. The backward pass calls run, per stage
- *    and worker block of nodes, in sub-blocks of at most
+ *    and part of the grid (as pt_dp_model_fn's), in sub-blocks of at most
  *    max(4, (4096 / m) rounded down to a multiple of 4) consecutive nodes
  *    (m: the feasible controls of the stage), and per sub-block once per
  *    feasible control in ascending order; with PT_DP_MODEL_THREAD_SAFE = 1
  *    and several workers (pt_dp_workers_used()) run is called from several
  *    threads at once, on disjoint nodes. When a stage turns out infeasible,
- *    run is called once more per feasible control over the whole grid
- *    (node0 = 0, n = states, one thread) to find the most frequent code.
+ *    run is called once more per feasible control over the whole fixed
+ *    grid (node0 = 0, or -1 on PT_DP_GRID_LINES; n = states, one thread)
+ *    to find the most frequent code.
  *
  * 3. points (optional): n pairs (x[i], control[i]) with the controls
  *    ascending, on the solving thread only; outputs as run. The
@@ -192,6 +195,37 @@ typedef enum pt_dp_infeasible_handling {
 } pt_dp_infeasible_handling;
 
 /**
+ * Where the state nodes of each stage lie (PT_DP_GRID): X(ENUM, value, "name", "unit", "doc"). @since 0.1
+ *
+ * PT_DP_GRID_LINES is DPM's boundary-line grid (Sundström, Ambühl, Guzzella
+ * 2010: the grid re-spread between the boundary lines at every stage): the state_points nodes of stage k are spread evenly over
+ * [low line, high line] of that stage, so both lines are nodes and the
+ * nodes grow denser where the reachable set narrows towards the final
+ * window. The lines of stage k are then found before its nodes are
+ * evaluated, by a search that starts at the lines of stage k+1 and widens
+ * by doubling steps until it brackets them (it assumes, as for a state of
+ * charge, that the extreme next state rises with the state); the run call
+ * then always gets node0 = -1, as its states are no fixed nodes. A stage
+ * whose lines are closer than 1e-6 grid steps keeps the fixed grid.
+ * It needs PT_DP_BOUNDARY_LINE and a final window of positive width, and
+ * presumes that every state between two lines can reach the window (the
+ * reachable states an interval: true when the controls' steps are finer
+ * than the window, as a continuum of splits on a battery; a lattice of
+ * states with a narrower window breaks it, and the solve then fails as
+ * infeasible with a message that says so).
+ */
+#define PT_DP_GRID_LIST(X)                                                                          \
+    X(PT_DP_GRID_FIXED, 0, "fixed", "", "the uniform grid over [state_min, state_max] at every stage (default)") \
+    X(PT_DP_GRID_LINES, 1, "lines", "", "per stage, spread between that stage's boundary lines")
+
+/** The enum of PT_DP_GRID_LIST. @since 0.1 */
+typedef enum pt_dp_grid {
+#define PT_DP_GRID_LIST_ENUM_(e, v, name, unit, doc) e = v,
+    PT_DP_GRID_LIST(PT_DP_GRID_LIST_ENUM_)
+#undef PT_DP_GRID_LIST_ENUM_
+} pt_dp_grid;
+
+/**
  * Solver parameters, set one at a time with pt_dp_set_param(): the one list
  * X(ENUM, value, "name", "unit", lo, hi, flags, default, "doc") behind the
  * enum and pt_param_describe(PT_FAMILY_DP_PARAM) (powertrain/param.h).
@@ -223,7 +257,10 @@ typedef enum pt_dp_infeasible_handling {
       "bytes the solver may hold (pt_dp_memory_bytes()), 0: no limit; default 2^30 (1 GiB). Beyond it the "     \
       "cost-to-go is kept only at checkpoints every ceil(sqrt(stages)) stages and the forward pass recomputes " \
       "the rows between them (the same results, one more backward pass of time); a problem that does not fit "  \
-      "even so is refused")
+      "even so is refused")                                                                                     \
+    X(PT_DP_GRID, 14, "grid", "", 0, 1, PT_PARAM_INTEGER, 0,                                                    \
+      "a ::pt_dp_grid; default PT_DP_GRID_FIXED (per-node tables of the run call stay usable; docs/dp.md "      \
+      "compares the two)")
 
 /** Solver parameters (PT_DP_PARAM_LIST). @since 0.1 */
 typedef enum pt_dp_param {

@@ -137,7 +137,9 @@ typedef struct pt_dpmodel pt_dpmodel;
     X(PT_DPM_SOC_CORRECTION_EFF, 23, "soc_correction_eff", "", 0, 1, PT_PARAM_LO_OPEN | PT_PARAM_NAN_OK,       \
       PT_PARAM_AUTO,                                                                                           \
       "eta of the SOC correction (PT_DPM_FIG_FUEL_CORRECTED_G); default the run's mean engine efficiency "     \
-      "(shaft work / fuel energy), 0.3 if the engine did no work")
+      "(shaft work / fuel energy), 0.3 if the engine did no work")                                           \
+    X(PT_DPM_GRID, 24, "grid", "", 0, 1, PT_PARAM_INTEGER, 0,                                                  \
+      "the DP's SOC grid, a ::pt_dp_grid (PT_DP_GRID); default PT_DP_GRID_FIXED")
 
 /** Parameters (PT_DPMODEL_PARAM_LIST). @since 0.1 */
 typedef enum pt_dpmodel_param {

@@ -19,18 +19,25 @@ def model(stage, xs, us):
     return [o[0] for o in out], [o[1] for o in out], [0] * len(xs)
 
 
+def brute_force(controls, n, lo, hi):
+    """The least cost over every sequence of n controls from 0.2 that stays
+    in [0, 1] and ends in [lo, hi]."""
+    best = math.inf
+    for seq in itertools.product(controls, repeat=n):
+        x, cost, ok = 0.2, 0.0, True
+        for k, u in enumerate(seq):
+            x, c = step(k, x, u)
+            cost += c
+            ok = ok and -1e-12 <= x <= 1 + 1e-12
+        if ok and lo - 1e-12 <= x <= hi + 1e-12:
+            best = min(best, cost)
+    return best
+
+
 class TestDP(unittest.TestCase):
     def test_brute_force(self):
         n = 5
-        best = math.inf
-        for seq in itertools.product([c[0] for c in CONTROLS], repeat=n):
-            x, cost, ok = 0.2, 0.0, True
-            for k, u in enumerate(seq):
-                x, c = step(k, x, u)
-                cost += c
-                ok = ok and -1e-12 <= x <= 1 + 1e-12
-            if ok and 0.6 - 1e-12 <= x <= 0.7 + 1e-12:
-                best = min(best, cost)
+        best = brute_force([c[0] for c in CONTROLS], n, 0.6, 0.7)
         with powertrain.DP(n, CONTROLS) as dp:
             dp.set(state_points=21, state_initial=0.2, final_min=0.6, final_max=0.7)
             r = dp.solve(model)
@@ -39,6 +46,29 @@ class TestDP(unittest.TestCase):
             self.assertEqual(len(r["state"]), n + 1)
             self.assertGreater(r["memory_bytes"], 0)
             self.assertEqual(dp.get("state_points"), 21)
+
+    def test_lines_grid(self):
+        # controls off the grid: on grid="lines" (nodes re-spread between the
+        # boundary lines per stage) 21 nodes find the brute-force optimum,
+        # the fixed grid's are above it; a real sequence is never below
+        ctl = [-0.083, -0.037, 0.0, 0.041, 0.09]
+        n = 6
+        best = brute_force(ctl, n, 0.45, 0.55)
+        got = {}
+        for grid in ("fixed", "lines"):
+            with powertrain.DP(n, [[u] for u in ctl]) as dp:
+                dp.set(state_points=21, state_initial=0.2, final_min=0.45, final_max=0.55, grid=grid)
+                r = dp.solve(model)
+                self.assertGreaterEqual(r["cost"], best - 1e-12)
+                self.assertTrue(0.45 - 1e-12 <= r["state"][-1] <= 0.55 + 1e-12)
+                got[grid] = r["cost"]
+        self.assertAlmostEqual(got["lines"], best, places=12)
+        self.assertGreater(got["fixed"], best + 1e-4)
+        with powertrain.DP(n, [[u] for u in ctl]) as dp:
+            dp.set(grid="lines", infeasible_handling="penalty")
+            with self.assertRaises(powertrain.PowertrainError) as e:
+                dp.solve(model)
+            self.assertIn("PT_DP_GRID_LINES follows the boundary lines", str(e.exception))
 
     def test_brute_force_with_modes(self):
         # three modes: control j leads to mode j % 3; moving up costs 0.02 a mode

@@ -55,34 +55,43 @@ static void test_brute_force(void)
  * so its cost is that of a real control sequence: never below the brute
  * force optimum over all sequences; 21 nodes miss it by about 1 %, 201
  * and 2001 find the optimal sequence itself. */
+enum { BFI_N = 7, BFI_NU = 5 };
+static const double bfi_ctl[BFI_NU] = {-0.083, -0.037, 0.0, 0.041, 0.09};
+
+/* The off-grid problem from 0.2 into [0.45, 0.55] on nx nodes of `grid`:
+ * the forward cost above the brute-force optimum bf_best, relative (the
+ * window met, never below the optimum: a real sequence cannot beat it). */
+static double bfi_gap(int nx, int grid)
+{
+    pt_dp *dp;
+    CHECK_OK(pt_dp_new(&dp, BFI_N, BFI_NU, 1));
+    CHECK_OK(pt_dp_set_controls(dp, bfi_ctl, BFI_NU));
+    CHECK_OK(pt_dp_set_model(dp, bf_model, NULL));
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_POINTS, nx));
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.2));
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.45));
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MAX, 0.55));
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_GRID, grid));
+    CHECK_OK(pt_dp_solve(dp));
+    double cost = HUGE_VAL, xs[BFI_N + 1];
+    size_t needed;
+    CHECK_OK(pt_dp_optimal_cost(&cost, NULL, dp));
+    CHECK_OK(pt_dp_trajectory(xs, NULL, NULL, BFI_N + 1, &needed, dp));
+    CHECK(xs[BFI_N] >= 0.45 - 1e-12 && xs[BFI_N] <= 0.55 + 1e-12);
+    pt_dp_free(dp);
+    const double gap = (cost - bf_best) / bf_best;
+    CHECK(gap >= -1e-12);
+    return gap;
+}
+
 static void test_brute_force_interpolated(void)
 {
-    enum { N = 7, NU = 5 };
-    const double ctl[NU] = {-0.083, -0.037, 0.0, 0.041, 0.09};
     bf_best = HUGE_VAL;
-    brute(0, N, 0.2, 0.0, ctl, NU, 0.0, 1.0, 0.45, 0.55);
+    brute(0, BFI_N, 0.2, 0.0, bfi_ctl, BFI_NU, 0.0, 1.0, 0.45, 0.55);
     CHECK(bf_best < HUGE_VAL);
     const int grids[3] = {21, 201, 2001};
     double gap[3];
-    for (int g = 0; g < 3; ++g) {
-        pt_dp *dp;
-        CHECK_OK(pt_dp_new(&dp, N, NU, 1));
-        CHECK_OK(pt_dp_set_controls(dp, ctl, NU));
-        CHECK_OK(pt_dp_set_model(dp, bf_model, NULL));
-        CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_POINTS, grids[g]));
-        CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.2));
-        CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.45));
-        CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MAX, 0.55));
-        CHECK_OK(pt_dp_solve(dp));
-        double cost = HUGE_VAL, xs[N + 1];
-        size_t needed;
-        CHECK_OK(pt_dp_optimal_cost(&cost, NULL, dp));
-        CHECK_OK(pt_dp_trajectory(xs, NULL, NULL, N + 1, &needed, dp));
-        CHECK(xs[N] >= 0.45 - 1e-12 && xs[N] <= 0.55 + 1e-12);
-        gap[g] = (cost - bf_best) / bf_best;
-        CHECK(gap[g] >= -1e-12); /* a real sequence cannot beat the optimum */
-        pt_dp_free(dp);
-    }
+    for (int g = 0; g < 3; ++g) gap[g] = bfi_gap(grids[g], PT_DP_GRID_FIXED);
     CHECK(gap[0] > 1e-3);                     /* the coarse grid's interpolation error is real */
     CHECK(gap[1] < 1e-12 && gap[2] < 1e-12); /* the fine grids find the optimal sequence */
     printf("brute force with interpolation: optimum %.9f; DP above it by %.3g %% (21 nodes), %.3g %% (201), %.3g %% "
@@ -238,14 +247,12 @@ static int32_t cancel_at_3(int32_t done, int32_t total, void *ud)
     return done >= 3;
 }
 
-static void test_infeasible_and_cancel(void)
+/* The infeasible cases on `grid` (the lines' grid must give the same
+ * stage, reason and reachable states): x_0 outside the lines, then a window
+ * inside the infeasible region. */
+static void infeasible_cases(pt_dp *dp, int grid)
 {
-    const double ctl[3] = {-0.01, 0.0, 0.01};
-    pt_dp *dp;
-    CHECK_OK(pt_dp_new(&dp, 10, 3, 1));
-    CHECK_OK(pt_dp_set_controls(dp, ctl, 3));
-    CHECK_ERR(pt_dp_solve(dp), PT_E_STATE, "dp: no model set (pt_dp_set_model)");
-    CHECK_OK(pt_dp_set_model(dp, slow_model, NULL));
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_GRID, grid));
     CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.1));
     CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.5));
     CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MAX, 0.6));
@@ -254,8 +261,6 @@ static void test_infeasible_and_cancel(void)
     int32_t stage = -1, reason = -1;
     CHECK_OK(pt_dp_infeasibility(&stage, &reason, dp));
     CHECK(stage == 0 && reason == 0);
-    double v;
-    CHECK_ERR(pt_dp_optimal_cost(&v, NULL, dp), PT_E_STATE, "pt_dp_optimal_cost: no successful solve yet");
     /* a window inside the infeasible region: lost at the last stage, reason 3 */
     CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.95));
     CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.96));
@@ -263,6 +268,21 @@ static void test_infeasible_and_cancel(void)
     CHECK(pt_dp_solve(dp) == PT_E_INFEASIBLE);
     CHECK_OK(pt_dp_infeasibility(&stage, &reason, dp));
     CHECK(stage == 9 && reason == 3);
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_GRID, PT_DP_GRID_FIXED));
+}
+
+static void test_infeasible_and_cancel(void)
+{
+    const double ctl[3] = {-0.01, 0.0, 0.01};
+    pt_dp *dp;
+    CHECK_OK(pt_dp_new(&dp, 10, 3, 1));
+    CHECK_OK(pt_dp_set_controls(dp, ctl, 3));
+    CHECK_ERR(pt_dp_solve(dp), PT_E_STATE, "dp: no model set (pt_dp_set_model)");
+    CHECK_OK(pt_dp_set_model(dp, slow_model, NULL));
+    infeasible_cases(dp, PT_DP_GRID_FIXED);
+    infeasible_cases(dp, PT_DP_GRID_LINES);
+    double v;
+    CHECK_ERR(pt_dp_optimal_cost(&v, NULL, dp), PT_E_STATE, "pt_dp_optimal_cost: no successful solve yet");
     /* cancellation */
     int calls = 0;
     CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.5));
@@ -459,13 +479,14 @@ static int32_t stop_model(double *xn, double *c, int32_t *inf, int32_t k, const 
     return 0;
 }
 
-static void test_narrow_window(void)
+static void narrow_window(int grid)
 {
     const double ctl[3] = {-0.004, 0.0, 0.004};
     pt_dp *dp;
     CHECK_OK(pt_dp_new(&dp, 5, 3, 1));
     CHECK_OK(pt_dp_set_controls(dp, ctl, 3));
     CHECK_OK(pt_dp_set_model(dp, stop_model, NULL));
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_GRID, grid));
     CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_POINTS, 11));
     CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_INITIAL, 0.524));
     CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.515));
@@ -486,6 +507,190 @@ static void test_narrow_window(void)
     pt_dp_free(dp);
 }
 
+
+/* ---- PT_DP_GRID_LINES: the grid re-spread between the lines --------------- */
+
+/* hv_solve's problem on either grid, with its trajectory and lines. */
+static double hv_grid_solve(int nx, int grid, double limit, hv_run *r, double *lo, double *hi)
+{
+    double ctl[21];
+    for (int j = 0; j < 21; ++j) ctl[j] = -1.0 + 0.1 * j;
+    pt_dp *dp;
+    CHECK_OK(pt_dp_new(&dp, HV_N, 21, 1));
+    CHECK_OK(pt_dp_set_controls(dp, ctl, 21));
+    CHECK_OK(pt_dp_set_model(dp, hv_model, NULL));
+    dp_test_grid(dp, nx, 0.6, 0.6);
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_TOLERANCE, 0.004));
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_GRID, grid));
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_MEMORY_LIMIT, limit));
+    CHECK_OK(pt_dp_solve(dp));
+    size_t needed;
+    CHECK_OK(pt_dp_optimal_cost(&r->cost, &r->back, dp));
+    CHECK_OK(pt_dp_trajectory(r->x, r->u, NULL, HV_N + 1, &needed, dp));
+    CHECK_OK(pt_dp_memory_bytes(&r->bytes, dp));
+    if (lo) CHECK_OK(pt_dp_boundary(lo, hi, HV_N + 1, &needed, dp));
+    if (lo) { /* the lines' own costs are the cost-to-go at the lines (both are nodes) */
+        double jl[HV_N + 1], jh[HV_N + 1], v;
+        CHECK_OK(pt_dp_boundary_cost(jl, jh, HV_N + 1, &needed, dp, 0));
+        for (int k = 0; k <= HV_N; k += 37) {
+            CHECK_OK(pt_dp_cost_to_go(&v, dp, k, lo[k]));
+            CHECK(fabs(v - jl[k]) <= 1e-12 * (1.0 + fabs(v)));
+            CHECK_OK(pt_dp_cost_to_go(&v, dp, k, hi[k]));
+            CHECK(fabs(v - jh[k]) <= 1e-12 * (1.0 + fabs(v))); /* the last node within ulps of the line */
+        }
+    }
+    pt_dp_free(dp);
+    return r->cost;
+}
+
+/* The hybrid-like model of test_hybrid_convergence, whose coarse fixed grid
+ * is a few per cent high and converges slowly (measured: 61 nodes 37.2182,
+ * 801 36.0801, 3201 36.1043, 12801 36.0778). The lines' grid converges
+ * from above and faster (61 nodes 36.1043, 201 36.0801, 801 36.0790, 3201
+ * 36.0588, 12801 36.0516 with a backward gap of 0.008 %): 61 nodes are
+ * 0.13 % above its 3201 nodes and 0.15 % above 12801, against 3.2 % on the
+ * fixed grid. The terminal window is met, the trajectory stays between the
+ * lines, and checkpoints (PT_DP_MEMORY_LIMIT) give the same bits. */
+static void test_lines_grid(void)
+{
+    static hv_run f61, l61, l201, f3201, l3201, lck;
+    static double lo[HV_N + 1], hi[HV_N + 1];
+    hv_grid_solve(61, PT_DP_GRID_FIXED, 0, &f61, NULL, NULL);
+    hv_grid_solve(61, PT_DP_GRID_LINES, 0, &l61, lo, hi);
+    hv_grid_solve(201, PT_DP_GRID_LINES, 0, &l201, NULL, NULL);
+    hv_grid_solve(3201, PT_DP_GRID_FIXED, 0, &f3201, NULL, NULL);
+    hv_grid_solve(3201, PT_DP_GRID_LINES, 0, &l3201, NULL, NULL);
+    CHECK(l61.back >= l61.cost && l201.back >= l201.cost); /* the interpolation stays an upper bound */
+    const double ref = f3201.cost;
+    printf("lines' grid, hybrid-like model, against its 3201 nodes (%.4f): lines 61 %+.3f %%, 201 %+.3f %%; fixed "
+           "61 %+.3f %%, 3201 %+.3f %%\n",
+           l3201.cost, 100 * (l61.cost / l3201.cost - 1), 100 * (l201.cost / l3201.cost - 1),
+           100 * (f61.cost / l3201.cost - 1), 100 * (ref / l3201.cost - 1));
+    const double conv = l3201.cost;
+    CHECK(l61.cost >= l201.cost && l201.cost >= conv);        /* from above */
+    CHECK(l61.cost / conv - 1 < 2e-3 && f61.cost / conv - 1 > 2e-2); /* 0.13 % against 3.2 % */
+    CHECK(conv < ref && l201.cost < f61.cost);                /* below the fixed grid of as many nodes */
+    CHECK((l3201.back - conv) / conv < 1e-3);                 /* converged: backward value near the trajectory's */
+    CHECK(l61.x[HV_N] >= 0.596 - 1e-9 && l61.x[HV_N] <= 0.604 + 1e-9);
+    int inside = 1, narrowed = 0;
+    for (int k = 0; k <= HV_N; ++k) {
+        inside &= l61.x[k] >= lo[k] - 1e-9 && l61.x[k] <= hi[k] + 1e-9;
+        narrowed += hi[k] - lo[k] < 0.2; /* half the state range: nodes twice as dense there */
+    }
+    CHECK(inside);
+    CHECK(narrowed > HV_N / 10);
+    /* checkpoints: the rows between them recomputed on the same grids */
+    hv_grid_solve(61, PT_DP_GRID_LINES, (double)(l61.bytes / 2), &lck, NULL, NULL);
+    CHECK(lck.bytes <= l61.bytes / 2);
+    CHECK(lck.cost == l61.cost && lck.back == l61.back);
+    CHECK(memcmp(lck.x, l61.x, sizeof lck.x) == 0 && memcmp(lck.u, l61.u, HV_N * sizeof(int32_t)) == 0);
+    /* the forward pass from another state is a new solve from there, bit for bit */
+    {
+        double ctl[21];
+        for (int j = 0; j < 21; ++j) ctl[j] = -1.0 + 0.1 * j;
+        pt_dp *a, *b;
+        static double xa[HV_N + 1], xb[HV_N + 1];
+        int32_t ua[HV_N + 1], ub[HV_N + 1];
+        double ca = 0, cb = 0;
+        size_t needed;
+        for (int q = 0; q < 2; ++q) {
+            pt_dp **h = q ? &b : &a;
+            CHECK_OK(pt_dp_new(h, HV_N, 21, 1));
+            CHECK_OK(pt_dp_set_controls(*h, ctl, 21));
+            CHECK_OK(pt_dp_set_model(*h, hv_model, NULL));
+            dp_test_grid(*h, 61, 0.6, 0.6);
+            CHECK_OK(pt_dp_set_param(*h, PT_DP_FINAL_TOLERANCE, 0.004));
+            CHECK_OK(pt_dp_set_param(*h, PT_DP_GRID, PT_DP_GRID_LINES));
+            if (q) CHECK_OK(pt_dp_set_param(*h, PT_DP_STATE_INITIAL, 0.63));
+            CHECK_OK(pt_dp_solve(*h));
+        }
+        CHECK_OK(pt_dp_forward_from(xa, ua, NULL, NULL, HV_N + 1, &needed, &ca, a, 0.63, 0));
+        CHECK_OK(pt_dp_optimal_cost(&cb, NULL, b));
+        CHECK_OK(pt_dp_trajectory(xb, ub, NULL, HV_N + 1, &needed, b));
+        CHECK(ca == cb && memcmp(xa, xb, sizeof xa) == 0 && memcmp(ua, ub, HV_N * sizeof(int32_t)) == 0);
+        pt_dp_free(a);
+        pt_dp_free(b);
+    }
+    /* it follows lines, so it needs them */
+    pt_dp *dp = bf_problem(4, PT_DP_PENALTY);
+    CHECK_OK(pt_dp_set_param(dp, PT_DP_GRID, PT_DP_GRID_LINES));
+    CHECK_ERR(pt_dp_solve(dp), PT_E_RANGE,
+              "dp: PT_DP_GRID = PT_DP_GRID_LINES follows the boundary lines and needs PT_DP_INFEASIBLE_HANDLING = "
+              "PT_DP_BOUNDARY_LINE (0), got 2 (pt_dpmodel: PT_DPM_GRID, PT_DPM_INFEASIBLE_HANDLING)");
+    CHECK(pt_dp_set_param(dp, PT_DP_GRID, 2) == PT_E_RANGE);
+    double g = -1;
+    CHECK_OK(pt_dp_get_param(&g, dp, PT_DP_GRID));
+    CHECK(g == PT_DP_GRID_LINES);
+    pt_dp_free(dp);
+    CHECK_OK(pt_dp_new(&dp, 3, 1, 1));
+    CHECK_OK(pt_dp_get_param(&g, dp, PT_DP_GRID));
+    CHECK(g == PT_DP_GRID_FIXED); /* the default */
+    pt_dp_free(dp);
+}
+
+/* Brute force over every control sequence (test_brute_force_interpolated's
+ * problem): the lines' grid's forward cost is that of a real sequence, so
+ * never below the optimum; measured, it finds the optimal sequence from 11
+ * nodes on, where the fixed grid is 4.1 % (11) and 1.2 % (21) above. */
+static void test_lines_grid_brute_force(void)
+{
+    bf_best = HUGE_VAL;
+    brute(0, BFI_N, 0.2, 0.0, bfi_ctl, BFI_NU, 0.0, 1.0, 0.45, 0.55);
+    double gap[2][3];
+    const int grids[3] = {11, 21, 201};
+    for (int grid = 0; grid <= 1; ++grid)
+        for (int g = 0; g < 3; ++g) gap[grid][g] = bfi_gap(grids[g], grid);
+    printf("brute force, lines' grid: above the optimum by %.3g / %.3g / %.3g %% (11 / 21 / 201 nodes; fixed grid "
+           "%.3g / %.3g / %.3g %%)\n",
+           100 * gap[1][0], 100 * gap[1][1], 100 * gap[1][2], 100 * gap[0][0], 100 * gap[0][1], 100 * gap[0][2]);
+    CHECK(gap[0][0] > 1e-2 && gap[0][1] > 1e-3); /* the fixed grid misses it at 11 and 21 nodes */
+    CHECK(gap[1][0] < 1e-12 && gap[1][1] < 1e-12 && gap[1][2] < 1e-12); /* the lines' grid finds the optimal sequence */
+}
+
+
+/* The lines' grid at an edge: an exact final state (the infeasible cases
+ * and a window narrower than a grid step: infeasible_cases, narrow_window). */
+static void test_lines_grid_edges(void)
+{
+    for (int grid = 0; grid <= 1; ++grid) {
+        double cost, xs[8];
+        size_t needed;
+        pt_dp *dp;
+        /* x_N = 0.5 exactly (bf_model, grid-aligned controls): the states
+         * that reach it are isolated points (0.5 + multiples of 0.05), which
+         * the fixed grid's nodes are and the lines' grid's interior nodes
+         * are not: refused there (a zero width), infeasible with a hint
+         * at a tolerance of 1e-3; at 0.03, wider than a control step, the
+         * states between the lines all reach it and the brute force of
+         * that window is found */
+        dp = bf_problem(7, PT_DP_BOUNDARY_LINE);
+        CHECK_OK(pt_dp_set_param(dp, PT_DP_GRID, grid));
+        CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.5));
+        CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MAX, 0.5));
+        CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_TOLERANCE, 0.0));
+        if (grid) {
+            CHECK_ERR(pt_dp_solve(dp), PT_E_RANGE,
+                      "dp: PT_DP_GRID = PT_DP_GRID_LINES needs a final window of positive width, got the single state "
+                      "0.5 (PT_DP_FINAL_TOLERANCE > 0 widens an equality window)");
+            CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_TOLERANCE, 1e-3));
+            CHECK(pt_dp_solve(dp) == PT_E_INFEASIBLE);
+            CHECK(strstr(pt_last_error(), "PT_DP_GRID_LINES: some nodes between the next stage's lines cannot reach it") !=
+                  NULL);
+            CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_TOLERANCE, 0.03)); /* wider than a control step */
+        }
+        CHECK_OK(pt_dp_solve(dp));
+        CHECK_OK(pt_dp_optimal_cost(&cost, NULL, dp));
+        CHECK_OK(pt_dp_trajectory(xs, NULL, NULL, 8, &needed, dp));
+        bf_best = HUGE_VAL;
+        brute(0, 7, BF_X0, 0.0, bf_controls, 5, 0.0, 1.0, 0.5 - 0.03 * grid, 0.5 + 0.03 * grid);
+        printf("exact final state, %s grid: %.12f, brute force %.12f, x_N %.6f\n", grid ? "lines'" : "fixed", cost,
+               bf_best, xs[7]);
+        CHECK_NEAR(cost, bf_best, 1e-12);
+        CHECK(fabs(xs[7] - 0.5) <= 0.03 * grid + 1e-12);
+        pt_dp_free(dp);
+    }
+}
+
 int main(void)
 {
     test_brute_force();
@@ -495,7 +700,11 @@ int main(void)
     test_infeasible_and_cancel();
     test_threads_bit_identical();
     test_hybrid_convergence();
-    test_narrow_window();
+    narrow_window(PT_DP_GRID_FIXED);
+    narrow_window(PT_DP_GRID_LINES); /* the same lines and optimum on the lines' grid */
     test_memory_limit();
+    test_lines_grid();
+    test_lines_grid_brute_force();
+    test_lines_grid_edges();
     return pt_test_done("test_dp");
 }

@@ -69,10 +69,11 @@ static int32_t per_pair(double *xn, double *c, int32_t *inf, int32_t k, const do
 typedef struct rec {
     int state_cost, prune, fail;   /* the model's variant; fail: a contract broken */
     int record, has_stage;         /* record the calls (one thread only); the stage call is set */
+    int lines;                     /* PT_DP_GRID_LINES: no node0, so no per-node visits to check */
     int32_t n_x;
     double x_min, dx;
     int32_t stage_now;             /* the last stage call */
-    long runs, run_pairs, points, pruned_calls, stage_calls;
+    long runs, run_pairs, points, pruned_calls, stage_calls, node_runs; /* node_runs: with node0 >= 0 */
     int32_t last_ctl, last_node0, last_n;
     int32_t *seen;                 /* backward-pass (node, control) visits of the current stage */
     int cancel_at;                 /* cancel at this stage's stage call (-1 never) */
@@ -93,7 +94,7 @@ static int32_t cb_stage(int32_t *feasible, double *cost, int32_t *fixed, int32_t
     r->stage_calls++;
     /* the backward pass of the stage before (k + 1) visited every feasible
      * (node, control) once, the pruned ones never */
-    if (k == r->stage_now - 1)
+    if (k == r->stage_now - 1 && !r->lines)
         for (int32_t i = 0; i < r->n_x; ++i)
             for (int32_t j = 0; j < NU; ++j)
                 if (r->seen[(size_t)i * NU + j] != (!r->prune || stage_ok(r->stage_now, j))) r->fail = 1;
@@ -111,6 +112,7 @@ static int32_t cb_run(double *xn, double *cost, int32_t *inf, int32_t k, int32_t
     if (rec_) {
         r->runs++;
         r->run_pairs += n;
+        r->node_runs += node0 >= 0;
         if ((r->has_stage && k != r->stage_now) || u[0] != ctl[j] || (cost == NULL) != (r->has_stage && !r->state_cost))
             r->fail = 1;
         if (r->prune && !stage_ok(k, j)) r->pruned_calls++;
@@ -266,6 +268,47 @@ static void test_layout_and_pruning(void)
     free(r2.seen);
 }
 
+/* On PT_DP_GRID_LINES the run call never gets node0 >= 0 (its states are no
+ * fixed nodes), not even in the infeasible stage's search for the most
+ * frequent code; the fixed grid's backward calls always do. The backward
+ * pass still covers every feasible control of every node once per stage. */
+static void test_lines_grid_node0(void)
+{
+    for (int grid = 0; grid <= 1; ++grid) {
+        rec r;
+        rec_init(&r, 61);
+        r.prune = 1;
+        r.lines = grid;
+        pt_dp *dp = problem(2, &r, 61, 1, 0);
+        CHECK_OK(pt_dp_set_param(dp, PT_DP_GRID, grid));
+        CHECK_OK(pt_dp_solve(dp));
+        CHECK(!r.fail && r.pruned_calls == 0);
+        long want = 0; /* the backward pass's pairs: every feasible control at every node */
+        for (int32_t k = 0; k < N; ++k)
+            for (int32_t j = 0; j < NU; ++j) want += stage_ok(k, j) ? 61 : 0;
+        CHECK(r.run_pairs == want);
+        CHECK(grid ? r.node_runs == 0 : r.node_runs == r.runs);
+        pt_dp_free(dp);
+        /* infeasible: 10 stages move the state by 0.083 at most (60 A) */
+        g_stages = 10;
+        memset(r.seen, 0, (size_t)61 * NU * sizeof *r.seen);
+        r.node_runs = 0;
+        r.stage_now = -1;
+        dp = problem(2, &r, 61, 1, 0);
+        CHECK_OK(pt_dp_set_param(dp, PT_DP_GRID, grid));
+        CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MIN, 0.3));
+        CHECK_OK(pt_dp_set_param(dp, PT_DP_FINAL_MAX, 0.31));
+        CHECK(pt_dp_solve(dp) == PT_E_INFEASIBLE);
+        int32_t stage = -1, reason = -1;
+        CHECK_OK(pt_dp_infeasibility(&stage, &reason, dp));
+        CHECK(stage >= 0 && stage < 10);
+        CHECK(grid ? r.node_runs == 0 : r.node_runs > 0);
+        g_stages = N;
+        pt_dp_free(dp);
+        free(r.seen);
+    }
+}
+
 /* The per-pair callback, the fast interface (costs fixed or per pair), the
  * scalar kernels and two threads give the same bits. */
 static void test_bit_identity(void)
@@ -274,10 +317,11 @@ static void test_bit_identity(void)
     outcome *ref = malloc(sizeof *ref), *o = malloc(sizeof *o);
     for (int g = 0; g < 2; ++g)
         for (int state_cost = 0; state_cost <= 1; ++state_cost)
-            for (int modes = 0; modes <= 2; ++modes) { /* 2: no modes, DPM's penalty */
+            for (int modes = 0; modes <= 3; ++modes) { /* 2: no modes, DPM's penalty; 3: modes, PT_DP_GRID_LINES */
                 /* the large grid (two workers) on the first 12 stages, in
                  * two variants: the test stays short under valgrind */
                 if (g == 1 && state_cost != modes % 2) continue;
+                if (modes == 3 && state_cost != g) continue; /* the lines' grid in two variants */
                 g_stages = g == 1 ? 12 : N;
                 rec r; /* read by the model on every thread, written by none */
                 rec_init(&r, grids[g]);
@@ -287,7 +331,8 @@ static void test_bit_identity(void)
                 for (int route = 0; route <= 2; ++route)
                     for (int threads = 1; threads <= 2; ++threads)
                         for (int scalar = 0; scalar <= 1; ++scalar) {
-                            pt_dp *dp = problem(route, &r, grids[g], threads, modes == 1);
+                            pt_dp *dp = problem(route, &r, grids[g], threads, modes == 1 || modes == 3);
+                            if (modes == 3) CHECK_OK(pt_dp_set_param(dp, PT_DP_GRID, PT_DP_GRID_LINES));
                             if (modes == 2) {
                                 CHECK_OK(pt_dp_set_param(dp, PT_DP_INFEASIBLE_HANDLING, PT_DP_PENALTY));
                                 CHECK_OK(pt_dp_set_param(dp, PT_DP_PENALTY_COST, 50.0));
@@ -532,6 +577,7 @@ static void test_reuse_and_errors(void)
 int main(void)
 {
     setup();
+    test_lines_grid_node0();
     test_layout_and_pruning();
     test_bit_identity();
     test_against_plain_dp();

@@ -40,6 +40,7 @@ from .core import _Handle
 
 PARAMS = family("dp_param").ids  # name -> pt_dp_param, from the library's table
 HANDLING = family("dp_handling").ids
+GRID = family("dp_grid").ids
 
 
 class ControlView:
@@ -123,10 +124,13 @@ class DP(_Handle):
         state_initial, final_min, final_max, final_tolerance,
         infeasible_handling ("boundary_line", "infinity", "penalty"),
         penalty_cost, threads, model_thread_safe, mode_initial (-1: free),
-        memory_limit (bytes; 0 none)."""
+        memory_limit (bytes; 0 none), grid ("fixed", "lines": the nodes
+        re-spread between each stage's boundary lines)."""
         for name, value in params.items():
             if name == "infeasible_handling" and isinstance(value, str):
                 value = HANDLING[value]
+            if name == "grid" and isinstance(value, str):
+                value = GRID[value]
             _check(lib.pt_dp_set_param(self._h, PARAMS[name], float(value)))
         return self
 

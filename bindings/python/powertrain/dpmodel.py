@@ -33,6 +33,7 @@ from .results import OP_REASONS, Infeasibility, Table
 # name -> id tables and names by id, from the library's tables (powertrain/param.h)
 PARAMS = dict(family("dpmodel_param").ids, soc0=family("dpmodel_param").ids["soc_initial"])  # soc0: an alias
 HANDLING = family("dp_handling").ids
+GRID = family("dp_grid").ids
 FIGURES = family("dpmodel_figure").names
 _INT_FIGURES = {"memory_bytes", "stages", "controls", "ecms_runs", "threads_used", "engine_starts", "gear_shifts",
                 "dp_modes"}
@@ -84,13 +85,16 @@ class PowertrainDP(_Handle):
         threads, infeasible_handling,
         ecms_tolerance, ecms_s_max, ecms_feedback, start_fuel_g, shift_cost_g,
         engine_initial, memory_limit, soc_correction_eff (the efficiency of
-        fuel_corrected_g; default the run's mean engine efficiency). None
+        fuel_corrected_g; default the run's mean engine efficiency), grid
+        ("fixed" or 0; "lines" or 1: re-spread between the boundary lines). None
         restores a default."""
         for name, value in params.items():
             if name not in PARAMS:
                 raise KeyError("unknown parameter %r (known: %s)" % (name, ", ".join(sorted(PARAMS))))
             if name == "infeasible_handling" and isinstance(value, str):
                 value = HANDLING[value]
+            if name == "grid" and isinstance(value, str):
+                value = GRID[value]
             _check(lib.pt_dpmodel_set_param(self._h, PARAMS[name], math.nan if value is None else float(value)))
         return self
 
