@@ -9,13 +9,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "components/battery.h"
-#include "components/coupler.h"
+#include "components/battery_query.h"
 #include "components/cycle.h"
-#include "components/engine.h"
-#include "components/gearbox.h"
-#include "components/motor.h"
-#include "components/vehicle.h"
+#include "components/engine_query.h"
+#include "components/gearbox_query.h"
 #include "core/error.h"
 #include "core/warning.h"
 #include "powertrain/model.h"
@@ -149,8 +146,9 @@ static void defaults(pt_sim *sim)
     s->param[PT_SIM_P_DT] = 0.01;
     s->param[PT_SIM_P_FUEL_TANK_G] = 35000.0;
     /* the initial SOC by the strategy's rule, as the backward simulation's */
-    s->param[PT_SIM_P_INITIAL_SOC] =
-        p->battery ? pt_ems_default_soc0(&p->strategy, p->battery->spec.soc_min, p->battery->spec.soc_max) : 0.6;
+    double lo = 0.0, hi = 1.0;
+    if (p->battery) pt_battery_window(p->battery, &lo, &hi);
+    s->param[PT_SIM_P_INITIAL_SOC] = p->battery ? pt_ems_default_soc0(&p->strategy, lo, hi) : 0.6;
     s->param[PT_SIM_P_INITIAL_SPEED] = 0.0;
     s->param[PT_SIM_P_DRIVER_KP] = 4.0;
     s->param[PT_SIM_P_DRIVER_KI] = 1.0;
@@ -223,26 +221,24 @@ pt_status pt_sim_new(pt_sim **out, const pt_powertrain *p)
     if (p->clutch) {
         sim->clutch = *p->clutch;
     } else { /* no clutch given: an ideal one of ample capacity (twice the engine's peak torque) */
-        double tpk = 0.0;
-        if (p->engine)
-            for (size_t k = 0; k < p->engine->w.n; ++k)
-                if (p->engine->tmax[k] > tpk) tpk = p->engine->tmax[k];
+        double tpk = p->engine ? pt_engine_peak_torque_(p->engine) : 0.0;
         sim->clutch.capacity = 2.0 * tpk + 1.0;
         sim->clutch.eta = 1.0;
         sim->clutch.inertia = 0.0;
         sim->clutch.lock_slip = 0.0;
     }
     sim->launch_w = pt_powertrain_launch_speed(p);
+    pt_sim_fixed_init(&sim->fx, p);
     /* what the forward model leaves out (docs/models.md "Torque converter") */
     pt_warning_enter();
-    if (p->gearbox->has_tc)
+    if (pt_gearbox_has_converter_(p->gearbox))
         pt_warn("/gearbox/torque_converter", "the forward simulation treats the torque converter as locked (the "
                 "launch slips in its clutch model, without torque multiplication); the backward simulation models "
                 "its slip");
-    if (p->gearbox->has_cvt)
+    if (pt_gearbox_is_cvt_(p->gearbox))
         pt_warn("/gearbox/cvt", "the forward simulation steps the CVT through its ratios as gears; the backward "
                 "simulation sets its ratio continuously");
-    if (p->gearbox->has_drag)
+    if (pt_gearbox_has_drag_(p->gearbox))
         pt_warn("/gearbox/drag_torque_nm", "the forward simulation leaves out the gearbox drag torque; the backward "
                 "simulation includes it");
     pt_warning_leave(PT_OK);
@@ -317,18 +313,18 @@ pt_status pt_sim_get_param(double *out, const pt_sim *sim, pt_sim_param id)
 static int initial_gear(const pt_sim *sim, double v, bool *ok)
 {
     const pt_powertrain *p = sim->p;
-    const pt_gearbox *gb = p->gearbox;
+    const pt_sim_fixed *fx = &sim->fx;
     double ww = v / p->radius;
     *ok = true;
     if (v <= 0.0) return 0;
-    double s1 = p->coupler ? p->coupler->s1 : 1.0, s2 = p->coupler ? p->coupler->s2 : 1.0;
+    double s1 = fx->s1, s2 = fx->s2;
     int best = -1;
-    for (int g = 0; g < gb->n; ++g) {
-        double wi = ww * gb->total[g];
+    for (int g = 0; g < fx->gears; ++g) {
+        double wi = ww * fx->total[g];
         bool fits = true;
         bool drive_engine = pt_powertrain_engine_drives_wheels(p);
-        if (drive_engine && s1 * wi > 0.9 * p->engine->max_w) fits = false;
-        if (p->motor && s2 * wi > p->motor->max_speed) fits = false;
+        if (drive_engine && s1 * wi > 0.9 * fx->e_max_w) fits = false;
+        if (p->motor && s2 * wi > fx->m_max_w) fits = false;
         if (!fits) continue;
         if (best < 0) best = g;
         if (drive_engine && s1 * wi >= 1.3 * sim->launch_w) best = g;
@@ -336,7 +332,7 @@ static int initial_gear(const pt_sim *sim, double v, bool *ok)
     }
     if (best < 0) {
         *ok = false;
-        return gb->n - 1;
+        return fx->gears - 1;
     }
     return best;
 }
@@ -354,7 +350,8 @@ pt_status pt_sim_initialise(pt_sim *sim)
                         pt_fmt_double(a, s->param[PT_SIM_P_SOC_HIGH]), pt_fmt_double(b, s->param[PT_SIM_P_SOC_LOW]));
     control_overrides(sim);
     if (p->battery) {
-        double soc0 = s->param[PT_SIM_P_INITIAL_SOC], lo = p->battery->spec.soc_min, hi = p->battery->spec.soc_max;
+        double soc0 = s->param[PT_SIM_P_INITIAL_SOC], lo, hi;
+        pt_battery_window(p->battery, &lo, &hi);
         if (!(soc0 >= lo && soc0 <= hi))
             return pt_error(PT_E_RANGE, "simulation: parameter initial_soc (%s) is outside the battery's window "
                                         "[soc_min %s, soc_max %s]", pt_fmt_double(a, soc0), pt_fmt_double(b, lo),
@@ -383,13 +380,13 @@ pt_status pt_sim_initialise(pt_sim *sim)
     n.shift_timer = 1e9;
     n.engine_timer = 1e9; /* no hold at the start */
     if (pt_powertrain_engine_only(p) && !(p->stop_start && v <= 0.0)) {
-        double we = v / p->radius * p->gearbox->total[g];
+        double we = v / p->radius * sim->fx.total[g];
         n.engine_on = 1;
         if (we >= sim->launch_w) {
             n.w_e = we;
             n.clutch = PT_CLUTCH_LOCKED;
         } else {
-            n.w_e = p->engine->idle_w;
+            n.w_e = sim->fx.e_idle_w;
         }
     }
     n.phase = PT_SIM_INITIALISED;
@@ -398,8 +395,7 @@ pt_status pt_sim_initialise(pt_sim *sim)
     o[PT_SIM_OUT_SPEED] = v;
     o[PT_SIM_OUT_ENGINE_SPEED] = n.w_e;
     o[PT_SIM_OUT_ENGINE_ON] = n.engine_on;
-    double s2 = p->coupler ? p->coupler->s2 : 1.0;
-    o[PT_SIM_OUT_MOTOR_SPEED] = p->motor ? s2 * v / p->radius * p->gearbox->total[g] : 0.0;
+    o[PT_SIM_OUT_MOTOR_SPEED] = p->motor ? sim->fx.s2 * v / p->radius * sim->fx.total[g] : 0.0;
     o[PT_SIM_OUT_SOC] = n.soc;
     o[PT_SIM_OUT_CLUTCH_STATE] = n.clutch;
     o[PT_SIM_OUT_GEAR] = g + 1;
@@ -407,7 +403,7 @@ pt_status pt_sim_initialise(pt_sim *sim)
     o[PT_SIM_OUT_TARGET_SPEED] = n.input[PT_SIM_IN_TARGET_SPEED];
     if (p->battery) { /* at rest: the open-circuit voltage */
         double voc, rdis, rchg;
-        pt_battery_state(p->battery, n.soc, &voc, &rdis, &rchg);
+        pt_battery_state_(p->battery, n.soc, &voc, &rdis, &rchg);
         o[PT_SIM_OUT_BATTERY_VOLTAGE] = voc;
     }
     *s = n;
@@ -441,7 +437,7 @@ static pt_status check_input(const pt_sim *sim, int id, double value)
     case PT_SIM_IN_TARGET_ACCEL: ok = ok && value >= -100.0 && value <= 100.0; want = "in [-100, 100]"; break;
     case PT_SIM_IN_GEAR: {
         /* a gear the gearbox has, or <= 0 for the shift strategy */
-        int n_gears = sim->p->gearbox->n;
+        int n_gears = sim->fx.gears;
         ok = ok && (value <= 0.0 || (value == floor(value) && value <= n_gears));
         if (!ok) snprintf(b, sizeof b, "<= 0 (the shift strategy) or a whole gear 1..%d", n_gears);
         want = b;
@@ -587,7 +583,7 @@ static pt_status state_check(const pt_sim *sim, const pt_sim_state *s)
 {
     static const char fn[] = "pt_sim_restore: the snapshot's";
     const int32_t ints[][3] = {{s->phase, PT_SIM_INITIALISED, PT_SIM_TERMINATED},
-                               {s->gear, 0, sim->p->gearbox->n - 1},
+                               {s->gear, 0, sim->fx.gears - 1},
                                {s->clutch, PT_CLUTCH_OPEN, PT_CLUTCH_LOCKED},
                                {s->engine_on, 0, 1}, {s->hev, 0, 1}, {s->genset_on, 0, 1},
                                {s->fuel_empty, 0, 1}, {s->stalled, 0, 1},

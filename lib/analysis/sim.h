@@ -8,6 +8,7 @@
 #include <powertrain/sim.h>
 
 #include "components/clutch.h"
+#include "components/gearbox_query.h"
 #include "powertrain/control.h"
 
 /* Everything that determines the future of a run: the snapshot record. */
@@ -35,8 +36,28 @@ typedef struct pt_sim_state {
     double out[PT_SIM_OUT_COUNT];
 } pt_sim_state;
 
+/* What the step needs of the components that does not change with the
+ * state, read once at pt_sim_new through the components' query functions
+ * (the powertrain is immutable; the step opens no component struct). */
+typedef struct pt_sim_fixed {
+    double s1, s2, eta1, eta2;   /* coupler paths (pt_coupler_paths; 1 without a coupler) */
+    double e_stall_w, e_idle_w, e_max_w, e_rated_w; /* engine speeds (rad/s), rated power (W); 0 without */
+    double e_inertia;            /* engine inertia as given, kg m^2 (0: not given) */
+    double j_e;                  /* inertia of the engine's own speed state: max(e_inertia, J_E_MIN) */
+    double m_max_w;              /* traction motor's maximum speed, rad/s (0 without) */
+    double mass, m_eq;           /* vehicle mass and the mass in its inertia force, kg */
+    int32_t gears;
+    double total[PT_GEARBOX_MAX_GEARS];   /* gear x final drive */
+    double eta_fwd[PT_GEARBOX_MAX_GEARS]; /* input driving, final drive included */
+    double eta_rev[PT_GEARBOX_MAX_GEARS]; /* output driving */
+} pt_sim_fixed;
+
+/* Fill sim->fx from sim->p. */
+void pt_sim_fixed_init(pt_sim_fixed *fx, const pt_powertrain *p);
+
 struct pt_sim {
     const pt_powertrain *p; /* borrowed */
+    pt_sim_fixed fx;        /* the components' state-independent values */
     pt_clutch clutch;       /* the powertrain's clutch, or a virtual one (no clutch given) */
     double launch_w;        /* engine launch speed: max(minimum running, idle) */
     pt_ems ems;             /* the powertrain's strategy with the bench's overrides (at initialise) */

@@ -26,64 +26,67 @@
 #include <math.h>
 #include <string.h>
 
-#include "components/battery.h"
-#include "components/coupler.h"
-#include "components/engine.h"
-#include "components/gearbox.h"
-#include "components/motor.h"
-#include "components/vehicle.h"
+#include "components/battery_query.h"
+#include "components/coupler_query.h"
+#include "components/engine_query.h"
+#include "components/motor_query.h"
+#include "components/vehicle_query.h"
 #include "core/error.h"
 #include "powertrain/model.h"
 #include "powertrain/control.h"
-
-enum { ENV_PEAK = 0 };
 
 #define GOV_GAIN 10.0      /* engine speed governor, 1/s */
 #define J_E_MIN 0.02       /* kg m^2: engine inertia used for its own speed state when none is given */
 
 static double clamp(double x, double lo, double hi) { return x < lo ? lo : (x > hi ? hi : x); }
 
-/* coupler ratios and path efficiencies (1 without a coupler) */
-typedef struct paths {
-    double s1, s2, eta1, eta2;
-} paths;
-
-static paths paths_of(const pt_powertrain *p)
+void pt_sim_fixed_init(pt_sim_fixed *fx, const pt_powertrain *p)
 {
-    paths q = {1.0, 1.0, 1.0, 1.0};
-    if (p->coupler) {
-        q.s1 = p->coupler->s1;
-        q.s2 = p->coupler->s2;
-        q.eta1 = p->coupler->eta1;
-        q.eta2 = p->coupler->eta2;
+    memset(fx, 0, sizeof *fx);
+    pt_coupler_paths(p->coupler, &fx->s1, &fx->s2, &fx->eta1, &fx->eta2);
+    if (p->engine) {
+        fx->e_stall_w = pt_engine_stall_speed_(p->engine);
+        fx->e_idle_w = pt_engine_idle_speed_(p->engine);
+        fx->e_max_w = pt_engine_max_speed_(p->engine);
+        fx->e_rated_w = pt_engine_rated_power_w_(p->engine);
+        fx->e_inertia = pt_engine_inertia_(p->engine);
     }
-    return q;
+    fx->j_e = fx->e_inertia > J_E_MIN ? fx->e_inertia : J_E_MIN;
+    if (p->motor) fx->m_max_w = pt_motor_max_speed_(p->motor);
+    fx->mass = pt_vehicle_mass_kg_(p->vehicle);
+    fx->m_eq = pt_vehicle_equivalent_mass_kg_(p->vehicle);
+    fx->gears = pt_powertrain_gears(p);
+    for (int g = 0; g < fx->gears; ++g) {
+        fx->total[g] = pt_gearbox_total_ratio_(p->gearbox, g);
+        fx->eta_fwd[g] = pt_gearbox_eta_forward_(p->gearbox, g);
+        fx->eta_rev[g] = pt_gearbox_eta_reverse_(p->gearbox, g);
+    }
 }
 
 /* Engine full-load and drag torque at w (0 beyond the maximum speed: the
  * rev limiter cuts the fuel). */
-static double eng_tmax(const pt_engine *e, double w) { return w > e->max_w ? 0.0 : pt_engine_tmax_at(e, w); }
+static double eng_tmax(const pt_sim *sim, double w)
+{
+    return w > sim->fx.e_max_w ? 0.0 : pt_engine_full_load_(sim->p->engine, w);
+}
 
 static double acc_torque(const pt_powertrain *p, double w) { return w > 1.0 ? p->acc_mech_w / w : p->acc_mech_w; }
 
 /* Largest source torque at the gearbox input at input speed w_in: motor
- * peak plus engine full load at max(its speed, the launch speed), net of
- * the accessories, through clutch and coupler. The accelerator pedal is a
- * share of it. */
-static double input_torque_max(const pt_sim *sim, double w_in, bool with_engine)
+ * peak (tm_max_in, through the coupler) plus engine full load at max(its
+ * speed, the launch speed), net of the accessories, through clutch and
+ * coupler. The accelerator pedal is a share of it. */
+static double input_torque_max(const pt_sim *sim, double w_in, double tm_max_in, bool with_engine)
 {
     const pt_powertrain *p = sim->p;
-    paths q = paths_of(p);
+    const pt_sim_fixed *fx = &sim->fx;
     double t = 0.0;
-    if (p->motor) {
-        double wm = fabs(q.s2 * w_in);
-        if (wm <= p->motor->max_speed) t += pt_cp_path_out(q.s2, q.eta2, pt_motor_tmot(p->motor, wm, ENV_PEAK), 1.0);
-    }
+    t += tm_max_in; /* 0 without a motor or beyond its speed */
     if (with_engine && pt_powertrain_engine_drives_wheels(p)) {
-        double we = q.s1 * w_in;
+        double we = fx->s1 * w_in;
         if (we < sim->launch_w) we = sim->launch_w;
-        double te = eng_tmax(p->engine, we) - acc_torque(p, we);
-        if (te > 0.0) t += pt_cp_path_out(q.s1, q.eta1, te * sim->clutch.eta, 1.0);
+        double te = eng_tmax(sim, we) - acc_torque(p, we);
+        if (te > 0.0) t += pt_cp_path_out(fx->s1, fx->eta1, te * sim->clutch.eta, 1.0);
     }
     return t;
 }
@@ -104,17 +107,18 @@ static int choose_gear(const pt_sim *sim, const pt_sim_state *s, int g, double v
 }
 
 /* Road load at v (no inertia): rolling, aerodynamic, grade. */
-static double road(const pt_powertrain *p, double v, double grade) { return pt_vehicle_force_(p->vehicle, v, 0.0, grade); }
+static double road(const pt_powertrain *p, double v, double grade) { return pt_vehicle_road_force_n(p->vehicle, v, 0.0, grade); }
 
 /* The built-in driver (docs/models.md): a force demand from the
- * feed-forward m_eff a* + F_road(v) plus a PI on the speed error (gains per
- * unit mass), turned into pedals: accelerator = F / F_trac_max, brake =
- * -F / F_brake_max. Conditional integration (anti-windup). */
-static void driver(const pt_sim *sim, pt_sim_state *s, double m_eff, double f_trac_max, double f_brake_max,
-                   double *acc, double *brk)
+ * feed-forward m_eff a* + F_road(v) (f_road, at the state's speed) plus a
+ * PI on the speed error (gains per unit mass), turned into pedals:
+ * accelerator = F / F_trac_max, brake = -F / F_brake_max. Conditional
+ * integration (anti-windup). */
+static void driver(pt_sim_state *s, double m_eff, double f_road, double f_trac_max, double f_brake_max, double *acc,
+                   double *brk)
 {
     double vt = s->input[PT_SIM_IN_TARGET_SPEED], at = s->input[PT_SIM_IN_TARGET_ACCEL];
-    double grade = s->input[PT_SIM_IN_GRADE], dt = s->param[PT_SIM_P_DT];
+    double dt = s->param[PT_SIM_P_DT];
     double kp = s->param[PT_SIM_P_DRIVER_KP], ki = s->param[PT_SIM_P_DRIVER_KI], kff = s->param[PT_SIM_P_DRIVER_KFF];
     if (vt <= 1e-3 && s->v <= 0.05 && at <= 0.0) { /* stopped: hold the brake */
         s->drv_int = 0.0;
@@ -123,7 +127,7 @@ static void driver(const pt_sim *sim, pt_sim_state *s, double m_eff, double f_tr
         return;
     }
     double err = vt - s->v;
-    double ff = kff * (m_eff * at + road(sim->p, s->v, grade));
+    double ff = kff * (m_eff * at + f_road);
     double f = ff + m_eff * (kp * err + ki * s->drv_int);
     double a = 0.0, b = 0.0;
     if (f >= 0.0) a = f_trac_max > 0.0 ? f / f_trac_max : 1.0;
@@ -143,7 +147,7 @@ static void shift_to(const pt_sim *sim, pt_sim_state *s, int g, bool manual_clut
     s->gear = g;
     s->shift_timer = 0.0;
     if (s->engine_on && s->clutch == PT_CLUTCH_LOCKED) {
-        double wn = paths_of(p).s1 * s->v / p->radius * p->gearbox->total[g];
+        double wn = sim->fx.s1 * s->v / p->radius * sim->fx.total[g];
         if (wn < sim->launch_w && !manual_clutch) s->clutch = PT_CLUTCH_SLIPPING;
         else s->w_e = wn;
     }
@@ -168,16 +172,16 @@ static bool all_finite(const pt_sim_state *s)
  * accessories draw (the genset's load to follow), W. */
 static double charge_need(const pt_powertrain *p, const pt_motor *m, double w_m, double tm_cmd)
 {
-    return (m ? pt_motor_pel(m, w_m, tm_cmd) : 0.0) + p->acc_elec_w;
+    return (m ? pt_motor_electric_power_(m, w_m, tm_cmd) : 0.0) + p->acc_elec_w;
 }
 
 /* Series hybrid: the engine-generator set's speed on the engine's optimal
  * operating line for a brake power (the line tabulated at
  * PT_ENGINE_LINE_N powers, interpolated). */
-static double genset_speed(const pt_engine *e, double pe)
+static double genset_speed(const pt_sim *sim, double pe)
 {
-    double w = pt_engine_line_speed(e, pe);
-    return w < e->stall_w ? e->idle_w : w;
+    double w = pt_engine_line_speed_(sim->p->engine, pe);
+    return w < sim->fx.e_stall_w ? sim->fx.e_idle_w : w;
 }
 
 /* Motor torque t scaled down so that the battery's power, the motor's
@@ -185,7 +189,7 @@ static double genset_speed(const pt_engine *e, double pe)
  * [pmin, pmax]: motoring and regenerating alike. */
 static double bus_limited(const pt_motor *m, double w_m, double t, double others, double pmax, double pmin)
 {
-    double pm = pt_motor_pel(m, w_m, t), pel = pm + others;
+    double pm = pt_motor_electric_power_(m, w_m, t), pel = pm + others;
     if (pel > pmax && t > 0.0) {
         double room = pmax - others;
         return room > 0.0 && pm > 0.0 ? t * room / pm : 0.0;
@@ -203,10 +207,10 @@ static double bus_limited(const pt_motor *m, double w_m, double t, double others
 static double engine_path_max(const pt_sim *sim, const pt_sim_state *s, double w_ec)
 {
     const pt_powertrain *p = sim->p;
-    paths q = paths_of(p);
+    const pt_sim_fixed *fx = &sim->fx;
     double lw = sim->launch_w;
     double we = s->clutch == PT_CLUTCH_LOCKED ? w_ec : (s->w_e > lw ? s->w_e : lw);
-    double t = pt_cp_path_out(q.s1, q.eta1, (eng_tmax(p->engine, we) - acc_torque(p, we)) * sim->clutch.eta, 1.0);
+    double t = pt_cp_path_out(fx->s1, fx->eta1, (eng_tmax(sim, we) - acc_torque(p, we)) * sim->clutch.eta, 1.0);
     return t > 0.0 ? t : 0.0;
 }
 
@@ -225,7 +229,6 @@ pt_status pt_sim_step_(pt_sim *sim)
     const pt_engine *e = p->engine;
     const pt_motor *m = p->motor;
     const pt_battery *bat = p->battery;
-    const pt_gearbox *gb = p->gearbox;
     const pt_clutch *cl = &sim->clutch;
     pt_sim_state s = sim->s; /* work on a copy: a refused step changes nothing */
     double dt = s.param[PT_SIM_P_DT], r = p->radius;
@@ -239,7 +242,7 @@ pt_status pt_sim_step_(pt_sim *sim)
      * int holds) is the shift strategy: -1 */
     int g_cmd = s.input[PT_SIM_IN_GEAR] >= 1.0 ? (int)s.input[PT_SIM_IN_GEAR] - 1 : -1;
     int mode_req = (int)s.input[PT_SIM_IN_MODE];   /* 0 the strategy, 1 electric, 2 engine */
-    paths q = paths_of(p);
+    const pt_sim_fixed *fx = &sim->fx;
     if (dyno && has_driver)
         return pt_error(PT_E_STATE, "simulation: the built-in driver (input target_speed_m_s = %s) and the "
                                     "dynamometer (input wheel_speed_rad_s = %s) are both on: set one of them < 0",
@@ -247,8 +250,8 @@ pt_status pt_sim_step_(pt_sim *sim)
                         pt_fmt_double((char[32]){0}, s.input[PT_SIM_IN_WHEEL_SPEED]));
     if (g_cmd >= 0 && g_cmd != s.gear) shift_to(sim, &s, g_cmd, manual_clutch); /* the bench's gear, from now */
     int g = s.gear;
-    double i = gb->total[g];
-    double w_w = s.v / r, w_in = w_w * i, w_ec = q.s1 * w_in, w_m = q.s2 * w_in;
+    double i = sim->fx.total[g];
+    double w_w = s.v / r, w_in = w_w * i, w_ec = fx->s1 * w_in, w_m = fx->s2 * w_in;
     double lw = sim->launch_w;
 
     if (s.fuel_empty && e)
@@ -256,15 +259,19 @@ pt_status pt_sim_step_(pt_sim *sim)
                         pt_fmt_double((char[32]){0}, s.fuel_g), pt_fmt_double((char[32]){0}, s.t));
 
     /* ---- pedals: the bench's, or the built-in driver's -------------------- */
-    double m_eq = p->vehicle->m_eq;
-    double f_brake_max = p->vehicle->mass * s.param[PT_SIM_P_BRAKE_MAX_DECEL];
-    double t_in_max = input_torque_max(sim, w_in, e != NULL);
-    double eta_f = gb->eta_fwd[g], eta_r = gb->eta_rev[g];
+    double m_eq = sim->fx.m_eq;
+    double f_brake_max = sim->fx.mass * s.param[PT_SIM_P_BRAKE_MAX_DECEL];
+    /* the motor's peak torque at the gearbox input */
+    double tm_max_in = 0.0;
+    if (m && fabs(w_m) <= fx->m_max_w) tm_max_in = pt_cp_path_out(fx->s2, fx->eta2, pt_motor_peak_motoring_(m, fabs(w_m)), 1.0);
+    double t_in_max = input_torque_max(sim, w_in, tm_max_in, e != NULL);
+    double eta_f = sim->fx.eta_fwd[g], eta_r = sim->fx.eta_rev[g];
     double acc = s.input[PT_SIM_IN_ACCEL_PEDAL], brk = s.input[PT_SIM_IN_BRAKE_PEDAL];
     bool coupled_now = s.engine_on && s.clutch == PT_CLUTCH_LOCKED;
+    double f_road0 = road(p, s.v, grade); /* at the start of the step: the driver's and Heun's first stage */
     if (has_driver) {
         double m_eff = m_eq + input_inertia(sim, g, coupled_now) * i * i * eta_f / (r * r);
-        driver(sim, &s, m_eff, t_in_max * i * eta_f / r, f_brake_max, &acc, &brk);
+        driver(&s, m_eff, f_road0, t_in_max * i * eta_f / r, f_brake_max, &acc, &brk);
     }
     double t_dem = acc * t_in_max;     /* source torque demand at the gearbox input */
     double f_brake = brk * f_brake_max; /* braking force demand at the wheels */
@@ -275,12 +282,10 @@ pt_status pt_sim_step_(pt_sim *sim)
     double soc = s.soc;
     const pt_ems *ctl = &sim->ems;
     pt_ems_state es = {.genset_on = s.genset_on != 0, .cs_phase = s.cs_phase != 0};
-    double tm_max_in = 0.0;
-    if (m && fabs(w_m) <= m->max_speed) tm_max_in = pt_cp_path_out(q.s2, q.eta2, pt_motor_tmot(m, fabs(w_m), ENV_PEAK), 1.0);
     /* the battery's power limits within its SOC window (pt_battery_window_limits, as backward) */
     double voc = 0.0, rdis = 0.0, rchg = 0.0, pmax = HUGE_VAL, pmin = -HUGE_VAL;
     if (bat) {
-        pt_battery_state(bat, soc, &voc, &rdis, &rchg);
+        pt_battery_state_(bat, soc, &voc, &rdis, &rchg);
         pt_battery_limits_at(bat, voc, rdis, rchg, &pmax, &pmin);
         pt_battery_window_limits(bat, soc, dt, voc, rdis, rchg, &pmax, &pmin);
     }
@@ -290,7 +295,7 @@ pt_status pt_sim_step_(pt_sim *sim)
     bool want_engine = false;
     if (e && !s.fuel_empty) {
         if (series) {
-            double tm_dem = m && driving ? pt_cp_path_in(q.s2, q.eta2, t_dem < tm_max_in ? t_dem : tm_max_in, 1.0) : 0.0;
+            double tm_dem = m && driving ? pt_cp_path_in(fx->s2, fx->eta2, t_dem < tm_max_in ? t_dem : tm_max_in, 1.0) : 0.0;
             u_series = pt_ems_series_u(ctl, &es, p, p_wheel, charge_need(p, m, w_m, tm_dem), soc, standstill);
             want_engine = pt_ems_hold(u_series > 0.0, s.engine_on, s.engine_timer, false);
             if (mode_req) want_engine = mode_req == 2; /* the bench's request: genset off, or on at the strategy's power */
@@ -300,7 +305,7 @@ pt_status pt_sim_step_(pt_sim *sim)
             if (ctl->kind == PT_EMS_CD_CS && !es.cs_phase && soc <= ctl->soc_target) es.cs_phase = true;
             bool forced = false; /* the motor and battery alone cannot: the engine joins (backward's fallback) */
             if (driving && m) {
-                double pel = pt_motor_pel(m, w_m, pt_cp_path_in(q.s2, q.eta2, t_dem, 1.0)) + p->acc_elec_w;
+                double pel = pt_motor_electric_power_(m, w_m, pt_cp_path_in(fx->s2, fx->eta2, t_dem, 1.0)) + p->acc_elec_w;
                 forced = t_dem > tm_max_in || pel > pmax;
             }
             /* in HEV mode a motor share u = 1 (the SOC above its target, a light
@@ -326,12 +331,12 @@ pt_status pt_sim_step_(pt_sim *sim)
         s.engine_on = 1;
         fuel_step += p->start_fuel_g;
         if (series) {
-            s.w_e = genset_speed(e, 0.0);
+            s.w_e = genset_speed(sim, 0.0);
         } else if (w_ec >= lw && !manual_clutch) {
             s.w_e = w_ec;
             s.clutch = PT_CLUTCH_LOCKED;
         } else {
-            s.w_e = e->idle_w;
+            s.w_e = sim->fx.e_idle_w;
             s.clutch = PT_CLUTCH_OPEN;
         }
         s.t_e = 0.0;
@@ -361,13 +366,13 @@ pt_status pt_sim_step_(pt_sim *sim)
     /* regenerative braking: the motor takes the brake demand (at the input,
      * power flowing backwards through the gearbox) up to its generating
      * limit; the friction brakes take the rest (below) */
-    if (f_brake > 0.0 && m && s.v > 0.0 && fabs(w_m) <= m->max_speed) {
+    if (f_brake > 0.0 && m && s.v > 0.0 && fabs(w_m) <= sim->fx.m_max_w) {
         double t_req = -ctl->regen_share * f_brake * r * eta_r / i; /* the regenerated share of the braking torque */
-        double lim = -pt_cp_path_out(q.s2, q.eta2, pt_motor_tgen(m, fabs(w_m), ENV_PEAK), 1.0);
+        double lim = -pt_cp_path_out(fx->s2, fx->eta2, pt_motor_peak_generating_(m, fabs(w_m)), 1.0);
         tm_in = t_req < lim ? lim : t_req;
     }
     double tm_cmd = 0.0;
-    if (m) tm_cmd = pt_cp_path_in(q.s2, q.eta2, tm_in, 1.0);
+    if (m) tm_cmd = pt_cp_path_in(fx->s2, fx->eta2, tm_in, 1.0);
     /* ---- clutch and engine -------------------------------------------------- */
     double t_acc = 0.0, tc_out = 0.0, t_fric = 0.0, te_cmd = 0.0;
     double engagement = 0.0;
@@ -376,24 +381,24 @@ pt_status pt_sim_step_(pt_sim *sim)
         /* genset: the load plus the charging power, on the optimal line; the
          * generator holds the speed on the line (its torque balances the
          * engine's: quasi-static genset speed) */
-        double pe = clamp(u_series * e->rated_power_w, 0.0, e->rated_power_w); /* the strategy's genset power */
+        double pe = clamp(u_series * sim->fx.e_rated_w, 0.0, sim->fx.e_rated_w); /* the strategy's genset power */
         /* no more than the bus can take: the motor's demand, the accessories
          * and the battery's charge limit (its SOC window) */
-        double p_take = (m ? pt_motor_pel(m, w_m, tm_cmd > 0.0 ? tm_cmd : 0.0) : 0.0) + p->acc_elec_w - pmin;
+        double p_take = (m ? pt_motor_electric_power_(m, w_m, tm_cmd > 0.0 ? tm_cmd : 0.0) : 0.0) + p->acc_elec_w - pmin;
         if (pe > p_take) pe = p_take > 0.0 ? p_take : 0.0;
-        s.w_e = genset_speed(e, pe);
+        s.w_e = genset_speed(sim, pe);
         t_acc = acc_torque(p, s.w_e);
-        te_cmd = clamp(pe / s.w_e + t_acc, pt_engine_drag_at(e, s.w_e), eng_tmax(e, s.w_e));
+        te_cmd = clamp(pe / s.w_e + t_acc, pt_engine_drag_(e, s.w_e), eng_tmax(sim, s.w_e));
         double te_new;
         if (pt_engine_torque_response(&te_new, e, s.t_e, te_cmd, dt) != PT_OK) return pt_last_status();
-        s.t_e = clamp(te_new, pt_engine_drag_at(e, s.w_e), eng_tmax(e, s.w_e));
+        s.t_e = clamp(te_new, pt_engine_drag_(e, s.w_e), eng_tmax(sim, s.w_e));
         double wg = p->generator_ratio * s.w_e, tg = -(s.t_e - t_acc) / p->generator_ratio;
-        double lim = pt_motor_tgen(p->generator, fabs(wg), ENV_PEAK);
+        double lim = pt_motor_peak_generating_(p->generator, fabs(wg));
         if (tg < -lim) { /* the generator limits the engine */
             tg = -lim;
             s.t_e = -tg * p->generator_ratio + t_acc;
         }
-        p_gen = pt_motor_pel(p->generator, wg, tg);
+        p_gen = pt_motor_electric_power_(p->generator, wg, tg);
     }
 
     /* the motor within the battery's limits (and SOC window); the bus:
@@ -402,7 +407,7 @@ pt_status pt_sim_step_(pt_sim *sim)
 
     if (!series && s.engine_on && e) {
         t_acc = acc_torque(p, s.w_e);
-        double te_clutch = te_in > 0.0 ? pt_cp_path_in(q.s1, q.eta1, te_in, 1.0) / cl->eta : 0.0; /* at the clutch input */
+        double te_clutch = te_in > 0.0 ? pt_cp_path_in(fx->s1, fx->eta1, te_in, 1.0) / cl->eta : 0.0; /* at the clutch input */
         bool braking = t_dem <= 0.0;
         if (manual_clutch) {
             engagement = clutch_in;
@@ -429,29 +434,29 @@ pt_status pt_sim_step_(pt_sim *sim)
                 /* launch: the clutch passes the driver's engine torque, less
                  * near the stall speed, while the governor holds the engine
                  * at its launch speed */
-                double avail = eng_tmax(e, s.w_e) - t_acc;
+                double avail = eng_tmax(sim, s.w_e) - t_acc;
                 double want = te_clutch < avail ? te_clutch : avail;
-                double guard = clamp((s.w_e - 1.2 * e->stall_w) / (lw - 1.2 * e->stall_w), 0.0, 1.0);
+                double guard = clamp((s.w_e - 1.2 * sim->fx.e_stall_w) / (lw - 1.2 * sim->fx.e_stall_w), 0.0, 1.0);
                 want *= guard;
                 engagement = want > 0.0 ? clamp(want / cl->capacity, 0.0, 1.0) : 0.0;
             }
         }
         if (s.clutch == PT_CLUTCH_LOCKED) {
             s.w_e = w_ec;
-            te_cmd = braking && !parallel ? pt_engine_drag_at(e, s.w_e) : te_clutch + t_acc;
+            te_cmd = braking && !parallel ? pt_engine_drag_(e, s.w_e) : te_clutch + t_acc;
             if (!manual_clutch && braking && parallel) te_cmd = t_acc;
         } else {
             /* free or slipping engine: governor on its target speed */
-            double target = s.clutch == PT_CLUTCH_SLIPPING && !manual_clutch ? lw : e->idle_w;
+            double target = s.clutch == PT_CLUTCH_SLIPPING && !manual_clutch ? lw : sim->fx.e_idle_w;
             double t_f = s.clutch == PT_CLUTCH_SLIPPING ? engagement * cl->capacity * (s.w_e >= w_ec ? 1.0 : -1.0) : 0.0;
-            te_cmd = t_f + t_acc + (e->inertia_kg_m2 > J_E_MIN ? e->inertia_kg_m2 : J_E_MIN) * GOV_GAIN * (target - s.w_e);
+            te_cmd = t_f + t_acc + sim->fx.j_e * GOV_GAIN * (target - s.w_e);
             if (manual_clutch) /* the bench's clutch: the driver's torque, the governor only below idle */
                 te_cmd = te_clutch + t_acc +
-                         (e->inertia_kg_m2 > J_E_MIN ? e->inertia_kg_m2 : J_E_MIN) * GOV_GAIN *
+                         sim->fx.j_e * GOV_GAIN *
                              (target > s.w_e ? target - s.w_e : 0.0);
         }
         double we = s.w_e;
-        double lo = pt_engine_drag_at(e, we), hi = eng_tmax(e, we);
+        double lo = pt_engine_drag_(e, we), hi = eng_tmax(sim, we);
         te_cmd = clamp(te_cmd, lo, hi);
         double te_new;
         if (pt_engine_torque_response(&te_new, e, s.t_e, te_cmd, dt) != PT_OK) return pt_last_status();
@@ -460,7 +465,7 @@ pt_status pt_sim_step_(pt_sim *sim)
         double t_shaft = s.t_e - t_acc;
         if (s.clutch != PT_CLUTCH_OPEN) {
             double t_in_cl = t_shaft;
-            if (s.clutch == PT_CLUTCH_LOCKED && p->add_inertias) t_in_cl -= e->inertia_kg_m2 * q.s1 * i * s.a / r;
+            if (s.clutch == PT_CLUTCH_LOCKED && p->add_inertias) t_in_cl -= sim->fx.e_inertia * fx->s1 * i * s.a / r;
             pt_clutch_state next = pt_clutch_eval(cl, (pt_clutch_state)s.clutch, engagement, t_in_cl, s.w_e, w_ec,
                                                   &t_fric, &tc_out);
             if (s.clutch == PT_CLUTCH_LOCKED) {
@@ -480,8 +485,8 @@ pt_status pt_sim_step_(pt_sim *sim)
         double tm_new;
         if (pt_motor_torque_response(&tm_new, m, s.t_m, tm_cmd, dt) != PT_OK) return pt_last_status();
         double wa = fabs(w_m);
-        double hi = wa <= m->max_speed ? pt_motor_tmot(m, wa, ENV_PEAK) : 0.0;
-        double lo = wa <= m->max_speed ? -pt_motor_tgen(m, wa, ENV_PEAK) : 0.0;
+        double hi = wa <= sim->fx.m_max_w ? pt_motor_peak_motoring_(m, wa) : 0.0;
+        double lo = wa <= sim->fx.m_max_w ? -pt_motor_peak_generating_(m, wa) : 0.0;
         s.t_m = clamp(tm_new, lo, hi);
         /* the battery's current limit acts at once, not through the torque lag */
         if (bat) s.t_m = bus_limited(m, w_m, s.t_m, p->acc_elec_w + p_gen, pmax, pmin);
@@ -490,8 +495,8 @@ pt_status pt_sim_step_(pt_sim *sim)
     /* ---- vehicle (paper 001 eq. 1-2) ---------------------------------------- */
     bool locked = s.engine_on && s.clutch == PT_CLUTCH_LOCKED && !series;
     double t_src = 0.0; /* source torque at the gearbox input */
-    if (m) t_src += pt_cp_path_out(q.s2, q.eta2, s.t_m, w_m >= 0.0 ? 1.0 : -1.0);
-    if (s.engine_on && s.clutch != PT_CLUTCH_OPEN && !series) t_src += pt_cp_path_out(q.s1, q.eta1, tc_out, 1.0);
+    if (m) t_src += pt_cp_path_out(fx->s2, fx->eta2, s.t_m, w_m >= 0.0 ? 1.0 : -1.0);
+    if (s.engine_on && s.clutch != PT_CLUTCH_OPEN && !series) t_src += pt_cp_path_out(fx->s1, fx->eta1, tc_out, 1.0);
     double eta_dir = t_src >= 0.0 ? eta_f : 1.0 / eta_r;
     double t_w = t_src * i * eta_dir;
     double m_eff = m_eq + input_inertia(sim, g, locked) * i * i * eta_dir / (r * r);
@@ -503,7 +508,7 @@ pt_status pt_sim_step_(pt_sim *sim)
     if (dyno) { /* the dynamometer holds the wheels at its speed */
         v_new = s.input[PT_SIM_IN_WHEEL_SPEED] * r;
     } else {
-        double a1 = (f_trac - f_fric - road(p, s.v, grade)) / m_eff;
+        double a1 = (f_trac - f_fric - f_road0) / m_eff;
         if (s.v <= 0.0 && a1 < 0.0) a1 = 0.0; /* held: the car does not roll backwards */
         double v1 = s.v + a1 * dt;
         if (v1 < 0.0) v1 = 0.0;
@@ -515,14 +520,14 @@ pt_status pt_sim_step_(pt_sim *sim)
     /* at the hubs: the source torque less the rotating inertia it drives and the friction brakes */
     double t_hub = t_w - input_inertia(sim, g, locked) * i * i * eta_dir * s.a / r - f_fric * r;
     s.x += 0.5 * (s.v + v_new) * dt;
-    double w_ec_new = q.s1 * v_new / r * i;
+    double w_ec_new = fx->s1 * v_new / r * i;
 
     /* ---- engine speed, clutch lock and the stall rule ------------------------- */
     if (s.engine_on && e && !series) {
         if (locked) {
             s.w_e = w_ec_new;
         } else {
-            double je = e->inertia_kg_m2 > J_E_MIN ? e->inertia_kg_m2 : J_E_MIN;
+            double je = sim->fx.j_e;
             double slip0 = s.w_e - w_ec;
             double we_new = s.w_e + dt * (s.t_e - t_acc - t_fric) / je; /* J_e dw_e/dt = T_e - T_acc - T_c */
             double slip1 = we_new - w_ec_new;
@@ -533,14 +538,14 @@ pt_status pt_sim_step_(pt_sim *sim)
             }
             s.w_e = we_new;
         }
-        if (s.w_e < e->stall_w) { /* paper 001: below 500 rpm the engine stops */
+        if (s.w_e < sim->fx.e_stall_w) { /* paper 001: below 500 rpm the engine stops */
             engine_stop(&s);
             s.stalled = 1;
         }
     }
     double fuel_rate = 0.0;
     if (s.engine_on && e) {
-        fuel_rate = pt_engine_fuel_raw(e, s.w_e, s.t_e); /* fuel cut-off at and below the drag torque */
+        fuel_rate = pt_engine_fuel_rate_(e, s.w_e, s.t_e); /* fuel cut-off at and below the drag torque */
         fuel_step += fuel_rate * dt;
     }
     s.fuel_g += fuel_step;
@@ -553,16 +558,16 @@ pt_status pt_sim_step_(pt_sim *sim)
     /* ---- battery: Rint current and coulomb counting (paper 002 eq. 11-13) --- */
     double p_bat = 0.0, i_bat = 0.0, u_bat = 0.0;
     if (bat) {
-        double pm = m ? pt_motor_pel(m, w_m, s.t_m) : 0.0;
+        double pm = m ? pt_motor_electric_power_(m, w_m, s.t_m) : 0.0;
         p_bat = pm + p_gen + p->acc_elec_w;
-        if (!m) pt_battery_state(bat, soc, &voc, &rdis, &rchg);
-        else if (voc == 0.0) pt_battery_state(bat, soc, &voc, &rdis, &rchg);
+        if (!m) pt_battery_state_(bat, soc, &voc, &rdis, &rchg);
+        else if (voc == 0.0) pt_battery_state_(bat, soc, &voc, &rdis, &rchg);
         double r_bat = p_bat >= 0.0 ? rdis : rchg;
         i_bat = pt_battery_current_rint(voc, r_bat, p_bat);
         u_bat = voc - i_bat * r_bat; /* Rint terminal voltage (paper 002 eq. 11) */
         /* paper 002 eq. 12-13; the window limits above keep the SOC inside
          * [soc_min, soc_max] but for the lags' round-off */
-        s.soc = clamp(soc + pt_battery_dsoc(bat, i_bat, dt), bat->spec.soc_min, bat->spec.soc_max);
+        s.soc = pt_battery_next_soc_(bat, soc, i_bat, dt);
     }
 
     /* ---- gear for the next step -------------------------------------------------- */
@@ -595,7 +600,7 @@ pt_status pt_sim_step_(pt_sim *sim)
     o[PT_SIM_OUT_ENGINE_TORQUE] = s.engine_on ? s.t_e : 0.0;
     o[PT_SIM_OUT_FUEL_RATE] = fuel_rate;
     o[PT_SIM_OUT_ENGINE_ON] = s.engine_on;
-    o[PT_SIM_OUT_MOTOR_SPEED] = m ? q.s2 * v_new / r * gb->total[s.gear] : 0.0;
+    o[PT_SIM_OUT_MOTOR_SPEED] = m ? fx->s2 * v_new / r * sim->fx.total[s.gear] : 0.0;
     o[PT_SIM_OUT_MOTOR_TORQUE] = s.t_m;
     o[PT_SIM_OUT_SOC] = s.soc;
     o[PT_SIM_OUT_BATTERY_CURRENT] = i_bat;

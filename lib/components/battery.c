@@ -691,6 +691,15 @@ void pt_battery_plausibility(const void *obj, const cJSON *node, const char *pat
                                            : "values per cell with modules_in_series missing?");
 }
 
+void pt_battery_state_(const pt_battery *b, double soc, double *voc, double *rdis, double *rchg)
+{
+    pt_battery_state(b, soc, voc, rdis, rchg);
+}
+double pt_battery_next_soc_(const pt_battery *b, double soc, double i, double dt)
+{
+    return pt_battery_next_soc(b, soc, i, dt);
+}
+
 void pt_battery_window(const pt_battery *b, double *soc_lo, double *soc_hi)
 {
     *soc_lo = b->spec.soc_min;

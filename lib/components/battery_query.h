@@ -33,6 +33,13 @@ void pt_battery_limits_at(const pt_battery *b, double voc, double rdis, double r
 void pt_battery_window_limits(const pt_battery *b, double soc, double dt, double voc, double rdis, double rchg,
                               double *pmax, double *pmin);
 
+/* The inline evaluators of battery.h, out of line for the analyses: the
+ * pack's Voc and resistances at an SOC (clamped to [0, 1]), and the SOC
+ * after current i (A, > 0 discharging) for dt (paper 002 eq. 12-13), held
+ * to the window. */
+void pt_battery_state_(const pt_battery *b, double soc, double *voc, double *rdis, double *rchg);
+double pt_battery_next_soc_(const pt_battery *b, double soc, double i, double dt);
+
 /* The SOC window [soc_min, soc_max] every user of the battery keeps to. */
 void pt_battery_window(const pt_battery *b, double *soc_lo, double *soc_hi);
 /* The open-circuit energy from SOC 0 to 1 (J). */

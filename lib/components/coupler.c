@@ -11,6 +11,14 @@
 #include "core/json.h"
 #include "core/units.h"
 
+void pt_coupler_paths(const pt_coupler *c, double *s1, double *s2, double *eta1, double *eta2)
+{
+    *s1 = c ? c->s1 : 1.0;
+    *s2 = c ? c->s2 : 1.0;
+    *eta1 = c ? c->eta1 : 1.0;
+    *eta2 = c ? c->eta2 : 1.0;
+}
+
 static void coupler_destroy(void *p) { free(p); }
 
 static pt_status coupler_build(void **out, pt_jobj *o)

@@ -7,6 +7,7 @@
 #include <powertrain/coupler.h>
 
 #include "components/component.h"
+#include "components/coupler_query.h"
 
 struct pt_coupler {
     double s1, s2;     /* ratios S1, S2: w_k = S_k * w3 */
@@ -14,21 +15,6 @@ struct pt_coupler {
 };
 
 extern const pt_component_kind pt_coupler_kind;
-
-/* Torque delivered at the output by path k from input torque t at input
- * speed w (paper 000: S_k T_k, with the path efficiency by power direction). */
-static inline double pt_cp_path_out(double s, double eta, double t, double w)
-{
-    double p = t * w;
-    return (p > 0.0 || (p == 0.0 && t >= 0.0)) ? s * eta * t : s * t / eta;
-}
-
-/* Input torque of path k that delivers t3k at the output turning at w3. */
-static inline double pt_cp_path_in(double s, double eta, double t3k, double w3)
-{
-    double p = t3k * w3;
-    return (p > 0.0 || (p == 0.0 && t3k >= 0.0)) ? t3k / (s * eta) : t3k * eta / s;
-}
 
 /* T1, T2 for output demand t3 at w3 with share2 of it through input 2. */
 static inline void pt_cp_split(const pt_coupler *c, double t3, double w3, double share2, double *t1, double *t2)

@@ -806,3 +806,18 @@ const char *pt_engine_fuel_name(const pt_engine *e) { return e->fuel_name; }
 double pt_engine_rated_power_w_(const pt_engine *e) { return e->rated_power_w; }
 double pt_engine_displacement_m3_(const pt_engine *e) { return e->displacement_m3; }
 bool pt_engine_is_willans(const pt_engine *e) { return e->model == PT_ENGINE_WILLANS; }
+double pt_engine_stall_speed_(const pt_engine *e) { return e->stall_w; }
+double pt_engine_idle_speed_(const pt_engine *e) { return e->idle_w; }
+double pt_engine_max_speed_(const pt_engine *e) { return e->max_w; }
+double pt_engine_inertia_(const pt_engine *e) { return e->inertia_kg_m2; }
+double pt_engine_peak_torque_(const pt_engine *e)
+{
+    double t = 0.0;
+    for (size_t k = 0; k < e->w.n; ++k)
+        if (e->tmax[k] > t) t = e->tmax[k];
+    return t;
+}
+double pt_engine_full_load_(const pt_engine *e, double w) { return pt_engine_tmax_at(e, w); }
+double pt_engine_drag_(const pt_engine *e, double w) { return pt_engine_drag_at(e, w); }
+double pt_engine_fuel_rate_(const pt_engine *e, double w, double T) { return pt_engine_fuel_raw(e, w, T); }
+double pt_engine_line_speed_(const pt_engine *e, double pe) { return pt_engine_line_speed(e, pe); }

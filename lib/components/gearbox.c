@@ -429,3 +429,8 @@ void pt_gearbox_plausibility(const void *obj, const cJSON *node, const char *pat
 double pt_gearbox_final_drive_(const pt_gearbox *g) { return g->final_drive; }
 double pt_gearbox_gear_ratio_(const pt_gearbox *g, int idx) { return g->ratio[idx]; }
 double pt_gearbox_eta_forward_(const pt_gearbox *g, int idx) { return g->eta_fwd[idx]; }
+double pt_gearbox_total_ratio_(const pt_gearbox *g, int idx) { return g->total[idx]; }
+double pt_gearbox_eta_reverse_(const pt_gearbox *g, int idx) { return g->eta_rev[idx]; }
+bool pt_gearbox_has_converter_(const pt_gearbox *g) { return g->has_tc; }
+bool pt_gearbox_is_cvt_(const pt_gearbox *g) { return g->has_cvt; }
+bool pt_gearbox_has_drag_(const pt_gearbox *g) { return g->has_drag; }

@@ -352,6 +352,11 @@ const pt_component_kind pt_motor_kind = {"motor", motor_build, motor_destroy};
 PT_COMPONENT_JSON_CONSTRUCTORS(motor, pt_motor_kind)
 PT_COMPONENT_BUILTIN_CONSTRUCTOR(motor, pt_motor_kind)
 
+double pt_motor_max_speed_(const pt_motor *m) { return m->max_speed; }
+double pt_motor_peak_motoring_(const pt_motor *m, double wa) { return pt_motor_tmot(m, wa, PT_MOTOR_PEAK); }
+double pt_motor_peak_generating_(const pt_motor *m, double wa) { return pt_motor_tgen(m, wa, PT_MOTOR_PEAK); }
+double pt_motor_electric_power_(const pt_motor *m, double w, double t) { return pt_motor_pel(m, w, t); }
+
 void pt_motor_free(pt_motor *motor) { motor_destroy(motor); }
 
 pt_status pt_motor_to_json(char *buf, size_t cap, size_t *needed, const pt_motor *motor)

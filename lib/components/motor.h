@@ -22,6 +22,7 @@
 
 #include "components/component.h"
 #include "components/locate.h"
+#include "components/motor_query.h"
 #include "core/table.h"
 
 enum { PT_MOTOR_ENV_POWER = 0, PT_MOTOR_ENV_TABLE = 1 };

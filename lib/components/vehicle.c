@@ -636,6 +636,8 @@ double pt_vehicle_accel_(const pt_vehicle *v, double force, double speed, double
 }
 
 double pt_vehicle_weight_n(const pt_vehicle *v) { return v->weight; }
+double pt_vehicle_mass_kg_(const pt_vehicle *v) { return v->mass; }
+double pt_vehicle_equivalent_mass_kg_(const pt_vehicle *v) { return v->m_eq; }
 double pt_vehicle_rolling_n(const pt_vehicle *v, double speed, double cos_a) { return pt_vehicle_roll_(v, speed, cos_a); }
 double pt_vehicle_rolling_const_n(const pt_vehicle *v) { return v->roll_const; }
 double pt_vehicle_aero_n(const pt_vehicle *v, double speed) { return pt_vehicle_aero_(v, speed); }

@@ -24,6 +24,11 @@ double pt_vehicle_aero_n(const pt_vehicle *v, double speed);
 double pt_vehicle_road_force_n(const pt_vehicle *v, double speed, double accel, double grade);
 double pt_vehicle_level_road_n(const pt_vehicle *v, double speed);
 
+/* The mass (kg) and the mass in the inertia force m_eq a (kg: the mass with
+ * the rotating-mass factor or the wheel and driveline inertias). */
+double pt_vehicle_mass_kg_(const pt_vehicle *v);
+double pt_vehicle_equivalent_mass_kg_(const pt_vehicle *v);
+
 /* Adhesion-limited tractive force (>= 0). */
 double pt_vehicle_max_force_(const pt_vehicle *v, double speed, double grade);
 
