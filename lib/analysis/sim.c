@@ -10,9 +10,13 @@
 #include <string.h>
 
 #include "components/battery_query.h"
+#include "components/clutch_query.h"
+#include "components/coupler_query.h"
 #include "components/cycle.h"
 #include "components/engine_query.h"
 #include "components/gearbox_query.h"
+#include "components/motor_query.h"
+#include "components/vehicle_query.h"
 #include "core/error.h"
 #include "core/warning.h"
 #include "powertrain/model.h"
@@ -195,6 +199,39 @@ static uint64_t fnv1a(uint64_t h, const void *t, size_t n)
     return h;
 }
 
+/* The components' state-independent values for the step, through their
+ * query functions (the powertrain is immutable: read once). */
+static void fixed_init(pt_sim_fixed *fx, const pt_powertrain *p)
+{
+    memset(fx, 0, sizeof *fx);
+    pt_coupler_paths(p->coupler, &fx->s1, &fx->s2, &fx->eta1, &fx->eta2);
+    if (p->engine) {
+        fx->e_stall_w = pt_engine_stall_speed_(p->engine);
+        fx->e_idle_w = pt_engine_idle_speed_(p->engine);
+        fx->e_max_w = pt_engine_max_speed_(p->engine);
+        fx->e_rated_w = pt_engine_rated_power_w_(p->engine);
+        fx->e_inertia = pt_engine_inertia_(p->engine);
+    }
+    fx->j_e = fx->e_inertia > PT_SIM_J_E_MIN ? fx->e_inertia : PT_SIM_J_E_MIN;
+    if (p->motor) fx->m_max_w = pt_motor_max_speed_(p->motor);
+    if (p->clutch) {
+        pt_clutch_values_(p->clutch, &fx->cl_capacity, &fx->cl_eta, &fx->cl_lock_slip);
+    } else { /* no clutch given: an ideal one of ample capacity (twice the engine's peak torque) */
+        double tpk = p->engine ? pt_engine_peak_torque_(p->engine) : 0.0;
+        fx->cl_capacity = 2.0 * tpk + 1.0;
+        fx->cl_eta = 1.0;
+        fx->cl_lock_slip = 0.0;
+    }
+    fx->mass = pt_vehicle_mass_kg_(p->vehicle);
+    fx->m_eq = pt_vehicle_equivalent_mass_kg_(p->vehicle);
+    fx->gears = pt_powertrain_gears(p);
+    for (int g = 0; g < fx->gears; ++g) {
+        fx->total[g] = pt_gearbox_total_ratio_(p->gearbox, g);
+        fx->eta_fwd[g] = pt_gearbox_eta_forward_(p->gearbox, g);
+        fx->eta_rev[g] = pt_gearbox_eta_reverse_(p->gearbox, g);
+    }
+}
+
 pt_status pt_sim_new(pt_sim **out, const pt_powertrain *p)
 {
     NEED(out, "pt_sim_new");
@@ -218,17 +255,8 @@ pt_status pt_sim_new(pt_sim **out, const pt_powertrain *p)
     sim->fp = fnv1a(FNV_OFFSET, text, strlen(text));
     free(text);
     sim->p = p;
-    if (p->clutch) {
-        sim->clutch = *p->clutch;
-    } else { /* no clutch given: an ideal one of ample capacity (twice the engine's peak torque) */
-        double tpk = p->engine ? pt_engine_peak_torque_(p->engine) : 0.0;
-        sim->clutch.capacity = 2.0 * tpk + 1.0;
-        sim->clutch.eta = 1.0;
-        sim->clutch.inertia = 0.0;
-        sim->clutch.lock_slip = 0.0;
-    }
     sim->launch_w = pt_powertrain_launch_speed(p);
-    pt_sim_fixed_init(&sim->fx, p);
+    fixed_init(&sim->fx, p);
     /* what the forward model leaves out (docs/models.md "Torque converter") */
     pt_warning_enter();
     if (pt_gearbox_has_converter_(p->gearbox))

@@ -7,7 +7,6 @@
 
 #include <powertrain/sim.h>
 
-#include "components/clutch.h"
 #include "components/gearbox_query.h"
 #include "powertrain/control.h"
 
@@ -45,6 +44,9 @@ typedef struct pt_sim_fixed {
     double e_inertia;            /* engine inertia as given, kg m^2 (0: not given) */
     double j_e;                  /* inertia of the engine's own speed state: max(e_inertia, J_E_MIN) */
     double m_max_w;              /* traction motor's maximum speed, rad/s (0 without) */
+    /* the powertrain's clutch, or a virtual one (no clutch given: twice the
+     * engine's peak torque, lossless, no lock slip) */
+    double cl_capacity, cl_eta, cl_lock_slip;
     double mass, m_eq;           /* vehicle mass and the mass in its inertia force, kg */
     int32_t gears;
     double total[PT_GEARBOX_MAX_GEARS];   /* gear x final drive */
@@ -52,13 +54,11 @@ typedef struct pt_sim_fixed {
     double eta_rev[PT_GEARBOX_MAX_GEARS]; /* output driving */
 } pt_sim_fixed;
 
-/* Fill sim->fx from sim->p. */
-void pt_sim_fixed_init(pt_sim_fixed *fx, const pt_powertrain *p);
+#define PT_SIM_J_E_MIN 0.02 /* kg m^2: engine inertia used for its own speed state when none is given */
 
 struct pt_sim {
     const pt_powertrain *p; /* borrowed */
     pt_sim_fixed fx;        /* the components' state-independent values */
-    pt_clutch clutch;       /* the powertrain's clutch, or a virtual one (no clutch given) */
     double launch_w;        /* engine launch speed: max(minimum running, idle) */
     pt_ems ems;             /* the powertrain's strategy with the bench's overrides (at initialise) */
     uint64_t fp;

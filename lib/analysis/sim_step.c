@@ -27,6 +27,7 @@
 #include <string.h>
 
 #include "components/battery_query.h"
+#include "components/clutch_query.h"
 #include "components/coupler_query.h"
 #include "components/engine_query.h"
 #include "components/motor_query.h"
@@ -36,32 +37,8 @@
 #include "powertrain/control.h"
 
 #define GOV_GAIN 10.0      /* engine speed governor, 1/s */
-#define J_E_MIN 0.02       /* kg m^2: engine inertia used for its own speed state when none is given */
 
 static double clamp(double x, double lo, double hi) { return x < lo ? lo : (x > hi ? hi : x); }
-
-void pt_sim_fixed_init(pt_sim_fixed *fx, const pt_powertrain *p)
-{
-    memset(fx, 0, sizeof *fx);
-    pt_coupler_paths(p->coupler, &fx->s1, &fx->s2, &fx->eta1, &fx->eta2);
-    if (p->engine) {
-        fx->e_stall_w = pt_engine_stall_speed_(p->engine);
-        fx->e_idle_w = pt_engine_idle_speed_(p->engine);
-        fx->e_max_w = pt_engine_max_speed_(p->engine);
-        fx->e_rated_w = pt_engine_rated_power_w_(p->engine);
-        fx->e_inertia = pt_engine_inertia_(p->engine);
-    }
-    fx->j_e = fx->e_inertia > J_E_MIN ? fx->e_inertia : J_E_MIN;
-    if (p->motor) fx->m_max_w = pt_motor_max_speed_(p->motor);
-    fx->mass = pt_vehicle_mass_kg_(p->vehicle);
-    fx->m_eq = pt_vehicle_equivalent_mass_kg_(p->vehicle);
-    fx->gears = pt_powertrain_gears(p);
-    for (int g = 0; g < fx->gears; ++g) {
-        fx->total[g] = pt_gearbox_total_ratio_(p->gearbox, g);
-        fx->eta_fwd[g] = pt_gearbox_eta_forward_(p->gearbox, g);
-        fx->eta_rev[g] = pt_gearbox_eta_reverse_(p->gearbox, g);
-    }
-}
 
 /* Engine full-load and drag torque at w (0 beyond the maximum speed: the
  * rev limiter cuts the fuel). */
@@ -86,7 +63,7 @@ static double input_torque_max(const pt_sim *sim, double w_in, double tm_max_in,
         double we = fx->s1 * w_in;
         if (we < sim->launch_w) we = sim->launch_w;
         double te = eng_tmax(sim, we) - acc_torque(p, we);
-        if (te > 0.0) t += pt_cp_path_out(fx->s1, fx->eta1, te * sim->clutch.eta, 1.0);
+        if (te > 0.0) t += pt_cp_path_out(fx->s1, fx->eta1, te * sim->fx.cl_eta, 1.0);
     }
     return t;
 }
@@ -210,7 +187,7 @@ static double engine_path_max(const pt_sim *sim, const pt_sim_state *s, double w
     const pt_sim_fixed *fx = &sim->fx;
     double lw = sim->launch_w;
     double we = s->clutch == PT_CLUTCH_LOCKED ? w_ec : (s->w_e > lw ? s->w_e : lw);
-    double t = pt_cp_path_out(fx->s1, fx->eta1, (eng_tmax(sim, we) - acc_torque(p, we)) * sim->clutch.eta, 1.0);
+    double t = pt_cp_path_out(fx->s1, fx->eta1, (eng_tmax(sim, we) - acc_torque(p, we)) * sim->fx.cl_eta, 1.0);
     return t > 0.0 ? t : 0.0;
 }
 
@@ -229,7 +206,6 @@ pt_status pt_sim_step_(pt_sim *sim)
     const pt_engine *e = p->engine;
     const pt_motor *m = p->motor;
     const pt_battery *bat = p->battery;
-    const pt_clutch *cl = &sim->clutch;
     pt_sim_state s = sim->s; /* work on a copy: a refused step changes nothing */
     double dt = s.param[PT_SIM_P_DT], r = p->radius;
     double grade = s.input[PT_SIM_IN_GRADE];
@@ -407,7 +383,7 @@ pt_status pt_sim_step_(pt_sim *sim)
 
     if (!series && s.engine_on && e) {
         t_acc = acc_torque(p, s.w_e);
-        double te_clutch = te_in > 0.0 ? pt_cp_path_in(fx->s1, fx->eta1, te_in, 1.0) / cl->eta : 0.0; /* at the clutch input */
+        double te_clutch = te_in > 0.0 ? pt_cp_path_in(fx->s1, fx->eta1, te_in, 1.0) / fx->cl_eta : 0.0; /* at the clutch input */
         bool braking = t_dem <= 0.0;
         if (manual_clutch) {
             engagement = clutch_in;
@@ -438,7 +414,7 @@ pt_status pt_sim_step_(pt_sim *sim)
                 double want = te_clutch < avail ? te_clutch : avail;
                 double guard = clamp((s.w_e - 1.2 * sim->fx.e_stall_w) / (lw - 1.2 * sim->fx.e_stall_w), 0.0, 1.0);
                 want *= guard;
-                engagement = want > 0.0 ? clamp(want / cl->capacity, 0.0, 1.0) : 0.0;
+                engagement = want > 0.0 ? clamp(want / fx->cl_capacity, 0.0, 1.0) : 0.0;
             }
         }
         if (s.clutch == PT_CLUTCH_LOCKED) {
@@ -448,7 +424,7 @@ pt_status pt_sim_step_(pt_sim *sim)
         } else {
             /* free or slipping engine: governor on its target speed */
             double target = s.clutch == PT_CLUTCH_SLIPPING && !manual_clutch ? lw : sim->fx.e_idle_w;
-            double t_f = s.clutch == PT_CLUTCH_SLIPPING ? engagement * cl->capacity * (s.w_e >= w_ec ? 1.0 : -1.0) : 0.0;
+            double t_f = s.clutch == PT_CLUTCH_SLIPPING ? engagement * fx->cl_capacity * (s.w_e >= w_ec ? 1.0 : -1.0) : 0.0;
             te_cmd = t_f + t_acc + sim->fx.j_e * GOV_GAIN * (target - s.w_e);
             if (manual_clutch) /* the bench's clutch: the driver's torque, the governor only below idle */
                 te_cmd = te_clutch + t_acc +
@@ -466,12 +442,13 @@ pt_status pt_sim_step_(pt_sim *sim)
         if (s.clutch != PT_CLUTCH_OPEN) {
             double t_in_cl = t_shaft;
             if (s.clutch == PT_CLUTCH_LOCKED && p->add_inertias) t_in_cl -= sim->fx.e_inertia * fx->s1 * i * s.a / r;
-            pt_clutch_state next = pt_clutch_eval(cl, (pt_clutch_state)s.clutch, engagement, t_in_cl, s.w_e, w_ec,
-                                                  &t_fric, &tc_out);
+            pt_clutch_state next = pt_clutch_coulomb(fx->cl_capacity, fx->cl_eta, fx->cl_lock_slip,
+                                                     (pt_clutch_state)s.clutch, engagement, t_in_cl, s.w_e, w_ec,
+                                                     &t_fric, &tc_out);
             if (s.clutch == PT_CLUTCH_LOCKED) {
-                tc_out = t_shaft >= 0.0 ? t_shaft * cl->eta : t_shaft / cl->eta; /* inertia handled in the vehicle equation */
+                tc_out = t_shaft >= 0.0 ? t_shaft * fx->cl_eta : t_shaft / fx->cl_eta; /* inertia handled in the vehicle equation */
                 if (next == PT_CLUTCH_SLIPPING) {
-                    tc_out = t_fric * cl->eta;
+                    tc_out = t_fric * fx->cl_eta;
                     s.clutch = PT_CLUTCH_SLIPPING;
                 }
             } else {
@@ -532,7 +509,7 @@ pt_status pt_sim_step_(pt_sim *sim)
             double we_new = s.w_e + dt * (s.t_e - t_acc - t_fric) / je; /* J_e dw_e/dt = T_e - T_acc - T_c */
             double slip1 = we_new - w_ec_new;
             if (s.clutch == PT_CLUTCH_SLIPPING && engagement > 0.0 &&
-                ((slip0 > 0.0) != (slip1 > 0.0) || fabs(slip1) <= (cl->lock_slip > 0.5 ? cl->lock_slip : 0.5))) {
+                ((slip0 > 0.0) != (slip1 > 0.0) || fabs(slip1) <= (fx->cl_lock_slip > 0.5 ? fx->cl_lock_slip : 0.5))) {
                 s.clutch = PT_CLUTCH_LOCKED; /* synchronised: it sticks */
                 we_new = w_ec_new;
             }

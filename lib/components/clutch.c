@@ -45,6 +45,13 @@ pt_status pt_clutch_to_json(char *buf, size_t cap, size_t *needed, const pt_clut
     return pt_json_emit(root, ok, buf, cap, needed);
 }
 
+void pt_clutch_values_(const pt_clutch *c, double *capacity, double *eta, double *lock_slip)
+{
+    *capacity = c->capacity;
+    *eta = c->eta;
+    *lock_slip = c->lock_slip;
+}
+
 pt_status pt_clutch_capacity(double *out_capacity_nm, double *out_inertia, const pt_clutch *c)
 {
     if (!out_capacity_nm || !c) return pt_error(PT_E_INVALID_ARG, "pt_clutch_capacity: NULL argument");

@@ -7,6 +7,7 @@
 
 #include <powertrain/clutch.h>
 
+#include "components/clutch_query.h"
 #include "components/component.h"
 
 struct pt_clutch {
@@ -24,27 +25,8 @@ static inline pt_clutch_state pt_clutch_eval(const pt_clutch *c, pt_clutch_state
                                              double t_in, double w_in, double w_out, double *t_friction,
                                              double *t_out)
 {
-    double cap = c->capacity * engagement, t;
-    double slip = w_in - w_out;
-    pt_clutch_state next = state;
-    if (state == PT_CLUTCH_OPEN) {
-        t = 0.0;
-    } else {
-        if (state == PT_CLUTCH_SLIPPING && fabs(slip) <= c->lock_slip) next = PT_CLUTCH_LOCKED; /* may stick */
-        if (next == PT_CLUTCH_LOCKED) {
-            if (fabs(t_in) <= cap) {
-                t = t_in;
-            } else { /* breaks loose in the direction of the input torque */
-                t = t_in > 0.0 ? cap : -cap;
-                next = PT_CLUTCH_SLIPPING;
-            }
-        } else {
-            t = slip > 0.0 ? cap : -cap;
-        }
-    }
-    *t_friction = t;
-    *t_out = t * w_out >= 0.0 ? c->eta * t : t / c->eta;
-    return next;
+    return pt_clutch_coulomb(c->capacity, c->eta, c->lock_slip, state, engagement, t_in, w_in, w_out, t_friction,
+                             t_out);
 }
 
 /* describe function for pt_check_json ("clutch") */

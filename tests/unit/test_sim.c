@@ -9,6 +9,7 @@
 #include <stdlib.h>
 
 #include "analysis/sim.h"
+#include "components/clutch.h"
 #include "components/coupler.h"
 #include "components/cycle.h"
 #include "components/engine.h"
