@@ -12,7 +12,7 @@
 #include "components/battery_query.h"
 #include "components/clutch_query.h"
 #include "components/coupler_query.h"
-#include "components/cycle.h"
+#include "components/cycle_query.h"
 #include "components/engine_query.h"
 #include "components/gearbox_query.h"
 #include "components/motor_query.h"
@@ -687,7 +687,7 @@ pt_status pt_sim_restore(pt_sim *sim, const char *buf, size_t len)
 
 /* Cycle speed, grade and acceleration at time t (linear between samples;
  * after the end, the last sample and 0). */
-static void cycle_at(const pt_cycle *c, double t, double *v, double *a, double *grade)
+static void cycle_at(const pt_cycle_view *c, double t, double *v, double *a, double *grade)
 {
     double x = (t - c->t0_s) / c->dt_s;
     if (x <= 0.0) x = 0.0;
@@ -705,9 +705,12 @@ static void cycle_at(const pt_cycle *c, double t, double *v, double *a, double *
 }
 
 pt_status pt_sim_run_cycle(double *out_summary, size_t summary_cap, double *out_series, size_t series_cap,
-                           size_t *out_rows, pt_sim *sim, const pt_cycle *c, int32_t decimation)
+                           size_t *out_rows, pt_sim *sim, const pt_cycle *cycle, int32_t decimation)
 {
-    NEED(sim && c, "pt_sim_run_cycle");
+    NEED(sim && cycle, "pt_sim_run_cycle");
+    pt_cycle_view view;
+    pt_cycle_view_(cycle, &view);
+    const pt_cycle_view *c = &view;
     if (out_rows) *out_rows = 0;
     if (!IN_PHASE(sim, M_INIT)) return bad_state(sim, "pt_sim_run_cycle", "INITIALISED");
     if (sim->s.input[PT_SIM_IN_WHEEL_SPEED] >= 0.0)

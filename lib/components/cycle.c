@@ -1346,3 +1346,13 @@ pt_status pt_cycle_describe(char *buf, size_t cap, size_t *needed, const pt_cycl
     describe_cycle(line, sizeof line, c);
     return pt_copy_out(line, buf, cap, needed);
 }
+
+void pt_cycle_view_(const pt_cycle *c, pt_cycle_view *out)
+{
+    out->n = c->n;
+    out->t0_s = c->t0_s;
+    out->dt_s = c->dt_s;
+    out->speed_m_s = c->speed_m_s;
+    out->grade = c->grade;
+    out->accel_m_s2 = c->accel_m_s2;
+}

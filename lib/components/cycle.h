@@ -20,6 +20,7 @@
 
 #include <powertrain/cycle.h>
 
+#include "components/cycle_query.h"
 #include "core/json.h"
 
 #define PT_CYCLE_NAME_MAX 64

@@ -632,6 +632,51 @@ static void test_fuel_tank(void)
     pt_powertrain_free(p);
 }
 
+/* The values the step reads once at pt_sim_new (pt_sim_fixed, through the
+ * components' query functions) against the vehicle files' numbers and the
+ * components' own fields. */
+static void test_fixed_values(void)
+{
+    static const double ratios[5] = {3.5, 2.0, 1.3, 1.0, 0.8};
+    pt_powertrain *p = load("conventional_simple.json", NULL, NULL);
+    if (!p) return;
+    pt_sim *s = NULL;
+    CHECK_OK(pt_sim_new(&s, p));
+    const pt_sim_fixed *fx = &s->fx;
+    CHECK(fx->gears == 5);
+    for (int g = 0; g < 5; ++g) {
+        CHECK_REL(fx->total[g], ratios[g] * 4.0, 1e-15); /* gear x final drive 4.0 */
+        CHECK_NEAR(fx->eta_fwd[g], 0.95, 1e-15);
+    }
+    CHECK(fx->s1 == 1.0 && fx->s2 == 1.0 && fx->eta1 == 1.0 && fx->eta2 == 1.0); /* no coupler */
+    CHECK_NEAR(fx->mass, 1200.0, 0.0);
+    CHECK_REL(fx->m_eq, 1.08 * 1200.0, 1e-15); /* rotating-mass factor 1.08 */
+    CHECK(fx->m_max_w == 0.0);                  /* no motor */
+    const pt_engine *e = p->engine;
+    CHECK(fx->e_idle_w == e->idle_w && fx->e_stall_w == e->stall_w && fx->e_max_w == e->max_w);
+    CHECK(fx->j_e == (e->inertia_kg_m2 > PT_SIM_J_E_MIN ? e->inertia_kg_m2 : PT_SIM_J_E_MIN));
+    /* no clutch given: the virtual one, twice the engine's peak full-load torque + 1 N m, lossless */
+    double tpk = 0.0;
+    for (size_t k = 0; k < e->w.n; ++k) tpk = e->tmax[k] > tpk ? e->tmax[k] : tpk;
+    CHECK(tpk > 0.0);
+    CHECK_NEAR(fx->cl_capacity, 2.0 * tpk + 1.0, 0.0);
+    CHECK(fx->cl_eta == 1.0 && fx->cl_lock_slip == 0.0);
+    pt_sim_free(s);
+    pt_powertrain_free(p);
+
+    p = load("p2_simple.json", NULL, NULL);
+    if (!p) return;
+    CHECK_OK(pt_sim_new(&s, p));
+    fx = &s->fx;
+    CHECK_NEAR(fx->cl_capacity, 400.0, 0.0); /* the file's clutch */
+    CHECK_NEAR(fx->cl_eta, p->clutch->eta, 0.0);
+    CHECK_NEAR(fx->cl_lock_slip, p->clutch->lock_slip, 0.0);
+    CHECK_NEAR(fx->m_max_w, 700.0, 0.0); /* the motor's max_speed_rad_s */
+    CHECK_REL(fx->total[0], 3.6 * 3.9, 1e-15);
+    pt_sim_free(s);
+    pt_powertrain_free(p);
+}
+
 /* ---- cycles -------------------------------------------------------------------------- */
 
 /* The motor's share of the gearbox-input torque T3 = S1 eta1 T1 + S2 eta2 T2
@@ -817,6 +862,7 @@ int main(int argc, char **argv)
 {
     if (argc > 1) data_dir = argv[1];
     test_state_machine();
+    test_fixed_values();
     test_snapshot();
     test_coast_down();
     test_full_load();
