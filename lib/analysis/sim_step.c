@@ -200,6 +200,78 @@ static double hybrid_share(const pt_sim *sim, pt_ems_state *es, const pt_sim_sta
     return pt_ems_parallel_hybrid_u(&sim->ems, es, w_in, t_dem, engine_path_max(sim, s, w_ec), soc);
 }
 
+/* Series hybrid, the engine running: the genset at the strategy's power
+ * fraction u_series of the rated power (no more than the bus takes: the
+ * motor's demand at its command tm_cmd, the accessories and the battery's
+ * charge limit pmin), on the optimal line; the generator holds the speed
+ * on the line (its torque balances the engine's: quasi-static genset
+ * speed). Sets the engine's speed and torque; *p_gen the generator's
+ * electrical power (< 0 delivered). */
+static pt_status genset_step(const pt_sim *sim, pt_sim_state *s, double u_series, double w_m, double tm_cmd,
+                             double pmin, double *p_gen)
+{
+    const pt_powertrain *p = sim->p;
+    const pt_engine *e = p->engine;
+    const pt_motor *m = p->motor;
+    double pe = clamp(u_series * sim->fx.e_rated_w, 0.0, sim->fx.e_rated_w);
+    double p_take = (m ? pt_motor_electric_power_(m, w_m, tm_cmd > 0.0 ? tm_cmd : 0.0) : 0.0) + p->acc_elec_w - pmin;
+    if (pe > p_take) pe = p_take > 0.0 ? p_take : 0.0;
+    s->w_e = genset_speed(sim, pe);
+    double t_acc = acc_torque(p, s->w_e);
+    double te_cmd = clamp(pe / s->w_e + t_acc, pt_engine_drag_(e, s->w_e), eng_tmax(sim, s->w_e));
+    double te_new;
+    if (pt_engine_torque_response(&te_new, e, s->t_e, te_cmd, s->param[PT_SIM_P_DT]) != PT_OK) return pt_last_status();
+    s->t_e = clamp(te_new, pt_engine_drag_(e, s->w_e), eng_tmax(sim, s->w_e));
+    double wg = p->generator_ratio * s->w_e, tg = -(s->t_e - t_acc) / p->generator_ratio;
+    double lim = pt_motor_peak_generating_(p->generator, fabs(wg));
+    if (tg < -lim) { /* the generator limits the engine */
+        tg = -lim;
+        s->t_e = -tg * p->generator_ratio + t_acc;
+    }
+    *p_gen = pt_motor_electric_power_(p->generator, wg, tg);
+    return PT_OK;
+}
+
+/* Battery over the step (paper 002 eq. 11-13): the bus power *p_bat =
+ * motor + generator (p_gen) + accessories, the Rint current *i_bat and
+ * terminal voltage *u_bat at the step's open-circuit state (voc, rdis,
+ * rchg of the SOC soc at its start; read again where the step did not),
+ * and the SOC after it. */
+static void battery_step(const pt_sim *sim, pt_sim_state *s, double soc, double w_m, double p_gen, double voc,
+                         double rdis, double rchg, double *p_bat, double *i_bat, double *u_bat)
+{
+    const pt_powertrain *p = sim->p;
+    const pt_motor *m = p->motor;
+    double pm = m ? pt_motor_electric_power_(m, w_m, s->t_m) : 0.0;
+    *p_bat = pm + p_gen + p->acc_elec_w;
+    if (!m) pt_battery_state_(p->battery, soc, &voc, &rdis, &rchg);
+    else if (voc == 0.0) pt_battery_state_(p->battery, soc, &voc, &rdis, &rchg);
+    double r_bat = *p_bat >= 0.0 ? rdis : rchg;
+    *i_bat = pt_battery_current_rint(voc, r_bat, *p_bat);
+    *u_bat = voc - *i_bat * r_bat; /* Rint terminal voltage (paper 002 eq. 11) */
+    /* paper 002 eq. 12-13; the window limits keep the SOC inside
+     * [soc_min, soc_max] but for the lags' round-off */
+    s->soc = pt_battery_next_soc_(p->battery, soc, *i_bat, s->param[PT_SIM_P_DT]);
+}
+
+/* The step's pt_op_mode from the state after it: standstill, braking
+ * (regenerating when the motor brakes), the engine driving through the
+ * clutch (tc_out > 0) alone, with the motor or charging through it, the
+ * series genset charging (p_bat < 0) or with the battery, else electric. */
+static int step_mode(const pt_sim_state *s, bool series, bool motor, double v_new, double t_src, double f_brake,
+                     double tc_out, double p_bat)
+{
+    bool eng_drive = s->engine_on && s->clutch != PT_CLUTCH_OPEN && tc_out > 0.0 && !series;
+    if (v_new <= 0.0 && t_src <= 0.0) return PT_MODE_STANDSTILL;
+    if (f_brake > 0.0 || t_src < 0.0) return (motor && s->t_m < 0.0) ? PT_MODE_REGEN : PT_MODE_BRAKING;
+    if (eng_drive && motor && s->t_m < 0.0) return PT_MODE_CHARGING;
+    if (eng_drive && motor && s->t_m > 0.0) return PT_MODE_HYBRID;
+    if (eng_drive) return PT_MODE_ENGINE_ONLY;
+    if (series && s->engine_on && p_bat < 0.0) return PT_MODE_CHARGING;
+    if (series && s->engine_on) return PT_MODE_HYBRID;
+    return PT_MODE_MOTOR_ONLY;
+}
+
 pt_status pt_sim_step_(pt_sim *sim)
 {
     const pt_powertrain *p = sim->p;
@@ -353,29 +425,8 @@ pt_status pt_sim_step_(pt_sim *sim)
     double t_acc = 0.0, tc_out = 0.0, t_fric = 0.0, te_cmd = 0.0;
     double engagement = 0.0;
     double p_gen = 0.0; /* series: generator electrical power (< 0 delivered) */
-    if (series && s.engine_on && e) {
-        /* genset: the load plus the charging power, on the optimal line; the
-         * generator holds the speed on the line (its torque balances the
-         * engine's: quasi-static genset speed) */
-        double pe = clamp(u_series * sim->fx.e_rated_w, 0.0, sim->fx.e_rated_w); /* the strategy's genset power */
-        /* no more than the bus can take: the motor's demand, the accessories
-         * and the battery's charge limit (its SOC window) */
-        double p_take = (m ? pt_motor_electric_power_(m, w_m, tm_cmd > 0.0 ? tm_cmd : 0.0) : 0.0) + p->acc_elec_w - pmin;
-        if (pe > p_take) pe = p_take > 0.0 ? p_take : 0.0;
-        s.w_e = genset_speed(sim, pe);
-        t_acc = acc_torque(p, s.w_e);
-        te_cmd = clamp(pe / s.w_e + t_acc, pt_engine_drag_(e, s.w_e), eng_tmax(sim, s.w_e));
-        double te_new;
-        if (pt_engine_torque_response(&te_new, e, s.t_e, te_cmd, dt) != PT_OK) return pt_last_status();
-        s.t_e = clamp(te_new, pt_engine_drag_(e, s.w_e), eng_tmax(sim, s.w_e));
-        double wg = p->generator_ratio * s.w_e, tg = -(s.t_e - t_acc) / p->generator_ratio;
-        double lim = pt_motor_peak_generating_(p->generator, fabs(wg));
-        if (tg < -lim) { /* the generator limits the engine */
-            tg = -lim;
-            s.t_e = -tg * p->generator_ratio + t_acc;
-        }
-        p_gen = pt_motor_electric_power_(p->generator, wg, tg);
-    }
+    if (series && s.engine_on && e && genset_step(sim, &s, u_series, w_m, tm_cmd, pmin, &p_gen) != PT_OK)
+        return pt_last_status();
 
     /* the motor within the battery's limits (and SOC window); the bus:
      * battery = motor + accessories + generator (p_gen < 0 delivered) */
@@ -534,18 +585,7 @@ pt_status pt_sim_step_(pt_sim *sim)
 
     /* ---- battery: Rint current and coulomb counting (paper 002 eq. 11-13) --- */
     double p_bat = 0.0, i_bat = 0.0, u_bat = 0.0;
-    if (bat) {
-        double pm = m ? pt_motor_electric_power_(m, w_m, s.t_m) : 0.0;
-        p_bat = pm + p_gen + p->acc_elec_w;
-        if (!m) pt_battery_state_(bat, soc, &voc, &rdis, &rchg);
-        else if (voc == 0.0) pt_battery_state_(bat, soc, &voc, &rdis, &rchg);
-        double r_bat = p_bat >= 0.0 ? rdis : rchg;
-        i_bat = pt_battery_current_rint(voc, r_bat, p_bat);
-        u_bat = voc - i_bat * r_bat; /* Rint terminal voltage (paper 002 eq. 11) */
-        /* paper 002 eq. 12-13; the window limits above keep the SOC inside
-         * [soc_min, soc_max] but for the lags' round-off */
-        s.soc = pt_battery_next_soc_(bat, soc, i_bat, dt);
-    }
+    if (bat) battery_step(sim, &s, soc, w_m, p_gen, voc, rdis, rchg, &p_bat, &i_bat, &u_bat);
 
     /* ---- gear for the next step -------------------------------------------------- */
     s.v = v_new;
@@ -557,16 +597,7 @@ pt_status pt_sim_step_(pt_sim *sim)
     if (g_next != g) shift_to(sim, &s, g_next, manual_clutch);
 
     /* ---- mode and outputs ---------------------------------------------------------- */
-    int mode;
-    bool eng_drive = s.engine_on && s.clutch != PT_CLUTCH_OPEN && tc_out > 0.0 && !series;
-    if (v_new <= 0.0 && t_src <= 0.0) mode = PT_MODE_STANDSTILL;
-    else if (f_brake > 0.0 || t_src < 0.0) mode = (m && s.t_m < 0.0) ? PT_MODE_REGEN : PT_MODE_BRAKING;
-    else if (eng_drive && m && s.t_m < 0.0) mode = PT_MODE_CHARGING;
-    else if (eng_drive && m && s.t_m > 0.0) mode = PT_MODE_HYBRID;
-    else if (eng_drive) mode = PT_MODE_ENGINE_ONLY;
-    else if (series && s.engine_on && p_bat < 0.0) mode = PT_MODE_CHARGING;
-    else if (series && s.engine_on) mode = PT_MODE_HYBRID;
-    else mode = PT_MODE_MOTOR_ONLY;
+    int mode = step_mode(&s, series, m != NULL, v_new, t_src, f_brake, tc_out, p_bat);
     s.mode = mode;
     double *o = s.out;
     o[PT_SIM_OUT_TIME] = s.t;
