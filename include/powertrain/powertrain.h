@@ -25,6 +25,7 @@
 #include <stddef.h>
 #include <stdint.h>
 #include <powertrain/export.h>
+#include <powertrain/param.h>
 #include <powertrain/status.h>
 #include <powertrain/battery.h>
 #include <powertrain/engine.h>
@@ -37,69 +38,115 @@ PT_BEGIN_DECLS
 /** Opaque powertrain; immutable after construction. @since 0.1 */
 typedef struct pt_powertrain pt_powertrain;
 
-/** @since 0.1 */
+/** Architectures (the JSON "architecture" keys): X(ENUM, value, "name", "unit", "doc"). @since 0.1 */
+#define PT_ARCHITECTURE_LIST(X)                                                                          \
+    X(PT_ARCH_BEV, 0, "bev", "", "battery electric: motor only")                                         \
+    X(PT_ARCH_CONVENTIONAL, 1, "conventional", "", "engine only")                                        \
+    X(PT_ARCH_TORQUE_COUPLED, 2, "torque_coupled", "", "parallel: engine and motor on a torque coupler") \
+    X(PT_ARCH_P2, 3, "p2", "", "parallel: the motor between clutch and gearbox")                         \
+    X(PT_ARCH_SERIES, 4, "series", "", "series: engine-generator set, the motor drives")                 \
+    X(PT_ARCH_PLANETARY, 5, "planetary", "", "power split through a planetary gear set")
+
+/** The enum of PT_ARCHITECTURE_LIST. @since 0.1 */
 typedef enum pt_architecture {
-    PT_ARCH_BEV = 0,
-    PT_ARCH_CONVENTIONAL = 1,
-    PT_ARCH_TORQUE_COUPLED = 2,
-    PT_ARCH_P2 = 3,
-    PT_ARCH_SERIES = 4,
-    PT_ARCH_PLANETARY = 5
+#define PT_ARCHITECTURE_LIST_ENUM_(e, v, name, unit, doc) e = v,
+    PT_ARCHITECTURE_LIST(PT_ARCHITECTURE_LIST_ENUM_)
+#undef PT_ARCHITECTURE_LIST_ENUM_
 } pt_architecture;
 
-/** Operating modes of a powertrain for the performance analyses. @since 0.1 */
+/** Operating modes of a powertrain for the performance analyses. X(ENUM, value, "name", "unit", "doc"). @since 0.1 */
+#define PT_DRIVE_MODE_LIST(X)                                                                       \
+    X(PT_DRIVE_ELECTRIC, 0, "electric", "", "motor only")                                           \
+    X(PT_DRIVE_ENGINE, 1, "engine", "", "engine only")                                              \
+    X(PT_DRIVE_HYBRID, 2, "hybrid", "", "both at full load")
+
+/** The enum of PT_DRIVE_MODE_LIST. @since 0.1 */
 typedef enum pt_drive_mode {
-    PT_DRIVE_ELECTRIC = 0, /**< motor only */
-    PT_DRIVE_ENGINE = 1,   /**< engine only */
-    PT_DRIVE_HYBRID = 2    /**< both at full load */
+#define PT_DRIVE_MODE_LIST_ENUM_(e, v, name, unit, doc) e = v,
+    PT_DRIVE_MODE_LIST(PT_DRIVE_MODE_LIST_ENUM_)
+#undef PT_DRIVE_MODE_LIST_ENUM_
 } pt_drive_mode;
 
 /**
  * Channels of an operating point (pt_powertrain_operating_point()); the
  * values are SI. Mode is one of ::pt_op_mode, infeasible one of
  * ::pt_op_reason (0 feasible).
+ * X(ENUM, value, "name", "unit", "doc"), see powertrain/param.h.
  * @since 0.1
  */
+#define PT_OP_CHANNEL_LIST(X)                                                                           \
+    X(PT_OP_WHEEL_SPEED, 0, "wheel_speed_rad_s", "rad/s", "rad/s")                                      \
+    X(PT_OP_WHEEL_TORQUE, 1, "wheel_torque_nm", "N.m", "N m, demand at the wheels")                     \
+    X(PT_OP_ENGINE_SPEED, 2, "engine_speed_rad_s", "rad/s", "rad/s (0 when off)")                       \
+    X(PT_OP_ENGINE_TORQUE, 3, "engine_torque_nm", "N.m", "N m")                                         \
+    X(PT_OP_FUEL_RATE, 4, "fuel_rate_g_s", "g/s", "g/s")                                                \
+    X(PT_OP_MOTOR_SPEED, 5, "motor_speed_rad_s", "rad/s", "rad/s")                                      \
+    X(PT_OP_MOTOR_TORQUE, 6, "motor_torque_nm", "N.m", "N m")                                           \
+    X(PT_OP_MOTOR_POWER, 7, "motor_power_w", "W", "W electrical, + consumed")                           \
+    X(PT_OP_GENERATOR_POWER, 8, "generator_power_w", "W", "W electrical, - delivered (series)")         \
+    X(PT_OP_BATTERY_POWER, 9, "battery_power_w", "W",                                                   \
+      "W at the terminals, + discharge, accessories included")                                          \
+    X(PT_OP_BRAKE_TORQUE, 10, "brake_torque_nm", "N.m", "N m of friction braking at the wheels (>= 0)") \
+    X(PT_OP_CLUTCH_LOSS, 11, "clutch_loss_w", "W", "W dissipated by a slipping clutch")                 \
+    X(PT_OP_ENGINE_ON, 12, "engine_on", "", "0 or 1")                                                   \
+    X(PT_OP_MODE, 13, "mode", "", "a ::pt_op_mode")                                                     \
+    X(PT_OP_INFEASIBLE, 14, "infeasible", "", "a ::pt_op_reason")
+
+/** The enum of PT_OP_CHANNEL_LIST. @since 0.1 */
 typedef enum pt_op_channel {
-    PT_OP_WHEEL_SPEED = 0,      /**< rad/s */
-    PT_OP_WHEEL_TORQUE = 1,     /**< N m, demand at the wheels */
-    PT_OP_ENGINE_SPEED = 2,     /**< rad/s (0 when off) */
-    PT_OP_ENGINE_TORQUE = 3,    /**< N m */
-    PT_OP_FUEL_RATE = 4,        /**< g/s */
-    PT_OP_MOTOR_SPEED = 5,      /**< rad/s */
-    PT_OP_MOTOR_TORQUE = 6,     /**< N m */
-    PT_OP_MOTOR_POWER = 7,      /**< W electrical, + consumed */
-    PT_OP_GENERATOR_POWER = 8,  /**< W electrical, - delivered (series) */
-    PT_OP_BATTERY_POWER = 9,    /**< W at the terminals, + discharge, accessories included */
-    PT_OP_BRAKE_TORQUE = 10,    /**< N m of friction braking at the wheels (>= 0) */
-    PT_OP_CLUTCH_LOSS = 11,     /**< W dissipated by a slipping clutch */
-    PT_OP_ENGINE_ON = 12,       /**< 0 or 1 */
-    PT_OP_MODE = 13,            /**< a ::pt_op_mode */
-    PT_OP_INFEASIBLE = 14,      /**< a ::pt_op_reason */
+#define PT_OP_CHANNEL_LIST_ENUM_(e, v, name, unit, doc) e = v,
+    PT_OP_CHANNEL_LIST(PT_OP_CHANNEL_LIST_ENUM_)
+#undef PT_OP_CHANNEL_LIST_ENUM_
     PT_OP_CHANNEL_COUNT = 15
 } pt_op_channel;
 
-/** Paper 002's five operating modes, and standstill. @since 0.1 */
+/**
+ * Paper 002's five operating modes, and standstill, braking:
+ * X(ENUM, value, "name", "unit", "doc").
+ * @since 0.1
+ */
+#define PT_OP_MODE_LIST(X)                                                                          \
+    X(PT_MODE_STANDSTILL, 0, "standstill", "", "standstill")                                        \
+    X(PT_MODE_ENGINE_ONLY, 1, "engine_only", "", "engine only")                                     \
+    X(PT_MODE_MOTOR_ONLY, 2, "motor_only", "", "motor only")                                        \
+    X(PT_MODE_HYBRID, 3, "hybrid", "", "hybrid: engine and motor drive")                            \
+    X(PT_MODE_CHARGING, 4, "charging", "", "the engine drives and charges the battery")             \
+    X(PT_MODE_REGEN, 5, "regen", "", "regenerative braking")                                        \
+    X(PT_MODE_BRAKING, 6, "braking", "", "friction brakes only")
+
+/** The enum of PT_OP_MODE_LIST. @since 0.1 */
 typedef enum pt_op_mode {
-    PT_MODE_STANDSTILL = 0,
-    PT_MODE_ENGINE_ONLY = 1,
-    PT_MODE_MOTOR_ONLY = 2,
-    PT_MODE_HYBRID = 3,
-    PT_MODE_CHARGING = 4,
-    PT_MODE_REGEN = 5,
-    PT_MODE_BRAKING = 6 /**< friction brakes only */
+#define PT_OP_MODE_LIST_ENUM_(e, v, name, unit, doc) e = v,
+    PT_OP_MODE_LIST(PT_OP_MODE_LIST_ENUM_)
+#undef PT_OP_MODE_LIST_ENUM_
 } pt_op_mode;
 
-/** Why an operating point is infeasible. @since 0.1 */
+/**
+ * Why an operating point is infeasible: X(ENUM, value, "name", "unit",
+ * "doc"); the doc is the text messages use.
+ * @since 0.1
+ */
+#define PT_OP_REASON_LIST(X)                                                                        \
+    X(PT_OP_FEASIBLE, 0, "feasible", "", "feasible")                                                \
+    X(PT_OP_ENGINE_TORQUE_LIMIT, 1, "engine_torque_limit", "", "engine torque limit")               \
+    X(PT_OP_ENGINE_SPEED_LIMIT, 2, "engine_speed_limit", "", "engine speed limit")                  \
+    X(PT_OP_MOTOR_TORQUE_LIMIT, 3, "motor_torque_limit", "", "motor torque limit")                  \
+    X(PT_OP_MOTOR_SPEED_LIMIT, 4, "motor_speed_limit", "", "motor speed limit")                     \
+    X(PT_OP_GENERATOR_LIMIT, 5, "generator_limit", "", "generator limit")                           \
+    X(PT_OP_CONTROL_RANGE, 6, "control_range", "", "control out of range")                          \
+    X(PT_OP_BATTERY_LIMIT, 7, "battery_limit", "", "battery limit")                                 \
+    X(PT_OP_TURN_NOT_DRIVABLE, 8, "turn_not_drivable", "", "turn not drivable (skid or rollover)")
+
+/**
+ * The enum of PT_OP_REASON_LIST. PT_OP_CONTROL_RANGE: the control value
+ * means nothing here; PT_OP_BATTERY_LIMIT is set by the layers that know
+ * the SOC; PT_OP_TURN_NOT_DRIVABLE by the DP of a tracked vehicle's turns.
+ * @since 0.1
+ */
 typedef enum pt_op_reason {
-    PT_OP_FEASIBLE = 0,
-    PT_OP_ENGINE_TORQUE_LIMIT = 1,
-    PT_OP_ENGINE_SPEED_LIMIT = 2,
-    PT_OP_MOTOR_TORQUE_LIMIT = 3,
-    PT_OP_MOTOR_SPEED_LIMIT = 4,
-    PT_OP_GENERATOR_LIMIT = 5,
-    PT_OP_CONTROL_RANGE = 6,  /**< the control value means nothing here */
-    PT_OP_BATTERY_LIMIT = 7   /**< used by the layers that know the SOC */
+#define PT_OP_REASON_LIST_ENUM_(e, v, name, unit, doc) e = v,
+    PT_OP_REASON_LIST(PT_OP_REASON_LIST_ENUM_)
+#undef PT_OP_REASON_LIST_ENUM_
 } pt_op_reason;
 
 /**

@@ -16,6 +16,7 @@
 #include "components/engine_query.h"
 #include "components/engine_thermal.h"
 #include "components/vehicle_query.h"
+#include "analysis/params.h"
 #include "core/error.h"
 #include "core/json.h"
 #include "powertrain/audit.h"
@@ -59,33 +60,12 @@ typedef struct run_setup {
     size_t split;   /* the step where a bag ends (0: none) */
 } run_setup;
 
-static const char *const channel_names[PT_BW_CHANNEL_COUNT] = {
-    "time_s", "speed_m_s", "accel_m_s2", "demand_force_n", "demand_power_w", "gear", "control",
-    "engine_speed_rad_s", "engine_torque_nm", "fuel_rate_g_s", "engine_on", "motor_speed_rad_s",
-    "motor_torque_nm", "motor_efficiency", "motor_power_w", "generator_power_w", "battery_current_a",
-    "battery_power_w", "soc", "mode", "brake_force_n", "clutch_loss_w", "shortfall_force_n",
-    "achieved_speed_m_s", "infeasible", "distance_m", "engine_temp_c"};
-
-static const char *const figure_names[PT_BWF_FIGURE_COUNT] = {
-    "distance_m", "duration_s", "fuel_g", "fuel_kg", "fuel_l_per_100km", "co2_g_per_km", "co2_g_per_g_fuel",
-    "electric_kwh_per_100km", "soc_initial", "soc_final", "fuel_corrected_g", "fuel_corrected_l_per_100km",
-    "engine_starts", "misses", "max_shortfall_n", "cs_iterations", "electric_range_m", "cd_distance_m",
-    "share_standstill", "share_engine_only", "share_motor_only", "share_hybrid", "share_charging", "share_regen",
-    "share_braking", "wheel_traction_j", "wheel_braking_j", "loss_gearbox_j", "loss_coupler_j", "loss_motor_j",
-    "loss_generator_j", "loss_battery_j", "loss_clutch_j", "loss_brakes_j", "loss_engine_j", "accessories_j",
-    "inertia_j", "fuel_energy_j", "engine_start_j", "battery_chemical_j", "battery_stored_change_j",
-    "loss_coulombic_j", "audit_residual_j", "audit_rel_error", "battery_limited_steps", "energy_limited_steps",
-    "engine_temp_initial_c", "engine_temp_final_c", "engine_warmup_s", "engine_cold_fuel_g", "engine_heat_in_j",
-    "engine_heat_stored_j", "engine_heat_ambient_j", "engine_heat_radiator_j"};
-
-static const char *const param_names[PT_BWP_COUNT] = {"engine_thermal", "engine_temp_initial_c", "ambient_c",
-                                                      "ftp_soak_s"};
-
-static const char *const ftp_names[PT_FTP_FIGURE_COUNT] = {
-    "bag1_fuel_g", "bag2_fuel_g", "bag3_fuel_g", "bag1_distance_m", "bag2_distance_m", "bag3_distance_m",
-    "composite_fuel_g_per_km", "composite_fuel_l_per_100km", "composite_co2_g_per_km",
-    "hot_composite_fuel_g_per_km", "cold_start_share", "bag1_hot_fuel_g", "temp_bag1_start_c",
-    "temp_bag2_end_c", "temp_bag3_start_c", "warmup_s", "misses"};
+/* the keys of the lists (powertrain/backward.h), by id */
+#define NAME_BY_ID_(e, v, name, unit, doc) [v] = name,
+static const char *const channel_names[PT_BW_CH_COUNT] = {PT_BACKWARD_CHANNEL_LIST(NAME_BY_ID_)};
+static const char *const figure_names[PT_BW_FIG_COUNT] = {PT_BACKWARD_FIGURE_LIST(NAME_BY_ID_)};
+static const char *const ftp_names[PT_FTP_FIGURE_COUNT] = {PT_BACKWARD_FTP_LIST(NAME_BY_ID_)};
+#undef NAME_BY_ID_
 
 /* FTP-75 (40 CFR 86.115, 600.113): bag 1 is the UDDS's first 505 s. */
 #define FTP_BAG1_S 505.0
@@ -145,10 +125,8 @@ pt_status pt_backward_new(pt_backward **out, const pt_powertrain *p)
     s->full_search = !s->ems.gear_descent;
     pt_cand_init(&s->cc, p, &s->ems);
     s->co2 = p->engine ? co2_factor(&s->ems, p->engine) : 0.0;
-    s->param[PT_BWP_ENGINE_THERMAL] = 0.0;
-    s->param[PT_BWP_ENGINE_TEMP_INITIAL_C] = 25.0;
-    s->param[PT_BWP_AMBIENT_C] = 25.0;
-    s->param[PT_BWP_FTP_SOAK_S] = 600.0;
+    const pt_param_table *pt = pt_param_table_of(PT_FAMILY_BACKWARD_PARAM);
+    for (size_t k = 0; k < pt->n; ++k) s->param[pt->entries[k].id] = pt->entries[k].def; /* the list's defaults */
     if (p->engine) pt_thermal_prepare(&s->tm, &s->ems.thermal, p->engine);
     if (p->battery) {
         s->e_batt_j = pt_battery_full_energy_j(p->battery);
@@ -661,22 +639,22 @@ pt_status pt_backward_range(double *out_range_m, int32_t *out_cycles, pt_backwar
 
 const char *pt_backward_param_name(pt_backward_param prm)
 {
-    return (unsigned)prm < PT_BWP_COUNT ? param_names[prm] : NULL;
+    return pt_param_key(PT_FAMILY_BACKWARD_PARAM, prm);
 }
 
 pt_status pt_backward_set_param(pt_backward *s, pt_backward_param prm, double value)
 {
-    static const double lo[PT_BWP_COUNT] = {0.0, -50.0, -50.0, 0.0}, hi[PT_BWP_COUNT] = {1.0, 150.0, 60.0, 1e6};
+    /* the bounds of PT_BACKWARD_PARAM_LIST */
+    const pt_param_info *pi = pt_param_find(pt_param_table_of(PT_FAMILY_BACKWARD_PARAM), prm);
     char a[32], b[32], c[32];
     if (!s) return pt_error(PT_E_INVALID_ARG, "pt_backward_set_param: NULL argument");
-    if ((unsigned)prm >= PT_BWP_COUNT)
-        return pt_error(PT_E_NOT_FOUND, "pt_backward_set_param: unknown parameter %d", (int)prm);
+    if (!pi) return pt_error(PT_E_NOT_FOUND, "pt_backward_set_param: unknown parameter %d", (int)prm);
     if (prm == PT_BWP_ENGINE_THERMAL && !(value == 0.0 || value == 1.0))
         return pt_error(PT_E_RANGE, "pt_backward_set_param: engine_thermal = %s: expected 0 (hot) or 1 (from the "
                                     "initial temperature)", pt_fmt_double(a, value));
-    if (!(value >= lo[prm] && value <= hi[prm]))
-        return pt_error(PT_E_RANGE, "pt_backward_set_param: %s = %s: expected a number in [%s, %s]", param_names[prm],
-                        pt_fmt_double(a, value), pt_fmt_double(b, lo[prm]), pt_fmt_double(c, hi[prm]));
+    if (pt_param_check(pt_param_table_of(PT_FAMILY_BACKWARD_PARAM), pi, value) != PT_OK)
+        return pt_error(PT_E_RANGE, "pt_backward_set_param: %s = %s: expected a number in [%s, %s]", pi->name,
+                        pt_fmt_double(a, value), pt_fmt_double(b, pi->lo), pt_fmt_double(c, pi->hi));
     s->param[prm] = value;
     return PT_OK;
 }
@@ -685,7 +663,7 @@ pt_status pt_backward_get_param(double *out, const pt_backward *s, pt_backward_p
 {
     if (out) *out = 0.0;
     if (!out || !s) return pt_error(PT_E_INVALID_ARG, "pt_backward_get_param: NULL argument");
-    if ((unsigned)prm >= PT_BWP_COUNT)
+    if (!pt_param_find(pt_param_table_of(PT_FAMILY_BACKWARD_PARAM), prm))
         return pt_error(PT_E_NOT_FOUND, "pt_backward_get_param: unknown parameter %d", (int)prm);
     *out = s->param[prm];
     return PT_OK;

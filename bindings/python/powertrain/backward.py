@@ -18,6 +18,7 @@ import json
 
 from ._arrays import to_result
 from ._native import check as _check, lib, BackwardHandle
+from ._params import family
 from .core import _Handle
 from .cycle import Cycle
 from .powertrain_ import Powertrain
@@ -25,10 +26,10 @@ from .results import Range, Table
 
 CHARGE_SUSTAINING = 1
 
-CHANNELS = [lib.pt_backward_channel_name(i).decode() for i in range(64) if lib.pt_backward_channel_name(i)]
-FIGURES = [lib.pt_backward_figure_name(i).decode() for i in range(128) if lib.pt_backward_figure_name(i)]
-PARAMS = [lib.pt_backward_param_name(i).decode() for i in range(64) if lib.pt_backward_param_name(i)]
-FTP_FIGURES = [lib.pt_backward_ftp_figure_name(i).decode() for i in range(64) if lib.pt_backward_ftp_figure_name(i)]
+CHANNELS = family("backward_channel").names  # by id, from the library's tables
+FIGURES = family("backward_figure").names
+PARAMS = family("backward_param").names
+FTP_FIGURES = family("backward_ftp").names
 
 
 
