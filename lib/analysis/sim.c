@@ -9,13 +9,14 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "components/battery.h"
-#include "components/coupler.h"
-#include "components/cycle.h"
-#include "components/engine.h"
-#include "components/gearbox.h"
-#include "components/motor.h"
-#include "components/vehicle.h"
+#include "components/battery_query.h"
+#include "components/clutch_query.h"
+#include "components/coupler_query.h"
+#include "components/cycle_query.h"
+#include "components/engine_query.h"
+#include "components/gearbox_query.h"
+#include "components/motor_query.h"
+#include "components/vehicle_query.h"
 #include "analysis/params.h"
 #include "core/error.h"
 #include "core/warning.h"
@@ -128,8 +129,9 @@ static void defaults(pt_sim *sim)
     s->param[PT_SIM_P_DT] = 0.01;
     s->param[PT_SIM_P_FUEL_TANK_G] = 35000.0;
     /* the initial SOC by the strategy's rule, as the backward simulation's */
-    s->param[PT_SIM_P_INITIAL_SOC] =
-        p->battery ? pt_ems_default_soc0(&p->strategy, p->battery->spec.soc_min, p->battery->spec.soc_max) : 0.6;
+    double lo = 0.0, hi = 1.0;
+    if (p->battery) pt_battery_window(p->battery, &lo, &hi);
+    s->param[PT_SIM_P_INITIAL_SOC] = p->battery ? pt_ems_default_soc0(&p->strategy, lo, hi) : 0.6;
     s->param[PT_SIM_P_INITIAL_SPEED] = 0.0;
     s->param[PT_SIM_P_DRIVER_KP] = 4.0;
     s->param[PT_SIM_P_DRIVER_KI] = 1.0;
@@ -176,6 +178,39 @@ static uint64_t fnv1a(uint64_t h, const void *t, size_t n)
     return h;
 }
 
+/* The components' state-independent values for the step, through their
+ * query functions (the powertrain is immutable: read once). */
+static void fixed_init(pt_sim_fixed *fx, const pt_powertrain *p)
+{
+    memset(fx, 0, sizeof *fx);
+    pt_coupler_paths(p->coupler, &fx->s1, &fx->s2, &fx->eta1, &fx->eta2);
+    if (p->engine) {
+        fx->e_stall_w = pt_engine_stall_speed_(p->engine);
+        fx->e_idle_w = pt_engine_idle_speed_(p->engine);
+        fx->e_max_w = pt_engine_max_speed_(p->engine);
+        fx->e_rated_w = pt_engine_rated_power_w_(p->engine);
+        fx->e_inertia = pt_engine_inertia_(p->engine);
+    }
+    fx->j_e = fx->e_inertia > PT_SIM_J_E_MIN ? fx->e_inertia : PT_SIM_J_E_MIN;
+    if (p->motor) fx->m_max_w = pt_motor_max_speed_(p->motor);
+    if (p->clutch) {
+        pt_clutch_values_(p->clutch, &fx->cl_capacity, &fx->cl_eta, &fx->cl_lock_slip);
+    } else { /* no clutch given: an ideal one of ample capacity (twice the engine's peak torque) */
+        double tpk = p->engine ? pt_engine_peak_torque_(p->engine) : 0.0;
+        fx->cl_capacity = 2.0 * tpk + 1.0;
+        fx->cl_eta = 1.0;
+        fx->cl_lock_slip = 0.0;
+    }
+    fx->mass = pt_vehicle_mass_kg_(p->vehicle);
+    fx->m_eq = pt_vehicle_equivalent_mass_kg_(p->vehicle);
+    fx->gears = pt_powertrain_gears(p);
+    for (int g = 0; g < fx->gears; ++g) {
+        fx->total[g] = pt_gearbox_total_ratio_(p->gearbox, g);
+        fx->eta_fwd[g] = pt_gearbox_eta_forward_(p->gearbox, g);
+        fx->eta_rev[g] = pt_gearbox_eta_reverse_(p->gearbox, g);
+    }
+}
+
 pt_status pt_sim_new(pt_sim **out, const pt_powertrain *p)
 {
     NEED(out, "pt_sim_new");
@@ -199,29 +234,18 @@ pt_status pt_sim_new(pt_sim **out, const pt_powertrain *p)
     sim->fp = fnv1a(FNV_OFFSET, text, strlen(text));
     free(text);
     sim->p = p;
-    if (p->clutch) {
-        sim->clutch = *p->clutch;
-    } else { /* no clutch given: an ideal one of ample capacity (twice the engine's peak torque) */
-        double tpk = 0.0;
-        if (p->engine)
-            for (size_t k = 0; k < p->engine->w.n; ++k)
-                if (p->engine->tmax[k] > tpk) tpk = p->engine->tmax[k];
-        sim->clutch.capacity = 2.0 * tpk + 1.0;
-        sim->clutch.eta = 1.0;
-        sim->clutch.inertia = 0.0;
-        sim->clutch.lock_slip = 0.0;
-    }
     sim->launch_w = pt_powertrain_launch_speed(p);
+    fixed_init(&sim->fx, p);
     /* what the forward model leaves out (docs/models.md "Torque converter") */
     pt_warning_enter();
-    if (p->gearbox->has_tc)
+    if (pt_gearbox_has_converter_(p->gearbox))
         pt_warn("/gearbox/torque_converter", "the forward simulation treats the torque converter as locked (the "
                 "launch slips in its clutch model, without torque multiplication); the backward simulation models "
                 "its slip");
-    if (p->gearbox->has_cvt)
+    if (pt_gearbox_is_cvt_(p->gearbox))
         pt_warn("/gearbox/cvt", "the forward simulation steps the CVT through its ratios as gears; the backward "
                 "simulation sets its ratio continuously");
-    if (p->gearbox->has_drag)
+    if (pt_gearbox_has_drag_(p->gearbox))
         pt_warn("/gearbox/drag_torque_nm", "the forward simulation leaves out the gearbox drag torque; the backward "
                 "simulation includes it");
     pt_warning_leave(PT_OK);
@@ -276,18 +300,18 @@ pt_status pt_sim_get_param(double *out, const pt_sim *sim, pt_sim_param id)
 static int initial_gear(const pt_sim *sim, double v, bool *ok)
 {
     const pt_powertrain *p = sim->p;
-    const pt_gearbox *gb = p->gearbox;
+    const pt_sim_fixed *fx = &sim->fx;
     double ww = v / p->radius;
     *ok = true;
     if (v <= 0.0) return 0;
-    double s1 = p->coupler ? p->coupler->s1 : 1.0, s2 = p->coupler ? p->coupler->s2 : 1.0;
+    double s1 = fx->s1, s2 = fx->s2;
     int best = -1;
-    for (int g = 0; g < gb->n; ++g) {
-        double wi = ww * gb->total[g];
+    for (int g = 0; g < fx->gears; ++g) {
+        double wi = ww * fx->total[g];
         bool fits = true;
         bool drive_engine = pt_powertrain_engine_drives_wheels(p);
-        if (drive_engine && s1 * wi > 0.9 * p->engine->max_w) fits = false;
-        if (p->motor && s2 * wi > p->motor->max_speed) fits = false;
+        if (drive_engine && s1 * wi > 0.9 * fx->e_max_w) fits = false;
+        if (p->motor && s2 * wi > fx->m_max_w) fits = false;
         if (!fits) continue;
         if (best < 0) best = g;
         if (drive_engine && s1 * wi >= 1.3 * sim->launch_w) best = g;
@@ -295,7 +319,7 @@ static int initial_gear(const pt_sim *sim, double v, bool *ok)
     }
     if (best < 0) {
         *ok = false;
-        return gb->n - 1;
+        return fx->gears - 1;
     }
     return best;
 }
@@ -313,7 +337,8 @@ pt_status pt_sim_initialise(pt_sim *sim)
                         pt_fmt_double(a, s->param[PT_SIM_P_SOC_HIGH]), pt_fmt_double(b, s->param[PT_SIM_P_SOC_LOW]));
     control_overrides(sim);
     if (p->battery) {
-        double soc0 = s->param[PT_SIM_P_INITIAL_SOC], lo = p->battery->spec.soc_min, hi = p->battery->spec.soc_max;
+        double soc0 = s->param[PT_SIM_P_INITIAL_SOC], lo, hi;
+        pt_battery_window(p->battery, &lo, &hi);
         if (!(soc0 >= lo && soc0 <= hi))
             return pt_error(PT_E_RANGE, "simulation: parameter initial_soc (%s) is outside the battery's window "
                                         "[soc_min %s, soc_max %s]", pt_fmt_double(a, soc0), pt_fmt_double(b, lo),
@@ -342,13 +367,13 @@ pt_status pt_sim_initialise(pt_sim *sim)
     n.shift_timer = 1e9;
     n.engine_timer = 1e9; /* no hold at the start */
     if (pt_powertrain_engine_only(p) && !(p->stop_start && v <= 0.0)) {
-        double we = v / p->radius * p->gearbox->total[g];
+        double we = v / p->radius * sim->fx.total[g];
         n.engine_on = 1;
         if (we >= sim->launch_w) {
             n.w_e = we;
             n.clutch = PT_CLUTCH_LOCKED;
         } else {
-            n.w_e = p->engine->idle_w;
+            n.w_e = sim->fx.e_idle_w;
         }
     }
     n.phase = PT_SIM_INITIALISED;
@@ -357,8 +382,7 @@ pt_status pt_sim_initialise(pt_sim *sim)
     o[PT_SIM_OUT_SPEED] = v;
     o[PT_SIM_OUT_ENGINE_SPEED] = n.w_e;
     o[PT_SIM_OUT_ENGINE_ON] = n.engine_on;
-    double s2 = p->coupler ? p->coupler->s2 : 1.0;
-    o[PT_SIM_OUT_MOTOR_SPEED] = p->motor ? s2 * v / p->radius * p->gearbox->total[g] : 0.0;
+    o[PT_SIM_OUT_MOTOR_SPEED] = p->motor ? sim->fx.s2 * v / p->radius * sim->fx.total[g] : 0.0;
     o[PT_SIM_OUT_SOC] = n.soc;
     o[PT_SIM_OUT_CLUTCH_STATE] = n.clutch;
     o[PT_SIM_OUT_GEAR] = g + 1;
@@ -366,7 +390,7 @@ pt_status pt_sim_initialise(pt_sim *sim)
     o[PT_SIM_OUT_TARGET_SPEED] = n.input[PT_SIM_IN_TARGET_SPEED];
     if (p->battery) { /* at rest: the open-circuit voltage */
         double voc, rdis, rchg;
-        pt_battery_state(p->battery, n.soc, &voc, &rdis, &rchg);
+        pt_battery_state_(p->battery, n.soc, &voc, &rdis, &rchg);
         o[PT_SIM_OUT_BATTERY_VOLTAGE] = voc;
     }
     *s = n;
@@ -397,7 +421,7 @@ static pt_status check_input(const pt_sim *sim, int id, double value)
     switch (id) {
     case PT_SIM_IN_GEAR: {
         /* a gear the gearbox has, or <= 0 for the shift strategy */
-        int n_gears = sim->p->gearbox->n;
+        int n_gears = sim->fx.gears;
         ok = ok && (value <= 0.0 || (value == floor(value) && value <= n_gears));
         if (!ok) snprintf(b, sizeof b, "<= 0 (the shift strategy) or a whole gear 1..%d", n_gears);
         want = b;
@@ -544,7 +568,7 @@ static pt_status state_check(const pt_sim *sim, const pt_sim_state *s)
 {
     static const char fn[] = "pt_sim_restore: the snapshot's";
     const int32_t ints[][3] = {{s->phase, PT_SIM_INITIALISED, PT_SIM_TERMINATED},
-                               {s->gear, 0, sim->p->gearbox->n - 1},
+                               {s->gear, 0, sim->fx.gears - 1},
                                {s->clutch, PT_CLUTCH_OPEN, PT_CLUTCH_LOCKED},
                                {s->engine_on, 0, 1}, {s->hev, 0, 1}, {s->genset_on, 0, 1},
                                {s->fuel_empty, 0, 1}, {s->stalled, 0, 1},
@@ -620,7 +644,7 @@ pt_status pt_sim_restore(pt_sim *sim, const char *buf, size_t len)
 
 /* Cycle speed, grade and acceleration at time t (linear between samples;
  * after the end, the last sample and 0). */
-static void cycle_at(const pt_cycle *c, double t, double *v, double *a, double *grade)
+static void cycle_at(const pt_cycle_view *c, double t, double *v, double *a, double *grade)
 {
     double x = (t - c->t0_s) / c->dt_s;
     if (x <= 0.0) x = 0.0;
@@ -638,9 +662,12 @@ static void cycle_at(const pt_cycle *c, double t, double *v, double *a, double *
 }
 
 pt_status pt_sim_run_cycle(double *out_summary, size_t summary_cap, double *out_series, size_t series_cap,
-                           size_t *out_rows, pt_sim *sim, const pt_cycle *c, int32_t decimation)
+                           size_t *out_rows, pt_sim *sim, const pt_cycle *cycle, int32_t decimation)
 {
-    NEED(sim && c, "pt_sim_run_cycle");
+    NEED(sim && cycle, "pt_sim_run_cycle");
+    pt_cycle_view view;
+    pt_cycle_view_(cycle, &view);
+    const pt_cycle_view *c = &view;
     if (out_rows) *out_rows = 0;
     if (!IN_PHASE(sim, M_INIT)) return bad_state(sim, "pt_sim_run_cycle", "INITIALISED");
     if (sim->s.input[PT_SIM_IN_WHEEL_SPEED] >= 0.0)
