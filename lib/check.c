@@ -21,52 +21,52 @@
 pt_status pt_check_json(char *buf, size_t cap, size_t *needed, const char *json, size_t len)
 {
     if (needed) *needed = 0;
-    pt_warning_enter();
+    pt__warning_enter();
     cJSON *doc;
-    pt_status s = pt_json_parse(&doc, json, len);
-    if (s != PT_OK) return pt_warning_leave(s);
+    pt_status s = pt__json_parse(&doc, json, len);
+    if (s != PT_OK) return pt__warning_leave(s);
     const cJSON *type = cJSON_GetObjectItemCaseSensitive(doc, "type");
     /* {"builtin": NAME, ...patch} without "type": the built-in entry's kind */
     const cJSON *bname = cJSON_IsObject(doc) ? cJSON_GetObjectItemCaseSensitive(doc, "builtin") : NULL;
-    const pt_builtin_entry *be = !type && cJSON_IsString(bname) ? pt_builtin_find(NULL, bname->valuestring) : NULL;
+    const pt_builtin_entry *be = !type && cJSON_IsString(bname) ? pt__builtin_find(NULL, bname->valuestring) : NULL;
     cJSON *kind = be ? cJSON_CreateString(be->kind) : NULL;
     if (kind) type = kind;
     if (!cJSON_IsObject(doc)) {
-        s = pt_error(PT_E_SCHEMA, "(root): expected an object, got %s", pt_json_kind(doc));
+        s = pt__error(PT_E_SCHEMA, "(root): expected an object, got %s", pt__json_kind(doc));
     } else if (!type) {
-        s = pt_error(PT_E_SCHEMA, "/type: required key is missing (expected one of %s)", pt_check_types());
+        s = pt__error(PT_E_SCHEMA, "/type: required key is missing (expected one of %s)", pt_check_types());
     } else if (!cJSON_IsString(type)) {
-        s = pt_error(PT_E_SCHEMA, "/type: expected one of %s, got %s", pt_check_types(), pt_json_kind(type));
+        s = pt__error(PT_E_SCHEMA, "/type: expected one of %s, got %s", pt_check_types(), pt__json_kind(type));
     } else {
         const pt_check_entry *e = NULL;
-        for (size_t i = 0; i < pt_check_entry_count; ++i)
-            if (strcmp(pt_check_entries[i].type, type->valuestring) == 0) e = &pt_check_entries[i];
+        for (size_t i = 0; i < pt__check_entry_count; ++i)
+            if (strcmp(pt__check_entries[i].type, type->valuestring) == 0) e = &pt__check_entries[i];
         if (!e) {
-            s = pt_error(PT_E_SCHEMA, "/type: expected one of %s, got \"%.40s\"", pt_check_types(),
+            s = pt__error(PT_E_SCHEMA, "/type: expected one of %s, got \"%.40s\"", pt_check_types(),
                          type->valuestring);
         } else {
             char line[PT_CHECK_LINE];
             s = e->describe(line, sizeof line, doc);
-            if (s == PT_OK) s = pt_copy_out(line, buf, cap, needed);
+            if (s == PT_OK) s = pt__copy_out(line, buf, cap, needed);
         }
     }
     cJSON_Delete(kind);
     cJSON_Delete(doc);
-    return pt_warning_leave(s);
+    return pt__warning_leave(s);
 }
 
 pt_status pt_check_file(char *buf, size_t cap, size_t *needed, const char *path)
 {
     if (needed) *needed = 0;
-    pt_warning_enter();
+    pt__warning_enter();
     char *text;
     size_t len;
-    pt_status s = pt_file_read(&text, &len, path, PT_JSON_FILE_MAX);
-    if (s != PT_OK) return pt_warning_leave(s);
+    pt_status s = pt__file_read(&text, &len, path, PT_JSON_FILE_MAX);
+    if (s != PT_OK) return pt__warning_leave(s);
     s = pt_check_json(buf, cap, needed, text, len);
     free(text);
-    if (s != PT_OK && s != PT_E_BUFFER_TOO_SMALL) s = pt_error_prefix(s, path);
-    return pt_warning_leave(s);
+    if (s != PT_OK && s != PT_E_BUFFER_TOO_SMALL) s = pt__error_prefix(s, path);
+    return pt__warning_leave(s);
 }
 
 pt_status pt_check_json_v2(char *buf, size_t cap, size_t *needed, size_t *out_warnings, const char *json, size_t len)
@@ -90,9 +90,9 @@ static pthread_once_t type_list_once = PTHREAD_ONCE_INIT;
 static void build_type_list(void)
 {
     size_t used = 0;
-    for (size_t i = 0; i < pt_check_entry_count && used + 40 < sizeof type_list; ++i)
+    for (size_t i = 0; i < pt__check_entry_count && used + 40 < sizeof type_list; ++i)
         used += (size_t)snprintf(type_list + used, sizeof type_list - used, "%s\"%s\"", i ? ", " : "",
-                                 pt_check_entries[i].type);
+                                 pt__check_entries[i].type);
 }
 
 const char *pt_check_types(void)

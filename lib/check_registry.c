@@ -15,31 +15,31 @@
 #include "analysis/sizing_internal.h"
 
 /* lib/powertrain/spec_sheet.c */
-pt_status pt_spec_describe(char *line, size_t cap, const cJSON *doc);
+pt_status pt__spec_describe(char *line, size_t cap, const cJSON *doc);
 
 /* A powertrain document: the powertrain (its "control" strategy and
  * "targets" read with it); then one line per component. */
 static pt_status describe_powertrain(char *line, size_t cap, const cJSON *doc)
 {
-    pt_status s = pt_powertrain_describe(line, cap, doc);
+    pt_status s = pt__powertrain_describe(line, cap, doc);
     if (s != PT_OK) return s;
-    return pt_powertrain_describe_components(line, cap, doc);
+    return pt__powertrain_describe_components(line, cap, doc);
 }
 
-const pt_check_entry pt_check_entries[] = {
-    {"table1d", pt_table_describe},
-    {"table2d", pt_table_describe},
-    {"vehicle", pt_vehicle_describe},
-    {"gearbox", pt_gearbox_describe},
-    {"clutch", pt_clutch_describe},
-    {"torque_coupler", pt_coupler_describe},
-    {"planetary", pt_planetary_describe},
-    {"cycle", pt_cycle_check_describe},
-    {"motor", pt_motor_describe},
-    {"battery", pt_battery_describe},
-    {"engine", pt_engine_describe},
+const pt_check_entry pt__check_entries[] = {
+    {"table1d", pt__table_describe},
+    {"table2d", pt__table_describe},
+    {"vehicle", pt__vehicle_describe},
+    {"gearbox", pt__gearbox_describe},
+    {"clutch", pt__clutch_describe},
+    {"torque_coupler", pt__coupler_describe},
+    {"planetary", pt__planetary_describe},
+    {"cycle", pt__cycle_check_describe},
+    {"motor", pt__motor_describe},
+    {"battery", pt__battery_describe},
+    {"engine", pt__engine_describe},
     {"powertrain", describe_powertrain},
-    {"study", pt_sizing_describe},
-    {"spec_sheet", pt_spec_describe},
+    {"study", pt__sizing_describe},
+    {"spec_sheet", pt__spec_describe},
 };
-const size_t pt_check_entry_count = sizeof pt_check_entries / sizeof pt_check_entries[0];
+const size_t pt__check_entry_count = sizeof pt__check_entries / sizeof pt__check_entries[0];

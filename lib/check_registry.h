@@ -13,7 +13,7 @@ typedef struct pt_check_entry {
     pt_describe_fn describe;
 } pt_check_entry;
 
-extern const pt_check_entry pt_check_entries[];
-extern const size_t pt_check_entry_count;
+extern const pt_check_entry pt__check_entries[];
+extern const size_t pt__check_entry_count;
 
 #endif

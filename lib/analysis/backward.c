@@ -93,7 +93,7 @@ static double co2_factor(const pt_ems *e, const pt_engine *eng)
         {"natural gas", 0.7487}, {"cng", 0.7487}, {"methane", 0.7487}, {"lpg", 0.8171},
         {"propane", 0.8171}, {"hydrogen", 0.0}}; /* the whole name, case aside: a blend is not one of them */
     if (e->co2_factor > 0.0) return e->co2_factor;
-    const char *name = eng ? pt_engine_fuel_name(eng) : NULL;
+    const char *name = eng ? pt__engine_fuel_name(eng) : NULL;
     if (!name) return -1.0;
     char f[32];
     size_t i = 0;
@@ -113,24 +113,24 @@ static bool has_co2(const pt_backward *s) { return !s->p->engine || s->co2 >= 0.
 pt_status pt_backward_new(pt_backward **out, const pt_powertrain *p)
 {
     if (out) *out = NULL;
-    if (!out || !p) return pt_error(PT_E_INVALID_ARG, "pt_backward_new: NULL argument");
-    if (pt_powertrain_speed_coupled(p))
-        return pt_error(PT_E_UNSUPPORTED, "pt_backward_new: the rule-based backward simulation does not handle the "
+    if (!out || !p) return pt__error(PT_E_INVALID_ARG, "pt_backward_new: NULL argument");
+    if (pt__powertrain_speed_coupled(p))
+        return pt__error(PT_E_UNSUPPORTED, "pt_backward_new: the rule-based backward simulation does not handle the "
                                           "planetary (speed-coupled) architecture yet; its energy management is the DP "
                                           "(pt_dpmodel)");
     pt_backward *s = calloc(1, sizeof *s);
-    if (!s) return pt_error(PT_E_NOMEM, "pt_backward_new: out of memory");
+    if (!s) return pt__error(PT_E_NOMEM, "pt_backward_new: out of memory");
     s->p = p;
     s->ems = p->strategy;
     s->full_search = !s->ems.gear_descent;
-    pt_cand_init(&s->cc, p, &s->ems);
+    pt__cand_init(&s->cc, p, &s->ems);
     s->co2 = p->engine ? co2_factor(&s->ems, p->engine) : 0.0;
-    const pt_param_table *pt = pt_param_table_of(PT_FAMILY_BACKWARD_PARAM);
+    const pt_param_table *pt = pt__param_table_of(PT_FAMILY_BACKWARD_PARAM);
     for (size_t k = 0; k < pt->n; ++k) s->param[pt->entries[k].id] = pt->entries[k].def; /* the list's defaults */
-    if (p->engine) pt_thermal_prepare(&s->tm, &s->ems.thermal, p->engine);
+    if (p->engine) pt__thermal_prepare(&s->tm, &s->ems.thermal, p->engine);
     if (p->battery) {
-        s->e_batt_j = pt_battery_full_energy_j(p->battery);
-        pt_battery_window(p->battery, &s->soc_lo, &s->soc_hi);
+        s->e_batt_j = pt__battery_full_energy_j(p->battery);
+        pt__battery_window(p->battery, &s->soc_lo, &s->soc_hi);
     }
     *out = s;
     return PT_OK;
@@ -153,17 +153,17 @@ void pt_backward_free(pt_backward *s)
 static bool local_search(const pt_backward *s, const pt_demand *x, pt_ems_state *st, int g0, unsigned skip,
                          pt_cand *best)
 {
-    int n = pt_powertrain_gears(s->p);
+    int n = pt__powertrain_gears(s->p);
     while (g0 < n && (skip >> g0 & 1u)) ++g0;
     if (g0 >= n) return false;
-    pt_cand_gear(&s->cc, x, st, g0, best);
+    pt__cand_gear(&s->cc, x, st, g0, best);
     if (best->reason || best->tier) return false;
     for (int dir = -1; dir <= 1; dir += 2) {
         for (int g = g0 + dir; g >= 0 && g < n; g += dir) {
             if (skip >> g & 1u) continue;
             pt_cand c;
-            pt_cand_gear(&s->cc, x, st, g, &c);
-            if (c.reason || !pt_cand_better(&c, best)) break;
+            pt__cand_gear(&s->cc, x, st, g, &c);
+            if (c.reason || !pt__cand_better(&c, best)) break;
             *best = c;
         }
         if (best->g != g0) break; /* improved downwards: no need to look up */
@@ -171,7 +171,7 @@ static bool local_search(const pt_backward *s, const pt_demand *x, pt_ems_state 
     return true;
 }
 
-/* The gear of the shift policy (pt_powertrain_next_gear, shared with the
+/* The gear of the shift policy (pt__powertrain_next_gear, shared with the
  * forward simulation; load = demand force / full-load force in the current
  * gear) and the strategy's point there; when that gear cannot meet the step,
  * the nearest gear that can (a forced shift: the lower one first, as a
@@ -181,17 +181,17 @@ static bool policy_gear(const pt_backward *s, const pt_demand *x, pt_ems_state *
 {
     const pt_powertrain *p = s->p;
     int32_t lim;
-    double fmax = pt_powertrain_max_force(p, strong, g0, x->v, &lim);
+    double fmax = pt__powertrain_max_force(p, strong, g0, x->v, &lim);
     double load = fmax > 0.0 ? x->t / p->radius / fmax : 1.0;
-    int g = pt_powertrain_next_gear(p, g0, x->v, load, time_in_gear);
-    pt_cand_gear(&s->cc, x, st, g, *best);
+    int g = pt__powertrain_next_gear(p, g0, x->v, load, time_in_gear);
+    pt__cand_gear(&s->cc, x, st, g, *best);
     if (!(*best)->reason) return true;
-    int n = pt_powertrain_gears(p);
+    int n = pt__powertrain_gears(p);
     for (int d = 1; d < n; ++d) {
         for (int k = -1; k <= 1; k += 2) {
             int h = g + k * d;
             if (h < 0 || h >= n) continue;
-            pt_cand_gear(&s->cc, x, st, h, *spare);
+            pt__cand_gear(&s->cc, x, st, h, *spare);
             if ((*spare)->reason) continue;
             pt_cand *t = *best;
             *best = *spare;
@@ -208,7 +208,7 @@ static pt_status reserve(pt_backward *s, size_t steps)
 {
     if (steps > s->cap) {
         double *ch = malloc(sizeof(double) * PT_BW_CHANNEL_COUNT * steps);
-        if (!ch) return pt_error(PT_E_NOMEM, "pt_backward_run: out of memory for %zu steps", steps);
+        if (!ch) return pt__error(PT_E_NOMEM, "pt_backward_run: out of memory for %zu steps", steps);
         free(s->ch);
         s->ch = ch;
         s->cap = steps;
@@ -236,7 +236,7 @@ typedef struct run_acc {
  * least_fuel, the current one), -1 when the run chooses. */
 static int fixed_gear(const pt_backward *s, const pt_cycle *cy, size_t k, const pt_demand *x, int prev_g)
 {
-    int32_t cg = pt_cycle_gear_at(cy, k);
+    int32_t cg = pt__cycle_gear_at(cy, k);
     if (cg >= 1) return cg - 1;
     return x->standstill && s->ems.least_fuel_gears ? prev_g : -1;
 }
@@ -247,16 +247,16 @@ static int fixed_gear(const pt_backward *s, const pt_cycle *cy, size_t k, const 
 static bool least_cost_gear(const pt_backward *s, const pt_demand *x, pt_ems_state *es, int prev_g, pt_cand **best,
                             pt_cand **c)
 {
-    unsigned skip = pt_cand_prescreen(&s->cc, x);
+    unsigned skip = pt__cand_prescreen(&s->cc, x);
     bool found = s->full_search ? false : local_search(s, x, es, prev_g, skip, *best);
     if (found) return true;
-    int ngears = pt_powertrain_gears(s->p);
+    int ngears = pt__powertrain_gears(s->p);
     for (int j = 0; j < ngears; ++j) {
         int g = j == 0 ? prev_g : (j <= prev_g ? j - 1 : j);
         if (skip >> g & 1u) continue;
-        pt_cand_gear(&s->cc, x, es, g, *c);
+        pt__cand_gear(&s->cc, x, es, g, *c);
         if ((*c)->reason) continue;
-        if (!found || pt_cand_better(*c, *best)) {
+        if (!found || pt__cand_better(*c, *best)) {
             pt_cand *t = *best;
             *best = *c;
             *c = t;
@@ -275,22 +275,22 @@ static int miss_point(pt_backward *s, const pt_cycle *cy, size_t k, const pt_dem
                       double *achieved)
 {
     const pt_powertrain *p = s->p;
-    int gmax = fixed >= 0 ? fixed : 0, ngears = pt_powertrain_gears(p);
+    int gmax = fixed >= 0 ? fixed : 0, ngears = pt__powertrain_gears(p);
     double fbest = -1.0;
     for (int g = 0; g < ngears; ++g) {
         if (fixed >= 0 && g != fixed) continue;
         int32_t lim;
-        double f = pt_powertrain_max_force(p, strong, g, x->v, &lim);
+        double f = pt__powertrain_max_force(p, strong, g, x->v, &lim);
         if (f > fbest) {
             fbest = f;
             gmax = g;
         }
     }
-    pt_cand_gear(&s->cc, x, es, gmax, best);
+    pt__cand_gear(&s->cc, x, es, gmax, best);
     int reason = best->reason ? best->reason : PT_OP_CONTROL_RANGE;
     double fd = x->t / p->radius;
     if (p->battery && best->pb > x->pmax) { /* the battery cannot supply the step: deliver what it can */
-        double share = pt_cand_battery_limited(&s->cc, x, gmax, best);
+        double share = pt__cand_battery_limited(&s->cc, x, gmax, best);
         if (fbest > share * fd) fbest = share * fd > 0.0 ? share * fd : 0.0;
         reason = PT_OP_BATTERY_LIMIT;
         ++r->battery_limited;
@@ -300,7 +300,7 @@ static int miss_point(pt_backward *s, const pt_cycle *cy, size_t k, const pt_dem
         }
     }
     *short_f = fd > fbest ? fd - fbest : 0.0;
-    double reach = cy->speed_m_s[k] + pt_vehicle_accel_(p->vehicle, fbest, x->v, grade) * cy->dt_s;
+    double reach = cy->speed_m_s[k] + pt__vehicle_accel_(p->vehicle, fbest, x->v, grade) * cy->dt_s;
     if (reach < *achieved) *achieved = reach > 0.0 ? reach : 0.0;
     if (*short_f > r->max_short) r->max_short = *short_f;
     if (s->n_miss_list < MISS_LIST_MAX) s->miss_step[s->n_miss_list++] = k;
@@ -355,12 +355,12 @@ static void thermal_step(const pt_backward *s, double t0_s, double dt, pt_cand *
     pt_op *op = &best->op;
     bool on = op->v[PT_OP_ENGINE_ON] > 0.5;
     double w = op->v[PT_OP_ENGINE_SPEED], te = op->v[PT_OP_ENGINE_TORQUE];
-    double extra = on ? pt_thermal_extra_fuel(&s->tm, s->p->engine, r->temp_c, w, te, op->v[PT_OP_FUEL_RATE]) : 0.0;
+    double extra = on ? pt__thermal_extra_fuel(&s->tm, s->p->engine, r->temp_c, w, te, op->v[PT_OP_FUEL_RATE]) : 0.0;
     op->v[PT_OP_FUEL_RATE] += extra;
     r->cold_fuel_g += extra * dt;
-    double q = pt_thermal_heat_in(&s->tm, on, w, te, op->v[PT_OP_FUEL_RATE]);
+    double q = pt__thermal_heat_in(&s->tm, on, w, te, op->v[PT_OP_FUEL_RATE]);
     bool cold = r->temp_c < s->tm.t_open_c;
-    pt_thermal_step(&s->tm, q, s->param[PT_BWP_AMBIENT_C], dt, r->decay, &r->temp_c, &r->heat);
+    pt__thermal_step(&s->tm, q, s->param[PT_BWP_AMBIENT_C], dt, r->decay, &r->temp_c, &r->heat);
     if (cold && r->warmup_s < 0.0 && r->temp_c >= s->tm.t_open_c) r->warmup_s = t0_s + dt;
 }
 
@@ -370,15 +370,15 @@ static double run_step(pt_backward *s, const pt_cycle *cy, size_t k, double soc,
                        pt_drive_mode strong, const run_setup *su, run_acc *r)
 {
     double dt = cy->dt_s, v, a, grade;
-    pt_cycle_step_values(cy, k, &v, &a, &grade);
+    pt__cycle_step_values(cy, k, &v, &a, &grade);
     pt_demand x;
     /* a tracked vehicle's turns and terrain as the DP takes them */
-    pt_cand_demand(&s->cc, &x, es, v, a, grade, pt_cycle_turn_radius_at(cy, k), pt_cycle_terrain_at(cy, k), soc, dt);
+    pt__cand_demand(&s->cc, &x, es, v, a, grade, pt__cycle_turn_radius_at(cy, k), pt__cycle_terrain_at(cy, k), soc, dt);
     int fixed = fixed_gear(s, cy, k, &x, r->prev_g);
     pt_cand cb[2], *best = &cb[0], *c = &cb[1]; /* swapped, never copied */
     bool found;
     if (fixed >= 0) {
-        pt_cand_gear(&s->cc, &x, es, fixed, best);
+        pt__cand_gear(&s->cc, &x, es, fixed, best);
         found = best->reason == 0;
     } else if (!s->ems.least_fuel_gears) {
         found = policy_gear(s, &x, es, r->prev_g, r->time_in_gear, strong, &best, &c);
@@ -389,7 +389,7 @@ static double run_step(pt_backward *s, const pt_cycle *cy, size_t k, double soc,
     int reason = found ? 0 : miss_point(s, cy, k, &x, es, fixed, strong, grade, r, best, &short_f, &achieved);
     double temp_start = s->p->engine ? (su->thermal ? r->temp_c : s->tm.t_open_c) : 0.0;
     if (su->thermal) thermal_step(s, (double)k * dt, dt, best, r);
-    double soc_next = pt_audit_commit(&r->A, &s->cc, &x, best, dt);
+    double soc_next = pt__audit_commit(&r->A, &s->cc, &x, best, dt);
     bool on = best->op.v[PT_OP_ENGINE_ON] > 0.5;
     if (on && !r->prev_on) {
         ++r->starts;
@@ -399,7 +399,7 @@ static double run_step(pt_backward *s, const pt_cycle *cy, size_t k, double soc,
     r->time_in_gear = best->g == r->prev_g ? r->time_in_gear + dt : dt; /* this step was driven in it */
     r->prev_g = best->g;
     double step_dist = x.v * dt;
-    if (pt_ems_depleting(&s->ems, es)) r->cd_dist += step_dist;
+    if (pt__ems_depleting(&s->ems, es)) r->cd_dist += step_dist;
     r->dist += step_dist;
     int mode = (int)best->op.v[PT_OP_MODE];
     if (mode >= 0 && mode < 7) r->shares[mode] += dt;
@@ -430,8 +430,8 @@ static void write_figures(pt_backward *s, run_acc *r, size_t n, double dt, doubl
     const pt_engine *eng = p->engine;
     double *F = s->fig;
     pt_audit *A = &r->A;
-    pt_audit_starts(A, p, (double)r->starts);
-    double lhv = eng ? pt_engine_lhv_j_g(eng) : 0.0, density = eng ? pt_engine_density_g_l(eng) : 0.0;
+    pt__audit_starts(A, p, (double)r->starts);
+    double lhv = eng ? pt__engine_lhv_j_g(eng) : 0.0, density = eng ? pt__engine_density_g_l(eng) : 0.0;
     double fuel_g = eng ? A->fuel / lhv : 0.0;
     double dist = r->dist, km = dist / 1000.0;
     F[PT_BWF_DISTANCE_M] = dist;
@@ -474,7 +474,7 @@ static void write_figures(pt_backward *s, run_acc *r, size_t n, double dt, doubl
                               A->clutch, A->brakes, A->fuel - A->shaft, A->accessories, A->inertia, A->fuel,
                               A->start, A->chem, A->stored, A->coulombic};
     for (int f = PT_BWF_WHEEL_TRACTION_J; f <= PT_BWF_LOSS_COULOMBIC_J; ++f) F[f] = audit_j[f - PT_BWF_WHEEL_TRACTION_J];
-    F[PT_BWF_AUDIT_RESIDUAL_J] = pt_audit_residual(A, &F[PT_BWF_AUDIT_REL_ERROR]);
+    F[PT_BWF_AUDIT_RESIDUAL_J] = pt__audit_residual(A, &F[PT_BWF_AUDIT_REL_ERROR]);
 }
 
 static pt_status run_with(pt_backward *s, const pt_cycle *cy, double soc0, const run_setup *su)
@@ -490,11 +490,11 @@ static pt_status run_with(pt_backward *s, const pt_cycle *cy, double soc0, const
     r.ev_range = -1.0;
     r.first_limit = -1.0;
     r.temp_c = su->temp0_c;
-    r.decay = su->thermal ? pt_thermal_decay(&s->tm, cy->dt_s) : 1.0;
+    r.decay = su->thermal ? pt__thermal_decay(&s->tm, cy->dt_s) : 1.0;
     r.warmup_s = su->thermal && su->temp0_c < s->tm.t_open_c ? -1.0 : 0.0;
     pt_ems_state es;
-    pt_ems_start(&s->ems, &es, soc0);
-    pt_drive_mode strong = pt_powertrain_strongest_mode(s->p);
+    pt__ems_start(&s->ems, &es, soc0);
+    pt_drive_mode strong = pt__powertrain_strongest_mode(s->p);
     double soc = soc0;
     for (size_t k = 0; k < n; ++k) {
         if (k == su->split) {
@@ -509,10 +509,10 @@ static pt_status run_with(pt_backward *s, const pt_cycle *cy, double soc0, const
     thermal_figures(s, su, &r);
     s->ran_thermal = su->thermal;
     if (su->split) { /* the first bag's fuel (g, its starts included) and distance, for pt_backward_ftp75 */
-        double lhv = pt_engine_lhv_j_g(s->p->engine);
+        double lhv = pt__engine_lhv_j_g(s->p->engine);
         pt_audit split = {0};
         split.fuel = r.split_fuel_j;
-        pt_audit_starts(&split, s->p, r.split_starts);
+        pt__audit_starts(&split, s->p, r.split_starts);
         s->split_fuel_g = split.fuel / lhv;
         s->split_dist_m = r.split_dist;
         s->split_cold_g = r.split_cold;
@@ -524,7 +524,7 @@ static pt_status run_with(pt_backward *s, const pt_cycle *cy, double soc0, const
 /* A run of the whole cycle as the parameters set it. */
 static pt_status run_once(pt_backward *s, const pt_cycle *cy, double soc0)
 {
-    run_setup su = {pt_cycle_steps(cy), s->p->engine && s->param[PT_BWP_ENGINE_THERMAL] > 0.5,
+    run_setup su = {pt__cycle_steps(cy), s->p->engine && s->param[PT_BWP_ENGINE_THERMAL] > 0.5,
                     s->param[PT_BWP_ENGINE_TEMP_INITIAL_C], 0};
     return run_with(s, cy, soc0, &su);
 }
@@ -535,30 +535,30 @@ static pt_status soc0_in_window(const pt_backward *s, const char *fn, double soc
 {
     char a[32], b[32], c[32];
     if (!s->p->battery || (soc0 >= s->soc_lo && soc0 <= s->soc_hi)) return PT_OK;
-    return pt_error(PT_E_RANGE, "%s: soc0 = %s is outside the battery's window [soc_min %s, soc_max %s]", fn,
-                    pt_fmt_double(a, soc0), pt_fmt_double(b, s->soc_lo), pt_fmt_double(c, s->soc_hi));
+    return pt__error(PT_E_RANGE, "%s: soc0 = %s is outside the battery's window [soc_min %s, soc_max %s]", fn,
+                    pt__fmt_double(a, soc0), pt__fmt_double(b, s->soc_lo), pt__fmt_double(c, s->soc_hi));
 }
 
 pt_status pt_backward_run(pt_backward *s, const pt_cycle *cy, double soc0, int32_t flags)
 {
     char a[32];
-    if (!s || !cy) return pt_error(PT_E_INVALID_ARG, "pt_backward_run: NULL argument");
+    if (!s || !cy) return pt__error(PT_E_INVALID_ARG, "pt_backward_run: NULL argument");
     if (flags & ~(int32_t)PT_BACKWARD_CHARGE_SUSTAINING)
-        return pt_error(PT_E_INVALID_ARG, "pt_backward_run: unknown flags %d", (int)flags);
+        return pt__error(PT_E_INVALID_ARG, "pt_backward_run: unknown flags %d", (int)flags);
     if (!(soc0 <= 1.0) || !isfinite(soc0))
-        return pt_error(PT_E_RANGE, "pt_backward_run: soc0 = %s: expected a number in [0, 1] (or < 0 for the default)",
-                        pt_fmt_double(a, soc0));
+        return pt__error(PT_E_RANGE, "pt_backward_run: soc0 = %s: expected a number in [0, 1] (or < 0 for the default)",
+                        pt__fmt_double(a, soc0));
     const pt_powertrain *p = s->p;
     bool cs = flags & PT_BACKWARD_CHARGE_SUSTAINING;
     if (cs && !(p->engine && p->battery))
-        return pt_error(PT_E_UNSUPPORTED, "pt_backward_run: charge-sustaining needs a hybrid (an engine and a battery)");
+        return pt__error(PT_E_UNSUPPORTED, "pt_backward_run: charge-sustaining needs a hybrid (an engine and a battery)");
     for (size_t k = 0; cy->gear && k + 1 < cy->n; ++k)
-        if (cy->gear[k] > pt_powertrain_gears(p))
-            return pt_error(PT_E_RANGE, "pt_backward_run: the cycle's gear %d at sample %zu is outside [0, %d]",
-                            (int)cy->gear[k], k, pt_powertrain_gears(p));
+        if (cy->gear[k] > pt__powertrain_gears(p))
+            return pt__error(PT_E_RANGE, "pt_backward_run: the cycle's gear %d at sample %zu is outside [0, %d]",
+                            (int)cy->gear[k], k, pt__powertrain_gears(p));
     s->has_results = false;
     s->has_ftp = false;
-    if (soc0 < 0.0) soc0 = p->battery ? pt_ems_default_soc0(&s->ems, s->soc_lo, s->soc_hi) : 0.0;
+    if (soc0 < 0.0) soc0 = p->battery ? pt__ems_default_soc0(&s->ems, s->soc_lo, s->soc_hi) : 0.0;
     pt_status st0 = soc0_in_window(s, "pt_backward_run", soc0);
     if (st0 != PT_OK) return st0;
     if (!cs) return run_once(s, cy, soc0);
@@ -589,10 +589,10 @@ pt_status pt_backward_run(pt_backward *s, const pt_cycle *cy, double soc0, int32
         if (nx == x) break;
         x = nx;
     }
-    return pt_error(PT_E_INFEASIBLE,
+    return pt__error(PT_E_INFEASIBLE,
                     "pt_backward_run: charge-sustaining iteration did not converge in %d runs (last SOC %s -> %s)",
-                    (int)s->fig[PT_BWF_CS_ITERATIONS], pt_fmt_double(a, x),
-                    pt_fmt_double((char[32]){0}, s->fig[PT_BWF_SOC_FINAL]));
+                    (int)s->fig[PT_BWF_CS_ITERATIONS], pt__fmt_double(a, x),
+                    pt__fmt_double((char[32]){0}, s->fig[PT_BWF_SOC_FINAL]));
 }
 
 pt_status pt_backward_range(double *out_range_m, int32_t *out_cycles, pt_backward *s, const pt_cycle *cy,
@@ -601,15 +601,15 @@ pt_status pt_backward_range(double *out_range_m, int32_t *out_cycles, pt_backwar
     char a[32];
     if (out_range_m) *out_range_m = 0.0;
     if (out_cycles) *out_cycles = 0;
-    if (!out_range_m || !s || !cy) return pt_error(PT_E_INVALID_ARG, "pt_backward_range: NULL argument");
+    if (!out_range_m || !s || !cy) return pt__error(PT_E_INVALID_ARG, "pt_backward_range: NULL argument");
     const pt_powertrain *p = s->p;
     if (p->engine || !p->battery)
-        return pt_error(PT_E_UNSUPPORTED, "pt_backward_range: the range is that of a battery electric vehicle "
-                                          "(architecture \"bev\"), not of \"%s\"", pt_powertrain_arch_name(p));
+        return pt__error(PT_E_UNSUPPORTED, "pt_backward_range: the range is that of a battery electric vehicle "
+                                          "(architecture \"bev\"), not of \"%s\"", pt__powertrain_arch_name(p));
     if (!(soc0 <= 1.0) || !isfinite(soc0))
-        return pt_error(PT_E_RANGE, "pt_backward_range: soc0 = %s: expected a number in [0, 1] (or < 0 for the default)",
-                        pt_fmt_double(a, soc0));
-    if (soc0 < 0.0) soc0 = pt_ems_default_soc0(&s->ems, s->soc_lo, s->soc_hi);
+        return pt__error(PT_E_RANGE, "pt_backward_range: soc0 = %s: expected a number in [0, 1] (or < 0 for the default)",
+                        pt__fmt_double(a, soc0));
+    if (soc0 < 0.0) soc0 = pt__ems_default_soc0(&s->ems, s->soc_lo, s->soc_hi);
     pt_status st0 = soc0_in_window(s, "pt_backward_range", soc0);
     if (st0 != PT_OK) return st0;
     s->has_results = false;
@@ -625,13 +625,13 @@ pt_status pt_backward_range(double *out_range_m, int32_t *out_cycles, pt_backwar
         }
         double next = s->fig[PT_BWF_SOC_FINAL];
         if (!(next < soc))
-            return pt_error(PT_E_INFEASIBLE, "pt_backward_range: the cycle does not deplete the battery (SOC %s -> %s "
-                                             "over one repetition)", pt_fmt_double(a, soc),
-                            pt_fmt_double((char[32]){0}, next));
+            return pt__error(PT_E_INFEASIBLE, "pt_backward_range: the cycle does not deplete the battery (SOC %s -> %s "
+                                             "over one repetition)", pt__fmt_double(a, soc),
+                            pt__fmt_double((char[32]){0}, next));
         before += s->fig[PT_BWF_DISTANCE_M];
         soc = next;
     }
-    return pt_error(PT_E_LIMIT, "pt_backward_range: the battery was not depleted within %d repetitions of the cycle",
+    return pt__error(PT_E_LIMIT, "pt_backward_range: the battery was not depleted within %d repetitions of the cycle",
                     PT_BACKWARD_RANGE_MAX_CYCLES);
 }
 
@@ -639,22 +639,22 @@ pt_status pt_backward_range(double *out_range_m, int32_t *out_cycles, pt_backwar
 
 const char *pt_backward_param_name(pt_backward_param prm)
 {
-    return pt_param_key(PT_FAMILY_BACKWARD_PARAM, prm);
+    return pt__param_key(PT_FAMILY_BACKWARD_PARAM, prm);
 }
 
 pt_status pt_backward_set_param(pt_backward *s, pt_backward_param prm, double value)
 {
     /* the bounds of PT_BACKWARD_PARAM_LIST */
-    const pt_param_info *pi = pt_param_find(pt_param_table_of(PT_FAMILY_BACKWARD_PARAM), prm);
+    const pt_param_info *pi = pt__param_find(pt__param_table_of(PT_FAMILY_BACKWARD_PARAM), prm);
     char a[32], b[32], c[32];
-    if (!s) return pt_error(PT_E_INVALID_ARG, "pt_backward_set_param: NULL argument");
-    if (!pi) return pt_error(PT_E_NOT_FOUND, "pt_backward_set_param: unknown parameter %d", (int)prm);
+    if (!s) return pt__error(PT_E_INVALID_ARG, "pt_backward_set_param: NULL argument");
+    if (!pi) return pt__error(PT_E_NOT_FOUND, "pt_backward_set_param: unknown parameter %d", (int)prm);
     if (prm == PT_BWP_ENGINE_THERMAL && !(value == 0.0 || value == 1.0))
-        return pt_error(PT_E_RANGE, "pt_backward_set_param: engine_thermal = %s: expected 0 (hot) or 1 (from the "
-                                    "initial temperature)", pt_fmt_double(a, value));
-    if (pt_param_check(pt_param_table_of(PT_FAMILY_BACKWARD_PARAM), pi, value) != PT_OK)
-        return pt_error(PT_E_RANGE, "pt_backward_set_param: %s = %s: expected a number in [%s, %s]", pi->name,
-                        pt_fmt_double(a, value), pt_fmt_double(b, pi->lo), pt_fmt_double(c, pi->hi));
+        return pt__error(PT_E_RANGE, "pt_backward_set_param: engine_thermal = %s: expected 0 (hot) or 1 (from the "
+                                    "initial temperature)", pt__fmt_double(a, value));
+    if (pt__param_check(pt__param_table_of(PT_FAMILY_BACKWARD_PARAM), pi, value) != PT_OK)
+        return pt__error(PT_E_RANGE, "pt_backward_set_param: %s = %s: expected a number in [%s, %s]", pi->name,
+                        pt__fmt_double(a, value), pt__fmt_double(b, pi->lo), pt__fmt_double(c, pi->hi));
     s->param[prm] = value;
     return PT_OK;
 }
@@ -662,9 +662,9 @@ pt_status pt_backward_set_param(pt_backward *s, pt_backward_param prm, double va
 pt_status pt_backward_get_param(double *out, const pt_backward *s, pt_backward_param prm)
 {
     if (out) *out = 0.0;
-    if (!out || !s) return pt_error(PT_E_INVALID_ARG, "pt_backward_get_param: NULL argument");
-    if (!pt_param_find(pt_param_table_of(PT_FAMILY_BACKWARD_PARAM), prm))
-        return pt_error(PT_E_NOT_FOUND, "pt_backward_get_param: unknown parameter %d", (int)prm);
+    if (!out || !s) return pt__error(PT_E_INVALID_ARG, "pt_backward_get_param: NULL argument");
+    if (!pt__param_find(pt__param_table_of(PT_FAMILY_BACKWARD_PARAM), prm))
+        return pt__error(PT_E_NOT_FOUND, "pt_backward_get_param: unknown parameter %d", (int)prm);
     *out = s->param[prm];
     return PT_OK;
 }
@@ -685,7 +685,7 @@ static double ftp_weighted(double y1, double y2, double y3, double d1, double d2
  * the warm fuel is the cold fuel less the cold engine's extra, per bag. */
 static pt_status ftp_bags12(pt_backward *s, const pt_cycle *udds, double soc0, double bag[6])
 {
-    run_setup su = {pt_cycle_steps(udds), true, s->param[PT_BWP_ENGINE_TEMP_INITIAL_C],
+    run_setup su = {pt__cycle_steps(udds), true, s->param[PT_BWP_ENGINE_TEMP_INITIAL_C],
                     (size_t)(FTP_BAG1_S / udds->dt_s + 0.5)};
     pt_status st = run_with(s, udds, soc0, &su);
     if (st != PT_OK) return st;
@@ -701,17 +701,17 @@ static pt_status ftp_bags12(pt_backward *s, const pt_cycle *udds, double soc0, d
 pt_status pt_backward_ftp75(pt_backward *s, double soc0)
 {
     char a[32];
-    if (!s) return pt_error(PT_E_INVALID_ARG, "pt_backward_ftp75: NULL argument");
+    if (!s) return pt__error(PT_E_INVALID_ARG, "pt_backward_ftp75: NULL argument");
     const pt_powertrain *p = s->p;
     if (!p->engine)
-        return pt_error(PT_E_UNSUPPORTED, "pt_backward_ftp75: the FTP-75's cold start needs an engine (architecture "
-                                          "\"%s\" has none; run the UDDS)", pt_powertrain_arch_name(p));
+        return pt__error(PT_E_UNSUPPORTED, "pt_backward_ftp75: the FTP-75's cold start needs an engine (architecture "
+                                          "\"%s\" has none; run the UDDS)", pt__powertrain_arch_name(p));
     if (!(soc0 <= 1.0) || !isfinite(soc0))
-        return pt_error(PT_E_RANGE, "pt_backward_ftp75: soc0 = %s: expected a number in [0, 1] (or < 0 for the default)",
-                        pt_fmt_double(a, soc0));
+        return pt__error(PT_E_RANGE, "pt_backward_ftp75: soc0 = %s: expected a number in [0, 1] (or < 0 for the default)",
+                        pt__fmt_double(a, soc0));
     s->has_results = false;
     s->has_ftp = false;
-    if (soc0 < 0.0) soc0 = p->battery ? pt_ems_default_soc0(&s->ems, s->soc_lo, s->soc_hi) : 0.0;
+    if (soc0 < 0.0) soc0 = p->battery ? pt__ems_default_soc0(&s->ems, s->soc_lo, s->soc_hi) : 0.0;
     pt_status st = soc0_in_window(s, "pt_backward_ftp75", soc0);
     if (st != PT_OK) return st;
     if (!s->udds && (st = pt_cycle_new_builtin(&s->udds, "UDDS")) != PT_OK) return st;
@@ -721,7 +721,7 @@ pt_status pt_backward_ftp75(pt_backward *s, double soc0)
     st = ftp_bags12(s, udds, soc0, cold);
     double t_end = s->fig[PT_BWF_ENGINE_TEMP_FINAL_C], t_soak = t_end, soc_end = s->fig[PT_BWF_SOC_FINAL];
     double soak = s->param[PT_BWP_FTP_SOAK_S];
-    pt_thermal_step(&s->tm, 0.0, s->param[PT_BWP_AMBIENT_C], soak, pt_thermal_decay(&s->tm, soak), &t_soak, NULL);
+    pt__thermal_step(&s->tm, 0.0, s->param[PT_BWP_AMBIENT_C], soak, pt__thermal_decay(&s->tm, soak), &t_soak, NULL);
     double bag3_fuel = 0.0, bag3_dist = 0.0;
     double *ch = s->ch, fig[PT_BWF_FIGURE_COUNT];
     size_t cap = s->cap, steps = s->steps;
@@ -754,7 +754,7 @@ pt_status pt_backward_ftp75(pt_backward *s, double soc0)
     double per_m = ftp_weighted(cold[0], cold[1], bag3_fuel, cold[2], cold[3], bag3_dist);
     double hot_m = ftp_weighted(cold[4], cold[5], cold[4], cold[2], cold[3], cold[2]);
     F[PT_FTP_COMPOSITE_FUEL_G_PER_KM] = per_m * 1000.0;
-    F[PT_FTP_COMPOSITE_FUEL_L_PER_100KM] = per_m * 1e5 / pt_engine_density_g_l(p->engine);
+    F[PT_FTP_COMPOSITE_FUEL_L_PER_100KM] = per_m * 1e5 / pt__engine_density_g_l(p->engine);
     F[PT_FTP_COMPOSITE_CO2_G_PER_KM] = s->co2 > 0.0 ? per_m * 1000.0 * s->co2 : 0.0;
     F[PT_FTP_HOT_COMPOSITE_FUEL_G_PER_KM] = hot_m * 1000.0;
     F[PT_FTP_COLD_START_SHARE] = hot_m > 0.0 ? per_m / hot_m - 1.0 : 0.0;
@@ -776,12 +776,12 @@ const char *pt_backward_ftp_figure_name(pt_backward_ftp_id f)
 pt_status pt_backward_ftp_figure(double *out, const pt_backward *s, pt_backward_ftp_id f)
 {
     if (out) *out = 0.0;
-    if (!out || !s) return pt_error(PT_E_INVALID_ARG, "pt_backward_ftp_figure: NULL argument");
+    if (!out || !s) return pt__error(PT_E_INVALID_ARG, "pt_backward_ftp_figure: NULL argument");
     if ((unsigned)f >= PT_FTP_FIGURE_COUNT)
-        return pt_error(PT_E_NOT_FOUND, "pt_backward_ftp_figure: unknown figure %d", (int)f);
-    if (!s->has_ftp) return pt_error(PT_E_STATE, "pt_backward_ftp_figure: no FTP-75 results (run pt_backward_ftp75)");
+        return pt__error(PT_E_NOT_FOUND, "pt_backward_ftp_figure: unknown figure %d", (int)f);
+    if (!s->has_ftp) return pt__error(PT_E_STATE, "pt_backward_ftp_figure: no FTP-75 results (run pt_backward_ftp75)");
     if (f == PT_FTP_COMPOSITE_CO2_G_PER_KM && !has_co2(s))
-        return pt_error(PT_E_UNSUPPORTED, "pt_backward_ftp_figure: %s: the engine's fuel is not known (give the "
+        return pt__error(PT_E_UNSUPPORTED, "pt_backward_ftp_figure: %s: the engine's fuel is not known (give the "
                                           "engine a \"fuel\" or the control's \"co2_g_per_g_fuel\")", ftp_names[f]);
     *out = s->ftp[f];
     return PT_OK;
@@ -793,20 +793,20 @@ const char *pt_backward_gear_strategy(const pt_backward *s)
 {
     if (!s) return "";
     if (s->has_results && s->cycle_gears) return "cycle";
-    return s->ems.least_fuel_gears ? "least_fuel" : pt_powertrain_shift_policy_name(s->p);
+    return s->ems.least_fuel_gears ? "least_fuel" : pt__powertrain_shift_policy_name(s->p);
 }
 
 pt_status pt_backward_channel(double *buf, size_t cap, size_t *needed, const pt_backward *s,
                               pt_backward_channel_id c)
 {
     if (needed) *needed = 0;
-    if (!s || (cap && !buf)) return pt_error(PT_E_INVALID_ARG, "pt_backward_channel: NULL argument");
+    if (!s || (cap && !buf)) return pt__error(PT_E_INVALID_ARG, "pt_backward_channel: NULL argument");
     if ((unsigned)c >= PT_BW_CHANNEL_COUNT)
-        return pt_error(PT_E_NOT_FOUND, "pt_backward_channel: unknown channel %d", (int)c);
-    if (!s->has_results) return pt_error(PT_E_STATE, "pt_backward_channel: no results (run a cycle first)");
+        return pt__error(PT_E_NOT_FOUND, "pt_backward_channel: unknown channel %d", (int)c);
+    if (!s->has_results) return pt__error(PT_E_STATE, "pt_backward_channel: no results (run a cycle first)");
     if (needed) *needed = s->steps;
     if (cap < s->steps)
-        return pt_error(PT_E_BUFFER_TOO_SMALL, "pt_backward_channel: %zu values needed, buffer holds %zu", s->steps,
+        return pt__error(PT_E_BUFFER_TOO_SMALL, "pt_backward_channel: %zu values needed, buffer holds %zu", s->steps,
                         cap);
     for (size_t k = 0; k < s->steps; ++k) buf[k] = s->ch[k * PT_BW_CHANNEL_COUNT + (size_t)c];
     return PT_OK;
@@ -814,13 +814,13 @@ pt_status pt_backward_channel(double *buf, size_t cap, size_t *needed, const pt_
 
 pt_status pt_backward_figure(double *out, const pt_backward *s, pt_backward_figure_id f)
 {
-    if (!out || !s) return pt_error(PT_E_INVALID_ARG, "pt_backward_figure: NULL argument");
+    if (!out || !s) return pt__error(PT_E_INVALID_ARG, "pt_backward_figure: NULL argument");
     *out = 0.0;
     if ((unsigned)f >= PT_BWF_FIGURE_COUNT)
-        return pt_error(PT_E_NOT_FOUND, "pt_backward_figure: unknown figure %d", (int)f);
-    if (!s->has_results) return pt_error(PT_E_STATE, "pt_backward_figure: no results (run a cycle first)");
+        return pt__error(PT_E_NOT_FOUND, "pt_backward_figure: unknown figure %d", (int)f);
+    if (!s->has_results) return pt__error(PT_E_STATE, "pt_backward_figure: no results (run a cycle first)");
     if ((f == PT_BWF_CO2_FACTOR || f == PT_BWF_CO2_G_PER_KM) && !has_co2(s))
-        return pt_error(PT_E_UNSUPPORTED, "pt_backward_figure: %s: the engine's fuel is not known (give the engine a "
+        return pt__error(PT_E_UNSUPPORTED, "pt_backward_figure: %s: the engine's fuel is not known (give the engine a "
                                           "\"fuel\" such as \"gasoline\" or \"diesel\", or the control's "
                                           "\"co2_g_per_g_fuel\")", figure_names[f]);
     *out = s->fig[f];
@@ -830,14 +830,14 @@ pt_status pt_backward_figure(double *out, const pt_backward *s, pt_backward_figu
 pt_status pt_backward_summary_json(char *buf, size_t cap, size_t *needed, const pt_backward *s)
 {
     if (needed) *needed = 0;
-    if (!s) return pt_error(PT_E_INVALID_ARG, "pt_backward_summary_json: NULL argument");
-    if (!s->has_results) return pt_error(PT_E_STATE, "pt_backward_summary_json: no results (run a cycle first)");
+    if (!s) return pt__error(PT_E_INVALID_ARG, "pt_backward_summary_json: NULL argument");
+    if (!s->has_results) return pt__error(PT_E_STATE, "pt_backward_summary_json: no results (run a cycle first)");
     static const char *const modes[7] = {"standstill", "engine_only", "motor_only", "hybrid",
                                          "charging",   "regen",       "braking"};
     const double *F = s->fig;
     cJSON *r = cJSON_CreateObject();
-    bool ok = r && pt_jw_str(r, "architecture", pt_powertrain_arch_name(s->p)) &&
-              pt_jw_str(r, "gear_strategy", pt_backward_gear_strategy(s));
+    bool ok = r && pt__jw_str(r, "architecture", pt__powertrain_arch_name(s->p)) &&
+              pt__jw_str(r, "gear_strategy", pt_backward_gear_strategy(s));
     for (int f = 0; ok && f < PT_BWF_FIGURE_COUNT; ++f) {
         if (f >= PT_BWF_SHARE_STANDSTILL && f <= PT_BWF_SHARE_BRAKING) continue;
         if (f >= PT_BWF_WHEEL_TRACTION_J && f <= PT_BWF_AUDIT_REL_ERROR) continue;
@@ -847,58 +847,58 @@ pt_status pt_backward_summary_json(char *buf, size_t cap, size_t *needed, const 
             ok = cJSON_AddNullToObject(r, figure_names[f]) != NULL;
             continue;
         }
-        ok = pt_jw_num(r, figure_names[f], F[f]);
+        ok = pt__jw_num(r, figure_names[f], F[f]);
     }
-    ok = ok && pt_jw_num(r, "energy_audit_rel_error", F[PT_BWF_AUDIT_REL_ERROR]);
+    ok = ok && pt__jw_num(r, "energy_audit_rel_error", F[PT_BWF_AUDIT_REL_ERROR]);
     cJSON *m = ok ? cJSON_AddObjectToObject(r, "mode_shares") : NULL;
     ok = ok && m;
-    for (int k = 0; ok && k < 7; ++k) ok = pt_jw_num(m, modes[k], F[PT_BWF_SHARE_STANDSTILL + k]);
+    for (int k = 0; ok && k < 7; ++k) ok = pt__jw_num(m, modes[k], F[PT_BWF_SHARE_STANDSTILL + k]);
     cJSON *au = ok ? cJSON_AddObjectToObject(r, "energy_audit") : NULL;
     ok = ok && au;
-    for (int f = PT_BWF_WHEEL_TRACTION_J; ok && f <= PT_BWF_LOSS_COULOMBIC_J; ++f) ok = pt_jw_num(au, figure_names[f], F[f]);
-    ok = ok && pt_jw_num(au, "residual_j", F[PT_BWF_AUDIT_RESIDUAL_J]) &&
-         pt_jw_num(au, "rel_error", F[PT_BWF_AUDIT_REL_ERROR]);
+    for (int f = PT_BWF_WHEEL_TRACTION_J; ok && f <= PT_BWF_LOSS_COULOMBIC_J; ++f) ok = pt__jw_num(au, figure_names[f], F[f]);
+    ok = ok && pt__jw_num(au, "residual_j", F[PT_BWF_AUDIT_RESIDUAL_J]) &&
+         pt__jw_num(au, "rel_error", F[PT_BWF_AUDIT_REL_ERROR]);
     cJSON *mi = ok ? cJSON_AddObjectToObject(r, "misses") : NULL;
-    ok = ok && mi && pt_jw_int(mi, "count", (int64_t)F[PT_BWF_MISSES]) &&
-         pt_jw_num(mi, "max_shortfall_n", F[PT_BWF_MAX_SHORTFALL_N]);
+    ok = ok && mi && pt__jw_int(mi, "count", (int64_t)F[PT_BWF_MISSES]) &&
+         pt__jw_num(mi, "max_shortfall_n", F[PT_BWF_MAX_SHORTFALL_N]);
     cJSON *steps = ok ? cJSON_AddArrayToObject(mi, "steps") : NULL;
     ok = ok && steps;
     for (size_t k = 0; ok && k < s->n_miss_list; ++k) {
         size_t st = s->miss_step[k];
         cJSON *e = cJSON_CreateObject();
-        ok = e && cJSON_AddItemToArray(steps, e) && pt_jw_int(e, "step", (int64_t)st) &&
-             pt_jw_num(e, "time_s", s->ch[st * PT_BW_CHANNEL_COUNT + PT_BW_TIME]) &&
-             pt_jw_num(e, "shortfall_n", s->ch[st * PT_BW_CHANNEL_COUNT + PT_BW_SHORTFALL_FORCE]) &&
-             pt_jw_num(e, "achieved_speed_m_s", s->ch[st * PT_BW_CHANNEL_COUNT + PT_BW_ACHIEVED_SPEED]) &&
-             pt_jw_int(e, "reason", (int64_t)s->ch[st * PT_BW_CHANNEL_COUNT + PT_BW_INFEASIBLE]);
+        ok = e && cJSON_AddItemToArray(steps, e) && pt__jw_int(e, "step", (int64_t)st) &&
+             pt__jw_num(e, "time_s", s->ch[st * PT_BW_CHANNEL_COUNT + PT_BW_TIME]) &&
+             pt__jw_num(e, "shortfall_n", s->ch[st * PT_BW_CHANNEL_COUNT + PT_BW_SHORTFALL_FORCE]) &&
+             pt__jw_num(e, "achieved_speed_m_s", s->ch[st * PT_BW_CHANNEL_COUNT + PT_BW_ACHIEVED_SPEED]) &&
+             pt__jw_int(e, "reason", (int64_t)s->ch[st * PT_BW_CHANNEL_COUNT + PT_BW_INFEASIBLE]);
     }
     cJSON *c = ok ? cJSON_AddObjectToObject(r, "control") : NULL;
-    ok = ok && c && pt_ems_write(c, &s->ems);
+    ok = ok && c && pt__ems_write(c, &s->ems);
     if (ok && s->p->engine) { /* the thermal state: how the run started, its figures and the parameters used */
         cJSON *th = cJSON_AddObjectToObject(r, "engine_thermal");
-        ok = th && pt_jw_str(th, "model", s->ran_thermal ? "lumped" : "hot") &&
-             pt_jw_num(th, "ambient_c", s->param[PT_BWP_AMBIENT_C]);
+        ok = th && pt__jw_str(th, "model", s->ran_thermal ? "lumped" : "hot") &&
+             pt__jw_num(th, "ambient_c", s->param[PT_BWP_AMBIENT_C]);
         for (int f = PT_BWF_ENGINE_TEMP_INITIAL_C; ok && f < PT_BWF_FIGURE_COUNT; ++f)
-            ok = pt_jw_num(th, figure_names[f], F[f]);
-        ok = ok && pt_engine_thermal_write(th, &s->ems.thermal, s->p->engine);
+            ok = pt__jw_num(th, figure_names[f], F[f]);
+        ok = ok && pt__engine_thermal_write(th, &s->ems.thermal, s->p->engine);
     }
     if (ok && s->has_ftp) {
         cJSON *ftp = cJSON_AddObjectToObject(r, "ftp75");
         ok = ftp != NULL;
         for (int f = 0; ok && f < PT_FTP_FIGURE_COUNT; ++f) {
             if (f == PT_FTP_COMPOSITE_CO2_G_PER_KM && !has_co2(s)) ok = cJSON_AddNullToObject(ftp, ftp_names[f]) != NULL;
-            else ok = pt_jw_num(ftp, ftp_names[f], s->ftp[f]);
+            else ok = pt__jw_num(ftp, ftp_names[f], s->ftp[f]);
         }
-        ok = ok && pt_jw_num(ftp, "soak_s", s->param[PT_BWP_FTP_SOAK_S]);
+        ok = ok && pt__jw_num(ftp, "soak_s", s->param[PT_BWP_FTP_SOAK_S]);
     }
-    return pt_json_emit(r, ok, buf, cap, needed);
+    return pt__json_emit(r, ok, buf, cap, needed);
 }
 
 pt_status pt_backward_to_csv(char *buf, size_t cap, size_t *needed, const pt_backward *s)
 {
     if (needed) *needed = 0;
-    if (!s) return pt_error(PT_E_INVALID_ARG, "pt_backward_to_csv: NULL argument");
-    if (!s->has_results) return pt_error(PT_E_STATE, "pt_backward_to_csv: no results (run a cycle first)");
+    if (!s) return pt__error(PT_E_INVALID_ARG, "pt_backward_to_csv: NULL argument");
+    if (!s->has_results) return pt__error(PT_E_STATE, "pt_backward_to_csv: no results (run a cycle first)");
     size_t len = 0;
     char num[32];
     /* two passes: count, then write */
@@ -916,7 +916,7 @@ pt_status pt_backward_to_csv(char *buf, size_t cap, size_t *needed, const pt_bac
         }
         for (size_t k = 0; k < s->steps; ++k) {
             for (int c = 0; c < PT_BW_CHANNEL_COUNT; ++c) {
-                pt_fmt_double(num, s->ch[k * PT_BW_CHANNEL_COUNT + (size_t)c]);
+                pt__fmt_double(num, s->ch[k * PT_BW_CHANNEL_COUNT + (size_t)c]);
                 PUT(num);
                 PUT(c + 1 < PT_BW_CHANNEL_COUNT ? "," : "\n");
             }
@@ -926,7 +926,7 @@ pt_status pt_backward_to_csv(char *buf, size_t cap, size_t *needed, const pt_bac
             len = pos + 1;
             if (needed) *needed = len;
             if (cap < len || !buf)
-                return pt_error(PT_E_BUFFER_TOO_SMALL, "pt_backward_to_csv: %zu bytes needed, buffer holds %zu", len,
+                return pt__error(PT_E_BUFFER_TOO_SMALL, "pt_backward_to_csv: %zu bytes needed, buffer holds %zu", len,
                                 cap);
         } else {
             buf[pos] = 0;

@@ -41,9 +41,9 @@ const char *pt_batch_column_name(int32_t column)
 
 pt_status pt_batch_new(pt_batch **out)
 {
-    if (!out) return pt_error(PT_E_INVALID_ARG, "pt_batch_new: out is NULL");
+    if (!out) return pt__error(PT_E_INVALID_ARG, "pt_batch_new: out is NULL");
     *out = calloc(1, sizeof **out);
-    return *out ? PT_OK : pt_error(PT_E_NOMEM, "pt_batch_new: out of memory");
+    return *out ? PT_OK : pt__error(PT_E_NOMEM, "pt_batch_new: out of memory");
 }
 
 void pt_batch_free(pt_batch *b)
@@ -69,7 +69,7 @@ static pt_status add(const void ***items, char ***names, size_t *n, size_t *cap,
         if (ni) *items = ni;
         char **nn = ni ? realloc(*names, c * sizeof *nn) : NULL;
         if (nn) *names = nn;
-        if (!ni || !nn) return pt_error(PT_E_NOMEM, "pt_batch_add_%s: out of memory", what);
+        if (!ni || !nn) return pt__error(PT_E_NOMEM, "pt_batch_add_%s: out of memory", what);
         *cap = c;
     }
     char dflt[48];
@@ -78,7 +78,7 @@ static pt_status add(const void ***items, char ***names, size_t *n, size_t *cap,
         name = dflt;
     }
     char *copy = malloc(strlen(name) + 1);
-    if (!copy) return pt_error(PT_E_NOMEM, "pt_batch_add_%s: out of memory", what);
+    if (!copy) return pt__error(PT_E_NOMEM, "pt_batch_add_%s: out of memory", what);
     strcpy(copy, name);
     (*items)[*n] = item;
     (*names)[*n] = copy;
@@ -97,7 +97,7 @@ static void clear_table(pt_batch *b)
 
 pt_status pt_batch_add_powertrain(size_t *out_index, pt_batch *b, const pt_powertrain *p, const char *name)
 {
-    if (!b || !p) return pt_error(PT_E_INVALID_ARG, "pt_batch_add_powertrain: %s is NULL", b ? "powertrain" : "batch");
+    if (!b || !p) return pt__error(PT_E_INVALID_ARG, "pt_batch_add_powertrain: %s is NULL", b ? "powertrain" : "batch");
     if (out_index) *out_index = b->nveh;
     clear_table(b);
     return add(&b->veh, &b->vname, &b->nveh, &b->capveh, p, name, "powertrain");
@@ -105,7 +105,7 @@ pt_status pt_batch_add_powertrain(size_t *out_index, pt_batch *b, const pt_power
 
 pt_status pt_batch_add_cycle(size_t *out_index, pt_batch *b, const pt_cycle *c, const char *name)
 {
-    if (!b || !c) return pt_error(PT_E_INVALID_ARG, "pt_batch_add_cycle: %s is NULL", b ? "cycle" : "batch");
+    if (!b || !c) return pt__error(PT_E_INVALID_ARG, "pt_batch_add_cycle: %s is NULL", b ? "cycle" : "batch");
     if (out_index) *out_index = b->ncyc;
     clear_table(b);
     return add(&b->cyc, &b->cname, &b->ncyc, &b->capcyc, c, name, "cycle");
@@ -207,18 +207,18 @@ static void *worker(void *arg)
 
 pt_status pt_batch_run(pt_batch *b, int32_t threads, pt_progress_fn progress, void *user_data)
 {
-    if (!b) return pt_error(PT_E_INVALID_ARG, "pt_batch_run: batch is NULL");
+    if (!b) return pt__error(PT_E_INVALID_ARG, "pt_batch_run: batch is NULL");
     if (threads < 0 || threads > PT_BATCH_MAX_THREADS)
-        return pt_error(PT_E_RANGE, "pt_batch_run: threads %d: expected an integer in [0, %d]", (int)threads,
+        return pt__error(PT_E_RANGE, "pt_batch_run: threads %d: expected an integer in [0, %d]", (int)threads,
                         PT_BATCH_MAX_THREADS);
     if (!b->nveh || !b->ncyc)
-        return pt_error(PT_E_STATE, "pt_batch_run: no %s added", b->nveh ? "cycle" : "powertrain");
+        return pt__error(PT_E_STATE, "pt_batch_run: no %s added", b->nveh ? "cycle" : "powertrain");
     if (b->nveh > (size_t)INT32_MAX / b->ncyc)
-        return pt_error(PT_E_RANGE, "pt_batch_run: %zu x %zu runs: expected at most %d", b->nveh, b->ncyc,
+        return pt__error(PT_E_RANGE, "pt_batch_run: %zu x %zu runs: expected at most %d", b->nveh, b->ncyc,
                         (int)INT32_MAX);
     size_t total = b->nveh * b->ncyc;
     batch_row *rows = malloc(total * sizeof *rows);
-    if (!rows) return pt_error(PT_E_NOMEM, "pt_batch_run: out of memory for %zu rows", total);
+    if (!rows) return pt__error(PT_E_NOMEM, "pt_batch_run: out of memory for %zu rows", total);
     free(b->rows);
     b->rows = rows;
     b->nrows = total;
@@ -295,7 +295,7 @@ pt_status pt_batch_run(pt_batch *b, int32_t threads, pt_progress_fn progress, vo
         pthread_cond_destroy(&sh.cv);
         pthread_mutex_destroy(&sh.mu);
     }
-    if (ret == PT_E_CANCELLED) return pt_error(PT_E_CANCELLED, "pt_batch_run: cancelled by the progress callback");
+    if (ret == PT_E_CANCELLED) return pt__error(PT_E_CANCELLED, "pt_batch_run: cancelled by the progress callback");
     return PT_OK;
 }
 
@@ -303,15 +303,15 @@ pt_status pt_batch_run(pt_batch *b, int32_t threads, pt_progress_fn progress, vo
 
 static pt_status check_row(const pt_batch *b, size_t run, const char *fn)
 {
-    if (!b) return pt_error(PT_E_INVALID_ARG, "%s: batch is NULL", fn);
-    if (!b->nrows) return pt_error(PT_E_STATE, "%s: no results (run the batch first)", fn);
-    if (run >= b->nrows) return pt_error(PT_E_RANGE, "%s: run %zu: expected < %zu", fn, run, b->nrows);
+    if (!b) return pt__error(PT_E_INVALID_ARG, "%s: batch is NULL", fn);
+    if (!b->nrows) return pt__error(PT_E_STATE, "%s: no results (run the batch first)", fn);
+    if (run >= b->nrows) return pt__error(PT_E_RANGE, "%s: run %zu: expected < %zu", fn, run, b->nrows);
     return PT_OK;
 }
 
 pt_status pt_batch_run_count(size_t *out_runs, const pt_batch *b)
 {
-    if (!out_runs || !b) return pt_error(PT_E_INVALID_ARG, "pt_batch_run_count: NULL argument");
+    if (!out_runs || !b) return pt__error(PT_E_INVALID_ARG, "pt_batch_run_count: NULL argument");
     *out_runs = b->nrows;
     return PT_OK;
 }
@@ -333,7 +333,7 @@ pt_status pt_batch_message(char *buf, size_t cap, size_t *needed, const pt_batch
 {
     if (needed) *needed = 0;
     pt_status s = check_row(b, run, "pt_batch_message");
-    return s != PT_OK ? s : pt_copy_out(b->rows[run].msg, buf, cap, needed);
+    return s != PT_OK ? s : pt__copy_out(b->rows[run].msg, buf, cap, needed);
 }
 
 /* Append s (CSV-quoted when q) to buf at *pos (counting only past cap). */
@@ -353,8 +353,8 @@ static void put(char *buf, size_t cap, size_t *pos, const char *s, int q)
 pt_status pt_batch_to_csv(char *buf, size_t cap, size_t *needed, const pt_batch *b)
 {
     if (needed) *needed = 0;
-    if (!b) return pt_error(PT_E_INVALID_ARG, "pt_batch_to_csv: batch is NULL");
-    if (!b->nrows) return pt_error(PT_E_STATE, "pt_batch_to_csv: no results (run the batch first)");
+    if (!b) return pt__error(PT_E_INVALID_ARG, "pt_batch_to_csv: batch is NULL");
+    if (!b->nrows) return pt__error(PT_E_STATE, "pt_batch_to_csv: no results (run the batch first)");
     size_t pos = 0, c = buf ? cap : 0;
     char num[32];
     put(buf, c, &pos, "vehicle,cycle", 0);
@@ -370,7 +370,7 @@ pt_status pt_batch_to_csv(char *buf, size_t cap, size_t *needed, const pt_batch 
         put(buf, c, &pos, b->cname[r % b->ncyc], 1);
         for (int k = 0; k < PT_BATCH_COLUMN_COUNT; ++k) {
             put(buf, c, &pos, ",", 0);
-            if (row->status == PT_OK) put(buf, c, &pos, pt_fmt_double(num, row->v[k]), 0);
+            if (row->status == PT_OK) put(buf, c, &pos, pt__fmt_double(num, row->v[k]), 0);
         }
         put(buf, c, &pos, ",", 0);
         put(buf, c, &pos, pt_status_name(row->status), 0);
@@ -380,7 +380,7 @@ pt_status pt_batch_to_csv(char *buf, size_t cap, size_t *needed, const pt_batch 
     }
     if (needed) *needed = pos + 1;
     if (!buf || cap < pos + 1)
-        return pt_error(PT_E_BUFFER_TOO_SMALL, "pt_batch_to_csv: %zu bytes needed, buffer holds %zu", pos + 1, cap);
+        return pt__error(PT_E_BUFFER_TOO_SMALL, "pt_batch_to_csv: %zu bytes needed, buffer holds %zu", pos + 1, cap);
     buf[pos] = 0;
     return PT_OK;
 }
@@ -388,8 +388,8 @@ pt_status pt_batch_to_csv(char *buf, size_t cap, size_t *needed, const pt_batch 
 pt_status pt_batch_to_json(char *buf, size_t cap, size_t *needed, const pt_batch *b)
 {
     if (needed) *needed = 0;
-    if (!b) return pt_error(PT_E_INVALID_ARG, "pt_batch_to_json: batch is NULL");
-    if (!b->nrows) return pt_error(PT_E_STATE, "pt_batch_to_json: no results (run the batch first)");
+    if (!b) return pt__error(PT_E_INVALID_ARG, "pt_batch_to_json: batch is NULL");
+    if (!b->nrows) return pt__error(PT_E_STATE, "pt_batch_to_json: no results (run the batch first)");
     cJSON *root = cJSON_CreateObject(), *arr = root ? cJSON_AddArrayToObject(root, "runs") : NULL;
     bool ok = arr != NULL;
     for (size_t r = 0; ok && r < b->nrows; ++r) {
@@ -397,11 +397,11 @@ pt_status pt_batch_to_json(char *buf, size_t cap, size_t *needed, const pt_batch
         cJSON *o = cJSON_CreateObject();
         ok = o && cJSON_AddItemToArray(arr, o);
         if (o && !ok) cJSON_Delete(o);
-        ok = ok && pt_jw_str(o, "vehicle", b->vname[r / b->ncyc]) && pt_jw_str(o, "cycle", b->cname[r % b->ncyc]);
+        ok = ok && pt__jw_str(o, "vehicle", b->vname[r / b->ncyc]) && pt__jw_str(o, "cycle", b->cname[r % b->ncyc]);
         for (int k = 0; ok && k < PT_BATCH_COLUMN_COUNT; ++k)
-            ok = row->status == PT_OK ? pt_jw_num(o, column_names[k], row->v[k])
+            ok = row->status == PT_OK ? pt__jw_num(o, column_names[k], row->v[k])
                                       : cJSON_AddNullToObject(o, column_names[k]) != NULL;
-        ok = ok && pt_jw_str(o, "status", pt_status_name(row->status)) && pt_jw_str(o, "message", row->msg);
+        ok = ok && pt__jw_str(o, "status", pt_status_name(row->status)) && pt__jw_str(o, "message", row->msg);
     }
-    return pt_json_emit(root, ok, buf, cap, needed);
+    return pt__json_emit(root, ok, buf, cap, needed);
 }

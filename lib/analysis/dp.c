@@ -53,7 +53,7 @@ struct pt_dp {
     int32_t plan_k, plan_m, plan_fixed;
     int32_t *plan_idx, *plan_mask, *pair_ctl; /* pair_ctl: 2 n_u, the lines' batched points call */
     double *plan_cc, *plan_cost;
-    bool scalar;          /* the scalar kernels only (tests: pt_dp_force_scalar_) */
+    bool scalar;          /* the scalar kernels only (tests: pt__dp_force_scalar_) */
     int32_t workers_used; /* by the last solve */
     size_t allocs;        /* times the per-solve storage was allocated */
     size_t key[6];        /* the sizes it was allocated for */
@@ -96,7 +96,7 @@ struct pt_dp {
 /* the table generated from PT_DP_PARAM_LIST (lib/analysis/params.c) */
 static const pt_param_info *find_param(pt_dp_param p)
 {
-    return pt_param_find(pt_param_table_of(PT_FAMILY_DP_PARAM), p);
+    return pt__param_find(pt__param_table_of(PT_FAMILY_DP_PARAM), p);
 }
 
 static double *param_slot_d(pt_dp *dp, pt_dp_param p)
@@ -130,7 +130,7 @@ static int32_t *param_slot_i(pt_dp *dp, pt_dp_param p)
 pt_status pt_dp_param_bounds(double *out_min, double *out_max, pt_dp_param param)
 {
     const pt_param_info *pi = find_param(param);
-    if (!pi) return pt_error(PT_E_INVALID_ARG, "pt_dp_param_bounds: unknown parameter %d", (int)param);
+    if (!pi) return pt__error(PT_E_INVALID_ARG, "pt_dp_param_bounds: unknown parameter %d", (int)param);
     if (out_min) *out_min = pi->lo;
     if (out_max) *out_max = pi->hi;
     return PT_OK;
@@ -139,8 +139,8 @@ pt_status pt_dp_param_bounds(double *out_min, double *out_max, pt_dp_param param
 static pt_status dp_set_param_(pt_dp *dp, pt_dp_param param, double value)
 {
     const pt_param_info *pi = find_param(param);
-    if (!pi) return pt_error(PT_E_INVALID_ARG, "pt_dp_set_param: unknown parameter %d", (int)param);
-    pt_status st = pt_param_check(pt_param_table_of(PT_FAMILY_DP_PARAM), pi, value);
+    if (!pi) return pt__error(PT_E_INVALID_ARG, "pt_dp_set_param: unknown parameter %d", (int)param);
+    pt_status st = pt__param_check(pt__param_table_of(PT_FAMILY_DP_PARAM), pi, value);
     if (st != PT_OK) return st;
     int32_t *si = param_slot_i(dp, param);
     if (si) *si = (int32_t)value;
@@ -151,15 +151,15 @@ static pt_status dp_set_param_(pt_dp *dp, pt_dp_param param, double value)
 
 pt_status pt_dp_set_param(pt_dp *dp, pt_dp_param param, double value)
 {
-    if (!dp) return pt_error(PT_E_INVALID_ARG, "pt_dp_set_param: dp is NULL");
-    if (!pt_busy_take(&dp->busy)) return pt_busy_error("pt_dp_set_param");
-    return pt_busy_give(&dp->busy, dp_set_param_(dp, param, value));
+    if (!dp) return pt__error(PT_E_INVALID_ARG, "pt_dp_set_param: dp is NULL");
+    if (!pt__busy_take(&dp->busy)) return pt__busy_error("pt_dp_set_param");
+    return pt__busy_give(&dp->busy, dp_set_param_(dp, param, value));
 }
 
 pt_status pt_dp_get_param(double *out_value, const pt_dp *dp, pt_dp_param param)
 {
-    if (!out_value || !dp) return pt_error(PT_E_INVALID_ARG, "pt_dp_get_param: NULL argument");
-    if (!find_param(param)) return pt_error(PT_E_INVALID_ARG, "pt_dp_get_param: unknown parameter %d", (int)param);
+    if (!out_value || !dp) return pt__error(PT_E_INVALID_ARG, "pt_dp_get_param: NULL argument");
+    if (!find_param(param)) return pt__error(PT_E_INVALID_ARG, "pt_dp_get_param: unknown parameter %d", (int)param);
     pt_dp *m = (pt_dp *)(uintptr_t)dp; /* the slot getters only read here */
     int32_t *si = param_slot_i(m, param);
     *out_value = si ? (double)*si : *param_slot_d(m, param);
@@ -209,15 +209,15 @@ static void free_solution(pt_dp *dp)
 
 pt_status pt_dp_new(pt_dp **out, int32_t stages, int32_t controls, int32_t control_dims)
 {
-    if (!out) return pt_error(PT_E_INVALID_ARG, "pt_dp_new: out is NULL");
+    if (!out) return pt__error(PT_E_INVALID_ARG, "pt_dp_new: out is NULL");
     *out = NULL;
-    if (stages < 1) return pt_error(PT_E_RANGE, "pt_dp_new: stages: expected an integer >= 1, got %d", stages);
-    if (controls < 1) return pt_error(PT_E_RANGE, "pt_dp_new: controls: expected an integer >= 1, got %d", controls);
+    if (stages < 1) return pt__error(PT_E_RANGE, "pt_dp_new: stages: expected an integer >= 1, got %d", stages);
+    if (controls < 1) return pt__error(PT_E_RANGE, "pt_dp_new: controls: expected an integer >= 1, got %d", controls);
     if (control_dims < 1 || control_dims > DP_MAX_DIMS)
-        return pt_error(PT_E_RANGE, "pt_dp_new: control_dims: expected an integer in [1, %d], got %d", DP_MAX_DIMS,
+        return pt__error(PT_E_RANGE, "pt_dp_new: control_dims: expected an integer in [1, %d], got %d", DP_MAX_DIMS,
                         control_dims);
     pt_dp *dp = calloc(1, sizeof *dp);
-    if (!dp) return pt_error(PT_E_NOMEM, "pt_dp_new: out of memory");
+    if (!dp) return pt__error(PT_E_NOMEM, "pt_dp_new: out of memory");
     size_t nu = (size_t)controls;
     dp->u = calloc(nu * (size_t)control_dims, sizeof *dp->u);
     dp->uj = calloc(nu * (size_t)control_dims, sizeof *dp->uj);
@@ -228,7 +228,7 @@ pt_status pt_dp_new(pt_dp **out, int32_t stages, int32_t controls, int32_t contr
     dp->pair_ctl = malloc(2 * nu * sizeof *dp->pair_ctl);
     if (!dp->u || !dp->uj || !dp->plan_idx || !dp->plan_mask || !dp->plan_cc || !dp->plan_cost || !dp->pair_ctl) {
         pt_dp_free(dp);
-        return pt_error(PT_E_NOMEM, "pt_dp_new: out of memory");
+        return pt__error(PT_E_NOMEM, "pt_dp_new: out of memory");
     }
     dp->stages = stages;
     dp->n_u = controls;
@@ -271,12 +271,12 @@ static pt_status dp_set_controls_(pt_dp *dp, const double *u, size_t n)
 {
     size_t want = (size_t)dp->n_u * (size_t)dp->n_c;
     if (n != want)
-        return pt_error(PT_E_INVALID_ARG, "pt_dp_set_controls: expected %zu values (controls x control_dims), got %zu",
+        return pt__error(PT_E_INVALID_ARG, "pt_dp_set_controls: expected %zu values (controls x control_dims), got %zu",
                         want, n);
     char b[32];
     for (size_t i = 0; i < n; ++i)
         if (!isfinite(u[i]))
-            return pt_error(PT_E_RANGE, "pt_dp_set_controls: value %zu is not finite (%s)", i, pt_fmt_double(b, u[i]));
+            return pt__error(PT_E_RANGE, "pt_dp_set_controls: value %zu is not finite (%s)", i, pt__fmt_double(b, u[i]));
     memcpy(dp->u, u, n * sizeof *u);
     for (int32_t j = 0; j < dp->n_u; ++j)
         for (int32_t c = 0; c < dp->n_c; ++c) dp->uj[(size_t)j * dp->n_c + c] = u[(size_t)c * dp->n_u + j];
@@ -286,9 +286,9 @@ static pt_status dp_set_controls_(pt_dp *dp, const double *u, size_t n)
 
 pt_status pt_dp_set_controls(pt_dp *dp, const double *u, size_t n)
 {
-    if (!dp || !u) return pt_error(PT_E_INVALID_ARG, "pt_dp_set_controls: NULL argument");
-    if (!pt_busy_take(&dp->busy)) return pt_busy_error("pt_dp_set_controls");
-    return pt_busy_give(&dp->busy, dp_set_controls_(dp, u, n));
+    if (!dp || !u) return pt__error(PT_E_INVALID_ARG, "pt_dp_set_controls: NULL argument");
+    if (!pt__busy_take(&dp->busy)) return pt__busy_error("pt_dp_set_controls");
+    return pt__busy_give(&dp->busy, dp_set_controls_(dp, u, n));
 }
 
 static pt_status dp_set_model_(pt_dp *dp, pt_dp_model_fn model, void *user_data)
@@ -317,16 +317,16 @@ static pt_status dp_set_callbacks_(pt_dp *dp, pt_dp_stage_fn stage, pt_dp_run_fn
 pt_status pt_dp_set_callbacks(pt_dp *dp, pt_dp_stage_fn stage, pt_dp_run_fn run, pt_dp_points_fn points,
                               void *user_data)
 {
-    if (!dp || !run) return pt_error(PT_E_INVALID_ARG, "pt_dp_set_callbacks: %s is NULL", dp ? "run" : "dp");
-    if (!pt_busy_take(&dp->busy)) return pt_busy_error("pt_dp_set_callbacks");
-    return pt_busy_give(&dp->busy, dp_set_callbacks_(dp, stage, run, points, user_data));
+    if (!dp || !run) return pt__error(PT_E_INVALID_ARG, "pt_dp_set_callbacks: %s is NULL", dp ? "run" : "dp");
+    if (!pt__busy_take(&dp->busy)) return pt__busy_error("pt_dp_set_callbacks");
+    return pt__busy_give(&dp->busy, dp_set_callbacks_(dp, stage, run, points, user_data));
 }
 
 pt_status pt_dp_set_model(pt_dp *dp, pt_dp_model_fn model, void *user_data)
 {
-    if (!dp || !model) return pt_error(PT_E_INVALID_ARG, "pt_dp_set_model: NULL argument");
-    if (!pt_busy_take(&dp->busy)) return pt_busy_error("pt_dp_set_model");
-    return pt_busy_give(&dp->busy, dp_set_model_(dp, model, user_data));
+    if (!dp || !model) return pt__error(PT_E_INVALID_ARG, "pt_dp_set_model: NULL argument");
+    if (!pt__busy_take(&dp->busy)) return pt__busy_error("pt_dp_set_model");
+    return pt__busy_give(&dp->busy, dp_set_model_(dp, model, user_data));
 }
 
 static pt_status dp_set_progress_(pt_dp *dp, pt_progress_fn progress, void *user_data)
@@ -338,16 +338,16 @@ static pt_status dp_set_progress_(pt_dp *dp, pt_progress_fn progress, void *user
 
 pt_status pt_dp_set_progress(pt_dp *dp, pt_progress_fn progress, void *user_data)
 {
-    if (!dp) return pt_error(PT_E_INVALID_ARG, "pt_dp_set_progress: dp is NULL");
-    if (!pt_busy_take(&dp->busy)) return pt_busy_error("pt_dp_set_progress");
-    return pt_busy_give(&dp->busy, dp_set_progress_(dp, progress, user_data));
+    if (!dp) return pt__error(PT_E_INVALID_ARG, "pt_dp_set_progress: dp is NULL");
+    if (!pt__busy_take(&dp->busy)) return pt__busy_error("pt_dp_set_progress");
+    return pt__busy_give(&dp->busy, dp_set_progress_(dp, progress, user_data));
 }
 
 static pt_status dp_set_modes_(pt_dp *dp, int32_t modes, const int32_t *control_mode, size_t n_control_mode,
                              const double *transition_cost, size_t n_transition_cost)
 {
     if (modes < 1 || modes > DP_MAX_MODES)
-        return pt_error(PT_E_RANGE, "pt_dp_set_modes: modes: expected an integer in [1, %d], got %d", DP_MAX_MODES,
+        return pt__error(PT_E_RANGE, "pt_dp_set_modes: modes: expected an integer in [1, %d], got %d", DP_MAX_MODES,
                         modes);
     dp->solved = false;
     if (modes == 1) { /* no discrete state */
@@ -359,29 +359,29 @@ static pt_status dp_set_modes_(pt_dp *dp, int32_t modes, const int32_t *control_
         return PT_OK;
     }
     size_t nu = (size_t)dp->n_u, all = nu * (size_t)dp->stages, nt = (size_t)modes * (size_t)modes;
-    if (!control_mode || !transition_cost) return pt_error(PT_E_INVALID_ARG, "pt_dp_set_modes: NULL argument");
+    if (!control_mode || !transition_cost) return pt__error(PT_E_INVALID_ARG, "pt_dp_set_modes: NULL argument");
     if (n_control_mode != nu && n_control_mode != all)
-        return pt_error(PT_E_INVALID_ARG,
+        return pt__error(PT_E_INVALID_ARG,
                         "pt_dp_set_modes: control_mode: expected %zu values (controls) or %zu (stages x controls), "
                         "got %zu", nu, all, n_control_mode);
     if (n_transition_cost != nt)
-        return pt_error(PT_E_INVALID_ARG, "pt_dp_set_modes: transition_cost: expected %zu values (modes x modes), got %zu",
+        return pt__error(PT_E_INVALID_ARG, "pt_dp_set_modes: transition_cost: expected %zu values (modes x modes), got %zu",
                         nt, n_transition_cost);
     for (size_t i = 0; i < n_control_mode; ++i)
         if (control_mode[i] < 0 || control_mode[i] >= modes)
-            return pt_error(PT_E_RANGE, "pt_dp_set_modes: control_mode[%zu]: expected a mode in [0, %d], got %d", i,
+            return pt__error(PT_E_RANGE, "pt_dp_set_modes: control_mode[%zu]: expected a mode in [0, %d], got %d", i,
                             modes - 1, control_mode[i]);
     char b[32];
     for (size_t i = 0; i < nt; ++i)
         if (!(transition_cost[i] >= 0.0 && transition_cost[i] < HUGE_VAL))
-            return pt_error(PT_E_RANGE, "pt_dp_set_modes: transition_cost[%zu]: expected a finite value >= 0, got %s", i,
-                            pt_fmt_double(b, transition_cost[i]));
+            return pt__error(PT_E_RANGE, "pt_dp_set_modes: transition_cost[%zu]: expected a finite value >= 0, got %s", i,
+                            pt__fmt_double(b, transition_cost[i]));
     int32_t *cm = malloc(n_control_mode * sizeof *cm);
     double *tc = malloc(nt * sizeof *tc);
     if (!cm || !tc) {
         free(cm);
         free(tc);
-        return pt_error(PT_E_NOMEM, "pt_dp_set_modes: out of memory");
+        return pt__error(PT_E_NOMEM, "pt_dp_set_modes: out of memory");
     }
     memcpy(cm, control_mode, n_control_mode * sizeof *cm);
     memcpy(tc, transition_cost, nt * sizeof *tc);
@@ -397,9 +397,9 @@ static pt_status dp_set_modes_(pt_dp *dp, int32_t modes, const int32_t *control_
 pt_status pt_dp_set_modes(pt_dp *dp, int32_t modes, const int32_t *control_mode, size_t n_control_mode,
                           const double *transition_cost, size_t n_transition_cost)
 {
-    if (!dp) return pt_error(PT_E_INVALID_ARG, "pt_dp_set_modes: dp is NULL");
-    if (!pt_busy_take(&dp->busy)) return pt_busy_error("pt_dp_set_modes");
-    return pt_busy_give(&dp->busy,
+    if (!dp) return pt__error(PT_E_INVALID_ARG, "pt_dp_set_modes: dp is NULL");
+    if (!pt__busy_take(&dp->busy)) return pt__busy_error("pt_dp_set_modes");
+    return pt__busy_give(&dp->busy,
                         dp_set_modes_(dp, modes, control_mode, n_control_mode, transition_cost, n_transition_cost));
 }
 
@@ -1433,7 +1433,7 @@ static bool eval_row_cb(pt_dp *dp, int32_t k, double x, size_t off)
 #define DP_PART_NODES 32
 static int stage_parts(const pt_dp *dp, const pt_pool *pool)
 {
-    const int w = pt_pool_workers(pool);
+    const int w = pt__pool_workers(pool);
     if (w <= 1) return 1;
     int parts = w * DP_PARTS_PER_WORKER, most = dp->n_x / DP_PART_NODES;
     if (parts > most) parts = most;
@@ -1445,7 +1445,7 @@ static void stage_block(void *ctx, int part, int parts)
     stage_job *job = ctx;
     pt_dp *dp = job->dp;
     int b0, b1;
-    pt_pool_share(part, parts, job->i1 - job->i0, &b0, &b1);
+    pt__pool_share(part, parts, job->i1 - job->i0, &b0, &b1);
     int32_t i0 = job->i0 + b0, nb = b1 - b0;
     if (nb <= 0) return;
     if (dp->has_cb) {
@@ -1520,7 +1520,7 @@ static pt_status fail_infeasible(pt_dp *dp, int32_t stage, double *nodes, const 
     dp->infeasible_known = true;
     dp->inf_stage = stage;
     dp->inf_reason = stage >= 0 && stage < dp->stages ? dominant_reason(dp, stage, nodes) : 0;
-    return pt_error(PT_E_INFEASIBLE, "dp: infeasible at stage %d: %s (most frequent model infeasibility code there: %d)",
+    return pt__error(PT_E_INFEASIBLE, "dp: infeasible at stage %d: %s (most frequent model infeasibility code there: %d)",
                     stage, why, dp->inf_reason);
 }
 
@@ -1553,7 +1553,7 @@ static pt_status allocate(pt_dp *dp)
 {
     size_t S = (size_t)dp->stages + 1, nx = (size_t)dp->n_x, nu = (size_t)dp->n_u, nd = (size_t)dp->n_d;
     if (nx * nd > ((size_t)1 << 40) / S || nx * nu > ((size_t)1 << 34))
-        return pt_error(PT_E_LIMIT, "dp: %zu stages x %zu states x %zu controls is too large", S, nx, nu);
+        return pt__error(PT_E_LIMIT, "dp: %zu stages x %zu states x %zu controls is too large", S, nx, nu);
     dp->buf_pairs = (nx + 2) * nu; /* the stage's pairs, then two states' for the lines */
     const size_t row = nd * nx * sizeof(double);
     size_t modes = nd > 1 ? nd * nd * sizeof(double) + (dp->cmode_stride ? S - 1 : 1) * nu * sizeof(int32_t) : 0;
@@ -1581,10 +1581,10 @@ static pt_status allocate(pt_dp *dp)
     if (limit > 0 && (double)(fixed + (rows + seg_rows) * row) > limit) {
         char a[32];
         dp->ck = 0;
-        return pt_error(PT_E_LIMIT,
+        return pt__error(PT_E_LIMIT,
                         "dp: %zu stages x %zu modes x %zu states need %zu bytes even with checkpoints, above "
                         "PT_DP_MEMORY_LIMIT = %s",
-                        S - 1, nd, nx, fixed + (rows + seg_rows) * row, pt_fmt_double(a, limit));
+                        S - 1, nd, nx, fixed + (rows + seg_rows) * row, pt__fmt_double(a, limit));
     }
     dp->J = malloc(rows * row);
     dp->seg = seg_rows ? malloc(seg_rows * row) : NULL;
@@ -1613,7 +1613,7 @@ static pt_status allocate(pt_dp *dp)
         !dp->i_lo || !dp->i_hi || !dp->n_max || !dp->n_min || !dp->bx || !dp->bu || !dp->bxn || !dp->bc ||
         !dp->binf || !dp->traj_x || !dp->traj_c || !dp->traj_u || !dp->traj_d) {
         free_solution(dp);
-        return pt_error(PT_E_NOMEM, "dp: out of memory for %zu stages x %zu states", S, nx);
+        return pt__error(PT_E_NOMEM, "dp: out of memory for %zu stages x %zu states", S, nx);
     }
     for (size_t k = 0, c = 0; k < S; ++k) /* checkpoint rows in order, the others in the segment buffer */
         dp->Jrow[k] = is_checkpoint(dp, (int32_t)k) ? dp->J + (c++) * nd * nx
@@ -1627,22 +1627,22 @@ static pt_status allocate(pt_dp *dp)
 static pt_status check_setup(pt_dp *dp, double *f_lo, double *f_hi)
 {
     char a[32], b[32], c[32];
-    if (!dp->model && !dp->has_fast && !dp->has_cb) return pt_error(PT_E_STATE, "dp: no model set (pt_dp_set_model)");
+    if (!dp->model && !dp->has_fast && !dp->has_cb) return pt__error(PT_E_STATE, "dp: no model set (pt_dp_set_model)");
     if (!(dp->x_max > dp->x_min))
-        return pt_error(PT_E_RANGE, "dp: PT_DP_STATE_MAX (%s) must exceed PT_DP_STATE_MIN (%s)",
-                        pt_fmt_double(a, dp->x_max), pt_fmt_double(b, dp->x_min));
+        return pt__error(PT_E_RANGE, "dp: PT_DP_STATE_MAX (%s) must exceed PT_DP_STATE_MIN (%s)",
+                        pt__fmt_double(a, dp->x_max), pt__fmt_double(b, dp->x_min));
     if (!(dp->x0 >= dp->x_min && dp->x0 <= dp->x_max))
-        return pt_error(PT_E_RANGE, "dp: PT_DP_STATE_INITIAL = %s is outside the state bounds [%s, %s]",
-                        pt_fmt_double(a, dp->x0), pt_fmt_double(b, dp->x_min), pt_fmt_double(c, dp->x_max));
+        return pt__error(PT_E_RANGE, "dp: PT_DP_STATE_INITIAL = %s is outside the state bounds [%s, %s]",
+                        pt__fmt_double(a, dp->x0), pt__fmt_double(b, dp->x_min), pt__fmt_double(c, dp->x_max));
     if (dp->d0 >= dp->n_d)
-        return pt_error(PT_E_RANGE, "dp: PT_DP_MODE_INITIAL = %d is not a mode (modes 0..%d, or -1: free)", dp->d0,
+        return pt__error(PT_E_RANGE, "dp: PT_DP_MODE_INITIAL = %d is not a mode (modes 0..%d, or -1: free)", dp->d0,
                         dp->n_d - 1);
     dp->dx = (dp->x_max - dp->x_min) / (dp->n_x - 1);
     dp->inv_dx = 1.0 / dp->dx;
     double lo = isnan(dp->f_min) ? dp->x_min : dp->f_min, hi = isnan(dp->f_max) ? dp->x_max : dp->f_max;
     if (lo > hi)
-        return pt_error(PT_E_RANGE, "dp: PT_DP_FINAL_MIN (%s) exceeds PT_DP_FINAL_MAX (%s)", pt_fmt_double(a, lo),
-                        pt_fmt_double(b, hi));
+        return pt__error(PT_E_RANGE, "dp: PT_DP_FINAL_MIN (%s) exceeds PT_DP_FINAL_MAX (%s)", pt__fmt_double(a, lo),
+                        pt__fmt_double(b, hi));
     if (lo == hi) {
         double tol = isnan(dp->f_tol) ? 0.5 * dp->dx : dp->f_tol;
         lo -= tol;
@@ -1651,10 +1651,10 @@ static pt_status check_setup(pt_dp *dp, double *f_lo, double *f_hi)
     if (lo < dp->x_min) lo = dp->x_min;
     if (hi > dp->x_max) hi = dp->x_max;
     if (!(lo <= hi))
-        return pt_error(PT_E_RANGE, "dp: the final window does not intersect the state bounds [%s, %s]",
-                        pt_fmt_double(a, dp->x_min), pt_fmt_double(b, dp->x_max));
+        return pt__error(PT_E_RANGE, "dp: the final window does not intersect the state bounds [%s, %s]",
+                        pt__fmt_double(a, dp->x_min), pt__fmt_double(b, dp->x_max));
     if (dp->grid == PT_DP_GRID_LINES && dp->handling != PT_DP_BOUNDARY_LINE)
-        return pt_error(PT_E_RANGE,
+        return pt__error(PT_E_RANGE,
                         "dp: PT_DP_GRID = PT_DP_GRID_LINES follows the boundary lines and needs "
                         "PT_DP_INFEASIBLE_HANDLING = PT_DP_BOUNDARY_LINE (0), got %d (pt_dpmodel: PT_DPM_GRID, "
                         "PT_DPM_INFEASIBLE_HANDLING)", dp->handling);
@@ -1662,9 +1662,9 @@ static pt_status check_setup(pt_dp *dp, double *f_lo, double *f_hi)
      * controls are isolated points, not the interval between the lines that
      * the lines' grid fills with nodes */
     if (dp->grid == PT_DP_GRID_LINES && !(hi > lo))
-        return pt_error(PT_E_RANGE,
+        return pt__error(PT_E_RANGE,
                         "dp: PT_DP_GRID = PT_DP_GRID_LINES needs a final window of positive width, got the single "
-                        "state %s (PT_DP_FINAL_TOLERANCE > 0 widens an equality window)", pt_fmt_double(a, lo));
+                        "state %s (PT_DP_FINAL_TOLERANCE > 0 widens an equality window)", pt__fmt_double(a, lo));
     *f_lo = lo;
     *f_hi = hi;
     return PT_OK;
@@ -1696,7 +1696,7 @@ static pt_status stage_lines(pt_dp *dp, int32_t k, double *nodes)
     double xl = 0, xh = 0;
     double *jl = dp->J_lo + line_at(dp, k, 0), *jh = dp->J_hi + line_at(dp, k, 0);
     if (!boundary_lines(dp, k, &xl, jl, &reach_lo, &xh, jh, &reach_hi))
-        return pt_error(PT_E_CANCELLED, "dp: cancelled by the model at stage %d", k);
+        return pt__error(PT_E_CANCELLED, "dp: cancelled by the model at stage %d", k);
     if (!reach_lo || !reach_hi || xl > xh) {
         /* on the lines' grid, nodes between the lines of stage k+1 that
          * cannot reach the window break its premise (say so) */
@@ -1732,7 +1732,7 @@ static pt_status backward(pt_dp *dp, pt_pool *pool, double *nodes)
          * The fixed grid's inputs are the same at every stage: filled once;
          * the lines' grid needs the lines of the stage first. */
         stage_job job = {dp, k, 0, dp->n_x, nodes, k == dp->stages - 1 || moving, false};
-        if (!plan_stage(dp, k)) return pt_error(PT_E_CANCELLED, "dp: cancelled by the model's stage call at stage %d", k);
+        if (!plan_stage(dp, k)) return pt__error(PT_E_CANCELLED, "dp: cancelled by the model's stage call at stage %d", k);
         pt_status s = PT_OK;
         if (moving) {
             s = stage_lines(dp, k, nodes);
@@ -1740,13 +1740,13 @@ static pt_status backward(pt_dp *dp, pt_pool *pool, double *nodes)
             set_grid(dp, k);
             stage_nodes(dp, k, nodes);
         }
-        pt_pool_run_parts(pool, stage_block, &job, stage_parts(dp, pool));
-        if (job.cancelled) return pt_error(PT_E_CANCELLED, "dp: cancelled by the model at stage %d", k);
+        pt__pool_run_parts(pool, stage_block, &job, stage_parts(dp, pool));
+        if (job.cancelled) return pt__error(PT_E_CANCELLED, "dp: cancelled by the model at stage %d", k);
         if (lines && !moving) s = stage_lines(dp, k, nodes);
         if (s != PT_OK) return s;
         if (lines) set_node_range(dp, k);
         if (dp->progress && dp->progress(dp->stages - k, dp->stages, dp->progress_ud) != 0)
-            return pt_error(PT_E_CANCELLED, "dp: cancelled by the progress callback at stage %d", k);
+            return pt__error(PT_E_CANCELLED, "dp: cancelled by the progress callback at stage %d", k);
     }
     return PT_OK;
 }
@@ -1762,10 +1762,10 @@ static pt_status recompute_segment(pt_dp *dp, pt_pool *pool, double *nodes, int3
     for (int32_t k = b - 1; k > a; --k) {
         /* the inputs anew: the pool (and so the parts' layout) may differ from the solve's */
         stage_job job = {dp, k, 0, dp->n_x, nodes, true, false};
-        if (!plan_stage(dp, k)) return pt_error(PT_E_CANCELLED, "dp: cancelled by the model's stage call at stage %d", k);
+        if (!plan_stage(dp, k)) return pt__error(PT_E_CANCELLED, "dp: cancelled by the model's stage call at stage %d", k);
         stage_nodes(dp, k, nodes);
-        pt_pool_run_parts(pool, stage_block, &job, stage_parts(dp, pool));
-        if (job.cancelled) return pt_error(PT_E_CANCELLED, "dp: cancelled by the model at stage %d", k);
+        pt__pool_run_parts(pool, stage_block, &job, stage_parts(dp, pool));
+        if (job.cancelled) return pt__error(PT_E_CANCELLED, "dp: cancelled by the model at stage %d", k);
     }
     dp->seg_valid = q;
     return PT_OK;
@@ -1826,9 +1826,9 @@ static pt_status forward_from(pt_dp *dp, double x, int32_t d, pt_pool *pool, dou
         xs[k] = x;
         ds[k] = d;
         dp_step st;
-        if (!policy_step(dp, k, d, x, &st)) return pt_error(PT_E_CANCELLED, "dp: cancelled by the model at stage %d", k);
+        if (!policy_step(dp, k, d, x, &st)) return pt__error(PT_E_CANCELLED, "dp: cancelled by the model at stage %d", k);
         if (st.j < 0)
-            return pt_error(PT_E_INTERNAL, "dp: forward pass found no feasible control at stage %d, x = %.17g", k, x);
+            return pt__error(PT_E_INTERNAL, "dp: forward pass found no feasible control at stage %d, x = %.17g", k, x);
         us[k] = st.j;
         cs[k] = st.cost;
         sum += st.cost;
@@ -1848,7 +1848,7 @@ static pt_status forward(pt_dp *dp, int32_t d, pt_pool *pool, double *nodes)
     return forward_from(dp, dp->x0, d, pool, nodes, dp->traj_x, dp->traj_u, dp->traj_c, dp->traj_d, &dp->cost);
 }
 
-int pt_dp_workers_(const pt_dp *dp)
+int pt__dp_workers_(const pt_dp *dp)
 {
     /* a worker needs a few hundred states per stage to pay for waking it
      * (a built-in model: a few thousand state-control pairs) */
@@ -1861,7 +1861,7 @@ int pt_dp_workers_(const pt_dp *dp)
     return workers < 1 ? 1 : workers;
 }
 
-void pt_dp_set_fast_model_(pt_dp *dp, const pt_dp_fast_model *m)
+void pt__dp_set_fast_model_(pt_dp *dp, const pt_dp_fast_model *m)
 {
     dp->has_fast = m != NULL;
     if (m) {
@@ -1871,7 +1871,7 @@ void pt_dp_set_fast_model_(pt_dp *dp, const pt_dp_fast_model *m)
     dp->solved = false;
 }
 
-double pt_dp_node_(const pt_dp *dp, int32_t i)
+double pt__dp_node_(const pt_dp *dp, int32_t i)
 {
     double dx = (dp->x_max - dp->x_min) / (dp->n_x - 1);
     return dp->x_min + i * dx;
@@ -1885,12 +1885,12 @@ static pt_status dp_solve_(pt_dp *dp)
     pt_status s = check_setup(dp, &f_lo, &f_hi);
     if (s == PT_OK) s = allocate(dp);
     if (s != PT_OK) return s;
-    int workers = pt_dp_workers_(dp);
+    int workers = pt__dp_workers_(dp);
     dp->workers_used = workers;
     dp->plan_k = -1;
     pt_pool *pool = NULL;
     double *nodes = malloc((size_t)dp->n_x * sizeof *nodes);
-    s = nodes ? pt_pool_new(&pool, workers) : pt_error(PT_E_NOMEM, "dp: out of memory");
+    s = nodes ? pt__pool_new(&pool, workers) : pt__error(PT_E_NOMEM, "dp: out of memory");
     if (nodes)
         for (int32_t i = 0; i < dp->n_x; ++i) nodes[i] = dp->x_min + i * dp->dx;
     if (s == PT_OK) {
@@ -1914,14 +1914,14 @@ static pt_status dp_solve_(pt_dp *dp)
         if (infeasible) {
             bool lines = dp->handling == PT_DP_BOUNDARY_LINE;
             s = fail_infeasible(dp, 0, nodes, "");
-            s = pt_error(PT_E_INFEASIBLE,
+            s = pt__error(PT_E_INFEASIBLE,
                          "dp: infeasible: from x_0 = %.6g the final window cannot be reached (reachable initial states: [%.6g, %.6g])",
                          dp->x0, lines ? dp->b_lo[0] : dp->x_min, lines ? dp->b_hi[0] : dp->x_max);
             dp->inf_reason = 0;
         }
     }
     if (s == PT_OK) s = forward(dp, d0, pool, nodes);
-    pt_pool_free(pool);
+    pt__pool_free(pool);
     free(nodes);
     dp->bytes += (size_t)dp->n_x * sizeof(double);
     if (s == PT_OK) dp->solved = true;
@@ -1930,18 +1930,18 @@ static pt_status dp_solve_(pt_dp *dp)
 
 pt_status pt_dp_solve(pt_dp *dp)
 {
-    if (!dp) return pt_error(PT_E_INVALID_ARG, "pt_dp_solve: dp is NULL");
-    if (!pt_busy_take(&dp->busy)) return pt_busy_error("pt_dp_solve");
-    return pt_busy_give(&dp->busy, dp_solve_(dp));
+    if (!dp) return pt__error(PT_E_INVALID_ARG, "pt_dp_solve: dp is NULL");
+    if (!pt__busy_take(&dp->busy)) return pt__busy_error("pt_dp_solve");
+    return pt__busy_give(&dp->busy, dp_solve_(dp));
 }
 
 /* ---- results ------------------------------------------------------------- */
 
 static pt_status need_solved(const pt_dp *dp, const char *fn)
 {
-    if (!dp) return pt_error(PT_E_INVALID_ARG, "%s: dp is NULL", fn);
-    if (pt_busy_held(&dp->busy)) return pt_busy_error(fn);
-    if (!dp->solved) return pt_error(PT_E_STATE, "%s: no successful solve yet", fn);
+    if (!dp) return pt__error(PT_E_INVALID_ARG, "%s: dp is NULL", fn);
+    if (pt__busy_held(&dp->busy)) return pt__busy_error(fn);
+    if (!dp->solved) return pt__error(PT_E_STATE, "%s: no successful solve yet", fn);
     return PT_OK;
 }
 
@@ -1958,7 +1958,7 @@ static pt_status check_cap(size_t cap, size_t *needed, const pt_dp *dp)
 {
     size_t n = (size_t)dp->stages + 1;
     if (needed) *needed = n;
-    if (cap < n) return pt_error(PT_E_BUFFER_TOO_SMALL, "dp: arrays of %zu values needed, capacity %zu", n, cap);
+    if (cap < n) return pt__error(PT_E_BUFFER_TOO_SMALL, "dp: arrays of %zu values needed, capacity %zu", n, cap);
     return PT_OK;
 }
 
@@ -1978,7 +1978,7 @@ pt_status pt_dp_trajectory(double *out_state, int32_t *out_control, double *out_
 static pt_status not_kept(const pt_dp *dp, const char *fn, int32_t stage)
 {
     int32_t a = dp->seg_valid * dp->ck, b = a + dp->ck < dp->stages ? a + dp->ck : dp->stages;
-    return pt_error(PT_E_LIMIT,
+    return pt__error(PT_E_LIMIT,
                     "%s: the cost-to-go of stage %d was not kept (PT_DP_MEMORY_LIMIT: rows kept every %d stages, "
                     "and those of stages %d..%d)",
                     fn, stage, dp->ck, a + 1, b - 1);
@@ -1990,10 +1990,10 @@ static pt_status ctg_query(const char *fn, const double *out_value, const pt_dp 
 {
     pt_status s = need_solved(dp, fn);
     if (s != PT_OK) return s;
-    if (!out_value) return pt_error(PT_E_INVALID_ARG, "%s: out_value is NULL", fn);
+    if (!out_value) return pt__error(PT_E_INVALID_ARG, "%s: out_value is NULL", fn);
     if (stage < 0 || stage > dp->stages)
-        return pt_error(PT_E_RANGE, "%s: stage %d outside [0, %d]", fn, stage, dp->stages);
-    if (!isfinite(x)) return pt_error(PT_E_RANGE, "%s: x is not finite", fn);
+        return pt__error(PT_E_RANGE, "%s: stage %d outside [0, %d]", fn, stage, dp->stages);
+    if (!isfinite(x)) return pt__error(PT_E_RANGE, "%s: x is not finite", fn);
     if (!row_resident(dp, stage)) return not_kept(dp, fn, stage);
     return PT_OK;
 }
@@ -2016,7 +2016,7 @@ pt_status pt_dp_cost_to_go_mode(double *out_value, const pt_dp *dp, int32_t stag
     pt_status s = ctg_query("pt_dp_cost_to_go_mode", out_value, dp, stage, x);
     if (s != PT_OK) return s;
     if (mode < 0 || mode >= dp->n_d)
-        return pt_error(PT_E_RANGE, "pt_dp_cost_to_go_mode: mode %d outside [0, %d]", mode, dp->n_d - 1);
+        return pt__error(PT_E_RANGE, "pt_dp_cost_to_go_mode: mode %d outside [0, %d]", mode, dp->n_d - 1);
     *out_value = ctg(dp, stage, mode, x);
     return PT_OK;
 }
@@ -2026,7 +2026,7 @@ pt_status pt_dp_mode_trajectory(int32_t *out_mode, size_t cap, size_t *needed, c
     pt_status s = need_solved(dp, "pt_dp_mode_trajectory");
     if (s == PT_OK) s = check_cap(cap, needed, dp);
     if (s != PT_OK) return s;
-    if (!out_mode) return pt_error(PT_E_INVALID_ARG, "pt_dp_mode_trajectory: out_mode is NULL");
+    if (!out_mode) return pt__error(PT_E_INVALID_ARG, "pt_dp_mode_trajectory: out_mode is NULL");
     memcpy(out_mode, dp->traj_d, ((size_t)dp->stages + 1) * sizeof(int32_t));
     return PT_OK;
 }
@@ -2046,8 +2046,8 @@ pt_status pt_dp_boundary(double *out_low, double *out_high, size_t cap, size_t *
 
 pt_status pt_dp_infeasibility(int32_t *out_stage, int32_t *out_reason, const pt_dp *dp)
 {
-    if (!dp) return pt_error(PT_E_INVALID_ARG, "pt_dp_infeasibility: dp is NULL");
-    if (!dp->infeasible_known) return pt_error(PT_E_STATE, "pt_dp_infeasibility: the last solve did not fail as infeasible");
+    if (!dp) return pt__error(PT_E_INVALID_ARG, "pt_dp_infeasibility: dp is NULL");
+    if (!dp->infeasible_known) return pt__error(PT_E_STATE, "pt_dp_infeasibility: the last solve did not fail as infeasible");
     if (out_stage) *out_stage = dp->inf_stage;
     if (out_reason) *out_reason = dp->inf_reason;
     return PT_OK;
@@ -2055,16 +2055,16 @@ pt_status pt_dp_infeasibility(int32_t *out_stage, int32_t *out_reason, const pt_
 
 pt_status pt_dp_memory_bytes(size_t *out_bytes, const pt_dp *dp)
 {
-    if (!out_bytes || !dp) return pt_error(PT_E_INVALID_ARG, "pt_dp_memory_bytes: NULL argument");
+    if (!out_bytes || !dp) return pt__error(PT_E_INVALID_ARG, "pt_dp_memory_bytes: NULL argument");
     *out_bytes = dp->bytes ? dp->bytes : handle_bytes(dp);
     return PT_OK;
 }
 
 pt_status pt_dp_workers_used(int32_t *out_workers, const pt_dp *dp)
 {
-    if (!out_workers || !dp) return pt_error(PT_E_INVALID_ARG, "pt_dp_workers_used: NULL argument");
-    if (pt_busy_held(&dp->busy)) return pt_busy_error("pt_dp_workers_used");
-    if (dp->workers_used < 1) return pt_error(PT_E_STATE, "pt_dp_workers_used: no solve yet");
+    if (!out_workers || !dp) return pt__error(PT_E_INVALID_ARG, "pt_dp_workers_used: NULL argument");
+    if (pt__busy_held(&dp->busy)) return pt__busy_error("pt_dp_workers_used");
+    if (dp->workers_used < 1) return pt__error(PT_E_STATE, "pt_dp_workers_used: no solve yet");
     *out_workers = dp->workers_used;
     return PT_OK;
 }
@@ -2076,9 +2076,9 @@ pt_status pt_dp_boundary_cost(double *out_low, double *out_high, size_t cap, siz
     if (s == PT_OK) s = check_cap(cap, needed, dp);
     if (s != PT_OK) return s;
     if (dp->handling != PT_DP_BOUNDARY_LINE)
-        return pt_error(PT_E_STATE, "pt_dp_boundary_cost: the lines are computed under PT_DP_BOUNDARY_LINE only");
+        return pt__error(PT_E_STATE, "pt_dp_boundary_cost: the lines are computed under PT_DP_BOUNDARY_LINE only");
     if (mode < 0 || mode >= dp->n_d)
-        return pt_error(PT_E_RANGE, "pt_dp_boundary_cost: mode %d outside [0, %d]", mode, dp->n_d - 1);
+        return pt__error(PT_E_RANGE, "pt_dp_boundary_cost: mode %d outside [0, %d]", mode, dp->n_d - 1);
     for (int32_t k = 0; k <= dp->stages; ++k) {
         if (out_low) out_low[k] = dp->J_lo[line_at(dp, k, mode)];
         if (out_high) out_high[k] = dp->J_hi[line_at(dp, k, mode)];
@@ -2089,9 +2089,9 @@ pt_status pt_dp_boundary_cost(double *out_low, double *out_high, size_t cap, siz
 /* The checks of pt_dp_policy and pt_dp_forward_from with the handle taken. */
 static pt_status query_model(const pt_dp *dp, const char *fn, int32_t mode, double x)
 {
-    if (!dp->solved) return pt_error(PT_E_STATE, "%s: no successful solve yet", fn);
-    if (mode < 0 || mode >= dp->n_d) return pt_error(PT_E_RANGE, "%s: mode %d outside [0, %d]", fn, mode, dp->n_d - 1);
-    if (!isfinite(x)) return pt_error(PT_E_RANGE, "%s: x is not finite", fn);
+    if (!dp->solved) return pt__error(PT_E_STATE, "%s: no successful solve yet", fn);
+    if (mode < 0 || mode >= dp->n_d) return pt__error(PT_E_RANGE, "%s: mode %d outside [0, %d]", fn, mode, dp->n_d - 1);
+    if (!isfinite(x)) return pt__error(PT_E_RANGE, "%s: x is not finite", fn);
     return PT_OK;
 }
 
@@ -2101,15 +2101,15 @@ static pt_status dp_policy_(int32_t *out_control, int32_t *out_mode, double *out
     pt_status s = query_model(dp, "pt_dp_policy", mode, x);
     if (s != PT_OK) return s;
     if (stage < 0 || stage >= dp->stages)
-        return pt_error(PT_E_RANGE, "pt_dp_policy: stage %d outside [0, %d]", stage, dp->stages - 1);
+        return pt__error(PT_E_RANGE, "pt_dp_policy: stage %d outside [0, %d]", stage, dp->stages - 1);
     if (!row_resident(dp, stage + 1)) return not_kept(dp, "pt_dp_policy", stage + 1);
     dp_step st;
     dp->plan_k = -1; /* the stage call comes first */
     if (!policy_step(dp, stage, mode, x, &st))
-        return pt_error(PT_E_CANCELLED, "pt_dp_policy: cancelled by the model at stage %d", stage);
+        return pt__error(PT_E_CANCELLED, "pt_dp_policy: cancelled by the model at stage %d", stage);
     if (out_control) *out_control = st.j;
     if (st.j < 0)
-        return pt_error(PT_E_INFEASIBLE, "pt_dp_policy: no control at stage %d, x = %.17g reaches a feasible state", stage,
+        return pt__error(PT_E_INFEASIBLE, "pt_dp_policy: no control at stage %d, x = %.17g reaches a feasible state", stage,
                         x);
     if (out_mode) *out_mode = st.e;
     if (out_value) *out_value = st.value;
@@ -2119,10 +2119,10 @@ static pt_status dp_policy_(int32_t *out_control, int32_t *out_mode, double *out
 pt_status pt_dp_policy(int32_t *out_control, int32_t *out_mode, double *out_value, pt_dp *dp, int32_t stage,
                        int32_t mode, double x)
 {
-    if (!dp) return pt_error(PT_E_INVALID_ARG, "pt_dp_policy: dp is NULL");
+    if (!dp) return pt__error(PT_E_INVALID_ARG, "pt_dp_policy: dp is NULL");
     if (out_control) *out_control = -1;
-    if (!pt_busy_take(&dp->busy)) return pt_busy_error("pt_dp_policy");
-    return pt_busy_give(&dp->busy, dp_policy_(out_control, out_mode, out_value, dp, stage, mode, x));
+    if (!pt__busy_take(&dp->busy)) return pt__busy_error("pt_dp_policy");
+    return pt__busy_give(&dp->busy, dp_policy_(out_control, out_mode, out_value, dp, stage, mode, x));
 }
 
 static pt_status dp_forward_from_(double *out_state, int32_t *out_control, double *out_stage_cost, int32_t *out_mode,
@@ -2132,11 +2132,11 @@ static pt_status dp_forward_from_(double *out_state, int32_t *out_control, doubl
     if (s == PT_OK) s = check_cap(cap, needed, dp);
     if (s != PT_OK) return s;
     if (!(x0 >= dp->x_min && x0 <= dp->x_max))
-        return pt_error(PT_E_RANGE, "pt_dp_forward_from: x0 = %.6g is outside the state bounds [%.6g, %.6g]", x0,
+        return pt__error(PT_E_RANGE, "pt_dp_forward_from: x0 = %.6g is outside the state bounds [%.6g, %.6g]", x0,
                         dp->x_min, dp->x_max);
     if (!(ctg(dp, 0, mode0, x0) < (dp->handling == PT_DP_PENALTY ? dp->penalty : HUGE_VAL))) {
         bool lines = dp->handling == PT_DP_BOUNDARY_LINE;
-        return pt_error(PT_E_INFEASIBLE,
+        return pt__error(PT_E_INFEASIBLE,
                         "pt_dp_forward_from: from x0 = %.6g the final window cannot be reached (reachable initial "
                         "states: [%.6g, %.6g])",
                         x0, lines ? dp->b_lo[0] : dp->x_min, lines ? dp->b_hi[0] : dp->x_max);
@@ -2145,7 +2145,7 @@ static pt_status dp_forward_from_(double *out_state, int32_t *out_control, doubl
     double *xs = malloc(S * sizeof *xs), *cs = malloc(S * sizeof *cs), *nodes = malloc((size_t)dp->n_x * sizeof *nodes);
     int32_t *us = malloc(S * sizeof *us), *ds = malloc(S * sizeof *ds);
     pt_pool *pool = NULL;
-    s = xs && cs && nodes && us && ds ? pt_pool_new(&pool, 1) : pt_error(PT_E_NOMEM, "pt_dp_forward_from: out of memory");
+    s = xs && cs && nodes && us && ds ? pt__pool_new(&pool, 1) : pt__error(PT_E_NOMEM, "pt_dp_forward_from: out of memory");
     double total = 0.0;
     if (s == PT_OK) {
         for (int32_t i = 0; i < dp->n_x; ++i) nodes[i] = dp->x_min + i * dp->dx;
@@ -2159,7 +2159,7 @@ static pt_status dp_forward_from_(double *out_state, int32_t *out_control, doubl
         if (out_mode) memcpy(out_mode, ds, S * sizeof *ds);
         if (out_cost) *out_cost = total;
     }
-    pt_pool_free(pool);
+    pt__pool_free(pool);
     free(xs);
     free(cs);
     free(nodes);
@@ -2171,12 +2171,12 @@ static pt_status dp_forward_from_(double *out_state, int32_t *out_control, doubl
 pt_status pt_dp_forward_from(double *out_state, int32_t *out_control, double *out_stage_cost, int32_t *out_mode,
                              size_t cap, size_t *needed, double *out_cost, pt_dp *dp, double x0, int32_t mode0)
 {
-    if (!dp) return pt_error(PT_E_INVALID_ARG, "pt_dp_forward_from: dp is NULL");
-    if (!pt_busy_take(&dp->busy)) return pt_busy_error("pt_dp_forward_from");
-    return pt_busy_give(&dp->busy, dp_forward_from_(out_state, out_control, out_stage_cost, out_mode, cap, needed,
+    if (!dp) return pt__error(PT_E_INVALID_ARG, "pt_dp_forward_from: dp is NULL");
+    if (!pt__busy_take(&dp->busy)) return pt__busy_error("pt_dp_forward_from");
+    return pt__busy_give(&dp->busy, dp_forward_from_(out_state, out_control, out_stage_cost, out_mode, cap, needed,
                                                     out_cost, dp, x0, mode0));
 }
 
-void pt_dp_force_scalar_(pt_dp *dp, bool scalar) { dp->scalar = scalar; }
+void pt__dp_force_scalar_(pt_dp *dp, bool scalar) { dp->scalar = scalar; }
 
-size_t pt_dp_allocations_(const pt_dp *dp) { return dp->allocs; }
+size_t pt__dp_allocations_(const pt_dp *dp) { return dp->allocs; }

@@ -40,19 +40,19 @@ typedef struct pt_dp_fast_model {
 /* Solve with the built-in model `m` (copied; NULL returns to the public
  * callback of pt_dp_set_model()). The results are those the same model
  * gives through the public callback, bit for bit. */
-void pt_dp_set_fast_model_(pt_dp *dp, const pt_dp_fast_model *m);
+void pt__dp_set_fast_model_(pt_dp *dp, const pt_dp_fast_model *m);
 
 /* Grid node i for the current parameters, exactly as the solver computes it. */
-double pt_dp_node_(const pt_dp *dp, int32_t i);
+double pt__dp_node_(const pt_dp *dp, int32_t i);
 
 /* The number of worker threads a solve would use (for reports). */
-int pt_dp_workers_(const pt_dp *dp);
+int pt__dp_workers_(const pt_dp *dp);
 
 /* Tests: the scalar kernels only (the AVX2 ones' twins, the same bits). */
-void pt_dp_force_scalar_(pt_dp *dp, bool scalar);
+void pt__dp_force_scalar_(pt_dp *dp, bool scalar);
 
 /* Tests: how many times the per-solve storage was allocated (solves of the
  * same sizes reuse it). */
-size_t pt_dp_allocations_(const pt_dp *dp);
+size_t pt__dp_allocations_(const pt_dp *dp);
 
 #endif

@@ -118,7 +118,7 @@ static void stop_threads(struct pt_pool *p, int started)
     for (int w = 1; w < started; ++w) pthread_join(p->threads[w], NULL);
 }
 
-pt_status pt_pool_new(pt_pool **out, int workers)
+pt_status pt__pool_new(pt_pool **out, int workers)
 {
     *out = NULL;
     struct pt_pool *p = calloc(1, sizeof *p);
@@ -132,7 +132,7 @@ pt_status pt_pool_new(pt_pool **out, int workers)
             free(p->args);
         }
         free(p);
-        return pt_error(PT_E_NOMEM, "thread pool: out of memory");
+        return pt__error(PT_E_NOMEM, "thread pool: out of memory");
     }
     p->workers = workers;
     atomic_init(&p->generation, 0);
@@ -150,14 +150,14 @@ pt_status pt_pool_new(pt_pool **out, int workers)
     if (started != workers) {
         stop_threads(p, started);
         p->workers = 1;
-        pt_pool_free(p);
-        return pt_error(PT_E_NOMEM, "thread pool: could only start %d of %d threads", started, workers);
+        pt__pool_free(p);
+        return pt__error(PT_E_NOMEM, "thread pool: could only start %d of %d threads", started, workers);
     }
     *out = p;
     return PT_OK;
 }
 
-void pt_pool_run_parts(pt_pool *p, pt_pool_task task, void *ctx, int parts)
+void pt__pool_run_parts(pt_pool *p, pt_pool_task task, void *ctx, int parts)
 {
     if (p->workers == 1 || parts <= 1) {
         for (int w = 0; w < parts; ++w) task(ctx, w, parts);
@@ -180,11 +180,11 @@ void pt_pool_run_parts(pt_pool *p, pt_pool_task task, void *ctx, int parts)
     pthread_mutex_unlock(&p->lock);
 }
 
-void pt_pool_run(pt_pool *p, pt_pool_task task, void *ctx) { pt_pool_run_parts(p, task, ctx, p->workers); }
+void pt__pool_run(pt_pool *p, pt_pool_task task, void *ctx) { pt__pool_run_parts(p, task, ctx, p->workers); }
 
-int pt_pool_workers(const pt_pool *p) { return p->workers; }
+int pt__pool_workers(const pt_pool *p) { return p->workers; }
 
-void pt_pool_free(pt_pool *p)
+void pt__pool_free(pt_pool *p)
 {
     if (!p) return;
     if (p->workers > 1) stop_threads(p, p->workers);

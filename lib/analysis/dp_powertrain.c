@@ -6,7 +6,7 @@
  * Precomputation: for a parallel or series hybrid the whole mechanical path
  * (wheel demand, gear, split, engine fuel, motor electrical power, the
  * feasibility of the engine, motor and split) depends only on (stage,
- * control). It is evaluated once with pt_powertrain_eval into per-stage
+ * control). It is evaluated once with pt__powertrain_eval into per-stage
  * tables [control] of (fuel g, battery terminal power P_b, reason), and
  * the controls feasible there are copied, compacted, into (fuel, P_b)
  * arrays in ascending control order. Per state only the Rint battery step
@@ -129,7 +129,7 @@ struct pt_dpmodel {
 /* the text of a ::pt_op_reason (PT_OP_REASON_LIST), "model" for another value */
 static const char *reason_name(int32_t r)
 {
-    const pt_param_info *pi = pt_param_find(pt_param_table_of(PT_FAMILY_OP_REASON), r);
+    const pt_param_info *pi = pt__param_find(pt__param_table_of(PT_FAMILY_OP_REASON), r);
     return pi ? pi->doc : "model";
 }
 
@@ -144,7 +144,7 @@ static double now_s(void)
 
 static inline void node_at(const pt_battery *b, double soc, node_c *n)
 {
-    pt_battery_at(b, soc, &n->voc, &n->rd, &n->rc, &n->pmax, &n->pmin);
+    pt__battery_at(b, soc, &n->voc, &n->rd, &n->rc, &n->pmax, &n->pmin);
     n->voc2 = n->voc * n->voc;
     n->r4d = 4.0 * n->rd;
     n->r4c = 4.0 * n->rc;
@@ -492,25 +492,25 @@ static pt_status end_run(pt_dpmodel *m, dpm_run *prev, pt_status s)
 
 pt_status pt_dpmodel_new(pt_dpmodel **out, const pt_powertrain *p, const pt_cycle *c)
 {
-    if (!out) return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_new: out is NULL");
+    if (!out) return pt__error(PT_E_INVALID_ARG, "pt_dpmodel_new: out is NULL");
     *out = NULL;
-    if (!p || !c) return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_new: NULL argument");
+    if (!p || !c) return pt__error(PT_E_INVALID_ARG, "pt_dpmodel_new: NULL argument");
     if (!p->battery)
-        return pt_error(PT_E_UNSUPPORTED, "pt_dpmodel_new: the powertrain has no battery: its SOC is the DP state");
+        return pt__error(PT_E_UNSUPPORTED, "pt_dpmodel_new: the powertrain has no battery: its SOC is the DP state");
     if (!(c->dt_s > 0.0) || c->n < 2)
-        return pt_error(PT_E_UNSUPPORTED, "pt_dpmodel_new: the cycle needs at least one step of positive length");
+        return pt__error(PT_E_UNSUPPORTED, "pt_dpmodel_new: the cycle needs at least one step of positive length");
     pt_dpmodel *m = calloc(1, sizeof *m);
-    if (!m) return pt_error(PT_E_NOMEM, "pt_dpmodel_new: out of memory");
+    if (!m) return pt__error(PT_E_NOMEM, "pt_dpmodel_new: out of memory");
     m->p = p;
     m->c = c;
     m->b = p->battery;
-    m->N = (int32_t)pt_cycle_steps(c);
+    m->N = (int32_t)pt__cycle_steps(c);
     m->dt = c->dt_s;
 #if DPM_AVX2
     m->avx2 = __builtin_cpu_supports("avx2") != 0;
 #endif
-    pt_battery_dsoc_per_amp(m->b, m->dt, &m->k_dis, &m->k_chg); /* paper 002 eq. 12-13 */
-    m->lhv = p->engine ? pt_engine_lhv_j_g(p->engine) : 43000.0;
+    pt__battery_dsoc_per_amp(m->b, m->dt, &m->k_dis, &m->k_chg); /* paper 002 eq. 12-13 */
+    m->lhv = p->engine ? pt__engine_lhv_j_g(p->engine) : 43000.0;
     for (size_t k = 0; k + 1 < c->n; ++k) m->distance += c->v_mean_m_s[k] * c->dt_s;
     m->n_x = 61;
     m->n_s = 21;
@@ -541,7 +541,7 @@ void pt_dpmodel_free(pt_dpmodel *m)
 static pt_status dpm_set_param_(pt_dpmodel *m, pt_dpmodel_param param, double value)
 {
     /* bounds from PT_DPMODEL_PARAM_LIST; PT_DPM_RESERVED_14 is not in it */
-    pt_status st = pt_param_validate(pt_param_table_of(PT_FAMILY_DPMODEL_PARAM), param, value, "pt_dpmodel_set_param");
+    pt_status st = pt__param_validate(pt__param_table_of(PT_FAMILY_DPMODEL_PARAM), param, value, "pt_dpmodel_set_param");
     if (st != PT_OK) return st;
     switch (param) {
     case PT_DPM_SOC_POINTS: m->n_x = (int32_t)value; break;
@@ -565,7 +565,7 @@ static pt_status dpm_set_param_(pt_dpmodel *m, pt_dpmodel_param param, double va
     case PT_DPM_START_FUEL_G: m->start_fuel = value; break;
     case PT_DPM_SHIFT_COST_G:
         /* the planetary's engine-off controls: one, or one per gear */
-        if ((value > 0.0) != (m->shift_cost > 0.0) && pt_powertrain_speed_coupled(m->p)) m->tables_ok = false;
+        if ((value > 0.0) != (m->shift_cost > 0.0) && pt__powertrain_speed_coupled(m->p)) m->tables_ok = false;
         m->shift_cost = value;
         break;
     case PT_DPM_ENGINE_INITIAL: m->engine0 = (int32_t)value; break;
@@ -578,22 +578,22 @@ static pt_status dpm_set_param_(pt_dpmodel *m, pt_dpmodel_param param, double va
 
 pt_status pt_dpmodel_set_param(pt_dpmodel *m, pt_dpmodel_param param, double value)
 {
-    if (!m) return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_set_param: model is NULL");
-    if (!pt_busy_take(&m->busy)) return pt_busy_error("pt_dpmodel_set_param");
-    return pt_busy_give(&m->busy, dpm_set_param_(m, param, value));
+    if (!m) return pt__error(PT_E_INVALID_ARG, "pt_dpmodel_set_param: model is NULL");
+    if (!pt__busy_take(&m->busy)) return pt__busy_error("pt_dpmodel_set_param");
+    return pt__busy_give(&m->busy, dpm_set_param_(m, param, value));
 }
 
 /* Resolved values. */
 static double r_soc_min(const pt_dpmodel *m)
 {
     double lo, hi;
-    pt_battery_window(m->b, &lo, &hi);
+    pt__battery_window(m->b, &lo, &hi);
     return isnan(m->soc_min) ? lo : m->soc_min;
 }
 static double r_soc_max(const pt_dpmodel *m)
 {
     double lo, hi;
-    pt_battery_window(m->b, &lo, &hi);
+    pt__battery_window(m->b, &lo, &hi);
     return isnan(m->soc_max) ? hi : m->soc_max;
 }
 static double r_soc0(const pt_dpmodel *m);
@@ -621,16 +621,16 @@ static double r_final_tol(const pt_dpmodel *m)
     return m->handling == PT_DP_BOUNDARY_LINE || half < DPM_FINAL_TOLERANCE ? DPM_FINAL_TOLERANCE : half;
 }
 /* the planetary's engine-off mode: a control of its own */
-static bool is_planetary(const pt_dpmodel *m) { return pt_powertrain_speed_coupled(m->p); }
-static double r_u_min(const pt_dpmodel *m) { return isnan(m->u_min) ? pt_powertrain_control_min(m->p) : m->u_min; }
+static bool is_planetary(const pt_dpmodel *m) { return pt__powertrain_speed_coupled(m->p); }
+static double r_u_min(const pt_dpmodel *m) { return isnan(m->u_min) ? pt__powertrain_control_min(m->p) : m->u_min; }
 static double r_u_max(const pt_dpmodel *m) { return isnan(m->u_max) ? 1.0 : m->u_max; }
 static double r_start_fuel(const pt_dpmodel *m) { return isnan(m->start_fuel) ? m->p->start_fuel_g : m->start_fuel; }
 
 pt_status pt_dpmodel_get_param(double *out, const pt_dpmodel *m, pt_dpmodel_param param)
 {
-    if (!out || !m) return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_get_param: NULL argument");
-    if (!pt_param_find(pt_param_table_of(PT_FAMILY_DPMODEL_PARAM), param))
-        return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_get_param: unknown parameter %d", (int)param);
+    if (!out || !m) return pt__error(PT_E_INVALID_ARG, "pt_dpmodel_get_param: NULL argument");
+    if (!pt__param_find(pt__param_table_of(PT_FAMILY_DPMODEL_PARAM), param))
+        return pt__error(PT_E_INVALID_ARG, "pt_dpmodel_get_param: unknown parameter %d", (int)param);
     switch (param) {
     case PT_DPM_SOC_POINTS: *out = m->n_x; break;
     case PT_DPM_SOC_MIN: *out = r_soc_min(m); break;
@@ -656,7 +656,7 @@ pt_status pt_dpmodel_get_param(double *out, const pt_dpmodel *m, pt_dpmodel_para
     case PT_DPM_MEMORY_LIMIT: *out = m->mem_limit; break;
     case PT_DPM_SOC_CORRECTION_EFF: *out = m->corr_eff; break; /* NaN: measured per run */
     case PT_DPM_GRID: *out = m->grid; break;
-    default: return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_get_param: unknown parameter %d", (int)param);
+    default: return pt__error(PT_E_INVALID_ARG, "pt_dpmodel_get_param: unknown parameter %d", (int)param);
     }
     return PT_OK;
 }
@@ -670,9 +670,9 @@ static pt_status dpm_set_progress_(pt_dpmodel *m, pt_progress_fn progress, void 
 
 pt_status pt_dpmodel_set_progress(pt_dpmodel *m, pt_progress_fn progress, void *user_data)
 {
-    if (!m) return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_set_progress: model is NULL");
-    if (!pt_busy_take(&m->busy)) return pt_busy_error("pt_dpmodel_set_progress");
-    return pt_busy_give(&m->busy, dpm_set_progress_(m, progress, user_data));
+    if (!m) return pt__error(PT_E_INVALID_ARG, "pt_dpmodel_set_progress: model is NULL");
+    if (!pt__busy_take(&m->busy)) return pt__busy_error("pt_dpmodel_set_progress");
+    return pt__busy_give(&m->busy, dpm_set_progress_(m, progress, user_data));
 }
 
 /* ---- precomputation ---------------------------------------------------------- */
@@ -680,14 +680,14 @@ pt_status pt_dpmodel_set_progress(pt_dpmodel *m, pt_progress_fn progress, void *
 /* The wheel demand of stage k: speed, acceleration and grade of the step,
  * and for a tracked vehicle the turn radius and terrain of the step's
  * sample (paper 002 eq. 2; straight running on terrain 0 reduces to
- * pt_powertrain_wheel, and wheeled vehicles ignore both). Returns
+ * pt__powertrain_wheel, and wheeled vehicles ignore both). Returns
  * DPM_REASON_TURN where the turn cannot be driven (skid or rollover). */
 static int32_t stage_demand(const pt_dpmodel *m, int32_t k, double *w, double *t, double *dw)
 {
     double v, a, gr;
-    pt_cycle_step_values(m->c, (size_t)k, &v, &a, &gr);
-    pt_status s = pt_powertrain_wheel_turn(m->p, v, a, gr, pt_cycle_turn_radius_at(m->c, (size_t)k),
-                                           pt_cycle_terrain_at(m->c, (size_t)k), w, t, dw);
+    pt__cycle_step_values(m->c, (size_t)k, &v, &a, &gr);
+    pt_status s = pt_powertrain_wheel_turn(m->p, v, a, gr, pt__cycle_turn_radius_at(m->c, (size_t)k),
+                                           pt__cycle_terrain_at(m->c, (size_t)k), w, t, dw);
     return s == PT_OK ? 0 : DPM_REASON_TURN;
 }
 
@@ -695,7 +695,7 @@ static void eval_control(const pt_dpmodel *m, double w, double t, double dw, int
                          double *pb, int32_t *code, unsigned char *eng)
 {
     pt_op op;
-    pt_powertrain_eval(m->p, w, t, dw, g, u, &op);
+    pt__powertrain_eval(m->p, w, t, dw, g, u, &op);
     *eng = op.v[PT_OP_ENGINE_ON] > 0.5;
     *fuel = op.v[PT_OP_FUEL_RATE] * m->dt;
     *pb = op.v[PT_OP_BATTERY_POWER];
@@ -710,7 +710,7 @@ static void precompute_stage(pt_dpmodel *m, int32_t k)
     double w, t, dw;
     const int32_t turn = stage_demand(m, k, &w, &t, &dw);
     const size_t base = (size_t)k * (size_t)m->n_u;
-    const int32_t n_g = pt_powertrain_gears(m->p);
+    const int32_t n_g = pt__powertrain_gears(m->p);
     for (int32_t j = 0; j < m->n_u; ++j) {
         size_t q = base + (size_t)j;
         if (turn) { /* no control drives this step */
@@ -767,7 +767,7 @@ static void precompute_task(void *ctx, int w, int workers)
 {
     pt_dpmodel *m = ((pre_job *)ctx)->m;
     int k0, k1;
-    pt_pool_share(w, workers, m->N, &k0, &k1);
+    pt__pool_share(w, workers, m->N, &k0, &k1);
     for (int k = k0; k < k1; ++k) precompute_stage(m, k);
 }
 
@@ -776,9 +776,9 @@ static pt_status tables_fit(const pt_dpmodel *m, size_t table_bytes)
 {
     char a[32];
     if (m->mem_limit > 0 && (double)table_bytes > m->mem_limit)
-        return pt_error(PT_E_LIMIT, "dpmodel: the stage tables of %d stages x %d controls need %zu bytes, above "
+        return pt__error(PT_E_LIMIT, "dpmodel: the stage tables of %d stages x %d controls need %zu bytes, above "
                                     "PT_DPM_MEMORY_LIMIT = %s", m->N, m->n_u, table_bytes,
-                        pt_fmt_double(a, m->mem_limit));
+                        pt__fmt_double(a, m->mem_limit));
     return PT_OK;
 }
 
@@ -788,13 +788,13 @@ static pt_status build_tables(pt_dpmodel *m)
     double t0 = now_s();
     free_tables(m);
     char a[32], b[32];
-    const int32_t n_g = pt_powertrain_gears(m->p);
+    const int32_t n_g = pt__powertrain_gears(m->p);
     if (m->gear_mode > n_g)
-        return pt_error(PT_E_RANGE, "PT_DPM_GEAR: gear %d requested, the gearbox has %d", m->gear_mode, n_g);
+        return pt__error(PT_E_RANGE, "PT_DPM_GEAR: gear %d requested, the gearbox has %d", m->gear_mode, n_g);
     double u0 = r_u_min(m), u1 = r_u_max(m);
     if (u0 > u1 || (m->n_s > 1 && u0 == u1))
-        return pt_error(PT_E_RANGE, "PT_DPM_SPLIT_MIN (%s) must be below PT_DPM_SPLIT_MAX (%s)", pt_fmt_double(a, u0),
-                        pt_fmt_double(b, u1));
+        return pt__error(PT_E_RANGE, "PT_DPM_SPLIT_MIN (%s) must be below PT_DPM_SPLIT_MAX (%s)", pt__fmt_double(a, u0),
+                        pt__fmt_double(b, u1));
     int32_t gears_as_controls = m->gear_mode == 0 ? n_g : 1;
     /* planetary: the motor-speed grid in every gear, plus one engine-off
      * control (u = -2: carrier locked, the gear plays no part; listed in
@@ -822,7 +822,7 @@ static pt_status build_tables(pt_dpmodel *m)
     if (!m->eng || !m->ctl_u || !m->ctl_g || !m->fuel || !m->pb || !m->code || !m->gear || !m->act || !m->n_act || !m->afuel ||
         !m->apb) {
         free_tables(m);
-        return pt_error(PT_E_NOMEM, "dpmodel: out of memory for %d stages x %d controls", m->N, m->n_u);
+        return pt__error(PT_E_NOMEM, "dpmodel: out of memory for %d stages x %d controls", m->N, m->n_u);
     }
     m->table_bytes = table_bytes;
     /* the split grid: u_min + (u_max - u_min) s / (n - 1), the ends exact
@@ -842,14 +842,14 @@ static pt_status build_tables(pt_dpmodel *m)
     int workers = m->threads;
     if (workers > m->N) workers = m->N;
     pt_pool *pool = NULL;
-    pt_status s = pt_pool_new(&pool, workers < 1 ? 1 : workers);
+    pt_status s = pt__pool_new(&pool, workers < 1 ? 1 : workers);
     if (s != PT_OK) {
         free_tables(m);
         return s;
     }
     pre_job job = {m};
-    pt_pool_run(pool, precompute_task, &job);
-    pt_pool_free(pool);
+    pt__pool_run(pool, precompute_task, &job);
+    pt__pool_free(pool);
     m->tables_ok = true;
     m->precompute_s = now_s() - t0;
     return PT_OK;
@@ -863,7 +863,7 @@ static pt_status dpm_precompute_(double *buf, size_t cap, size_t *needed, pt_dpm
     if (needed) *needed = n;
     if (!buf && cap == 0) return PT_OK;
     if (!buf || cap < n)
-        return pt_error(PT_E_BUFFER_TOO_SMALL, "pt_dpmodel_precompute: %zu values needed, capacity %zu", n, cap);
+        return pt__error(PT_E_BUFFER_TOO_SMALL, "pt_dpmodel_precompute: %zu values needed, capacity %zu", n, cap);
     for (int32_t j = 0; j < m->n_u; ++j) {
         buf[j] = m->ctl_u[j];
         buf[(size_t)m->n_u + (size_t)j] = m->ctl_g[j];
@@ -874,9 +874,9 @@ static pt_status dpm_precompute_(double *buf, size_t cap, size_t *needed, pt_dpm
 
 pt_status pt_dpmodel_precompute(double *buf, size_t cap, size_t *needed, pt_dpmodel *m)
 {
-    if (!m) return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_precompute: model is NULL");
-    if (!pt_busy_take(&m->busy)) return pt_busy_error("pt_dpmodel_precompute");
-    return pt_busy_give(&m->busy, dpm_precompute_(buf, cap, needed, m));
+    if (!m) return pt__error(PT_E_INVALID_ARG, "pt_dpmodel_precompute: model is NULL");
+    if (!pt__busy_take(&m->busy)) return pt__busy_error("pt_dpmodel_precompute");
+    return pt__busy_give(&m->busy, dpm_precompute_(buf, cap, needed, m));
 }
 
 /* ---- results --------------------------------------------------------------- */
@@ -895,7 +895,7 @@ static pt_status alloc_run(pt_dpmodel *m)
     r->split = malloc(N * sizeof(double));
     if (!r->soc || !r->ctl || !r->gear || !r->op || !r->cur || !r->fuel || !r->split) {
         free_run(r);
-        return pt_error(PT_E_NOMEM, "dpmodel: out of memory for the results");
+        return pt__error(PT_E_NOMEM, "dpmodel: out of memory for the results");
     }
     return PT_OK;
 }
@@ -917,7 +917,7 @@ static void count_modes(pt_dpmodel *m);
  * engine there is no fuel to correct. */
 static void soc_correction(pt_dpmodel *m, double shaft_j)
 {
-    const double de = pt_battery_stored_energy_j(m->b, m->run.soc[0], m->run.soc[m->N]);
+    const double de = pt__battery_stored_energy_j(m->b, m->run.soc[0], m->run.soc[m->N]);
     const double fuel = m->run.fig[PT_DPM_FUEL_G], e_fuel = fuel * m->lhv;
     double eta = m->corr_eff;
     if (isnan(eta)) eta = e_fuel > 0.0 && shaft_j > 0.0 ? shaft_j / e_fuel : DPM_CORRECTION_EFF_FALLBACK;
@@ -937,13 +937,13 @@ static void fill_series(pt_dpmodel *m)
         double w, t, dw;
         (void)stage_demand(m, k, &w, &t, &dw);
         pt_op op;
-        pt_powertrain_eval(m->p, w, t, dw, m->gear[q] - 1, m->ctl_u[m->run.ctl[k]], &op);
+        pt__powertrain_eval(m->p, w, t, dw, m->gear[q] - 1, m->ctl_u[m->run.ctl[k]], &op);
         memcpy(m->run.op + (size_t)k * PT_OP_CHANNEL_COUNT, op.v, sizeof op.v);
         if (op.v[PT_OP_ENGINE_ON] > 0.5) shaft += op.v[PT_OP_ENGINE_TORQUE] * op.v[PT_OP_ENGINE_SPEED] * m->dt;
         node_c n;
         node_at(m->b, m->run.soc[k], &n);
         double pb = m->pb[q];
-        m->run.cur[k] = pt_battery_current_rint(n.voc, pb >= 0.0 ? n.rd : n.rc, pb);
+        m->run.cur[k] = pt__battery_current_rint(n.voc, pb >= 0.0 ? n.rd : n.rc, pb);
         m->run.fuel[k] = m->fuel[q];
         m->run.gear[k] = m->gear[q];
         m->run.split[k] = m->ctl_u[m->run.ctl[k]];
@@ -981,24 +981,24 @@ static pt_status check_soc(const pt_dpmodel *m)
     char a[32], b[32], c[32], d[32];
     double lo = r_soc_min(m), hi = r_soc_max(m), x0 = r_soc0(m);
     if (!(hi > lo))
-        return pt_error(PT_E_RANGE, "dpmodel: the SOC bounds [%s, %s] are empty", pt_fmt_double(a, lo),
-                        pt_fmt_double(b, hi));
+        return pt__error(PT_E_RANGE, "dpmodel: the SOC bounds [%s, %s] are empty", pt__fmt_double(a, lo),
+                        pt__fmt_double(b, hi));
     if (!(x0 >= lo && x0 <= hi))
-        return pt_error(PT_E_RANGE, "dpmodel: SOC_0 = %s is outside the SOC bounds [%s, %s]", pt_fmt_double(a, x0),
-                        pt_fmt_double(b, lo), pt_fmt_double(c, hi));
+        return pt__error(PT_E_RANGE, "dpmodel: SOC_0 = %s is outside the SOC bounds [%s, %s]", pt__fmt_double(a, x0),
+                        pt__fmt_double(b, lo), pt__fmt_double(c, hi));
     const double f_lo = r_final_min(m), f_hi = r_final_max(m);
     if (f_lo > f_hi)
-        return pt_error(PT_E_RANGE,
+        return pt__error(PT_E_RANGE,
                         "dpmodel: the final window [%s, %s] is empty (PT_DPM_FINAL_MIN above PT_DPM_FINAL_MAX)",
-                        pt_fmt_double(a, f_lo), pt_fmt_double(b, f_hi));
+                        pt__fmt_double(a, f_lo), pt__fmt_double(b, f_hi));
     /* the battery's own window binds the DP as it binds the cycle simulation */
     double b_lo, b_hi;
-    pt_battery_window(m->b, &b_lo, &b_hi);
+    pt__battery_window(m->b, &b_lo, &b_hi);
     if (lo < b_lo || hi > b_hi)
-        return pt_error(PT_E_RANGE,
+        return pt__error(PT_E_RANGE,
                         "dpmodel: the SOC bounds [%s, %s] go beyond the battery's window [%s, %s] (its soc_min and "
                         "soc_max: widen those to widen the DP's)",
-                        pt_fmt_double(a, lo), pt_fmt_double(b, hi), pt_fmt_double(c, b_lo), pt_fmt_double(d, b_hi));
+                        pt__fmt_double(a, lo), pt__fmt_double(b, hi), pt__fmt_double(c, b_lo), pt__fmt_double(d, b_hi));
     return PT_OK;
 }
 
@@ -1012,7 +1012,7 @@ static pt_status check_soc(const pt_dpmodel *m)
 static int32_t engine_modes(const pt_dpmodel *m) { return r_start_fuel(m) > 0.0 ? 2 : 1; }
 static int32_t gear_modes(const pt_dpmodel *m)
 {
-    return m->shift_cost > 0.0 && m->gear_mode <= 0 ? pt_powertrain_gears(m->p) : 1;
+    return m->shift_cost > 0.0 && m->gear_mode <= 0 ? pt__powertrain_gears(m->p) : 1;
 }
 static int32_t mode_index(const pt_dpmodel *m, int32_t engine_on, int32_t gear)
 {
@@ -1026,12 +1026,12 @@ static pt_status set_modes(pt_dpmodel *m, pt_dp *dp)
     const int32_t ne = engine_modes(m), ng = gear_modes(m), nd = ne * ng;
     if (nd == 1) return pt_dp_set_modes(dp, 1, NULL, 0, NULL, 0);
     if (ng > 1 && is_planetary(m) && m->gear_mode != 0)
-        return pt_error(PT_E_UNSUPPORTED, "PT_DPM_SHIFT_COST_G: on the planetary architecture shifts are priced with "
+        return pt__error(PT_E_UNSUPPORTED, "PT_DPM_SHIFT_COST_G: on the planetary architecture shifts are priced with "
                                           "every gear a control (PT_DPM_GEAR = 0), not with preselected gears");
     const size_t cells = (size_t)m->N * (size_t)m->n_u, nt = (size_t)nd * (size_t)nd;
     int32_t *cm = malloc(cells * sizeof *cm);
     double *tc = malloc(nt * sizeof *tc);
-    pt_status s = cm && tc ? PT_OK : pt_error(PT_E_NOMEM, "dpmodel: out of memory for the engine and gear modes");
+    pt_status s = cm && tc ? PT_OK : pt__error(PT_E_NOMEM, "dpmodel: out of memory for the engine and gear modes");
     if (s == PT_OK) {
         for (size_t q = 0; q < cells; ++q) cm[q] = mode_index(m, m->eng[q], m->gear[q]);
         /* a start costs its fuel (off -> on), a change of gear the shift cost */
@@ -1085,7 +1085,7 @@ static pt_status setup_dp(pt_dpmodel *m)
     if (s != PT_OK) return s;
     m->dp = dp;
     double *ctl = malloc(3 * (size_t)m->n_u * sizeof(double));
-    if (!ctl) return pt_error(PT_E_NOMEM, "dpmodel: out of memory");
+    if (!ctl) return pt__error(PT_E_NOMEM, "dpmodel: out of memory");
     size_t needed;
     s = dpm_precompute_(ctl, 3 * (size_t)m->n_u, &needed, m);
     if (s == PT_OK) s = pt_dp_set_controls(dp, ctl, 3 * (size_t)m->n_u);
@@ -1113,7 +1113,7 @@ static pt_status setup_dp(pt_dpmodel *m)
     if (s != PT_OK) return s;
     if (m->route == 0) {
         pt_dp_fast_model fm = {fast_active, fast_eval, fast_next_nodes, fast_costs, m, true};
-        pt_dp_set_fast_model_(dp, &fm);
+        pt__dp_set_fast_model_(dp, &fm);
     } else {
         s = pt_dp_set_model(dp, pt_dpmodel_callback, m);
         if (s != PT_OK) return s;
@@ -1125,14 +1125,14 @@ static pt_status setup_dp(pt_dpmodel *m)
     const size_t nx = (size_t)m->n_x;
     m->nodes = malloc(nx * sizeof *m->nodes);
     m->node_v = malloc(NV_COUNT * nx * sizeof *m->node_v);
-    if (!m->nodes || !m->node_v) return pt_error(PT_E_NOMEM, "dpmodel: out of memory");
+    if (!m->nodes || !m->node_v) return pt__error(PT_E_NOMEM, "dpmodel: out of memory");
     m->nodes_n = m->n_x;
     m->lo = r_soc_min(m);
     m->inv_dx = (m->n_x - 1) / (r_soc_max(m) - m->lo);
     for (int32_t i = 0; i < m->n_x; ++i) {
         const node_c *n = &m->nodes[i];
         double *v = m->node_v + i;
-        v[NV_X * nx] = pt_dp_node_(dp, i);
+        v[NV_X * nx] = pt__dp_node_(dp, i);
         node_at(m->b, v[NV_X * nx], &m->nodes[i]);
         v[NV_VOC * nx] = n->voc;
         v[NV_VOC2 * nx] = n->voc2;
@@ -1166,7 +1166,7 @@ static pt_status dpm_solve_(pt_dpmodel *m)
         m->inf_known = true;
         m->inf_stage = stage;
         m->inf_reason = reason;
-        return pt_error(PT_E_INFEASIBLE, "dpmodel: %s; stage %d (t = %.6g s), reason %d (%s)", msg, stage,
+        return pt__error(PT_E_INFEASIBLE, "dpmodel: %s; stage %d (t = %.6g s), reason %d (%s)", msg, stage,
                         m->c->t0_s + stage * m->dt, reason,
                         reason ? reason_name(reason) : "no model limit there: the final window is out of reach");
     }
@@ -1186,7 +1186,7 @@ static pt_status dpm_solve_(pt_dpmodel *m)
     m->run.fig[PT_DPM_BACKWARD_COST] = back;
     m->run.fig[PT_DPM_EQUIVALENCE_FACTOR] = (double)NAN;
     m->run.fig[PT_DPM_ECMS_ITERATIONS] = 0;
-    m->run.fig[PT_DPM_THREADS_USED] = pt_dp_workers_(m->dp);
+    m->run.fig[PT_DPM_THREADS_USED] = pt__dp_workers_(m->dp);
     m->run.fig[PT_DPM_MEMORY_BYTES] = (double)(sizeof *m + m->table_bytes + dp_bytes + run_bytes(m) +
                                            (size_t)m->n_x * (sizeof(node_c) + NV_COUNT * sizeof(double)));
     m->run.ok = true;
@@ -1195,10 +1195,10 @@ static pt_status dpm_solve_(pt_dpmodel *m)
 
 pt_status pt_dpmodel_solve(pt_dpmodel *m)
 {
-    if (!m) return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_solve: model is NULL");
-    if (!pt_busy_take(&m->busy)) return pt_busy_error("pt_dpmodel_solve");
+    if (!m) return pt__error(PT_E_INVALID_ARG, "pt_dpmodel_solve: model is NULL");
+    if (!pt__busy_take(&m->busy)) return pt__busy_error("pt_dpmodel_solve");
     dpm_run prev = begin_run(m);
-    return pt_busy_give(&m->busy, end_run(m, &prev, dpm_solve_(m)));
+    return pt__busy_give(&m->busy, end_run(m, &prev, dpm_solve_(m)));
 }
 
 /* ---- ECMS ------------------------------------------------------------------ */
@@ -1254,8 +1254,8 @@ static pt_status dpm_ecms_(double *out_s, pt_dpmodel *m, double s_fixed)
 {
     char a[32], b[32], c[32], d[32], t[32];
     if (!isnan(s_fixed) && !(isfinite(s_fixed) && s_fixed >= 0))
-        return pt_error(PT_E_RANGE, "pt_dpmodel_ecms: s: expected a finite number >= 0 or NaN (search), got %s",
-                        pt_fmt_double(a, s_fixed));
+        return pt__error(PT_E_RANGE, "pt_dpmodel_ecms: s: expected a finite number >= 0 or NaN (search), got %s",
+                        pt__fmt_double(a, s_fixed));
     m->inf_known = false;
     bool fresh = !m->tables_ok;
     pt_status st = check_soc(m);
@@ -1279,7 +1279,7 @@ static pt_status dpm_ecms_(double *out_s, pt_dpmodel *m, double s_fixed)
             bool ok = ecms_run(m, sm, &xf, NULL, NULL, &bad_stage, &bad_reason);
             ++runs;
             if (m->progress && m->progress(it + 1, ECMS_MAX_RUNS, m->progress_ud) != 0)
-                return pt_error(PT_E_CANCELLED, "ecms: cancelled by the progress callback after %d runs", runs);
+                return pt__error(PT_E_CANCELLED, "ecms: cancelled by the progress callback after %d runs", runs);
             double e = ok ? xf - target : (xf - r_soc_min(m) < r_soc_max(m) - xf ? -HUGE_VAL : HUGE_VAL);
             if (ok && fabs(e) < best_e) {
                 best_e = fabs(e);
@@ -1311,18 +1311,18 @@ static pt_status dpm_ecms_(double *out_s, pt_dpmodel *m, double s_fixed)
             m->inf_stage = m->N - 1;
             m->inf_reason = 0;
             if (sh - sl <= 1e-12 * m->ecms_smax) /* converged on a jump of SOC_N(s) */
-                return pt_error(PT_E_INFEASIBLE,
+                return pt__error(PT_E_INFEASIBLE,
                                 "ecms: no constant equivalence factor sustains the charge: the final SOC jumps from %s "
                                 "to %s at s = %s, target %s +- %s (many decisions flip at once); widen "
                                 "PT_DPM_ECMS_TOLERANCE or %s SOC feedback (PT_DPM_ECMS_FEEDBACK)",
-                                isnan(x_lo) ? "infeasible" : pt_fmt_double(a, x_lo),
-                                isnan(x_hi) ? "infeasible" : pt_fmt_double(b, x_hi), pt_fmt_double(c, sl),
-                                pt_fmt_double(d, target), pt_fmt_double(t, tol), m->ecms_kp > 0.0 ? "raise the" : "use");
-            return pt_error(PT_E_INFEASIBLE,
+                                isnan(x_lo) ? "infeasible" : pt__fmt_double(a, x_lo),
+                                isnan(x_hi) ? "infeasible" : pt__fmt_double(b, x_hi), pt__fmt_double(c, sl),
+                                pt__fmt_double(d, target), pt__fmt_double(t, tol), m->ecms_kp > 0.0 ? "raise the" : "use");
+            return pt__error(PT_E_INFEASIBLE,
                             "ecms: no equivalence factor in [0, %s] sustains the charge: the closest final SOC is %s "
                             "(s = %s), target %s +- %s",
-                            pt_fmt_double(a, m->ecms_smax), best_e < HUGE_VAL ? pt_fmt_double(b, best_x) : "none",
-                            pt_fmt_double(c, best_s), pt_fmt_double(d, target), pt_fmt_double(t, tol));
+                            pt__fmt_double(a, m->ecms_smax), best_e < HUGE_VAL ? pt__fmt_double(b, best_x) : "none",
+                            pt__fmt_double(c, best_s), pt__fmt_double(d, target), pt__fmt_double(t, tol));
         }
     }
     st = alloc_run(m);
@@ -1334,9 +1334,9 @@ static pt_status dpm_ecms_(double *out_s, pt_dpmodel *m, double s_fixed)
         m->inf_known = true;
         m->inf_stage = bad_stage;
         m->inf_reason = bad_reason;
-        return pt_error(PT_E_INFEASIBLE, "ecms: no feasible control at stage %d (t = %.6g s, SOC %s) with s = %s: "
+        return pt__error(PT_E_INFEASIBLE, "ecms: no feasible control at stage %d (t = %.6g s, SOC %s) with s = %s: "
                                          "reason %d (%s)",
-                        bad_stage, m->c->t0_s + bad_stage * m->dt, pt_fmt_double(a, xf), pt_fmt_double(b, s),
+                        bad_stage, m->c->t0_s + bad_stage * m->dt, pt__fmt_double(a, xf), pt__fmt_double(b, s),
                         bad_reason, reason_name(bad_reason));
     }
     fill_series(m);
@@ -1354,37 +1354,37 @@ static pt_status dpm_ecms_(double *out_s, pt_dpmodel *m, double s_fixed)
 
 pt_status pt_dpmodel_ecms(double *out_s, pt_dpmodel *m, double s_fixed)
 {
-    if (!m) return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_ecms: model is NULL");
-    if (!pt_busy_take(&m->busy)) return pt_busy_error("pt_dpmodel_ecms");
+    if (!m) return pt__error(PT_E_INVALID_ARG, "pt_dpmodel_ecms: model is NULL");
+    if (!pt__busy_take(&m->busy)) return pt__busy_error("pt_dpmodel_ecms");
     dpm_run prev = begin_run(m);
-    return pt_busy_give(&m->busy, end_run(m, &prev, dpm_ecms_(out_s, m, s_fixed)));
+    return pt__busy_give(&m->busy, end_run(m, &prev, dpm_ecms_(out_s, m, s_fixed)));
 }
 
 /* ---- queries --------------------------------------------------------------- */
 
 pt_status pt_dpmodel_figure(double *out, const pt_dpmodel *m, pt_dpmodel_figure_id which)
 {
-    if (!out || !m) return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_figure: NULL argument");
+    if (!out || !m) return pt__error(PT_E_INVALID_ARG, "pt_dpmodel_figure: NULL argument");
     if ((int)which < 0 || which >= PT_DPM_FIGURE_COUNT)
-        return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_figure: unknown figure %d", (int)which);
-    if (pt_busy_held(&m->busy)) return pt_busy_error("pt_dpmodel_figure");
-    if (!m->run.ok) return pt_error(PT_E_STATE, "pt_dpmodel_figure: no successful run yet");
+        return pt__error(PT_E_INVALID_ARG, "pt_dpmodel_figure: unknown figure %d", (int)which);
+    if (pt__busy_held(&m->busy)) return pt__busy_error("pt_dpmodel_figure");
+    if (!m->run.ok) return pt__error(PT_E_STATE, "pt_dpmodel_figure: no successful run yet");
     *out = m->run.fig[which];
     return PT_OK;
 }
 
 pt_status pt_dpmodel_series(double *buf, size_t cap, size_t *needed, const pt_dpmodel *m, int32_t which)
 {
-    if (!m) return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_series: model is NULL");
+    if (!m) return pt__error(PT_E_INVALID_ARG, "pt_dpmodel_series: model is NULL");
     bool op = which >= PT_DPM_SERIES_OP && which < PT_DPM_SERIES_OP + PT_OP_CHANNEL_COUNT;
     if (!op && (which < 0 || which > PT_DPM_SERIES_CONTROL_INDEX))
-        return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_series: unknown series %d", which);
-    if (pt_busy_held(&m->busy)) return pt_busy_error("pt_dpmodel_series");
-    if (!m->run.ok) return pt_error(PT_E_STATE, "pt_dpmodel_series: no successful run yet");
+        return pt__error(PT_E_INVALID_ARG, "pt_dpmodel_series: unknown series %d", which);
+    if (pt__busy_held(&m->busy)) return pt__busy_error("pt_dpmodel_series");
+    if (!m->run.ok) return pt__error(PT_E_STATE, "pt_dpmodel_series: no successful run yet");
     size_t N = (size_t)m->N, n = which == PT_DPM_SERIES_SOC ? N + 1 : N;
     if (needed) *needed = n;
     if (!buf || cap < n)
-        return pt_error(PT_E_BUFFER_TOO_SMALL, "pt_dpmodel_series: %zu values needed, capacity %zu", n, cap);
+        return pt__error(PT_E_BUFFER_TOO_SMALL, "pt_dpmodel_series: %zu values needed, capacity %zu", n, cap);
     for (size_t k = 0; k < n; ++k) {
         double v = 0.0;
         if (op) v = m->run.op[k * PT_OP_CHANNEL_COUNT + (size_t)(which - PT_DPM_SERIES_OP)];
@@ -1403,20 +1403,20 @@ pt_status pt_dpmodel_series(double *buf, size_t cap, size_t *needed, const pt_dp
 
 pt_status pt_dpmodel_infeasibility(int32_t *out_stage, int32_t *out_reason, const pt_dpmodel *m)
 {
-    if (!m) return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_infeasibility: model is NULL");
+    if (!m) return pt__error(PT_E_INVALID_ARG, "pt_dpmodel_infeasibility: model is NULL");
     if (!m->inf_known)
-        return pt_error(PT_E_STATE, "pt_dpmodel_infeasibility: the last run did not fail as infeasible");
+        return pt__error(PT_E_STATE, "pt_dpmodel_infeasibility: the last run did not fail as infeasible");
     if (out_stage) *out_stage = m->inf_stage;
     if (out_reason) *out_reason = m->inf_reason;
     return PT_OK;
 }
 
 /* The model route (analysis/dpmodel_route.h): a test switch, not API. */
-pt_status pt_dpmodel_set_route(pt_dpmodel *m, int32_t route)
+pt_status pt__dpmodel_set_route(pt_dpmodel *m, int32_t route)
 {
-    if (!m) return pt_error(PT_E_INVALID_ARG, "pt_dpmodel_set_route: model is NULL");
+    if (!m) return pt__error(PT_E_INVALID_ARG, "pt__dpmodel_set_route: model is NULL");
     if (route != PT_DPM_ROUTE_BUILTIN && route != PT_DPM_ROUTE_CALLBACK)
-        return pt_error(PT_E_RANGE, "pt_dpmodel_set_route: expected 0 (built-in) or 1 (callback), got %d", (int)route);
+        return pt__error(PT_E_RANGE, "pt__dpmodel_set_route: expected 0 (built-in) or 1 (callback), got %d", (int)route);
     m->route = route;
     return PT_OK;
 }

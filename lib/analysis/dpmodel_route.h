@@ -12,6 +12,6 @@
 #define PT_DPM_ROUTE_CALLBACK 1
 
 /* PT_OK; PT_E_RANGE for another value; PT_E_INVALID_ARG for NULL. */
-pt_status pt_dpmodel_set_route(pt_dpmodel *model, int32_t route);
+pt_status pt__dpmodel_set_route(pt_dpmodel *model, int32_t route);
 
 #endif

@@ -56,7 +56,7 @@ static const pt_param_info dp_grid[] = {PT_DP_GRID_LIST(ID_ENTRY_)};
 
 #define N_(a) (sizeof a / sizeof *a)
 /* by family value; the message prefix and whether messages use the key */
-const pt_param_table pt_param_tables[PT_FAMILY_COUNT] = {
+const pt_param_table pt__param_tables[PT_FAMILY_COUNT] = {
     [PT_FAMILY_DP_PARAM] = {dp_param, N_(dp_param), "dp_param", "", false},
     [PT_FAMILY_DPMODEL_PARAM] = {dpmodel_param, N_(dpmodel_param), "dpmodel_param", "", false},
     [PT_FAMILY_DPMODEL_FIGURE] = {dpmodel_figure, N_(dpmodel_figure), "dpmodel_figure", "", false},
@@ -88,32 +88,32 @@ const pt_param_table pt_param_tables[PT_FAMILY_COUNT] = {
     [PT_FAMILY_DP_GRID] = {dp_grid, N_(dp_grid), "dp_grid", "", true},
 };
 
-const char *pt_param_key(pt_param_family family, int32_t id)
+const char *pt__param_key(pt_param_family family, int32_t id)
 {
-    const pt_param_table *t = pt_param_table_of(family);
-    const pt_param_info *pi = t ? pt_param_find(t, id) : NULL;
+    const pt_param_table *t = pt__param_table_of(family);
+    const pt_param_info *pi = t ? pt__param_find(t, id) : NULL;
     return pi ? pi->name : NULL;
 }
 
 size_t pt_param_count(pt_param_family family)
 {
-    const pt_param_table *t = pt_param_table_of(family);
+    const pt_param_table *t = pt__param_table_of(family);
     return t ? t->n : 0;
 }
 
 static const pt_param_info *entry(pt_param_family family, size_t index)
 {
-    const pt_param_table *t = pt_param_table_of(family);
+    const pt_param_table *t = pt__param_table_of(family);
     return t && index < t->n ? &t->entries[index] : NULL;
 }
 
 pt_status pt_param_describe(int32_t *out_id, double *out_lo, double *out_hi, double *out_default, int32_t *out_flags,
                             pt_param_family family, size_t index)
 {
-    if (!pt_param_table_of(family)) return pt_error(PT_E_INVALID_ARG, "pt_param_describe: no family %d", (int)family);
+    if (!pt__param_table_of(family)) return pt__error(PT_E_INVALID_ARG, "pt_param_describe: no family %d", (int)family);
     const pt_param_info *pi = entry(family, index);
     if (!pi)
-        return pt_error(PT_E_NOT_FOUND, "pt_param_describe: index %zu: expected below %zu", index,
+        return pt__error(PT_E_NOT_FOUND, "pt_param_describe: index %zu: expected below %zu", index,
                         pt_param_count(family));
     if (out_id) *out_id = pi->id;
     if (out_lo) *out_lo = pi->lo;
@@ -149,23 +149,23 @@ const char *pt_param_doc(pt_param_family family, size_t index)
 
 const char *pt_param_family_name(pt_param_family family)
 {
-    const pt_param_table *t = pt_param_table_of(family);
+    const pt_param_table *t = pt__param_table_of(family);
     return t ? t->key : NULL;
 }
 
 pt_status pt_param_lookup(int32_t *out_id, pt_param_family family, const char *name)
 {
-    const pt_param_table *t = pt_param_table_of(family);
-    if (!out_id || !name || !t) return pt_error(PT_E_INVALID_ARG, "pt_param_lookup: NULL argument or unknown family");
-    const pt_param_info *pi = pt_param_find_name(t, name);
-    if (!pi) return pt_param_not_found(t, "pt_param_lookup", t->key, name);
+    const pt_param_table *t = pt__param_table_of(family);
+    if (!out_id || !name || !t) return pt__error(PT_E_INVALID_ARG, "pt_param_lookup: NULL argument or unknown family");
+    const pt_param_info *pi = pt__param_find_name(t, name);
+    if (!pi) return pt__param_not_found(t, "pt_param_lookup", t->key, name);
     *out_id = pi->id;
     return PT_OK;
 }
 
 pt_status pt_param_check_value(pt_param_family family, int32_t id, double value)
 {
-    const pt_param_table *t = pt_param_table_of(family);
-    if (!t) return pt_error(PT_E_INVALID_ARG, "pt_param_check_value: no family %d", (int)family);
-    return pt_param_validate(t, id, value, "pt_param_check_value");
+    const pt_param_table *t = pt__param_table_of(family);
+    if (!t) return pt__error(PT_E_INVALID_ARG, "pt_param_check_value: no family %d", (int)family);
+    return pt__param_validate(t, id, value, "pt_param_check_value");
 }

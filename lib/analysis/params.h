@@ -6,15 +6,15 @@
 #include "core/param.h"
 
 /* The tables by family (params.c). */
-extern const pt_param_table pt_param_tables[PT_FAMILY_COUNT];
+extern const pt_param_table pt__param_tables[PT_FAMILY_COUNT];
 
 /* The table of a family, or NULL for a value that is not one. */
-static inline const pt_param_table *pt_param_table_of(pt_param_family family)
+static inline const pt_param_table *pt__param_table_of(pt_param_family family)
 {
-    return (unsigned)family < PT_FAMILY_COUNT ? &pt_param_tables[family] : NULL;
+    return (unsigned)family < PT_FAMILY_COUNT ? &pt__param_tables[family] : NULL;
 }
 
 /* The key of `id` in a family ("fuel_g"), or NULL. */
-const char *pt_param_key(pt_param_family family, int32_t id);
+const char *pt__param_key(pt_param_family family, int32_t id);
 
 #endif

@@ -4,7 +4,7 @@
  *
  * Road load on a level road: F_road(v) = F_f + F_w (paper 000, with the
  * vehicle's own rolling and aerodynamic forms, lib/components/vehicle_query.h).
- * Tractive force: pt_powertrain_max_force() (F_t = T i eta / r, paper 000,
+ * Tractive force: pt__powertrain_max_force() (F_t = T i eta / r, paper 000,
  * with the torque coupling T3 = S1 T1 + S2 T2 in the hybrid mode). */
 #include "analysis/perf_internal.h"
 
@@ -21,7 +21,7 @@
 
 static const char *const mode_names[] = {"electric", "engine", "hybrid"};
 
-const char *pt_perf_mode_name(pt_drive_mode m)
+const char *pt__perf_mode_name(pt_drive_mode m)
 {
     return (unsigned)m < 3 ? mode_names[m] : "unknown";
 }
@@ -40,27 +40,27 @@ const char *pt_perf_limit_name(int32_t limit)
 
 /* ---- context ------------------------------------------------------------ */
 
-pt_status pt_perf_ctx_init(pt_perf_ctx *c, const pt_powertrain *p, pt_drive_mode mode, int32_t flags,
+pt_status pt__perf_ctx_init(pt_perf_ctx *c, const pt_powertrain *p, pt_drive_mode mode, int32_t flags,
                            const char *fn)
 {
-    if (!p) return pt_error(PT_E_INVALID_ARG, "%s: powertrain is NULL", fn);
+    if (!p) return pt__error(PT_E_INVALID_ARG, "%s: powertrain is NULL", fn);
     int32_t avail = 0;
     if (mode != PT_DRIVE_ELECTRIC && mode != PT_DRIVE_ENGINE && mode != PT_DRIVE_HYBRID)
-        return pt_error(PT_E_INVALID_ARG, "%s: unknown drive mode %d", fn, (int)mode);
+        return pt__error(PT_E_INVALID_ARG, "%s: unknown drive mode %d", fn, (int)mode);
     pt_powertrain_has_mode(&avail, p, mode);
     if (!avail)
-        return pt_error(PT_E_UNSUPPORTED, "%s: this powertrain has no %s mode", fn, mode_names[mode]);
+        return pt__error(PT_E_UNSUPPORTED, "%s: this powertrain has no %s mode", fn, mode_names[mode]);
     memset(c, 0, sizeof *c);
     c->p = p;
     c->v = p->vehicle;
-    c->weight = pt_vehicle_weight_n(c->v);
-    c->roll_const = pt_vehicle_rolling_const_n(c->v);
+    c->weight = pt__vehicle_weight_n(c->v);
+    c->roll_const = pt__vehicle_rolling_const_n(c->v);
     c->mode = mode;
-    c->ng = pt_powertrain_gears(p);
+    c->ng = pt__powertrain_gears(p);
     c->adhesion = !(flags & PT_PERF_IGNORE_ADHESION);
     for (int g = 0; g < c->ng; ++g) {
         int32_t why;
-        pt_powertrain_gear_limits(p, mode, g, &c->vlim[g], &why, &c->meq[g]);
+        pt__powertrain_gear_limits(p, mode, g, &c->vlim[g], &why, &c->meq[g]);
         c->vlim_limit[g] = why == PT_OP_MOTOR_SPEED_LIMIT    ? PT_PERF_LIMIT_MOTOR_SPEED
                            : why == PT_OP_ENGINE_SPEED_LIMIT ? PT_PERF_LIMIT_ENGINE_SPEED
                                                              : PT_PERF_LIMIT_POWER;
@@ -68,38 +68,38 @@ pt_status pt_perf_ctx_init(pt_perf_ctx *c, const pt_powertrain *p, pt_drive_mode
     return PT_OK;
 }
 
-double pt_perf_road(const pt_perf_ctx *c, double v) { return pt_vehicle_level_road_n(c->v, v); }
+double pt__perf_road(const pt_perf_ctx *c, double v) { return pt__vehicle_level_road_n(c->v, v); }
 
-double pt_perf_force(const pt_perf_ctx *c, int g, double v)
+double pt__perf_force(const pt_perf_ctx *c, int g, double v)
 {
     int32_t lim;
     if (v >= c->vlim[g]) return 0.0;
-    return pt_powertrain_max_force(c->p, c->mode, g, v, &lim);
+    return pt__powertrain_max_force(c->p, c->mode, g, v, &lim);
 }
 
 /* Usable force on a level road: tractive force bounded by adhesion. */
 static double usable_force(const pt_perf_ctx *c, int g, double v)
 {
-    double f = pt_perf_force(c, g, v);
+    double f = pt__perf_force(c, g, v);
     if (c->adhesion) {
-        double a = pt_vehicle_max_force_(c->v, v, 0.0);
+        double a = pt__vehicle_max_force_(c->v, v, 0.0);
         if (a < f) f = a;
     }
     return f;
 }
 
-double pt_perf_accel(const pt_perf_ctx *c, int g, double v)
+double pt__perf_accel(const pt_perf_ctx *c, int g, double v)
 {
-    return (usable_force(c, g, v) - pt_perf_road(c, v)) / c->meq[g];
+    return (usable_force(c, g, v) - pt__perf_road(c, v)) / c->meq[g];
 }
 
 /* Gear of the largest acceleration among gears >= gmin. */
 static int best_gear_from(const pt_perf_ctx *c, double v, int gmin, double *acc)
 {
     int best = gmin;
-    double ab = pt_perf_accel(c, gmin, v);
+    double ab = pt__perf_accel(c, gmin, v);
     for (int g = gmin + 1; g < c->ng; ++g) {
-        double a = pt_perf_accel(c, g, v);
+        double a = pt__perf_accel(c, g, v);
         if (a > ab + 1e-9 * fabs(ab)) { /* equal forces (both in constant power) keep the lower gear */
             ab = a;
             best = g;
@@ -112,25 +112,25 @@ static int best_gear_from(const pt_perf_ctx *c, double v, int gmin, double *acc)
 /* ---- top speed -------------------------------------------------------------- */
 
 /* Highest steady speed in gear g (largest v with F >= F_road), or -1. */
-double pt_perf_gear_top(const pt_perf_ctx *c, int g, int32_t *limit)
+double pt__perf_gear_top(const pt_perf_ctx *c, int g, int32_t *limit)
 {
     double vl = c->vlim[g];
     if (!isfinite(vl)) vl = 1000.0; /* no speed limit: beyond any road vehicle (3600 km/h) */
     double hi = vl * (1.0 - 1e-12);
-    double prev_v = hi, prev_e = pt_perf_force(c, g, hi) - pt_perf_road(c, hi);
+    double prev_v = hi, prev_e = pt__perf_force(c, g, hi) - pt__perf_road(c, hi);
     if (prev_e >= 0.0) {
         *limit = isfinite(c->vlim[g]) ? c->vlim_limit[g] : PT_PERF_LIMIT_POWER;
         return isfinite(c->vlim[g]) ? c->vlim[g] : hi;
     }
     for (int k = SCAN_TOP - 1; k >= 0; --k) {
         double v = hi * k / SCAN_TOP;
-        double e = pt_perf_force(c, g, v) - pt_perf_road(c, v);
+        double e = pt__perf_force(c, g, v) - pt__perf_road(c, v);
         if (e >= 0.0) {
             /* root of F_max(v) - F_road(v) in [v, prev_v] by bisection */
             double a = v, b = prev_v;
             for (int it = 0; it < 200 && b - a > 1e-13 * b; ++it) {
                 double m = 0.5 * (a + b);
-                if (pt_perf_force(c, g, m) - pt_perf_road(c, m) >= 0.0) a = m;
+                if (pt__perf_force(c, g, m) - pt__perf_road(c, m) >= 0.0) a = m;
                 else b = m;
             }
             *limit = PT_PERF_LIMIT_POWER;
@@ -144,14 +144,14 @@ double pt_perf_gear_top(const pt_perf_ctx *c, int g, int32_t *limit)
     return -1.0;
 }
 
-double pt_perf_top_ctx(const pt_perf_ctx *c, int32_t *gear, int32_t *limit)
+double pt__perf_top_ctx(const pt_perf_ctx *c, int32_t *gear, int32_t *limit)
 {
     double best = 0.0;
     *gear = 1;
     *limit = PT_PERF_LIMIT_POWER;
     for (int g = 0; g < c->ng; ++g) {
         int32_t lim;
-        double v = pt_perf_gear_top(c, g, &lim);
+        double v = pt__perf_gear_top(c, g, &lim);
         if (v > best) {
             best = v;
             *gear = g + 1;
@@ -164,13 +164,13 @@ double pt_perf_top_ctx(const pt_perf_ctx *c, int32_t *gear, int32_t *limit)
 pt_status pt_perf_top_speed(double *out_speed_m_s, int32_t *out_gear, int32_t *out_limit, const pt_powertrain *p,
                             pt_drive_mode mode)
 {
-    if (!out_speed_m_s) return pt_error(PT_E_INVALID_ARG, "pt_perf_top_speed: out_speed_m_s is NULL");
+    if (!out_speed_m_s) return pt__error(PT_E_INVALID_ARG, "pt_perf_top_speed: out_speed_m_s is NULL");
     *out_speed_m_s = 0.0;
     pt_perf_ctx c;
-    pt_status s = pt_perf_ctx_init(&c, p, mode, 0, "pt_perf_top_speed");
+    pt_status s = pt__perf_ctx_init(&c, p, mode, 0, "pt_perf_top_speed");
     if (s != PT_OK) return s;
     int32_t bg, bl;
-    *out_speed_m_s = pt_perf_top_ctx(&c, &bg, &bl);
+    *out_speed_m_s = pt__perf_top_ctx(&c, &bg, &bl);
     if (out_gear) *out_gear = bg;
     if (out_limit) *out_limit = bl;
     return PT_OK;
@@ -182,17 +182,17 @@ pt_status pt_perf_top_speed(double *out_speed_m_s, int32_t *out_gear, int32_t *o
  * F - F_w - F_f(cos a) - W sin a. */
 static double grade_residual(const pt_perf_ctx *c, double v, double f_drive, double a)
 {
-    return f_drive - pt_vehicle_aero_n(c->v, v) - pt_vehicle_rolling_n(c->v, v, cos(a)) - c->weight * sin(a);
+    return f_drive - pt__vehicle_aero_n(c->v, v) - pt__vehicle_rolling_n(c->v, v, cos(a)) - c->weight * sin(a);
 }
 
 /* Steepest steady grade at v with tractive force ft: exact angle from
  * D = f cos a + sin a, then the adhesion bound solved at its own grade. */
-double pt_perf_grade_force(const pt_perf_ctx *c, double v, double ft, int32_t *limit)
+double pt__perf_grade_force(const pt_perf_ctx *c, double v, double ft, int32_t *limit)
 {
     const pt_vehicle *veh = c->v;
-    double W = c->weight, rc = c->roll_const, aero = pt_vehicle_aero_n(veh, v);
+    double W = c->weight, rc = c->roll_const, aero = pt__vehicle_aero_n(veh, v);
     /* f(v) multiplies cos a; roll_const (tracked, terrain 0) does not */
-    double f = (pt_vehicle_rolling_n(veh, v, 1.0) - rc) / W;
+    double f = (pt__vehicle_rolling_n(veh, v, 1.0) - rc) / W;
     double D = (ft - aero - rc) / W;
     double h = sqrt(1.0 + f * f), a_force;
     bool any = D >= h;
@@ -209,7 +209,7 @@ double pt_perf_grade_force(const pt_perf_ctx *c, double v, double ft, int32_t *l
      *   K cos a = W f cos a + W sin a + F_w + F_c
      * is c cos a - sin a = E with c = K/W - f, E = (F_w + F_c)/W, i.e.
      * sqrt(1 + c^2) sin(atan(c) - a) = E:  a = atan(c) - asin(E / sqrt(1 + c^2)). */
-    double K = pt_vehicle_max_force_(veh, v, 0.0);
+    double K = pt__vehicle_max_force_(veh, v, 0.0);
     if (!any && K * cos(a_force) >= ft) {
         *limit = PT_PERF_LIMIT_POWER;
         return a_force;
@@ -219,12 +219,12 @@ double pt_perf_grade_force(const pt_perf_ctx *c, double v, double ft, int32_t *l
     if (a_adh > a_force) a_adh = a_force; /* rounding at the switch point */
     if (a_adh < -0.5 * PT_PI) a_adh = -0.5 * PT_PI;
     /* the closed form holds only for K cos a: verify, else bisect */
-    double res = grade_residual(c, v, pt_vehicle_max_force_(veh, v, tan(a_adh)), a_adh);
+    double res = grade_residual(c, v, pt__vehicle_max_force_(veh, v, tan(a_adh)), a_adh);
     if (fabs(res) > 1e-12 * W && a_adh > -0.5 * PT_PI) {
         double lo = -0.5 * PT_PI + 1e-9, hi = a_force;
         for (int it = 0; it < 100 && hi - lo > 1e-15; ++it) {
             double m = 0.5 * (lo + hi);
-            if (grade_residual(c, v, pt_vehicle_max_force_(veh, v, tan(m)), m) >= 0.0) lo = m;
+            if (grade_residual(c, v, pt__vehicle_max_force_(veh, v, tan(m)), m) >= 0.0) lo = m;
             else hi = m;
         }
         a_adh = lo;
@@ -234,13 +234,13 @@ double pt_perf_grade_force(const pt_perf_ctx *c, double v, double ft, int32_t *l
 }
 
 /* Best-gear (g < 0) or one-gear grade angle at v. */
-double pt_perf_grade_angle(const pt_perf_ctx *c, double v, int g, int *gear_used, int32_t *limit)
+double pt__perf_grade_angle(const pt_perf_ctx *c, double v, int g, int *gear_used, int32_t *limit)
 {
     int g0 = g < 0 ? 0 : g, g1 = g < 0 ? c->ng - 1 : g;
     double best = -HUGE_VAL;
     for (int k = g0; k <= g1; ++k) {
         int32_t lim;
-        double a = pt_perf_grade_force(c, v, pt_perf_force(c, k, v), &lim);
+        double a = pt__perf_grade_force(c, v, pt__perf_force(c, k, v), &lim);
         if (a > best + 1e-12) { /* a tie keeps the lower gear */
             best = a;
             *gear_used = k;
@@ -260,14 +260,14 @@ static void grade_outputs(double a, int32_t lim, double *out_grade, double *out_
 static pt_status check_speed(double v, const char *fn)
 {
     if (!(v >= 0.0) || !isfinite(v))
-        return pt_error(PT_E_RANGE, "%s: speed must be finite and >= 0", fn);
+        return pt__error(PT_E_RANGE, "%s: speed must be finite and >= 0", fn);
     return PT_OK;
 }
 
 static pt_status check_gear(const pt_perf_ctx *c, int32_t gear, bool allow0, const char *fn)
 {
     if (gear < (allow0 ? 0 : 1) || gear > c->ng)
-        return pt_error(PT_E_RANGE, "%s: gear %d outside [%d, %d]%s", fn, (int)gear, allow0 ? 0 : 1, c->ng,
+        return pt__error(PT_E_RANGE, "%s: gear %d outside [%d, %d]%s", fn, (int)gear, allow0 ? 0 : 1, c->ng,
                         allow0 ? " (0: best gear)" : "");
     return PT_OK;
 }
@@ -276,16 +276,16 @@ pt_status pt_perf_grade_at(double *out_grade, double *out_angle_rad, int32_t *ou
                            const pt_powertrain *p, pt_drive_mode mode, double speed, int32_t gear, int32_t flags)
 {
     const char *fn = "pt_perf_grade_at";
-    if (!out_grade) return pt_error(PT_E_INVALID_ARG, "%s: out_grade is NULL", fn);
+    if (!out_grade) return pt__error(PT_E_INVALID_ARG, "%s: out_grade is NULL", fn);
     *out_grade = 0.0;
     pt_perf_ctx c;
-    pt_status s = pt_perf_ctx_init(&c, p, mode, flags, fn);
+    pt_status s = pt__perf_ctx_init(&c, p, mode, flags, fn);
     if (s == PT_OK) s = check_speed(speed, fn);
     if (s == PT_OK) s = check_gear(&c, gear, true, fn);
     if (s != PT_OK) return s;
     int used = 0;
     int32_t lim = 0;
-    double a = pt_perf_grade_angle(&c, speed, gear - 1, &used, &lim);
+    double a = pt__perf_grade_angle(&c, speed, gear - 1, &used, &lim);
     grade_outputs(a, lim, out_grade, out_angle_rad);
     if (out_gear) *out_gear = used + 1;
     if (out_limit) *out_limit = lim;
@@ -302,7 +302,7 @@ static double gear_max_grade(const pt_perf_ctx *c, int g, double *speed, int32_t
     int32_t lim;
     for (int k = 0; k <= SCAN_GRADE; ++k) {
         double v = hi * k / SCAN_GRADE;
-        double a = pt_perf_grade_force(c, v, pt_perf_force(c, g, v), &lim);
+        double a = pt__perf_grade_force(c, v, pt__perf_force(c, g, v), &lim);
         if (a > best) {
             best = a;
             kb = k;
@@ -311,17 +311,17 @@ static double gear_max_grade(const pt_perf_ctx *c, int g, double *speed, int32_t
     double a0 = hi * (kb > 0 ? kb - 1 : 0) / SCAN_GRADE, b0 = hi * (kb < SCAN_GRADE ? kb + 1 : SCAN_GRADE) / SCAN_GRADE;
     const double r = 0.5 * (sqrt(5.0) - 1.0);
     double x1 = b0 - r * (b0 - a0), x2 = a0 + r * (b0 - a0);
-    double f1 = pt_perf_grade_force(c, x1, pt_perf_force(c, g, x1), &lim);
-    double f2 = pt_perf_grade_force(c, x2, pt_perf_force(c, g, x2), &lim);
+    double f1 = pt__perf_grade_force(c, x1, pt__perf_force(c, g, x1), &lim);
+    double f2 = pt__perf_grade_force(c, x2, pt__perf_force(c, g, x2), &lim);
     for (int it = 0; it < 60 && b0 - a0 > 1e-9; ++it) {
         if (f1 >= f2) {
             b0 = x2; x2 = x1; f2 = f1;
             x1 = b0 - r * (b0 - a0);
-            f1 = pt_perf_grade_force(c, x1, pt_perf_force(c, g, x1), &lim);
+            f1 = pt__perf_grade_force(c, x1, pt__perf_force(c, g, x1), &lim);
         } else {
             a0 = x1; x1 = x2; f1 = f2;
             x2 = a0 + r * (b0 - a0);
-            f2 = pt_perf_grade_force(c, x2, pt_perf_force(c, g, x2), &lim);
+            f2 = pt__perf_grade_force(c, x2, pt__perf_force(c, g, x2), &lim);
         }
     }
     double vb = hi * kb / SCAN_GRADE, xm = f1 >= f2 ? x1 : x2, fm = f1 >= f2 ? f1 : f2;
@@ -330,11 +330,11 @@ static double gear_max_grade(const pt_perf_ctx *c, int g, double *speed, int32_t
         vb = xm;
     }
     *speed = vb;
-    pt_perf_grade_force(c, vb, pt_perf_force(c, g, vb), limit);
+    pt__perf_grade_force(c, vb, pt__perf_force(c, g, vb), limit);
     return best;
 }
 
-double pt_perf_max_grade_ctx(const pt_perf_ctx *c, double *speed, int *gear, int32_t *limit)
+double pt__perf_max_grade_ctx(const pt_perf_ctx *c, double *speed, int *gear, int32_t *limit)
 {
     double best = -HUGE_VAL;
     for (int g = 0; g < c->ng; ++g) {
@@ -355,15 +355,15 @@ pt_status pt_perf_max_grade(double *out_grade, double *out_angle_rad, double *ou
                             int32_t *out_limit, const pt_powertrain *p, pt_drive_mode mode, int32_t flags)
 {
     const char *fn = "pt_perf_max_grade";
-    if (!out_grade) return pt_error(PT_E_INVALID_ARG, "%s: out_grade is NULL", fn);
+    if (!out_grade) return pt__error(PT_E_INVALID_ARG, "%s: out_grade is NULL", fn);
     *out_grade = 0.0;
     pt_perf_ctx c;
-    pt_status s = pt_perf_ctx_init(&c, p, mode, flags, fn);
+    pt_status s = pt__perf_ctx_init(&c, p, mode, flags, fn);
     if (s != PT_OK) return s;
     double v = 0.0;
     int g = 0;
     int32_t lim = 0;
-    double a = pt_perf_max_grade_ctx(&c, &v, &g, &lim);
+    double a = pt__perf_max_grade_ctx(&c, &v, &g, &lim);
     grade_outputs(a, lim, out_grade, out_angle_rad);
     if (out_speed_m_s) *out_speed_m_s = v;
     if (out_gear) *out_gear = g + 1;
@@ -384,7 +384,7 @@ static bool integrate(const pt_perf_ctx *c, int g, double a, double b, int n, do
         double m = a + (k + 0.5) * h;
         for (int q = 0; q < 3; ++q) {
             double v = m + 0.5 * h * xi[q];
-            double acc = pt_perf_accel(c, g, v);
+            double acc = pt__perf_accel(c, g, v);
             if (!(acc > 0.0)) return false;
             *t += 0.5 * h * wi[q] / acc;
             *x += 0.5 * h * wi[q] * v / acc;
@@ -400,10 +400,10 @@ static void coast(const pt_perf_ctx *c, int g, double dt_total, double *v, doubl
     double dt = dt_total / n;
     for (int k = 0; k < n; ++k) {
         double v0 = *v;
-        double k1 = -pt_perf_road(c, v0) / c->meq[g];
-        double k2 = -pt_perf_road(c, fmax(v0 + 0.5 * dt * k1, 0.0)) / c->meq[g];
-        double k3 = -pt_perf_road(c, fmax(v0 + 0.5 * dt * k2, 0.0)) / c->meq[g];
-        double k4 = -pt_perf_road(c, fmax(v0 + dt * k3, 0.0)) / c->meq[g];
+        double k1 = -pt__perf_road(c, v0) / c->meq[g];
+        double k2 = -pt__perf_road(c, fmax(v0 + 0.5 * dt * k1, 0.0)) / c->meq[g];
+        double k3 = -pt__perf_road(c, fmax(v0 + 0.5 * dt * k2, 0.0)) / c->meq[g];
+        double k4 = -pt__perf_road(c, fmax(v0 + dt * k3, 0.0)) / c->meq[g];
         double v1 = v0 + dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
         if (v1 < 0.0) v1 = 0.0;
         *x += 0.5 * (v0 + v1) * dt; /* trapezoid: O(dt^2) on a nearly linear speed */
@@ -411,7 +411,7 @@ static void coast(const pt_perf_ctx *c, int g, double dt_total, double *v, doubl
     }
 }
 
-pt_status pt_perf_accel_ctx(const pt_perf_ctx *c, double from, double to, double shift_time, double *time,
+pt_status pt__perf_accel_ctx(const pt_perf_ctx *c, double from, double to, double shift_time, double *time,
                             double *dist, double *shifts, size_t cap, size_t *nshift)
 {
     double t = 0.0, x = 0.0, v = from, span = to - from, h = span / SCAN_ACCEL;
@@ -447,14 +447,14 @@ pt_status pt_perf_accel_ctx(const pt_perf_ctx *c, double from, double to, double
             double u = v, hi = end;
             for (int it = 0; it < 200 && hi - u > 1e-12 * hi; ++it) { /* last speed with acc > 0 */
                 double m = 0.5 * (u + hi);
-                if (pt_perf_accel(c, g, m) > 0.0) u = m;
+                if (pt__perf_accel(c, g, m) > 0.0) u = m;
                 else hi = m;
             }
             char a[32], b[32];
-            return pt_error(PT_E_INFEASIBLE,
+            return pt__error(PT_E_INFEASIBLE,
                             "pt_perf_accel_time: no acceleration beyond %s km/h in %s mode (cannot reach %s km/h)",
-                            pt_fmt_double(a, round(u * 3.6 * 100.0) / 100.0), pt_perf_mode_name(c->mode),
-                            pt_fmt_double(b, round(to * 3.6 * 1e6) / 1e6));
+                            pt__fmt_double(a, round(u * 3.6 * 100.0) / 100.0), pt__perf_mode_name(c->mode),
+                            pt__fmt_double(b, round(to * 3.6 * 1e6) / 1e6));
         }
         if (next == g) break; /* reached `to` */
         if (shifts && ns < cap) shifts[ns] = end;
@@ -478,26 +478,26 @@ pt_status pt_perf_accel_time(double *out_time_s, double *out_distance_m, double 
 {
     const char *fn = "pt_perf_accel_time";
     char a[32], b[32];
-    if (!out_time_s) return pt_error(PT_E_INVALID_ARG, "%s: out_time_s is NULL", fn);
+    if (!out_time_s) return pt__error(PT_E_INVALID_ARG, "%s: out_time_s is NULL", fn);
     *out_time_s = 0.0;
     if (out_distance_m) *out_distance_m = 0.0;
     if (needed) *needed = 0;
     pt_perf_ctx c;
-    pt_status s = pt_perf_ctx_init(&c, p, mode, flags, fn);
+    pt_status s = pt__perf_ctx_init(&c, p, mode, flags, fn);
     if (s != PT_OK) return s;
     if (!(from >= 0.0) || !(to > from) || !isfinite(to))
-        return pt_error(PT_E_RANGE, "%s: expected 0 <= from < to (finite), got from %s m/s, to %s m/s", fn,
-                        pt_fmt_double(a, from), pt_fmt_double(b, to));
+        return pt__error(PT_E_RANGE, "%s: expected 0 <= from < to (finite), got from %s m/s, to %s m/s", fn,
+                        pt__fmt_double(a, from), pt__fmt_double(b, to));
     if (!(shift_time_s >= 0.0 && shift_time_s <= 10.0))
-        return pt_error(PT_E_RANGE, "%s: shift time must be in [0, 10] s, got %s", fn, pt_fmt_double(a, shift_time_s));
+        return pt__error(PT_E_RANGE, "%s: shift time must be in [0, 10] s, got %s", fn, pt__fmt_double(a, shift_time_s));
     size_t ns = 0;
     double d = 0.0;
-    s = pt_perf_accel_ctx(&c, from, to, shift_time_s, out_time_s, &d, out_shift_speeds, cap, &ns);
+    s = pt__perf_accel_ctx(&c, from, to, shift_time_s, out_time_s, &d, out_shift_speeds, cap, &ns);
     if (s != PT_OK) return s;
     if (out_distance_m) *out_distance_m = d;
     if (needed) *needed = ns;
     if (out_shift_speeds && cap < ns)
-        return pt_error(PT_E_BUFFER_TOO_SMALL, "%s: %zu shift speeds, room for %zu", fn, ns, cap);
+        return pt__error(PT_E_BUFFER_TOO_SMALL, "%s: %zu shift speeds, room for %zu", fn, ns, cap);
     return PT_OK;
 }
 
@@ -506,17 +506,17 @@ pt_status pt_perf_accel_time(double *out_time_s, double *out_distance_m, double 
 pt_status pt_perf_equivalent_mass(double *out_kg, const pt_powertrain *p, pt_drive_mode mode, int32_t gear)
 {
     const char *fn = "pt_perf_equivalent_mass";
-    if (!out_kg) return pt_error(PT_E_INVALID_ARG, "%s: out_kg is NULL", fn);
+    if (!out_kg) return pt__error(PT_E_INVALID_ARG, "%s: out_kg is NULL", fn);
     *out_kg = 0.0;
     pt_perf_ctx c;
-    pt_status s = pt_perf_ctx_init(&c, p, mode, 0, fn);
+    pt_status s = pt__perf_ctx_init(&c, p, mode, 0, fn);
     if (s == PT_OK) s = check_gear(&c, gear, false, fn);
     if (s != PT_OK) return s;
     *out_kg = c.meq[gear - 1];
     return PT_OK;
 }
 
-double pt_perf_vmax_all(const pt_perf_ctx *c)
+double pt__perf_vmax_all(const pt_perf_ctx *c)
 {
     double vm = 0.0;
     for (int g = 0; g < c->ng; ++g) {
@@ -531,19 +531,19 @@ pt_status pt_perf_curve(double *out_speed, double *out_value, size_t cap, size_t
 {
     const char *fn = "pt_perf_curve";
     pt_perf_ctx c;
-    pt_status s = pt_perf_ctx_init(&c, p, mode, flags, fn);
+    pt_status s = pt__perf_ctx_init(&c, p, mode, flags, fn);
     if (s != PT_OK) return s;
     if (points < 2 || points > 100000)
-        return pt_error(PT_E_RANGE, "%s: points must be in [2, 100000], got %d", fn, (int)points);
+        return pt__error(PT_E_RANGE, "%s: points must be in [2, 100000], got %d", fn, (int)points);
     if (needed) *needed = (size_t)points;
-    if ((unsigned)kind > PT_PERF_CURVE_GRADE_ANGLE) return pt_error(PT_E_RANGE, "%s: unknown curve kind %d", fn, (int)kind);
+    if ((unsigned)kind > PT_PERF_CURVE_GRADE_ANGLE) return pt__error(PT_E_RANGE, "%s: unknown curve kind %d", fn, (int)kind);
     s = check_gear(&c, gear, true, fn);
     if (s != PT_OK) return s;
     if (cap < (size_t)points)
-        return pt_error(PT_E_BUFFER_TOO_SMALL, "%s: %d points, room for %zu", fn, (int)points, cap);
-    if (!out_speed || !out_value) return pt_error(PT_E_INVALID_ARG, "%s: output array is NULL", fn);
+        return pt__error(PT_E_BUFFER_TOO_SMALL, "%s: %d points, room for %zu", fn, (int)points, cap);
+    if (!out_speed || !out_value) return pt__error(PT_E_INVALID_ARG, "%s: output array is NULL", fn);
     int g = gear - 1;
-    double vend = g >= 0 && isfinite(c.vlim[g]) ? c.vlim[g] : pt_perf_vmax_all(&c);
+    double vend = g >= 0 && isfinite(c.vlim[g]) ? c.vlim[g] : pt__perf_vmax_all(&c);
     double W = c.weight;
     for (int32_t k = 0; k < points; ++k) {
         double v = vend * k / (points - 1), y = 0.0;
@@ -553,18 +553,18 @@ pt_status pt_perf_curve(double *out_speed, double *out_value, size_t cap, size_t
         switch (kind) {
         case PT_PERF_CURVE_TRACTIVE_FORCE:
         case PT_PERF_CURVE_DYNAMIC_FACTOR:
-            if (g >= 0) y = pt_perf_force(&c, g, v);
+            if (g >= 0) y = pt__perf_force(&c, g, v);
             else
-                for (int q = 0; q < c.ng; ++q) y = fmax(y, pt_perf_force(&c, q, v));
-            if (kind == PT_PERF_CURVE_DYNAMIC_FACTOR) y = (y - pt_vehicle_aero_n(c.v, v)) / W; /* paper 000 */
+                for (int q = 0; q < c.ng; ++q) y = fmax(y, pt__perf_force(&c, q, v));
+            if (kind == PT_PERF_CURVE_DYNAMIC_FACTOR) y = (y - pt__vehicle_aero_n(c.v, v)) / W; /* paper 000 */
             break;
-        case PT_PERF_CURVE_ROAD_LOAD: y = pt_perf_road(&c, v); break;
+        case PT_PERF_CURVE_ROAD_LOAD: y = pt__perf_road(&c, v); break;
         case PT_PERF_CURVE_ACCELERATION:
-            if (g >= 0) y = pt_perf_accel(&c, g, v);
+            if (g >= 0) y = pt__perf_accel(&c, g, v);
             else best_gear_from(&c, v, 0, &y);
             break;
         case PT_PERF_CURVE_GRADE_ANGLE:
-            y = pt_perf_grade_angle(&c, v, g, &used, &lim) * (180.0 / PT_PI);
+            y = pt__perf_grade_angle(&c, v, g, &used, &lim) * (180.0 / PT_PI);
             break;
         }
         out_speed[k] = vend * k / (points - 1);

@@ -19,7 +19,7 @@ static const char *const mode_keys[] = {"electric", "engine", "hybrid"};
 
 /* ---- targets ----------------------------------------------------------- */
 
-pt_status pt_perf_read_targets(pt_perf_targets *t, const pt_powertrain *p)
+pt_status pt__perf_read_targets(pt_perf_targets *t, const pt_powertrain *p)
 {
     *t = p->target_spec; /* read with the powertrain (targets.c) */
     return PT_OK;
@@ -31,45 +31,45 @@ static pt_status need_target(bool has, const char *key)
 {
     char path[PT_JSON_PATH_MAX];
     if (has) return PT_OK;
-    return pt_error(PT_E_SCHEMA, "%s: required for component matching (paper 000)", pt_json_path(path, "/targets", key));
+    return pt__error(PT_E_SCHEMA, "%s: required for component matching (paper 000)", pt__json_path(path, "/targets", key));
 }
 
 /* Paper 000's matching sizes one source driving the wheels through the
  * gearbox; in the planetary the gearbox is the engine's alone and the
  * motor sets speeds, not torques (eq. 18-20). */
-static bool matching_applies(const pt_powertrain *p) { return !pt_powertrain_speed_coupled(p); }
+static bool matching_applies(const pt_powertrain *p) { return !pt__powertrain_speed_coupled(p); }
 
 static pt_status match(double *m, const pt_powertrain *p, const pt_perf_targets *t)
 {
     if (!matching_applies(p))
-        return pt_error(PT_E_UNSUPPORTED, "pt_perf_match: component matching (paper 000) does not apply to the "
+        return pt__error(PT_E_UNSUPPORTED, "pt_perf_match: component matching (paper 000) does not apply to the "
                                           "planetary architecture");
-    if (!t->present) return pt_error(PT_E_SCHEMA, "/targets: required for component matching (paper 000)");
+    if (!t->present) return pt__error(PT_E_SCHEMA, "/targets: required for component matching (paper 000)");
     pt_status s = need_target(t->has_top, "top_speed_kmh");
     if (s == PT_OK) s = need_target(t->has_grade, "max_grade_pct");
     if (s == PT_OK) s = need_target(t->has_grade_speed, "grade_speed_kmh");
     if (s == PT_OK) s = need_target(t->has_accel, "accel_0_100_s");
     if (s != PT_OK) return s;
     pt_traction_source q;
-    pt_powertrain_traction_source(p, &q);
+    pt__powertrain_traction_source(p, &q);
     pt_perf_ctx c;
-    s = pt_perf_ctx_init(&c, p, q.mode, 0, "pt_perf_match");
+    s = pt__perf_ctx_init(&c, p, q.mode, 0, "pt_perf_match");
     if (s != PT_OK) return s;
     const pt_vehicle *v = p->vehicle;
     const pt_gearbox *gb = p->gearbox;
-    int top = pt_powertrain_gears(p) - 1;
-    double W = pt_vehicle_weight_n(v), r = p->radius, i0 = pt_gearbox_final_drive_(gb), i1 = pt_gearbox_gear_ratio_(gb, 0);
-    double i2 = pt_gearbox_gear_ratio_(gb, top);
-    double eta1 = pt_gearbox_eta_forward_(gb, 0) * q.eta_c, eta2 = pt_gearbox_eta_forward_(gb, top) * q.eta_c;
+    int top = pt__powertrain_gears(p) - 1;
+    double W = pt__vehicle_weight_n(v), r = p->radius, i0 = pt__gearbox_final_drive_(gb), i1 = pt__gearbox_gear_ratio_(gb, 0);
+    double i2 = pt__gearbox_gear_ratio_(gb, top);
+    double eta1 = pt__gearbox_eta_forward_(gb, 0) * q.eta_c, eta2 = pt__gearbox_eta_forward_(gb, top) * q.eta_c;
     double um = t->top_speed_kmh * KMH, up = t->grade_speed_kmh * KMH, alpha = atan(t->max_grade_pct / 100.0);
     double ua = t->accel_to_kmh * KMH, dudt = (t->accel_to_kmh - t->accel_from_kmh) * KMH / t->accel_s;
     /* level-road resistance at u (paper 000: m g f + C_D A u^2 / 21.15) */
-    double road_um = pt_vehicle_level_road_n(v, um), road_ua = pt_vehicle_level_road_n(v, ua);
+    double road_um = pt__vehicle_level_road_n(v, um), road_ua = pt__vehicle_level_road_n(v, ua);
     /* grade resistance m g f cos a + m g sin a (+ drag at u_p for P2) */
-    double climb = pt_vehicle_rolling_n(v, up, cos(alpha)) + W * sin(alpha);
+    double climb = pt__vehicle_rolling_n(v, up, cos(alpha)) + W * sin(alpha);
     for (int k = 0; k < PT_MATCH_COUNT; ++k) m[k] = 0.0;
     m[PT_MATCH_P1_W] = um * road_um / eta2;                                  /* P1, paper 000 */
-    m[PT_MATCH_P2_W] = up * (climb + pt_vehicle_aero_n(v, up)) / eta1;        /* P2 */
+    m[PT_MATCH_P2_W] = up * (climb + pt__vehicle_aero_n(v, up)) / eta1;        /* P2 */
     m[PT_MATCH_P3_W] = ua * (road_ua + c.meq[0] * dudt) / eta1;              /* P3, mean du/dt */
     m[PT_MATCH_RATED_POWER_W] = q.rated;
     m[PT_MATCH_PEAK_POWER_W] = q.peak;
@@ -83,8 +83,8 @@ static pt_status match(double *m, const pt_powertrain *p, const pt_perf_targets 
     m[PT_MATCH_MAX_TORQUE_NM] = q.tmax;
     /* i1 between the grade need and the adhesion limit phi m g b/L (paper 000
      * prints the two bounds the other way round) */
-    m[PT_MATCH_I1_MIN] = r * (climb + pt_vehicle_aero_n(v, up)) / (eta1 * q.tmax * i0 * q.s);
-    m[PT_MATCH_I1_MAX] = r * pt_vehicle_max_force_(v, 0.0, 0.0) / (eta1 * q.tmax * i0 * q.s);
+    m[PT_MATCH_I1_MIN] = r * (climb + pt__vehicle_aero_n(v, up)) / (eta1 * q.tmax * i0 * q.s);
+    m[PT_MATCH_I1_MAX] = r * pt__vehicle_max_force_(v, 0.0, 0.0) / (eta1 * q.tmax * i0 * q.s);
     m[PT_MATCH_I1] = i1;
     /* i2 between the road load at u_max with the torque at the maximum
      * speed and the speed limit 0.377 n_emax r / (u_max i0) */
@@ -97,9 +97,9 @@ static pt_status match(double *m, const pt_powertrain *p, const pt_perf_targets 
 
 pt_status pt_perf_match(double *out_values, size_t cap, const pt_powertrain *p)
 {
-    if (!out_values || !p) return pt_error(PT_E_INVALID_ARG, "pt_perf_match: NULL argument");
+    if (!out_values || !p) return pt__error(PT_E_INVALID_ARG, "pt_perf_match: NULL argument");
     pt_perf_targets t;
-    pt_status s = pt_perf_read_targets(&t, p);
+    pt_status s = pt__perf_read_targets(&t, p);
     if (s != PT_OK) return s;
     double m[PT_MATCH_COUNT];
     s = match(m, p, &t);
@@ -137,10 +137,10 @@ static void check(report *r, check_kind kind, const char *what, const char *unit
     bool ge = rel[0] == '>';
     double margin = ge ? value - bound : bound - value;
     bool ok = margin >= -1e-12 * fabs(bound);
-    r->ok = r->ok && pt_jw_str(c, "condition", what) && pt_jw_str(c, "unit", unit) && pt_jw_num(c, "value", value) &&
-            pt_jw_str(c, "relation", rel) && pt_jw_num(c, "bound", bound) && pt_jw_num(c, "margin", margin) &&
-            pt_jw_num(c, "margin_pct", bound != 0.0 ? 100.0 * margin / fabs(bound) : 0.0) && pt_jw_bool(c, "ok", ok) &&
-            pt_jw_str(c, "kind", kind == CHECK_SIMULATED ? "simulated" : "estimate");
+    r->ok = r->ok && pt__jw_str(c, "condition", what) && pt__jw_str(c, "unit", unit) && pt__jw_num(c, "value", value) &&
+            pt__jw_str(c, "relation", rel) && pt__jw_num(c, "bound", bound) && pt__jw_num(c, "margin", margin) &&
+            pt__jw_num(c, "margin_pct", bound != 0.0 ? 100.0 * margin / fabs(bound) : 0.0) && pt__jw_bool(c, "ok", ok) &&
+            pt__jw_str(c, "kind", kind == CHECK_SIMULATED ? "simulated" : "estimate");
     cJSON_AddItemToArray(r->checks, c);
     if (!ok && kind == CHECK_SIMULATED) ++r->failures;
     if (!ok && kind == CHECK_ESTIMATE) ++r->estimate_failures;
@@ -150,8 +150,8 @@ static bool jw_null(cJSON *o, const char *key) { return cJSON_AddNullToObject(o,
 
 static bool jw_grade(cJSON *o, const char *pct_key, const char *deg_key, double a, int32_t lim)
 {
-    bool ok = lim == PT_PERF_LIMIT_NONE ? jw_null(o, pct_key) : pt_jw_num(o, pct_key, 100.0 * tan(a));
-    return ok && pt_jw_num(o, deg_key, a * 180.0 / PT_PI);
+    bool ok = lim == PT_PERF_LIMIT_NONE ? jw_null(o, pct_key) : pt__jw_num(o, pct_key, 100.0 * tan(a));
+    return ok && pt__jw_num(o, deg_key, a * 180.0 / PT_PI);
 }
 
 /* One mode's figures into o; the check of the targets when `checked`. */
@@ -159,60 +159,60 @@ static pt_status mode_report(cJSON *o, report *r, const pt_powertrain *p, pt_dri
                              const pt_perf_targets *t, bool checked)
 {
     pt_perf_ctx c;
-    pt_status s = pt_perf_ctx_init(&c, p, mode, flags, "pt_perf_report_json");
+    pt_status s = pt__perf_ctx_init(&c, p, mode, flags, "pt_perf_report_json");
     if (s != PT_OK) return s;
-    bool ok = pt_jw_str(o, "mode", mode_keys[mode]);
+    bool ok = pt__jw_str(o, "mode", mode_keys[mode]);
     /* top speed */
     int32_t tg, tl;
-    double top = pt_perf_top_ctx(&c, &tg, &tl);
-    ok = ok && pt_jw_num(o, "top_speed_kmh", top * 3.6) && pt_jw_int(o, "top_speed_gear", tg) &&
-         pt_jw_str(o, "top_speed_limit", pt_perf_limit_name(tl));
+    double top = pt__perf_top_ctx(&c, &tg, &tl);
+    ok = ok && pt__jw_num(o, "top_speed_kmh", top * 3.6) && pt__jw_int(o, "top_speed_gear", tg) &&
+         pt__jw_str(o, "top_speed_limit", pt_perf_limit_name(tl));
     /* gradeability */
     double gv = 0.0;
     int gg = 0;
     int32_t gl = 0;
-    double ga = pt_perf_max_grade_ctx(&c, &gv, &gg, &gl);
-    ok = ok && jw_grade(o, "max_grade_pct", "max_grade_deg", ga, gl) && pt_jw_num(o, "max_grade_speed_kmh", gv * 3.6) &&
-         pt_jw_int(o, "max_grade_gear", gg + 1) && pt_jw_str(o, "max_grade_limit", pt_perf_limit_name(gl));
+    double ga = pt__perf_max_grade_ctx(&c, &gv, &gg, &gl);
+    ok = ok && jw_grade(o, "max_grade_pct", "max_grade_deg", ga, gl) && pt__jw_num(o, "max_grade_speed_kmh", gv * 3.6) &&
+         pt__jw_int(o, "max_grade_gear", gg + 1) && pt__jw_str(o, "max_grade_limit", pt_perf_limit_name(gl));
     double gs = 0.0;
     int32_t gsl = 0;
     if (t->has_grade_speed) {
         int used;
-        gs = pt_perf_grade_angle(&c, t->grade_speed_kmh * KMH, -1, &used, &gsl);
-        ok = ok && pt_jw_num(o, "grade_speed_kmh", t->grade_speed_kmh) &&
+        gs = pt__perf_grade_angle(&c, t->grade_speed_kmh * KMH, -1, &used, &gsl);
+        ok = ok && pt__jw_num(o, "grade_speed_kmh", t->grade_speed_kmh) &&
              jw_grade(o, "grade_at_speed_pct", "grade_at_speed_deg", gs, gsl) &&
-             pt_jw_int(o, "grade_at_speed_gear", used + 1) &&
-             pt_jw_str(o, "grade_at_speed_limit", pt_perf_limit_name(gsl));
+             pt__jw_int(o, "grade_at_speed_gear", used + 1) &&
+             pt__jw_str(o, "grade_at_speed_limit", pt_perf_limit_name(gsl));
     }
     /* acceleration: 0-100 km/h, and the target's interval if it differs */
     double shifts[4 * PT_GEARBOX_MAX_GEARS], tt = 0.0, dist = 0.0;
     size_t ns = 0;
-    s = pt_perf_accel_ctx(&c, 0.0, 100.0 * KMH, t->shift_time_s, &tt, &dist, shifts, 4 * PT_GEARBOX_MAX_GEARS, &ns);
+    s = pt__perf_accel_ctx(&c, 0.0, 100.0 * KMH, t->shift_time_s, &tt, &dist, shifts, 4 * PT_GEARBOX_MAX_GEARS, &ns);
     bool accel_ok = s == PT_OK;
     if (accel_ok) {
         cJSON *a = cJSON_AddArrayToObject(o, "accel_shift_speeds_kmh");
-        ok = ok && a && pt_jw_num(o, "accel_0_100_s", tt) && pt_jw_num(o, "accel_0_100_distance_m", dist);
+        ok = ok && a && pt__jw_num(o, "accel_0_100_s", tt) && pt__jw_num(o, "accel_0_100_distance_m", dist);
         for (size_t k = 0; a && k < ns && k < 4 * PT_GEARBOX_MAX_GEARS; ++k)
-            cJSON_AddItemToArray(a, pt_jw_number_node(shifts[k] * 3.6));
+            cJSON_AddItemToArray(a, pt__jw_number_node(shifts[k] * 3.6));
     } else {
-        ok = ok && jw_null(o, "accel_0_100_s") && pt_jw_str(o, "accel_error", pt_last_error());
+        ok = ok && jw_null(o, "accel_0_100_s") && pt__jw_str(o, "accel_error", pt_last_error());
     }
-    ok = ok && pt_jw_num(o, "shift_time_s", t->shift_time_s);
+    ok = ok && pt__jw_num(o, "shift_time_s", t->shift_time_s);
     double target_time = tt;
     bool target_ok = accel_ok;
     if (t->accel_from_kmh != 0.0 || t->accel_to_kmh != 100.0) {
-        s = pt_perf_accel_ctx(&c, t->accel_from_kmh * KMH, t->accel_to_kmh * KMH, t->shift_time_s, &target_time,
+        s = pt__perf_accel_ctx(&c, t->accel_from_kmh * KMH, t->accel_to_kmh * KMH, t->shift_time_s, &target_time,
                               &dist, NULL, 0, &ns);
         target_ok = s == PT_OK;
-        ok = ok && pt_jw_num(o, "accel_from_kmh", t->accel_from_kmh) && pt_jw_num(o, "accel_to_kmh", t->accel_to_kmh) &&
-             (target_ok ? pt_jw_num(o, "accel_time_s", target_time) : jw_null(o, "accel_time_s"));
+        ok = ok && pt__jw_num(o, "accel_from_kmh", t->accel_from_kmh) && pt__jw_num(o, "accel_to_kmh", t->accel_to_kmh) &&
+             (target_ok ? pt__jw_num(o, "accel_time_s", target_time) : jw_null(o, "accel_time_s"));
     }
     double meq[PT_GEARBOX_MAX_GEARS], vl[PT_GEARBOX_MAX_GEARS];
     for (int g = 0; g < c.ng; ++g) {
         meq[g] = c.meq[g];
         vl[g] = isfinite(c.vlim[g]) ? c.vlim[g] * 3.6 : 0.0;
     }
-    ok = ok && pt_jw_arr(o, "equivalent_mass_kg", meq, (size_t)c.ng) && pt_jw_arr(o, "gear_speed_limit_kmh", vl, (size_t)c.ng);
+    ok = ok && pt__jw_arr(o, "equivalent_mass_kg", meq, (size_t)c.ng) && pt__jw_arr(o, "gear_speed_limit_kmh", vl, (size_t)c.ng);
     if (checked) {
         char what[96];
         if (t->has_top) {
@@ -251,8 +251,8 @@ static void match_report(cJSON *root, report *r, const double *m, const pt_power
         "p1_w", "p2_w", "p3_w", "rated_power_w", "peak_power_w", "max_speed_need_rad_s", "max_speed_rad_s",
         "base_speed_rad_s", "rated_torque_nm", "max_torque_need_nm", "max_torque_nm", "i1_min", "i1_max", "i1",
         "i2_min", "i2_max", "i2", "speed_ratio"};
-    bool ok = pt_jw_str(o, "source", p->motor ? "motor" : "engine");
-    for (int k = 0; k < PT_MATCH_COUNT; ++k) ok = ok && pt_jw_num(o, keys[k], m[k]);
+    bool ok = pt__jw_str(o, "source", p->motor ? "motor" : "engine");
+    for (int k = 0; k < PT_MATCH_COUNT; ++k) ok = ok && pt__jw_num(o, keys[k], m[k]);
     r->ok = r->ok && ok;
     double pmax = fmax(m[PT_MATCH_P1_W], fmax(m[PT_MATCH_P2_W], m[PT_MATCH_P3_W]));
     check(r, CHECK_ESTIMATE, "rated power >= P1 (the power at the top speed)", "W", m[PT_MATCH_RATED_POWER_W], ">=", m[PT_MATCH_P1_W]);
@@ -265,7 +265,7 @@ static void match_report(cJSON *root, report *r, const double *m, const pt_power
     check(r, CHECK_ESTIMATE, "i1 <= adhesion bound", "-", m[PT_MATCH_I1], "<=", m[PT_MATCH_I1_MAX]);
     check(r, CHECK_ESTIMATE, "i2 >= resistance bound", "-", m[PT_MATCH_I2], ">=", m[PT_MATCH_I2_MIN]);
     check(r, CHECK_ESTIMATE, "i2 <= speed bound", "-", m[PT_MATCH_I2], "<=", m[PT_MATCH_I2_MAX]);
-    if (pt_powertrain_gears(p) > 1 && p->motor) { /* the motor's constant-power range (paper 000) */
+    if (pt__powertrain_gears(p) > 1 && p->motor) { /* the motor's constant-power range (paper 000) */
         check(r, CHECK_ESTIMATE, "i2/i1 <= n_emax/n_e (paper 000)", "-", m[PT_MATCH_I2] / m[PT_MATCH_I1], "<=",
               m[PT_MATCH_SPEED_RATIO]);
         check(r, CHECK_ESTIMATE, "i1/i2 <= n_emax/n_e (full power after the shift)", "-", m[PT_MATCH_I1] / m[PT_MATCH_I2], "<=",
@@ -279,10 +279,10 @@ static pt_status build_report(cJSON **out, bool *out_ok, int32_t *out_failures, 
 {
     *out = NULL;
     *out_ok = false;
-    if (!p) return pt_error(PT_E_INVALID_ARG, "%s: powertrain is NULL", fn);
-    if (mode < -1 || mode > PT_DRIVE_HYBRID) return pt_error(PT_E_INVALID_ARG, "%s: unknown drive mode %d", fn, (int)mode);
+    if (!p) return pt__error(PT_E_INVALID_ARG, "%s: powertrain is NULL", fn);
+    if (mode < -1 || mode > PT_DRIVE_HYBRID) return pt__error(PT_E_INVALID_ARG, "%s: unknown drive mode %d", fn, (int)mode);
     pt_perf_targets t;
-    pt_status s = pt_perf_read_targets(&t, p);
+    pt_status s = pt__perf_read_targets(&t, p);
     if (s != PT_OK) return s;
     double m[PT_MATCH_COUNT];
     bool matching =
@@ -296,16 +296,16 @@ static pt_status build_report(cJSON **out, bool *out_ok, int32_t *out_failures, 
     for (int k = 0; k < 3; ++k) pt_powertrain_has_mode(&avail[k], p, (pt_drive_mode)k);
     target_mode = avail[PT_DRIVE_HYBRID] ? PT_DRIVE_HYBRID : (avail[PT_DRIVE_ENGINE] ? PT_DRIVE_ENGINE : PT_DRIVE_ELECTRIC);
     if (mode >= 0 && !avail[mode])
-        return pt_error(PT_E_UNSUPPORTED, "%s: this powertrain has no %s mode", fn, mode_keys[mode]);
+        return pt__error(PT_E_UNSUPPORTED, "%s: this powertrain has no %s mode", fn, mode_keys[mode]);
     cJSON *root = cJSON_CreateObject();
     report r = {cJSON_CreateArray(), 0, 0, true};
     if (!root || !r.checks) {
         cJSON_Delete(root);
         cJSON_Delete(r.checks);
-        return pt_error(PT_E_NOMEM, "%s: out of memory", fn);
+        return pt__error(PT_E_NOMEM, "%s: out of memory", fn);
     }
-    r.ok = pt_jw_str(root, "name", p->name) && pt_jw_str(root, "architecture", pt_powertrain_arch_name(p)) &&
-           pt_jw_int(root, "gears", pt_powertrain_gears(p));
+    r.ok = pt__jw_str(root, "name", p->name) && pt__jw_str(root, "architecture", pt__powertrain_arch_name(p)) &&
+           pt__jw_int(root, "gears", pt__powertrain_gears(p));
     cJSON *modes = cJSON_AddArrayToObject(root, "modes");
     r.ok = r.ok && modes;
     /* an unreachable speed is a result here: keep the caller's message as it was */
@@ -327,23 +327,23 @@ static pt_status build_report(cJSON **out, bool *out_ok, int32_t *out_failures, 
         cJSON_Delete(r.checks);
         return s;
     }
-    if (saved_status != PT_OK) pt_error(saved_status, "%s", saved);
+    if (saved_status != PT_OK) pt__error(saved_status, "%s", saved);
     else pt_clear_error();
     if (t.present) {
         cJSON *to = cJSON_AddObjectToObject(root, "targets");
-        r.ok = r.ok && to && pt_jw_str(to, "mode", mode_keys[target_mode]);
-        if (to && t.has_top) r.ok = r.ok && pt_jw_num(to, "top_speed_kmh", t.top_speed_kmh);
-        if (to && t.has_grade) r.ok = r.ok && pt_jw_num(to, "max_grade_pct", t.max_grade_pct);
-        if (to && t.has_grade_speed) r.ok = r.ok && pt_jw_num(to, "grade_speed_kmh", t.grade_speed_kmh);
-        if (to && t.has_accel) r.ok = r.ok && pt_jw_num(to, "accel_0_100_s", t.accel_s);
+        r.ok = r.ok && to && pt__jw_str(to, "mode", mode_keys[target_mode]);
+        if (to && t.has_top) r.ok = r.ok && pt__jw_num(to, "top_speed_kmh", t.top_speed_kmh);
+        if (to && t.has_grade) r.ok = r.ok && pt__jw_num(to, "max_grade_pct", t.max_grade_pct);
+        if (to && t.has_grade_speed) r.ok = r.ok && pt__jw_num(to, "grade_speed_kmh", t.grade_speed_kmh);
+        if (to && t.has_accel) r.ok = r.ok && pt__jw_num(to, "accel_0_100_s", t.accel_s);
         if (to)
-            r.ok = r.ok && pt_jw_num(to, "accel_from_kmh", t.accel_from_kmh) &&
-                   pt_jw_num(to, "accel_to_kmh", t.accel_to_kmh) && pt_jw_num(to, "shift_time_s", t.shift_time_s);
+            r.ok = r.ok && pt__jw_num(to, "accel_from_kmh", t.accel_from_kmh) &&
+                   pt__jw_num(to, "accel_to_kmh", t.accel_to_kmh) && pt__jw_num(to, "shift_time_s", t.shift_time_s);
     }
     if (matching) match_report(root, &r, m, p);
     r.ok = r.ok && cJSON_AddItemToObject(root, "checks", r.checks);
     if (!r.ok) cJSON_Delete(r.checks); /* not attached */
-    r.ok = r.ok && pt_jw_int(root, "failures", r.failures) && pt_jw_int(root, "estimate_failures", r.estimate_failures);
+    r.ok = r.ok && pt__jw_int(root, "failures", r.failures) && pt__jw_int(root, "estimate_failures", r.estimate_failures);
     if (out_failures) *out_failures = r.failures;
     *out = root;
     *out_ok = r.ok;
@@ -359,7 +359,7 @@ pt_status pt_perf_report_json(char *buf, size_t cap, size_t *needed, int32_t *ou
     bool ok;
     pt_status s = build_report(&root, &ok, out_failures, p, mode, flags, "pt_perf_report_json");
     if (s != PT_OK) return s;
-    return pt_json_emit(root, ok, buf, cap, needed);
+    return pt__json_emit(root, ok, buf, cap, needed);
 }
 
 static size_t put(char *buf, size_t cap, size_t used, const char *fmt, ...) PT_PRINTF(4, 5);
@@ -375,7 +375,7 @@ static size_t put(char *buf, size_t cap, size_t used, const char *fmt, ...)
 static double num(const cJSON *o, const char *key)
 {
     const cJSON *x = cJSON_GetObjectItemCaseSensitive(o, key);
-    if (cJSON_IsRaw(x)) return strtod(x->valuestring, NULL); /* pt_jw_num writes raw shortest text */
+    if (cJSON_IsRaw(x)) return strtod(x->valuestring, NULL); /* pt__jw_num writes raw shortest text */
     return cJSON_IsNumber(x) ? x->valuedouble : 0.0;
 }
 
@@ -384,14 +384,14 @@ pt_status pt_perf_check_text(char *buf, size_t cap, size_t *needed, int32_t *out
 {
     if (needed) *needed = 0;
     if (out_failures) *out_failures = 0;
-    if (cap && !buf) return pt_error(PT_E_INVALID_ARG, "pt_perf_check_text: buf is NULL");
+    if (cap && !buf) return pt__error(PT_E_INVALID_ARG, "pt_perf_check_text: buf is NULL");
     cJSON *root;
     bool ok;
     pt_status s = build_report(&root, &ok, out_failures, p, -1, flags, "pt_perf_check_text");
     if (s != PT_OK) return s;
     if (!ok) {
         cJSON_Delete(root);
-        return pt_error(PT_E_NOMEM, "pt_perf_check_text: out of memory");
+        return pt__error(PT_E_NOMEM, "pt_perf_check_text: out of memory");
     }
     size_t used = 0;
     const cJSON *c;
@@ -403,17 +403,17 @@ pt_status pt_perf_check_text(char *buf, size_t cap, size_t *needed, int32_t *out
         used = put(buf, cap, used, "%-4s %s%s: %s %s %s %s, margin %s %s (%.1f %%)\n",
                    cJSON_IsTrue(ck) ? "ok" : estimate ? "hint" : "FAIL", estimate ? "estimate, " : "",
                    cJSON_GetStringValue(cJSON_GetObjectItemCaseSensitive(c, "condition")),
-                   pt_fmt_double(v, round(num(c, "value") * 1e4) / 1e4),
+                   pt__fmt_double(v, round(num(c, "value") * 1e4) / 1e4),
                    cJSON_GetStringValue(cJSON_GetObjectItemCaseSensitive(c, "relation")),
-                   pt_fmt_double(b, round(num(c, "bound") * 1e4) / 1e4),
+                   pt__fmt_double(b, round(num(c, "bound") * 1e4) / 1e4),
                    cJSON_GetStringValue(cJSON_GetObjectItemCaseSensitive(c, "unit")),
-                   pt_fmt_double(m, round(num(c, "margin") * 1e4) / 1e4),
+                   pt__fmt_double(m, round(num(c, "margin") * 1e4) / 1e4),
                    cJSON_GetStringValue(cJSON_GetObjectItemCaseSensitive(c, "unit")), num(c, "margin_pct"));
     }
     cJSON_Delete(root);
     if (needed) *needed = used + 1;
     if (used + 1 > cap)
-        return pt_error(PT_E_BUFFER_TOO_SMALL, "pt_perf_check_text: %zu bytes needed, room for %zu", used + 1, cap);
+        return pt__error(PT_E_BUFFER_TOO_SMALL, "pt_perf_check_text: %zu bytes needed, room for %zu", used + 1, cap);
     if (used == 0) buf[0] = '\0';
     return PT_OK;
 }

@@ -26,11 +26,11 @@
 
 /* Names, units and bounds: PT_SIM_PARAM_LIST, PT_SIM_INPUT_LIST and
  * PT_SIM_OUTPUT_LIST (the tables of lib/analysis/params.c). */
-#define SIM_TABLE_(family) pt_param_table_of(family)
+#define SIM_TABLE_(family) pt__param_table_of(family)
 /* Units (SI, FMI unit syntax; "" dimensionless), whether the value is
  * discrete (a whole number that changes at steps), and a description, by
  * id: the tables behind the FMU's variables (lib/fmu) and docs/fmu.md. */
-const pt_sim_var_doc pt_sim_param_docs[PT_SIM_P_COUNT] = {
+const pt_sim_var_doc pt__sim_param_docs[PT_SIM_P_COUNT] = {
     {"s", 0, "step size of the simulation"},
     {"g", 0, "fuel in the tank at the start; the run stops when it is used up"},
     {"", 0, "battery state of charge at the start (default: the control strategy's)"},
@@ -44,7 +44,7 @@ const pt_sim_var_doc pt_sim_param_docs[PT_SIM_P_COUNT] = {
     {"W", 0, "hybrid control: the charging power"},
     {"m/s2", 0, "brake pedal 1 asks for the vehicle mass times this deceleration"},
 };
-const pt_sim_var_doc pt_sim_input_docs[PT_SIM_IN_COUNT] = {
+const pt_sim_var_doc pt__sim_input_docs[PT_SIM_IN_COUNT] = {
     {"", 0, "accelerator pedal 0..1: share of the full-load torque at the gearbox input (the driver's while it drives)"},
     {"", 0, "brake pedal 0..1: share of mass x brake_max_decel_m_s2"},
     {"", 0, "road grade, rise over run, -1..1"},
@@ -55,7 +55,7 @@ const pt_sim_var_doc pt_sim_input_docs[PT_SIM_IN_COUNT] = {
     {"rad/s", 0, ">= 0: dynamometer mode, this wheel speed imposed (not with the driver); < 0: off"},
     {"", 1, "hybrids: 0 the control strategy decides; 1 electric (the engine only when the motor cannot); 2 engine on while moving"},
 };
-const pt_sim_var_doc pt_sim_output_docs[PT_SIM_OUT_COUNT] = {
+const pt_sim_var_doc pt__sim_output_docs[PT_SIM_OUT_COUNT] = {
     {"s", 0, "simulated time"},
     {"m/s", 0, "vehicle speed"},
     {"m/s2", 0, "acceleration over the last step"},
@@ -87,9 +87,9 @@ static const char *const phase_names[] = {"CREATED", "SETUP", "INITIALISED", "ST
 
 static pt_status lookup(int32_t *out, const char *name, pt_param_family family, const char *what)
 {
-    if (!out || !name) return pt_error(PT_E_INVALID_ARG, "pt_sim_%s_id: NULL argument", what);
-    const pt_param_info *pi = pt_param_find_name(SIM_TABLE_(family), name);
-    if (!pi) return pt_param_not_found(SIM_TABLE_(family), "simulation", what, name);
+    if (!out || !name) return pt__error(PT_E_INVALID_ARG, "pt_sim_%s_id: NULL argument", what);
+    const pt_param_info *pi = pt__param_find_name(SIM_TABLE_(family), name);
+    if (!pi) return pt__param_not_found(SIM_TABLE_(family), "simulation", what, name);
     *out = pi->id;
     return PT_OK;
 }
@@ -97,20 +97,20 @@ static pt_status lookup(int32_t *out, const char *name, pt_param_family family, 
 pt_status pt_sim_param_id(int32_t *out, const char *name) { return lookup(out, name, PT_FAMILY_SIM_PARAM, "param"); }
 pt_status pt_sim_input_id(int32_t *out, const char *name) { return lookup(out, name, PT_FAMILY_SIM_INPUT, "input"); }
 pt_status pt_sim_output_id(int32_t *out, const char *name) { return lookup(out, name, PT_FAMILY_SIM_OUTPUT, "output"); }
-const char *pt_sim_param_name(int32_t id) { return pt_param_key(PT_FAMILY_SIM_PARAM, id); }
-const char *pt_sim_input_name(int32_t id) { return pt_param_key(PT_FAMILY_SIM_INPUT, id); }
-const char *pt_sim_output_name(int32_t id) { return pt_param_key(PT_FAMILY_SIM_OUTPUT, id); }
+const char *pt_sim_param_name(int32_t id) { return pt__param_key(PT_FAMILY_SIM_PARAM, id); }
+const char *pt_sim_input_name(int32_t id) { return pt__param_key(PT_FAMILY_SIM_INPUT, id); }
+const char *pt_sim_output_name(int32_t id) { return pt__param_key(PT_FAMILY_SIM_OUTPUT, id); }
 
 /* ---- state machine helpers -------------------------------------------------- */
 
 #define NEED(cond, fn)                                                            \
     do {                                                                          \
-        if (!(cond)) return pt_error(PT_E_INVALID_ARG, "%s: NULL argument", fn); \
+        if (!(cond)) return pt__error(PT_E_INVALID_ARG, "%s: NULL argument", fn); \
     } while (0)
 
 static pt_status bad_state(const pt_sim *sim, const char *fn, const char *allowed)
 {
-    return pt_error(PT_E_STATE, "%s: not allowed in state %s (allowed in %s)", fn, phase_names[sim->s.phase], allowed);
+    return pt__error(PT_E_STATE, "%s: not allowed in state %s (allowed in %s)", fn, phase_names[sim->s.phase], allowed);
 }
 
 #define IN_PHASE(sim, mask) ((1u << (unsigned)(sim)->s.phase) & (mask))
@@ -130,8 +130,8 @@ static void defaults(pt_sim *sim)
     s->param[PT_SIM_P_FUEL_TANK_G] = 35000.0;
     /* the initial SOC by the strategy's rule, as the backward simulation's */
     double lo = 0.0, hi = 1.0;
-    if (p->battery) pt_battery_window(p->battery, &lo, &hi);
-    s->param[PT_SIM_P_INITIAL_SOC] = p->battery ? pt_ems_default_soc0(&p->strategy, lo, hi) : 0.6;
+    if (p->battery) pt__battery_window(p->battery, &lo, &hi);
+    s->param[PT_SIM_P_INITIAL_SOC] = p->battery ? pt__ems_default_soc0(&p->strategy, lo, hi) : 0.6;
     s->param[PT_SIM_P_INITIAL_SPEED] = 0.0;
     s->param[PT_SIM_P_DRIVER_KP] = 4.0;
     s->param[PT_SIM_P_DRIVER_KI] = 1.0;
@@ -183,31 +183,31 @@ static uint64_t fnv1a(uint64_t h, const void *t, size_t n)
 static void fixed_init(pt_sim_fixed *fx, const pt_powertrain *p)
 {
     memset(fx, 0, sizeof *fx);
-    pt_coupler_paths(p->coupler, &fx->s1, &fx->s2, &fx->eta1, &fx->eta2);
+    pt__coupler_paths(p->coupler, &fx->s1, &fx->s2, &fx->eta1, &fx->eta2);
     if (p->engine) {
-        fx->e_stall_w = pt_engine_stall_speed_(p->engine);
-        fx->e_idle_w = pt_engine_idle_speed_(p->engine);
-        fx->e_max_w = pt_engine_max_speed_(p->engine);
-        fx->e_rated_w = pt_engine_rated_power_w_(p->engine);
-        fx->e_inertia = pt_engine_inertia_(p->engine);
+        fx->e_stall_w = pt__engine_stall_speed_(p->engine);
+        fx->e_idle_w = pt__engine_idle_speed_(p->engine);
+        fx->e_max_w = pt__engine_max_speed_(p->engine);
+        fx->e_rated_w = pt__engine_rated_power_w_(p->engine);
+        fx->e_inertia = pt__engine_inertia_(p->engine);
     }
     fx->j_e = fx->e_inertia > PT_SIM_J_E_MIN ? fx->e_inertia : PT_SIM_J_E_MIN;
-    if (p->motor) fx->m_max_w = pt_motor_max_speed_(p->motor);
+    if (p->motor) fx->m_max_w = pt__motor_max_speed_(p->motor);
     if (p->clutch) {
-        pt_clutch_values_(p->clutch, &fx->cl_capacity, &fx->cl_eta, &fx->cl_lock_slip);
+        pt__clutch_values_(p->clutch, &fx->cl_capacity, &fx->cl_eta, &fx->cl_lock_slip);
     } else { /* no clutch given: an ideal one of ample capacity (twice the engine's peak torque) */
-        double tpk = p->engine ? pt_engine_peak_torque_(p->engine) : 0.0;
+        double tpk = p->engine ? pt__engine_peak_torque_(p->engine) : 0.0;
         fx->cl_capacity = 2.0 * tpk + 1.0;
         fx->cl_eta = 1.0;
         fx->cl_lock_slip = 0.0;
     }
-    fx->mass = pt_vehicle_mass_kg_(p->vehicle);
-    fx->m_eq = pt_vehicle_equivalent_mass_kg_(p->vehicle);
-    fx->gears = pt_powertrain_gears(p);
+    fx->mass = pt__vehicle_mass_kg_(p->vehicle);
+    fx->m_eq = pt__vehicle_equivalent_mass_kg_(p->vehicle);
+    fx->gears = pt__powertrain_gears(p);
     for (int g = 0; g < fx->gears; ++g) {
-        fx->total[g] = pt_gearbox_total_ratio_(p->gearbox, g);
-        fx->eta_fwd[g] = pt_gearbox_eta_forward_(p->gearbox, g);
-        fx->eta_rev[g] = pt_gearbox_eta_reverse_(p->gearbox, g);
+        fx->total[g] = pt__gearbox_total_ratio_(p->gearbox, g);
+        fx->eta_fwd[g] = pt__gearbox_eta_forward_(p->gearbox, g);
+        fx->eta_rev[g] = pt__gearbox_eta_reverse_(p->gearbox, g);
     }
 }
 
@@ -220,7 +220,7 @@ pt_status pt_sim_new(pt_sim **out, const pt_powertrain *p)
     pt_status st = pt_powertrain_to_json(NULL, 0, &need, p);
     if (st != PT_OK && st != PT_E_BUFFER_TOO_SMALL) return st;
     char *text = malloc(need + 1);
-    if (!text) return pt_error(PT_E_NOMEM, "simulation: out of memory");
+    if (!text) return pt__error(PT_E_NOMEM, "simulation: out of memory");
     st = pt_powertrain_to_json(text, need + 1, &need, p);
     if (st != PT_OK) {
         free(text);
@@ -229,26 +229,26 @@ pt_status pt_sim_new(pt_sim **out, const pt_powertrain *p)
     pt_sim *sim = calloc(1, sizeof *sim);
     if (!sim) {
         free(text);
-        return pt_error(PT_E_NOMEM, "simulation: out of memory");
+        return pt__error(PT_E_NOMEM, "simulation: out of memory");
     }
     sim->fp = fnv1a(FNV_OFFSET, text, strlen(text));
     free(text);
     sim->p = p;
-    sim->launch_w = pt_powertrain_launch_speed(p);
+    sim->launch_w = pt__powertrain_launch_speed(p);
     fixed_init(&sim->fx, p);
     /* what the forward model leaves out (docs/models.md "Torque converter") */
-    pt_warning_enter();
-    if (pt_gearbox_has_converter_(p->gearbox))
-        pt_warn("/gearbox/torque_converter", "the forward simulation treats the torque converter as locked (the "
+    pt__warning_enter();
+    if (pt__gearbox_has_converter_(p->gearbox))
+        pt__warn("/gearbox/torque_converter", "the forward simulation treats the torque converter as locked (the "
                 "launch slips in its clutch model, without torque multiplication); the backward simulation models "
                 "its slip");
-    if (pt_gearbox_is_cvt_(p->gearbox))
-        pt_warn("/gearbox/cvt", "the forward simulation steps the CVT through its ratios as gears; the backward "
+    if (pt__gearbox_is_cvt_(p->gearbox))
+        pt__warn("/gearbox/cvt", "the forward simulation steps the CVT through its ratios as gears; the backward "
                 "simulation sets its ratio continuously");
-    if (pt_gearbox_has_drag_(p->gearbox))
-        pt_warn("/gearbox/drag_torque_nm", "the forward simulation leaves out the gearbox drag torque; the backward "
+    if (pt__gearbox_has_drag_(p->gearbox))
+        pt__warn("/gearbox/drag_torque_nm", "the forward simulation leaves out the gearbox drag torque; the backward "
                 "simulation includes it");
-    pt_warning_leave(PT_OK);
+    pt__warning_leave(PT_OK);
     defaults(sim);
     control_overrides(sim);
     *out = sim;
@@ -279,8 +279,8 @@ pt_status pt_sim_set_param(pt_sim *sim, pt_sim_param id, double value)
     NEED(sim, "pt_sim_set_param");
     if (!IN_PHASE(sim, M_SETUP)) return bad_state(sim, "pt_sim_set_param", "SETUP");
     if ((int)id < 0 || (int)id >= PT_SIM_P_COUNT)
-        return pt_error(PT_E_NOT_FOUND, "pt_sim_set_param: no parameter id %d (0..%d)", (int)id, PT_SIM_P_COUNT - 1);
-    pt_status s = pt_param_validate(SIM_TABLE_(PT_FAMILY_SIM_PARAM), id, value, "pt_sim_set_param");
+        return pt__error(PT_E_NOT_FOUND, "pt_sim_set_param: no parameter id %d (0..%d)", (int)id, PT_SIM_P_COUNT - 1);
+    pt_status s = pt__param_validate(SIM_TABLE_(PT_FAMILY_SIM_PARAM), id, value, "pt_sim_set_param");
     if (s != PT_OK) return s;
     sim->s.param[id] = value;
     return PT_OK;
@@ -290,7 +290,7 @@ pt_status pt_sim_get_param(double *out, const pt_sim *sim, pt_sim_param id)
 {
     NEED(out && sim, "pt_sim_get_param");
     if ((int)id < 0 || (int)id >= PT_SIM_P_COUNT)
-        return pt_error(PT_E_NOT_FOUND, "pt_sim_get_param: no parameter id %d (0..%d)", (int)id, PT_SIM_P_COUNT - 1);
+        return pt__error(PT_E_NOT_FOUND, "pt_sim_get_param: no parameter id %d (0..%d)", (int)id, PT_SIM_P_COUNT - 1);
     *out = sim->s.param[id];
     return PT_OK;
 }
@@ -309,7 +309,7 @@ static int initial_gear(const pt_sim *sim, double v, bool *ok)
     for (int g = 0; g < fx->gears; ++g) {
         double wi = ww * fx->total[g];
         bool fits = true;
-        bool drive_engine = pt_powertrain_engine_drives_wheels(p);
+        bool drive_engine = pt__powertrain_engine_drives_wheels(p);
         if (drive_engine && s1 * wi > 0.9 * fx->e_max_w) fits = false;
         if (p->motor && s2 * wi > fx->m_max_w) fits = false;
         if (!fits) continue;
@@ -333,23 +333,23 @@ pt_status pt_sim_initialise(pt_sim *sim)
     char a[32], b[32];
     bool hybrid_rules = p->strategy.kind != PT_EMS_NONE;
     if (hybrid_rules && !(s->param[PT_SIM_P_SOC_HIGH] > s->param[PT_SIM_P_SOC_LOW]))
-        return pt_error(PT_E_RANGE, "simulation: parameter soc_high (%s) must be above soc_low (%s)",
-                        pt_fmt_double(a, s->param[PT_SIM_P_SOC_HIGH]), pt_fmt_double(b, s->param[PT_SIM_P_SOC_LOW]));
+        return pt__error(PT_E_RANGE, "simulation: parameter soc_high (%s) must be above soc_low (%s)",
+                        pt__fmt_double(a, s->param[PT_SIM_P_SOC_HIGH]), pt__fmt_double(b, s->param[PT_SIM_P_SOC_LOW]));
     control_overrides(sim);
     if (p->battery) {
         double soc0 = s->param[PT_SIM_P_INITIAL_SOC], lo, hi;
-        pt_battery_window(p->battery, &lo, &hi);
+        pt__battery_window(p->battery, &lo, &hi);
         if (!(soc0 >= lo && soc0 <= hi))
-            return pt_error(PT_E_RANGE, "simulation: parameter initial_soc (%s) is outside the battery's window "
-                                        "[soc_min %s, soc_max %s]", pt_fmt_double(a, soc0), pt_fmt_double(b, lo),
-                            pt_fmt_double((char[32]){0}, hi));
+            return pt__error(PT_E_RANGE, "simulation: parameter initial_soc (%s) is outside the battery's window "
+                                        "[soc_min %s, soc_max %s]", pt__fmt_double(a, soc0), pt__fmt_double(b, lo),
+                            pt__fmt_double((char[32]){0}, hi));
     }
     double v = s->param[PT_SIM_P_INITIAL_SPEED];
     bool ok;
     int g = initial_gear(sim, v, &ok);
     if (!ok)
-        return pt_error(PT_E_RANGE, "simulation: initial speed %s m/s is beyond the speed limits in every gear",
-                        pt_fmt_double(a, v));
+        return pt__error(PT_E_RANGE, "simulation: initial speed %s m/s is beyond the speed limits in every gear",
+                        pt__fmt_double(a, v));
     pt_sim_state n = *s;
     n.gear = g;
     n.v = v;
@@ -361,12 +361,12 @@ pt_status pt_sim_initialise(pt_sim *sim)
     n.engine_on = 0;
     n.hev = 0;
     pt_ems_state es;
-    pt_ems_start(&sim->ems, &es, n.soc);
+    pt__ems_start(&sim->ems, &es, n.soc);
     n.genset_on = es.genset_on;
     n.cs_phase = es.cs_phase;
     n.shift_timer = 1e9;
     n.engine_timer = 1e9; /* no hold at the start */
-    if (pt_powertrain_engine_only(p) && !(p->stop_start && v <= 0.0)) {
+    if (pt__powertrain_engine_only(p) && !(p->stop_start && v <= 0.0)) {
         double we = v / p->radius * sim->fx.total[g];
         n.engine_on = 1;
         if (we >= sim->launch_w) {
@@ -390,7 +390,7 @@ pt_status pt_sim_initialise(pt_sim *sim)
     o[PT_SIM_OUT_TARGET_SPEED] = n.input[PT_SIM_IN_TARGET_SPEED];
     if (p->battery) { /* at rest: the open-circuit voltage */
         double voc, rdis, rchg;
-        pt_battery_state_(p->battery, n.soc, &voc, &rdis, &rchg);
+        pt__battery_state_(p->battery, n.soc, &voc, &rdis, &rchg);
         o[PT_SIM_OUT_BATTERY_VOLTAGE] = voc;
     }
     *s = n;
@@ -402,7 +402,7 @@ pt_status pt_sim_set_input(pt_sim *sim, pt_sim_input id, double value)
     NEED(sim, "pt_sim_set_input");
     if (!IN_PHASE(sim, M_INIT | M_STEP)) return bad_state(sim, "pt_sim_set_input", "INITIALISED, STEPPING");
     if ((int)id < 0 || (int)id >= PT_SIM_IN_COUNT)
-        return pt_error(PT_E_NOT_FOUND, "pt_sim_set_input: no input id %d (0..%d)", (int)id, PT_SIM_IN_COUNT - 1);
+        return pt__error(PT_E_NOT_FOUND, "pt_sim_set_input: no input id %d (0..%d)", (int)id, PT_SIM_IN_COUNT - 1);
     pt_status s = check_input(sim, (int)id, value);
     if (s != PT_OK) return s;
     sim->s.input[id] = value;
@@ -440,14 +440,14 @@ static pt_status check_input(const pt_sim *sim, int id, double value)
         want = b;
         break;
     }
-    default: return pt_param_validate(SIM_TABLE_(PT_FAMILY_SIM_INPUT), id, value, "pt_sim_set_input");
+    default: return pt__param_validate(SIM_TABLE_(PT_FAMILY_SIM_INPUT), id, value, "pt_sim_set_input");
     }
     char v[32];
     if (!ok)
-        return pt_error(PT_E_RANGE, "simulation: input %s: expected a number %s, got %s",
-                        pt_param_key(PT_FAMILY_SIM_INPUT, id), want, pt_fmt_double(v, value));
+        return pt__error(PT_E_RANGE, "simulation: input %s: expected a number %s, got %s",
+                        pt__param_key(PT_FAMILY_SIM_INPUT, id), want, pt__fmt_double(v, value));
     /* the narrowed ones within the table's bounds too (the table is what pt_param_describe reports) */
-    return pt_param_validate(SIM_TABLE_(PT_FAMILY_SIM_INPUT), id, value, "pt_sim_set_input");
+    return pt__param_validate(SIM_TABLE_(PT_FAMILY_SIM_INPUT), id, value, "pt_sim_set_input");
 }
 
 pt_status pt_sim_get_input(double *out, const pt_sim *sim, pt_sim_input id)
@@ -456,7 +456,7 @@ pt_status pt_sim_get_input(double *out, const pt_sim *sim, pt_sim_input id)
     if (!IN_PHASE(sim, M_INIT | M_STEP | M_TERM))
         return bad_state(sim, "pt_sim_get_input", "INITIALISED, STEPPING, TERMINATED");
     if ((int)id < 0 || (int)id >= PT_SIM_IN_COUNT)
-        return pt_error(PT_E_NOT_FOUND, "pt_sim_get_input: no input id %d (0..%d)", (int)id, PT_SIM_IN_COUNT - 1);
+        return pt__error(PT_E_NOT_FOUND, "pt_sim_get_input: no input id %d (0..%d)", (int)id, PT_SIM_IN_COUNT - 1);
     *out = sim->s.input[id];
     return PT_OK;
 }
@@ -465,7 +465,7 @@ pt_status pt_sim_step(pt_sim *sim)
 {
     NEED(sim, "pt_sim_step");
     if (!IN_PHASE(sim, M_INIT | M_STEP)) return bad_state(sim, "pt_sim_step", "INITIALISED, STEPPING");
-    pt_status s = pt_sim_step_(sim);
+    pt_status s = pt__sim_step_(sim);
     if (s == PT_OK) sim->s.phase = PT_SIM_STEPPING;
     return s;
 }
@@ -476,7 +476,7 @@ pt_status pt_sim_get_output(double *out, const pt_sim *sim, pt_sim_output id)
     if (!IN_PHASE(sim, M_INIT | M_STEP | M_TERM))
         return bad_state(sim, "pt_sim_get_output", "INITIALISED, STEPPING, TERMINATED");
     if ((int)id < 0 || (int)id >= PT_SIM_OUT_COUNT)
-        return pt_error(PT_E_NOT_FOUND, "pt_sim_get_output: no output id %d (0..%d)", (int)id, PT_SIM_OUT_COUNT - 1);
+        return pt__error(PT_E_NOT_FOUND, "pt_sim_get_output: no output id %d (0..%d)", (int)id, PT_SIM_OUT_COUNT - 1);
     *out = sim->s.out[id];
     return PT_OK;
 }
@@ -526,7 +526,7 @@ pt_status pt_sim_snapshot(char *buf, size_t cap, size_t *needed, const pt_sim *s
     if (!IN_PHASE(sim, M_INIT | M_STEP | M_TERM))
         return bad_state(sim, "pt_sim_snapshot", "INITIALISED, STEPPING, TERMINATED");
     if (!buf || cap < SNAP_SIZE)
-        return pt_error(PT_E_BUFFER_TOO_SMALL, "pt_sim_snapshot: needs %zu bytes, got %zu", (size_t)SNAP_SIZE, cap);
+        return pt__error(PT_E_BUFFER_TOO_SMALL, "pt_sim_snapshot: needs %zu bytes, got %zu", (size_t)SNAP_SIZE, cap);
     uint32_t magic = PT_SIM_SNAPSHOT_MAGIC, version = PT_SIM_SNAPSHOT_VERSION;
     uint64_t size = SNAP_SIZE, fp = sim->fp, ss = sizeof(pt_sim_state);
     memcpy(buf, &magic, 4);
@@ -577,27 +577,27 @@ static pt_status state_check(const pt_sim *sim, const pt_sim_state *s)
                                             "genset_on", "fuel_empty", "stalled", "mode",      "cs_phase"};
     for (size_t k = 0; k < sizeof ints / sizeof *ints; ++k)
         if (ints[k][0] < ints[k][1] || ints[k][0] > ints[k][2])
-            return pt_error(PT_E_RANGE, "%s %s = %d: expected an integer in [%d, %d]", fn, int_names[k], ints[k][0],
+            return pt__error(PT_E_RANGE, "%s %s = %d: expected an integer in [%d, %d]", fn, int_names[k], ints[k][0],
                             ints[k][1], ints[k][2]);
     char a[32], b[32], c[32];
     for (size_t k = 0; k < sizeof state_ranges / sizeof *state_ranges; ++k) {
         double v;
         memcpy(&v, (const char *)s + state_ranges[k].off, sizeof v);
         if (!(v >= state_ranges[k].lo && v <= state_ranges[k].hi))
-            return pt_error(PT_E_RANGE, "%s %s = %s: expected a number in [%s, %s]", fn, state_ranges[k].name,
-                            pt_fmt_double(a, v), pt_fmt_double(b, state_ranges[k].lo),
-                            pt_fmt_double(c, state_ranges[k].hi));
+            return pt__error(PT_E_RANGE, "%s %s = %s: expected a number in [%s, %s]", fn, state_ranges[k].name,
+                            pt__fmt_double(a, v), pt__fmt_double(b, state_ranges[k].lo),
+                            pt__fmt_double(c, state_ranges[k].hi));
     }
     if (s->steps != floor(s->steps))
-        return pt_error(PT_E_RANGE, "%s steps = %s: expected a whole number", fn, pt_fmt_double(a, s->steps));
+        return pt__error(PT_E_RANGE, "%s steps = %s: expected a whole number", fn, pt__fmt_double(a, s->steps));
     for (int k = 0; k < PT_SIM_P_COUNT; ++k)
-        if (pt_param_validate(SIM_TABLE_(PT_FAMILY_SIM_PARAM), k, s->param[k], fn) != PT_OK) return pt_error_prefix(PT_E_RANGE, "pt_sim_restore: the snapshot");
+        if (pt__param_validate(SIM_TABLE_(PT_FAMILY_SIM_PARAM), k, s->param[k], fn) != PT_OK) return pt__error_prefix(PT_E_RANGE, "pt_sim_restore: the snapshot");
     for (int k = 0; k < PT_SIM_IN_COUNT; ++k)
-        if (check_input(sim, k, s->input[k]) != PT_OK) return pt_error_prefix(PT_E_RANGE, "pt_sim_restore: the snapshot");
+        if (check_input(sim, k, s->input[k]) != PT_OK) return pt__error_prefix(PT_E_RANGE, "pt_sim_restore: the snapshot");
     for (int k = 0; k < PT_SIM_OUT_COUNT; ++k)
         if (!isfinite(s->out[k]))
-            return pt_error(PT_E_RANGE, "%s output %s = %s: expected a finite number", fn,
-                            pt_param_key(PT_FAMILY_SIM_OUTPUT, (int32_t)k), pt_fmt_double(a, s->out[k]));
+            return pt__error(PT_E_RANGE, "%s output %s = %s: expected a finite number", fn,
+                            pt__param_key(PT_FAMILY_SIM_OUTPUT, (int32_t)k), pt__fmt_double(a, s->out[k]));
     return PT_OK;
 }
 
@@ -608,29 +608,29 @@ pt_status pt_sim_restore(pt_sim *sim, const char *buf, size_t len)
         return bad_state(sim, "pt_sim_restore", "INITIALISED, STEPPING, TERMINATED");
     uint32_t magic, version;
     uint64_t size, fp, ss, sum;
-    if (len < SNAP_HEADER) return pt_error(PT_E_INVALID_ARG, "pt_sim_restore: %zu bytes is not a snapshot", len);
+    if (len < SNAP_HEADER) return pt__error(PT_E_INVALID_ARG, "pt_sim_restore: %zu bytes is not a snapshot", len);
     memcpy(&magic, buf, 4);
     memcpy(&version, buf + 4, 4);
     memcpy(&size, buf + 8, 8);
     memcpy(&fp, buf + 16, 8);
     memcpy(&ss, buf + 24, 8);
     memcpy(&sum, buf + 32, 8);
-    if (magic != PT_SIM_SNAPSHOT_MAGIC) return pt_error(PT_E_INVALID_ARG, "pt_sim_restore: not a simulation snapshot");
+    if (magic != PT_SIM_SNAPSHOT_MAGIC) return pt__error(PT_E_INVALID_ARG, "pt_sim_restore: not a simulation snapshot");
     if (version != PT_SIM_SNAPSHOT_VERSION)
-        return pt_error(PT_E_INVALID_ARG,
+        return pt__error(PT_E_INVALID_ARG,
                         "pt_sim_restore: the snapshot is of another version (%u), this library reads version %u",
                         (unsigned)version, PT_SIM_SNAPSHOT_VERSION);
     if (len != SNAP_SIZE)
-        return pt_error(PT_E_INVALID_ARG, "pt_sim_restore: snapshot of %zu bytes, expected %zu", len, (size_t)SNAP_SIZE);
+        return pt__error(PT_E_INVALID_ARG, "pt_sim_restore: snapshot of %zu bytes, expected %zu", len, (size_t)SNAP_SIZE);
     if (size != SNAP_SIZE || ss != sizeof(pt_sim_state))
-        return pt_error(PT_E_INVALID_ARG,
+        return pt__error(PT_E_INVALID_ARG,
                         "pt_sim_restore: the snapshot's header gives %llu bytes (a state of %llu), this library's "
                         "are %zu (%zu): corrupted, or of another build",
                         (unsigned long long)size, (unsigned long long)ss, (size_t)SNAP_SIZE, sizeof(pt_sim_state));
     if (sum != snap_checksum(buf))
-        return pt_error(PT_E_RANGE, "pt_sim_restore: the snapshot is corrupted (checksum mismatch)");
+        return pt__error(PT_E_RANGE, "pt_sim_restore: the snapshot is corrupted (checksum mismatch)");
     if (fp != sim->fp)
-        return pt_error(PT_E_INVALID_ARG, "pt_sim_restore: the snapshot is of another powertrain (vehicle)");
+        return pt__error(PT_E_INVALID_ARG, "pt_sim_restore: the snapshot is of another powertrain (vehicle)");
     pt_sim_state s;
     memcpy(&s, buf + SNAP_HEADER, sizeof s);
     pt_status st = state_check(sim, &s);
@@ -666,29 +666,29 @@ pt_status pt_sim_run_cycle(double *out_summary, size_t summary_cap, double *out_
 {
     NEED(sim && cycle, "pt_sim_run_cycle");
     pt_cycle_view view;
-    pt_cycle_view_(cycle, &view);
+    pt__cycle_view_(cycle, &view);
     const pt_cycle_view *c = &view;
     if (out_rows) *out_rows = 0;
     if (!IN_PHASE(sim, M_INIT)) return bad_state(sim, "pt_sim_run_cycle", "INITIALISED");
     if (sim->s.input[PT_SIM_IN_WHEEL_SPEED] >= 0.0)
-        return pt_error(PT_E_STATE, "pt_sim_run_cycle: the dynamometer is on (input wheel_speed_rad_s >= 0): a cycle "
+        return pt__error(PT_E_STATE, "pt_sim_run_cycle: the dynamometer is on (input wheel_speed_rad_s >= 0): a cycle "
                                     "is driven by the built-in driver; set wheel_speed_rad_s < 0 first");
-    if (decimation < 1) return pt_error(PT_E_RANGE, "pt_sim_run_cycle: decimation %d: expected >= 1", (int)decimation);
+    if (decimation < 1) return pt__error(PT_E_RANGE, "pt_sim_run_cycle: decimation %d: expected >= 1", (int)decimation);
     double dt = sim->s.param[PT_SIM_P_DT];
     double duration = c->dt_s * (double)(c->n - 1);
     double whole = ceil(duration / dt - 1e-9);
     if (!(whole <= PT_SIM_MAX_CYCLE_STEPS)) {
         char a[32], b[32], d[32];
-        return pt_error(PT_E_LIMIT,
+        return pt__error(PT_E_LIMIT,
                         "pt_sim_run_cycle: %s steps (a cycle of %s s at dt_s = %s) exceed the limit of %.0f steps",
-                        pt_fmt_double(a, whole), pt_fmt_double(b, duration), pt_fmt_double(d, dt),
+                        pt__fmt_double(a, whole), pt__fmt_double(b, duration), pt__fmt_double(d, dt),
                         (double)PT_SIM_MAX_CYCLE_STEPS);
     }
     size_t steps = (size_t)whole;
     size_t rows = steps / (size_t)decimation + 1;
     if (out_series && series_cap < rows * PT_SIM_OUT_COUNT) {
         if (out_rows) *out_rows = rows;
-        return pt_error(PT_E_BUFFER_TOO_SMALL, "pt_sim_run_cycle: the series needs %zu rows of %d values", rows,
+        return pt__error(PT_E_BUFFER_TOO_SMALL, "pt_sim_run_cycle: the series needs %zu rows of %d values", rows,
                         PT_SIM_OUT_COUNT);
     }
     pt_sim_state start = sim->s;
@@ -718,7 +718,7 @@ pt_status pt_sim_run_cycle(double *out_summary, size_t summary_cap, double *out_
         sim->s.input[PT_SIM_IN_TARGET_ACCEL] = a;
         sim->s.input[PT_SIM_IN_GRADE] = g0;
         if (sim->p->engine && sim->s.fuel_empty) break;
-        st = pt_sim_step_(sim);
+        st = pt__sim_step_(sim);
         if (st != PT_OK) break;
         sim->s.phase = PT_SIM_STEPPING;
         ++done;
@@ -752,8 +752,8 @@ pt_status pt_sim_run_cycle(double *out_summary, size_t summary_cap, double *out_
         if (!isfinite(sum[k])) {
             char b[32];
             sim->s = start;
-            return pt_error(PT_E_RANGE, "pt_sim_run_cycle: summary value %d is not finite (%s)", k,
-                            pt_fmt_double(b, sum[k]));
+            return pt__error(PT_E_RANGE, "pt_sim_run_cycle: summary value %d is not finite (%s)", k,
+                            pt__fmt_double(b, sum[k]));
         }
     if (out_summary) memcpy(out_summary, sum, (summary_cap < PT_SIM_SUM_COUNT ? summary_cap : PT_SIM_SUM_COUNT) * sizeof(double));
     return PT_OK;

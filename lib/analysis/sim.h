@@ -39,7 +39,7 @@ typedef struct pt_sim_state {
  * state, read once at pt_sim_new through the components' query functions
  * (the powertrain is immutable; the step opens no component struct). */
 typedef struct pt_sim_fixed {
-    double s1, s2, eta1, eta2;   /* coupler paths (pt_coupler_paths; 1 without a coupler) */
+    double s1, s2, eta1, eta2;   /* coupler paths (pt__coupler_paths; 1 without a coupler) */
     double e_stall_w, e_idle_w, e_max_w, e_rated_w; /* engine speeds (rad/s), rated power (W); 0 without */
     double e_inertia;            /* engine inertia as given, kg m^2 (0: not given) */
     double j_e;                  /* inertia of the engine's own speed state: max(e_inertia, J_E_MIN) */
@@ -75,11 +75,11 @@ typedef struct pt_sim_var_doc {
     int discrete;
     const char *description;
 } pt_sim_var_doc;
-extern const pt_sim_var_doc pt_sim_param_docs[PT_SIM_P_COUNT];
-extern const pt_sim_var_doc pt_sim_input_docs[PT_SIM_IN_COUNT];
-extern const pt_sim_var_doc pt_sim_output_docs[PT_SIM_OUT_COUNT];
+extern const pt_sim_var_doc pt__sim_param_docs[PT_SIM_P_COUNT];
+extern const pt_sim_var_doc pt__sim_input_docs[PT_SIM_IN_COUNT];
+extern const pt_sim_var_doc pt__sim_output_docs[PT_SIM_OUT_COUNT];
 
 /* One step (state INITIALISED or STEPPING checked by the caller). */
-pt_status pt_sim_step_(pt_sim *sim);
+pt_status pt__sim_step_(pt_sim *sim);
 
 #endif

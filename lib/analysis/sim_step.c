@@ -44,7 +44,7 @@ static double clamp(double x, double lo, double hi) { return x < lo ? lo : (x > 
  * rev limiter cuts the fuel). */
 static double eng_tmax(const pt_sim *sim, double w)
 {
-    return w > sim->fx.e_max_w ? 0.0 : pt_engine_full_load_(sim->p->engine, w);
+    return w > sim->fx.e_max_w ? 0.0 : pt__engine_full_load_(sim->p->engine, w);
 }
 
 static double acc_torque(const pt_powertrain *p, double w) { return w > 1.0 ? p->acc_mech_w / w : p->acc_mech_w; }
@@ -59,32 +59,32 @@ static double input_torque_max(const pt_sim *sim, double w_in, double tm_max_in,
     const pt_sim_fixed *fx = &sim->fx;
     double t = 0.0;
     t += tm_max_in; /* 0 without a motor or beyond its speed */
-    if (with_engine && pt_powertrain_engine_drives_wheels(p)) {
+    if (with_engine && pt__powertrain_engine_drives_wheels(p)) {
         double we = fx->s1 * w_in;
         if (we < sim->launch_w) we = sim->launch_w;
         double te = eng_tmax(sim, we) - acc_torque(p, we);
-        if (te > 0.0) t += pt_cp_path_out(fx->s1, fx->eta1, te * sim->fx.cl_eta, 1.0);
+        if (te > 0.0) t += pt__cp_path_out(fx->s1, fx->eta1, te * sim->fx.cl_eta, 1.0);
     }
     return t;
 }
 
-/* Inertia turning with the gearbox input (pt_powertrain_input_inertia),
+/* Inertia turning with the gearbox input (pt__powertrain_input_inertia),
  * 0 where the vehicle's rotating-mass factor covers it. */
 static double input_inertia(const pt_sim *sim, int g, bool engine_coupled)
 {
     const pt_powertrain *p = sim->p;
-    return p->add_inertias ? pt_powertrain_input_inertia(p, g, engine_coupled) : 0.0;
+    return p->add_inertias ? pt__powertrain_input_inertia(p, g, engine_coupled) : 0.0;
 }
 
 /* Gear for the next step: the powertrain's shift policy (shift.c), the
  * pedal as its load share. */
 static int choose_gear(const pt_sim *sim, const pt_sim_state *s, int g, double v, double pedal)
 {
-    return pt_powertrain_next_gear(sim->p, g, v, pedal, s->shift_timer);
+    return pt__powertrain_next_gear(sim->p, g, v, pedal, s->shift_timer);
 }
 
 /* Road load at v (no inertia): rolling, aerodynamic, grade. */
-static double road(const pt_powertrain *p, double v, double grade) { return pt_vehicle_road_force_n(p->vehicle, v, 0.0, grade); }
+static double road(const pt_powertrain *p, double v, double grade) { return pt__vehicle_road_force_n(p->vehicle, v, 0.0, grade); }
 
 /* The built-in driver (docs/models.md): a force demand from the
  * feed-forward m_eff a* + F_road(v) (f_road, at the state's speed) plus a
@@ -149,7 +149,7 @@ static bool all_finite(const pt_sim_state *s)
  * accessories draw (the genset's load to follow), W. */
 static double charge_need(const pt_powertrain *p, const pt_motor *m, double w_m, double tm_cmd)
 {
-    return (m ? pt_motor_electric_power_(m, w_m, tm_cmd) : 0.0) + p->acc_elec_w;
+    return (m ? pt__motor_electric_power_(m, w_m, tm_cmd) : 0.0) + p->acc_elec_w;
 }
 
 /* Series hybrid: the engine-generator set's speed on the engine's optimal
@@ -157,7 +157,7 @@ static double charge_need(const pt_powertrain *p, const pt_motor *m, double w_m,
  * PT_ENGINE_LINE_N powers, interpolated). */
 static double genset_speed(const pt_sim *sim, double pe)
 {
-    double w = pt_engine_line_speed_(sim->p->engine, pe);
+    double w = pt__engine_line_speed_(sim->p->engine, pe);
     return w < sim->fx.e_stall_w ? sim->fx.e_idle_w : w;
 }
 
@@ -166,7 +166,7 @@ static double genset_speed(const pt_sim *sim, double pe)
  * [pmin, pmax]: motoring and regenerating alike. */
 static double bus_limited(const pt_motor *m, double w_m, double t, double others, double pmax, double pmin)
 {
-    double pm = pt_motor_electric_power_(m, w_m, t), pel = pm + others;
+    double pm = pt__motor_electric_power_(m, w_m, t), pel = pm + others;
     if (pel > pmax && t > 0.0) {
         double room = pmax - others;
         return room > 0.0 && pm > 0.0 ? t * room / pm : 0.0;
@@ -187,17 +187,17 @@ static double engine_path_max(const pt_sim *sim, const pt_sim_state *s, double w
     const pt_sim_fixed *fx = &sim->fx;
     double lw = sim->launch_w;
     double we = s->clutch == PT_CLUTCH_LOCKED ? w_ec : (s->w_e > lw ? s->w_e : lw);
-    double t = pt_cp_path_out(fx->s1, fx->eta1, (eng_tmax(sim, we) - acc_torque(p, we)) * sim->fx.cl_eta, 1.0);
+    double t = pt__cp_path_out(fx->s1, fx->eta1, (eng_tmax(sim, we) - acc_torque(p, we)) * sim->fx.cl_eta, 1.0);
     return t > 0.0 ? t : 0.0;
 }
 
 /* The strategy's motor share of the input torque demand t_dem in HEV mode
- * (pt_ems_parallel_hybrid_u: load following with charging, the motor
+ * (pt__ems_parallel_hybrid_u: load following with charging, the motor
  * assisting beyond the engine path's full load). */
 static double hybrid_share(const pt_sim *sim, pt_ems_state *es, const pt_sim_state *s, double w_in, double w_ec,
                            double t_dem, double soc)
 {
-    return pt_ems_parallel_hybrid_u(&sim->ems, es, w_in, t_dem, engine_path_max(sim, s, w_ec), soc);
+    return pt__ems_parallel_hybrid_u(&sim->ems, es, w_in, t_dem, engine_path_max(sim, s, w_ec), soc);
 }
 
 /* Series hybrid, the engine running: the genset at the strategy's power
@@ -214,21 +214,21 @@ static pt_status genset_step(const pt_sim *sim, pt_sim_state *s, double u_series
     const pt_engine *e = p->engine;
     const pt_motor *m = p->motor;
     double pe = clamp(u_series * sim->fx.e_rated_w, 0.0, sim->fx.e_rated_w);
-    double p_take = (m ? pt_motor_electric_power_(m, w_m, tm_cmd > 0.0 ? tm_cmd : 0.0) : 0.0) + p->acc_elec_w - pmin;
+    double p_take = (m ? pt__motor_electric_power_(m, w_m, tm_cmd > 0.0 ? tm_cmd : 0.0) : 0.0) + p->acc_elec_w - pmin;
     if (pe > p_take) pe = p_take > 0.0 ? p_take : 0.0;
     s->w_e = genset_speed(sim, pe);
     double t_acc = acc_torque(p, s->w_e);
-    double te_cmd = clamp(pe / s->w_e + t_acc, pt_engine_drag_(e, s->w_e), eng_tmax(sim, s->w_e));
+    double te_cmd = clamp(pe / s->w_e + t_acc, pt__engine_drag_(e, s->w_e), eng_tmax(sim, s->w_e));
     double te_new;
     if (pt_engine_torque_response(&te_new, e, s->t_e, te_cmd, s->param[PT_SIM_P_DT]) != PT_OK) return pt_last_status();
-    s->t_e = clamp(te_new, pt_engine_drag_(e, s->w_e), eng_tmax(sim, s->w_e));
+    s->t_e = clamp(te_new, pt__engine_drag_(e, s->w_e), eng_tmax(sim, s->w_e));
     double wg = p->generator_ratio * s->w_e, tg = -(s->t_e - t_acc) / p->generator_ratio;
-    double lim = pt_motor_peak_generating_(p->generator, fabs(wg));
+    double lim = pt__motor_peak_generating_(p->generator, fabs(wg));
     if (tg < -lim) { /* the generator limits the engine */
         tg = -lim;
         s->t_e = -tg * p->generator_ratio + t_acc;
     }
-    *p_gen = pt_motor_electric_power_(p->generator, wg, tg);
+    *p_gen = pt__motor_electric_power_(p->generator, wg, tg);
     return PT_OK;
 }
 
@@ -242,16 +242,16 @@ static void battery_step(const pt_sim *sim, pt_sim_state *s, double soc, double 
 {
     const pt_powertrain *p = sim->p;
     const pt_motor *m = p->motor;
-    double pm = m ? pt_motor_electric_power_(m, w_m, s->t_m) : 0.0;
+    double pm = m ? pt__motor_electric_power_(m, w_m, s->t_m) : 0.0;
     *p_bat = pm + p_gen + p->acc_elec_w;
-    if (!m) pt_battery_state_(p->battery, soc, &voc, &rdis, &rchg);
-    else if (voc == 0.0) pt_battery_state_(p->battery, soc, &voc, &rdis, &rchg);
+    if (!m) pt__battery_state_(p->battery, soc, &voc, &rdis, &rchg);
+    else if (voc == 0.0) pt__battery_state_(p->battery, soc, &voc, &rdis, &rchg);
     double r_bat = *p_bat >= 0.0 ? rdis : rchg;
-    *i_bat = pt_battery_current_rint(voc, r_bat, *p_bat);
+    *i_bat = pt__battery_current_rint(voc, r_bat, *p_bat);
     *u_bat = voc - *i_bat * r_bat; /* Rint terminal voltage (paper 002 eq. 11) */
     /* paper 002 eq. 12-13; the window limits keep the SOC inside
      * [soc_min, soc_max] but for the lags' round-off */
-    s->soc = pt_battery_next_soc_(p->battery, soc, *i_bat, s->param[PT_SIM_P_DT]);
+    s->soc = pt__battery_next_soc_(p->battery, soc, *i_bat, s->param[PT_SIM_P_DT]);
 }
 
 /* The step's pt_op_mode from the state after it: standstill, braking
@@ -272,7 +272,7 @@ static int step_mode(const pt_sim_state *s, bool series, bool motor, double v_ne
     return PT_MODE_MOTOR_ONLY;
 }
 
-pt_status pt_sim_step_(pt_sim *sim)
+pt_status pt__sim_step_(pt_sim *sim)
 {
     const pt_powertrain *p = sim->p;
     const pt_engine *e = p->engine;
@@ -283,8 +283,8 @@ pt_status pt_sim_step_(pt_sim *sim)
     double grade = s.input[PT_SIM_IN_GRADE];
     double clutch_in = s.input[PT_SIM_IN_CLUTCH];
     bool manual_clutch = clutch_in >= 0.0;
-    bool parallel = pt_powertrain_parallel(p);
-    bool series = pt_powertrain_genset(p);
+    bool parallel = pt__powertrain_parallel(p);
+    bool series = pt__powertrain_genset(p);
     bool dyno = s.input[PT_SIM_IN_WHEEL_SPEED] >= 0.0, has_driver = s.input[PT_SIM_IN_TARGET_SPEED] >= 0.0;
     /* the bench's gear, 0-based; any input <= 0 (down to -1e300, which no
      * int holds) is the shift strategy: -1 */
@@ -292,10 +292,10 @@ pt_status pt_sim_step_(pt_sim *sim)
     int mode_req = (int)s.input[PT_SIM_IN_MODE];   /* 0 the strategy, 1 electric, 2 engine */
     const pt_sim_fixed *fx = &sim->fx;
     if (dyno && has_driver)
-        return pt_error(PT_E_STATE, "simulation: the built-in driver (input target_speed_m_s = %s) and the "
+        return pt__error(PT_E_STATE, "simulation: the built-in driver (input target_speed_m_s = %s) and the "
                                     "dynamometer (input wheel_speed_rad_s = %s) are both on: set one of them < 0",
-                        pt_fmt_double((char[32]){0}, s.input[PT_SIM_IN_TARGET_SPEED]),
-                        pt_fmt_double((char[32]){0}, s.input[PT_SIM_IN_WHEEL_SPEED]));
+                        pt__fmt_double((char[32]){0}, s.input[PT_SIM_IN_TARGET_SPEED]),
+                        pt__fmt_double((char[32]){0}, s.input[PT_SIM_IN_WHEEL_SPEED]));
     if (g_cmd >= 0 && g_cmd != s.gear) shift_to(sim, &s, g_cmd, manual_clutch); /* the bench's gear, from now */
     int g = s.gear;
     double i = sim->fx.total[g];
@@ -303,15 +303,15 @@ pt_status pt_sim_step_(pt_sim *sim)
     double lw = sim->launch_w;
 
     if (s.fuel_empty && e)
-        return pt_error(PT_E_INFEASIBLE, "simulation: the fuel tank is empty (%s g used at t = %s s): the run is over",
-                        pt_fmt_double((char[32]){0}, s.fuel_g), pt_fmt_double((char[32]){0}, s.t));
+        return pt__error(PT_E_INFEASIBLE, "simulation: the fuel tank is empty (%s g used at t = %s s): the run is over",
+                        pt__fmt_double((char[32]){0}, s.fuel_g), pt__fmt_double((char[32]){0}, s.t));
 
     /* ---- pedals: the bench's, or the built-in driver's -------------------- */
     double m_eq = sim->fx.m_eq;
     double f_brake_max = sim->fx.mass * s.param[PT_SIM_P_BRAKE_MAX_DECEL];
     /* the motor's peak torque at the gearbox input */
     double tm_max_in = 0.0;
-    if (m && fabs(w_m) <= fx->m_max_w) tm_max_in = pt_cp_path_out(fx->s2, fx->eta2, pt_motor_peak_motoring_(m, fabs(w_m)), 1.0);
+    if (m && fabs(w_m) <= fx->m_max_w) tm_max_in = pt__cp_path_out(fx->s2, fx->eta2, pt__motor_peak_motoring_(m, fabs(w_m)), 1.0);
     double t_in_max = input_torque_max(sim, w_in, tm_max_in, e != NULL);
     double eta_f = sim->fx.eta_fwd[g], eta_r = sim->fx.eta_rev[g];
     double acc = s.input[PT_SIM_IN_ACCEL_PEDAL], brk = s.input[PT_SIM_IN_BRAKE_PEDAL];
@@ -330,12 +330,12 @@ pt_status pt_sim_step_(pt_sim *sim)
     double soc = s.soc;
     const pt_ems *ctl = &sim->ems;
     pt_ems_state es = {.genset_on = s.genset_on != 0, .cs_phase = s.cs_phase != 0};
-    /* the battery's power limits within its SOC window (pt_battery_window_limits, as backward) */
+    /* the battery's power limits within its SOC window (pt__battery_window_limits, as backward) */
     double voc = 0.0, rdis = 0.0, rchg = 0.0, pmax = HUGE_VAL, pmin = -HUGE_VAL;
     if (bat) {
-        pt_battery_state_(bat, soc, &voc, &rdis, &rchg);
-        pt_battery_limits_at(bat, voc, rdis, rchg, &pmax, &pmin);
-        pt_battery_window_limits(bat, soc, dt, voc, rdis, rchg, &pmax, &pmin);
+        pt__battery_state_(bat, soc, &voc, &rdis, &rchg);
+        pt__battery_limits_at(bat, voc, rdis, rchg, &pmax, &pmin);
+        pt__battery_window_limits(bat, soc, dt, voc, rdis, rchg, &pmax, &pmin);
     }
     bool driving = t_dem > 0.0, standstill = s.v <= 0.0 && !driving;
     double p_wheel = driving ? t_dem * w_in * eta_f : -f_brake * s.v; /* the demand at the wheels */
@@ -343,23 +343,23 @@ pt_status pt_sim_step_(pt_sim *sim)
     bool want_engine = false;
     if (e && !s.fuel_empty) {
         if (series) {
-            double tm_dem = m && driving ? pt_cp_path_in(fx->s2, fx->eta2, t_dem < tm_max_in ? t_dem : tm_max_in, 1.0) : 0.0;
-            u_series = pt_ems_series_u(ctl, &es, p, p_wheel, charge_need(p, m, w_m, tm_dem), soc, standstill);
-            want_engine = pt_ems_hold(u_series > 0.0, s.engine_on, s.engine_timer, false);
+            double tm_dem = m && driving ? pt__cp_path_in(fx->s2, fx->eta2, t_dem < tm_max_in ? t_dem : tm_max_in, 1.0) : 0.0;
+            u_series = pt__ems_series_u(ctl, &es, p, p_wheel, charge_need(p, m, w_m, tm_dem), soc, standstill);
+            want_engine = pt__ems_hold(u_series > 0.0, s.engine_on, s.engine_timer, false);
             if (mode_req) want_engine = mode_req == 2; /* the bench's request: genset off, or on at the strategy's power */
             if (want_engine && !(u_series > 0.0)) u_series = 0.0; /* held on: idling on the line's low end */
         } else if (parallel) {
-            bool ev = !standstill && pt_ems_parallel_electric(ctl, &es, s.v, p_wheel, soc);
+            bool ev = !standstill && pt__ems_parallel_electric(ctl, &es, s.v, p_wheel, soc);
             if (ctl->kind == PT_EMS_CD_CS && !es.cs_phase && soc <= ctl->soc_target) es.cs_phase = true;
             bool forced = false; /* the motor and battery alone cannot: the engine joins (backward's fallback) */
             if (driving && m) {
-                double pel = pt_motor_electric_power_(m, w_m, pt_cp_path_in(fx->s2, fx->eta2, t_dem, 1.0)) + p->acc_elec_w;
+                double pel = pt__motor_electric_power_(m, w_m, pt__cp_path_in(fx->s2, fx->eta2, t_dem, 1.0)) + p->acc_elec_w;
                 forced = t_dem > tm_max_in || pel > pmax;
             }
             /* in HEV mode a motor share u = 1 (the SOC above its target, a light
              * load) is electric driving too: the engine off, as backward has it */
             if (driving && !ev && !forced) ev = hybrid_share(sim, &es, &s, w_in, w_ec, t_dem, soc) >= 1.0;
-            want_engine = pt_ems_hold(driving && (!ev || forced), s.engine_on, s.engine_timer, forced);
+            want_engine = pt__ems_hold(driving && (!ev || forced), s.engine_on, s.engine_timer, forced);
             if (mode_req == 1) want_engine = driving && forced; /* electric unless the motor and battery cannot */
             if (mode_req == 2) want_engine = driving || (s.engine_on && !standstill); /* on while moving */
         } else { /* conventional: always running, but stop-start at standstill */
@@ -416,11 +416,11 @@ pt_status pt_sim_step_(pt_sim *sim)
      * limit; the friction brakes take the rest (below) */
     if (f_brake > 0.0 && m && s.v > 0.0 && fabs(w_m) <= sim->fx.m_max_w) {
         double t_req = -ctl->regen_share * f_brake * r * eta_r / i; /* the regenerated share of the braking torque */
-        double lim = -pt_cp_path_out(fx->s2, fx->eta2, pt_motor_peak_generating_(m, fabs(w_m)), 1.0);
+        double lim = -pt__cp_path_out(fx->s2, fx->eta2, pt__motor_peak_generating_(m, fabs(w_m)), 1.0);
         tm_in = t_req < lim ? lim : t_req;
     }
     double tm_cmd = 0.0;
-    if (m) tm_cmd = pt_cp_path_in(fx->s2, fx->eta2, tm_in, 1.0);
+    if (m) tm_cmd = pt__cp_path_in(fx->s2, fx->eta2, tm_in, 1.0);
     /* ---- clutch and engine -------------------------------------------------- */
     double t_acc = 0.0, tc_out = 0.0, t_fric = 0.0, te_cmd = 0.0;
     double engagement = 0.0;
@@ -434,7 +434,7 @@ pt_status pt_sim_step_(pt_sim *sim)
 
     if (!series && s.engine_on && e) {
         t_acc = acc_torque(p, s.w_e);
-        double te_clutch = te_in > 0.0 ? pt_cp_path_in(fx->s1, fx->eta1, te_in, 1.0) / fx->cl_eta : 0.0; /* at the clutch input */
+        double te_clutch = te_in > 0.0 ? pt__cp_path_in(fx->s1, fx->eta1, te_in, 1.0) / fx->cl_eta : 0.0; /* at the clutch input */
         bool braking = t_dem <= 0.0;
         if (manual_clutch) {
             engagement = clutch_in;
@@ -470,7 +470,7 @@ pt_status pt_sim_step_(pt_sim *sim)
         }
         if (s.clutch == PT_CLUTCH_LOCKED) {
             s.w_e = w_ec;
-            te_cmd = braking && !parallel ? pt_engine_drag_(e, s.w_e) : te_clutch + t_acc;
+            te_cmd = braking && !parallel ? pt__engine_drag_(e, s.w_e) : te_clutch + t_acc;
             if (!manual_clutch && braking && parallel) te_cmd = t_acc;
         } else {
             /* free or slipping engine: governor on its target speed */
@@ -483,7 +483,7 @@ pt_status pt_sim_step_(pt_sim *sim)
                              (target > s.w_e ? target - s.w_e : 0.0);
         }
         double we = s.w_e;
-        double lo = pt_engine_drag_(e, we), hi = eng_tmax(sim, we);
+        double lo = pt__engine_drag_(e, we), hi = eng_tmax(sim, we);
         te_cmd = clamp(te_cmd, lo, hi);
         double te_new;
         if (pt_engine_torque_response(&te_new, e, s.t_e, te_cmd, dt) != PT_OK) return pt_last_status();
@@ -493,7 +493,7 @@ pt_status pt_sim_step_(pt_sim *sim)
         if (s.clutch != PT_CLUTCH_OPEN) {
             double t_in_cl = t_shaft;
             if (s.clutch == PT_CLUTCH_LOCKED && p->add_inertias) t_in_cl -= sim->fx.e_inertia * fx->s1 * i * s.a / r;
-            pt_clutch_state next = pt_clutch_coulomb(fx->cl_capacity, fx->cl_eta, fx->cl_lock_slip,
+            pt_clutch_state next = pt__clutch_coulomb(fx->cl_capacity, fx->cl_eta, fx->cl_lock_slip,
                                                      (pt_clutch_state)s.clutch, engagement, t_in_cl, s.w_e, w_ec,
                                                      &t_fric, &tc_out);
             if (s.clutch == PT_CLUTCH_LOCKED) {
@@ -513,8 +513,8 @@ pt_status pt_sim_step_(pt_sim *sim)
         double tm_new;
         if (pt_motor_torque_response(&tm_new, m, s.t_m, tm_cmd, dt) != PT_OK) return pt_last_status();
         double wa = fabs(w_m);
-        double hi = wa <= sim->fx.m_max_w ? pt_motor_peak_motoring_(m, wa) : 0.0;
-        double lo = wa <= sim->fx.m_max_w ? -pt_motor_peak_generating_(m, wa) : 0.0;
+        double hi = wa <= sim->fx.m_max_w ? pt__motor_peak_motoring_(m, wa) : 0.0;
+        double lo = wa <= sim->fx.m_max_w ? -pt__motor_peak_generating_(m, wa) : 0.0;
         s.t_m = clamp(tm_new, lo, hi);
         /* the battery's current limit acts at once, not through the torque lag */
         if (bat) s.t_m = bus_limited(m, w_m, s.t_m, p->acc_elec_w + p_gen, pmax, pmin);
@@ -523,8 +523,8 @@ pt_status pt_sim_step_(pt_sim *sim)
     /* ---- vehicle (paper 001 eq. 1-2) ---------------------------------------- */
     bool locked = s.engine_on && s.clutch == PT_CLUTCH_LOCKED && !series;
     double t_src = 0.0; /* source torque at the gearbox input */
-    if (m) t_src += pt_cp_path_out(fx->s2, fx->eta2, s.t_m, w_m >= 0.0 ? 1.0 : -1.0);
-    if (s.engine_on && s.clutch != PT_CLUTCH_OPEN && !series) t_src += pt_cp_path_out(fx->s1, fx->eta1, tc_out, 1.0);
+    if (m) t_src += pt__cp_path_out(fx->s2, fx->eta2, s.t_m, w_m >= 0.0 ? 1.0 : -1.0);
+    if (s.engine_on && s.clutch != PT_CLUTCH_OPEN && !series) t_src += pt__cp_path_out(fx->s1, fx->eta1, tc_out, 1.0);
     double eta_dir = t_src >= 0.0 ? eta_f : 1.0 / eta_r;
     double t_w = t_src * i * eta_dir;
     double m_eff = m_eq + input_inertia(sim, g, locked) * i * i * eta_dir / (r * r);
@@ -573,7 +573,7 @@ pt_status pt_sim_step_(pt_sim *sim)
     }
     double fuel_rate = 0.0;
     if (s.engine_on && e) {
-        fuel_rate = pt_engine_fuel_rate_(e, s.w_e, s.t_e); /* fuel cut-off at and below the drag torque */
+        fuel_rate = pt__engine_fuel_rate_(e, s.w_e, s.t_e); /* fuel cut-off at and below the drag torque */
         fuel_step += fuel_rate * dt;
     }
     s.fuel_g += fuel_step;
@@ -627,8 +627,8 @@ pt_status pt_sim_step_(pt_sim *sim)
     o[PT_SIM_OUT_BATTERY_VOLTAGE] = bat ? u_bat : 0.0;
     o[PT_SIM_OUT_MISS] = has_driver && fabs(s.input[PT_SIM_IN_TARGET_SPEED] - s.v) > 2.0 / 3.6;
     if (!all_finite(&s))
-        return pt_error(PT_E_RANGE, "simulation: the step at t = %s s gave a non-finite state (refused)",
-                        pt_fmt_double((char[32]){0}, sim->s.t));
+        return pt__error(PT_E_RANGE, "simulation: the step at t = %s s gave a non-finite state (refused)",
+                        pt__fmt_double((char[32]){0}, sim->s.t));
     sim->s = s;
     return PT_OK;
 }

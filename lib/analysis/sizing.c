@@ -136,8 +136,8 @@ static pt_status config_build(config *c, const pt_sizing *s, double d, double mf
     char a[32], b[32], e[32];
     memset(c, 0, sizeof *c);
     if (!(d > 0.0 && d <= 10.0))
-        return pt_error(PT_E_RANGE, "sizing: displacement factor: expected a number in (0, 10], got %s",
-                        pt_fmt_double(a, d));
+        return pt__error(PT_E_RANGE, "sizing: displacement factor: expected a number in (0, 10], got %s",
+                        pt__fmt_double(a, d));
     pt_status st = pt_engine_scale_displacement(&c->e, s->base->engine, d * s->vd0);
     if (st == PT_OK && bs != 1.0) {
         pt_engine *e2 = NULL;
@@ -149,22 +149,22 @@ static pt_status config_build(config *c, const pt_sizing *s, double d, double mf
         config_free(c);
         return st;
     }
-    const double pe = pt_engine_rated_power_w_(c->e);
+    const double pe = pt__engine_rated_power_w_(c->e);
     if (isnan(mf)) {
         mf = (r_total(s) - pe) / s->pem0;
         if (!(mf > 0.0)) {
             config_free(c);
-            return pt_error(PT_E_RANGE,
+            return pt__error(PT_E_RANGE,
                             "sizing: the total power %s W leaves no motor power beside the engine's %s W "
                             "(displacement factor %s)",
-                            pt_fmt_double(a, r_total(s)), pt_fmt_double(b, round(pe * 10.0) / 10.0),
-                            pt_fmt_double(e, d));
+                            pt__fmt_double(a, r_total(s)), pt__fmt_double(b, round(pe * 10.0) / 10.0),
+                            pt__fmt_double(e, d));
         }
     }
     if (!(mf > 0.0 && mf <= 100.0)) {
         config_free(c);
-        return pt_error(PT_E_RANGE, "sizing: motor torque factor: expected a number in (0, 100], got %s",
-                        pt_fmt_double(a, mf));
+        return pt__error(PT_E_RANGE, "sizing: motor torque factor: expected a number in (0, 100], got %s",
+                        pt__fmt_double(a, mf));
     }
     if (isnan(bf)) bf = mf;
     st = pt_motor_scale(&c->m, s->base->motor, mf, 1.0);
@@ -186,8 +186,8 @@ static pt_status config_build(config *c, const pt_sizing *s, double d, double mf
     f[PT_SZF_ENGINE_POWER_W] = pe;
     f[PT_SZF_MOTOR_POWER_W] = pem;
     f[PT_SZF_MOTOR_TORQUE_FACTOR] = mf;
-    f[PT_SZF_BATTERY_CAPACITY_AH] = pt_battery_capacity_ah(c->b);
-    f[PT_SZF_DISPLACEMENT_M3] = pt_engine_displacement_m3_(c->e);
+    f[PT_SZF_BATTERY_CAPACITY_AH] = pt__battery_capacity_ah(c->b);
+    f[PT_SZF_DISPLACEMENT_M3] = pt__engine_displacement_m3_(c->e);
     f[PT_SZF_INFEASIBLE_STAGE] = -1;
     f[PT_SZF_INFEASIBLE_REASON] = -1;
     return PT_OK;
@@ -253,11 +253,11 @@ static pt_status config_dp(const pt_sizing *s, const config *c, const pt_cycle *
         pt_dpmodel_figure(&fuel, m, PT_DPM_FUEL_G);
         pt_dpmodel_figure(&soc, m, PT_DPM_SOC_FINAL);
         f[PT_SZF_FUEL_G] = fuel;
-        double litres = fuel / pt_engine_density_g_l(c->e);
+        double litres = fuel / pt__engine_density_g_l(c->e);
         double km = f[PT_SZF_DISTANCE_M] * 1e-3;
         f[PT_SZF_FUEL_L_100KM] = km > 0.0 ? 100.0 * litres / km : 0.0;
         f[PT_SZF_SOC_FINAL] = soc;
-        size_t n = pt_cycle_steps(cyc), needed = 0;
+        size_t n = pt__cycle_steps(cyc), needed = 0;
         double *mode = malloc(n * sizeof *mode);
         if (mode && pt_dpmodel_series(mode, n, &needed, m, PT_DPM_SERIES_OP + PT_OP_MODE) == PT_OK)
             for (size_t k = 0; k < n; ++k) {
@@ -379,16 +379,16 @@ static pt_status first_error(const job *jobs, size_t n, int param, const double 
 {
     char a[32];
     for (size_t i = 0; i < n; ++i)
-        if (jobs[i].err == PT_E_CANCELLED) return pt_error(PT_E_CANCELLED, "sizing: cancelled by the progress callback");
+        if (jobs[i].err == PT_E_CANCELLED) return pt__error(PT_E_CANCELLED, "sizing: cancelled by the progress callback");
     for (size_t i = 0; i < n; ++i) {
         if (jobs[i].err == PT_OK) continue;
         if (param < 0)
-            return pt_error(jobs[i].err, "sizing: configuration %zu (displacement factor %s): %s", i,
-                            pt_fmt_double(a, jobs[i].d), jobs[i].err_msg);
+            return pt__error(jobs[i].err, "sizing: configuration %zu (displacement factor %s): %s", i,
+                            pt__fmt_double(a, jobs[i].d), jobs[i].err_msg);
         if (i == 0)
-            return pt_error(jobs[i].err, "sizing: the reference configuration: %s", jobs[i].err_msg);
-        return pt_error(jobs[i].err, "sizing: change %zu (%s %s): %s", i - 1, param_names[param],
-                        pt_fmt_double(a, changes[i - 1]), jobs[i].err_msg);
+            return pt__error(jobs[i].err, "sizing: the reference configuration: %s", jobs[i].err_msg);
+        return pt__error(jobs[i].err, "sizing: change %zu (%s %s): %s", i - 1, param_names[param],
+                        pt__fmt_double(a, changes[i - 1]), jobs[i].err_msg);
     }
     return PT_OK;
 }
@@ -401,13 +401,13 @@ static pt_status first_error(const job *jobs, size_t n, int param, const double 
 static pt_status segment_cycle(pt_cycle **out, const pt_cycle *c, int32_t terrain)
 {
     *out = NULL;
-    size_t steps = 0, N = pt_cycle_steps(c);
-    for (size_t k = 0; k < N; ++k) steps += pt_cycle_terrain_at(c, k) == terrain;
+    size_t steps = 0, N = pt__cycle_steps(c);
+    for (size_t k = 0; k < N; ++k) steps += pt__cycle_terrain_at(c, k) == terrain;
     if (steps == 0)
-        return pt_error(PT_E_RANGE, "sizing: no step of cycle \"%s\" is on terrain %d",
+        return pt__error(PT_E_RANGE, "sizing: no step of cycle \"%s\" is on terrain %d",
                         c->name[0] ? c->name : "(unnamed)", terrain);
     pt_cycle *s = calloc(1, sizeof *s);
-    if (!s) return pt_error(PT_E_NOMEM, "sizing: out of memory");
+    if (!s) return pt__error(PT_E_NOMEM, "sizing: out of memory");
     size_t n = steps + 1;
     s->n = n;
     s->t0_s = 0.0;
@@ -423,18 +423,18 @@ static pt_status segment_cycle(pt_cycle **out, const pt_cycle *c, int32_t terrai
     if (!s->time_s || !s->speed_m_s || !s->grade || !s->v_mean_m_s || !s->accel_m_s2 || !s->grade_mean ||
         !s->turn_radius_m || !s->terrain) {
         pt_cycle_free(s);
-        return pt_error(PT_E_NOMEM, "sizing: out of memory for %zu samples", n);
+        return pt__error(PT_E_NOMEM, "sizing: out of memory for %zu samples", n);
     }
     size_t j = 0;
     for (size_t k = 0; k < N; ++k) {
-        if (pt_cycle_terrain_at(c, k) != terrain) continue;
+        if (pt__cycle_terrain_at(c, k) != terrain) continue;
         s->time_s[j] = (double)j * c->dt_s;
         s->speed_m_s[j] = c->speed_m_s[k];
         s->grade[j] = c->grade[k];
         s->v_mean_m_s[j] = c->v_mean_m_s[k];
         s->accel_m_s2[j] = c->accel_m_s2[k];
         s->grade_mean[j] = c->grade_mean[k];
-        s->turn_radius_m[j] = pt_cycle_turn_radius_at(c, k);
+        s->turn_radius_m[j] = pt__cycle_turn_radius_at(c, k);
         s->terrain[j] = terrain;
         s->speed_m_s[j + 1] = c->speed_m_s[k + 1];
         s->grade[j + 1] = c->grade[k + 1];
@@ -454,32 +454,32 @@ static pt_status sizing_init(pt_sizing **out, const pt_powertrain *p, const pt_c
 {
     *out = NULL;
     if (!p->engine || !p->motor || !p->battery)
-        return pt_error(PT_E_UNSUPPORTED, "sizing: the base powertrain needs an engine, a motor and a battery");
-    if (!pt_engine_is_willans(p->engine))
-        return pt_error(PT_E_UNSUPPORTED,
+        return pt__error(PT_E_UNSUPPORTED, "sizing: the base powertrain needs an engine, a motor and a battery");
+    if (!pt__engine_is_willans(p->engine))
+        return pt__error(PT_E_UNSUPPORTED,
                         "sizing: the base engine is a map engine: the displacement scaling needs a Willans engine");
     if (!(c->dt_s > 0.0) || c->n < 2)
-        return pt_error(PT_E_UNSUPPORTED, "sizing: the cycle needs at least one step of positive length");
+        return pt__error(PT_E_UNSUPPORTED, "sizing: the cycle needs at least one step of positive length");
     pt_sizing *s = calloc(1, sizeof *s);
     sz_progress *g = calloc(1, sizeof *g);
     if (!s || !g) {
         free(s);
         free(g);
-        return pt_error(PT_E_NOMEM, "sizing: out of memory");
+        return pt__error(PT_E_NOMEM, "sizing: out of memory");
     }
     s->prog = g;
     s->base = p;
     s->cycle = c;
-    s->motors = pt_powertrain_motor_count(p);
-    s->pe0 = pt_engine_rated_power_w_(p->engine);
+    s->motors = pt__powertrain_motor_count(p);
+    s->pe0 = pt__engine_rated_power_w_(p->engine);
     pt_motor_param(&s->pem0, p->motor, PT_MOTOR_PEAK_POWER_W);
     s->pem0 *= s->motors;
-    s->vd0 = pt_engine_displacement_m3_(p->engine);
+    s->vd0 = pt__engine_displacement_m3_(p->engine);
     double params[7];
     int32_t cyl = 0;
     double stroke = 0.0;
     pt_engine_willans_parameters(params, &stroke, &s->bs0, &cyl, p->engine);
-    s->q0 = pt_battery_capacity_ah(p->battery);
+    s->q0 = pt__battery_capacity_ah(p->battery);
     s->total = (double)NAN;
     s->n_x = 61;
     s->n_s = 41;
@@ -493,9 +493,9 @@ static pt_status sizing_init(pt_sizing **out, const pt_powertrain *p, const pt_c
 
 pt_status pt_sizing_new(pt_sizing **out, const pt_powertrain *base, const pt_cycle *cycle)
 {
-    if (!out) return pt_error(PT_E_INVALID_ARG, "pt_sizing_new: out is NULL");
+    if (!out) return pt__error(PT_E_INVALID_ARG, "pt_sizing_new: out is NULL");
     *out = NULL;
-    if (!base || !cycle) return pt_error(PT_E_INVALID_ARG, "pt_sizing_new: NULL argument");
+    if (!base || !cycle) return pt__error(PT_E_INVALID_ARG, "pt_sizing_new: NULL argument");
     return sizing_init(out, base, cycle);
 }
 
@@ -516,7 +516,7 @@ void pt_sizing_free(pt_sizing *s)
 
 pt_status pt_sizing_set_progress(pt_sizing *s, pt_progress_fn progress, void *user_data)
 {
-    if (!s) return pt_error(PT_E_INVALID_ARG, "pt_sizing_set_progress: sizing is NULL");
+    if (!s) return pt__error(PT_E_INVALID_ARG, "pt_sizing_set_progress: sizing is NULL");
     s->progress = progress;
     s->progress_ud = user_data;
     return PT_OK;
@@ -524,9 +524,9 @@ pt_status pt_sizing_set_progress(pt_sizing *s, pt_progress_fn progress, void *us
 
 pt_status pt_sizing_set_param(pt_sizing *s, pt_sizing_param param, double value)
 {
-    if (!s) return pt_error(PT_E_INVALID_ARG, "pt_sizing_set_param: sizing is NULL");
+    if (!s) return pt__error(PT_E_INVALID_ARG, "pt_sizing_set_param: sizing is NULL");
     /* bounds from PT_SIZING_PARAM_LIST */
-    pt_status st = pt_param_validate(pt_param_table_of(PT_FAMILY_SIZING_PARAM), param, value, "pt_sizing_set_param");
+    pt_status st = pt__param_validate(pt__param_table_of(PT_FAMILY_SIZING_PARAM), param, value, "pt_sizing_set_param");
     if (st != PT_OK) return st;
     switch (param) {
     case PT_SZ_TOTAL_POWER_W: s->total = value; break;
@@ -543,7 +543,7 @@ pt_status pt_sizing_set_param(pt_sizing *s, pt_sizing_param param, double value)
 
 pt_status pt_sizing_get_param(double *out, const pt_sizing *s, pt_sizing_param param)
 {
-    if (!out || !s) return pt_error(PT_E_INVALID_ARG, "pt_sizing_get_param: NULL argument");
+    if (!out || !s) return pt__error(PT_E_INVALID_ARG, "pt_sizing_get_param: NULL argument");
     switch (param) {
     case PT_SZ_TOTAL_POWER_W: *out = r_total(s); break;
     case PT_SZ_SOC_POINTS: *out = s->n_x; break;
@@ -551,7 +551,7 @@ pt_status pt_sizing_get_param(double *out, const pt_sizing *s, pt_sizing_param p
     case PT_SZ_SOC_INITIAL:
         if (isnan(s->soc0)) {
             double lo, hi;
-            pt_battery_window(s->base->battery, &lo, &hi);
+            pt__battery_window(s->base->battery, &lo, &hi);
             *out = 0.5 * (lo + hi);
         } else {
             *out = s->soc0;
@@ -559,7 +559,7 @@ pt_status pt_sizing_get_param(double *out, const pt_sizing *s, pt_sizing_param p
         break;
     case PT_SZ_THREADS: *out = s->threads; break;
     case PT_SZ_PERFORMANCE_EXCLUDES: *out = s->perf_excludes; break;
-    default: return pt_error(PT_E_INVALID_ARG, "pt_sizing_get_param: unknown parameter %d", (int)param);
+    default: return pt__error(PT_E_INVALID_ARG, "pt_sizing_get_param: unknown parameter %d", (int)param);
     }
     return PT_OK;
 }
@@ -568,9 +568,9 @@ pt_status pt_sizing_get_param(double *out, const pt_sizing *s, pt_sizing_param p
 
 pt_status pt_sizing_configuration(double *out, size_t cap, const pt_sizing *s, double d, double mf)
 {
-    if (!out || !s) return pt_error(PT_E_INVALID_ARG, "pt_sizing_configuration: NULL argument");
+    if (!out || !s) return pt__error(PT_E_INVALID_ARG, "pt_sizing_configuration: NULL argument");
     if (cap < PT_SZF_COUNT)
-        return pt_error(PT_E_INVALID_ARG, "pt_sizing_configuration: %d values needed, capacity %zu", PT_SZF_COUNT,
+        return pt__error(PT_E_INVALID_ARG, "pt_sizing_configuration: %d values needed, capacity %zu", PT_SZF_COUNT,
                         cap);
     config c;
     pt_status st = config_build(&c, s, d, mf, (double)NAN, 1.0, out);
@@ -583,14 +583,14 @@ pt_status pt_sizing_configuration(double *out, size_t cap, const pt_sizing *s, d
 
 pt_status pt_sizing_sweep(pt_sizing *s, const double *factors, size_t n, int32_t terrain)
 {
-    if (!s || !factors) return pt_error(PT_E_INVALID_ARG, "pt_sizing_sweep: NULL argument");
+    if (!s || !factors) return pt__error(PT_E_INVALID_ARG, "pt_sizing_sweep: NULL argument");
     if (n == 0 || n > SZ_MAX_POINTS)
-        return pt_error(PT_E_INVALID_ARG, "pt_sizing_sweep: expected 1 to %d factors, got %zu", SZ_MAX_POINTS, n);
+        return pt__error(PT_E_INVALID_ARG, "pt_sizing_sweep: expected 1 to %d factors, got %zu", SZ_MAX_POINTS, n);
     char a[32];
     for (size_t i = 0; i < n; ++i)
         if (!(factors[i] > 0.0 && factors[i] <= 10.0))
-            return pt_error(PT_E_RANGE, "pt_sizing_sweep: factors[%zu]: expected a number in (0, 10], got %s", i,
-                            pt_fmt_double(a, factors[i]));
+            return pt__error(PT_E_RANGE, "pt_sizing_sweep: factors[%zu]: expected a number in (0, 10], got %s", i,
+                            pt__fmt_double(a, factors[i]));
     pt_cycle *seg = NULL;
     const pt_cycle *cyc = s->cycle;
     if (terrain >= 0) {
@@ -598,13 +598,13 @@ pt_status pt_sizing_sweep(pt_sizing *s, const double *factors, size_t n, int32_t
         if (st != PT_OK) return st;
         cyc = seg;
     } else if (terrain != -1) {
-        return pt_error(PT_E_RANGE, "pt_sizing_sweep: terrain: expected -1 (whole cycle) or an id >= 0, got %d",
+        return pt__error(PT_E_RANGE, "pt_sizing_sweep: terrain: expected -1 (whole cycle) or an id >= 0, got %d",
                         terrain);
     }
     job *jobs = calloc(n, sizeof *jobs);
     if (!jobs) {
         pt_cycle_free(seg);
-        return pt_error(PT_E_NOMEM, "sizing: out of memory");
+        return pt__error(PT_E_NOMEM, "sizing: out of memory");
     }
     for (size_t i = 0; i < n; ++i) jobs[i] = (job){.d = factors[i], .mf = (double)NAN, .bf = (double)NAN, .bs = 1.0, .cyc = cyc};
     run_jobs(s, jobs, n);
@@ -618,7 +618,7 @@ pt_status pt_sizing_sweep(pt_sizing *s, const double *factors, size_t n, int32_t
     if (!pts) {
         free(jobs);
         pt_cycle_free(seg);
-        return pt_error(PT_E_NOMEM, "sizing: out of memory");
+        return pt__error(PT_E_NOMEM, "sizing: out of memory");
     }
     for (size_t i = 0; i < n; ++i) memcpy(pts + i * PT_SZF_COUNT, jobs[i].f, sizeof jobs[i].f);
     free(jobs);
@@ -633,19 +633,19 @@ size_t pt_sizing_point_count(const pt_sizing *s) { return s ? s->npts : 0; }
 
 pt_status pt_sizing_point(double *out, size_t cap, const pt_sizing *s, size_t i)
 {
-    if (!out || !s) return pt_error(PT_E_INVALID_ARG, "pt_sizing_point: NULL argument");
+    if (!out || !s) return pt__error(PT_E_INVALID_ARG, "pt_sizing_point: NULL argument");
     if (cap < PT_SZF_COUNT)
-        return pt_error(PT_E_INVALID_ARG, "pt_sizing_point: %d values needed, capacity %zu", PT_SZF_COUNT, cap);
+        return pt__error(PT_E_INVALID_ARG, "pt_sizing_point: %d values needed, capacity %zu", PT_SZF_COUNT, cap);
     if (i >= s->npts)
-        return pt_error(PT_E_RANGE, "pt_sizing_point: index %zu out of range (%zu points)", i, s->npts);
+        return pt__error(PT_E_RANGE, "pt_sizing_point: index %zu out of range (%zu points)", i, s->npts);
     memcpy(out, s->pts + i * PT_SZF_COUNT, PT_SZF_COUNT * sizeof *out);
     return PT_OK;
 }
 
 pt_status pt_sizing_optimum(size_t *out, const pt_sizing *s)
 {
-    if (!out || !s) return pt_error(PT_E_INVALID_ARG, "pt_sizing_optimum: NULL argument");
-    if (!s->npts) return pt_error(PT_E_STATE, "pt_sizing_optimum: no sweep yet");
+    if (!out || !s) return pt__error(PT_E_INVALID_ARG, "pt_sizing_optimum: NULL argument");
+    if (!s->npts) return pt__error(PT_E_STATE, "pt_sizing_optimum: no sweep yet");
     size_t best = s->npts;
     for (size_t i = 0; i < s->npts; ++i) {
         const double *f = s->pts + i * PT_SZF_COUNT;
@@ -653,7 +653,7 @@ pt_status pt_sizing_optimum(size_t *out, const pt_sizing *s)
         if (best == s->npts || f[PT_SZF_FUEL_G] < s->pts[best * PT_SZF_COUNT + PT_SZF_FUEL_G]) best = i;
     }
     if (best == s->npts)
-        return pt_error(PT_E_INFEASIBLE, "pt_sizing_optimum: none of the %zu configurations is a candidate (%s)",
+        return pt__error(PT_E_INFEASIBLE, "pt_sizing_optimum: none of the %zu configurations is a candidate (%s)",
                         s->npts, s->perf_excludes ? "each is DP-infeasible or flagged for performance"
                                                   : "each is DP-infeasible");
     *out = best;
@@ -664,17 +664,17 @@ pt_status pt_sizing_sensitivity(double *out_change, int32_t *out_ok, double *out
                                 pt_sizing_parameter which, const double *changes, size_t n, double d)
 {
     if (!out_change || !out_avg || !s || !changes)
-        return pt_error(PT_E_INVALID_ARG, "pt_sizing_sensitivity: NULL argument");
+        return pt__error(PT_E_INVALID_ARG, "pt_sizing_sensitivity: NULL argument");
     if ((int)which < 0 || (int)which >= N_PARAMS)
-        return pt_error(PT_E_INVALID_ARG, "pt_sizing_sensitivity: unknown parameter %d", (int)which);
+        return pt__error(PT_E_INVALID_ARG, "pt_sizing_sensitivity: unknown parameter %d", (int)which);
     if (n == 0 || n > SZ_MAX_POINTS)
-        return pt_error(PT_E_INVALID_ARG, "pt_sizing_sensitivity: expected 1 to %d changes, got %zu", SZ_MAX_POINTS,
+        return pt__error(PT_E_INVALID_ARG, "pt_sizing_sensitivity: expected 1 to %d changes, got %zu", SZ_MAX_POINTS,
                         n);
     char a[32];
     for (size_t i = 0; i < n; ++i)
         if (!(changes[i] > -1.0 && changes[i] <= 10.0))
-            return pt_error(PT_E_RANGE, "pt_sizing_sensitivity: changes[%zu]: expected a number in (-1, 10], got %s",
-                            i, pt_fmt_double(a, changes[i]));
+            return pt__error(PT_E_RANGE, "pt_sizing_sensitivity: changes[%zu]: expected a number in (-1, 10], got %s",
+                            i, pt__fmt_double(a, changes[i]));
     /* the reference configuration (constant total power at d) */
     double ref[PT_SZF_COUNT];
     config c;
@@ -683,7 +683,7 @@ pt_status pt_sizing_sensitivity(double *out_change, int32_t *out_ok, double *out
     config_free(&c);
     const double mf0 = ref[PT_SZF_MOTOR_TORQUE_FACTOR];
     job *jobs = calloc(n + 1, sizeof *jobs);
-    if (!jobs) return pt_error(PT_E_NOMEM, "sizing: out of memory");
+    if (!jobs) return pt__error(PT_E_NOMEM, "sizing: out of memory");
     jobs[0] = (job){.d = d, .mf = mf0, .bf = mf0, .bs = 1.0, .cyc = s->cycle};
     for (size_t i = 0; i < n; ++i) {
         double k = 1.0 + changes[i];
@@ -704,9 +704,9 @@ pt_status pt_sizing_sensitivity(double *out_change, int32_t *out_ok, double *out
     }
     if ((int32_t)jobs[0].f[PT_SZF_FLAGS] & PT_SZ_FLAG_INFEASIBLE) {
         free(jobs);
-        return pt_error(PT_E_INFEASIBLE,
+        return pt__error(PT_E_INFEASIBLE,
                         "pt_sizing_sensitivity: the reference configuration (displacement factor %s) is infeasible",
-                        pt_fmt_double(a, d));
+                        pt__fmt_double(a, d));
     }
     const double f0 = jobs[0].f[PT_SZF_FUEL_G];
     double sum = 0.0;
@@ -733,19 +733,19 @@ pt_status pt_sizing_sensitivity(double *out_change, int32_t *out_ok, double *out
  * directory. */
 static pt_status load_vehicle(pt_powertrain **out, const cJSON *item, const char *path, const char *dir)
 {
-    if (cJSON_IsObject(item)) return pt_powertrain_or_spec_from_item(out, item, path);
+    if (cJSON_IsObject(item)) return pt__powertrain_or_spec_from_item(out, item, path);
     if (!cJSON_IsString(item))
-        return pt_error(PT_E_SCHEMA, "%s: expected a file name, a built-in name or a powertrain object, got %s", path,
-                        pt_json_kind(item));
+        return pt__error(PT_E_SCHEMA, "%s: expected a file name, a built-in name or a powertrain object, got %s", path,
+                        pt__json_kind(item));
     pt_status st = pt_powertrain_open(out, item->valuestring, dir);
-    return st == PT_OK ? st : pt_error_prefix(st, path);
+    return st == PT_OK ? st : pt__error_prefix(st, path);
 }
 
 static pt_status load_cycle(pt_cycle **out, const cJSON *item, const char *path, const char *dir)
 {
-    if (!cJSON_IsString(item)) return pt_cycle_from_item(out, item, path);
+    if (!cJSON_IsString(item)) return pt__cycle_from_item(out, item, path);
     pt_status st = pt_cycle_open(out, item->valuestring, dir);
-    return st == PT_OK ? st : pt_error_prefix(st, path);
+    return st == PT_OK ? st : pt__error_prefix(st, path);
 }
 
 /* Parse a study document into s (vehicle and cycle loaded, owned): every
@@ -762,20 +762,20 @@ static pt_status study_parse(pt_sizing **out, const cJSON *doc, const char *dir,
 {
     if (out) *out = NULL;
     pt_jobj o;
-    pt_status st = pt_jobj_open(&o, doc, "");
+    pt_status st = pt__jobj_open(&o, doc, "");
     if (st != PT_OK) return st;
     const char *type = NULL;
-    st = pt_jstr(&o, "type", &type);
+    st = pt__jstr(&o, "type", &type);
     if (st != PT_OK) return st;
     if (strcmp(type, "study") != 0)
-        return pt_error(PT_E_SCHEMA, "/type: expected \"study\", got \"%s\"", type);
-    const cJSON *vi = pt_jobj_take(&o, "vehicle");
-    if (!vi) return pt_error(PT_E_SCHEMA, "/vehicle: required key missing");
+        return pt__error(PT_E_SCHEMA, "/type: expected \"study\", got \"%s\"", type);
+    const cJSON *vi = pt__jobj_take(&o, "vehicle");
+    if (!vi) return pt__error(PT_E_SCHEMA, "/vehicle: required key missing");
     if (!cJSON_IsObject(vi) && !cJSON_IsString(vi))
-        return pt_error(PT_E_SCHEMA, "/vehicle: expected a file name, a built-in name or a powertrain object, got %s",
-                        pt_json_kind(vi));
-    const cJSON *ci = pt_jobj_take(&o, "cycle");
-    if (!ci) return pt_error(PT_E_SCHEMA, "/cycle: required key missing");
+        return pt__error(PT_E_SCHEMA, "/vehicle: expected a file name, a built-in name or a powertrain object, got %s",
+                        pt__json_kind(vi));
+    const cJSON *ci = pt__jobj_take(&o, "cycle");
+    if (!ci) return pt__error(PT_E_SCHEMA, "/cycle: required key missing");
     pt_powertrain *p = NULL;
     pt_cycle *c = NULL;
     pt_sizing *s = NULL;
@@ -788,25 +788,25 @@ static pt_status study_parse(pt_sizing **out, const cJSON *doc, const char *dir,
     /* sweep */
     pt_jobj sw;
     bool present = false;
-    st = pt_jobj_child(&sw, &o, "sweep", false, &present);
+    st = pt__jobj_child(&sw, &o, "sweep", false, &present);
     if (st == PT_OK && present) {
-        st = pt_jarr(&sw, "displacement_factors", PT_IN_OC(0.0, 10.0), 1, SZ_MAX_POINTS, &factors, &nf);
-        if (st == PT_OK) st = pt_jobj_finish(&sw);
+        st = pt__jarr(&sw, "displacement_factors", PT_IN_OC(0.0, 10.0), 1, SZ_MAX_POINTS, &factors, &nf);
+        if (st == PT_OK) st = pt__jobj_finish(&sw);
     } else if (st == PT_OK) {
         nf = 11; /* paper 002: 100 % down to 50 % in 5 % steps */
         factors = malloc(nf * sizeof *factors);
-        if (!factors) st = pt_error(PT_E_NOMEM, "sizing: out of memory");
+        if (!factors) st = pt__error(PT_E_NOMEM, "sizing: out of memory");
         for (size_t i = 0; factors && i < nf; ++i) factors[i] = 1.0 - 0.05 * (double)i;
     }
-    if (st == PT_OK) st = pt_jbool_opt(&o, "segments", false, &segments);
+    if (st == PT_OK) st = pt__jbool_opt(&o, "segments", false, &segments);
     pt_jobj se;
-    if (st == PT_OK) st = pt_jobj_child(&se, &o, "sensitivity", false, &present);
+    if (st == PT_OK) st = pt__jobj_child(&se, &o, "sensitivity", false, &present);
     if (st == PT_OK && present) {
-        const cJSON *pa = pt_jobj_take(&se, "parameters");
-        if (!pa) st = pt_error(PT_E_SCHEMA, "/sensitivity/parameters: required key missing");
+        const cJSON *pa = pt__jobj_take(&se, "parameters");
+        if (!pa) st = pt__error(PT_E_SCHEMA, "/sensitivity/parameters: required key missing");
         else if (!cJSON_IsArray(pa) || cJSON_GetArraySize(pa) < 1 || cJSON_GetArraySize(pa) > N_PARAMS)
-            st = pt_error(PT_E_SCHEMA, "/sensitivity/parameters: expected an array of 1 to %d names, got %s",
-                          N_PARAMS, cJSON_IsArray(pa) ? "an array of another size" : pt_json_kind(pa));
+            st = pt__error(PT_E_SCHEMA, "/sensitivity/parameters: expected an array of 1 to %d names, got %s",
+                          N_PARAMS, cJSON_IsArray(pa) ? "an array of another size" : pt__json_kind(pa));
         for (int i = 0; st == PT_OK && i < cJSON_GetArraySize(pa); ++i) {
             const cJSON *it = cJSON_GetArrayItem(pa, i);
             int k = -1;
@@ -815,35 +815,35 @@ static pt_status study_parse(pt_sizing **out, const cJSON *doc, const char *dir,
             for (size_t q = 0; k >= 0 && q < nsens; ++q)
                 if (sens[q] == k) k = -2;
             if (k == -2)
-                st = pt_error(PT_E_SCHEMA, "/sensitivity/parameters/%d: \"%s\" is listed twice", i, it->valuestring);
+                st = pt__error(PT_E_SCHEMA, "/sensitivity/parameters/%d: \"%s\" is listed twice", i, it->valuestring);
             else if (k < 0)
-                st = pt_error(PT_E_SCHEMA,
+                st = pt__error(PT_E_SCHEMA,
                               "/sensitivity/parameters/%d: expected one of \"battery_capacity\", \"bore_to_stroke\", "
                               "\"displacement\", \"motor_torque\", got %s%s%s",
-                              i, cJSON_IsString(it) ? "\"" : "", cJSON_IsString(it) ? it->valuestring : pt_json_kind(it),
+                              i, cJSON_IsString(it) ? "\"" : "", cJSON_IsString(it) ? it->valuestring : pt__json_kind(it),
                               cJSON_IsString(it) ? "\"" : "");
             else sens[nsens++] = k;
         }
-        if (st == PT_OK) st = pt_jarr(&se, "changes", PT_IN_OC(-1.0, 10.0), 1, SZ_MAX_POINTS, &changes, &nc);
-        if (st == PT_OK) st = pt_jobj_finish(&se);
+        if (st == PT_OK) st = pt__jarr(&se, "changes", PT_IN_OC(-1.0, 10.0), 1, SZ_MAX_POINTS, &changes, &nc);
+        if (st == PT_OK) st = pt__jobj_finish(&se);
     }
     pt_jobj dp;
-    if (st == PT_OK) st = pt_jobj_child(&dp, &o, "dp", false, &present);
+    if (st == PT_OK) st = pt__jobj_child(&dp, &o, "dp", false, &present);
     if (st == PT_OK && present) {
-        st = pt_jint_opt(&dp, "soc_points", 2, 100000, 61, &nx);
-        if (st == PT_OK) st = pt_jint_opt(&dp, "split_points", 1, 10001, 41, &ns);
-        if (st == PT_OK) st = pt_jint_opt(&dp, "threads", 1, 64, 1, &th);
-        if (st == PT_OK && pt_jobj_peek(&dp, "soc_initial")) st = pt_jnum(&dp, "soc_initial", PT_IN(0.0, 1.0), &x0);
-        if (st == PT_OK) st = pt_jobj_finish(&dp);
+        st = pt__jint_opt(&dp, "soc_points", 2, 100000, 61, &nx);
+        if (st == PT_OK) st = pt__jint_opt(&dp, "split_points", 1, 10001, 41, &ns);
+        if (st == PT_OK) st = pt__jint_opt(&dp, "threads", 1, 64, 1, &th);
+        if (st == PT_OK && pt__jobj_peek(&dp, "soc_initial")) st = pt__jnum(&dp, "soc_initial", PT_IN(0.0, 1.0), &x0);
+        if (st == PT_OK) st = pt__jobj_finish(&dp);
     }
     static const char *const perf_names[] = {"exclude", "report"};
     int perf = 0;
-    if (st == PT_OK) st = pt_jenum_opt(&o, "performance", perf_names, 2, 0, &perf);
-    if (st == PT_OK && pt_jobj_peek(&o, "total_power_w"))
-        st = pt_jnum(&o, "total_power_w", PT_IN(1.0, 1e9), &total);
+    if (st == PT_OK) st = pt__jenum_opt(&o, "performance", perf_names, 2, 0, &perf);
+    if (st == PT_OK && pt__jobj_peek(&o, "total_power_w"))
+        st = pt__jnum(&o, "total_power_w", PT_IN(1.0, 1e9), &total);
     const char *dummy = NULL;
-    if (st == PT_OK) st = pt_jstr_opt(&o, "description", "", &dummy);
-    if (st == PT_OK) st = pt_jobj_finish(&o);
+    if (st == PT_OK) st = pt__jstr_opt(&o, "description", "", &dummy);
+    if (st == PT_OK) st = pt__jobj_finish(&o);
     if (st == PT_OK && !out) {
         *info = (study_info){nf, nsens, segments, nx, ns};
         free(factors);
@@ -883,27 +883,27 @@ static pt_status study_parse(pt_sizing **out, const cJSON *doc, const char *dir,
 
 pt_status pt_sizing_new_from_json(pt_sizing **out, const char *json, size_t len)
 {
-    if (!out) return pt_error(PT_E_INVALID_ARG, "pt_sizing_new_from_json: out is NULL");
+    if (!out) return pt__error(PT_E_INVALID_ARG, "pt_sizing_new_from_json: out is NULL");
     *out = NULL;
-    if (!json) return pt_error(PT_E_INVALID_ARG, "pt_sizing_new_from_json: json is NULL");
-    pt_warning_enter(); /* the warnings of all its powertrains */
+    if (!json) return pt__error(PT_E_INVALID_ARG, "pt_sizing_new_from_json: json is NULL");
+    pt__warning_enter(); /* the warnings of all its powertrains */
     cJSON *doc = NULL;
-    pt_status st = pt_json_parse(&doc, json, len);
-    if (st != PT_OK) return pt_warning_leave(st);
+    pt_status st = pt__json_parse(&doc, json, len);
+    if (st != PT_OK) return pt__warning_leave(st);
     st = study_parse(out, doc, "", NULL);
     cJSON_Delete(doc);
-    return pt_warning_leave(st);
+    return pt__warning_leave(st);
 }
 
 pt_status pt_sizing_new_from_file(pt_sizing **out, const char *path)
 {
-    if (!out) return pt_error(PT_E_INVALID_ARG, "pt_sizing_new_from_file: out is NULL");
+    if (!out) return pt__error(PT_E_INVALID_ARG, "pt_sizing_new_from_file: out is NULL");
     *out = NULL;
-    if (!path) return pt_error(PT_E_INVALID_ARG, "pt_sizing_new_from_file: path is NULL");
-    pt_warning_enter();
+    if (!path) return pt__error(PT_E_INVALID_ARG, "pt_sizing_new_from_file: path is NULL");
+    pt__warning_enter();
     cJSON *doc = NULL;
-    pt_status st = pt_json_parse_file(&doc, path);
-    if (st != PT_OK) return pt_warning_leave(st);
+    pt_status st = pt__json_parse_file(&doc, path);
+    if (st != PT_OK) return pt__warning_leave(st);
     char dir[1024];
     snprintf(dir, sizeof dir, "%s", path);
     char *slash = strrchr(dir, '/');
@@ -911,12 +911,12 @@ pt_status pt_sizing_new_from_file(pt_sizing **out, const char *path)
     else dir[0] = '\0';
     st = study_parse(out, doc, dir, NULL);
     cJSON_Delete(doc);
-    return pt_warning_leave(st);
+    return pt__warning_leave(st);
 }
 
 /* pt_check_json: the document is checked, its files are not read (they are
  * relative to the study file, which pt_check_json does not know). */
-pt_status pt_sizing_describe(char *line, size_t cap, const cJSON *doc)
+pt_status pt__sizing_describe(char *line, size_t cap, const cJSON *doc)
 {
     study_info in;
     pt_status st = study_parse(NULL, doc, "", &in);
@@ -949,8 +949,8 @@ static cJSON *point_json(const double *f)
         if (dp_value && infeasible) ok = cJSON_AddNullToObject(o, field_keys[i]) != NULL;
         else if (i == PT_SZF_FLAGS || i == PT_SZF_DP_STATUS || i == PT_SZF_INFEASIBLE_STAGE ||
                  i == PT_SZF_INFEASIBLE_REASON)
-            ok = pt_jw_int(o, field_keys[i], (int64_t)f[i]);
-        else ok = pt_jw_num(o, field_keys[i], f[i]);
+            ok = pt__jw_int(o, field_keys[i], (int64_t)f[i]);
+        else ok = pt__jw_num(o, field_keys[i], f[i]);
     }
     int32_t fl = (int32_t)f[PT_SZF_FLAGS];
     cJSON *names = cJSON_AddArrayToObject(o, "flag_names");
@@ -962,8 +962,8 @@ static cJSON *point_json(const double *f)
     cJSON *modes = cJSON_AddObjectToObject(o, "mode_steps");
     ok = ok && modes;
     for (int m = 0; ok && m < 7; ++m)
-        ok = pt_jw_int(modes, pt_param_key(PT_FAMILY_OP_MODE, m), (int64_t)f[PT_SZF_MODE_STEPS + m]);
-    ok = ok && pt_jw_bool(o, "candidate", f[PT_SZF_CANDIDATE] == 1.0);
+        ok = pt__jw_int(modes, pt__param_key(PT_FAMILY_OP_MODE, m), (int64_t)f[PT_SZF_MODE_STEPS + m]);
+    ok = ok && pt__jw_bool(o, "candidate", f[PT_SZF_CANDIDATE] == 1.0);
     if (!ok) {
         cJSON_Delete(o);
         return NULL;
@@ -976,7 +976,7 @@ static cJSON *sweep_json(const pt_sizing *s, const char *cycle_name, int32_t ter
 {
     cJSON *o = cJSON_CreateObject();
     if (!o) return NULL;
-    bool ok = pt_jw_str(o, "cycle", cycle_name) && pt_jw_int(o, "terrain", terrain);
+    bool ok = pt__jw_str(o, "cycle", cycle_name) && pt__jw_int(o, "terrain", terrain);
     cJSON *pts = ok ? cJSON_AddArrayToObject(o, "points") : NULL;
     ok = ok && pts;
     for (size_t i = 0; ok && i < s->npts; ++i) {
@@ -986,7 +986,7 @@ static cJSON *sweep_json(const pt_sizing *s, const char *cycle_name, int32_t ter
     }
     size_t best = 0;
     if (ok && pt_sizing_optimum(&best, s) == PT_OK) {
-        ok = pt_jw_int(o, "optimum", (int64_t)best) && pt_jw_num(o, "optimum_hf", s->pts[best * PT_SZF_COUNT + PT_SZF_HF]);
+        ok = pt__jw_int(o, "optimum", (int64_t)best) && pt__jw_num(o, "optimum_hf", s->pts[best * PT_SZF_COUNT + PT_SZF_HF]);
     } else if (ok) {
         ok = cJSON_AddNullToObject(o, "optimum") && cJSON_AddNullToObject(o, "optimum_hf");
     }
@@ -1003,7 +1003,7 @@ static pt_status keep_rows(pt_sizing *s, int32_t terrain)
 {
     const size_t w = 1 + PT_SZF_COUNT;
     double *r = realloc(s->rows, (s->nrows + s->npts) * w * sizeof *r);
-    if (!r) return pt_error(PT_E_NOMEM, "sizing: out of memory");
+    if (!r) return pt__error(PT_E_NOMEM, "sizing: out of memory");
     s->rows = r;
     for (size_t i = 0; i < s->npts; ++i) {
         double *row = r + (s->nrows + i) * w;
@@ -1021,7 +1021,7 @@ static int terrains_seen(const pt_sizing *s, bool *seen)
 {
     int n = 0;
     for (size_t k = 0; k + 1 < s->cycle->n; ++k) {
-        int32_t t = pt_cycle_terrain_at(s->cycle, k);
+        int32_t t = pt__cycle_terrain_at(s->cycle, k);
         if (t >= 0 && t <= PT_CYCLE_TERRAIN_MAX && !seen[t]) {
             seen[t] = true;
             ++n;
@@ -1044,7 +1044,7 @@ static pt_status terrain_sweeps(pt_sizing *s, cJSON *sweeps)
         snprintf(name, sizeof name, "%.40s/terrain%d", s->cycle->name, t);
         cJSON *w = sweep_json(s, name, t);
         if (w) cJSON_AddItemToArray(sweeps, w);
-        else st = pt_error(PT_E_NOMEM, "sizing: out of memory");
+        else st = pt__error(PT_E_NOMEM, "sizing: out of memory");
     }
     /* the whole-cycle sweep stays the last one queried */
     if (st == PT_OK) st = pt_sizing_sweep(s, s->factors, s->nfactors, -1);
@@ -1059,17 +1059,17 @@ static pt_status sensitivity_report(pt_sizing *s, cJSON *root, double best_d)
     pt_status st = PT_OK;
     bool ok;
     cJSON *sens = cJSON_AddObjectToObject(root, "sensitivity");
-    if (!sens) st = pt_error(PT_E_NOMEM, "sizing: out of memory");
+    if (!sens) st = pt__error(PT_E_NOMEM, "sizing: out of memory");
     if (st == PT_OK && isnan(best_d)) {
         ok = cJSON_AddNullToObject(sens, "displacement_factor") &&
-             pt_jw_str(sens, "note", "no feasible optimum on the whole cycle: no reference configuration");
-        if (!ok) st = pt_error(PT_E_NOMEM, "sizing: out of memory");
+             pt__jw_str(sens, "note", "no feasible optimum on the whole cycle: no reference configuration");
+        if (!ok) st = pt__error(PT_E_NOMEM, "sizing: out of memory");
     } else if (st == PT_OK) {
-        ok = pt_jw_num(sens, "displacement_factor", best_d) && pt_jw_arr(sens, "changes", s->changes, s->nchanges);
+        ok = pt__jw_num(sens, "displacement_factor", best_d) && pt__jw_arr(sens, "changes", s->changes, s->nchanges);
         cJSON *params = ok ? cJSON_AddObjectToObject(sens, "parameters") : NULL;
         double *chg = malloc(s->nchanges * sizeof *chg);
         int32_t *fe = malloc(s->nchanges * sizeof *fe);
-        if (!params || !chg || !fe) st = pt_error(PT_E_NOMEM, "sizing: out of memory");
+        if (!params || !chg || !fe) st = pt__error(PT_E_NOMEM, "sizing: out of memory");
         for (size_t q = 0; st == PT_OK && q < s->nsens; ++q) {
             double avg = 0.0;
             st = pt_sizing_sensitivity(chg, fe, &avg, s, (pt_sizing_parameter)s->sens[q], s->changes, s->nchanges,
@@ -1078,7 +1078,7 @@ static pt_status sensitivity_report(pt_sizing *s, cJSON *root, double best_d)
             const size_t w = 2 + 2 * s->nchanges;
             double *sr = realloc(s->srows, (s->nsrows + 1) * w * sizeof *sr);
             if (!sr) {
-                st = pt_error(PT_E_NOMEM, "sizing: out of memory");
+                st = pt__error(PT_E_NOMEM, "sizing: out of memory");
                 break;
             }
             s->srows = sr;
@@ -1091,10 +1091,10 @@ static pt_status sensitivity_report(pt_sizing *s, cJSON *root, double best_d)
             }
             cJSON *pj = cJSON_AddObjectToObject(params, param_names[s->sens[q]]);
             cJSON *fc = pj ? cJSON_AddArrayToObject(pj, "fuel_change") : NULL;
-            ok = fc && pt_jw_num(pj, "average_percent_per_10_percent", avg);
+            ok = fc && pt__jw_num(pj, "average_percent_per_10_percent", avg);
             for (size_t i = 0; ok && i < s->nchanges; ++i)
                 cJSON_AddItemToArray(fc, fe[i] ? cJSON_CreateNumber(chg[i]) : cJSON_CreateNull());
-            if (!ok) st = pt_error(PT_E_NOMEM, "sizing: out of memory");
+            if (!ok) st = pt__error(PT_E_NOMEM, "sizing: out of memory");
         }
         free(chg);
         free(fe);
@@ -1109,7 +1109,7 @@ static pt_status study_run(pt_sizing *s)
     s->rows = s->srows = NULL;
     s->nrows = s->nsrows = 0;
     cJSON *root = cJSON_CreateObject();
-    if (!root) return pt_error(PT_E_NOMEM, "sizing: out of memory");
+    if (!root) return pt__error(PT_E_NOMEM, "sizing: out of memory");
     double t0 = now_s();
     /* the configurations of the whole study, for the progress: the sweep,
      * per terrain a sweep and the whole cycle's again, the sensitivities */
@@ -1119,16 +1119,16 @@ static pt_status study_run(pt_sizing *s)
                                      s->nsens * (s->nchanges + 1));
     atomic_store(&s->prog->done, 0);
     atomic_store(&s->prog->cancelled, 0);
-    bool ok = pt_jw_str(root, "type", "study_report") && pt_jw_str(root, "vehicle", s->base->name) &&
-              pt_jw_str(root, "cycle", s->cycle->name) && pt_jw_num(root, "total_power_w", r_total(s)) &&
-              pt_jw_int(root, "soc_points", s->n_x) && pt_jw_int(root, "split_points", s->n_s) &&
-              pt_jw_int(root, "threads", s->threads) && pt_jw_bool(root, "performance_checked", s->perf_ok) &&
-              pt_jw_str(root, "performance", s->perf_excludes ? "exclude" : "report") &&
-              pt_jw_num(root, "base_top_speed_m_s", s->base_top) && pt_jw_num(root, "base_max_grade", s->base_grade) &&
-              pt_jw_bool(root, "targets", s->base->targets != NULL);
+    bool ok = pt__jw_str(root, "type", "study_report") && pt__jw_str(root, "vehicle", s->base->name) &&
+              pt__jw_str(root, "cycle", s->cycle->name) && pt__jw_num(root, "total_power_w", r_total(s)) &&
+              pt__jw_int(root, "soc_points", s->n_x) && pt__jw_int(root, "split_points", s->n_s) &&
+              pt__jw_int(root, "threads", s->threads) && pt__jw_bool(root, "performance_checked", s->perf_ok) &&
+              pt__jw_str(root, "performance", s->perf_excludes ? "exclude" : "report") &&
+              pt__jw_num(root, "base_top_speed_m_s", s->base_top) && pt__jw_num(root, "base_max_grade", s->base_grade) &&
+              pt__jw_bool(root, "targets", s->base->targets != NULL);
     cJSON *sweeps = ok ? cJSON_AddArrayToObject(root, "sweeps") : NULL;
     ok = ok && sweeps;
-    pt_status st = ok ? PT_OK : pt_error(PT_E_NOMEM, "sizing: out of memory");
+    pt_status st = ok ? PT_OK : pt__error(PT_E_NOMEM, "sizing: out of memory");
     double best_d = (double)NAN;
     if (st == PT_OK) st = pt_sizing_sweep(s, s->factors, s->nfactors, -1);
     if (st == PT_OK) st = keep_rows(s, -1);
@@ -1138,11 +1138,11 @@ static pt_status study_run(pt_sizing *s)
         if (pt_sizing_optimum(&b, s) == PT_OK) best_d = s->pts[b * PT_SZF_COUNT + PT_SZF_DISPLACEMENT_FACTOR];
         pt_clear_error();
         if (w) cJSON_AddItemToArray(sweeps, w);
-        else st = pt_error(PT_E_NOMEM, "sizing: out of memory");
+        else st = pt__error(PT_E_NOMEM, "sizing: out of memory");
     }
     if (st == PT_OK && s->segments) st = terrain_sweeps(s, sweeps);
     if (st == PT_OK && s->nsens) st = sensitivity_report(s, root, best_d);
-    if (st == PT_OK && !pt_jw_num(root, "wall_time_s", now_s() - t0)) st = pt_error(PT_E_NOMEM, "sizing: out of memory");
+    if (st == PT_OK && !pt__jw_num(root, "wall_time_s", now_s() - t0)) st = pt__error(PT_E_NOMEM, "sizing: out of memory");
     if (st == PT_OK) { /* done (a sensitivity without an optimum runs nothing) */
         atomic_store(&s->prog->done, s->prog->study_total);
         report_progress(s);
@@ -1152,9 +1152,9 @@ static pt_status study_run(pt_sizing *s)
         cJSON_Delete(root);
         return st;
     }
-    char *text = pt_json_print(root, false);
+    char *text = pt__json_print(root, false);
     cJSON_Delete(root);
-    if (!text) return pt_error(PT_E_NOMEM, "sizing: out of memory");
+    if (!text) return pt__error(PT_E_NOMEM, "sizing: out of memory");
     free(s->report);
     s->report = text;
     return PT_OK;
@@ -1166,13 +1166,13 @@ pt_status pt_sizing_study_json(char *buf, size_t cap, size_t *needed, pt_sizing 
 {
     pt_status st = study_ready(s, "pt_sizing_study_json");
     if (st != PT_OK) return st;
-    return pt_copy_out(s->report, buf, cap, needed);
+    return pt__copy_out(s->report, buf, cap, needed);
 }
 
 static pt_status study_ready(pt_sizing *s, const char *fn)
 {
-    if (!s) return pt_error(PT_E_INVALID_ARG, "%s: sizing is NULL", fn);
-    if (!s->study) return pt_error(PT_E_STATE, "%s: the study was not made from a study document", fn);
+    if (!s) return pt__error(PT_E_INVALID_ARG, "%s: sizing is NULL", fn);
+    if (!s->study) return pt__error(PT_E_STATE, "%s: the study was not made from a study document", fn);
     return s->report ? PT_OK : study_run(s);
 }
 
@@ -1183,7 +1183,7 @@ pt_status pt_sizing_study_points(double *buf, size_t cap, size_t *needed, pt_siz
     size_t n = s->nrows * (1 + PT_SZF_COUNT);
     if (needed) *needed = n;
     if (!buf || cap < n)
-        return pt_error(PT_E_BUFFER_TOO_SMALL, "pt_sizing_study_points: %zu values needed, capacity %zu", n, cap);
+        return pt__error(PT_E_BUFFER_TOO_SMALL, "pt_sizing_study_points: %zu values needed, capacity %zu", n, cap);
     memcpy(buf, s->rows, n * sizeof *buf);
     return PT_OK;
 }
@@ -1196,7 +1196,7 @@ pt_status pt_sizing_study_sensitivity(double *buf, size_t cap, size_t *needed, p
     if (needed) *needed = n;
     if (!buf || cap < n) {
         if (n == 0 && needed) return PT_OK;
-        return pt_error(PT_E_BUFFER_TOO_SMALL, "pt_sizing_study_sensitivity: %zu values needed, capacity %zu", n,
+        return pt__error(PT_E_BUFFER_TOO_SMALL, "pt_sizing_study_sensitivity: %zu values needed, capacity %zu", n,
                         cap);
     }
     memcpy(buf, s->srows, n * sizeof *buf);
@@ -1205,11 +1205,11 @@ pt_status pt_sizing_study_sensitivity(double *buf, size_t cap, size_t *needed, p
 
 pt_status pt_sizing_study_changes(double *buf, size_t cap, size_t *needed, const pt_sizing *s)
 {
-    if (!s) return pt_error(PT_E_INVALID_ARG, "pt_sizing_study_changes: sizing is NULL");
+    if (!s) return pt__error(PT_E_INVALID_ARG, "pt_sizing_study_changes: sizing is NULL");
     if (needed) *needed = s->nchanges;
     if (s->nchanges == 0 && needed) return PT_OK;
     if (!buf || cap < s->nchanges)
-        return pt_error(PT_E_BUFFER_TOO_SMALL, "pt_sizing_study_changes: %zu values needed, capacity %zu", s->nchanges,
+        return pt__error(PT_E_BUFFER_TOO_SMALL, "pt_sizing_study_changes: %zu values needed, capacity %zu", s->nchanges,
                         cap);
     memcpy(buf, s->changes, s->nchanges * sizeof *buf);
     return PT_OK;

@@ -8,6 +8,6 @@
 
 #include "core/json.h"
 
-pt_status pt_sizing_describe(char *line, size_t cap, const cJSON *doc);
+pt_status pt__sizing_describe(char *line, size_t cap, const cJSON *doc);
 
 #endif

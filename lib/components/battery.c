@@ -62,7 +62,7 @@ static pt_status spec_copy(pt_battery_spec *d, const pt_battery_spec *s)
     d->eta_c = dup_or_null(s->eta_c, s->n_eta, &ok);
     if (!ok) {
         spec_free(d);
-        return pt_error(PT_E_NOMEM, "battery: out of memory");
+        return pt__error(PT_E_NOMEM, "battery: out of memory");
     }
     return PT_OK;
 }
@@ -91,7 +91,7 @@ static void battery_destroy(void *obj)
     pt_battery *b = obj;
     if (!b) return;
     spec_free(&b->spec);
-    pt_axis_free(&b->soc);
+    pt__axis_free(&b->soc);
     free(b->voc);
     free(b->rdis);
     free(b->rchg);
@@ -117,22 +117,22 @@ static pt_status battery_derive(pt_battery *b, const char *path)
     if (p->temp_axis) {
         const double *t = p->temp_axis;
         if (!p->has_temperature)
-            return pt_error(PT_E_SCHEMA, "%s: required key is missing (expected the temperature, C, at which to use the tables)",
-                            pt_json_path(kp, path, "temperature_c"));
+            return pt__error(PT_E_SCHEMA, "%s: required key is missing (expected the temperature, C, at which to use the tables)",
+                            pt__json_path(kp, path, "temperature_c"));
         if (!(p->temperature_c >= t[0] && p->temperature_c <= t[p->n_temp - 1]))
-            return pt_error(PT_E_RANGE, "%s: expected a number in [%s, %s] (temperature_axis_c), got %s",
-                            pt_json_path(kp, path, "temperature_c"), pt_fmt_double(a, t[0]),
-                            pt_fmt_double(c, t[p->n_temp - 1]), pt_fmt_double(got, p->temperature_c));
+            return pt__error(PT_E_RANGE, "%s: expected a number in [%s, %s] (temperature_axis_c), got %s",
+                            pt__json_path(kp, path, "temperature_c"), pt__fmt_double(a, t[0]),
+                            pt__fmt_double(c, t[p->n_temp - 1]), pt__fmt_double(got, p->temperature_c));
         while (it + 2 < p->n_temp && p->temperature_c >= t[it + 1]) ++it;
         ft = (p->temperature_c - t[it]) / (t[it + 1] - t[it]);
     }
-    pt_status s = pt_axis_init(&b->soc, p->soc, n, pt_json_path(kp, path, "soc"));
+    pt_status s = pt__axis_init(&b->soc, p->soc, n, pt__json_path(kp, path, "soc"));
     if (s != PT_OK) return s;
     b->voc = malloc(n * sizeof *b->voc);
     b->rdis = malloc(n * sizeof *b->rdis);
     b->rchg = malloc(n * sizeof *b->rchg);
     b->ecum = malloc(n * sizeof *b->ecum);
-    if (!b->voc || !b->rdis || !b->rchg || !b->ecum) return pt_error(PT_E_NOMEM, "battery: out of memory");
+    if (!b->voc || !b->rdis || !b->rchg || !b->ecum) return pt__error(PT_E_NOMEM, "battery: out of memory");
     double ns = p->modules_in_series, np = p->strings_in_parallel;
     size_t nt = rows(p);
     b->q_ah = np * at_temperature(p->capacity, p->n_capacity, it, ft);
@@ -168,8 +168,8 @@ static pt_status battery_derive(pt_battery *b, const char *path)
 static pt_status read_table(pt_jobj *o, const char *key, const pt_battery_spec *p, double **out)
 {
     if (p->temp_axis)
-        return pt_jmatrix(o, key, p->n_temp, "temperature_axis_c", p->n_soc, "soc", PT_GT(0.0), out);
-    return pt_jvec(o, key, p->n_soc, "soc", PT_GT(0.0), out);
+        return pt__jmatrix(o, key, p->n_temp, "temperature_axis_c", p->n_soc, "soc", PT_GT(0.0), out);
+    return pt__jvec(o, key, p->n_soc, "soc", PT_GT(0.0), out);
 }
 
 /* a number, or (with a temperature axis) one number per temperature */
@@ -177,34 +177,34 @@ static pt_status read_per_temperature(pt_jobj *o, const char *key, const pt_batt
                                       double dflt, double **out, size_t *n)
 {
     *n = 1;
-    const cJSON *item = pt_jobj_peek(o, key);
+    const cJSON *item = pt__jobj_peek(o, key);
     if (p->temp_axis && cJSON_IsArray(item)) {
         *n = p->n_temp;
-        return pt_jvec(o, key, p->n_temp, "temperature_axis_c", r, out);
+        return pt__jvec(o, key, p->n_temp, "temperature_axis_c", r, out);
     }
     *out = malloc(sizeof **out);
-    if (!*out) return pt_error(PT_E_NOMEM, "battery: out of memory");
-    return required ? pt_jnum(o, key, r, *out) : pt_jnum_opt(o, key, r, dflt, *out);
+    if (!*out) return pt__error(PT_E_NOMEM, "battery: out of memory");
+    return required ? pt__jnum(o, key, r, *out) : pt__jnum_opt(o, key, r, dflt, *out);
 }
 
 static pt_status read_spec(pt_battery_spec *p, pt_jobj *o)
 {
     char path[PT_JSON_PATH_MAX], a[32], b[32];
-    pt_status s = pt_jtype(o, "battery");
-    if (s == PT_OK) s = pt_jaxis(o, "soc", PT_IN(0.0, 1.0), &p->soc, &p->n_soc);
+    pt_status s = pt__jtype(o, "battery");
+    if (s == PT_OK) s = pt__jaxis(o, "soc", PT_IN(0.0, 1.0), &p->soc, &p->n_soc);
     if (s == PT_OK && p->soc[0] != 0.0)
-        s = pt_error(PT_E_RANGE, "%s/0: expected 0 (the axis spans SOC 0 to 1), got %s", pt_json_path(path, o->path, "soc"),
-                     pt_fmt_double(a, p->soc[0]));
+        s = pt__error(PT_E_RANGE, "%s/0: expected 0 (the axis spans SOC 0 to 1), got %s", pt__json_path(path, o->path, "soc"),
+                     pt__fmt_double(a, p->soc[0]));
     if (s == PT_OK && p->soc[p->n_soc - 1] != 1.0)
-        s = pt_error(PT_E_RANGE, "%s/%zu: expected 1 (the axis spans SOC 0 to 1), got %s",
-                     pt_json_path(path, o->path, "soc"), p->n_soc - 1, pt_fmt_double(a, p->soc[p->n_soc - 1]));
-    if (s == PT_OK && pt_jobj_peek(o, "temperature_axis_c"))
-        s = pt_jaxis(o, "temperature_axis_c", PT_GT(-273.15), &p->temp_axis, &p->n_temp);
+        s = pt__error(PT_E_RANGE, "%s/%zu: expected 1 (the axis spans SOC 0 to 1), got %s",
+                     pt__json_path(path, o->path, "soc"), p->n_soc - 1, pt__fmt_double(a, p->soc[p->n_soc - 1]));
+    if (s == PT_OK && pt__jobj_peek(o, "temperature_axis_c"))
+        s = pt__jaxis(o, "temperature_axis_c", PT_GT(-273.15), &p->temp_axis, &p->n_temp);
     else
-        pt_jobj_take(o, "temperature_axis_c");
+        pt__jobj_take(o, "temperature_axis_c");
     if (s == PT_OK) {
-        p->has_temperature = pt_jobj_peek(o, "temperature_c") != NULL;
-        s = pt_jnum_opt(o, "temperature_c", PT_GT(-273.15), 25.0, &p->temperature_c);
+        p->has_temperature = pt__jobj_peek(o, "temperature_c") != NULL;
+        s = pt__jnum_opt(o, "temperature_c", PT_GT(-273.15), 25.0, &p->temperature_c);
     }
     if (s == PT_OK) s = read_table(o, "voc_v", p, &p->voc);
     if (s == PT_OK) s = read_table(o, "r_dis_ohm", p, &p->r_dis);
@@ -212,26 +212,26 @@ static pt_status read_spec(pt_battery_spec *p, pt_jobj *o)
     if (s == PT_OK) s = read_per_temperature(o, "capacity_ah", p, PT_GT(0.0), true, 0.0, &p->capacity, &p->n_capacity);
     if (s == PT_OK)
         s = read_per_temperature(o, "coulombic_efficiency", p, PT_IN_OC(0.0, 1.0), false, 1.0, &p->eta_c, &p->n_eta);
-    if (s == PT_OK) s = pt_jint_opt(o, "cells_in_series_per_module", 0, 100000, 0, &p->cells_per_module);
-    if (s == PT_OK) s = pt_jint_opt(o, "modules_in_series", 1, 100000, 1, &p->modules_in_series);
-    if (s == PT_OK) s = pt_jint_opt(o, "strings_in_parallel", 1, 100000, 1, &p->strings_in_parallel);
-    if (s == PT_OK) s = pt_jnum_opt(o, "min_voltage_v", PT_GE(0.0), 0.0, &p->min_v);
-    if (s == PT_OK) s = pt_jnum(o, "max_voltage_v", PT_GT(0.0), &p->max_v);
+    if (s == PT_OK) s = pt__jint_opt(o, "cells_in_series_per_module", 0, 100000, 0, &p->cells_per_module);
+    if (s == PT_OK) s = pt__jint_opt(o, "modules_in_series", 1, 100000, 1, &p->modules_in_series);
+    if (s == PT_OK) s = pt__jint_opt(o, "strings_in_parallel", 1, 100000, 1, &p->strings_in_parallel);
+    if (s == PT_OK) s = pt__jnum_opt(o, "min_voltage_v", PT_GE(0.0), 0.0, &p->min_v);
+    if (s == PT_OK) s = pt__jnum(o, "max_voltage_v", PT_GT(0.0), &p->max_v);
     if (s == PT_OK && !(p->max_v > p->min_v))
-        s = pt_error(PT_E_RANGE, "%s: expected a number > %s (min_voltage_v), got %s",
-                     pt_json_path(path, o->path, "max_voltage_v"), pt_fmt_double(a, p->min_v), pt_fmt_double(b, p->max_v));
-    if (s == PT_OK) s = pt_jnum_opt(o, "max_discharge_current_a", PT_GT(0.0), 0.0, &p->i_dis);
-    if (s == PT_OK) s = pt_jnum_opt(o, "max_charge_current_a", PT_GT(0.0), 0.0, &p->i_chg);
-    if (s == PT_OK) s = pt_jnum_opt(o, "max_discharge_power_w", PT_GT(0.0), 0.0, &p->p_dis);
-    if (s == PT_OK) s = pt_jnum_opt(o, "max_charge_power_w", PT_GT(0.0), 0.0, &p->p_chg);
-    if (s == PT_OK) s = pt_jnum_opt(o, "soc_min", PT_IN(0.0, 1.0), 0.0, &p->soc_min);
-    if (s == PT_OK) s = pt_jnum_opt(o, "soc_max", PT_IN(0.0, 1.0), 1.0, &p->soc_max);
+        s = pt__error(PT_E_RANGE, "%s: expected a number > %s (min_voltage_v), got %s",
+                     pt__json_path(path, o->path, "max_voltage_v"), pt__fmt_double(a, p->min_v), pt__fmt_double(b, p->max_v));
+    if (s == PT_OK) s = pt__jnum_opt(o, "max_discharge_current_a", PT_GT(0.0), 0.0, &p->i_dis);
+    if (s == PT_OK) s = pt__jnum_opt(o, "max_charge_current_a", PT_GT(0.0), 0.0, &p->i_chg);
+    if (s == PT_OK) s = pt__jnum_opt(o, "max_discharge_power_w", PT_GT(0.0), 0.0, &p->p_dis);
+    if (s == PT_OK) s = pt__jnum_opt(o, "max_charge_power_w", PT_GT(0.0), 0.0, &p->p_chg);
+    if (s == PT_OK) s = pt__jnum_opt(o, "soc_min", PT_IN(0.0, 1.0), 0.0, &p->soc_min);
+    if (s == PT_OK) s = pt__jnum_opt(o, "soc_max", PT_IN(0.0, 1.0), 1.0, &p->soc_max);
     if (s == PT_OK && !(p->soc_max > p->soc_min))
-        s = pt_error(PT_E_RANGE, "%s: expected a number > %s (soc_min), got %s", pt_json_path(path, o->path, "soc_max"),
-                     pt_fmt_double(a, p->soc_min), pt_fmt_double(b, p->soc_max));
-    if (s == PT_OK) s = pt_jnum_opt(o, "module_mass_kg", PT_GE(0.0), 0.0, &p->module_mass_kg);
+        s = pt__error(PT_E_RANGE, "%s: expected a number > %s (soc_min), got %s", pt__json_path(path, o->path, "soc_max"),
+                     pt__fmt_double(a, p->soc_min), pt__fmt_double(b, p->soc_max));
+    if (s == PT_OK) s = pt__jnum_opt(o, "module_mass_kg", PT_GE(0.0), 0.0, &p->module_mass_kg);
     double f = 1.0;
-    if (s == PT_OK) s = pt_jnum_opt(o, "capacity_factor", PT_GT(0.0), 1.0, &f);
+    if (s == PT_OK) s = pt__jnum_opt(o, "capacity_factor", PT_GT(0.0), 1.0, &f);
     if (s == PT_OK && f != 1.0) spec_scale_capacity(p, f);
     return s;
 }
@@ -239,60 +239,60 @@ static pt_status read_spec(pt_battery_spec *p, pt_jobj *o)
 static pt_status battery_build(void **out, pt_jobj *o)
 {
     pt_battery *b = calloc(1, sizeof *b);
-    if (!b) return pt_error(PT_E_NOMEM, "battery: out of memory");
+    if (!b) return pt__error(PT_E_NOMEM, "battery: out of memory");
     *out = b;
     pt_status s = read_spec(&b->spec, o);
     if (s == PT_OK) s = battery_derive(b, o->path);
     return s;
 }
 
-const pt_component_kind pt_battery_kind = {"battery", battery_build, battery_destroy};
+const pt_component_kind pt__battery_kind = {"battery", battery_build, battery_destroy};
 
-PT_COMPONENT_JSON_CONSTRUCTORS(battery, pt_battery_kind)
-PT_COMPONENT_BUILTIN_CONSTRUCTOR(battery, pt_battery_kind)
+PT_COMPONENT_JSON_CONSTRUCTORS(battery, pt__battery_kind)
+PT_COMPONENT_BUILTIN_CONSTRUCTOR(battery, pt__battery_kind)
 
 void pt_battery_free(pt_battery *battery) { battery_destroy(battery); }
 
 static bool write_table(cJSON *r, const char *key, const pt_battery_spec *p, const double *v)
 {
-    if (p->temp_axis) return pt_jw_matrix(r, key, v, p->n_temp, p->n_soc);
-    return pt_jw_arr(r, key, v, p->n_soc);
+    if (p->temp_axis) return pt__jw_matrix(r, key, v, p->n_temp, p->n_soc);
+    return pt__jw_arr(r, key, v, p->n_soc);
 }
 
 static bool write_per_temperature(cJSON *r, const char *key, const double *v, size_t n)
 {
-    return n == 1 ? pt_jw_num(r, key, v[0]) : pt_jw_arr(r, key, v, n);
+    return n == 1 ? pt__jw_num(r, key, v[0]) : pt__jw_arr(r, key, v, n);
 }
 
 pt_status pt_battery_to_json(char *buf, size_t cap, size_t *needed, const pt_battery *battery)
 {
     if (needed) *needed = 0;
-    if (!battery) return pt_error(PT_E_INVALID_ARG, "pt_battery_to_json: battery is NULL");
+    if (!battery) return pt__error(PT_E_INVALID_ARG, "pt_battery_to_json: battery is NULL");
     const pt_battery_spec *p = &battery->spec;
     cJSON *r = cJSON_CreateObject();
-    bool ok = r && pt_jw_str(r, "type", "battery") && pt_jw_arr(r, "soc", p->soc, p->n_soc);
-    if (p->temp_axis) ok = ok && pt_jw_arr(r, "temperature_axis_c", p->temp_axis, p->n_temp);
-    if (p->has_temperature) ok = ok && pt_jw_num(r, "temperature_c", p->temperature_c);
+    bool ok = r && pt__jw_str(r, "type", "battery") && pt__jw_arr(r, "soc", p->soc, p->n_soc);
+    if (p->temp_axis) ok = ok && pt__jw_arr(r, "temperature_axis_c", p->temp_axis, p->n_temp);
+    if (p->has_temperature) ok = ok && pt__jw_num(r, "temperature_c", p->temperature_c);
     ok = ok && write_table(r, "voc_v", p, p->voc) && write_table(r, "r_dis_ohm", p, p->r_dis) &&
          write_table(r, "r_chg_ohm", p, p->r_chg) && write_per_temperature(r, "capacity_ah", p->capacity, p->n_capacity) &&
          write_per_temperature(r, "coulombic_efficiency", p->eta_c, p->n_eta);
-    if (p->cells_per_module > 0) ok = ok && pt_jw_int(r, "cells_in_series_per_module", p->cells_per_module);
-    ok = ok && pt_jw_int(r, "modules_in_series", p->modules_in_series) &&
-         pt_jw_int(r, "strings_in_parallel", p->strings_in_parallel) && pt_jw_num(r, "min_voltage_v", p->min_v) &&
-         pt_jw_num(r, "max_voltage_v", p->max_v);
-    if (p->i_dis > 0.0) ok = ok && pt_jw_num(r, "max_discharge_current_a", p->i_dis);
-    if (p->i_chg > 0.0) ok = ok && pt_jw_num(r, "max_charge_current_a", p->i_chg);
-    if (p->p_dis > 0.0) ok = ok && pt_jw_num(r, "max_discharge_power_w", p->p_dis);
-    if (p->p_chg > 0.0) ok = ok && pt_jw_num(r, "max_charge_power_w", p->p_chg);
-    ok = ok && pt_jw_num(r, "soc_min", p->soc_min) && pt_jw_num(r, "soc_max", p->soc_max) &&
-         pt_jw_num(r, "module_mass_kg", p->module_mass_kg);
-    return pt_json_emit(r, ok, buf, cap, needed);
+    if (p->cells_per_module > 0) ok = ok && pt__jw_int(r, "cells_in_series_per_module", p->cells_per_module);
+    ok = ok && pt__jw_int(r, "modules_in_series", p->modules_in_series) &&
+         pt__jw_int(r, "strings_in_parallel", p->strings_in_parallel) && pt__jw_num(r, "min_voltage_v", p->min_v) &&
+         pt__jw_num(r, "max_voltage_v", p->max_v);
+    if (p->i_dis > 0.0) ok = ok && pt__jw_num(r, "max_discharge_current_a", p->i_dis);
+    if (p->i_chg > 0.0) ok = ok && pt__jw_num(r, "max_charge_current_a", p->i_chg);
+    if (p->p_dis > 0.0) ok = ok && pt__jw_num(r, "max_discharge_power_w", p->p_dis);
+    if (p->p_chg > 0.0) ok = ok && pt__jw_num(r, "max_charge_power_w", p->p_chg);
+    ok = ok && pt__jw_num(r, "soc_min", p->soc_min) && pt__jw_num(r, "soc_max", p->soc_max) &&
+         pt__jw_num(r, "module_mass_kg", p->module_mass_kg);
+    return pt__json_emit(r, ok, buf, cap, needed);
 }
 
 static pt_status new_from_spec(pt_battery **out, const pt_battery *src, double capacity_factor, int32_t series)
 {
     pt_battery *b = calloc(1, sizeof *b);
-    if (!b) return pt_error(PT_E_NOMEM, "battery: out of memory");
+    if (!b) return pt__error(PT_E_NOMEM, "battery: out of memory");
     pt_status s = spec_copy(&b->spec, &src->spec);
     if (s == PT_OK) {
         if (capacity_factor != 1.0) spec_scale_capacity(&b->spec, capacity_factor);
@@ -310,22 +310,22 @@ static pt_status new_from_spec(pt_battery **out, const pt_battery *src, double c
 pt_status pt_battery_scale_capacity(pt_battery **out, const pt_battery *battery, double factor)
 {
     char a[32];
-    if (!out) return pt_error(PT_E_INVALID_ARG, "pt_battery_scale_capacity: out is NULL");
+    if (!out) return pt__error(PT_E_INVALID_ARG, "pt_battery_scale_capacity: out is NULL");
     *out = NULL;
-    if (!battery) return pt_error(PT_E_INVALID_ARG, "pt_battery_scale_capacity: battery is NULL");
+    if (!battery) return pt__error(PT_E_INVALID_ARG, "pt_battery_scale_capacity: battery is NULL");
     if (!(isfinite(factor) && factor > 0.0))
-        return pt_error(PT_E_RANGE, "pt_battery_scale_capacity: factor: expected a number > 0, got %s",
-                        pt_fmt_double(a, factor));
+        return pt__error(PT_E_RANGE, "pt_battery_scale_capacity: factor: expected a number > 0, got %s",
+                        pt__fmt_double(a, factor));
     return new_from_spec(out, battery, factor, 0);
 }
 
 pt_status pt_battery_scale_series(pt_battery **out, const pt_battery *battery, int32_t modules_in_series)
 {
-    if (!out) return pt_error(PT_E_INVALID_ARG, "pt_battery_scale_series: out is NULL");
+    if (!out) return pt__error(PT_E_INVALID_ARG, "pt_battery_scale_series: out is NULL");
     *out = NULL;
-    if (!battery) return pt_error(PT_E_INVALID_ARG, "pt_battery_scale_series: battery is NULL");
+    if (!battery) return pt__error(PT_E_INVALID_ARG, "pt_battery_scale_series: battery is NULL");
     if (modules_in_series < 1 || modules_in_series > 100000)
-        return pt_error(PT_E_RANGE, "pt_battery_scale_series: modules_in_series: expected an integer in [1, 100000], got %ld",
+        return pt__error(PT_E_RANGE, "pt_battery_scale_series: modules_in_series: expected an integer in [1, 100000], got %ld",
                         (long)modules_in_series);
     return new_from_spec(out, battery, 1.0, modules_in_series);
 }
@@ -334,7 +334,7 @@ pt_status pt_battery_scale_series(pt_battery **out, const pt_battery *battery, i
 
 #define NEED(cond, fn)                                                                    \
     do {                                                                                  \
-        if (!(cond)) return pt_error(PT_E_INVALID_ARG, "%s: NULL argument", fn);         \
+        if (!(cond)) return pt__error(PT_E_INVALID_ARG, "%s: NULL argument", fn);         \
     } while (0)
 
 pt_status pt_battery_param(double *out, const pt_battery *b, pt_battery_param_id which)
@@ -359,11 +359,11 @@ pt_status pt_battery_param(double *out, const pt_battery *b, pt_battery_param_id
         v = b->spec.module_mass_kg * b->spec.modules_in_series * b->spec.strings_in_parallel;
         break;
     case PT_BATTERY_ENERGY_J: v = b->ecum[b->soc.n - 1]; break;
-    default: *out = 0.0; return pt_error(PT_E_INVALID_ARG, "pt_battery_param: unknown parameter %d", (int)which);
+    default: *out = 0.0; return pt__error(PT_E_INVALID_ARG, "pt_battery_param: unknown parameter %d", (int)which);
     }
     if (limit && isinf(v)) {
         *out = 0.0;
-        return pt_error(PT_E_NOT_FOUND, "battery: %s is not set", limit);
+        return pt__error(PT_E_NOT_FOUND, "battery: %s is not set", limit);
     }
     *out = v;
     return PT_OK;
@@ -373,8 +373,8 @@ static pt_status soc_error(double soc, long index)
 {
     char a[32], at[40] = "";
     if (index >= 0) snprintf(at, sizeof at, "[%ld]", index);
-    if (!isfinite(soc)) return pt_error(PT_E_RANGE, "battery: SOC%s = %s is not finite", at, pt_fmt_double(a, soc));
-    return pt_error(PT_E_RANGE, "battery: SOC%s = %s is outside [0, 1]", at, pt_fmt_double(a, soc));
+    if (!isfinite(soc)) return pt__error(PT_E_RANGE, "battery: SOC%s = %s is not finite", at, pt__fmt_double(a, soc));
+    return pt__error(PT_E_RANGE, "battery: SOC%s = %s is outside [0, 1]", at, pt__fmt_double(a, soc));
 }
 
 static bool soc_ok(double soc) { return soc >= 0.0 && soc <= 1.0; }
@@ -384,14 +384,14 @@ pt_status pt_battery_open_circuit(double *out_voc_v, double *out_r_dis_ohm, doub
 {
     NEED(b, "pt_battery_open_circuit");
     double v, rd, rc;
-    pt_battery_state(b, isnan(soc) ? 0.0 : soc, &v, &rd, &rc);
+    pt__battery_state(b, isnan(soc) ? 0.0 : soc, &v, &rd, &rc);
     if (out_voc_v) *out_voc_v = v;
     if (out_r_dis_ohm) *out_r_dis_ohm = rd;
     if (out_r_chg_ohm) *out_r_chg_ohm = rc;
     return soc_ok(soc) ? PT_OK : soc_error(soc, -1);
 }
 
-void pt_battery_limits_at(const pt_battery *b, double voc, double rdis, double rchg, double *pmax, double *pmin)
+void pt__battery_limits_at(const pt_battery *b, double voc, double rdis, double rchg, double *pmax, double *pmin)
 {
     /* discharge: P = Voc I - R I^2 rises up to I = Voc/(2R) (P = Voc^2/4R) */
     double i = voc / (2.0 * rdis);
@@ -409,7 +409,7 @@ void pt_battery_limits_at(const pt_battery *b, double voc, double rdis, double r
     *pmin = -(pc < b->pchg ? pc : b->pchg);
 }
 
-void pt_battery_window_limits(const pt_battery *b, double soc, double dt, double voc, double rdis, double rchg,
+void pt__battery_window_limits(const pt_battery *b, double soc, double dt, double voc, double rdis, double rchg,
                               double *pmax, double *pmin)
 {
     /* the current that reaches the window's edge in dt (eq. 12-13 solved
@@ -434,9 +434,9 @@ static int32_t current_one(const pt_battery *b, double soc, double p, double *ou
     if (!isfinite(soc) || !isfinite(p)) return PT_BATTERY_FLAG_INPUT;
     int32_t f = soc_ok(soc) ? 0 : PT_BATTERY_FLAG_SOC;
     double voc, rd, rc;
-    pt_battery_state(b, soc, &voc, &rd, &rc);
+    pt__battery_state(b, soc, &voc, &rd, &rc);
     double r = p >= 0.0 ? rd : rc;
-    double i = pt_battery_current_rint(voc, r, p);
+    double i = pt__battery_current_rint(voc, r, p);
     *out = i;
     if (p > voc * voc / (4.0 * r)) return f | PT_BATTERY_FLAG_POWER;
     double v = voc - r * i;
@@ -450,16 +450,16 @@ static pt_status current_error(const pt_battery *b, int32_t f, long index, doubl
     char a[32], c[32], d[32], e[32], at[40] = "";
     if (index >= 0) snprintf(at, sizeof at, "[%ld]", index);
     if (f & PT_BATTERY_FLAG_INPUT)
-        return pt_error(PT_E_RANGE, "battery: point%s (SOC = %s, power = %s W) is not finite", at, pt_fmt_double(a, soc),
-                        pt_fmt_double(c, p));
+        return pt__error(PT_E_RANGE, "battery: point%s (SOC = %s, power = %s W) is not finite", at, pt__fmt_double(a, soc),
+                        pt__fmt_double(c, p));
     if (f & PT_BATTERY_FLAG_SOC) return soc_error(soc, index);
     double voc, rd, rc;
-    pt_battery_state(b, soc, &voc, &rd, &rc);
+    pt__battery_state(b, soc, &voc, &rd, &rc);
     double r = p >= 0.0 ? rd : rc;
     if (f & PT_BATTERY_FLAG_POWER)
-        return pt_error(PT_E_INFEASIBLE,
+        return pt__error(PT_E_INFEASIBLE,
                         "battery: power%s = %s W is beyond the largest discharge power Voc^2/(4R) = %s W at SOC %s", at,
-                        pt_fmt_double(a, p), pt_fmt_double(c, voc * voc / (4.0 * r)), pt_fmt_double(d, soc));
+                        pt__fmt_double(a, p), pt__fmt_double(c, voc * voc / (4.0 * r)), pt__fmt_double(d, soc));
     double v = voc - r * i;
     const char *what;
     double lim, got;
@@ -470,9 +470,9 @@ static pt_status current_error(const pt_battery *b, int32_t f, long index, doubl
     else if (v > b->vmax) { what = "terminal voltage, maximum"; lim = b->vmax; got = v; unit = "V"; }
     else if (p > b->pdis) { what = "discharge power"; lim = b->pdis; got = p; unit = "W"; }
     else { what = "charge power"; lim = b->pchg; got = -p; unit = "W"; }
-    return pt_error(PT_E_INFEASIBLE, "battery: power%s = %s W at SOC %s is beyond the %s limit (%s %s against %s %s)", at,
-                    pt_fmt_double(a, p), pt_fmt_double(d, soc), what, pt_fmt_double(c, got), unit,
-                    pt_fmt_double(e, lim), unit);
+    return pt__error(PT_E_INFEASIBLE, "battery: power%s = %s W at SOC %s is beyond the %s limit (%s %s against %s %s)", at,
+                    pt__fmt_double(a, p), pt__fmt_double(d, soc), what, pt__fmt_double(c, got), unit,
+                    pt__fmt_double(e, lim), unit);
 }
 
 pt_status pt_battery_current(double *out_current_a, const pt_battery *b, double soc, double power_w)
@@ -505,9 +505,9 @@ pt_status pt_battery_terminal_voltage(double *out_v, const pt_battery *b, double
     NEED(out_v && b, "pt_battery_terminal_voltage");
     *out_v = 0.0;
     if (!isfinite(current_a))
-        return pt_error(PT_E_RANGE, "battery: current = %s A is not finite", pt_fmt_double(a, current_a));
+        return pt__error(PT_E_RANGE, "battery: current = %s A is not finite", pt__fmt_double(a, current_a));
     double voc, rd, rc;
-    pt_battery_state(b, isnan(soc) ? 0.0 : soc, &voc, &rd, &rc);
+    pt__battery_state(b, isnan(soc) ? 0.0 : soc, &voc, &rd, &rc);
     *out_v = voc - (current_a >= 0.0 ? rd : rc) * current_a;
     return soc_ok(soc) ? PT_OK : soc_error(soc, -1);
 }
@@ -520,14 +520,14 @@ pt_status pt_battery_terminal_voltage_array(double *out_v, const pt_battery *b, 
     for (size_t k = 0; k < n; ++k) {
         double s = soc[k], i = current_a[k], voc, rd, rc;
         bool ok = soc_ok(s) && isfinite(i);
-        pt_battery_state(b, s, &voc, &rd, &rc);
+        pt__battery_state(b, s, &voc, &rd, &rc);
         out_v[k] = isfinite(i) ? voc - (i >= 0.0 ? rd : rc) * i : 0.0;
         if (!ok && bad == n) bad = k;
     }
     if (bad == n) return PT_OK;
     char a[32];
     if (!isfinite(current_a[bad]))
-        return pt_error(PT_E_RANGE, "battery: current[%zu] = %s A is not finite", bad, pt_fmt_double(a, current_a[bad]));
+        return pt__error(PT_E_RANGE, "battery: current[%zu] = %s A is not finite", bad, pt__fmt_double(a, current_a[bad]));
     return soc_error(soc[bad], (long)bad);
 }
 
@@ -535,8 +535,8 @@ static pt_status step_error(double i, double dt, long index)
 {
     char a[32], c[32], at[40] = "";
     if (index >= 0) snprintf(at, sizeof at, "[%ld]", index);
-    return pt_error(PT_E_RANGE, "battery: SOC step needs a finite current and dt >= 0 with a finite product, got current%s = %s A, dt = %s s", at,
-                    pt_fmt_double(a, i), pt_fmt_double(c, dt));
+    return pt__error(PT_E_RANGE, "battery: SOC step needs a finite current and dt >= 0 with a finite product, got current%s = %s A, dt = %s s", at,
+                    pt__fmt_double(a, i), pt__fmt_double(c, dt));
 }
 
 pt_status pt_battery_soc_step(double *out_dsoc, const pt_battery *b, double current_a, double dt_s)
@@ -544,7 +544,7 @@ pt_status pt_battery_soc_step(double *out_dsoc, const pt_battery *b, double curr
     NEED(out_dsoc && b, "pt_battery_soc_step");
     *out_dsoc = 0.0;
     if (!isfinite(current_a) || !isfinite(dt_s) || dt_s < 0.0) return step_error(current_a, dt_s, -1);
-    double d = pt_battery_dsoc(b, current_a, dt_s);
+    double d = pt__battery_dsoc(b, current_a, dt_s);
     if (!isfinite(d)) return step_error(current_a, dt_s, -1); /* I dt overflowed (e.g. 1e200 A for 1e200 s) */
     *out_dsoc = d;
     return PT_OK;
@@ -559,7 +559,7 @@ pt_status pt_battery_soc_step_array(double *out_dsoc, const pt_battery *b, const
     }
     size_t bad = n;
     for (size_t k = 0; k < n; ++k) {
-        double i = current_a[k], d = isfinite(i) ? pt_battery_dsoc(b, i, dt_s) : (double)NAN;
+        double i = current_a[k], d = isfinite(i) ? pt__battery_dsoc(b, i, dt_s) : (double)NAN;
         if (isfinite(d)) {
             out_dsoc[k] = d;
         } else {
@@ -574,8 +574,8 @@ pt_status pt_battery_power_limits(double *out_max_discharge_w, double *out_max_c
 {
     NEED(b, "pt_battery_power_limits");
     double voc, rd, rc, hi, lo;
-    pt_battery_state(b, isnan(soc) ? 0.0 : soc, &voc, &rd, &rc);
-    pt_battery_limits_at(b, voc, rd, rc, &hi, &lo);
+    pt__battery_state(b, isnan(soc) ? 0.0 : soc, &voc, &rd, &rc);
+    pt__battery_limits_at(b, voc, rd, rc, &hi, &lo);
     if (out_max_discharge_w) *out_max_discharge_w = hi;
     if (out_max_charge_w) *out_max_charge_w = lo;
     return soc_ok(soc) ? PT_OK : soc_error(soc, -1);
@@ -588,8 +588,8 @@ pt_status pt_battery_power_limits_array(double *out_max_discharge_w, double *out
     size_t bad = n;
     for (size_t k = 0; k < n; ++k) {
         double s = soc[k], voc, rd, rc, hi, lo;
-        pt_battery_state(b, isnan(s) ? 0.0 : s, &voc, &rd, &rc);
-        pt_battery_limits_at(b, voc, rd, rc, &hi, &lo);
+        pt__battery_state(b, isnan(s) ? 0.0 : s, &voc, &rd, &rc);
+        pt__battery_limits_at(b, voc, rd, rc, &hi, &lo);
         if (out_max_discharge_w) out_max_discharge_w[k] = hi;
         if (out_max_charge_w) out_max_charge_w[k] = lo;
         if (!soc_ok(s) && bad == n) bad = k;
@@ -601,7 +601,7 @@ pt_status pt_battery_power_limits_array(double *out_max_discharge_w, double *out
 static double energy_to(const pt_battery *b, double s)
 {
     double f;
-    size_t i = pt_axis_locate(&b->soc, s, &f);
+    size_t i = pt__axis_locate(&b->soc, s, &f);
     double s0 = b->soc.v[i], v0 = b->voc[i];
     double vs = v0 + f * (b->voc[i + 1] - v0);
     return b->ecum[i] + 3600.0 * b->q_ah * (s - s0) * 0.5 * (v0 + vs);
@@ -613,13 +613,13 @@ pt_status pt_battery_energy(double *out_j, const pt_battery *b, double soc_from,
     *out_j = 0.0;
     if (!soc_ok(soc_from)) return soc_error(soc_from, -1);
     if (!soc_ok(soc_to)) return soc_error(soc_to, -1);
-    *out_j = pt_battery_stored_energy_j(b, soc_from, soc_to);
+    *out_j = pt__battery_stored_energy_j(b, soc_from, soc_to);
     return PT_OK;
 }
 
 /* ---- check ---------------------------------------------------------------------- */
 
-void pt_battery_summary(char *line, size_t cap, const pt_battery *b)
+void pt__battery_summary(char *line, size_t cap, const pt_battery *b)
 {
     double kwh = b->ecum[b->soc.n - 1] / 3.6e6;
     int32_t modules = b->spec.modules_in_series * b->spec.strings_in_parallel;
@@ -633,12 +633,12 @@ void pt_battery_summary(char *line, size_t cap, const pt_battery *b)
         snprintf(line + used, cap - (size_t)used, ", %.4g kg", b->spec.module_mass_kg * (double)modules);
 }
 
-pt_status pt_battery_describe(char *line, size_t cap, const cJSON *doc)
+pt_status pt__battery_describe(char *line, size_t cap, const cJSON *doc)
 {
     pt_battery *b;
-    pt_status s = pt_component_from_item((void **)&b, &pt_battery_kind, doc, "");
+    pt_status s = pt__component_from_item((void **)&b, &pt__battery_kind, doc, "");
     if (s != PT_OK) return s;
-    pt_battery_summary(line, cap, b);
+    pt__battery_summary(line, cap, b);
     pt_battery_free(b);
     return PT_OK;
 }
@@ -649,7 +649,7 @@ pt_status pt_battery_describe(char *line, size_t cap, const cJSON *doc)
  * of the energy stored in the open-circuit source of the Rint model
  * (paper 002 eq. 11-13; exact for the piecewise-linear Voc: the trapezoids
  * of ecum). The SOCs are clamped to [0, 1]. */
-double pt_battery_stored_energy_j(const pt_battery *b, double soc_from, double soc_to)
+double pt__battery_stored_energy_j(const pt_battery *b, double soc_from, double soc_to)
 {
     soc_from = soc_from < 0.0 ? 0.0 : (soc_from > 1.0 ? 1.0 : soc_from);
     soc_to = soc_to < 0.0 ? 0.0 : (soc_to > 1.0 ? 1.0 : soc_to);
@@ -669,7 +669,7 @@ double pt_battery_stored_energy_j(const pt_battery *b, double soc_from, double s
 #define BATTERY_PACK_KWH_MIN 0.1
 #define BATTERY_PACK_KWH_MAX 1000.0
 
-void pt_battery_plausibility(const void *obj, const cJSON *node, const char *path)
+void pt__battery_plausibility(const void *obj, const cJSON *node, const char *path)
 {
     (void)node;
     const pt_battery *b = obj;
@@ -679,46 +679,46 @@ void pt_battery_plausibility(const void *obj, const cJSON *node, const char *pat
     double kwh = b->ecum[b->soc.n - 1] / 3.6e6;
     /* one cause per battery: a wrong capacity or voltage also skews the energy */
     if (module_ah > BATTERY_MODULE_AH_MAX)
-        pt_warn(pt_json_path(p, path, "capacity_ah"), "%.6g Ah per module: mAh or Wh given as Ah?", module_ah);
+        pt__warn(pt__json_path(p, path, "capacity_ah"), "%.6g Ah per module: mAh or Wh given as Ah?", module_ah);
     else if (module_v > BATTERY_MODULE_V_MAX)
-        pt_warn(pt_json_path(p, path, "voc_v"), "%.6g V open circuit per module: mV given as V?", module_v);
+        pt__warn(pt__json_path(p, path, "voc_v"), "%.6g V open circuit per module: mV given as V?", module_v);
     else if (pack_v > BATTERY_PACK_V_MAX)
-        pt_warn(pt_json_path(p, path, "modules_in_series"), "%.6g V open circuit for the pack (%ld in series): cells counted as modules?",
+        pt__warn(pt__json_path(p, path, "modules_in_series"), "%.6g V open circuit for the pack (%ld in series): cells counted as modules?",
                 pack_v, (long)b->spec.modules_in_series);
     else if (kwh > BATTERY_PACK_KWH_MAX || kwh < BATTERY_PACK_KWH_MIN)
-        pt_warn(pt_json_path(p, path, "capacity_ah"), "pack energy %.4g kWh: %s", kwh,
+        pt__warn(pt__json_path(p, path, "capacity_ah"), "pack energy %.4g kWh: %s", kwh,
                 kwh > BATTERY_PACK_KWH_MAX ? "Wh given as Ah, or the pack counted twice?"
                                            : "values per cell with modules_in_series missing?");
 }
 
-void pt_battery_state_(const pt_battery *b, double soc, double *voc, double *rdis, double *rchg)
+void pt__battery_state_(const pt_battery *b, double soc, double *voc, double *rdis, double *rchg)
 {
-    pt_battery_state(b, soc, voc, rdis, rchg);
+    pt__battery_state(b, soc, voc, rdis, rchg);
 }
-double pt_battery_next_soc_(const pt_battery *b, double soc, double i, double dt)
+double pt__battery_next_soc_(const pt_battery *b, double soc, double i, double dt)
 {
-    return pt_battery_next_soc(b, soc, i, dt);
+    return pt__battery_next_soc(b, soc, i, dt);
 }
 
-void pt_battery_window(const pt_battery *b, double *soc_lo, double *soc_hi)
+void pt__battery_window(const pt_battery *b, double *soc_lo, double *soc_hi)
 {
     *soc_lo = b->spec.soc_min;
     *soc_hi = b->spec.soc_max;
 }
 
-double pt_battery_full_energy_j(const pt_battery *b) { return b->ecum[b->soc.n - 1]; }
+double pt__battery_full_energy_j(const pt_battery *b) { return b->ecum[b->soc.n - 1]; }
 
-void pt_battery_dsoc_per_amp(const pt_battery *b, double dt, double *k_dis, double *k_chg)
+void pt__battery_dsoc_per_amp(const pt_battery *b, double dt, double *k_dis, double *k_chg)
 {
     *k_dis = -dt / (3600.0 * b->q_ah);
     *k_chg = -b->eta_c * dt / (3600.0 * b->q_ah);
 }
 
-void pt_battery_at(const pt_battery *b, double soc, double *voc, double *rdis, double *rchg, double *pmax,
+void pt__battery_at(const pt_battery *b, double soc, double *voc, double *rdis, double *rchg, double *pmax,
                    double *pmin)
 {
-    pt_battery_state(b, soc, voc, rdis, rchg);
-    pt_battery_limits_at(b, *voc, *rdis, *rchg, pmax, pmin);
+    pt__battery_state(b, soc, voc, rdis, rchg);
+    pt__battery_limits_at(b, *voc, *rdis, *rchg, pmax, pmin);
 }
 
-double pt_battery_capacity_ah(const pt_battery *b) { return b->q_ah; }
+double pt__battery_capacity_ah(const pt_battery *b) { return b->q_ah; }

@@ -46,10 +46,10 @@ struct pt_battery {
     double vmin, vmax, idis, ichg, pdis, pchg; /* pack limits */
 };
 
-extern const pt_component_kind pt_battery_kind;
+extern const pt_component_kind pt__battery_kind;
 
 /* Pack Voc and resistances at an SOC (clamped to [0, 1]; not NaN). */
-static inline void pt_battery_state(const pt_battery *b, double soc, double *voc, double *rdis, double *rchg)
+static inline void pt__battery_state(const pt_battery *b, double soc, double *voc, double *rdis, double *rchg)
 {
     double f;
     size_t i = pt_locate_clamped(&b->soc, soc, &f); /* clamped to [0, 1] */
@@ -60,7 +60,7 @@ static inline void pt_battery_state(const pt_battery *b, double soc, double *voc
 
 
 /* SOC change for current i over dt (paper 002 eq. 12-13). */
-static inline double pt_battery_dsoc(const pt_battery *b, double i, double dt)
+static inline double pt__battery_dsoc(const pt_battery *b, double i, double dt)
 {
     double eta = i >= 0.0 ? 1.0 : b->eta_c;
     return -i * eta * dt / (3600.0 * b->q_ah);
@@ -71,14 +71,14 @@ static inline double pt_battery_dsoc(const pt_battery *b, double i, double dt)
 /* The SOC after current i (A, > 0 discharging) for dt (paper 002 eq.
  * 12-13), held to the window (the window limits keep it inside but for
  * round-off). */
-static inline double pt_battery_next_soc(const pt_battery *b, double soc, double i, double dt)
+static inline double pt__battery_next_soc(const pt_battery *b, double soc, double i, double dt)
 {
-    soc += pt_battery_dsoc(b, i, dt);
+    soc += pt__battery_dsoc(b, i, dt);
     return soc < b->spec.soc_min ? b->spec.soc_min : (soc > b->spec.soc_max ? b->spec.soc_max : soc);
 }
 
 /* describe function for pt_check_json ("battery") */
-pt_status pt_battery_describe(char *line, size_t cap, const cJSON *doc);
+pt_status pt__battery_describe(char *line, size_t cap, const cJSON *doc);
 
 
 #endif

@@ -12,10 +12,10 @@ typedef struct pt_builtin_entry {
     size_t len;
 } pt_builtin_entry;
 
-extern const pt_builtin_entry pt_builtin_entries[];
-extern const size_t pt_builtin_entry_count;
+extern const pt_builtin_entry pt__builtin_entries[];
+extern const size_t pt__builtin_entry_count;
 
 /* Entry of that kind and name, or NULL (kind NULL matches any kind). */
-const pt_builtin_entry *pt_builtin_find(const char *kind, const char *name);
+const pt_builtin_entry *pt__builtin_find(const char *kind, const char *name);
 
 #endif

@@ -11,7 +11,7 @@
 
 /* Capacity fully engaged (N m), efficiency (0, 1], and the slip (rad/s) at
  * or below which a slipping clutch sticks. */
-void pt_clutch_values_(const pt_clutch *c, double *capacity, double *eta, double *lock_slip);
+void pt__clutch_values_(const pt_clutch *c, double *capacity, double *eta, double *lock_slip);
 
 /* The Coulomb clutch (paper 001; powertrain/clutch.h, pt_clutch_torque) of
  * capacity `capacity` (N m), efficiency eta and lock slip `lock_slip`
@@ -19,7 +19,7 @@ void pt_clutch_values_(const pt_clutch *c, double *capacity, double *eta, double
  * input torque t_in at input and output speeds w_in, w_out; returns the
  * new state. Inputs already validated (state known, engagement in [0, 1],
  * finite values). */
-static inline pt_clutch_state pt_clutch_coulomb(double capacity, double eta, double lock_slip, pt_clutch_state state,
+static inline pt_clutch_state pt__clutch_coulomb(double capacity, double eta, double lock_slip, pt_clutch_state state,
                                                 double engagement, double t_in, double w_in, double w_out,
                                                 double *t_friction, double *t_out)
 {

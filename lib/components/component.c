@@ -11,16 +11,16 @@
 #include "core/error.h"
 #include "core/warning.h"
 
-pt_status pt_jtype(pt_jobj *o, const char *type)
+pt_status pt__jtype(pt_jobj *o, const char *type)
 {
-    const cJSON *t = pt_jobj_take(o, "type");
+    const cJSON *t = pt__jobj_take(o, "type");
     if (!t) return PT_OK;
     char path[PT_JSON_PATH_MAX];
-    pt_json_path(path, o->path, "type");
+    pt__json_path(path, o->path, "type");
     if (!cJSON_IsString(t))
-        return pt_error(PT_E_SCHEMA, "%s: expected \"%s\", got %s", path, type, pt_json_kind(t));
+        return pt__error(PT_E_SCHEMA, "%s: expected \"%s\", got %s", path, type, pt__json_kind(t));
     if (strcmp(t->valuestring, type) != 0)
-        return pt_error(PT_E_SCHEMA, "%s: expected \"%s\", got \"%.40s\"", path, type, t->valuestring);
+        return pt__error(PT_E_SCHEMA, "%s: expected \"%s\", got \"%.40s\"", path, type, t->valuestring);
     return PT_OK;
 }
 
@@ -28,16 +28,16 @@ pt_status pt_jtype(pt_jobj *o, const char *type)
 static pt_status build_object(void **out, const pt_component_kind *k, const cJSON *node, const char *path)
 {
     pt_jobj o;
-    pt_status s = pt_jobj_open(&o, node, path);
+    pt_status s = pt__jobj_open(&o, node, path);
     if (s != PT_OK) return s;
     void *obj = NULL;
     s = k->build(&obj, &o);
-    if (s == PT_OK) s = pt_jobj_finish(&o);
+    if (s == PT_OK) s = pt__jobj_finish(&o);
     if (s != PT_OK) {
         if (obj) k->destroy(obj);
         return s;
     }
-    pt_plausibility_check(k->kind, obj, node, path);
+    pt__plausibility_check(k->kind, obj, node, path);
     *out = obj;
     return PT_OK;
 }
@@ -74,23 +74,23 @@ static cJSON *merge_patch(cJSON *target, const cJSON *patch)
 static pt_status parse_builtin(cJSON **out, const pt_component_kind *k, const char *name, const char *path)
 {
     *out = NULL;
-    const pt_builtin_entry *e = pt_builtin_find(k->kind, name);
+    const pt_builtin_entry *e = pt__builtin_find(k->kind, name);
     if (!e) {
         char list[600] = "";
         size_t used = 0;
-        for (size_t i = 0; i < pt_builtin_entry_count && used < sizeof list - 80; ++i)
-            if (strcmp(pt_builtin_entries[i].kind, k->kind) == 0)
+        for (size_t i = 0; i < pt__builtin_entry_count && used < sizeof list - 80; ++i)
+            if (strcmp(pt__builtin_entries[i].kind, k->kind) == 0)
                 used += (size_t)snprintf(list + used, sizeof list - used, "%s\"%s\"", used ? ", " : "",
-                                         pt_builtin_entries[i].name);
-        return pt_error(PT_E_NOT_FOUND, "%s: no built-in %s named \"%.60s\" (available: %s)",
+                                         pt__builtin_entries[i].name);
+        return pt__error(PT_E_NOT_FOUND, "%s: no built-in %s named \"%.60s\" (available: %s)",
                         path[0] ? path : "(root)", k->kind, name, used ? list : "none");
     }
-    pt_status s = pt_json_parse(out, e->text, e->len);
-    if (s != PT_OK) return pt_error_prefix(PT_E_INTERNAL, e->name);
+    pt_status s = pt__json_parse(out, e->text, e->len);
+    if (s != PT_OK) return pt__error_prefix(PT_E_INTERNAL, e->name);
     return PT_OK;
 }
 
-pt_status pt_component_from_item(void **out, const pt_component_kind *k, const cJSON *item, const char *path)
+pt_status pt__component_from_item(void **out, const pt_component_kind *k, const cJSON *item, const char *path)
 {
     *out = NULL;
     if (cJSON_IsString(item)) {
@@ -104,10 +104,10 @@ pt_status pt_component_from_item(void **out, const pt_component_kind *k, const c
     const cJSON *name = cJSON_IsObject(item) ? cJSON_GetObjectItemCaseSensitive(item, "builtin") : NULL;
     if (!name) return build_object(out, k, item, path);
     char bpath[PT_JSON_PATH_MAX];
-    pt_json_path(bpath, path, "builtin");
+    pt__json_path(bpath, path, "builtin");
     if (!cJSON_IsString(name))
-        return pt_error(PT_E_SCHEMA, "%s: expected the name of a built-in %s, got %s", bpath, k->kind,
-                        pt_json_kind(name));
+        return pt__error(PT_E_SCHEMA, "%s: expected the name of a built-in %s, got %s", bpath, k->kind,
+                        pt__json_kind(name));
     cJSON *doc;
     pt_status s = parse_builtin(&doc, k, name->valuestring, bpath);
     if (s != PT_OK) return s;
@@ -117,62 +117,62 @@ pt_status pt_component_from_item(void **out, const pt_component_kind *k, const c
     cJSON_Delete(patch);
     if (!merged) {
         if (!patch) cJSON_Delete(doc);
-        return pt_error(PT_E_NOMEM, "%s: out of memory", path);
+        return pt__error(PT_E_NOMEM, "%s: out of memory", path);
     }
     s = build_object(out, k, merged, path);
     cJSON_Delete(merged);
     return s;
 }
 
-pt_status pt_component_from_key(void **out, const pt_component_kind *k, pt_jobj *o, const char *key)
+pt_status pt__component_from_key(void **out, const pt_component_kind *k, pt_jobj *o, const char *key)
 {
     char path[PT_JSON_PATH_MAX];
     *out = NULL;
-    const cJSON *item = pt_jobj_take(o, key);
-    pt_json_path(path, o->path, key);
+    const cJSON *item = pt__jobj_take(o, key);
+    pt__json_path(path, o->path, key);
     if (!item)
-        return pt_error(PT_E_SCHEMA, "%s: required key is missing (expected a %s object or the name of a built-in %s)",
+        return pt__error(PT_E_SCHEMA, "%s: required key is missing (expected a %s object or the name of a built-in %s)",
                         path, k->kind, k->kind);
-    return pt_component_from_item(out, k, item, path);
+    return pt__component_from_item(out, k, item, path);
 }
 
-pt_status pt_component_from_json(void **out, const pt_component_kind *k, const char *json, size_t len)
+pt_status pt__component_from_json(void **out, const pt_component_kind *k, const char *json, size_t len)
 {
-    if (!out) return pt_error(PT_E_INVALID_ARG, "%s: out is NULL", k->kind);
+    if (!out) return pt__error(PT_E_INVALID_ARG, "%s: out is NULL", k->kind);
     *out = NULL;
-    pt_warning_enter();
+    pt__warning_enter();
     cJSON *doc;
-    pt_status s = pt_json_parse(&doc, json, len);
-    if (s != PT_OK) return pt_warning_leave(s);
-    s = pt_component_from_item(out, k, doc, "");
+    pt_status s = pt__json_parse(&doc, json, len);
+    if (s != PT_OK) return pt__warning_leave(s);
+    s = pt__component_from_item(out, k, doc, "");
     cJSON_Delete(doc);
-    return pt_warning_leave(s);
+    return pt__warning_leave(s);
 }
 
-pt_status pt_component_from_file(void **out, const pt_component_kind *k, const char *path)
+pt_status pt__component_from_file(void **out, const pt_component_kind *k, const char *path)
 {
-    if (!out) return pt_error(PT_E_INVALID_ARG, "%s: out is NULL", k->kind);
+    if (!out) return pt__error(PT_E_INVALID_ARG, "%s: out is NULL", k->kind);
     *out = NULL;
-    pt_warning_enter();
+    pt__warning_enter();
     char *text;
     size_t len;
-    pt_status s = pt_file_read(&text, &len, path, PT_JSON_FILE_MAX);
-    if (s != PT_OK) return pt_warning_leave(s);
-    s = pt_component_from_json(out, k, text, len);
+    pt_status s = pt__file_read(&text, &len, path, PT_JSON_FILE_MAX);
+    if (s != PT_OK) return pt__warning_leave(s);
+    s = pt__component_from_json(out, k, text, len);
     free(text);
-    return pt_warning_leave(s == PT_OK ? s : pt_error_prefix(s, path));
+    return pt__warning_leave(s == PT_OK ? s : pt__error_prefix(s, path));
 }
 
-pt_status pt_component_builtin(void **out, const pt_component_kind *k, const char *name)
+pt_status pt__component_builtin(void **out, const pt_component_kind *k, const char *name)
 {
-    if (!out) return pt_error(PT_E_INVALID_ARG, "%s: out is NULL", k->kind);
+    if (!out) return pt__error(PT_E_INVALID_ARG, "%s: out is NULL", k->kind);
     *out = NULL;
-    if (!name) return pt_error(PT_E_INVALID_ARG, "%s: name is NULL", k->kind);
-    pt_warning_enter();
+    if (!name) return pt__error(PT_E_INVALID_ARG, "%s: name is NULL", k->kind);
+    pt__warning_enter();
     cJSON *doc;
     pt_status s = parse_builtin(&doc, k, name, "");
-    if (s != PT_OK) return pt_warning_leave(s);
+    if (s != PT_OK) return pt__warning_leave(s);
     s = build_object(out, k, doc, "");
     cJSON_Delete(doc);
-    return pt_warning_leave(s);
+    return pt__warning_leave(s);
 }

@@ -74,7 +74,7 @@ static pt_status cycle_alloc(pt_cycle **out, size_t n, bool gear, bool turn, boo
 {
     *out = NULL;
     pt_cycle *c = calloc(1, sizeof *c);
-    if (!c) return pt_error(PT_E_NOMEM, "cycle: out of memory");
+    if (!c) return pt__error(PT_E_NOMEM, "cycle: out of memory");
     c->n = n;
     c->time_s = calloc(n, sizeof(double));
     c->speed_m_s = calloc(n, sizeof(double));
@@ -88,7 +88,7 @@ static pt_status cycle_alloc(pt_cycle **out, size_t n, bool gear, bool turn, boo
     if (!c->time_s || !c->speed_m_s || !c->grade || !c->v_mean_m_s || !c->accel_m_s2 || !c->grade_mean ||
         (gear && !c->gear) || (turn && !c->turn_radius_m) || (terrain && !c->terrain)) {
         pt_cycle_free(c);
-        return pt_error(PT_E_NOMEM, "cycle: out of memory for %zu samples", n);
+        return pt__error(PT_E_NOMEM, "cycle: out of memory for %zu samples", n);
     }
     *out = c;
     return PT_OK;
@@ -123,11 +123,11 @@ static pt_status grid_count(size_t *out, double span, double dt, double mag, con
     double steps = span / dt;
     double whole = floor(steps + GRID_TOL + 8.0 * DBL_EPSILON * mag / dt);
     if (!(whole >= 1.0))
-        return pt_error(PT_E_RANGE, "%s: dt_s = %s is longer than the cycle (%s s)", where, pt_fmt_double(a, dt),
-                        pt_fmt_double(b, span));
+        return pt__error(PT_E_RANGE, "%s: dt_s = %s is longer than the cycle (%s s)", where, pt__fmt_double(a, dt),
+                        pt__fmt_double(b, span));
     if (whole + 1.0 > (double)PT_CYCLE_MAX_SAMPLES)
-        return pt_error(PT_E_LIMIT, "%s: %s s at dt_s = %s would exceed %zu samples", where, pt_fmt_double(a, span),
-                        pt_fmt_double(b, dt), PT_CYCLE_MAX_SAMPLES);
+        return pt__error(PT_E_LIMIT, "%s: %s s at dt_s = %s would exceed %zu samples", where, pt__fmt_double(a, span),
+                        pt__fmt_double(b, dt), PT_CYCLE_MAX_SAMPLES);
     *out = (size_t)whole + 1;
     return PT_OK;
 }
@@ -137,8 +137,8 @@ static pt_status check_dt(double *dt, const char *where)
     char a[32];
     if (*dt == 0.0) *dt = DEFAULT_DT_S;
     if (!(*dt > 0.0 && *dt <= MAX_DT_S))
-        return pt_error(PT_E_RANGE, "%s: dt_s: expected a number in (0, 3600] (0 for the default 1 s), got %s", where,
-                        pt_fmt_double(a, *dt));
+        return pt__error(PT_E_RANGE, "%s: dt_s: expected a number in (0, 3600] (0 for the default 1 s), got %s", where,
+                        pt__fmt_double(a, *dt));
     return PT_OK;
 }
 
@@ -159,10 +159,10 @@ static pt_status build(pt_cycle **out, const raw_cycle *r, double dt, const char
                                                                                  : PT_CYCLE_RESAMPLE_FLOOR;
     if (m > most) {
         char a[32];
-        return pt_error(PT_E_LIMIT,
+        return pt__error(PT_E_LIMIT,
                         "%s: %zu samples at dt_s = %s from %zu rows: resampling gives at most %zu samples (%d a row, "
                         "or %d)",
-                        where, m, pt_fmt_double(a, dt), r->n, most, PT_CYCLE_RESAMPLE_FACTOR, PT_CYCLE_RESAMPLE_FLOOR);
+                        where, m, pt__fmt_double(a, dt), r->n, most, PT_CYCLE_RESAMPLE_FACTOR, PT_CYCLE_RESAMPLE_FLOOR);
     }
     pt_cycle *c;
     s = cycle_alloc(&c, m, r->has_gear, r->has_turn, r->has_terrain);
@@ -331,12 +331,12 @@ static pt_status csv_header(csv_state *st, const char *b, const char *e)
         for (int k = 0; k < NCOLKINDS; ++k)
             if ((size_t)(ne - nb) == strlen(col_names[k]) && memcmp(nb, col_names[k], (size_t)(ne - nb)) == 0) kind = k;
         if (kind < 0)
-            return pt_error(PT_E_SCHEMA, "%s:%zu: unknown column \"%.*s\" (expected one of: " COL_LIST ")", st->src,
+            return pt__error(PT_E_SCHEMA, "%s:%zu: unknown column \"%.*s\" (expected one of: " COL_LIST ")", st->src,
                             st->line, (int)((ne - nb) > 40 ? 40 : (ne - nb)), nb);
         if (st->pos[kind] >= 0)
-            return pt_error(PT_E_SCHEMA, "%s:%zu: duplicate column \"%s\"", st->src, st->line, col_names[kind]);
+            return pt__error(PT_E_SCHEMA, "%s:%zu: duplicate column \"%s\"", st->src, st->line, col_names[kind]);
         if (st->ncols >= NCOLKINDS) /* unreachable: more would be a duplicate */
-            return pt_error(PT_E_INTERNAL, "%s:%zu: too many columns", st->src, st->line);
+            return pt__error(PT_E_INTERNAL, "%s:%zu: too many columns", st->src, st->line);
         st->pos[kind] = st->ncols;
         st->cols[st->ncols++] = kind;
         if (ce == e) break;
@@ -344,15 +344,15 @@ static pt_status csv_header(csv_state *st, const char *b, const char *e)
     }
     int speeds = (st->pos[COL_KMH] >= 0) + (st->pos[COL_MS] >= 0) + (st->pos[COL_MPH] >= 0);
     if (st->pos[COL_TIME] < 0)
-        return pt_error(PT_E_SCHEMA, "%s:%zu: missing column \"time_s\"", st->src, st->line);
+        return pt__error(PT_E_SCHEMA, "%s:%zu: missing column \"time_s\"", st->src, st->line);
     if (speeds == 0)
-        return pt_error(PT_E_SCHEMA, "%s:%zu: missing speed column (expected one of speed_kmh, speed_m_s, speed_mph)",
+        return pt__error(PT_E_SCHEMA, "%s:%zu: missing speed column (expected one of speed_kmh, speed_m_s, speed_mph)",
                         st->src, st->line);
     if (speeds > 1)
-        return pt_error(PT_E_SCHEMA, "%s:%zu: more than one speed column (expected one of speed_kmh, speed_m_s, speed_mph)",
+        return pt__error(PT_E_SCHEMA, "%s:%zu: more than one speed column (expected one of speed_kmh, speed_m_s, speed_mph)",
                         st->src, st->line);
     if (st->pos[COL_GRADE] >= 0 && st->pos[COL_GRADE_PCT] >= 0)
-        return pt_error(PT_E_SCHEMA, "%s:%zu: both grade and grade_pct given (expected one of them)", st->src,
+        return pt__error(PT_E_SCHEMA, "%s:%zu: both grade and grade_pct given (expected one of them)", st->src,
                         st->line);
     st->raw.has_g = st->pos[COL_GRADE] >= 0 || st->pos[COL_GRADE_PCT] >= 0;
     st->raw.has_gear = st->pos[COL_GEAR] >= 0;
@@ -377,7 +377,7 @@ static pt_status raw_grow(raw_cycle *r, const char *where)
     if (ge) r->gear = ge;
     int32_t *te = ge ? realloc(r->terrain, cap * sizeof *te) : NULL;
     if (te) r->terrain = te;
-    if (!te) return pt_error(PT_E_NOMEM, "%s: out of memory", where);
+    if (!te) return pt__error(PT_E_NOMEM, "%s: out of memory", where);
     r->cap = cap;
     return PT_OK;
 }
@@ -395,7 +395,7 @@ static pt_status csv_row(csv_state *st, const char *b, const char *e)
 {
     raw_cycle *r = &st->raw;
     if (r->n >= PT_CYCLE_MAX_SAMPLES)
-        return pt_error(PT_E_LIMIT, "%s:%zu: more than %zu rows", st->src, st->line, PT_CYCLE_MAX_SAMPLES);
+        return pt__error(PT_E_LIMIT, "%s:%zu: more than %zu rows", st->src, st->line, PT_CYCLE_MAX_SAMPLES);
     int cells = 1;
     for (const char *p = b; p < e; ++p) cells += *p == ',';
     if (cells != st->ncols) {
@@ -403,7 +403,7 @@ static pt_status csv_row(csv_state *st, const char *b, const char *e)
         size_t used = 0;
         for (int k = 0; k < st->ncols; ++k)
             used += (size_t)snprintf(list + used, sizeof list - used, "%s%s", k ? ", " : "", col_names[st->cols[k]]);
-        return pt_error(PT_E_PARSE, "%s:%zu: expected %d cell%s (%s), got %d", st->src, st->line, st->ncols,
+        return pt__error(PT_E_PARSE, "%s:%zu: expected %d cell%s (%s), got %d", st->src, st->line, st->ncols,
                         st->ncols == 1 ? "" : "s", list, cells);
     }
     pt_status s = raw_grow(r, st->src);
@@ -423,11 +423,11 @@ static pt_status csv_row(csv_state *st, const char *b, const char *e)
         int kind = st->cols[k];
         const char *col = col_names[kind];
         char got[40], want_buf[64];
-        if (vb == ve) return pt_error(PT_E_SCHEMA, "%s:%zu: %s: missing value", st->src, st->line, col);
+        if (vb == ve) return pt__error(PT_E_SCHEMA, "%s:%zu: %s: missing value", st->src, st->line, col);
         double x = 0.0;
         int rc = parse_number(vb, (size_t)(ve - vb), &x);
         if (rc == NUM_SYNTAX)
-            return pt_error(PT_E_PARSE, "%s:%zu: %s: expected a number, got \"%s\"", st->src, st->line, col,
+            return pt__error(PT_E_PARSE, "%s:%zu: %s: expected a number, got \"%s\"", st->src, st->line, col,
                             cell_text(got, vb, ve));
         const char *want = NULL;
         bool ok = rc == NUM_OK;
@@ -435,8 +435,8 @@ static pt_status csv_row(csv_state *st, const char *b, const char *e)
         case COL_TIME:
             if (ok && i > 0 && !(x > r->t[i - 1])) {
                 char prev[32];
-                return pt_error(PT_E_RANGE, "%s:%zu: time_s: expected a number > %s (time must increase), got %s",
-                                st->src, st->line, pt_fmt_double(prev, r->t[i - 1]), cell_text(got, vb, ve));
+                return pt__error(PT_E_RANGE, "%s:%zu: time_s: expected a number > %s (time must increase), got %s",
+                                st->src, st->line, pt__fmt_double(prev, r->t[i - 1]), cell_text(got, vb, ve));
             }
             ok = ok && fabs(x) <= PT_CYCLE_TIME_MAX_S;
             want = "a number in [-1e9, 1e9]";
@@ -447,7 +447,7 @@ static pt_status csv_row(csv_state *st, const char *b, const char *e)
         case COL_MPH: {
             const double f = kind == COL_KMH ? KMH_TO_M_S : kind == COL_MPH ? MPH_TO_M_S : 1.0;
             ok = ok && x >= 0.0 && x * f <= PT_CYCLE_SPEED_MAX_M_S;
-            want = pt_range_text(want_buf, PT_IN(0, PT_CYCLE_SPEED_MAX_M_S / f));
+            want = pt__range_text(want_buf, PT_IN(0, PT_CYCLE_SPEED_MAX_M_S / f));
             r->v[i] = x * f;
             break;
         }
@@ -478,7 +478,7 @@ static pt_status csv_row(csv_state *st, const char *b, const char *e)
             break;
         }
         if (!ok)
-            return pt_error(PT_E_RANGE, "%s:%zu: %s: expected %s, got %s", st->src, st->line, col, want,
+            return pt__error(PT_E_RANGE, "%s:%zu: %s: expected %s, got %s", st->src, st->line, col, want,
                             cell_text(got, vb, ve));
     }
     r->n = i + 1;
@@ -514,10 +514,10 @@ static pt_status csv_parse(csv_state *st, const char *text, size_t len)
     }
     if (s != PT_OK) return s;
     if (!header)
-        return pt_error(PT_E_PARSE, "%s: no header row (expected a line naming the columns, e.g. time_s,speed_kmh)",
+        return pt__error(PT_E_PARSE, "%s: no header row (expected a line naming the columns, e.g. time_s,speed_kmh)",
                         st->src);
     if (st->raw.n < 2)
-        return pt_error(PT_E_RANGE, "%s: expected at least 2 data rows, got %zu", st->src, st->raw.n);
+        return pt__error(PT_E_RANGE, "%s: expected at least 2 data rows, got %zu", st->src, st->raw.n);
     return PT_OK;
 }
 
@@ -537,10 +537,10 @@ static pt_status from_csv(pt_cycle **out, const char *text, size_t len, const ch
 {
     *out = NULL;
     if (len > PT_CYCLE_CSV_MAX)
-        return pt_error(PT_E_LIMIT, "%s: CSV text of %zu bytes exceeds the limit of %zu bytes", src, len,
+        return pt__error(PT_E_LIMIT, "%s: CSV text of %zu bytes exceeds the limit of %zu bytes", src, len,
                         PT_CYCLE_CSV_MAX);
     const char *nul = memchr(text, '\0', len);
-    if (nul) return pt_error(PT_E_PARSE, "%s: NUL byte at offset %zu", src, (size_t)(nul - text));
+    if (nul) return pt__error(PT_E_PARSE, "%s: NUL byte at offset %zu", src, (size_t)(nul - text));
     csv_state st;
     memset(&st, 0, sizeof st);
     st.src = src;
@@ -558,9 +558,9 @@ static pt_status from_csv(pt_cycle **out, const char *text, size_t len, const ch
 
 pt_status pt_cycle_new_from_csv(pt_cycle **out, const char *text, size_t len, const char *source, double dt_s)
 {
-    if (!out) return pt_error(PT_E_INVALID_ARG, "cycle: out is NULL");
+    if (!out) return pt__error(PT_E_INVALID_ARG, "cycle: out is NULL");
     *out = NULL;
-    if (!text) return pt_error(PT_E_INVALID_ARG, "cycle: text is NULL");
+    if (!text) return pt__error(PT_E_INVALID_ARG, "cycle: text is NULL");
     const char *src = source ? source : "csv";
     char name[PT_CYCLE_NAME_MAX];
     stem_of(name, sizeof name, src);
@@ -569,12 +569,12 @@ pt_status pt_cycle_new_from_csv(pt_cycle **out, const char *text, size_t len, co
 
 pt_status pt_cycle_new_from_csv_file(pt_cycle **out, const char *path, double dt_s)
 {
-    if (!out) return pt_error(PT_E_INVALID_ARG, "cycle: out is NULL");
+    if (!out) return pt__error(PT_E_INVALID_ARG, "cycle: out is NULL");
     *out = NULL;
-    if (!path) return pt_error(PT_E_INVALID_ARG, "cycle: path is NULL");
+    if (!path) return pt__error(PT_E_INVALID_ARG, "cycle: path is NULL");
     char *text;
     size_t len;
-    pt_status s = pt_file_read(&text, &len, path, PT_CYCLE_CSV_MAX);
+    pt_status s = pt__file_read(&text, &len, path, PT_CYCLE_CSV_MAX);
     if (s != PT_OK) return s;
     s = pt_cycle_new_from_csv(out, text, len, path, dt_s);
     free(text);
@@ -586,26 +586,26 @@ pt_status pt_cycle_new_from_csv_file(pt_cycle **out, const char *path, double dt
 static pt_status builtin(pt_cycle **out, const char *name, const char *path)
 {
     *out = NULL;
-    const pt_builtin_entry *e = pt_builtin_find("cycle", name);
+    const pt_builtin_entry *e = pt__builtin_find("cycle", name);
     if (!e) {
         char list[600] = "";
         size_t used = 0;
-        for (size_t i = 0; i < pt_builtin_entry_count && used < sizeof list - 80; ++i)
-            if (strcmp(pt_builtin_entries[i].kind, "cycle") == 0)
+        for (size_t i = 0; i < pt__builtin_entry_count && used < sizeof list - 80; ++i)
+            if (strcmp(pt__builtin_entries[i].kind, "cycle") == 0)
                 used += (size_t)snprintf(list + used, sizeof list - used, "%s\"%s\"", used ? ", " : "",
-                                         pt_builtin_entries[i].name);
-        return pt_error(PT_E_NOT_FOUND, "%s: no built-in cycle named \"%.60s\" (available: %s)",
+                                         pt__builtin_entries[i].name);
+        return pt__error(PT_E_NOT_FOUND, "%s: no built-in cycle named \"%.60s\" (available: %s)",
                         path[0] ? path : "(root)", name, used ? list : "none");
     }
     pt_status s = from_csv(out, e->text, e->len, e->name, e->name, DEFAULT_DT_S);
-    return s == PT_OK || s == PT_E_NOMEM ? s : pt_error_prefix(PT_E_INTERNAL, "built-in cycle");
+    return s == PT_OK || s == PT_E_NOMEM ? s : pt__error_prefix(PT_E_INTERNAL, "built-in cycle");
 }
 
 pt_status pt_cycle_new_builtin(pt_cycle **out, const char *name)
 {
-    if (!out) return pt_error(PT_E_INVALID_ARG, "cycle: out is NULL");
+    if (!out) return pt__error(PT_E_INVALID_ARG, "cycle: out is NULL");
     *out = NULL;
-    if (!name) return pt_error(PT_E_INVALID_ARG, "cycle: name is NULL");
+    if (!name) return pt__error(PT_E_INVALID_ARG, "cycle: name is NULL");
     return builtin(out, name, "");
 }
 
@@ -615,24 +615,24 @@ pt_status pt_cycle_new_from_arrays(pt_cycle **out, const double *time_s, const d
                                    size_t n, double dt_s)
 {
     char a[32], b[32];
-    if (!out) return pt_error(PT_E_INVALID_ARG, "cycle: out is NULL");
+    if (!out) return pt__error(PT_E_INVALID_ARG, "cycle: out is NULL");
     *out = NULL;
-    if (!time_s || !speed_m_s) return pt_error(PT_E_INVALID_ARG, "cycle: time_s or speed_m_s is NULL");
-    if (n < 2) return pt_error(PT_E_RANGE, "cycle: expected at least 2 samples, got %zu", n);
+    if (!time_s || !speed_m_s) return pt__error(PT_E_INVALID_ARG, "cycle: time_s or speed_m_s is NULL");
+    if (n < 2) return pt__error(PT_E_RANGE, "cycle: expected at least 2 samples, got %zu", n);
     if (n > PT_CYCLE_MAX_SAMPLES)
-        return pt_error(PT_E_LIMIT, "cycle: %zu samples exceed the limit of %zu", n, PT_CYCLE_MAX_SAMPLES);
+        return pt__error(PT_E_LIMIT, "cycle: %zu samples exceed the limit of %zu", n, PT_CYCLE_MAX_SAMPLES);
     for (size_t i = 0; i < n; ++i) {
         if (!(fabs(time_s[i]) <= PT_CYCLE_TIME_MAX_S))
-            return pt_error(PT_E_RANGE, "time_s[%zu]: expected a number in [-1e9, 1e9], got %s", i,
-                            pt_fmt_double(a, time_s[i]));
+            return pt__error(PT_E_RANGE, "time_s[%zu]: expected a number in [-1e9, 1e9], got %s", i,
+                            pt__fmt_double(a, time_s[i]));
         if (i > 0 && !(time_s[i] > time_s[i - 1]))
-            return pt_error(PT_E_RANGE, "time_s[%zu]: expected a number > %s (time must increase), got %s", i,
-                            pt_fmt_double(a, time_s[i - 1]), pt_fmt_double(b, time_s[i]));
+            return pt__error(PT_E_RANGE, "time_s[%zu]: expected a number > %s (time must increase), got %s", i,
+                            pt__fmt_double(a, time_s[i - 1]), pt__fmt_double(b, time_s[i]));
         if (!(speed_m_s[i] >= 0.0 && speed_m_s[i] <= PT_CYCLE_SPEED_MAX_M_S))
-            return pt_error(PT_E_RANGE, "speed_m_s[%zu]: expected a number in [0, 200], got %s", i,
-                            pt_fmt_double(a, speed_m_s[i]));
+            return pt__error(PT_E_RANGE, "speed_m_s[%zu]: expected a number in [0, 200], got %s", i,
+                            pt__fmt_double(a, speed_m_s[i]));
         if (grade && !(grade[i] >= -1.0 && grade[i] <= 1.0))
-            return pt_error(PT_E_RANGE, "grade[%zu]: expected a number in [-1, 1], got %s", i, pt_fmt_double(a, grade[i]));
+            return pt__error(PT_E_RANGE, "grade[%zu]: expected a number in [-1, 1], got %s", i, pt__fmt_double(a, grade[i]));
     }
     raw_cycle r;
     memset(&r, 0, sizeof r);
@@ -651,17 +651,17 @@ static pt_status constant(pt_cycle **out, double v, double d, double dt, const c
     char a[32], b[32];
     *out = NULL;
     if (!(v >= 0.0 && v <= PT_CYCLE_SPEED_MAX_M_S))
-        return pt_error(PT_E_RANGE, "%s: speed_m_s: expected a number in [0, 200], got %s", where, pt_fmt_double(a, v));
+        return pt__error(PT_E_RANGE, "%s: speed_m_s: expected a number in [0, 200], got %s", where, pt__fmt_double(a, v));
     if (!(d > 0.0 && d <= PT_CYCLE_TIME_MAX_S))
-        return pt_error(PT_E_RANGE, "%s: duration_s: expected a number in (0, 1e9], got %s", where, pt_fmt_double(a, d));
+        return pt__error(PT_E_RANGE, "%s: duration_s: expected a number in (0, 1e9], got %s", where, pt__fmt_double(a, d));
     pt_status s = check_dt(&dt, where);
     if (s != PT_OK) return s;
     size_t m;
     s = grid_count(&m, d, dt, d, where);
     if (s != PT_OK) return s;
     if (fabs((double)(m - 1) * dt - d) > GRID_TOL * dt)
-        return pt_error(PT_E_RANGE, "%s: duration_s = %s is not a whole multiple of dt_s = %s", where,
-                        pt_fmt_double(a, d), pt_fmt_double(b, dt));
+        return pt__error(PT_E_RANGE, "%s: duration_s = %s is not a whole multiple of dt_s = %s", where,
+                        pt__fmt_double(a, d), pt__fmt_double(b, dt));
     pt_cycle *c;
     s = cycle_alloc(&c, m, false, false, false);
     if (s != PT_OK) return s;
@@ -674,7 +674,7 @@ static pt_status constant(pt_cycle **out, double v, double d, double dt, const c
 
 pt_status pt_cycle_new_constant(pt_cycle **out, double speed_m_s, double duration_s, double dt_s)
 {
-    if (!out) return pt_error(PT_E_INVALID_ARG, "cycle: out is NULL");
+    if (!out) return pt__error(PT_E_INVALID_ARG, "cycle: out is NULL");
     return constant(out, speed_m_s, duration_s, dt_s, "cycle");
 }
 
@@ -695,13 +695,13 @@ static pt_status concat(pt_cycle **out, const pt_cycle *const *parts, size_t np,
     size_t n = 0;
     for (size_t p = 0; p < np; ++p) {
         const pt_cycle *c = parts[p];
-        if (!c) return pt_error(PT_E_INVALID_ARG, "%s is NULL", part_label(label, sizeof label, where, p));
+        if (!c) return pt__error(PT_E_INVALID_ARG, "%s is NULL", part_label(label, sizeof label, where, p));
         if (fabs(c->dt_s - parts[0]->dt_s) > 1e-12 * parts[0]->dt_s)
-            return pt_error(PT_E_RANGE, "%s: time step %s s differs from the first part's %s s",
-                            part_label(label, sizeof label, where, p), pt_fmt_double(a, c->dt_s),
-                            pt_fmt_double(b, parts[0]->dt_s));
+            return pt__error(PT_E_RANGE, "%s: time step %s s differs from the first part's %s s",
+                            part_label(label, sizeof label, where, p), pt__fmt_double(a, c->dt_s),
+                            pt__fmt_double(b, parts[0]->dt_s));
         if (terrain && !(terrain[p] >= -1 && terrain[p] <= PT_CYCLE_TERRAIN_MAX))
-            return pt_error(PT_E_RANGE, "terrain[%zu]: expected -1 (keep) or an integer in [0, 255], got %d", p,
+            return pt__error(PT_E_RANGE, "terrain[%zu]: expected -1 (keep) or an integer in [0, 255], got %d", p,
                             (int)terrain[p]);
         any_gear |= c->gear != NULL;
         all_gear &= c->gear != NULL;
@@ -709,14 +709,14 @@ static pt_status concat(pt_cycle **out, const pt_cycle *const *parts, size_t np,
         any_terrain |= c->terrain != NULL || (terrain && terrain[p] >= 0);
         any_grade |= c->has_grade;
         if (n + c->n > PT_CYCLE_MAX_SAMPLES)
-            return pt_error(PT_E_LIMIT, "%s: the concatenation would exceed %zu samples",
+            return pt__error(PT_E_LIMIT, "%s: the concatenation would exceed %zu samples",
                             part_label(label, sizeof label, where, p), PT_CYCLE_MAX_SAMPLES);
         n += c->n;
     }
     if (any_gear && !all_gear) {
         size_t p = 0;
         while (parts[p]->gear) ++p;
-        return pt_error(PT_E_SCHEMA, "%s: has no gear column while another part has one",
+        return pt__error(PT_E_SCHEMA, "%s: has no gear column while another part has one",
                         part_label(label, sizeof label, where, p));
     }
     pt_cycle *c;
@@ -747,21 +747,21 @@ static pt_status concat(pt_cycle **out, const pt_cycle *const *parts, size_t np,
 
 pt_status pt_cycle_new_concat(pt_cycle **out, const pt_cycle *const *parts, size_t nparts, const int32_t *terrain)
 {
-    if (!out) return pt_error(PT_E_INVALID_ARG, "cycle: out is NULL");
+    if (!out) return pt__error(PT_E_INVALID_ARG, "cycle: out is NULL");
     *out = NULL;
-    if (!parts || nparts == 0) return pt_error(PT_E_INVALID_ARG, "cycle: no parts to concatenate");
+    if (!parts || nparts == 0) return pt__error(PT_E_INVALID_ARG, "cycle: no parts to concatenate");
     return concat(out, parts, nparts, terrain, "parts");
 }
 
 pt_status pt_cycle_new_repeat(pt_cycle **out, const pt_cycle *cycle, int32_t count)
 {
-    if (!out) return pt_error(PT_E_INVALID_ARG, "cycle: out is NULL");
+    if (!out) return pt__error(PT_E_INVALID_ARG, "cycle: out is NULL");
     *out = NULL;
-    if (!cycle) return pt_error(PT_E_INVALID_ARG, "cycle: cycle is NULL");
+    if (!cycle) return pt__error(PT_E_INVALID_ARG, "cycle: cycle is NULL");
     if (count < 1 || count > MAX_REPEAT)
-        return pt_error(PT_E_RANGE, "cycle: count: expected a whole number in [1, 1000], got %d", (int)count);
+        return pt__error(PT_E_RANGE, "cycle: count: expected a whole number in [1, 1000], got %d", (int)count);
     const pt_cycle **parts = malloc((size_t)count * sizeof *parts);
-    if (!parts) return pt_error(PT_E_NOMEM, "cycle: out of memory");
+    if (!parts) return pt__error(PT_E_NOMEM, "cycle: out of memory");
     for (int32_t i = 0; i < count; ++i) parts[i] = cycle;
     pt_status s = concat(out, parts, (size_t)count, NULL, "parts");
     if (s == PT_OK) set_name(*out, cycle->name);
@@ -775,13 +775,13 @@ static pt_status whole_numbers(const double *v, size_t n, const char *path, cons
 {
     char ipath[PT_JSON_PATH_MAX], a[32];
     *out = malloc(n * sizeof **out);
-    if (!*out) return pt_error(PT_E_NOMEM, "%s: out of memory", path);
+    if (!*out) return pt__error(PT_E_NOMEM, "%s: out of memory", path);
     for (size_t i = 0; i < n; ++i) {
         if (v[i] != floor(v[i])) {
             free(*out);
             *out = NULL;
-            return pt_error(PT_E_RANGE, "%s: expected %s, got %s", pt_json_path_index(ipath, path, i), want,
-                            pt_fmt_double(a, v[i]));
+            return pt__error(PT_E_RANGE, "%s: expected %s, got %s", pt__json_path_index(ipath, path, i), want,
+                            pt__fmt_double(a, v[i]));
         }
         (*out)[i] = (int32_t)v[i];
     }
@@ -792,9 +792,9 @@ static pt_status whole_numbers(const double *v, size_t n, const char *path, cons
 static pt_status opt_vec(pt_jobj *o, const char *key, size_t n, pt_range r, double **out, bool *present)
 {
     *out = NULL;
-    *present = pt_jobj_peek(o, key) != NULL;
+    *present = pt__jobj_peek(o, key) != NULL;
     if (!*present) return PT_OK;
-    return pt_jvec(o, key, n, "time_s", r, out);
+    return pt__jvec(o, key, n, "time_s", r, out);
 }
 
 static const char *const speed_keys[] = {"speed_m_s", "speed_kmh", "speed_mph"};
@@ -807,26 +807,26 @@ static pt_status from_arrays_obj(pt_cycle **out, pt_jobj *o, double dt, const ch
     memset(&r, 0, sizeof r);
     r.owned = true;
     double *gear = NULL, *terr = NULL, *gpct = NULL;
-    pt_status s = pt_jarr(o, "time_s", PT_IN(-PT_CYCLE_TIME_MAX_S, PT_CYCLE_TIME_MAX_S), 2, PT_CYCLE_MAX_SAMPLES, &r.t,
+    pt_status s = pt__jarr(o, "time_s", PT_IN(-PT_CYCLE_TIME_MAX_S, PT_CYCLE_TIME_MAX_S), 2, PT_CYCLE_MAX_SAMPLES, &r.t,
                           &r.n);
     for (size_t i = 1; s == PT_OK && i < r.n; ++i)
         if (!(r.t[i] > r.t[i - 1]))
-            s = pt_error(PT_E_RANGE, "%s: expected a number > %s (time must increase), got %s",
-                         pt_json_path_index(ipath, pt_json_path(path, o->path, "time_s"), i),
-                         pt_fmt_double(a, r.t[i - 1]), pt_fmt_double(b, r.t[i]));
+            s = pt__error(PT_E_RANGE, "%s: expected a number > %s (time must increase), got %s",
+                         pt__json_path_index(ipath, pt__json_path(path, o->path, "time_s"), i),
+                         pt__fmt_double(a, r.t[i - 1]), pt__fmt_double(b, r.t[i]));
     int nspeed = 0, which = 0;
     for (int k = 0; k < 3; ++k)
-        if (pt_jobj_peek(o, speed_keys[k])) ++nspeed, which = k;
+        if (pt__jobj_peek(o, speed_keys[k])) ++nspeed, which = k;
     if (s == PT_OK && nspeed != 1)
-        s = pt_error(PT_E_SCHEMA, "%s: expected exactly one of \"speed_m_s\", \"speed_kmh\", \"speed_mph\"%s",
+        s = pt__error(PT_E_SCHEMA, "%s: expected exactly one of \"speed_m_s\", \"speed_kmh\", \"speed_mph\"%s",
                      o->path[0] ? o->path : "(root)", nspeed ? ", got several" : " (required with \"time_s\")");
     if (s == PT_OK)
-        s = pt_jvec(o, speed_keys[which], r.n, "time_s", PT_IN(0, PT_CYCLE_SPEED_MAX_M_S / speed_factor[which]), &r.v);
+        s = pt__jvec(o, speed_keys[which], r.n, "time_s", PT_IN(0, PT_CYCLE_SPEED_MAX_M_S / speed_factor[which]), &r.v);
     for (size_t i = 0; s == PT_OK && i < r.n; ++i) r.v[i] *= speed_factor[which];
     bool has_g = false, has_gpct = false;
-    if (s == PT_OK && pt_jobj_peek(o, "grade") && pt_jobj_peek(o, "grade_pct"))
-        s = pt_error(PT_E_SCHEMA, "%s: both \"grade\" and \"grade_pct\" given (expected one of them)",
-                     pt_json_path(path, o->path, "grade_pct"));
+    if (s == PT_OK && pt__jobj_peek(o, "grade") && pt__jobj_peek(o, "grade_pct"))
+        s = pt__error(PT_E_SCHEMA, "%s: both \"grade\" and \"grade_pct\" given (expected one of them)",
+                     pt__json_path(path, o->path, "grade_pct"));
     if (s == PT_OK) s = opt_vec(o, "grade", r.n, PT_IN(-1, 1), &r.g, &has_g);
     if (s == PT_OK) s = opt_vec(o, "grade_pct", r.n, PT_IN(-100, 100), &gpct, &has_gpct);
     if (s == PT_OK && has_gpct) {
@@ -836,12 +836,12 @@ static pt_status from_arrays_obj(pt_cycle **out, pt_jobj *o, double dt, const ch
     }
     r.has_g = has_g || has_gpct;
     if (s == PT_OK) s = opt_vec(o, "gear", r.n, PT_IN(0, PT_CYCLE_GEAR_MAX), &gear, &r.has_gear);
-    if (s == PT_OK && r.has_gear) s = whole_numbers(gear, r.n, pt_json_path(path, o->path, "gear"), "an integer in [0, 30]", &r.gear);
+    if (s == PT_OK && r.has_gear) s = whole_numbers(gear, r.n, pt__json_path(path, o->path, "gear"), "an integer in [0, 30]", &r.gear);
     if (s == PT_OK) s = opt_vec(o, "turn_radius_m", r.n, PT_GE(0), &r.turn, &r.has_turn);
-    const cJSON *t = pt_jobj_peek(o, "terrain");
+    const cJSON *t = pt__jobj_peek(o, "terrain");
     if (s == PT_OK && cJSON_IsArray(t)) {
         s = opt_vec(o, "terrain", r.n, PT_IN(0, PT_CYCLE_TERRAIN_MAX), &terr, &r.has_terrain);
-        if (s == PT_OK) s = whole_numbers(terr, r.n, pt_json_path(path, o->path, "terrain"), "an integer in [0, 255]",
+        if (s == PT_OK) s = whole_numbers(terr, r.n, pt__json_path(path, o->path, "terrain"), "an integer in [0, 255]",
                                        &r.terrain);
     }
     if (s == PT_OK) s = build(out, &r, dt, name, o->path[0] ? o->path : "(root)");
@@ -868,7 +868,7 @@ static pt_status set_terrain(pt_cycle *c, int32_t id)
 {
     if (!c->terrain) {
         c->terrain = calloc(c->n, sizeof *c->terrain);
-        if (!c->terrain) return pt_error(PT_E_NOMEM, "cycle: out of memory");
+        if (!c->terrain) return pt__error(PT_E_NOMEM, "cycle: out of memory");
     }
     for (size_t k = 0; k < c->n; ++k) c->terrain[k] = id;
     return PT_OK;
@@ -879,34 +879,34 @@ static pt_status from_object(pt_cycle **out, const cJSON *node, const char *path
     char kpath[PT_JSON_PATH_MAX];
     *out = NULL;
     pt_jobj o;
-    pt_status s = pt_jobj_open(&o, node, path);
+    pt_status s = pt__jobj_open(&o, node, path);
     if (s != PT_OK) return s;
     const char *where = path[0] ? path : "(root)";
     const char *name = "";
     double dt = 0.0;
     int32_t repeat = 1, terrain_id = -1;
     pt_cycle *c = NULL;
-    s = pt_jtype(&o, "cycle");
-    if (s == PT_OK) s = pt_jstr_opt(&o, "name", "", &name);
+    s = pt__jtype(&o, "cycle");
+    if (s == PT_OK) s = pt__jstr_opt(&o, "name", "", &name);
     if (s == PT_OK && strlen(name) >= PT_CYCLE_NAME_MAX)
-        s = pt_error(PT_E_RANGE, "%s: expected a string of at most %d bytes, got %zu", pt_json_path(kpath, path, "name"),
+        s = pt__error(PT_E_RANGE, "%s: expected a string of at most %d bytes, got %zu", pt__json_path(kpath, path, "name"),
                      PT_CYCLE_NAME_MAX - 1, strlen(name));
-    if (s == PT_OK) s = pt_jnum_opt(&o, "dt_s", PT_IN_OC(0, MAX_DT_S), 0.0, &dt);
-    if (s == PT_OK) s = pt_jint_opt(&o, "repeat", 1, MAX_REPEAT, 1, &repeat);
-    const cJSON *t = pt_jobj_peek(&o, "terrain");
-    if (s == PT_OK && t && !cJSON_IsArray(t)) s = pt_jint(&o, "terrain", 0, PT_CYCLE_TERRAIN_MAX, &terrain_id);
+    if (s == PT_OK) s = pt__jnum_opt(&o, "dt_s", PT_IN_OC(0, MAX_DT_S), 0.0, &dt);
+    if (s == PT_OK) s = pt__jint_opt(&o, "repeat", 1, MAX_REPEAT, 1, &repeat);
+    const cJSON *t = pt__jobj_peek(&o, "terrain");
+    if (s == PT_OK && t && !cJSON_IsArray(t)) s = pt__jint(&o, "terrain", 0, PT_CYCLE_TERRAIN_MAX, &terrain_id);
     static const char *const forms[] = {"time_s", "builtin", "segments", "constant_speed_m_s"};
     int nforms = 0, form = 0;
     for (int k = 0; k < 4; ++k)
-        if (pt_jobj_peek(&o, forms[k])) ++nforms, form = k;
+        if (pt__jobj_peek(&o, forms[k])) ++nforms, form = k;
     if (s == PT_OK && nforms != 1)
-        s = pt_error(PT_E_SCHEMA,
+        s = pt__error(PT_E_SCHEMA,
                      "%s: expected exactly one of \"time_s\" (with a speed array), \"builtin\", \"segments\", "
                      "\"constant_speed_m_s\"%s",
                      where, nforms ? ", got several" : "");
     if (s == PT_OK && form != 0 && t && cJSON_IsArray(t))
-        s = pt_error(PT_E_SCHEMA, "%s: expected a terrain id (a per-sample array needs \"time_s\"), got an array",
-                     pt_json_path(kpath, path, "terrain"));
+        s = pt__error(PT_E_SCHEMA, "%s: expected a terrain id (a per-sample array needs \"time_s\"), got an array",
+                     pt__json_path(kpath, path, "terrain"));
     if (s == PT_OK) {
         switch (form) {
         case 0:
@@ -914,29 +914,29 @@ static pt_status from_object(pt_cycle **out, const cJSON *node, const char *path
             break;
         case 1: {
             const char *bname;
-            s = pt_jstr(&o, "builtin", &bname);
-            if (s == PT_OK) s = builtin(&c, bname, pt_json_path(kpath, path, "builtin"));
+            s = pt__jstr(&o, "builtin", &bname);
+            if (s == PT_OK) s = builtin(&c, bname, pt__json_path(kpath, path, "builtin"));
             break;
         }
         case 2: {
-            const cJSON *segs = pt_jobj_take(&o, "segments");
-            pt_json_path(kpath, path, "segments");
+            const cJSON *segs = pt__jobj_take(&o, "segments");
+            pt__json_path(kpath, path, "segments");
             int nseg = cJSON_IsArray(segs) ? cJSON_GetArraySize(segs) : 0;
             if (!cJSON_IsArray(segs) || nseg < 1 || nseg > MAX_REPEAT) {
-                s = pt_error(cJSON_IsArray(segs) ? PT_E_RANGE : PT_E_SCHEMA,
+                s = pt__error(cJSON_IsArray(segs) ? PT_E_RANGE : PT_E_SCHEMA,
                              "%s: expected an array of 1 to 1000 cycles, got %s", kpath,
-                             cJSON_IsArray(segs) ? (nseg ? "more" : "an empty array") : pt_json_kind(segs));
+                             cJSON_IsArray(segs) ? (nseg ? "more" : "an empty array") : pt__json_kind(segs));
                 break;
             }
             pt_cycle **parts = calloc((size_t)nseg, sizeof *parts);
             if (!parts) {
-                s = pt_error(PT_E_NOMEM, "%s: out of memory", kpath);
+                s = pt__error(PT_E_NOMEM, "%s: out of memory", kpath);
                 break;
             }
             int i = 0;
             for (const cJSON *it = segs->child; it && s == PT_OK; it = it->next, ++i) {
                 char ipath[PT_JSON_PATH_MAX];
-                s = pt_cycle_from_item(&parts[i], it, pt_json_path_index(ipath, kpath, (size_t)i));
+                s = pt__cycle_from_item(&parts[i], it, pt__json_path_index(ipath, kpath, (size_t)i));
             }
             if (s == PT_OK) s = concat(&c, (const pt_cycle *const *)parts, (size_t)nseg, NULL, kpath);
             for (int k = 0; k < nseg; ++k) pt_cycle_free(parts[k]);
@@ -945,8 +945,8 @@ static pt_status from_object(pt_cycle **out, const cJSON *node, const char *path
         }
         default: {
             double v = 0.0, d = 0.0;
-            s = pt_jnum(&o, "constant_speed_m_s", PT_IN(0, PT_CYCLE_SPEED_MAX_M_S), &v);
-            if (s == PT_OK) s = pt_jnum(&o, "duration_s", PT_IN_OC(0, PT_CYCLE_TIME_MAX_S), &d);
+            s = pt__jnum(&o, "constant_speed_m_s", PT_IN(0, PT_CYCLE_SPEED_MAX_M_S), &v);
+            if (s == PT_OK) s = pt__jnum(&o, "duration_s", PT_IN_OC(0, PT_CYCLE_TIME_MAX_S), &d);
             if (s == PT_OK) s = constant(&c, v, d, dt, where);
             break;
         }
@@ -961,7 +961,7 @@ static pt_status from_object(pt_cycle **out, const cJSON *node, const char *path
         c = s == PT_OK ? r : NULL;
     }
     if (s == PT_OK && name[0]) set_name(c, name);
-    if (s == PT_OK) s = pt_jobj_finish(&o);
+    if (s == PT_OK) s = pt__jobj_finish(&o);
     if (s != PT_OK) {
         pt_cycle_free(c);
         return s;
@@ -970,35 +970,35 @@ static pt_status from_object(pt_cycle **out, const cJSON *node, const char *path
     return PT_OK;
 }
 
-pt_status pt_cycle_from_item(pt_cycle **out, const cJSON *item, const char *path)
+pt_status pt__cycle_from_item(pt_cycle **out, const cJSON *item, const char *path)
 {
     *out = NULL;
     if (cJSON_IsString(item)) return builtin(out, item->valuestring, path);
     if (cJSON_IsObject(item)) return from_object(out, item, path);
-    return pt_error(PT_E_SCHEMA, "%s: expected a cycle object or the name of a built-in cycle, got %s",
-                    path[0] ? path : "(root)", pt_json_kind(item));
+    return pt__error(PT_E_SCHEMA, "%s: expected a cycle object or the name of a built-in cycle, got %s",
+                    path[0] ? path : "(root)", pt__json_kind(item));
 }
 
-pt_status pt_cycle_from_key(pt_cycle **out, pt_jobj *o, const char *key)
+pt_status pt__cycle_from_key(pt_cycle **out, pt_jobj *o, const char *key)
 {
     char path[PT_JSON_PATH_MAX];
     *out = NULL;
-    const cJSON *item = pt_jobj_take(o, key);
-    pt_json_path(path, o->path, key);
+    const cJSON *item = pt__jobj_take(o, key);
+    pt__json_path(path, o->path, key);
     if (!item)
-        return pt_error(PT_E_SCHEMA, "%s: required key is missing (expected a cycle object or the name of a built-in cycle)",
+        return pt__error(PT_E_SCHEMA, "%s: required key is missing (expected a cycle object or the name of a built-in cycle)",
                         path);
-    return pt_cycle_from_item(out, item, path);
+    return pt__cycle_from_item(out, item, path);
 }
 
 pt_status pt_cycle_new_from_json(pt_cycle **out, const char *json, size_t len)
 {
-    if (!out) return pt_error(PT_E_INVALID_ARG, "cycle: out is NULL");
+    if (!out) return pt__error(PT_E_INVALID_ARG, "cycle: out is NULL");
     *out = NULL;
     cJSON *doc;
-    pt_status s = pt_json_parse(&doc, json, len);
+    pt_status s = pt__json_parse(&doc, json, len);
     if (s != PT_OK) return s;
-    s = pt_cycle_from_item(out, doc, "");
+    s = pt__cycle_from_item(out, doc, "");
     cJSON_Delete(doc);
     return s;
 }
@@ -1013,17 +1013,17 @@ static bool ends_with_csv(const char *path)
 
 pt_status pt_cycle_new_from_file(pt_cycle **out, const char *path)
 {
-    if (!out) return pt_error(PT_E_INVALID_ARG, "cycle: out is NULL");
+    if (!out) return pt__error(PT_E_INVALID_ARG, "cycle: out is NULL");
     *out = NULL;
-    if (!path) return pt_error(PT_E_INVALID_ARG, "cycle: path is NULL");
+    if (!path) return pt__error(PT_E_INVALID_ARG, "cycle: path is NULL");
     if (ends_with_csv(path)) return pt_cycle_new_from_csv_file(out, path, 0.0);
     char *text;
     size_t len;
-    pt_status s = pt_file_read(&text, &len, path, PT_JSON_FILE_MAX);
+    pt_status s = pt__file_read(&text, &len, path, PT_JSON_FILE_MAX);
     if (s != PT_OK) return s;
     s = pt_cycle_new_from_json(out, text, len);
     free(text);
-    return s == PT_OK ? s : pt_error_prefix(s, path);
+    return s == PT_OK ? s : pt__error_prefix(s, path);
 }
 
 /* ---- output ------------------------------------------------------------- */
@@ -1058,26 +1058,26 @@ static bool add_ints(cJSON *obj, const char *key, const int32_t *v, size_t n)
 pt_status pt_cycle_to_json(char *buf, size_t cap, size_t *needed, const pt_cycle *c)
 {
     if (needed) *needed = 0;
-    if (!c) return pt_error(PT_E_INVALID_ARG, "cycle: cycle is NULL");
+    if (!c) return pt__error(PT_E_INVALID_ARG, "cycle: cycle is NULL");
     /* what the library writes it reads back: no more values than the reader takes */
     const size_t cols = 2u + c->has_grade + !!c->gear + !!c->turn_radius_m + !!c->terrain;
     if (c->n > (PT_JSON_VALUES_MAX - 8) / cols)
-        return pt_error(PT_E_LIMIT,
+        return pt__error(PT_E_LIMIT,
                         "pt_cycle_to_json: %zu samples of %zu columns exceed the %zu values a JSON document may hold "
                         "(write CSV)",
                         c->n, cols, PT_JSON_VALUES_MAX);
     cJSON *root = cJSON_CreateObject();
     bool ok = root != NULL;
-    ok = ok && pt_jw_str(root, "type", "cycle");
-    if (c->name[0]) ok = ok && pt_jw_str(root, "name", c->name);
-    ok = ok && pt_jw_num(root, "dt_s", c->dt_s);
-    ok = ok && pt_jw_arr(root, "time_s", c->time_s, c->n);
-    ok = ok && pt_jw_arr(root, "speed_m_s", c->speed_m_s, c->n);
-    if (c->has_grade) ok = ok && pt_jw_arr(root, "grade", c->grade, c->n);
+    ok = ok && pt__jw_str(root, "type", "cycle");
+    if (c->name[0]) ok = ok && pt__jw_str(root, "name", c->name);
+    ok = ok && pt__jw_num(root, "dt_s", c->dt_s);
+    ok = ok && pt__jw_arr(root, "time_s", c->time_s, c->n);
+    ok = ok && pt__jw_arr(root, "speed_m_s", c->speed_m_s, c->n);
+    if (c->has_grade) ok = ok && pt__jw_arr(root, "grade", c->grade, c->n);
     if (c->gear) ok = ok && add_ints(root, "gear", c->gear, c->n);
-    if (c->turn_radius_m) ok = ok && pt_jw_arr(root, "turn_radius_m", c->turn_radius_m, c->n);
+    if (c->turn_radius_m) ok = ok && pt__jw_arr(root, "turn_radius_m", c->turn_radius_m, c->n);
     if (c->terrain) ok = ok && add_ints(root, "terrain", c->terrain, c->n);
-    return pt_json_emit(root, ok, buf, cap, needed);
+    return pt__json_emit(root, ok, buf, cap, needed);
 }
 
 typedef struct sbuf {
@@ -1108,13 +1108,13 @@ static void sb_add(sbuf *b, const char *s)
 pt_status pt_cycle_to_csv(char *buf, size_t cap, size_t *needed, const pt_cycle *c)
 {
     if (needed) *needed = 0;
-    if (!c) return pt_error(PT_E_INVALID_ARG, "cycle: cycle is NULL");
+    if (!c) return pt__error(PT_E_INVALID_ARG, "cycle: cycle is NULL");
     sbuf b = {NULL, 0, 0, false};
     char num[32], line[64];
     sb_add(&b, "# cycle \"");
     sb_add(&b, c->name);
     sb_add(&b, "\", dt_s = ");
-    sb_add(&b, pt_fmt_double(num, c->dt_s));
+    sb_add(&b, pt__fmt_double(num, c->dt_s));
     sb_add(&b, ", written by libpowertrain\ntime_s,speed_m_s");
     if (c->has_grade) sb_add(&b, ",grade");
     if (c->gear) sb_add(&b, ",gear");
@@ -1122,12 +1122,12 @@ pt_status pt_cycle_to_csv(char *buf, size_t cap, size_t *needed, const pt_cycle 
     if (c->terrain) sb_add(&b, ",terrain");
     sb_add(&b, "\n");
     for (size_t k = 0; k < c->n; ++k) {
-        sb_add(&b, pt_fmt_double(num, c->time_s[k]));
+        sb_add(&b, pt__fmt_double(num, c->time_s[k]));
         sb_add(&b, ",");
-        sb_add(&b, pt_fmt_double(num, c->speed_m_s[k]));
+        sb_add(&b, pt__fmt_double(num, c->speed_m_s[k]));
         if (c->has_grade) {
             sb_add(&b, ",");
-            sb_add(&b, pt_fmt_double(num, c->grade[k]));
+            sb_add(&b, pt__fmt_double(num, c->grade[k]));
         }
         if (c->gear) {
             snprintf(line, sizeof line, ",%d", (int)c->gear[k]);
@@ -1135,7 +1135,7 @@ pt_status pt_cycle_to_csv(char *buf, size_t cap, size_t *needed, const pt_cycle 
         }
         if (c->turn_radius_m) {
             sb_add(&b, ",");
-            sb_add(&b, pt_fmt_double(num, c->turn_radius_m[k]));
+            sb_add(&b, pt__fmt_double(num, c->turn_radius_m[k]));
         }
         if (c->terrain) {
             snprintf(line, sizeof line, ",%d", (int)c->terrain[k]);
@@ -1143,11 +1143,11 @@ pt_status pt_cycle_to_csv(char *buf, size_t cap, size_t *needed, const pt_cycle 
         }
         sb_add(&b, "\n");
     }
-    pt_status s = b.failed                   ? pt_error(PT_E_NOMEM, "out of memory while writing CSV")
-                  : b.n > PT_CYCLE_CSV_MAX ? pt_error(PT_E_LIMIT,
+    pt_status s = b.failed                   ? pt__error(PT_E_NOMEM, "out of memory while writing CSV")
+                  : b.n > PT_CYCLE_CSV_MAX ? pt__error(PT_E_LIMIT,
                                                       "pt_cycle_to_csv: %zu bytes exceed the %zu the CSV reader takes",
                                                       b.n, PT_CYCLE_CSV_MAX)
-                                           : pt_copy_out(b.p, buf, cap, needed);
+                                           : pt__copy_out(b.p, buf, cap, needed);
     free(b.p);
     return s;
 }
@@ -1157,7 +1157,7 @@ pt_status pt_cycle_to_csv(char *buf, size_t cap, size_t *needed, const pt_cycle 
 const char *pt_cycle_name(const pt_cycle *c) { return c ? c->name : ""; }
 size_t pt_cycle_sample_count(const pt_cycle *c) { return c ? c->n : 0; }
 
-double pt_cycle_distance_to(const pt_cycle *c, size_t k)
+double pt__cycle_distance_to(const pt_cycle *c, size_t k)
 {
     double d = 0.0;
     for (size_t i = 0; i < k && i + 1 < c->n; ++i) d += c->v_mean_m_s[i] * c->dt_s;
@@ -1166,11 +1166,11 @@ double pt_cycle_distance_to(const pt_cycle *c, size_t k)
 
 pt_status pt_cycle_figure(double *out, const pt_cycle *c, pt_cycle_figure_id which)
 {
-    if (!out || !c) return pt_error(PT_E_INVALID_ARG, "cycle: out or cycle is NULL");
+    if (!out || !c) return pt__error(PT_E_INVALID_ARG, "cycle: out or cycle is NULL");
     const size_t n = c->n, steps = n - 1;
     const double duration = (double)steps * c->dt_s;
     /* distance: trapezoidal rule over the piecewise-linear trace */
-    double dist = pt_cycle_distance_to(c, steps);
+    double dist = pt__cycle_distance_to(c, steps);
     double x = 0.0;
     switch (which) {
     case PT_CYCLE_DURATION_S: x = duration; break;
@@ -1218,7 +1218,7 @@ pt_status pt_cycle_figure(double *out, const pt_cycle *c, pt_cycle_figure_id whi
     case PT_CYCLE_STEP_S: x = c->dt_s; break;
     case PT_CYCLE_START_S: x = c->t0_s; break;
     default:
-        return pt_error(PT_E_INVALID_ARG, "cycle: unknown figure id %d", (int)which);
+        return pt__error(PT_E_INVALID_ARG, "cycle: unknown figure id %d", (int)which);
     }
     *out = x;
     return PT_OK;
@@ -1227,7 +1227,7 @@ pt_status pt_cycle_figure(double *out, const pt_cycle *c, pt_cycle_figure_id whi
 pt_status pt_cycle_column(double *buf, size_t cap, size_t *needed, const pt_cycle *c, pt_cycle_column_id which)
 {
     if (needed) *needed = 0;
-    if (!c) return pt_error(PT_E_INVALID_ARG, "cycle: cycle is NULL");
+    if (!c) return pt__error(PT_E_INVALID_ARG, "cycle: cycle is NULL");
     const double *src = NULL;
     const int32_t *isrc = NULL;
     size_t n = c->n;
@@ -1242,12 +1242,12 @@ pt_status pt_cycle_column(double *buf, size_t cap, size_t *needed, const pt_cycl
     case PT_CYCLE_COL_MEAN_SPEED_M_S: src = c->v_mean_m_s, n = c->n - 1; break;
     case PT_CYCLE_COL_ACCEL_M_S2: src = c->accel_m_s2, n = c->n - 1; break;
     case PT_CYCLE_COL_MEAN_GRADE: src = c->grade_mean, n = c->n - 1; break;
-    default: return pt_error(PT_E_INVALID_ARG, "cycle: unknown column id %d", (int)which);
+    default: return pt__error(PT_E_INVALID_ARG, "cycle: unknown column id %d", (int)which);
     }
-    if (!src && !isrc) return pt_error(PT_E_NOT_FOUND, "cycle \"%s\" has no %s column", c->name, missing);
+    if (!src && !isrc) return pt__error(PT_E_NOT_FOUND, "cycle \"%s\" has no %s column", c->name, missing);
     if (needed) *needed = n;
     if (!buf || cap < n)
-        return pt_error(PT_E_BUFFER_TOO_SMALL, "buffer of %zu values is too small: %zu needed", cap, n);
+        return pt__error(PT_E_BUFFER_TOO_SMALL, "buffer of %zu values is too small: %zu needed", cap, n);
     if (src) memcpy(buf, src, n * sizeof *buf);
     else
         for (size_t k = 0; k < n; ++k) buf[k] = (double)isrc[k];
@@ -1256,8 +1256,8 @@ pt_status pt_cycle_column(double *buf, size_t cap, size_t *needed, const pt_cycl
 
 pt_status pt_cycle_sample(double *out_time_s, double *out_speed_m_s, double *out_grade, const pt_cycle *c, size_t k)
 {
-    if (!c) return pt_error(PT_E_INVALID_ARG, "cycle: cycle is NULL");
-    if (k >= c->n) return pt_error(PT_E_RANGE, "cycle: sample %zu out of range (there are %zu)", k, c->n);
+    if (!c) return pt__error(PT_E_INVALID_ARG, "cycle: cycle is NULL");
+    if (k >= c->n) return pt__error(PT_E_RANGE, "cycle: sample %zu out of range (there are %zu)", k, c->n);
     if (out_time_s) *out_time_s = c->time_s[k];
     if (out_speed_m_s) *out_speed_m_s = c->speed_m_s[k];
     if (out_grade) *out_grade = c->grade[k];
@@ -1267,10 +1267,10 @@ pt_status pt_cycle_sample(double *out_time_s, double *out_speed_m_s, double *out
 pt_status pt_cycle_step(double *out_mean_speed_m_s, double *out_accel_m_s2, double *out_grade, const pt_cycle *c,
                         size_t k)
 {
-    if (!c) return pt_error(PT_E_INVALID_ARG, "cycle: cycle is NULL");
-    if (k + 1 >= c->n) return pt_error(PT_E_RANGE, "cycle: step %zu out of range (there are %zu)", k, c->n - 1);
+    if (!c) return pt__error(PT_E_INVALID_ARG, "cycle: cycle is NULL");
+    if (k + 1 >= c->n) return pt__error(PT_E_RANGE, "cycle: step %zu out of range (there are %zu)", k, c->n - 1);
     double v, a, g;
-    pt_cycle_step_values(c, k, &v, &a, &g);
+    pt__cycle_step_values(c, k, &v, &a, &g);
     if (out_mean_speed_m_s) *out_mean_speed_m_s = v;
     if (out_accel_m_s2) *out_accel_m_s2 = a;
     if (out_grade) *out_grade = g;
@@ -1280,16 +1280,16 @@ pt_status pt_cycle_step(double *out_mean_speed_m_s, double *out_accel_m_s2, doub
 pt_status pt_cycle_speed_at(double *out, const pt_cycle *c, double t)
 {
     char a[32];
-    if (!out || !c) return pt_error(PT_E_INVALID_ARG, "cycle: out or cycle is NULL");
+    if (!out || !c) return pt__error(PT_E_INVALID_ARG, "cycle: out or cycle is NULL");
     if (!isfinite(t)) {
         *out = 0.0;
-        return pt_error(PT_E_RANGE, "cycle: time %s is not finite", pt_fmt_double(a, t));
+        return pt__error(PT_E_RANGE, "cycle: time %s is not finite", pt__fmt_double(a, t));
     }
     const double tend = c->time_s[c->n - 1];
     if (t < c->t0_s || t > tend) {
         *out = t < c->t0_s ? c->speed_m_s[0] : c->speed_m_s[c->n - 1];
-        return pt_error(PT_E_RANGE, "cycle: time %s s is outside the cycle [%s, %s]", pt_fmt_double(a, t),
-                        pt_fmt_double((char[32]){0}, c->t0_s), pt_fmt_double((char[32]){0}, tend));
+        return pt__error(PT_E_RANGE, "cycle: time %s s is outside the cycle [%s, %s]", pt__fmt_double(a, t),
+                        pt__fmt_double((char[32]){0}, c->t0_s), pt__fmt_double((char[32]){0}, tend));
     }
     double p = (t - c->t0_s) / c->dt_s;
     size_t k = (size_t)p;
@@ -1306,7 +1306,7 @@ pt_status pt_cycle_speed_at(double *out, const pt_cycle *c, double t)
 static const char *rounded(char buf[32], double x, int decimals)
 {
     double m = pow(10.0, decimals);
-    return pt_fmt_double(buf, round(x * m) / m);
+    return pt__fmt_double(buf, round(x * m) / m);
 }
 
 static pt_status describe_cycle(char *line, size_t cap, const pt_cycle *c)
@@ -1321,17 +1321,17 @@ static pt_status describe_cycle(char *line, size_t cap, const pt_cycle *c)
     char name[PT_CYCLE_NAME_MAX + 3] = "";
     if (c->name[0]) snprintf(name, sizeof name, " \"%s\"", c->name);
     snprintf(line, cap, "cycle%s: %zu samples at %s s, %s s, %s km, max %s km/h, mean %s km/h, idle %s %%%s%s%s%s",
-             name, c->n, pt_fmt_double(a, c->dt_s), rounded(b, dur, 3), rounded(d, dist / 1000.0, 4),
+             name, c->n, pt__fmt_double(a, c->dt_s), rounded(b, dur, 3), rounded(d, dist / 1000.0, 4),
              rounded(e, vmax * 3.6, 2), rounded(f, vmean * 3.6, 2), rounded(g, idle * 100.0, 1),
              c->has_grade ? ", grade" : "", c->gear ? ", gear" : "", c->turn_radius_m ? ", turn radius" : "",
              c->terrain ? ", terrain" : "");
     return PT_OK;
 }
 
-pt_status pt_cycle_check_describe(char *line, size_t cap, const cJSON *doc)
+pt_status pt__cycle_check_describe(char *line, size_t cap, const cJSON *doc)
 {
     pt_cycle *c;
-    pt_status s = pt_cycle_from_item(&c, doc, "");
+    pt_status s = pt__cycle_from_item(&c, doc, "");
     if (s != PT_OK) return s;
     describe_cycle(line, cap, c);
     pt_cycle_free(c);
@@ -1341,13 +1341,13 @@ pt_status pt_cycle_check_describe(char *line, size_t cap, const cJSON *doc)
 pt_status pt_cycle_describe(char *buf, size_t cap, size_t *needed, const pt_cycle *c)
 {
     if (needed) *needed = 0;
-    if (!c) return pt_error(PT_E_INVALID_ARG, "cycle: cycle is NULL");
+    if (!c) return pt__error(PT_E_INVALID_ARG, "cycle: cycle is NULL");
     char line[512];
     describe_cycle(line, sizeof line, c);
-    return pt_copy_out(line, buf, cap, needed);
+    return pt__copy_out(line, buf, cap, needed);
 }
 
-void pt_cycle_view_(const pt_cycle *c, pt_cycle_view *out)
+void pt__cycle_view_(const pt_cycle *c, pt_cycle_view *out)
 {
     out->n = c->n;
     out->t0_s = c->t0_s;

@@ -57,10 +57,10 @@ struct pt_cycle {
     char name[PT_CYCLE_NAME_MAX];
 };
 
-static inline size_t pt_cycle_steps(const pt_cycle *c) { return c->n - 1; }
+static inline size_t pt__cycle_steps(const pt_cycle *c) { return c->n - 1; }
 
 /* Step k (k < n-1, unchecked) as a backward simulation evaluates it. */
-static inline void pt_cycle_step_values(const pt_cycle *c, size_t k, double *v_mean_m_s, double *accel_m_s2,
+static inline void pt__cycle_step_values(const pt_cycle *c, size_t k, double *v_mean_m_s, double *accel_m_s2,
                                         double *grade)
 {
     *v_mean_m_s = c->v_mean_m_s[k];
@@ -70,26 +70,26 @@ static inline void pt_cycle_step_values(const pt_cycle *c, size_t k, double *v_m
 
 /* Labels held over step k (sample k's values); defaults when absent:
  * gear -1 (free choice), straight ahead (0), terrain 0. */
-static inline int32_t pt_cycle_gear_at(const pt_cycle *c, size_t k) { return c->gear ? c->gear[k] : -1; }
-static inline double pt_cycle_turn_radius_at(const pt_cycle *c, size_t k)
+static inline int32_t pt__cycle_gear_at(const pt_cycle *c, size_t k) { return c->gear ? c->gear[k] : -1; }
+static inline double pt__cycle_turn_radius_at(const pt_cycle *c, size_t k)
 {
     return c->turn_radius_m ? c->turn_radius_m[k] : 0.0;
 }
-static inline int32_t pt_cycle_terrain_at(const pt_cycle *c, size_t k) { return c->terrain ? c->terrain[k] : 0; }
+static inline int32_t pt__cycle_terrain_at(const pt_cycle *c, size_t k) { return c->terrain ? c->terrain[k] : 0; }
 
 /* Distance from t0 to sample k, trapezoidal (O(k); callers that need many
  * should accumulate v_mean*dt themselves). */
-double pt_cycle_distance_to(const pt_cycle *c, size_t k);
+double pt__cycle_distance_to(const pt_cycle *c, size_t k);
 
 /* A cycle from a parsed JSON value at JSON pointer `path`: a string (the name
  * of a built-in cycle) or an object (see docs/json.md). This is what a
  * vehicle or simulation document calls for its "cycle" key: the generic
- * pt_component_from_item() cannot be used because built-in cycles are CSV. */
-pt_status pt_cycle_from_item(pt_cycle **out, const cJSON *item, const char *path);
+ * pt__component_from_item() cannot be used because built-in cycles are CSV. */
+pt_status pt__cycle_from_item(pt_cycle **out, const cJSON *item, const char *path);
 /* o[key] as a cycle (required). */
-pt_status pt_cycle_from_key(pt_cycle **out, pt_jobj *o, const char *key);
+pt_status pt__cycle_from_key(pt_cycle **out, pt_jobj *o, const char *key);
 
 /* describe function for pt_check_json ("cycle") */
-pt_status pt_cycle_check_describe(char *line, size_t cap, const cJSON *doc);
+pt_status pt__cycle_check_describe(char *line, size_t cap, const cJSON *doc);
 
 #endif

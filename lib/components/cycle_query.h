@@ -16,6 +16,6 @@ typedef struct pt_cycle_view {
     double t0_s, dt_s;
     const double *speed_m_s, *grade, *accel_m_s2;
 } pt_cycle_view;
-void pt_cycle_view_(const pt_cycle *c, pt_cycle_view *out);
+void pt__cycle_view_(const pt_cycle *c, pt_cycle_view *out);
 
 #endif

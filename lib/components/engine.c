@@ -21,18 +21,18 @@ static const char *const motoring_names[] = {"cut", "continue"};
 
 /* ---- lifetime ----------------------------------------------------------- */
 
-void pt_engine_destroy(void *obj)
+void pt__engine_destroy(void *obj)
 {
     pt_engine *e = obj;
     if (!e) return;
     free(e->name);
     free(e->fuel_name);
-    pt_axis_free(&e->w);
-    pt_axis_free(&e->t);
+    pt__axis_free(&e->w);
+    pt__axis_free(&e->t);
     free(e->tmax);
     free(e->drag);
-    pt_engine_lut_free(&e->wlut);
-    pt_engine_lut_free(&e->tlut);
+    pt__engine_lut_free(&e->wlut);
+    pt__engine_lut_free(&e->tlut);
     free(e->wseg);
     free(e->cell);
     free(e->fuel);
@@ -40,7 +40,7 @@ void pt_engine_destroy(void *obj)
     free(e);
 }
 
-void pt_engine_free(pt_engine *engine) { pt_engine_destroy(engine); }
+void pt_engine_free(pt_engine *engine) { pt__engine_destroy(engine); }
 
 static char *dup_str(const char *s)
 {
@@ -67,7 +67,7 @@ static int copy_axis(pt_axis *dst, const pt_axis *src)
     return dst->v != NULL;
 }
 
-pt_engine *pt_engine_clone(const pt_engine *e)
+pt_engine *pt__engine_clone(const pt_engine *e)
 {
     pt_engine *c = malloc(sizeof *c);
     if (!c) return NULL;
@@ -75,7 +75,7 @@ pt_engine *pt_engine_clone(const pt_engine *e)
     c->name = c->fuel_name = NULL;
     c->w.v = c->t.v = NULL;
     c->tmax = c->drag = c->fuel = c->bsfc = NULL;
-    c->wlut = c->tlut = (pt_engine_lut){0}; /* look-up aids are rebuilt by pt_engine_prepare (axes may be rescaled) */
+    c->wlut = c->tlut = (pt_engine_lut){0}; /* look-up aids are rebuilt by pt__engine_prepare (axes may be rescaled) */
     c->wseg = NULL;
     c->cell = NULL;
     int ok = (c->name = dup_str(e->name)) != NULL;
@@ -86,7 +86,7 @@ pt_engine *pt_engine_clone(const pt_engine *e)
     if (ok && e->fuel) ok = (c->fuel = dup_arr(e->fuel, e->w.n * e->t.n)) != NULL;
     if (ok && e->bsfc) ok = (c->bsfc = dup_arr(e->bsfc, e->w.n * e->t.n)) != NULL;
     if (!ok) {
-        pt_engine_destroy(c);
+        pt__engine_destroy(c);
         return NULL;
     }
     return c;
@@ -96,15 +96,15 @@ pt_engine *pt_engine_clone(const pt_engine *e)
 
 /* Exactly one of two keys (a and b) must be present, or neither if optional.
  * *which = 0 (a), 1 (b) or -1 (neither). */
-pt_status pt_engine_one_of(pt_jobj *o, const char *a, const char *b, bool required, int *which)
+pt_status pt__engine_one_of(pt_jobj *o, const char *a, const char *b, bool required, int *which)
 {
     char path[PT_JSON_PATH_MAX];
-    bool ha = pt_jobj_peek(o, a) != NULL, hb = pt_jobj_peek(o, b) != NULL;
+    bool ha = pt__jobj_peek(o, a) != NULL, hb = pt__jobj_peek(o, b) != NULL;
     *which = ha ? 0 : (hb ? 1 : -1);
     if (ha && hb)
-        return pt_error(PT_E_SCHEMA, "%s: give either %s or %s, not both", pt_json_path(path, o->path, b), a, b);
+        return pt__error(PT_E_SCHEMA, "%s: give either %s or %s, not both", pt__json_path(path, o->path, b), a, b);
     if (!ha && !hb && required)
-        return pt_error(PT_E_SCHEMA, "%s: required key is missing (or give %s)", pt_json_path(path, o->path, a), b);
+        return pt__error(PT_E_SCHEMA, "%s: required key is missing (or give %s)", pt__json_path(path, o->path, a), b);
     return PT_OK;
 }
 
@@ -114,44 +114,44 @@ static pt_status read_map(pt_engine *e, pt_jobj *o)
     double *v = NULL;
     size_t n = 0, nw = e->w.n;
     int which;
-    pt_status s = pt_jaxis(o, "torque_nm", PT_GE(0.0), &v, &n);
-    if (s == PT_OK) s = pt_axis_init(&e->t, v, n, pt_json_path(path, o->path, "torque_nm"));
+    pt_status s = pt__jaxis(o, "torque_nm", PT_GE(0.0), &v, &n);
+    if (s == PT_OK) s = pt__axis_init(&e->t, v, n, pt__json_path(path, o->path, "torque_nm"));
     free(v);
     if (s != PT_OK) return s;
     size_t nt = e->t.n;
-    s = pt_engine_one_of(o, "fuel_rate_g_s", "bsfc_g_kwh", true, &which);
+    s = pt__engine_one_of(o, "fuel_rate_g_s", "bsfc_g_kwh", true, &which);
     if (s != PT_OK) return s;
     if (which == 0) {
-        s = pt_jmatrix(o, "fuel_rate_g_s", nw, "speed_rad_s", nt, "torque_nm", PT_GE(0.0), &e->fuel);
+        s = pt__jmatrix(o, "fuel_rate_g_s", nw, "speed_rad_s", nt, "torque_nm", PT_GE(0.0), &e->fuel);
         if (s != PT_OK) return s;
         for (size_t i = 0; i < nw; ++i)
             for (size_t j = 0; j < nt; ++j)
                 if (e->t.v[j] > 0.0 && !(e->fuel[i * nt + j] > 0.0))
-                    return pt_error(PT_E_RANGE, "%s/%zu/%zu: expected a number > 0 (fuel at positive torque), got %s",
-                                    pt_json_path(path, o->path, "fuel_rate_g_s"), i, j,
-                                    pt_fmt_double(b1, e->fuel[i * nt + j]));
+                    return pt__error(PT_E_RANGE, "%s/%zu/%zu: expected a number > 0 (fuel at positive torque), got %s",
+                                    pt__json_path(path, o->path, "fuel_rate_g_s"), i, j,
+                                    pt__fmt_double(b1, e->fuel[i * nt + j]));
     } else {
         if (!(e->t.v[0] > 0.0))
-            return pt_error(PT_E_RANGE, "%s/0: expected a number > 0 (BSFC is undefined at zero torque), got %s",
-                            pt_json_path(path, o->path, "torque_nm"), pt_fmt_double(b1, e->t.v[0]));
-        s = pt_jmatrix(o, "bsfc_g_kwh", nw, "speed_rad_s", nt, "torque_nm", PT_GT(0.0), &e->bsfc);
+            return pt__error(PT_E_RANGE, "%s/0: expected a number > 0 (BSFC is undefined at zero torque), got %s",
+                            pt__json_path(path, o->path, "torque_nm"), pt__fmt_double(b1, e->t.v[0]));
+        s = pt__jmatrix(o, "bsfc_g_kwh", nw, "speed_rad_s", nt, "torque_nm", PT_GT(0.0), &e->bsfc);
         if (s != PT_OK) return s;
         e->fuel = malloc(nw * nt * sizeof *e->fuel);
-        if (!e->fuel) return pt_error(PT_E_NOMEM, "engine: out of memory");
+        if (!e->fuel) return pt__error(PT_E_NOMEM, "engine: out of memory");
         /* fuel rate = BSFC * T * w / 3.6e6 (eq. 3 and 4; ADVISOR's conversion) */
         for (size_t i = 0; i < nw; ++i)
             for (size_t j = 0; j < nt; ++j)
                 e->fuel[i * nt + j] = e->bsfc[i * nt + j] * e->t.v[j] * e->w.v[i] / 3.6e6;
     }
-    s = pt_jvec(o, "closed_throttle_torque_nm", nw, "speed_rad_s", PT_LE(0.0), &e->drag);
+    s = pt__jvec(o, "closed_throttle_torque_nm", nw, "speed_rad_s", PT_LE(0.0), &e->drag);
     if (s != PT_OK) return s;
     /* The full-load curve may exceed the grid's top torque a little (CI60). */
-    double top = pt_axis_hi(&e->t) + pt_axis_hi(&e->t) / 10.0;
+    double top = pt__axis_hi(&e->t) + pt__axis_hi(&e->t) / 10.0;
     for (size_t i = 0; i < nw; ++i)
         if (e->tmax[i] > top)
-            return pt_error(PT_E_RANGE, "%s/%zu: expected a number <= %s (10 %% above the top of torque_nm), got %s",
-                            pt_json_path(path, o->path, "max_torque_nm"), i, pt_fmt_double(b1, top),
-                            pt_fmt_double(b2, e->tmax[i]));
+            return pt__error(PT_E_RANGE, "%s/%zu: expected a number <= %s (10 %% above the top of torque_nm), got %s",
+                            pt__json_path(path, o->path, "max_torque_nm"), i, pt__fmt_double(b1, top),
+                            pt__fmt_double(b2, e->tmax[i]));
     /* Physics: brake efficiency below 1 at every reachable node. */
     const char *fkey = e->bsfc ? "bsfc_g_kwh" : "fuel_rate_g_s";
     for (size_t i = 0; i < nw; ++i)
@@ -160,10 +160,10 @@ static pt_status read_map(pt_engine *e, pt_jobj *o)
             if (!(T > 0.0) || T > e->tmax[i]) continue;
             double eta = T * e->w.v[i] / (e->fuel[i * nt + j] * e->lhv_j_g);
             if (!(eta < 1.0))
-                return pt_error(PT_E_RANGE,
+                return pt__error(PT_E_RANGE,
                                 "%s/%zu/%zu: brake efficiency %.3g >= 1 at %s rad/s, %s N*m (check the units and fuel_lhv_j_g %s)",
-                                pt_json_path(path, o->path, fkey), i, j, eta, pt_fmt_double(b1, e->w.v[i]),
-                                pt_fmt_double(b2, T), pt_fmt_double(b3, e->lhv_j_g));
+                                pt__json_path(path, o->path, fkey), i, j, eta, pt__fmt_double(b1, e->w.v[i]),
+                                pt__fmt_double(b2, T), pt__fmt_double(b3, e->lhv_j_g));
         }
     return PT_OK;
 }
@@ -173,20 +173,20 @@ static pt_status read_willans(pt_engine *e, pt_jobj *o)
     pt_engine_willans *p = &e->wl;
     int which;
     double x;
-    pt_status s = pt_jnum(o, "e00", PT_IN_OC(0.0, 1.0), &p->e00);
-    if (s == PT_OK) s = pt_jnum_opt(o, "e01_s_per_m", PT_ANY, 0.0, &p->e01);
-    if (s == PT_OK) s = pt_jnum_opt(o, "e02_s2_per_m2", PT_ANY, 0.0, &p->e02);
-    if (s == PT_OK) s = pt_jnum_opt(o, "e10_per_pa", PT_ANY, 0.0, &p->e10);
-    if (s == PT_OK) s = pt_jnum_opt(o, "e11_s_per_m_pa", PT_ANY, 0.0, &p->e11);
-    if (s == PT_OK) s = pt_jnum(o, "p_mloss0_pa", PT_GE(0.0), &p->pml0);
-    if (s == PT_OK) s = pt_jnum_opt(o, "p_mloss2_pa_s2_per_m2", PT_ANY, 0.0, &p->pml2);
-    if (s == PT_OK) s = pt_jint(o, "cylinders", 1, 32, &p->cylinders);
-    if (s == PT_OK) s = pt_engine_one_of(o, "stroke_m", "bore_to_stroke", true, &which);
+    pt_status s = pt__jnum(o, "e00", PT_IN_OC(0.0, 1.0), &p->e00);
+    if (s == PT_OK) s = pt__jnum_opt(o, "e01_s_per_m", PT_ANY, 0.0, &p->e01);
+    if (s == PT_OK) s = pt__jnum_opt(o, "e02_s2_per_m2", PT_ANY, 0.0, &p->e02);
+    if (s == PT_OK) s = pt__jnum_opt(o, "e10_per_pa", PT_ANY, 0.0, &p->e10);
+    if (s == PT_OK) s = pt__jnum_opt(o, "e11_s_per_m_pa", PT_ANY, 0.0, &p->e11);
+    if (s == PT_OK) s = pt__jnum(o, "p_mloss0_pa", PT_GE(0.0), &p->pml0);
+    if (s == PT_OK) s = pt__jnum_opt(o, "p_mloss2_pa_s2_per_m2", PT_ANY, 0.0, &p->pml2);
+    if (s == PT_OK) s = pt__jint(o, "cylinders", 1, 32, &p->cylinders);
+    if (s == PT_OK) s = pt__engine_one_of(o, "stroke_m", "bore_to_stroke", true, &which);
     if (s != PT_OK) return s;
     if (which == 0) {
-        s = pt_jnum(o, "stroke_m", PT_IN_OC(0.0, 10.0), &p->stroke_m);
+        s = pt__jnum(o, "stroke_m", PT_IN_OC(0.0, 10.0), &p->stroke_m);
     } else {
-        s = pt_jnum(o, "bore_to_stroke", PT_IN_OC(0.0, 10.0), &x);
+        s = pt__jnum(o, "bore_to_stroke", PT_IN_OC(0.0, 10.0), &x);
         /* V_d = z * pi/4 * B^2 * S with B = r S  =>  S = (4 V_d / (z pi r^2))^(1/3) */
         if (s == PT_OK)
             p->stroke_m = cbrt(4.0 * e->displacement_m3 / ((double)p->cylinders * PT_PI * x * x));
@@ -196,7 +196,7 @@ static pt_status read_willans(pt_engine *e, pt_jobj *o)
 
 /* Validation that needs the whole Willans model: e0 > 0 and p_mloss >= 0
  * over [stall, max speed]; the full-load curve within eq. 8's real roots. */
-pt_status pt_engine_check_willans(const pt_engine *e, const char *opath)
+pt_status pt__engine_check_willans(const pt_engine *e, const char *opath)
 {
     char path[PT_JSON_PATH_MAX], b1[32], b2[32];
     const pt_engine_willans *p = &e->wl;
@@ -209,16 +209,16 @@ pt_status pt_engine_check_willans(const pt_engine *e, const char *opath)
     for (int k = 0; k < 3; ++k) {
         double e0 = p->e00 + cs[k] * (p->e01 + cs[k] * p->e02);
         if (!(e0 > 0.0))
-            return pt_error(PT_E_RANGE, "%s: e0(c_m) = e00 + e01 c_m + e02 c_m^2 must be > 0 over the speed range; it is %s at %s rad/s",
-                            pt_json_path(path, opath, "e00"), pt_fmt_double(b1, e0),
-                            pt_fmt_double(b2, cs[k] / p->k_cm));
+            return pt__error(PT_E_RANGE, "%s: e0(c_m) = e00 + e01 c_m + e02 c_m^2 must be > 0 over the speed range; it is %s at %s rad/s",
+                            pt__json_path(path, opath, "e00"), pt__fmt_double(b1, e0),
+                            pt__fmt_double(b2, cs[k] / p->k_cm));
     }
     for (int k = 0; k < 2; ++k) {
-        double pm = pt_willans_pmloss(p, cs[k]);
+        double pm = pt__willans_pmloss(p, cs[k]);
         if (!(pm >= 0.0))
-            return pt_error(PT_E_RANGE, "%s: p_mloss(c_m) must be >= 0 over the speed range; it is %s Pa at %s rad/s",
-                            pt_json_path(path, opath, "p_mloss2_pa_s2_per_m2"), pt_fmt_double(b1, pm),
-                            pt_fmt_double(b2, cs[k] / p->k_cm));
+            return pt__error(PT_E_RANGE, "%s: p_mloss(c_m) must be >= 0 over the speed range; it is %s Pa at %s rad/s",
+                            pt__json_path(path, opath, "p_mloss2_pa_s2_per_m2"), pt__fmt_double(b1, pm),
+                            pt__fmt_double(b2, cs[k] / p->k_cm));
     }
     /* full load: first the nodes, then 8 points inside every segment, within
      * [stall, max speed] */
@@ -229,32 +229,32 @@ pt_status pt_engine_check_willans(const pt_engine *e, const char *opath)
             for (int k = pass; k < (pass ? sub : 1); ++k) {
                 double w = e->w.v[i] + (pass ? (e->w.v[i + 1] - e->w.v[i]) * k / sub : 0.0);
                 if (w < e->stall_w || w > e->max_w) continue;
-                double T = pt_engine_tmax_at(e, w);
+                double T = pt__engine_tmax_at(e, w);
                 int ok;
-                (void)pt_willans_pma(p, p->k_cm * w, p->k_p * T, &ok);
+                (void)pt__willans_pma(p, p->k_cm * w, p->k_p * T, &ok);
                 if (ok) continue;
                 double cm = p->k_cm * w, e0 = p->e00 + cm * (p->e01 + cm * p->e02), e1 = p->e10 + p->e11 * cm;
-                double tw = (e0 * e0 / (4.0 * e1) - pt_willans_pmloss(p, cm)) / p->k_p;
+                double tw = (e0 * e0 / (4.0 * e1) - pt__willans_pmloss(p, cm)) / p->k_p;
                 char where[64] = "";
                 if (pass) snprintf(where, sizeof where, " (between points %zu and %zu)", i, i + 1);
-                return pt_error(PT_E_RANGE, "%s/%zu: full-load torque %s N*m at %s rad/s%s is above the Willans maximum %s N*m (eq. 8 has no real root)",
-                                pt_json_path(path, opath, "max_torque_nm"), i, pt_fmt_double(b1, T),
-                                pt_fmt_double(b2, w), where, pt_fmt_double((char[32]){0}, tw));
+                return pt__error(PT_E_RANGE, "%s/%zu: full-load torque %s N*m at %s rad/s%s is above the Willans maximum %s N*m (eq. 8 has no real root)",
+                                pt__json_path(path, opath, "max_torque_nm"), i, pt__fmt_double(b1, T),
+                                pt__fmt_double(b2, w), where, pt__fmt_double((char[32]){0}, tw));
             }
         }
     return PT_OK;
 }
 
-pt_status pt_engine_read_displacement(pt_engine *e, pt_jobj *o, bool required)
+pt_status pt__engine_read_displacement(pt_engine *e, pt_jobj *o, bool required)
 {
     int which;
     double x;
-    pt_status s = pt_engine_one_of(o, "displacement_l", "displacement_m3", required, &which);
+    pt_status s = pt__engine_one_of(o, "displacement_l", "displacement_m3", required, &which);
     if (s == PT_OK && which == 0) {
-        s = pt_jnum(o, "displacement_l", PT_IN_OC(0.0, 1e5), &x);
+        s = pt__jnum(o, "displacement_l", PT_IN_OC(0.0, 1e5), &x);
         e->displacement_m3 = x / 1000.0;
     } else if (s == PT_OK && which == 1) {
-        s = pt_jnum(o, "displacement_m3", PT_IN_OC(0.0, 100.0), &e->displacement_m3);
+        s = pt__jnum(o, "displacement_m3", PT_IN_OC(0.0, 100.0), &e->displacement_m3);
     }
     return s;
 }
@@ -269,31 +269,31 @@ static pt_status read_limits(pt_engine *e, pt_jobj *o, double idle_default)
 {
     char path[PT_JSON_PATH_MAX], b1[32], b2[32];
     int motoring = 0;
-    double wlast = pt_axis_hi(&e->w);
-    pt_status s = pt_jnum_opt(o, "stall_speed_rad_s", PT_GT(0.0), pt_rpm_to_rad_s(500.0), &e->stall_w);
-    if (s == PT_OK) s = pt_jnum_opt(o, "min_running_speed_rad_s", PT_GT(0.0), pt_rpm_to_rad_s(1000.0), &e->min_run_w);
-    if (s == PT_OK) s = pt_jnum_opt(o, "max_speed_rad_s", PT_GT(0.0), wlast, &e->max_w);
+    double wlast = pt__axis_hi(&e->w);
+    pt_status s = pt__jnum_opt(o, "stall_speed_rad_s", PT_GT(0.0), pt__rpm_to_rad_s(500.0), &e->stall_w);
+    if (s == PT_OK) s = pt__jnum_opt(o, "min_running_speed_rad_s", PT_GT(0.0), pt__rpm_to_rad_s(1000.0), &e->min_run_w);
+    if (s == PT_OK) s = pt__jnum_opt(o, "max_speed_rad_s", PT_GT(0.0), wlast, &e->max_w);
     if (s == PT_OK)
-        s = pt_jnum_opt(o, "idle_speed_rad_s", PT_GT(0.0), idle_default > 0.0 ? idle_default : e->min_run_w, &e->idle_w);
-    if (s == PT_OK) s = pt_jenum_opt(o, "motoring_fuel", motoring_names, 2, 0, &motoring);
+        s = pt__jnum_opt(o, "idle_speed_rad_s", PT_GT(0.0), idle_default > 0.0 ? idle_default : e->min_run_w, &e->idle_w);
+    if (s == PT_OK) s = pt__jenum_opt(o, "motoring_fuel", motoring_names, 2, 0, &motoring);
     if (s != PT_OK) return s;
     e->motoring_cut = motoring == 0;
     if (e->max_w > wlast)
-        return pt_error(PT_E_RANGE, "%s: expected a number <= %s (the last speed_rad_s point), got %s",
-                        pt_json_path(path, o->path, "max_speed_rad_s"), pt_fmt_double(b1, wlast),
-                        pt_fmt_double(b2, e->max_w));
+        return pt__error(PT_E_RANGE, "%s: expected a number <= %s (the last speed_rad_s point), got %s",
+                        pt__json_path(path, o->path, "max_speed_rad_s"), pt__fmt_double(b1, wlast),
+                        pt__fmt_double(b2, e->max_w));
     if (!(e->min_run_w > e->stall_w))
-        return pt_error(PT_E_RANGE, "%s: expected a number > %s (stall_speed_rad_s), got %s",
-                        pt_json_path(path, o->path, "min_running_speed_rad_s"), pt_fmt_double(b1, e->stall_w),
-                        pt_fmt_double(b2, e->min_run_w));
+        return pt__error(PT_E_RANGE, "%s: expected a number > %s (stall_speed_rad_s), got %s",
+                        pt__json_path(path, o->path, "min_running_speed_rad_s"), pt__fmt_double(b1, e->stall_w),
+                        pt__fmt_double(b2, e->min_run_w));
     if (!(e->min_run_w < e->max_w))
-        return pt_error(PT_E_RANGE, "%s: expected a number < %s (max_speed_rad_s), got %s",
-                        pt_json_path(path, o->path, "min_running_speed_rad_s"), pt_fmt_double(b1, e->max_w),
-                        pt_fmt_double(b2, e->min_run_w));
+        return pt__error(PT_E_RANGE, "%s: expected a number < %s (max_speed_rad_s), got %s",
+                        pt__json_path(path, o->path, "min_running_speed_rad_s"), pt__fmt_double(b1, e->max_w),
+                        pt__fmt_double(b2, e->min_run_w));
     if (e->idle_w < e->stall_w || e->idle_w > e->max_w)
-        return pt_error(PT_E_RANGE, "%s: expected a number in [%s, %s] (stall to maximum speed), got %s",
-                        pt_json_path(path, o->path, "idle_speed_rad_s"), pt_fmt_double(b1, e->stall_w),
-                        pt_fmt_double(b2, e->max_w), pt_fmt_double((char[32]){0}, e->idle_w));
+        return pt__error(PT_E_RANGE, "%s: expected a number in [%s, %s] (stall to maximum speed), got %s",
+                        pt__json_path(path, o->path, "idle_speed_rad_s"), pt__fmt_double(b1, e->stall_w),
+                        pt__fmt_double(b2, e->max_w), pt__fmt_double((char[32]){0}, e->idle_w));
     return PT_OK;
 }
 
@@ -304,27 +304,27 @@ static pt_status build_engine(pt_engine *e, pt_jobj *o)
     const char *name = "", *fuel = "";
     double *v = NULL, idle_default = 0.0;
     size_t n = 0;
-    pt_status s = pt_jtype(o, "engine");
-    if (s == PT_OK) s = pt_jenum(o, "model", model_names, 3, &model);
-    if (s == PT_OK) s = pt_jstr_opt(o, "name", "", &name);
-    if (s == PT_OK) s = pt_jstr_opt(o, "fuel", "", &fuel);
+    pt_status s = pt__jtype(o, "engine");
+    if (s == PT_OK) s = pt__jenum(o, "model", model_names, 3, &model);
+    if (s == PT_OK) s = pt__jstr_opt(o, "name", "", &name);
+    if (s == PT_OK) s = pt__jstr_opt(o, "fuel", "", &fuel);
     if (s != PT_OK) return s;
     e->model = model == 2 ? PT_ENGINE_WILLANS : (pt_engine_model)model;
     e->name = dup_str(name);
     e->fuel_name = dup_str(fuel);
-    if (!e->name || !e->fuel_name) return pt_error(PT_E_NOMEM, "engine: out of memory");
+    if (!e->name || !e->fuel_name) return pt__error(PT_E_NOMEM, "engine: out of memory");
     if (model == 2) {
-        s = pt_engine_generic_read(e, o, &idle_default);
+        s = pt__engine_generic_read(e, o, &idle_default);
     } else {
-        s = pt_jnum(o, "fuel_lhv_j_g", PT_IN_OC(0.0, 2e5), &e->lhv_j_g);
-        if (s == PT_OK) s = pt_jnum(o, "fuel_density_g_l", PT_IN_OC(0.0, 2e4), &e->density_g_l);
-        if (s == PT_OK) s = pt_jnum(o, "inertia_kg_m2", PT_GE(0.0), &e->inertia_kg_m2);
-        if (s == PT_OK) s = pt_jnum_opt(o, "torque_time_constant_s", PT_GE(0.0), 0.0, &e->tau_s);
-        if (s == PT_OK) s = pt_engine_read_displacement(e, o, model == PT_ENGINE_WILLANS);
-        if (s == PT_OK) s = pt_jaxis(o, "speed_rad_s", PT_GT(0.0), &v, &n);
-        if (s == PT_OK) s = pt_axis_init(&e->w, v, n, pt_json_path(path, o->path, "speed_rad_s"));
+        s = pt__jnum(o, "fuel_lhv_j_g", PT_IN_OC(0.0, 2e5), &e->lhv_j_g);
+        if (s == PT_OK) s = pt__jnum(o, "fuel_density_g_l", PT_IN_OC(0.0, 2e4), &e->density_g_l);
+        if (s == PT_OK) s = pt__jnum(o, "inertia_kg_m2", PT_GE(0.0), &e->inertia_kg_m2);
+        if (s == PT_OK) s = pt__jnum_opt(o, "torque_time_constant_s", PT_GE(0.0), 0.0, &e->tau_s);
+        if (s == PT_OK) s = pt__engine_read_displacement(e, o, model == PT_ENGINE_WILLANS);
+        if (s == PT_OK) s = pt__jaxis(o, "speed_rad_s", PT_GT(0.0), &v, &n);
+        if (s == PT_OK) s = pt__axis_init(&e->w, v, n, pt__json_path(path, o->path, "speed_rad_s"));
         free(v);
-        if (s == PT_OK) s = pt_jvec(o, "max_torque_nm", e->w.n, "speed_rad_s", PT_GT(0.0), &e->tmax);
+        if (s == PT_OK) s = pt__jvec(o, "max_torque_nm", e->w.n, "speed_rad_s", PT_GT(0.0), &e->tmax);
         if (s == PT_OK) s = model == PT_ENGINE_MAP ? read_map(e, o) : read_willans(e, o);
     }
     if (s == PT_OK) s = read_limits(e, o, idle_default);
@@ -332,11 +332,11 @@ static pt_status build_engine(pt_engine *e, pt_jobj *o)
     if (e->model == PT_ENGINE_WILLANS) {
         e->wl.k_cm = e->wl.stroke_m / PT_PI;      /* eq. 7 */
         e->wl.k_p = 4.0 * PT_PI / e->displacement_m3; /* eq. 6, four-stroke */
-        s = pt_engine_prepare(e);
-        if (s == PT_OK) s = pt_engine_check_willans(e, o->path);
+        s = pt__engine_prepare(e);
+        if (s == PT_OK) s = pt__engine_check_willans(e, o->path);
         if (s != PT_OK) return s;
     }
-    return pt_engine_finish(e);
+    return pt__engine_finish(e);
 }
 
 /* "scale": {"displacement_l" | "displacement_m3" | "power_w": X} applied
@@ -346,53 +346,53 @@ static pt_status build(void **out, pt_jobj *o)
 {
     char path[PT_JSON_PATH_MAX];
     pt_engine *e = calloc(1, sizeof *e);
-    if (!e) return pt_error(PT_E_NOMEM, "engine: out of memory");
+    if (!e) return pt__error(PT_E_NOMEM, "engine: out of memory");
     *out = e;
     bool has_scale = false;
     pt_jobj sc;
     pt_status s = build_engine(e, o);
-    if (s == PT_OK) s = pt_jobj_child(&sc, o, "scale", false, &has_scale);
+    if (s == PT_OK) s = pt__jobj_child(&sc, o, "scale", false, &has_scale);
     if (s != PT_OK || !has_scale) return s;
     double vl = 0.0, vd = 0.0, pw = 0.0;
     int which;
-    s = pt_engine_one_of(&sc, "displacement_l", "displacement_m3", false, &which);
-    if (s == PT_OK) s = pt_jnum_opt(&sc, "displacement_l", PT_IN_OC(0.0, 1e5), 0.0, &vl);
-    if (s == PT_OK) s = pt_jnum_opt(&sc, "displacement_m3", PT_IN_OC(0.0, 100.0), vl / 1000.0, &vd);
-    if (s == PT_OK) s = pt_jnum_opt(&sc, "power_w", PT_IN_OC(0.0, 1e9), 0.0, &pw);
-    if (s == PT_OK) s = pt_jobj_finish(&sc);
+    s = pt__engine_one_of(&sc, "displacement_l", "displacement_m3", false, &which);
+    if (s == PT_OK) s = pt__jnum_opt(&sc, "displacement_l", PT_IN_OC(0.0, 1e5), 0.0, &vl);
+    if (s == PT_OK) s = pt__jnum_opt(&sc, "displacement_m3", PT_IN_OC(0.0, 100.0), vl / 1000.0, &vd);
+    if (s == PT_OK) s = pt__jnum_opt(&sc, "power_w", PT_IN_OC(0.0, 1e9), 0.0, &pw);
+    if (s == PT_OK) s = pt__jobj_finish(&sc);
     if (s == PT_OK && (vd > 0.0) == (pw > 0.0))
-        s = pt_error(PT_E_SCHEMA, "%s: give one of displacement_l, displacement_m3 or power_w",
-                     pt_json_path(path, o->path, "scale"));
+        s = pt__error(PT_E_SCHEMA, "%s: give one of displacement_l, displacement_m3 or power_w",
+                     pt__json_path(path, o->path, "scale"));
     if (s != PT_OK) return s;
     pt_engine *c = NULL;
     s = vd > 0.0 ? pt_engine_scale_displacement(&c, e, vd) : pt_engine_scale_power(&c, e, pw);
     if (s != PT_OK) return s;
-    pt_engine_destroy(e);
+    pt__engine_destroy(e);
     *out = c;
     return PT_OK;
 }
 
-static const pt_component_kind engine_kind = {"engine", build, pt_engine_destroy};
+static const pt_component_kind engine_kind = {"engine", build, pt__engine_destroy};
 
 PT_COMPONENT_JSON_CONSTRUCTORS(engine, engine_kind)
 PT_COMPONENT_BUILTIN_CONSTRUCTOR(engine, engine_kind)
 
-pt_status pt_engine_from_item(pt_engine **out, const cJSON *item, const char *path)
+pt_status pt__engine_from_item(pt_engine **out, const cJSON *item, const char *path)
 {
-    return pt_component_from_item((void **)out, &engine_kind, item, path);
+    return pt__component_from_item((void **)out, &engine_kind, item, path);
 }
 
-void pt_engine_summary(char *line, size_t cap, const pt_engine *e)
+void pt__engine_summary(char *line, size_t cap, const pt_engine *e)
 {
     size_t peak = 0;
     for (size_t i = 1; i < e->w.n; ++i) peak = e->tmax[i] > e->tmax[peak] ? i : peak;
-    double w_lo = pt_axis_lo(&e->w), w_hi = pt_axis_hi(&e->w);
+    double w_lo = pt__axis_lo(&e->w), w_hi = pt__axis_hi(&e->w);
     int used = snprintf(line, cap,
                         "engine (%s) \"%s\": %.1f kW at %.0f rpm (%.4g rad/s), peak %.4g N·m at %.0f rpm, "
                         "%.0f-%.0f rpm (%.4g-%.4g rad/s)",
-                        model_names[e->model], e->name, e->rated_power_w / 1000.0, pt_rad_s_to_rpm(e->rated_speed_w),
-                        e->rated_speed_w, e->tmax[peak], pt_rad_s_to_rpm(e->w.v[peak]), pt_rad_s_to_rpm(w_lo),
-                        pt_rad_s_to_rpm(w_hi), w_lo, w_hi);
+                        model_names[e->model], e->name, e->rated_power_w / 1000.0, pt__rad_s_to_rpm(e->rated_speed_w),
+                        e->rated_speed_w, e->tmax[peak], pt__rad_s_to_rpm(e->w.v[peak]), pt__rad_s_to_rpm(w_lo),
+                        pt__rad_s_to_rpm(w_hi), w_lo, w_hi);
     if (used < 0 || (size_t)used >= cap) return;
     if (e->model == PT_ENGINE_WILLANS) {
         double r = sqrt(4.0 * e->displacement_m3 / ((double)e->wl.cylinders * PT_PI * e->wl.stroke_m)) / e->wl.stroke_m;
@@ -403,12 +403,12 @@ void pt_engine_summary(char *line, size_t cap, const pt_engine *e)
     }
 }
 
-pt_status pt_engine_describe(char *line, size_t cap, const cJSON *doc)
+pt_status pt__engine_describe(char *line, size_t cap, const cJSON *doc)
 {
     pt_engine *e;
-    pt_status s = pt_engine_from_item(&e, doc, "");
+    pt_status s = pt__engine_from_item(&e, doc, "");
     if (s != PT_OK) return s;
-    pt_engine_summary(line, cap, e);
+    pt__engine_summary(line, cap, e);
     pt_engine_free(e);
     return PT_OK;
 }
@@ -418,54 +418,54 @@ pt_status pt_engine_describe(char *line, size_t cap, const cJSON *doc)
 pt_status pt_engine_to_json(char *buf, size_t cap, size_t *needed, const pt_engine *e)
 {
     if (needed) *needed = 0;
-    if (!e) return pt_error(PT_E_INVALID_ARG, "pt_engine_to_json: engine is NULL");
+    if (!e) return pt__error(PT_E_INVALID_ARG, "pt_engine_to_json: engine is NULL");
     cJSON *r = cJSON_CreateObject();
     bool ok = r != NULL;
-    ok = ok && pt_jw_str(r, "type", "engine");
-    ok = ok && pt_jw_str(r, "model", model_names[e->model]);
-    if (e->name[0]) ok = ok && pt_jw_str(r, "name", e->name);
-    if (e->fuel_name[0]) ok = ok && pt_jw_str(r, "fuel", e->fuel_name);
-    ok = ok && pt_jw_arr(r, "speed_rad_s", e->w.v, e->w.n);
-    ok = ok && pt_jw_arr(r, "max_torque_nm", e->tmax, e->w.n);
+    ok = ok && pt__jw_str(r, "type", "engine");
+    ok = ok && pt__jw_str(r, "model", model_names[e->model]);
+    if (e->name[0]) ok = ok && pt__jw_str(r, "name", e->name);
+    if (e->fuel_name[0]) ok = ok && pt__jw_str(r, "fuel", e->fuel_name);
+    ok = ok && pt__jw_arr(r, "speed_rad_s", e->w.v, e->w.n);
+    ok = ok && pt__jw_arr(r, "max_torque_nm", e->tmax, e->w.n);
     if (e->model == PT_ENGINE_MAP) {
-        ok = ok && pt_jw_arr(r, "torque_nm", e->t.v, e->t.n);
-        if (e->bsfc) ok = ok && pt_jw_matrix(r, "bsfc_g_kwh", e->bsfc, e->w.n, e->t.n);
-        else ok = ok && pt_jw_matrix(r, "fuel_rate_g_s", e->fuel, e->w.n, e->t.n);
-        ok = ok && pt_jw_arr(r, "closed_throttle_torque_nm", e->drag, e->w.n);
+        ok = ok && pt__jw_arr(r, "torque_nm", e->t.v, e->t.n);
+        if (e->bsfc) ok = ok && pt__jw_matrix(r, "bsfc_g_kwh", e->bsfc, e->w.n, e->t.n);
+        else ok = ok && pt__jw_matrix(r, "fuel_rate_g_s", e->fuel, e->w.n, e->t.n);
+        ok = ok && pt__jw_arr(r, "closed_throttle_torque_nm", e->drag, e->w.n);
     } else {
         const pt_engine_willans *p = &e->wl;
-        ok = ok && pt_jw_num(r, "e00", p->e00);
-        ok = ok && pt_jw_num(r, "e01_s_per_m", p->e01);
-        ok = ok && pt_jw_num(r, "e02_s2_per_m2", p->e02);
-        ok = ok && pt_jw_num(r, "e10_per_pa", p->e10);
-        ok = ok && pt_jw_num(r, "e11_s_per_m_pa", p->e11);
-        ok = ok && pt_jw_num(r, "p_mloss0_pa", p->pml0);
-        ok = ok && pt_jw_num(r, "p_mloss2_pa_s2_per_m2", p->pml2);
-        ok = ok && pt_jw_int(r, "cylinders", p->cylinders);
-        ok = ok && pt_jw_num(r, "stroke_m", p->stroke_m);
+        ok = ok && pt__jw_num(r, "e00", p->e00);
+        ok = ok && pt__jw_num(r, "e01_s_per_m", p->e01);
+        ok = ok && pt__jw_num(r, "e02_s2_per_m2", p->e02);
+        ok = ok && pt__jw_num(r, "e10_per_pa", p->e10);
+        ok = ok && pt__jw_num(r, "e11_s_per_m_pa", p->e11);
+        ok = ok && pt__jw_num(r, "p_mloss0_pa", p->pml0);
+        ok = ok && pt__jw_num(r, "p_mloss2_pa_s2_per_m2", p->pml2);
+        ok = ok && pt__jw_int(r, "cylinders", p->cylinders);
+        ok = ok && pt__jw_num(r, "stroke_m", p->stroke_m);
     }
-    if (e->displacement_m3 > 0.0) ok = ok && pt_jw_num(r, "displacement_m3", e->displacement_m3);
-    ok = ok && pt_jw_num(r, "fuel_lhv_j_g", e->lhv_j_g);
-    ok = ok && pt_jw_num(r, "fuel_density_g_l", e->density_g_l);
-    ok = ok && pt_jw_num(r, "inertia_kg_m2", e->inertia_kg_m2);
-    ok = ok && pt_jw_num(r, "torque_time_constant_s", e->tau_s);
-    ok = ok && pt_jw_num(r, "stall_speed_rad_s", e->stall_w);
-    ok = ok && pt_jw_num(r, "min_running_speed_rad_s", e->min_run_w);
-    ok = ok && pt_jw_num(r, "idle_speed_rad_s", e->idle_w);
-    ok = ok && pt_jw_num(r, "max_speed_rad_s", e->max_w);
-    ok = ok && pt_jw_str(r, "motoring_fuel", motoring_names[e->motoring_cut ? 0 : 1]);
-    return pt_json_emit(r, ok, buf, cap, needed);
+    if (e->displacement_m3 > 0.0) ok = ok && pt__jw_num(r, "displacement_m3", e->displacement_m3);
+    ok = ok && pt__jw_num(r, "fuel_lhv_j_g", e->lhv_j_g);
+    ok = ok && pt__jw_num(r, "fuel_density_g_l", e->density_g_l);
+    ok = ok && pt__jw_num(r, "inertia_kg_m2", e->inertia_kg_m2);
+    ok = ok && pt__jw_num(r, "torque_time_constant_s", e->tau_s);
+    ok = ok && pt__jw_num(r, "stall_speed_rad_s", e->stall_w);
+    ok = ok && pt__jw_num(r, "min_running_speed_rad_s", e->min_run_w);
+    ok = ok && pt__jw_num(r, "idle_speed_rad_s", e->idle_w);
+    ok = ok && pt__jw_num(r, "max_speed_rad_s", e->max_w);
+    ok = ok && pt__jw_str(r, "motoring_fuel", motoring_names[e->motoring_cut ? 0 : 1]);
+    return pt__json_emit(r, ok, buf, cap, needed);
 }
 
 /* ---- properties --------------------------------------------------------- */
 
 #define NEED_ENGINE(e, fn) \
-    if (!(e)) return pt_error(PT_E_INVALID_ARG, fn ": engine is NULL")
+    if (!(e)) return pt__error(PT_E_INVALID_ARG, fn ": engine is NULL")
 
 pt_status pt_engine_get_model(pt_engine_model *out_model, const pt_engine *e)
 {
     NEED_ENGINE(e, "pt_engine_get_model");
-    if (!out_model) return pt_error(PT_E_INVALID_ARG, "pt_engine_get_model: out_model is NULL");
+    if (!out_model) return pt__error(PT_E_INVALID_ARG, "pt_engine_get_model: out_model is NULL");
     *out_model = e->model;
     return PT_OK;
 }
@@ -505,9 +505,9 @@ pt_status pt_engine_willans_parameters(double *out_params, double *out_stroke_m,
                                        int32_t *out_cylinders, const pt_engine *e)
 {
     NEED_ENGINE(e, "pt_engine_willans_parameters");
-    if (!out_params) return pt_error(PT_E_INVALID_ARG, "pt_engine_willans_parameters: out_params is NULL");
+    if (!out_params) return pt__error(PT_E_INVALID_ARG, "pt_engine_willans_parameters: out_params is NULL");
     if (e->model != PT_ENGINE_WILLANS)
-        return pt_error(PT_E_UNSUPPORTED, "pt_engine_willans_parameters: engine \"%s\" is a map engine", e->name);
+        return pt__error(PT_E_UNSUPPORTED, "pt_engine_willans_parameters: engine \"%s\" is a map engine", e->name);
     const pt_engine_willans *p = &e->wl;
     const double v[7] = {p->e00, p->e01, p->e02, p->e10, p->e11, p->pml0, p->pml2};
     memcpy(out_params, v, sizeof v);
@@ -530,7 +530,7 @@ static int check_speed(const pt_engine *e, double w)
     return OK_POINT;
 }
 
-pt_status pt_engine_check_point(const pt_engine *e, double w, double T, double *limit, int *which)
+pt_status pt__engine_check_point(const pt_engine *e, double w, double T, double *limit, int *which)
 {
     int k = check_speed(e, w);
     double lim = 0.0;
@@ -538,8 +538,8 @@ pt_status pt_engine_check_point(const pt_engine *e, double w, double T, double *
     else if (k == W_HIGH) lim = e->max_w;
     else if (k == OK_POINT) {
         if (!isfinite(T)) k = T_NAN;
-        else if (T > (lim = pt_engine_tmax_at(e, w)) * (1.0 + PT_ENGINE_TMAX_RTOL)) k = T_HIGH;
-        else if (T < (lim = pt_engine_drag_at(e, w))) k = T_LOW;
+        else if (T > (lim = pt__engine_tmax_at(e, w)) * (1.0 + PT_ENGINE_TMAX_RTOL)) k = T_HIGH;
+        else if (T < (lim = pt__engine_drag_at(e, w))) k = T_LOW;
     }
     if (limit) *limit = lim;
     if (which) *which = k;
@@ -555,22 +555,22 @@ static pt_status point_error(int k, double w, double T, double lim, size_t idx, 
         snprintf(pre, sizeof pre, "point %zu: ", idx);
         snprintf(post, sizeof post, " (%zu of %zu points outside the operating envelope)", bad, n);
     }
-    pt_fmt_double(b1, w);
-    pt_fmt_double(b2, T);
-    pt_fmt_double(b3, lim);
+    pt__fmt_double(b1, w);
+    pt__fmt_double(b2, T);
+    pt__fmt_double(b3, lim);
     switch (k) {
-    case W_NAN: return pt_error(PT_E_RANGE, "engine: %sspeed %s rad/s is not finite%s", pre, b1, post);
+    case W_NAN: return pt__error(PT_E_RANGE, "engine: %sspeed %s rad/s is not finite%s", pre, b1, post);
     case W_LOW:
-        return pt_error(PT_E_RANGE, "engine: %sspeed %s rad/s is below the stall speed %s rad/s (the engine stops)%s",
+        return pt__error(PT_E_RANGE, "engine: %sspeed %s rad/s is below the stall speed %s rad/s (the engine stops)%s",
                         pre, b1, b3, post);
     case W_HIGH:
-        return pt_error(PT_E_RANGE, "engine: %sspeed %s rad/s is above the maximum speed %s rad/s%s", pre, b1, b3, post);
-    case T_NAN: return pt_error(PT_E_RANGE, "engine: %storque %s N*m is not finite%s", pre, b2, post);
+        return pt__error(PT_E_RANGE, "engine: %sspeed %s rad/s is above the maximum speed %s rad/s%s", pre, b1, b3, post);
+    case T_NAN: return pt__error(PT_E_RANGE, "engine: %storque %s N*m is not finite%s", pre, b2, post);
     case T_HIGH:
-        return pt_error(PT_E_INFEASIBLE, "engine: %storque %s N*m is above the full-load torque %s N*m at %s rad/s%s",
+        return pt__error(PT_E_INFEASIBLE, "engine: %storque %s N*m is above the full-load torque %s N*m at %s rad/s%s",
                         pre, b2, b3, b1, post);
     default:
-        return pt_error(PT_E_INFEASIBLE,
+        return pt__error(PT_E_INFEASIBLE,
                         "engine: %storque %s N*m is below the closed-throttle torque %s N*m at %s rad/s%s", pre, b2, b3,
                         b1, post);
     }
@@ -579,11 +579,11 @@ static pt_status point_error(int k, double w, double T, double lim, size_t idx, 
 /* The nearest point of the envelope (for outputs of refused points). */
 static void nearest(const pt_engine *e, double *w, double *T)
 {
-    double x = isfinite(*w) ? pt_clamp(*w, e->stall_w, e->max_w) : e->stall_w;
+    double x = isfinite(*w) ? pt__clamp(*w, e->stall_w, e->max_w) : e->stall_w;
     double y = isfinite(*T) ? *T : 0.0;
-    double hi = pt_engine_tmax_at(e, x), lo = pt_engine_drag_at(e, x);
+    double hi = pt__engine_tmax_at(e, x), lo = pt__engine_drag_at(e, x);
     *w = x;
-    *T = pt_clamp(y, lo, hi);
+    *T = pt__clamp(y, lo, hi);
 }
 
 enum { Q_FUEL, Q_BSFC, Q_EFF, Q_TMAX, Q_DRAG };
@@ -598,27 +598,27 @@ static double from_fuel(const pt_engine *e, int q, double w, double T, double f)
 
 static pt_status query1(double *out, const pt_engine *e, double w, double T, int q, const char *fn)
 {
-    if (!out) return pt_error(PT_E_INVALID_ARG, "%s: output is NULL", fn);
+    if (!out) return pt__error(PT_E_INVALID_ARG, "%s: output is NULL", fn);
     *out = 0.0;
-    if (!e) return pt_error(PT_E_INVALID_ARG, "%s: engine is NULL", fn);
+    if (!e) return pt__error(PT_E_INVALID_ARG, "%s: engine is NULL", fn);
     double lim;
     int k;
     pt_status s;
     if (q == Q_TMAX || q == Q_DRAG) {
         k = check_speed(e, w);
-        double x = isfinite(w) ? pt_clamp(w, e->stall_w, e->max_w) : e->stall_w;
-        *out = q == Q_TMAX ? pt_engine_tmax_at(e, x) : pt_engine_drag_at(e, x);
+        double x = isfinite(w) ? pt__clamp(w, e->stall_w, e->max_w) : e->stall_w;
+        *out = q == Q_TMAX ? pt__engine_tmax_at(e, x) : pt__engine_drag_at(e, x);
         if (k == OK_POINT) return PT_OK;
         return point_error(k, w, T, k == W_LOW ? e->stall_w : e->max_w, SIZE_MAX, 0, 0);
     }
-    s = pt_engine_check_point(e, w, T, &lim, &k);
+    s = pt__engine_check_point(e, w, T, &lim, &k);
     double x = w, y = T;
     if (s != PT_OK) nearest(e, &x, &y);
-    *out = from_fuel(e, q, x, y, pt_engine_fuel_raw(e, x, y));
+    *out = from_fuel(e, q, x, y, pt__engine_fuel_raw(e, x, y));
     if (s != PT_OK) return point_error(k, w, T, lim, SIZE_MAX, 0, 0);
     if (q == Q_BSFC && !(T > 0.0)) {
         char b[32];
-        return pt_error(PT_E_RANGE, "engine: BSFC is undefined at torque %s N*m (no brake power)", pt_fmt_double(b, T));
+        return pt__error(PT_E_RANGE, "engine: BSFC is undefined at torque %s N*m (no brake power)", pt__fmt_double(b, T));
     }
     return PT_OK;
 }
@@ -651,25 +651,25 @@ pt_status pt_engine_efficiency(double *out, const pt_engine *e, double w, double
 static pt_status query_array(double *restrict out, const pt_engine *e, const double *W, const double *T, size_t n,
                              int q, const char *fn)
 {
-    if (!e) return pt_error(PT_E_INVALID_ARG, "%s: engine is NULL", fn);
+    if (!e) return pt__error(PT_E_INVALID_ARG, "%s: engine is NULL", fn);
     if (n == 0) return PT_OK;
     if (!out || !W || (!T && q != Q_TMAX && q != Q_DRAG))
-        return pt_error(PT_E_INVALID_ARG, "%s: NULL array", fn);
+        return pt__error(PT_E_INVALID_ARG, "%s: NULL array", fn);
     size_t bad = 0, first = 0;
     if (q == Q_FUEL) {
         /* the envelope check and the fuel in one call-free loop per model;
          * refused points, rare, are found again by the same test and
          * evaluated at the nearest envelope point afterwards */
         if (e->model == PT_ENGINE_MAP)
-            for (size_t k = 0; k < n; ++k) bad += (size_t)pt_engine_map_fuel_point(e, W[k], T[k], &out[k]);
+            for (size_t k = 0; k < n; ++k) bad += (size_t)pt__engine_map_fuel_point(e, W[k], T[k], &out[k]);
         else
-            for (size_t k = 0; k < n; ++k) bad += (size_t)pt_engine_willans_fuel_point(e, W[k], T[k], &out[k]);
+            for (size_t k = 0; k < n; ++k) bad += (size_t)pt__engine_willans_fuel_point(e, W[k], T[k], &out[k]);
         for (size_t k = 0, left = bad; left > 0; ++k) {
             double x = W[k], y = T[k];
-            if (!pt_engine_fuel_point(e, x, y, &out[k])) continue;
+            if (!pt__engine_fuel_point(e, x, y, &out[k])) continue;
             if (left-- == bad) first = k;
             nearest(e, &x, &y);
-            out[k] = pt_engine_fuel_raw(e, x, y);
+            out[k] = pt__engine_fuel_raw(e, x, y);
         }
     } else {
         for (size_t k = 0; k < n; ++k) {
@@ -677,12 +677,12 @@ static pt_status query_array(double *restrict out, const pt_engine *e, const dou
             int bk;
             if (q == Q_TMAX || q == Q_DRAG) {
                 bk = check_speed(e, x);
-                if (bk) x = isfinite(x) ? pt_clamp(x, e->stall_w, e->max_w) : e->stall_w;
-                out[k] = q == Q_TMAX ? pt_engine_tmax_at(e, x) : pt_engine_drag_at(e, x);
+                if (bk) x = isfinite(x) ? pt__clamp(x, e->stall_w, e->max_w) : e->stall_w;
+                out[k] = q == Q_TMAX ? pt__engine_tmax_at(e, x) : pt__engine_drag_at(e, x);
             } else {
-                bk = pt_engine_check_point(e, x, y, NULL, NULL) != PT_OK;
+                bk = pt__engine_check_point(e, x, y, NULL, NULL) != PT_OK;
                 if (bk) nearest(e, &x, &y);
-                out[k] = from_fuel(e, q, x, y, pt_engine_fuel_raw(e, x, y));
+                out[k] = from_fuel(e, q, x, y, pt__engine_fuel_raw(e, x, y));
                 if (!bk && q == Q_BSFC && !(y > 0.0)) bk = 1;
             }
             if (bk && !bad++) first = k;
@@ -694,10 +694,10 @@ static pt_status query_array(double *restrict out, const pt_engine *e, const dou
     if (q == Q_TMAX || q == Q_DRAG) {
         k = check_speed(e, w);
         lim = k == W_LOW ? e->stall_w : e->max_w;
-    } else if (pt_engine_check_point(e, w, tq, &lim, &k) == PT_OK) {
+    } else if (pt__engine_check_point(e, w, tq, &lim, &k) == PT_OK) {
         char b[32];
-        return pt_error(PT_E_RANGE, "engine: point %zu: BSFC is undefined at torque %s N*m (no brake power) (%zu of %zu points)",
-                        first, pt_fmt_double(b, tq), bad, n);
+        return pt__error(PT_E_RANGE, "engine: point %zu: BSFC is undefined at torque %s N*m (no brake power) (%zu of %zu points)",
+                        first, pt__fmt_double(b, tq), bad, n);
     }
     return point_error(k, w, tq, lim, first, bad, n);
 }
@@ -727,15 +727,15 @@ pt_status pt_engine_efficiency_array(double *out, const pt_engine *e, const doub
 
 pt_status pt_engine_torque_response(double *out, const pt_engine *e, double torque, double command, double dt)
 {
-    if (!out) return pt_error(PT_E_INVALID_ARG, "pt_engine_torque_response: out_torque_nm is NULL");
+    if (!out) return pt__error(PT_E_INVALID_ARG, "pt_engine_torque_response: out_torque_nm is NULL");
     *out = 0.0;
     NEED_ENGINE(e, "pt_engine_torque_response");
     char b[32];
     if (!isfinite(torque) || !isfinite(command))
-        return pt_error(PT_E_RANGE, "engine: torque %s N*m / command %s N*m is not finite", pt_fmt_double(b, torque),
-                        pt_fmt_double((char[32]){0}, command));
+        return pt__error(PT_E_RANGE, "engine: torque %s N*m / command %s N*m is not finite", pt__fmt_double(b, torque),
+                        pt__fmt_double((char[32]){0}, command));
     if (!(dt >= 0.0) || !isfinite(dt))
-        return pt_error(PT_E_RANGE, "engine: time step %s s: expected a finite number >= 0", pt_fmt_double(b, dt));
+        return pt__error(PT_E_RANGE, "engine: time step %s s: expected a finite number >= 0", pt__fmt_double(b, dt));
     /* first-order lag tau dT/dt = T_cmd - T, exact for a constant command */
     *out = e->tau_s > 0.0 ? command + (torque - command) * exp(-dt / e->tau_s) : command;
     return PT_OK;
@@ -764,25 +764,25 @@ static double engine_peak_torque(const pt_engine *e)
     return t;
 }
 
-void pt_engine_plausibility(const void *obj, const cJSON *node, const char *path)
+void pt__engine_plausibility(const void *obj, const cJSON *node, const char *path)
 {
     const pt_engine *e = obj;
     char p[PT_JSON_PATH_MAX];
-    double w_hi = pt_axis_hi(&e->w);
+    double w_hi = pt__axis_hi(&e->w);
     /* one cause per engine: a wrong speed unit also skews power per litre */
     if (w_hi > ENGINE_SPEED_MAX_RAD_S) {
-        pt_warn(pt_json_path(p, path, "speed_rad_s"), "up to %.6g rad/s (%.0f rpm): rpm given as rad/s?", w_hi,
-                pt_rad_s_to_rpm(w_hi));
+        pt__warn(pt__json_path(p, path, "speed_rad_s"), "up to %.6g rad/s (%.0f rpm): rpm given as rad/s?", w_hi,
+                pt__rad_s_to_rpm(w_hi));
         return;
     }
     if (w_hi < ENGINE_SPEED_MIN_RAD_S) {
-        pt_warn(pt_json_path(p, path, "speed_rad_s"), "only up to %.6g rad/s (%.0f rpm): rev/s or 1000 rpm given as rad/s?",
-                w_hi, pt_rad_s_to_rpm(w_hi));
+        pt__warn(pt__json_path(p, path, "speed_rad_s"), "only up to %.6g rad/s (%.0f rpm): rev/s or 1000 rpm given as rad/s?",
+                w_hi, pt__rad_s_to_rpm(w_hi));
         return;
     }
     double t_peak = engine_peak_torque(e);
     if (t_peak > ENGINE_TORQUE_MAX_NM || t_peak < ENGINE_TORQUE_MIN_NM) {
-        pt_warn(pt_json_path(p, path, "max_torque_nm"), "peak torque %.6g N*m: %s", t_peak,
+        pt__warn(pt__json_path(p, path, "max_torque_nm"), "peak torque %.6g N*m: %s", t_peak,
                 t_peak > ENGINE_TORQUE_MAX_NM ? "N*cm or N*dm given as N*m?" : "kN*m given as N*m?");
         return;
     }
@@ -790,34 +790,34 @@ void pt_engine_plausibility(const void *obj, const cJSON *node, const char *path
         double kw_per_l = e->rated_power_w / 1000.0 / (e->displacement_m3 * 1000.0);
         const char *key = cJSON_GetObjectItemCaseSensitive(node, "displacement_m3") ? "displacement_m3" : "displacement_l";
         if (kw_per_l > ENGINE_KW_PER_L_MAX)
-            pt_warn(pt_json_path(p, path, key), "%.4g kW per litre (%.4g kW from %.4g L): %s?", kw_per_l,
+            pt__warn(pt__json_path(p, path, key), "%.4g kW per litre (%.4g kW from %.4g L): %s?", kw_per_l,
                     e->rated_power_w / 1000.0, e->displacement_m3 * 1000.0,
                     strcmp(key, "displacement_l") == 0 ? "m^3 given as L" : "the displacement in the wrong unit");
         else if (kw_per_l < ENGINE_KW_PER_L_MIN)
-            pt_warn(pt_json_path(p, path, key), "%.4g kW per litre (%.4g kW from %.4g L): %s?", kw_per_l,
+            pt__warn(pt__json_path(p, path, key), "%.4g kW per litre (%.4g kW from %.4g L): %s?", kw_per_l,
                     e->rated_power_w / 1000.0, e->displacement_m3 * 1000.0,
                     strcmp(key, "displacement_l") == 0 ? "cm^3 given as L" : "L given as m^3");
     }
 }
 
-double pt_engine_lhv_j_g(const pt_engine *e) { return e->lhv_j_g; }
-double pt_engine_density_g_l(const pt_engine *e) { return e->density_g_l; }
-const char *pt_engine_fuel_name(const pt_engine *e) { return e->fuel_name; }
-double pt_engine_rated_power_w_(const pt_engine *e) { return e->rated_power_w; }
-double pt_engine_displacement_m3_(const pt_engine *e) { return e->displacement_m3; }
-bool pt_engine_is_willans(const pt_engine *e) { return e->model == PT_ENGINE_WILLANS; }
-double pt_engine_stall_speed_(const pt_engine *e) { return e->stall_w; }
-double pt_engine_idle_speed_(const pt_engine *e) { return e->idle_w; }
-double pt_engine_max_speed_(const pt_engine *e) { return e->max_w; }
-double pt_engine_inertia_(const pt_engine *e) { return e->inertia_kg_m2; }
-double pt_engine_peak_torque_(const pt_engine *e)
+double pt__engine_lhv_j_g(const pt_engine *e) { return e->lhv_j_g; }
+double pt__engine_density_g_l(const pt_engine *e) { return e->density_g_l; }
+const char *pt__engine_fuel_name(const pt_engine *e) { return e->fuel_name; }
+double pt__engine_rated_power_w_(const pt_engine *e) { return e->rated_power_w; }
+double pt__engine_displacement_m3_(const pt_engine *e) { return e->displacement_m3; }
+bool pt__engine_is_willans(const pt_engine *e) { return e->model == PT_ENGINE_WILLANS; }
+double pt__engine_stall_speed_(const pt_engine *e) { return e->stall_w; }
+double pt__engine_idle_speed_(const pt_engine *e) { return e->idle_w; }
+double pt__engine_max_speed_(const pt_engine *e) { return e->max_w; }
+double pt__engine_inertia_(const pt_engine *e) { return e->inertia_kg_m2; }
+double pt__engine_peak_torque_(const pt_engine *e)
 {
     double t = 0.0;
     for (size_t k = 0; k < e->w.n; ++k)
         if (e->tmax[k] > t) t = e->tmax[k];
     return t;
 }
-double pt_engine_full_load_(const pt_engine *e, double w) { return pt_engine_tmax_at(e, w); }
-double pt_engine_drag_(const pt_engine *e, double w) { return pt_engine_drag_at(e, w); }
-double pt_engine_fuel_rate_(const pt_engine *e, double w, double T) { return pt_engine_fuel_raw(e, w, T); }
-double pt_engine_line_speed_(const pt_engine *e, double pe) { return pt_engine_line_speed(e, pe); }
+double pt__engine_full_load_(const pt_engine *e, double w) { return pt__engine_tmax_at(e, w); }
+double pt__engine_drag_(const pt_engine *e, double w) { return pt__engine_drag_at(e, w); }
+double pt__engine_fuel_rate_(const pt_engine *e, double w, double T) { return pt__engine_fuel_raw(e, w, T); }
+double pt__engine_line_speed_(const pt_engine *e, double pe) { return pt__engine_line_speed(e, pe); }

@@ -7,13 +7,13 @@
  * same axis and the fuel-rate grid fuel[i*nt + j] (g/s) at (w[i], t[j]).
  * The Willans model computes drag and fuel from paper 002 eq. 6-8.
  *
- * For DP and simulation loops: pt_engine_fuel_point() (envelope check and
- * fuel in one inline call, no messages), pt_engine_tmax_at(),
- * pt_engine_drag_at(), the optimal line arrays line_p/w/t/f, and the limits
+ * For DP and simulation loops: pt__engine_fuel_point() (envelope check and
+ * fuel in one inline call, no messages), pt__engine_tmax_at(),
+ * pt__engine_drag_at(), the optimal line arrays line_p/w/t/f, and the limits
  * stall_w, min_run_w, max_w. Handles are immutable after construction.
  *
  * The raw evaluators below do no limit checks (the callers check
- * pt_engine_check_point first, or accept the documented clamping):
+ * pt__engine_check_point first, or accept the documented clamping):
  *   speed  is clamped to [w[0], w[n-1]] for table look-ups;
  *   torque below the map's lowest torque row holds that row; above the top
  *          row the last segment is extended linearly (only reachable where
@@ -46,7 +46,7 @@ typedef struct pt_engine_willans {
     double k_p;  /* p = k_p * T, k_p = 4 pi / V_d (eq. 6) */
 } pt_engine_willans;
 
-/* Look-up aids of an axis (built by pt_engine_prepare): seg[i] holds the
+/* Look-up aids of an axis (built by pt__engine_prepare): seg[i] holds the
  * node v[i] and 1/(v[i+1] - v[i]); bucket k of width 1/ib (narrower than
  * the shortest segment, so it holds at most one node) starts in segment
  * b[k].i, and a point at or above b[k].split (that node, or +inf) lies in
@@ -82,15 +82,15 @@ struct pt_engine {
     pt_axis w;        /* speed axis, rad/s */
     double *tmax;     /* full-load torque at w[i], N*m */
     double *drag;     /* map: closed-throttle torque at w[i] (<= 0); Willans: NULL */
-    pt_engine_lut wlut; /* look-up aids for w (set by pt_engine_prepare) */
-    pt_engine_wseg *wseg; /* full load and drag per speed segment (set by pt_engine_prepare) */
+    pt_engine_lut wlut; /* look-up aids for w (set by pt__engine_prepare) */
+    pt_engine_wseg *wseg; /* full load and drag per speed segment (set by pt__engine_prepare) */
     /* map model */
     pt_axis t;        /* torque axis, N*m (>= 0) */
     double *fuel;     /* fuel rate g/s, fuel[i*t.n + j] */
     double *bsfc;     /* the map as given in g/kWh (NULL if given as fuel rate) */
     pt_engine_lut tlut; /* look-up aids for t */
     double *cell;       /* per grid node {fuel[i*t.n + j], fuel[i*t.n + j + 1] - fuel[i*t.n + j]}
-                           (set by pt_engine_prepare; the last column's difference is 0) */
+                           (set by pt__engine_prepare; the last column's difference is 0) */
     double inv_w0;      /* 1 / w[0] */
     /* Willans model */
     pt_engine_willans wl;
@@ -108,7 +108,7 @@ struct pt_engine {
 /* Segment i of axis a holding x (x within the axis; NaN gives segment 0):
  * the bucket's segment plus one comparison, or a branch-free binary search
  * (no mispredicted branches on random queries). */
-static inline size_t pt_engine_segment(const pt_axis *a, const pt_engine_lut *l, double x)
+static inline size_t pt__engine_segment(const pt_axis *a, const pt_engine_lut *l, double x)
 {
     if (l->nb) {
         double p = (x - a->v[0]) * l->ib;
@@ -129,42 +129,42 @@ static inline size_t pt_engine_segment(const pt_axis *a, const pt_engine_lut *l,
 
 /* Segment of x and the fraction along it; a node gives fraction 0, so
  * nodes are reproduced exactly. */
-static inline size_t pt_engine_locate(const pt_axis *a, const pt_engine_lut *l, double x, double *f)
+static inline size_t pt__engine_locate(const pt_axis *a, const pt_engine_lut *l, double x, double *f)
 {
-    size_t i = pt_engine_segment(a, l, x);
+    size_t i = pt__engine_segment(a, l, x);
     *f = (x - l->seg[i].v) * l->seg[i].inv;
     return i;
 }
 
 /* Full-load torque at w (clamped to the axis). */
-static inline double pt_engine_tmax_at(const pt_engine *e, double w)
+static inline double pt__engine_tmax_at(const pt_engine *e, double w)
 {
-    w = pt_clamp(w, pt_axis_lo(&e->w), pt_axis_hi(&e->w));
+    w = pt__clamp(w, pt__axis_lo(&e->w), pt__axis_hi(&e->w));
     double f;
-    size_t i = pt_engine_locate(&e->w, &e->wlut, w, &f);
+    size_t i = pt__engine_locate(&e->w, &e->wlut, w, &f);
     return e->wseg[i].tmax + f * e->wseg[i].dtmax;
 }
 
 /* Willans friction mean pressure p_mloss(c_m), paper 002 eq. 8. */
-static inline double pt_willans_pmloss(const pt_engine_willans *p, double cm)
+static inline double pt__willans_pmloss(const pt_engine_willans *p, double cm)
 {
     return p->pml0 + p->pml2 * cm * cm;
 }
 
 /* Willans drag torque T = -p_mloss V_d / (4 pi) (eq. 6 and 8 with p_ma = 0). */
-static inline double pt_engine_willans_drag(const pt_engine *e, double w)
+static inline double pt__engine_willans_drag(const pt_engine *e, double w)
 {
-    return -pt_willans_pmloss(&e->wl, e->wl.k_cm * w) / e->wl.k_p;
+    return -pt__willans_pmloss(&e->wl, e->wl.k_cm * w) / e->wl.k_p;
 }
 
 /* Closed-throttle (drag) torque at w: the map's curve (clamped), or the
  * Willans line's. */
-static inline double pt_engine_drag_at(const pt_engine *e, double w)
+static inline double pt__engine_drag_at(const pt_engine *e, double w)
 {
-    if (e->model == PT_ENGINE_WILLANS) return pt_engine_willans_drag(e, w);
-    w = pt_clamp(w, pt_axis_lo(&e->w), pt_axis_hi(&e->w));
+    if (e->model == PT_ENGINE_WILLANS) return pt__engine_willans_drag(e, w);
+    w = pt__clamp(w, pt__axis_lo(&e->w), pt__axis_hi(&e->w));
     double f;
-    size_t i = pt_engine_locate(&e->w, &e->wlut, w, &f);
+    size_t i = pt__engine_locate(&e->w, &e->wlut, w, &f);
     return e->wseg[i].drag + f * e->wseg[i].ddrag;
 }
 
@@ -174,11 +174,11 @@ static inline double pt_engine_drag_at(const pt_engine *e, double w)
  * 2c/(e0 + sqrt(e0^2 - 4 e1 c)) (no cancellation, e1 = 0 allowed).
  * *ok = 0 if the discriminant is negative (torque above the model's
  * maximum; the value at the maximum is returned). p_ma = 0 for c <= 0. */
-static inline double pt_willans_pma(const pt_engine_willans *p, double cm, double pme, int *ok)
+static inline double pt__willans_pma(const pt_engine_willans *p, double cm, double pme, int *ok)
 {
     double e0 = p->e00 + cm * (p->e01 + cm * p->e02);
     double e1 = p->e10 + p->e11 * cm;
-    double c = pme + pt_willans_pmloss(p, cm);
+    double c = pme + pt__willans_pmloss(p, cm);
     *ok = 1;
     if (!(c > 0.0)) return 0.0;
     double disc = e0 * e0 - 4.0 * e1 * c;
@@ -205,7 +205,7 @@ PT_HOT_INLINE double pt_engine_map_fuel_at(const pt_engine *e, size_t i, double 
     size_t nt = e->t.n;
     double tq = T > tv[0] ? T : tv[0], top = tv[nt - 1];
     /* the segment of tq within the axis; above it the top segment, extended */
-    size_t j = pt_engine_segment(&e->t, &e->tlut, tq < top ? tq : top);
+    size_t j = pt__engine_segment(&e->t, &e->tlut, tq < top ? tq : top);
     double fy = (tq - e->tlut.seg[j].v) * e->tlut.seg[j].inv;
     const double *c0 = e->cell + 2 * (i * nt + j); /* {z, dz} at (i, j) */
     const double *c1 = c0 + 2 * nt;                /* and at (i + 1, j) */
@@ -225,19 +225,19 @@ PT_HOT_INLINE double pt_engine_map_fuel_at(const pt_engine *e, size_t i, double 
  * It is 0 at and below the drag torque (p_me <= -p_mloss: the fuel cut-off
  * where the wheels drive the engine) and positive above it, negative
  * torques included (part throttle while decelerating). */
-static inline double pt_engine_willans_fuel(const pt_engine *e, double w, double T)
+static inline double pt__engine_willans_fuel(const pt_engine *e, double w, double T)
 {
     int ok;
-    double pma = pt_willans_pma(&e->wl, e->wl.k_cm * w, e->wl.k_p * T, &ok);
+    double pma = pt__willans_pma(&e->wl, e->wl.k_cm * w, e->wl.k_p * T, &ok);
     return pma * w / (e->wl.k_p * e->lhv_j_g);
 }
 
 /* Fuel rate (g/s) at (w, T), no limit checks (see the file comment). */
-static inline double pt_engine_fuel_raw(const pt_engine *e, double w, double T)
+static inline double pt__engine_fuel_raw(const pt_engine *e, double w, double T)
 {
-    if (e->model == PT_ENGINE_WILLANS) return pt_engine_willans_fuel(e, w, T);
-    double wc = pt_clamp(w, pt_axis_lo(&e->w), pt_axis_hi(&e->w)), fx;
-    size_t i = pt_engine_locate(&e->w, &e->wlut, wc, &fx);
+    if (e->model == PT_ENGINE_WILLANS) return pt__engine_willans_fuel(e, w, T);
+    double wc = pt__clamp(w, pt__axis_lo(&e->w), pt__axis_hi(&e->w)), fx;
+    size_t i = pt__engine_locate(&e->w, &e->wlut, wc, &fx);
     return pt_engine_map_fuel_at(e, i, fx, w, T);
 }
 
@@ -246,11 +246,11 @@ static inline double pt_engine_fuel_raw(const pt_engine *e, double w, double T)
  * speed, drag <= T <= full load * (1 + 1e-9)); nonzero (and *f untouched)
  * otherwise. One speed look-up serves the full-load, drag and fuel tables.
  * The model-specific forms serve loops over one engine. */
-static inline int pt_engine_map_fuel_point(const pt_engine *e, double w, double T, double *f)
+static inline int pt__engine_map_fuel_point(const pt_engine *e, double w, double T, double *f)
 {
     if (!(w >= e->stall_w && w <= e->max_w)) return 1;
     double w0 = e->w.v[0], wc = w < w0 ? w0 : w, fx;
-    size_t i = pt_engine_locate(&e->w, &e->wlut, wc, &fx);
+    size_t i = pt__engine_locate(&e->w, &e->wlut, wc, &fx);
     const pt_engine_wseg *s = &e->wseg[i];
     double tm = s->tmax + fx * s->dtmax, dr = s->drag + fx * s->ddrag;
     if (!(T <= tm * (1.0 + PT_ENGINE_TMAX_RTOL) && T >= dr)) return 1;
@@ -258,28 +258,28 @@ static inline int pt_engine_map_fuel_point(const pt_engine *e, double w, double 
     return 0;
 }
 
-static inline int pt_engine_willans_fuel_point(const pt_engine *e, double w, double T, double *f)
+static inline int pt__engine_willans_fuel_point(const pt_engine *e, double w, double T, double *f)
 {
     if (!(w >= e->stall_w && w <= e->max_w)) return 1;
     double w0 = e->w.v[0], wc = w < w0 ? w0 : w, fx;
-    size_t i = pt_engine_locate(&e->w, &e->wlut, wc, &fx);
+    size_t i = pt__engine_locate(&e->w, &e->wlut, wc, &fx);
     double tm = e->wseg[i].tmax + fx * e->wseg[i].dtmax;
-    double dr = pt_engine_willans_drag(e, w);
+    double dr = pt__engine_willans_drag(e, w);
     if (!(T <= tm * (1.0 + PT_ENGINE_TMAX_RTOL) && T >= dr)) return 1;
-    *f = pt_engine_willans_fuel(e, w, T);
+    *f = pt__engine_willans_fuel(e, w, T);
     return 0;
 }
 
-static inline int pt_engine_fuel_point(const pt_engine *e, double w, double T, double *f)
+static inline int pt__engine_fuel_point(const pt_engine *e, double w, double T, double *f)
 {
-    return e->model == PT_ENGINE_WILLANS ? pt_engine_willans_fuel_point(e, w, T, f)
-                                         : pt_engine_map_fuel_point(e, w, T, f);
+    return e->model == PT_ENGINE_WILLANS ? pt__engine_willans_fuel_point(e, w, T, f)
+                                         : pt__engine_map_fuel_point(e, w, T, f);
 }
 
 /* Speed of the optimal operating line at brake power pe in [0, rated]
  * (the line tabulated at PT_ENGINE_LINE_N powers, interpolated linearly):
  * the speed a genset runs at for that power. */
-static inline double pt_engine_line_speed(const pt_engine *e, double pe)
+static inline double pt__engine_line_speed(const pt_engine *e, double pe)
 {
     double x = pe / e->rated_power_w * (PT_ENGINE_LINE_N - 1);
     x = x < 0.0 ? 0.0 : (x > PT_ENGINE_LINE_N - 1 ? PT_ENGINE_LINE_N - 1 : x);
@@ -293,47 +293,47 @@ static inline double pt_engine_line_speed(const pt_engine *e, double pe)
  * returns: PT_E_RANGE (speed not finite, below the stall speed or above the
  * maximum speed; torque not finite) or PT_E_INFEASIBLE (torque above full
  * load or below the drag torque). *limit gets the violated limit. */
-pt_status pt_engine_check_point(const pt_engine *e, double w, double T, double *limit, int *which);
+pt_status pt__engine_check_point(const pt_engine *e, double w, double T, double *limit, int *which);
 
 /* Rated power over [min_running, max] speed, exact for the piecewise-linear
  * full-load curve. */
-void pt_engine_rated(const pt_engine *e, double *out_p, double *out_w);
+void pt__engine_rated(const pt_engine *e, double *out_p, double *out_w);
 /* Fill the optimal operating line (engine_line.c). */
-void pt_engine_fill_line(pt_engine *e);
+void pt__engine_fill_line(pt_engine *e);
 /* Look-up aids and per-segment curves (before any evaluator is used; again
  * after the axes, curves or grid change). */
-pt_status pt_engine_prepare(pt_engine *e);
-void pt_engine_lut_free(pt_engine_lut *l);
+pt_status pt__engine_prepare(pt_engine *e);
+void pt__engine_lut_free(pt_engine_lut *l);
 /* Finish construction: validate physics shared by both models, rated power
  * and optimal line. Returns a status with message on failure. */
-pt_status pt_engine_finish(pt_engine *e);
+pt_status pt__engine_finish(pt_engine *e);
 /* Willans validity over [stall, max speed]: e0 > 0, p_mloss >= 0, full load
  * within eq. 8's real roots. Messages use JSON pointers under opath. */
-pt_status pt_engine_check_willans(const pt_engine *e, const char *opath);
+pt_status pt__engine_check_willans(const pt_engine *e, const char *opath);
 /* Deep copy (for scaled handles); NULL on allocation failure. */
-pt_engine *pt_engine_clone(const pt_engine *e);
-void pt_engine_destroy(void *obj);
+pt_engine *pt__engine_clone(const pt_engine *e);
+void pt__engine_destroy(void *obj);
 /* An engine from a JSON value (object, built-in name or merge patch) at
  * JSON pointer `path`: for the powertrain layer's "engine" keys. */
-pt_status pt_engine_from_item(pt_engine **out, const cJSON *item, const char *path);
+pt_status pt__engine_from_item(pt_engine **out, const cJSON *item, const char *path);
 /* Exactly one of keys a and b (or neither when !required); *which 0, 1 or -1. */
-pt_status pt_engine_one_of(pt_jobj *o, const char *a, const char *b, bool required, int *which);
+pt_status pt__engine_one_of(pt_jobj *o, const char *a, const char *b, bool required, int *which);
 /* displacement_l or displacement_m3 into e->displacement_m3 (0 if neither and !required). */
-pt_status pt_engine_read_displacement(pt_engine *e, pt_jobj *o, bool required);
+pt_status pt__engine_read_displacement(pt_engine *e, pt_jobj *o, bool required);
 /* The keys of a "model": "generic" engine (engine_generic.c): fills a
  * Willans engine (axis, full load, parameters, fuel, inertia, displacement)
  * from technology, rated power and displacement; *idle_default gets the
  * technology's idle speed. */
-pt_status pt_engine_generic_read(pt_engine *e, pt_jobj *o, double *idle_default);
-/* Rated speed and stroke of generic technology ti (pt_engine_generic_technology
+pt_status pt__engine_generic_read(pt_engine *e, pt_jobj *o, double *idle_default);
+/* Rated speed and stroke of generic technology ti (pt__engine_generic_technology
  * order) for a power, displacement, cylinder count and bore-to-stroke ratio
  * (<= 0: the defaults); PT_E_RANGE naming opath/rated_power_w when its mean
  * piston speed is implausible. The outputs are written either way. */
-pt_status pt_engine_generic_rated(double *out_w, double *out_stroke, size_t ti, double power, double vd,
+pt_status pt__engine_generic_rated(double *out_w, double *out_stroke, size_t ti, double power, double vd,
                                   int32_t cylinders, double bore_to_stroke, const char *opath);
 /* Name of generic technology i (0, 1, ...), NULL past the last. */
-const char *pt_engine_generic_technology(size_t i);
+const char *pt__engine_generic_technology(size_t i);
 /* describe function for pt_check_json ("engine") */
-pt_status pt_engine_describe(char *line, size_t cap, const cJSON *doc);
+pt_status pt__engine_describe(char *line, size_t cap, const cJSON *doc);
 
 #endif

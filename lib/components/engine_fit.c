@@ -84,7 +84,7 @@ static pt_engine *willans_from_map(const pt_engine *m, const double *p, double v
     e->wseg = NULL;
     e->cell = NULL;
     if (!e->name || !e->fuel_name || !e->w.v || !e->tmax) {
-        pt_engine_destroy(e);
+        pt__engine_destroy(e);
         return NULL;
     }
     memcpy(e->w.v, m->w.v, m->w.n * sizeof(double));
@@ -106,20 +106,20 @@ pt_status pt_engine_fit_willans(pt_engine **out, double *out_rms, double *out_re
     char b1[32];
     if (out_rms) *out_rms = 0.0;
     if (out_rel) *out_rel = 0.0;
-    if (!out) return pt_error(PT_E_INVALID_ARG, "%s: out is NULL", fn);
+    if (!out) return pt__error(PT_E_INVALID_ARG, "%s: out is NULL", fn);
     *out = NULL;
-    if (!m) return pt_error(PT_E_INVALID_ARG, "%s: map is NULL", fn);
-    if (m->model != PT_ENGINE_MAP) return pt_error(PT_E_UNSUPPORTED, "%s: engine \"%s\" is not a map engine", fn, m->name);
+    if (!m) return pt__error(PT_E_INVALID_ARG, "%s: map is NULL", fn);
+    if (m->model != PT_ENGINE_MAP) return pt__error(PT_E_UNSUPPORTED, "%s: engine \"%s\" is not a map engine", fn, m->name);
     if (!(vd > 0.0)) vd = m->displacement_m3;
     if (!(vd > 0.0) || !isfinite(vd))
-        return pt_error(PT_E_RANGE, "%s: the map gives no displacement; pass displacement_m3 > 0", fn);
+        return pt__error(PT_E_RANGE, "%s: the map gives no displacement; pass displacement_m3 > 0", fn);
     if (!(stroke > 0.0) || !isfinite(stroke))
-        return pt_error(PT_E_RANGE, "%s: stroke_m %s: expected a finite number > 0", fn, pt_fmt_double(b1, stroke));
-    if (z < 1 || z > 32) return pt_error(PT_E_RANGE, "%s: cylinders %d: expected an integer in [1, 32]", fn, (int)z);
+        return pt__error(PT_E_RANGE, "%s: stroke_m %s: expected a finite number > 0", fn, pt__fmt_double(b1, stroke));
+    if (z < 1 || z > 32) return pt__error(PT_E_RANGE, "%s: cylinders %d: expected an integer in [1, 32]", fn, (int)z);
 
     size_t nw = m->w.n, nt = m->t.n, np = 0;
     double *A = malloc(nw * nt * (NP + 4) * sizeof(double));
-    if (!A) return pt_error(PT_E_NOMEM, "%s: out of memory", fn);
+    if (!A) return pt__error(PT_E_NOMEM, "%s: out of memory", fn);
     double *y = A + nw * nt * NP, *pw = y + nw * nt, *pt = pw + nw * nt, *fuel = pt + nw * nt;
     double kc = stroke / PT_PI, kp = 4.0 * PT_PI / vd;
     /* feasible points: speed within [w0, max speed], 0 <= T <= full load */
@@ -143,7 +143,7 @@ pt_status pt_engine_fit_willans(pt_engine **out, double *out_rms, double *out_re
     }
     if (np < NP) {
         free(A);
-        return pt_error(PT_E_INFEASIBLE, "%s: only %zu feasible map points, 7 parameters", fn, np);
+        return pt__error(PT_E_INFEASIBLE, "%s: only %zu feasible map points, 7 parameters", fn, np);
     }
     double scale[NP], x[NP];
     for (size_t k = 0; k < NP; ++k) {
@@ -157,39 +157,39 @@ pt_status pt_engine_fit_willans(pt_engine **out, double *out_rms, double *out_re
     for (size_t k = 0; k < NP; ++k) x[k] /= scale[k];
     if (!ok) {
         free(A);
-        return pt_error(PT_E_INFEASIBLE, "%s: the fit is singular (the map's points do not determine 7 parameters)", fn);
+        return pt__error(PT_E_INFEASIBLE, "%s: the fit is singular (the map's points do not determine 7 parameters)", fn);
     }
     pt_engine *e = willans_from_map(m, x, vd, stroke, z);
     if (!e) {
         free(A);
-        return pt_error(PT_E_NOMEM, "%s: out of memory", fn);
+        return pt__error(PT_E_NOMEM, "%s: out of memory", fn);
     }
     /* keep the full-load curve within the fitted model's maximum torque */
     for (size_t i = 0; i < nw; ++i) {
         double cm = e->wl.k_cm * e->w.v[i];
         double e0 = x[0] + cm * (x[1] + cm * x[2]), e1 = x[3] + x[4] * cm;
         if (e1 > 0.0) {
-            double tw = (e0 * e0 / (4.0 * e1) - pt_willans_pmloss(&e->wl, cm)) / e->wl.k_p * (1.0 - 1e-9);
+            double tw = (e0 * e0 / (4.0 * e1) - pt__willans_pmloss(&e->wl, cm)) / e->wl.k_p * (1.0 - 1e-9);
             if (e->tmax[i] > tw && tw > 0.0) e->tmax[i] = tw;
         }
     }
-    pt_status s = pt_engine_prepare(e);
-    if (s == PT_OK) s = pt_engine_check_willans(e, "");
+    pt_status s = pt__engine_prepare(e);
+    if (s == PT_OK) s = pt__engine_check_willans(e, "");
     if (s != PT_OK) {
         free(A);
-        pt_engine_destroy(e);
-        return pt_error_prefix(PT_E_INFEASIBLE, "pt_engine_fit_willans: the fitted model is not physical");
+        pt__engine_destroy(e);
+        return pt__error_prefix(PT_E_INFEASIBLE, "pt_engine_fit_willans: the fitted model is not physical");
     }
     double se = 0.0, sf = 0.0;
     for (size_t i = 0; i < np; ++i) {
-        double d = pt_engine_fuel_raw(e, pw[i], pt[i]) - fuel[i];
+        double d = pt__engine_fuel_raw(e, pw[i], pt[i]) - fuel[i];
         se += d * d;
         sf += fuel[i] * fuel[i];
     }
     free(A);
-    s = pt_engine_finish(e);
+    s = pt__engine_finish(e);
     if (s != PT_OK) {
-        pt_engine_destroy(e);
+        pt__engine_destroy(e);
         return s;
     }
     if (out_rms) *out_rms = sqrt(se / (double)np);

@@ -75,7 +75,7 @@ static int32_t default_cylinders(double vd_l)
     return vd_l <= 1.25 ? 3 : vd_l <= 2.7 ? 4 : vd_l <= 4.2 ? 6 : vd_l <= 6.8 ? 8 : 12;
 }
 
-pt_status pt_engine_generic_rated(double *out_w, double *out_stroke, size_t ti, double power, double vd,
+pt_status pt__engine_generic_rated(double *out_w, double *out_stroke, size_t ti, double power, double vd,
                                   int32_t cylinders, double bore_to_stroke, const char *opath)
 {
     char path[PT_JSON_PATH_MAX], b1[32], b2[32], b3[32];
@@ -90,55 +90,55 @@ pt_status pt_engine_generic_rated(double *out_w, double *out_stroke, size_t ti, 
     if (out_w) *out_w = wr;
     if (out_stroke) *out_stroke = stroke;
     if (cm_r < 6.0 || cm_r > 30.0)
-        return pt_error(PT_E_RANGE,
+        return pt__error(PT_E_RANGE,
                         "%s: %s W from %s L needs a mean piston speed of %s m/s at the rated point of a %s engine "
                         "(BMEP %s bar); expected 6 to 30 m/s (choose another technology or check the units)",
-                        pt_json_path(path, opath, "rated_power_w"), pt_fmt_double(b1, power),
-                        pt_fmt_double(b2, vd * 1000.0), pt_fmt_double(b3, round(cm_r * 10.0) / 10.0), t->name,
-                        pt_fmt_double((char[32]){0}, pme_r / 1e5));
+                        pt__json_path(path, opath, "rated_power_w"), pt__fmt_double(b1, power),
+                        pt__fmt_double(b2, vd * 1000.0), pt__fmt_double(b3, round(cm_r * 10.0) / 10.0), t->name,
+                        pt__fmt_double((char[32]){0}, pme_r / 1e5));
     return PT_OK;
 }
 
-pt_status pt_engine_generic_read(pt_engine *e, pt_jobj *o, double *idle_default)
+pt_status pt__engine_generic_read(pt_engine *e, pt_jobj *o, double *idle_default)
 {
     char path[PT_JSON_PATH_MAX];
     const char *names[NTECH];
     for (size_t i = 0; i < NTECH; ++i) names[i] = techs[i].name;
     int ti = 0;
     double power, r;
-    pt_status s = pt_jenum(o, "technology", names, (int)NTECH, &ti);
+    pt_status s = pt__jenum(o, "technology", names, (int)NTECH, &ti);
     const tech *t = &techs[ti];
-    if (s == PT_OK) s = pt_jnum(o, "rated_power_w", PT_IN_OC(0.0, 2e6), &power);
-    if (s == PT_OK) s = pt_engine_read_displacement(e, o, true);
+    if (s == PT_OK) s = pt__jnum(o, "rated_power_w", PT_IN_OC(0.0, 2e6), &power);
+    if (s == PT_OK) s = pt__engine_read_displacement(e, o, true);
     if (s != PT_OK) return s;
     double vd = e->displacement_m3;
     pt_engine_willans *p = &e->wl;
-    s = pt_jint_opt(o, "cylinders", 1, 32, default_cylinders(vd * 1000.0), &p->cylinders);
-    if (s == PT_OK) s = pt_jnum_opt(o, "bore_to_stroke", PT_IN(0.5, 1.5), t->bore_to_stroke, &r);
-    if (s == PT_OK) s = pt_jnum_opt(o, "fuel_lhv_j_g", PT_IN_OC(0.0, 2e5), t->lhv_j_g, &e->lhv_j_g);
-    if (s == PT_OK) s = pt_jnum_opt(o, "fuel_density_g_l", PT_IN_OC(0.0, 2e4), t->density_g_l, &e->density_g_l);
+    s = pt__jint_opt(o, "cylinders", 1, 32, default_cylinders(vd * 1000.0), &p->cylinders);
+    if (s == PT_OK) s = pt__jnum_opt(o, "bore_to_stroke", PT_IN(0.5, 1.5), t->bore_to_stroke, &r);
+    if (s == PT_OK) s = pt__jnum_opt(o, "fuel_lhv_j_g", PT_IN_OC(0.0, 2e5), t->lhv_j_g, &e->lhv_j_g);
+    if (s == PT_OK) s = pt__jnum_opt(o, "fuel_density_g_l", PT_IN_OC(0.0, 2e4), t->density_g_l, &e->density_g_l);
     /* rotating parts and flywheel, about 0.08 kg m^2 per litre (a 2 L
      * four-cylinder with its flywheel: 0.15-0.2 kg m^2) */
-    if (s == PT_OK) s = pt_jnum_opt(o, "inertia_kg_m2", PT_GE(0.0), 80.0 * vd, &e->inertia_kg_m2);
-    if (s == PT_OK) s = pt_jnum_opt(o, "torque_time_constant_s", PT_GE(0.0), 0.0, &e->tau_s);
+    if (s == PT_OK) s = pt__jnum_opt(o, "inertia_kg_m2", PT_GE(0.0), 80.0 * vd, &e->inertia_kg_m2);
+    if (s == PT_OK) s = pt__jnum_opt(o, "torque_time_constant_s", PT_GE(0.0), 0.0, &e->tau_s);
     if (s != PT_OK) return s;
     if (!e->fuel_name[0]) {
         char *f = realloc(e->fuel_name, strlen(t->fuel) + 1);
-        if (!f) return pt_error(PT_E_NOMEM, "engine: out of memory");
+        if (!f) return pt__error(PT_E_NOMEM, "engine: out of memory");
         e->fuel_name = strcpy(f, t->fuel);
     }
     /* the technology's Willans parameters, or the document's */
-    s = pt_jnum_opt(o, "e00", PT_IN_OC(0.0, 1.0), t->e00, &p->e00);
-    if (s == PT_OK) s = pt_jnum_opt(o, "p_mloss0_pa", PT_GE(0.0), t->pml0, &p->pml0);
-    if (s == PT_OK) s = pt_jnum_opt(o, "p_mloss2_pa_s2_per_m2", PT_ANY, t->pml2, &p->pml2);
-    if (s == PT_OK) s = pt_jnum_opt(o, "e10_per_pa", PT_ANY, t->e10, &p->e10);
+    s = pt__jnum_opt(o, "e00", PT_IN_OC(0.0, 1.0), t->e00, &p->e00);
+    if (s == PT_OK) s = pt__jnum_opt(o, "p_mloss0_pa", PT_GE(0.0), t->pml0, &p->pml0);
+    if (s == PT_OK) s = pt__jnum_opt(o, "p_mloss2_pa_s2_per_m2", PT_ANY, t->pml2, &p->pml2);
+    if (s == PT_OK) s = pt__jnum_opt(o, "e10_per_pa", PT_ANY, t->e10, &p->e10);
     if (s != PT_OK) return s;
     double wr;
-    s = pt_engine_generic_rated(&wr, &p->stroke_m, ti, power, vd, p->cylinders, r, o->path);
+    s = pt__engine_generic_rated(&wr, &p->stroke_m, ti, power, vd, p->cylinders, r, o->path);
     if (s != PT_OK) return s;
     /* full-load curve: 500 rpm (the default stall speed, the first point's
      * BMEP held) and the shape's points above it */
-    double w0 = pt_rpm_to_rad_s(500.0), wv[NSHAPE + 1], tv[NSHAPE + 1];
+    double w0 = pt__rpm_to_rad_s(500.0), wv[NSHAPE + 1], tv[NSHAPE + 1];
     size_t n = 0;
     wv[n] = w0;
     tv[n++] = t->f[0] * t->pme_max * vd / (4.0 * PT_PI);
@@ -147,13 +147,13 @@ pt_status pt_engine_generic_read(pt_engine *e, pt_jobj *o, double *idle_default)
         wv[n] = t->x[i] * wr;
         tv[n++] = t->f[i] * t->pme_max * vd / (4.0 * PT_PI);
     }
-    s = pt_axis_init(&e->w, wv, n, pt_json_path(path, o->path, "rated_power_w"));
+    s = pt__axis_init(&e->w, wv, n, pt__json_path(path, o->path, "rated_power_w"));
     if (s != PT_OK) return s;
     e->tmax = malloc(n * sizeof *e->tmax);
-    if (!e->tmax) return pt_error(PT_E_NOMEM, "engine: out of memory");
+    if (!e->tmax) return pt__error(PT_E_NOMEM, "engine: out of memory");
     memcpy(e->tmax, tv, n * sizeof *tv);
-    *idle_default = pt_rpm_to_rad_s(t->idle_rpm);
+    *idle_default = pt__rpm_to_rad_s(t->idle_rpm);
     return PT_OK;
 }
 
-const char *pt_engine_generic_technology(size_t i) { return i < NTECH ? techs[i].name : NULL; }
+const char *pt__engine_generic_technology(size_t i) { return i < NTECH ? techs[i].name : NULL; }

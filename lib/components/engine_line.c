@@ -9,7 +9,7 @@
 #include "core/error.h"
 
 
-void pt_engine_rated(const pt_engine *e, double *out_p, double *out_w)
+void pt__engine_rated(const pt_engine *e, double *out_p, double *out_w)
 {
     /* P = T_max(w) w (eq. 3); on a segment T_max = a + s w, so P has its
      * vertex at w = -a / (2 s) when s < 0. Candidates: the range ends, the
@@ -23,7 +23,7 @@ void pt_engine_rated(const pt_engine *e, double *out_p, double *out_w)
         else if (i == e->w.n + 1) c = hi;
         else c = w[i];
         if (c >= lo && c <= hi) {
-            double p = pt_engine_tmax_at(e, c) * c;
+            double p = pt__engine_tmax_at(e, c) * c;
             if (p > best_p) best_p = p, best_w = c;
         }
         if (i + 1 < e->w.n) {
@@ -31,7 +31,7 @@ void pt_engine_rated(const pt_engine *e, double *out_p, double *out_w)
             if (s < 0.0) {
                 double a = t[i] - s * w[i], v = -a / (2.0 * s);
                 if (v > w[i] && v < w[i + 1] && v >= lo && v <= hi) {
-                    double p = pt_engine_tmax_at(e, v) * v;
+                    double p = pt__engine_tmax_at(e, v) * v;
                     if (p > best_p) best_p = p, best_w = v;
                 }
             }
@@ -273,7 +273,7 @@ static void map_line_point(const pt_engine *e, double P, double lo, double hi, l
         int niv = feasible_on_segment(ta, ts, P, u0, u1, iv);
         for (int q = 0; q < niv; ++q) {
             double v0 = iv[q][0], z = iv[q][1], T0 = P / v0;
-            int j = T0 < tv[0] ? -1 : (int)pt_engine_segment(&e->t, &e->tlut, T0 < top ? T0 : top);
+            int j = T0 < tv[0] ? -1 : (int)pt__engine_segment(&e->t, &e->tlut, T0 < top ? T0 : top);
             for (int first = 1;; first = 0) {
                 /* the piece ends where T falls to the cell's lower row */
                 double ws = j >= 0 && tv[j] > 0.0 ? P / tv[j] : HUGE_VAL, v1 = ws < z ? ws : z;
@@ -303,7 +303,7 @@ static double willans_slope(const pt_engine *e, double P, double w)
     double e0 = p->e00 + cm * (p->e01 + cm * p->e02), e1 = p->e10 + p->e11 * cm;
     double pme = p->k_p * P / w;
     int ok;
-    double pma = pt_willans_pma(p, cm, pme, &ok);
+    double pma = pt__willans_pma(p, cm, pme, &ok);
     if (!(pma > 0.0)) return 0.0;
     double Qp = 2.0 * e1 * pma - e0;
     double de0 = p->k_cm * (p->e01 + 2.0 * p->e02 * cm), de1 = p->e11 * p->k_cm;
@@ -314,8 +314,8 @@ static double willans_slope(const pt_engine *e, double P, double w)
 
 static void willans_interval(const pt_engine *e, double P, double a, double b, line_best *best)
 {
-    consider(best, a, pt_engine_willans_fuel(e, a, P / a));
-    consider(best, b, pt_engine_willans_fuel(e, b, P / b));
+    consider(best, a, pt__engine_willans_fuel(e, a, P / a));
+    consider(best, b, pt__engine_willans_fuel(e, b, P / b));
     double h = (b - a) / WILLANS_SAMPLES, x0 = a, s0 = willans_slope(e, P, a);
     for (int m = 1; m <= WILLANS_SAMPLES; ++m) {
         double x1 = m == WILLANS_SAMPLES ? b : a + h * m, s1 = willans_slope(e, P, x1);
@@ -340,7 +340,7 @@ static void willans_interval(const pt_engine *e, double P, double a, double b, l
                 }
                 if (r - l <= 4e-16 * r) break;
             }
-            consider(best, x, pt_engine_willans_fuel(e, x, P / x));
+            consider(best, x, pt__engine_willans_fuel(e, x, P / x));
         }
         x0 = x1, s0 = s1;
     }
@@ -371,7 +371,7 @@ static void willans_line_point(const pt_engine *e, double P, double lo, double h
     if (a <= z) willans_interval(e, P, a, z, b);
 }
 
-void pt_engine_fill_line(pt_engine *e)
+void pt__engine_fill_line(pt_engine *e)
 {
     /* measured speeds only: below the first speed_rad_s point the data are
      * extrapolated (constant BSFC, full load held), which would flatter it */
@@ -382,32 +382,32 @@ void pt_engine_fill_line(pt_engine *e)
         if (k == PT_ENGINE_LINE_N - 1) {
             /* the rated point: the one speed that delivers the rated power
              * (the 1e-9 tolerance band around it is not searched) */
-            T = pt_engine_tmax_at(e, bw);
+            T = pt__engine_tmax_at(e, bw);
         } else {
             line_best b = {HUGE_VAL, lo};
             /* the previous power's speed first: near the optimum, it lets the
              * map search skip the cells that cannot beat it */
             double wp = e->line_w[k > 0 ? k - 1 : 0], Tp = P / wp;
-            if (k > 0 && Tp <= pt_engine_tmax_at(e, wp))
-                b = (line_best){pt_engine_fuel_raw(e, wp, Tp), wp};
+            if (k > 0 && Tp <= pt__engine_tmax_at(e, wp))
+                b = (line_best){pt__engine_fuel_raw(e, wp, Tp), wp};
             if (e->model == PT_ENGINE_WILLANS) willans_line_point(e, P, lo, hi, &b);
             else map_line_point(e, P, lo, hi, &b);
             bw = b.w, T = P / bw;
             /* a speed at a computed full-load crossing may lie a rounding
              * error outside the band: held to it, as the envelope checks accept */
-            double tm = pt_engine_tmax_at(e, bw) * (1.0 + PT_ENGINE_TMAX_RTOL);
+            double tm = pt__engine_tmax_at(e, bw) * (1.0 + PT_ENGINE_TMAX_RTOL);
             if (T > tm) T = tm;
         }
         e->line_p[k] = P;
         e->line_w[k] = bw;
         e->line_t[k] = T;
-        e->line_f[k] = pt_engine_fuel_raw(e, bw, T);
+        e->line_f[k] = pt__engine_fuel_raw(e, bw, T);
     }
 }
 
 #define LUT_MAX_BUCKETS 4096
 
-void pt_engine_lut_free(pt_engine_lut *l)
+void pt__engine_lut_free(pt_engine_lut *l)
 {
     free(l->seg);
     free(l->b);
@@ -416,11 +416,11 @@ void pt_engine_lut_free(pt_engine_lut *l)
 
 static pt_status fill_lut(pt_engine_lut *l, const pt_axis *a)
 {
-    pt_engine_lut_free(l);
+    pt__engine_lut_free(l);
     if (!a->v) return PT_OK;
     size_t n = a->n;
     l->seg = malloc((n - 1) * sizeof *l->seg);
-    if (!l->seg) return pt_error(PT_E_NOMEM, "engine: out of memory");
+    if (!l->seg) return pt__error(PT_E_NOMEM, "engine: out of memory");
     double minseg = HUGE_VAL, span = a->v[n - 1] - a->v[0];
     for (size_t i = 0; i + 1 < n; ++i) {
         double d = a->v[i + 1] - a->v[i];
@@ -432,7 +432,7 @@ static pt_status fill_lut(pt_engine_lut *l, const pt_axis *a)
     if (!(want <= LUT_MAX_BUCKETS)) return PT_OK; /* binary search */
     size_t nb = (size_t)want;
     l->b = malloc(nb * sizeof *l->b);
-    if (!l->b) return pt_error(PT_E_NOMEM, "engine: out of memory");
+    if (!l->b) return pt__error(PT_E_NOMEM, "engine: out of memory");
     double bw = span / (double)nb;
     size_t i = 0;
     for (size_t k = 0; k < nb; ++k) {
@@ -456,7 +456,7 @@ static pt_status fill_curves(pt_engine *e)
     free(e->cell);
     e->cell = NULL;
     e->wseg = malloc((nw - 1) * sizeof *e->wseg);
-    if (!e->wseg) return pt_error(PT_E_NOMEM, "engine: out of memory");
+    if (!e->wseg) return pt__error(PT_E_NOMEM, "engine: out of memory");
     for (size_t i = 0; i + 1 < nw; ++i) {
         pt_engine_wseg *s = &e->wseg[i];
         s->tmax = e->tmax[i];
@@ -466,7 +466,7 @@ static pt_status fill_curves(pt_engine *e)
     }
     if (!e->fuel) return PT_OK;
     e->cell = malloc(2 * nw * nt * sizeof *e->cell);
-    if (!e->cell) return pt_error(PT_E_NOMEM, "engine: out of memory");
+    if (!e->cell) return pt__error(PT_E_NOMEM, "engine: out of memory");
     for (size_t i = 0; i < nw; ++i)
         for (size_t j = 0; j < nt; ++j) {
             const double *z = e->fuel + i * nt + j;
@@ -476,7 +476,7 @@ static pt_status fill_curves(pt_engine *e)
     return PT_OK;
 }
 
-pt_status pt_engine_prepare(pt_engine *e)
+pt_status pt__engine_prepare(pt_engine *e)
 {
     e->inv_w0 = 1.0 / e->w.v[0];
     pt_status s = fill_lut(&e->wlut, &e->w);
@@ -484,12 +484,12 @@ pt_status pt_engine_prepare(pt_engine *e)
     return s == PT_OK ? fill_curves(e) : s;
 }
 
-pt_status pt_engine_finish(pt_engine *e)
+pt_status pt__engine_finish(pt_engine *e)
 {
-    pt_status s = pt_engine_prepare(e);
+    pt_status s = pt__engine_prepare(e);
     if (s != PT_OK) return s;
-    pt_engine_rated(e, &e->rated_power_w, &e->rated_speed_w);
-    pt_engine_fill_line(e);
+    pt__engine_rated(e, &e->rated_power_w, &e->rated_speed_w);
+    pt__engine_fill_line(e);
     return PT_OK;
 }
 
@@ -498,15 +498,15 @@ pt_status pt_engine_optimal_point(double *out_w, double *out_t, double *out_f, c
     if (out_w) *out_w = 0.0;
     if (out_t) *out_t = 0.0;
     if (out_f) *out_f = 0.0;
-    if (!e) return pt_error(PT_E_INVALID_ARG, "pt_engine_optimal_point: engine is NULL");
+    if (!e) return pt__error(PT_E_INVALID_ARG, "pt_engine_optimal_point: engine is NULL");
     char b1[32], b2[32];
     pt_status s = PT_OK;
     if (!(P >= 0.0) || !isfinite(P)) {
-        s = pt_error(PT_E_RANGE, "engine: power %s W: expected a finite number >= 0", pt_fmt_double(b1, P));
+        s = pt__error(PT_E_RANGE, "engine: power %s W: expected a finite number >= 0", pt__fmt_double(b1, P));
         P = 0.0;
     } else if (P > e->rated_power_w) {
-        s = pt_error(PT_E_INFEASIBLE, "engine: power %s W is above the rated power %s W", pt_fmt_double(b1, P),
-                     pt_fmt_double(b2, e->rated_power_w));
+        s = pt__error(PT_E_INFEASIBLE, "engine: power %s W is above the rated power %s W", pt__fmt_double(b1, P),
+                     pt__fmt_double(b2, e->rated_power_w));
         P = e->rated_power_w;
     }
     double w, T;
@@ -522,7 +522,7 @@ pt_status pt_engine_optimal_point(double *out_w, double *out_t, double *out_f, c
         double fr = (P - e->line_p[k]) / (e->line_p[k + 1] - e->line_p[k]);
         w = e->line_w[k] + fr * (e->line_w[k + 1] - e->line_w[k]);
         T = P / w;
-        if (T > pt_engine_tmax_at(e, w) * (1.0 + PT_ENGINE_TMAX_RTOL)) {
+        if (T > pt__engine_tmax_at(e, w) * (1.0 + PT_ENGINE_TMAX_RTOL)) {
             /* the higher-power neighbour's speed can always deliver P */
             w = e->line_w[k + 1];
             T = P / w;
@@ -530,12 +530,12 @@ pt_status pt_engine_optimal_point(double *out_w, double *out_t, double *out_f, c
         /* line points on the full-load curve may lie within its 1e-9
          * tolerance band above it (the search accepts them), so P is met
          * within the band and clamped only beyond it */
-        double tm = pt_engine_tmax_at(e, w) * (1.0 + PT_ENGINE_TMAX_RTOL);
+        double tm = pt__engine_tmax_at(e, w) * (1.0 + PT_ENGINE_TMAX_RTOL);
         if (T > tm) T = tm;
     }
     if (out_w) *out_w = w;
     if (out_t) *out_t = T;
-    if (out_f) *out_f = pt_engine_fuel_raw(e, w, T);
+    if (out_f) *out_f = pt__engine_fuel_raw(e, w, T);
     return s;
 }
 
@@ -543,10 +543,10 @@ pt_status pt_engine_optimal_line(double *out_p, double *out_w, double *out_t, do
                                  size_t *needed, const pt_engine *e)
 {
     if (needed) *needed = 0;
-    if (!e) return pt_error(PT_E_INVALID_ARG, "pt_engine_optimal_line: engine is NULL");
+    if (!e) return pt__error(PT_E_INVALID_ARG, "pt_engine_optimal_line: engine is NULL");
     if (needed) *needed = PT_ENGINE_LINE_N;
     if (cap < PT_ENGINE_LINE_N)
-        return pt_error(PT_E_BUFFER_TOO_SMALL, "pt_engine_optimal_line: capacity %zu is too small: %d points",
+        return pt__error(PT_E_BUFFER_TOO_SMALL, "pt_engine_optimal_line: capacity %zu is too small: %d points",
                         cap, PT_ENGINE_LINE_N);
     size_t sz = sizeof e->line_p;
     if (out_p) memcpy(out_p, e->line_p, sz);

@@ -21,7 +21,7 @@ static void scale_axis(pt_axis *a, double k)
 static pt_status bad_value(const char *fn, const char *what, double x)
 {
     char b[32];
-    return pt_error(PT_E_RANGE, "%s: %s %s: expected a finite number > 0", fn, what, pt_fmt_double(b, x));
+    return pt__error(PT_E_RANGE, "%s: %s %s: expected a finite number > 0", fn, what, pt__fmt_double(b, x));
 }
 
 /* The end of every scaling: a scaled engine must pass everything its
@@ -29,22 +29,22 @@ static pt_status bad_value(const char *fn, const char *what, double x)
  * names the scaling and the key out of range). Takes c; *out on success. */
 static pt_status finish_scaled(pt_engine **out, pt_engine *c, const char *fn)
 {
-    pt_status s = pt_engine_finish(c);
+    pt_status s = pt__engine_finish(c);
     size_t need = 0;
     char *text = NULL;
     if (s == PT_OK && pt_engine_to_json(NULL, 0, &need, c) == PT_E_BUFFER_TOO_SMALL)
-        s = (text = malloc(need + 1)) ? PT_OK : pt_error(PT_E_NOMEM, "%s: out of memory", fn);
+        s = (text = malloc(need + 1)) ? PT_OK : pt__error(PT_E_NOMEM, "%s: out of memory", fn);
     if (s == PT_OK) s = pt_engine_to_json(text, need + 1, &need, c);
     pt_engine *back = NULL;
     if (s == PT_OK && pt_engine_new_from_json(&back, text, strlen(text)) != PT_OK) {
         char what[96];
         snprintf(what, sizeof what, "%s: the scaled engine", fn);
-        s = pt_error_prefix(PT_E_RANGE, what);
+        s = pt__error_prefix(PT_E_RANGE, what);
     }
     pt_engine_free(back);
     free(text);
     if (s != PT_OK) {
-        pt_engine_destroy(c);
+        pt__engine_destroy(c);
         return s;
     }
     *out = c;
@@ -74,15 +74,15 @@ static void scale_map(pt_engine *c, double kt, double kf)
 static pt_status rescale(pt_engine **out, const pt_engine *e, double vd, double ks, double kt, double ki,
                          const char *fn)
 {
-    pt_engine *c = pt_engine_clone(e);
-    if (!c) return pt_error(PT_E_NOMEM, "engine: out of memory");
+    pt_engine *c = pt__engine_clone(e);
+    if (!c) return pt__error(PT_E_NOMEM, "engine: out of memory");
     scale_axis(&c->w, 1.0 / ks);
     for (size_t i = 0; i < c->w.n; ++i) c->tmax[i] *= kt;
     c->stall_w /= ks;
     c->min_run_w /= ks;
     c->idle_w /= ks;
     c->max_w /= ks;
-    if (c->max_w > pt_axis_hi(&c->w)) c->max_w = pt_axis_hi(&c->w); /* rounding */
+    if (c->max_w > pt__axis_hi(&c->w)) c->max_w = pt__axis_hi(&c->w); /* rounding */
     if (c->idle_w < c->stall_w) c->idle_w = c->stall_w;
     if (c->idle_w > c->max_w) c->idle_w = c->max_w;
     c->inertia_kg_m2 *= ki;
@@ -106,11 +106,11 @@ static double bore_to_stroke(const pt_engine *e)
 pt_status pt_engine_scale_displacement(pt_engine **out, const pt_engine *e, double vd)
 {
     static const char fn[] = "pt_engine_scale_displacement";
-    if (!out) return pt_error(PT_E_INVALID_ARG, "%s: out is NULL", fn);
+    if (!out) return pt__error(PT_E_INVALID_ARG, "%s: out is NULL", fn);
     *out = NULL;
-    if (!e) return pt_error(PT_E_INVALID_ARG, "%s: engine is NULL", fn);
+    if (!e) return pt__error(PT_E_INVALID_ARG, "%s: engine is NULL", fn);
     if (e->model != PT_ENGINE_WILLANS && !(e->displacement_m3 > 0.0))
-        return pt_error(PT_E_UNSUPPORTED,
+        return pt__error(PT_E_UNSUPPORTED,
                         "%s: map engine \"%s\" has no displacement (give displacement_l, or use pt_engine_scale_power)",
                         fn, e->name);
     if (!(vd > 0.0) || !isfinite(vd)) return bad_value(fn, "displacement_m3", vd);
@@ -125,11 +125,11 @@ pt_status pt_engine_scale_displacement(pt_engine **out, const pt_engine *e, doub
 pt_status pt_engine_scale_bore_to_stroke(pt_engine **out, const pt_engine *e, double ratio)
 {
     static const char fn[] = "pt_engine_scale_bore_to_stroke";
-    if (!out) return pt_error(PT_E_INVALID_ARG, "%s: out is NULL", fn);
+    if (!out) return pt__error(PT_E_INVALID_ARG, "%s: out is NULL", fn);
     *out = NULL;
-    if (!e) return pt_error(PT_E_INVALID_ARG, "%s: engine is NULL", fn);
+    if (!e) return pt__error(PT_E_INVALID_ARG, "%s: engine is NULL", fn);
     if (e->model != PT_ENGINE_WILLANS)
-        return pt_error(PT_E_UNSUPPORTED, "%s: engine \"%s\" is a map engine", fn, e->name);
+        return pt__error(PT_E_UNSUPPORTED, "%s: engine \"%s\" is a map engine", fn, e->name);
     if (!(ratio > 0.0) || !isfinite(ratio)) return bad_value(fn, "bore-to-stroke ratio", ratio);
     /* V_d = z pi/4 r^2 S^3 fixed => S ~ r^(-2/3) */
     double stroke = e->wl.stroke_m * pow(bore_to_stroke(e) / ratio, 2.0 / 3.0);
@@ -139,15 +139,15 @@ pt_status pt_engine_scale_bore_to_stroke(pt_engine **out, const pt_engine *e, do
 pt_status pt_engine_scale_power(pt_engine **out, const pt_engine *e, double power)
 {
     static const char fn[] = "pt_engine_scale_power";
-    if (!out) return pt_error(PT_E_INVALID_ARG, "%s: out is NULL", fn);
+    if (!out) return pt__error(PT_E_INVALID_ARG, "%s: out is NULL", fn);
     *out = NULL;
-    if (!e) return pt_error(PT_E_INVALID_ARG, "%s: engine is NULL", fn);
+    if (!e) return pt__error(PT_E_INVALID_ARG, "%s: engine is NULL", fn);
     if (!(power > 0.0) || !isfinite(power)) return bad_value(fn, "power", power);
     double k = power / e->rated_power_w;
     if (e->model == PT_ENGINE_WILLANS) /* rated power ~ V_d^(2/3) at constant B/S */
         return pt_engine_scale_displacement(out, e, e->displacement_m3 * pow(k, 1.5));
-    pt_engine *c = pt_engine_clone(e);
-    if (!c) return pt_error(PT_E_NOMEM, "engine: out of memory");
+    pt_engine *c = pt__engine_clone(e);
+    if (!c) return pt__error(PT_E_NOMEM, "engine: out of memory");
     /* torque and fuel rate times k at the same speeds: fuel'(w, k T) =
      * k fuel(w, T), so BSFC'(w, k T) = BSFC(w, T) (bsfc_g_kwh kept as is) */
     scale_map(c, k, k);

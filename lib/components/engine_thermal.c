@@ -46,7 +46,7 @@
 #define UA_PER_L 9.0   /* W/K per litre */
 #define KW_PER_L 50e3  /* W per litre when a map engine gives no displacement */
 
-void pt_engine_thermal_defaults(pt_engine_thermal *t)
+void pt__engine_thermal_defaults(pt_engine_thermal *t)
 {
     memset(t, 0, sizeof *t);
     t->coolant_share = 0.30;
@@ -66,57 +66,57 @@ static void warn_implausible(const pt_engine_thermal *t, const pt_jobj *c, const
     double l = litres(e);
     double c_per_l = t->heat_capacity_j_k / l, tau = 0.0;
     if (t->heat_capacity_j_k > 0.0 && (c_per_l < 10e3 || c_per_l > 200e3))
-        pt_warn(pt_json_path(path, c->path, "heat_capacity_j_k"),
+        pt__warn(pt__json_path(path, c->path, "heat_capacity_j_k"),
                 "%.4g J/K for a %.3g L engine is %.3g kJ/K per litre (typical 25-60): kJ/K given as J/K?",
                 t->heat_capacity_j_k, l, c_per_l / 1e3);
     if (t->ambient_ua_w_k > 0.0) {
         double cap = t->heat_capacity_j_k > 0.0 ? t->heat_capacity_j_k : C_PER_L * l;
         tau = cap / t->ambient_ua_w_k;
         if (tau < 600.0 || tau > 1e5)
-            pt_warn(pt_json_path(path, c->path, "ambient_ua_w_k"),
+            pt__warn(pt__json_path(path, c->path, "ambient_ua_w_k"),
                     "%.4g W/K gives a cooling time constant of %.3g h (an engine at rest: about 1 h)",
                     t->ambient_ua_w_k, tau / 3600.0);
     }
     if (t->coolant_share < 0.10 || t->coolant_share > 0.50)
-        pt_warn(pt_json_path(path, c->path, "coolant_heat_share"),
+        pt__warn(pt__json_path(path, c->path, "coolant_heat_share"),
                 "%.3g of the fuel power heats the engine (Heywood: 0.16-0.35)", t->coolant_share);
     if (t->thermostat_c < 70.0)
-        pt_warn(pt_json_path(path, c->path, "thermostat_c"),
+        pt__warn(pt__json_path(path, c->path, "thermostat_c"),
                 "%.3g C opens below the 75-105 C of production thermostats", t->thermostat_c);
     if (t->oil_kv40_mm2_s < 10.0 || t->oil_kv40_mm2_s > 500.0)
-        pt_warn(pt_json_path(path, c->path, "oil_kv40_mm2_s"),
+        pt__warn(pt__json_path(path, c->path, "oil_kv40_mm2_s"),
                 "%.4g mm^2/s at 40 C (engine oils: 20-150 mm^2/s, i.e. cSt)", t->oil_kv40_mm2_s);
 }
 
-pt_status pt_engine_thermal_read(pt_engine_thermal *t, pt_jobj *o, const pt_engine *e)
+pt_status pt__engine_thermal_read(pt_engine_thermal *t, pt_jobj *o, const pt_engine *e)
 {
-    pt_engine_thermal_defaults(t);
+    pt__engine_thermal_defaults(t);
     pt_jobj c;
     bool present = false;
-    pt_status s = pt_jobj_child(&c, o, "engine_thermal", false, &present);
+    pt_status s = pt__jobj_child(&c, o, "engine_thermal", false, &present);
     if (s != PT_OK || !present) return s;
     t->given = true;
-    s = pt_jnum_opt(&c, "heat_capacity_j_k", PT_IN_OC(0, 1e8), 0.0, &t->heat_capacity_j_k);
-    if (s == PT_OK) s = pt_jnum_opt(&c, "ambient_ua_w_k", PT_IN_OC(0, 1e6), 0.0, &t->ambient_ua_w_k);
-    if (s == PT_OK) s = pt_jnum_opt(&c, "coolant_heat_share", PT_IN_OO(0, 1), 0.30, &t->coolant_share);
-    if (s == PT_OK) s = pt_jnum_opt(&c, "thermostat_c", PT_IN(40, 130), 90.0, &t->thermostat_c);
-    if (s == PT_OK) s = pt_jnum_opt(&c, "friction_exponent", PT_IN(0, 2), 0.24, &t->friction_exponent);
-    if (s == PT_OK) s = pt_jnum_opt(&c, "oil_kv40_mm2_s", PT_IN_OC(0, 1e5), 44.0, &t->oil_kv40_mm2_s);
-    if (s == PT_OK) s = pt_jnum_opt(&c, "oil_kv100_mm2_s", PT_IN_OC(0, 1e5), 8.6, &t->oil_kv100_mm2_s);
+    s = pt__jnum_opt(&c, "heat_capacity_j_k", PT_IN_OC(0, 1e8), 0.0, &t->heat_capacity_j_k);
+    if (s == PT_OK) s = pt__jnum_opt(&c, "ambient_ua_w_k", PT_IN_OC(0, 1e6), 0.0, &t->ambient_ua_w_k);
+    if (s == PT_OK) s = pt__jnum_opt(&c, "coolant_heat_share", PT_IN_OO(0, 1), 0.30, &t->coolant_share);
+    if (s == PT_OK) s = pt__jnum_opt(&c, "thermostat_c", PT_IN(40, 130), 90.0, &t->thermostat_c);
+    if (s == PT_OK) s = pt__jnum_opt(&c, "friction_exponent", PT_IN(0, 2), 0.24, &t->friction_exponent);
+    if (s == PT_OK) s = pt__jnum_opt(&c, "oil_kv40_mm2_s", PT_IN_OC(0, 1e5), 44.0, &t->oil_kv40_mm2_s);
+    if (s == PT_OK) s = pt__jnum_opt(&c, "oil_kv100_mm2_s", PT_IN_OC(0, 1e5), 8.6, &t->oil_kv100_mm2_s);
     if (s == PT_OK && !(t->oil_kv100_mm2_s < t->oil_kv40_mm2_s)) {
         char a[32], b[32];
-        return pt_error(PT_E_RANGE, "%s/oil_kv100_mm2_s: expected a number < oil_kv40_mm2_s (%s; oil thins as it "
-                                    "warms), got %s", c.path, pt_fmt_double(a, t->oil_kv40_mm2_s),
-                        pt_fmt_double(b, t->oil_kv100_mm2_s));
+        return pt__error(PT_E_RANGE, "%s/oil_kv100_mm2_s: expected a number < oil_kv40_mm2_s (%s; oil thins as it "
+                                    "warms), got %s", c.path, pt__fmt_double(a, t->oil_kv40_mm2_s),
+                        pt__fmt_double(b, t->oil_kv100_mm2_s));
     }
-    if (s == PT_OK) s = pt_jobj_finish(&c);
+    if (s == PT_OK) s = pt__jobj_finish(&c);
     if (s == PT_OK) warn_implausible(t, &c, e);
     return s;
 }
 
 static double litres(const pt_engine *e)
 {
-    double vd = pt_engine_displacement_m3_(e) * 1000.0;
+    double vd = pt__engine_displacement_m3_(e) * 1000.0;
     return vd > 0.0 ? vd : e->rated_power_w / KW_PER_L;
 }
 
@@ -130,14 +130,14 @@ static double ambient_ua(const pt_engine_thermal *t, const pt_engine *e)
     return t->ambient_ua_w_k > 0.0 ? t->ambient_ua_w_k : UA_PER_L * litres(e);
 }
 
-bool pt_engine_thermal_write(cJSON *obj, const pt_engine_thermal *t, const pt_engine *e)
+bool pt__engine_thermal_write(cJSON *obj, const pt_engine_thermal *t, const pt_engine *e)
 {
-    return pt_jw_num(obj, "heat_capacity_j_k", heat_capacity(t, e)) &&
-           pt_jw_num(obj, "ambient_ua_w_k", ambient_ua(t, e)) &&
-           pt_jw_num(obj, "coolant_heat_share", t->coolant_share) && pt_jw_num(obj, "thermostat_c", t->thermostat_c) &&
-           pt_jw_num(obj, "friction_exponent", t->friction_exponent) &&
-           pt_jw_num(obj, "oil_kv40_mm2_s", t->oil_kv40_mm2_s) &&
-           pt_jw_num(obj, "oil_kv100_mm2_s", t->oil_kv100_mm2_s);
+    return pt__jw_num(obj, "heat_capacity_j_k", heat_capacity(t, e)) &&
+           pt__jw_num(obj, "ambient_ua_w_k", ambient_ua(t, e)) &&
+           pt__jw_num(obj, "coolant_heat_share", t->coolant_share) && pt__jw_num(obj, "thermostat_c", t->thermostat_c) &&
+           pt__jw_num(obj, "friction_exponent", t->friction_exponent) &&
+           pt__jw_num(obj, "oil_kv40_mm2_s", t->oil_kv40_mm2_s) &&
+           pt__jw_num(obj, "oil_kv100_mm2_s", t->oil_kv100_mm2_s);
 }
 
 /* Kinematic viscosity (mm^2/s) at t_c, ASTM D341. */
@@ -146,7 +146,7 @@ static double viscosity(const pt_thermal_model *m, double t_c)
     return pow(10.0, pow(10.0, m->walther_a - m->walther_b * log10(t_c + 273.15))) - 0.7;
 }
 
-void pt_thermal_prepare(pt_thermal_model *m, const pt_engine_thermal *t, const pt_engine *e)
+void pt__thermal_prepare(pt_thermal_model *m, const pt_engine_thermal *t, const pt_engine *e)
 {
     m->c_j_k = heat_capacity(t, e);
     m->ua_w_k = ambient_ua(t, e);
@@ -162,34 +162,34 @@ void pt_thermal_prepare(pt_thermal_model *m, const pt_engine_thermal *t, const p
     m->nu_hot = viscosity(m, m->t_open_c);
 }
 
-double pt_thermal_friction_factor(const pt_thermal_model *m, double t_c)
+double pt__thermal_friction_factor(const pt_thermal_model *m, double t_c)
 {
     if (!(t_c < m->t_open_c)) return 1.0;
     return pow(viscosity(m, t_c) / m->nu_hot, m->n);
 }
 
-double pt_thermal_extra_fuel(const pt_thermal_model *m, const pt_engine *e, double t_c, double w, double te,
+double pt__thermal_extra_fuel(const pt_thermal_model *m, const pt_engine *e, double t_c, double w, double te,
                              double fuel_g_s)
 {
     if (!(fuel_g_s > 0.0) || !(t_c < m->t_open_c)) return 0.0;
-    double dt = -pt_engine_drag_at(e, w) * (pt_thermal_friction_factor(m, t_c) - 1.0);
-    double extra = pt_engine_fuel_raw(e, w, te + dt) - pt_engine_fuel_raw(e, w, te);
+    double dt = -pt__engine_drag_at(e, w) * (pt__thermal_friction_factor(m, t_c) - 1.0);
+    double extra = pt__engine_fuel_raw(e, w, te + dt) - pt__engine_fuel_raw(e, w, te);
     return extra > 0.0 ? extra : 0.0;
 }
 
-double pt_thermal_heat_in(const pt_thermal_model *m, bool on, double w, double te, double fuel_g_s)
+double pt__thermal_heat_in(const pt_thermal_model *m, bool on, double w, double te, double fuel_g_s)
 {
     if (!on) return 0.0;
     double motored = te * w < 0.0 ? -te * w : 0.0;
     return m->share * fuel_g_s * m->lhv_j_g + motored;
 }
 
-double pt_thermal_decay(const pt_thermal_model *m, double dt)
+double pt__thermal_decay(const pt_thermal_model *m, double dt)
 {
     return exp(-dt * m->ua_w_k / m->c_j_k);
 }
 
-void pt_thermal_step(const pt_thermal_model *m, double q_w, double t_amb_c, double dt, double decay, double *t_c,
+void pt__thermal_step(const pt_thermal_model *m, double q_w, double t_amb_c, double dt, double decay, double *t_c,
                      pt_thermal_flows *f)
 {
     double t0 = *t_c, t_eq = t_amb_c + q_w / m->ua_w_k;

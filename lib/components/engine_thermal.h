@@ -42,35 +42,35 @@ typedef struct pt_thermal_flows {
 } pt_thermal_flows;
 
 /* The defaults (none derived yet). */
-void pt_engine_thermal_defaults(pt_engine_thermal *t);
+void pt__engine_thermal_defaults(pt_engine_thermal *t);
 /* Read the optional object o["engine_thermal"] for engine e into *t
  * (defaults first); messages and plausibility warnings name its JSON
  * pointer. */
-pt_status pt_engine_thermal_read(pt_engine_thermal *t, pt_jobj *o, const pt_engine *e);
+pt_status pt__engine_thermal_read(pt_engine_thermal *t, pt_jobj *o, const pt_engine *e);
 /* Write *t as used for engine e (derived values filled) into obj. */
-bool pt_engine_thermal_write(cJSON *obj, const pt_engine_thermal *t, const pt_engine *e);
+bool pt__engine_thermal_write(cJSON *obj, const pt_engine_thermal *t, const pt_engine *e);
 /* The constants for engine e. */
-void pt_thermal_prepare(pt_thermal_model *m, const pt_engine_thermal *t, const pt_engine *e);
+void pt__thermal_prepare(pt_thermal_model *m, const pt_engine_thermal *t, const pt_engine *e);
 
 /* Friction factor phi(T) = FMEP(T) / FMEP(T_open) >= 1; exactly 1 at and
  * above T_open. */
-double pt_thermal_friction_factor(const pt_thermal_model *m, double t_c);
+double pt__thermal_friction_factor(const pt_thermal_model *m, double t_c);
 /* Fuel (g/s) a cold engine at T needs beyond the warm engine's fuel_g_s at
  * (w, Te): 0 when warm, off or under fuel cut-off (fuel_g_s <= 0). */
-double pt_thermal_extra_fuel(const pt_thermal_model *m, const pt_engine *e, double t_c, double w, double te,
+double pt__thermal_extra_fuel(const pt_thermal_model *m, const pt_engine *e, double t_c, double w, double te,
                              double fuel_g_s);
 /* Heat into the engine (W): the coolant share of the fuel power plus the
  * motoring work (-Te w > 0, friction turned into heat) while running. */
-double pt_thermal_heat_in(const pt_thermal_model *m, bool on, double w, double te, double fuel_g_s);
+double pt__thermal_heat_in(const pt_thermal_model *m, bool on, double w, double te, double fuel_g_s);
 /* The decay factor exp(-dt UA / C) of an interval dt (state-independent:
  * a run computes it once for its step). */
-double pt_thermal_decay(const pt_thermal_model *m, double dt);
-/* One interval dt (its decay factor from pt_thermal_decay) with constant
+double pt__thermal_decay(const pt_thermal_model *m, double dt);
+/* One interval dt (its decay factor from pt__thermal_decay) with constant
  * heat input q_w at ambient t_amb: *t_c advanced by the exact solution of
  * C dT/dt = q - UA (T - T_amb), held at T_open by the thermostat when it
  * would pass it (the radiator takes the excess); the flows added to *f
  * (may be NULL). An engine at rest soaks with q = 0. */
-void pt_thermal_step(const pt_thermal_model *m, double q_w, double t_amb_c, double dt, double decay, double *t_c,
+void pt__thermal_step(const pt_thermal_model *m, double q_w, double t_amb_c, double dt, double decay, double *t_c,
                      pt_thermal_flows *f);
 
 #endif

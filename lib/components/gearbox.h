@@ -54,11 +54,11 @@ struct pt_gearbox {
     pt_tconv tc;
 };
 
-extern const pt_component_kind pt_gearbox_kind;
+extern const pt_component_kind pt__gearbox_kind;
 
 /* Does power flow from the shaft with torque t and speed w into the gearbox
  * (the shaft drives)? Zero power counts as driving when t >= 0. */
-static inline bool pt_gb_driving(double t, double w)
+static inline bool pt__gb_driving(double t, double w)
 {
     double p = t * w;
     return p > 0.0 || (p == 0.0 && t >= 0.0);
@@ -68,7 +68,7 @@ static inline bool pt_gb_driving(double t, double w)
  * (oil churning, seals, bearings, pump), Naunheimer et al., Automotive
  * Transmissions, 2nd ed., sec. 3.5: T_0 = drag0 + drag1 |w|, opposing the
  * rotation. */
-static inline double pt_gb_drag(const pt_gearbox *g, int idx, double w_in)
+static inline double pt__gb_drag(const pt_gearbox *g, int idx, double w_in)
 {
     double d = g->drag0[idx] + g->drag1[idx] * fabs(w_in);
     return w_in > 0.0 ? d : (w_in < 0.0 ? -d : 0.0);
@@ -77,41 +77,41 @@ static inline double pt_gb_drag(const pt_gearbox *g, int idx, double w_in)
 /* Input side from output side (backward) at total ratio i with gear idx's
  * losses, see powertrain/gearbox.h: the load-dependent (mesh) loss by the
  * efficiency, plus the drag torque. A CVT passes its ratio of the moment. */
-static inline void pt_gb_input_at(const pt_gearbox *g, int idx, double i, double w_out, double t_out, double *w_in,
+static inline void pt__gb_input_at(const pt_gearbox *g, int idx, double i, double w_out, double t_out, double *w_in,
                                   double *t_in)
 {
     *w_in = w_out * i;
-    *t_in = pt_gb_driving(t_out, w_out) ? t_out / (i * g->eta_fwd[idx]) : t_out * g->eta_rev[idx] / i;
-    if (g->has_drag) *t_in += pt_gb_drag(g, idx, *w_in);
+    *t_in = pt__gb_driving(t_out, w_out) ? t_out / (i * g->eta_fwd[idx]) : t_out * g->eta_rev[idx] / i;
+    if (g->has_drag) *t_in += pt__gb_drag(g, idx, *w_in);
 }
 
 /* Output side from input side (forward): the exact inverse. */
-static inline void pt_gb_output_at(const pt_gearbox *g, int idx, double i, double w_in, double t_in, double *w_out,
+static inline void pt__gb_output_at(const pt_gearbox *g, int idx, double i, double w_in, double t_in, double *w_out,
                                    double *t_out)
 {
     *w_out = w_in / i;
-    if (g->has_drag) t_in -= pt_gb_drag(g, idx, w_in);
-    *t_out = pt_gb_driving(t_in, w_in) ? t_in * i * g->eta_fwd[idx] : t_in * i / g->eta_rev[idx];
+    if (g->has_drag) t_in -= pt__gb_drag(g, idx, w_in);
+    *t_out = pt__gb_driving(t_in, w_in) ? t_in * i * g->eta_fwd[idx] : t_in * i / g->eta_rev[idx];
 }
 
 /* The same in gear idx (its own ratio). */
-static inline void pt_gb_input(const pt_gearbox *g, int idx, double w_out, double t_out, double *w_in,
+static inline void pt__gb_input(const pt_gearbox *g, int idx, double w_out, double t_out, double *w_in,
                                double *t_in)
 {
-    pt_gb_input_at(g, idx, g->total[idx], w_out, t_out, w_in, t_in);
+    pt__gb_input_at(g, idx, g->total[idx], w_out, t_out, w_in, t_in);
 }
 
-static inline void pt_gb_output(const pt_gearbox *g, int idx, double w_in, double t_in, double *w_out,
+static inline void pt__gb_output(const pt_gearbox *g, int idx, double w_in, double t_in, double *w_out,
                                 double *t_out)
 {
-    pt_gb_output_at(g, idx, g->total[idx], w_in, t_in, w_out, t_out);
+    pt__gb_output_at(g, idx, g->total[idx], w_in, t_in, w_out, t_out);
 }
 
 /* Shift map decision (requires has_shift), 0-based gear index; |w_out| and
  * a load already checked finite. */
-int pt_gb_shift(const pt_gearbox *g, int idx, double w_out, double load);
+int pt__gb_shift(const pt_gearbox *g, int idx, double w_out, double load);
 
 /* describe function for pt_check_json ("gearbox") */
-pt_status pt_gearbox_describe(char *line, size_t cap, const cJSON *doc);
+pt_status pt__gearbox_describe(char *line, size_t cap, const cJSON *doc);
 
 #endif

@@ -12,16 +12,16 @@
 
 /* The final drive ratio; gear index idx's ratio as given (without the
  * final drive); its efficiency input driving, final drive included. */
-double pt_gearbox_final_drive_(const pt_gearbox *g);
-double pt_gearbox_gear_ratio_(const pt_gearbox *g, int idx);
-double pt_gearbox_eta_forward_(const pt_gearbox *g, int idx);
+double pt__gearbox_final_drive_(const pt_gearbox *g);
+double pt__gearbox_gear_ratio_(const pt_gearbox *g, int idx);
+double pt__gearbox_eta_forward_(const pt_gearbox *g, int idx);
 /* Gear index idx's total ratio (gear x final drive) and its efficiency
  * output driving (final drive included). */
-double pt_gearbox_total_ratio_(const pt_gearbox *g, int idx);
-double pt_gearbox_eta_reverse_(const pt_gearbox *g, int idx);
+double pt__gearbox_total_ratio_(const pt_gearbox *g, int idx);
+double pt__gearbox_eta_reverse_(const pt_gearbox *g, int idx);
 /* Has it a torque converter, a continuously variable ratio, a drag torque? */
-bool pt_gearbox_has_converter_(const pt_gearbox *g);
-bool pt_gearbox_is_cvt_(const pt_gearbox *g);
-bool pt_gearbox_has_drag_(const pt_gearbox *g);
+bool pt__gearbox_has_converter_(const pt_gearbox *g);
+bool pt__gearbox_is_cvt_(const pt_gearbox *g);
+bool pt__gearbox_has_drag_(const pt_gearbox *g);
 
 #endif

@@ -15,7 +15,7 @@
 #endif
 
 /* Segment of a clamped x on axis a and the fraction along it. The same
- * segment as pt_axis_locate(); on a uniform axis the fraction is a
+ * segment as pt__axis_locate(); on a uniform axis the fraction is a
  * multiplication by 1/step instead of a division (a node still gives
  * exactly 0). The hot path of the motor and battery
  * queries. */
@@ -40,7 +40,7 @@ PT_HOT_INLINE size_t pt_locate_clamped(const pt_axis *a, double x, double *f)
         *f = (x - v[i]) * a->inv_step;
         return i;
     }
-    return pt_axis_locate(a, x, f);
+    return pt__axis_locate(a, x, f);
 }
 
 #endif

@@ -76,7 +76,7 @@ static pt_status spec_copy(pt_motor_spec *d, const pt_motor_spec *s)
     d->map_eta = dup_or_null(s->map_eta, s->n_ms * s->n_mt, &ok);
     if (!ok) {
         spec_free(d);
-        return pt_error(PT_E_NOMEM, "motor: out of memory");
+        return pt__error(PT_E_NOMEM, "motor: out of memory");
     }
     return PT_OK;
 }
@@ -111,9 +111,9 @@ static void motor_destroy(void *obj)
     pt_motor *m = obj;
     if (!m) return;
     spec_free(&m->spec);
-    pt_tab1_free(&m->mot);
-    pt_tab1_free(&m->gen);
-    pt_tab2_free(&m->loss);
+    pt__tab1_free(&m->mot);
+    pt__tab1_free(&m->gen);
+    pt__tab2_free(&m->loss);
     free(m);
 }
 
@@ -139,13 +139,13 @@ static pt_status derive_losses(pt_motor *m, const char *path)
     size_t ns = p->n_ms, nt = p->n_mt;
     const double *ws = p->map_speed, *ts = p->map_torque, *eta = p->map_eta;
     bool first = ts[0] >= 0.0;
-    pt_json_path(mp, path, "efficiency");
+    pt__json_path(mp, path, "efficiency");
     if (!(ts[nt - 1] > 0.0))
-        return pt_error(PT_E_RANGE, "%s/torque_nm/%zu: expected a number > 0 (the map must include motoring torque), got %s",
-                        mp, nt - 1, pt_fmt_double(a, ts[nt - 1]));
+        return pt__error(PT_E_RANGE, "%s/torque_nm/%zu: expected a number > 0 (the map must include motoring torque), got %s",
+                        mp, nt - 1, pt__fmt_double(a, ts[nt - 1]));
     /* losses on the given grid */
     double *l = malloc(ns * nt * sizeof *l);
-    if (!l) return pt_error(PT_E_NOMEM, "motor: out of memory");
+    if (!l) return pt__error(PT_E_NOMEM, "motor: out of memory");
     for (size_t i = 0; i < ns; ++i)
         for (size_t j = 0; j < nt; ++j) {
             double pm = fabs(ts[j] * ws[i]), e = eta[i * nt + j];
@@ -162,7 +162,7 @@ static pt_status derive_losses(pt_motor *m, const char *path)
     double *t2 = malloc(n2 * sizeof *t2), *l2 = malloc(ns * n2 * sizeof *l2);
     pt_status s = PT_OK;
     if (!t2 || !l2) {
-        s = pt_error(PT_E_NOMEM, "motor: out of memory");
+        s = pt__error(PT_E_NOMEM, "motor: out of memory");
     } else if (first) {
         size_t neg = nt - skip; /* mirrored nodes */
         for (size_t j = 0; j < neg; ++j) t2[j] = -ts[nt - 1 - j];
@@ -175,7 +175,7 @@ static pt_status derive_losses(pt_motor *m, const char *path)
         memcpy(t2, ts, nt * sizeof *t2);
         memcpy(l2, l, ns * nt * sizeof *l2);
     }
-    if (s == PT_OK) s = pt_tab2_init(&m->loss, ws, ns, t2, n2, l2, PT_EXTRAP_CLAMP, mp);
+    if (s == PT_OK) s = pt__tab2_init(&m->loss, ws, ns, t2, n2, l2, PT_EXTRAP_CLAMP, mp);
     free(l);
     free(t2);
     free(l2);
@@ -186,20 +186,20 @@ static pt_status derive_losses(pt_motor *m, const char *path)
     /* the map must cover the envelope */
     const double tol = 1e-12;
     if (ws[ns - 1] < m->max_speed * (1.0 - tol))
-        return pt_error(PT_E_RANGE, "%s/speed_rad_s/%zu: expected the map to reach the maximum speed %s rad/s, got %s", mp,
-                        ns - 1, pt_fmt_double(a, m->max_speed), pt_fmt_double(b, ws[ns - 1]));
+        return pt__error(PT_E_RANGE, "%s/speed_rad_s/%zu: expected the map to reach the maximum speed %s rad/s, got %s", mp,
+                        ns - 1, pt__fmt_double(a, m->max_speed), pt__fmt_double(b, ws[ns - 1]));
     double tmax = m->peak_torque[PT_MOTOR_PEAK];
     if (m->loss.y.v[n2 - 1] < tmax * (1.0 - tol))
-        return pt_error(PT_E_RANGE, "%s/torque_nm/%zu: expected the map to reach the peak torque %s N·m, got %s", mp, nt - 1,
-                        pt_fmt_double(a, tmax), pt_fmt_double(b, ts[nt - 1]));
+        return pt__error(PT_E_RANGE, "%s/torque_nm/%zu: expected the map to reach the peak torque %s N·m, got %s", mp, nt - 1,
+                        pt__fmt_double(a, tmax), pt__fmt_double(b, ts[nt - 1]));
     double gmax = 0.0;
     for (size_t i = 0; i < (p->env_kind == PT_MOTOR_ENV_TABLE ? p->n_curve : 1); ++i) {
         double g = p->env_kind == PT_MOTOR_ENV_TABLE ? m->gen.y[i] * m->factor[0] : m->t_base[0];
         if (g > gmax) gmax = g;
     }
     if (-m->loss.y.v[0] < gmax * (1.0 - tol))
-        return pt_error(PT_E_RANGE, "%s/torque_nm/0: expected the map to reach the peak generating torque -%s N·m, got %s", mp,
-                        pt_fmt_double(a, gmax), pt_fmt_double(b, ts[0]));
+        return pt__error(PT_E_RANGE, "%s/torque_nm/0: expected the map to reach the peak generating torque -%s N·m, got %s", mp,
+                        pt__fmt_double(a, gmax), pt__fmt_double(b, ts[0]));
     return PT_OK;
 }
 
@@ -213,13 +213,13 @@ static pt_status motor_derive(pt_motor *m, const char *path)
     m->factor[PT_MOTOR_CONTINUOUS] = 1.0;
     if (p->env_kind == PT_MOTOR_ENV_POWER) {
         if (p->peak_power_w < p->rated_power_w)
-            return pt_error(PT_E_RANGE, "%s: expected a number >= %s (rated_power_w), got %s",
-                            pt_json_path(kp, path, "peak_power_w"), pt_fmt_double(a, p->rated_power_w),
-                            pt_fmt_double(b, p->peak_power_w));
+            return pt__error(PT_E_RANGE, "%s: expected a number >= %s (rated_power_w), got %s",
+                            pt__json_path(kp, path, "peak_power_w"), pt__fmt_double(a, p->rated_power_w),
+                            pt__fmt_double(b, p->peak_power_w));
         if (p->base_speed_rad_s > p->max_speed_rad_s)
-            return pt_error(PT_E_RANGE, "%s: expected a number <= %s (max_speed_rad_s), got %s",
-                            pt_json_path(kp, path, "base_speed_rad_s"), pt_fmt_double(a, p->max_speed_rad_s),
-                            pt_fmt_double(b, p->base_speed_rad_s));
+            return pt__error(PT_E_RANGE, "%s: expected a number <= %s (max_speed_rad_s), got %s",
+                            pt__json_path(kp, path, "base_speed_rad_s"), pt__fmt_double(a, p->max_speed_rad_s),
+                            pt__fmt_double(b, p->base_speed_rad_s));
         m->max_speed = p->max_speed_rad_s;
         m->p_lim[PT_MOTOR_PEAK] = p->peak_power_w;
         m->p_lim[PT_MOTOR_CONTINUOUS] = p->rated_power_w;
@@ -229,19 +229,19 @@ static pt_status motor_derive(pt_motor *m, const char *path)
             m->peak_power[e] = m->p_lim[e];
         }
     } else {
-        pt_json_path(kp, path, "speed_rad_s");
+        pt__json_path(kp, path, "speed_rad_s");
         if (p->curve_speed[0] != 0.0)
-            return pt_error(PT_E_RANGE, "%s/0: expected 0 (the curve starts at standstill), got %s", kp,
-                            pt_fmt_double(a, p->curve_speed[0]));
+            return pt__error(PT_E_RANGE, "%s/0: expected 0 (the curve starts at standstill), got %s", kp,
+                            pt__fmt_double(a, p->curve_speed[0]));
         if (!(p->curve_torque[0] > 0.0))
-            return pt_error(PT_E_RANGE, "%s/0: expected a number > 0 (torque at standstill), got %s",
-                            pt_json_path(kp, path, "max_torque_nm"), pt_fmt_double(a, p->curve_torque[0]));
+            return pt__error(PT_E_RANGE, "%s/0: expected a number > 0 (torque at standstill), got %s",
+                            pt__json_path(kp, path, "max_torque_nm"), pt__fmt_double(a, p->curve_torque[0]));
         m->max_speed = p->curve_speed[p->n_curve - 1];
         double *g = malloc(p->n_curve * sizeof *g);
-        if (!g) return pt_error(PT_E_NOMEM, "motor: out of memory");
+        if (!g) return pt__error(PT_E_NOMEM, "motor: out of memory");
         for (size_t i = 0; i < p->n_curve; ++i) g[i] = p->curve_gen ? -p->curve_gen[i] : p->curve_torque[i];
-        pt_status s = pt_tab1_init(&m->mot, p->curve_speed, p->curve_torque, p->n_curve, PT_EXTRAP_CLAMP, kp);
-        if (s == PT_OK) s = pt_tab1_init(&m->gen, p->curve_speed, g, p->n_curve, PT_EXTRAP_CLAMP, kp);
+        pt_status s = pt__tab1_init(&m->mot, p->curve_speed, p->curve_torque, p->n_curve, PT_EXTRAP_CLAMP, kp);
+        if (s == PT_OK) s = pt__tab1_init(&m->gen, p->curve_speed, g, p->n_curve, PT_EXTRAP_CLAMP, kp);
         free(g);
         if (s != PT_OK) return s;
         double tpk = 0.0, ppk = 0.0;
@@ -271,68 +271,68 @@ static pt_status motor_derive(pt_motor *m, const char *path)
 static pt_status read_efficiency(pt_motor_spec *p, pt_jobj *o)
 {
     char path[PT_JSON_PATH_MAX], want[64];
-    const cJSON *item = pt_jobj_peek(o, "efficiency");
-    pt_json_path(path, o->path, "efficiency");
+    const cJSON *item = pt__jobj_peek(o, "efficiency");
+    pt__json_path(path, o->path, "efficiency");
     if (!item || cJSON_IsNumber(item)) {
         if (!item) {
-            pt_jobj_take(o, "efficiency");
-            return pt_error(PT_E_SCHEMA, "%s: required key is missing (expected a number in (0, 1] or a map object)", path);
+            pt__jobj_take(o, "efficiency");
+            return pt__error(PT_E_SCHEMA, "%s: required key is missing (expected a number in (0, 1] or a map object)", path);
         }
-        return pt_jnum(o, "efficiency", PT_IN_OC(0.0, 1.0), &p->eta_const);
+        return pt__jnum(o, "efficiency", PT_IN_OC(0.0, 1.0), &p->eta_const);
     }
     if (!cJSON_IsObject(item)) {
-        pt_jobj_take(o, "efficiency");
-        return pt_error(PT_E_SCHEMA, "%s: expected %s or a map object, got %s", path,
-                        pt_range_text(want, PT_IN_OC(0.0, 1.0)), pt_json_kind(item));
+        pt__jobj_take(o, "efficiency");
+        return pt__error(PT_E_SCHEMA, "%s: expected %s or a map object, got %s", path,
+                        pt__range_text(want, PT_IN_OC(0.0, 1.0)), pt__json_kind(item));
     }
     pt_jobj c;
-    pt_status s = pt_jobj_child(&c, o, "efficiency", true, NULL);
-    if (s == PT_OK) s = pt_jaxis(&c, "speed_rad_s", PT_GE(0.0), &p->map_speed, &p->n_ms);
-    if (s == PT_OK) s = pt_jaxis(&c, "torque_nm", PT_ANY, &p->map_torque, &p->n_mt);
+    pt_status s = pt__jobj_child(&c, o, "efficiency", true, NULL);
+    if (s == PT_OK) s = pt__jaxis(&c, "speed_rad_s", PT_GE(0.0), &p->map_speed, &p->n_ms);
+    if (s == PT_OK) s = pt__jaxis(&c, "torque_nm", PT_ANY, &p->map_torque, &p->n_mt);
     if (s == PT_OK)
-        s = pt_jmatrix(&c, "efficiency", p->n_ms, "speed_rad_s", p->n_mt, "torque_nm", PT_IN_OC(0.0, 1.0), &p->map_eta);
-    if (s == PT_OK) s = pt_jobj_finish(&c);
+        s = pt__jmatrix(&c, "efficiency", p->n_ms, "speed_rad_s", p->n_mt, "torque_nm", PT_IN_OC(0.0, 1.0), &p->map_eta);
+    if (s == PT_OK) s = pt__jobj_finish(&c);
     return s;
 }
 
 static pt_status read_spec(pt_motor_spec *p, pt_jobj *o)
 {
     char path[PT_JSON_PATH_MAX];
-    bool power = pt_jobj_peek(o, "rated_power_w") != NULL, table = pt_jobj_peek(o, "max_torque_nm") != NULL;
-    pt_status s = pt_jtype(o, "motor");
+    bool power = pt__jobj_peek(o, "rated_power_w") != NULL, table = pt__jobj_peek(o, "max_torque_nm") != NULL;
+    pt_status s = pt__jtype(o, "motor");
     if (s != PT_OK) return s;
     if (power && table)
-        return pt_error(PT_E_SCHEMA,
+        return pt__error(PT_E_SCHEMA,
                         "%s: not allowed with rated_power_w (give either the power envelope or the torque table)",
-                        pt_json_path(path, o->path, "max_torque_nm"));
+                        pt__json_path(path, o->path, "max_torque_nm"));
     if (!power && !table)
-        return pt_error(PT_E_SCHEMA,
+        return pt__error(PT_E_SCHEMA,
                         "%s: expected an envelope: either rated_power_w, peak_power_w, base_speed_rad_s and "
                         "max_speed_rad_s, or speed_rad_s and max_torque_nm",
                         o->path[0] ? o->path : "(root)");
     if (power) {
         p->env_kind = PT_MOTOR_ENV_POWER;
-        s = pt_jnum(o, "rated_power_w", PT_GT(0.0), &p->rated_power_w);
-        if (s == PT_OK) s = pt_jnum(o, "peak_power_w", PT_GT(0.0), &p->peak_power_w);
-        if (s == PT_OK) s = pt_jnum(o, "base_speed_rad_s", PT_GT(0.0), &p->base_speed_rad_s);
-        if (s == PT_OK) s = pt_jnum(o, "max_speed_rad_s", PT_GT(0.0), &p->max_speed_rad_s);
+        s = pt__jnum(o, "rated_power_w", PT_GT(0.0), &p->rated_power_w);
+        if (s == PT_OK) s = pt__jnum(o, "peak_power_w", PT_GT(0.0), &p->peak_power_w);
+        if (s == PT_OK) s = pt__jnum(o, "base_speed_rad_s", PT_GT(0.0), &p->base_speed_rad_s);
+        if (s == PT_OK) s = pt__jnum(o, "max_speed_rad_s", PT_GT(0.0), &p->max_speed_rad_s);
     } else {
         p->env_kind = PT_MOTOR_ENV_TABLE;
-        s = pt_jaxis(o, "speed_rad_s", PT_GE(0.0), &p->curve_speed, &p->n_curve);
-        if (s == PT_OK) s = pt_jvec(o, "max_torque_nm", p->n_curve, "speed_rad_s", PT_GE(0.0), &p->curve_torque);
-        if (s == PT_OK && pt_jobj_peek(o, "max_gen_torque_nm"))
-            s = pt_jvec(o, "max_gen_torque_nm", p->n_curve, "speed_rad_s", PT_LE(0.0), &p->curve_gen);
+        s = pt__jaxis(o, "speed_rad_s", PT_GE(0.0), &p->curve_speed, &p->n_curve);
+        if (s == PT_OK) s = pt__jvec(o, "max_torque_nm", p->n_curve, "speed_rad_s", PT_GE(0.0), &p->curve_torque);
+        if (s == PT_OK && pt__jobj_peek(o, "max_gen_torque_nm"))
+            s = pt__jvec(o, "max_gen_torque_nm", p->n_curve, "speed_rad_s", PT_LE(0.0), &p->curve_gen);
         else
-            pt_jobj_take(o, "max_gen_torque_nm");
-        if (s == PT_OK) s = pt_jnum_opt(o, "overtorque_factor", PT_GE(1.0), 1.0, &p->overtorque_factor);
+            pt__jobj_take(o, "max_gen_torque_nm");
+        if (s == PT_OK) s = pt__jnum_opt(o, "overtorque_factor", PT_GE(1.0), 1.0, &p->overtorque_factor);
     }
     if (s == PT_OK) s = read_efficiency(p, o);
-    if (s == PT_OK) s = pt_jnum_opt(o, "inertia_kg_m2", PT_GE(0.0), 0.0, &p->inertia_kg_m2);
-    if (s == PT_OK) s = pt_jnum_opt(o, "time_constant_s", PT_GE(0.0), 0.0, &p->time_constant_s);
-    if (s == PT_OK) s = pt_jnum_opt(o, "mass_kg", PT_GE(0.0), 0.0, &p->mass_kg);
+    if (s == PT_OK) s = pt__jnum_opt(o, "inertia_kg_m2", PT_GE(0.0), 0.0, &p->inertia_kg_m2);
+    if (s == PT_OK) s = pt__jnum_opt(o, "time_constant_s", PT_GE(0.0), 0.0, &p->time_constant_s);
+    if (s == PT_OK) s = pt__jnum_opt(o, "mass_kg", PT_GE(0.0), 0.0, &p->mass_kg);
     double k = 1.0, f = 1.0;
-    if (s == PT_OK) s = pt_jnum_opt(o, "torque_factor", PT_GT(0.0), 1.0, &k);
-    if (s == PT_OK) s = pt_jnum_opt(o, "speed_factor", PT_GT(0.0), 1.0, &f);
+    if (s == PT_OK) s = pt__jnum_opt(o, "torque_factor", PT_GT(0.0), 1.0, &k);
+    if (s == PT_OK) s = pt__jnum_opt(o, "speed_factor", PT_GT(0.0), 1.0, &f);
     if (s == PT_OK && (k != 1.0 || f != 1.0)) spec_scale(p, k, f);
     return s;
 }
@@ -340,69 +340,69 @@ static pt_status read_spec(pt_motor_spec *p, pt_jobj *o)
 static pt_status motor_build(void **out, pt_jobj *o)
 {
     pt_motor *m = calloc(1, sizeof *m);
-    if (!m) return pt_error(PT_E_NOMEM, "motor: out of memory");
+    if (!m) return pt__error(PT_E_NOMEM, "motor: out of memory");
     *out = m;
     pt_status s = read_spec(&m->spec, o);
     if (s == PT_OK) s = motor_derive(m, o->path);
     return s;
 }
 
-const pt_component_kind pt_motor_kind = {"motor", motor_build, motor_destroy};
+const pt_component_kind pt__motor_kind = {"motor", motor_build, motor_destroy};
 
-PT_COMPONENT_JSON_CONSTRUCTORS(motor, pt_motor_kind)
-PT_COMPONENT_BUILTIN_CONSTRUCTOR(motor, pt_motor_kind)
+PT_COMPONENT_JSON_CONSTRUCTORS(motor, pt__motor_kind)
+PT_COMPONENT_BUILTIN_CONSTRUCTOR(motor, pt__motor_kind)
 
-double pt_motor_max_speed_(const pt_motor *m) { return m->max_speed; }
-double pt_motor_peak_motoring_(const pt_motor *m, double wa) { return pt_motor_tmot(m, wa, PT_MOTOR_PEAK); }
-double pt_motor_peak_generating_(const pt_motor *m, double wa) { return pt_motor_tgen(m, wa, PT_MOTOR_PEAK); }
-double pt_motor_electric_power_(const pt_motor *m, double w, double t) { return pt_motor_pel(m, w, t); }
+double pt__motor_max_speed_(const pt_motor *m) { return m->max_speed; }
+double pt__motor_peak_motoring_(const pt_motor *m, double wa) { return pt__motor_tmot(m, wa, PT_MOTOR_PEAK); }
+double pt__motor_peak_generating_(const pt_motor *m, double wa) { return pt__motor_tgen(m, wa, PT_MOTOR_PEAK); }
+double pt__motor_electric_power_(const pt_motor *m, double w, double t) { return pt__motor_pel(m, w, t); }
 
 void pt_motor_free(pt_motor *motor) { motor_destroy(motor); }
 
 pt_status pt_motor_to_json(char *buf, size_t cap, size_t *needed, const pt_motor *motor)
 {
     if (needed) *needed = 0;
-    if (!motor) return pt_error(PT_E_INVALID_ARG, "pt_motor_to_json: motor is NULL");
+    if (!motor) return pt__error(PT_E_INVALID_ARG, "pt_motor_to_json: motor is NULL");
     const pt_motor_spec *p = &motor->spec;
     cJSON *r = cJSON_CreateObject();
-    bool ok = r && pt_jw_str(r, "type", "motor");
+    bool ok = r && pt__jw_str(r, "type", "motor");
     if (p->env_kind == PT_MOTOR_ENV_POWER) {
-        ok = ok && pt_jw_num(r, "rated_power_w", p->rated_power_w) && pt_jw_num(r, "peak_power_w", p->peak_power_w) &&
-             pt_jw_num(r, "base_speed_rad_s", p->base_speed_rad_s) && pt_jw_num(r, "max_speed_rad_s", p->max_speed_rad_s);
+        ok = ok && pt__jw_num(r, "rated_power_w", p->rated_power_w) && pt__jw_num(r, "peak_power_w", p->peak_power_w) &&
+             pt__jw_num(r, "base_speed_rad_s", p->base_speed_rad_s) && pt__jw_num(r, "max_speed_rad_s", p->max_speed_rad_s);
     } else {
-        ok = ok && pt_jw_arr(r, "speed_rad_s", p->curve_speed, p->n_curve) &&
-             pt_jw_arr(r, "max_torque_nm", p->curve_torque, p->n_curve) &&
-             (!p->curve_gen || pt_jw_arr(r, "max_gen_torque_nm", p->curve_gen, p->n_curve)) &&
-             pt_jw_num(r, "overtorque_factor", p->overtorque_factor);
+        ok = ok && pt__jw_arr(r, "speed_rad_s", p->curve_speed, p->n_curve) &&
+             pt__jw_arr(r, "max_torque_nm", p->curve_torque, p->n_curve) &&
+             (!p->curve_gen || pt__jw_arr(r, "max_gen_torque_nm", p->curve_gen, p->n_curve)) &&
+             pt__jw_num(r, "overtorque_factor", p->overtorque_factor);
     }
     if (!p->map_eta) {
-        ok = ok && pt_jw_num(r, "efficiency", p->eta_const);
+        ok = ok && pt__jw_num(r, "efficiency", p->eta_const);
     } else {
         cJSON *e = cJSON_CreateObject();
         ok = ok && e && cJSON_AddItemToObject(r, "efficiency", e);
         if (!ok) cJSON_Delete(e);
-        ok = ok && pt_jw_arr(e, "speed_rad_s", p->map_speed, p->n_ms) && pt_jw_arr(e, "torque_nm", p->map_torque, p->n_mt) &&
-             pt_jw_matrix(e, "efficiency", p->map_eta, p->n_ms, p->n_mt);
+        ok = ok && pt__jw_arr(e, "speed_rad_s", p->map_speed, p->n_ms) && pt__jw_arr(e, "torque_nm", p->map_torque, p->n_mt) &&
+             pt__jw_matrix(e, "efficiency", p->map_eta, p->n_ms, p->n_mt);
     }
-    ok = ok && pt_jw_num(r, "inertia_kg_m2", p->inertia_kg_m2) && pt_jw_num(r, "time_constant_s", p->time_constant_s) &&
-         pt_jw_num(r, "mass_kg", p->mass_kg);
-    return pt_json_emit(r, ok, buf, cap, needed);
+    ok = ok && pt__jw_num(r, "inertia_kg_m2", p->inertia_kg_m2) && pt__jw_num(r, "time_constant_s", p->time_constant_s) &&
+         pt__jw_num(r, "mass_kg", p->mass_kg);
+    return pt__json_emit(r, ok, buf, cap, needed);
 }
 
 pt_status pt_motor_scale(pt_motor **out, const pt_motor *motor, double torque_factor, double speed_factor)
 {
     char a[32];
-    if (!out) return pt_error(PT_E_INVALID_ARG, "pt_motor_scale: out is NULL");
+    if (!out) return pt__error(PT_E_INVALID_ARG, "pt_motor_scale: out is NULL");
     *out = NULL;
-    if (!motor) return pt_error(PT_E_INVALID_ARG, "pt_motor_scale: motor is NULL");
+    if (!motor) return pt__error(PT_E_INVALID_ARG, "pt_motor_scale: motor is NULL");
     if (!(isfinite(torque_factor) && torque_factor > 0.0))
-        return pt_error(PT_E_RANGE, "pt_motor_scale: torque_factor: expected a number > 0, got %s",
-                        pt_fmt_double(a, torque_factor));
+        return pt__error(PT_E_RANGE, "pt_motor_scale: torque_factor: expected a number > 0, got %s",
+                        pt__fmt_double(a, torque_factor));
     if (!(isfinite(speed_factor) && speed_factor > 0.0))
-        return pt_error(PT_E_RANGE, "pt_motor_scale: speed_factor: expected a number > 0, got %s",
-                        pt_fmt_double(a, speed_factor));
+        return pt__error(PT_E_RANGE, "pt_motor_scale: speed_factor: expected a number > 0, got %s",
+                        pt__fmt_double(a, speed_factor));
     pt_motor *m = calloc(1, sizeof *m);
-    if (!m) return pt_error(PT_E_NOMEM, "motor: out of memory");
+    if (!m) return pt__error(PT_E_NOMEM, "motor: out of memory");
     pt_status s = spec_copy(&m->spec, &motor->spec);
     if (s == PT_OK) {
         spec_scale(&m->spec, torque_factor, speed_factor);
@@ -420,13 +420,13 @@ pt_status pt_motor_scale(pt_motor **out, const pt_motor *motor, double torque_fa
 
 #define NEED(cond, fn)                                                                    \
     do {                                                                                  \
-        if (!(cond)) return pt_error(PT_E_INVALID_ARG, "%s: NULL argument", fn);         \
+        if (!(cond)) return pt__error(PT_E_INVALID_ARG, "%s: NULL argument", fn);         \
     } while (0)
 
 static pt_status check_env(pt_motor_envelope env, const char *fn)
 {
     if (env != PT_MOTOR_PEAK && env != PT_MOTOR_CONTINUOUS)
-        return pt_error(PT_E_INVALID_ARG, "%s: unknown envelope %d", fn, (int)env);
+        return pt__error(PT_E_INVALID_ARG, "%s: unknown envelope %d", fn, (int)env);
     return PT_OK;
 }
 
@@ -442,7 +442,7 @@ pt_status pt_motor_param(double *out, const pt_motor *motor, pt_motor_param_id w
     case PT_MOTOR_INERTIA_KG_M2: *out = motor->spec.inertia_kg_m2; break;
     case PT_MOTOR_TIME_CONSTANT_S: *out = motor->spec.time_constant_s; break;
     case PT_MOTOR_MASS_KG: *out = motor->spec.mass_kg; break;
-    default: return pt_error(PT_E_INVALID_ARG, "pt_motor_param: unknown parameter %d", (int)which);
+    default: return pt__error(PT_E_INVALID_ARG, "pt_motor_param: unknown parameter %d", (int)which);
     }
     return PT_OK;
 }
@@ -453,16 +453,16 @@ static pt_status point_error(const pt_motor *m, int32_t f, long index, double w,
     char a[32], b[32], c[32], at[40] = "";
     if (index >= 0) snprintf(at, sizeof at, "[%ld]", index);
     if (f & PT_MOTOR_FLAG_INPUT)
-        return pt_error(PT_E_RANGE, "motor: point%s (w = %s rad/s, %s = %s) is not finite", at, pt_fmt_double(a, w), what,
-                        pt_fmt_double(b, t));
+        return pt__error(PT_E_RANGE, "motor: point%s (w = %s rad/s, %s = %s) is not finite", at, pt__fmt_double(a, w), what,
+                        pt__fmt_double(b, t));
     if (f & PT_MOTOR_FLAG_SPEED)
-        return pt_error(PT_E_RANGE, "motor: speed%s = %s rad/s is beyond the maximum speed %s rad/s", at,
-                        pt_fmt_double(a, w), pt_fmt_double(b, m->max_speed));
+        return pt__error(PT_E_RANGE, "motor: speed%s = %s rad/s is beyond the maximum speed %s rad/s", at,
+                        pt__fmt_double(a, w), pt__fmt_double(b, m->max_speed));
     double wa = fabs(w), tq = w < 0.0 ? -t : t;
-    double lim = tq >= 0.0 ? pt_motor_tmot(m, wa, env) : pt_motor_tgen(m, wa, env);
-    return pt_error(PT_E_INFEASIBLE, "motor: torque%s = %s N·m is beyond the %s %s limit %s%s N·m at %s rad/s", at,
-                    pt_fmt_double(a, t), env_names[env], tq >= 0.0 ? "motoring" : "generating",
-                    (tq >= 0.0) == (w >= 0.0) ? "" : "-", pt_fmt_double(b, lim), pt_fmt_double(c, w));
+    double lim = tq >= 0.0 ? pt__motor_tmot(m, wa, env) : pt__motor_tgen(m, wa, env);
+    return pt__error(PT_E_INFEASIBLE, "motor: torque%s = %s N·m is beyond the %s %s limit %s%s N·m at %s rad/s", at,
+                    pt__fmt_double(a, t), env_names[env], tq >= 0.0 ? "motoring" : "generating",
+                    (tq >= 0.0) == (w >= 0.0) ? "" : "-", pt__fmt_double(b, lim), pt__fmt_double(c, w));
 }
 
 static pt_status limits_one(double *tmax, double *tmin, const pt_motor *m, double w, int env)
@@ -470,8 +470,8 @@ static pt_status limits_one(double *tmax, double *tmin, const pt_motor *m, doubl
     *tmax = *tmin = 0.0;
     if (!isfinite(w) || fabs(w) > m->max_speed) return PT_E_RANGE;
     double wa = fabs(w);
-    *tmax = pt_motor_tmot(m, wa, env);
-    *tmin = -pt_motor_tgen(m, wa, env);
+    *tmax = pt__motor_tmot(m, wa, env);
+    *tmin = -pt__motor_tgen(m, wa, env);
     return PT_OK;
 }
 
@@ -522,7 +522,7 @@ static double efficiency_at(const pt_motor *m, double w, double t)
 {
     double pm = t * w;
     if (pm == 0.0) return 0.0;
-    double pe = pt_motor_pel(m, w, t);
+    double pe = pt__motor_pel(m, w, t);
     return pm > 0.0 ? pm / pe : pe / pm;
 }
 
@@ -561,8 +561,8 @@ pt_status pt_motor_electric_power(double *out, const pt_motor *motor, double spe
     *out = 0.0;
     pt_status s = check_env(envelope, "pt_motor_electric_power");
     if (s != PT_OK) return s;
-    int32_t f = pt_motor_flags(motor, speed_rad_s, torque_nm, envelope);
-    if (!(f & PT_MOTOR_FLAG_INPUT)) *out = pt_motor_pel(motor, speed_rad_s, torque_nm);
+    int32_t f = pt__motor_flags(motor, speed_rad_s, torque_nm, envelope);
+    if (!(f & PT_MOTOR_FLAG_INPUT)) *out = pt__motor_pel(motor, speed_rad_s, torque_nm);
     return f ? point_error(motor, f, -1, speed_rad_s, torque_nm, envelope, "torque") : PT_OK;
 }
 
@@ -578,7 +578,7 @@ pt_status pt_motor_electric_power_array(double *out_power, int32_t *out_flags, c
     for (size_t k = 0; k < n; ++k) {
         double w = speed_rad_s[k], t = torque_nm[k];
         int32_t f;
-        out_power[k] = pt_motor_pel_flags(motor, w, t, envelope, &f);
+        out_power[k] = pt__motor_pel_flags(motor, w, t, envelope, &f);
         if (out_flags) out_flags[k] = f;
         if (f && bad == n) {
             bad = k;
@@ -592,10 +592,10 @@ pt_status pt_motor_electric_power_array(double *out_power, int32_t *out_flags, c
 /* P_el(T) at fixed speed is piecewise linear in T between the torque nodes
  * of the loss table (bilinear interpolation at a fixed speed), so the first
  * crossing going out from T = 0 is found exactly by walking the nodes. */
-bool pt_motor_torque_for_power(const pt_motor *m, double w, double p, int env, double *out, double *reach)
+bool pt__motor_torque_for_power(const pt_motor *m, double w, double p, int env, double *out, double *reach)
 {
     double wa = fabs(w), sg = w < 0.0 ? -1.0 : 1.0;
-    double p0 = pt_motor_pel(m, w, 0.0);
+    double p0 = pt__motor_pel(m, w, 0.0);
     if (p == p0) {
         *out = 0.0;
         *reach = p0;
@@ -603,7 +603,7 @@ bool pt_motor_torque_for_power(const pt_motor *m, double w, double p, int env, d
     }
     int dir = p > p0 ? 1 : -1; /* direction of P_el; with w >= 0 torque moves the same way */
     /* shaft torque in the positive-speed frame: ts in [-tgen, tmot] */
-    double lim = dir > 0 ? pt_motor_tmot(m, wa, env) : pt_motor_tgen(m, wa, env);
+    double lim = dir > 0 ? pt__motor_tmot(m, wa, env) : pt__motor_tgen(m, wa, env);
     double ta = 0.0, pa = p0;
     const double *nodes = m->has_map ? m->loss.y.v : NULL;
     size_t nn = m->has_map ? m->loss.y.n : 0;
@@ -627,7 +627,7 @@ bool pt_motor_torque_for_power(const pt_motor *m, double w, double p, int env, d
             tb = dir * lim;
             last = true;
         }
-        double pb = pt_motor_pel(m, sg * wa, sg * tb);
+        double pb = pt__motor_pel(m, sg * wa, sg * tb);
         if ((pa - p) * (pb - p) <= 0.0 && pb != pa) {
             double f = (p - pa) / (pb - pa);
             *out = sg * (ta + f * (tb - ta));
@@ -649,10 +649,10 @@ static pt_status inverse_error(const pt_motor *m, int32_t f, long index, double 
     char a[32], b[32], c[32], d[32], at[40] = "";
     if (f != PT_MOTOR_FLAG_TORQUE) return point_error(m, f, index, w, p, env, "power");
     if (index >= 0) snprintf(at, sizeof at, "[%ld]", index);
-    return pt_error(PT_E_INFEASIBLE,
+    return pt__error(PT_E_INFEASIBLE,
                     "motor: electrical power%s = %s W is out of reach at %s rad/s (the %s envelope ends at %s N·m, %s W)",
-                    at, pt_fmt_double(a, p), pt_fmt_double(b, w), env_names[env], pt_fmt_double(d, t),
-                    pt_fmt_double(c, reach));
+                    at, pt__fmt_double(a, p), pt__fmt_double(b, w), env_names[env], pt__fmt_double(d, t),
+                    pt__fmt_double(c, reach));
 }
 
 static int32_t inverse_one(double *t, double *reach, const pt_motor *m, double w, double p, int env)
@@ -661,7 +661,7 @@ static int32_t inverse_one(double *t, double *reach, const pt_motor *m, double w
     *reach = 0.0;
     if (!isfinite(w) || !isfinite(p)) return PT_MOTOR_FLAG_INPUT;
     if (fabs(w) > m->max_speed) return PT_MOTOR_FLAG_SPEED;
-    return pt_motor_torque_for_power(m, w, p, env, t, reach) ? 0 : PT_MOTOR_FLAG_TORQUE;
+    return pt__motor_torque_for_power(m, w, p, env, t, reach) ? 0 : PT_MOTOR_FLAG_TORQUE;
 }
 
 pt_status pt_motor_torque_from_power(double *out, const pt_motor *motor, double speed_rad_s, double power_w,
@@ -707,7 +707,7 @@ pt_status pt_motor_inertia_torque(double *out, const pt_motor *motor, double acc
     NEED(out && motor, "pt_motor_inertia_torque");
     *out = 0.0;
     if (!isfinite(accel_rad_s2))
-        return pt_error(PT_E_RANGE, "motor: acceleration = %s rad/s^2 is not finite", pt_fmt_double(a, accel_rad_s2));
+        return pt__error(PT_E_RANGE, "motor: acceleration = %s rad/s^2 is not finite", pt__fmt_double(a, accel_rad_s2));
     *out = motor->spec.inertia_kg_m2 * accel_rad_s2; /* paper 002 eq. 9 */
     return PT_OK;
 }
@@ -718,8 +718,8 @@ pt_status pt_motor_torque_response(double *out, const pt_motor *motor, double to
     NEED(out && motor, "pt_motor_torque_response");
     *out = 0.0;
     if (!isfinite(torque_nm) || !isfinite(command_nm) || !isfinite(dt_s) || dt_s < 0.0)
-        return pt_error(PT_E_RANGE, "motor: torque response needs finite torques and dt >= 0, got %s, %s, %s",
-                        pt_fmt_double(a, torque_nm), pt_fmt_double(b, command_nm), pt_fmt_double(c, dt_s));
+        return pt__error(PT_E_RANGE, "motor: torque response needs finite torques and dt >= 0, got %s, %s, %s",
+                        pt__fmt_double(a, torque_nm), pt__fmt_double(b, command_nm), pt__fmt_double(c, dt_s));
     double tau = motor->spec.time_constant_s;
     /* first-order lag T' = (T_cmd - T)/tau, exact over a step (paper 001) */
     *out = tau > 0.0 ? torque_nm + (command_nm - torque_nm) * -expm1(-dt_s / tau) : command_nm;
@@ -730,23 +730,23 @@ pt_status pt_motor_torque_response(double *out, const pt_motor *motor, double to
 
 #include "components/summary.h"
 
-void pt_motor_summary(char *line, size_t cap, const pt_motor *m)
+void pt__motor_summary(char *line, size_t cap, const pt_motor *m)
 {
     int used = snprintf(line, cap,
                         "motor (%s envelope, %s): peak %.1f kW / %.1f N·m, continuous %.1f kW, 0-%.0f rpm (%.4g rad/s)",
                         m->spec.env_kind == PT_MOTOR_ENV_POWER ? "power" : "table",
                         m->has_map ? "efficiency map" : "constant efficiency", m->peak_power[0] / 1000.0,
-                        m->peak_torque[0], m->peak_power[1] / 1000.0, pt_rad_s_to_rpm(m->max_speed), m->max_speed);
+                        m->peak_torque[0], m->peak_power[1] / 1000.0, pt__rad_s_to_rpm(m->max_speed), m->max_speed);
     if (m->spec.mass_kg > 0.0 && used > 0 && (size_t)used < cap)
         snprintf(line + used, cap - (size_t)used, ", %.4g kg", m->spec.mass_kg);
 }
 
-pt_status pt_motor_describe(char *line, size_t cap, const cJSON *doc)
+pt_status pt__motor_describe(char *line, size_t cap, const cJSON *doc)
 {
     pt_motor *m;
-    pt_status s = pt_component_from_item((void **)&m, &pt_motor_kind, doc, "");
+    pt_status s = pt__component_from_item((void **)&m, &pt__motor_kind, doc, "");
     if (s != PT_OK) return s;
-    pt_motor_summary(line, cap, m);
+    pt__motor_summary(line, cap, m);
     pt_motor_free(m);
     return PT_OK;
 }
@@ -764,7 +764,7 @@ pt_status pt_motor_describe(char *line, size_t cap, const cJSON *doc)
 #define MOTOR_POWER_MIN_W 100.0
 #define MOTOR_POWER_MAX_W 5e6
 
-void pt_motor_plausibility(const void *obj, const cJSON *node, const char *path)
+void pt__motor_plausibility(const void *obj, const cJSON *node, const char *path)
 {
     (void)node;
     const pt_motor *m = obj;
@@ -772,13 +772,13 @@ void pt_motor_plausibility(const void *obj, const cJSON *node, const char *path)
     bool power_form = m->spec.env_kind == PT_MOTOR_ENV_POWER;
     const char *speed_key = power_form ? "max_speed_rad_s" : "speed_rad_s";
     if (m->max_speed > MOTOR_SPEED_MAX_RAD_S || m->max_speed < MOTOR_SPEED_MIN_RAD_S) {
-        pt_warn(pt_json_path(p, path, speed_key), "maximum speed %.6g rad/s (%.0f rpm): %s", m->max_speed,
-                pt_rad_s_to_rpm(m->max_speed),
+        pt__warn(pt__json_path(p, path, speed_key), "maximum speed %.6g rad/s (%.0f rpm): %s", m->max_speed,
+                pt__rad_s_to_rpm(m->max_speed),
                 m->max_speed > MOTOR_SPEED_MAX_RAD_S ? "rpm given as rad/s?" : "rev/s or 1000 rpm given as rad/s?");
         return; /* one cause: a wrong speed unit also skews the power */
     }
     double peak = m->peak_power[0];
     if (peak < MOTOR_POWER_MIN_W || peak > MOTOR_POWER_MAX_W)
-        pt_warn(pt_json_path(p, path, power_form ? "peak_power_w" : "max_torque_nm"), "peak power %.6g kW: %s",
+        pt__warn(pt__json_path(p, path, power_form ? "peak_power_w" : "max_torque_nm"), "peak power %.6g kW: %s",
                 peak / 1000.0, peak < MOTOR_POWER_MIN_W ? "kW given as W?" : "W given as mW, or torque in N*cm?");
 }

@@ -10,7 +10,7 @@
  *     (|w|, signed torque) from which P_el = T·w + P_loss (see motor.c for
  *     how the ADVISOR first-quadrant map is turned into losses).
  * Inline evaluators take w >= 0 ("wa") unless named otherwise; callers
- * check the speed limit themselves (pt_motor_flags()). */
+ * check the speed limit themselves (pt__motor_flags()). */
 #ifndef PT_COMPONENTS_MOTOR_H
 #define PT_COMPONENTS_MOTOR_H
 
@@ -55,16 +55,16 @@ struct pt_motor {
     bool shared_speed_axis; /* table envelope and loss map on the same speed nodes */
 };
 
-extern const pt_component_kind pt_motor_kind;
+extern const pt_component_kind pt__motor_kind;
 
-static inline double pt_motor_tab1(const pt_tab1 *t, double x)
+static inline double pt__motor_tab1(const pt_tab1 *t, double x)
 {
     double f;
     size_t i = pt_locate_clamped(&t->x, x, &f);
     return t->y[i] + f * (t->y[i + 1] - t->y[i]);
 }
 
-static inline double pt_motor_tab2(const pt_tab2 *t, double x, double y)
+static inline double pt__motor_tab2(const pt_tab2 *t, double x, double y)
 {
     double fx, fy;
     size_t i = pt_locate_clamped(&t->x, x, &fx);
@@ -77,36 +77,36 @@ static inline double pt_motor_tab2(const pt_tab2 *t, double x, double y)
 }
 
 /* Motoring / generating torque magnitude limits at wa in [0, max_speed]. */
-static inline double pt_motor_tmot(const pt_motor *m, double wa, int env)
+static inline double pt__motor_tmot(const pt_motor *m, double wa, int env)
 {
     if (m->spec.env_kind == PT_MOTOR_ENV_POWER) {
         double t = m->t_base[env];
         return wa * t > m->p_lim[env] ? m->p_lim[env] / wa : t;
     }
-    return m->factor[env] * pt_motor_tab1(&m->mot, wa);
+    return m->factor[env] * pt__motor_tab1(&m->mot, wa);
 }
 
-static inline double pt_motor_tgen(const pt_motor *m, double wa, int env)
+static inline double pt__motor_tgen(const pt_motor *m, double wa, int env)
 {
-    if (m->spec.env_kind == PT_MOTOR_ENV_POWER) return pt_motor_tmot(m, wa, env);
-    return m->factor[env] * pt_motor_tab1(&m->gen, wa);
+    if (m->spec.env_kind == PT_MOTOR_ENV_POWER) return pt__motor_tmot(m, wa, env);
+    return m->factor[env] * pt__motor_tab1(&m->gen, wa);
 }
 
 /* Electrical power at signed (w, T), finite for finite inputs; no checks
  * (paper 002 eq. 10; map: P_el = T·w + P_loss(|w|, T·sgn w)). */
-static inline double pt_motor_pel(const pt_motor *m, double w, double t)
+static inline double pt__motor_pel(const pt_motor *m, double w, double t)
 {
     double pm = t * w;
     if (!m->has_map) return pm > 0.0 ? pm / m->eta : pm * m->eta;
     double wa = fabs(w), ts = w < 0.0 ? -t : t;
-    return pm + pt_motor_tab2(&m->loss, wa, ts);
+    return pm + pt__motor_tab2(&m->loss, wa, ts);
 }
 
 /* Torque limit at wa in the direction of tq (motoring for tq >= 0):
  * one axis lookup for both curves, a select rather than a branch. */
-static inline double pt_motor_limit(const pt_motor *m, double wa, double tq, int env)
+static inline double pt__motor_limit(const pt_motor *m, double wa, double tq, int env)
 {
-    if (m->spec.env_kind == PT_MOTOR_ENV_POWER) return pt_motor_tmot(m, wa, env);
+    if (m->spec.env_kind == PT_MOTOR_ENV_POWER) return pt__motor_tmot(m, wa, env);
     double f;
     size_t i = pt_locate_clamped(&m->mot.x, wa, &f);
     const double *y = tq >= 0.0 ? m->mot.y : m->gen.y;
@@ -114,19 +114,19 @@ static inline double pt_motor_limit(const pt_motor *m, double wa, double tq, int
 }
 
 /* PT_MOTOR_FLAG_* bits of (w, T) against the envelope. */
-static inline int32_t pt_motor_flags(const pt_motor *m, double w, double t, int env)
+static inline int32_t pt__motor_flags(const pt_motor *m, double w, double t, int env)
 {
     if (!isfinite(w) || !isfinite(t)) return PT_MOTOR_FLAG_INPUT;
     double wa = fabs(w);
     if (wa > m->max_speed) return PT_MOTOR_FLAG_SPEED;
     double tq = w < 0.0 ? -t : t;
-    return fabs(tq) > pt_motor_limit(m, wa, tq, env) ? PT_MOTOR_FLAG_TORQUE : 0;
+    return fabs(tq) > pt__motor_limit(m, wa, tq, env) ? PT_MOTOR_FLAG_TORQUE : 0;
 }
 
 /* Electrical power and flags in one pass (the array fast path): when the
  * envelope curve and the loss map share their speed nodes the speed is
- * located once. Same results as pt_motor_pel() / pt_motor_flags(). */
-static inline double pt_motor_pel_flags(const pt_motor *m, double w, double t, int env, int32_t *flags)
+ * located once. Same results as pt__motor_pel() / pt__motor_flags(). */
+static inline double pt__motor_pel_flags(const pt_motor *m, double w, double t, int env, int32_t *flags)
 {
     if (!isfinite(w) || !isfinite(t)) {
         *flags = PT_MOTOR_FLAG_INPUT;
@@ -135,8 +135,8 @@ static inline double pt_motor_pel_flags(const pt_motor *m, double w, double t, i
     double wa = fabs(w), tq = w < 0.0 ? -t : t;
     if (!m->shared_speed_axis) {
         *flags = wa > m->max_speed ? PT_MOTOR_FLAG_SPEED
-                                   : (fabs(tq) > pt_motor_limit(m, wa, tq, env) ? PT_MOTOR_FLAG_TORQUE : 0);
-        return pt_motor_pel(m, w, t);
+                                   : (fabs(tq) > pt__motor_limit(m, wa, tq, env) ? PT_MOTOR_FLAG_TORQUE : 0);
+        return pt__motor_pel(m, w, t);
     }
     double fx, fy;
     size_t i = pt_locate_clamped(&m->loss.x, wa, &fx);
@@ -154,9 +154,9 @@ static inline double pt_motor_pel_flags(const pt_motor *m, double w, double t, i
 /* Torque for an electrical power at speed w (finite inputs, |w| <= max);
  * returns false when no torque in the envelope reaches it (*out is then the
  * envelope torque on that side, *reach the power there). */
-bool pt_motor_torque_for_power(const pt_motor *m, double w, double p, int env, double *out, double *reach);
+bool pt__motor_torque_for_power(const pt_motor *m, double w, double p, int env, double *out, double *reach);
 
 /* describe function for pt_check_json ("motor") */
-pt_status pt_motor_describe(char *line, size_t cap, const cJSON *doc);
+pt_status pt__motor_describe(char *line, size_t cap, const cJSON *doc);
 
 #endif

@@ -8,11 +8,11 @@
 #include <powertrain/motor.h>
 
 /* The maximum speed (rad/s). */
-double pt_motor_max_speed_(const pt_motor *m);
+double pt__motor_max_speed_(const pt_motor *m);
 /* Peak motoring and generating torque magnitudes (N m) at wa in [0, max speed]. */
-double pt_motor_peak_motoring_(const pt_motor *m, double wa);
-double pt_motor_peak_generating_(const pt_motor *m, double wa);
+double pt__motor_peak_motoring_(const pt_motor *m, double wa);
+double pt__motor_peak_generating_(const pt_motor *m, double wa);
 /* Electrical power (W, > 0 drawn) at signed (w, T), no checks (paper 002 eq. 10). */
-double pt_motor_electric_power_(const pt_motor *m, double w, double t);
+double pt__motor_electric_power_(const pt_motor *m, double w, double t);
 
 #endif

@@ -23,10 +23,10 @@ struct pt_planetary {
     double te, tm;     /* ideal tau_engine = te * t_out, tau_motor = tm * t_out */
 };
 
-extern const pt_component_kind pt_planetary_kind;
+extern const pt_component_kind pt__planetary_kind;
 
 /* Third speed from two (eq. 18 solved for the unknown member). */
-static inline double pt_pg_speed(const pt_planetary *p, int unknown, double ws, double wc, double wr)
+static inline double pt__pg_speed(const pt_planetary *p, int unknown, double ws, double wc, double wr)
 {
     double k = p->k;
     switch (unknown) {
@@ -37,7 +37,7 @@ static inline double pt_pg_speed(const pt_planetary *p, int unknown, double ws, 
 }
 
 /* Engine speed and torque, motor torque, for one motor speed. */
-static inline void pt_pg_engine_point(const pt_planetary *p, double w_out, double t_out, double w_motor,
+static inline void pt__pg_engine_point(const pt_planetary *p, double w_out, double t_out, double w_motor,
                                       double *w_eng, double *t_eng, double *t_mot)
 {
     double po = t_out * w_out;
@@ -48,13 +48,13 @@ static inline void pt_pg_engine_point(const pt_planetary *p, double w_out, doubl
 }
 
 /* true if all three member speeds are within their limits */
-static inline bool pt_pg_within(const pt_planetary *p, double w_eng, double w_mot, double w_out)
+static inline bool pt__pg_within(const pt_planetary *p, double w_eng, double w_mot, double w_out)
 {
     return fabs(w_eng) <= p->limit[p->engine] && fabs(w_mot) <= p->limit[p->motor] &&
            fabs(w_out) <= p->limit[p->output];
 }
 
 /* describe function for pt_check_json ("planetary") */
-pt_status pt_planetary_describe(char *line, size_t cap, const cJSON *doc);
+pt_status pt__planetary_describe(char *line, size_t cap, const cJSON *doc);
 
 #endif

@@ -1,6 +1,6 @@
 /* Internal: plausibility checks of built components (warnings, never
  * refusals; see core/warning.h). After a component is built from a JSON
- * object, pt_plausibility_check() runs the check of its kind, which appends
+ * object, pt__plausibility_check() runs the check of its kind, which appends
  * to the thread's warnings, naming the JSON pointer (path + key) and the
  * likely cause. Thresholds and their reasons: docs/json.md, "Plausibility
  * warnings". Each check is at the end of its component's file. */
@@ -15,12 +15,12 @@
 typedef void (*pt_plausibility_fn)(const void *obj, const cJSON *node, const char *path);
 
 /* Run the check registered for kind (a pt_component_kind's name), if any. */
-void pt_plausibility_check(const char *kind, const void *obj, const cJSON *node, const char *path);
+void pt__plausibility_check(const char *kind, const void *obj, const cJSON *node, const char *path);
 
-void pt_engine_plausibility(const void *obj, const cJSON *node, const char *path);
-void pt_motor_plausibility(const void *obj, const cJSON *node, const char *path);
-void pt_battery_plausibility(const void *obj, const cJSON *node, const char *path);
-void pt_vehicle_plausibility(const void *obj, const cJSON *node, const char *path);
-void pt_gearbox_plausibility(const void *obj, const cJSON *node, const char *path);
+void pt__engine_plausibility(const void *obj, const cJSON *node, const char *path);
+void pt__motor_plausibility(const void *obj, const cJSON *node, const char *path);
+void pt__battery_plausibility(const void *obj, const cJSON *node, const char *path);
+void pt__vehicle_plausibility(const void *obj, const cJSON *node, const char *path);
+void pt__gearbox_plausibility(const void *obj, const cJSON *node, const char *path);
 
 #endif

@@ -15,10 +15,10 @@
 #include <powertrain/motor.h>
 #include <powertrain/vehicle.h>
 
-void pt_engine_summary(char *line, size_t cap, const pt_engine *e);
-void pt_motor_summary(char *line, size_t cap, const pt_motor *m);
-void pt_battery_summary(char *line, size_t cap, const pt_battery *b);
-void pt_gearbox_summary(char *line, size_t cap, const pt_gearbox *g);
-void pt_vehicle_summary(char *line, size_t cap, const pt_vehicle *v);
+void pt__engine_summary(char *line, size_t cap, const pt_engine *e);
+void pt__motor_summary(char *line, size_t cap, const pt_motor *m);
+void pt__battery_summary(char *line, size_t cap, const pt_battery *b);
+void pt__gearbox_summary(char *line, size_t cap, const pt_gearbox *g);
+void pt__vehicle_summary(char *line, size_t cap, const pt_vehicle *v);
 
 #endif

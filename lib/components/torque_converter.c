@@ -37,7 +37,7 @@ static size_t segment(const double *v, size_t n, double s)
     return lo;
 }
 
-void pt_tc_curves(const pt_tconv *tc, double s, double *k, double *tr)
+void pt__tc_curves(const pt_tconv *tc, double s, double *k, double *tr)
 {
     size_t n = tc->n;
     double sl = tc->sr[n - 1];
@@ -53,7 +53,7 @@ void pt_tc_curves(const pt_tconv *tc, double s, double *k, double *tr)
     *tr = tc->tr[i] + f * (tc->tr[i + 1] - tc->tr[i]);
 }
 
-double pt_tc_pump_point(const pt_tconv *tc, double w_t, double T_t, double *w_p, double *T_p)
+double pt__tc_pump_point(const pt_tconv *tc, double w_t, double T_t, double *w_p, double *T_p)
 {
     size_t n = tc->n;
     if (!(T_t > 0.0)) { /* no load: SR = 1 */
@@ -91,7 +91,7 @@ double pt_tc_pump_point(const pt_tconv *tc, double w_t, double T_t, double *w_p,
         }
     }
     double K, TR;
-    pt_tc_curves(tc, s, &K, &TR);
+    pt__tc_curves(tc, s, &K, &TR);
     *T_p = T_t / TR; /* eq. TC2 */
     /* eq. TC1 at the solution; w_t / SR is the same speed without the
      * cancellation in K = 1 / sqrt(C) as SR -> 1 (and never below w_t) */
@@ -99,11 +99,11 @@ double pt_tc_pump_point(const pt_tconv *tc, double w_t, double T_t, double *w_p,
     return s;
 }
 
-void pt_tc_torques(const pt_tconv *tc, double w_p, double w_t, double *T_p, double *T_t)
+void pt__tc_torques(const pt_tconv *tc, double w_p, double w_t, double *T_p, double *T_t)
 {
     double s = w_p > 0.0 ? w_t / w_p : 1.0, K, TR;
     s = s < 0.0 ? 0.0 : (s > 1.0 ? 1.0 : s);
-    pt_tc_curves(tc, s, &K, &TR);
+    pt__tc_curves(tc, s, &K, &TR);
     double x = w_p / K; /* eq. TC1 */
     *T_p = x * x;
     *T_t = TR * *T_p;   /* eq. TC2 */
@@ -117,9 +117,9 @@ static pt_status monotone(const double *v, size_t n, bool increasing, const char
     char path[PT_JSON_PATH_MAX], ip[PT_JSON_PATH_MAX], a[32], b[32];
     for (size_t k = 1; k < n; ++k)
         if (increasing ? v[k] < v[k - 1] : v[k] > v[k - 1])
-            return pt_error(PT_E_RANGE, "%s: expected a number %s %s (%s), got %s",
-                            pt_json_path_index(ip, pt_json_path(path, opath, key), k), increasing ? ">=" : "<=",
-                            pt_fmt_double(a, v[k - 1]), why, pt_fmt_double(b, v[k]));
+            return pt__error(PT_E_RANGE, "%s: expected a number %s %s (%s), got %s",
+                            pt__json_path_index(ip, pt__json_path(path, opath, key), k), increasing ? ">=" : "<=",
+                            pt__fmt_double(a, v[k - 1]), why, pt__fmt_double(b, v[k]));
     return PT_OK;
 }
 
@@ -128,15 +128,15 @@ static pt_status read_tables(pt_tconv *tc, pt_jobj *m)
     char path[PT_JSON_PATH_MAX], ip[PT_JSON_PATH_MAX], a[32];
     double *sr = NULL, *tr = NULL, *k = NULL;
     size_t n = 0;
-    pt_status s = pt_jaxis(m, "speed_ratio", PT_IN_CO(0.0, 1.0), &sr, &n);
+    pt_status s = pt__jaxis(m, "speed_ratio", PT_IN_CO(0.0, 1.0), &sr, &n);
     if (s == PT_OK && n > PT_TC_MAX_NODES)
-        s = pt_error(PT_E_RANGE, "%s: expected at most %d speed ratios, got %zu",
-                     pt_json_path(path, m->path, "speed_ratio"), PT_TC_MAX_NODES, n);
+        s = pt__error(PT_E_RANGE, "%s: expected at most %d speed ratios, got %zu",
+                     pt__json_path(path, m->path, "speed_ratio"), PT_TC_MAX_NODES, n);
     if (s == PT_OK && sr[0] != 0.0)
-        s = pt_error(PT_E_RANGE, "%s: expected 0 (the table starts at stall), got %s",
-                     pt_json_path_index(ip, pt_json_path(path, m->path, "speed_ratio"), 0), pt_fmt_double(a, sr[0]));
-    if (s == PT_OK) s = pt_jvec(m, "torque_ratio", n, "speed_ratio", PT_GT(0.0), &tr);
-    if (s == PT_OK) s = pt_jvec(m, "capacity_factor_rad_s_per_sqrt_nm", n, "speed_ratio", PT_GT(0.0), &k);
+        s = pt__error(PT_E_RANGE, "%s: expected 0 (the table starts at stall), got %s",
+                     pt__json_path_index(ip, pt__json_path(path, m->path, "speed_ratio"), 0), pt__fmt_double(a, sr[0]));
+    if (s == PT_OK) s = pt__jvec(m, "torque_ratio", n, "speed_ratio", PT_GT(0.0), &tr);
+    if (s == PT_OK) s = pt__jvec(m, "capacity_factor_rad_s_per_sqrt_nm", n, "speed_ratio", PT_GT(0.0), &k);
     if (s == PT_OK) {
         tc->n = n;
         memcpy(tc->sr, sr, n * sizeof *sr);
@@ -149,10 +149,10 @@ static pt_status read_tables(pt_tconv *tc, pt_jobj *m)
     if (s == PT_OK)
         s = monotone(tc->k, n, true, m->path, "capacity_factor_rad_s_per_sqrt_nm", "non-decreasing over speed_ratio");
     if (s == PT_OK && tc->tr[n - 1] > 1.0)
-        s = pt_error(PT_E_RANGE, "%s: expected a number <= 1 (the last node lies in the coupling range: the "
+        s = pt__error(PT_E_RANGE, "%s: expected a number <= 1 (the last node lies in the coupling range: the "
                      "converter's efficiency TR SR stays <= 1 up to SR = 1), got %s",
-                     pt_json_path_index(ip, pt_json_path(path, m->path, "torque_ratio"), n - 1),
-                     pt_fmt_double(a, tc->tr[n - 1]));
+                     pt__json_path_index(ip, pt__json_path(path, m->path, "torque_ratio"), n - 1),
+                     pt__fmt_double(a, tc->tr[n - 1]));
     /* efficiency TR(s) s <= 1 (eq. TC3 non-negative): on a segment it is a
      * concave quadratic, largest at a node or at its vertex */
     for (size_t i = 0; s == PT_OK && i + 1 < n; ++i) {
@@ -164,36 +164,36 @@ static pt_status read_tables(pt_tconv *tc, pt_jobj *m)
             if (sv > tc->sr[i] && sv < tc->sr[i + 1]) best = fmax(best, (c0 + t1 * sv) * sv);
         }
         if (best > 1.0)
-            s = pt_error(PT_E_RANGE, "%s: the efficiency torque_ratio x speed_ratio reaches %s between speed "
+            s = pt__error(PT_E_RANGE, "%s: the efficiency torque_ratio x speed_ratio reaches %s between speed "
                          "ratios %zu and %zu; expected <= 1 (a converter cannot deliver more power than it takes)",
-                         pt_json_path(path, m->path, "torque_ratio"), pt_fmt_double(a, best), i, i + 1);
+                         pt__json_path(path, m->path, "torque_ratio"), pt__fmt_double(a, best), i, i + 1);
     }
     return s;
 }
 
-pt_status pt_tc_read(pt_tconv *tc, pt_jobj *o, int32_t gears, bool *present)
+pt_status pt__tc_read(pt_tconv *tc, pt_jobj *o, int32_t gears, bool *present)
 {
     char path[PT_JSON_PATH_MAX];
     pt_jobj m;
     memset(tc, 0, sizeof *tc);
-    pt_status s = pt_jobj_child(&m, o, "torque_converter", false, present);
+    pt_status s = pt__jobj_child(&m, o, "torque_converter", false, present);
     if (s != PT_OK || !*present) return s;
-    bool tables = pt_jobj_peek(&m, "speed_ratio") != NULL;
-    bool stall = pt_jobj_peek(&m, "stall_capacity_factor_rad_s_per_sqrt_nm") != NULL;
+    bool tables = pt__jobj_peek(&m, "speed_ratio") != NULL;
+    bool stall = pt__jobj_peek(&m, "stall_capacity_factor_rad_s_per_sqrt_nm") != NULL;
     if (tables && stall)
-        return pt_error(PT_E_SCHEMA, "%s: give the tables (speed_ratio, torque_ratio, "
+        return pt__error(PT_E_SCHEMA, "%s: give the tables (speed_ratio, torque_ratio, "
                         "capacity_factor_rad_s_per_sqrt_nm) or stall_capacity_factor_rad_s_per_sqrt_nm (the generic "
-                        "characteristic), not both", pt_json_path(path, m.path, "stall_capacity_factor_rad_s_per_sqrt_nm"));
+                        "characteristic), not both", pt__json_path(path, m.path, "stall_capacity_factor_rad_s_per_sqrt_nm"));
     if (tables) {
         s = read_tables(tc, &m);
     } else {
         double k0;
-        s = pt_jnum(&m, "stall_capacity_factor_rad_s_per_sqrt_nm", PT_IN_OC(0.0, 1e4), &k0);
+        s = pt__jnum(&m, "stall_capacity_factor_rad_s_per_sqrt_nm", PT_IN_OC(0.0, 1e4), &k0);
         if (s == PT_E_SCHEMA && !stall)
-            return pt_error(PT_E_SCHEMA, "%s: required key is missing (give stall_capacity_factor_rad_s_per_sqrt_nm "
+            return pt__error(PT_E_SCHEMA, "%s: required key is missing (give stall_capacity_factor_rad_s_per_sqrt_nm "
                             "for the generic characteristic, or the tables speed_ratio, torque_ratio and "
                             "capacity_factor_rad_s_per_sqrt_nm)",
-                            pt_json_path(path, m.path, "stall_capacity_factor_rad_s_per_sqrt_nm"));
+                            pt__json_path(path, m.path, "stall_capacity_factor_rad_s_per_sqrt_nm"));
         tc->generic = true;
         tc->n = GEN_N;
         for (size_t i = 0; i < GEN_N; ++i) {
@@ -202,27 +202,27 @@ pt_status pt_tc_read(pt_tconv *tc, pt_jobj *o, int32_t gears, bool *present)
             tc->tr[i] = gen_tr(gen_sr[i]);
         }
     }
-    if (s == PT_OK) s = pt_jint_opt(&m, "lockup_min_gear", 1, gears + 1, 2, &tc->lock_min_gear);
-    if (s == PT_OK) s = pt_jnum_opt(&m, "lockup_speed_rad_s", PT_IN(0.0, 1e4), 0.0, &tc->lock_speed);
-    if (s == PT_OK) s = pt_jobj_finish(&m);
+    if (s == PT_OK) s = pt__jint_opt(&m, "lockup_min_gear", 1, gears + 1, 2, &tc->lock_min_gear);
+    if (s == PT_OK) s = pt__jnum_opt(&m, "lockup_speed_rad_s", PT_IN(0.0, 1e4), 0.0, &tc->lock_speed);
+    if (s == PT_OK) s = pt__jobj_finish(&m);
     if (s != PT_OK) return s;
     tc->k_stall = tc->k[0];
     for (size_t i = 0; i < tc->n; ++i) tc->g[i] = tc->sr[i] * tc->k[i] / sqrt(tc->tr[i]);
     return PT_OK;
 }
 
-bool pt_tc_write(cJSON *obj, const pt_tconv *tc)
+bool pt__tc_write(cJSON *obj, const pt_tconv *tc)
 {
     cJSON *m = cJSON_AddObjectToObject(obj, "torque_converter");
     bool ok = m != NULL;
     if (tc->generic) {
-        ok = ok && pt_jw_num(m, "stall_capacity_factor_rad_s_per_sqrt_nm", tc->k_stall);
+        ok = ok && pt__jw_num(m, "stall_capacity_factor_rad_s_per_sqrt_nm", tc->k_stall);
     } else {
-        ok = ok && pt_jw_arr(m, "speed_ratio", tc->sr, tc->n);
-        ok = ok && pt_jw_arr(m, "torque_ratio", tc->tr, tc->n);
-        ok = ok && pt_jw_arr(m, "capacity_factor_rad_s_per_sqrt_nm", tc->k, tc->n);
+        ok = ok && pt__jw_arr(m, "speed_ratio", tc->sr, tc->n);
+        ok = ok && pt__jw_arr(m, "torque_ratio", tc->tr, tc->n);
+        ok = ok && pt__jw_arr(m, "capacity_factor_rad_s_per_sqrt_nm", tc->k, tc->n);
     }
-    ok = ok && pt_jw_int(m, "lockup_min_gear", tc->lock_min_gear);
-    ok = ok && pt_jw_num(m, "lockup_speed_rad_s", tc->lock_speed);
+    ok = ok && pt__jw_int(m, "lockup_min_gear", tc->lock_min_gear);
+    ok = ok && pt__jw_num(m, "lockup_speed_rad_s", tc->lock_speed);
     return ok;
 }

@@ -15,7 +15,7 @@
  * held, so SR -> 1 is the no-load limit. K non-decreasing and TR
  * non-increasing make the turbine capacity factor
  * g(SR) = w_t / sqrt(T_t) = SR K(SR) / sqrt(TR(SR)) strictly increasing, so a
- * turbine point has exactly one pump point (pt_tc_pump_point). */
+ * turbine point has exactly one pump point (pt__tc_pump_point). */
 #ifndef PT_COMPONENTS_TORQUE_CONVERTER_H
 #define PT_COMPONENTS_TORQUE_CONVERTER_H
 
@@ -40,29 +40,29 @@ typedef struct pt_tconv {
 } pt_tconv;
 
 /* Read o["torque_converter"] if present (*present says so). */
-pt_status pt_tc_read(pt_tconv *tc, pt_jobj *o, int32_t gears, bool *present);
+pt_status pt__tc_read(pt_tconv *tc, pt_jobj *o, int32_t gears, bool *present);
 /* Write it back under key "torque_converter" of obj. */
-bool pt_tc_write(cJSON *obj, const pt_tconv *tc);
+bool pt__tc_write(cJSON *obj, const pt_tconv *tc);
 
 /* Is the lock-up clutch closed in gear index idx (0-based) at output speed
  * w_out (the schedule; the operating point adds the coast rule)? */
-static inline bool pt_tc_locked(const pt_tconv *tc, int idx, double w_out)
+static inline bool pt__tc_locked(const pt_tconv *tc, int idx, double w_out)
 {
     return idx + 1 >= tc->lock_min_gear && w_out >= tc->lock_speed;
 }
 
 /* K and TR at speed ratio sr in [0, 1] (eq. TC1-TC2 tables, the tail to 1). */
-void pt_tc_curves(const pt_tconv *tc, double sr, double *k, double *tr);
+void pt__tc_curves(const pt_tconv *tc, double sr, double *k, double *tr);
 
 /* Pump point for a turbine point: turbine speed w_t >= 0 and torque
  * T_t >= 0 (the turbine driven). Solves g(SR) = w_t / sqrt(T_t): the segment
  * by binary search on the node values, inside it a Newton step kept in the
  * bracket (bisection when it leaves), at most 64 iterations; the tail in
  * closed form. T_t = 0: SR = 1, w_p = w_t, T_p = 0. Returns SR. */
-double pt_tc_pump_point(const pt_tconv *tc, double w_t, double T_t, double *w_p, double *T_p);
+double pt__tc_pump_point(const pt_tconv *tc, double w_t, double T_t, double *w_p, double *T_p);
 
 /* Both speeds given (w_p > 0, 0 <= w_t <= w_p): the pump and turbine torques
  * by eq. TC1-TC2 (an idling engine loading the converter). */
-void pt_tc_torques(const pt_tconv *tc, double w_p, double w_t, double *T_p, double *T_t);
+void pt__tc_torques(const pt_tconv *tc, double w_p, double w_t, double *T_p, double *T_t);
 
 #endif

@@ -34,23 +34,23 @@ static void vehicle_destroy(void *obj) { free(obj); }
 static pt_status read_inertia(pt_vehicle *v, pt_jobj *o)
 {
     char path[PT_JSON_PATH_MAX];
-    v->has_delta = pt_jobj_take(o, "rotating_mass_factor") != NULL;
+    v->has_delta = pt__jobj_take(o, "rotating_mass_factor") != NULL;
     if (v->has_delta) {
-        const char *other = pt_jobj_peek(o, "wheel_inertia_kg_m2")       ? "wheel_inertia_kg_m2"
-                            : pt_jobj_peek(o, "driveline_inertia_kg_m2") ? "driveline_inertia_kg_m2"
+        const char *other = pt__jobj_peek(o, "wheel_inertia_kg_m2")       ? "wheel_inertia_kg_m2"
+                            : pt__jobj_peek(o, "driveline_inertia_kg_m2") ? "driveline_inertia_kg_m2"
                                                                           : NULL;
         if (other)
-            return pt_error(PT_E_SCHEMA,
+            return pt__error(PT_E_SCHEMA,
                             "%s: give either rotating_mass_factor or wheel/driveline inertias, not both "
                             "(found \"%s\")",
-                            pt_json_path(path, o->path, "rotating_mass_factor"), other);
-        pt_status s = pt_jnum(o, "rotating_mass_factor", PT_IN(1.0, 3.0), &v->delta);
+                            pt__json_path(path, o->path, "rotating_mass_factor"), other);
+        pt_status s = pt__jnum(o, "rotating_mass_factor", PT_IN(1.0, 3.0), &v->delta);
         if (s != PT_OK) return s;
         v->m_eq = v->delta * v->mass; /* delta m, paper 000 P3 and D */
         return PT_OK;
     }
-    pt_status s = pt_jnum_opt(o, "wheel_inertia_kg_m2", PT_GE(0.0), 0.0, &v->j_wheel);
-    if (s == PT_OK) s = pt_jnum_opt(o, "driveline_inertia_kg_m2", PT_GE(0.0), 0.0, &v->j_driveline);
+    pt_status s = pt__jnum_opt(o, "wheel_inertia_kg_m2", PT_GE(0.0), 0.0, &v->j_wheel);
+    if (s == PT_OK) s = pt__jnum_opt(o, "driveline_inertia_kg_m2", PT_GE(0.0), 0.0, &v->j_driveline);
     if (s != PT_OK) return s;
     v->delta = 1.0;
     /* m + (4 J_w + J_d N_d^2)/R_t^2 of paper 001 eq. 1-2 with the inertias
@@ -66,16 +66,16 @@ static pt_status read_coefficient(pt_jobj *c, const char *key_si, const char *ke
                                   double *out)
 {
     char path[PT_JSON_PATH_MAX];
-    bool hs = pt_jobj_peek(c, key_si) != NULL, he = pt_jobj_peek(c, key_epa) != NULL;
+    bool hs = pt__jobj_peek(c, key_si) != NULL, he = pt__jobj_peek(c, key_epa) != NULL;
     if (hs && he)
-        return pt_error(PT_E_SCHEMA, "%s: give either %s or %s, not both", pt_json_path(path, c->path, key_epa),
+        return pt__error(PT_E_SCHEMA, "%s: give either %s or %s, not both", pt__json_path(path, c->path, key_epa),
                         key_si, key_epa);
     if (!hs && !he && required)
-        return pt_error(PT_E_SCHEMA, "%s: required key is missing (or give %s)", pt_json_path(path, c->path, key_si),
+        return pt__error(PT_E_SCHEMA, "%s: required key is missing (or give %s)", pt__json_path(path, c->path, key_si),
                         key_epa);
-    if (!he) return pt_jnum_opt(c, key_si, PT_ANY, 0.0, out);
+    if (!he) return pt__jnum_opt(c, key_si, PT_ANY, 0.0, out);
     double x;
-    pt_status s = pt_jnum(c, key_epa, PT_ANY, &x);
+    pt_status s = pt__jnum(c, key_epa, PT_ANY, &x);
     *out = x * to_si;
     return s;
 }
@@ -87,7 +87,7 @@ static pt_status read_coefficient(pt_jobj *c, const char *key_si, const char *ke
 static pt_status check_coast_down_force(const pt_vehicle *v, const char *cpath)
 {
     char b1[32], b2[32], b3[32];
-    double vmax = pt_kmh_to_ms(v->cd_check_kmh), a = v->cd_a, b = v->cd_b, c = v->cd_c;
+    double vmax = pt__kmh_to_ms(v->cd_check_kmh), a = v->cd_a, b = v->cd_b, c = v->cd_c;
     double vs[3] = {0.0, vmax, 0.0};
     size_t n = 2;
     if (c > 0.0 && -b / (2.0 * c) > 0.0 && -b / (2.0 * c) < vmax) vs[n++] = -b / (2.0 * c);
@@ -97,33 +97,33 @@ static pt_status check_coast_down_force(const pt_vehicle *v, const char *cpath)
         if (f < fmin) fmin = f, vmin = vs[i];
     }
     if (fmin > 0.0) return PT_OK;
-    return pt_error(PT_E_RANGE,
+    return pt__error(PT_E_RANGE,
                     "%s: the road load A + B v + C v^2 must be positive from 0 to %s km/h (valid_to_kmh), "
                     "but it is %s N at %s km/h",
-                    cpath[0] ? cpath : "/", pt_fmt_double(b1, v->cd_check_kmh), pt_fmt_double(b2, fmin),
-                    pt_fmt_double(b3, pt_ms_to_kmh(vmin)));
+                    cpath[0] ? cpath : "/", pt__fmt_double(b1, v->cd_check_kmh), pt__fmt_double(b2, fmin),
+                    pt__fmt_double(b3, pt__ms_to_kmh(vmin)));
 }
 
 static pt_status read_road_load_wheeled(pt_vehicle *v, pt_jobj *o)
 {
     char path[PT_JSON_PATH_MAX];
     pt_status s;
-    if (pt_jobj_take(o, "coast_down")) {
+    if (pt__jobj_take(o, "coast_down")) {
         for (size_t i = 0; i < sizeof cdaf_keys / sizeof cdaf_keys[0]; ++i)
-            if (pt_jobj_peek(o, cdaf_keys[i]))
-                return pt_error(PT_E_SCHEMA,
+            if (pt__jobj_peek(o, cdaf_keys[i]))
+                return pt__error(PT_E_SCHEMA,
                                 "%s: give either coast_down or drag_coefficient, frontal_area_m2 and "
                                 "rolling_resistance_coefficient, not both (found \"%s\")",
-                                pt_json_path(path, o->path, "coast_down"), cdaf_keys[i]);
+                                pt__json_path(path, o->path, "coast_down"), cdaf_keys[i]);
         pt_jobj c;
-        s = pt_jobj_child(&c, o, "coast_down", true, NULL);
+        s = pt__jobj_child(&c, o, "coast_down", true, NULL);
         if (s == PT_OK) s = read_coefficient(&c, "a_n", "a_lbf", PT_LBF_N, true, &v->cd_a);
         if (s == PT_OK) s = read_coefficient(&c, "b_n_s_m", "b_lbf_per_mph", PT_LBF_N / PT_MPH_MS, false, &v->cd_b);
         if (s == PT_OK)
             s = read_coefficient(&c, "c_n_s2_m2", "c_lbf_per_mph2", PT_LBF_N / (PT_MPH_MS * PT_MPH_MS), true, &v->cd_c);
         if (s == PT_OK)
-            s = pt_jnum_opt(&c, "valid_to_kmh", PT_IN_OC(0.0, 1000.0), PT_COAST_DOWN_CHECK_KMH, &v->cd_check_kmh);
-        if (s == PT_OK) s = pt_jobj_finish(&c);
+            s = pt__jnum_opt(&c, "valid_to_kmh", PT_IN_OC(0.0, 1000.0), PT_COAST_DOWN_CHECK_KMH, &v->cd_check_kmh);
+        if (s == PT_OK) s = pt__jobj_finish(&c);
         if (s == PT_OK) s = check_coast_down_force(v, c.path);
         if (s != PT_OK) return s;
         v->coast_down = true;
@@ -135,12 +135,12 @@ static pt_status read_road_load_wheeled(pt_vehicle *v, pt_jobj *o)
         v->aero_k = v->cd_c;
         return PT_OK;
     }
-    s = pt_jnum(o, "drag_coefficient", PT_IN(0.0, 3.0), &v->cd);
-    if (s == PT_OK) s = pt_jnum(o, "frontal_area_m2", PT_IN_OC(0.0, 50.0), &v->area);
-    if (s == PT_OK) s = pt_jnum_opt(o, "air_density_kg_m3", PT_IN_OC(0.0, 2.0), PT_AIR_DENSITY_DEFAULT, &v->rho);
-    if (s == PT_OK) s = pt_jnum(o, "rolling_resistance_coefficient", PT_IN(0.0, 1.0), &v->f0);
-    if (s == PT_OK) s = pt_jnum_opt(o, "rolling_resistance_f1_s_m", PT_GE(0.0), 0.0, &v->f1);
-    if (s == PT_OK) s = pt_jnum_opt(o, "rolling_resistance_f2_s2_m2", PT_GE(0.0), 0.0, &v->f2);
+    s = pt__jnum(o, "drag_coefficient", PT_IN(0.0, 3.0), &v->cd);
+    if (s == PT_OK) s = pt__jnum(o, "frontal_area_m2", PT_IN_OC(0.0, 50.0), &v->area);
+    if (s == PT_OK) s = pt__jnum_opt(o, "air_density_kg_m3", PT_IN_OC(0.0, 2.0), PT_AIR_DENSITY_DEFAULT, &v->rho);
+    if (s == PT_OK) s = pt__jnum(o, "rolling_resistance_coefficient", PT_IN(0.0, 1.0), &v->f0);
+    if (s == PT_OK) s = pt__jnum_opt(o, "rolling_resistance_f1_s_m", PT_GE(0.0), 0.0, &v->f1);
+    if (s == PT_OK) s = pt__jnum_opt(o, "rolling_resistance_f2_s2_m2", PT_GE(0.0), 0.0, &v->f2);
     if (s != PT_OK) return s;
     /* F_f = m g f (paper 000), f = f0 + f1 v + f2 v^2 */
     v->roll_a = v->weight * v->f0;
@@ -156,62 +156,62 @@ static pt_status read_axle(pt_vehicle *v, pt_jobj *o)
 {
     char path[PT_JSON_PATH_MAX], a[32];
     int axle;
-    pt_status s = pt_jenum_opt(o, "driven_axle", axle_names, 3, PT_AXLE_ALL, &axle);
+    pt_status s = pt__jenum_opt(o, "driven_axle", axle_names, 3, PT_AXLE_ALL, &axle);
     if (s != PT_OK) return s;
     v->axle = (pt_driven_axle)axle;
     if (v->axle == PT_AXLE_ALL) {
-        if (pt_jobj_take(o, "driven_axle_load_fraction"))
-            return pt_error(PT_E_SCHEMA,
+        if (pt__jobj_take(o, "driven_axle_load_fraction"))
+            return pt__error(PT_E_SCHEMA,
                             "%s: only with \"driven_axle\": \"front\" or \"rear\" (with all wheels driven "
                             "the whole weight is on driven wheels)",
-                            pt_json_path(path, o->path, "driven_axle_load_fraction"));
+                            pt__json_path(path, o->path, "driven_axle_load_fraction"));
         v->axle_share = 1.0;
     } else {
-        s = pt_jnum(o, "driven_axle_load_fraction", PT_IN_OO(0.0, 1.0), &v->axle_share);
+        s = pt__jnum(o, "driven_axle_load_fraction", PT_IN_OO(0.0, 1.0), &v->axle_share);
         if (s != PT_OK) return s;
     }
-    bool has_h = pt_jobj_take(o, "cg_height_m") != NULL, has_l = pt_jobj_take(o, "wheelbase_m") != NULL;
+    bool has_h = pt__jobj_take(o, "cg_height_m") != NULL, has_l = pt__jobj_take(o, "wheelbase_m") != NULL;
     if (has_h != has_l)
-        return pt_error(PT_E_SCHEMA, "%s: required key is missing (cg_height_m and wheelbase_m come together)",
-                        pt_json_path(path, o->path, has_h ? "wheelbase_m" : "cg_height_m"));
+        return pt__error(PT_E_SCHEMA, "%s: required key is missing (cg_height_m and wheelbase_m come together)",
+                        pt__json_path(path, o->path, has_h ? "wheelbase_m" : "cg_height_m"));
     if (!has_h) return PT_OK;
-    s = pt_jnum(o, "cg_height_m", PT_IN_OC(0.0, 10.0), &v->cg_height);
-    if (s == PT_OK) s = pt_jnum(o, "wheelbase_m", PT_IN_OC(0.0, 20.0), &v->wheelbase);
+    s = pt__jnum(o, "cg_height_m", PT_IN_OC(0.0, 10.0), &v->cg_height);
+    if (s == PT_OK) s = pt__jnum(o, "wheelbase_m", PT_IN_OC(0.0, 20.0), &v->wheelbase);
     if (s != PT_OK) return s;
     v->load_transfer = true;
     if (v->axle == PT_AXLE_REAR && !(v->phi * v->cg_height / v->wheelbase < 1.0))
-        return pt_error(PT_E_RANGE,
+        return pt__error(PT_E_RANGE,
                         "%s: adhesion_coefficient * cg_height_m / wheelbase_m must be < 1 for rear-wheel "
                         "drive, got %s",
-                        pt_json_path(path, o->path, "cg_height_m"),
-                        pt_fmt_double(a, v->phi * v->cg_height / v->wheelbase));
+                        pt__json_path(path, o->path, "cg_height_m"),
+                        pt__fmt_double(a, v->phi * v->cg_height / v->wheelbase));
     return PT_OK;
 }
 
 static pt_status vehicle_build(void **out, pt_jobj *o)
 {
     pt_vehicle *v = calloc(1, sizeof *v);
-    if (!v) return pt_error(PT_E_NOMEM, "vehicle: out of memory");
+    if (!v) return pt__error(PT_E_NOMEM, "vehicle: out of memory");
     *out = v;
     int body;
-    pt_status s = pt_jtype(o, "vehicle");
-    if (s == PT_OK) s = pt_jenum_opt(o, "body", body_names, 2, PT_VEHICLE_WHEELED, &body);
+    pt_status s = pt__jtype(o, "vehicle");
+    if (s == PT_OK) s = pt__jenum_opt(o, "body", body_names, 2, PT_VEHICLE_WHEELED, &body);
     if (s != PT_OK) return s;
     v->body = (pt_vehicle_body)body;
     v->g = PT_G0;
-    s = pt_jnum(o, "mass_kg", PT_IN_OC(0.0, 1e6), &v->mass);
+    s = pt__jnum(o, "mass_kg", PT_IN_OC(0.0, 1e6), &v->mass);
     if (s != PT_OK) return s;
     v->weight = v->mass * v->g;
     /* a wheel or sprocket from 5 cm (a scooter's is about 10) to 5 m: beyond
      * that no vehicle's, and a radius near 0 makes every wheel speed
      * overflow (fuzz finding F1, docs/reliability.md) */
-    s = pt_jnum(o, v->body == PT_VEHICLE_TRACKED ? "sprocket_radius_m" : "wheel_radius_m", PT_IN(0.05, 5.0),
+    s = pt__jnum(o, v->body == PT_VEHICLE_TRACKED ? "sprocket_radius_m" : "wheel_radius_m", PT_IN(0.05, 5.0),
                 &v->radius);
     if (s == PT_OK) s = read_inertia(v, o);
-    if (s == PT_OK) s = pt_jnum_opt(o, "grade", PT_IN(-1.0, 1.0), 0.0, &v->grade);
-    if (s == PT_OK) s = pt_jnum_opt(o, "adhesion_coefficient", PT_IN_OC(0.0, 2.0), PT_ADHESION_DEFAULT, &v->phi);
+    if (s == PT_OK) s = pt__jnum_opt(o, "grade", PT_IN(-1.0, 1.0), 0.0, &v->grade);
+    if (s == PT_OK) s = pt__jnum_opt(o, "adhesion_coefficient", PT_IN_OC(0.0, 2.0), PT_ADHESION_DEFAULT, &v->phi);
     if (s != PT_OK) return s;
-    if (v->body == PT_VEHICLE_TRACKED) return pt_vehicle_read_tracked(v, o);
+    if (v->body == PT_VEHICLE_TRACKED) return pt__vehicle_read_tracked(v, o);
     s = read_road_load_wheeled(v, o);
     if (s == PT_OK) s = read_axle(v, o);
     return s;
@@ -223,9 +223,9 @@ PT_COMPONENT_JSON_CONSTRUCTORS(vehicle, vehicle_kind)
 
 void pt_vehicle_free(pt_vehicle *vehicle) { vehicle_destroy(vehicle); }
 
-pt_status pt_vehicle_build_item(pt_vehicle **out, const cJSON *item, const char *path)
+pt_status pt__vehicle_build_item(pt_vehicle **out, const cJSON *item, const char *path)
 {
-    return pt_component_from_item((void **)out, &vehicle_kind, item, path);
+    return pt__component_from_item((void **)out, &vehicle_kind, item, path);
 }
 
 /* ---- writing ------------------------------------------------------------ */
@@ -233,58 +233,58 @@ pt_status pt_vehicle_build_item(pt_vehicle **out, const cJSON *item, const char 
 pt_status pt_vehicle_to_json(char *buf, size_t cap, size_t *needed, const pt_vehicle *v)
 {
     if (needed) *needed = 0;
-    if (!v) return pt_error(PT_E_INVALID_ARG, "vehicle: vehicle is NULL");
+    if (!v) return pt__error(PT_E_INVALID_ARG, "vehicle: vehicle is NULL");
     cJSON *r = cJSON_CreateObject();
     bool ok = r != NULL;
     bool tracked = v->body == PT_VEHICLE_TRACKED;
-    ok = ok && pt_jw_str(r, "type", "vehicle");
-    ok = ok && pt_jw_str(r, "body", body_names[v->body]);
-    ok = ok && pt_jw_num(r, "mass_kg", v->mass);
-    ok = ok && pt_jw_num(r, tracked ? "sprocket_radius_m" : "wheel_radius_m", v->radius);
+    ok = ok && pt__jw_str(r, "type", "vehicle");
+    ok = ok && pt__jw_str(r, "body", body_names[v->body]);
+    ok = ok && pt__jw_num(r, "mass_kg", v->mass);
+    ok = ok && pt__jw_num(r, tracked ? "sprocket_radius_m" : "wheel_radius_m", v->radius);
     if (v->has_delta) {
-        ok = ok && pt_jw_num(r, "rotating_mass_factor", v->delta);
+        ok = ok && pt__jw_num(r, "rotating_mass_factor", v->delta);
     } else {
-        ok = ok && pt_jw_num(r, "wheel_inertia_kg_m2", v->j_wheel);
-        ok = ok && pt_jw_num(r, "driveline_inertia_kg_m2", v->j_driveline);
+        ok = ok && pt__jw_num(r, "wheel_inertia_kg_m2", v->j_wheel);
+        ok = ok && pt__jw_num(r, "driveline_inertia_kg_m2", v->j_driveline);
     }
-    ok = ok && pt_jw_num(r, "grade", v->grade);
-    ok = ok && pt_jw_num(r, "adhesion_coefficient", v->phi);
+    ok = ok && pt__jw_num(r, "grade", v->grade);
+    ok = ok && pt__jw_num(r, "adhesion_coefficient", v->phi);
     if (v->coast_down) {
         cJSON *c = cJSON_CreateObject();
         ok = ok && c && cJSON_AddItemToObject(r, "coast_down", c);
         if (!ok) cJSON_Delete(c);
-        ok = ok && pt_jw_num(c, "a_n", v->cd_a);
-        ok = ok && pt_jw_num(c, "b_n_s_m", v->cd_b);
-        ok = ok && pt_jw_num(c, "c_n_s2_m2", v->cd_c);
-        ok = ok && pt_jw_num(c, "valid_to_kmh", v->cd_check_kmh);
+        ok = ok && pt__jw_num(c, "a_n", v->cd_a);
+        ok = ok && pt__jw_num(c, "b_n_s_m", v->cd_b);
+        ok = ok && pt__jw_num(c, "c_n_s2_m2", v->cd_c);
+        ok = ok && pt__jw_num(c, "valid_to_kmh", v->cd_check_kmh);
     } else {
-        ok = ok && pt_jw_num(r, "drag_coefficient", v->cd);
-        ok = ok && pt_jw_num(r, "frontal_area_m2", v->area);
-        ok = ok && pt_jw_num(r, "air_density_kg_m3", v->rho);
-        ok = ok && pt_jw_num(r, "rolling_resistance_coefficient", v->f0);
+        ok = ok && pt__jw_num(r, "drag_coefficient", v->cd);
+        ok = ok && pt__jw_num(r, "frontal_area_m2", v->area);
+        ok = ok && pt__jw_num(r, "air_density_kg_m3", v->rho);
+        ok = ok && pt__jw_num(r, "rolling_resistance_coefficient", v->f0);
         if (!tracked) {
-            ok = ok && pt_jw_num(r, "rolling_resistance_f1_s_m", v->f1);
-            ok = ok && pt_jw_num(r, "rolling_resistance_f2_s2_m2", v->f2);
+            ok = ok && pt__jw_num(r, "rolling_resistance_f1_s_m", v->f1);
+            ok = ok && pt__jw_num(r, "rolling_resistance_f2_s2_m2", v->f2);
         }
     }
     if (tracked) {
-        ok = ok && pt_vehicle_write_tracked(r, v);
+        ok = ok && pt__vehicle_write_tracked(r, v);
     } else {
-        ok = ok && pt_jw_str(r, "driven_axle", axle_names[v->axle]);
-        if (v->axle != PT_AXLE_ALL) ok = ok && pt_jw_num(r, "driven_axle_load_fraction", v->axle_share);
+        ok = ok && pt__jw_str(r, "driven_axle", axle_names[v->axle]);
+        if (v->axle != PT_AXLE_ALL) ok = ok && pt__jw_num(r, "driven_axle_load_fraction", v->axle_share);
         if (v->load_transfer) {
-            ok = ok && pt_jw_num(r, "cg_height_m", v->cg_height);
-            ok = ok && pt_jw_num(r, "wheelbase_m", v->wheelbase);
+            ok = ok && pt__jw_num(r, "cg_height_m", v->cg_height);
+            ok = ok && pt__jw_num(r, "wheelbase_m", v->wheelbase);
         }
     }
-    return pt_json_emit(r, ok, buf, cap, needed);
+    return pt__json_emit(r, ok, buf, cap, needed);
 }
 
 /* ---- parameters --------------------------------------------------------- */
 
 pt_status pt_vehicle_get_body(pt_vehicle_body *out, const pt_vehicle *v)
 {
-    if (!out || !v) return pt_error(PT_E_INVALID_ARG, "vehicle: %s is NULL", out ? "vehicle" : "out");
+    if (!out || !v) return pt__error(PT_E_INVALID_ARG, "vehicle: %s is NULL", out ? "vehicle" : "out");
     *out = v->body;
     return PT_OK;
 }
@@ -292,7 +292,7 @@ pt_status pt_vehicle_get_body(pt_vehicle_body *out, const pt_vehicle *v)
 pt_status pt_vehicle_param(double *out, const pt_vehicle *v, const char *name)
 {
     if (!out || !v || !name)
-        return pt_error(PT_E_INVALID_ARG, "vehicle: %s is NULL", !out ? "out" : !v ? "vehicle" : "name");
+        return pt__error(PT_E_INVALID_ARG, "vehicle: %s is NULL", !out ? "out" : !v ? "vehicle" : "name");
     const struct {
         const char *name;
         double value;
@@ -319,19 +319,19 @@ pt_status pt_vehicle_param(double *out, const pt_vehicle *v, const char *name)
     size_t used = 0;
     for (size_t i = 0; i < n; ++i)
         used += (size_t)snprintf(list + used, sizeof list - used, "%s\"%s\"", i ? ", " : "", table[i].name);
-    return pt_error(PT_E_NOT_FOUND, "vehicle: no parameter named \"%.40s\" (available: %s)", name, list);
+    return pt__error(PT_E_NOT_FOUND, "vehicle: no parameter named \"%.40s\" (available: %s)", name, list);
 }
 
 pt_status pt_vehicle_equivalent_mass(double *out_kg, const pt_vehicle *v, double extra)
 {
     char a[32];
-    if (!out_kg || !v) return pt_error(PT_E_INVALID_ARG, "vehicle: %s is NULL", out_kg ? "vehicle" : "out_kg");
+    if (!out_kg || !v) return pt__error(PT_E_INVALID_ARG, "vehicle: %s is NULL", out_kg ? "vehicle" : "out_kg");
     *out_kg = v->m_eq;
     if (!(extra >= 0.0) || !isfinite(extra))
-        return pt_error(PT_E_RANGE, "vehicle: extra inertia = %s kg m^2 (expected a finite number >= 0)",
-                        pt_fmt_double(a, extra));
+        return pt__error(PT_E_RANGE, "vehicle: extra inertia = %s kg m^2 (expected a finite number >= 0)",
+                        pt__fmt_double(a, extra));
     if (extra > 0.0 && v->has_delta)
-        return pt_error(PT_E_UNSUPPORTED,
+        return pt__error(PT_E_UNSUPPORTED,
                         "vehicle: rotating_mass_factor already includes every rotating mass; give "
                         "wheel_inertia_kg_m2 and driveline_inertia_kg_m2 instead to add reflected inertia");
     *out_kg = v->m_eq + extra / (v->radius * v->radius);
@@ -341,17 +341,17 @@ pt_status pt_vehicle_equivalent_mass(double *out_kg, const pt_vehicle *v, double
 /* ---- queries ------------------------------------------------------------ */
 
 /* Validate one point; idx is "" or "[k]". */
-pt_status pt_vehicle_check_point(const char *idx, double speed, double accel, double grade)
+pt_status pt__vehicle_check_point(const char *idx, double speed, double accel, double grade)
 {
     char a[32];
     if (!(speed >= 0.0) || !isfinite(speed))
-        return pt_error(PT_E_RANGE, "vehicle: speed%s = %s m/s (expected a finite number >= 0)", idx,
-                        pt_fmt_double(a, speed));
+        return pt__error(PT_E_RANGE, "vehicle: speed%s = %s m/s (expected a finite number >= 0)", idx,
+                        pt__fmt_double(a, speed));
     if (!isfinite(accel))
-        return pt_error(PT_E_RANGE, "vehicle: acceleration%s = %s m/s^2 (expected a finite number)", idx,
-                        pt_fmt_double(a, accel));
+        return pt__error(PT_E_RANGE, "vehicle: acceleration%s = %s m/s^2 (expected a finite number)", idx,
+                        pt__fmt_double(a, accel));
     if (!isfinite(grade))
-        return pt_error(PT_E_RANGE, "vehicle: grade%s = %s (expected a finite number)", idx, pt_fmt_double(a, grade));
+        return pt__error(PT_E_RANGE, "vehicle: grade%s = %s (expected a finite number)", idx, pt__fmt_double(a, grade));
     return PT_OK;
 }
 
@@ -365,9 +365,9 @@ static void set(double *p, double x)
 static void forces_at(double out[4], const pt_vehicle *v, double speed, double accel, double grade)
 {
     double s, c;
-    pt_vehicle_trig(grade, &s, &c);
-    out[0] = pt_vehicle_roll_(v, speed, c);
-    out[1] = pt_vehicle_aero_(v, speed);
+    pt__vehicle_trig(grade, &s, &c);
+    out[0] = pt__vehicle_roll_(v, speed, c);
+    out[1] = pt__vehicle_aero_(v, speed);
     out[2] = v->weight * s;   /* m g sin(alpha), paper 000 P2 */
     out[3] = v->m_eq * accel; /* delta m du/dt, paper 000 P3 */
 }
@@ -376,8 +376,8 @@ pt_status pt_vehicle_forces(double *roll, double *aero, double *grd, double *ine
                             double speed, double accel, double grade)
 {
     double f[4] = {0, 0, 0, 0};
-    pt_status s = v ? pt_vehicle_check_point("", speed, accel, grade)
-                    : pt_error(PT_E_INVALID_ARG, "vehicle: vehicle is NULL");
+    pt_status s = v ? pt__vehicle_check_point("", speed, accel, grade)
+                    : pt__error(PT_E_INVALID_ARG, "vehicle: vehicle is NULL");
     if (s == PT_OK) forces_at(f, v, speed, accel, grade);
     set(roll, f[0]);
     set(aero, f[1]);
@@ -396,7 +396,7 @@ pt_status pt_vehicle_forces_array(double *roll, double *aero, double *grd, doubl
                                   const double *speed, const double *accel, const double *grade, size_t n)
 {
     if (!v || (n && !speed))
-        return pt_error(PT_E_INVALID_ARG, "vehicle: %s is NULL", v ? "speed" : "vehicle");
+        return pt__error(PT_E_INVALID_ARG, "vehicle: %s is NULL", v ? "speed" : "vehicle");
     pt_status first = PT_OK;
     char idx[32];
     for (size_t k = 0; k < n; ++k) {
@@ -404,7 +404,7 @@ pt_status pt_vehicle_forces_array(double *roll, double *aero, double *grd, doubl
         if (speed[k] >= 0.0 && speed[k] < HUGE_VAL && isfinite(a) && isfinite(g)) {
             forces_at(f, v, speed[k], a, g);
         } else if (first == PT_OK) {
-            first = pt_vehicle_check_point(index_text(idx, k), speed[k], a, g);
+            first = pt__vehicle_check_point(index_text(idx, k), speed[k], a, g);
         }
         if (roll) roll[k] = f[0];
         if (aero) aero[k] = f[1];
@@ -416,15 +416,15 @@ pt_status pt_vehicle_forces_array(double *roll, double *aero, double *grd, doubl
 
 static double total_at(const pt_vehicle *v, double speed, double accel, double grade)
 {
-    return pt_vehicle_force_(v, speed, accel, grade);
+    return pt__vehicle_force_(v, speed, accel, grade);
 }
 
 pt_status pt_vehicle_tractive_force(double *force, double *power, const pt_vehicle *v, double speed, double accel,
                                     double grade)
 {
     double f = 0.0;
-    pt_status s = v ? pt_vehicle_check_point("", speed, accel, grade)
-                    : pt_error(PT_E_INVALID_ARG, "vehicle: vehicle is NULL");
+    pt_status s = v ? pt__vehicle_check_point("", speed, accel, grade)
+                    : pt__error(PT_E_INVALID_ARG, "vehicle: vehicle is NULL");
     if (s == PT_OK) f = total_at(v, speed, accel, grade);
     set(force, f);
     set(power, s == PT_OK ? f * speed : 0.0);
@@ -435,7 +435,7 @@ pt_status pt_vehicle_tractive_force_array(double *force, double *power, const pt
                                           const double *accel, const double *grade, size_t n)
 {
     if (!v || (n && !speed))
-        return pt_error(PT_E_INVALID_ARG, "vehicle: %s is NULL", v ? "speed" : "vehicle");
+        return pt__error(PT_E_INVALID_ARG, "vehicle: %s is NULL", v ? "speed" : "vehicle");
     pt_status first = PT_OK;
     char idx[32];
     for (size_t k = 0; k < n; ++k) {
@@ -443,7 +443,7 @@ pt_status pt_vehicle_tractive_force_array(double *force, double *power, const pt
         if (sp >= 0.0 && sp < HUGE_VAL && isfinite(a) && isfinite(g)) {
             f = total_at(v, sp, a, g);
         } else {
-            if (first == PT_OK) first = pt_vehicle_check_point(index_text(idx, k), sp, a, g);
+            if (first == PT_OK) first = pt__vehicle_check_point(index_text(idx, k), sp, a, g);
             sp = 0.0;
         }
         if (force) force[k] = f;
@@ -458,14 +458,14 @@ pt_status pt_vehicle_tractive_force_array(double *force, double *power, const pt
  *   front drive: phi W cos(alpha) (x + f h/L) / (1 + phi h/L)
  *   rear drive:  phi W cos(alpha) (x - f h/L) / (1 - phi h/L)
  * with f = F_roll / (W cos(alpha)) at the given speed. Tracked: phi G cos. */
-double pt_vehicle_max_force_(const pt_vehicle *v, double speed, double grade)
+double pt__vehicle_max_force_(const pt_vehicle *v, double speed, double grade)
 {
     double s, c;
-    pt_vehicle_trig(grade, &s, &c);
+    pt__vehicle_trig(grade, &s, &c);
     double n = v->weight * c;
     if (v->body == PT_VEHICLE_TRACKED || v->axle == PT_AXLE_ALL) return v->phi * n;
     if (!v->load_transfer) return v->phi * v->axle_share * n;
-    double f = (pt_vehicle_roll_(v, speed, 1.0) - v->roll_const) / v->weight, hl = v->cg_height / v->wheelbase, out;
+    double f = (pt__vehicle_roll_(v, speed, 1.0) - v->roll_const) / v->weight, hl = v->cg_height / v->wheelbase, out;
     if (v->axle == PT_AXLE_FRONT)
         out = v->phi * n * (v->axle_share + f * hl) / (1.0 + v->phi * hl);
     else
@@ -475,9 +475,9 @@ double pt_vehicle_max_force_(const pt_vehicle *v, double speed, double grade)
 
 pt_status pt_vehicle_max_tractive_force(double *force, const pt_vehicle *v, double speed, double grade)
 {
-    pt_status s = v ? pt_vehicle_check_point("", speed, 0.0, grade)
-                    : pt_error(PT_E_INVALID_ARG, "vehicle: vehicle is NULL");
-    set(force, s == PT_OK ? pt_vehicle_max_force_(v, speed, grade) : 0.0);
+    pt_status s = v ? pt__vehicle_check_point("", speed, 0.0, grade)
+                    : pt__error(PT_E_INVALID_ARG, "vehicle: vehicle is NULL");
+    set(force, s == PT_OK ? pt__vehicle_max_force_(v, speed, grade) : 0.0);
     return s;
 }
 
@@ -485,16 +485,16 @@ pt_status pt_vehicle_max_tractive_force_array(double *force, const pt_vehicle *v
                                               const double *grade, size_t n)
 {
     if (!v || (n && (!speed || !force)))
-        return pt_error(PT_E_INVALID_ARG, "vehicle: %s is NULL", !v ? "vehicle" : !speed ? "speed" : "out_force_n");
+        return pt__error(PT_E_INVALID_ARG, "vehicle: %s is NULL", !v ? "vehicle" : !speed ? "speed" : "out_force_n");
     pt_status first = PT_OK;
     char idx[32];
     for (size_t k = 0; k < n; ++k) {
         double g = grade ? grade[k] : v->grade;
         if (speed[k] >= 0.0 && speed[k] < HUGE_VAL && isfinite(g)) {
-            force[k] = pt_vehicle_max_force_(v, speed[k], g);
+            force[k] = pt__vehicle_max_force_(v, speed[k], g);
         } else {
             force[k] = 0.0;
-            if (first == PT_OK) first = pt_vehicle_check_point(index_text(idx, k), speed[k], 0.0, g);
+            if (first == PT_OK) first = pt__vehicle_check_point(index_text(idx, k), speed[k], 0.0, g);
         }
     }
     return first;
@@ -503,20 +503,20 @@ pt_status pt_vehicle_max_tractive_force_array(double *force, const pt_vehicle *v
 static pt_status check_force(const char *idx, double speed, double force)
 {
     char a[32];
-    pt_status s = pt_vehicle_check_point(idx, speed, 0.0, 0.0);
+    pt_status s = pt__vehicle_check_point(idx, speed, 0.0, 0.0);
     if (s == PT_OK && !isfinite(force))
-        s = pt_error(PT_E_RANGE, "vehicle: tractive force%s = %s N (expected a finite number)", idx,
-                     pt_fmt_double(a, force));
+        s = pt__error(PT_E_RANGE, "vehicle: tractive force%s = %s N (expected a finite number)", idx,
+                     pt__fmt_double(a, force));
     return s;
 }
 
 /* D = (F_t - F_w) / (m g), paper 000 */
 pt_status pt_vehicle_dynamic_factor(double *out, const pt_vehicle *v, double speed, double force)
 {
-    if (!out || !v) return pt_error(PT_E_INVALID_ARG, "vehicle: %s is NULL", out ? "vehicle" : "out_d");
+    if (!out || !v) return pt__error(PT_E_INVALID_ARG, "vehicle: %s is NULL", out ? "vehicle" : "out_d");
     *out = 0.0;
     pt_status s = check_force("", speed, force);
-    if (s == PT_OK) *out = (force - pt_vehicle_aero_(v, speed)) / v->weight;
+    if (s == PT_OK) *out = (force - pt__vehicle_aero_(v, speed)) / v->weight;
     return s;
 }
 
@@ -524,13 +524,13 @@ pt_status pt_vehicle_dynamic_factor_array(double *out, const pt_vehicle *v, cons
                                           size_t n)
 {
     if (!v || (n && (!out || !speed || !force)))
-        return pt_error(PT_E_INVALID_ARG, "vehicle: %s is NULL",
+        return pt__error(PT_E_INVALID_ARG, "vehicle: %s is NULL",
                         !v ? "vehicle" : !out ? "out_d" : !speed ? "speed" : "tractive_force");
     pt_status first = PT_OK;
     char idx[32];
     for (size_t k = 0; k < n; ++k) {
         if (speed[k] >= 0.0 && speed[k] < HUGE_VAL && isfinite(force[k])) {
-            out[k] = (force[k] - pt_vehicle_aero_(v, speed[k])) / v->weight;
+            out[k] = (force[k] - pt__vehicle_aero_(v, speed[k])) / v->weight;
         } else {
             out[k] = 0.0;
             if (first == PT_OK) first = check_force(index_text(idx, k), speed[k], force[k]);
@@ -545,10 +545,10 @@ pt_status pt_vehicle_dynamic_factor_array(double *out, const pt_vehicle *v, cons
 static const char *fmt6(char buf[32], double x)
 {
     snprintf(buf, 32, "%.6g", x);
-    return pt_fmt_double(buf, strtod(buf, NULL));
+    return pt__fmt_double(buf, strtod(buf, NULL));
 }
 
-void pt_vehicle_summary(char *line, size_t cap, const pt_vehicle *v)
+void pt__vehicle_summary(char *line, size_t cap, const pt_vehicle *v)
 {
     char m[32], me[32], r[32], k[32], ph[32];
     fmt6(m, v->mass);
@@ -580,12 +580,12 @@ void pt_vehicle_summary(char *line, size_t cap, const pt_vehicle *v)
     }
 }
 
-pt_status pt_vehicle_describe(char *line, size_t cap, const cJSON *doc)
+pt_status pt__vehicle_describe(char *line, size_t cap, const cJSON *doc)
 {
     pt_vehicle *v;
-    pt_status s = pt_vehicle_build_item(&v, doc, "");
+    pt_status s = pt__vehicle_build_item(&v, doc, "");
     if (s != PT_OK) return s;
-    pt_vehicle_summary(line, cap, v);
+    pt__vehicle_summary(line, cap, v);
     pt_vehicle_free(v);
     return PT_OK;
 }
@@ -606,43 +606,43 @@ pt_status pt_vehicle_describe(char *line, size_t cap, const cJSON *doc)
 #define VEHICLE_RADIUS_MAX_M 2.0
 #define VEHICLE_ROLLING_MAX 0.1
 
-void pt_vehicle_plausibility(const void *obj, const cJSON *node, const char *path)
+void pt__vehicle_plausibility(const void *obj, const cJSON *node, const char *path)
 {
     (void)node;
     const pt_vehicle *v = obj;
     char p[PT_JSON_PATH_MAX];
     if (v->mass < VEHICLE_MASS_MIN_KG || v->mass > VEHICLE_MASS_MAX_KG)
-        pt_warn(pt_json_path(p, path, "mass_kg"), "%.6g kg: %s", v->mass,
+        pt__warn(pt__json_path(p, path, "mass_kg"), "%.6g kg: %s", v->mass,
                 v->mass < VEHICLE_MASS_MIN_KG ? "t given as kg?" : "the weight in N given as the mass in kg?");
     if (v->radius > VEHICLE_RADIUS_MAX_M)
-        pt_warn(pt_json_path(p, path, v->body == PT_VEHICLE_TRACKED ? "sprocket_radius_m" : "wheel_radius_m"),
+        pt__warn(pt__json_path(p, path, v->body == PT_VEHICLE_TRACKED ? "sprocket_radius_m" : "wheel_radius_m"),
                 "%.6g m: the diameter given as the radius?", v->radius);
     if (v->coast_down) return; /* no C_D, A or f */
     /* C_D = 0 and f = 0 switch a force off on purpose (test documents) */
     if (v->cd > VEHICLE_CD_MAX || (v->cd > 0.0 && v->cd < VEHICLE_CD_MIN))
-        pt_warn(pt_json_path(p, path, "drag_coefficient"), "%.6g: %s", v->cd,
+        pt__warn(pt__json_path(p, path, "drag_coefficient"), "%.6g: %s", v->cd,
                 v->cd > VEHICLE_CD_MAX ? "C_D*A (m^2) given as C_D?" : "a misplaced decimal point?");
     if (v->area > VEHICLE_AREA_MAX_M2 || v->area < VEHICLE_AREA_MIN_M2)
-        pt_warn(pt_json_path(p, path, "frontal_area_m2"), "%.6g m^2: %s", v->area,
+        pt__warn(pt__json_path(p, path, "frontal_area_m2"), "%.6g m^2: %s", v->area,
                 v->area > VEHICLE_AREA_MAX_M2 ? "ft^2 given as m^2?" : "a misplaced decimal point?");
     if (v->body == PT_VEHICLE_WHEELED && v->f0 > VEHICLE_ROLLING_MAX)
-        pt_warn(pt_json_path(p, path, "rolling_resistance_coefficient"),
+        pt__warn(pt__json_path(p, path, "rolling_resistance_coefficient"),
                 "%.6g: the adhesion coefficient or a grade given as f?", v->f0);
 }
 
-double pt_vehicle_accel_(const pt_vehicle *v, double force, double speed, double grade)
+double pt__vehicle_accel_(const pt_vehicle *v, double force, double speed, double grade)
 {
-    return (force - pt_vehicle_force_(v, speed, 0.0, grade)) / v->m_eq;
+    return (force - pt__vehicle_force_(v, speed, 0.0, grade)) / v->m_eq;
 }
 
-double pt_vehicle_weight_n(const pt_vehicle *v) { return v->weight; }
-double pt_vehicle_mass_kg_(const pt_vehicle *v) { return v->mass; }
-double pt_vehicle_equivalent_mass_kg_(const pt_vehicle *v) { return v->m_eq; }
-double pt_vehicle_rolling_n(const pt_vehicle *v, double speed, double cos_a) { return pt_vehicle_roll_(v, speed, cos_a); }
-double pt_vehicle_rolling_const_n(const pt_vehicle *v) { return v->roll_const; }
-double pt_vehicle_aero_n(const pt_vehicle *v, double speed) { return pt_vehicle_aero_(v, speed); }
-double pt_vehicle_road_force_n(const pt_vehicle *v, double speed, double accel, double grade)
+double pt__vehicle_weight_n(const pt_vehicle *v) { return v->weight; }
+double pt__vehicle_mass_kg_(const pt_vehicle *v) { return v->mass; }
+double pt__vehicle_equivalent_mass_kg_(const pt_vehicle *v) { return v->m_eq; }
+double pt__vehicle_rolling_n(const pt_vehicle *v, double speed, double cos_a) { return pt__vehicle_roll_(v, speed, cos_a); }
+double pt__vehicle_rolling_const_n(const pt_vehicle *v) { return v->roll_const; }
+double pt__vehicle_aero_n(const pt_vehicle *v, double speed) { return pt__vehicle_aero_(v, speed); }
+double pt__vehicle_road_force_n(const pt_vehicle *v, double speed, double accel, double grade)
 {
-    return pt_vehicle_force_(v, speed, accel, grade);
+    return pt__vehicle_force_(v, speed, accel, grade);
 }
-double pt_vehicle_level_road_n(const pt_vehicle *v, double speed) { return pt_vehicle_force_(v, speed, 0.0, 0.0); }
+double pt__vehicle_level_road_n(const pt_vehicle *v, double speed) { return pt__vehicle_force_(v, speed, 0.0, 0.0); }

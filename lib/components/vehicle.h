@@ -67,48 +67,48 @@ struct pt_vehicle {
 };
 
 /* sin and cos of alpha for grade = tan(alpha), exactly. */
-static inline void pt_vehicle_trig(double grade, double *s, double *c)
+static inline void pt__vehicle_trig(double grade, double *s, double *c)
 {
     double h = sqrt(1.0 + grade * grade);
     *s = grade / h;
     *c = 1.0 / h;
 }
 
-static inline double pt_vehicle_roll_(const pt_vehicle *v, double speed, double cos_a)
+static inline double pt__vehicle_roll_(const pt_vehicle *v, double speed, double cos_a)
 {
     return (v->roll_a + (v->roll_b + v->roll_c * speed) * speed) * cos_a + v->roll_const;
 }
 
-static inline double pt_vehicle_aero_(const pt_vehicle *v, double speed) { return v->aero_k * speed * speed; }
+static inline double pt__vehicle_aero_(const pt_vehicle *v, double speed) { return v->aero_k * speed * speed; }
 
 /* Total tractive force demand at the wheels (straight running, terrain 0):
  * the fast path for the powertrain and DP layers. */
-static inline double pt_vehicle_force_(const pt_vehicle *v, double speed, double accel, double grade)
+static inline double pt__vehicle_force_(const pt_vehicle *v, double speed, double accel, double grade)
 {
     double s, c;
-    pt_vehicle_trig(grade, &s, &c);
-    return pt_vehicle_roll_(v, speed, c) + pt_vehicle_aero_(v, speed) + v->weight * s + v->m_eq * accel;
+    pt__vehicle_trig(grade, &s, &c);
+    return pt__vehicle_roll_(v, speed, c) + pt__vehicle_aero_(v, speed) + v->weight * s + v->m_eq * accel;
 }
 
 /* Build a vehicle from a nested JSON value (object, built-in name or
  * {"builtin": ...}) at JSON pointer `path`: for documents that embed one. */
-pt_status pt_vehicle_build_item(pt_vehicle **out, const cJSON *item, const char *path);
+pt_status pt__vehicle_build_item(pt_vehicle **out, const cJSON *item, const char *path);
 
 /* describe function for pt_check_json ("vehicle") */
-pt_status pt_vehicle_describe(char *line, size_t cap, const cJSON *doc);
+pt_status pt__vehicle_describe(char *line, size_t cap, const cJSON *doc);
 
 
 /* Track forces (tracked only, inputs validated except the feasibility):
  * returns PT_OK or PT_E_INFEASIBLE (with no message set: the caller writes
  * it; *why is "skid" or "rollover"); outputs always finite. radius is 0 or
  * inf for straight running, else |radius| >= B/2. */
-pt_status pt_vehicle_track_(double *outer, double *inner, double *power, const pt_vehicle *v, double speed,
+pt_status pt__vehicle_track_(double *outer, double *inner, double *power, const pt_vehicle *v, double speed,
                             double accel, double grade, double radius, const pt_terrain *t, const char **why);
 
 /* The force at the vehicle speed V that carries both tracks' power (paper
  * 002 eq. 2-3, track speeds V_o,i = V (1 +- B/(2R))): P / V = (F_o + F_i) +
  * (F_o - F_i) B/(2R), steering included; F_o + F_i when straight (R 0 or inf).
  * Finite at V = 0 (the limit of P/V). */
-double pt_vehicle_track_drive_force_(const pt_vehicle *v, double outer, double inner, double radius);
+double pt__vehicle_track_drive_force_(const pt_vehicle *v, double outer, double inner, double radius);
 
 #endif

@@ -39,7 +39,7 @@ void pt_clear_error(void)
     tl_status = PT_OK;
 }
 
-void pt_vformat(char *buf, size_t cap, const char *fmt, va_list ap)
+void pt__vformat(char *buf, size_t cap, const char *fmt, va_list ap)
 {
     locale_t previous = enter_c_locale();
     vsnprintf(buf, cap, fmt, ap);
@@ -67,19 +67,19 @@ static void set_message(const char *src)
     memcpy(tl_message, out, n + 1);
 }
 
-pt_status pt_error(pt_status status, const char *fmt, ...)
+pt_status pt__error(pt_status status, const char *fmt, ...)
 {
     char tmp[PT_ERROR_CAP];
     va_list ap;
     va_start(ap, fmt);
-    pt_vformat(tmp, sizeof tmp, fmt, ap);
+    pt__vformat(tmp, sizeof tmp, fmt, ap);
     va_end(ap);
     set_message(tmp);
     tl_status = status;
     return status;
 }
 
-pt_status pt_error_prefix(pt_status status, const char *prefix)
+pt_status pt__error_prefix(pt_status status, const char *prefix)
 {
     char tmp[PT_ERROR_CAP];
     snprintf(tmp, sizeof tmp, "%s: %s", prefix, tl_message);
@@ -88,7 +88,7 @@ pt_status pt_error_prefix(pt_status status, const char *prefix)
     return status;
 }
 
-const char *pt_fmt_double(char buf[32], double x)
+const char *pt__fmt_double(char buf[32], double x)
 {
     if (isnan(x)) return strcpy(buf, "nan");
     if (isinf(x)) return strcpy(buf, x > 0 ? "inf" : "-inf");

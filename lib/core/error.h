@@ -15,18 +15,18 @@
 
 /* Record status and a printf-style message (formatted in the C locale) for
  * pt_last_error(); returns status so callers can write
- * `return pt_error(PT_E_RANGE, "...", ...);`. */
-pt_status pt_error(pt_status status, const char *fmt, ...) PT_PRINTF(2, 3);
+ * `return pt__error(PT_E_RANGE, "...", ...);`. */
+pt_status pt__error(pt_status status, const char *fmt, ...) PT_PRINTF(2, 3);
 
 /* vsnprintf in the C locale (the numbers of messages and warnings read the
  * same under any process locale). */
-void pt_vformat(char *buf, size_t cap, const char *fmt, va_list ap) PT_PRINTF(3, 0);
+void pt__vformat(char *buf, size_t cap, const char *fmt, va_list ap) PT_PRINTF(3, 0);
 
 /* Prefix the current message with "prefix: " (used to add context). */
-pt_status pt_error_prefix(pt_status status, const char *prefix);
+pt_status pt__error_prefix(pt_status status, const char *prefix);
 
 /* Shortest text that reads back as exactly x ("1.5", "0.1", "inf", "nan"),
  * independent of the process locale. buf must hold 32 bytes. */
-const char *pt_fmt_double(char buf[32], double x);
+const char *pt__fmt_double(char buf[32], double x);
 
 #endif

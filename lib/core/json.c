@@ -11,7 +11,7 @@
 
 /* ---- ranges ------------------------------------------------------------- */
 
-bool pt_range_contains(pt_range r, double x)
+bool pt__range_contains(pt_range r, double x)
 {
     if (!isfinite(x)) return false;
     if (r.lo_open ? !(x > r.lo) : !(x >= r.lo)) return false;
@@ -19,17 +19,17 @@ bool pt_range_contains(pt_range r, double x)
     return true;
 }
 
-const char *pt_range_text(char buf[64], pt_range r)
+const char *pt__range_text(char buf[64], pt_range r)
 {
     char a[32], b[32];
     bool has_lo = isfinite(r.lo), has_hi = isfinite(r.hi);
     if (has_lo && has_hi)
-        snprintf(buf, 64, "a number in %c%s, %s%c", r.lo_open ? '(' : '[', pt_fmt_double(a, r.lo),
-                 pt_fmt_double(b, r.hi), r.hi_open ? ')' : ']');
+        snprintf(buf, 64, "a number in %c%s, %s%c", r.lo_open ? '(' : '[', pt__fmt_double(a, r.lo),
+                 pt__fmt_double(b, r.hi), r.hi_open ? ')' : ']');
     else if (has_lo)
-        snprintf(buf, 64, "a number %s %s", r.lo_open ? ">" : ">=", pt_fmt_double(a, r.lo));
+        snprintf(buf, 64, "a number %s %s", r.lo_open ? ">" : ">=", pt__fmt_double(a, r.lo));
     else if (has_hi)
-        snprintf(buf, 64, "a number %s %s", r.hi_open ? "<" : "<=", pt_fmt_double(b, r.hi));
+        snprintf(buf, 64, "a number %s %s", r.hi_open ? "<" : "<=", pt__fmt_double(b, r.hi));
     else
         snprintf(buf, 64, "a finite number");
     return buf;
@@ -37,7 +37,7 @@ const char *pt_range_text(char buf[64], pt_range r)
 
 /* ---- paths and kinds ---------------------------------------------------- */
 
-const char *pt_json_path(char *buf, const char *parent, const char *key)
+const char *pt__json_path(char *buf, const char *parent, const char *key)
 {
     size_t n = strlen(parent);
     if (n >= PT_JSON_PATH_MAX - 1) n = PT_JSON_PATH_MAX - 2;
@@ -52,16 +52,16 @@ const char *pt_json_path(char *buf, const char *parent, const char *key)
     return buf;
 }
 
-const char *pt_json_path_index(char *buf, const char *parent, size_t i)
+const char *pt__json_path_index(char *buf, const char *parent, size_t i)
 {
     char idx[24];
     snprintf(idx, sizeof idx, "%zu", i);
-    return pt_json_path(buf, parent, idx);
+    return pt__json_path(buf, parent, idx);
 }
 
 static const char *shown(const char *path) { return path[0] ? path : "(root)"; }
 
-const char *pt_json_kind(const cJSON *item)
+const char *pt__json_kind(const cJSON *item)
 {
     if (!item) return "nothing";
     if (cJSON_IsTrue(item)) return "true";
@@ -163,19 +163,19 @@ static void line_col(const char *text, const char *at, size_t *line, size_t *col
     }
 }
 
-pt_status pt_json_parse(cJSON **out, const char *text, size_t len)
+pt_status pt__json_parse(cJSON **out, const char *text, size_t len)
 {
-    if (!out) return pt_error(PT_E_INVALID_ARG, "JSON: out is NULL");
+    if (!out) return pt__error(PT_E_INVALID_ARG, "JSON: out is NULL");
     *out = NULL;
-    if (!text) return pt_error(PT_E_INVALID_ARG, "JSON: text is NULL");
+    if (!text) return pt__error(PT_E_INVALID_ARG, "JSON: text is NULL");
     if (len > PT_JSON_FILE_MAX)
-        return pt_error(PT_E_LIMIT, "JSON: document of %zu bytes exceeds the limit of %zu bytes", len,
+        return pt__error(PT_E_LIMIT, "JSON: document of %zu bytes exceeds the limit of %zu bytes", len,
                         PT_JSON_FILE_MAX);
     if (memchr(text, '\0', len))
-        return pt_error(PT_E_PARSE, "JSON: document contains a NUL byte at offset %zu",
+        return pt__error(PT_E_PARSE, "JSON: document contains a NUL byte at offset %zu",
                         (size_t)((const char *)memchr(text, '\0', len) - text));
     size_t bad = utf8_invalid_at((const unsigned char *)text, len);
-    if (bad < len) return pt_error(PT_E_PARSE, "JSON: invalid UTF-8 at byte offset %zu", bad);
+    if (bad < len) return pt__error(PT_E_PARSE, "JSON: invalid UTF-8 at byte offset %zu", bad);
     /* Skip a UTF-8 byte-order mark. */
     if (len >= 3 && (unsigned char)text[0] == 0xEF && (unsigned char)text[1] == 0xBB &&
         (unsigned char)text[2] == 0xBF) {
@@ -187,7 +187,7 @@ pt_status pt_json_parse(cJSON **out, const char *text, size_t len)
     bool in_str;
     size_t values, deep = scan_brackets(text, len, &open, &in_str, &values);
     if (values > PT_JSON_VALUES_MAX)
-        return pt_error(PT_E_LIMIT, "JSON: document of %zu values, more than the limit of %zu", values,
+        return pt__error(PT_E_LIMIT, "JSON: document of %zu values, more than the limit of %zu", values,
                         PT_JSON_VALUES_MAX);
     const char *end = NULL;
     /* cJSON writes a process-wide error record on every parse; serialise
@@ -208,7 +208,7 @@ pt_status pt_json_parse(cJSON **out, const char *text, size_t len)
     if (!root && deep < len) {
         size_t line, col;
         line_col(text, text + deep, &line, &col);
-        return pt_error(PT_E_LIMIT, "JSON: nesting deeper than %d levels at line %zu, column %zu (the limit)",
+        return pt__error(PT_E_LIMIT, "JSON: nesting deeper than %d levels at line %zu, column %zu (the limit)",
                         PT_JSON_DEPTH_MAX, line, col);
     }
     if (!root) {
@@ -226,45 +226,45 @@ pt_status pt_json_parse(cJSON **out, const char *text, size_t len)
             near[k++] = (*p >= 0x20 && *p < 0x7f) ? *p : '?';
         near[k] = '\0';
         if (at >= text + len)
-            return pt_error(PT_E_PARSE, "JSON syntax error at line %zu, column %zu: unexpected end of input", line, col);
-        return pt_error(PT_E_PARSE, "JSON syntax error at line %zu, column %zu near '%s'", line, col, near);
+            return pt__error(PT_E_PARSE, "JSON syntax error at line %zu, column %zu: unexpected end of input", line, col);
+        return pt__error(PT_E_PARSE, "JSON syntax error at line %zu, column %zu near '%s'", line, col, near);
     }
     *out = root;
     return PT_OK;
 }
 
-pt_status pt_file_read(char **out_text, size_t *out_len, const char *path, size_t max_bytes)
+pt_status pt__file_read(char **out_text, size_t *out_len, const char *path, size_t max_bytes)
 {
     *out_text = NULL;
     *out_len = 0;
-    if (!path) return pt_error(PT_E_INVALID_ARG, "path is NULL");
+    if (!path) return pt__error(PT_E_INVALID_ARG, "path is NULL");
     FILE *f = fopen(path, "rb");
-    if (!f) return pt_error(PT_E_IO, "%s: cannot open: %s", path, strerror(errno));
+    if (!f) return pt__error(PT_E_IO, "%s: cannot open: %s", path, strerror(errno));
     size_t cap = 4096, len = 0;
     char *buf = malloc(cap + 1);
-    pt_status s = buf ? PT_OK : pt_error(PT_E_NOMEM, "%s: out of memory", path);
+    pt_status s = buf ? PT_OK : pt__error(PT_E_NOMEM, "%s: out of memory", path);
     while (s == PT_OK) {
         if (len == cap) {
             if (cap >= max_bytes + 1) {
-                s = pt_error(PT_E_LIMIT, "%s: file exceeds the limit of %zu bytes", path, max_bytes);
+                s = pt__error(PT_E_LIMIT, "%s: file exceeds the limit of %zu bytes", path, max_bytes);
                 break;
             }
             size_t ncap = cap * 2 > max_bytes + 1 ? max_bytes + 1 : cap * 2;
             char *nb = realloc(buf, ncap + 1);
-            if (!nb) { s = pt_error(PT_E_NOMEM, "%s: out of memory", path); break; }
+            if (!nb) { s = pt__error(PT_E_NOMEM, "%s: out of memory", path); break; }
             buf = nb;
             cap = ncap;
         }
         size_t got = fread(buf + len, 1, cap - len, f);
         len += got;
         if (got == 0) {
-            if (ferror(f)) s = pt_error(PT_E_IO, "%s: read error", path);
+            if (ferror(f)) s = pt__error(PT_E_IO, "%s: read error", path);
             break;
         }
     }
     fclose(f);
     if (s == PT_OK && len > max_bytes)
-        s = pt_error(PT_E_LIMIT, "%s: file exceeds the limit of %zu bytes", path, max_bytes);
+        s = pt__error(PT_E_LIMIT, "%s: file exceeds the limit of %zu bytes", path, max_bytes);
     if (s != PT_OK) {
         free(buf);
         return s;
@@ -275,28 +275,28 @@ pt_status pt_file_read(char **out_text, size_t *out_len, const char *path, size_
     return PT_OK;
 }
 
-pt_status pt_json_parse_file(cJSON **out, const char *path)
+pt_status pt__json_parse_file(cJSON **out, const char *path)
 {
     *out = NULL;
     char *text;
     size_t len;
-    pt_status s = pt_file_read(&text, &len, path, PT_JSON_FILE_MAX);
+    pt_status s = pt__file_read(&text, &len, path, PT_JSON_FILE_MAX);
     if (s != PT_OK) return s;
-    s = pt_json_parse(out, text, len);
+    s = pt__json_parse(out, text, len);
     free(text);
-    if (s != PT_OK) return pt_error_prefix(s, path);
+    if (s != PT_OK) return pt__error_prefix(s, path);
     return PT_OK;
 }
 
 /* ---- objects ------------------------------------------------------------ */
 
-pt_status pt_jobj_open(pt_jobj *o, const cJSON *node, const char *path)
+pt_status pt__jobj_open(pt_jobj *o, const cJSON *node, const char *path)
 {
     o->node = NULL;
     o->nknown = 0;
     snprintf(o->path, sizeof o->path, "%s", path ? path : "");
     if (!cJSON_IsObject(node))
-        return pt_error(PT_E_SCHEMA, "%s: expected an object, got %s", shown(o->path), pt_json_kind(node));
+        return pt__error(PT_E_SCHEMA, "%s: expected an object, got %s", shown(o->path), pt__json_kind(node));
     o->node = node;
     return PT_OK;
 }
@@ -308,31 +308,31 @@ static void mark_known(pt_jobj *o, const char *key)
     if (o->nknown < PT_JSON_MAX_KEYS) o->known[o->nknown++] = key;
 }
 
-const cJSON *pt_jobj_peek(const pt_jobj *o, const char *key)
+const cJSON *pt__jobj_peek(const pt_jobj *o, const char *key)
 {
     return cJSON_GetObjectItemCaseSensitive(o->node, key);
 }
 
-const cJSON *pt_jobj_take(pt_jobj *o, const char *key)
+const cJSON *pt__jobj_take(pt_jobj *o, const char *key)
 {
     mark_known(o, key);
-    return pt_jobj_peek(o, key);
+    return pt__jobj_peek(o, key);
 }
 
-pt_status pt_jobj_child(pt_jobj *child, pt_jobj *o, const char *key, bool required, bool *present)
+pt_status pt__jobj_child(pt_jobj *child, pt_jobj *o, const char *key, bool required, bool *present)
 {
     char path[PT_JSON_PATH_MAX];
-    const cJSON *item = pt_jobj_take(o, key);
+    const cJSON *item = pt__jobj_take(o, key);
     if (present) *present = item != NULL;
-    pt_json_path(path, o->path, key);
+    pt__json_path(path, o->path, key);
     if (!item) {
         child->node = NULL;
         child->nknown = 0;
         snprintf(child->path, sizeof child->path, "%s", path);
-        if (required) return pt_error(PT_E_SCHEMA, "%s: required key is missing (expected an object)", path);
+        if (required) return pt__error(PT_E_SCHEMA, "%s: required key is missing (expected an object)", path);
         return PT_OK;
     }
-    return pt_jobj_open(child, item, path);
+    return pt__jobj_open(child, item, path);
 }
 
 static bool is_doc_key(const char *k)
@@ -392,7 +392,7 @@ static pt_status first_duplicate(size_t *out, const cJSON *node)
     for (const cJSON *c = node->child; c; c = c->next) ++n;
     if (n < 2) return PT_OK;
     key_at *a = malloc(n * sizeof *a);
-    if (!a) return pt_error(PT_E_NOMEM, "JSON: out of memory");
+    if (!a) return pt__error(PT_E_NOMEM, "JSON: out of memory");
     n = 0;
     for (const cJSON *c = node->child; c; c = c->next, ++n) a[n] = (key_at){c->string ? c->string : "", n};
     qsort(a, n, sizeof *a, key_cmp);
@@ -402,7 +402,7 @@ static pt_status first_duplicate(size_t *out, const cJSON *node)
     return PT_OK;
 }
 
-pt_status pt_jobj_finish(const pt_jobj *o)
+pt_status pt__jobj_finish(const pt_jobj *o)
 {
     if (!o->node) return PT_OK;
     char path[PT_JSON_PATH_MAX];
@@ -411,7 +411,7 @@ pt_status pt_jobj_finish(const pt_jobj *o)
     if (s != PT_OK) return s;
     for (const cJSON *c = o->node->child; c; c = c->next, ++at) {
         const char *k = c->string ? c->string : "";
-        if (at == dup) return pt_error(PT_E_SCHEMA, "%s: duplicate key", pt_json_path(path, o->path, k));
+        if (at == dup) return pt__error(PT_E_SCHEMA, "%s: duplicate key", pt__json_path(path, o->path, k));
         bool known = is_doc_key(k);
         for (size_t i = 0; i < o->nknown && !known; ++i) known = strcmp(o->known[i], k) == 0;
         if (known) continue;
@@ -421,31 +421,31 @@ pt_status pt_jobj_finish(const pt_jobj *o)
             size_t d = edit_distance(k, o->known[i]);
             if (d < best_d) { best_d = d; best = o->known[i]; }
         }
-        pt_json_path(path, o->path, k);
+        pt__json_path(path, o->path, k);
         if (best && best_d <= 3 && best_d * 3 <= strlen(k) + 2)
-            return pt_error(PT_E_SCHEMA, "%s: unknown key (did you mean \"%s\"?)", path, best);
+            return pt__error(PT_E_SCHEMA, "%s: unknown key (did you mean \"%s\"?)", path, best);
         char list[512] = "";
         size_t used = 0;
         for (size_t i = 0; i < o->nknown && used < sizeof list - 64; ++i)
             used += (size_t)snprintf(list + used, sizeof list - used, "%s%s", i ? ", " : "", o->known[i]);
-        return pt_error(PT_E_SCHEMA, "%s: unknown key (expected one of: %s)", path, used ? list : "no keys");
+        return pt__error(PT_E_SCHEMA, "%s: unknown key (expected one of: %s)", path, used ? list : "no keys");
     }
     return PT_OK;
 }
 
 /* ---- scalars ------------------------------------------------------------ */
 
-pt_status pt_jitem_num(const cJSON *item, const char *path, pt_range r, double *out)
+pt_status pt__jitem_num(const cJSON *item, const char *path, pt_range r, double *out)
 {
     char want[64], got[32];
     if (!cJSON_IsNumber(item))
-        return pt_error(PT_E_SCHEMA, "%s: expected %s, got %s", shown(path), pt_range_text(want, r), pt_json_kind(item));
+        return pt__error(PT_E_SCHEMA, "%s: expected %s, got %s", shown(path), pt__range_text(want, r), pt__json_kind(item));
     double x = item->valuedouble;
     if (!isfinite(x))
-        return pt_error(PT_E_RANGE, "%s: expected %s, got a number that is not finite (%s)", shown(path),
-                        pt_range_text(want, r), pt_fmt_double(got, x));
-    if (!pt_range_contains(r, x))
-        return pt_error(PT_E_RANGE, "%s: expected %s, got %s", shown(path), pt_range_text(want, r), pt_fmt_double(got, x));
+        return pt__error(PT_E_RANGE, "%s: expected %s, got a number that is not finite (%s)", shown(path),
+                        pt__range_text(want, r), pt__fmt_double(got, x));
+    if (!pt__range_contains(r, x))
+        return pt__error(PT_E_RANGE, "%s: expected %s, got %s", shown(path), pt__range_text(want, r), pt__fmt_double(got, x));
     *out = x;
     return PT_OK;
 }
@@ -453,94 +453,94 @@ pt_status pt_jitem_num(const cJSON *item, const char *path, pt_range r, double *
 static pt_status missing(const pt_jobj *o, const char *key, const char *what)
 {
     char path[PT_JSON_PATH_MAX];
-    return pt_error(PT_E_SCHEMA, "%s: required key is missing (expected %s)", pt_json_path(path, o->path, key), what);
+    return pt__error(PT_E_SCHEMA, "%s: required key is missing (expected %s)", pt__json_path(path, o->path, key), what);
 }
 
-pt_status pt_jnum(pt_jobj *o, const char *key, pt_range r, double *out)
+pt_status pt__jnum(pt_jobj *o, const char *key, pt_range r, double *out)
 {
     char path[PT_JSON_PATH_MAX], want[64];
-    const cJSON *item = pt_jobj_take(o, key);
-    if (!item) return missing(o, key, pt_range_text(want, r));
-    return pt_jitem_num(item, pt_json_path(path, o->path, key), r, out);
+    const cJSON *item = pt__jobj_take(o, key);
+    if (!item) return missing(o, key, pt__range_text(want, r));
+    return pt__jitem_num(item, pt__json_path(path, o->path, key), r, out);
 }
 
-pt_status pt_jnum_opt(pt_jobj *o, const char *key, pt_range r, double dflt, double *out)
+pt_status pt__jnum_opt(pt_jobj *o, const char *key, pt_range r, double dflt, double *out)
 {
-    if (!pt_jobj_peek(o, key)) {
+    if (!pt__jobj_peek(o, key)) {
         mark_known(o, key);
         *out = dflt;
         return PT_OK;
     }
-    return pt_jnum(o, key, r, out);
+    return pt__jnum(o, key, r, out);
 }
 
-pt_status pt_jint(pt_jobj *o, const char *key, int32_t lo, int32_t hi, int32_t *out)
+pt_status pt__jint(pt_jobj *o, const char *key, int32_t lo, int32_t hi, int32_t *out)
 {
     char path[PT_JSON_PATH_MAX], want[80], got[32];
     snprintf(want, sizeof want, "an integer in [%ld, %ld]", (long)lo, (long)hi);
-    const cJSON *item = pt_jobj_take(o, key);
+    const cJSON *item = pt__jobj_take(o, key);
     if (!item) return missing(o, key, want);
-    pt_json_path(path, o->path, key);
+    pt__json_path(path, o->path, key);
     if (!cJSON_IsNumber(item))
-        return pt_error(PT_E_SCHEMA, "%s: expected %s, got %s", path, want, pt_json_kind(item));
+        return pt__error(PT_E_SCHEMA, "%s: expected %s, got %s", path, want, pt__json_kind(item));
     double x = item->valuedouble;
     if (!(x >= lo && x <= hi) || x != floor(x))
-        return pt_error(PT_E_RANGE, "%s: expected %s, got %s", path, want, pt_fmt_double(got, x));
+        return pt__error(PT_E_RANGE, "%s: expected %s, got %s", path, want, pt__fmt_double(got, x));
     *out = (int32_t)x;
     return PT_OK;
 }
 
-pt_status pt_jint_opt(pt_jobj *o, const char *key, int32_t lo, int32_t hi, int32_t dflt, int32_t *out)
+pt_status pt__jint_opt(pt_jobj *o, const char *key, int32_t lo, int32_t hi, int32_t dflt, int32_t *out)
 {
-    if (!pt_jobj_peek(o, key)) {
+    if (!pt__jobj_peek(o, key)) {
         mark_known(o, key);
         *out = dflt;
         return PT_OK;
     }
-    return pt_jint(o, key, lo, hi, out);
+    return pt__jint(o, key, lo, hi, out);
 }
 
-pt_status pt_jbool_opt(pt_jobj *o, const char *key, bool dflt, bool *out)
+pt_status pt__jbool_opt(pt_jobj *o, const char *key, bool dflt, bool *out)
 {
     char path[PT_JSON_PATH_MAX];
-    const cJSON *item = pt_jobj_take(o, key);
+    const cJSON *item = pt__jobj_take(o, key);
     if (!item) {
         *out = dflt;
         return PT_OK;
     }
     if (!cJSON_IsBool(item))
-        return pt_error(PT_E_SCHEMA, "%s: expected true or false, got %s", pt_json_path(path, o->path, key),
-                        pt_json_kind(item));
+        return pt__error(PT_E_SCHEMA, "%s: expected true or false, got %s", pt__json_path(path, o->path, key),
+                        pt__json_kind(item));
     *out = cJSON_IsTrue(item);
     return PT_OK;
 }
 
-pt_status pt_jstr(pt_jobj *o, const char *key, const char **out)
+pt_status pt__jstr(pt_jobj *o, const char *key, const char **out)
 {
     char path[PT_JSON_PATH_MAX];
-    const cJSON *item = pt_jobj_take(o, key);
+    const cJSON *item = pt__jobj_take(o, key);
     if (!item) return missing(o, key, "a string");
     if (!cJSON_IsString(item) || !item->valuestring)
-        return pt_error(PT_E_SCHEMA, "%s: expected a string, got %s", pt_json_path(path, o->path, key),
-                        pt_json_kind(item));
+        return pt__error(PT_E_SCHEMA, "%s: expected a string, got %s", pt__json_path(path, o->path, key),
+                        pt__json_kind(item));
     /* names reach terminals: no control characters (C0, DEL, C1 U+0080..U+009F) */
     for (const unsigned char *p = (const unsigned char *)item->valuestring; *p; ++p)
         if (*p < 0x20 || *p == 0x7f || (*p == 0xc2 && p[1] >= 0x80 && p[1] <= 0x9f))
-            return pt_error(PT_E_RANGE, "%s: expected a string without control characters, got U+%04X at byte %zu",
-                            pt_json_path(path, o->path, key), *p == 0xc2 ? p[1] : *p,
+            return pt__error(PT_E_RANGE, "%s: expected a string without control characters, got U+%04X at byte %zu",
+                            pt__json_path(path, o->path, key), *p == 0xc2 ? p[1] : *p,
                             (size_t)(p - (const unsigned char *)item->valuestring));
     *out = item->valuestring;
     return PT_OK;
 }
 
-pt_status pt_jstr_opt(pt_jobj *o, const char *key, const char *dflt, const char **out)
+pt_status pt__jstr_opt(pt_jobj *o, const char *key, const char *dflt, const char **out)
 {
-    if (!pt_jobj_peek(o, key)) {
+    if (!pt__jobj_peek(o, key)) {
         mark_known(o, key);
         *out = dflt;
         return PT_OK;
     }
-    return pt_jstr(o, key, out);
+    return pt__jstr(o, key, out);
 }
 
 static const char *names_text(char *buf, size_t cap, const char *const *names, int n)
@@ -552,15 +552,15 @@ static const char *names_text(char *buf, size_t cap, const char *const *names, i
     return buf;
 }
 
-pt_status pt_jenum(pt_jobj *o, const char *key, const char *const *names, int n, int *out)
+pt_status pt__jenum(pt_jobj *o, const char *key, const char *const *names, int n, int *out)
 {
     char path[PT_JSON_PATH_MAX], list[400], shown_val[48];
     const char *s;
-    pt_status st = pt_jstr(o, key, &s);
+    pt_status st = pt__jstr(o, key, &s);
     if (st != PT_OK) {
         if (st == PT_E_SCHEMA)
-            return pt_error(PT_E_SCHEMA, "%s: expected one of %s, got %s", pt_json_path(path, o->path, key),
-                            names_text(list, sizeof list, names, n), pt_json_kind(pt_jobj_peek(o, key)));
+            return pt__error(PT_E_SCHEMA, "%s: expected one of %s, got %s", pt__json_path(path, o->path, key),
+                            names_text(list, sizeof list, names, n), pt__json_kind(pt__jobj_peek(o, key)));
         return st;
     }
     for (int i = 0; i < n; ++i)
@@ -569,23 +569,23 @@ pt_status pt_jenum(pt_jobj *o, const char *key, const char *const *names, int n,
             return PT_OK;
         }
     snprintf(shown_val, sizeof shown_val, "%.40s", s);
-    return pt_error(PT_E_RANGE, "%s: expected one of %s, got \"%s\"", pt_json_path(path, o->path, key),
+    return pt__error(PT_E_RANGE, "%s: expected one of %s, got \"%s\"", pt__json_path(path, o->path, key),
                     names_text(list, sizeof list, names, n), shown_val);
 }
 
-pt_status pt_jenum_opt(pt_jobj *o, const char *key, const char *const *names, int n, int dflt, int *out)
+pt_status pt__jenum_opt(pt_jobj *o, const char *key, const char *const *names, int n, int dflt, int *out)
 {
-    if (!pt_jobj_peek(o, key)) {
+    if (!pt__jobj_peek(o, key)) {
         mark_known(o, key);
         *out = dflt;
         return PT_OK;
     }
-    return pt_jenum(o, key, names, n, out);
+    return pt__jenum(o, key, names, n, out);
 }
 
 /* ---- arrays ------------------------------------------------------------- */
 
-pt_status pt_jarr_item(const cJSON *item, const char *path, pt_range r, size_t min_n, size_t max_n,
+pt_status pt__jarr_item(const cJSON *item, const char *path, pt_range r, size_t min_n, size_t max_n,
                        double **out, size_t *n)
 {
     char want[64], ipath[PT_JSON_PATH_MAX];
@@ -593,20 +593,20 @@ pt_status pt_jarr_item(const cJSON *item, const char *path, pt_range r, size_t m
     *n = 0;
     if (max_n == 0 || max_n > PT_JSON_ARRAY_MAX) max_n = PT_JSON_ARRAY_MAX;
     if (!cJSON_IsArray(item))
-        return pt_error(PT_E_SCHEMA, "%s: expected an array of numbers, got %s", shown(path), pt_json_kind(item));
+        return pt__error(PT_E_SCHEMA, "%s: expected an array of numbers, got %s", shown(path), pt__json_kind(item));
     size_t count = 0;
     for (const cJSON *c = item->child; c; c = c->next)
         if (++count > max_n)
-            return pt_error(max_n == PT_JSON_ARRAY_MAX ? PT_E_LIMIT : PT_E_RANGE,
+            return pt__error(max_n == PT_JSON_ARRAY_MAX ? PT_E_LIMIT : PT_E_RANGE,
                             "%s: expected at most %zu numbers, got more", shown(path), max_n);
     if (count < min_n)
-        return pt_error(PT_E_RANGE, "%s: expected at least %zu number%s, got %zu", shown(path), min_n,
+        return pt__error(PT_E_RANGE, "%s: expected at least %zu number%s, got %zu", shown(path), min_n,
                         min_n == 1 ? "" : "s", count);
     double *v = malloc((count ? count : 1) * sizeof *v);
-    if (!v) return pt_error(PT_E_NOMEM, "%s: out of memory", shown(path));
+    if (!v) return pt__error(PT_E_NOMEM, "%s: out of memory", shown(path));
     size_t i = 0;
     for (const cJSON *c = item->child; c; c = c->next, ++i) {
-        pt_status s = pt_jitem_num(c, pt_json_path_index(ipath, path, i), r, &v[i]);
+        pt_status s = pt__jitem_num(c, pt__json_path_index(ipath, path, i), r, &v[i]);
         if (s != PT_OK) {
             (void)want;
             free(v);
@@ -618,27 +618,27 @@ pt_status pt_jarr_item(const cJSON *item, const char *path, pt_range r, size_t m
     return PT_OK;
 }
 
-pt_status pt_jarr(pt_jobj *o, const char *key, pt_range r, size_t min_n, size_t max_n, double **out, size_t *n)
+pt_status pt__jarr(pt_jobj *o, const char *key, pt_range r, size_t min_n, size_t max_n, double **out, size_t *n)
 {
     char path[PT_JSON_PATH_MAX];
     *out = NULL;
     *n = 0;
-    const cJSON *item = pt_jobj_take(o, key);
+    const cJSON *item = pt__jobj_take(o, key);
     if (!item) return missing(o, key, "an array of numbers");
-    return pt_jarr_item(item, pt_json_path(path, o->path, key), r, min_n, max_n, out, n);
+    return pt__jarr_item(item, pt__json_path(path, o->path, key), r, min_n, max_n, out, n);
 }
 
-pt_status pt_jaxis(pt_jobj *o, const char *key, pt_range r, double **out, size_t *n)
+pt_status pt__jaxis(pt_jobj *o, const char *key, pt_range r, double **out, size_t *n)
 {
     char path[PT_JSON_PATH_MAX], a[32], b[32];
-    pt_status s = pt_jarr(o, key, r, 2, 0, out, n);
+    pt_status s = pt__jarr(o, key, r, 2, 0, out, n);
     if (s != PT_OK) return s;
     for (size_t i = 1; i < *n; ++i)
         if (!((*out)[i] > (*out)[i - 1])) {
             char ipath[PT_JSON_PATH_MAX];
-            pt_json_path_index(ipath, pt_json_path(path, o->path, key), i);
-            s = pt_error(PT_E_RANGE, "%s: expected a number > %s (axis must be strictly increasing), got %s", ipath,
-                         pt_fmt_double(a, (*out)[i - 1]), pt_fmt_double(b, (*out)[i]));
+            pt__json_path_index(ipath, pt__json_path(path, o->path, key), i);
+            s = pt__error(PT_E_RANGE, "%s: expected a number > %s (axis must be strictly increasing), got %s", ipath,
+                         pt__fmt_double(a, (*out)[i - 1]), pt__fmt_double(b, (*out)[i]));
             free(*out);
             *out = NULL;
             *n = 0;
@@ -647,53 +647,53 @@ pt_status pt_jaxis(pt_jobj *o, const char *key, pt_range r, double **out, size_t
     return PT_OK;
 }
 
-pt_status pt_jvec(pt_jobj *o, const char *key, size_t n, const char *axis, pt_range r, double **out)
+pt_status pt__jvec(pt_jobj *o, const char *key, size_t n, const char *axis, pt_range r, double **out)
 {
     char path[PT_JSON_PATH_MAX];
     size_t got;
     *out = NULL;
-    const cJSON *item = pt_jobj_take(o, key);
-    pt_json_path(path, o->path, key);
+    const cJSON *item = pt__jobj_take(o, key);
+    pt__json_path(path, o->path, key);
     if (!item) return missing(o, key, "an array of numbers");
     if (cJSON_IsArray(item) && (size_t)cJSON_GetArraySize(item) != n)
-        return pt_error(PT_E_SCHEMA, "%s: expected %zu numbers (one per %s point), got %d", path, n, axis,
+        return pt__error(PT_E_SCHEMA, "%s: expected %zu numbers (one per %s point), got %d", path, n, axis,
                         cJSON_GetArraySize(item));
-    return pt_jarr_item(item, path, r, n, n, out, &got);
+    return pt__jarr_item(item, path, r, n, n, out, &got);
 }
 
-pt_status pt_jmatrix(pt_jobj *o, const char *key, size_t rows, const char *rows_axis, size_t cols,
+pt_status pt__jmatrix(pt_jobj *o, const char *key, size_t rows, const char *rows_axis, size_t cols,
                      const char *cols_axis, pt_range r, double **out)
 {
     char path[PT_JSON_PATH_MAX], rpath[PT_JSON_PATH_MAX];
     *out = NULL;
-    const cJSON *item = pt_jobj_take(o, key);
-    pt_json_path(path, o->path, key);
+    const cJSON *item = pt__jobj_take(o, key);
+    pt__json_path(path, o->path, key);
     if (!item) return missing(o, key, "an array of arrays of numbers");
     if (!cJSON_IsArray(item))
-        return pt_error(PT_E_SCHEMA, "%s: expected an array of %zu arrays (one per %s point), got %s", path, rows,
-                        rows_axis, pt_json_kind(item));
+        return pt__error(PT_E_SCHEMA, "%s: expected an array of %zu arrays (one per %s point), got %s", path, rows,
+                        rows_axis, pt__json_kind(item));
     if ((size_t)cJSON_GetArraySize(item) != rows)
-        return pt_error(PT_E_SCHEMA, "%s: expected %zu rows (one per %s point), got %d", path, rows, rows_axis,
+        return pt__error(PT_E_SCHEMA, "%s: expected %zu rows (one per %s point), got %d", path, rows, rows_axis,
                         cJSON_GetArraySize(item));
     if (cols != 0 && rows > PT_JSON_ARRAY_MAX / cols)
-        return pt_error(PT_E_LIMIT, "%s: table of %zu x %zu is too large", path, rows, cols);
+        return pt__error(PT_E_LIMIT, "%s: table of %zu x %zu is too large", path, rows, cols);
     double *m = malloc((rows * cols > 0 ? rows * cols : 1) * sizeof *m);
-    if (!m) return pt_error(PT_E_NOMEM, "%s: out of memory", path);
+    if (!m) return pt__error(PT_E_NOMEM, "%s: out of memory", path);
     size_t i = 0;
     for (const cJSON *row = item->child; row; row = row->next, ++i) {
-        pt_json_path_index(rpath, path, i);
+        pt__json_path_index(rpath, path, i);
         if (!cJSON_IsArray(row) || (size_t)cJSON_GetArraySize(row) != cols) {
             pt_status s = cJSON_IsArray(row)
-                              ? pt_error(PT_E_SCHEMA, "%s: expected %zu numbers (one per %s point), got %d", rpath,
+                              ? pt__error(PT_E_SCHEMA, "%s: expected %zu numbers (one per %s point), got %d", rpath,
                                          cols, cols_axis, cJSON_GetArraySize(row))
-                              : pt_error(PT_E_SCHEMA, "%s: expected an array of %zu numbers, got %s", rpath, cols,
-                                         pt_json_kind(row));
+                              : pt__error(PT_E_SCHEMA, "%s: expected an array of %zu numbers, got %s", rpath, cols,
+                                         pt__json_kind(row));
             free(m);
             return s;
         }
         double *v;
         size_t got;
-        pt_status s = pt_jarr_item(row, rpath, r, cols, cols, &v, &got);
+        pt_status s = pt__jarr_item(row, rpath, r, cols, cols, &v, &got);
         if (s != PT_OK) {
             free(m);
             return s;
@@ -707,11 +707,11 @@ pt_status pt_jmatrix(pt_jobj *o, const char *key, size_t rows, const char *rows_
 
 /* ---- writing ------------------------------------------------------------ */
 
-cJSON *pt_jw_number_node(double x)
+cJSON *pt__jw_number_node(double x)
 {
     char buf[32];
     if (!isfinite(x)) return cJSON_CreateNull(); /* never produced by valid models */
-    return cJSON_CreateRaw(pt_fmt_double(buf, x));
+    return cJSON_CreateRaw(pt__fmt_double(buf, x));
 }
 
 static bool add(cJSON *obj, const char *key, cJSON *item)
@@ -724,23 +724,23 @@ static bool add(cJSON *obj, const char *key, cJSON *item)
     return true;
 }
 
-bool pt_jw_num(cJSON *obj, const char *key, double x) { return add(obj, key, pt_jw_number_node(x)); }
+bool pt__jw_num(cJSON *obj, const char *key, double x) { return add(obj, key, pt__jw_number_node(x)); }
 
-bool pt_jw_int(cJSON *obj, const char *key, int64_t x)
+bool pt__jw_int(cJSON *obj, const char *key, int64_t x)
 {
     char buf[32];
     snprintf(buf, sizeof buf, "%lld", (long long)x);
     return add(obj, key, cJSON_CreateRaw(buf));
 }
 
-bool pt_jw_str(cJSON *obj, const char *key, const char *s) { return add(obj, key, cJSON_CreateString(s)); }
-bool pt_jw_bool(cJSON *obj, const char *key, bool b) { return add(obj, key, cJSON_CreateBool(b)); }
+bool pt__jw_str(cJSON *obj, const char *key, const char *s) { return add(obj, key, cJSON_CreateString(s)); }
+bool pt__jw_bool(cJSON *obj, const char *key, bool b) { return add(obj, key, cJSON_CreateBool(b)); }
 
 static cJSON *number_array(const double *v, size_t n)
 {
     cJSON *a = cJSON_CreateArray();
     for (size_t i = 0; a && i < n; ++i) {
-        cJSON *x = pt_jw_number_node(v[i]);
+        cJSON *x = pt__jw_number_node(v[i]);
         if (!x || !cJSON_AddItemToArray(a, x)) {
             cJSON_Delete(x);
             cJSON_Delete(a);
@@ -750,9 +750,9 @@ static cJSON *number_array(const double *v, size_t n)
     return a;
 }
 
-bool pt_jw_arr(cJSON *obj, const char *key, const double *v, size_t n) { return add(obj, key, number_array(v, n)); }
+bool pt__jw_arr(cJSON *obj, const char *key, const double *v, size_t n) { return add(obj, key, number_array(v, n)); }
 
-bool pt_jw_matrix(cJSON *obj, const char *key, const double *z, size_t rows, size_t cols)
+bool pt__jw_matrix(cJSON *obj, const char *key, const double *z, size_t rows, size_t cols)
 {
     cJSON *m = cJSON_CreateArray();
     for (size_t i = 0; m && i < rows; ++i) {
@@ -766,13 +766,13 @@ bool pt_jw_matrix(cJSON *obj, const char *key, const double *z, size_t rows, siz
     return add(obj, key, m);
 }
 
-pt_status pt_copy_out(const char *s, char *buf, size_t cap, size_t *needed)
+pt_status pt__copy_out(const char *s, char *buf, size_t cap, size_t *needed)
 {
     size_t n = strlen(s) + 1;
     if (needed) *needed = n;
     if (!buf || cap < n) {
         if (buf && cap > 0) buf[0] = '\0';
-        return pt_error(PT_E_BUFFER_TOO_SMALL, "buffer of %zu bytes is too small: %zu needed", cap, n);
+        return pt__error(PT_E_BUFFER_TOO_SMALL, "buffer of %zu bytes is too small: %zu needed", cap, n);
     }
     memcpy(buf, s, n);
     return PT_OK;
@@ -785,7 +785,7 @@ static bool numbers_to_exact_raw(cJSON *node)
         if (cJSON_IsNumber(node)) {
             char text[32];
             if (!isfinite(node->valuedouble)) strcpy(text, "null"); /* what cJSON prints */
-            else pt_fmt_double(text, node->valuedouble);
+            else pt__fmt_double(text, node->valuedouble);
             size_t n = strlen(text) + 1;
             char *raw = cJSON_malloc(n);
             if (!raw) return false;
@@ -805,7 +805,7 @@ static char *print_exact_in_place(cJSON *root, bool pretty)
     return pretty ? cJSON_Print(root) : cJSON_PrintUnformatted(root);
 }
 
-char *pt_json_print(const cJSON *root, bool pretty)
+char *pt__json_print(const cJSON *root, bool pretty)
 {
     cJSON *copy = root ? cJSON_Duplicate(root, true) : NULL;
     char *text = print_exact_in_place(copy, pretty);
@@ -813,17 +813,17 @@ char *pt_json_print(const cJSON *root, bool pretty)
     return text;
 }
 
-pt_status pt_json_emit(cJSON *root, bool ok, char *buf, size_t cap, size_t *needed)
+pt_status pt__json_emit(cJSON *root, bool ok, char *buf, size_t cap, size_t *needed)
 {
     if (needed) *needed = 0;
     if (!root || !ok) {
         cJSON_Delete(root);
-        return pt_error(PT_E_NOMEM, "out of memory while writing JSON");
+        return pt__error(PT_E_NOMEM, "out of memory while writing JSON");
     }
     char *text = print_exact_in_place(root, true);
     cJSON_Delete(root);
-    if (!text) return pt_error(PT_E_NOMEM, "out of memory while writing JSON");
-    pt_status s = pt_copy_out(text, buf, cap, needed);
+    if (!text) return pt__error(PT_E_NOMEM, "out of memory while writing JSON");
+    pt_status s = pt__copy_out(text, buf, cap, needed);
     cJSON_free(text);
     return s;
 }

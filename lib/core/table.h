@@ -34,25 +34,25 @@ typedef struct pt_tab2 {
 
 /* Validate and copy. `what` names the data in messages, e.g. "/speed_rad_s".
  * On failure the table is left zeroed (safe to free). */
-pt_status pt_axis_init(pt_axis *a, const double *v, size_t n, const char *what);
-pt_status pt_tab1_init(pt_tab1 *t, const double *x, const double *y, size_t n,
+pt_status pt__axis_init(pt_axis *a, const double *v, size_t n, const char *what);
+pt_status pt__tab1_init(pt_tab1 *t, const double *x, const double *y, size_t n,
                        pt_extrapolation policy, const char *what);
-pt_status pt_tab2_init(pt_tab2 *t, const double *x, size_t nx, const double *y, size_t ny,
+pt_status pt__tab2_init(pt_tab2 *t, const double *x, size_t nx, const double *y, size_t ny,
                        const double *z, pt_extrapolation policy, const char *what);
 /* Copy of a table (for scaled handles). */
-pt_status pt_tab1_copy(pt_tab1 *dst, const pt_tab1 *src);
-pt_status pt_tab2_copy(pt_tab2 *dst, const pt_tab2 *src);
-void pt_axis_free(pt_axis *a);
-void pt_tab1_free(pt_tab1 *t);
-void pt_tab2_free(pt_tab2 *t);
+pt_status pt__tab1_copy(pt_tab1 *dst, const pt_tab1 *src);
+pt_status pt__tab2_copy(pt_tab2 *dst, const pt_tab2 *src);
+void pt__axis_free(pt_axis *a);
+void pt__tab1_free(pt_tab1 *t);
+void pt__tab2_free(pt_tab2 *t);
 
-static inline double pt_axis_lo(const pt_axis *a) { return a->v[0]; }
-static inline double pt_axis_hi(const pt_axis *a) { return a->v[a->n - 1]; }
+static inline double pt__axis_lo(const pt_axis *a) { return a->v[0]; }
+static inline double pt__axis_hi(const pt_axis *a) { return a->v[a->n - 1]; }
 
 /* Segment i (0 <= i <= n-2) containing x, and the fraction t along it.
  * For x outside the axis t < 0 or t > 1 (linear extrapolation); callers that
  * clamp pass an x already clamped. */
-static inline size_t pt_axis_locate(const pt_axis *a, double x, double *t)
+static inline size_t pt__axis_locate(const pt_axis *a, double x, double *t)
 {
     size_t i;
     const double *v = a->v;
@@ -79,37 +79,37 @@ static inline size_t pt_axis_locate(const pt_axis *a, double x, double *t)
     return i;
 }
 
-static inline double pt_clamp(double x, double lo, double hi)
+static inline double pt__clamp(double x, double lo, double hi)
 {
     return x < lo ? lo : (x > hi ? hi : x);
 }
 
 /* true if x is inside [lo, hi] (NaN is not) */
-static inline bool pt_axis_contains(const pt_axis *a, double x)
+static inline bool pt__axis_contains(const pt_axis *a, double x)
 {
     return x >= a->v[0] && x <= a->v[a->n - 1];
 }
 
 /* y(x) with the table's policy; PT_EXTRAP_REFUSE is treated as clamp here
- * (callers check pt_axis_contains first when they must refuse). x must not
+ * (callers check pt__axis_contains first when they must refuse). x must not
  * be NaN. */
-static inline double pt_tab1_eval(const pt_tab1 *t, double x)
+static inline double pt__tab1_eval(const pt_tab1 *t, double x)
 {
-    if (t->policy != PT_EXTRAP_LINEAR) x = pt_clamp(x, pt_axis_lo(&t->x), pt_axis_hi(&t->x));
+    if (t->policy != PT_EXTRAP_LINEAR) x = pt__clamp(x, pt__axis_lo(&t->x), pt__axis_hi(&t->x));
     double f;
-    size_t i = pt_axis_locate(&t->x, x, &f);
+    size_t i = pt__axis_locate(&t->x, x, &f);
     return t->y[i] + f * (t->y[i + 1] - t->y[i]);
 }
 
-static inline double pt_tab2_eval(const pt_tab2 *t, double x, double y)
+static inline double pt__tab2_eval(const pt_tab2 *t, double x, double y)
 {
     if (t->policy != PT_EXTRAP_LINEAR) {
-        x = pt_clamp(x, pt_axis_lo(&t->x), pt_axis_hi(&t->x));
-        y = pt_clamp(y, pt_axis_lo(&t->y), pt_axis_hi(&t->y));
+        x = pt__clamp(x, pt__axis_lo(&t->x), pt__axis_hi(&t->x));
+        y = pt__clamp(y, pt__axis_lo(&t->y), pt__axis_hi(&t->y));
     }
     double fx, fy;
-    size_t i = pt_axis_locate(&t->x, x, &fx);
-    size_t j = pt_axis_locate(&t->y, y, &fy);
+    size_t i = pt__axis_locate(&t->x, x, &fx);
+    size_t j = pt__axis_locate(&t->y, y, &fy);
     const double *r0 = t->z + i * t->y.n + j;
     const double *r1 = r0 + t->y.n;
     double a = r0[0] + fy * (r0[1] - r0[0]);

@@ -11,9 +11,9 @@
  * final drive is below 200), near enough that speeds and torques stay finite */
 #define PT_RATIO_MAX 1000.0
 
-static inline double pt_kmh_to_ms(double v) { return v / PT_KMH_PER_MS; }
-static inline double pt_ms_to_kmh(double v) { return v * PT_KMH_PER_MS; }
-static inline double pt_rpm_to_rad_s(double n) { return n * PT_RAD_S_PER_RPM; }
-static inline double pt_rad_s_to_rpm(double w) { return w / PT_RAD_S_PER_RPM; }
+static inline double pt__kmh_to_ms(double v) { return v / PT_KMH_PER_MS; }
+static inline double pt__ms_to_kmh(double v) { return v * PT_KMH_PER_MS; }
+static inline double pt__rpm_to_rad_s(double n) { return n * PT_RAD_S_PER_RPM; }
+static inline double pt__rad_s_to_rpm(double w) { return w / PT_RAD_S_PER_RPM; }
 
 #endif

@@ -18,25 +18,25 @@ static _Thread_local pt_warning tl_warnings[PT_WARNING_MAX];
 static _Thread_local size_t tl_count;
 static _Thread_local int tl_depth; /* public calls in progress on this thread */
 
-void pt_warning_enter(void)
+void pt__warning_enter(void)
 {
     if (tl_depth++ == 0) tl_count = 0;
 }
 
-pt_status pt_warning_leave(pt_status status)
+pt_status pt__warning_leave(pt_status status)
 {
     if (tl_depth > 0) --tl_depth;
     return status;
 }
 
-void pt_warn(const char *pointer, const char *fmt, ...)
+void pt__warn(const char *pointer, const char *fmt, ...)
 {
     if (tl_count == PT_WARNING_MAX) return;
     const char *where = pointer && pointer[0] ? pointer : "(root)";
     char message[PT_WARNING_TEXT];
     va_list ap;
     va_start(ap, fmt);
-    pt_vformat(message, sizeof message, fmt, ap);
+    pt__vformat(message, sizeof message, fmt, ap);
     va_end(ap);
     pt_warning *w = &tl_warnings[tl_count];
     int n = snprintf(w->text, sizeof w->text, "%s: %s", where, message);

@@ -5,7 +5,7 @@
  * is valid but physically unlikely, and the likely cause, e.g.
  *   /speed_rad_s: up to 6000 rad/s (57296 rpm): rpm given as rad/s?
  * The list is started anew by the public entry points that build components
- * (pt_component_from_json/_file/_builtin, pt_check_json/_file,
+ * (pt__component_from_json/_file/_builtin, pt_check_json/_file,
  * pt_sizing_new_from_json/_file) and appended to by the plausibility checks
  * that run after each component is built. */
 #ifndef PT_CORE_WARNING_H
@@ -21,13 +21,13 @@
 /* Bracket a public call that builds components: the outermost enter on the
  * thread starts a new list, so the warnings of components built by nested
  * public calls (a study building its powertrains) belong to the outer call.
- * leave returns status, for `return pt_warning_leave(s);` on every path. */
-void pt_warning_enter(void);
-pt_status pt_warning_leave(pt_status status);
+ * leave returns status, for `return pt__warning_leave(s);` on every path. */
+void pt__warning_enter(void);
+pt_status pt__warning_leave(pt_status status);
 
 /* Append "pointer: message" (pointer "" reads "(root)"); a warning already
  * in the list (a component built twice in one call) is not repeated.
  * Formatted in the C locale. */
-void pt_warn(const char *pointer, const char *fmt, ...) PT_PRINTF(2, 3);
+void pt__warn(const char *pointer, const char *fmt, ...) PT_PRINTF(2, 3);
 
 #endif

@@ -22,7 +22,7 @@ static bool reserve(pt_buf *b, size_t more)
     return true;
 }
 
-void pt_buf_add(pt_buf *b, const void *data, size_t n)
+void pt__buf_add(pt_buf *b, const void *data, size_t n)
 {
     if (!reserve(b, n)) return;
     if (n) memcpy(b->p + b->n, data, n);
@@ -30,7 +30,7 @@ void pt_buf_add(pt_buf *b, const void *data, size_t n)
     b->p[b->n] = 0;
 }
 
-void pt_buf_printf(pt_buf *b, const char *fmt, ...)
+void pt__buf_printf(pt_buf *b, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
@@ -42,7 +42,7 @@ void pt_buf_printf(pt_buf *b, const char *fmt, ...)
         return;
     }
     if ((size_t)k < sizeof small) {
-        pt_buf_add(b, small, (size_t)k);
+        pt__buf_add(b, small, (size_t)k);
         return;
     }
     if (!reserve(b, (size_t)k)) return;
@@ -52,24 +52,24 @@ void pt_buf_printf(pt_buf *b, const char *fmt, ...)
     b->n += (size_t)k;
 }
 
-void pt_buf_xml(pt_buf *b, const char *t)
+void pt__buf_xml(pt_buf *b, const char *t)
 {
     for (; *t; ++t) {
         switch (*t) {
-        case '&': pt_buf_add(b, "&amp;", 5); break;
-        case '<': pt_buf_add(b, "&lt;", 4); break;
-        case '>': pt_buf_add(b, "&gt;", 4); break;
-        case '"': pt_buf_add(b, "&quot;", 6); break;
-        case '\'': pt_buf_add(b, "&apos;", 6); break;
+        case '&': pt__buf_add(b, "&amp;", 5); break;
+        case '<': pt__buf_add(b, "&lt;", 4); break;
+        case '>': pt__buf_add(b, "&gt;", 4); break;
+        case '"': pt__buf_add(b, "&quot;", 6); break;
+        case '\'': pt__buf_add(b, "&apos;", 6); break;
         default:
             /* control characters are not allowed in XML 1.0 attributes */
-            if ((unsigned char)*t < 0x20) pt_buf_add(b, " ", 1);
-            else pt_buf_add(b, t, 1);
+            if ((unsigned char)*t < 0x20) pt__buf_add(b, " ", 1);
+            else pt__buf_add(b, t, 1);
         }
     }
 }
 
-void pt_buf_free(pt_buf *b)
+void pt__buf_free(pt_buf *b)
 {
     free(b->p);
     *b = (pt_buf){0};

@@ -15,10 +15,10 @@ typedef struct pt_buf {
     bool failed;
 } pt_buf;
 
-void pt_buf_add(pt_buf *b, const void *data, size_t n);
-void pt_buf_printf(pt_buf *b, const char *fmt, ...) PT_PRINTF(2, 3);
+void pt__buf_add(pt_buf *b, const void *data, size_t n);
+void pt__buf_printf(pt_buf *b, const char *fmt, ...) PT_PRINTF(2, 3);
 /* text with & < > " ' as XML entities (for attribute values) */
-void pt_buf_xml(pt_buf *b, const char *text);
-void pt_buf_free(pt_buf *b);
+void pt__buf_xml(pt_buf *b, const char *text);
+void pt__buf_free(pt_buf *b);
 
 #endif

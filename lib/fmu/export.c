@@ -23,14 +23,14 @@
 static pt_status read_file(pt_buf *b, const char *path)
 {
     FILE *f = fopen(path, "rb");
-    if (!f) return pt_error(PT_E_IO, "FMU: cannot read %s: %s", path, strerror(errno));
+    if (!f) return pt__error(PT_E_IO, "FMU: cannot read %s: %s", path, strerror(errno));
     char chunk[65536];
     size_t n;
-    while ((n = fread(chunk, 1, sizeof chunk, f)) > 0) pt_buf_add(b, chunk, n);
+    while ((n = fread(chunk, 1, sizeof chunk, f)) > 0) pt__buf_add(b, chunk, n);
     bool bad = ferror(f) != 0;
     fclose(f);
-    if (bad) return pt_error(PT_E_IO, "FMU: error reading %s", path);
-    if (b->failed) return pt_error(PT_E_NOMEM, "FMU: out of memory reading %s", path);
+    if (bad) return pt__error(PT_E_IO, "FMU: error reading %s", path);
+    if (b->failed) return pt__error(PT_E_NOMEM, "FMU: out of memory reading %s", path);
     return PT_OK;
 }
 
@@ -66,7 +66,7 @@ static pt_status find_binary(char *out, size_t cap, int fmi)
         strcat(list, k ? ", " : "");
         strcat(list, tried[k]);
     }
-    return pt_error(PT_E_NOT_FOUND, "FMU: the FMI %d binary is not found (tried %s; set PT_FMU_DIR to its directory)",
+    return pt__error(PT_E_NOT_FOUND, "FMU: the FMI %d binary is not found (tried %s; set PT_FMU_DIR to its directory)",
                     fmi, list);
 }
 
@@ -93,9 +93,9 @@ static pt_status build_archive(pt_zip *z, const pt_powertrain *p, int fmi, doubl
     pt_status st = find_binary(path, sizeof path, fmi);
     if (st != PT_OK) return st;
     dl_iterate_phdr(find_cjson_cb, cjson);
-    if (!cjson[0]) return pt_error(PT_E_NOT_FOUND, "FMU: libcjson.so.1 is not loaded in this process");
+    if (!cjson[0]) return pt__error(PT_E_NOT_FOUND, "FMU: libcjson.so.1 is not loaded in this process");
     pt_buf md = {0}, bin = {0}, cj = {0}, json = {0}, doc = {0};
-    st = pt_fmu_write_model_description(&md, p, fmi, step_s);
+    st = pt__fmu_write_model_description(&md, p, fmi, step_s);
     if (st == PT_OK) st = read_file(&bin, path);
     if (st == PT_OK) st = read_file(&cj, cjson);
     size_t need = 0;
@@ -105,69 +105,69 @@ static pt_status build_archive(pt_zip *z, const pt_powertrain *p, int fmi, doubl
     }
     if (st == PT_OK) {
         char *text = malloc(need + 1);
-        st = text ? pt_powertrain_to_json(text, need + 1, &need, p) : pt_error(PT_E_NOMEM, "FMU: out of memory");
-        if (st == PT_OK) pt_buf_add(&json, text, strlen(text));
+        st = text ? pt_powertrain_to_json(text, need + 1, &need, p) : pt__error(PT_E_NOMEM, "FMU: out of memory");
+        if (st == PT_OK) pt__buf_add(&json, text, strlen(text));
         free(text);
     }
     if (st == PT_OK) {
-        pt_zip_add(z, "modelDescription.xml", md.p, md.n, false);
+        pt__zip_add(z, "modelDescription.xml", md.p, md.n, false);
         snprintf(entry, sizeof entry, "%s%s.so", platform_dir(fmi), PT_FMU_MODEL_IDENTIFIER);
-        pt_zip_add(z, entry, bin.p, bin.n, true);
+        pt__zip_add(z, entry, bin.p, bin.n, true);
         snprintf(entry, sizeof entry, "%slibcjson.so.1", platform_dir(fmi));
-        pt_zip_add(z, entry, cj.p, cj.n, true);
-        pt_zip_add(z, "resources/" PT_FMU_VEHICLE_RESOURCE, json.p, json.n, false);
+        pt__zip_add(z, entry, cj.p, cj.n, true);
+        pt__zip_add(z, "resources/" PT_FMU_VEHICLE_RESOURCE, json.p, json.n, false);
         char settings[96], num[32];
         int k = snprintf(settings, sizeof settings, "internal_step_s %s\n",
-                         pt_fmt_double(num, pt_fmu_internal_step(step_s)));
-        pt_zip_add(z, "resources/" PT_FMU_SETTINGS_RESOURCE, settings, (size_t)k, false);
-        pt_buf_printf(&doc, "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>powertrain FMU</title></head>\n"
+                         pt__fmt_double(num, pt__fmu_internal_step(step_s)));
+        pt__zip_add(z, "resources/" PT_FMU_SETTINGS_RESOURCE, settings, (size_t)k, false);
+        pt__buf_printf(&doc, "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>powertrain FMU</title></head>\n"
                             "<body><h1>");
-        pt_buf_xml(&doc, p->name[0] ? p->name : "powertrain");
-        pt_buf_printf(&doc, "</h1>\n<p>A co-simulation FMU (FMI %d.0) of the libpowertrain forward simulation. "
+        pt__buf_xml(&doc, p->name[0] ? p->name : "powertrain");
+        pt__buf_printf(&doc, "</h1>\n<p>A co-simulation FMU (FMI %d.0) of the libpowertrain forward simulation. "
                             "The variables, their units and the bench modes are described in modelDescription.xml "
                             "and in libpowertrain's docs/fmu.md. The vehicle is resources/vehicle.json.</p>\n"
                             "<p>Licences: libpowertrain (MIT) in licenses/libpowertrain.txt; cJSON (MIT), carried "
                             "beside the binary as libcjson.so.1, in licenses/cJSON.txt.</p></body></html>\n",
                       fmi);
-        pt_zip_add(z, "documentation/index.html", doc.p, doc.n, false);
+        pt__zip_add(z, "documentation/index.html", doc.p, doc.n, false);
         doc.n = 0;
-        pt_fmu_mit_licence(&doc, "Copyright (c) 2026 The libpowertrain authors");
-        pt_zip_add(z, "documentation/licenses/libpowertrain.txt", doc.p, doc.n, false);
+        pt__fmu_mit_licence(&doc, "Copyright (c) 2026 The libpowertrain authors");
+        pt__zip_add(z, "documentation/licenses/libpowertrain.txt", doc.p, doc.n, false);
         doc.n = 0;
-        pt_fmu_mit_licence(&doc, "Copyright (c) 2009-2017 Dave Gamble and cJSON contributors");
-        pt_zip_add(z, "documentation/licenses/cJSON.txt", doc.p, doc.n, false);
-        pt_zip_finish(z);
-        if (z->out.failed || doc.failed || json.failed) st = pt_error(PT_E_NOMEM, "FMU: out of memory building the archive");
+        pt__fmu_mit_licence(&doc, "Copyright (c) 2009-2017 Dave Gamble and cJSON contributors");
+        pt__zip_add(z, "documentation/licenses/cJSON.txt", doc.p, doc.n, false);
+        pt__zip_finish(z);
+        if (z->out.failed || doc.failed || json.failed) st = pt__error(PT_E_NOMEM, "FMU: out of memory building the archive");
     }
-    pt_buf_free(&md);
-    pt_buf_free(&bin);
-    pt_buf_free(&cj);
-    pt_buf_free(&json);
-    pt_buf_free(&doc);
+    pt__buf_free(&md);
+    pt__buf_free(&bin);
+    pt__buf_free(&cj);
+    pt__buf_free(&json);
+    pt__buf_free(&doc);
     return st;
 }
 
 pt_status pt_fmu_export(const char *path, const pt_powertrain *p, int32_t fmi, double step_s)
 {
-    if (!path || !p) return pt_error(PT_E_INVALID_ARG, "pt_fmu_export: NULL argument");
-    pt_status st = pt_fmu_check_args(fmi, step_s, "pt_fmu_export");
+    if (!path || !p) return pt__error(PT_E_INVALID_ARG, "pt_fmu_export: NULL argument");
+    pt_status st = pt__fmu_check_args(fmi, step_s, "pt_fmu_export");
     if (st != PT_OK) return st;
     pt_zip z = {0};
     st = build_archive(&z, p, (int)fmi, step_s);
     if (st == PT_OK) {
         FILE *f = fopen(path, "wb");
         if (!f) {
-            st = pt_error(PT_E_IO, "pt_fmu_export: cannot write %s: %s", path, strerror(errno));
+            st = pt__error(PT_E_IO, "pt_fmu_export: cannot write %s: %s", path, strerror(errno));
         } else {
             bool ok = fwrite(z.out.p, 1, z.out.n, f) == z.out.n;
             ok = (fclose(f) == 0) && ok;
             if (!ok) {
                 remove(path);
-                st = pt_error(PT_E_IO, "pt_fmu_export: error writing %s", path);
+                st = pt__error(PT_E_IO, "pt_fmu_export: error writing %s", path);
             }
         }
     }
-    pt_zip_free(&z);
+    pt__zip_free(&z);
     return st;
 }
 
@@ -175,25 +175,25 @@ pt_status pt_fmu_model_description(char *buf, size_t cap, size_t *needed, const 
                                    double step_s)
 {
     if (needed) *needed = 0;
-    if (!p) return pt_error(PT_E_INVALID_ARG, "pt_fmu_model_description: NULL powertrain");
-    pt_status st = pt_fmu_check_args(fmi, step_s, "pt_fmu_model_description");
+    if (!p) return pt__error(PT_E_INVALID_ARG, "pt_fmu_model_description: NULL powertrain");
+    pt_status st = pt__fmu_check_args(fmi, step_s, "pt_fmu_model_description");
     if (st != PT_OK) return st;
     pt_buf md = {0};
-    st = pt_fmu_write_model_description(&md, p, (int)fmi, step_s);
+    st = pt__fmu_write_model_description(&md, p, (int)fmi, step_s);
     if (st == PT_OK) {
         if (needed) *needed = md.n + 1;
         if (!buf || cap < md.n + 1)
-            st = pt_error(PT_E_BUFFER_TOO_SMALL, "pt_fmu_model_description: needs %zu bytes, got %zu", md.n + 1, cap);
+            st = pt__error(PT_E_BUFFER_TOO_SMALL, "pt_fmu_model_description: needs %zu bytes, got %zu", md.n + 1, cap);
         else memcpy(buf, md.p, md.n + 1);
     }
-    pt_buf_free(&md);
+    pt__buf_free(&md);
     return st;
 }
 
-void pt_fmu_mit_licence(pt_buf *b, const char *copyright)
+void pt__fmu_mit_licence(pt_buf *b, const char *copyright)
 {
-    pt_buf_printf(b, "MIT License\n\n%s\n\n", copyright);
-    pt_buf_printf(b, "%s",
+    pt__buf_printf(b, "MIT License\n\n%s\n\n", copyright);
+    pt__buf_printf(b, "%s",
                   "Permission is hereby granted, free of charge, to any person obtaining a copy\n"
                   "of this software and associated documentation files (the \"Software\"), to deal\n"
                   "in the Software without restriction, including without limitation the rights\n"

@@ -102,7 +102,7 @@ pt_fmu_inst *pt_fmu_inst_new(const char *token, const char *resource_dir, pt_fmu
         pt_fmu_inst_fail(fi, "%s", pt_last_error());
         goto fail;
     }
-    pt_fmu_token(want, fi->sim);
+    pt__fmu_token(want, fi->sim);
     if (!token || strcmp(token, want) != 0) {
         pt_fmu_inst_fail(fi, "instantiation token %s does not match the vehicle in the resources (%s)",
                          token ? token : "(NULL)", want);
@@ -170,7 +170,7 @@ bool pt_fmu_inst_get(pt_fmu_inst *fi, const uint32_t *vr, size_t n, double *valu
         for (uint32_t o; k < n && (o = vr[k] - PT_FMU_VR(PT_FMU_OUTPUT, 0)) < PT_SIM_OUT_COUNT; ++k) values[k] = out[o];
     for (; k < n; ++k) {
         int kind, id;
-        if (!pt_fmu_var_of(vr[k], &kind, &id)) return pt_fmu_inst_fail(fi, "get: no variable with value reference %u", vr[k]);
+        if (!pt__fmu_var_of(vr[k], &kind, &id)) return pt_fmu_inst_fail(fi, "get: no variable with value reference %u", vr[k]);
         switch (kind) {
         case PT_FMU_TIME: values[k] = pt_fmu_inst_time(fi); break;
         case PT_FMU_PARAM: values[k] = fi->sim->s.param[id]; break;
@@ -196,7 +196,7 @@ bool pt_fmu_inst_set(pt_fmu_inst *fi, const uint32_t *vr, size_t n, const double
             continue;
         }
         int kind, id;
-        if (!pt_fmu_var_of(vr[k], &kind, &id)) return pt_fmu_inst_fail(fi, "set: no variable with value reference %u", vr[k]);
+        if (!pt__fmu_var_of(vr[k], &kind, &id)) return pt_fmu_inst_fail(fi, "set: no variable with value reference %u", vr[k]);
         if (kind == PT_FMU_PARAM) {
             if (fi->phase > PT_FI_INITIALISING)
                 return pt_fmu_inst_fail(fi, "set %s: a fixed parameter, set before the end of the initialisation mode",

@@ -52,23 +52,23 @@ static const unit_def *unit_of(const char *name)
 static void write_units(pt_buf *b)
 {
     char f[32];
-    pt_buf_printf(b, "  <UnitDefinitions>\n");
+    pt__buf_printf(b, "  <UnitDefinitions>\n");
     for (size_t k = 0; k < sizeof units / sizeof *units; ++k) {
         const unit_def *u = &units[k];
-        pt_buf_printf(b, "    <Unit name=\"%s\">\n      <BaseUnit", u->name);
-        if (u->kg) pt_buf_printf(b, " kg=\"%d\"", u->kg);
-        if (u->m) pt_buf_printf(b, " m=\"%d\"", u->m);
-        if (u->s) pt_buf_printf(b, " s=\"%d\"", u->s);
-        if (u->a) pt_buf_printf(b, " A=\"%d\"", u->a);
-        if (u->rad) pt_buf_printf(b, " rad=\"%d\"", u->rad);
-        if (u->factor != 1.0) pt_buf_printf(b, " factor=\"%s\"", pt_fmt_double(f, u->factor));
-        pt_buf_printf(b, "/>\n");
+        pt__buf_printf(b, "    <Unit name=\"%s\">\n      <BaseUnit", u->name);
+        if (u->kg) pt__buf_printf(b, " kg=\"%d\"", u->kg);
+        if (u->m) pt__buf_printf(b, " m=\"%d\"", u->m);
+        if (u->s) pt__buf_printf(b, " s=\"%d\"", u->s);
+        if (u->a) pt__buf_printf(b, " A=\"%d\"", u->a);
+        if (u->rad) pt__buf_printf(b, " rad=\"%d\"", u->rad);
+        if (u->factor != 1.0) pt__buf_printf(b, " factor=\"%s\"", pt__fmt_double(f, u->factor));
+        pt__buf_printf(b, "/>\n");
         if (u->display)
-            pt_buf_printf(b, "      <DisplayUnit name=\"%s\" factor=\"%s\"/>\n", u->display,
-                          pt_fmt_double(f, u->display_factor));
-        pt_buf_printf(b, "    </Unit>\n");
+            pt__buf_printf(b, "      <DisplayUnit name=\"%s\" factor=\"%s\"/>\n", u->display,
+                          pt__fmt_double(f, u->display_factor));
+        pt__buf_printf(b, "    </Unit>\n");
     }
-    pt_buf_printf(b, "  </UnitDefinitions>\n");
+    pt__buf_printf(b, "  </UnitDefinitions>\n");
 }
 
 static const char *causality(int kind)
@@ -93,89 +93,89 @@ static double start_of(const pt_sim *sim, const pt_fmu_var *v)
     return v->kind == PT_FMU_PARAM ? sim->s.param[v->id] : sim->s.input[v->id];
 }
 
-pt_status pt_fmu_write_model_description(pt_buf *b, const pt_powertrain *p, int fmi, double step_s)
+pt_status pt__fmu_write_model_description(pt_buf *b, const pt_powertrain *p, int fmi, double step_s)
 {
     pt_sim *sim = NULL;
     pt_status st = pt_sim_new(&sim, p);
     if (st != PT_OK) return st;
     char token[24], num[32], num2[32];
-    pt_fmu_token(token, sim);
+    pt__fmu_token(token, sim);
     bool v3 = fmi == 3;
     const char *name = p->name[0] ? p->name : "powertrain";
-    pt_buf_printf(b, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<fmiModelDescription\n  fmiVersion=\"%s\"\n  modelName=\"",
+    pt__buf_printf(b, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<fmiModelDescription\n  fmiVersion=\"%s\"\n  modelName=\"",
                   v3 ? "3.0" : "2.0");
-    pt_buf_xml(b, name);
-    pt_buf_printf(b, "\"\n  %s=\"%s\"\n  description=\"", v3 ? "instantiationToken" : "guid", token);
-    pt_buf_printf(b, "Forward simulation of the %s powertrain ", pt_powertrain_arch_name(p));
-    pt_buf_xml(b, name);
-    pt_buf_printf(b, " (libpowertrain, docs/fmu.md)\"\n  generationTool=\"libpowertrain %s\"\n"
+    pt__buf_xml(b, name);
+    pt__buf_printf(b, "\"\n  %s=\"%s\"\n  description=\"", v3 ? "instantiationToken" : "guid", token);
+    pt__buf_printf(b, "Forward simulation of the %s powertrain ", pt__powertrain_arch_name(p));
+    pt__buf_xml(b, name);
+    pt__buf_printf(b, " (libpowertrain, docs/fmu.md)\"\n  generationTool=\"libpowertrain %s\"\n"
                      "  variableNamingConvention=\"flat\"%s>\n",
                   PT_VERSION_STRING, v3 ? "" : "\n  numberOfEventIndicators=\"0\"");
-    double dt = pt_fmu_internal_step(step_s);
+    double dt = pt__fmu_internal_step(step_s);
     if (v3)
-        pt_buf_printf(b, "  <CoSimulation\n    modelIdentifier=\"%s\"\n    canGetAndSetFMUState=\"true\"\n"
+        pt__buf_printf(b, "  <CoSimulation\n    modelIdentifier=\"%s\"\n    canGetAndSetFMUState=\"true\"\n"
                          "    canSerializeFMUState=\"true\"\n    canHandleVariableCommunicationStepSize=\"true\"\n"
                          "    fixedInternalStepSize=\"%s\"\n    hasEventMode=\"false\"/>\n",
-                      PT_FMU_MODEL_IDENTIFIER, pt_fmt_double(num, dt));
+                      PT_FMU_MODEL_IDENTIFIER, pt__fmt_double(num, dt));
     else
-        pt_buf_printf(b, "  <CoSimulation\n    modelIdentifier=\"%s\"\n    canHandleVariableCommunicationStepSize=\"true\"\n"
+        pt__buf_printf(b, "  <CoSimulation\n    modelIdentifier=\"%s\"\n    canHandleVariableCommunicationStepSize=\"true\"\n"
                          "    canNotUseMemoryManagementFunctions=\"true\"\n    canGetAndSetFMUstate=\"true\"\n"
                          "    canSerializeFMUstate=\"true\"/>\n",
                       PT_FMU_MODEL_IDENTIFIER);
     write_units(b);
-    pt_buf_printf(b, "  <LogCategories>\n"
+    pt__buf_printf(b, "  <LogCategories>\n"
                      "    <Category name=\"logStatusError\" description=\"refused calls and inputs, with the reason\"/>\n"
                      "    <Category name=\"logEvents\" description=\"instantiation, initialisation, termination\"/>\n"
                      "  </LogCategories>\n");
-    pt_buf_printf(b, "  <DefaultExperiment startTime=\"0\" stepSize=\"%s\"/>\n  <ModelVariables>\n",
-                  pt_fmt_double(num2, step_s));
+    pt__buf_printf(b, "  <DefaultExperiment startTime=\"0\" stepSize=\"%s\"/>\n  <ModelVariables>\n",
+                  pt__fmt_double(num2, step_s));
     pt_fmu_var v;
-    for (size_t k = 0; pt_fmu_var_at(&v, k, v3); ++k) {
+    for (size_t k = 0; pt__fmu_var_at(&v, k, v3); ++k) {
         const char *unit = v.doc ? v.doc->unit : "s";
         if (unit[0] && !unit_of(unit)) {
             pt_sim_free(sim);
-            return pt_error(PT_E_INTERNAL, "FMU: variable %s: unit \"%s\" has no definition", v.name, unit);
+            return pt__error(PT_E_INTERNAL, "FMU: variable %s: unit \"%s\" has no definition", v.name, unit);
         }
         const char *desc = v.doc ? v.doc->description : "simulated time";
         if (v3) {
-            pt_buf_printf(b, "    <Float64 name=\"%s\" valueReference=\"%u\" causality=\"%s\" variability=\"%s\"", v.name,
+            pt__buf_printf(b, "    <Float64 name=\"%s\" valueReference=\"%u\" causality=\"%s\" variability=\"%s\"", v.name,
                           (unsigned)v.vr, causality(v.kind), variability(&v));
         } else {
-            pt_buf_printf(b, "    <ScalarVariable name=\"%s\" valueReference=\"%u\" causality=\"%s\" variability=\"%s\"",
+            pt__buf_printf(b, "    <ScalarVariable name=\"%s\" valueReference=\"%u\" causality=\"%s\" variability=\"%s\"",
                           v.name, (unsigned)v.vr, causality(v.kind), variability(&v));
         }
-        pt_buf_printf(b, " description=\"");
-        pt_buf_xml(b, desc);
-        pt_buf_printf(b, "\"");
-        if (!v3) pt_buf_printf(b, ">\n      <Real");
-        if (unit[0]) pt_buf_printf(b, " unit=\"%s\"", unit);
+        pt__buf_printf(b, " description=\"");
+        pt__buf_xml(b, desc);
+        pt__buf_printf(b, "\"");
+        if (!v3) pt__buf_printf(b, ">\n      <Real");
+        if (unit[0]) pt__buf_printf(b, " unit=\"%s\"", unit);
         if (v.kind == PT_FMU_PARAM || v.kind == PT_FMU_INPUT)
-            pt_buf_printf(b, " start=\"%s\"", pt_fmt_double(num, start_of(sim, &v)));
-        pt_buf_printf(b, v3 ? "/>\n" : "/>\n    </ScalarVariable>\n");
+            pt__buf_printf(b, " start=\"%s\"", pt__fmt_double(num, start_of(sim, &v)));
+        pt__buf_printf(b, v3 ? "/>\n" : "/>\n    </ScalarVariable>\n");
     }
-    pt_buf_printf(b, "  </ModelVariables>\n  <ModelStructure>\n");
+    pt__buf_printf(b, "  </ModelVariables>\n  <ModelStructure>\n");
     /* the outputs, then the same as the initial unknowns (initial = calculated) */
     for (int pass = 0; pass < 2; ++pass) {
-        if (!v3) pt_buf_printf(b, pass ? "    <InitialUnknowns>\n" : "    <Outputs>\n");
-        for (size_t k = 0; pt_fmu_var_at(&v, k, v3); ++k) {
+        if (!v3) pt__buf_printf(b, pass ? "    <InitialUnknowns>\n" : "    <Outputs>\n");
+        for (size_t k = 0; pt__fmu_var_at(&v, k, v3); ++k) {
             if (v.kind != PT_FMU_OUTPUT) continue;
-            if (v3) pt_buf_printf(b, "    <%s valueReference=\"%u\"/>\n", pass ? "InitialUnknown" : "Output", (unsigned)v.vr);
-            else pt_buf_printf(b, "      <Unknown index=\"%zu\"/>\n", k + 1); /* 1-based index in ModelVariables */
+            if (v3) pt__buf_printf(b, "    <%s valueReference=\"%u\"/>\n", pass ? "InitialUnknown" : "Output", (unsigned)v.vr);
+            else pt__buf_printf(b, "      <Unknown index=\"%zu\"/>\n", k + 1); /* 1-based index in ModelVariables */
         }
-        if (!v3) pt_buf_printf(b, pass ? "    </InitialUnknowns>\n" : "    </Outputs>\n");
+        if (!v3) pt__buf_printf(b, pass ? "    </InitialUnknowns>\n" : "    </Outputs>\n");
     }
-    pt_buf_printf(b, "  </ModelStructure>\n</fmiModelDescription>\n");
+    pt__buf_printf(b, "  </ModelStructure>\n</fmiModelDescription>\n");
     pt_sim_free(sim);
-    if (b->failed) return pt_error(PT_E_NOMEM, "FMU: out of memory writing the model description");
+    if (b->failed) return pt__error(PT_E_NOMEM, "FMU: out of memory writing the model description");
     return PT_OK;
 }
 
-pt_status pt_fmu_check_args(int32_t fmi, double step_s, const char *fn)
+pt_status pt__fmu_check_args(int32_t fmi, double step_s, const char *fn)
 {
     char a[32];
-    if (fmi != 2 && fmi != 3) return pt_error(PT_E_RANGE, "%s: fmi_version: expected 2 or 3, got %d", fn, (int)fmi);
+    if (fmi != 2 && fmi != 3) return pt__error(PT_E_RANGE, "%s: fmi_version: expected 2 or 3, got %d", fn, (int)fmi);
     if (!(step_s >= 1e-4 && step_s <= 60.0))
-        return pt_error(PT_E_RANGE, "%s: step_s: expected a communication step in [0.0001, 60] s, got %s", fn,
-                        pt_fmt_double(a, step_s));
+        return pt__error(PT_E_RANGE, "%s: step_s: expected a communication step in [0.0001, 60] s, got %s", fn,
+                        pt__fmt_double(a, step_s));
     return PT_OK;
 }

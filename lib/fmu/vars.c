@@ -15,7 +15,7 @@ static pt_fmu_var var(int kind, int id, const char *name, const pt_sim_var_doc *
     return v;
 }
 
-bool pt_fmu_var_at(pt_fmu_var *out, size_t k, bool with_time)
+bool pt__fmu_var_at(pt_fmu_var *out, size_t k, bool with_time)
 {
     if (with_time) {
         if (k == 0) {
@@ -27,30 +27,30 @@ bool pt_fmu_var_at(pt_fmu_var *out, size_t k, bool with_time)
     const size_t np = PT_SIM_P_COUNT - 1; /* all parameters but dt_s (id 0) */
     if (k < np) {
         int id = (int)k + 1;
-        *out = var(PT_FMU_PARAM, id, pt_sim_param_name(id), &pt_sim_param_docs[id]);
+        *out = var(PT_FMU_PARAM, id, pt_sim_param_name(id), &pt__sim_param_docs[id]);
         return true;
     }
     k -= np;
     if (k < PT_SIM_IN_COUNT) {
         int id = (int)k;
-        *out = var(PT_FMU_INPUT, id, pt_sim_input_name(id), &pt_sim_input_docs[id]);
+        *out = var(PT_FMU_INPUT, id, pt_sim_input_name(id), &pt__sim_input_docs[id]);
         return true;
     }
     k -= PT_SIM_IN_COUNT;
     if (k < PT_SIM_OUT_COUNT) {
         int id = (int)k;
-        *out = var(PT_FMU_OUTPUT, id, pt_sim_output_name(id), &pt_sim_output_docs[id]);
+        *out = var(PT_FMU_OUTPUT, id, pt_sim_output_name(id), &pt__sim_output_docs[id]);
         return true;
     }
     return false;
 }
 
-void pt_fmu_token(char out[24], const pt_sim *sim)
+void pt__fmu_token(char out[24], const pt_sim *sim)
 {
     snprintf(out, 24, "{%016llx}", (unsigned long long)sim->fp);
 }
 
-double pt_fmu_internal_step(double step_s)
+double pt__fmu_internal_step(double step_s)
 {
     double n = ceil(step_s / 0.01 - 1e-9);
     return n <= 1.0 ? step_s : step_s / n;

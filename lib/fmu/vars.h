@@ -29,10 +29,10 @@ typedef struct pt_fmu_var {
 /* The variables in model-description order (time first when with_time:
  * FMI 3); false past the end. The step size dt_s is the FMU's own choice
  * (fixedInternalStepSize), not a variable. */
-bool pt_fmu_var_at(pt_fmu_var *out, size_t k, bool with_time);
+bool pt__fmu_var_at(pt_fmu_var *out, size_t k, bool with_time);
 
 /* The kind and id of a value reference; false for one the FMU lacks. */
-static inline bool pt_fmu_var_of(uint32_t vr, int *kind, int *id)
+static inline bool pt__fmu_var_of(uint32_t vr, int *kind, int *id)
 {
     uint32_t k = vr / 1000u, i = vr % 1000u;
     if (vr == 0) {
@@ -55,10 +55,10 @@ static inline bool pt_fmu_var_of(uint32_t vr, int *kind, int *id)
 #define PT_FMU_MODEL_IDENTIFIER "powertrain"
 #define PT_FMU_VEHICLE_RESOURCE "vehicle.json"
 #define PT_FMU_SETTINGS_RESOURCE "settings.txt"
-void pt_fmu_token(char out[24], const pt_sim *sim);
+void pt__fmu_token(char out[24], const pt_sim *sim);
 
 /* The internal step for a communication step: the largest step <= 10 ms
  * that divides it into whole steps. */
-double pt_fmu_internal_step(double step_s);
+double pt__fmu_internal_step(double step_s);
 
 #endif

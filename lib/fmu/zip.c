@@ -8,7 +8,7 @@
 
 #include "fmu/model_description.h"
 
-uint32_t pt_crc32(const void *data, size_t n)
+uint32_t pt__crc32(const void *data, size_t n)
 {
     uint32_t table[256];
     for (uint32_t k = 0; k < 256; ++k) {
@@ -25,7 +25,7 @@ uint32_t pt_crc32(const void *data, size_t n)
 static void u16(pt_buf *b, unsigned v)
 {
     unsigned char x[2] = {(unsigned char)(v & 0xFF), (unsigned char)((v >> 8) & 0xFF)};
-    pt_buf_add(b, x, 2);
+    pt__buf_add(b, x, 2);
 }
 
 static void u32(pt_buf *b, uint32_t v)
@@ -36,9 +36,9 @@ static void u32(pt_buf *b, uint32_t v)
 
 #define DOS_DATE_1980 ((0u << 9) | (1u << 5) | 1u) /* 1980-01-01 */
 
-void pt_zip_add(pt_zip *z, const char *name, const void *data, size_t n, bool executable)
+void pt__zip_add(pt_zip *z, const char *name, const void *data, size_t n, bool executable)
 {
-    uint32_t crc = pt_crc32(data, n), offset = (uint32_t)z->out.n;
+    uint32_t crc = pt__crc32(data, n), offset = (uint32_t)z->out.n;
     unsigned name_len = (unsigned)strlen(name);
     /* local file header */
     u32(&z->out, 0x04034b50u);
@@ -52,8 +52,8 @@ void pt_zip_add(pt_zip *z, const char *name, const void *data, size_t n, bool ex
     u32(&z->out, (uint32_t)n);
     u16(&z->out, name_len);
     u16(&z->out, 0); /* extra field length */
-    pt_buf_add(&z->out, name, name_len);
-    pt_buf_add(&z->out, data, n);
+    pt__buf_add(&z->out, name, name_len);
+    pt__buf_add(&z->out, data, n);
     /* its central directory header */
     u32(&z->dir, 0x02014b50u);
     u16(&z->dir, (3u << 8) | 20u); /* made by: Unix, 2.0 (the mode below is Unix's) */
@@ -72,14 +72,14 @@ void pt_zip_add(pt_zip *z, const char *name, const void *data, size_t n, bool ex
     u16(&z->dir, 0); /* internal attributes */
     u32(&z->dir, (uint32_t)(executable ? 0100755u : 0100644u) << 16); /* regular file, rwxr-xr-x or rw-r--r-- */
     u32(&z->dir, offset);
-    pt_buf_add(&z->dir, name, name_len);
+    pt__buf_add(&z->dir, name, name_len);
     ++z->entries;
 }
 
-void pt_zip_finish(pt_zip *z)
+void pt__zip_finish(pt_zip *z)
 {
     uint32_t dir_offset = (uint32_t)z->out.n, dir_size = (uint32_t)z->dir.n;
-    pt_buf_add(&z->out, z->dir.p, z->dir.n);
+    pt__buf_add(&z->out, z->dir.p, z->dir.n);
     u32(&z->out, 0x06054b50u);
     u16(&z->out, 0);
     u16(&z->out, 0);
@@ -91,8 +91,8 @@ void pt_zip_finish(pt_zip *z)
     if (z->dir.failed) z->out.failed = true;
 }
 
-void pt_zip_free(pt_zip *z)
+void pt__zip_free(pt_zip *z)
 {
-    pt_buf_free(&z->out);
-    pt_buf_free(&z->dir);
+    pt__buf_free(&z->out);
+    pt__buf_free(&z->dir);
 }

@@ -1,5 +1,5 @@
 /* The energy audit of a quasi-static run (see audit.h): the flows of the
- * operating point (pt_powertrain_eval) through the gearbox, coupler paths,
+ * operating point (pt__powertrain_eval) through the gearbox, coupler paths,
  * motor, generator, clutch, brakes, inertias and battery (Rint: R I^2 and the
  * coulombic loss of charging, paper 002 eq. 11-13), component by component
  * as the architecture connects them. */
@@ -50,15 +50,15 @@ static void audit_step(pt_audit *A, const pt_cand_ctx *cc, const pt_cand *c, dou
     if (pw > 0.0) A->traction += pw * dt;
     else A->braking += pw * dt;
     A->brakes += b * w * dt;
-    double t_go = t + b, w_in, t_gi, ratio = pt_powertrain_ratio(p, g, w, t); /* a CVT's as the model set it */
-    pt_gb_input_at(gb, g, ratio, w, t_go, &w_in, &t_gi);
+    double t_go = t + b, w_in, t_gi, ratio = pt__powertrain_ratio(p, g, w, t); /* a CVT's as the model set it */
+    pt__gb_input_at(gb, g, ratio, w, t_go, &w_in, &t_gi);
     A->gearbox += (t_gi * w_in - t_go * w) * dt;
     double dw_in = dw * ratio;
     double jgb = p->add_inertias ? gb->inertia[g] * dw_in : 0.0;
     A->inertia += jgb * w_in * dt;
     /* the model's branch: its gearbox input torque from the demand */
     double w_m, t_m;
-    pt_gb_input_at(gb, g, ratio, w, t, &w_m, &t_m);
+    pt__gb_input_at(gb, g, ratio, w, t, &w_m, &t_m);
     double T_model = t_m + jgb;
     bool standstill = w == 0.0 && dw <= 0.0;
     bool on = op->v[PT_OP_ENGINE_ON] > 0.5;
@@ -77,7 +77,7 @@ static void audit_step(pt_audit *A, const pt_cand_ctx *cc, const pt_cand *c, dou
         A->inertia += jm * wm * dt;
         if (cp) {
             double t2 = tm - jm;
-            A->coupler += (t2 * wm - pt_cp_path_out(s2, eta2, t2, wm) * w_in) * dt;
+            A->coupler += (t2 * wm - pt__cp_path_out(s2, eta2, t2, wm) * w_in) * dt;
         }
     }
     switch (p->arch) {
@@ -85,7 +85,7 @@ static void audit_step(pt_audit *A, const pt_cand_ctx *cc, const pt_cand *c, dou
         if (on) A->generator += (te * we - (we > 0.0 ? p->acc_mech_w : 0.0) + op->v[PT_OP_GENERATOR_POWER]) * dt;
         break;
     case PT_ARCH_CONVENTIONAL:
-        if (on && pt_powertrain_tc_slips(p, g, standstill ? 0.0 : w, standstill ? 0.0 : w_in, standstill ? 0.0 : T_model)) {
+        if (on && pt__powertrain_tc_slips(p, g, standstill ? 0.0 : w, standstill ? 0.0 : w_in, standstill ? 0.0 : T_model)) {
             A->clutch += op->v[PT_OP_CLUTCH_LOSS] * dt; /* the slipping torque converter (eq. TC3) */
             break;
         }
@@ -103,7 +103,7 @@ static void audit_step(pt_audit *A, const pt_cand_ctx *cc, const pt_cand *c, dou
             double s1 = cp ? cp->s1 : 1.0, eta1 = cp ? cp->eta1 : 1.0;
             double w1 = s1 * w_in;
             double t1 = audit_engine_drive(A, p, cc->launch, op, w1, s1 * dw_in, dt);
-            if (cp) A->coupler += (t1 * w1 - pt_cp_path_out(s1, eta1, t1, w1) * w_in) * dt;
+            if (cp) A->coupler += (t1 * w1 - pt__cp_path_out(s1, eta1, t1, w1) * w_in) * dt;
         }
         break;
     case PT_ARCH_BEV:
@@ -120,21 +120,21 @@ static void audit_step(pt_audit *A, const pt_cand_ctx *cc, const pt_cand *c, dou
     }
 }
 
-double pt_audit_commit(pt_audit *A, const pt_cand_ctx *cc, const pt_demand *x, pt_cand *c, double dt)
+double pt__audit_commit(pt_audit *A, const pt_cand_ctx *cc, const pt_demand *x, pt_cand *c, double dt)
 {
-    pt_cand_battery_current(cc, x, c);
+    pt__cand_battery_current(cc, x, c);
     audit_step(A, cc, c, x->w, x->dw, x->voc, dt);
     const pt_battery *b = cc->p->battery;
-    return b ? pt_battery_next_soc(b, x->soc, c->i, dt) : x->soc;
+    return b ? pt__battery_next_soc(b, x->soc, c->i, dt) : x->soc;
 }
 
-void pt_audit_starts(pt_audit *A, const pt_powertrain *p, double starts)
+void pt__audit_starts(pt_audit *A, const pt_powertrain *p, double starts)
 {
     A->start = starts * p->start_fuel_g * (p->engine ? p->engine->lhv_j_g : 0.0);
     A->fuel += A->start;
 }
 
-double pt_audit_residual(const pt_audit *A, double *rel_error)
+double pt__audit_residual(const pt_audit *A, double *rel_error)
 {
     double sinks = A->traction + A->braking + A->gearbox + A->coupler + A->motor + A->generator + A->battery +
                    A->clutch + A->brakes + (A->fuel - A->shaft) + A->accessories + A->inertia;

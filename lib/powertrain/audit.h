@@ -18,12 +18,12 @@ typedef struct pt_audit {
  * current (Rint, paper 002 eq. 11, into c->i and c->r), its flows added to
  * the audit, and the SOC after the step (paper 002 eq. 12-13, held to the
  * battery's window; x->soc without a battery). */
-double pt_audit_commit(pt_audit *A, const pt_cand_ctx *cc, const pt_demand *x, pt_cand *c, double dt);
+double pt__audit_commit(pt_audit *A, const pt_cand_ctx *cc, const pt_demand *x, pt_cand *c, double dt);
 
 /* Add the fuel energy of `starts` engine starts (p's start_fuel_g each). */
-void pt_audit_starts(pt_audit *A, const pt_powertrain *p, double starts);
+void pt__audit_starts(pt_audit *A, const pt_powertrain *p, double starts);
 
 /* Sources minus sinks (J); *rel_error: its share of the energy turned over. */
-double pt_audit_residual(const pt_audit *A, double *rel_error);
+double pt__audit_residual(const pt_audit *A, double *rel_error);
 
 #endif

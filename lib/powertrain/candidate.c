@@ -1,7 +1,7 @@
 /* The rule-based strategy's operating point of each architecture for one
  * wheel demand in one gear (docs/models.md "Backward simulation"): the
  * control value the strategy asks for (control.c), the operating point
- * there (pt_powertrain_eval), held to the battery's power limits and SOC
+ * there (pt__powertrain_eval), held to the battery's power limits and SOC
  * window by false position on the control, with the fallbacks of a
  * parallel hybrid (engine alone, then electric); the battery current by
  * Rint (paper 002 eq. 11). See candidate.h. */
@@ -16,22 +16,22 @@
 #include "components/gearbox.h"
 #include "components/motor.h"
 
-void pt_cand_init(pt_cand_ctx *c, const pt_powertrain *p, const pt_ems *ems)
+void pt__cand_init(pt_cand_ctx *c, const pt_powertrain *p, const pt_ems *ems)
 {
     c->p = p;
     c->ems = ems;
-    c->parallel = pt_powertrain_parallel(p);
+    c->parallel = pt__powertrain_parallel(p);
     c->lhv = p->engine ? p->engine->lhv_j_g : 0.0;
     c->s1 = p->coupler ? p->coupler->s1 : 1.0;
     c->s2 = p->coupler ? p->coupler->s2 : 1.0;
     c->eta1 = p->coupler ? p->coupler->eta1 : 1.0;
-    c->launch = pt_powertrain_launch_speed(p);
+    c->launch = pt__powertrain_launch_speed(p);
 }
 
 static void eval_u(const pt_cand_ctx *s, const pt_demand *x, int g, double u, pt_cand *c)
 {
     const pt_powertrain *p = s->p;
-    pt_powertrain_eval(p, x->w, x->t, x->dw, g, u, &c->op);
+    pt__powertrain_eval(p, x->w, x->t, x->dw, g, u, &c->op);
     c->g = g;
     c->u = u;
     c->tier = 0;
@@ -104,7 +104,7 @@ static void solve_battery(const pt_cand_ctx *s, const pt_demand *x, int g, doubl
  * *c; if even coasting (lambda = 0) draws more, the battery gives pmax and
  * the rest of the electrical demand goes unsupplied (c->shed). Returns
  * lambda; the energy audit closes on the point delivered. */
-double pt_cand_battery_limited(const pt_cand_ctx *s, const pt_demand *x, int g, pt_cand *c)
+double pt__cand_battery_limited(const pt_cand_ctx *s, const pt_demand *x, int g, pt_cand *c)
 {
     pt_demand y = *x;
     double lo = 0.0, hi = 1.0;
@@ -143,11 +143,11 @@ static double engine_path_max(const pt_cand_ctx *s, double w_in, double dw_in)
     double w1 = s1 * w_in;
     if (w1 > e->max_w) return 0.0;
     double we = w1 < launch ? launch : w1;
-    double te = pt_engine_tmax_at(e, we) - p->acc_mech_w / we;
+    double te = pt__engine_tmax_at(e, we) - p->acc_mech_w / we;
     if (p->clutch && p->clutch->eta < 1.0) te *= p->clutch->eta;
     if (w1 >= launch && p->add_inertias) te -= e->inertia_kg_m2 * s1 * dw_in;
     if (!(te > 0.0)) return 0.0;
-    return pt_cp_path_out(s1, s->eta1, te, w1) * (1.0 - 1e-9); /* a hair inside full load */
+    return pt__cp_path_out(s1, s->eta1, te, w1) * (1.0 - 1e-9); /* a hair inside full load */
 }
 
 /* A parallel hybrid's candidate (torque_coupled, p2): electric launch,
@@ -159,7 +159,7 @@ static void parallel_candidate(const pt_cand_ctx *s, const pt_demand *x, pt_ems_
     const pt_gearbox *gb = p->gearbox;
     const pt_ems *e = s->ems;
     double w_in, t_in, dw_in = x->dw * gb->total[g];
-    pt_gb_input(gb, g, x->w, x->t, &w_in, &t_in);
+    pt__gb_input(gb, g, x->w, x->t, &w_in, &t_in);
     double jgb = p->add_inertias ? gb->inertia[g] * dw_in : 0.0;
     if (x->standstill) {
         eval_u(s, x, g, 1.0, c);
@@ -179,7 +179,7 @@ static void parallel_candidate(const pt_cand_ctx *s, const pt_demand *x, pt_ems_
     double t31max = engine_path_max(s, w_in, dw_in);
     double assist = t31max > 0.0 && T3 > 0.0 ? 1.0 - t31max / T3 : 1.0;
     if (assist > 1.0) assist = 1.0;
-    double u = pt_ems_parallel_hybrid_u(e, st, w_in, T3, t31max, x->soc);
+    double u = pt__ems_parallel_hybrid_u(e, st, w_in, T3, t31max, x->soc);
     if (!(x->electric && u == 1.0)) eval_u(s, x, g, u, c); /* else c holds that point already */
     if (c->reason == PT_OP_BATTERY_LIMIT) {
         if (c->pb > x->pmax && u > assist) solve_battery(s, x, g, u, assist > 0.0 ? assist : 0.0, c);
@@ -202,13 +202,13 @@ static void parallel_candidate(const pt_cand_ctx *s, const pt_demand *x, pt_ems_
 }
 
 /* The strategy's candidate in gear g (feasible if c->reason == 0). */
-void pt_cand_gear(const pt_cand_ctx *s, const pt_demand *x, pt_ems_state *st, int g, pt_cand *c)
+void pt__cand_gear(const pt_cand_ctx *s, const pt_demand *x, pt_ems_state *st, int g, pt_cand *c)
 {
     const pt_powertrain *p = s->p;
     const pt_gearbox *gb = p->gearbox;
     const pt_ems *e = s->ems;
     double w_in, t_in, dw_in = x->dw * gb->total[g];
-    pt_gb_input(gb, g, x->w, x->t, &w_in, &t_in);
+    pt__gb_input(gb, g, x->w, x->t, &w_in, &t_in);
     switch (p->arch) {
     case PT_ARCH_CONVENTIONAL: eval_u(s, x, g, 0.0, c); return;
     case PT_ARCH_BEV: {
@@ -225,7 +225,7 @@ void pt_cand_gear(const pt_cand_ctx *s, const pt_demand *x, pt_ems_state *st, in
             return;
         }
         eval_u(s, x, g, 0.0, c); /* genset off: the bus demand */
-        double u = pt_ems_series_u(e, st, p, x->p_wheel, c->pb, x->soc, x->standstill);
+        double u = pt__ems_series_u(e, st, p, x->p_wheel, c->pb, x->soc, x->standstill);
         if (u != 0.0) eval_u(s, x, g, u, c);
         if (c->pb > x->pmax && c->u < 1.0) solve_battery(s, x, g, c->u, 1.0, c);
         else if (c->pb < x->pmin && c->u > 0.0) solve_battery(s, x, g, c->u, 0.0, c);
@@ -244,7 +244,7 @@ void pt_cand_gear(const pt_cand_ctx *s, const pt_demand *x, pt_ems_state *st, in
  * where some gear lets a running engine turn at or above its launch speed,
  * the gears that would slip the clutch (they waste the slip power). Never
  * all gears: the caller's miss logic handles what remains infeasible. */
-unsigned pt_cand_prescreen(const pt_cand_ctx *s, const pt_demand *x)
+unsigned pt__cand_prescreen(const pt_cand_ctx *s, const pt_demand *x)
 {
     const pt_powertrain *p = s->p;
     const pt_gearbox *gb = p->gearbox;
@@ -273,7 +273,7 @@ unsigned pt_cand_prescreen(const pt_cand_ctx *s, const pt_demand *x)
     return (skip & all) == all ? 0u : skip;
 }
 
-bool pt_cand_better(const pt_cand *c, const pt_cand *best)
+bool pt__cand_better(const pt_cand *c, const pt_cand *best)
 {
     return c->tier < best->tier || (c->tier == best->tier && c->cost < best->cost - 1e-9 * fabs(best->cost));
 }

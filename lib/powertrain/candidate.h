@@ -41,14 +41,14 @@ typedef struct pt_cand {
     int tier;    /* 0: the strategy's point; 1: a fallback (used only when no gear has a tier-0 point) */
 } pt_cand;
 
-void pt_cand_init(pt_cand_ctx *c, const pt_powertrain *p, const pt_ems *ems);
+void pt__cand_init(pt_cand_ctx *c, const pt_powertrain *p, const pt_ems *ems);
 
 /* The demand of a step at speed v (m/s), acceleration a, grade, turn radius
  * and terrain (pt_powertrain_wheel_turn; a skid or rollover still gives the
  * finite demand) from SOC soc over dt: the battery's state, its power limits
- * narrowed to the SOC window (pt_battery_window_limits), and whether the
+ * narrowed to the SOC window (pt__battery_window_limits), and whether the
  * strategy drives a parallel hybrid electrically (st is updated). */
-static inline void pt_cand_demand(const pt_cand_ctx *c, pt_demand *x, pt_ems_state *st, double v, double a,
+static inline void pt__cand_demand(const pt_cand_ctx *c, pt_demand *x, pt_ems_state *st, double v, double a,
                                   double grade, double turn_radius, int32_t terrain, double soc, double dt)
 {
     const pt_powertrain *p = c->p;
@@ -59,9 +59,9 @@ static inline void pt_cand_demand(const pt_cand_ctx *c, pt_demand *x, pt_ems_sta
     x->p_wheel = x->t * x->w;
     x->soc = soc;
     if (bat) {
-        pt_battery_at(bat, soc, &x->voc, &x->rdis, &x->rchg, &x->pmax, &x->pmin);
+        pt__battery_at(bat, soc, &x->voc, &x->rdis, &x->rchg, &x->pmax, &x->pmin);
         double pmax_power = x->pmax;
-        pt_battery_window_limits(bat, soc, dt, x->voc, x->rdis, x->rchg, &x->pmax, &x->pmin); /* SOC stays in it */
+        pt__battery_window_limits(bat, soc, dt, x->voc, x->rdis, x->rchg, &x->pmax, &x->pmin); /* SOC stays in it */
         x->window_binds = x->pmax < pmax_power;
         x->inv_voc = 1.0 / x->voc;
     } else {
@@ -70,33 +70,33 @@ static inline void pt_cand_demand(const pt_cand_ctx *c, pt_demand *x, pt_ems_sta
         x->pmax = HUGE_VAL;
         x->pmin = -HUGE_VAL;
     }
-    x->electric = c->parallel && !x->standstill && pt_ems_parallel_electric(c->ems, st, x->v, x->p_wheel, soc);
-    pt_ems_update(c->ems, st, soc);
+    x->electric = c->parallel && !x->standstill && pt__ems_parallel_electric(c->ems, st, x->v, x->p_wheel, soc);
+    pt__ems_update(c->ems, st, soc);
 }
 
 /* The strategy's candidate in gear index g (feasible if out->reason == 0);
  * its cost is fuel power plus the equivalence factor times the battery's
  * chemical power. */
-void pt_cand_gear(const pt_cand_ctx *c, const pt_demand *x, pt_ems_state *st, int g, pt_cand *out);
+void pt__cand_gear(const pt_cand_ctx *c, const pt_demand *x, pt_ems_state *st, int g, pt_cand *out);
 
 /* Gears not worth evaluating (bit g set), from speeds alone; never all. */
-unsigned pt_cand_prescreen(const pt_cand_ctx *c, const pt_demand *x);
+unsigned pt__cand_prescreen(const pt_cand_ctx *c, const pt_demand *x);
 
 /* a is better than b (lower tier, else lower cost beyond round-off). */
-bool pt_cand_better(const pt_cand *a, const pt_cand *b);
+bool pt__cand_better(const pt_cand *a, const pt_cand *b);
 
 /* The battery cannot supply the demand in gear g (out->pb > pmax): the
  * largest share in [0, 1] of the positive wheel torque the battery can
  * supply, evaluated into *out (else the battery gives pmax and out->shed
  * the rest). Returns the share. */
-double pt_cand_battery_limited(const pt_cand_ctx *c, const pt_demand *x, int g, pt_cand *out);
+double pt__cand_battery_limited(const pt_cand_ctx *c, const pt_demand *x, int g, pt_cand *out);
 
 /* The battery current of the chosen point (paper 002 eq. 11), into out->i, out->r. */
-static inline void pt_cand_battery_current(const pt_cand_ctx *c, const pt_demand *x, pt_cand *out)
+static inline void pt__cand_battery_current(const pt_cand_ctx *c, const pt_demand *x, pt_cand *out)
 {
     if (c->p->battery) {
         out->r = out->pb >= 0.0 ? x->rdis : x->rchg;
-        out->i = pt_battery_current_rint(x->voc, out->r, out->pb);
+        out->i = pt__battery_current_rint(x->voc, out->r, out->pb);
     } else {
         out->r = out->i = 0.0;
     }

@@ -38,7 +38,7 @@
 static const char *const names[] = {"none", "rule_based", "cd_cs", "thermostat", "load_following"};
 enum { N_NAMES = 5 };
 
-const char *pt_ems_name(pt_ems_kind k) { return (unsigned)k < N_NAMES ? names[k] : "?"; }
+const char *pt__ems_name(pt_ems_kind k) { return (unsigned)k < N_NAMES ? names[k] : "?"; }
 
 
 /* The fraction of rated power where the engine's optimal line is most efficient. */
@@ -58,19 +58,19 @@ static double best_fraction(const pt_engine *e)
 
 static pt_status read_strategy(pt_ems *e, pt_jobj *o, const pt_powertrain *p)
 {
-    int dflt = pt_powertrain_parallel(p) ? PT_EMS_RULE_BASED : (p->arch == PT_ARCH_SERIES ? PT_EMS_THERMOSTAT : PT_EMS_NONE);
+    int dflt = pt__powertrain_parallel(p) ? PT_EMS_RULE_BASED : (p->arch == PT_ARCH_SERIES ? PT_EMS_THERMOSTAT : PT_EMS_NONE);
     int k = dflt;
-    pt_status s = pt_jenum_opt(o, "strategy", names, N_NAMES, dflt, &k);
+    pt_status s = pt__jenum_opt(o, "strategy", names, N_NAMES, dflt, &k);
     if (s != PT_OK) return s;
-    bool ok = pt_powertrain_parallel(p) ? (k == PT_EMS_RULE_BASED || k == PT_EMS_CD_CS)
+    bool ok = pt__powertrain_parallel(p) ? (k == PT_EMS_RULE_BASED || k == PT_EMS_CD_CS)
                           : (p->arch == PT_ARCH_SERIES ? (k == PT_EMS_THERMOSTAT || k == PT_EMS_LOAD_FOLLOWING)
                                                        : k == PT_EMS_NONE);
     if (!ok) {
-        const char *allowed = pt_powertrain_parallel(p) ? "\"rule_based\" or \"cd_cs\""
+        const char *allowed = pt__powertrain_parallel(p) ? "\"rule_based\" or \"cd_cs\""
                                           : (p->arch == PT_ARCH_SERIES ? "\"thermostat\" or \"load_following\""
                                                                        : "\"none\"");
-        return pt_error(PT_E_UNSUPPORTED, "%s/strategy: \"%s\" is not available for architecture \"%s\" (expected %s)",
-                        o->path, names[k], pt_powertrain_arch_name(p), allowed);
+        return pt__error(PT_E_UNSUPPORTED, "%s/strategy: \"%s\" is not available for architecture \"%s\" (expected %s)",
+                        o->path, names[k], pt__powertrain_arch_name(p), allowed);
     }
     e->kind = (pt_ems_kind)k;
     return PT_OK;
@@ -80,11 +80,11 @@ static pt_status order(const pt_jobj *o, const char *lo_key, double lo, const ch
 {
     char a[32], b[32];
     if (lo < hi) return PT_OK;
-    return pt_error(PT_E_RANGE, "%s/%s: expected a number > %s (%s), got %s", o->path, hi_key, lo_key,
-                    pt_fmt_double(a, lo), pt_fmt_double(b, hi));
+    return pt__error(PT_E_RANGE, "%s/%s: expected a number > %s (%s), got %s", o->path, hi_key, lo_key,
+                    pt__fmt_double(a, lo), pt__fmt_double(b, hi));
 }
 
-pt_status pt_ems_parse(pt_ems *e, const pt_powertrain *p, const cJSON *control, const char *path)
+pt_status pt__ems_parse(pt_ems *e, const pt_powertrain *p, const cJSON *control, const char *path)
 {
     memset(e, 0, sizeof *e);
     e->regen_share = 1.0;
@@ -94,26 +94,26 @@ pt_status pt_ems_parse(pt_ems *e, const pt_powertrain *p, const cJSON *control, 
     cJSON blank = empty;
     blank.type = cJSON_Object;
     pt_jobj o;
-    pt_status s = pt_jobj_open(&o, control ? control : &blank, path);
+    pt_status s = pt__jobj_open(&o, control ? control : &blank, path);
     if (s == PT_OK) s = read_strategy(e, &o, p);
     if (s != PT_OK) return s;
     bool hybrid = p->engine && p->battery;
     if (p->battery) {
-        s = pt_jnum_opt(&o, "regen_share", PT_IN(0, 1), 1.0, &e->regen_share);
-        if (s == PT_OK) s = pt_jnum_opt(&o, "soc_initial", PT_IN(0, 1), -1.0, &e->soc_initial);
+        s = pt__jnum_opt(&o, "regen_share", PT_IN(0, 1), 1.0, &e->regen_share);
+        if (s == PT_OK) s = pt__jnum_opt(&o, "soc_initial", PT_IN(0, 1), -1.0, &e->soc_initial);
     }
-    if (s == PT_OK && hybrid) s = pt_jnum_opt(&o, "equivalence_factor", PT_GT(0), 2.5, &e->equivalence_factor);
-    if (s == PT_OK && hybrid) s = pt_jnum_opt(&o, "soc_correction_efficiency", PT_IN_OC(0, 1), 0.0, &e->soc_correction_eff);
-    if (s == PT_OK && p->engine) s = pt_jnum_opt(&o, "co2_g_per_g_fuel", PT_GT(0), 0.0, &e->co2_factor);
-    pt_engine_thermal_defaults(&e->thermal);
-    if (s == PT_OK && p->engine) s = pt_engine_thermal_read(&e->thermal, &o, p->engine);
+    if (s == PT_OK && hybrid) s = pt__jnum_opt(&o, "equivalence_factor", PT_GT(0), 2.5, &e->equivalence_factor);
+    if (s == PT_OK && hybrid) s = pt__jnum_opt(&o, "soc_correction_efficiency", PT_IN_OC(0, 1), 0.0, &e->soc_correction_eff);
+    if (s == PT_OK && p->engine) s = pt__jnum_opt(&o, "co2_g_per_g_fuel", PT_GT(0), 0.0, &e->co2_factor);
+    pt__engine_thermal_defaults(&e->thermal);
+    if (s == PT_OK && p->engine) s = pt__engine_thermal_read(&e->thermal, &o, p->engine);
     static const char *const searches[] = {"all", "descent"};
     int gs = 0;
-    if (s == PT_OK) s = pt_jenum_opt(&o, "gear_search", searches, 2, 0, &gs);
+    if (s == PT_OK) s = pt__jenum_opt(&o, "gear_search", searches, 2, 0, &gs);
     e->gear_descent = gs == 1;
     static const char *const gear_strategies[] = {"shift", "least_fuel"};
     int gst = 0;
-    if (s == PT_OK) s = pt_jenum_opt(&o, "gear_strategy", gear_strategies, 2, 0, &gst);
+    if (s == PT_OK) s = pt__jenum_opt(&o, "gear_strategy", gear_strategies, 2, 0, &gst);
     e->least_fuel_gears = gst == 1;
     if (s != PT_OK) return s;
     switch (e->kind) {
@@ -121,68 +121,68 @@ pt_status pt_ems_parse(pt_ems *e, const pt_powertrain *p, const cJSON *control, 
     case PT_EMS_RULE_BASED:
     case PT_EMS_CD_CS: {
         bool cd = e->kind == PT_EMS_CD_CS;
-        s = pt_jnum_opt(&o, "ev_speed_max_m_s", PT_GE(0), 25.0 / 3.6, &e->ev_speed_max);
-        if (s == PT_OK) s = pt_jnum_opt(&o, "engine_on_power_w", PT_GE(0), 8000.0, &e->engine_on_power);
-        if (s == PT_OK) s = pt_jnum_opt(&o, "soc_low", PT_IN(0, 1), cd ? 0.25 : 0.4, &e->soc_low);
-        if (s == PT_OK) s = pt_jnum_opt(&o, "soc_target", PT_IN(0, 1), cd ? 0.3 : 0.6, &e->soc_target);
-        if (s == PT_OK) s = pt_jnum_opt(&o, "charge_power_w", PT_GE(0), 5000.0, &e->charge_power);
-        if (s == PT_OK && cd) s = pt_jnum_opt(&o, "hev_motor_share", PT_IN(0, 1), 0.0, &e->hev_motor_share);
-        if (s == PT_OK && cd) s = pt_jnum_opt(&o, "cd_hysteresis", PT_IN(0, 1), 0.02, &e->cd_hysteresis);
-        if (s == PT_OK) s = pt_jobj_finish(&o);
+        s = pt__jnum_opt(&o, "ev_speed_max_m_s", PT_GE(0), 25.0 / 3.6, &e->ev_speed_max);
+        if (s == PT_OK) s = pt__jnum_opt(&o, "engine_on_power_w", PT_GE(0), 8000.0, &e->engine_on_power);
+        if (s == PT_OK) s = pt__jnum_opt(&o, "soc_low", PT_IN(0, 1), cd ? 0.25 : 0.4, &e->soc_low);
+        if (s == PT_OK) s = pt__jnum_opt(&o, "soc_target", PT_IN(0, 1), cd ? 0.3 : 0.6, &e->soc_target);
+        if (s == PT_OK) s = pt__jnum_opt(&o, "charge_power_w", PT_GE(0), 5000.0, &e->charge_power);
+        if (s == PT_OK && cd) s = pt__jnum_opt(&o, "hev_motor_share", PT_IN(0, 1), 0.0, &e->hev_motor_share);
+        if (s == PT_OK && cd) s = pt__jnum_opt(&o, "cd_hysteresis", PT_IN(0, 1), 0.02, &e->cd_hysteresis);
+        if (s == PT_OK) s = pt__jobj_finish(&o);
         if (s == PT_OK) s = order(&o, "soc_low", e->soc_low, "soc_target", e->soc_target);
         return s;
     }
     case PT_EMS_THERMOSTAT:
-        s = pt_jnum_opt(&o, "soc_low", PT_IN(0, 1), 0.5, &e->soc_low);
-        if (s == PT_OK) s = pt_jnum_opt(&o, "soc_high", PT_IN(0, 1), 0.7, &e->soc_high);
+        s = pt__jnum_opt(&o, "soc_low", PT_IN(0, 1), 0.5, &e->soc_low);
+        if (s == PT_OK) s = pt__jnum_opt(&o, "soc_high", PT_IN(0, 1), 0.7, &e->soc_high);
         if (s == PT_OK)
-            s = pt_jnum_opt(&o, "engine_power_fraction", PT_IN_OC(0, 1), best_fraction(p->engine),
+            s = pt__jnum_opt(&o, "engine_power_fraction", PT_IN_OC(0, 1), best_fraction(p->engine),
                             &e->engine_power_fraction);
-        if (s == PT_OK) s = pt_jobj_finish(&o);
+        if (s == PT_OK) s = pt__jobj_finish(&o);
         if (s == PT_OK) s = order(&o, "soc_low", e->soc_low, "soc_high", e->soc_high);
         return s;
     case PT_EMS_LOAD_FOLLOWING:
-        s = pt_jnum_opt(&o, "engine_on_power_w", PT_GE(0), 8000.0, &e->engine_on_power);
-        if (s == PT_OK) s = pt_jnum_opt(&o, "soc_low", PT_IN(0, 1), 0.4, &e->soc_low);
-        if (s == PT_OK) s = pt_jnum_opt(&o, "soc_target", PT_IN(0, 1), 0.6, &e->soc_target);
-        if (s == PT_OK) s = pt_jnum_opt(&o, "charge_power_w", PT_GE(0), 5000.0, &e->charge_power);
-        if (s == PT_OK) s = pt_jobj_finish(&o);
+        s = pt__jnum_opt(&o, "engine_on_power_w", PT_GE(0), 8000.0, &e->engine_on_power);
+        if (s == PT_OK) s = pt__jnum_opt(&o, "soc_low", PT_IN(0, 1), 0.4, &e->soc_low);
+        if (s == PT_OK) s = pt__jnum_opt(&o, "soc_target", PT_IN(0, 1), 0.6, &e->soc_target);
+        if (s == PT_OK) s = pt__jnum_opt(&o, "charge_power_w", PT_GE(0), 5000.0, &e->charge_power);
+        if (s == PT_OK) s = pt__jobj_finish(&o);
         if (s == PT_OK) s = order(&o, "soc_low", e->soc_low, "soc_target", e->soc_target);
         return s;
     }
-    return pt_jobj_finish(&o);
+    return pt__jobj_finish(&o);
 }
 
-bool pt_ems_write(cJSON *obj, const pt_ems *e)
+bool pt__ems_write(cJSON *obj, const pt_ems *e)
 {
-    bool ok = pt_jw_str(obj, "strategy", pt_ems_name(e->kind)) && pt_jw_num(obj, "regen_share", e->regen_share) &&
-              pt_jw_num(obj, "equivalence_factor", e->equivalence_factor) &&
-              pt_jw_str(obj, "gear_strategy", e->least_fuel_gears ? "least_fuel" : "shift") &&
-              pt_jw_str(obj, "gear_search", e->gear_descent ? "descent" : "all");
+    bool ok = pt__jw_str(obj, "strategy", pt__ems_name(e->kind)) && pt__jw_num(obj, "regen_share", e->regen_share) &&
+              pt__jw_num(obj, "equivalence_factor", e->equivalence_factor) &&
+              pt__jw_str(obj, "gear_strategy", e->least_fuel_gears ? "least_fuel" : "shift") &&
+              pt__jw_str(obj, "gear_search", e->gear_descent ? "descent" : "all");
     switch (e->kind) {
     case PT_EMS_NONE: break;
     case PT_EMS_CD_CS:
-        ok = ok && pt_jw_num(obj, "hev_motor_share", e->hev_motor_share) &&
-             pt_jw_num(obj, "cd_hysteresis", e->cd_hysteresis);
+        ok = ok && pt__jw_num(obj, "hev_motor_share", e->hev_motor_share) &&
+             pt__jw_num(obj, "cd_hysteresis", e->cd_hysteresis);
         /* fall through */
     case PT_EMS_RULE_BASED:
-        ok = ok && pt_jw_num(obj, "ev_speed_max_m_s", e->ev_speed_max) &&
-             pt_jw_num(obj, "engine_on_power_w", e->engine_on_power) && pt_jw_num(obj, "soc_low", e->soc_low) &&
-             pt_jw_num(obj, "soc_target", e->soc_target) && pt_jw_num(obj, "charge_power_w", e->charge_power);
+        ok = ok && pt__jw_num(obj, "ev_speed_max_m_s", e->ev_speed_max) &&
+             pt__jw_num(obj, "engine_on_power_w", e->engine_on_power) && pt__jw_num(obj, "soc_low", e->soc_low) &&
+             pt__jw_num(obj, "soc_target", e->soc_target) && pt__jw_num(obj, "charge_power_w", e->charge_power);
         break;
     case PT_EMS_THERMOSTAT:
-        ok = ok && pt_jw_num(obj, "soc_low", e->soc_low) && pt_jw_num(obj, "soc_high", e->soc_high) &&
-             pt_jw_num(obj, "engine_power_fraction", e->engine_power_fraction);
+        ok = ok && pt__jw_num(obj, "soc_low", e->soc_low) && pt__jw_num(obj, "soc_high", e->soc_high) &&
+             pt__jw_num(obj, "engine_power_fraction", e->engine_power_fraction);
         break;
     case PT_EMS_LOAD_FOLLOWING:
-        ok = ok && pt_jw_num(obj, "engine_on_power_w", e->engine_on_power) && pt_jw_num(obj, "soc_low", e->soc_low) &&
-             pt_jw_num(obj, "soc_target", e->soc_target) && pt_jw_num(obj, "charge_power_w", e->charge_power);
+        ok = ok && pt__jw_num(obj, "engine_on_power_w", e->engine_on_power) && pt__jw_num(obj, "soc_low", e->soc_low) &&
+             pt__jw_num(obj, "soc_target", e->soc_target) && pt__jw_num(obj, "charge_power_w", e->charge_power);
         break;
     }
     return ok;
 }
 
-double pt_ems_default_soc0(const pt_ems *e, double soc_lo, double soc_hi)
+double pt__ems_default_soc0(const pt_ems *e, double soc_lo, double soc_hi)
 {
     if (e->soc_initial >= 0.0) return e->soc_initial;
     switch (e->kind) {
@@ -205,14 +205,14 @@ static double charge_power(const pt_ems *e, double target, double low, double so
     return e->charge_power * (f > 1.0 ? 1.0 : (f < -1.0 ? -1.0 : f));
 }
 
-void pt_ems_start(const pt_ems *e, pt_ems_state *st, double soc0)
+void pt__ems_start(const pt_ems *e, pt_ems_state *st, double soc0)
 {
     st->genset_on = e->kind == PT_EMS_THERMOSTAT && soc0 < e->soc_low;
     /* a plug-in starts depleting only when charged above its sustaining band */
     st->cs_phase = e->kind == PT_EMS_CD_CS && !(soc0 > e->soc_target + e->cd_hysteresis);
 }
 
-bool pt_ems_parallel_electric(const pt_ems *e, pt_ems_state *st, double v, double p_wheel, double soc)
+bool pt__ems_parallel_electric(const pt_ems *e, pt_ems_state *st, double v, double p_wheel, double soc)
 {
     if (e->kind == PT_EMS_CD_CS && !st->cs_phase) {
         if (soc > e->soc_target) return true; /* EV mode until the SOC limit */
@@ -221,7 +221,7 @@ bool pt_ems_parallel_electric(const pt_ems *e, pt_ems_state *st, double v, doubl
     return v < e->ev_speed_max && p_wheel <= e->engine_on_power && soc > e->soc_low;
 }
 
-double pt_ems_parallel_hybrid_u(const pt_ems *e, const pt_ems_state *st, double w_in, double t3, double t31max,
+double pt__ems_parallel_hybrid_u(const pt_ems *e, const pt_ems_state *st, double w_in, double t3, double t31max,
                                 double soc)
 {
     double u;
@@ -236,7 +236,7 @@ double pt_ems_parallel_hybrid_u(const pt_ems *e, const pt_ems_state *st, double 
     return u > 1.0 ? 1.0 : u;
 }
 
-double pt_ems_series_u(const pt_ems *e, pt_ems_state *st, const pt_powertrain *p, double p_wheel, double p_bus_w,
+double pt__ems_series_u(const pt_ems *e, pt_ems_state *st, const pt_powertrain *p, double p_wheel, double p_bus_w,
                        double soc, bool standstill)
 {
     bool braking = p_wheel < 0.0 && !standstill; /* the genset rests while the motor regenerates */
@@ -254,7 +254,7 @@ double pt_ems_series_u(const pt_ems *e, pt_ems_state *st, const pt_powertrain *p
     return u < 0.0 ? 0.0 : (u > 1.0 ? 1.0 : u);
 }
 
-bool pt_ems_hold(bool want, bool on, double since, bool forced)
+bool pt__ems_hold(bool want, bool on, double since, bool forced)
 {
     if (want == on) return want;
     if (want && forced) return true;

@@ -52,49 +52,49 @@ typedef struct pt_ems_state {
 
 /* Least time between an engine start and stop the strategy asks for (s):
  * the backward simulation decides once a 1 s step; a simulation of finer
- * steps holds each decision this long (pt_ems_hold). */
+ * steps holds each decision this long (pt__ems_hold). */
 #define PT_CONTROL_DWELL_S 1.0
 
 /* The engine request after the hold: `want` once the engine has been in its
  * state `on` for at least PT_CONTROL_DWELL_S (`since` seconds so far), else
  * `on`; a start the electric drive needs (`forced`: it cannot meet the
  * demand) is never held. */
-bool pt_ems_hold(bool want, bool on, double since, bool forced);
+bool pt__ems_hold(bool want, bool on, double since, bool forced);
 
 /* Read a powertrain's control object strictly (NULL: defaults) with
  * messages under the JSON pointer `path` (its place in the document); p's
  * architecture and components are set. */
-pt_status pt_ems_parse(pt_ems *e, const struct pt_powertrain *p, const cJSON *control, const char *path);
+pt_status pt__ems_parse(pt_ems *e, const struct pt_powertrain *p, const cJSON *control, const char *path);
 /* The strategy's name ("none", "rule_based", "cd_cs", "thermostat", "load_following"). */
-const char *pt_ems_name(pt_ems_kind k);
+const char *pt__ems_name(pt_ems_kind k);
 /* The parameters as used, into a JSON object. false on allocation failure. */
-bool pt_ems_write(cJSON *obj, const pt_ems *e);
+bool pt__ems_write(cJSON *obj, const pt_ems *e);
 /* The default initial SOC of the strategy for a battery window [lo, hi]. */
-double pt_ems_default_soc0(const pt_ems *e, double soc_lo, double soc_hi);
+double pt__ems_default_soc0(const pt_ems *e, double soc_lo, double soc_hi);
 
 /* The state at the start of a run from SOC soc0. */
-void pt_ems_start(const pt_ems *e, pt_ems_state *st, double soc0);
+void pt__ems_start(const pt_ems *e, pt_ems_state *st, double soc0);
 /* After a step's decision at SOC soc: a plug-in's charge-depleting phase
  * ends (latched) once the SOC has come down to its target. */
-static inline void pt_ems_update(const pt_ems *e, pt_ems_state *st, double soc)
+static inline void pt__ems_update(const pt_ems *e, pt_ems_state *st, double soc)
 {
     if (e->kind == PT_EMS_CD_CS && !st->cs_phase && soc <= e->soc_target) st->cs_phase = true;
 }
 /* Is a plug-in (cd_cs) still depleting its charge? */
-static inline bool pt_ems_depleting(const pt_ems *e, const pt_ems_state *st)
+static inline bool pt__ems_depleting(const pt_ems *e, const pt_ems_state *st)
 {
     return e->kind == PT_EMS_CD_CS && !st->cs_phase;
 }
 /* Parallel hybrids: is the step electric? (speed, wheel power, SOC) */
-bool pt_ems_parallel_electric(const pt_ems *e, pt_ems_state *st, double v, double p_wheel, double soc);
+bool pt__ems_parallel_electric(const pt_ems *e, pt_ems_state *st, double v, double p_wheel, double soc);
 /* Parallel hybrids in HEV mode: the motor share u of the gearbox input torque
  * t3 > 0 at w_in given the engine path's largest torque at that node t31max
  * (assist beyond it) and the SOC (load following with charging). */
-double pt_ems_parallel_hybrid_u(const pt_ems *e, const pt_ems_state *st, double w_in, double t3, double t31max,
+double pt__ems_parallel_hybrid_u(const pt_ems *e, const pt_ems_state *st, double w_in, double t3, double t31max,
                                 double soc);
 /* Series hybrids: the genset power fraction; p_bus_w is the electrical
  * demand of the motor and accessories with the genset off. */
-double pt_ems_series_u(const pt_ems *e, pt_ems_state *st, const struct pt_powertrain *p, double p_wheel,
+double pt__ems_series_u(const pt_ems *e, pt_ems_state *st, const struct pt_powertrain *p, double p_wheel,
                        double p_bus_w, double soc, bool standstill);
 
 #endif

@@ -13,23 +13,23 @@
 #include "components/motor.h"
 #include "components/vehicle.h"
 
-double pt_powertrain_equivalent_mass(const pt_powertrain *p, int g, bool engine_coupled, double eta)
+double pt__powertrain_equivalent_mass(const pt_powertrain *p, int g, bool engine_coupled, double eta)
 {
     const pt_vehicle *v = p->vehicle;
     if (!p->add_inertias) return v->m_eq; /* a rotating-mass factor covers every rotating part (paper 000) */
     double i = p->gearbox->total[g];
-    return v->m_eq + pt_powertrain_input_inertia(p, g, engine_coupled) * i * i * eta / (p->radius * p->radius);
+    return v->m_eq + pt__powertrain_input_inertia(p, g, engine_coupled) * i * i * eta / (p->radius * p->radius);
 }
 
-void pt_powertrain_gear_limits(const pt_powertrain *p, pt_drive_mode mode, int g, double *vmax, int32_t *limit,
+void pt__powertrain_gear_limits(const pt_powertrain *p, pt_drive_mode mode, int g, double *vmax, int32_t *limit,
                                double *m_eq)
 {
-    if (pt_powertrain_speed_coupled(p)) {
+    if (pt__powertrain_speed_coupled(p)) {
         /* the gearbox sits between the engine and the carriers; eval_planetary
          * has no component inertias beyond the vehicle's own (its mass
          * factor, paper 002 eq. 2) */
         int32_t why;
-        pt_powertrain_speed_range(p, mode, g, vmax, &why);
+        pt__powertrain_speed_range(p, mode, g, vmax, &why);
         *limit = why == PT_OP_MOTOR_SPEED_LIMIT ? PT_OP_MOTOR_SPEED_LIMIT : PT_OP_ENGINE_SPEED_LIMIT;
         *m_eq = p->vehicle->m_eq;
         return;
@@ -52,5 +52,5 @@ void pt_powertrain_gear_limits(const pt_powertrain *p, pt_drive_mode mode, int g
     }
     *vmax = w_in_max / i * p->radius;
     *limit = lim;
-    *m_eq = pt_powertrain_equivalent_mass(p, g, engine, 1.0);
+    *m_eq = pt__powertrain_equivalent_mass(p, g, engine, 1.0);
 }

@@ -66,23 +66,23 @@ typedef struct pt_op {
  * demand including the vehicle's own inertia), wheel acceleration dw (rad/s^2,
  * for the component inertias) in gear index g (0-based, valid) with control
  * u. Inputs are not validated here. */
-void pt_powertrain_eval(const pt_powertrain *p, double w, double t, double dw, int g, double u, pt_op *op);
+void pt__powertrain_eval(const pt_powertrain *p, double w, double t, double dw, int g, double u, pt_op *op);
 /* The gearbox's total ratio at wheel speed w and torque t in gear g: the
  * gear's, or a CVT's by its ratio strategy (conventional architecture). */
-double pt_powertrain_ratio(const pt_powertrain *p, int g, double w, double t);
+double pt__powertrain_ratio(const pt_powertrain *p, int g, double w, double t);
 /* Does the torque converter slip at wheel speed w in gear g with the turbine
  * (gearbox input) at w_in carrying T (inertia included)? false without a
  * converter, when its lock-up clutch is closed (its schedule, or the coast
  * rule: T < 0 at w_in >= idle), and for every architecture but the
- * conventional one. pt_powertrain_eval's branch, for the energy audit. */
-bool pt_powertrain_tc_slips(const pt_powertrain *p, int g, double w, double w_in, double T);
+ * conventional one. pt__powertrain_eval's branch, for the energy audit. */
+bool pt__powertrain_tc_slips(const pt_powertrain *p, int g, double w, double w_in, double T);
 
 /* Wheel speed, torque and acceleration for a vehicle speed, acceleration
  * and grade (straight running on terrain 0). */
-void pt_powertrain_wheel(const pt_powertrain *p, double speed, double accel, double grade, double *w, double *t,
+void pt__powertrain_wheel(const pt_powertrain *p, double speed, double accel, double grade, double *w, double *t,
                          double *dw);
 
-/* As pt_powertrain_wheel for a tracked vehicle in a turn of radius R (0:
+/* As pt__powertrain_wheel for a tracked vehicle in a turn of radius R (0:
  * straight) on terrain `terrain`: the sprocket torque carries both tracks'
  * power, steering included (paper 002 eq. 2-3: the torque that delivers
  * F_o V_o + F_i V_i at the drive speed V/r). Returns PT_OK or PT_E_INFEASIBLE (skid or
@@ -92,33 +92,33 @@ pt_status pt_powertrain_wheel_turn(const pt_powertrain *p, double speed, double 
 
 /* A parallel hybrid (torque_coupled or p2): engine and motor both drive the
  * gearbox input. */
-bool pt_powertrain_parallel(const pt_powertrain *p);
+bool pt__powertrain_parallel(const pt_powertrain *p);
 
 /* The planetary (speed coupling): the gearbox is the engine's alone and the
  * motor sets speeds, not torques (paper 002 eq. 18-20); its engine-off mode
  * is a control of its own (u = -2), not a value of the split. */
-bool pt_powertrain_speed_coupled(const pt_powertrain *p);
+bool pt__powertrain_speed_coupled(const pt_powertrain *p);
 
 /* The engine turns the wheels through the gearbox (every architecture with
  * an engine but the series hybrid, whose engine drives a generator only). */
-bool pt_powertrain_engine_drives_wheels(const pt_powertrain *p);
+bool pt__powertrain_engine_drives_wheels(const pt_powertrain *p);
 
 /* The engine is the only source of traction (conventional): it runs whenever
  * the vehicle does (idles at rest unless stop-start stops it). */
-bool pt_powertrain_engine_only(const pt_powertrain *p);
+bool pt__powertrain_engine_only(const pt_powertrain *p);
 
 /* The engine runs a generator on the electric bus (series hybrid): its
  * power is a control of the energy management, not of the traction. */
-bool pt_powertrain_genset(const pt_powertrain *p);
+bool pt__powertrain_genset(const pt_powertrain *p);
 
 /* The drive mode whose full-load force bounds the powertrain: hybrid for a
  * parallel hybrid, engine for a conventional, else electric. */
-pt_drive_mode pt_powertrain_strongest_mode(const pt_powertrain *p);
+pt_drive_mode pt__powertrain_strongest_mode(const pt_powertrain *p);
 
-/* The lowest control value of pt_powertrain_eval in the hybrid modes: 0 for
+/* The lowest control value of pt__powertrain_eval in the hybrid modes: 0 for
  * the series hybrid (the genset power fraction), -1 for the others (the
  * motor's share of the input torque: charging at -1). */
-double pt_powertrain_control_min(const pt_powertrain *p);
+double pt__powertrain_control_min(const pt_powertrain *p);
 
 /* The source that drives the wheels through the gearbox, as paper 000's
  * component matching sizes it: the motor where there is one (electric
@@ -131,16 +131,16 @@ typedef struct pt_traction_source {
     double s, eta_c;
     pt_drive_mode mode;
 } pt_traction_source;
-void pt_powertrain_traction_source(const pt_powertrain *p, pt_traction_source *q);
+void pt__powertrain_traction_source(const pt_powertrain *p, pt_traction_source *q);
 
 /* The number of traction motors (the planetary's sides, else 1). */
-int pt_powertrain_motor_count(const pt_powertrain *p);
+int pt__powertrain_motor_count(const pt_powertrain *p);
 
 /* Inertia (kg m^2) turning with the gearbox input in gear index g, reflected
  * to it (paper 001 eq. 1): the gearbox's, the motor's x s2^2, the clutch's x
  * s1^2 and, when coupled, the engine's x s1^2 (s1, s2 the coupler ratios, 1
  * without one). The analyses reflect it to the wheels (J i^2 / r^2). */
-double pt_powertrain_input_inertia(const pt_powertrain *p, int g, bool engine_coupled);
+double pt__powertrain_input_inertia(const pt_powertrain *p, int g, bool engine_coupled);
 
 /* The gear-shift policy (shift.c), shared by the forward and backward
  * simulations: the next gear index from gear index g at vehicle speed v
@@ -150,31 +150,31 @@ double pt_powertrain_input_inertia(const pt_powertrain *p, int g, bool engine_co
  * of the policy that runs ("shift_map", "engine_speed_rule",
  * "motor_speed_rule" or "single_gear"). */
 #define PT_SHIFT_DWELL_S 1.0 /* least time in a gear between two changes (but for forced downshifts) */
-int pt_powertrain_next_gear(const pt_powertrain *p, int g, double v, double load, double time_in_gear_s);
-double pt_powertrain_launch_speed(const pt_powertrain *p);
-const char *pt_powertrain_shift_policy_name(const pt_powertrain *p);
+int pt__powertrain_next_gear(const pt_powertrain *p, int g, double v, double load, double time_in_gear_s);
+double pt__powertrain_launch_speed(const pt_powertrain *p);
+const char *pt__powertrain_shift_policy_name(const pt_powertrain *p);
 
 /* Full-load tractive force (see pt_powertrain_max_tractive_force). */
-double pt_powertrain_max_force(const pt_powertrain *p, pt_drive_mode mode, int g, double speed, int32_t *limit);
+double pt__powertrain_max_force(const pt_powertrain *p, pt_drive_mode mode, int g, double speed, int32_t *limit);
 
-/* The same and, for the planetary, the control of pt_powertrain_eval that
+/* The same and, for the planetary, the control of pt__powertrain_eval that
  * reaches it (the motor-speed fraction in [-1, 1]; -2 in the electric
  * mode); 0 for the other architectures (full load is not one control). */
-double pt_powertrain_max_force_u(const pt_powertrain *p, pt_drive_mode mode, int g, double speed, int32_t *limit,
+double pt__powertrain_max_force_u(const pt_powertrain *p, pt_drive_mode mode, int g, double speed, int32_t *limit,
                                  double *control);
 
 /* Equivalent mass (kg) the wheels accelerate in gear index g (paper 001
  * eq. 1): the vehicle's m_eq plus what turns with the gearbox input
- * (pt_powertrain_input_inertia) reflected through the gear, J i^2 eta / r^2
+ * (pt__powertrain_input_inertia) reflected through the gear, J i^2 eta / r^2
  * (eta: the gear's efficiency in the direction of the power flow, 1 for
  * the ideal reflection); m_eq alone under a rotating-mass factor. */
-double pt_powertrain_equivalent_mass(const pt_powertrain *p, int g, bool engine_coupled, double eta);
+double pt__powertrain_equivalent_mass(const pt_powertrain *p, int g, bool engine_coupled, double eta);
 
 /* The highest vehicle speed vmax (m/s) gear index g covers in a drive mode,
  * *limit the pt_op_reason that ends it (motor or engine speed; 0: none),
  * and the equivalent mass in that gear and mode (the engine turns in the
  * engine and hybrid modes). */
-void pt_powertrain_gear_limits(const pt_powertrain *p, pt_drive_mode mode, int g, double *vmax, int32_t *limit,
+void pt__powertrain_gear_limits(const pt_powertrain *p, pt_drive_mode mode, int g, double *vmax, int32_t *limit,
                                double *m_eq);
 
 /* Planetary only: the highest vehicle speed vmax (m/s) gear g covers in a
@@ -182,18 +182,18 @@ void pt_powertrain_gear_limits(const pt_powertrain *p, pt_drive_mode mode, int g
  * every gear alike; hybrid: some motor speed within its range puts the
  * engine within [min running, max], eq. 18 and 20); *limit the pt_op_reason
  * that ends the range (motor or engine speed). */
-void pt_powertrain_speed_range(const pt_powertrain *p, pt_drive_mode mode, int g, double *vmax, int32_t *limit);
+void pt__powertrain_speed_range(const pt_powertrain *p, pt_drive_mode mode, int g, double *vmax, int32_t *limit);
 
 /* describe function for pt_check_json ("powertrain") */
-pt_status pt_powertrain_describe(char *line, size_t cap, const cJSON *doc);
+pt_status pt__powertrain_describe(char *line, size_t cap, const cJSON *doc);
 /* Append one line of key figures per component ("\n  engine (map) ...":
  * vehicle, engine, motor, generator, battery, gearbox) to line. */
-pt_status pt_powertrain_describe_components(char *line, size_t cap, const cJSON *doc);
+pt_status pt__powertrain_describe_components(char *line, size_t cap, const cJSON *doc);
 
 /* Number of gears. */
-int pt_powertrain_gears(const pt_powertrain *p);
+int pt__powertrain_gears(const pt_powertrain *p);
 
 /* The architecture's name in the JSON documents ("bev", ..., "planetary"). */
-const char *pt_powertrain_arch_name(const pt_powertrain *p);
+const char *pt__powertrain_arch_name(const pt_powertrain *p);
 
 #endif

@@ -23,18 +23,18 @@
 #include "core/warning.h"
 #include "powertrain/open.h"
 
-bool pt_path_join(char *buf, size_t cap, const char *dir, const char *name)
+bool pt__path_join(char *buf, size_t cap, const char *dir, const char *name)
 {
     int n = !dir || !dir[0] || name[0] == '/' ? snprintf(buf, cap, "%s", name) : snprintf(buf, cap, "%s/%s", dir, name);
     return n >= 0 && (size_t)n < cap;
 }
 
-pt_status pt_powertrain_or_spec_from_item(pt_powertrain **out, const cJSON *item, const char *path)
+pt_status pt__powertrain_or_spec_from_item(pt_powertrain **out, const cJSON *item, const char *path)
 {
     const cJSON *type = cJSON_IsObject(item) ? cJSON_GetObjectItemCaseSensitive(item, "type") : NULL;
     if (cJSON_IsString(type) && strcmp(type->valuestring, "spec_sheet") == 0)
-        return pt_spec_powertrain_from_item(out, item, path);
-    return pt_powertrain_from_item(out, item, path);
+        return pt__spec_powertrain_from_item(out, item, path);
+    return pt__powertrain_from_item(out, item, path);
 }
 
 static bool is_inline(const char *what)
@@ -64,8 +64,8 @@ static bool looks_like_path(const char *what)
  * with buf holding the joined path for a message. */
 static pt_status locate(char *buf, size_t cap, const char *what, const char *base_dir, bool *found)
 {
-    if (!pt_path_join(buf, cap, base_dir, what))
-        return pt_error(PT_E_RANGE, "%.80s...: path longer than %zu bytes", what, cap - 1);
+    if (!pt__path_join(buf, cap, base_dir, what))
+        return pt__error(PT_E_RANGE, "%.80s...: path longer than %zu bytes", what, cap - 1);
     *found = is_file(buf);
     return PT_OK;
 }
@@ -73,20 +73,20 @@ static pt_status locate(char *buf, size_t cap, const char *what, const char *bas
 static pt_status powertrain_file(pt_powertrain **out, const char *file)
 {
     cJSON *doc;
-    pt_status s = pt_json_parse_file(&doc, file);
+    pt_status s = pt__json_parse_file(&doc, file);
     if (s != PT_OK) return s;
-    s = pt_powertrain_or_spec_from_item(out, doc, "");
+    s = pt__powertrain_or_spec_from_item(out, doc, "");
     cJSON_Delete(doc);
-    return s == PT_OK ? s : pt_error_prefix(s, file);
+    return s == PT_OK ? s : pt__error_prefix(s, file);
 }
 
 static pt_status open_powertrain(pt_powertrain **out, const char *what, const char *base_dir)
 {
     if (is_inline(what)) {
         cJSON *doc;
-        pt_status s = pt_json_parse(&doc, what, strlen(what));
+        pt_status s = pt__json_parse(&doc, what, strlen(what));
         if (s != PT_OK) return s;
-        s = pt_powertrain_or_spec_from_item(out, doc, "");
+        s = pt__powertrain_or_spec_from_item(out, doc, "");
         cJSON_Delete(doc);
         return s;
     }
@@ -100,18 +100,18 @@ static pt_status open_powertrain(pt_powertrain **out, const char *what, const ch
 
 pt_status pt_powertrain_open(pt_powertrain **out, const char *what, const char *base_dir)
 {
-    if (!out) return pt_error(PT_E_INVALID_ARG, "pt_powertrain_open: out is NULL");
+    if (!out) return pt__error(PT_E_INVALID_ARG, "pt_powertrain_open: out is NULL");
     *out = NULL;
-    if (!what) return pt_error(PT_E_INVALID_ARG, "pt_powertrain_open: what is NULL");
-    pt_warning_enter();
-    return pt_warning_leave(open_powertrain(out, what, base_dir));
+    if (!what) return pt__error(PT_E_INVALID_ARG, "pt_powertrain_open: what is NULL");
+    pt__warning_enter();
+    return pt__warning_leave(open_powertrain(out, what, base_dir));
 }
 
 pt_status pt_cycle_open(pt_cycle **out, const char *what, const char *base_dir)
 {
-    if (!out) return pt_error(PT_E_INVALID_ARG, "pt_cycle_open: out is NULL");
+    if (!out) return pt__error(PT_E_INVALID_ARG, "pt_cycle_open: out is NULL");
     *out = NULL;
-    if (!what) return pt_error(PT_E_INVALID_ARG, "pt_cycle_open: what is NULL");
+    if (!what) return pt__error(PT_E_INVALID_ARG, "pt_cycle_open: what is NULL");
     if (is_inline(what)) return pt_cycle_new_from_json(out, what, strlen(what));
     char file[4096];
     bool found;

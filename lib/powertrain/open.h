@@ -10,17 +10,17 @@
 /* A powertrain from a JSON value: an object with the powertrain's keys, a
  * built-in name, or {"builtin": NAME, ...patch} (component.h); messages
  * carry `path`. */
-pt_status pt_powertrain_from_item(pt_powertrain **out, const cJSON *item, const char *path);
+pt_status pt__powertrain_from_item(pt_powertrain **out, const cJSON *item, const char *path);
 
 /* The powertrain a spec-sheet object builds (spec_sheet.c). */
-pt_status pt_spec_powertrain_from_item(pt_powertrain **out, const cJSON *item, const char *path);
+pt_status pt__spec_powertrain_from_item(pt_powertrain **out, const cJSON *item, const char *path);
 
-/* As pt_powertrain_from_item, and a {"type": "spec_sheet"} object is built
+/* As pt__powertrain_from_item, and a {"type": "spec_sheet"} object is built
  * through its spec sheet. */
-pt_status pt_powertrain_or_spec_from_item(pt_powertrain **out, const cJSON *item, const char *path);
+pt_status pt__powertrain_or_spec_from_item(pt_powertrain **out, const cJSON *item, const char *path);
 
 /* "dir/name" for a relative name and a directory (NULL or "": name as it
  * is); false if it does not fit. */
-bool pt_path_join(char *buf, size_t cap, const char *dir, const char *name);
+bool pt__path_join(char *buf, size_t cap, const char *dir, const char *name);
 
 #endif

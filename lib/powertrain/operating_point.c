@@ -23,14 +23,14 @@ enum { ENV_PEAK = 0 };
 
 static double clamp01(double u) { return u < 0.0 ? 0.0 : (u > 1.0 ? 1.0 : u); }
 
-int pt_powertrain_gears(const pt_powertrain *p) { return p->gearbox->n; }
+int pt__powertrain_gears(const pt_powertrain *p) { return p->gearbox->n; }
 
-void pt_powertrain_wheel(const pt_powertrain *p, double speed, double accel, double grade, double *w, double *t,
+void pt__powertrain_wheel(const pt_powertrain *p, double speed, double accel, double grade, double *w, double *t,
                          double *dw)
 {
     *w = speed / p->radius;
     *dw = accel / p->radius;
-    *t = pt_vehicle_force_(p->vehicle, speed, accel, grade) * p->radius;
+    *t = pt__vehicle_force_(p->vehicle, speed, accel, grade) * p->radius;
 }
 
 pt_status pt_powertrain_wheel_turn(const pt_powertrain *p, double speed, double accel, double grade, double radius,
@@ -38,13 +38,13 @@ pt_status pt_powertrain_wheel_turn(const pt_powertrain *p, double speed, double 
 {
     const pt_vehicle *v = p->vehicle;
     if (v->body != PT_VEHICLE_TRACKED || (radius == 0.0 && terrain == 0)) {
-        pt_powertrain_wheel(p, speed, accel, grade, w, t, dw);
+        pt__powertrain_wheel(p, speed, accel, grade, w, t, dw);
         return PT_OK;
     }
     if (terrain < 0 || terrain >= v->nterrain) terrain = 0;
     double fo, fi, power;
     const char *why;
-    pt_status s = pt_vehicle_track_(&fo, &fi, &power, v, speed, accel, grade, radius, &v->terrain[terrain], &why);
+    pt_status s = pt__vehicle_track_(&fo, &fi, &power, v, speed, accel, grade, radius, &v->terrain[terrain], &why);
     *w = speed / p->radius;
     *dw = accel / p->radius;
     /* The sprocket demand is the whole track power of paper 002 eq. 2-3,
@@ -52,7 +52,7 @@ pt_status pt_powertrain_wheel_turn(const pt_powertrain *p, double speed, double 
      * (F_o + F_i) V + (F_o - F_i) V B/(2R). It is given as the equivalent
      * torque at the drive speed V/r (P r / V, its limit at V = 0), shared by
      * the sides, so every analysis gets it; R -> inf gives (F_o + F_i) r. */
-    *t = pt_vehicle_track_drive_force_(v, fo, fi, radius) * p->radius;
+    *t = pt__vehicle_track_drive_force_(v, fo, fi, radius) * p->radius;
     return s;
 }
 
@@ -66,8 +66,8 @@ static int engine_point(const pt_powertrain *p, double w, double *T, double *fue
     if (w > 0.0) *T += p->acc_mech_w / w;
     if (!(w <= e->max_w)) return PT_OP_ENGINE_SPEED_LIMIT;
     if (!(w >= e->stall_w)) return PT_OP_ENGINE_SPEED_LIMIT;
-    if (pt_engine_fuel_point(e, w, *T, fuel) != 0) {
-        *fuel = pt_engine_fuel_raw(e, w, *T);
+    if (pt__engine_fuel_point(e, w, *T, fuel) != 0) {
+        *fuel = pt__engine_fuel_raw(e, w, *T);
         return PT_OP_ENGINE_TORQUE_LIMIT;
     }
     return PT_OP_FEASIBLE;
@@ -92,14 +92,14 @@ static void engine_idle(const pt_powertrain *p, pt_op *op)
 static double motor_cap(const pt_motor *m, double w, double s)
 {
     double wa = fabs(w);
-    return (w < 0.0 ? -s : s) >= 0.0 ? pt_motor_tmot(m, wa, ENV_PEAK) : pt_motor_tgen(m, wa, ENV_PEAK);
+    return (w < 0.0 ? -s : s) >= 0.0 ? pt__motor_tmot(m, wa, ENV_PEAK) : pt__motor_tgen(m, wa, ENV_PEAK);
 }
 
 /* Motor delivering T at w: limits and electrical power. */
 static int motor_point(const pt_motor *m, double w, double T, double *p_el)
 {
     double wa = fabs(w);
-    *p_el = pt_motor_pel(m, w, T);
+    *p_el = pt__motor_pel(m, w, T);
     if (!(wa <= m->max_speed)) return PT_OP_MOTOR_SPEED_LIMIT;
     if (fabs(T) > motor_cap(m, w, T >= 0.0 ? 1.0 : -1.0) * (1.0 + 1e-12)) return PT_OP_MOTOR_TORQUE_LIMIT;
     return PT_OP_FEASIBLE;
@@ -110,7 +110,7 @@ static int motor_point(const pt_motor *m, double w, double T, double *p_el)
 static double regen_torque(const pt_motor *m, double w, double T, double u)
 {
     if (T >= 0.0) return T; /* the motor's own inertia needs more than the braking gives: nothing to regenerate */
-    double t = clamp01(u) * T, lim = -pt_motor_tgen(m, fabs(w), ENV_PEAK);
+    double t = clamp01(u) * T, lim = -pt__motor_tgen(m, fabs(w), ENV_PEAK);
     return t < lim ? lim : t;
 }
 
@@ -119,7 +119,7 @@ static double regen_torque(const pt_motor *m, double w, double T, double u)
 static double brake_at_wheels(const pt_powertrain *p, int g, double i, double w_in, double t_in_delivered, double t_w)
 {
     double w_out, t_out;
-    pt_gb_output_at(p->gearbox, g, i, w_in, t_in_delivered, &w_out, &t_out);
+    pt__gb_output_at(p->gearbox, g, i, w_in, t_in_delivered, &w_out, &t_out);
     double b = t_out - t_w;
     return b > 0.0 ? b : 0.0;
 }
@@ -171,11 +171,11 @@ static void engine_drive(const pt_powertrain *p, double w_in, double T_in, doubl
 
 #define PT_CVT_RESERVE 0.9 /* share of full-load power the ratio strategy plans for */
 
-double pt_powertrain_ratio(const pt_powertrain *p, int g, double w, double t)
+double pt__powertrain_ratio(const pt_powertrain *p, int g, double w, double t)
 {
     const pt_gearbox *gb = p->gearbox;
     if (!gb->has_cvt) return gb->total[g];
-    /* the engine on its best-efficiency line (pt_engine_line_speed) for the
+    /* the engine on its best-efficiency line (pt__engine_line_speed) for the
      * power the wheels demand through the variator's efficiency, plus the
      * accessories; at least the CVT's minimum input speed (and the engine's
      * minimum running speed) while driving or coasting; the ratio bounded
@@ -184,14 +184,14 @@ double pt_powertrain_ratio(const pt_powertrain *p, int g, double w, double t)
     if (!(w > 0.0)) return gb->cvt_hi;
     double pw = t * w, pe = pw > 0.0 ? pw / gb->eta_fwd[0] + p->acc_mech_w : 0.0;
     double w_min = gb->cvt_min_w > e->min_run_w ? gb->cvt_min_w : e->min_run_w;
-    double w_target = pe > 0.0 ? pt_engine_line_speed(e, pe) : 0.0;
+    double w_target = pe > 0.0 ? pt__engine_line_speed(e, pe) : 0.0;
     if (w_target < w_min) w_target = w_min;
     /* a torque reserve: faster along the speed axis (32 steps at most up to
      * the maximum speed) until the power is at most PT_CVT_RESERVE of full
      * load, as a CVT calibration keeps for drivability; the best-efficiency
      * line of an engine runs close to full load */
     double h = (e->max_w - w_target) / 32.0;
-    for (int k = 0; k < 32 && h > 0.0 && pe > PT_CVT_RESERVE * w_target * pt_engine_tmax_at(e, w_target); ++k)
+    for (int k = 0; k < 32 && h > 0.0 && pe > PT_CVT_RESERVE * w_target * pt__engine_tmax_at(e, w_target); ++k)
         w_target += h;
     double i = w_target / w;
     return i < gb->cvt_lo ? gb->cvt_lo : (i > gb->cvt_hi ? gb->cvt_hi : i);
@@ -199,10 +199,10 @@ double pt_powertrain_ratio(const pt_powertrain *p, int g, double w, double t)
 
 /* ---- the torque converter (components/torque_converter.h) ------------------ */
 
-bool pt_powertrain_tc_slips(const pt_powertrain *p, int g, double w, double w_in, double T)
+bool pt__powertrain_tc_slips(const pt_powertrain *p, int g, double w, double w_in, double T)
 {
     const pt_gearbox *gb = p->gearbox;
-    if (!gb->has_tc || p->arch != PT_ARCH_CONVENTIONAL || pt_tc_locked(&gb->tc, g, w)) return false;
+    if (!gb->has_tc || p->arch != PT_ARCH_CONVENTIONAL || pt__tc_locked(&gb->tc, g, w)) return false;
     /* coast rule: with the turbine driving (T < 0) above idle the lock-up
      * clutch closes, so the engine is dragged under fuel cut-off as with a
      * locked converter; below idle it opens and the idling engine drives
@@ -219,7 +219,7 @@ static void converter_idle(const pt_powertrain *p, double t_w, int g, double i, 
 {
     const pt_engine *e = p->engine;
     double tp, tt, fuel = 0.0;
-    pt_tc_torques(&p->gearbox->tc, e->idle_w, w_t, &tp, &tt);
+    pt__tc_torques(&p->gearbox->tc, e->idle_w, w_t, &tp, &tt);
     double te = p->clutch && p->clutch->eta < 1.0 ? tp / p->clutch->eta : tp;
     op->v[PT_OP_CLUTCH_LOSS] = te * e->idle_w - tt * w_t; /* eq. TC3 (and the clutch's own loss) */
     int r = engine_point(p, e->idle_w, &te, &fuel);
@@ -241,7 +241,7 @@ static void converter_drive(const pt_powertrain *p, double t_w, int g, double i,
 {
     const pt_engine *e = p->engine;
     double wp, tp, fuel = 0.0;
-    pt_tc_pump_point(&p->gearbox->tc, w_t, T, &wp, &tp);
+    pt__tc_pump_point(&p->gearbox->tc, w_t, T, &wp, &tp);
     if (wp < e->idle_w) {
         converter_idle(p, t_w, g, i, w_t, T, t_in, op);
         return;
@@ -261,7 +261,7 @@ static void eval_conventional(const pt_powertrain *p, double t_w, int g, double 
 {
     const pt_engine *e = p->engine;
     double T = t_in + (p->add_inertias ? p->gearbox->inertia[g] * dw_in : 0.0);
-    if (pt_powertrain_tc_slips(p, g, w, w_in, T)) {
+    if (pt__powertrain_tc_slips(p, g, w, w_in, T)) {
         if (T >= 0.0) converter_drive(p, t_w, g, i, w_in, T, t_in, op);
         else converter_idle(p, t_w, g, i, w_in, T, t_in, op);
         return;
@@ -276,12 +276,12 @@ static void eval_conventional(const pt_powertrain *p, double t_w, int g, double 
         double t_acc = w_in > 0.0 ? p->acc_mech_w / w_in : 0.0;
         double t_je = p->add_inertias ? e->inertia_kg_m2 * dw_in : 0.0;
         double t_total = T + t_je + t_acc;
-        double drag = pt_engine_drag_at(e, w_in);
+        double drag = pt__engine_drag_at(e, w_in);
         if (t_total < drag) t_total = drag; /* the engine absorbs down to its drag torque */
         double t_shaft = t_total - t_acc - t_je;
         op->v[PT_OP_ENGINE_SPEED] = w_in;
         op->v[PT_OP_ENGINE_TORQUE] = t_total;
-        op->v[PT_OP_FUEL_RATE] = pt_engine_fuel_raw(e, w_in, t_total); /* 0 under fuel cut-off */
+        op->v[PT_OP_FUEL_RATE] = pt__engine_fuel_raw(e, w_in, t_total); /* 0 under fuel cut-off */
         op->v[PT_OP_ENGINE_ON] = 1;
         op->v[PT_OP_BRAKE_TORQUE] = brake_at_wheels(p, g, i, w_in, t_shaft - (T - t_in), t_w);
     } else { /* below idle the clutch opens: the engine idles, the brakes stop the car and
@@ -304,9 +304,9 @@ static void eval_parallel(const pt_powertrain *p, double t_w, int g, double u, d
     double jm = p->add_inertias ? m->spec.inertia_kg_m2 * dwm : 0.0;
     op->v[PT_OP_MOTOR_SPEED] = wm;
     if (T3 < 0.0) { /* braking: engine off, regenerate the share u */
-        double t2 = pt_cp_path_in(s2, eta2, T3, w_in) + jm;
+        double t2 = pt__cp_path_in(s2, eta2, T3, w_in) + jm;
         double tr = regen_torque(m, wm, t2, u);
-        double delivered = pt_cp_path_out(s2, eta2, tr - jm, wm) - (T3 - t_in);
+        double delivered = pt__cp_path_out(s2, eta2, tr - jm, wm) - (T3 - t_in);
         op->v[PT_OP_BRAKE_TORQUE] = brake_at_wheels(p, g, p->gearbox->total[g], w_in, delivered, t_w);
         double pel;
         op->v[PT_OP_INFEASIBLE] = motor_point(m, wm, tr, &pel);
@@ -321,11 +321,11 @@ static void eval_parallel(const pt_powertrain *p, double t_w, int g, double u, d
     }
     if (u == 1.0) { /* electric: engine off and decoupled */
         t1 = 0.0;
-        t2 = pt_cp_path_in(s2, eta2, T3, w_in);
+        t2 = pt__cp_path_in(s2, eta2, T3, w_in);
     } else {
         double t32 = u * T3;
-        t1 = pt_cp_path_in(s1, eta1, T3 - t32, w_in);
-        t2 = pt_cp_path_in(s2, eta2, t32, w_in);
+        t1 = pt__cp_path_in(s1, eta1, T3 - t32, w_in);
+        t2 = pt__cp_path_in(s2, eta2, t32, w_in);
         engine_drive(p, s1 * w_in, t1, s1 * dw_in, op);
     }
     double pel;
@@ -346,7 +346,7 @@ static void genset(const pt_powertrain *p, double u, pt_op *op)
         u = 1.0;
     }
     double pe = u * e->rated_power_w;
-    double we = pt_engine_line_speed(e, pe);
+    double we = pt__engine_line_speed(e, pe);
     double T = pe / we;
     double fuel = 0.0;
     double te = T;
@@ -388,22 +388,22 @@ static void eval_planetary(const pt_powertrain *p, double w, double t, double dw
     ws = wm / rm;
     if (engine_on) {
         if (t_side < 0.0) { /* braking with the engine coupled: its drag holds the carrier */
-            pt_pg_engine_point(pg, w, t_side, ws, &wc, &tc, &ts);
+            pt__pg_engine_point(pg, w, t_side, ws, &wc, &tc, &ts);
             double we, te;
-            pt_gb_input(p->gearbox, g, wc, n * tc, &we, &te);
-            double drag = we > 0.0 ? pt_engine_drag_at(e, we) : 0.0;
+            pt__gb_input(p->gearbox, g, wc, n * tc, &we, &te);
+            double drag = we > 0.0 ? pt__engine_drag_at(e, we) : 0.0;
             if (te < drag) t_side *= drag / te; /* the friction brakes take the rest */
         }
-        pt_pg_engine_point(pg, w, t_side, ws, &wc, &tc, &ts);
+        pt__pg_engine_point(pg, w, t_side, ws, &wc, &tc, &ts);
         double we, te, fuel = 0.0;
-        pt_gb_input(p->gearbox, g, wc, n * tc, &we, &te);
+        pt__gb_input(p->gearbox, g, wc, n * tc, &we, &te);
         int r = PT_OP_FEASIBLE;
         if (!(we <= e->max_w)) {
             r = PT_OP_ENGINE_SPEED_LIMIT;
         } else if (t_side < 0.0) {
             te += we > 0.0 ? p->acc_mech_w / we : 0.0;
             if (!(we >= e->stall_w)) r = PT_OP_ENGINE_SPEED_LIMIT;
-            else fuel = pt_engine_fuel_raw(e, we, te); /* fuel cut-off at and below the drag torque */
+            else fuel = pt__engine_fuel_raw(e, we, te); /* fuel cut-off at and below the drag torque */
         } else if (!(we >= e->min_run_w)) {
             r = PT_OP_ENGINE_SPEED_LIMIT;
         } else {
@@ -418,7 +418,7 @@ static void eval_planetary(const pt_powertrain *p, double w, double t, double dw
         /* carrier locked: the sun torque balances the ring (eq. 19) */
         ts = -t_side / k;
         if (t_side < 0.0) { /* regeneration within the generating envelope, friction for the rest */
-            double lim = pt_motor_tgen(m, fabs(wm), ENV_PEAK) * rm;
+            double lim = pt__motor_tgen(m, fabs(wm), ENV_PEAK) * rm;
             if (fabs(ts) > lim) {
                 ts = ts > 0.0 ? lim : -lim;
                 t_side = -ts * k;
@@ -465,15 +465,15 @@ static void classify(const pt_powertrain *p, double w, double t_w, pt_op *op)
     op->v[PT_OP_MODE] = mode;
 }
 
-void pt_powertrain_eval(const pt_powertrain *p, double w, double t, double dw, int g, double u, pt_op *op)
+void pt__powertrain_eval(const pt_powertrain *p, double w, double t, double dw, int g, double u, pt_op *op)
 {
     memset(op, 0, sizeof *op);
     op->v[PT_OP_WHEEL_SPEED] = w;
     bool standstill = w == 0.0 && dw <= 0.0;
     if (standstill) t = 0.0; /* the brakes hold the vehicle */
     op->v[PT_OP_WHEEL_TORQUE] = t;
-    double i = pt_powertrain_ratio(p, g, w, t), w_in, t_in, dw_in = dw * i;
-    pt_gb_input_at(p->gearbox, g, i, w, t, &w_in, &t_in);
+    double i = pt__powertrain_ratio(p, g, w, t), w_in, t_in, dw_in = dw * i;
+    pt__gb_input_at(p->gearbox, g, i, w, t, &w_in, &t_in);
     switch (p->arch) {
     case PT_ARCH_BEV:
         if (!standstill) eval_bev(p, t, g, u, w_in, t_in, dw_in, op);
@@ -481,7 +481,7 @@ void pt_powertrain_eval(const pt_powertrain *p, double w, double t, double dw, i
     case PT_ARCH_CONVENTIONAL:
         if (standstill) {
             /* in drive at rest the idling engine loads the open converter at stall */
-            if (!p->stop_start && pt_powertrain_tc_slips(p, g, 0.0, 0.0, 0.0))
+            if (!p->stop_start && pt__powertrain_tc_slips(p, g, 0.0, 0.0, 0.0))
                 converter_idle(p, 0.0, g, i, 0.0, 0.0, 0.0, op);
             else if (!p->stop_start) engine_idle(p, op);
         } else {
@@ -521,7 +521,7 @@ void pt_powertrain_eval(const pt_powertrain *p, double w, double t, double dw, i
  *
  * Hybrid (engine on): the motor speed w_m (the control, u = w_m / w_m,max in
  * [-1, 1]) and w_r fix the engine member's speed by eq. 18,
- * w_c = we_m w_s + we_o w_r (pt_pg_engine_point), and the engine speed by
+ * w_c = we_m w_s + we_o w_r (pt__pg_engine_point), and the engine speed by
  * eq. 20, w_e = i_g w_c, which must lie in [min running, max]. The torques
  * follow the ring torque (eq. 19 with the lumped efficiency, driving):
  * T_c = te T_r / eta, T_s = tm T_r / eta; the engine gives
@@ -564,7 +564,7 @@ static double pg_ring_torque(const pt_powertrain *p, int g, double w_r, double w
     double w_c = pg->we_m * (w_m / rm) + pg->we_o * w_r; /* eq. 18 */
     double w_e = w_c * gb->total[g];                      /* eq. 20 */
     if (!(w_e >= e->min_run_w && w_e <= e->max_w)) return 0.0;
-    double t_e = pt_engine_tmax_at(e, w_e) - p->acc_mech_w / w_e;
+    double t_e = pt__engine_tmax_at(e, w_e) - p->acc_mech_w / w_e;
     /* T_e = sides te T_r / (eta i_g eta_g) (eq. 19-20) at full load */
     double by_engine = t_e > 0.0 ? t_e * gb->total[g] * gb->eta_fwd[g] * pg->eta / (n * pg->te) : 0.0;
     /* |T_m| = |tm| T_r / (eta rm) (eq. 19) within the envelope; T_m has the sign of tm */
@@ -650,7 +650,7 @@ static double pg_max_force(const pt_powertrain *p, pt_drive_mode mode, int g, do
     return n * ro * t_r / p->radius; /* sprocket torque sides * ro * T_r */
 }
 
-void pt_powertrain_speed_range(const pt_powertrain *p, pt_drive_mode mode, int g, double *vmax, int32_t *limit)
+void pt__powertrain_speed_range(const pt_powertrain *p, pt_drive_mode mode, int g, double *vmax, int32_t *limit)
 {
     double k = p->planetary->k, rm = p->motor_ratio, ro = p->output_ratio, wmax = p->motor->max_speed;
     *limit = PT_OP_MOTOR_SPEED_LIMIT;
@@ -684,10 +684,10 @@ static double converter_full_load(const pt_powertrain *p, double w_t, double lau
     const pt_tconv *tc = &p->gearbox->tc;
     double eta = p->clutch ? p->clutch->eta : 1.0;
     double lo = w_t > launch ? w_t : launch, hi = e->max_w, tp, tt;
-#define TC_AVAIL(w) ((pt_engine_tmax_at(e, (w)) - p->acc_mech_w / (w)) * eta)
-    pt_tc_torques(tc, hi, w_t, &tp, &tt);
+#define TC_AVAIL(w) ((pt__engine_tmax_at(e, (w)) - p->acc_mech_w / (w)) * eta)
+    pt__tc_torques(tc, hi, w_t, &tp, &tt);
     if (tp <= TC_AVAIL(hi)) return tt; /* the engine at its maximum speed */
-    pt_tc_torques(tc, lo, w_t, &tp, &tt);
+    pt__tc_torques(tc, lo, w_t, &tp, &tt);
     if (tp >= TC_AVAIL(lo)) { /* even at the launch speed it absorbs all the engine gives */
         double a = TC_AVAIL(lo);
         return a > 0.0 ? tt * a / tp : 0.0;
@@ -696,13 +696,13 @@ static double converter_full_load(const pt_powertrain *p, double w_t, double lau
      * the Illinois modification (the retained end's value halved), at most
      * 60 steps, to 1e-10 of the speed */
     double flo = tp - TC_AVAIL(lo), fhi, m = lo;
-    pt_tc_torques(tc, hi, w_t, &tp, &tt);
+    pt__tc_torques(tc, hi, w_t, &tp, &tt);
     fhi = tp - TC_AVAIL(hi);
     int side = 0;
     for (int k = 0; k < 60 && hi - lo > 1e-10 * hi; ++k) {
         m = (lo * fhi - hi * flo) / (fhi - flo);
         if (!(m > lo && m < hi)) m = 0.5 * (lo + hi);
-        pt_tc_torques(tc, m, w_t, &tp, &tt);
+        pt__tc_torques(tc, m, w_t, &tp, &tt);
         double fm = tp - TC_AVAIL(m);
         if (fm < 0.0) {
             lo = m, flo = fm;
@@ -714,7 +714,7 @@ static double converter_full_load(const pt_powertrain *p, double w_t, double lau
             side = 1;
         }
     }
-    pt_tc_torques(tc, lo, w_t, &tp, &tt);
+    pt__tc_torques(tc, lo, w_t, &tp, &tt);
 #undef TC_AVAIL
     return tt;
 }
@@ -733,11 +733,11 @@ static double coupled_max_force(const pt_powertrain *p, pt_drive_mode mode, int 
             *limit = PT_OP_MOTOR_SPEED_LIMIT;
             return 0.0;
         }
-        T += pt_cp_path_out(s2, eta2, pt_motor_tmot(m, wm, ENV_PEAK), wm);
+        T += pt__cp_path_out(s2, eta2, pt__motor_tmot(m, wm, ENV_PEAK), wm);
     }
     if (mode == PT_DRIVE_ENGINE && p->motor && s2 * w_in > p->motor->max_speed) {
         /* a parallel hybrid's motor turns with the gearbox input in engine
-         * mode too (pt_powertrain_eval checks its speed there) */
+         * mode too (pt__powertrain_eval checks its speed there) */
         *limit = PT_OP_MOTOR_SPEED_LIMIT;
         return 0.0;
     }
@@ -749,21 +749,21 @@ static double coupled_max_force(const pt_powertrain *p, pt_drive_mode mode, int 
             return 0.0;
         }
         double launch = e->min_run_w > e->idle_w ? e->min_run_w : e->idle_w;
-        if (pt_powertrain_tc_slips(p, g, w, w_in, 0.0)) {
+        if (pt__powertrain_tc_slips(p, g, w, w_in, 0.0)) {
             T += converter_full_load(p, w_in, launch);
         } else {
             double wr = we < launch ? launch : we; /* below it the clutch slips at the launch speed */
-            double te = pt_engine_tmax_at(e, wr) - p->acc_mech_w / wr;
+            double te = pt__engine_tmax_at(e, wr) - p->acc_mech_w / wr;
             if (p->clutch) te *= p->clutch->eta;
-            T += pt_cp_path_out(s1, eta1, te > 0.0 ? te : 0.0, we);
+            T += pt__cp_path_out(s1, eta1, te > 0.0 ? te : 0.0, we);
         }
     }
     double w_out, t_out;
-    pt_gb_output(p->gearbox, g, w_in, T, &w_out, &t_out);
+    pt__gb_output(p->gearbox, g, w_in, T, &w_out, &t_out);
     return t_out / p->radius;
 }
 
-double pt_powertrain_max_force_u(const pt_powertrain *p, pt_drive_mode mode, int g, double speed, int32_t *limit,
+double pt__powertrain_max_force_u(const pt_powertrain *p, pt_drive_mode mode, int g, double speed, int32_t *limit,
                                  double *control)
 {
     *limit = PT_OP_FEASIBLE;
@@ -772,8 +772,8 @@ double pt_powertrain_max_force_u(const pt_powertrain *p, pt_drive_mode mode, int
     return coupled_max_force(p, mode, g, speed, limit);
 }
 
-double pt_powertrain_max_force(const pt_powertrain *p, pt_drive_mode mode, int g, double speed, int32_t *limit)
+double pt__powertrain_max_force(const pt_powertrain *p, pt_drive_mode mode, int g, double speed, int32_t *limit)
 {
     double u;
-    return pt_powertrain_max_force_u(p, mode, g, speed, limit, &u);
+    return pt__powertrain_max_force_u(p, mode, g, speed, limit, &u);
 }

@@ -1,6 +1,6 @@
 /* The gear-shift policy, one home for the forward and the backward
  * simulations (docs/models.md "Gear choice"): the gearbox's shift map with
- * its hysteresis (pt_gb_shift) where the document gives one, else a rule on
+ * its hysteresis (pt__gb_shift) where the document gives one, else a rule on
  * the engine speed (the motor speed for a BEV or series hybrid) with a least
  * time in gear between two changes, and forced downshifts when the engine
  * would fall below its launch speed. The thresholds are those of a
@@ -17,13 +17,13 @@
 
 static double clamp01(double x) { return x < 0.0 ? 0.0 : (x > 1.0 ? 1.0 : x); }
 
-double pt_powertrain_launch_speed(const pt_powertrain *p)
+double pt__powertrain_launch_speed(const pt_powertrain *p)
 {
     const pt_engine *e = p->engine;
     return e ? (e->min_run_w > e->idle_w ? e->min_run_w : e->idle_w) : 0.0;
 }
 
-int pt_powertrain_next_gear(const pt_powertrain *p, int g, double v, double load, double time_in_gear_s)
+int pt__powertrain_next_gear(const pt_powertrain *p, int g, double v, double load, double time_in_gear_s)
 {
     const pt_gearbox *gb = p->gearbox;
     int n = gb->n;
@@ -31,12 +31,12 @@ int pt_powertrain_next_gear(const pt_powertrain *p, int g, double v, double load
     double ww = v / p->radius;
     if (v <= 0.0) return 0;
     load = clamp01(load);
-    if (gb->has_shift) return pt_gb_shift(gb, g, ww, load);
+    if (gb->has_shift) return pt__gb_shift(gb, g, ww, load);
     double s1 = p->coupler ? p->coupler->s1 : 1.0, s2 = p->coupler ? p->coupler->s2 : 1.0;
     bool dwell = time_in_gear_s >= PT_SHIFT_DWELL_S;
     if (p->engine && p->arch != PT_ARCH_SERIES) {
         const pt_engine *e = p->engine;
-        double lw = pt_powertrain_launch_speed(p);
+        double lw = pt__powertrain_launch_speed(p);
         double w_up = (0.45 + 0.4 * load) * e->rated_speed_w;
         if (w_up < 1.5 * lw) w_up = 1.5 * lw;
         double w_down = 1.15 * lw;
@@ -60,7 +60,7 @@ int pt_powertrain_next_gear(const pt_powertrain *p, int g, double v, double load
     return g;
 }
 
-const char *pt_powertrain_shift_policy_name(const pt_powertrain *p)
+const char *pt__powertrain_shift_policy_name(const pt_powertrain *p)
 {
     if (p->gearbox->n == 1) return "single_gear";
     return p->gearbox->has_shift ? "shift_map" : (p->engine && p->arch != PT_ARCH_SERIES ? "engine_speed_rule"

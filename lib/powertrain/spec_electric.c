@@ -38,7 +38,7 @@ static const double kind_wh_kg[] = {0, 50.0, 150.0};
 
 /* Keys a kind cannot use: refused with the key's pointer, not left to the
  * unknown-key check (which would not say why). */
-pt_status pt_spec_refuse_keys(pt_jobj *o, int kind)
+pt_status pt__spec_refuse_keys(pt_jobj *o, int kind)
 {
     static const char *const electric[] = {"motor_peak_power_w", "motor_peak_power_kw", "motor_continuous_power_w",
                                            "motor_continuous_power_kw", "motor_max_speed_rpm", "battery_usable_kwh",
@@ -51,15 +51,15 @@ pt_status pt_spec_refuse_keys(pt_jobj *o, int kind)
     const char *const *list = kind == PT_BEV ? engine : electric;
     int first = kind == PT_HYBRID ? 7 : 0; /* a hybrid refuses only the BEV's reduction keys */
     for (int i = first; list[i]; ++i) {
-        if (!pt_jobj_peek(o, list[i])) continue;
-        pt_json_path(path, o->path, list[i]);
+        if (!pt__jobj_peek(o, list[i])) continue;
+        pt__json_path(path, o->path, list[i]);
         if (kind == PT_BEV)
-            return pt_error(PT_E_UNSUPPORTED, "%s: not used by \"powertrain\": \"bev\" (no engine, one fixed "
+            return pt__error(PT_E_UNSUPPORTED, "%s: not used by \"powertrain\": \"bev\" (no engine, one fixed "
                                               "reduction; remove it)", path);
         if (kind == PT_HYBRID)
-            return pt_error(PT_E_UNSUPPORTED, "%s: only for \"powertrain\": \"bev\" (a hybrid keeps its gearbox; "
+            return pt__error(PT_E_UNSUPPORTED, "%s: only for \"powertrain\": \"bev\" (a hybrid keeps its gearbox; "
                                               "remove it)", path);
-        return pt_error(PT_E_UNSUPPORTED, "%s: needs \"powertrain\": \"hybrid\" or \"bev\" (this spec sheet is "
+        return pt__error(PT_E_UNSUPPORTED, "%s: needs \"powertrain\": \"hybrid\" or \"bev\" (this spec sheet is "
                                           "conventional)", path);
     }
     return PT_OK;
@@ -72,7 +72,7 @@ pt_status pt_spec_refuse_keys(pt_jobj *o, int kind)
  * the map's maximum speed (6000 rpm) unless one is given; a p2 motor turns
  * with the engine, so it reaches at least the engine's maximum speed (1.1 x
  * rated, engine_generic.c). *w_max: its maximum speed. */
-pt_status pt_spec_read_motor(spec *s, pt_jobj *o, cJSON *mot, int kind, double w_engine_max, double test_mass,
+pt_status pt__spec_read_motor(spec *s, pt_jobj *o, cJSON *mot, int kind, double w_engine_max, double test_mass,
                              double *w_max)
 {
     char path[PT_JSON_PATH_MAX], b1[32], b2[32];
@@ -80,23 +80,23 @@ pt_status pt_spec_read_motor(spec *s, pt_jobj *o, cJSON *mot, int kind, double w
     static const char *const ck[] = {"motor_continuous_power_w", "motor_continuous_power_kw"};
     int wp, wc;
     double peak, cont = -1.0, rpm;
-    pt_status st = pt_spec_one_of(o, pk, 2, true, &wp);
-    if (st == PT_OK) st = pt_jnum(o, pk[wp], PT_IN_OC(0.0, wp ? 2e3 : 2e6), &peak);
-    if (st == PT_OK) st = pt_spec_one_of(o, ck, 2, false, &wc);
-    if (st == PT_OK && wc >= 0) st = pt_jnum(o, ck[wc], PT_IN_OC(0.0, wc ? 2e3 : 2e6), &cont);
-    if (st == PT_OK) st = pt_jnum_opt(o, "motor_max_speed_rpm", PT_IN(500.0, 30000.0), -1.0, &rpm);
+    pt_status st = pt__spec_one_of(o, pk, 2, true, &wp);
+    if (st == PT_OK) st = pt__jnum(o, pk[wp], PT_IN_OC(0.0, wp ? 2e3 : 2e6), &peak);
+    if (st == PT_OK) st = pt__spec_one_of(o, ck, 2, false, &wc);
+    if (st == PT_OK && wc >= 0) st = pt__jnum(o, ck[wc], PT_IN_OC(0.0, wc ? 2e3 : 2e6), &cont);
+    if (st == PT_OK) st = pt__jnum_opt(o, "motor_max_speed_rpm", PT_IN(500.0, 30000.0), -1.0, &rpm);
     if (st != PT_OK) return st;
     if (wp) peak *= 1000.0;
     if (wc == 1) cont *= 1000.0;
     s->motor_peak_w = peak;
     if (wc >= 0 && cont > peak)
-        return pt_error(PT_E_RANGE, "%s: expected at most the peak power (%s W), got %s W",
-                        pt_json_path(path, o->path, ck[wc]), pt_fmt_double(b1, peak), pt_fmt_double(b2, cont));
+        return pt__error(PT_E_RANGE, "%s: expected at most the peak power (%s W), got %s W",
+                        pt__json_path(path, o->path, ck[wc]), pt__fmt_double(b1, peak), pt__fmt_double(b2, cont));
     if (wc >= 0 && peak > SPEC_MOTOR_OVERTORQUE_MAX * cont)
-        return pt_error(PT_E_RANGE, "%s: the built-in motor's efficiency map reaches %g x its continuous torque; "
+        return pt__error(PT_E_RANGE, "%s: the built-in motor's efficiency map reaches %g x its continuous torque; "
                         "expected at least the peak power / %g (%s W), got %s W",
-                        pt_json_path(path, o->path, ck[wc]), SPEC_MOTOR_OVERTORQUE_MAX, SPEC_MOTOR_OVERTORQUE_MAX,
-                        pt_fmt_double(b1, peak / SPEC_MOTOR_OVERTORQUE_MAX), pt_fmt_double(b2, cont));
+                        pt__json_path(path, o->path, ck[wc]), SPEC_MOTOR_OVERTORQUE_MAX, SPEC_MOTOR_OVERTORQUE_MAX,
+                        pt__fmt_double(b1, peak / SPEC_MOTOR_OVERTORQUE_MAX), pt__fmt_double(b2, cont));
     pt_motor *m0;
     double p0, c0, w0;
     st = pt_motor_new_builtin(&m0, SPEC_MOTOR);
@@ -105,22 +105,22 @@ pt_status pt_spec_read_motor(spec *s, pt_jobj *o, cJSON *mot, int kind, double w
     if (st == PT_OK) st = pt_motor_param(&w0, m0, PT_MOTOR_MAX_SPEED_RAD_S);
     pt_motor_free(m0);
     if (st != PT_OK) return st;
-    *w_max = rpm > 0.0 ? pt_rpm_to_rad_s(rpm) : (kind == PT_HYBRID && w_engine_max > w0 ? w_engine_max : w0);
+    *w_max = rpm > 0.0 ? pt__rpm_to_rad_s(rpm) : (kind == PT_HYBRID && w_engine_max > w0 ? w_engine_max : w0);
     double sf = *w_max / w0, over = wc >= 0 ? peak / cont : p0 / c0, tf = peak / (over * c0 * sf);
-    bool ok = pt_jw_str(mot, "builtin", SPEC_MOTOR) && pt_spec_add_num(mot, "torque_factor", tf) &&
-              pt_spec_add_num(mot, "speed_factor", sf);
-    if (wc >= 0) ok = ok && pt_spec_add_num(mot, "overtorque_factor", over);
-    ok = ok && pt_spec_note(s, "motor: built-in %s scaled to %.4g kW peak (torque x %.4g, speed x %.4g)", SPEC_MOTOR,
+    bool ok = pt__jw_str(mot, "builtin", SPEC_MOTOR) && pt__spec_add_num(mot, "torque_factor", tf) &&
+              pt__spec_add_num(mot, "speed_factor", sf);
+    if (wc >= 0) ok = ok && pt__spec_add_num(mot, "overtorque_factor", over);
+    ok = ok && pt__spec_note(s, "motor: built-in %s scaled to %.4g kW peak (torque x %.4g, speed x %.4g)", SPEC_MOTOR,
                     peak / 1000.0, tf, sf);
-    if (wc < 0) ok = ok && pt_spec_note(s, "motor continuous power %.4g kW (the map's peak/continuous %.3g)",
+    if (wc < 0) ok = ok && pt__spec_note(s, "motor continuous power %.4g kW (the map's peak/continuous %.3g)",
                                 peak / over / 1000.0, over);
-    if (rpm < 0.0) ok = ok && pt_spec_note(s, "motor maximum speed %.5g rpm (%s)", *w_max / PT_RAD_S_PER_RPM,
+    if (rpm < 0.0) ok = ok && pt__spec_note(s, "motor maximum speed %.5g rpm (%s)", *w_max / PT_RAD_S_PER_RPM,
                                    sf > 1.0 ? "the engine's maximum speed" : "the map's");
-    if (!ok) return pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
+    if (!ok) return pt__error(PT_E_NOMEM, "spec_sheet: out of memory");
     /* the most powerful production cars reach 600 W/kg (Rimac Nevera:
      * 1400 kW, 2300 kg) */
     if (peak / test_mass > 700.0)
-        pt_warn(pt_json_path(path, o->path, pk[wp]), "%.4g kW for %.4g kg (%.0f W/kg; the most powerful cars reach "
+        pt__warn(pt__json_path(path, o->path, pk[wp]), "%.4g kW for %.4g kg (%.0f W/kg; the most powerful cars reach "
                 "600 W/kg): W or kW mixed up?", peak / 1000.0, test_mass, peak / test_mass);
     return PT_OK;
 }
@@ -130,12 +130,12 @@ pt_status pt_spec_read_motor(spec *s, pt_jobj *o, cJSON *mot, int kind, double w
  * capacity factor (battery.c: capacity x f, R / f, Voc kept) for the usable
  * energy E = 3600 Q f N ∫ Voc ds over the usable SOC window (paper 002 eq.
  * 11-13's open-circuit energy). */
-pt_status pt_spec_read_battery(spec *s, pt_jobj *o, cJSON *bat, int kind, double test_mass)
+pt_status pt__spec_read_battery(spec *s, pt_jobj *o, cJSON *bat, int kind, double test_mass)
 {
     char path[PT_JSON_PATH_MAX];
     double kwh, volt;
-    pt_status st = pt_jnum(o, "battery_usable_kwh", PT_IN_OC(0.0, 2000.0), &kwh);
-    if (st == PT_OK) st = pt_jnum_opt(o, "battery_voltage_v", PT_IN(12.0, 1500.0), -1.0, &volt);
+    pt_status st = pt__jnum(o, "battery_usable_kwh", PT_IN_OC(0.0, 2000.0), &kwh);
+    if (st == PT_OK) st = pt__jnum_opt(o, "battery_voltage_v", PT_IN(12.0, 1500.0), -1.0, &volt);
     if (st != PT_OK) return st;
     pt_battery *b0;
     double n0, voc, e_use, e_all;
@@ -154,19 +154,19 @@ pt_status pt_spec_read_battery(spec *s, pt_jobj *o, cJSON *bat, int kind, double
     if (n < 1) n = 1;
     double f = kwh * 3.6e6 / (e_use / n0 * (double)n);
     double mass = kwh * (e_all / e_use) * 1000.0 / kind_wh_kg[kind];
-    bool ok = pt_jw_str(bat, "builtin", SPEC_CELL) && pt_spec_add_num(bat, "modules_in_series", (double)n) &&
-              pt_spec_add_num(bat, "capacity_factor", f) && pt_spec_add_num(bat, "soc_min", lo) && pt_spec_add_num(bat, "soc_max", hi) &&
-              pt_spec_add_num(bat, "module_mass_kg", mass / ((double)n * f));
-    ok = ok && pt_spec_note(s, "battery: built-in %s, %ld modules in series (%.4g V at SOC 0.5%s), capacity x %.4g for "
+    bool ok = pt__jw_str(bat, "builtin", SPEC_CELL) && pt__spec_add_num(bat, "modules_in_series", (double)n) &&
+              pt__spec_add_num(bat, "capacity_factor", f) && pt__spec_add_num(bat, "soc_min", lo) && pt__spec_add_num(bat, "soc_max", hi) &&
+              pt__spec_add_num(bat, "module_mass_kg", mass / ((double)n * f));
+    ok = ok && pt__spec_note(s, "battery: built-in %s, %ld modules in series (%.4g V at SOC 0.5%s), capacity x %.4g for "
                     "%.4g kWh between SOC %.2g and %.2g", SPEC_CELL, n, voc / n0 * (double)n,
                     given ? "" : ", the generic nominal voltage", f, kwh, lo, hi);
-    ok = ok && pt_spec_note(s, "battery mass %.4g kg at %g Wh/kg (informational: the test mass includes it)", mass,
+    ok = ok && pt__spec_note(s, "battery mass %.4g kg at %g Wh/kg (informational: the test mass includes it)", mass,
                     kind_wh_kg[kind]);
-    if (!ok) return pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
+    if (!ok) return pt__error(PT_E_NOMEM, "spec_sheet: out of memory");
     /* packs weigh 20-32 % of the car (Tesla Model 3 LR 25 %, GMC Hummer EV
      * 32 %) */
     if (mass > 0.4 * test_mass)
-        pt_warn(pt_json_path(path, o->path, "battery_usable_kwh"), "%.4g kWh weighs about %.4g kg at %g Wh/kg, %.0f "
+        pt__warn(pt__json_path(path, o->path, "battery_usable_kwh"), "%.4g kWh weighs about %.4g kg at %g Wh/kg, %.0f "
                 "%% of the test mass (real packs: 20-32 %%): Wh given as kWh, or the mass too low?", kwh, mass,
                 kind_wh_kg[kind], 100.0 * mass / test_mass);
     return PT_OK;
@@ -177,30 +177,30 @@ pt_status pt_spec_read_battery(spec *s, pt_jobj *o, cJSON *bat, int kind, double
  * (both 1 to 50).
  * Efficiency 0.97: two spur stages of 0.985 (Naunheimer et al. ch. 3,
  * 0.96-0.98 per stage). */
-pt_status pt_spec_read_reduction(spec *s, pt_jobj *o, cJSON *gb, double radius, double w_max)
+pt_status pt__spec_read_reduction(spec *s, pt_jobj *o, cJSON *gb, double radius, double w_max)
 {
     static const char *const rk[] = {"reduction_ratio", "top_speed_kmh"};
     int which;
     double x;
     char path[PT_JSON_PATH_MAX], b1[32];
-    pt_status st = pt_spec_one_of(o, rk, 2, true, &which);
-    if (st == PT_OK) st = pt_jnum(o, rk[which], which ? PT_IN_OC(0.0, 500.0) : PT_IN(1.0, 50.0), &x);
+    pt_status st = pt__spec_one_of(o, rk, 2, true, &which);
+    if (st == PT_OK) st = pt__jnum(o, rk[which], which ? PT_IN_OC(0.0, 500.0) : PT_IN(1.0, 50.0), &x);
     if (st != PT_OK) return st;
     double i = which ? w_max * radius / (x / 3.6) : x;
     /* single reductions: 1 (a direct-drive hub motor) to 50 */
     if (which && !(i >= 1.0 && i <= 50.0))
-        return pt_error(PT_E_RANGE, "%s: the motor's maximum speed (%.5g rpm) at %g km/h needs a reduction of %s; "
+        return pt__error(PT_E_RANGE, "%s: the motor's maximum speed (%.5g rpm) at %g km/h needs a reduction of %s; "
                         "expected 1 to 50 (check the units, or give reduction_ratio)",
-                        pt_json_path(path, o->path, rk[1]), w_max / PT_RAD_S_PER_RPM, x, pt_fmt_double(b1, i));
+                        pt__json_path(path, o->path, rk[1]), w_max / PT_RAD_S_PER_RPM, x, pt__fmt_double(b1, i));
     cJSON *ratios = cJSON_CreateArray();
     if (!ratios || !cJSON_AddItemToObject(gb, "ratios", ratios)) {
         cJSON_Delete(ratios);
-        return pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
+        return pt__error(PT_E_NOMEM, "spec_sheet: out of memory");
     }
     bool ok = cJSON_AddItemToArray(ratios, cJSON_CreateNumber(i));
-    ok = ok && pt_spec_add_num(gb, "final_drive_ratio", 1.0) && pt_spec_add_num(gb, "efficiency", 0.97) &&
-         pt_spec_add_num(gb, "final_drive_efficiency", 1.0);
-    if (which) ok = ok && pt_spec_note(s, "reduction ratio %.4g: the motor's maximum speed at %g km/h", i, x);
-    ok = ok && pt_spec_note(s, "reduction efficiency 0.97 (two spur stages, constant)");
-    return ok ? PT_OK : pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
+    ok = ok && pt__spec_add_num(gb, "final_drive_ratio", 1.0) && pt__spec_add_num(gb, "efficiency", 0.97) &&
+         pt__spec_add_num(gb, "final_drive_efficiency", 1.0);
+    if (which) ok = ok && pt__spec_note(s, "reduction ratio %.4g: the motor's maximum speed at %g km/h", i, x);
+    ok = ok && pt__spec_note(s, "reduction efficiency 0.97 (two spur stages, constant)");
+    return ok ? PT_OK : pt__error(PT_E_NOMEM, "spec_sheet: out of memory");
 }

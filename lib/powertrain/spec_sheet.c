@@ -97,7 +97,7 @@ static bool note_text(spec *s, const char *text)
 }
 
 /* A note, printf-style (internal: the library's API has no varargs). */
-bool pt_spec_note(spec *s, const char *fmt, ...)
+bool pt__spec_note(spec *s, const char *fmt, ...)
 {
     char text[256];
     va_list ap;
@@ -108,12 +108,12 @@ bool pt_spec_note(spec *s, const char *fmt, ...)
 }
 
 /* Numbers as plain cJSON numbers (the document is also read as a cJSON
- * tree here, which pt_jw_num's exact-text nodes are not meant for). */
-bool pt_spec_add_num(cJSON *obj, const char *key, double x) { return cJSON_AddNumberToObject(obj, key, x) != NULL; }
+ * tree here, which pt__jw_num's exact-text nodes are not meant for). */
+bool pt__spec_add_num(cJSON *obj, const char *key, double x) { return cJSON_AddNumberToObject(obj, key, x) != NULL; }
 
 /* Exactly one of the keys in names[0..n) present (or none when !required);
  * *which its index or -1. */
-pt_status pt_spec_one_of(pt_jobj *o, const char *const *names, int n, bool required, int *which)
+pt_status pt__spec_one_of(pt_jobj *o, const char *const *names, int n, bool required, int *which)
 {
     char path[PT_JSON_PATH_MAX], list[160] = "";
     size_t used = 0;
@@ -121,15 +121,15 @@ pt_status pt_spec_one_of(pt_jobj *o, const char *const *names, int n, bool requi
     for (int i = 0; i < n; ++i) {
         used += (size_t)snprintf(list + used, sizeof list - used, "%s%s", i ? (i + 1 == n ? " or " : ", ") : "",
                                  names[i]);
-        if (!pt_jobj_peek(o, names[i])) continue;
+        if (!pt__jobj_peek(o, names[i])) continue;
         if (*which >= 0)
-            return pt_error(PT_E_SCHEMA, "%s: give one of %s, not both %s and %s",
-                            pt_json_path(path, o->path, names[i]), list, names[*which], names[i]);
+            return pt__error(PT_E_SCHEMA, "%s: give one of %s, not both %s and %s",
+                            pt__json_path(path, o->path, names[i]), list, names[*which], names[i]);
         *which = i;
     }
     if (*which < 0 && required)
-        return pt_error(PT_E_SCHEMA, "%s: required key is missing (give one of %s)",
-                        pt_json_path(path, o->path, names[0]), list);
+        return pt__error(PT_E_SCHEMA, "%s: required key is missing (give one of %s)",
+                        pt__json_path(path, o->path, names[0]), list);
     return PT_OK;
 }
 
@@ -155,72 +155,72 @@ static pt_status read_mass(spec *s, pt_jobj *o, cJSON *veh)
     static const char *const keys[] = {"test_mass_kg", "test_weight_lb", "curb_mass_kg"};
     int which;
     double m;
-    pt_status st = pt_spec_one_of(o, keys, 3, true, &which);
-    if (st == PT_OK) st = pt_jnum(o, keys[which], PT_IN_OC(0.0, 1e5), &m);
+    pt_status st = pt__spec_one_of(o, keys, 3, true, &which);
+    if (st == PT_OK) st = pt__jnum(o, keys[which], PT_IN_OC(0.0, 1e5), &m);
     if (st != PT_OK) return st;
     if (which == 1) m *= LB_KG;
-    if (which == 2 && !pt_spec_note(s, "test mass: curb mass + 300 lb (%.6g kg), EPA's test weight rule", m + CURB_TO_TEST_KG))
-        return pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
+    if (which == 2 && !pt__spec_note(s, "test mass: curb mass + 300 lb (%.6g kg), EPA's test weight rule", m + CURB_TO_TEST_KG))
+        return pt__error(PT_E_NOMEM, "spec_sheet: out of memory");
     if (which == 2) m += CURB_TO_TEST_KG;
-    return pt_spec_add_num(veh, "mass_kg", m) ? PT_OK : pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
+    return pt__spec_add_num(veh, "mass_kg", m) ? PT_OK : pt__error(PT_E_NOMEM, "spec_sheet: out of memory");
 }
 
 static pt_status read_road_load(spec *s, pt_jobj *o, cJSON *veh, int drive, double *radius)
 {
     char path[PT_JSON_PATH_MAX];
     bool ok = true;
-    const cJSON *cd = pt_jobj_take(o, "coast_down");
+    const cJSON *cd = pt__jobj_take(o, "coast_down");
     if (cd) {
         ok = cJSON_AddItemToObject(veh, "coast_down", cJSON_Duplicate(cd, true));
     } else {
         double cx, area, f;
-        pt_status st = pt_jnum(o, "drag_coefficient", PT_IN(0.0, 3.0), &cx);
-        if (st == PT_OK) st = pt_jnum(o, "frontal_area_m2", PT_IN_OC(0.0, 50.0), &area);
-        if (st == PT_OK) st = pt_jnum_opt(o, "rolling_resistance_coefficient", PT_IN(0.0, 1.0), -1.0, &f);
+        pt_status st = pt__jnum(o, "drag_coefficient", PT_IN(0.0, 3.0), &cx);
+        if (st == PT_OK) st = pt__jnum(o, "frontal_area_m2", PT_IN_OC(0.0, 50.0), &area);
+        if (st == PT_OK) st = pt__jnum_opt(o, "rolling_resistance_coefficient", PT_IN(0.0, 1.0), -1.0, &f);
         if (st != PT_OK)
-            return st == PT_E_SCHEMA && !pt_jobj_peek(o, "drag_coefficient")
-                       ? pt_error(PT_E_SCHEMA, "%s: required key is missing (give coast_down, or drag_coefficient and "
-                                               "frontal_area_m2)", pt_json_path(path, o->path, "coast_down"))
+            return st == PT_E_SCHEMA && !pt__jobj_peek(o, "drag_coefficient")
+                       ? pt__error(PT_E_SCHEMA, "%s: required key is missing (give coast_down, or drag_coefficient and "
+                                               "frontal_area_m2)", pt__json_path(path, o->path, "coast_down"))
                        : st;
         /* passenger-car tyres of today's label classes B-C: 0.008-0.010
          * (EU 2020/740); 0.009 */
-        if (f < 0.0 && (f = 0.009, !pt_spec_note(s, "rolling resistance coefficient %.3g (tyre label class B-C)", f)))
-            return pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
-        ok = pt_spec_add_num(veh, "drag_coefficient", cx) && pt_spec_add_num(veh, "frontal_area_m2", area) &&
-             pt_spec_add_num(veh, "rolling_resistance_coefficient", f);
+        if (f < 0.0 && (f = 0.009, !pt__spec_note(s, "rolling resistance coefficient %.3g (tyre label class B-C)", f)))
+            return pt__error(PT_E_NOMEM, "spec_sheet: out of memory");
+        ok = pt__spec_add_num(veh, "drag_coefficient", cx) && pt__spec_add_num(veh, "frontal_area_m2", area) &&
+             pt__spec_add_num(veh, "rolling_resistance_coefficient", f);
     }
     /* wheel: a tyre size, a radius, or 0.32 m (a 225/50 R17) */
     int which;
     static const char *const wk[] = {"tyre", "wheel_radius_m"};
-    pt_status st = pt_spec_one_of(o, wk, 2, false, &which);
+    pt_status st = pt__spec_one_of(o, wk, 2, false, &which);
     if (st != PT_OK) return st;
     if (which == 0) {
         const char *t;
-        st = pt_jstr(o, "tyre", &t);
+        st = pt__jstr(o, "tyre", &t);
         if (st != PT_OK) return st;
         *radius = tyre_radius(t);
         if (!(*radius > 0.0))
-            return pt_error(PT_E_RANGE, "%s: expected a tyre size such as \"225/45R17\", got \"%.40s\"",
-                            pt_json_path(path, o->path, "tyre"), t);
+            return pt__error(PT_E_RANGE, "%s: expected a tyre size such as \"225/45R17\", got \"%.40s\"",
+                            pt__json_path(path, o->path, "tyre"), t);
     } else if (which == 1) {
-        st = pt_jnum(o, "wheel_radius_m", PT_IN_OC(0.0, 5.0), radius);
+        st = pt__jnum(o, "wheel_radius_m", PT_IN_OC(0.0, 5.0), radius);
         if (st != PT_OK) return st;
     } else {
         *radius = 0.32;
-        if (!pt_spec_note(s, "wheel radius %.3g m (a 225/50 R17)", *radius))
-            return pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
+        if (!pt__spec_note(s, "wheel radius %.3g m (a 225/50 R17)", *radius))
+            return pt__error(PT_E_NOMEM, "spec_sheet: out of memory");
     }
     /* the driven wheels turn on the dynamometer's rolls (the others stand
      * still on a two-wheel-drive dyno): 0.8 kg m^2 per wheel, a 17-18 inch
      * wheel and tyre of about 22 kg */
     int nw = drive == 2 ? 4 : 2;
-    ok = ok && pt_spec_add_num(veh, "wheel_radius_m", *radius) && pt_spec_add_num(veh, "wheel_inertia_kg_m2", 0.8 * nw);
-    ok = ok && pt_spec_note(s, "wheel inertia %.3g kg m^2 (%d driven wheels of 0.8 kg m^2)", 0.8 * nw, nw);
-    ok = ok && pt_jw_str(veh, "driven_axle", drive_names[drive]);
+    ok = ok && pt__spec_add_num(veh, "wheel_radius_m", *radius) && pt__spec_add_num(veh, "wheel_inertia_kg_m2", 0.8 * nw);
+    ok = ok && pt__spec_note(s, "wheel inertia %.3g kg m^2 (%d driven wheels of 0.8 kg m^2)", 0.8 * nw, nw);
+    ok = ok && pt__jw_str(veh, "driven_axle", drive_names[drive]);
     /* static weight on the driven axle: front-engined cars, 60 % on the
      * front axle, 50 % on the rear of a rear-drive car */
-    if (drive != 2) ok = ok && pt_spec_add_num(veh, "driven_axle_load_fraction", drive == 0 ? 0.6 : 0.5);
-    return ok ? PT_OK : pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
+    if (drive != 2) ok = ok && pt__spec_add_num(veh, "driven_axle_load_fraction", drive == 0 ? 0.6 : 0.5);
+    return ok ? PT_OK : pt__error(PT_E_NOMEM, "spec_sheet: out of memory");
 }
 
 /* "auto": a spark-ignition engine above 75 kW/L is turbocharged. A
@@ -242,37 +242,37 @@ static pt_status read_engine(spec *s, pt_jobj *o, cJSON *eng, double *power_out,
     static const char *const pk[] = {"rated_power_w", "rated_power_hp"};
     int which;
     double power, vd;
-    pt_status st = pt_spec_one_of(o, pk, 2, true, &which);
-    if (st == PT_OK) st = pt_jnum(o, pk[which], PT_IN_OC(0.0, which ? 2e6 / HP_W : 2e6), &power);
-    if (st == PT_OK) st = pt_jnum(o, "displacement_l", PT_IN_OC(0.0, 30.0), &vd);
+    pt_status st = pt__spec_one_of(o, pk, 2, true, &which);
+    if (st == PT_OK) st = pt__jnum(o, pk[which], PT_IN_OC(0.0, which ? 2e6 / HP_W : 2e6), &power);
+    if (st == PT_OK) st = pt__jnum(o, "displacement_l", PT_IN_OC(0.0, 30.0), &vd);
     if (st != PT_OK) return st;
     if (which == 1) power *= HP_W;
     *power_out = power;
     const char *names[8] = {"auto"};
     int nt = 1;
-    while (nt < 8 && (names[nt] = pt_engine_generic_technology((size_t)nt - 1)) != NULL) ++nt;
+    while (nt < 8 && (names[nt] = pt__engine_generic_technology((size_t)nt - 1)) != NULL) ++nt;
     int ti;
-    st = pt_jenum_opt(o, "engine_technology", names, nt, 0, &ti);
+    st = pt__jenum_opt(o, "engine_technology", names, nt, 0, &ti);
     if (st != PT_OK) return st;
     const char *tech = ti ? names[ti] : technology_auto(power, vd, kind);
     if (!ti) {
         char text[200];
         snprintf(text, sizeof text, "engine technology %s (auto: specific power %.3g kW/L; turbo_si above %g%s)", tech,
                  power / 1000.0 / vd, TURBO_KW_PER_L, kind == PT_HYBRID ? ", a hybrid's NA engine atkinson_si" : "");
-        if (!note_text(s, text)) return pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
+        if (!note_text(s, text)) return pt__error(PT_E_NOMEM, "spec_sheet: out of memory");
     }
-    bool ok = pt_jw_str(eng, "type", "engine") && pt_jw_str(eng, "model", "generic") &&
-              pt_jw_str(eng, "technology", tech) && pt_spec_add_num(eng, "rated_power_w", power) &&
-              pt_spec_add_num(eng, "displacement_l", vd);
+    bool ok = pt__jw_str(eng, "type", "engine") && pt__jw_str(eng, "model", "generic") &&
+              pt__jw_str(eng, "technology", tech) && pt__spec_add_num(eng, "rated_power_w", power) &&
+              pt__spec_add_num(eng, "displacement_l", vd);
     /* optional (0 and -1: absent; the generic engine's defaults apply) */
     int32_t z;
     double n;
-    st = pt_jint_opt(o, "cylinders", 1, 32, 0, &z);
-    if (st == PT_OK) st = pt_jnum_opt(o, "idle_speed_rpm", PT_IN(300.0, 3000.0), -1.0, &n);
+    st = pt__jint_opt(o, "cylinders", 1, 32, 0, &z);
+    if (st == PT_OK) st = pt__jnum_opt(o, "idle_speed_rpm", PT_IN(300.0, 3000.0), -1.0, &n);
     if (st != PT_OK) return st;
-    if (z > 0) ok = ok && pt_spec_add_num(eng, "cylinders", z);
-    if (n > 0.0) ok = ok && pt_spec_add_num(eng, "idle_speed_rad_s", pt_rpm_to_rad_s(n));
-    return ok ? PT_OK : pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
+    if (z > 0) ok = ok && pt__spec_add_num(eng, "cylinders", z);
+    if (n > 0.0) ok = ok && pt__spec_add_num(eng, "idle_speed_rad_s", pt__rpm_to_rad_s(n));
+    return ok ? PT_OK : pt__error(PT_E_NOMEM, "spec_sheet: out of memory");
 }
 
 /* The shift schedule of an economy calibration, in output speed per gear
@@ -348,9 +348,9 @@ static bool add_converter(spec *s, cJSON *gb, double power, double w_rated, doub
         cJSON_Delete(tc);
         return false;
     }
-    return pt_spec_add_num(tc, "stall_capacity_factor_rad_s_per_sqrt_nm", k0) && pt_spec_add_num(tc, "lockup_min_gear", min_gear) &&
-           pt_spec_add_num(tc, "lockup_speed_rad_s", w_lock) &&
-           pt_spec_note(s, "torque converter: generic characteristic, stall capacity factor %.4g rad/s/sqrt(N m) (stall at "
+    return pt__spec_add_num(tc, "stall_capacity_factor_rad_s_per_sqrt_nm", k0) && pt__spec_add_num(tc, "lockup_min_gear", min_gear) &&
+           pt__spec_add_num(tc, "lockup_speed_rad_s", w_lock) &&
+           pt__spec_note(s, "torque converter: generic characteristic, stall capacity factor %.4g rad/s/sqrt(N m) (stall at "
                 "40 %% of rated speed at the rated-power torque), lock-up from gear %d above %g km/h",
                 k0, min_gear, PT_SPEC_LOCKUP_KMH);
 }
@@ -361,22 +361,22 @@ static pt_status read_gearbox(spec *s, pt_jobj *o, cJSON *gb, double radius, dou
     int type;
     int32_t gears = 0;
     double axle, top;
-    pt_status st = pt_jenum_opt(o, "transmission", tr_names, TR_N, TR_AUTOMATIC, &type);
-    if (st == PT_OK && type != TR_CVT) st = pt_jint(o, "gears", 1, 12, &gears);
-    if (st == PT_OK && type == TR_CVT) st = pt_jint_opt(o, "gears", 1, 1, 1, &gears);
-    if (st == PT_OK) st = pt_jnum(o, "axle_ratio", PT_IN_OC(0.0, 20.0), &axle);
+    pt_status st = pt__jenum_opt(o, "transmission", tr_names, TR_N, TR_AUTOMATIC, &type);
+    if (st == PT_OK && type != TR_CVT) st = pt__jint(o, "gears", 1, 12, &gears);
+    if (st == PT_OK && type == TR_CVT) st = pt__jint_opt(o, "gears", 1, 1, 1, &gears);
+    if (st == PT_OK) st = pt__jnum(o, "axle_ratio", PT_IN_OC(0.0, 20.0), &axle);
     static const char *const tk[] = {"nv_ratio_rpm_per_mph", "top_gear_overall_ratio"};
     int which;
-    if (st == PT_OK) st = pt_spec_one_of(o, tk, 2, true, &which);
-    if (st == PT_OK) st = pt_jnum(o, tk[which], PT_IN_OC(0.0, which ? 50.0 : 500.0), &top);
+    if (st == PT_OK) st = pt__spec_one_of(o, tk, 2, true, &which);
+    if (st == PT_OK) st = pt__jnum(o, tk[which], PT_IN_OC(0.0, which ? 50.0 : 500.0), &top);
     if (st != PT_OK) return st;
     /* N/V: engine rpm per mph in the top gear; the overall ratio is engine
      * over wheel speed, (N/V) (pi/30) / 0.44704 x r */
     if (which == 0) top = top * PT_RAD_S_PER_RPM / MPH_MS * radius;
     double g_top = top / axle;
     if (!(g_top > 0.2 && g_top < 5.0))
-        return pt_error(PT_E_RANGE, "%s: the top gear's ratio (overall ratio / axle_ratio) is %s; expected 0.2 to 5",
-                        pt_json_path(path, o->path, tk[which]), pt_fmt_double(b1, g_top));
+        return pt__error(PT_E_RANGE, "%s: the top gear's ratio (overall ratio / axle_ratio) is %s; expected 0.2 to 5",
+                        pt__json_path(path, o->path, tk[which]), pt__fmt_double(b1, g_top));
     int n = type == TR_CVT ? 12 : gears;
     double spread = n > 1 ? spread_of(type, type == TR_CVT ? 1 : gears) : 1.0, r[12];
     /* geometric steps from 1st to top gear (the usual design rule with
@@ -385,14 +385,14 @@ static pt_status read_gearbox(spec *s, pt_jobj *o, cJSON *gb, double radius, dou
     cJSON *ratios = cJSON_CreateArray();
     bool ok = ratios && cJSON_AddItemToObject(gb, "ratios", ratios);
     for (int g = 0; ok && g < n; ++g) ok = cJSON_AddItemToArray(ratios, cJSON_CreateNumber(r[g]));
-    ok = ok && pt_spec_add_num(gb, "final_drive_ratio", axle) && pt_spec_add_num(gb, "efficiency", gear_efficiency(type)) &&
-         pt_spec_add_num(gb, "final_drive_efficiency", 0.98);
+    ok = ok && pt__spec_add_num(gb, "final_drive_ratio", axle) && pt__spec_add_num(gb, "efficiency", gear_efficiency(type)) &&
+         pt__spec_add_num(gb, "final_drive_efficiency", 0.98);
     if (n > 1) ok = ok && add_shift_map(gb, r, n, axle, w_rated, type);
     /* p2: the engine clutch is the launch device (as in Hyundai's TMED or
      * ZF's 8P hybrid automatics); the torque converter and the continuous
      * CVT are modelled for the conventional architecture only */
     if (kind == PT_HYBRID && (type == TR_AUTOMATIC || type == TR_CVT))
-        ok = ok && pt_spec_note(s, "p2 hybrid: the engine clutch replaces the torque converter%s",
+        ok = ok && pt__spec_note(s, "p2 hybrid: the engine clutch replaces the torque converter%s",
                         type == TR_CVT ? "; the CVT runs as its 12 geometric ratios" : "");
     if (kind != PT_HYBRID && (type == TR_AUTOMATIC || type == TR_CVT))
         ok = ok && add_converter(s, gb, power, w_rated, radius, type);
@@ -400,44 +400,44 @@ static pt_status read_gearbox(spec *s, pt_jobj *o, cJSON *gb, double radius, dou
         cJSON *c = cJSON_CreateObject();
         ok = ok && c && cJSON_AddItemToObject(gb, "cvt", c);
         if (!ok) cJSON_Delete(c);
-        ok = ok && pt_spec_add_num(c, "min_input_speed_rad_s", PT_SPEC_CVT_MIN_RPM * PT_RAD_S_PER_RPM) &&
-             pt_spec_note(s, "CVT: ratio set continuously over %.4g to %.4g (the engine on its best-efficiency line with a "
+        ok = ok && pt__spec_add_num(c, "min_input_speed_rad_s", PT_SPEC_CVT_MIN_RPM * PT_RAD_S_PER_RPM) &&
+             pt__spec_note(s, "CVT: ratio set continuously over %.4g to %.4g (the engine on its best-efficiency line with a "
                   "10 %% reserve, at least %g rpm)", r[n - 1], r[0], PT_SPEC_CVT_MIN_RPM);
     }
-    ok = ok && pt_spec_note(s, "gear ratios: geometric from top gear %.4g, spread %.3g", g_top, spread);
-    if (n > 1) ok = ok && pt_spec_note(s, "shift map: economy schedule, up at 1250 rpm in the next gear at light load%s", "");
-    ok = ok && pt_spec_note(s, "gear efficiency %.3g, final drive %.3g (constant)", gear_efficiency(type), 0.98);
-    return ok ? PT_OK : pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
+    ok = ok && pt__spec_note(s, "gear ratios: geometric from top gear %.4g, spread %.3g", g_top, spread);
+    if (n > 1) ok = ok && pt__spec_note(s, "shift map: economy schedule, up at 1250 rpm in the next gear at light load%s", "");
+    ok = ok && pt__spec_note(s, "gear efficiency %.3g, final drive %.3g (constant)", gear_efficiency(type), 0.98);
+    return ok ? PT_OK : pt__error(PT_E_NOMEM, "spec_sheet: out of memory");
 }
 
 static pt_status spec_build(void **out, pt_jobj *o)
 {
     spec *s = calloc(1, sizeof *s);
-    if (!s) return pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
+    if (!s) return pt__error(PT_E_NOMEM, "spec_sheet: out of memory");
     *out = s;
     s->doc = cJSON_CreateObject();
     s->notes = cJSON_CreateArray();
-    if (!s->doc || !s->notes) return pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
+    if (!s->doc || !s->notes) return pt__error(PT_E_NOMEM, "spec_sheet: out of memory");
     const char *name = "";
     int kind = PT_CONV, drive;
-    pt_status st = pt_jtype(o, "spec_sheet");
-    if (st == PT_OK) st = pt_jstr_opt(o, "name", "", &name);
-    if (st == PT_OK) st = pt_jenum_opt(o, "powertrain", kind_names, PT_KIND_N, PT_CONV, &kind);
-    if (st == PT_OK) st = pt_spec_refuse_keys(o, kind);
+    pt_status st = pt__jtype(o, "spec_sheet");
+    if (st == PT_OK) st = pt__jstr_opt(o, "name", "", &name);
+    if (st == PT_OK) st = pt__jenum_opt(o, "powertrain", kind_names, PT_KIND_N, PT_CONV, &kind);
+    if (st == PT_OK) st = pt__spec_refuse_keys(o, kind);
     if (st != PT_OK) return st;
     s->kind = kind;
     /* the document's keys in their printed order */
     cJSON *veh = NULL, *eng = NULL, *mot = NULL, *bat = NULL, *gb = NULL, *acc = NULL;
-    bool ok = pt_jw_str(s->doc, "type", "powertrain") && pt_jw_str(s->doc, "name", name) &&
-              pt_jw_str(s->doc, "architecture", kind_arch[kind]) && (veh = cJSON_AddObjectToObject(s->doc, "vehicle"));
+    bool ok = pt__jw_str(s->doc, "type", "powertrain") && pt__jw_str(s->doc, "name", name) &&
+              pt__jw_str(s->doc, "architecture", kind_arch[kind]) && (veh = cJSON_AddObjectToObject(s->doc, "vehicle"));
     if (kind != PT_BEV) ok = ok && (eng = cJSON_AddObjectToObject(s->doc, "engine"));
     if (kind != PT_CONV)
         ok = ok && (mot = cJSON_AddObjectToObject(s->doc, "motor")) && (bat = cJSON_AddObjectToObject(s->doc, "battery"));
     ok = ok && (gb = cJSON_AddObjectToObject(s->doc, "gearbox")) && (acc = cJSON_AddObjectToObject(s->doc, "accessories"));
-    if (!ok) return pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
+    if (!ok) return pt__error(PT_E_NOMEM, "spec_sheet: out of memory");
     double radius = 0.0, power = 0.0, w_rated = 0.0, w_motor = 0.0, acc_w;
     bool stop_start = false;
-    st = pt_jenum_opt(o, "drive", drive_names, 3, 0, &drive);
+    st = pt__jenum_opt(o, "drive", drive_names, 3, 0, &drive);
     if (st == PT_OK) st = read_mass(s, o, veh);
     if (st == PT_OK) st = read_road_load(s, o, veh, drive, &radius);
     if (st == PT_OK && eng) st = read_engine(s, o, eng, &power, kind);
@@ -447,53 +447,53 @@ static pt_status spec_build(void **out, pt_jobj *o)
     if (st == PT_OK && eng) {
         const char *tech = cJSON_GetObjectItemCaseSensitive(eng, "technology")->valuestring;
         size_t ti = 0;
-        while (pt_engine_generic_technology(ti) && strcmp(pt_engine_generic_technology(ti), tech) != 0) ++ti;
+        while (pt__engine_generic_technology(ti) && strcmp(pt__engine_generic_technology(ti), tech) != 0) ++ti;
         const cJSON *z = cJSON_GetObjectItemCaseSensitive(eng, "cylinders");
-        st = pt_engine_generic_rated(&w_rated, NULL, ti, power,
+        st = pt__engine_generic_rated(&w_rated, NULL, ti, power,
                                      cJSON_GetObjectItemCaseSensitive(eng, "displacement_l")->valuedouble / 1000.0,
                                      z ? (int32_t)z->valuedouble : 0, 0.0, "");
     }
     if (st == PT_OK && eng) st = read_gearbox(s, o, gb, radius, w_rated, power, kind);
     double mass = st == PT_OK ? cJSON_GetObjectItemCaseSensitive(veh, "mass_kg")->valuedouble : 0.0;
     /* the engine's maximum speed: 1.1 x rated (engine_generic.c) */
-    if (st == PT_OK && mot) st = pt_spec_read_motor(s, o, mot, kind, 1.1 * w_rated, mass, &w_motor);
-    if (st == PT_OK && bat) st = pt_spec_read_battery(s, o, bat, kind, mass);
-    if (st == PT_OK && kind == PT_BEV) st = pt_spec_read_reduction(s, o, gb, radius, w_motor);
+    if (st == PT_OK && mot) st = pt__spec_read_motor(s, o, mot, kind, 1.1 * w_rated, mass, &w_motor);
+    if (st == PT_OK && bat) st = pt__spec_read_battery(s, o, bat, kind, mass);
+    if (st == PT_OK && kind == PT_BEV) st = pt__spec_read_reduction(s, o, gb, radius, w_motor);
     /* engine-driven accessories on the test: the alternator supplying the
      * engine management, fuel pump, fans and lights (about 350 W electrical
      * at 60 %) and the water and oil pumps' share not in the friction
      * correlation: 600 W (chosen in a 300-700 W range on the development
      * set). A hybrid or a BEV feeds the same 12 V loads from the battery
      * through a DC/DC converter of about 90 %: 400 W electrical. */
-    if (st == PT_OK) st = pt_jnum_opt(o, "accessory_power_w", PT_IN(0.0, 1e5), -1.0, &acc_w);
-    bool ss_given = pt_jobj_peek(o, "stop_start") != NULL;
-    if (st == PT_OK && kind != PT_BEV) st = pt_jbool_opt(o, "stop_start", kind == PT_HYBRID, &stop_start);
+    if (st == PT_OK) st = pt__jnum_opt(o, "accessory_power_w", PT_IN(0.0, 1e5), -1.0, &acc_w);
+    bool ss_given = pt__jobj_peek(o, "stop_start") != NULL;
+    if (st == PT_OK && kind != PT_BEV) st = pt__jbool_opt(o, "stop_start", kind == PT_HYBRID, &stop_start);
     if (st != PT_OK) return st;
     if (acc_w < 0.0) {
         acc_w = kind == PT_CONV ? PT_SPEC_ACCESSORY_W : PT_SPEC_ELECTRIC_ACCESSORY_W;
-        ok = kind == PT_CONV ? pt_spec_note(s, "engine accessories %.4g W mechanical", acc_w)
-                             : pt_spec_note(s, "accessories %.4g W electrical (12 V loads through the DC/DC converter)", acc_w);
+        ok = kind == PT_CONV ? pt__spec_note(s, "engine accessories %.4g W mechanical", acc_w)
+                             : pt__spec_note(s, "accessories %.4g W electrical (12 V loads through the DC/DC converter)", acc_w);
     }
-    ok = ok && pt_spec_add_num(acc, kind == PT_CONV ? "mechanical_w" : "electrical_w", acc_w);
+    ok = ok && pt__spec_add_num(acc, kind == PT_CONV ? "mechanical_w" : "electrical_w", acc_w);
     if (kind == PT_HYBRID) {
         /* charge sustaining with the library's rule-based thresholds
          * (docs/json.md "control"; docs/models.md "Backward simulation") */
         cJSON *c = cJSON_AddObjectToObject(s->doc, "control");
-        ok = ok && c && pt_jw_str(c, "strategy", "rule_based") &&
-             pt_spec_note(s, "control: rule_based, charge sustaining, the library's default thresholds (EV launch, engine-on "
+        ok = ok && c && pt__jw_str(c, "strategy", "rule_based") &&
+             pt__spec_note(s, "control: rule_based, charge sustaining, the library's default thresholds (EV launch, engine-on "
                      "power, SOC window soc_low to soc_target)");
-        if (!ss_given) ok = ok && pt_spec_note(s, "stop_start true (the engine stops when it is not needed)");
+        if (!ss_given) ok = ok && pt__spec_note(s, "stop_start true (the engine stops when it is not needed)");
     }
     if (kind != PT_CONV)
-        ok = ok && pt_spec_note(s, "regenerative braking: regen_share 1, within the motor's envelope and the battery's charge "
+        ok = ok && pt__spec_note(s, "regenerative braking: regen_share 1, within the motor's envelope and the battery's charge "
                            "limit; friction brakes take the rest");
-    if (kind != PT_BEV) ok = ok && pt_jw_bool(s->doc, "stop_start", stop_start);
+    if (kind != PT_BEV) ok = ok && pt__jw_bool(s->doc, "stop_start", stop_start);
     ok = ok && cJSON_AddItemToObject(s->doc, "defaults_notes", s->notes);
-    if (!ok) return pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
+    if (!ok) return pt__error(PT_E_NOMEM, "spec_sheet: out of memory");
     s->notes_attached = true;
     /* the vehicle is checked here, so a message names the spec's key */
     pt_vehicle *v;
-    st = pt_vehicle_build_item(&v, veh, "");
+    st = pt__vehicle_build_item(&v, veh, "");
     pt_vehicle_free(v);
     return st;
 }
@@ -502,17 +502,17 @@ static const pt_component_kind spec_kind = {"spec_sheet", spec_build, spec_destr
 
 /* describe function for pt_check_json ("spec_sheet", lib/check_registry.c):
  * the spec sheet and the powertrain it builds are both checked. */
-pt_status pt_spec_describe(char *line, size_t cap, const cJSON *doc);
-pt_status pt_spec_describe(char *line, size_t cap, const cJSON *doc)
+pt_status pt__spec_describe(char *line, size_t cap, const cJSON *doc);
+pt_status pt__spec_describe(char *line, size_t cap, const cJSON *doc)
 {
     spec *s;
-    pt_status st = pt_component_from_item((void **)&s, &spec_kind, doc, "");
+    pt_status st = pt__component_from_item((void **)&s, &spec_kind, doc, "");
     if (st != PT_OK) return st;
-    char *text = pt_json_print(s->doc, false);
+    char *text = pt__json_print(s->doc, false);
     const cJSON *v = cJSON_GetObjectItemCaseSensitive(s->doc, "vehicle"), *e = cJSON_GetObjectItemCaseSensitive(s->doc, "engine"),
                 *g = cJSON_GetObjectItemCaseSensitive(cJSON_GetObjectItemCaseSensitive(s->doc, "gearbox"), "ratios");
     pt_powertrain *p = NULL;
-    st = text ? pt_powertrain_new_from_json(&p, text, strlen(text)) : pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
+    st = text ? pt_powertrain_new_from_json(&p, text, strlen(text)) : pt__error(PT_E_NOMEM, "spec_sheet: out of memory");
     const char *name = cJSON_GetObjectItemCaseSensitive(s->doc, "name")->valuestring;
     double mass = cJSON_GetObjectItemCaseSensitive(v, "mass_kg")->valuedouble;
     int nd = cJSON_GetArraySize(cJSON_GetObjectItemCaseSensitive(s->doc, "defaults_notes"));
@@ -535,13 +535,13 @@ pt_status pt_spec_describe(char *line, size_t cap, const cJSON *doc)
     return st;
 }
 
-pt_status pt_spec_powertrain_from_item(pt_powertrain **out, const cJSON *item, const char *path)
+pt_status pt__spec_powertrain_from_item(pt_powertrain **out, const cJSON *item, const char *path)
 {
     *out = NULL;
     spec *s;
-    pt_status st = pt_component_from_item((void **)&s, &spec_kind, item, path);
+    pt_status st = pt__component_from_item((void **)&s, &spec_kind, item, path);
     if (st != PT_OK) return st;
-    st = pt_powertrain_from_item(out, s->doc, path);
+    st = pt__powertrain_from_item(out, s->doc, path);
     spec_destroy(s);
     return st;
 }
@@ -550,13 +550,13 @@ pt_status pt_spec_powertrain_from_item(pt_powertrain **out, const cJSON *item, c
 static pt_status spec_text(char **out, const char *fn, const char *json, size_t len, bool pretty)
 {
     *out = NULL;
-    if (!json) return pt_error(PT_E_INVALID_ARG, "%s: json is NULL", fn);
+    if (!json) return pt__error(PT_E_INVALID_ARG, "%s: json is NULL", fn);
     spec *s;
-    pt_status st = pt_component_from_json((void **)&s, &spec_kind, json, len);
+    pt_status st = pt__component_from_json((void **)&s, &spec_kind, json, len);
     if (st != PT_OK) return st;
-    *out = pt_json_print(s->doc, pretty);
+    *out = pt__json_print(s->doc, pretty);
     spec_destroy(s);
-    return *out ? PT_OK : pt_error(PT_E_NOMEM, "spec_sheet: out of memory");
+    return *out ? PT_OK : pt__error(PT_E_NOMEM, "spec_sheet: out of memory");
 }
 
 pt_status pt_spec_to_powertrain_json(char *buf, size_t cap, size_t *needed, const char *json, size_t len)
@@ -565,20 +565,20 @@ pt_status pt_spec_to_powertrain_json(char *buf, size_t cap, size_t *needed, cons
     char *text;
     pt_status st = spec_text(&text, "pt_spec_to_powertrain_json", json, len, true);
     if (st != PT_OK) return st;
-    st = pt_copy_out(text, buf, cap, needed);
+    st = pt__copy_out(text, buf, cap, needed);
     cJSON_free(text);
     return st;
 }
 
 pt_status pt_powertrain_new_from_spec_json(pt_powertrain **out, const char *json, size_t len)
 {
-    if (!out) return pt_error(PT_E_INVALID_ARG, "pt_powertrain_new_from_spec_json: out is NULL");
+    if (!out) return pt__error(PT_E_INVALID_ARG, "pt_powertrain_new_from_spec_json: out is NULL");
     *out = NULL;
     char *text;
-    pt_warning_enter(); /* the spec's warnings and the powertrain's, together */
+    pt__warning_enter(); /* the spec's warnings and the powertrain's, together */
     pt_status st = spec_text(&text, "pt_powertrain_new_from_spec_json", json, len, false);
-    if (st != PT_OK) return pt_warning_leave(st);
+    if (st != PT_OK) return pt__warning_leave(st);
     st = pt_powertrain_new_from_json(out, text, strlen(text));
     cJSON_free(text);
-    return pt_warning_leave(st);
+    return pt__warning_leave(st);
 }

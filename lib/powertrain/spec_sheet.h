@@ -24,20 +24,20 @@ typedef struct spec {
 } spec;
 
 /* Append a note to "defaults_notes", printf-style; false when out of memory. */
-bool pt_spec_note(spec *s, const char *fmt, ...) PT_PRINTF(2, 3);
+bool pt__spec_note(spec *s, const char *fmt, ...) PT_PRINTF(2, 3);
 /* A plain cJSON number member; false when out of memory. */
-bool pt_spec_add_num(cJSON *obj, const char *key, double x);
+bool pt__spec_add_num(cJSON *obj, const char *key, double x);
 /* Exactly one of the keys in names[0..n) present (or none when !required);
  * *which its index or -1. */
-pt_status pt_spec_one_of(pt_jobj *o, const char *const *names, int n, bool required, int *which);
+pt_status pt__spec_one_of(pt_jobj *o, const char *const *names, int n, bool required, int *which);
 
 /* Keys the kind cannot use, refused with their pointer. */
-pt_status pt_spec_refuse_keys(pt_jobj *o, int kind);
+pt_status pt__spec_refuse_keys(pt_jobj *o, int kind);
 /* The motor object (*w_max its maximum speed), the battery object, a BEV's
  * gearbox: see spec_electric.c. */
-pt_status pt_spec_read_motor(spec *s, pt_jobj *o, cJSON *mot, int kind, double w_engine_max, double test_mass,
+pt_status pt__spec_read_motor(spec *s, pt_jobj *o, cJSON *mot, int kind, double w_engine_max, double test_mass,
                              double *w_max);
-pt_status pt_spec_read_battery(spec *s, pt_jobj *o, cJSON *bat, int kind, double test_mass);
-pt_status pt_spec_read_reduction(spec *s, pt_jobj *o, cJSON *gb, double radius, double w_max);
+pt_status pt__spec_read_battery(spec *s, pt_jobj *o, cJSON *bat, int kind, double test_mass);
+pt_status pt__spec_read_reduction(spec *s, pt_jobj *o, cJSON *gb, double radius, double w_max);
 
 #endif

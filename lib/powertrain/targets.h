@@ -19,6 +19,6 @@ typedef struct pt_perf_targets {
 
 /* Read a "targets" object (NULL: none) with messages under the JSON
  * pointer `at`. */
-pt_status pt_targets_parse(pt_perf_targets *t, const cJSON *node, const char *at);
+pt_status pt__targets_parse(pt_perf_targets *t, const cJSON *node, const char *at);
 
 #endif

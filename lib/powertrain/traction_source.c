@@ -8,7 +8,7 @@
 #include "components/engine.h"
 #include "components/motor.h"
 
-void pt_powertrain_traction_source(const pt_powertrain *p, pt_traction_source *q)
+void pt__powertrain_traction_source(const pt_powertrain *p, pt_traction_source *q)
 {
     const pt_coupler *c = p->coupler;
     if (p->motor) {
@@ -18,7 +18,7 @@ void pt_powertrain_traction_source(const pt_powertrain *p, pt_traction_source *q
         q->tmax = m->peak_torque[PT_MOTOR_PEAK];
         q->base = q->peak / q->tmax; /* end of the constant-torque range */
         q->wmax = m->max_speed;
-        q->t_at_wmax = pt_motor_tmot(m, m->max_speed, PT_MOTOR_PEAK);
+        q->t_at_wmax = pt__motor_tmot(m, m->max_speed, PT_MOTOR_PEAK);
         q->s = c ? c->s2 : 1.0;
         q->eta_c = c ? c->eta2 : 1.0;
         q->mode = PT_DRIVE_ELECTRIC;
@@ -30,7 +30,7 @@ void pt_powertrain_traction_source(const pt_powertrain *p, pt_traction_source *q
         q->tmax = 0.0;
         for (size_t i = 0; i < e->w.n; ++i)
             if (e->tmax[i] > q->tmax) q->tmax = e->tmax[i];
-        q->t_at_wmax = pt_engine_tmax_at(e, e->max_w);
+        q->t_at_wmax = pt__engine_tmax_at(e, e->max_w);
         q->s = c ? c->s1 : 1.0;
         q->eta_c = c ? c->eta1 : 1.0;
         q->mode = PT_DRIVE_ENGINE;

@@ -44,3 +44,10 @@ pt_enum_args = [files('check_enums.py'), '--cc', cc.cmd_array()[0], '--values', 
                 '-I', meson.project_source_root() / 'include', '-I', meson.project_build_root() / 'include']
 test('enum_values', python3, args: pt_enum_args, suite: 'abi', timeout: 60)
 test('enum_values_self_test', python3, args: pt_enum_args + ['--self-test'], suite: 'abi', timeout: 60)
+# Internal names are visibly internal: every global symbol of the library's
+# objects and every static inline of lib/'s headers is public or pt__.
+pt_internal_args = [files('check_internal_names.py'), '--include', meson.project_source_root() / 'include',
+                    '--lib-src', meson.project_source_root() / 'lib', '--archive', libpowertrain_internal.full_path()]
+test('internal_names', python3, args: pt_internal_args, depends: libpowertrain_internal, suite: 'abi', timeout: 60)
+test('internal_names_self_test', python3, args: pt_internal_args + ['--self-test'],
+     depends: libpowertrain_internal, suite: 'abi', timeout: 60)

@@ -73,7 +73,7 @@ typedef struct result {
 
 static int solve(result *r, pt_dpmodel *m, int route, int threads, int reps)
 {
-    pt_dpmodel_set_route(m, route);
+    pt__dpmodel_set_route(m, route);
     pt_dpmodel_set_param(m, PT_DPM_THREADS, threads);
     r->best_s = HUGE_VAL;
     r->pre_s = 0;

@@ -29,8 +29,8 @@ static int32_t indep_step(const indep_base *d, int32_t k, double x, double u, in
     *xn = x;
     if (op[PT_OP_INFEASIBLE] != 0) return (int32_t)op[PT_OP_INFEASIBLE];
     double pb = op[PT_OP_BATTERY_POWER], voc, rd, rc, pmax, pmin;
-    pt_battery_state(d->b, x, &voc, &rd, &rc);
-    pt_battery_limits_at(d->b, voc, rd, rc, &pmax, &pmin);
+    pt__battery_state(d->b, x, &voc, &rd, &rc);
+    pt__battery_limits_at(d->b, voc, rd, rc, &pmax, &pmin);
     double r = pb >= 0 ? rd : rc;
     double disc = voc * voc - (4.0 * r) * pb;
     if (pb > pmax || pb < pmin || disc < 0) return PT_OP_BATTERY_LIMIT;

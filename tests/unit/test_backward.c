@@ -1010,7 +1010,7 @@ static void tracked_turns(void)
     len += (size_t)snprintf(csv + len, cap - len, "time_s,speed_m_s,terrain\n");
     for (size_t k = 0; k < n; ++k)
         len += (size_t)snprintf(csv + len, cap - len, "%.17g,%.17g,%d\n", t[k], v[k],
-                                (int)pt_cycle_terrain_at(c, k < n - 1 ? k : n - 2));
+                                (int)pt__cycle_terrain_at(c, k < n - 1 ? k : n - 2));
     pt_cycle *straight = NULL;
     CHECK_OK(pt_cycle_new_from_csv(&straight, csv, len, "straight", 1.0));
     free(csv);
@@ -1022,11 +1022,11 @@ static void tracked_turns(void)
     size_t turning = 0, same = 0;
     for (size_t k = 0; k < m; ++k) {
         double vk, a, g, w, tq, dw;
-        pt_cycle_step_values(c, k, &vk, &a, &g);
-        (void)pt_powertrain_wheel_turn(p, vk, a, g, pt_cycle_turn_radius_at(c, k), pt_cycle_terrain_at(c, k), &w, &tq,
+        pt__cycle_step_values(c, k, &vk, &a, &g);
+        (void)pt_powertrain_wheel_turn(p, vk, a, g, pt__cycle_turn_radius_at(c, k), pt__cycle_terrain_at(c, k), &w, &tq,
                                        &dw);
         same += force[k] == tq / p->radius;
-        turning += pt_cycle_turn_radius_at(c, k) > 0.0 && vk > 0.0;
+        turning += pt__cycle_turn_radius_at(c, k) > 0.0 && vk > 0.0;
     }
     CHECK(same == m);
     CHECK(turning > 10);
@@ -1039,13 +1039,13 @@ static void tracked_turns(void)
      * step the demand force exceeds F_o + F_i by (F_o - F_i) B / (2 R) */
     size_t checked = 0;
     for (size_t k = 0; k < m && checked < 3; ++k) {
-        double vk, a, g, R = pt_cycle_turn_radius_at(c, k);
-        pt_cycle_step_values(c, k, &vk, &a, &g);
+        double vk, a, g, R = pt__cycle_turn_radius_at(c, k);
+        pt__cycle_step_values(c, k, &vk, &a, &g);
         if (!(R > 0.0) || !(vk > 1.0)) continue;
         double fo, fi, pw;
         const char *why;
         const pt_vehicle *veh = p->vehicle;
-        if (pt_vehicle_track_(&fo, &fi, &pw, veh, vk, a, g, R, &veh->terrain[pt_cycle_terrain_at(c, k)], &why) != PT_OK)
+        if (pt__vehicle_track_(&fo, &fi, &pw, veh, vk, a, g, R, &veh->terrain[pt__cycle_terrain_at(c, k)], &why) != PT_OK)
             continue;
         double hand = (fo + fi) + (fo - fi) * veh->tread / (2.0 * R);
         CHECK_REL(force[k], hand, 1e-9);

@@ -103,9 +103,9 @@ static void test_builtin_figures(void)
     /* mean speed while moving = distance / (1800 - 408) s */
     CHECK_NEAR(fig(c, PT_CYCLE_MEAN_MOVING_SPEED_M_S), 14479.75 / 1392.0, 1e-12);
     /* phases of GB/T 38146.1 (README): 2.4516 / 5.9054 / 6.1227 km */
-    CHECK_NEAR(pt_cycle_distance_to(c, 674) / 1000.0, 2.4516, 0.5e-4);
-    CHECK_NEAR((pt_cycle_distance_to(c, 1367) - pt_cycle_distance_to(c, 674)) / 1000.0, 5.9054, 0.5e-4);
-    CHECK_NEAR((fig(c, PT_CYCLE_DISTANCE_M) - pt_cycle_distance_to(c, 1367)) / 1000.0, 6.1227, 0.5e-4);
+    CHECK_NEAR(pt__cycle_distance_to(c, 674) / 1000.0, 2.4516, 0.5e-4);
+    CHECK_NEAR((pt__cycle_distance_to(c, 1367) - pt__cycle_distance_to(c, 674)) / 1000.0, 5.9054, 0.5e-4);
+    CHECK_NEAR((fig(c, PT_CYCLE_DISTANCE_M) - pt__cycle_distance_to(c, 1367)) / 1000.0, 6.1227, 0.5e-4);
     pt_cycle_free(c);
 
     /* WLTC_3b phases (README): 3.0945 / 4.7559 / 7.1617 / 8.2541 km */
@@ -113,20 +113,20 @@ static void test_builtin_figures(void)
     const size_t ends[] = {0, 589, 1022, 1477, 1800};
     const double km[] = {3.0945, 4.7559, 7.1617, 8.2541};
     for (int p = 0; p < 4; ++p)
-        CHECK_NEAR((pt_cycle_distance_to(c, ends[p + 1]) - pt_cycle_distance_to(c, ends[p])) / 1000.0, km[p], 0.5e-4);
+        CHECK_NEAR((pt__cycle_distance_to(c, ends[p + 1]) - pt__cycle_distance_to(c, ends[p])) / 1000.0, km[p], 0.5e-4);
     pt_cycle_free(c);
 
     /* FTP75 bags (README): 5.7792 / 6.2110 / 5.7792 km */
     c = builtin("FTP75");
-    CHECK_NEAR(pt_cycle_distance_to(c, 505) / 1000.0, 5.7792, 0.5e-4);
-    CHECK_NEAR((pt_cycle_distance_to(c, 1369) - pt_cycle_distance_to(c, 505)) / 1000.0, 6.2110, 0.5e-4);
-    CHECK_NEAR((pt_cycle_distance_to(c, 1874) - pt_cycle_distance_to(c, 1369)) / 1000.0, 5.7792, 0.5e-4);
+    CHECK_NEAR(pt__cycle_distance_to(c, 505) / 1000.0, 5.7792, 0.5e-4);
+    CHECK_NEAR((pt__cycle_distance_to(c, 1369) - pt__cycle_distance_to(c, 505)) / 1000.0, 6.2110, 0.5e-4);
+    CHECK_NEAR((pt__cycle_distance_to(c, 1874) - pt__cycle_distance_to(c, 1369)) / 1000.0, 5.7792, 0.5e-4);
     pt_cycle_free(c);
 
     /* NEDC: ECE x 4 = 4.0583 km, EUDC 6.9549 km, 62.59 km/h */
     c = builtin("NEDC");
-    CHECK_NEAR(pt_cycle_distance_to(c, 780) / 1000.0, 4.0583, 0.5e-4);
-    CHECK_NEAR((fig(c, PT_CYCLE_DISTANCE_M) - pt_cycle_distance_to(c, 780)) / 400.0 * 3.6, 62.59, 0.005);
+    CHECK_NEAR(pt__cycle_distance_to(c, 780) / 1000.0, 4.0583, 0.5e-4);
+    CHECK_NEAR((fig(c, PT_CYCLE_DISTANCE_M) - pt__cycle_distance_to(c, 780)) / 400.0 * 3.6, 62.59, 0.005);
     pt_cycle_free(c);
 
     CHECK_ERR(pt_cycle_new_builtin(&c, "WLTC"), PT_E_NOT_FOUND,
@@ -400,8 +400,8 @@ static void test_concat_and_repeat(void)
         CHECK(fig(r, PT_CYCLE_DURATION_S) == 151.0);
         CHECK(r->terrain[100] == 0 && r->terrain[101] == 1);
         CHECK(r->accel_m_s2[100] == -5.0);
-        CHECK(pt_cycle_terrain_at(r, 100) == 0 && pt_cycle_terrain_at(r, 101) == 1);
-        CHECK(pt_cycle_gear_at(r, 5) == -1 && pt_cycle_turn_radius_at(r, 5) == 0.0);
+        CHECK(pt__cycle_terrain_at(r, 100) == 0 && pt__cycle_terrain_at(r, 101) == 1);
+        CHECK(pt__cycle_gear_at(r, 5) == -1 && pt__cycle_turn_radius_at(r, 5) == 0.0);
         /* 10*100 + (10 + 5)/2 * 1 + 5*50 */
         CHECK(fig(r, PT_CYCLE_DISTANCE_M) == 1257.5);
         pt_cycle_free(r);

@@ -337,7 +337,7 @@ static void test_bit_identity(void)
                                 CHECK_OK(pt_dp_set_param(dp, PT_DP_INFEASIBLE_HANDLING, PT_DP_PENALTY));
                                 CHECK_OK(pt_dp_set_param(dp, PT_DP_PENALTY_COST, 50.0));
                             }
-                            pt_dp_force_scalar_(dp, scalar);
+                            pt__dp_force_scalar_(dp, scalar);
                             CHECK_OK(pt_dp_solve(dp));
                             collect(route + threads + scalar == 1 ? ref : o, dp);
                             if (route + threads + scalar > 1) CHECK(same(ref, o));
@@ -405,7 +405,7 @@ static void test_against_plain_dp(void)
                 pt_dp *dp = problem(route, &r, nx, 1, 0);
                 CHECK_OK(pt_dp_set_param(dp, PT_DP_INFEASIBLE_HANDLING, PT_DP_PENALTY));
                 CHECK_OK(pt_dp_set_param(dp, PT_DP_PENALTY_COST, pen));
-                pt_dp_force_scalar_(dp, scalar);
+                pt__dp_force_scalar_(dp, scalar);
                 CHECK_OK(pt_dp_solve(dp));
                 double back;
                 CHECK_OK(pt_dp_optimal_cost(NULL, &back, dp));
@@ -498,7 +498,7 @@ static void test_policy_at_nodes(void)
     int n = 0;
     for (int32_t k = 0; k < N; k += 3)
         for (int32_t i = 0; i < 61; i += 2) {
-            double x = pt_dp_node_(dp, i), J, v;
+            double x = pt__dp_node_(dp, i), J, v;
             int32_t j;
             CHECK_OK(pt_dp_cost_to_go(&J, dp, k, x));
             pt_status s = pt_dp_policy(&j, NULL, &v, dp, k, 0, x);
@@ -557,12 +557,12 @@ static void test_reuse_and_errors(void)
     CHECK_OK(pt_dp_optimal_cost(&c1, NULL, dp));
     CHECK_OK(pt_dp_solve(dp));
     CHECK_OK(pt_dp_optimal_cost(&c2, NULL, dp));
-    CHECK(pt_dp_allocations_(dp) == 1 && c1 == c2);
+    CHECK(pt__dp_allocations_(dp) == 1 && c1 == c2);
     CHECK_OK(pt_dp_set_param(dp, PT_DP_STATE_POINTS, 81));
     free(r.seen);
     rec_init(&r, 81);
     CHECK_OK(pt_dp_solve(dp));
-    CHECK(pt_dp_allocations_(dp) == 2);
+    CHECK(pt__dp_allocations_(dp) == 2);
     /* cancelling from the stage call */
     r.cancel_at = 50;
     CHECK_ERR(pt_dp_solve(dp), PT_E_CANCELLED, "dp: cancelled by the model's stage call at stage 50");

@@ -85,7 +85,7 @@ static void test_base_infeasible(void)
     CHECK(pt_dpmodel_solve(m) == PT_E_INFEASIBLE);
     int32_t stage = -1, reason = -1;
     CHECK_OK(pt_dpmodel_infeasibility(&stage, &reason, m));
-    CHECK(stage > 0 && stage < (int32_t)pt_cycle_steps(c) && reason == PT_OP_ENGINE_SPEED_LIMIT);
+    CHECK(stage > 0 && stage < (int32_t)pt__cycle_steps(c) && reason == PT_OP_ENGINE_SPEED_LIMIT);
     printf("base example (HF 0.19): infeasible at stage %d, reason %d\n", stage, reason);
     pt_dpmodel_free(m);
     pt_cycle_free(c);
@@ -98,7 +98,7 @@ static void test_cycle_modes(pt_powertrain *p, const char *what)
     pt_dpmodel *m = hetv_dpmodel(p, c);
     CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_THREADS, 2));
     CHECK_OK(pt_dpmodel_solve(m));
-    const size_t N = pt_cycle_steps(c);
+    const size_t N = pt__cycle_steps(c);
     double tol = 0;
     CHECK_OK(pt_dpmodel_get_param(&tol, m, PT_DPM_FINAL_TOLERANCE));
     CHECK_NEAR(fig(m, PT_DPM_SOC_FINAL), 0.65, tol + 1e-12); /* charge-sustaining (eq. 16) */
@@ -137,8 +137,8 @@ static void test_cycle_modes(pt_powertrain *p, const char *what)
         double v, a, g, sum_n, pw;
         pt_cycle_step(&v, &a, &g, c, k);
         if (v == 0.0 && a <= 0.0) continue; /* standstill: the brakes hold it */
-        double R = pt_cycle_turn_radius_at(c, k);
-        int32_t ter = pt_cycle_terrain_at(c, k);
+        double R = pt__cycle_turn_radius_at(c, k);
+        int32_t ter = pt__cycle_terrain_at(c, k);
         CHECK_OK(pt_vehicle_track_forces(NULL, NULL, &sum_n, &pw, p->vehicle, v, a, g, R, ter));
         turns += R != 0.0;
         soft += ter == 1;
@@ -294,7 +294,7 @@ static void test_same_as_public_callback(void)
     pt_dpmodel_set_param(m, PT_DPM_SOC_INITIAL, 0.65);
     pt_dpmodel_set_param(m, PT_DPM_FINAL_TOLERANCE, 0.004);
     for (int route = 0; route <= 1; ++route) {
-        CHECK_OK(pt_dpmodel_set_route(m, route));
+        CHECK_OK(pt__dpmodel_set_route(m, route));
         CHECK_OK(pt_dpmodel_solve(m));
         double xs[STEPS + 1], ci[STEPS];
         CHECK_OK(pt_dpmodel_series(xs, STEPS + 1, &needed, m, PT_DPM_SERIES_SOC));

@@ -103,7 +103,7 @@ static void one_vehicle(const vehicle *v)
     char path[512];
     snprintf(path, sizeof path, "%s/%s", PT_SOURCE_ROOT, v->file);
     cJSON *doc = NULL;
-    CHECK_OK(pt_json_parse_file(&doc, path));
+    CHECK_OK(pt__json_parse_file(&doc, path));
     if (!doc) return;
     const char *name = strrchr(v->file, '/') + 1;
     /* the rules: the architecture's strategies, and the vehicle's own control */

@@ -99,9 +99,9 @@ static void test_same_as_public_callback(void)
     pt_dpmodel_set_param(m, PT_DPM_FINAL_TOLERANCE, 0.003);
     /* the route is a test switch, not API: its old parameter slot is refused */
     CHECK_ERR(pt_dpmodel_set_param(m, PT_DPM_RESERVED_14, 1), PT_E_INVALID_ARG, "pt_dpmodel_set_param: unknown parameter 14");
-    CHECK(pt_dpmodel_set_route(m, 2) == PT_E_RANGE);
+    CHECK(pt__dpmodel_set_route(m, 2) == PT_E_RANGE);
     for (int route = 0; route <= 1; ++route) {
-        CHECK_OK(pt_dpmodel_set_route(m, route));
+        CHECK_OK(pt__dpmodel_set_route(m, route));
         CHECK_OK(pt_dpmodel_solve(m));
         double xs[301], ci[300];
         CHECK_OK(pt_dpmodel_series(xs, 301, &needed, m, PT_DPM_SERIES_SOC));
@@ -290,10 +290,10 @@ static void test_convergence(void)
     CHECK(g == PT_DP_GRID_LINES);
     CHECK_OK(pt_dpmodel_solve(m));
     const double fl = fig(m, PT_DPM_FUEL_G), bl = fig(m, PT_DPM_BACKWARD_COST);
-    CHECK_OK(pt_dpmodel_set_route(m, PT_DPM_ROUTE_CALLBACK));
+    CHECK_OK(pt__dpmodel_set_route(m, PT_DPM_ROUTE_CALLBACK));
     CHECK_OK(pt_dpmodel_solve(m));
     CHECK(fig(m, PT_DPM_FUEL_G) == fl && fig(m, PT_DPM_BACKWARD_COST) == bl);
-    CHECK_OK(pt_dpmodel_set_route(m, PT_DPM_ROUTE_BUILTIN));
+    CHECK_OK(pt__dpmodel_set_route(m, PT_DPM_ROUTE_BUILTIN));
     CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_THREADS, 2));
     CHECK_OK(pt_dpmodel_solve(m));
     CHECK(fig(m, PT_DPM_FUEL_G) == fl && fig(m, PT_DPM_BACKWARD_COST) == bl);
@@ -438,7 +438,7 @@ static void test_threads_channels_params(void)
         if (e > worst_soc) worst_soc = e;
         /* terminal power = (Voc - R I) I at the step's SOC */
         double voc, rd, rc;
-        pt_battery_state(b, xs1[k], &voc, &rd, &rc);
+        pt__battery_state(b, xs1[k], &voc, &rd, &rc);
         double pe = fabs((voc - (pb[k] >= 0 ? rd : rc) * cur[k]) * cur[k] - pb[k]);
         if (pe > worst_p) worst_p = pe;
         ok_gear &= gear[k] >= 1 && gear[k] <= 5;
@@ -592,7 +592,7 @@ static double stored_energy_simpson(const pt_battery *b, double s0, double s1)
  * torque x speed x dt while it runs) over fuel energy (with the starts). */
 static double mean_engine_efficiency(const pt_dpmodel *m, const pt_cycle *c, double lhv)
 {
-    const size_t N = pt_cycle_steps(c);
+    const size_t N = pt__cycle_steps(c);
     double *te = malloc(N * sizeof *te), *we = malloc(N * sizeof *we), *on = malloc(N * sizeof *on), dt = c->dt_s;
     size_t needed;
     CHECK_OK(pt_dpmodel_series(te, N, &needed, m, PT_DPM_SERIES_OP + PT_OP_ENGINE_TORQUE));

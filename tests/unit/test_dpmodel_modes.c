@@ -170,7 +170,7 @@ static void test_routes_and_threads(void)
     size_t n = 0;
     double *ctl[RUNS], cost[RUNS], fuel[RUNS];
     for (int r = 0; r < RUNS; ++r) {
-        CHECK_OK(pt_dpmodel_set_route(m, route[r]));
+        CHECK_OK(pt__dpmodel_set_route(m, route[r]));
         CHECK_OK(pt_dpmodel_set_param(m, PT_DPM_THREADS, threads[r]));
         CHECK_OK(pt_dpmodel_solve(m));
         n = (size_t)fig(m, PT_DPM_STAGES);

@@ -823,8 +823,8 @@ static void test_bad_inputs(void)
     /* nested in a larger document (the powertrain layer): pointers carry the parent */
     const char nest[] = "{\"engine\":{\"builtin\":\"engine_si41_geo_1l\",\"max_speed_rad_s\":700}}";
     cJSON *doc = NULL;
-    CHECK_OK(pt_json_parse(&doc, nest, strlen(nest)));
-    CHECK_ERR(pt_engine_from_item(&e, cJSON_GetObjectItemCaseSensitive(doc, "engine"), "/engine"), PT_E_RANGE,
+    CHECK_OK(pt__json_parse(&doc, nest, strlen(nest)));
+    CHECK_ERR(pt__engine_from_item(&e, cJSON_GetObjectItemCaseSensitive(doc, "engine"), "/engine"), PT_E_RANGE,
               "/engine/max_speed_rad_s: expected a number <= 596.9 (the last speed_rad_s point), got 700");
     cJSON_Delete(doc);
     CHECK_ERR(pt_engine_new_builtin(&e, "engine_nope"), PT_E_NOT_FOUND,

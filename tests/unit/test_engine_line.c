@@ -4,7 +4,7 @@
  * 0), Willans fits of both, the four generic technologies, and a map with
  * the "continue" fuel policy.
  *
- * The reference minimises the fuel rate pt_engine_fuel_raw(w, P / w) over
+ * The reference minimises the fuel rate pt__engine_fuel_raw(w, P / w) over
  * the feasible speeds (P / w within the full load; the line stays inside it,
  * the envelope checks' 1e-9 band only absorbing rounding) by a dense grid
  * (DENSE speeds), then zooms on the best grid points (grids of ZOOM points
@@ -27,8 +27,8 @@ enum { DENSE = 2049, ZOOM = 17 };
 static double ref_fuel(const pt_engine *e, double P, double w)
 {
     double T = P / w;
-    if (P > 0.0 && T > pt_engine_tmax_at(e, w)) return HUGE_VAL;
-    return pt_engine_fuel_raw(e, w, T);
+    if (P > 0.0 && T > pt__engine_tmax_at(e, w)) return HUGE_VAL;
+    return pt__engine_fuel_raw(e, w, T);
 }
 
 /* least fuel near w0 (a grid point of step h): grids of ZOOM points on
@@ -59,8 +59,8 @@ static void check_engine(const char *label, const pt_engine *e)
         double P = e->line_p[k], w = e->line_w[k], T = e->line_t[k], fl = e->line_f[k];
         CHECK_REL(T * w, P, 1e-12);
         CHECK(w >= lo && w <= hi);
-        CHECK(T <= pt_engine_tmax_at(e, w) * (1.0 + PT_ENGINE_TMAX_RTOL));
-        CHECK_REL(fl, pt_engine_fuel_raw(e, w, T), 1e-15);
+        CHECK(T <= pt__engine_tmax_at(e, w) * (1.0 + PT_ENGINE_TMAX_RTOL));
+        CHECK_REL(fl, pt__engine_fuel_raw(e, w, T), 1e-15);
         double fd = HUGE_VAL;
         for (int m = 0; m < DENSE; ++m) {
             f[m] = ref_fuel(e, P, m == DENSE - 1 ? hi : lo + h * m);
@@ -86,7 +86,7 @@ static void check_engine(const char *label, const pt_engine *e)
     /* zero power: the least idle fuel over the speeds */
     double f0 = HUGE_VAL;
     for (int m = 0; m < DENSE; ++m) {
-        double x = pt_engine_fuel_raw(e, m == DENSE - 1 ? hi : lo + h * m, 0.0);
+        double x = pt__engine_fuel_raw(e, m == DENSE - 1 ? hi : lo + h * m, 0.0);
         if (x < f0) f0 = x;
     }
     CHECK(e->line_t[0] == 0.0);
@@ -94,7 +94,7 @@ static void check_engine(const char *label, const pt_engine *e)
     /* rated power: the rated point on the full-load curve */
     int r = PT_ENGINE_LINE_N - 1;
     CHECK(e->line_w[r] == e->rated_speed_w);
-    CHECK_REL(e->line_t[r], pt_engine_tmax_at(e, e->rated_speed_w), 1e-15);
+    CHECK_REL(e->line_t[r], pt__engine_tmax_at(e, e->rated_speed_w), 1e-15);
     printf("%-28s line above the dense grid by at most %.2e, off the zoomed search by at most %.2e%s\n", label,
            worst_dense, worst_zoom, pt_test_failed > fails ? "  FAILED" : "");
 }

@@ -42,11 +42,11 @@ static pt_engine *willans_engine(void)
 static void model_of(pt_thermal_model *m, pt_engine *e, double c, double ua, double t_open)
 {
     pt_engine_thermal t;
-    pt_engine_thermal_defaults(&t);
+    pt__engine_thermal_defaults(&t);
     t.heat_capacity_j_k = c;
     t.ambient_ua_w_k = ua;
     t.thermostat_c = t_open;
-    pt_thermal_prepare(m, &t, e);
+    pt__thermal_prepare(m, &t, e);
 }
 
 /* C dT/dt = q - UA (T - Ta) from T0 = Ta: T(t) = Ta + q/UA (1 - exp(-t UA/C)),
@@ -61,8 +61,8 @@ static void ode_by_hand(void)
     double hand = ta + q / 20.0 * (1.0 - exp(-t * 20.0 / 80e3));
     double one = ta, many = ta;
     pt_thermal_flows f1 = {0}, fn = {0};
-    pt_thermal_step(&m, q, ta, t, pt_thermal_decay(&m, t), &one, &f1);
-    for (int k = 0; k < 300; ++k) pt_thermal_step(&m, q, ta, 1.0, pt_thermal_decay(&m, 1.0), &many, &fn);
+    pt__thermal_step(&m, q, ta, t, pt__thermal_decay(&m, t), &one, &f1);
+    for (int k = 0; k < 300; ++k) pt__thermal_step(&m, q, ta, 1.0, pt__thermal_decay(&m, 1.0), &many, &fn);
     CHECK_NEAR(one, hand, 1e-9);
     CHECK_NEAR(many, hand, 1e-9);
     /* energy: in = stored + ambient (no radiator below the thermostat) */
@@ -74,12 +74,12 @@ static void ode_by_hand(void)
     /* linear limit: UA = 1e-6 W/K */
     model_of(&m, e, 80e3, 1e-6, 130.0);
     double lin = 20.0;
-    pt_thermal_step(&m, q, 20.0, 600.0, pt_thermal_decay(&m, 600.0), &lin, NULL);
+    pt__thermal_step(&m, q, 20.0, 600.0, pt__thermal_decay(&m, 600.0), &lin, NULL);
     CHECK_NEAR(lin, 20.0 + q * 600.0 / 80e3, 1e-6);
     /* soak: engine off, T - Ta decays by exp(-t UA / C) */
     model_of(&m, e, 80e3, 20.0, 90.0);
     double soak = 90.0;
-    pt_thermal_step(&m, 0.0, 25.0, 600.0, pt_thermal_decay(&m, 600.0), &soak, NULL);
+    pt__thermal_step(&m, 0.0, 25.0, 600.0, pt__thermal_decay(&m, 600.0), &soak, NULL);
     CHECK_NEAR(soak, 25.0 + 65.0 * exp(-600.0 * 20.0 / 80e3), 1e-9);
     pt_engine_free(e);
 }
@@ -96,7 +96,7 @@ static void thermostat_and_closure(void)
     double opened = -1.0;
     for (int k = 0; k < 3000; ++k) {
         double q = 4000.0 + 2000.0 * sin(0.01 * k); /* a varying heat input above the loss at 90 C (1050 W) */
-        pt_thermal_step(&m, q, 20.0, 1.0, pt_thermal_decay(&m, 1.0), &T, &f);
+        pt__thermal_step(&m, q, 20.0, 1.0, pt__thermal_decay(&m, 1.0), &T, &f);
         if (opened < 0.0 && T >= 90.0) opened = k + 1.0;
         CHECK(T <= 90.0);
     }
@@ -110,7 +110,7 @@ static void thermostat_and_closure(void)
     T = 20.0;
     int k = 0;
     while (T < 90.0 && k < 100000) {
-        pt_thermal_step(&m, q, 20.0, 1.0, pt_thermal_decay(&m, 1.0), &T, NULL);
+        pt__thermal_step(&m, q, 20.0, 1.0, pt__thermal_decay(&m, 1.0), &T, NULL);
         ++k;
     }
     CHECK(fabs(k - t_hand) <= 1.0); /* reached within the 1 s step holding t_hand */
@@ -125,18 +125,18 @@ static void friction_factor(void)
     pt_engine *e = willans_engine();
     pt_thermal_model m;
     model_of(&m, e, 0.0, 0.0, 100.0);
-    CHECK_NEAR(pt_thermal_friction_factor(&m, 40.0), pow(44.0 / 8.6, 0.24), 1e-12);
-    CHECK(pt_thermal_friction_factor(&m, 100.0) == 1.0);
-    CHECK(pt_thermal_friction_factor(&m, 120.0) == 1.0);
+    CHECK_NEAR(pt__thermal_friction_factor(&m, 40.0), pow(44.0 / 8.6, 0.24), 1e-12);
+    CHECK(pt__thermal_friction_factor(&m, 100.0) == 1.0);
+    CHECK(pt__thermal_friction_factor(&m, 120.0) == 1.0);
     double prev = 1e300;
     for (double T = -40.0; T < 100.0; T += 5.0) {
-        double phi = pt_thermal_friction_factor(&m, T);
+        double phi = pt__thermal_friction_factor(&m, T);
         CHECK(phi > 1.0 && phi < prev);
         prev = phi;
     }
     /* the default 90 C thermostat: 25 C gives phi = 1.63 (hand: Walther line through 44 and 8.6 mm^2/s) */
     model_of(&m, e, 0.0, 0.0, 90.0);
-    CHECK_NEAR(pt_thermal_friction_factor(&m, 25.0), 1.634, 0.002);
+    CHECK_NEAR(pt__thermal_friction_factor(&m, 25.0), 1.634, 0.002);
     /* defaults by displacement: C = 40 kJ/K and UA = 9 W/K per litre */
     CHECK_NEAR(m.c_j_k, 40e3 * 2.0, 1e-9);
     CHECK_NEAR(m.ua_w_k, 9.0 * 2.0, 1e-12);
@@ -152,18 +152,18 @@ static void cold_fuel_by_hand(void)
     model_of(&m, e, 0.0, 0.0, 90.0);
     double w = 250.0, T = 40.0, temp = 30.0;
     double cm = STROKE / PI * w, tloss = (PML0 + PML2 * cm * cm) * VD / (4.0 * PI);
-    double phi = pt_thermal_friction_factor(&m, temp);
+    double phi = pt__thermal_friction_factor(&m, temp);
     double hot = 0.0;
     CHECK_OK(pt_engine_fuel_rate(&hot, e, w, T));
     CHECK_REL(hot, (T + tloss) * w / (E0 * LHV), 1e-12);
-    double extra = pt_thermal_extra_fuel(&m, e, temp, w, T, hot);
+    double extra = pt__thermal_extra_fuel(&m, e, temp, w, T, hot);
     CHECK_REL(extra, tloss * (phi - 1.0) * w / (E0 * LHV), 1e-9);
-    CHECK(pt_thermal_extra_fuel(&m, e, 90.0, w, T, hot) == 0.0); /* warm */
-    CHECK(pt_thermal_extra_fuel(&m, e, temp, w, -tloss, 0.0) == 0.0); /* fuel cut-off */
+    CHECK(pt__thermal_extra_fuel(&m, e, 90.0, w, T, hot) == 0.0); /* warm */
+    CHECK(pt__thermal_extra_fuel(&m, e, temp, w, -tloss, 0.0) == 0.0); /* fuel cut-off */
     /* heat in: the coolant share of the fuel power, and motoring work when driven */
-    CHECK_NEAR(pt_thermal_heat_in(&m, true, w, T, hot), 0.30 * hot * LHV, 1e-9);
-    CHECK_NEAR(pt_thermal_heat_in(&m, true, w, -10.0, 0.0), 10.0 * w, 1e-9);
-    CHECK(pt_thermal_heat_in(&m, false, w, T, hot) == 0.0);
+    CHECK_NEAR(pt__thermal_heat_in(&m, true, w, T, hot), 0.30 * hot * LHV, 1e-9);
+    CHECK_NEAR(pt__thermal_heat_in(&m, true, w, -10.0, 0.0), 10.0 * w, 1e-9);
+    CHECK(pt__thermal_heat_in(&m, false, w, T, hot) == 0.0);
     pt_engine_free(e);
 }
 

@@ -316,9 +316,9 @@ int main(void)
 {
     tables_match_headers();
     tables_consistent();
-    sim_docs_agree(PT_FAMILY_SIM_PARAM, pt_sim_param_docs, PT_SIM_P_COUNT);
-    sim_docs_agree(PT_FAMILY_SIM_INPUT, pt_sim_input_docs, PT_SIM_IN_COUNT);
-    sim_docs_agree(PT_FAMILY_SIM_OUTPUT, pt_sim_output_docs, PT_SIM_OUT_COUNT);
+    sim_docs_agree(PT_FAMILY_SIM_PARAM, pt__sim_param_docs, PT_SIM_P_COUNT);
+    sim_docs_agree(PT_FAMILY_SIM_INPUT, pt__sim_input_docs, PT_SIM_IN_COUNT);
+    sim_docs_agree(PT_FAMILY_SIM_OUTPUT, pt__sim_output_docs, PT_SIM_OUT_COUNT);
     setters_enforce_tables();
     return pt_test_done("params");
 }

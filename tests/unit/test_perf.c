@@ -294,7 +294,7 @@ static void test_gear_choice_and_inertia(void)
     CHECK_ERR(pt_perf_equivalent_mass(&meq, p, PT_DRIVE_ENGINE, 6), PT_E_RANGE,
               "pt_perf_equivalent_mass: gear 6 outside [1, 5]");
     /* with a clutch, its inertia turns with the gearbox input too (one list
-     * of what turns there, pt_powertrain_input_inertia, shared with the
+     * of what turns there, pt__powertrain_input_inertia, shared with the
      * forward simulation) */
     {
         char with_clutch[2048];

@@ -6,10 +6,10 @@
  *   (T_max i eta_g eta k/(1+k) ro / r, eq. 19-20) or by the motor's reaction
  *   torque (n ro k rm eta T_peak / r), the sides and the speed windows;
  * - the independent check: at the force found the operating point of
- *   pt_powertrain_eval is feasible with the control found, 3 % more is
+ *   pt__powertrain_eval is feasible with the control found, 3 % more is
  *   feasible at no control of a fine grid (both example vehicles);
  * - top speed against a root of an independent full-load force (bisection on
- *   the feasibility of pt_powertrain_eval over a control grid) and a
+ *   the feasibility of pt__powertrain_eval over a control grid) and a
  *   closed-form root of n P / v = F_road;
  * - the modes (no engine-only mode), the perf context (gear speed limits,
  *   equivalent mass) and the report. */
@@ -90,7 +90,7 @@ static bool feasible(const pt_powertrain *p, double v, double f, int g, double u
 {
     pt_op op;
     /* at v = 0 a positive wheel acceleration keeps the point off the brakes */
-    pt_powertrain_eval(p, v / p->radius, f * p->radius, v == 0.0 ? 1e-3 : 0.0, g, u, &op);
+    pt__powertrain_eval(p, v / p->radius, f * p->radius, v == 0.0 ? 1e-3 : 0.0, g, u, &op);
     return op.v[PT_OP_INFEASIBLE] == PT_OP_FEASIBLE;
 }
 
@@ -243,17 +243,17 @@ static void test_hybrid_hand(void)
  * found; 3 % more is feasible at no control of a fine grid. */
 static void check_feasibility(const pt_powertrain *p, const char *what)
 {
-    int ng = pt_powertrain_gears(p), points = 0, zero = 0;
+    int ng = pt__powertrain_gears(p), points = 0, zero = 0;
     for (int m = 0; m < 3; m += 2) {
         pt_drive_mode mode = (pt_drive_mode)m;
         for (int g = 0; g < ng; ++g) {
             double vmax;
             int32_t why;
-            pt_powertrain_speed_range(p, mode, g, &vmax, &why);
+            pt__powertrain_speed_range(p, mode, g, &vmax, &why);
             for (int j = 0; j <= 24; ++j) {
                 double v = vmax * 1.1 * j / 24.0, u = 0.0;
                 int32_t lim;
-                double f = pt_powertrain_max_force_u(p, mode, g, v, &lim, &u);
+                double f = pt__powertrain_max_force_u(p, mode, g, v, &lim, &u);
                 CHECK(isfinite(f) && f >= 0.0);
                 if (f > 0.0) {
                     CHECK(feasible(p, v, f, g, u));
@@ -314,7 +314,7 @@ static void test_motor_quadrant(void)
     double fe = TMAX * RATIOS[0] * ETA_GB * ETA_PG * K / (1.0 + K) * RO / R; /* 19.95 kN */
     double fm = 2.0 * RO * K * RM * ETA_PG * 200.0 / R;                          /* 39.2 kN */
     double u = 0.0;
-    double f = pt_powertrain_max_force_u(p, PT_DRIVE_HYBRID, 0, 5.0, &lim, &u);
+    double f = pt__powertrain_max_force_u(p, PT_DRIVE_HYBRID, 0, 5.0, &lim, &u);
     CHECK_REL(f, fe < fm ? fe : fm, 1e-12);
     /* with 80 N m generating the forward motor speeds would give only
      * 2 ro k rm eta 80 / r = 15.7 kN < fe: the optimum turns the motor backwards */
@@ -322,12 +322,12 @@ static void test_motor_quadrant(void)
     pt_powertrain_free(p);
 }
 
-/* Independent full-load force at v: the largest sprocket force pt_powertrain_eval
+/* Independent full-load force at v: the largest sprocket force pt__powertrain_eval
  * finds feasible, bisected per control of a grid (engine on), best gear. */
 static double indep_force(const pt_powertrain *p, double v)
 {
     double best = 0.0;
-    for (int g = 0; g < pt_powertrain_gears(p); ++g)
+    for (int g = 0; g < pt__powertrain_gears(p); ++g)
         for (int q = 0; q <= 400; ++q) {
             double u = -1.0 + q / 200.0;
             if (!feasible(p, v, 1.0, g, u)) continue;
@@ -350,7 +350,7 @@ static void test_top_speed_independent(void)
 {
     pt_powertrain *p = example_powertrain("paper002_hetv.json");
     double w, t, dw, v0 = 15.0;
-    pt_powertrain_wheel(p, v0, 0.0, 0.0, &w, &t, &dw);
+    pt__powertrain_wheel(p, v0, 0.0, 0.0, &w, &t, &dw);
     CHECK_REL(t / p->radius, hetv_road(v0), 1e-12);
     double top = 0;
     int32_t gear = 0, lim = 0;

@@ -356,7 +356,7 @@ static void test_full_load(void)
         int32_t lim;
         pt_sim_get_output(&a, s, PT_SIM_OUT_ACCEL);
         CHECK_OK(pt_powertrain_max_tractive_force(&f, &lim, p, PT_DRIVE_ELECTRIC, 1, speeds[k]));
-        double road = pt_vehicle_force_(p->vehicle, speeds[k], 0.0, 0.0);
+        double road = pt__vehicle_force_(p->vehicle, speeds[k], 0.0, 0.0);
         double expect = (f - road) / p->vehicle->m_eq;
         printf("full load BEV at %g m/s: a = %.5f m/s^2, (F_max - F_road)/m = %.5f\n", speeds[k], a, expect);
         CHECK_REL(a, expect, 2e-3);
@@ -380,7 +380,7 @@ static void test_full_load(void)
     double i = h->gearbox->total[g], r = h->radius;
     double j_in = h->gearbox->inertia[g] + h->motor->spec.inertia_kg_m2 + h->engine->inertia_kg_m2;
     double m_eff = h->vehicle->m_eq + j_in * i * i * h->gearbox->eta_fwd[g] / (r * r);
-    double expect = (f - pt_vehicle_force_(h->vehicle, v0, 0.0, 0.0)) / m_eff;
+    double expect = (f - pt__vehicle_force_(h->vehicle, v0, 0.0, 0.0)) / m_eff;
     printf("full load P2 (HEV, gear %d) at %g m/s: a = %.5f m/s^2, (F_max - F_road)/m_eff = %.5f\n", g + 1, v0, a,
            expect);
     CHECK_REL(a, expect, 2e-3);
@@ -484,7 +484,7 @@ static void test_lags(void)
         double t0 = s->s.t_e, w = s->s.w_e;
         CHECK(s->s.clutch == PT_CLUTCH_LOCKED);
         CHECK_OK(pt_sim_step(s));
-        double full = pt_engine_tmax_at(p->engine, w); /* full pedal: the command is the full load */
+        double full = pt__engine_tmax_at(p->engine, w); /* full pedal: the command is the full load */
         CHECK_REL(s->s.t_e, full + (t0 - full) * exp(-0.01 / 0.3), 1e-12);
     }
     pt_sim_free(s);
@@ -560,7 +560,7 @@ static void test_regen(void)
     CHECK_OK(pt_sim_get_outputs(o, PT_SIM_OUT_COUNT, s));
     double v = o[PT_SIM_OUT_SPEED], vprev = v - o[PT_SIM_OUT_ACCEL] * 0.01;
     double wm0 = vprev / p->radius * gb->total[0];
-    double tgen = pt_motor_tgen(p->motor, wm0, 0);
+    double tgen = pt__motor_tgen(p->motor, wm0, 0);
     CHECK_REL(-o[PT_SIM_OUT_MOTOR_TORQUE], tgen, 1e-9);
     f_motor = tgen * gb->total[0] / gb->eta_rev[0] / p->radius;
     CHECK_REL(o[PT_SIM_OUT_BRAKE_FORCE], 1.0 * 1500.0 * 8.0 - f_motor, 1e-9);
@@ -680,7 +680,7 @@ static void test_fixed_values(void)
 /* ---- cycles -------------------------------------------------------------------------- */
 
 /* The motor's share of the gearbox-input torque T3 = S1 eta1 T1 + S2 eta2 T2
- * (paper 000; 1 and 1 for a P2), the control value of pt_powertrain_eval. */
+ * (paper 000; 1 and 1 for a P2), the control value of pt__powertrain_eval. */
 static double motor_share(const pt_powertrain *p, double te_shaft, double tm)
 {
     double s1 = p->coupler ? p->coupler->s1 : 1.0, s2 = p->coupler ? p->coupler->s2 : 1.0;
@@ -691,7 +691,7 @@ static double motor_share(const pt_powertrain *p, double te_shaft, double tm)
 }
 
 /* Quasi-static fuel along the simulation's own trajectory: at every step
- * pt_powertrain_eval at the step's mean speed and its acceleration, in the
+ * pt__powertrain_eval at the step's mean speed and its acceleration, in the
  * simulation's gear, with the motor's share of the gearbox-input torque the
  * HCU chose (1 with the engine off), plus the starts. */
 static double quasi_static_fuel(const pt_powertrain *p, const double *ser, size_t rows, double dt)
@@ -702,7 +702,7 @@ static double quasi_static_fuel(const pt_powertrain *p, const double *ser, size_
         double v = 0.5 * (o[PT_SIM_OUT_SPEED] + q[PT_SIM_OUT_SPEED]), a = o[PT_SIM_OUT_ACCEL];
         int g = (int)q[PT_SIM_OUT_GEAR] - 1;
         double w, t, dw;
-        pt_powertrain_wheel(p, v, a, 0.0, &w, &t, &dw);
+        pt__powertrain_wheel(p, v, a, 0.0, &w, &t, &dw);
         double u = 1.0;
         if (p->arch == PT_ARCH_SERIES) { /* the genset's brake power over its rated power */
             double we = o[PT_SIM_OUT_ENGINE_SPEED];
@@ -714,7 +714,7 @@ static double quasi_static_fuel(const pt_powertrain *p, const double *ser, size_
             u = motor_share(p, o[PT_SIM_OUT_ENGINE_TORQUE] - p->acc_mech_w / we, o[PT_SIM_OUT_MOTOR_TORQUE]);
         }
         pt_op op;
-        pt_powertrain_eval(p, w, t, dw, g, u, &op);
+        pt__powertrain_eval(p, w, t, dw, g, u, &op);
         fuel += op.v[PT_OP_FUEL_RATE] * dt;
         if (o[PT_SIM_OUT_ENGINE_ON] > q[PT_SIM_OUT_ENGINE_ON]) fuel += p->start_fuel_g;
     }
@@ -735,7 +735,7 @@ static double cycle_step_fuel(const pt_powertrain *p, const pt_cycle *c, const d
         if (r >= rows) break;
         const double *o = ser + r * PT_SIM_OUT_COUNT;
         double w, t, dw;
-        pt_powertrain_wheel(p, c->v_mean_m_s[k], c->accel_m_s2[k], c->grade_mean[k], &w, &t, &dw);
+        pt__powertrain_wheel(p, c->v_mean_m_s[k], c->accel_m_s2[k], c->grade_mean[k], &w, &t, &dw);
         double u = 1.0;
         if (p->arch == PT_ARCH_SERIES) { /* the genset's brake power over its rated power */
             double we = o[PT_SIM_OUT_ENGINE_SPEED];
@@ -747,7 +747,7 @@ static double cycle_step_fuel(const pt_powertrain *p, const pt_cycle *c, const d
             u = motor_share(p, o[PT_SIM_OUT_ENGINE_TORQUE] - p->acc_mech_w / we, o[PT_SIM_OUT_MOTOR_TORQUE]);
         }
         pt_op op;
-        pt_powertrain_eval(p, w, t, dw, (int)o[PT_SIM_OUT_GEAR] - 1, u, &op);
+        pt__powertrain_eval(p, w, t, dw, (int)o[PT_SIM_OUT_GEAR] - 1, u, &op);
         fuel += op.v[PT_OP_FUEL_RATE] * c->dt_s;
     }
     for (size_t r = 1; r < rows; ++r) /* the starts */

@@ -234,7 +234,7 @@ static void test_segments_and_sensitivity(void)
         steps[1] += seg[0][PT_SZF_MODE_STEPS + m];
         steps[2] += seg[1][PT_SZF_MODE_STEPS + m];
     }
-    CHECK(steps[1] + steps[2] == steps[0] && steps[0] == (double)pt_cycle_steps(full));
+    CHECK(steps[1] + steps[2] == steps[0] && steps[0] == (double)pt__cycle_steps(full));
     /* the whole cycle is one charge-sustaining problem, the segments two: its
      * optimum cannot be worse than the two segments' joined (same start and end
      * SOC; the grids are the same), within the SOC window tolerance */

@@ -35,7 +35,7 @@ static cJSON *build(const char *body)
     char *text = malloc(needed);
     CHECK_OK(pt_spec_to_powertrain_json(text, needed, NULL, js, strlen(js)));
     cJSON *doc = NULL;
-    CHECK_OK(pt_json_parse(&doc, text, strlen(text)));
+    CHECK_OK(pt__json_parse(&doc, text, strlen(text)));
     free(text);
     return doc;
 }

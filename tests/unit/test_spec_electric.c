@@ -45,7 +45,7 @@ static cJSON *build(const char *body)
 {
     char *text = doc_text(body);
     cJSON *doc = NULL;
-    if (text) CHECK_OK(pt_json_parse(&doc, text, strlen(text)));
+    if (text) CHECK_OK(pt__json_parse(&doc, text, strlen(text)));
     free(text);
     return doc;
 }

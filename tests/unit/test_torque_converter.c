@@ -44,12 +44,12 @@ static void hand_point(void)
     pt_gearbox *g = gearbox("{\"type\": \"gearbox\", \"ratios\": [3, 2, 1], " TC_TABLE "}");
     if (!g) return;
     CHECK(g->has_tc);
-    double wp, tp, sr = pt_tc_pump_point(&g->tc, 100.0, 150.0, &wp, &tp);
+    double wp, tp, sr = pt__tc_pump_point(&g->tc, 100.0, 150.0, &wp, &tp);
     CHECK_REL(wp, 156.8124191224515, 1e-12);
     CHECK_REL(sr, 100.0 / 156.8124191224515, 1e-12);
     CHECK_REL(tp, 112.96292845787983, 1e-12);
     double k, tr;
-    pt_tc_curves(&g->tc, sr, &k, &tr);
+    pt__tc_curves(&g->tc, sr, &k, &tr);
     CHECK_REL(wp / sqrt(tp), k, 1e-12);         /* eq. TC1 */
     CHECK_REL(150.0 / tp, tr, 1e-12);           /* eq. TC2 */
     double loss = tp * wp - 150.0 * 100.0;      /* eq. TC3 */
@@ -57,11 +57,11 @@ static void hand_point(void)
     CHECK_REL(loss, tp * wp * (1.0 - tr * sr), 1e-9);
     /* both speeds given: the same torques back */
     double tp2, tt2;
-    pt_tc_torques(&g->tc, wp, 100.0, &tp2, &tt2);
+    pt__tc_torques(&g->tc, wp, 100.0, &tp2, &tt2);
     CHECK_REL(tp2, tp, 1e-12);
     CHECK_REL(tt2, 150.0, 1e-12);
     /* stall (w_t = 0): SR = 0, T_p = 150 / 2 = 75, w_p = 10 sqrt(75) = 86.60254 */
-    sr = pt_tc_pump_point(&g->tc, 0.0, 150.0, &wp, &tp);
+    sr = pt__tc_pump_point(&g->tc, 0.0, 150.0, &wp, &tp);
     CHECK(sr == 0.0);
     CHECK_REL(tp, 75.0, 1e-15);
     CHECK_REL(wp, 86.602540378443865, 1e-15);
@@ -69,7 +69,7 @@ static void hand_point(void)
     for (int i = 0; i < 3; ++i) {
         double s0[] = {0.0, 0.5, 0.9}, k0[] = {10, 12, 20}, t0[] = {2, 1.5, 1.0};
         double w_p = 200.0, T_p = (w_p / k0[i]) * (w_p / k0[i]);
-        sr = pt_tc_pump_point(&g->tc, s0[i] * w_p, t0[i] * T_p, &wp, &tp);
+        sr = pt__tc_pump_point(&g->tc, s0[i] * w_p, t0[i] * T_p, &wp, &tp);
         CHECK_NEAR(sr, s0[i], 1e-13);
         CHECK_REL(wp, w_p, 1e-12);
     }
@@ -83,29 +83,29 @@ static void coupling_limit(void)
 {
     pt_gearbox *g = gearbox("{\"type\": \"gearbox\", \"ratios\": [3, 2, 1], " TC_TABLE "}");
     if (!g) return;
-    double wp, tp, sr = pt_tc_pump_point(&g->tc, 100.0, 5.0, &wp, &tp);
+    double wp, tp, sr = pt__tc_pump_point(&g->tc, 100.0, 5.0, &wp, &tp);
     CHECK_REL(wp, 101.9615242270663, 1e-12);
     CHECK_REL(sr, 0.9807621135331596, 1e-12);
     double prev = wp;
     for (double t = 1.0; t > 1e-12; t *= 0.1) {
-        pt_tc_pump_point(&g->tc, 100.0, t, &wp, &tp);
+        pt__tc_pump_point(&g->tc, 100.0, t, &wp, &tp);
         CHECK(wp >= 100.0 && wp <= prev);
         CHECK(tp * wp >= t * 100.0); /* no energy created */
         prev = wp;
     }
     CHECK_NEAR(prev, 100.0, 1e-8);
-    sr = pt_tc_pump_point(&g->tc, 100.0, 0.0, &wp, &tp);
+    sr = pt__tc_pump_point(&g->tc, 100.0, 0.0, &wp, &tp);
     CHECK(sr == 1.0 && wp == 100.0 && tp == 0.0);
     /* extreme but finite inputs stay finite: a torque of 1e-300 N m (w_t /
      * sqrt(T_t) = 1e152, B overflows) and of 1e12 N m */
-    sr = pt_tc_pump_point(&g->tc, 100.0, 1e-300, &wp, &tp);
+    sr = pt__tc_pump_point(&g->tc, 100.0, 1e-300, &wp, &tp);
     CHECK(sr == 1.0 && wp == 100.0 && isfinite(tp));
-    sr = pt_tc_pump_point(&g->tc, 1e-3, 1e12, &wp, &tp);
+    sr = pt__tc_pump_point(&g->tc, 1e-3, 1e12, &wp, &tp);
     CHECK(sr > 0.0 && sr < 1e-6 && isfinite(wp) && isfinite(tp) && wp > 1e6);
     /* continuous across the last node (turbine capacity factor 18) */
     double wa, wb;
-    pt_tc_pump_point(&g->tc, 18.0 * (1.0 - 1e-9), 1.0, &wa, &tp);
-    pt_tc_pump_point(&g->tc, 18.0 * (1.0 + 1e-9), 1.0, &wb, &tp);
+    pt__tc_pump_point(&g->tc, 18.0 * (1.0 - 1e-9), 1.0, &wa, &tp);
+    pt__tc_pump_point(&g->tc, 18.0 * (1.0 + 1e-9), 1.0, &wb, &tp);
     CHECK_NEAR(wa, 20.0, 1e-6);
     CHECK_NEAR(wb, 20.0, 1e-6);
     pt_gearbox_free(g);
@@ -242,7 +242,7 @@ static void stall_at_idle(void)
     const pt_gearbox *gb = NULL;
     CHECK_OK(pt_powertrain_components(NULL, NULL, NULL, NULL, &gb, p));
     double tp2, tt2;
-    pt_tc_torques(&gb->tc, wi, wt, &tp2, &tt2);
+    pt__tc_torques(&gb->tc, wi, wt, &tp2, &tt2);
     CHECK_REL(op[PT_OP_CLUTCH_LOSS], tp2 * wi - tt2 * wt, 1e-12);
     CHECK(op[PT_OP_BRAKE_TORQUE] > 0.0);
     CHECK(op[PT_OP_ENGINE_SPEED] == wi);

@@ -312,7 +312,7 @@ static void test_arrays_match_points(void)
         CHECK(r[k] == r1 && a[k] == a1 && g[k] == g1 && in[k] == i1 && f[k] == f1 && p[k] == p1);
         CHECK_REL(f1, r1 + a1 + g1 + i1, 1e-15);
         /* the inline evaluator the powertrain layer uses */
-        CHECK(pt_vehicle_force_(v, sp[k], acc[k], gr[k]) == f1);
+        CHECK(pt__vehicle_force_(v, sp[k], acc[k], gr[k]) == f1);
     }
     /* NULL acceleration = 0, NULL grade = the default grade */
     pt_vehicle *h = make("{\"type\": \"vehicle\", \"mass_kg\": 1500, \"drag_coefficient\": 0.30,"
@@ -471,7 +471,7 @@ static void test_tracked_straight_matches_inline(void)
         CHECK_OK(pt_vehicle_track_forces(NULL, NULL, &sum, NULL, v, sp, acc, gr, 0.0, 0));
         CHECK_OK(pt_vehicle_tractive_force(&f, NULL, v, sp, acc, gr));
         CHECK_REL(f, sum, 1e-13);
-        CHECK_REL(pt_vehicle_force_(v, sp, acc, gr), sum, 1e-13);
+        CHECK_REL(pt__vehicle_force_(v, sp, acc, gr), sum, 1e-13);
         CHECK_OK(pt_vehicle_forces(&roll, NULL, NULL, NULL, v, sp, acc, gr));
         CHECK_REL(roll, 0.07 * 13850 * G0 / sqrt(1.0 + gr * gr) + 4000.0, 1e-14);
     }

@@ -45,14 +45,14 @@ def main(argv):
         body = ",".join(str(b) for b in raw)
         lines.append("static const char text_%d[] = {%s%s0};" % (i, body, "," if body else ""))
     lines.append("")
-    lines.append("const pt_builtin_entry pt_builtin_entries[] = {")
+    lines.append("const pt_builtin_entry pt__builtin_entries[] = {")
     for i, (kind, name, summary, raw) in enumerate(entries):
         short = summary  # the whole description: `powertrain list` shows it in full
         lines.append("    {%s, %s, %s, text_%d, %d}," % (c_string(kind), c_string(name), c_string(short), i, len(raw)))
     if not entries:
         lines.append("    {0, 0, 0, 0, 0},")
     lines.append("};")
-    lines.append("const size_t pt_builtin_entry_count = %d;" % len(entries))
+    lines.append("const size_t pt__builtin_entry_count = %d;" % len(entries))
     with open(out, "w", encoding="utf-8") as f:
         f.write("\n".join(lines) + "\n")
 
