@@ -29,13 +29,20 @@ if get_option('fuzzers')
     suite: 'fuzz', timeout: 300, is_parallel: false)
   # issue 20: snapshot blobs into pt_sim_restore, call sequences on the
   # stepping API, mutated vehicles run through perf, backward, forward, DP
-  foreach name : ['sim_restore', 'sim_calls', 'model']
+  # and structure-aware mutation of valid documents (fuzz_struct); the two
+  # model harnesses share their runs and properties (fuzz_run.c)
+  foreach name : ['sim_restore', 'sim_calls', 'model', 'struct']
     exe = executable('fuzz_' + name, 'fuzz_' + name + '.c',
+      name in ['model', 'struct'] ? 'fuzz_run.c' : [],
       dependencies: [libpowertrain_internal_dep, cjson_dep],
       c_args: ['-fsanitize=fuzzer'],
       link_args: ['-fsanitize=fuzzer'])
     test('fuzz_' + name, find_program('run_fuzzer.sh'),
-      args: [exe.full_path(), pt_fuzz_seconds, meson.current_source_dir() / 'seeds_' + name.split('_')[-1]],
+      args: [exe.full_path(), pt_fuzz_seconds]
+        + (name == 'model' ? ['-entropic=0'] : [])
+        + (name == 'struct' ? ['-entropic_scale_per_exec_time=1'] : [])
+        + [meson.current_source_dir() / 'seeds_' + name.split('_')[-1]]
+        + (name == 'struct' ? [meson.project_source_root() / 'examples/vehicles'] : []),
       depends: exe,
       suite: 'fuzz', timeout: 300, is_parallel: false)
   endforeach
