@@ -31,9 +31,12 @@ static void setup(void)
     if (pt_powertrain_new_builtin(&pts[0], "paper000_hev") != PT_OK) abort();
     if (pt_powertrain_new_builtin(&pts[1], "paper001_tmed_phev") != PT_OK) abort();
     if (pt_sim_new(&sims[0], pts[0]) != PT_OK || pt_sim_new(&sims[1], pts[1]) != PT_OK) abort();
-    double t[21], v[21];
-    for (int k = 0; k <= 20; ++k) t[k] = k, v[k] = k < 10 ? 1.5 * k : 30.0 - 1.5 * k;
-    if (pt_cycle_new_from_arrays(&cycle, t, v, NULL, 21, 1.0) != PT_OK) abort();
+    /* 6 s up to 9 m/s and back (run_cycle: 600 steps at the default dt of
+     * 0.01 s, was 2000 with a 20 s cycle, for the same phases: launch,
+     * acceleration, braking to a stop) */
+    double t[7], v[7];
+    for (int k = 0; k <= 6; ++k) t[k] = k, v[k] = k < 3 ? 3.0 * k : 18.0 - 3.0 * k;
+    if (pt_cycle_new_from_arrays(&cycle, t, v, NULL, 7, 1.0) != PT_OK) abort();
 }
 
 static void outputs_finite(const pt_sim *s)

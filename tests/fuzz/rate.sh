@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Executions per CPU second of one harness: RUNS mutations (-seed=1, so the
-# same inputs each time for the same code) from its seed corpus into a fresh
-# corpus, timed by the CPU time of the process (user + sys), which a loaded
-# machine does not change as much as wall time.
-# Usage: rate.sh FUZZER RUNS SEED_DIR... [-- libFuzzer options]
+# same inputs each time for the same code), or for RUNS = Ns N seconds, from
+# its seed corpus into a fresh corpus, timed by the CPU time of the process
+# (user + sys), which a loaded machine does not change as much as wall time.
+# Usage: rate.sh FUZZER RUNS|SECONDSs SEED_DIR... [-- libFuzzer options]
 set -euo pipefail
 fuzzer=$1; runs=$2; shift 2
 dirs=(); opts=()
@@ -13,7 +13,8 @@ while [ $# -gt 0 ]; do
 done
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-/usr/bin/time -f "%U %S" -o "$work/time" "$fuzzer" -runs="$runs" -seed=1 -max_len=65536 \
+case $runs in *s) limit=-max_total_time=${runs%s} ;; *) limit=-runs=$runs ;; esac
+/usr/bin/time -f "%U %S" -o "$work/time" "$fuzzer" "$limit" -seed=1 -max_len=65536 \
   -print_final_stats=1 ${opts[@]+"${opts[@]}"} "$work" "${dirs[@]}" >"$work/log" 2>&1 || { tail -n 30 "$work/log"; exit 1; }
 execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/log")
 cov=$(grep -o 'cov: [0-9]*' "$work/log" | tail -n 1)
