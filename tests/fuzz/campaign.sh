@@ -18,7 +18,7 @@ for spec in "$@"; do
     sim_restore) seeds=("$root/tests/fuzz/seeds_restore") ;;
     sim_calls) seeds=("$root/tests/fuzz/seeds_calls") ;;
     model) opts=(-entropic=0); seeds=("$root/tests/fuzz/seeds_model") ;;
-    struct) opts=(-entropic_scale_per_exec_time=1); seeds=("$root/tests/fuzz/seeds_struct" "$root/examples/vehicles") ;;
+    struct) seeds=("$root/tests/fuzz/seeds_struct" "$root/examples/vehicles") ;;
     *) echo "unknown harness $name" >&2; exit 2 ;;
   esac
   mkdir -p "$out/corpus-$name" "$out/artifacts-$name"

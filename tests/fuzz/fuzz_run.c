@@ -31,8 +31,16 @@ static void run_backward(const pt_powertrain *p, const pt_cycle *c)
     pt_fuzz_refused_with_message(s);
     if (s == PT_OK) {
         double f[PT_BWF_FIGURE_COUNT], dist;
-        for (int i = 0; i < PT_BWF_FIGURE_COUNT; ++i)
-            need(pt_backward_figure(&f[i], b, (pt_backward_figure_id)i) == PT_OK && isfinite(f[i]));
+        static const int needed[] = {PT_BWF_AUDIT_REL_ERROR, PT_BWF_FUEL_G, PT_BWF_FUEL_ENERGY_J, PT_BWF_SOC_FINAL,
+                                     PT_BWF_DISTANCE_M};
+        for (int i = 0; i < PT_BWF_FIGURE_COUNT; ++i) {
+            /* a figure may be refused with a message (CO2 of an unknown fuel), never be non-finite */
+            const pt_status fs = pt_backward_figure(&f[i], b, (pt_backward_figure_id)i);
+            pt_fuzz_refused_with_message(fs);
+            if (fs == PT_OK) need(isfinite(f[i]));
+        }
+        for (size_t i = 0; i < sizeof needed / sizeof *needed; ++i)
+            need(pt_backward_figure(&f[needed[i]], b, (pt_backward_figure_id)needed[i]) == PT_OK);
         need(f[PT_BWF_AUDIT_REL_ERROR] <= 1e-6); /* the energy audit closes (backward.h) */
         need(f[PT_BWF_FUEL_G] >= 0.0 && f[PT_BWF_FUEL_ENERGY_J] >= 0.0);
         need(f[PT_BWF_SOC_FINAL] >= 0.0 && f[PT_BWF_SOC_FINAL] <= 1.0);

@@ -40,7 +40,6 @@ if get_option('fuzzers')
     test('fuzz_' + name, find_program('run_fuzzer.sh'),
       args: [exe.full_path(), pt_fuzz_seconds]
         + (name == 'model' ? ['-entropic=0'] : [])
-        + (name == 'struct' ? ['-entropic_scale_per_exec_time=1'] : [])
         + [meson.current_source_dir() / 'seeds_' + name.split('_')[-1]]
         + (name == 'struct' ? [meson.project_source_root() / 'examples/vehicles'] : []),
       depends: exe,
