@@ -16,10 +16,10 @@
  * - powertrain: pt_check_json agrees with the constructor; to_json reads
  *   back and is a fixed point; then fuzz_run.h (perf, backward, forward, a
  *   small DP) on a 20 s trapezoid.
- * - cycle: pt_check_json agrees; every figure finite; to_json and to_csv
- *   read back with the same samples (or the export is refused as too large,
- *   PT_E_LIMIT); then fuzz_run.h on its first 60 s (at most 121 samples),
- *   with one of the built-in powertrains.
+ * - cycle (up to 100 000 samples): pt_check_json agrees; every figure
+ *   finite; to_json and to_csv read back with the same samples (or the
+ *   export is refused as too large, PT_E_LIMIT), then fuzz_run.h on its
+ *   first 60 s (at most 121 samples), with one of the built-in powertrains.
  * - study: its DP grid capped (11 SOC points, 5 splits, 2 displacement
  *   factors, 1 sensitivity parameter x 1 change, 1 thread; a cycle longer
  *   than 120 s skipped: a study of a hybrid still costs about 0.5 s): every point of every sweep finite, fuel >= 0, SOC_N
@@ -309,11 +309,20 @@ static pt_cycle *prefix(const pt_cycle *c)
     return out;
 }
 
+/* Cycles of more samples are built but neither checked further nor run:
+ * a segment of 10^6 s at 1 s took 13 s under the sanitizers (2.7 s for its
+ * CSV round trip in a plain build), a libFuzzer timeout in the campaign. */
+#define ROUND_TRIP_SAMPLES 100000
+
 static void cycle_doc(const char *text, size_t len)
 {
     pt_cycle *c = NULL;
     pt_status s = pt_cycle_new_from_json(&c, text, len);
     pt_fuzz_refused_with_message(s);
+    if (s == PT_OK && pt_cycle_sample_count(c) > ROUND_TRIP_SAMPLES) { /* the cost of an execution */
+        pt_cycle_free(c);
+        return;
+    }
     check_agrees(text, len, s);
     if (s != PT_OK) return;
     for (int id = PT_CYCLE_DURATION_S; id <= PT_CYCLE_START_S; ++id) {
