@@ -13,9 +13,10 @@ while [ $# -gt 0 ]; do
 done
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+mkdir -p "$(dirname "$0")/artifacts"
 case $runs in *s) limit=-max_total_time=${runs%s} ;; *) limit=-runs=$runs ;; esac
 /usr/bin/time -f "%U %S" -o "$work/time" "$fuzzer" "$limit" -seed=1 -max_len=65536 \
-  -print_final_stats=1 ${opts[@]+"${opts[@]}"} "$work" "${dirs[@]}" >"$work/log" 2>&1 || { tail -n 30 "$work/log"; exit 1; }
+  -print_final_stats=1 -artifact_prefix="$(dirname "$0")/artifacts/" ${opts[@]+"${opts[@]}"} "$work" "${dirs[@]}" >"$work/log" 2>&1 || { tail -n 30 "$work/log"; exit 1; }
 execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/log")
 cov=$(grep -o 'cov: [0-9]*' "$work/log" | tail -n 1)
 read -r user sys <"$work/time"
