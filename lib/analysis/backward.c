@@ -25,6 +25,7 @@
 
 #define MISS_LIST_MAX 100
 #define CS_MAX_RUNS 60
+#define PT_BW_AUDIT_TOLERANCE 1e-6 /* relative residual of the energy audit (energy in vs out) */
 #define CS_TOLERANCE 0.005 /* |dSOC * E_battery| below this share of the fuel energy */
 
 struct pt_backward {
@@ -506,6 +507,15 @@ static pt_status run_with(pt_backward *s, const pt_cycle *cy, double soc0, const
         soc = run_step(s, cy, k, soc, &es, strong, su, &r);
     }
     write_figures(s, &r, n, cy->dt_s, soc0, soc);
+    /* the audit closes to rounding for every legal input (inputs are bounded:
+     * ratios, inertias, speeds); a run that breaks it gives no results */
+    double rel = s->fig[PT_BWF_AUDIT_REL_ERROR];
+    if (!(rel <= PT_BW_AUDIT_TOLERANCE)) {
+        char a[32];
+        s->has_results = false;
+        return pt__error(PT_E_INTERNAL, "pt_backward_run: the energy audit does not close (relative error %s, "
+                         "tolerance 1e-6): no results; please report the vehicle and cycle", pt__fmt_double(a, rel));
+    }
     thermal_figures(s, su, &r);
     s->ran_thermal = su->thermal;
     if (su->split) { /* the first bag's fuel (g, its starts included) and distance, for pt_backward_ftp75 */

@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/json.h"
+#include "core/units.h"
 
 static void clutch_destroy(void *p) { free(p); }
 
@@ -19,7 +20,7 @@ static pt_status clutch_build(void **out, pt_jobj *o)
     pt_status s = pt__jtype(o, "clutch");
     if (s == PT_OK) s = pt__jnum(o, "torque_capacity_nm", PT_GT(0.0), &c->capacity);
     if (s == PT_OK) s = pt__jnum_opt(o, "efficiency", PT_IN_OC(0.0, 1.0), 1.0, &c->eta);
-    if (s == PT_OK) s = pt__jnum_opt(o, "inertia_kg_m2", PT_GE(0.0), 0.0, &c->inertia);
+    if (s == PT_OK) s = pt__jnum_opt(o, "inertia_kg_m2", PT_IN(0.0, PT_INERTIA_MAX), 0.0, &c->inertia);
     if (s == PT_OK) s = pt__jnum_opt(o, "lock_slip_rad_s", PT_GE(0.0), 0.0, &c->lock_slip);
     return s;
 }

@@ -318,7 +318,7 @@ static pt_status build_engine(pt_engine *e, pt_jobj *o)
     } else {
         s = pt__jnum(o, "fuel_lhv_j_g", PT_IN_OC(0.0, 2e5), &e->lhv_j_g);
         if (s == PT_OK) s = pt__jnum(o, "fuel_density_g_l", PT_IN_OC(0.0, 2e4), &e->density_g_l);
-        if (s == PT_OK) s = pt__jnum(o, "inertia_kg_m2", PT_GE(0.0), &e->inertia_kg_m2);
+        if (s == PT_OK) s = pt__jnum(o, "inertia_kg_m2", PT_IN(0.0, PT_INERTIA_MAX), &e->inertia_kg_m2);
         if (s == PT_OK) s = pt__jnum_opt(o, "torque_time_constant_s", PT_GE(0.0), 0.0, &e->tau_s);
         if (s == PT_OK) s = pt__engine_read_displacement(e, o, model == PT_ENGINE_WILLANS);
         if (s == PT_OK) s = pt__jaxis(o, "speed_rad_s", PT_GT(0.0), &v, &n);

@@ -119,7 +119,7 @@ pt_status pt__engine_generic_read(pt_engine *e, pt_jobj *o, double *idle_default
     if (s == PT_OK) s = pt__jnum_opt(o, "fuel_density_g_l", PT_IN_OC(0.0, 2e4), t->density_g_l, &e->density_g_l);
     /* rotating parts and flywheel, about 0.08 kg m^2 per litre (a 2 L
      * four-cylinder with its flywheel: 0.15-0.2 kg m^2) */
-    if (s == PT_OK) s = pt__jnum_opt(o, "inertia_kg_m2", PT_GE(0.0), 80.0 * vd, &e->inertia_kg_m2);
+    if (s == PT_OK) s = pt__jnum_opt(o, "inertia_kg_m2", PT_IN(0.0, PT_INERTIA_MAX), 80.0 * vd, &e->inertia_kg_m2);
     if (s == PT_OK) s = pt__jnum_opt(o, "torque_time_constant_s", PT_GE(0.0), 0.0, &e->tau_s);
     if (s != PT_OK) return s;
     if (!e->fuel_name[0]) {

@@ -176,7 +176,7 @@ static pt_status gearbox_build(void **out, pt_jobj *o)
     if (s == PT_OK) s = pt__jnum_opt(o, "final_drive_efficiency", PT_IN_OC(0.0, 1.0), 1.0, &g->final_eff);
     if (s == PT_OK) s = per_gear(o, "efficiency", g->n, PT_IN_OC(0.0, 1.0), 1.0, NULL, g->eff);
     if (s == PT_OK) s = per_gear(o, "efficiency_reverse", g->n, PT_IN_OC(0.0, 1.0), 1.0, &rev_present, g->eff_rev);
-    if (s == PT_OK) s = per_gear(o, "inertia_kg_m2", g->n, PT_GE(0.0), 0.0, NULL, g->inertia);
+    if (s == PT_OK) s = per_gear(o, "inertia_kg_m2", g->n, PT_IN(0.0, PT_INERTIA_MAX), 0.0, NULL, g->inertia);
     if (s == PT_OK) s = per_gear(o, "drag_torque_nm", g->n, PT_IN(0.0, 1e4), 0.0, NULL, g->drag0);
     if (s == PT_OK) s = per_gear(o, "drag_torque_nm_per_rad_s", g->n, PT_IN(0.0, 1e3), 0.0, NULL, g->drag1);
     if (s == PT_OK) s = pt__tc_read(&g->tc, o, g->n, &g->has_tc);
@@ -406,6 +406,9 @@ pt_status pt__gearbox_describe(char *line, size_t cap, const cJSON *doc)
  * final drive a tracked vehicle's overall first gear reaches 60). */
 #define GEAR_RATIO_MAX 30.0
 #define TC_K_STALL_MAX 40.0 /* rad/s/sqrt(N m), see below */
+/* A gearbox's input-side inertia: 0.01-0.1 kg m^2 in cars, about 1 in heavy
+ * trucks (the engine's flywheel is the engine's own). */
+#define GEAR_INERTIA_MAX 2.0
 
 void pt__gearbox_plausibility(const void *obj, const cJSON *node, const char *path)
 {
@@ -424,6 +427,13 @@ void pt__gearbox_plausibility(const void *obj, const cJSON *node, const char *pa
     if (g->final_drive > GEAR_RATIO_MAX)
         pt__warn(pt__json_path(p, path, "final_drive_ratio"), "%.6g: the overall ratio given as the final drive's?",
                 g->final_drive);
+    for (int k = 0; k < g->n; ++k)
+        if (g->inertia[k] > GEAR_INERTIA_MAX) {
+            pt__warn(pt__json_path(p, path, "inertia_kg_m2"),
+                    "gear %d: %.6g kg m^2 at the gearbox input (cars 0.01-0.1, heavy trucks about 1)", k + 1,
+                    g->inertia[k]);
+            break;
+        }
 }
 
 double pt__gearbox_final_drive_(const pt_gearbox *g) { return g->final_drive; }

@@ -327,7 +327,7 @@ static pt_status read_spec(pt_motor_spec *p, pt_jobj *o)
         if (s == PT_OK) s = pt__jnum_opt(o, "overtorque_factor", PT_GE(1.0), 1.0, &p->overtorque_factor);
     }
     if (s == PT_OK) s = read_efficiency(p, o);
-    if (s == PT_OK) s = pt__jnum_opt(o, "inertia_kg_m2", PT_GE(0.0), 0.0, &p->inertia_kg_m2);
+    if (s == PT_OK) s = pt__jnum_opt(o, "inertia_kg_m2", PT_IN(0.0, PT_INERTIA_MAX), 0.0, &p->inertia_kg_m2);
     if (s == PT_OK) s = pt__jnum_opt(o, "time_constant_s", PT_GE(0.0), 0.0, &p->time_constant_s);
     if (s == PT_OK) s = pt__jnum_opt(o, "mass_kg", PT_GE(0.0), 0.0, &p->mass_kg);
     double k = 1.0, f = 1.0;

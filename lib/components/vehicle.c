@@ -49,8 +49,8 @@ static pt_status read_inertia(pt_vehicle *v, pt_jobj *o)
         v->m_eq = v->delta * v->mass; /* delta m, paper 000 P3 and D */
         return PT_OK;
     }
-    pt_status s = pt__jnum_opt(o, "wheel_inertia_kg_m2", PT_GE(0.0), 0.0, &v->j_wheel);
-    if (s == PT_OK) s = pt__jnum_opt(o, "driveline_inertia_kg_m2", PT_GE(0.0), 0.0, &v->j_driveline);
+    pt_status s = pt__jnum_opt(o, "wheel_inertia_kg_m2", PT_IN(0.0, PT_INERTIA_MAX), 0.0, &v->j_wheel);
+    if (s == PT_OK) s = pt__jnum_opt(o, "driveline_inertia_kg_m2", PT_IN(0.0, PT_INERTIA_MAX), 0.0, &v->j_driveline);
     if (s != PT_OK) return s;
     v->delta = 1.0;
     /* m + (4 J_w + J_d N_d^2)/R_t^2 of paper 001 eq. 1-2 with the inertias

@@ -10,6 +10,9 @@
  * may have: far beyond any vehicle's (a crawler gear with low range and
  * final drive is below 200), near enough that speeds and torques stay finite */
 #define PT_RATIO_MAX 1000.0
+/* The largest rotating inertia of any part, kg m^2 (a mining truck's wheel
+ * is about 1e3; a car's gearbox input 0.01-0.1). */
+#define PT_INERTIA_MAX 1.0e4
 
 static inline double pt__kmh_to_ms(double v) { return v / PT_KMH_PER_MS; }
 static inline double pt__ms_to_kmh(double v) { return v * PT_KMH_PER_MS; }

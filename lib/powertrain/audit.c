@@ -139,7 +139,9 @@ double pt__audit_residual(const pt_audit *A, double *rel_error)
     double sinks = A->traction + A->braking + A->gearbox + A->coupler + A->motor + A->generator + A->battery +
                    A->clutch + A->brakes + (A->fuel - A->shaft) + A->accessories + A->inertia;
     double residual = A->fuel + A->chem - sinks;
-    double scale = A->fuel + A->traction + fabs(A->chem) + A->battery;
+    /* relative to the energy that flowed: fuel, the battery's chemical energy and
+     * the wheels' both ways (a descent with a full battery has only braking) */
+    double scale = A->fuel + fabs(A->chem) + fabs(A->traction) + fabs(A->braking) + A->battery;
     *rel_error = scale > 0.0 ? fabs(residual) / scale : fabs(residual);
     return residual;
 }

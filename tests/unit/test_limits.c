@@ -80,8 +80,8 @@ static void test_engine_scale_ranges(void)
     pt_engine *e = NULL, *s = (pt_engine *)1;
     CHECK_OK(pt_engine_new_builtin(&e, "engine_si41_geo_1l"));
     CHECK_ERR(pt_engine_scale_power(&s, e, 1e300), PT_E_RANGE,
-              "pt_engine_scale_power: the scaled engine: /displacement_m3: expected a number in (0, 100], got "
-              "2.4386062584878744e+292");
+              "pt_engine_scale_power: the scaled engine: /inertia_kg_m2: expected a number in [0, 10000], got "
+              "2.4386062584878742e+294");
     CHECK(s == NULL);
     CHECK_OK(pt_engine_scale_power(&s, e, 60e3));
     char buf[8192];

@@ -257,6 +257,8 @@ static const struct {
      "/ratios/0: ratio 52: the overall ratio (with the final drive) given as the gear's?"},
     {"{\"type\": \"gearbox\", \"ratios\": [3.5, 1.8], \"final_drive_ratio\": 41}",
      "/final_drive_ratio: 41: the overall ratio given as the final drive's?"},
+    {"{\"type\": \"gearbox\", \"ratios\": [3.5, 1.8], \"final_drive_ratio\": 4, \"inertia_kg_m2\": [0.05, 50]}",
+     "/inertia_kg_m2: gear 2: 50 kg m^2 at the gearbox input (cars 0.01-0.1, heavy trucks about 1)"},
 };
 
 static void test_each_check(void)
