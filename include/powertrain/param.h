@@ -86,14 +86,15 @@ typedef enum pt_param_flag {
     X(PT_FAMILY_DRIVE_MODE, 25, "drive_mode", "pt_drive_mode: modes of the performance analyses", "")         \
     X(PT_FAMILY_PERF_CURVE, 26, "perf_curve", "pt_perf_curve_kind: curves of pt_perf_curve()", "")            \
     X(PT_FAMILY_PERF_MATCH, 27, "perf_match", "pt_perf_match_item: paper 000 component matching", "")        \
-    X(PT_FAMILY_DP_GRID, 28, "dp_grid", "pt_dp_grid: where the DP's state nodes lie", "")
+    X(PT_FAMILY_DP_GRID, 28, "dp_grid", "pt_dp_grid: where the DP's state nodes lie", "")                    \
+    X(PT_FAMILY_VEHICLE_PARAM, 29, "vehicle_param", "pt_vehicle_param_id: pt_vehicle_param() properties", "")
 
 /** A parameter or id family. @since 0.1 */
 typedef enum pt_param_family {
 #define PT_PARAM_FAMILY_ENUM_(name, value, key, what, setter) name = value,
     PT_PARAM_FAMILY_LIST(PT_PARAM_FAMILY_ENUM_)
 #undef PT_PARAM_FAMILY_ENUM_
-    PT_FAMILY_COUNT = 29
+    PT_FAMILY_COUNT = 30
 } pt_param_family;
 
 /**

@@ -32,6 +32,7 @@
 #include <stddef.h>
 #include <stdint.h>
 #include <powertrain/export.h>
+#include <powertrain/param.h>
 #include <powertrain/status.h>
 
 PT_BEGIN_DECLS
@@ -87,12 +88,44 @@ PT_API pt_status pt_vehicle_to_json(char *buf, size_t cap, size_t *needed, const
 PT_API pt_status pt_vehicle_get_body(pt_vehicle_body *out, const pt_vehicle *vehicle);
 
 /**
- * A numeric parameter by name: "mass_kg", "equivalent_mass_kg",
- * "drive_radius_m" (wheel or sprocket radius), "grade" (the default road
- * grade), "adhesion_coefficient", "aero_n_s2_m2" (F_aero / v^2),
- * "roll_a_n", "roll_b_n_s_m", "roll_c_n_s2_m2" (rolling resistance on the
- * flat = a + b v + c v^2; terrain 0 for a tracked vehicle), "terrain_count"
- * (0 for a wheeled vehicle).
+ * Properties of a vehicle, pt_vehicle_param_of() (by id) and
+ * pt_vehicle_param() (by name): X(ENUM, value, "name", "unit", "doc"),
+ * family PT_FAMILY_VEHICLE_PARAM (powertrain/param.h).
+ * @since 0.1
+ */
+#define PT_VEHICLE_PARAM_LIST(X)                                                                            \
+    X(PT_VEHICLE_MASS_KG, 0, "mass_kg", "kg", "test mass")                                                  \
+    X(PT_VEHICLE_EQUIVALENT_MASS_KG, 1, "equivalent_mass_kg", "kg",                                         \
+      "mass in the inertial force, the wheels' and driveline's inertia included")                           \
+    X(PT_VEHICLE_DRIVE_RADIUS_M, 2, "drive_radius_m", "m", "wheel or sprocket radius")                      \
+    X(PT_VEHICLE_GRADE, 3, "grade", "", "the default road grade, tan(alpha)")                               \
+    X(PT_VEHICLE_ADHESION_COEFFICIENT, 4, "adhesion_coefficient", "", "tyre-road adhesion")                 \
+    X(PT_VEHICLE_AERO_N_S2_M2, 5, "aero_n_s2_m2", "N.s2/m2", "F_aero / v^2")                                \
+    X(PT_VEHICLE_ROLL_A_N, 6, "roll_a_n", "N", "rolling resistance on the flat a + b v + c v^2: a")         \
+    X(PT_VEHICLE_ROLL_B_N_S_M, 7, "roll_b_n_s_m", "N.s/m", "b (terrain 0 for a tracked vehicle)")           \
+    X(PT_VEHICLE_ROLL_C_N_S2_M2, 8, "roll_c_n_s2_m2", "N.s2/m2", "c")                                       \
+    X(PT_VEHICLE_TERRAIN_COUNT, 9, "terrain_count", "", "terrains of a tracked vehicle (0 for a wheeled one)")
+
+/** The enum of PT_VEHICLE_PARAM_LIST. @since 0.1 */
+typedef enum pt_vehicle_param_id {
+#define PT_VEHICLE_PARAM_LIST_ENUM_(e, v, name, unit, doc) e = v,
+    PT_VEHICLE_PARAM_LIST(PT_VEHICLE_PARAM_LIST_ENUM_)
+#undef PT_VEHICLE_PARAM_LIST_ENUM_
+    PT_VEHICLE_PARAM_COUNT = 10
+} pt_vehicle_param_id;
+
+/**
+ * A property of the vehicle by id (PT_VEHICLE_PARAM_LIST).
+ * @return PT_OK; PT_E_INVALID_ARG for a NULL pointer or an unknown id.
+ * @since 0.1
+ */
+PT_API pt_status pt_vehicle_param_of(double *out, const pt_vehicle *vehicle, pt_vehicle_param_id which);
+
+/**
+ * The same by its name in PT_VEHICLE_PARAM_LIST ("mass_kg",
+ * "equivalent_mass_kg", "drive_radius_m", "grade", "adhesion_coefficient",
+ * "aero_n_s2_m2", "roll_a_n", "roll_b_n_s_m", "roll_c_n_s2_m2",
+ * "terrain_count").
  * @return PT_OK; PT_E_INVALID_ARG for a NULL pointer; PT_E_NOT_FOUND for an
  *         unknown name (the message lists the names).
  * @since 0.1

@@ -53,6 +53,7 @@ static const pt_param_info drive_mode[] = {PT_DRIVE_MODE_LIST(ID_ENTRY_)};
 static const pt_param_info perf_curve[] = {PT_PERF_CURVE_LIST(ID_ENTRY_)};
 static const pt_param_info perf_match[] = {PT_PERF_MATCH_LIST(ID_ENTRY_)};
 static const pt_param_info dp_grid[] = {PT_DP_GRID_LIST(ID_ENTRY_)};
+static const pt_param_info vehicle_param[] = {PT_VEHICLE_PARAM_LIST(ID_ENTRY_)};
 
 #define N_(a) (sizeof a / sizeof *a)
 /* by family value; the message prefix and whether messages use the key */
@@ -86,6 +87,7 @@ const pt_param_table pt__param_tables[PT_FAMILY_COUNT] = {
     [PT_FAMILY_PERF_CURVE] = {perf_curve, N_(perf_curve), "perf_curve", "", true},
     [PT_FAMILY_PERF_MATCH] = {perf_match, N_(perf_match), "perf_match", "", true},
     [PT_FAMILY_DP_GRID] = {dp_grid, N_(dp_grid), "dp_grid", "", true},
+    [PT_FAMILY_VEHICLE_PARAM] = {vehicle_param, N_(vehicle_param), "vehicle_param", "", true},
 };
 
 const char *pt__param_key(pt_param_family family, int32_t id)

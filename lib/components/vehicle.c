@@ -289,36 +289,39 @@ pt_status pt_vehicle_get_body(pt_vehicle_body *out, const pt_vehicle *v)
     return PT_OK;
 }
 
+pt_status pt_vehicle_param_of(double *out, const pt_vehicle *v, pt_vehicle_param_id which)
+{
+    if (!out || !v) return pt__error(PT_E_INVALID_ARG, "vehicle: %s is NULL", !out ? "out" : "vehicle");
+    double x;
+    switch (which) {
+    case PT_VEHICLE_MASS_KG: x = v->mass; break;
+    case PT_VEHICLE_EQUIVALENT_MASS_KG: x = v->m_eq; break;
+    case PT_VEHICLE_DRIVE_RADIUS_M: x = v->radius; break;
+    case PT_VEHICLE_GRADE: x = v->grade; break;
+    case PT_VEHICLE_ADHESION_COEFFICIENT: x = v->phi; break;
+    case PT_VEHICLE_AERO_N_S2_M2: x = v->aero_k; break;
+    case PT_VEHICLE_ROLL_A_N: x = v->roll_a + v->roll_const; break;
+    case PT_VEHICLE_ROLL_B_N_S_M: x = v->roll_b; break;
+    case PT_VEHICLE_ROLL_C_N_S2_M2: x = v->roll_c; break;
+    case PT_VEHICLE_TERRAIN_COUNT: x = (double)v->nterrain; break;
+    default: *out = 0.0; return pt__error(PT_E_INVALID_ARG, "vehicle: no parameter with id %d", (int)which);
+    }
+    *out = x;
+    return PT_OK;
+}
+
 pt_status pt_vehicle_param(double *out, const pt_vehicle *v, const char *name)
 {
     if (!out || !v || !name)
         return pt__error(PT_E_INVALID_ARG, "vehicle: %s is NULL", !out ? "out" : !v ? "vehicle" : "name");
-    const struct {
-        const char *name;
-        double value;
-    } table[] = {
-        {"mass_kg", v->mass},
-        {"equivalent_mass_kg", v->m_eq},
-        {"drive_radius_m", v->radius},
-        {"grade", v->grade},
-        {"adhesion_coefficient", v->phi},
-        {"aero_n_s2_m2", v->aero_k},
-        {"roll_a_n", v->roll_a + v->roll_const},
-        {"roll_b_n_s_m", v->roll_b},
-        {"roll_c_n_s2_m2", v->roll_c},
-        {"terrain_count", (double)v->nterrain},
-    };
-    size_t n = sizeof table / sizeof table[0];
-    for (size_t i = 0; i < n; ++i)
-        if (strcmp(name, table[i].name) == 0) {
-            *out = table[i].value;
-            return PT_OK;
-        }
+    int32_t id;
+    if (pt_param_lookup(&id, PT_FAMILY_VEHICLE_PARAM, name) == PT_OK) return pt_vehicle_param_of(out, v, id);
     *out = 0.0;
     char list[400];
-    size_t used = 0;
+    size_t used = 0, n = pt_param_count(PT_FAMILY_VEHICLE_PARAM);
     for (size_t i = 0; i < n; ++i)
-        used += (size_t)snprintf(list + used, sizeof list - used, "%s\"%s\"", i ? ", " : "", table[i].name);
+        used += (size_t)snprintf(list + used, sizeof list - used, "%s\"%s\"", i ? ", " : "",
+                                 pt_param_name(PT_FAMILY_VEHICLE_PARAM, i));
     return pt__error(PT_E_NOT_FOUND, "vehicle: no parameter named \"%.40s\" (available: %s)", name, list);
 }
 

@@ -24,7 +24,7 @@ P2 = os.path.join(ROOT, "tests", "data", "powertrains", "p2_simple.json")
 
 class TestParams(unittest.TestCase):
     def test_families(self):
-        self.assertEqual(len(FAMILIES), 29)
+        self.assertEqual(len(FAMILIES), 30)
         for key, fam in FAMILIES.items():
             self.assertGreater(fam.count, 0, key)
             self.assertEqual(len(set(fam.ids)), fam.count, key)           # names unique

@@ -69,6 +69,7 @@ static void tables_match_headers(void)
     FAMILY_(PT_FAMILY_PERF_CURVE, PT_PERF_CURVE_LIST, ID_I_);
     FAMILY_(PT_FAMILY_PERF_MATCH, PT_PERF_MATCH_LIST, ID_I_);
     FAMILY_(PT_FAMILY_DP_GRID, PT_DP_GRID_LIST, ID_I_);
+    FAMILY_(PT_FAMILY_VEHICLE_PARAM, PT_VEHICLE_PARAM_LIST, ID_I_);
     CHECK(families == PT_FAMILY_COUNT);
     /* the counts the headers state agree with the lists */
     CHECK(pt_param_count(PT_FAMILY_SIM_PARAM) == PT_SIM_P_COUNT);

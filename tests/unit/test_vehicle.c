@@ -681,6 +681,18 @@ static void test_bad_inputs(void)
               "vehicle: no parameter named \"mass\" (available: \"mass_kg\", \"equivalent_mass_kg\", "
               "\"drive_radius_m\", \"grade\", \"adhesion_coefficient\", \"aero_n_s2_m2\", \"roll_a_n\", "
               "\"roll_b_n_s_m\", \"roll_c_n_s2_m2\", \"terrain_count\")");
+    /* the id form reads the same property as the name of its list entry */
+    for (size_t k = 0; k < pt_param_count(PT_FAMILY_VEHICLE_PARAM); ++k) {
+        double by_id = -1.0, by_name = -2.0;
+        CHECK_OK(pt_vehicle_param_of(&by_id, v, (pt_vehicle_param_id)k));
+        CHECK_OK(pt_vehicle_param(&by_name, v, pt_param_name(PT_FAMILY_VEHICLE_PARAM, k)));
+        CHECK(by_id == by_name);
+    }
+    CHECK(pt_param_count(PT_FAMILY_VEHICLE_PARAM) == PT_VEHICLE_PARAM_COUNT);
+    double m_kg = 0.0;
+    CHECK_OK(pt_vehicle_param_of(&m_kg, v, PT_VEHICLE_MASS_KG));
+    CHECK(m_kg == 1500.0); /* paper000: "mass_kg": 1500 */
+    CHECK_ERR(pt_vehicle_param_of(&x, v, PT_VEHICLE_PARAM_COUNT), PT_E_INVALID_ARG, "vehicle: no parameter with id 10");
     int32_t id;
     CHECK_ERR(pt_vehicle_terrain_id(&id, v, "hard"), PT_E_UNSUPPORTED, "vehicle: terrains need \"body\": \"tracked\"");
     pt_vehicle_free(v);

@@ -723,6 +723,8 @@ FUNCTIONS = {
     "pt_vehicle_to_json": (c_int32, [c_char_p, c_size_t, POINTER(c_size_t), VehicleHandle]),
     # pt_status pt_vehicle_get_body(pt_vehicle_body *out, const pt_vehicle *vehicle)
     "pt_vehicle_get_body": (c_int32, [POINTER(c_int32), VehicleHandle]),
+    # pt_status pt_vehicle_param_of(double *out, const pt_vehicle *vehicle, pt_vehicle_param_id which)
+    "pt_vehicle_param_of": (c_int32, [POINTER(c_double), VehicleHandle, c_int32]),
     # pt_status pt_vehicle_param(double *out, const pt_vehicle *vehicle, const char *name)
     "pt_vehicle_param": (c_int32, [POINTER(c_double), VehicleHandle, c_char_p]),
     # pt_status pt_vehicle_equivalent_mass(double *out_kg, const pt_vehicle *vehicle, double extra_inertia_kg_m2)
