@@ -11,20 +11,9 @@
 
 #include <powertrain.h>
 
+#include "bench_util.h"
+
 enum { RUNS = 30 };
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static int cmp(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
 
 int main(int argc, char **argv)
 {
@@ -33,10 +22,7 @@ int main(int argc, char **argv)
         return 2;
     }
     static char text[16384];
-    FILE *f = fopen(argv[1], "r");
-    size_t len = f ? fread(text, 1, sizeof text - 1, f) : 0;
-    if (f) fclose(f);
-    text[len] = '\0';
+    size_t len = bench_read(argv[1], text, sizeof text);
     pt_cycle *udds = NULL;
     pt_powertrain *p = NULL;
     pt_backward *b = NULL;
@@ -47,26 +33,26 @@ int main(int argc, char **argv)
     }
     double hot[RUNS], cold[RUNS], ftp[RUNS];
     for (int r = 0; r < RUNS; ++r) {
-        double t0 = now();
+        double t0 = bench_now();
         pt_backward_set_param(b, PT_BWP_ENGINE_THERMAL, 0.0);
         pt_backward_run(b, udds, -1.0, 0);
-        double t1 = now();
+        double t1 = bench_now();
         pt_backward_set_param(b, PT_BWP_ENGINE_THERMAL, 1.0);
         pt_backward_run(b, udds, -1.0, 0);
-        double t2 = now();
+        double t2 = bench_now();
         pt_backward_set_param(b, PT_BWP_ENGINE_THERMAL, 0.0);
         if (pt_backward_ftp75(b, -1.0) != PT_OK) {
             fprintf(stderr, "%s\n", pt_last_error());
             return 1;
         }
-        double t3 = now();
+        double t3 = bench_now();
         hot[r] = 1e3 * (t1 - t0);
         cold[r] = 1e3 * (t2 - t1);
         ftp[r] = 1e3 * (t3 - t2);
     }
-    qsort(hot, RUNS, sizeof hot[0], cmp);
-    qsort(cold, RUNS, sizeof cold[0], cmp);
-    qsort(ftp, RUNS, sizeof ftp[0], cmp);
+    qsort(hot, RUNS, sizeof hot[0], bench_cmp);
+    qsort(cold, RUNS, sizeof cold[0], bench_cmp);
+    qsort(ftp, RUNS, sizeof ftp[0], bench_cmp);
     double co2 = 0.0, share = 0.0;
     pt_backward_ftp_figure(&co2, b, PT_FTP_COMPOSITE_CO2_G_PER_KM);
     pt_backward_ftp_figure(&share, b, PT_FTP_COLD_START_SHARE);
@@ -77,12 +63,12 @@ int main(int argc, char **argv)
     double first[RUNS];
     for (int r = 0; r < RUNS; ++r) { /* a new simulator each time: its first FTP builds the UDDS */
         pt_backward *nb = NULL;
-        double t0 = now();
+        double t0 = bench_now();
         if (pt_backward_new(&nb, p) != PT_OK || pt_backward_ftp75(nb, -1.0) != PT_OK) return 1;
-        first[r] = 1e3 * (now() - t0);
+        first[r] = 1e3 * (bench_now() - t0);
         pt_backward_free(nb);
     }
-    qsort(first, RUNS, sizeof first[0], cmp);
+    qsort(first, RUNS, sizeof first[0], bench_cmp);
     printf("  the first FTP-75 of a new simulator (the UDDS built): best %.3f ms, median %.3f ms\n", first[0],
            first[RUNS / 2]);
     printf("  composite CO2 %.1f g/mi, cold start +%.2f %%\n", co2 * 1.609344, 100.0 * share);
