@@ -50,7 +50,7 @@ static void audit_step(pt_audit *A, const pt_cand_ctx *cc, const pt_cand *c, dou
     if (pw > 0.0) A->traction += pw * dt;
     else A->braking += pw * dt;
     A->brakes += b * w * dt;
-    double t_go = t + b, w_in, t_gi, ratio = pt__powertrain_ratio(p, g, w, t); /* a CVT's as the model set it */
+    double t_go = t + b, w_in, t_gi, ratio = gb->has_cvt ? pt__powertrain_ratio(p, g, w, t) : gb->total[g]; /* a CVT's as the model set it */
     pt__gb_input_at(gb, g, ratio, w, t_go, &w_in, &t_gi);
     A->gearbox += (t_gi * w_in - t_go * w) * dt;
     double dw_in = dw * ratio;
@@ -85,7 +85,7 @@ static void audit_step(pt_audit *A, const pt_cand_ctx *cc, const pt_cand *c, dou
         if (on) A->generator += (te * we - (we > 0.0 ? p->acc_mech_w : 0.0) + op->v[PT_OP_GENERATOR_POWER]) * dt;
         break;
     case PT_ARCH_CONVENTIONAL:
-        if (on && pt__powertrain_tc_slips(p, g, standstill ? 0.0 : w, standstill ? 0.0 : w_in, standstill ? 0.0 : T_model)) {
+        if (on && gb->has_tc && pt__powertrain_tc_slips(p, g, standstill ? 0.0 : w, standstill ? 0.0 : w_in, standstill ? 0.0 : T_model)) {
             A->clutch += op->v[PT_OP_CLUTCH_LOSS] * dt; /* the slipping torque converter (eq. TC3) */
             break;
         }
